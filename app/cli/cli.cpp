@@ -1,0 +1,79 @@
+#include "cli/cli.h"
+
+#include <QCoreApplication>
+
+#include <cstdio>
+#include <iterator>
+
+namespace evmc::app::cli {
+
+namespace {
+
+// Every subcommand; keep sorted by name. Other features add their line here.
+const Command kCommands[] = {
+    {"check", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Validate a shape or script file and report every error"), check},
+    {"decode", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Decode a 16-bit command word"), decode},
+    {"encode", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Encode a magnet command as a 16-bit word"), encode},
+    {"run-script", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Replay a script and print every maneuver's magnet assignments"), runScript},
+};
+
+
+void printUsage(QTextStream& out)
+{
+    out << Text::tr("Usage: evmc [command] [options]") << "\n\n"
+        << Text::tr("Without a command, evmc opens the main window.") << "\n\n"
+        << Text::tr("Commands:") << "\n";
+    for (const Command& c : kCommands) out << "  " << QString::fromLatin1(c.name).leftJustified(16) << Text::tr(c.summary) << "\n";
+    out << "\n" << Text::tr("Run 'evmc <command> --help' for a command's options.") << "\n"
+        << Text::tr("Exit codes: 0 success, 1 illegal maneuver, 2 bad input, 3 run-time failure.") << "\n";
+}
+
+} // namespace
+
+bool isCommandLine(const QStringList& a)
+{
+    if (a.size() < 2) return false;
+    const QString& first = a.at(1);
+    if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("--version")) return true;
+    return !first.startsWith(QLatin1Char('-'));
+}
+
+void printError(Context& ctx, const QString& message)
+{
+    ctx.err << "evmc: " << message << "\n";
+    ctx.err.flush();
+}
+
+bool wantsHelp(const Context& ctx)
+{
+    return ctx.args.contains(QStringLiteral("--help")) || ctx.args.contains(QStringLiteral("-h"));
+}
+
+int run(const QStringList& arguments)
+{
+    QTextStream out(stdout);
+    QTextStream err(stderr);
+    const QString name = arguments.value(1);
+    if (name == QLatin1String("--help") || name == QLatin1String("-h") || name == QLatin1String("help")) {
+        printUsage(out);
+        return kExitOk;
+    }
+    if (name == QLatin1String("--version")) {
+        out << "evmc " << QCoreApplication::applicationVersion() << "\n";
+        return kExitOk;
+    }
+    for (const Command& c : kCommands) {
+        if (name == QLatin1String(c.name)) {
+            Context ctx{arguments.mid(2), out, err};
+            const int code = c.run(ctx);
+            out.flush();
+            err.flush();
+            return code;
+        }
+    }
+    err << "evmc: " << Text::tr("unknown command '%1'").arg(name) << "\n";
+    printUsage(err);
+    return kExitBadInput;
+}
+
+} // namespace evmc::app::cli

@@ -1,0 +1,51 @@
+// The headless command-line mode of evmc: `evmc <command> [options]`.
+#pragma once
+
+#include <QCoreApplication>
+#include <QString>
+#include <QStringList>
+#include <QTextStream>
+
+namespace evmc::app::cli {
+
+// Translation context of the command-line texts.
+class Text {
+    Q_DECLARE_TR_FUNCTIONS(evmc::app::cli::Text)
+};
+
+// Exit codes, documented in the README.
+enum ExitCode : int {
+    kExitOk = 0,
+    kExitIllegalManeuver = 1, // a script step is illegal under the motion rules
+    kExitBadInput = 2,        // bad arguments, unreadable or invalid files
+    kExitFailure = 3          // an operation failed at run time (I/O, link, ...)
+};
+
+struct Context {
+    QStringList args;   // the arguments after the command name
+    QTextStream& out;
+    QTextStream& err;
+};
+
+struct Command {
+    const char* name;
+    const char* summary; // English; translated in Text's context
+    int (*run)(Context&);
+};
+
+// True when argv names a subcommand (or --help / --version), so no window is needed.
+bool isCommandLine(const QStringList& arguments);
+// Runs the command named in arguments[1]; returns the exit code.
+int run(const QStringList& arguments);
+
+// Helpers shared by the commands.
+void printError(Context& ctx, const QString& message);          // "evmc: <message>"
+bool wantsHelp(const Context& ctx);
+
+// Command implementations (one file each).
+int runScript(Context&);
+int check(Context&);
+int encode(Context&);
+int decode(Context&);
+
+} // namespace evmc::app::cli

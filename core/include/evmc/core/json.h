@@ -1,0 +1,67 @@
+// A small JSON reader and writer that remembers where every value stood (line and column), so that
+// errors in scripts and project files can name their place. Strict RFC 8259: no comments, no
+// trailing commas; duplicate object keys are reported by the caller's schema checks.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
+
+namespace evmc::core::json {
+
+enum class Type : std::uint8_t { Null, Bool, Number, String, Array, Object };
+const char* typeName(Type t);
+
+struct Value {
+    Type type = Type::Null;
+    bool boolean = false;
+    double number = 0;
+    std::string string;
+    std::vector<Value> array;
+    std::vector<std::pair<std::string, Value>> object; // in file order
+    int line = 0, column = 0;
+
+    const Value* get(std::string_view key) const;
+    bool isInteger() const;
+};
+
+struct ParseError {
+    int line = 0, column = 0;
+    std::string what; // English
+};
+
+// nullopt and `error` filled when the text is not JSON.
+std::optional<Value> parse(std::string_view text, ParseError& error);
+
+// Writing: a tiny builder that indents with two spaces.
+class Writer {
+public:
+    Writer& beginObject();
+    Writer& endObject();
+    Writer& beginArray(bool inline_ = false);
+    Writer& endArray();
+    Writer& key(std::string_view k);
+    Writer& value(std::string_view s);
+    Writer& value(const char* s) { return value(std::string_view(s)); }
+    Writer& value(double d);
+    Writer& value(int i);
+    Writer& value(bool b);
+    Writer& null();
+    std::string str() const { return out_ + "\n"; }
+
+private:
+    void separate();
+    void newline();
+    struct Level { bool array; bool inline_; int count; };
+    std::vector<Level> stack_;
+    std::string out_;
+    bool afterKey_ = false;
+};
+
+std::string quote(std::string_view s);
+
+} // namespace evmc::core::json

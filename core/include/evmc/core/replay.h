@@ -1,0 +1,30 @@
+// Replays a script on core's rules: each step resolved, assigned and applied in turn.
+#pragma once
+
+#include "evmc/core/magnet_assignment.h"
+#include "evmc/core/script.h"
+
+#include <optional>
+#include <vector>
+
+namespace evmc::core {
+
+struct ReplayStep {
+    int index = 0;          // 0-based step number
+    double start_s = 0;     // when the maneuver's Launch begins, from the start of the script
+    ResolvedManeuver maneuver;
+    MagnetPlan magnets;
+};
+
+struct ReplayResult {
+    std::vector<ReplayStep> steps;   // the steps that ran
+    std::optional<Refusal> failure;  // the first illegal step, if any
+    int failed_index = -1;
+    Lattice final;                   // the configuration after the last step that ran
+    double duration_s = 0;
+    bool ok() const { return !failure.has_value(); }
+};
+
+ReplayResult replay(const Script& script);
+
+} // namespace evmc::core

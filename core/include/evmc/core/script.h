@@ -1,0 +1,62 @@
+// Scripts: an initial configuration and a sequence of maneuver requests, in a versioned JSON format
+// (docs/script-format.md), plus the CSV shape layouts of other tools.
+#pragma once
+
+#include "evmc/core/lattice.h"
+#include "evmc/core/magnet_assignment.h"
+#include "evmc/core/maneuver.h"
+#include "evmc/core/message.h"
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace evmc::core {
+
+constexpr int kScriptFormatVersion = 1;
+
+struct ScriptStep {
+    ManeuverRequest request;
+    double pause_s = 0;  // wait before this maneuver starts
+    Location where;      // where the step stood in its file (for messages)
+    bool operator==(const ScriptStep& o) const { return request == o.request && pause_s == o.pause_s; }
+};
+
+struct Script {
+    std::string name;
+    std::string description;
+    std::vector<Cube> cubes;  // the initial configuration
+    ManeuverTiming timing;
+    std::vector<ScriptStep> steps;
+
+    Lattice initialLattice() const;  // cubes are valid once parsed
+    bool operator==(const Script&) const = default;
+};
+
+struct LoadResult {
+    std::optional<Script> script;        // set when there are no errors
+    std::vector<Diagnostic> errors;
+    bool ok() const { return script.has_value() && errors.empty(); }
+};
+
+// JSON script or shape ("format": "evmc-script" or "evmc-shape").
+LoadResult parseScriptJson(std::string_view text, const std::string& fileName);
+std::string writeScriptJson(const Script& script, bool asShape = false);
+
+// CSV shapes. Sung & Feshbach's planner: x,y,z[,r,g,b,alpha] (no header, or a header line of
+// names); cubes get IDs 1..N in file order. SpOC-3: header index,x,y,z,type; ID = index + 1.
+LoadResult parseShapeCsv(std::string_view text, const std::string& fileName);
+
+// Reads a file and picks the parser by content (JSON object or CSV). Errors name the file.
+LoadResult loadFile(const std::string& path);
+
+// Checks a configuration (IDs, cells, connectivity) and appends errors. Used by the parsers; the
+// locations of cubes come from `where` (one per cube, may be empty).
+void validateConfiguration(const std::vector<Cube>& cubes, const std::vector<Location>& where,
+                           const std::string& fileName, std::vector<Diagnostic>& errors);
+
+std::optional<Axis> parseAxis(std::string_view s);
+std::optional<Direction> parseDirection(std::string_view s);
+
+} // namespace evmc::core

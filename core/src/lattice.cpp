@@ -1,0 +1,230 @@
+#include "evmc/core/lattice.h"
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace evmc::core {
+
+namespace {
+Vec3i idKey(int id) { return {id, 0, 0}; }
+bool inRange(const Vec3i& c)
+{
+    return std::abs(c.x) <= kMaxCoordinate && std::abs(c.y) <= kMaxCoordinate && std::abs(c.z) <= kMaxCoordinate;
+}
+} // namespace
+
+int Lattice::indexOf(int id) const { return ids_.find(idKey(id)); }
+
+Lattice::AddError Lattice::add(const Cube& cube)
+{
+    if (cube.id < 1 || cube.id > kMaxCubeIdInLattice) return AddError::BadId;
+    if (!inRange(cube.cell)) return AddError::CellOutOfRange;
+    if (indexOf(cube.id) != CellMap::kNone) return AddError::DuplicateId;
+    if (cells_.contains(cube.cell)) return AddError::CellTaken;
+    const int index = static_cast<int>(cubes_.size());
+    cubes_.push_back(cube);
+    cells_.set(cube.cell, index);
+    ids_.set(idKey(cube.id), index);
+    invalidate();
+    return AddError::None;
+}
+
+bool Lattice::remove(int id)
+{
+    const int index = indexOf(id);
+    if (index == CellMap::kNone) return false;
+    cells_.erase(cubes_[index].cell);
+    ids_.erase(idKey(id));
+    const int last = static_cast<int>(cubes_.size()) - 1;
+    if (index != last) {
+        cubes_[index] = cubes_[last];
+        cells_.set(cubes_[index].cell, index);
+        ids_.set(idKey(cubes_[index].id), index);
+    }
+    cubes_.pop_back();
+    invalidate();
+    return true;
+}
+
+bool Lattice::place(int id, const Vec3i& cell, const Orientation& o)
+{
+    const int index = indexOf(id);
+    if (index == CellMap::kNone || !inRange(cell)) return false;
+    Cube& c = cubes_[index];
+    if (cell != c.cell) {
+        if (cells_.contains(cell)) return false;
+        cells_.erase(c.cell);
+        cells_.set(cell, index);
+        c.cell = cell;
+        invalidate();
+    }
+    c.orientation = o;
+    return true;
+}
+
+const Cube* Lattice::find(int id) const
+{
+    const int index = indexOf(id);
+    return index == CellMap::kNone ? nullptr : &cubes_[index];
+}
+
+const Cube* Lattice::at(const Vec3i& cell) const
+{
+    const int index = cells_.find(cell);
+    return index == CellMap::kNone ? nullptr : &cubes_[index];
+}
+
+int Lattice::idAt(const Vec3i& cell) const
+{
+    const int index = cells_.find(cell);
+    return index == CellMap::kNone ? 0 : cubes_[index].id;
+}
+
+int Lattice::nextFreeId() const
+{
+    int maxId = 0;
+    for (const Cube& c : cubes_) maxId = std::max(maxId, c.id);
+    return maxId + 1;
+}
+
+int Lattice::faceNeighbourCount(const Vec3i& cell) const
+{
+    int n = 0;
+    for (const Vec3i& d : kFaceDirections) n += cells_.contains(cell + d);
+    return n;
+}
+
+std::vector<std::vector<int>> Lattice::components() const
+{
+    std::vector<std::vector<int>> out;
+    std::vector<char> seen(cubes_.size(), 0);
+    std::vector<int> stack;
+    for (std::size_t start = 0; start < cubes_.size(); ++start) {
+        if (seen[start]) continue;
+        std::vector<int> comp;
+        seen[start] = 1;
+        stack.push_back(static_cast<int>(start));
+        while (!stack.empty()) {
+            const int i = stack.back();
+            stack.pop_back();
+            comp.push_back(cubes_[i].id);
+            for (const Vec3i& d : kFaceDirections) {
+                const int j = cells_.find(cubes_[i].cell + d);
+                if (j != CellMap::kNone && !seen[j]) { seen[j] = 1; stack.push_back(j); }
+            }
+        }
+        std::sort(comp.begin(), comp.end());
+        out.push_back(std::move(comp));
+    }
+    std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    return out;
+}
+
+bool Lattice::isConnected() const { return components().size() <= 1; }
+
+bool Lattice::locallyReconnects(const Vec3i& cell) const
+{
+    // Flood the occupied cells of the 3x3x3 block around `cell`, without it, from its first face
+    // neighbour. If every face neighbour is reached, a path around the cell exists, so removing it
+    // cannot disconnect anything.
+    bool occ[27] = {};
+    for (int i = 0; i < 27; ++i) {
+        const Vec3i off{i % 3 - 1, (i / 3) % 3 - 1, i / 9 - 1};
+        if (i != 13) occ[i] = cells_.contains(cell + off);
+    }
+    const int faceIdx[6] = {14, 12, 16, 10, 22, 4};
+    int start = -1, targets = 0;
+    for (int f : faceIdx)
+        if (occ[f]) { if (start < 0) start = f; ++targets; }
+    if (targets <= 1) return true;
+    bool seen[27] = {};
+    int stack[27], top = 0;
+    stack[top++] = start;
+    seen[start] = true;
+    while (top) {
+        const int i = stack[--top];
+        const int x = i % 3, y = (i / 3) % 3, z = i / 9;
+        const int nb[6][3] = {{x + 1, y, z}, {x - 1, y, z}, {x, y + 1, z}, {x, y - 1, z}, {x, y, z + 1}, {x, y, z - 1}};
+        for (const auto& n : nb) {
+            if (n[0] < 0 || n[0] > 2 || n[1] < 0 || n[1] > 2 || n[2] < 0 || n[2] > 2) continue;
+            const int j = n[0] + n[1] * 3 + n[2] * 9;
+            if (occ[j] && !seen[j]) { seen[j] = true; stack[top++] = j; }
+        }
+    }
+    for (int f : faceIdx)
+        if (occ[f] && !seen[f]) return false;
+    return true;
+}
+
+void Lattice::computeArticulationPoints() const
+{
+    // Iterative Tarjan over the face-adjacency graph.
+    const int n = static_cast<int>(cubes_.size());
+    articulation_.assign(n, 0);
+    std::vector<int> disc(n, -1), low(n, 0), parent(n, -1), childCount(n, 0), nextDir(n, 0);
+    std::vector<int> stack;
+    int timer = 0;
+    for (int root = 0; root < n; ++root) {
+        if (disc[root] >= 0) continue;
+        disc[root] = low[root] = timer++;
+        stack.push_back(root);
+        while (!stack.empty()) {
+            const int u = stack.back();
+            if (nextDir[u] < 6) {
+                const int v = cells_.find(cubes_[u].cell + kFaceDirections[nextDir[u]++]);
+                if (v == CellMap::kNone) continue;
+                if (disc[v] < 0) {
+                    parent[v] = u;
+                    ++childCount[u];
+                    disc[v] = low[v] = timer++;
+                    stack.push_back(v);
+                } else if (v != parent[u]) {
+                    low[u] = std::min(low[u], disc[v]);
+                }
+            } else {
+                stack.pop_back();
+                const int p = parent[u];
+                if (p >= 0) {
+                    low[p] = std::min(low[p], low[u]);
+                    if (parent[p] >= 0 && low[u] >= disc[p]) articulation_[p] = 1;
+                }
+            }
+        }
+        if (childCount[root] > 1) articulation_[root] = 1;
+    }
+    articulationValid_ = true;
+}
+
+bool Lattice::staysConnectedWithout(int id) const
+{
+    const int index = indexOf(id);
+    if (index == CellMap::kNone) return false;
+    // A local detour around the cell proves it is no articulation point.
+    if (locallyReconnects(cubes_[index].cell)) return true;
+    if (!articulationValid_) computeArticulationPoints();
+    return !articulation_[index];
+}
+
+std::optional<std::pair<Vec3i, Vec3i>> Lattice::bounds() const
+{
+    if (cubes_.empty()) return std::nullopt;
+    Vec3i lo = cubes_.front().cell, hi = lo;
+    for (const Cube& c : cubes_)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], c.cell[k]);
+            hi[k] = std::max(hi[k], c.cell[k]);
+        }
+    return std::make_pair(lo, hi);
+}
+
+bool Lattice::operator==(const Lattice& o) const
+{
+    if (size() != o.size()) return false;
+    for (const Cube& c : cubes_) {
+        const Cube* other = o.find(c.id);
+        if (!other || !(*other == c)) return false;
+    }
+    return true;
+}
+
+} // namespace evmc::core

@@ -1,0 +1,42 @@
+#include "evmc/core/message.h"
+
+namespace evmc::core {
+
+std::string fillArguments(const std::string& pattern, const std::vector<std::string>& args)
+{
+    std::string out;
+    out.reserve(pattern.size() + 16);
+    for (std::size_t i = 0; i < pattern.size(); ++i) {
+        if (pattern[i] == '%' && i + 1 < pattern.size() && pattern[i + 1] >= '1' && pattern[i + 1] <= '9') {
+            const std::size_t k = static_cast<std::size_t>(pattern[i + 1] - '1');
+            if (k < args.size()) {
+                out += args[k];
+                ++i;
+                continue;
+            }
+        }
+        out += pattern[i];
+    }
+    return out;
+}
+
+std::string Message::format() const { return fillArguments(text, args); }
+
+std::string formatLocation(const Location& w)
+{
+    std::string s = w.file;
+    if (w.line > 0) {
+        s += ":" + std::to_string(w.line);
+        if (w.column > 0) s += ":" + std::to_string(w.column);
+    }
+    if (!w.field.empty()) s += (s.empty() ? "" : ": ") + w.field;
+    return s;
+}
+
+std::string Diagnostic::format() const
+{
+    const std::string loc = formatLocation(where);
+    return loc.empty() ? message.format() : loc + ": " + message.format();
+}
+
+} // namespace evmc::core

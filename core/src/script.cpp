@@ -1,0 +1,544 @@
+#include "evmc/core/script.h"
+
+#include "evmc/core/json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+namespace evmc::core {
+
+std::optional<Axis> parseAxis(std::string_view s)
+{
+    if (s == "X" || s == "x") return Axis::X;
+    if (s == "Y" || s == "y") return Axis::Y;
+    if (s == "Z" || s == "z") return Axis::Z;
+    return std::nullopt;
+}
+
+std::optional<Direction> parseDirection(std::string_view s)
+{
+    if (s == "CCW" || s == "ccw") return Direction::CCW;
+    if (s == "CW" || s == "cw") return Direction::CW;
+    return std::nullopt;
+}
+
+Lattice Script::initialLattice() const
+{
+    Lattice l;
+    for (const Cube& c : cubes) l.add(c);
+    return l;
+}
+
+void validateConfiguration(const std::vector<Cube>& cubes, const std::vector<Location>& where, const std::string& file,
+                           std::vector<Diagnostic>& errors)
+{
+    auto loc = [&](std::size_t k) {
+        if (k < where.size()) return where[k];
+        Location l;
+        l.file = file;
+        return l;
+    };
+    if (cubes.empty()) {
+        Location l;
+        l.file = file;
+        errors.push_back({l, {EVMC_MSG("the configuration has no cubes"), {}}});
+        return;
+    }
+    std::map<int, std::size_t> ids;
+    std::map<Vec3i, std::size_t> cells;
+    Lattice lattice;
+    for (std::size_t k = 0; k < cubes.size(); ++k) {
+        const Cube& c = cubes[k];
+        if (c.id < 1 || c.id > kMaxCubeIdInLattice) {
+            errors.push_back({loc(k), {EVMC_MSG("cube ID %1 is out of range (1..%2)"),
+                                       {std::to_string(c.id), std::to_string(kMaxCubeIdInLattice)}}});
+            continue;
+        }
+        bool bad = false;
+        for (int a = 0; a < 3; ++a)
+            if (std::abs(c.cell[a]) > kMaxCoordinate) bad = true;
+        if (bad) {
+            errors.push_back({loc(k), {EVMC_MSG("cell %1 of cube %2 is out of range (coordinates within +-%3)"),
+                                       {toString(c.cell), std::to_string(c.id), std::to_string(kMaxCoordinate)}}});
+            continue;
+        }
+        if (auto it = ids.find(c.id); it != ids.end()) {
+            const Location first = loc(it->second);
+            errors.push_back({loc(k), {EVMC_MSG("duplicate cube ID %1 (first used at line %2)"),
+                                       {std::to_string(c.id), std::to_string(first.line)}}});
+            continue;
+        }
+        if (auto it = cells.find(c.cell); it != cells.end()) {
+            errors.push_back({loc(k), {EVMC_MSG("cube %1 is in cell %2, which cube %3 already occupies"),
+                                       {std::to_string(c.id), toString(c.cell), std::to_string(cubes[it->second].id)}}});
+            continue;
+        }
+        ids[c.id] = k;
+        cells[c.cell] = k;
+        lattice.add(c);
+    }
+    const auto comps = lattice.components();
+    if (comps.size() > 1) {
+        for (std::size_t n = 1; n < comps.size(); ++n) {
+            std::string list;
+            for (std::size_t m = 0; m < comps[n].size() && m < 10; ++m) list += (m ? ", " : "") + std::to_string(comps[n][m]);
+            if (comps[n].size() > 10) list += ", ...";
+            const std::size_t firstCube = ids[comps[n][0]];
+            errors.push_back({loc(firstCube), {EVMC_MSG("the shape is not face-connected: cubes %1 touch no face of the "
+                                                        "largest group (%2 cubes)"),
+                                               {list, std::to_string(comps[0].size())}}});
+        }
+    }
+}
+
+namespace {
+
+class JsonReader {
+public:
+    JsonReader(std::string file, std::vector<Diagnostic>& errors) : file_(std::move(file)), errors_(errors) {}
+
+    Location at(const json::Value& v, const std::string& field) const
+    {
+        Location l;
+        l.file = file_;
+        l.line = v.line;
+        l.column = v.column;
+        l.field = field;
+        return l;
+    }
+    void error(const json::Value& v, const std::string& field, const char* text, std::vector<std::string> args = {})
+    {
+        errors_.push_back({at(v, field), {text, std::move(args)}});
+    }
+
+    // Reports keys outside `allowed` and keys given twice.
+    void checkKeys(const json::Value& obj, const std::string& field, std::initializer_list<std::string_view> allowed)
+    {
+        std::set<std::string> seen;
+        for (const auto& [k, v] : obj.object) {
+            const std::string f = field.empty() ? k : field + "." + k;
+            if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
+                std::string list;
+                for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+                error(v, f, EVMC_MSG("unknown field \"%1\" (expected one of: %2)"), {k, list});
+            }
+            if (!seen.insert(k).second) error(v, f, EVMC_MSG("field \"%1\" is given twice"), {k});
+        }
+    }
+
+    bool expect(const json::Value& v, const std::string& field, json::Type t)
+    {
+        if (v.type == t) return true;
+        error(v, field, EVMC_MSG("expected a %1, found a %2"), {json::typeName(t), json::typeName(v.type)});
+        return false;
+    }
+
+    std::optional<int> integer(const json::Value& v, const std::string& field, long lo, long hi)
+    {
+        if (v.type != json::Type::Number || !v.isInteger()) {
+            error(v, field, EVMC_MSG("expected a whole number, found %1"), {describe(v)});
+            return std::nullopt;
+        }
+        if (v.number < static_cast<double>(lo) || v.number > static_cast<double>(hi)) {
+            error(v, field, EVMC_MSG("%1 is out of range (%2..%3)"), {describe(v), std::to_string(lo), std::to_string(hi)});
+            return std::nullopt;
+        }
+        return static_cast<int>(v.number);
+    }
+
+    std::optional<double> number(const json::Value& v, const std::string& field, double lo, double hi)
+    {
+        if (v.type != json::Type::Number) {
+            error(v, field, EVMC_MSG("expected a number, found %1"), {describe(v)});
+            return std::nullopt;
+        }
+        if (v.number < lo || v.number > hi) {
+            error(v, field, EVMC_MSG("%1 is out of range (%2..%3)"), {describe(v), shortNumber(lo), shortNumber(hi)});
+            return std::nullopt;
+        }
+        return v.number;
+    }
+
+    static std::string shortNumber(double d)
+    {
+        std::ostringstream s;
+        s << d;
+        return s.str();
+    }
+    static std::string describe(const json::Value& v)
+    {
+        switch (v.type) {
+        case json::Type::Number: return shortNumber(v.number);
+        case json::Type::String: return json::quote(v.string);
+        case json::Type::Bool: return v.boolean ? "true" : "false";
+        default: return json::typeName(v.type);
+        }
+    }
+
+    const std::string& file() const { return file_; }
+
+private:
+    std::string file_;
+    std::vector<Diagnostic>& errors_;
+};
+
+void readPhaseTiming(JsonReader& r, const json::Value& v, const std::string& field, double& launch, double& travel,
+                     double& catch_)
+{
+    if (!r.expect(v, field, json::Type::Object)) return;
+    r.checkKeys(v, field, {"launch_s", "travel_s", "catch_s"});
+    if (const auto* x = v.get("launch_s")) if (auto d = r.number(*x, field + ".launch_s", 0.0, 60.0)) launch = *d;
+    if (const auto* x = v.get("travel_s")) if (auto d = r.number(*x, field + ".travel_s", 0.0, 60.0)) travel = *d;
+    if (const auto* x = v.get("catch_s")) if (auto d = r.number(*x, field + ".catch_s", 0.0, 60.0)) catch_ = *d;
+}
+
+} // namespace
+
+LoadResult parseScriptJson(std::string_view text, const std::string& file)
+{
+    LoadResult out;
+    json::ParseError perr;
+    const auto doc = json::parse(text, perr);
+    if (!doc) {
+        Location l;
+        l.file = file;
+        l.line = perr.line;
+        l.column = perr.column;
+        out.errors.push_back({l, {EVMC_MSG("not valid JSON: %1"), {perr.what}}});
+        return out;
+    }
+    JsonReader r(file, out.errors);
+    if (!r.expect(*doc, "", json::Type::Object)) return out;
+    r.checkKeys(*doc, "", {"format", "version", "name", "description", "cubes", "timing", "maneuvers"});
+
+    Script s;
+    bool shape = false;
+    if (const auto* f = doc->get("format")) {
+        if (r.expect(*f, "format", json::Type::String)) {
+            if (f->string == "evmc-shape") shape = true;
+            else if (f->string != "evmc-script")
+                r.error(*f, "format", EVMC_MSG("unknown format \"%1\" (expected \"evmc-script\" or \"evmc-shape\")"), {f->string});
+        }
+    } else {
+        r.error(*doc, "format", EVMC_MSG("missing field \"%1\""), {"format"});
+    }
+    if (const auto* v = doc->get("version")) {
+        if (auto n = r.integer(*v, "version", 1, 1000000); n && *n > kScriptFormatVersion)
+            r.error(*v, "version", EVMC_MSG("format version %1 is newer than this program reads (%2)"),
+                    {std::to_string(*n), std::to_string(kScriptFormatVersion)});
+    } else {
+        r.error(*doc, "version", EVMC_MSG("missing field \"%1\""), {"version"});
+    }
+    if (const auto* v = doc->get("name")) if (r.expect(*v, "name", json::Type::String)) s.name = v->string;
+    if (const auto* v = doc->get("description")) if (r.expect(*v, "description", json::Type::String)) s.description = v->string;
+
+    std::vector<Location> cubeLocations;
+    const auto* cubes = doc->get("cubes");
+    if (!cubes) {
+        r.error(*doc, "cubes", EVMC_MSG("missing field \"%1\""), {"cubes"});
+    } else if (r.expect(*cubes, "cubes", json::Type::Array)) {
+        for (std::size_t k = 0; k < cubes->array.size(); ++k) {
+            const json::Value& cv = cubes->array[k];
+            const std::string field = "cubes[" + std::to_string(k) + "]";
+            if (!r.expect(cv, field, json::Type::Object)) continue;
+            r.checkKeys(cv, field, {"id", "cell", "orientation", "type"});
+            Cube c;
+            bool good = true;
+            if (const auto* id = cv.get("id")) {
+                if (auto n = r.integer(*id, field + ".id", 1, kMaxCubeIdInLattice)) c.id = *n;
+                else good = false;
+            } else {
+                r.error(cv, field, EVMC_MSG("missing field \"%1\""), {"id"});
+                good = false;
+            }
+            if (const auto* cell = cv.get("cell")) {
+                if (cell->type != json::Type::Array || cell->array.size() != 3) {
+                    r.error(*cell, field + ".cell", EVMC_MSG("expected [x, y, z] with three whole numbers"));
+                    good = false;
+                } else {
+                    for (int a = 0; a < 3; ++a) {
+                        if (auto n = r.integer(cell->array[a], field + ".cell[" + std::to_string(a) + "]", -kMaxCoordinate,
+                                               kMaxCoordinate))
+                            c.cell[a] = *n;
+                        else good = false;
+                    }
+                }
+            } else {
+                r.error(cv, field, EVMC_MSG("missing field \"%1\""), {"cell"});
+                good = false;
+            }
+            if (const auto* o = cv.get("orientation")) {
+                if (r.expect(*o, field + ".orientation", json::Type::String)) {
+                    if (auto parsed = Orientation::parse(o->string)) c.orientation = *parsed;
+                    else {
+                        r.error(*o, field + ".orientation",
+                                EVMC_MSG("\"%1\" is not a rotation of the cube (write the world directions of body X, Y "
+                                         "and Z, e.g. \"+X+Y+Z\" or \"+Y-X+Z\")"),
+                                {o->string});
+                        good = false;
+                    }
+                } else good = false;
+            }
+            if (const auto* t = cv.get("type")) {
+                if (auto n = r.integer(*t, field + ".type", 0, 1000)) c.type = *n;
+                else good = false;
+            }
+            if (good) {
+                s.cubes.push_back(c);
+                cubeLocations.push_back(r.at(cv, field));
+            }
+        }
+        if (out.errors.empty()) validateConfiguration(s.cubes, cubeLocations, file, out.errors);
+    }
+
+    if (const auto* t = doc->get("timing")) {
+        if (r.expect(*t, "timing", json::Type::Object)) {
+            r.checkKeys(*t, "timing", {"pivot", "traversal", "duty"});
+            if (const auto* p = t->get("pivot"))
+                readPhaseTiming(r, *p, "timing.pivot", s.timing.pivot_launch_s, s.timing.pivot_travel_s, s.timing.pivot_catch_s);
+            if (const auto* p = t->get("traversal"))
+                readPhaseTiming(r, *p, "timing.traversal", s.timing.traversal_launch_s, s.timing.traversal_travel_s,
+                                s.timing.traversal_catch_s);
+            if (const auto* d = t->get("duty")) if (auto n = r.integer(*d, "timing.duty", 0, 255)) s.timing.duty = *n;
+        }
+    }
+
+    if (const auto* ms = doc->get("maneuvers")) {
+        if (shape && !ms->array.empty())
+            r.error(*ms, "maneuvers", EVMC_MSG("a shape file holds no maneuvers (use \"format\": \"evmc-script\")"));
+        if (r.expect(*ms, "maneuvers", json::Type::Array)) {
+            std::set<int> known;
+            for (const Cube& c : s.cubes) known.insert(c.id);
+            for (std::size_t k = 0; k < ms->array.size(); ++k) {
+                const json::Value& mv = ms->array[k];
+                const std::string field = "maneuvers[" + std::to_string(k) + "]";
+                if (!r.expect(mv, field, json::Type::Object)) continue;
+                r.checkKeys(mv, field, {"cube", "axis", "direction", "pivot", "pause_s", "comment"});
+                ScriptStep step;
+                step.where = r.at(mv, field);
+                if (const auto* c = mv.get("cube")) {
+                    if (auto n = r.integer(*c, field + ".cube", 1, kMaxCubeIdInLattice)) {
+                        step.request.cube_id = *n;
+                        if (!known.empty() && !known.count(*n))
+                            r.error(*c, field + ".cube", EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(*n)});
+                    }
+                } else r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"cube"});
+                if (const auto* a = mv.get("axis")) {
+                    if (r.expect(*a, field + ".axis", json::Type::String)) {
+                        if (auto ax = parseAxis(a->string)) step.request.axis = *ax;
+                        else r.error(*a, field + ".axis", EVMC_MSG("axis \"%1\" is not X, Y or Z"), {a->string});
+                    }
+                } else r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"axis"});
+                if (const auto* d = mv.get("direction")) {
+                    if (r.expect(*d, field + ".direction", json::Type::String)) {
+                        if (auto dir = parseDirection(d->string)) step.request.direction = *dir;
+                        else r.error(*d, field + ".direction", EVMC_MSG("direction \"%1\" is not CW or CCW"), {d->string});
+                    }
+                } else r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"direction"});
+                if (const auto* p = mv.get("pivot")) {
+                    if (auto n = r.integer(*p, field + ".pivot", 1, kMaxCubeIdInLattice)) {
+                        step.request.pivot_id = *n;
+                        if (!known.empty() && !known.count(*n))
+                            r.error(*p, field + ".pivot", EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(*n)});
+                    }
+                }
+                if (const auto* p = mv.get("pause_s")) if (auto d = r.number(*p, field + ".pause_s", 0.0, 3600.0)) step.pause_s = *d;
+                if (const auto* c = mv.get("comment")) r.expect(*c, field + ".comment", json::Type::String);
+                s.steps.push_back(step);
+            }
+        }
+    }
+    if (out.errors.empty()) out.script = std::move(s);
+    return out;
+}
+
+std::string writeScriptJson(const Script& s, bool asShape)
+{
+    json::Writer w;
+    w.beginObject();
+    w.key("format").value(asShape ? "evmc-shape" : "evmc-script");
+    w.key("version").value(kScriptFormatVersion);
+    if (!s.name.empty()) w.key("name").value(s.name);
+    if (!s.description.empty()) w.key("description").value(s.description);
+    w.key("cubes").beginArray();
+    for (const Cube& c : s.cubes) {
+        w.beginObject();
+        w.key("id").value(c.id);
+        w.key("cell").beginArray(true).value(c.cell.x).value(c.cell.y).value(c.cell.z).endArray();
+        if (!(c.orientation == Orientation::identity())) w.key("orientation").value(c.orientation.toString());
+        if (c.type) w.key("type").value(c.type);
+        w.endObject();
+    }
+    w.endArray();
+    if (!asShape) {
+        if (!(s.timing == ManeuverTiming{})) {
+            const ManeuverTiming& t = s.timing;
+            w.key("timing").beginObject();
+            w.key("pivot").beginObject().key("launch_s").value(t.pivot_launch_s).key("travel_s").value(t.pivot_travel_s)
+                .key("catch_s").value(t.pivot_catch_s).endObject();
+            w.key("traversal").beginObject().key("launch_s").value(t.traversal_launch_s).key("travel_s")
+                .value(t.traversal_travel_s).key("catch_s").value(t.traversal_catch_s).endObject();
+            w.key("duty").value(t.duty);
+            w.endObject();
+        }
+        w.key("maneuvers").beginArray();
+        for (const ScriptStep& st : s.steps) {
+            w.beginObject();
+            w.key("cube").value(st.request.cube_id);
+            w.key("axis").value(std::string(1, axisName(st.request.axis)));
+            w.key("direction").value(directionName(st.request.direction));
+            if (st.request.pivot_id) w.key("pivot").value(st.request.pivot_id);
+            if (st.pause_s > 0) w.key("pause_s").value(st.pause_s);
+            w.endObject();
+        }
+        w.endArray();
+    }
+    w.endObject();
+    return w.str();
+}
+
+namespace {
+
+std::vector<std::string> splitCsv(const std::string& line)
+{
+    std::vector<std::string> out;
+    std::string cur;
+    for (char ch : line) {
+        if (ch == ',') { out.push_back(cur); cur.clear(); }
+        else if (ch != '\r') cur += ch;
+    }
+    out.push_back(cur);
+    for (auto& f : out) {
+        const auto b = f.find_first_not_of(" \t");
+        const auto e = f.find_last_not_of(" \t");
+        f = b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
+    }
+    return out;
+}
+
+std::optional<long> wholeNumber(const std::string& s)
+{
+    if (s.empty()) return std::nullopt;
+    char* end = nullptr;
+    const double d = std::strtod(s.c_str(), &end);
+    if (*end != '\0' || !std::isfinite(d) || std::floor(d) != d || std::fabs(d) > 2e9) return std::nullopt;
+    return static_cast<long>(d);
+}
+
+bool isNumber(const std::string& s)
+{
+    if (s.empty()) return false;
+    char* end = nullptr;
+    std::strtod(s.c_str(), &end);
+    return *end == '\0';
+}
+
+} // namespace
+
+LoadResult parseShapeCsv(std::string_view text, const std::string& file)
+{
+    LoadResult out;
+    Script s;
+    std::vector<Location> where;
+    std::istringstream in{std::string(text)};
+    std::string line;
+    int lineNo = 0;
+    bool spoc = false;
+    bool headerSeen = false;
+    int dataLines = 0;
+    auto err = [&](int col, const std::string& field, const char* textMsg, std::vector<std::string> args) {
+        Location l;
+        l.file = file;
+        l.line = lineNo;
+        l.column = col;
+        l.field = field;
+        out.errors.push_back({l, {textMsg, std::move(args)}});
+    };
+    while (std::getline(in, line)) {
+        ++lineNo;
+        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+        const auto f = splitCsv(line);
+        if (!headerSeen && dataLines == 0 && !isNumber(f[0])) {
+            headerSeen = true;
+            if (f.size() >= 5 && f[0] == "index" && f[1] == "x" && f[2] == "y" && f[3] == "z" && f[4] == "type") spoc = true;
+            else if (!(f.size() >= 3 && f[0] == "x" && f[1] == "y" && f[2] == "z"))
+                err(1, "header", EVMC_MSG("unknown CSV header \"%1\" (expected \"index,x,y,z,type\" or \"x,y,z[,r,g,b,alpha]\")"), {line});
+            continue;
+        }
+        ++dataLines;
+        const std::size_t want = spoc ? 5 : 3;
+        if (f.size() < want || (!spoc && f.size() != 3 && f.size() != 6 && f.size() != 7) || (spoc && f.size() != 5)) {
+            err(1, "", spoc ? EVMC_MSG("expected 5 fields (index,x,y,z,type), found %1")
+                            : EVMC_MSG("expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1"),
+                {std::to_string(f.size())});
+            continue;
+        }
+        Cube c;
+        bool good = true;
+        const std::size_t first = spoc ? 1 : 0;
+        const char* names[3] = {"x", "y", "z"};
+        for (int a = 0; a < 3; ++a) {
+            auto v = wholeNumber(f[first + a]);
+            if (!v || std::abs(*v) > kMaxCoordinate) {
+                err(static_cast<int>(first + a + 1), names[a], EVMC_MSG("\"%1\" is not a whole number within +-%2"),
+                    {f[first + a], std::to_string(kMaxCoordinate)});
+                good = false;
+            } else c.cell[a] = static_cast<int>(*v);
+        }
+        if (spoc) {
+            auto idx = wholeNumber(f[0]);
+            if (!idx || *idx < 0 || *idx >= kMaxCubeIdInLattice) {
+                err(1, "index", EVMC_MSG("\"%1\" is not a cube index (0..%2)"), {f[0], std::to_string(kMaxCubeIdInLattice - 1)});
+                good = false;
+            } else c.id = static_cast<int>(*idx) + 1;
+            auto type = wholeNumber(f[4]);
+            if (!type || *type < 0 || *type > 1000) {
+                err(5, "type", EVMC_MSG("\"%1\" is not a cube type (0..1000)"), {f[4]});
+                good = false;
+            } else c.type = static_cast<int>(*type);
+        } else {
+            c.id = dataLines;
+            for (std::size_t k = 3; k < f.size(); ++k)
+                if (!isNumber(f[k])) {
+                    err(static_cast<int>(k + 1), "colour", EVMC_MSG("\"%1\" is not a number"), {f[k]});
+                    good = false;
+                }
+        }
+        if (good) {
+            s.cubes.push_back(c);
+            Location l;
+            l.file = file;
+            l.line = lineNo;
+            where.push_back(l);
+        }
+    }
+    if (out.errors.empty()) validateConfiguration(s.cubes, where, file, out.errors);
+    if (out.errors.empty()) out.script = std::move(s);
+    return out;
+}
+
+LoadResult loadFile(const std::string& path)
+{
+    LoadResult out;
+    std::ifstream in(path, std::ios::binary);
+    if (!in) {
+        Location l;
+        l.file = path;
+        out.errors.push_back({l, {EVMC_MSG("cannot open the file"), {}}});
+        return out;
+    }
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    const std::string text = buf.str();
+    const auto firstChar = text.find_first_not_of(" \t\r\n");
+    if (firstChar != std::string::npos && (text[firstChar] == '{' || text[firstChar] == '['))
+        return parseScriptJson(text, path);
+    if (path.size() >= 5 && path.substr(path.size() - 5) == ".json") return parseScriptJson(text, path);
+    return parseShapeCsv(text, path);
+}
+
+} // namespace evmc::core
