@@ -5,23 +5,48 @@
 #include <QApplication>
 #include <QCoreApplication>
 
-#include <memory>
+#include <cstdlib>
+#include <cstdio>
 
-int main(int argc, char** argv)
+namespace {
+void setIdentity()
 {
     QCoreApplication::setOrganizationName(QStringLiteral("EVMC"));
     QCoreApplication::setApplicationName(QStringLiteral("evmc"));
     QCoreApplication::setApplicationVersion(QStringLiteral(EVMC_VERSION));
+}
+} // namespace
 
+int main(int argc, char** argv)
+{
     QStringList arguments;
     for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
 
+    using evmc::app::cli::Needs;
     if (evmc::app::cli::isCommandLine(arguments)) {
-        // Headless: a core application only, so no platform plugin and no OpenGL are touched.
-        QCoreApplication app(argc, argv);
+        const auto* command = evmc::app::cli::findCommand(arguments);
+        const Needs needs = command ? command->needs : Needs::Core;
+        if (needs == Needs::Core) {
+            // Headless: a core application only, so no platform plugin and no OpenGL are touched.
+            QCoreApplication app(argc, argv);
+            setIdentity();
+            return evmc::app::cli::run(arguments);
+        }
+        if (needs == Needs::Widgets) qputenv("QT_QPA_PLATFORM", "offscreen");
+        else if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
+                 qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
+            std::fprintf(stderr, "evmc: %s\n",
+                         qPrintable(QCoreApplication::translate("evmc::app::cli::Text",
+                                                                "no display: this command needs an X or Wayland display for "
+                                                                "OpenGL (for example run it under xvfb-run)")));
+            return evmc::app::cli::kExitFailure;
+        }
+        QApplication app(argc, argv);
+        setIdentity();
         return evmc::app::cli::run(arguments);
     }
     QApplication app(argc, argv);
+    setIdentity();
     evmc::app::MainWindow window;
     window.show();
     return app.exec();

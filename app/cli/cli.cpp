@@ -30,6 +30,14 @@ void printUsage(QTextStream& out)
 
 } // namespace
 
+const Command* findCommand(const QStringList& arguments)
+{
+    const QString name = arguments.value(1);
+    for (const Command& c : kCommands)
+        if (name == QLatin1String(c.name)) return &c;
+    return nullptr;
+}
+
 bool isCommandLine(const QStringList& a)
 {
     if (a.size() < 2) return false;

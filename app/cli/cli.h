@@ -27,11 +27,20 @@ struct Context {
     QTextStream& err;
 };
 
+// What a command needs from Qt. Core: a QCoreApplication (no platform plugin at all). Widgets: a
+// QApplication on the offscreen platform (plots drawn to files). Display: a QApplication on the
+// real platform, for the OpenGL renderer (fails with a message when there is no display).
+enum class Needs { Core, Widgets, Display };
+
 struct Command {
     const char* name;
     const char* summary; // English; translated in Text's context
     int (*run)(Context&);
+    Needs needs = Needs::Core;
 };
+
+// The command named by arguments[1], or nullptr.
+const Command* findCommand(const QStringList& arguments);
 
 // True when argv names a subcommand (or --help / --version), so no window is needed.
 bool isCommandLine(const QStringList& arguments);
