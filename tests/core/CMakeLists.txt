@@ -1,4 +1,9 @@
 evmc_add_gtest(core_tests
   SOURCES
+    reference_model.cpp
     orientation_test.cpp
+    maneuver_test.cpp
+    lattice_test.cpp
+    encoding_test.cpp
+    script_test.cpp
   LIBS evmc::core)

@@ -1,0 +1,111 @@
+#include "reference_model.h"
+
+#include "evmc/core/cell_map.h"
+#include "evmc/core/lattice.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <random>
+
+using namespace evmc::core;
+
+TEST(CellMap, AgreesWithStdMapUnderRandomInsertAndErase)
+{
+    std::mt19937 rng(1);
+    CellMap m;
+    std::map<Vec3i, int> ref;
+    std::uniform_int_distribution<int> coord(-6, 6);
+    for (int n = 0; n < 200000; ++n) {
+        const Vec3i c{coord(rng), coord(rng), coord(rng)};
+        if (rng() % 3 == 0) {
+            m.erase(c);
+            ref.erase(c);
+        } else {
+            const int v = static_cast<int>(rng() % 1000);
+            m.set(c, v);
+            ref[c] = v;
+        }
+        if (n % 1000 == 0) {
+            ASSERT_EQ(m.size(), ref.size());
+            for (int x = -6; x <= 6; ++x)
+                for (int y = -6; y <= 6; ++y)
+                    for (int z = -6; z <= 6; ++z) {
+                        auto it = ref.find({x, y, z});
+                        ASSERT_EQ(m.find({x, y, z}), it == ref.end() ? CellMap::kNone : it->second);
+                    }
+        }
+    }
+}
+
+TEST(CellMap, FarCoordinatesDoNotCollide)
+{
+    CellMap m;
+    m.set({kMaxCoordinate, -kMaxCoordinate, 0}, 1);
+    m.set({-kMaxCoordinate, kMaxCoordinate, 0}, 2);
+    m.set({0, 0, 0}, 3);
+    EXPECT_EQ(m.find({kMaxCoordinate, -kMaxCoordinate, 0}), 1);
+    EXPECT_EQ(m.find({-kMaxCoordinate, kMaxCoordinate, 0}), 2);
+    EXPECT_EQ(m.find({0, 0, 0}), 3);
+    EXPECT_EQ(m.find({1, 0, 0}), CellMap::kNone);
+}
+
+TEST(Lattice, AddRejectsBadCubes)
+{
+    Lattice l;
+    EXPECT_EQ(l.add({1, {0, 0, 0}, {}, 0}), Lattice::AddError::None);
+    EXPECT_EQ(l.add({1, {1, 0, 0}, {}, 0}), Lattice::AddError::DuplicateId);
+    EXPECT_EQ(l.add({2, {0, 0, 0}, {}, 0}), Lattice::AddError::CellTaken);
+    EXPECT_EQ(l.add({0, {2, 0, 0}, {}, 0}), Lattice::AddError::BadId);
+    EXPECT_EQ(l.add({3, {kMaxCoordinate + 1, 0, 0}, {}, 0}), Lattice::AddError::CellOutOfRange);
+    EXPECT_EQ(l.size(), 1u);
+}
+
+TEST(Lattice, RemoveAndPlaceKeepIndexesConsistent)
+{
+    Lattice l;
+    for (int k = 1; k <= 10; ++k) l.add({k, {k, 0, 0}, {}, 0});
+    EXPECT_TRUE(l.remove(3));
+    EXPECT_FALSE(l.remove(3));
+    EXPECT_EQ(l.find(3), nullptr);
+    EXPECT_EQ(l.idAt({3, 0, 0}), 0);
+    EXPECT_EQ(l.find(10)->cell, (Vec3i{10, 0, 0}));
+    EXPECT_EQ(l.idAt({10, 0, 0}), 10);
+    EXPECT_FALSE(l.place(4, {5, 0, 0}, {})); // occupied
+    EXPECT_TRUE(l.place(4, {3, 0, 0}, Orientation::quarterTurn(Axis::Z, 1)));
+    EXPECT_EQ(l.idAt({3, 0, 0}), 4);
+    EXPECT_EQ(l.idAt({4, 0, 0}), 0);
+    EXPECT_EQ(l.nextFreeId(), 11);
+}
+
+TEST(Lattice, ArticulationAgreesWithBruteForce)
+{
+    std::mt19937 rng(99);
+    for (int shape = 0; shape < 200; ++shape) {
+        Lattice l;
+        l.add({1, {0, 0, 0}, {}, 0});
+        const int n = 2 + static_cast<int>(rng() % 60);
+        const bool flat = shape % 2 == 0; // half of them in a plane: many bridges
+        while (static_cast<int>(l.size()) < n) {
+            const Cube& from = l.cubes()[rng() % l.size()];
+            Vec3i cell = from.cell + kFaceDirections[rng() % (flat ? 4 : 6)];
+            if (!l.occupied(cell)) l.add({static_cast<int>(l.size()) + 1, cell, {}, 0});
+        }
+        ASSERT_TRUE(l.isConnected());
+        for (const Cube& c : l.cubes())
+            ASSERT_EQ(l.staysConnectedWithout(c.id), evmc::test::connectedWithout(l, c.id)) << "shape " << shape << " cube " << c.id;
+    }
+}
+
+TEST(Lattice, ComponentsLargestFirst)
+{
+    Lattice l;
+    l.add({1, {0, 0, 0}, {}, 0});
+    l.add({2, {5, 0, 0}, {}, 0});
+    l.add({3, {6, 0, 0}, {}, 0});
+    const auto comps = l.components();
+    ASSERT_EQ(comps.size(), 2u);
+    EXPECT_EQ(comps[0], (std::vector<int>{2, 3}));
+    EXPECT_EQ(comps[1], (std::vector<int>{1}));
+    EXPECT_FALSE(l.isConnected());
+}

@@ -1,0 +1,258 @@
+#include "evmc/core/json.h"
+#include "evmc/core/replay.h"
+#include "evmc/core/script.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace evmc::core;
+
+namespace {
+
+std::string firstError(const LoadResult& r) { return r.errors.empty() ? std::string() : r.errors.front().format(); }
+
+bool anyErrorContains(const LoadResult& r, const std::string& s)
+{
+    for (const auto& e : r.errors)
+        if (e.format().find(s) != std::string::npos) return true;
+    return false;
+}
+
+const char* kGood = R"({
+  "format": "evmc-script",
+  "version": 1,
+  "name": "two",
+  "cubes": [
+    {"id": 1, "cell": [0, 0, 0]},
+    {"id": 2, "cell": [1, 0, 0], "orientation": "+Y-X+Z", "type": 3}
+  ],
+  "timing": {"pivot": {"launch_s": 0.1, "travel_s": 0.9, "catch_s": 0.2}, "duty": 200},
+  "maneuvers": [
+    {"cube": 2, "axis": "Z", "direction": "CCW", "pause_s": 0.5, "comment": "up"}
+  ]
+})";
+
+} // namespace
+
+TEST(Script, ParsesAllFields)
+{
+    const auto r = parseScriptJson(kGood, "good.json");
+    ASSERT_TRUE(r.ok()) << firstError(r);
+    const Script& s = *r.script;
+    EXPECT_EQ(s.name, "two");
+    ASSERT_EQ(s.cubes.size(), 2u);
+    EXPECT_EQ(s.cubes[1].orientation.toString(), "+Y-X+Z");
+    EXPECT_EQ(s.cubes[1].type, 3);
+    EXPECT_DOUBLE_EQ(s.timing.pivot_travel_s, 0.9);
+    EXPECT_EQ(s.timing.duty, 200);
+    ASSERT_EQ(s.steps.size(), 1u);
+    EXPECT_EQ(s.steps[0].request.cube_id, 2);
+    EXPECT_EQ(s.steps[0].request.axis, Axis::Z);
+    EXPECT_DOUBLE_EQ(s.steps[0].pause_s, 0.5);
+    EXPECT_EQ(s.steps[0].where.line, 11);
+}
+
+TEST(Script, WriteThenReadIsIdentical)
+{
+    const auto r = parseScriptJson(kGood, "good.json");
+    ASSERT_TRUE(r.ok());
+    const std::string text = writeScriptJson(*r.script);
+    const auto again = parseScriptJson(text, "again.json");
+    ASSERT_TRUE(again.ok()) << firstError(again) << "\n" << text;
+    EXPECT_EQ(*again.script, *r.script);
+}
+
+TEST(Script, MalformedJsonGivesLineAndColumn)
+{
+    const auto r = parseScriptJson("{\n  \"format\": \"evmc-script\",\n  \"version\": 1,,\n}", "bad.json");
+    ASSERT_FALSE(r.ok());
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].where.line, 3);
+    EXPECT_EQ(r.errors[0].where.column, 16);
+    EXPECT_NE(firstError(r).find("bad.json:3:16"), std::string::npos) << firstError(r);
+}
+
+TEST(Script, ReportsEveryErrorWithItsField)
+{
+    const char* text = R"({
+  "format": "evmc-script",
+  "version": 1,
+  "colour": "red",
+  "cubes": [
+    {"id": 1, "cell": [0, 0, 0]},
+    {"id": 1, "cell": [1, 0, 0]},
+    {"id": 3, "cell": [0, 0, 0]},
+    {"id": 4, "cell": [0, 1.5, 0]},
+    {"id": 5, "cell": [0, 0], "orientation": "+X+X+Z"},
+    {"id": -2, "cell": [9, 9, 9]}
+  ],
+  "maneuvers": [
+    {"cube": 1, "axis": "W", "direction": "CCW"},
+    {"cube": 1, "axis": "X", "direction": "up", "speed": 3}
+  ]
+})";
+    const auto r = parseScriptJson(text, "many.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(anyErrorContains(r, "many.json:4:13: colour: unknown field \"colour\""));
+    EXPECT_TRUE(anyErrorContains(r, "cubes[3].cell[1]: expected a whole number, found 1.5"));
+    EXPECT_TRUE(anyErrorContains(r, "cubes[4].cell: expected [x, y, z]"));
+    EXPECT_TRUE(anyErrorContains(r, "cubes[4].orientation: \"+X+X+Z\" is not a rotation"));
+    EXPECT_TRUE(anyErrorContains(r, "cubes[5].id: -2 is out of range"));
+    EXPECT_TRUE(anyErrorContains(r, "maneuvers[0].axis: axis \"W\" is not X, Y or Z"));
+    EXPECT_TRUE(anyErrorContains(r, "maneuvers[1].direction: direction \"up\" is not CW or CCW"));
+    EXPECT_TRUE(anyErrorContains(r, "maneuvers[1].speed: unknown field"));
+}
+
+TEST(Script, DuplicatesAndDisconnectedShapes)
+{
+    const char* dup = R"({"format": "evmc-shape", "version": 1, "cubes": [
+      {"id": 1, "cell": [0, 0, 0]},
+      {"id": 1, "cell": [1, 0, 0]},
+      {"id": 2, "cell": [0, 0, 0]}]})";
+    auto r = parseScriptJson(dup, "dup.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(anyErrorContains(r, "dup.json:3:7: cubes[1]: duplicate cube ID 1 (first used at line 2)"));
+    EXPECT_TRUE(anyErrorContains(r, "dup.json:4:7: cubes[2]: cube 2 is in cell (0, 0, 0), which cube 1 already occupies"));
+
+    const char* split = R"({"format": "evmc-shape", "version": 1, "cubes": [
+      {"id": 1, "cell": [0, 0, 0]},
+      {"id": 2, "cell": [1, 0, 0]},
+      {"id": 3, "cell": [3, 0, 0]}]})";
+    r = parseScriptJson(split, "split.json");
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(anyErrorContains(r, "split.json:4:7: cubes[2]: the shape is not face-connected: cubes 3"));
+}
+
+TEST(Script, VersionFormatAndMissingFields)
+{
+    auto r = parseScriptJson(R"({"format": "evmc-script", "version": 2, "cubes": [{"id": 1, "cell": [0,0,0]}]})", "v.json");
+    EXPECT_TRUE(anyErrorContains(r, "format version 2 is newer"));
+    r = parseScriptJson(R"({"format": "other", "version": 1, "cubes": []})", "f.json");
+    EXPECT_TRUE(anyErrorContains(r, "unknown format \"other\""));
+    r = parseScriptJson(R"({"version": 1})", "m.json");
+    EXPECT_TRUE(anyErrorContains(r, "missing field \"format\""));
+    EXPECT_TRUE(anyErrorContains(r, "missing field \"cubes\""));
+    r = parseScriptJson(R"([1, 2])", "a.json");
+    EXPECT_TRUE(anyErrorContains(r, "expected a object, found a array"));
+    r = parseScriptJson(R"({"format": "evmc-script", "version": 1, "cubes": [{"id": 1, "cell": [0,0,0]}, {"id": 2, "cell": [1,0,0]}],
+      "maneuvers": [{"cube": 7, "axis": "X", "direction": "CW"}]})", "u.json");
+    EXPECT_TRUE(anyErrorContains(r, "maneuvers[0].cube: there is no cube 7"));
+}
+
+TEST(Script, SungCsvAndSpocCsv)
+{
+    auto r = parseShapeCsv("0,0,0\n1,0,0,255,0,0,1\n1,1,0,0,0,255\n", "sung.csv");
+    ASSERT_TRUE(r.ok()) << firstError(r);
+    ASSERT_EQ(r.script->cubes.size(), 3u);
+    EXPECT_EQ(r.script->cubes[2].id, 3);
+    EXPECT_EQ(r.script->cubes[2].cell, (Vec3i{1, 1, 0}));
+
+    r = parseShapeCsv("index,x,y,z,type\n0,0,0,0,2\n1,0,1,0,1\n", "spoc.csv");
+    ASSERT_TRUE(r.ok()) << firstError(r);
+    EXPECT_EQ(r.script->cubes[1].id, 2);
+    EXPECT_EQ(r.script->cubes[1].type, 1);
+
+    r = parseShapeCsv("0,0,0\n1,0\n1,x,0\n", "bad.csv");
+    ASSERT_FALSE(r.ok());
+    EXPECT_TRUE(anyErrorContains(r, "bad.csv:2:1: expected 3, 6 or 7 fields"));
+    EXPECT_TRUE(anyErrorContains(r, "bad.csv:3:2: y: \"x\" is not a whole number"));
+
+    r = parseShapeCsv("a,b,c\n0,0,0\n", "hdr.csv");
+    EXPECT_TRUE(anyErrorContains(r, "unknown CSV header"));
+    r = parseShapeCsv("index,x,y,z,type\n0,0,0,0,1\n0,1,0,0,1\n", "dupidx.csv");
+    EXPECT_TRUE(anyErrorContains(r, "duplicate cube ID 1"));
+}
+
+TEST(Script, SpocBenchmarkFilesLoad)
+{
+    for (const char* name : {"ISS", "JWST"})
+        for (const char* which : {"initial", "target"}) {
+            const std::string path = std::string(EVMC_SOURCE_DIR) + "/../shared/benchmarks/spoc3/" + name + "/" + which + ".csv";
+            const auto r = loadFile(path);
+            if (!r.ok() && !r.errors.empty() && r.errors[0].format().find("cannot open") != std::string::npos)
+                GTEST_SKIP() << "shared benchmarks not beside the checkout";
+            ASSERT_TRUE(r.ok()) << firstError(r);
+            EXPECT_EQ(r.script->cubes.size(), std::string(name) == "ISS" ? 148u : 643u);
+        }
+}
+
+TEST(Script, BuiltInExamplesLoadAndReplay)
+{
+    const std::string dir = std::string(EVMC_SOURCE_DIR) + "/resources/";
+    for (const char* f : {"scripts/pivot.json", "scripts/traversal.json", "scripts/four-cube-demo.json", "shapes/chair.json",
+                          "shapes/table.json", "shapes/couch.json"}) {
+        const auto r = loadFile(dir + f);
+        ASSERT_TRUE(r.ok()) << f << ": " << firstError(r);
+        const auto rep = replay(*r.script);
+        EXPECT_TRUE(rep.ok()) << f;
+        EXPECT_EQ(rep.steps.size(), r.script->steps.size());
+    }
+    const auto demo = replay(*loadFile(dir + "scripts/four-cube-demo.json").script);
+    ASSERT_EQ(demo.steps.size(), 5u);
+    EXPECT_EQ(demo.steps[0].maneuver.kind, ManeuverKind::Pivot);
+    EXPECT_EQ(demo.steps[1].maneuver.kind, ManeuverKind::Traversal);
+    EXPECT_EQ(demo.steps[2].maneuver.kind, ManeuverKind::Traversal);
+    EXPECT_EQ(demo.steps[3].maneuver.kind, ManeuverKind::Pivot);
+    EXPECT_EQ(demo.final.find(4)->cell, (Vec3i{-1, 0, 0}));
+    EXPECT_EQ(demo.final.find(3)->cell, (Vec3i{1, 0, -1}));
+    EXPECT_NEAR(demo.duration_s, 3 * 1.5 + 2 * 1.0, 1e-9);
+}
+
+TEST(Script, ReplayStopsAtTheIllegalStep)
+{
+    const char* text = R"({"format": "evmc-script", "version": 1,
+      "cubes": [{"id": 1, "cell": [0, 0, 0]}, {"id": 2, "cell": [1, 0, 0]}],
+      "maneuvers": [{"cube": 2, "axis": "Z", "direction": "CCW"},
+                    {"cube": 2, "axis": "Y", "direction": "CW"}]})";
+    const auto r = parseScriptJson(text, "s.json");
+    ASSERT_TRUE(r.ok());
+    const auto rep = replay(*r.script);
+    EXPECT_FALSE(rep.ok());
+    EXPECT_EQ(rep.failed_index, 1);
+    EXPECT_EQ(rep.steps.size(), 1u);
+    EXPECT_EQ(rep.failure->kind, RefusalKind::NoNeighbour);
+    EXPECT_EQ(rep.final.find(2)->cell, (Vec3i{0, 1, 0}));
+}
+
+TEST(Script, MutatedInputNeverCrashes)
+{
+    // A cheap fuzz: random byte edits of a valid script must load or fail with messages.
+    std::mt19937 rng(5);
+    const std::string base = kGood;
+    const char alphabet[] = "{}[]\",:0123456789.-eE tfnul\\XYZ\n";
+    for (int n = 0; n < 20000; ++n) {
+        std::string s = base;
+        const int edits = 1 + static_cast<int>(rng() % 4);
+        for (int e = 0; e < edits; ++e) {
+            const std::size_t pos = rng() % s.size();
+            switch (rng() % 3) {
+            case 0: s[pos] = alphabet[rng() % (sizeof alphabet - 1)]; break;
+            case 1: s.erase(pos, 1 + rng() % 8); break;
+            default: s.insert(pos, 1, alphabet[rng() % (sizeof alphabet - 1)]); break;
+            }
+            if (s.empty()) s = "{";
+        }
+        const auto r = parseScriptJson(s, "fuzz.json");
+        if (!r.ok()) {
+            ASSERT_FALSE(r.errors.empty());
+            for (const auto& d : r.errors) ASSERT_FALSE(d.message.format().empty());
+        } else {
+            replay(*r.script);
+        }
+    }
+}
+
+TEST(Json, StringsEscapesAndDepth)
+{
+    json::ParseError e;
+    auto v = json::parse(R"({"a": "x\u00e9\ud83d\ude00\n", "b": [true, false, null, -1.5e2]})", e);
+    ASSERT_TRUE(v) << e.what;
+    EXPECT_EQ(v->get("a")->string, "x\xC3\xA9\xF0\x9F\x98\x80\n");
+    EXPECT_DOUBLE_EQ(v->get("b")->array[3].number, -150.0);
+    EXPECT_FALSE(json::parse(std::string(1000, '['), e));
+    EXPECT_EQ(e.what, "nesting too deep");
+    EXPECT_FALSE(json::parse(R"("\ud800")", e));
+    EXPECT_FALSE(json::parse("01", e));
+    EXPECT_FALSE(json::parse("1e999", e));
+}
