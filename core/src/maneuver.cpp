@@ -23,11 +23,13 @@ Vec3i motionDirection(Axis axis, Direction d, const Vec3i& i)
 
 namespace {
 
+// Checked on every request: no heap allocation until a refusal or a result is built.
 struct Candidate {
     Vec3i i, j;
     int pivotId = 0;
     ManeuverKind kind = ManeuverKind::Pivot;
-    std::vector<Vec3i> blocking;
+    std::array<Vec3i, 6> blocking{};
+    int blockingCount = 0;
 };
 
 // Checks one pivot neighbour; fills the kind and the blocking cells.
@@ -37,7 +39,7 @@ void check(const Lattice& lat, const Vec3i& c, Candidate& k)
     const Vec3i& j = k.j;
     k.kind = lat.occupied(c + i + j) ? ManeuverKind::Traversal : ManeuverKind::Pivot;
     auto need = [&](const Vec3i& cell) {
-        if (lat.occupied(cell)) k.blocking.push_back(cell);
+        if (lat.occupied(cell)) k.blocking[k.blockingCount++] = cell;
     };
     if (k.kind == ManeuverKind::Traversal) {
         need(c + j);
@@ -122,11 +124,11 @@ Resolution resolve(const Lattice& lat, const ManeuverRequest& req)
             out.refusal->pivot_id = req.pivot_id;
             return out;
         }
-        candidates[count++] = {d, motionDirection(req.axis, req.direction, d), p->id, {}, {}};
+        candidates[count++] = {d, motionDirection(req.axis, req.direction, d), p->id, {}, {}, 0};
     } else {
         for (const Vec3i& i : inPlaneDirections(req.axis)) {
             const int pid = lat.idAt(c + i);
-            if (pid) candidates[count++] = {i, motionDirection(req.axis, req.direction, i), pid, {}, {}};
+            if (pid) candidates[count++] = {i, motionDirection(req.axis, req.direction, i), pid, {}, {}, 0};
         }
     }
     if (count == 0) {
@@ -137,7 +139,7 @@ Resolution resolve(const Lattice& lat, const ManeuverRequest& req)
     int best = -1;
     for (int n = 0; n < count; ++n) {
         check(lat, c, candidates[n]);
-        if (candidates[n].blocking.empty()) {
+        if (candidates[n].blockingCount == 0) {
             best = n;
             break;
         }
@@ -145,10 +147,11 @@ Resolution resolve(const Lattice& lat, const ManeuverRequest& req)
     if (best < 0) {
         int fewest = 0;
         for (int n = 1; n < count; ++n)
-            if (candidates[n].blocking.size() < candidates[fewest].blocking.size()) fewest = n;
+            if (candidates[n].blockingCount < candidates[fewest].blockingCount) fewest = n;
         Refusal r = refuse(RefusalKind::Obstructed, req);
         r.pivot_id = candidates[fewest].pivotId;
-        r.blocking_cells = candidates[fewest].blocking;
+        r.blocking_cells.assign(candidates[fewest].blocking.begin(),
+                                candidates[fewest].blocking.begin() + candidates[fewest].blockingCount);
         for (const Vec3i& b : r.blocking_cells) r.blocking_ids.push_back(lat.idAt(b));
         out.refusal = std::move(r);
         return out;
