@@ -25,11 +25,12 @@ std::string Message::format() const { return fillArguments(text, args); }
 std::string formatLocation(const Location& w)
 {
     std::string s = w.file;
+    // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string.
     if (w.line > 0) {
-        s += ":" + std::to_string(w.line);
-        if (w.column > 0) s += ":" + std::to_string(w.column);
+        s.append(":").append(std::to_string(w.line));
+        if (w.column > 0) s.append(":").append(std::to_string(w.column));
     }
-    if (!w.field.empty()) s += (s.empty() ? "" : ": ") + w.field;
+    if (!w.field.empty()) s.append(s.empty() ? "" : ": ").append(w.field);
     return s;
 }
 

@@ -9,7 +9,9 @@ char axisName(Axis a) { return "XYZ"[axisIndex(a)]; }
 
 std::string toString(const Vec3i& v)
 {
-    return "(" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + ")";
+    std::string s("(");
+    s.append(std::to_string(v.x)).append(", ").append(std::to_string(v.y)).append(", ").append(std::to_string(v.z)).append(")");
+    return s;
 }
 
 } // namespace evmc::core
