@@ -1,4 +1,4 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets LinguistTools)
 
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
@@ -10,13 +10,40 @@ file(GLOB EVMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c
 add_library(evmc_cli STATIC ${EVMC_CLI_SOURCES})
 target_include_directories(evmc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evmc_cli PUBLIC evmc::core Qt6::Core Qt6::Gui Qt6::Widgets)
+
+# The GUI's document model (project files, undo commands; no widgets, no GL) and the OpenGL
+# renderer (shared by the viewport and `evmc render`), each a library of its own so tests and the
+# CLI use them without a window. The built-in scripts and shapes are embedded (resources/evmc.qrc).
+file(GLOB EVMC_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/model/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/model/*.h)
+add_library(evmc_gui_model STATIC ${EVMC_MODEL_SOURCES} ${PROJECT_SOURCE_DIR}/resources/evmc.qrc)
+target_include_directories(evmc_gui_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evmc_gui_model PUBLIC evmc::core Qt6::Core Qt6::Gui)
+file(GLOB EVMC_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/render/*.h)
+add_library(evmc_render STATIC ${EVMC_RENDER_SOURCES})
+target_include_directories(evmc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evmc_render PUBLIC evmc_gui_model Qt6::Gui Qt6::OpenGL)
+target_link_libraries(evmc_cli PUBLIC evmc_render evmc_gui_model)
 target_compile_definitions(evmc_cli PUBLIC EVMC_VERSION="${PROJECT_VERSION}")
 
 # The desktop application (app/gui).
 file(GLOB EVMC_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h)
 add_library(evmc_gui STATIC ${EVMC_GUI_SOURCES})
 target_include_directories(evmc_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evmc_gui PUBLIC evmc_cli Qt6::Widgets)
+target_link_libraries(evmc_gui PUBLIC evmc_cli evmc_render evmc_gui_model Qt6::Widgets Qt6::OpenGLWidgets)
 
 add_executable(evmc main.cpp)
 target_link_libraries(evmc PRIVATE evmc_gui evmc_cli)
+
+# Translations: lupdate scans app/ and core/ (core marks its messages with
+# QT_TRANSLATE_NOOP("evmc::core", ...)); the .qm files are embedded under :/i18n.
+# `cmake --build <dir> --target update_translations` refreshes translations/*.ts.
+file(GLOB_RECURSE EVMC_TR_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h
+  ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h)
+set(EVMC_TS_FILES
+  ${PROJECT_SOURCE_DIR}/translations/evmc_de.ts
+  ${PROJECT_SOURCE_DIR}/translations/evmc_fr.ts
+  ${PROJECT_SOURCE_DIR}/translations/evmc_ja.ts
+  ${PROJECT_SOURCE_DIR}/translations/evmc_zh_CN.ts)
+qt_add_translations(evmc TS_FILES ${EVMC_TS_FILES} SOURCES ${EVMC_TR_SOURCES}
+  LUPDATE_OPTIONS -no-obsolete -locations none)

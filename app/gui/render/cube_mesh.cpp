@@ -1,0 +1,93 @@
+#include "gui/render/cube_mesh.h"
+
+#include "evmc/core/cube_geometry.h"
+
+namespace evmc::app {
+
+namespace {
+
+constexpr float kMagnetInset = 0.43f; // magnets sit just inside the cube's edges
+
+void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h, const QVector3D& colour, float material)
+{
+    for (int n = 0; n < 3; ++n) {
+        for (int sign : {1, -1}) {
+            // (u, v, n) cyclic gives u x v = +n, so the quad winds counter-clockwise seen from outside;
+            // the -n face swaps u and v.
+            int u = (n + 1) % 3, v = (n + 2) % 3;
+            if (sign < 0) std::swap(u, v);
+            QVector3D normal;
+            normal[n] = float(sign);
+            auto corner = [&](float su, float sv) {
+                QVector3D p = c;
+                p[n] += sign * h[n];
+                p[u] += su * h[u];
+                p[v] += sv * h[v];
+                return p;
+            };
+            const QVector3D q[4] = {corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)};
+            for (int idx : {0, 1, 2, 0, 2, 3}) {
+                MeshVertex m{};
+                for (int k = 0; k < 3; ++k) {
+                    m.position[k] = q[idx][k];
+                    m.normal[k] = normal[k];
+                    m.colour[k] = colour[k];
+                }
+                m.material = material;
+                out.push_back(m);
+            }
+        }
+    }
+}
+
+} // namespace
+
+std::vector<MeshVertex> proxyCubeMesh()
+{
+    std::vector<MeshVertex> out;
+    addBox(out, {0, 0, 0}, {0.47f, 0.47f, 0.47f}, {1, 1, 1}, -1);
+    return out;
+}
+
+std::vector<MeshVertex> markerBoxMesh()
+{
+    std::vector<MeshVertex> out;
+    addBox(out, {0, 0, 0}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}, -1);
+    return out;
+}
+
+QVector3D magnetCentre(int id)
+{
+    const core::EdgeGeometry& g = core::edgeGeometry(id);
+    return QVector3D(float(g.offset2.x), float(g.offset2.y), float(g.offset2.z)) * (kMagnetInset);
+}
+
+std::vector<MeshVertex> detailedCubeMesh()
+{
+    std::vector<MeshVertex> out;
+    const QVector3D frame(0.72f, 0.72f, 0.74f), connector(0.22f, 0.22f, 0.25f);
+    addBox(out, {0, 0, 0}, {0.40f, 0.40f, 0.40f}, {1, 1, 1}, -1); // the body, in the instance colour
+    for (int sx : {-1, 1})
+        for (int sy : {-1, 1})
+            for (int sz : {-1, 1})
+                addBox(out, QVector3D(float(sx), float(sy), float(sz)) * 0.41f, {0.085f, 0.085f, 0.085f}, connector, 0);
+    for (int id = 1; id <= core::kMagnetsPerCube; ++id) {
+        const core::EdgeGeometry& g = core::edgeGeometry(id);
+        const int a = core::axisIndex(g.axis);
+        const QVector3D centre = magnetCentre(id);
+        // The frame bar pieces between the corner connectors and the magnet.
+        for (int s : {-1, 1}) {
+            QVector3D c = centre;
+            c[a] = s * 0.285f;
+            QVector3D h(0.05f, 0.05f, 0.05f);
+            h[a] = 0.045f;
+            addBox(out, c, h, frame, 0);
+        }
+        QVector3D h(0.065f, 0.065f, 0.065f);
+        h[a] = 0.24f;
+        addBox(out, centre, h, {0.5f, 0.5f, 0.5f}, float(id));
+    }
+    return out;
+}
+
+} // namespace evmc::app
