@@ -1,0 +1,1 @@
+message(STATUS "AVR images: not yet")

@@ -1,0 +1,307 @@
+// The transmitter logic: acks and naks, the timed queue at the radio's pace, abort and all-off
+// ahead of the queue, retransmissions, and the host-silence abort.
+#include "firmware/common/command.h"
+#include "firmware/common/frame.h"
+#include "firmware/common/messages.h"
+#include "firmware/transmitter/transmitter_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <vector>
+
+using namespace evmc;
+using namespace evmc::protocol;
+using transmitter::TransmitterController;
+
+namespace {
+
+struct Radio : transmitter::RadioSink {
+    bool send(const uint8_t* p) override
+    {
+        RadioCommand c[kMaxRadioCommands];
+        const uint8_t n = readRadioPayload(p, kRadioPayloadBytes, c);
+        packets.emplace_back(c, c + n);
+        return ok;
+    }
+    std::vector<std::vector<RadioCommand>> packets;
+    bool ok = true;
+};
+
+struct Host : transmitter::HostSink {
+    void write(const uint8_t* d, uint8_t n) override
+    {
+        for (uint8_t i = 0; i < n; ++i)
+            if (decoder.push(d[i]) == FrameDecoder::kFrameReady) frames.push_back(decoder.frame());
+    }
+    FrameDecoder decoder;
+    std::vector<Frame> frames;
+};
+
+struct Bench {
+    Radio radio;
+    Host host;
+    TransmitterController tx{radio, host};
+    uint32_t now = 1000;
+    uint8_t seq = 0;
+
+    Bench() { tx.begin(now); }
+
+    Frame send(uint8_t type, const std::vector<uint8_t>& payload = {}, int use_seq = -1)
+    {
+        uint8_t w[kMaxWireFrame];
+        const uint8_t s = use_seq >= 0 ? static_cast<uint8_t>(use_seq) : ++seq;
+        const size_t n = encodeFrame(type, s, payload.data(), static_cast<uint8_t>(payload.size()), w, sizeof w);
+        const size_t before = host.frames.size();
+        for (size_t i = 0; i < n; ++i) tx.onHostByte(w[i], now);
+        EXPECT_EQ(host.frames.size(), before + 1) << "one answer per frame";
+        return host.frames.empty() ? Frame{} : host.frames.back();
+    }
+    void advance(uint32_t ms)
+    {
+        for (uint32_t i = 0; i < ms; ++i) tx.tick(++now);
+    }
+    Frame schedule(std::vector<ScheduleEntry> e, bool last)
+    {
+        uint8_t p[kMaxPayload];
+        const uint8_t n = writeSchedule(last ? kScheduleLastBatch : 0, e.data(), static_cast<uint8_t>(e.size()), p);
+        return send(kMsgSchedule, std::vector<uint8_t>(p, p + n));
+    }
+};
+
+int16_t word(uint16_t cube, uint8_t m, int8_t p)
+{
+    int16_t w = 0;
+    EXPECT_TRUE(encodeMagnetCommand(cube, m, p, &w));
+    return w;
+}
+
+bool isAllOff(const std::vector<RadioCommand>& p)
+{
+    DecodedWord d;
+    return p.size() == 1 && decodeWord(p[0].word, &d) == kDecodeOk && d.is_control && d.control.opcode == kOpAllOff && d.control.cube_id == 0;
+}
+
+bool isKeepAlive(const std::vector<RadioCommand>& p)
+{
+    DecodedWord d;
+    return p.size() == 1 && decodeWord(p[0].word, &d) == kDecodeOk && d.is_control && d.control.opcode == kOpKeepAlive;
+}
+
+AckPayload ack(const Frame& f)
+{
+    AckPayload a{};
+    EXPECT_EQ(f.type, kMsgAck);
+    EXPECT_TRUE(readAck(f.payload, f.length, &a));
+    return a;
+}
+
+uint8_t nakReason(const Frame& f)
+{
+    NakPayload n{};
+    EXPECT_EQ(f.type, kMsgNak);
+    EXPECT_TRUE(readNak(f.payload, f.length, &n));
+    return n.reason;
+}
+
+} // namespace
+
+TEST(Transmitter, AcksPingWithTheSameSeqAndReportsStatus)
+{
+    Bench b;
+    const Frame f = b.send(kMsgPing);
+    EXPECT_EQ(f.seq, b.seq);
+    EXPECT_EQ(ack(f).state, kStateIdle);
+    EXPECT_EQ(ack(f).free_entries, transmitter::kQueueCapacity);
+    const Frame s = b.send(kMsgStatus);
+    ASSERT_EQ(s.type, kMsgStatusReport);
+    StatusReport r{};
+    ASSERT_TRUE(readStatus(s.payload, s.length, &r));
+    EXPECT_EQ(r.capacity, transmitter::kQueueCapacity);
+    EXPECT_EQ(r.slot_ms, kDefaultSlotMs);
+    EXPECT_EQ(r.frames_ok, 2);
+}
+
+TEST(Transmitter, NaksBadFramesUnknownTypesAndWrongStates)
+{
+    Bench b;
+    uint8_t w[kMaxWireFrame];
+    const size_t n = encodeFrame(kMsgPing, 9, nullptr, 0, w, sizeof w);
+    w[2] ^= 0x02;  // type 0x01 -> 0x03: one bit, no zero byte made
+    for (size_t i = 0; i < n; ++i) b.tx.onHostByte(w[i], b.now);
+    ASSERT_EQ(b.host.frames.size(), 1u);
+    EXPECT_EQ(nakReason(b.host.frames[0]), kNakBadFrame);
+    EXPECT_EQ(b.host.frames[0].seq, 0);
+    EXPECT_EQ(nakReason(b.send(0x55)), kNakUnknownType);
+    EXPECT_EQ(nakReason(b.send(kMsgTrigger)), kNakWrongState);  // not armed
+    EXPECT_EQ(nakReason(b.send(kMsgArm, {2})), kNakBadPayload);  // slot too short
+    EXPECT_EQ(nakReason(b.send(kMsgPing, {1})), kNakBadPayload);
+    EXPECT_EQ(b.tx.status().frames_bad, 1);
+}
+
+TEST(Transmitter, IdleSlotsCarryKeepAlivesAtTheRadiosPace)
+{
+    Bench b;
+    b.advance(1000);
+    // One payload per 20 ms slot (the first is the power-up all-off).
+    ASSERT_GE(b.radio.packets.size(), 50u);
+    ASSERT_LE(b.radio.packets.size(), 51u);
+    EXPECT_TRUE(isAllOff(b.radio.packets[0]));
+    for (size_t i = 1; i < b.radio.packets.size(); ++i) EXPECT_TRUE(isKeepAlive(b.radio.packets[i]));
+}
+
+TEST(Transmitter, SendsTheScheduleInItsSlotsAfterTheTrigger)
+{
+    Bench b;
+    b.advance(50);
+    EXPECT_EQ(ack(b.schedule({{0, word(1, 1, 1), 255}, {0, word(2, 3, -1), 128}, {5, word(1, 1, 0), 0}}, true)).free_entries,
+              transmitter::kQueueCapacity - 3);
+    EXPECT_EQ(ack(b.send(kMsgArm, {25})).state, kStateArmed);
+    b.advance(100);
+    const size_t before = b.radio.packets.size();
+    EXPECT_EQ(ack(b.send(kMsgTrigger)).state, kStateRunning);
+    b.advance(1);  // slot 0 goes out at once
+    ASSERT_EQ(b.radio.packets.size(), before + 1);
+    ASSERT_EQ(b.radio.packets[before].size(), 2u);
+    EXPECT_EQ(b.radio.packets[before][0].word, word(1, 1, 1));
+    EXPECT_EQ(b.radio.packets[before][1].duty, 128);
+    b.advance(25 * 5);
+    ASSERT_EQ(b.radio.packets.size(), before + 6);
+    for (size_t i = before + 1; i < before + 5; ++i) EXPECT_TRUE(isKeepAlive(b.radio.packets[i]));
+    EXPECT_EQ(b.radio.packets[before + 5][0].word, word(1, 1, 0));
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+    EXPECT_TRUE(b.tx.status().flags & kFlagFinished);
+    EXPECT_EQ(b.tx.status().late_entries, 0);
+}
+
+TEST(Transmitter, AbortGoesAheadOfTheQueueWithinOneSlot)
+{
+    Bench b;
+    std::vector<ScheduleEntry> e;
+    for (uint16_t s = 0; s < 12; ++s) e.push_back({s, word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
+    b.schedule(e, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    b.advance(65);  // slots 0..3 sent
+    const size_t before = b.radio.packets.size();
+    EXPECT_EQ(ack(b.send(kMsgAbort)).state, kStateIdle);
+    EXPECT_EQ(b.tx.queued(), 0);
+    b.advance(20);
+    ASSERT_EQ(b.radio.packets.size(), before + 1);
+    EXPECT_TRUE(isAllOff(b.radio.packets[before]));
+    b.advance(200);
+    for (size_t i = before + 1; i < b.radio.packets.size(); ++i) EXPECT_TRUE(isKeepAlive(b.radio.packets[i]));
+    EXPECT_TRUE(b.tx.status().flags & kFlagAborted);
+}
+
+TEST(Transmitter, AllOffGoesFirstAndKeepsTheState)
+{
+    Bench b;
+    b.schedule({{0, word(1, 1, 1), 255}, {1, word(1, 2, 1), 255}}, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    b.send(kMsgAllOff);
+    b.advance(1);
+    EXPECT_TRUE(isAllOff(b.radio.packets.back()));
+    EXPECT_EQ(b.tx.state(), kStateRunning);
+    b.advance(20);
+    EXPECT_EQ(b.radio.packets.back().size(), 2u);  // both entries, now late
+    EXPECT_EQ(b.tx.status().late_entries, 1);
+}
+
+TEST(Transmitter, MoreThanEightCommandsInASlotSpillIntoTheNext)
+{
+    Bench b;
+    b.advance(25);  // past the power-up all-off
+    std::vector<ScheduleEntry> e;
+    for (uint8_t m = 1; m <= 11; ++m) e.push_back({0, word(4, m, 1), 255});
+    b.schedule(e, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    b.advance(21);
+    ASSERT_GE(b.radio.packets.size(), 2u);
+    EXPECT_EQ(b.radio.packets[b.radio.packets.size() - 2].size(), 8u);
+    EXPECT_EQ(b.radio.packets.back().size(), 3u);
+    EXPECT_EQ(b.tx.status().late_entries, 3);
+}
+
+TEST(Transmitter, RefusesABatchLargerThanTheFreeSpaceWhole)
+{
+    Bench b;
+    std::vector<ScheduleEntry> e(kMaxScheduleEntries, ScheduleEntry{0, word(1, 1, 1), 255});
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(b.schedule(e, false).type, kMsgAck);  // 48 = capacity
+    const Frame f = b.schedule({{0, word(1, 1, 1), 255}}, false);
+    EXPECT_EQ(nakReason(f), kNakQueueFull);
+    EXPECT_EQ(b.tx.queued(), transmitter::kQueueCapacity);
+    // Bad words are refused before anything is queued.
+    EXPECT_EQ(ack(b.send(kMsgClear)).free_entries, transmitter::kQueueCapacity);
+    uint8_t p[kMaxPayload];
+    ScheduleEntry bad[2] = {{0, word(1, 1, 1), 255}, {0, static_cast<int16_t>(0x0002), 255}};
+    const uint8_t n = writeSchedule(0, bad, 2, p);
+    EXPECT_EQ(nakReason(b.send(kMsgSchedule, std::vector<uint8_t>(p, p + n))), kNakBadPayload);
+    EXPECT_EQ(b.tx.queued(), 0);
+}
+
+TEST(Transmitter, ARetransmittedFrameIsAnsweredAgainButAppliedOnce)
+{
+    Bench b;
+    uint8_t p[kMaxPayload];
+    ScheduleEntry e[1] = {{0, word(1, 1, 1), 255}};
+    const uint8_t n = writeSchedule(0, e, 1, p);
+    const Frame a1 = b.send(kMsgSchedule, std::vector<uint8_t>(p, p + n), 77);
+    const Frame a2 = b.send(kMsgSchedule, std::vector<uint8_t>(p, p + n), 77);  // the ack got lost
+    EXPECT_EQ(a2.seq, 77);
+    EXPECT_EQ(ack(a1).free_entries, ack(a2).free_entries);
+    EXPECT_EQ(b.tx.queued(), 1);
+}
+
+TEST(Transmitter, AbortsByItselfWhenTheHostGoesSilentWhileRunning)
+{
+    Bench b;
+    b.schedule({{0, word(1, 1, 1), 255}, {200, word(1, 1, 0), 0}}, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    b.advance(transmitter::kHostSilenceMs - 10);
+    EXPECT_EQ(b.tx.state(), kStateRunning);
+    const size_t before = b.radio.packets.size();
+    b.advance(30);
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+    EXPECT_TRUE(b.tx.status().flags & kFlagHostLost);
+    b.advance(20);  // the all-off goes in the next slot
+    int all_off = 0;
+    for (size_t i = before; i < b.radio.packets.size(); ++i) all_off += isAllOff(b.radio.packets[i]);
+    EXPECT_EQ(all_off, 1);
+}
+
+TEST(Transmitter, ButtonsTriggerAndPowerDown)
+{
+    Bench b;
+    b.tx.pressTrigger(b.now);  // not armed: nothing
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+    b.schedule({{0, word(1, 1, 1), 255}, {100, word(1, 1, 0), 0}}, true);
+    b.send(kMsgArm, {20});
+    b.tx.pressTrigger(b.now);
+    EXPECT_EQ(b.tx.state(), kStateRunning);
+    b.advance(40);
+    b.tx.pressPowerDown();
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+    b.advance(20);
+    EXPECT_TRUE(isAllOff(b.radio.packets.back()));
+}
+
+TEST(Transmitter, ImmediateCommandsGoInTheNextSlotAndRadioFailuresAreCounted)
+{
+    Bench b;
+    b.advance(30);
+    std::vector<uint8_t> p;
+    const int16_t w = word(9, 5, -1);
+    p.push_back(static_cast<uint8_t>(w & 0xFF));
+    p.push_back(static_cast<uint8_t>((w >> 8) & 0xFF));
+    p.push_back(77);
+    EXPECT_EQ(b.send(kMsgCommands, p).type, kMsgAck);
+    b.radio.ok = false;
+    b.advance(20);
+    ASSERT_EQ(b.radio.packets.back().size(), 1u);
+    EXPECT_EQ(b.radio.packets.back()[0].word, w);
+    EXPECT_EQ(b.radio.packets.back()[0].duty, 77);
+    EXPECT_GE(b.tx.status().radio_failures, 1);
+}
