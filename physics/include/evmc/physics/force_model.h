@@ -1,0 +1,66 @@
+// The force between two identical coils in a preset arrangement, by either method, scaled by a
+// core model. The air-core force is proportional to I1 I2, so it is computed once per gap at 1 A
+// and scaled: F(gap, I) = core_scale(I) * I^2 * F_air,1A(gap).
+#pragma once
+
+#include "evmc/physics/ampere.h"
+#include "evmc/physics/loop_method.h"
+#include "evmc/physics/pair_geometry.h"
+#include "evmc/physics/permeability.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace evmc::physics {
+
+enum class Method { Ampere, Loops };
+const char* methodName(Method m); // "ampere", "loops"
+std::optional<Method> methodFromName(const std::string& s);
+
+// Air: no core. Mu: the paper's mu(I) multiplier. Physical: demagnetized, saturating rod (core_model.h).
+enum class CoreKind { Air, Mu, Physical };
+const char* coreName(CoreKind c); // "air", "mu", "physical"
+std::optional<CoreKind> coreFromName(const std::string& s);
+
+struct ForceModelOptions {
+    Method method = Method::Loops;
+    AmpereOptions ampere;
+    LoopOptions loops;
+    CoreKind core = CoreKind::Mu;
+    MuModel mu;      // for CoreKind::Mu; default: the coil's mu_effective (set by ForceModel)
+    bool mu_given = false;
+};
+
+struct ForcePoint {
+    double gap_m = 0, current_A = 0;
+    Vec3 force_N;           // on coil 2, pair frame, like polarities
+    double separation_N = 0; // along the line from coil 1 to coil 2: > 0 repels, < 0 attracts
+    double core_scale = 1;
+};
+
+class ForceModel {
+public:
+    ForceModel(const CoilSpec& coil, Arrangement arrangement, ForceModelOptions options);
+
+    // Problems with the coil or with a pair at this gap (empty when the gap can be computed).
+    std::vector<core::Message> check(double gap_m) const;
+    // Air-core force on coil 2 at 1 A in both coils (like polarities). Needs check(gap) empty.
+    Vec3 airForceAt1A(double gap_m) const;
+    double coreScale(double current_A) const;
+    ForcePoint at(double gap_m, double current_A) const;
+    std::vector<ForcePoint> sweep(const std::vector<double>& gaps_m, double current_A) const;
+
+    const CoilSpec& coil() const { return coil_; }
+    Arrangement arrangement() const { return arrangement_; }
+    const ForceModelOptions& options() const { return options_; }
+    // Everything the forces depend on, as text: the cache key of force tables.
+    std::string describe() const;
+
+private:
+    CoilSpec coil_;
+    Arrangement arrangement_;
+    ForceModelOptions options_;
+};
+
+} // namespace evmc::physics

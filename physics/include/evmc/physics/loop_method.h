@@ -1,0 +1,32 @@
+// The loop method for whole coils: every turn as a circular loop at its mean axial position, every
+// turn pair's force from loop_force.h. When both coils' axes point the same way and their turns
+// have the same pitch (identical coils in the presets), a turn pair's force depends only on the
+// turn-index difference, so T^2 pairs reduce to 2T - 1 differences weighted by their counts, and
+// the mirror symmetry through the turn plane gives f(-d) from f(d) (axial component flipped).
+#pragma once
+
+#include "evmc/physics/pair_geometry.h"
+
+#include <optional>
+
+namespace evmc::physics {
+
+struct LoopOptions {
+    double rel_tol = 1e-12; // quadrature tolerance per loop pair
+    int threads = 0;        // 0: all hardware threads
+    bool use_symmetry = true;
+    // A helix also carries its current along the axis (I per layer, alternating with the layers):
+    // added as line currents on the axes, so the method models the same wire path as the
+    // Ampere helix. Off: pure loop stacks (the Ampere method's Loops shape).
+    bool include_axial_current = true;
+};
+
+struct LoopResult {
+    Vec3 force_on_2_N; // air core
+    long loop_pairs_evaluated = 0;
+};
+
+// Force on coil 2 from coil 1 with the pair's currents, air core. The pair must be valid.
+LoopResult loopMethodForce(const PairGeometry& pair, const LoopOptions& options = {});
+
+} // namespace evmc::physics

@@ -1,0 +1,34 @@
+// What the preview needs from a force model: the force between two side-by-side edge magnets at a
+// winding gap and a current, force_N(gap_m, current_A), like polarities (> 0 repels; unlike
+// polarities get the negative). A plain callable, so the simulation does not depend on how the
+// forces were obtained; paperForceLaw() adapts the force model's ForceTable (physics/).
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace evmc::preview {
+
+struct ForceLaw {
+    std::function<double(double gap_m, double current_A)> force_N;
+    double coil_outer_radius_m = 1.8e-3; // winding outside radius: axis distance = 2 r + gap
+    double mu_effective = 874;           // for reports
+    std::string description;             // what produced it (the force model's key)
+
+    explicit operator bool() const { return static_cast<bool>(force_N); }
+};
+
+#if defined(EVMC_HAVE_FORCE_TABLE)
+// The paper's coil (800 turns of 34 AWG on a 3.25 mm Fair-Rite 77 rod) in the cube-edge
+// arrangement, semi-analytic loop method, the paper's mu(1.2 A) = 874 for every current, scaled by
+// `mu_scale` (Monte Carlo, calibration). Tabulated once per process on a log-spaced gap grid
+// 0.2-120 mm and currents 0-1.2 A (about half a second), then shared.
+ForceLaw paperForceLaw(double mu_scale = 1.0);
+#endif
+
+// A force law from any callable (tests, other coils).
+ForceLaw customForceLaw(std::function<double(double gap_m, double current_A)> f, double coil_outer_radius_m,
+                        std::string description);
+
+} // namespace evmc::preview

@@ -1,0 +1,72 @@
+// What a physics preview run reports: outcome and reason, duration, and telemetry over time.
+#pragma once
+
+#include "evmc/core/magnet_assignment.h"
+#include "evmc/core/message.h"
+
+#include <array>
+#include <optional>
+#include <vector>
+
+namespace evmc::preview {
+
+enum class Outcome : std::uint8_t { Caught, DidNotReach, Overshot, HingeOpened, Collision, NotSimulated };
+const char* outcomeName(Outcome o); // "caught", "did not reach", ...
+
+// A cube's pose in the world: centre (m) and rotation as a unit quaternion (w, x, y, z).
+struct CubePose {
+    int cube_id = 0;
+    std::array<double, 3> position_m{};
+    std::array<double, 4> quaternion{1, 0, 0, 0};
+    bool operator==(const CubePose&) const = default;
+};
+
+// One energized pair at one instant.
+struct PairForce {
+    core::MagnetRole role = core::MagnetRole::Hinge;
+    int cube_a = 0, magnet_a = 0, cube_b = 0, magnet_b = 0;
+    double gap_m = 0;
+    double force_N = 0; // along the line between the coils: > 0 repels, < 0 attracts
+    bool operator==(const PairForce&) const = default;
+};
+
+struct TelemetrySample {
+    double t_s = 0;              // from the start of the run (the script's clock)
+    int step = 0;                // 0-based maneuver index
+    core::PhaseKind phase = core::PhaseKind::Launch;
+    double hinge_angle_rad = 0;  // mover relative to origin about the hinge, 0 at launch
+    double hinge_rate_rad_s = 0;
+    double kinetic_J = 0;        // all cubes
+    double potential_J = 0;      // gravity, relative to the start of the maneuver
+    double magnet_work_J = 0;    // work done by the magnet forces since the start of the maneuver
+    std::vector<PairForce> pairs;
+    std::vector<CubePose> poses; // the cubes that can move (SimConfig::record_poses)
+    bool operator==(const TelemetrySample&) const = default;
+};
+
+struct ManeuverResult {
+    int step = 0;
+    int cube_id = 0;
+    core::ManeuverKind kind = core::ManeuverKind::Pivot;
+    Outcome outcome = Outcome::NotSimulated;
+    std::optional<core::Message> reason; // for failures: what happened, with cube IDs
+    double start_s = 0;                  // on the run's clock
+    double duration_s = 0;               // launch to caught (or to the failure)
+    double target_angle_rad = 0;
+    double max_angle_rad = 0;
+    double impact_rate_rad_s = 0;        // first arrival at the final pose
+    std::vector<TelemetrySample> samples;
+    bool ok() const { return outcome == Outcome::Caught; }
+    bool operator==(const ManeuverResult&) const = default;
+};
+
+struct RunResult {
+    std::vector<ManeuverResult> maneuvers;
+    std::vector<CubePose> initial_poses; // every cube at the start of the run
+    std::optional<core::Message> error;  // bad input: an illegal step, a step the environment cannot run
+    double duration_s = 0;
+    double wall_s = 0;                   // time spent simulating
+    bool ok() const;
+};
+
+} // namespace evmc::preview

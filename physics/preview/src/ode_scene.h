@@ -1,0 +1,71 @@
+// ODE handles for one maneuver's world, wrapped so they are released on every path (internal).
+#pragma once
+
+#include "evmc/core/lattice.h"
+#include "evmc/preview/sim_config.h"
+#include "evmc/preview/sim_result.h"
+
+#include <ode/ode.h>
+
+#include <array>
+#include <vector>
+
+namespace evmc::preview::detail {
+
+using V3 = std::array<double, 3>;
+
+inline V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline V3 scale(const V3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+inline double dot3(const V3& a, const V3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline V3 cross3(const V3& a, const V3& b)
+{
+    return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+double norm3(const V3& a);
+
+// ODE wants dInitODE2 once per process before anything else.
+void ensureOdeInitialized();
+
+struct CubeBody {
+    int cube_id = 0;
+    core::Vec3i cell;
+    dBodyID body = nullptr;
+    dGeomID geom = nullptr;
+    bool kinematic = false;
+    // Per-magnet offsets of the coil centre from its nominal place, body frame (Monte Carlo).
+    std::array<V3, 13> magnet_offset_m{};
+};
+
+class Scene {
+public:
+    // Cubes in `anchored` are kinematic (held where they are); the others are free bodies.
+    Scene(const core::Lattice& lattice, const SimConfig& config, double coil_outer_radius_m, const std::vector<int>& anchored);
+    ~Scene();
+    Scene(const Scene&) = delete;
+    Scene& operator=(const Scene&) = delete;
+
+    dWorldID world() const { return world_; }
+    dJointGroupID contactGroup() const { return contacts_; }
+    dGeomID ground() const { return ground_; }
+    std::vector<CubeBody>& cubes() { return cubes_; }
+    const std::vector<CubeBody>& cubes() const { return cubes_; }
+    CubeBody* find(int cube_id);
+
+    // Coil centre and moment direction (unit, body axis of the edge) in the world.
+    V3 magnetPosition(const CubeBody& c, int magnet_id) const;
+    V3 magnetAxis(const CubeBody& c, int magnet_id) const;
+    double magnetInset_m() const { return inset_m_; }
+
+    CubePose pose(const CubeBody& c) const;
+
+private:
+    const SimConfig& config_;
+    double inset_m_ = 0;
+    dWorldID world_ = nullptr;
+    dJointGroupID contacts_ = nullptr;
+    dGeomID ground_ = nullptr;
+    std::vector<CubeBody> cubes_;
+};
+
+} // namespace evmc::preview::detail

@@ -1,0 +1,41 @@
+#include "evmc/preview/sim_config.h"
+
+namespace evmc::preview {
+
+const char* environmentName(Environment e)
+{
+    switch (e) {
+    case Environment::Microgravity: return "microgravity";
+    case Environment::AirTable: return "airtable";
+    case Environment::Gravity: return "gravity";
+    }
+    return "";
+}
+
+std::optional<Environment> environmentFromName(std::string_view s)
+{
+    if (s == "microgravity") return Environment::Microgravity;
+    if (s == "airtable" || s == "air-table") return Environment::AirTable;
+    if (s == "gravity") return Environment::Gravity;
+    return std::nullopt;
+}
+
+const char* supportName(Support s)
+{
+    switch (s) {
+    case Support::Auto: return "auto";
+    case Support::Free: return "free";
+    case Support::Anchored: return "anchored";
+    }
+    return "";
+}
+
+std::optional<Support> supportFromName(std::string_view s)
+{
+    if (s == "auto") return Support::Auto;
+    if (s == "free") return Support::Free;
+    if (s == "anchored") return Support::Anchored;
+    return std::nullopt;
+}
+
+} // namespace evmc::preview

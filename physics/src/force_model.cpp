@@ -1,0 +1,102 @@
+#include "evmc/physics/force_model.h"
+
+#include "evmc/physics/core_model.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace evmc::physics {
+
+const char* methodName(Method m) { return m == Method::Ampere ? "ampere" : "loops"; }
+std::optional<Method> methodFromName(const std::string& s)
+{
+    if (s == "ampere") return Method::Ampere;
+    if (s == "loops") return Method::Loops;
+    return std::nullopt;
+}
+
+const char* coreName(CoreKind c) { return c == CoreKind::Air ? "air" : c == CoreKind::Mu ? "mu" : "physical"; }
+std::optional<CoreKind> coreFromName(const std::string& s)
+{
+    if (s == "air") return CoreKind::Air;
+    if (s == "mu") return CoreKind::Mu;
+    if (s == "physical") return CoreKind::Physical;
+    return std::nullopt;
+}
+
+ForceModel::ForceModel(const CoilSpec& coil, Arrangement arrangement, ForceModelOptions options)
+    : coil_(coil), arrangement_(arrangement), options_(std::move(options))
+{
+    if (!options_.mu_given) options_.mu.coefficients = {coil_.mu_effective};
+}
+
+std::vector<core::Message> ForceModel::check(double gap_m) const
+{
+    auto errors = validate(makePair(arrangement_, coil_, gap_m, 1.0));
+    if (errors.empty() && options_.method == Method::Ampere) {
+        const Discretization d = discretize(coil_, {}, options_.ampere.elements_per_coil, options_.ampere.shape);
+        if (d.error) errors.push_back(*d.error);
+    }
+    return errors;
+}
+
+Vec3 ForceModel::airForceAt1A(double gap_m) const
+{
+    const PairGeometry pair = makePair(arrangement_, coil_, gap_m, 1.0);
+    if (options_.method == Method::Ampere) return ampereForce(pair, options_.ampere).force_on_2_N;
+    LoopOptions lo = options_.loops;
+    // Pure loops against the Ampere method's loop shape; the helix otherwise.
+    if (options_.ampere.shape == FilamentShape::Loops) lo.include_axial_current = false;
+    return loopMethodForce(pair, lo).force_on_2_N;
+}
+
+double ForceModel::coreScale(double current_A) const
+{
+    switch (options_.core) {
+    case CoreKind::Air: return 1;
+    case CoreKind::Mu: return options_.mu.at(current_A);
+    case CoreKind::Physical: return PhysicalCore(coil_).forceScale(current_A);
+    }
+    return 1;
+}
+
+ForcePoint ForceModel::at(double gap_m, double current_A) const
+{
+    ForcePoint p;
+    p.gap_m = gap_m;
+    p.current_A = current_A;
+    p.core_scale = coreScale(current_A);
+    p.force_N = airForceAt1A(gap_m) * (p.core_scale * current_A * current_A);
+    p.separation_N = dot(p.force_N, makePair(arrangement_, coil_, gap_m, 1.0).separationDirection());
+    return p;
+}
+
+std::vector<ForcePoint> ForceModel::sweep(const std::vector<double>& gaps_m, double current_A) const
+{
+    std::vector<ForcePoint> out;
+    out.reserve(gaps_m.size());
+    for (double g : gaps_m) out.push_back(at(g, current_A));
+    return out;
+}
+
+std::string ForceModel::describe() const
+{
+    std::ostringstream s;
+    s.precision(17);
+    const CoilSpec& c = coil_;
+    s << "coil(r=" << c.core_radius_m << ",l=" << c.core_length_m << ",wl=" << c.winding_length_m << ",n=" << c.turns
+      << ",layers=" << c.layers << ",awg=" << c.wire_awg << ",d=" << c.wire_diameter_m << ",od=" << c.wire_outer_diameter_m
+      << ",p=" << c.pitch_m << ",mui=" << c.core_mu_initial << ",bs=" << c.core_saturation_T << ")";
+    s << " arrangement=" << arrangementName(arrangement_) << " method=" << methodName(options_.method);
+    if (options_.method == Method::Ampere)
+        s << "(D=" << options_.ampere.elements_per_coil << (options_.ampere.shape == FilamentShape::Loops ? ",loops" : ",helix") << ")";
+    s << " core=" << coreName(options_.core);
+    if (options_.core == CoreKind::Mu) {
+        s << "(";
+        for (std::size_t i = 0; i < options_.mu.coefficients.size(); ++i) s << (i ? "," : "") << options_.mu.coefficients[i];
+        s << ")";
+    }
+    return s.str();
+}
+
+} // namespace evmc::physics

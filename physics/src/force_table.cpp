@@ -1,0 +1,231 @@
+#include "evmc/physics/force_table.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace evmc::physics {
+
+namespace {
+
+// Monotone cubic Hermite interpolation of (x[i], y[i]) at t inside [x.front(), x.back()].
+double pchip(const std::vector<double>& x, const std::vector<double>& y, double t)
+{
+    const std::size_t n = x.size();
+    std::size_t i = std::size_t(std::upper_bound(x.begin(), x.end(), t) - x.begin());
+    i = std::clamp<std::size_t>(i, 1, n - 1) - 1;
+    if (n == 2) return y[0] + (y[1] - y[0]) * (t - x[0]) / (x[1] - x[0]);
+    auto secant = [&](std::size_t k) { return (y[k + 1] - y[k]) / (x[k + 1] - x[k]); };
+    auto slope = [&](std::size_t k) {
+        if (k == 0) return secant(0);
+        if (k == n - 1) return secant(n - 2);
+        const double a = secant(k - 1), b = secant(k);
+        if (a * b <= 0) return 0.0;
+        const double wa = 2 * (x[k + 1] - x[k]) + (x[k] - x[k - 1]), wb = (x[k + 1] - x[k]) + 2 * (x[k] - x[k - 1]);
+        return (wa + wb) / (wa / a + wb / b);
+    };
+    const double h = x[i + 1] - x[i], s = (t - x[i]) / h;
+    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s), h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    return h00 * y[i] + h10 * h * slope(i) + h01 * y[i + 1] + h11 * h * slope(i + 1);
+}
+
+} // namespace
+
+const double& ForceTable::cell(int axis, std::size_t g, std::size_t c) const { return f_[axis][g * currents_.size() + c]; }
+
+ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, std::vector<double> currents)
+{
+    ForceTable t;
+    std::sort(gaps.begin(), gaps.end());
+    std::sort(currents.begin(), currents.end());
+    t.gaps_ = gaps;
+    t.currents_ = currents;
+    t.key_ = model.describe();
+    t.arrangement_ = model.arrangement();
+    const PairGeometry probe = makePair(model.arrangement(), model.coil(), 1.0, 1.0);
+    t.direction_ = probe.separationDirection();
+    t.axis_offset_m_ = norm(probe.pose2.center - probe.pose1.center) - 1.0;
+    for (auto& f : t.f_) f.assign(gaps.size() * currents.size(), 0.0);
+    for (std::size_t g = 0; g < gaps.size(); ++g) {
+        const Vec3 air = model.airForceAt1A(gaps[g]);
+        for (std::size_t c = 0; c < currents.size(); ++c) {
+            const Vec3 f = air * (model.coreScale(currents[c]) * currents[c] * currents[c]);
+            t.f_[0][g * currents.size() + c] = f.x;
+            t.f_[1][g * currents.size() + c] = f.y;
+            t.f_[2][g * currents.size() + c] = f.z;
+        }
+    }
+    return t;
+}
+
+bool ForceTable::save(const std::string& path, std::string* error) const
+{
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+        if (!out) {
+            if (error) *error = "cannot write " + tmp;
+            return false;
+        }
+        out.precision(17);
+        out << "# evmc force table 1\n# key: " << key_ << "\n# arrangement: " << arrangementName(arrangement_)
+            << "\n# axis_offset_m: " << axis_offset_m_ << "\n# direction: " << direction_.x << ' ' << direction_.y << ' ' << direction_.z
+            << "\ngap_m,current_A,fx_N,fy_N,fz_N\n";
+        for (std::size_t g = 0; g < gaps_.size(); ++g)
+            for (std::size_t c = 0; c < currents_.size(); ++c)
+                out << gaps_[g] << ',' << currents_[c] << ',' << cell(0, g, c) << ',' << cell(1, g, c) << ',' << cell(2, g, c) << '\n';
+        if (!out.flush()) {
+            if (error) *error = "cannot write " + tmp;
+            return false;
+        }
+    }
+    // Replace the old table only once the new one is complete.
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        if (error) *error = "cannot replace " + path;
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagnostic* error)
+{
+    auto fail = [&](int line, core::Message m) -> std::optional<ForceTable> {
+        if (error) *error = {{path, line, 0, ""}, std::move(m)};
+        return std::nullopt;
+    };
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return fail(0, {EVMC_MSG("cannot open the file"), {}});
+    ForceTable t;
+    std::string line;
+    int number = 0;
+    bool magic = false, columns = false;
+    struct Row { double g, c, f[3]; };
+    std::vector<Row> rows;
+    while (std::getline(in, line)) {
+        ++number;
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+        if (line.empty()) continue;
+        if (line[0] == '#') {
+            if (line == "# evmc force table 1") magic = true;
+            else if (line.rfind("# key: ", 0) == 0) t.key_ = line.substr(7);
+            else if (line.rfind("# arrangement: ", 0) == 0) {
+                auto a = arrangementFromName(line.substr(15));
+                if (!a) return fail(number, {EVMC_MSG("unknown arrangement '%1'"), {line.substr(15)}});
+                t.arrangement_ = *a;
+            } else if (line.rfind("# axis_offset_m: ", 0) == 0) t.axis_offset_m_ = std::atof(line.c_str() + 17);
+            else if (line.rfind("# direction: ", 0) == 0) {
+                std::istringstream d(line.substr(13));
+                d >> t.direction_.x >> t.direction_.y >> t.direction_.z;
+            }
+            continue;
+        }
+        if (!magic) return fail(number, {EVMC_MSG("not an evmc force table (no '# evmc force table 1' line)"), {}});
+        if (!columns) {
+            if (line != "gap_m,current_A,fx_N,fy_N,fz_N") return fail(number, {EVMC_MSG("expected the column line gap_m,current_A,fx_N,fy_N,fz_N"), {}});
+            columns = true;
+            continue;
+        }
+        Row r;
+        char extra;
+        if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf%c", &r.g, &r.c, &r.f[0], &r.f[1], &r.f[2], &extra) != 5 ||
+            !std::isfinite(r.g + r.c + r.f[0] + r.f[1] + r.f[2]))
+            return fail(number, {EVMC_MSG("expected five numbers"), {}});
+        rows.push_back(r);
+    }
+    if (!magic || !columns) return fail(number, {EVMC_MSG("not an evmc force table (no '# evmc force table 1' line)"), {}});
+    for (const Row& r : rows) {
+        if (t.gaps_.empty() || r.g > t.gaps_.back()) t.gaps_.push_back(r.g);
+        if (t.gaps_.size() == 1 && (t.currents_.empty() || r.c > t.currents_.back())) t.currents_.push_back(r.c);
+    }
+    if (t.gaps_.size() < 2 || t.currents_.empty() || rows.size() != t.gaps_.size() * t.currents_.size())
+        return fail(number, {EVMC_MSG("the rows do not form a grid of at least 2 gaps, gap-major with ascending currents"), {}});
+    for (auto& f : t.f_) f.resize(rows.size());
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (rows[i].g != t.gaps_[i / t.currents_.size()] || rows[i].c != t.currents_[i % t.currents_.size()])
+            return fail(0, {EVMC_MSG("the rows do not form a grid of at least 2 gaps, gap-major with ascending currents"), {}});
+        for (int a = 0; a < 3; ++a) t.f_[a][i] = rows[i].f[a];
+    }
+    return t;
+}
+
+ForceTable ForceTable::loadOrBuild(const std::string& path, const ForceModel& model, const std::vector<double>& gaps,
+                                   const std::vector<double>& currents, bool* rebuilt, std::string* error)
+{
+    if (auto t = load(path)) {
+        auto g = gaps, c = currents;
+        std::sort(g.begin(), g.end());
+        std::sort(c.begin(), c.end());
+        if (t->key_ == model.describe() && t->gaps_ == g && t->currents_ == c) {
+            if (rebuilt) *rebuilt = false;
+            return *t;
+        }
+    }
+    ForceTable t = build(model, gaps, currents);
+    if (rebuilt) *rebuilt = true;
+    t.save(path, error);
+    return t;
+}
+
+double ForceTable::columnAt(int axis, std::size_t c, double gap) const
+{
+    // F / I^2 along the gaps at one current.
+    const double i2 = currents_[c] * currents_[c];
+    std::vector<double> y(gaps_.size());
+    bool one_sign = true;
+    const double s0 = cell(axis, 0, c);
+    for (std::size_t g = 0; g < gaps_.size(); ++g) {
+        y[g] = cell(axis, g, c) / i2;
+        if (!(cell(axis, g, c) * s0 > 0)) one_sign = false;
+    }
+    if (!one_sign) return pchip(gaps_, y, gap);
+    const double sign = s0 > 0 ? 1.0 : -1.0;
+    for (auto& v : y) v = std::log(std::fabs(v));
+    return sign * std::exp(pchip(gaps_, y, gap));
+}
+
+double ForceTable::component(int axis, double gap, double current) const
+{
+    if (gaps_.empty()) return 0;
+    const double i = std::fabs(current);
+    double scale = 1;
+    if (gap < gaps_.front()) gap = gaps_.front();
+    if (gap > gaps_.back()) {
+        const double d_max = axis_offset_m_ + gaps_.back(), d = axis_offset_m_ + gap;
+        scale = std::pow(d_max / d, 4);
+        gap = gaps_.back();
+    }
+    // Currents of 0 A carry no F / I^2: use the positive ones only.
+    std::size_t first = 0;
+    while (first < currents_.size() && currents_[first] <= 0) ++first;
+    if (first == currents_.size()) return 0;
+    // F / I^2 by monotone cubic in current over the (up to) four surrounding positive currents.
+    double per_a2;
+    const std::size_t n = currents_.size();
+    if (i <= currents_[first] || first + 1 == n) {
+        per_a2 = columnAt(axis, i <= currents_[first] ? first : n - 1, gap);
+    } else if (i >= currents_.back()) {
+        per_a2 = columnAt(axis, n - 1, gap);
+    } else {
+        const std::size_t c = std::size_t(std::upper_bound(currents_.begin(), currents_.end(), i) - currents_.begin()) - 1;
+        const std::size_t lo = std::max(first, c > 0 ? c - 1 : 0), hi = std::min(n - 1, c + 2);
+        std::vector<double> xs, ys;
+        for (std::size_t k = lo; k <= hi; ++k) {
+            xs.push_back(currents_[k]);
+            ys.push_back(columnAt(axis, k, gap));
+        }
+        per_a2 = pchip(xs, ys, i);
+    }
+    return scale * per_a2 * i * i;
+}
+
+Vec3 ForceTable::forceVector_N(double gap_m, double current_A) const
+{
+    return {component(0, gap_m, current_A), component(1, gap_m, current_A), component(2, gap_m, current_A)};
+}
+
+double ForceTable::force_N(double gap_m, double current_A) const { return dot(forceVector_N(gap_m, current_A), direction_); }
+
+} // namespace evmc::physics
