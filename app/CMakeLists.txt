@@ -11,6 +11,15 @@ add_library(evmc_cli STATIC ${EVMC_CLI_SOURCES})
 target_include_directories(evmc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evmc_cli PUBLIC evmc::core Qt6::Core Qt6::Gui Qt6::Widgets)
 
+# The link to the transmitter (app/link): the host side of the wire protocol over a Port
+# (QSerialPort, or an in-memory mock in the tests).
+find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)
+file(GLOB EVMC_LINK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/link/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/link/*.h)
+add_library(evmc_link STATIC ${EVMC_LINK_SOURCES})
+target_include_directories(evmc_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(evmc_link PUBLIC evmc::core evmc::protocol Qt6::Core Qt6::SerialPort)
+target_link_libraries(evmc_cli PUBLIC evmc_link)
+
 # The GUI's document model (project files, undo commands; no widgets, no GL) and the OpenGL
 # renderer (shared by the viewport and `evmc render`), each a library of its own so tests and the
 # CLI use them without a window. The built-in scripts and shapes are embedded (resources/evmc.qrc).
