@@ -177,9 +177,7 @@ private:
     double magnetWork_ = 0;
     double tensionSince_ = -1;
     bool hingeOpened_ = false;
-    double hingeOpenedAt_ = 0;
     std::optional<int> collidedWith_;
-    double collisionAt_ = 0;
 };
 
 double Run::angle()
@@ -297,10 +295,7 @@ void Run::collide()
             contact[k].surface.mu = cfg_.friction;
             contact[k].surface.bounce = cfg_.restitution;
             contact[k].surface.bounce_vel = 0.01;
-            if (other && contact[k].geom.depth > 2e-4 && !collidedWith_) {
-                collidedWith_ = other->cube_id;
-                collisionAt_ = 0; // set by the caller's clock
-            }
+            if (other && contact[k].geom.depth > 2e-4 && !collidedWith_) collidedWith_ = other->cube_id;
             dJointID j = dJointCreateContact(scene_.world(), scene_.contactGroup(), &contact[k]);
             dJointAttach(j, b1, b2);
         }
@@ -431,8 +426,7 @@ ManeuverResult Run::run()
                 for (const PairSpec& p : pairs_)
                     if (p.role == core::MagnetRole::Hinge) hp = &p;
                 // A hinge forms only where the hinge pair attracts.
-                if (hp && magnet(hp->cube[0], hp->magnet[0]).polarity != 0 && magnet(hp->cube[1], hp->magnet[1]).polarity != 0 &&
-                    magnet(hp->cube[0], hp->magnet[0]).polarity * magnet(hp->cube[1], hp->magnet[1]).polarity != 0)
+                if (hp && magnet(hp->cube[0], hp->magnet[0]).polarity != 0 && magnet(hp->cube[1], hp->magnet[1]).polarity != 0)
                     makeHinge();
             }
         }
@@ -449,6 +443,7 @@ ManeuverResult Run::run()
         if (!arrived && a >= target_ - cfg_.catch_angle_rad) {
             arrived = true;
             r.impact_rate_rad_s = w;
+            r.arrival_s = t;
         }
         // Caught: resting in the final pose while the catching pair attracts.
         if (caughtAt < 0 && failureAt < 0 && phase == 2 && std::fabs(a - target_) <= cfg_.catch_angle_rad &&
@@ -487,7 +482,8 @@ ManeuverResult Run::run()
         if (done) {
             if (caughtAt >= 0) {
                 r.outcome = Outcome::Caught;
-                r.duration_s = caughtAt;
+                r.caught_s = caughtAt;
+                r.duration_s = r.arrival_s;
             } else if (failureAt >= 0) {
                 r.outcome = failure;
                 r.duration_s = failureAt;

@@ -42,7 +42,7 @@ struct SimConfig {
     // The calibrated parameter: the launching pair's pulse, the same for pivots and traversals
     // (replaces the script's launch durations; travel and catch keep the script's timing).
     // Negative: keep the script's launch durations.
-    double launch_pulse_s = 0.054;
+    double launch_pulse_s = 0.28;
 
     // Contact between cube shells (3D-printed corners): restitution at the hinge stops and in
     // collisions, Coulomb friction on the table and between cubes.

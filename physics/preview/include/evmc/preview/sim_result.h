@@ -51,7 +51,11 @@ struct ManeuverResult {
     Outcome outcome = Outcome::NotSimulated;
     std::optional<core::Message> reason; // for failures: what happened, with cube IDs
     double start_s = 0;                  // on the run's clock
-    double duration_s = 0;               // launch to caught (or to the failure)
+    // Launch to the faces meeting in the final pose (the swing: what the paper's durations time);
+    // for a failure, launch to the failure. caught_s: launch to the catch bond (-1: never).
+    double duration_s = 0;
+    double arrival_s = -1;
+    double caught_s = -1;
     double target_angle_rad = 0;
     double max_angle_rad = 0;
     double impact_rate_rad_s = 0;        // first arrival at the final pose
