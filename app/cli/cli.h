@@ -56,5 +56,9 @@ int runScript(Context&);
 int check(Context&);
 int encode(Context&);
 int decode(Context&);
+int render(Context&);      // cmd_render.cpp
+int benchRender(Context&); // cmd_render.cpp
+int stream(Context&);         // cmd_stream.cpp
+int exportCommands(Context&); // cmd_export.cpp
 
 } // namespace evmc::app::cli

@@ -1,0 +1,177 @@
+// The window as a user drives it: clicks on cubes and rotation arrows, undo, saving and reopening.
+#include "gui/main_window.h"
+#include "gui/maneuver_dock.h"
+#include "gui/viewport.h"
+
+#include "test_support.h"
+
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+using namespace evmc;
+using namespace evmc::app;
+
+namespace {
+
+class WindowTest : public ::testing::Test {
+protected:
+    void SetUp() override
+    {
+        test::app();
+        window_ = std::make_unique<MainWindow>();
+        window_->setQuiet(true);
+        window_->resize(1200, 800);
+        window_->show();
+        ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
+        window_->activateWindow();
+        ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())); // menu shortcuts need an active window
+        view()->setAnimationSpeed(0); // the model changes at once; the animation has its own tests
+    }
+    void TearDown() override { window_.reset(); }
+
+    Viewport* view() { return window_->viewport(); }
+    Document* doc() { return window_->document(); }
+
+    void load(std::initializer_list<core::Vec3i> cells)
+    {
+        Project p;
+        int id = 1;
+        for (const auto& c : cells) {
+            core::Cube cube;
+            cube.id = id++;
+            cube.cell = c;
+            p.configuration.add(cube);
+        }
+        p.script.cubes = p.configuration.cubes();
+        doc()->reset(p, QString());
+        view()->fitToView();
+        QTest::qWait(20);
+    }
+
+    void clickAt(const QPointF& p) { QTest::mouseClick(view(), Qt::LeftButton, {}, p.toPoint()); }
+    void clickCube(int id) { clickAt(view()->screenPosition(toVector(doc()->lattice().find(id)->cell))); }
+    const Viewport::Arrow* arrow(core::Axis axis, core::Direction d)
+    {
+        for (const auto& a : view()->arrows())
+            if (a.request.axis == axis && a.request.direction == d) return &a;
+        return nullptr;
+    }
+
+    std::unique_ptr<MainWindow> window_;
+};
+
+} // namespace
+
+TEST_F(WindowTest, ClickingACubeThenAnArrowPerformsTheManeuverAndUndoRestores)
+{
+    load({{0, 0, 0}, {1, 0, 0}});
+    const core::Lattice before = doc()->lattice();
+    clickCube(2);
+    ASSERT_EQ(view()->selection(), std::set<int>{2});
+    ASSERT_EQ(view()->arrows().size(), 6u);
+    const Viewport::Arrow* a = arrow(core::Axis::Z, core::Direction::CCW);
+    ASSERT_TRUE(a);
+    ASSERT_TRUE(a->resolution.ok()) << "legal arrows show as legal";
+    clickAt(a->position);
+    EXPECT_EQ(doc()->lattice().find(2)->cell, (core::Vec3i{0, 1, 0})) << "the pivot put cube 2 on top of cube 1";
+    EXPECT_TRUE(window_->isWindowModified());
+    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    EXPECT_EQ(doc()->lattice(), before);
+}
+
+TEST_F(WindowTest, AnObstructedArrowRefusesShowsWhyAndLightsTheBlockingCell)
+{
+    // Cube 2's turn about Z (CCW) on cube 1 must sweep cell (2, 1, 0), which cube 6 fills; the
+    // other cubes keep everything connected without cube 2.
+    load({{0, 0, 0}, {1, 0, 0}, {1, 0, 1}, {2, 0, 1}, {2, 1, 1}, {2, 1, 0}, {0, 0, 1}});
+    const core::Resolution expected = core::resolve(doc()->lattice(), {2, core::Axis::Z, core::Direction::CCW, 0});
+    ASSERT_FALSE(expected.ok());
+    ASSERT_EQ(expected.refusal->kind, core::RefusalKind::Obstructed);
+
+    view()->camera().yaw_deg = 200; // look from -z, where cube 2 is in front
+    view()->update();
+    QTest::qWait(20);
+    clickCube(2);
+    ASSERT_EQ(view()->selection(), std::set<int>{2});
+    const Viewport::Arrow* a = arrow(core::Axis::Z, core::Direction::CCW);
+    ASSERT_TRUE(a);
+    ASSERT_FALSE(a->resolution.ok());
+    EXPECT_TRUE(view()->arrowText(*a).contains(QStringLiteral("not possible"))) << view()->arrowText(*a).toStdString();
+    EXPECT_TRUE(view()->arrowText(*a).contains(QStringLiteral("6"))) << "the tooltip names the blocking cube";
+
+    QSignalSpy status(view(), &Viewport::statusMessage);
+    const core::Lattice before = doc()->lattice();
+    clickAt(a->position);
+    EXPECT_EQ(doc()->lattice(), before);
+    EXPECT_FALSE(doc()->undoStack()->canUndo());
+    ASSERT_GE(status.count(), 1);
+    EXPECT_TRUE(status.last().at(0).toString().startsWith(QStringLiteral("Refused:"))) << status.last().at(0).toString().toStdString();
+    ASSERT_EQ(view()->blockingCells().size(), 1u);
+    EXPECT_EQ(view()->blockingCells()[0], (core::Vec3i{2, 1, 0}));
+}
+
+TEST_F(WindowTest, EditModeAddsOnTheClickedFaceAndRemoves)
+{
+    load({{0, 0, 0}});
+    view()->setMode(Viewport::Mode::AddCubes);
+    // The top face of cube 1, seen from above the horizon.
+    clickAt(view()->screenPosition(QVector3D(0, 0.45f, 0)));
+    ASSERT_EQ(doc()->lattice().size(), 2u);
+    EXPECT_EQ(doc()->lattice().idAt({0, 1, 0}), 2);
+    view()->setMode(Viewport::Mode::RemoveCubes);
+    clickCube(2);
+    EXPECT_EQ(doc()->lattice().size(), 1u);
+    doc()->undoStack()->undo();
+    doc()->undoStack()->undo();
+    EXPECT_EQ(doc()->lattice().size(), 1u);
+    EXPECT_EQ(doc()->lattice().find(1)->cell, (core::Vec3i{0, 0, 0}));
+}
+
+TEST_F(WindowTest, SavedProjectReopensIdentical)
+{
+    ASSERT_TRUE(window_->openFile(test::sourcePath("resources/scripts/four-cube-demo.json"), false));
+    ASSERT_TRUE(window_->maneuverDock()->step());
+    const Project before = doc()->project();
+    EXPECT_EQ(before.next_step, 1);
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("demo.evmc"));
+    ASSERT_TRUE(window_->saveTo(path));
+    EXPECT_FALSE(window_->isWindowModified());
+    window_->newProject();
+    EXPECT_NE(doc()->project(), before);
+    ASSERT_TRUE(window_->openFile(path, false));
+    EXPECT_EQ(doc()->project(), before);
+    EXPECT_EQ(doc()->filePath(), path);
+}
+
+TEST_F(WindowTest, ManeuverDockStepsShowsPhasesAndMarksARefusedStepInPlace)
+{
+    ASSERT_TRUE(window_->openFile(test::sourcePath("resources/scripts/pivot.json"), false));
+    ManeuverDock* dock = window_->maneuverDock();
+    EXPECT_GT(dock->phaseAssignmentCount(), 0) << "the next maneuver's magnet assignments are listed";
+    // Edit the configuration so that the script's step cannot run: a cube in cube 2's path.
+    ASSERT_EQ(doc()->addCube({1, 1, 0}), QString());
+    EXPECT_FALSE(dock->step());
+    EXPECT_EQ(dock->refusedStep(), 0);
+    EXPECT_TRUE(dock->stepText(0).contains(QStringLiteral("step 1 refused"))) << dock->stepText(0).toStdString();
+    doc()->undoStack()->undo();
+    EXPECT_TRUE(dock->step());
+    EXPECT_EQ(doc()->nextStep(), 1);
+    dock->reset();
+    EXPECT_EQ(doc()->nextStep(), 0);
+    EXPECT_EQ(doc()->lattice(), doc()->script().initialLattice());
+}
+
+TEST_F(WindowTest, AnimationRunsAndEnds)
+{
+    load({{0, 0, 0}, {1, 0, 0}});
+    view()->setAnimationSpeed(8.0);
+    QSignalSpy finished(view(), &Viewport::animationFinished);
+    ASSERT_TRUE(view()->runManeuver({2, core::Axis::Z, core::Direction::CCW, 0}).ok());
+    EXPECT_TRUE(view()->isAnimating());
+    EXPECT_TRUE(finished.wait(3000));
+    EXPECT_FALSE(view()->isAnimating());
+}
