@@ -1,4 +1,5 @@
 #include "cli/cli.h"
+#include "cli/core_text.h"
 
 #include <QCoreApplication>
 
@@ -54,6 +55,32 @@ void printError(Context& ctx, const QString& message)
 {
     ctx.err << "evmc: " << message << "\n";
     ctx.err.flush();
+}
+
+std::optional<int> parseOptions(Context& ctx, QCommandLineParser& parser, const char* command)
+{
+    parser.addHelpOption();
+    if (!parser.parse(QStringList{QStringLiteral("evmc ") + QLatin1String(command)} + ctx.args)) {
+        printError(ctx, parser.errorText());
+        return kExitBadInput;
+    }
+    if (parser.isSet(QStringLiteral("help"))) {
+        ctx.out << parser.helpText();
+        return kExitOk;
+    }
+    return std::nullopt;
+}
+
+bool loadScript(Context& ctx, const QString& path, core::Script& script)
+{
+    const core::LoadResult r = core::loadFile(path.toStdString());
+    for (const auto& d : r.errors) ctx.err << translated(d) << "\n";
+    if (!r.ok()) {
+        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(r.errors.size())).arg(path));
+        return false;
+    }
+    script = *r.script;
+    return true;
 }
 
 bool wantsHelp(const Context& ctx)

@@ -1,10 +1,15 @@
 // The headless command-line mode of evmc: `evmc <command> [options]`.
 #pragma once
 
+#include "evmc/core/script.h"
+
+#include <QCommandLineParser>
 #include <QCoreApplication>
 #include <QString>
 #include <QStringList>
 #include <QTextStream>
+
+#include <optional>
 
 namespace evmc::app::cli {
 
@@ -48,8 +53,14 @@ bool isCommandLine(const QStringList& arguments);
 int run(const QStringList& arguments);
 
 // Helpers shared by the commands.
+// Parses ctx.args with `parser` (which gets --help added). Returns the exit code to return at once
+// (help printed: 0; bad options: 2, with the message), or nullopt to go on.
+std::optional<int> parseOptions(Context& ctx, QCommandLineParser& parser, const char* command);
 void printError(Context& ctx, const QString& message);          // "evmc: <message>"
 bool wantsHelp(const Context& ctx);
+// Loads a script or shape file (JSON or CSV); prints every error with its location and returns
+// false when the file cannot be used.
+bool loadScript(Context& ctx, const QString& path, core::Script& script);
 
 // Command implementations (one file each).
 int runScript(Context&);

@@ -18,19 +18,6 @@ QString cell(const core::Vec3i& v) { return QString::fromStdString(core::toStrin
 QString hexWord(int16_t w) { return QStringLiteral("0x%1").arg(static_cast<uint16_t>(w), 4, 16, QLatin1Char('0')).toUpper().replace(QLatin1String("0X"), QLatin1String("0x")); }
 QString signedPolarity(int p) { return p > 0 ? QStringLiteral("+1") : QString::number(p); }
 
-// Loads and reports errors; false when the file cannot be used.
-bool load(Context& ctx, const QString& path, core::Script& script)
-{
-    const core::LoadResult r = core::loadFile(path.toStdString());
-    for (const auto& d : r.errors) ctx.err << translated(d) << "\n";
-    if (!r.ok()) {
-        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(r.errors.size())).arg(path));
-        return false;
-    }
-    script = *r.script;
-    return true;
-}
-
 void printAssignmentsText(Context& ctx, const std::vector<core::MagnetAssignment>& list)
 {
     for (const auto& a : list) {
@@ -88,15 +75,7 @@ int runScript(Context& ctx)
     QCommandLineOption format(QStringLiteral("format"), Text::tr("Output format: text, json or csv (default text)"), QStringLiteral("FORMAT"),
                               QStringLiteral("text"));
     p.addOption(format);
-    p.addHelpOption();
-    if (!p.parse(QStringList{QStringLiteral("evmc run-script")} + ctx.args)) {
-        printError(ctx, p.errorText());
-        return kExitBadInput;
-    }
-    if (p.isSet(QStringLiteral("help"))) {
-        ctx.out << p.helpText();
-        return kExitOk;
-    }
+    if (auto done = parseOptions(ctx, p, "run-script")) return *done;
     if (p.positionalArguments().size() != 1) {
         printError(ctx, Text::tr("run-script takes one FILE (see 'evmc run-script --help')"));
         return kExitBadInput;
@@ -108,7 +87,7 @@ int runScript(Context& ctx)
     }
     const QString path = p.positionalArguments().first();
     core::Script script;
-    if (!load(ctx, path, script)) return kExitBadInput;
+    if (!loadScript(ctx, path, script)) return kExitBadInput;
 
     const core::ReplayResult r = core::replay(script);
     QString failureText;
