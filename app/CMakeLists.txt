@@ -10,6 +10,11 @@ file(GLOB EVMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.c
 add_library(evmc_cli STATIC ${EVMC_CLI_SOURCES})
 target_include_directories(evmc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evmc_cli PUBLIC evmc::core Qt6::Core Qt6::Gui Qt6::Widgets)
+# The force commands (cmd_forces.cpp, plot_forces.cpp): the physics library and QCustomPlot, which
+# needs PrintSupport found first.
+find_package(Qt6 6.4 REQUIRED COMPONENTS PrintSupport)
+find_package(QCustomPlotQt6 REQUIRED)
+target_link_libraries(evmc_cli PUBLIC evmc::physics QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport)
 
 # The link to the transmitter (app/link): the host side of the wire protocol over a Port
 # (QSerialPort, or an in-memory mock in the tests).

@@ -14,9 +14,11 @@ namespace {
 const Command kCommands[] = {
     {"bench-render", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Time the 3D renderer on N cubes and print milliseconds per frame"), benchRender, Needs::Display},
     {"check", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Validate a shape or script file and report every error"), check},
+    {"coil", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Show an electromagnet coil's resistance, wire length, mass, power and time constant"), coilCommand},
     {"decode", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Decode a 16-bit command word"), decode},
     {"encode", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Encode a magnet command as a 16-bit word"), encode},
     {"export-commands", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Write a script's timed command schedule as a C header or CSV"), exportCommands},
+    {"forces", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Electromagnet forces: sweep, calibrate, convergence, table, synthesize"), forcesCommand, Needs::Widgets},
     {"render", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Render a configuration to an image with the 3D renderer"), render, Needs::Display},
     {"run-script", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Replay a script and print every maneuver's magnet assignments"), runScript},
     {"stream", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Stream a script to the transmitter over a serial port"), stream},

@@ -71,5 +71,7 @@ int render(Context&);      // cmd_render.cpp
 int benchRender(Context&); // cmd_render.cpp
 int stream(Context&);         // cmd_stream.cpp
 int exportCommands(Context&); // cmd_export.cpp
+int forcesCommand(Context&);   // cmd_forces.cpp
+int coilCommand(Context&);     // cmd_coil.cpp
 
 } // namespace evmc::app::cli

@@ -1,0 +1,36 @@
+// Headless QCustomPlot figures of the force model (offscreen QApplication; see Command::needs).
+// The file's extension picks the format: .png or .pdf.
+#pragma once
+
+#include <QString>
+#include <QVector>
+
+namespace evmc::app::cli {
+
+struct Series {
+    QString name;
+    QVector<double> x, y;
+};
+
+// Measured rows at one axis value: the raw points and their mean +- 1 SD.
+struct MeasuredSet {
+    QVector<double> raw_x, raw_y;         // every row (scatter)
+    QVector<double> x, mean, sd;          // per distinct x (band)
+};
+
+struct Panel {
+    QString title, x_label, y_label;
+    MeasuredSet measured;        // may be empty
+    QVector<Series> lines;       // predictions (first solid, then dashed)
+    bool log_x = false, log_y = false;
+    double marker_x = 0;         // > 0: a dashed vertical line there...
+    QString marker_label;        // ...named in the legend
+};
+
+// One or more panels side by side. Returns false with `error` set when the file cannot be written.
+bool savePanels(const QString& path, const QVector<Panel>& panels, int width_px, int height_px, QString* error);
+
+// Mean and sample standard deviation of ys grouped by equal xs (sorted by x).
+MeasuredSet groupMeasurements(const QVector<double>& xs, const QVector<double>& ys);
+
+} // namespace evmc::app::cli
