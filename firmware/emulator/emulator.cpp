@@ -219,6 +219,7 @@ int Emulator::run()
             return 2;
         }
         std::fprintf(events_, "time_ms,event,detail\n");
+        std::fflush(events_);
     }
     recorder_ = std::make_unique<Recorder>(record);
     if (!openPort()) return 3;

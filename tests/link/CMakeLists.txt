@@ -1,0 +1,18 @@
+if(NOT TARGET evmc_link)
+  return()  # the app (and its link library) is not built
+endif()
+
+evmc_add_gtest(link_tests
+  SOURCES
+    link_mock_test.cpp
+    link_schedule_test.cpp
+  LIBS evmc_link evmc::firmware_logic)
+
+# End to end: the app's link, a socat pty pair, the emulator. Needs socat; skips without it.
+evmc_add_gtest(link_e2e_tests
+  SOURCES
+    link_e2e_test.cpp
+    timeline.cpp
+  LIBS evmc_link)
+target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXEMU="$<TARGET_FILE:evmc-txemu>")
+add_dependencies(link_e2e_tests evmc-txemu)

@@ -1,0 +1,325 @@
+// TransmitterLink over the in-memory port, with the real transmitter logic as the device: streams,
+// backpressure, stalls, unplug, failures, lost answers, a Nano's boot time. One error per failure.
+#include "link/mock_port.h"
+#include "link/transmitter_link.h"
+
+#include "firmware/common/command.h"
+#include "firmware/transmitter/transmitter_controller.h"
+
+#include <QCoreApplication>
+#include <QElapsedTimer>
+#include <QEventLoop>
+#include <QTimer>
+
+#include <gtest/gtest.h>
+
+using namespace evmc;
+using namespace evmc::app::link;
+
+namespace {
+
+int argc_ = 1;
+char arg0_[] = "link_tests";
+char* argv_[] = {arg0_, nullptr};
+
+QCoreApplication& app()
+{
+    static QCoreApplication* a = new QCoreApplication(argc_, argv_);
+    return *a;
+}
+
+// The transmitter logic behind a MockPort, on the wall clock.
+struct Device : transmitter::RadioSink, transmitter::HostSink {
+    explicit Device(MockPort& p) : port(p), tx(*this, *this)
+    {
+        clock.start();
+        tx.begin(0);
+        port.device = [this](const QByteArray& bytes) {
+            if (clock.elapsed() < boot_ms) return;  // the bootloader ignores what it is sent
+            for (char c : bytes) tx.onHostByte(static_cast<uint8_t>(c), static_cast<uint32_t>(clock.elapsed()));
+        };
+        timer.setInterval(2);
+        QObject::connect(&timer, &QTimer::timeout, [this] { tx.tick(static_cast<uint32_t>(clock.elapsed())); });
+        timer.start();
+    }
+    bool send(const uint8_t* p) override
+    {
+        protocol::RadioCommand c[protocol::kMaxRadioCommands];
+        const uint8_t n = protocol::readRadioPayload(p, protocol::kRadioPayloadBytes, c);
+        for (uint8_t i = 0; i < n; ++i) {
+            protocol::DecodedWord d;
+            protocol::decodeWord(c[i].word, &d);
+            if (!d.is_control) radioed.push_back(c[i].word);
+            else if (d.control.opcode == protocol::kOpAllOff) ++all_offs;
+        }
+        return true;
+    }
+    void write(const uint8_t* d, uint8_t n) override
+    {
+        if (drop_replies > 0) {
+            --drop_replies;
+            return;
+        }
+        const QByteArray bytes(reinterpret_cast<const char*>(d), n);
+        QTimer::singleShot(0, &port, [this, bytes] { port.deliver(bytes); });
+    }
+    MockPort& port;
+    transmitter::TransmitterController tx;
+    QElapsedTimer clock;
+    QTimer timer;
+    qint64 boot_ms = 0;
+    int drop_replies = 0;
+    std::vector<int16_t> radioed;
+    int all_offs = 0;
+};
+
+// Runs the event loop (sleeping between events, so CPU measurements see only the code under
+// test) until cond() holds or the time is up.
+bool waitFor(const std::function<bool()>& cond, int timeout_ms)
+{
+    if (cond()) return true;
+    QEventLoop loop;
+    QTimer check, deadline;
+    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+        if (cond()) loop.quit();
+    });
+    QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+    check.start(5);
+    deadline.setSingleShot(true);
+    deadline.start(timeout_ms);
+    loop.exec();
+    return cond();
+}
+
+LinkSchedule testSchedule(int entries, int slots_apart)
+{
+    LinkSchedule s;
+    s.slot_ms = 10;
+    for (int i = 0; i < entries; ++i) {
+        protocol::ScheduleEntry e{};
+        e.slot = static_cast<uint16_t>(i * slots_apart);
+        protocol::encodeMagnetCommand(static_cast<uint16_t>(1 + i % 4), static_cast<uint8_t>(1 + i % 12), (i % 3) - 1, &e.word);
+        e.duty = 255;
+        s.entries.push_back(e);
+        s.total_slots = e.slot + 1;
+    }
+    return s;
+}
+
+struct LinkOverMockPort : ::testing::Test {
+    void SetUp() override { app(); }
+    LinkOptions fast()
+    {
+        LinkOptions o;
+        o.boot_wait_ms = 1500;
+        o.answer_timeout_ms = 150;
+        o.write_stall_ms = 400;
+        return o;
+    }
+};
+
+struct Counter {
+    explicit Counter(TransmitterLink& l)
+    {
+        QObject::connect(&l, &TransmitterLink::errorOccurred, [this](const QString& m) { errors << m; });
+        QObject::connect(&l, &TransmitterLink::streamFinished, [this](bool ok, const QString&) {
+            ++finished;
+            completed = ok;
+        });
+    }
+    QStringList errors;
+    int finished = 0;
+    bool completed = false;
+};
+
+} // namespace
+
+TEST_F(LinkOverMockPort, StreamsAScheduleLargerThanTheQueueToTheEnd)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    const LinkSchedule s = testSchedule(120, 1);  // 120 entries > 48 in the queue
+    ASSERT_TRUE(link.startStream(s, true));
+    ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 5000));
+    EXPECT_TRUE(c.completed);
+    EXPECT_TRUE(c.errors.isEmpty()) << c.errors.join("; ").toStdString();
+    ASSERT_EQ(dev.radioed.size(), s.entries.size());
+    for (size_t i = 0; i < s.entries.size(); ++i) EXPECT_EQ(dev.radioed[i], s.entries[i].word);
+    EXPECT_EQ(link.state(), TransmitterLink::State::Ready);
+    EXPECT_EQ(link.stats().entries_sent, 120);
+    EXPECT_GE(link.stats().last_round_trip_ms, 0);
+}
+
+TEST_F(LinkOverMockPort, WaitsOutANanoResetBeforeTheFirstAnswer)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    dev.boot_ms = 800;
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    EXPECT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 1500));
+    EXPECT_TRUE(c.errors.isEmpty());
+}
+
+TEST_F(LinkOverMockPort, NoAnswerIsOneError)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    waitFor([] { return false; }, 2200);
+    EXPECT_EQ(link.state(), TransmitterLink::State::Failed);
+    ASSERT_EQ(c.errors.size(), 1);
+    EXPECT_TRUE(c.errors[0].contains("no answer"));
+    EXPECT_FALSE(p.isOpen());
+}
+
+TEST_F(LinkOverMockPort, APortThatWillNotOpenIsOneError)
+{
+    auto port = std::make_unique<MockPort>();
+    port->refuse_open = true;
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    waitFor([] { return false; }, 200);
+    EXPECT_EQ(link.state(), TransmitterLink::State::Failed);
+    EXPECT_EQ(c.errors.size(), 1);
+}
+
+TEST_F(LinkOverMockPort, UnplugMidStreamIsOneErrorNothingMoreIsWrittenAndItReconnects)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    ASSERT_TRUE(link.startStream(testSchedule(200, 2), true));
+    waitFor([] { return false; }, 300);
+    p.unplug();
+    const int calls = p.write_calls;
+    waitFor([] { return false; }, 600);
+    EXPECT_EQ(link.state(), TransmitterLink::State::Failed);
+    ASSERT_EQ(c.errors.size(), 1) << c.errors.join("; ").toStdString();
+    EXPECT_TRUE(c.errors[0].contains("device removed"));
+    EXPECT_EQ(c.finished, 1);
+    EXPECT_FALSE(c.completed);
+    EXPECT_EQ(p.write_calls, calls);  // nothing more is sent
+    EXPECT_EQ(p.write_calls_while_closed, 0);
+    // Plugged back: open again.
+    link.open();
+    EXPECT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+}
+
+TEST_F(LinkOverMockPort, AStalledPortKeepsTheBufferCappedAndFailsOnce)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    LinkOptions o = fast();
+    o.write_buffer_cap = 200;
+    TransmitterLink link(std::move(port), o);
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    ASSERT_TRUE(link.startStream(testSchedule(300, 1), true));
+    waitFor([] { return false; }, 100);
+    p.setStalled(true);
+    // Abort and all-off while stalled still respect the cap.
+    link.allOff();
+    link.abort();
+    waitFor([&] { return link.state() == TransmitterLink::State::Failed; }, 1500);
+    EXPECT_EQ(link.state(), TransmitterLink::State::Failed);
+    EXPECT_LE(p.max_pending, 200);
+    ASSERT_EQ(c.errors.size(), 1) << c.errors.join("; ").toStdString();
+    EXPECT_TRUE(c.errors[0].contains("does not take data"));
+    waitFor([] { return false; }, 300);
+    EXPECT_EQ(c.errors.size(), 1);
+}
+
+TEST_F(LinkOverMockPort, AFailedWriteIsOneError)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    p.fail_writes = true;
+    ASSERT_TRUE(link.startStream(testSchedule(10, 1), true));
+    waitFor([] { return false; }, 300);
+    EXPECT_EQ(link.state(), TransmitterLink::State::Failed);
+    EXPECT_EQ(c.errors.size(), 1);
+}
+
+TEST_F(LinkOverMockPort, LostAnswersAreRetransmittedAndAppliedOnce)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    waitFor([] { return false; }, 50);
+    dev.drop_replies = 3;  // the answers to CLEAR and the next frames vanish
+    const LinkSchedule s = testSchedule(30, 1);
+    ASSERT_TRUE(link.startStream(s, true));
+    ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 5000));
+    EXPECT_TRUE(c.completed);
+    EXPECT_GE(link.stats().retransmissions, 3);
+    EXPECT_EQ(dev.radioed.size(), s.entries.size());  // no entry queued twice
+}
+
+TEST_F(LinkOverMockPort, AbortGoesOutWhileAFrameIsInFlightAndStopsTheStream)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    ASSERT_TRUE(link.startStream(testSchedule(100, 3), true));
+    waitFor([] { return false; }, 200);
+    const int offs = dev.all_offs;
+    link.abort();
+    ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 1000));
+    EXPECT_FALSE(c.completed);
+    waitFor([] { return false; }, 50);
+    EXPECT_EQ(dev.all_offs, offs + 1);
+    EXPECT_EQ(dev.tx.state(), protocol::kStateIdle);
+    EXPECT_EQ(dev.tx.queued(), 0);
+    EXPECT_LT(dev.radioed.size(), 100u);
+    EXPECT_TRUE(c.errors.isEmpty());
+    EXPECT_EQ(link.state(), TransmitterLink::State::Ready);
+}
+
+TEST_F(LinkOverMockPort, WithoutTriggerTheButtonStartsTheArmedSchedule)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    ASSERT_TRUE(link.startStream(testSchedule(20, 1), false));
+    ASSERT_TRUE(waitFor([&] { return dev.tx.state() == protocol::kStateArmed; }, 1000));
+    waitFor([] { return false; }, 200);
+    EXPECT_TRUE(dev.radioed.empty());
+    dev.tx.pressTrigger(static_cast<uint32_t>(dev.clock.elapsed()));
+    ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 3000));
+    EXPECT_TRUE(c.completed);
+    EXPECT_EQ(dev.radioed.size(), 20u);
+}

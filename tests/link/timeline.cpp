@@ -1,0 +1,75 @@
+#include "timeline.h"
+
+#include "firmware/common/command.h"
+
+#include <QFile>
+#include <QTextStream>
+
+#include <deque>
+
+namespace evmc::test {
+
+std::vector<MagnetChange> expectedChanges(const app::link::LinkSchedule& s)
+{
+    std::map<MagnetKey, std::pair<int, int>> state;
+    std::vector<MagnetChange> out;
+    std::size_t next = 0;
+    for (int slot = 0; next < s.entries.size(); ++slot) {
+        for (int n = 0; n < protocol::kMaxRadioCommands && next < s.entries.size() && s.entries[next].slot <= slot; ++n, ++next) {
+            protocol::DecodedWord d{};
+            if (protocol::decodeWord(s.entries[next].word, &d) != protocol::kDecodeOk || d.is_control) continue;
+            const int duty = d.magnet.polarity == 0 ? 0 : s.entries[next].duty;
+            const MagnetKey k{d.magnet.cube_id, d.magnet.magnet_id};
+            auto it = state.find(k);
+            const std::pair<int, int> v{d.magnet.polarity, duty};
+            if ((it == state.end() && v == std::pair<int, int>{0, 0}) || (it != state.end() && it->second == v)) continue;
+            state[k] = v;
+            out.push_back({slot * s.slot_ms, k.first, k.second, v.first, v.second});
+        }
+    }
+    return out;
+}
+
+std::optional<std::vector<MagnetChange>> readRecord(const QString& path)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) return std::nullopt;
+    QTextStream in(&f);
+    std::vector<MagnetChange> out;
+    in.readLine();  // header
+    while (!in.atEnd()) {
+        const QStringList c = in.readLine().split(QLatin1Char(','));
+        if (c.size() != 5) continue;
+        out.push_back({c[0].toInt(), c[1].toInt(), c[2].toInt(), c[3].toInt(), c[4].toInt()});
+    }
+    return out;
+}
+
+int eventTime(const QString& path, const QString& event, const QString& detail_prefix)
+{
+    QFile f(path);
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) return -1;
+    QTextStream in(&f);
+    while (!in.atEnd()) {
+        const QStringList c = in.readLine().split(QLatin1Char(','));
+        if (c.size() >= 3 && c[1] == event && c[2].startsWith(detail_prefix)) return c[0].toInt();
+    }
+    return -1;
+}
+
+std::map<MagnetKey, std::vector<MagnetChange>> byMagnet(const std::vector<MagnetChange>& changes)
+{
+    std::map<MagnetKey, std::vector<MagnetChange>> m;
+    for (const auto& c : changes) m[{c.cube, c.magnet}].push_back(c);
+    return m;
+}
+
+std::map<MagnetKey, MagnetChange> stateAt(const std::vector<MagnetChange>& changes, int t_ms)
+{
+    std::map<MagnetKey, MagnetChange> m;
+    for (const auto& c : changes)
+        if (c.t_ms <= t_ms) m[{c.cube, c.magnet}] = c;
+    return m;
+}
+
+} // namespace evmc::test
