@@ -25,6 +25,9 @@ target_include_directories(evmc_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(evmc_link PUBLIC evmc::core evmc::protocol Qt6::Core Qt6::SerialPort)
 target_link_libraries(evmc_cli PUBLIC evmc_link)
 
+# The physics preview (cmd_simulate.cpp; the GUI's preview and forces docks get it through evmc_cli).
+target_link_libraries(evmc_cli PUBLIC evmc::preview)
+
 # The GUI's document model (project files, undo commands; no widgets, no GL) and the OpenGL
 # renderer (shared by the viewport and `evmc render`), each a library of its own so tests and the
 # CLI use them without a window. The built-in scripts and shapes are embedded (resources/evmc.qrc).
@@ -59,5 +62,18 @@ set(EVMC_TS_FILES
   ${PROJECT_SOURCE_DIR}/translations/evmc_fr.ts
   ${PROJECT_SOURCE_DIR}/translations/evmc_ja.ts
   ${PROJECT_SOURCE_DIR}/translations/evmc_zh_CN.ts)
-qt_add_translations(evmc TS_FILES ${EVMC_TS_FILES} SOURCES ${EVMC_TR_SOURCES}
+# lupdate cannot expand core's EVMC_MSG macro, so its texts (and those of the other Qt-free
+# libraries) are first collected into a generated file of explicit QT_TRANSLATE_NOOPs.
+file(GLOB_RECURSE EVMC_MSG_SOURCES CONFIGURE_DEPENDS
+  ${PROJECT_SOURCE_DIR}/core/*.cpp ${PROJECT_SOURCE_DIR}/core/*.h
+  ${PROJECT_SOURCE_DIR}/physics/*.cpp ${PROJECT_SOURCE_DIR}/physics/*.h)
+set(EVMC_MSG_FILE ${CMAKE_CURRENT_BINARY_DIR}/lupdate/library_messages.cpp)
+set(EVMC_MSG_SCRIPT ${PROJECT_SOURCE_DIR}/translations/extract_messages.cmake)
+execute_process(COMMAND ${CMAKE_COMMAND} -DOUT=${EVMC_MSG_FILE} -P ${EVMC_MSG_SCRIPT} ${EVMC_MSG_SOURCES})
+add_custom_command(OUTPUT ${EVMC_MSG_FILE}
+  COMMAND ${CMAKE_COMMAND} -DOUT=${EVMC_MSG_FILE} -P ${EVMC_MSG_SCRIPT} ${EVMC_MSG_SOURCES}
+  DEPENDS ${EVMC_MSG_SOURCES} ${EVMC_MSG_SCRIPT} VERBATIM)
+add_custom_target(evmc_library_messages DEPENDS ${EVMC_MSG_FILE})
+qt_add_translations(evmc TS_FILES ${EVMC_TS_FILES} SOURCES ${EVMC_TR_SOURCES} ${EVMC_MSG_FILE}
   LUPDATE_OPTIONS -no-obsolete -locations none)
+add_dependencies(evmc_lupdate evmc_library_messages)

@@ -1,6 +1,9 @@
 // evmc: the main window without arguments, the headless command-line mode with a command.
 #include "cli/cli.h"
 #include "gui/main_window.h"
+#include "gui/model/language.h"
+
+#include <QSettings>
 
 #include <QApplication>
 #include <QCoreApplication>
@@ -14,6 +17,8 @@ void setIdentity()
     QCoreApplication::setOrganizationName(QStringLiteral("EVMC"));
     QCoreApplication::setApplicationName(QStringLiteral("evmc"));
     QCoreApplication::setApplicationVersion(QStringLiteral(EVMC_VERSION));
+    // The language chosen in Settings, else the system's (the command line follows it too).
+    evmc::app::installTranslators(QSettings().value(QStringLiteral("ui/language")).toString());
 }
 } // namespace
 

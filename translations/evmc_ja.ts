@@ -1,4 +1,2210 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!DOCTYPE TS>
 <TS version="2.1" language="ja">
+<context>
+    <name>evmc::app::Document</name>
+    <message>
+        <source>cell %1 is already occupied</source>
+        <translation>セル %1 はすでに使われています</translation>
+    </message>
+    <message>
+        <source>cell %1 touches no cube face</source>
+        <translation>セル %1 はどのキューブの面にも接していません</translation>
+    </message>
+    <message>
+        <source>cell %1 cannot take a cube</source>
+        <translation>セル %1 にはキューブを置けません</translation>
+    </message>
+    <message>
+        <source>Add cube %1</source>
+        <translation>キューブ %1 を追加</translation>
+    </message>
+    <message>
+        <source>nothing is selected</source>
+        <translation>何も選択されていません</translation>
+    </message>
+    <message>
+        <source>there is no cube %1</source>
+        <translation>キューブ %1 は存在しません</translation>
+    </message>
+    <message>
+        <source>removing these cubes would split the structure</source>
+        <translation>これらのキューブを削除すると構造が分断されます</translation>
+    </message>
+    <message>
+        <source>Remove cube %1</source>
+        <translation>キューブ %1 を削除</translation>
+    </message>
+    <message numerus="yes">
+        <source>Remove %n cube(s)</source>
+        <translation>
+            <numerusform>%n 個のキューブを削除</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>cell %1 is occupied</source>
+        <translation>セル %1 は使われています</translation>
+    </message>
+    <message>
+        <source>the moved cubes would not be face-connected to the rest</source>
+        <translation>移動したキューブが残りと面でつながらなくなります</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n cube(s)</source>
+        <translation>
+            <numerusform>%n 個のキューブを移動</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1 of cube %2 about %3 %4</source>
+        <translation>キューブ %2 の %1（%3 軸 %4）</translation>
+    </message>
+    <message>
+        <source>Pivot</source>
+        <translation>ピボット</translation>
+    </message>
+    <message>
+        <source>Traversal</source>
+        <translation>トラバース</translation>
+    </message>
+    <message>
+        <source>Reset to the script&apos;s start</source>
+        <translation>スクリプトの最初に戻す</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::MainWindow</name>
+    <message>
+        <source>EVMC projects (*.evmc);;Scripts and shapes (*.json *.csv);;All files (*)</source>
+        <translation>EVMC プロジェクト (*.evmc);;スクリプトと形状 (*.json *.csv);;すべてのファイル (*)</translation>
+    </message>
+    <message>
+        <source>Maneuvers</source>
+        <translation>マニューバ</translation>
+    </message>
+    <message>
+        <source>Settings</source>
+        <translation>設定</translation>
+    </message>
+    <message>
+        <source>Link</source>
+        <translation>リンク</translation>
+    </message>
+    <message>
+        <source>The new language applies from the next start.</source>
+        <translation>新しい言語は次回の起動から適用されます。</translation>
+    </message>
+    <message>
+        <source>Ready. Open a project or pick a built-in script in the Maneuvers dock.</source>
+        <translation>準備完了。プロジェクトを開くか、マニューバパネルで組み込みスクリプトを選んでください。</translation>
+    </message>
+    <message>
+        <source>&amp;File</source>
+        <translation>ファイル(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;New</source>
+        <translation>新規(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;Open...</source>
+        <translation>開く(&amp;O)...</translation>
+    </message>
+    <message>
+        <source>Open &amp;Recent</source>
+        <translation>最近使ったファイル(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Save</source>
+        <translation>保存(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Save &amp;As...</source>
+        <translation>名前を付けて保存(&amp;A)...</translation>
+    </message>
+    <message>
+        <source>&amp;Quit</source>
+        <translation>終了(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>&amp;Edit</source>
+        <translation>編集(&amp;E)</translation>
+    </message>
+    <message>
+        <source>&amp;Undo</source>
+        <translation>元に戻す(&amp;U)</translation>
+    </message>
+    <message>
+        <source>&amp;Redo</source>
+        <translation>やり直し(&amp;R)</translation>
+    </message>
+    <message>
+        <source>&amp;Maneuver Mode (select, then click an arrow)</source>
+        <translation>マニューバモード(&amp;M)（選択してから矢印をクリック）</translation>
+    </message>
+    <message>
+        <source>&amp;Add Cubes (click a face)</source>
+        <translation>キューブを追加(&amp;A)（面をクリック）</translation>
+    </message>
+    <message>
+        <source>Remo&amp;ve Cubes (click a cube)</source>
+        <translation>キューブを削除(&amp;V)（キューブをクリック）</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Selection</source>
+        <translation>選択を削除(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Select &amp;None</source>
+        <translation>選択を解除(&amp;N)</translation>
+    </message>
+    <message>
+        <source>&amp;View</source>
+        <translation>表示(&amp;V)</translation>
+    </message>
+    <message>
+        <source>&amp;Fit to View</source>
+        <translation>全体を表示(&amp;F)</translation>
+    </message>
+    <message>
+        <source>&amp;Panels</source>
+        <translation>パネル(&amp;P)</translation>
+    </message>
+    <message>
+        <source>&amp;Help</source>
+        <translation>ヘルプ(&amp;H)</translation>
+    </message>
+    <message>
+        <source>&amp;About EVMC</source>
+        <translation>EVMC について(&amp;A)</translation>
+    </message>
+    <message>
+        <source>About &amp;Qt</source>
+        <translation>Qt について(&amp;Q)</translation>
+    </message>
+    <message>
+        <source>Untitled</source>
+        <translation>無題</translation>
+    </message>
+    <message>
+        <source>%1[*] - EVMC</source>
+        <translation>%1[*] - EVMC</translation>
+    </message>
+    <message>
+        <source>Unsaved changes</source>
+        <translation>未保存の変更</translation>
+    </message>
+    <message>
+        <source>The project has unsaved changes. Save them first?</source>
+        <translation>プロジェクトに未保存の変更があります。先に保存しますか？</translation>
+    </message>
+    <message>
+        <source>Open</source>
+        <translation>開く</translation>
+    </message>
+    <message>
+        <source>Cannot open %1</source>
+        <translation>%1 を開けません</translation>
+    </message>
+    <message numerus="yes">
+        <source>Opened %1: %n cube(s)</source>
+        <translation>
+            <numerusform>%1 を開きました：%n 個のキューブ</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Save As</source>
+        <translation>名前を付けて保存</translation>
+    </message>
+    <message>
+        <source>EVMC projects (*.evmc)</source>
+        <translation>EVMC プロジェクト (*.evmc)</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>保存に失敗しました</translation>
+    </message>
+    <message>
+        <source>Saved %1</source>
+        <translation>%1 を保存しました</translation>
+    </message>
+    <message>
+        <source>About EVMC</source>
+        <translation>EVMC について</translation>
+    </message>
+    <message>
+        <source>&lt;h3&gt;EVMC %1&lt;/h3&gt;&lt;p&gt;ElectroVoxel Mission Control: design lattices of ElectroVoxel cubes, script their pivots and traversals, see every electromagnet each phase switches, and stream the commands to the cubes.&lt;/p&gt;&lt;p&gt;After Nisser et al., &lt;i&gt;ElectroVoxel: Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots&lt;/i&gt; (ICRA 2022).&lt;/p&gt;</source>
+        <translation>&lt;h3&gt;EVMC %1&lt;/h3&gt;&lt;p&gt;ElectroVoxel Mission Control：ElectroVoxel キューブの格子を設計し、ピボットとトラバースをスクリプト化し、各フェーズで切り替わるすべての電磁石を確認し、コマンドをキューブへ送信します。&lt;/p&gt;&lt;p&gt;出典：Nisser ほか、&lt;i&gt;ElectroVoxel: Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots&lt;/i&gt;（ICRA 2022）。&lt;/p&gt;</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::ManeuverDock</name>
+    <message>
+        <source>Launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>Release</source>
+        <translation>解放</translation>
+    </message>
+    <message>
+        <source>launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>hinge</source>
+        <translation>ヒンジ</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>保持</translation>
+    </message>
+    <message>
+        <source>catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>Built-in scripts and shapes</source>
+        <translation>組み込みのスクリプトと形状</translation>
+    </message>
+    <message>
+        <source>Open script...</source>
+        <translation>スクリプトを開く...</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>ステップ</translation>
+    </message>
+    <message>
+        <source>Run the next maneuver</source>
+        <translation>次のマニューバを実行</translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation>再生</translation>
+    </message>
+    <message>
+        <source>Run the maneuvers one after another</source>
+        <translation>マニューバを順に実行</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation>一時停止</translation>
+    </message>
+    <message>
+        <source>Stop after the current maneuver</source>
+        <translation>現在のマニューバの後で停止</translation>
+    </message>
+    <message>
+        <source>Stop</source>
+        <translation>停止</translation>
+    </message>
+    <message>
+        <source>Stop now</source>
+        <translation>今すぐ停止</translation>
+    </message>
+    <message>
+        <source>Reset</source>
+        <translation>リセット</translation>
+    </message>
+    <message>
+        <source>Back to the script&apos;s initial configuration</source>
+        <translation>スクリプトの初期構成に戻す</translation>
+    </message>
+    <message>
+        <source>instant</source>
+        <translation>即時</translation>
+    </message>
+    <message>
+        <source>Animation speed: 1 x is real time, 0 skips the animation</source>
+        <translation>アニメーション速度：1 x は実時間、0 はアニメーションを省略</translation>
+    </message>
+    <message>
+        <source>Speed:</source>
+        <translation>速度：</translation>
+    </message>
+    <message>
+        <source>Maneuvers:</source>
+        <translation>マニューバ：</translation>
+    </message>
+    <message>
+        <source>Phase / cube</source>
+        <translation>フェーズ / キューブ</translation>
+    </message>
+    <message>
+        <source>Magnet</source>
+        <translation>磁石</translation>
+    </message>
+    <message>
+        <source>Polarity</source>
+        <translation>極性</translation>
+    </message>
+    <message>
+        <source>Duty</source>
+        <translation>デューティ</translation>
+    </message>
+    <message>
+        <source>Role</source>
+        <translation>役割</translation>
+    </message>
+    <message>
+        <source>%1. cube %2 about %3 %4</source>
+        <translation>%1. キューブ %2、%3 軸 %4</translation>
+    </message>
+    <message>
+        <source>on cube %1</source>
+        <translation>キューブ %1 上</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 refused: %3</source>
+        <translation>%1  -- ステップ %2 は拒否されました：%3</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers.</source>
+        <translation>スクリプトにマニューバがありません。</translation>
+    </message>
+    <message>
+        <source>Every maneuver has run.</source>
+        <translation>すべてのマニューバを実行しました。</translation>
+    </message>
+    <message>
+        <source>an earlier step is refused</source>
+        <translation>前のステップが拒否されています</translation>
+    </message>
+    <message>
+        <source>Step %1 is refused: %2</source>
+        <translation>ステップ %1 は拒否されます：%2</translation>
+    </message>
+    <message>
+        <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
+        <translation>ステップ %1：キューブ %4 上のキューブ %3 の%2、%5 秒</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>ピボット</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>トラバース</translation>
+    </message>
+    <message>
+        <source>cube %1</source>
+        <translation>キューブ %1</translation>
+    </message>
+    <message>
+        <source>%1 (%2 s)</source>
+        <translation>%1（%2 秒）</translation>
+    </message>
+    <message>
+        <source>The script has run to its end.</source>
+        <translation>スクリプトは最後まで実行されました。</translation>
+    </message>
+    <message>
+        <source>Step %1 refused: %2</source>
+        <translation>ステップ %1 は拒否されました：%2</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::Project</name>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation>%1 を書き込めません：%2</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::Renderer</name>
+    <message>
+        <source>cannot create an OpenGL 3.3 core context</source>
+        <translation>OpenGL 3.3 コアコンテキストを作成できません</translation>
+    </message>
+    <message>
+        <source>cannot make the OpenGL context current</source>
+        <translation>OpenGL コンテキストをカレントにできません</translation>
+    </message>
+    <message>
+        <source>the OpenGL shaders do not build: %1</source>
+        <translation>OpenGL シェーダーをビルドできません：%1</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::SettingsDock</name>
+    <message>
+        <source>Show cube IDs</source>
+        <translation>キューブ ID を表示</translation>
+    </message>
+    <message>
+        <source>Show magnet IDs and polarities</source>
+        <translation>磁石 ID と極性を表示</translation>
+    </message>
+    <message>
+        <source>Show occupancy requirements of the selected maneuver</source>
+        <translation>選択したマニューバの占有条件を表示</translation>
+    </message>
+    <message>
+        <source>Green cells must be empty, amber cells occupied</source>
+        <translation>緑のセルは空、琥珀色のセルは占有が必要です</translation>
+    </message>
+    <message>
+        <source>instant</source>
+        <translation>即時</translation>
+    </message>
+    <message>
+        <source>Animation speed:</source>
+        <translation>アニメーション速度：</translation>
+    </message>
+    <message>
+        <source>Detailed (frame, connectors, magnets)</source>
+        <translation>詳細（フレーム、コネクタ、磁石）</translation>
+    </message>
+    <message>
+        <source>Proxy (plain cubes, fastest)</source>
+        <translation>簡易（単純なキューブ、最速）</translation>
+    </message>
+    <message>
+        <source>Render fidelity:</source>
+        <translation>描画の詳細度：</translation>
+    </message>
+    <message>
+        <source>System language</source>
+        <translation>システムの言語</translation>
+    </message>
+    <message>
+        <source>Language:</source>
+        <translation>言語：</translation>
+    </message>
+    <message>
+        <source>A new language applies from the next start.</source>
+        <translation>新しい言語は次回の起動から適用されます。</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::Viewport</name>
+    <message>
+        <source>cube %1 about %2 %3</source>
+        <translation>キューブ %1、%2 軸 %3</translation>
+    </message>
+    <message>
+        <source>counter-clockwise</source>
+        <translation>反時計回り</translation>
+    </message>
+    <message>
+        <source>clockwise</source>
+        <translation>時計回り</translation>
+    </message>
+    <message>
+        <source>%1: pivot (180 degrees) on cube %2</source>
+        <translation>%1：キューブ %2 上でピボット（180 度）</translation>
+    </message>
+    <message>
+        <source>%1: traversal (90 degrees) along cube %2 to cube %3</source>
+        <translation>%1：キューブ %2 に沿ってキューブ %3 へトラバース（90 度）</translation>
+    </message>
+    <message>
+        <source>%1: not possible: %2</source>
+        <translation>%1：実行できません：%2</translation>
+    </message>
+    <message>
+        <source>Refused: %1</source>
+        <translation>拒否：%1</translation>
+    </message>
+    <message>
+        <source>Pivot of cube %1 on cube %2</source>
+        <translation>キューブ %2 上のキューブ %1 のピボット</translation>
+    </message>
+    <message>
+        <source>Traversal of cube %1 along cube %2</source>
+        <translation>キューブ %2 に沿ったキューブ %1 のトラバース</translation>
+    </message>
+    <message>
+        <source>OpenGL 3.3 is not available: %1</source>
+        <translation>OpenGL 3.3 が使えません：%1</translation>
+    </message>
+    <message>
+        <source>Cannot add a cube: %1</source>
+        <translation>キューブを追加できません：%1</translation>
+    </message>
+    <message>
+        <source>Cannot remove cube %1: %2</source>
+        <translation>キューブ %1 を削除できません：%2</translation>
+    </message>
+    <message>
+        <source>Cube %1 at %2</source>
+        <translation>キューブ %1（位置 %2）</translation>
+    </message>
+    <message>
+        <source>Cannot move the selection: %1</source>
+        <translation>選択を移動できません：%1</translation>
+    </message>
+    <message>
+        <source>Cannot remove the selection: %1</source>
+        <translation>選択を削除できません：%1</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::cli::Text</name>
+    <message>
+        <source>Time the 3D renderer on N cubes and print milliseconds per frame</source>
+        <translation>N 個のキューブで 3D レンダラーを計測し、1 フレームあたりのミリ秒を表示</translation>
+    </message>
+    <message>
+        <source>Validate a shape or script file and report every error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decode a 16-bit command word</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Encode a magnet command as a 16-bit word</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write a script&apos;s timed command schedule as a C header or CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Render a configuration to an image with the 3D renderer</source>
+        <translation>3D レンダラーで構成を画像に描画</translation>
+    </message>
+    <message>
+        <source>Replay a script and print every maneuver&apos;s magnet assignments</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Stream a script to the transmitter over a serial port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: evmc [command] [options]</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Without a command, evmc opens the main window.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Commands:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run &apos;evmc &lt;command&gt; --help&apos; for a command&apos;s options.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Exit codes: 0 success, 1 illegal maneuver, 2 bad input, 3 run-time failure.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s) in %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>unknown command &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n error(s) in the coil file %1</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>evmc coil info: the electromagnet&apos;s wire length, resistance, copper mass, inductance, time constant and power. Without --coil, the paper&apos;s coil (800 turns of 34 AWG on a 3.25 x 55.5 mm Fair-Rite 77 rod).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The subcommand (info)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coil file (JSON, see docs/forces.md)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Supply voltage for current and power (default: the drive current)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>usage: evmc coil info [--coil FILE] [--voltage V] (see &apos;evmc coil --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--voltage &apos;%1&apos; is not a positive number of volts</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coil: %1 turns in %2 layer(s) of %3 AWG on a %4 mm x %5 mm core</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>wire: %1 mm copper, %2 mm insulated; pitch %3 mm; %4 turns per layer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>winding: %1 mm long, filament radius %2 mm (first layer), outside radius %3 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wire length: %1 m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Resistance (copper, 20 C): %1 ohm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(measured: %1 ohm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Copper mass: %1 g</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Inductance (Wheeler): air core %1 mH, with the rod %2 mH (estimate)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(measured: %1 mH)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Time constant L/R: %1 ms (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured L and R</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>estimated values</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Core: demagnetizing factor %1, apparent permeability %2 (initial %3), saturation %4 T; effective mu for forces %5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At %1 V: %2 A, %3 W (R = %4 ohm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At the drive current: %1 V for %2 A, %3 W (R = %4 ohm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Steady state reached (99 %) after %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Note: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: evmc encode CUBE MAGNET POLARITY</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Prints the 16-bit signed command word for cube ID 1..511, magnet ID 1..12 and polarity -1, 0 or +1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>encode takes three arguments: CUBE MAGNET POLARITY (see &apos;evmc encode --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CUBE &apos;%1&apos; is not a cube ID in 1..%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>MAGNET &apos;%1&apos; is not a magnet ID in 1..12</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>POLARITY &apos;%1&apos; is not -1, 0 or +1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: evmc decode VALUE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Decodes a 16-bit command word, given as a signed decimal (-32768..32767) or as hex (0x0000..0xFFFF).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>decode takes one argument: VALUE (see &apos;evmc decode --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>VALUE &apos;%1&apos; is not a 16-bit word (-32768..32767 or 0x0000..0xFFFF)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid word: cube ID 0 in a magnet command</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid word: magnet ID outside 1..12</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid word: polarity code 2 is not defined</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid word: unknown control opcode</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>invalid word: reserved bits are set</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>every cube</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1</source>
+        <translation type="unfinished">キューブ %1</translation>
+    </message>
+    <message>
+        <source>control %1 for %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 magnet %2 polarity %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writes the timed command schedule of a script: every magnet command in its message slot, as a C header (an array to flash into a microcontroller) or as CSV.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script file (.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>c-header or csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write to OUT instead of the standard output</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Message slot in ms (default 20)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>export-commands takes one FILE (see &apos;evmc export-commands --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--format c-header|csv is required</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--format &apos;%1&apos; is not c-header or csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--slot-ms &apos;%1&apos; is not a number from %2 to 255</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation type="unfinished">%1 を書き込めません：%2</translation>
+    </message>
+    <message>
+        <source>cannot write &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Coil file (JSON; default: the paper&apos;s coil)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>edge (side by side, as in a cube edge; default) or coaxial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>loops (semi-analytic, default) or ampere (the paper&apos;s sum)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ampere elements per coil (default 8000, the paper&apos;s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>helix (default) or loops: the wire path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mu (the paper&apos;s effective permeability; default), physical or air</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Constant effective permeability (default: the coil&apos;s, 874)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mu(I) from a fit.json written by &apos;evmc forces calibrate&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Threads (default: all cores)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open &apos;%1&apos;: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no &quot;coefficients&quot; array (a fit.json from &apos;evmc forces calibrate&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1:%2:%3: not valid JSON: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1:%2:%3: coefficients: expected a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--arrangement &apos;%1&apos; is not edge or coaxial</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--method &apos;%1&apos; is not loops or ampere</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu, physical or air</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--filament &apos;%1&apos; is not helix or loops</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--elements &apos;%1&apos; is not a whole number of 3 or more</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--threads &apos;%1&apos; is not a number of 0..256</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>give --mu or --fit, not both</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--mu &apos;%1&apos; is not a positive number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>at a gap of %1 mm: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Force between two coils over a range of gaps at one current (both coils at that current, like polarities). force_N is along the line from coil 1 to coil 2: positive repels.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gaps in mm: FROM:TO:STEP or a list (default 0.5:20:0.5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Current in A (default: the coil&apos;s, 1.2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV output (default: standard output)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plot of force against gap (.png or .pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--gap &apos;%1&apos; is not FROM:TO:STEP or a list of millimetres</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--current &apos;%1&apos; is not a number of amperes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%n gap(s) by the %1 method in %2 s; wrote %3</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Force between two coils (%1, %2 A, core: %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gap (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (mN, &gt; 0 repels)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Builds (or confirms up to date) a cached force table over gap x current, which the physics preview interpolates. Like polarities; force along coil 1 -&gt; coil 2.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gaps in mm (default 0.5:20:0.5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Currents in A (default 0:1.2:0.05)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The table file (CSV)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--gap &apos;%1&apos; needs at least two gaps in millimetres</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--current &apos;%1&apos; is not FROM:TO:STEP or a list of amperes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>forces table needs --out FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot save the table: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Built %1 (%2 gaps x %3 currents) in %4 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is up to date (%2 gaps x %3 currents); checked in %4 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: evmc forces &lt;subcommand&gt; [options] (&apos;evmc forces &lt;subcommand&gt; --help&apos; for its options)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force over a range of gaps at one current (CSV, plot)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fit mu(I) to measured forces (CSV: current_A, gap_mm, force_N, trial)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the Ampere sum against the loop method at 10, 40, 160 elements per turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>build the cached gap x current force table the preview reads</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>write a synthetic measurement file for trying calibrate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Image file to write (PNG, JPEG, ...).</source>
+        <translation>書き出す画像ファイル（PNG、JPEG など）。</translation>
+    </message>
+    <message>
+        <source>Image size, default 1024x768.</source>
+        <translation>画像サイズ。既定値 1024x768。</translation>
+    </message>
+    <message>
+        <source>Label every cube with its ID.</source>
+        <translation>各キューブに ID を表示。</translation>
+    </message>
+    <message>
+        <source>Label the magnets with their IDs.</source>
+        <translation>磁石に ID を表示。</translation>
+    </message>
+    <message>
+        <source>proxy or detailed (default).</source>
+        <translation>proxy または detailed（既定）。</translation>
+    </message>
+    <message>
+        <source>Usage: evmc render FILE --out IMAGE [--size WxH] [--ids] [--magnets] [--fidelity proxy|detailed]</source>
+        <translation>使い方: evmc render FILE --out IMAGE [--size WxH] [--ids] [--magnets] [--fidelity proxy|detailed]</translation>
+    </message>
+    <message>
+        <source>Renders a project, script or shape with the application&apos;s renderer (needs a display, e.g. xvfb-run).</source>
+        <translation>アプリのレンダラーでプロジェクト、スクリプト、形状を描画します（ディスプレイが必要です。例：xvfb-run）。</translation>
+    </message>
+    <message>
+        <source>render takes one FILE (see &apos;evmc render --help&apos;)</source>
+        <translation>render には FILE を 1 つ指定します（&apos;evmc render --help&apos; を参照）</translation>
+    </message>
+    <message>
+        <source>render needs --out IMAGE</source>
+        <translation>render には --out IMAGE が必要です</translation>
+    </message>
+    <message>
+        <source>--size &apos;%1&apos; is not WxH with each side in 16..8192</source>
+        <translation>--size &apos;%1&apos; は各辺 16..8192 の WxH ではありません</translation>
+    </message>
+    <message>
+        <source>--fidelity &apos;%1&apos; is neither proxy nor detailed</source>
+        <translation>--fidelity &apos;%1&apos; は proxy でも detailed でもありません</translation>
+    </message>
+    <message>
+        <source>cannot tell the image format of &apos;%1&apos; (use .png, .jpg, ...)</source>
+        <translation>&apos;%1&apos; の画像形式が判別できません（.png、.jpg などを使ってください）</translation>
+    </message>
+    <message>
+        <source>cannot write the image %1</source>
+        <translation>画像 %1 を書き込めません</translation>
+    </message>
+    <message numerus="yes">
+        <source>wrote %1 (%2x%3, %n cube(s))</source>
+        <translation>
+            <numerusform>%1 を書き出しました（%2x%3、%n 個のキューブ）</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Number of cubes (a solid block), default 1000.</source>
+        <translation>キューブの数（中身の詰まったブロック）。既定値 1000。</translation>
+    </message>
+    <message>
+        <source>Frames to time, default 100.</source>
+        <translation>計測するフレーム数。既定値 100。</translation>
+    </message>
+    <message>
+        <source>Frame size, default 1280x800.</source>
+        <translation>フレームサイズ。既定値 1280x800。</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
+        <translation>使い方: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>N 個のキューブのブロック（うち 1 個がアニメーションのように回転）でレンダラーを計測し、1 フレームあたりのミリ秒を表示します（ディスプレイが必要です。例：xvfb-run）。</translation>
+    </message>
+    <message>
+        <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
+        <translation>--cubes &apos;%1&apos; は 1..1000000 の数ではありません</translation>
+    </message>
+    <message>
+        <source>--frames &apos;%1&apos; is not a number in 1..100000</source>
+        <translation>--frames &apos;%1&apos; は 1..100000 の数ではありません</translation>
+    </message>
+    <message>
+        <source>%1 cubes, %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
+        <translation>%1 個のキューブ、%2、%4x%5 で %3 フレーム（%6）：1 フレーム %7 ms（毎秒 %8 フレーム）</translation>
+    </message>
+    <message>
+        <source>cube %1 magnet %2 polarity %3 duty %4 (%5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>word %1 (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no word: cube ID above 511</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pivot (180 degrees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>traversal (90 degrees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 about %2 %3</source>
+        <translation type="unfinished">キューブ %1、%2 軸 %3</translation>
+    </message>
+    <message>
+        <source>on cube %1</source>
+        <translation type="unfinished">キューブ %1 上</translation>
+    </message>
+    <message>
+        <source>Replays a script on the motion rules and prints, per maneuver, the request, the resolved kind, pivot and destination cells, and each phase&apos;s magnet assignments with their encoded commands. An illegal step is reported with its number after the steps that ran; the exit code is then 1.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script (.json) or shape (.json, .csv) file</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Output format: text, json or csv (default text)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>run-script takes one FILE (see &apos;evmc run-script --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--format &apos;%1&apos; is not text, json or csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 (%2, line %3) is illegal: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script: %1 (%2 cubes, %3 maneuvers)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1 at %2 s: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 on cube %2 (pivot cell %3), caught by cube %4; cell %5 -&gt; %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 (%2 s)</source>
+        <translation type="unfinished">%1（%2 秒）</translation>
+    </message>
+    <message>
+        <source>Release (all off)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 of %2 maneuvers ran, %3 s in all.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Usage: evmc check FILE...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Validates shape and script files (.json, .csv) and reports every error with its file, line, column and field. A script is also replayed, so an illegal maneuver is reported too.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>%1: %n error(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>%1: step %2 of %3 is illegal</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: OK (%2 cubes, %3 maneuvers)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Serial port or pty path</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start at once instead of waiting for the button</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write every frame sent and received, with times, to FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baud rate (default 115200)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send only maneuver N (1-based)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Leave DTR low (no reset of a Nano on open)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Seconds to wait for the first answer (default 4)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stream needs --port PATH and --script FILE (see &apos;evmc stream --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--baud &apos;%1&apos; is not a positive number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--step &apos;%1&apos; is not a step number (1, 2, ...)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--boot-wait &apos;%1&apos; is not a number of seconds up to 60</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the script has no magnet commands to send</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write the log %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Transmitter on %1 answered; sending %2 commands in %3 slots of %4 ms (%5 s).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Armed: press the transmitter&apos;s trigger button to start.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slot %1 of %2, %3 of %4 commands uploaded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>interrupted: aborting, every magnet off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured mean +- 1 SD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured (raw)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write the plot &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Show an electromagnet coil&apos;s resistance, wire length, mass, power and time constant</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measured forces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree of mu(I) (default 2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The fit (JSON; &apos;forces sweep --fit&apos; reads it)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plot like the paper&apos;s force figure (.png or .pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>forces calibrate takes one MEASURED.csv</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--degree &apos;%1&apos; is not a whole number of 0..6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 rows, %3 currents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mu(I) = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>current_A  mu(per-current LSQ)  mu(I) fit  physical core (equivalent mu)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Force vs current at %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>current (A)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Force vs gap at %1 A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (mN)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>fitted mu(I)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>physical core model</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum against the semi-analytic loop method at several elements per turn (air core, like polarities, 1 A). The paper used 10 per turn; 160 per turn on the paper&apos;s coil sums 16 billion pairs per gap and takes seconds.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gaps in mm (default 0.5,1,2,5,10,20)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Elements per turn (default 10,40,160)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV output</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plot of the error against elements per turn (.png or .pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--per-turn &apos;%1&apos; is not a list of whole numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--per-turn %1: need whole numbers of 3 or more, at most 2 million elements per coil</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gap_mm      loops_N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>   %1/turn: error</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gap %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(the paper: 10 elements per turn)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Ampere sum against the loop method</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>elements per turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>|error| (%)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the paper: 10 per turn</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Writes SYNTHETIC force measurements (not measured: the paper publishes none) for trying &apos;forces calibrate&apos;: the paper&apos;s two experiments, 5 trials each, from the loop method times mu(I) = 1400 - 438 I, with Gaussian noise.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Random seed (default 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Relative noise SD (default 0.03)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Absolute noise SD in N (default 2e-5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--seed, --noise and --floor take non-negative numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>forces synthesize needs --out FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1 (synthetic)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate a script&apos;s maneuvers physically (ODE, magnet forces) and report the outcome</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>case                  paper s  simulated s  error    swing s  result</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>All cases within 20 % of the paper.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Some cases are outside 20 % of the paper.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1/%2 caught (%3 %)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulates a script&apos;s maneuvers physically (ODE rigid bodies driven by the magnet forces of the force model, switched by the phase schedule) and reports per maneuver whether the cube was caught, or why not, and how long it took. Exit code 3 when a maneuver fails.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Script (.json)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate only step K (1-based)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate every step (the default)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Environment: microgravity, airtable or gravity (default microgravity)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cubes not in a maneuver: free, anchored or auto (free up to 3 cubes; default)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the telemetry as CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plot hinge angle over time (.png or .pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s measured cases and compare</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Monte Carlo success rates with N trials per maneuver type</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Largest magnet misalignment, mm (default 0.6; --margins)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Scale every magnet current (default 1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the calibrated value)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also run the 2-link pendulum model and compare angles</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--env &apos;%1&apos; is not microgravity, airtable or gravity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--structure &apos;%1&apos; is not free, anchored or auto</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--current-scale &apos;%1&apos; is not a number from 0 to 2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--launch-pulse &apos;%1&apos; is not a duration in seconds (0 to 10)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--margins &apos;%1&apos; is not a number of trials (1 to 100000)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--misalignment-mm &apos;%1&apos; is not a length from 0 to 5 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>simulate takes one FILE, or --paper-table or --margins N (see &apos;evmc simulate --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--step and --all exclude each other</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--step &apos;%1&apos; is not a step of %2 (1 to %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 cubes, %3, %4 step(s) simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1: cube %2 %3: %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>caught at %1 s (swing %2 s, arrived at %3 deg/s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 s simulated in %2 s (real-time factor %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>pendulum: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>2-link pendulum: arrives at %1 s (ODE %2 s); angle RMS difference %3 deg over %4 samples</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Hinge angle: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hinge angle (degrees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 (cube %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::link::Text</name>
+    <message>
+        <source>message slot %1 ms is outside %2..255 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 starts after slot 65535 (%2 s at %3 ms per slot): the schedule is too long</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 of the script is illegal; only complete scripts are sent</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube IDs above 511 cannot be addressed by the 16-bit command: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no step %1 (the script has %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: DTR cannot be set (%2); carrying on without it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the frame arrived damaged</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown message type</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>malformed payload</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not allowed in the transmitter&apos;s present state</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>queue full</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reason %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>lost the port: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>opened %1; waiting for the transmitter to answer</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>closed %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the link was closed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>error: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write to %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> (ahead of the queue)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a schedule is already running</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the transmitter is not connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the schedule has no commands</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>damaged frame received (error %1), dropped</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>transmitter answered after %1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>aborted: every magnet switched off</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the transmitter refused %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>schedule completed: %1 commands in %2 slots</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run: it stopped hearing the host</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no answer from the transmitter on %1 within %2 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the transmitter does not answer (%1 sent %2 times, no reply)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again (try %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
+    <name>evmc::core</name>
+    <message>
+        <source>not valid JSON: %1</source>
+        <translation>有効な JSON ではありません：%1</translation>
+    </message>
+    <message>
+        <source>a project file holds a JSON object</source>
+        <translation>プロジェクトファイルには JSON オブジェクトが必要です</translation>
+    </message>
+    <message>
+        <source>&quot;format&quot; must be &quot;evmc-project&quot;</source>
+        <translation>&quot;format&quot; は &quot;evmc-project&quot; でなければなりません</translation>
+    </message>
+    <message>
+        <source>unsupported project version (this evmc reads version %1)</source>
+        <translation>未対応のプロジェクトバージョンです（この evmc はバージョン %1 を読めます）</translation>
+    </message>
+    <message>
+        <source>unknown field &quot;%1&quot; (expected one of: %2)</source>
+        <translation>不明なフィールド &quot;%1&quot;（次のいずれかが必要：%2）</translation>
+    </message>
+    <message>
+        <source>missing the &quot;script&quot; object</source>
+        <translation>&quot;script&quot; オブジェクトがありません</translation>
+    </message>
+    <message>
+        <source>missing the &quot;configuration&quot; object</source>
+        <translation>&quot;configuration&quot; オブジェクトがありません</translation>
+    </message>
+    <message>
+        <source>next_step must be a whole number in 0..%1</source>
+        <translation>next_step は 0..%1 の整数でなければなりません</translation>
+    </message>
+    <message>
+        <source>cannot open the file</source>
+        <translation>ファイルを開けません</translation>
+    </message>
+    <message>
+        <source>there is no cube %1</source>
+        <translation type="unfinished">キューブ %1 は存在しません</translation>
+    </message>
+    <message>
+        <source>the named pivot cube %1 does not exist</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 is not a face neighbour of cube %2 in the plane perpendicular to %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 has no face neighbour in the plane perpendicular to %2 to pivot on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the path of cube %1 about cube %2 is obstructed by %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>moving cube %1 would split the structure: the other cubes would lose face contact</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the start configuration has no cubes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the start has %1 cubes but the target %2 cells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the start configuration is not face-connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the target lists cell %1 twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the target shape is not face-connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube type %1: the start has %2 more cubes than the target has cells</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no legal way on was found with %1 of %2 cubes in place</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the configuration has no cubes</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube ID %1 is out of range (1..%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cell %1 of cube %2 is out of range (coordinates within +-%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>duplicate cube ID %1 (first used at line %2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 is in cell %2, which cube %3 already occupies</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the shape is not face-connected: cubes %1 touch no face of the largest group (%2 cubes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>field &quot;%1&quot; is given twice</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a %1, found a %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a whole number, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 is out of range (%2..%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a number, found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown format &quot;%1&quot; (expected &quot;evmc-script&quot; or &quot;evmc-shape&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>missing field &quot;%1&quot;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>format version %1 is newer than this program reads (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected [x, y, z] with three whole numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a rotation of the cube (write the world directions of body X, Y and Z, e.g. &quot;+X+Y+Z&quot; or &quot;+Y-X+Z&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a shape file holds no maneuvers (use &quot;format&quot;: &quot;evmc-script&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>there is no cube %1 in the configuration</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>axis &quot;%1&quot; is not X, Y or Z</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>direction &quot;%1&quot; is not CW or CCW</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown CSV header &quot;%1&quot; (expected &quot;index,x,y,z,type&quot; or &quot;x,y,z[,r,g,b,alpha]&quot;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected 5 fields (index,x,y,z,type), found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a whole number within +-%2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a cube index (0..%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a cube type (0..1000)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&quot;%1&quot; is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 did not reach its destination: it turned at most %2 of %3 degrees</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 reached its destination but was not caught: it arrived at %2 deg/s and rebounded</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the hinge between cubes %1 and %2 opened: the magnets could not hold it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cube %1 collided with cube %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no force model is available for the physics preview</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 does not exist: the script has %2 step(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 cannot run: step %2 is illegal (%3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 is illegal: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil %1 must be positive (got %2 mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil turns must be a positive whole number (got %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil layers must be a positive whole number (got %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil has more layers (%1) than turns (%2)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>wire gauge %1 AWG is outside 0..56</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>wire outer diameter %1 mm is smaller than its copper diameter %2 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil current is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>core initial permeability must be at least 1 (got %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>core saturation flux density must be positive (got %1 T)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>effective permeability must be positive (got %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured resistance and inductance cannot be negative</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 turns per layer at a pitch of %2 mm need %3 mm, more than the winding length %4 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the pitch %1 mm is finer than the wire (%2 mm): %3 layer(s) model a winding that needs about %4</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a coil file holds one JSON object</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown key (see docs/forces.md for the coil file keys)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a whole number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 elements are too few for a coil of %2 layer(s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>unknown arrangement &apos;%1&apos;</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not an evmc force table (no &apos;# evmc force table 1&apos; line)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected the column line gap_m,current_A,fx_N,fy_N,fz_N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected five numbers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the rows do not form a grid of at least 2 gaps, gap-major with ascending currents</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil 1: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil 2: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the gap between the coils must be positive (got %1 mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>coil %1&apos;s axis and reference must be perpendicular unit vectors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the coils overlap: their windings interpenetrate by %1 mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the header has no column &apos;%1&apos; (need current_A, gap_mm, force_N, trial)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 fields where the header has %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>&apos;%1&apos; is not a number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>a current cannot be negative here (got %1 A)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the gap must be positive (got %1 mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the trial must be a whole number (got %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no header line (current_A, gap_mm, force_N, trial)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no measurement rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the degree of mu(I) must be 0..6 (got %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
 </TS>

@@ -116,30 +116,30 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
     const auto root = json::parse(text, pe);
     if (!root) {
         core::Location l{file, pe.line, pe.column, {}};
-        out.errors.push_back({l, {EVMC_MSG("not valid JSON: %1"), {pe.what}}});
+        out.errors.push_back({l, {QT_TRANSLATE_NOOP("evmc::core", "not valid JSON: %1"), {pe.what}}});
         return out;
     }
     if (root->type != json::Type::Object) {
-        out.errors.push_back(error(file, &*root, "", EVMC_MSG("a project file holds a JSON object")));
+        out.errors.push_back(error(file, &*root, "", QT_TRANSLATE_NOOP("evmc::core", "a project file holds a JSON object")));
         return out;
     }
     const json::Value* format = root->get("format");
     if (!format || format->type != json::Type::String || format->string != "evmc-project") {
         out.errors.push_back(error(file, format ? format : &*root, "format",
-                                   EVMC_MSG("\"format\" must be \"evmc-project\"")));
+                                   QT_TRANSLATE_NOOP("evmc::core", "\"format\" must be \"evmc-project\"")));
         return out;
     }
     const json::Value* version = root->get("version");
     if (!version || !version->isInteger() || version->number < 1 || version->number > kProjectFormatVersion) {
         out.errors.push_back(error(file, version ? version : &*root, "version",
-                                   EVMC_MSG("unsupported project version (this evmc reads version %1)"),
+                                   QT_TRANSLATE_NOOP("evmc::core", "unsupported project version (this evmc reads version %1)"),
                                    {std::to_string(kProjectFormatVersion)}));
         return out;
     }
     for (const auto& [k, v] : root->object)
         if (k != "format" && k != "version" && k != "configuration" && k != "script" && k != "next_step")
             out.errors.push_back(error(file, &v, k,
-                                       EVMC_MSG("unknown field \"%1\" (expected one of: %2)"),
+                                       QT_TRANSLATE_NOOP("evmc::core", "unknown field \"%1\" (expected one of: %2)"),
                                        {k, "format, version, configuration, script, next_step"}));
 
     Project p;
@@ -147,10 +147,10 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
     const json::Value* configuration = root->get("configuration");
     if (!script || script->type != json::Type::Object)
         out.errors.push_back(error(file, script ? script : &*root, "script",
-                                   EVMC_MSG("missing the \"script\" object")));
+                                   QT_TRANSLATE_NOOP("evmc::core", "missing the \"script\" object")));
     if (!configuration || configuration->type != json::Type::Object)
         out.errors.push_back(error(file, configuration ? configuration : &*root, "configuration",
-                                   EVMC_MSG("missing the \"configuration\" object")));
+                                   QT_TRANSLATE_NOOP("evmc::core", "missing the \"configuration\" object")));
     if (!out.errors.empty()) return out;
 
     core::LoadResult s = parseEmbedded(*script, "script", file);
@@ -161,7 +161,7 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
         const int steps = s.script ? static_cast<int>(s.script->steps.size()) : 0;
         if (!n->isInteger() || n->number < 0 || n->number > steps)
             out.errors.push_back(error(file, n, "next_step",
-                                       EVMC_MSG("next_step must be a whole number in 0..%1"),
+                                       QT_TRANSLATE_NOOP("evmc::core", "next_step must be a whole number in 0..%1"),
                                        {std::to_string(steps)}));
         else p.next_step = static_cast<int>(n->number);
     }
@@ -211,7 +211,7 @@ ProjectLoad loadProjectOrScript(const QString& path)
     if (!text) {
         core::Location l;
         l.file = file;
-        out.errors.push_back({l, {EVMC_MSG("cannot open the file"), {}}});
+        out.errors.push_back({l, {QT_TRANSLATE_NOOP("evmc::core", "cannot open the file"), {}}});
         return out;
     }
     if (text->find("\"evmc-project\"") != std::string::npos) return parseProject(*text, file);

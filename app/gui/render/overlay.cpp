@@ -51,6 +51,11 @@ void drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QS
         for (const CubeInstance& c : scene.cubes) {
             if (!o.magnetCubes.empty() && !o.magnetCubes.contains(c.id)) continue;
             for (int m = 1; m <= 12; ++m) {
+                // Only magnets on edges turned towards the viewer: the far ones would be labels on
+                // top of the cube, pointing at nothing visible.
+                const QVector3D at = c.model.map(magnetCentre(m));
+                const QVector3D outwards = c.model.mapVector(magnetCentre(m));
+                if (QVector3D::dotProduct(outwards, camera.eye() - at) <= 0) continue;
                 const QVector3D s = camera.project(c.model.map(magnetCentre(m) * 1.12f), size);
                 if (s.z() < 0 || s.z() > 1) continue;
                 const float pol = c.polarity[m - 1];
