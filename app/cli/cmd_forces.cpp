@@ -319,8 +319,11 @@ int calibrate(Context& ctx, const QStringList& args)
     const physics::PhysicalCore core(m.coil);
 
     QString poly;
-    for (std::size_t k = 0; k < c.mu.coefficients.size(); ++k)
-        poly += (k ? QStringLiteral(" + ") : QString()) + g6(c.mu.coefficients[k]) + (k ? (k == 1 ? QStringLiteral(" I") : QStringLiteral(" I^%1").arg(k)) : QString());
+    for (std::size_t k = 0; k < c.mu.coefficients.size(); ++k) {
+        const double v = c.mu.coefficients[k];
+        poly += k == 0 ? g6(v) : (v < 0 ? QStringLiteral(" - ") : QStringLiteral(" + ")) + g6(std::fabs(v));
+        if (k > 0) poly += k == 1 ? QStringLiteral(" I") : QStringLiteral(" I^%1").arg(k);
+    }
     ctx.out << Text::tr("%1: %2 rows, %3 currents").arg(path).arg(f.rows.size()).arg(c.per_current.size()) << "\n"
             << Text::tr("mu(I) = %1").arg(poly) << "\n"
             << Text::tr("mu(%1 A) = %2; rms residual %3 mN; R^2 = %4")
@@ -380,6 +383,7 @@ int calibrate(Context& ctx, const QStringList& args)
         b.x_label = Text::tr("gap (mm)");
         a.y_label = b.y_label = Text::tr("force (mN)");
         a.measured = groupMeasurements(xi, yi);
+        a.legend_left = true;
         b.measured = groupMeasurements(xg, yg);
         Series fa{Text::tr("fitted mu(I)"), {}, {}}, pa{Text::tr("physical core model"), {}, {}};
         for (int k = 0; k <= 48; ++k) {

@@ -120,7 +120,7 @@ bool savePanels(const QString& path, const QVector<Panel>& panels, int width, in
         auto* rect = new QCPAxisRect(&plot);
         plot.plotLayout()->addElement(1, i, rect);
         auto* legend = new QCPLegend;
-        rect->insetLayout()->addElement(legend, Qt::AlignTop | Qt::AlignRight);
+        rect->insetLayout()->addElement(legend, Qt::AlignTop | (panels[i].legend_left ? Qt::AlignLeft : Qt::AlignRight));
         legend->setLayer(QStringLiteral("legend"));
         legend->setFont(QFont(QStringLiteral("sans"), 8));
         legend->setBrush(QColor(255, 255, 255, 210));

@@ -25,6 +25,7 @@ struct Panel {
     bool log_x = false, log_y = false;
     double marker_x = 0;         // > 0: a dashed vertical line there...
     QString marker_label;        // ...named in the legend
+    bool legend_left = false;    // legend in the top-left corner (default top-right)
 };
 
 // One or more panels side by side. Returns false with `error` set when the file cannot be written.
