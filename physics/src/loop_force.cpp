@@ -12,14 +12,13 @@ EllipticKE ellipticKE(double k)
     // classical sum 1 - sum 2^(n-1) c_n^2 cancels.
     const double kp2 = (1 - k) * (1 + k);
     const double kp = std::sqrt(kp2);
+    // Both means in one loop: two independent chains of square roots overlap in the pipeline.
     double a = 1, b = kp;
-    for (int i = 0; i < 12 && std::fabs(a - b) > 1e-15 * a; ++i) {
+    double x = 1, y = kp2, z = 0;
+    for (int i = 0; i < 12 && (std::fabs(a - b) > 1e-15 * a || std::fabs(x - y) > 1e-15 * x); ++i) {
         const double an = 0.5 * (a + b);
         b = std::sqrt(a * b);
         a = an;
-    }
-    double x = 1, y = kp2, z = 0;
-    for (int i = 0; i < 12 && std::fabs(x - y) > 1e-15 * x; ++i) {
         const double root = std::sqrt((x - z) * (y - z));
         const double xn = 0.5 * (x + y);
         y = z + root;
@@ -78,20 +77,38 @@ Vec3 loopPairForce(const Loop& src, const Loop& tgt, double rel_tol)
         const double sign = dot(src.normal, tgt.normal) > 0 ? 1.0 : -1.0;
         return src.normal * coaxialLoopForce(src.radius_m, tgt.radius_m, axial, src.current_A, sign * tgt.current_A).z;
     }
-    const Vec3 u = anyPerpendicular(tgt.normal), v = cross(tgt.normal, u);
+    // Parallel planes (the presets): the plane through the source axis and the target centre is
+    // a mirror of the whole arrangement, so the points at phi and -phi give mirror-image forces.
+    // Measuring phi from that plane, the half circle [0, pi] suffices: F = sum of dF + R dF,
+    // R flipping the component normal to the mirror. The result is the full-circle trapezoid.
+    const Vec3 lateral_vec = rel - src.normal * axial;
+    const bool mirror = std::fabs(std::fabs(dot(src.normal, tgt.normal)) - 1) < 1e-15 && lateral > 0;
+    const Vec3 u = mirror ? lateral_vec / lateral : anyPerpendicular(tgt.normal), v = cross(tgt.normal, u);
     auto integrand = [&](double phi) {
         const double c = std::cos(phi), s = std::sin(phi);
         const Vec3 point = tgt.center + (u * c + v * s) * tgt.radius_m;
         const Vec3 tangent = (v * c - u * s) * tgt.radius_m; // d(point)/dphi
         return cross(tangent, loopField(src, point));
     };
-    // Trapezoid on n points; doubling reuses the previous points (odd ones only are new).
+    auto pair = [&](double phi) { // dF(phi) + dF(-phi)
+        const Vec3 f = integrand(phi);
+        return (f - v * dot(f, v)) * 2.0;
+    };
+    // Trapezoid on n points; doubling reuses the previous points (the midpoints are new).
     int n = 16;
     Vec3 sum;
-    for (int i = 0; i < n; ++i) sum += integrand(2 * kPi * i / n);
+    if (mirror) {
+        sum = integrand(0) + integrand(kPi);
+        for (int i = 1; i < n / 2; ++i) sum += pair(2 * kPi * i / n);
+    } else {
+        for (int i = 0; i < n; ++i) sum += integrand(2 * kPi * i / n);
+    }
     Vec3 estimate = sum * (2 * kPi / n * tgt.current_A);
     for (int level = 0; level < 16; ++level) {
-        for (int i = 0; i < n; ++i) sum += integrand(2 * kPi * (i + 0.5) / n);
+        if (mirror)
+            for (int i = 0; i < n / 2; ++i) sum += pair(2 * kPi * (i + 0.5) / n);
+        else
+            for (int i = 0; i < n; ++i) sum += integrand(2 * kPi * (i + 0.5) / n);
         n *= 2;
         const Vec3 next = sum * (2 * kPi / n * tgt.current_A);
         const double scale = norm(next);
