@@ -21,6 +21,7 @@ const Command kCommands[] = {
     {"forces", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Electromagnet forces: sweep, calibrate, convergence, table, synthesize"), forcesCommand, Needs::Widgets},
     {"render", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Render a configuration to an image with the 3D renderer"), render, Needs::Display},
     {"run-script", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Replay a script and print every maneuver's magnet assignments"), runScript},
+    {"simulate", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Simulate a script's maneuvers physically (ODE, magnet forces) and report the outcome"), simulateCommand, Needs::Widgets},
     {"stream", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Stream a script to the transmitter over a serial port"), stream},
 };
 

@@ -73,5 +73,6 @@ int stream(Context&);         // cmd_stream.cpp
 int exportCommands(Context&); // cmd_export.cpp
 int forcesCommand(Context&);   // cmd_forces.cpp
 int coilCommand(Context&);     // cmd_coil.cpp
+int simulateCommand(Context&); // cmd_simulate.cpp
 
 } // namespace evmc::app::cli

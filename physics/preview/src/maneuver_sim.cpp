@@ -387,6 +387,12 @@ TelemetrySample Run::sample(double t, core::PhaseKind phase, std::vector<PairFor
         const V3 v = toV3(dBodyGetLinearVel(cubes[k].body));
         const V3 w = toV3(dBodyGetAngularVel(cubes[k].body));
         s.kinetic_J += 0.5 * cfg_.cube_mass_kg * dot3(v, v) + 0.5 * inertia * dot3(w, w);
+        const V3 x = toV3(dBodyGetPosition(cubes[k].body));
+        const V3 l = add(cross3(x, scale(v, cfg_.cube_mass_kg)), scale(w, inertia));
+        for (int i = 0; i < 3; ++i) {
+            s.momentum_kg_m_s[i] += cfg_.cube_mass_kg * v[i];
+            s.angular_momentum_kg_m2_s[i] += l[i];
+        }
         if (cfg_.environment == Environment::Gravity)
             s.potential_J += cfg_.cube_mass_kg * cfg_.gravity_m_s2 * (dBodyGetPosition(cubes[k].body)[1] - initialY_[k]);
         if (cfg_.record_poses) s.poses.push_back(scene_.pose(cubes[k]));

@@ -35,6 +35,7 @@ RunResult simulateScript(const core::Script& script, const SimConfig& config, co
         return out;
     }
     if (options.only_step && *options.only_step >= static_cast<int>(replayed.steps.size())) {
+        out.illegal_step = true;
         out.error = core::Message{EVMC_MSG("step %1 cannot run: step %2 is illegal (%3)"),
                                   {std::to_string(*options.only_step + 1), std::to_string(replayed.failed_index + 1),
                                    replayed.failure ? replayed.failure->message().format() : std::string()}};
@@ -51,7 +52,8 @@ RunResult simulateScript(const core::Script& script, const SimConfig& config, co
             ManeuverInput in{&lattice, &step.maneuver, &step.magnets, step.index, options.only_step ? 0.0 : step.start_s};
             out.maneuvers.push_back(simulateManeuver(in, config, law));
             const ManeuverResult& r = out.maneuvers.back();
-            out.duration_s = r.start_s + r.duration_s;
+            // The run lasts until its last sample (the schedule's end, or the failure's aftermath).
+            out.duration_s = r.samples.empty() ? r.start_s : r.samples.back().t_s;
             if (options.progress && !options.progress(r)) break;
             if (!r.ok() && options.stop_at_failure) break;
         }
@@ -59,6 +61,7 @@ RunResult simulateScript(const core::Script& script, const SimConfig& config, co
         if (options.only_step && step.index >= *options.only_step) break;
     }
     if (!out.error && replayed.failure && !options.only_step && out.ok()) {
+        out.illegal_step = true;
         out.error = core::Message{EVMC_MSG("step %1 is illegal: %2"),
                                   {std::to_string(replayed.failed_index + 1), replayed.failure->message().format()}};
     }

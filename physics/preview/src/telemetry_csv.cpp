@@ -21,4 +21,13 @@ std::string telemetryCsv(const RunResult& run)
     return out;
 }
 
+bool ManeuverResult::operator==(const ManeuverResult& o) const
+{
+    const auto text = [](const std::optional<core::Message>& m) { return m ? m->format() : std::string(); };
+    return step == o.step && cube_id == o.cube_id && kind == o.kind && outcome == o.outcome && text(reason) == text(o.reason) &&
+           start_s == o.start_s && duration_s == o.duration_s && arrival_s == o.arrival_s && caught_s == o.caught_s &&
+           target_angle_rad == o.target_angle_rad && max_angle_rad == o.max_angle_rad && impact_rate_rad_s == o.impact_rate_rad_s &&
+           samples == o.samples;
+}
+
 } // namespace evmc::preview

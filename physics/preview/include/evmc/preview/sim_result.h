@@ -39,6 +39,8 @@ struct TelemetrySample {
     double kinetic_J = 0;        // all cubes
     double potential_J = 0;      // gravity, relative to the start of the maneuver
     double magnet_work_J = 0;    // work done by the magnet forces since the start of the maneuver
+    std::array<double, 3> momentum_kg_m_s{};        // free cubes, total
+    std::array<double, 3> angular_momentum_kg_m2_s{}; // free cubes, about the world origin
     std::vector<PairForce> pairs;
     std::vector<CubePose> poses; // the cubes that can move (SimConfig::record_poses)
     bool operator==(const TelemetrySample&) const = default;
@@ -61,13 +63,14 @@ struct ManeuverResult {
     double impact_rate_rad_s = 0;        // first arrival at the final pose
     std::vector<TelemetrySample> samples;
     bool ok() const { return outcome == Outcome::Caught; }
-    bool operator==(const ManeuverResult&) const = default;
+    bool operator==(const ManeuverResult&) const; // every field; reasons by their text
 };
 
 struct RunResult {
     std::vector<ManeuverResult> maneuvers;
     std::vector<CubePose> initial_poses; // every cube at the start of the run
-    std::optional<core::Message> error;  // bad input: an illegal step, a step the environment cannot run
+    std::optional<core::Message> error;  // an illegal step, or a step the environment cannot run
+    bool illegal_step = false;           // error is core's refusal of a step
     double duration_s = 0;
     double wall_s = 0;                   // time spent simulating
     bool ok() const;

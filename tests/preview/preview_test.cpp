@@ -1,0 +1,189 @@
+// The physics preview: conservation laws, magnets that do nothing when off, failures with their
+// reasons, determinism, the paper's durations, and the independent pendulum model.
+#include "evmc/core/replay.h"
+#include "evmc/preview/fidelity.h"
+#include "evmc/preview/margins.h"
+#include "evmc/preview/maneuver_sim.h"
+#include "evmc/preview/pendulum.h"
+#include "evmc/preview/script_sim.h"
+#include "evmc/preview/telemetry_csv.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace evmc;
+using namespace evmc::preview;
+
+namespace {
+
+const ForceLaw& law()
+{
+    static const ForceLaw l = paperForceLaw();
+    return l;
+}
+
+double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
+
+struct Prepared {
+    core::Script script;
+    core::ReplayResult replayed;
+    core::Lattice before;
+};
+
+Prepared prepare(const core::Script& s, const SimConfig& cfg)
+{
+    Prepared p{s, {}, s.initialLattice()};
+    core::Script timed = s;
+    timed.timing = previewTiming(s.timing, cfg);
+    p.replayed = core::replay(timed);
+    return p;
+}
+
+} // namespace
+
+TEST(Preview, MicrogravityConservesMomentumAndAngularMomentum)
+{
+    // Every force is a pair, equal and opposite along the line joining the magnets, and the joints
+    // are internal, so the free pair's momentum and angular momentum stay zero through launch,
+    // swing, impact and catch.
+    SimConfig cfg;
+    cfg.environment = Environment::Microgravity;
+    const RunResult r = simulateScript(pivotPrimitive(), cfg, law());
+    ASSERT_EQ(r.maneuvers.size(), 1u);
+    const ManeuverResult& m = r.maneuvers.front();
+    ASSERT_TRUE(m.ok());
+    double maxKinetic = 0;
+    for (const TelemetrySample& s : m.samples) {
+        maxKinetic = std::max(maxKinetic, s.kinetic_J);
+        EXPECT_LT(norm(s.momentum_kg_m_s), 1e-9) << "t " << s.t_s;
+        EXPECT_LT(norm(s.angular_momentum_kg_m2_s), 1e-9) << "t " << s.t_s;
+    }
+    EXPECT_GT(maxKinetic, 1e-4); // it did move: the test is not about bodies at rest
+}
+
+TEST(Preview, MicrogravityWithoutMagnetsKeepsEveryCubeAtRest)
+{
+    SimConfig cfg;
+    cfg.environment = Environment::Microgravity;
+    Prepared p = prepare(pivotPrimitive(), cfg);
+    core::MagnetPlan off = p.replayed.steps[0].magnets;
+    for (core::Phase& ph : off.phases)
+        for (core::MagnetAssignment& a : ph.assignments) a.polarity = 0;
+    const ManeuverInput in{&p.before, &p.replayed.steps[0].maneuver, &off, 0, 0};
+    const ManeuverResult m = simulateManeuver(in, cfg, law());
+    EXPECT_EQ(m.outcome, Outcome::DidNotReach);
+    EXPECT_LT(std::fabs(m.max_angle_rad), 1e-12);
+    const auto start = latticePoses(p.before, cfg.cube_size_m);
+    ASSERT_FALSE(m.samples.empty());
+    for (const TelemetrySample& s : m.samples) {
+        EXPECT_EQ(s.kinetic_J, 0);
+        for (const CubePose& pose : s.poses) {
+            for (const CubePose& s0 : start) {
+                if (s0.cube_id != pose.cube_id) continue;
+                for (int i = 0; i < 3; ++i) EXPECT_NEAR(pose.position_m[i], s0.position_m[i], 1e-12);
+            }
+        }
+    }
+}
+
+TEST(Preview, PivotInGravityFailsForWantOfForce)
+{
+    // Lifting the cube onto its neighbour needs m g a / 2 = 0.030 N m at the start; the launching
+    // pair gives about 0.31 N at 60 mm, 0.019 N m.
+    SimConfig cfg;
+    cfg.environment = Environment::Gravity;
+    const RunResult r = simulateScript(pivotPrimitive(), cfg, law());
+    ASSERT_EQ(r.maneuvers.size(), 1u);
+    const ManeuverResult& m = r.maneuvers.front();
+    EXPECT_EQ(m.outcome, Outcome::DidNotReach);
+    ASSERT_TRUE(m.reason.has_value());
+    EXPECT_NE(m.reason->format().find("cube 2 did not reach"), std::string::npos) << m.reason->format();
+    EXPECT_LT(m.max_angle_rad, 0.5);
+    EXPECT_FALSE(r.ok());
+}
+
+TEST(Preview, PivotSucceedsInMicrogravityAndOnTheAirTable)
+{
+    for (Environment e : {Environment::Microgravity, Environment::AirTable}) {
+        SimConfig cfg;
+        cfg.environment = e;
+        const RunResult r = simulateScript(pivotPrimitive(), cfg, law());
+        ASSERT_EQ(r.maneuvers.size(), 1u);
+        EXPECT_TRUE(r.maneuvers[0].ok()) << environmentName(e);
+        EXPECT_NEAR(r.maneuvers[0].max_angle_rad, 3.14159265358979, 0.05);
+    }
+}
+
+TEST(Preview, TwoRunsAreIdentical)
+{
+    for (const core::Script& s : {pivotPrimitive(), traversalPrimitive()}) {
+        SimConfig cfg;
+        cfg.environment = Environment::AirTable;
+        cfg.misalignment_m = 0.4e-3;
+        cfg.misalignment_seed = 7;
+        const RunResult a = simulateScript(s, cfg, law());
+        const RunResult b = simulateScript(s, cfg, law());
+        ASSERT_FALSE(a.maneuvers.empty());
+        EXPECT_TRUE(a.maneuvers == b.maneuvers) << s.name;
+        EXPECT_EQ(telemetryCsv(a), telemetryCsv(b));
+    }
+}
+
+TEST(Preview, PaperDurationsStayWithinTwentyPercent)
+{
+    const std::vector<PaperRow> rows = paperTable(SimConfig{}, law());
+    ASSERT_EQ(rows.size(), 3u);
+    for (const PaperRow& r : rows) {
+        EXPECT_TRUE(r.result.ok()) << r.paper.name;
+        EXPECT_TRUE(r.within(0.2)) << r.paper.name << ": simulated " << r.result.caught_s << " s, paper " << r.paper.paper_s << " s";
+    }
+}
+
+TEST(Preview, PendulumModelAgreesWithTheOdeHinge)
+{
+    SimConfig cfg;
+    cfg.environment = Environment::Microgravity;
+    const Prepared p = prepare(pivotPrimitive(), cfg);
+    const ManeuverResult ode = simulateScript(pivotPrimitive(), cfg, law()).maneuvers.at(0);
+    PendulumOptions po;
+    po.rigid_cubes = true;
+    const PendulumTrace tr = simulatePendulum(p.before, p.replayed.steps[0].maneuver, p.replayed.steps[0].magnets, cfg, law(), po);
+    ASSERT_FALSE(tr.error.has_value());
+    ASSERT_GT(tr.arrival_s, 0);
+    EXPECT_NEAR(tr.arrival_s, ode.arrival_s, 0.01 * ode.arrival_s);
+    double worst = 0;
+    for (std::size_t i = 0; i < tr.t_s.size() && i < ode.samples.size(); ++i) {
+        if (ode.samples[i].t_s > ode.arrival_s) break;
+        ASSERT_NEAR(tr.t_s[i], ode.samples[i].t_s, 1e-9);
+        worst = std::max(worst, std::fabs(tr.angle_rad[i] - ode.samples[i].hinge_angle_rad));
+    }
+    EXPECT_LT(worst, 0.5 * 3.14159265358979 / 180);
+}
+
+TEST(Preview, AirTableRefusesTurnsOutOfItsPlane)
+{
+    core::Script s = pivotPrimitive();
+    s.cubes[1].cell = {0, 0, 1};
+    s.steps[0].request.axis = core::Axis::Y;
+    SimConfig cfg;
+    cfg.environment = Environment::AirTable;
+    const RunResult r = simulateScript(s, cfg, law());
+    ASSERT_TRUE(r.error.has_value());
+    EXPECT_NE(r.error->format().find("about Z only"), std::string::npos) << r.error->format();
+    EXPECT_FALSE(r.illegal_step);
+}
+
+TEST(Preview, MisalignmentCostsTraversalsFirst)
+{
+    SimConfig cfg;
+    MarginOptions mo;
+    mo.trials = 12;
+    mo.misalignment_m = 0.6e-3;
+    const std::vector<MarginRow> rows = margins(cfg, law(), mo);
+    ASSERT_EQ(rows.size(), 2u);
+    EXPECT_EQ(rows[0].kind, core::ManeuverKind::Pivot);
+    EXPECT_EQ(rows[0].trials, 12);
+    EXPECT_GE(rows[0].rate(), rows[1].rate());
+    EXPECT_LT(rows[1].rate(), 1.0);
+}
