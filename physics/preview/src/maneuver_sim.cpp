@@ -280,6 +280,11 @@ void Run::buildCollisionPairs()
             if (a.kinematic && b.kinematic) continue;
             const core::Vec3i d = a.cell - b.cell;
             if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) > 2) continue;
+            // The mover never leaves its slab (the cells with its coordinate along the axis), so it
+            // only slides along cubes in the neighbouring slabs; their face contacts would only
+            // fight the hinge (redundant rows the LCP cannot solve).
+            const int ax = core::axisIndex(m_.request.axis);
+            if ((&a == mover_ || &b == mover_) && a.cell[ax] != b.cell[ax]) continue;
             collisionPairs_.push_back({const_cast<CubeBody*>(&a), const_cast<CubeBody*>(&b)});
         }
 }
