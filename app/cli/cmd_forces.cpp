@@ -189,7 +189,8 @@ int sweep(Context& ctx, const QStringList& args)
     QCommandLineOption current(QStringLiteral("current"), Text::tr("Current in A (default: the coil's, 1.2)"), QStringLiteral("A"));
     QCommandLineOption out(QStringLiteral("out"), Text::tr("CSV output (default: standard output)"), QStringLiteral("FILE"));
     QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot of force against gap (.png or .pdf)"), QStringLiteral("FILE"));
-    p.addOptions({gap, current, out, plot});
+    QCommandLineOption measured(QStringLiteral("measured"), Text::tr("Measurements to draw on the plot (CSV as for calibrate; rows at --current)"), QStringLiteral("FILE"));
+    p.addOptions({gap, current, out, plot, measured});
     if (int r = parse(ctx, p, QStringLiteral("sweep"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
     Model m;
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
@@ -203,6 +204,15 @@ int sweep(Context& ctx, const QStringList& args)
     }
     const ForceModel model(m.coil, m.arrangement, m.options);
     if (!checkGaps(ctx, model, gaps)) return kExitBadInput;
+    QVector<double> mx, my;
+    if (p.isSet(measured)) {
+        const physics::MeasurementFile f = physics::loadMeasurementsCsv(p.value(measured).toStdString());
+        for (const auto& d : f.errors) ctx.err << translated(d) << "\n";
+        if (!f.ok()) return printError(ctx, Text::tr("%n error(s) in %1", "", std::max<int>(1, int(f.errors.size()))).arg(p.value(measured))), kExitBadInput;
+        for (const auto& r : f.rows)
+            if (std::fabs(r.current_A - std::fabs(amps)) < 1e-9) mx << r.gap_m * 1e3, my << r.force_N * 1e3;
+        if (mx.isEmpty()) ctx.err << Text::tr("note: %1 has no rows at %2 A").arg(p.value(measured), g6(amps)) << "\n";
+    }
 
     QElapsedTimer timer;
     timer.start();
@@ -232,6 +242,10 @@ int sweep(Context& ctx, const QStringList& args)
             s.y << pt.separation_N * 1e3;
         }
         panel.lines << s;
+        if (!mx.isEmpty()) {
+            panel.measured = groupMeasurements(mx, my);
+            panel.y_label = Text::tr("force (mN; measured: magnitude)");
+        }
         if (!plotTo(ctx, p.value(plot), {panel}, 720)) return kExitFailure;
     }
     return kExitOk;
