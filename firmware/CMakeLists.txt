@@ -4,7 +4,7 @@
 # The transmitter and cube logic and the drivers, compiled for the host exactly as for the AVR.
 add_library(evmc_firmware_logic STATIC
   drivers/nrf24l01.cpp drivers/sx1509.cpp drivers/tb6612fng.cpp
-  cube/cube_controller.cpp cube/magnet_bank.cpp
+  cube/cube_controller.cpp cube/magnet_bank.cpp cube/id_console.cpp
   transmitter/transmitter_controller.cpp)
 target_link_libraries(evmc_firmware_logic PUBLIC evmc::protocol)
 add_library(evmc::firmware_logic ALIAS evmc_firmware_logic)

@@ -71,7 +71,8 @@ bool CubeController::onRadioPayload(const uint8_t* payload, uint8_t length, uint
 void CubeController::tick(uint32_t now_ms)
 {
     if (tripped_) return;
-    if (static_cast<uint32_t>(now_ms - last_valid_ms_) >= watchdog_ms_) {
+    // Signed: a payload stamped a millisecond after this tick's time must not look 49 days old.
+    if (static_cast<int32_t>(now_ms - last_valid_ms_) >= static_cast<int32_t>(watchdog_ms_)) {
         allOff();
         tripped_ = true;
         ++trips_;

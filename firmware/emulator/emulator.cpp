@@ -254,6 +254,10 @@ int Emulator::run()
         pollfd p{fd_, static_cast<short>(POLLIN | (host_->pending.empty() ? 0 : POLLOUT)), 0};
         const int r = ::poll(&p, 1, timeout);
         if (r < 0 && errno != EINTR) break;
+        // A loaded machine can leave this process unscheduled for longer than a slot: report it,
+        // so that a test can tell the emulator's lateness from a protocol error.
+        const int late_ms = static_cast<int>(static_cast<std::int32_t>(nowMs() - (now + static_cast<std::uint32_t>(timeout))));
+        if (late_ms > 30) event("stall", std::to_string(late_ms) + " ms late");
         if (g_trigger) {
             g_trigger = 0;
             event("button", "trigger");

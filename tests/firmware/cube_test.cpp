@@ -2,6 +2,7 @@
 #include "firmware/common/command.h"
 #include "firmware/common/messages.h"
 #include "firmware/cube/cube_controller.h"
+#include "firmware/cube/id_console.h"
 
 #include <gtest/gtest.h>
 
@@ -139,6 +140,19 @@ TEST(Cube, WatchdogTurnsEveryMagnetOffWhenTheLinkDies)
     EXPECT_FALSE(c.anyOn());
 }
 
+TEST(Cube, WatchdogIgnoresATickStampedBeforeTheLastPayload)
+{
+    RecordingMagnets m;
+    cube::CubeController c(m, 3, 200);
+    c.begin(100);
+    auto keep = payload({control(kOpKeepAlive, 0)});
+    ASSERT_TRUE(c.onRadioPayload(keep.data(), kRadioPayloadBytes, 501));
+    c.tick(500);  // the loop read the clock just before the payload came in
+    EXPECT_FALSE(c.watchdogTripped());
+    c.tick(701);
+    EXPECT_TRUE(c.watchdogTripped());
+}
+
 TEST(Cube, WatchdogSurvivesTheMillisecondCounterWrapping)
 {
     RecordingMagnets m;
@@ -149,4 +163,28 @@ TEST(Cube, WatchdogSurvivesTheMillisecondCounterWrapping)
     EXPECT_FALSE(c.watchdogTripped());
     c.tick(t0 + 200);
     EXPECT_TRUE(c.watchdogTripped());
+}
+
+TEST(CubeIdConsole, SetsAndQueriesTheStoredId)
+{
+    cube::IdConsole c;
+    uint16_t id = 0;
+    auto line = [&](const char* s) {
+        cube::IdCommand r = cube::kIdNone;
+        for (; *s; ++s) EXPECT_EQ(c.push(*s, &id), cube::kIdNone);
+        r = c.push('\n', &id);
+        return r;
+    };
+    EXPECT_EQ(line("ID 7"), cube::kIdSet);
+    EXPECT_EQ(id, 7);
+    EXPECT_EQ(line("id 511"), cube::kIdSet);
+    EXPECT_EQ(id, 511);
+    EXPECT_EQ(line("ID?"), cube::kIdQuery);
+    EXPECT_EQ(line(""), cube::kIdNone);
+    id = 3;
+    for (const char* bad : {"ID 0", "ID 512", "ID 12a", "ID", "IX 4", "ID 1234", "ID  99999999999999"}) {
+        EXPECT_EQ(line(bad), cube::kIdInvalid) << bad;
+        EXPECT_EQ(id, 3) << bad;
+    }
+    EXPECT_EQ(line("ID 9"), cube::kIdSet);  // fine again after a too-long line
 }

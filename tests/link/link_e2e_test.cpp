@@ -11,6 +11,7 @@
 
 #include <QCoreApplication>
 #include <QElapsedTimer>
+#include <QFile>
 #include <QEventLoop>
 #include <QFileInfo>
 #include <QProcess>
@@ -57,6 +58,19 @@ double cpuSeconds()
     return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
+// The emulator's reported lateness (events "stall", "N ms late"), summed.
+int totalStallMs(const QString& events)
+{
+    QFile f(events);
+    int total = 0;
+    if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) return 0;
+    while (!f.atEnd()) {
+        const QList<QByteArray> c = f.readLine().split(',');
+        if (c.size() >= 3 && c[1] == "stall") total += c[2].split(' ').value(0).toInt();
+    }
+    return total;
+}
+
 LinkSchedule scheduleOf(const char* script)
 {
     const auto r = core::loadFile(std::string(EVMC_SOURCE_DIR) + "/resources/scripts/" + script);
@@ -80,6 +94,10 @@ protected:
 
     void TearDown() override
     {
+        if (HasFailure()) {  // the emulator's view, to tell a slow machine from a wrong one
+            QFile f(path("events.csv"));
+            if (f.open(QIODevice::ReadOnly)) std::printf("emulator events:\n%s\n", f.readAll().constData());
+        }
         for (QProcess* p : {&emulator_, &socat_}) {
             if (p->state() == QProcess::NotRunning) continue;
             p->terminate();
@@ -138,7 +156,9 @@ protected:
 
 TEST_F(EndToEnd, RecordedMagnetStatesEqualTheScriptsAssignments)
 {
-    ASSERT_NO_FATAL_FAILURE(startRig());
+    // The watchdog is not under test here: a long one keeps a starved emulator (a loaded machine)
+    // from switching magnets off early.
+    ASSERT_NO_FATAL_FAILURE(startRig({QStringLiteral("--watchdog-ms"), QStringLiteral("5000")}));
     auto link = connectLink();
     ASSERT_EQ(link->state(), TransmitterLink::State::Ready);
     const LinkSchedule s = scheduleOf("four-cube-demo.json");
@@ -153,6 +173,8 @@ TEST_F(EndToEnd, RecordedMagnetStatesEqualTheScriptsAssignments)
     ASSERT_GE(trigger_ms, 0);
     const auto recorded = readRecord(path("record.csv"));
     ASSERT_TRUE(recorded.has_value());
+    const int stall_ms = totalStallMs(path("events.csv"));
+    if (stall_ms > 0) std::printf("the emulator reported %d ms of stalls\n", stall_ms);
     const auto want = byMagnet(expectedChanges(s));
     const auto got = byMagnet(*recorded);
     ASSERT_FALSE(want.empty());
@@ -165,8 +187,9 @@ TEST_F(EndToEnd, RecordedMagnetStatesEqualTheScriptsAssignments)
         for (size_t i = 0; i < changes.size(); ++i) {
             EXPECT_EQ(rec[i].polarity, changes[i].polarity);
             EXPECT_EQ(rec[i].duty, changes[i].duty);
-            // Within one message slot of the schedule's time (pty and scheduler jitter).
-            EXPECT_NEAR(rec[i].t_ms - trigger_ms, changes[i].t_ms, 20) << "cube " << key.first << " magnet " << key.second << " change " << i;
+            // Within one message slot (20 ms) of the schedule's time plus 10 ms of pty and
+            // scheduler jitter, plus any time the emulator reported being descheduled.
+            EXPECT_NEAR(rec[i].t_ms - trigger_ms, changes[i].t_ms, 30 + stall_ms) << "cube " << key.first << " magnet " << key.second << " change " << i;
             ++compared;
         }
     }
@@ -177,7 +200,7 @@ TEST_F(EndToEnd, RecordedMagnetStatesEqualTheScriptsAssignments)
 
 TEST_F(EndToEnd, AbortMidStreamTurnsEveryMagnetOffWithinOneSlot)
 {
-    ASSERT_NO_FATAL_FAILURE(startRig());
+    ASSERT_NO_FATAL_FAILURE(startRig({QStringLiteral("--watchdog-ms"), QStringLiteral("5000")}));
     auto link = connectLink();
     const LinkSchedule s = scheduleOf("pivot.json");
     ASSERT_TRUE(link->startStream(s, true));
@@ -254,7 +277,8 @@ TEST_F(EndToEnd, CubeWatchdogSwitchesEverythingOffWhenTheRadioDies)
     ASSERT_GE(trip1, 0);
     ASSERT_GE(trip2, 0);
     // 200 ms after the last payload heard (which came at most one slot before the radio died).
-    EXPECT_GE(trip1 - dead_ms, 200 - 20 - 2);
-    EXPECT_LE(trip1 - dead_ms, 200 + 20 + 5);
+    // The last payload heard came up to one slot (plus jitter) before the first one lost.
+    EXPECT_GE(trip1 - dead_ms, 200 - 20 - 15);
+    EXPECT_LE(trip1 - dead_ms, 200 + 15);
     for (const auto& [key, c] : stateAt(*recorded, trip2)) EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
 }
