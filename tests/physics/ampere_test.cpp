@@ -120,3 +120,35 @@ TEST(LoopMethod, SymmetryShortcutEqualsEveryTurnPair)
     const LoopResult r = loopMethodForce(cubeEdgePair(CoilSpec{}, 1e-3, 1.2));
     EXPECT_EQ(r.loop_pairs_evaluated, 800);
 }
+
+TEST(LoopMethod, NewtonsThirdLawAndSymmetryForWholeCoils)
+{
+    CoilSpec c = shortCoil(30);
+    for (const PairGeometry& p : {cubeEdgePair(c, 0.8e-3, 1.1), coaxialPair(c, 0.8e-3, 1.1)}) {
+        PairGeometry swapped = p;
+        std::swap(swapped.pose1, swapped.pose2);
+        const Vec3 on2 = loopMethodForce(p).force_on_2_N, on1 = loopMethodForce(swapped).force_on_2_N;
+        EXPECT_LE(norm(on2 + on1), 1e-10 * norm(on2));
+    }
+    // Side by side only the separation component survives; end to end only the axial one.
+    const Vec3 edge = loopMethodForce(cubeEdgePair(c, 0.8e-3, 1.1)).force_on_2_N;
+    EXPECT_GT(edge.x, 0);
+    EXPECT_LE(std::hypot(edge.y, edge.z), 1e-12 * edge.x);
+    const Vec3 coax = loopMethodForce(coaxialPair(c, 0.8e-3, 1.1)).force_on_2_N;
+    EXPECT_LT(coax.z, 0);
+    EXPECT_LE(std::hypot(coax.x, coax.y), 1e-12 * std::fabs(coax.z));
+    // A tilted, displaced coil (every turn pair): still F12 = -F21 for the closed loops. (The
+    // helix's open axial currents at an angle need not obey it: Grassmann's force between open
+    // segments is not antisymmetric, in the Ampere sum as here.)
+    PairGeometry tilted = cubeEdgePair(shortCoil(6), 3e-3, 1.0);
+    tilted.arrangement = Arrangement::Custom;
+    tilted.pose2.axis = normalized(Vec3{0.3, 0, 1});
+    tilted.pose2.reference = normalized(cross(Vec3{0, 1, 0}, tilted.pose2.axis));
+    ASSERT_TRUE(validate(tilted).empty());
+    PairGeometry back = tilted;
+    std::swap(back.pose1, back.pose2);
+    LoopOptions closed;
+    closed.include_axial_current = false;
+    const Vec3 t2 = loopMethodForce(tilted, closed).force_on_2_N, t1 = loopMethodForce(back, closed).force_on_2_N;
+    EXPECT_LE(norm(t2 + t1), 1e-8 * norm(t2));
+}
