@@ -11,10 +11,9 @@ namespace evmc::physics {
 namespace {
 
 // Monotone cubic Hermite interpolation of (x[i], y[i]) at t inside [x.front(), x.back()].
-double pchip(const std::vector<double>& x, const std::vector<double>& y, double t)
+double pchip(const double* x, const double* y, std::size_t n, double t)
 {
-    const std::size_t n = x.size();
-    std::size_t i = std::size_t(std::upper_bound(x.begin(), x.end(), t) - x.begin());
+    std::size_t i = std::size_t(std::upper_bound(x, x + n, t) - x);
     i = std::clamp<std::size_t>(i, 1, n - 1) - 1;
     if (n == 2) return y[0] + (y[1] - y[0]) * (t - x[0]) / (x[1] - x[0]);
     auto secant = [&](std::size_t k) { return (y[k + 1] - y[k]) / (x[k + 1] - x[k]); };
@@ -57,6 +56,7 @@ ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, 
             t.f_[2][g * currents.size() + c] = f.z;
         }
     }
+    t.prepare();
     return t;
 }
 
@@ -148,6 +148,7 @@ std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagno
             return fail(0, {EVMC_MSG("the rows do not form a grid of at least 2 gaps, gap-major with ascending currents"), {}});
         for (int a = 0; a < 3; ++a) t.f_[a][i] = rows[i].f[a];
     }
+    t.prepare();
     return t;
 }
 
@@ -169,21 +170,33 @@ ForceTable ForceTable::loadOrBuild(const std::string& path, const ForceModel& mo
     return t;
 }
 
+void ForceTable::prepare()
+{
+    // Per axis and current, F / I^2 along the gaps, as log|.| when the column keeps one sign.
+    const std::size_t ng = gaps_.size(), nc = currents_.size();
+    for (int a = 0; a < 3; ++a) {
+        column_[a].assign(nc * ng, 0.0);
+        column_sign_[a].assign(nc, 0);
+        for (std::size_t c = 0; c < nc; ++c) {
+            const double i2 = currents_[c] * currents_[c];
+            if (i2 <= 0) continue;
+            const double s0 = cell(a, 0, c);
+            bool one_sign = true;
+            for (std::size_t g = 0; g < ng; ++g) one_sign = one_sign && cell(a, g, c) * s0 > 0;
+            column_sign_[a][c] = one_sign ? (s0 > 0 ? 1 : -1) : 0;
+            for (std::size_t g = 0; g < ng; ++g) {
+                const double v = cell(a, g, c) / i2;
+                column_[a][c * ng + g] = one_sign ? std::log(std::fabs(v)) : v;
+            }
+        }
+    }
+}
+
 double ForceTable::columnAt(int axis, std::size_t c, double gap) const
 {
-    // F / I^2 along the gaps at one current.
-    const double i2 = currents_[c] * currents_[c];
-    std::vector<double> y(gaps_.size());
-    bool one_sign = true;
-    const double s0 = cell(axis, 0, c);
-    for (std::size_t g = 0; g < gaps_.size(); ++g) {
-        y[g] = cell(axis, g, c) / i2;
-        if (!(cell(axis, g, c) * s0 > 0)) one_sign = false;
-    }
-    if (!one_sign) return pchip(gaps_, y, gap);
-    const double sign = s0 > 0 ? 1.0 : -1.0;
-    for (auto& v : y) v = std::log(std::fabs(v));
-    return sign * std::exp(pchip(gaps_, y, gap));
+    const double v = pchip(gaps_.data(), column_[axis].data() + c * gaps_.size(), gaps_.size(), gap);
+    const int sign = column_sign_[axis][c];
+    return sign == 0 ? v : sign * std::exp(v);
 }
 
 double ForceTable::component(int axis, double gap, double current) const
@@ -211,12 +224,9 @@ double ForceTable::component(int axis, double gap, double current) const
     } else {
         const std::size_t c = std::size_t(std::upper_bound(currents_.begin(), currents_.end(), i) - currents_.begin()) - 1;
         const std::size_t lo = std::max(first, c > 0 ? c - 1 : 0), hi = std::min(n - 1, c + 2);
-        std::vector<double> xs, ys;
-        for (std::size_t k = lo; k <= hi; ++k) {
-            xs.push_back(currents_[k]);
-            ys.push_back(columnAt(axis, k, gap));
-        }
-        per_a2 = pchip(xs, ys, i);
+        double ys[4];
+        for (std::size_t k = lo; k <= hi; ++k) ys[k - lo] = columnAt(axis, k, gap);
+        per_a2 = pchip(currents_.data() + lo, ys, hi - lo + 1, i);
     }
     return scale * per_a2 * i * i;
 }
@@ -226,6 +236,14 @@ Vec3 ForceTable::forceVector_N(double gap_m, double current_A) const
     return {component(0, gap_m, current_A), component(1, gap_m, current_A), component(2, gap_m, current_A)};
 }
 
-double ForceTable::force_N(double gap_m, double current_A) const { return dot(forceVector_N(gap_m, current_A), direction_); }
+double ForceTable::force_N(double gap_m, double current_A) const
+{
+    // Only the axes the separation direction has (one, for the presets).
+    const double d[3] = {direction_.x, direction_.y, direction_.z};
+    double f = 0;
+    for (int a = 0; a < 3; ++a)
+        if (d[a] != 0) f += d[a] * component(a, gap_m, current_A);
+    return f;
+}
 
 } // namespace evmc::physics

@@ -43,12 +43,15 @@ public:
     bool empty() const { return gaps_.empty(); }
 
 private:
+    void prepare(); // fills column_ from f_
     double component(int axis, double gap_m, double current_A) const;
     double columnAt(int axis, std::size_t current_index, double gap_m) const; // F / I^2 at a gap
     const double& cell(int axis, std::size_t gap_index, std::size_t current_index) const;
 
     std::vector<double> gaps_, currents_;
     std::vector<double> f_[3]; // [axis][gap * currents + current], newtons
+    std::vector<double> column_[3];    // [axis][current * gaps + gap]: F / I^2, or log|F / I^2|
+    std::vector<signed char> column_sign_[3]; // [axis][current]: 0 linear, +-1 log with that sign
     std::string key_;
     Arrangement arrangement_ = Arrangement::CubeEdge;
     double axis_offset_m_ = 0; // axis distance (edge) or centre distance (coaxial) minus the gap

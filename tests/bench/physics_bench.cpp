@@ -1,0 +1,147 @@
+// Ratios are against baselines measured in this same run (never fixed numbers):
+//  - kernel: element pairs per second against the plain scalar loop (ampereSumScalar);
+//  - sweeps: 40 gaps (0.5 .. 20 mm) by the loop method against the Ampere method at D = 8000.
+#include "evmc/physics/ampere.h"
+#include "evmc/physics/force_model.h"
+#include "evmc/physics/force_table.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <chrono>
+
+using namespace evmc::physics;
+
+namespace {
+
+Elements coilElements(long d, const PairGeometry& p, int which)
+{
+    return discretize(which == 1 ? p.coil1 : p.coil2, which == 1 ? p.pose1 : p.pose2, d, FilamentShape::Helix).elements;
+}
+
+const PairGeometry& pair()
+{
+    static const PairGeometry p = cubeEdgePair(CoilSpec{}, 0.5e-3, 1.2);
+    return p;
+}
+
+template <class F>
+double bestSeconds(int reps, F f)
+{
+    double best = 1e300;
+    for (int r = 0; r < reps; ++r) {
+        const auto t0 = std::chrono::steady_clock::now();
+        f();
+        best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return best;
+}
+
+// The scalar loop's rate on 2,000 x 2,000 pairs (the full 64 M would take seconds per repetition).
+double scalarPairsPerSecond()
+{
+    static const double rate = [] {
+        const Elements a = coilElements(2000, pair(), 1), b = coilElements(2000, pair(), 2);
+        const double s = bestSeconds(3, [&] { benchmark::DoNotOptimize(ampereSumScalar(b, a)); });
+        return 4e6 / s;
+    }();
+    return rate;
+}
+
+std::vector<double> sweepGaps()
+{
+    std::vector<double> g;
+    for (int k = 1; k <= 40; ++k) g.push_back(0.5e-3 * k);
+    return g;
+}
+
+void BM_AmpereScalar(benchmark::State& state)
+{
+    const Elements a = coilElements(2000, pair(), 1), b = coilElements(2000, pair(), 2);
+    for (auto _ : state) benchmark::DoNotOptimize(ampereSumScalar(b, a));
+    state.counters["pairs_per_s"] = benchmark::Counter(4e6, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_AmpereScalar)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// D = 8,000 per coil: the paper's 64 M pairs per separation.
+void BM_AmpereKernel(benchmark::State& state)
+{
+    const Elements a = coilElements(8000, pair(), 1), b = coilElements(8000, pair(), 2);
+    const int threads = int(state.range(0));
+    for (auto _ : state) benchmark::DoNotOptimize(ampereSum(b, a, threads));
+    state.counters["pairs_per_s"] = benchmark::Counter(64e6, benchmark::Counter::kIsIterationInvariantRate);
+}
+BENCHMARK(BM_AmpereKernel)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The speed-up against the scalar loop, measured in this run, as its own line.
+void BM_AmpereKernelVsScalar(benchmark::State& state)
+{
+    const Elements a = coilElements(8000, pair(), 1), b = coilElements(8000, pair(), 2);
+    const int threads = int(state.range(0));
+    double seconds = 0;
+    for (auto _ : state) {
+        seconds = bestSeconds(3, [&] { benchmark::DoNotOptimize(ampereSum(b, a, threads)); });
+        state.SetIterationTime(seconds);
+    }
+    state.counters["x_scalar"] = (64e6 / seconds) / scalarPairsPerSecond();
+    state.counters["ms_per_64M"] = seconds * 1e3;
+}
+BENCHMARK(BM_AmpereKernelVsScalar)->Arg(1)->Arg(2)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+double& ampereSweepSeconds()
+{
+    static double s = 0;
+    return s;
+}
+
+void BM_SweepAmpere40(benchmark::State& state)
+{
+    ForceModelOptions o;
+    o.method = Method::Ampere;
+    const ForceModel m(CoilSpec{}, Arrangement::CubeEdge, o);
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(m.sweep(sweepGaps(), 1.2));
+        ampereSweepSeconds() = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+}
+BENCHMARK(BM_SweepAmpere40)->Iterations(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+void BM_SweepLoops40(benchmark::State& state)
+{
+    const ForceModel m(CoilSpec{}, Arrangement::CubeEdge, ForceModelOptions{});
+    double seconds = 0;
+    for (auto _ : state) {
+        const auto t0 = std::chrono::steady_clock::now();
+        benchmark::DoNotOptimize(m.sweep(sweepGaps(), 1.2));
+        seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    }
+    if (ampereSweepSeconds() > 0) state.counters["x_ampere_sweep"] = ampereSweepSeconds() / seconds;
+}
+BENCHMARK(BM_SweepLoops40)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// What the preview pays per step and magnet pair: one interpolated lookup, against one direct
+// loop-method evaluation (the baseline, measured here).
+void BM_ForceTableLookup(benchmark::State& state)
+{
+    const ForceModel m(CoilSpec{}, Arrangement::CubeEdge, ForceModelOptions{});
+    std::vector<double> currents;
+    for (int k = 0; k <= 24; ++k) currents.push_back(0.05 * k);
+    const ForceTable t = ForceTable::build(m, sweepGaps(), currents);
+    const double direct = bestSeconds(3, [&] { benchmark::DoNotOptimize(m.at(3.3e-3, 1.07)); });
+    double g = 0.6e-3;
+    for (auto _ : state) {
+        benchmark::DoNotOptimize(t.force_N(g, 1.07));
+        g = g > 19e-3 ? 0.6e-3 : g + 0.37e-3;
+    }
+    const double lookup = bestSeconds(3, [&] {
+        double h = 0.6e-3;
+        for (int k = 0; k < 100000; ++k, h = h > 19e-3 ? 0.6e-3 : h + 0.37e-3) benchmark::DoNotOptimize(t.force_N(h, 1.07));
+    }) / 1e5;
+    state.counters["x_direct"] = direct / lookup;
+}
+BENCHMARK(BM_ForceTableLookup);
+
+} // namespace
+
+BENCHMARK_MAIN();
