@@ -46,7 +46,7 @@ struct SimConfig {
 
     // Contact between cube shells (3D-printed corners): restitution at the hinge stops and in
     // collisions, Coulomb friction on the table and between cubes.
-    double restitution = 0.3;
+    double restitution = 0.2;
     double friction = 0.5;
     double gravity_m_s2 = 9.81;
     double air_drag_N_s_m = 0; // air table: linear drag on each cube's speed (0: none)
