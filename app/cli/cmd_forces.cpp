@@ -121,7 +121,8 @@ bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o
         return printError(ctx, Text::tr("--filament '%1' is not helix or loops").arg(fil)), false;
     bool ok = false;
     const long elements = p.value(o.elements).toLong(&ok);
-    if (!ok || elements < 3) return printError(ctx, Text::tr("--elements '%1' is not a whole number of 3 or more").arg(p.value(o.elements))), false;
+    if (!ok || elements < 3 || elements > 2000000)
+        return printError(ctx, Text::tr("--elements '%1' is not a whole number of 3 to 2,000,000").arg(p.value(o.elements))), false;
     const int threads = p.value(o.threads).toInt(&ok);
     if (!ok || threads < 0 || threads > 256) return printError(ctx, Text::tr("--threads '%1' is not a number of 0..256").arg(p.value(o.threads))), false;
     m.arrangement = *arr;
