@@ -16,3 +16,10 @@ evmc_add_gtest(link_e2e_tests
   LIBS evmc_link)
 target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXEMU="$<TARGET_FILE:evmc-txemu>")
 add_dependencies(link_e2e_tests evmc-txemu)
+
+# The Link dock (offscreen).
+if(TARGET evmc_gui)
+  evmc_add_gtest(link_dock_tests
+    SOURCES link_dock_test.cpp
+    LIBS evmc_gui evmc::firmware_logic)
+endif()

@@ -1,5 +1,7 @@
 // TransmitterLink over the in-memory port, with the real transmitter logic as the device: streams,
 // backpressure, stalls, unplug, failures, lost answers, a Nano's boot time. One error per failure.
+#include "mock_device.h"
+
 #include "link/mock_port.h"
 #include "link/transmitter_link.h"
 
@@ -15,6 +17,7 @@
 
 using namespace evmc;
 using namespace evmc::app::link;
+using evmc::test::Device;
 
 namespace {
 
@@ -28,53 +31,6 @@ QCoreApplication& app()
     return *a;
 }
 
-// The transmitter logic behind a MockPort, on the wall clock.
-struct Device : transmitter::RadioSink, transmitter::HostSink {
-    explicit Device(MockPort& p) : port(p), tx(*this, *this)
-    {
-        clock.start();
-        tx.begin(0);
-        port.device = [this](const QByteArray& bytes) {
-            if (clock.elapsed() < boot_ms) return;  // the bootloader ignores what it is sent
-            for (char c : bytes) tx.onHostByte(static_cast<uint8_t>(c), static_cast<uint32_t>(clock.elapsed()));
-        };
-        timer.setInterval(2);
-        QObject::connect(&timer, &QTimer::timeout, [this] { tx.tick(static_cast<uint32_t>(clock.elapsed())); });
-        timer.start();
-    }
-    bool send(const uint8_t* p) override
-    {
-        protocol::RadioCommand c[protocol::kMaxRadioCommands];
-        const uint8_t n = protocol::readRadioPayload(p, protocol::kRadioPayloadBytes, c);
-        for (uint8_t i = 0; i < n; ++i) {
-            protocol::DecodedWord d;
-            protocol::decodeWord(c[i].word, &d);
-            if (!d.is_control) radioed.push_back(c[i].word);
-            else if (d.control.opcode == protocol::kOpAllOff) ++all_offs;
-        }
-        return true;
-    }
-    void write(const uint8_t* d, uint8_t n) override
-    {
-        if (drop_replies > 0) {
-            --drop_replies;
-            return;
-        }
-        const QByteArray bytes(reinterpret_cast<const char*>(d), n);
-        QTimer::singleShot(0, &port, [this, bytes] { port.deliver(bytes); });
-    }
-    MockPort& port;
-    transmitter::TransmitterController tx;
-    QElapsedTimer clock;
-    QTimer timer;
-    qint64 boot_ms = 0;
-    int drop_replies = 0;
-    std::vector<int16_t> radioed;
-    int all_offs = 0;
-};
-
-// Runs the event loop (sleeping between events, so CPU measurements see only the code under
-// test) until cond() holds or the time is up.
 bool waitFor(const std::function<bool()>& cond, int timeout_ms)
 {
     if (cond()) return true;

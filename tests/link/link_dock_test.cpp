@@ -1,0 +1,162 @@
+// The Link dock on the offscreen platform, over an in-memory port with the transmitter logic
+// behind it: connect, the script's schedule, trigger to the end, abort, power down, the log, and
+// one error for an unplugged port.
+#include "mock_device.h"
+
+#include "gui/link_dock.h"
+
+#include "evmc/core/script.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QEventLoop>
+#include <QFile>
+#include <QPushButton>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+using namespace evmc;
+using evmc::app::LinkDock;
+using evmc::app::link::MockPort;
+using evmc::app::link::TransmitterLink;
+using evmc::test::Device;
+
+namespace {
+
+int argc_ = 1;
+char arg0_[] = "link_dock_tests";
+char* argv_[] = {arg0_, nullptr};
+
+QApplication& qtApp()
+{
+    static QApplication* a = [] {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        return new QApplication(argc_, argv_);
+    }();
+    return *a;
+}
+
+bool waitFor(const std::function<bool()>& cond, int timeout_ms)
+{
+    if (cond()) return true;
+    QEventLoop loop;
+    QTimer check, deadline;
+    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
+        if (cond()) loop.quit();
+    });
+    QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
+    check.start(5);
+    deadline.setSingleShot(true);
+    deadline.start(timeout_ms);
+    loop.exec();
+    return cond();
+}
+
+core::Script pivot()
+{
+    const auto r = core::loadFile(std::string(EVMC_SOURCE_DIR) + "/resources/scripts/pivot.json");
+    EXPECT_TRUE(r.ok());
+    return *r.script;
+}
+
+QPushButton* button(LinkDock& d, const QString& text)
+{
+    for (QPushButton* b : d.findChildren<QPushButton*>())
+        if (b->text() == text) return b;
+    ADD_FAILURE() << "no button " << text.toStdString();
+    return nullptr;
+}
+
+struct DockRig {
+    DockRig()
+    {
+        dock.setPortFactory([this](const app::link::SerialSettings&) {
+            auto p = std::make_unique<MockPort>(QStringLiteral("mock"));
+            port = p.get();
+            device = std::make_unique<Device>(*p);
+            return p;
+        });
+        dock.setScript(pivot());
+    }
+    bool app_ready = (qtApp(), true);  // before any widget
+    LinkDock dock{nullptr};
+    MockPort* port = nullptr;
+    std::unique_ptr<Device> device;
+};
+
+} // namespace
+
+TEST(LinkDock, ConnectsSendsTheScriptAndLogsEveryFrame)
+{
+    DockRig r;
+    EXPECT_EQ(r.dock.schedule().entries.size(), 12u);
+    QPushButton* trigger = button(r.dock, QStringLiteral("Trigger"));
+    ASSERT_TRUE(trigger);
+    EXPECT_FALSE(trigger->isEnabled());  // not connected yet
+    r.dock.connectPort();
+    ASSERT_TRUE(waitFor([&] { return r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 2000));
+    EXPECT_TRUE(trigger->isEnabled());
+    trigger->click();
+    ASSERT_TRUE(waitFor([&] { return r.device->radioed.size() == 12u && r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 4000));
+    EXPECT_EQ(r.dock.errorCount(), 0) << r.dock.lastError().toStdString();
+    const QString log = r.dock.logText();
+    EXPECT_TRUE(log.contains(QStringLiteral("> TRIGGER seq")));
+    EXPECT_TRUE(log.contains(QStringLiteral("< ACK seq")));
+    EXPECT_TRUE(log.contains(QStringLiteral("schedule completed")));
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("link.log"));
+    ASSERT_TRUE(r.dock.saveLog(path));
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    EXPECT_TRUE(f.readAll().contains("SCHEDULE seq"));
+}
+
+TEST(LinkDock, AbortAndPowerDownSendAllOffAheadOfTheQueue)
+{
+    DockRig r;
+    r.dock.connectPort();
+    ASSERT_TRUE(waitFor([&] { return r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 2000));
+    button(r.dock, QStringLiteral("Trigger"))->click();
+    ASSERT_TRUE(waitFor([&] { return r.device->tx.state() == protocol::kStateRunning; }, 1000));
+    const int offs = r.device->all_offs;
+    button(r.dock, QStringLiteral("Abort"))->click();
+    ASSERT_TRUE(waitFor([&] { return r.device->all_offs == offs + 1; }, 500));
+    EXPECT_EQ(r.device->tx.state(), protocol::kStateIdle);
+    ASSERT_TRUE(waitFor([&] { return r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 1000));
+    button(r.dock, QStringLiteral("Power down all"))->click();
+    EXPECT_TRUE(waitFor([&] { return r.device->all_offs == offs + 2; }, 500));
+}
+
+TEST(LinkDock, AnUnpluggedPortIsOneErrorAndCanBeReconnected)
+{
+    DockRig r;
+    r.dock.connectPort();
+    ASSERT_TRUE(waitFor([&] { return r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 2000));
+    button(r.dock, QStringLiteral("Trigger"))->click();
+    waitFor([] { return false; }, 200);
+    r.port->unplug(QStringLiteral("mock: cable pulled"));
+    waitFor([] { return false; }, 500);
+    EXPECT_EQ(r.dock.errorCount(), 1);
+    EXPECT_TRUE(r.dock.lastError().contains(QStringLiteral("cable pulled")));
+    EXPECT_TRUE(button(r.dock, QStringLiteral("Connect"))->isEnabled());
+    r.dock.connectPort();
+    EXPECT_TRUE(waitFor([&] { return r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 2000));
+}
+
+TEST(LinkDock, SelectedManeuverOnly)
+{
+    qtApp();
+    LinkDock dock(nullptr);
+    const auto r = core::loadFile(std::string(EVMC_SOURCE_DIR) + "/resources/scripts/four-cube-demo.json");
+    ASSERT_TRUE(r.ok());
+    dock.setScript(*r.script);
+    const size_t all = dock.schedule().entries.size();
+    dock.setSelectedStep(2);
+    auto* what = dock.findChildren<QComboBox*>().value(2);  // port, baud, send
+    ASSERT_TRUE(what);
+    what->setCurrentIndex(1);
+    EXPECT_LT(dock.schedule().entries.size(), all);
+    EXPECT_EQ(dock.schedule().entries.front().slot, 0);
+    for (const auto& c : dock.schedule().commands) EXPECT_EQ(c.step, 2);
+}
