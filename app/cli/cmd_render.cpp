@@ -110,7 +110,8 @@ int render(Context& ctx)
     view.fidelity = level;
     const Scene scene = buildScene(loaded.project->configuration, view);
     Camera camera;
-    if (auto b = loaded.project->configuration.bounds()) camera.fit(toVector(b->first), toVector(b->second));
+    if (auto b = loaded.project->configuration.bounds())
+        camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
     OverlayOptions overlay;
     overlay.cubeIds = p.isSet(ids);
     overlay.magnetIds = p.isSet(magnets);
@@ -182,7 +183,7 @@ int benchRender(Context& ctx)
         return kExitFailure;
     }
     Camera camera;
-    if (auto b = lattice.bounds()) camera.fit(toVector(b->first), toVector(b->second));
+    if (auto b = lattice.bounds()) camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
     ViewState view;
     view.fidelity = level;
     view.movingCube = n;

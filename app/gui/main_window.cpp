@@ -49,8 +49,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     maneuvers_ = new ManeuverDock(&doc_, viewport_, this);
     settings_ = new SettingsDock(this);
     createMenus();
-    addPanel(QStringLiteral("ManeuversDock"), tr("Maneuvers"), maneuvers_, Qt::LeftDockWidgetArea);
-    addPanel(QStringLiteral("SettingsDock"), tr("Settings"), settings_, Qt::RightDockWidgetArea);
+    QDockWidget* maneuverDock = addPanel(QStringLiteral("ManeuversDock"), tr("Maneuvers"), maneuvers_, Qt::LeftDockWidgetArea);
+    QDockWidget* settingsDock = addPanel(QStringLiteral("SettingsDock"), tr("Settings"), settings_, Qt::RightDockWidgetArea);
+    // The first layout leaves the viewport most of the window; the saved one replaces it below.
+    resizeDocks({maneuverDock, settingsDock}, {std::min(maneuvers_->sizeHint().width() + 24, 420), std::min(settings_->sizeHint().width() + 24, 300)}, Qt::Horizontal);
 #ifdef EVMC_HAVE_LINK_DOCK
     addPanel(QStringLiteral("LinkDock"), tr("Link"), new LinkDock(this), Qt::BottomDockWidgetArea);
 #endif

@@ -41,8 +41,8 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
 
     ids_ = new QCheckBox(tr("Show cube IDs"), this);
     magnets_ = new QCheckBox(tr("Show magnet IDs and polarities"), this);
-    requirements_ = new QCheckBox(tr("Show occupancy requirements of the selected maneuver"), this);
-    requirements_->setToolTip(tr("Green cells must be empty, amber cells occupied"));
+    requirements_ = new QCheckBox(tr("Show occupancy requirements"), this);
+    requirements_->setToolTip(tr("For the maneuver under the mouse or the script's next one: green cells must be empty, amber cells occupied"));
     ids_->setChecked(s.value(QLatin1String(keys::ids), false).toBool());
     magnets_->setChecked(s.value(QLatin1String(keys::magnets), false).toBool());
     requirements_->setChecked(s.value(QLatin1String(keys::requirements), true).toBool());

@@ -22,6 +22,7 @@ Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent),
     f.setVersion(3, 3);
     f.setProfile(QSurfaceFormat::CoreProfile);
     f.setDepthBufferSize(24);
+    f.setStencilBufferSize(8); // QPainter fills paths through the stencil buffer
     f.setSamples(4);
     setFormat(f);
     setMouseTracking(true);
@@ -101,7 +102,7 @@ QPointF Viewport::screenPosition(const QVector3D& world) const
 void Viewport::fitToView()
 {
     const core::Lattice& l = animation_ ? animationLattice_ : doc_->lattice();
-    if (auto b = l.bounds()) camera_.fit(toVector(b->first), toVector(b->second));
+    if (auto b = l.bounds()) camera_.fit(toVector(b->first), toVector(b->second), float(width()) / float(std::max(1, height())));
     fittedOnce_ = true;
     rebuildArrows();
     update();
@@ -131,13 +132,25 @@ void Viewport::rebuildArrows()
             ar.request.direction = d;
             ar.resolution = core::resolve(doc_->lattice(), ar.request);
             const float s = d == core::Direction::CCW ? 1.0f : -1.0f;
-            ar.position = screenPosition(centre + ua * (0.85f * side) + across * (0.32f * s));
+            ar.anchor = centre + ua * (0.85f * side) + across * (0.32f * s);
+            ar.position = screenPosition(ar.anchor);
             // Seen from the -axis side a counter-clockwise turn looks clockwise.
             const bool looksCcw = (d == core::Direction::CCW) == (side > 0);
             ar.glyph = QString(QChar(looksCcw ? 0x21BA : 0x21BB)) + QLatin1Char(core::axisName(axis));
             arrows_.push_back(ar);
         }
     }
+}
+
+void Viewport::placeArrows()
+{
+    for (Arrow& a : arrows_) a.position = screenPosition(a.anchor);
+}
+
+void Viewport::resizeGL(int, int)
+{
+    // The arrows sit on the faces towards the viewer; a new size moves them on screen.
+    rebuildArrows();
 }
 
 int Viewport::arrowAt(const QPointF& p) const
@@ -251,6 +264,7 @@ void Viewport::paintGL()
         p.setPen(Qt::white);
         p.drawText(rect(), Qt::AlignCenter, tr("OpenGL 3.3 is not available: %1").arg(glError_));
     }
+    placeArrows();
     for (int k = 0; k < int(arrows_.size()); ++k) {
         const Arrow& a = arrows_[k];
         const bool ok = a.resolution.ok();

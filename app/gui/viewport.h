@@ -31,7 +31,8 @@ public:
     struct Arrow {
         core::ManeuverRequest request;
         core::Resolution resolution;
-        QPointF position; // logical pixels
+        QVector3D anchor; // world
+        QPointF position; // logical pixels, updated with the camera
         QString glyph;    // the turn as the viewer sees it
     };
 
@@ -78,6 +79,7 @@ signals:
 
 protected:
     void initializeGL() override;
+    void resizeGL(int w, int h) override;
     void paintGL() override;
     void mousePressEvent(QMouseEvent* e) override;
     void mouseMoveEvent(QMouseEvent* e) override;
@@ -88,6 +90,7 @@ protected:
 
 private:
     void rebuildArrows();
+    void placeArrows(); // screen positions from the current camera and size
     int arrowAt(const QPointF& p) const;
     void showRefusal(const core::Refusal& r);
     void tick();

@@ -5,6 +5,7 @@
 
 #include "test_support.h"
 
+#include <QPainter>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -49,6 +50,17 @@ protected:
         doc()->reset(p, QString());
         view()->fitToView();
         QTest::qWait(20);
+    }
+
+    // The window with the viewport's own framebuffer on top (a window grab may show a stale GL
+    // picture under Xvfb).
+    void shot(const QString& path)
+    {
+        QPixmap pix = window_->grab();
+        QPainter p(&pix);
+        p.drawImage(view()->mapTo(window_.get(), QPoint(0, 0)), view()->grabFramebuffer());
+        p.end();
+        pix.save(path);
     }
 
     void clickAt(const QPointF& p) { QTest::mouseClick(view(), Qt::LeftButton, {}, p.toPoint()); }
@@ -163,6 +175,24 @@ TEST_F(WindowTest, ManeuverDockStepsShowsPhasesAndMarksARefusedStepInPlace)
     dock->reset();
     EXPECT_EQ(doc()->nextStep(), 0);
     EXPECT_EQ(doc()->lattice(), doc()->script().initialLattice());
+}
+
+// Not a check: with EVMC_SCREENSHOT_DIR set, saves pictures of the window for the documentation.
+TEST_F(WindowTest, Screenshots)
+{
+    const QString dir = qEnvironmentVariable("EVMC_SCREENSHOT_DIR");
+    if (dir.isEmpty()) GTEST_SKIP() << "set EVMC_SCREENSHOT_DIR to save screenshots";
+    ASSERT_TRUE(window_->openFile(test::sourcePath("resources/scripts/four-cube-demo.json"), false));
+    view()->setShowMagnets(true);
+    view()->setAnimationSpeed(1.0);
+    const core::Cube* c = doc()->lattice().find(doc()->script().steps[0].request.cube_id);
+    ASSERT_TRUE(c);
+    view()->setSelection({c->id});
+    QTest::qWait(50);
+    shot(dir + QStringLiteral("/main-window.png"));
+    view()->runManeuver(doc()->script().steps[0].request, true);
+    QTest::qWait(700);
+    shot(dir + QStringLiteral("/maneuver.png"));
 }
 
 TEST_F(WindowTest, AnimationRunsAndEnds)

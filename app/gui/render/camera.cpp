@@ -49,11 +49,14 @@ void Camera::zoom(float steps)
     distance = std::clamp(distance * std::pow(0.85f, steps), 1.0f, 5000.0f);
 }
 
-void Camera::fit(const QVector3D& lo, const QVector3D& hi)
+void Camera::fit(const QVector3D& lo, const QVector3D& hi, float aspect)
 {
     target = (lo + hi) / 2;
     const float radius = ((hi - lo) / 2 + QVector3D(0.5f, 0.5f, 0.5f)).length();
-    distance = std::max(2.0f, radius / std::sin(qDegreesToRadians(fovy_deg) / 2) * 1.1f);
+    // The narrower of the vertical and horizontal fields of view decides.
+    const float halfV = qDegreesToRadians(fovy_deg) / 2;
+    const float halfH = std::atan(std::tan(halfV) * std::max(0.05f, aspect));
+    distance = std::max(2.0f, radius / std::sin(std::min(halfV, halfH)) * 1.05f);
 }
 
 Ray Camera::ray(const QPointF& p, const QSize& size) const

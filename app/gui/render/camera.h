@@ -23,8 +23,9 @@ public:
     // Moves the target by a screen-space drag of (dx, dy) pixels in a view of `size`.
     void pan(float dx_px, float dy_px, const QSize& size);
     void zoom(float steps); // positive: closer
-    // Frames the box [lo, hi] (cell centres; cubes extend 0.5 beyond).
-    void fit(const QVector3D& lo, const QVector3D& hi);
+    // Frames the box [lo, hi] (cell centres; cubes extend 0.5 beyond) in a view of width/height
+    // `aspect`.
+    void fit(const QVector3D& lo, const QVector3D& hi, float aspect = 4.0f / 3.0f);
 
     // The ray through pixel `p` (logical pixels, origin top left) of a view of `size`.
     Ray ray(const QPointF& p, const QSize& size) const;

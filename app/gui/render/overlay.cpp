@@ -27,7 +27,8 @@ void drawGizmo(QPainter& p, const Camera& camera, const QSize& size)
     Axis axes[] = {{{1, 0, 0}, QColor(230, 70, 70), "X"}, {{0, 1, 0}, QColor(80, 210, 80), "Y"}, {{0, 0, 1}, QColor(80, 130, 255), "Z"}};
     // Farthest first so the nearest axis is drawn on top.
     std::sort(std::begin(axes), std::end(axes), [&](const Axis& a, const Axis& b) { return v.mapVector(a.dir).z() < v.mapVector(b.dir).z(); });
-    p.setBrush(QColor(0, 0, 0, 90));
+    // Opaque colours only: the viewport's framebuffer alpha must stay 1 (it is composited).
+    p.setBrush(QColor(30, 34, 42));
     p.setPen(Qt::NoPen);
     p.drawEllipse(origin, 42, 42);
     for (const Axis& a : axes) {
@@ -60,7 +61,7 @@ void drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QS
                 if (s.z() < 0 || s.z() > 1) continue;
                 const float pol = c.polarity[m - 1];
                 const QString text = pol > 0 ? QStringLiteral("%1+").arg(m) : pol < 0 ? QStringLiteral("%1-").arg(m) : QString::number(m);
-                const QColor back = pol > 0 ? QColor(180, 30, 25, 220) : pol < 0 ? QColor(30, 70, 200, 220) : QColor(60, 60, 60, 200);
+                const QColor back = pol > 0 ? QColor(180, 30, 25) : pol < 0 ? QColor(30, 70, 200) : QColor(60, 60, 60);
                 label(p, QPointF(s.x(), s.y()), text, back);
             }
         }
@@ -70,7 +71,7 @@ void drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QS
         for (const CubeInstance& c : scene.cubes) {
             const QVector3D s = camera.project(c.model.map(QVector3D(0, 0, 0)), size);
             if (s.z() < 0 || s.z() > 1) continue;
-            label(p, QPointF(s.x(), s.y()), QString::number(c.id), QColor(20, 20, 20, 190));
+            label(p, QPointF(s.x(), s.y()), QString::number(c.id), QColor(20, 20, 20));
         }
     }
     if (o.axisGizmo) drawGizmo(p, camera, size);

@@ -185,6 +185,13 @@ void Renderer::drawGrid(const Scene& s, const QMatrix4x4& viewProj)
 void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
 {
     if (!ready_) return;
+    // QPainter (the overlay in the viewport) leaves its own GL state behind; start from known state.
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
     glViewport(0, 0, pixels.width(), pixels.height());
     glClearColor(s.background.redF(), s.background.greenF(), s.background.blueF(), 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -209,7 +216,9 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
     if (!s.markers.empty()) {
         // Translucent boxes after everything opaque, without writing depth, so cubes behind show.
         glEnable(GL_BLEND);
-        glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        // The destination alpha stays 1: the viewport's framebuffer is composited with its alpha,
+        // and a translucent alpha there would show as false colours.
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
         glDepthMask(GL_FALSE);
         cubeShader_->bind();
         scratch_.clear();
@@ -217,7 +226,7 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         for (const CellMarker& m : s.markers) {
             QMatrix4x4 t;
             t.translate(m.centre);
-            t.scale(0.98f);
+            t.scale(0.92f); // a gap between neighbouring cells, so each reads as one cell
             appendInstance(scratch_, t, m.colour, none, QVector4D());
         }
         drawInstances(marker_, scratch_, int(s.markers.size()));
@@ -225,6 +234,9 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         glDisable(GL_BLEND);
     }
     cubeShader_->release();
+    // QPainter draws over this (overlay) and expects neither culling nor depth testing.
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
 }
 
 void Renderer::release()
