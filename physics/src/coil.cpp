@@ -141,4 +141,17 @@ CoilDerived derive(const CoilSpec& s)
     return d;
 }
 
+CoilSpec closeWound(const CoilSpec& spec)
+{
+    CoilSpec s = spec;
+    const CoilDerived d = derive(spec);
+    const int per_layer = std::max(1, int(std::floor(d.winding_length_m / d.wire_outer_diameter_m * (1 + 1e-12))));
+    s.layers = std::min(s.turns, (s.turns + per_layer - 1) / per_layer);
+    s.pitch_m = d.wire_outer_diameter_m;
+    // The winding now spans only the turns of its fullest layer.
+    const int tpl = (s.turns + s.layers - 1) / s.layers;
+    s.winding_length_m = tpl * s.pitch_m;
+    return s;
+}
+
 } // namespace evmc::physics

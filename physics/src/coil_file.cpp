@@ -52,11 +52,17 @@ CoilFile parseCoilJson(const std::string& text, const std::string& file)
         return out;
     }
     CoilSpec spec;
+    bool close_wound = false;
     for (const auto& [key, value] : root->object) {
         const Field* f = nullptr;
         for (const Field& k : kFields)
             if (key == k.key) f = &k;
         const core::Location where{file, value.line, value.column, key};
+        if (key == "close_wound") {
+            if (value.type != core::json::Type::Bool) out.errors.push_back({where, {EVMC_MSG("expected true or false"), {}}});
+            else close_wound = value.boolean;
+            continue;
+        }
         if (!f) {
             out.errors.push_back({where, {EVMC_MSG("unknown key (see docs/forces.md for the coil file keys)"), {}}});
             continue;
@@ -70,7 +76,7 @@ CoilFile parseCoilJson(const std::string& text, const std::string& file)
     }
     if (!out.errors.empty()) return out;
     for (const auto& m : validate(spec)) out.errors.push_back({{file, root->line, root->column, ""}, m});
-    if (out.errors.empty()) out.coil = spec;
+    if (out.errors.empty()) out.coil = close_wound ? closeWound(spec) : spec;
     return out;
 }
 

@@ -48,6 +48,21 @@ TEST(Coil, MoreLayersMeanMoreWireAndALargerOutside)
     EXPECT_NEAR(d3.outer_radius_m - d1.outer_radius_m, 2 * d1.wire_outer_diameter_m, 1e-12);
 }
 
+TEST(Coil, CloseWoundTakesThePitchFromTheGauge)
+{
+    const CoilSpec c = closeWound(CoilSpec{});
+    ASSERT_TRUE(validate(c).empty());
+    const CoilDerived d = derive(c);
+    EXPECT_DOUBLE_EQ(d.pitch_m, awgOuterDiameter_m(34));
+    EXPECT_EQ(c.layers, 3); // 55.5 mm holds 315 turns of 0.176 mm wire per layer
+    EXPECT_LE(d.winding_length_m, 55.5e-3);
+    EXPECT_TRUE(warnings(c).empty());
+    const CoilFile f = parseCoilJson(R"({"close_wound": true})", "c.json");
+    ASSERT_TRUE(f.coil);
+    EXPECT_EQ(f.coil->layers, 3);
+    EXPECT_FALSE(parseCoilJson(R"({"close_wound": 1})", "c.json").coil);
+}
+
 TEST(Coil, BadParametersGiveClearErrors)
 {
     CoilSpec c;

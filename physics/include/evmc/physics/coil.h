@@ -66,6 +66,10 @@ std::vector<core::Message> warnings(const CoilSpec& spec);
 // Derived quantities; call only on a valid spec (validate() empty).
 CoilDerived derive(const CoilSpec& spec);
 
+// The spec close-wound: pitch from the wire gauge (the insulated diameter) and as many layers as
+// the winding length needs (the paper's coil: 3 layers of up to 267 turns). Valid specs only.
+CoilSpec closeWound(const CoilSpec& spec);
+
 // American Wire Gauge bare copper diameter, metres (ASTM B258: 0.127 mm * 92^((36 - n) / 39)).
 double awgDiameter_m(int awg);
 // Heavy-build (grade 2) enamelled outer diameter, an approximation of NEMA MW 1000 tables.
