@@ -1,0 +1,87 @@
+// The automatic reconfiguration planner: from a start configuration to a target shape with the
+// same number of cubes, as a sequence of maneuver requests that core's rules (maneuver.h) accept
+// one after the other.
+//
+// Method (docs/planner.md). Small cases (up to PlanOptions::search_max_cubes) get a best-first
+// search over single maneuvers guided by an assignment of cubes to target cells, seeded with the
+// constructive plan; larger ones use the constructive method alone: repeatedly move one cube that
+// is no articulation point along a shortest legal path over the fixed others into an unfilled
+// target cell (deepest target cells first, so no cell gets walled in), found by one reverse search
+// from all unfilled cells at once. Because the others stay put while one cube travels, every
+// intermediate configuration stays face-connected.
+#pragma once
+
+#include "evmc/core/lattice.h"
+#include "evmc/core/maneuver.h"
+#include "evmc/core/message.h"
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace evmc::core {
+
+struct TargetCell {
+    Vec3i cell;
+    int type = 0; // the cube type the cell needs when PlanOptions::use_types is set
+    bool operator==(const TargetCell&) const = default;
+};
+
+struct PlanProgress {
+    int matched = 0;     // cubes on a target cell (of their type)
+    int total = 0;       // cubes
+    int maneuvers = 0;   // maneuvers planned so far
+    double elapsed_s = 0;
+};
+
+struct PlanOptions {
+    bool anywhere = false;   // place the target at the translation that overlaps the start most
+    bool use_types = false;  // a target cell counts only with a cube of its type
+    int move_cap = 0;        // at most this many maneuvers (0: no cap)
+    // Cases with at most this many cubes get the search on top of the constructive plan.
+    int search_max_cubes = 40;
+    double search_time_s = 4.0; // time budget of the search
+    unsigned seed = 1;          // tie-breaks of the constructive method (restarts vary it)
+    // Restarts of the constructive method (other weightings, random ties) stop after this long.
+    double constructive_time_s = 20.0;
+    // Called now and then from the planning thread; returning false cancels.
+    std::function<bool(const PlanProgress&)> progress;
+    // Another thread may set this to cancel.
+    const std::atomic<bool>* cancel = nullptr;
+};
+
+enum class PlanStatus : std::uint8_t {
+    Reached,      // the plan ends exactly in the target
+    CapReached,   // the move cap stopped it; the plan gets as close as it did
+    Stuck,        // no legal way on was found; the plan gets as close as it did
+    Cancelled,    // cancelled; the plan so far is kept
+    BadInput      // see PlanResult::message
+};
+
+struct PlanResult {
+    PlanStatus status = PlanStatus::BadInput;
+    std::vector<ManeuverRequest> steps;      // cube, axis, direction (the pivot follows from occupancy)
+    std::vector<TargetCell> placed_target;   // the target where it was placed
+    Vec3i translation;                       // placed_target = target + translation
+    Lattice final;                           // the configuration after the last step
+    int matched = 0;                         // cubes on a target cell (of their type) at the end
+    int total = 0;
+    int pivots = 0, traversals = 0;
+    std::string method;                      // "constructive" or "search"
+    double elapsed_s = 0;
+    Message message;                         // for BadInput, or a note on Stuck
+    bool reached() const { return status == PlanStatus::Reached; }
+};
+
+const char* planStatusName(PlanStatus s); // "reached", "cap reached", "stuck", "cancelled", "bad input"
+
+// The target as cells with types (type 0 when the cubes carry none).
+std::vector<TargetCell> targetFromLattice(const Lattice& shape);
+
+PlanResult plan(const Lattice& start, const std::vector<TargetCell>& target, const PlanOptions& options = {});
+
+// Cubes of `lattice` on a cell of `target` (of their type when useTypes).
+int countMatched(const Lattice& lattice, const std::vector<TargetCell>& target, bool useTypes);
+
+} // namespace evmc::core

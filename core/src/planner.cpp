@@ -1,0 +1,237 @@
+#include "evmc/core/planner.h"
+
+#include "planner_problem.h"
+
+#include <algorithm>
+#include <map>
+#include <unordered_map>
+
+namespace evmc::core {
+
+using namespace planner_detail;
+
+const char* planStatusName(PlanStatus s)
+{
+    switch (s) {
+    case PlanStatus::Reached: return "reached";
+    case PlanStatus::CapReached: return "cap reached";
+    case PlanStatus::Stuck: return "stuck";
+    case PlanStatus::Cancelled: return "cancelled";
+    case PlanStatus::BadInput: return "bad input";
+    }
+    return "";
+}
+
+std::vector<TargetCell> targetFromLattice(const Lattice& shape)
+{
+    std::vector<TargetCell> out;
+    for (const Cube& c : shape.cubes()) out.push_back({c.cell, c.type});
+    return out;
+}
+
+int countMatched(const Lattice& lattice, const std::vector<TargetCell>& target, bool useTypes)
+{
+    int n = 0;
+    for (const TargetCell& t : target) {
+        const Cube* c = lattice.at(t.cell);
+        n += c && (!useTypes || c->type == t.type);
+    }
+    return n;
+}
+
+namespace {
+
+// The translation of the target that puts most target cells (of the right type) on start cubes;
+// ties go to the one nearest the start's centre, then the smallest vector.
+Vec3i bestTranslation(const Lattice& start, const std::vector<TargetCell>& target, bool useTypes)
+{
+    std::unordered_map<Vec3i, int, Vec3iHash> votes;
+    for (const Cube& c : start.cubes())
+        for (const TargetCell& t : target)
+            if (!useTypes || c.type == t.type) ++votes[c.cell - t.cell];
+    Vec3i sumS{}, sumT{};
+    for (const Cube& c : start.cubes()) sumS += c.cell;
+    for (const TargetCell& t : target) sumT += t.cell;
+    const int n = static_cast<int>(target.size());
+    auto centreDistance = [&](const Vec3i& d) {
+        const Vec3i e = sumS - (sumT + d * n);
+        return std::abs(e.x) + std::abs(e.y) + std::abs(e.z);
+    };
+    Vec3i best{};
+    int bestVotes = -1;
+    long bestDist = 0;
+    for (const auto& [d, v] : votes) {
+        const long dist = centreDistance(d);
+        if (v > bestVotes || (v == bestVotes && (dist < bestDist || (dist == bestDist && d < best)))) {
+            best = d;
+            bestVotes = v;
+            bestDist = dist;
+        }
+    }
+    return best;
+}
+
+// Replays the planned steps with core's own rules; the plan keeps the steps up to the first one
+// core refuses (which would be a planner bug, reported as Stuck).
+bool checkWithCore(PlanResult& r, const Lattice& start)
+{
+    r.final = start;
+    r.pivots = r.traversals = 0;
+    for (std::size_t k = 0; k < r.steps.size(); ++k) {
+        const Resolution res = resolve(r.final, r.steps[k]);
+        if (!res.ok()) {
+            r.steps.resize(k);
+            r.message = res.refusal->message();
+            return false;
+        }
+        (res.maneuver->kind == ManeuverKind::Pivot ? r.pivots : r.traversals)++;
+        apply(r.final, *res.maneuver);
+    }
+    return true;
+}
+
+struct Attempt {
+    std::vector<Step> steps;
+    int matched = -1;
+    int traversals = 0;
+    bool better(const Attempt& o) const
+    {
+        if (matched != o.matched) return matched > o.matched;
+        if (steps.size() != o.steps.size()) return steps.size() < o.steps.size();
+        return traversals < o.traversals;
+    }
+};
+
+int traversalCount(const std::vector<Step>& s)
+{
+    return static_cast<int>(std::count_if(s.begin(), s.end(), [](const Step& x) { return x.traversal; }));
+}
+
+} // namespace
+
+PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options)
+{
+    PlanResult r;
+    r.total = static_cast<int>(start.size());
+    r.final = start;
+    Watch watch(options, r.total);
+    if (start.empty()) {
+        r.message = {EVMC_MSG("the start configuration has no cubes"), {}};
+        return r;
+    }
+    if (targetIn.size() != start.size()) {
+        r.message = {EVMC_MSG("the start has %1 cubes but the target %2 cells"),
+                     {std::to_string(start.size()), std::to_string(targetIn.size())}};
+        return r;
+    }
+    if (!start.isConnected()) {
+        r.message = {EVMC_MSG("the start configuration is not face-connected"), {}};
+        return r;
+    }
+    {
+        CellMap seen;
+        for (std::size_t k = 0; k < targetIn.size(); ++k) {
+            if (seen.contains(targetIn[k].cell)) {
+                r.message = {EVMC_MSG("the target lists cell %1 twice"), {toString(targetIn[k].cell)}};
+                return r;
+            }
+            seen.set(targetIn[k].cell, static_cast<int>(k));
+        }
+        Lattice shape;
+        for (std::size_t k = 0; k < targetIn.size(); ++k) shape.add({static_cast<int>(k) + 1, targetIn[k].cell, {}, 0});
+        if (!shape.isConnected()) {
+            r.message = {EVMC_MSG("the target shape is not face-connected"), {}};
+            return r;
+        }
+    }
+    if (options.use_types) {
+        std::map<int, int> balance;
+        for (const Cube& c : start.cubes()) ++balance[c.type];
+        for (const TargetCell& t : targetIn) --balance[t.type];
+        for (const auto& [type, diff] : balance)
+            if (diff != 0) {
+                r.message = {EVMC_MSG("cube type %1: the start has %2 more cubes than the target has cells"),
+                             {std::to_string(type), std::to_string(diff)}};
+                return r;
+            }
+    }
+
+    r.translation = options.anywhere ? bestTranslation(start, targetIn, options.use_types) : Vec3i{};
+    for (const TargetCell& t : targetIn) r.placed_target.push_back({t.cell + r.translation, options.use_types ? t.type : 0});
+
+    // Types become dense indices 0..k-1 on the grid.
+    std::map<int, int> typeIndex;
+    for (const TargetCell& t : r.placed_target) typeIndex.emplace(t.type, 0);
+    {
+        int k = 0;
+        for (auto& [type, index] : typeIndex) index = k++;
+    }
+    std::vector<Vec3i> cells;
+    for (const Cube& c : start.cubes()) cells.push_back(c.cell);
+    for (const TargetCell& t : r.placed_target) cells.push_back(t.cell);
+    // Cubes may roam this far beyond the box of start and target; enough to walk around either.
+    constexpr int kRoam = 3;
+    Problem base{Grid(cells, kRoam)};
+    base.want.assign(base.grid.size(), -1);
+    std::vector<int> targetCells;
+    for (const TargetCell& t : r.placed_target) {
+        const int c = base.grid.index(t.cell);
+        base.want[c] = typeIndex[t.type];
+        targetCells.push_back(c);
+    }
+    for (std::size_t s = 0; s < start.size(); ++s) {
+        const Cube& c = start.cubes()[s];
+        const int cell = base.grid.index(c.cell);
+        base.grid.set(cell, static_cast<int>(s));
+        base.cellOf.push_back(cell);
+        base.typeOf.push_back(options.use_types ? typeIndex[c.type] : 0);
+        base.idOf.push_back(c.id);
+    }
+    base.computeDepth(targetCells);
+
+    // Constructive attempts: a few weightings of depth against distance, then random tie-breaks.
+    const bool small = r.total <= options.search_max_cubes;
+    const int weights[] = {2, 1, 3, 0, 4};
+    Attempt best;
+    bool cancelled = false;
+    const int attempts = small ? 40 : 10;
+    for (int a = 0; a < attempts && !cancelled; ++a) {
+        ConstructiveSettings s;
+        s.depthWeight = weights[a % 5];
+        s.seed = a < 5 ? 0u : options.seed + static_cast<unsigned>(a);
+        s.moveCap = options.move_cap;
+        Problem p = base;
+        Attempt at;
+        cancelled = !constructive(p, s, watch, at.steps);
+        at.matched = p.countMatched();
+        at.traversals = traversalCount(at.steps);
+        if (best.matched < 0 || at.better(best)) best = std::move(at);
+        // Large cases stop at the first complete plan; small ones keep looking for a shorter one
+        // within a fraction of the search budget.
+        if (best.matched == r.total && (!small || watch.elapsed() > options.search_time_s * 0.25)) break;
+        if (watch.elapsed() > options.constructive_time_s) break;
+    }
+    r.method = "constructive";
+    if (!cancelled && small && best.matched == r.total) {
+        Problem p = base;
+        if (searchShorter(p, best.steps, options.search_time_s, watch)) r.method = "search";
+        cancelled = watch.cancelled();
+    }
+
+    for (const Step& st : best.steps)
+        r.steps.push_back({base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+    const bool legal = checkWithCore(r, start);
+    r.matched = countMatched(r.final, r.placed_target, options.use_types);
+    r.elapsed_s = watch.elapsed();
+    if (!legal) r.status = PlanStatus::Stuck;
+    else if (r.matched == r.total) r.status = PlanStatus::Reached;
+    else if (cancelled) r.status = PlanStatus::Cancelled;
+    else if (options.move_cap > 0 && static_cast<int>(r.steps.size()) + 1 >= options.move_cap) r.status = PlanStatus::CapReached;
+    else r.status = PlanStatus::Stuck;
+    if (legal && r.status == PlanStatus::Stuck)
+        r.message = {EVMC_MSG("no legal way on was found with %1 of %2 cubes in place"),
+                     {std::to_string(r.matched), std::to_string(r.total)}};
+    return r;
+}
+
+} // namespace evmc::core

@@ -1,0 +1,423 @@
+// The constructive method: one cube at a time along a shortest legal path into an unfilled target
+// cell. See planner.h for why every intermediate configuration stays connected.
+#include "planner_problem.h"
+
+#include <algorithm>
+#include <deque>
+#include <queue>
+
+namespace evmc::core::planner_detail {
+
+int Problem::countMatched() const
+{
+    int n = 0;
+    for (std::size_t s = 0; s < cellOf.size(); ++s) n += matched(static_cast<int>(s));
+    return n;
+}
+
+void Problem::move(const Step& s)
+{
+    grid.clear(s.from);
+    grid.set(s.to, s.slot);
+    cellOf[s.slot] = s.to;
+}
+
+void Problem::undo(const Step& s)
+{
+    grid.clear(s.to);
+    grid.set(s.from, s.slot);
+    cellOf[s.slot] = s.from;
+}
+
+void Problem::computeDepth(const std::vector<int>& targetCells)
+{
+    // Breadth-first inwards from the target cells that touch a non-target cell.
+    depth.assign(grid.size(), -1);
+    std::deque<int> queue;
+    for (int c : targetCells) {
+        bool surface = false;
+        for (int f : grid.faceOffsets()) surface |= want[c + f] < 0;
+        if (surface) { depth[c] = 0; queue.push_back(c); }
+    }
+    maxDepth = 0;
+    while (!queue.empty()) {
+        const int c = queue.front();
+        queue.pop_front();
+        maxDepth = std::max(maxDepth, depth[c]);
+        for (int f : grid.faceOffsets()) {
+            const int n = c + f;
+            if (want[n] >= 0 && depth[n] < 0) { depth[n] = depth[c] + 1; queue.push_back(n); }
+        }
+    }
+}
+
+bool Watch::poll(int matched, int maneuvers)
+{
+    if (cancelled_) return false;
+    if (options_.cancel && options_.cancel->load(std::memory_order_relaxed)) return !(cancelled_ = true);
+    const double t = elapsed();
+    if (options_.progress && t - lastReport_ >= 0.05) {
+        lastReport_ = t;
+        if (!options_.progress(PlanProgress{matched, total_, maneuvers, t})) return !(cancelled_ = true);
+    }
+    return true;
+}
+
+namespace {
+
+constexpr int kMoveCost = 256;      // path costs: moves first,
+constexpr int kTraversalCost = 4;   // then fewer traversals, then random ties
+
+struct Candidate {
+    int cost = 0;
+    int slot = -1;
+    int first = -1;   // the cell the cube moves to first
+    int move = 0;     // the forward move into `first`
+};
+
+class Constructive {
+public:
+    Constructive(Problem& p, const ConstructiveSettings& s, Watch& w, std::vector<Step>& out)
+        : p_(p), s_(s), watch_(w), out_(out), rng_(s.seed)
+    {
+        const int n = p.grid.size();
+        dist_.assign(n, 0);
+        stamp_.assign(n, 0);
+        parent_.assign(n, -1);
+        via_.assign(n, 0);
+        for (int t : p.want) maxType_ = std::max(maxType_, t);
+    }
+
+    bool run();
+
+private:
+    int jitter() { return s_.seed ? static_cast<int>(rng_() % kTraversalCost) : 0; }
+    void reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded);
+    bool enterable(int cell, int filled) const;
+    bool keepsNeighboursEnterable(int cell) const;
+    bool forwardPath(int slot, const std::function<bool(int)>& goal, std::vector<Step>& path);
+    bool pathFromSearch(const Candidate& c, std::vector<Step>& path);
+    bool verify(int slot, std::vector<Step>& path);
+    bool park(const std::vector<char>& art);
+    bool excavate(const std::vector<char>& art);
+    bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
+    bool perturb(const std::vector<char>& art);
+    bool commit(const std::vector<Step>& path);
+    int budget() const { return s_.moveCap > 0 ? s_.moveCap - static_cast<int>(out_.size()) : 1 << 30; }
+
+    Problem& p_;
+    const ConstructiveSettings& s_;
+    Watch& watch_;
+    std::vector<Step>& out_;
+    std::mt19937 rng_;
+    std::vector<int> dist_, stamp_, parent_;
+    std::vector<std::uint8_t> via_;
+    int epoch_ = 0;
+    int maxType_ = 0;
+    bool capped_ = false;
+};
+
+bool Constructive::enterable(int cell, int filled) const
+{
+    // A cube enters a cell either by a traversal (from D - j, with D - i empty) or by a pivot (with
+    // D - i and D + j empty): both need two empty face neighbours on different axes.
+    const Grid& g = p_.grid;
+    const auto& face = g.faceOffsets();
+    int axes = 0;
+    for (int k = 0; k < 6; ++k) {
+        const int n = cell + face[k];
+        if (n != filled && !g.occupied(n)) axes |= 1 << (k / 2);
+    }
+    return axes != 0 && (axes & (axes - 1)) != 0;
+}
+
+bool Constructive::keepsNeighboursEnterable(int cell) const
+{
+    // Filling `cell` must not wall in an unfilled target cell next to it.
+    const Grid& g = p_.grid;
+    for (int f : g.faceOffsets()) {
+        const int n = cell + f;
+        if (p_.want[n] >= 0 && !g.occupied(n) && !enterable(n, cell)) return false;
+    }
+    return true;
+}
+
+void Constructive::reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded)
+{
+    // Dijkstra from every empty target cell of `type` at once, over the cells a travelling cube
+    // could occupy with all cubes in place; a surplus cube whose cell is reached gets a candidate.
+    ++epoch_;
+    using Item = std::pair<int, int>; // cost, cell
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    const Grid& g = p_.grid;
+    for (int c = 0; c < g.size(); ++c) {
+        if (p_.want[c] != type || g.occupied(c)) continue;
+        if (guarded && !keepsNeighboursEnterable(c)) continue;
+        const int cost = s_.depthWeight * kMoveCost * (p_.maxDepth - p_.depth[c]);
+        stamp_[c] = epoch_;
+        dist_[c] = cost;
+        parent_[c] = -1;
+        queue.push({cost, c});
+    }
+    while (!queue.empty()) {
+        const auto [cost, cell] = queue.top();
+        queue.pop();
+        if (cost != dist_[cell]) continue;
+        for (int m = 0; m < 6; ++m) {
+            g.movesInto(cell, m, [&](int dest, bool trav) {
+                const int next = cost + kMoveCost + (trav ? kTraversalCost : 0) + jitter();
+                const int slot = g.at(dest);
+                if (slot >= 0) {
+                    if (art[slot] || p_.matched(slot) || p_.typeOf[slot] != type) return;
+                    // Cube `slot` could come from `dest` to `cell` by the reverse move.
+                    found.push_back({next, slot, cell, m ^ 1});
+                    return;
+                }
+                if (stamp_[dest] == epoch_ && dist_[dest] <= next) return;
+                stamp_[dest] = epoch_;
+                dist_[dest] = next;
+                parent_[dest] = cell;
+                via_[dest] = static_cast<std::uint8_t>(m ^ 1); // forward: dest -> cell
+                queue.push({next, dest});
+            });
+        }
+    }
+}
+
+bool Constructive::pathFromSearch(const Candidate& c, std::vector<Step>& path)
+{
+    path.clear();
+    int from = p_.cellOf[c.slot];
+    path.push_back({c.slot, from, c.first, static_cast<std::uint8_t>(c.move), false});
+    for (int cell = c.first; parent_[cell] >= 0; cell = parent_[cell])
+        path.push_back({c.slot, cell, parent_[cell], via_[cell], false});
+    return verify(c.slot, path);
+}
+
+bool Constructive::verify(int slot, std::vector<Step>& path)
+{
+    // The reverse search saw the cube's own cell as occupied: a path may lean on it, or a move may
+    // turn from a traversal into a pivot once it is gone. Replay the path with the cell empty.
+    Grid& g = p_.grid;
+    const int home = p_.cellOf[slot];
+    g.clear(home);
+    bool ok = true;
+    for (Step& st : path) {
+        bool trav = false;
+        if (g.legal(st.from, st.move, &trav) != st.to) { ok = false; break; }
+        st.traversal = trav;
+    }
+    g.set(home, slot);
+    return ok;
+}
+
+bool Constructive::forwardPath(int slot, const std::function<bool(int)>& goal, std::vector<Step>& path)
+{
+    Grid& g = p_.grid;
+    const int home = p_.cellOf[slot];
+    g.clear(home);
+    ++epoch_;
+    using Item = std::pair<int, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    stamp_[home] = epoch_;
+    dist_[home] = 0;
+    parent_[home] = -1;
+    queue.push({0, home});
+    int reached = -1;
+    while (!queue.empty()) {
+        const auto [cost, cell] = queue.top();
+        queue.pop();
+        if (cost != dist_[cell]) continue;
+        if (cell != home && goal(cell)) { reached = cell; break; }
+        for (int m = 0; m < 6; ++m) {
+            bool trav = false;
+            const int dest = g.legal(cell, m, &trav);
+            if (dest < 0) continue;
+            const int next = cost + kMoveCost + (trav ? kTraversalCost : 0) + jitter();
+            if (stamp_[dest] == epoch_ && dist_[dest] <= next) continue;
+            stamp_[dest] = epoch_;
+            dist_[dest] = next;
+            parent_[dest] = cell;
+            via_[dest] = static_cast<std::uint8_t>(m);
+            queue.push({next, dest});
+        }
+    }
+    g.set(home, slot);
+    path.clear();
+    if (reached < 0) return false;
+    for (int cell = reached; cell != home; cell = parent_[cell])
+        path.push_back({slot, parent_[cell], cell, via_[cell], false});
+    std::reverse(path.begin(), path.end());
+    return verify(slot, path);
+}
+
+bool Constructive::commit(const std::vector<Step>& path)
+{
+    if (static_cast<int>(path.size()) > budget()) {
+        capped_ = true;
+        return false;
+    }
+    for (const Step& st : path) {
+        p_.move(st);
+        out_.push_back(st);
+    }
+    return true;
+}
+
+bool Constructive::park(const std::vector<char>& art)
+{
+    // A cube on a target cell of another type may have nowhere of its own to go (its type's cells
+    // held by others, and so on round): move it to the nearest cell off the target.
+    std::vector<Step> path, best;
+    for (std::size_t s = 0; s < p_.cellOf.size(); ++s) {
+        const int slot = static_cast<int>(s);
+        if (art[slot] || p_.matched(slot) || p_.want[p_.cellOf[slot]] < 0) continue;
+        if (!forwardPath(slot, [&](int cell) { return p_.want[cell] < 0; }, path)) continue;
+        if (best.empty() || path.size() < best.size()) best = path;
+    }
+    return !best.empty() && commit(best);
+}
+
+bool Constructive::perturb(const std::vector<char>& art)
+{
+    // Nothing fills a target cell directly: move some cube a short random way and try again.
+    std::vector<int> slots;
+    for (std::size_t s = 0; s < p_.cellOf.size(); ++s)
+        if (!art[s]) slots.push_back(static_cast<int>(s));
+    std::shuffle(slots.begin(), slots.end(), rng_);
+    std::vector<Step> path;
+    for (int slot : slots) {
+        const bool wasMatched = p_.matched(slot);
+        auto goal = [&](int cell) {
+            if (wasMatched && p_.want[cell] == p_.typeOf[slot]) return true; // a swap at least
+            return p_.want[cell] < 0 && rng_() % 3 == 0;
+        };
+        if (forwardPath(slot, goal, path) && !path.empty()) return commit(path);
+    }
+    return false;
+}
+
+bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best)
+{
+    std::vector<char> emptyOfType(maxType_ + 1, 0);
+    for (int c = 0; c < p_.grid.size(); ++c)
+        if (p_.want[c] >= 0 && !p_.grid.occupied(c)) emptyOfType[p_.want[c]] = 1;
+    std::vector<Candidate> found;
+    std::vector<Step> path;
+    best.clear();
+    int bestCost = 1 << 30;
+    for (int type = 0; type <= maxType_; ++type) {
+        if (!emptyOfType[type]) continue;
+        found.clear();
+        reverseSearch(type, art, found, guarded);
+        std::sort(found.begin(), found.end(), [](const Candidate& a, const Candidate& b) { return a.cost < b.cost; });
+        int tries = 0;
+        bool any = false;
+        for (const Candidate& c : found) {
+            if (c.cost >= bestCost || ++tries > 6) break;
+            if (pathFromSearch(c, path)) {
+                best = path;
+                bestCost = c.cost;
+                any = true;
+                break;
+            }
+        }
+        if (any || found.empty()) continue;
+        // The reverse search's paths all leaned on their own cube: search from the cubes.
+        std::vector<int> tried;
+        for (const Candidate& c : found) {
+            if (std::find(tried.begin(), tried.end(), c.slot) != tried.end()) continue;
+            if (tried.size() >= 3) break;
+            tried.push_back(c.slot);
+            auto goal = [&](int cell) { return p_.want[cell] == type && (!guarded || keepsNeighboursEnterable(cell)); };
+            if (!forwardPath(c.slot, goal, path)) continue;
+            const int cost = static_cast<int>(path.size()) * kMoveCost +
+                             s_.depthWeight * kMoveCost * (p_.maxDepth - p_.depth[path.back().to]);
+            if (cost < bestCost) { best = path; bestCost = cost; }
+        }
+    }
+    if (best.empty()) return false;
+    return commit(best);
+}
+
+bool Constructive::excavate(const std::vector<char>& art)
+{
+    // An unfilled target cell with no two empty face neighbours on different axes cannot be
+    // entered (it was walled in, often from the start): move a neighbour away to open it.
+    const Grid& g = p_.grid;
+    const auto& face = g.faceOffsets();
+    std::vector<int> closed;
+    for (int c = 0; c < g.size(); ++c)
+        if (p_.want[c] >= 0 && !g.occupied(c) && !enterable(c, -1)) closed.push_back(c);
+    std::sort(closed.begin(), closed.end(), [&](int a, int b) { return p_.depth[a] > p_.depth[b]; });
+    std::vector<Step> path;
+    for (int d : closed) {
+        int openAxes = 0;
+        for (int k = 0; k < 6; ++k)
+            if (!g.occupied(d + face[k])) openAxes |= 1 << (k / 2);
+        for (int k = 0; k < 6; ++k) {
+            const int n = d + face[k];
+            const int slot = g.at(n);
+            if (slot < 0 || art[slot] || (openAxes & (1 << (k / 2)))) continue;
+            auto nearD = [&](int cell) {
+                for (int f : face)
+                    if (cell + f == d) return true;
+                return cell == d;
+            };
+            auto goal = [&](int cell) {
+                if (nearD(cell)) return false;
+                if (p_.want[cell] < 0) return true;
+                return p_.want[cell] == p_.typeOf[slot] && keepsNeighboursEnterable(cell);
+            };
+            if (forwardPath(slot, goal, path)) return commit(path);
+        }
+    }
+    return false;
+}
+
+bool Constructive::run()
+{
+    const int n = static_cast<int>(p_.cellOf.size());
+    std::vector<Step> best;
+    int perturbations = 0, searches = 0;
+    // Excavating, parking and shaking do not fill cells, and may undo each other: give up after
+    // this many rounds without a new best.
+    const int patience = n / 2 + 20;
+    int bestMatched = -1, stalled = 0;
+    std::size_t bestLength = 0;
+    for (;;) {
+        const int matched = p_.countMatched();
+        if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
+        if (matched == n || capped_) return true;
+        if (matched > bestMatched) { bestMatched = matched; bestLength = out_.size(); stalled = 0; }
+        else if (++stalled > patience) break;
+        const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+        // In order of preference: fill a cell without walling in another, open a walled-in cell,
+        // move a cube of the wrong type off the target, fill a cell anyway, shake something.
+        if (fill(art, true, best) || (!capped_ && excavate(art)) || (!capped_ && park(art)) ||
+            (!capped_ && fill(art, false, best)))
+            continue;
+        if (capped_) return true;
+        if (searches++ < 40 && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
+        if (perturbations++ < s_.perturbations && perturb(art)) continue;
+        break;
+    }
+    // Stuck: keep the plan up to where it was closest.
+    if (p_.countMatched() < bestMatched) {
+        while (out_.size() > bestLength) {
+            p_.undo(out_.back());
+            out_.pop_back();
+        }
+    }
+    return true;
+}
+
+} // namespace
+
+bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out)
+{
+    Constructive c(p, s, watch, out);
+    return c.run();
+}
+
+} // namespace evmc::core::planner_detail

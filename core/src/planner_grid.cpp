@@ -1,0 +1,123 @@
+#include "planner_grid.h"
+
+#include <algorithm>
+
+namespace evmc::core::planner_detail {
+
+namespace {
+// Checks reach two cells beyond a cube (C + 2j), so the grid reaches that far beyond the region.
+constexpr int kCheckReach = 2;
+} // namespace
+
+Grid::Grid(const std::vector<Vec3i>& cells, int roam)
+{
+    Vec3i lo = cells.empty() ? Vec3i{} : cells.front(), hi = lo;
+    for (const Vec3i& c : cells)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min(lo[k], c[k]);
+            hi[k] = std::max(hi[k], c[k]);
+        }
+    const int pad = roam + kCheckReach;
+    lo_ = lo - Vec3i{pad, pad, pad};
+    nx_ = hi.x - lo.x + 1 + 2 * pad;
+    ny_ = hi.y - lo.y + 1 + 2 * pad;
+    nz_ = hi.z - lo.z + 1 + 2 * pad;
+    occ_.assign(static_cast<std::size_t>(nx_) * ny_ * nz_, -1);
+    usable_.assign(occ_.size(), 0);
+    for (int z = kCheckReach; z < nz_ - kCheckReach; ++z)
+        for (int y = kCheckReach; y < ny_ - kCheckReach; ++y)
+            for (int x = kCheckReach; x < nx_ - kCheckReach; ++x) usable_[x + nx_ * (y + ny_ * z)] = 1;
+
+    auto flat = [&](const Vec3i& v) { return v.x + nx_ * (v.y + ny_ * v.z); };
+    for (int k = 0; k < 6; ++k) face_[k] = flat(kFaceDirections[k]);
+    for (int m = 0; m < 6; ++m) {
+        const Axis axis = axisFromIndex(m / 2);
+        const Direction dir = (m % 2 == 0) ? Direction::CCW : Direction::CW;
+        const auto sides = inPlaneDirections(axis);
+        for (int k = 0; k < 4; ++k) {
+            const Vec3i i = sides[k];
+            const Vec3i j = motionDirection(axis, dir, i);
+            MoveShape& s = shapes_[m * 4 + k];
+            s.axis = axis;
+            s.direction = dir;
+            s.di = flat(i);
+            s.dj = flat(j);
+            s.travDest = flat(j);
+            s.pivotDest = flat(i + j);
+            s.travEmpty = {flat(j), flat(-i), flat(j - i)};
+            s.pivotEmpty = {flat(j), flat(j * 2), flat(i + j * 2), flat(-i), flat(j - i)};
+        }
+    }
+}
+
+bool Grid::contains(const Vec3i& c) const
+{
+    const Vec3i d = c - lo_;
+    if (d.x < kCheckReach || d.y < kCheckReach || d.z < kCheckReach) return false;
+    if (d.x >= nx_ - kCheckReach || d.y >= ny_ - kCheckReach || d.z >= nz_ - kCheckReach) return false;
+    return true;
+}
+
+int Grid::legal(int from, int m, bool* traversal) const
+{
+    for (int k = 0; k < 4; ++k) {
+        const MoveShape& s = shapes_[m * 4 + k];
+        if (occ_[from + s.di] < 0) continue;
+        if (occ_[from + s.di + s.dj] >= 0) {
+            bool ok = true;
+            for (int off : s.travEmpty)
+                if (occ_[from + off] >= 0) { ok = false; break; }
+            if (!ok || !usable_[from + s.travDest]) continue;
+            if (traversal) *traversal = true;
+            return from + s.travDest;
+        }
+        bool ok = true;
+        for (int off : s.pivotEmpty)
+            if (occ_[from + off] >= 0) { ok = false; break; }
+        if (!ok || !usable_[from + s.pivotDest]) continue;
+        if (traversal) *traversal = false;
+        return from + s.pivotDest;
+    }
+    return -1;
+}
+
+std::vector<char> articulationPoints(const Grid& g, const std::vector<int>& cellOfSlot)
+{
+    // Iterative Tarjan over face adjacency.
+    const int n = static_cast<int>(cellOfSlot.size());
+    std::vector<char> art(n, 0);
+    std::vector<int> disc(n, -1), low(n, 0), parent(n, -1), next(n, 0), children(n, 0), stack;
+    const auto& face = g.faceOffsets();
+    int timer = 0;
+    for (int root = 0; root < n; ++root) {
+        if (disc[root] >= 0) continue;
+        disc[root] = low[root] = timer++;
+        stack.push_back(root);
+        while (!stack.empty()) {
+            const int u = stack.back();
+            if (next[u] < 6) {
+                const int v = g.at(cellOfSlot[u] + face[next[u]++]);
+                if (v < 0) continue;
+                if (disc[v] < 0) {
+                    parent[v] = u;
+                    ++children[u];
+                    disc[v] = low[v] = timer++;
+                    stack.push_back(v);
+                } else if (v != parent[u]) {
+                    low[u] = std::min(low[u], disc[v]);
+                }
+            } else {
+                stack.pop_back();
+                const int p = parent[u];
+                if (p >= 0) {
+                    low[p] = std::min(low[p], low[u]);
+                    if (parent[p] >= 0 && low[u] >= disc[p]) art[p] = 1;
+                }
+            }
+        }
+        if (children[root] > 1) art[root] = 1;
+    }
+    return art;
+}
+
+} // namespace evmc::core::planner_detail

@@ -1,0 +1,95 @@
+// The planner's working state: a dense occupancy grid over the region the cubes may use, with the
+// same move rules as maneuver.h evaluated on flat indices (the planner asks millions of them, and
+// resolve() builds vectors for its reports). Plans are always re-checked with resolve() at the end.
+#pragma once
+
+#include "evmc/core/lattice.h"
+#include "evmc/core/maneuver.h"
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace evmc::core::planner_detail {
+
+// One of the 24 (axis, direction, pivot side) combinations, as flat index offsets.
+struct MoveShape {
+    Axis axis;
+    Direction direction;
+    int di = 0, dj = 0;       // towards the pivot, direction of motion
+    int travDest = 0;         // j
+    int pivotDest = 0;        // i + j
+    std::array<int, 3> travEmpty{};   // j, -i, -i + j
+    std::array<int, 5> pivotEmpty{};  // j, 2j, i + 2j, -i, -i + j (the destination i + j apart)
+};
+
+struct Step {
+    int slot = 0;             // the moving cube
+    int from = 0, to = 0;     // flat cells
+    std::uint8_t move = 0;    // 0..5: axis * 2 + direction
+    bool traversal = false;
+};
+
+class Grid {
+public:
+    // Cells within `roam` of the bounding box of `cells` may hold cubes.
+    Grid(const std::vector<Vec3i>& cells, int roam);
+
+    int index(const Vec3i& c) const { return (c.x - lo_.x) + nx_ * ((c.y - lo_.y) + ny_ * (c.z - lo_.z)); }
+    Vec3i cell(int idx) const { return {lo_.x + idx % nx_, lo_.y + (idx / nx_) % ny_, lo_.z + idx / (nx_ * ny_)}; }
+    bool contains(const Vec3i& c) const;   // inside the region cubes may use
+    bool usable(int idx) const { return usable_[idx] != 0; }
+    int size() const { return static_cast<int>(occ_.size()); }
+
+    int at(int idx) const { return occ_[idx]; }          // cube slot or -1
+    bool occupied(int idx) const { return occ_[idx] >= 0; }
+    void set(int idx, int slot) { occ_[idx] = slot; }
+    void clear(int idx) { occ_[idx] = -1; }
+
+    const std::array<int, 6>& faceOffsets() const { return face_; }
+    const std::array<MoveShape, 24>& shapes() const { return shapes_; }
+
+    // The legal move of the cube at `from` for move m (axis * 2 + direction), the others as in the
+    // grid (`from` itself is ignored). Returns the destination or -1. At most one pivot side can
+    // give a legal move (maneuver.h), so the first that holds is the one core resolves.
+    int legal(int from, int m, bool* traversal = nullptr) const;
+    // Every move of a cube at `from` for move m whose cells other than the destination hold;
+    // onMove(dest, traversal) decides about the destination (empty, or holding a cube that could come
+    // from there: moves are reversible, the same cells swept, so the reverse searches use this).
+    template <class OnMove>
+    void movesInto(int from, int m, OnMove&& onMove) const;
+
+private:
+    Vec3i lo_;
+    int nx_ = 0, ny_ = 0, nz_ = 0;
+    std::vector<int> occ_;
+    std::vector<std::uint8_t> usable_;
+    std::array<int, 6> face_{};
+    std::array<MoveShape, 24> shapes_{};
+};
+
+template <class OnMove>
+void Grid::movesInto(int from, int m, OnMove&& onMove) const
+{
+    for (int k = 0; k < 4; ++k) {
+        const MoveShape& s = shapes_[m * 4 + k];
+        if (occ_[from + s.di] < 0) continue;
+        // A traversal: P + j held by a cube that stays.
+        const int pj = from + s.di + s.dj;
+        if (occ_[pj] >= 0 && occ_[from - s.di] < 0 && occ_[from - s.di + s.dj] < 0) {
+            const int dest = from + s.travDest;
+            if (usable_[dest]) onMove(dest, true);
+        }
+        // A pivot: P + j empty, or held by the cube that would come from there (it is not there
+        // while it moves).
+        bool ok = usable_[pj] != 0;
+        for (int off : s.pivotEmpty)
+            if (occ_[from + off] >= 0) { ok = false; break; }
+        if (ok) onMove(pj, false);
+    }
+}
+
+// Articulation points of the cubes' face-adjacency graph (slot -> 1 when removing it splits).
+std::vector<char> articulationPoints(const Grid& g, const std::vector<int>& cellOfSlot);
+
+} // namespace evmc::core::planner_detail

@@ -1,0 +1,207 @@
+// The search for small cases: weighted A* over single maneuvers, bounded by the best plan known.
+//
+// A cube off the target must move at least to the nearest target cell, and one maneuver changes a
+// cube's cell by at most one along any axis and by at most two in L1 (a pivot moves it diagonally),
+// so max(Linf, ceil(L1 / 2)) summed over the cubes off the target bounds the remaining maneuvers
+// from below; that bound prunes. The guiding estimate measures to the unfilled target cells only.
+#include "planner_problem.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <queue>
+#include <unordered_map>
+
+namespace evmc::core::planner_detail {
+
+namespace {
+
+struct Node {
+    int parent = -1;
+    Step step;
+    int g = 0;
+};
+
+class Search {
+public:
+    Search(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cellOf.size()))
+    {
+        for (int c = 0; c < p.grid.size(); ++c)
+            if (p.want[c] >= 0) targets_.push_back(c);
+        std::mt19937_64 rng(12345);
+        zobrist_.resize(static_cast<std::size_t>(p.grid.size()) * 8);
+        for (auto& z : zobrist_) z = rng();
+    }
+
+    // Returns a plan shorter than `limit` steps that ends with at least `goalMatched` cubes in
+    // place, or an empty vector. Only cubes with active[slot] move (all when empty).
+    std::vector<Step> run(int limit, double weight, double deadline_s, std::size_t maxNodes, int goalMatched,
+                          const std::vector<char>& active = {});
+
+private:
+    std::uint64_t key(const int* cells) const
+    {
+        std::uint64_t h = 0;
+        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.typeOf[s] & 7)];
+        return h;
+    }
+    int lb(int a, int b) const
+    {
+        const Vec3i d = p_.grid.cell(a) - p_.grid.cell(b);
+        const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+        return std::max({ax, ay, az, (ax + ay + az + 1) / 2});
+    }
+    // Lower bound (to any target cell of the type) and guide (to unfilled ones) of the current grid.
+    void estimate(const int* cells, int& bound, int& guide) const
+    {
+        bound = guide = 0;
+        for (int s = 0; s < n_; ++s) {
+            const int c = cells[s];
+            if (p_.want[c] == p_.typeOf[s]) continue;
+            int b = 1 << 20, gd = 1 << 20;
+            for (int t : targets_) {
+                if (p_.want[t] != p_.typeOf[s]) continue;
+                const int d = lb(c, t);
+                b = std::min(b, d);
+                const int holder = p_.grid.at(t);
+                if (holder < 0 || p_.typeOf[holder] != p_.want[t]) gd = std::min(gd, d);
+            }
+            bound += b;
+            guide += std::min(gd, b + 4);
+        }
+    }
+    void load(const int* cells)
+    {
+        for (int s = 0; s < n_; ++s) p_.grid.clear(p_.cellOf[s]);
+        for (int s = 0; s < n_; ++s) {
+            p_.cellOf[s] = cells[s];
+            p_.grid.set(cells[s], s);
+        }
+    }
+
+    Problem& p_;
+    Watch& watch_;
+    int n_;
+    std::vector<int> targets_;
+    std::vector<std::uint64_t> zobrist_;
+};
+
+std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::size_t maxNodes, int goalMatched,
+                              const std::vector<char>& active)
+{
+    std::vector<Node> nodes;
+    std::vector<int> pool; // n_ cells per node
+    std::unordered_map<std::uint64_t, int> bestG;
+    using Item = std::pair<double, int>; // f, node
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
+
+    const std::vector<int> home = p_.cellOf;
+    nodes.push_back({});
+    pool.insert(pool.end(), home.begin(), home.end());
+    bestG[key(home.data())] = 0;
+    {
+        int b, gd;
+        estimate(home.data(), b, gd);
+        open.push({weight * gd, 0});
+    }
+    std::vector<int> cells(n_);
+    std::vector<Step> result;
+    int expanded = 0;
+    while (!open.empty()) {
+        const int id = open.top().second;
+        open.pop();
+        if ((++expanded & 255) == 0 && (watch_.elapsed() > deadline_s || !watch_.poll(n_, limit))) break;
+        if (nodes.size() > maxNodes) break;
+        const int g = nodes[id].g;
+        std::copy(pool.begin() + static_cast<std::ptrdiff_t>(id) * n_, pool.begin() + static_cast<std::ptrdiff_t>(id + 1) * n_, cells.begin());
+        if (bestG[key(cells.data())] < g) continue;
+        load(cells.data());
+        if (p_.countMatched() >= goalMatched) {
+            for (int k = id; k > 0; k = nodes[k].parent) result.push_back(nodes[k].step);
+            std::reverse(result.begin(), result.end());
+            break;
+        }
+        const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+        for (int s = 0; s < n_; ++s) {
+            if (art[s] || (!active.empty() && !active[s])) continue;
+            const int from = cells[s];
+            p_.grid.clear(from);
+            for (int m = 0; m < 6; ++m) {
+                bool trav = false;
+                const int to = p_.grid.legal(from, m, &trav);
+                if (to < 0) continue;
+                cells[s] = to;
+                p_.grid.set(to, s);
+                int b, gd;
+                estimate(cells.data(), b, gd);
+                p_.grid.clear(to);
+                const int ng = g + 1;
+                if (ng + b < limit) {
+                    const std::uint64_t k = key(cells.data());
+                    auto it = bestG.find(k);
+                    if (it == bestG.end() || it->second > ng) {
+                        bestG[k] = ng;
+                        const int child = static_cast<int>(nodes.size());
+                        nodes.push_back({id, Step{s, from, to, static_cast<std::uint8_t>(m), trav}, ng});
+                        pool.insert(pool.end(), cells.begin(), cells.end());
+                        // Traversals count a little against a node, so ties prefer pivots.
+                        open.push({ng + weight * gd + (trav ? 0.01 : 0.0), child});
+                    }
+                }
+                cells[s] = from;
+            }
+            p_.grid.set(from, s);
+        }
+    }
+    load(home.data());
+    return result;
+}
+
+} // namespace
+
+bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch)
+{
+    Search search(p, watch);
+    const double deadline = watch.elapsed() + budget_s;
+    bool improved = false;
+    // Greedier weightings first: they find shorter plans quickly; the later ones tighten.
+    for (double weight : {3.0, 2.0, 1.5, 1.2}) {
+        if (watch.elapsed() > deadline || watch.cancelled()) break;
+        std::vector<Step> plan = search.run(static_cast<int>(best.size()), weight, deadline, 3'000'000, static_cast<int>(p.cellOf.size()));
+        if (!plan.empty() && plan.size() < best.size()) {
+            best = std::move(plan);
+            improved = true;
+        }
+    }
+    return improved;
+}
+
+bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t maxNodes, Watch& watch)
+{
+    // Only cubes near the unfilled target cells or off the target take part: the puzzles left at
+    // the end are local (a pocket whose entry needs a support that is not there).
+    const Grid& g = p.grid;
+    std::vector<Vec3i> hot;
+    for (int c = 0; c < g.size(); ++c) {
+        if (p.want[c] < 0) continue;
+        const int holder = g.at(c);
+        if (holder < 0 || !p.matched(holder)) hot.push_back(g.cell(c));
+    }
+    const int n = static_cast<int>(p.cellOf.size());
+    std::vector<char> active(n, 0);
+    for (int s = 0; s < n; ++s) {
+        if (!p.matched(s)) { active[s] = 1; continue; }
+        const Vec3i c = g.cell(p.cellOf[s]);
+        for (const Vec3i& h : hot) {
+            const Vec3i d = c - h;
+            if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= 2) { active[s] = 1; break; }
+        }
+    }
+    Search search(p, watch);
+    std::vector<Step> plan = search.run(maxSteps, 2.0, watch.elapsed() + 0.5, maxNodes, p.countMatched() + 1, active);
+    if (plan.empty()) return false;
+    for (const Step& st : plan) p.move(st);
+    out.insert(out.end(), plan.begin(), plan.end());
+    return true;
+}
+
+} // namespace evmc::core::planner_detail
