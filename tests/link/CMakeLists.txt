@@ -14,8 +14,8 @@ evmc_add_gtest(link_e2e_tests
     link_e2e_test.cpp
     timeline.cpp
   LIBS evmc_link)
-target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXEMU="$<TARGET_FILE:evmc-txemu>")
-add_dependencies(link_e2e_tests evmc-txemu)
+target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXEMU="$<TARGET_FILE:evmc-txemu>" EVMC_CLI="$<TARGET_FILE:evmc>")
+add_dependencies(link_e2e_tests evmc-txemu evmc)
 
 # The Link dock (offscreen).
 if(TARGET evmc_gui)

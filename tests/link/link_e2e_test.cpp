@@ -152,6 +152,12 @@ protected:
     bool completed_ = false;
 };
 
+// The command-line checks that need no pty.
+class CommandLine : public EndToEnd {
+protected:
+    void SetUp() override { ASSERT_TRUE(dir_.isValid()); }
+};
+
 } // namespace
 
 TEST_F(EndToEnd, RecordedMagnetStatesEqualTheScriptsAssignments)
@@ -281,4 +287,84 @@ TEST_F(EndToEnd, CubeWatchdogSwitchesEverythingOffWhenTheRadioDies)
     EXPECT_GE(trip1 - dead_ms, 200 - 20 - 15);
     EXPECT_LE(trip1 - dead_ms, 200 + 15);
     for (const auto& [key, c] : stateAt(*recorded, trip2)) EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
+}
+
+// The same rig driven by the command line: `evmc stream` to the end, its log, and its exit codes.
+TEST_F(EndToEnd, EvmcStreamRunsAScriptToTheEndAndLogsIt)
+{
+    ASSERT_NO_FATAL_FAILURE(startRig({QStringLiteral("--watchdog-ms"), QStringLiteral("5000")}));
+    QProcess evmc;
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("host"), QStringLiteral("--script"),
+                                           QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"), QStringLiteral("--trigger"),
+                                           QStringLiteral("--log"), path("link.log")});
+    ASSERT_TRUE(evmc.waitForFinished(15000));
+    const QString out = QString::fromUtf8(evmc.readAllStandardOutput());
+    EXPECT_EQ(evmc.exitCode(), 0) << out.toStdString() << evmc.readAllStandardError().toStdString();
+    EXPECT_TRUE(out.contains(QStringLiteral("schedule completed"))) << out.toStdString();
+    QFile log(path("link.log"));
+    ASSERT_TRUE(log.open(QIODevice::ReadOnly));
+    const QByteArray text = log.readAll();
+    EXPECT_TRUE(text.contains("> TRIGGER seq"));
+    EXPECT_TRUE(text.contains("< ACK seq"));
+    // The magnets did what the script says.
+    waitFor([] { return false; }, 100);
+    const auto recorded = readRecord(path("record.csv"));
+    ASSERT_TRUE(recorded.has_value());
+    const auto want = byMagnet(expectedChanges(scheduleOf("pivot.json")));
+    const auto got = byMagnet(*recorded);
+    ASSERT_EQ(got.size(), want.size());
+    for (const auto& [key, changes] : want) {
+        ASSERT_EQ(got.at(key).size(), changes.size());
+        for (size_t i = 0; i < changes.size(); ++i) EXPECT_EQ(got.at(key)[i].polarity, changes[i].polarity);
+    }
+}
+
+TEST_F(CommandLine, EvmcStreamReportsAMissingPortAndBadArgumentsWithExitCodes)
+{
+    QProcess evmc;
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("nothing-here"), QStringLiteral("--script"),
+                                           QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json")});
+    ASSERT_TRUE(evmc.waitForFinished(10000));
+    EXPECT_EQ(evmc.exitCode(), 3);
+    const QString err = QString::fromUtf8(evmc.readAllStandardError());
+    EXPECT_TRUE(err.contains(path("nothing-here"))) << err.toStdString();
+    EXPECT_EQ(err.count(QStringLiteral("evmc:")), 1) << "one error, not a flood: " << err.toStdString();
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--script"), QStringLiteral("x.json")});
+    ASSERT_TRUE(evmc.waitForFinished(10000));
+    EXPECT_EQ(evmc.exitCode(), 2);
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("host"), QStringLiteral("--script"), path("missing.json")});
+    ASSERT_TRUE(evmc.waitForFinished(10000));
+    EXPECT_EQ(evmc.exitCode(), 2);
+}
+
+TEST_F(CommandLine, ExportCommandsWritesEveryScheduledCommand)
+{
+    const LinkSchedule s = scheduleOf("four-cube-demo.json");
+    QProcess evmc;
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/four-cube-demo.json"),
+                                           QStringLiteral("--format"), QStringLiteral("csv"), QStringLiteral("--output"), path("s.csv")});
+    ASSERT_TRUE(evmc.waitForFinished(10000));
+    ASSERT_EQ(evmc.exitCode(), 0) << evmc.readAllStandardError().toStdString();
+    QFile f(path("s.csv"));
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly | QIODevice::Text));
+    const QList<QByteArray> lines = f.readAll().trimmed().split('\n');
+    ASSERT_EQ(lines.size(), static_cast<qsizetype>(s.entries.size()) + 1);
+    EXPECT_EQ(lines[0], "slot,time_ms,step,phase,release,cube,magnet,polarity,duty,word,word_hex");
+    for (size_t i = 0; i < s.entries.size(); ++i) {
+        const QList<QByteArray> c = lines[static_cast<qsizetype>(i) + 1].split(',');
+        ASSERT_EQ(c.size(), 11);
+        EXPECT_EQ(c[0].toInt(), s.entries[i].slot);
+        EXPECT_EQ(c[9].toInt(), s.entries[i].word);
+    }
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"),
+                                           QStringLiteral("--format"), QStringLiteral("c-header")});
+    ASSERT_TRUE(evmc.waitForFinished(10000));
+    ASSERT_EQ(evmc.exitCode(), 0);
+    const QByteArray header = evmc.readAllStandardOutput();
+    EXPECT_TRUE(header.contains("#define EVMC_SCHEDULE_COUNT 12"));
+    EXPECT_EQ(header.count("    {"), 12);
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"),
+                                           QStringLiteral("--format"), QStringLiteral("xml")});
+    ASSERT_TRUE(evmc.waitForFinished(10000));
+    EXPECT_EQ(evmc.exitCode(), 2);
 }
