@@ -1,6 +1,6 @@
 # Included from firmware/CMakeLists.txt: the AVR images as an ExternalProject (firmware/avr), when
 # avr-gcc and arduino-core-avr are there. Without them the host build goes on unchanged.
-set(EVMC_ARDUINO_AVR /usr/share/arduino/hardware/arduino/avr)
+set(EVMC_ARDUINO_AVR /usr/share/arduino/hardware/arduino/avr CACHE PATH "Debian arduino-core-avr (cores/, variants/, libraries/)")
 if(NOT EVMC_BUILD_FIRMWARE)
   message(STATUS "AVR firmware images: off (EVMC_BUILD_FIRMWARE=OFF)")
   return()
