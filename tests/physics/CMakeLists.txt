@@ -7,6 +7,7 @@ evmc_add_gtest(physics_tests
     core_model_test.cpp
     calibration_test.cpp
     force_table_test.cpp
+    parser_fuzz_test.cpp
   LIBS evmc::physics)
 
 # The force commands end to end: exit codes, files written, plots headless.
