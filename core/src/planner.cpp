@@ -94,6 +94,7 @@ struct Attempt {
     std::vector<Step> steps;
     int matched = -1;
     int traversals = 0;
+    bool capped = false;
     bool better(const Attempt& o) const
     {
         if (matched != o.matched) return matched > o.matched;
@@ -202,7 +203,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
         s.moveCap = options.move_cap;
         Problem p = base;
         Attempt at;
-        cancelled = !constructive(p, s, watch, at.steps);
+        cancelled = !constructive(p, s, watch, at.steps, at.capped);
         at.matched = p.countMatched();
         at.traversals = traversalCount(at.steps);
         if (best.matched < 0 || at.better(best)) best = std::move(at);
@@ -226,7 +227,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
     if (!legal) r.status = PlanStatus::Stuck;
     else if (r.matched == r.total) r.status = PlanStatus::Reached;
     else if (cancelled) r.status = PlanStatus::Cancelled;
-    else if (options.move_cap > 0 && static_cast<int>(r.steps.size()) + 1 >= options.move_cap) r.status = PlanStatus::CapReached;
+    else if (best.capped) r.status = PlanStatus::CapReached;
     else r.status = PlanStatus::Stuck;
     if (legal && r.status == PlanStatus::Stuck)
         r.message = {EVMC_MSG("no legal way on was found with %1 of %2 cubes in place"),

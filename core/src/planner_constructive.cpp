@@ -89,6 +89,7 @@ public:
     }
 
     bool run();
+    bool capped() const { return capped_; }
 
 private:
     int jitter() { return s_.seed ? static_cast<int>(rng_() % kTraversalCost) : 0; }
@@ -414,10 +415,12 @@ bool Constructive::run()
 
 } // namespace
 
-bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out)
+bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped)
 {
     Constructive c(p, s, watch, out);
-    return c.run();
+    const bool ok = c.run();
+    capped = c.capped();
+    return ok;
 }
 
 } // namespace evmc::core::planner_detail

@@ -53,8 +53,9 @@ struct ConstructiveSettings {
     int perturbations = 50;
 };
 
-// Appends steps to `out` and applies them to `p`. Returns false when cancelled.
-bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out);
+// Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells
+// whether the move cap stopped it.
+bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);
 
 // Improves `best` (a complete plan for `p`, which is left unchanged) by a bounded best-first search
 // over single maneuvers; returns true when it found a shorter one.

@@ -1,0 +1,221 @@
+// The planner's plans replayed with core's rules: legal, connected after every step, ending in the
+// target; the paper's shapes within the hand plans' maneuver counts; random pairs; caps, types,
+// cancellation and bad input.
+#include "plan_check.h"
+
+#include "evmc/core/planner_parallel.h"
+#include "evmc/core/replay.h"
+#include "evmc/core/script.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace evmc::core {
+namespace {
+
+using test::checkPlan;
+using test::loadShape;
+using test::randomShape;
+
+struct PaperCase {
+    const char* from;
+    const char* to;
+    bool anywhere;
+    int handPlan; // the paper's hand-scripted maneuver count
+};
+
+class PaperShapes : public ::testing::TestWithParam<PaperCase> {};
+
+TEST_P(PaperShapes, ReachesTheTargetWithinTheHandPlan)
+{
+    const PaperCase& c = GetParam();
+    const Lattice a = loadShape(std::string("resources/shapes/") + c.from + ".json");
+    const Lattice b = loadShape(std::string("resources/shapes/") + c.to + ".json");
+    PlanOptions o;
+    o.anywhere = c.anywhere;
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    ASSERT_EQ(r.status, PlanStatus::Reached) << r.message.format();
+    EXPECT_EQ(checkPlan(a, r, false), "");
+    EXPECT_LE(static_cast<int>(r.steps.size()), c.handPlan) << c.from << " to " << c.to;
+    EXPECT_EQ(r.pivots + r.traversals, static_cast<int>(r.steps.size()));
+    if (!c.anywhere) {
+        EXPECT_EQ(r.translation, Vec3i{});
+    }
+}
+
+INSTANTIATE_TEST_SUITE_P(Paper, PaperShapes,
+                         ::testing::Values(PaperCase{"chair", "table", true, 22}, PaperCase{"table", "couch", true, 40},
+                                           PaperCase{"table", "couch", false, 40}));
+
+TEST(Planner, ChairToTableInPlaceIsLegalAndReaches)
+{
+    const Lattice a = loadShape("resources/shapes/chair.json");
+    const Lattice b = loadShape("resources/shapes/table.json");
+    const PlanResult r = plan(a, targetFromLattice(b));
+    ASSERT_EQ(r.status, PlanStatus::Reached);
+    EXPECT_EQ(checkPlan(a, r, false), "");
+    EXPECT_EQ(countMatched(r.final, targetFromLattice(b), false), 19);
+}
+
+TEST(Planner, RandomPairsAreSolvedWithLegalPlans)
+{
+    // Property: for random connected pairs, in place and anywhere, the plan replays legally and
+    // keeps the cubes connected; and these seeds are all solved.
+    std::mt19937 rng(2024);
+    for (int k = 0; k < 12; ++k) {
+        const int n = 10 + static_cast<int>(rng() % 31);
+        const Lattice a = randomShape(n, rng);
+        const Lattice b = randomShape(n, rng);
+        PlanOptions o;
+        o.anywhere = k % 2 == 1;
+        o.search_max_cubes = 0; // the constructive method alone, fast
+        const PlanResult r = plan(a, targetFromLattice(b), o);
+        EXPECT_EQ(checkPlan(a, r, false), "") << "pair " << k << " n=" << n;
+        EXPECT_TRUE(r.reached()) << "pair " << k << " n=" << n << ": " << r.matched << "/" << r.total;
+    }
+}
+
+TEST(Planner, TypedTargetPutsEveryCubeOnACellOfItsType)
+{
+    std::mt19937 rng(77);
+    for (int k = 0; k < 4; ++k) {
+        Lattice a = randomShape(30, rng);
+        const Lattice shape = randomShape(30, rng);
+        std::vector<TargetCell> target = targetFromLattice(shape);
+        // Types 0..2 in equal numbers, shuffled differently on both sides.
+        std::vector<int> types(30);
+        for (int i = 0; i < 30; ++i) types[i] = i % 3;
+        std::shuffle(types.begin(), types.end(), rng);
+        Lattice typed;
+        for (std::size_t i = 0; i < a.cubes().size(); ++i) {
+            Cube c = a.cubes()[i];
+            c.type = types[i];
+            typed.add(c);
+        }
+        std::shuffle(types.begin(), types.end(), rng);
+        for (int i = 0; i < 30; ++i) target[i].type = types[i];
+        PlanOptions o;
+        o.use_types = true;
+        o.anywhere = true;
+        o.search_max_cubes = 0;
+        const PlanResult r = plan(typed, target, o);
+        EXPECT_EQ(checkPlan(typed, r, true), "") << "pair " << k;
+        for (const TargetCell& t : r.placed_target) {
+            const Cube* c = r.final.at(t.cell);
+            ASSERT_NE(c, nullptr);
+            EXPECT_EQ(c->type, t.type);
+        }
+    }
+}
+
+TEST(Planner, MoveCapStopsShortAndReportsTheOverlap)
+{
+    const Lattice a = loadShape("resources/shapes/table.json");
+    const Lattice b = loadShape("resources/shapes/couch.json");
+    PlanOptions o;
+    o.move_cap = 6;
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    EXPECT_EQ(r.status, PlanStatus::CapReached);
+    EXPECT_LE(r.steps.size(), 6u);
+    EXPECT_EQ(checkPlan(a, r, false, false), "");
+    EXPECT_GT(r.matched, countMatched(a, targetFromLattice(b), false));
+    EXPECT_LT(r.matched, 19);
+}
+
+TEST(Planner, AlreadyInPlaceNeedsNoManeuver)
+{
+    const Lattice a = loadShape("resources/shapes/couch.json");
+    std::vector<TargetCell> t = targetFromLattice(a);
+    for (auto& c : t) c.cell += Vec3i{5, -2, 7};
+    PlanOptions o;
+    o.anywhere = true;
+    const PlanResult r = plan(a, t, o);
+    EXPECT_EQ(r.status, PlanStatus::Reached);
+    EXPECT_TRUE(r.steps.empty());
+    EXPECT_EQ(r.translation, (Vec3i{-5, 2, -7}));
+}
+
+TEST(Planner, RejectsMismatchedInput)
+{
+    const Lattice a = loadShape("resources/shapes/chair.json");
+    std::vector<TargetCell> t = targetFromLattice(a);
+    t.pop_back();
+    EXPECT_EQ(plan(a, t).status, PlanStatus::BadInput);
+    t = targetFromLattice(a);
+    t.back().cell = t.front().cell;
+    EXPECT_EQ(plan(a, t).status, PlanStatus::BadInput);
+    t = targetFromLattice(a);
+    t.back().cell = {40, 40, 40};
+    EXPECT_EQ(plan(a, t).status, PlanStatus::BadInput);
+    t = targetFromLattice(a);
+    t.front().type = 3;
+    PlanOptions o;
+    o.use_types = true;
+    EXPECT_EQ(plan(a, t, o).status, PlanStatus::BadInput);
+}
+
+TEST(Planner, ProgressCanCancel)
+{
+    std::mt19937 rng(5);
+    const Lattice a = randomShape(300, rng);
+    const Lattice b = randomShape(300, rng);
+    int calls = 0;
+    PlanOptions o;
+    o.progress = [&](const PlanProgress& p) {
+        EXPECT_EQ(p.total, 300);
+        return ++calls < 2;
+    };
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    EXPECT_GE(calls, 1);
+    if (!r.reached()) {
+        EXPECT_EQ(r.status, PlanStatus::Cancelled);
+    }
+    EXPECT_EQ(checkPlan(a, r, false, false), "");
+
+    std::atomic<bool> stop{true};
+    PlanOptions o2;
+    o2.cancel = &stop;
+    const PlanResult r2 = plan(a, targetFromLattice(b), o2);
+    EXPECT_EQ(r2.status, PlanStatus::Cancelled);
+    EXPECT_TRUE(r2.steps.empty());
+}
+
+TEST(Planner, ParallelScheduleKeepsDependentManeuversApart)
+{
+    const Lattice a = loadShape("resources/shapes/table.json");
+    const Lattice b = loadShape("resources/shapes/couch.json");
+    const PlanResult r = plan(a, targetFromLattice(b));
+    ASSERT_TRUE(r.reached());
+    Script s;
+    s.cubes = a.cubes();
+    for (const auto& q : r.steps) s.steps.push_back({q, 0, {}});
+    const ReplayResult rep = replay(s);
+    ASSERT_TRUE(rep.ok());
+    const ParallelSchedule ps = parallelSchedule(rep);
+    ASSERT_EQ(ps.round_of_step.size(), r.steps.size());
+    EXPECT_LE(ps.rounds, static_cast<int>(r.steps.size()));
+    EXPECT_GE(ps.widest, 1);
+    EXPECT_LE(ps.parallel_s, ps.serial_s + 1e-9);
+    // Any two maneuvers in one round touch disjoint cells; a later one never runs earlier than
+    // one it shares a cell with.
+    auto cellsOf = [&](std::size_t k) {
+        const auto& m = rep.steps[k].maneuver;
+        std::vector<Vec3i> c{m.from, m.to};
+        c.insert(c.end(), m.required_empty.begin(), m.required_empty.end());
+        c.insert(c.end(), m.required_occupied.begin(), m.required_occupied.end());
+        return c;
+    };
+    for (std::size_t x = 0; x < rep.steps.size(); ++x)
+        for (std::size_t y = x + 1; y < rep.steps.size(); ++y) {
+            bool shared = false;
+            for (const Vec3i& p : cellsOf(x))
+                for (const Vec3i& q : cellsOf(y)) shared |= p == q;
+            if (shared) {
+                EXPECT_LT(ps.round_of_step[x], ps.round_of_step[y]) << x << " " << y;
+            }
+        }
+}
+
+} // namespace
+} // namespace evmc::core
