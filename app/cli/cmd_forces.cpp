@@ -490,6 +490,8 @@ int convergence(Context& ctx, const QStringList& args)
         panel.log_x = panel.log_y = true;
         panel.lines = lines;
         panel.marker_x = 10;
+        for (double n : per) panel.x_ticks << n;
+        if (!panel.x_ticks.contains(10)) panel.x_ticks << 10;
         panel.marker_label = Text::tr("the paper: 10 per turn");
         if (!plotTo(ctx, p.value(plot), {panel}, 720)) return kExitFailure;
     }

@@ -45,6 +45,11 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
         x->setScaleType(QCPAxis::stLogarithmic);
         x->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));
     }
+    if (!p.x_ticks.isEmpty()) {
+        QSharedPointer<QCPAxisTickerText> ticks(new QCPAxisTickerText);
+        for (double t : p.x_ticks) ticks->addTick(t, QString::number(t, 'g', 6));
+        x->setTicker(ticks);
+    }
     if (p.log_y) {
         y->setScaleType(QCPAxis::stLogarithmic);
         y->setTicker(QSharedPointer<QCPAxisTickerLog>(new QCPAxisTickerLog));

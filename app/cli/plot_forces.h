@@ -26,6 +26,7 @@ struct Panel {
     double marker_x = 0;         // > 0: a dashed vertical line there...
     QString marker_label;        // ...named in the legend
     bool legend_left = false;    // legend in the top-left corner (default top-right)
+    QVector<double> x_ticks;     // explicit x ticks (labelled with their values), else automatic
 };
 
 // One or more panels side by side. Returns false with `error` set when the file cannot be written.
