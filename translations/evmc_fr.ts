@@ -75,6 +75,177 @@
     </message>
 </context>
 <context>
+    <name>evmc::app::LinkDock</name>
+    <message>
+        <source>Port</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A listed serial port, or any path such as /dev/pts/5</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Refresh</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Port:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Baud:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Raise DTR (resets a Nano on open)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Connect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Disconnect</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>State:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Health:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Schedule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Message slot:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whole script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected maneuver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Send:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Arm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Upload and arm; the transmitter&apos;s button starts it</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Trigger</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Abort</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Every magnet off at once, ahead of the queue, then stop</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Power down all</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>slot %v of %m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Progress:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save log...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Save the link log</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Logs (*.log *.txt)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Selected maneuver (step %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No script: open one in the Maneuvers dock.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No maneuver selected.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Type or pick a port first.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cannot save the log to %1: %2</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>waiting for the transmitter...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>connected</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>streaming</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>failed (connect again)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 ms</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>-</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>evmc::app::MainWindow</name>
     <message>
         <source>EVMC projects (*.evmc);;Scripts and shapes (*.json *.csv);;All files (*)</source>
@@ -416,6 +587,145 @@
     </message>
 </context>
 <context>
+    <name>evmc::app::PreviewDock</name>
+    <message>
+        <source>caught</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>time (s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Microgravity</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Air table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gravity on a table</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Current maneuver</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Whole script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Real time</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1x slow motion</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Run</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate with ODE: magnet forces from the force model, switched by the phase schedule</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Play</source>
+        <translation type="unfinished">Lecture</translation>
+    </message>
+    <message>
+        <source>Pause</source>
+        <translation type="unfinished">Pause</translation>
+    </message>
+    <message>
+        <source>Not run yet.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hinge angle (degrees)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (N): &gt; 0 repels</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Environment</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulate</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Speed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Simulating...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Step %1, cube %2: %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>(caught after %1 s, swing %2 s)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>hinge angle</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>launch</source>
+        <translation type="unfinished">lancement</translation>
+    </message>
+    <message>
+        <source>hinge</source>
+        <translation type="unfinished">charnière</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation type="unfinished">maintien</translation>
+    </message>
+    <message>
+        <source>catch</source>
+        <translation type="unfinished">capture</translation>
+    </message>
+    <message>
+        <source>%1 s</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 deg</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>evmc::app::Project</name>
     <message>
         <source>cannot write %1: %2</source>
@@ -448,14 +758,6 @@
         <translation>Afficher les ID et polarités des aimants</translation>
     </message>
     <message>
-        <source>Show occupancy requirements of the selected maneuver</source>
-        <translation>Afficher les conditions d&apos;occupation de la manœuvre choisie</translation>
-    </message>
-    <message>
-        <source>Green cells must be empty, amber cells occupied</source>
-        <translation>Les cellules vertes doivent être vides, les ambrées occupées</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>instantané</translation>
     </message>
@@ -486,6 +788,14 @@
     <message>
         <source>A new language applies from the next start.</source>
         <translation>Une nouvelle langue s&apos;applique au prochain démarrage.</translation>
+    </message>
+    <message>
+        <source>Show occupancy requirements</source>
+        <translation>Afficher les conditions d&apos;occupation</translation>
+    </message>
+    <message>
+        <source>For the maneuver under the mouse or the script&apos;s next one: green cells must be empty, amber cells occupied</source>
+        <translation>Pour la manœuvre sous la souris ou la prochaine du script : les cellules vertes doivent être vides, les ambrées occupées</translation>
     </message>
 </context>
 <context>
@@ -908,10 +1218,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>--elements &apos;%1&apos; is not a whole number of 3 or more</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>--threads &apos;%1&apos; is not a number of 0..256</source>
         <translation type="unfinished"></translation>
     </message>
@@ -1128,10 +1434,6 @@
     <message>
         <source>--frames &apos;%1&apos; is not a number in 1..100000</source>
         <translation>--frames &apos;%1&apos; n&apos;est pas un nombre dans 1..100000</translation>
-    </message>
-    <message>
-        <source>%1 cubes, %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 cubes, %2, %3 images en %4x%5 sur %6 : %7 ms par image (%8 images par seconde)</translation>
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3 duty %4 (%5)</source>
@@ -1684,6 +1986,138 @@
         <source>step %1 (cube %2)</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--elements &apos;%1&apos; is not a whole number of 3 to 2,000,000</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Measurements to draw on the plot (CSV as for calibrate; rows at --current)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>note: %1 has no rows at %2 A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (mN; measured: magnitude)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>reached the target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stopped at the move cap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>stuck: found no legal way on</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cancelled</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>bad input</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target placed at translation %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Parallel: %1 rounds for %2 maneuvers (at most %3 at once); %4 radio messages at 20 ms; %5 s one by one, %6 s in rounds</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plans maneuvers from a start configuration to a target shape with the same number of cubes. Every maneuver is legal under the motion rules and the cubes stay face-connected. The plan is written as a script. Exit code 0 when the plan reaches the target, 3 when it stops short (the script is still written and the overlap reported).</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Start shape or script (its initial cubes)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place the target where it overlaps the start most</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>A target cell needs a cube of its type</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>At most N maneuvers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write the plan as a script to FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Also report how many maneuvers could run in parallel</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan a SpOC-3 problem (DIR with initial.csv, target.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Write SpOC-3&apos;s decision vector to FILE</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan takes no positional arguments (see &apos;evmc plan --help&apos;)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan needs --out PLAN.json</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--cap &apos;%1&apos; is not a positive whole number</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--spoc3 replaces --from and --to</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot read the SpOC-3 problem in %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--chromosome needs --spoc3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>plan needs --from A and --to B, or --spoc3 DIR</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
+        <translation>%1 cubes (%9 dessinés, les autres enfermés), %2, %3 images en %4x%5 sur %6 : %7 ms par image (%8 images par seconde)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
@@ -2212,6 +2646,10 @@
     </message>
     <message>
         <source>the degree of mu(I) must be 0..6 (got %1)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>expected true or false</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

@@ -168,7 +168,8 @@ int benchRender(Context& ctx)
 
     // A solid block, filled layer by layer: connected, as a real configuration would be.
     core::Lattice lattice;
-    const int side = int(std::ceil(std::cbrt(double(n))));
+    int side = int(std::lround(std::cbrt(double(n)))); // cbrt(27) may come out a hair above 3
+    while (side * side * side < n) ++side;
     for (int id = 1; id <= n; ++id) {
         core::Cube c;
         c.id = id;
@@ -205,7 +206,8 @@ int benchRender(Context& ctx)
         renderer.finish();
     }
     const double ms = double(timer.nsecsElapsed()) / 1e6 / k;
-    ctx.out << Text::tr("%1 cubes, %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)")
+    const int drawn = int(buildScene(lattice, view).cubes.size());
+    ctx.out << Text::tr("%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)")
                    .arg(n)
                    .arg(level == Fidelity::Proxy ? QStringLiteral("proxy") : QStringLiteral("detailed"))
                    .arg(k)
@@ -214,6 +216,7 @@ int benchRender(Context& ctx)
                    .arg(renderer.glRenderer())
                    .arg(ms, 0, 'f', 2)
                    .arg(1000.0 / ms, 0, 'f', 1)
+                   .arg(drawn)
             << "\n";
     return kExitOk;
 }

@@ -21,15 +21,25 @@
 #include <QStatusBar>
 #include <QUndoStack>
 
+// The docks of the other features join when they are in the tree.
 #if __has_include("gui/link_dock.h")
 #include "gui/link_dock.h"
 #define EVMC_HAVE_LINK_DOCK 1
+#endif
+#if __has_include("gui/preview_dock.h")
+#include "gui/preview_dock.h"
+#define EVMC_HAVE_PREVIEW_DOCK 1
+#endif
+#if __has_include("gui/forces_dock.h")
+#include "gui/forces_dock.h"
+#define EVMC_HAVE_FORCES_DOCK 1
 #endif
 
 namespace evmc::app {
 
 namespace {
 constexpr int kMaxRecent = 8;
+[[maybe_unused]] constexpr double kCubeEdge_m = 0.060; // an ElectroVoxel's edge: one lattice cell
 const QString kProjectSuffix = QStringLiteral("evmc");
 
 QString fileFilter()
@@ -54,7 +64,40 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     // The first layout leaves the viewport most of the window; the saved one replaces it below.
     resizeDocks({maneuverDock, settingsDock}, {std::min(maneuvers_->sizeHint().width() + 24, 420), std::min(settings_->sizeHint().width() + 24, 300)}, Qt::Horizontal);
 #ifdef EVMC_HAVE_LINK_DOCK
-    addPanel(QStringLiteral("LinkDock"), tr("Link"), new LinkDock(this), Qt::BottomDockWidgetArea);
+    {
+        auto* link = new LinkDock(this);
+        addPanel(QStringLiteral("LinkDock"), tr("Link"), link, Qt::BottomDockWidgetArea);
+        // The link sends the document's script; "Trigger selected" sends its next step.
+        auto follow = [this, link] {
+            link->setScript(doc_.script());
+            link->setSelectedStep(doc_.nextStep() < int(doc_.script().steps.size()) ? doc_.nextStep() : -1);
+        };
+        connect(&doc_, &Document::scriptChanged, link, follow);
+        connect(&doc_, &Document::latticeChanged, link, follow);
+    }
+#endif
+#ifdef EVMC_HAVE_PREVIEW_DOCK
+    {
+        auto* preview = new PreviewDock(this);
+        addPanel(QStringLiteral("PreviewDock"), tr("Preview"), preview, Qt::BottomDockWidgetArea);
+        preview->attach(&doc_);
+        // The simulated poses (centre in metres, rotation as a world quaternion) drawn in the
+        // viewport in cell units.
+        connect(preview, &PreviewDock::posesChanged, this, [this](const std::vector<preview::CubePose>& poses) {
+            std::map<int, QMatrix4x4> m;
+            for (const auto& p : poses) {
+                QMatrix4x4 t;
+                t.translate(QVector3D(float(p.position_m[0]), float(p.position_m[1]), float(p.position_m[2])) / float(kCubeEdge_m));
+                t.rotate(QQuaternion(float(p.quaternion[0]), float(p.quaternion[1]), float(p.quaternion[2]), float(p.quaternion[3])));
+                m[p.cube_id] = t;
+            }
+            viewport_->setPoseOverrides(m);
+        });
+        connect(preview, &PreviewDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
+    }
+#endif
+#ifdef EVMC_HAVE_FORCES_DOCK
+    addPanel(QStringLiteral("ForcesDock"), tr("Forces"), new ForcesDock(this), Qt::RightDockWidgetArea);
 #endif
 
     viewport_->setFidelity(settings_->fidelity());

@@ -38,6 +38,7 @@ Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent),
             if (doc_->lattice().find(id)) keep.insert(id);
         view_.selected = keep;
         view_.blocking.clear();
+        poseOverrides_.clear();
         rebuildArrows();
         update();
     });
@@ -81,6 +82,12 @@ void Viewport::setMode(Mode m)
 void Viewport::setRequirementManeuver(const std::optional<core::ResolvedManeuver>& m)
 {
     requirementManeuver_ = m;
+    update();
+}
+
+void Viewport::setPoseOverrides(const std::map<int, QMatrix4x4>& poses)
+{
+    poseOverrides_ = poses;
     update();
 }
 
@@ -251,7 +258,10 @@ void Viewport::paintGL()
         }
     }
     if (hoveredArrow_ >= 0 && !arrows_[hoveredArrow_].resolution.ok()) v.blocking = arrows_[hoveredArrow_].resolution.refusal->blocking_cells;
-    const Scene scene = buildScene(lattice, v);
+    Scene scene = buildScene(lattice, v);
+    if (!poseOverrides_.empty() && !animation_)
+        for (CubeInstance& c : scene.cubes)
+            if (auto it = poseOverrides_.find(c.id); it != poseOverrides_.end()) c.model = it->second;
     const qreal dpr = devicePixelRatioF();
     if (glReady_) renderer_.render(scene, camera_, QSize(int(width() * dpr), int(height() * dpr)));
 

@@ -16,6 +16,7 @@
 #include <QOpenGLWidget>
 #include <QTimer>
 
+#include <map>
 #include <optional>
 
 namespace evmc::app {
@@ -62,6 +63,9 @@ public:
     bool isAnimating() const { return animation_.has_value(); }
     // Ends a running animation at once.
     void finishAnimation();
+    // Poses drawn instead of the lattice's for the cubes listed (cube ID -> body-to-world matrix,
+    // cell units), e.g. a physics preview's playback; cleared when the configuration changes.
+    void setPoseOverrides(const std::map<int, QMatrix4x4>& poses);
     // What an arrow does, or why it cannot (its tooltip).
     QString arrowText(const Arrow& a) const;
 
@@ -107,6 +111,7 @@ private:
     std::optional<core::ResolvedManeuver> requirementManeuver_;
     Mode mode_ = Mode::Maneuver;
     std::vector<Arrow> arrows_;
+    std::map<int, QMatrix4x4> poseOverrides_;
     int hoveredArrow_ = -1;
     double speed_ = 1.0;
 

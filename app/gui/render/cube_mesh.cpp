@@ -2,11 +2,14 @@
 
 #include "evmc/core/cube_geometry.h"
 
+#include <cmath>
+
 namespace evmc::app {
 
 namespace {
 
 constexpr float kMagnetInset = 0.43f; // magnets sit just inside the cube's edges
+constexpr float kBodyHalf = 0.40f;    // the body box of the detailed cube
 
 void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h, const QVector3D& colour, float material)
 {
@@ -26,6 +29,12 @@ void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h
                 return p;
             };
             const QVector3D q[4] = {corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)};
+            // A face buried in the cube's body can never be seen: leave it out (a third of the
+            // detailed cube's faces; vertex work is what limits software renderers).
+            bool buried = true;
+            for (const QVector3D& v : q)
+                for (int k = 0; k < 3; ++k) buried = buried && std::abs(v[k]) < kBodyHalf - 1e-4f;
+            if (buried) continue;
             for (int idx : {0, 1, 2, 0, 2, 3}) {
                 MeshVertex m{};
                 for (int k = 0; k < 3; ++k) {
@@ -66,7 +75,7 @@ std::vector<MeshVertex> detailedCubeMesh()
 {
     std::vector<MeshVertex> out;
     const QVector3D frame(0.72f, 0.72f, 0.74f), connector(0.22f, 0.22f, 0.25f);
-    addBox(out, {0, 0, 0}, {0.40f, 0.40f, 0.40f}, {1, 1, 1}, -1); // the body, in the instance colour
+    addBox(out, {0, 0, 0}, {kBodyHalf + 2e-4f, kBodyHalf + 2e-4f, kBodyHalf + 2e-4f}, {1, 1, 1}, -1); // the body, in the instance colour
     for (int sx : {-1, 1})
         for (int sy : {-1, 1})
             for (int sz : {-1, 1})

@@ -54,9 +54,17 @@ void drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QS
             for (int m = 1; m <= 12; ++m) {
                 // Only magnets on edges turned towards the viewer: the far ones would be labels on
                 // top of the cube, pointing at nothing visible.
+                // An edge shows when either of its two faces is turned towards the viewer.
                 const QVector3D at = c.model.map(magnetCentre(m));
-                const QVector3D outwards = c.model.mapVector(magnetCentre(m));
-                if (QVector3D::dotProduct(outwards, camera.eye() - at) <= 0) continue;
+                const QVector3D offset = magnetCentre(m);
+                bool facing = false;
+                for (int k = 0; k < 3; ++k) {
+                    if (offset[k] == 0) continue;
+                    QVector3D n;
+                    n[k] = offset[k];
+                    facing = facing || QVector3D::dotProduct(c.model.mapVector(n), camera.eye() - at) > 0;
+                }
+                if (!facing) continue;
                 const QVector3D s = camera.project(c.model.map(magnetCentre(m) * 1.12f), size);
                 if (s.z() < 0 || s.z() > 1) continue;
                 const float pol = c.polarity[m - 1];

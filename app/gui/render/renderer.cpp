@@ -2,6 +2,8 @@
 
 #include <QCoreApplication>
 
+#include <algorithm>
+
 namespace evmc::app {
 
 namespace {
@@ -206,9 +208,23 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
     cubeShader_->setUniformValue("uPositive", palette::positive);
     cubeShader_->setUniformValue("uNegative", palette::negative);
     cubeShader_->setUniformValue("uOff", palette::off);
+    // Nearest first, so the depth test rejects hidden fragments before they are shaded (a large
+    // lattice is mostly cubes behind cubes).
+    order_.resize(s.cubes.size());
+    depth_.resize(s.cubes.size());
+    const QVector3D eye = camera.eye();
+    for (std::size_t k = 0; k < s.cubes.size(); ++k) {
+        order_[k] = int(k);
+        const QVector3D at = s.cubes[k].model.column(3).toVector3D();
+        depth_[k] = (at - eye).lengthSquared();
+    }
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) { return depth_[a] < depth_[b]; });
     scratch_.clear();
     scratch_.reserve(s.cubes.size() * kInstanceFloats);
-    for (const CubeInstance& c : s.cubes) appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+    for (int k : order_) {
+        const CubeInstance& c = s.cubes[k];
+        appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+    }
     drawInstances(s.fidelity == Fidelity::Proxy ? proxy_ : detailed_, scratch_, int(s.cubes.size()));
 
     if (s.grid) drawGrid(s, viewProj);

@@ -43,6 +43,8 @@ private:
     QOpenGLVertexArrayObject gridVao_;
     QOpenGLBuffer gridVertices_{QOpenGLBuffer::VertexBuffer};
     std::vector<float> scratch_;
+    std::vector<int> order_;
+    std::vector<float> depth_;
     bool ready_ = false;
 };
 

@@ -1,6 +1,7 @@
 #include "gui/render/scene.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace evmc::app {
 
@@ -22,7 +23,16 @@ Scene buildScene(const core::Lattice& lattice, const ViewState& view)
     s.fidelity = view.fidelity;
     s.cubes.reserve(lattice.size());
     std::set<core::Vec3i> blocking(view.blocking.begin(), view.blocking.end());
+    const core::Cube* moving = view.movingCube ? lattice.find(view.movingCube) : nullptr;
     for (const core::Cube& c : lattice.cubes()) {
+        // A cube with all six faces against other cubes cannot be seen: leave it out (a solid
+        // 10x10x10 block draws 488 of its 1,000). The moving cube's cell counts as open, since
+        // it uncovers its neighbours as it turns.
+        if (c.id != view.movingCube && lattice.faceNeighbourCount(c.cell) == 6 &&
+            !(moving && std::abs(moving->cell.x - c.cell.x) + std::abs(moving->cell.y - c.cell.y) + std::abs(moving->cell.z - c.cell.z) == 1)) {
+            ++s.hiddenCubes;
+            continue;
+        }
         CubeInstance in;
         in.id = c.id;
         in.model = cubeMatrix(c.cell, c.orientation);

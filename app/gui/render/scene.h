@@ -33,7 +33,8 @@ struct CellMarker {
 
 struct Scene {
     Fidelity fidelity = Fidelity::Detailed;
-    std::vector<CubeInstance> cubes;
+    std::vector<CubeInstance> cubes; // the visible ones
+    int hiddenCubes = 0;             // enclosed on all six faces, so not drawn
     std::vector<CellMarker> markers;
     bool grid = true;
     float groundY = -0.5f;
