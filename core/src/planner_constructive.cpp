@@ -138,7 +138,10 @@ bool Constructive::keepsNeighboursEnterable(int cell) const
     const Grid& g = p_.grid;
     for (int f : g.faceOffsets()) {
         const int n = cell + f;
-        if (p_.want[n] >= 0 && !g.occupied(n) && !enterable(n, cell)) return false;
+        if (p_.want[n] < 0 || enterable(n, cell)) continue;
+        // An unfilled cell, or one held by a cube of the wrong type that must still get out
+        // (leaving needs the same two empty neighbours as entering).
+        if (!g.occupied(n) || !p_.matched(g.at(n))) return false;
     }
     return true;
 }
@@ -349,7 +352,7 @@ bool Constructive::excavate(const std::vector<char>& art)
     const auto& face = g.faceOffsets();
     std::vector<int> closed;
     for (int c = 0; c < g.size(); ++c)
-        if (p_.want[c] >= 0 && !g.occupied(c) && !enterable(c, -1)) closed.push_back(c);
+        if (p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c))) && !enterable(c, -1)) closed.push_back(c);
     std::sort(closed.begin(), closed.end(), [&](int a, int b) { return p_.depth[a] > p_.depth[b]; });
     std::vector<Step> path;
     for (int d : closed) {
@@ -393,9 +396,10 @@ bool Constructive::run()
         if (matched > bestMatched) { bestMatched = matched; bestLength = out_.size(); stalled = 0; }
         else if (++stalled > patience) break;
         const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
-        // In order of preference: fill a cell without walling in another, open a walled-in cell,
-        // move a cube of the wrong type off the target, fill a cell anyway, shake something.
-        if (fill(art, true, best) || (!capped_ && excavate(art)) || (!capped_ && park(art)) ||
+        // In order of preference: move a cube of the wrong type off the target (before cubes
+        // around it wall it in), fill a cell without walling in another, open a walled-in cell,
+        // fill a cell anyway, search a few moves ahead, shake something.
+        if (park(art) || (!capped_ && fill(art, true, best)) || (!capped_ && excavate(art)) ||
             (!capped_ && fill(art, false, best)))
             continue;
         if (capped_) return true;

@@ -109,7 +109,7 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
     while (!open.empty()) {
         const int id = open.top().second;
         open.pop();
-        if ((++expanded & 255) == 0 && (watch_.elapsed() > deadline_s || !watch_.poll(n_, limit))) break;
+        if ((++expanded & 15) == 0 && (watch_.elapsed() > deadline_s || !watch_.poll(n_, limit))) break;
         if (nodes.size() > maxNodes) break;
         const int g = nodes[id].g;
         std::copy(pool.begin() + static_cast<std::ptrdiff_t>(id) * n_, pool.begin() + static_cast<std::ptrdiff_t>(id + 1) * n_, cells.begin());
@@ -186,6 +186,8 @@ bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t
         const int holder = g.at(c);
         if (holder < 0 || !p.matched(holder)) hot.push_back(g.cell(c));
     }
+    // Its estimate costs (cubes off the target) x (target cells) per node: an endgame tool only.
+    if (hot.size() > 12) return false;
     const int n = static_cast<int>(p.cellOf.size());
     std::vector<char> active(n, 0);
     for (int s = 0; s < n; ++s) {

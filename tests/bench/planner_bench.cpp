@@ -1,0 +1,123 @@
+// Planning time and maneuver counts. Counters: maneuvers, per_n2 (maneuvers / n^2), placed (cubes
+// on the target at the end, out of n), solved (1 when the plan reaches the target), and for SpOC-3
+// the score. The baseline (BM_Baseline) is one connectivity query per cube on the same start.
+#include "evmc/core/planner.h"
+#include "evmc/core/script.h"
+#include "evmc/core/spoc3.h"
+
+#include <benchmark/benchmark.h>
+
+#include <random>
+#include <set>
+
+namespace {
+
+using namespace evmc::core;
+
+Lattice randomShape(int n, std::mt19937& rng)
+{
+    std::vector<Vec3i> cells{{0, 0, 0}};
+    std::set<Vec3i> taken{{0, 0, 0}};
+    while (static_cast<int>(cells.size()) < n) {
+        const Vec3i c = cells[rng() % cells.size()] + kFaceDirections[rng() % 6];
+        if (taken.insert(c).second) cells.push_back(c);
+    }
+    Lattice l;
+    for (int i = 0; i < n; ++i) l.add({i + 1, cells[i], {}, 0});
+    return l;
+}
+
+Lattice shape(const char* name)
+{
+    return loadFile(std::string(EVMC_SOURCE_DIR) + "/resources/shapes/" + name + ".json").script->initialLattice();
+}
+
+void report(benchmark::State& state, const PlanResult& r, int n)
+{
+    state.counters["maneuvers"] = static_cast<double>(r.steps.size());
+    state.counters["per_n2"] = static_cast<double>(r.steps.size()) / (static_cast<double>(n) * n);
+    state.counters["placed"] = r.matched;
+    state.counters["solved"] = r.reached() ? 1 : 0;
+    state.counters["traversals"] = r.traversals;
+}
+
+void BM_Baseline(benchmark::State& state)
+{
+    std::mt19937 rng(static_cast<unsigned>(state.range(0)));
+    const Lattice a = randomShape(static_cast<int>(state.range(0)), rng);
+    for (auto _ : state) {
+        int n = 0;
+        Lattice l = a; // fresh, so the articulation points are recomputed
+        for (const Cube& c : l.cubes()) n += l.staysConnectedWithout(c.id);
+        benchmark::DoNotOptimize(n);
+    }
+}
+BENCHMARK(BM_Baseline)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+void BM_Paper(benchmark::State& state)
+{
+    const char* pairs[][2] = {{"chair", "table"}, {"table", "couch"}};
+    const auto& p = pairs[state.range(0)];
+    const Lattice a = shape(p[0]), b = shape(p[1]);
+    PlanOptions o;
+    o.anywhere = state.range(1) != 0;
+    PlanResult r;
+    for (auto _ : state) r = plan(a, targetFromLattice(b), o);
+    state.SetLabel(std::string(p[0]) + " to " + p[1] + (o.anywhere ? " anywhere" : " in place"));
+    report(state, r, 19);
+}
+BENCHMARK(BM_Paper)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Random(benchmark::State& state)
+{
+    // Eight random pairs per size, placed where they stand (both grown from the origin).
+    const int n = static_cast<int>(state.range(0));
+    std::mt19937 rng(1000 + n);
+    std::vector<std::pair<Lattice, Lattice>> pairs;
+    for (int k = 0; k < 8; ++k) {
+        Lattice a = randomShape(n, rng);
+        pairs.emplace_back(std::move(a), randomShape(n, rng));
+    }
+    PlanOptions o;
+    o.search_max_cubes = 0;
+    double steps = 0, solved = 0, placed = 0;
+    for (auto _ : state) {
+        steps = solved = placed = 0;
+        for (const auto& [a, b] : pairs) {
+            const PlanResult r = plan(a, targetFromLattice(b), o);
+            steps += r.steps.size();
+            solved += r.reached();
+            placed += r.matched;
+        }
+    }
+    state.counters["mean_maneuvers"] = steps / pairs.size();
+    state.counters["per_n2"] = steps / pairs.size() / (static_cast<double>(n) * n);
+    state.counters["solved_of_8"] = solved;
+    state.counters["mean_placed"] = placed / pairs.size();
+}
+BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Spoc3(benchmark::State& state)
+{
+    const char* names[] = {"ISS", "JWST"};
+    const Spoc3Load load = loadSpoc3(std::string("/work/shared/benchmarks/spoc3/") + names[state.range(0)]);
+    if (!load.problem) {
+        state.SkipWithError("no SpOC-3 data");
+        return;
+    }
+    const Spoc3Problem& p = *load.problem;
+    PlanOptions o;
+    o.use_types = true;
+    o.move_cap = p.command_cap;
+    PlanResult r;
+    for (auto _ : state) r = plan(p.initial, p.target, o);
+    state.SetLabel(p.name);
+    report(state, r, static_cast<int>(p.initial.size()));
+    state.counters["score"] =
+        spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), p.command_cap, countMatched(p.initial, p.target, true));
+}
+BENCHMARK(BM_Spoc3)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+} // namespace
+
+BENCHMARK_MAIN();
