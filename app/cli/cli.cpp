@@ -19,6 +19,7 @@ const Command kCommands[] = {
     {"encode", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Encode a magnet command as a 16-bit word"), encode},
     {"export-commands", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Write a script's timed command schedule as a C header or CSV"), exportCommands},
     {"forces", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Electromagnet forces: sweep, calibrate, convergence, table, synthesize"), forcesCommand, Needs::Widgets},
+    {"plan", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)"), plan},
     {"render", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Render a configuration to an image with the 3D renderer"), render, Needs::Display},
     {"run-script", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Replay a script and print every maneuver's magnet assignments"), runScript},
     {"simulate", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Simulate a script's maneuvers physically (ODE, magnet forces) and report the outcome"), simulateCommand, Needs::Widgets},

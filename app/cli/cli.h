@@ -74,5 +74,6 @@ int exportCommands(Context&); // cmd_export.cpp
 int forcesCommand(Context&);   // cmd_forces.cpp
 int coilCommand(Context&);     // cmd_coil.cpp
 int simulateCommand(Context&); // cmd_simulate.cpp
+int plan(Context&);            // cmd_plan.cpp
 
 } // namespace evmc::app::cli
