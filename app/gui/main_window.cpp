@@ -61,12 +61,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     createMenus();
     QDockWidget* maneuverDock = addPanel(QStringLiteral("ManeuversDock"), tr("Maneuvers"), maneuvers_, Qt::LeftDockWidgetArea);
     QDockWidget* settingsDock = addPanel(QStringLiteral("SettingsDock"), tr("Settings"), settings_, Qt::RightDockWidgetArea);
-    // The first layout leaves the viewport most of the window; the saved one replaces it below.
-    resizeDocks({maneuverDock, settingsDock}, {std::min(maneuvers_->sizeHint().width() + 24, 420), std::min(settings_->sizeHint().width() + 24, 300)}, Qt::Horizontal);
 #ifdef EVMC_HAVE_LINK_DOCK
     {
         auto* link = new LinkDock(this);
-        addPanel(QStringLiteral("LinkDock"), tr("Link"), link, Qt::BottomDockWidgetArea);
+        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("LinkDock"), tr("Link"), link, Qt::RightDockWidgetArea));
         // The link sends the document's script; "Trigger selected" sends its next step.
         auto follow = [this, link] {
             link->setScript(doc_.script());
@@ -79,7 +77,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
 #ifdef EVMC_HAVE_PREVIEW_DOCK
     {
         auto* preview = new PreviewDock(this);
-        addPanel(QStringLiteral("PreviewDock"), tr("Preview"), preview, Qt::BottomDockWidgetArea);
+        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("PreviewDock"), tr("Preview"), preview, Qt::RightDockWidgetArea));
         preview->attach(&doc_);
         // The simulated poses (centre in metres, rotation as a world quaternion) drawn in the
         // viewport in cell units.
@@ -97,8 +95,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     }
 #endif
 #ifdef EVMC_HAVE_FORCES_DOCK
-    addPanel(QStringLiteral("ForcesDock"), tr("Forces"), new ForcesDock(this), Qt::RightDockWidgetArea);
+    tabifyDockWidget(settingsDock, addPanel(QStringLiteral("ForcesDock"), tr("Forces"), new ForcesDock(this), Qt::RightDockWidgetArea));
 #endif
+    // The panels of the other features share the right-hand column as tabs; Settings shows first.
+    settingsDock->raise();
+    // The first layout leaves the viewport most of the window; the saved one replaces it below.
+    resizeDocks({maneuverDock, settingsDock}, {std::min(maneuvers_->sizeHint().width() + 24, 420), std::min(settings_->sizeHint().width() + 24, 360)}, Qt::Horizontal);
 
     viewport_->setFidelity(settings_->fidelity());
     viewport_->setShowCubeIds(settings_->showCubeIds());

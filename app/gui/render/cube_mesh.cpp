@@ -84,14 +84,11 @@ std::vector<MeshVertex> detailedCubeMesh()
         const core::EdgeGeometry& g = core::edgeGeometry(id);
         const int a = core::axisIndex(g.axis);
         const QVector3D centre = magnetCentre(id);
-        // The frame bar pieces between the corner connectors and the magnet.
-        for (int s : {-1, 1}) {
-            QVector3D c = centre;
-            c[a] = s * 0.285f;
-            QVector3D h(0.05f, 0.05f, 0.05f);
-            h[a] = 0.045f;
-            addBox(out, c, h, frame, 0);
-        }
+        // The frame bar from connector to connector; the thicker magnet sits on its middle. One
+        // bar rather than two pieces: fewer triangles, which is what software renderers pay for.
+        QVector3D bar(0.05f, 0.05f, 0.05f);
+        bar[a] = 0.33f;
+        addBox(out, centre, bar, frame, 0);
         QVector3D h(0.065f, 0.065f, 0.065f);
         h[a] = 0.24f;
         addBox(out, centre, h, {0.5f, 0.5f, 0.5f}, float(id));

@@ -37,8 +37,12 @@ void main() {
     } else if (aMaterial < 0.5) {
         vColour = vec4(aColour, iColour.a);
     } else {
-        int m = int(aMaterial + 0.5) - 1;
-        float p = m < 4 ? iPolarity0[m] : (m < 8 ? iPolarity1[m - 4] : iPolarity2[m - 8]);
+        // Select magnet m's polarity with comparisons and dot products: dynamic indexing makes
+        // software rasterizers (llvmpipe) much slower per vertex.
+        float m = floor(aMaterial + 0.5) - 1.0;
+        float p = dot(iPolarity0, vec4(equal(vec4(m), vec4(0.0, 1.0, 2.0, 3.0))))
+                + dot(iPolarity1, vec4(equal(vec4(m), vec4(4.0, 5.0, 6.0, 7.0))))
+                + dot(iPolarity2, vec4(equal(vec4(m), vec4(8.0, 9.0, 10.0, 11.0))));
         vColour = vec4(p > 0.5 ? uPositive : (p < -0.5 ? uNegative : uOff), 1.0);
         vGlow.a *= 0.3; // a highlight must not hide a magnet's polarity
     }
