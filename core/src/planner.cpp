@@ -215,7 +215,12 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
     r.method = "constructive";
     if (!cancelled && small && best.matched == r.total) {
         Problem p = base;
-        if (searchShorter(p, best.steps, options.search_time_s, watch)) r.method = "search";
+        // Half the budget for the choice of trips, the rest (and what the first half left) for
+        // single maneuvers, which can interleave trips.
+        const double start_s = watch.elapsed();
+        if (beamShorter(p, best.steps, options.search_time_s * 0.5, watch)) r.method = "search";
+        const double left = options.search_time_s - (watch.elapsed() - start_s);
+        if (left > 0 && searchShorter(p, best.steps, left, watch)) r.method = "search";
         cancelled = watch.cancelled();
     }
 

@@ -61,6 +61,9 @@ bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::
 // over single maneuvers; returns true when it found a shorter one.
 bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);
 
+// The same for small cases by a beam search over whole cube trips (planner_beam.cpp).
+bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);
+
 // From a state the constructive method is stuck in: a bounded search for a few maneuvers that put
 // one more cube in place; applies them to `p` and appends them to `out`.
 bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t maxNodes, Watch& watch);

@@ -1,0 +1,200 @@
+// Beam search over whole cube trips, for small cases: which cube goes to which unfilled cell, in
+// which order. A trip is one cube's exact shortest path over the fixed others (a forward search
+// with its own cell empty), so, as in the constructive method, every configuration on the way is
+// connected. The hand plans' quality comes from these choices, which the constructive method makes
+// greedily.
+#include "planner_problem.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <queue>
+#include <unordered_set>
+
+namespace evmc::core::planner_detail {
+
+namespace {
+
+constexpr int kMoveCost = 256;
+constexpr int kTraversalCost = 4;
+
+struct BeamState {
+    std::vector<int> cells;   // slot -> cell
+    std::vector<Step> steps;
+    int cost = 0;             // moves * kMoveCost + traversals * kTraversalCost
+    int estimate = 0;         // cost + lower bound of what remains
+};
+
+class Beam {
+public:
+    Beam(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cellOf.size()))
+    {
+        dist_.assign(p.grid.size(), 0);
+        stamp_.assign(p.grid.size(), 0);
+        parent_.assign(p.grid.size(), -1);
+        via_.assign(p.grid.size(), 0);
+        trav_.assign(p.grid.size(), 0);
+        std::mt19937_64 rng(777);
+        zobrist_.resize(static_cast<std::size_t>(p.grid.size()) * 8);
+        for (auto& z : zobrist_) z = rng();
+        for (int c = 0; c < p.grid.size(); ++c)
+            if (p.want[c] >= 0) targets_.push_back(c);
+    }
+
+    std::vector<Step> run(int width, int limitCost, double deadline_s);
+
+private:
+    void load(const std::vector<int>& cells)
+    {
+        for (int s = 0; s < n_; ++s) p_.grid.clear(p_.cellOf[s]);
+        for (int s = 0; s < n_; ++s) {
+            p_.cellOf[s] = cells[s];
+            p_.grid.set(cells[s], s);
+        }
+    }
+    std::uint64_t key(const std::vector<int>& cells) const
+    {
+        std::uint64_t h = 0;
+        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.typeOf[s] & 7)];
+        return h;
+    }
+    int lowerBound() const
+    {
+        int b = 0;
+        for (int s = 0; s < n_; ++s) {
+            if (p_.matched(s)) continue;
+            int best = 1 << 20;
+            const Vec3i c = p_.grid.cell(p_.cellOf[s]);
+            for (int t : targets_) {
+                if (p_.want[t] != p_.typeOf[s]) continue;
+                const int holder = p_.grid.at(t);
+                if (holder >= 0 && p_.matched(holder)) continue;
+                const Vec3i d = p_.grid.cell(t) - c;
+                const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+                best = std::min(best, std::max({ax, ay, az, (ax + ay + az + 1) / 2}));
+            }
+            b += best;
+        }
+        return b * kMoveCost;
+    }
+    // Every trip of cube `slot` into an unfilled target cell of its type, as children of `from`.
+    void trips(const BeamState& from, int slot, std::vector<BeamState>& out);
+
+    Problem& p_;
+    Watch& watch_;
+    int n_;
+    std::vector<int> dist_, stamp_, parent_;
+    std::vector<std::uint8_t> via_, trav_;
+    std::vector<std::uint64_t> zobrist_;
+    std::vector<int> targets_;
+    int epoch_ = 0;
+};
+
+void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
+{
+    Grid& g = p_.grid;
+    const int home = p_.cellOf[slot];
+    g.clear(home);
+    ++epoch_;
+    using Item = std::pair<int, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    stamp_[home] = epoch_;
+    dist_[home] = 0;
+    parent_[home] = -1;
+    queue.push({0, home});
+    std::vector<int> goals;
+    while (!queue.empty()) {
+        const auto [cost, cell] = queue.top();
+        queue.pop();
+        if (cost != dist_[cell]) continue;
+        if (cell != home && p_.want[cell] == p_.typeOf[slot]) goals.push_back(cell);
+        for (int m = 0; m < 6; ++m) {
+            bool trav = false;
+            const int dest = g.legal(cell, m, &trav);
+            if (dest < 0) continue;
+            const int next = cost + kMoveCost + (trav ? kTraversalCost : 0);
+            if (stamp_[dest] == epoch_ && dist_[dest] <= next) continue;
+            stamp_[dest] = epoch_;
+            dist_[dest] = next;
+            parent_[dest] = cell;
+            via_[dest] = static_cast<std::uint8_t>(m);
+            trav_[dest] = trav;
+            queue.push({next, dest});
+        }
+    }
+    g.set(home, slot);
+    for (int goal : goals) {
+        BeamState child;
+        child.cells = from.cells;
+        child.cells[slot] = goal;
+        child.steps = from.steps;
+        const std::size_t base = child.steps.size();
+        for (int cell = goal; cell != home; cell = parent_[cell])
+            child.steps.push_back({slot, parent_[cell], cell, via_[cell], trav_[cell] != 0});
+        std::reverse(child.steps.begin() + static_cast<std::ptrdiff_t>(base), child.steps.end());
+        child.cost = from.cost + dist_[goal];
+        out.push_back(std::move(child));
+    }
+}
+
+std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
+{
+    const std::vector<int> home = p_.cellOf;
+    std::vector<BeamState> beam(1);
+    beam[0].cells = home;
+    std::vector<Step> best;
+    int bestCost = limitCost;
+    while (!beam.empty() && watch_.elapsed() < deadline_s && watch_.poll(n_, static_cast<int>(best.size()))) {
+        std::vector<BeamState> next;
+        std::unordered_set<std::uint64_t> seen;
+        for (const BeamState& st : beam) {
+            load(st.cells);
+            if (p_.countMatched() == n_) continue;
+            const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+            std::vector<BeamState> children;
+            for (int s = 0; s < n_; ++s)
+                if (!art[s] && !p_.matched(s)) trips(st, s, children);
+            for (BeamState& c : children) {
+                if (c.cost >= bestCost || !seen.insert(key(c.cells)).second) continue;
+                load(c.cells);
+                if (p_.countMatched() == n_) {
+                    bestCost = c.cost;
+                    best = c.steps;
+                    continue;
+                }
+                c.estimate = c.cost + lowerBound();
+                if (c.estimate >= bestCost) continue;
+                next.push_back(std::move(c));
+            }
+        }
+        std::sort(next.begin(), next.end(), [](const BeamState& a, const BeamState& b) { return a.estimate < b.estimate; });
+        if (static_cast<int>(next.size()) > width) next.resize(width);
+        beam = std::move(next);
+    }
+    load(home);
+    return best;
+}
+
+} // namespace
+
+bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch)
+{
+    auto costOf = [](const std::vector<Step>& s) {
+        int c = 0;
+        for (const Step& x : s) c += kMoveCost + (x.traversal ? kTraversalCost : 0);
+        return c;
+    };
+    Beam beam(p, watch);
+    const double deadline = watch.elapsed() + budget_s;
+    bool improved = false;
+    for (int width : {50, 200, 800, 3200}) {
+        if (watch.elapsed() > deadline || watch.cancelled()) break;
+        std::vector<Step> plan = beam.run(width, costOf(best), deadline);
+        if (!plan.empty() && costOf(plan) < costOf(best)) {
+            best = std::move(plan);
+            improved = true;
+        }
+    }
+    return improved;
+}
+
+} // namespace evmc::core::planner_detail
