@@ -14,3 +14,22 @@ add_executable(evmc-txemu emulator/main.cpp emulator/emulator.cpp)
 target_link_libraries(evmc-txemu PRIVATE evmc::firmware_logic)
 
 include(avr/avr_images.cmake)
+
+# evmc-txsim: the real transmitter image in simavr with its UART on a pty (needs libsimavr-dev and
+# the AVR images). Optional: the host build and the other tests do not depend on it.
+if(TARGET evmc_avr_images)
+  find_path(EVMC_SIMAVR_INCLUDE sim_avr.h PATH_SUFFIXES simavr)
+  find_path(EVMC_SIMAVR_PARTS_INCLUDE uart_pty.h PATH_SUFFIXES simavr/parts)
+  find_library(EVMC_SIMAVR_LIB simavr)
+  find_library(EVMC_SIMAVR_PARTS_LIB simavrparts)
+  if(EVMC_SIMAVR_INCLUDE AND EVMC_SIMAVR_PARTS_INCLUDE AND EVMC_SIMAVR_LIB AND EVMC_SIMAVR_PARTS_LIB)
+    add_executable(evmc-txsim simavr/txsim.cpp)
+    target_include_directories(evmc-txsim PRIVATE ${EVMC_SIMAVR_INCLUDE} ${EVMC_SIMAVR_PARTS_INCLUDE})
+    target_link_libraries(evmc-txsim PRIVATE evmc::firmware_logic ${EVMC_SIMAVR_PARTS_LIB} ${EVMC_SIMAVR_LIB} pthread util)
+    add_dependencies(evmc-txsim evmc_avr_images)
+    set_property(GLOBAL PROPERTY EVMC_TRANSMITTER_ELF ${EVMC_AVR_BINARY_DIR}/evmc-transmitter.elf)
+    message(STATUS "evmc-txsim: the transmitter image in simavr")
+  else()
+    message(STATUS "evmc-txsim: skipped (needs the Debian package libsimavr-dev)")
+  endif()
+endif()

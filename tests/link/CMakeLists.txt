@@ -16,6 +16,12 @@ evmc_add_gtest(link_e2e_tests
   LIBS evmc_link)
 target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXEMU="$<TARGET_FILE:evmc-txemu>" EVMC_CLI="$<TARGET_FILE:evmc>")
 add_dependencies(link_e2e_tests evmc-txemu evmc)
+# Stretch: the same end-to-end test against the real transmitter image running in simavr.
+if(TARGET evmc-txsim)
+  get_property(evmc_tx_elf GLOBAL PROPERTY EVMC_TRANSMITTER_ELF)
+  target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXSIM="$<TARGET_FILE:evmc-txsim>" EVMC_TX_ELF="${evmc_tx_elf}")
+  add_dependencies(link_e2e_tests evmc-txsim)
+endif()
 
 # The Link dock (offscreen).
 if(TARGET evmc_gui)

@@ -98,7 +98,7 @@ protected:
             QFile f(path("events.csv"));
             if (f.open(QIODevice::ReadOnly)) std::printf("emulator events:\n%s\n", f.readAll().constData());
         }
-        for (QProcess* p : {&emulator_, &socat_}) {
+        for (QProcess* p : {&emulator_, &socat_, &sim_}) {
             if (p->state() == QProcess::NotRunning) continue;
             p->terminate();
             if (!p->waitForFinished(2000)) p->kill();
@@ -107,6 +107,40 @@ protected:
     }
 
     QString path(const char* name) const { return dir_.filePath(QString::fromLatin1(name)); }
+
+    // The recorded magnet changes against the schedule's, magnet by magnet, timed from the
+    // transmitter's switch to running.
+    void checkTimeline(const LinkSchedule& s)
+    {
+        const int trigger_ms = eventTime(path("events.csv"), QStringLiteral("state"), QStringLiteral("running"));
+        ASSERT_GE(trigger_ms, 0);
+        const auto recorded = readRecord(path("record.csv"));
+        ASSERT_TRUE(recorded.has_value());
+        const int stall_ms = totalStallMs(path("events.csv"));
+        if (stall_ms > 0) std::printf("the emulator reported %d ms of stalls\n", stall_ms);
+        const auto want = byMagnet(expectedChanges(s));
+        const auto got = byMagnet(*recorded);
+        ASSERT_FALSE(want.empty());
+        ASSERT_EQ(got.size(), want.size()) << "the same magnets switch";
+        int compared = 0;
+        for (const auto& [key, changes] : want) {
+            ASSERT_TRUE(got.count(key)) << "cube " << key.first << " magnet " << key.second << " never switched";
+            const auto& rec = got.at(key);
+            ASSERT_EQ(rec.size(), changes.size()) << "cube " << key.first << " magnet " << key.second;
+            for (size_t i = 0; i < changes.size(); ++i) {
+                EXPECT_EQ(rec[i].polarity, changes[i].polarity);
+                EXPECT_EQ(rec[i].duty, changes[i].duty);
+                // Within one message slot (20 ms) of the schedule's time plus 10 ms of pty and
+                // scheduler jitter, plus any time the emulator reported being descheduled.
+                EXPECT_NEAR(rec[i].t_ms - trigger_ms, changes[i].t_ms, 30 + stall_ms) << "cube " << key.first << " magnet " << key.second << " change " << i;
+                ++compared;
+            }
+        }
+        EXPECT_GT(compared, 20);
+        // Everything ends off.
+        for (const auto& [key, c] : stateAt(*recorded, 1 << 30)) EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
+    }
+
 
     // socat pty pair, then the emulator on one end.
     void startRig(QStringList emulator_args = {})
@@ -144,7 +178,7 @@ protected:
 
     QString socat_path_;
     QTemporaryDir dir_;
-    QProcess socat_, emulator_;
+    QProcess socat_, emulator_, sim_;
     QStringList errors_;
     QElapsedTimer clock_;
     qint64 error_at_ms_ = -1;
@@ -175,33 +209,7 @@ TEST_F(EndToEnd, RecordedMagnetStatesEqualTheScriptsAssignments)
     EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
     waitFor([] { return false; }, 100);
 
-    const int trigger_ms = eventTime(path("events.csv"), QStringLiteral("state"), QStringLiteral("running"));
-    ASSERT_GE(trigger_ms, 0);
-    const auto recorded = readRecord(path("record.csv"));
-    ASSERT_TRUE(recorded.has_value());
-    const int stall_ms = totalStallMs(path("events.csv"));
-    if (stall_ms > 0) std::printf("the emulator reported %d ms of stalls\n", stall_ms);
-    const auto want = byMagnet(expectedChanges(s));
-    const auto got = byMagnet(*recorded);
-    ASSERT_FALSE(want.empty());
-    ASSERT_EQ(got.size(), want.size()) << "the same magnets switch";
-    int compared = 0;
-    for (const auto& [key, changes] : want) {
-        ASSERT_TRUE(got.count(key)) << "cube " << key.first << " magnet " << key.second << " never switched";
-        const auto& rec = got.at(key);
-        ASSERT_EQ(rec.size(), changes.size()) << "cube " << key.first << " magnet " << key.second;
-        for (size_t i = 0; i < changes.size(); ++i) {
-            EXPECT_EQ(rec[i].polarity, changes[i].polarity);
-            EXPECT_EQ(rec[i].duty, changes[i].duty);
-            // Within one message slot (20 ms) of the schedule's time plus 10 ms of pty and
-            // scheduler jitter, plus any time the emulator reported being descheduled.
-            EXPECT_NEAR(rec[i].t_ms - trigger_ms, changes[i].t_ms, 30 + stall_ms) << "cube " << key.first << " magnet " << key.second << " change " << i;
-            ++compared;
-        }
-    }
-    EXPECT_GT(compared, 20);
-    // Everything ends off.
-    for (const auto& [key, c] : stateAt(*recorded, 1 << 30)) EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
+    checkTimeline(s);
 }
 
 TEST_F(EndToEnd, AbortMidStreamTurnsEveryMagnetOffWithinOneSlot)
@@ -368,3 +376,27 @@ TEST_F(CommandLine, ExportCommandsWritesEveryScheduledCommand)
     ASSERT_TRUE(evmc.waitForFinished(10000));
     EXPECT_EQ(evmc.exitCode(), 2);
 }
+
+#ifdef EVMC_TXSIM
+// Stretch: the real transmitter image (avr-gcc, Arduino core) in simavr, its UART on a pty, its
+// radio modelled on the simulated SPI bus, the cubes emulated from CubeController.
+TEST_F(EndToEnd, SimavrTransmitterImagePassesTheSameTest)
+{
+    sim_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+    sim_.start(QStringLiteral(EVMC_TXSIM), {QStringLiteral(EVMC_TX_ELF), QStringLiteral("--link"), path("host"), QStringLiteral("--cubes"), QStringLiteral("8"),
+                                            QStringLiteral("--record"), path("record.csv"), QStringLiteral("--events"), path("events.csv")});
+    ASSERT_TRUE(sim_.waitForStarted(2000));
+    ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(path("host")); }, 3000)) << "evmc-txsim made no pty";
+    auto link = connectLink();
+    ASSERT_EQ(link->state(), TransmitterLink::State::Ready);
+    const LinkSchedule s = scheduleOf("four-cube-demo.json");
+    ASSERT_TRUE(link->startStream(s, true));
+    ASSERT_TRUE(waitFor([&] { return finished_ > 0; }, 20000));
+    EXPECT_TRUE(completed_);
+    EXPECT_TRUE(errors_.isEmpty()) << errors_.join("; ").toStdString();
+    waitFor([] { return false; }, 100);
+    checkTimeline(s);
+    sim_.terminate();
+    sim_.waitForFinished(2000);
+}
+#endif
