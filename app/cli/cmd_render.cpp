@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <ctime>
 
 namespace evmc::app::cli {
 
@@ -195,6 +196,9 @@ int benchRender(Context& ctx)
     const core::Cube& moving = *lattice.find(n);
     QElapsedTimer timer;
     timer.start();
+    // Processor time of all threads (llvmpipe renders on several) besides the wall clock: on a
+    // shared machine the wall clock also counts time spent waiting for the processor.
+    const std::clock_t cpuStart = std::clock();
     for (int f = 0; f < k; ++f) {
         // Every frame as in an animation: the scene rebuilt with one cube turning, drawn, finished.
         view.movingTransform.setToIdentity();
@@ -206,6 +210,7 @@ int benchRender(Context& ctx)
         renderer.finish();
     }
     const double ms = double(timer.nsecsElapsed()) / 1e6 / k;
+    const double cpu_ms = double(std::clock() - cpuStart) * 1000.0 / CLOCKS_PER_SEC / k;
     const int drawn = int(buildScene(lattice, view).cubes.size());
     ctx.out << Text::tr("%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)")
                    .arg(n)
@@ -217,7 +222,8 @@ int benchRender(Context& ctx)
                    .arg(ms, 0, 'f', 2)
                    .arg(1000.0 / ms, 0, 'f', 1)
                    .arg(drawn)
-            << "\n";
+            << "\n"
+            << Text::tr("processor time: %1 ms per frame (all threads)").arg(cpu_ms, 0, 'f', 2) << "\n";
     return kExitOk;
 }
 

@@ -75,7 +75,6 @@ std::vector<MeshVertex> detailedCubeMesh()
 {
     std::vector<MeshVertex> out;
     const QVector3D frame(0.72f, 0.72f, 0.74f), connector(0.22f, 0.22f, 0.25f);
-    addBox(out, {0, 0, 0}, {kBodyHalf + 2e-4f, kBodyHalf + 2e-4f, kBodyHalf + 2e-4f}, {1, 1, 1}, -1); // the body, in the instance colour
     for (int sx : {-1, 1})
         for (int sy : {-1, 1})
             for (int sz : {-1, 1})
@@ -93,6 +92,9 @@ std::vector<MeshVertex> detailedCubeMesh()
         h[a] = 0.24f;
         addBox(out, centre, h, {0.5f, 0.5f, 0.5f}, float(id));
     }
+    // The body, in the instance colour, last: the parts in front of it are then already in the
+    // depth buffer, so its hidden fragments are rejected before shading.
+    addBox(out, {0, 0, 0}, {kBodyHalf + 2e-4f, kBodyHalf + 2e-4f, kBodyHalf + 2e-4f}, {1, 1, 1}, -1);
     return out;
 }
 
