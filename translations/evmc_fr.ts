@@ -410,6 +410,14 @@
         <source>&lt;h3&gt;EVMC %1&lt;/h3&gt;&lt;p&gt;ElectroVoxel Mission Control: design lattices of ElectroVoxel cubes, script their pivots and traversals, see every electromagnet each phase switches, and stream the commands to the cubes.&lt;/p&gt;&lt;p&gt;After Nisser et al., &lt;i&gt;ElectroVoxel: Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots&lt;/i&gt; (ICRA 2022).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;EVMC %1&lt;/h3&gt;&lt;p&gt;ElectroVoxel Mission Control : concevoir des réseaux de cubes ElectroVoxel, scripter leurs pivots et traversées, voir chaque électroaimant commuté à chaque phase, et envoyer les commandes aux cubes.&lt;/p&gt;&lt;p&gt;D&apos;après Nisser et al., &lt;i&gt;ElectroVoxel: Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots&lt;/i&gt; (ICRA 2022).&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Preview</source>
+        <translation>Aperçu</translation>
+    </message>
+    <message>
+        <source>Forces</source>
+        <translation>Forces</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
@@ -584,6 +592,115 @@
     <message>
         <source>Step %1 refused: %2</source>
         <translation>Étape %1 refusée : %2</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::PlanDialog</name>
+    <message>
+        <source>Plan to target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Built-in: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target shape:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place the target anywhere (best translation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cube types must match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no cap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> maneuvers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move cap:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Start: %n cube(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load as script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapes and scripts (*.json *.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Target: %1, %n cube(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The target has %1 cubes, the configuration %2: they must be equal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning: %1 of %2 cubes placed, %3 maneuvers so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned by EVMC: %1 maneuvers (%2 pivots, %3 traversals), %4 of %5 cubes on the target.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reached the target in %1 maneuvers (%2 pivots, %3 traversals), %4 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No legal way on: %1 of %2 cubes on the target after %3 maneuvers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2117,6 +2234,10 @@
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
         <translation>%1 cubes (%9 dessinés, les autres enfermés), %2, %3 images en %4x%5 sur %6 : %7 ms par image (%8 images par seconde)</translation>
+    </message>
+    <message>
+        <source>processor time: %1 ms per frame (all threads)</source>
+        <translation>temps processeur : %1 ms par image (tous les threads)</translation>
     </message>
 </context>
 <context>

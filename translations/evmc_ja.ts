@@ -407,6 +407,14 @@
         <source>&lt;h3&gt;EVMC %1&lt;/h3&gt;&lt;p&gt;ElectroVoxel Mission Control: design lattices of ElectroVoxel cubes, script their pivots and traversals, see every electromagnet each phase switches, and stream the commands to the cubes.&lt;/p&gt;&lt;p&gt;After Nisser et al., &lt;i&gt;ElectroVoxel: Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots&lt;/i&gt; (ICRA 2022).&lt;/p&gt;</source>
         <translation>&lt;h3&gt;EVMC %1&lt;/h3&gt;&lt;p&gt;ElectroVoxel Mission Control：ElectroVoxel キューブの格子を設計し、ピボットとトラバースをスクリプト化し、各フェーズで切り替わるすべての電磁石を確認し、コマンドをキューブへ送信します。&lt;/p&gt;&lt;p&gt;出典：Nisser ほか、&lt;i&gt;ElectroVoxel: Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots&lt;/i&gt;（ICRA 2022）。&lt;/p&gt;</translation>
     </message>
+    <message>
+        <source>Preview</source>
+        <translation>プレビュー</translation>
+    </message>
+    <message>
+        <source>Forces</source>
+        <translation>力</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
@@ -581,6 +589,113 @@
     <message>
         <source>Step %1 refused: %2</source>
         <translation>ステップ %1 は拒否されました：%2</translation>
+    </message>
+</context>
+<context>
+    <name>evmc::app::PlanDialog</name>
+    <message>
+        <source>Plan to target</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Built-in: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>File...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target shape:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Place the target anywhere (best translation)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cube types must match</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>no cap</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> maneuvers</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Move cap:</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Start: %n cube(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Plan</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load as script</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelling...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Target shape</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Shapes and scripts (*.json *.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message numerus="yes">
+        <source>Target: %1, %n cube(s).</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>The target has %1 cubes, the configuration %2: they must be equal.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planning: %1 of %2 cubes placed, %3 maneuvers so far.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Plan to %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Planned by EVMC: %1 maneuvers (%2 pivots, %3 traversals), %4 of %5 cubes on the target.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Reached the target in %1 maneuvers (%2 pivots, %3 traversals), %4 s.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>No legal way on: %1 of %2 cubes on the target after %3 maneuvers.</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2109,6 +2224,10 @@
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
         <translation>%1 個のキューブ（描画 %9 個、残りは内部に隠れる）、%2、%4x%5 で %3 フレーム（%6）：1 フレーム %7 ms（毎秒 %8 フレーム）</translation>
+    </message>
+    <message>
+        <source>processor time: %1 ms per frame (all threads)</source>
+        <translation>プロセッサ時間：1 フレーム %1 ms（全スレッド）</translation>
     </message>
 </context>
 <context>
