@@ -1034,9 +1034,9 @@
     </message>
     <message numerus="yes">
         <source>%n error(s) in %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Fehler in %1</numerusform>
+            <numerusform>%n Fehler in %1</numerusform>
         </translation>
     </message>
     <message>

@@ -1029,8 +1029,8 @@
     </message>
     <message numerus="yes">
         <source>%n error(s) in %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 中有 %n 个错误</numerusform>
         </translation>
     </message>
     <message>
