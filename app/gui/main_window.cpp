@@ -30,6 +30,10 @@
 #include "gui/preview_dock.h"
 #define EVMC_HAVE_PREVIEW_DOCK 1
 #endif
+#if __has_include("gui/plan_dialog.h")
+#include "gui/plan_dialog.h"
+#define EVMC_HAVE_PLAN_DIALOG 1
+#endif
 #if __has_include("gui/forces_dock.h")
 #include "gui/forces_dock.h"
 #define EVMC_HAVE_FORCES_DOCK 1
@@ -186,6 +190,21 @@ void MainWindow::createMenus()
     edit->addSeparator();
     edit->addAction(tr("&Delete Selection"), QKeySequence::Delete, viewport_, &Viewport::removeSelection);
     edit->addAction(tr("Select &None"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), this, [this] { viewport_->setSelection({}); });
+
+#ifdef EVMC_HAVE_PLAN_DIALOG
+    edit->addSeparator();
+    edit->addAction(tr("&Plan to Target..."), QKeySequence(Qt::CTRL | Qt::Key_P), this, [this] {
+        PlanDialog dialog(doc_.lattice(), this);
+        if (dialog.exec() != QDialog::Accepted || !dialog.result()) return;
+        // The plan becomes the project's script, starting from the configuration as it stands.
+        Project p = doc_.project();
+        p.script = *dialog.result();
+        p.configuration = p.script.initialLattice();
+        p.next_step = 0;
+        doc_.reset(p, doc_.filePath(), true);
+        statusBar()->showMessage(tr("Planned %n maneuver(s)", nullptr, int(p.script.steps.size())), 8000);
+    });
+#endif
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(tr("&Fit to View"), QKeySequence(Qt::Key_F), viewport_, &Viewport::fitToView);
