@@ -60,16 +60,17 @@ class Emulator::Recorder {
 public:
     explicit Recorder(std::FILE* f) : f_(f)
     {
-        if (f_) std::fprintf(f_, "time_ms,cube,magnet,polarity,duty\n");
+        if (f_) std::fprintf(f_, "time_ms,cube,magnet,polarity,duty,slot\n");
     }
     ~Recorder()
     {
         if (f_) std::fclose(f_);
     }
-    void row(std::uint32_t t, int cube, int magnet, int polarity, int duty)
+    // slot: the transmitter's message slot while running, else -1.
+    void row(std::uint32_t t, int cube, int magnet, int polarity, int duty, int slot)
     {
         if (!f_) return;
-        std::fprintf(f_, "%u,%d,%d,%d,%d\n", t, cube, magnet, polarity, duty);
+        std::fprintf(f_, "%u,%d,%d,%d,%d,%d\n", t, cube, magnet, polarity, duty, slot);
         std::fflush(f_);  // a killed emulator still leaves a complete record
     }
 
@@ -88,7 +89,7 @@ public:
         if (polarity_[m - 1] == polarity && duty_[m - 1] == duty) return;
         polarity_[m - 1] = polarity;
         duty_[m - 1] = duty;
-        recorder_.row(emulator_.nowMs(), cube_, m, polarity, duty);
+        recorder_.row(emulator_.nowMs(), cube_, m, polarity, duty, emulator_.runningSlot());
     }
     void allOff() override
     {
@@ -152,6 +153,12 @@ Emulator::~Emulator()
     if (fd_ >= 0) ::close(fd_);
     if (keep_slave_fd_ >= 0) ::close(keep_slave_fd_);
     if (!options_.pty_link.empty()) ::unlink(options_.pty_link.c_str());
+}
+
+int Emulator::runningSlot() const
+{
+    // During a radio send the controller is still on the slot it is serving.
+    return transmitter_ && transmitter_->state() == evmc::protocol::kStateRunning ? transmitter_->slot() : -1;
 }
 
 std::uint32_t Emulator::nowMs() const
@@ -257,7 +264,7 @@ int Emulator::run()
         // A loaded machine can leave this process unscheduled for longer than a slot: report it,
         // so that a test can tell the emulator's lateness from a protocol error.
         const int late_ms = static_cast<int>(static_cast<std::int32_t>(nowMs() - (now + static_cast<std::uint32_t>(timeout))));
-        if (late_ms > 30) event("stall", std::to_string(late_ms) + " ms late");
+        if (late_ms > 10) event("stall", std::to_string(late_ms) + " ms late");
         if (g_trigger) {
             g_trigger = 0;
             event("button", "trigger");

@@ -20,7 +20,7 @@ struct Options {
     bool create_pty = false;   // or: open a new pty and print its path
     std::string pty_link;      // with create_pty: also a symlink to the slave here
     std::vector<int> cube_ids; // the emulated cubes
-    std::string record_path;   // magnet changes, CSV: time_ms,cube,magnet,polarity,duty
+    std::string record_path;   // magnet changes, CSV: time_ms,cube,magnet,polarity,duty,slot
     std::string events_path;   // host frames and state changes, CSV: time_ms,event,detail
     int watchdog_ms = evmc::cube::kDefaultWatchdogMs;
     int radio_dies_after_ms = -1;  // the radio stops delivering after this time (watchdog demo)
@@ -43,6 +43,7 @@ private:
 
     bool openPort();
     std::uint32_t nowMs() const;
+    int runningSlot() const;
     void event(const char* what, const std::string& detail);
 
     Options options_;

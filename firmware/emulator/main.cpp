@@ -19,7 +19,7 @@ void usage(std::FILE* f)
                  "  --link PATH              with --pty: a symlink to it\n"
                  "  --cubes N                emulate cubes 1..N (default 8)\n"
                  "  --cube-ids LIST          emulate these cube IDs (comma separated)\n"
-                 "  --record FILE            magnet changes as CSV: time_ms,cube,magnet,polarity,duty\n"
+                 "  --record FILE            magnet changes as CSV: time_ms,cube,magnet,polarity,duty,slot\n"
                  "  --events FILE            host frames, state changes, watchdog trips as CSV\n"
                  "  --watchdog-ms MS         cube watchdog (default 200)\n"
                  "  --radio-dies-after-ms MS the radio stops reaching the cubes after MS\n"

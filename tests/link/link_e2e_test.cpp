@@ -130,6 +130,11 @@ protected:
             for (size_t i = 0; i < changes.size(); ++i) {
                 EXPECT_EQ(rec[i].polarity, changes[i].polarity);
                 EXPECT_EQ(rec[i].duty, changes[i].duty);
+                // In exactly its message slot, when the emulator records slots (the real image in
+                // simavr does not; its clock is simulated and cannot stall).
+                if (rec[i].slot >= 0) {
+                    EXPECT_EQ(rec[i].slot, changes[i].slot) << "cube " << key.first << " magnet " << key.second << " change " << i;
+                }
                 // Within one message slot (20 ms) of the schedule's time plus 10 ms of pty and
                 // scheduler jitter, plus any time the emulator reported being descheduled.
                 EXPECT_NEAR(rec[i].t_ms - trigger_ms, changes[i].t_ms, 30 + stall_ms) << "cube " << key.first << " magnet " << key.second << " change " << i;
@@ -238,7 +243,9 @@ TEST_F(EndToEnd, AbortMidStreamTurnsEveryMagnetOffWithinOneSlot)
             last_off_ms = std::max(last_off_ms, c.t_ms);
         }
     for (const auto& [key, c] : stateAt(*recorded, 1 << 30)) EXPECT_EQ(c.polarity, 0);
-    EXPECT_LE(last_off_ms - abort_ms, 20 + 2) << "all off within one 20 ms message slot";
+    // Within one 20 ms message slot, plus any time the emulator reported being descheduled.
+    const int stall_ms = totalStallMs(path("events.csv"));
+    EXPECT_LE(last_off_ms - abort_ms, 20 + 2 + stall_ms) << "all off within one 20 ms message slot";
     std::printf("abort: %d magnets on, all off %d ms after the abort frame arrived\n", on_at_abort, last_off_ms - abort_ms);
 }
 

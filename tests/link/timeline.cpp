@@ -24,7 +24,7 @@ std::vector<MagnetChange> expectedChanges(const app::link::LinkSchedule& s)
             const std::pair<int, int> v{d.magnet.polarity, duty};
             if ((it == state.end() && v == std::pair<int, int>{0, 0}) || (it != state.end() && it->second == v)) continue;
             state[k] = v;
-            out.push_back({slot * s.slot_ms, k.first, k.second, v.first, v.second});
+            out.push_back({slot * s.slot_ms, k.first, k.second, v.first, v.second, slot});
         }
     }
     return out;
@@ -39,8 +39,8 @@ std::optional<std::vector<MagnetChange>> readRecord(const QString& path)
     in.readLine();  // header
     while (!in.atEnd()) {
         const QStringList c = in.readLine().split(QLatin1Char(','));
-        if (c.size() != 5) continue;
-        out.push_back({c[0].toInt(), c[1].toInt(), c[2].toInt(), c[3].toInt(), c[4].toInt()});
+        if (c.size() < 5) continue;
+        out.push_back({c[0].toInt(), c[1].toInt(), c[2].toInt(), c[3].toInt(), c[4].toInt(), c.size() > 5 ? c[5].toInt() : -1});
     }
     return out;
 }

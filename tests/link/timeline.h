@@ -16,6 +16,7 @@ namespace evmc::test {
 struct MagnetChange {
     int t_ms = 0;  // from the trigger (expected) or from the emulator's start (recorded)
     int cube = 0, magnet = 0, polarity = 0, duty = 0;
+    int slot = -1;  // the transmitter's message slot (-1: not recorded)
 };
 
 // The changes the transmitter's slot pacing produces: at most 8 commands per slot, in order.
