@@ -190,6 +190,7 @@ void TransmitterController::handleFrame(const Frame& f, uint32_t now_ms)
         if (f.length != 1 || f.payload[0] < kMinSlotMs) return sendNak(f.type, f.seq, kNakBadPayload);
         if (state_ == kStateRunning) return sendNak(f.type, f.seq, kNakWrongState);
         slot_ms_ = f.payload[0];
+        slot_ = 0;  // the slot count of the coming run, not the last one's
         state_ = kStateArmed;
         flags_ = static_cast<uint8_t>(flags_ & kFlagEndQueued);  // a new run: old outcome flags go
         return sendAck(f.type, f.seq);
