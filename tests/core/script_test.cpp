@@ -231,7 +231,7 @@ TEST(Script, MutatedInputNeverCrashes)
             case 1: s.erase(pos, 1 + rng() % 8); break;
             default: s.insert(pos, 1, alphabet[rng() % (sizeof alphabet - 1)]); break;
             }
-            if (s.empty()) s = "{";
+            if (s.empty()) s.assign(1, '{');
         }
         const auto r = parseScriptJson(s, "fuzz.json");
         if (!r.ok()) {
