@@ -1,11 +1,17 @@
 // The window as a user drives it: clicks on cubes and rotation arrows, undo, saving and reopening.
 #include "gui/main_window.h"
 #include "gui/maneuver_dock.h"
+#include "gui/settings_dock.h"
 #include "gui/viewport.h"
 
 #include "test_support.h"
 
+#include <QCheckBox>
+#include <QComboBox>
+#include <QMimeData>
 #include <QPainter>
+#include <QSettings>
+#include <QStatusBar>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QTest>
@@ -204,4 +210,39 @@ TEST_F(WindowTest, AnimationRunsAndEnds)
     EXPECT_TRUE(view()->isAnimating());
     EXPECT_TRUE(finished.wait(3000));
     EXPECT_FALSE(view()->isAnimating());
+}
+
+TEST_F(WindowTest, SettingsPersistAndReachTheViewport)
+{
+    SettingsDock* settings = window_->settingsDock();
+    auto* ids = settings->findChildren<QCheckBox*>().at(0);
+    const bool before = settings->showCubeIds();
+    ids->setChecked(!before);
+    settings->setAnimationSpeed(2.5);
+    SettingsDock again;
+    EXPECT_EQ(again.showCubeIds(), !before);
+    EXPECT_DOUBLE_EQ(again.animationSpeed(), 2.5);
+    auto* fidelity = settings->findChildren<QComboBox*>().at(0);
+    fidelity->setCurrentIndex(fidelity->currentIndex() == 0 ? 1 : 0);
+    EXPECT_EQ(view()->fidelity(), settings->fidelity());
+    EXPECT_EQ(SettingsDock().fidelity(), settings->fidelity());
+}
+
+TEST_F(WindowTest, SavedFilesJoinTheRecentListAndDroppedFilesOpen)
+{
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("recent.evmc"));
+    ASSERT_TRUE(window_->saveTo(path));
+    EXPECT_EQ(QSettings().value(QStringLiteral("files/recent")).toStringList().value(0), QFileInfo(path).absoluteFilePath());
+
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(test::sourcePath("resources/shapes/chair.json"))});
+    // As a drag manager delivers it: enter, then drop.
+    QDragEnterEvent enter(QPoint(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window_.get(), &enter);
+    EXPECT_TRUE(enter.isAccepted()) << "a local file is accepted";
+    QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QCoreApplication::sendEvent(window_.get(), &drop);
+    EXPECT_TRUE(drop.isAccepted());
+    EXPECT_EQ(doc()->lattice().size(), 19u) << "the chair has 19 cubes; " << window_->statusBar()->currentMessage().toStdString();
 }
