@@ -418,6 +418,17 @@
         <source>Forces</source>
         <translation>Kräfte</translation>
     </message>
+    <message>
+        <source>&amp;Plan to Target...</source>
+        <translation>Auf Ziel &amp;planen...</translation>
+    </message>
+    <message numerus="yes">
+        <source>Planned %n maneuver(s)</source>
+        <translation>
+            <numerusform>%n Manöver geplant</numerusform>
+            <numerusform>%n Manöver geplant</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>

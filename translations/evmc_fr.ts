@@ -418,6 +418,17 @@
         <source>Forces</source>
         <translation>Forces</translation>
     </message>
+    <message>
+        <source>&amp;Plan to Target...</source>
+        <translation>&amp;Planifier vers une cible...</translation>
+    </message>
+    <message numerus="yes">
+        <source>Planned %n maneuver(s)</source>
+        <translation>
+            <numerusform>%n manœuvre planifiée</numerusform>
+            <numerusform>%n manœuvres planifiées</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>

@@ -415,6 +415,16 @@
         <source>Forces</source>
         <translation>力</translation>
     </message>
+    <message>
+        <source>&amp;Plan to Target...</source>
+        <translation>目標へ計画(&amp;P)...</translation>
+    </message>
+    <message numerus="yes">
+        <source>Planned %n maneuver(s)</source>
+        <translation>
+            <numerusform>%n 個のマニューバを計画しました</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>

@@ -415,6 +415,16 @@
         <source>Forces</source>
         <translation>力</translation>
     </message>
+    <message>
+        <source>&amp;Plan to Target...</source>
+        <translation>规划到目标(&amp;P)...</translation>
+    </message>
+    <message numerus="yes">
+        <source>Planned %n maneuver(s)</source>
+        <translation>
+            <numerusform>已规划 %n 个机动</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
