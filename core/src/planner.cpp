@@ -190,21 +190,57 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
     }
     base.computeDepth(targetCells);
 
-    // Constructive attempts: a few weightings of depth against distance, then random tie-breaks.
+    // The same problem backwards: cubes on the target cells, the start as the target. Moves are
+    // reversible with the same cells swept and the same others left behind, so a plan that brings
+    // the target to the start, reversed, brings the start to the target; the constructive method
+    // finds different trouble spots that way round (a pocket to fill becomes a cube to take out).
+    Problem backward = base;
+    for (int c : base.cellOf) backward.grid.clear(c);
+    std::fill(backward.want.begin(), backward.want.end(), -1);
+    std::vector<int> startCells;
+    for (std::size_t s = 0; s < base.cellOf.size(); ++s) {
+        backward.want[base.cellOf[s]] = base.typeOf[s];
+        startCells.push_back(base.cellOf[s]);
+    }
+    for (std::size_t k = 0; k < targetCells.size(); ++k) {
+        backward.grid.set(targetCells[k], static_cast<int>(k));
+        backward.cellOf[k] = targetCells[k];
+        backward.typeOf[k] = base.want[targetCells[k]];
+    }
+    backward.computeDepth(startCells);
+    auto forwardOf = [&](const Problem& done, const std::vector<Step>& steps) {
+        // Backward slot k ends on a start cell: the start cube there is the one that takes its place.
+        std::vector<int> slotOf(done.cellOf.size());
+        for (std::size_t k = 0; k < done.cellOf.size(); ++k) slotOf[k] = base.grid.at(done.cellOf[k]);
+        std::vector<Step> out;
+        for (auto it = steps.rbegin(); it != steps.rend(); ++it)
+            out.push_back({slotOf[it->slot], it->to, it->from, static_cast<std::uint8_t>(it->move ^ 1), it->traversal});
+        return out;
+    };
+
+    // Constructive attempts, forwards and backwards in turn: a few weightings of depth against
+    // distance, then random tie-breaks.
     const bool small = r.total <= options.search_max_cubes;
     const int weights[] = {2, 1, 3, 0, 4};
     Attempt best;
     bool cancelled = false;
-    const int attempts = small ? 40 : 10;
+    const int attempts = small ? 40 : 12;
     for (int a = 0; a < attempts && !cancelled; ++a) {
+        const bool back = a % 2 == 1;
+        const int k = a / 2;
         ConstructiveSettings s;
-        s.depthWeight = weights[a % 5];
-        s.seed = a < 5 ? 0u : options.seed + static_cast<unsigned>(a);
+        s.depthWeight = weights[k % 5];
+        s.seed = k < 5 ? 0u : options.seed + static_cast<unsigned>(k);
         s.moveCap = options.move_cap;
-        Problem p = base;
+        Problem p = back ? backward : base;
         Attempt at;
         cancelled = !constructive(p, s, watch, at.steps, at.capped);
         at.matched = p.countMatched();
+        if (back) {
+            // Only a complete backward plan says anything about the forward problem.
+            if (at.matched != r.total) continue;
+            at.steps = forwardOf(p, at.steps);
+        }
         at.traversals = traversalCount(at.steps);
         if (best.matched < 0 || at.better(best)) best = std::move(at);
         // Large cases stop at the first complete plan; small ones keep looking for a shorter one

@@ -101,6 +101,7 @@ private:
     bool verify(int slot, std::vector<Step>& path);
     bool park(const std::vector<char>& art);
     bool excavate(const std::vector<char>& art);
+    bool relocate(const std::vector<char>& art);
     bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
     bool perturb(const std::vector<char>& art);
     bool commit(const std::vector<Step>& path);
@@ -352,7 +353,9 @@ bool Constructive::excavate(const std::vector<char>& art)
     const auto& face = g.faceOffsets();
     std::vector<int> closed;
     for (int c = 0; c < g.size(); ++c)
-        if (p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c))) && !enterable(c, -1)) closed.push_back(c);
+        if ((p_.want[c] >= 0 || g.occupied(c)) && (!g.occupied(c) || (!p_.matched(g.at(c)) && !art[g.at(c)])) &&
+            !enterable(c, -1))
+            closed.push_back(c);
     std::sort(closed.begin(), closed.end(), [&](int a, int b) { return p_.depth[a] > p_.depth[b]; });
     std::vector<Step> path;
     for (int d : closed) {
@@ -379,6 +382,45 @@ bool Constructive::excavate(const std::vector<char>& art)
     return false;
 }
 
+bool Constructive::relocate(const std::vector<char>& art)
+{
+    // No cube reaches an unfilled cell of its type: move one that is free to go to the cell off the
+    // target from which the nearest unfilled cell of its type is nearest (by the straight-line
+    // bound, which must drop), so cubes creep towards their cells and free the ones behind them.
+    const Grid& g = p_.grid;
+    std::vector<std::vector<int>> open(maxType_ + 1);
+    for (int c = 0; c < g.size(); ++c)
+        if (p_.want[c] >= 0 && !g.occupied(c)) open[p_.want[c]].push_back(c);
+    auto near = [&](int type, int cell) {
+        int best = 1 << 20;
+        const Vec3i a = g.cell(cell);
+        for (int t : open[type]) {
+            const Vec3i d = g.cell(t) - a;
+            best = std::min(best, std::abs(d.x) + std::abs(d.y) + std::abs(d.z));
+        }
+        return best;
+    };
+    std::vector<Step> path, best;
+    int bestGain = 0;
+    for (std::size_t s = 0; s < p_.cellOf.size(); ++s) {
+        const int slot = static_cast<int>(s);
+        if (art[slot] || p_.matched(slot) || open[p_.typeOf[slot]].empty()) continue;
+        const int now = near(p_.typeOf[slot], p_.cellOf[slot]);
+        int goalCell = -1, goalDist = now;
+        // A bounded look at where the cube can go: the first cell that is a step closer.
+        auto goal = [&](int cell) {
+            if (p_.want[cell] >= 0) return false;
+            const int d = near(p_.typeOf[slot], cell);
+            if (d < goalDist - 1) { goalCell = cell; goalDist = d; return true; }
+            return false;
+        };
+        if (!forwardPath(slot, goal, path) || goalCell < 0) continue;
+        const int gain = now - goalDist;
+        if (gain > bestGain) { bestGain = gain; best = path; }
+    }
+    return !best.empty() && commit(best);
+}
+
 bool Constructive::run()
 {
     const int n = static_cast<int>(p_.cellOf.size());
@@ -400,10 +442,10 @@ bool Constructive::run()
         // around it wall it in), fill a cell without walling in another, open a walled-in cell,
         // fill a cell anyway, search a few moves ahead, shake something.
         if (park(art) || (!capped_ && fill(art, true, best)) || (!capped_ && excavate(art)) ||
-            (!capped_ && fill(art, false, best)))
+            (!capped_ && fill(art, false, best)) || (!capped_ && relocate(art)))
             continue;
         if (capped_) return true;
-        if (searches++ < 40 && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
+        if (searches++ < 8 && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
         break;
     }

@@ -199,7 +199,7 @@ bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t
         }
     }
     Search search(p, watch);
-    std::vector<Step> plan = search.run(maxSteps, 2.0, watch.elapsed() + 0.5, maxNodes, p.countMatched() + 1, active);
+    std::vector<Step> plan = search.run(maxSteps, 2.0, watch.elapsed() + 0.3, maxNodes, p.countMatched() + 1, active);
     if (plan.empty()) return false;
     for (const Step& st : plan) p.move(st);
     out.insert(out.end(), plan.begin(), plan.end());

@@ -210,9 +210,7 @@ TEST(Spoc3, IssIsPlannedAndItsChromosomeReplaysInSpoc3Order)
     RecordProperty("placed", placed);
     RecordProperty("commands", commands);
     std::printf("ISS: %d of 148 cubes placed with %d commands, score %.4f\n", placed, commands, score);
-    // The goal is all 148; the planner does not reach it yet (docs/planner.md). This floor guards
-    // against regressions from what it reached when the test was written (145).
-    EXPECT_GE(placed, 140);
+    EXPECT_EQ(placed, 148) << "every cube on a target cell of its type";
 }
 
 } // namespace
