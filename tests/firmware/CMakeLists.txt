@@ -2,6 +2,7 @@ evmc_add_gtest(firmware_tests
   SOURCES
     protocol_test.cpp
     frame_fuzz_test.cpp
+    logic_fuzz_test.cpp
     transmitter_test.cpp
     cube_test.cpp
     drivers_test.cpp

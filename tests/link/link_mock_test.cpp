@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 using namespace evmc;
 using namespace evmc::app::link;
 using evmc::test::Device;
@@ -278,4 +280,41 @@ TEST_F(LinkOverMockPort, WithoutTriggerTheButtonStartsTheArmedSchedule)
     ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 3000));
     EXPECT_TRUE(c.completed);
     EXPECT_EQ(dev.radioed.size(), 20u);
+}
+
+TEST_F(LinkOverMockPort, RandomBytesAndFramesFromTheDeviceNeverCrashTheLink)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    // Answer the first ping by hand (the link numbers from 1).
+    uint8_t w[protocol::kMaxWireFrame];
+    uint8_t ack[protocol::kAckBytes];
+    protocol::writeAck(protocol::AckPayload{protocol::kMsgPing, protocol::kStateIdle, 48, 0, 0}, ack);
+    size_t n = protocol::encodeFrame(protocol::kMsgAck, 1, ack, sizeof ack, w, sizeof w);
+    p.deliver(QByteArray(reinterpret_cast<const char*>(w), static_cast<qsizetype>(n)));
+    ASSERT_EQ(link.state(), TransmitterLink::State::Ready);
+    std::mt19937 rng(31);
+    for (int i = 0; i < 20000; ++i) {
+        QByteArray bytes;
+        if (rng() % 3 == 0) {
+            for (int k = static_cast<int>(rng() % 90); k > 0; --k) bytes.append(static_cast<char>(rng()));
+        } else {
+            uint8_t payload[protocol::kMaxPayload];
+            const uint8_t len = static_cast<uint8_t>(rng() % 2 ? rng() % 20 : (rng() % 2 ? protocol::kAckBytes : protocol::kStatusBytes));
+            for (uint8_t k = 0; k < len; ++k) payload[k] = static_cast<uint8_t>(rng());
+            const uint8_t type = static_cast<uint8_t>(0x80 + rng() % 4);
+            n = protocol::encodeFrame(type, static_cast<uint8_t>(rng() % 8), payload, len, w, sizeof w);
+            bytes = QByteArray(reinterpret_cast<const char*>(w), static_cast<qsizetype>(n));
+        }
+        p.deliver(bytes);
+        if (i % 500 == 0) QCoreApplication::processEvents();
+    }
+    // Whatever it made of that, it is in a defined state and did not write without bound.
+    EXPECT_TRUE(link.state() == TransmitterLink::State::Ready || link.state() == TransmitterLink::State::Streaming ||
+                link.state() == TransmitterLink::State::Failed);
+    EXPECT_LT(p.written.size(), 200000);
+    EXPECT_GT(link.stats().bad_frames_received, 1000);
 }
