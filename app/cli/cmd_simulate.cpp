@@ -2,7 +2,6 @@
 //                [--plot angle.png] / evmc simulate --paper-table / evmc simulate --margins N
 #include "cli/cli.h"
 #include "cli/core_text.h"
-#include "cli/plot_forces.h"
 
 #include "evmc/core/replay.h"
 #include "evmc/preview/fidelity.h"
@@ -12,6 +11,8 @@
 #include "evmc/preview/telemetry_csv.h"
 
 #include <QCommandLineParser>
+#include <QFileInfo>
+#include <qcustomplot.h>
 #include <QSaveFile>
 
 #include <cmath>
@@ -69,6 +70,39 @@ int marginTable(Context& ctx, const preview::SimConfig& cfg, const preview::Forc
         ctx.out << "\n";
     }
     return kExitOk;
+}
+
+// Hinge angle against time, one line per maneuver; the extension picks PNG or PDF.
+bool saveAnglePlot(const QString& path, const QString& name, const preview::RunResult& r, QString* error)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("pdf")) {
+        *error = Text::tr("--plot %1: the file must end in .png or .pdf").arg(path);
+        return false;
+    }
+    QCustomPlot plot;
+    const int w = 900, h = 500;
+    plot.resize(w, h);
+    plot.plotLayout()->insertRow(0);
+    plot.plotLayout()->addElement(0, 0, new QCPTextElement(&plot, Text::tr("Hinge angle: %1").arg(name), QFont(QStringLiteral("sans"), 10, QFont::Bold)));
+    plot.xAxis->setLabel(Text::tr("time (s)"));
+    plot.yAxis->setLabel(Text::tr("hinge angle (degrees)"));
+    plot.legend->setVisible(true);
+    plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
+    const QColor colours[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189), QColor(255, 127, 14)};
+    int n = 0;
+    for (const preview::ManeuverResult& m : r.maneuvers) {
+        QCPGraph* g = plot.addGraph();
+        g->setName(Text::tr("step %1 (cube %2): %3").arg(m.step + 1).arg(m.cube_id).arg(QString::fromLatin1(preview::outcomeName(m.outcome))));
+        g->setPen(QPen(colours[n++ % 5], 2));
+        for (const preview::TelemetrySample& t : m.samples) g->addData(t.t_s, t.hinge_angle_rad * kDeg);
+    }
+    plot.rescaleAxes();
+    plot.yAxis->setRange(plot.yAxis->range().lower - 5, plot.yAxis->range().upper + 5);
+    plot.replot();
+    const bool ok = suffix == QLatin1String("png") ? plot.savePng(path, w, h) : plot.savePdf(path, w, h);
+    if (!ok) *error = Text::tr("cannot write %1").arg(path);
+    return ok;
 }
 
 bool writeFile(Context& ctx, const QString& path, const std::string& text)
@@ -241,21 +275,8 @@ int simulateCommand(Context& ctx)
     }
     if (p.isSet(out) && !writeFile(ctx, p.value(out), preview::telemetryCsv(r))) return kExitFailure;
     if (p.isSet(plot)) {
-        Panel panel;
-        panel.title = Text::tr("Hinge angle: %1").arg(QString::fromStdString(script.name));
-        panel.x_label = Text::tr("time (s)");
-        panel.y_label = Text::tr("hinge angle (degrees)");
-        for (const preview::ManeuverResult& m : r.maneuvers) {
-            Series s;
-            s.name = Text::tr("step %1 (cube %2)").arg(m.step + 1).arg(m.cube_id);
-            for (const preview::TelemetrySample& t : m.samples) {
-                s.x.push_back(t.t_s);
-                s.y.push_back(t.hinge_angle_rad * kDeg);
-            }
-            panel.lines.push_back(s);
-        }
         QString error;
-        if (!savePanels(p.value(plot), {panel}, 900, 500, &error)) {
+        if (!saveAnglePlot(p.value(plot), QString::fromStdString(script.name), r, &error)) {
             printError(ctx, error);
             return kExitFailure;
         }

@@ -1,3 +1,28 @@
+# The physics preview: the library (no Qt), the dock (offscreen Qt, no GL) and `evmc simulate`.
 if(TARGET evmc::preview)
   evmc_add_gtest(preview_tests SOURCES preview_test.cpp LIBS evmc::preview evmc::core)
+endif()
+
+if(TARGET evmc_gui)
+  find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
+  evmc_add_gtest(preview_dock_tests SOURCES preview_dock_test.cpp LIBS evmc_gui Qt6::Test)
+endif()
+
+if(TARGET evmc)
+  set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)
+  set(SCRIPTS ${PROJECT_SOURCE_DIR}/resources/scripts)
+  add_test(NAME preview.paper_table COMMAND ${EXPECT} 0 "All cases within 20 % of the paper" $<TARGET_FILE:evmc> simulate --paper-table)
+  add_test(NAME preview.gravity_fails COMMAND ${EXPECT} 3 "cube 2 did not reach its destination" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/pivot.json --env gravity)
+  add_test(NAME preview.airtable_traversal COMMAND ${EXPECT} 0 "step 1: cube 3 traversal: caught" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/traversal.json --env airtable --out ${CMAKE_CURRENT_BINARY_DIR}/telemetry.csv --plot ${CMAKE_CURRENT_BINARY_DIR}/angle.png)
+  add_test(NAME preview.pendulum COMMAND ${EXPECT} 0 "2-link pendulum: arrives at" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/pivot.json --step 1 --pendulum)
+  add_test(NAME preview.bad_env COMMAND ${EXPECT} 2 "--env 'moon' is not microgravity, airtable or gravity" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/pivot.json --env moon)
+  add_test(NAME preview.bad_step COMMAND ${EXPECT} 2 "--step '7' is not a step of" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/pivot.json --step 7)
+  add_test(NAME preview.airtable_out_of_plane COMMAND ${EXPECT} 2 "step 5: the air table turns cubes about Z only; cube 3 turns about Y" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/four-cube-demo.json --env airtable)
+  add_test(NAME preview.missing_file COMMAND ${EXPECT} 2 "no-such-file.json" $<TARGET_FILE:evmc> simulate no-such-file.json)
 endif()

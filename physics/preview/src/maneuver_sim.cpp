@@ -619,7 +619,9 @@ ManeuverResult simulateManeuver(const ManeuverInput& in, const SimConfig& cfg, c
     }
     Scene scene(lat, cfg, law.coil_outer_radius_m, anchored);
     Run run(in, cfg, law, scene);
-    return run.run();
+    ManeuverResult r = run.run();
+    r.start_poses = latticePoses(lat, cfg.cube_size_m);
+    return r;
 }
 
 } // namespace evmc::preview

@@ -62,6 +62,7 @@ struct ManeuverResult {
     double max_angle_rad = 0;
     double impact_rate_rad_s = 0;        // first arrival at the final pose
     std::vector<TelemetrySample> samples;
+    std::vector<CubePose> start_poses;   // every cube at the start (the ones not in samples stay there)
     bool ok() const { return outcome == Outcome::Caught; }
     bool operator==(const ManeuverResult&) const; // every field; reasons by their text
 };

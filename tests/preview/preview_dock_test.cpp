@@ -1,0 +1,109 @@
+// The Preview dock, offscreen: run, plots, playback, scrub, and the poses it sends the viewport.
+#include "gui/preview_dock.h"
+
+#include "evmc/preview/fidelity.h"
+
+#include <QApplication>
+#include <QSignalSpy>
+#include <QTest>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace evmc;
+
+namespace {
+
+QApplication& application()
+{
+    static int argc = 1;
+    static char name[] = "preview_dock_tests";
+    static char* argv[] = {name, nullptr};
+    static QApplication* a = [] {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        return new QApplication(argc, argv);
+    }();
+    return *a;
+}
+
+bool runAndWait(app::PreviewDock& dock)
+{
+    QSignalSpy done(&dock, &app::PreviewDock::runFinished);
+    dock.run();
+    return done.wait(60000) && !done.isEmpty();
+}
+
+} // namespace
+
+TEST(PreviewDock, RunsThePivotAndPlotsIt)
+{
+    application();
+    app::PreviewDock dock;
+    dock.setScript(preview::pivotPrimitive(), 0);
+    dock.setEnvironment(preview::Environment::Microgravity);
+    QSignalSpy poses(&dock, &app::PreviewDock::posesChanged);
+    ASSERT_TRUE(runAndWait(dock));
+    ASSERT_TRUE(dock.hasResult());
+    EXPECT_TRUE(dock.result()->ok());
+    EXPECT_GT(dock.anglePointCount(), 100);
+    EXPECT_GT(dock.forcePointCount(), 100);
+    EXPECT_TRUE(dock.statusText().contains(QStringLiteral("caught"))) << dock.statusText().toStdString();
+    EXPECT_FALSE(poses.isEmpty()); // the start pose went out with the result
+
+    // Scrub to the end: cube 2 sits on cube 1's far face, turned half round about Z relative to it.
+    poses.clear();
+    dock.seek(1e9);
+    ASSERT_EQ(poses.size(), 1);
+    const auto list = poses.takeFirst().at(0).value<std::vector<preview::CubePose>>();
+    ASSERT_EQ(list.size(), 2u);
+    const auto& c1 = list[0];
+    const auto& c2 = list[1];
+    const double d = std::hypot(c2.position_m[0] - c1.position_m[0], c2.position_m[1] - c1.position_m[1], c2.position_m[2] - c1.position_m[2]);
+    EXPECT_NEAR(d, 0.060, 1e-3);
+    // Relative rotation conj(q1) q2: a half turn about Z has w = 0, z = +-1.
+    const auto& a = c1.quaternion;
+    const auto& b = c2.quaternion;
+    const double w = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
+    const double z = a[0] * b[3] - a[3] * b[0] - a[1] * b[2] + a[2] * b[1];
+    EXPECT_NEAR(std::fabs(w), 0, 0.02);
+    EXPECT_NEAR(std::fabs(z), 1, 0.02);
+}
+
+TEST(PreviewDock, PlaysInSlowMotionAndPauses)
+{
+    application();
+    app::PreviewDock dock;
+    dock.setScript(preview::pivotPrimitive(), 0);
+    ASSERT_TRUE(runAndWait(dock));
+    dock.setSpeed(0.1);
+    const double t0 = dock.playbackTime();
+    dock.play();
+    EXPECT_TRUE(dock.isPlaying());
+    QTest::qWait(400);
+    dock.pause();
+    const double played = dock.playbackTime() - t0;
+    // 0.4 s of wall time at a tenth of real time: about 0.04 s of simulation (timers are coarse).
+    EXPECT_GT(played, 0.01);
+    EXPECT_LT(played, 0.2);
+    EXPECT_FALSE(dock.isPlaying());
+    const double paused = dock.playbackTime();
+    QTest::qWait(100);
+    EXPECT_EQ(dock.playbackTime(), paused);
+}
+
+TEST(PreviewDock, WholeScriptRunsEveryStep)
+{
+    application();
+    core::Script s = preview::pivotPrimitive();
+    core::ScriptStep back = s.steps[0];
+    back.request.direction = core::Direction::CW;  // and back again
+    back.request.cube_id = 2;
+    s.steps.push_back(back);
+    app::PreviewDock dock;
+    dock.setScript(s, 0);
+    dock.setWholeScript(true);
+    ASSERT_TRUE(runAndWait(dock));
+    ASSERT_EQ(dock.result()->maneuvers.size(), 2u);
+    EXPECT_TRUE(dock.result()->ok()) << dock.statusText().toStdString();
+}
