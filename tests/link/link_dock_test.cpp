@@ -104,6 +104,11 @@ TEST(LinkDock, ConnectsSendsTheScriptAndLogsEveryFrame)
     EXPECT_TRUE(log.contains(QStringLiteral("> TRIGGER seq")));
     EXPECT_TRUE(log.contains(QStringLiteral("< ACK seq")));
     EXPECT_TRUE(log.contains(QStringLiteral("schedule completed")));
+    // EVMC_LINK_DOCK_PNG=path saves a picture of the dock after the run (for documentation).
+    if (const QByteArray png = qgetenv("EVMC_LINK_DOCK_PNG"); !png.isEmpty()) {
+        r.dock.resize(520, 760);
+        EXPECT_TRUE(r.dock.grab().save(QString::fromLocal8Bit(png)));
+    }
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("link.log"));
     ASSERT_TRUE(r.dock.saveLog(path));
