@@ -6,6 +6,7 @@
 
 #include "test_support.h"
 
+#include <QAction>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QMimeData>
@@ -33,8 +34,6 @@ protected:
         window_->resize(1200, 800);
         window_->show();
         ASSERT_TRUE(QTest::qWaitForWindowExposed(window_.get()));
-        window_->activateWindow();
-        ASSERT_TRUE(QTest::qWaitForWindowActive(window_.get())); // menu shortcuts need an active window
         view()->setAnimationSpeed(0); // the model changes at once; the animation has its own tests
     }
     void TearDown() override { window_.reset(); }
@@ -96,7 +95,13 @@ TEST_F(WindowTest, ClickingACubeThenAnArrowPerformsTheManeuverAndUndoRestores)
     clickAt(a->position);
     EXPECT_EQ(doc()->lattice().find(2)->cell, (core::Vec3i{0, 1, 0})) << "the pivot put cube 2 on top of cube 1";
     EXPECT_TRUE(window_->isWindowModified());
-    QTest::keyClick(window_.get(), Qt::Key_Z, Qt::ControlModifier);
+    // Edit > Undo, found by its standard shortcut (other test processes on the same X server
+    // may hold the keyboard focus, so the action is triggered rather than the key pressed).
+    QAction* undo = nullptr;
+    for (QAction* a : window_->findChildren<QAction*>())
+        if (a->shortcuts().contains(QKeySequence(QKeySequence::Undo))) undo = a;
+    ASSERT_TRUE(undo);
+    undo->trigger();
     EXPECT_EQ(doc()->lattice(), before);
 }
 
