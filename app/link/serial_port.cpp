@@ -60,7 +60,11 @@ void SerialPort::onError(QSerialPort::SerialPortError e)
     }
     if (failed_ || !port_.isOpen()) return;
     failed_ = true;
-    error_ = Text::tr("%1: %2").arg(settings_.path, port_.errorString());
+    // QSerialPort's own text for a vanished pty is "Inappropriate ioctl for device": say what
+    // happened first, keep its text for the details.
+    error_ = e == QSerialPort::ResourceError || e == QSerialPort::ReadError || e == QSerialPort::WriteError
+                 ? Text::tr("%1 went away (unplugged, or its other end closed): %2").arg(settings_.path, port_.errorString())
+                 : Text::tr("%1: %2").arg(settings_.path, port_.errorString());
     // Close first: a ReadError on a dead pty repeats for as long as the descriptor stays open.
     port_.close();
     emit failed(error_);
