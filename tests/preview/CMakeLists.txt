@@ -5,7 +5,7 @@ endif()
 
 if(TARGET evmc_gui)
   find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
-  evmc_add_gtest(preview_dock_tests SOURCES preview_dock_test.cpp LIBS evmc_gui Qt6::Test)
+  evmc_add_gtest(preview_dock_tests SOURCES preview_dock_test.cpp forces_dock_test.cpp LIBS evmc_gui Qt6::Test)
 endif()
 
 if(TARGET evmc)

@@ -1,0 +1,88 @@
+// The Forces dock, offscreen: predicted curves, measured data with its band, calibration of mu(I),
+// exports, and a bad file reported with its line.
+#include "gui/forces_dock.h"
+
+#include <QApplication>
+#include <QFile>
+#include <QTemporaryDir>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace evmc;
+
+namespace {
+
+QApplication& application()
+{
+    static int argc = 1;
+    static char name[] = "forces_dock_tests";
+    static char* argv[] = {name, nullptr};
+    static QApplication* a = [] {
+        qputenv("QT_QPA_PLATFORM", "offscreen");
+        return new QApplication(argc, argv);
+    }();
+    return *a;
+}
+
+const QString kMeasured = QStringLiteral(EVMC_SOURCE_DIR "/resources/measurements/synthetic-force-measurements.csv");
+
+} // namespace
+
+TEST(ForcesDock, PredictsWithThePapersMu)
+{
+    application();
+    app::ForcesDock dock;
+    EXPECT_DOUBLE_EQ(dock.mu().at(1.2), 874);
+    EXPECT_GT(dock.predictedPointCount(), 50);
+    EXPECT_EQ(dock.measuredPointCount(), 0);
+}
+
+TEST(ForcesDock, LoadsCalibratesAndExports)
+{
+    application();
+    app::ForcesDock dock;
+    ASSERT_EQ(dock.loadMeasurements(kMeasured), QString());
+    EXPECT_TRUE(dock.hasMeasurements());
+    EXPECT_GT(dock.measuredPointCount(), 20);
+    ASSERT_EQ(dock.calibrate(), QString());
+    ASSERT_TRUE(dock.calibration().has_value());
+    // The synthetic file was made with mu(I) = 1400 - 438 I plus 3 % noise (its header says so).
+    EXPECT_NEAR(dock.mu().at(1.2), 874.4, 874.4 * 0.05);
+    EXPECT_GT(dock.calibration()->r_squared, 0.95);
+
+    QTemporaryDir dir;
+    ASSERT_TRUE(dir.isValid());
+    EXPECT_EQ(dock.exportPlot(dir.filePath(QStringLiteral("f.png"))), QString());
+    EXPECT_EQ(dock.exportPlot(dir.filePath(QStringLiteral("f.pdf"))), QString());
+    EXPECT_GT(QFile(dir.filePath(QStringLiteral("f.png"))).size(), 1000);
+    EXPECT_GT(QFile(dir.filePath(QStringLiteral("f.pdf"))).size(), 1000);
+    EXPECT_FALSE(dock.exportPlot(dir.filePath(QStringLiteral("f.bmp"))).isEmpty());
+    ASSERT_EQ(dock.exportCsv(dir.filePath(QStringLiteral("f.csv"))), QString());
+    QFile csv(dir.filePath(QStringLiteral("f.csv")));
+    ASSERT_TRUE(csv.open(QIODevice::ReadOnly));
+    const QString text = QString::fromUtf8(csv.readAll());
+    EXPECT_TRUE(text.startsWith(QStringLiteral("series,x,x_unit,force_N,sd_N\n")));
+    EXPECT_TRUE(text.contains(QStringLiteral("predicted_vs_gap,")));
+    EXPECT_TRUE(text.contains(QStringLiteral("predicted_vs_current,")));
+    EXPECT_TRUE(text.contains(QStringLiteral("measured,")));
+}
+
+TEST(ForcesDock, BadFileIsReportedWithItsLine)
+{
+    application();
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("bad.csv"));
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::WriteOnly));
+    f.write("current_A,gap_mm,force_N,trial\n1.2,0.5,0.3,1\n1.2,abc,0.2,2\n");
+    f.close();
+    app::ForcesDock dock;
+    const QString e = dock.loadMeasurements(path);
+    EXPECT_FALSE(e.isEmpty());
+    EXPECT_TRUE(e.contains(QStringLiteral("bad.csv"))) << e.toStdString();
+    EXPECT_TRUE(e.contains(QStringLiteral(":3"))) << e.toStdString();
+    EXPECT_FALSE(dock.hasMeasurements());
+    EXPECT_FALSE(dock.calibrate().isEmpty());
+}
