@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <map>
 
 namespace evmc::app {
 
@@ -110,14 +111,30 @@ bool Renderer::initialize(QString* error)
     return true;
 }
 
-void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& v)
+void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& triangles)
 {
+    // Indexed: each corner shared by a face's two triangles is shaded once, a third fewer vertex
+    // shader runs (which is what software renderers spend their time on).
+    std::vector<MeshVertex> v;
+    std::vector<GLushort> index;
+    static_assert(sizeof(MeshVertex) == 10 * sizeof(float), "MeshVertex is read as ten floats");
+    std::map<std::vector<float>, GLushort> seen;
+    for (const MeshVertex& t : triangles) {
+        const float* f = t.position;
+        std::vector<float> key(f, f + sizeof(MeshVertex) / sizeof(float));
+        auto [it, added] = seen.emplace(std::move(key), GLushort(v.size()));
+        if (added) v.push_back(t);
+        index.push_back(it->second);
+    }
     m.vao.create();
     m.vao.bind();
     m.vertices.create();
     m.vertices.bind();
     m.vertices.allocate(v.data(), int(v.size() * sizeof(MeshVertex)));
-    m.vertexCount = int(v.size());
+    m.indices.create();
+    m.indices.bind();
+    m.indices.allocate(index.data(), int(index.size() * sizeof(GLushort)));
+    m.indexCount = int(index.size());
     const int stride = sizeof(MeshVertex);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, position)));
@@ -151,7 +168,7 @@ void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, int count)
     } else {
         m.instances.write(0, data.data(), bytes);
     }
-    glDrawArraysInstanced(GL_TRIANGLES, 0, m.vertexCount, count);
+    glDrawElementsInstanced(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_SHORT, nullptr, count);
     m.vao.release();
 }
 
@@ -265,6 +282,7 @@ void Renderer::release()
     for (Mesh* m : {&proxy_, &detailed_, &marker_}) {
         m->vao.destroy();
         m->vertices.destroy();
+        m->indices.destroy();
         m->instances.destroy();
     }
     gridVao_.destroy();

@@ -31,7 +31,8 @@ private:
         QOpenGLVertexArrayObject vao;
         QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
         QOpenGLBuffer instances{QOpenGLBuffer::VertexBuffer};
-        int vertexCount = 0;
+        QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
+        int indexCount = 0;
         int instanceCapacity = 0;
     };
     void createMesh(Mesh& m, const std::vector<struct MeshVertex>& v);
