@@ -27,10 +27,7 @@ void TransmitterController::begin(uint32_t now_ms)
     // Power-up of the transmitter: tell every cube to switch off, whatever it was doing.
     all_off_pending_ = true;
     immediate_count_ = 0;
-    have_last_ = false;
-    last_seq_ = 0;
-    last_type_ = 0;
-    last_reply_len_ = 0;
+    forgetAnswered();
     radio_packets_ = 0;
     frames_ok_ = 0;
     frames_bad_ = 0;
@@ -68,16 +65,19 @@ void TransmitterController::onHostByte(uint8_t byte, uint32_t now_ms)
     }
 }
 
-void TransmitterController::sendFrame(uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t length, bool remember)
+void TransmitterController::sendFrame(uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t length)
 {
     uint8_t wire[kMaxWireFrame];
     const size_t n = encodeFrame(type, seq, payload, length, wire, sizeof(wire));
     if (n == 0) return;
     host_.write(wire, static_cast<uint8_t>(n));
-    if (remember) {
-        for (size_t i = 0; i < n; ++i) last_reply_[i] = wire[i];
-        last_reply_len_ = static_cast<uint8_t>(n);
-    }
+}
+
+void TransmitterController::forgetAnswered()
+{
+    for (uint8_t i = 0; i < kRemembered; ++i) answered_[i].used = false;
+    answered_next_ = 0;
+    answering_ = -1;
 }
 
 void TransmitterController::sendAck(uint8_t type, uint8_t seq)
@@ -90,7 +90,7 @@ void TransmitterController::sendAck(uint8_t type, uint8_t seq)
     a.slot = slot_;
     uint8_t p[kAckBytes];
     writeAck(a, p);
-    sendFrame(kMsgAck, seq, p, kAckBytes, true);
+    sendFrame(kMsgAck, seq, p, kAckBytes);
 }
 
 void TransmitterController::sendNak(uint8_t type, uint8_t seq, uint8_t reason)
@@ -102,14 +102,15 @@ void TransmitterController::sendNak(uint8_t type, uint8_t seq, uint8_t reason)
     n.free_entries = freeEntries();
     uint8_t p[kNakBytes];
     writeNak(n, p);
-    sendFrame(kMsgNak, seq, p, kNakBytes, type != 0);
+    if (type != 0 && answering_ >= 0) answered_[answering_].nak_reason = reason;
+    sendFrame(kMsgNak, seq, p, kNakBytes);
 }
 
 void TransmitterController::sendStatus(uint8_t seq)
 {
     uint8_t p[kStatusBytes];
     writeStatus(status(), p);
-    sendFrame(kMsgStatusReport, seq, p, kStatusBytes, true);
+    sendFrame(kMsgStatusReport, seq, p, kStatusBytes);
 }
 
 void TransmitterController::clearQueue()
@@ -138,14 +139,21 @@ void TransmitterController::abort(bool host_lost)
 
 void TransmitterController::handleFrame(const Frame& f, uint32_t now_ms)
 {
-    if (have_last_ && f.seq == last_seq_ && f.type == last_type_ && last_reply_len_ > 0) {
-        host_.write(last_reply_, last_reply_len_);
-        return;
+    if (f.type == kMsgPing) forgetAnswered();  // idempotent, and how every session starts
+    for (uint8_t i = 0; i < kRemembered; ++i) {
+        const Answered& a = answered_[i];
+        if (!a.used || a.seq != f.seq || a.type != f.type) continue;
+        answering_ = -1;
+        if (f.type == kMsgStatus) return sendStatus(f.seq);
+        if (a.nak_reason) return sendNak(f.type, f.seq, a.nak_reason);
+        return sendAck(f.type, f.seq);
     }
-    have_last_ = true;
-    last_seq_ = f.seq;
-    last_type_ = f.type;
-    last_reply_len_ = 0;
+    answering_ = static_cast<int8_t>(answered_next_);
+    answered_[answered_next_].seq = f.seq;
+    answered_[answered_next_].type = f.type;
+    answered_[answered_next_].nak_reason = 0;
+    answered_[answered_next_].used = true;
+    answered_next_ = static_cast<uint8_t>((answered_next_ + 1) % kRemembered);
     switch (f.type) {
     case kMsgPing:
         if (f.length != 0) return sendNak(f.type, f.seq, kNakBadPayload);

@@ -59,7 +59,8 @@ private:
     void sendAck(uint8_t type, uint8_t seq);
     void sendNak(uint8_t type, uint8_t seq, uint8_t reason);
     void sendStatus(uint8_t seq);
-    void sendFrame(uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t length, bool remember);
+    void sendFrame(uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t length);
+    void forgetAnswered();
     void start(uint32_t now_ms);
     void abort(bool host_lost);
     void emitSlot();
@@ -85,13 +86,21 @@ private:
     protocol::RadioCommand immediate_[protocol::kMaxRadioCommands];
     uint8_t immediate_count_;
 
-    // Retransmitted frames (same seq and type as the last one) get the same answer again
-    // without being applied twice.
-    bool have_last_;
-    uint8_t last_seq_;
-    uint8_t last_type_;
-    uint8_t last_reply_[protocol::kMaxWireFrame];
-    uint8_t last_reply_len_;
+    // The last frames answered: a retransmission (same seq and type as one of them) gets the same
+    // verdict again (ACK, or NAK with the same reason; with the present state) without being
+    // applied twice. Four cover an urgent frame sent past a normal one in flight. A PING, which
+    // every session starts with, forgets them, so a new host session numbering from 1 again is
+    // never taken for retransmissions of the last one.
+    struct Answered {
+        uint8_t seq;
+        uint8_t type;
+        uint8_t nak_reason;  // 0: acknowledged
+        bool used;
+    };
+    static const uint8_t kRemembered = 4;
+    Answered answered_[kRemembered];
+    uint8_t answered_next_;
+    int8_t answering_;  // the entry of the frame being handled, -1 none
 
     uint16_t radio_packets_;
     uint16_t frames_ok_;

@@ -305,3 +305,47 @@ TEST(Transmitter, ImmediateCommandsGoInTheNextSlotAndRadioFailuresAreCounted)
     EXPECT_EQ(b.radio.packets.back()[0].duty, 77);
     EXPECT_GE(b.tx.status().radio_failures, 1);
 }
+
+TEST(Transmitter, AnOlderFrameSentAgainPastANewerOneIsStillAppliedOnce)
+{
+    Bench b;
+    uint8_t p[kMaxPayload];
+    ScheduleEntry e[1] = {{0, word(1, 1, 1), 255}};
+    const uint8_t n = writeSchedule(0, e, 1, p);
+    const std::vector<uint8_t> batch(p, p + n);
+    b.send(kMsgSchedule, batch, 10);
+    b.send(kMsgStatus, {}, 11);      // another frame went past it
+    b.send(kMsgAllOff, {}, 12);
+    const Frame again = b.send(kMsgSchedule, batch, 10);  // its ACK was lost: sent again
+    EXPECT_EQ(again.type, kMsgAck);
+    EXPECT_EQ(again.seq, 10);
+    EXPECT_EQ(b.tx.queued(), 1);
+}
+
+TEST(Transmitter, ARetransmissionGetsTheSameVerdict)
+{
+    Bench b;
+    std::vector<ScheduleEntry> e(kMaxScheduleEntries, ScheduleEntry{0, word(1, 1, 1), 255});
+    for (int i = 0; i < 4; ++i) b.schedule(e, false);  // full
+    uint8_t p[kMaxPayload];
+    const uint8_t n = writeSchedule(0, e.data(), 1, p);
+    const std::vector<uint8_t> one(p, p + n);
+    EXPECT_EQ(nakReason(b.send(kMsgSchedule, one, 40)), kNakQueueFull);
+    EXPECT_EQ(nakReason(b.send(kMsgSchedule, one, 40)), kNakQueueFull);  // NAK again, not an ACK
+}
+
+TEST(Transmitter, ANewSessionNumberingFromOneIsNotTakenForRetransmissions)
+{
+    Bench b;
+    uint8_t p[kMaxPayload];
+    ScheduleEntry e[1] = {{0, word(1, 1, 1), 255}};
+    const uint8_t n = writeSchedule(0, e, 1, p);
+    const std::vector<uint8_t> batch(p, p + n);
+    b.send(kMsgPing, {}, 1);
+    b.send(kMsgSchedule, batch, 2);
+    EXPECT_EQ(b.tx.queued(), 1);
+    // The host program restarts (no reset of the transmitter) and numbers from 1 again.
+    b.send(kMsgPing, {}, 1);
+    b.send(kMsgSchedule, batch, 2);
+    EXPECT_EQ(b.tx.queued(), 2);
+}
