@@ -2,7 +2,8 @@
 // the end of a row of cubes, so only the size of the world changes; the 2-cube pivot is the
 // baseline measured in the same run. Counters: sim_s (simulated seconds per iteration) and
 // realtime_factor (simulated seconds per wall-clock second; > 1 is faster than real time).
-// BM_ChairScript runs a 19-cube script on the paper's chair (every maneuver, microgravity).
+// BM_ChairToTable runs resources/scripts/chair-to-table.json (19 cubes, every maneuver, microgravity);
+// BM_ChairScript a generated 19-cube script on the paper's chair.
 #include "evmc/core/maneuver.h"
 #include "evmc/core/script.h"
 #include "evmc/preview/script_sim.h"
@@ -99,11 +100,21 @@ void run(benchmark::State& state, const core::Script& s)
 void BM_Baseline_Pivot2(benchmark::State& state) { run(state, slab(2)); }
 void BM_PivotInSlab(benchmark::State& state) { run(state, slab(static_cast<int>(state.range(0)))); }
 void BM_ChairScript(benchmark::State& state) { run(state, chairScript()); }
+void BM_ChairToTable(benchmark::State& state)
+{
+    core::LoadResult lr = core::loadFile(std::string(EVMC_SOURCE_DIR) + "/resources/scripts/chair-to-table.json");
+    if (!lr.ok()) {
+        state.SkipWithError("resources/scripts/chair-to-table.json cannot be read");
+        return;
+    }
+    run(state, *lr.script);
+}
 
 } // namespace
 
 BENCHMARK(BM_Baseline_Pivot2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PivotInSlab)->Arg(19)->Arg(100)->Arg(1000)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ChairScript)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ChairToTable)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

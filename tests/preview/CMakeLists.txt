@@ -24,5 +24,8 @@ if(TARGET evmc)
     simulate ${SCRIPTS}/pivot.json --step 7)
   add_test(NAME preview.airtable_out_of_plane COMMAND ${EXPECT} 2 "step 5: the air table turns cubes about Z only; cube 3 turns about Y" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/four-cube-demo.json --env airtable)
+  # The planner's 19-cube script: every maneuver caught (exit 0).
+  add_test(NAME preview.chair_to_table COMMAND ${EXPECT} 0 "19 cubes, microgravity, [0-9]+ step\\(s\\) simulated" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/chair-to-table.json)
   add_test(NAME preview.missing_file COMMAND ${EXPECT} 2 "no-such-file.json" $<TARGET_FILE:evmc> simulate no-such-file.json)
 endif()
