@@ -260,6 +260,22 @@ void TransmitterLink::onFrame(const Frame& f)
         }
         return;
     }
+    if (it == in_flight_.end() && state_ == State::Connecting && f.type == kMsgAck) {
+        // The answer to an earlier boot ping (already replaced by a newer one) proves the
+        // transmitter is up just as well.
+        AckPayload a{};
+        if (readAck(f.payload, f.length, &a) && a.acked_type == kMsgPing) {
+            Outgoing ping;
+            ping.type = kMsgPing;
+            InFlight stale;
+            stale.frame = ping;
+            stale.seq = f.seq;
+            stale.sent_ms = nowMs();
+            stale.tries = 2;  // no round-trip sample from it
+            in_flight_.push_back(stale);
+            it = in_flight_.end() - 1;
+        }
+    }
     if (it == in_flight_.end()) return;  // a late answer to a frame already given up or answered
     const InFlight sent = *it;
     in_flight_.erase(it);

@@ -126,6 +126,19 @@ TEST_F(LinkOverMockPort, WaitsOutANanoResetBeforeTheFirstAnswer)
     EXPECT_TRUE(c.errors.isEmpty());
 }
 
+TEST_F(LinkOverMockPort, ConnectsWhenAnswersComeSlowerThanTheBootPings)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    dev.reply_delay_ms = 400;  // longer than the 250 ms between boot pings
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    EXPECT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 1400));
+    EXPECT_TRUE(c.errors.isEmpty());
+}
+
 TEST_F(LinkOverMockPort, NoAnswerIsOneError)
 {
     auto port = std::make_unique<MockPort>();

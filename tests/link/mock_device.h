@@ -48,7 +48,7 @@ struct Device : transmitter::RadioSink, transmitter::HostSink {
             return;
         }
         const QByteArray bytes(reinterpret_cast<const char*>(d), n);
-        QTimer::singleShot(0, &port, [this, bytes] { port.deliver(bytes); });
+        QTimer::singleShot(reply_delay_ms, &port, [this, bytes] { port.deliver(bytes); });
     }
     MockPort& port;
     transmitter::TransmitterController tx;
@@ -56,6 +56,7 @@ struct Device : transmitter::RadioSink, transmitter::HostSink {
     QTimer timer;
     qint64 boot_ms = 0;
     int drop_replies = 0;
+    int reply_delay_ms = 0;  // a slow link: every answer arrives this late
     std::vector<int16_t> radioed;
     int all_offs = 0;
 };
