@@ -75,6 +75,145 @@
     </message>
 </context>
 <context>
+    <name>evmc::app::ForcesDock</name>
+    <message>
+        <source>measured mean +- 1 SD</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>measured (raw)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> A</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source> mm</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Degree of the polynomial mu(I) = c0 + c1 I + ...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load measured CSV...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Calibrate mu(I)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Least-squares fit of mu(I) to the loaded measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export plot...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export CSV...</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>gap between windings (mm)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>current (A)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>force (mN)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Current (force vs gap)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Gap (force vs current)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>mu(I) degree</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: no measurements</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1, line %2: gap %3 mm cannot be computed</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 rows</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Load measurements first</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: %2 rows. Fitted mu(%3 A) = %4; rms residual %5 mN; R^2 = %6</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicted, fitted mu(I)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>predicted, mu = %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1: the file must end in .png or .pdf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1: %2</source>
+        <translation type="unfinished">impossible d&apos;écrire %1 : %2</translation>
+    </message>
+    <message>
+        <source>Load measured forces</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV files (*.csv);;All files (*)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Loaded %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export plot</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>PNG (*.png);;PDF (*.pdf)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Wrote %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Export CSV</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>CSV (*.csv)</source>
+        <translation type="unfinished"></translation>
+    </message>
+</context>
+<context>
     <name>evmc::app::LinkDock</name>
     <message>
         <source>Port</source>
@@ -987,6 +1126,30 @@
     <message>
         <source>Cannot remove the selection: %1</source>
         <translation>Impossible de retirer la sélection : %1</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Lancement</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Trajet</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Capture</translation>
+    </message>
+    <message>
+        <source>%1 of cube %2, phase %3 of 3: %4</source>
+        <translation>%1 du cube %2, phase %3 sur 3 : %4</translation>
+    </message>
+    <message>
+        <source>Pivot</source>
+        <translation>Pivot</translation>
+    </message>
+    <message>
+        <source>Traversal</source>
+        <translation>Traversée</translation>
     </message>
 </context>
 <context>
@@ -2111,10 +2274,6 @@
         <translation type="unfinished"></translation>
     </message>
     <message>
-        <source>step %1 (cube %2)</source>
-        <translation type="unfinished"></translation>
-    </message>
-    <message>
         <source>Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)</source>
         <translation type="unfinished"></translation>
     </message>
@@ -2249,6 +2408,34 @@
     <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>temps processeur : %1 ms par image (tous les threads)</translation>
+    </message>
+    <message>
+        <source>--plot %1: the file must end in .png or .pdf</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>step %1 (cube %2): %3</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>cannot write %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>Air table: linear air drag per cube, N s/m (default 0)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>--air-drag &apos;%1&apos; is not a drag coefficient from 0 to 10 N s/m</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paper&apos;s point-mass model: %1</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>paper&apos;s point-mass model: arrives at %1 s</source>
+        <translation type="unfinished"></translation>
     </message>
 </context>
 <context>
@@ -2391,6 +2578,10 @@
     </message>
     <message>
         <source>%1 seq %2 sent again (try %3)</source>
+        <translation type="unfinished"></translation>
+    </message>
+    <message>
+        <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation type="unfinished"></translation>
     </message>
 </context>

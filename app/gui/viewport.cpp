@@ -207,6 +207,7 @@ core::Resolution Viewport::runManeuver(const core::ManeuverRequest& request, boo
     animation_.emplace(m, core::assignMagnets(before, m, doc_->script().timing));
     animationLattice_ = before;
     animationTime_s_ = 0;
+    animationPhase_ = -1;
     clock_.start();
     arrows_.clear();
     timer_.start();
@@ -234,6 +235,16 @@ void Viewport::tick()
     if (animationTime_s_ >= animation_->duration_s()) {
         finishAnimation();
         return;
+    }
+    if (const int phase = animation_->phaseAt(animationTime_s_); phase != animationPhase_ && phase < 3) {
+        animationPhase_ = phase;
+        static const char* const names[] = {QT_TR_NOOP("Launch"), QT_TR_NOOP("Travel"), QT_TR_NOOP("Catch")};
+        const auto& m = animation_->maneuver();
+        emit statusMessage(tr("%1 of cube %2, phase %3 of 3: %4")
+                               .arg(m.kind == core::ManeuverKind::Pivot ? tr("Pivot") : tr("Traversal"))
+                               .arg(m.cube_id)
+                               .arg(phase + 1)
+                               .arg(tr(names[phase])));
     }
     view_.movingCube = animation_->maneuver().cube_id;
     view_.movingTransform = animation_->transformAt(animationTime_s_);

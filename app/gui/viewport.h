@@ -120,6 +120,7 @@ private:
     core::Lattice animationLattice_;
     QElapsedTimer clock_;
     double animationTime_s_ = 0;
+    int animationPhase_ = -1; // the phase last reported in the status bar
     QTimer timer_;
 
     QPoint pressPos_, lastPos_;
