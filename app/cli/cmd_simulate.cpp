@@ -142,8 +142,10 @@ int simulateCommand(Context& ctx)
                                      QStringLiteral("1"));
     const QCommandLineOption pulse(QStringLiteral("launch-pulse"), Text::tr("Launching pulse, s (default: the calibrated value)"),
                                    QStringLiteral("S"));
+    const QCommandLineOption drag(QStringLiteral("air-drag"), Text::tr("Air table: linear air drag per cube, N s/m (default 0)"),
+                                  QStringLiteral("C"), QStringLiteral("0"));
     const QCommandLineOption pendulum(QStringLiteral("pendulum"), Text::tr("Also run the 2-link pendulum model and compare angles"));
-    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse, &pendulum}) p.addOption(*o);
+    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse, &drag, &pendulum}) p.addOption(*o);
     if (auto code = parseOptions(ctx, p, "simulate")) return *code;
 
     preview::SimConfig cfg;
@@ -163,6 +165,11 @@ int simulateCommand(Context& ctx)
     cfg.current_scale = p.value(current).toDouble(&okNum);
     if (!okNum || !(cfg.current_scale >= 0 && cfg.current_scale <= 2)) {
         printError(ctx, Text::tr("--current-scale '%1' is not a number from 0 to 2").arg(p.value(current)));
+        return kExitBadInput;
+    }
+    cfg.air_drag_N_s_m = p.value(drag).toDouble(&okNum);
+    if (!okNum || !(cfg.air_drag_N_s_m >= 0 && cfg.air_drag_N_s_m <= 10)) {
+        printError(ctx, Text::tr("--air-drag '%1' is not a drag coefficient from 0 to 10 N s/m").arg(p.value(drag)));
         return kExitBadInput;
     }
     if (p.isSet(pulse)) {
@@ -271,6 +278,10 @@ int simulateCommand(Context& ctx)
                            .arg(n ? std::sqrt(se / n) * kDeg : 0.0, 0, 'f', 3)
                            .arg(n)
                     << "\n";
+            // The paper's own variant: point masses on massless links.
+            const preview::PendulumTrace pm = preview::simulatePendulum(before, rep.steps[k].maneuver, rep.steps[k].magnets, cfg, law, {});
+            if (pm.error) ctx.out << Text::tr("paper's point-mass model: %1").arg(translated(*pm.error)) << "\n";
+            else ctx.out << Text::tr("paper's point-mass model: arrives at %1 s").arg(pm.arrival_s, 0, 'f', 3) << "\n";
         }
     }
     if (p.isSet(out) && !writeFile(ctx, p.value(out), preview::telemetryCsv(r))) return kExitFailure;

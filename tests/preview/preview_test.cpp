@@ -161,6 +161,19 @@ TEST(Preview, PendulumModelAgreesWithTheOdeHinge)
     EXPECT_LT(worst, 0.5 * 3.14159265358979 / 180);
 }
 
+TEST(Preview, PointMassPendulumReportsItsSingularity)
+{
+    // The paper's model, free: at 90 degrees the links line up and the massless hinge is free to
+    // move; the model says so rather than returning nonsense.
+    SimConfig cfg;
+    const Prepared p = prepare(pivotPrimitive(), cfg);
+    const PendulumTrace tr = simulatePendulum(p.before, p.replayed.steps[0].maneuver, p.replayed.steps[0].magnets, cfg, law(), {});
+    ASSERT_TRUE(tr.error.has_value());
+    EXPECT_NE(tr.error->format().find("singular"), std::string::npos);
+    ASSERT_FALSE(tr.angle_rad.empty());
+    for (double a : tr.angle_rad) EXPECT_TRUE(std::isfinite(a));
+}
+
 TEST(Preview, AirTableRefusesTurnsOutOfItsPlane)
 {
     core::Script s = pivotPrimitive();

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <map>
 
 namespace evmc::preview {
@@ -27,14 +28,19 @@ struct Pair2D {
     int duty = 255;
 };
 
-// Solves the 4x4 system by Gaussian elimination with partial pivoting.
-std::array<double, 4> solve4(std::array<std::array<double, 5>, 4> a)
+// Solves the 4x4 system by Gaussian elimination with partial pivoting; `singular` is set when a
+// pivot vanishes against the matrix's scale.
+std::array<double, 4> solve4(std::array<std::array<double, 5>, 4> a, bool& singular)
 {
+    double scale = 0;
+    for (const auto& row : a)
+        for (int k = 0; k < 4; ++k) scale = std::max(scale, std::fabs(row[k]));
     for (int c = 0; c < 4; ++c) {
         int p = c;
         for (int r = c + 1; r < 4; ++r)
             if (std::fabs(a[r][c]) > std::fabs(a[p][c])) p = r;
         std::swap(a[c], a[p]);
+        if (std::fabs(a[c][c]) < 1e-7 * scale) singular = true;
         for (int r = c + 1; r < 4; ++r) {
             const double f = a[r][c] / a[c][c];
             for (int k = c; k < 5; ++k) a[r][k] -= f * a[c][k];
@@ -118,6 +124,7 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
     const double L2[2] = {com[0][0] * com[0][0] + com[0][1] * com[0][1], com[1][0] * com[1][0] + com[1][1] * com[1][1]};
     const double target = m.kind == core::ManeuverKind::Pivot ? 3.14159265358979323846 : 3.14159265358979323846 / 2;
 
+    bool singular = false;
     // State: h (2), phi0, phi1, and their rates.
     using State = std::array<double, 8>;
     auto deriv = [&](double t, const State& s) {
@@ -161,7 +168,7 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
             rhs[1] += mass * dphi[b] * dphi[b] * rc[1];
         }
         for (int r = 0; r < 4; ++r) A[r][4] = rhs[r];
-        const auto acc = solve4(A);
+        const auto acc = solve4(A, singular);
         return State{s[4], s[5], s[6], s[7], acc[0], acc[1], acc[2], acc[3]};
     };
 
@@ -188,6 +195,15 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
         for (int i = 0; i < 8; ++i) tmp[i] = s[i] + dt * k3[i];
         const State k4 = deriv(t + dt, tmp);
         for (int i = 0; i < 8; ++i) s[i] += dt / 6 * (k1[i] + 2 * k2[i] + 2 * k3[i] + k4[i]);
+        for (double v : s)
+            if (!std::isfinite(v)) singular = true;
+        if (singular) {
+            // Point masses on massless links in line: the hinge can move with no kinetic energy.
+            char when[32];
+            std::snprintf(when, sizeof when, "%.3f", t);
+            out.error = core::Message{EVMC_MSG("the point-mass pendulum is singular at %1 s (its links are in line); use rigid cubes"), {when}};
+            break;
+        }
     }
     return out;
 }
