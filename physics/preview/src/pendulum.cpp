@@ -201,7 +201,7 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
             // Point masses on massless links in line: the hinge can move with no kinetic energy.
             char when[32];
             std::snprintf(when, sizeof when, "%.3f", t);
-            out.error = core::Message{EVMC_MSG("the point-mass pendulum is singular at %1 s (its links are in line); use rigid cubes"), {when}};
+            out.error = core::Message{EVMC_MSG("the point-mass pendulum is singular at %1 s (its links come into line); use rigid cubes"), {when}};
             break;
         }
     }
