@@ -568,6 +568,14 @@
             <numerusform>%n Manöver geplant</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Language</source>
+        <translation>Sprache</translation>
+    </message>
+    <message>
+        <source>Restart EVMC now in the new language?</source>
+        <translation>EVMC jetzt in der neuen Sprache neu starten?</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
@@ -1053,16 +1061,16 @@
         <translation>Sprache:</translation>
     </message>
     <message>
-        <source>A new language applies from the next start.</source>
-        <translation>Eine neue Sprache gilt ab dem nächsten Start.</translation>
-    </message>
-    <message>
         <source>Show occupancy requirements</source>
         <translation>Belegungsbedingungen anzeigen</translation>
     </message>
     <message>
         <source>For the maneuver under the mouse or the script&apos;s next one: green cells must be empty, amber cells occupied</source>
         <translation>Für das Manöver unter der Maus oder das nächste des Skripts: grüne Zellen müssen leer, gelbe belegt sein</translation>
+    </message>
+    <message>
+        <source>A new language applies from the next start (the window offers to restart).</source>
+        <translation>Eine neue Sprache gilt ab dem nächsten Start (das Fenster bietet einen Neustart an).</translation>
     </message>
 </context>
 <context>

@@ -568,6 +568,14 @@
             <numerusform>%n manœuvres planifiées</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Language</source>
+        <translation>Langue</translation>
+    </message>
+    <message>
+        <source>Restart EVMC now in the new language?</source>
+        <translation>Redémarrer EVMC maintenant dans la nouvelle langue ?</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
@@ -1053,16 +1061,16 @@
         <translation>Langue :</translation>
     </message>
     <message>
-        <source>A new language applies from the next start.</source>
-        <translation>Une nouvelle langue s&apos;applique au prochain démarrage.</translation>
-    </message>
-    <message>
         <source>Show occupancy requirements</source>
         <translation>Afficher les conditions d&apos;occupation</translation>
     </message>
     <message>
         <source>For the maneuver under the mouse or the script&apos;s next one: green cells must be empty, amber cells occupied</source>
         <translation>Pour la manœuvre sous la souris ou la prochaine du script : les cellules vertes doivent être vides, les ambrées occupées</translation>
+    </message>
+    <message>
+        <source>A new language applies from the next start (the window offers to restart).</source>
+        <translation>Une nouvelle langue s&apos;applique au prochain démarrage (la fenêtre propose de redémarrer).</translation>
     </message>
 </context>
 <context>

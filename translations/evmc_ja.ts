@@ -564,6 +564,14 @@
             <numerusform>%n 個のマニューバを計画しました</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Language</source>
+        <translation>言語</translation>
+    </message>
+    <message>
+        <source>Restart EVMC now in the new language?</source>
+        <translation>新しい言語で EVMC を今すぐ再起動しますか？</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
@@ -1047,16 +1055,16 @@
         <translation>言語：</translation>
     </message>
     <message>
-        <source>A new language applies from the next start.</source>
-        <translation>新しい言語は次回の起動から適用されます。</translation>
-    </message>
-    <message>
         <source>Show occupancy requirements</source>
         <translation>占有条件を表示</translation>
     </message>
     <message>
         <source>For the maneuver under the mouse or the script&apos;s next one: green cells must be empty, amber cells occupied</source>
         <translation>マウスの下のマニューバ、またはスクリプトの次のマニューバについて：緑のセルは空、琥珀色のセルは占有が必要です</translation>
+    </message>
+    <message>
+        <source>A new language applies from the next start (the window offers to restart).</source>
+        <translation>新しい言語は次回の起動から適用されます（ウィンドウが再起動を提案します）。</translation>
     </message>
 </context>
 <context>

@@ -564,6 +564,14 @@
             <numerusform>已规划 %n 个机动</numerusform>
         </translation>
     </message>
+    <message>
+        <source>Language</source>
+        <translation>语言</translation>
+    </message>
+    <message>
+        <source>Restart EVMC now in the new language?</source>
+        <translation>现在以新语言重新启动 EVMC 吗？</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
@@ -1047,16 +1055,16 @@
         <translation>语言：</translation>
     </message>
     <message>
-        <source>A new language applies from the next start.</source>
-        <translation>新语言将在下次启动时生效。</translation>
-    </message>
-    <message>
         <source>Show occupancy requirements</source>
         <translation>显示占用要求</translation>
     </message>
     <message>
         <source>For the maneuver under the mouse or the script&apos;s next one: green cells must be empty, amber cells occupied</source>
         <translation>针对鼠标下的机动或脚本的下一个机动：绿色单元必须为空，琥珀色单元必须被占用</translation>
+    </message>
+    <message>
+        <source>A new language applies from the next start (the window offers to restart).</source>
+        <translation>新语言将在下次启动时生效（窗口会提示重新启动）。</translation>
     </message>
 </context>
 <context>

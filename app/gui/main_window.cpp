@@ -16,6 +16,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProcess>
 #include <QScrollArea>
 #include <QSettings>
 #include <QStatusBar>
@@ -118,8 +119,18 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(settings_, &SettingsDock::showRequirementsChanged, viewport_, &Viewport::setShowRequirements);
     connect(settings_, &SettingsDock::animationSpeedChanged, maneuvers_, &ManeuverDock::setSpeed);
     connect(maneuvers_, &ManeuverDock::speedChanged, settings_, &SettingsDock::setAnimationSpeed);
-    connect(settings_, &SettingsDock::languageChanged, this,
-            [this] { statusBar()->showMessage(tr("The new language applies from the next start."), 5000); });
+    connect(settings_, &SettingsDock::languageChanged, this, [this] {
+        statusBar()->showMessage(tr("The new language applies from the next start."), 5000);
+        if (quiet_) return;
+        // Every text is set once, when the widgets are made: a new language needs a new start.
+        if (QMessageBox::question(this, tr("Language"), tr("Restart EVMC now in the new language?")) != QMessageBox::Yes ||
+            !maybeSave())
+            return;
+        if (QProcess::startDetached(QCoreApplication::applicationFilePath(), {})) {
+            restarting_ = true;
+            close();
+        }
+    });
     connect(maneuvers_, &ManeuverDock::currentManeuverChanged, viewport_, &Viewport::setRequirementManeuver);
     connect(maneuvers_, &ManeuverDock::openBuiltIn, this, [this](const QString& path) {
         if (openFile(path)) doc_.setFilePath(QString()); // a built-in is saved under a new name
@@ -345,7 +356,7 @@ void MainWindow::about()
 
 void MainWindow::closeEvent(QCloseEvent* e)
 {
-    if (!maybeSave()) {
+    if (!restarting_ && !maybeSave()) {
         e->ignore();
         return;
     }

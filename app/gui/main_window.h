@@ -67,6 +67,7 @@ private:
     QMenu* panelsMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;
     bool quiet_ = false;
+    bool restarting_ = false; // closing for a restart in a new language (changes already saved or discarded)
 };
 
 } // namespace evmc::app

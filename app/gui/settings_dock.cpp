@@ -69,7 +69,7 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     for (const auto& [code, name] : languages()) language_->addItem(name, code);
     language_->setCurrentIndex(std::max(0, language_->findData(savedLanguage())));
     form->addRow(tr("Language:"), language_);
-    auto* note = new QLabel(tr("A new language applies from the next start."), this);
+    auto* note = new QLabel(tr("A new language applies from the next start (the window offers to restart)."), this);
     note->setWordWrap(true);
     form->addRow(note);
     layout->addStretch(1);
