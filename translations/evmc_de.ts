@@ -217,171 +217,171 @@
     <name>evmc::app::LinkDock</name>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>Port</translation>
     </message>
     <message>
         <source>A listed serial port, or any path such as /dev/pts/5</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine aufgeführte serielle Schnittstelle oder ein beliebiger Pfad wie /dev/pts/5</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktualisieren</translation>
     </message>
     <message>
         <source>Port:</source>
-        <translation type="unfinished"></translation>
+        <translation>Port:</translation>
     </message>
     <message>
         <source>Baud:</source>
-        <translation type="unfinished"></translation>
+        <translation>Baud:</translation>
     </message>
     <message>
         <source>Raise DTR (resets a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>DTR setzen (setzt einen Nano beim Öffnen zurück)</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbinden</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Trennen</translation>
     </message>
     <message>
         <source>State:</source>
-        <translation type="unfinished"></translation>
+        <translation>Status:</translation>
     </message>
     <message>
         <source>Health:</source>
-        <translation type="unfinished"></translation>
+        <translation>Qualität:</translation>
     </message>
     <message>
         <source>Schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitplan</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Message slot:</source>
-        <translation type="unfinished"></translation>
+        <translation>Nachrichtenslot:</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganzes Skript</translation>
     </message>
     <message>
         <source>Selected maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewähltes Manöver</translation>
     </message>
     <message>
         <source>Send:</source>
-        <translation type="unfinished"></translation>
+        <translation>Senden:</translation>
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharf schalten</translation>
     </message>
     <message>
         <source>Upload and arm; the transmitter&apos;s button starts it</source>
-        <translation type="unfinished"></translation>
+        <translation>Hochladen und scharf schalten; die Taste des Senders startet ihn</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>Auslösen</translation>
     </message>
     <message>
         <source>Abort</source>
-        <translation type="unfinished"></translation>
+        <translation>Abbrechen</translation>
     </message>
     <message>
         <source>Every magnet off at once, ahead of the queue, then stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Magnete sofort aus, vor der Warteschlange, dann anhalten</translation>
     </message>
     <message>
         <source>Power down all</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle abschalten</translation>
     </message>
     <message>
         <source>slot %v of %m</source>
-        <translation type="unfinished"></translation>
+        <translation>Slot %v von %m</translation>
     </message>
     <message>
         <source>Progress:</source>
-        <translation type="unfinished"></translation>
+        <translation>Fortschritt:</translation>
     </message>
     <message>
         <source>Log</source>
-        <translation type="unfinished"></translation>
+        <translation>Protokoll</translation>
     </message>
     <message>
         <source>Save log...</source>
-        <translation type="unfinished"></translation>
+        <translation>Protokoll speichern...</translation>
     </message>
     <message>
         <source>Save the link log</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindungsprotokoll speichern</translation>
     </message>
     <message>
         <source>Logs (*.log *.txt)</source>
-        <translation type="unfinished"></translation>
+        <translation>Protokolle (*.log *.txt)</translation>
     </message>
     <message>
         <source>Selected maneuver (step %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgewähltes Manöver (Schritt %1)</translation>
     </message>
     <message>
         <source>No script: open one in the Maneuvers dock.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Skript: Öffnen Sie eines im Manöver-Fenster.</translation>
     </message>
     <message>
         <source>No maneuver selected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein Manöver ausgewählt.</translation>
     </message>
     <message>
         <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Befehle in %2 Slots zu %3 ms (%4 s)</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geben Sie zuerst einen Port ein oder wählen Sie einen aus.</translation>
     </message>
     <message>
         <source>Cannot save the log to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Protokoll kann nicht in %1 gespeichert werden: %2</translation>
     </message>
     <message>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht verbunden</translation>
     </message>
     <message>
         <source>waiting for the transmitter...</source>
-        <translation type="unfinished"></translation>
+        <translation>warte auf den Sender...</translation>
     </message>
     <message>
         <source>connected</source>
-        <translation type="unfinished"></translation>
+        <translation>verbunden</translation>
     </message>
     <message>
         <source>streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>Übertragung läuft</translation>
     </message>
     <message>
         <source>failed (connect again)</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlgeschlagen (erneut verbinden)</translation>
     </message>
     <message>
         <source>round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors</source>
-        <translation type="unfinished"></translation>
+        <translation>Umlaufzeit %1, %2 ACKs, %3 NAKs, %4 erneut gesendet, %5 Fehler</translation>
     </message>
     <message>
         <source>%1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms</translation>
     </message>
     <message>
         <source>-</source>
-        <translation type="unfinished"></translation>
+        <translation>-</translation>
     </message>
 </context>
 <context>
@@ -865,139 +865,139 @@
     <name>evmc::app::PreviewDock</name>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>gefangen</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht erreicht</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>übers Ziel hinaus</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharnier geöffnet</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>Kollision</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht simuliert</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit (s)</translation>
     </message>
     <message>
         <source>Microgravity</source>
-        <translation type="unfinished"></translation>
+        <translation>Mikrogravitation</translation>
     </message>
     <message>
         <source>Air table</source>
-        <translation type="unfinished"></translation>
+        <translation>Lufttisch</translation>
     </message>
     <message>
         <source>Gravity on a table</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwerkraft auf einem Tisch</translation>
     </message>
     <message>
         <source>Current maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>Aktuelles Manöver</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>Ganzes Skript</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>Echtzeit</translation>
     </message>
     <message>
         <source>%1x slow motion</source>
-        <translation type="unfinished"></translation>
+        <translation>%1x Zeitlupe</translation>
     </message>
     <message>
         <source>Run</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausführen</translation>
     </message>
     <message>
         <source>Simulate with ODE: magnet forces from the force model, switched by the phase schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>Mit ODE simulieren: Magnetkräfte aus dem Kraftmodell, geschaltet nach dem Phasenplan</translation>
     </message>
     <message>
         <source>Play</source>
-        <translation type="unfinished">Abspielen</translation>
+        <translation>Abspielen</translation>
     </message>
     <message>
         <source>Pause</source>
-        <translation type="unfinished">Pause</translation>
+        <translation>Pause</translation>
     </message>
     <message>
         <source>Not run yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Noch nicht ausgeführt.</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharnierwinkel (Grad)</translation>
     </message>
     <message>
         <source>force (N): &gt; 0 repels</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft (N): &gt; 0 abstoßend</translation>
     </message>
     <message>
         <source>Environment</source>
-        <translation type="unfinished"></translation>
+        <translation>Umgebung</translation>
     </message>
     <message>
         <source>Simulate</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulieren</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Geschwindigkeit</translation>
     </message>
     <message>
         <source>Simulating...</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuliere...</translation>
     </message>
     <message>
         <source>Step %1, cube %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1, Würfel %2: %3</translation>
     </message>
     <message>
         <source>(caught after %1 s, swing %2 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>(gefangen nach %1 s, Schwung %2 s)</translation>
     </message>
     <message>
         <source>hinge angle</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharnierwinkel</translation>
     </message>
     <message>
         <source>launch</source>
-        <translation type="unfinished">Start</translation>
+        <translation>Start</translation>
     </message>
     <message>
         <source>hinge</source>
-        <translation type="unfinished">Scharnier</translation>
+        <translation>Scharnier</translation>
     </message>
     <message>
         <source>hold</source>
-        <translation type="unfinished">Halten</translation>
+        <translation>Halten</translation>
     </message>
     <message>
         <source>catch</source>
-        <translation type="unfinished">Fang</translation>
+        <translation>Fang</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>%1 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 deg</translation>
     </message>
 </context>
 <context>
@@ -1168,19 +1168,19 @@
     </message>
     <message>
         <source>Validate a shape or script file and report every error</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Form- oder Skriptdatei prüfen und jeden Fehler melden</translation>
     </message>
     <message>
         <source>Decode a 16-bit command word</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein 16-Bit-Befehlswort dekodieren</translation>
     </message>
     <message>
         <source>Encode a magnet command as a 16-bit word</source>
-        <translation type="unfinished"></translation>
+        <translation>Einen Magnetbefehl als 16-Bit-Wort kodieren</translation>
     </message>
     <message>
         <source>Write a script&apos;s timed command schedule as a C header or CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Den zeitgesteuerten Befehlsplan eines Skripts als C-Header oder CSV schreiben</translation>
     </message>
     <message>
         <source>Render a configuration to an image with the 3D renderer</source>
@@ -1188,31 +1188,31 @@
     </message>
     <message>
         <source>Replay a script and print every maneuver&apos;s magnet assignments</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Skript nachspielen und die Magnetbelegung jedes Manövers ausgeben</translation>
     </message>
     <message>
         <source>Stream a script to the transmitter over a serial port</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein Skript über eine serielle Schnittstelle an den Sender übertragen</translation>
     </message>
     <message>
         <source>Usage: evmc [command] [options]</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: evmc [Befehl] [Optionen]</translation>
     </message>
     <message>
         <source>Without a command, evmc opens the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ohne Befehl öffnet evmc das Hauptfenster.</translation>
     </message>
     <message>
         <source>Commands:</source>
-        <translation type="unfinished"></translation>
+        <translation>Befehle:</translation>
     </message>
     <message>
         <source>Run &apos;evmc &lt;command&gt; --help&apos; for a command&apos;s options.</source>
-        <translation type="unfinished"></translation>
+        <translation>Führen Sie &apos;evmc &lt;Befehl&gt; --help&apos; aus, um die Optionen eines Befehls zu sehen.</translation>
     </message>
     <message>
         <source>Exit codes: 0 success, 1 illegal maneuver, 2 bad input, 3 run-time failure.</source>
-        <translation type="unfinished"></translation>
+        <translation>Exit-Codes: 0 Erfolg, 1 unzulässiges Manöver, 2 fehlerhafte Eingabe, 3 Laufzeitfehler.</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in %1</source>
@@ -1223,429 +1223,429 @@
     </message>
     <message>
         <source>unknown command &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Befehl &apos;%1&apos;</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in the coil file %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Fehler in der Spulendatei %1</numerusform>
+            <numerusform>%n Fehler in der Spulendatei %1</numerusform>
         </translation>
     </message>
     <message>
         <source>evmc coil info: the electromagnet&apos;s wire length, resistance, copper mass, inductance, time constant and power. Without --coil, the paper&apos;s coil (800 turns of 34 AWG on a 3.25 x 55.5 mm Fair-Rite 77 rod).</source>
-        <translation type="unfinished"></translation>
+        <translation>evmc coil info: Drahtlänge, Widerstand, Kupfermasse, Induktivität, Zeitkonstante und Leistung des Elektromagneten. Ohne --coil die Spule aus dem Artikel (800 Windungen 34 AWG auf einem Fair-Rite-77-Stab von 3.25 x 55.5 mm).</translation>
     </message>
     <message>
         <source>The subcommand (info)</source>
-        <translation type="unfinished"></translation>
+        <translation>Der Unterbefehl (info)</translation>
     </message>
     <message>
         <source>Coil file (JSON, see docs/forces.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spulendatei (JSON, siehe docs/forces.md)</translation>
     </message>
     <message>
         <source>Supply voltage for current and power (default: the drive current)</source>
-        <translation type="unfinished"></translation>
+        <translation>Versorgungsspannung für Strom und Leistung (Standard: der Betriebsstrom)</translation>
     </message>
     <message>
         <source>usage: evmc coil info [--coil FILE] [--voltage V] (see &apos;evmc coil --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: evmc coil info [--coil FILE] [--voltage V] (siehe &apos;evmc coil --help&apos;)</translation>
     </message>
     <message>
         <source>--voltage &apos;%1&apos; is not a positive number of volts</source>
-        <translation type="unfinished"></translation>
+        <translation>--voltage &apos;%1&apos; ist keine positive Spannung in Volt</translation>
     </message>
     <message>
         <source>Coil: %1 turns in %2 layer(s) of %3 AWG on a %4 mm x %5 mm core</source>
-        <translation type="unfinished"></translation>
+        <translation>Spule: %1 Windungen in %2 Lage(n) aus %3 AWG auf einem Kern von %4 mm x %5 mm</translation>
     </message>
     <message>
         <source>wire: %1 mm copper, %2 mm insulated; pitch %3 mm; %4 turns per layer</source>
-        <translation type="unfinished"></translation>
+        <translation>Draht: %1 mm Kupfer, %2 mm isoliert; Steigung %3 mm; %4 Windungen pro Lage</translation>
     </message>
     <message>
         <source>winding: %1 mm long, filament radius %2 mm (first layer), outside radius %3 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>Wicklung: %1 mm lang, Filamentradius %2 mm (erste Lage), Außenradius %3 mm</translation>
     </message>
     <message>
         <source>Wire length: %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Drahtlänge: %1 m</translation>
     </message>
     <message>
         <source>Resistance (copper, 20 C): %1 ohm</source>
-        <translation type="unfinished"></translation>
+        <translation>Widerstand (Kupfer, 20 C): %1 Ohm</translation>
     </message>
     <message>
         <source>(measured: %1 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>(gemessen: %1 Ohm)</translation>
     </message>
     <message>
         <source>Copper mass: %1 g</source>
-        <translation type="unfinished"></translation>
+        <translation>Kupfermasse: %1 g</translation>
     </message>
     <message>
         <source>Inductance (Wheeler): air core %1 mH, with the rod %2 mH (estimate)</source>
-        <translation type="unfinished"></translation>
+        <translation>Induktivität (Wheeler): Luftspule %1 mH, mit Stab %2 mH (Schätzung)</translation>
     </message>
     <message>
         <source>(measured: %1 mH)</source>
-        <translation type="unfinished"></translation>
+        <translation>(gemessen: %1 mH)</translation>
     </message>
     <message>
         <source>Time constant L/R: %1 ms (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitkonstante L/R: %1 ms (%2)</translation>
     </message>
     <message>
         <source>measured L and R</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessene L und R</translation>
     </message>
     <message>
         <source>estimated values</source>
-        <translation type="unfinished"></translation>
+        <translation>geschätzte Werte</translation>
     </message>
     <message>
         <source>Core: demagnetizing factor %1, apparent permeability %2 (initial %3), saturation %4 T; effective mu for forces %5</source>
-        <translation type="unfinished"></translation>
+        <translation>Kern: Entmagnetisierungsfaktor %1, scheinbare Permeabilität %2 (Anfangswert %3), Sättigung %4 T; effektives mu für Kräfte %5</translation>
     </message>
     <message>
         <source>At %1 V: %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Bei %1 V: %2 A, %3 W (R = %4 Ohm)</translation>
     </message>
     <message>
         <source>At the drive current: %1 V for %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Beim Betriebsstrom: %1 V für %2 A, %3 W (R = %4 Ohm)</translation>
     </message>
     <message>
         <source>Steady state reached (99 %) after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Stationärer Zustand (99 %) nach %1 ms erreicht</translation>
     </message>
     <message>
         <source>Note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis: %1</translation>
     </message>
     <message>
         <source>Usage: evmc encode CUBE MAGNET POLARITY</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: evmc encode CUBE MAGNET POLARITY</translation>
     </message>
     <message>
         <source>Prints the 16-bit signed command word for cube ID 1..511, magnet ID 1..12 and polarity -1, 0 or +1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Gibt das vorzeichenbehaftete 16-Bit-Befehlswort für Würfel-ID 1..511, Magnet-ID 1..12 und Polarität -1, 0 oder +1 aus.</translation>
     </message>
     <message>
         <source>encode takes three arguments: CUBE MAGNET POLARITY (see &apos;evmc encode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>encode erwartet drei Argumente: CUBE MAGNET POLARITY (siehe &apos;evmc encode --help&apos;)</translation>
     </message>
     <message>
         <source>CUBE &apos;%1&apos; is not a cube ID in 1..%2</source>
-        <translation type="unfinished"></translation>
+        <translation>CUBE &apos;%1&apos; ist keine Würfel-ID in 1..%2</translation>
     </message>
     <message>
         <source>MAGNET &apos;%1&apos; is not a magnet ID in 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>MAGNET &apos;%1&apos; ist keine Magnet-ID in 1..12</translation>
     </message>
     <message>
         <source>POLARITY &apos;%1&apos; is not -1, 0 or +1</source>
-        <translation type="unfinished"></translation>
+        <translation>POLARITY &apos;%1&apos; ist nicht -1, 0 oder +1</translation>
     </message>
     <message>
         <source>Usage: evmc decode VALUE</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: evmc decode VALUE</translation>
     </message>
     <message>
         <source>Decodes a 16-bit command word, given as a signed decimal (-32768..32767) or as hex (0x0000..0xFFFF).</source>
-        <translation type="unfinished"></translation>
+        <translation>Dekodiert ein 16-Bit-Befehlswort, angegeben als vorzeichenbehaftete Dezimalzahl (-32768..32767) oder hexadezimal (0x0000..0xFFFF).</translation>
     </message>
     <message>
         <source>decode takes one argument: VALUE (see &apos;evmc decode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>decode erwartet ein Argument: VALUE (siehe &apos;evmc decode --help&apos;)</translation>
     </message>
     <message>
         <source>VALUE &apos;%1&apos; is not a 16-bit word (-32768..32767 or 0x0000..0xFFFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>VALUE &apos;%1&apos; ist kein 16-Bit-Wort (-32768..32767 oder 0x0000..0xFFFF)</translation>
     </message>
     <message>
         <source>invalid word: cube ID 0 in a magnet command</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges Wort: Würfel-ID 0 in einem Magnetbefehl</translation>
     </message>
     <message>
         <source>invalid word: magnet ID outside 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges Wort: Magnet-ID außerhalb von 1..12</translation>
     </message>
     <message>
         <source>invalid word: polarity code 2 is not defined</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges Wort: Polaritätscode 2 ist nicht definiert</translation>
     </message>
     <message>
         <source>invalid word: unknown control opcode</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges Wort: unbekannter Steuer-Opcode</translation>
     </message>
     <message>
         <source>invalid word: reserved bits are set</source>
-        <translation type="unfinished"></translation>
+        <translation>ungültiges Wort: reservierte Bits sind gesetzt</translation>
     </message>
     <message>
         <source>every cube</source>
-        <translation type="unfinished"></translation>
+        <translation>alle Würfel</translation>
     </message>
     <message>
         <source>cube %1</source>
-        <translation type="unfinished">Würfel %1</translation>
+        <translation>Würfel %1</translation>
     </message>
     <message>
         <source>control %1 for %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Steuerbefehl %1 für %2</translation>
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 Magnet %2 Polarität %3</translation>
     </message>
     <message>
         <source>Writes the timed command schedule of a script: every magnet command in its message slot, as a C header (an array to flash into a microcontroller) or as CSV.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schreibt den zeitgesteuerten Befehlsplan eines Skripts: jeden Magnetbefehl in seinem Nachrichtenslot, als C-Header (ein Array zum Flashen in einen Mikrocontroller) oder als CSV.</translation>
     </message>
     <message>
         <source>Script file (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Skriptdatei (.json)</translation>
     </message>
     <message>
         <source>c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>c-header oder csv</translation>
     </message>
     <message>
         <source>Write to OUT instead of the standard output</source>
-        <translation type="unfinished"></translation>
+        <translation>In OUT statt in die Standardausgabe schreiben</translation>
     </message>
     <message>
         <source>Message slot in ms (default 20)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nachrichtenslot in ms (Standard 20)</translation>
     </message>
     <message>
         <source>export-commands takes one FILE (see &apos;evmc export-commands --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>export-commands erwartet ein Argument FILE (siehe &apos;evmc export-commands --help&apos;)</translation>
     </message>
     <message>
         <source>--format c-header|csv is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--format c-header|csv ist erforderlich</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; ist weder c-header noch csv</translation>
     </message>
     <message>
         <source>--slot-ms &apos;%1&apos; is not a number from %2 to 255</source>
-        <translation type="unfinished"></translation>
+        <translation>--slot-ms &apos;%1&apos; ist keine Zahl von %2 bis 255</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">%1 kann nicht geschrieben werden: %2</translation>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>cannot write &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spulendatei (JSON; Standard: die Spule aus dem Artikel)</translation>
     </message>
     <message>
         <source>edge (side by side, as in a cube edge; default) or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>edge (nebeneinander, wie in einer Würfelkante; Standard) oder coaxial</translation>
     </message>
     <message>
         <source>loops (semi-analytic, default) or ampere (the paper&apos;s sum)</source>
-        <translation type="unfinished"></translation>
+        <translation>loops (halbanalytisch, Standard) oder ampere (die Summe aus dem Artikel)</translation>
     </message>
     <message>
         <source>Ampere elements per coil (default 8000, the paper&apos;s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ampere-Elemente pro Spule (Standard 8000, wie im Artikel)</translation>
     </message>
     <message>
         <source>helix (default) or loops: the wire path</source>
-        <translation type="unfinished"></translation>
+        <translation>helix (Standard) oder loops: der Drahtverlauf</translation>
     </message>
     <message>
         <source>mu (the paper&apos;s effective permeability; default), physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>mu (effektive Permeabilität aus dem Artikel; Standard), physical oder air</translation>
     </message>
     <message>
         <source>Constant effective permeability (default: the coil&apos;s, 874)</source>
-        <translation type="unfinished"></translation>
+        <translation>Konstante effektive Permeabilität (Standard: die der Spule, 874)</translation>
     </message>
     <message>
         <source>mu(I) from a fit.json written by &apos;evmc forces calibrate&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) aus einer von &apos;evmc forces calibrate&apos; geschriebenen fit.json</translation>
     </message>
     <message>
         <source>Threads (default: all cores)</source>
-        <translation type="unfinished"></translation>
+        <translation>Threads (Standard: alle Kerne)</translation>
     </message>
     <message>
         <source>cannot open &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
         <source>%1: no &quot;coefficients&quot; array (a fit.json from &apos;evmc forces calibrate&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: kein Array &quot;coefficients&quot; (eine fit.json von &apos;evmc forces calibrate&apos;)</translation>
     </message>
     <message>
         <source>%1:%2:%3: not valid JSON: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3: kein gültiges JSON: %4</translation>
     </message>
     <message>
         <source>%1:%2:%3: coefficients: expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3: coefficients: Zahl erwartet</translation>
     </message>
     <message>
         <source>--arrangement &apos;%1&apos; is not edge or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>--arrangement &apos;%1&apos; ist weder edge noch coaxial</translation>
     </message>
     <message>
         <source>--method &apos;%1&apos; is not loops or ampere</source>
-        <translation type="unfinished"></translation>
+        <translation>--method &apos;%1&apos; ist weder loops noch ampere</translation>
     </message>
     <message>
         <source>--core &apos;%1&apos; is not mu, physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>--core &apos;%1&apos; ist nicht mu, physical oder air</translation>
     </message>
     <message>
         <source>--filament &apos;%1&apos; is not helix or loops</source>
-        <translation type="unfinished"></translation>
+        <translation>--filament &apos;%1&apos; ist weder helix noch loops</translation>
     </message>
     <message>
         <source>--threads &apos;%1&apos; is not a number of 0..256</source>
-        <translation type="unfinished"></translation>
+        <translation>--threads &apos;%1&apos; ist keine Zahl in 0..256</translation>
     </message>
     <message>
         <source>give --mu or --fit, not both</source>
-        <translation type="unfinished"></translation>
+        <translation>geben Sie --mu oder --fit an, nicht beides</translation>
     </message>
     <message>
         <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--mu &apos;%1&apos; ist keine positive Zahl</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>bei einem Abstand von %1 mm: %2</translation>
     </message>
     <message>
         <source>Force between two coils over a range of gaps at one current (both coils at that current, like polarities). force_N is along the line from coil 1 to coil 2: positive repels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft zwischen zwei Spulen über einen Abstandsbereich bei einem Strom (beide Spulen mit diesem Strom, gleiche Polaritäten). force_N wirkt entlang der Linie von Spule 1 zu Spule 2: positiv ist abstoßend.</translation>
     </message>
     <message>
         <source>Gaps in mm: FROM:TO:STEP or a list (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstände in mm: FROM:TO:STEP oder eine Liste (Standard 0.5:20:0.5)</translation>
     </message>
     <message>
         <source>Current in A (default: the coil&apos;s, 1.2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Strom in A (Standard: der der Spule, 1.2)</translation>
     </message>
     <message>
         <source>CSV output (default: standard output)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Ausgabe (Standard: Standardausgabe)</translation>
     </message>
     <message>
         <source>Plot of force against gap (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm der Kraft über dem Abstand (.png oder .pdf)</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; is not FROM:TO:STEP or a list of millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; ist weder FROM:TO:STEP noch eine Liste von Millimetern</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not a number of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; ist keine Stromstärke in Ampere</translation>
     </message>
     <message numerus="yes">
         <source>%n gap(s) by the %1 method in %2 s; wrote %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Abstand mit der Methode %1 in %2 s; %3 geschrieben</numerusform>
+            <numerusform>%n Abstände mit der Methode %1 in %2 s; %3 geschrieben</numerusform>
         </translation>
     </message>
     <message>
         <source>Force between two coils (%1, %2 A, core: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft zwischen zwei Spulen (%1, %2 A, Kern: %3)</translation>
     </message>
     <message>
         <source>gap (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand (mm)</translation>
     </message>
     <message>
         <source>force (mN, &gt; 0 repels)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft (mN, &gt; 0 abstoßend)</translation>
     </message>
     <message>
         <source>%1 method</source>
-        <translation type="unfinished"></translation>
+        <translation>Methode %1</translation>
     </message>
     <message>
         <source>Builds (or confirms up to date) a cached force table over gap x current, which the physics preview interpolates. Like polarities; force along coil 1 -&gt; coil 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Erstellt (oder bestätigt als aktuell) eine zwischengespeicherte Krafttabelle über Abstand x Strom, die die Physikvorschau interpoliert. Gleiche Polaritäten; Kraft entlang Spule 1 -&gt; Spule 2.</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstände in mm (Standard 0.5:20:0.5)</translation>
     </message>
     <message>
         <source>Currents in A (default 0:1.2:0.05)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ströme in A (Standard 0:1.2:0.05)</translation>
     </message>
     <message>
         <source>The table file (CSV)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Tabellendatei (CSV)</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; needs at least two gaps in millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; braucht mindestens zwei Abstände in Millimetern</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not FROM:TO:STEP or a list of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; ist weder FROM:TO:STEP noch eine Liste von Ampere-Werten</translation>
     </message>
     <message>
         <source>forces table needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces table braucht --out FILE</translation>
     </message>
     <message>
         <source>cannot save the table: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>die Tabelle kann nicht gespeichert werden: %1</translation>
     </message>
     <message>
         <source>Built %1 (%2 gaps x %3 currents) in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 erstellt (%2 Abstände x %3 Ströme) in %4 s</translation>
     </message>
     <message>
         <source>%1 is up to date (%2 gaps x %3 currents); checked in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist aktuell (%2 Abstände x %3 Ströme); geprüft in %4 s</translation>
     </message>
     <message>
         <source>Usage: evmc forces &lt;subcommand&gt; [options] (&apos;evmc forces &lt;subcommand&gt; --help&apos; for its options)</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: evmc forces &lt;Unterbefehl&gt; [Optionen] (&apos;evmc forces &lt;Unterbefehl&gt; --help&apos; für dessen Optionen)</translation>
     </message>
     <message>
         <source>force over a range of gaps at one current (CSV, plot)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft über einen Abstandsbereich bei einem Strom (CSV, Diagramm)</translation>
     </message>
     <message>
         <source>fit mu(I) to measured forces (CSV: current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) an gemessene Kräfte anpassen (CSV: current_A, gap_mm, force_N, trial)</translation>
     </message>
     <message>
         <source>the Ampere sum against the loop method at 10, 40, 160 elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>die Ampere-Summe im Vergleich zur Schleifenmethode bei 10, 40, 160 Elementen pro Windung</translation>
     </message>
     <message>
         <source>build the cached gap x current force table the preview reads</source>
-        <translation type="unfinished"></translation>
+        <translation>die zwischengespeicherte Krafttabelle (Abstand x Strom) erstellen, die die Vorschau liest</translation>
     </message>
     <message>
         <source>write a synthetic measurement file for trying calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>eine synthetische Messdatei zum Ausprobieren von calibrate schreiben</translation>
     </message>
     <message>
         <source>Image file to write (PNG, JPEG, ...).</source>
@@ -1736,678 +1736,678 @@
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3 duty %4 (%5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 Magnet %2 Polarität %3 Tastgrad %4 (%5)</translation>
     </message>
     <message>
         <source>word %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Wort %1 (%2)</translation>
     </message>
     <message>
         <source>no word: cube ID above 511</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Wort: Würfel-ID über 511</translation>
     </message>
     <message>
         <source>pivot (180 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>Schwenk (180 Grad)</translation>
     </message>
     <message>
         <source>traversal (90 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>Traverse (90 Grad)</translation>
     </message>
     <message>
         <source>cube %1 about %2 %3</source>
-        <translation type="unfinished">Würfel %1 um %2 %3</translation>
+        <translation>Würfel %1 um %2 %3</translation>
     </message>
     <message>
         <source>on cube %1</source>
-        <translation type="unfinished">auf Würfel %1</translation>
+        <translation>auf Würfel %1</translation>
     </message>
     <message>
         <source>Replays a script on the motion rules and prints, per maneuver, the request, the resolved kind, pivot and destination cells, and each phase&apos;s magnet assignments with their encoded commands. An illegal step is reported with its number after the steps that ran; the exit code is then 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Spielt ein Skript nach den Bewegungsregeln nach und gibt pro Manöver die Anforderung, die ermittelte Art, Drehpunkt- und Zielzelle sowie die Magnetbelegung jeder Phase mit den kodierten Befehlen aus. Ein unzulässiger Schritt wird mit seiner Nummer nach den ausgeführten Schritten gemeldet; der Exit-Code ist dann 1.</translation>
     </message>
     <message>
         <source>Script (.json) or shape (.json, .csv) file</source>
-        <translation type="unfinished"></translation>
+        <translation>Skript- (.json) oder Formdatei (.json, .csv)</translation>
     </message>
     <message>
         <source>Output format: text, json or csv (default text)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ausgabeformat: text, json oder csv (Standard text)</translation>
     </message>
     <message>
         <source>run-script takes one FILE (see &apos;evmc run-script --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>run-script erwartet ein Argument FILE (siehe &apos;evmc run-script --help&apos;)</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not text, json or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; ist nicht text, json oder csv</translation>
     </message>
     <message>
         <source>step %1 (%2, line %3) is illegal: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 (%2, Zeile %3) ist unzulässig: %4</translation>
     </message>
     <message>
         <source>Script: %1 (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>Skript: %1 (%2 Würfel, %3 Manöver)</translation>
     </message>
     <message>
         <source>Step %1 at %2 s: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 bei %2 s: %3</translation>
     </message>
     <message>
         <source>%1 on cube %2 (pivot cell %3), caught by cube %4; cell %5 -&gt; %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 auf Würfel %2 (Drehpunktzelle %3), gefangen von Würfel %4; Zelle %5 -&gt; %6</translation>
     </message>
     <message>
         <source>%1 (%2 s)</source>
-        <translation type="unfinished">%1 (%2 s)</translation>
+        <translation>%1 (%2 s)</translation>
     </message>
     <message>
         <source>Release (all off)</source>
-        <translation type="unfinished"></translation>
+        <translation>Freigabe (alle aus)</translation>
     </message>
     <message>
         <source>%1 of %2 maneuvers ran, %3 s in all.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 von %2 Manövern ausgeführt, insgesamt %3 s.</translation>
     </message>
     <message>
         <source>Usage: evmc check FILE...</source>
-        <translation type="unfinished"></translation>
+        <translation>Aufruf: evmc check FILE...</translation>
     </message>
     <message>
         <source>Validates shape and script files (.json, .csv) and reports every error with its file, line, column and field. A script is also replayed, so an illegal maneuver is reported too.</source>
-        <translation type="unfinished"></translation>
+        <translation>Prüft Form- und Skriptdateien (.json, .csv) und meldet jeden Fehler mit Datei, Zeile, Spalte und Feld. Ein Skript wird außerdem nachgespielt, sodass auch ein unzulässiges Manöver gemeldet wird.</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n error(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1: %n Fehler</numerusform>
+            <numerusform>%1: %n Fehler</numerusform>
         </translation>
     </message>
     <message>
         <source>%1: step %2 of %3 is illegal</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: Schritt %2 von %3 ist unzulässig</translation>
     </message>
     <message>
         <source>%1: OK (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: OK (%2 Würfel, %3 Manöver)</translation>
     </message>
     <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation type="unfinished"></translation>
+        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf abgebrochen wurde.</translation>
     </message>
     <message>
         <source>Serial port or pty path</source>
-        <translation type="unfinished"></translation>
+        <translation>Serielle Schnittstelle oder pty-Pfad</translation>
     </message>
     <message>
         <source>Start at once instead of waiting for the button</source>
-        <translation type="unfinished"></translation>
+        <translation>Sofort starten, statt auf die Taste zu warten</translation>
     </message>
     <message>
         <source>Write every frame sent and received, with times, to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>Jeden gesendeten und empfangenen Frame mit Zeitstempel in FILE schreiben</translation>
     </message>
     <message>
         <source>Baud rate (default 115200)</source>
-        <translation type="unfinished"></translation>
+        <translation>Baudrate (Standard 115200)</translation>
     </message>
     <message>
         <source>Send only maneuver N (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur Manöver N senden (ab 1 gezählt)</translation>
     </message>
     <message>
         <source>Leave DTR low (no reset of a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>DTR auf low lassen (kein Zurücksetzen eines Nano beim Öffnen)</translation>
     </message>
     <message>
         <source>Seconds to wait for the first answer (default 4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sekunden Wartezeit auf die erste Antwort (Standard 4)</translation>
     </message>
     <message>
         <source>stream needs --port PATH and --script FILE (see &apos;evmc stream --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>stream braucht --port PATH und --script FILE (siehe &apos;evmc stream --help&apos;)</translation>
     </message>
     <message>
         <source>--baud &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--baud &apos;%1&apos; ist keine positive Zahl</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step number (1, 2, ...)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; ist keine Schrittnummer (1, 2, ...)</translation>
     </message>
     <message>
         <source>--boot-wait &apos;%1&apos; is not a number of seconds up to 60</source>
-        <translation type="unfinished"></translation>
+        <translation>--boot-wait &apos;%1&apos; ist keine Sekundenzahl bis 60</translation>
     </message>
     <message>
         <source>%1: the script has no magnet commands to send</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: das Skript hat keine Magnetbefehle zu senden</translation>
     </message>
     <message>
         <source>cannot write the log %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>das Protokoll %1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>Transmitter on %1 answered; sending %2 commands in %3 slots of %4 ms (%5 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>Sender an %1 hat geantwortet; sende %2 Befehle in %3 Slots zu %4 ms (%5 s).</translation>
     </message>
     <message>
         <source>Armed: press the transmitter&apos;s trigger button to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharf geschaltet: Drücken Sie zum Starten die Auslösetaste des Senders.</translation>
     </message>
     <message>
         <source>slot %1 of %2, %3 of %4 commands uploaded</source>
-        <translation type="unfinished"></translation>
+        <translation>Slot %1 von %2, %3 von %4 Befehlen hochgeladen</translation>
     </message>
     <message>
         <source>interrupted: aborting, every magnet off</source>
-        <translation type="unfinished"></translation>
+        <translation>unterbrochen: Abbruch, alle Magnete aus</translation>
     </message>
     <message>
         <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet, %3 ACKs, %4 NAKs, letzte Umlaufzeit %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessener Mittelwert +- 1 SD</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessen (roh)</translation>
     </message>
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>die Diagrammdatei &apos;%1&apos; muss auf .png oder .pdf enden</translation>
     </message>
     <message>
         <source>cannot write the plot &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>das Diagramm &apos;%1&apos; kann nicht geschrieben werden</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
-        <translation type="unfinished"></translation>
+        <translation>kein Display: dieser Befehl braucht ein X- oder Wayland-Display für OpenGL (zum Beispiel unter xvfb-run ausführen)</translation>
     </message>
     <message>
         <source>Show an electromagnet coil&apos;s resistance, wire length, mass, power and time constant</source>
-        <translation type="unfinished"></translation>
+        <translation>Widerstand, Drahtlänge, Masse, Leistung und Zeitkonstante einer Elektromagnetspule anzeigen</translation>
     </message>
     <message>
         <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation type="unfinished"></translation>
+        <translation>Elektromagnetkräfte: sweep, calibrate, convergence, table, synthesize</translation>
     </message>
     <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
-        <translation type="unfinished"></translation>
+        <translation>Kleinste-Quadrate-Anpassung der effektiven Permeabilität mu(I) = c0 + c1 I + ... an gemessene Kräfte (CSV-Spalten current_A, gap_mm, force_N, trial; force_N ist der Betrag), mit Residuen, verglichen mit dem physikalischen Kernmodell. Die Kraft ohne Kern ergibt sich aus --method (Standard loops).</translation>
     </message>
     <message>
         <source>Measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessene Kräfte</translation>
     </message>
     <message>
         <source>Degree of mu(I) (default 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Grad von mu(I) (Standard 2)</translation>
     </message>
     <message>
         <source>The fit (JSON; &apos;forces sweep --fit&apos; reads it)</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Anpassung (JSON; &apos;forces sweep --fit&apos; liest sie)</translation>
     </message>
     <message>
         <source>Plot like the paper&apos;s force figure (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm wie die Kraftabbildung im Artikel (.png oder .pdf)</translation>
     </message>
     <message>
         <source>forces calibrate takes one MEASURED.csv</source>
-        <translation type="unfinished"></translation>
+        <translation>forces calibrate erwartet eine MEASURED.csv</translation>
     </message>
     <message>
         <source>--degree &apos;%1&apos; is not a whole number of 0..6</source>
-        <translation type="unfinished"></translation>
+        <translation>--degree &apos;%1&apos; ist keine ganze Zahl in 0..6</translation>
     </message>
     <message>
         <source>%1: %2 rows, %3 currents</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 Zeilen, %3 Ströme</translation>
     </message>
     <message>
         <source>mu(I) = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) = %1</translation>
     </message>
     <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(%1 A) = %2; RMS-Residuum %3 mN; R^2 = %4</translation>
     </message>
     <message>
         <source>current_A  mu(per-current LSQ)  mu(I) fit  physical core (equivalent mu)</source>
-        <translation type="unfinished"></translation>
+        <translation>current_A     mu(LSQ je Strom)  mu(I)-Fit  physikalischer Kern (äquivalentes mu)</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben</translation>
     </message>
     <message>
         <source>Force vs current at %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft über Strom bei %1 mm</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>Strom (A)</translation>
     </message>
     <message>
         <source>Force vs gap at %1 A</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft über Abstand bei %1 A</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft (mN)</translation>
     </message>
     <message>
         <source>fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>angepasstes mu(I)</translation>
     </message>
     <message>
         <source>physical core model</source>
-        <translation type="unfinished"></translation>
+        <translation>physikalisches Kernmodell</translation>
     </message>
     <message>
         <source>The paper&apos;s Ampere sum against the semi-analytic loop method at several elements per turn (air core, like polarities, 1 A). The paper used 10 per turn; 160 per turn on the paper&apos;s coil sums 16 billion pairs per gap and takes seconds.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Ampere-Summe aus dem Artikel im Vergleich zur halbanalytischen Schleifenmethode bei mehreren Elementzahlen pro Windung (ohne Kern, gleiche Polaritäten, 1 A). Der Artikel verwendete 10 pro Windung; 160 pro Windung summieren bei der Spule aus dem Artikel 16 Milliarden Paare pro Abstand und dauern Sekunden.</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5,1,2,5,10,20)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstände in mm (Standard 0.5,1,2,5,10,20)</translation>
     </message>
     <message>
         <source>Elements per turn (default 10,40,160)</source>
-        <translation type="unfinished"></translation>
+        <translation>Elemente pro Windung (Standard 10,40,160)</translation>
     </message>
     <message>
         <source>CSV output</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Ausgabe</translation>
     </message>
     <message>
         <source>Plot of the error against elements per turn (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm des Fehlers über den Elementen pro Windung (.png oder .pdf)</translation>
     </message>
     <message>
         <source>--per-turn &apos;%1&apos; is not a list of whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn &apos;%1&apos; ist keine Liste ganzer Zahlen</translation>
     </message>
     <message>
         <source>--per-turn %1: need whole numbers of 3 or more, at most 2 million elements per coil</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn %1: ganze Zahlen ab 3 nötig, höchstens 2 Millionen Elemente pro Spule</translation>
     </message>
     <message>
         <source>gap_mm      loops_N</source>
-        <translation type="unfinished"></translation>
+        <translation>gap_mm      loops_N</translation>
     </message>
     <message>
         <source>   %1/turn: error</source>
-        <translation type="unfinished"></translation>
+        <translation>   %1/Windung: Fehler</translation>
     </message>
     <message>
         <source>gap %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand %1 mm</translation>
     </message>
     <message>
         <source>(the paper: 10 elements per turn)</source>
-        <translation type="unfinished"></translation>
+        <translation>(Artikel: 10 Elemente pro Windung)</translation>
     </message>
     <message>
         <source>Ampere sum against the loop method</source>
-        <translation type="unfinished"></translation>
+        <translation>Ampere-Summe im Vergleich zur Schleifenmethode</translation>
     </message>
     <message>
         <source>elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>Elemente pro Windung</translation>
     </message>
     <message>
         <source>|error| (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>|Fehler| (%)</translation>
     </message>
     <message>
         <source>the paper: 10 per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>Artikel: 10 pro Windung</translation>
     </message>
     <message>
         <source>Writes SYNTHETIC force measurements (not measured: the paper publishes none) for trying &apos;forces calibrate&apos;: the paper&apos;s two experiments, 5 trials each, from the loop method times mu(I) = 1400 - 438 I, with Gaussian noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Schreibt SYNTHETISCHE Kraftmessungen (nicht gemessen: der Artikel veröffentlicht keine) zum Ausprobieren von &apos;forces calibrate&apos;: die zwei Experimente des Artikels mit je 5 Versuchen, aus der Schleifenmethode mal mu(I) = 1400 - 438 I, mit gaußschem Rauschen.</translation>
     </message>
     <message>
         <source>Random seed (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zufallsstartwert (Standard 1)</translation>
     </message>
     <message>
         <source>Relative noise SD (default 0.03)</source>
-        <translation type="unfinished"></translation>
+        <translation>Relative Standardabweichung des Rauschens (Standard 0.03)</translation>
     </message>
     <message>
         <source>Absolute noise SD in N (default 2e-5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Absolute Standardabweichung des Rauschens in N (Standard 2e-5)</translation>
     </message>
     <message>
         <source>--seed, --noise and --floor take non-negative numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--seed, --noise und --floor erwarten nichtnegative Zahlen</translation>
     </message>
     <message>
         <source>forces synthesize needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces synthesize braucht --out FILE</translation>
     </message>
     <message>
         <source>Wrote %1 (synthetic)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben (synthetisch)</translation>
     </message>
     <message>
         <source>Simulate a script&apos;s maneuvers physically (ODE, magnet forces) and report the outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Manöver eines Skripts physikalisch simulieren (ODE, Magnetkräfte) und das Ergebnis melden</translation>
     </message>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>gefangen</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht erreicht</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>übers Ziel hinaus</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharnier geöffnet</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>Kollision</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>nicht simuliert</translation>
     </message>
     <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation type="unfinished"></translation>
+        <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
     </message>
     <message>
         <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation type="unfinished"></translation>
+        <translation>Fall                Artikel s  simuliert s  Fehler Schwung s  Ergebnis</translation>
     </message>
     <message>
         <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation type="unfinished"></translation>
+        <translation>simuliert: Start bis zur Fangverbindung; Schwung: Start bis zum Aufeinandertreffen der Flächen.</translation>
     </message>
     <message>
         <source>All cases within 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Fälle liegen innerhalb von 20 % der Werte aus dem Artikel.</translation>
     </message>
     <message>
         <source>Some cases are outside 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>Einige Fälle weichen mehr als 20 % vom Artikel ab.</translation>
     </message>
     <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Monte Carlo, %1: %2 Versuche pro Manövertyp, Fehlausrichtung bis %3 mm, Strom x %4</translation>
     </message>
     <message>
         <source>%1/%2 caught (%3 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/%2 gefangen (%3 %)</translation>
     </message>
     <message>
         <source>Simulates a script&apos;s maneuvers physically (ODE rigid bodies driven by the magnet forces of the force model, switched by the phase schedule) and reports per maneuver whether the cube was caught, or why not, and how long it took. Exit code 3 when a maneuver fails.</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuliert die Manöver eines Skripts physikalisch (ODE-Starrkörper, angetrieben von den Magnetkräften des Kraftmodells, geschaltet nach dem Phasenplan) und meldet pro Manöver, ob der Würfel gefangen wurde oder warum nicht und wie lange es dauerte. Exit-Code 3, wenn ein Manöver fehlschlägt.</translation>
     </message>
     <message>
         <source>Script (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Skript (.json)</translation>
     </message>
     <message>
         <source>Simulate only step K (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>Nur Schritt K simulieren (ab 1 gezählt)</translation>
     </message>
     <message>
         <source>Simulate every step (the default)</source>
-        <translation type="unfinished"></translation>
+        <translation>Alle Schritte simulieren (Standard)</translation>
     </message>
     <message>
         <source>Environment: microgravity, airtable or gravity (default microgravity)</source>
-        <translation type="unfinished"></translation>
+        <translation>Umgebung: microgravity, airtable oder gravity (Standard microgravity)</translation>
     </message>
     <message>
         <source>Cubes not in a maneuver: free, anchored or auto (free up to 3 cubes; default)</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel, die an keinem Manöver beteiligt sind: free, anchored oder auto (free bis 3 Würfel; Standard)</translation>
     </message>
     <message>
         <source>Write the telemetry as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Telemetrie als CSV schreiben</translation>
     </message>
     <message>
         <source>Plot hinge angle over time (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharnierwinkel über der Zeit darstellen (.png oder .pdf)</translation>
     </message>
     <message>
         <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation type="unfinished"></translation>
+        <translation>Die gemessenen Fälle aus dem Artikel simulieren und vergleichen</translation>
     </message>
     <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
-        <translation type="unfinished"></translation>
+        <translation>Monte-Carlo-Erfolgsraten mit N Versuchen pro Manövertyp</translation>
     </message>
     <message>
         <source>Largest magnet misalignment, mm (default 0.6; --margins)</source>
-        <translation type="unfinished"></translation>
+        <translation>Größte Fehlausrichtung der Magnete, mm (Standard 0.6; --margins)</translation>
     </message>
     <message>
         <source>Scale every magnet current (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Faktor für jeden Magnetstrom (Standard 1)</translation>
     </message>
     <message>
         <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation type="unfinished"></translation>
+        <translation>Startimpuls, s (Standard: der kalibrierte Wert)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
-        <translation type="unfinished"></translation>
+        <translation>Zusätzlich das 2-Glieder-Pendelmodell rechnen und die Winkel vergleichen</translation>
     </message>
     <message>
         <source>--env &apos;%1&apos; is not microgravity, airtable or gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>--env &apos;%1&apos; ist nicht microgravity, airtable oder gravity</translation>
     </message>
     <message>
         <source>--structure &apos;%1&apos; is not free, anchored or auto</source>
-        <translation type="unfinished"></translation>
+        <translation>--structure &apos;%1&apos; ist nicht free, anchored oder auto</translation>
     </message>
     <message>
         <source>--current-scale &apos;%1&apos; is not a number from 0 to 2</source>
-        <translation type="unfinished"></translation>
+        <translation>--current-scale &apos;%1&apos; ist keine Zahl von 0 bis 2</translation>
     </message>
     <message>
         <source>--launch-pulse &apos;%1&apos; is not a duration in seconds (0 to 10)</source>
-        <translation type="unfinished"></translation>
+        <translation>--launch-pulse &apos;%1&apos; ist keine Dauer in Sekunden (0 bis 10)</translation>
     </message>
     <message>
         <source>--margins &apos;%1&apos; is not a number of trials (1 to 100000)</source>
-        <translation type="unfinished"></translation>
+        <translation>--margins &apos;%1&apos; ist keine Anzahl von Versuchen (1 bis 100000)</translation>
     </message>
     <message>
         <source>--misalignment-mm &apos;%1&apos; is not a length from 0 to 5 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>--misalignment-mm &apos;%1&apos; ist keine Länge von 0 bis 5 mm</translation>
     </message>
     <message>
         <source>simulate takes one FILE, or --paper-table or --margins N (see &apos;evmc simulate --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate erwartet ein Argument FILE oder --paper-table oder --margins N (siehe &apos;evmc simulate --help&apos;)</translation>
     </message>
     <message>
         <source>--step and --all exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--step und --all schließen sich gegenseitig aus</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step of %2 (1 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; ist kein Schritt von %2 (1 bis %3)</translation>
     </message>
     <message>
         <source>%1: %2 cubes, %3, %4 step(s) simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 Würfel, %3, %4 Schritt(e) simuliert</translation>
     </message>
     <message>
         <source>step %1: cube %2 %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1: Würfel %2 %3: %4</translation>
     </message>
     <message>
         <source>caught at %1 s (swing %2 s, arrived at %3 deg/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>gefangen bei %1 s (Schwung %2 s, Ankunft mit %3 deg/s)</translation>
     </message>
     <message>
         <source>%1 s simulated in %2 s (real-time factor %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s simuliert in %2 s (Echtzeitfaktor %3)</translation>
     </message>
     <message>
         <source>pendulum: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Pendel: %1</translation>
     </message>
     <message>
         <source>2-link pendulum: arrives at %1 s (ODE %2 s); angle RMS difference %3 deg over %4 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>2-Glieder-Pendel: Ankunft bei %1 s (ODE %2 s); RMS-Winkeldifferenz %3 deg über %4 Abtastwerte</translation>
     </message>
     <message>
         <source>Hinge angle: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharnierwinkel: %1</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeit (s)</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>Scharnierwinkel (Grad)</translation>
     </message>
     <message>
         <source>Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)</source>
-        <translation type="unfinished"></translation>
+        <translation>Manöver von einer Startform zu einer Zielform planen (oder ein SpOC-3-Problem)</translation>
     </message>
     <message>
         <source>--elements &apos;%1&apos; is not a whole number of 3 to 2,000,000</source>
-        <translation type="unfinished"></translation>
+        <translation>--elements &apos;%1&apos; ist keine ganze Zahl von 3 bis 2.000.000</translation>
     </message>
     <message>
         <source>Measurements to draw on the plot (CSV as for calibrate; rows at --current)</source>
-        <translation type="unfinished"></translation>
+        <translation>Messwerte, die ins Diagramm eingezeichnet werden (CSV wie bei calibrate; Zeilen bei --current)</translation>
     </message>
     <message>
         <source>note: %1 has no rows at %2 A</source>
-        <translation type="unfinished"></translation>
+        <translation>Hinweis: %1 hat keine Zeilen bei %2 A</translation>
     </message>
     <message>
         <source>force (mN; measured: magnitude)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft (mN; gemessen: Betrag)</translation>
     </message>
     <message>
         <source>reached the target</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel erreicht</translation>
     </message>
     <message>
         <source>stopped at the move cap</source>
-        <translation type="unfinished"></translation>
+        <translation>an der Manöver-Obergrenze angehalten</translation>
     </message>
     <message>
         <source>stuck: found no legal way on</source>
-        <translation type="unfinished"></translation>
+        <translation>festgefahren: kein zulässiger Weg weiter gefunden</translation>
     </message>
     <message>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>abgebrochen</translation>
     </message>
     <message>
         <source>bad input</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlerhafte Eingabe</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Traversen); %5 von %6 Würfeln am Ziel (%7 %); %8 s (%9)</translation>
     </message>
     <message>
         <source>Target placed at translation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel mit Verschiebung %1 platziert</translation>
     </message>
     <message>
         <source>Parallel: %1 rounds for %2 maneuvers (at most %3 at once); %4 radio messages at 20 ms; %5 s one by one, %6 s in rounds</source>
-        <translation type="unfinished"></translation>
+        <translation>Parallel: %1 Runden für %2 Manöver (höchstens %3 gleichzeitig); %4 Funknachrichten zu 20 ms; %5 s einzeln, %6 s in Runden</translation>
     </message>
     <message>
         <source>Plans maneuvers from a start configuration to a target shape with the same number of cubes. Every maneuver is legal under the motion rules and the cubes stay face-connected. The plan is written as a script. Exit code 0 when the plan reaches the target, 3 when it stops short (the script is still written and the overlap reported).</source>
-        <translation type="unfinished"></translation>
+        <translation>Plant Manöver von einer Startkonfiguration zu einer Zielform mit derselben Anzahl Würfel. Jedes Manöver ist nach den Bewegungsregeln zulässig, und die Würfel bleiben flächenverbunden. Der Plan wird als Skript geschrieben. Exit-Code 0, wenn der Plan das Ziel erreicht, 3, wenn er vorher endet (das Skript wird trotzdem geschrieben und die Überdeckung gemeldet).</translation>
     </message>
     <message>
         <source>Start shape or script (its initial cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>Startform oder Skript (dessen Anfangswürfel)</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>Zielform</translation>
     </message>
     <message>
         <source>Place the target where it overlaps the start most</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Ziel dort platzieren, wo es den Start am stärksten überdeckt</translation>
     </message>
     <message>
         <source>A target cell needs a cube of its type</source>
-        <translation type="unfinished"></translation>
+        <translation>Eine Zielzelle braucht einen Würfel ihres Typs</translation>
     </message>
     <message>
         <source>At most N maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation>Höchstens N Manöver</translation>
     </message>
     <message>
         <source>Write the plan as a script to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>Den Plan als Skript in FILE schreiben</translation>
     </message>
     <message>
         <source>Also report how many maneuvers could run in parallel</source>
-        <translation type="unfinished"></translation>
+        <translation>Zusätzlich melden, wie viele Manöver parallel laufen könnten</translation>
     </message>
     <message>
         <source>Plan a SpOC-3 problem (DIR with initial.csv, target.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ein SpOC-3-Problem planen (DIR mit initial.csv, target.csv)</translation>
     </message>
     <message>
         <source>Write SpOC-3&apos;s decision vector to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>Den SpOC-3-Entscheidungsvektor in FILE schreiben</translation>
     </message>
     <message>
         <source>plan takes no positional arguments (see &apos;evmc plan --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>plan erwartet keine Positionsargumente (siehe &apos;evmc plan --help&apos;)</translation>
     </message>
     <message>
         <source>plan needs --out PLAN.json</source>
-        <translation type="unfinished"></translation>
+        <translation>plan braucht --out PLAN.json</translation>
     </message>
     <message>
         <source>--cap &apos;%1&apos; is not a positive whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>--cap &apos;%1&apos; ist keine positive ganze Zahl</translation>
     </message>
     <message>
         <source>--spoc3 replaces --from and --to</source>
-        <translation type="unfinished"></translation>
+        <translation>--spoc3 ersetzt --from und --to</translation>
     </message>
     <message>
         <source>cannot read the SpOC-3 problem in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>das SpOC-3-Problem in %1 kann nicht gelesen werden</translation>
     </message>
     <message>
         <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation type="unfinished"></translation>
+        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt: geben Sie --cap N an</translation>
     </message>
     <message>
         <source>--chromosome needs --spoc3</source>
-        <translation type="unfinished"></translation>
+        <translation>--chromosome braucht --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
-        <translation type="unfinished"></translation>
+        <translation>plan braucht --from A und --to B oder --spoc3 DIR</translation>
     </message>
     <message>
         <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 %1: %2 von %3 Befehlen; Punktzahl %4 (Fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2445,148 +2445,152 @@
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
     <message>
         <source>message slot %1 ms is outside %2..255 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Nachrichtenslot %1 ms liegt außerhalb von %2..255 ms</translation>
     </message>
     <message>
         <source>step %1 starts after slot 65535 (%2 s at %3 ms per slot): the schedule is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 beginnt nach Slot 65535 (%2 s bei %3 ms pro Slot): der Zeitplan ist zu lang</translation>
     </message>
     <message>
         <source>step %1 of the script is illegal; only complete scripts are sent</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 des Skripts ist unzulässig; nur vollständige Skripte werden gesendet</translation>
     </message>
     <message>
         <source>cube IDs above 511 cannot be addressed by the 16-bit command: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel-IDs über 511 können mit dem 16-Bit-Befehl nicht adressiert werden: %1</translation>
     </message>
     <message>
         <source>there is no step %1 (the script has %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>es gibt keinen Schritt %1 (das Skript hat %2)</translation>
     </message>
     <message>
         <source>cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht geöffnet werden: %2</translation>
     </message>
     <message>
         <source>%1: DTR cannot be set (%2); carrying on without it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: DTR kann nicht gesetzt werden (%2); es wird ohne fortgefahren</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2</translation>
     </message>
     <message>
         <source>the frame arrived damaged</source>
-        <translation type="unfinished"></translation>
+        <translation>der Frame kam beschädigt an</translation>
     </message>
     <message>
         <source>unknown message type</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Nachrichtentyp</translation>
     </message>
     <message>
         <source>malformed payload</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlerhafte Nutzdaten</translation>
     </message>
     <message>
         <source>not allowed in the transmitter&apos;s present state</source>
-        <translation type="unfinished"></translation>
+        <translation>im aktuellen Zustand des Senders nicht erlaubt</translation>
     </message>
     <message>
         <source>queue full</source>
-        <translation type="unfinished"></translation>
+        <translation>Warteschlange voll</translation>
     </message>
     <message>
         <source>reason %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Grund %1</translation>
     </message>
     <message>
         <source>lost the port: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Port verloren: %1</translation>
     </message>
     <message>
         <source>opened %1; waiting for the transmitter to answer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geöffnet; warte auf Antwort des Senders</translation>
     </message>
     <message>
         <source>closed %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschlossen</translation>
     </message>
     <message>
         <source>the link was closed</source>
-        <translation type="unfinished"></translation>
+        <translation>die Verbindung wurde geschlossen</translation>
     </message>
     <message>
         <source>error: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Fehler: %1</translation>
     </message>
     <message>
         <source>cannot write to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>in %1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source> (ahead of the queue)</source>
-        <translation type="unfinished"></translation>
+        <translation> (vor der Warteschlange)</translation>
     </message>
     <message>
         <source>a schedule is already running</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Zeitplan läuft bereits</translation>
     </message>
     <message>
         <source>the transmitter is not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>der Sender ist nicht verbunden</translation>
     </message>
     <message>
         <source>the schedule has no commands</source>
-        <translation type="unfinished"></translation>
+        <translation>der Zeitplan enthält keine Befehle</translation>
     </message>
     <message>
         <source>damaged frame received (error %1), dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>beschädigten Frame empfangen (Fehler %1), verworfen</translation>
     </message>
     <message>
         <source>transmitter answered after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Sender hat nach %1 ms geantwortet</translation>
     </message>
     <message>
         <source>aborted: every magnet switched off</source>
-        <translation type="unfinished"></translation>
+        <translation>abgebrochen: alle Magnete ausgeschaltet</translation>
     </message>
     <message>
         <source>the transmitter refused %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>der Sender hat %1 abgelehnt: %2</translation>
     </message>
     <message>
         <source>schedule completed: %1 commands in %2 slots</source>
-        <translation type="unfinished"></translation>
+        <translation>Zeitplan abgeschlossen: %1 Befehle in %2 Slots</translation>
     </message>
     <message>
         <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation type="unfinished"></translation>
+        <translation>der Sender hat den Lauf angehalten: er empfängt den Host nicht mehr</translation>
     </message>
     <message>
         <source>the run was stopped at the transmitter</source>
-        <translation type="unfinished"></translation>
+        <translation>der Lauf wurde am Sender angehalten</translation>
     </message>
     <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 nimmt keine Daten an: %2 Bytes warten seit %3 ms</translation>
     </message>
     <message>
         <source>no answer from the transmitter on %1 within %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Antwort vom Sender an %1 innerhalb von %2 s</translation>
     </message>
     <message>
         <source>the transmitter does not answer (%1 sent %2 times, no reply)</source>
-        <translation type="unfinished"></translation>
+        <translation>der Sender antwortet nicht (%1 %2-mal gesendet, keine Antwort)</translation>
     </message>
     <message>
         <source>%1 seq %2 sent again (try %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 seq %2 erneut gesendet (Versuch %3)</translation>
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
@@ -2633,355 +2637,355 @@
     </message>
     <message>
         <source>there is no cube %1</source>
-        <translation type="unfinished">es gibt keinen Würfel %1</translation>
+        <translation>es gibt keinen Würfel %1</translation>
     </message>
     <message>
         <source>the named pivot cube %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>der angegebene Drehpunktwürfel %1 existiert nicht</translation>
     </message>
     <message>
         <source>cube %1 is not a face neighbour of cube %2 in the plane perpendicular to %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 ist kein Flächennachbar von Würfel %2 in der Ebene senkrecht zu %3</translation>
     </message>
     <message>
         <source>cube %1 has no face neighbour in the plane perpendicular to %2 to pivot on</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 hat in der Ebene senkrecht zu %2 keinen Flächennachbarn, um den er schwenken kann</translation>
     </message>
     <message>
         <source>the path of cube %1 about cube %2 is obstructed by %3</source>
-        <translation type="unfinished"></translation>
+        <translation>die Bahn von Würfel %1 um Würfel %2 ist durch %3 versperrt</translation>
     </message>
     <message>
         <source>moving cube %1 would split the structure: the other cubes would lose face contact</source>
-        <translation type="unfinished"></translation>
+        <translation>das Bewegen von Würfel %1 würde die Struktur teilen: die anderen Würfel verlören den Flächenkontakt</translation>
     </message>
     <message>
         <source>the start configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>die Startkonfiguration enthält keine Würfel</translation>
     </message>
     <message>
         <source>the start has %1 cubes but the target %2 cells</source>
-        <translation type="unfinished"></translation>
+        <translation>der Start hat %1 Würfel, das Ziel aber %2 Zellen</translation>
     </message>
     <message>
         <source>the start configuration is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>die Startkonfiguration ist nicht flächenverbunden</translation>
     </message>
     <message>
         <source>the target lists cell %1 twice</source>
-        <translation type="unfinished"></translation>
+        <translation>das Ziel führt Zelle %1 zweimal auf</translation>
     </message>
     <message>
         <source>the target shape is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>die Zielform ist nicht flächenverbunden</translation>
     </message>
     <message>
         <source>cube type %1: the start has %2 more cubes than the target has cells</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfeltyp %1: der Start hat %2 Würfel mehr, als das Ziel Zellen hat</translation>
     </message>
     <message>
         <source>no legal way on was found with %1 of %2 cubes in place</source>
-        <translation type="unfinished"></translation>
+        <translation>kein zulässiger Weg weiter gefunden, %1 von %2 Würfeln an ihrem Platz</translation>
     </message>
     <message>
         <source>the configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>die Konfiguration enthält keine Würfel</translation>
     </message>
     <message>
         <source>cube ID %1 is out of range (1..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel-ID %1 liegt außerhalb des Bereichs (1..%2)</translation>
     </message>
     <message>
         <source>cell %1 of cube %2 is out of range (coordinates within +-%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Zelle %1 von Würfel %2 liegt außerhalb des Bereichs (Koordinaten innerhalb +-%3)</translation>
     </message>
     <message>
         <source>duplicate cube ID %1 (first used at line %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>doppelte Würfel-ID %1 (zuerst verwendet in Zeile %2)</translation>
     </message>
     <message>
         <source>cube %1 is in cell %2, which cube %3 already occupies</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 ist in Zelle %2, die Würfel %3 bereits belegt</translation>
     </message>
     <message>
         <source>the shape is not face-connected: cubes %1 touch no face of the largest group (%2 cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Form ist nicht flächenverbunden: die Würfel %1 berühren keine Fläche der größten Gruppe (%2 Würfel)</translation>
     </message>
     <message>
         <source>field &quot;%1&quot; is given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>Feld &quot;%1&quot; ist doppelt angegeben</translation>
     </message>
     <message>
         <source>expected a %1, found a %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 erwartet, %2 gefunden</translation>
     </message>
     <message>
         <source>expected a whole number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ganze Zahl erwartet, %1 gefunden</translation>
     </message>
     <message>
         <source>%1 is out of range (%2..%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 liegt außerhalb des Bereichs (%2..%3)</translation>
     </message>
     <message>
         <source>expected a number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Zahl erwartet, %1 gefunden</translation>
     </message>
     <message>
         <source>unknown format &quot;%1&quot; (expected &quot;evmc-script&quot; or &quot;evmc-shape&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekanntes Format &quot;%1&quot; (erwartet &quot;evmc-script&quot; oder &quot;evmc-shape&quot;)</translation>
     </message>
     <message>
         <source>missing field &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>fehlendes Feld &quot;%1&quot;</translation>
     </message>
     <message>
         <source>format version %1 is newer than this program reads (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Formatversion %1 ist neuer als die, die dieses Programm liest (%2)</translation>
     </message>
     <message>
         <source>expected [x, y, z] with three whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>[x, y, z] mit drei ganzen Zahlen erwartet</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a rotation of the cube (write the world directions of body X, Y and Z, e.g. &quot;+X+Y+Z&quot; or &quot;+Y-X+Z&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; ist keine Drehung des Würfels (geben Sie die Weltrichtungen der Körperachsen X, Y und Z an, z. B. &quot;+X+Y+Z&quot; oder &quot;+Y-X+Z&quot;)</translation>
     </message>
     <message>
         <source>a shape file holds no maneuvers (use &quot;format&quot;: &quot;evmc-script&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Formdatei enthält keine Manöver (verwenden Sie &quot;format&quot;: &quot;evmc-script&quot;)</translation>
     </message>
     <message>
         <source>there is no cube %1 in the configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>in der Konfiguration gibt es keinen Würfel %1</translation>
     </message>
     <message>
         <source>axis &quot;%1&quot; is not X, Y or Z</source>
-        <translation type="unfinished"></translation>
+        <translation>Achse &quot;%1&quot; ist nicht X, Y oder Z</translation>
     </message>
     <message>
         <source>direction &quot;%1&quot; is not CW or CCW</source>
-        <translation type="unfinished"></translation>
+        <translation>Richtung &quot;%1&quot; ist nicht CW oder CCW</translation>
     </message>
     <message>
         <source>unknown CSV header &quot;%1&quot; (expected &quot;index,x,y,z,type&quot; or &quot;x,y,z[,r,g,b,alpha]&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte CSV-Kopfzeile &quot;%1&quot; (erwartet &quot;index,x,y,z,type&quot; oder &quot;x,y,z[,r,g,b,alpha]&quot;)</translation>
     </message>
     <message>
         <source>expected 5 fields (index,x,y,z,type), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>5 Felder erwartet (index,x,y,z,type), %1 gefunden</translation>
     </message>
     <message>
         <source>expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>3, 6 oder 7 Felder erwartet (x,y,z[,r,g,b,alpha]), %1 gefunden</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a whole number within +-%2</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; ist keine ganze Zahl innerhalb +-%2</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube index (0..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; ist kein Würfelindex (0..%2)</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube type (0..1000)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; ist kein Würfeltyp (0..1000)</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; ist keine Zahl</translation>
     </message>
     <message>
         <source>cube %1 did not reach its destination: it turned at most %2 of %3 degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 hat sein Ziel nicht erreicht: er drehte sich höchstens um %2 von %3 Grad</translation>
     </message>
     <message>
         <source>cube %1 reached its destination but was not caught: it arrived at %2 deg/s and rebounded</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 hat sein Ziel erreicht, wurde aber nicht gefangen: er kam mit %2 deg/s an und prallte zurück</translation>
     </message>
     <message>
         <source>the hinge between cubes %1 and %2 opened: the magnets could not hold it</source>
-        <translation type="unfinished"></translation>
+        <translation>das Scharnier zwischen den Würfeln %1 und %2 hat sich geöffnet: die Magnete konnten es nicht halten</translation>
     </message>
     <message>
         <source>cube %1 collided with cube %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfel %1 ist mit Würfel %2 kollidiert</translation>
     </message>
     <message>
         <source>no force model is available for the physics preview</source>
-        <translation type="unfinished"></translation>
+        <translation>für die Physikvorschau ist kein Kraftmodell verfügbar</translation>
     </message>
     <message>
         <source>step %1 does not exist: the script has %2 step(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 existiert nicht: das Skript hat %2 Schritt(e)</translation>
     </message>
     <message>
         <source>step %1 cannot run: step %2 is illegal (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 kann nicht ausgeführt werden: Schritt %2 ist unzulässig (%3)</translation>
     </message>
     <message>
         <source>step %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1: %2</translation>
     </message>
     <message>
         <source>step %1 is illegal: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 ist unzulässig: %2</translation>
     </message>
     <message>
         <source>coil %1 must be positive (got %2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Spulenparameter %1 muss positiv sein (erhalten: %2 mm)</translation>
     </message>
     <message>
         <source>coil turns must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Windungszahl der Spule muss eine positive ganze Zahl sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>coil layers must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Lagenzahl der Spule muss eine positive ganze Zahl sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>coil has more layers (%1) than turns (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Spule hat mehr Lagen (%1) als Windungen (%2)</translation>
     </message>
     <message>
         <source>wire gauge %1 AWG is outside 0..56</source>
-        <translation type="unfinished"></translation>
+        <translation>Drahtstärke %1 AWG liegt außerhalb von 0..56</translation>
     </message>
     <message>
         <source>wire outer diameter %1 mm is smaller than its copper diameter %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>der Außendurchmesser des Drahts %1 mm ist kleiner als sein Kupferdurchmesser %2 mm</translation>
     </message>
     <message>
         <source>coil current is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>der Spulenstrom ist keine Zahl</translation>
     </message>
     <message>
         <source>core initial permeability must be at least 1 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Anfangspermeabilität des Kerns muss mindestens 1 sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>core saturation flux density must be positive (got %1 T)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Sättigungsflussdichte des Kerns muss positiv sein (erhalten: %1 T)</translation>
     </message>
     <message>
         <source>effective permeability must be positive (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>die effektive Permeabilität muss positiv sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>measured resistance and inductance cannot be negative</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessener Widerstand und gemessene Induktivität dürfen nicht negativ sein</translation>
     </message>
     <message>
         <source>%1 turns per layer at a pitch of %2 mm need %3 mm, more than the winding length %4 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Windungen pro Lage bei einer Steigung von %2 mm brauchen %3 mm, mehr als die Wicklungslänge %4 mm</translation>
     </message>
     <message>
         <source>the pitch %1 mm is finer than the wire (%2 mm): %3 layer(s) model a winding that needs about %4</source>
-        <translation type="unfinished"></translation>
+        <translation>die Steigung %1 mm ist feiner als der Draht (%2 mm): %3 Lage(n) modellieren eine Wicklung, die etwa %4 braucht</translation>
     </message>
     <message>
         <source>a coil file holds one JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>eine Spulendatei enthält ein JSON-Objekt</translation>
     </message>
     <message>
         <source>unknown key (see docs/forces.md for the coil file keys)</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannter Schlüssel (siehe docs/forces.md für die Schlüssel der Spulendatei)</translation>
     </message>
     <message>
         <source>expected a whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>ganze Zahl erwartet</translation>
     </message>
     <message>
         <source>expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>Zahl erwartet</translation>
     </message>
     <message>
         <source>%1 elements are too few for a coil of %2 layer(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Elemente sind zu wenig für eine Spule mit %2 Lage(n)</translation>
     </message>
     <message>
         <source>the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns</source>
-        <translation type="unfinished"></translation>
+        <translation>das Schleifenfilament braucht eine ganze Zahl (3 oder mehr) von Elementen pro Windung: %1 Elemente für %2 Windungen</translation>
     </message>
     <message>
         <source>unknown arrangement &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>unbekannte Anordnung &apos;%1&apos;</translation>
     </message>
     <message>
         <source>not an evmc force table (no &apos;# evmc force table 1&apos; line)</source>
-        <translation type="unfinished"></translation>
+        <translation>keine evmc-Krafttabelle (keine Zeile &apos;# evmc force table 1&apos;)</translation>
     </message>
     <message>
         <source>expected the column line gap_m,current_A,fx_N,fy_N,fz_N</source>
-        <translation type="unfinished"></translation>
+        <translation>Spaltenzeile gap_m,current_A,fx_N,fy_N,fz_N erwartet</translation>
     </message>
     <message>
         <source>expected five numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>fünf Zahlen erwartet</translation>
     </message>
     <message>
         <source>the rows do not form a grid of at least 2 gaps, gap-major with ascending currents</source>
-        <translation type="unfinished"></translation>
+        <translation>die Zeilen bilden kein Raster aus mindestens 2 Abständen, nach Abstand geordnet mit aufsteigenden Strömen</translation>
     </message>
     <message>
         <source>coil 1: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Spule 1: %1</translation>
     </message>
     <message>
         <source>coil 2: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Spule 2: %1</translation>
     </message>
     <message>
         <source>the gap between the coils must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>der Abstand zwischen den Spulen muss positiv sein (erhalten: %1 mm)</translation>
     </message>
     <message>
         <source>coil %1&apos;s axis and reference must be perpendicular unit vectors</source>
-        <translation type="unfinished"></translation>
+        <translation>Achse und Referenz von Spule %1 müssen senkrechte Einheitsvektoren sein</translation>
     </message>
     <message>
         <source>the coils overlap: their windings interpenetrate by %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>die Spulen überlappen: ihre Wicklungen durchdringen sich um %1 mm</translation>
     </message>
     <message>
         <source>the header has no column &apos;%1&apos; (need current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>die Kopfzeile hat keine Spalte &apos;%1&apos; (benötigt: current_A, gap_mm, force_N, trial)</translation>
     </message>
     <message>
         <source>%1 fields where the header has %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 Felder, wo die Kopfzeile %2 hat</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; ist keine Zahl</translation>
     </message>
     <message>
         <source>a current cannot be negative here (got %1 A)</source>
-        <translation type="unfinished"></translation>
+        <translation>ein Strom darf hier nicht negativ sein (erhalten: %1 A)</translation>
     </message>
     <message>
         <source>the gap must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>der Abstand muss positiv sein (erhalten: %1 mm)</translation>
     </message>
     <message>
         <source>the trial must be a whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>der Versuch muss eine ganze Zahl sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Kopfzeile (current_A, gap_mm, force_N, trial)</translation>
     </message>
     <message>
         <source>no measurement rows</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Messzeilen</translation>
     </message>
     <message>
         <source>the degree of mu(I) must be 0..6 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>der Grad von mu(I) muss 0..6 sein (erhalten: %1)</translation>
     </message>
     <message>
         <source>expected true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>true oder false erwartet</translation>
     </message>
 </context>
 </TS>

@@ -217,171 +217,171 @@
     <name>evmc::app::LinkDock</name>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>Port</translation>
     </message>
     <message>
         <source>A listed serial port, or any path such as /dev/pts/5</source>
-        <translation type="unfinished"></translation>
+        <translation>Un port série de la liste, ou tout chemin tel que /dev/pts/5</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>Actualiser</translation>
     </message>
     <message>
         <source>Port:</source>
-        <translation type="unfinished"></translation>
+        <translation>Port :</translation>
     </message>
     <message>
         <source>Baud:</source>
-        <translation type="unfinished"></translation>
+        <translation>Bauds :</translation>
     </message>
     <message>
         <source>Raise DTR (resets a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>Activer DTR (réinitialise un Nano à l&apos;ouverture)</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>Connecter</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>Déconnecter</translation>
     </message>
     <message>
         <source>State:</source>
-        <translation type="unfinished"></translation>
+        <translation>État :</translation>
     </message>
     <message>
         <source>Health:</source>
-        <translation type="unfinished"></translation>
+        <translation>Qualité :</translation>
     </message>
     <message>
         <source>Schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>Séquence</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Message slot:</source>
-        <translation type="unfinished"></translation>
+        <translation>Créneau de message :</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>Script entier</translation>
     </message>
     <message>
         <source>Selected maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>Manœuvre sélectionnée</translation>
     </message>
     <message>
         <source>Send:</source>
-        <translation type="unfinished"></translation>
+        <translation>Envoyer :</translation>
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished"></translation>
+        <translation>Armer</translation>
     </message>
     <message>
         <source>Upload and arm; the transmitter&apos;s button starts it</source>
-        <translation type="unfinished"></translation>
+        <translation>Téléverser et armer ; le bouton de l&apos;émetteur la lance</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>Déclencher</translation>
     </message>
     <message>
         <source>Abort</source>
-        <translation type="unfinished"></translation>
+        <translation>Interrompre</translation>
     </message>
     <message>
         <source>Every magnet off at once, ahead of the queue, then stop</source>
-        <translation type="unfinished"></translation>
+        <translation>Tous les aimants éteints immédiatement, avant la file d&apos;attente, puis arrêt</translation>
     </message>
     <message>
         <source>Power down all</source>
-        <translation type="unfinished"></translation>
+        <translation>Tout éteindre</translation>
     </message>
     <message>
         <source>slot %v of %m</source>
-        <translation type="unfinished"></translation>
+        <translation>créneau %v sur %m</translation>
     </message>
     <message>
         <source>Progress:</source>
-        <translation type="unfinished"></translation>
+        <translation>Progression :</translation>
     </message>
     <message>
         <source>Log</source>
-        <translation type="unfinished"></translation>
+        <translation>Journal</translation>
     </message>
     <message>
         <source>Save log...</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le journal...</translation>
     </message>
     <message>
         <source>Save the link log</source>
-        <translation type="unfinished"></translation>
+        <translation>Enregistrer le journal de liaison</translation>
     </message>
     <message>
         <source>Logs (*.log *.txt)</source>
-        <translation type="unfinished"></translation>
+        <translation>Journaux (*.log *.txt)</translation>
     </message>
     <message>
         <source>Selected maneuver (step %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Manœuvre sélectionnée (étape %1)</translation>
     </message>
     <message>
         <source>No script: open one in the Maneuvers dock.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucun script : ouvrez-en un dans le panneau Manœuvres.</translation>
     </message>
     <message>
         <source>No maneuver selected.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune manœuvre sélectionnée.</translation>
     </message>
     <message>
         <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 commandes dans %2 créneaux de %3 ms (%4 s)</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
-        <translation type="unfinished"></translation>
+        <translation>Saisissez ou choisissez d&apos;abord un port.</translation>
     </message>
     <message>
         <source>Cannot save the log to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>Impossible d&apos;enregistrer le journal dans %1 : %2</translation>
     </message>
     <message>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>non connecté</translation>
     </message>
     <message>
         <source>waiting for the transmitter...</source>
-        <translation type="unfinished"></translation>
+        <translation>en attente de l&apos;émetteur...</translation>
     </message>
     <message>
         <source>connected</source>
-        <translation type="unfinished"></translation>
+        <translation>connecté</translation>
     </message>
     <message>
         <source>streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>transmission en cours</translation>
     </message>
     <message>
         <source>failed (connect again)</source>
-        <translation type="unfinished"></translation>
+        <translation>échec (reconnecter)</translation>
     </message>
     <message>
         <source>round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors</source>
-        <translation type="unfinished"></translation>
+        <translation>aller-retour %1, %2 ACK, %3 NAK, %4 renvoyés, %5 erreurs</translation>
     </message>
     <message>
         <source>%1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms</translation>
     </message>
     <message>
         <source>-</source>
-        <translation type="unfinished"></translation>
+        <translation>-</translation>
     </message>
 </context>
 <context>
@@ -865,139 +865,139 @@
     <name>evmc::app::PreviewDock</name>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>capturé</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>non atteint</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>dépassé</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>charnière ouverte</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>collision</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>non simulé</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>temps (s)</translation>
     </message>
     <message>
         <source>Microgravity</source>
-        <translation type="unfinished"></translation>
+        <translation>Microgravité</translation>
     </message>
     <message>
         <source>Air table</source>
-        <translation type="unfinished"></translation>
+        <translation>Table à air</translation>
     </message>
     <message>
         <source>Gravity on a table</source>
-        <translation type="unfinished"></translation>
+        <translation>Gravité sur une table</translation>
     </message>
     <message>
         <source>Current maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>Manœuvre en cours</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>Script entier</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>Temps réel</translation>
     </message>
     <message>
         <source>%1x slow motion</source>
-        <translation type="unfinished"></translation>
+        <translation>ralenti %1x</translation>
     </message>
     <message>
         <source>Run</source>
-        <translation type="unfinished"></translation>
+        <translation>Exécuter</translation>
     </message>
     <message>
         <source>Simulate with ODE: magnet forces from the force model, switched by the phase schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuler avec ODE : forces magnétiques issues du modèle de force, commutées selon la séquence des phases</translation>
     </message>
     <message>
         <source>Play</source>
-        <translation type="unfinished">Lecture</translation>
+        <translation>Lecture</translation>
     </message>
     <message>
         <source>Pause</source>
-        <translation type="unfinished">Pause</translation>
+        <translation>Pause</translation>
     </message>
     <message>
         <source>Not run yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>Pas encore exécuté.</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>angle de charnière (degrés)</translation>
     </message>
     <message>
         <source>force (N): &gt; 0 repels</source>
-        <translation type="unfinished"></translation>
+        <translation>force (N) : &gt; 0 répulsive</translation>
     </message>
     <message>
         <source>Environment</source>
-        <translation type="unfinished"></translation>
+        <translation>Environnement</translation>
     </message>
     <message>
         <source>Simulate</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuler</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>Vitesse</translation>
     </message>
     <message>
         <source>Simulating...</source>
-        <translation type="unfinished"></translation>
+        <translation>Simulation...</translation>
     </message>
     <message>
         <source>Step %1, cube %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Étape %1, cube %2 : %3</translation>
     </message>
     <message>
         <source>(caught after %1 s, swing %2 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>(capturé après %1 s, bascule %2 s)</translation>
     </message>
     <message>
         <source>hinge angle</source>
-        <translation type="unfinished"></translation>
+        <translation>angle de charnière</translation>
     </message>
     <message>
         <source>launch</source>
-        <translation type="unfinished">lancement</translation>
+        <translation>lancement</translation>
     </message>
     <message>
         <source>hinge</source>
-        <translation type="unfinished">charnière</translation>
+        <translation>charnière</translation>
     </message>
     <message>
         <source>hold</source>
-        <translation type="unfinished">maintien</translation>
+        <translation>maintien</translation>
     </message>
     <message>
         <source>catch</source>
-        <translation type="unfinished">capture</translation>
+        <translation>capture</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>%1 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 deg</translation>
     </message>
 </context>
 <context>
@@ -1168,19 +1168,19 @@
     </message>
     <message>
         <source>Validate a shape or script file and report every error</source>
-        <translation type="unfinished"></translation>
+        <translation>Valider un fichier de forme ou de script et signaler chaque erreur</translation>
     </message>
     <message>
         <source>Decode a 16-bit command word</source>
-        <translation type="unfinished"></translation>
+        <translation>Décoder un mot de commande de 16 bits</translation>
     </message>
     <message>
         <source>Encode a magnet command as a 16-bit word</source>
-        <translation type="unfinished"></translation>
+        <translation>Encoder une commande d&apos;aimant en mot de 16 bits</translation>
     </message>
     <message>
         <source>Write a script&apos;s timed command schedule as a C header or CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrire la séquence temporisée des commandes d&apos;un script en en-tête C ou en CSV</translation>
     </message>
     <message>
         <source>Render a configuration to an image with the 3D renderer</source>
@@ -1188,31 +1188,31 @@
     </message>
     <message>
         <source>Replay a script and print every maneuver&apos;s magnet assignments</source>
-        <translation type="unfinished"></translation>
+        <translation>Rejouer un script et afficher les affectations d&apos;aimants de chaque manœuvre</translation>
     </message>
     <message>
         <source>Stream a script to the transmitter over a serial port</source>
-        <translation type="unfinished"></translation>
+        <translation>Transmettre un script à l&apos;émetteur par un port série</translation>
     </message>
     <message>
         <source>Usage: evmc [command] [options]</source>
-        <translation type="unfinished"></translation>
+        <translation>Usage : evmc [commande] [options]</translation>
     </message>
     <message>
         <source>Without a command, evmc opens the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>Sans commande, evmc ouvre la fenêtre principale.</translation>
     </message>
     <message>
         <source>Commands:</source>
-        <translation type="unfinished"></translation>
+        <translation>Commandes :</translation>
     </message>
     <message>
         <source>Run &apos;evmc &lt;command&gt; --help&apos; for a command&apos;s options.</source>
-        <translation type="unfinished"></translation>
+        <translation>Lancez &apos;evmc &lt;commande&gt; --help&apos; pour voir les options d&apos;une commande.</translation>
     </message>
     <message>
         <source>Exit codes: 0 success, 1 illegal maneuver, 2 bad input, 3 run-time failure.</source>
-        <translation type="unfinished"></translation>
+        <translation>Codes de sortie : 0 succès, 1 manœuvre illégale, 2 entrée invalide, 3 échec à l&apos;exécution.</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in %1</source>
@@ -1223,429 +1223,429 @@
     </message>
     <message>
         <source>unknown command &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>commande inconnue &apos;%1&apos;</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in the coil file %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n erreur dans le fichier de bobine %1</numerusform>
+            <numerusform>%n erreurs dans le fichier de bobine %1</numerusform>
         </translation>
     </message>
     <message>
         <source>evmc coil info: the electromagnet&apos;s wire length, resistance, copper mass, inductance, time constant and power. Without --coil, the paper&apos;s coil (800 turns of 34 AWG on a 3.25 x 55.5 mm Fair-Rite 77 rod).</source>
-        <translation type="unfinished"></translation>
+        <translation>evmc coil info : longueur de fil, résistance, masse de cuivre, inductance, constante de temps et puissance de l&apos;électroaimant. Sans --coil, la bobine de l&apos;article (800 spires de fil 34 AWG sur un barreau Fair-Rite 77 de 3.25 x 55.5 mm).</translation>
     </message>
     <message>
         <source>The subcommand (info)</source>
-        <translation type="unfinished"></translation>
+        <translation>La sous-commande (info)</translation>
     </message>
     <message>
         <source>Coil file (JSON, see docs/forces.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de bobine (JSON, voir docs/forces.md)</translation>
     </message>
     <message>
         <source>Supply voltage for current and power (default: the drive current)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tension d&apos;alimentation pour le courant et la puissance (par défaut : le courant de fonctionnement)</translation>
     </message>
     <message>
         <source>usage: evmc coil info [--coil FILE] [--voltage V] (see &apos;evmc coil --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>usage : evmc coil info [--coil FILE] [--voltage V] (voir &apos;evmc coil --help&apos;)</translation>
     </message>
     <message>
         <source>--voltage &apos;%1&apos; is not a positive number of volts</source>
-        <translation type="unfinished"></translation>
+        <translation>--voltage &apos;%1&apos; n&apos;est pas un nombre positif de volts</translation>
     </message>
     <message>
         <source>Coil: %1 turns in %2 layer(s) of %3 AWG on a %4 mm x %5 mm core</source>
-        <translation type="unfinished"></translation>
+        <translation>Bobine : %1 spires en %2 couche(s) de %3 AWG sur un noyau de %4 mm x %5 mm</translation>
     </message>
     <message>
         <source>wire: %1 mm copper, %2 mm insulated; pitch %3 mm; %4 turns per layer</source>
-        <translation type="unfinished"></translation>
+        <translation>fil : %1 mm cuivre, %2 mm isolé ; pas %3 mm ; %4 spires par couche</translation>
     </message>
     <message>
         <source>winding: %1 mm long, filament radius %2 mm (first layer), outside radius %3 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>enroulement : %1 mm de long, rayon du filament %2 mm (première couche), rayon extérieur %3 mm</translation>
     </message>
     <message>
         <source>Wire length: %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>Longueur de fil : %1 m</translation>
     </message>
     <message>
         <source>Resistance (copper, 20 C): %1 ohm</source>
-        <translation type="unfinished"></translation>
+        <translation>Résistance (cuivre, 20 C) : %1 ohm</translation>
     </message>
     <message>
         <source>(measured: %1 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>(mesurée : %1 ohm)</translation>
     </message>
     <message>
         <source>Copper mass: %1 g</source>
-        <translation type="unfinished"></translation>
+        <translation>Masse de cuivre : %1 g</translation>
     </message>
     <message>
         <source>Inductance (Wheeler): air core %1 mH, with the rod %2 mH (estimate)</source>
-        <translation type="unfinished"></translation>
+        <translation>Inductance (Wheeler) : bobine à air %1 mH, avec le barreau %2 mH (estimation)</translation>
     </message>
     <message>
         <source>(measured: %1 mH)</source>
-        <translation type="unfinished"></translation>
+        <translation>(mesurée : %1 mH)</translation>
     </message>
     <message>
         <source>Time constant L/R: %1 ms (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Constante de temps L/R : %1 ms (%2)</translation>
     </message>
     <message>
         <source>measured L and R</source>
-        <translation type="unfinished"></translation>
+        <translation>L et R mesurées</translation>
     </message>
     <message>
         <source>estimated values</source>
-        <translation type="unfinished"></translation>
+        <translation>valeurs estimées</translation>
     </message>
     <message>
         <source>Core: demagnetizing factor %1, apparent permeability %2 (initial %3), saturation %4 T; effective mu for forces %5</source>
-        <translation type="unfinished"></translation>
+        <translation>Noyau : facteur de démagnétisation %1, perméabilité apparente %2 (initiale %3), saturation %4 T ; mu effectif pour les forces %5</translation>
     </message>
     <message>
         <source>At %1 V: %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>À %1 V : %2 A, %3 W (R = %4 ohm)</translation>
     </message>
     <message>
         <source>At the drive current: %1 V for %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Au courant de fonctionnement : %1 V pour %2 A, %3 W (R = %4 ohm)</translation>
     </message>
     <message>
         <source>Steady state reached (99 %) after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>Régime permanent atteint (99 %) après %1 ms</translation>
     </message>
     <message>
         <source>Note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Remarque : %1</translation>
     </message>
     <message>
         <source>Usage: evmc encode CUBE MAGNET POLARITY</source>
-        <translation type="unfinished"></translation>
+        <translation>Usage : evmc encode CUBE MAGNET POLARITY</translation>
     </message>
     <message>
         <source>Prints the 16-bit signed command word for cube ID 1..511, magnet ID 1..12 and polarity -1, 0 or +1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Affiche le mot de commande signé de 16 bits pour l&apos;ID de cube 1..511, l&apos;ID d&apos;aimant 1..12 et la polarité -1, 0 ou +1.</translation>
     </message>
     <message>
         <source>encode takes three arguments: CUBE MAGNET POLARITY (see &apos;evmc encode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>encode prend trois arguments : CUBE MAGNET POLARITY (voir &apos;evmc encode --help&apos;)</translation>
     </message>
     <message>
         <source>CUBE &apos;%1&apos; is not a cube ID in 1..%2</source>
-        <translation type="unfinished"></translation>
+        <translation>CUBE &apos;%1&apos; n&apos;est pas un ID de cube dans 1..%2</translation>
     </message>
     <message>
         <source>MAGNET &apos;%1&apos; is not a magnet ID in 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>MAGNET &apos;%1&apos; n&apos;est pas un ID d&apos;aimant dans 1..12</translation>
     </message>
     <message>
         <source>POLARITY &apos;%1&apos; is not -1, 0 or +1</source>
-        <translation type="unfinished"></translation>
+        <translation>POLARITY &apos;%1&apos; ne vaut pas -1, 0 ou +1</translation>
     </message>
     <message>
         <source>Usage: evmc decode VALUE</source>
-        <translation type="unfinished"></translation>
+        <translation>Usage : evmc decode VALUE</translation>
     </message>
     <message>
         <source>Decodes a 16-bit command word, given as a signed decimal (-32768..32767) or as hex (0x0000..0xFFFF).</source>
-        <translation type="unfinished"></translation>
+        <translation>Décode un mot de commande de 16 bits, donné en décimal signé (-32768..32767) ou en hexadécimal (0x0000..0xFFFF).</translation>
     </message>
     <message>
         <source>decode takes one argument: VALUE (see &apos;evmc decode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>decode prend un argument : VALUE (voir &apos;evmc decode --help&apos;)</translation>
     </message>
     <message>
         <source>VALUE &apos;%1&apos; is not a 16-bit word (-32768..32767 or 0x0000..0xFFFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>VALUE &apos;%1&apos; n&apos;est pas un mot de 16 bits (-32768..32767 ou 0x0000..0xFFFF)</translation>
     </message>
     <message>
         <source>invalid word: cube ID 0 in a magnet command</source>
-        <translation type="unfinished"></translation>
+        <translation>mot invalide : ID de cube 0 dans une commande d&apos;aimant</translation>
     </message>
     <message>
         <source>invalid word: magnet ID outside 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>mot invalide : ID d&apos;aimant hors de 1..12</translation>
     </message>
     <message>
         <source>invalid word: polarity code 2 is not defined</source>
-        <translation type="unfinished"></translation>
+        <translation>mot invalide : le code de polarité 2 n&apos;est pas défini</translation>
     </message>
     <message>
         <source>invalid word: unknown control opcode</source>
-        <translation type="unfinished"></translation>
+        <translation>mot invalide : opcode de contrôle inconnu</translation>
     </message>
     <message>
         <source>invalid word: reserved bits are set</source>
-        <translation type="unfinished"></translation>
+        <translation>mot invalide : des bits réservés sont positionnés</translation>
     </message>
     <message>
         <source>every cube</source>
-        <translation type="unfinished"></translation>
+        <translation>tous les cubes</translation>
     </message>
     <message>
         <source>cube %1</source>
-        <translation type="unfinished">cube %1</translation>
+        <translation>cube %1</translation>
     </message>
     <message>
         <source>control %1 for %2</source>
-        <translation type="unfinished"></translation>
+        <translation>commande de contrôle %1 pour %2</translation>
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3</source>
-        <translation type="unfinished"></translation>
+        <translation>cube %1 aimant %2 polarité %3</translation>
     </message>
     <message>
         <source>Writes the timed command schedule of a script: every magnet command in its message slot, as a C header (an array to flash into a microcontroller) or as CSV.</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrit la séquence temporisée des commandes d&apos;un script : chaque commande d&apos;aimant dans son créneau de message, en en-tête C (un tableau à flasher dans un microcontrôleur) ou en CSV.</translation>
     </message>
     <message>
         <source>Script file (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de script (.json)</translation>
     </message>
     <message>
         <source>c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>c-header ou csv</translation>
     </message>
     <message>
         <source>Write to OUT instead of the standard output</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrire dans OUT au lieu de la sortie standard</translation>
     </message>
     <message>
         <source>Message slot in ms (default 20)</source>
-        <translation type="unfinished"></translation>
+        <translation>Créneau de message en ms (20 par défaut)</translation>
     </message>
     <message>
         <source>export-commands takes one FILE (see &apos;evmc export-commands --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>export-commands prend un argument FILE (voir &apos;evmc export-commands --help&apos;)</translation>
     </message>
     <message>
         <source>--format c-header|csv is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--format c-header|csv est obligatoire</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; n&apos;est ni c-header ni csv</translation>
     </message>
     <message>
         <source>--slot-ms &apos;%1&apos; is not a number from %2 to 255</source>
-        <translation type="unfinished"></translation>
+        <translation>--slot-ms &apos;%1&apos; n&apos;est pas un nombre de %2 à 255</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">impossible d&apos;écrire %1 : %2</translation>
+        <translation>impossible d&apos;écrire %1 : %2</translation>
     </message>
     <message>
         <source>cannot write &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;écrire &apos;%1&apos; : %2</translation>
     </message>
     <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de bobine (JSON ; par défaut : la bobine de l&apos;article)</translation>
     </message>
     <message>
         <source>edge (side by side, as in a cube edge; default) or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>edge (côte à côte, comme dans une arête de cube ; par défaut) ou coaxial</translation>
     </message>
     <message>
         <source>loops (semi-analytic, default) or ampere (the paper&apos;s sum)</source>
-        <translation type="unfinished"></translation>
+        <translation>loops (semi-analytique, par défaut) ou ampere (la somme de l&apos;article)</translation>
     </message>
     <message>
         <source>Ampere elements per coil (default 8000, the paper&apos;s)</source>
-        <translation type="unfinished"></translation>
+        <translation>Éléments d&apos;Ampère par bobine (8000 par défaut, comme dans l&apos;article)</translation>
     </message>
     <message>
         <source>helix (default) or loops: the wire path</source>
-        <translation type="unfinished"></translation>
+        <translation>helix (par défaut) ou loops : le chemin du fil</translation>
     </message>
     <message>
         <source>mu (the paper&apos;s effective permeability; default), physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>mu (perméabilité effective de l&apos;article ; par défaut), physical ou air</translation>
     </message>
     <message>
         <source>Constant effective permeability (default: the coil&apos;s, 874)</source>
-        <translation type="unfinished"></translation>
+        <translation>Perméabilité effective constante (par défaut : celle de la bobine, 874)</translation>
     </message>
     <message>
         <source>mu(I) from a fit.json written by &apos;evmc forces calibrate&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) issu d&apos;un fit.json écrit par &apos;evmc forces calibrate&apos;</translation>
     </message>
     <message>
         <source>Threads (default: all cores)</source>
-        <translation type="unfinished"></translation>
+        <translation>Threads (par défaut : tous les cœurs)</translation>
     </message>
     <message>
         <source>cannot open &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;ouvrir &apos;%1&apos; : %2</translation>
     </message>
     <message>
         <source>%1: no &quot;coefficients&quot; array (a fit.json from &apos;evmc forces calibrate&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : pas de tableau &quot;coefficients&quot; (un fit.json de &apos;evmc forces calibrate&apos;)</translation>
     </message>
     <message>
         <source>%1:%2:%3: not valid JSON: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3 : JSON non valide : %4</translation>
     </message>
     <message>
         <source>%1:%2:%3: coefficients: expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3 : coefficients : nombre attendu</translation>
     </message>
     <message>
         <source>--arrangement &apos;%1&apos; is not edge or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>--arrangement &apos;%1&apos; n&apos;est ni edge ni coaxial</translation>
     </message>
     <message>
         <source>--method &apos;%1&apos; is not loops or ampere</source>
-        <translation type="unfinished"></translation>
+        <translation>--method &apos;%1&apos; n&apos;est ni loops ni ampere</translation>
     </message>
     <message>
         <source>--core &apos;%1&apos; is not mu, physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>--core &apos;%1&apos; n&apos;est pas mu, physical ou air</translation>
     </message>
     <message>
         <source>--filament &apos;%1&apos; is not helix or loops</source>
-        <translation type="unfinished"></translation>
+        <translation>--filament &apos;%1&apos; n&apos;est ni helix ni loops</translation>
     </message>
     <message>
         <source>--threads &apos;%1&apos; is not a number of 0..256</source>
-        <translation type="unfinished"></translation>
+        <translation>--threads &apos;%1&apos; n&apos;est pas un nombre dans 0..256</translation>
     </message>
     <message>
         <source>give --mu or --fit, not both</source>
-        <translation type="unfinished"></translation>
+        <translation>indiquez --mu ou --fit, pas les deux</translation>
     </message>
     <message>
         <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--mu &apos;%1&apos; n&apos;est pas un nombre positif</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>à un écart de %1 mm : %2</translation>
     </message>
     <message>
         <source>Force between two coils over a range of gaps at one current (both coils at that current, like polarities). force_N is along the line from coil 1 to coil 2: positive repels.</source>
-        <translation type="unfinished"></translation>
+        <translation>Force entre deux bobines sur une plage d&apos;écarts à un courant donné (les deux bobines à ce courant, polarités identiques). force_N est orientée selon la droite de la bobine 1 vers la bobine 2 : positive, elle est répulsive.</translation>
     </message>
     <message>
         <source>Gaps in mm: FROM:TO:STEP or a list (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écarts en mm : FROM:TO:STEP ou une liste (0.5:20:0.5 par défaut)</translation>
     </message>
     <message>
         <source>Current in A (default: the coil&apos;s, 1.2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Courant en A (par défaut : celui de la bobine, 1.2)</translation>
     </message>
     <message>
         <source>CSV output (default: standard output)</source>
-        <translation type="unfinished"></translation>
+        <translation>Sortie CSV (par défaut : sortie standard)</translation>
     </message>
     <message>
         <source>Plot of force against gap (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Graphique de la force en fonction de l&apos;écart (.png ou .pdf)</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; is not FROM:TO:STEP or a list of millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; n&apos;est ni FROM:TO:STEP ni une liste de millimètres</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not a number of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; n&apos;est pas un nombre d&apos;ampères</translation>
     </message>
     <message numerus="yes">
         <source>%n gap(s) by the %1 method in %2 s; wrote %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n écart par la méthode %1 en %2 s ; %3 écrit</numerusform>
+            <numerusform>%n écarts par la méthode %1 en %2 s ; %3 écrit</numerusform>
         </translation>
     </message>
     <message>
         <source>Force between two coils (%1, %2 A, core: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>Force entre deux bobines (%1, %2 A, noyau : %3)</translation>
     </message>
     <message>
         <source>gap (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>écart (mm)</translation>
     </message>
     <message>
         <source>force (mN, &gt; 0 repels)</source>
-        <translation type="unfinished"></translation>
+        <translation>force (mN, &gt; 0 répulsive)</translation>
     </message>
     <message>
         <source>%1 method</source>
-        <translation type="unfinished"></translation>
+        <translation>méthode %1</translation>
     </message>
     <message>
         <source>Builds (or confirms up to date) a cached force table over gap x current, which the physics preview interpolates. Like polarities; force along coil 1 -&gt; coil 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>Construit (ou confirme à jour) une table de forces en cache sur écart x courant, que l&apos;aperçu physique interpole. Polarités identiques ; force selon bobine 1 -&gt; bobine 2.</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écarts en mm (0.5:20:0.5 par défaut)</translation>
     </message>
     <message>
         <source>Currents in A (default 0:1.2:0.05)</source>
-        <translation type="unfinished"></translation>
+        <translation>Courants en A (0:1.2:0.05 par défaut)</translation>
     </message>
     <message>
         <source>The table file (CSV)</source>
-        <translation type="unfinished"></translation>
+        <translation>Le fichier de table (CSV)</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; needs at least two gaps in millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; nécessite au moins deux écarts en millimètres</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not FROM:TO:STEP or a list of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; n&apos;est ni FROM:TO:STEP ni une liste d&apos;ampères</translation>
     </message>
     <message>
         <source>forces table needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces table nécessite --out FILE</translation>
     </message>
     <message>
         <source>cannot save the table: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;enregistrer la table : %1</translation>
     </message>
     <message>
         <source>Built %1 (%2 gaps x %3 currents) in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 construit (%2 écarts x %3 courants) en %4 s</translation>
     </message>
     <message>
         <source>%1 is up to date (%2 gaps x %3 currents); checked in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 est à jour (%2 écarts x %3 courants) ; vérifié en %4 s</translation>
     </message>
     <message>
         <source>Usage: evmc forces &lt;subcommand&gt; [options] (&apos;evmc forces &lt;subcommand&gt; --help&apos; for its options)</source>
-        <translation type="unfinished"></translation>
+        <translation>Usage : evmc forces &lt;sous-commande&gt; [options] (&apos;evmc forces &lt;sous-commande&gt; --help&apos; pour ses options)</translation>
     </message>
     <message>
         <source>force over a range of gaps at one current (CSV, plot)</source>
-        <translation type="unfinished"></translation>
+        <translation>force sur une plage d&apos;écarts à un courant donné (CSV, graphique)</translation>
     </message>
     <message>
         <source>fit mu(I) to measured forces (CSV: current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>ajuster mu(I) aux forces mesurées (CSV : current_A, gap_mm, force_N, trial)</translation>
     </message>
     <message>
         <source>the Ampere sum against the loop method at 10, 40, 160 elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>la somme d&apos;Ampère comparée à la méthode des boucles à 10, 40, 160 éléments par spire</translation>
     </message>
     <message>
         <source>build the cached gap x current force table the preview reads</source>
-        <translation type="unfinished"></translation>
+        <translation>construire la table de forces en cache (écart x courant) que lit l&apos;aperçu</translation>
     </message>
     <message>
         <source>write a synthetic measurement file for trying calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>écrire un fichier de mesures synthétiques pour essayer calibrate</translation>
     </message>
     <message>
         <source>Image file to write (PNG, JPEG, ...).</source>
@@ -1736,678 +1736,678 @@
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3 duty %4 (%5)</source>
-        <translation type="unfinished"></translation>
+        <translation>cube %1 aimant %2 polarité %3 rapport cyclique %4 (%5)</translation>
     </message>
     <message>
         <source>word %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>mot %1 (%2)</translation>
     </message>
     <message>
         <source>no word: cube ID above 511</source>
-        <translation type="unfinished"></translation>
+        <translation>pas de mot : ID de cube supérieur à 511</translation>
     </message>
     <message>
         <source>pivot (180 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>pivot (180 degrés)</translation>
     </message>
     <message>
         <source>traversal (90 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>traversée (90 degrés)</translation>
     </message>
     <message>
         <source>cube %1 about %2 %3</source>
-        <translation type="unfinished">cube %1 autour de %2 %3</translation>
+        <translation>cube %1 autour de %2 %3</translation>
     </message>
     <message>
         <source>on cube %1</source>
-        <translation type="unfinished">sur le cube %1</translation>
+        <translation>sur le cube %1</translation>
     </message>
     <message>
         <source>Replays a script on the motion rules and prints, per maneuver, the request, the resolved kind, pivot and destination cells, and each phase&apos;s magnet assignments with their encoded commands. An illegal step is reported with its number after the steps that ran; the exit code is then 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>Rejoue un script selon les règles de mouvement et affiche, pour chaque manœuvre, la requête, le type résolu, les cellules pivot et de destination, et les affectations d&apos;aimants de chaque phase avec leurs commandes encodées. Une étape illégale est signalée avec son numéro après les étapes exécutées ; le code de sortie vaut alors 1.</translation>
     </message>
     <message>
         <source>Script (.json) or shape (.json, .csv) file</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier de script (.json) ou de forme (.json, .csv)</translation>
     </message>
     <message>
         <source>Output format: text, json or csv (default text)</source>
-        <translation type="unfinished"></translation>
+        <translation>Format de sortie : text, json ou csv (text par défaut)</translation>
     </message>
     <message>
         <source>run-script takes one FILE (see &apos;evmc run-script --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>run-script prend un argument FILE (voir &apos;evmc run-script --help&apos;)</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not text, json or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; n&apos;est pas text, json ou csv</translation>
     </message>
     <message>
         <source>step %1 (%2, line %3) is illegal: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;étape %1 (%2, ligne %3) est illégale : %4</translation>
     </message>
     <message>
         <source>Script: %1 (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>Script : %1 (%2 cubes, %3 manœuvres)</translation>
     </message>
     <message>
         <source>Step %1 at %2 s: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Étape %1 à %2 s : %3</translation>
     </message>
     <message>
         <source>%1 on cube %2 (pivot cell %3), caught by cube %4; cell %5 -&gt; %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 sur le cube %2 (cellule pivot %3), capturé par le cube %4 ; cellule %5 -&gt; %6</translation>
     </message>
     <message>
         <source>%1 (%2 s)</source>
-        <translation type="unfinished">%1 (%2 s)</translation>
+        <translation>%1 (%2 s)</translation>
     </message>
     <message>
         <source>Release (all off)</source>
-        <translation type="unfinished"></translation>
+        <translation>Relâchement (tout éteint)</translation>
     </message>
     <message>
         <source>%1 of %2 maneuvers ran, %3 s in all.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 manœuvres sur %2 exécutées, %3 s au total.</translation>
     </message>
     <message>
         <source>Usage: evmc check FILE...</source>
-        <translation type="unfinished"></translation>
+        <translation>Usage : evmc check FILE...</translation>
     </message>
     <message>
         <source>Validates shape and script files (.json, .csv) and reports every error with its file, line, column and field. A script is also replayed, so an illegal maneuver is reported too.</source>
-        <translation type="unfinished"></translation>
+        <translation>Valide les fichiers de forme et de script (.json, .csv) et signale chaque erreur avec son fichier, sa ligne, sa colonne et son champ. Un script est aussi rejoué, de sorte qu&apos;une manœuvre illégale est également signalée.</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n error(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 : %n erreur</numerusform>
+            <numerusform>%1 : %n erreurs</numerusform>
         </translation>
     </message>
     <message>
         <source>%1: step %2 of %3 is illegal</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : l&apos;étape %2 sur %3 est illégale</translation>
     </message>
     <message>
         <source>%1: OK (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : OK (%2 cubes, %3 manœuvres)</translation>
     </message>
     <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation type="unfinished"></translation>
+        <translation>Transmet les commandes d&apos;aimants temporisées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend la réponse de l&apos;émetteur (un Nano se réinitialise à l&apos;ouverture de son port), téléverse la séquence au rythme que permet la file d&apos;attente de l&apos;émetteur, l&apos;arme et, avec --trigger, la lance ; sinon, le bouton de l&apos;émetteur la lance. Ctrl-C interrompt : tous les aimants éteints. Code de sortie 0 si la séquence s&apos;est déroulée jusqu&apos;au bout, 3 si la liaison a échoué ou si l&apos;exécution a été interrompue.</translation>
     </message>
     <message>
         <source>Serial port or pty path</source>
-        <translation type="unfinished"></translation>
+        <translation>Port série ou chemin de pty</translation>
     </message>
     <message>
         <source>Start at once instead of waiting for the button</source>
-        <translation type="unfinished"></translation>
+        <translation>Démarrer immédiatement au lieu d&apos;attendre le bouton</translation>
     </message>
     <message>
         <source>Write every frame sent and received, with times, to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrire chaque trame envoyée et reçue, avec horodatage, dans FILE</translation>
     </message>
     <message>
         <source>Baud rate (default 115200)</source>
-        <translation type="unfinished"></translation>
+        <translation>Débit en bauds (115200 par défaut)</translation>
     </message>
     <message>
         <source>Send only maneuver N (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>N&apos;envoyer que la manœuvre N (numérotée à partir de 1)</translation>
     </message>
     <message>
         <source>Leave DTR low (no reset of a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>Laisser DTR à l&apos;état bas (pas de réinitialisation d&apos;un Nano à l&apos;ouverture)</translation>
     </message>
     <message>
         <source>Seconds to wait for the first answer (default 4)</source>
-        <translation type="unfinished"></translation>
+        <translation>Secondes d&apos;attente de la première réponse (4 par défaut)</translation>
     </message>
     <message>
         <source>stream needs --port PATH and --script FILE (see &apos;evmc stream --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>stream nécessite --port PATH et --script FILE (voir &apos;evmc stream --help&apos;)</translation>
     </message>
     <message>
         <source>--baud &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--baud &apos;%1&apos; n&apos;est pas un nombre positif</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step number (1, 2, ...)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; n&apos;est pas un numéro d&apos;étape (1, 2, ...)</translation>
     </message>
     <message>
         <source>--boot-wait &apos;%1&apos; is not a number of seconds up to 60</source>
-        <translation type="unfinished"></translation>
+        <translation>--boot-wait &apos;%1&apos; n&apos;est pas un nombre de secondes jusqu&apos;à 60</translation>
     </message>
     <message>
         <source>%1: the script has no magnet commands to send</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : le script n&apos;a aucune commande d&apos;aimant à envoyer</translation>
     </message>
     <message>
         <source>cannot write the log %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;écrire le journal %1 : %2</translation>
     </message>
     <message>
         <source>Transmitter on %1 answered; sending %2 commands in %3 slots of %4 ms (%5 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;émetteur sur %1 a répondu ; envoi de %2 commandes dans %3 créneaux de %4 ms (%5 s).</translation>
     </message>
     <message>
         <source>Armed: press the transmitter&apos;s trigger button to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>Armé : appuyez sur le bouton de déclenchement de l&apos;émetteur pour démarrer.</translation>
     </message>
     <message>
         <source>slot %1 of %2, %3 of %4 commands uploaded</source>
-        <translation type="unfinished"></translation>
+        <translation>créneau %1 sur %2, %3 commandes sur %4 téléversées</translation>
     </message>
     <message>
         <source>interrupted: aborting, every magnet off</source>
-        <translation type="unfinished"></translation>
+        <translation>interrompu : abandon, tous les aimants éteints</translation>
     </message>
     <message>
         <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation type="unfinished"></translation>
+        <translation>Liaison : %1 trames envoyées, %2 renvoyées, %3 ACK, %4 NAK, dernier aller-retour %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>moyenne mesurée +- 1 écart-type</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>mesuré (brut)</translation>
     </message>
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>le fichier de graphique &apos;%1&apos; doit se terminer par .png ou .pdf</translation>
     </message>
     <message>
         <source>cannot write the plot &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;écrire le graphique &apos;%1&apos;</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
-        <translation type="unfinished"></translation>
+        <translation>pas d&apos;affichage : cette commande nécessite un affichage X ou Wayland pour OpenGL (par exemple, lancez-la sous xvfb-run)</translation>
     </message>
     <message>
         <source>Show an electromagnet coil&apos;s resistance, wire length, mass, power and time constant</source>
-        <translation type="unfinished"></translation>
+        <translation>Afficher la résistance, la longueur de fil, la masse, la puissance et la constante de temps d&apos;une bobine d&apos;électroaimant</translation>
     </message>
     <message>
         <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation type="unfinished"></translation>
+        <translation>Forces des électroaimants : sweep, calibrate, convergence, table, synthesize</translation>
     </message>
     <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustement par moindres carrés de la perméabilité effective mu(I) = c0 + c1 I + ... aux forces mesurées (colonnes CSV current_A, gap_mm, force_N, trial ; force_N en valeur absolue), avec les résidus, comparé au modèle physique du noyau. La force sans noyau provient de --method (loops par défaut).</translation>
     </message>
     <message>
         <source>Measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Forces mesurées</translation>
     </message>
     <message>
         <source>Degree of mu(I) (default 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>Degré de mu(I) (2 par défaut)</translation>
     </message>
     <message>
         <source>The fit (JSON; &apos;forces sweep --fit&apos; reads it)</source>
-        <translation type="unfinished"></translation>
+        <translation>L&apos;ajustement (JSON ; lu par &apos;forces sweep --fit&apos;)</translation>
     </message>
     <message>
         <source>Plot like the paper&apos;s force figure (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Graphique comme la figure des forces de l&apos;article (.png ou .pdf)</translation>
     </message>
     <message>
         <source>forces calibrate takes one MEASURED.csv</source>
-        <translation type="unfinished"></translation>
+        <translation>forces calibrate prend un MEASURED.csv</translation>
     </message>
     <message>
         <source>--degree &apos;%1&apos; is not a whole number of 0..6</source>
-        <translation type="unfinished"></translation>
+        <translation>--degree &apos;%1&apos; n&apos;est pas un entier dans 0..6</translation>
     </message>
     <message>
         <source>%1: %2 rows, %3 currents</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2 lignes, %3 courants</translation>
     </message>
     <message>
         <source>mu(I) = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) = %1</translation>
     </message>
     <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(%1 A) = %2 ; résidu RMS %3 mN ; R^2 = %4</translation>
     </message>
     <message>
         <source>current_A  mu(per-current LSQ)  mu(I) fit  physical core (equivalent mu)</source>
-        <translation type="unfinished"></translation>
+        <translation>current_A  mu(LSQ par courant)  mu(I) aj.  noyau physique (mu équivalent)</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 écrit</translation>
     </message>
     <message>
         <source>Force vs current at %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>Force en fonction du courant à %1 mm</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>courant (A)</translation>
     </message>
     <message>
         <source>Force vs gap at %1 A</source>
-        <translation type="unfinished"></translation>
+        <translation>Force en fonction de l&apos;écart à %1 A</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>force (mN)</translation>
     </message>
     <message>
         <source>fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) ajusté</translation>
     </message>
     <message>
         <source>physical core model</source>
-        <translation type="unfinished"></translation>
+        <translation>modèle physique du noyau</translation>
     </message>
     <message>
         <source>The paper&apos;s Ampere sum against the semi-analytic loop method at several elements per turn (air core, like polarities, 1 A). The paper used 10 per turn; 160 per turn on the paper&apos;s coil sums 16 billion pairs per gap and takes seconds.</source>
-        <translation type="unfinished"></translation>
+        <translation>La somme d&apos;Ampère de l&apos;article comparée à la méthode semi-analytique des boucles pour plusieurs nombres d&apos;éléments par spire (sans noyau, polarités identiques, 1 A). L&apos;article utilisait 10 par spire ; 160 par spire sur la bobine de l&apos;article somment 16 milliards de paires par écart et prennent quelques secondes.</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5,1,2,5,10,20)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écarts en mm (0.5,1,2,5,10,20 par défaut)</translation>
     </message>
     <message>
         <source>Elements per turn (default 10,40,160)</source>
-        <translation type="unfinished"></translation>
+        <translation>Éléments par spire (10,40,160 par défaut)</translation>
     </message>
     <message>
         <source>CSV output</source>
-        <translation type="unfinished"></translation>
+        <translation>Sortie CSV</translation>
     </message>
     <message>
         <source>Plot of the error against elements per turn (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Graphique de l&apos;erreur en fonction des éléments par spire (.png ou .pdf)</translation>
     </message>
     <message>
         <source>--per-turn &apos;%1&apos; is not a list of whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn &apos;%1&apos; n&apos;est pas une liste d&apos;entiers</translation>
     </message>
     <message>
         <source>--per-turn %1: need whole numbers of 3 or more, at most 2 million elements per coil</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn %1 : il faut des entiers d&apos;au moins 3, et au plus 2 millions d&apos;éléments par bobine</translation>
     </message>
     <message>
         <source>gap_mm      loops_N</source>
-        <translation type="unfinished"></translation>
+        <translation>gap_mm      loops_N</translation>
     </message>
     <message>
         <source>   %1/turn: error</source>
-        <translation type="unfinished"></translation>
+        <translation>   %1/spire : erreur</translation>
     </message>
     <message>
         <source>gap %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>écart %1 mm</translation>
     </message>
     <message>
         <source>(the paper: 10 elements per turn)</source>
-        <translation type="unfinished"></translation>
+        <translation>(article : 10 éléments par spire)</translation>
     </message>
     <message>
         <source>Ampere sum against the loop method</source>
-        <translation type="unfinished"></translation>
+        <translation>Somme d&apos;Ampère comparée à la méthode des boucles</translation>
     </message>
     <message>
         <source>elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>éléments par spire</translation>
     </message>
     <message>
         <source>|error| (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>|erreur| (%)</translation>
     </message>
     <message>
         <source>the paper: 10 per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>article : 10 par spire</translation>
     </message>
     <message>
         <source>Writes SYNTHETIC force measurements (not measured: the paper publishes none) for trying &apos;forces calibrate&apos;: the paper&apos;s two experiments, 5 trials each, from the loop method times mu(I) = 1400 - 438 I, with Gaussian noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrit des mesures de force SYNTHÉTIQUES (non mesurées : l&apos;article n&apos;en publie aucune) pour essayer &apos;forces calibrate&apos; : les deux expériences de l&apos;article, 5 essais chacune, issues de la méthode des boucles multipliée par mu(I) = 1400 - 438 I, avec un bruit gaussien.</translation>
     </message>
     <message>
         <source>Random seed (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Graine aléatoire (1 par défaut)</translation>
     </message>
     <message>
         <source>Relative noise SD (default 0.03)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart-type relatif du bruit (0.03 par défaut)</translation>
     </message>
     <message>
         <source>Absolute noise SD in N (default 2e-5)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart-type absolu du bruit en N (2e-5 par défaut)</translation>
     </message>
     <message>
         <source>--seed, --noise and --floor take non-negative numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--seed, --noise et --floor prennent des nombres positifs ou nuls</translation>
     </message>
     <message>
         <source>forces synthesize needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces synthesize nécessite --out FILE</translation>
     </message>
     <message>
         <source>Wrote %1 (synthetic)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 écrit (synthétique)</translation>
     </message>
     <message>
         <source>Simulate a script&apos;s maneuvers physically (ODE, magnet forces) and report the outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuler physiquement les manœuvres d&apos;un script (ODE, forces magnétiques) et indiquer le résultat</translation>
     </message>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>capturé</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>non atteint</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>dépassé</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>charnière ouverte</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>collision</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>non simulé</translation>
     </message>
     <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation type="unfinished"></translation>
+        <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
     </message>
     <message>
         <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation type="unfinished"></translation>
+        <translation>cas                 article s     simulé s  erreur bascule s  résultat</translation>
     </message>
     <message>
         <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation type="unfinished"></translation>
+        <translation>simulé : du lancement à la liaison de capture ; bascule : du lancement au contact des faces.</translation>
     </message>
     <message>
         <source>All cases within 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>Tous les cas sont à moins de 20 % des valeurs de l&apos;article.</translation>
     </message>
     <message>
         <source>Some cases are outside 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>Certains cas s&apos;écartent de plus de 20 % de l&apos;article.</translation>
     </message>
     <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
-        <translation type="unfinished"></translation>
+        <translation>Monte Carlo, %1 : %2 essais par type de manœuvre, désalignement jusqu&apos;à %3 mm, courant x %4</translation>
     </message>
     <message>
         <source>%1/%2 caught (%3 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/%2 capturés (%3 %)</translation>
     </message>
     <message>
         <source>Simulates a script&apos;s maneuvers physically (ODE rigid bodies driven by the magnet forces of the force model, switched by the phase schedule) and reports per maneuver whether the cube was caught, or why not, and how long it took. Exit code 3 when a maneuver fails.</source>
-        <translation type="unfinished"></translation>
+        <translation>Simule physiquement les manœuvres d&apos;un script (corps rigides ODE mus par les forces magnétiques du modèle de force, commutées selon la séquence des phases) et indique pour chaque manœuvre si le cube a été capturé, ou pourquoi pas, et combien de temps cela a pris. Code de sortie 3 si une manœuvre échoue.</translation>
     </message>
     <message>
         <source>Script (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>Script (.json)</translation>
     </message>
     <message>
         <source>Simulate only step K (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ne simuler que l&apos;étape K (numérotée à partir de 1)</translation>
     </message>
     <message>
         <source>Simulate every step (the default)</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuler toutes les étapes (par défaut)</translation>
     </message>
     <message>
         <source>Environment: microgravity, airtable or gravity (default microgravity)</source>
-        <translation type="unfinished"></translation>
+        <translation>Environnement : microgravity, airtable ou gravity (microgravity par défaut)</translation>
     </message>
     <message>
         <source>Cubes not in a maneuver: free, anchored or auto (free up to 3 cubes; default)</source>
-        <translation type="unfinished"></translation>
+        <translation>Cubes hors manœuvre : free, anchored ou auto (free jusqu&apos;à 3 cubes ; par défaut)</translation>
     </message>
     <message>
         <source>Write the telemetry as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrire la télémétrie en CSV</translation>
     </message>
     <message>
         <source>Plot hinge angle over time (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>Tracer l&apos;angle de charnière en fonction du temps (.png ou .pdf)</translation>
     </message>
     <message>
         <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation type="unfinished"></translation>
+        <translation>Simuler les cas mesurés de l&apos;article et comparer</translation>
     </message>
     <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
-        <translation type="unfinished"></translation>
+        <translation>Taux de réussite Monte Carlo avec N essais par type de manœuvre</translation>
     </message>
     <message>
         <source>Largest magnet misalignment, mm (default 0.6; --margins)</source>
-        <translation type="unfinished"></translation>
+        <translation>Désalignement maximal des aimants, mm (0.6 par défaut ; --margins)</translation>
     </message>
     <message>
         <source>Scale every magnet current (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>Facteur appliqué à chaque courant d&apos;aimant (1 par défaut)</translation>
     </message>
     <message>
         <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation type="unfinished"></translation>
+        <translation>Impulsion de lancement, s (par défaut : la valeur calibrée)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
-        <translation type="unfinished"></translation>
+        <translation>Exécuter aussi le modèle de pendule à 2 segments et comparer les angles</translation>
     </message>
     <message>
         <source>--env &apos;%1&apos; is not microgravity, airtable or gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>--env &apos;%1&apos; n&apos;est pas microgravity, airtable ou gravity</translation>
     </message>
     <message>
         <source>--structure &apos;%1&apos; is not free, anchored or auto</source>
-        <translation type="unfinished"></translation>
+        <translation>--structure &apos;%1&apos; n&apos;est pas free, anchored ou auto</translation>
     </message>
     <message>
         <source>--current-scale &apos;%1&apos; is not a number from 0 to 2</source>
-        <translation type="unfinished"></translation>
+        <translation>--current-scale &apos;%1&apos; n&apos;est pas un nombre de 0 à 2</translation>
     </message>
     <message>
         <source>--launch-pulse &apos;%1&apos; is not a duration in seconds (0 to 10)</source>
-        <translation type="unfinished"></translation>
+        <translation>--launch-pulse &apos;%1&apos; n&apos;est pas une durée en secondes (0 à 10)</translation>
     </message>
     <message>
         <source>--margins &apos;%1&apos; is not a number of trials (1 to 100000)</source>
-        <translation type="unfinished"></translation>
+        <translation>--margins &apos;%1&apos; n&apos;est pas un nombre d&apos;essais (1 à 100000)</translation>
     </message>
     <message>
         <source>--misalignment-mm &apos;%1&apos; is not a length from 0 to 5 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>--misalignment-mm &apos;%1&apos; n&apos;est pas une longueur de 0 à 5 mm</translation>
     </message>
     <message>
         <source>simulate takes one FILE, or --paper-table or --margins N (see &apos;evmc simulate --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate prend un argument FILE, ou --paper-table ou --margins N (voir &apos;evmc simulate --help&apos;)</translation>
     </message>
     <message>
         <source>--step and --all exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--step et --all s&apos;excluent mutuellement</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step of %2 (1 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; n&apos;est pas une étape de %2 (1 à %3)</translation>
     </message>
     <message>
         <source>%1: %2 cubes, %3, %4 step(s) simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2 cubes, %3, %4 étape(s) simulée(s)</translation>
     </message>
     <message>
         <source>step %1: cube %2 %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>étape %1 : cube %2 %3 : %4</translation>
     </message>
     <message>
         <source>caught at %1 s (swing %2 s, arrived at %3 deg/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>capturé à %1 s (bascule %2 s, arrivée à %3 deg/s)</translation>
     </message>
     <message>
         <source>%1 s simulated in %2 s (real-time factor %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s simulées en %2 s (facteur temps réel %3)</translation>
     </message>
     <message>
         <source>pendulum: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>pendule : %1</translation>
     </message>
     <message>
         <source>2-link pendulum: arrives at %1 s (ODE %2 s); angle RMS difference %3 deg over %4 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>pendule à 2 segments : arrivée à %1 s (ODE %2 s) ; écart RMS d&apos;angle %3 deg sur %4 échantillons</translation>
     </message>
     <message>
         <source>Hinge angle: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Angle de charnière : %1</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>temps (s)</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>angle de charnière (degrés)</translation>
     </message>
     <message>
         <source>Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)</source>
-        <translation type="unfinished"></translation>
+        <translation>Planifier des manœuvres d&apos;une forme de départ vers une forme cible (ou un problème SpOC-3)</translation>
     </message>
     <message>
         <source>--elements &apos;%1&apos; is not a whole number of 3 to 2,000,000</source>
-        <translation type="unfinished"></translation>
+        <translation>--elements &apos;%1&apos; n&apos;est pas un entier de 3 à 2 000 000</translation>
     </message>
     <message>
         <source>Measurements to draw on the plot (CSV as for calibrate; rows at --current)</source>
-        <translation type="unfinished"></translation>
+        <translation>Mesures à tracer sur le graphique (CSV comme pour calibrate ; lignes à --current)</translation>
     </message>
     <message>
         <source>note: %1 has no rows at %2 A</source>
-        <translation type="unfinished"></translation>
+        <translation>remarque : %1 n&apos;a aucune ligne à %2 A</translation>
     </message>
     <message>
         <source>force (mN; measured: magnitude)</source>
-        <translation type="unfinished"></translation>
+        <translation>force (mN ; mesurée : valeur absolue)</translation>
     </message>
     <message>
         <source>reached the target</source>
-        <translation type="unfinished"></translation>
+        <translation>cible atteinte</translation>
     </message>
     <message>
         <source>stopped at the move cap</source>
-        <translation type="unfinished"></translation>
+        <translation>arrêté à la limite de manœuvres</translation>
     </message>
     <message>
         <source>stuck: found no legal way on</source>
-        <translation type="unfinished"></translation>
+        <translation>bloqué : aucune suite légale trouvée</translation>
     </message>
     <message>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>annulé</translation>
     </message>
     <message>
         <source>bad input</source>
-        <translation type="unfinished"></translation>
+        <translation>entrée invalide</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 sur la cible (%7 %) ; %8 s (%9)</translation>
     </message>
     <message>
         <source>Target placed at translation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Cible placée à la translation %1</translation>
     </message>
     <message>
         <source>Parallel: %1 rounds for %2 maneuvers (at most %3 at once); %4 radio messages at 20 ms; %5 s one by one, %6 s in rounds</source>
-        <translation type="unfinished"></translation>
+        <translation>Parallèle : %1 tours pour %2 manœuvres (au plus %3 à la fois) ; %4 messages radio de 20 ms ; %5 s une par une, %6 s par tours</translation>
     </message>
     <message>
         <source>Plans maneuvers from a start configuration to a target shape with the same number of cubes. Every maneuver is legal under the motion rules and the cubes stay face-connected. The plan is written as a script. Exit code 0 when the plan reaches the target, 3 when it stops short (the script is still written and the overlap reported).</source>
-        <translation type="unfinished"></translation>
+        <translation>Planifie des manœuvres d&apos;une configuration de départ vers une forme cible ayant le même nombre de cubes. Chaque manœuvre est légale selon les règles de mouvement et les cubes restent reliés par leurs faces. Le plan est écrit sous forme de script. Code de sortie 0 si le plan atteint la cible, 3 s&apos;il s&apos;arrête avant (le script est tout de même écrit et le recouvrement indiqué).</translation>
     </message>
     <message>
         <source>Start shape or script (its initial cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>Forme de départ ou script (ses cubes initiaux)</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>Forme cible</translation>
     </message>
     <message>
         <source>Place the target where it overlaps the start most</source>
-        <translation type="unfinished"></translation>
+        <translation>Placer la cible là où elle recouvre le plus le départ</translation>
     </message>
     <message>
         <source>A target cell needs a cube of its type</source>
-        <translation type="unfinished"></translation>
+        <translation>Une cellule cible exige un cube de son type</translation>
     </message>
     <message>
         <source>At most N maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation>Au plus N manœuvres</translation>
     </message>
     <message>
         <source>Write the plan as a script to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrire le plan sous forme de script dans FILE</translation>
     </message>
     <message>
         <source>Also report how many maneuvers could run in parallel</source>
-        <translation type="unfinished"></translation>
+        <translation>Indiquer aussi combien de manœuvres pourraient s&apos;exécuter en parallèle</translation>
     </message>
     <message>
         <source>Plan a SpOC-3 problem (DIR with initial.csv, target.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>Planifier un problème SpOC-3 (DIR contenant initial.csv, target.csv)</translation>
     </message>
     <message>
         <source>Write SpOC-3&apos;s decision vector to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>Écrire le vecteur de décision SpOC-3 dans FILE</translation>
     </message>
     <message>
         <source>plan takes no positional arguments (see &apos;evmc plan --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>plan ne prend aucun argument positionnel (voir &apos;evmc plan --help&apos;)</translation>
     </message>
     <message>
         <source>plan needs --out PLAN.json</source>
-        <translation type="unfinished"></translation>
+        <translation>plan nécessite --out PLAN.json</translation>
     </message>
     <message>
         <source>--cap &apos;%1&apos; is not a positive whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>--cap &apos;%1&apos; n&apos;est pas un entier positif</translation>
     </message>
     <message>
         <source>--spoc3 replaces --from and --to</source>
-        <translation type="unfinished"></translation>
+        <translation>--spoc3 remplace --from et --to</translation>
     </message>
     <message>
         <source>cannot read the SpOC-3 problem in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible de lire le problème SpOC-3 dans %1</translation>
     </message>
     <message>
         <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation type="unfinished"></translation>
+        <translation>la limite de commandes du problème SpOC-3 &apos;%1&apos; est inconnue : indiquez --cap N</translation>
     </message>
     <message>
         <source>--chromosome needs --spoc3</source>
-        <translation type="unfinished"></translation>
+        <translation>--chromosome nécessite --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
-        <translation type="unfinished"></translation>
+        <translation>plan nécessite --from A et --to B, ou --spoc3 DIR</translation>
     </message>
     <message>
         <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 %1 : %2 commandes sur %3 ; score %4 (fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2445,148 +2445,152 @@
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
     <message>
         <source>message slot %1 ms is outside %2..255 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>le créneau de message de %1 ms est hors de %2..255 ms</translation>
     </message>
     <message>
         <source>step %1 starts after slot 65535 (%2 s at %3 ms per slot): the schedule is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;étape %1 commence après le créneau 65535 (%2 s à %3 ms par créneau) : la séquence est trop longue</translation>
     </message>
     <message>
         <source>step %1 of the script is illegal; only complete scripts are sent</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;étape %1 du script est illégale ; seuls les scripts complets sont envoyés</translation>
     </message>
     <message>
         <source>cube IDs above 511 cannot be addressed by the 16-bit command: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>les ID de cube supérieurs à 511 ne peuvent pas être adressés par la commande de 16 bits : %1</translation>
     </message>
     <message>
         <source>there is no step %1 (the script has %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>il n&apos;y a pas d&apos;étape %1 (le script en a %2)</translation>
     </message>
     <message>
         <source>cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;ouvrir %1 : %2</translation>
     </message>
     <message>
         <source>%1: DTR cannot be set (%2); carrying on without it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : impossible de positionner DTR (%2) ; poursuite sans</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2</translation>
     </message>
     <message>
         <source>the frame arrived damaged</source>
-        <translation type="unfinished"></translation>
+        <translation>la trame est arrivée endommagée</translation>
     </message>
     <message>
         <source>unknown message type</source>
-        <translation type="unfinished"></translation>
+        <translation>type de message inconnu</translation>
     </message>
     <message>
         <source>malformed payload</source>
-        <translation type="unfinished"></translation>
+        <translation>charge utile mal formée</translation>
     </message>
     <message>
         <source>not allowed in the transmitter&apos;s present state</source>
-        <translation type="unfinished"></translation>
+        <translation>non autorisé dans l&apos;état actuel de l&apos;émetteur</translation>
     </message>
     <message>
         <source>queue full</source>
-        <translation type="unfinished"></translation>
+        <translation>file d&apos;attente pleine</translation>
     </message>
     <message>
         <source>reason %1</source>
-        <translation type="unfinished"></translation>
+        <translation>motif %1</translation>
     </message>
     <message>
         <source>lost the port: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>port perdu : %1</translation>
     </message>
     <message>
         <source>opened %1; waiting for the transmitter to answer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ouvert ; en attente de la réponse de l&apos;émetteur</translation>
     </message>
     <message>
         <source>closed %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 fermé</translation>
     </message>
     <message>
         <source>the link was closed</source>
-        <translation type="unfinished"></translation>
+        <translation>la liaison a été fermée</translation>
     </message>
     <message>
         <source>error: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>erreur : %1</translation>
     </message>
     <message>
         <source>cannot write to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;écrire sur %1 : %2</translation>
     </message>
     <message>
         <source> (ahead of the queue)</source>
-        <translation type="unfinished"></translation>
+        <translation> (avant la file d&apos;attente)</translation>
     </message>
     <message>
         <source>a schedule is already running</source>
-        <translation type="unfinished"></translation>
+        <translation>une séquence est déjà en cours</translation>
     </message>
     <message>
         <source>the transmitter is not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;émetteur n&apos;est pas connecté</translation>
     </message>
     <message>
         <source>the schedule has no commands</source>
-        <translation type="unfinished"></translation>
+        <translation>la séquence ne contient aucune commande</translation>
     </message>
     <message>
         <source>damaged frame received (error %1), dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>trame endommagée reçue (erreur %1), ignorée</translation>
     </message>
     <message>
         <source>transmitter answered after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;émetteur a répondu après %1 ms</translation>
     </message>
     <message>
         <source>aborted: every magnet switched off</source>
-        <translation type="unfinished"></translation>
+        <translation>interrompu : tous les aimants éteints</translation>
     </message>
     <message>
         <source>the transmitter refused %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;émetteur a refusé %1 : %2</translation>
     </message>
     <message>
         <source>schedule completed: %1 commands in %2 slots</source>
-        <translation type="unfinished"></translation>
+        <translation>séquence terminée : %1 commandes dans %2 créneaux</translation>
     </message>
     <message>
         <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;émetteur a arrêté l&apos;exécution : il ne reçoit plus l&apos;hôte</translation>
     </message>
     <message>
         <source>the run was stopped at the transmitter</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;exécution a été arrêtée sur l&apos;émetteur</translation>
     </message>
     <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 n&apos;accepte pas de données : %2 octets en attente depuis %3 ms</translation>
     </message>
     <message>
         <source>no answer from the transmitter on %1 within %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>aucune réponse de l&apos;émetteur sur %1 en %2 s</translation>
     </message>
     <message>
         <source>the transmitter does not answer (%1 sent %2 times, no reply)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;émetteur ne répond pas (%1 envoyé %2 fois, sans réponse)</translation>
     </message>
     <message>
         <source>%1 seq %2 sent again (try %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 seq %2 renvoyé (tentative %3)</translation>
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
@@ -2633,355 +2637,355 @@
     </message>
     <message>
         <source>there is no cube %1</source>
-        <translation type="unfinished">il n&apos;y a pas de cube %1</translation>
+        <translation>il n&apos;y a pas de cube %1</translation>
     </message>
     <message>
         <source>the named pivot cube %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>le cube pivot %1 indiqué n&apos;existe pas</translation>
     </message>
     <message>
         <source>cube %1 is not a face neighbour of cube %2 in the plane perpendicular to %3</source>
-        <translation type="unfinished"></translation>
+        <translation>le cube %1 n&apos;est pas voisin par une face du cube %2 dans le plan perpendiculaire à %3</translation>
     </message>
     <message>
         <source>cube %1 has no face neighbour in the plane perpendicular to %2 to pivot on</source>
-        <translation type="unfinished"></translation>
+        <translation>le cube %1 n&apos;a aucun voisin par une face dans le plan perpendiculaire à %2 autour duquel pivoter</translation>
     </message>
     <message>
         <source>the path of cube %1 about cube %2 is obstructed by %3</source>
-        <translation type="unfinished"></translation>
+        <translation>la trajectoire du cube %1 autour du cube %2 est obstruée par %3</translation>
     </message>
     <message>
         <source>moving cube %1 would split the structure: the other cubes would lose face contact</source>
-        <translation type="unfinished"></translation>
+        <translation>déplacer le cube %1 scinderait la structure : les autres cubes perdraient le contact par les faces</translation>
     </message>
     <message>
         <source>the start configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>la configuration de départ ne contient aucun cube</translation>
     </message>
     <message>
         <source>the start has %1 cubes but the target %2 cells</source>
-        <translation type="unfinished"></translation>
+        <translation>le départ compte %1 cubes mais la cible %2 cellules</translation>
     </message>
     <message>
         <source>the start configuration is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>la configuration de départ n&apos;est pas reliée par les faces</translation>
     </message>
     <message>
         <source>the target lists cell %1 twice</source>
-        <translation type="unfinished"></translation>
+        <translation>la cible liste la cellule %1 deux fois</translation>
     </message>
     <message>
         <source>the target shape is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>la forme cible n&apos;est pas reliée par les faces</translation>
     </message>
     <message>
         <source>cube type %1: the start has %2 more cubes than the target has cells</source>
-        <translation type="unfinished"></translation>
+        <translation>type de cube %1 : le départ a %2 cubes de plus que la cible n&apos;a de cellules</translation>
     </message>
     <message>
         <source>no legal way on was found with %1 of %2 cubes in place</source>
-        <translation type="unfinished"></translation>
+        <translation>aucune suite légale trouvée, avec %1 cubes sur %2 en place</translation>
     </message>
     <message>
         <source>the configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>la configuration ne contient aucun cube</translation>
     </message>
     <message>
         <source>cube ID %1 is out of range (1..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;ID de cube %1 est hors limites (1..%2)</translation>
     </message>
     <message>
         <source>cell %1 of cube %2 is out of range (coordinates within +-%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>la cellule %1 du cube %2 est hors limites (coordonnées dans +-%3)</translation>
     </message>
     <message>
         <source>duplicate cube ID %1 (first used at line %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>ID de cube %1 en double (utilisé d&apos;abord à la ligne %2)</translation>
     </message>
     <message>
         <source>cube %1 is in cell %2, which cube %3 already occupies</source>
-        <translation type="unfinished"></translation>
+        <translation>le cube %1 est dans la cellule %2, déjà occupée par le cube %3</translation>
     </message>
     <message>
         <source>the shape is not face-connected: cubes %1 touch no face of the largest group (%2 cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>la forme n&apos;est pas reliée par les faces : les cubes %1 ne touchent aucune face du plus grand groupe (%2 cubes)</translation>
     </message>
     <message>
         <source>field &quot;%1&quot; is given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>le champ &quot;%1&quot; est indiqué deux fois</translation>
     </message>
     <message>
         <source>expected a %1, found a %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 attendu, %2 trouvé</translation>
     </message>
     <message>
         <source>expected a whole number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>entier attendu, %1 trouvé</translation>
     </message>
     <message>
         <source>%1 is out of range (%2..%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 est hors limites (%2..%3)</translation>
     </message>
     <message>
         <source>expected a number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>nombre attendu, %1 trouvé</translation>
     </message>
     <message>
         <source>unknown format &quot;%1&quot; (expected &quot;evmc-script&quot; or &quot;evmc-shape&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>format inconnu &quot;%1&quot; (&quot;evmc-script&quot; ou &quot;evmc-shape&quot; attendu)</translation>
     </message>
     <message>
         <source>missing field &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>champ &quot;%1&quot; manquant</translation>
     </message>
     <message>
         <source>format version %1 is newer than this program reads (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>la version de format %1 est plus récente que celle que lit ce programme (%2)</translation>
     </message>
     <message>
         <source>expected [x, y, z] with three whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>[x, y, z] attendu avec trois entiers</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a rotation of the cube (write the world directions of body X, Y and Z, e.g. &quot;+X+Y+Z&quot; or &quot;+Y-X+Z&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; n&apos;est pas une rotation du cube (écrivez les directions dans le repère monde des axes X, Y et Z du corps, par ex. &quot;+X+Y+Z&quot; ou &quot;+Y-X+Z&quot;)</translation>
     </message>
     <message>
         <source>a shape file holds no maneuvers (use &quot;format&quot;: &quot;evmc-script&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>un fichier de forme ne contient pas de manœuvres (utilisez &quot;format&quot;: &quot;evmc-script&quot;)</translation>
     </message>
     <message>
         <source>there is no cube %1 in the configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>il n&apos;y a pas de cube %1 dans la configuration</translation>
     </message>
     <message>
         <source>axis &quot;%1&quot; is not X, Y or Z</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;axe &quot;%1&quot; n&apos;est pas X, Y ou Z</translation>
     </message>
     <message>
         <source>direction &quot;%1&quot; is not CW or CCW</source>
-        <translation type="unfinished"></translation>
+        <translation>la direction &quot;%1&quot; n&apos;est pas CW ou CCW</translation>
     </message>
     <message>
         <source>unknown CSV header &quot;%1&quot; (expected &quot;index,x,y,z,type&quot; or &quot;x,y,z[,r,g,b,alpha]&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>en-tête CSV inconnu &quot;%1&quot; (&quot;index,x,y,z,type&quot; ou &quot;x,y,z[,r,g,b,alpha]&quot; attendu)</translation>
     </message>
     <message>
         <source>expected 5 fields (index,x,y,z,type), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>5 champs attendus (index,x,y,z,type), %1 trouvés</translation>
     </message>
     <message>
         <source>expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>3, 6 ou 7 champs attendus (x,y,z[,r,g,b,alpha]), %1 trouvés</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a whole number within +-%2</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; n&apos;est pas un entier dans +-%2</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube index (0..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; n&apos;est pas un index de cube (0..%2)</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube type (0..1000)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; n&apos;est pas un type de cube (0..1000)</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; n&apos;est pas un nombre</translation>
     </message>
     <message>
         <source>cube %1 did not reach its destination: it turned at most %2 of %3 degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>le cube %1 n&apos;a pas atteint sa destination : il a tourné d&apos;au plus %2 degrés sur %3</translation>
     </message>
     <message>
         <source>cube %1 reached its destination but was not caught: it arrived at %2 deg/s and rebounded</source>
-        <translation type="unfinished"></translation>
+        <translation>le cube %1 a atteint sa destination mais n&apos;a pas été capturé : il est arrivé à %2 deg/s et a rebondi</translation>
     </message>
     <message>
         <source>the hinge between cubes %1 and %2 opened: the magnets could not hold it</source>
-        <translation type="unfinished"></translation>
+        <translation>la charnière entre les cubes %1 et %2 s&apos;est ouverte : les aimants n&apos;ont pas pu la maintenir</translation>
     </message>
     <message>
         <source>cube %1 collided with cube %2</source>
-        <translation type="unfinished"></translation>
+        <translation>le cube %1 est entré en collision avec le cube %2</translation>
     </message>
     <message>
         <source>no force model is available for the physics preview</source>
-        <translation type="unfinished"></translation>
+        <translation>aucun modèle de force n&apos;est disponible pour l&apos;aperçu physique</translation>
     </message>
     <message>
         <source>step %1 does not exist: the script has %2 step(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;étape %1 n&apos;existe pas : le script a %2 étape(s)</translation>
     </message>
     <message>
         <source>step %1 cannot run: step %2 is illegal (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;étape %1 ne peut pas s&apos;exécuter : l&apos;étape %2 est illégale (%3)</translation>
     </message>
     <message>
         <source>step %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>étape %1 : %2</translation>
     </message>
     <message>
         <source>step %1 is illegal: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;étape %1 est illégale : %2</translation>
     </message>
     <message>
         <source>coil %1 must be positive (got %2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>le paramètre de bobine %1 doit être positif (reçu : %2 mm)</translation>
     </message>
     <message>
         <source>coil turns must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>le nombre de spires de la bobine doit être un entier positif (reçu : %1)</translation>
     </message>
     <message>
         <source>coil layers must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>le nombre de couches de la bobine doit être un entier positif (reçu : %1)</translation>
     </message>
     <message>
         <source>coil has more layers (%1) than turns (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>la bobine a plus de couches (%1) que de spires (%2)</translation>
     </message>
     <message>
         <source>wire gauge %1 AWG is outside 0..56</source>
-        <translation type="unfinished"></translation>
+        <translation>le calibre de fil %1 AWG est hors de 0..56</translation>
     </message>
     <message>
         <source>wire outer diameter %1 mm is smaller than its copper diameter %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>le diamètre extérieur du fil %1 mm est inférieur à son diamètre de cuivre %2 mm</translation>
     </message>
     <message>
         <source>coil current is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>le courant de la bobine n&apos;est pas un nombre</translation>
     </message>
     <message>
         <source>core initial permeability must be at least 1 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>la perméabilité initiale du noyau doit être au moins 1 (reçu : %1)</translation>
     </message>
     <message>
         <source>core saturation flux density must be positive (got %1 T)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;induction de saturation du noyau doit être positive (reçu : %1 T)</translation>
     </message>
     <message>
         <source>effective permeability must be positive (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>la perméabilité effective doit être positive (reçu : %1)</translation>
     </message>
     <message>
         <source>measured resistance and inductance cannot be negative</source>
-        <translation type="unfinished"></translation>
+        <translation>la résistance et l&apos;inductance mesurées ne peuvent pas être négatives</translation>
     </message>
     <message>
         <source>%1 turns per layer at a pitch of %2 mm need %3 mm, more than the winding length %4 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 spires par couche à un pas de %2 mm nécessitent %3 mm, plus que la longueur d&apos;enroulement %4 mm</translation>
     </message>
     <message>
         <source>the pitch %1 mm is finer than the wire (%2 mm): %3 layer(s) model a winding that needs about %4</source>
-        <translation type="unfinished"></translation>
+        <translation>le pas de %1 mm est plus fin que le fil (%2 mm) : %3 couche(s) modélisent un enroulement qui nécessite environ %4</translation>
     </message>
     <message>
         <source>a coil file holds one JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>un fichier de bobine contient un objet JSON</translation>
     </message>
     <message>
         <source>unknown key (see docs/forces.md for the coil file keys)</source>
-        <translation type="unfinished"></translation>
+        <translation>clé inconnue (voir docs/forces.md pour les clés du fichier de bobine)</translation>
     </message>
     <message>
         <source>expected a whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>entier attendu</translation>
     </message>
     <message>
         <source>expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>nombre attendu</translation>
     </message>
     <message>
         <source>%1 elements are too few for a coil of %2 layer(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 éléments, c&apos;est trop peu pour une bobine de %2 couche(s)</translation>
     </message>
     <message>
         <source>the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns</source>
-        <translation type="unfinished"></translation>
+        <translation>le filament en boucles nécessite un nombre entier (3 ou plus) d&apos;éléments par spire : %1 éléments pour %2 spires</translation>
     </message>
     <message>
         <source>unknown arrangement &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>disposition inconnue &apos;%1&apos;</translation>
     </message>
     <message>
         <source>not an evmc force table (no &apos;# evmc force table 1&apos; line)</source>
-        <translation type="unfinished"></translation>
+        <translation>pas une table de forces evmc (pas de ligne &apos;# evmc force table 1&apos;)</translation>
     </message>
     <message>
         <source>expected the column line gap_m,current_A,fx_N,fy_N,fz_N</source>
-        <translation type="unfinished"></translation>
+        <translation>ligne de colonnes gap_m,current_A,fx_N,fy_N,fz_N attendue</translation>
     </message>
     <message>
         <source>expected five numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>cinq nombres attendus</translation>
     </message>
     <message>
         <source>the rows do not form a grid of at least 2 gaps, gap-major with ascending currents</source>
-        <translation type="unfinished"></translation>
+        <translation>les lignes ne forment pas une grille d&apos;au moins 2 écarts, ordonnée par écart avec des courants croissants</translation>
     </message>
     <message>
         <source>coil 1: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>bobine 1 : %1</translation>
     </message>
     <message>
         <source>coil 2: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>bobine 2 : %1</translation>
     </message>
     <message>
         <source>the gap between the coils must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;écart entre les bobines doit être positif (reçu : %1 mm)</translation>
     </message>
     <message>
         <source>coil %1&apos;s axis and reference must be perpendicular unit vectors</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;axe et la référence de la bobine %1 doivent être des vecteurs unitaires perpendiculaires</translation>
     </message>
     <message>
         <source>the coils overlap: their windings interpenetrate by %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>les bobines se chevauchent : leurs enroulements s&apos;interpénètrent de %1 mm</translation>
     </message>
     <message>
         <source>the header has no column &apos;%1&apos; (need current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;en-tête n&apos;a pas de colonne &apos;%1&apos; (requises : current_A, gap_mm, force_N, trial)</translation>
     </message>
     <message>
         <source>%1 fields where the header has %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 champs alors que l&apos;en-tête en a %2</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; n&apos;est pas un nombre</translation>
     </message>
     <message>
         <source>a current cannot be negative here (got %1 A)</source>
-        <translation type="unfinished"></translation>
+        <translation>un courant ne peut pas être négatif ici (reçu : %1 A)</translation>
     </message>
     <message>
         <source>the gap must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;écart doit être positif (reçu : %1 mm)</translation>
     </message>
     <message>
         <source>the trial must be a whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>l&apos;essai doit être un entier (reçu : %1)</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>pas de ligne d&apos;en-tête (current_A, gap_mm, force_N, trial)</translation>
     </message>
     <message>
         <source>no measurement rows</source>
-        <translation type="unfinished"></translation>
+        <translation>aucune ligne de mesure</translation>
     </message>
     <message>
         <source>the degree of mu(I) must be 0..6 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>le degré de mu(I) doit être dans 0..6 (reçu : %1)</translation>
     </message>
     <message>
         <source>expected true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>true ou false attendu</translation>
     </message>
 </context>
 </TS>

@@ -215,171 +215,171 @@
     <name>evmc::app::LinkDock</name>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>ポート</translation>
     </message>
     <message>
         <source>A listed serial port, or any path such as /dev/pts/5</source>
-        <translation type="unfinished"></translation>
+        <translation>一覧にあるシリアルポート、または /dev/pts/5 などの任意のパス</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>更新</translation>
     </message>
     <message>
         <source>Port:</source>
-        <translation type="unfinished"></translation>
+        <translation>ポート：</translation>
     </message>
     <message>
         <source>Baud:</source>
-        <translation type="unfinished"></translation>
+        <translation>ボーレート：</translation>
     </message>
     <message>
         <source>Raise DTR (resets a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>DTR を上げる（オープン時に Nano をリセット）</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>接続</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>切断</translation>
     </message>
     <message>
         <source>State:</source>
-        <translation type="unfinished"></translation>
+        <translation>状態：</translation>
     </message>
     <message>
         <source>Health:</source>
-        <translation type="unfinished"></translation>
+        <translation>健全性：</translation>
     </message>
     <message>
         <source>Schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>スケジュール</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Message slot:</source>
-        <translation type="unfinished"></translation>
+        <translation>メッセージスロット：</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプト全体</translation>
     </message>
     <message>
         <source>Selected maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>選択したマニューバ</translation>
     </message>
     <message>
         <source>Send:</source>
-        <translation type="unfinished"></translation>
+        <translation>送信：</translation>
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished"></translation>
+        <translation>アーム</translation>
     </message>
     <message>
         <source>Upload and arm; the transmitter&apos;s button starts it</source>
-        <translation type="unfinished"></translation>
+        <translation>アップロードしてアーム。送信機のボタンで開始します</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>トリガー</translation>
     </message>
     <message>
         <source>Abort</source>
-        <translation type="unfinished"></translation>
+        <translation>中止</translation>
     </message>
     <message>
         <source>Every magnet off at once, ahead of the queue, then stop</source>
-        <translation type="unfinished"></translation>
+        <translation>キューより優先してすべての磁石を一斉にオフにし、停止します</translation>
     </message>
     <message>
         <source>Power down all</source>
-        <translation type="unfinished"></translation>
+        <translation>すべて電源オフ</translation>
     </message>
     <message>
         <source>slot %v of %m</source>
-        <translation type="unfinished"></translation>
+        <translation>スロット %v / %m</translation>
     </message>
     <message>
         <source>Progress:</source>
-        <translation type="unfinished"></translation>
+        <translation>進捗：</translation>
     </message>
     <message>
         <source>Log</source>
-        <translation type="unfinished"></translation>
+        <translation>ログ</translation>
     </message>
     <message>
         <source>Save log...</source>
-        <translation type="unfinished"></translation>
+        <translation>ログを保存...</translation>
     </message>
     <message>
         <source>Save the link log</source>
-        <translation type="unfinished"></translation>
+        <translation>リンクログを保存</translation>
     </message>
     <message>
         <source>Logs (*.log *.txt)</source>
-        <translation type="unfinished"></translation>
+        <translation>ログ (*.log *.txt)</translation>
     </message>
     <message>
         <source>Selected maneuver (step %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>選択したマニューバ（ステップ %1）</translation>
     </message>
     <message>
         <source>No script: open one in the Maneuvers dock.</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトがありません：マニューバパネルで開いてください。</translation>
     </message>
     <message>
         <source>No maneuver selected.</source>
-        <translation type="unfinished"></translation>
+        <translation>マニューバが選択されていません。</translation>
     </message>
     <message>
         <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 個のコマンド、%3 ms のスロット %2 個（%4 s）</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
-        <translation type="unfinished"></translation>
+        <translation>先にポートを入力または選択してください。</translation>
     </message>
     <message>
         <source>Cannot save the log to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ログを %1 に保存できません：%2</translation>
     </message>
     <message>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>未接続</translation>
     </message>
     <message>
         <source>waiting for the transmitter...</source>
-        <translation type="unfinished"></translation>
+        <translation>送信機の応答を待っています...</translation>
     </message>
     <message>
         <source>connected</source>
-        <translation type="unfinished"></translation>
+        <translation>接続済み</translation>
     </message>
     <message>
         <source>streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>ストリーミング中</translation>
     </message>
     <message>
         <source>failed (connect again)</source>
-        <translation type="unfinished"></translation>
+        <translation>失敗（再接続してください）</translation>
     </message>
     <message>
         <source>round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors</source>
-        <translation type="unfinished"></translation>
+        <translation>往復時間 %1、ACK %2 件、NAK %3 件、再送 %4 件、エラー %5 件</translation>
     </message>
     <message>
         <source>%1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms</translation>
     </message>
     <message>
         <source>-</source>
-        <translation type="unfinished"></translation>
+        <translation>-</translation>
     </message>
 </context>
 <context>
@@ -859,139 +859,139 @@
     <name>evmc::app::PreviewDock</name>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>捕捉成功</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>未到達</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>オーバーシュート</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>ヒンジが開いた</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>衝突</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>未シミュレーション</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>時間 (s)</translation>
     </message>
     <message>
         <source>Microgravity</source>
-        <translation type="unfinished"></translation>
+        <translation>微小重力</translation>
     </message>
     <message>
         <source>Air table</source>
-        <translation type="unfinished"></translation>
+        <translation>エアテーブル</translation>
     </message>
     <message>
         <source>Gravity on a table</source>
-        <translation type="unfinished"></translation>
+        <translation>テーブル上の重力</translation>
     </message>
     <message>
         <source>Current maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>現在のマニューバ</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプト全体</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>実時間</translation>
     </message>
     <message>
         <source>%1x slow motion</source>
-        <translation type="unfinished"></translation>
+        <translation>%1x スロー</translation>
     </message>
     <message>
         <source>Run</source>
-        <translation type="unfinished"></translation>
+        <translation>実行</translation>
     </message>
     <message>
         <source>Simulate with ODE: magnet forces from the force model, switched by the phase schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>ODE でシミュレート：磁石の力は力モデルから求め、フェーズのスケジュールで切り替えます</translation>
     </message>
     <message>
         <source>Play</source>
-        <translation type="unfinished">再生</translation>
+        <translation>再生</translation>
     </message>
     <message>
         <source>Pause</source>
-        <translation type="unfinished">一時停止</translation>
+        <translation>一時停止</translation>
     </message>
     <message>
         <source>Not run yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>まだ実行していません。</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>ヒンジ角 (度)</translation>
     </message>
     <message>
         <source>force (N): &gt; 0 repels</source>
-        <translation type="unfinished"></translation>
+        <translation>力 (N)：&gt; 0 は反発</translation>
     </message>
     <message>
         <source>Environment</source>
-        <translation type="unfinished"></translation>
+        <translation>環境</translation>
     </message>
     <message>
         <source>Simulate</source>
-        <translation type="unfinished"></translation>
+        <translation>シミュレート</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>速度</translation>
     </message>
     <message>
         <source>Simulating...</source>
-        <translation type="unfinished"></translation>
+        <translation>シミュレーション中...</translation>
     </message>
     <message>
         <source>Step %1, cube %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1、キューブ %2：%3</translation>
     </message>
     <message>
         <source>(caught after %1 s, swing %2 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>（%1 s 後に捕捉、スイング %2 s）</translation>
     </message>
     <message>
         <source>hinge angle</source>
-        <translation type="unfinished"></translation>
+        <translation>ヒンジ角</translation>
     </message>
     <message>
         <source>launch</source>
-        <translation type="unfinished">発射</translation>
+        <translation>発射</translation>
     </message>
     <message>
         <source>hinge</source>
-        <translation type="unfinished">ヒンジ</translation>
+        <translation>ヒンジ</translation>
     </message>
     <message>
         <source>hold</source>
-        <translation type="unfinished">保持</translation>
+        <translation>保持</translation>
     </message>
     <message>
         <source>catch</source>
-        <translation type="unfinished">捕捉</translation>
+        <translation>捕捉</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>%1 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
 </context>
 <context>
@@ -1162,19 +1162,19 @@
     </message>
     <message>
         <source>Validate a shape or script file and report every error</source>
-        <translation type="unfinished"></translation>
+        <translation>形状ファイルまたはスクリプトファイルを検証し、すべてのエラーを報告</translation>
     </message>
     <message>
         <source>Decode a 16-bit command word</source>
-        <translation type="unfinished"></translation>
+        <translation>16 ビットのコマンドワードをデコード</translation>
     </message>
     <message>
         <source>Encode a magnet command as a 16-bit word</source>
-        <translation type="unfinished"></translation>
+        <translation>磁石コマンドを 16 ビットのワードにエンコード</translation>
     </message>
     <message>
         <source>Write a script&apos;s timed command schedule as a C header or CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトの時間付きコマンドスケジュールを C ヘッダーまたは CSV として書き出す</translation>
     </message>
     <message>
         <source>Render a configuration to an image with the 3D renderer</source>
@@ -1182,31 +1182,31 @@
     </message>
     <message>
         <source>Replay a script and print every maneuver&apos;s magnet assignments</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトを再生し、各マニューバの磁石割り当てを表示</translation>
     </message>
     <message>
         <source>Stream a script to the transmitter over a serial port</source>
-        <translation type="unfinished"></translation>
+        <translation>シリアルポート経由でスクリプトを送信機へストリーミング</translation>
     </message>
     <message>
         <source>Usage: evmc [command] [options]</source>
-        <translation type="unfinished"></translation>
+        <translation>使い方: evmc [command] [options]</translation>
     </message>
     <message>
         <source>Without a command, evmc opens the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>コマンドを指定しない場合、evmc はメインウィンドウを開きます。</translation>
     </message>
     <message>
         <source>Commands:</source>
-        <translation type="unfinished"></translation>
+        <translation>コマンド：</translation>
     </message>
     <message>
         <source>Run &apos;evmc &lt;command&gt; --help&apos; for a command&apos;s options.</source>
-        <translation type="unfinished"></translation>
+        <translation>コマンドのオプションは &apos;evmc &lt;command&gt; --help&apos; で確認できます。</translation>
     </message>
     <message>
         <source>Exit codes: 0 success, 1 illegal maneuver, 2 bad input, 3 run-time failure.</source>
-        <translation type="unfinished"></translation>
+        <translation>終了コード：0 成功、1 不正なマニューバ、2 不正な入力、3 実行時エラー。</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in %1</source>
@@ -1216,427 +1216,427 @@
     </message>
     <message>
         <source>unknown command &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>不明なコマンド &apos;%1&apos;</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in the coil file %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>コイルファイル %1 にエラーが %n 件</numerusform>
         </translation>
     </message>
     <message>
         <source>evmc coil info: the electromagnet&apos;s wire length, resistance, copper mass, inductance, time constant and power. Without --coil, the paper&apos;s coil (800 turns of 34 AWG on a 3.25 x 55.5 mm Fair-Rite 77 rod).</source>
-        <translation type="unfinished"></translation>
+        <translation>evmc coil info：電磁石の線長、抵抗、銅の質量、インダクタンス、時定数、電力を表示します。--coil を指定しない場合は論文のコイル（3.25 x 55.5 mm の Fair-Rite 77 ロッドに 34 AWG を 800 回巻き）を使います。</translation>
     </message>
     <message>
         <source>The subcommand (info)</source>
-        <translation type="unfinished"></translation>
+        <translation>サブコマンド (info)</translation>
     </message>
     <message>
         <source>Coil file (JSON, see docs/forces.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルファイル（JSON、docs/forces.md を参照）</translation>
     </message>
     <message>
         <source>Supply voltage for current and power (default: the drive current)</source>
-        <translation type="unfinished"></translation>
+        <translation>電流と電力の計算に使う電源電圧（既定：駆動電流）</translation>
     </message>
     <message>
         <source>usage: evmc coil info [--coil FILE] [--voltage V] (see &apos;evmc coil --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>使い方: evmc coil info [--coil FILE] [--voltage V]（&apos;evmc coil --help&apos; を参照）</translation>
     </message>
     <message>
         <source>--voltage &apos;%1&apos; is not a positive number of volts</source>
-        <translation type="unfinished"></translation>
+        <translation>--voltage &apos;%1&apos; は正のボルト数ではありません</translation>
     </message>
     <message>
         <source>Coil: %1 turns in %2 layer(s) of %3 AWG on a %4 mm x %5 mm core</source>
-        <translation type="unfinished"></translation>
+        <translation>コイル：%4 mm x %5 mm のコアに %3 AWG を %2 層で %1 回巻き</translation>
     </message>
     <message>
         <source>wire: %1 mm copper, %2 mm insulated; pitch %3 mm; %4 turns per layer</source>
-        <translation type="unfinished"></translation>
+        <translation>線：銅線径 %1 mm、被覆込み %2 mm、ピッチ %3 mm、1 層あたり %4 回巻き</translation>
     </message>
     <message>
         <source>winding: %1 mm long, filament radius %2 mm (first layer), outside radius %3 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>巻線：長さ %1 mm、フィラメント半径 %2 mm（第 1 層）、外半径 %3 mm</translation>
     </message>
     <message>
         <source>Wire length: %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>線長：%1 m</translation>
     </message>
     <message>
         <source>Resistance (copper, 20 C): %1 ohm</source>
-        <translation type="unfinished"></translation>
+        <translation>抵抗（銅、20 °C）：%1 Ω</translation>
     </message>
     <message>
         <source>(measured: %1 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>（実測：%1 Ω）</translation>
     </message>
     <message>
         <source>Copper mass: %1 g</source>
-        <translation type="unfinished"></translation>
+        <translation>銅の質量：%1 g</translation>
     </message>
     <message>
         <source>Inductance (Wheeler): air core %1 mH, with the rod %2 mH (estimate)</source>
-        <translation type="unfinished"></translation>
+        <translation>インダクタンス (Wheeler)：空芯 %1 mH、ロッドあり %2 mH（推定）</translation>
     </message>
     <message>
         <source>(measured: %1 mH)</source>
-        <translation type="unfinished"></translation>
+        <translation>（実測：%1 mH）</translation>
     </message>
     <message>
         <source>Time constant L/R: %1 ms (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>時定数 L/R：%1 ms（%2）</translation>
     </message>
     <message>
         <source>measured L and R</source>
-        <translation type="unfinished"></translation>
+        <translation>実測した L と R</translation>
     </message>
     <message>
         <source>estimated values</source>
-        <translation type="unfinished"></translation>
+        <translation>推定値</translation>
     </message>
     <message>
         <source>Core: demagnetizing factor %1, apparent permeability %2 (initial %3), saturation %4 T; effective mu for forces %5</source>
-        <translation type="unfinished"></translation>
+        <translation>コア：反磁界係数 %1、見かけの透磁率 %2（初透磁率 %3）、飽和 %4 T、力計算用の実効 mu %5</translation>
     </message>
     <message>
         <source>At %1 V: %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 V 時：%2 A、%3 W（R = %4 Ω）</translation>
     </message>
     <message>
         <source>At the drive current: %1 V for %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>駆動電流時：%2 A に対して %1 V、%3 W（R = %4 Ω）</translation>
     </message>
     <message>
         <source>Steady state reached (99 %) after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms 後に定常状態 (99 %) に到達</translation>
     </message>
     <message>
         <source>Note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>注：%1</translation>
     </message>
     <message>
         <source>Usage: evmc encode CUBE MAGNET POLARITY</source>
-        <translation type="unfinished"></translation>
+        <translation>使い方: evmc encode CUBE MAGNET POLARITY</translation>
     </message>
     <message>
         <source>Prints the 16-bit signed command word for cube ID 1..511, magnet ID 1..12 and polarity -1, 0 or +1.</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ ID 1..511、磁石 ID 1..12、極性 -1、0、+1 に対する 16 ビット符号付きコマンドワードを表示します。</translation>
     </message>
     <message>
         <source>encode takes three arguments: CUBE MAGNET POLARITY (see &apos;evmc encode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>encode には引数を 3 つ指定します：CUBE MAGNET POLARITY（&apos;evmc encode --help&apos; を参照）</translation>
     </message>
     <message>
         <source>CUBE &apos;%1&apos; is not a cube ID in 1..%2</source>
-        <translation type="unfinished"></translation>
+        <translation>CUBE &apos;%1&apos; は 1..%2 のキューブ ID ではありません</translation>
     </message>
     <message>
         <source>MAGNET &apos;%1&apos; is not a magnet ID in 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>MAGNET &apos;%1&apos; は 1..12 の磁石 ID ではありません</translation>
     </message>
     <message>
         <source>POLARITY &apos;%1&apos; is not -1, 0 or +1</source>
-        <translation type="unfinished"></translation>
+        <translation>POLARITY &apos;%1&apos; は -1、0、+1 のいずれでもありません</translation>
     </message>
     <message>
         <source>Usage: evmc decode VALUE</source>
-        <translation type="unfinished"></translation>
+        <translation>使い方: evmc decode VALUE</translation>
     </message>
     <message>
         <source>Decodes a 16-bit command word, given as a signed decimal (-32768..32767) or as hex (0x0000..0xFFFF).</source>
-        <translation type="unfinished"></translation>
+        <translation>16 ビットのコマンドワードをデコードします。値は符号付き 10 進数 (-32768..32767) または 16 進数 (0x0000..0xFFFF) で指定します。</translation>
     </message>
     <message>
         <source>decode takes one argument: VALUE (see &apos;evmc decode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>decode には引数を 1 つ指定します：VALUE（&apos;evmc decode --help&apos; を参照）</translation>
     </message>
     <message>
         <source>VALUE &apos;%1&apos; is not a 16-bit word (-32768..32767 or 0x0000..0xFFFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>VALUE &apos;%1&apos; は 16 ビットのワードではありません（-32768..32767 または 0x0000..0xFFFF）</translation>
     </message>
     <message>
         <source>invalid word: cube ID 0 in a magnet command</source>
-        <translation type="unfinished"></translation>
+        <translation>無効なワード：磁石コマンドのキューブ ID が 0 です</translation>
     </message>
     <message>
         <source>invalid word: magnet ID outside 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>無効なワード：磁石 ID が 1..12 の範囲外です</translation>
     </message>
     <message>
         <source>invalid word: polarity code 2 is not defined</source>
-        <translation type="unfinished"></translation>
+        <translation>無効なワード：極性コード 2 は定義されていません</translation>
     </message>
     <message>
         <source>invalid word: unknown control opcode</source>
-        <translation type="unfinished"></translation>
+        <translation>無効なワード：不明な制御オペコード</translation>
     </message>
     <message>
         <source>invalid word: reserved bits are set</source>
-        <translation type="unfinished"></translation>
+        <translation>無効なワード：予約ビットが設定されています</translation>
     </message>
     <message>
         <source>every cube</source>
-        <translation type="unfinished"></translation>
+        <translation>すべてのキューブ</translation>
     </message>
     <message>
         <source>cube %1</source>
-        <translation type="unfinished">キューブ %1</translation>
+        <translation>キューブ %1</translation>
     </message>
     <message>
         <source>control %1 for %2</source>
-        <translation type="unfinished"></translation>
+        <translation>制御 %1（対象：%2）</translation>
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 磁石 %2 極性 %3</translation>
     </message>
     <message>
         <source>Writes the timed command schedule of a script: every magnet command in its message slot, as a C header (an array to flash into a microcontroller) or as CSV.</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトの時間付きコマンドスケジュール（各磁石コマンドとそのメッセージスロット）を、C ヘッダー（マイコンに書き込む配列）または CSV として書き出します。</translation>
     </message>
     <message>
         <source>Script file (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトファイル (.json)</translation>
     </message>
     <message>
         <source>c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>c-header または csv</translation>
     </message>
     <message>
         <source>Write to OUT instead of the standard output</source>
-        <translation type="unfinished"></translation>
+        <translation>標準出力の代わりに OUT に書き出す</translation>
     </message>
     <message>
         <source>Message slot in ms (default 20)</source>
-        <translation type="unfinished"></translation>
+        <translation>メッセージスロット (ms)（既定 20）</translation>
     </message>
     <message>
         <source>export-commands takes one FILE (see &apos;evmc export-commands --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>export-commands には FILE を 1 つ指定します（&apos;evmc export-commands --help&apos; を参照）</translation>
     </message>
     <message>
         <source>--format c-header|csv is required</source>
-        <translation type="unfinished"></translation>
+        <translation>--format c-header|csv が必要です</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; は c-header でも csv でもありません</translation>
     </message>
     <message>
         <source>--slot-ms &apos;%1&apos; is not a number from %2 to 255</source>
-        <translation type="unfinished"></translation>
+        <translation>--slot-ms &apos;%1&apos; は %2 から 255 までの数ではありません</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">%1 を書き込めません：%2</translation>
+        <translation>%1 を書き込めません：%2</translation>
     </message>
     <message>
         <source>cannot write &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; を書き込めません：%2</translation>
     </message>
     <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルファイル（JSON、既定：論文のコイル）</translation>
     </message>
     <message>
         <source>edge (side by side, as in a cube edge; default) or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>edge（キューブの辺のように横並び、既定）または coaxial</translation>
     </message>
     <message>
         <source>loops (semi-analytic, default) or ampere (the paper&apos;s sum)</source>
-        <translation type="unfinished"></translation>
+        <translation>loops（半解析、既定）または ampere（論文の総和）</translation>
     </message>
     <message>
         <source>Ampere elements per coil (default 8000, the paper&apos;s)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルあたりのアンペール要素数（既定 8000、論文の値）</translation>
     </message>
     <message>
         <source>helix (default) or loops: the wire path</source>
-        <translation type="unfinished"></translation>
+        <translation>helix（既定）または loops：導線の経路</translation>
     </message>
     <message>
         <source>mu (the paper&apos;s effective permeability; default), physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>mu（論文の実効透磁率、既定）、physical または air</translation>
     </message>
     <message>
         <source>Constant effective permeability (default: the coil&apos;s, 874)</source>
-        <translation type="unfinished"></translation>
+        <translation>一定の実効透磁率（既定：コイルの値、874）</translation>
     </message>
     <message>
         <source>mu(I) from a fit.json written by &apos;evmc forces calibrate&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;evmc forces calibrate&apos; が書き出した fit.json による mu(I)</translation>
     </message>
     <message>
         <source>Threads (default: all cores)</source>
-        <translation type="unfinished"></translation>
+        <translation>スレッド数（既定：全コア）</translation>
     </message>
     <message>
         <source>cannot open &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; を開けません：%2</translation>
     </message>
     <message>
         <source>%1: no &quot;coefficients&quot; array (a fit.json from &apos;evmc forces calibrate&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：&quot;coefficients&quot; 配列がありません（&apos;evmc forces calibrate&apos; の fit.json が必要です）</translation>
     </message>
     <message>
         <source>%1:%2:%3: not valid JSON: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3：有効な JSON ではありません：%4</translation>
     </message>
     <message>
         <source>%1:%2:%3: coefficients: expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3：coefficients：数値が必要です</translation>
     </message>
     <message>
         <source>--arrangement &apos;%1&apos; is not edge or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>--arrangement &apos;%1&apos; は edge でも coaxial でもありません</translation>
     </message>
     <message>
         <source>--method &apos;%1&apos; is not loops or ampere</source>
-        <translation type="unfinished"></translation>
+        <translation>--method &apos;%1&apos; は loops でも ampere でもありません</translation>
     </message>
     <message>
         <source>--core &apos;%1&apos; is not mu, physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>--core &apos;%1&apos; は mu、physical、air のいずれでもありません</translation>
     </message>
     <message>
         <source>--filament &apos;%1&apos; is not helix or loops</source>
-        <translation type="unfinished"></translation>
+        <translation>--filament &apos;%1&apos; は helix でも loops でもありません</translation>
     </message>
     <message>
         <source>--threads &apos;%1&apos; is not a number of 0..256</source>
-        <translation type="unfinished"></translation>
+        <translation>--threads &apos;%1&apos; は 0..256 の数ではありません</translation>
     </message>
     <message>
         <source>give --mu or --fit, not both</source>
-        <translation type="unfinished"></translation>
+        <translation>--mu と --fit はどちらか一方だけを指定してください</translation>
     </message>
     <message>
         <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--mu &apos;%1&apos; は正の数ではありません</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ %1 mm で：%2</translation>
     </message>
     <message>
         <source>Force between two coils over a range of gaps at one current (both coils at that current, like polarities). force_N is along the line from coil 1 to coil 2: positive repels.</source>
-        <translation type="unfinished"></translation>
+        <translation>1 つの電流で、ギャップの範囲にわたる 2 つのコイル間の力を計算します（両コイルとも同じ電流、同極性）。force_N はコイル 1 からコイル 2 への直線方向の成分で、正は反発です。</translation>
     </message>
     <message>
         <source>Gaps in mm: FROM:TO:STEP or a list (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ (mm)：FROM:TO:STEP またはリスト（既定 0.5:20:0.5）</translation>
     </message>
     <message>
         <source>Current in A (default: the coil&apos;s, 1.2)</source>
-        <translation type="unfinished"></translation>
+        <translation>電流 (A)（既定：コイルの値、1.2）</translation>
     </message>
     <message>
         <source>CSV output (default: standard output)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 出力（既定：標準出力）</translation>
     </message>
     <message>
         <source>Plot of force against gap (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>力とギャップの関係のグラフ (.png または .pdf)</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; is not FROM:TO:STEP or a list of millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; は FROM:TO:STEP でもミリメートルのリストでもありません</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not a number of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; はアンペア数ではありません</translation>
     </message>
     <message numerus="yes">
         <source>%n gap(s) by the %1 method in %2 s; wrote %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1 法でギャップ %n 点を %2 s で計算し、%3 を書き出しました</numerusform>
         </translation>
     </message>
     <message>
         <source>Force between two coils (%1, %2 A, core: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>2 つのコイル間の力（%1、%2 A、コア：%3）</translation>
     </message>
     <message>
         <source>gap (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ (mm)</translation>
     </message>
     <message>
         <source>force (mN, &gt; 0 repels)</source>
-        <translation type="unfinished"></translation>
+        <translation>力（mN、&gt; 0 は反発）</translation>
     </message>
     <message>
         <source>%1 method</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 法</translation>
     </message>
     <message>
         <source>Builds (or confirms up to date) a cached force table over gap x current, which the physics preview interpolates. Like polarities; force along coil 1 -&gt; coil 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ x 電流のキャッシュ済み力テーブルを構築（または最新であることを確認）します。物理プレビューはこれを補間します。同極性、力はコイル 1 -&gt; コイル 2 の方向です。</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ (mm)（既定 0.5:20:0.5）</translation>
     </message>
     <message>
         <source>Currents in A (default 0:1.2:0.05)</source>
-        <translation type="unfinished"></translation>
+        <translation>電流 (A)（既定 0:1.2:0.05）</translation>
     </message>
     <message>
         <source>The table file (CSV)</source>
-        <translation type="unfinished"></translation>
+        <translation>テーブルファイル (CSV)</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; needs at least two gaps in millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; にはミリメートル単位のギャップが 2 つ以上必要です</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not FROM:TO:STEP or a list of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; は FROM:TO:STEP でもアンペアのリストでもありません</translation>
     </message>
     <message>
         <source>forces table needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces table には --out FILE が必要です</translation>
     </message>
     <message>
         <source>cannot save the table: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>テーブルを保存できません：%1</translation>
     </message>
     <message>
         <source>Built %1 (%2 gaps x %3 currents) in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を構築しました（ギャップ %2 x 電流 %3）、所要 %4 s</translation>
     </message>
     <message>
         <source>%1 is up to date (%2 gaps x %3 currents); checked in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 は最新です（ギャップ %2 x 電流 %3）。確認に %4 s</translation>
     </message>
     <message>
         <source>Usage: evmc forces &lt;subcommand&gt; [options] (&apos;evmc forces &lt;subcommand&gt; --help&apos; for its options)</source>
-        <translation type="unfinished"></translation>
+        <translation>使い方: evmc forces &lt;subcommand&gt; [options]（オプションは &apos;evmc forces &lt;subcommand&gt; --help&apos; で確認）</translation>
     </message>
     <message>
         <source>force over a range of gaps at one current (CSV, plot)</source>
-        <translation type="unfinished"></translation>
+        <translation>1 つの電流でのギャップ範囲にわたる力（CSV、グラフ）</translation>
     </message>
     <message>
         <source>fit mu(I) to measured forces (CSV: current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>実測の力に mu(I) をフィット（CSV：current_A, gap_mm, force_N, trial）</translation>
     </message>
     <message>
         <source>the Ampere sum against the loop method at 10, 40, 160 elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>1 巻きあたり 10、40、160 要素でのアンペール和とループ法の比較</translation>
     </message>
     <message>
         <source>build the cached gap x current force table the preview reads</source>
-        <translation type="unfinished"></translation>
+        <translation>プレビューが読み込むギャップ x 電流のキャッシュ済み力テーブルを構築</translation>
     </message>
     <message>
         <source>write a synthetic measurement file for trying calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>calibrate を試すための合成測定ファイルを書き出す</translation>
     </message>
     <message>
         <source>Image file to write (PNG, JPEG, ...).</source>
@@ -1726,677 +1726,677 @@
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3 duty %4 (%5)</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 磁石 %2 極性 %3 デューティ比 %4（%5）</translation>
     </message>
     <message>
         <source>word %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>ワード %1（%2）</translation>
     </message>
     <message>
         <source>no word: cube ID above 511</source>
-        <translation type="unfinished"></translation>
+        <translation>ワードなし：キューブ ID が 511 を超えています</translation>
     </message>
     <message>
         <source>pivot (180 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>ピボット（180 度）</translation>
     </message>
     <message>
         <source>traversal (90 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>トラバース（90 度）</translation>
     </message>
     <message>
         <source>cube %1 about %2 %3</source>
-        <translation type="unfinished">キューブ %1、%2 軸 %3</translation>
+        <translation>キューブ %1、%2 軸 %3</translation>
     </message>
     <message>
         <source>on cube %1</source>
-        <translation type="unfinished">キューブ %1 上</translation>
+        <translation>キューブ %1 上</translation>
     </message>
     <message>
         <source>Replays a script on the motion rules and prints, per maneuver, the request, the resolved kind, pivot and destination cells, and each phase&apos;s magnet assignments with their encoded commands. An illegal step is reported with its number after the steps that ran; the exit code is then 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトを動作規則に従って再生し、マニューバごとに要求、決定された種類、ピボットセルと移動先セル、各フェーズの磁石割り当てとエンコードされたコマンドを表示します。不正なステップは、実行できたステップの後にその番号とともに報告され、その場合の終了コードは 1 です。</translation>
     </message>
     <message>
         <source>Script (.json) or shape (.json, .csv) file</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプト (.json) または形状 (.json, .csv) ファイル</translation>
     </message>
     <message>
         <source>Output format: text, json or csv (default text)</source>
-        <translation type="unfinished"></translation>
+        <translation>出力形式：text、json または csv（既定 text）</translation>
     </message>
     <message>
         <source>run-script takes one FILE (see &apos;evmc run-script --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>run-script には FILE を 1 つ指定します（&apos;evmc run-script --help&apos; を参照）</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not text, json or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; は text、json、csv のいずれでもありません</translation>
     </message>
     <message>
         <source>step %1 (%2, line %3) is illegal: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1（%2、%3 行目）は不正です：%4</translation>
     </message>
     <message>
         <source>Script: %1 (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプト：%1（キューブ %2 個、マニューバ %3 個）</translation>
     </message>
     <message>
         <source>Step %1 at %2 s: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1（%2 s）：%3</translation>
     </message>
     <message>
         <source>%1 on cube %2 (pivot cell %3), caught by cube %4; cell %5 -&gt; %6</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %2 上の %1（ピボットセル %3）、キューブ %4 が捕捉。セル %5 -&gt; %6</translation>
     </message>
     <message>
         <source>%1 (%2 s)</source>
-        <translation type="unfinished">%1（%2 秒）</translation>
+        <translation>%1（%2 s）</translation>
     </message>
     <message>
         <source>Release (all off)</source>
-        <translation type="unfinished"></translation>
+        <translation>解放（すべてオフ）</translation>
     </message>
     <message>
         <source>%1 of %2 maneuvers ran, %3 s in all.</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 個中 %1 個のマニューバを実行、合計 %3 s。</translation>
     </message>
     <message>
         <source>Usage: evmc check FILE...</source>
-        <translation type="unfinished"></translation>
+        <translation>使い方: evmc check FILE...</translation>
     </message>
     <message>
         <source>Validates shape and script files (.json, .csv) and reports every error with its file, line, column and field. A script is also replayed, so an illegal maneuver is reported too.</source>
-        <translation type="unfinished"></translation>
+        <translation>形状ファイルとスクリプトファイル (.json, .csv) を検証し、すべてのエラーをファイル、行、列、フィールドとともに報告します。スクリプトは再生もされるため、不正なマニューバも報告されます。</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n error(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1：エラー %n 件</numerusform>
         </translation>
     </message>
     <message>
         <source>%1: step %2 of %3 is illegal</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：ステップ %2/%3 は不正です</translation>
     </message>
     <message>
         <source>%1: OK (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：OK（キューブ %2 個、マニューバ %3 個）</translation>
     </message>
     <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトの時間付き磁石コマンドを、シリアルポート（または evmc-txemu などの疑似端末）経由で EVMC 送信機へストリーミングします。送信機の応答を待ち（Nano はポートを開くとリセットされます）、送信機のキューが許す範囲でスケジュールをアップロードし、アームして、--trigger を指定した場合は開始します。指定しない場合は送信機のボタンで開始します。Ctrl-C で中止し、すべての磁石をオフにします。終了コードはスケジュールが最後まで実行された場合 0、リンクが失敗したか実行が中止された場合 3 です。</translation>
     </message>
     <message>
         <source>Serial port or pty path</source>
-        <translation type="unfinished"></translation>
+        <translation>シリアルポートまたは pty のパス</translation>
     </message>
     <message>
         <source>Start at once instead of waiting for the button</source>
-        <translation type="unfinished"></translation>
+        <translation>ボタンを待たずにすぐ開始</translation>
     </message>
     <message>
         <source>Write every frame sent and received, with times, to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>送受信したすべてのフレームを時刻付きで FILE に書き出す</translation>
     </message>
     <message>
         <source>Baud rate (default 115200)</source>
-        <translation type="unfinished"></translation>
+        <translation>ボーレート（既定 115200）</translation>
     </message>
     <message>
         <source>Send only maneuver N (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>マニューバ N のみ送信（1 始まり）</translation>
     </message>
     <message>
         <source>Leave DTR low (no reset of a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>DTR を Low のままにする（オープン時に Nano をリセットしない）</translation>
     </message>
     <message>
         <source>Seconds to wait for the first answer (default 4)</source>
-        <translation type="unfinished"></translation>
+        <translation>最初の応答を待つ秒数（既定 4）</translation>
     </message>
     <message>
         <source>stream needs --port PATH and --script FILE (see &apos;evmc stream --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>stream には --port PATH と --script FILE が必要です（&apos;evmc stream --help&apos; を参照）</translation>
     </message>
     <message>
         <source>--baud &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--baud &apos;%1&apos; は正の数ではありません</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step number (1, 2, ...)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; はステップ番号 (1, 2, ...) ではありません</translation>
     </message>
     <message>
         <source>--boot-wait &apos;%1&apos; is not a number of seconds up to 60</source>
-        <translation type="unfinished"></translation>
+        <translation>--boot-wait &apos;%1&apos; は 60 以下の秒数ではありません</translation>
     </message>
     <message>
         <source>%1: the script has no magnet commands to send</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：スクリプトに送信する磁石コマンドがありません</translation>
     </message>
     <message>
         <source>cannot write the log %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ログ %1 を書き込めません：%2</translation>
     </message>
     <message>
         <source>Transmitter on %1 answered; sending %2 commands in %3 slots of %4 ms (%5 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の送信機が応答しました。%4 ms のスロット %3 個で %2 個のコマンドを送信します（%5 s）。</translation>
     </message>
     <message>
         <source>Armed: press the transmitter&apos;s trigger button to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>アーム済み：送信機のトリガーボタンを押すと開始します。</translation>
     </message>
     <message>
         <source>slot %1 of %2, %3 of %4 commands uploaded</source>
-        <translation type="unfinished"></translation>
+        <translation>スロット %1/%2、コマンド %4 個中 %3 個をアップロード済み</translation>
     </message>
     <message>
         <source>interrupted: aborting, every magnet off</source>
-        <translation type="unfinished"></translation>
+        <translation>割り込み：中止してすべての磁石をオフにします</translation>
     </message>
     <message>
         <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation type="unfinished"></translation>
+        <translation>リンク：送信フレーム %1、再送 %2、ACK %3、NAK %4、最新の往復時間 %5 ms。</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>実測の平均 ± 1 SD</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>実測（生データ）</translation>
     </message>
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>グラフファイル &apos;%1&apos; の拡張子は .png または .pdf にしてください</translation>
     </message>
     <message>
         <source>cannot write the plot &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>グラフ &apos;%1&apos; を書き込めません</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
-        <translation type="unfinished"></translation>
+        <translation>ディスプレイがありません：このコマンドは OpenGL 用に X または Wayland のディスプレイが必要です（例えば xvfb-run の下で実行してください）</translation>
     </message>
     <message>
         <source>Show an electromagnet coil&apos;s resistance, wire length, mass, power and time constant</source>
-        <translation type="unfinished"></translation>
+        <translation>電磁石コイルの抵抗、線長、質量、電力、時定数を表示</translation>
     </message>
     <message>
         <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation type="unfinished"></translation>
+        <translation>電磁石の力：sweep、calibrate、convergence、table、synthesize</translation>
     </message>
     <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
-        <translation type="unfinished"></translation>
+        <translation>実効透磁率 mu(I) = c0 + c1 I + ... を実測の力（CSV 列 current_A, gap_mm, force_N, trial。force_N は大きさ）に最小二乗フィットし、残差とともに物理コアモデルと比較します。空芯の力は --method（既定 loops）で求めます。</translation>
     </message>
     <message>
         <source>Measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>実測の力</translation>
     </message>
     <message>
         <source>Degree of mu(I) (default 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) の次数（既定 2）</translation>
     </message>
     <message>
         <source>The fit (JSON; &apos;forces sweep --fit&apos; reads it)</source>
-        <translation type="unfinished"></translation>
+        <translation>フィット結果（JSON。&apos;forces sweep --fit&apos; が読み込みます）</translation>
     </message>
     <message>
         <source>Plot like the paper&apos;s force figure (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>論文の力の図のようなグラフ (.png または .pdf)</translation>
     </message>
     <message>
         <source>forces calibrate takes one MEASURED.csv</source>
-        <translation type="unfinished"></translation>
+        <translation>forces calibrate には MEASURED.csv を 1 つ指定します</translation>
     </message>
     <message>
         <source>--degree &apos;%1&apos; is not a whole number of 0..6</source>
-        <translation type="unfinished"></translation>
+        <translation>--degree &apos;%1&apos; は 0..6 の整数ではありません</translation>
     </message>
     <message>
         <source>%1: %2 rows, %3 currents</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 行、電流 %3 種</translation>
     </message>
     <message>
         <source>mu(I) = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) = %1</translation>
     </message>
     <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(%1 A) = %2、残差 RMS %3 mN、R^2 = %4</translation>
     </message>
     <message>
         <source>current_A  mu(per-current LSQ)  mu(I) fit  physical core (equivalent mu)</source>
-        <translation type="unfinished"></translation>
+        <translation>current_A  mu（電流ごとの LSQ）  mu(I) フィット  物理コア（等価 mu）</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を書き出しました</translation>
     </message>
     <message>
         <source>Force vs current at %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm での力と電流の関係</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>電流 (A)</translation>
     </message>
     <message>
         <source>Force vs gap at %1 A</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 A での力とギャップの関係</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>力 (mN)</translation>
     </message>
     <message>
         <source>fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>フィットした mu(I)</translation>
     </message>
     <message>
         <source>physical core model</source>
-        <translation type="unfinished"></translation>
+        <translation>物理コアモデル</translation>
     </message>
     <message>
         <source>The paper&apos;s Ampere sum against the semi-analytic loop method at several elements per turn (air core, like polarities, 1 A). The paper used 10 per turn; 160 per turn on the paper&apos;s coil sums 16 billion pairs per gap and takes seconds.</source>
-        <translation type="unfinished"></translation>
+        <translation>論文のアンペール和と半解析ループ法を、1 巻きあたりの要素数を変えて比較します（空芯、同極性、1 A）。論文では 1 巻きあたり 10 要素を使用。論文のコイルで 1 巻きあたり 160 要素にすると、ギャップごとに 160 億ペアを合計するため数秒かかります。</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5,1,2,5,10,20)</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ (mm)（既定 0.5,1,2,5,10,20）</translation>
     </message>
     <message>
         <source>Elements per turn (default 10,40,160)</source>
-        <translation type="unfinished"></translation>
+        <translation>1 巻きあたりの要素数（既定 10,40,160）</translation>
     </message>
     <message>
         <source>CSV output</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 出力</translation>
     </message>
     <message>
         <source>Plot of the error against elements per turn (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>1 巻きあたりの要素数に対する誤差のグラフ (.png または .pdf)</translation>
     </message>
     <message>
         <source>--per-turn &apos;%1&apos; is not a list of whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn &apos;%1&apos; は整数のリストではありません</translation>
     </message>
     <message>
         <source>--per-turn %1: need whole numbers of 3 or more, at most 2 million elements per coil</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn %1：3 以上の整数が必要で、コイルあたり最大 200 万要素です</translation>
     </message>
     <message>
         <source>gap_mm      loops_N</source>
-        <translation type="unfinished"></translation>
+        <translation>gap_mm      loops_N</translation>
     </message>
     <message>
         <source>   %1/turn: error</source>
-        <translation type="unfinished"></translation>
+        <translation>   %1/巻き：誤差</translation>
     </message>
     <message>
         <source>gap %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ %1 mm</translation>
     </message>
     <message>
         <source>(the paper: 10 elements per turn)</source>
-        <translation type="unfinished"></translation>
+        <translation>（論文：1 巻きあたり 10 要素）</translation>
     </message>
     <message>
         <source>Ampere sum against the loop method</source>
-        <translation type="unfinished"></translation>
+        <translation>アンペール和とループ法の比較</translation>
     </message>
     <message>
         <source>elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>1 巻きあたりの要素数</translation>
     </message>
     <message>
         <source>|error| (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>|誤差| (%)</translation>
     </message>
     <message>
         <source>the paper: 10 per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>論文：1 巻きあたり 10</translation>
     </message>
     <message>
         <source>Writes SYNTHETIC force measurements (not measured: the paper publishes none) for trying &apos;forces calibrate&apos;: the paper&apos;s two experiments, 5 trials each, from the loop method times mu(I) = 1400 - 438 I, with Gaussian noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;forces calibrate&apos; を試すための合成 (SYNTHETIC) の力測定データを書き出します（実測ではありません。論文は測定値を公開していません）。論文の 2 つの実験を各 5 試行、ループ法に mu(I) = 1400 - 438 I を掛けた値にガウスノイズを加えて生成します。</translation>
     </message>
     <message>
         <source>Random seed (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>乱数シード（既定 1）</translation>
     </message>
     <message>
         <source>Relative noise SD (default 0.03)</source>
-        <translation type="unfinished"></translation>
+        <translation>相対ノイズ SD（既定 0.03）</translation>
     </message>
     <message>
         <source>Absolute noise SD in N (default 2e-5)</source>
-        <translation type="unfinished"></translation>
+        <translation>絶対ノイズ SD (N)（既定 2e-5）</translation>
     </message>
     <message>
         <source>--seed, --noise and --floor take non-negative numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--seed、--noise、--floor には負でない数を指定してください</translation>
     </message>
     <message>
         <source>forces synthesize needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces synthesize には --out FILE が必要です</translation>
     </message>
     <message>
         <source>Wrote %1 (synthetic)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を書き出しました（合成データ）</translation>
     </message>
     <message>
         <source>Simulate a script&apos;s maneuvers physically (ODE, magnet forces) and report the outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトのマニューバを物理的にシミュレート（ODE、磁石の力）し、結果を報告</translation>
     </message>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>捕捉成功</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>未到達</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>オーバーシュート</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>ヒンジが開いた</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>衝突</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>未シミュレーション</translation>
     </message>
     <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation type="unfinished"></translation>
+        <translation>論文のケースを論文のパラメータでシミュレート（全ケースで発射パルス %1 s）：</translation>
     </message>
     <message>
         <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation type="unfinished"></translation>
+        <translation>ケース                  論文 s  シミュレーション s  誤差     スイング s  結果</translation>
     </message>
     <message>
         <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation type="unfinished"></translation>
+        <translation>シミュレーション：発射から捕捉結合まで。スイング：発射から面の接触まで。</translation>
     </message>
     <message>
         <source>All cases within 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>すべてのケースが論文の 20 % 以内です。</translation>
     </message>
     <message>
         <source>Some cases are outside 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>論文の 20 % を外れたケースがあります。</translation>
     </message>
     <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
-        <translation type="unfinished"></translation>
+        <translation>モンテカルロ、%1：マニューバの種類ごとに %2 試行、位置ずれ最大 %3 mm、電流 x %4</translation>
     </message>
     <message>
         <source>%1/%2 caught (%3 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/%2 捕捉（%3 %）</translation>
     </message>
     <message>
         <source>Simulates a script&apos;s maneuvers physically (ODE rigid bodies driven by the magnet forces of the force model, switched by the phase schedule) and reports per maneuver whether the cube was caught, or why not, and how long it took. Exit code 3 when a maneuver fails.</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトのマニューバを物理的にシミュレートし（力モデルの磁石の力で駆動され、フェーズのスケジュールで切り替わる ODE 剛体）、マニューバごとにキューブが捕捉されたか、されなかった場合はその理由と所要時間を報告します。マニューバが失敗した場合の終了コードは 3 です。</translation>
     </message>
     <message>
         <source>Script (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプト (.json)</translation>
     </message>
     <message>
         <source>Simulate only step K (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ K のみシミュレート（1 始まり）</translation>
     </message>
     <message>
         <source>Simulate every step (the default)</source>
-        <translation type="unfinished"></translation>
+        <translation>すべてのステップをシミュレート（既定）</translation>
     </message>
     <message>
         <source>Environment: microgravity, airtable or gravity (default microgravity)</source>
-        <translation type="unfinished"></translation>
+        <translation>環境：microgravity、airtable または gravity（既定 microgravity）</translation>
     </message>
     <message>
         <source>Cubes not in a maneuver: free, anchored or auto (free up to 3 cubes; default)</source>
-        <translation type="unfinished"></translation>
+        <translation>マニューバに関わらないキューブ：free、anchored または auto（3 キューブまで free、既定）</translation>
     </message>
     <message>
         <source>Write the telemetry as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>テレメトリを CSV として書き出す</translation>
     </message>
     <message>
         <source>Plot hinge angle over time (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>ヒンジ角の時間変化のグラフ (.png または .pdf)</translation>
     </message>
     <message>
         <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation type="unfinished"></translation>
+        <translation>論文の実測ケースをシミュレートして比較</translation>
     </message>
     <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
-        <translation type="unfinished"></translation>
+        <translation>マニューバの種類ごとに N 試行でのモンテカルロ成功率</translation>
     </message>
     <message>
         <source>Largest magnet misalignment, mm (default 0.6; --margins)</source>
-        <translation type="unfinished"></translation>
+        <translation>磁石の最大位置ずれ、mm（既定 0.6、--margins 用）</translation>
     </message>
     <message>
         <source>Scale every magnet current (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>すべての磁石電流の倍率（既定 1）</translation>
     </message>
     <message>
         <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation type="unfinished"></translation>
+        <translation>発射パルス、s（既定：較正値）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
-        <translation type="unfinished"></translation>
+        <translation>2 リンク振り子モデルも実行して角度を比較</translation>
     </message>
     <message>
         <source>--env &apos;%1&apos; is not microgravity, airtable or gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>--env &apos;%1&apos; は microgravity、airtable、gravity のいずれでもありません</translation>
     </message>
     <message>
         <source>--structure &apos;%1&apos; is not free, anchored or auto</source>
-        <translation type="unfinished"></translation>
+        <translation>--structure &apos;%1&apos; は free、anchored、auto のいずれでもありません</translation>
     </message>
     <message>
         <source>--current-scale &apos;%1&apos; is not a number from 0 to 2</source>
-        <translation type="unfinished"></translation>
+        <translation>--current-scale &apos;%1&apos; は 0 から 2 までの数ではありません</translation>
     </message>
     <message>
         <source>--launch-pulse &apos;%1&apos; is not a duration in seconds (0 to 10)</source>
-        <translation type="unfinished"></translation>
+        <translation>--launch-pulse &apos;%1&apos; は秒単位の時間（0 から 10）ではありません</translation>
     </message>
     <message>
         <source>--margins &apos;%1&apos; is not a number of trials (1 to 100000)</source>
-        <translation type="unfinished"></translation>
+        <translation>--margins &apos;%1&apos; は試行回数（1 から 100000）ではありません</translation>
     </message>
     <message>
         <source>--misalignment-mm &apos;%1&apos; is not a length from 0 to 5 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>--misalignment-mm &apos;%1&apos; は 0 から 5 mm の長さではありません</translation>
     </message>
     <message>
         <source>simulate takes one FILE, or --paper-table or --margins N (see &apos;evmc simulate --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate には FILE を 1 つ、または --paper-table か --margins N を指定します（&apos;evmc simulate --help&apos; を参照）</translation>
     </message>
     <message>
         <source>--step and --all exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--step と --all は同時に指定できません</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step of %2 (1 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; は %2 のステップ（1 から %3）ではありません</translation>
     </message>
     <message>
         <source>%1: %2 cubes, %3, %4 step(s) simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：キューブ %2 個、%3、%4 ステップをシミュレート</translation>
     </message>
     <message>
         <source>step %1: cube %2 %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1：キューブ %2 %3：%4</translation>
     </message>
     <message>
         <source>caught at %1 s (swing %2 s, arrived at %3 deg/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s で捕捉（スイング %2 s、到達時 %3 °/s）</translation>
     </message>
     <message>
         <source>%1 s simulated in %2 s (real-time factor %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s 分を %2 s でシミュレート（実時間係数 %3）</translation>
     </message>
     <message>
         <source>pendulum: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>振り子：%1</translation>
     </message>
     <message>
         <source>2-link pendulum: arrives at %1 s (ODE %2 s); angle RMS difference %3 deg over %4 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>2 リンク振り子：%1 s で到達（ODE %2 s）、角度の RMS 差 %3°（%4 サンプル）</translation>
     </message>
     <message>
         <source>Hinge angle: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ヒンジ角：%1</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>時間 (s)</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>ヒンジ角 (度)</translation>
     </message>
     <message>
         <source>Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)</source>
-        <translation type="unfinished"></translation>
+        <translation>開始形状から目標形状へのマニューバを計画（または SpOC-3 の問題）</translation>
     </message>
     <message>
         <source>--elements &apos;%1&apos; is not a whole number of 3 to 2,000,000</source>
-        <translation type="unfinished"></translation>
+        <translation>--elements &apos;%1&apos; は 3 から 2,000,000 までの整数ではありません</translation>
     </message>
     <message>
         <source>Measurements to draw on the plot (CSV as for calibrate; rows at --current)</source>
-        <translation type="unfinished"></translation>
+        <translation>グラフに描く実測値（calibrate と同じ CSV、--current の行）</translation>
     </message>
     <message>
         <source>note: %1 has no rows at %2 A</source>
-        <translation type="unfinished"></translation>
+        <translation>注：%1 に %2 A の行がありません</translation>
     </message>
     <message>
         <source>force (mN; measured: magnitude)</source>
-        <translation type="unfinished"></translation>
+        <translation>力（mN、実測：大きさ）</translation>
     </message>
     <message>
         <source>reached the target</source>
-        <translation type="unfinished"></translation>
+        <translation>目標に到達</translation>
     </message>
     <message>
         <source>stopped at the move cap</source>
-        <translation type="unfinished"></translation>
+        <translation>移動上限で停止</translation>
     </message>
     <message>
         <source>stuck: found no legal way on</source>
-        <translation type="unfinished"></translation>
+        <translation>行き詰まり：次に進む合法な手が見つかりません</translation>
     </message>
     <message>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>キャンセル</translation>
     </message>
     <message>
         <source>bad input</source>
-        <translation type="unfinished"></translation>
+        <translation>不正な入力</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation type="unfinished"></translation>
+        <translation>計画：%1、マニューバ %2 個（ピボット %3、トラバース %4）、目標上のキューブ %6 個中 %5 個（%7 %）、%8 s（%9）</translation>
     </message>
     <message>
         <source>Target placed at translation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>目標を平行移動 %1 の位置に配置</translation>
     </message>
     <message>
         <source>Parallel: %1 rounds for %2 maneuvers (at most %3 at once); %4 radio messages at 20 ms; %5 s one by one, %6 s in rounds</source>
-        <translation type="unfinished"></translation>
+        <translation>並列：マニューバ %2 個を %1 ラウンドで（同時に最大 %3 個）、20 ms の無線メッセージ %4 個、1 つずつなら %5 s、ラウンドなら %6 s</translation>
     </message>
     <message>
         <source>Plans maneuvers from a start configuration to a target shape with the same number of cubes. Every maneuver is legal under the motion rules and the cubes stay face-connected. The plan is written as a script. Exit code 0 when the plan reaches the target, 3 when it stops short (the script is still written and the overlap reported).</source>
-        <translation type="unfinished"></translation>
+        <translation>開始構成から、キューブ数が同じ目標形状へのマニューバを計画します。すべてのマニューバは動作規則上合法で、キューブは面で連結したままです。計画はスクリプトとして書き出されます。終了コードは計画が目標に到達した場合 0、途中で止まった場合 3 です（その場合もスクリプトは書き出され、重なりが報告されます）。</translation>
     </message>
     <message>
         <source>Start shape or script (its initial cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>開始形状またはスクリプト（その初期キューブ）</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>目標形状</translation>
     </message>
     <message>
         <source>Place the target where it overlaps the start most</source>
-        <translation type="unfinished"></translation>
+        <translation>開始形状と最も重なる位置に目標を配置</translation>
     </message>
     <message>
         <source>A target cell needs a cube of its type</source>
-        <translation type="unfinished"></translation>
+        <translation>目標セルにはその種類のキューブが必要</translation>
     </message>
     <message>
         <source>At most N maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation>マニューバは最大 N 個</translation>
     </message>
     <message>
         <source>Write the plan as a script to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>計画をスクリプトとして FILE に書き出す</translation>
     </message>
     <message>
         <source>Also report how many maneuvers could run in parallel</source>
-        <translation type="unfinished"></translation>
+        <translation>並列に実行できるマニューバ数も報告</translation>
     </message>
     <message>
         <source>Plan a SpOC-3 problem (DIR with initial.csv, target.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 の問題を計画（initial.csv、target.csv を含む DIR）</translation>
     </message>
     <message>
         <source>Write SpOC-3&apos;s decision vector to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 の決定ベクトルを FILE に書き出す</translation>
     </message>
     <message>
         <source>plan takes no positional arguments (see &apos;evmc plan --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>plan は位置引数を取りません（&apos;evmc plan --help&apos; を参照）</translation>
     </message>
     <message>
         <source>plan needs --out PLAN.json</source>
-        <translation type="unfinished"></translation>
+        <translation>plan には --out PLAN.json が必要です</translation>
     </message>
     <message>
         <source>--cap &apos;%1&apos; is not a positive whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>--cap &apos;%1&apos; は正の整数ではありません</translation>
     </message>
     <message>
         <source>--spoc3 replaces --from and --to</source>
-        <translation type="unfinished"></translation>
+        <translation>--spoc3 は --from と --to の代わりになります</translation>
     </message>
     <message>
         <source>cannot read the SpOC-3 problem in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の SpOC-3 の問題を読み込めません</translation>
     </message>
     <message>
         <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 の問題 &apos;%1&apos; のコマンド上限が不明です：--cap N を指定してください</translation>
     </message>
     <message>
         <source>--chromosome needs --spoc3</source>
-        <translation type="unfinished"></translation>
+        <translation>--chromosome には --spoc3 が必要です</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
-        <translation type="unfinished"></translation>
+        <translation>plan には --from A と --to B、または --spoc3 DIR が必要です</translation>
     </message>
     <message>
         <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 %1：コマンド %3 個中 %2 個、スコア %4（適応度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2434,148 +2434,152 @@
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
     <message>
         <source>message slot %1 ms is outside %2..255 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>メッセージスロット %1 ms が %2..255 ms の範囲外です</translation>
     </message>
     <message>
         <source>step %1 starts after slot 65535 (%2 s at %3 ms per slot): the schedule is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1 がスロット 65535 より後に始まります（%2 s、スロットあたり %3 ms）：スケジュールが長すぎます</translation>
     </message>
     <message>
         <source>step %1 of the script is illegal; only complete scripts are sent</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトのステップ %1 は不正です。完全なスクリプトだけが送信されます</translation>
     </message>
     <message>
         <source>cube IDs above 511 cannot be addressed by the 16-bit command: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>511 を超えるキューブ ID は 16 ビットのコマンドで指定できません：%1</translation>
     </message>
     <message>
         <source>there is no step %1 (the script has %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1 はありません（スクリプトのステップ数は %2）</translation>
     </message>
     <message>
         <source>cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を開けません：%2</translation>
     </message>
     <message>
         <source>%1: DTR cannot be set (%2); carrying on without it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：DTR を設定できません (%2)。DTR なしで続行します</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>the frame arrived damaged</source>
-        <translation type="unfinished"></translation>
+        <translation>フレームが破損して届きました</translation>
     </message>
     <message>
         <source>unknown message type</source>
-        <translation type="unfinished"></translation>
+        <translation>不明なメッセージ種別</translation>
     </message>
     <message>
         <source>malformed payload</source>
-        <translation type="unfinished"></translation>
+        <translation>不正な形式のペイロード</translation>
     </message>
     <message>
         <source>not allowed in the transmitter&apos;s present state</source>
-        <translation type="unfinished"></translation>
+        <translation>送信機の現在の状態では許可されていません</translation>
     </message>
     <message>
         <source>queue full</source>
-        <translation type="unfinished"></translation>
+        <translation>キューが満杯</translation>
     </message>
     <message>
         <source>reason %1</source>
-        <translation type="unfinished"></translation>
+        <translation>理由 %1</translation>
     </message>
     <message>
         <source>lost the port: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>ポートを失いました：%1</translation>
     </message>
     <message>
         <source>opened %1; waiting for the transmitter to answer</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を開きました。送信機の応答を待っています</translation>
     </message>
     <message>
         <source>closed %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を閉じました</translation>
     </message>
     <message>
         <source>the link was closed</source>
-        <translation type="unfinished"></translation>
+        <translation>リンクが閉じられました</translation>
     </message>
     <message>
         <source>error: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>エラー：%1</translation>
     </message>
     <message>
         <source>cannot write to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 に書き込めません：%2</translation>
     </message>
     <message>
         <source> (ahead of the queue)</source>
-        <translation type="unfinished"></translation>
+        <translation> （キューより優先）</translation>
     </message>
     <message>
         <source>a schedule is already running</source>
-        <translation type="unfinished"></translation>
+        <translation>スケジュールはすでに実行中です</translation>
     </message>
     <message>
         <source>the transmitter is not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>送信機が接続されていません</translation>
     </message>
     <message>
         <source>the schedule has no commands</source>
-        <translation type="unfinished"></translation>
+        <translation>スケジュールにコマンドがありません</translation>
     </message>
     <message>
         <source>damaged frame received (error %1), dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>破損したフレームを受信しました（エラー %1）。破棄しました</translation>
     </message>
     <message>
         <source>transmitter answered after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>送信機が %1 ms 後に応答しました</translation>
     </message>
     <message>
         <source>aborted: every magnet switched off</source>
-        <translation type="unfinished"></translation>
+        <translation>中止：すべての磁石をオフにしました</translation>
     </message>
     <message>
         <source>the transmitter refused %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>送信機が %1 を拒否しました：%2</translation>
     </message>
     <message>
         <source>schedule completed: %1 commands in %2 slots</source>
-        <translation type="unfinished"></translation>
+        <translation>スケジュール完了：%2 スロットで %1 個のコマンド</translation>
     </message>
     <message>
         <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation type="unfinished"></translation>
+        <translation>送信機が実行を停止しました：ホストからの通信が途絶えました</translation>
     </message>
     <message>
         <source>the run was stopped at the transmitter</source>
-        <translation type="unfinished"></translation>
+        <translation>実行は送信機側で停止されました</translation>
     </message>
     <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 がデータを受け付けません：%2 バイトが %3 ms 待機中</translation>
     </message>
     <message>
         <source>no answer from the transmitter on %1 within %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 の送信機から %2 s 以内に応答がありません</translation>
     </message>
     <message>
         <source>the transmitter does not answer (%1 sent %2 times, no reply)</source>
-        <translation type="unfinished"></translation>
+        <translation>送信機が応答しません（%1 を %2 回送信、応答なし）</translation>
     </message>
     <message>
         <source>%1 seq %2 sent again (try %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 seq %2 を再送（試行 %3）</translation>
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
@@ -2622,355 +2626,355 @@
     </message>
     <message>
         <source>there is no cube %1</source>
-        <translation type="unfinished">キューブ %1 は存在しません</translation>
+        <translation>キューブ %1 は存在しません</translation>
     </message>
     <message>
         <source>the named pivot cube %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>指定されたピボットキューブ %1 は存在しません</translation>
     </message>
     <message>
         <source>cube %1 is not a face neighbour of cube %2 in the plane perpendicular to %3</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 は %3 に垂直な平面内でキューブ %2 と面で隣接していません</translation>
     </message>
     <message>
         <source>cube %1 has no face neighbour in the plane perpendicular to %2 to pivot on</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 には、%2 に垂直な平面内でピボットの支点となる面隣接キューブがありません</translation>
     </message>
     <message>
         <source>the path of cube %1 about cube %2 is obstructed by %3</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %2 を中心とするキューブ %1 の経路が %3 によって妨げられています</translation>
     </message>
     <message>
         <source>moving cube %1 would split the structure: the other cubes would lose face contact</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 を動かすと構造が分断されます：他のキューブが面の接触を失います</translation>
     </message>
     <message>
         <source>the start configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>開始構成にキューブがありません</translation>
     </message>
     <message>
         <source>the start has %1 cubes but the target %2 cells</source>
-        <translation type="unfinished"></translation>
+        <translation>開始構成のキューブは %1 個ですが、目標のセルは %2 個です</translation>
     </message>
     <message>
         <source>the start configuration is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>開始構成が面で連結していません</translation>
     </message>
     <message>
         <source>the target lists cell %1 twice</source>
-        <translation type="unfinished"></translation>
+        <translation>目標にセル %1 が 2 回記載されています</translation>
     </message>
     <message>
         <source>the target shape is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>目標形状が面で連結していません</translation>
     </message>
     <message>
         <source>cube type %1: the start has %2 more cubes than the target has cells</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブの種類 %1：開始構成のキューブが目標のセルより %2 個多くあります</translation>
     </message>
     <message>
         <source>no legal way on was found with %1 of %2 cubes in place</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 個中 %1 個のキューブが配置された状態で、次に進む合法な手が見つかりませんでした</translation>
     </message>
     <message>
         <source>the configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>構成にキューブがありません</translation>
     </message>
     <message>
         <source>cube ID %1 is out of range (1..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ ID %1 が範囲外です (1..%2)</translation>
     </message>
     <message>
         <source>cell %1 of cube %2 is out of range (coordinates within +-%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %2 のセル %1 が範囲外です（座標は +-%3 以内）</translation>
     </message>
     <message>
         <source>duplicate cube ID %1 (first used at line %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ ID %1 が重複しています（最初の使用は %2 行目）</translation>
     </message>
     <message>
         <source>cube %1 is in cell %2, which cube %3 already occupies</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 はセル %2 にありますが、そのセルはすでにキューブ %3 が占有しています</translation>
     </message>
     <message>
         <source>the shape is not face-connected: cubes %1 touch no face of the largest group (%2 cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>形状が面で連結していません：キューブ %1 は最大のグループ（キューブ %2 個）のどの面にも接していません</translation>
     </message>
     <message>
         <source>field &quot;%1&quot; is given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>フィールド &quot;%1&quot; が 2 回指定されています</translation>
     </message>
     <message>
         <source>expected a %1, found a %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 が必要ですが、%2 が見つかりました</translation>
     </message>
     <message>
         <source>expected a whole number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>整数が必要ですが、%1 が見つかりました</translation>
     </message>
     <message>
         <source>%1 is out of range (%2..%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 が範囲外です (%2..%3)</translation>
     </message>
     <message>
         <source>expected a number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>数値が必要ですが、%1 が見つかりました</translation>
     </message>
     <message>
         <source>unknown format &quot;%1&quot; (expected &quot;evmc-script&quot; or &quot;evmc-shape&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>不明な形式 &quot;%1&quot;（&quot;evmc-script&quot; または &quot;evmc-shape&quot; が必要）</translation>
     </message>
     <message>
         <source>missing field &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>フィールド &quot;%1&quot; がありません</translation>
     </message>
     <message>
         <source>format version %1 is newer than this program reads (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>形式バージョン %1 は、このプログラムが読めるバージョン (%2) より新しいものです</translation>
     </message>
     <message>
         <source>expected [x, y, z] with three whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>3 つの整数からなる [x, y, z] が必要です</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a rotation of the cube (write the world directions of body X, Y and Z, e.g. &quot;+X+Y+Z&quot; or &quot;+Y-X+Z&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; はキューブの回転ではありません（本体の X、Y、Z のワールド座標系での向きを書いてください。例：&quot;+X+Y+Z&quot; や &quot;+Y-X+Z&quot;）</translation>
     </message>
     <message>
         <source>a shape file holds no maneuvers (use &quot;format&quot;: &quot;evmc-script&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>形状ファイルにはマニューバを含められません（&quot;format&quot;: &quot;evmc-script&quot; を使ってください）</translation>
     </message>
     <message>
         <source>there is no cube %1 in the configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>構成にキューブ %1 がありません</translation>
     </message>
     <message>
         <source>axis &quot;%1&quot; is not X, Y or Z</source>
-        <translation type="unfinished"></translation>
+        <translation>軸 &quot;%1&quot; は X、Y、Z のいずれでもありません</translation>
     </message>
     <message>
         <source>direction &quot;%1&quot; is not CW or CCW</source>
-        <translation type="unfinished"></translation>
+        <translation>方向 &quot;%1&quot; は CW でも CCW でもありません</translation>
     </message>
     <message>
         <source>unknown CSV header &quot;%1&quot; (expected &quot;index,x,y,z,type&quot; or &quot;x,y,z[,r,g,b,alpha]&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>不明な CSV ヘッダー &quot;%1&quot;（&quot;index,x,y,z,type&quot; または &quot;x,y,z[,r,g,b,alpha]&quot; が必要）</translation>
     </message>
     <message>
         <source>expected 5 fields (index,x,y,z,type), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>フィールドは 5 個 (index,x,y,z,type) 必要ですが、%1 個でした</translation>
     </message>
     <message>
         <source>expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>フィールドは 3、6、7 個 (x,y,z[,r,g,b,alpha]) のいずれかが必要ですが、%1 個でした</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a whole number within +-%2</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; は +-%2 以内の整数ではありません</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube index (0..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; はキューブのインデックス (0..%2) ではありません</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube type (0..1000)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; はキューブの種類 (0..1000) ではありません</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; は数値ではありません</translation>
     </message>
     <message>
         <source>cube %1 did not reach its destination: it turned at most %2 of %3 degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 は移動先に到達しませんでした：%3 度のうち最大 %2 度しか回転しませんでした</translation>
     </message>
     <message>
         <source>cube %1 reached its destination but was not caught: it arrived at %2 deg/s and rebounded</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 は移動先に到達しましたが捕捉されませんでした：%2 °/s で到達して跳ね返りました</translation>
     </message>
     <message>
         <source>the hinge between cubes %1 and %2 opened: the magnets could not hold it</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 と %2 の間のヒンジが開きました：磁石で保持できませんでした</translation>
     </message>
     <message>
         <source>cube %1 collided with cube %2</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブ %1 がキューブ %2 と衝突しました</translation>
     </message>
     <message>
         <source>no force model is available for the physics preview</source>
-        <translation type="unfinished"></translation>
+        <translation>物理プレビューに使える力モデルがありません</translation>
     </message>
     <message>
         <source>step %1 does not exist: the script has %2 step(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1 は存在しません：スクリプトのステップ数は %2 です</translation>
     </message>
     <message>
         <source>step %1 cannot run: step %2 is illegal (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1 は実行できません：ステップ %2 が不正です (%3)</translation>
     </message>
     <message>
         <source>step %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1：%2</translation>
     </message>
     <message>
         <source>step %1 is illegal: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1 は不正です：%2</translation>
     </message>
     <message>
         <source>coil %1 must be positive (got %2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルの %1 は正の値でなければなりません（値：%2 mm）</translation>
     </message>
     <message>
         <source>coil turns must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルの巻数は正の整数でなければなりません（値：%1）</translation>
     </message>
     <message>
         <source>coil layers must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルの層数は正の整数でなければなりません（値：%1）</translation>
     </message>
     <message>
         <source>coil has more layers (%1) than turns (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルの層数 (%1) が巻数 (%2) より多くなっています</translation>
     </message>
     <message>
         <source>wire gauge %1 AWG is outside 0..56</source>
-        <translation type="unfinished"></translation>
+        <translation>線径 %1 AWG が 0..56 の範囲外です</translation>
     </message>
     <message>
         <source>wire outer diameter %1 mm is smaller than its copper diameter %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>線の外径 %1 mm が銅線径 %2 mm より小さくなっています</translation>
     </message>
     <message>
         <source>coil current is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>コイル電流が数値ではありません</translation>
     </message>
     <message>
         <source>core initial permeability must be at least 1 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>コアの初透磁率は 1 以上でなければなりません（値：%1）</translation>
     </message>
     <message>
         <source>core saturation flux density must be positive (got %1 T)</source>
-        <translation type="unfinished"></translation>
+        <translation>コアの飽和磁束密度は正の値でなければなりません（値：%1 T）</translation>
     </message>
     <message>
         <source>effective permeability must be positive (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>実効透磁率は正の値でなければなりません（値：%1）</translation>
     </message>
     <message>
         <source>measured resistance and inductance cannot be negative</source>
-        <translation type="unfinished"></translation>
+        <translation>実測の抵抗とインダクタンスは負にできません</translation>
     </message>
     <message>
         <source>%1 turns per layer at a pitch of %2 mm need %3 mm, more than the winding length %4 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>ピッチ %2 mm で 1 層あたり %1 回巻くには %3 mm 必要で、巻線長 %4 mm を超えています</translation>
     </message>
     <message>
         <source>the pitch %1 mm is finer than the wire (%2 mm): %3 layer(s) model a winding that needs about %4</source>
-        <translation type="unfinished"></translation>
+        <translation>ピッチ %1 mm が線径 (%2 mm) より細かくなっています：%3 層のモデルは、約 %4 が必要な巻線を表しています</translation>
     </message>
     <message>
         <source>a coil file holds one JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルファイルには JSON オブジェクトを 1 つ記述します</translation>
     </message>
     <message>
         <source>unknown key (see docs/forces.md for the coil file keys)</source>
-        <translation type="unfinished"></translation>
+        <translation>不明なキー（コイルファイルのキーは docs/forces.md を参照）</translation>
     </message>
     <message>
         <source>expected a whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>整数が必要です</translation>
     </message>
     <message>
         <source>expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>数値が必要です</translation>
     </message>
     <message>
         <source>%1 elements are too few for a coil of %2 layer(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%2 層のコイルには %1 要素では少なすぎます</translation>
     </message>
     <message>
         <source>the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns</source>
-        <translation type="unfinished"></translation>
+        <translation>ループフィラメントには 1 巻きあたり整数個（3 以上）の要素が必要です：%2 回巻きに対して %1 要素</translation>
     </message>
     <message>
         <source>unknown arrangement &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>不明な配置 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>not an evmc force table (no &apos;# evmc force table 1&apos; line)</source>
-        <translation type="unfinished"></translation>
+        <translation>evmc の力テーブルではありません（&apos;# evmc force table 1&apos; の行がありません）</translation>
     </message>
     <message>
         <source>expected the column line gap_m,current_A,fx_N,fy_N,fz_N</source>
-        <translation type="unfinished"></translation>
+        <translation>列の行 gap_m,current_A,fx_N,fy_N,fz_N が必要です</translation>
     </message>
     <message>
         <source>expected five numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>数値が 5 個必要です</translation>
     </message>
     <message>
         <source>the rows do not form a grid of at least 2 gaps, gap-major with ascending currents</source>
-        <translation type="unfinished"></translation>
+        <translation>行が、ギャップ 2 個以上で、ギャップ優先かつ電流昇順のグリッドを構成していません</translation>
     </message>
     <message>
         <source>coil 1: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>コイル 1：%1</translation>
     </message>
     <message>
         <source>coil 2: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>コイル 2：%1</translation>
     </message>
     <message>
         <source>the gap between the coils must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>コイル間のギャップは正の値でなければなりません（値：%1 mm）</translation>
     </message>
     <message>
         <source>coil %1&apos;s axis and reference must be perpendicular unit vectors</source>
-        <translation type="unfinished"></translation>
+        <translation>コイル %1 の軸と基準は互いに垂直な単位ベクトルでなければなりません</translation>
     </message>
     <message>
         <source>the coils overlap: their windings interpenetrate by %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>コイルが重なっています：巻線が %1 mm 食い込んでいます</translation>
     </message>
     <message>
         <source>the header has no column &apos;%1&apos; (need current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダーに列 &apos;%1&apos; がありません（current_A, gap_mm, force_N, trial が必要）</translation>
     </message>
     <message>
         <source>%1 fields where the header has %2</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダーは %2 フィールドですが、%1 フィールドあります</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; は数値ではありません</translation>
     </message>
     <message>
         <source>a current cannot be negative here (got %1 A)</source>
-        <translation type="unfinished"></translation>
+        <translation>ここでは電流を負にできません（値：%1 A）</translation>
     </message>
     <message>
         <source>the gap must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップは正の値でなければなりません（値：%1 mm）</translation>
     </message>
     <message>
         <source>the trial must be a whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>試行番号は整数でなければなりません（値：%1）</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>ヘッダー行がありません (current_A, gap_mm, force_N, trial)</translation>
     </message>
     <message>
         <source>no measurement rows</source>
-        <translation type="unfinished"></translation>
+        <translation>測定行がありません</translation>
     </message>
     <message>
         <source>the degree of mu(I) must be 0..6 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) の次数は 0..6 でなければなりません（値：%1）</translation>
     </message>
     <message>
         <source>expected true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>true または false が必要です</translation>
     </message>
 </context>
 </TS>

@@ -215,171 +215,171 @@
     <name>evmc::app::LinkDock</name>
     <message>
         <source>Port</source>
-        <translation type="unfinished"></translation>
+        <translation>端口</translation>
     </message>
     <message>
         <source>A listed serial port, or any path such as /dev/pts/5</source>
-        <translation type="unfinished"></translation>
+        <translation>列出的串口，或任意路径，例如 /dev/pts/5</translation>
     </message>
     <message>
         <source>Refresh</source>
-        <translation type="unfinished"></translation>
+        <translation>刷新</translation>
     </message>
     <message>
         <source>Port:</source>
-        <translation type="unfinished"></translation>
+        <translation>端口：</translation>
     </message>
     <message>
         <source>Baud:</source>
-        <translation type="unfinished"></translation>
+        <translation>波特率：</translation>
     </message>
     <message>
         <source>Raise DTR (resets a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>拉高 DTR（打开时复位 Nano）</translation>
     </message>
     <message>
         <source>Connect</source>
-        <translation type="unfinished"></translation>
+        <translation>连接</translation>
     </message>
     <message>
         <source>Disconnect</source>
-        <translation type="unfinished"></translation>
+        <translation>断开</translation>
     </message>
     <message>
         <source>State:</source>
-        <translation type="unfinished"></translation>
+        <translation>状态：</translation>
     </message>
     <message>
         <source>Health:</source>
-        <translation type="unfinished"></translation>
+        <translation>健康状况：</translation>
     </message>
     <message>
         <source>Schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>时间表</translation>
     </message>
     <message>
         <source> ms</source>
-        <translation type="unfinished"></translation>
+        <translation> ms</translation>
     </message>
     <message>
         <source>Message slot:</source>
-        <translation type="unfinished"></translation>
+        <translation>消息时隙：</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>整个脚本</translation>
     </message>
     <message>
         <source>Selected maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>所选机动</translation>
     </message>
     <message>
         <source>Send:</source>
-        <translation type="unfinished"></translation>
+        <translation>发送：</translation>
     </message>
     <message>
         <source>Arm</source>
-        <translation type="unfinished"></translation>
+        <translation>待发</translation>
     </message>
     <message>
         <source>Upload and arm; the transmitter&apos;s button starts it</source>
-        <translation type="unfinished"></translation>
+        <translation>上传并进入待发状态；由发射器的按钮启动</translation>
     </message>
     <message>
         <source>Trigger</source>
-        <translation type="unfinished"></translation>
+        <translation>触发</translation>
     </message>
     <message>
         <source>Abort</source>
-        <translation type="unfinished"></translation>
+        <translation>中止</translation>
     </message>
     <message>
         <source>Every magnet off at once, ahead of the queue, then stop</source>
-        <translation type="unfinished"></translation>
+        <translation>越过队列立即关闭所有磁铁，然后停止</translation>
     </message>
     <message>
         <source>Power down all</source>
-        <translation type="unfinished"></translation>
+        <translation>全部断电</translation>
     </message>
     <message>
         <source>slot %v of %m</source>
-        <translation type="unfinished"></translation>
+        <translation>时隙 %v / %m</translation>
     </message>
     <message>
         <source>Progress:</source>
-        <translation type="unfinished"></translation>
+        <translation>进度：</translation>
     </message>
     <message>
         <source>Log</source>
-        <translation type="unfinished"></translation>
+        <translation>日志</translation>
     </message>
     <message>
         <source>Save log...</source>
-        <translation type="unfinished"></translation>
+        <translation>保存日志...</translation>
     </message>
     <message>
         <source>Save the link log</source>
-        <translation type="unfinished"></translation>
+        <translation>保存链路日志</translation>
     </message>
     <message>
         <source>Logs (*.log *.txt)</source>
-        <translation type="unfinished"></translation>
+        <translation>日志 (*.log *.txt)</translation>
     </message>
     <message>
         <source>Selected maneuver (step %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>所选机动（第 %1 步）</translation>
     </message>
     <message>
         <source>No script: open one in the Maneuvers dock.</source>
-        <translation type="unfinished"></translation>
+        <translation>没有脚本：请在“机动”面板中打开一个。</translation>
     </message>
     <message>
         <source>No maneuver selected.</source>
-        <translation type="unfinished"></translation>
+        <translation>未选择机动。</translation>
     </message>
     <message>
         <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 条指令，%2 个 %3 ms 时隙（%4 s）</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
-        <translation type="unfinished"></translation>
+        <translation>请先输入或选择端口。</translation>
     </message>
     <message>
         <source>Cannot save the log to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法将日志保存到 %1：%2</translation>
     </message>
     <message>
         <source>not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>未连接</translation>
     </message>
     <message>
         <source>waiting for the transmitter...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在等待发射器...</translation>
     </message>
     <message>
         <source>connected</source>
-        <translation type="unfinished"></translation>
+        <translation>已连接</translation>
     </message>
     <message>
         <source>streaming</source>
-        <translation type="unfinished"></translation>
+        <translation>正在传输</translation>
     </message>
     <message>
         <source>failed (connect again)</source>
-        <translation type="unfinished"></translation>
+        <translation>失败（请重新连接）</translation>
     </message>
     <message>
         <source>round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors</source>
-        <translation type="unfinished"></translation>
+        <translation>往返时间 %1，ACK %2 个，NAK %3 个，重发 %4 个，错误 %5 个</translation>
     </message>
     <message>
         <source>%1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms</translation>
     </message>
     <message>
         <source>-</source>
-        <translation type="unfinished"></translation>
+        <translation>-</translation>
     </message>
 </context>
 <context>
@@ -859,139 +859,139 @@
     <name>evmc::app::PreviewDock</name>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>已捕获</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>未到达</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>过冲</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链脱开</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>未仿真</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>时间 (s)</translation>
     </message>
     <message>
         <source>Microgravity</source>
-        <translation type="unfinished"></translation>
+        <translation>微重力</translation>
     </message>
     <message>
         <source>Air table</source>
-        <translation type="unfinished"></translation>
+        <translation>气浮台</translation>
     </message>
     <message>
         <source>Gravity on a table</source>
-        <translation type="unfinished"></translation>
+        <translation>桌面重力</translation>
     </message>
     <message>
         <source>Current maneuver</source>
-        <translation type="unfinished"></translation>
+        <translation>当前机动</translation>
     </message>
     <message>
         <source>Whole script</source>
-        <translation type="unfinished"></translation>
+        <translation>整个脚本</translation>
     </message>
     <message>
         <source>Real time</source>
-        <translation type="unfinished"></translation>
+        <translation>实时</translation>
     </message>
     <message>
         <source>%1x slow motion</source>
-        <translation type="unfinished"></translation>
+        <translation>%1x 慢放</translation>
     </message>
     <message>
         <source>Run</source>
-        <translation type="unfinished"></translation>
+        <translation>运行</translation>
     </message>
     <message>
         <source>Simulate with ODE: magnet forces from the force model, switched by the phase schedule</source>
-        <translation type="unfinished"></translation>
+        <translation>用 ODE 仿真：磁铁力取自力模型，按阶段时间表切换</translation>
     </message>
     <message>
         <source>Play</source>
-        <translation type="unfinished">播放</translation>
+        <translation>播放</translation>
     </message>
     <message>
         <source>Pause</source>
-        <translation type="unfinished">暂停</translation>
+        <translation>暂停</translation>
     </message>
     <message>
         <source>Not run yet.</source>
-        <translation type="unfinished"></translation>
+        <translation>尚未运行。</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链角度（度）</translation>
     </message>
     <message>
         <source>force (N): &gt; 0 repels</source>
-        <translation type="unfinished"></translation>
+        <translation>力 (N)：&gt; 0 为排斥</translation>
     </message>
     <message>
         <source>Environment</source>
-        <translation type="unfinished"></translation>
+        <translation>环境</translation>
     </message>
     <message>
         <source>Simulate</source>
-        <translation type="unfinished"></translation>
+        <translation>仿真</translation>
     </message>
     <message>
         <source>Speed</source>
-        <translation type="unfinished"></translation>
+        <translation>速度</translation>
     </message>
     <message>
         <source>Simulating...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在仿真...</translation>
     </message>
     <message>
         <source>Step %1, cube %2: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步，立方体 %2：%3</translation>
     </message>
     <message>
         <source>(caught after %1 s, swing %2 s)</source>
-        <translation type="unfinished"></translation>
+        <translation>（%1 s 后捕获，摆动 %2 s）</translation>
     </message>
     <message>
         <source>hinge angle</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链角度</translation>
     </message>
     <message>
         <source>launch</source>
-        <translation type="unfinished">发射</translation>
+        <translation>发射</translation>
     </message>
     <message>
         <source>hinge</source>
-        <translation type="unfinished">铰链</translation>
+        <translation>铰链</translation>
     </message>
     <message>
         <source>hold</source>
-        <translation type="unfinished">保持</translation>
+        <translation>保持</translation>
     </message>
     <message>
         <source>catch</source>
-        <translation type="unfinished">捕获</translation>
+        <translation>捕获</translation>
     </message>
     <message>
         <source>%1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 s</translation>
     </message>
     <message>
         <source>%1 deg</source>
-        <translation type="unfinished"></translation>
+        <translation>%1°</translation>
     </message>
 </context>
 <context>
@@ -1162,19 +1162,19 @@
     </message>
     <message>
         <source>Validate a shape or script file and report every error</source>
-        <translation type="unfinished"></translation>
+        <translation>验证形状或脚本文件并报告所有错误</translation>
     </message>
     <message>
         <source>Decode a 16-bit command word</source>
-        <translation type="unfinished"></translation>
+        <translation>解码 16 位指令字</translation>
     </message>
     <message>
         <source>Encode a magnet command as a 16-bit word</source>
-        <translation type="unfinished"></translation>
+        <translation>将磁铁指令编码为 16 位字</translation>
     </message>
     <message>
         <source>Write a script&apos;s timed command schedule as a C header or CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>将脚本的定时指令时间表写为 C 头文件或 CSV</translation>
     </message>
     <message>
         <source>Render a configuration to an image with the 3D renderer</source>
@@ -1182,31 +1182,31 @@
     </message>
     <message>
         <source>Replay a script and print every maneuver&apos;s magnet assignments</source>
-        <translation type="unfinished"></translation>
+        <translation>重放脚本并输出每个机动的磁铁分配</translation>
     </message>
     <message>
         <source>Stream a script to the transmitter over a serial port</source>
-        <translation type="unfinished"></translation>
+        <translation>通过串口将脚本流式发送到发射器</translation>
     </message>
     <message>
         <source>Usage: evmc [command] [options]</source>
-        <translation type="unfinished"></translation>
+        <translation>用法：evmc [command] [options]</translation>
     </message>
     <message>
         <source>Without a command, evmc opens the main window.</source>
-        <translation type="unfinished"></translation>
+        <translation>不带命令时，evmc 打开主窗口。</translation>
     </message>
     <message>
         <source>Commands:</source>
-        <translation type="unfinished"></translation>
+        <translation>命令：</translation>
     </message>
     <message>
         <source>Run &apos;evmc &lt;command&gt; --help&apos; for a command&apos;s options.</source>
-        <translation type="unfinished"></translation>
+        <translation>运行 &apos;evmc &lt;command&gt; --help&apos; 查看命令的选项。</translation>
     </message>
     <message>
         <source>Exit codes: 0 success, 1 illegal maneuver, 2 bad input, 3 run-time failure.</source>
-        <translation type="unfinished"></translation>
+        <translation>退出码：0 成功，1 非法机动，2 输入错误，3 运行时失败。</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in %1</source>
@@ -1216,427 +1216,427 @@
     </message>
     <message>
         <source>unknown command &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>未知命令 &apos;%1&apos;</translation>
     </message>
     <message numerus="yes">
         <source>%n error(s) in the coil file %1</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>线圈文件 %1 中有 %n 个错误</numerusform>
         </translation>
     </message>
     <message>
         <source>evmc coil info: the electromagnet&apos;s wire length, resistance, copper mass, inductance, time constant and power. Without --coil, the paper&apos;s coil (800 turns of 34 AWG on a 3.25 x 55.5 mm Fair-Rite 77 rod).</source>
-        <translation type="unfinished"></translation>
+        <translation>evmc coil info：电磁铁的导线长度、电阻、铜质量、电感、时间常数和功率。不带 --coil 时使用论文中的线圈（在 3.25 x 55.5 mm 的 Fair-Rite 77 磁棒上绕 800 匝 34 AWG 导线）。</translation>
     </message>
     <message>
         <source>The subcommand (info)</source>
-        <translation type="unfinished"></translation>
+        <translation>子命令 (info)</translation>
     </message>
     <message>
         <source>Coil file (JSON, see docs/forces.md)</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈文件（JSON，参见 docs/forces.md）</translation>
     </message>
     <message>
         <source>Supply voltage for current and power (default: the drive current)</source>
-        <translation type="unfinished"></translation>
+        <translation>用于计算电流和功率的电源电压（默认：驱动电流）</translation>
     </message>
     <message>
         <source>usage: evmc coil info [--coil FILE] [--voltage V] (see &apos;evmc coil --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>用法：evmc coil info [--coil FILE] [--voltage V]（参见 &apos;evmc coil --help&apos;）</translation>
     </message>
     <message>
         <source>--voltage &apos;%1&apos; is not a positive number of volts</source>
-        <translation type="unfinished"></translation>
+        <translation>--voltage &apos;%1&apos; 不是正的伏特数</translation>
     </message>
     <message>
         <source>Coil: %1 turns in %2 layer(s) of %3 AWG on a %4 mm x %5 mm core</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈：在 %4 mm x %5 mm 磁芯上以 %3 AWG 导线绕 %1 匝，共 %2 层</translation>
     </message>
     <message>
         <source>wire: %1 mm copper, %2 mm insulated; pitch %3 mm; %4 turns per layer</source>
-        <translation type="unfinished"></translation>
+        <translation>导线：铜线径 %1 mm，含绝缘 %2 mm；节距 %3 mm；每层 %4 匝</translation>
     </message>
     <message>
         <source>winding: %1 mm long, filament radius %2 mm (first layer), outside radius %3 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>绕组：长 %1 mm，细丝半径 %2 mm（第一层），外半径 %3 mm</translation>
     </message>
     <message>
         <source>Wire length: %1 m</source>
-        <translation type="unfinished"></translation>
+        <translation>导线长度：%1 m</translation>
     </message>
     <message>
         <source>Resistance (copper, 20 C): %1 ohm</source>
-        <translation type="unfinished"></translation>
+        <translation>电阻（铜，20 °C）：%1 Ω</translation>
     </message>
     <message>
         <source>(measured: %1 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>（实测：%1 Ω）</translation>
     </message>
     <message>
         <source>Copper mass: %1 g</source>
-        <translation type="unfinished"></translation>
+        <translation>铜质量：%1 g</translation>
     </message>
     <message>
         <source>Inductance (Wheeler): air core %1 mH, with the rod %2 mH (estimate)</source>
-        <translation type="unfinished"></translation>
+        <translation>电感 (Wheeler)：空心 %1 mH，带磁棒 %2 mH（估计）</translation>
     </message>
     <message>
         <source>(measured: %1 mH)</source>
-        <translation type="unfinished"></translation>
+        <translation>（实测：%1 mH）</translation>
     </message>
     <message>
         <source>Time constant L/R: %1 ms (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>时间常数 L/R：%1 ms（%2）</translation>
     </message>
     <message>
         <source>measured L and R</source>
-        <translation type="unfinished"></translation>
+        <translation>实测的 L 和 R</translation>
     </message>
     <message>
         <source>estimated values</source>
-        <translation type="unfinished"></translation>
+        <translation>估计值</translation>
     </message>
     <message>
         <source>Core: demagnetizing factor %1, apparent permeability %2 (initial %3), saturation %4 T; effective mu for forces %5</source>
-        <translation type="unfinished"></translation>
+        <translation>磁芯：退磁因子 %1，表观磁导率 %2（初始 %3），饱和 %4 T；用于力计算的有效 mu %5</translation>
     </message>
     <message>
         <source>At %1 V: %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 V 时：%2 A，%3 W（R = %4 Ω）</translation>
     </message>
     <message>
         <source>At the drive current: %1 V for %2 A, %3 W (R = %4 ohm)</source>
-        <translation type="unfinished"></translation>
+        <translation>驱动电流下：%2 A 需 %1 V，%3 W（R = %4 Ω）</translation>
     </message>
     <message>
         <source>Steady state reached (99 %) after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ms 后达到稳态 (99 %)</translation>
     </message>
     <message>
         <source>Note: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>注：%1</translation>
     </message>
     <message>
         <source>Usage: evmc encode CUBE MAGNET POLARITY</source>
-        <translation type="unfinished"></translation>
+        <translation>用法：evmc encode CUBE MAGNET POLARITY</translation>
     </message>
     <message>
         <source>Prints the 16-bit signed command word for cube ID 1..511, magnet ID 1..12 and polarity -1, 0 or +1.</source>
-        <translation type="unfinished"></translation>
+        <translation>输出立方体 ID 1..511、磁铁 ID 1..12 和极性 -1、0 或 +1 对应的 16 位有符号指令字。</translation>
     </message>
     <message>
         <source>encode takes three arguments: CUBE MAGNET POLARITY (see &apos;evmc encode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>encode 需要三个参数：CUBE MAGNET POLARITY（参见 &apos;evmc encode --help&apos;）</translation>
     </message>
     <message>
         <source>CUBE &apos;%1&apos; is not a cube ID in 1..%2</source>
-        <translation type="unfinished"></translation>
+        <translation>CUBE &apos;%1&apos; 不是 1..%2 之间的立方体 ID</translation>
     </message>
     <message>
         <source>MAGNET &apos;%1&apos; is not a magnet ID in 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>MAGNET &apos;%1&apos; 不是 1..12 之间的磁铁 ID</translation>
     </message>
     <message>
         <source>POLARITY &apos;%1&apos; is not -1, 0 or +1</source>
-        <translation type="unfinished"></translation>
+        <translation>POLARITY &apos;%1&apos; 不是 -1、0 或 +1</translation>
     </message>
     <message>
         <source>Usage: evmc decode VALUE</source>
-        <translation type="unfinished"></translation>
+        <translation>用法：evmc decode VALUE</translation>
     </message>
     <message>
         <source>Decodes a 16-bit command word, given as a signed decimal (-32768..32767) or as hex (0x0000..0xFFFF).</source>
-        <translation type="unfinished"></translation>
+        <translation>解码 16 位指令字，值以有符号十进制 (-32768..32767) 或十六进制 (0x0000..0xFFFF) 给出。</translation>
     </message>
     <message>
         <source>decode takes one argument: VALUE (see &apos;evmc decode --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>decode 需要一个参数：VALUE（参见 &apos;evmc decode --help&apos;）</translation>
     </message>
     <message>
         <source>VALUE &apos;%1&apos; is not a 16-bit word (-32768..32767 or 0x0000..0xFFFF)</source>
-        <translation type="unfinished"></translation>
+        <translation>VALUE &apos;%1&apos; 不是 16 位字（-32768..32767 或 0x0000..0xFFFF）</translation>
     </message>
     <message>
         <source>invalid word: cube ID 0 in a magnet command</source>
-        <translation type="unfinished"></translation>
+        <translation>无效的字：磁铁指令中的立方体 ID 为 0</translation>
     </message>
     <message>
         <source>invalid word: magnet ID outside 1..12</source>
-        <translation type="unfinished"></translation>
+        <translation>无效的字：磁铁 ID 超出 1..12</translation>
     </message>
     <message>
         <source>invalid word: polarity code 2 is not defined</source>
-        <translation type="unfinished"></translation>
+        <translation>无效的字：极性代码 2 未定义</translation>
     </message>
     <message>
         <source>invalid word: unknown control opcode</source>
-        <translation type="unfinished"></translation>
+        <translation>无效的字：未知的控制操作码</translation>
     </message>
     <message>
         <source>invalid word: reserved bits are set</source>
-        <translation type="unfinished"></translation>
+        <translation>无效的字：保留位已置位</translation>
     </message>
     <message>
         <source>every cube</source>
-        <translation type="unfinished"></translation>
+        <translation>所有立方体</translation>
     </message>
     <message>
         <source>cube %1</source>
-        <translation type="unfinished">立方体 %1</translation>
+        <translation>立方体 %1</translation>
     </message>
     <message>
         <source>control %1 for %2</source>
-        <translation type="unfinished"></translation>
+        <translation>控制 %1，对象 %2</translation>
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 磁铁 %2 极性 %3</translation>
     </message>
     <message>
         <source>Writes the timed command schedule of a script: every magnet command in its message slot, as a C header (an array to flash into a microcontroller) or as CSV.</source>
-        <translation type="unfinished"></translation>
+        <translation>写出脚本的定时指令时间表：每条磁铁指令及其所在的消息时隙，格式为 C 头文件（可烧录到微控制器的数组）或 CSV。</translation>
     </message>
     <message>
         <source>Script file (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>脚本文件 (.json)</translation>
     </message>
     <message>
         <source>c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>c-header 或 csv</translation>
     </message>
     <message>
         <source>Write to OUT instead of the standard output</source>
-        <translation type="unfinished"></translation>
+        <translation>写入 OUT 而不是标准输出</translation>
     </message>
     <message>
         <source>Message slot in ms (default 20)</source>
-        <translation type="unfinished"></translation>
+        <translation>消息时隙，单位 ms（默认 20）</translation>
     </message>
     <message>
         <source>export-commands takes one FILE (see &apos;evmc export-commands --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>export-commands 需要一个 FILE（参见 &apos;evmc export-commands --help&apos;）</translation>
     </message>
     <message>
         <source>--format c-header|csv is required</source>
-        <translation type="unfinished"></translation>
+        <translation>必须指定 --format c-header|csv</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not c-header or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; 既不是 c-header 也不是 csv</translation>
     </message>
     <message>
         <source>--slot-ms &apos;%1&apos; is not a number from %2 to 255</source>
-        <translation type="unfinished"></translation>
+        <translation>--slot-ms &apos;%1&apos; 不是 %2 到 255 之间的数</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">无法写入 %1：%2</translation>
+        <translation>无法写入 %1：%2</translation>
     </message>
     <message>
         <source>cannot write &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入 &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈文件（JSON；默认：论文中的线圈）</translation>
     </message>
     <message>
         <source>edge (side by side, as in a cube edge; default) or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>edge（并排，如立方体的棱边上；默认）或 coaxial</translation>
     </message>
     <message>
         <source>loops (semi-analytic, default) or ampere (the paper&apos;s sum)</source>
-        <translation type="unfinished"></translation>
+        <translation>loops（半解析，默认）或 ampere（论文的求和）</translation>
     </message>
     <message>
         <source>Ampere elements per coil (default 8000, the paper&apos;s)</source>
-        <translation type="unfinished"></translation>
+        <translation>每个线圈的安培元数（默认 8000，与论文相同）</translation>
     </message>
     <message>
         <source>helix (default) or loops: the wire path</source>
-        <translation type="unfinished"></translation>
+        <translation>helix（默认）或 loops：导线路径</translation>
     </message>
     <message>
         <source>mu (the paper&apos;s effective permeability; default), physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>mu（论文中的有效磁导率；默认）、physical 或 air</translation>
     </message>
     <message>
         <source>Constant effective permeability (default: the coil&apos;s, 874)</source>
-        <translation type="unfinished"></translation>
+        <translation>恒定有效磁导率（默认：线圈的值，874）</translation>
     </message>
     <message>
         <source>mu(I) from a fit.json written by &apos;evmc forces calibrate&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>来自 &apos;evmc forces calibrate&apos; 写出的 fit.json 的 mu(I)</translation>
     </message>
     <message>
         <source>Threads (default: all cores)</source>
-        <translation type="unfinished"></translation>
+        <translation>线程数（默认：所有核心）</translation>
     </message>
     <message>
         <source>cannot open &apos;%1&apos;: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法打开 &apos;%1&apos;：%2</translation>
     </message>
     <message>
         <source>%1: no &quot;coefficients&quot; array (a fit.json from &apos;evmc forces calibrate&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有 &quot;coefficients&quot; 数组（应为 &apos;evmc forces calibrate&apos; 生成的 fit.json）</translation>
     </message>
     <message>
         <source>%1:%2:%3: not valid JSON: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3：不是有效的 JSON：%4</translation>
     </message>
     <message>
         <source>%1:%2:%3: coefficients: expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>%1:%2:%3：coefficients：应为数字</translation>
     </message>
     <message>
         <source>--arrangement &apos;%1&apos; is not edge or coaxial</source>
-        <translation type="unfinished"></translation>
+        <translation>--arrangement &apos;%1&apos; 既不是 edge 也不是 coaxial</translation>
     </message>
     <message>
         <source>--method &apos;%1&apos; is not loops or ampere</source>
-        <translation type="unfinished"></translation>
+        <translation>--method &apos;%1&apos; 既不是 loops 也不是 ampere</translation>
     </message>
     <message>
         <source>--core &apos;%1&apos; is not mu, physical or air</source>
-        <translation type="unfinished"></translation>
+        <translation>--core &apos;%1&apos; 不是 mu、physical 或 air</translation>
     </message>
     <message>
         <source>--filament &apos;%1&apos; is not helix or loops</source>
-        <translation type="unfinished"></translation>
+        <translation>--filament &apos;%1&apos; 既不是 helix 也不是 loops</translation>
     </message>
     <message>
         <source>--threads &apos;%1&apos; is not a number of 0..256</source>
-        <translation type="unfinished"></translation>
+        <translation>--threads &apos;%1&apos; 不是 0..256 之间的数</translation>
     </message>
     <message>
         <source>give --mu or --fit, not both</source>
-        <translation type="unfinished"></translation>
+        <translation>请指定 --mu 或 --fit，不要同时指定</translation>
     </message>
     <message>
         <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--mu &apos;%1&apos; 不是正数</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙 %1 mm 处：%2</translation>
     </message>
     <message>
         <source>Force between two coils over a range of gaps at one current (both coils at that current, like polarities). force_N is along the line from coil 1 to coil 2: positive repels.</source>
-        <translation type="unfinished"></translation>
+        <translation>在单一电流下计算两线圈间的力随间隙的变化（两线圈电流相同，极性相同）。force_N 沿线圈 1 指向线圈 2 的连线：正值为排斥。</translation>
     </message>
     <message>
         <source>Gaps in mm: FROM:TO:STEP or a list (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙，单位 mm：FROM:TO:STEP 或列表（默认 0.5:20:0.5）</translation>
     </message>
     <message>
         <source>Current in A (default: the coil&apos;s, 1.2)</source>
-        <translation type="unfinished"></translation>
+        <translation>电流，单位 A（默认：线圈的值，1.2）</translation>
     </message>
     <message>
         <source>CSV output (default: standard output)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 输出（默认：标准输出）</translation>
     </message>
     <message>
         <source>Plot of force against gap (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>力随间隙变化的曲线图（.png 或 .pdf）</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; is not FROM:TO:STEP or a list of millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; 既不是 FROM:TO:STEP 也不是毫米数列表</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not a number of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; 不是安培数</translation>
     </message>
     <message numerus="yes">
         <source>%n gap(s) by the %1 method in %2 s; wrote %3</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>用 %1 方法在 %2 s 内计算了 %n 个间隙；已写入 %3</numerusform>
         </translation>
     </message>
     <message>
         <source>Force between two coils (%1, %2 A, core: %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>两线圈间的力（%1，%2 A，磁芯：%3）</translation>
     </message>
     <message>
         <source>gap (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙 (mm)</translation>
     </message>
     <message>
         <source>force (mN, &gt; 0 repels)</source>
-        <translation type="unfinished"></translation>
+        <translation>力（mN，&gt; 0 为排斥）</translation>
     </message>
     <message>
         <source>%1 method</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 方法</translation>
     </message>
     <message>
         <source>Builds (or confirms up to date) a cached force table over gap x current, which the physics preview interpolates. Like polarities; force along coil 1 -&gt; coil 2.</source>
-        <translation type="unfinished"></translation>
+        <translation>构建（或确认已是最新的）间隙 x 电流的缓存力表，供物理预览插值使用。极性相同；力沿线圈 1 -&gt; 线圈 2 方向。</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5:20:0.5)</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙，单位 mm（默认 0.5:20:0.5）</translation>
     </message>
     <message>
         <source>Currents in A (default 0:1.2:0.05)</source>
-        <translation type="unfinished"></translation>
+        <translation>电流，单位 A（默认 0:1.2:0.05）</translation>
     </message>
     <message>
         <source>The table file (CSV)</source>
-        <translation type="unfinished"></translation>
+        <translation>表文件 (CSV)</translation>
     </message>
     <message>
         <source>--gap &apos;%1&apos; needs at least two gaps in millimetres</source>
-        <translation type="unfinished"></translation>
+        <translation>--gap &apos;%1&apos; 至少需要两个以毫米为单位的间隙</translation>
     </message>
     <message>
         <source>--current &apos;%1&apos; is not FROM:TO:STEP or a list of amperes</source>
-        <translation type="unfinished"></translation>
+        <translation>--current &apos;%1&apos; 既不是 FROM:TO:STEP 也不是安培数列表</translation>
     </message>
     <message>
         <source>forces table needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces table 需要 --out FILE</translation>
     </message>
     <message>
         <source>cannot save the table: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法保存表：%1</translation>
     </message>
     <message>
         <source>Built %1 (%2 gaps x %3 currents) in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>已构建 %1（%2 个间隙 x %3 个电流），用时 %4 s</translation>
     </message>
     <message>
         <source>%1 is up to date (%2 gaps x %3 currents); checked in %4 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 已是最新（%2 个间隙 x %3 个电流）；检查用时 %4 s</translation>
     </message>
     <message>
         <source>Usage: evmc forces &lt;subcommand&gt; [options] (&apos;evmc forces &lt;subcommand&gt; --help&apos; for its options)</source>
-        <translation type="unfinished"></translation>
+        <translation>用法：evmc forces &lt;subcommand&gt; [options]（用 &apos;evmc forces &lt;subcommand&gt; --help&apos; 查看其选项）</translation>
     </message>
     <message>
         <source>force over a range of gaps at one current (CSV, plot)</source>
-        <translation type="unfinished"></translation>
+        <translation>单一电流下力随间隙的变化（CSV，曲线图）</translation>
     </message>
     <message>
         <source>fit mu(I) to measured forces (CSV: current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>用实测力拟合 mu(I)（CSV：current_A, gap_mm, force_N, trial）</translation>
     </message>
     <message>
         <source>the Ampere sum against the loop method at 10, 40, 160 elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>每匝 10、40、160 个元时安培求和与环路法的对比</translation>
     </message>
     <message>
         <source>build the cached gap x current force table the preview reads</source>
-        <translation type="unfinished"></translation>
+        <translation>构建供预览读取的间隙 x 电流缓存力表</translation>
     </message>
     <message>
         <source>write a synthetic measurement file for trying calibrate</source>
-        <translation type="unfinished"></translation>
+        <translation>写出用于试用 calibrate 的合成测量文件</translation>
     </message>
     <message>
         <source>Image file to write (PNG, JPEG, ...).</source>
@@ -1726,677 +1726,677 @@
     </message>
     <message>
         <source>cube %1 magnet %2 polarity %3 duty %4 (%5)</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 磁铁 %2 极性 %3 占空比 %4（%5）</translation>
     </message>
     <message>
         <source>word %1 (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>字 %1（%2）</translation>
     </message>
     <message>
         <source>no word: cube ID above 511</source>
-        <translation type="unfinished"></translation>
+        <translation>无对应字：立方体 ID 大于 511</translation>
     </message>
     <message>
         <source>pivot (180 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>翻转（180 度）</translation>
     </message>
     <message>
         <source>traversal (90 degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>平移（90 度）</translation>
     </message>
     <message>
         <source>cube %1 about %2 %3</source>
-        <translation type="unfinished">立方体 %1 绕 %2 %3</translation>
+        <translation>立方体 %1 绕 %2 %3</translation>
     </message>
     <message>
         <source>on cube %1</source>
-        <translation type="unfinished">以立方体 %1 为支点</translation>
+        <translation>以立方体 %1 为支点</translation>
     </message>
     <message>
         <source>Replays a script on the motion rules and prints, per maneuver, the request, the resolved kind, pivot and destination cells, and each phase&apos;s magnet assignments with their encoded commands. An illegal step is reported with its number after the steps that ran; the exit code is then 1.</source>
-        <translation type="unfinished"></translation>
+        <translation>按运动规则重放脚本，并为每个机动输出请求、解析出的类型、翻转单元和目标单元，以及各阶段的磁铁分配及其编码指令。非法步骤会在已执行的步骤之后连同其编号一起报告；此时退出码为 1。</translation>
     </message>
     <message>
         <source>Script (.json) or shape (.json, .csv) file</source>
-        <translation type="unfinished"></translation>
+        <translation>脚本 (.json) 或形状 (.json, .csv) 文件</translation>
     </message>
     <message>
         <source>Output format: text, json or csv (default text)</source>
-        <translation type="unfinished"></translation>
+        <translation>输出格式：text、json 或 csv（默认 text）</translation>
     </message>
     <message>
         <source>run-script takes one FILE (see &apos;evmc run-script --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>run-script 需要一个 FILE（参见 &apos;evmc run-script --help&apos;）</translation>
     </message>
     <message>
         <source>--format &apos;%1&apos; is not text, json or csv</source>
-        <translation type="unfinished"></translation>
+        <translation>--format &apos;%1&apos; 不是 text、json 或 csv</translation>
     </message>
     <message>
         <source>step %1 (%2, line %3) is illegal: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步（%2，第 %3 行）非法：%4</translation>
     </message>
     <message>
         <source>Script: %1 (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>脚本：%1（%2 个立方体，%3 个机动）</translation>
     </message>
     <message>
         <source>Step %1 at %2 s: %3</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步，%2 s：%3</translation>
     </message>
     <message>
         <source>%1 on cube %2 (pivot cell %3), caught by cube %4; cell %5 -&gt; %6</source>
-        <translation type="unfinished"></translation>
+        <translation>以立方体 %2 为支点的%1（翻转单元 %3），由立方体 %4 捕获；单元 %5 -&gt; %6</translation>
     </message>
     <message>
         <source>%1 (%2 s)</source>
-        <translation type="unfinished">%1（%2 秒）</translation>
+        <translation>%1（%2 s）</translation>
     </message>
     <message>
         <source>Release (all off)</source>
-        <translation type="unfinished"></translation>
+        <translation>释放（全部关闭）</translation>
     </message>
     <message>
         <source>%1 of %2 maneuvers ran, %3 s in all.</source>
-        <translation type="unfinished"></translation>
+        <translation>已执行 %2 个机动中的 %1 个，共 %3 s。</translation>
     </message>
     <message>
         <source>Usage: evmc check FILE...</source>
-        <translation type="unfinished"></translation>
+        <translation>用法：evmc check FILE...</translation>
     </message>
     <message>
         <source>Validates shape and script files (.json, .csv) and reports every error with its file, line, column and field. A script is also replayed, so an illegal maneuver is reported too.</source>
-        <translation type="unfinished"></translation>
+        <translation>验证形状和脚本文件（.json、.csv），并报告每个错误及其文件、行、列和字段。脚本还会被重放，因此非法机动也会被报告。</translation>
     </message>
     <message numerus="yes">
         <source>%1: %n error(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%1：%n 个错误</numerusform>
         </translation>
     </message>
     <message>
         <source>%1: step %2 of %3 is illegal</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：第 %2 步（共 %3 步）非法</translation>
     </message>
     <message>
         <source>%1: OK (%2 cubes, %3 maneuvers)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：OK（%2 个立方体，%3 个机动）</translation>
     </message>
     <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation type="unfinished"></translation>
+        <translation>通过串口（或 evmc-txemu 之类的伪终端）将脚本的定时磁铁指令流式发送到 EVMC 发射器。它先等待发射器应答（Nano 在其端口打开时会复位），在发射器队列允许的范围内上传时间表，使其进入待发状态，并在指定 --trigger 时立即启动；否则由发射器的按钮启动。Ctrl-C 中止：关闭所有磁铁。时间表执行到结束时退出码为 0，链路失败或运行被中止时为 3。</translation>
     </message>
     <message>
         <source>Serial port or pty path</source>
-        <translation type="unfinished"></translation>
+        <translation>串口或 pty 路径</translation>
     </message>
     <message>
         <source>Start at once instead of waiting for the button</source>
-        <translation type="unfinished"></translation>
+        <translation>立即启动，不等待按钮</translation>
     </message>
     <message>
         <source>Write every frame sent and received, with times, to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>将收发的每一帧连同时间写入 FILE</translation>
     </message>
     <message>
         <source>Baud rate (default 115200)</source>
-        <translation type="unfinished"></translation>
+        <translation>波特率（默认 115200）</translation>
     </message>
     <message>
         <source>Send only maneuver N (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>仅发送第 N 个机动（从 1 开始）</translation>
     </message>
     <message>
         <source>Leave DTR low (no reset of a Nano on open)</source>
-        <translation type="unfinished"></translation>
+        <translation>保持 DTR 为低（打开时不复位 Nano）</translation>
     </message>
     <message>
         <source>Seconds to wait for the first answer (default 4)</source>
-        <translation type="unfinished"></translation>
+        <translation>等待首次应答的秒数（默认 4）</translation>
     </message>
     <message>
         <source>stream needs --port PATH and --script FILE (see &apos;evmc stream --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>stream 需要 --port PATH 和 --script FILE（参见 &apos;evmc stream --help&apos;）</translation>
     </message>
     <message>
         <source>--baud &apos;%1&apos; is not a positive number</source>
-        <translation type="unfinished"></translation>
+        <translation>--baud &apos;%1&apos; 不是正数</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step number (1, 2, ...)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; 不是步骤编号（1、2、...）</translation>
     </message>
     <message>
         <source>--boot-wait &apos;%1&apos; is not a number of seconds up to 60</source>
-        <translation type="unfinished"></translation>
+        <translation>--boot-wait &apos;%1&apos; 不是不超过 60 的秒数</translation>
     </message>
     <message>
         <source>%1: the script has no magnet commands to send</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：脚本中没有要发送的磁铁指令</translation>
     </message>
     <message>
         <source>cannot write the log %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入日志 %1：%2</translation>
     </message>
     <message>
         <source>Transmitter on %1 answered; sending %2 commands in %3 slots of %4 ms (%5 s).</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上的发射器已应答；正在以 %3 个 %4 ms 时隙发送 %2 条指令（%5 s）。</translation>
     </message>
     <message>
         <source>Armed: press the transmitter&apos;s trigger button to start.</source>
-        <translation type="unfinished"></translation>
+        <translation>已待发：按下发射器的触发按钮开始。</translation>
     </message>
     <message>
         <source>slot %1 of %2, %3 of %4 commands uploaded</source>
-        <translation type="unfinished"></translation>
+        <translation>时隙 %1/%2，已上传 %3/%4 条指令</translation>
     </message>
     <message>
         <source>interrupted: aborting, every magnet off</source>
-        <translation type="unfinished"></translation>
+        <translation>已中断：正在中止，关闭所有磁铁</translation>
     </message>
     <message>
         <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation type="unfinished"></translation>
+        <translation>链路：已发送 %1 帧，重发 %2 帧，ACK %3 个，NAK %4 个，最近往返时间 %5 ms。</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>实测均值 ± 1 SD</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>实测（原始数据）</translation>
     </message>
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>曲线图文件 &apos;%1&apos; 必须以 .png 或 .pdf 结尾</translation>
     </message>
     <message>
         <source>cannot write the plot &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入曲线图 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
-        <translation type="unfinished"></translation>
+        <translation>没有显示环境：此命令需要 X 或 Wayland 显示环境以使用 OpenGL（例如在 xvfb-run 下运行）</translation>
     </message>
     <message>
         <source>Show an electromagnet coil&apos;s resistance, wire length, mass, power and time constant</source>
-        <translation type="unfinished"></translation>
+        <translation>显示电磁铁线圈的电阻、导线长度、质量、功率和时间常数</translation>
     </message>
     <message>
         <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation type="unfinished"></translation>
+        <translation>电磁铁力：sweep、calibrate、convergence、table、synthesize</translation>
     </message>
     <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
-        <translation type="unfinished"></translation>
+        <translation>用最小二乘法将有效磁导率 mu(I) = c0 + c1 I + ... 拟合到实测力（CSV 列 current_A, gap_mm, force_N, trial；force_N 为大小），给出残差，并与物理磁芯模型比较。空心力由 --method 计算（默认 loops）。</translation>
     </message>
     <message>
         <source>Measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>实测力</translation>
     </message>
     <message>
         <source>Degree of mu(I) (default 2)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) 的次数（默认 2）</translation>
     </message>
     <message>
         <source>The fit (JSON; &apos;forces sweep --fit&apos; reads it)</source>
-        <translation type="unfinished"></translation>
+        <translation>拟合结果（JSON；由 &apos;forces sweep --fit&apos; 读取）</translation>
     </message>
     <message>
         <source>Plot like the paper&apos;s force figure (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>类似论文中力图的曲线图（.png 或 .pdf）</translation>
     </message>
     <message>
         <source>forces calibrate takes one MEASURED.csv</source>
-        <translation type="unfinished"></translation>
+        <translation>forces calibrate 需要一个 MEASURED.csv</translation>
     </message>
     <message>
         <source>--degree &apos;%1&apos; is not a whole number of 0..6</source>
-        <translation type="unfinished"></translation>
+        <translation>--degree &apos;%1&apos; 不是 0..6 之间的整数</translation>
     </message>
     <message>
         <source>%1: %2 rows, %3 currents</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 行，%3 个电流值</translation>
     </message>
     <message>
         <source>mu(I) = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) = %1</translation>
     </message>
     <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(%1 A) = %2；残差均方根 %3 mN；R^2 = %4</translation>
     </message>
     <message>
         <source>current_A  mu(per-current LSQ)  mu(I) fit  physical core (equivalent mu)</source>
-        <translation type="unfinished"></translation>
+        <translation>current_A  mu（逐电流 LSQ）  mu(I) 拟合  物理磁芯（等效 mu）</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入 %1</translation>
     </message>
     <message>
         <source>Force vs current at %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 mm 处力随电流的变化</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>电流 (A)</translation>
     </message>
     <message>
         <source>Force vs gap at %1 A</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 A 时力随间隙的变化</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>力 (mN)</translation>
     </message>
     <message>
         <source>fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>拟合的 mu(I)</translation>
     </message>
     <message>
         <source>physical core model</source>
-        <translation type="unfinished"></translation>
+        <translation>物理磁芯模型</translation>
     </message>
     <message>
         <source>The paper&apos;s Ampere sum against the semi-analytic loop method at several elements per turn (air core, like polarities, 1 A). The paper used 10 per turn; 160 per turn on the paper&apos;s coil sums 16 billion pairs per gap and takes seconds.</source>
-        <translation type="unfinished"></translation>
+        <translation>在每匝多种元数下，将论文的安培求和与半解析环路法进行对比（空心，极性相同，1 A）。论文使用每匝 10 个元；在论文的线圈上每匝 160 个元时，每个间隙需求和 160 亿对，耗时数秒。</translation>
     </message>
     <message>
         <source>Gaps in mm (default 0.5,1,2,5,10,20)</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙，单位 mm（默认 0.5,1,2,5,10,20）</translation>
     </message>
     <message>
         <source>Elements per turn (default 10,40,160)</source>
-        <translation type="unfinished"></translation>
+        <translation>每匝元数（默认 10,40,160）</translation>
     </message>
     <message>
         <source>CSV output</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 输出</translation>
     </message>
     <message>
         <source>Plot of the error against elements per turn (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>误差随每匝元数变化的曲线图（.png 或 .pdf）</translation>
     </message>
     <message>
         <source>--per-turn &apos;%1&apos; is not a list of whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn &apos;%1&apos; 不是整数列表</translation>
     </message>
     <message>
         <source>--per-turn %1: need whole numbers of 3 or more, at most 2 million elements per coil</source>
-        <translation type="unfinished"></translation>
+        <translation>--per-turn %1：需要不小于 3 的整数，每个线圈最多 200 万个元</translation>
     </message>
     <message>
         <source>gap_mm      loops_N</source>
-        <translation type="unfinished"></translation>
+        <translation>gap_mm      loops_N</translation>
     </message>
     <message>
         <source>   %1/turn: error</source>
-        <translation type="unfinished"></translation>
+        <translation>   %1/匝：误差</translation>
     </message>
     <message>
         <source>gap %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙 %1 mm</translation>
     </message>
     <message>
         <source>(the paper: 10 elements per turn)</source>
-        <translation type="unfinished"></translation>
+        <translation>（论文：每匝 10 个元）</translation>
     </message>
     <message>
         <source>Ampere sum against the loop method</source>
-        <translation type="unfinished"></translation>
+        <translation>安培求和与环路法的对比</translation>
     </message>
     <message>
         <source>elements per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>每匝元数</translation>
     </message>
     <message>
         <source>|error| (%)</source>
-        <translation type="unfinished"></translation>
+        <translation>|误差| (%)</translation>
     </message>
     <message>
         <source>the paper: 10 per turn</source>
-        <translation type="unfinished"></translation>
+        <translation>论文：每匝 10 个</translation>
     </message>
     <message>
         <source>Writes SYNTHETIC force measurements (not measured: the paper publishes none) for trying &apos;forces calibrate&apos;: the paper&apos;s two experiments, 5 trials each, from the loop method times mu(I) = 1400 - 438 I, with Gaussian noise.</source>
-        <translation type="unfinished"></translation>
+        <translation>写出用于试用 &apos;forces calibrate&apos; 的合成（SYNTHETIC）力测量数据（并非实测：论文未公布任何测量值）：论文中的两个实验，各 5 次试验，由环路法乘以 mu(I) = 1400 - 438 I 并加入高斯噪声生成。</translation>
     </message>
     <message>
         <source>Random seed (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>随机种子（默认 1）</translation>
     </message>
     <message>
         <source>Relative noise SD (default 0.03)</source>
-        <translation type="unfinished"></translation>
+        <translation>相对噪声 SD（默认 0.03）</translation>
     </message>
     <message>
         <source>Absolute noise SD in N (default 2e-5)</source>
-        <translation type="unfinished"></translation>
+        <translation>绝对噪声 SD，单位 N（默认 2e-5）</translation>
     </message>
     <message>
         <source>--seed, --noise and --floor take non-negative numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>--seed、--noise 和 --floor 需要非负数</translation>
     </message>
     <message>
         <source>forces synthesize needs --out FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>forces synthesize 需要 --out FILE</translation>
     </message>
     <message>
         <source>Wrote %1 (synthetic)</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入 %1（合成数据）</translation>
     </message>
     <message>
         <source>Simulate a script&apos;s maneuvers physically (ODE, magnet forces) and report the outcome</source>
-        <translation type="unfinished"></translation>
+        <translation>对脚本中的机动进行物理仿真（ODE，磁铁力）并报告结果</translation>
     </message>
     <message>
         <source>caught</source>
-        <translation type="unfinished"></translation>
+        <translation>已捕获</translation>
     </message>
     <message>
         <source>did not reach</source>
-        <translation type="unfinished"></translation>
+        <translation>未到达</translation>
     </message>
     <message>
         <source>overshot</source>
-        <translation type="unfinished"></translation>
+        <translation>过冲</translation>
     </message>
     <message>
         <source>hinge opened</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链脱开</translation>
     </message>
     <message>
         <source>collision</source>
-        <translation type="unfinished"></translation>
+        <translation>碰撞</translation>
     </message>
     <message>
         <source>not simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>未仿真</translation>
     </message>
     <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation type="unfinished"></translation>
+        <translation>用论文参数仿真论文中的工况（所有工况发射脉冲均为 %1 s）：</translation>
     </message>
     <message>
         <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation type="unfinished"></translation>
+        <translation>工况                  论文 s  仿真 s  误差     摆动 s  结果</translation>
     </message>
     <message>
         <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation type="unfinished"></translation>
+        <translation>仿真：从发射到捕获结合；摆动：从发射到两面相接。</translation>
     </message>
     <message>
         <source>All cases within 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>所有工况均在论文值的 20 % 以内。</translation>
     </message>
     <message>
         <source>Some cases are outside 20 % of the paper.</source>
-        <translation type="unfinished"></translation>
+        <translation>部分工况超出论文值的 20 %。</translation>
     </message>
     <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
-        <translation type="unfinished"></translation>
+        <translation>蒙特卡洛，%1：每种机动 %2 次试验，错位最大 %3 mm，电流 x %4</translation>
     </message>
     <message>
         <source>%1/%2 caught (%3 %)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1/%2 已捕获（%3 %）</translation>
     </message>
     <message>
         <source>Simulates a script&apos;s maneuvers physically (ODE rigid bodies driven by the magnet forces of the force model, switched by the phase schedule) and reports per maneuver whether the cube was caught, or why not, and how long it took. Exit code 3 when a maneuver fails.</source>
-        <translation type="unfinished"></translation>
+        <translation>对脚本中的机动进行物理仿真（由力模型的磁铁力驱动、按阶段时间表切换的 ODE 刚体），并为每个机动报告立方体是否被捕获、未被捕获的原因以及所用时间。机动失败时退出码为 3。</translation>
     </message>
     <message>
         <source>Script (.json)</source>
-        <translation type="unfinished"></translation>
+        <translation>脚本 (.json)</translation>
     </message>
     <message>
         <source>Simulate only step K (1-based)</source>
-        <translation type="unfinished"></translation>
+        <translation>仅仿真第 K 步（从 1 开始）</translation>
     </message>
     <message>
         <source>Simulate every step (the default)</source>
-        <translation type="unfinished"></translation>
+        <translation>仿真所有步骤（默认）</translation>
     </message>
     <message>
         <source>Environment: microgravity, airtable or gravity (default microgravity)</source>
-        <translation type="unfinished"></translation>
+        <translation>环境：microgravity、airtable 或 gravity（默认 microgravity）</translation>
     </message>
     <message>
         <source>Cubes not in a maneuver: free, anchored or auto (free up to 3 cubes; default)</source>
-        <translation type="unfinished"></translation>
+        <translation>不参与机动的立方体：free、anchored 或 auto（不超过 3 个立方体时为 free；默认）</translation>
     </message>
     <message>
         <source>Write the telemetry as CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>将遥测数据写为 CSV</translation>
     </message>
     <message>
         <source>Plot hinge angle over time (.png or .pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链角度随时间变化的曲线图（.png 或 .pdf）</translation>
     </message>
     <message>
         <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation type="unfinished"></translation>
+        <translation>仿真论文中的实测工况并进行比较</translation>
     </message>
     <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
-        <translation type="unfinished"></translation>
+        <translation>每种机动 N 次试验的蒙特卡洛成功率</translation>
     </message>
     <message>
         <source>Largest magnet misalignment, mm (default 0.6; --margins)</source>
-        <translation type="unfinished"></translation>
+        <translation>磁铁最大错位，mm（默认 0.6；用于 --margins）</translation>
     </message>
     <message>
         <source>Scale every magnet current (default 1)</source>
-        <translation type="unfinished"></translation>
+        <translation>所有磁铁电流的缩放系数（默认 1）</translation>
     </message>
     <message>
         <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation type="unfinished"></translation>
+        <translation>发射脉冲，s（默认：标定值）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
-        <translation type="unfinished"></translation>
+        <translation>同时运行双连杆摆模型并比较角度</translation>
     </message>
     <message>
         <source>--env &apos;%1&apos; is not microgravity, airtable or gravity</source>
-        <translation type="unfinished"></translation>
+        <translation>--env &apos;%1&apos; 不是 microgravity、airtable 或 gravity</translation>
     </message>
     <message>
         <source>--structure &apos;%1&apos; is not free, anchored or auto</source>
-        <translation type="unfinished"></translation>
+        <translation>--structure &apos;%1&apos; 不是 free、anchored 或 auto</translation>
     </message>
     <message>
         <source>--current-scale &apos;%1&apos; is not a number from 0 to 2</source>
-        <translation type="unfinished"></translation>
+        <translation>--current-scale &apos;%1&apos; 不是 0 到 2 之间的数</translation>
     </message>
     <message>
         <source>--launch-pulse &apos;%1&apos; is not a duration in seconds (0 to 10)</source>
-        <translation type="unfinished"></translation>
+        <translation>--launch-pulse &apos;%1&apos; 不是以秒为单位的时长（0 到 10）</translation>
     </message>
     <message>
         <source>--margins &apos;%1&apos; is not a number of trials (1 to 100000)</source>
-        <translation type="unfinished"></translation>
+        <translation>--margins &apos;%1&apos; 不是试验次数（1 到 100000）</translation>
     </message>
     <message>
         <source>--misalignment-mm &apos;%1&apos; is not a length from 0 to 5 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>--misalignment-mm &apos;%1&apos; 不是 0 到 5 mm 之间的长度</translation>
     </message>
     <message>
         <source>simulate takes one FILE, or --paper-table or --margins N (see &apos;evmc simulate --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>simulate 需要一个 FILE，或 --paper-table，或 --margins N（参见 &apos;evmc simulate --help&apos;）</translation>
     </message>
     <message>
         <source>--step and --all exclude each other</source>
-        <translation type="unfinished"></translation>
+        <translation>--step 与 --all 互斥</translation>
     </message>
     <message>
         <source>--step &apos;%1&apos; is not a step of %2 (1 to %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>--step &apos;%1&apos; 不是 %2 中的步骤（1 到 %3）</translation>
     </message>
     <message>
         <source>%1: %2 cubes, %3, %4 step(s) simulated</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 个立方体，%3，已仿真 %4 步</translation>
     </message>
     <message>
         <source>step %1: cube %2 %3: %4</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步：立方体 %2 %3：%4</translation>
     </message>
     <message>
         <source>caught at %1 s (swing %2 s, arrived at %3 deg/s)</source>
-        <translation type="unfinished"></translation>
+        <translation>在 %1 s 时捕获（摆动 %2 s，到达时 %3 °/s）</translation>
     </message>
     <message>
         <source>%1 s simulated in %2 s (real-time factor %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>在 %2 s 内仿真了 %1 s（实时因子 %3）</translation>
     </message>
     <message>
         <source>pendulum: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>摆：%1</translation>
     </message>
     <message>
         <source>2-link pendulum: arrives at %1 s (ODE %2 s); angle RMS difference %3 deg over %4 samples</source>
-        <translation type="unfinished"></translation>
+        <translation>双连杆摆：在 %1 s 时到达（ODE %2 s）；%4 个样本上的角度均方根差 %3°</translation>
     </message>
     <message>
         <source>Hinge angle: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链角度：%1</translation>
     </message>
     <message>
         <source>time (s)</source>
-        <translation type="unfinished"></translation>
+        <translation>时间 (s)</translation>
     </message>
     <message>
         <source>hinge angle (degrees)</source>
-        <translation type="unfinished"></translation>
+        <translation>铰链角度（度）</translation>
     </message>
     <message>
         <source>Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)</source>
-        <translation type="unfinished"></translation>
+        <translation>规划从起始形状到目标形状的机动（或 SpOC-3 问题）</translation>
     </message>
     <message>
         <source>--elements &apos;%1&apos; is not a whole number of 3 to 2,000,000</source>
-        <translation type="unfinished"></translation>
+        <translation>--elements &apos;%1&apos; 不是 3 到 2,000,000 之间的整数</translation>
     </message>
     <message>
         <source>Measurements to draw on the plot (CSV as for calibrate; rows at --current)</source>
-        <translation type="unfinished"></translation>
+        <translation>要绘制在曲线图上的测量值（CSV 格式同 calibrate；取 --current 对应的行）</translation>
     </message>
     <message>
         <source>note: %1 has no rows at %2 A</source>
-        <translation type="unfinished"></translation>
+        <translation>注意：%1 中没有 %2 A 的行</translation>
     </message>
     <message>
         <source>force (mN; measured: magnitude)</source>
-        <translation type="unfinished"></translation>
+        <translation>力（mN；实测值为大小）</translation>
     </message>
     <message>
         <source>reached the target</source>
-        <translation type="unfinished"></translation>
+        <translation>已到达目标</translation>
     </message>
     <message>
         <source>stopped at the move cap</source>
-        <translation type="unfinished"></translation>
+        <translation>在步数上限处停止</translation>
     </message>
     <message>
         <source>stuck: found no legal way on</source>
-        <translation type="unfinished"></translation>
+        <translation>卡住：找不到可继续的合法走法</translation>
     </message>
     <message>
         <source>cancelled</source>
-        <translation type="unfinished"></translation>
+        <translation>已取消</translation>
     </message>
     <message>
         <source>bad input</source>
-        <translation type="unfinished"></translation>
+        <translation>输入错误</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation type="unfinished"></translation>
+        <translation>规划：%1；%2 个机动（%3 次翻转，%4 次平移）；%6 个立方体中有 %5 个位于目标上（%7 %）；%8 s（%9）</translation>
     </message>
     <message>
         <source>Target placed at translation %1</source>
-        <translation type="unfinished"></translation>
+        <translation>目标放置于平移量 %1 处</translation>
     </message>
     <message>
         <source>Parallel: %1 rounds for %2 maneuvers (at most %3 at once); %4 radio messages at 20 ms; %5 s one by one, %6 s in rounds</source>
-        <translation type="unfinished"></translation>
+        <translation>并行：%2 个机动分 %1 轮执行（同时最多 %3 个）；%4 条 20 ms 无线消息；逐个执行 %5 s，分轮执行 %6 s</translation>
     </message>
     <message>
         <source>Plans maneuvers from a start configuration to a target shape with the same number of cubes. Every maneuver is legal under the motion rules and the cubes stay face-connected. The plan is written as a script. Exit code 0 when the plan reaches the target, 3 when it stops short (the script is still written and the overlap reported).</source>
-        <translation type="unfinished"></translation>
+        <translation>规划从起始构型到具有相同立方体数量的目标形状的机动。每个机动都符合运动规则，且立方体始终保持面相连。规划结果写为脚本。规划到达目标时退出码为 0，未能到达时为 3（脚本仍会写出，并报告重合情况）。</translation>
     </message>
     <message>
         <source>Start shape or script (its initial cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>起始形状或脚本（取其初始立方体）</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>目标形状</translation>
     </message>
     <message>
         <source>Place the target where it overlaps the start most</source>
-        <translation type="unfinished"></translation>
+        <translation>将目标放置在与起始形状重合最多的位置</translation>
     </message>
     <message>
         <source>A target cell needs a cube of its type</source>
-        <translation type="unfinished"></translation>
+        <translation>目标单元需要相同类型的立方体</translation>
     </message>
     <message>
         <source>At most N maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation>最多 N 个机动</translation>
     </message>
     <message>
         <source>Write the plan as a script to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>将规划结果作为脚本写入 FILE</translation>
     </message>
     <message>
         <source>Also report how many maneuvers could run in parallel</source>
-        <translation type="unfinished"></translation>
+        <translation>同时报告可并行执行的机动数量</translation>
     </message>
     <message>
         <source>Plan a SpOC-3 problem (DIR with initial.csv, target.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>规划 SpOC-3 问题（DIR 中含 initial.csv、target.csv）</translation>
     </message>
     <message>
         <source>Write SpOC-3&apos;s decision vector to FILE</source>
-        <translation type="unfinished"></translation>
+        <translation>将 SpOC-3 的决策向量写入 FILE</translation>
     </message>
     <message>
         <source>plan takes no positional arguments (see &apos;evmc plan --help&apos;)</source>
-        <translation type="unfinished"></translation>
+        <translation>plan 不接受位置参数（参见 &apos;evmc plan --help&apos;）</translation>
     </message>
     <message>
         <source>plan needs --out PLAN.json</source>
-        <translation type="unfinished"></translation>
+        <translation>plan 需要 --out PLAN.json</translation>
     </message>
     <message>
         <source>--cap &apos;%1&apos; is not a positive whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>--cap &apos;%1&apos; 不是正整数</translation>
     </message>
     <message>
         <source>--spoc3 replaces --from and --to</source>
-        <translation type="unfinished"></translation>
+        <translation>--spoc3 取代 --from 和 --to</translation>
     </message>
     <message>
         <source>cannot read the SpOC-3 problem in %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法读取 %1 中的 SpOC-3 问题</translation>
     </message>
     <message>
         <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 问题 &apos;%1&apos; 的指令上限未知：请指定 --cap N</translation>
     </message>
     <message>
         <source>--chromosome needs --spoc3</source>
-        <translation type="unfinished"></translation>
+        <translation>--chromosome 需要 --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
-        <translation type="unfinished"></translation>
+        <translation>plan 需要 --from A 和 --to B，或 --spoc3 DIR</translation>
     </message>
     <message>
         <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation type="unfinished"></translation>
+        <translation>SpOC-3 %1：%3 条指令中的 %2 条；得分 %4（适应度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2434,148 +2434,152 @@
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
         <translation type="unfinished"></translation>
     </message>
+    <message>
+        <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
+        <translation type="unfinished"></translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
     <message>
         <source>message slot %1 ms is outside %2..255 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>消息时隙 %1 ms 超出 %2..255 ms</translation>
     </message>
     <message>
         <source>step %1 starts after slot 65535 (%2 s at %3 ms per slot): the schedule is too long</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步在时隙 65535 之后才开始（%2 s，每时隙 %3 ms）：时间表过长</translation>
     </message>
     <message>
         <source>step %1 of the script is illegal; only complete scripts are sent</source>
-        <translation type="unfinished"></translation>
+        <translation>脚本的第 %1 步非法；只发送完整的脚本</translation>
     </message>
     <message>
         <source>cube IDs above 511 cannot be addressed by the 16-bit command: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>16 位指令无法寻址大于 511 的立方体 ID：%1</translation>
     </message>
     <message>
         <source>there is no step %1 (the script has %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>没有第 %1 步（脚本共 %2 步）</translation>
     </message>
     <message>
         <source>cannot open %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法打开 %1：%2</translation>
     </message>
     <message>
         <source>%1: DTR cannot be set (%2); carrying on without it</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：无法设置 DTR（%2）；将不使用 DTR 继续</translation>
     </message>
     <message>
         <source>%1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2</translation>
     </message>
     <message>
         <source>the frame arrived damaged</source>
-        <translation type="unfinished"></translation>
+        <translation>收到的帧已损坏</translation>
     </message>
     <message>
         <source>unknown message type</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的消息类型</translation>
     </message>
     <message>
         <source>malformed payload</source>
-        <translation type="unfinished"></translation>
+        <translation>格式错误的有效载荷</translation>
     </message>
     <message>
         <source>not allowed in the transmitter&apos;s present state</source>
-        <translation type="unfinished"></translation>
+        <translation>发射器当前状态下不允许</translation>
     </message>
     <message>
         <source>queue full</source>
-        <translation type="unfinished"></translation>
+        <translation>队列已满</translation>
     </message>
     <message>
         <source>reason %1</source>
-        <translation type="unfinished"></translation>
+        <translation>原因 %1</translation>
     </message>
     <message>
         <source>lost the port: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>端口丢失：%1</translation>
     </message>
     <message>
         <source>opened %1; waiting for the transmitter to answer</source>
-        <translation type="unfinished"></translation>
+        <translation>已打开 %1；正在等待发射器应答</translation>
     </message>
     <message>
         <source>closed %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已关闭 %1</translation>
     </message>
     <message>
         <source>the link was closed</source>
-        <translation type="unfinished"></translation>
+        <translation>链路已关闭</translation>
     </message>
     <message>
         <source>error: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>错误：%1</translation>
     </message>
     <message>
         <source>cannot write to %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入 %1：%2</translation>
     </message>
     <message>
         <source> (ahead of the queue)</source>
-        <translation type="unfinished"></translation>
+        <translation> （越过队列）</translation>
     </message>
     <message>
         <source>a schedule is already running</source>
-        <translation type="unfinished"></translation>
+        <translation>已有时间表正在运行</translation>
     </message>
     <message>
         <source>the transmitter is not connected</source>
-        <translation type="unfinished"></translation>
+        <translation>发射器未连接</translation>
     </message>
     <message>
         <source>the schedule has no commands</source>
-        <translation type="unfinished"></translation>
+        <translation>时间表中没有指令</translation>
     </message>
     <message>
         <source>damaged frame received (error %1), dropped</source>
-        <translation type="unfinished"></translation>
+        <translation>收到损坏的帧（错误 %1），已丢弃</translation>
     </message>
     <message>
         <source>transmitter answered after %1 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>发射器在 %1 ms 后应答</translation>
     </message>
     <message>
         <source>aborted: every magnet switched off</source>
-        <translation type="unfinished"></translation>
+        <translation>已中止：所有磁铁已关闭</translation>
     </message>
     <message>
         <source>the transmitter refused %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>发射器拒绝了 %1：%2</translation>
     </message>
     <message>
         <source>schedule completed: %1 commands in %2 slots</source>
-        <translation type="unfinished"></translation>
+        <translation>时间表已完成：%2 个时隙内 %1 条指令</translation>
     </message>
     <message>
         <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation type="unfinished"></translation>
+        <translation>发射器停止了运行：它收不到主机的消息</translation>
     </message>
     <message>
         <source>the run was stopped at the transmitter</source>
-        <translation type="unfinished"></translation>
+        <translation>运行已在发射器端被停止</translation>
     </message>
     <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 不接收数据：%2 字节已等待 %3 ms</translation>
     </message>
     <message>
         <source>no answer from the transmitter on %1 within %2 s</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 上的发射器在 %2 s 内无应答</translation>
     </message>
     <message>
         <source>the transmitter does not answer (%1 sent %2 times, no reply)</source>
-        <translation type="unfinished"></translation>
+        <translation>发射器无应答（%1 已发送 %2 次，无回复）</translation>
     </message>
     <message>
         <source>%1 seq %2 sent again (try %3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 seq %2 已重发（第 %3 次尝试）</translation>
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
@@ -2622,355 +2626,355 @@
     </message>
     <message>
         <source>there is no cube %1</source>
-        <translation type="unfinished">不存在立方体 %1</translation>
+        <translation>不存在立方体 %1</translation>
     </message>
     <message>
         <source>the named pivot cube %1 does not exist</source>
-        <translation type="unfinished"></translation>
+        <translation>指定的翻转立方体 %1 不存在</translation>
     </message>
     <message>
         <source>cube %1 is not a face neighbour of cube %2 in the plane perpendicular to %3</source>
-        <translation type="unfinished"></translation>
+        <translation>在垂直于 %3 的平面内，立方体 %1 与立方体 %2 不是面相邻</translation>
     </message>
     <message>
         <source>cube %1 has no face neighbour in the plane perpendicular to %2 to pivot on</source>
-        <translation type="unfinished"></translation>
+        <translation>在垂直于 %2 的平面内，立方体 %1 没有可作为翻转支点的面相邻立方体</translation>
     </message>
     <message>
         <source>the path of cube %1 about cube %2 is obstructed by %3</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 绕立方体 %2 的路径被 %3 阻挡</translation>
     </message>
     <message>
         <source>moving cube %1 would split the structure: the other cubes would lose face contact</source>
-        <translation type="unfinished"></translation>
+        <translation>移动立方体 %1 会使结构断开：其他立方体将失去面接触</translation>
     </message>
     <message>
         <source>the start configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>起始构型中没有立方体</translation>
     </message>
     <message>
         <source>the start has %1 cubes but the target %2 cells</source>
-        <translation type="unfinished"></translation>
+        <translation>起始构型有 %1 个立方体，但目标有 %2 个单元</translation>
     </message>
     <message>
         <source>the start configuration is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>起始构型不是面相连的</translation>
     </message>
     <message>
         <source>the target lists cell %1 twice</source>
-        <translation type="unfinished"></translation>
+        <translation>目标中单元 %1 出现了两次</translation>
     </message>
     <message>
         <source>the target shape is not face-connected</source>
-        <translation type="unfinished"></translation>
+        <translation>目标形状不是面相连的</translation>
     </message>
     <message>
         <source>cube type %1: the start has %2 more cubes than the target has cells</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体类型 %1：起始构型的立方体比目标单元多 %2 个</translation>
     </message>
     <message>
         <source>no legal way on was found with %1 of %2 cubes in place</source>
-        <translation type="unfinished"></translation>
+        <translation>在 %2 个立方体中有 %1 个就位时，找不到可继续的合法走法</translation>
     </message>
     <message>
         <source>the configuration has no cubes</source>
-        <translation type="unfinished"></translation>
+        <translation>构型中没有立方体</translation>
     </message>
     <message>
         <source>cube ID %1 is out of range (1..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 ID %1 超出范围（1..%2）</translation>
     </message>
     <message>
         <source>cell %1 of cube %2 is out of range (coordinates within +-%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %2 的单元 %1 超出范围（坐标须在 +-%3 以内）</translation>
     </message>
     <message>
         <source>duplicate cube ID %1 (first used at line %2)</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 ID %1 重复（首次使用于第 %2 行）</translation>
     </message>
     <message>
         <source>cube %1 is in cell %2, which cube %3 already occupies</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 位于单元 %2，而该单元已被立方体 %3 占用</translation>
     </message>
     <message>
         <source>the shape is not face-connected: cubes %1 touch no face of the largest group (%2 cubes)</source>
-        <translation type="unfinished"></translation>
+        <translation>形状不是面相连的：立方体 %1 未与最大分组（%2 个立方体）的任何面相接</translation>
     </message>
     <message>
         <source>field &quot;%1&quot; is given twice</source>
-        <translation type="unfinished"></translation>
+        <translation>字段 &quot;%1&quot; 给出了两次</translation>
     </message>
     <message>
         <source>expected a %1, found a %2</source>
-        <translation type="unfinished"></translation>
+        <translation>应为 %1，实际为 %2</translation>
     </message>
     <message>
         <source>expected a whole number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>应为整数，实际为 %1</translation>
     </message>
     <message>
         <source>%1 is out of range (%2..%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 超出范围（%2..%3）</translation>
     </message>
     <message>
         <source>expected a number, found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>应为数字，实际为 %1</translation>
     </message>
     <message>
         <source>unknown format &quot;%1&quot; (expected &quot;evmc-script&quot; or &quot;evmc-shape&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知格式 &quot;%1&quot;（应为 &quot;evmc-script&quot; 或 &quot;evmc-shape&quot;）</translation>
     </message>
     <message>
         <source>missing field &quot;%1&quot;</source>
-        <translation type="unfinished"></translation>
+        <translation>缺少字段 &quot;%1&quot;</translation>
     </message>
     <message>
         <source>format version %1 is newer than this program reads (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>格式版本 %1 比本程序可读取的版本（%2）更新</translation>
     </message>
     <message>
         <source>expected [x, y, z] with three whole numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>应为由三个整数组成的 [x, y, z]</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a rotation of the cube (write the world directions of body X, Y and Z, e.g. &quot;+X+Y+Z&quot; or &quot;+Y-X+Z&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; 不是立方体的旋转（请写出本体 X、Y、Z 在世界坐标系中的方向，例如 &quot;+X+Y+Z&quot; 或 &quot;+Y-X+Z&quot;）</translation>
     </message>
     <message>
         <source>a shape file holds no maneuvers (use &quot;format&quot;: &quot;evmc-script&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>形状文件不包含机动（请使用 &quot;format&quot;: &quot;evmc-script&quot;）</translation>
     </message>
     <message>
         <source>there is no cube %1 in the configuration</source>
-        <translation type="unfinished"></translation>
+        <translation>构型中没有立方体 %1</translation>
     </message>
     <message>
         <source>axis &quot;%1&quot; is not X, Y or Z</source>
-        <translation type="unfinished"></translation>
+        <translation>轴 &quot;%1&quot; 不是 X、Y 或 Z</translation>
     </message>
     <message>
         <source>direction &quot;%1&quot; is not CW or CCW</source>
-        <translation type="unfinished"></translation>
+        <translation>方向 &quot;%1&quot; 既不是 CW 也不是 CCW</translation>
     </message>
     <message>
         <source>unknown CSV header &quot;%1&quot; (expected &quot;index,x,y,z,type&quot; or &quot;x,y,z[,r,g,b,alpha]&quot;)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的 CSV 表头 &quot;%1&quot;（应为 &quot;index,x,y,z,type&quot; 或 &quot;x,y,z[,r,g,b,alpha]&quot;）</translation>
     </message>
     <message>
         <source>expected 5 fields (index,x,y,z,type), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>应有 5 个字段（index,x,y,z,type），实际为 %1 个</translation>
     </message>
     <message>
         <source>expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1</source>
-        <translation type="unfinished"></translation>
+        <translation>应有 3、6 或 7 个字段（x,y,z[,r,g,b,alpha]），实际为 %1 个</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a whole number within +-%2</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; 不是 +-%2 以内的整数</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube index (0..%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; 不是立方体索引（0..%2）</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a cube type (0..1000)</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; 不是立方体类型（0..1000）</translation>
     </message>
     <message>
         <source>&quot;%1&quot; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&quot;%1&quot; 不是数字</translation>
     </message>
     <message>
         <source>cube %1 did not reach its destination: it turned at most %2 of %3 degrees</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 未到达目的地：最多只转过了 %3 度中的 %2 度</translation>
     </message>
     <message>
         <source>cube %1 reached its destination but was not caught: it arrived at %2 deg/s and rebounded</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 到达了目的地但未被捕获：它以 %2 °/s 到达并弹回</translation>
     </message>
     <message>
         <source>the hinge between cubes %1 and %2 opened: the magnets could not hold it</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 与 %2 之间的铰链脱开：磁铁无法保持住</translation>
     </message>
     <message>
         <source>cube %1 collided with cube %2</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体 %1 与立方体 %2 发生碰撞</translation>
     </message>
     <message>
         <source>no force model is available for the physics preview</source>
-        <translation type="unfinished"></translation>
+        <translation>没有可用于物理预览的力模型</translation>
     </message>
     <message>
         <source>step %1 does not exist: the script has %2 step(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步不存在：脚本共有 %2 步</translation>
     </message>
     <message>
         <source>step %1 cannot run: step %2 is illegal (%3)</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步无法执行：第 %2 步非法（%3）</translation>
     </message>
     <message>
         <source>step %1: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步：%2</translation>
     </message>
     <message>
         <source>step %1 is illegal: %2</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步非法：%2</translation>
     </message>
     <message>
         <source>coil %1 must be positive (got %2 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈的 %1 必须为正（实际为 %2 mm）</translation>
     </message>
     <message>
         <source>coil turns must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈匝数必须为正整数（实际为 %1）</translation>
     </message>
     <message>
         <source>coil layers must be a positive whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈层数必须为正整数（实际为 %1）</translation>
     </message>
     <message>
         <source>coil has more layers (%1) than turns (%2)</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈层数（%1）多于匝数（%2）</translation>
     </message>
     <message>
         <source>wire gauge %1 AWG is outside 0..56</source>
-        <translation type="unfinished"></translation>
+        <translation>线规 %1 AWG 超出 0..56</translation>
     </message>
     <message>
         <source>wire outer diameter %1 mm is smaller than its copper diameter %2 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>导线外径 %1 mm 小于其铜线径 %2 mm</translation>
     </message>
     <message>
         <source>coil current is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈电流不是数字</translation>
     </message>
     <message>
         <source>core initial permeability must be at least 1 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>磁芯的初始磁导率必须至少为 1（实际为 %1）</translation>
     </message>
     <message>
         <source>core saturation flux density must be positive (got %1 T)</source>
-        <translation type="unfinished"></translation>
+        <translation>磁芯的饱和磁通密度必须为正（实际为 %1 T）</translation>
     </message>
     <message>
         <source>effective permeability must be positive (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>有效磁导率必须为正（实际为 %1）</translation>
     </message>
     <message>
         <source>measured resistance and inductance cannot be negative</source>
-        <translation type="unfinished"></translation>
+        <translation>实测电阻和电感不能为负</translation>
     </message>
     <message>
         <source>%1 turns per layer at a pitch of %2 mm need %3 mm, more than the winding length %4 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>以 %2 mm 节距每层绕 %1 匝需要 %3 mm，超过绕组长度 %4 mm</translation>
     </message>
     <message>
         <source>the pitch %1 mm is finer than the wire (%2 mm): %3 layer(s) model a winding that needs about %4</source>
-        <translation type="unfinished"></translation>
+        <translation>节距 %1 mm 小于导线线径（%2 mm）：%3 层模型所对应的绕组大约需要 %4</translation>
     </message>
     <message>
         <source>a coil file holds one JSON object</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈文件应包含一个 JSON 对象</translation>
     </message>
     <message>
         <source>unknown key (see docs/forces.md for the coil file keys)</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的键（线圈文件的键参见 docs/forces.md）</translation>
     </message>
     <message>
         <source>expected a whole number</source>
-        <translation type="unfinished"></translation>
+        <translation>应为整数</translation>
     </message>
     <message>
         <source>expected a number</source>
-        <translation type="unfinished"></translation>
+        <translation>应为数字</translation>
     </message>
     <message>
         <source>%1 elements are too few for a coil of %2 layer(s)</source>
-        <translation type="unfinished"></translation>
+        <translation>对于 %2 层的线圈，%1 个元太少</translation>
     </message>
     <message>
         <source>the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns</source>
-        <translation type="unfinished"></translation>
+        <translation>环路细丝需要每匝整数个（3 个或更多）元：%2 匝对应 %1 个元</translation>
     </message>
     <message>
         <source>unknown arrangement &apos;%1&apos;</source>
-        <translation type="unfinished"></translation>
+        <translation>未知的布置 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>not an evmc force table (no &apos;# evmc force table 1&apos; line)</source>
-        <translation type="unfinished"></translation>
+        <translation>不是 evmc 力表（没有 &apos;# evmc force table 1&apos; 行）</translation>
     </message>
     <message>
         <source>expected the column line gap_m,current_A,fx_N,fy_N,fz_N</source>
-        <translation type="unfinished"></translation>
+        <translation>应有列名行 gap_m,current_A,fx_N,fy_N,fz_N</translation>
     </message>
     <message>
         <source>expected five numbers</source>
-        <translation type="unfinished"></translation>
+        <translation>应为五个数字</translation>
     </message>
     <message>
         <source>the rows do not form a grid of at least 2 gaps, gap-major with ascending currents</source>
-        <translation type="unfinished"></translation>
+        <translation>各行未构成至少含 2 个间隙、以间隙为主序且电流递增的网格</translation>
     </message>
     <message>
         <source>coil 1: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈 1：%1</translation>
     </message>
     <message>
         <source>coil 2: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈 2：%1</translation>
     </message>
     <message>
         <source>the gap between the coils must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈之间的间隙必须为正（实际为 %1 mm）</translation>
     </message>
     <message>
         <source>coil %1&apos;s axis and reference must be perpendicular unit vectors</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈 %1 的轴与参考方向必须是相互垂直的单位向量</translation>
     </message>
     <message>
         <source>the coils overlap: their windings interpenetrate by %1 mm</source>
-        <translation type="unfinished"></translation>
+        <translation>线圈重叠：绕组相互穿入 %1 mm</translation>
     </message>
     <message>
         <source>the header has no column &apos;%1&apos; (need current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>表头中没有列 &apos;%1&apos;（需要 current_A, gap_mm, force_N, trial）</translation>
     </message>
     <message>
         <source>%1 fields where the header has %2</source>
-        <translation type="unfinished"></translation>
+        <translation>有 %1 个字段，而表头有 %2 个</translation>
     </message>
     <message>
         <source>&apos;%1&apos; is not a number</source>
-        <translation type="unfinished"></translation>
+        <translation>&apos;%1&apos; 不是数字</translation>
     </message>
     <message>
         <source>a current cannot be negative here (got %1 A)</source>
-        <translation type="unfinished"></translation>
+        <translation>此处电流不能为负（实际为 %1 A）</translation>
     </message>
     <message>
         <source>the gap must be positive (got %1 mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙必须为正（实际为 %1 mm）</translation>
     </message>
     <message>
         <source>the trial must be a whole number (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>试验编号必须为整数（实际为 %1）</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>
-        <translation type="unfinished"></translation>
+        <translation>没有表头行（current_A, gap_mm, force_N, trial）</translation>
     </message>
     <message>
         <source>no measurement rows</source>
-        <translation type="unfinished"></translation>
+        <translation>没有测量行</translation>
     </message>
     <message>
         <source>the degree of mu(I) must be 0..6 (got %1)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) 的次数必须为 0..6（实际为 %1）</translation>
     </message>
     <message>
         <source>expected true or false</source>
-        <translation type="unfinished"></translation>
+        <translation>应为 true 或 false</translation>
     </message>
 </context>
 </TS>
