@@ -210,6 +210,10 @@ int simulateCommand(Context& ctx)
     const QString path = p.positionalArguments().first();
     core::Script script;
     if (!loadScript(ctx, path, script)) return kExitBadInput;
+    if (script.steps.empty()) {
+        printError(ctx, Text::tr("%1 has no maneuvers to simulate (a shape, not a script)").arg(path));
+        return kExitBadInput;
+    }
     preview::RunOptions ro;
     if (p.isSet(step)) {
         const int k = p.value(step).toInt(&okNum);

@@ -27,5 +27,7 @@ if(TARGET evmc)
   # The planner's 19-cube script: every maneuver caught (exit 0).
   add_test(NAME preview.chair_to_table COMMAND ${EXPECT} 0 "19 cubes, microgravity, [0-9]+ step\\(s\\) simulated" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/chair-to-table.json)
+  add_test(NAME preview.shape_not_script COMMAND ${EXPECT} 2 "has no maneuvers to simulate" $<TARGET_FILE:evmc>
+    simulate ${PROJECT_SOURCE_DIR}/resources/shapes/chair.json)
   add_test(NAME preview.missing_file COMMAND ${EXPECT} 2 "no-such-file.json" $<TARGET_FILE:evmc> simulate no-such-file.json)
 endif()
