@@ -1,23 +1,30 @@
 // evmc-txsim: the real transmitter image (evmc-transmitter.elf) running in simavr, its UART on a
-// pseudo-terminal, its nRF24L01 replaced by a register-level model on the simulated SPI bus, and
-// N cubes (the host build of CubeController) listening to what it transmits. Records magnet
-// changes and events in the same CSV formats as evmc-txemu, on the simulated clock, paced to
-// real time so the host's timeouts mean what they mean with hardware.
+// pseudo-terminal, its nRF24L01 replaced by a register-level model on the simulated SPI bus (CSN
+// D10, CE D9). What it transmits reaches N cubes: host builds of CubeController, or, with
+// --cube-elf, the real cube image itself in simavr (its ID preset in EEPROM, its two SX1509s
+// modelled on the simulated I2C bus, magnet states read from the modelled pins). Records magnet
+// changes and events in evmc-txemu's CSV formats on the simulated clock, paced so that it never
+// runs ahead of the wall clock (the host's timeouts keep their meaning).
 //
-//   evmc-txsim ELF [--link PATH] [--cubes N] [--record FILE] [--events FILE] [--duration S]
+//   evmc-txsim ELF [--link PATH] [--cubes N] [--cube-elf ELF] [--record FILE] [--events FILE]
+//              [--duration S]
 extern "C" {
+#include <avr_eeprom.h>
 #include <avr_ioport.h>
 #include <avr_spi.h>
+#include <avr_twi.h>
 #include <avr_uart.h>
-#include <uart_pty.h>
 #include <sim_avr.h>
 #include <sim_elf.h>
+#include <uart_pty.h>
 }
+
+#include "sim_parts.h"
 
 #include "firmware/common/frame.h"
 #include "firmware/common/messages.h"
 #include "firmware/cube/cube_controller.h"
-#include "firmware/drivers/nrf24l01.h"
+#include "firmware/drivers/tb6612fng.h"
 
 #include <chrono>
 #include <csignal>
@@ -37,106 +44,164 @@ using namespace evmc;
 volatile std::sig_atomic_t g_stop = 0;
 void onSignal(int) { g_stop = 1; }
 
-avr_t* g_avr = nullptr;
 std::FILE* g_record = nullptr;
 std::FILE* g_events = nullptr;
-
-std::uint32_t simMs() { return static_cast<std::uint32_t>(g_avr->cycle / (g_avr->frequency / 1000)); }
+std::uint32_t g_now_ms = 0;  // the simulated clock (the transmitter's)
 
 void event(const char* what, const std::string& detail)
 {
     if (!g_events) return;
-    std::fprintf(g_events, "%u,%s,%s\n", simMs(), what, detail.c_str());
+    std::fprintf(g_events, "%u,%s,%s\n", g_now_ms, what, detail.c_str());
     std::fflush(g_events);
 }
 
-struct Magnets : cube::MagnetDriver {
-    int cube = 0;
+void recordChange(int cube, int magnet, int polarity, int duty)
+{
+    if (!g_record) return;
+    std::fprintf(g_record, "%u,%d,%d,%d,%d\n", g_now_ms, cube, magnet, polarity, duty);
+    std::fflush(g_record);
+}
+
+// Change detection shared by both kinds of cube.
+struct MagnetState {
     std::int8_t polarity[12] = {};
     std::uint8_t duty[12] = {};
-    void setMagnet(std::uint8_t m, std::int8_t p, std::uint8_t d) override
+    void set(int cube, std::uint8_t m, std::int8_t p, std::uint8_t d)
     {
         if (m < 1 || m > 12) return;
         if (p == 0) d = 0;
         if (polarity[m - 1] == p && duty[m - 1] == d) return;
         polarity[m - 1] = p;
         duty[m - 1] = d;
-        if (g_record) {
-            std::fprintf(g_record, "%u,%d,%d,%d,%d\n", simMs(), cube, m, p, d);
-            std::fflush(g_record);
-        }
+        recordChange(cube, m, p, d);
     }
+};
+
+struct HostCube : cube::MagnetDriver {
+    explicit HostCube(int id) : id(id), controller(*this, static_cast<std::uint16_t>(id)) { controller.begin(0); }
+    void setMagnet(std::uint8_t m, std::int8_t p, std::uint8_t d) override { state.set(id, m, p, d); }
     void allOff() override
     {
-        for (std::uint8_t m = 1; m <= 12; ++m) setMagnet(m, 0, 0);
+        for (std::uint8_t m = 1; m <= 12; ++m) state.set(id, m, 0, 0);
     }
+    int id;
+    MagnetState state;
+    cube::CubeController controller;
 };
 
-std::vector<std::unique_ptr<Magnets>> g_magnets;
-std::vector<std::unique_ptr<cube::CubeController>> g_cubes;
+// One simulated ATmega328P with its radio.
+class Mcu {
+public:
+    explicit Mcu(const char* elf)
+    {
+        elf_firmware_t fw{};
+        if (elf_read_firmware(elf, &fw) != 0) return;
+        avr = avr_make_mcu_by_name("atmega328p");
+        if (!avr) return;
+        avr_init(avr);
+        avr_load_firmware(avr, &fw);
+        avr->frequency = 16000000;
+        spi_in_ = avr_io_getirq(avr, AVR_IOCTL_SPI_GETIRQ(0), SPI_IRQ_INPUT);
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_SPI_GETIRQ(0), SPI_IRQ_OUTPUT), onSpiOut, this);
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 2), onCsn, this);  // D10
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 1), onCe, this);   // D9
+    }
+    bool ok() const { return avr != nullptr; }
+    // Runs until the simulated clock reaches `cycle`; false when the firmware stopped or crashed.
+    bool runUntil(avr_cycle_count_t cycle)
+    {
+        while (avr->cycle < cycle) {
+            const int s = avr_run(avr);
+            if (s == cpu_Done || s == cpu_Crashed) {
+                crashed = s == cpu_Crashed;
+                return false;
+            }
+        }
+        return true;
+    }
+    avr_t* avr = nullptr;
+    sim::RadioModel radio;
+    bool crashed = false;
 
-// The nRF24L01 as the transmitter's SPI master sees it: registers, the TX payload, CE.
-struct RadioModel {
-    std::uint8_t regs[32][5] = {};
-    bool selected = false;
-    int index = 0;
-    std::uint8_t cmd = 0;
-    std::vector<std::uint8_t> staged, tx;
-    bool ce = false;
-
-    std::uint8_t status() const { return static_cast<std::uint8_t>((regs[drivers::nrf24::kStatus][0] & 0x70) | 0x0E); }
-    void select(bool on)
+private:
+    static void onSpiOut(avr_irq_t*, uint32_t v, void* p)
     {
-        if (on) {
-            selected = true;
-            index = 0;
-            staged.clear();
-            return;
-        }
-        if (!selected) return;
-        selected = false;
-        using namespace drivers::nrf24;
-        if (cmd == kCmdWTxPayload) tx = staged;
-        if (cmd == kCmdFlushTx) tx.clear();
-        if ((cmd & 0xE0) == kCmdWRegister) {
-            const std::uint8_t reg = cmd & 0x1F;
-            if (reg == kStatus && !staged.empty()) regs[reg][0] = static_cast<std::uint8_t>(regs[reg][0] & ~(staged[0] & 0x70));
-            else
-                for (std::size_t i = 0; i < staged.size() && i < 5; ++i) regs[reg][i] = staged[i];
-        }
+        auto* m = static_cast<Mcu*>(p);
+        avr_raise_irq(m->spi_in_, m->radio.transfer(static_cast<std::uint8_t>(v)));
     }
-    std::uint8_t transfer(std::uint8_t b)
-    {
-        if (!selected) return 0xFF;
-        if (index++ == 0) {
-            cmd = b;
-            return status();
-        }
-        if ((cmd & 0xE0) == drivers::nrf24::kCmdRRegister) return regs[cmd & 0x1F][std::min(index - 2, 4)];
-        staged.push_back(b);
-        return 0;
-    }
-    void setCe(bool high)
-    {
-        const bool rising = high && !ce;
-        ce = high;
-        using namespace drivers::nrf24;
-        if (rising && (regs[kConfig][0] & kPwrUp) && !(regs[kConfig][0] & kPrimRx) && !tx.empty()) {
-            if (tx.size() == protocol::kRadioPayloadBytes)
-                for (auto& c : g_cubes) c->onRadioPayload(tx.data(), protocol::kRadioPayloadBytes, simMs());
-            tx.clear();
-            regs[kStatus][0] |= kTxDs;
-        }
-    }
+    static void onCsn(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.select(v == 0); }
+    static void onCe(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.setCe(v != 0); }
+    avr_irq_t* spi_in_ = nullptr;
 };
 
-RadioModel g_radio;
-avr_irq_t* g_spi_in = nullptr;
-protocol::FrameDecoder g_host_spy, g_device_spy;
+// The real cube image: ID in EEPROM, two SX1509s on the I2C bus, magnets read off their pins.
+class ImageCube {
+public:
+    ImageCube(const char* elf, int id) : id(id), mcu(elf), expanders{sim::Sx1509Model(0x3E), sim::Sx1509Model(0x3F)}
+    {
+        if (!mcu.ok()) return;
+        // EEPROM as firmware/avr/main_cube.cpp reads it: marker 0xE5, then the ID.
+        std::uint8_t ee[3] = {0xE5, static_cast<std::uint8_t>(id & 0xFF), static_cast<std::uint8_t>(id >> 8)};
+        avr_eeprom_desc_t d{ee, 0, 3};
+        avr_ioctl(mcu.avr, AVR_IOCTL_EEPROM_SET, &d);
+        twi_in_ = avr_io_getirq(mcu.avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_INPUT);
+        avr_irq_register_notify(avr_io_getirq(mcu.avr, AVR_IOCTL_TWI_GETIRQ(0), TWI_IRQ_OUTPUT), onTwi, this);
+    }
+    int id;
+    Mcu mcu;
+    sim::Sx1509Model expanders[2];
+    MagnetState state;
 
-void onSpiOut(avr_irq_t*, uint32_t value, void*) { avr_raise_irq(g_spi_in, g_radio.transfer(static_cast<std::uint8_t>(value))); }
-void onCsn(avr_irq_t*, uint32_t value, void*) { g_radio.select(value == 0); }
-void onCe(avr_irq_t*, uint32_t value, void*) { g_radio.setCe(value != 0); }
+private:
+    sim::Sx1509Model* find(std::uint8_t addr7)
+    {
+        for (auto& x : expanders)
+            if (x.address() == addr7) return &x;
+        return nullptr;
+    }
+    void readMagnets()
+    {
+        for (std::uint8_t m = 1; m <= 12; ++m) {
+            const sim::Sx1509Model& x = expanders[(m - 1) / 6];
+            const std::uint8_t k = static_cast<std::uint8_t>((m - 1) % 6);
+            const int in1 = x.output(static_cast<std::uint8_t>(2 * k)), in2 = x.output(static_cast<std::uint8_t>(2 * k + 1));
+            const int stby = x.output(static_cast<std::uint8_t>(12 + k / 2));
+            std::int8_t p = 0;
+            std::uint8_t d = 0;
+            if (stby == 255 && in1 > 0 && in2 == 0) p = 1, d = static_cast<std::uint8_t>(in1);
+            else if (stby == 255 && in2 > 0 && in1 == 0) p = -1, d = static_cast<std::uint8_t>(in2);
+            state.set(id, m, p, d);
+        }
+    }
+    static void onTwi(avr_irq_t*, uint32_t value, void* param)
+    {
+        auto* c = static_cast<ImageCube*>(param);
+        avr_twi_msg_irq_t v;
+        v.u.v = value;
+        const std::uint8_t msg = v.u.twi.msg;
+        if (msg & TWI_COND_STOP) {
+            if (c->selected_) c->readMagnets();
+            c->selected_ = nullptr;
+        }
+        if (msg & TWI_COND_START) {
+            c->selected_ = c->find(static_cast<std::uint8_t>(v.u.twi.addr >> 1));
+            c->first_ = true;
+            if (c->selected_) avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_ACK, v.u.twi.addr, 1));
+        }
+        if (!c->selected_) return;
+        if (msg & TWI_COND_WRITE) {
+            avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_ACK, c->selected_->address(), 1));
+            if (c->first_) c->reg_ = v.u.twi.data;
+            else c->selected_->write(c->reg_++, v.u.twi.data);
+            c->first_ = false;
+        }
+        if (msg & TWI_COND_READ) avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_READ, c->selected_->address(), c->selected_->read(c->reg_++)));
+    }
+    avr_irq_t* twi_in_ = nullptr;
+    sim::Sx1509Model* selected_ = nullptr;
+    bool first_ = false;
+    std::uint8_t reg_ = 0;
+};
 
 const char* typeName(std::uint8_t t)
 {
@@ -155,9 +220,10 @@ const char* typeName(std::uint8_t t)
     }
 }
 
+protocol::FrameDecoder g_host_spy, g_device_spy;
 std::uint8_t g_last_state = protocol::kStateIdle;
 
-// Bytes into the AVR's UART: the host's frames, for the events log.
+// Bytes into the transmitter's UART: the host's frames, for the events log.
 void onUartIn(avr_irq_t*, uint32_t value, void*)
 {
     if (g_host_spy.push(static_cast<std::uint8_t>(value)) == protocol::FrameDecoder::kFrameReady)
@@ -185,11 +251,12 @@ void onUartOut(avr_irq_t*, uint32_t value, void*)
 int main(int argc, char** argv)
 {
     if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-        std::fprintf(argc < 2 ? stderr : stdout, "Usage: evmc-txsim ELF [--link PATH] [--cubes N] [--record FILE] [--events FILE] [--duration S]\n");
+        std::fprintf(argc < 2 ? stderr : stdout,
+                     "Usage: evmc-txsim ELF [--link PATH] [--cubes N] [--cube-elf ELF] [--record FILE] [--events FILE] [--duration S]\n");
         return argc < 2 ? 2 : 0;
     }
     const char* elf = argv[1];
-    std::string link, record, events;
+    std::string link, record, events, cube_elf;
     int cubes = 8;
     double duration_s = 0;
     for (int i = 2; i < argc; ++i) {
@@ -202,6 +269,7 @@ int main(int argc, char** argv)
         if (a == "--link") link = v;
         else if (a == "--record") record = v;
         else if (a == "--events") events = v;
+        else if (a == "--cube-elf") cube_elf = v;
         else if (a == "--cubes") cubes = std::atoi(v);
         else if (a == "--duration") duration_s = std::atof(v);
         else {
@@ -213,18 +281,11 @@ int main(int argc, char** argv)
         std::fprintf(stderr, "evmc-txsim: --cubes must be 1..511\n");
         return 2;
     }
-    elf_firmware_t fw{};
-    if (elf_read_firmware(elf, &fw) != 0) {
-        std::fprintf(stderr, "evmc-txsim: cannot read %s\n", elf);
+    Mcu tx(elf);
+    if (!tx.ok()) {
+        std::fprintf(stderr, "evmc-txsim: cannot load %s\n", elf);
         return 2;
     }
-    g_avr = avr_make_mcu_by_name("atmega328p");
-    if (!g_avr) return 3;
-    avr_init(g_avr);
-    g_avr->frequency = 16000000;
-    avr_load_firmware(g_avr, &fw);
-    g_avr->frequency = 16000000;
-
     if (!record.empty()) {
         g_record = std::fopen(record.c_str(), "w");
         if (!g_record) return 2;
@@ -237,22 +298,29 @@ int main(int argc, char** argv)
         std::fprintf(g_events, "time_ms,event,detail\n");
         std::fflush(g_events);
     }
+    std::vector<std::unique_ptr<HostCube>> host_cubes;
+    std::vector<std::unique_ptr<ImageCube>> image_cubes;
     for (int id = 1; id <= cubes; ++id) {
-        g_magnets.push_back(std::make_unique<Magnets>());
-        g_magnets.back()->cube = id;
-        g_cubes.push_back(std::make_unique<cube::CubeController>(*g_magnets.back(), static_cast<std::uint16_t>(id)));
-        g_cubes.back()->begin(0);
+        if (cube_elf.empty()) {
+            host_cubes.push_back(std::make_unique<HostCube>(id));
+        } else {
+            image_cubes.push_back(std::make_unique<ImageCube>(cube_elf.c_str(), id));
+            if (!image_cubes.back()->mcu.ok()) {
+                std::fprintf(stderr, "evmc-txsim: cannot load %s\n", cube_elf.c_str());
+                return 2;
+            }
+        }
     }
-
-    g_spi_in = avr_io_getirq(g_avr, AVR_IOCTL_SPI_GETIRQ(0), SPI_IRQ_INPUT);
-    avr_irq_register_notify(avr_io_getirq(g_avr, AVR_IOCTL_SPI_GETIRQ(0), SPI_IRQ_OUTPUT), onSpiOut, nullptr);
-    avr_irq_register_notify(avr_io_getirq(g_avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 2), onCsn, nullptr);  // D10
-    avr_irq_register_notify(avr_io_getirq(g_avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 1), onCe, nullptr);   // D9
-    avr_irq_register_notify(avr_io_getirq(g_avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT), onUartIn, nullptr);
-    avr_irq_register_notify(avr_io_getirq(g_avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), onUartOut, nullptr);
+    tx.radio.on_transmit = [&](const std::vector<std::uint8_t>& payload) {
+        for (auto& c : host_cubes)
+            if (payload.size() == protocol::kRadioPayloadBytes) c->controller.onRadioPayload(payload.data(), protocol::kRadioPayloadBytes, g_now_ms);
+        for (auto& c : image_cubes) c->mcu.radio.receive(payload);
+    };
+    avr_irq_register_notify(avr_io_getirq(tx.avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT), onUartIn, nullptr);
+    avr_irq_register_notify(avr_io_getirq(tx.avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_OUTPUT), onUartOut, nullptr);
 
     static uart_pty_t pty;
-    uart_pty_init(g_avr, &pty);
+    uart_pty_init(tx.avr, &pty);
     uart_pty_connect(&pty, '0');
     if (!link.empty()) {
         ::unlink(link.c_str());
@@ -267,25 +335,27 @@ int main(int argc, char** argv)
     std::signal(SIGTERM, onSignal);
     std::signal(SIGINT, onSignal);
     const auto start = std::chrono::steady_clock::now();
-    std::uint32_t last_ms = 0;
-    int state = cpu_Running;
-    while (!g_stop && state != cpu_Done && state != cpu_Crashed) {
-        state = avr_run(g_avr);
-        const std::uint32_t t = simMs();
-        if (t == last_ms) continue;
-        last_ms = t;
-        for (auto& c : g_cubes) c->tick(t);
+    const avr_cycle_count_t cycles_per_ms = 16000;
+    bool running = true;
+    bool crashed = false;
+    // All MCUs advance together, one simulated millisecond at a time.
+    for (std::uint32_t t = 1; running && !g_stop; ++t) {
+        running = tx.runUntil(t * cycles_per_ms);
+        for (auto& c : image_cubes) running = c->mcu.runUntil(t * cycles_per_ms) && running;
+        crashed = tx.crashed;
+        for (auto& c : image_cubes) crashed = crashed || c->mcu.crashed;
+        g_now_ms = t;
+        for (auto& c : host_cubes) c->controller.tick(t);
         if (duration_s > 0 && t >= duration_s * 1000) break;
-        // Real-time pacing: never run ahead of the wall clock (millis() would outrun the host).
         const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
         if (t > wall_ms + 1) std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>((t - wall_ms) * 1000)));
     }
-    if (state == cpu_Crashed) std::fprintf(stderr, "evmc-txsim: the firmware crashed at %u ms\n", simMs());
+    if (crashed) std::fprintf(stderr, "evmc-txsim: a firmware image crashed at %u ms\n", g_now_ms);
     if (!link.empty()) ::unlink(link.c_str());
     if (g_record) std::fclose(g_record);
     if (g_events) std::fclose(g_events);
     // Not uart_pty_stop(): it joins the pty thread, which can sit in select() for good. The
     // process exit ends it.
     std::fflush(stdout);
-    std::_Exit(state == cpu_Crashed ? 3 : 0);
+    std::_Exit(crashed ? 3 : 0);
 }

@@ -19,7 +19,9 @@ add_dependencies(link_e2e_tests evmc-txemu evmc)
 # Stretch: the same end-to-end test against the real transmitter image running in simavr.
 if(TARGET evmc-txsim)
   get_property(evmc_tx_elf GLOBAL PROPERTY EVMC_TRANSMITTER_ELF)
-  target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXSIM="$<TARGET_FILE:evmc-txsim>" EVMC_TX_ELF="${evmc_tx_elf}")
+  get_property(evmc_cube_elf GLOBAL PROPERTY EVMC_CUBE_ELF)
+  target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXSIM="$<TARGET_FILE:evmc-txsim>" EVMC_TX_ELF="${evmc_tx_elf}"
+    EVMC_CUBE_ELF="${evmc_cube_elf}")
   add_dependencies(link_e2e_tests evmc-txsim)
 endif()
 
