@@ -224,13 +224,15 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
     const int weights[] = {2, 1, 3, 0, 4};
     Attempt best;
     bool cancelled = false;
-    const int attempts = small ? 40 : 12;
+    const int attempts = small ? 40 : 400;
     for (int a = 0; a < attempts && !cancelled; ++a) {
         const bool back = a % 2 == 1;
         const int k = a / 2;
         ConstructiveSettings s;
         s.depthWeight = weights[k % 5];
         s.seed = k < 5 ? 0u : options.seed + static_cast<unsigned>(k);
+        // Later restarts shake the paths too, not only the ties (half a maneuver per move).
+        s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
         s.moveCap = options.move_cap;
         Problem p = back ? backward : base;
         Attempt at;

@@ -92,7 +92,7 @@ public:
     bool capped() const { return capped_; }
 
 private:
-    int jitter() { return s_.seed ? static_cast<int>(rng_() % kTraversalCost) : 0; }
+    int jitter() { return s_.seed ? static_cast<int>(rng_() % static_cast<unsigned>(std::max(1, s_.jitter))) : 0; }
     void reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded);
     bool enterable(int cell, int filled) const;
     bool keepsNeighboursEnterable(int cell) const;

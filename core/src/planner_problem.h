@@ -49,6 +49,7 @@ private:
 struct ConstructiveSettings {
     int depthWeight = 2;   // how much a target cell's depth counts against path length (moves)
     unsigned seed = 0;     // 0: deterministic ties
+    int jitter = 4;        // with a seed: random cost added per move, in 1/256 of a move
     int moveCap = 0;       // 0: none
     int perturbations = 50;
 };
