@@ -98,9 +98,18 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
     }
     for (int i = 0; i < mine.size(); ++i) mine[i]->rescaleAxes(i > 0);
     for (QCPAxis* a : {x, y}) {
-        // Some room around the data; on log axes as a factor.
-        const QCPRange r = a->range();
-        if (a->scaleType() == QCPAxis::stLogarithmic) a->setRange(r.lower / 1.3, r.upper * 1.3);
+        // Some room around the data; on log axes as a factor. A degenerate range (one point, a
+        // constant series, nothing finite) gets a span of its own: QCustomPlot's tickers spin
+        // on a zero or non-finite span.
+        QCPRange r = a->range();
+        const bool log = a->scaleType() == QCPAxis::stLogarithmic;
+        if (!std::isfinite(r.lower) || !std::isfinite(r.upper) || (log && r.lower <= 0)) r = log ? QCPRange(1e-3, 1) : QCPRange(0, 1);
+        const double centre = 0.5 * (r.lower + r.upper);
+        if (r.size() <= 1e-9 * std::max(1.0, std::fabs(centre))) {
+            const double half = std::max(std::fabs(centre) * 0.1, 1e-9);
+            r = log ? QCPRange(centre / 2, centre * 2) : QCPRange(centre - half, centre + half);
+        }
+        if (log) a->setRange(r.lower / 1.3, r.upper * 1.3);
         else a->setRange(r.lower - 0.05 * r.size(), r.upper + 0.05 * r.size());
     }
     if (p.marker_x > 0) {
