@@ -2,13 +2,14 @@
 // same number of cubes, as a sequence of maneuver requests that core's rules (maneuver.h) accept
 // one after the other.
 //
-// Method (docs/planner.md). Small cases (up to PlanOptions::search_max_cubes) get a best-first
-// search over single maneuvers guided by an assignment of cubes to target cells, seeded with the
-// constructive plan; larger ones use the constructive method alone: repeatedly move one cube that
-// is no articulation point along a shortest legal path over the fixed others into an unfilled
-// target cell (deepest target cells first, so no cell gets walled in), found by one reverse search
-// from all unfilled cells at once. Because the others stay put while one cube travels, every
-// intermediate configuration stays face-connected.
+// Method (docs/planner.md). The constructive method, for any size: repeatedly move one cube that is
+// no articulation point along a shortest legal path over the fixed others into an unfilled target
+// cell (deepest cells first, never walling another in), found by one reverse search from all
+// unfilled cells at once; because the others stay put while one cube travels, every intermediate
+// configuration stays face-connected. It runs forwards and backwards (target to start, reversed:
+// moves are reversible) with restarts. Small cases (up to PlanOptions::search_max_cubes) then get a
+// beam search over whole cube trips and a weighted A* over single maneuvers, bounded by the best
+// plan so far.
 #pragma once
 
 #include "evmc/core/lattice.h"
