@@ -97,6 +97,8 @@ protected:
         if (HasFailure()) {  // the emulator's view, to tell a slow machine from a wrong one
             QFile f(path("events.csv"));
             if (f.open(QIODevice::ReadOnly)) std::printf("emulator events:\n%s\n", f.readAll().constData());
+            QFile r(path("record.csv"));
+            if (r.open(QIODevice::ReadOnly)) std::printf("magnet record:\n%s\n", r.readAll().constData());
         }
         for (QProcess* p : {&emulator_, &socat_, &sim_}) {
             if (p->state() == QProcess::NotRunning) continue;
@@ -234,7 +236,8 @@ TEST_F(EndToEnd, AbortMidStreamTurnsEveryMagnetOffWithinOneSlot)
     const auto recorded = readRecord(path("record.csv"));
     ASSERT_TRUE(recorded.has_value());
     int on_at_abort = 0;
-    for (const auto& [key, c] : stateAt(*recorded, abort_ms)) on_at_abort += c.polarity != 0;
+    // Just before the abort arrived (its all-off can land in the same millisecond).
+    for (const auto& [key, c] : stateAt(*recorded, abort_ms - 1)) on_at_abort += c.polarity != 0;
     ASSERT_GT(on_at_abort, 0) << "nothing was on when the abort came: the test would prove nothing";
     int last_off_ms = -1;
     for (const auto& c : *recorded)
