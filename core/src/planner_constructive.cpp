@@ -102,6 +102,11 @@ private:
     bool park(const std::vector<char>& art);
     bool excavate(const std::vector<char>& art);
     bool relocate(const std::vector<char>& art);
+    bool migrate(const std::vector<char>& art);
+    // Cubes that could come into `cell` with all others in place (a reverse search from it alone):
+    // calls onCube(slot, firstCell, forwardMove) for each; false from it stops.
+    template <class OnCube>
+    void arrivals(int cell, OnCube&& onCube);
     bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
     bool perturb(const std::vector<char>& art);
     bool commit(const std::vector<Step>& path);
@@ -332,7 +337,7 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
         std::vector<int> tried;
         for (const Candidate& c : found) {
             if (std::find(tried.begin(), tried.end(), c.slot) != tried.end()) continue;
-            if (tried.size() >= 3) break;
+            if (tried.size() >= 12) break;
             tried.push_back(c.slot);
             auto goal = [&](int cell) { return p_.want[cell] == type && (!guarded || keepsNeighboursEnterable(cell)); };
             if (!forwardPath(c.slot, goal, path)) continue;
@@ -421,6 +426,83 @@ bool Constructive::relocate(const std::vector<char>& art)
     return !best.empty() && commit(best);
 }
 
+template <class OnCube>
+void Constructive::arrivals(int cell, OnCube&& onCube)
+{
+    const Grid& g = p_.grid;
+    ++epoch_;
+    std::vector<int> queue{cell};
+    stamp_[cell] = epoch_;
+    parent_[cell] = -1;
+    bool go = true;
+    for (std::size_t k = 0; k < queue.size() && go; ++k) {
+        const int c = queue[k];
+        for (int m = 0; m < 6 && go; ++m) {
+            g.movesInto(c, m, [&](int dest, bool) {
+                if (!go) return;
+                if (g.at(dest) >= 0) {
+                    go = onCube(g.at(dest), c, m ^ 1);
+                    return;
+                }
+                if (stamp_[dest] == epoch_) return;
+                stamp_[dest] = epoch_;
+                parent_[dest] = c;
+                via_[dest] = static_cast<std::uint8_t>(m ^ 1);
+                queue.push_back(dest);
+            });
+        }
+    }
+}
+
+bool Constructive::migrate(const std::vector<char>& art)
+{
+    // An unfilled cell that only cubes already in place can reach (a pocket in a finished part):
+    // let one of them, of the cell's type, move in, so the hole moves to where it came from, if
+    // a cube off the target can reach that cell in turn.
+    const Grid& g = p_.grid;
+    std::vector<Step> path;
+    for (int d = 0; d < g.size(); ++d) {
+        if (p_.want[d] < 0 || g.occupied(d)) continue;
+        const int type = p_.want[d];
+        bool reachable = false;
+        std::vector<Candidate> movers;
+        arrivals(d, [&](int slot, int first, int move) {
+            if (p_.matched(slot)) {
+                if (!art[slot] && p_.typeOf[slot] == type) movers.push_back({0, slot, first, move});
+                return true;
+            }
+            if (p_.typeOf[slot] == type && !art[slot]) reachable = true;
+            return !reachable;
+        });
+        if (reachable) continue;
+        // The paths of the reverse search from d, rebuilt while arrivals() still holds its parents.
+        std::vector<std::vector<Step>> paths;
+        for (const Candidate& c : movers) {
+            path.clear();
+            path.push_back({c.slot, p_.cellOf[c.slot], c.first, static_cast<std::uint8_t>(c.move), false});
+            for (int cell = c.first; parent_[cell] >= 0; cell = parent_[cell])
+                path.push_back({c.slot, cell, parent_[cell], via_[cell], false});
+            paths.push_back(path);
+        }
+        for (std::size_t k = 0; k < movers.size(); ++k) {
+            const Candidate& c = movers[k];
+            path = paths[k];
+            if (!verify(c.slot, path)) continue;
+            const int hole = p_.cellOf[c.slot];
+            for (const Step& st : path) p_.move(st);
+            bool helps = false;
+            const std::vector<char> art2 = articulationPoints(p_.grid, p_.cellOf);
+            arrivals(hole, [&](int slot, int, int) {
+                helps = !p_.matched(slot) && p_.typeOf[slot] == type && !art2[slot];
+                return !helps;
+            });
+            for (auto it = path.rbegin(); it != path.rend(); ++it) p_.undo(*it);
+            if (helps) return commit(path);
+        }
+    }
+    return false;
+}
+
 bool Constructive::run()
 {
     const int n = static_cast<int>(p_.cellOf.size());
@@ -442,7 +524,7 @@ bool Constructive::run()
         // around it wall it in), fill a cell without walling in another, open a walled-in cell,
         // fill a cell anyway, search a few moves ahead, shake something.
         if (park(art) || (!capped_ && fill(art, true, best)) || (!capped_ && excavate(art)) ||
-            (!capped_ && fill(art, false, best)) || (!capped_ && relocate(art)))
+            (!capped_ && fill(art, false, best)) || (!capped_ && relocate(art)) || (!capped_ && migrate(art)))
             continue;
         if (capped_) return true;
         if (searches++ < 8 && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
