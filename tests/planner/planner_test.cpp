@@ -76,6 +76,19 @@ TEST(Planner, RandomPairsAreSolvedWithLegalPlans)
     }
 }
 
+TEST(Planner, RandomHundredCubePairsAreSolved)
+{
+    std::mt19937 rng(7);
+    for (int k = 0; k < 4; ++k) {
+        const Lattice a = randomShape(100, rng);
+        const Lattice b = randomShape(100, rng);
+        const PlanResult r = plan(a, targetFromLattice(b));
+        EXPECT_EQ(checkPlan(a, r, false), "") << "pair " << k;
+        // Far below the 1.2 n^2 of planning through a line.
+        EXPECT_LT(static_cast<double>(r.steps.size()), 0.2 * 100 * 100) << "pair " << k;
+    }
+}
+
 TEST(Planner, TypedTargetPutsEveryCubeOnACellOfItsType)
 {
     std::mt19937 rng(77);
