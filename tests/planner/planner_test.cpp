@@ -37,6 +37,7 @@ TEST_P(PaperShapes, ReachesTheTargetWithinTheHandPlan)
     const PlanResult r = plan(a, targetFromLattice(b), o);
     ASSERT_EQ(r.status, PlanStatus::Reached) << r.message.format();
     EXPECT_EQ(checkPlan(a, r, false), "");
+    EXPECT_EQ(countMatched(r.final, r.placed_target, false), 19);
     EXPECT_LE(static_cast<int>(r.steps.size()), c.handPlan) << c.from << " to " << c.to;
     EXPECT_EQ(r.pivots + r.traversals, static_cast<int>(r.steps.size()));
     if (!c.anywhere) {
@@ -45,18 +46,9 @@ TEST_P(PaperShapes, ReachesTheTargetWithinTheHandPlan)
 }
 
 INSTANTIATE_TEST_SUITE_P(Paper, PaperShapes,
-                         ::testing::Values(PaperCase{"chair", "table", true, 22}, PaperCase{"table", "couch", true, 40},
+                         ::testing::Values(PaperCase{"chair", "table", true, 22}, PaperCase{"chair", "table", false, 22},
+                                           PaperCase{"table", "couch", true, 40},
                                            PaperCase{"table", "couch", false, 40}));
-
-TEST(Planner, ChairToTableInPlaceIsLegalAndReaches)
-{
-    const Lattice a = loadShape("resources/shapes/chair.json");
-    const Lattice b = loadShape("resources/shapes/table.json");
-    const PlanResult r = plan(a, targetFromLattice(b));
-    ASSERT_EQ(r.status, PlanStatus::Reached);
-    EXPECT_EQ(checkPlan(a, r, false), "");
-    EXPECT_EQ(countMatched(r.final, targetFromLattice(b), false), 19);
-}
 
 TEST(Planner, RandomPairsAreSolvedWithLegalPlans)
 {
