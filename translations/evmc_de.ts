@@ -78,139 +78,139 @@
     <name>evmc::app::ForcesDock</name>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessener Mittelwert +- 1 SD</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>gemessen (roh)</translation>
     </message>
     <message>
         <source> A</source>
-        <translation type="unfinished"></translation>
+        <translation> A</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>Degree of the polynomial mu(I) = c0 + c1 I + ...</source>
-        <translation type="unfinished"></translation>
+        <translation>Grad des Polynoms mu(I) = c0 + c1 I + ...</translation>
     </message>
     <message>
         <source>Load measured CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessene CSV laden...</translation>
     </message>
     <message>
         <source>Calibrate mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) kalibrieren</translation>
     </message>
     <message>
         <source>Least-squares fit of mu(I) to the loaded measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>Kleinste-Quadrate-Anpassung von mu(I) an die geladenen Messwerte</translation>
     </message>
     <message>
         <source>Export plot...</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm exportieren...</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV exportieren...</translation>
     </message>
     <message>
         <source>gap between windings (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand zwischen den Wicklungen (mm)</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>Strom (A)</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>Kraft (mN)</translation>
     </message>
     <message>
         <source>Current (force vs gap)</source>
-        <translation type="unfinished"></translation>
+        <translation>Strom (Kraft über Abstand)</translation>
     </message>
     <message>
         <source>Gap (force vs current)</source>
-        <translation type="unfinished"></translation>
+        <translation>Abstand (Kraft über Strom)</translation>
     </message>
     <message>
         <source>mu(I) degree</source>
-        <translation type="unfinished"></translation>
+        <translation>Grad von mu(I)</translation>
     </message>
     <message>
         <source>%1: no measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: keine Messwerte</translation>
     </message>
     <message>
         <source>%1, line %2: gap %3 mm cannot be computed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, Zeile %2: Abstand %3 mm kann nicht berechnet werden</translation>
     </message>
     <message>
         <source>%1: %2 rows</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 Zeilen</translation>
     </message>
     <message>
         <source>Load measurements first</source>
-        <translation type="unfinished"></translation>
+        <translation>Zuerst Messwerte laden</translation>
     </message>
     <message>
         <source>%1: %2 rows. Fitted mu(%3 A) = %4; rms residual %5 mN; R^2 = %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: %2 Zeilen. Angepasstes mu(%3 A) = %4; RMS-Residuum %5 mN; R^2 = %6</translation>
     </message>
     <message>
         <source>predicted, fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>vorhergesagt, angepasstes mu(I)</translation>
     </message>
     <message>
         <source>predicted, mu = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>vorhergesagt, mu = %1</translation>
     </message>
     <message>
         <source>%1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>%1: die Datei muss auf .png oder .pdf enden</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">%1 kann nicht geschrieben werden: %2</translation>
+        <translation>%1 kann nicht geschrieben werden: %2</translation>
     </message>
     <message>
         <source>Load measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Gemessene Kräfte laden</translation>
     </message>
     <message>
         <source>CSV files (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV-Dateien (*.csv);;Alle Dateien (*)</translation>
     </message>
     <message>
         <source>Loaded %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geladen</translation>
     </message>
     <message>
         <source>Export plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Diagramm exportieren</translation>
     </message>
     <message>
         <source>PNG (*.png);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG (*.png);;PDF (*.pdf)</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 geschrieben</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV exportieren</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
 </context>
 <context>
@@ -756,109 +756,109 @@
     <name>evmc::app::PlanDialog</name>
     <message>
         <source>Plan to target</source>
-        <translation type="unfinished"></translation>
+        <translation>Auf Ziel planen</translation>
     </message>
     <message>
         <source>Built-in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Eingebaut: %1</translation>
     </message>
     <message>
         <source>File...</source>
-        <translation type="unfinished"></translation>
+        <translation>Datei...</translation>
     </message>
     <message>
         <source>Target shape:</source>
-        <translation type="unfinished"></translation>
+        <translation>Zielform:</translation>
     </message>
     <message>
         <source>Place the target anywhere (best translation)</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel beliebig platzieren (beste Verschiebung)</translation>
     </message>
     <message>
         <source>Cube types must match</source>
-        <translation type="unfinished"></translation>
+        <translation>Würfeltypen müssen übereinstimmen</translation>
     </message>
     <message>
         <source>no cap</source>
-        <translation type="unfinished"></translation>
+        <translation>keine Obergrenze</translation>
     </message>
     <message>
         <source> maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation> Manöver</translation>
     </message>
     <message>
         <source>Move cap:</source>
-        <translation type="unfinished"></translation>
+        <translation>Manöver-Obergrenze:</translation>
     </message>
     <message numerus="yes">
         <source>Start: %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Start: %n Würfel.</numerusform>
+            <numerusform>Start: %n Würfel.</numerusform>
         </translation>
     </message>
     <message>
         <source>Plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Planen</translation>
     </message>
     <message>
         <source>Load as script</source>
-        <translation type="unfinished"></translation>
+        <translation>Als Skript laden</translation>
     </message>
     <message>
         <source>Cancelling...</source>
-        <translation type="unfinished"></translation>
+        <translation>Wird abgebrochen...</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>Zielform</translation>
     </message>
     <message>
         <source>Shapes and scripts (*.json *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Formen und Skripte (*.json *.csv);;Alle Dateien (*)</translation>
     </message>
     <message numerus="yes">
         <source>Target: %1, %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Ziel: %1, %n Würfel.</numerusform>
+            <numerusform>Ziel: %1, %n Würfel.</numerusform>
         </translation>
     </message>
     <message>
         <source>The target has %1 cubes, the configuration %2: they must be equal.</source>
-        <translation type="unfinished"></translation>
+        <translation>Das Ziel hat %1 Würfel, die Konfiguration %2: die Anzahlen müssen gleich sein.</translation>
     </message>
     <message>
         <source>Planning...</source>
-        <translation type="unfinished"></translation>
+        <translation>Planung läuft...</translation>
     </message>
     <message>
         <source>Planning: %1 of %2 cubes placed, %3 maneuvers so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Planung: %1 von %2 Würfeln platziert, bisher %3 Manöver.</translation>
     </message>
     <message>
         <source>Plan to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan zu %1</translation>
     </message>
     <message>
         <source>Planned by EVMC: %1 maneuvers (%2 pivots, %3 traversals), %4 of %5 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>Geplant von EVMC: %1 Manöver (%2 Schwenks, %3 Traversen), %4 von %5 Würfeln am Ziel.</translation>
     </message>
     <message>
         <source>Reached the target in %1 maneuvers (%2 pivots, %3 traversals), %4 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Ziel in %1 Manövern erreicht (%2 Schwenks, %3 Traversen), %4 s.</translation>
     </message>
     <message>
         <source>The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Die Manöver-Obergrenze hat den Plan beendet: nach %3 Manövern %1 von %2 Würfeln am Ziel.</translation>
     </message>
     <message>
         <source>No legal way on: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Kein zulässiger Weg weiter: nach %3 Manövern %1 von %2 Würfeln am Ziel.</translation>
     </message>
     <message>
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>Nach %1 Manövern abgebrochen; %2 von %3 Würfeln am Ziel.</translation>
     </message>
 </context>
 <context>
@@ -2419,35 +2419,35 @@
     </message>
     <message>
         <source>--plot %1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>--plot %1: die Datei muss auf .png oder .pdf enden</translation>
     </message>
     <message>
         <source>step %1 (cube %2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>Schritt %1 (Würfel %2): %3</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 kann nicht geschrieben werden</translation>
     </message>
     <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>Lufttisch: linearer Luftwiderstand pro Würfel, N s/m (Standard 0)</translation>
     </message>
     <message>
         <source>--air-drag &apos;%1&apos; is not a drag coefficient from 0 to 10 N s/m</source>
-        <translation type="unfinished"></translation>
+        <translation>--air-drag &apos;%1&apos; ist kein Widerstandskoeffizient von 0 bis 10 N s/m</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktmassenmodell des Artikels: %1</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>Punktmassenmodell des Artikels: Ankunft bei %1 s</translation>
     </message>
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 enthält keine Manöver zum Simulieren (eine Form, kein Skript)</translation>
     </message>
 </context>
 <context>
@@ -2594,7 +2594,7 @@
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ist verschwunden (ausgesteckt oder die Gegenseite wurde geschlossen): %2</translation>
     </message>
 </context>
 <context>

@@ -78,139 +78,139 @@
     <name>evmc::app::ForcesDock</name>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>moyenne mesurée +- 1 écart-type</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>mesuré (brut)</translation>
     </message>
     <message>
         <source> A</source>
-        <translation type="unfinished"></translation>
+        <translation> A</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>Degree of the polynomial mu(I) = c0 + c1 I + ...</source>
-        <translation type="unfinished"></translation>
+        <translation>Degré du polynôme mu(I) = c0 + c1 I + ...</translation>
     </message>
     <message>
         <source>Load measured CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>Charger des mesures CSV...</translation>
     </message>
     <message>
         <source>Calibrate mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>Calibrer mu(I)</translation>
     </message>
     <message>
         <source>Least-squares fit of mu(I) to the loaded measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>Ajustement par moindres carrés de mu(I) aux mesures chargées</translation>
     </message>
     <message>
         <source>Export plot...</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter le graphique...</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter en CSV...</translation>
     </message>
     <message>
         <source>gap between windings (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>écart entre les enroulements (mm)</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>courant (A)</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>force (mN)</translation>
     </message>
     <message>
         <source>Current (force vs gap)</source>
-        <translation type="unfinished"></translation>
+        <translation>Courant (force en fonction de l&apos;écart)</translation>
     </message>
     <message>
         <source>Gap (force vs current)</source>
-        <translation type="unfinished"></translation>
+        <translation>Écart (force en fonction du courant)</translation>
     </message>
     <message>
         <source>mu(I) degree</source>
-        <translation type="unfinished"></translation>
+        <translation>Degré de mu(I)</translation>
     </message>
     <message>
         <source>%1: no measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : aucune mesure</translation>
     </message>
     <message>
         <source>%1, line %2: gap %3 mm cannot be computed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1, ligne %2 : l&apos;écart de %3 mm ne peut pas être calculé</translation>
     </message>
     <message>
         <source>%1: %2 rows</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2 lignes</translation>
     </message>
     <message>
         <source>Load measurements first</source>
-        <translation type="unfinished"></translation>
+        <translation>Chargez d&apos;abord des mesures</translation>
     </message>
     <message>
         <source>%1: %2 rows. Fitted mu(%3 A) = %4; rms residual %5 mN; R^2 = %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : %2 lignes. mu(%3 A) ajusté = %4 ; résidu RMS %5 mN ; R^2 = %6</translation>
     </message>
     <message>
         <source>predicted, fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>prédit, mu(I) ajusté</translation>
     </message>
     <message>
         <source>predicted, mu = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>prédit, mu = %1</translation>
     </message>
     <message>
         <source>%1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 : le fichier doit se terminer par .png ou .pdf</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;écrire %1</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">impossible d&apos;écrire %1 : %2</translation>
+        <translation>impossible d&apos;écrire %1 : %2</translation>
     </message>
     <message>
         <source>Load measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>Charger les forces mesurées</translation>
     </message>
     <message>
         <source>CSV files (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichiers CSV (*.csv);;Tous les fichiers (*)</translation>
     </message>
     <message>
         <source>Loaded %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 chargé</translation>
     </message>
     <message>
         <source>Export plot</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter le graphique</translation>
     </message>
     <message>
         <source>PNG (*.png);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG (*.png);;PDF (*.pdf)</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 écrit</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>Exporter en CSV</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
 </context>
 <context>
@@ -756,109 +756,109 @@
     <name>evmc::app::PlanDialog</name>
     <message>
         <source>Plan to target</source>
-        <translation type="unfinished"></translation>
+        <translation>Planifier vers une cible</translation>
     </message>
     <message>
         <source>Built-in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Intégré : %1</translation>
     </message>
     <message>
         <source>File...</source>
-        <translation type="unfinished"></translation>
+        <translation>Fichier...</translation>
     </message>
     <message>
         <source>Target shape:</source>
-        <translation type="unfinished"></translation>
+        <translation>Forme cible :</translation>
     </message>
     <message>
         <source>Place the target anywhere (best translation)</source>
-        <translation type="unfinished"></translation>
+        <translation>Placer la cible n&apos;importe où (meilleure translation)</translation>
     </message>
     <message>
         <source>Cube types must match</source>
-        <translation type="unfinished"></translation>
+        <translation>Les types de cube doivent correspondre</translation>
     </message>
     <message>
         <source>no cap</source>
-        <translation type="unfinished"></translation>
+        <translation>sans limite</translation>
     </message>
     <message>
         <source> maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation> manœuvres</translation>
     </message>
     <message>
         <source>Move cap:</source>
-        <translation type="unfinished"></translation>
+        <translation>Limite de manœuvres :</translation>
     </message>
     <message numerus="yes">
         <source>Start: %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Départ : %n cube.</numerusform>
+            <numerusform>Départ : %n cubes.</numerusform>
         </translation>
     </message>
     <message>
         <source>Plan</source>
-        <translation type="unfinished"></translation>
+        <translation>Planifier</translation>
     </message>
     <message>
         <source>Load as script</source>
-        <translation type="unfinished"></translation>
+        <translation>Charger comme script</translation>
     </message>
     <message>
         <source>Cancelling...</source>
-        <translation type="unfinished"></translation>
+        <translation>Annulation...</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>Forme cible</translation>
     </message>
     <message>
         <source>Shapes and scripts (*.json *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>Formes et scripts (*.json *.csv);;Tous les fichiers (*)</translation>
     </message>
     <message numerus="yes">
         <source>Target: %1, %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Cible : %1, %n cube.</numerusform>
+            <numerusform>Cible : %1, %n cubes.</numerusform>
         </translation>
     </message>
     <message>
         <source>The target has %1 cubes, the configuration %2: they must be equal.</source>
-        <translation type="unfinished"></translation>
+        <translation>La cible compte %1 cubes, la configuration %2 : les nombres doivent être égaux.</translation>
     </message>
     <message>
         <source>Planning...</source>
-        <translation type="unfinished"></translation>
+        <translation>Planification...</translation>
     </message>
     <message>
         <source>Planning: %1 of %2 cubes placed, %3 maneuvers so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>Planification : %1 cubes sur %2 placés, %3 manœuvres jusqu&apos;ici.</translation>
     </message>
     <message>
         <source>Plan to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>Plan vers %1</translation>
     </message>
     <message>
         <source>Planned by EVMC: %1 maneuvers (%2 pivots, %3 traversals), %4 of %5 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>Planifié par EVMC : %1 manœuvres (%2 pivots, %3 traversées), %4 cubes sur %5 sur la cible.</translation>
     </message>
     <message>
         <source>Reached the target in %1 maneuvers (%2 pivots, %3 traversals), %4 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>Cible atteinte en %1 manœuvres (%2 pivots, %3 traversées), %4 s.</translation>
     </message>
     <message>
         <source>The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>La limite de manœuvres a arrêté le plan : %1 cubes sur %2 sur la cible après %3 manœuvres.</translation>
     </message>
     <message>
         <source>No legal way on: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>Aucune suite légale : %1 cubes sur %2 sur la cible après %3 manœuvres.</translation>
     </message>
     <message>
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>Annulé après %1 manœuvres ; %2 cubes sur %3 sur la cible.</translation>
     </message>
 </context>
 <context>
@@ -2419,35 +2419,35 @@
     </message>
     <message>
         <source>--plot %1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>--plot %1 : le fichier doit se terminer par .png ou .pdf</translation>
     </message>
     <message>
         <source>step %1 (cube %2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>étape %1 (cube %2) : %3</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>impossible d&apos;écrire %1</translation>
     </message>
     <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>Table à air : traînée aérodynamique linéaire par cube, N s/m (0 par défaut)</translation>
     </message>
     <message>
         <source>--air-drag &apos;%1&apos; is not a drag coefficient from 0 to 10 N s/m</source>
-        <translation type="unfinished"></translation>
+        <translation>--air-drag &apos;%1&apos; n&apos;est pas un coefficient de traînée de 0 à 10 N s/m</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>modèle à masse ponctuelle de l&apos;article : %1</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>modèle à masse ponctuelle de l&apos;article : arrivée à %1 s</translation>
     </message>
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 ne contient aucune manœuvre à simuler (une forme, pas un script)</translation>
     </message>
 </context>
 <context>
@@ -2594,7 +2594,7 @@
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 a disparu (débranché, ou son autre extrémité a été fermée) : %2</translation>
     </message>
 </context>
 <context>

@@ -76,139 +76,139 @@
     <name>evmc::app::ForcesDock</name>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>実測の平均 ± 1 SD</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>実測（生データ）</translation>
     </message>
     <message>
         <source> A</source>
-        <translation type="unfinished"></translation>
+        <translation> A</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>Degree of the polynomial mu(I) = c0 + c1 I + ...</source>
-        <translation type="unfinished"></translation>
+        <translation>多項式 mu(I) = c0 + c1 I + ... の次数</translation>
     </message>
     <message>
         <source>Load measured CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>実測 CSV を読み込む...</translation>
     </message>
     <message>
         <source>Calibrate mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) を較正</translation>
     </message>
     <message>
         <source>Least-squares fit of mu(I) to the loaded measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>読み込んだ実測値への mu(I) の最小二乗フィット</translation>
     </message>
     <message>
         <source>Export plot...</source>
-        <translation type="unfinished"></translation>
+        <translation>グラフをエクスポート...</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV をエクスポート...</translation>
     </message>
     <message>
         <source>gap between windings (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>巻線間のギャップ (mm)</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>電流 (A)</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>力 (mN)</translation>
     </message>
     <message>
         <source>Current (force vs gap)</source>
-        <translation type="unfinished"></translation>
+        <translation>電流（力とギャップの関係）</translation>
     </message>
     <message>
         <source>Gap (force vs current)</source>
-        <translation type="unfinished"></translation>
+        <translation>ギャップ（力と電流の関係）</translation>
     </message>
     <message>
         <source>mu(I) degree</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) の次数</translation>
     </message>
     <message>
         <source>%1: no measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：実測値がありません</translation>
     </message>
     <message>
         <source>%1, line %2: gap %3 mm cannot be computed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1、%2 行目：ギャップ %3 mm は計算できません</translation>
     </message>
     <message>
         <source>%1: %2 rows</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 行</translation>
     </message>
     <message>
         <source>Load measurements first</source>
-        <translation type="unfinished"></translation>
+        <translation>先に実測値を読み込んでください</translation>
     </message>
     <message>
         <source>%1: %2 rows. Fitted mu(%3 A) = %4; rms residual %5 mN; R^2 = %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 行。フィットした mu(%3 A) = %4、残差 RMS %5 mN、R^2 = %6</translation>
     </message>
     <message>
         <source>predicted, fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>予測、フィットした mu(I)</translation>
     </message>
     <message>
         <source>predicted, mu = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>予測、mu = %1</translation>
     </message>
     <message>
         <source>%1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：ファイルの拡張子は .png または .pdf にしてください</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を書き込めません</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">%1 を書き込めません：%2</translation>
+        <translation>%1 を書き込めません：%2</translation>
     </message>
     <message>
         <source>Load measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>実測の力を読み込む</translation>
     </message>
     <message>
         <source>CSV files (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV ファイル (*.csv);;すべてのファイル (*)</translation>
     </message>
     <message>
         <source>Loaded %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を読み込みました</translation>
     </message>
     <message>
         <source>Export plot</source>
-        <translation type="unfinished"></translation>
+        <translation>グラフをエクスポート</translation>
     </message>
     <message>
         <source>PNG (*.png);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG (*.png);;PDF (*.pdf)</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を書き出しました</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV をエクスポート</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
 </context>
 <context>
@@ -752,107 +752,107 @@
     <name>evmc::app::PlanDialog</name>
     <message>
         <source>Plan to target</source>
-        <translation type="unfinished"></translation>
+        <translation>目標へ計画</translation>
     </message>
     <message>
         <source>Built-in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>組み込み：%1</translation>
     </message>
     <message>
         <source>File...</source>
-        <translation type="unfinished"></translation>
+        <translation>ファイル...</translation>
     </message>
     <message>
         <source>Target shape:</source>
-        <translation type="unfinished"></translation>
+        <translation>目標形状：</translation>
     </message>
     <message>
         <source>Place the target anywhere (best translation)</source>
-        <translation type="unfinished"></translation>
+        <translation>目標を任意の位置に配置（最適な平行移動）</translation>
     </message>
     <message>
         <source>Cube types must match</source>
-        <translation type="unfinished"></translation>
+        <translation>キューブの種類の一致が必要</translation>
     </message>
     <message>
         <source>no cap</source>
-        <translation type="unfinished"></translation>
+        <translation>上限なし</translation>
     </message>
     <message>
         <source> maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation> マニューバ</translation>
     </message>
     <message>
         <source>Move cap:</source>
-        <translation type="unfinished"></translation>
+        <translation>移動上限：</translation>
     </message>
     <message numerus="yes">
         <source>Start: %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>開始：%n 個のキューブ。</numerusform>
         </translation>
     </message>
     <message>
         <source>Plan</source>
-        <translation type="unfinished"></translation>
+        <translation>計画</translation>
     </message>
     <message>
         <source>Load as script</source>
-        <translation type="unfinished"></translation>
+        <translation>スクリプトとして読み込む</translation>
     </message>
     <message>
         <source>Cancelling...</source>
-        <translation type="unfinished"></translation>
+        <translation>キャンセル中...</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>目標形状</translation>
     </message>
     <message>
         <source>Shapes and scripts (*.json *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>形状とスクリプト (*.json *.csv);;すべてのファイル (*)</translation>
     </message>
     <message numerus="yes">
         <source>Target: %1, %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>目標：%1、%n 個のキューブ。</numerusform>
         </translation>
     </message>
     <message>
         <source>The target has %1 cubes, the configuration %2: they must be equal.</source>
-        <translation type="unfinished"></translation>
+        <translation>目標のキューブは %1 個、構成のキューブは %2 個です：同じ数にしてください。</translation>
     </message>
     <message>
         <source>Planning...</source>
-        <translation type="unfinished"></translation>
+        <translation>計画中...</translation>
     </message>
     <message>
         <source>Planning: %1 of %2 cubes placed, %3 maneuvers so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>計画中：キューブ %2 個中 %1 個を配置、これまでにマニューバ %3 個。</translation>
     </message>
     <message>
         <source>Plan to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 への計画</translation>
     </message>
     <message>
         <source>Planned by EVMC: %1 maneuvers (%2 pivots, %3 traversals), %4 of %5 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>EVMC による計画：マニューバ %1 個（ピボット %2、トラバース %3）、目標上のキューブ %5 個中 %4 個。</translation>
     </message>
     <message>
         <source>Reached the target in %1 maneuvers (%2 pivots, %3 traversals), %4 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>マニューバ %1 個（ピボット %2、トラバース %3）で目標に到達、%4 s。</translation>
     </message>
     <message>
         <source>The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>移動上限で計画が停止しました：マニューバ %3 個の後、目標上のキューブ %2 個中 %1 個。</translation>
     </message>
     <message>
         <source>No legal way on: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>次に進む合法な手がありません：マニューバ %3 個の後、目標上のキューブ %2 個中 %1 個。</translation>
     </message>
     <message>
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>マニューバ %1 個の後でキャンセルしました。目標上のキューブ %3 個中 %2 個。</translation>
     </message>
 </context>
 <context>
@@ -2408,35 +2408,35 @@
     </message>
     <message>
         <source>--plot %1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>--plot %1：ファイルの拡張子は .png または .pdf にしてください</translation>
     </message>
     <message>
         <source>step %1 (cube %2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>ステップ %1（キューブ %2）：%3</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 を書き込めません</translation>
     </message>
     <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>エアテーブル：キューブあたりの線形空気抵抗、N s/m（既定 0）</translation>
     </message>
     <message>
         <source>--air-drag &apos;%1&apos; is not a drag coefficient from 0 to 10 N s/m</source>
-        <translation type="unfinished"></translation>
+        <translation>--air-drag &apos;%1&apos; は 0 から 10 N s/m の抵抗係数ではありません</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>論文の質点モデル：%1</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>論文の質点モデル：%1 s で到達</translation>
     </message>
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 にはシミュレートするマニューバがありません（スクリプトではなく形状です）</translation>
     </message>
 </context>
 <context>
@@ -2583,7 +2583,7 @@
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 が失われました（抜かれたか、相手側が閉じられました）：%2</translation>
     </message>
 </context>
 <context>

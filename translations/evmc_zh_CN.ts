@@ -76,139 +76,139 @@
     <name>evmc::app::ForcesDock</name>
     <message>
         <source>measured mean +- 1 SD</source>
-        <translation type="unfinished"></translation>
+        <translation>实测均值 ± 1 SD</translation>
     </message>
     <message>
         <source>measured (raw)</source>
-        <translation type="unfinished"></translation>
+        <translation>实测（原始数据）</translation>
     </message>
     <message>
         <source> A</source>
-        <translation type="unfinished"></translation>
+        <translation> A</translation>
     </message>
     <message>
         <source> mm</source>
-        <translation type="unfinished"></translation>
+        <translation> mm</translation>
     </message>
     <message>
         <source>Degree of the polynomial mu(I) = c0 + c1 I + ...</source>
-        <translation type="unfinished"></translation>
+        <translation>多项式 mu(I) = c0 + c1 I + ... 的次数</translation>
     </message>
     <message>
         <source>Load measured CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>加载实测 CSV...</translation>
     </message>
     <message>
         <source>Calibrate mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>标定 mu(I)</translation>
     </message>
     <message>
         <source>Least-squares fit of mu(I) to the loaded measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>用最小二乘法将 mu(I) 拟合到已加载的测量值</translation>
     </message>
     <message>
         <source>Export plot...</source>
-        <translation type="unfinished"></translation>
+        <translation>导出曲线图...</translation>
     </message>
     <message>
         <source>Export CSV...</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 CSV...</translation>
     </message>
     <message>
         <source>gap between windings (mm)</source>
-        <translation type="unfinished"></translation>
+        <translation>绕组间的间隙 (mm)</translation>
     </message>
     <message>
         <source>current (A)</source>
-        <translation type="unfinished"></translation>
+        <translation>电流 (A)</translation>
     </message>
     <message>
         <source>force (mN)</source>
-        <translation type="unfinished"></translation>
+        <translation>力 (mN)</translation>
     </message>
     <message>
         <source>Current (force vs gap)</source>
-        <translation type="unfinished"></translation>
+        <translation>电流（力随间隙变化）</translation>
     </message>
     <message>
         <source>Gap (force vs current)</source>
-        <translation type="unfinished"></translation>
+        <translation>间隙（力随电流变化）</translation>
     </message>
     <message>
         <source>mu(I) degree</source>
-        <translation type="unfinished"></translation>
+        <translation>mu(I) 的次数</translation>
     </message>
     <message>
         <source>%1: no measurements</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：没有测量值</translation>
     </message>
     <message>
         <source>%1, line %2: gap %3 mm cannot be computed</source>
-        <translation type="unfinished"></translation>
+        <translation>%1，第 %2 行：无法计算间隙 %3 mm</translation>
     </message>
     <message>
         <source>%1: %2 rows</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 行</translation>
     </message>
     <message>
         <source>Load measurements first</source>
-        <translation type="unfinished"></translation>
+        <translation>请先加载测量值</translation>
     </message>
     <message>
         <source>%1: %2 rows. Fitted mu(%3 A) = %4; rms residual %5 mN; R^2 = %6</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：%2 行。拟合的 mu(%3 A) = %4；残差均方根 %5 mN；R^2 = %6</translation>
     </message>
     <message>
         <source>predicted, fitted mu(I)</source>
-        <translation type="unfinished"></translation>
+        <translation>预测，拟合的 mu(I)</translation>
     </message>
     <message>
         <source>predicted, mu = %1</source>
-        <translation type="unfinished"></translation>
+        <translation>预测，mu = %1</translation>
     </message>
     <message>
         <source>%1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>%1：文件必须以 .png 或 .pdf 结尾</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入 %1</translation>
     </message>
     <message>
         <source>cannot write %1: %2</source>
-        <translation type="unfinished">无法写入 %1：%2</translation>
+        <translation>无法写入 %1：%2</translation>
     </message>
     <message>
         <source>Load measured forces</source>
-        <translation type="unfinished"></translation>
+        <translation>加载实测力</translation>
     </message>
     <message>
         <source>CSV files (*.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV 文件 (*.csv);;所有文件 (*)</translation>
     </message>
     <message>
         <source>Loaded %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已加载 %1</translation>
     </message>
     <message>
         <source>Export plot</source>
-        <translation type="unfinished"></translation>
+        <translation>导出曲线图</translation>
     </message>
     <message>
         <source>PNG (*.png);;PDF (*.pdf)</source>
-        <translation type="unfinished"></translation>
+        <translation>PNG (*.png);;PDF (*.pdf)</translation>
     </message>
     <message>
         <source>Wrote %1</source>
-        <translation type="unfinished"></translation>
+        <translation>已写入 %1</translation>
     </message>
     <message>
         <source>Export CSV</source>
-        <translation type="unfinished"></translation>
+        <translation>导出 CSV</translation>
     </message>
     <message>
         <source>CSV (*.csv)</source>
-        <translation type="unfinished"></translation>
+        <translation>CSV (*.csv)</translation>
     </message>
 </context>
 <context>
@@ -752,107 +752,107 @@
     <name>evmc::app::PlanDialog</name>
     <message>
         <source>Plan to target</source>
-        <translation type="unfinished"></translation>
+        <translation>规划到目标</translation>
     </message>
     <message>
         <source>Built-in: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>内置：%1</translation>
     </message>
     <message>
         <source>File...</source>
-        <translation type="unfinished"></translation>
+        <translation>文件...</translation>
     </message>
     <message>
         <source>Target shape:</source>
-        <translation type="unfinished"></translation>
+        <translation>目标形状：</translation>
     </message>
     <message>
         <source>Place the target anywhere (best translation)</source>
-        <translation type="unfinished"></translation>
+        <translation>将目标放置于任意位置（最佳平移量）</translation>
     </message>
     <message>
         <source>Cube types must match</source>
-        <translation type="unfinished"></translation>
+        <translation>立方体类型必须匹配</translation>
     </message>
     <message>
         <source>no cap</source>
-        <translation type="unfinished"></translation>
+        <translation>无上限</translation>
     </message>
     <message>
         <source> maneuvers</source>
-        <translation type="unfinished"></translation>
+        <translation> 个机动</translation>
     </message>
     <message>
         <source>Move cap:</source>
-        <translation type="unfinished"></translation>
+        <translation>步数上限：</translation>
     </message>
     <message numerus="yes">
         <source>Start: %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>起始：%n 个立方体。</numerusform>
         </translation>
     </message>
     <message>
         <source>Plan</source>
-        <translation type="unfinished"></translation>
+        <translation>规划</translation>
     </message>
     <message>
         <source>Load as script</source>
-        <translation type="unfinished"></translation>
+        <translation>作为脚本加载</translation>
     </message>
     <message>
         <source>Cancelling...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在取消...</translation>
     </message>
     <message>
         <source>Target shape</source>
-        <translation type="unfinished"></translation>
+        <translation>目标形状</translation>
     </message>
     <message>
         <source>Shapes and scripts (*.json *.csv);;All files (*)</source>
-        <translation type="unfinished"></translation>
+        <translation>形状和脚本 (*.json *.csv);;所有文件 (*)</translation>
     </message>
     <message numerus="yes">
         <source>Target: %1, %n cube(s).</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>目标：%1，%n 个立方体。</numerusform>
         </translation>
     </message>
     <message>
         <source>The target has %1 cubes, the configuration %2: they must be equal.</source>
-        <translation type="unfinished"></translation>
+        <translation>目标有 %1 个立方体，构型有 %2 个：两者必须相等。</translation>
     </message>
     <message>
         <source>Planning...</source>
-        <translation type="unfinished"></translation>
+        <translation>正在规划...</translation>
     </message>
     <message>
         <source>Planning: %1 of %2 cubes placed, %3 maneuvers so far.</source>
-        <translation type="unfinished"></translation>
+        <translation>正在规划：%2 个立方体中已放置 %1 个，目前共 %3 个机动。</translation>
     </message>
     <message>
         <source>Plan to %1</source>
-        <translation type="unfinished"></translation>
+        <translation>到 %1 的规划</translation>
     </message>
     <message>
         <source>Planned by EVMC: %1 maneuvers (%2 pivots, %3 traversals), %4 of %5 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>由 EVMC 规划：%1 个机动（%2 次翻转，%3 次平移），%5 个立方体中有 %4 个位于目标上。</translation>
     </message>
     <message>
         <source>Reached the target in %1 maneuvers (%2 pivots, %3 traversals), %4 s.</source>
-        <translation type="unfinished"></translation>
+        <translation>用 %1 个机动（%2 次翻转，%3 次平移）到达目标，%4 s。</translation>
     </message>
     <message>
         <source>The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>步数上限终止了规划：%3 个机动后，%2 个立方体中有 %1 个位于目标上。</translation>
     </message>
     <message>
         <source>No legal way on: %1 of %2 cubes on the target after %3 maneuvers.</source>
-        <translation type="unfinished"></translation>
+        <translation>找不到可继续的合法走法：%3 个机动后，%2 个立方体中有 %1 个位于目标上。</translation>
     </message>
     <message>
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 个机动后已取消；%3 个立方体中有 %2 个位于目标上。</translation>
     </message>
 </context>
 <context>
@@ -2408,35 +2408,35 @@
     </message>
     <message>
         <source>--plot %1: the file must end in .png or .pdf</source>
-        <translation type="unfinished"></translation>
+        <translation>--plot %1：文件必须以 .png 或 .pdf 结尾</translation>
     </message>
     <message>
         <source>step %1 (cube %2): %3</source>
-        <translation type="unfinished"></translation>
+        <translation>第 %1 步（立方体 %2）：%3</translation>
     </message>
     <message>
         <source>cannot write %1</source>
-        <translation type="unfinished"></translation>
+        <translation>无法写入 %1</translation>
     </message>
     <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
-        <translation type="unfinished"></translation>
+        <translation>气浮台：每个立方体的线性空气阻力，N s/m（默认 0）</translation>
     </message>
     <message>
         <source>--air-drag &apos;%1&apos; is not a drag coefficient from 0 to 10 N s/m</source>
-        <translation type="unfinished"></translation>
+        <translation>--air-drag &apos;%1&apos; 不是 0 到 10 N s/m 之间的阻力系数</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: %1</source>
-        <translation type="unfinished"></translation>
+        <translation>论文的质点模型：%1</translation>
     </message>
     <message>
         <source>paper&apos;s point-mass model: arrives at %1 s</source>
-        <translation type="unfinished"></translation>
+        <translation>论文的质点模型：在 %1 s 时到达</translation>
     </message>
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 中没有可仿真的机动（是形状，而非脚本）</translation>
     </message>
 </context>
 <context>
@@ -2583,7 +2583,7 @@
     </message>
     <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
-        <translation type="unfinished"></translation>
+        <translation>%1 已消失（被拔出，或其另一端已关闭）：%2</translation>
     </message>
 </context>
 <context>
