@@ -247,17 +247,17 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
         if (best.matched < 0 || at.better(best)) best = std::move(at);
         // Large cases stop at the first complete plan; small ones keep looking for a shorter one
         // within a fraction of the search budget.
-        if (best.matched == r.total && (!small || watch.elapsed() > options.search_time_s * 0.25)) break;
-        if (watch.elapsed() > options.constructive_time_s) break;
+        if (best.matched == r.total && (!small || watch.cpu() > options.search_time_s * 0.25)) break;
+        if (watch.cpu() > options.constructive_time_s) break;
     }
     r.method = "constructive";
     if (!cancelled && small && best.matched == r.total) {
         Problem p = base;
         // Half the budget for the choice of trips, the rest (and what the first half left) for
         // single maneuvers, which can interleave trips.
-        const double start_s = watch.elapsed();
+        const double start_s = watch.cpu();
         if (beamShorter(p, best.steps, options.search_time_s * 0.5, watch)) r.method = "search";
-        const double left = options.search_time_s - (watch.elapsed() - start_s);
+        const double left = options.search_time_s - (watch.cpu() - start_s);
         if (left > 0 && searchShorter(p, best.steps, left, watch)) r.method = "search";
         cancelled = watch.cancelled();
     }

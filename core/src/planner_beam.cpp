@@ -143,7 +143,7 @@ std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
     beam[0].cells = home;
     std::vector<Step> best;
     int bestCost = limitCost;
-    while (!beam.empty() && watch_.elapsed() < deadline_s && watch_.poll(n_, static_cast<int>(best.size()))) {
+    while (!beam.empty() && watch_.cpu() < deadline_s && watch_.poll(n_, static_cast<int>(best.size()))) {
         std::vector<BeamState> next;
         std::unordered_set<std::uint64_t> seen;
         for (const BeamState& st : beam) {
@@ -184,10 +184,10 @@ bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& wa
         return c;
     };
     Beam beam(p, watch);
-    const double deadline = watch.elapsed() + budget_s;
+    const double deadline = watch.cpu() + budget_s;
     bool improved = false;
     for (int width : {50, 200, 800, 3200}) {
-        if (watch.elapsed() > deadline || watch.cancelled()) break;
+        if (watch.cpu() > deadline || watch.cancelled()) break;
         std::vector<Step> plan = beam.run(width, costOf(best), deadline);
         if (!plan.empty() && costOf(plan) < costOf(best)) {
             best = std::move(plan);

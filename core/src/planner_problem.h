@@ -7,6 +7,7 @@
 #include "evmc/core/planner.h"
 
 #include <chrono>
+#include <ctime>
 #include <functional>
 #include <random>
 
@@ -34,6 +35,9 @@ class Watch {
 public:
     Watch(const PlanOptions& o, int total) : options_(o), total_(total), start_(std::chrono::steady_clock::now()) {}
     double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+    // Processor time of this process since the start: the budgets count this, so a busy machine
+    // gets the same plans, only later.
+    double cpu() const { return static_cast<double>(std::clock() - cpuStart_) / CLOCKS_PER_SEC; }
     // False when cancelled.
     bool poll(int matched, int maneuvers);
     bool cancelled() const { return cancelled_; }
@@ -42,6 +46,7 @@ private:
     const PlanOptions& options_;
     int total_;
     std::chrono::steady_clock::time_point start_;
+    std::clock_t cpuStart_ = std::clock();
     double lastReport_ = -1;
     bool cancelled_ = false;
 };

@@ -109,7 +109,7 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
     while (!open.empty()) {
         const int id = open.top().second;
         open.pop();
-        if ((++expanded & 15) == 0 && (watch_.elapsed() > deadline_s || !watch_.poll(n_, limit))) break;
+        if ((++expanded & 15) == 0 && (watch_.cpu() > deadline_s || !watch_.poll(n_, limit))) break;
         if (nodes.size() > maxNodes) break;
         const int g = nodes[id].g;
         std::copy(pool.begin() + static_cast<std::ptrdiff_t>(id) * n_, pool.begin() + static_cast<std::ptrdiff_t>(id + 1) * n_, cells.begin());
@@ -161,11 +161,11 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
 bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch)
 {
     Search search(p, watch);
-    const double deadline = watch.elapsed() + budget_s;
+    const double deadline = watch.cpu() + budget_s;
     bool improved = false;
     // Greedier weightings first: they find shorter plans quickly; the later ones tighten.
     for (double weight : {3.0, 2.0, 1.5, 1.2}) {
-        if (watch.elapsed() > deadline || watch.cancelled()) break;
+        if (watch.cpu() > deadline || watch.cancelled()) break;
         std::vector<Step> plan = search.run(static_cast<int>(best.size()), weight, deadline, 3'000'000, static_cast<int>(p.cellOf.size()));
         if (!plan.empty() && plan.size() < best.size()) {
             best = std::move(plan);
@@ -199,7 +199,7 @@ bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t
         }
     }
     Search search(p, watch);
-    std::vector<Step> plan = search.run(maxSteps, 2.0, watch.elapsed() + 0.3, maxNodes, p.countMatched() + 1, active);
+    std::vector<Step> plan = search.run(maxSteps, 2.0, watch.cpu() + 0.3, maxNodes, p.countMatched() + 1, active);
     if (plan.empty()) return false;
     for (const Step& st : plan) p.move(st);
     out.insert(out.end(), plan.begin(), plan.end());

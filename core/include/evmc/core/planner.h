@@ -42,6 +42,8 @@ struct PlanOptions {
     int move_cap = 0;        // at most this many maneuvers (0: no cap)
     // Cases with at most this many cubes get the search on top of the constructive plan.
     int search_max_cubes = 40;
+    // Budgets count processor time of the process (std::clock), so plans do not depend on how
+    // busy the machine is; the wall time reported is longer on a busy machine.
     double search_time_s = 4.0; // time budget of the search
     unsigned seed = 1;          // tie-breaks of the constructive method (restarts vary it)
     // Restarts of the constructive method (other weightings, random ties) stop after this long.
