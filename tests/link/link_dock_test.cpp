@@ -1,6 +1,7 @@
 // The Link dock on the offscreen platform, over an in-memory port with the transmitter logic
 // behind it: connect, the script's schedule, trigger to the end, abort, power down, the log, and
 // one error for an unplugged port.
+#include "wait_for.h"
 #include "mock_device.h"
 
 #include "gui/link_dock.h"
@@ -37,21 +38,7 @@ QApplication& qtApp()
     return *a;
 }
 
-bool waitFor(const std::function<bool()>& cond, int timeout_ms)
-{
-    if (cond()) return true;
-    QEventLoop loop;
-    QTimer check, deadline;
-    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
-        if (cond()) loop.quit();
-    });
-    QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
-    check.start(5);
-    deadline.setSingleShot(true);
-    deadline.start(timeout_ms);
-    loop.exec();
-    return cond();
-}
+using evmc::test::waitFor;
 
 core::Script pivot()
 {

@@ -1,6 +1,7 @@
 // End to end: the app's TransmitterLink on a real QSerialPort, a socat pty pair, and evmc-txemu
 // (the transmitter and cube firmware logic). The recorded magnet states over time must equal the
 // script's assignments; abort, a dying peer and a dying radio must switch everything off.
+#include "wait_for.h"
 #include "timeline.h"
 
 #include "link/link_schedule.h"
@@ -35,21 +36,7 @@ char* argv_[] = {arg0_, nullptr};
 
 // Runs the event loop (sleeping between events, so CPU measurements see only the code under
 // test) until cond() holds or the time is up.
-bool waitFor(const std::function<bool()>& cond, int timeout_ms)
-{
-    if (cond()) return true;
-    QEventLoop loop;
-    QTimer check, deadline;
-    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
-        if (cond()) loop.quit();
-    });
-    QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
-    check.start(5);
-    deadline.setSingleShot(true);
-    deadline.start(timeout_ms);
-    loop.exec();
-    return cond();
-}
+using evmc::test::waitFor;
 
 double cpuSeconds()
 {

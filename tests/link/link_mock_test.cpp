@@ -1,5 +1,6 @@
 // TransmitterLink over the in-memory port, with the real transmitter logic as the device: streams,
 // backpressure, stalls, unplug, failures, lost answers, a Nano's boot time. One error per failure.
+#include "wait_for.h"
 #include "mock_device.h"
 
 #include "link/mock_port.h"
@@ -33,21 +34,7 @@ QCoreApplication& app()
     return *a;
 }
 
-bool waitFor(const std::function<bool()>& cond, int timeout_ms)
-{
-    if (cond()) return true;
-    QEventLoop loop;
-    QTimer check, deadline;
-    QObject::connect(&check, &QTimer::timeout, &loop, [&] {
-        if (cond()) loop.quit();
-    });
-    QObject::connect(&deadline, &QTimer::timeout, &loop, &QEventLoop::quit);
-    check.start(5);
-    deadline.setSingleShot(true);
-    deadline.start(timeout_ms);
-    loop.exec();
-    return cond();
-}
+using evmc::test::waitFor;
 
 LinkSchedule testSchedule(int entries, int slots_apart)
 {
