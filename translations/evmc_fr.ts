@@ -1441,10 +1441,6 @@
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <source>cannot write %1: %2</source>
-        <translation>impossible d&apos;écrire %1 : %2</translation>
-    </message>
-    <message>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>impossible d&apos;écrire &apos;%1&apos; : %2</translation>
     </message>

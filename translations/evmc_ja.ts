@@ -1433,10 +1433,6 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 を書き込めません：%2</translation>
-    </message>
-    <message>
         <source>cannot write &apos;%1&apos;: %2</source>
         <translation>&apos;%1&apos; を書き込めません：%2</translation>
     </message>

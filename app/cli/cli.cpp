@@ -2,6 +2,7 @@
 #include "cli/core_text.h"
 
 #include <QCoreApplication>
+#include <QSaveFile>
 
 #include <cstdio>
 #include <iterator>
@@ -84,6 +85,16 @@ bool loadScript(Context& ctx, const QString& path, core::Script& script)
         return false;
     }
     script = *r.script;
+    return true;
+}
+
+bool writeFile(Context& ctx, const QString& path, const QByteArray& bytes)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
+        printError(ctx, Text::tr("cannot write '%1': %2").arg(path, f.errorString()));
+        return false;
+    }
     return true;
 }
 

@@ -126,12 +126,7 @@ int exportCommands(Context& ctx)
         ctx.out << text;
         return kExitOk;
     }
-    QSaveFile f(p.value(output));
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Text) || f.write(text.toUtf8()) < 0 || !f.commit()) {
-        printError(ctx, Text::tr("cannot write %1: %2").arg(f.fileName(), f.errorString()));
-        return kExitFailure;
-    }
-    return kExitOk;
+    return writeFile(ctx, p.value(output), text.toUtf8()) ? kExitOk : kExitFailure;
 }
 
 } // namespace evmc::app::cli

@@ -28,16 +28,6 @@ using physics::ForceModel;
 QString g6(double v) { return QString::number(v, 'g', 6); }
 QString g10(double v) { return QString::number(v, 'g', 10); }
 
-bool writeFile(Context& ctx, const QString& path, const QByteArray& bytes)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        printError(ctx, Text::tr("cannot write '%1': %2").arg(path, f.errorString()));
-        return false;
-    }
-    return true;
-}
-
 // "a:b:step", "a,b,c" or "a", in the option's unit times `scale`.
 bool parseList(const QString& text, double scale, std::vector<double>& out)
 {

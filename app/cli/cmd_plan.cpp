@@ -17,28 +17,6 @@ namespace evmc::app::cli {
 
 namespace {
 
-bool loadShape(Context& ctx, const QString& path, core::Script& script)
-{
-    const core::LoadResult r = core::loadFile(path.toStdString());
-    for (const auto& d : r.errors) ctx.err << translated(d) << "\n";
-    if (!r.ok()) {
-        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(r.errors.size())).arg(path));
-        return false;
-    }
-    script = *r.script;
-    return true;
-}
-
-bool save(Context& ctx, const QString& path, const QByteArray& bytes)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        printError(ctx, Text::tr("cannot write %1: %2").arg(path, f.errorString()));
-        return false;
-    }
-    return true;
-}
-
 QString statusText(core::PlanStatus s)
 {
     switch (s) {
@@ -187,7 +165,7 @@ int plan(Context& ctx)
             return kExitBadInput;
         }
         core::Script shape;
-        if (!loadShape(ctx, p.value(from), start) || !loadShape(ctx, p.value(to), shape)) return kExitBadInput;
+        if (!loadScript(ctx, p.value(from), start) || !loadScript(ctx, p.value(to), shape)) return kExitBadInput;
         for (const core::Cube& c : shape.cubes) target.push_back({c.cell, c.type});
         options.anywhere = p.isSet(anywhere);
         options.use_types = p.isSet(types);
@@ -201,7 +179,7 @@ int plan(Context& ctx)
         return kExitBadInput;
     }
     const core::Script planned = planScript(start, r, name);
-    if (!save(ctx, p.value(out), QByteArray::fromStdString(core::writeScriptJson(planned)))) return kExitFailure;
+    if (!writeFile(ctx, p.value(out), QByteArray::fromStdString(core::writeScriptJson(planned)))) return kExitFailure;
     printSummary(ctx, r);
     if (isSpoc3) {
         const int atStart = core::countMatched(problem.initial, target, true);
@@ -221,7 +199,7 @@ int plan(Context& ctx)
                 text += QByteArray::number(v[k]);
             }
             text += '\n';
-            if (!save(ctx, p.value(chromosome), text)) return kExitFailure;
+            if (!writeFile(ctx, p.value(chromosome), text)) return kExitFailure;
         }
     }
     if (p.isSet(stats)) printStats(ctx, planned);

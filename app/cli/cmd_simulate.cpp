@@ -105,16 +105,6 @@ bool saveAnglePlot(const QString& path, const QString& name, const preview::RunR
     return ok;
 }
 
-bool writeFile(Context& ctx, const QString& path, const std::string& text)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(text.data(), static_cast<qint64>(text.size())) != static_cast<qint64>(text.size()) || !f.commit()) {
-        printError(ctx, Text::tr("cannot write %1: %2").arg(path, f.errorString()));
-        return false;
-    }
-    return true;
-}
-
 } // namespace
 
 int simulateCommand(Context& ctx)
@@ -288,7 +278,7 @@ int simulateCommand(Context& ctx)
             else ctx.out << Text::tr("paper's point-mass model: arrives at %1 s").arg(pm.arrival_s, 0, 'f', 3) << "\n";
         }
     }
-    if (p.isSet(out) && !writeFile(ctx, p.value(out), preview::telemetryCsv(r))) return kExitFailure;
+    if (p.isSet(out) && !writeFile(ctx, p.value(out), QByteArray::fromStdString(preview::telemetryCsv(r)))) return kExitFailure;
     if (p.isSet(plot)) {
         QString error;
         if (!saveAnglePlot(p.value(plot), QString::fromStdString(script.name), r, &error)) {
