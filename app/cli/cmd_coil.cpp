@@ -44,15 +44,7 @@ int coilCommand(Context& ctx)
     QCommandLineOption voltageOpt(QStringLiteral("voltage"), Text::tr("Supply voltage for current and power (default: the drive current)"), QStringLiteral("V"));
     p.addOption(coilOpt);
     p.addOption(voltageOpt);
-    p.addHelpOption();
-    if (!p.parse(QStringList{QStringLiteral("evmc coil")} + ctx.args)) {
-        printError(ctx, p.errorText());
-        return kExitBadInput;
-    }
-    if (p.isSet(QStringLiteral("help"))) {
-        ctx.out << p.helpText();
-        return kExitOk;
-    }
+    if (auto done = parseOptions(ctx, p, "coil")) return *done;
     if (p.positionalArguments() != QStringList{QStringLiteral("info")}) {
         printError(ctx, Text::tr("usage: evmc coil info [--coil FILE] [--voltage V] (see 'evmc coil --help')"));
         return kExitBadInput;

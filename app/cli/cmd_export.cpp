@@ -85,15 +85,7 @@ int exportCommands(Context& ctx)
     const QCommandLineOption output(QStringLiteral("output"), Text::tr("Write to OUT instead of the standard output"), QStringLiteral("OUT"));
     const QCommandLineOption slot(QStringLiteral("slot-ms"), Text::tr("Message slot in ms (default 20)"), QStringLiteral("MS"), QStringLiteral("20"));
     for (const auto& o : {format, output, slot}) p.addOption(o);
-    p.addHelpOption();
-    if (!p.parse(QStringList{QStringLiteral("evmc export-commands")} + ctx.args)) {
-        printError(ctx, p.errorText());
-        return kExitBadInput;
-    }
-    if (p.isSet(QStringLiteral("help"))) {
-        ctx.out << p.helpText();
-        return kExitOk;
-    }
+    if (auto done = parseOptions(ctx, p, "export-commands")) return *done;
     if (p.positionalArguments().size() != 1) {
         printError(ctx, Text::tr("export-commands takes one FILE (see 'evmc export-commands --help')"));
         return kExitBadInput;

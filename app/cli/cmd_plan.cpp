@@ -101,15 +101,7 @@ int plan(Context& ctx)
     const QCommandLineOption chromosome(QStringLiteral("chromosome"), Text::tr("Write SpOC-3's decision vector to FILE"),
                                         QStringLiteral("FILE"));
     for (const auto* o : {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome}) p.addOption(*o);
-    p.addHelpOption();
-    if (!p.parse(QStringList{QStringLiteral("evmc plan")} + ctx.args)) {
-        printError(ctx, p.errorText());
-        return kExitBadInput;
-    }
-    if (p.isSet(QStringLiteral("help"))) {
-        ctx.out << p.helpText();
-        return kExitOk;
-    }
+    if (auto done = parseOptions(ctx, p, "plan")) return *done;
     if (!p.positionalArguments().isEmpty()) {
         printError(ctx, Text::tr("plan takes no positional arguments (see 'evmc plan --help')"));
         return kExitBadInput;

@@ -54,15 +54,7 @@ int stream(Context& ctx)
     const QCommandLineOption noDtr(QStringLiteral("no-dtr"), Text::tr("Leave DTR low (no reset of a Nano on open)"));
     const QCommandLineOption bootWait(QStringLiteral("boot-wait"), Text::tr("Seconds to wait for the first answer (default 4)"), QStringLiteral("S"), QStringLiteral("4"));
     for (const auto& o : {port, script, trigger, logFile, baud, slot, step, noDtr, bootWait}) p.addOption(o);
-    p.addHelpOption();
-    if (!p.parse(QStringList{QStringLiteral("evmc stream")} + ctx.args)) {
-        printError(ctx, p.errorText());
-        return kExitBadInput;
-    }
-    if (p.isSet(QStringLiteral("help"))) {
-        ctx.out << p.helpText();
-        return kExitOk;
-    }
+    if (auto done = parseOptions(ctx, p, "stream")) return *done;
     if (!p.isSet(port) || !p.isSet(script) || !p.positionalArguments().isEmpty()) {
         printError(ctx, Text::tr("stream needs --port PATH and --script FILE (see 'evmc stream --help')"));
         return kExitBadInput;
