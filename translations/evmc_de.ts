@@ -2445,6 +2445,14 @@
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 enthält keine Manöver zum Simulieren (eine Form, kein Skript)</translation>
     </message>
+    <message>
+        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
+        <translation>Prozessorsekunden für die konstruktiven Versuche (Vorgabe 20; 240 mit --spoc3)</translation>
+    </message>
+    <message>
+        <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
+        <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

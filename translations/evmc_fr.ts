@@ -2445,6 +2445,14 @@
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 ne contient aucune manœuvre à simuler (une forme, pas un script)</translation>
     </message>
+    <message>
+        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
+        <translation>Secondes de processeur pour les tentatives constructives (20 par défaut ; 240 avec --spoc3)</translation>
+    </message>
+    <message>
+        <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
+        <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -2434,6 +2434,14 @@
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 にはシミュレートするマニューバがありません（スクリプトではなく形状です）</translation>
     </message>
+    <message>
+        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
+        <translation>構成的な試行に使うプロセッサ秒数(既定 20、--spoc3 では 240)</translation>
+    </message>
+    <message>
+        <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
+        <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

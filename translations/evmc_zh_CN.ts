@@ -2434,6 +2434,14 @@
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 中没有可仿真的机动（是形状，而非脚本）</translation>
     </message>
+    <message>
+        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
+        <translation>构造式尝试可用的处理器秒数(默认 20;使用 --spoc3 时为 240)</translation>
+    </message>
+    <message>
+        <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
+        <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -1,5 +1,5 @@
-// evmc plan --from A --to B [--anywhere] [--types] [--cap N] --out PLAN.json [--stats]
-// evmc plan --spoc3 DIR --out PLAN.json [--chromosome OUT.txt] [--cap N] [--stats]
+// evmc plan --from A --to B [--anywhere] [--types] [--cap N] [--time S] --out PLAN.json [--stats]
+// evmc plan --spoc3 DIR --out PLAN.json [--chromosome OUT.txt] [--cap N] [--time S] [--stats]
 #include "cli/cli.h"
 #include "cli/core_text.h"
 
@@ -100,7 +100,10 @@ int plan(Context& ctx)
                                    QStringLiteral("DIR"));
     const QCommandLineOption chromosome(QStringLiteral("chromosome"), Text::tr("Write SpOC-3's decision vector to FILE"),
                                         QStringLiteral("FILE"));
-    for (const auto* o : {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome}) p.addOption(*o);
+    const QCommandLineOption time(QStringLiteral("time"),
+                                  Text::tr("Processor seconds for the constructive attempts (default 20; 240 with --spoc3)"),
+                                  QStringLiteral("SECONDS"));
+    for (const auto* o : {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome, &time}) p.addOption(*o);
     if (auto done = parseOptions(ctx, p, "plan")) return *done;
     if (!p.positionalArguments().isEmpty()) {
         printError(ctx, Text::tr("plan takes no positional arguments (see 'evmc plan --help')"));
@@ -116,6 +119,17 @@ int plan(Context& ctx)
         options.move_cap = p.value(cap).toInt(&ok);
         if (!ok || options.move_cap < 1) {
             printError(ctx, Text::tr("--cap '%1' is not a positive whole number").arg(p.value(cap)));
+            return kExitBadInput;
+        }
+    }
+
+    // SpOC-3's problems are large and scored on placement: they get more time by default.
+    options.constructive_time_s = p.isSet(spoc3) ? 240.0 : 20.0;
+    if (p.isSet(time)) {
+        bool ok = false;
+        options.constructive_time_s = p.value(time).toDouble(&ok);
+        if (!ok || !(options.constructive_time_s > 0) || options.constructive_time_s > 86400) {
+            printError(ctx, Text::tr("--time '%1' is not a number of seconds between 0 and 86400").arg(p.value(time)));
             return kExitBadInput;
         }
     }

@@ -108,6 +108,152 @@ int traversalCount(const std::vector<Step>& s)
     return static_cast<int>(std::count_if(s.begin(), s.end(), [](const Step& x) { return x.traversal; }));
 }
 
+// The same problem backwards: cubes on the target cells, the start as the target. Moves are
+// reversible with the same cells swept and the same others left behind, so a plan that brings the
+// target to the start, reversed, brings the start to the target; the constructive method finds
+// different trouble spots that way round (a pocket to fill becomes a cube to take out).
+Problem reversed(const Problem& fwd)
+{
+    Problem back = fwd;
+    for (int c : fwd.cellOf) back.grid.clear(c);
+    std::fill(back.want.begin(), back.want.end(), -1);
+    std::vector<int> startCells, targetCells;
+    for (std::size_t s = 0; s < fwd.cellOf.size(); ++s) {
+        back.want[fwd.cellOf[s]] = fwd.typeOf[s];
+        startCells.push_back(fwd.cellOf[s]);
+    }
+    for (int c = 0; c < fwd.grid.size(); ++c)
+        if (fwd.want[c] >= 0) targetCells.push_back(c);
+    for (std::size_t k = 0; k < targetCells.size(); ++k) {
+        back.grid.set(targetCells[k], static_cast<int>(k));
+        back.cellOf[k] = targetCells[k];
+        back.typeOf[k] = fwd.want[targetCells[k]];
+    }
+    back.computeDepth(startCells);
+    return back;
+}
+
+// The steps of a backward plan that ended in `done`, reversed, for the cubes of `from`, a state
+// whose cubes stand where the backward plan ended (of the same types): backward slot k ends on a
+// cell where the cube of `from` takes its place.
+std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std::vector<Step>& steps)
+{
+    std::vector<int> slotOf(done.cellOf.size());
+    for (std::size_t k = 0; k < done.cellOf.size(); ++k) slotOf[k] = from.grid.at(done.cellOf[k]);
+    std::vector<Step> out;
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it)
+        out.push_back({slotOf[it->slot], it->to, it->from, static_cast<std::uint8_t>(it->move ^ 1), it->traversal});
+    return out;
+}
+
+// Constructive attempts, forwards and backwards in turn, with a few orders and weightings, then
+// random tie-breaks. A backward attempt that falls short still helps: where it ended is a state
+// close to the start (most start cells filled), so a forward plan from the start to that state
+// (a smaller problem, solved the same way) followed by the backward plan reversed reaches the
+// target: a bridge.
+struct Solver {
+    static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
+
+    const PlanOptions& options;
+    Watch& watch;
+    bool small;
+
+    // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
+    void capAndCount(const Problem& base, Attempt& at) const
+    {
+        if (options.move_cap <= 0 || static_cast<int>(at.steps.size()) <= options.move_cap) return;
+        at.steps.resize(static_cast<std::size_t>(options.move_cap));
+        at.capped = true;
+        Problem check = base;
+        for (const Step& st : at.steps) check.move(st);
+        at.matched = check.countMatched();
+    }
+
+    Attempt solve(const Problem& base, int level, double until_cpu = -1)
+    {
+        const int total = static_cast<int>(base.cellOf.size());
+        if (until_cpu < 0) until_cpu = options.constructive_time_s;
+        const Problem backward = reversed(base);
+        const int weights[] = {2, 1, 3, 0, 4};
+        Attempt best;
+        int bestBridged = -1;  // the backward attempt a bridge was last tried from (cubes placed)
+        int bestContinued = -1; // the forward attempt planned on from (cubes placed)
+        const int attempts = small ? 40 : 400;
+        for (int a = 0; a < attempts && !watch.cancelled(); ++a) {
+            const bool back = a % 2 == 1;
+            const int k = a / 2;
+            ConstructiveSettings s;
+            s.depthWeight = weights[k % 5];
+            // Every third round the target is built in the reverse order of taking it apart.
+            if (k % 3 == 1) { s.order = 7; s.depthWeight = 1; }
+            s.seed = k < 5 ? 0u : options.seed + static_cast<unsigned>(k);
+            // Later restarts shake the paths too, not only the ties (half a maneuver per move).
+            s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
+            s.moveCap = options.move_cap;
+            s.deadline_cpu_s = until_cpu;
+            Problem p = back ? backward : base;
+            Attempt at;
+            bool capped = false;
+            if (!constructive(p, s, watch, at.steps, capped)) break;
+            at.capped = capped;
+            at.matched = p.countMatched();
+            bool usable = !back;
+            if (!back && at.matched < total && level < kMaxBridges && at.matched > bestContinued && !at.capped) {
+                // Stuck forwards: plan on from there, the same way (other orders, backwards, bridges
+                // from where that ends); the constructive method meets other trouble from there.
+                bestContinued = at.matched;
+                const double left = until_cpu - watch.cpu();
+                const Attempt more = solve(p, level + 1, watch.cpu() + std::max(0.5, left * 0.3));
+                if (more.matched > at.matched) {
+                    at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
+                    at.matched = more.matched;
+                    at.capped = more.capped;
+                    capAndCount(base, at);
+                }
+            }
+            if (back && at.matched == total) {
+                at.steps = forwardOf(base, p, at.steps);
+                usable = true;
+            } else if (back && level < kMaxBridges && at.matched > bestBridged && at.matched >= total * 3 / 4) {
+                // Only a complete backward plan says anything about the forward problem, unless a
+                // bridge leads to where it ended.
+                bestBridged = at.matched;
+                Problem mid = base;
+                std::fill(mid.want.begin(), mid.want.end(), -1);
+                std::vector<int> midCells;
+                for (std::size_t q = 0; q < p.cellOf.size(); ++q) {
+                    mid.want[p.cellOf[q]] = p.typeOf[q];
+                    midCells.push_back(p.cellOf[q]);
+                }
+                mid.computeDepth(midCells);
+                const double left = until_cpu - watch.cpu();
+                const Attempt bridge = solve(mid, level + 1, watch.cpu() + std::max(0.5, left * 0.3));
+                if (bridge.matched == total) {
+                    Problem end = base;
+                    for (const Step& st : bridge.steps) end.move(st);
+                    std::vector<Step> steps = bridge.steps;
+                    const std::vector<Step> tail = forwardOf(end, p, at.steps);
+                    steps.insert(steps.end(), tail.begin(), tail.end());
+                    at.steps = std::move(steps);
+                    at.capped = false;
+                    at.matched = total;
+                    capAndCount(base, at);
+                    usable = true;
+                }
+            }
+            if (usable) {
+                at.traversals = traversalCount(at.steps);
+                if (best.matched < 0 || at.better(best)) best = std::move(at);
+            }
+            // Large cases stop at the first complete plan; small ones keep looking for a shorter
+            // one within a fraction of the search budget.
+            if (best.matched == total && (!small || watch.cpu() > options.search_time_s * 0.25)) break;
+            if (watch.cpu() > until_cpu) break;
+        }
+        return best;
+    }
+};
+
 } // namespace
 
 PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options)
@@ -190,66 +336,10 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
     }
     base.computeDepth(targetCells);
 
-    // The same problem backwards: cubes on the target cells, the start as the target. Moves are
-    // reversible with the same cells swept and the same others left behind, so a plan that brings
-    // the target to the start, reversed, brings the start to the target; the constructive method
-    // finds different trouble spots that way round (a pocket to fill becomes a cube to take out).
-    Problem backward = base;
-    for (int c : base.cellOf) backward.grid.clear(c);
-    std::fill(backward.want.begin(), backward.want.end(), -1);
-    std::vector<int> startCells;
-    for (std::size_t s = 0; s < base.cellOf.size(); ++s) {
-        backward.want[base.cellOf[s]] = base.typeOf[s];
-        startCells.push_back(base.cellOf[s]);
-    }
-    for (std::size_t k = 0; k < targetCells.size(); ++k) {
-        backward.grid.set(targetCells[k], static_cast<int>(k));
-        backward.cellOf[k] = targetCells[k];
-        backward.typeOf[k] = base.want[targetCells[k]];
-    }
-    backward.computeDepth(startCells);
-    auto forwardOf = [&](const Problem& done, const std::vector<Step>& steps) {
-        // Backward slot k ends on a start cell: the start cube there is the one that takes its place.
-        std::vector<int> slotOf(done.cellOf.size());
-        for (std::size_t k = 0; k < done.cellOf.size(); ++k) slotOf[k] = base.grid.at(done.cellOf[k]);
-        std::vector<Step> out;
-        for (auto it = steps.rbegin(); it != steps.rend(); ++it)
-            out.push_back({slotOf[it->slot], it->to, it->from, static_cast<std::uint8_t>(it->move ^ 1), it->traversal});
-        return out;
-    };
-
-    // Constructive attempts, forwards and backwards in turn: a few weightings of depth against
-    // distance, then random tie-breaks.
     const bool small = r.total <= options.search_max_cubes;
-    const int weights[] = {2, 1, 3, 0, 4};
-    Attempt best;
-    bool cancelled = false;
-    const int attempts = small ? 40 : 400;
-    for (int a = 0; a < attempts && !cancelled; ++a) {
-        const bool back = a % 2 == 1;
-        const int k = a / 2;
-        ConstructiveSettings s;
-        s.depthWeight = weights[k % 5];
-        s.seed = k < 5 ? 0u : options.seed + static_cast<unsigned>(k);
-        // Later restarts shake the paths too, not only the ties (half a maneuver per move).
-        s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
-        s.moveCap = options.move_cap;
-        Problem p = back ? backward : base;
-        Attempt at;
-        cancelled = !constructive(p, s, watch, at.steps, at.capped);
-        at.matched = p.countMatched();
-        if (back) {
-            // Only a complete backward plan says anything about the forward problem.
-            if (at.matched != r.total) continue;
-            at.steps = forwardOf(p, at.steps);
-        }
-        at.traversals = traversalCount(at.steps);
-        if (best.matched < 0 || at.better(best)) best = std::move(at);
-        // Large cases stop at the first complete plan; small ones keep looking for a shorter one
-        // within a fraction of the search budget.
-        if (best.matched == r.total && (!small || watch.cpu() > options.search_time_s * 0.25)) break;
-        if (watch.cpu() > options.constructive_time_s) break;
-    }
+    Solver solver{options, watch, small};
+    Attempt best = solver.solve(base, 0);
+    bool cancelled = watch.cancelled();
     r.method = "constructive";
     if (!cancelled && small && best.matched == r.total) {
         Problem p = base;

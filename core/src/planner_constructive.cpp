@@ -86,10 +86,33 @@ public:
         parent_.assign(n, -1);
         via_.assign(n, 0);
         for (int t : p.want) maxType_ = std::max(maxType_, t);
+        excavated_.assign(n, 0);
+        tabuUntil_.assign(n, 0);
+        rank_ = p.depth;
+        maxRank_ = p.maxDepth;
+        if (s.order == 7) {
+            peelOrder();
+        } else if (s.order > 0) {
+            // Sweep: layers across the direction in turn, each layer row by row, so a cell fills
+            // while the cells after it (above, and next in its layer) are still open.
+            const Vec3i d = kFaceDirections[s.order - 1];
+            const Vec3i a = kFaceDirections[((s.order - 1) / 2 * 2 + 2) % 6];
+            const Vec3i b = kFaceDirections[((s.order - 1) / 2 * 2 + 4) % 6];
+            std::vector<std::pair<std::array<int, 3>, int>> keyed;
+            for (int c = 0; c < n; ++c)
+                if (p.want[c] >= 0) {
+                    const Vec3i v = p.grid.cell(c);
+                    keyed.push_back({{dot(v, d), dot(v, a), dot(v, b)}, c});
+                }
+            std::sort(keyed.begin(), keyed.end());
+            maxRank_ = static_cast<int>(keyed.size()) - 1;
+            for (std::size_t k = 0; k < keyed.size(); ++k) rank_[keyed[k].second] = maxRank_ - static_cast<int>(k);
+        }
     }
 
     bool run();
     bool capped() const { return capped_; }
+    void peelOrder();
 
 private:
     int jitter() { return s_.seed ? static_cast<int>(rng_() % static_cast<unsigned>(std::max(1, s_.jitter))) : 0; }
@@ -119,10 +142,74 @@ private:
     std::mt19937 rng_;
     std::vector<int> dist_, stamp_, parent_;
     std::vector<std::uint8_t> via_;
+    std::vector<char> seal_;
+    std::vector<int> excavated_;  // flat cell -> times a neighbour was moved away to open it
+    std::vector<int> tabuUntil_;  // flat cell -> not to be filled before this round
+    int round_ = 0;
+    std::vector<int> rank_;   // flat cell -> priority of a target cell: higher fills first
+    int maxRank_ = 0;  // flat cell -> filling it would cut empty target cells off (sealingCells)
     int epoch_ = 0;
     int maxType_ = 0;
     bool capped_ = false;
 };
+
+void Constructive::peelOrder()
+{
+    // Take the target apart on its own, one cell at a time: a cell may go when it has a legal move
+    // out (by the same rules, the rest of the target as the only cubes) and its leaving keeps the
+    // rest connected; far from the cubes first. Built the other way round, every cell then has a
+    // way in while the cells after it are still open, and the part built so far stays connected.
+    const int n = p_.grid.size();
+    Grid g = p_.grid;
+    std::vector<int> cells;
+    for (int c = 0; c < n; ++c) {
+        if (g.occupied(c)) g.clear(c);
+        if (p_.want[c] >= 0) cells.push_back(c);
+    }
+    std::vector<int> cellOf;
+    for (int c : cells) {
+        g.set(c, static_cast<int>(cellOf.size()));
+        cellOf.push_back(c);
+    }
+    // Far from the cubes' centre goes first (built last).
+    Vec3i sum{};
+    for (int c : p_.cellOf) sum += p_.grid.cell(c);
+    const int m = static_cast<int>(p_.cellOf.size());
+    std::vector<long> far(cellOf.size());
+    for (std::size_t k = 0; k < cellOf.size(); ++k) {
+        const Vec3i d = p_.grid.cell(cellOf[k]) * m - sum;
+        far[k] = static_cast<long>(d.x) * d.x + static_cast<long>(d.y) * d.y + static_cast<long>(d.z) * d.z;
+        if (s_.seed) far[k] += static_cast<long>(rng_() % static_cast<unsigned>(m * m + 1));
+    }
+    const int total = static_cast<int>(cellOf.size());
+    std::vector<int> rest(total);        // rest[k]: index into cellOf of the k-th remaining cell
+    for (int k = 0; k < total; ++k) rest[k] = k;
+    std::vector<int> restCells;
+    for (int peeled = 0; peeled < total; ++peeled) {
+        restCells.clear();
+        for (std::size_t k = 0; k < rest.size(); ++k) {
+            restCells.push_back(cellOf[rest[k]]);
+            g.set(cellOf[rest[k]], static_cast<int>(k));
+        }
+        const std::vector<char> art = articulationPoints(g, restCells);
+        int pick = -1;
+        bool pickFree = false;
+        for (std::size_t k = 0; k < rest.size(); ++k) {
+            if (art[k]) continue;
+            bool free = false;
+            for (int mv = 0; mv < 6 && !free; ++mv) free = g.legal(restCells[k], mv) >= 0;
+            if (pick < 0 || (free && !pickFree) || (free == pickFree && far[rest[k]] > far[rest[pick]])) {
+                pick = static_cast<int>(k);
+                pickFree = free;
+            }
+        }
+        if (pick < 0) pick = 0; // a connected rest always has a cell that is no articulation point
+        rank_[restCells[pick]] = peeled;
+        g.clear(restCells[pick]);
+        rest.erase(rest.begin() + pick);
+    }
+    maxRank_ = total - 1;
+}
 
 bool Constructive::enterable(int cell, int filled) const
 {
@@ -162,8 +249,8 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
     const Grid& g = p_.grid;
     for (int c = 0; c < g.size(); ++c) {
         if (p_.want[c] != type || g.occupied(c)) continue;
-        if (guarded && !keepsNeighboursEnterable(c)) continue;
-        const int cost = s_.depthWeight * kMoveCost * (p_.maxDepth - p_.depth[c]);
+        if (tabuUntil_[c] > round_ || (guarded && (seal_[c] || !keepsNeighboursEnterable(c)))) continue;
+        const int cost = s_.depthWeight * kMoveCost * (maxRank_ - rank_[c]);
         stamp_[c] = epoch_;
         dist_[c] = cost;
         parent_[c] = -1;
@@ -282,7 +369,7 @@ bool Constructive::park(const std::vector<char>& art)
     for (std::size_t s = 0; s < p_.cellOf.size(); ++s) {
         const int slot = static_cast<int>(s);
         if (art[slot] || p_.matched(slot) || p_.want[p_.cellOf[slot]] < 0) continue;
-        if (!forwardPath(slot, [&](int cell) { return p_.want[cell] < 0; }, path)) continue;
+        if (!forwardPath(slot, [&](int cell) { return p_.want[cell] < 0 && !seal_[cell]; }, path)) continue;
         if (best.empty() || path.size() < best.size()) best = path;
     }
     return !best.empty() && commit(best);
@@ -324,7 +411,7 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
         int tries = 0;
         bool any = false;
         for (const Candidate& c : found) {
-            if (c.cost >= bestCost || ++tries > 6) break;
+            if (c.cost >= bestCost || ++tries > 40) break;
             if (pathFromSearch(c, path)) {
                 best = path;
                 bestCost = c.cost;
@@ -339,10 +426,13 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
             if (std::find(tried.begin(), tried.end(), c.slot) != tried.end()) continue;
             if (tried.size() >= 12) break;
             tried.push_back(c.slot);
-            auto goal = [&](int cell) { return p_.want[cell] == type && (!guarded || keepsNeighboursEnterable(cell)); };
+            auto goal = [&](int cell) {
+                return p_.want[cell] == type && tabuUntil_[cell] <= round_ &&
+                       (!guarded || (!seal_[cell] && keepsNeighboursEnterable(cell)));
+            };
             if (!forwardPath(c.slot, goal, path)) continue;
             const int cost = static_cast<int>(path.size()) * kMoveCost +
-                             s_.depthWeight * kMoveCost * (p_.maxDepth - p_.depth[path.back().to]);
+                             s_.depthWeight * kMoveCost * (maxRank_ - rank_[path.back().to]);
             if (cost < bestCost) { best = path; bestCost = cost; }
         }
     }
@@ -361,9 +451,11 @@ bool Constructive::excavate(const std::vector<char>& art)
         if ((p_.want[c] >= 0 || g.occupied(c)) && (!g.occupied(c) || (!p_.matched(g.at(c)) && !art[g.at(c)])) &&
             !enterable(c, -1))
             closed.push_back(c);
-    std::sort(closed.begin(), closed.end(), [&](int a, int b) { return p_.depth[a] > p_.depth[b]; });
+    std::sort(closed.begin(), closed.end(), [&](int a, int b) { return rank_[a] > rank_[b]; });
     std::vector<Step> path;
     for (int d : closed) {
+        // Each walled-in cell gets a few tries: a cube refilling the opened cell would undo it.
+        if (excavated_[d] >= 3) continue;
         int openAxes = 0;
         for (int k = 0; k < 6; ++k)
             if (!g.occupied(d + face[k])) openAxes |= 1 << (k / 2);
@@ -377,11 +469,15 @@ bool Constructive::excavate(const std::vector<char>& art)
                 return cell == d;
             };
             auto goal = [&](int cell) {
-                if (nearD(cell)) return false;
+                if (nearD(cell) || seal_[cell]) return false;
                 if (p_.want[cell] < 0) return true;
                 return p_.want[cell] == p_.typeOf[slot] && keepsNeighboursEnterable(cell);
             };
-            if (forwardPath(slot, goal, path)) return commit(path);
+            if (forwardPath(slot, goal, path)) {
+                ++excavated_[d];
+                tabuUntil_[n] = round_ + 4; // the opened cell stays open for a few rounds
+                return commit(path);
+            }
         }
     }
     return false;
@@ -393,28 +489,42 @@ bool Constructive::relocate(const std::vector<char>& art)
     // target from which the nearest unfilled cell of its type is nearest (by the straight-line
     // bound, which must drop), so cubes creep towards their cells and free the ones behind them.
     const Grid& g = p_.grid;
-    std::vector<std::vector<int>> open(maxType_ + 1);
+    // L1 distance from every cell to the nearest unfilled cell of each type (a breadth-first
+    // distance transform; obstacles do not count, it only ranks cells).
+    std::vector<char> anyOpen(maxType_ + 1, 0);
     for (int c = 0; c < g.size(); ++c)
-        if (p_.want[c] >= 0 && !g.occupied(c)) open[p_.want[c]].push_back(c);
-    auto near = [&](int type, int cell) {
-        int best = 1 << 20;
-        const Vec3i a = g.cell(cell);
-        for (int t : open[type]) {
-            const Vec3i d = g.cell(t) - a;
-            best = std::min(best, std::abs(d.x) + std::abs(d.y) + std::abs(d.z));
+        if (p_.want[c] >= 0 && !g.occupied(c)) anyOpen[p_.want[c]] = 1;
+    std::vector<std::vector<int>> dist(maxType_ + 1);
+    for (int t = 0; t <= maxType_; ++t) {
+        if (!anyOpen[t]) continue;
+        std::vector<int>& d = dist[t];
+        d.assign(g.size(), 1 << 20);
+        std::vector<int> queue;
+        for (int c = 0; c < g.size(); ++c)
+            if (p_.want[c] == t && !g.occupied(c)) { d[c] = 0; queue.push_back(c); }
+        for (std::size_t k = 0; k < queue.size(); ++k) {
+            const int c = queue[k];
+            for (int f : g.faceOffsets()) {
+                const int q = c + f;
+                if (q < 0 || q >= g.size() || !g.usable(q) || d[q] <= d[c] + 1) continue;
+                d[q] = d[c] + 1;
+                queue.push_back(q);
+            }
         }
-        return best;
-    };
+    }
+    auto near = [&](int type, int cell) { return dist[type][cell]; };
+    std::vector<char> open(maxType_ + 1);
+    for (int t = 0; t <= maxType_; ++t) open[t] = anyOpen[t];
     std::vector<Step> path, best;
     int bestGain = 0;
     for (std::size_t s = 0; s < p_.cellOf.size(); ++s) {
         const int slot = static_cast<int>(s);
-        if (art[slot] || p_.matched(slot) || open[p_.typeOf[slot]].empty()) continue;
+        if (art[slot] || p_.matched(slot) || !open[p_.typeOf[slot]]) continue;
         const int now = near(p_.typeOf[slot], p_.cellOf[slot]);
         int goalCell = -1, goalDist = now;
         // A bounded look at where the cube can go: the first cell that is a step closer.
         auto goal = [&](int cell) {
-            if (p_.want[cell] >= 0) return false;
+            if (p_.want[cell] >= 0 || seal_[cell]) return false;
             const int d = near(p_.typeOf[slot], cell);
             if (d < goalDist - 1) { goalCell = cell; goalDist = d; return true; }
             return false;
@@ -510,16 +620,19 @@ bool Constructive::run()
     int perturbations = 0, searches = 0;
     // Excavating, parking and shaking do not fill cells, and may undo each other: give up after
     // this many rounds without a new best.
-    const int patience = n / 2 + 20;
+    const int patience = std::min(n / 2 + 20, 60 + n / 20);
     int bestMatched = -1, stalled = 0;
     std::size_t bestLength = 0;
     for (;;) {
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
         if (matched == n || capped_) return true;
+        if (s_.deadline_cpu_s > 0 && watch_.cpu() > s_.deadline_cpu_s) break;
         if (matched > bestMatched) { bestMatched = matched; bestLength = out_.size(); stalled = 0; }
         else if (++stalled > patience) break;
         const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+        seal_ = sealingCells(p_.grid, p_.want);
+        ++round_;
         // In order of preference: move a cube of the wrong type off the target (before cubes
         // around it wall it in), fill a cell without walling in another, open a walled-in cell,
         // fill a cell anyway, search a few moves ahead, shake something.
@@ -527,7 +640,7 @@ bool Constructive::run()
             (!capped_ && fill(art, false, best)) || (!capped_ && relocate(art)) || (!capped_ && migrate(art)))
             continue;
         if (capped_) return true;
-        if (searches++ < 8 && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
+        if (searches++ < (n > 200 ? 2 : 8) && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
         break;
     }

@@ -120,4 +120,69 @@ std::vector<char> articulationPoints(const Grid& g, const std::vector<int>& cell
     return art;
 }
 
+std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
+{
+    // Iterative Tarjan over the empty usable cells and one extra node, the outside, joined to every
+    // empty cell on the border of the usable region. Counting the empty target cells in each DFS
+    // subtree tells which cut cells hold target cells behind them.
+    const int n = g.size();
+    const int outside = n;
+    const auto& face = g.faceOffsets();
+    auto open = [&](int c) { return g.usable(c) && !g.occupied(c); };
+    // The work arrays live on between calls (the planner asks once per round).
+    thread_local std::vector<int> border, disc, low, parent, next, behind, stack;
+    thread_local std::vector<char> isBorder;
+    border.clear();
+    isBorder.assign(n, 0);
+    for (int c = 0; c < n; ++c) {
+        if (!open(c)) continue;
+        for (int f : face)
+            if (!g.usable(c + f)) { border.push_back(c); isBorder[c] = 1; break; }
+    }
+    std::vector<char> seal(n, 0);
+    disc.assign(n + 1, -1);
+    low.assign(n + 1, 0);
+    parent.assign(n + 1, -1);
+    next.assign(n + 1, 0);
+    behind.assign(n + 1, 0);
+    stack.clear();
+    int timer = 0;
+    disc[outside] = low[outside] = timer++;
+    stack.push_back(outside);
+    while (!stack.empty()) {
+        const int u = stack.back();
+        int v = -1;
+        if (u == outside) {
+            if (next[u] < static_cast<int>(border.size())) v = border[next[u]++];
+        } else if (next[u] < 7) {
+            const int k = next[u]++;
+            if (k == 6) {
+                // A border cell also touches the outside.
+                v = isBorder[u] ? outside : -2;
+            } else {
+                v = open(u + face[k]) ? u + face[k] : -2;
+            }
+        }
+        if (v == -2) continue;
+        if (v >= 0) {
+            if (disc[v] < 0) {
+                parent[v] = u;
+                disc[v] = low[v] = timer++;
+                behind[v] = (v != outside && want[v] >= 0) ? 1 : 0;
+                stack.push_back(v);
+            } else if (v != parent[u]) {
+                low[u] = std::min(low[u], disc[v]);
+            }
+            continue;
+        }
+        stack.pop_back();
+        const int p = parent[u];
+        if (p < 0) continue;
+        low[p] = std::min(low[p], low[u]);
+        behind[p] += behind[u];
+        if (p != outside && low[u] >= disc[p] && behind[u] > 0) seal[p] = 1;
+    }
+    return seal;
+}
+
 } // namespace evmc::core::planner_detail

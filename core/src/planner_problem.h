@@ -57,6 +57,10 @@ struct ConstructiveSettings {
     int jitter = 4;        // with a seed: random cost added per move, in 1/256 of a move
     int moveCap = 0;       // 0: none
     int perturbations = 50;
+    // 0: deep cells first (depth inside the target); 1..6: cells low along face direction k - 1
+    // first, a sweep (layer by layer, each layer open above while it fills).
+    int order = 0;
+    double deadline_cpu_s = 0; // stop (as if stuck) once the Watch's processor time passes this; 0: none
 };
 
 // Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells

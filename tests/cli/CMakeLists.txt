@@ -31,3 +31,8 @@ evmc_cli_test(check_ok 0 "OK \\(19 cubes, 0 maneuvers\\)" check ${RES}/shapes/ch
 evmc_cli_test(check_errors 2 "broken.json:5:30: cubes\\[1\\].cell\\[2\\]: expected a whole number" check ${BAD}/broken.json)
 evmc_cli_test(check_csv_errors 2 "broken.csv:3:1: expected 3, 6 or 7 fields" check ${BAD}/broken.csv)
 evmc_cli_test(check_illegal 1 "illegal-step.json:5:5: maneuvers\\[1\\]: cube 2 has no face neighbour" check ${BAD}/illegal-step.json)
+evmc_cli_test(plan_chair_to_table 0 "Plan: reached the target. [1-9] maneuvers" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --anywhere --time 5 --out ${CMAKE_CURRENT_BINARY_DIR}/chair-to-table.json)
+evmc_cli_test(plan_capped 3 "stopped at the move cap" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --cap 3 --out ${CMAKE_CURRENT_BINARY_DIR}/capped.json)
+evmc_cli_test(plan_bad_cap 2 "--cap 'x' is not a positive whole number" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --cap x --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
+evmc_cli_test(plan_bad_time 2 "--time '-1' is not a number of seconds between 0 and 86400" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --time -1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
+evmc_cli_test(plan_needs_out 2 "plan needs --out PLAN.json" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json)

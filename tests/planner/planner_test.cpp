@@ -81,6 +81,21 @@ TEST(Planner, RandomHundredCubePairsAreSolved)
     }
 }
 
+TEST(Planner, PairThatOnceStoppedThreeCubesShortIsSolved)
+{
+    // The first 100-cube pair of the benchmark (seed 1100): the constructive method alone walled
+    // in three target cells; the seal guard, the build order of taking the target apart and the
+    // bridges from backward attempts solve it.
+    std::mt19937 rng(1100);
+    const Lattice a = randomShape(100, rng);
+    const Lattice b = randomShape(100, rng);
+    PlanOptions o;
+    o.search_max_cubes = 0;
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    EXPECT_EQ(checkPlan(a, r, false), "");
+    EXPECT_TRUE(r.reached()) << r.matched << "/" << r.total;
+}
+
 TEST(Planner, TypedTargetPutsEveryCubeOnACellOfItsType)
 {
     std::mt19937 rng(77);
