@@ -132,6 +132,10 @@ private:
     void arrivals(int cell, OnCube&& onCube);
     bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
     bool perturb(const std::vector<char>& art);
+    bool loosen(int radius);
+    bool trench(int which);
+    static constexpr int kTrenches = 12;
+    static constexpr int kLoosenings = 4;
     bool commit(const std::vector<Step>& path);
     int budget() const { return s_.moveCap > 0 ? s_.moveCap - static_cast<int>(out_.size()) : 1 << 30; }
 
@@ -249,7 +253,8 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
     const Grid& g = p_.grid;
     for (int c = 0; c < g.size(); ++c) {
         if (p_.want[c] != type || g.occupied(c)) continue;
-        if (tabuUntil_[c] > round_ || (guarded && (seal_[c] || !keepsNeighboursEnterable(c)))) continue;
+        // Never seal target cells off, even when the guard is off: nothing would reach them again.
+        if (tabuUntil_[c] > round_ || seal_[c] || (guarded && !keepsNeighboursEnterable(c))) continue;
         const int cost = s_.depthWeight * kMoveCost * (maxRank_ - rank_[c]);
         stamp_[c] = epoch_;
         dist_[c] = cost;
@@ -387,11 +392,159 @@ bool Constructive::perturb(const std::vector<char>& art)
         const bool wasMatched = p_.matched(slot);
         auto goal = [&](int cell) {
             if (wasMatched && p_.want[cell] == p_.typeOf[slot]) return true; // a swap at least
-            return p_.want[cell] < 0 && rng_() % 3 == 0;
+            return p_.want[cell] < 0 && !seal_[cell] && rng_() % 3 == 0;
         };
         if (forwardPath(slot, goal, path) && !path.empty()) return commit(path);
     }
     return false;
+}
+
+bool Constructive::trench(int which)
+{
+    // A cell left in a flat face (five neighbours filled) cannot be entered, nor can a cube there
+    // leave: entering and leaving need two open sides on different axes. Take out the cubes along
+    // the shortest way over the surface from it to an edge of the shape (a cell with two open
+    // axes), from the edge inwards; refilled with the wall-in guard, the row then fills from the
+    // inside out.
+    const Grid& g = p_.grid;
+    const auto& face = g.faceOffsets();
+    auto openAxes = [&](int c) {
+        int axes = 0;
+        for (int k = 0; k < 6; ++k)
+            if (!g.occupied(c + face[k]) && g.usable(c + face[k])) axes |= 1 << (k / 2);
+        return axes;
+    };
+    auto two = [](int axes) { return axes != 0 && (axes & (axes - 1)) != 0; };
+    std::vector<int> stuck;
+    for (int c = 0; c < g.size(); ++c) {
+        const bool hole = p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c)));
+        const bool trapped = p_.want[c] < 0 && g.occupied(c);
+        if ((hole || trapped) && !two(openAxes(c))) stuck.push_back(c);
+    }
+    if (stuck.empty()) return false;
+    const int h = stuck[static_cast<std::size_t>(which) % stuck.size()];
+    // Breadth-first over cubes in place on the surface.
+    ++epoch_;
+    std::vector<int> queue{h};
+    stamp_[h] = epoch_;
+    parent_[h] = -1;
+    int end = -1;
+    for (std::size_t k = 0; k < queue.size() && end < 0; ++k) {
+        const int c = queue[k];
+        for (int f : face) {
+            const int q = c + f;
+            if (stamp_[q] == epoch_ || !g.occupied(q) || !p_.matched(g.at(q)) || openAxes(q) == 0) continue;
+            stamp_[q] = epoch_;
+            parent_[q] = c;
+            if (two(openAxes(q))) { end = q; break; }
+            queue.push_back(q);
+        }
+    }
+    if (end < 0) return false;
+    std::vector<int> way;   // edge first, inwards
+    for (int c = end; c != h; c = parent_[c]) way.push_back(c);
+    auto onWay = [&](int cell) {
+        for (int c : way)
+            for (int f : face)
+                if (cell == c + f || cell == c) return true;
+        return cell == h;
+    };
+    int moved = 0;
+    std::vector<Step> path;
+    for (int c : way) {
+        const int slot = g.at(c);
+        if (slot < 0) continue;
+        if (articulationPoints(p_.grid, p_.cellOf)[slot]) break;
+        seal_ = sealingCells(p_.grid, p_.want);
+        auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !onWay(cell); };
+        if (!forwardPath(slot, goal, path) || !commit(path)) break;
+        ++moved;
+    }
+    // The cells taken out stay open for a while, so they refill after the stuck cell.
+    for (int c : way) tabuUntil_[c] = round_ + 2;
+    return moved > 0;
+}
+
+bool Constructive::loosen(int radius)
+{
+    // Stuck with a few cells left that no cube reaches (a pocket in a finished part): take the
+    // cubes in place around them out of the target again, from the outside in, so the pocket opens
+    // wide and fills anew (destroy and repair). Each call reaches further.
+    const Grid& g = p_.grid;
+    std::vector<Vec3i> holes;
+    for (int c = 0; c < g.size(); ++c)
+        if (p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c)))) holes.push_back(g.cell(c));
+    if (holes.empty()) return false;
+    // The way out: from every hole the shortest way through any cells to an empty cell off the
+    // target that is not cut off (where cubes roam); cubes within `radius` of the holes or of that
+    // way (Chebyshev distance) are taken out.
+    std::vector<Vec3i> dig = holes;
+    {
+        seal_ = sealingCells(p_.grid, p_.want);
+        std::vector<char> outside(g.size(), 0);
+        {
+            // Empty cells joined to the border of the region.
+            std::vector<int> queue;
+            for (int c = 0; c < g.size(); ++c)
+                if (g.usable(c) && !g.occupied(c))
+                    for (int f : g.faceOffsets())
+                        if (!g.usable(c + f)) { outside[c] = 1; queue.push_back(c); break; }
+            for (std::size_t k = 0; k < queue.size(); ++k)
+                for (int f : g.faceOffsets()) {
+                    const int q = queue[k] + f;
+                    if (g.usable(q) && !g.occupied(q) && !outside[q]) { outside[q] = 1; queue.push_back(q); }
+                }
+        }
+        for (const Vec3i& h0 : holes) {
+            ++epoch_;
+            const int h = g.index(h0);
+            std::vector<int> queue{h};
+            stamp_[h] = epoch_;
+            parent_[h] = -1;
+            int end = -1;
+            for (std::size_t k = 0; k < queue.size() && end < 0; ++k)
+                for (int f : g.faceOffsets()) {
+                    const int q = queue[k] + f;
+                    if (!g.usable(q) || stamp_[q] == epoch_) continue;
+                    stamp_[q] = epoch_;
+                    parent_[q] = queue[k];
+                    if (outside[q] && p_.want[q] < 0) { end = q; break; }
+                    queue.push_back(q);
+                }
+            for (int c = end; c >= 0 && c != h; c = parent_[c]) dig.push_back(g.cell(c));
+        }
+    }
+    auto nearHole = [&](int cell) {
+        const Vec3i v = g.cell(cell);
+        for (const Vec3i& h : dig) {
+            const Vec3i d = v - h;
+            if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= radius) return true;
+        }
+        return false;
+    };
+    std::vector<int> region;
+    for (std::size_t s = 0; s < p_.cellOf.size(); ++s)
+        if (p_.matched(static_cast<int>(s)) && nearHole(p_.cellOf[s])) region.push_back(static_cast<int>(s));
+    // Outside first: shallow cells go before deep ones.
+    std::sort(region.begin(), region.end(), [&](int a, int b) { return p_.depth[p_.cellOf[a]] < p_.depth[p_.cellOf[b]]; });
+    int moved = 0;
+    std::vector<Step> path;
+    // A few cubes per cell left, more each call: enough to open a pocket, not to undo the work.
+    const int most = std::min(static_cast<int>(region.size()), static_cast<int>(dig.size()) * 2 * radius);
+    for (bool any = true; any && moved < most;) {
+        any = false;
+        const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+        seal_ = sealingCells(p_.grid, p_.want);
+        for (int slot : region) {
+            if (art[slot] || !p_.matched(slot)) continue;
+            auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !nearHole(cell); };
+            if (!forwardPath(slot, goal, path) || !commit(path)) continue;
+            ++moved;
+            any = true;
+            break;
+        }
+    }
+    return moved > 0;
 }
 
 bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best)
@@ -427,8 +580,8 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
             if (tried.size() >= 12) break;
             tried.push_back(c.slot);
             auto goal = [&](int cell) {
-                return p_.want[cell] == type && tabuUntil_[cell] <= round_ &&
-                       (!guarded || (!seal_[cell] && keepsNeighboursEnterable(cell)));
+                return p_.want[cell] == type && tabuUntil_[cell] <= round_ && !seal_[cell] &&
+                       (!guarded || keepsNeighboursEnterable(cell));
             };
             if (!forwardPath(c.slot, goal, path)) continue;
             const int cost = static_cast<int>(path.size()) * kMoveCost +
@@ -572,7 +725,7 @@ bool Constructive::migrate(const std::vector<char>& art)
     const Grid& g = p_.grid;
     std::vector<Step> path;
     for (int d = 0; d < g.size(); ++d) {
-        if (p_.want[d] < 0 || g.occupied(d)) continue;
+        if (p_.want[d] < 0 || g.occupied(d) || seal_[d]) continue;
         const int type = p_.want[d];
         bool reachable = false;
         std::vector<Candidate> movers;
@@ -617,7 +770,7 @@ bool Constructive::run()
 {
     const int n = static_cast<int>(p_.cellOf.size());
     std::vector<Step> best;
-    int perturbations = 0, searches = 0;
+    int perturbations = 0, searches = 0, loosenings = 0, trenches = 0;
     // Excavating, parking and shaking do not fill cells, and may undo each other: give up after
     // this many rounds without a new best.
     const int patience = std::min(n / 2 + 20, 60 + n / 20);
@@ -629,7 +782,11 @@ bool Constructive::run()
         if (matched == n || capped_) return true;
         if (s_.deadline_cpu_s > 0 && watch_.cpu() > s_.deadline_cpu_s) break;
         if (matched > bestMatched) { bestMatched = matched; bestLength = out_.size(); stalled = 0; }
-        else if (++stalled > patience) break;
+        else if (++stalled > patience) {
+            if (trenches < kTrenches && trench(trenches++)) { stalled = 0; continue; }
+            if (loosenings < kLoosenings && loosen(++loosenings)) { stalled = 0; continue; }
+            break;
+        }
         const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
         seal_ = sealingCells(p_.grid, p_.want);
         ++round_;
@@ -642,6 +799,8 @@ bool Constructive::run()
         if (capped_) return true;
         if (searches++ < (n > 200 ? 2 : 8) && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
+        if (trenches < kTrenches && trench(trenches++)) { stalled = 0; continue; }
+        if (loosenings < kLoosenings && loosen(++loosenings)) { stalled = 0; continue; }
         break;
     }
     // Stuck: keep the plan up to where it was closest.

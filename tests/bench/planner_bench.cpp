@@ -109,6 +109,7 @@ void BM_Spoc3(benchmark::State& state)
     PlanOptions o;
     o.use_types = true;
     o.move_cap = p.command_cap;
+    o.constructive_time_s = 240; // as `evmc plan --spoc3` gives it
     PlanResult r;
     for (auto _ : state) r = plan(p.initial, p.target, o);
     state.SetLabel(p.name);

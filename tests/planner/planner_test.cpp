@@ -96,6 +96,51 @@ TEST(Planner, PairThatOnceStoppedThreeCubesShortIsSolved)
     EXPECT_TRUE(r.reached()) << r.matched << "/" << r.total;
 }
 
+TEST(Planner, RoundTripsAreDroppedFromAPlan)
+{
+    // A plan with a detour put in: some cube moves away and straight back in the middle of it.
+    const Lattice a = loadShape("resources/shapes/chair.json");
+    const Lattice b = loadShape("resources/shapes/table.json");
+    PlanOptions o;
+    o.anywhere = true;
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    ASSERT_TRUE(r.reached());
+    const std::size_t k = r.steps.size() / 2;
+    Lattice mid = a;
+    for (std::size_t i = 0; i < k; ++i) apply(mid, *resolve(mid, r.steps[i]).maneuver);
+    std::vector<ManeuverRequest> detour;
+    for (const Cube& c : mid.cubes()) {
+        for (Axis axis : {Axis::X, Axis::Y, Axis::Z}) {
+            const ManeuverRequest there{c.id, axis, Direction::CCW, 0}, back{c.id, axis, Direction::CW, 0};
+            const Resolution go = resolve(mid, there);
+            if (!go.ok()) continue;
+            Lattice moved = mid;
+            apply(moved, *go.maneuver);
+            const Resolution ret = resolve(moved, back);
+            if (ret.ok() && ret.maneuver->to == c.cell) detour = {there, back};
+            if (!detour.empty()) break;
+        }
+        if (!detour.empty()) break;
+    }
+    ASSERT_FALSE(detour.empty());
+    std::vector<ManeuverRequest> steps = r.steps;
+    steps.insert(steps.begin() + static_cast<std::ptrdiff_t>(k), detour.begin(), detour.end());
+    EXPECT_EQ(dropRoundTrips(a, steps), 2);
+    EXPECT_EQ(steps.size(), r.steps.size());
+    Lattice end = a;
+    for (const ManeuverRequest& q : steps) {
+        const Resolution res = resolve(end, q);
+        ASSERT_TRUE(res.ok());
+        apply(end, *res.maneuver);
+    }
+    EXPECT_EQ(end, r.final);
+
+    // A plan that does not replay is left as it is.
+    std::vector<ManeuverRequest> broken{{999, Axis::Z, Direction::CCW, 0}};
+    EXPECT_EQ(dropRoundTrips(a, broken), 0);
+    EXPECT_EQ(broken.size(), 1u);
+}
+
 TEST(Planner, TypedTargetPutsEveryCubeOnACellOfItsType)
 {
     std::mt19937 rng(77);

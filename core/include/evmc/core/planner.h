@@ -6,10 +6,13 @@
 // no articulation point along a shortest legal path over the fixed others into an unfilled target
 // cell (deepest cells first, never walling another in), found by one reverse search from all
 // unfilled cells at once; because the others stay put while one cube travels, every intermediate
-// configuration stays face-connected. It runs forwards and backwards (target to start, reversed:
-// moves are reversible) with restarts. Small cases (up to PlanOptions::search_max_cubes) then get a
-// beam search over whole cube trips and a weighted A* over single maneuvers, bounded by the best
-// plan so far.
+// configuration stays face-connected. No cube stops where it would seal target cells off. The
+// build order is by depth, or the reverse of taking the target apart; stuck attempts take cubes out
+// again around what is left (trenches, loosening). It runs forwards and backwards (target to
+// start, reversed: moves are reversible) with restarts; a backward attempt that falls short is
+// joined to the start by a forward "bridge" plan to where it ended, and a forward one is planned on
+// from where it stopped. Small cases (up to PlanOptions::search_max_cubes) then get a beam search
+// over whole cube trips and a weighted A* over single maneuvers, bounded by the best plan so far.
 #pragma once
 
 #include "evmc/core/lattice.h"
@@ -83,6 +86,14 @@ const char* planStatusName(PlanStatus s); // "reached", "cap reached", "stuck", 
 std::vector<TargetCell> targetFromLattice(const Lattice& shape);
 
 PlanResult plan(const Lattice& start, const std::vector<TargetCell>& target, const PlanOptions& options = {});
+
+// Shortens a legal plan by dropping round trips: when a cube comes back to a cell it stood on, its
+// moves in between go, if the rest still replays legally (core's rules) to the same final
+// configuration. Largest trips first, until none is left, `budget_s` of processor time is spent or
+// `cancel` is set. Returns how many maneuvers went; a plan that does not replay is left alone.
+// plan() applies it to every complete plan.
+int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, double budget_s = 1.0,
+                   const std::atomic<bool>* cancel = nullptr);
 
 // Cubes of `lattice` on a cell of `target` (of their type when useTypes).
 int countMatched(const Lattice& lattice, const std::vector<TargetCell>& target, bool useTypes);
