@@ -3,6 +3,9 @@
 #include "planner_problem.h"
 
 #include <algorithm>
+#include <deque>
+#include <optional>
+#include <set>
 #include <ctime>
 #include <map>
 #include <unordered_map>
@@ -327,7 +330,107 @@ struct Solver {
 
 } // namespace
 
+namespace {
+
+// The cells of the first phase of clearTheTarget(): the start's cells off the target, joined where
+// target cells held them together (the shortest way over cells off the target), filled up with
+// the nearest cells off the target. Empty when that cannot be done.
+std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target)
+{
+    std::set<Vec3i> onTarget;
+    for (const TargetCell& t : target) onTarget.insert(t.cell);
+    std::set<Vec3i> cells;
+    for (const Cube& c : start.cubes())
+        if (!onTarget.contains(c.cell)) cells.insert(c.cell);
+    if (cells.empty() || cells.size() == start.size()) return {};
+    for (;;) {
+        Lattice l;
+        int id = 1;
+        for (const Vec3i& c : cells) l.add({id++, c, {}, 0});
+        const auto pieces = l.components();
+        if (pieces.size() <= 1) break;
+        std::set<Vec3i> main, piece;
+        for (int i : pieces[0]) main.insert(l.find(i)->cell);
+        for (int i : pieces[1]) piece.insert(l.find(i)->cell);
+        std::map<Vec3i, Vec3i> parent;
+        std::deque<Vec3i> queue(piece.begin(), piece.end());
+        for (const Vec3i& c : piece) parent[c] = c;
+        std::optional<Vec3i> hit;
+        while (!queue.empty() && !hit) {
+            const Vec3i c = queue.front();
+            queue.pop_front();
+            for (const Vec3i& d : kFaceDirections) {
+                const Vec3i n = c + d;
+                if (parent.contains(n) || onTarget.contains(n)) continue;
+                parent[n] = c;
+                if (main.contains(n)) { hit = c; break; }
+                if (parent.size() < 1'000'000) queue.push_back(n); // bounded: the pieces are near each other
+            }
+        }
+        if (!hit) return {};
+        for (Vec3i c = *hit; !piece.contains(c); c = parent[c]) cells.insert(c);
+        if (cells.size() > start.size()) return {};
+    }
+    std::deque<Vec3i> queue(cells.begin(), cells.end());
+    std::set<Vec3i> seen(cells.begin(), cells.end());
+    while (!queue.empty() && cells.size() < start.size()) {
+        const Vec3i c = queue.front();
+        queue.pop_front();
+        for (const Vec3i& d : kFaceDirections) {
+            const Vec3i n = c + d;
+            if (seen.contains(n) || onTarget.contains(n)) continue;
+            seen.insert(n);
+            if (cells.size() < start.size()) {
+                cells.insert(n);
+                queue.push_back(n);
+            }
+        }
+    }
+    std::vector<TargetCell> out;
+    for (const Vec3i& c : cells) out.push_back({c, 0});
+    return out;
+}
+
+PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options, bool mayClear);
+
+// When neither direction gets there: first the cubes on target cells move off the target (any
+// cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
+// cleared region with every cube as supply. Cubes left on target cells from the start otherwise
+// wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
+std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed, const PlanOptions& options,
+                                         double clear_s, double build_s)
+{
+    const std::vector<TargetCell> shape = clearedShape(start, placed);
+    if (shape.empty()) return std::nullopt;
+    PlanOptions o = options;
+    o.anywhere = false;
+    o.use_types = false;
+    o.search_max_cubes = 0;
+    o.constructive_time_s = clear_s;
+    const PlanResult first = planOnce(start, shape, o, false);
+    if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
+    o.use_types = options.use_types;
+    o.constructive_time_s = build_s;
+    if (options.move_cap > 0) {
+        o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
+        if (o.move_cap <= 0) return std::nullopt;
+    }
+    PlanResult second = planOnce(first.final, placed, o, false);
+    if (second.status == PlanStatus::BadInput) return std::nullopt;
+    second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
+    return second;
+}
+
+} // namespace
+
 PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options)
+{
+    return planOnce(start, targetIn, options, true);
+}
+
+namespace {
+
+PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options, bool mayClear)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -409,8 +512,18 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small};
-    Attempt best = solver.solve(base, 0);
+    // A generous budget (100 s and more) keeps up to a minute and a half for clearing the target
+    // first: half a minute to clear, a minute to build (an eighth and a quarter of a shorter one).
+    const double clear_s = std::min(30.0, options.constructive_time_s * 0.125);
+    const double build_s = std::min(60.0, options.constructive_time_s * 0.25);
+    const bool clearing = mayClear && !small && options.constructive_time_s >= 100;
+    Attempt best = solver.solve(base, 0, options.constructive_time_s - (clearing ? clear_s + build_s : 0.0));
     bool cancelled = watch.cancelled();
+    std::optional<PlanResult> cleared;
+    if (clearing && !cancelled && best.matched < r.total) {
+        cleared = clearTheTarget(start, r.placed_target, options, clear_s, build_s);
+        cancelled = watch.cancelled();
+    }
     r.method = "constructive";
     if (!cancelled && small && best.matched == r.total) {
         Problem p = base;
@@ -425,6 +538,13 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 
     for (const Step& st : best.steps)
         r.steps.push_back({base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+    if (cleared && (cleared->matched > best.matched ||
+                    (cleared->matched == best.matched && cleared->steps.size() < best.steps.size()))) {
+        r.steps = cleared->steps;
+        best.matched = cleared->matched;
+        best.capped = cleared->status == PlanStatus::CapReached;
+        r.method = "constructive, target cleared first";
+    }
     if (!cancelled && best.matched == r.total)
         dropRoundTrips(start, r.steps, std::min(1.0, 0.05 * options.constructive_time_s), options.cancel);
     const bool legal = checkWithCore(r, start);
@@ -440,5 +560,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
                      {std::to_string(r.matched), std::to_string(r.total)}};
     return r;
 }
+
+} // namespace
 
 } // namespace evmc::core

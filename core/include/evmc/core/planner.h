@@ -49,7 +49,8 @@ struct PlanOptions {
     // busy the machine is; the wall time reported is longer on a busy machine.
     double search_time_s = 4.0; // time budget of the search
     unsigned seed = 1;          // tie-breaks of the constructive method (restarts vary it)
-    // Restarts of the constructive method (other weightings, random ties) stop after this long.
+    // Restarts of the constructive method (other orders and weightings, random ties, bridges and
+    // continuations) stop after this long; a complete plan stops them earlier for large cases.
     double constructive_time_s = 20.0;
     // Called now and then from the planning thread; returning false cancels.
     std::function<bool(const PlanProgress&)> progress;
