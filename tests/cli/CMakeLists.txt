@@ -36,3 +36,9 @@ evmc_cli_test(plan_capped 3 "stopped at the move cap" plan --from ${RES}/shapes/
 evmc_cli_test(plan_bad_cap 2 "--cap 'x' is not a positive whole number" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --cap x --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
 evmc_cli_test(plan_bad_time 2 "--time '-1' is not a number of seconds between 0 and 86400" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --time -1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
 evmc_cli_test(plan_needs_out 2 "plan needs --out PLAN.json" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json)
+# The exported SpOC-3 decision vector, replayed by an evaluator written from SpOC-3's rules alone.
+add_test(NAME cli.plan_spoc3_iss_replays_in_spoc3_order
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/spoc3_roundtrip.sh ${EVMC} ${PROJECT_SOURCE_DIR}/tools/spoc3_eval.py
+                 ${PROJECT_SOURCE_DIR}/../shared/benchmarks/spoc3/ISS ${CMAKE_CURRENT_BINARY_DIR}/spoc3-iss)
+set_tests_properties(cli.plan_spoc3_iss_replays_in_spoc3_order PROPERTIES SKIP_RETURN_CODE 77
+                     ENVIRONMENT "QT_QPA_PLATFORM=none-at-all;DISPLAY=")
