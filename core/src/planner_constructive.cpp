@@ -117,6 +117,8 @@ public:
 private:
     int jitter() { return s_.seed ? static_cast<int>(rng_() % static_cast<unsigned>(std::max(1, s_.jitter))) : 0; }
     void reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded);
+    // Bit k set when a face neighbour along axis k is empty (`filled` counted as occupied).
+    int openAxes(int cell, int filled) const;
     bool enterable(int cell, int filled) const;
     bool keepsNeighboursEnterable(int cell) const;
     bool forwardPath(int slot, const std::function<bool(int)>& goal, std::vector<Step>& path);
@@ -215,10 +217,8 @@ void Constructive::peelOrder()
     maxRank_ = total - 1;
 }
 
-bool Constructive::enterable(int cell, int filled) const
+int Constructive::openAxes(int cell, int filled) const
 {
-    // A cube enters a cell either by a traversal (from D - j, with D - i empty) or by a pivot (with
-    // D - i and D + j empty): both need two empty face neighbours on different axes.
     const Grid& g = p_.grid;
     const auto& face = g.faceOffsets();
     int axes = 0;
@@ -226,6 +226,14 @@ bool Constructive::enterable(int cell, int filled) const
         const int n = cell + face[k];
         if (n != filled && !g.occupied(n)) axes |= 1 << (k / 2);
     }
+    return axes;
+}
+
+bool Constructive::enterable(int cell, int filled) const
+{
+    // A cube enters a cell either by a traversal (from D - j, with D - i empty) or by a pivot (with
+    // D - i and D + j empty): both need two empty face neighbours on different axes.
+    const int axes = openAxes(cell, filled);
     return axes != 0 && (axes & (axes - 1)) != 0;
 }
 
@@ -408,18 +416,12 @@ bool Constructive::trench(int which)
     // inside out.
     const Grid& g = p_.grid;
     const auto& face = g.faceOffsets();
-    auto openAxes = [&](int c) {
-        int axes = 0;
-        for (int k = 0; k < 6; ++k)
-            if (!g.occupied(c + face[k]) && g.usable(c + face[k])) axes |= 1 << (k / 2);
-        return axes;
-    };
-    auto two = [](int axes) { return axes != 0 && (axes & (axes - 1)) != 0; };
     std::vector<int> stuck;
     for (int c = 0; c < g.size(); ++c) {
+        if (!g.usable(c)) continue;
         const bool hole = p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c)));
         const bool trapped = p_.want[c] < 0 && g.occupied(c);
-        if ((hole || trapped) && !two(openAxes(c))) stuck.push_back(c);
+        if ((hole || trapped) && !enterable(c, -1)) stuck.push_back(c);
     }
     if (stuck.empty()) return false;
     const int h = stuck[static_cast<std::size_t>(which) % stuck.size()];
@@ -433,10 +435,10 @@ bool Constructive::trench(int which)
         const int c = queue[k];
         for (int f : face) {
             const int q = c + f;
-            if (stamp_[q] == epoch_ || !g.occupied(q) || !p_.matched(g.at(q)) || openAxes(q) == 0) continue;
+            if (stamp_[q] == epoch_ || !g.occupied(q) || !p_.matched(g.at(q)) || openAxes(q, -1) == 0) continue;
             stamp_[q] = epoch_;
             parent_[q] = c;
-            if (two(openAxes(q))) { end = q; break; }
+            if (enterable(q, -1)) { end = q; break; }
             queue.push_back(q);
         }
     }

@@ -1,36 +1,23 @@
 // Planning time and maneuver counts. Counters: maneuvers, per_n2 (maneuvers / n^2), placed (cubes
 // on the target at the end, out of n), solved (1 when the plan reaches the target), and for SpOC-3
 // the score. The baseline (BM_Baseline) is one connectivity query per cube on the same start.
+#include "../planner/plan_check.h"
+
 #include "evmc/core/planner.h"
-#include "evmc/core/script.h"
 #include "evmc/core/spoc3.h"
 
 #include <benchmark/benchmark.h>
 
 #include <random>
-#include <set>
 
 namespace {
 
 using namespace evmc::core;
 
-Lattice randomShape(int n, std::mt19937& rng)
-{
-    std::vector<Vec3i> cells{{0, 0, 0}};
-    std::set<Vec3i> taken{{0, 0, 0}};
-    while (static_cast<int>(cells.size()) < n) {
-        const Vec3i c = cells[rng() % cells.size()] + kFaceDirections[rng() % 6];
-        if (taken.insert(c).second) cells.push_back(c);
-    }
-    Lattice l;
-    for (int i = 0; i < n; ++i) l.add({i + 1, cells[i], {}, 0});
-    return l;
-}
+using test::loadShape;
+using test::randomShape;
 
-Lattice shape(const char* name)
-{
-    return loadFile(std::string(EVMC_SOURCE_DIR) + "/resources/shapes/" + name + ".json").script->initialLattice();
-}
+Lattice shape(const char* name) { return loadShape(std::string("resources/shapes/") + name + ".json"); }
 
 void report(benchmark::State& state, const PlanResult& r, int n)
 {
