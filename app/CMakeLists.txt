@@ -1,55 +1,27 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets LinguistTools)
+# The Qt front ends and the Qt libraries under them (docs/architecture.md):
+#   text    the translated texts of core's messages and enums, language selection
+#   link    the host side of the wire protocol over a Port (QSerialPort, or a mock in tests)
+#   render  the OpenGL renderer, shared by the viewport and `evmc render`
+#   model   the mission document, project files, undo commands (no widgets, no GL)
+#   gui     the main window and its docks
+#   cli     the command-line mode, one file per command
+# The GUI and the CLI are siblings: neither links the other; main.cpp picks one.
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Gui Widgets OpenGL OpenGLWidgets SerialPort PrintSupport LinguistTools)
+find_package(QCustomPlotQt6 REQUIRED)
 
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 
-# The command-line mode (app/cli, one file per command). Commands run under a QCoreApplication;
-# those that draw plots get an offscreen QApplication (see Command::needs in cli.h). Never GL,
-# except `render`, which asks for a display.
-file(GLOB EVMC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.h)
-add_library(evmc_cli STATIC ${EVMC_CLI_SOURCES})
-target_include_directories(evmc_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evmc_cli PUBLIC evmc::core Qt6::Core Qt6::Gui Qt6::Widgets)
-# The force commands (cmd_forces.cpp, plot_forces.cpp): the physics library and QCustomPlot, which
-# needs PrintSupport found first.
-find_package(Qt6 6.4 REQUIRED COMPONENTS PrintSupport)
-find_package(QCustomPlotQt6 REQUIRED)
-target_link_libraries(evmc_cli PUBLIC evmc::physics QCustomPlotQt6::QCustomPlotQt6 Qt6::PrintSupport)
-
-# The link to the transmitter (app/link): the host side of the wire protocol over a Port
-# (QSerialPort, or an in-memory mock in the tests).
-find_package(Qt6 6.4 REQUIRED COMPONENTS SerialPort)
-file(GLOB EVMC_LINK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/link/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/link/*.h)
-add_library(evmc_link STATIC ${EVMC_LINK_SOURCES})
-target_include_directories(evmc_link PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evmc_link PUBLIC evmc::core evmc::protocol Qt6::Core Qt6::SerialPort)
-target_link_libraries(evmc_cli PUBLIC evmc_link)
-
-# The physics preview (cmd_simulate.cpp; the GUI's preview and forces docks get it through evmc_cli).
-target_link_libraries(evmc_cli PUBLIC evmc::preview)
-
-# The GUI's document model (project files, undo commands; no widgets, no GL) and the OpenGL
-# renderer (shared by the viewport and `evmc render`), each a library of its own so tests and the
-# CLI use them without a window. The built-in scripts and shapes are embedded (resources/evmc.qrc).
-file(GLOB EVMC_MODEL_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/model/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/model/*.h)
-add_library(evmc_gui_model STATIC ${EVMC_MODEL_SOURCES} ${PROJECT_SOURCE_DIR}/resources/evmc.qrc)
-target_include_directories(evmc_gui_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evmc_gui_model PUBLIC evmc::core Qt6::Core Qt6::Gui)
-file(GLOB EVMC_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/render/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/render/*.h)
-add_library(evmc_render STATIC ${EVMC_RENDER_SOURCES})
-target_include_directories(evmc_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evmc_render PUBLIC evmc_gui_model Qt6::Gui Qt6::OpenGL)
-target_link_libraries(evmc_cli PUBLIC evmc_render evmc_gui_model)
-target_compile_definitions(evmc_cli PUBLIC EVMC_VERSION="${PROJECT_VERSION}")
-
-# The desktop application (app/gui).
-file(GLOB EVMC_GUI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/gui/*.h)
-add_library(evmc_gui STATIC ${EVMC_GUI_SOURCES})
-target_include_directories(evmc_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(evmc_gui PUBLIC evmc_cli evmc_render evmc_gui_model Qt6::Widgets Qt6::OpenGLWidgets)
+add_subdirectory(text)
+add_subdirectory(link)
+add_subdirectory(render)
+add_subdirectory(gui/model)
+add_subdirectory(gui)
+add_subdirectory(cli)
 
 add_executable(evmc main.cpp)
-target_link_libraries(evmc PRIVATE evmc_gui evmc_cli)
+target_link_libraries(evmc PRIVATE evmc::gui evmc::cli evmc::text evmc::compiler_config)
+target_compile_definitions(evmc PRIVATE EVMC_VERSION="${PROJECT_VERSION}")
 
 # Translations: lupdate scans app/ and core/ (core marks its messages with
 # QT_TRANSLATE_NOOP("evmc::core", ...)); the .qm files are embedded under :/i18n.

@@ -1,8 +1,9 @@
 // evmc: the main window without arguments, the headless command-line mode with a command.
-#include "cli/cli.h"
-#include "gui/main_window.h"
-#include "gui/model/language.h"
+#include "evmc/cli/cli.h"
+#include "evmc/gui/main_window.h"
+#include "evmc/text/language.h"
 
+#include <QFileInfo>
 #include <QSettings>
 
 #include <QApplication>
@@ -28,7 +29,10 @@ int main(int argc, char** argv)
     for (int i = 0; i < argc; ++i) arguments << QString::fromLocal8Bit(argv[i]);
 
     using evmc::app::cli::Needs;
-    if (evmc::app::cli::isCommandLine(arguments)) {
+    // `evmc FILE` (a project, script or shape; the desktop entry's %f) opens the window with it.
+    const bool openInWindow = arguments.size() == 2 && !evmc::app::cli::findCommand(arguments) &&
+                              QFileInfo(arguments.at(1)).isFile();
+    if (!openInWindow && evmc::app::cli::isCommandLine(arguments)) {
         const auto* command = evmc::app::cli::findCommand(arguments);
         const Needs needs = command ? command->needs : Needs::Core;
         if (needs == Needs::Core) {
@@ -54,5 +58,6 @@ int main(int argc, char** argv)
     setIdentity();
     evmc::app::MainWindow window;
     window.show();
+    if (openInWindow) window.openFile(arguments.at(1), /*ask=*/false);
     return app.exec();
 }

@@ -1,6 +1,10 @@
-# Every core/src/*.cpp belongs to the library (one main type per file).
-file(GLOB EVMC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(evmc_core STATIC ${EVMC_CORE_SOURCES})
-target_include_directories(evmc_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(evmc_core PUBLIC evmc::protocol)
-add_library(evmc::core ALIAS evmc_core)
+# Lattice, orientations, maneuvers, occupancy and connectivity rules, magnet assignments, scripts
+# (C++20, no Qt). The planner is a library of its own (core/planner).
+evmc_add_library(core DIR ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES
+    src/cell_map.cpp src/command_schedule.cpp src/cube_geometry.cpp src/json.cpp src/lattice.cpp
+    src/magnet_assignment.cpp src/maneuver.cpp src/message.cpp src/orientation.cpp src/replay.cpp
+    src/script.cpp src/vec3.cpp
+  PUBLIC evmc::protocol)
+
+add_subdirectory(planner)

@@ -1,13 +1,16 @@
-# The force model (see docs/forces.md). Uses evmc::core (messages, JSON), Eigen for the
-# least-squares fits; no Qt.
+# The force model (see docs/forces.md): coils, cores, the Ampere and loop methods, force tables,
+# permeability calibration. Uses evmc::core (messages, JSON), Eigen for the least-squares fits; no Qt.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
-file(GLOB EVMC_PHYSICS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-add_library(evmc_physics STATIC ${EVMC_PHYSICS_SOURCES})
-target_include_directories(evmc_physics PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(evmc_physics PUBLIC evmc::core PRIVATE Eigen3::Eigen Threads::Threads)
-add_library(evmc::physics ALIAS evmc_physics)
+evmc_add_library(physics DIR ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES
+    src/ampere.cpp src/ampere_kernel.cpp src/coil.cpp src/coil_file.cpp src/core_model.cpp
+    src/filament.cpp src/force_model.cpp src/force_table.cpp src/loop_force.cpp src/loop_method.cpp
+    src/measurement_groups.cpp
+    src/pair_geometry.cpp src/permeability.cpp
+  PUBLIC evmc::core
+  PRIVATE Eigen3::Eigen Threads::Threads)
 
 # The Ampere kernel: -O3 for the vectorizer, -fno-math-errno so sqrt vectorizes (errno is never
 # read), -fopenmp-simd for the `omp simd` reduction (lane-wise partial sums; no OpenMP runtime).
@@ -15,3 +18,5 @@ add_library(evmc::physics ALIAS evmc_physics)
 # source), so no -march here and the binary stays portable.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/ampere_kernel.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fopenmp-simd")
+
+add_subdirectory(preview)

@@ -1,6 +1,6 @@
 #include "evmc/core/command_schedule.h"
 
-#include "firmware/common/command.h"
+#include "evmc/protocol/command.h"
 
 #include <algorithm>
 

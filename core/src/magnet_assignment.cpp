@@ -1,6 +1,7 @@
 #include "evmc/core/magnet_assignment.h"
 
 #include "evmc/core/cube_geometry.h"
+#include "evmc/core/message.h"
 
 #include <stdexcept>
 
@@ -9,9 +10,9 @@ namespace evmc::core {
 const char* phaseName(PhaseKind p)
 {
     switch (p) {
-    case PhaseKind::Launch: return "Launch";
-    case PhaseKind::Travel: return "Travel";
-    case PhaseKind::Catch: return "Catch";
+    case PhaseKind::Launch: return EVMC_MSG("Launch");
+    case PhaseKind::Travel: return EVMC_MSG("Travel");
+    case PhaseKind::Catch: return EVMC_MSG("Catch");
     }
     return "";
 }

@@ -34,9 +34,9 @@ set_source_files_properties(${CORE}/WString.cpp PROPERTIES COMPILE_DEFINITIONS D
 
 set(F ${EVMC_SOURCE_DIR}/firmware)
 add_library(evmc_avr_common STATIC
-  ${F}/common/command.cpp ${F}/common/crc16.cpp ${F}/common/cobs.cpp ${F}/common/frame.cpp ${F}/common/messages.cpp
-  ${F}/drivers/nrf24l01.cpp)
-target_include_directories(evmc_avr_common PUBLIC ${EVMC_SOURCE_DIR})
+  ${F}/common/src/command.cpp ${F}/common/src/crc16.cpp ${F}/common/src/cobs.cpp ${F}/common/src/frame.cpp
+  ${F}/common/src/messages.cpp ${F}/src/drivers/nrf24l01.cpp)
+target_include_directories(evmc_avr_common PUBLIC ${F}/common/include ${F}/include)
 
 function(evmc_avr_image name)
   add_executable(${name} ${ARGN})
@@ -48,6 +48,6 @@ function(evmc_avr_image name)
     BYPRODUCTS ${CMAKE_CURRENT_BINARY_DIR}/${name}.hex)
 endfunction()
 
-evmc_avr_image(evmc-transmitter main_transmitter.cpp ${F}/transmitter/transmitter_controller.cpp)
-evmc_avr_image(evmc-cube main_cube.cpp ${F}/cube/cube_controller.cpp ${F}/cube/magnet_bank.cpp ${F}/cube/id_console.cpp
-  ${F}/drivers/sx1509.cpp ${F}/drivers/tb6612fng.cpp)
+evmc_avr_image(evmc-transmitter main_transmitter.cpp ${F}/src/transmitter/transmitter_controller.cpp)
+evmc_avr_image(evmc-cube main_cube.cpp ${F}/src/cube/cube_controller.cpp ${F}/src/cube/magnet_bank.cpp
+  ${F}/src/cube/id_console.cpp ${F}/src/drivers/sx1509.cpp ${F}/src/drivers/tb6612fng.cpp)

@@ -2,7 +2,7 @@
 #ifndef EVMC_FIRMWARE_AVR_ARDUINO_HAL_H
 #define EVMC_FIRMWARE_AVR_ARDUINO_HAL_H
 
-#include "firmware/drivers/hal.h"
+#include "evmc/firmware/drivers/hal.h"
 
 #include <Arduino.h>
 #include <SPI.h>

@@ -7,9 +7,12 @@ if(NOT EVMC_BUILD_FIRMWARE)
 endif()
 find_program(EVMC_AVR_GXX avr-g++)
 find_program(EVMC_AVR_SIZE avr-size)
-if(NOT EVMC_AVR_GXX OR NOT EVMC_AVR_SIZE OR NOT EXISTS ${EVMC_ARDUINO_AVR}/cores/arduino/Arduino.h OR NOT EXISTS /usr/lib/avr/include/avr/io.h)
-  message(STATUS "AVR firmware images: skipped (needs the Debian packages gcc-avr, avr-libc, arduino-core-avr)")
-  return()
+find_path(EVMC_AVR_LIBC_INCLUDE avr/io.h PATHS /usr/lib/avr/include NO_DEFAULT_PATH)
+find_path(EVMC_ARDUINO_CORE Arduino.h PATHS ${EVMC_ARDUINO_AVR}/cores/arduino NO_DEFAULT_PATH)
+if(NOT EVMC_AVR_GXX OR NOT EVMC_AVR_SIZE OR NOT EVMC_AVR_LIBC_INCLUDE OR NOT EVMC_ARDUINO_CORE)
+  message(FATAL_ERROR "EVMC_BUILD_FIRMWARE is ON but the AVR toolchain is missing: install the Debian "
+                      "packages gcc-avr, avr-libc and arduino-core-avr (tools/dev deps), or configure "
+                      "with -DEVMC_BUILD_FIRMWARE=OFF")
 endif()
 
 include(ExternalProject)

@@ -5,12 +5,12 @@
 
 #include <EEPROM.h>
 
-#include "firmware/common/messages.h"
-#include "firmware/cube/cube_controller.h"
-#include "firmware/cube/id_console.h"
-#include "firmware/cube/magnet_bank.h"
-#include "firmware/drivers/nrf24l01.h"
-#include "firmware/drivers/sx1509.h"
+#include "evmc/protocol/messages.h"
+#include "evmc/firmware/cube/cube_controller.h"
+#include "evmc/firmware/cube/id_console.h"
+#include "evmc/firmware/cube/magnet_bank.h"
+#include "evmc/firmware/drivers/nrf24l01.h"
+#include "evmc/firmware/drivers/sx1509.h"
 
 namespace {
 

@@ -2,9 +2,9 @@
 // button on D2 and a power-down button on D3 (to ground). USB serial at 115200 baud to the host.
 #include "arduino_hal.h"
 
-#include "firmware/common/messages.h"
-#include "firmware/drivers/nrf24l01.h"
-#include "firmware/transmitter/transmitter_controller.h"
+#include "evmc/protocol/messages.h"
+#include "evmc/firmware/drivers/nrf24l01.h"
+#include "evmc/firmware/transmitter/transmitter_controller.h"
 
 namespace {
 

@@ -1,5 +1,4 @@
-# Shared between the app (host C++20) and the AVR firmware (avr-gcc, C++11, no STL).
-add_library(evmc_protocol STATIC command.cpp crc16.cpp cobs.cpp frame.cpp messages.cpp)
-# Included as "firmware/common/command.h" from the repository root.
-target_include_directories(evmc_protocol PUBLIC ${PROJECT_SOURCE_DIR})
-add_library(evmc::protocol ALIAS evmc_protocol)
+# The wire protocol, shared between the app (host C++20) and the AVR firmware (avr-gcc, C++11,
+# no STL): 16-bit commands, frames, CRC, COBS, message types.
+evmc_add_library(protocol DIR ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES src/command.cpp src/crc16.cpp src/cobs.cpp src/frame.cpp src/messages.cpp)

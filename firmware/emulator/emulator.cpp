@@ -1,7 +1,7 @@
 #include "emulator.h"
 
-#include "firmware/common/frame.h"
-#include "firmware/common/messages.h"
+#include "evmc/protocol/frame.h"
+#include "evmc/protocol/messages.h"
 
 #include <cerrno>
 #include <csignal>

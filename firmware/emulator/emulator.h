@@ -3,8 +3,8 @@
 // broadcast (optionally dying at a set time); each cube's magnets are recorded over time.
 #pragma once
 
-#include "firmware/cube/cube_controller.h"
-#include "firmware/transmitter/transmitter_controller.h"
+#include "evmc/firmware/cube/cube_controller.h"
+#include "evmc/firmware/transmitter/transmitter_controller.h"
 
 #include <chrono>
 #include <cstdint>

@@ -21,10 +21,10 @@ extern "C" {
 
 #include "sim_parts.h"
 
-#include "firmware/common/frame.h"
-#include "firmware/common/messages.h"
-#include "firmware/cube/cube_controller.h"
-#include "firmware/drivers/tb6612fng.h"
+#include "evmc/protocol/frame.h"
+#include "evmc/protocol/messages.h"
+#include "evmc/firmware/cube/cube_controller.h"
+#include "evmc/firmware/drivers/tb6612fng.h"
 
 #include <chrono>
 #include <csignal>

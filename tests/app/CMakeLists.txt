@@ -5,11 +5,12 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
 
 evmc_add_gtest(app_model_tests
   SOURCES project_test.cpp document_test.cpp animation_test.cpp translations_test.cpp
-  LIBS evmc_gui_model evmc_render Qt6::Widgets Qt6::Test)
+  LIBS evmc::model evmc::render Qt6::Widgets Qt6::Test)
 
 evmc_add_gtest(app_gui_tests
   SOURCES gui_test.cpp render_test.cpp
-  LIBS evmc_gui Qt6::Test)
+  LIBS evmc::gui Qt6::Test
+  LABELS gui)
 
 # `evmc render` and `evmc bench-render` as a user runs them.
 set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)
@@ -21,6 +22,8 @@ add_test(NAME app.render_missing_file COMMAND ${EXPECT} 2 "no-such-file.json.*ca
   render no-such-file.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
 add_test(NAME app.render_no_display COMMAND ${EXPECT} 3 "no display" $<TARGET_FILE:evmc>
   render ${PROJECT_SOURCE_DIR}/resources/scripts/pivot.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
-set_tests_properties(app.render_no_display PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
+set_tests_properties(app.render_no_display PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=" LABELS unit)
 add_test(NAME app.bench_render COMMAND ${EXPECT} 0 "27 cubes \\(26 drawn, the rest enclosed\\), proxy, 3 frames.*ms per frame" $<TARGET_FILE:evmc>
   bench-render --cubes 27 --fidelity proxy --frames 3 --size 64x64)
+
+evmc_label_rest()

@@ -1,5 +1,5 @@
-#include "gui/model/maneuver_animation.h"
-#include "gui/render/scene.h"
+#include "evmc/model/maneuver_animation.h"
+#include "evmc/render/scene.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "gui/model/document.h"
+#include "evmc/model/document.h"
 
 #include "test_support.h"
 

@@ -1,8 +1,8 @@
 // The window as a user drives it: clicks on cubes and rotation arrows, undo, saving and reopening.
-#include "gui/main_window.h"
-#include "gui/maneuver_dock.h"
-#include "gui/settings_dock.h"
-#include "gui/viewport.h"
+#include "evmc/gui/main_window.h"
+#include "evmc/gui/maneuver_dock.h"
+#include "evmc/gui/settings_dock.h"
+#include "evmc/gui/viewport.h"
 
 #include "test_support.h"
 

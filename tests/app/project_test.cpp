@@ -1,4 +1,4 @@
-#include "gui/model/project.h"
+#include "evmc/model/project.h"
 
 #include "test_support.h"
 

@@ -1,5 +1,5 @@
 // The real renderer draws a known configuration with the expected colours at the expected pixels.
-#include "gui/render/offscreen_renderer.h"
+#include "evmc/render/offscreen_renderer.h"
 
 #include "test_support.h"
 

@@ -2,4 +2,4 @@
 # (random pairs), and the SpOC-3 problems ISS and JWST; the baseline is one articulation-point pass
 # over the same start (core's Lattice), measured in the same run.
 evmc_add_bench(planner_bench SOURCES ${CMAKE_CURRENT_LIST_DIR}/planner_bench.cpp ${CMAKE_CURRENT_LIST_DIR}/../planner/plan_check.cpp
-               LIBS evmc::core)
+               LIBS evmc::planner)

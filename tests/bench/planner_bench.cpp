@@ -3,8 +3,8 @@
 // the score. The baseline (BM_Baseline) is one connectivity query per cube on the same start.
 #include "../planner/plan_check.h"
 
-#include "evmc/core/planner.h"
-#include "evmc/core/spoc3.h"
+#include "evmc/planner/planner.h"
+#include "evmc/planner/spoc3.h"
 
 #include <benchmark/benchmark.h>
 

@@ -42,3 +42,5 @@ add_test(NAME cli.plan_spoc3_iss_replays_in_spoc3_order
                  ${PROJECT_SOURCE_DIR}/../shared/benchmarks/spoc3/ISS ${CMAKE_CURRENT_BINARY_DIR}/spoc3-iss)
 set_tests_properties(cli.plan_spoc3_iss_replays_in_spoc3_order PROPERTIES SKIP_RETURN_CODE 77
                      ENVIRONMENT "QT_QPA_PLATFORM=none-at-all;DISPLAY=")
+
+evmc_label_rest()

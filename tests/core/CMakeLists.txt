@@ -7,3 +7,5 @@ evmc_add_gtest(core_tests
     encoding_test.cpp
     script_test.cpp
   LIBS evmc::core)
+
+evmc_label_rest()

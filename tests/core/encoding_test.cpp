@@ -1,5 +1,5 @@
 #include "evmc/core/command_schedule.h"
-#include "firmware/common/command.h"
+#include "evmc/protocol/command.h"
 
 #include <gtest/gtest.h>
 

@@ -1,8 +1,8 @@
 // The cube logic: addressing, all-off, and the watchdog.
-#include "firmware/common/command.h"
-#include "firmware/common/messages.h"
-#include "firmware/cube/cube_controller.h"
-#include "firmware/cube/id_console.h"
+#include "evmc/protocol/command.h"
+#include "evmc/protocol/messages.h"
+#include "evmc/firmware/cube/cube_controller.h"
+#include "evmc/firmware/cube/id_console.h"
 
 #include <gtest/gtest.h>
 

@@ -2,11 +2,11 @@
 // the TB6612FNG truth table, and the cube's magnet bank pin map.
 #include "fake_hardware.h"
 
-#include "firmware/common/messages.h"
-#include "firmware/cube/magnet_bank.h"
-#include "firmware/drivers/nrf24l01.h"
-#include "firmware/drivers/sx1509.h"
-#include "firmware/drivers/tb6612fng.h"
+#include "evmc/protocol/messages.h"
+#include "evmc/firmware/cube/magnet_bank.h"
+#include "evmc/firmware/drivers/nrf24l01.h"
+#include "evmc/firmware/drivers/sx1509.h"
+#include "evmc/firmware/drivers/tb6612fng.h"
 
 #include <gtest/gtest.h>
 

@@ -1,7 +1,7 @@
 #include "fake_hardware.h"
 
-#include "firmware/drivers/nrf24l01.h"
-#include "firmware/drivers/sx1509.h"
+#include "evmc/firmware/drivers/nrf24l01.h"
+#include "evmc/firmware/drivers/sx1509.h"
 
 namespace evmc::fakes {
 

@@ -2,7 +2,7 @@
 // the drivers are tested against what the chips do rather than against a list of expected writes.
 #pragma once
 
-#include "firmware/drivers/hal.h"
+#include "evmc/firmware/drivers/hal.h"
 
 #include <array>
 #include <cstdint>

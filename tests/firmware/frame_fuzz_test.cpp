@@ -1,7 +1,7 @@
 // A long random corpus over the frame decoder: it must never crash or overrun, and must accept a
 // corrupted frame no more often than a 16-bit CRC allows (about 1 in 65,536 frames that reach the
 // check), and never after a single bit error.
-#include "firmware/common/frame.h"
+#include "evmc/protocol/frame.h"
 
 #include <gtest/gtest.h>
 

@@ -1,11 +1,11 @@
 // Random but well-framed input to the transmitter and random radio payloads to the cube: no
 // crash, one answer per frame, the queue within its capacity, and nothing undecodable ever goes
 // out on the radio or reaches a magnet.
-#include "firmware/common/command.h"
-#include "firmware/common/frame.h"
-#include "firmware/common/messages.h"
-#include "firmware/cube/cube_controller.h"
-#include "firmware/transmitter/transmitter_controller.h"
+#include "evmc/protocol/command.h"
+#include "evmc/protocol/frame.h"
+#include "evmc/protocol/messages.h"
+#include "evmc/firmware/cube/cube_controller.h"
+#include "evmc/firmware/transmitter/transmitter_controller.h"
 
 #include <gtest/gtest.h>
 

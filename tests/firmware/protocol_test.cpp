@@ -1,9 +1,9 @@
 // Round trips of the wire protocol: CRC, COBS, frames, message payloads.
-#include "firmware/common/cobs.h"
-#include "firmware/common/command.h"
-#include "firmware/common/crc16.h"
-#include "firmware/common/frame.h"
-#include "firmware/common/messages.h"
+#include "evmc/protocol/cobs.h"
+#include "evmc/protocol/command.h"
+#include "evmc/protocol/crc16.h"
+#include "evmc/protocol/frame.h"
+#include "evmc/protocol/messages.h"
 
 #include <gtest/gtest.h>
 

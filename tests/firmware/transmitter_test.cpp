@@ -1,9 +1,9 @@
 // The transmitter logic: acks and naks, the timed queue at the radio's pace, abort and all-off
 // ahead of the queue, retransmissions, and the host-silence abort.
-#include "firmware/common/command.h"
-#include "firmware/common/frame.h"
-#include "firmware/common/messages.h"
-#include "firmware/transmitter/transmitter_controller.h"
+#include "evmc/protocol/command.h"
+#include "evmc/protocol/frame.h"
+#include "evmc/protocol/messages.h"
+#include "evmc/firmware/transmitter/transmitter_controller.h"
 
 #include <gtest/gtest.h>
 

@@ -1,19 +1,16 @@
-if(NOT TARGET evmc_link)
-  return()  # the app (and its link library) is not built
-endif()
-
 evmc_add_gtest(link_tests
   SOURCES
     link_mock_test.cpp
     link_schedule_test.cpp
-  LIBS evmc_link evmc::firmware_logic)
+  LIBS evmc::link evmc::firmware_logic)
 
 # End to end: the app's link, a socat pty pair, the emulator. Needs socat; skips without it.
 evmc_add_gtest(link_e2e_tests
   SOURCES
     link_e2e_test.cpp
     timeline.cpp
-  LIBS evmc_link)
+  LIBS evmc::link evmc::core
+  LABELS e2e)
 target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXEMU="$<TARGET_FILE:evmc-txemu>" EVMC_CLI="$<TARGET_FILE:evmc>")
 add_dependencies(link_e2e_tests evmc-txemu evmc)
 # Stretch: the same end-to-end test against the real transmitter image running in simavr.
@@ -26,8 +23,8 @@ if(TARGET evmc-txsim)
 endif()
 
 # The Link dock (offscreen).
-if(TARGET evmc_gui)
-  evmc_add_gtest(link_dock_tests
-    SOURCES link_dock_test.cpp
-    LIBS evmc_gui evmc::firmware_logic)
-endif()
+evmc_add_gtest(link_dock_tests
+  SOURCES link_dock_test.cpp
+  LIBS evmc::gui evmc::firmware_logic)
+
+evmc_label_rest()

@@ -4,7 +4,7 @@
 #include "wait_for.h"
 #include "mock_device.h"
 
-#include "gui/link_dock.h"
+#include "evmc/gui/link_dock.h"
 
 #include "evmc/core/script.h"
 

@@ -4,9 +4,9 @@
 #include "wait_for.h"
 #include "timeline.h"
 
-#include "link/link_schedule.h"
-#include "link/serial_port.h"
-#include "link/transmitter_link.h"
+#include "evmc/link/link_schedule.h"
+#include "evmc/link/serial_port.h"
+#include "evmc/link/transmitter_link.h"
 
 #include "evmc/core/script.h"
 

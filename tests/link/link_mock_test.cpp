@@ -3,11 +3,11 @@
 #include "wait_for.h"
 #include "mock_device.h"
 
-#include "link/mock_port.h"
-#include "link/transmitter_link.h"
+#include "evmc/link/mock_port.h"
+#include "evmc/link/transmitter_link.h"
 
-#include "firmware/common/command.h"
-#include "firmware/transmitter/transmitter_controller.h"
+#include "evmc/protocol/command.h"
+#include "evmc/firmware/transmitter/transmitter_controller.h"
 
 #include <QCoreApplication>
 #include <QElapsedTimer>

@@ -1,5 +1,5 @@
 // A script as the transmitter's timed queue.
-#include "link/link_schedule.h"
+#include "evmc/link/link_schedule.h"
 
 #include "evmc/core/script.h"
 

@@ -2,10 +2,10 @@
 // end of the link tests.
 #pragma once
 
-#include "link/mock_port.h"
+#include "evmc/link/mock_port.h"
 
-#include "firmware/common/command.h"
-#include "firmware/transmitter/transmitter_controller.h"
+#include "evmc/protocol/command.h"
+#include "evmc/firmware/transmitter/transmitter_controller.h"
 
 #include <QElapsedTimer>
 #include <QTimer>

@@ -1,6 +1,6 @@
 #include "timeline.h"
 
-#include "firmware/common/command.h"
+#include "evmc/protocol/command.h"
 
 #include <QFile>
 #include <QTextStream>

@@ -2,7 +2,7 @@
 // what the emulator recorded.
 #pragma once
 
-#include "link/link_schedule.h"
+#include "evmc/link/link_schedule.h"
 
 #include <QString>
 

@@ -11,9 +11,11 @@ evmc_add_gtest(physics_tests
   LIBS evmc::physics)
 
 # The force commands end to end: exit codes, files written, plots headless.
-if(TARGET evmc)
+if(EVMC_BUILD_APP)
   add_test(NAME physics_cli_smoke
     COMMAND ${CMAKE_COMMAND} -DEVMC=$<TARGET_FILE:evmc> -DSOURCE=${PROJECT_SOURCE_DIR}
             -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli_smoke -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_smoke.cmake)
   set_tests_properties(physics_cli_smoke PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=offscreen" TIMEOUT 120)
 endif()
+
+evmc_label_rest()

@@ -1,4 +1,4 @@
-#include "gui/plan_dialog.h"
+#include "evmc/gui/plan_dialog.h"
 
 #include "evmc/core/replay.h"
 

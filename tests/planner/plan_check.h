@@ -2,7 +2,7 @@
 // builds random connected shapes.
 #pragma once
 
-#include "evmc/core/planner.h"
+#include "evmc/planner/planner.h"
 
 #include <random>
 #include <string>

@@ -3,7 +3,7 @@
 // cancellation and bad input.
 #include "plan_check.h"
 
-#include "evmc/core/planner_parallel.h"
+#include "evmc/planner/planner_parallel.h"
 #include "evmc/core/replay.h"
 #include "evmc/core/script.h"
 

@@ -3,7 +3,7 @@
 // independent scorer reading the CSVs itself.
 #include "plan_check.h"
 
-#include "evmc/core/spoc3.h"
+#include "evmc/planner/spoc3.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "cli/plot_forces.h"
+#include "evmc/cli/plot_forces.h"
 
 #include <QApplication>
 #include <QFileInfo>

@@ -1,14 +1,12 @@
 # The physics preview: the library (no Qt), the dock (offscreen Qt, no GL) and `evmc simulate`.
-if(TARGET evmc::preview)
-  evmc_add_gtest(preview_tests SOURCES preview_test.cpp LIBS evmc::preview evmc::core)
-endif()
+evmc_add_gtest(preview_tests SOURCES preview_test.cpp LIBS evmc::preview evmc::core)
 
-if(TARGET evmc_gui)
+if(EVMC_BUILD_APP)
   find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
-  evmc_add_gtest(preview_dock_tests SOURCES preview_dock_test.cpp forces_dock_test.cpp LIBS evmc_gui Qt6::Test)
+  evmc_add_gtest(preview_dock_tests SOURCES preview_dock_test.cpp forces_dock_test.cpp LIBS evmc::gui Qt6::Test)
 endif()
 
-if(TARGET evmc)
+if(EVMC_BUILD_APP)
   set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)
   set(SCRIPTS ${PROJECT_SOURCE_DIR}/resources/scripts)
   add_test(NAME preview.paper_table COMMAND ${EXPECT} 0 "All cases within 20 % of the paper" $<TARGET_FILE:evmc> simulate --paper-table)
@@ -31,3 +29,5 @@ if(TARGET evmc)
     simulate ${PROJECT_SOURCE_DIR}/resources/shapes/chair.json)
   add_test(NAME preview.missing_file COMMAND ${EXPECT} 2 "no-such-file.json" $<TARGET_FILE:evmc> simulate no-such-file.json)
 endif()
+
+evmc_label_rest()

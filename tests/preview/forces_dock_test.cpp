@@ -1,6 +1,6 @@
 // The Forces dock, offscreen: predicted curves, measured data with its band, calibration of mu(I),
 // exports, and a bad file reported with its line.
-#include "gui/forces_dock.h"
+#include "evmc/gui/forces_dock.h"
 
 #include <QApplication>
 #include <QFile>

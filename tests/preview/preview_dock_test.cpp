@@ -1,5 +1,5 @@
 // The Preview dock, offscreen: run, plots, playback, scrub, and the poses it sends the viewport.
-#include "gui/preview_dock.h"
+#include "evmc/gui/preview_dock.h"
 
 #include "evmc/preview/fidelity.h"
 

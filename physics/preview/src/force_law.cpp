@@ -1,8 +1,6 @@
 #include "evmc/preview/force_law.h"
 
-#if defined(EVMC_HAVE_FORCE_TABLE)
 #include "evmc/physics/force_table.h"
-#endif
 
 #include <cmath>
 #include <map>
@@ -19,7 +17,6 @@ ForceLaw customForceLaw(std::function<double(double, double)> f, double r, std::
     return law;
 }
 
-#if defined(EVMC_HAVE_FORCE_TABLE)
 namespace {
 
 struct Tabulated {
@@ -64,6 +61,5 @@ ForceLaw paperForceLaw(double mu_scale)
     law.description = t.key;
     return law;
 }
-#endif
 
 } // namespace evmc::preview

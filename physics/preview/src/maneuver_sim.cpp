@@ -3,6 +3,7 @@
 #include "ode_scene.h"
 
 #include "evmc/core/cube_geometry.h"
+#include "evmc/core/message.h"
 
 #include <algorithm>
 #include <cmath>
@@ -539,12 +540,12 @@ ManeuverResult Run::run()
 const char* outcomeName(Outcome o)
 {
     switch (o) {
-    case Outcome::Caught: return "caught";
-    case Outcome::DidNotReach: return "did not reach";
-    case Outcome::Overshot: return "overshot";
-    case Outcome::HingeOpened: return "hinge opened";
-    case Outcome::Collision: return "collision";
-    case Outcome::NotSimulated: return "not simulated";
+    case Outcome::Caught: return EVMC_MSG("caught");
+    case Outcome::DidNotReach: return EVMC_MSG("did not reach");
+    case Outcome::Overshot: return EVMC_MSG("overshot");
+    case Outcome::HingeOpened: return EVMC_MSG("hinge opened");
+    case Outcome::Collision: return EVMC_MSG("collision");
+    case Outcome::NotSimulated: return EVMC_MSG("not simulated");
     }
     return "";
 }

@@ -24,7 +24,9 @@
 namespace evmc::core {
 
 enum class PhaseKind : std::uint8_t { Launch, Travel, Catch };
-const char* phaseName(PhaseKind p); // "Launch", "Travel", "Catch"
+// "Launch", "Travel", "Catch": English, as the scripts and outputs spell them; marked for
+// translation (evmc::app::translatedName shows them in the user's language).
+const char* phaseName(PhaseKind p);
 
 enum class MagnetRole : std::uint8_t { Launch, Hinge, Hold, Catch };
 const char* roleName(MagnetRole r);

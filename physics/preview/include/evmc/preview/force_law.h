@@ -19,13 +19,11 @@ struct ForceLaw {
     explicit operator bool() const { return static_cast<bool>(force_N); }
 };
 
-#if defined(EVMC_HAVE_FORCE_TABLE)
 // The paper's coil (800 turns of 34 AWG on a 3.25 mm Fair-Rite 77 rod) in the cube-edge
 // arrangement, semi-analytic loop method, the paper's mu(1.2 A) = 874 for every current, scaled by
 // `mu_scale` (Monte Carlo, calibration). Tabulated once per process on a log-spaced gap grid
 // 0.2-120 mm and currents 0-1.2 A (about half a second), then shared.
 ForceLaw paperForceLaw(double mu_scale = 1.0);
-#endif
 
 // A force law from any callable (tests, other coils).
 ForceLaw customForceLaw(std::function<double(double gap_m, double current_A)> f, double coil_outer_radius_m,

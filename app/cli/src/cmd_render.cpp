@@ -1,0 +1,230 @@
+// evmc render FILE --out view.png [--size WxH] [--ids] [--magnets] [--fidelity proxy|detailed]
+// evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]
+// Both use the application's own renderer through an offscreen OpenGL 3.3 core context, so they
+// need a display (an X server such as xvfb-run); main() refuses with a message when there is none.
+#include "evmc/cli/cli.h"
+#include "evmc/text/core_text.h"
+
+#include "evmc/model/project.h"
+#include "evmc/render/offscreen_renderer.h"
+
+#include <QCommandLineParser>
+#include <QElapsedTimer>
+#include <QFileInfo>
+#include <QImageWriter>
+
+#include <algorithm>
+#include <cmath>
+#include <ctime>
+
+namespace evmc::app::cli {
+
+namespace {
+
+bool parseSize(const QString& text, QSize& size)
+{
+    const QStringList parts = text.toLower().split(QLatin1Char('x'));
+    if (parts.size() != 2) return false;
+    bool okW = false, okH = false;
+    const int w = parts[0].toInt(&okW), h = parts[1].toInt(&okH);
+    if (!okW || !okH || w < 16 || h < 16 || w > 8192 || h > 8192) return false;
+    size = QSize(w, h);
+    return true;
+}
+
+bool parseFidelity(const QString& text, Fidelity& f)
+{
+    if (text == QLatin1String("proxy")) f = Fidelity::Proxy;
+    else if (text == QLatin1String("detailed")) f = Fidelity::Detailed;
+    else return false;
+    return true;
+}
+
+// Leftover arguments and bad values are reported the same way by both commands.
+bool parse(Context& ctx, QCommandLineParser& p)
+{
+    p.setSingleDashWordOptionMode(QCommandLineParser::ParseAsLongOptions);
+    if (!p.parse(QStringList{QStringLiteral("evmc")} + ctx.args)) {
+        printError(ctx, p.errorText());
+        return false;
+    }
+    return true;
+}
+
+} // namespace
+
+int render(Context& ctx)
+{
+    QCommandLineParser p;
+    const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("out")}, Text::tr("Image file to write (PNG, JPEG, ...)."), QStringLiteral("FILE"));
+    const QCommandLineOption size(QStringLiteral("size"), Text::tr("Image size, default 1024x768."), QStringLiteral("WxH"), QStringLiteral("1024x768"));
+    const QCommandLineOption ids(QStringLiteral("ids"), Text::tr("Label every cube with its ID."));
+    const QCommandLineOption magnets(QStringLiteral("magnets"), Text::tr("Label the magnets with their IDs."));
+    const QCommandLineOption fidelity(QStringLiteral("fidelity"), Text::tr("proxy or detailed (default)."), QStringLiteral("LEVEL"),
+                                      QStringLiteral("detailed"));
+    p.addOptions({out, size, ids, magnets, fidelity});
+    if (wantsHelp(ctx)) {
+        ctx.out << Text::tr("Usage: evmc render FILE --out IMAGE [--size WxH] [--ids] [--magnets] [--fidelity proxy|detailed]") << "\n"
+                << Text::tr("Renders a project, script or shape with the application's renderer (needs a display, e.g. xvfb-run).")
+                << "\n\n" << p.helpText().section(QLatin1Char('\n'), 2);
+        return kExitOk;
+    }
+    if (!parse(ctx, p)) return kExitBadInput;
+    if (p.positionalArguments().size() != 1) {
+        printError(ctx, Text::tr("render takes one FILE (see 'evmc render --help')"));
+        return kExitBadInput;
+    }
+    if (!p.isSet(out)) {
+        printError(ctx, Text::tr("render needs --out IMAGE"));
+        return kExitBadInput;
+    }
+    QSize pixels;
+    if (!parseSize(p.value(size), pixels)) {
+        printError(ctx, Text::tr("--size '%1' is not WxH with each side in 16..8192").arg(p.value(size)));
+        return kExitBadInput;
+    }
+    Fidelity level;
+    if (!parseFidelity(p.value(fidelity), level)) {
+        printError(ctx, Text::tr("--fidelity '%1' is neither proxy nor detailed").arg(p.value(fidelity)));
+        return kExitBadInput;
+    }
+    const QString file = p.positionalArguments().first();
+    const ProjectLoad loaded = loadProjectOrScript(file);
+    if (!loaded.ok()) {
+        for (const auto& d : loaded.errors) ctx.err << translated(d) << "\n";
+        printError(ctx, Text::tr("%n error(s) in %1", "", int(loaded.errors.size())).arg(file));
+        return kExitBadInput;
+    }
+    const QString target = p.value(out);
+    if (!QImageWriter::supportedImageFormats().contains(QFileInfo(target).suffix().toLower().toLatin1())) {
+        printError(ctx, Text::tr("cannot tell the image format of '%1' (use .png, .jpg, ...)").arg(target));
+        return kExitBadInput;
+    }
+
+    OffscreenRenderer renderer;
+    QString error;
+    if (!renderer.create(&error)) {
+        printError(ctx, error);
+        return kExitFailure;
+    }
+    ViewState view;
+    view.fidelity = level;
+    const Scene scene = buildScene(loaded.project->configuration, view);
+    Camera camera;
+    if (auto b = loaded.project->configuration.bounds())
+        camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
+    OverlayOptions overlay;
+    overlay.cubeIds = p.isSet(ids);
+    overlay.magnetIds = p.isSet(magnets);
+    const QImage image = renderer.render(scene, camera, pixels, 4, &overlay);
+    if (image.isNull() || !image.save(target)) {
+        printError(ctx, Text::tr("cannot write the image %1").arg(target));
+        return kExitFailure;
+    }
+    ctx.out << Text::tr("wrote %1 (%2x%3, %n cube(s))", "", int(loaded.project->configuration.size()))
+                   .arg(target).arg(pixels.width()).arg(pixels.height())
+            << "\n";
+    return kExitOk;
+}
+
+int benchRender(Context& ctx)
+{
+    QCommandLineParser p;
+    const QCommandLineOption cubes(QStringLiteral("cubes"), Text::tr("Number of cubes (a solid block), default 1000."), QStringLiteral("N"),
+                                   QStringLiteral("1000"));
+    const QCommandLineOption fidelity(QStringLiteral("fidelity"), Text::tr("proxy or detailed (default)."), QStringLiteral("LEVEL"),
+                                      QStringLiteral("detailed"));
+    const QCommandLineOption frames(QStringLiteral("frames"), Text::tr("Frames to time, default 100."), QStringLiteral("K"), QStringLiteral("100"));
+    const QCommandLineOption size(QStringLiteral("size"), Text::tr("Frame size, default 1280x800."), QStringLiteral("WxH"), QStringLiteral("1280x800"));
+    p.addOptions({cubes, fidelity, frames, size});
+    if (wantsHelp(ctx)) {
+        ctx.out << Text::tr("Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]") << "\n"
+                << Text::tr("Times the renderer on a block of N cubes, one of them turning as in an animation, and prints "
+                            "milliseconds per frame (needs a display, e.g. xvfb-run).")
+                << "\n\n" << p.helpText().section(QLatin1Char('\n'), 2);
+        return kExitOk;
+    }
+    if (!parse(ctx, p)) return kExitBadInput;
+    bool ok = false;
+    const int n = p.value(cubes).toInt(&ok);
+    if (!ok || n < 1 || n > 1'000'000) {
+        printError(ctx, Text::tr("--cubes '%1' is not a number in 1..1000000").arg(p.value(cubes)));
+        return kExitBadInput;
+    }
+    const int k = p.value(frames).toInt(&ok);
+    if (!ok || k < 1 || k > 100'000) {
+        printError(ctx, Text::tr("--frames '%1' is not a number in 1..100000").arg(p.value(frames)));
+        return kExitBadInput;
+    }
+    Fidelity level;
+    if (!parseFidelity(p.value(fidelity), level)) {
+        printError(ctx, Text::tr("--fidelity '%1' is neither proxy nor detailed").arg(p.value(fidelity)));
+        return kExitBadInput;
+    }
+    QSize pixels;
+    if (!parseSize(p.value(size), pixels)) {
+        printError(ctx, Text::tr("--size '%1' is not WxH with each side in 16..8192").arg(p.value(size)));
+        return kExitBadInput;
+    }
+
+    // A solid block, filled layer by layer: connected, as a real configuration would be.
+    core::Lattice lattice;
+    int side = int(std::lround(std::cbrt(double(n)))); // cbrt(27) may come out a hair above 3
+    while (side * side * side < n) ++side;
+    for (int id = 1; id <= n; ++id) {
+        core::Cube c;
+        c.id = id;
+        const int i = id - 1;
+        c.cell = {i % side, i / (side * side), (i / side) % side};
+        lattice.add(c);
+    }
+    OffscreenRenderer renderer;
+    QString error;
+    if (!renderer.create(&error)) {
+        printError(ctx, error);
+        return kExitFailure;
+    }
+    Camera camera;
+    if (auto b = lattice.bounds()) camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
+    ViewState view;
+    view.fidelity = level;
+    view.movingCube = n;
+    view.selected = {1};
+    // One frame untimed: shader compilation and buffer allocation are not per-frame costs.
+    renderer.draw(buildScene(lattice, view), camera, pixels);
+    renderer.finish();
+    const core::Cube& moving = *lattice.find(n);
+    QElapsedTimer timer;
+    timer.start();
+    // Processor time of all threads (llvmpipe renders on several) besides the wall clock: on a
+    // shared machine the wall clock also counts time spent waiting for the processor.
+    const std::clock_t cpuStart = std::clock();
+    for (int f = 0; f < k; ++f) {
+        // Every frame as in an animation: the scene rebuilt with one cube turning, drawn, finished.
+        view.movingTransform.setToIdentity();
+        view.movingTransform.translate(toVector(moving.cell) + QVector3D(0.5f, 0.5f, 0));
+        view.movingTransform.rotate(180.0f * float(f) / float(k), 0, 0, 1);
+        view.movingTransform.translate(-(toVector(moving.cell) + QVector3D(0.5f, 0.5f, 0)));
+        camera.orbit(0.2f, 0);
+        renderer.draw(buildScene(lattice, view), camera, pixels);
+        renderer.finish();
+    }
+    const double ms = double(timer.nsecsElapsed()) / 1e6 / k;
+    const double cpu_ms = double(std::clock() - cpuStart) * 1000.0 / CLOCKS_PER_SEC / k;
+    const int drawn = int(buildScene(lattice, view).cubes.size());
+    ctx.out << Text::tr("%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)")
+                   .arg(n)
+                   .arg(level == Fidelity::Proxy ? QStringLiteral("proxy") : QStringLiteral("detailed"))
+                   .arg(k)
+                   .arg(pixels.width())
+                   .arg(pixels.height())
+                   .arg(renderer.glRenderer())
+                   .arg(ms, 0, 'f', 2)
+                   .arg(1000.0 / ms, 0, 'f', 1)
+                   .arg(drawn)
+            << "\n"
+            << Text::tr("processor time: %1 ms per frame (all threads)").arg(cpu_ms, 0, 'f', 2) << "\n";
+    return kExitOk;
+}
+
+} // namespace evmc::app::cli

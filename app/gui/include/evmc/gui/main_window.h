@@ -1,0 +1,73 @@
+// The main window: the 3D viewport in the centre, the Maneuvers and Settings docks, and places for
+// the Forces, Preview and Link docks (addPanel). Project files (configuration + script) are opened,
+// saved with QSaveFile, remembered in the recent files, and dropped onto the window; unsaved
+// changes are never lost without a question. Window layout and settings persist in QSettings.
+#pragma once
+
+#include "evmc/model/document.h"
+
+#include <QMainWindow>
+
+class QDockWidget;
+class QMenu;
+
+namespace evmc::app {
+
+class ManeuverDock;
+class SettingsDock;
+class Viewport;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+
+    // Hosts a panel as a dock widget with a View menu entry; `objectName` keys its saved place.
+    // The Forces and Preview panels of the physics features come in through here.
+    QDockWidget* addPanel(const QString& objectName, const QString& title, QWidget* panel,
+                          Qt::DockWidgetArea area = Qt::RightDockWidgetArea);
+
+    Document* document() { return &doc_; }
+    Viewport* viewport() { return viewport_; }
+    ManeuverDock* maneuverDock() { return maneuvers_; }
+    SettingsDock* settingsDock() { return settings_; }
+
+    // Opens a project, script or shape (asks first about unsaved changes when `ask`); false if
+    // it could not be read (the reason went to a message box or the status bar).
+    bool openFile(const QString& path, bool ask = true);
+    bool saveTo(const QString& path);
+    // When true, errors go to the status bar instead of modal dialogs (tests, scripted use).
+    void setQuiet(bool quiet) { quiet_ = quiet; }
+
+public slots:
+    void newProject();
+    void open();
+    bool save();
+    bool saveAs();
+    void about();
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
+
+private:
+    void createMenus();
+    bool maybeSave();
+    void updateTitle();
+    void addRecent(const QString& path);
+    void rebuildRecentMenu();
+    void showError(const QString& title, const QString& text);
+
+    Document doc_;
+    Viewport* viewport_;
+    ManeuverDock* maneuvers_;
+    SettingsDock* settings_;
+    QMenu* viewMenu_ = nullptr;
+    QMenu* panelsMenu_ = nullptr;
+    QMenu* recentMenu_ = nullptr;
+    bool quiet_ = false;
+    bool restarting_ = false; // closing for a restart in a new language (changes already saved or discarded)
+};
+
+} // namespace evmc::app

@@ -1,0 +1,73 @@
+// "Plan to target...": choose a target shape (built-in or a file), plan from the current
+// configuration in a worker thread with a progress bar and Cancel, and hand back the plan as a
+// script whose initial configuration is the current one.
+#pragma once
+
+#include "evmc/core/lattice.h"
+#include "evmc/planner/planner.h"
+#include "evmc/core/script.h"
+
+#include <QDialog>
+
+#include <atomic>
+#include <optional>
+#include <thread>
+
+class QCheckBox;
+class QComboBox;
+class QDialogButtonBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QSpinBox;
+
+namespace evmc::app {
+
+class PlanDialog : public QDialog {
+    Q_OBJECT
+public:
+    explicit PlanDialog(const core::Lattice& start, QWidget* parent = nullptr);
+    ~PlanDialog() override;
+
+    // The planned script once the dialog was accepted.
+    const std::optional<core::Script>& result() const { return result_; }
+    const core::PlanResult& planResult() const { return planResult_; }
+
+    // For tests: choose a target and start as the Plan button would.
+    bool setTargetFile(const QString& path);
+    void startPlanning();
+    bool isPlanning() const { return worker_.joinable(); }
+
+signals:
+    void planFinished(bool reached);
+
+private slots:
+    void browse();
+    void targetChanged();
+
+private:
+    void onProgress(int matched, int total, int maneuvers);
+    void onFinished();
+    void stopWorker();
+    void reject() override;
+
+    core::Lattice start_;
+    std::optional<core::Script> target_;
+    QString targetName_;
+    std::optional<core::Script> result_;
+    core::PlanResult planResult_;
+
+    QComboBox* targetBox_;
+    QCheckBox* anywhere_;
+    QCheckBox* types_;
+    QSpinBox* cap_;
+    QProgressBar* progress_;
+    QLabel* status_;
+    QPushButton* planButton_;
+    QDialogButtonBox* buttons_;
+
+    std::thread worker_;
+    std::atomic<bool> cancel_{false};
+};
+
+} // namespace evmc::app

@@ -1,0 +1,318 @@
+#include "evmc/gui/link_dock.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDateTime>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPlainTextEdit>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSaveFile>
+#include <QSerialPortInfo>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace evmc::app {
+
+using link::TransmitterLink;
+
+LinkDock::LinkDock(QWidget* parent) : QWidget(parent)
+{
+    factory_ = [](const link::SerialSettings& s) { return std::make_unique<link::SerialPort>(s); };
+    buildUi();
+    refreshPorts();
+    rebuildSchedule();
+    updateButtons();
+}
+
+LinkDock::~LinkDock() = default;
+
+void LinkDock::buildUi()
+{
+    auto* top = new QVBoxLayout(this);
+
+    auto* portBox = new QGroupBox(tr("Port"), this);
+    auto* pf = new QFormLayout(portBox);
+    auto* portRow = new QHBoxLayout;
+    port_ = new QComboBox(portBox);
+    port_->setEditable(true);  // a pty (socat, evmc-txemu) is not listed: type its path
+    port_->setToolTip(tr("A listed serial port, or any path such as /dev/pts/5"));
+    port_->setMinimumContentsLength(18);
+    refresh_ = new QPushButton(tr("Refresh"), portBox);
+    portRow->addWidget(port_, 1);
+    portRow->addWidget(refresh_);
+    pf->addRow(tr("Port:"), portRow);
+    baud_ = new QComboBox(portBox);
+    for (int b : {9600, 19200, 38400, 57600, 115200, 230400, 500000, 1000000}) baud_->addItem(QString::number(b), b);
+    baud_->setCurrentText(QStringLiteral("115200"));
+    pf->addRow(tr("Baud:"), baud_);
+    dtr_ = new QCheckBox(tr("Raise DTR (resets a Nano on open)"), portBox);
+    dtr_->setChecked(true);
+    pf->addRow(QString(), dtr_);
+    auto* connRow = new QHBoxLayout;
+    connect_ = new QPushButton(tr("Connect"), portBox);
+    disconnect_ = new QPushButton(tr("Disconnect"), portBox);
+    connRow->addWidget(connect_);
+    connRow->addWidget(disconnect_);
+    pf->addRow(QString(), connRow);
+    state_ = new QLabel(portBox);
+    health_ = new QLabel(portBox);
+    error_ = new QLabel(portBox);
+    error_->setWordWrap(true);
+    error_->setStyleSheet(QStringLiteral("color: #b00020"));
+    pf->addRow(tr("State:"), state_);
+    pf->addRow(tr("Health:"), health_);
+    pf->addRow(QString(), error_);
+    top->addWidget(portBox);
+
+    auto* runBox = new QGroupBox(tr("Schedule"), this);
+    auto* rf = new QFormLayout(runBox);
+    slotMs_ = new QSpinBox(runBox);
+    slotMs_->setRange(protocol::kMinSlotMs, 255);
+    slotMs_->setValue(protocol::kDefaultSlotMs);
+    slotMs_->setSuffix(tr(" ms"));
+    rf->addRow(tr("Message slot:"), slotMs_);
+    what_ = new QComboBox(runBox);
+    what_->addItem(tr("Whole script"), -1);
+    what_->addItem(tr("Selected maneuver"), 0);
+    rf->addRow(tr("Send:"), what_);
+    scheduleInfo_ = new QLabel(runBox);
+    scheduleInfo_->setWordWrap(true);
+    rf->addRow(scheduleInfo_);
+    auto* runRow = new QHBoxLayout;
+    arm_ = new QPushButton(tr("Arm"), runBox);
+    arm_->setToolTip(tr("Upload and arm; the transmitter's button starts it"));
+    trigger_ = new QPushButton(tr("Trigger"), runBox);
+    abort_ = new QPushButton(tr("Abort"), runBox);
+    abort_->setToolTip(tr("Every magnet off at once, ahead of the queue, then stop"));
+    powerDown_ = new QPushButton(tr("Power down all"), runBox);
+    for (QPushButton* b : {arm_, trigger_, abort_, powerDown_}) runRow->addWidget(b);
+    rf->addRow(runRow);
+    progress_ = new QProgressBar(runBox);
+    progress_->setFormat(tr("slot %v of %m"));
+    rf->addRow(tr("Progress:"), progress_);
+    top->addWidget(runBox);
+
+    auto* logBox = new QGroupBox(tr("Log"), this);
+    auto* lv = new QVBoxLayout(logBox);
+    log_ = new QPlainTextEdit(logBox);
+    log_->setReadOnly(true);
+    log_->setMaximumBlockCount(20000);  // a long session must not grow without bound
+    log_->setLineWrapMode(QPlainTextEdit::NoWrap);
+    saveLog_ = new QPushButton(tr("Save log..."), logBox);
+    lv->addWidget(log_);
+    lv->addWidget(saveLog_, 0, Qt::AlignRight);
+    top->addWidget(logBox, 1);
+
+    connect(refresh_, &QPushButton::clicked, this, &LinkDock::refreshPorts);
+    connect(connect_, &QPushButton::clicked, this, &LinkDock::connectPort);
+    connect(disconnect_, &QPushButton::clicked, this, &LinkDock::disconnectPort);
+    connect(arm_, &QPushButton::clicked, this, &LinkDock::arm);
+    connect(trigger_, &QPushButton::clicked, this, &LinkDock::trigger);
+    connect(abort_, &QPushButton::clicked, this, &LinkDock::abort);
+    connect(powerDown_, &QPushButton::clicked, this, &LinkDock::powerDownAll);
+    connect(slotMs_, &QSpinBox::valueChanged, this, &LinkDock::rebuildSchedule);
+    connect(what_, &QComboBox::currentIndexChanged, this, &LinkDock::rebuildSchedule);
+    connect(saveLog_, &QPushButton::clicked, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the link log"), QStringLiteral("evmc-link.log"), tr("Logs (*.log *.txt)"));
+        if (!path.isEmpty()) saveLog(path);
+    });
+}
+
+void LinkDock::refreshPorts()
+{
+    const QString typed = port_->currentText();
+    port_->clear();
+    for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts()) {
+        const QString desc = info.description().isEmpty() ? info.manufacturer() : info.description();
+        port_->addItem(desc.isEmpty() ? info.systemLocation() : QStringLiteral("%1 (%2)").arg(info.systemLocation(), desc), info.systemLocation());
+    }
+    port_->setCurrentText(typed.isEmpty() && port_->count() > 0 ? port_->itemText(0) : typed);
+}
+
+void LinkDock::setScript(const core::Script& script)
+{
+    script_ = script;
+    haveScript_ = true;
+    rebuildSchedule();
+}
+
+void LinkDock::setSelectedStep(int step)
+{
+    selectedStep_ = step;
+    what_->setItemText(1, step >= 0 ? tr("Selected maneuver (step %1)").arg(step + 1) : tr("Selected maneuver"));
+    rebuildSchedule();
+}
+
+void LinkDock::rebuildSchedule()
+{
+    if (!haveScript_) {
+        schedule_ = {};
+        scheduleInfo_->setText(tr("No script: open one in the Maneuvers dock."));
+        updateButtons();
+        return;
+    }
+    const bool one = what_->currentIndex() == 1;
+    if (one && selectedStep_ < 0) {
+        schedule_ = {};
+        scheduleInfo_->setText(tr("No maneuver selected."));
+        updateButtons();
+        return;
+    }
+    schedule_ = link::buildLinkSchedule(script_, slotMs_->value(), one ? std::optional<int>(selectedStep_) : std::nullopt);
+    if (!schedule_.ok()) scheduleInfo_->setText(schedule_.errors.join(QLatin1Char('\n')));
+    else
+        scheduleInfo_->setText(tr("%1 commands in %2 slots of %3 ms (%4 s)")
+                                   .arg(schedule_.entries.size())
+                                   .arg(schedule_.total_slots)
+                                   .arg(schedule_.slot_ms)
+                                   .arg(schedule_.total_slots * schedule_.slot_ms / 1000.0, 0, 'f', 2));
+    updateButtons();
+}
+
+void LinkDock::connectPort()
+{
+    // A listed port carries its device path; anything typed is taken as a path.
+    const int listed = port_->findText(port_->currentText());
+    const QString path = listed >= 0 && !port_->itemData(listed).toString().isEmpty() ? port_->itemData(listed).toString() : port_->currentText().trimmed();
+    if (path.isEmpty()) {
+        showError(tr("Type or pick a port first."));
+        return;
+    }
+    link::SerialSettings s;
+    s.path = path;
+    s.baud = baud_->currentData().toInt() > 0 ? baud_->currentData().toInt() : baud_->currentText().toInt();
+    s.dtr = dtr_->isChecked();
+    link_ = std::make_unique<TransmitterLink>(factory_(s), options_);
+    error_->clear();
+    connect(link_.get(), &TransmitterLink::logged, this, &LinkDock::appendLog);
+    connect(link_.get(), &TransmitterLink::errorOccurred, this, &LinkDock::showError);
+    connect(link_.get(), &TransmitterLink::stateChanged, this, [this](TransmitterLink::State st) {
+        updateButtons();
+        emit linkStateChanged(st);
+    });
+    connect(link_.get(), &TransmitterLink::roundTrip, this, [this](double) { updateButtons(); });
+    connect(link_.get(), &TransmitterLink::progress, this, [this](int, int, int slot, int total) {
+        progress_->setRange(0, std::max(1, total));
+        progress_->setValue(std::min(slot, std::max(1, total)));
+    });
+    connect(link_.get(), &TransmitterLink::streamFinished, this, [this](bool completed, const QString&) {
+        if (completed) progress_->setValue(progress_->maximum());
+        updateButtons();
+    });
+    link_->open();
+    updateButtons();
+}
+
+void LinkDock::disconnectPort()
+{
+    if (link_) link_->close();
+    updateButtons();
+}
+
+void LinkDock::startStream(bool withTrigger)
+{
+    if (!link_ || link_->state() != TransmitterLink::State::Ready) return;
+    progress_->setRange(0, std::max(1, schedule_.total_slots));
+    progress_->setValue(0);
+    link_->startStream(schedule_, withTrigger);
+    updateButtons();
+}
+
+void LinkDock::arm() { startStream(false); }
+
+void LinkDock::trigger()
+{
+    if (!link_) return;
+    if (link_->state() == TransmitterLink::State::Streaming) link_->trigger();
+    else startStream(true);
+}
+
+void LinkDock::abort()
+{
+    if (link_) link_->abort();
+}
+
+void LinkDock::powerDownAll()
+{
+    if (!link_) return;
+    // Power down while running stops the run too: nothing may switch a magnet back on.
+    if (link_->state() == TransmitterLink::State::Streaming) link_->abort();
+    else link_->allOff();
+}
+
+void LinkDock::showError(const QString& message)
+{
+    ++errorCount_;
+    lastError_ = message;
+    error_->setText(message);
+    updateButtons();
+}
+
+void LinkDock::appendLog(qint64 ms, bool outgoing, const QString& text)
+{
+    log_->appendPlainText(QStringLiteral("%1 %2 %3").arg(ms / 1000.0, 9, 'f', 3).arg(outgoing ? QStringLiteral(">") : QStringLiteral("<"), text));
+}
+
+QString LinkDock::logText() const { return log_->toPlainText(); }
+
+bool LinkDock::saveLog(const QString& path)
+{
+    QSaveFile f(path);
+    if (!f.open(QIODevice::WriteOnly | QIODevice::Text) || f.write(log_->toPlainText().toUtf8() + '\n') < 0 || !f.commit()) {
+        showError(tr("Cannot save the log to %1: %2").arg(path, f.errorString()));
+        return false;
+    }
+    return true;
+}
+
+QString LinkDock::stateText() const
+{
+    if (!link_) return tr("not connected");
+    switch (link_->state()) {
+    case TransmitterLink::State::Closed: return tr("not connected");
+    case TransmitterLink::State::Connecting: return tr("waiting for the transmitter...");
+    case TransmitterLink::State::Ready: return tr("connected");
+    case TransmitterLink::State::Streaming: return tr("streaming");
+    case TransmitterLink::State::Failed: return tr("failed (connect again)");
+    }
+    return {};
+}
+
+void LinkDock::updateButtons()
+{
+    const auto st = link_ ? link_->state() : TransmitterLink::State::Closed;
+    const bool open = st == TransmitterLink::State::Connecting || st == TransmitterLink::State::Ready || st == TransmitterLink::State::Streaming;
+    const bool ready = st == TransmitterLink::State::Ready;
+    const bool streaming = st == TransmitterLink::State::Streaming;
+    const bool sendable = schedule_.ok() && !schedule_.entries.empty();
+    connect_->setEnabled(!open);
+    disconnect_->setEnabled(open);
+    port_->setEnabled(!open);
+    baud_->setEnabled(!open);
+    dtr_->setEnabled(!open);
+    arm_->setEnabled(ready && sendable);
+    trigger_->setEnabled((ready && sendable) || streaming);
+    abort_->setEnabled(ready || streaming);
+    powerDown_->setEnabled(ready || streaming);
+    slotMs_->setEnabled(!streaming);
+    what_->setEnabled(!streaming);
+    state_->setText(stateText());
+    if (link_) {
+        const link::LinkStats& s = link_->stats();
+        health_->setText(tr("round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors")
+                             .arg(s.last_round_trip_ms >= 0 ? tr("%1 ms").arg(s.last_round_trip_ms, 0, 'f', 0) : tr("-"))
+                             .arg(s.acks)
+                             .arg(s.naks)
+                             .arg(s.retransmissions)
+                             .arg(errorCount_));
+    } else {
+        health_->setText(tr("-"));
+    }
+}
+
+} // namespace evmc::app

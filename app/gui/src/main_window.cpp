@@ -1,0 +1,361 @@
+#include "evmc/gui/main_window.h"
+
+#include "evmc/text/core_text.h"
+#include "evmc/gui/maneuver_dock.h"
+#include "evmc/gui/settings_dock.h"
+#include "evmc/gui/viewport.h"
+
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProcess>
+#include <QScrollArea>
+#include <QSettings>
+#include <QStatusBar>
+#include <QUndoStack>
+
+#include "evmc/gui/forces_dock.h"
+#include "evmc/gui/link_dock.h"
+#include "evmc/gui/plan_dialog.h"
+#include "evmc/gui/preview_dock.h"
+
+namespace evmc::app {
+
+namespace {
+constexpr int kMaxRecent = 8;
+[[maybe_unused]] constexpr double kCubeEdge_m = 0.060; // an ElectroVoxel's edge: one lattice cell
+const QString kProjectSuffix = QStringLiteral("evmc");
+
+QString fileFilter()
+{
+    return MainWindow::tr("EVMC projects (*.evmc);;Scripts and shapes (*.json *.csv);;All files (*)");
+}
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
+{
+    setObjectName(QStringLiteral("MainWindow"));
+    setAcceptDrops(true);
+    setDockNestingEnabled(true);
+    viewport_ = new Viewport(&doc_, this);
+    setCentralWidget(viewport_);
+
+    maneuvers_ = new ManeuverDock(&doc_, viewport_, this);
+    settings_ = new SettingsDock(this);
+    createMenus();
+    QDockWidget* maneuverDock = addPanel(QStringLiteral("ManeuversDock"), tr("Maneuvers"), maneuvers_, Qt::LeftDockWidgetArea);
+    QDockWidget* settingsDock = addPanel(QStringLiteral("SettingsDock"), tr("Settings"), settings_, Qt::RightDockWidgetArea);
+    {
+        auto* link = new LinkDock(this);
+        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("LinkDock"), tr("Link"), link, Qt::RightDockWidgetArea));
+        // The link sends the document's script; "Trigger selected" sends its next step.
+        auto follow = [this, link] {
+            link->setScript(doc_.script());
+            link->setSelectedStep(doc_.nextStep() < int(doc_.script().steps.size()) ? doc_.nextStep() : -1);
+        };
+        connect(&doc_, &Document::scriptChanged, link, follow);
+        connect(&doc_, &Document::latticeChanged, link, follow);
+    }
+    {
+        auto* preview = new PreviewDock(this);
+        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("PreviewDock"), tr("Preview"), preview, Qt::RightDockWidgetArea));
+        preview->attach(&doc_);
+        // The simulated poses (centre in metres, rotation as a world quaternion) drawn in the
+        // viewport in cell units.
+        connect(preview, &PreviewDock::posesChanged, this, [this](const std::vector<preview::CubePose>& poses) {
+            std::map<int, QMatrix4x4> m;
+            for (const auto& p : poses) {
+                QMatrix4x4 t;
+                t.translate(QVector3D(float(p.position_m[0]), float(p.position_m[1]), float(p.position_m[2])) / float(kCubeEdge_m));
+                t.rotate(QQuaternion(float(p.quaternion[0]), float(p.quaternion[1]), float(p.quaternion[2]), float(p.quaternion[3])));
+                m[p.cube_id] = t;
+            }
+            viewport_->setPoseOverrides(m);
+        });
+        connect(preview, &PreviewDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
+    }
+    tabifyDockWidget(settingsDock, addPanel(QStringLiteral("ForcesDock"), tr("Forces"), new ForcesDock(this), Qt::RightDockWidgetArea));
+    // The panels of the other features share the right-hand column as tabs; Settings shows first.
+    settingsDock->raise();
+    // The first layout leaves the viewport most of the window; the saved one replaces it below.
+    resizeDocks({maneuverDock, settingsDock}, {std::min(maneuvers_->sizeHint().width() + 24, 420), std::min(settings_->sizeHint().width() + 24, 360)}, Qt::Horizontal);
+
+    viewport_->setFidelity(settings_->fidelity());
+    viewport_->setShowCubeIds(settings_->showCubeIds());
+    viewport_->setShowMagnets(settings_->showMagnets());
+    viewport_->setShowRequirements(settings_->showRequirements());
+    viewport_->setAnimationSpeed(settings_->animationSpeed());
+    maneuvers_->setSpeed(settings_->animationSpeed());
+    connect(settings_, &SettingsDock::fidelityChanged, viewport_, &Viewport::setFidelity);
+    connect(settings_, &SettingsDock::showCubeIdsChanged, viewport_, &Viewport::setShowCubeIds);
+    connect(settings_, &SettingsDock::showMagnetsChanged, viewport_, &Viewport::setShowMagnets);
+    connect(settings_, &SettingsDock::showRequirementsChanged, viewport_, &Viewport::setShowRequirements);
+    connect(settings_, &SettingsDock::animationSpeedChanged, maneuvers_, &ManeuverDock::setSpeed);
+    connect(maneuvers_, &ManeuverDock::speedChanged, settings_, &SettingsDock::setAnimationSpeed);
+    connect(settings_, &SettingsDock::languageChanged, this, [this] {
+        statusBar()->showMessage(tr("The new language applies from the next start."), 5000);
+        if (quiet_) return;
+        // Every text is set once, when the widgets are made: a new language needs a new start.
+        if (QMessageBox::question(this, tr("Language"), tr("Restart EVMC now in the new language?")) != QMessageBox::Yes ||
+            !maybeSave())
+            return;
+        if (QProcess::startDetached(QCoreApplication::applicationFilePath(), {})) {
+            restarting_ = true;
+            close();
+        }
+    });
+    connect(maneuvers_, &ManeuverDock::currentManeuverChanged, viewport_, &Viewport::setRequirementManeuver);
+    connect(maneuvers_, &ManeuverDock::openBuiltIn, this, [this](const QString& path) {
+        if (openFile(path)) doc_.setFilePath(QString()); // a built-in is saved under a new name
+    });
+    connect(maneuvers_, &ManeuverDock::openScriptRequested, this, &MainWindow::open);
+    connect(maneuvers_, &ManeuverDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
+    connect(viewport_, &Viewport::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
+    connect(&doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
+    connect(&doc_, &Document::fileChanged, this, &MainWindow::updateTitle);
+
+    resize(1280, 800);
+    QSettings s;
+    restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
+    restoreState(s.value(QStringLiteral("window/state")).toByteArray());
+    statusBar()->showMessage(tr("Ready. Open a project or pick a built-in script in the Maneuvers dock."));
+    newProject();
+}
+
+QDockWidget* MainWindow::addPanel(const QString& objectName, const QString& title, QWidget* panel, Qt::DockWidgetArea area)
+{
+    auto* dock = new QDockWidget(title, this);
+    dock->setObjectName(objectName);
+    auto* scroll = new QScrollArea(dock);
+    scroll->setWidgetResizable(true);
+    scroll->setFrameShape(QFrame::NoFrame);
+    scroll->setWidget(panel);
+    dock->setWidget(scroll);
+    addDockWidget(area, dock);
+    panelsMenu_->addAction(dock->toggleViewAction());
+    // A panel added after the window state was restored gets its saved place back.
+    restoreDockWidget(dock);
+    return dock;
+}
+
+void MainWindow::createMenus()
+{
+    QMenu* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(tr("&New"), QKeySequence::New, this, &MainWindow::newProject);
+    file->addAction(tr("&Open..."), QKeySequence::Open, this, &MainWindow::open);
+    recentMenu_ = file->addMenu(tr("Open &Recent"));
+    rebuildRecentMenu();
+    file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+    file->addAction(tr("Save &As..."), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+    file->addSeparator();
+    QAction* quit = file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+    quit->setMenuRole(QAction::QuitRole);
+
+    QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+    QAction* undo = doc_.undoStack()->createUndoAction(this, tr("&Undo"));
+    undo->setShortcuts(QKeySequence::Undo);
+    QAction* redo = doc_.undoStack()->createRedoAction(this, tr("&Redo"));
+    redo->setShortcuts(QKeySequence::Redo);
+    edit->addAction(undo);
+    edit->addAction(redo);
+    edit->addSeparator();
+    auto* modes = new QActionGroup(this);
+    auto mode = [&](const QString& text, const QKeySequence& key, Viewport::Mode m) {
+        QAction* a = edit->addAction(text);
+        a->setCheckable(true);
+        a->setShortcut(key);
+        a->setChecked(m == Viewport::Mode::Maneuver);
+        modes->addAction(a);
+        connect(a, &QAction::triggered, this, [this, m] { viewport_->setMode(m); });
+    };
+    mode(tr("&Maneuver Mode (select, then click an arrow)"), QKeySequence(Qt::Key_M), Viewport::Mode::Maneuver);
+    mode(tr("&Add Cubes (click a face)"), QKeySequence(Qt::Key_A), Viewport::Mode::AddCubes);
+    mode(tr("Remo&ve Cubes (click a cube)"), QKeySequence(Qt::Key_R), Viewport::Mode::RemoveCubes);
+    edit->addSeparator();
+    edit->addAction(tr("&Delete Selection"), QKeySequence::Delete, viewport_, &Viewport::removeSelection);
+    edit->addAction(tr("Select &None"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), this, [this] { viewport_->setSelection({}); });
+
+    edit->addSeparator();
+    edit->addAction(tr("&Plan to Target..."), QKeySequence(Qt::CTRL | Qt::Key_P), this, [this] {
+        PlanDialog dialog(doc_.lattice(), this);
+        if (dialog.exec() != QDialog::Accepted || !dialog.result()) return;
+        // The plan becomes the project's script, starting from the configuration as it stands.
+        Project p = doc_.project();
+        p.script = *dialog.result();
+        p.configuration = p.script.initialLattice();
+        p.next_step = 0;
+        doc_.reset(p, doc_.filePath(), true);
+        statusBar()->showMessage(tr("Planned %n maneuver(s)", nullptr, int(p.script.steps.size())), 8000);
+    });
+
+    viewMenu_ = menuBar()->addMenu(tr("&View"));
+    viewMenu_->addAction(tr("&Fit to View"), QKeySequence(Qt::Key_F), viewport_, &Viewport::fitToView);
+    viewMenu_->addSeparator();
+    panelsMenu_ = viewMenu_->addMenu(tr("&Panels"));
+
+    QMenu* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&About EVMC"), this, &MainWindow::about)->setMenuRole(QAction::AboutRole);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt)->setMenuRole(QAction::AboutQtRole);
+}
+
+void MainWindow::showError(const QString& title, const QString& text)
+{
+    statusBar()->showMessage(text, 15000);
+    if (!quiet_) QMessageBox::warning(this, title, text);
+}
+
+void MainWindow::updateTitle()
+{
+    const QString name = doc_.filePath().isEmpty() ? tr("Untitled") : QFileInfo(doc_.filePath()).fileName();
+    setWindowTitle(tr("%1[*] - EVMC").arg(name));
+    setWindowModified(doc_.isModified());
+}
+
+bool MainWindow::maybeSave()
+{
+    if (!doc_.isModified() || quiet_) return true;
+    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                             tr("The project has unsaved changes. Save them first?"),
+                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    if (answer == QMessageBox::Save) return save();
+    return answer == QMessageBox::Discard;
+}
+
+void MainWindow::newProject()
+{
+    if (!maybeSave()) return;
+    Project p;
+    core::Cube c;
+    c.id = 1;
+    p.configuration.add(c);
+    p.script.cubes = p.configuration.cubes();
+    p.script.name = tr("Untitled").toStdString();
+    doc_.reset(p, QString());
+}
+
+void MainWindow::open()
+{
+    if (!maybeSave()) return;
+    const QString dir = QSettings().value(QStringLiteral("files/lastDir")).toString();
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open"), dir, fileFilter());
+    if (!path.isEmpty()) openFile(path, false);
+}
+
+bool MainWindow::openFile(const QString& path, bool ask)
+{
+    if (ask && !maybeSave()) return false;
+    const ProjectLoad r = loadProjectOrScript(path);
+    if (!r.ok()) {
+        QStringList lines;
+        for (const auto& d : r.errors) lines << translated(d);
+        showError(tr("Cannot open %1").arg(QFileInfo(path).fileName()), lines.join(QLatin1Char('\n')));
+        return false;
+    }
+    const bool isProject = path.endsWith(QLatin1Char('.') + kProjectSuffix, Qt::CaseInsensitive);
+    // A script or shape becomes a new project: saving asks for a project file name.
+    doc_.reset(*r.project, isProject ? path : QString());
+    if (!path.startsWith(QLatin1Char(':'))) {
+        addRecent(path);
+        QSettings().setValue(QStringLiteral("files/lastDir"), QFileInfo(path).absolutePath());
+    }
+    statusBar()->showMessage(tr("Opened %1: %n cube(s)", nullptr, int(doc_.lattice().size())).arg(QFileInfo(path).fileName()), 5000);
+    return true;
+}
+
+bool MainWindow::save()
+{
+    if (doc_.filePath().isEmpty()) return saveAs();
+    return saveTo(doc_.filePath());
+}
+
+bool MainWindow::saveAs()
+{
+    QString path = QFileDialog::getSaveFileName(this, tr("Save As"), QSettings().value(QStringLiteral("files/lastDir")).toString(),
+                                                tr("EVMC projects (*.evmc)"));
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + kProjectSuffix;
+    return saveTo(path);
+}
+
+bool MainWindow::saveTo(const QString& path)
+{
+    const QString error = saveProject(doc_.project(), path);
+    if (!error.isEmpty()) {
+        showError(tr("Save failed"), error);
+        return false;
+    }
+    doc_.setFilePath(path);
+    doc_.markSaved();
+    addRecent(path);
+    statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
+    return true;
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+    QSettings s;
+    QStringList list = s.value(QStringLiteral("files/recent")).toStringList();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    list.removeAll(abs);
+    list.prepend(abs);
+    while (list.size() > kMaxRecent) list.removeLast();
+    s.setValue(QStringLiteral("files/recent"), list);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+    recentMenu_->clear();
+    const QStringList list = QSettings().value(QStringLiteral("files/recent")).toStringList();
+    for (int k = 0; k < list.size(); ++k) {
+        const QString path = list[k];
+        recentMenu_->addAction(QStringLiteral("&%1 %2").arg(k + 1).arg(QFileInfo(path).fileName()), this, [this, path] { openFile(path); })
+            ->setToolTip(path);
+    }
+    recentMenu_->setEnabled(!list.isEmpty());
+}
+
+void MainWindow::about()
+{
+    QMessageBox::about(this, tr("About EVMC"),
+                       tr("<h3>EVMC %1</h3><p>ElectroVoxel Mission Control: design lattices of ElectroVoxel cubes, "
+                          "script their pivots and traversals, see every electromagnet each phase switches, and "
+                          "stream the commands to the cubes.</p><p>After Nisser et al., <i>ElectroVoxel: "
+                          "Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots</i> (ICRA 2022).</p>")
+                           .arg(QCoreApplication::applicationVersion()));
+}
+
+void MainWindow::closeEvent(QCloseEvent* e)
+{
+    if (!restarting_ && !maybeSave()) {
+        e->ignore();
+        return;
+    }
+    QSettings s;
+    s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+    s.setValue(QStringLiteral("window/state"), saveState());
+    e->accept();
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e)
+{
+    if (e->mimeData()->hasUrls() && !e->mimeData()->urls().isEmpty() && e->mimeData()->urls().first().isLocalFile())
+        e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e)
+{
+    const QString path = e->mimeData()->urls().first().toLocalFile();
+    e->acceptProposedAction();
+    openFile(path);
+}
+
+} // namespace evmc::app

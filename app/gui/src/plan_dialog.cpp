@@ -1,0 +1,241 @@
+#include "evmc/gui/plan_dialog.h"
+
+#include "evmc/text/core_text.h"
+
+#include <QCheckBox>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QLabel>
+#include <QMessageBox>
+#include <QMetaObject>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSpinBox>
+#include <QTemporaryFile>
+#include <QVBoxLayout>
+
+namespace evmc::app {
+
+namespace {
+// Loads a shape or script from a path (a Qt resource is copied out first: core reads plain files).
+core::LoadResult loadShape(const QString& path)
+{
+    if (!path.startsWith(QLatin1Char(':'))) return core::loadFile(path.toStdString());
+    QFile in(path);
+    if (!in.open(QIODevice::ReadOnly)) {
+        core::LoadResult r;
+        core::Location l;
+        l.file = path.toStdString();
+        r.errors.push_back({l, {EVMC_MSG("cannot open the file"), {}}});
+        return r;
+    }
+    return core::parseScriptJson(in.readAll().toStdString(), path.toStdString());
+}
+} // namespace
+
+PlanDialog::PlanDialog(const core::Lattice& start, QWidget* parent) : QDialog(parent), start_(start)
+{
+    setWindowTitle(tr("Plan to target"));
+    auto* form = new QFormLayout;
+    targetBox_ = new QComboBox(this);
+    for (const QFileInfo& f : QDir(QStringLiteral(":/shapes")).entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+        targetBox_->addItem(tr("Built-in: %1").arg(f.baseName()), f.filePath());
+    auto* browseButton = new QPushButton(tr("File..."), this);
+    auto* targetRow = new QHBoxLayout;
+    targetRow->addWidget(targetBox_, 1);
+    targetRow->addWidget(browseButton);
+    form->addRow(tr("Target shape:"), targetRow);
+
+    anywhere_ = new QCheckBox(tr("Place the target anywhere (best translation)"), this);
+    anywhere_->setChecked(true);
+    form->addRow(QString(), anywhere_);
+    types_ = new QCheckBox(tr("Cube types must match"), this);
+    form->addRow(QString(), types_);
+    cap_ = new QSpinBox(this);
+    cap_->setRange(0, 1000000);
+    cap_->setSpecialValueText(tr("no cap"));
+    cap_->setSuffix(tr(" maneuvers"));
+    form->addRow(tr("Move cap:"), cap_);
+
+    progress_ = new QProgressBar(this);
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    status_ = new QLabel(tr("Start: %n cube(s).", "", static_cast<int>(start_.size())), this);
+    status_->setWordWrap(true);
+
+    buttons_ = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel, this);
+    planButton_ = buttons_->addButton(tr("Plan"), QDialogButtonBox::ActionRole);
+    buttons_->button(QDialogButtonBox::Ok)->setText(tr("Load as script"));
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
+
+    auto* layout = new QVBoxLayout(this);
+    layout->addLayout(form);
+    layout->addWidget(progress_);
+    layout->addWidget(status_);
+    layout->addWidget(buttons_);
+
+    connect(browseButton, &QPushButton::clicked, this, &PlanDialog::browse);
+    connect(targetBox_, &QComboBox::currentIndexChanged, this, &PlanDialog::targetChanged);
+    connect(planButton_, &QPushButton::clicked, this, &PlanDialog::startPlanning);
+    connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
+    connect(buttons_, &QDialogButtonBox::rejected, this, &PlanDialog::reject);
+    targetChanged();
+}
+
+PlanDialog::~PlanDialog() { stopWorker(); }
+
+void PlanDialog::stopWorker()
+{
+    cancel_ = true;
+    if (worker_.joinable()) worker_.join();
+}
+
+void PlanDialog::reject()
+{
+    // Cancel while planning stops the planner; a second Cancel closes.
+    if (worker_.joinable()) {
+        cancel_ = true;
+        status_->setText(tr("Cancelling..."));
+        return;
+    }
+    QDialog::reject();
+}
+
+void PlanDialog::browse()
+{
+    const QString path = QFileDialog::getOpenFileName(this, tr("Target shape"), QString(),
+                                                      tr("Shapes and scripts (*.json *.csv);;All files (*)"));
+    if (path.isEmpty()) return;
+    if (!setTargetFile(path)) return;
+}
+
+bool PlanDialog::setTargetFile(const QString& path)
+{
+    int index = targetBox_->findData(path);
+    if (index < 0) {
+        targetBox_->addItem(QFileInfo(path).fileName(), path);
+        index = targetBox_->count() - 1;
+    }
+    targetBox_->setCurrentIndex(index);
+    targetChanged();
+    return target_.has_value();
+}
+
+void PlanDialog::targetChanged()
+{
+    target_.reset();
+    const QString path = targetBox_->currentData().toString();
+    targetName_ = QFileInfo(path).baseName();
+    if (path.isEmpty()) return;
+    const core::LoadResult r = loadShape(path);
+    if (!r.ok()) {
+        QStringList lines;
+        for (const auto& d : r.errors) lines << translated(d);
+        status_->setText(lines.join(QLatin1Char('\n')));
+        planButton_->setEnabled(false);
+        return;
+    }
+    target_ = *r.script;
+    const bool sameSize = target_->cubes.size() == start_.size();
+    planButton_->setEnabled(sameSize && !worker_.joinable());
+    status_->setText(sameSize ? tr("Target: %1, %n cube(s).", "", static_cast<int>(target_->cubes.size())).arg(targetName_)
+                              : tr("The target has %1 cubes, the configuration %2: they must be equal.")
+                                    .arg(target_->cubes.size())
+                                    .arg(start_.size()));
+}
+
+void PlanDialog::startPlanning()
+{
+    if (!target_ || target_->cubes.size() != start_.size() || worker_.joinable()) return;
+    const std::vector<core::TargetCell> target = core::targetFromLattice(target_->initialLattice());
+    core::PlanOptions options;
+    options.anywhere = anywhere_->isChecked();
+    options.use_types = types_->isChecked();
+    options.move_cap = cap_->value();
+    options.cancel = &cancel_;
+    options.progress = [this](const core::PlanProgress& p) {
+        QMetaObject::invokeMethod(this, [this, p] { onProgress(p.matched, p.total, p.maneuvers); }, Qt::QueuedConnection);
+        return !cancel_.load();
+    };
+    cancel_ = false;
+    result_.reset();
+    planButton_->setEnabled(false);
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(false);
+    progress_->setRange(0, static_cast<int>(start_.size()));
+    progress_->setValue(0);
+    status_->setText(tr("Planning..."));
+    worker_ = std::thread([this, target, options] {
+        core::PlanResult r = core::plan(start_, target, options);
+        QMetaObject::invokeMethod(this, [this, r = std::move(r)]() mutable {
+            planResult_ = std::move(r);
+            onFinished();
+        }, Qt::QueuedConnection);
+    });
+}
+
+void PlanDialog::onProgress(int matched, int total, int maneuvers)
+{
+    progress_->setRange(0, total);
+    progress_->setValue(matched);
+    status_->setText(tr("Planning: %1 of %2 cubes placed, %3 maneuvers so far.").arg(matched).arg(total).arg(maneuvers));
+}
+
+void PlanDialog::onFinished()
+{
+    if (worker_.joinable()) worker_.join();
+    const core::PlanResult& r = planResult_;
+    progress_->setRange(0, std::max(1, r.total));
+    progress_->setValue(r.matched);
+    planButton_->setEnabled(target_.has_value());
+    if (r.status == core::PlanStatus::BadInput) {
+        status_->setText(translated(r.message));
+        emit planFinished(false);
+        return;
+    }
+    core::Script s;
+    s.name = tr("Plan to %1").arg(targetName_).toStdString();
+    s.description = tr("Planned by EVMC: %1 maneuvers (%2 pivots, %3 traversals), %4 of %5 cubes on the target.")
+                        .arg(r.steps.size())
+                        .arg(r.pivots)
+                        .arg(r.traversals)
+                        .arg(r.matched)
+                        .arg(r.total)
+                        .toStdString();
+    s.cubes = start_.cubes();
+    for (const auto& step : r.steps) {
+        core::ScriptStep st;
+        st.request = step;
+        s.steps.push_back(st);
+    }
+    result_ = std::move(s);
+    QString text;
+    switch (r.status) {
+    case core::PlanStatus::Reached:
+        text = tr("Reached the target in %1 maneuvers (%2 pivots, %3 traversals), %4 s.")
+                   .arg(r.steps.size())
+                   .arg(r.pivots)
+                   .arg(r.traversals)
+                   .arg(r.elapsed_s, 0, 'f', 2);
+        break;
+    case core::PlanStatus::CapReached:
+        text = tr("The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.")
+                   .arg(r.matched).arg(r.total).arg(r.steps.size());
+        break;
+    case core::PlanStatus::Stuck:
+        text = tr("No legal way on: %1 of %2 cubes on the target after %3 maneuvers.").arg(r.matched).arg(r.total).arg(r.steps.size());
+        break;
+    case core::PlanStatus::Cancelled:
+        text = tr("Cancelled after %1 maneuvers; %2 of %3 cubes on the target.").arg(r.steps.size()).arg(r.matched).arg(r.total);
+        break;
+    case core::PlanStatus::BadInput: break;
+    }
+    status_->setText(text);
+    buttons_->button(QDialogButtonBox::Ok)->setEnabled(!r.steps.empty());
+    emit planFinished(r.reached());
+}
+
+} // namespace evmc::app

@@ -1,0 +1,424 @@
+#include "evmc/gui/viewport.h"
+
+#include "evmc/text/core_text.h"
+#include "evmc/render/picking.h"
+
+#include "evmc/core/magnet_assignment.h"
+
+#include <QHelpEvent>
+#include <QKeyEvent>
+#include <QMouseEvent>
+#include <QPainter>
+#include <QToolTip>
+#include <QWheelEvent>
+
+#include <cmath>
+
+namespace evmc::app {
+
+Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent), doc_(document)
+{
+    QSurfaceFormat f;
+    f.setVersion(3, 3);
+    f.setProfile(QSurfaceFormat::CoreProfile);
+    f.setDepthBufferSize(24);
+    f.setStencilBufferSize(8); // QPainter fills paths through the stencil buffer
+    f.setSamples(4);
+    setFormat(f);
+    setMouseTracking(true);
+    setFocusPolicy(Qt::StrongFocus);
+    setMinimumSize(320, 240);
+    setAcceptDrops(false); // the main window takes dropped files
+    timer_.setInterval(16);
+    connect(&timer_, &QTimer::timeout, this, &Viewport::tick);
+    connect(doc_, &Document::latticeChanged, this, [this] {
+        // Cubes that no longer exist leave the selection.
+        std::set<int> keep;
+        for (int id : view_.selected)
+            if (doc_->lattice().find(id)) keep.insert(id);
+        view_.selected = keep;
+        view_.blocking.clear();
+        poseOverrides_.clear();
+        rebuildArrows();
+        update();
+    });
+    connect(doc_, &Document::scriptChanged, this, [this] { fittedOnce_ = false; fitToView(); });
+}
+
+Viewport::~Viewport()
+{
+    releaseGl();
+}
+
+void Viewport::releaseGl()
+{
+    if (!glReady_) return;
+    makeCurrent();
+    renderer_.release();
+    doneCurrent();
+    glReady_ = false;
+}
+
+void Viewport::initializeGL()
+{
+    connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, &Viewport::releaseGl, Qt::DirectConnection);
+    glReady_ = renderer_.initialize(&glError_);
+    if (!glReady_) emit statusMessage(glError_);
+}
+
+void Viewport::setFidelity(Fidelity f) { view_.fidelity = f; update(); }
+void Viewport::setShowCubeIds(bool on) { overlay_.cubeIds = on; update(); }
+void Viewport::setShowMagnets(bool on) { overlay_.magnetIds = on; update(); }
+void Viewport::setShowRequirements(bool on) { showRequirements_ = on; update(); }
+void Viewport::setAnimationSpeed(double factor) { speed_ = std::max(0.0, factor); }
+
+void Viewport::setMode(Mode m)
+{
+    mode_ = m;
+    rebuildArrows();
+    update();
+}
+
+void Viewport::setRequirementManeuver(const std::optional<core::ResolvedManeuver>& m)
+{
+    requirementManeuver_ = m;
+    update();
+}
+
+void Viewport::setPoseOverrides(const std::map<int, QMatrix4x4>& poses)
+{
+    poseOverrides_ = poses;
+    update();
+}
+
+void Viewport::setSelection(const std::set<int>& ids)
+{
+    view_.selected = ids;
+    view_.blocking.clear();
+    rebuildArrows();
+    emit selectionChanged();
+    update();
+}
+
+QPointF Viewport::screenPosition(const QVector3D& world) const
+{
+    const QVector3D s = camera_.project(world, size());
+    return {s.x(), s.y()};
+}
+
+void Viewport::fitToView()
+{
+    const core::Lattice& l = animation_ ? animationLattice_ : doc_->lattice();
+    if (auto b = l.bounds()) camera_.fit(toVector(b->first), toVector(b->second), float(width()) / float(std::max(1, height())));
+    fittedOnce_ = true;
+    rebuildArrows();
+    update();
+}
+
+void Viewport::rebuildArrows()
+{
+    arrows_.clear();
+    hoveredArrow_ = -1;
+    if (mode_ != Mode::Maneuver || view_.selected.size() != 1 || animation_) return;
+    const core::Cube* c = doc_->lattice().find(*view_.selected.begin());
+    if (!c) return;
+    const QVector3D centre = toVector(c->cell);
+    const QVector3D toEye = camera_.eye() - centre;
+    for (int a = 0; a < 3; ++a) {
+        const core::Axis axis = core::axisFromIndex(a);
+        const QVector3D ua = toVector(core::unit(axis));
+        const QVector3D ub = toVector(core::unit(core::axisFromIndex((a + 1) % 3)));
+        const QVector3D uc = toVector(core::unit(core::axisFromIndex((a + 2) % 3)));
+        // On the face towards the viewer, the two senses side by side.
+        const float side = QVector3D::dotProduct(toEye, ua) >= 0 ? 1.0f : -1.0f;
+        const QVector3D across = std::abs(QVector3D::dotProduct(toEye.normalized(), ub)) < 0.7f ? ub : uc;
+        for (core::Direction d : {core::Direction::CCW, core::Direction::CW}) {
+            Arrow ar;
+            ar.request.cube_id = c->id;
+            ar.request.axis = axis;
+            ar.request.direction = d;
+            ar.resolution = core::resolve(doc_->lattice(), ar.request);
+            const float s = d == core::Direction::CCW ? 1.0f : -1.0f;
+            ar.anchor = centre + ua * (0.85f * side) + across * (0.32f * s);
+            ar.position = screenPosition(ar.anchor);
+            // Seen from the -axis side a counter-clockwise turn looks clockwise.
+            const bool looksCcw = (d == core::Direction::CCW) == (side > 0);
+            ar.glyph = QString(QChar(looksCcw ? 0x21BA : 0x21BB)) + QLatin1Char(core::axisName(axis));
+            arrows_.push_back(ar);
+        }
+    }
+}
+
+void Viewport::placeArrows()
+{
+    for (Arrow& a : arrows_) a.position = screenPosition(a.anchor);
+}
+
+void Viewport::resizeGL(int, int)
+{
+    // The arrows sit on the faces towards the viewer; a new size moves them on screen.
+    rebuildArrows();
+}
+
+int Viewport::arrowAt(const QPointF& p) const
+{
+    for (int k = 0; k < int(arrows_.size()); ++k)
+        if (QLineF(p, arrows_[k].position).length() <= 14) return k;
+    return -1;
+}
+
+QString Viewport::arrowText(const Arrow& a) const
+{
+    const QString what = tr("cube %1 about %2 %3")
+                             .arg(a.request.cube_id)
+                             .arg(QLatin1Char(core::axisName(a.request.axis)))
+                             .arg(a.request.direction == core::Direction::CCW ? tr("counter-clockwise") : tr("clockwise"));
+    if (a.resolution.ok()) {
+        const auto& m = *a.resolution.maneuver;
+        return m.kind == core::ManeuverKind::Pivot ? tr("%1: pivot (180 degrees) on cube %2").arg(what).arg(m.pivot_id)
+                                                   : tr("%1: traversal (90 degrees) along cube %2 to cube %3").arg(what).arg(m.pivot_id).arg(m.destination_id);
+    }
+    return tr("%1: not possible: %2").arg(what, translated(a.resolution.refusal->message()));
+}
+
+void Viewport::showRefusal(const core::Refusal& r)
+{
+    view_.blocking = r.blocking_cells;
+    emit statusMessage(tr("Refused: %1").arg(translated(r.message())));
+    update();
+}
+
+core::Resolution Viewport::runManeuver(const core::ManeuverRequest& request, bool advanceScript)
+{
+    finishAnimation();
+    const core::Lattice before = doc_->lattice();
+    core::Resolution r = doc_->performManeuver(request, advanceScript);
+    if (!r.ok()) {
+        showRefusal(*r.refusal);
+        return r;
+    }
+    const auto& m = *r.maneuver;
+    emit statusMessage(m.kind == core::ManeuverKind::Pivot ? tr("Pivot of cube %1 on cube %2").arg(m.cube_id).arg(m.pivot_id)
+                                                           : tr("Traversal of cube %1 along cube %2").arg(m.cube_id).arg(m.pivot_id));
+    if (speed_ <= 0) {
+        emit animationFinished();
+        return r;
+    }
+    animation_.emplace(m, core::assignMagnets(before, m, doc_->script().timing));
+    animationLattice_ = before;
+    animationTime_s_ = 0;
+    animationPhase_ = -1;
+    clock_.start();
+    arrows_.clear();
+    timer_.start();
+    tick();
+    return r;
+}
+
+void Viewport::finishAnimation()
+{
+    if (!animation_) return;
+    animation_.reset();
+    timer_.stop();
+    view_.movingCube = 0;
+    view_.polarity.clear();
+    emit magnetsChanged({});
+    rebuildArrows();
+    update();
+    emit animationFinished();
+}
+
+void Viewport::tick()
+{
+    if (!animation_) return;
+    animationTime_s_ += clock_.restart() / 1000.0 * speed_;
+    if (animationTime_s_ >= animation_->duration_s()) {
+        finishAnimation();
+        return;
+    }
+    if (const int phase = animation_->phaseAt(animationTime_s_); phase != animationPhase_ && phase < 3) {
+        animationPhase_ = phase;
+        const auto& m = animation_->maneuver();
+        emit statusMessage(tr("%1 of cube %2, phase %3 of 3: %4")
+                               .arg(m.kind == core::ManeuverKind::Pivot ? tr("Pivot") : tr("Traversal"))
+                               .arg(m.cube_id)
+                               .arg(phase + 1)
+                               .arg(translatedName(core::phaseName(static_cast<core::PhaseKind>(phase)))));
+    }
+    view_.movingCube = animation_->maneuver().cube_id;
+    view_.movingTransform = animation_->transformAt(animationTime_s_);
+    view_.polarity = animation_->polaritiesAt(animationTime_s_);
+    emit magnetsChanged(view_.polarity);
+    update();
+}
+
+void Viewport::paintGL()
+{
+    if (!fittedOnce_ && !doc_->lattice().empty()) fitToView();
+    const core::Lattice& lattice = animation_ ? animationLattice_ : doc_->lattice();
+    ViewState v = view_;
+    if (showRequirements_) {
+        const core::ResolvedManeuver* m = nullptr;
+        if (hoveredArrow_ >= 0 && arrows_[hoveredArrow_].resolution.ok()) m = &*arrows_[hoveredArrow_].resolution.maneuver;
+        else if (animation_) m = &animation_->maneuver();
+        else if (requirementManeuver_) m = &*requirementManeuver_;
+        if (m) {
+            v.mustBeEmpty = m->required_empty;
+            v.mustBeOccupied = m->required_occupied;
+        }
+    }
+    if (hoveredArrow_ >= 0 && !arrows_[hoveredArrow_].resolution.ok()) v.blocking = arrows_[hoveredArrow_].resolution.refusal->blocking_cells;
+    Scene scene = buildScene(lattice, v);
+    if (!poseOverrides_.empty() && !animation_)
+        for (CubeInstance& c : scene.cubes)
+            if (auto it = poseOverrides_.find(c.id); it != poseOverrides_.end()) c.model = it->second;
+    const qreal dpr = devicePixelRatioF();
+    if (glReady_) renderer_.render(scene, camera_, QSize(int(width() * dpr), int(height() * dpr)));
+
+    QPainter p(this);
+    OverlayOptions o = overlay_;
+    // Magnet labels on every cube would bury a large lattice; label the selection (or small ones).
+    if (o.magnetIds && lattice.size() > 8) o.magnetCubes = view_.selected.empty() ? std::set<int>{-1} : view_.selected;
+    drawOverlay(p, scene, camera_, size(), o);
+    if (!glReady_) {
+        p.setPen(Qt::white);
+        p.drawText(rect(), Qt::AlignCenter, tr("OpenGL 3.3 is not available: %1").arg(glError_));
+    }
+    placeArrows();
+    for (int k = 0; k < int(arrows_.size()); ++k) {
+        const Arrow& a = arrows_[k];
+        const bool ok = a.resolution.ok();
+        QColor fill = ok ? QColor(40, 160, 70) : QColor(190, 50, 45);
+        if (k == hoveredArrow_) fill = fill.lighter(135);
+        p.setPen(QPen(Qt::white, 1.5));
+        p.setBrush(fill);
+        p.drawEllipse(a.position, 13, 13);
+        p.drawText(QRectF(a.position.x() - 13, a.position.y() - 13, 26, 26), Qt::AlignCenter, a.glyph);
+    }
+}
+
+void Viewport::mousePressEvent(QMouseEvent* e)
+{
+    pressPos_ = lastPos_ = e->position().toPoint();
+    dragButton_ = e->button();
+    dragged_ = false;
+}
+
+void Viewport::mouseMoveEvent(QMouseEvent* e)
+{
+    const QPoint pos = e->position().toPoint();
+    const QPoint d = pos - lastPos_;
+    lastPos_ = pos;
+    if (dragButton_ != Qt::NoButton && (pos - pressPos_).manhattanLength() > 3) dragged_ = true;
+    if (dragged_ && (dragButton_ == Qt::MiddleButton || (dragButton_ == Qt::RightButton && (e->modifiers() & Qt::ShiftModifier)))) {
+        camera_.pan(float(d.x()), float(d.y()), size());
+        rebuildArrows();
+        update();
+        return;
+    }
+    if (dragged_ && (dragButton_ == Qt::RightButton || dragButton_ == Qt::LeftButton)) {
+        camera_.orbit(-d.x() * 0.4f, d.y() * 0.4f);
+        rebuildArrows();
+        update();
+        return;
+    }
+    const int arrow = arrowAt(e->position());
+    if (arrow != hoveredArrow_) {
+        hoveredArrow_ = arrow;
+        if (arrow >= 0) emit statusMessage(arrowText(arrows_[arrow]));
+        update();
+    }
+    if (arrow < 0 && !animation_) {
+        const auto hit = pickCube(doc_->lattice(), camera_.ray(e->position(), size()));
+        const int id = hit ? hit->id : 0;
+        if (id != view_.hovered) {
+            view_.hovered = id;
+            update();
+        }
+    }
+}
+
+void Viewport::mouseReleaseEvent(QMouseEvent* e)
+{
+    const Qt::MouseButton button = dragButton_;
+    dragButton_ = Qt::NoButton;
+    if (dragged_ || button != Qt::LeftButton || e->button() != Qt::LeftButton) return;
+    if (animation_) finishAnimation();
+    const int arrow = arrowAt(e->position());
+    if (arrow >= 0) {
+        const Arrow a = arrows_[arrow];
+        if (!a.resolution.ok()) {
+            showRefusal(*a.resolution.refusal);
+            return;
+        }
+        runManeuver(a.request);
+        return;
+    }
+    const auto hit = pickCube(doc_->lattice(), camera_.ray(e->position(), size()));
+    if (mode_ == Mode::AddCubes) {
+        if (!hit) return;
+        const QString why = doc_->addCube(hit->cell + hit->normal);
+        if (!why.isEmpty()) emit statusMessage(tr("Cannot add a cube: %1").arg(why));
+        return;
+    }
+    if (mode_ == Mode::RemoveCubes) {
+        if (!hit) return;
+        const QString why = doc_->removeCubes({hit->id});
+        if (!why.isEmpty()) emit statusMessage(tr("Cannot remove cube %1: %2").arg(hit->id).arg(why));
+        return;
+    }
+    std::set<int> sel = (e->modifiers() & Qt::ControlModifier) ? view_.selected : std::set<int>{};
+    if (hit) {
+        if (sel.contains(hit->id)) sel.erase(hit->id);
+        else sel.insert(hit->id);
+        emit statusMessage(tr("Cube %1 at %2").arg(hit->id).arg(QString::fromStdString(core::toString(hit->cell))));
+    }
+    setSelection(sel);
+}
+
+void Viewport::wheelEvent(QWheelEvent* e)
+{
+    camera_.zoom(float(e->angleDelta().y()) / 120.0f);
+    rebuildArrows();
+    update();
+}
+
+void Viewport::moveSelection(const core::Vec3i& offset)
+{
+    const QString why = doc_->moveCubes(view_.selected, offset);
+    if (!why.isEmpty()) emit statusMessage(tr("Cannot move the selection: %1").arg(why));
+}
+
+void Viewport::removeSelection()
+{
+    const QString why = doc_->removeCubes(view_.selected);
+    if (!why.isEmpty()) emit statusMessage(tr("Cannot remove the selection: %1").arg(why));
+}
+
+void Viewport::keyPressEvent(QKeyEvent* e)
+{
+    switch (e->key()) {
+    case Qt::Key_Left: moveSelection({-1, 0, 0}); return;
+    case Qt::Key_Right: moveSelection({1, 0, 0}); return;
+    case Qt::Key_Up: moveSelection({0, 0, -1}); return;
+    case Qt::Key_Down: moveSelection({0, 0, 1}); return;
+    case Qt::Key_PageUp: moveSelection({0, 1, 0}); return;
+    case Qt::Key_PageDown: moveSelection({0, -1, 0}); return;
+    case Qt::Key_Escape: setSelection({}); return;
+    default: QOpenGLWidget::keyPressEvent(e);
+    }
+}
+
+bool Viewport::event(QEvent* e)
+{
+    if (e->type() == QEvent::ToolTip) {
+        auto* help = static_cast<QHelpEvent*>(e);
+        const int arrow = arrowAt(help->pos());
+        if (arrow >= 0) QToolTip::showText(help->globalPos(), arrowText(arrows_[arrow]), this);
+        else QToolTip::hideText();
+        return true;
+    }
+    return QOpenGLWidget::event(e);
+}
+
+} // namespace evmc::app

@@ -1,0 +1,101 @@
+#include "evmc/render/cube_mesh.h"
+
+#include "evmc/core/cube_geometry.h"
+
+#include <cmath>
+
+namespace evmc::app {
+
+namespace {
+
+constexpr float kMagnetInset = 0.43f; // magnets sit just inside the cube's edges
+constexpr float kBodyHalf = 0.40f;    // the body box of the detailed cube
+
+void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h, const QVector3D& colour, float material)
+{
+    for (int n = 0; n < 3; ++n) {
+        for (int sign : {1, -1}) {
+            // (u, v, n) cyclic gives u x v = +n, so the quad winds counter-clockwise seen from outside;
+            // the -n face swaps u and v.
+            int u = (n + 1) % 3, v = (n + 2) % 3;
+            if (sign < 0) std::swap(u, v);
+            QVector3D normal;
+            normal[n] = float(sign);
+            auto corner = [&](float su, float sv) {
+                QVector3D p = c;
+                p[n] += sign * h[n];
+                p[u] += su * h[u];
+                p[v] += sv * h[v];
+                return p;
+            };
+            const QVector3D q[4] = {corner(-1, -1), corner(1, -1), corner(1, 1), corner(-1, 1)};
+            // A face buried in the cube's body can never be seen: leave it out (a third of the
+            // detailed cube's faces; vertex work is what limits software renderers).
+            bool buried = true;
+            for (const QVector3D& v : q)
+                for (int k = 0; k < 3; ++k) buried = buried && std::abs(v[k]) < kBodyHalf - 1e-4f;
+            if (buried) continue;
+            for (int idx : {0, 1, 2, 0, 2, 3}) {
+                MeshVertex m{};
+                for (int k = 0; k < 3; ++k) {
+                    m.position[k] = q[idx][k];
+                    m.normal[k] = normal[k];
+                    m.colour[k] = colour[k];
+                }
+                m.material = material;
+                out.push_back(m);
+            }
+        }
+    }
+}
+
+} // namespace
+
+std::vector<MeshVertex> proxyCubeMesh()
+{
+    std::vector<MeshVertex> out;
+    addBox(out, {0, 0, 0}, {0.47f, 0.47f, 0.47f}, {1, 1, 1}, -1);
+    return out;
+}
+
+std::vector<MeshVertex> markerBoxMesh()
+{
+    std::vector<MeshVertex> out;
+    addBox(out, {0, 0, 0}, {0.5f, 0.5f, 0.5f}, {1, 1, 1}, -1);
+    return out;
+}
+
+QVector3D magnetCentre(int id)
+{
+    const core::EdgeGeometry& g = core::edgeGeometry(id);
+    return QVector3D(float(g.offset2.x), float(g.offset2.y), float(g.offset2.z)) * (kMagnetInset);
+}
+
+std::vector<MeshVertex> detailedCubeMesh()
+{
+    std::vector<MeshVertex> out;
+    const QVector3D frame(0.72f, 0.72f, 0.74f), connector(0.22f, 0.22f, 0.25f);
+    for (int sx : {-1, 1})
+        for (int sy : {-1, 1})
+            for (int sz : {-1, 1})
+                addBox(out, QVector3D(float(sx), float(sy), float(sz)) * 0.41f, {0.085f, 0.085f, 0.085f}, connector, 0);
+    for (int id = 1; id <= core::kMagnetsPerCube; ++id) {
+        const core::EdgeGeometry& g = core::edgeGeometry(id);
+        const int a = core::axisIndex(g.axis);
+        const QVector3D centre = magnetCentre(id);
+        // The frame bar from connector to connector; the thicker magnet sits on its middle. One
+        // bar rather than two pieces: fewer triangles, which is what software renderers pay for.
+        QVector3D bar(0.05f, 0.05f, 0.05f);
+        bar[a] = 0.33f;
+        addBox(out, centre, bar, frame, 0);
+        QVector3D h(0.065f, 0.065f, 0.065f);
+        h[a] = 0.24f;
+        addBox(out, centre, h, {0.5f, 0.5f, 0.5f}, float(id));
+    }
+    // The body, in the instance colour, last: the parts in front of it are then already in the
+    // depth buffer, so its hidden fragments are rejected before shading.
+    addBox(out, {0, 0, 0}, {kBodyHalf + 2e-4f, kBodyHalf + 2e-4f, kBodyHalf + 2e-4f}, {1, 1, 1}, -1);
+    return out;
+}
+
+} // namespace evmc::app

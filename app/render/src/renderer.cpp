@@ -1,0 +1,295 @@
+#include "evmc/render/renderer.h"
+
+#include <QCoreApplication>
+
+#include <algorithm>
+#include <map>
+
+namespace evmc::app {
+
+namespace {
+
+constexpr int kInstanceFloats = 16 + 4 + 12 + 4; // model, colour, polarities, glow
+
+const char* kCubeVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aNormal;
+layout(location = 2) in vec3 aColour;
+layout(location = 3) in float aMaterial;
+layout(location = 4) in mat4 iModel;
+layout(location = 8) in vec4 iColour;
+layout(location = 9) in vec4 iPolarity0;
+layout(location = 10) in vec4 iPolarity1;
+layout(location = 11) in vec4 iPolarity2;
+layout(location = 12) in vec4 iGlow;
+uniform mat4 uViewProj;
+uniform vec3 uPositive;
+uniform vec3 uNegative;
+uniform vec3 uOff;
+out vec3 vNormal;
+out vec4 vColour;
+out vec4 vGlow;
+void main() {
+    gl_Position = uViewProj * iModel * vec4(aPosition, 1.0);
+    vNormal = mat3(iModel) * aNormal;
+    vGlow = iGlow;
+    if (aMaterial < -0.5) {
+        vColour = iColour;
+    } else if (aMaterial < 0.5) {
+        vColour = vec4(aColour, iColour.a);
+    } else {
+        // Select magnet m's polarity with comparisons and dot products: dynamic indexing makes
+        // software rasterizers (llvmpipe) much slower per vertex.
+        float m = floor(aMaterial + 0.5) - 1.0;
+        float p = dot(iPolarity0, vec4(equal(vec4(m), vec4(0.0, 1.0, 2.0, 3.0))))
+                + dot(iPolarity1, vec4(equal(vec4(m), vec4(4.0, 5.0, 6.0, 7.0))))
+                + dot(iPolarity2, vec4(equal(vec4(m), vec4(8.0, 9.0, 10.0, 11.0))));
+        vColour = vec4(p > 0.5 ? uPositive : (p < -0.5 ? uNegative : uOff), 1.0);
+        vGlow.a *= 0.3; // a highlight must not hide a magnet's polarity
+    }
+})";
+
+const char* kCubeFragment = R"(#version 330 core
+in vec3 vNormal;
+in vec4 vColour;
+in vec4 vGlow;
+out vec4 fragColour;
+void main() {
+    vec3 n = normalize(vNormal);
+    float light = 0.62 + 0.30 * max(dot(n, normalize(vec3(0.45, 0.8, 0.35))), 0.0)
+                       + 0.08 * max(dot(n, normalize(vec3(-0.5, 0.2, -0.6))), 0.0);
+    vec3 c = mix(vColour.rgb * light, vGlow.rgb, vGlow.a);
+    fragColour = vec4(c, vColour.a);
+})";
+
+const char* kLineVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPosition;
+layout(location = 1) in vec3 aColour;
+uniform mat4 uViewProj;
+out vec3 vColour;
+void main() { gl_Position = uViewProj * vec4(aPosition, 1.0); vColour = aColour; })";
+
+const char* kLineFragment = R"(#version 330 core
+in vec3 vColour;
+out vec4 fragColour;
+void main() { fragColour = vec4(vColour, 1.0); })";
+
+void appendInstance(std::vector<float>& out, const QMatrix4x4& model, const QVector4D& colour,
+                    const std::array<float, 12>& polarity, const QVector4D& glow)
+{
+    const float* m = model.constData(); // column-major, as GL wants
+    out.insert(out.end(), m, m + 16);
+    for (int k = 0; k < 4; ++k) out.push_back(colour[k]);
+    out.insert(out.end(), polarity.begin(), polarity.end());
+    for (int k = 0; k < 4; ++k) out.push_back(glow[k]);
+}
+
+} // namespace
+
+Renderer::Renderer() = default;
+Renderer::~Renderer() = default;
+
+bool Renderer::initialize(QString* error)
+{
+    initializeOpenGLFunctions();
+    auto build = [&](std::unique_ptr<QOpenGLShaderProgram>& p, const char* vs, const char* fs) {
+        p = std::make_unique<QOpenGLShaderProgram>();
+        if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vs) || !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fs) ||
+            !p->link()) {
+            if (error) *error = QCoreApplication::translate("evmc::app::Renderer", "the OpenGL shaders do not build: %1").arg(p->log());
+            return false;
+        }
+        return true;
+    };
+    if (!build(cubeShader_, kCubeVertex, kCubeFragment) || !build(lineShader_, kLineVertex, kLineFragment)) return false;
+    createMesh(proxy_, proxyCubeMesh());
+    createMesh(detailed_, detailedCubeMesh());
+    createMesh(marker_, markerBoxMesh());
+    gridVao_.create();
+    gridVertices_.create();
+    ready_ = true;
+    return true;
+}
+
+void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& triangles)
+{
+    // Indexed: each corner shared by a face's two triangles is shaded once, a third fewer vertex
+    // shader runs (which is what software renderers spend their time on).
+    std::vector<MeshVertex> v;
+    std::vector<GLushort> index;
+    static_assert(sizeof(MeshVertex) == 10 * sizeof(float), "MeshVertex is read as ten floats");
+    std::map<std::vector<float>, GLushort> seen;
+    for (const MeshVertex& t : triangles) {
+        const float* f = t.position;
+        std::vector<float> key(f, f + sizeof(MeshVertex) / sizeof(float));
+        auto [it, added] = seen.emplace(std::move(key), GLushort(v.size()));
+        if (added) v.push_back(t);
+        index.push_back(it->second);
+    }
+    m.vao.create();
+    m.vao.bind();
+    m.vertices.create();
+    m.vertices.bind();
+    m.vertices.allocate(v.data(), int(v.size() * sizeof(MeshVertex)));
+    m.indices.create();
+    m.indices.bind();
+    m.indices.allocate(index.data(), int(index.size() * sizeof(GLushort)));
+    m.indexCount = int(index.size());
+    const int stride = sizeof(MeshVertex);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, position)));
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, normal)));
+    glEnableVertexAttribArray(2);
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, colour)));
+    glEnableVertexAttribArray(3);
+    glVertexAttribPointer(3, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, material)));
+    m.instances.create();
+    m.instances.setUsagePattern(QOpenGLBuffer::StreamDraw);
+    m.instances.bind();
+    const int istride = kInstanceFloats * sizeof(float);
+    for (int loc = 4; loc <= 12; ++loc) {
+        glEnableVertexAttribArray(GLuint(loc));
+        glVertexAttribPointer(GLuint(loc), 4, GL_FLOAT, GL_FALSE, istride, reinterpret_cast<void*>(std::size_t(loc - 4) * 4 * sizeof(float)));
+        glVertexAttribDivisor(GLuint(loc), 1);
+    }
+    m.vao.release();
+}
+
+void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, int count)
+{
+    if (count == 0) return;
+    m.vao.bind();
+    m.instances.bind();
+    const int bytes = int(data.size() * sizeof(float));
+    if (count > m.instanceCapacity) {
+        m.instances.allocate(data.data(), bytes);
+        m.instanceCapacity = count;
+    } else {
+        m.instances.write(0, data.data(), bytes);
+    }
+    glDrawElementsInstanced(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_SHORT, nullptr, count);
+    m.vao.release();
+}
+
+void Renderer::drawGrid(const Scene& s, const QMatrix4x4& viewProj)
+{
+    std::vector<float> v;
+    const int n = s.gridHalfExtent;
+    const float y = s.groundY - 0.001f;
+    const float cx = std::floor(s.gridCentre.x()) + 0.5f, cz = std::floor(s.gridCentre.z()) + 0.5f;
+    auto line = [&](QVector3D a, QVector3D b, QVector3D c) {
+        for (const QVector3D& p : {a, b}) {
+            v.insert(v.end(), {p.x(), p.y(), p.z(), c.x(), c.y(), c.z()});
+        }
+    };
+    const QVector3D grey(0.42f, 0.45f, 0.50f);
+    for (int k = -n; k <= n; ++k) {
+        line({cx + k, y, cz - n}, {cx + k, y, cz + n}, grey);
+        line({cx - n, y, cz + k}, {cx + n, y, cz + k}, grey);
+    }
+    // The world axes through the origin cell's corner, in the usual red, green, blue.
+    line({-0.5f, y + 0.002f, -0.5f}, {2.5f, y + 0.002f, -0.5f}, {0.9f, 0.2f, 0.2f});
+    line({-0.5f, y, -0.5f}, {-0.5f, y + 3.0f, -0.5f}, {0.2f, 0.8f, 0.2f});
+    line({-0.5f, y + 0.002f, -0.5f}, {-0.5f, y + 0.002f, 2.5f}, {0.25f, 0.45f, 1.0f});
+    lineShader_->bind();
+    lineShader_->setUniformValue("uViewProj", viewProj);
+    gridVao_.bind();
+    gridVertices_.bind();
+    gridVertices_.allocate(v.data(), int(v.size() * sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+    glDrawArrays(GL_LINES, 0, GLsizei(v.size() / 6));
+    gridVao_.release();
+}
+
+void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
+{
+    if (!ready_) return;
+    // QPainter (the overlay in the viewport) leaves its own GL state behind; start from known state.
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_STENCIL_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glViewport(0, 0, pixels.width(), pixels.height());
+    glClearColor(s.background.redF(), s.background.greenF(), s.background.blueF(), 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glEnable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    const QMatrix4x4 viewProj = camera.projection(pixels) * camera.view();
+
+    cubeShader_->bind();
+    cubeShader_->setUniformValue("uViewProj", viewProj);
+    cubeShader_->setUniformValue("uPositive", palette::positive);
+    cubeShader_->setUniformValue("uNegative", palette::negative);
+    cubeShader_->setUniformValue("uOff", palette::off);
+    // Nearest first, so the depth test rejects hidden fragments before they are shaded (a large
+    // lattice is mostly cubes behind cubes).
+    order_.resize(s.cubes.size());
+    depth_.resize(s.cubes.size());
+    const QVector3D eye = camera.eye();
+    for (std::size_t k = 0; k < s.cubes.size(); ++k) {
+        order_[k] = int(k);
+        const QVector3D at = s.cubes[k].model.column(3).toVector3D();
+        depth_[k] = (at - eye).lengthSquared();
+    }
+    std::sort(order_.begin(), order_.end(), [&](int a, int b) { return depth_[a] < depth_[b]; });
+    scratch_.clear();
+    scratch_.reserve(s.cubes.size() * kInstanceFloats);
+    for (int k : order_) {
+        const CubeInstance& c = s.cubes[k];
+        appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+    }
+    drawInstances(s.fidelity == Fidelity::Proxy ? proxy_ : detailed_, scratch_, int(s.cubes.size()));
+
+    if (s.grid) drawGrid(s, viewProj);
+
+    if (!s.markers.empty()) {
+        // Translucent boxes after everything opaque, without writing depth, so cubes behind show.
+        glEnable(GL_BLEND);
+        // The destination alpha stays 1: the viewport's framebuffer is composited with its alpha,
+        // and a translucent alpha there would show as false colours.
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+        glDepthMask(GL_FALSE);
+        cubeShader_->bind();
+        scratch_.clear();
+        const std::array<float, 12> none{};
+        for (const CellMarker& m : s.markers) {
+            QMatrix4x4 t;
+            t.translate(m.centre);
+            t.scale(0.92f); // a gap between neighbouring cells, so each reads as one cell
+            appendInstance(scratch_, t, m.colour, none, QVector4D());
+        }
+        drawInstances(marker_, scratch_, int(s.markers.size()));
+        glDepthMask(GL_TRUE);
+        glDisable(GL_BLEND);
+    }
+    cubeShader_->release();
+    // QPainter draws over this (overlay) and expects neither culling nor depth testing.
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_DEPTH_TEST);
+}
+
+void Renderer::release()
+{
+    if (!ready_) return;
+    for (Mesh* m : {&proxy_, &detailed_, &marker_}) {
+        m->vao.destroy();
+        m->vertices.destroy();
+        m->indices.destroy();
+        m->instances.destroy();
+    }
+    gridVao_.destroy();
+    gridVertices_.destroy();
+    cubeShader_.reset();
+    lineShader_.reset();
+    ready_ = false;
+}
+
+} // namespace evmc::app

@@ -1,0 +1,17 @@
+# EVMC_SANITIZE: a comma-separated list of sanitizers for every target of the build:
+# address, undefined, thread (thread cannot be combined with address). Empty: none.
+set(EVMC_SANITIZE "" CACHE STRING "Sanitizers: address, undefined, thread (comma-separated)")
+if(EVMC_SANITIZE)
+  string(REPLACE "," ";" _evmc_sanitizers "${EVMC_SANITIZE}")
+  foreach(s ${_evmc_sanitizers})
+    if(NOT s MATCHES "^(address|undefined|thread)$")
+      message(FATAL_ERROR "EVMC_SANITIZE: '${s}' is not address, undefined or thread")
+    endif()
+  endforeach()
+  if("address" IN_LIST _evmc_sanitizers AND "thread" IN_LIST _evmc_sanitizers)
+    message(FATAL_ERROR "EVMC_SANITIZE: address and thread cannot be combined")
+  endif()
+  add_compile_options(-fsanitize=${EVMC_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${EVMC_SANITIZE})
+  message(STATUS "Sanitizers: ${EVMC_SANITIZE}")
+endif()

@@ -1,0 +1,9 @@
+# The reconfiguration planner (docs/planner.md) and the SpOC-3 problem format: used by `evmc plan`,
+# the Plan to Target dialog and the tests.
+find_package(Threads REQUIRED)
+evmc_add_library(planner DIR ${CMAKE_CURRENT_SOURCE_DIR}
+  SOURCES
+    src/planner.cpp src/planner_beam.cpp src/planner_constructive.cpp src/planner_grid.cpp
+    src/planner_parallel.cpp src/planner_search.cpp src/spoc3.cpp
+  PUBLIC evmc::core
+  PRIVATE Threads::Threads)

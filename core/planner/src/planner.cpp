@@ -1,0 +1,566 @@
+#include "evmc/planner/planner.h"
+
+#include "planner_problem.h"
+
+#include <algorithm>
+#include <deque>
+#include <optional>
+#include <set>
+#include <ctime>
+#include <map>
+#include <unordered_map>
+
+namespace evmc::core {
+
+using namespace planner_detail;
+
+const char* planStatusName(PlanStatus s)
+{
+    switch (s) {
+    case PlanStatus::Reached: return "reached";
+    case PlanStatus::CapReached: return "cap reached";
+    case PlanStatus::Stuck: return "stuck";
+    case PlanStatus::Cancelled: return "cancelled";
+    case PlanStatus::BadInput: return "bad input";
+    }
+    return "";
+}
+
+std::vector<TargetCell> targetFromLattice(const Lattice& shape)
+{
+    std::vector<TargetCell> out;
+    for (const Cube& c : shape.cubes()) out.push_back({c.cell, c.type});
+    return out;
+}
+
+int countMatched(const Lattice& lattice, const std::vector<TargetCell>& target, bool useTypes)
+{
+    int n = 0;
+    for (const TargetCell& t : target) {
+        const Cube* c = lattice.at(t.cell);
+        n += c && (!useTypes || c->type == t.type);
+    }
+    return n;
+}
+
+namespace {
+
+// The translation of the target that puts most target cells (of the right type) on start cubes;
+// ties go to the one nearest the start's centre, then the smallest vector.
+Vec3i bestTranslation(const Lattice& start, const std::vector<TargetCell>& target, bool useTypes)
+{
+    std::unordered_map<Vec3i, int, Vec3iHash> votes;
+    for (const Cube& c : start.cubes())
+        for (const TargetCell& t : target)
+            if (!useTypes || c.type == t.type) ++votes[c.cell - t.cell];
+    Vec3i sumS{}, sumT{};
+    for (const Cube& c : start.cubes()) sumS += c.cell;
+    for (const TargetCell& t : target) sumT += t.cell;
+    const int n = static_cast<int>(target.size());
+    auto centreDistance = [&](const Vec3i& d) {
+        const Vec3i e = sumS - (sumT + d * n);
+        return std::abs(e.x) + std::abs(e.y) + std::abs(e.z);
+    };
+    Vec3i best{};
+    int bestVotes = -1;
+    long bestDist = 0;
+    for (const auto& [d, v] : votes) {
+        const long dist = centreDistance(d);
+        if (v > bestVotes || (v == bestVotes && (dist < bestDist || (dist == bestDist && d < best)))) {
+            best = d;
+            bestVotes = v;
+            bestDist = dist;
+        }
+    }
+    return best;
+}
+
+// Replays the planned steps with core's own rules; the plan keeps the steps up to the first one
+// core refuses (which would be a planner bug, reported as Stuck).
+bool checkWithCore(PlanResult& r, const Lattice& start)
+{
+    r.final = start;
+    r.pivots = r.traversals = 0;
+    for (std::size_t k = 0; k < r.steps.size(); ++k) {
+        const Resolution res = resolve(r.final, r.steps[k]);
+        if (!res.ok()) {
+            r.steps.resize(k);
+            r.message = res.refusal->message();
+            return false;
+        }
+        (res.maneuver->kind == ManeuverKind::Pivot ? r.pivots : r.traversals)++;
+        apply(r.final, *res.maneuver);
+    }
+    return true;
+}
+
+} // namespace
+
+int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, double budget_s, const std::atomic<bool>* cancel)
+{
+    const std::clock_t began = std::clock();
+    const std::size_t before = steps.size();
+    {
+        Lattice l = start;
+        for (const ManeuverRequest& q : steps) {
+            const Resolution res = resolve(l, q);
+            if (!res.ok()) return 0; // not a legal plan: leave it alone
+            apply(l, *res.maneuver);
+        }
+    }
+    Lattice end = start;
+    for (const ManeuverRequest& q : steps) apply(end, *resolve(end, q).maneuver);
+    auto replays = [&](const std::vector<ManeuverRequest>& candidate) {
+        Lattice l = start;
+        for (const ManeuverRequest& q : candidate) {
+            const Resolution res = resolve(l, q);
+            if (!res.ok()) return false;
+            apply(l, *res.maneuver);
+        }
+        return l == end;
+    };
+    std::vector<std::pair<int, int>> failed; // (first, last) trips already tried in vain
+    for (;;) {
+        if (static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC > budget_s) break;
+        if (cancel && cancel->load(std::memory_order_relaxed)) break;
+        // Where each cube stood before each of its moves.
+        Lattice l = start;
+        std::unordered_map<int, std::unordered_map<Vec3i, int, Vec3iHash>> firstAt; // cube -> cell -> step
+        int bestFirst = -1, bestLast = -1, bestMoves = 0;
+        std::unordered_map<int, int> movesOf;
+        std::vector<int> moveIndex(steps.size());
+        for (std::size_t k = 0; k < steps.size(); ++k) {
+            const int id = steps[k].cube_id;
+            const Resolution res = resolve(l, steps[k]);
+            if (!res.ok()) return 0; // cannot happen: only legal plans get here
+            moveIndex[k] = movesOf[id]++;
+            firstAt[id].emplace(res.maneuver->from, static_cast<int>(k));
+            apply(l, *res.maneuver);
+            const auto it = firstAt[id].find(res.maneuver->to);
+            if (it == firstAt[id].end()) continue;
+            const int moves = moveIndex[k] - moveIndex[it->second] + 1;
+            const std::pair<int, int> trip{it->second, static_cast<int>(k)};
+            if (moves > bestMoves && std::find(failed.begin(), failed.end(), trip) == failed.end()) {
+                bestMoves = moves;
+                bestFirst = trip.first;
+                bestLast = trip.second;
+            }
+        }
+        if (bestFirst < 0) break;
+        const int id = steps[static_cast<std::size_t>(bestFirst)].cube_id;
+        std::vector<ManeuverRequest> candidate;
+        for (int k = 0; k < static_cast<int>(steps.size()); ++k)
+            if (k < bestFirst || k > bestLast || steps[static_cast<std::size_t>(k)].cube_id != id) candidate.push_back(steps[static_cast<std::size_t>(k)]);
+        if (replays(candidate)) {
+            steps = std::move(candidate);
+            failed.clear();
+        } else {
+            failed.push_back({bestFirst, bestLast});
+        }
+    }
+    return static_cast<int>(before - steps.size());
+}
+
+namespace {
+
+
+struct Attempt {
+    std::vector<Step> steps;
+    int matched = -1;
+    int traversals = 0;
+    bool capped = false;
+    bool better(const Attempt& o) const
+    {
+        if (matched != o.matched) return matched > o.matched;
+        if (steps.size() != o.steps.size()) return steps.size() < o.steps.size();
+        return traversals < o.traversals;
+    }
+};
+
+int traversalCount(const std::vector<Step>& s)
+{
+    return static_cast<int>(std::count_if(s.begin(), s.end(), [](const Step& x) { return x.traversal; }));
+}
+
+// The same problem backwards: cubes on the target cells, the start as the target. Moves are
+// reversible with the same cells swept and the same others left behind, so a plan that brings the
+// target to the start, reversed, brings the start to the target; the constructive method finds
+// different trouble spots that way round (a pocket to fill becomes a cube to take out).
+Problem reversed(const Problem& fwd)
+{
+    Problem back = fwd;
+    for (int c : fwd.cellOf) back.grid.clear(c);
+    std::fill(back.want.begin(), back.want.end(), -1);
+    std::vector<int> startCells, targetCells;
+    for (std::size_t s = 0; s < fwd.cellOf.size(); ++s) {
+        back.want[fwd.cellOf[s]] = fwd.typeOf[s];
+        startCells.push_back(fwd.cellOf[s]);
+    }
+    for (int c = 0; c < fwd.grid.size(); ++c)
+        if (fwd.want[c] >= 0) targetCells.push_back(c);
+    for (std::size_t k = 0; k < targetCells.size(); ++k) {
+        back.grid.set(targetCells[k], static_cast<int>(k));
+        back.cellOf[k] = targetCells[k];
+        back.typeOf[k] = fwd.want[targetCells[k]];
+    }
+    back.computeDepth(startCells);
+    return back;
+}
+
+// The steps of a backward plan that ended in `done`, reversed, for the cubes of `from`, a state
+// whose cubes stand where the backward plan ended (of the same types): backward slot k ends on a
+// cell where the cube of `from` takes its place.
+std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std::vector<Step>& steps)
+{
+    std::vector<int> slotOf(done.cellOf.size());
+    for (std::size_t k = 0; k < done.cellOf.size(); ++k) slotOf[k] = from.grid.at(done.cellOf[k]);
+    std::vector<Step> out;
+    for (auto it = steps.rbegin(); it != steps.rend(); ++it)
+        out.push_back({slotOf[it->slot], it->to, it->from, static_cast<std::uint8_t>(it->move ^ 1), it->traversal});
+    return out;
+}
+
+// Constructive attempts, forwards and backwards in turn, with a few orders and weightings, then
+// random tie-breaks. A backward attempt that falls short still helps: where it ended is a state
+// close to the start (most start cells filled), so a forward plan from the start to that state
+// (a smaller problem, solved the same way) followed by the backward plan reversed reaches the
+// target: a bridge.
+struct Solver {
+    static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
+
+    const PlanOptions& options;
+    Watch& watch;
+    bool small;
+
+    // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
+    void capAndCount(const Problem& base, Attempt& at) const
+    {
+        if (options.move_cap <= 0 || static_cast<int>(at.steps.size()) <= options.move_cap) return;
+        at.steps.resize(static_cast<std::size_t>(options.move_cap));
+        at.capped = true;
+        Problem check = base;
+        for (const Step& st : at.steps) check.move(st);
+        at.matched = check.countMatched();
+    }
+
+    Attempt solve(const Problem& base, int level, double until_cpu = -1)
+    {
+        const int total = static_cast<int>(base.cellOf.size());
+        if (until_cpu < 0) until_cpu = options.constructive_time_s;
+        const Problem backward = reversed(base);
+        const int weights[] = {2, 1, 3, 0, 4};
+        Attempt best;
+        int bestBridged = -1;  // the backward attempt a bridge was last tried from (cubes placed)
+        int bestContinued = -1; // the forward attempt planned on from (cubes placed)
+        const int attempts = small ? 40 : 400;
+        for (int a = 0; a < attempts && !watch.cancelled(); ++a) {
+            const bool back = a % 2 == 1;
+            const int k = a / 2;
+            ConstructiveSettings s;
+            s.depthWeight = weights[k % 5];
+            // Every third round the target is built in the reverse order of taking it apart.
+            if (k % 3 == 1) { s.order = 7; s.depthWeight = 1; }
+            s.seed = k < 5 ? 0u : options.seed + static_cast<unsigned>(k);
+            // Later restarts shake the paths too, not only the ties (half a maneuver per move).
+            s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
+            s.moveCap = options.move_cap;
+            s.deadline_cpu_s = until_cpu;
+            Problem p = back ? backward : base;
+            Attempt at;
+            bool capped = false;
+            if (!constructive(p, s, watch, at.steps, capped)) break;
+            at.capped = capped;
+            at.matched = p.countMatched();
+            bool usable = !back;
+            if (!back && at.matched < total && level < kMaxBridges && at.matched > bestContinued && !at.capped) {
+                // Stuck forwards: plan on from there, the same way (other orders, backwards, bridges
+                // from where that ends); the constructive method meets other trouble from there.
+                bestContinued = at.matched;
+                const double left = until_cpu - watch.cpu();
+                const Attempt more = solve(p, level + 1, watch.cpu() + std::max(0.5, left * 0.3));
+                if (more.matched > at.matched) {
+                    at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
+                    at.matched = more.matched;
+                    at.capped = more.capped;
+                    capAndCount(base, at);
+                }
+            }
+            if (back && at.matched == total) {
+                at.steps = forwardOf(base, p, at.steps);
+                usable = true;
+            } else if (back && level < kMaxBridges && at.matched > bestBridged && at.matched >= total * 3 / 4) {
+                // Only a complete backward plan says anything about the forward problem, unless a
+                // bridge leads to where it ended.
+                bestBridged = at.matched;
+                Problem mid = base;
+                std::fill(mid.want.begin(), mid.want.end(), -1);
+                std::vector<int> midCells;
+                for (std::size_t q = 0; q < p.cellOf.size(); ++q) {
+                    mid.want[p.cellOf[q]] = p.typeOf[q];
+                    midCells.push_back(p.cellOf[q]);
+                }
+                mid.computeDepth(midCells);
+                const double left = until_cpu - watch.cpu();
+                const Attempt bridge = solve(mid, level + 1, watch.cpu() + std::max(0.5, left * 0.3));
+                if (bridge.matched == total) {
+                    Problem end = base;
+                    for (const Step& st : bridge.steps) end.move(st);
+                    std::vector<Step> steps = bridge.steps;
+                    const std::vector<Step> tail = forwardOf(end, p, at.steps);
+                    steps.insert(steps.end(), tail.begin(), tail.end());
+                    at.steps = std::move(steps);
+                    at.capped = false;
+                    at.matched = total;
+                    capAndCount(base, at);
+                    usable = true;
+                }
+            }
+            if (usable) {
+                at.traversals = traversalCount(at.steps);
+                if (best.matched < 0 || at.better(best)) best = std::move(at);
+            }
+            // Large cases stop at the first complete plan; small ones keep looking for a shorter
+            // one within a fraction of the search budget.
+            if (best.matched == total && (!small || watch.cpu() > options.search_time_s * 0.25)) break;
+            if (watch.cpu() > until_cpu) break;
+        }
+        return best;
+    }
+};
+
+} // namespace
+
+namespace {
+
+// The cells of the first phase of clearTheTarget(): the start's cells off the target, joined where
+// target cells held them together (the shortest way over cells off the target), filled up with
+// the nearest cells off the target. Empty when that cannot be done.
+std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target)
+{
+    std::set<Vec3i> onTarget;
+    for (const TargetCell& t : target) onTarget.insert(t.cell);
+    std::set<Vec3i> cells;
+    for (const Cube& c : start.cubes())
+        if (!onTarget.contains(c.cell)) cells.insert(c.cell);
+    if (cells.empty() || cells.size() == start.size()) return {};
+    for (;;) {
+        Lattice l;
+        int id = 1;
+        for (const Vec3i& c : cells) l.add({id++, c, {}, 0});
+        const auto pieces = l.components();
+        if (pieces.size() <= 1) break;
+        std::set<Vec3i> main, piece;
+        for (int i : pieces[0]) main.insert(l.find(i)->cell);
+        for (int i : pieces[1]) piece.insert(l.find(i)->cell);
+        std::map<Vec3i, Vec3i> parent;
+        std::deque<Vec3i> queue(piece.begin(), piece.end());
+        for (const Vec3i& c : piece) parent[c] = c;
+        std::optional<Vec3i> hit;
+        while (!queue.empty() && !hit) {
+            const Vec3i c = queue.front();
+            queue.pop_front();
+            for (const Vec3i& d : kFaceDirections) {
+                const Vec3i n = c + d;
+                if (parent.contains(n) || onTarget.contains(n)) continue;
+                parent[n] = c;
+                if (main.contains(n)) { hit = c; break; }
+                if (parent.size() < 1'000'000) queue.push_back(n); // bounded: the pieces are near each other
+            }
+        }
+        if (!hit) return {};
+        for (Vec3i c = *hit; !piece.contains(c); c = parent[c]) cells.insert(c);
+        if (cells.size() > start.size()) return {};
+    }
+    std::deque<Vec3i> queue(cells.begin(), cells.end());
+    std::set<Vec3i> seen(cells.begin(), cells.end());
+    while (!queue.empty() && cells.size() < start.size()) {
+        const Vec3i c = queue.front();
+        queue.pop_front();
+        for (const Vec3i& d : kFaceDirections) {
+            const Vec3i n = c + d;
+            if (seen.contains(n) || onTarget.contains(n)) continue;
+            seen.insert(n);
+            if (cells.size() < start.size()) {
+                cells.insert(n);
+                queue.push_back(n);
+            }
+        }
+    }
+    std::vector<TargetCell> out;
+    for (const Vec3i& c : cells) out.push_back({c, 0});
+    return out;
+}
+
+PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options, bool mayClear);
+
+// When neither direction gets there: first the cubes on target cells move off the target (any
+// cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
+// cleared region with every cube as supply. Cubes left on target cells from the start otherwise
+// wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
+std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed, const PlanOptions& options,
+                                         double clear_s, double build_s)
+{
+    const std::vector<TargetCell> shape = clearedShape(start, placed);
+    if (shape.empty()) return std::nullopt;
+    PlanOptions o = options;
+    o.anywhere = false;
+    o.use_types = false;
+    o.search_max_cubes = 0;
+    o.constructive_time_s = clear_s;
+    const PlanResult first = planOnce(start, shape, o, false);
+    if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
+    o.use_types = options.use_types;
+    o.constructive_time_s = build_s;
+    if (options.move_cap > 0) {
+        o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
+        if (o.move_cap <= 0) return std::nullopt;
+    }
+    PlanResult second = planOnce(first.final, placed, o, false);
+    if (second.status == PlanStatus::BadInput) return std::nullopt;
+    second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
+    return second;
+}
+
+} // namespace
+
+PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options)
+{
+    return planOnce(start, targetIn, options, true);
+}
+
+namespace {
+
+PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options, bool mayClear)
+{
+    PlanResult r;
+    r.total = static_cast<int>(start.size());
+    r.final = start;
+    Watch watch(options, r.total);
+    if (start.empty()) {
+        r.message = {EVMC_MSG("the start configuration has no cubes"), {}};
+        return r;
+    }
+    if (targetIn.size() != start.size()) {
+        r.message = {EVMC_MSG("the start has %1 cubes but the target %2 cells"),
+                     {std::to_string(start.size()), std::to_string(targetIn.size())}};
+        return r;
+    }
+    if (!start.isConnected()) {
+        r.message = {EVMC_MSG("the start configuration is not face-connected"), {}};
+        return r;
+    }
+    {
+        CellMap seen;
+        for (std::size_t k = 0; k < targetIn.size(); ++k) {
+            if (seen.contains(targetIn[k].cell)) {
+                r.message = {EVMC_MSG("the target lists cell %1 twice"), {toString(targetIn[k].cell)}};
+                return r;
+            }
+            seen.set(targetIn[k].cell, static_cast<int>(k));
+        }
+        Lattice shape;
+        for (std::size_t k = 0; k < targetIn.size(); ++k) shape.add({static_cast<int>(k) + 1, targetIn[k].cell, {}, 0});
+        if (!shape.isConnected()) {
+            r.message = {EVMC_MSG("the target shape is not face-connected"), {}};
+            return r;
+        }
+    }
+    if (options.use_types) {
+        std::map<int, int> balance;
+        for (const Cube& c : start.cubes()) ++balance[c.type];
+        for (const TargetCell& t : targetIn) --balance[t.type];
+        for (const auto& [type, diff] : balance)
+            if (diff != 0) {
+                r.message = {EVMC_MSG("cube type %1: the start has %2 more cubes than the target has cells"),
+                             {std::to_string(type), std::to_string(diff)}};
+                return r;
+            }
+    }
+
+    r.translation = options.anywhere ? bestTranslation(start, targetIn, options.use_types) : Vec3i{};
+    for (const TargetCell& t : targetIn) r.placed_target.push_back({t.cell + r.translation, options.use_types ? t.type : 0});
+
+    // Types become dense indices 0..k-1 on the grid.
+    std::map<int, int> typeIndex;
+    for (const TargetCell& t : r.placed_target) typeIndex.emplace(t.type, 0);
+    {
+        int k = 0;
+        for (auto& [type, index] : typeIndex) index = k++;
+    }
+    std::vector<Vec3i> cells;
+    for (const Cube& c : start.cubes()) cells.push_back(c.cell);
+    for (const TargetCell& t : r.placed_target) cells.push_back(t.cell);
+    // Cubes may roam this far beyond the box of start and target; enough to walk around either.
+    constexpr int kRoam = 3;
+    Problem base{Grid(cells, kRoam)};
+    base.want.assign(base.grid.size(), -1);
+    std::vector<int> targetCells;
+    for (const TargetCell& t : r.placed_target) {
+        const int c = base.grid.index(t.cell);
+        base.want[c] = typeIndex[t.type];
+        targetCells.push_back(c);
+    }
+    for (std::size_t s = 0; s < start.size(); ++s) {
+        const Cube& c = start.cubes()[s];
+        const int cell = base.grid.index(c.cell);
+        base.grid.set(cell, static_cast<int>(s));
+        base.cellOf.push_back(cell);
+        base.typeOf.push_back(options.use_types ? typeIndex[c.type] : 0);
+        base.idOf.push_back(c.id);
+    }
+    base.computeDepth(targetCells);
+
+    const bool small = r.total <= options.search_max_cubes;
+    Solver solver{options, watch, small};
+    // A generous budget (100 s and more) keeps up to a minute and a half for clearing the target
+    // first: half a minute to clear, a minute to build (an eighth and a quarter of a shorter one).
+    const double clear_s = std::min(30.0, options.constructive_time_s * 0.125);
+    const double build_s = std::min(60.0, options.constructive_time_s * 0.25);
+    const bool clearing = mayClear && !small && options.constructive_time_s >= 100;
+    Attempt best = solver.solve(base, 0, options.constructive_time_s - (clearing ? clear_s + build_s : 0.0));
+    bool cancelled = watch.cancelled();
+    std::optional<PlanResult> cleared;
+    if (clearing && !cancelled && best.matched < r.total) {
+        cleared = clearTheTarget(start, r.placed_target, options, clear_s, build_s);
+        cancelled = watch.cancelled();
+    }
+    r.method = "constructive";
+    if (!cancelled && small && best.matched == r.total) {
+        Problem p = base;
+        // Half the budget for the choice of trips, the rest (and what the first half left) for
+        // single maneuvers, which can interleave trips.
+        const double start_s = watch.cpu();
+        if (beamShorter(p, best.steps, options.search_time_s * 0.5, watch)) r.method = "search";
+        const double left = options.search_time_s - (watch.cpu() - start_s);
+        if (left > 0 && searchShorter(p, best.steps, left, watch)) r.method = "search";
+        cancelled = watch.cancelled();
+    }
+
+    for (const Step& st : best.steps)
+        r.steps.push_back({base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+    if (cleared && (cleared->matched > best.matched ||
+                    (cleared->matched == best.matched && cleared->steps.size() < best.steps.size()))) {
+        r.steps = cleared->steps;
+        best.matched = cleared->matched;
+        best.capped = cleared->status == PlanStatus::CapReached;
+        r.method = "constructive, target cleared first";
+    }
+    if (!cancelled && best.matched == r.total)
+        dropRoundTrips(start, r.steps, std::min(1.0, 0.05 * options.constructive_time_s), options.cancel);
+    const bool legal = checkWithCore(r, start);
+    r.matched = countMatched(r.final, r.placed_target, options.use_types);
+    r.elapsed_s = watch.elapsed();
+    if (!legal) r.status = PlanStatus::Stuck;
+    else if (r.matched == r.total) r.status = PlanStatus::Reached;
+    else if (cancelled) r.status = PlanStatus::Cancelled;
+    else if (best.capped) r.status = PlanStatus::CapReached;
+    else r.status = PlanStatus::Stuck;
+    if (legal && r.status == PlanStatus::Stuck)
+        r.message = {EVMC_MSG("no legal way on was found with %1 of %2 cubes in place"),
+                     {std::to_string(r.matched), std::to_string(r.total)}};
+    return r;
+}
+
+} // namespace
+
+} // namespace evmc::core

@@ -1,0 +1,81 @@
+// A planning problem on the grid: cubes in slots, the target as the type each cell wants, and the
+// methods that solve it (constructive for any size, search for small cases).
+#pragma once
+
+#include "planner_grid.h"
+
+#include "evmc/planner/planner.h"
+
+#include <chrono>
+#include <ctime>
+#include <functional>
+#include <random>
+
+namespace evmc::core::planner_detail {
+
+struct Problem {
+    explicit Problem(Grid g) : grid(std::move(g)) {}
+    Grid grid;
+    std::vector<int> cellOf;  // slot -> flat cell
+    std::vector<int> typeOf;  // slot -> type (0 when untyped)
+    std::vector<int> idOf;    // slot -> cube ID
+    std::vector<int> want;    // flat cell -> type the cell needs, -1 off the target
+    std::vector<int> depth;   // flat cell -> steps inside the target to its surface (target cells)
+    int maxDepth = 0;
+
+    bool matched(int slot) const { return want[cellOf[slot]] == typeOf[slot]; }
+    int countMatched() const;
+    void move(const Step& s);      // applies one step
+    void undo(const Step& s);
+    void computeDepth(const std::vector<int>& targetCells);
+};
+
+// Polls cancellation and reports progress at most every few milliseconds.
+class Watch {
+public:
+    Watch(const PlanOptions& o, int total) : options_(o), total_(total), start_(std::chrono::steady_clock::now()) {}
+    double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+    // Processor time of this process since the start: the budgets count this, so a busy machine
+    // gets the same plans, only later.
+    double cpu() const { return static_cast<double>(std::clock() - cpuStart_) / CLOCKS_PER_SEC; }
+    // False when cancelled.
+    bool poll(int matched, int maneuvers);
+    bool cancelled() const { return cancelled_; }
+
+private:
+    const PlanOptions& options_;
+    int total_;
+    std::chrono::steady_clock::time_point start_;
+    std::clock_t cpuStart_ = std::clock();
+    double lastReport_ = -1;
+    bool cancelled_ = false;
+};
+
+struct ConstructiveSettings {
+    int depthWeight = 2;   // how much a target cell's depth counts against path length (moves)
+    unsigned seed = 0;     // 0: deterministic ties
+    int jitter = 4;        // with a seed: random cost added per move, in 1/256 of a move
+    int moveCap = 0;       // 0: none
+    int perturbations = 50;
+    // 0: deep cells first (depth inside the target); 1..6: cells low along face direction k - 1
+    // first, a sweep (layer by layer, each layer open above while it fills).
+    int order = 0;
+    double deadline_cpu_s = 0; // stop (as if stuck) once the Watch's processor time passes this; 0: none
+};
+
+// Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells
+// whether the move cap stopped it.
+bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);
+
+// Improves `best` (a complete plan for `p`, which is left unchanged) by a bounded best-first search
+// over single maneuvers; returns true when it found a shorter one.
+bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);
+
+// The same for small cases by a beam search over whole cube trips (planner_beam.cpp).
+bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);
+
+// From a state the constructive method is stuck in: a bounded search for a few maneuvers that put
+// one more cube in place; applies them to `p` and appends them to `out`.
+bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t maxNodes, Watch& watch);
+
+} // namespace evmc::core::planner_detail
