@@ -2,9 +2,13 @@
 # EVMC_WERROR turns warnings into errors (on in CI, see tools/dev).
 option(EVMC_WERROR "Treat compiler warnings as errors" OFF)
 
+# -Wnon-virtual-dtor everywhere but in the firmware and what implements its interfaces (the HAL,
+# magnet driver, radio and serial interfaces): the firmware never deletes through a base pointer,
+# and a virtual destructor would need operator delete on the AVR, which has no heap.
+set(_evmc_firmware_side "$<OR:$<STREQUAL:$<TARGET_PROPERTY:NAME>,evmc_firmware_logic>,$<IN_LIST:evmc::firmware_logic,$<TARGET_PROPERTY:LINK_LIBRARIES>>>")
 add_library(evmc_compiler_config INTERFACE)
 target_compile_options(evmc_compiler_config INTERFACE
   -Wall -Wextra -Wshadow
-  $<$<COMPILE_LANGUAGE:CXX>:-Wnon-virtual-dtor>
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<NOT:${_evmc_firmware_side}>>:-Wnon-virtual-dtor>
   $<$<BOOL:${EVMC_WERROR}>:-Werror>)
 add_library(evmc::compiler_config ALIAS evmc_compiler_config)

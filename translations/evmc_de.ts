@@ -580,18 +580,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>Freigabe</translation>
     </message>
@@ -864,30 +852,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -1134,18 +1098,6 @@
     <message>
         <source>Cannot remove the selection: %1</source>
         <translation>Auswahl kann nicht entfernt werden: %1</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
     </message>
     <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
@@ -2098,30 +2050,6 @@
         <translation>Die Manöver eines Skripts physikalisch simulieren (ODE, Magnetkräfte) und das Ergebnis melden</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
     </message>
@@ -2990,6 +2918,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Fang</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>gefangen</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>übers Ziel hinaus</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>Scharnier geöffnet</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>nicht simuliert</translation>
     </message>
 </context>
 </TS>

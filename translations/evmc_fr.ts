@@ -580,18 +580,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>Relâchement</translation>
     </message>
@@ -864,30 +852,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>temps (s)</translation>
     </message>
@@ -1134,18 +1098,6 @@
     <message>
         <source>Cannot remove the selection: %1</source>
         <translation>Impossible de retirer la sélection : %1</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
     </message>
     <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
@@ -2098,30 +2050,6 @@
         <translation>Simuler physiquement les manœuvres d&apos;un script (ODE, forces magnétiques) et indiquer le résultat</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
     </message>
@@ -2990,6 +2918,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true ou false attendu</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Lancement</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Trajet</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Capture</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>capturé</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>non atteint</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>dépassé</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>charnière ouverte</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>collision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>non simulé</translation>
     </message>
 </context>
 </TS>

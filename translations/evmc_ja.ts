@@ -576,18 +576,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>解放</translation>
     </message>
@@ -858,30 +846,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>時間 (s)</translation>
     </message>
@@ -1128,18 +1092,6 @@
     <message>
         <source>Cannot remove the selection: %1</source>
         <translation>選択を削除できません：%1</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
     </message>
     <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
@@ -2087,30 +2039,6 @@
         <translation>スクリプトのマニューバを物理的にシミュレート（ODE、磁石の力）し、結果を報告</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>論文のケースを論文のパラメータでシミュレート（全ケースで発射パルス %1 s）：</translation>
     </message>
@@ -2979,6 +2907,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>捕捉成功</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到達</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>オーバーシュート</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>ヒンジが開いた</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>衝突</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未シミュレーション</translation>
     </message>
 </context>
 </TS>

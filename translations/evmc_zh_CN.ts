@@ -576,18 +576,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>释放</translation>
     </message>
@@ -858,30 +846,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -1128,18 +1092,6 @@
     <message>
         <source>Cannot remove the selection: %1</source>
         <translation>无法移除所选：%1</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
     </message>
     <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
@@ -2087,30 +2039,6 @@
         <translation>对脚本中的机动进行物理仿真（ODE，磁铁力）并报告结果</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>用论文参数仿真论文中的工况（所有工况发射脉冲均为 %1 s）：</translation>
     </message>
@@ -2979,6 +2907,42 @@
     <message>
         <source>expected true or false</source>
         <translation>应为 true 或 false</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>发射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>行进</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕获</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>已捕获</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到达</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>过冲</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>铰链脱开</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>碰撞</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未仿真</translation>
     </message>
 </context>
 </TS>

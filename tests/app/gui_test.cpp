@@ -98,8 +98,8 @@ TEST_F(WindowTest, ClickingACubeThenAnArrowPerformsTheManeuverAndUndoRestores)
     // Edit > Undo, found by its standard shortcut (other test processes on the same X server
     // may hold the keyboard focus, so the action is triggered rather than the key pressed).
     QAction* undo = nullptr;
-    for (QAction* a : window_->findChildren<QAction*>())
-        if (a->shortcuts().contains(QKeySequence(QKeySequence::Undo))) undo = a;
+    for (QAction* action : window_->findChildren<QAction*>())
+        if (action->shortcuts().contains(QKeySequence(QKeySequence::Undo))) undo = action;
     ASSERT_TRUE(undo);
     undo->trigger();
     EXPECT_EQ(doc()->lattice(), before);

@@ -32,8 +32,8 @@ void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h
             // A face buried in the cube's body can never be seen: leave it out (a third of the
             // detailed cube's faces; vertex work is what limits software renderers).
             bool buried = true;
-            for (const QVector3D& v : q)
-                for (int k = 0; k < 3; ++k) buried = buried && std::abs(v[k]) < kBodyHalf - 1e-4f;
+            for (const QVector3D& corner_point : q)
+                for (int k = 0; k < 3; ++k) buried = buried && std::abs(corner_point[k]) < kBodyHalf - 1e-4f;
             if (buried) continue;
             for (int idx : {0, 1, 2, 0, 2, 3}) {
                 MeshVertex m{};
