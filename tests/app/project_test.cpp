@@ -36,6 +36,22 @@ TEST(Project, WriteThenParseGivesTheSameProject)
     EXPECT_NE(back.project->configuration, p.script.initialLattice());
 }
 
+// docs/examples/four-cube-demo.evmc is the example the docs and the schema test use: it must be
+// exactly what evmc writes, so the documented format cannot drift from the writer.
+// EVMC_WRITE_EXAMPLE_PROJECT=1 build/bin/app_model_tests --gtest_filter='*DocumentedExample*'
+// rewrites it after a deliberate format change.
+TEST(Project, DocumentedExampleIsWhatEvmcWrites)
+{
+    if (qEnvironmentVariableIsSet("EVMC_WRITE_EXAMPLE_PROJECT"))
+        ASSERT_EQ(saveProject(sampleProject(), test::sourcePath("docs/examples/four-cube-demo.evmc")), QString());
+    const auto text = readText(test::sourcePath("docs/examples/four-cube-demo.evmc"));
+    ASSERT_TRUE(text.has_value());
+    const ProjectLoad r = parseProject(*text, "four-cube-demo.evmc");
+    ASSERT_TRUE(r.ok()) << (r.errors.empty() ? "" : r.errors[0].format());
+    EXPECT_EQ(*r.project, sampleProject());
+    EXPECT_EQ(*text, writeProject(sampleProject()));
+}
+
 TEST(Project, SavedFileReopensIdentical)
 {
     QTemporaryDir dir;
