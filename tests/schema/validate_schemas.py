@@ -47,31 +47,37 @@ def fail(what):
 
 
 def load_schemas(schema_dir):
+    """The schemas by their file URIs: the references between them are relative file names, resolved
+    as a tool that reads the files from disk resolves them."""
     store = {}
     for name in SCHEMA_NAMES.values():
-        with open(schema_dir / name, encoding="utf-8") as f:
-            store[name] = json.load(f)
+        path = (schema_dir / name).resolve()
+        with open(path, encoding="utf-8") as f:
+            store[path.as_uri()] = json.load(f)
     return store
 
 
-def make_validators(store):
-    """One validator per schema; references between the files go by file name."""
+def make_validators(store, schema_dir):
+    """One validator per schema; each validates through a $ref to the schema's URI so that every
+    reference resolves against the URI of the file it stands in."""
     try:
         from referencing import Registry, Resource
-        registry = Registry().with_resources((n, Resource.from_contents(s)) for n, s in store.items())
-        make = lambda s: jsonschema.Draft202012Validator(s, registry=registry)
+        registry = Registry().with_resources((uri, Resource.from_contents(s)) for uri, s in store.items())
+        make = lambda uri: jsonschema.Draft202012Validator({"$ref": uri}, registry=registry)
     except ImportError:  # jsonschema < 4.18
-        make = lambda s: jsonschema.Draft202012Validator(s, resolver=jsonschema.RefResolver("", s, store=store))
+        make = lambda uri: jsonschema.Draft202012Validator(
+            {"$ref": uri}, resolver=jsonschema.RefResolver(uri, store[uri], store=store))
     out = {}
     for key, name in SCHEMA_NAMES.items():
-        schema = store[name]
+        uri = (schema_dir / name).resolve().as_uri()
+        schema = store[uri]
         if schema.get("$schema") != "https://json-schema.org/draft/2020-12/schema":
             fail(f"{name}: $schema is not draft 2020-12")
         try:
             jsonschema.Draft202012Validator.check_schema(schema)
         except jsonschema.exceptions.SchemaError as e:
             fail(f"{name}: not a valid schema: {e.message}")
-        out[key] = make(schema)
+        out[key] = make(uri)
     return out
 
 
@@ -170,8 +176,9 @@ def main():
         print("usage: validate_schemas.py EVMC SOURCE_DIR", file=sys.stderr)
         return 2
     evmc, root = sys.argv[1], Path(sys.argv[2])
-    store = load_schemas(root / "docs" / "schemas")
-    v = make_validators(store)
+    schema_dir = root / "docs" / "schemas"
+    store = load_schemas(schema_dir)
+    v = make_validators(store, schema_dir)
     checked = 0
 
     scripts = sorted((root / "resources" / "scripts").glob("*.json"))
