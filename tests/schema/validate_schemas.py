@@ -205,7 +205,8 @@ def main():
         high_path = Path(tmp) / "high-ids.json"
         high_path.write_text(json.dumps(high), encoding="utf-8")
         cases = [(p, 0, False) for p in scripts + shapes[:1]] + [
-            (root / "tests" / "cli" / "data" / "illegal-step.json", 1, True), (high_path, 0, False)]
+            (root / "tests" / "cli" / "data" / "illegal-step.json", 1, True),
+            (root / "tests" / "schema" / "data" / "rotated-timed.json", 1, True), (high_path, 0, False)]
         outputs = {}
         for path, code, refused in cases:
             what = f"run-script {path.name}"
