@@ -347,7 +347,8 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
                     }
                 }
                 if (const auto* p = mv.get("pause_s")) if (auto d = r.number(*p, field + ".pause_s", 0.0, 3600.0)) step.pause_s = *d;
-                if (const auto* c = mv.get("comment")) r.expect(*c, field + ".comment", json::Type::String);
+                if (const auto* c = mv.get("comment"))
+                    if (r.expect(*c, field + ".comment", json::Type::String)) step.comment = c->string;
                 s.steps.push_back(step);
             }
         }
@@ -393,6 +394,7 @@ std::string writeScriptJson(const Script& s, bool asShape)
             w.key("direction").value(directionName(st.request.direction));
             if (st.request.pivot_id) w.key("pivot").value(st.request.pivot_id);
             if (st.pause_s > 0) w.key("pause_s").value(st.pause_s);
+            if (!st.comment.empty()) w.key("comment").value(st.comment);
             w.endObject();
         }
         w.endArray();

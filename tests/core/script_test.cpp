@@ -50,6 +50,7 @@ TEST(Script, ParsesAllFields)
     EXPECT_EQ(s.steps[0].request.cube_id, 2);
     EXPECT_EQ(s.steps[0].request.axis, Axis::Z);
     EXPECT_DOUBLE_EQ(s.steps[0].pause_s, 0.5);
+    EXPECT_EQ(s.steps[0].comment, "up");
     EXPECT_EQ(s.steps[0].where.line, 11);
 }
 
@@ -61,6 +62,8 @@ TEST(Script, WriteThenReadIsIdentical)
     const auto again = parseScriptJson(text, "again.json");
     ASSERT_TRUE(again.ok()) << firstError(again) << "\n" << text;
     EXPECT_EQ(*again.script, *r.script);
+    // Comments survive: the app saves projects through this writer.
+    EXPECT_NE(text.find("\"comment\": \"up\""), std::string::npos) << text;
 }
 
 TEST(Script, MalformedJsonGivesLineAndColumn)

@@ -19,8 +19,12 @@ constexpr int kScriptFormatVersion = 1;
 struct ScriptStep {
     ManeuverRequest request;
     double pause_s = 0;  // wait before this maneuver starts
+    std::string comment; // the file's free text, kept so that writing the script back loses nothing
     Location where;      // where the step stood in its file (for messages)
-    bool operator==(const ScriptStep& o) const { return request == o.request && pause_s == o.pause_s; }
+    bool operator==(const ScriptStep& o) const
+    {
+        return request == o.request && pause_s == o.pause_s && comment == o.comment;
+    }
 };
 
 struct Script {
