@@ -2,6 +2,8 @@
 
 #include "link/link_text.h"
 
+#include "firmware/common/message_names.h"
+
 #include <algorithm>
 
 namespace evmc::app::link {
@@ -9,27 +11,6 @@ namespace evmc::app::link {
 using namespace evmc::protocol;
 
 namespace {
-
-const char* typeName(std::uint8_t t)
-{
-    switch (t) {
-    case kMsgPing: return "PING";
-    case kMsgStatus: return "STATUS";
-    case kMsgSchedule: return "SCHEDULE";
-    case kMsgCommands: return "COMMANDS";
-    case kMsgArm: return "ARM";
-    case kMsgTrigger: return "TRIGGER";
-    case kMsgAbort: return "ABORT";
-    case kMsgAllOff: return "ALL_OFF";
-    case kMsgClear: return "CLEAR";
-    case kMsgAck: return "ACK";
-    case kMsgNak: return "NAK";
-    case kMsgStatusReport: return "STATUS_REPORT";
-    default: return "?";
-    }
-}
-
-const char* stateName(std::uint8_t s) { return s == kStateIdle ? "idle" : s == kStateArmed ? "armed" : s == kStateRunning ? "running" : "?"; }
 
 QString nakReasonText(std::uint8_t r)
 {
@@ -323,7 +304,7 @@ void TransmitterLink::onFrame(const Frame& f)
         if (n.reason == kNakQueueFull && sent.frame.type == kMsgSchedule) {
             next_entry_ -= static_cast<std::size_t>(sent.frame.entries);  // sent again when there is room
         } else {
-            const QString m = Text::tr("the transmitter refused %1: %2").arg(QString::fromLatin1(typeName(sent.frame.type)), nakReasonText(n.reason));
+            const QString m = Text::tr("the transmitter refused %1: %2").arg(QString::fromLatin1(messageTypeName(sent.frame.type)), nakReasonText(n.reason));
             emit errorOccurred(m);
             if (state_ == State::Streaming && phase_ != Phase::Aborting) {
                 queue_.clear();
@@ -402,12 +383,12 @@ void TransmitterLink::onTick()
     for (InFlight& f : in_flight_) {
         if (now - f.sent_ms < options_.answer_timeout_ms) continue;
         if (f.tries > options_.retries)
-            return fail(Text::tr("the transmitter does not answer (%1 sent %2 times, no reply)").arg(QString::fromLatin1(typeName(f.frame.type))).arg(f.tries));
+            return fail(Text::tr("the transmitter does not answer (%1 sent %2 times, no reply)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.tries));
         if (!writeWire(f.wire)) return;
         ++f.tries;
         ++stats_.retransmissions;
         f.sent_ms = now;
-        log(true, Text::tr("%1 seq %2 sent again (try %3)").arg(QString::fromLatin1(typeName(f.frame.type))).arg(f.seq).arg(f.tries));
+        log(true, Text::tr("%1 seq %2 sent again (try %3)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.seq).arg(f.tries));
     }
     pump();
 }
@@ -478,7 +459,7 @@ QString TransmitterLink::describe(std::uint8_t type, std::uint8_t seq, const QBy
 {
     const auto* p = reinterpret_cast<const std::uint8_t*>(payload.constData());
     const auto len = static_cast<std::uint8_t>(payload.size());
-    QString s = QStringLiteral("%1 seq %2").arg(QString::fromLatin1(typeName(type))).arg(seq);
+    QString s = QStringLiteral("%1 seq %2").arg(QString::fromLatin1(messageTypeName(type))).arg(seq);
     if (type == kMsgSchedule) {
         std::uint8_t n = 0;
         if (scheduleCount(len, &n) && n > 0)
@@ -488,10 +469,10 @@ QString TransmitterLink::describe(std::uint8_t type, std::uint8_t seq, const QBy
     } else if (type == kMsgAck) {
         AckPayload a{};
         if (readAck(p, len, &a))
-            s += QStringLiteral(" %1 state %2 free %3 slot %4 flags 0x%5").arg(QString::fromLatin1(typeName(a.acked_type)), QString::fromLatin1(stateName(a.state))).arg(a.free_entries).arg(a.slot).arg(a.flags, 2, 16, QLatin1Char('0'));
+            s += QStringLiteral(" %1 state %2 free %3 slot %4 flags 0x%5").arg(QString::fromLatin1(messageTypeName(a.acked_type)), QString::fromLatin1(stateName(a.state))).arg(a.free_entries).arg(a.slot).arg(a.flags, 2, 16, QLatin1Char('0'));
     } else if (type == kMsgNak) {
         NakPayload n{};
-        if (readNak(p, len, &n)) s += QStringLiteral(" %1: %2").arg(QString::fromLatin1(typeName(n.acked_type)), nakReasonText(n.reason));
+        if (readNak(p, len, &n)) s += QStringLiteral(" %1: %2").arg(QString::fromLatin1(messageTypeName(n.acked_type)), nakReasonText(n.reason));
     } else if (type == kMsgStatusReport) {
         StatusReport r{};
         if (readStatus(p, len, &r))

@@ -1,6 +1,7 @@
 #include "emulator.h"
 
 #include "firmware/common/frame.h"
+#include "firmware/common/message_names.h"
 #include "firmware/common/messages.h"
 
 #include <cerrno>
@@ -26,25 +27,6 @@ void onSignal(int sig)
     else if (sig == SIGUSR2) g_power_down = 1;
     else g_stop = 1;
 }
-
-const char* typeName(std::uint8_t t)
-{
-    using namespace evmc::protocol;
-    switch (t) {
-    case kMsgPing: return "ping";
-    case kMsgStatus: return "status";
-    case kMsgSchedule: return "schedule";
-    case kMsgCommands: return "commands";
-    case kMsgArm: return "arm";
-    case kMsgTrigger: return "trigger";
-    case kMsgAbort: return "abort";
-    case kMsgAllOff: return "all-off";
-    case kMsgClear: return "clear";
-    default: return "unknown";
-    }
-}
-
-const char* stateName(std::uint8_t s) { return s == 0 ? "idle" : s == 1 ? "armed" : "running"; }
 
 bool makeRaw(int fd)
 {
@@ -281,7 +263,7 @@ int Emulator::run()
             if (n > 0) {
                 for (ssize_t i = 0; i < n; ++i) {
                     if (spy.push(buf[i]) == evmc::protocol::FrameDecoder::kFrameReady)
-                        event("frame", std::string(typeName(spy.frame().type)) + " seq " + std::to_string(spy.frame().seq));
+                        event("frame", std::string(evmc::protocol::messageTypeName(spy.frame().type)) + " seq " + std::to_string(spy.frame().seq));
                     transmitter_->onHostByte(buf[i], nowMs());
                 }
             } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {
@@ -303,7 +285,7 @@ int Emulator::run()
         }
         if (transmitter_->state() != last_state) {
             last_state = transmitter_->state();
-            event("state", stateName(last_state));
+            event("state", evmc::protocol::stateName(last_state));
         }
         if (!host_->flush()) {
             event("hangup", "write");

@@ -22,6 +22,7 @@ extern "C" {
 #include "sim_parts.h"
 
 #include "firmware/common/frame.h"
+#include "firmware/common/message_names.h"
 #include "firmware/common/messages.h"
 #include "firmware/cube/cube_controller.h"
 #include "firmware/drivers/tb6612fng.h"
@@ -203,23 +204,6 @@ private:
     std::uint8_t reg_ = 0;
 };
 
-const char* typeName(std::uint8_t t)
-{
-    using namespace protocol;
-    switch (t) {
-    case kMsgPing: return "ping";
-    case kMsgStatus: return "status";
-    case kMsgSchedule: return "schedule";
-    case kMsgCommands: return "commands";
-    case kMsgArm: return "arm";
-    case kMsgTrigger: return "trigger";
-    case kMsgAbort: return "abort";
-    case kMsgAllOff: return "all-off";
-    case kMsgClear: return "clear";
-    default: return "unknown";
-    }
-}
-
 protocol::FrameDecoder g_host_spy, g_device_spy;
 std::uint8_t g_last_state = protocol::kStateIdle;
 
@@ -227,7 +211,7 @@ std::uint8_t g_last_state = protocol::kStateIdle;
 void onUartIn(avr_irq_t*, uint32_t value, void*)
 {
     if (g_host_spy.push(static_cast<std::uint8_t>(value)) == protocol::FrameDecoder::kFrameReady)
-        event("frame", std::string(typeName(g_host_spy.frame().type)) + " seq " + std::to_string(g_host_spy.frame().seq));
+        event("frame", std::string(evmc::protocol::messageTypeName(g_host_spy.frame().type)) + " seq " + std::to_string(g_host_spy.frame().seq));
 }
 
 // Bytes out of it: the transmitter's answers tell its state.
@@ -242,7 +226,7 @@ void onUartOut(avr_irq_t*, uint32_t value, void*)
     else if (f.type == protocol::kMsgStatusReport && protocol::readStatus(f.payload, f.length, &s)) state = s.state;
     if (state != g_last_state) {
         g_last_state = state;
-        event("state", state == protocol::kStateIdle ? "idle" : state == protocol::kStateArmed ? "armed" : "running");
+        event("state", protocol::stateName(state));
     }
 }
 

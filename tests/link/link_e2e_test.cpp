@@ -218,7 +218,7 @@ TEST_F(EndToEnd, AbortMidStreamTurnsEveryMagnetOffWithinOneSlot)
     EXPECT_FALSE(completed_);
     waitFor([] { return false; }, 100);
 
-    const int abort_ms = eventTime(path("events.csv"), QStringLiteral("frame"), QStringLiteral("abort"));
+    const int abort_ms = eventTime(path("events.csv"), QStringLiteral("frame"), QStringLiteral("ABORT"));
     ASSERT_GE(abort_ms, 0);
     const auto recorded = readRecord(path("record.csv"));
     ASSERT_TRUE(recorded.has_value());
