@@ -42,8 +42,10 @@ int stream(Context& ctx)
                                          "(or a pseudo-terminal such as evmc-txemu's). It waits for the transmitter to answer "
                                          "(a Nano resets when its port opens), uploads the schedule as the transmitter's queue "
                                          "allows, arms it and, with --trigger, starts it; otherwise the transmitter's button "
-                                         "starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its "
-                                         "end, 3 when the link failed or the run was aborted."));
+                                         "starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged "
+                                         "or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule "
+                                         "ran to its end, 3 when the link failed or the run was stopped (aborted, the "
+                                         "transmitter's radio failed, or the transmitter stopped hearing the host)."));
     const QCommandLineOption port(QStringLiteral("port"), Text::tr("Serial port or pty path"), QStringLiteral("PATH"));
     const QCommandLineOption script(QStringLiteral("script"), Text::tr("Script file (.json)"), QStringLiteral("FILE"));
     const QCommandLineOption trigger(QStringLiteral("trigger"), Text::tr("Start at once instead of waiting for the button"));
@@ -110,6 +112,7 @@ int stream(Context& ctx)
             return kExitBadInput;
         }
     }
+    QString lastError;
 
     link::SerialSettings settings;
     settings.path = p.value(port);
@@ -119,6 +122,10 @@ int stream(Context& ctx)
     options.boot_wait_ms = static_cast<int>(bootWaitS * 1000);
     link::TransmitterLink tx(std::make_unique<link::SerialPort>(settings), options);
 
+    if (log.isOpen()) {
+        log.write(QStringLiteral("# times in s from the link's start, at %1 ms of the monotonic clock\n").arg(tx.clockReferenceMs()).toUtf8());
+        log.flush();
+    }
     QEventLoop loop;
     int code = kExitFailure;
     bool interrupted = false;
@@ -129,6 +136,7 @@ int stream(Context& ctx)
     });
     QObject::connect(&tx, &link::TransmitterLink::errorOccurred, &tx, [&](const QString& m) {
         printError(ctx, m);
+        lastError = m;
         if (tx.state() == link::TransmitterLink::State::Failed) loop.exit(kExitFailure);
     });
     QObject::connect(&tx, &link::TransmitterLink::ready, &tx, [&] {
@@ -158,7 +166,8 @@ int stream(Context& ctx)
         ctx.out.flush();
     });
     QObject::connect(&tx, &link::TransmitterLink::streamFinished, &tx, [&](bool completed, const QString& summary) {
-        ctx.out << summary << "\n";
+        if (completed) ctx.out << summary << "\n";
+        else if (summary != lastError) printError(ctx, summary);  // not twice when the link failed
         code = completed && !interrupted ? kExitOk : kExitFailure;
         loop.exit(code);
     });
@@ -199,11 +208,15 @@ int stream(Context& ctx)
         ::close(g_signal_pipe[1]);
     }
     const link::LinkStats& st = tx.stats();
-    ctx.out << Text::tr("Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.")
+    ctx.out << Text::tr("Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, "
+                        "%6 naks, %7 damaged answers received, last round trip %8 ms.")
                    .arg(st.frames_sent)
                    .arg(st.retransmissions)
+                   .arg(st.resent_damaged)
+                   .arg(st.resent_unanswered)
                    .arg(st.acks)
                    .arg(st.naks)
+                   .arg(st.bad_frames_received)
                    .arg(st.last_round_trip_ms, 0, 'f', 0)
             << "\n";
     return code;

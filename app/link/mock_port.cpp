@@ -49,6 +49,14 @@ void MockPort::drain()
     if (device) device(out);
 }
 
+void MockPort::discardOutput()
+{
+    discarded += pending_.size();
+    pending_.clear();
+}
+
+void MockPort::flushOutput(int) { drain(); }
+
 QByteArray MockPort::readAll()
 {
     QByteArray r;

@@ -21,6 +21,8 @@ public:
     qint64 bytesToWrite() const override { return pending_.size(); }
     QByteArray readAll() override;
     QString errorString() const override { return error_; }
+    void discardOutput() override;
+    void flushOutput(int timeout_ms) override;
 
     // Test controls.
     void deliver(const QByteArray& bytes);          // as if the device sent them
@@ -34,6 +36,7 @@ public:
     qint64 max_pending = 0;    // the largest bytesToWrite() ever seen
     int write_calls = 0;
     int write_calls_while_closed = 0;
+    qint64 discarded = 0;      // bytes dropped by discardOutput()
 
 private:
     void drain();

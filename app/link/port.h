@@ -23,6 +23,10 @@ public:
     virtual qint64 bytesToWrite() const = 0;        // accepted but not yet on the wire
     virtual QByteArray readAll() = 0;
     virtual QString errorString() const = 0;
+    // For a link that is giving up: drop what waits in the output buffer (stale commands), then
+    // push a last frame out, waiting at most timeout_ms for it to leave.
+    virtual void discardOutput() = 0;
+    virtual void flushOutput(int timeout_ms) = 0;
 
 signals:
     void readyRead();

@@ -2,6 +2,12 @@
 
 #include "link/link_text.h"
 
+#include <grp.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+
 namespace evmc::app::link {
 
 SerialPort::SerialPort(SerialSettings settings, QObject* parent) : Port(parent), settings_(std::move(settings))
@@ -23,7 +29,7 @@ bool SerialPort::open()
     port_.setStopBits(QSerialPort::OneStop);
     port_.setFlowControl(QSerialPort::NoFlowControl);
     if (!port_.open(QIODevice::ReadWrite)) {
-        error_ = Text::tr("cannot open %1: %2").arg(settings_.path, port_.errorString());
+        error_ = openErrorText(settings_.path, port_.error(), port_.errorString());
         return false;
     }
     // DTR: raising it resets a Nano (its bootloader then runs for 1-2 s); a pty has no modem
@@ -33,6 +39,35 @@ bool SerialPort::open()
         port_.clearError();
     }
     return true;
+}
+
+QString SerialPort::openErrorText(const QString& path, QSerialPort::SerialPortError error, const QString& qt_text)
+{
+    if (error != QSerialPort::PermissionError) return Text::tr("cannot open %1: %2").arg(path, qt_text);
+    // Qt reports both "access denied" and "in use" as a permission error: tell them apart.
+    const QByteArray native = path.toLocal8Bit();
+    if (::access(native.constData(), R_OK | W_OK) != 0 && errno == EACCES) {
+        // Serial devices belong to the group "dialout" on Debian and Ubuntu; say which group this
+        // one has when it is another.
+        QString group_name = QStringLiteral("dialout");
+        struct stat st{};
+        if (::stat(native.constData(), &st) == 0 && st.st_gid != 0)
+            if (const struct group* g = ::getgrgid(st.st_gid)) group_name = QString::fromLocal8Bit(g->gr_name);
+        return Text::tr("cannot open %1: permission denied. Add your user to the group '%2' "
+                        "(sudo usermod -aG %2 $USER), then log out and in again")
+            .arg(path, group_name);
+    }
+    return Text::tr("cannot open %1: %2 (is it open in another program, such as a serial monitor?)").arg(path, qt_text);
+}
+
+void SerialPort::discardOutput()
+{
+    if (port_.isOpen()) port_.clear(QSerialPort::Output);
+}
+
+void SerialPort::flushOutput(int timeout_ms)
+{
+    if (port_.isOpen() && port_.bytesToWrite() > 0) port_.waitForBytesWritten(timeout_ms);
 }
 
 void SerialPort::close()

@@ -28,6 +28,12 @@ public:
     qint64 bytesToWrite() const override { return port_.bytesToWrite(); }
     QByteArray readAll() override { return port_.readAll(); }
     QString errorString() const override { return error_; }
+    void discardOutput() override;
+    void flushOutput(int timeout_ms) override;
+
+    // The text for a port that will not open: what to do about it (the dialout group for a
+    // permission error) as well as what went wrong.
+    static QString openErrorText(const QString& path, QSerialPort::SerialPortError error, const QString& qt_text);
 
 private:
     void onError(QSerialPort::SerialPortError e);

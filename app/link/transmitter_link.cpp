@@ -20,6 +20,7 @@ QString nakReasonText(std::uint8_t r)
     case kNakBadPayload: return Text::tr("malformed payload");
     case kNakWrongState: return Text::tr("not allowed in the transmitter's present state");
     case kNakQueueFull: return Text::tr("queue full");
+    case kNakRadioFault: return Text::tr("its radio does not confirm its sends (radio fault)");
     default: return Text::tr("reason %1").arg(r);
     }
 }
@@ -42,6 +43,7 @@ TransmitterLink::TransmitterLink(std::unique_ptr<Port> port, LinkOptions options
 TransmitterLink::~TransmitterLink()
 {
     tick_.stop();
+    if (state_ == State::Streaming) abortBeforeLettingGo();
     if (port_->isOpen()) port_->close();
 }
 
@@ -60,6 +62,7 @@ void TransmitterLink::open()
     decoder_.reset();
     queue_.clear();
     in_flight_.clear();
+    copies_.clear();
     phase_ = Phase::None;
     status_.reset();
     stall_since_ms_ = -1;
@@ -81,6 +84,7 @@ void TransmitterLink::close()
 {
     const bool was_streaming = state_ == State::Streaming;
     tick_.stop();
+    if (was_streaming) abortBeforeLettingGo();
     queue_.clear();
     in_flight_.clear();
     phase_ = Phase::None;
@@ -92,17 +96,92 @@ void TransmitterLink::close()
 
 void TransmitterLink::fail(const QString& message)
 {
-    if (state_ == State::Failed || state_ == State::Closed) return;  // one error per failure
+    if (state_ == State::Failed || state_ == State::Closed || giving_up_) return;  // one error per failure
+    giving_up_ = true;
     const bool was_streaming = state_ == State::Streaming;
+    const bool device_may_run = state_ == State::Ready || state_ == State::Streaming;
     tick_.stop();
     queue_.clear();
     in_flight_.clear();
     phase_ = Phase::None;
-    if (port_->isOpen()) port_->close();
     log(false, Text::tr("error: %1").arg(message));
+    if (device_may_run) abortBeforeLettingGo();
+    if (port_->isOpen()) port_->close();
+    giving_up_ = false;
     setState(State::Failed);
     emit errorOccurred(message);
     if (was_streaming) emit streamFinished(false, message);
+}
+
+void TransmitterLink::abortBeforeLettingGo()
+{
+    if (!port_->isOpen()) return;
+    // What waits in the buffer is stale now; the ABORT must not queue behind it.
+    port_->discardOutput();
+    std::uint8_t buf[kMaxWireFrame];
+    if (next_seq_ == 0) next_seq_ = 1;
+    const std::uint8_t seq = next_seq_++;
+    const std::size_t n = encodeFrame(kMsgAbort, seq, nullptr, 0, buf, sizeof buf);
+    const QByteArray wire(reinterpret_cast<const char*>(buf), static_cast<qsizetype>(n));
+    int written = 0;
+    // The same seq each time: the transmitter applies the first copy that arrives intact and
+    // answers the others as retransmissions. Not through writeWire(): a failing write here must
+    // not start another failure.
+    for (int i = 0; i < options_.abort_copies && port_->isOpen(); ++i) {
+        if (port_->write(wire) != wire.size()) break;
+        stats_.bytes_sent += wire.size();
+        ++written;
+        port_->flushOutput(50);
+    }
+    if (written > 0) log(true, Text::tr("ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)").arg(seq).arg(written));
+}
+
+void TransmitterLink::recordCopy(std::uint8_t seq)
+{
+    copies_.push_back(seq);
+    // Copies whose answers never come (lost on the line) must not pile up.
+    while (copies_.size() > 64) copies_.pop_front();
+}
+
+void TransmitterLink::answeredCopy(std::uint8_t seq)
+{
+    // Answers keep the order of the copies: the ones before the answered copy lost theirs.
+    const auto it = std::find(copies_.begin(), copies_.end(), seq);
+    if (it != copies_.end()) copies_.erase(copies_.begin(), it + 1);
+}
+
+bool TransmitterLink::resend(InFlight& f, bool damaged)
+{
+    if (!writeWire(f.wire)) return false;
+    ++f.tries;
+    ++stats_.retransmissions;
+    if (damaged) {
+        ++f.damaged;
+        ++stats_.resent_damaged;
+    } else {
+        ++f.unanswered;
+        ++stats_.resent_unanswered;
+    }
+    f.sent_ms = nowMs();
+    recordCopy(f.seq);
+    log(true, damaged ? Text::tr("%1 seq %2 sent again: the transmitter got it damaged (try %3)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.seq).arg(f.tries)
+                      : Text::tr("%1 seq %2 sent again: no answer (try %3)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.seq).arg(f.tries));
+    return true;
+}
+
+QString TransmitterLink::unansweredText(const InFlight& f) const
+{
+    const QString type = QString::fromLatin1(messageTypeName(f.frame.type));
+    const int bad_answers = stats_.bad_frames_received - f.bad_answers_at_first_send;
+    if (f.damaged == 0 && bad_answers == 0)
+        return Text::tr("the transmitter does not answer (%1 sent %2 times, no reply)").arg(type).arg(f.tries);
+    return Text::tr("the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, "
+                    "%4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)")
+        .arg(type)
+        .arg(f.tries)
+        .arg(f.damaged)
+        .arg(bad_answers)
+        .arg(f.unanswered);
 }
 
 bool TransmitterLink::normalInFlight() const
@@ -143,7 +222,9 @@ bool TransmitterLink::transmit(const Outgoing& o, bool urgent)
     f.wire = wire;
     f.sent_ms = nowMs();
     f.tries = 1;
+    f.bad_answers_at_first_send = stats_.bad_frames_received;
     in_flight_.push_back(f);
+    recordCopy(seq);
     last_sent_ms_ = f.sent_ms;
     log(true, describe(o.type, seq, o.payload) + (urgent ? Text::tr(" (ahead of the queue)") : QString()));
     return true;
@@ -229,18 +310,21 @@ void TransmitterLink::onFrame(const Frame& f)
 {
     const QByteArray payload(reinterpret_cast<const char*>(f.payload), f.length);
     log(false, describe(f.type, f.seq, payload));
-    auto it = std::find_if(in_flight_.begin(), in_flight_.end(), [&](const InFlight& x) { return x.seq == f.seq; });
     if (f.type == kMsgNak && f.seq == 0) {
-        // One of our frames arrived damaged: send everything in flight again now.
+        // A copy arrived damaged: the oldest one not answered yet. Send that frame again, unless
+        // it has been answered since (through another copy).
         ++stats_.naks;
-        for (InFlight& x : in_flight_) {
-            if (!writeWire(x.wire)) return;
-            ++x.tries;
-            ++stats_.retransmissions;
-            x.sent_ms = nowMs();
-        }
+        if (copies_.empty()) return;
+        const std::uint8_t seq = copies_.front();
+        copies_.pop_front();
+        const auto damaged = std::find_if(in_flight_.begin(), in_flight_.end(), [&](const InFlight& x) { return x.seq == seq; });
+        if (damaged == in_flight_.end()) return;
+        if (damaged->damaged >= options_.damaged_retries) return fail(unansweredText(*damaged));
+        resend(*damaged, true);
         return;
     }
+    answeredCopy(f.seq);
+    auto it = std::find_if(in_flight_.begin(), in_flight_.end(), [&](const InFlight& x) { return x.seq == f.seq; });
     if (it == in_flight_.end() && state_ == State::Connecting && f.type == kMsgAck) {
         // The answer to an earlier boot ping (already replaced by a newer one) proves the
         // transmitter is up just as well.
@@ -338,9 +422,27 @@ void TransmitterLink::updateFromDevice(std::uint8_t state, std::uint8_t free_ent
     }
     emit progress(stats_.entries_sent, stats_.entries_total, stats_.slot, schedule_.total_slots);
     if (seen_running_ && state == kStateIdle && phase_ == Phase::Running) {
+        const auto due = std::count_if(schedule_.entries.begin(), schedule_.entries.end(), [&](const ScheduleEntry& e) { return e.slot < slot; });
+        const int not_sent = stats_.entries_total - static_cast<int>(due);
         if (flags & kFlagFinished) finishStream(true, Text::tr("schedule completed: %1 commands in %2 slots").arg(stats_.entries_total).arg(slot));
-        else if (flags & kFlagHostLost) finishStream(false, Text::tr("the transmitter stopped the run: it stopped hearing the host"));
-        else finishStream(false, Text::tr("the run was stopped at the transmitter"));
+        else if (flags & kFlagRadioFault)
+            finishStream(false, Text::tr("the transmitter's radio failed (a send was not confirmed) at slot %1: the run was stopped, "
+                                         "%2 of %3 commands not sent; the cubes switch off by their watchdog")
+                                    .arg(slot)
+                                    .arg(not_sent)
+                                    .arg(stats_.entries_total));
+        else if (flags & kFlagStalled)
+            finishStream(false, Text::tr("the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; "
+                                         "%2 of %3 commands not sent")
+                                    .arg(slot)
+                                    .arg(not_sent)
+                                    .arg(stats_.entries_total));
+        else if (flags & kFlagHostLost)
+            finishStream(false, Text::tr("the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent")
+                                    .arg(slot)
+                                    .arg(not_sent)
+                                    .arg(stats_.entries_total));
+        else finishStream(false, Text::tr("the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent").arg(slot).arg(not_sent).arg(stats_.entries_total));
     }
 }
 
@@ -382,13 +484,8 @@ void TransmitterLink::onTick()
 
     for (InFlight& f : in_flight_) {
         if (now - f.sent_ms < options_.answer_timeout_ms) continue;
-        if (f.tries > options_.retries)
-            return fail(Text::tr("the transmitter does not answer (%1 sent %2 times, no reply)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.tries));
-        if (!writeWire(f.wire)) return;
-        ++f.tries;
-        ++stats_.retransmissions;
-        f.sent_ms = now;
-        log(true, Text::tr("%1 seq %2 sent again (try %3)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.seq).arg(f.tries));
+        if (f.unanswered >= options_.retries) return fail(unansweredText(f));
+        if (!resend(f, false)) return;
     }
     pump();
 }

@@ -5,9 +5,13 @@
 //
 // One frame at a time is in flight (stop-and-wait), except abort and all-off, which go at once.
 // A frame without an answer is sent again (same seq, so the transmitter applies it once) up to
-// `retries` times, then the link fails. Every failure is reported once through errorOccurred();
-// the port is then closed and nothing more is written until open() is called again. The write
-// buffer is capped: frames wait rather than pile up behind a port that does not drain.
+// `retries` times, then the link fails. A copy the transmitter reports damaged (NAK of seq 0) is
+// sent again at once, and only that one: answers come in the order the copies went out, so the
+// NAK belongs to the oldest copy not answered yet. Every failure is reported once through
+// errorOccurred(); before the port closes, ABORT goes out a few times (best effort: the line may
+// be what failed), so that a transmitter that still hears us stops at once instead of after its
+// 1 s of host silence. Nothing more is written until open() is called again. The write buffer is
+// capped: frames wait rather than pile up behind a port that does not drain.
 #pragma once
 
 #include "link/link_schedule.h"
@@ -29,7 +33,9 @@ namespace evmc::app::link {
 
 struct LinkOptions {
     int answer_timeout_ms = 300;       // an ack later than this: send again
-    int retries = 3;
+    int retries = 3;                   // sends again of a frame without an answer
+    int damaged_retries = 8;           // sends again of a frame the transmitter reported damaged
+    int abort_copies = 3;              // ABORTs written before a failing or closing link lets go
     int boot_wait_ms = 4000;           // opening a Nano resets it: 1-2 s of bootloader
     int boot_ping_interval_ms = 250;
     int poll_interval_ms = 100;        // status while a schedule runs (feeds the transmitter's host-silence timer)
@@ -42,6 +48,8 @@ struct LinkOptions {
 struct LinkStats {
     int frames_sent = 0;
     int retransmissions = 0;
+    int resent_damaged = 0;     // of them: the transmitter reported the copy damaged
+    int resent_unanswered = 0;  // of them: no answer within the answer timeout
     int acks = 0;
     int naks = 0;
     int bad_frames_received = 0;
@@ -65,6 +73,8 @@ public:
     State state() const { return state_; }
     const LinkStats& stats() const { return stats_; }
     const std::optional<evmc::protocol::StatusReport>& lastStatus() const { return status_; }
+    // The monotonic clock (ms) at the time 0 of logged(): to place the log beside other records.
+    qint64 clockReferenceMs() const { return clock_.msecsSinceReference(); }
 
     void open();   // Connecting, then Ready once the transmitter answers
     void close();  // Closed; no error
@@ -99,6 +109,9 @@ private:
         QByteArray wire;
         qint64 sent_ms = 0;
         int tries = 0;
+        int damaged = 0;     // copies the transmitter reported damaged
+        int unanswered = 0;  // answer timeouts
+        int bad_answers_at_first_send = 0;  // stats_.bad_frames_received then
     };
     enum class Phase { None, Clearing, Loading, Armed, Running, Aborting };
 
@@ -109,6 +122,11 @@ private:
     void onTick();
     void pump();
     bool transmit(const Outgoing& o, bool urgent);
+    bool resend(InFlight& f, bool damaged);  // false: the link failed (f is gone)
+    void recordCopy(std::uint8_t seq);
+    void answeredCopy(std::uint8_t seq);
+    void abortBeforeLettingGo();
+    QString unansweredText(const InFlight& f) const;
     bool writeWire(const QByteArray& wire);
     void enqueue(std::uint8_t type, QByteArray payload = {}, int entries = 0);
     void sendUrgent(std::uint8_t type);
@@ -128,6 +146,8 @@ private:
     std::uint8_t next_seq_ = 1;
     std::deque<Outgoing> queue_;
     std::vector<InFlight> in_flight_;
+    std::deque<std::uint8_t> copies_;  // the seq of every copy written and not answered yet, oldest first
+    bool giving_up_ = false;
     qint64 connect_started_ms_ = 0;
     qint64 last_boot_ping_ms_ = -1;
     qint64 last_sent_ms_ = 0;

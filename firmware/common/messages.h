@@ -39,7 +39,8 @@ enum NakReason {
     kNakUnknownType = 2,
     kNakBadPayload = 3,  // wrong length or out-of-range field
     kNakWrongState = 4,  // e.g. trigger when not armed, clear while running
-    kNakQueueFull = 5    // a schedule batch larger than the free space: nothing of it was queued
+    kNakQueueFull = 5,   // a schedule batch larger than the free space: nothing of it was queued
+    kNakRadioFault = 6   // TRIGGER while the radio does not confirm its sends
 };
 
 // Status flags (StatusReport::flags, AckPayload::flags).
@@ -48,6 +49,8 @@ const uint8_t kFlagFinished = 0x02;     // the last run reached its end
 const uint8_t kFlagAborted = 0x04;      // the last run was aborted (by the host or by kFlagHostLost)
 const uint8_t kFlagHostLost = 0x08;     // the host went silent while running: aborted by itself
 const uint8_t kFlagUnderrun = 0x10;     // the queue ran dry before the end of the schedule
+const uint8_t kFlagRadioFault = 0x20;   // the radio did not confirm a send while running: aborted
+const uint8_t kFlagStalled = 0x40;      // the transmitter itself stalled for the host-silence time: aborted
 
 const uint8_t kScheduleLastBatch = 0x01;  // schedule flags: no more entries follow
 

@@ -85,7 +85,9 @@ bool Nrf24l01::send(const uint8_t* payload)
     ce_.write(false);
     for (uint8_t tries = 0; tries < 20; ++tries) {
         const uint8_t status = command(kCmdNop);
-        if (status & kTxDs) {
+        // Bit 7 of STATUS always reads 0: 0xFF is a chip that is gone (MISO floating high), not
+        // a confirmed send.
+        if (status != 0xFF && (status & kTxDs)) {
             writeRegister(kStatus, kTxDs);
             return true;
         }

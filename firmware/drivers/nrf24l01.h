@@ -37,7 +37,8 @@ public:
     bool begin(uint8_t channel, const uint8_t address[nrf24::kAddressBytes], uint8_t payload_width);
     void startTransmitter();
     void startReceiver();
-    // Sends one payload of payload_width bytes; false when TX_DS did not come within ~2 ms.
+    // Sends one payload of payload_width bytes; false when TX_DS did not come within ~2 ms (or the
+    // chip does not answer on SPI at all).
     bool send(const uint8_t* payload);
     // True and the payload in `out` (payload_width bytes) when one was received.
     bool receive(uint8_t* out);

@@ -92,8 +92,13 @@ public:
     bool send(const std::uint8_t* payload) override
     {
         const std::uint32_t t = e_.nowMs();
-        if (e_.options_.radio_dies_after_ms >= 0 && t >= static_cast<std::uint32_t>(e_.options_.radio_dies_after_ms)) {
-            if (!dead_reported_) e_.event("radio-dead", "");
+        if (after(t, e_.options_.radio_dies_after_ms)) {
+            if (!dead_reported_) e_.event("radio-dead", "sends unconfirmed");
+            dead_reported_ = true;
+            return false;  // as a dead nRF24L01: TX_DS never comes
+        }
+        if (after(t, e_.options_.radio_unheard_after_ms)) {
+            if (!dead_reported_) e_.event("radio-dead", "unheard");
             dead_reported_ = true;
             return true;  // the transmitter believes it sent: the cubes hear nothing
         }
@@ -102,6 +107,7 @@ public:
     }
 
 private:
+    static bool after(std::uint32_t t, int ms) { return ms >= 0 && t >= static_cast<std::uint32_t>(ms); }
     Emulator& e_;
     bool dead_reported_ = false;
 };
@@ -208,6 +214,10 @@ int Emulator::run()
             return 2;
         }
         std::fprintf(events_, "time_ms,event,detail\n");
+        // The monotonic clock at time 0, so that a test can place the host's own times (its
+        // QElapsedTimer runs on the same clock) on this file's.
+        const auto since_boot = std::chrono::duration_cast<std::chrono::milliseconds>(start_.time_since_epoch()).count();
+        std::fprintf(events_, "0,clock,monotonic %lld\n", static_cast<long long>(since_boot));
         std::fflush(events_);
     }
     recorder_ = std::make_unique<Recorder>(record);

@@ -23,7 +23,8 @@ struct Options {
     std::string record_path;   // magnet changes, CSV: time_ms,cube,magnet,polarity,duty,slot
     std::string events_path;   // host frames and state changes, CSV: time_ms,event,detail
     int watchdog_ms = evmc::cube::kDefaultWatchdogMs;
-    int radio_dies_after_ms = -1;  // the radio stops delivering after this time (watchdog demo)
+    int radio_dies_after_ms = -1;     // the radio chip dies: its sends are no longer confirmed
+    int radio_unheard_after_ms = -1;  // the radio sends but no cube hears it (the transmitter cannot tell)
     double duration_s = 0;     // exit after this long (0: until the port hangs up or a signal)
 };
 

@@ -1,5 +1,6 @@
 // evmc-txemu [--port PATH | --pty [--link PATH]] [--cubes N | --cube-ids 1,2,...] [--record FILE]
-//            [--events FILE] [--watchdog-ms MS] [--radio-dies-after-ms MS] [--duration S]
+//            [--events FILE] [--watchdog-ms MS] [--radio-dies-after-ms MS] [--radio-unheard-after-ms MS]
+//            [--duration S]
 #include "emulator.h"
 
 #include <cstdio>
@@ -22,7 +23,8 @@ void usage(std::FILE* f)
                  "  --record FILE            magnet changes as CSV: time_ms,cube,magnet,polarity,duty,slot\n"
                  "  --events FILE            host frames, state changes, watchdog trips as CSV\n"
                  "  --watchdog-ms MS         cube watchdog (default 200)\n"
-                 "  --radio-dies-after-ms MS the radio stops reaching the cubes after MS\n"
+                 "  --radio-dies-after-ms MS the radio chip dies after MS (its sends are unconfirmed)\n"
+                 "  --radio-unheard-after-ms MS  the radio sends after MS, but no cube hears it\n"
                  "  --duration S             exit after S seconds\n"
                  "Signals: SIGUSR1 presses the trigger button, SIGUSR2 the power-down button.\n"
                  "Exit codes: 0 done, 2 bad arguments, 3 port failure.\n");
@@ -88,6 +90,9 @@ int main(int argc, char** argv)
         } else if (a == "--radio-dies-after-ms") {
             const char* v = value("--radio-dies-after-ms");
             if (!parseInt(v, 0, 86400000, &o.radio_dies_after_ms)) bad("--radio-dies-after-ms", v);
+        } else if (a == "--radio-unheard-after-ms") {
+            const char* v = value("--radio-unheard-after-ms");
+            if (!parseInt(v, 0, 86400000, &o.radio_unheard_after_ms)) bad("--radio-unheard-after-ms", v);
         } else if (a == "--duration") {
             const char* v = value("--duration");
             char* end = nullptr;

@@ -22,6 +22,10 @@ void TransmitterController::begin(uint32_t now_ms)
     slot_ = 0;
     next_slot_ms_ = now_ms;
     last_host_ms_ = now_ms;
+    last_seen_ms_ = now_ms;
+    stale_until_ms_ = now_ms;
+    stale_ = false;
+    radio_ok_ = true;
     head_ = 0;
     count_ = 0;
     // Power-up of the transmitter: tell every cube to switch off, whatever it was doing.
@@ -52,13 +56,32 @@ StatusReport TransmitterController::status() const
     return s;
 }
 
+void TransmitterController::noteTime(uint32_t now_ms)
+{
+    const int32_t gap = static_cast<int32_t>(now_ms - last_seen_ms_);
+    if (gap >= static_cast<int32_t>(kStallMs)) {
+        if (state_ == kStateRunning) abort(kFlagStalled | kFlagHostLost);
+        decoder_.reset();  // a frame cut by the stall
+        stale_ = true;
+        stale_until_ms_ = now_ms + kStaleWindowMs;
+    }
+    if (stale_ && reached(now_ms, stale_until_ms_)) stale_ = false;
+    if (gap > 0) last_seen_ms_ = now_ms;
+}
+
 void TransmitterController::onHostByte(uint8_t byte, uint32_t now_ms)
 {
+    noteTime(now_ms);
+    // The silence is judged before this byte counts: bytes that were buffered while this
+    // controller was not running must not make a silent host look alive.
+    if (state_ == kStateRunning && static_cast<uint32_t>(now_ms - last_host_ms_) >= kHostSilenceMs) abort(kFlagHostLost);
     const FrameDecoder::Result r = decoder_.push(byte);
     if (r == FrameDecoder::kFrameReady) {
         ++frames_ok_;
+        const Frame& f = decoder_.frame();
+        if (stale_ && f.type != kMsgAbort && f.type != kMsgAllOff) return;  // buffered during a stall
         last_host_ms_ = now_ms;
-        handleFrame(decoder_.frame(), now_ms);
+        handleFrame(f, now_ms);
     } else if (r == FrameDecoder::kFrameRejected) {
         ++frames_bad_;
         sendNak(0, 0, kNakBadFrame);
@@ -128,12 +151,12 @@ void TransmitterController::start(uint32_t now_ms)
     last_host_ms_ = now_ms;  // the silence timeout counts from the start
 }
 
-void TransmitterController::abort(bool host_lost)
+void TransmitterController::abort(uint8_t why_flags)
 {
     all_off_pending_ = true;
     immediate_count_ = 0;
     clearQueue();
-    if (state_ == kStateRunning) flags_ = static_cast<uint8_t>(flags_ | kFlagAborted | (host_lost ? kFlagHostLost : 0));
+    if (state_ == kStateRunning) flags_ = static_cast<uint8_t>(flags_ | kFlagAborted | why_flags);
     state_ = kStateIdle;
 }
 
@@ -205,11 +228,12 @@ void TransmitterController::handleFrame(const Frame& f, uint32_t now_ms)
     case kMsgTrigger:
         if (f.length != 0) return sendNak(f.type, f.seq, kNakBadPayload);
         if (state_ != kStateArmed) return sendNak(f.type, f.seq, kNakWrongState);
+        if (!radio_ok_) return sendNak(f.type, f.seq, kNakRadioFault);
         start(now_ms);
         return sendAck(f.type, f.seq);
     case kMsgAbort:
         if (f.length != 0) return sendNak(f.type, f.seq, kNakBadPayload);
-        abort(false);
+        abort(0);
         return sendAck(f.type, f.seq);
     case kMsgAllOff:
         if (f.length != 0) return sendNak(f.type, f.seq, kNakBadPayload);
@@ -227,12 +251,12 @@ void TransmitterController::handleFrame(const Frame& f, uint32_t now_ms)
 
 void TransmitterController::pressTrigger(uint32_t now_ms)
 {
-    if (state_ == kStateArmed) start(now_ms);
+    if (state_ == kStateArmed && radio_ok_) start(now_ms);
 }
 
 void TransmitterController::pressPowerDown()
 {
-    if (state_ == kStateRunning) abort(false);
+    if (state_ == kStateRunning) abort(0);
     else all_off_pending_ = true;
 }
 
@@ -266,8 +290,14 @@ void TransmitterController::emitSlot()
     }
     uint8_t payload[kRadioPayloadBytes];
     writeRadioPayload(commands, n, payload);
-    if (radio_.send(payload)) ++radio_packets_;
-    else ++radio_failures_;
+    radio_ok_ = radio_.send(payload);
+    if (radio_ok_) {
+        ++radio_packets_;
+    } else {
+        ++radio_failures_;
+        // What this slot carried never went out: the run cannot go on as scheduled.
+        if (state_ == kStateRunning) abort(kFlagRadioFault);
+    }
 
     if (state_ == kStateRunning) {
         ++slot_;
@@ -284,7 +314,8 @@ void TransmitterController::emitSlot()
 
 void TransmitterController::tick(uint32_t now_ms)
 {
-    if (state_ == kStateRunning && static_cast<uint32_t>(now_ms - last_host_ms_) >= kHostSilenceMs) abort(true);
+    noteTime(now_ms);
+    if (state_ == kStateRunning && static_cast<uint32_t>(now_ms - last_host_ms_) >= kHostSilenceMs) abort(kFlagHostLost);
     if (!reached(now_ms, next_slot_ms_)) return;
     emitSlot();
     next_slot_ms_ += slot_ms_;

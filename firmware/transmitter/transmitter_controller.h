@@ -6,7 +6,13 @@
 // order: a pending all-off (ABORT, ALL_OFF, the power-down button), then immediate commands
 // (COMMANDS), then, while running, the queued entries due by this slot (at most 8), else a
 // keep-alive that feeds the cubes' watchdogs. A running schedule aborts by itself when the host
-// has been silent for kHostSilenceMs.
+// has been silent for kHostSilenceMs, when the radio does not confirm a send (the entries of that
+// slot are lost, so the maneuver cannot go on), and when the transmitter itself was stalled (not
+// called) for kHostSilenceMs: it could not have heard the host, and the cubes' watchdogs have
+// switched them off meanwhile, so resuming would start magnets mid-maneuver. The frames that
+// arrive in the first kStaleWindowMs after such a stall were buffered while it stalled, possibly
+// from a host that has given up since: they are ignored, except ABORT and ALL_OFF (which only
+// ever switch off).
 #ifndef EVMC_FIRMWARE_TRANSMITTER_TRANSMITTER_CONTROLLER_H
 #define EVMC_FIRMWARE_TRANSMITTER_TRANSMITTER_CONTROLLER_H
 
@@ -35,6 +41,8 @@ protected:
 
 const uint8_t kQueueCapacity = 48;       // 240 bytes of the ATmega328P's 2 KB
 const uint16_t kHostSilenceMs = 1000;
+const uint16_t kStallMs = kHostSilenceMs;
+const uint8_t kStaleWindowMs = 50;
 
 class TransmitterController {
 public:
@@ -62,7 +70,8 @@ private:
     void sendFrame(uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t length);
     void forgetAnswered();
     void start(uint32_t now_ms);
-    void abort(bool host_lost);
+    void abort(uint8_t why_flags);  // kFlagHostLost, kFlagRadioFault, kFlagStalled or 0
+    void noteTime(uint32_t now_ms);  // detects a stall of this controller
     void emitSlot();
     void clearQueue();
     uint8_t freeEntries() const { return static_cast<uint8_t>(kQueueCapacity - count_); }
@@ -77,6 +86,10 @@ private:
     uint16_t slot_;             // the slot the next emitSlot() serves while running
     uint32_t next_slot_ms_;
     uint32_t last_host_ms_;
+    uint32_t last_seen_ms_;   // the last call of tick() or onHostByte()
+    uint32_t stale_until_ms_; // after a stall: frames before this are stale
+    bool stale_;
+    bool radio_ok_;           // the last send was confirmed
 
     protocol::ScheduleEntry queue_[kQueueCapacity];
     uint8_t head_;
