@@ -9,6 +9,12 @@ add_library(evmc_firmware_logic STATIC
 target_link_libraries(evmc_firmware_logic PUBLIC evmc::protocol)
 add_library(evmc::firmware_logic ALIAS evmc_firmware_logic)
 
+# Register-level models of the nRF24L01 and the SX1509: the chips under the driver tests and in
+# the simavr runner (host only).
+add_library(evmc_chipmodels STATIC chipmodels/nrf24l01_model.cpp chipmodels/sx1509_model.cpp)
+target_link_libraries(evmc_chipmodels PUBLIC evmc::firmware_logic)
+add_library(evmc::chipmodels ALIAS evmc_chipmodels)
+
 # evmc-txemu: the transmitter and N cubes on a pseudo-terminal (needs no Qt).
 add_executable(evmc-txemu emulator/main.cpp emulator/emulator.cpp)
 target_link_libraries(evmc-txemu PRIVATE evmc::firmware_logic)
@@ -23,10 +29,10 @@ if(TARGET evmc_avr_images)
   find_library(EVMC_SIMAVR_LIB simavr)
   find_library(EVMC_SIMAVR_PARTS_LIB simavrparts)
   if(EVMC_SIMAVR_INCLUDE AND EVMC_SIMAVR_PARTS_INCLUDE AND EVMC_SIMAVR_LIB AND EVMC_SIMAVR_PARTS_LIB)
-    add_executable(evmc-txsim simavr/txsim.cpp simavr/sim_parts.cpp)
+    add_executable(evmc-txsim simavr/txsim.cpp)
     target_compile_options(evmc-txsim PRIVATE -Wno-missing-field-initializers)  # simavr's C structs
     target_include_directories(evmc-txsim PRIVATE ${EVMC_SIMAVR_INCLUDE} ${EVMC_SIMAVR_PARTS_INCLUDE})
-    target_link_libraries(evmc-txsim PRIVATE evmc::firmware_logic ${EVMC_SIMAVR_PARTS_LIB} ${EVMC_SIMAVR_LIB} pthread util)
+    target_link_libraries(evmc-txsim PRIVATE evmc::chipmodels ${EVMC_SIMAVR_PARTS_LIB} ${EVMC_SIMAVR_LIB} pthread util)
     add_dependencies(evmc-txsim evmc_avr_images)
     set_property(GLOBAL PROPERTY EVMC_TRANSMITTER_ELF ${EVMC_AVR_BINARY_DIR}/evmc-transmitter.elf)
     set_property(GLOBAL PROPERTY EVMC_CUBE_ELF ${EVMC_AVR_BINARY_DIR}/evmc-cube.elf)

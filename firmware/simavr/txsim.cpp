@@ -19,8 +19,8 @@ extern "C" {
 #include <uart_pty.h>
 }
 
-#include "sim_parts.h"
-
+#include "firmware/chipmodels/nrf24l01_model.h"
+#include "firmware/chipmodels/sx1509_model.h"
 #include "firmware/common/frame.h"
 #include "firmware/common/message_names.h"
 #include "firmware/common/messages.h"
@@ -121,7 +121,7 @@ public:
         return true;
     }
     avr_t* avr = nullptr;
-    sim::RadioModel radio;
+    chipmodels::Nrf24l01Model radio;
     bool crashed = false;
 
 private:
@@ -131,15 +131,17 @@ private:
         avr_raise_irq(m->spi_in_, m->radio.transfer(static_cast<std::uint8_t>(v)));
     }
     static void onCsn(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.select(v == 0); }
-    static void onCe(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.setCe(v != 0); }
+    static void onCe(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.write(v != 0); }
     avr_irq_t* spi_in_ = nullptr;
 };
 
 // The real cube image: ID in EEPROM, two SX1509s on the I2C bus, magnets read off their pins.
 class ImageCube {
 public:
-    ImageCube(const char* elf, int id) : id(id), mcu(elf), expanders{sim::Sx1509Model(0x3E), sim::Sx1509Model(0x3F)}
+    ImageCube(const char* elf, int id) : id(id), mcu(elf)
     {
+        expanders.attach(0x3E);
+        expanders.attach(0x3F);
         if (!mcu.ok()) return;
         // EEPROM as firmware/avr/main_cube.cpp reads it: marker 0xE5, then the ID.
         std::uint8_t ee[3] = {0xE5, static_cast<std::uint8_t>(id & 0xFF), static_cast<std::uint8_t>(id >> 8)};
@@ -150,20 +152,14 @@ public:
     }
     int id;
     Mcu mcu;
-    sim::Sx1509Model expanders[2];
+    chipmodels::Sx1509Bus expanders;
     MagnetState state;
 
 private:
-    sim::Sx1509Model* find(std::uint8_t addr7)
-    {
-        for (auto& x : expanders)
-            if (x.address() == addr7) return &x;
-        return nullptr;
-    }
     void readMagnets()
     {
         for (std::uint8_t m = 1; m <= 12; ++m) {
-            const sim::Sx1509Model& x = expanders[(m - 1) / 6];
+            const chipmodels::Sx1509Model& x = *expanders.find(m <= 6 ? 0x3E : 0x3F);
             const std::uint8_t k = static_cast<std::uint8_t>((m - 1) % 6);
             const int in1 = x.output(static_cast<std::uint8_t>(2 * k)), in2 = x.output(static_cast<std::uint8_t>(2 * k + 1));
             const int stby = x.output(static_cast<std::uint8_t>(12 + k / 2));
@@ -185,7 +181,7 @@ private:
             c->selected_ = nullptr;
         }
         if (msg & TWI_COND_START) {
-            c->selected_ = c->find(static_cast<std::uint8_t>(v.u.twi.addr >> 1));
+            c->selected_ = c->expanders.find(static_cast<std::uint8_t>(v.u.twi.addr >> 1));
             c->first_ = true;
             if (c->selected_) avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_ACK, v.u.twi.addr, 1));
         }
@@ -199,7 +195,7 @@ private:
         if (msg & TWI_COND_READ) avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_READ, c->selected_->address(), c->selected_->read(c->reg_++)));
     }
     avr_irq_t* twi_in_ = nullptr;
-    sim::Sx1509Model* selected_ = nullptr;
+    chipmodels::Sx1509Model* selected_ = nullptr;
     bool first_ = false;
     std::uint8_t reg_ = 0;
 };

@@ -6,8 +6,7 @@ evmc_add_gtest(firmware_tests
     transmitter_test.cpp
     cube_test.cpp
     drivers_test.cpp
-    fake_hardware.cpp
-  LIBS evmc::firmware_logic)
+  LIBS evmc::firmware_logic evmc::chipmodels)
 
 # The AVR images: built and within the ATmega328P's limits (firmware/avr/avr_images.cmake).
 get_property(evmc_avr_size_check GLOBAL PROPERTY EVMC_AVR_SIZE_CHECK)

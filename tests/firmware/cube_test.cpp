@@ -188,3 +188,22 @@ TEST(CubeIdConsole, SetsAndQueriesTheStoredId)
     }
     EXPECT_EQ(line("ID 9"), cube::kIdSet);  // fine again after a too-long line
 }
+
+// docs/protocol.md, section 3: "The cubes switch every magnet off when no valid radio payload has
+// come for 200 ms (10 slots)". The documented number, not the code's constant, and the default
+// watchdog (no length passed).
+TEST(Cube, TheDefaultWatchdogIsTheDocumented200Ms)
+{
+    const uint32_t documented_ms = 200;
+    RecordingMagnets m;
+    cube::CubeController c(m, 3);
+    c.begin(5000);
+    auto on = payload({magnet(3, 4, 1)});
+    ASSERT_TRUE(c.onRadioPayload(on.data(), kRadioPayloadBytes, 5000));
+    c.tick(5000 + documented_ms - 1);  // just inside
+    EXPECT_FALSE(c.watchdogTripped());
+    EXPECT_TRUE(c.anyOn());
+    c.tick(5000 + documented_ms + 1);  // just outside
+    EXPECT_TRUE(c.watchdogTripped());
+    EXPECT_FALSE(c.anyOn());
+}

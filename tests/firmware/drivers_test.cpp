@@ -176,3 +176,20 @@ TEST(MagnetBank, StaysInStandbyWhenAnExpanderIsMissing)
     EXPECT_EQ(bus.output(0x3E, 0), 0);   // refused: not ready
     EXPECT_EQ(bus.output(0x3E, 12), 0);  // STBY low
 }
+
+TEST(Nrf24l01, SendFailsWhenTheChipIsGoneAfterBegin)
+{
+    // Unplugged after configuring: MISO floats high and STATUS reads 0xFF, whose TX_DS bit is set.
+    // That must not count as a confirmed send.
+    fakes::Air air;
+    fakes::FakeNrf24 chip(air);
+    fakes::NoDelay delay;
+    Nrf24l01 tx(chip, chip, delay);
+    ASSERT_TRUE(tx.begin(76, kAddress, 25));
+    tx.startTransmitter();
+    uint8_t payload[25] = {1};
+    EXPECT_TRUE(tx.send(payload));
+    chip.absent = true;
+    EXPECT_FALSE(tx.send(payload));
+    EXPECT_EQ(chip.transmitted, 1);
+}

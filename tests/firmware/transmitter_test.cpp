@@ -3,6 +3,7 @@
 #include "firmware/common/command.h"
 #include "firmware/common/frame.h"
 #include "firmware/common/messages.h"
+#include "firmware/cube/cube_controller.h"
 #include "firmware/transmitter/transmitter_controller.h"
 
 #include <gtest/gtest.h>
@@ -48,14 +49,21 @@ struct Bench {
 
     Frame send(uint8_t type, const std::vector<uint8_t>& payload = {}, int use_seq = -1)
     {
-        uint8_t w[kMaxWireFrame];
-        const uint8_t s = use_seq >= 0 ? static_cast<uint8_t>(use_seq) : ++seq;
-        const size_t n = encodeFrame(type, s, payload.data(), static_cast<uint8_t>(payload.size()), w, sizeof w);
         const size_t before = host.frames.size();
-        for (size_t i = 0; i < n; ++i) tx.onHostByte(w[i], now);
+        sendUnanswered(type, payload, use_seq);
         EXPECT_EQ(host.frames.size(), before + 1) << "one answer per frame";
         return host.frames.empty() ? Frame{} : host.frames.back();
     }
+    // The frame's bytes, whatever comes back (host.frames shows it).
+    void sendUnanswered(uint8_t type, const std::vector<uint8_t>& payload = {}, int use_seq = -1)
+    {
+        uint8_t w[kMaxWireFrame];
+        const uint8_t s = use_seq >= 0 ? static_cast<uint8_t>(use_seq) : ++seq;
+        const size_t n = encodeFrame(type, s, payload.data(), static_cast<uint8_t>(payload.size()), w, sizeof w);
+        for (size_t i = 0; i < n; ++i) tx.onHostByte(w[i], now);
+    }
+    // The controller is not called for `ms` (its process was stopped, its loop blocked).
+    void stall(uint32_t ms) { now += ms; }
     void advance(uint32_t ms)
     {
         for (uint32_t i = 0; i < ms; ++i) tx.tick(++now);
@@ -102,6 +110,23 @@ uint8_t nakReason(const Frame& f)
     EXPECT_TRUE(readNak(f.payload, f.length, &n));
     return n.reason;
 }
+
+// A cube fed with what the transmitter radioed: what it does, not the words decoded.
+struct RecordingCube : cube::MagnetDriver {
+    explicit RecordingCube(uint16_t id) : controller(*this, id) { controller.begin(0); }
+    void setMagnet(uint8_t, int8_t, uint8_t) override {}
+    void allOff() override {}
+    size_t feed(const std::vector<std::vector<RadioCommand>>& packets, size_t from, uint32_t now)
+    {
+        for (size_t i = from; i < packets.size(); ++i) {
+            uint8_t p[kRadioPayloadBytes];
+            writeRadioPayload(packets[i].data(), static_cast<uint8_t>(packets[i].size()), p);
+            controller.onRadioPayload(p, kRadioPayloadBytes, now);
+        }
+        return packets.size();
+    }
+    cube::CubeController controller;
+};
 
 } // namespace
 
@@ -254,13 +279,19 @@ TEST(Transmitter, ARetransmittedFrameIsAnsweredAgainButAppliedOnce)
     EXPECT_EQ(b.tx.queued(), 1);
 }
 
+// docs/protocol.md, section 3: "A running schedule is stopped by the transmitter itself (all off)
+// when no valid frame has come from the host for 1 s." The documented literal, not the code's
+// constant: raising the constant must fail here.
+const uint32_t kDocumentedHostSilenceMs = 1000;
+const uint32_t kDocumentedSlotMs = 20;  // the default message slot (the paper's 20 ms)
+
 TEST(Transmitter, AbortsByItselfWhenTheHostGoesSilentWhileRunning)
 {
     Bench b;
     b.schedule({{0, word(1, 1, 1), 255}, {200, word(1, 1, 0), 0}}, true);
     b.send(kMsgArm, {20});
     b.send(kMsgTrigger);
-    b.advance(transmitter::kHostSilenceMs - 10);
+    b.advance(kDocumentedHostSilenceMs - 10);
     EXPECT_EQ(b.tx.state(), kStateRunning);
     const size_t before = b.radio.packets.size();
     b.advance(30);
@@ -348,4 +379,127 @@ TEST(Transmitter, ANewSessionNumberingFromOneIsNotTakenForRetransmissions)
     b.send(kMsgPing, {}, 1);
     b.send(kMsgSchedule, batch, 2);
     EXPECT_EQ(b.tx.queued(), 2);
+}
+
+TEST(Transmitter, TheHostSilenceLimitIsTheDocumentedOneSecond)
+{
+    Bench b;
+    b.schedule({{0, word(1, 1, 1), 255}, {400, word(1, 1, 0), 0}}, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    // A frame just inside the second keeps the run going; the silence counts from it.
+    b.advance(kDocumentedHostSilenceMs - 1);
+    EXPECT_EQ(b.tx.state(), kStateRunning);
+    b.send(kMsgStatus);
+    b.advance(kDocumentedHostSilenceMs - 1);  // just inside
+    EXPECT_EQ(b.tx.state(), kStateRunning);
+    b.advance(2);  // just outside
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+    EXPECT_TRUE(b.tx.status().flags & kFlagHostLost);
+}
+
+TEST(Transmitter, AbortReachesTheCubesWithinOneSlot)
+{
+    // The worst case: ABORT arrives just after a slot went out. The all-off is the next payload,
+    // ahead of the entries due in that slot, and a cube fed by this radio is off by then.
+    Bench b;
+    RecordingCube cube(1);
+    std::vector<ScheduleEntry> e;
+    for (uint16_t s = 0; s < 40; ++s) e.push_back({s, word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
+    b.schedule(std::vector<ScheduleEntry>(e.begin(), e.begin() + 12), false);
+    b.send(kMsgArm, {static_cast<uint8_t>(kDocumentedSlotMs)});
+    b.send(kMsgTrigger);
+    b.advance(1);  // slot 0
+    size_t fed = cube.feed(b.radio.packets, 0, b.now);
+    b.advance(kDocumentedSlotMs * 3 - 1);
+    fed = cube.feed(b.radio.packets, fed, b.now);
+    ASSERT_TRUE(cube.controller.anyOn());
+    const size_t before = b.radio.packets.size();
+    const uint32_t abort_at = b.now;
+    b.send(kMsgAbort);
+    b.advance(kDocumentedSlotMs - 1);  // just inside the slot: nothing new has gone out yet
+    EXPECT_EQ(b.radio.packets.size(), before);
+    b.advance(1);  // one slot after the abort
+    ASSERT_EQ(b.radio.packets.size(), before + 1);
+    EXPECT_TRUE(isAllOff(b.radio.packets[before]));
+    cube.feed(b.radio.packets, fed, b.now);
+    EXPECT_FALSE(cube.controller.anyOn());
+    EXPECT_LE(b.now - abort_at, kDocumentedSlotMs);
+}
+
+TEST(Transmitter, AStallOfTheHostSilenceTimeStopsTheRunAndIgnoresTheFramesBufferedMeanwhile)
+{
+    Bench b;
+    std::vector<ScheduleEntry> e;
+    for (uint16_t s = 0; s < 12; ++s) e.push_back({static_cast<uint16_t>(s * 10), word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
+    b.schedule(e, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    b.advance(100);
+    const size_t frames = b.host.frames.size();
+    b.stall(2000);  // SIGSTOP for 2 s; the host's polls wait in the serial buffer
+    b.sendUnanswered(kMsgStatus);
+    b.sendUnanswered(kMsgTrigger);
+    EXPECT_EQ(b.host.frames.size(), frames) << "stale frames are not answered";
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+    EXPECT_TRUE(b.tx.status().flags & kFlagStalled);
+    EXPECT_TRUE(b.tx.status().flags & kFlagAborted);
+    const size_t before = b.radio.packets.size();
+    b.advance(200);
+    ASSERT_GT(b.radio.packets.size(), before);
+    EXPECT_TRUE(isAllOff(b.radio.packets[before]));
+    for (size_t i = before + 1; i < b.radio.packets.size(); ++i) EXPECT_TRUE(isKeepAlive(b.radio.packets[i])) << "no magnet command after the stall";
+    // Past the stale window, the host is heard again.
+    EXPECT_EQ(b.send(kMsgStatus).type, kMsgStatusReport);
+}
+
+TEST(Transmitter, AbortIsAppliedEvenWhenItWasBufferedDuringAStall)
+{
+    Bench b;
+    b.send(kMsgAllOff);
+    b.advance(100);
+    b.stall(1500);
+    b.send(kMsgAbort);  // ABORT only ever switches off: applied and answered
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+}
+
+TEST(Transmitter, AStallJustShorterThanTheHostSilenceTimeKeepsTheRun)
+{
+    Bench b;
+    b.schedule({{0, word(1, 1, 1), 255}, {400, word(1, 1, 0), 0}}, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    b.advance(50);
+    b.send(kMsgStatus);
+    b.stall(kDocumentedHostSilenceMs - 100);
+    EXPECT_EQ(b.send(kMsgStatus).type, kMsgStatusReport);
+    EXPECT_EQ(b.tx.state(), kStateRunning);
+    EXPECT_FALSE(b.tx.status().flags & kFlagStalled);
+}
+
+TEST(Transmitter, ARadioThatDoesNotConfirmASendStopsTheRunAndRefusesATrigger)
+{
+    Bench b;
+    std::vector<ScheduleEntry> e;
+    for (uint16_t s = 0; s < 12; ++s) e.push_back({static_cast<uint16_t>(s * 5), word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
+    b.schedule(e, true);
+    b.send(kMsgArm, {20});
+    b.send(kMsgTrigger);
+    b.advance(50);
+    b.radio.ok = false;
+    b.advance(20);
+    EXPECT_EQ(b.tx.state(), kStateIdle);
+    EXPECT_TRUE(b.tx.status().flags & kFlagRadioFault);
+    EXPECT_TRUE(b.tx.status().flags & kFlagAborted);
+    EXPECT_GE(b.tx.status().radio_failures, 1);
+    // Armed again while the radio still fails: the trigger (message or button) is refused.
+    b.schedule({{0, word(1, 1, 1), 255}}, true);
+    b.send(kMsgArm, {20});
+    EXPECT_EQ(nakReason(b.send(kMsgTrigger)), kNakRadioFault);
+    b.tx.pressTrigger(b.now);
+    EXPECT_EQ(b.tx.state(), kStateArmed);
+    // Back: the next confirmed keep-alive clears it.
+    b.radio.ok = true;
+    b.advance(20);
+    EXPECT_EQ(ack(b.send(kMsgTrigger)).state, kStateRunning);
 }

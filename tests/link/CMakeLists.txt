@@ -8,10 +8,13 @@ evmc_add_gtest(link_tests
     link_schedule_test.cpp
   LIBS evmc_link evmc::firmware_logic)
 
-# End to end: the app's link, a socat pty pair, the emulator. Needs socat; skips without it.
+# End to end: the app's link, a socat pty pair (or the fault proxy), the emulator. Needs socat (a
+# declared test dependency: fails without it).
 evmc_add_gtest(link_e2e_tests
   SOURCES
     link_e2e_test.cpp
+    link_faults_e2e_test.cpp
+    fault_proxy.cpp
     timeline.cpp
   LIBS evmc_link)
 target_compile_definitions(link_e2e_tests PRIVATE EVMC_TXEMU="$<TARGET_FILE:evmc-txemu>" EVMC_CLI="$<TARGET_FILE:evmc>")

@@ -75,7 +75,8 @@ protected:
     void SetUp() override
     {
         socat_path_ = QStandardPaths::findExecutable(QStringLiteral("socat"));
-        if (socat_path_.isEmpty()) GTEST_SKIP() << "socat is not installed (Debian package socat)";
+        // A declared dependency of the tests: missing, the tests fail rather than pass unseen.
+        ASSERT_FALSE(socat_path_.isEmpty()) << "socat is not installed (Debian package socat)";
         ASSERT_TRUE(dir_.isValid());
     }
 
@@ -272,7 +273,7 @@ TEST_F(EndToEnd, CubeWatchdogSwitchesEverythingOffWhenTheRadioDies)
 {
     // The stream starts about 0.2 s after the emulator; the pivot's hinge magnets are on from the
     // trigger for 1.5 s, so at 1.0 s the radio dies with magnets on.
-    ASSERT_NO_FATAL_FAILURE(startRig({QStringLiteral("--radio-dies-after-ms"), QStringLiteral("1000")}));
+    ASSERT_NO_FATAL_FAILURE(startRig({QStringLiteral("--radio-unheard-after-ms"), QStringLiteral("1000")}));
     auto link = connectLink();
     ASSERT_TRUE(link->startStream(scheduleOf("pivot.json"), true));
     waitFor([] { return false; }, 1600);

@@ -312,9 +312,167 @@ TEST_F(LinkOverMockPort, RandomBytesAndFramesFromTheDeviceNeverCrashTheLink)
         p.deliver(bytes);
         if (i % 500 == 0) QCoreApplication::processEvents();
     }
-    // Whatever it made of that, it is in a defined state and did not write without bound.
-    EXPECT_TRUE(link.state() == TransmitterLink::State::Ready || link.state() == TransmitterLink::State::Streaming ||
-                link.state() == TransmitterLink::State::Failed);
+    // Whatever it made of that, it is in a state possible here (no stream was started: Ready, or
+    // Failed with one error, e.g. a frame reported damaged too often) and did not write without bound.
+    const auto st = link.state();
+    EXPECT_TRUE(st == TransmitterLink::State::Ready || st == TransmitterLink::State::Failed);
+    if (st == TransmitterLink::State::Failed) EXPECT_EQ(c.errors.size(), 1) << c.errors.join("; ").toStdString();
+    EXPECT_EQ(c.finished, 0);
     EXPECT_LT(p.written.size(), 200000);
     EXPECT_GT(link.stats().bad_frames_received, 1000);
+}
+
+// Answers later than the answer timeout: every frame is sent again before its first answer comes,
+// and both answers arrive, the second while the next frame is in flight. Matched by sequence
+// number, each entry is queued once, in order; matched to the oldest frame in flight, the late
+// duplicate answers would be taken for the next frames' and the stream would go wrong.
+TEST_F(LinkOverMockPort, AnswersLaterThanTheTimeoutAreMatchedBySequenceNumber)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    dev.reply_delay_ms = 200;
+    LinkOptions o = fast();
+    ASSERT_EQ(o.answer_timeout_ms, 150);
+    TransmitterLink link(std::move(port), o);
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    const LinkSchedule s = testSchedule(120, 3);
+    ASSERT_TRUE(link.startStream(s, true));
+    ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 20000));
+    EXPECT_TRUE(c.completed);
+    EXPECT_TRUE(c.errors.isEmpty()) << c.errors.join("; ").toStdString();
+    EXPECT_GT(link.stats().resent_unanswered, 10) << "the answers must really come after the timeout";
+    ASSERT_EQ(dev.radioed.size(), s.entries.size()) << "every entry exactly once";
+    for (size_t i = 0; i < s.entries.size(); ++i) EXPECT_EQ(dev.radioed[i], s.entries[i].word) << "entry " << i;
+}
+
+TEST_F(LinkOverMockPort, ADamagedCopyIsSentAgainAloneAtOnce)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    uint8_t w[protocol::kMaxWireFrame];
+    auto deliver = [&](uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t len) {
+        const size_t n = protocol::encodeFrame(type, seq, payload, len, w, sizeof w);
+        p.deliver(QByteArray(reinterpret_cast<const char*>(w), static_cast<qsizetype>(n)));
+    };
+    uint8_t ack[protocol::kAckBytes];
+    protocol::writeAck(protocol::AckPayload{protocol::kMsgPing, protocol::kStateIdle, 48, 0, 0}, ack);
+    deliver(protocol::kMsgAck, 1, ack, sizeof ack);  // the boot ping, seq 1
+    ASSERT_EQ(link.state(), TransmitterLink::State::Ready);
+    link.allOff();  // seq 3, at once past the STATUS (seq 2) the link sends once Ready
+    link.allOff();  // seq 4
+    waitFor([] { return false; }, 20);
+    uint8_t status[protocol::kStatusBytes];
+    protocol::writeStatus(protocol::StatusReport{}, status);
+    deliver(protocol::kMsgStatusReport, 2, status, sizeof status);
+    const qsizetype before = p.written.size();
+    // The transmitter got the next copy, seq 3, damaged.
+    uint8_t nak[protocol::kNakBytes];
+    protocol::writeNak(protocol::NakPayload{0, protocol::kNakBadFrame, protocol::kStateIdle, 48}, nak);
+    deliver(protocol::kMsgNak, 0, nak, sizeof nak);
+    waitFor([] { return false; }, 20);
+    protocol::FrameDecoder d;
+    std::vector<std::pair<uint8_t, uint8_t>> resent;  // type, seq
+    for (qsizetype i = before; i < p.written.size(); ++i)
+        if (d.push(static_cast<uint8_t>(p.written[i])) == protocol::FrameDecoder::kFrameReady) resent.emplace_back(d.frame().type, d.frame().seq);
+    ASSERT_EQ(resent.size(), 1u) << "the damaged copy alone, not everything in flight";
+    EXPECT_EQ(resent[0].first, protocol::kMsgAllOff);
+    EXPECT_EQ(resent[0].second, 3);
+    EXPECT_EQ(link.stats().resent_damaged, 1);
+    EXPECT_TRUE(c.errors.isEmpty());
+}
+
+TEST_F(LinkOverMockPort, CorruptedBytesToTheTransmitterAreRecoveredAndEveryEntryQueuedOnce)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    dev.corrupt_to_device = 0.02;
+    const LinkSchedule s = testSchedule(120, 2);
+    ASSERT_TRUE(link.startStream(s, true));
+    ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 20000));
+    EXPECT_TRUE(c.completed);
+    EXPECT_TRUE(c.errors.isEmpty()) << c.errors.join("; ").toStdString();
+    EXPECT_GT(dev.corrupted, 5);
+    EXPECT_GT(link.stats().resent_damaged, 0);
+    EXPECT_LE(link.stats().resent_damaged, link.stats().naks) << "one frame sent again per damaged copy, not everything in flight";
+    ASSERT_EQ(dev.radioed.size(), s.entries.size());
+    for (size_t i = 0; i < s.entries.size(); ++i) EXPECT_EQ(dev.radioed[i], s.entries[i].word) << "entry " << i;
+}
+
+TEST_F(LinkOverMockPort, AFailingLinkWritesAbortBeforeItLetsGoAndNothingSwitchesOnAfter)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    size_t radioed_at_decision = 0;
+    QObject::connect(&link, &TransmitterLink::errorOccurred, [&] { radioed_at_decision = dev.radioed.size(); });
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    ASSERT_TRUE(link.startStream(testSchedule(300, 2), true));
+    ASSERT_TRUE(waitFor([&] { return dev.tx.state() == protocol::kStateRunning; }, 2000));
+    waitFor([] { return false; }, 200);
+    dev.drop_replies = 1 << 30;  // the answers vanish; the transmitter still hears the host
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Failed; }, 3000));
+    ASSERT_EQ(c.errors.size(), 1);
+    EXPECT_TRUE(c.errors[0].contains("no reply")) << c.errors[0].toStdString();
+    waitFor([] { return false; }, 300);
+    EXPECT_EQ(dev.tx.state(), protocol::kStateIdle) << "the ABORT did not arrive";
+    EXPECT_TRUE(dev.tx.status().flags & protocol::kFlagAborted);
+    EXPECT_FALSE(dev.tx.status().flags & protocol::kFlagHostLost) << "stopped by the ABORT, not by the silence";
+    EXPECT_EQ(dev.radioed.size(), radioed_at_decision) << "magnet commands went out after the host gave up";
+}
+
+TEST_F(LinkOverMockPort, ClosingMidStreamStopsTheTransmitter)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    Counter c(link);
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    ASSERT_TRUE(link.startStream(testSchedule(300, 2), true));
+    ASSERT_TRUE(waitFor([&] { return dev.tx.state() == protocol::kStateRunning; }, 2000));
+    link.close();
+    const size_t radioed = dev.radioed.size();
+    waitFor([] { return false; }, 200);
+    EXPECT_EQ(dev.tx.state(), protocol::kStateIdle);
+    EXPECT_EQ(dev.radioed.size(), radioed);
+    EXPECT_EQ(c.finished, 1);
+    EXPECT_FALSE(c.completed);
+}
+
+TEST_F(LinkOverMockPort, ARadioFaultAtTheTransmitterFailsTheStreamAndSaysSo)
+{
+    auto port = std::make_unique<MockPort>();
+    MockPort& p = *port;
+    Device dev(p);
+    TransmitterLink link(std::move(port), fast());
+    QString summary;
+    Counter c(link);
+    QObject::connect(&link, &TransmitterLink::streamFinished, [&](bool, const QString& m) { summary = m; });
+    link.open();
+    ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
+    const LinkSchedule s = testSchedule(100, 3);
+    ASSERT_TRUE(link.startStream(s, true));
+    ASSERT_TRUE(waitFor([&] { return dev.tx.state() == protocol::kStateRunning; }, 2000));
+    waitFor([] { return false; }, 300);
+    dev.radio_ok = false;
+    ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 3000));
+    EXPECT_FALSE(c.completed);
+    EXPECT_TRUE(summary.contains("radio failed")) << summary.toStdString();
+    EXPECT_TRUE(summary.contains("commands not sent")) << summary.toStdString();
+    EXPECT_LT(dev.radioed.size(), s.entries.size());
 }

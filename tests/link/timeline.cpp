@@ -1,27 +1,32 @@
 #include "timeline.h"
 
-#include "firmware/common/command.h"
 
 #include <QFile>
 #include <QTextStream>
 
-#include <deque>
+#include <algorithm>
+#include <cmath>
 
 namespace evmc::test {
 
 std::vector<MagnetChange> expectedChanges(const app::link::LinkSchedule& s)
 {
+    // From core's magnet assignments and times, not from the command words: an oracle that
+    // shares no code with the codec, the transmitter or the cubes under test.
+    std::vector<std::pair<int, const core::TimedCommand*>> due;  // slot, command
+    for (const core::TimedCommand& c : s.commands) due.emplace_back(static_cast<int>(std::llround(c.time_s * 1000.0 / s.slot_ms)), &c);
     std::map<MagnetKey, std::pair<int, int>> state;
     std::vector<MagnetChange> out;
     std::size_t next = 0;
-    for (int slot = 0; next < s.entries.size(); ++slot) {
-        for (int n = 0; n < protocol::kMaxRadioCommands && next < s.entries.size() && s.entries[next].slot <= slot; ++n, ++next) {
-            protocol::DecodedWord d{};
-            if (protocol::decodeWord(s.entries[next].word, &d) != protocol::kDecodeOk || d.is_control) continue;
-            const int duty = d.magnet.polarity == 0 ? 0 : s.entries[next].duty;
-            const MagnetKey k{d.magnet.cube_id, d.magnet.magnet_id};
+    // docs/protocol.md: at most 8 commands per radio payload, one payload per slot, in order.
+    const int per_slot = 8;
+    for (int slot = 0; next < due.size(); ++slot) {
+        for (int n = 0; n < per_slot && next < due.size() && due[next].first <= slot; ++n, ++next) {
+            const core::MagnetAssignment& a = due[next].second->assignment;
+            const int duty = a.polarity == 0 ? 0 : std::clamp(a.duty, 0, 255);
+            const MagnetKey k{a.cube_id, a.magnet_id};
             auto it = state.find(k);
-            const std::pair<int, int> v{d.magnet.polarity, duty};
+            const std::pair<int, int> v{a.polarity, duty};
             if ((it == state.end() && v == std::pair<int, int>{0, 0}) || (it != state.end() && it->second == v)) continue;
             state[k] = v;
             out.push_back({slot * s.slot_ms, k.first, k.second, v.first, v.second, slot});

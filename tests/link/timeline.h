@@ -19,7 +19,8 @@ struct MagnetChange {
     int slot = -1;  // the transmitter's message slot (-1: not recorded)
 };
 
-// The changes the transmitter's slot pacing produces: at most 8 commands per slot, in order.
+// The changes the script's magnet assignments (core's, not decoded words) make at the
+// transmitter's documented pace: at most 8 commands per slot, in order.
 std::vector<MagnetChange> expectedChanges(const app::link::LinkSchedule& s);
 
 // The emulator's --record CSV; nullopt when it cannot be read.
