@@ -34,7 +34,7 @@ namespace evmc::app::link {
 struct LinkOptions {
     int answer_timeout_ms = 300;       // an ack later than this: send again
     int retries = 3;                   // sends again of a frame without an answer
-    int damaged_retries = 8;           // sends again of a frame the transmitter reported damaged
+    int damaged_retries = 20;          // sends again of a frame the transmitter reported damaged (long frames at 1 % bad bytes: half of them)
     int abort_copies = 3;              // ABORTs written before a failing or closing link lets go
     int boot_wait_ms = 4000;           // opening a Nano resets it: 1-2 s of bootloader
     int boot_ping_interval_ms = 250;
