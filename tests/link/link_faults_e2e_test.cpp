@@ -224,8 +224,8 @@ TEST_F(LinkFaults, OnePercentCorruptedBytesAreRecoveredOrNamedNeverNoReply)
     proxy_->to_host.corrupt = 0.01;
     ASSERT_NO_FATAL_FAILURE(startStream("four-cube-demo.json"));
     ASSERT_NO_FATAL_FAILURE(waitForStream());
-    std::printf("%ld bytes corrupted to the transmitter, %ld to the host\n%s", proxy_->to_device_counts.corrupted, proxy_->to_host_counts.corrupted,
-                qPrintable(out_.section(QLatin1Char('\n'), -2)));
+    std::printf("%ld bytes corrupted to the transmitter, %ld to the host; exit %d\n%s%s", proxy_->to_device_counts.corrupted, proxy_->to_host_counts.corrupted,
+                evmc_.exitCode(), qPrintable(out_.section(QLatin1Char('\n'), -3)), qPrintable(err_));
     EXPECT_GT(proxy_->to_device_counts.corrupted + proxy_->to_host_counts.corrupted, 5) << "the test must corrupt something";
     EXPECT_FALSE(err_.contains(QStringLiteral("no reply"))) << err_.toStdString();
     if (evmc_.exitCode() == 0) {
