@@ -1830,10 +1830,6 @@
         <translation>%1: OK (%2 Würfel, %3 Manöver)</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf abgebrochen wurde.</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>Serielle Schnittstelle oder pty-Pfad</translation>
     </message>
@@ -1900,10 +1896,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>unterbrochen: Abbruch, alle Magnete aus</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet, %3 ACKs, %4 NAKs, letzte Umlaufzeit %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2453,6 +2445,14 @@
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
     </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Fällt die Verbindung aus (keine Antwort, beschädigte oder verlorene Bytes), wird vor dem Schließen des Ports ABORT geschrieben. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf gestoppt wurde (abgebrochen, Funkmodul des Senders ausgefallen oder der Sender hörte den Host nicht mehr).</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet (%3 vom Sender als beschädigt gemeldet, %4 unbeantwortet), %5 ACKs, %6 NAKs, %7 beschädigte Antworten empfangen, letzte Umlaufzeit %8 ms.</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
@@ -2573,14 +2573,6 @@
         <translation>Zeitplan abgeschlossen: %1 Befehle in %2 Slots</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>der Sender hat den Lauf angehalten: er empfängt den Host nicht mehr</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>der Lauf wurde am Sender angehalten</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 nimmt keine Daten an: %2 Bytes warten seit %3 ms</translation>
     </message>
@@ -2593,12 +2585,52 @@
         <translation>der Sender antwortet nicht (%1 %2-mal gesendet, keine Antwort)</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 erneut gesendet (Versuch %3)</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 ist verschwunden (ausgesteckt oder die Gegenseite wurde geschlossen): %2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>%1 kann nicht geöffnet werden: Zugriff verweigert. Fügen Sie Ihren Benutzer der Gruppe „%2“ hinzu (sudo usermod -aG %2 $USER) und melden Sie sich ab und wieder an</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>%1 kann nicht geöffnet werden: %2 (ist es in einem anderen Programm geöffnet, etwa einem seriellen Monitor?)</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>sein Funkmodul bestätigt seine Sendungen nicht (Funkfehler)</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ABORT seq %1 %2-mal geschrieben, bevor der Port freigegeben wird (ohne auf die Antwort zu warten)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 erneut gesendet: beim Sender beschädigt angekommen (Versuch %3)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 erneut gesendet: keine Antwort (Versuch %3)</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>die Leitung zum Sender beschädigt Daten: %1 wurde %2-mal gesendet; beim Sender kamen %3 der Kopien beschädigt an, %4 beschädigte Antworten kamen zurück, und %5 Kopien blieben ganz ohne Antwort (Kabel und Baudrate prüfen)</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>das Funkmodul des Senders ist in Slot %1 ausgefallen (eine Sendung wurde nicht bestätigt): der Lauf wurde gestoppt, %2 von %3 Befehlen nicht gesendet; die Würfel schalten über ihren Watchdog ab</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er stand selbst 1 s oder länger still und konnte den Host nicht hören; %2 von %3 Befehlen nicht gesendet</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er hört den Host nicht mehr; %2 von %3 Befehlen nicht gesendet</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>der Lauf wurde am Sender gestoppt (Slot %1); %2 von %3 Befehlen nicht gesendet</translation>
     </message>
 </context>
 <context>

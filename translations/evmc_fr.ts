@@ -1830,10 +1830,6 @@
         <translation>%1 : OK (%2 cubes, %3 manœuvres)</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>Transmet les commandes d&apos;aimants temporisées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend la réponse de l&apos;émetteur (un Nano se réinitialise à l&apos;ouverture de son port), téléverse la séquence au rythme que permet la file d&apos;attente de l&apos;émetteur, l&apos;arme et, avec --trigger, la lance ; sinon, le bouton de l&apos;émetteur la lance. Ctrl-C interrompt : tous les aimants éteints. Code de sortie 0 si la séquence s&apos;est déroulée jusqu&apos;au bout, 3 si la liaison a échoué ou si l&apos;exécution a été interrompue.</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>Port série ou chemin de pty</translation>
     </message>
@@ -1900,10 +1896,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>interrompu : abandon, tous les aimants éteints</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>Liaison : %1 trames envoyées, %2 renvoyées, %3 ACK, %4 NAK, dernier aller-retour %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2453,6 +2445,14 @@
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
     </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>Transmet les commandes d&apos;aimants programmées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend que l&apos;émetteur réponde (un Nano se réinitialise à l&apos;ouverture de son port), envoie le programme au rythme que permet la file de l&apos;émetteur, l&apos;arme et, avec --trigger, le démarre ; sinon le bouton de l&apos;émetteur le démarre. Ctrl-C interrompt : tous les aimants éteints. Si la liaison échoue (pas de réponse, octets endommagés ou perdus), ABORT est écrit avant de fermer le port. Code de sortie 0 si le programme est allé à son terme, 3 si la liaison a échoué ou si l&apos;exécution a été arrêtée (interrompue, radio de l&apos;émetteur en panne, ou l&apos;émetteur ne recevait plus l&apos;hôte).</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>Liaison : %1 trames envoyées, %2 renvoyées (%3 signalées endommagées par l&apos;émetteur, %4 sans réponse), %5 ACK, %6 NAK, %7 réponses endommagées reçues, dernier aller-retour %8 ms.</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
@@ -2573,14 +2573,6 @@
         <translation>séquence terminée : %1 commandes dans %2 créneaux</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>l&apos;émetteur a arrêté l&apos;exécution : il ne reçoit plus l&apos;hôte</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>l&apos;exécution a été arrêtée sur l&apos;émetteur</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 n&apos;accepte pas de données : %2 octets en attente depuis %3 ms</translation>
     </message>
@@ -2593,12 +2585,52 @@
         <translation>l&apos;émetteur ne répond pas (%1 envoyé %2 fois, sans réponse)</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 renvoyé (tentative %3)</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 a disparu (débranché, ou son autre extrémité a été fermée) : %2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>impossible d&apos;ouvrir %1 : permission refusée. Ajoutez votre utilisateur au groupe « %2 » (sudo usermod -aG %2 $USER), puis déconnectez-vous et reconnectez-vous</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>impossible d&apos;ouvrir %1 : %2 (est-il ouvert dans un autre programme, comme un moniteur série ?)</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>sa radio ne confirme pas ses envois (défaut radio)</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ABORT seq %1 écrit %2 fois avant de lâcher le port (sans attendre sa réponse)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 renvoyé : l&apos;émetteur l&apos;a reçu endommagé (essai %3)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 renvoyé : pas de réponse (essai %3)</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>la ligne vers l&apos;émetteur endommage les données : %1 a été envoyé %2 fois ; l&apos;émetteur a reçu %3 des copies endommagées, %4 réponses endommagées sont revenues et %5 copies sont restées sans réponse (vérifiez le câble et le débit)</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>la radio de l&apos;émetteur a failli au créneau %1 (un envoi n&apos;a pas été confirmé) : l&apos;exécution a été arrêtée, %2 commandes sur %3 non envoyées ; les cubes s&apos;éteignent par leur chien de garde</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>l&apos;émetteur a arrêté l&apos;exécution au créneau %1 : il a lui-même été bloqué 1 s ou plus et ne pouvait pas entendre l&apos;hôte ; %2 commandes sur %3 non envoyées</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>l&apos;émetteur a arrêté l&apos;exécution au créneau %1 : il ne reçoit plus l&apos;hôte ; %2 commandes sur %3 non envoyées</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>l&apos;exécution a été arrêtée à l&apos;émetteur (créneau %1) ; %2 commandes sur %3 non envoyées</translation>
     </message>
 </context>
 <context>

@@ -1819,10 +1819,6 @@
         <translation>%1：OK（キューブ %2 個、マニューバ %3 個）</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>スクリプトの時間付き磁石コマンドを、シリアルポート（または evmc-txemu などの疑似端末）経由で EVMC 送信機へストリーミングします。送信機の応答を待ち（Nano はポートを開くとリセットされます）、送信機のキューが許す範囲でスケジュールをアップロードし、アームして、--trigger を指定した場合は開始します。指定しない場合は送信機のボタンで開始します。Ctrl-C で中止し、すべての磁石をオフにします。終了コードはスケジュールが最後まで実行された場合 0、リンクが失敗したか実行が中止された場合 3 です。</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>シリアルポートまたは pty のパス</translation>
     </message>
@@ -1889,10 +1885,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>割り込み：中止してすべての磁石をオフにします</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>リンク：送信フレーム %1、再送 %2、ACK %3、NAK %4、最新の往復時間 %5 ms。</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2442,6 +2434,14 @@
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
     </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>スクリプトの時刻指定された磁石コマンドを、シリアルポート（または evmc-txemu のような疑似端末）経由で EVMC 送信機に送ります。送信機の応答を待ち（Nano はポートを開くとリセットされます）、送信機のキューが許す範囲でスケジュールをアップロードし、アームして、--trigger があれば開始します。ない場合は送信機のボタンで開始します。Ctrl-C で中止：すべての磁石をオフにします。リンクが失敗した場合（無応答、破損または欠落したバイト）、ポートを閉じる前に ABORT を書き込みます。スケジュールが最後まで実行されれば終了コード 0、リンクが失敗したか実行が停止された場合（中止、送信機の無線故障、または送信機がホストを受信できなくなった）は 3。</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>リンク：%1 フレーム送信、%2 再送（送信機が破損と報告 %3、無応答 %4）、ACK %5、NAK %6、破損した応答の受信 %7、最後の往復時間 %8 ms。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
@@ -2562,14 +2562,6 @@
         <translation>スケジュール完了：%2 スロットで %1 個のコマンド</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>送信機が実行を停止しました：ホストからの通信が途絶えました</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>実行は送信機側で停止されました</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 がデータを受け付けません：%2 バイトが %3 ms 待機中</translation>
     </message>
@@ -2582,12 +2574,52 @@
         <translation>送信機が応答しません（%1 を %2 回送信、応答なし）</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 を再送（試行 %3）</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 が失われました（抜かれたか、相手側が閉じられました）：%2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>%1 を開けません：アクセスが拒否されました。ユーザーをグループ「%2」に追加し（sudo usermod -aG %2 $USER）、ログアウトして再ログインしてください</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>%1 を開けません：%2（シリアルモニターなど、別のプログラムで開かれていませんか？）</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>無線モジュールが送信を確認しません（無線障害）</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ポートを手放す前に ABORT seq %1 を %2 回書き込みました（応答は待ちません）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 を再送：送信機に破損して届きました（試行 %3）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 を再送：応答なし（試行 %3）</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>送信機への回線がデータを破損しています：%1 を %2 回送信し、送信機には %3 回分が破損して届き、破損した応答が %4 件戻り、%5 回分には応答がありませんでした（ケーブルとボーレートを確認してください）</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>送信機の無線がスロット %1 で故障しました（送信が確認されませんでした）：実行を停止しました。%3 件中 %2 件のコマンドは未送信です。キューブはウォッチドッグでオフになります</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>送信機はスロット %1 で実行を停止しました：送信機自身が 1 秒以上停止していてホストを受信できませんでした。%3 件中 %2 件のコマンドは未送信です</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>送信機はスロット %1 で実行を停止しました：ホストからの通信が途絶えました。%3 件中 %2 件のコマンドは未送信です</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>送信機側で実行が停止されました（スロット %1）。%3 件中 %2 件のコマンドは未送信です</translation>
     </message>
 </context>
 <context>

@@ -1819,10 +1819,6 @@
         <translation>%1：OK（%2 个立方体，%3 个机动）</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>通过串口（或 evmc-txemu 之类的伪终端）将脚本的定时磁铁指令流式发送到 EVMC 发射器。它先等待发射器应答（Nano 在其端口打开时会复位），在发射器队列允许的范围内上传时间表，使其进入待发状态，并在指定 --trigger 时立即启动；否则由发射器的按钮启动。Ctrl-C 中止：关闭所有磁铁。时间表执行到结束时退出码为 0，链路失败或运行被中止时为 3。</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>串口或 pty 路径</translation>
     </message>
@@ -1889,10 +1885,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>已中断：正在中止，关闭所有磁铁</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>链路：已发送 %1 帧，重发 %2 帧，ACK %3 个，NAK %4 个，最近往返时间 %5 ms。</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2442,6 +2434,14 @@
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
     </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>通过串口（或 evmc-txemu 之类的伪终端）将脚本的定时磁铁命令发送到 EVMC 发射器。它等待发射器应答（Nano 在端口打开时会复位），按发射器队列允许的速度上传计划，将其置于待命状态，并在使用 --trigger 时启动；否则由发射器的按钮启动。Ctrl-C 中止：所有磁铁关闭。链路失败时（无应答、字节损坏或丢失），会在关闭端口前写入 ABORT。计划运行到结束时退出码为 0，链路失败或运行被停止（被中止、发射器无线故障或发射器收不到主机）时为 3。</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>链路：已发送 %1 帧，重发 %2 帧（发射器报告损坏 %3，无应答 %4），%5 个 ACK，%6 个 NAK，收到 %7 个损坏的应答，最近往返时间 %8 ms。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>
@@ -2562,14 +2562,6 @@
         <translation>时间表已完成：%2 个时隙内 %1 条指令</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>发射器停止了运行：它收不到主机的消息</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>运行已在发射器端被停止</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 不接收数据：%2 字节已等待 %3 ms</translation>
     </message>
@@ -2582,12 +2574,52 @@
         <translation>发射器无应答（%1 已发送 %2 次，无回复）</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 已重发（第 %3 次尝试）</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 已消失（被拔出，或其另一端已关闭）：%2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>无法打开 %1：权限被拒绝。请将您的用户加入组“%2”（sudo usermod -aG %2 $USER），然后注销并重新登录</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>无法打开 %1：%2（是否已被其他程序（如串口监视器）打开？）</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>其无线模块未确认发送（无线故障）</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>释放端口前已写入 ABORT seq %1 共 %2 次（不等待其应答）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 已重发：发射器收到的数据已损坏（第 %3 次）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 已重发：无应答（第 %3 次）</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>通往发射器的线路损坏了数据：%1 已发送 %2 次；发射器收到的副本中有 %3 份已损坏，返回了 %4 个损坏的应答，%5 份副本完全没有应答（请检查电缆和波特率）</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>发射器的无线模块在时隙 %1 失效（一次发送未被确认）：运行已停止，%3 条命令中有 %2 条未发送；立方体将由其看门狗关闭</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>发射器在时隙 %1 停止了运行：它自身停顿了 1 秒或更久，无法接收主机；%3 条命令中有 %2 条未发送</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>发射器在时隙 %1 停止了运行：它收不到主机了；%3 条命令中有 %2 条未发送</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>运行已在发射器处停止（时隙 %1）；%3 条命令中有 %2 条未发送</translation>
     </message>
 </context>
 <context>
