@@ -50,8 +50,9 @@ QString readAll(const QString& path)
     return f.open(QIODevice::ReadOnly) ? QString::fromUtf8(f.readAll()) : QString();
 }
 
-// The pty and the proxy add a little transit between the host's decision and the transmitter
-// hearing the ABORT; measured well under 5 ms on an idle machine.
+// The ptys and the proxy add a little transit between the host's decision and the transmitter
+// hearing the ABORT (0-1 ms measured on a loaded 2-core machine; the tests print it), plus any
+// time the emulator reports it was descheduled.
 const int kTransitMs = 5;
 
 class LinkFaults : public ::testing::Test {
@@ -168,7 +169,9 @@ protected:
         const int late = magnetsSwitchedOnAfter(decision + kTransitMs + stallMs());
         EXPECT_EQ(late, 0) << late << " magnets switched on after the host decided to stop (at " << decision << " ms)";
         EXPECT_EQ(magnetsOnAtTheEnd(), 0);
-        std::printf("host decided at %lld ms (emulator clock)\n", static_cast<long long>(decision));
+        const int abort_ms = eventTime(path("events.csv"), QStringLiteral("frame"), QStringLiteral("ABORT"));
+        std::printf("host decided at %lld ms (emulator clock); its ABORT arrived %s\n", static_cast<long long>(decision),
+                    abort_ms < 0 ? "never" : qPrintable(QStringLiteral("%1 ms later").arg(abort_ms - decision)));
     }
 
     QTemporaryDir dir_;
