@@ -215,8 +215,12 @@ TEST_F(LinkFaults, LostFramesToTheTransmitterStopItBeforeTheHostGivesUp)
     EXPECT_TRUE(err_.contains(QStringLiteral("does not answer"))) << err_.toStdString();
     // The host gives up after 4 x 300 ms without an answer; the transmitter's own 1 s of host
     // silence has stopped the run before that.
-    const QString events = readAll(path("events.csv"));
-    EXPECT_GE(events.lastIndexOf(QStringLiteral(",state,idle")), 0);
+    const int running_ms = eventTime(path("events.csv"), QStringLiteral("state"), QStringLiteral("running"));
+    int stopped_ms = -1;
+    for (const QString& line : readAll(path("events.csv")).split(QLatin1Char('\n')))
+        if (line.endsWith(QLatin1String(",state,idle")) && line.section(QLatin1Char(','), 0, 0).toInt() > running_ms) stopped_ms = line.section(QLatin1Char(','), 0, 0).toInt();
+    ASSERT_GT(stopped_ms, running_ms) << "the transmitter never stopped the run";
+    EXPECT_LE(stopped_ms, hostDecisionEmulatorMs()) << "the transmitter must stop by itself before the host gives up";
     expectNothingOnAfterTheHostsDecision();
 }
 
