@@ -2453,6 +2453,10 @@
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet (%3 vom Sender als beschädigt gemeldet, %4 unbeantwortet), %5 ACKs, %6 NAKs, %7 beschädigte Antworten empfangen, letzte Umlaufzeit %8 ms.</translation>
     </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ABORT %1-mal geschrieben, bevor der Port geschlossen wurde (unbestätigt; ohne den Host stoppt der Sender einen Lauf nach 1 s von selbst)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -2453,6 +2453,10 @@
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>Liaison : %1 trames envoyées, %2 renvoyées (%3 signalées endommagées par l&apos;émetteur, %4 sans réponse), %5 ACK, %6 NAK, %7 réponses endommagées reçues, dernier aller-retour %8 ms.</translation>
     </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ABORT écrit %1 fois avant de fermer le port (non confirmé ; sans l&apos;hôte, l&apos;émetteur arrête de lui-même une exécution après 1 s)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

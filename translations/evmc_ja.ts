@@ -2442,6 +2442,10 @@
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>リンク：%1 フレーム送信、%2 再送（送信機が破損と報告 %3、無応答 %4）、ACK %5、NAK %6、破損した応答の受信 %7、最後の往復時間 %8 ms。</translation>
     </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ポートを閉じる前に ABORT を %1 回書き込みました（未確認。ホストがいなければ送信機は 1 秒後に自ら実行を停止します）</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

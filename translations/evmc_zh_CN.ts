@@ -2442,6 +2442,10 @@
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>链路：已发送 %1 帧，重发 %2 帧（发射器报告损坏 %3，无应答 %4），%5 个 ACK，%6 个 NAK，收到 %7 个损坏的应答，最近往返时间 %8 ms。</translation>
     </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>关闭端口前已写入 ABORT %1 次（未确认；没有主机时，发射器会在 1 秒后自行停止运行）</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -208,6 +208,10 @@ int stream(Context& ctx)
         ::close(g_signal_pipe[1]);
     }
     const link::LinkStats& st = tx.stats();
+    if (st.aborts_before_letting_go > 0)
+        printError(ctx, Text::tr("wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter "
+                                 "stops a run by itself after 1 s)")
+                            .arg(st.aborts_before_letting_go));
     ctx.out << Text::tr("Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, "
                         "%6 naks, %7 damaged answers received, last round trip %8 ms.")
                    .arg(st.frames_sent)

@@ -131,6 +131,7 @@ void TransmitterLink::abortBeforeLettingGo()
         if (port_->write(wire) != wire.size()) break;
         stats_.bytes_sent += wire.size();
         ++written;
+        ++stats_.aborts_before_letting_go;
         port_->flushOutput(50);
     }
     if (written > 0) log(true, Text::tr("ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)").arg(seq).arg(written));

@@ -50,6 +50,7 @@ struct LinkStats {
     int retransmissions = 0;
     int resent_damaged = 0;     // of them: the transmitter reported the copy damaged
     int resent_unanswered = 0;  // of them: no answer within the answer timeout
+    int aborts_before_letting_go = 0;  // ABORT copies written by a failing or closing link
     int acks = 0;
     int naks = 0;
     int bad_frames_received = 0;

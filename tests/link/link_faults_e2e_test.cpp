@@ -200,6 +200,7 @@ TEST_F(LinkFaults, LostAnswersEndInAbortNoMagnetAfterTheHostGivesUp)
     EXPECT_EQ(evmc_.exitCode(), 3) << out_.toStdString();
     EXPECT_TRUE(err_.contains(QStringLiteral("does not answer"))) << err_.toStdString();
     EXPECT_GE(eventTime(path("events.csv"), QStringLiteral("frame"), QStringLiteral("ABORT")), 0) << "the host let go without ABORT";
+    EXPECT_TRUE(err_.contains(QStringLiteral("wrote ABORT 3 times"))) << err_.toStdString();
     expectNothingOnAfterTheHostsDecision();
 }
 
