@@ -5,7 +5,7 @@ option(EVMC_WERROR "Treat compiler warnings as errors" OFF)
 # -Wnon-virtual-dtor everywhere but in the firmware and what implements its interfaces (the HAL,
 # magnet driver, radio and serial interfaces): the firmware never deletes through a base pointer,
 # and a virtual destructor would need operator delete on the AVR, which has no heap.
-set(_evmc_firmware_side "$<OR:$<STREQUAL:$<TARGET_PROPERTY:NAME>,evmc_firmware_logic>,$<IN_LIST:evmc::firmware_logic,$<TARGET_PROPERTY:LINK_LIBRARIES>>>")
+set(_evmc_firmware_side "$<OR:$<IN_LIST:$<TARGET_PROPERTY:NAME>,evmc_firmware_logic;evmc_chipmodels>,$<IN_LIST:evmc::firmware_logic,$<TARGET_PROPERTY:LINK_LIBRARIES>>,$<IN_LIST:evmc::chipmodels,$<TARGET_PROPERTY:LINK_LIBRARIES>>>")
 add_library(evmc_compiler_config INTERFACE)
 target_compile_options(evmc_compiler_config INTERFACE
   -Wall -Wextra -Wshadow

@@ -5,7 +5,7 @@
 # or when a library exposes an include folder other than its own.
 set(EVMC_MAY_USE_protocol "")
 set(EVMC_MAY_USE_firmware_logic protocol)
-set(EVMC_MAY_USE_chip_models protocol firmware_logic)
+set(EVMC_MAY_USE_chipmodels firmware_logic protocol)
 set(EVMC_MAY_USE_core protocol)
 set(EVMC_MAY_USE_planner core protocol)
 set(EVMC_MAY_USE_physics core protocol)
@@ -17,19 +17,20 @@ set(EVMC_MAY_USE_model text core protocol)
 set(EVMC_MAY_USE_gui model render text link planner preview physics core protocol)
 set(EVMC_MAY_USE_cli model render text link planner preview physics core protocol)
 # Libraries that must not see Qt (standard C++ and Eigen/ODE only).
-set(EVMC_QT_FREE protocol firmware_logic chip_models core planner physics preview)
+set(EVMC_QT_FREE protocol firmware_logic chipmodels core planner physics preview)
 
 set_property(GLOBAL PROPERTY EVMC_LIBRARIES "")
 
 # evmc_add_library(<name> DIR <folder> SOURCES ... [PUBLIC libs...] [PRIVATE libs...])
 # Makes the static library evmc_<name> (alias evmc::<name>) whose public include folder is
-# <folder>/include and nothing else.
+# <folder>/include and nothing else; relative SOURCES are inside <folder>.
 function(evmc_add_library name)
   cmake_parse_arguments(L "" "DIR" "SOURCES;PUBLIC;PRIVATE" ${ARGN})
   if(NOT DEFINED EVMC_MAY_USE_${name})
     message(FATAL_ERROR "evmc_add_library(${name}): not in the layer table of cmake/Layers.cmake")
   endif()
   set(target evmc_${name})
+  list(TRANSFORM L_SOURCES PREPEND ${L_DIR}/ REGEX "^[^/$]")  # relative sources are in DIR
   add_library(${target} STATIC ${L_SOURCES})
   add_library(evmc::${name} ALIAS ${target})
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${L_DIR}/include>)

@@ -9,6 +9,12 @@ evmc_add_library(firmware_logic DIR ${CMAKE_CURRENT_SOURCE_DIR}
     src/transmitter/transmitter_controller.cpp
   PUBLIC evmc::protocol)
 
+# Register-level models of the nRF24L01 and the SX1509: the chips under the driver tests and in
+# the simavr runner (host only).
+evmc_add_library(chipmodels DIR ${CMAKE_CURRENT_SOURCE_DIR}/chipmodels
+  SOURCES src/nrf24l01_model.cpp src/sx1509_model.cpp
+  PUBLIC evmc::firmware_logic)
+
 # evmc-txemu: the transmitter and N cubes on a pseudo-terminal (needs no Qt).
 add_executable(evmc-txemu emulator/main.cpp emulator/emulator.cpp)
 target_link_libraries(evmc-txemu PRIVATE evmc::firmware_logic evmc::compiler_config)
@@ -30,10 +36,10 @@ if(EVMC_BUILD_TXSIM)
                         "simavr, libsimavr-dev and libsimavrparts1 (tools/dev deps), or configure with "
                         "-DEVMC_BUILD_TXSIM=OFF")
   endif()
-  add_executable(evmc-txsim simavr/txsim.cpp simavr/sim_parts.cpp)
+  add_executable(evmc-txsim simavr/txsim.cpp)
   target_compile_options(evmc-txsim PRIVATE -Wno-missing-field-initializers)  # simavr's C structs
   target_include_directories(evmc-txsim PRIVATE ${EVMC_SIMAVR_INCLUDE} ${EVMC_SIMAVR_PARTS_INCLUDE})
-  target_link_libraries(evmc-txsim PRIVATE evmc::firmware_logic evmc::compiler_config ${EVMC_SIMAVR_PARTS_LIB} ${EVMC_SIMAVR_LIB} pthread util)
+  target_link_libraries(evmc-txsim PRIVATE evmc::chipmodels evmc::compiler_config ${EVMC_SIMAVR_PARTS_LIB} ${EVMC_SIMAVR_LIB} pthread util)
   add_dependencies(evmc-txsim evmc_avr_images)
   set_property(GLOBAL PROPERTY EVMC_TRANSMITTER_ELF ${EVMC_AVR_BINARY_DIR}/evmc-transmitter.elf)
   set_property(GLOBAL PROPERTY EVMC_CUBE_ELF ${EVMC_AVR_BINARY_DIR}/evmc-cube.elf)

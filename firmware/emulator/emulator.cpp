@@ -1,6 +1,7 @@
 #include "emulator.h"
 
 #include "evmc/protocol/frame.h"
+#include "evmc/protocol/message_names.h"
 #include "evmc/protocol/messages.h"
 
 #include <cerrno>
@@ -26,25 +27,6 @@ void onSignal(int sig)
     else if (sig == SIGUSR2) g_power_down = 1;
     else g_stop = 1;
 }
-
-const char* typeName(std::uint8_t t)
-{
-    using namespace evmc::protocol;
-    switch (t) {
-    case kMsgPing: return "ping";
-    case kMsgStatus: return "status";
-    case kMsgSchedule: return "schedule";
-    case kMsgCommands: return "commands";
-    case kMsgArm: return "arm";
-    case kMsgTrigger: return "trigger";
-    case kMsgAbort: return "abort";
-    case kMsgAllOff: return "all-off";
-    case kMsgClear: return "clear";
-    default: return "unknown";
-    }
-}
-
-const char* stateName(std::uint8_t s) { return s == 0 ? "idle" : s == 1 ? "armed" : "running"; }
 
 bool makeRaw(int fd)
 {
@@ -110,8 +92,13 @@ public:
     bool send(const std::uint8_t* payload) override
     {
         const std::uint32_t t = e_.nowMs();
-        if (e_.options_.radio_dies_after_ms >= 0 && t >= static_cast<std::uint32_t>(e_.options_.radio_dies_after_ms)) {
-            if (!dead_reported_) e_.event("radio-dead", "");
+        if (after(t, e_.options_.radio_dies_after_ms)) {
+            if (!dead_reported_) e_.event("radio-dead", "sends unconfirmed");
+            dead_reported_ = true;
+            return false;  // as a dead nRF24L01: TX_DS never comes
+        }
+        if (after(t, e_.options_.radio_unheard_after_ms)) {
+            if (!dead_reported_) e_.event("radio-dead", "unheard");
             dead_reported_ = true;
             return true;  // the transmitter believes it sent: the cubes hear nothing
         }
@@ -120,6 +107,7 @@ public:
     }
 
 private:
+    static bool after(std::uint32_t t, int ms) { return ms >= 0 && t >= static_cast<std::uint32_t>(ms); }
     Emulator& e_;
     bool dead_reported_ = false;
 };
@@ -226,6 +214,10 @@ int Emulator::run()
             return 2;
         }
         std::fprintf(events_, "time_ms,event,detail\n");
+        // The monotonic clock at time 0, so that a test can place the host's own times (its
+        // QElapsedTimer runs on the same clock) on this file's.
+        const auto since_boot = std::chrono::duration_cast<std::chrono::milliseconds>(start_.time_since_epoch()).count();
+        std::fprintf(events_, "0,clock,monotonic %lld\n", static_cast<long long>(since_boot));
         std::fflush(events_);
     }
     recorder_ = std::make_unique<Recorder>(record);
@@ -281,7 +273,7 @@ int Emulator::run()
             if (n > 0) {
                 for (ssize_t i = 0; i < n; ++i) {
                     if (spy.push(buf[i]) == evmc::protocol::FrameDecoder::kFrameReady)
-                        event("frame", std::string(typeName(spy.frame().type)) + " seq " + std::to_string(spy.frame().seq));
+                        event("frame", std::string(evmc::protocol::messageTypeName(spy.frame().type)) + " seq " + std::to_string(spy.frame().seq));
                     transmitter_->onHostByte(buf[i], nowMs());
                 }
             } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {
@@ -303,7 +295,7 @@ int Emulator::run()
         }
         if (transmitter_->state() != last_state) {
             last_state = transmitter_->state();
-            event("state", stateName(last_state));
+            event("state", evmc::protocol::stateName(last_state));
         }
         if (!host_->flush()) {
             event("hangup", "write");

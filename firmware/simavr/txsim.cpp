@@ -19,9 +19,10 @@ extern "C" {
 #include <uart_pty.h>
 }
 
-#include "sim_parts.h"
-
+#include "evmc/chipmodels/nrf24l01_model.h"
+#include "evmc/chipmodels/sx1509_model.h"
 #include "evmc/protocol/frame.h"
+#include "evmc/protocol/message_names.h"
 #include "evmc/protocol/messages.h"
 #include "evmc/firmware/cube/cube_controller.h"
 #include "evmc/firmware/drivers/tb6612fng.h"
@@ -78,7 +79,7 @@ struct MagnetState {
 };
 
 struct HostCube : cube::MagnetDriver {
-    explicit HostCube(int id) : id(id), controller(*this, static_cast<std::uint16_t>(id)) { controller.begin(0); }
+    explicit HostCube(int cube_id) : id(cube_id), controller(*this, static_cast<std::uint16_t>(cube_id)) { controller.begin(0); }
     void setMagnet(std::uint8_t m, std::int8_t p, std::uint8_t d) override { state.set(id, m, p, d); }
     void allOff() override
     {
@@ -120,7 +121,7 @@ public:
         return true;
     }
     avr_t* avr = nullptr;
-    sim::RadioModel radio;
+    chipmodels::Nrf24l01Model radio;
     bool crashed = false;
 
 private:
@@ -130,15 +131,17 @@ private:
         avr_raise_irq(m->spi_in_, m->radio.transfer(static_cast<std::uint8_t>(v)));
     }
     static void onCsn(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.select(v == 0); }
-    static void onCe(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.setCe(v != 0); }
+    static void onCe(avr_irq_t*, uint32_t v, void* p) { static_cast<Mcu*>(p)->radio.write(v != 0); }
     avr_irq_t* spi_in_ = nullptr;
 };
 
 // The real cube image: ID in EEPROM, two SX1509s on the I2C bus, magnets read off their pins.
 class ImageCube {
 public:
-    ImageCube(const char* elf, int id) : id(id), mcu(elf), expanders{sim::Sx1509Model(0x3E), sim::Sx1509Model(0x3F)}
+    ImageCube(const char* elf, int cube_id) : id(cube_id), mcu(elf)
     {
+        expanders.attach(0x3E);
+        expanders.attach(0x3F);
         if (!mcu.ok()) return;
         // EEPROM as firmware/avr/main_cube.cpp reads it: marker 0xE5, then the ID.
         std::uint8_t ee[3] = {0xE5, static_cast<std::uint8_t>(id & 0xFF), static_cast<std::uint8_t>(id >> 8)};
@@ -149,20 +152,14 @@ public:
     }
     int id;
     Mcu mcu;
-    sim::Sx1509Model expanders[2];
+    chipmodels::Sx1509Bus expanders;
     MagnetState state;
 
 private:
-    sim::Sx1509Model* find(std::uint8_t addr7)
-    {
-        for (auto& x : expanders)
-            if (x.address() == addr7) return &x;
-        return nullptr;
-    }
     void readMagnets()
     {
         for (std::uint8_t m = 1; m <= 12; ++m) {
-            const sim::Sx1509Model& x = expanders[(m - 1) / 6];
+            const chipmodels::Sx1509Model& x = *expanders.find(m <= 6 ? 0x3E : 0x3F);
             const std::uint8_t k = static_cast<std::uint8_t>((m - 1) % 6);
             const int in1 = x.output(static_cast<std::uint8_t>(2 * k)), in2 = x.output(static_cast<std::uint8_t>(2 * k + 1));
             const int stby = x.output(static_cast<std::uint8_t>(12 + k / 2));
@@ -184,7 +181,7 @@ private:
             c->selected_ = nullptr;
         }
         if (msg & TWI_COND_START) {
-            c->selected_ = c->find(static_cast<std::uint8_t>(v.u.twi.addr >> 1));
+            c->selected_ = c->expanders.find(static_cast<std::uint8_t>(v.u.twi.addr >> 1));
             c->first_ = true;
             if (c->selected_) avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_ACK, v.u.twi.addr, 1));
         }
@@ -198,27 +195,10 @@ private:
         if (msg & TWI_COND_READ) avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_READ, c->selected_->address(), c->selected_->read(c->reg_++)));
     }
     avr_irq_t* twi_in_ = nullptr;
-    sim::Sx1509Model* selected_ = nullptr;
+    chipmodels::Sx1509Model* selected_ = nullptr;
     bool first_ = false;
     std::uint8_t reg_ = 0;
 };
-
-const char* typeName(std::uint8_t t)
-{
-    using namespace protocol;
-    switch (t) {
-    case kMsgPing: return "ping";
-    case kMsgStatus: return "status";
-    case kMsgSchedule: return "schedule";
-    case kMsgCommands: return "commands";
-    case kMsgArm: return "arm";
-    case kMsgTrigger: return "trigger";
-    case kMsgAbort: return "abort";
-    case kMsgAllOff: return "all-off";
-    case kMsgClear: return "clear";
-    default: return "unknown";
-    }
-}
 
 protocol::FrameDecoder g_host_spy, g_device_spy;
 std::uint8_t g_last_state = protocol::kStateIdle;
@@ -227,7 +207,7 @@ std::uint8_t g_last_state = protocol::kStateIdle;
 void onUartIn(avr_irq_t*, uint32_t value, void*)
 {
     if (g_host_spy.push(static_cast<std::uint8_t>(value)) == protocol::FrameDecoder::kFrameReady)
-        event("frame", std::string(typeName(g_host_spy.frame().type)) + " seq " + std::to_string(g_host_spy.frame().seq));
+        event("frame", std::string(evmc::protocol::messageTypeName(g_host_spy.frame().type)) + " seq " + std::to_string(g_host_spy.frame().seq));
 }
 
 // Bytes out of it: the transmitter's answers tell its state.
@@ -242,7 +222,7 @@ void onUartOut(avr_irq_t*, uint32_t value, void*)
     else if (f.type == protocol::kMsgStatusReport && protocol::readStatus(f.payload, f.length, &s)) state = s.state;
     if (state != g_last_state) {
         g_last_state = state;
-        event("state", state == protocol::kStateIdle ? "idle" : state == protocol::kStateArmed ? "armed" : "running");
+        event("state", protocol::stateName(state));
     }
 }
 

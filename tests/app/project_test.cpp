@@ -42,8 +42,9 @@ TEST(Project, WriteThenParseGivesTheSameProject)
 // rewrites it after a deliberate format change.
 TEST(Project, DocumentedExampleIsWhatEvmcWrites)
 {
-    if (qEnvironmentVariableIsSet("EVMC_WRITE_EXAMPLE_PROJECT"))
+    if (qEnvironmentVariableIsSet("EVMC_WRITE_EXAMPLE_PROJECT")) {
         ASSERT_EQ(saveProject(sampleProject(), test::sourcePath("docs/examples/four-cube-demo.evmc")), QString());
+    }
     const auto text = readText(test::sourcePath("docs/examples/four-cube-demo.evmc"));
     ASSERT_TRUE(text.has_value());
     const ProjectLoad r = parseProject(*text, "four-cube-demo.evmc");

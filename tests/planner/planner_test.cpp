@@ -254,7 +254,7 @@ TEST(Planner, ParallelScheduleKeepsDependentManeuversApart)
     ASSERT_TRUE(r.reached());
     Script s;
     s.cubes = a.cubes();
-    for (const auto& q : r.steps) s.steps.push_back({q, 0, {}});
+    for (const auto& q : r.steps) s.steps.push_back({q, 0, {}, {}});
     const ReplayResult rep = replay(s);
     ASSERT_TRUE(rep.ok());
     const ParallelSchedule ps = parallelSchedule(rep);
