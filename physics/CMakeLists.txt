@@ -13,5 +13,5 @@ add_library(evmc::physics ALIAS evmc_physics)
 # read), -fopenmp-simd for the `omp simd` reduction (lane-wise partial sums; no OpenMP runtime).
 # No -ffast-math: each pair term stays IEEE-exact. ISA: runtime dispatch (target_clones in the
 # source), so no -march here and the binary stays portable.
-set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/ampere_kernel.cpp
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/ampere_kernel.cpp ${CMAKE_CURRENT_SOURCE_DIR}/src/ampere_periodic.cpp
   PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno;-fopenmp-simd")

@@ -18,17 +18,36 @@ Vec3 ampereSumScalar(const Elements& t, const Elements& s)
     return f;
 }
 
-AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& o)
+AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& o, const Discretization* coil1)
 {
     AmpereResult out;
-    Discretization a = discretize(pair.coil1, pair.pose1, o.elements_per_coil, o.shape);
-    Discretization b = discretize(pair.coil2, pair.pose2, o.elements_per_coil, o.shape);
-    if (a.error || b.error) {
-        out.error = a.error ? a.error : b.error;
+    CoilPose pose2 = pair.pose2;
+    if (o.helix_phase_rad != 0) {
+        const Vec3 u = pose2.reference, v = cross(pose2.axis, pose2.reference);
+        pose2.reference = u * std::cos(o.helix_phase_rad) + v * std::sin(o.helix_phase_rad);
+    }
+    Discretization own;
+    if (!coil1) {
+        own = discretize(pair.coil1, pair.pose1, o.elements_per_coil, o.shape);
+        coil1 = &own;
+    }
+    const double scale = kMu0 / (4 * kPi) * pair.current1_A * pair.current2_A;
+    const bool copy = pair.coil1 == pair.coil2 && pose2.axis == pair.pose1.axis && pose2.reference == pair.pose1.reference;
+    if (copy && o.use_periodicity) {
+        if (coil1->error) {
+            out.error = coil1->error;
+            return out;
+        }
+        out.force_on_2_N = ampereSumPeriodic(*coil1, *coil1, o.threads, pose2.center - pair.pose1.center) * scale;
         return out;
     }
-    const Vec3 sum = ampereSum(b.elements, a.elements, o.threads);
-    out.force_on_2_N = sum * (kMu0 / (4 * kPi) * pair.current1_A * pair.current2_A);
+    Discretization b = discretize(pair.coil2, pose2, o.elements_per_coil, o.shape);
+    if (coil1->error || b.error) {
+        out.error = coil1->error ? coil1->error : b.error;
+        return out;
+    }
+    const Vec3 sum = o.use_periodicity ? ampereSumPeriodic(b, *coil1, o.threads) : ampereSum(b.elements, coil1->elements, o.threads);
+    out.force_on_2_N = sum * scale;
     return out;
 }
 

@@ -1,6 +1,7 @@
 #include "evmc/physics/filament.h"
 
 #include <cmath>
+#include <numeric>
 #include <string>
 
 namespace evmc::physics {
@@ -46,8 +47,14 @@ Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long eleme
         assigned += dk;
         turns_before += n;
         const double half = 0.5 * n * p;
+        ElementRun run;
+        run.begin = out.elements.size();
         if (shape == FilamentShape::Helix) {
             const double dir = (k % 2 == 0) ? 1.0 : -1.0;
+            // s = n i / dk turns: after dk / gcd(dk, n) elements the helix has made n / gcd whole turns.
+            const long g = std::gcd(dk, long(n));
+            run.period = std::size_t(dk / g);
+            run.shift_m = w * (dir * double(n / g) * p);
             Vec3 prev = at(r, 0, -dir * half);
             for (long i = 1; i <= dk; ++i) {
                 const double s = double(n) * double(i) / double(dk); // turns travelled
@@ -57,6 +64,8 @@ Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long eleme
             }
         } else {
             const long m = elements / d.turns;
+            run.period = std::size_t(m);
+            run.shift_m = w * p;
             for (int j = 0; j < n; ++j) {
                 const double axial = -half + (j + 0.5) * p;
                 Vec3 prev = at(r, 0, axial);
@@ -67,6 +76,8 @@ Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long eleme
                 }
             }
         }
+        run.count = out.elements.size() - run.begin;
+        out.runs.push_back(run);
     }
     return out;
 }

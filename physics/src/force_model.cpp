@@ -28,6 +28,9 @@ ForceModel::ForceModel(const CoilSpec& coil, Arrangement arrangement, ForceModel
     : coil_(coil), arrangement_(arrangement), options_(std::move(options))
 {
     if (!options_.mu_given) options_.mu.coefficients = {coil_.mu_effective};
+    if (options_.method == Method::Ampere && validate(coil_).empty())
+        ampereCoil_ = std::make_shared<const Discretization>(
+            discretize(coil_, makePair(arrangement_, coil_, 1e-3, 1.0).pose1, options_.ampere.elements_per_coil, options_.ampere.shape));
 }
 
 std::vector<core::Message> ForceModel::check(double gap_m) const
@@ -43,7 +46,7 @@ std::vector<core::Message> ForceModel::check(double gap_m) const
 Vec3 ForceModel::airForceAt1A(double gap_m) const
 {
     const PairGeometry pair = makePair(arrangement_, coil_, gap_m, 1.0);
-    if (options_.method == Method::Ampere) return ampereForce(pair, options_.ampere).force_on_2_N;
+    if (options_.method == Method::Ampere) return ampereForce(pair, options_.ampere, ampereCoil_.get()).force_on_2_N;
     LoopOptions lo = options_.loops;
     // Pure loops against the Ampere method's loop shape; the helix otherwise.
     if (options_.ampere.shape == FilamentShape::Loops) lo.include_axial_current = false;
@@ -88,8 +91,11 @@ std::string ForceModel::describe() const
       << ",layers=" << c.layers << ",awg=" << c.wire_awg << ",d=" << c.wire_diameter_m << ",od=" << c.wire_outer_diameter_m
       << ",p=" << c.pitch_m << ",mui=" << c.core_mu_initial << ",bs=" << c.core_saturation_T << ")";
     s << " arrangement=" << arrangementName(arrangement_) << " method=" << methodName(options_.method);
-    if (options_.method == Method::Ampere)
-        s << "(D=" << options_.ampere.elements_per_coil << (options_.ampere.shape == FilamentShape::Loops ? ",loops" : ",helix") << ")";
+    if (options_.method == Method::Ampere) {
+        s << "(D=" << options_.ampere.elements_per_coil << (options_.ampere.shape == FilamentShape::Loops ? ",loops" : ",helix");
+        if (options_.ampere.helix_phase_rad != 0) s << ",phase=" << options_.ampere.helix_phase_rad;
+        s << ")";
+    }
     s << " core=" << coreName(options_.core);
     if (options_.core == CoreKind::Mu) {
         s << "(";

@@ -4,11 +4,13 @@
 #include "evmc/physics/ampere.h"
 #include "evmc/physics/force_model.h"
 #include "evmc/physics/force_table.h"
+#include "evmc/physics/loop_method.h"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 
 using namespace evmc::physics;
 
@@ -33,6 +35,25 @@ double bestSeconds(int reps, F f)
         const auto t0 = std::chrono::steady_clock::now();
         f();
         best = std::min(best, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    return best;
+}
+
+// Processor time of the whole process (every thread), best of `reps`: the machine is shared, so wall
+// time alone says more about the other users than about the code.
+template <class F>
+double bestCpuSeconds(int reps, F f)
+{
+    auto now = [] {
+        timespec t{};
+        clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+        return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+    };
+    double best = 1e300;
+    for (int r = 0; r < reps; ++r) {
+        const double t0 = now();
+        f();
+        best = std::min(best, now() - t0);
     }
     return best;
 }
@@ -87,6 +108,85 @@ void BM_AmpereKernelVsScalar(benchmark::State& state)
     state.counters["ms_per_64M"] = seconds * 1e3;
 }
 BENCHMARK(BM_AmpereKernelVsScalar)->Arg(1)->Arg(2)->Iterations(1)->UseManualTime()->Unit(benchmark::kMillisecond);
+
+// The periodic sum (ampereSumPeriodic) at D = 8,000 with n elements per turn (8,000 / n turns over
+// the paper's 55.5 mm), edge and coaxial, against the direct kernel on the same elements in the
+// same run: ms per gap for both and their ratio.
+CoilSpec coilWithPerTurn(long per_turn)
+{
+    CoilSpec c;
+    c.turns = int(8000 / per_turn);
+    return c;
+}
+
+void BM_AmperePeriodic(benchmark::State& state)
+{
+    const long per_turn = state.range(0);
+    const Arrangement arrangement = state.range(1) ? Arrangement::Coaxial : Arrangement::CubeEdge;
+    const int threads = int(state.range(2));
+    const PairGeometry p = makePair(arrangement, coilWithPerTurn(per_turn), 0.5e-3, 1.2);
+    const Discretization a = discretize(p.coil1, p.pose1, 8000, FilamentShape::Helix);
+    const Discretization b = discretize(p.coil2, p.pose2, 8000, FilamentShape::Helix);
+    for (auto _ : state) benchmark::DoNotOptimize(ampereSumPeriodic(b, a, threads));
+    const double periodic = bestSeconds(5, [&] { benchmark::DoNotOptimize(ampereSumPeriodic(b, a, threads)); });
+    const double direct = bestSeconds(2, [&] { benchmark::DoNotOptimize(ampereSum(b.elements, a.elements, threads)); });
+    const double periodic_cpu = bestCpuSeconds(5, [&] { benchmark::DoNotOptimize(ampereSumPeriodic(b, a, threads)); });
+    const double direct_cpu = bestCpuSeconds(2, [&] { benchmark::DoNotOptimize(ampereSum(b.elements, a.elements, threads)); });
+    // The per-gap cost of a sweep through the force model (coil discretized once per model).
+    ForceModelOptions fo;
+    fo.method = Method::Ampere;
+    fo.ampere.threads = threads;
+    const ForceModel model(coilWithPerTurn(per_turn), arrangement, fo);
+    const double whole = bestSeconds(5, [&] { benchmark::DoNotOptimize(model.airForceAt1A(0.5e-3)); });
+    state.counters["terms"] = planPeriodic(b, a).terms;
+    state.counters["ms_periodic"] = periodic * 1e3;
+    state.counters["ms_direct"] = direct * 1e3;
+    state.counters["x_direct"] = direct / periodic;
+    state.counters["ms_periodic_cpu"] = periodic_cpu * 1e3;
+    state.counters["ms_direct_cpu"] = direct_cpu * 1e3;
+    state.counters["x_direct_cpu"] = direct_cpu / periodic_cpu;
+    state.counters["ms_model_gap"] = whole * 1e3;
+}
+BENCHMARK(BM_AmperePeriodic)
+    ->ArgNames({"per_turn", "coaxial", "threads"})
+    ->ArgsProduct({{10, 40, 160}, {0, 1}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
+
+// The helix-phase sensitivity of the paper's sum (docs/forces.md): coil 2's helix start turned in
+// 10-degree steps, the paper's coil at n elements per turn (D = 800 n), side by side; the spread of
+// the force against the loop method (helix with its axial current), and what the 36 evaluations cost.
+void BM_HelixPhaseSweep(benchmark::State& state)
+{
+    const double gap_m = state.range(0) * 1e-4;
+    const long per_turn = state.range(1);
+    const PairGeometry p = cubeEdgePair(CoilSpec{}, gap_m, 1.0);
+    const double reference = loopMethodForce(p).force_on_2_N.x;
+    double lo = 1e300, hi = -1e300, mean = 0;
+    for (auto _ : state) {
+        lo = 1e300, hi = -1e300, mean = 0;
+        for (int k = 0; k < 36; ++k) {
+            AmpereOptions o;
+            o.elements_per_coil = 800 * per_turn;
+            o.helix_phase_rad = k * 10 * 3.14159265358979323846 / 180;
+            const double e = ampereForce(p, o).force_on_2_N.x / reference - 1;
+            lo = std::min(lo, e);
+            hi = std::max(hi, e);
+            mean += e / 36;
+        }
+    }
+    state.counters["err_min_pct"] = lo * 100;
+    state.counters["err_max_pct"] = hi * 100;
+    state.counters["err_mean_pct"] = mean * 100;
+}
+BENCHMARK(BM_HelixPhaseSweep)
+    ->ArgNames({"gap_0.1mm", "per_turn"})
+    ->ArgsProduct({{5, 10, 20, 50, 200}, {10, 20, 40, 160}})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond)
+    ->MeasureProcessCPUTime()
+    ->UseRealTime();
 
 double& ampereSweepSeconds()
 {

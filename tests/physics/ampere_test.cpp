@@ -39,6 +39,140 @@ TEST(Ampere, VectorizedKernelEqualsTheScalarLoop)
     }
 }
 
+TEST(Ampere, KernelEqualsTheScalarLoopAcrossTileBoundaries)
+{
+    // The kernel visits source elements in tiles of 512: sizes just below, at and above one and
+    // several tiles, on both sides of the sum.
+    const PairGeometry p = cubeEdgePair(shortCoil(60), 0.5e-3, 1.2);
+    for (long ns : {511L, 512L, 513L, 1024L, 1031L, 1543L}) {
+        const long nt = ns == 1031 ? 517 : 1029;
+        const Elements a = elementsOf(p, 1, ns, FilamentShape::Helix), b = elementsOf(p, 2, nt, FilamentShape::Helix);
+        const Vec3 scalar = ampereSumScalar(b, a);
+        for (int threads : {1, 2}) {
+            const Vec3 fast = ampereSum(b, a, threads);
+            EXPECT_LE(norm(fast - scalar), 1e-12 * norm(scalar)) << ns << " source, " << nt << " target elements, " << threads << " threads";
+        }
+    }
+}
+
+namespace {
+
+struct PeriodicCase {
+    const char* name;
+    PairGeometry pair;
+    long elements;
+    FilamentShape shape;
+    double phase_rad;
+};
+
+Discretization discretized(const PairGeometry& p, int which, long d, FilamentShape shape, double phase = 0)
+{
+    CoilPose pose = which == 1 ? p.pose1 : p.pose2;
+    if (phase != 0) pose.reference = Vec3{std::cos(phase), std::sin(phase), 0};
+    return discretize(which == 1 ? p.coil1 : p.coil2, pose, d, shape);
+}
+
+// Every pair in long double: an oracle whose own rounding (1e-19 per term) is far below the
+// 1e-12 compared against. (The plain double loop accumulates up to 2e-12 relative over 1.4 M
+// terms with cancellation, as much as the difference under test.)
+Vec3 directLongDouble(const Elements& t, const Elements& s)
+{
+    long double fx = 0, fy = 0, fz = 0;
+    for (std::size_t p = 0; p < t.size(); ++p)
+        for (std::size_t q = 0; q < s.size(); ++q) {
+            const long double rx = (long double)t.x[p] - s.x[q], ry = (long double)t.y[p] - s.y[q], rz = (long double)t.z[p] - s.z[q];
+            const long double r2 = rx * rx + ry * ry + rz * rz, inv3 = 1 / (r2 * std::sqrt(r2));
+            const long double lp_r = t.dx[p] * rx + t.dy[p] * ry + t.dz[p] * rz;
+            const long double lp_lq = (long double)t.dx[p] * s.dx[q] + (long double)t.dy[p] * s.dy[q] + (long double)t.dz[p] * s.dz[q];
+            fx += (s.dx[q] * lp_r - rx * lp_lq) * inv3;
+            fy += (s.dy[q] * lp_r - ry * lp_lq) * inv3;
+            fz += (s.dz[q] * lp_r - rz * lp_lq) * inv3;
+        }
+    return {double(fx), double(fy), double(fz)};
+}
+
+} // namespace
+
+TEST(Ampere, PeriodicSumEqualsTheDirectSum)
+{
+    CoilSpec wound = shortCoil(60);
+    wound.layers = 3; // alternating axial directions: both signs of the shift
+    CoilSpec uneven = shortCoil(61);
+    uneven.layers = 3; // 21, 21, 19 turns: runs of different lengths
+    const std::vector<PeriodicCase> cases = {
+        {"edge, 10 per turn", cubeEdgePair(shortCoil(60), 0.5e-3, 1.2), 600, FilamentShape::Helix, 0},
+        {"coaxial, 10 per turn", coaxialPair(shortCoil(60), 0.5e-3, 1.2), 600, FilamentShape::Helix, 0},
+        {"edge, 10 per turn, phase 1.1", cubeEdgePair(shortCoil(60), 0.5e-3, 1.2), 600, FilamentShape::Helix, 1.1},
+        // 1,030 elements on 103 turns: 10 per turn, not a multiple of the kernel's tile.
+        {"edge, 1030 elements", cubeEdgePair(shortCoil(103), 1e-3, 1.2), 1030, FilamentShape::Helix, 0},
+        // 25 per 2 turns: a period of 25 elements, 12.5 per turn.
+        {"edge, 12.5 per turn", cubeEdgePair(shortCoil(50), 0.7e-3, 1.2), 625, FilamentShape::Helix, 0},
+        // 37 per turn, 1,147 elements: one incomplete period at the end of the run.
+        {"coaxial, 37 per turn", coaxialPair(shortCoil(31), 2e-3, 1.2), 1147, FilamentShape::Helix, 0.3},
+        {"edge, 3 layers", cubeEdgePair(wound, 0.5e-3, 1.2), 1200, FilamentShape::Helix, 0},
+        {"coaxial, 3 layers", coaxialPair(wound, 0.5e-3, 1.2), 1200, FilamentShape::Helix, 0},
+        {"edge, uneven layers", cubeEdgePair(uneven, 0.5e-3, 1.2), 1220, FilamentShape::Helix, 0.5},
+        {"edge, loops", cubeEdgePair(shortCoil(60), 0.5e-3, 1.2), 720, FilamentShape::Loops, 0},
+        {"coaxial, loops, 3 layers", coaxialPair(wound, 1e-3, 1.2), 1200, FilamentShape::Loops, 0},
+    };
+    for (const PeriodicCase& c : cases) {
+        const Discretization src = discretized(c.pair, 1, c.elements, c.shape);
+        const Discretization tgt = discretized(c.pair, 2, c.elements, c.shape, c.phase_rad);
+        ASSERT_FALSE(src.error || tgt.error) << c.name;
+        const PeriodicPlan plan = planPeriodic(tgt, src);
+        EXPECT_TRUE(plan.usable) << c.name;
+        EXPECT_LT(plan.terms, 0.2 * double(c.elements) * double(c.elements)) << c.name;
+        const Vec3 direct = directLongDouble(tgt.elements, src.elements);
+        const Vec3 kernel = ampereSum(tgt.elements, src.elements, 1);
+        EXPECT_LE(norm(kernel - direct), 1e-12 * norm(direct)) << c.name << ": the direct kernel";
+        for (int threads : {1, 2}) {
+            const Vec3 periodic = ampereSumPeriodic(tgt, src, threads);
+            EXPECT_LE(norm(periodic - direct), 1e-12 * norm(direct)) << c.name << ", " << threads << " threads: "
+                << periodic.x << " " << periodic.y << " " << periodic.z << " against " << direct.x << " " << direct.y << " " << direct.z;
+        }
+    }
+}
+
+TEST(Ampere, PeriodicSumFallsBackWhenTheCoilsDoNotRepeatAlike)
+{
+    // A tilted coil 2 shifts along another axis; 601 elements on 60 turns never repeat: both are
+    // summed directly, and still correctly.
+    PairGeometry tilted = cubeEdgePair(shortCoil(20), 3e-3, 1.0);
+    tilted.arrangement = Arrangement::Custom;
+    tilted.pose2.axis = normalized(Vec3{0.3, 0, 1});
+    tilted.pose2.reference = normalized(cross(Vec3{0, 1, 0}, tilted.pose2.axis));
+    const PairGeometry edge = cubeEdgePair(shortCoil(60), 0.5e-3, 1.2);
+    for (const auto& [t, s] : {std::pair{discretized(tilted, 2, 200, FilamentShape::Helix), discretized(tilted, 1, 200, FilamentShape::Helix)},
+                               std::pair{discretized(edge, 2, 601, FilamentShape::Helix), discretized(edge, 1, 601, FilamentShape::Helix)}}) {
+        EXPECT_FALSE(planPeriodic(t, s).usable);
+        const Vec3 direct = directLongDouble(t.elements, s.elements);
+        EXPECT_LE(norm(ampereSumPeriodic(t, s) - direct), 1e-12 * norm(direct));
+    }
+}
+
+TEST(Ampere, ForceFromOneDiscretizationEqualsTwo)
+{
+    // ampereForce and the force model use coil 1's elements, shifted, for coil 2: the same force as
+    // discretizing both and summing every pair; a helix phase makes coil 2 a different helix.
+    for (Arrangement arr : {Arrangement::CubeEdge, Arrangement::Coaxial}) {
+        for (double phase : {0.0, 0.7}) {
+            const PairGeometry p = makePair(arr, shortCoil(40), 0.5e-3, 1.2);
+            AmpereOptions fast, slow;
+            fast.elements_per_coil = slow.elements_per_coil = 400;
+            fast.helix_phase_rad = slow.helix_phase_rad = phase;
+            slow.use_periodicity = false;
+            const Vec3 a = ampereForce(p, fast).force_on_2_N, b = ampereForce(p, slow).force_on_2_N;
+            EXPECT_LE(norm(a - b), 1e-12 * norm(b)) << arrangementName(arr) << " phase " << phase;
+            ForceModelOptions fo;
+            fo.method = Method::Ampere;
+            fo.ampere = fast;
+            fo.core = CoreKind::Air;
+            const Vec3 m = ForceModel(shortCoil(40), arr, fo).airForceAt1A(0.5e-3) * (1.2 * 1.2);
+            EXPECT_LE(norm(m - b), 1e-12 * norm(b)) << "force model, " << arrangementName(arr) << " phase " << phase;
+        }
+    }
+}
+
 TEST(Ampere, NewtonsThirdLawHoldsAsTheElementsShrink)
 {
     // The discrete Grassmann sum obeys F12 = -F21 only in the limit; the mismatch must shrink.

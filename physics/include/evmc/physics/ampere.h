@@ -20,10 +20,30 @@ Vec3 ampereSum(const Elements& target, const Elements& source, int threads = 0);
 // The same sum as a plain scalar double loop: the benchmarks' and the tests' baseline.
 Vec3 ampereSumScalar(const Elements& target, const Elements& source);
 
+// The same sum for discretized coils whose runs repeat with a common period and equal or opposite
+// shifts (two identical helices, any poses that are translations of each other, loop stacks): each
+// distinct pair term is computed once and weighted by how often it occurs, P (Nt + Ns) terms per
+// pair of runs instead of Nt Ns. Falls back on ampereSum when the runs do not repeat alike or the
+// shortcut would not be cheaper. Equal to ampereSum to rounding (the tests hold it to 1e-12).
+// target_shift_m moves every target element (a copy of one coil's elements, shifted, is the other
+// coil without discretizing it again).
+Vec3 ampereSumPeriodic(const Discretization& target, const Discretization& source, int threads = 0,
+                       const Vec3& target_shift_m = {});
+
+struct PeriodicPlan {
+    bool usable = false; // the shortcut applies and is cheaper than the direct sum
+    double terms = 0;    // pair terms it evaluates
+};
+PeriodicPlan planPeriodic(const Discretization& target, const Discretization& source);
+
 struct AmpereOptions {
     long elements_per_coil = 8000; // the paper's D
     FilamentShape shape = FilamentShape::Helix;
     int threads = 0;
+    bool use_periodicity = true; // ampereSumPeriodic; false: every pair directly (ampereSum)
+    // Rotates where coil 2's helix starts about its axis (radians): the sum at few elements per turn
+    // depends on it (docs/forces.md), the physics does not.
+    double helix_phase_rad = 0;
 };
 
 struct AmpereResult {
@@ -32,6 +52,8 @@ struct AmpereResult {
 };
 
 // Force on coil 2 from coil 1 with the pair's currents, air core. The pair must be valid.
-AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& options);
+// `coil1` (optional): coil 1 already discretized at pose1 with these options; when coil 2 is the
+// same coil moved without turning, it serves for both (a sweep discretizes once).
+AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& options, const Discretization* coil1 = nullptr);
 
 } // namespace evmc::physics

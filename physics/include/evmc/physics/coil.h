@@ -33,6 +33,8 @@ struct CoilSpec {
     // Measured values, when known (the paper's coil: 10.65 ohm, 21.44 mH); 0 when unknown.
     double measured_resistance_ohm = 10.65;
     double measured_inductance_H = 21.44e-3;
+
+    bool operator==(const CoilSpec&) const = default;
 };
 
 // Everything that follows from a valid CoilSpec.

@@ -24,8 +24,17 @@ struct Elements {
     void push(const Vec3& mid, const Vec3& dl);
 };
 
+// A stretch of elements that repeats itself: element begin + i + period is element begin + i moved
+// by shift_m, with the same dl. Helices repeat after whole turns, loop stacks after every loop; the
+// periodic Ampere sum (ampere.h) uses this to evaluate each distinct pair term once.
+struct ElementRun {
+    std::size_t begin = 0, count = 0, period = 0;
+    Vec3 shift_m;
+};
+
 struct Discretization {
     Elements elements;
+    std::vector<ElementRun> runs; // one per layer, covering every element in order
     std::optional<core::Message> error; // set when the request is impossible
 };
 

@@ -8,6 +8,7 @@
 #include "evmc/physics/pair_geometry.h"
 #include "evmc/physics/permeability.h"
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -61,6 +62,8 @@ private:
     CoilSpec coil_;
     Arrangement arrangement_;
     ForceModelOptions options_;
+    // The Ampere method's coil 1, discretized once: coil 2 of the presets is the same elements moved.
+    std::shared_ptr<const Discretization> ampereCoil_;
 };
 
 } // namespace evmc::physics
