@@ -36,23 +36,41 @@ QString outcomeText(const preview::ManeuverResult& m)
     return Text::tr("not simulated");
 }
 
-int paperTable(Context& ctx, const preview::SimConfig& cfg, const preview::ForceLaw& law)
+int paperTable(Context& ctx, const preview::SimConfig& cfg)
 {
-    ctx.out << Text::tr("Paper's cases, simulated with the paper's parameters (launch pulse %1 s for every case):")
-                   .arg(cfg.launch_pulse_s, 0, 'f', 3)
-            << "\n\n"
-            << Text::tr("case                  paper s  simulated s  error    swing s  result") << "\n";
-    bool all = true;
-    for (const preview::PaperRow& r : preview::paperTable(cfg, law)) {
-        const double sim = r.result.ok() ? r.result.caught_s : r.result.duration_s;
-        ctx.out << QString::fromStdString(r.paper.name).leftJustified(22) << QString::number(r.paper.paper_s, 'f', 2).rightJustified(7)
-                << QString::number(sim, 'f', 3).rightJustified(13) << QStringLiteral("%1 %").arg(r.error * 100, 6, 'f', 1).rightJustified(9)
-                << QString::number(r.result.arrival_s, 'f', 3).rightJustified(9) << "  " << outcomeText(r.result) << "\n";
-        all = all && r.within();
+    ctx.out << Text::tr("The paper's cases on schedules of the paper's lengths (the paper's numbers: 1.53 s, 1.03 s, 1.13 s are "
+                        "its programmed schedules, not measured swings; the split into launch, travel and catch is core's "
+                        "default proportions, not the paper's). What the physics says of them:")
+            << "\n";
+    int caught = 0, cases = 0;
+    const std::pair<QString, preview::ForceLaw> laws[] = {
+        {Text::tr("core: the paper's mu = 874 at every current"), preview::paperForceLaw()},
+        {Text::tr("core: physical model (demagnetized, saturating rod; nothing fitted)"), preview::physicalForceLaw()}};
+    for (const auto& [title, law] : laws) {
+        ctx.out << "\n" << title << "\n"
+                << Text::tr("case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  "
+                            "min launch s  min travel s  result")
+                << "\n";
+        for (const preview::PaperRow& r : preview::paperTable(cfg, law)) {
+            const auto num = [](double v, int w, int prec) {
+                return (v < 0 ? QStringLiteral("-") : QString::number(v, 'f', prec)).rightJustified(w);
+            };
+            ctx.out << QString::fromStdString(r.paper.name).leftJustified(21) << num(r.paper.paper_schedule_s, 10, 2)
+                    << num(r.result.arrival_s, 9, 3) << num(r.result.caught_s, 10, 3) << num(r.spare_s, 9, 3)
+                    << num(r.result.peak_rate_rad_s * kDeg, 12, 0) << num(std::fabs(r.result.impact_rate_rad_s) * kDeg, 14, 0)
+                    << num(r.result.impact_speed_m_s * 1e3, 13, 0) << num(r.limits.min_launch_s, 14, 3)
+                    << num(r.limits.min_travel_s, 14, 3) << "  " << outcomeText(r.result) << "\n";
+            ++cases;
+            caught += r.result.ok() ? 1 : 0;
+        }
     }
-    ctx.out << "\n" << Text::tr("simulated: launch to the catch bond; swing: launch to the faces meeting.") << "\n";
-    ctx.out << (all ? Text::tr("All cases within 20 % of the paper.") : Text::tr("Some cases are outside 20 % of the paper.")) << "\n";
-    return all ? kExitOk : kExitFailure;
+    ctx.out << "\n"
+            << Text::tr("swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the "
+                        "catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as "
+                        "scheduled.")
+            << "\n"
+            << Text::tr("%1 of %2 cases caught on the paper's schedules.").arg(caught).arg(cases) << "\n";
+    return kExitOk;
 }
 
 int marginTable(Context& ctx, const preview::SimConfig& cfg, const preview::ForceLaw& law, const preview::MarginOptions& mo)
@@ -123,19 +141,21 @@ int simulateCommand(Context& ctx)
                                        QStringLiteral("MODE"), QStringLiteral("auto"));
     const QCommandLineOption out(QStringLiteral("out"), Text::tr("Write the telemetry as CSV"), QStringLiteral("FILE"));
     const QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot hinge angle over time (.png or .pdf)"), QStringLiteral("FILE"));
-    const QCommandLineOption paper(QStringLiteral("paper-table"), Text::tr("Simulate the paper's measured cases and compare"));
+    const QCommandLineOption paper(QStringLiteral("paper-table"), Text::tr("Simulate the paper's cases on its schedules: swing, catch, time to spare, shortest phases"));
     const QCommandLineOption margins(QStringLiteral("margins"), Text::tr("Monte Carlo success rates with N trials per maneuver type"),
                                      QStringLiteral("N"));
     const QCommandLineOption misalign(QStringLiteral("misalignment-mm"), Text::tr("Largest magnet misalignment, mm (default 0.6; --margins)"),
                                       QStringLiteral("MM"), QStringLiteral("0.6"));
     const QCommandLineOption current(QStringLiteral("current-scale"), Text::tr("Scale every magnet current (default 1)"), QStringLiteral("X"),
                                      QStringLiteral("1"));
-    const QCommandLineOption pulse(QStringLiteral("launch-pulse"), Text::tr("Launching pulse, s (default: the calibrated value)"),
+    const QCommandLineOption pulse(QStringLiteral("launch-pulse"), Text::tr("Launching pulse, s (default: the script's launch phase)"),
                                    QStringLiteral("S"));
     const QCommandLineOption drag(QStringLiteral("air-drag"), Text::tr("Air table: linear air drag per cube, N s/m (default 0)"),
                                   QStringLiteral("C"), QStringLiteral("0"));
     const QCommandLineOption pendulum(QStringLiteral("pendulum"), Text::tr("Also run the 2-link pendulum model and compare angles"));
-    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse, &drag, &pendulum}) p.addOption(*o);
+    const QCommandLineOption dtOpt(QStringLiteral("dt"), Text::tr("Integration step, s (default 0.0002)"), QStringLiteral("S"));
+    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse, &drag, &pendulum, &dtOpt})
+        p.addOption(*o);
     if (auto code = parseOptions(ctx, p, "simulate")) return *code;
 
     preview::SimConfig cfg;
@@ -169,9 +189,16 @@ int simulateCommand(Context& ctx)
             return kExitBadInput;
         }
     }
+    if (p.isSet(dtOpt)) {
+        cfg.dt_s = p.value(dtOpt).toDouble(&okNum);
+        if (!okNum || !(cfg.dt_s >= 1e-6 && cfg.dt_s <= 5e-3)) {
+            printError(ctx, Text::tr("--dt '%1' is not a step from 0.000001 to 0.005 s").arg(p.value(dtOpt)));
+            return kExitBadInput;
+        }
+    }
     const preview::ForceLaw law = preview::paperForceLaw();
 
-    if (p.isSet(paper)) return paperTable(ctx, cfg, law);
+    if (p.isSet(paper)) return paperTable(ctx, cfg);
     if (p.isSet(margins)) {
         preview::MarginOptions mo;
         mo.environment = p.isSet(env) ? cfg.environment : preview::Environment::AirTable;

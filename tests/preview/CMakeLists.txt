@@ -11,13 +11,20 @@ endif()
 if(TARGET evmc)
   set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)
   set(SCRIPTS ${PROJECT_SOURCE_DIR}/resources/scripts)
-  add_test(NAME preview.paper_table COMMAND ${EXPECT} 0 "All cases within 20 % of the paper" $<TARGET_FILE:evmc> simulate --paper-table)
+  # What the physics says of the paper's schedules (docs/preview.md): with the paper's mu the air-table
+# traversal rebounds off the destination and is not caught on the 1.03 s schedule; the rest catch.
+  add_test(NAME preview.paper_table COMMAND ${EXPECT} 0 "5 of 6 cases caught on the paper's schedules" $<TARGET_FILE:evmc> simulate --paper-table)
+  add_test(NAME preview.paper_table_traversal COMMAND ${EXPECT} 0 "air-table traversal +1.03 +0.409 +- +- .* overshot" $<TARGET_FILE:evmc> simulate --paper-table)
   add_test(NAME preview.gravity_fails COMMAND ${EXPECT} 3 "cube 2 did not reach its destination" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/pivot.json --env gravity)
-  add_test(NAME preview.airtable_traversal COMMAND ${EXPECT} 0 "step 1: cube 3 traversal: caught" $<TARGET_FILE:evmc>
+  # The default schedule's Catch phase starts 0.34 s after the mover lands; it has rebounded by then.
+  add_test(NAME preview.airtable_traversal COMMAND ${EXPECT} 3 "step 1: cube 3 traversal: overshot  cube 3 reached its destination but was not caught" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/traversal.json --env airtable --out ${CMAKE_CURRENT_BINARY_DIR}/telemetry.csv --plot ${CMAKE_CURRENT_BINARY_DIR}/angle.png)
   add_test(NAME preview.pendulum COMMAND ${EXPECT} 0 "2-link pendulum: arrives at" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/pivot.json --step 1 --pendulum)
+  add_test(NAME preview.dt_halved COMMAND ${EXPECT} 0 "caught at 1.2[12][0-9] s \\(swing 0.57[01] s" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/pivot.json --dt 0.0001)
+  add_test(NAME preview.bad_dt COMMAND ${EXPECT} 2 "--dt '0' is not a step" $<TARGET_FILE:evmc> simulate ${SCRIPTS}/pivot.json --dt 0)
   add_test(NAME preview.bad_env COMMAND ${EXPECT} 2 "--env 'moon' is not microgravity, airtable or gravity" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/pivot.json --env moon)
   add_test(NAME preview.bad_step COMMAND ${EXPECT} 2 "--step '7' is not a step of" $<TARGET_FILE:evmc>

@@ -130,14 +130,64 @@ TEST(Preview, TwoRunsAreIdentical)
     }
 }
 
-TEST(Preview, PaperDurationsStayWithinTwentyPercent)
+TEST(Preview, PaperTableReportsThePhysicsOfThePapersSchedules)
 {
-    const std::vector<PaperRow> rows = paperTable(SimConfig{}, law());
+    const std::vector<PaperRow> rows = paperTable(SimConfig{}, law(), false);
     ASSERT_EQ(rows.size(), 3u);
     for (const PaperRow& r : rows) {
-        EXPECT_TRUE(r.result.ok()) << r.paper.name;
-        EXPECT_TRUE(r.within(0.2)) << r.paper.name << ": simulated " << r.result.caught_s << " s, paper " << r.paper.paper_s << " s";
+        SCOPED_TRACE(r.paper.name);
+        const double total = r.timing.pivot_launch_s + r.timing.pivot_travel_s + r.timing.pivot_catch_s;
+        const double total_t = r.timing.traversal_launch_s + r.timing.traversal_travel_s + r.timing.traversal_catch_s;
+        EXPECT_NEAR(r.paper.kind == core::ManeuverKind::Pivot ? total : total_t, r.paper.paper_schedule_s, 1e-12);
+        ASSERT_GT(r.result.arrival_s, 0);
+        EXPECT_GT(r.result.peak_rate_rad_s, 0);
+        EXPECT_GE(r.result.peak_rate_rad_s, std::fabs(r.result.impact_rate_rad_s) - 1e-12);
+        if (r.result.ok()) {
+            EXPECT_NEAR(r.spare_s, r.paper.paper_schedule_s - r.result.caught_s, 1e-12);
+            EXPECT_GT(r.result.caught_s, r.result.arrival_s);
+        } else {
+            EXPECT_EQ(r.spare_s, -1);
+        }
     }
+}
+
+TEST(Preview, ShortestCatchingPhasesAreBoundaries)
+{
+    // Bisection's answer must be a boundary: the phase found catches, 2 ms less does not.
+    SimConfig cfg;
+    cfg.environment = Environment::Microgravity;
+    const core::ManeuverTiming timing = scheduleOfLength(core::ManeuverKind::Pivot, 1.13);
+    const CatchLimits l = catchLimits(pivotPrimitive(), core::ManeuverKind::Pivot, timing, cfg, law());
+    ASSERT_GT(l.min_launch_s, 0);
+    ASSERT_GE(l.min_travel_s, 0);
+    EXPECT_LE(l.min_launch_s, timing.pivot_launch_s);
+    auto caught = [&](double launch, double travel) {
+        core::Script s = pivotPrimitive();
+        s.timing = timing;
+        s.timing.pivot_launch_s = launch;
+        s.timing.pivot_travel_s = travel;
+        const RunResult r = simulateScript(s, cfg, law());
+        return !r.maneuvers.empty() && r.maneuvers[0].ok();
+    };
+    EXPECT_TRUE(caught(l.min_launch_s, timing.pivot_travel_s));
+    EXPECT_FALSE(caught(l.min_launch_s - 2e-3, timing.pivot_travel_s));
+    EXPECT_TRUE(caught(timing.pivot_launch_s, l.min_travel_s));
+    if (l.min_travel_s > 2e-3) EXPECT_FALSE(caught(timing.pivot_launch_s, l.min_travel_s - 2e-3));
+}
+
+TEST(Preview, SwingFollowsTheForcesNotTheSchedule)
+{
+    // Weaker magnets swing slower: the reported swing must move with the current, whatever the schedule.
+    auto swing = [&](double current_scale) {
+        SimConfig cfg;
+        cfg.environment = Environment::Microgravity;
+        cfg.current_scale = current_scale;
+        return simulateScript(pivotPrimitive(), cfg, law()).maneuvers.at(0).arrival_s;
+    };
+    const double full = swing(1.0), weak = swing(0.7);
+    ASSERT_GT(full, 0);
+    ASSERT_GT(weak, 0);
+    EXPECT_GT(weak, 1.1 * full);
 }
 
 TEST(Preview, PendulumModelAgreesWithTheOdeHinge)
@@ -199,4 +249,106 @@ TEST(Preview, MisalignmentCostsTraversalsFirst)
     EXPECT_EQ(rows[0].trials, 12);
     EXPECT_GE(rows[0].rate(), rows[1].rate());
     EXPECT_LT(rows[1].rate(), 1.0);
+}
+
+namespace {
+
+const ForceLaw& physicalLaw()
+{
+    static const ForceLaw l = physicalForceLaw();
+    return l;
+}
+
+// How far the mover's landing face is inside the destination (m, > 0 interpenetrates): the mover's
+// centre must be one cube size from the destination's along the destination's landing normal.
+double penetration(const TelemetrySample& s, double a)
+{
+    const CubePose *mover = nullptr, *dest = nullptr;
+    for (const CubePose& p : s.poses) {
+        if (p.cube_id == 3) mover = &p;
+        if (p.cube_id == 2) dest = &p;
+    }
+    if (!mover || !dest) return 0;
+    // Traversal primitive: cube 3 lands on top of cube 2 (+Y in cube 2's frame; turns about Z only).
+    const double w = dest->quaternion[0], z = dest->quaternion[3];
+    const double yaw = 2 * std::atan2(z, w);
+    const double dx = mover->position_m[0] - dest->position_m[0], dy = mover->position_m[1] - dest->position_m[1];
+    const double along = -std::sin(yaw) * dx + std::cos(yaw) * dy;
+    return a - along;
+}
+
+} // namespace
+
+TEST(Preview, TraversalLandsOnTheDestinationWithoutInterpenetration)
+{
+    // The mover's face meets the destination's: it stops at 90 degrees, not beyond, with both force
+    // laws, caught or not; when caught it stays at 90 +- 0.2 degrees with the catching coils at the
+    // contact gap.
+    const long messages = odeMessageCount();
+    for (Environment e : {Environment::AirTable, Environment::Microgravity}) {
+        for (const ForceLaw* l : {&law(), &physicalLaw()}) {
+            SimConfig cfg;
+            cfg.environment = e;
+            const RunResult r = simulateScript(traversalPrimitive(), cfg, *l);
+            ASSERT_EQ(r.maneuvers.size(), 1u);
+            const ManeuverResult& m = r.maneuvers[0];
+            SCOPED_TRACE(std::string(environmentName(e)) + ", " + l->description.substr(0, 60) + ": " + outcomeName(m.outcome));
+            EXPECT_GT(m.arrival_s, 0);
+            EXPECT_LE(m.max_angle_rad, m.target_angle_rad + 0.2 * 3.14159265358979 / 180);
+            double worst = 0;
+            for (const TelemetrySample& s : m.samples) worst = std::max(worst, penetration(s, cfg.cube_size_m));
+            EXPECT_LT(worst, 0.05e-3) << "the mover went into the destination";
+            if (m.ok()) {
+                EXPECT_NEAR(m.samples.back().hinge_angle_rad, m.target_angle_rad, 0.2 * 3.14159265358979 / 180);
+                // The last sample with the catching pair on (before the release).
+                bool sawCatch = false;
+                for (auto it = m.samples.rbegin(); it != m.samples.rend() && !sawCatch; ++it)
+                    for (const PairForce& p : it->pairs)
+                        if (p.role == core::MagnetRole::Catch) {
+                            sawCatch = true;
+                            EXPECT_NEAR(p.gap_m, cfg.contact_gap_m, 0.05e-3);
+                            EXPECT_NEAR(it->hinge_angle_rad, m.target_angle_rad, 0.2 * 3.14159265358979 / 180);
+                        }
+                EXPECT_TRUE(sawCatch);
+            }
+        }
+    }
+    // The physical core's traversal is caught on the default schedule in both environments.
+    for (Environment e : {Environment::AirTable, Environment::Microgravity}) {
+        SimConfig cfg;
+        cfg.environment = e;
+        EXPECT_TRUE(simulateScript(traversalPrimitive(), cfg, physicalLaw()).maneuvers.at(0).ok()) << environmentName(e);
+    }
+    EXPECT_EQ(odeMessageCount(), messages) << "ODE reported problems (LCP errors) at the default step";
+}
+
+TEST(Preview, OutcomesAndTimesConvergeWithTheStep)
+{
+    // Halving dt from the default must not change an outcome, and moves the swing and the caught
+    // time by under 1 %.
+    struct Case {
+        core::Script script;
+        Environment env;
+        const ForceLaw* law;
+    };
+    const std::vector<Case> cases = {{pivotPrimitive(), Environment::Microgravity, &law()},
+                                     {pivotPrimitive(), Environment::AirTable, &physicalLaw()},
+                                     {traversalPrimitive(), Environment::AirTable, &physicalLaw()},
+                                     {traversalPrimitive(), Environment::Microgravity, &physicalLaw()},
+                                     {traversalPrimitive(), Environment::AirTable, &law()}};
+    const long messages = odeMessageCount();
+    for (const Case& c : cases) {
+        SimConfig coarse;
+        coarse.environment = c.env;
+        coarse.record_poses = false;
+        SimConfig fine = coarse;
+        fine.dt_s = coarse.dt_s / 2;
+        const ManeuverResult a = simulateScript(c.script, coarse, *c.law).maneuvers.at(0);
+        const ManeuverResult b = simulateScript(c.script, fine, *c.law).maneuvers.at(0);
+        SCOPED_TRACE(c.script.name + " " + environmentName(c.env));
+        EXPECT_EQ(a.outcome, b.outcome);
+        EXPECT_NEAR(a.arrival_s, b.arrival_s, 0.01 * b.arrival_s);
+        if (a.ok() && b.ok()) EXPECT_NEAR(a.caught_s, b.caught_s, 0.01 * b.caught_s);
+    }
+    EXPECT_EQ(odeMessageCount(), messages);
 }

@@ -1,12 +1,12 @@
 #include "evmc/preview/force_law.h"
 
 #if defined(EVMC_HAVE_FORCE_TABLE)
+#include "evmc/physics/core_model.h"
 #include "evmc/physics/force_table.h"
 #endif
 
 #include <cmath>
 #include <map>
-#include <mutex>
 
 namespace evmc::preview {
 
@@ -28,41 +28,60 @@ struct Tabulated {
     std::string key;
 };
 
-const Tabulated& paperTable()
+Tabulated tabulate(physics::CoreKind core)
 {
-    static std::once_flag once;
-    static Tabulated t;
-    std::call_once(once, [] {
-        const physics::CoilSpec coil; // the paper's coil is every field's default
-        physics::ForceModelOptions opt;
-        opt.method = physics::Method::Loops;
-        opt.core = physics::CoreKind::Mu;
-        opt.loops.rel_tol = 1e-9;
-        const physics::ForceModel model(coil, physics::Arrangement::CubeEdge, opt);
-        // Log-spaced gaps: the force changes fastest near contact.
-        std::vector<double> gaps;
-        for (double g = 0.2e-3; g < 0.1205; g *= 1.15) gaps.push_back(g);
-        const std::vector<double> currents{0.3, 0.6, 0.9, 1.2};
-        t.table = std::make_shared<physics::ForceTable>(physics::ForceTable::build(model, gaps, currents));
-        const physics::CoilDerived d = physics::derive(coil);
-        t.outer_radius_m = d.outer_radius_m;
-        t.key = model.describe();
-    });
+    Tabulated t;
+    const physics::CoilSpec coil; // the paper's coil is every field's default
+    physics::ForceModelOptions opt;
+    opt.method = physics::Method::Loops;
+    opt.core = core;
+    opt.loops.rel_tol = 1e-9;
+    const physics::ForceModel model(coil, physics::Arrangement::CubeEdge, opt);
+    // Log-spaced gaps: the force changes fastest near contact. Currents on a 0.1 A grid: the
+    // physical core's scale changes fastest at small currents, where the core is not yet saturated.
+    std::vector<double> gaps;
+    for (double g = 0.2e-3; g < 0.1205; g *= 1.15) gaps.push_back(g);
+    std::vector<double> currents;
+    if (core == physics::CoreKind::Mu) currents = {0.3, 0.6, 0.9, 1.2};
+    else
+        for (int k = 1; k <= 12; ++k) currents.push_back(0.1 * k);
+    t.table = std::make_shared<physics::ForceTable>(physics::ForceTable::build(model, gaps, currents));
+    t.outer_radius_m = physics::derive(coil).outer_radius_m;
+    t.key = model.describe();
     return t;
 }
 
-} // namespace
-
-ForceLaw paperForceLaw(double mu_scale)
+const Tabulated& paperTable()
 {
-    const Tabulated& t = paperTable();
+    static const Tabulated t = tabulate(physics::CoreKind::Mu);
+    return t;
+}
+
+const Tabulated& physicalTable()
+{
+    static const Tabulated t = tabulate(physics::CoreKind::Physical);
+    return t;
+}
+
+ForceLaw lawOf(const Tabulated& t, double mu_scale, double mu_report)
+{
     ForceLaw law;
     auto table = t.table;
     law.force_N = [table, mu_scale](double gap_m, double current_A) { return mu_scale * table->force_N(gap_m, current_A); };
     law.coil_outer_radius_m = t.outer_radius_m;
-    law.mu_effective = 874 * mu_scale;
+    law.mu_effective = mu_report;
     law.description = t.key;
     return law;
+}
+
+} // namespace
+
+ForceLaw paperForceLaw(double mu_scale) { return lawOf(paperTable(), mu_scale, 874 * mu_scale); }
+
+ForceLaw physicalForceLaw()
+{
+    const physics::CoilSpec coil;
+    return lawOf(physicalTable(), 1.0, physics::PhysicalCore(coil).forceScale(coil.current_A));
 }
 #endif
 

@@ -113,6 +113,7 @@ public:
         if (cfg.environment == Environment::AirTable)
             for (CubeBody* c : dynamic_) planar_.push_back({dBodyGetPosition(c->body)[2], bodyQuat(c->body)});
         buildCollisionPairs();
+        if (m_.kind == core::ManeuverKind::Traversal && dest_ && dest_ != origin_) setUpLanding();
     }
 
     ManeuverResult run();
@@ -143,6 +144,8 @@ private:
     void enforcePlane();
     void checkHinge();
     void buildCollisionPairs();
+    void setUpLanding();
+    void landingContacts();
     TelemetrySample sample(double t, core::PhaseKind phase, std::vector<PairForce> pairs);
 
     const ManeuverInput& in_;
@@ -169,6 +172,12 @@ private:
     };
     std::vector<Planar> planar_;
     std::vector<std::pair<CubeBody*, CubeBody*>> collisionPairs_;
+    // Traversal landing: the mover's face meets the destination's, not a stop on the origin's hinge.
+    // The two corners of the mover's landing face farthest from the hinge line (mover body frame),
+    // and the destination's landing face normal (destination body frame).
+    bool landing_ = false;
+    std::array<V3, 2> landingCorners_{};
+    V3 landingNormal_{};
 
     dJointID hinge_ = nullptr;
     dJointID bond_ = nullptr;
@@ -219,7 +228,9 @@ void Run::makeHinge()
     dJointSetHingeAnchor(hinge_, anchor_[0], anchor_[1], anchor_[2]);
     dJointSetHingeAxis(hinge_, axisWorld_[0], axisWorld_[1], axisWorld_[2]);
     dJointSetHingeParam(hinge_, dParamLoStop, -h);
-    dJointSetHingeParam(hinge_, dParamHiStop, h);
+    // A traversal's mover lands on the destination's face (landingContacts); the origin's joint
+    // must not stop it first, so its upper stop is well beyond.
+    dJointSetHingeParam(hinge_, dParamHiStop, landing_ ? h + 0.2 : h);
     dJointSetHingeParam(hinge_, dParamBounce, cfg_.restitution);
     dJointSetFeedback(hinge_, &hingeFeedback_);
     const dQuaternion qorig = {q0.w, q0.x, q0.y, q0.z};
@@ -319,6 +330,7 @@ void Run::collide()
     }
     if (scene_.ground())
         for (CubeBody* c : dynamic_) makeContacts(c->geom, scene_.ground(), c->body, nullptr, nullptr);
+    if (landing_ && hinge_ && !bond_) landingContacts();
 }
 
 void Run::enforcePlane()
@@ -339,6 +351,70 @@ void Run::enforcePlane()
         const Quat q = mul(d, planar_[k].q0);
         const dQuaternion dq = {q.w, q.x, q.y, q.z};
         dBodySetQuaternion(b, dq);
+    }
+}
+
+void Run::setUpLanding()
+{
+    const double a = cfg_.cube_size_m;
+    const Quat qm = bodyQuat(mover_->body), qd = bodyQuat(dest_->body);
+    const V3 n = [&] {
+        V3 d = sub(toV3(m_.to), toV3(dest_->cell));
+        return scale(d, 1 / norm3(d));
+    }();
+    landingNormal_ = rotateInverse(qd, n);
+    const double h = target_;
+    const Quat turn{std::cos(h / 2), axisWorld_[0] * std::sin(h / 2), axisWorld_[1] * std::sin(h / 2), axisWorld_[2] * std::sin(h / 2)};
+    const Quat qFinal = mul(turn, qm);
+    const V3 nb = rotateInverse(qFinal, scale(n, -1)); // the mover's landing face, body frame
+    const V3 hingePoint = rotateInverse(qm, sub(anchor_, toV3(dBodyGetPosition(mover_->body))));
+    const V3 hingeAxis = rotateInverse(qm, axisWorld_);
+    int k = 0;
+    for (int i = 0; i < 3; ++i) {
+        if (std::fabs(nb[i]) > 0.5) continue;
+        for (int j = i + 1; j < 3; ++j) {
+            if (std::fabs(nb[j]) > 0.5) continue;
+            for (int si = -1; si <= 1; si += 2)
+                for (int sj = -1; sj <= 1; sj += 2) {
+                    V3 c = scale(nb, a / 2);
+                    c[i] += si * a / 2;
+                    c[j] += sj * a / 2;
+                    const V3 rel = sub(c, hingePoint);
+                    const double off = norm3(sub(rel, scale(hingeAxis, dot3(rel, hingeAxis))));
+                    if (off > 0.75 * a && k < 2) landingCorners_[k++] = c;
+                }
+        }
+    }
+    landing_ = k == 2;
+}
+
+void Run::landingContacts()
+{
+    // Contacts where a corner of the mover's landing edge is inside the destination's face plane,
+    // made here rather than by box-box collision, which at the hinge line (where the two boxes
+    // always touch edge to edge) jitters.
+    const double a = cfg_.cube_size_m;
+    const Quat qm = bodyQuat(mover_->body), qd = bodyQuat(dest_->body);
+    const V3 n = rotate(qd, landingNormal_);
+    const V3 plane = add(toV3(dBodyGetPosition(dest_->body)), scale(n, a / 2));
+    for (const V3& c : landingCorners_) {
+        const V3 w = add(toV3(dBodyGetPosition(mover_->body)), rotate(qm, c));
+        const double dist = dot3(sub(w, plane), n);
+        if (dist > 0) continue;
+        dContact contact{};
+        contact.surface.mode = dContactBounce | dContactApprox1;
+        contact.surface.mu = cfg_.friction;
+        contact.surface.bounce = cfg_.restitution;
+        contact.surface.bounce_vel = 0.01;
+        for (int i = 0; i < 3; ++i) {
+            contact.geom.pos[i] = w[i];
+            contact.geom.normal[i] = n[i]; // moving the mover along it ends the penetration
+        }
+        contact.geom.depth = -dist;
+        contact.geom.g1 = mover_->geom;
+        contact.geom.g2 = dest_->geom;
+        dJointID j = dJointCreateContact(scene_.world(), scene_.contactGroup(), &contact);
+        dJointAttach(j, mover_->body, dest_->kinematic ? nullptr : dest_->body);
     }
 }
 
@@ -451,9 +527,12 @@ ManeuverResult Run::run()
         const double a = angle();
         r.max_angle_rad = std::max(r.max_angle_rad, a);
         const double w = rate();
+        if (!arrived) r.peak_rate_rad_s = std::max(r.peak_rate_rad_s, std::fabs(w));
         if (!arrived && a >= target_ - cfg_.catch_angle_rad) {
             arrived = true;
             r.impact_rate_rad_s = w;
+            // The mover's centre is half a face diagonal from the hinge line.
+            r.impact_speed_m_s = std::fabs(w) * cfg_.cube_size_m / std::sqrt(2.0);
             r.arrival_s = t;
         }
         // Caught: resting in the final pose while the catching pair attracts.
@@ -535,6 +614,8 @@ ManeuverResult Run::run()
 }
 
 } // namespace
+
+long odeMessageCount() { return detail::messageCount(); }
 
 const char* outcomeName(Outcome o)
 {

@@ -4,6 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <atomic>
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
 #include <random>
 
@@ -11,11 +14,32 @@ namespace evmc::preview::detail {
 
 double norm3(const V3& a) { return std::sqrt(dot3(a, a)); }
 
+namespace {
+
+std::atomic<long> odeMessages{0};
+
+// ODE's own messages ("LCP internal error", ...) are printed as before and counted, so tests can
+// require that a run produced none.
+void countMessage(int num, const char* msg, va_list ap)
+{
+    ++odeMessages;
+    std::fprintf(stderr, "ODE Message %d: ", num);
+    std::vfprintf(stderr, msg, ap);
+    std::fputc('\n', stderr);
+}
+
+} // namespace
+
 void ensureOdeInitialized()
 {
     static std::once_flag once;
-    std::call_once(once, [] { dInitODE2(0); });
+    std::call_once(once, [] {
+        dInitODE2(0);
+        dSetMessageHandler(countMessage);
+    });
 }
+
+long messageCount() { return odeMessages.load(); }
 
 namespace {
 

@@ -26,6 +26,8 @@ double norm3(const V3& a);
 
 // ODE wants dInitODE2 once per process before anything else.
 void ensureOdeInitialized();
+// ODE's messages so far in this process (each also goes to stderr).
+long messageCount();
 
 struct CubeBody {
     int cube_id = 0;

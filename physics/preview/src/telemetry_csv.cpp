@@ -27,6 +27,7 @@ bool ManeuverResult::operator==(const ManeuverResult& o) const
     return step == o.step && cube_id == o.cube_id && kind == o.kind && outcome == o.outcome && text(reason) == text(o.reason) &&
            start_s == o.start_s && duration_s == o.duration_s && arrival_s == o.arrival_s && caught_s == o.caught_s &&
            target_angle_rad == o.target_angle_rad && max_angle_rad == o.max_angle_rad && impact_rate_rad_s == o.impact_rate_rad_s &&
+           impact_speed_m_s == o.impact_speed_m_s && peak_rate_rad_s == o.peak_rate_rad_s &&
            samples == o.samples && start_poses == o.start_poses;
 }
 

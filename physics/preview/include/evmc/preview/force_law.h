@@ -25,6 +25,9 @@ struct ForceLaw {
 // `mu_scale` (Monte Carlo, calibration). Tabulated once per process on a log-spaced gap grid
 // 0.2-120 mm and currents 0-1.2 A (about half a second), then shared.
 ForceLaw paperForceLaw(double mu_scale = 1.0);
+// The same coil and method with the physical core model (physics/core_model.h: demagnetized,
+// saturating rod, nothing fitted): a force that bends down with current. Tabulated once per process.
+ForceLaw physicalForceLaw();
 #endif
 
 // A force law from any callable (tests, other coils).

@@ -38,6 +38,9 @@ std::optional<core::Message> checkEnvironment(const core::Lattice& before, const
 
 ManeuverResult simulateManeuver(const ManeuverInput& input, const SimConfig& config, const ForceLaw& law);
 
+// Messages ODE has printed in this process so far ("LCP internal error", ...): a run should add none.
+long odeMessageCount();
+
 // The initial pose of every cube of a lattice (cell centres, orientations).
 std::vector<CubePose> latticePoses(const core::Lattice& lattice, double cube_size_m);
 

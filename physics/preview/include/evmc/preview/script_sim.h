@@ -1,7 +1,7 @@
 // A script's maneuvers through the physics preview, one after the other.
 //
 // The magnets follow core's replay (core::replay / assignMagnets) with the script's timing, except
-// the launching pulse, which is SimConfig::launch_pulse_s for every maneuver (the calibrated value).
+// the launching pulse when SimConfig::launch_pulse_s is set (>= 0): then it is that for every maneuver.
 // Each maneuver starts from the lattice core's rules give (cubes exactly on their cells, at rest),
 // so one maneuver's small residual motion does not leak into the next; a failed maneuver ends the run.
 #pragma once
@@ -23,7 +23,7 @@ struct RunOptions {
     std::function<bool(const ManeuverResult&)> progress;
 };
 
-// The timing the preview runs a script with (the script's, with the calibrated launch pulse).
+// The timing the preview runs a script with (the script's, with SimConfig::launch_pulse_s when set).
 core::ManeuverTiming previewTiming(const core::ManeuverTiming& script_timing, const SimConfig& config);
 
 RunResult simulateScript(const core::Script& script, const SimConfig& config, const ForceLaw& law, const RunOptions& options = {});

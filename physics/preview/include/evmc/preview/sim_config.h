@@ -1,6 +1,6 @@
 // Everything a physics preview run depends on besides the script: cubes, magnets, environment,
-// integration. SI units. The defaults are the paper's parameters; `launch_pulse_s` is the one
-// calibrated value (docs/preview.md, "Fidelity").
+// integration. SI units. The defaults are the paper's parameters; nothing is fitted to the paper's
+// results (docs/preview.md).
 #pragma once
 
 #include <cstdint>
@@ -39,10 +39,11 @@ struct SimConfig {
     double max_current_A = 1.2; // at duty 255
     double current_scale = 1.0; // Monte Carlo: weaker batteries / drivers
 
-    // The calibrated parameter: the launching pair's pulse, the same for pivots and traversals
-    // (replaces the script's launch durations; travel and catch keep the script's timing).
-    // Negative: keep the script's launch durations.
-    double launch_pulse_s = 0.28;
+    // The launching pair's pulse for every maneuver, replacing the script's launch durations (travel
+    // and catch keep the script's timing). Negative (the default): the script's own. (It was once
+    // fitted so that launch + travel + catch matched the paper's schedule lengths, which made the
+    // preview's durations the schedule rather than a prediction.)
+    double launch_pulse_s = -1;
 
     // Contact between cube shells (3D-printed corners): restitution at the hinge stops and in
     // collisions, Coulomb friction on the table and between cubes.

@@ -61,6 +61,8 @@ struct ManeuverResult {
     double target_angle_rad = 0;
     double max_angle_rad = 0;
     double impact_rate_rad_s = 0;        // first arrival at the final pose
+    double impact_speed_m_s = 0;         // the mover's centre relative to the hinge line, at arrival
+    double peak_rate_rad_s = 0;          // largest |hinge rate| from launch to arrival (or the end)
     std::vector<TelemetrySample> samples;
     std::vector<CubePose> start_poses;   // every cube at the start (the ones not in samples stay there)
     bool ok() const { return outcome == Outcome::Caught; }
