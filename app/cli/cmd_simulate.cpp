@@ -240,7 +240,7 @@ int simulateCommand(Context& ctx)
         }
         ro.only_step = k - 1;
     }
-    cfg.record_poses = false;
+    cfg.record_poses = p.isSet(out); // the telemetry CSV has every cube's state
     const preview::RunResult r = preview::simulateScript(script, cfg, law, ro);
 
     ctx.out << Text::tr("%1: %2 cubes, %3, %4 step(s) simulated")

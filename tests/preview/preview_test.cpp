@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace evmc;
@@ -351,4 +352,67 @@ TEST(Preview, OutcomesAndTimesConvergeWithTheStep)
         if (a.ok() && b.ok()) EXPECT_NEAR(a.caught_s, b.caught_s, 0.01 * b.caught_s);
     }
     EXPECT_EQ(odeMessageCount(), messages);
+}
+
+namespace {
+
+struct Conservation {
+    double momentum = 0, angular_momentum = 0, energy_drift = 0; // relative to the motion's scale
+    bool gained_energy_after_landing = false;
+};
+
+Conservation conservationOf(const ManeuverResult& m, const SimConfig& cfg)
+{
+    Conservation c;
+    double p_scale = 0, e_scale = 0;
+    for (const TelemetrySample& s : m.samples) {
+        for (const CubePose& q : s.poses) p_scale = std::max(p_scale, cfg.cube_mass_kg * norm(q.velocity_m_s));
+        e_scale = std::max(e_scale, s.kinetic_J);
+    }
+    if (!(p_scale > 1e-3)) return {1, 1, 1, true}; // it must have moved: a few cm/s at least
+    const double e0 = m.samples.front().kinetic_J - m.samples.front().magnet_work_J;
+    for (const TelemetrySample& s : m.samples) {
+        c.momentum = std::max(c.momentum, norm(s.momentum_kg_m_s) / p_scale);
+        c.angular_momentum = std::max(c.angular_momentum, norm(s.angular_momentum_kg_m2_s) / (p_scale * cfg.cube_size_m));
+        const double drift = (s.kinetic_J - s.magnet_work_J - e0) / e_scale;
+        if (s.t_s < m.start_s + m.arrival_s - 0.01) c.energy_drift = std::max(c.energy_drift, std::fabs(drift));
+        else if (drift > 0.02) c.gained_energy_after_landing = true;
+    }
+    return c;
+}
+
+} // namespace
+
+TEST(Preview, AsymmetricMicrogravityTraversalConservesMomentumAndEnergy)
+{
+    // Three free cubes, coils misaligned (no symmetry left): momentum and angular momentum stay
+    // zero against the motion's own scale (m v_max, m v_max a), and kinetic energy minus the
+    // magnets' work stays constant until the mover lands, up to ODE's first-order integration
+    // error: measured 4.1e-3 of the peak kinetic energy at dt = 0.2 ms, 2.1e-3 at 0.1 ms (the
+    // work itself is integrated to second order, so the drift must halve with dt).
+    SimConfig cfg;
+    cfg.environment = Environment::Microgravity;
+    cfg.misalignment_m = 0.5e-3;
+    cfg.misalignment_seed = 11;
+    const RunResult r = simulateScript(traversalPrimitive(), cfg, physicalLaw());
+    ASSERT_EQ(r.maneuvers.size(), 1u);
+    ASSERT_GT(r.maneuvers[0].arrival_s, 0);
+    const Conservation c = conservationOf(r.maneuvers[0], cfg);
+    EXPECT_LT(c.momentum, 1e-9);
+    EXPECT_LT(c.angular_momentum, 2e-6);
+    EXPECT_LT(c.energy_drift, 1e-2);
+    EXPECT_FALSE(c.gained_energy_after_landing);
+    SimConfig fine = cfg;
+    fine.dt_s = cfg.dt_s / 2;
+    const Conservation f = conservationOf(simulateScript(traversalPrimitive(), fine, physicalLaw()).maneuvers.at(0), fine);
+    EXPECT_LT(f.energy_drift, 0.6 * c.energy_drift) << "the energy error does not shrink with the step";
+    EXPECT_LT(f.angular_momentum, 0.5 * c.angular_momentum + 1e-12);
+
+    // The CSV carries the same numbers: the header names every cube's state, a row holds them.
+    const std::string csv = telemetryCsv(r);
+    for (const char* col : {"px_kg_m_s", "Lz_kg_m2_s", "energy_balance_J", "cube3_qw", "cube3_wz_rad_s", "cube1_vx_m_s"})
+        EXPECT_NE(csv.find(col), std::string::npos) << col;
+    const std::size_t first = csv.find('\n') + 1, second = csv.find('\n', first);
+    const std::string row = csv.substr(first, second - first);
+    EXPECT_EQ(std::count(row.begin(), row.end(), ','), 18 + 3 * 13);
 }

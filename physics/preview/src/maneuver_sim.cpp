@@ -143,6 +143,14 @@ private:
     void collide();
     void enforcePlane();
     void checkHinge();
+    struct AppliedForce {
+        CubeBody *b1, *b2;
+        int m1, m2;
+        V3 f2; // on coil 2
+        double power_before_W;
+    };
+    double relativePower(const AppliedForce& a) const;
+    void addStepWork();
     void buildCollisionPairs();
     void setUpLanding();
     void landingContacts();
@@ -184,6 +192,7 @@ private:
     dJointFeedback hingeFeedback_{};
     double lastAngle_ = 0;
     double magnetWork_ = 0;
+    std::vector<AppliedForce> pendingWork_;
     double tensionSince_ = -1;
     bool hingeOpened_ = false;
     std::optional<int> collidedWith_;
@@ -267,10 +276,9 @@ void Run::applyForces(std::vector<PairForce>* record)
         const V3 f2 = scale(u, f);
         if (!b2->kinematic) dBodyAddForceAtPos(b2->body, f2[0], f2[1], f2[2], c2[0], c2[1], c2[2]);
         if (!b1->kinematic) dBodyAddForceAtPos(b1->body, -f2[0], -f2[1], -f2[2], c1[0], c1[1], c1[2]);
-        dVector3 v1, v2;
-        dBodyGetPointVel(b1->body, c1[0], c1[1], c1[2], v1);
-        dBodyGetPointVel(b2->body, c2[0], c2[1], c2[2], v2);
-        magnetWork_ += (dot3(f2, toV3(v2)) - dot3(f2, toV3(v1))) * cfg_.dt_s;
+        // The step's work is added after the step (addStepWork), from the power before and after it.
+        pendingWork_.push_back({b1, b2, p.magnet[0], p.magnet[1], f2, 0});
+        pendingWork_.back().power_before_W = relativePower(pendingWork_.back());
         if (record) record->push_back({p.role, p.cube[0], p.magnet[0], p.cube[1], p.magnet[1], gap, f});
     }
     if (cfg_.environment == Environment::AirTable && cfg_.air_drag_N_s_m > 0)
@@ -278,6 +286,21 @@ void Run::applyForces(std::vector<PairForce>* record)
             const dReal* v = dBodyGetLinearVel(c->body);
             dBodyAddForce(c->body, -cfg_.air_drag_N_s_m * v[0], -cfg_.air_drag_N_s_m * v[1], -cfg_.air_drag_N_s_m * v[2]);
         }
+}
+
+double Run::relativePower(const AppliedForce& a) const
+{
+    const V3 c1 = scene_.magnetPosition(*a.b1, a.m1), c2 = scene_.magnetPosition(*a.b2, a.m2);
+    dVector3 v1, v2;
+    dBodyGetPointVel(a.b1->body, c1[0], c1[1], c1[2], v1);
+    dBodyGetPointVel(a.b2->body, c2[0], c2[1], c2[2], v2);
+    return dot3(a.f2, toV3(v2)) - dot3(a.f2, toV3(v1));
+}
+
+void Run::addStepWork()
+{
+    for (const AppliedForce& a : pendingWork_) magnetWork_ += 0.5 * cfg_.dt_s * (a.power_before_W + relativePower(a));
+    pendingWork_.clear();
 }
 
 void Run::buildCollisionPairs()
@@ -587,6 +610,7 @@ ManeuverResult Run::run()
         collide();
         dWorldStep(scene_.world(), dt);
         if (cfg_.environment == Environment::AirTable) enforcePlane();
+        addStepWork();
         if (hinge_) checkHinge();
     }
 

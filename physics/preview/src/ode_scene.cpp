@@ -149,6 +149,10 @@ CubePose Scene::pose(const CubeBody& c) const
     const dReal* q = dBodyGetQuaternion(c.body);
     p.position_m = {x[0], x[1], x[2]};
     p.quaternion = {q[0], q[1], q[2], q[3]};
+    const dReal* v = dBodyGetLinearVel(c.body);
+    const dReal* w = dBodyGetAngularVel(c.body);
+    p.velocity_m_s = {v[0], v[1], v[2]};
+    p.angular_velocity_rad_s = {w[0], w[1], w[2]};
     return p;
 }
 

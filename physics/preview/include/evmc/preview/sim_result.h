@@ -13,11 +13,14 @@ namespace evmc::preview {
 enum class Outcome : std::uint8_t { Caught, DidNotReach, Overshot, HingeOpened, Collision, NotSimulated };
 const char* outcomeName(Outcome o); // "caught", "did not reach", ...
 
-// A cube's pose in the world: centre (m) and rotation as a unit quaternion (w, x, y, z).
+// A cube's pose in the world: centre (m) and rotation as a unit quaternion (w, x, y, z), with the
+// centre's velocity and the angular velocity (world frame) where the simulation recorded them.
 struct CubePose {
     int cube_id = 0;
     std::array<double, 3> position_m{};
     std::array<double, 4> quaternion{1, 0, 0, 0};
+    std::array<double, 3> velocity_m_s{};
+    std::array<double, 3> angular_velocity_rad_s{};
     bool operator==(const CubePose&) const = default;
 };
 
@@ -38,7 +41,10 @@ struct TelemetrySample {
     double hinge_rate_rad_s = 0;
     double kinetic_J = 0;        // all cubes
     double potential_J = 0;      // gravity, relative to the start of the maneuver
-    double magnet_work_J = 0;    // work done by the magnet forces since the start of the maneuver
+    // Work done by the magnet forces since the start of the maneuver: each step's force times the
+    // displacement of its coil at the mean of the coil's velocities before and after the step
+    // (trapezoidal, second order).
+    double magnet_work_J = 0;
     std::array<double, 3> momentum_kg_m_s{};        // free cubes, total
     std::array<double, 3> angular_momentum_kg_m2_s{}; // free cubes, about the world origin
     std::vector<PairForce> pairs;
