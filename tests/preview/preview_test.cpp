@@ -240,16 +240,25 @@ TEST(Preview, AirTableRefusesTurnsOutOfItsPlane)
 
 TEST(Preview, MisalignmentCostsTraversalsFirst)
 {
+    // Values, not only their order (issue 17): seed 1, 12 trials each on the air table, coils
+    // misaligned by up to 0.6 mm. These are the measured counts; a change of the physics that moves
+    // them must be re-measured and explained in docs/preview.md, not waved through.
     SimConfig cfg;
     MarginOptions mo;
     mo.trials = 12;
     mo.misalignment_m = 0.6e-3;
+    mo.seed = 1;
     const std::vector<MarginRow> rows = margins(cfg, law(), mo);
     ASSERT_EQ(rows.size(), 2u);
     EXPECT_EQ(rows[0].kind, core::ManeuverKind::Pivot);
     EXPECT_EQ(rows[0].trials, 12);
-    EXPECT_GE(rows[0].rate(), rows[1].rate());
-    EXPECT_LT(rows[1].rate(), 1.0);
+    EXPECT_EQ(rows[0].caught, 12);
+    EXPECT_TRUE(rows[0].failures.empty());
+    EXPECT_EQ(rows[1].kind, core::ManeuverKind::Traversal);
+    EXPECT_EQ(rows[1].trials, 12);
+    EXPECT_EQ(rows[1].caught, 1);
+    const std::map<Outcome, int> expected{{Outcome::Overshot, 8}, {Outcome::HingeOpened, 3}};
+    EXPECT_EQ(rows[1].failures, expected);
 }
 
 namespace {
@@ -416,3 +425,61 @@ TEST(Preview, AsymmetricMicrogravityTraversalConservesMomentumAndEnergy)
     const std::string row = csv.substr(first, second - first);
     EXPECT_EQ(std::count(row.begin(), row.end(), ','), 18 + 3 * 13);
 }
+
+namespace {
+
+ManeuverResult runOne(const core::Script& s, Environment env, const ForceLaw& l, double misalignment_m = 0, std::uint64_t seed = 0)
+{
+    SimConfig cfg;
+    cfg.environment = env;
+    cfg.misalignment_m = misalignment_m;
+    cfg.misalignment_seed = seed;
+    cfg.record_poses = false;
+    const RunResult r = simulateScript(s, cfg, l);
+    EXPECT_FALSE(r.error.has_value()) << (r.error ? r.error->format() : "");
+    return r.maneuvers.empty() ? ManeuverResult{} : r.maneuvers.front();
+}
+
+void expectOutcome(const ManeuverResult& m, Outcome o, const std::string& message)
+{
+    EXPECT_EQ(m.outcome, o) << outcomeName(m.outcome);
+    if (o == Outcome::Caught) {
+        EXPECT_FALSE(m.reason.has_value());
+        return;
+    }
+    ASSERT_TRUE(m.reason.has_value());
+    EXPECT_EQ(m.reason->format(), message);
+}
+
+} // namespace
+
+// One fixed case per outcome, each with its exact message (issue 17: none of "hinge opened",
+// "overshot" or "collision" was produced by any test before). Collision has no case yet: core's
+// rules keep every swept cell empty, and the one configuration found that reports a collision (a
+// free 6-cube air-table traversal, at 18 ms) does so amid ODE "LCP internal error" messages.
+TEST(PreviewOutcomes, Caught)
+{
+    expectOutcome(runOne(pivotPrimitive(), Environment::Microgravity, law()), Outcome::Caught, "");
+}
+
+TEST(PreviewOutcomes, DidNotReach)
+{
+    expectOutcome(runOne(pivotPrimitive(), Environment::Gravity, law()), Outcome::DidNotReach,
+                  "cube 2 did not reach its destination: it turned at most 0 of 180 degrees");
+}
+
+TEST(PreviewOutcomes, Overshot)
+{
+    // The paper's forces: the traversal lands at 208 deg/s, rebounds and has rolled back out of
+    // the catching pair's reach when the Catch phase begins.
+    expectOutcome(runOne(traversalPrimitive(), Environment::AirTable, law()), Outcome::Overshot,
+                  "cube 3 reached its destination but was not caught: it arrived at 208 deg/s and rebounded");
+}
+
+TEST(PreviewOutcomes, HingeOpened)
+{
+    // Coils misaligned by up to 0.5 mm (seed 11): the tilting moment opens the hinge in microgravity.
+    expectOutcome(runOne(traversalPrimitive(), Environment::Microgravity, physicalLaw(), 0.5e-3, 11), Outcome::HingeOpened,
+                  "the hinge between cubes 3 and 1 opened: the magnets could not hold it");
+}
+
