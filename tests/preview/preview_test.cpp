@@ -483,3 +483,27 @@ TEST(PreviewOutcomes, HingeOpened)
                   "the hinge between cubes 3 and 1 opened: the magnets could not hold it");
 }
 
+
+TEST(Preview, FittedMuReachesThePreview)
+{
+    // A calibrated mu(I) gives the preview a current-dependent law: with mu falling with current
+    // (saturation), F / I^2 at 0.5 mm falls too, unlike the constant-mu law's; a constant fit
+    // reproduces the paper's law.
+    physics::MuModel constant;
+    constant.coefficients = {874};
+    const ForceLaw same = fittedForceLaw(constant);
+    for (double i : {0.3, 0.75, 1.2}) EXPECT_NEAR(same.force_N(0.5e-3, i), law().force_N(0.5e-3, i), 1e-3 * law().force_N(0.5e-3, i));
+    physics::MuModel falling;
+    falling.coefficients = {1400, -438}; // the synthetic file's model
+    const ForceLaw fitted = fittedForceLaw(falling);
+    const double low = fitted.force_N(0.5e-3, 0.4) / (0.4 * 0.4), high = fitted.force_N(0.5e-3, 1.2) / (1.2 * 1.2);
+    EXPECT_NEAR(high / low, falling.at(1.2) / falling.at(0.4), 1e-3);
+    EXPECT_NEAR(fitted.mu_effective, falling.at(1.2), 1e-9);
+    // The swing follows the law: at half current mu(0.6 A) = 1137 against the constant 874.
+    SimConfig cfg;
+    cfg.environment = Environment::Microgravity;
+    cfg.current_scale = 0.5;
+    const double swing_fitted = simulateScript(pivotPrimitive(), cfg, fitted).maneuvers.at(0).arrival_s;
+    const double swing_constant = simulateScript(pivotPrimitive(), cfg, law()).maneuvers.at(0).arrival_s;
+    EXPECT_LT(swing_fitted, swing_constant) << "mu(0.6 A) = 1137 > 874 must swing faster at half current";
+}

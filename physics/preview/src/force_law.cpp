@@ -28,13 +28,17 @@ struct Tabulated {
     std::string key;
 };
 
-Tabulated tabulate(physics::CoreKind core)
+Tabulated tabulate(physics::CoreKind core, const physics::MuModel* mu = nullptr)
 {
     Tabulated t;
     const physics::CoilSpec coil; // the paper's coil is every field's default
     physics::ForceModelOptions opt;
     opt.method = physics::Method::Loops;
     opt.core = core;
+    if (mu) {
+        opt.mu = *mu;
+        opt.mu_given = true;
+    }
     opt.loops.rel_tol = 1e-9;
     const physics::ForceModel model(coil, physics::Arrangement::CubeEdge, opt);
     // Log-spaced gaps: the force changes fastest near contact. Currents on a 0.1 A grid: the
@@ -42,7 +46,7 @@ Tabulated tabulate(physics::CoreKind core)
     std::vector<double> gaps;
     for (double g = 0.2e-3; g < 0.1205; g *= 1.15) gaps.push_back(g);
     std::vector<double> currents;
-    if (core == physics::CoreKind::Mu) currents = {0.3, 0.6, 0.9, 1.2};
+    if (core == physics::CoreKind::Mu && !mu) currents = {0.3, 0.6, 0.9, 1.2};
     else
         for (int k = 1; k <= 12; ++k) currents.push_back(0.1 * k);
     t.table = std::make_shared<physics::ForceTable>(physics::ForceTable::build(model, gaps, currents));
@@ -77,6 +81,13 @@ ForceLaw lawOf(const Tabulated& t, double mu_scale, double mu_report)
 } // namespace
 
 ForceLaw paperForceLaw(double mu_scale) { return lawOf(paperTable(), mu_scale, 874 * mu_scale); }
+
+ForceLaw fittedForceLaw(const physics::MuModel& mu)
+{
+    // Not cached: each fit is its own table (about 0.1 s).
+    const Tabulated t = tabulate(physics::CoreKind::Mu, &mu);
+    return lawOf(t, 1.0, mu.at(physics::CoilSpec{}.current_A));
+}
 
 ForceLaw physicalForceLaw()
 {

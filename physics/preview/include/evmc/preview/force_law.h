@@ -4,6 +4,10 @@
 // forces were obtained; paperForceLaw() adapts the force model's ForceTable (physics/).
 #pragma once
 
+#if defined(EVMC_HAVE_FORCE_TABLE)
+#include "evmc/physics/permeability.h"
+#endif
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -28,6 +32,9 @@ ForceLaw paperForceLaw(double mu_scale = 1.0);
 // The same coil and method with the physical core model (physics/core_model.h: demagnetized,
 // saturating rod, nothing fitted): a force that bends down with current. Tabulated once per process.
 ForceLaw physicalForceLaw();
+// The same coil and method with a calibrated mu(I) (physics::calibrate's fit, `forces calibrate`'s
+// coefficients) instead of one constant: F = mu(I) I^2 F_air(gap, 1 A), tabulated on a 0.1 A grid.
+ForceLaw fittedForceLaw(const physics::MuModel& mu);
 #endif
 
 // A force law from any callable (tests, other coils).
