@@ -2122,26 +2122,6 @@
         <translation>nicht simuliert</translation>
     </message>
     <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>Fall                Artikel s  simuliert s  Fehler Schwung s  Ergebnis</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>simuliert: Start bis zur Fangverbindung; Schwung: Start bis zum Aufeinandertreffen der Flächen.</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>Alle Fälle liegen innerhalb von 20 % der Werte aus dem Artikel.</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>Einige Fälle weichen mehr als 20 % vom Artikel ab.</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1: %2 Versuche pro Manövertyp, Fehlausrichtung bis %3 mm, Strom x %4</translation>
     </message>
@@ -2182,10 +2162,6 @@
         <translation>Scharnierwinkel über der Zeit darstellen (.png oder .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>Die gemessenen Fälle aus dem Artikel simulieren und vergleichen</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Monte-Carlo-Erfolgsraten mit N Versuchen pro Manövertyp</translation>
     </message>
@@ -2196,10 +2172,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Faktor für jeden Magnetstrom (Standard 1)</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>Startimpuls, s (Standard: der kalibrierte Wert)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2452,6 +2424,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>Die Fälle der Veröffentlichung mit Ablaufplänen ihrer Länge (Zahlen der Veröffentlichung: 1,53 s, 1,03 s, 1,13 s sind ihre programmierten Ablaufpläne, keine gemessenen Schwünge; die Aufteilung in Start, Weg und Fang sind die Standardanteile von core, nicht die der Veröffentlichung). Was die Physik dazu sagt:</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>Kern: mu = 874 der Veröffentlichung bei jedem Strom</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>Kern: physikalisches Modell (entmagnetisierter, sättigender Stab; nichts angepasst)</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>Fall                 Plan s      Schwung s  gefangen s  Rest s  Spitze Grad/s  Aufprall Grad/s  Aufprall mm/s  min. Start s  min. Weg s  Ergebnis</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>Schwung: Start bis zum Aufeinandertreffen der Flächen; gefangen: Start bis zur Fangbindung; Rest: verbleibender Plan nach dem Fang; min. Start / min. Weg: kürzeste Phase, die noch fängt (Bisektion, 1 ms), die anderen wie geplant.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>%1 von %2 Fällen mit den Ablaufplänen der Veröffentlichung gefangen.</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>Startimpuls, s (Standard: die Startphase des Skripts)</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>Integrationsschritt, s (Standard 0,0002)</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; ist kein Schritt von 0,000001 bis 0,005 s</translation>
     </message>
 </context>
 <context>

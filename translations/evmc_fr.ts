@@ -2122,26 +2122,6 @@
         <translation>non simulé</translation>
     </message>
     <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>cas                 article s     simulé s  erreur bascule s  résultat</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>simulé : du lancement à la liaison de capture ; bascule : du lancement au contact des faces.</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>Tous les cas sont à moins de 20 % des valeurs de l&apos;article.</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>Certains cas s&apos;écartent de plus de 20 % de l&apos;article.</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1 : %2 essais par type de manœuvre, désalignement jusqu&apos;à %3 mm, courant x %4</translation>
     </message>
@@ -2182,10 +2162,6 @@
         <translation>Tracer l&apos;angle de charnière en fonction du temps (.png ou .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>Simuler les cas mesurés de l&apos;article et comparer</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Taux de réussite Monte Carlo avec N essais par type de manœuvre</translation>
     </message>
@@ -2196,10 +2172,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Facteur appliqué à chaque courant d&apos;aimant (1 par défaut)</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>Impulsion de lancement, s (par défaut : la valeur calibrée)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2452,6 +2424,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>Les cas de l&apos;article sur des séquences de la durée de l&apos;article (chiffres de l&apos;article : 1,53 s, 1,03 s, 1,13 s sont ses séquences programmées, pas des basculements mesurés ; la répartition en lancement, trajet et capture suit les proportions par défaut de core, pas celles de l&apos;article). Ce qu&apos;en dit la physique :</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>noyau : mu = 874 de l&apos;article à tout courant</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>noyau : modèle physique (barreau démagnétisé, saturant ; rien d&apos;ajusté)</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>cas                  séquence s  bascule s  capturé s  reste s  pic deg/s  impact deg/s  impact mm/s  lancement min s  trajet min s  résultat</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>bascule : du lancement à la rencontre des faces ; capturé : du lancement à la liaison de capture ; reste : séquence restante après la capture ; lancement / trajet min : phase la plus courte qui capture encore (bissection, 1 ms), les autres comme prévu.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>%1 cas sur %2 capturés avec les séquences de l&apos;article.</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>Simuler les cas de l&apos;article sur ses séquences : bascule, capture, temps restant, phases les plus courtes</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>Impulsion de lancement, s (par défaut : la phase de lancement du script)</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>Pas d&apos;intégration, s (par défaut 0,0002)</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; n&apos;est pas un pas de 0,000001 à 0,005 s</translation>
     </message>
 </context>
 <context>

@@ -2111,26 +2111,6 @@
         <translation>未シミュレーション</translation>
     </message>
     <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>論文のケースを論文のパラメータでシミュレート（全ケースで発射パルス %1 s）：</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>ケース                  論文 s  シミュレーション s  誤差     スイング s  結果</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>シミュレーション：発射から捕捉結合まで。スイング：発射から面の接触まで。</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>すべてのケースが論文の 20 % 以内です。</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>論文の 20 % を外れたケースがあります。</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>モンテカルロ、%1：マニューバの種類ごとに %2 試行、位置ずれ最大 %3 mm、電流 x %4</translation>
     </message>
@@ -2171,10 +2151,6 @@
         <translation>ヒンジ角の時間変化のグラフ (.png または .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>論文の実測ケースをシミュレートして比較</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>マニューバの種類ごとに N 試行でのモンテカルロ成功率</translation>
     </message>
@@ -2185,10 +2161,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>すべての磁石電流の倍率（既定 1）</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>発射パルス、s（既定：較正値）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2441,6 +2413,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>論文の長さのスケジュールでの論文のケース（論文の数値：1.53 s、1.03 s、1.13 s はプログラムされたスケジュールの長さであり、測定された回転時間ではない。起動・移動・捕捉への配分は core の既定の比率であり、論文のものではない）。物理モデルの結果：</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>コア：論文の mu = 874（全電流で一定）</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>コア：物理モデル（反磁界・飽和を含むロッド、フィットなし）</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>ケース               スケジュール s  回転 s  捕捉 s  余裕 s  最大 deg/s  衝突 deg/s  衝突 mm/s  最短起動 s  最短移動 s  結果</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>回転：起動から面の接触まで。捕捉：起動から捕捉結合まで。余裕：捕捉後に残るスケジュール。最短起動／最短移動：まだ捕捉できる最短のフェーズ（二分法、1 ms）、他はスケジュール通り。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>論文のスケジュールで %2 件中 %1 件を捕捉。</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>論文のケースをそのスケジュールでシミュレート：回転、捕捉、余裕時間、最短フェーズ</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>起動パルス、s（既定：スクリプトの起動フェーズ）</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>積分ステップ、s（既定 0.0002）</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; は 0.000001〜0.005 s のステップではありません</translation>
     </message>
 </context>
 <context>

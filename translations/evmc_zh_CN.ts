@@ -2111,26 +2111,6 @@
         <translation>未仿真</translation>
     </message>
     <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>用论文参数仿真论文中的工况（所有工况发射脉冲均为 %1 s）：</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>工况                  论文 s  仿真 s  误差     摆动 s  结果</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>仿真：从发射到捕获结合；摆动：从发射到两面相接。</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>所有工况均在论文值的 20 % 以内。</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>部分工况超出论文值的 20 %。</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>蒙特卡洛，%1：每种机动 %2 次试验，错位最大 %3 mm，电流 x %4</translation>
     </message>
@@ -2171,10 +2151,6 @@
         <translation>铰链角度随时间变化的曲线图（.png 或 .pdf）</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>仿真论文中的实测工况并进行比较</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>每种机动 N 次试验的蒙特卡洛成功率</translation>
     </message>
@@ -2185,10 +2161,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>所有磁铁电流的缩放系数（默认 1）</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>发射脉冲，s（默认：标定值）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2441,6 +2413,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>按论文时长的时间表运行论文的案例（论文数值：1.53 s、1.03 s、1.13 s 是其编程时间表的长度，不是测得的摆动时间；发射、行进、捕获的划分采用 core 的默认比例，而非论文的）。物理模型的结果：</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>磁芯：论文的 mu = 874（所有电流下恒定）</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>磁芯：物理模型（退磁、饱和的磁棒；无拟合）</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>案例                 时间表 s  摆动 s  捕获 s  余量 s  峰值 deg/s  撞击 deg/s  撞击 mm/s  最短发射 s  最短行进 s  结果</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>摆动：从发射到两面相接；捕获：从发射到捕获连接；余量：捕获后剩余的时间表；最短发射／最短行进：仍能捕获的最短阶段（二分法，1 ms），其余按时间表。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>按论文的时间表，%2 个案例中捕获 %1 个。</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>按论文的时间表模拟论文的案例：摆动、捕获、剩余时间、最短阶段</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>发射脉冲，s（默认：脚本的发射阶段）</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>积分步长，s（默认 0.0002）</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; 不是 0.000001 到 0.005 s 之间的步长</translation>
     </message>
 </context>
 <context>
