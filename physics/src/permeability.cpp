@@ -132,13 +132,17 @@ Calibration calibrate(const std::vector<Measurement>& rows, const std::function<
     for (const auto& r : rows) air_at.try_emplace(r.gap_m, 0.0);
     for (auto& [gap, f] : air_at) f = std::fabs(air(gap));
 
-    std::map<double, std::pair<double, double>> per; // current -> (sum F g, sum g^2)
+    // Weights 1 / sigma when every row states its uncertainty; rows then count by their precision.
+    const bool weighted = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const Measurement& r) { return r.sigma_N > 0; });
+    auto weight = [&](const Measurement& r) { return weighted ? 1 / r.sigma_N : 1.0; };
+    std::map<double, std::pair<double, double>> per; // current -> (sum w^2 F g, sum w^2 g^2)
     std::map<double, int> count;
     for (const auto& r : rows) {
         if (r.current_A <= 0) continue;
         const double g = r.current_A * r.current_A * air_at[r.gap_m];
-        per[r.current_A].first += r.force_N * g;
-        per[r.current_A].second += g * g;
+        const double w2 = weight(r) * weight(r);
+        per[r.current_A].first += w2 * r.force_N * g;
+        per[r.current_A].second += w2 * g * g;
         ++count[r.current_A];
     }
     for (const auto& [i, s] : per) c.per_current.push_back({i, s.second > 0 ? s.first / s.second : 0, count[i]});
@@ -151,9 +155,10 @@ Calibration calibrate(const std::vector<Measurement>& rows, const std::function<
     Eigen::MatrixXd a(rows.size(), degree + 1);
     Eigen::VectorXd b(rows.size());
     for (std::size_t n = 0; n < rows.size(); ++n) {
-        const double base = rows[n].current_A * rows[n].current_A * air_at[rows[n].gap_m];
+        const double w = weight(rows[n]);
+        const double base = w * rows[n].current_A * rows[n].current_A * air_at[rows[n].gap_m];
         for (int k = 0; k <= degree; ++k) a(Eigen::Index(n), k) = base * std::pow(rows[n].current_A, k);
-        b(Eigen::Index(n)) = rows[n].force_N;
+        b(Eigen::Index(n)) = w * rows[n].force_N;
     }
     // Columns differ by orders of magnitude: scale them for a well-conditioned QR.
     Eigen::VectorXd scale(degree + 1);

@@ -105,3 +105,28 @@ TEST(Calibration, TheExampleFileIsLabelledSynthetic)
     std::getline(in, first);
     EXPECT_NE(first.find("SYNTHETIC"), std::string::npos);
 }
+
+TEST(Calibration, StatedUncertaintiesWeighTheRows)
+{
+    // mu = 900 at every current; every second row is 30 % high but says it is uncertain (sigma
+    // 30 %), the others are exact and say so (sigma 0.1 %). Weighted, the fit follows the precise
+    // rows; unweighted, it lands between.
+    std::vector<Measurement> rows;
+    const auto air = [](double) { return 2e-4; };
+    for (int k = 0; k < 16; ++k) {
+        Measurement m;
+        m.current_A = 0.3 + 0.05 * k;
+        m.gap_m = 0.5e-3;
+        const double f = 900 * m.current_A * m.current_A * 2e-4;
+        m.force_N = k % 2 ? 1.3 * f : f;
+        m.sigma_N = k % 2 ? 0.3 * f : 1e-3 * f;
+        rows.push_back(m);
+    }
+    const Calibration weighted = calibrate(rows, air, 0);
+    ASSERT_FALSE(weighted.error.has_value());
+    EXPECT_NEAR(weighted.mu.at(1.0), 900, 0.01);
+    std::vector<Measurement> unstated = rows;
+    unstated[3].sigma_N = 0; // one row without its uncertainty: no weights at all
+    const Calibration plain = calibrate(unstated, air, 0);
+    EXPECT_GT(plain.mu.at(1.0), 1000);
+}

@@ -26,6 +26,9 @@ struct Measurement {
     double force_N = 0; // magnitude along the line between the coils
     int trial = 0;
     int line = 0;       // in the file, for messages
+    // Stated standard uncertainty of force_N (N); 0: not stated. When every row states one, the
+    // fit weights each row by 1 / sigma (weighted least squares); otherwise all rows weigh alike.
+    double sigma_N = 0;
 };
 
 struct MeasurementFile {
@@ -53,7 +56,7 @@ struct Calibration {
     std::optional<core::Message> error;
 };
 
-// Least-squares fit of mu(I) of the given degree. `air_force_at_1A` gives the air-core force
+// Least-squares fit of mu(I) of the given degree (weighted by 1 / sigma_N when every row states it). `air_force_at_1A` gives the air-core force
 // magnitude (N) of the pair at a gap with 1 A in each coil.
 Calibration calibrate(const std::vector<Measurement>& rows, const std::function<double(double gap_m)>& air_force_at_1A, int degree = 2);
 
