@@ -2465,6 +2465,14 @@
         <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
         <translation>--dt &apos;%1&apos; ist kein Schritt von 0,000001 bis 0,005 s</translation>
     </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>Kraftgesetz: mu (mu = 874 der Veröffentlichung bei jedem Strom, Standard) oder physical (sättigender Kern)</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; ist weder mu noch physical</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -2465,6 +2465,14 @@
         <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
         <translation>--dt &apos;%1&apos; n&apos;est pas un pas de 0,000001 à 0,005 s</translation>
     </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>Loi de force : mu (mu = 874 de l&apos;article à tout courant, par défaut) ou physical (noyau saturant)</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; n&apos;est ni mu ni physical</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

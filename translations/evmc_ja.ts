@@ -2454,6 +2454,14 @@
         <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
         <translation>--dt &apos;%1&apos; は 0.000001〜0.005 s のステップではありません</translation>
     </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>力の法則：mu（論文の mu = 874 を全電流で使用、既定）または physical（飽和するコア）</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; は mu でも physical でもありません</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

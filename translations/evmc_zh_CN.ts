@@ -2454,6 +2454,14 @@
         <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
         <translation>--dt &apos;%1&apos; 不是 0.000001 到 0.005 s 之间的步长</translation>
     </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>力定律：mu（论文的 mu = 874，所有电流下恒定，默认）或 physical（饱和磁芯）</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; 既不是 mu 也不是 physical</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

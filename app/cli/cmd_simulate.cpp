@@ -154,7 +154,10 @@ int simulateCommand(Context& ctx)
                                   QStringLiteral("C"), QStringLiteral("0"));
     const QCommandLineOption pendulum(QStringLiteral("pendulum"), Text::tr("Also run the 2-link pendulum model and compare angles"));
     const QCommandLineOption dtOpt(QStringLiteral("dt"), Text::tr("Integration step, s (default 0.0002)"), QStringLiteral("S"));
-    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse, &drag, &pendulum, &dtOpt})
+    const QCommandLineOption coreOpt(QStringLiteral("core"),
+                                     Text::tr("Force law: mu (the paper's mu = 874 at every current, default) or physical (saturating core)"),
+                                     QStringLiteral("CORE"), QStringLiteral("mu"));
+    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse, &drag, &pendulum, &dtOpt, &coreOpt})
         p.addOption(*o);
     if (auto code = parseOptions(ctx, p, "simulate")) return *code;
 
@@ -196,7 +199,11 @@ int simulateCommand(Context& ctx)
             return kExitBadInput;
         }
     }
-    const preview::ForceLaw law = preview::paperForceLaw();
+    if (p.value(coreOpt) != QLatin1String("mu") && p.value(coreOpt) != QLatin1String("physical")) {
+        printError(ctx, Text::tr("--core '%1' is not mu or physical").arg(p.value(coreOpt)));
+        return kExitBadInput;
+    }
+    const preview::ForceLaw law = p.value(coreOpt) == QLatin1String("physical") ? preview::physicalForceLaw() : preview::paperForceLaw();
 
     if (p.isSet(paper)) return paperTable(ctx, cfg);
     if (p.isSet(margins)) {
