@@ -580,6 +580,18 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
+        <source>Launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Fang</translation>
+    </message>
+    <message>
         <source>Release</source>
         <translation>Freigabe</translation>
     </message>
@@ -852,6 +864,30 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
+        <source>caught</source>
+        <translation>gefangen</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>übers Ziel hinaus</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>Scharnier geöffnet</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>nicht simuliert</translation>
+    </message>
+    <message>
         <source>time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -1098,6 +1134,18 @@
     <message>
         <source>Cannot remove the selection: %1</source>
         <translation>Auswahl kann nicht entfernt werden: %1</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Fang</translation>
     </message>
     <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
@@ -1782,6 +1830,10 @@
         <translation>%1: OK (%2 Würfel, %3 Manöver)</translation>
     </message>
     <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
+        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf abgebrochen wurde.</translation>
+    </message>
+    <message>
         <source>Serial port or pty path</source>
         <translation>Serielle Schnittstelle oder pty-Pfad</translation>
     </message>
@@ -1848,6 +1900,10 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>unterbrochen: Abbruch, alle Magnete aus</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
+        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet, %3 ACKs, %4 NAKs, letzte Umlaufzeit %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2042,24 +2098,28 @@
         <translation>Die Manöver eines Skripts physikalisch simulieren (ODE, Magnetkräfte) und das Ergebnis melden</translation>
     </message>
     <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
+        <source>caught</source>
+        <translation>gefangen</translation>
     </message>
     <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>Fall                Artikel s  simuliert s  Fehler Schwung s  Ergebnis</translation>
+        <source>did not reach</source>
+        <translation>nicht erreicht</translation>
     </message>
     <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>simuliert: Start bis zur Fangverbindung; Schwung: Start bis zum Aufeinandertreffen der Flächen.</translation>
+        <source>overshot</source>
+        <translation>übers Ziel hinaus</translation>
     </message>
     <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>Alle Fälle liegen innerhalb von 20 % der Werte aus dem Artikel.</translation>
+        <source>hinge opened</source>
+        <translation>Scharnier geöffnet</translation>
     </message>
     <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>Einige Fälle weichen mehr als 20 % vom Artikel ab.</translation>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>nicht simuliert</translation>
     </message>
     <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
@@ -2102,10 +2162,6 @@
         <translation>Scharnierwinkel über der Zeit darstellen (.png oder .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>Die gemessenen Fälle aus dem Artikel simulieren und vergleichen</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Monte-Carlo-Erfolgsraten mit N Versuchen pro Manövertyp</translation>
     </message>
@@ -2116,10 +2172,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Faktor für jeden Magnetstrom (Standard 1)</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>Startimpuls, s (Standard: der kalibrierte Wert)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2374,16 +2426,52 @@
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
-        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Fällt die Verbindung aus (keine Antwort, beschädigte oder verlorene Bytes), wird vor dem Schließen des Ports ABORT geschrieben. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf gestoppt wurde (abgebrochen, Funkmodul des Senders ausgefallen oder der Sender hörte den Host nicht mehr).</translation>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>Die Fälle der Veröffentlichung mit Ablaufplänen ihrer Länge (Zahlen der Veröffentlichung: 1,53 s, 1,03 s, 1,13 s sind ihre programmierten Ablaufpläne, keine gemessenen Schwünge; die Aufteilung in Start, Weg und Fang sind die Standardanteile von core, nicht die der Veröffentlichung). Was die Physik dazu sagt:</translation>
     </message>
     <message>
-        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
-        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet (%3 vom Sender als beschädigt gemeldet, %4 unbeantwortet), %5 ACKs, %6 NAKs, %7 beschädigte Antworten empfangen, letzte Umlaufzeit %8 ms.</translation>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>Kern: mu = 874 der Veröffentlichung bei jedem Strom</translation>
     </message>
     <message>
-        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
-        <translation>ABORT %1-mal geschrieben, bevor der Port geschlossen wurde (unbestätigt; ohne den Host stoppt der Sender einen Lauf nach 1 s von selbst)</translation>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>Kern: physikalisches Modell (entmagnetisierter, sättigender Stab; nichts angepasst)</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>Fall                 Plan s      Schwung s  gefangen s  Rest s  Spitze Grad/s  Aufprall Grad/s  Aufprall mm/s  min. Start s  min. Weg s  Ergebnis</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>Schwung: Start bis zum Aufeinandertreffen der Flächen; gefangen: Start bis zur Fangbindung; Rest: verbleibender Plan nach dem Fang; min. Start / min. Weg: kürzeste Phase, die noch fängt (Bisektion, 1 ms), die anderen wie geplant.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>%1 von %2 Fällen mit den Ablaufplänen der Veröffentlichung gefangen.</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>Startimpuls, s (Standard: die Startphase des Skripts)</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>Integrationsschritt, s (Standard 0,0002)</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; ist kein Schritt von 0,000001 bis 0,005 s</translation>
+    </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>Kraftgesetz: mu (mu = 874 der Veröffentlichung bei jedem Strom, Standard) oder physical (sättigender Kern)</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; ist weder mu noch physical</translation>
     </message>
 </context>
 <context>
@@ -2505,6 +2593,14 @@
         <translation>Zeitplan abgeschlossen: %1 Befehle in %2 Slots</translation>
     </message>
     <message>
+        <source>the transmitter stopped the run: it stopped hearing the host</source>
+        <translation>der Sender hat den Lauf angehalten: er empfängt den Host nicht mehr</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter</source>
+        <translation>der Lauf wurde am Sender angehalten</translation>
+    </message>
+    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 nimmt keine Daten an: %2 Bytes warten seit %3 ms</translation>
     </message>
@@ -2517,52 +2613,12 @@
         <translation>der Sender antwortet nicht (%1 %2-mal gesendet, keine Antwort)</translation>
     </message>
     <message>
+        <source>%1 seq %2 sent again (try %3)</source>
+        <translation>%1 seq %2 erneut gesendet (Versuch %3)</translation>
+    </message>
+    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 ist verschwunden (ausgesteckt oder die Gegenseite wurde geschlossen): %2</translation>
-    </message>
-    <message>
-        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
-        <translation>%1 kann nicht geöffnet werden: Zugriff verweigert. Fügen Sie Ihren Benutzer der Gruppe „%2“ hinzu (sudo usermod -aG %2 $USER) und melden Sie sich ab und wieder an</translation>
-    </message>
-    <message>
-        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
-        <translation>%1 kann nicht geöffnet werden: %2 (ist es in einem anderen Programm geöffnet, etwa einem seriellen Monitor?)</translation>
-    </message>
-    <message>
-        <source>its radio does not confirm its sends (radio fault)</source>
-        <translation>sein Funkmodul bestätigt seine Sendungen nicht (Funkfehler)</translation>
-    </message>
-    <message>
-        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
-        <translation>ABORT seq %1 %2-mal geschrieben, bevor der Port freigegeben wird (ohne auf die Antwort zu warten)</translation>
-    </message>
-    <message>
-        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
-        <translation>%1 seq %2 erneut gesendet: beim Sender beschädigt angekommen (Versuch %3)</translation>
-    </message>
-    <message>
-        <source>%1 seq %2 sent again: no answer (try %3)</source>
-        <translation>%1 seq %2 erneut gesendet: keine Antwort (Versuch %3)</translation>
-    </message>
-    <message>
-        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
-        <translation>die Leitung zum Sender beschädigt Daten: %1 wurde %2-mal gesendet; beim Sender kamen %3 der Kopien beschädigt an, %4 beschädigte Antworten kamen zurück, und %5 Kopien blieben ganz ohne Antwort (Kabel und Baudrate prüfen)</translation>
-    </message>
-    <message>
-        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
-        <translation>das Funkmodul des Senders ist in Slot %1 ausgefallen (eine Sendung wurde nicht bestätigt): der Lauf wurde gestoppt, %2 von %3 Befehlen nicht gesendet; die Würfel schalten über ihren Watchdog ab</translation>
-    </message>
-    <message>
-        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
-        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er stand selbst 1 s oder länger still und konnte den Host nicht hören; %2 von %3 Befehlen nicht gesendet</translation>
-    </message>
-    <message>
-        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
-        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er hört den Host nicht mehr; %2 von %3 Befehlen nicht gesendet</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
-        <translation>der Lauf wurde am Sender gestoppt (Slot %1); %2 von %3 Befehlen nicht gesendet</translation>
     </message>
 </context>
 <context>
@@ -2954,42 +3010,6 @@
     <message>
         <source>expected true or false</source>
         <translation>true oder false erwartet</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
     </message>
 </context>
 </TS>

@@ -4,6 +4,8 @@
 // forces were obtained; paperForceLaw() adapts the force model's ForceTable (physics/).
 #pragma once
 
+#include "evmc/physics/permeability.h"
+
 #include <functional>
 #include <memory>
 #include <string>
@@ -24,6 +26,12 @@ struct ForceLaw {
 // `mu_scale` (Monte Carlo, calibration). Tabulated once per process on a log-spaced gap grid
 // 0.2-120 mm and currents 0-1.2 A (about half a second), then shared.
 ForceLaw paperForceLaw(double mu_scale = 1.0);
+// The same coil and method with the physical core model (physics/core_model.h: demagnetized,
+// saturating rod, nothing fitted): a force that bends down with current. Tabulated once per process.
+ForceLaw physicalForceLaw();
+// The same coil and method with a calibrated mu(I) (physics::calibrate's fit, `forces calibrate`'s
+// coefficients) instead of one constant: F = mu(I) I^2 F_air(gap, 1 A), tabulated on a 0.1 A grid.
+ForceLaw fittedForceLaw(const physics::MuModel& mu);
 
 // A force law from any callable (tests, other coils).
 ForceLaw customForceLaw(std::function<double(double gap_m, double current_A)> f, double coil_outer_radius_m,
