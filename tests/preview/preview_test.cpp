@@ -173,7 +173,9 @@ TEST(Preview, ShortestCatchingPhasesAreBoundaries)
     EXPECT_TRUE(caught(l.min_launch_s, timing.pivot_travel_s));
     EXPECT_FALSE(caught(l.min_launch_s - 2e-3, timing.pivot_travel_s));
     EXPECT_TRUE(caught(timing.pivot_launch_s, l.min_travel_s));
-    if (l.min_travel_s > 2e-3) EXPECT_FALSE(caught(timing.pivot_launch_s, l.min_travel_s - 2e-3));
+    if (l.min_travel_s > 2e-3) {
+        EXPECT_FALSE(caught(timing.pivot_launch_s, l.min_travel_s - 2e-3));
+    }
 }
 
 TEST(Preview, SwingFollowsTheForcesNotTheSchedule)
@@ -358,7 +360,9 @@ TEST(Preview, OutcomesAndTimesConvergeWithTheStep)
         SCOPED_TRACE(c.script.name + " " + environmentName(c.env));
         EXPECT_EQ(a.outcome, b.outcome);
         EXPECT_NEAR(a.arrival_s, b.arrival_s, 0.01 * b.arrival_s);
-        if (a.ok() && b.ok()) EXPECT_NEAR(a.caught_s, b.caught_s, 0.01 * b.caught_s);
+        if (a.ok() && b.ok()) {
+            EXPECT_NEAR(a.caught_s, b.caught_s, 0.01 * b.caught_s);
+        }
     }
     EXPECT_EQ(odeMessageCount(), messages);
 }
