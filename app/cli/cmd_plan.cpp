@@ -1,5 +1,6 @@
-// evmc plan --from A --to B [--anywhere] [--types] [--cap N] [--time S] --out PLAN.json [--stats]
-// evmc plan --spoc3 DIR --out PLAN.json [--chromosome OUT.txt] [--cap N] [--time S] [--stats]
+// evmc plan --from A --to B [--anywhere] [--types] [--cap N] [--time S] [--seed N] --out PLAN.json [--stats]
+// evmc plan --spoc3 DIR --out PLAN.json [--chromosome OUT.txt [--chromosome-format short|full]] [--cap N] [--time S]
+//           [--seed N] [--stats]
 #include "cli/cli.h"
 #include "cli/core_text.h"
 
@@ -31,7 +32,8 @@ QString statusText(core::PlanStatus s)
 
 void printSummary(Context& ctx, const core::PlanResult& r)
 {
-    ctx.out << Text::tr("Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)")
+    ctx.out << Text::tr("Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); "
+                        "%8 s processor time, %9 s wall clock (%10)")
                    .arg(statusText(r.status))
                    .arg(r.steps.size())
                    .arg(r.pivots)
@@ -39,9 +41,12 @@ void printSummary(Context& ctx, const core::PlanResult& r)
                    .arg(r.matched)
                    .arg(r.total)
                    .arg(r.total ? 100.0 * r.matched / r.total : 0.0, 0, 'f', 1)
+                   .arg(r.processor_s, 0, 'f', 3)
                    .arg(r.elapsed_s, 0, 'f', 3)
                    .arg(QString::fromStdString(r.method))
             << "\n";
+    if (r.first_plan > 0 && r.first_plan != static_cast<int>(r.steps.size()))
+        ctx.out << Text::tr("Shortened from %1 maneuvers, the first complete plan").arg(r.first_plan) << "\n";
     if (r.translation != core::Vec3i{})
         ctx.out << Text::tr("Target placed at translation %1").arg(QString::fromStdString(core::toString(r.translation))) << "\n";
     if (r.status == core::PlanStatus::Stuck && r.message.text[0]) ctx.out << translated(r.message) << "\n";
@@ -100,10 +105,19 @@ int plan(Context& ctx)
                                    QStringLiteral("DIR"));
     const QCommandLineOption chromosome(QStringLiteral("chromosome"), Text::tr("Write SpOC-3's decision vector to FILE"),
                                         QStringLiteral("FILE"));
+    const QCommandLineOption chromosomeFormat(
+        QStringLiteral("chromosome-format"),
+        Text::tr("short: the commands and -1; full: padded with -1 to the evaluator's 2 x cap + 1 entries (default short)"),
+        QStringLiteral("FORMAT"));
     const QCommandLineOption time(QStringLiteral("time"),
-                                  Text::tr("Processor seconds for the constructive attempts (default 20; 240 with --spoc3)"),
+                                  Text::tr("The whole budget in processor seconds, building the plan and shortening it "
+                                           "(default 20; 240 with --spoc3)"),
                                   QStringLiteral("SECONDS"));
-    for (const auto* o : {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome, &time}) p.addOption(*o);
+    const QCommandLineOption seed(QStringLiteral("seed"), Text::tr("Seed of the planner's random choices (default 1); "
+                                                                   "the same seed and budget give the same plan"),
+                                  QStringLiteral("N"));
+    for (const auto* o : {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome, &chromosomeFormat, &time, &seed})
+        p.addOption(*o);
     if (auto done = parseOptions(ctx, p, "plan")) return *done;
     if (!p.positionalArguments().isEmpty()) {
         printError(ctx, Text::tr("plan takes no positional arguments (see 'evmc plan --help')"));
@@ -124,14 +138,36 @@ int plan(Context& ctx)
     }
 
     // SpOC-3's problems are large and scored on placement: they get more time by default.
-    options.constructive_time_s = p.isSet(spoc3) ? 240.0 : 20.0;
+    options.time_s = p.isSet(spoc3) ? 240.0 : 20.0;
     if (p.isSet(time)) {
         bool ok = false;
-        options.constructive_time_s = p.value(time).toDouble(&ok);
-        if (!ok || !(options.constructive_time_s > 0) || options.constructive_time_s > 86400) {
+        options.time_s = p.value(time).toDouble(&ok);
+        if (!ok || !(options.time_s > 0) || options.time_s > 86400) {
             printError(ctx, Text::tr("--time '%1' is not a number of seconds between 0 and 86400").arg(p.value(time)));
             return kExitBadInput;
         }
+    }
+
+    if (p.isSet(seed)) {
+        bool ok = false;
+        options.seed = p.value(seed).toUInt(&ok);
+        if (!ok || options.seed == 0) {
+            printError(ctx, Text::tr("--seed '%1' is not a positive whole number").arg(p.value(seed)));
+            return kExitBadInput;
+        }
+    }
+    bool fullChromosome = false;
+    if (p.isSet(chromosomeFormat)) {
+        const QString f = p.value(chromosomeFormat);
+        if (f != QLatin1String("short") && f != QLatin1String("full")) {
+            printError(ctx, Text::tr("--chromosome-format '%1' is not short or full").arg(f));
+            return kExitBadInput;
+        }
+        if (!p.isSet(chromosome)) {
+            printError(ctx, Text::tr("--chromosome-format needs --chromosome"));
+            return kExitBadInput;
+        }
+        fullChromosome = f == QLatin1String("full");
     }
 
     core::Script start;
@@ -153,7 +189,7 @@ int plan(Context& ctx)
         problem = std::move(*l.problem);
         if (!options.move_cap) options.move_cap = problem.command_cap;
         if (!options.move_cap) {
-            printError(ctx, Text::tr("the command cap of SpOC-3 problem '%1' is not known: give --cap N")
+            printError(ctx, Text::tr("the command cap of SpOC-3 problem '%1' is not known (no problem.json): give --cap N")
                                 .arg(QString::fromStdString(problem.name)));
             return kExitBadInput;
         }
@@ -188,18 +224,27 @@ int plan(Context& ctx)
     if (!writeFile(ctx, p.value(out), QByteArray::fromStdString(core::writeScriptJson(planned)))) return kExitFailure;
     printSummary(ctx, r);
     if (isSpoc3) {
-        const int atStart = core::countMatched(problem.initial, target, true);
-        const double score = core::spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), options.move_cap, atStart);
-        ctx.out << Text::tr("SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)")
+        // The official score needs the official cap and offset (problem.json); a cap given with
+        // --cap, or an offset reconstructed from the rules, is said so.
+        const int officialCap = problem.command_cap ? problem.command_cap : options.move_cap;
+        const bool official = problem.has_problem_file && officialCap == options.move_cap;
+        const double offset = problem.fitness_offset >= 0
+                                  ? problem.fitness_offset
+                                  : core::spoc3Offset(core::countMatched(problem.initial, target, true), r.total);
+        const double score = core::spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), officialCap, offset);
+        ctx.out << Text::tr("SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8")
                        .arg(QString::fromStdString(problem.name))
                        .arg(r.steps.size())
-                       .arg(options.move_cap)
+                       .arg(officialCap)
+                       .arg(r.matched)
+                       .arg(r.total)
+                       .arg(official ? Text::tr("official") : Text::tr("unofficial (no problem.json)"))
                        .arg(score, 0, 'f', 4)
                        .arg(-score, 0, 'f', 4)
                 << "\n";
         if (p.isSet(chromosome)) {
             QByteArray text;
-            const std::vector<int> v = core::spoc3Chromosome(r.steps);
+            const std::vector<int> v = core::spoc3Chromosome(r.steps, fullChromosome ? 2 * officialCap + 1 : 0);
             for (std::size_t k = 0; k < v.size(); ++k) {
                 if (k) text += ',';
                 text += QByteArray::number(v[k]);

@@ -1,5 +1,7 @@
 #include "evmc/core/lattice.h"
 
+#include "evmc/core/articulation_points.h"
+
 #include <algorithm>
 #include <cstdlib>
 
@@ -124,74 +126,23 @@ bool Lattice::isConnected() const { return components().size() <= 1; }
 
 bool Lattice::locallyReconnects(const Vec3i& cell) const
 {
-    // Flood the occupied cells of the 3x3x3 block around `cell`, without it, from its first face
-    // neighbour. If every face neighbour is reached, a path around the cell exists, so removing it
-    // cannot disconnect anything.
     bool occ[27] = {};
     for (int i = 0; i < 27; ++i) {
         const Vec3i off{i % 3 - 1, (i / 3) % 3 - 1, i / 9 - 1};
         if (i != 13) occ[i] = cells_.contains(cell + off);
     }
-    const int faceIdx[6] = {14, 12, 16, 10, 22, 4};
-    int start = -1, targets = 0;
-    for (int f : faceIdx)
-        if (occ[f]) { if (start < 0) start = f; ++targets; }
-    if (targets <= 1) return true;
-    bool seen[27] = {};
-    int stack[27], top = 0;
-    stack[top++] = start;
-    seen[start] = true;
-    while (top) {
-        const int i = stack[--top];
-        const int x = i % 3, y = (i / 3) % 3, z = i / 9;
-        const int nb[6][3] = {{x + 1, y, z}, {x - 1, y, z}, {x, y + 1, z}, {x, y - 1, z}, {x, y, z + 1}, {x, y, z - 1}};
-        for (const auto& n : nb) {
-            if (n[0] < 0 || n[0] > 2 || n[1] < 0 || n[1] > 2 || n[2] < 0 || n[2] > 2) continue;
-            const int j = n[0] + n[1] * 3 + n[2] * 9;
-            if (occ[j] && !seen[j]) { seen[j] = true; stack[top++] = j; }
-        }
-    }
-    for (int f : faceIdx)
-        if (occ[f] && !seen[f]) return false;
-    return true;
+    return reconnectsLocally(occ);
 }
 
 void Lattice::computeArticulationPoints() const
 {
-    // Iterative Tarjan over the face-adjacency graph.
-    const int n = static_cast<int>(cubes_.size());
-    articulation_.assign(n, 0);
-    std::vector<int> disc(n, -1), low(n, 0), parent(n, -1), childCount(n, 0), nextDir(n, 0);
-    std::vector<int> stack;
-    int timer = 0;
-    for (int root = 0; root < n; ++root) {
-        if (disc[root] >= 0) continue;
-        disc[root] = low[root] = timer++;
-        stack.push_back(root);
-        while (!stack.empty()) {
-            const int u = stack.back();
-            if (nextDir[u] < 6) {
-                const int v = cells_.find(cubes_[u].cell + kFaceDirections[nextDir[u]++]);
-                if (v == CellMap::kNone) continue;
-                if (disc[v] < 0) {
-                    parent[v] = u;
-                    ++childCount[u];
-                    disc[v] = low[v] = timer++;
-                    stack.push_back(v);
-                } else if (v != parent[u]) {
-                    low[u] = std::min(low[u], disc[v]);
-                }
-            } else {
-                stack.pop_back();
-                const int p = parent[u];
-                if (p >= 0) {
-                    low[p] = std::min(low[p], low[u]);
-                    if (parent[p] >= 0 && low[u] >= disc[p]) articulation_[p] = 1;
-                }
-            }
-        }
-        if (childCount[root] > 1) articulation_[root] = 1;
-    }
+    articulationPoints(
+        static_cast<int>(cubes_.size()),
+        [&](int u, int k) {
+            const int v = cells_.find(cubes_[u].cell + kFaceDirections[k]);
+            return v == CellMap::kNone ? -1 : v;
+        },
+        articulation_);
     articulationValid_ = true;
 }
 

@@ -8,9 +8,14 @@
 #include <set>
 #include <ctime>
 #include <map>
+#include <new>
 #include <unordered_map>
 
 namespace evmc::core {
+
+namespace planner_detail {
+std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
+}
 
 using namespace planner_detail;
 
@@ -225,6 +230,9 @@ std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std:
 // close to the start (most start cells filled), so a forward plan from the start to that state
 // (a smaller problem, solved the same way) followed by the backward plan reversed reaches the
 // target: a bridge.
+// Small cases keep looking for a shorter complete plan until this share of the budget is spent.
+constexpr double kSmallBuildShare = 0.05;
+
 struct Solver {
     static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
 
@@ -246,7 +254,7 @@ struct Solver {
     Attempt solve(const Problem& base, int level, double until_cpu = -1)
     {
         const int total = static_cast<int>(base.cellOf.size());
-        if (until_cpu < 0) until_cpu = options.constructive_time_s;
+        if (until_cpu < 0) until_cpu = options.time_s;
         const Problem backward = reversed(base);
         const int weights[] = {2, 1, 3, 0, 4};
         Attempt best;
@@ -321,7 +329,7 @@ struct Solver {
             }
             // Large cases stop at the first complete plan; small ones keep looking for a shorter
             // one within a fraction of the search budget.
-            if (best.matched == total && (!small || watch.cpu() > options.search_time_s * 0.25)) break;
+            if (best.matched == total && (!small || watch.cpu() > options.time_s * kSmallBuildShare)) break;
             if (watch.cpu() > until_cpu) break;
         }
         return best;
@@ -406,11 +414,11 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     o.anywhere = false;
     o.use_types = false;
     o.search_max_cubes = 0;
-    o.constructive_time_s = clear_s;
+    o.time_s = clear_s;
     const PlanResult first = planOnce(start, shape, o, false);
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
-    o.constructive_time_s = build_s;
+    o.time_s = build_s;
     if (options.move_cap > 0) {
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
@@ -425,7 +433,17 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
 
 PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options)
 {
-    return planOnce(start, targetIn, options, true);
+    try {
+        return planOnce(start, targetIn, options, true);
+    } catch (const std::bad_alloc&) {
+        // The limits above keep the planner's own memory bounded; this is the machine running out.
+        PlanResult r;
+        r.status = PlanStatus::Stuck;
+        r.total = static_cast<int>(start.size());
+        r.final = start;
+        r.message = {EVMC_MSG("the planner ran out of memory"), {}};
+        return r;
+    }
 }
 
 namespace {
@@ -477,6 +495,25 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             }
     }
 
+    if (countMatched(start, targetIn, options.use_types) == r.total) {
+        // Already there (anywhere too: no other translation puts every cube in place). Checked
+        // before any grid is built, so a huge configuration onto itself costs no memory.
+        for (const TargetCell& t : targetIn) r.placed_target.push_back({t.cell, options.use_types ? t.type : 0});
+        r.matched = r.total;
+        r.status = PlanStatus::Reached;
+        r.method = "already in place";
+        r.elapsed_s = watch.elapsed();
+        return r;
+    }
+    // Every cube votes with every target cell.
+    constexpr std::size_t kMaxAnywhereCubes = 20'000;
+    if (options.anywhere && start.size() > kMaxAnywhereCubes) {
+        r.message = {EVMC_MSG("placing the target anywhere compares every cube with every target cell: %1 cubes are more than "
+                              "the %2 it takes; place the target yourself"),
+                     {std::to_string(start.size()), std::to_string(kMaxAnywhereCubes)}};
+        return r;
+    }
+
     r.translation = options.anywhere ? bestTranslation(start, targetIn, options.use_types) : Vec3i{};
     for (const TargetCell& t : targetIn) r.placed_target.push_back({t.cell + r.translation, options.use_types ? t.type : 0});
 
@@ -492,6 +529,18 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     for (const TargetCell& t : r.placed_target) cells.push_back(t.cell);
     // Cubes may roam this far beyond the box of start and target; enough to walk around either.
     constexpr int kRoam = 3;
+    {
+        Vec3i extent;
+        const std::int64_t gridCells = Grid::cellsFor(cells, kRoam, &extent);
+        if (gridCells > Grid::kMaxCells) {
+            r.message = {EVMC_MSG("the start and the target span %1 x %2 x %3 cells; the planner works on a grid over that "
+                                  "box, which would have %4 cells, more than its limit of %5: place the target nearer the "
+                                  "start (or anywhere)"),
+                         {std::to_string(extent.x), std::to_string(extent.y), std::to_string(extent.z),
+                          std::to_string(gridCells), std::to_string(Grid::kMaxCells)}};
+            return r;
+        }
+    }
     Problem base{Grid(cells, kRoam)};
     base.want.assign(base.grid.size(), -1);
     std::vector<int> targetCells;
@@ -512,44 +561,96 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
 
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small};
-    // A generous budget (100 s and more) keeps up to a minute and a half for clearing the target
-    // first: half a minute to clear, a minute to build (an eighth and a quarter of a shorter one).
-    const double clear_s = std::min(30.0, options.constructive_time_s * 0.125);
-    const double build_s = std::min(60.0, options.constructive_time_s * 0.25);
-    const bool clearing = mayClear && !small && options.constructive_time_s >= 100;
-    Attempt best = solver.solve(base, 0, options.constructive_time_s - (clearing ? clear_s + build_s : 0.0));
+    // The whole budget is processor time; building may use all of it but the share kept for
+    // clearing the target first (a generous budget, 100 s and more: an eighth, at most half a
+    // minute, to clear and a quarter, at most a minute, to build), and that share goes back to
+    // shortening when the first attempts reach the target.
+    const double budget = options.time_s;
+    const double clear_s = std::min(30.0, budget * 0.125);
+    const double build_s = std::min(60.0, budget * 0.25);
+    const bool clearing = mayClear && !small && budget >= 100;
+    Attempt best = solver.solve(base, 0, budget - (clearing ? clear_s + build_s : 0.0));
     bool cancelled = watch.cancelled();
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
-        cleared = clearTheTarget(start, r.placed_target, options, clear_s, build_s);
+        // What the attempts before left goes to both phases in the same proportion.
+        const double left = std::max(0.0, budget - watch.cpu());
+        cleared = clearTheTarget(start, r.placed_target, options, left * clear_s / (clear_s + build_s),
+                                 left * build_s / (clear_s + build_s));
         cancelled = watch.cancelled();
     }
     r.method = "constructive";
-    if (!cancelled && small && best.matched == r.total) {
-        Problem p = base;
-        // Half the budget for the choice of trips, the rest (and what the first half left) for
-        // single maneuvers, which can interleave trips.
-        const double start_s = watch.cpu();
-        if (beamShorter(p, best.steps, options.search_time_s * 0.5, watch)) r.method = "search";
-        const double left = options.search_time_s - (watch.cpu() - start_s);
-        if (left > 0 && searchShorter(p, best.steps, left, watch)) r.method = "search";
-        cancelled = watch.cancelled();
-    }
-
-    for (const Step& st : best.steps)
-        r.steps.push_back({base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+    auto toRequests = [&](const std::vector<Step>& steps) {
+        std::vector<ManeuverRequest> out;
+        for (const Step& st : steps)
+            out.push_back({base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+        return out;
+    };
+    r.steps = toRequests(best.steps);
     if (cleared && (cleared->matched > best.matched ||
                     (cleared->matched == best.matched && cleared->steps.size() < best.steps.size()))) {
         r.steps = cleared->steps;
         best.matched = cleared->matched;
         best.capped = cleared->status == PlanStatus::CapReached;
         r.method = "constructive, target cleared first";
+        // In the planner's own terms for the shortening, when every cell it visits is on this grid.
+        best.steps.clear();
+        Problem p = base;
+        std::vector<int> slotOf;
+        for (std::size_t s = 0; s < p.idOf.size(); ++s) {
+            if (static_cast<std::size_t>(p.idOf[s]) >= slotOf.size()) slotOf.resize(static_cast<std::size_t>(p.idOf[s]) + 1, -1);
+            slotOf[static_cast<std::size_t>(p.idOf[s])] = static_cast<int>(s);
+        }
+        for (const ManeuverRequest& q : r.steps) {
+            const int slot = slotOf[static_cast<std::size_t>(q.cube_id)];
+            const int from = p.cellOf[slot];
+            const std::uint8_t m = static_cast<std::uint8_t>(axisIndex(q.axis) * 2 + (q.direction == Direction::CW ? 1 : 0));
+            bool trav = false;
+            const int to = p.grid.legal(from, m, &trav);
+            if (to < 0) { best.steps.clear(); break; }
+            const Step st{slot, from, to, m, trav};
+            p.move(st);
+            best.steps.push_back(st);
+        }
+        if (best.steps.size() != r.steps.size()) best.steps.clear();
     }
-    if (!cancelled && best.matched == r.total)
-        dropRoundTrips(start, r.steps, std::min(1.0, 0.05 * options.constructive_time_s), options.cancel);
+    // Shortening: whatever building left of the budget, anytime (the best plan so far stands).
+    if (mayClear && !cancelled && best.matched == r.total) {
+        r.first_plan = static_cast<int>(r.steps.size());
+        watch.setBestPlan(r.first_plan);
+        const std::vector<ManeuverRequest> unshortened = r.steps;
+        if (!best.steps.empty()) {
+            if (small) {
+                Problem p = base;
+                // Half of what is left for the choice of trips, the rest for single maneuvers,
+                // which can interleave trips.
+                if (beamShorter(p, best.steps, (budget - watch.cpu()) * 0.5, watch)) r.method = "search";
+                if (budget > watch.cpu() && searchShorter(p, best.steps, budget - watch.cpu(), watch)) r.method = "search";
+            }
+            if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
+            r.steps = toRequests(best.steps);
+        }
+        if (budget > watch.cpu()) dropRoundTrips(start, r.steps, budget - watch.cpu(), options.cancel);
+        // Shortening keeps the plan legal by the planner's rules; core has the last word, and
+        // the plan as built stands if core disagrees.
+        auto endOf = [&](const std::vector<ManeuverRequest>& steps) -> std::optional<Lattice> {
+            Lattice l = start;
+            for (const ManeuverRequest& q : steps) {
+                const Resolution res = resolve(l, q);
+                if (!res.ok()) return std::nullopt;
+                apply(l, *res.maneuver);
+            }
+            return l;
+        };
+        const std::optional<Lattice> built = endOf(unshortened), shortened = endOf(r.steps);
+        if (!built || !shortened || !(*built == *shortened)) r.steps = unshortened;
+        cancelled = watch.cancelled();
+    }
+    if (beforeCoreReplay) beforeCoreReplay(r.steps);
     const bool legal = checkWithCore(r, start);
     r.matched = countMatched(r.final, r.placed_target, options.use_types);
     r.elapsed_s = watch.elapsed();
+    r.processor_s = watch.cpu();
     if (!legal) r.status = PlanStatus::Stuck;
     else if (r.matched == r.total) r.status = PlanStatus::Reached;
     else if (cancelled) r.status = PlanStatus::Cancelled;

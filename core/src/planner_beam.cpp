@@ -4,18 +4,15 @@
 // connected. The hand plans' quality comes from these choices, which the constructive method makes
 // greedily.
 #include "planner_problem.h"
+#include "planner_trips.h"
 
 #include <algorithm>
 #include <cstdlib>
-#include <queue>
 #include <unordered_set>
 
 namespace evmc::core::planner_detail {
 
 namespace {
-
-constexpr int kMoveCost = 256;
-constexpr int kTraversalCost = 4;
 
 struct BeamState {
     std::vector<int> cells;   // slot -> cell
@@ -28,11 +25,6 @@ class Beam {
 public:
     Beam(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cellOf.size()))
     {
-        dist_.assign(p.grid.size(), 0);
-        stamp_.assign(p.grid.size(), 0);
-        parent_.assign(p.grid.size(), -1);
-        via_.assign(p.grid.size(), 0);
-        trav_.assign(p.grid.size(), 0);
         std::mt19937_64 rng(777);
         zobrist_.resize(static_cast<std::size_t>(p.grid.size()) * 8);
         for (auto& z : zobrist_) z = rng();
@@ -82,56 +74,26 @@ private:
     Problem& p_;
     Watch& watch_;
     int n_;
-    std::vector<int> dist_, stamp_, parent_;
-    std::vector<std::uint8_t> via_, trav_;
+    TripSearch trips_;
     std::vector<std::uint64_t> zobrist_;
     std::vector<int> targets_;
-    int epoch_ = 0;
 };
 
 void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
 {
-    Grid& g = p_.grid;
-    const int home = p_.cellOf[slot];
-    g.clear(home);
-    ++epoch_;
-    using Item = std::pair<int, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    stamp_[home] = epoch_;
-    dist_[home] = 0;
-    parent_[home] = -1;
-    queue.push({0, home});
     std::vector<int> goals;
-    while (!queue.empty()) {
-        const auto [cost, cell] = queue.top();
-        queue.pop();
-        if (cost != dist_[cell]) continue;
-        if (cell != home && p_.want[cell] == p_.typeOf[slot]) goals.push_back(cell);
-        for (int m = 0; m < 6; ++m) {
-            bool trav = false;
-            const int dest = g.legal(cell, m, &trav);
-            if (dest < 0) continue;
-            const int next = cost + kMoveCost + (trav ? kTraversalCost : 0);
-            if (stamp_[dest] == epoch_ && dist_[dest] <= next) continue;
-            stamp_[dest] = epoch_;
-            dist_[dest] = next;
-            parent_[dest] = cell;
-            via_[dest] = static_cast<std::uint8_t>(m);
-            trav_[dest] = trav;
-            queue.push({next, dest});
-        }
-    }
-    g.set(home, slot);
+    trips_.run(p_.grid, p_.cellOf[slot], [&](int cell, int) {
+        if (p_.want[cell] == p_.typeOf[slot]) goals.push_back(cell);
+        return false;
+    });
     for (int goal : goals) {
         BeamState child;
         child.cells = from.cells;
         child.cells[slot] = goal;
         child.steps = from.steps;
-        const std::size_t base = child.steps.size();
-        for (int cell = goal; cell != home; cell = parent_[cell])
-            child.steps.push_back({slot, parent_[cell], cell, via_[cell], trav_[cell] != 0});
-        std::reverse(child.steps.begin() + static_cast<std::ptrdiff_t>(base), child.steps.end());
-        child.cost = from.cost + dist_[goal];
+        const std::vector<Step> trip = trips_.path(slot, goal);
+        child.steps.insert(child.steps.end(), trip.begin(), trip.end());
+        child.cost = from.cost + trips_.cost(goal);
         out.push_back(std::move(child));
     }
 }

@@ -1,6 +1,7 @@
 // The constructive method: one cube at a time along a shortest legal path into an unfilled target
 // cell. See planner.h for why every intermediate configuration stays connected.
 #include "planner_problem.h"
+#include "planner_trips.h"
 
 #include <algorithm>
 #include <deque>
@@ -58,15 +59,12 @@ bool Watch::poll(int matched, int maneuvers)
     const double t = elapsed();
     if (options_.progress && t - lastReport_ >= 0.05) {
         lastReport_ = t;
-        if (!options_.progress(PlanProgress{matched, total_, maneuvers, t})) return !(cancelled_ = true);
+        if (!options_.progress(PlanProgress{matched, total_, maneuvers, bestPlan_, t, cpu()})) return !(cancelled_ = true);
     }
     return true;
 }
 
 namespace {
-
-constexpr int kMoveCost = 256;      // path costs: moves first,
-constexpr int kTraversalCost = 4;   // then fewer traversals, then random ties
 
 struct Candidate {
     int cost = 0;
@@ -146,8 +144,9 @@ private:
     Watch& watch_;
     std::vector<Step>& out_;
     std::mt19937 rng_;
-    std::vector<int> dist_, stamp_, parent_;
+    std::vector<int> dist_, stamp_, parent_;  // the reverse searches'
     std::vector<std::uint8_t> via_;
+    TripSearch trips_;                         // forward searches from one cube
     std::vector<char> seal_;
     std::vector<int> excavated_;  // flat cell -> times a neighbour was moved away to open it
     std::vector<int> tabuUntil_;  // flat cell -> not to be filled before this round
@@ -323,42 +322,11 @@ bool Constructive::verify(int slot, std::vector<Step>& path)
 
 bool Constructive::forwardPath(int slot, const std::function<bool(int)>& goal, std::vector<Step>& path)
 {
-    Grid& g = p_.grid;
-    const int home = p_.cellOf[slot];
-    g.clear(home);
-    ++epoch_;
-    using Item = std::pair<int, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
-    stamp_[home] = epoch_;
-    dist_[home] = 0;
-    parent_[home] = -1;
-    queue.push({0, home});
-    int reached = -1;
-    while (!queue.empty()) {
-        const auto [cost, cell] = queue.top();
-        queue.pop();
-        if (cost != dist_[cell]) continue;
-        if (cell != home && goal(cell)) { reached = cell; break; }
-        for (int m = 0; m < 6; ++m) {
-            bool trav = false;
-            const int dest = g.legal(cell, m, &trav);
-            if (dest < 0) continue;
-            const int next = cost + kMoveCost + (trav ? kTraversalCost : 0) + jitter();
-            if (stamp_[dest] == epoch_ && dist_[dest] <= next) continue;
-            stamp_[dest] = epoch_;
-            dist_[dest] = next;
-            parent_[dest] = cell;
-            via_[dest] = static_cast<std::uint8_t>(m);
-            queue.push({next, dest});
-        }
-    }
-    g.set(home, slot);
+    const int reached = trips_.run(p_.grid, p_.cellOf[slot], [&](int cell, int) { return goal(cell); }, [&] { return jitter(); });
     path.clear();
     if (reached < 0) return false;
-    for (int cell = reached; cell != home; cell = parent_[cell])
-        path.push_back({slot, parent_[cell], cell, via_[cell], false});
-    std::reverse(path.begin(), path.end());
-    return verify(slot, path);
+    path = trips_.path(slot, reached);
+    return true;
 }
 
 bool Constructive::commit(const std::vector<Step>& path)

@@ -1,6 +1,9 @@
 #include "planner_grid.h"
 
+#include "evmc/core/articulation_points.h"
+
 #include <algorithm>
+#include <limits>
 
 namespace evmc::core::planner_detail {
 
@@ -8,6 +11,28 @@ namespace {
 // Checks reach two cells beyond a cube (C + 2j), so the grid reaches that far beyond the region.
 constexpr int kCheckReach = 2;
 } // namespace
+
+std::int64_t Grid::cellsFor(const std::vector<Vec3i>& cells, int roam, Vec3i* extent)
+{
+    if (cells.empty()) return 0;
+    std::int64_t lo[3], hi[3];
+    for (int k = 0; k < 3; ++k) lo[k] = hi[k] = cells.front()[k];
+    for (const Vec3i& c : cells)
+        for (int k = 0; k < 3; ++k) {
+            lo[k] = std::min<std::int64_t>(lo[k], c[k]);
+            hi[k] = std::max<std::int64_t>(hi[k], c[k]);
+        }
+    const std::int64_t pad = 2 * (roam + kCheckReach);
+    std::int64_t n = 1;
+    for (int k = 0; k < 3; ++k) {
+        const std::int64_t side = hi[k] - lo[k] + 1;
+        if (extent) (*extent)[k] = static_cast<int>(std::min<std::int64_t>(side, std::numeric_limits<int>::max()));
+        // Saturate: three sides of 2^32 would overflow 64 bits.
+        constexpr std::int64_t kHuge = std::int64_t{1} << 62;
+        n = n > kHuge / (side + pad) ? kHuge : n * (side + pad);
+    }
+    return n;
+}
 
 Grid::Grid(const std::vector<Vec3i>& cells, int roam)
 {
@@ -83,40 +108,10 @@ int Grid::legal(int from, int m, bool* traversal) const
 
 std::vector<char> articulationPoints(const Grid& g, const std::vector<int>& cellOfSlot)
 {
-    // Iterative Tarjan over face adjacency.
-    const int n = static_cast<int>(cellOfSlot.size());
-    std::vector<char> art(n, 0);
-    std::vector<int> disc(n, -1), low(n, 0), parent(n, -1), next(n, 0), children(n, 0), stack;
+    std::vector<char> art;
     const auto& face = g.faceOffsets();
-    int timer = 0;
-    for (int root = 0; root < n; ++root) {
-        if (disc[root] >= 0) continue;
-        disc[root] = low[root] = timer++;
-        stack.push_back(root);
-        while (!stack.empty()) {
-            const int u = stack.back();
-            if (next[u] < 6) {
-                const int v = g.at(cellOfSlot[u] + face[next[u]++]);
-                if (v < 0) continue;
-                if (disc[v] < 0) {
-                    parent[v] = u;
-                    ++children[u];
-                    disc[v] = low[v] = timer++;
-                    stack.push_back(v);
-                } else if (v != parent[u]) {
-                    low[u] = std::min(low[u], disc[v]);
-                }
-            } else {
-                stack.pop_back();
-                const int p = parent[u];
-                if (p >= 0) {
-                    low[p] = std::min(low[p], low[u]);
-                    if (parent[p] >= 0 && low[u] >= disc[p]) art[p] = 1;
-                }
-            }
-        }
-        if (children[root] > 1) art[root] = 1;
-    }
+    core::articulationPoints(
+        static_cast<int>(cellOfSlot.size()), [&](int u, int k) { return g.at(cellOfSlot[u] + face[k]); }, art);
     return art;
 }
 

@@ -32,6 +32,13 @@ struct Step {
 
 class Grid {
 public:
+    // The grid is dense over the bounding box, so its memory follows the box, not the cubes: plan()
+    // refuses up front when the box would have more cells than this (about 140 bytes a cell over
+    // all the planner's per-cell arrays: some 600 MB at the limit).
+    static constexpr std::int64_t kMaxCells = std::int64_t{1} << 22;
+    // The cells a grid for `cells` and `roam` would have (64-bit, so far-apart cells do not overflow).
+    static std::int64_t cellsFor(const std::vector<Vec3i>& cells, int roam, Vec3i* extent = nullptr);
+
     // Cells within `roam` of the bounding box of `cells` may hold cubes.
     Grid(const std::vector<Vec3i>& cells, int roam);
 

@@ -13,6 +13,10 @@
 
 namespace evmc::core::planner_detail {
 
+// A test hook: when set, plan() hands it the finished plan just before replaying it with core's
+// rules, so a test can feed that guard an illegal plan. Never set outside tests.
+extern std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
+
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
     Grid grid;
@@ -41,6 +45,8 @@ public:
     // False when cancelled.
     bool poll(int matched, int maneuvers);
     bool cancelled() const { return cancelled_; }
+    // The length of the best complete plan so far, for the progress reports.
+    void setBestPlan(int maneuvers) { bestPlan_ = maneuvers; }
 
 private:
     const PlanOptions& options_;
@@ -48,6 +54,7 @@ private:
     std::chrono::steady_clock::time_point start_;
     std::clock_t cpuStart_ = std::clock();
     double lastReport_ = -1;
+    int bestPlan_ = 0;
     bool cancelled_ = false;
 };
 
@@ -73,6 +80,12 @@ bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& 
 
 // The same for small cases by a beam search over whole cube trips (planner_beam.cpp).
 bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);
+
+// Shortens `steps`, a complete legal plan for `p` (left unchanged), until the Watch's processor
+// time passes `deadline_cpu_s` or nothing more is found (planner_shorten.cpp): runs of one cube's
+// moves re-planned as one shortest trip, and a cube's trips separated by other moves merged into
+// one when the moves in between stay legal. Returns how many maneuvers went.
+int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch);
 
 // From a state the constructive method is stuck in: a bounded search for a few maneuvers that put
 // one more cube in place; applies them to `p` and appends them to `out`.

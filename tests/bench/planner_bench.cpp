@@ -96,13 +96,13 @@ void BM_Spoc3(benchmark::State& state)
     PlanOptions o;
     o.use_types = true;
     o.move_cap = p.command_cap;
-    o.constructive_time_s = 240; // as `evmc plan --spoc3` gives it
+    o.time_s = 240; // as `evmc plan --spoc3` gives it
     PlanResult r;
     for (auto _ : state) r = plan(p.initial, p.target, o);
     state.SetLabel(p.name);
     report(state, r, static_cast<int>(p.initial.size()));
     state.counters["score"] =
-        spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), p.command_cap, countMatched(p.initial, p.target, true));
+        spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), p.command_cap, p.fitness_offset);
 }
 BENCHMARK(BM_Spoc3)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 

@@ -35,6 +35,12 @@ evmc_cli_test(plan_chair_to_table 0 "Plan: reached the target. [1-9] maneuvers" 
 evmc_cli_test(plan_capped 3 "stopped at the move cap" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --cap 3 --out ${CMAKE_CURRENT_BINARY_DIR}/capped.json)
 evmc_cli_test(plan_bad_cap 2 "--cap 'x' is not a positive whole number" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --cap x --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
 evmc_cli_test(plan_bad_time 2 "--time '-1' is not a number of seconds between 0 and 86400" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --time -1 --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
+# --time is the whole budget in processor time, and the summary says which clock it reports.
+evmc_cli_test(plan_time_is_processor_time 0 "Plan: reached the target.*s processor time, [0-9.]+ s wall clock" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --time 2 --out ${CMAKE_CURRENT_BINARY_DIR}/chair-to-table-2s.json)
+evmc_cli_test(plan_bad_seed 2 "--seed 'x' is not a positive whole number" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --seed x --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
+evmc_cli_test(plan_bad_chromosome_format 2 "--chromosome-format 'long' is not short or full" plan --spoc3 ${BAD} --chromosome x.txt --chromosome-format long --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
+# Two 2-cube shapes a million cells apart on every axis: refused up front, the grid's limit named.
+evmc_cli_test(plan_far_apart_refused 2 "span 1000001 x 1000001 x 1000001 cells.*more than its limit of 4194304" plan --from ${BAD}/plan-near.json --to ${BAD}/plan-far.json --out ${CMAKE_CURRENT_BINARY_DIR}/far.json)
 evmc_cli_test(plan_needs_out 2 "plan needs --out PLAN.json" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json)
 # The exported SpOC-3 decision vector, replayed by an evaluator written from SpOC-3's rules alone.
 add_test(NAME cli.plan_spoc3_iss_replays_in_spoc3_order

@@ -59,7 +59,7 @@ Orientation expectedFinal(const Orientation& o, Axis axis, int sign, int quarter
 
 TEST(Maneuver, ExhaustivePatternsForEveryOrientationAndRotation)
 {
-    int cases = 0;
+    int cases = 0, blocked = 0;
     for (const Orientation& o : Orientation::all()) {
         for (const Rotation& rot : allRotations()) {
             const int sign = directionSign(rot.dir);
@@ -129,6 +129,38 @@ TEST(Maneuver, ExhaustivePatternsForEveryOrientationAndRotation)
                     EXPECT_FALSE(expectFor(l, c, i, axisIndex(rot.axis), sign).legal);
                     ++cases;
                 }
+                // 3b. Each cell the pivot and the traversal sweep, blocked in turn, refuses the
+                // move on P (named) as obstructed by exactly that cell. The blocker hangs on P
+                // through the layer above the plane, which the move does not touch.
+                for (const bool traversal : {false, true}) {
+                    const std::vector<Vec3i> swept = traversal
+                        ? std::vector<Vec3i>{c + j, c - i, c - i + j}
+                        : std::vector<Vec3i>{c + j, c + j + j, c + i + j + j, c - i, c - i + j};
+                    for (const Vec3i& x : swept) {
+                        Lattice l = pivotOnly;
+                        if (traversal) addCube(l, 3, c + i + j);
+                        int id = 10;
+                        Vec3i at = c + i + a;
+                        addCube(l, id++, at);
+                        const Vec3i goal = x + a;
+                        for (int k = 0; k < 3; ++k)
+                            while (at[k] != goal[k]) {
+                                at[k] += goal[k] > at[k] ? 1 : -1;
+                                addCube(l, id++, at);
+                            }
+                        addCube(l, 99, x);
+                        SCOPED_TRACE(std::string(traversal ? "traversal" : "pivot") + " blocked at " + toString(x - c));
+                        EXPECT_FALSE(expectFor(l, c, i, axisIndex(rot.axis), sign).legal);
+                        const Resolution r = resolve(l, {1, rot.axis, rot.dir, 2});
+                        ASSERT_FALSE(r.ok());
+                        EXPECT_EQ(r.refusal->kind, RefusalKind::Obstructed);
+                        ASSERT_EQ(r.refusal->blocking_cells.size(), 1u);
+                        EXPECT_EQ(r.refusal->blocking_cells[0], x);
+                        ASSERT_EQ(r.refusal->blocking_ids.size(), 1u);
+                        EXPECT_EQ(r.refusal->blocking_ids[0], 99);
+                        ++blocked;
+                    }
+                }
                 // 4. Splitting: a cube hangs on C from out of the plane.
                 {
                     Lattice l = pivotOnly;
@@ -143,6 +175,7 @@ TEST(Maneuver, ExhaustivePatternsForEveryOrientationAndRotation)
         }
     }
     EXPECT_EQ(cases, 24 * 6 * 4 * 4);
+    EXPECT_EQ(blocked, 24 * 6 * 4 * (5 + 3));
 }
 
 TEST(Maneuver, RefusalsNameTheirReason)

@@ -1,10 +1,17 @@
 // The planner's internal occupancy helpers (core/src/planner_grid.h): which empty cells would seal
 // target cells off from the outside.
 #include "planner_grid.h"
+#include "planner_problem.h"
+
+#include "../planner/plan_check.h"
+
+#include "evmc/core/maneuver.h"
 
 #include <gtest/gtest.h>
 
 #include <memory>
+#include <optional>
+#include <random>
 #include <set>
 
 namespace evmc::core::planner_detail {
@@ -63,6 +70,106 @@ TEST(SealingCells, CellsWithoutTargetBehindThemDoNotSeal)
     // The same chimney, but no target cell in it: nothing to protect.
     Chimney ch(false);
     EXPECT_TRUE(sealing(*ch.grid, ch.want).empty());
+}
+
+// A planner problem over `l`'s cubes with no target (shortening needs none).
+Problem problemOf(const Lattice& l)
+{
+    std::vector<Vec3i> cells;
+    for (const Cube& c : l.cubes()) cells.push_back(c.cell);
+    Problem p{Grid(cells, 3)};
+    p.want.assign(p.grid.size(), -1);
+    for (std::size_t s = 0; s < l.size(); ++s) {
+        const int cell = p.grid.index(l.cubes()[s].cell);
+        p.grid.set(cell, static_cast<int>(s));
+        p.cellOf.push_back(cell);
+        p.typeOf.push_back(0);
+        p.idOf.push_back(l.cubes()[s].id);
+    }
+    return p;
+}
+
+std::vector<ManeuverRequest> requestsOf(const Problem& p, const std::vector<Step>& steps)
+{
+    std::vector<ManeuverRequest> out;
+    for (const Step& s : steps)
+        out.push_back({p.idOf[s.slot], axisFromIndex(s.move / 2), s.move % 2 ? Direction::CW : Direction::CCW, 0});
+    return out;
+}
+
+std::optional<Lattice> replayed(Lattice l, const std::vector<ManeuverRequest>& steps)
+{
+    for (const ManeuverRequest& q : steps) {
+        const Resolution r = resolve(l, q);
+        if (!r.ok()) return std::nullopt;
+        apply(l, *r.maneuver);
+    }
+    return l;
+}
+
+TEST(ShortenPlan, MergesACubesTripsAcrossOtherMovesAndKeepsTheEnd)
+{
+    // Random legal plans by core's rules with a detour put in: cube X leaves, other cubes move,
+    // X comes back. Shortening must drop the detour (the moves in between stay legal with X at
+    // home) or at least not lengthen the plan, and the result must replay by core's rules to the
+    // same configuration.
+    std::mt19937 rng(31);
+    int shortened = 0, cases = 0;
+    for (int trial = 0; trial < 40 && cases < 12; ++trial) {
+        const Lattice start = test::randomShape(14, rng);
+        Problem p = problemOf(start);
+        // X's trip out and its way back (the reverse move sweeps the same cells).
+        const int x = static_cast<int>(rng() % start.size());
+        std::vector<Step> steps;
+        {
+            const std::vector<char> art = articulationPoints(p.grid, p.cellOf);
+            if (art[x]) continue;
+            int m = -1, to = -1;
+            bool trav = false;
+            for (int k = 0; k < 6 && to < 0; ++k) {
+                m = static_cast<int>((rng() + k) % 6);
+                to = p.grid.legal(p.cellOf[x], m, &trav);
+            }
+            if (to < 0) continue;
+            steps.push_back({x, p.cellOf[x], to, static_cast<std::uint8_t>(m), trav});
+        }
+        Problem q = p;
+        q.move(steps.back());
+        // A few moves of other cubes, each legal and keeping the rest connected.
+        for (int k = 0; k < 6; ++k) {
+            const std::vector<char> art = articulationPoints(q.grid, q.cellOf);
+            const int y = static_cast<int>(rng() % start.size());
+            if (y == x || art[y]) continue;
+            const int m = static_cast<int>(rng() % 6);
+            bool trav = false;
+            const int to = q.grid.legal(q.cellOf[y], m, &trav);
+            if (to < 0) continue;
+            steps.push_back({y, q.cellOf[y], to, static_cast<std::uint8_t>(m), trav});
+            q.move(steps.back());
+        }
+        {
+            const Step& out = steps.front();
+            const std::vector<char> art = articulationPoints(q.grid, q.cellOf);
+            bool trav = false;
+            if (art[x] || q.grid.legal(out.to, out.move ^ 1, &trav) != out.from) continue;
+            steps.push_back({x, out.to, out.from, static_cast<std::uint8_t>(out.move ^ 1), trav});
+        }
+        const std::optional<Lattice> before = replayed(start, requestsOf(p, steps));
+        if (!before) continue; // the random moves split the cubes somewhere: not a legal plan
+        ++cases;
+        PlanOptions o;
+        Watch watch(o, static_cast<int>(start.size()));
+        std::vector<Step> shorter = steps;
+        const int dropped = shortenPlan(p, shorter, 10.0, watch);
+        EXPECT_EQ(dropped, static_cast<int>(steps.size() - shorter.size()));
+        EXPECT_LE(shorter.size(), steps.size());
+        const std::optional<Lattice> after = replayed(start, requestsOf(p, shorter));
+        ASSERT_TRUE(after.has_value()) << "trial " << trial;
+        EXPECT_EQ(*after, *before) << "trial " << trial;
+        shortened += shorter.size() + 2 <= steps.size();
+    }
+    EXPECT_GE(cases, 6);
+    EXPECT_GE(shortened, cases / 2) << "the detour went in " << shortened << " of " << cases;
 }
 
 } // namespace

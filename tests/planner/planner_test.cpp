@@ -2,6 +2,7 @@
 // target; the paper's shapes within the hand plans' maneuver counts; random pairs; caps, types,
 // cancellation and bad input.
 #include "plan_check.h"
+#include "planner_problem.h"
 
 #include "evmc/core/planner_parallel.h"
 #include "evmc/core/replay.h"
@@ -9,7 +10,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cctype>
+#include <ctime>
 #include <map>
+#include <ostream>
 
 namespace evmc::core {
 namespace {
@@ -25,6 +29,20 @@ struct PaperCase {
     int handPlan; // the paper's hand-scripted maneuver count
 };
 
+// What a failure prints for a case, and the case's test name (stable, selectable with ctest -R).
+std::string caseName(const PaperCase& c)
+{
+    std::string from = c.from, to = c.to;
+    from[0] = static_cast<char>(std::toupper(from[0]));
+    to[0] = static_cast<char>(std::toupper(to[0]));
+    return from + "To" + to + (c.anywhere ? "Anywhere" : "InPlace");
+}
+
+void PrintTo(const PaperCase& c, std::ostream* os)
+{
+    *os << c.from << " to " << c.to << (c.anywhere ? " anywhere" : " in place") << " (hand plan " << c.handPlan << ")";
+}
+
 class PaperShapes : public ::testing::TestWithParam<PaperCase> {};
 
 TEST_P(PaperShapes, ReachesTheTargetWithinTheHandPlan)
@@ -34,6 +52,7 @@ TEST_P(PaperShapes, ReachesTheTargetWithinTheHandPlan)
     const Lattice b = loadShape(std::string("resources/shapes/") + c.to + ".json");
     PlanOptions o;
     o.anywhere = c.anywhere;
+    o.time_s = 5;
     const PlanResult r = plan(a, targetFromLattice(b), o);
     ASSERT_EQ(r.status, PlanStatus::Reached) << r.message.format();
     EXPECT_EQ(checkPlan(a, r, false), "");
@@ -48,7 +67,8 @@ TEST_P(PaperShapes, ReachesTheTargetWithinTheHandPlan)
 INSTANTIATE_TEST_SUITE_P(Paper, PaperShapes,
                          ::testing::Values(PaperCase{"chair", "table", true, 22}, PaperCase{"chair", "table", false, 22},
                                            PaperCase{"table", "couch", true, 40},
-                                           PaperCase{"table", "couch", false, 40}));
+                                           PaperCase{"table", "couch", false, 40}),
+                         [](const ::testing::TestParamInfo<PaperCase>& info) { return caseName(info.param); });
 
 TEST(Planner, RandomPairsAreSolvedWithLegalPlans)
 {
@@ -74,7 +94,9 @@ TEST(Planner, RandomHundredCubePairsAreSolved)
     for (int k = 0; k < 4; ++k) {
         const Lattice a = randomShape(100, rng);
         const Lattice b = randomShape(100, rng);
-        const PlanResult r = plan(a, targetFromLattice(b));
+        PlanOptions o;
+        o.time_s = 5;
+        const PlanResult r = plan(a, targetFromLattice(b), o);
         EXPECT_EQ(checkPlan(a, r, false), "") << "pair " << k;
         // Far below the 1.2 n^2 of planning through a line.
         EXPECT_LT(static_cast<double>(r.steps.size()), 0.2 * 100 * 100) << "pair " << k;
@@ -103,6 +125,7 @@ TEST(Planner, RoundTripsAreDroppedFromAPlan)
     const Lattice b = loadShape("resources/shapes/table.json");
     PlanOptions o;
     o.anywhere = true;
+    o.time_s = 3;
     const PlanResult r = plan(a, targetFromLattice(b), o);
     ASSERT_TRUE(r.reached());
     const std::size_t k = r.steps.size() / 2;
@@ -139,6 +162,46 @@ TEST(Planner, RoundTripsAreDroppedFromAPlan)
     std::vector<ManeuverRequest> broken{{999, Axis::Z, Direction::CCW, 0}};
     EXPECT_EQ(dropRoundTrips(a, broken), 0);
     EXPECT_EQ(broken.size(), 1u);
+}
+
+TEST(Planner, AnIllegalPlanIsCutOffAtTheRefusedStepByTheReplayGuard)
+{
+    // The guard before returning: a plan core refuses at some step is cut off there, Stuck, with
+    // core's refusal as the message. The hook puts a refused maneuver into the finished plan.
+    const Lattice a = loadShape("resources/shapes/chair.json");
+    const Lattice b = loadShape("resources/shapes/table.json");
+    std::vector<ManeuverRequest> original;
+    std::size_t at = 0;
+    std::string refusal;
+    Lattice before;
+    planner_detail::beforeCoreReplay = [&](std::vector<ManeuverRequest>& steps) {
+        original = steps;
+        at = steps.size() / 2;
+        before = a;
+        for (std::size_t k = 0; k < at; ++k) apply(before, *resolve(before, steps[k]).maneuver);
+        for (const Cube& c : before.cubes())
+            for (Axis axis : {Axis::X, Axis::Y, Axis::Z})
+                for (Direction d : {Direction::CCW, Direction::CW}) {
+                    const ManeuverRequest q{c.id, axis, d, 0};
+                    const Resolution res = resolve(before, q);
+                    if (res.ok() || !refusal.empty()) continue;
+                    refusal = res.refusal->message().format();
+                    steps.insert(steps.begin() + static_cast<std::ptrdiff_t>(at), q);
+                }
+    };
+    PlanOptions o;
+    o.anywhere = true;
+    o.time_s = 2;
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    planner_detail::beforeCoreReplay = nullptr;
+    ASSERT_FALSE(refusal.empty());
+    ASSERT_GT(original.size(), 2u);
+    EXPECT_EQ(r.status, PlanStatus::Stuck);
+    EXPECT_EQ(r.message.format(), refusal);
+    ASSERT_EQ(r.steps.size(), at);
+    EXPECT_TRUE(std::equal(r.steps.begin(), r.steps.end(), original.begin()));
+    EXPECT_EQ(r.final, before);
+    EXPECT_EQ(checkPlan(a, r, false, false), "");
 }
 
 TEST(Planner, TypedTargetPutsEveryCubeOnACellOfItsType)
@@ -201,6 +264,88 @@ TEST(Planner, AlreadyInPlaceNeedsNoManeuver)
     EXPECT_EQ(r.translation, (Vec3i{-5, 2, -7}));
 }
 
+TEST(Planner, TheTimeBudgetCoversBothPhasesInProcessorTime)
+{
+    // Two seconds for building and shortening together: chair to table in place used to take
+    // 4.2 s for a 20 s constructive budget plus 4 s of search. The bound is generous (a
+    // phase may overrun by one step of its work), but far below the old total.
+    const Lattice a = loadShape("resources/shapes/chair.json");
+    const Lattice b = loadShape("resources/shapes/table.json");
+    PlanOptions o;
+    o.time_s = 2;
+    int lastBest = 0;
+    o.progress = [&](const PlanProgress& p) {
+        EXPECT_LE(p.processor_s, 3.5);
+        if (p.best_plan > 0) lastBest = p.best_plan;
+        return true;
+    };
+    const std::clock_t began = std::clock();
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    const double used = static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC;
+    EXPECT_LT(used, 3.5);
+    EXPECT_LT(r.processor_s, 3.5);
+    EXPECT_GT(r.processor_s, 0.0);
+    EXPECT_EQ(r.status, PlanStatus::Reached);
+    EXPECT_EQ(checkPlan(a, r, false), "");
+    // The progress reports knew the best complete plan, which shortening only shortens.
+    EXPECT_GT(r.first_plan, 0);
+    EXPECT_LE(static_cast<int>(r.steps.size()), r.first_plan);
+    if (lastBest > 0) {
+        EXPECT_LE(lastBest, r.first_plan);
+    }
+}
+
+TEST(Planner, FarApartShapesAreRefusedUpFrontWithTheLimitNamed)
+{
+    // The reproducer: a dense grid over this box would take terabytes; the planner refuses
+    // before allocating anything.
+    Lattice a;
+    a.add({1, {0, 0, 0}, {}, 0});
+    a.add({2, {1, 0, 0}, {}, 0});
+    const std::vector<TargetCell> far{{{1'000'000, 1'000'000, 1'000'000}, 0}, {{999'999, 1'000'000, 1'000'000}, 0}};
+    const PlanResult r = plan(a, far);
+    EXPECT_EQ(r.status, PlanStatus::BadInput);
+    const std::string m = r.message.format();
+    EXPECT_NE(m.find("1000001 x 1000001 x 1000001"), std::string::npos) << m;
+    EXPECT_NE(m.find(std::to_string(std::int64_t{1} << 22)), std::string::npos) << m;
+    EXPECT_TRUE(r.steps.empty());
+
+    // Far apart along one axis only, the box stays small: it is planned (or found stuck), not refused.
+    const std::vector<TargetCell> along{{{300, 0, 0}, 0}, {{301, 0, 0}, 0}};
+    PlanOptions o;
+    o.time_s = 0.5;
+    o.search_max_cubes = 0;
+    const PlanResult s = plan(a, along, o);
+    EXPECT_NE(s.status, PlanStatus::BadInput) << s.message.format();
+    EXPECT_EQ(checkPlan(a, s, false, false), "");
+}
+
+TEST(Planner, AHugeConfigurationOntoItselfNeedsNoGrid)
+{
+    // A line of 200,000 cubes: its grid would have 24 million cells. Onto itself it needs no
+    // maneuver and no grid; moved by one cell it is refused with the limit named.
+    Lattice line;
+    std::vector<TargetCell> same, shifted;
+    for (int i = 0; i < 200'000; ++i) {
+        line.add({i + 1, {i, 0, 0}, {}, 0});
+        same.push_back({{i, 0, 0}, 0});
+        shifted.push_back({{i, 1, 0}, 0});
+    }
+    PlanOptions o;
+    o.anywhere = true;
+    const PlanResult r = plan(line, same, o);
+    EXPECT_EQ(r.status, PlanStatus::Reached);
+    EXPECT_TRUE(r.steps.empty());
+    EXPECT_EQ(r.matched, 200'000);
+    const PlanResult s = plan(line, shifted);
+    EXPECT_EQ(s.status, PlanStatus::BadInput);
+    EXPECT_NE(s.message.format().find("limit of"), std::string::npos) << s.message.format();
+    // Anywhere on so many cubes is refused too (every cube votes with every cell).
+    const PlanResult t = plan(line, shifted, o);
+    EXPECT_EQ(t.status, PlanStatus::BadInput);
+    EXPECT_NE(t.message.format().find("20000"), std::string::npos) << t.message.format();
+}
+
 TEST(Planner, RejectsMismatchedInput)
 {
     const Lattice a = loadShape("resources/shapes/chair.json");
@@ -250,7 +395,9 @@ TEST(Planner, ParallelScheduleKeepsDependentManeuversApart)
 {
     const Lattice a = loadShape("resources/shapes/table.json");
     const Lattice b = loadShape("resources/shapes/couch.json");
-    const PlanResult r = plan(a, targetFromLattice(b));
+    PlanOptions o;
+    o.time_s = 3;
+    const PlanResult r = plan(a, targetFromLattice(b), o);
     ASSERT_TRUE(r.reached());
     Script s;
     s.cubes = a.cubes();

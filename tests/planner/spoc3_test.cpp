@@ -179,7 +179,7 @@ TEST(Spoc3, IssIsPlannedAndItsChromosomeReplaysInSpoc3Order)
     PlanOptions o;
     o.use_types = true;
     o.move_cap = p.command_cap;
-    o.constructive_time_s = 10;
+    o.time_s = 10;
     const PlanResult r = plan(p.initial, p.target, o);
     EXPECT_EQ(test::checkPlan(p.initial, r, true, false), "");
     EXPECT_LE(static_cast<int>(r.steps.size()), p.command_cap);
@@ -206,7 +206,10 @@ TEST(Spoc3, IssIsPlannedAndItsChromosomeReplaysInSpoc3Order)
     EXPECT_EQ(placed, r.matched);
     const double offset = 0.9 * placedAtStart / 148.0 + 0.1;
     const double score = ((0.9 * placed / 148.0 + 0.1 * (1.0 - commands / 6000.0)) - offset) / (1.0 - offset);
-    EXPECT_NEAR(score, spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), 6000, placedAtStart), 1e-12);
+    // The challenge's offset (problem.json) is the score of doing nothing by the README's rules.
+    EXPECT_NEAR(p.fitness_offset, offset, 1e-12);
+    EXPECT_EQ(p.cube_types, 3);
+    EXPECT_NEAR(score, spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), 6000, p.fitness_offset), 1e-12);
     RecordProperty("placed", placed);
     RecordProperty("commands", commands);
     std::printf("ISS: %d of 148 cubes placed with %d commands, score %.4f\n", placed, commands, score);

@@ -36,7 +36,9 @@ struct PlanProgress {
     int matched = 0;     // cubes on a target cell (of their type)
     int total = 0;       // cubes
     int maneuvers = 0;   // maneuvers planned so far
-    double elapsed_s = 0;
+    int best_plan = 0;   // maneuvers of the best complete plan so far (0: none yet); shortening lowers it
+    double elapsed_s = 0;      // wall-clock time
+    double processor_s = 0;    // processor time, what the budget counts
 };
 
 struct PlanOptions {
@@ -45,13 +47,15 @@ struct PlanOptions {
     int move_cap = 0;        // at most this many maneuvers (0: no cap)
     // Cases with at most this many cubes get the search on top of the constructive plan.
     int search_max_cubes = 40;
-    // Budgets count processor time of the process (std::clock), so plans do not depend on how
-    // busy the machine is; the wall time reported is longer on a busy machine.
-    double search_time_s = 4.0; // time budget of the search
+    // The whole budget, in processor time of the process (std::clock), so plans do not depend on
+    // how busy the machine is (the wall time is longer on a busy machine). Shares (docs/planner.md):
+    // building a complete plan may use all of it; large cases stop building at the first complete
+    // plan, small ones once 5 % of it is spent; with 100 s or more, an eighth (at most 30 s) and a
+    // quarter (at most 60 s) are kept for clearing the target first, and go back to the others
+    // when not needed. Whatever building leaves goes into shortening the plan (search for small
+    // cases, then merging and re-planning trips), which also ends when it finds nothing more.
+    double time_s = 20.0;
     unsigned seed = 1;          // tie-breaks of the constructive method (restarts vary it)
-    // Restarts of the constructive method (other orders and weightings, random ties, bridges and
-    // continuations) stop after this long; a complete plan stops them earlier for large cases.
-    double constructive_time_s = 20.0;
     // Called now and then from the planning thread; returning false cancels.
     std::function<bool(const PlanProgress&)> progress;
     // Another thread may set this to cancel.
@@ -76,7 +80,9 @@ struct PlanResult {
     int total = 0;
     int pivots = 0, traversals = 0;
     std::string method;                      // "constructive" or "search"
-    double elapsed_s = 0;
+    double elapsed_s = 0;                    // wall-clock time
+    double processor_s = 0;                  // processor time, what PlanOptions::time_s counts
+    int first_plan = 0;                      // maneuvers of the first complete plan (before shortening)
     Message message;                         // for BadInput, or a note on Stuck
     bool reached() const { return status == PlanStatus::Reached; }
 };

@@ -1,0 +1,88 @@
+// One cube's trips over the fixed others: a Dijkstra over its single maneuvers with its own cell
+// empty, so every move is checked as it will be made (a traversal that leaned on the cube's own
+// cell becomes a pivot or nothing). Because the others stay put, every configuration on the way
+// is connected when the cube may leave at all. The constructive method, the beam search and the
+// shortening of finished plans all travel this way.
+#pragma once
+
+#include "planner_grid.h"
+
+#include <climits>
+#include <queue>
+#include <vector>
+
+namespace evmc::core::planner_detail {
+
+// Path costs: maneuvers first, then fewer traversals, then random ties.
+constexpr int kMoveCost = 256;
+constexpr int kTraversalCost = 4;
+
+class TripSearch {
+public:
+    // From the cube at `home`, lifted off the grid while searching. settled(cell, cost) sees the
+    // cells in order of cost (home excluded) and returns true to stop there; extra() adds to the
+    // cost of each move (random tie-breaks). Moves dearer than maxCost are not followed. Returns
+    // the cell it stopped at, or -1.
+    template <class Settled, class Extra>
+    int run(Grid& g, int home, Settled&& settled, Extra&& extra, int maxCost = INT_MAX);
+    template <class Settled>
+    int run(Grid& g, int home, Settled&& settled) { return run(g, home, settled, [] { return 0; }); }
+
+    // The steps of cube `slot` from the last run's home to `cell`, a cell that run reached.
+    std::vector<Step> path(int slot, int cell) const;
+    int cost(int cell) const { return dist_[static_cast<std::size_t>(cell)]; }
+
+private:
+    std::vector<int> dist_, stamp_, parent_;
+    std::vector<std::uint8_t> via_, trav_;
+    int epoch_ = 0;
+    int home_ = -1;
+};
+
+template <class Settled, class Extra>
+int TripSearch::run(Grid& g, int home, Settled&& settled, Extra&& extra, int maxCost)
+{
+    const std::size_t n = static_cast<std::size_t>(g.size());
+    if (dist_.size() != n) {
+        dist_.assign(n, 0);
+        stamp_.assign(n, 0);
+        parent_.assign(n, -1);
+        via_.assign(n, 0);
+        trav_.assign(n, 0);
+        epoch_ = 0;
+    }
+    const int slot = g.at(home);
+    g.clear(home);
+    home_ = home;
+    ++epoch_;
+    using Item = std::pair<int, int>; // cost, cell
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    stamp_[home] = epoch_;
+    dist_[home] = 0;
+    parent_[home] = -1;
+    queue.push({0, home});
+    int reached = -1;
+    while (!queue.empty()) {
+        const auto [cost, cell] = queue.top();
+        queue.pop();
+        if (cost != dist_[cell]) continue;
+        if (cell != home && settled(cell, cost)) { reached = cell; break; }
+        for (int m = 0; m < 6; ++m) {
+            bool trav = false;
+            const int dest = g.legal(cell, m, &trav);
+            if (dest < 0) continue;
+            const int next = cost + kMoveCost + (trav ? kTraversalCost : 0) + extra();
+            if (next > maxCost || (stamp_[dest] == epoch_ && dist_[dest] <= next)) continue;
+            stamp_[dest] = epoch_;
+            dist_[dest] = next;
+            parent_[dest] = cell;
+            via_[dest] = static_cast<std::uint8_t>(m);
+            trav_[dest] = trav;
+            queue.push({next, dest});
+        }
+    }
+    g.set(home, slot);
+    return reached;
+}
+
+} // namespace evmc::core::planner_detail
