@@ -60,3 +60,10 @@ while k < len(vec) and vec[k] != -1:
     del occ[pos[cube]]; pos[cube] = dest; occ[dest] = cube
 placed = sum(1 for i, c in pos.items() if want.get(c) == typ[i])
 print(f"commands {n}, skipped {skipped}, placed {placed} of {len(pos)}")
+# The challenge's fitness from its own numbers (problem.json: max_cmds, fitness_offset), when there.
+import json, os
+if os.path.exists(d + '/problem.json'):
+    prob = json.load(open(d + '/problem.json'))
+    raw = 0.9 * placed / len(pos) + 0.1 * (1 - n / prob['max_cmds'])
+    off = prob['fitness_offset']
+    print(f"fitness {-(raw - off) / (1 - off):.6f}")

@@ -239,6 +239,7 @@ struct Solver {
     const PlanOptions& options;
     Watch& watch;
     bool small;
+    bool randomFromStart = false; // restarts after a complete plan: random ties from the first attempt
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -268,7 +269,7 @@ struct Solver {
             s.depthWeight = weights[k % 5];
             // Every third round the target is built in the reverse order of taking it apart.
             if (k % 3 == 1) { s.order = 7; s.depthWeight = 1; }
-            s.seed = k < 5 ? 0u : options.seed + static_cast<unsigned>(k);
+            s.seed = k < 5 && !randomFromStart ? 0u : options.seed + static_cast<unsigned>(k);
             // Later restarts shake the paths too, not only the ties (half a maneuver per move).
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
             s.moveCap = options.move_cap;
@@ -285,7 +286,7 @@ struct Solver {
                 // from where that ends); the constructive method meets other trouble from there.
                 bestContinued = at.matched;
                 const double left = until_cpu - watch.cpu();
-                const Attempt more = solve(p, level + 1, watch.cpu() + std::max(0.5, left * 0.3));
+                const Attempt more = solve(p, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)));
                 if (more.matched > at.matched) {
                     at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
                     at.matched = more.matched;
@@ -309,7 +310,7 @@ struct Solver {
                 }
                 mid.computeDepth(midCells);
                 const double left = until_cpu - watch.cpu();
-                const Attempt bridge = solve(mid, level + 1, watch.cpu() + std::max(0.5, left * 0.3));
+                const Attempt bridge = solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)));
                 if (bridge.matched == total) {
                     Problem end = base;
                     for (const Step& st : bridge.steps) end.move(st);
@@ -339,6 +340,44 @@ struct Solver {
 } // namespace
 
 namespace {
+
+// The cells joining `piece` to `main` that cross the fewest cells of `onTarget` (a 0-1
+// breadth-first search: a target cell costs one, any other nothing), the ends left out; nullopt
+// when the search, bounded to a million cells, finds no way.
+std::optional<std::vector<Vec3i>> throughFewestTargetCells(const std::set<Vec3i>& piece, const std::set<Vec3i>& main,
+                                                           const std::set<Vec3i>& onTarget)
+{
+    std::map<Vec3i, int> dist;
+    std::map<Vec3i, Vec3i> parent;
+    std::deque<std::pair<Vec3i, int>> queue;
+    for (const Vec3i& c : piece) {
+        dist[c] = 0;
+        parent[c] = c;
+        queue.push_back({c, 0});
+    }
+    while (!queue.empty()) {
+        const auto [c, d] = queue.front();
+        queue.pop_front();
+        if (dist[c] != d) continue;
+        if (main.contains(c)) {
+            std::vector<Vec3i> way;
+            for (Vec3i w = parent[c]; !piece.contains(w); w = parent[w]) way.push_back(w);
+            return way;
+        }
+        for (const Vec3i& f : kFaceDirections) {
+            const Vec3i n = c + f;
+            const int w = onTarget.contains(n) ? 1 : 0;
+            const auto it = dist.find(n);
+            if (it != dist.end() && it->second <= d + w) continue;
+            if (dist.size() >= 1'000'000) return std::nullopt;
+            dist[n] = d + w;
+            parent[n] = c;
+            if (w) queue.push_back({n, d + w});
+            else queue.push_front({n, d + w});
+        }
+    }
+    return std::nullopt;
+}
 
 // The cells of the first phase of clearTheTarget(): the start's cells off the target, joined where
 // target cells held them together (the shortest way over cells off the target), filled up with
@@ -375,8 +414,15 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
                 if (parent.size() < 1'000'000) queue.push_back(n); // bounded: the pieces are near each other
             }
         }
-        if (!hit) return {};
-        for (Vec3i c = *hit; !piece.contains(c); c = parent[c]) cells.insert(c);
+        if (hit) {
+            for (Vec3i c = *hit; !piece.contains(c); c = parent[c]) cells.insert(c);
+        } else if (const auto way = throughFewestTargetCells(piece, main, onTarget)) {
+            // The piece sits in a hollow the target encloses: joined through the target's shell,
+            // whose cells on the way stay filled while the rest is cleared.
+            cells.insert(way->begin(), way->end());
+        } else {
+            return {};
+        }
         if (cells.size() > start.size()) return {};
     }
     std::deque<Vec3i> queue(cells.begin(), cells.end());
@@ -578,6 +624,16 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         cleared = clearTheTarget(start, r.placed_target, options, left * clear_s / (clear_s + build_s),
                                  left * build_s / (clear_s + build_s));
         cancelled = watch.cancelled();
+        if (!cleared && !cancelled && watch.cpu() < budget) {
+            // Clearing could not be set up: its share goes back to building, with other random
+            // choices than the attempts before.
+            PlanOptions more = options;
+            more.seed = options.seed + 7919;
+            Solver again{more, watch, small};
+            Attempt second = again.solve(base, 0, budget);
+            if (second.matched >= 0 && second.better(best)) best = std::move(second);
+            cancelled = watch.cancelled();
+        }
     }
     r.method = "constructive";
     auto toRequests = [&](const std::vector<Step>& steps) {
@@ -628,6 +684,21 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 if (budget > watch.cpu() && searchShorter(p, best.steps, budget - watch.cpu(), watch)) r.method = "search";
             }
             if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
+            // Anytime: the time left builds other complete plans (other random choices) and
+            // shortens each; the shortest stands. Small cases had the search instead.
+            for (unsigned restart = 1; !small && watch.cpu() < budget && !watch.cancelled(); ++restart) {
+                PlanOptions other = options;
+                other.seed = options.seed + 104'729u * restart;
+                Solver again{other, watch, false, true};
+                Attempt next = again.solve(base, 0, budget);
+                if (next.matched != r.total) continue;
+                shortenPlan(base, next.steps, budget, watch);
+                if (next.steps.size() < best.steps.size()) {
+                    best.steps = std::move(next.steps);
+                    watch.setBestPlan(static_cast<int>(best.steps.size()));
+                    if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
+                }
+            }
             r.steps = toRequests(best.steps);
         }
         if (budget > watch.cpu()) dropRoundTrips(start, r.steps, budget - watch.cpu(), options.cancel);
@@ -642,8 +713,10 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             }
             return l;
         };
-        const std::optional<Lattice> built = endOf(unshortened), shortened = endOf(r.steps);
-        if (!built || !shortened || !(*built == *shortened)) r.steps = unshortened;
+        // Restarts end with other cubes of a type on the cells, and orientations may differ:
+        // what counts is a legal plan that places every cube.
+        const std::optional<Lattice> shortened = endOf(r.steps);
+        if (!shortened || countMatched(*shortened, r.placed_target, options.use_types) != r.total) r.steps = unshortened;
         cancelled = watch.cancelled();
     }
     if (beforeCoreReplay) beforeCoreReplay(r.steps);

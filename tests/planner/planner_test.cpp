@@ -82,6 +82,7 @@ TEST(Planner, RandomPairsAreSolvedWithLegalPlans)
         PlanOptions o;
         o.anywhere = k % 2 == 1;
         o.search_max_cubes = 0; // the constructive method alone, fast
+        o.time_s = 1;           // the rest of the budget would go into restarts and shortening
         const PlanResult r = plan(a, targetFromLattice(b), o);
         EXPECT_EQ(checkPlan(a, r, false), "") << "pair " << k << " n=" << n;
         EXPECT_TRUE(r.reached()) << "pair " << k << " n=" << n << ": " << r.matched << "/" << r.total;
@@ -113,6 +114,7 @@ TEST(Planner, PairThatOnceStoppedThreeCubesShortIsSolved)
     const Lattice b = randomShape(100, rng);
     PlanOptions o;
     o.search_max_cubes = 0;
+    o.time_s = 10;
     const PlanResult r = plan(a, targetFromLattice(b), o);
     EXPECT_EQ(checkPlan(a, r, false), "");
     EXPECT_TRUE(r.reached()) << r.matched << "/" << r.total;
@@ -227,6 +229,7 @@ TEST(Planner, TypedTargetPutsEveryCubeOnACellOfItsType)
         o.use_types = true;
         o.anywhere = true;
         o.search_max_cubes = 0;
+        o.time_s = 1;
         const PlanResult r = plan(typed, target, o);
         EXPECT_EQ(checkPlan(typed, r, true), "") << "pair " << k;
         for (const TargetCell& t : r.placed_target) {
