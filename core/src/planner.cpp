@@ -673,6 +673,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     // Shortening: whatever building left of the budget, anytime (the best plan so far stands).
     if (mayClear && !cancelled && best.matched == r.total) {
         r.first_plan = static_cast<int>(r.steps.size());
+        r.first_plan_s = watch.cpu();
         watch.setBestPlan(r.first_plan);
         const std::vector<ManeuverRequest> unshortened = r.steps;
         if (!best.steps.empty()) {

@@ -67,17 +67,25 @@ void BM_Random(benchmark::State& state)
     }
     PlanOptions o;
     o.search_max_cubes = 0;
-    double steps = 0, solved = 0, placed = 0;
+    // The target for 500 and 1,000 cubes: complete within 60 s of processor time.
+    o.time_s = n >= 500 ? 60 : 20;
+    double steps = 0, solved = 0, placed = 0, cpu = 0, first = 0;
     for (auto _ : state) {
-        steps = solved = placed = 0;
+        steps = solved = placed = cpu = first = 0;
         for (const auto& [a, b] : pairs) {
             const PlanResult r = plan(a, targetFromLattice(b), o);
+            cpu += r.processor_s;
+            first += r.first_plan_s;
             steps += r.steps.size();
             solved += r.reached();
             placed += r.matched;
         }
     }
+    // Per cube, so the growth with n is visible: maneuvers and processor seconds (the budget's clock).
+    state.counters["maneuvers_per_cube"] = steps / pairs.size() / n;
+    state.counters["cpu_s_per_cube"] = cpu / pairs.size() / n;
     state.counters["mean_maneuvers"] = steps / pairs.size();
+    state.counters["first_complete_cpu_s"] = first / pairs.size(); // mean over the pairs that completed and the others (0)
     state.counters["per_n2"] = steps / pairs.size() / (static_cast<double>(n) * n);
     state.counters["solved_of_8"] = solved;
     state.counters["mean_placed"] = placed / pairs.size();

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <set>
@@ -144,6 +145,53 @@ TEST(Spoc3, CommandNamesFollowEachPlanesOwnFrame)
         EXPECT_EQ(spoc3Command(r.axis, r.direction), c);
     }
     EXPECT_EQ(spoc3Chromosome({{3, Axis::Y, Direction::CCW, 0}}), (std::vector<int>{2, 5, -1}));
+    // The evaluator's full length, 2 x cap + 1, padded with -1 after the end mark.
+    EXPECT_EQ(spoc3Chromosome({{3, Axis::Y, Direction::CCW, 0}}, 2 * 3 + 1), (std::vector<int>{2, 5, -1, -1, -1, -1, -1}));
+}
+
+// A three-cube problem in a scratch directory, with the given problem.json (none when empty).
+std::string writeProblem(const std::string& name, const std::string& problemJson)
+{
+    const std::string dir = ::testing::TempDir() + "/" + name;
+    std::filesystem::create_directories(dir);
+    std::ofstream(dir + "/initial.csv") << "index,x,y,z,type\n0,0,0,0,0\n1,1,0,0,1\n2,2,0,0,0\n";
+    std::ofstream(dir + "/target.csv") << "index,x,y,z,type\n0,0,1,0,0\n1,1,1,0,1\n2,2,1,0,0\n";
+    if (!problemJson.empty()) std::ofstream(dir + "/problem.json") << problemJson;
+    else std::filesystem::remove(dir + "/problem.json");
+    return dir;
+}
+
+TEST(Spoc3, ProblemFileGivesTheCapTypesAndOffsetAndIsChecked)
+{
+    const Spoc3Load ok = loadSpoc3(
+        writeProblem("p-ok", R"({"max_cmds": 40, "num_cubes": 3, "num_cube_types": 2, "fitness_offset": 0.1})"));
+    ASSERT_TRUE(ok.problem.has_value());
+    EXPECT_EQ(ok.problem->command_cap, 40);
+    EXPECT_EQ(ok.problem->cube_types, 2);
+    EXPECT_DOUBLE_EQ(ok.problem->fitness_offset, 0.1);
+    EXPECT_TRUE(ok.problem->has_problem_file);
+    // The official normalisation: doing nothing scores 0, everything placed with no command 1.
+    EXPECT_NEAR(spoc3Score(0, 3, 0, 40, 0.1), 0.0, 1e-12);
+    EXPECT_NEAR(spoc3Score(3, 3, 0, 40, 0.1), 1.0, 1e-12);
+    EXPECT_NEAR(spoc3Score(3, 3, 20, 40, 0.1), (0.9 + 0.05 - 0.1) / 0.9, 1e-12);
+
+    const Spoc3Load none = loadSpoc3(writeProblem("p-none", ""));
+    ASSERT_TRUE(none.problem.has_value());
+    EXPECT_EQ(none.problem->command_cap, 0);
+    EXPECT_FALSE(none.problem->has_problem_file);
+
+    const Spoc3Load wrong = loadSpoc3(
+        writeProblem("p-wrong", R"({"max_cmds": 40, "num_cubes": 4, "num_cube_types": 2, "fitness_offset": 0.1})"));
+    EXPECT_FALSE(wrong.problem.has_value());
+    ASSERT_EQ(wrong.errors.size(), 1u);
+    EXPECT_EQ(wrong.errors[0].where.field, "num_cubes");
+    EXPECT_NE(wrong.errors[0].format().find("problem.json"), std::string::npos) << wrong.errors[0].format();
+
+    const Spoc3Load bad = loadSpoc3(writeProblem("p-bad", R"({"max_cmds": 0, "num_cubes": 3, "num_cube_types": 2})"));
+    EXPECT_FALSE(bad.problem.has_value());
+    ASSERT_EQ(bad.errors.size(), 2u);
+    EXPECT_EQ(bad.errors[0].where.field, "max_cmds");
+    EXPECT_EQ(bad.errors[1].where.field, "fitness_offset");
 }
 
 TEST(Spoc3, EveryRotationOfEveryCubeResolvesAsCoreDoes)

@@ -83,6 +83,7 @@ struct PlanResult {
     double elapsed_s = 0;                    // wall-clock time
     double processor_s = 0;                  // processor time, what PlanOptions::time_s counts
     int first_plan = 0;                      // maneuvers of the first complete plan (before shortening)
+    double first_plan_s = 0;                 // processor time when it was there
     Message message;                         // for BadInput, or a note on Stuck
     bool reached() const { return status == PlanStatus::Reached; }
 };
