@@ -339,7 +339,7 @@ struct Solver {
 
 } // namespace
 
-namespace {
+namespace planner_detail {
 
 // The cells joining `piece` to `main` that cross the fewest cells of `onTarget` (a 0-1
 // breadth-first search: a target cell costs one, any other nothing), the ends left out; nullopt
@@ -347,34 +347,38 @@ namespace {
 std::optional<std::vector<Vec3i>> throughFewestTargetCells(const std::set<Vec3i>& piece, const std::set<Vec3i>& main,
                                                            const std::set<Vec3i>& onTarget)
 {
+    // Level by level (target cells crossed), breadth-first within a level, so the nearest way
+    // wins and the search does not wander off into the open space around.
     std::map<Vec3i, int> dist;
     std::map<Vec3i, Vec3i> parent;
-    std::deque<std::pair<Vec3i, int>> queue;
+    std::deque<Vec3i> level, next;
     for (const Vec3i& c : piece) {
         dist[c] = 0;
         parent[c] = c;
-        queue.push_back({c, 0});
+        level.push_back(c);
     }
-    while (!queue.empty()) {
-        const auto [c, d] = queue.front();
-        queue.pop_front();
-        if (dist[c] != d) continue;
-        if (main.contains(c)) {
-            std::vector<Vec3i> way;
-            for (Vec3i w = parent[c]; !piece.contains(w); w = parent[w]) way.push_back(w);
-            return way;
+    for (int d = 0; !level.empty(); ++d) {
+        while (!level.empty()) {
+            const Vec3i c = level.front();
+            level.pop_front();
+            if (dist[c] != d) continue;
+            if (main.contains(c)) {
+                std::vector<Vec3i> way;
+                for (Vec3i w = parent[c]; !piece.contains(w); w = parent[w]) way.push_back(w);
+                return way;
+            }
+            for (const Vec3i& f : kFaceDirections) {
+                const Vec3i n = c + f;
+                const int w = onTarget.contains(n) ? 1 : 0;
+                const auto it = dist.find(n);
+                if (it != dist.end() && it->second <= d + w) continue;
+                if (dist.size() >= 1'000'000) return std::nullopt;
+                dist[n] = d + w;
+                parent[n] = c;
+                (w ? next : level).push_back(n);
+            }
         }
-        for (const Vec3i& f : kFaceDirections) {
-            const Vec3i n = c + f;
-            const int w = onTarget.contains(n) ? 1 : 0;
-            const auto it = dist.find(n);
-            if (it != dist.end() && it->second <= d + w) continue;
-            if (dist.size() >= 1'000'000) return std::nullopt;
-            dist[n] = d + w;
-            parent[n] = c;
-            if (w) queue.push_back({n, d + w});
-            else queue.push_front({n, d + w});
-        }
+        std::swap(level, next);
     }
     return std::nullopt;
 }
@@ -444,6 +448,10 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     for (const Vec3i& c : cells) out.push_back({c, 0});
     return out;
 }
+
+} // namespace planner_detail
+
+namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options, bool mayClear);
 

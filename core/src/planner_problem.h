@@ -87,6 +87,12 @@ bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& wa
 // one when the moves in between stay legal. Returns how many maneuvers went.
 int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch);
 
+// The cells the first phase of "clear the target first" moves the cubes to: the start's cells off
+// the target, pieces joined round the target or, from a hollow the target encloses, through the
+// fewest of its cells, filled up with the nearest cells off the target. Empty when it cannot be
+// formed.
+std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target);
+
 // From a state the constructive method is stuck in: a bounded search for a few maneuvers that put
 // one more cube in place; applies them to `p` and appends them to `out`.
 bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t maxNodes, Watch& watch);

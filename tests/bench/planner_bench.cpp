@@ -92,6 +92,28 @@ void BM_Random(benchmark::State& state)
 }
 BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
+void BM_Hollow(benchmark::State& state)
+{
+    // Test problems with the held-out SpOC-3 problem's traits (tests/planner/plan_check.h): ten
+    // types, a solid target box of side 14 (about 2,700 cubes) with 16 small hollows, start cubes
+    // inside them; seeds 1..3 by the argument. The budget and cap as `evmc plan --spoc3` would use.
+    std::mt19937 rng(static_cast<unsigned>(state.range(0)));
+    const test::HollowProblem hp = test::hollowProblem(14, 16, 10, rng);
+    PlanOptions o;
+    o.use_types = true;
+    o.time_s = 240;
+    o.move_cap = 30 * static_cast<int>(hp.start.size());
+    PlanResult r;
+    for (auto _ : state) r = plan(hp.start, hp.target, o);
+    const int n = static_cast<int>(hp.start.size());
+    report(state, r, n);
+    state.counters["hollow_cells"] = static_cast<double>(hp.hollow.size());
+    state.counters["maneuvers_per_cube"] = static_cast<double>(r.steps.size()) / n;
+    state.counters["cpu_s"] = r.processor_s;
+    state.SetLabel(r.method);
+}
+BENCHMARK(BM_Hollow)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+
 void BM_Spoc3(benchmark::State& state)
 {
     const char* names[] = {"ISS", "JWST"};

@@ -3,6 +3,7 @@
 #include "evmc/core/replay.h"
 #include "evmc/core/script.h"
 
+#include <algorithm>
 #include <set>
 #include <stdexcept>
 
@@ -44,6 +45,45 @@ Lattice loadShape(const std::string& relativePath)
     const LoadResult r = loadFile(std::string(EVMC_SOURCE_DIR) + "/" + relativePath);
     if (!r.ok()) throw std::runtime_error("cannot load " + relativePath);
     return r.script->initialLattice();
+}
+
+HollowProblem hollowProblem(int side, int cavities, int types, std::mt19937& rng)
+{
+    HollowProblem out;
+    std::set<Vec3i> hollow;
+    // Small blobs at least one layer inside the box, so the box encloses them.
+    auto inside = [&](const Vec3i& c) {
+        return c.x >= 1 && c.y >= 1 && c.z >= 1 && c.x <= side - 2 && c.y <= side - 2 && c.z <= side - 2;
+    };
+    for (int k = 0; k < cavities; ++k) {
+        const int span = std::max(1, side - 2);
+        Vec3i c{1 + static_cast<int>(rng() % span), 1 + static_cast<int>(rng() % span), 1 + static_cast<int>(rng() % span)};
+        const int size = 1 + static_cast<int>(rng() % 6);
+        for (int i = 0; i < size; ++i) {
+            if (inside(c)) hollow.insert(c);
+            c += kFaceDirections[rng() % 6];
+        }
+    }
+    out.hollow.assign(hollow.begin(), hollow.end());
+    for (int z = 0; z < side; ++z)
+        for (int y = 0; y < side; ++y)
+            for (int x = 0; x < side; ++x)
+                if (!hollow.contains({x, y, z})) out.target.push_back({{x, y, z}, 0});
+    const int n = static_cast<int>(out.target.size());
+    std::vector<int> dealt(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) dealt[static_cast<std::size_t>(i)] = i % types;
+    std::shuffle(dealt.begin(), dealt.end(), rng);
+    for (int i = 0; i < n; ++i) out.target[static_cast<std::size_t>(i)].type = dealt[static_cast<std::size_t>(i)];
+    std::shuffle(dealt.begin(), dealt.end(), rng);
+    const Vec3i seed = out.hollow.empty() ? Vec3i{side / 2, side / 2, side / 2} : out.hollow[rng() % out.hollow.size()];
+    const Lattice grown = randomShape(n, rng);
+    for (int i = 0; i < n; ++i) {
+        Cube c = grown.cubes()[static_cast<std::size_t>(i)];
+        c.cell += seed;
+        c.type = dealt[static_cast<std::size_t>(i)];
+        out.start.add(c);
+    }
+    return out;
 }
 
 } // namespace evmc::core::test

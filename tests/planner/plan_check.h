@@ -18,4 +18,16 @@ Lattice randomShape(int n, std::mt19937& rng);
 
 Lattice loadShape(const std::string& relativePath); // relative to the source tree
 
+// A test problem with the traits of SpOC-3's held-out problem (which stays out of the
+// repository): `types` cube types in equal shares, shuffled on each side; the target a solid box
+// of side `side` with `cavities` small hollows inside (cells it encloses, listed in `hollow`); the
+// start a random connected shape of as many cubes grown from a hollow cell, so start cubes sit in
+// the hollows the target encloses.
+struct HollowProblem {
+    Lattice start;
+    std::vector<TargetCell> target;
+    std::vector<Vec3i> hollow;
+};
+HollowProblem hollowProblem(int side, int cavities, int types, std::mt19937& rng);
+
 } // namespace evmc::core::test

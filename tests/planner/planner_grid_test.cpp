@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -174,6 +175,47 @@ TEST(ShortenPlan, MergesACubesTripsAcrossOtherMovesAndKeepsTheEnd)
     }
     EXPECT_GE(cases, 6);
     EXPECT_GE(shortened, cases / 2) << "the detour went in " << shortened << " of " << cases;
+}
+
+TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
+{
+    // Test problems with the held-out problem's traits: ten types, hollows inside the target
+    // with start cubes in them. The cleared shape (where the cubes go before the target is
+    // built) must still be formed: connected, as many cells as cubes, the hollow pieces joined
+    // through a few target cells. It used to be given up for such problems.
+    std::mt19937 rng(2026);
+    for (int k = 0; k < 4; ++k) {
+        const test::HollowProblem hp = test::hollowProblem(7, 3, 10, rng);
+        SCOPED_TRACE("problem " + std::to_string(k));
+        ASSERT_FALSE(hp.hollow.empty());
+        EXPECT_EQ(hp.start.size(), hp.target.size());
+        EXPECT_TRUE(hp.start.isConnected());
+        std::map<int, int> balance;
+        for (const Cube& c : hp.start.cubes()) ++balance[c.type];
+        for (const TargetCell& t : hp.target) --balance[t.type];
+        EXPECT_EQ(balance.size(), 10u);
+        for (const auto& [type, diff] : balance) EXPECT_EQ(diff, 0) << "type " << type;
+        std::set<Vec3i> onTarget, hollow(hp.hollow.begin(), hp.hollow.end());
+        for (const TargetCell& t : hp.target) onTarget.insert(t.cell);
+        int inHollows = 0;
+        for (const Cube& c : hp.start.cubes()) inHollows += hollow.contains(c.cell);
+        EXPECT_GT(inHollows, 0);
+
+        const std::vector<TargetCell> shape = clearedShape(hp.start, hp.target);
+        ASSERT_EQ(shape.size(), hp.start.size());
+        Lattice l;
+        int id = 1, shell = 0;
+        for (const TargetCell& t : shape) {
+            l.add({id++, t.cell, {}, 0});
+            shell += onTarget.contains(t.cell);
+        }
+        EXPECT_TRUE(l.isConnected());
+        EXPECT_GT(shell, 0) << "the hollows are joined through the target's shell";
+        for (const Cube& c : hp.start.cubes())
+            if (hollow.contains(c.cell)) {
+                EXPECT_NE(l.at(c.cell), nullptr) << "a start cube in a hollow keeps its cell";
+            }
+    }
 }
 
 } // namespace
