@@ -2318,10 +2318,6 @@
         <translation>fehlerhafte Eingabe</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Traversen); %5 von %6 Würfeln am Ziel (%7 %); %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Ziel mit Verschiebung %1 platziert</translation>
     </message>
@@ -2390,20 +2386,12 @@
         <translation>das SpOC-3-Problem in %1 kann nicht gelesen werden</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt: geben Sie --cap N an</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome braucht --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan braucht --from A und --to B oder --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1: %2 von %3 Befehlen; Punktzahl %4 (Fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2446,12 +2434,56 @@
         <translation>%1 enthält keine Manöver zum Simulieren (eine Form, kein Skript)</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Prozessorsekunden für die konstruktiven Versuche (Vorgabe 20; 240 mit --spoc3)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Überquerungen); %5 von %6 Würfeln am Ziel (%7 %); %8 s Prozessorzeit, %9 s Echtzeit (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Gekürzt von %1 Manövern, dem ersten vollständigen Plan</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short: die Befehle und -1; full: mit -1 aufgefüllt auf die 2 x Obergrenze + 1 Einträge des Evaluators (Standard short)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Das gesamte Budget in Prozessorsekunden, für Aufbau und Kürzung des Plans (Standard 20; 240 mit --spoc3)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
+        <translation>Startwert der Zufallsentscheidungen des Planers (Standard 1); gleicher Startwert und gleiches Budget ergeben denselben Plan</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; ist keine positive ganze Zahl</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; ist weder short noch full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format braucht --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt (keine problem.json): --cap N angeben</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1: %2 von %3 Befehlen, %4 von %5 Würfeln platziert; %6 Punktzahl %7, Fitness %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>offizielle</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>inoffizielle (keine problem.json)</translation>
     </message>
 </context>
 <context>
@@ -2990,6 +3022,38 @@
     <message>
         <source>expected true or false</source>
         <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>dem Planer ist der Speicher ausgegangen</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>kein JSON-Objekt: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>erwartet eine ganze Zahl von mindestens %1</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>nennt %1 Würfel, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>nennt %1 Würfeltypen, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>erwartet eine Zahl von 0 bis unter 1</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>das Ziel beliebig zu platzieren vergleicht jeden Würfel mit jeder Zielzelle: %1 Würfel sind mehr als die %2, die das verkraftet (platzieren Sie das Ziel selbst)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>Start und Ziel umfassen %1 x %2 x %3 Zellen, und das Gitter des Planers über diesem Quader hätte %4 Zellen, mehr als seine Grenze von %5 (platzieren Sie das Ziel näher am Start oder beliebig)</translation>
     </message>
 </context>
 </TS>

@@ -2318,10 +2318,6 @@
         <translation>entrée invalide</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 sur la cible (%7 %) ; %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Cible placée à la translation %1</translation>
     </message>
@@ -2390,20 +2386,12 @@
         <translation>impossible de lire le problème SpOC-3 dans %1</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>la limite de commandes du problème SpOC-3 &apos;%1&apos; est inconnue : indiquez --cap N</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome nécessite --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan nécessite --from A et --to B, ou --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1 : %2 commandes sur %3 ; score %4 (fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2446,12 +2434,56 @@
         <translation>%1 ne contient aucune manœuvre à simuler (une forme, pas un script)</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Secondes de processeur pour les tentatives constructives (20 par défaut ; 240 avec --spoc3)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 à la cible (%7 %) ; %8 s de temps processeur, %9 s de temps réel (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Raccourci à partir de %1 manœuvres, le premier plan complet</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short : les commandes et -1 ; full : complété par des -1 jusqu&apos;aux 2 x plafond + 1 entrées de l&apos;évaluateur (short par défaut)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Le budget total en secondes de processeur, construction et raccourcissement du plan (20 par défaut ; 240 avec --spoc3)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
+        <translation>Graine des choix aléatoires du planificateur (1 par défaut) ; même graine et même budget donnent le même plan</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; n&apos;est pas un nombre entier positif</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; n&apos;est ni short ni full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format nécessite --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>le plafond de commandes du problème SpOC-3 &apos;%1&apos; n&apos;est pas connu (pas de problem.json) : indiquez --cap N</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1 : %2 commandes sur %3, %4 cubes sur %5 placés ; score %6 %7, fitness %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>officiel</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>non officiel (pas de problem.json)</translation>
     </message>
 </context>
 <context>
@@ -2990,6 +3022,38 @@
     <message>
         <source>expected true or false</source>
         <translation>true ou false attendu</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>le planificateur a manqué de mémoire</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>pas un objet JSON : %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>nombre entier d&apos;au moins %1 attendu</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>indique %1 cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>indique %1 types de cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>nombre de 0 à moins de 1 attendu</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>placer la cible n&apos;importe où compare chaque cube à chaque cellule cible : %1 cubes dépassent les %2 que cela admet (placez la cible vous-même)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>le départ et la cible couvrent %1 x %2 x %3 cellules, et la grille du planificateur sur ce pavé aurait %4 cellules, plus que sa limite de %5 (placez la cible plus près du départ, ou n&apos;importe où)</translation>
     </message>
 </context>
 </TS>

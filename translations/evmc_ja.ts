@@ -2307,10 +2307,6 @@
         <translation>不正な入力</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>計画：%1、マニューバ %2 個（ピボット %3、トラバース %4）、目標上のキューブ %6 個中 %5 個（%7 %）、%8 s（%9）</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>目標を平行移動 %1 の位置に配置</translation>
     </message>
@@ -2379,20 +2375,12 @@
         <translation>%1 の SpOC-3 の問題を読み込めません</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>SpOC-3 の問題 &apos;%1&apos; のコマンド上限が不明です：--cap N を指定してください</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome には --spoc3 が必要です</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan には --from A と --to B、または --spoc3 DIR が必要です</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1：コマンド %3 個中 %2 個、スコア %4（適応度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2435,12 +2423,56 @@
         <translation>%1 にはシミュレートするマニューバがありません（スクリプトではなく形状です）</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>構成的な試行に使うプロセッサ秒数(既定 20、--spoc3 では 240)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>計画: %1、%2 手 (ピボット %3、トラバース %4)、%6 個中 %5 個のキューブが目標上 (%7 %)、プロセッサ時間 %8 秒、経過時間 %9 秒 (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>最初の完全な計画 (%1 手) から短縮</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short: コマンドと -1、full: 評価器の 2 x 上限 + 1 個まで -1 で埋める (既定は short)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>計画の構築と短縮を合わせた全予算 (プロセッサ秒、既定 20、--spoc3 では 240)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
+        <translation>プランナーの乱択のシード (既定 1)。同じシードと予算なら同じ計画になる</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; は正の整数ではありません</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; は short でも full でもありません</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format には --chromosome が必要です</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>SpOC-3 問題 &apos;%1&apos; のコマンド上限が不明です (problem.json がありません): --cap N を指定してください</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1: コマンド %3 中 %2、キューブ %5 中 %4 個配置、%6 スコア %7、適応度 %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>公式</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>非公式 (problem.json なし)</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +3011,38 @@
     <message>
         <source>expected true or false</source>
         <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>プランナーのメモリが不足しました</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>JSON オブジェクトではありません: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>%1 以上の整数が必要です</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>キューブ数は %1 とされていますが、initial.csv には %2 個あります</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>キューブの種類は %1 とされていますが、initial.csv には %2 種類あります</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>0 以上 1 未満の数が必要です</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>目標を任意の位置に置くと、すべてのキューブをすべての目標セルと比較します: キューブ %1 個は上限 %2 個を超えています (目標の位置を自分で指定してください)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>開始と目標は %1 x %2 x %3 セルにわたり、その直方体上のプランナーのグリッドは %4 セルとなり、上限 %5 を超えます (目標を開始の近くに置くか、任意の位置を指定してください)</translation>
     </message>
 </context>
 </TS>

@@ -2307,10 +2307,6 @@
         <translation>输入错误</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>规划：%1；%2 个机动（%3 次翻转，%4 次平移）；%6 个立方体中有 %5 个位于目标上（%7 %）；%8 s（%9）</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>目标放置于平移量 %1 处</translation>
     </message>
@@ -2379,20 +2375,12 @@
         <translation>无法读取 %1 中的 SpOC-3 问题</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>SpOC-3 问题 &apos;%1&apos; 的指令上限未知：请指定 --cap N</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome 需要 --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan 需要 --from A 和 --to B，或 --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1：%3 条指令中的 %2 条；得分 %4（适应度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2435,12 +2423,56 @@
         <translation>%1 中没有可仿真的机动（是形状，而非脚本）</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>构造式尝试可用的处理器秒数(默认 20;使用 --spoc3 时为 240)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>规划：%1；%2 个动作（%3 次枢转，%4 次横移）；%6 个立方体中 %5 个在目标上（%7 %）；处理器时间 %8 秒，实际时间 %9 秒（%10）</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>由第一个完整规划（%1 个动作）缩短而来</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short：命令加 -1；full：用 -1 补足到评估器的 2 x 上限 + 1 个条目（默认 short）</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>总预算（处理器秒），包括构建和缩短规划（默认 20；使用 --spoc3 时为 240）</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
+        <translation>规划器随机选择的种子（默认 1）；相同的种子和预算得到相同的规划</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; 不是正整数</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; 既不是 short 也不是 full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format 需要 --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>SpOC-3 问题 &apos;%1&apos; 的命令上限未知（没有 problem.json）：请给出 --cap N</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1：%3 条命令中用了 %2 条，%5 个立方体中放置了 %4 个；%6 得分 %7，适应度 %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>官方</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>非官方（没有 problem.json）</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +3011,38 @@
     <message>
         <source>expected true or false</source>
         <translation>应为 true 或 false</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>规划器内存不足</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>不是 JSON 对象：%1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>应为不小于 %1 的整数</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>给出 %1 个立方体，但 initial.csv 中有 %2 个</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>给出 %1 种立方体类型，但 initial.csv 中有 %2 种</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>应为大于等于 0 且小于 1 的数</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>任意放置目标会把每个立方体与每个目标单元比较：%1 个立方体超过了可处理的 %2 个（请自行放置目标）</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>起点和目标跨越 %1 x %2 x %3 个单元，规划器在该长方体上的网格将有 %4 个单元，超过其上限 %5（请把目标放得离起点更近，或任意放置）</translation>
     </message>
 </context>
 </TS>

@@ -563,7 +563,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     constexpr std::size_t kMaxAnywhereCubes = 20'000;
     if (options.anywhere && start.size() > kMaxAnywhereCubes) {
         r.message = {EVMC_MSG("placing the target anywhere compares every cube with every target cell: %1 cubes are more than "
-                              "the %2 it takes; place the target yourself"),
+                              "the %2 it takes (place the target yourself)"),
                      {std::to_string(start.size()), std::to_string(kMaxAnywhereCubes)}};
         return r;
     }
@@ -587,9 +587,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         Vec3i extent;
         const std::int64_t gridCells = Grid::cellsFor(cells, kRoam, &extent);
         if (gridCells > Grid::kMaxCells) {
-            r.message = {EVMC_MSG("the start and the target span %1 x %2 x %3 cells; the planner works on a grid over that "
-                                  "box, which would have %4 cells, more than its limit of %5: place the target nearer the "
-                                  "start (or anywhere)"),
+            r.message = {EVMC_MSG("the start and the target span %1 x %2 x %3 cells, and the planner's grid over that box "
+                                  "would have %4 cells, more than its limit of %5 (place the target nearer the start, or "
+                                  "anywhere)"),
                          {std::to_string(extent.x), std::to_string(extent.y), std::to_string(extent.z),
                           std::to_string(gridCells), std::to_string(Grid::kMaxCells)}};
             return r;
