@@ -860,6 +860,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Nach %1 Manövern abgebrochen; %2 von %3 Würfeln am Ziel.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Kürzen: der beste vollständige Plan bisher hat %1 Manöver (Abbrechen behält ihn).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>

@@ -860,6 +860,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Annulé après %1 manœuvres ; %2 cubes sur %3 sur la cible.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Raccourcissement : le meilleur plan complet jusqu&apos;ici compte %1 manœuvres (Annuler le conserve).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>

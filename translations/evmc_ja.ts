@@ -854,6 +854,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>マニューバ %1 個の後でキャンセルしました。目標上のキューブ %3 個中 %2 個。</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>短縮中: これまでの最良の完全な計画は %1 手です (キャンセルするとそれを保持します)。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>

@@ -854,6 +854,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>%1 个机动后已取消；%3 个立方体中有 %2 个位于目标上。</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>正在缩短：目前最好的完整规划有 %1 个动作（取消会保留它）。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>

@@ -158,7 +158,7 @@ void PlanDialog::startPlanning()
     options.move_cap = cap_->value();
     options.cancel = &cancel_;
     options.progress = [this](const core::PlanProgress& p) {
-        QMetaObject::invokeMethod(this, [this, p] { onProgress(p.matched, p.total, p.maneuvers); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(this, [this, p] { onProgress(p.matched, p.total, p.maneuvers, p.best_plan); }, Qt::QueuedConnection);
         return !cancel_.load();
     };
     cancel_ = false;
@@ -177,9 +177,16 @@ void PlanDialog::startPlanning()
     });
 }
 
-void PlanDialog::onProgress(int matched, int total, int maneuvers)
+void PlanDialog::onProgress(int matched, int total, int maneuvers, int bestPlan)
 {
     progress_->setRange(0, total);
+    // Once a complete plan is there the planner spends the rest of its budget shortening it;
+    // Cancel then keeps the shortest so far.
+    if (bestPlan > 0) {
+        progress_->setValue(total);
+        status_->setText(tr("Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).").arg(bestPlan));
+        return;
+    }
     progress_->setValue(matched);
     status_->setText(tr("Planning: %1 of %2 cubes placed, %3 maneuvers so far.").arg(matched).arg(total).arg(maneuvers));
 }

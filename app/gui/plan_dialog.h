@@ -46,7 +46,7 @@ private slots:
     void targetChanged();
 
 private:
-    void onProgress(int matched, int total, int maneuvers);
+    void onProgress(int matched, int total, int maneuvers, int bestPlan);
     void onFinished();
     void stopWorker();
     void reject() override;
