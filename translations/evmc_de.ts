@@ -2458,10 +2458,6 @@
         <translation>Das gesamte Budget in Prozessorsekunden, für Aufbau und Kürzung des Plans (Standard 20; 240 mit --spoc3)</translation>
     </message>
     <message>
-        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
-        <translation>Startwert der Zufallsentscheidungen des Planers (Standard 1); gleicher Startwert und gleiches Budget ergeben denselben Plan</translation>
-    </message>
-    <message>
         <source>--seed &apos;%1&apos; is not a positive whole number</source>
         <translation>--seed &apos;%1&apos; ist keine positive ganze Zahl</translation>
     </message>
@@ -2488,6 +2484,10 @@
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>inoffizielle (keine problem.json)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Startwert der Zufallsentscheidungen des Planers (Standard 1); Versuche enden weiterhin nach Prozessorzeit, daher können Pläne zwischen Läufen leicht abweichen</translation>
     </message>
 </context>
 <context>

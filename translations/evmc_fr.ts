@@ -2458,10 +2458,6 @@
         <translation>Le budget total en secondes de processeur, construction et raccourcissement du plan (20 par défaut ; 240 avec --spoc3)</translation>
     </message>
     <message>
-        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
-        <translation>Graine des choix aléatoires du planificateur (1 par défaut) ; même graine et même budget donnent le même plan</translation>
-    </message>
-    <message>
         <source>--seed &apos;%1&apos; is not a positive whole number</source>
         <translation>--seed &apos;%1&apos; n&apos;est pas un nombre entier positif</translation>
     </message>
@@ -2488,6 +2484,10 @@
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>non officiel (pas de problem.json)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Graine des choix aléatoires du planificateur (1 par défaut) ; les essais s&apos;arrêtent toujours sur le temps processeur, les plans peuvent donc varier un peu d&apos;une exécution à l&apos;autre</translation>
     </message>
 </context>
 <context>

@@ -2447,10 +2447,6 @@
         <translation>計画の構築と短縮を合わせた全予算 (プロセッサ秒、既定 20、--spoc3 では 240)</translation>
     </message>
     <message>
-        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
-        <translation>プランナーの乱択のシード (既定 1)。同じシードと予算なら同じ計画になる</translation>
-    </message>
-    <message>
         <source>--seed &apos;%1&apos; is not a positive whole number</source>
         <translation>--seed &apos;%1&apos; は正の整数ではありません</translation>
     </message>
@@ -2477,6 +2473,10 @@
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>非公式 (problem.json なし)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>プランナーの乱択のシード (既定 1)。試行はプロセッサ時間で打ち切られるため、実行ごとに計画がわずかに異なることがあります</translation>
     </message>
 </context>
 <context>

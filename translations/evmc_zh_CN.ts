@@ -2447,10 +2447,6 @@
         <translation>总预算（处理器秒），包括构建和缩短规划（默认 20；使用 --spoc3 时为 240）</translation>
     </message>
     <message>
-        <source>Seed of the planner&apos;s random choices (default 1); the same seed and budget give the same plan</source>
-        <translation>规划器随机选择的种子（默认 1）；相同的种子和预算得到相同的规划</translation>
-    </message>
-    <message>
         <source>--seed &apos;%1&apos; is not a positive whole number</source>
         <translation>--seed &apos;%1&apos; 不是正整数</translation>
     </message>
@@ -2477,6 +2473,10 @@
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>非官方（没有 problem.json）</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>规划器随机选择的种子（默认 1）；尝试仍按处理器时间停止，因此各次运行的规划可能略有不同</translation>
     </message>
 </context>
 <context>

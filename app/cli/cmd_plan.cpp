@@ -114,7 +114,8 @@ int plan(Context& ctx)
                                            "(default 20; 240 with --spoc3)"),
                                   QStringLiteral("SECONDS"));
     const QCommandLineOption seed(QStringLiteral("seed"), Text::tr("Seed of the planner's random choices (default 1); "
-                                                                   "the same seed and budget give the same plan"),
+                                                                   "attempts still stop on processor time, so plans can "
+                                                                   "differ a little between runs"),
                                   QStringLiteral("N"));
     for (const auto* o : {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome, &chromosomeFormat, &time, &seed})
         p.addOption(*o);
