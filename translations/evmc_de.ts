@@ -860,6 +860,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Nach %1 Manövern abgebrochen; %2 von %3 Würfeln am Ziel.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Kürzen: der beste vollständige Plan bisher hat %1 Manöver (Abbrechen behält ihn).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
@@ -2122,6 +2126,26 @@
         <translation>nicht simuliert</translation>
     </message>
     <message>
+        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
+        <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
+    </message>
+    <message>
+        <source>case                  paper s  simulated s  error    swing s  result</source>
+        <translation>Fall                Artikel s  simuliert s  Fehler Schwung s  Ergebnis</translation>
+    </message>
+    <message>
+        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
+        <translation>simuliert: Start bis zur Fangverbindung; Schwung: Start bis zum Aufeinandertreffen der Flächen.</translation>
+    </message>
+    <message>
+        <source>All cases within 20 % of the paper.</source>
+        <translation>Alle Fälle liegen innerhalb von 20 % der Werte aus dem Artikel.</translation>
+    </message>
+    <message>
+        <source>Some cases are outside 20 % of the paper.</source>
+        <translation>Einige Fälle weichen mehr als 20 % vom Artikel ab.</translation>
+    </message>
+    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1: %2 Versuche pro Manövertyp, Fehlausrichtung bis %3 mm, Strom x %4</translation>
     </message>
@@ -2162,6 +2186,10 @@
         <translation>Scharnierwinkel über der Zeit darstellen (.png oder .pdf)</translation>
     </message>
     <message>
+        <source>Simulate the paper&apos;s measured cases and compare</source>
+        <translation>Die gemessenen Fälle aus dem Artikel simulieren und vergleichen</translation>
+    </message>
+    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Monte-Carlo-Erfolgsraten mit N Versuchen pro Manövertyp</translation>
     </message>
@@ -2172,6 +2200,10 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Faktor für jeden Magnetstrom (Standard 1)</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the calibrated value)</source>
+        <translation>Startimpuls, s (Standard: der kalibrierte Wert)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2290,10 +2322,6 @@
         <translation>fehlerhafte Eingabe</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Traversen); %5 von %6 Würfeln am Ziel (%7 %); %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Ziel mit Verschiebung %1 platziert</translation>
     </message>
@@ -2362,20 +2390,12 @@
         <translation>das SpOC-3-Problem in %1 kann nicht gelesen werden</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt: geben Sie --cap N an</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome braucht --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan braucht --from A und --to B oder --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1: %2 von %3 Befehlen; Punktzahl %4 (Fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2418,60 +2438,56 @@
         <translation>%1 enthält keine Manöver zum Simulieren (eine Form, kein Skript)</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Prozessorsekunden für die konstruktiven Versuche (Vorgabe 20; 240 mit --spoc3)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
     </message>
     <message>
-        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
-        <translation>Die Fälle der Veröffentlichung mit Ablaufplänen ihrer Länge (Zahlen der Veröffentlichung: 1,53 s, 1,03 s, 1,13 s sind ihre programmierten Ablaufpläne, keine gemessenen Schwünge; die Aufteilung in Start, Weg und Fang sind die Standardanteile von core, nicht die der Veröffentlichung). Was die Physik dazu sagt:</translation>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Überquerungen); %5 von %6 Würfeln am Ziel (%7 %); %8 s Prozessorzeit, %9 s Echtzeit (%10)</translation>
     </message>
     <message>
-        <source>core: the paper&apos;s mu = 874 at every current</source>
-        <translation>Kern: mu = 874 der Veröffentlichung bei jedem Strom</translation>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Gekürzt von %1 Manövern, dem ersten vollständigen Plan</translation>
     </message>
     <message>
-        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
-        <translation>Kern: physikalisches Modell (entmagnetisierter, sättigender Stab; nichts angepasst)</translation>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short: die Befehle und -1; full: mit -1 aufgefüllt auf die 2 x Obergrenze + 1 Einträge des Evaluators (Standard short)</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>Fall                 Plan s      Schwung s  gefangen s  Rest s  Spitze Grad/s  Aufprall Grad/s  Aufprall mm/s  min. Start s  min. Weg s  Ergebnis</translation>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Das gesamte Budget in Prozessorsekunden, für Aufbau und Kürzung des Plans (Standard 20; 240 mit --spoc3)</translation>
     </message>
     <message>
-        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
-        <translation>Schwung: Start bis zum Aufeinandertreffen der Flächen; gefangen: Start bis zur Fangbindung; Rest: verbleibender Plan nach dem Fang; min. Start / min. Weg: kürzeste Phase, die noch fängt (Bisektion, 1 ms), die anderen wie geplant.</translation>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; ist keine positive ganze Zahl</translation>
     </message>
     <message>
-        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
-        <translation>%1 von %2 Fällen mit den Ablaufplänen der Veröffentlichung gefangen.</translation>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; ist weder short noch full</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen</translation>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format braucht --chromosome</translation>
     </message>
     <message>
-        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
-        <translation>Startimpuls, s (Standard: die Startphase des Skripts)</translation>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt (keine problem.json): --cap N angeben</translation>
     </message>
     <message>
-        <source>Integration step, s (default 0.0002)</source>
-        <translation>Integrationsschritt, s (Standard 0,0002)</translation>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1: %2 von %3 Befehlen, %4 von %5 Würfeln platziert; %6 Punktzahl %7, Fitness %8</translation>
     </message>
     <message>
-        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
-        <translation>--dt &apos;%1&apos; ist kein Schritt von 0,000001 bis 0,005 s</translation>
+        <source>official</source>
+        <translation>offizielle</translation>
     </message>
     <message>
-        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
-        <translation>Kraftgesetz: mu (mu = 874 der Veröffentlichung bei jedem Strom, Standard) oder physical (sättigender Kern)</translation>
+        <source>unofficial (no problem.json)</source>
+        <translation>inoffizielle (keine problem.json)</translation>
     </message>
     <message>
-        <source>--core &apos;%1&apos; is not mu or physical</source>
-        <translation>--core &apos;%1&apos; ist weder mu noch physical</translation>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Startwert der Zufallsentscheidungen des Planers (Standard 1); Versuche enden weiterhin nach Prozessorzeit, daher können Pläne zwischen Läufen leicht abweichen</translation>
     </message>
 </context>
 <context>
@@ -3010,6 +3026,38 @@
     <message>
         <source>expected true or false</source>
         <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>dem Planer ist der Speicher ausgegangen</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>kein JSON-Objekt: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>erwartet eine ganze Zahl von mindestens %1</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>nennt %1 Würfel, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>nennt %1 Würfeltypen, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>erwartet eine Zahl von 0 bis unter 1</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>das Ziel beliebig zu platzieren vergleicht jeden Würfel mit jeder Zielzelle: %1 Würfel sind mehr als die %2, die das verkraftet (platzieren Sie das Ziel selbst)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>Start und Ziel umfassen %1 x %2 x %3 Zellen, und das Gitter des Planers über diesem Quader hätte %4 Zellen, mehr als seine Grenze von %5 (platzieren Sie das Ziel näher am Start oder beliebig)</translation>
     </message>
 </context>
 </TS>

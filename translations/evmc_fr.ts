@@ -860,6 +860,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Annulé après %1 manœuvres ; %2 cubes sur %3 sur la cible.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Raccourcissement : le meilleur plan complet jusqu&apos;ici compte %1 manœuvres (Annuler le conserve).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
@@ -2122,6 +2126,26 @@
         <translation>non simulé</translation>
     </message>
     <message>
+        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
+        <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
+    </message>
+    <message>
+        <source>case                  paper s  simulated s  error    swing s  result</source>
+        <translation>cas                 article s     simulé s  erreur bascule s  résultat</translation>
+    </message>
+    <message>
+        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
+        <translation>simulé : du lancement à la liaison de capture ; bascule : du lancement au contact des faces.</translation>
+    </message>
+    <message>
+        <source>All cases within 20 % of the paper.</source>
+        <translation>Tous les cas sont à moins de 20 % des valeurs de l&apos;article.</translation>
+    </message>
+    <message>
+        <source>Some cases are outside 20 % of the paper.</source>
+        <translation>Certains cas s&apos;écartent de plus de 20 % de l&apos;article.</translation>
+    </message>
+    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1 : %2 essais par type de manœuvre, désalignement jusqu&apos;à %3 mm, courant x %4</translation>
     </message>
@@ -2162,6 +2186,10 @@
         <translation>Tracer l&apos;angle de charnière en fonction du temps (.png ou .pdf)</translation>
     </message>
     <message>
+        <source>Simulate the paper&apos;s measured cases and compare</source>
+        <translation>Simuler les cas mesurés de l&apos;article et comparer</translation>
+    </message>
+    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Taux de réussite Monte Carlo avec N essais par type de manœuvre</translation>
     </message>
@@ -2172,6 +2200,10 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Facteur appliqué à chaque courant d&apos;aimant (1 par défaut)</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the calibrated value)</source>
+        <translation>Impulsion de lancement, s (par défaut : la valeur calibrée)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2290,10 +2322,6 @@
         <translation>entrée invalide</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 sur la cible (%7 %) ; %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Cible placée à la translation %1</translation>
     </message>
@@ -2362,20 +2390,12 @@
         <translation>impossible de lire le problème SpOC-3 dans %1</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>la limite de commandes du problème SpOC-3 &apos;%1&apos; est inconnue : indiquez --cap N</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome nécessite --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan nécessite --from A et --to B, ou --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1 : %2 commandes sur %3 ; score %4 (fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2418,60 +2438,56 @@
         <translation>%1 ne contient aucune manœuvre à simuler (une forme, pas un script)</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Secondes de processeur pour les tentatives constructives (20 par défaut ; 240 avec --spoc3)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
     </message>
     <message>
-        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
-        <translation>Les cas de l&apos;article sur des séquences de la durée de l&apos;article (chiffres de l&apos;article : 1,53 s, 1,03 s, 1,13 s sont ses séquences programmées, pas des basculements mesurés ; la répartition en lancement, trajet et capture suit les proportions par défaut de core, pas celles de l&apos;article). Ce qu&apos;en dit la physique :</translation>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 à la cible (%7 %) ; %8 s de temps processeur, %9 s de temps réel (%10)</translation>
     </message>
     <message>
-        <source>core: the paper&apos;s mu = 874 at every current</source>
-        <translation>noyau : mu = 874 de l&apos;article à tout courant</translation>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Raccourci à partir de %1 manœuvres, le premier plan complet</translation>
     </message>
     <message>
-        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
-        <translation>noyau : modèle physique (barreau démagnétisé, saturant ; rien d&apos;ajusté)</translation>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short : les commandes et -1 ; full : complété par des -1 jusqu&apos;aux 2 x plafond + 1 entrées de l&apos;évaluateur (short par défaut)</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>cas                  séquence s  bascule s  capturé s  reste s  pic deg/s  impact deg/s  impact mm/s  lancement min s  trajet min s  résultat</translation>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Le budget total en secondes de processeur, construction et raccourcissement du plan (20 par défaut ; 240 avec --spoc3)</translation>
     </message>
     <message>
-        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
-        <translation>bascule : du lancement à la rencontre des faces ; capturé : du lancement à la liaison de capture ; reste : séquence restante après la capture ; lancement / trajet min : phase la plus courte qui capture encore (bissection, 1 ms), les autres comme prévu.</translation>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; n&apos;est pas un nombre entier positif</translation>
     </message>
     <message>
-        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
-        <translation>%1 cas sur %2 capturés avec les séquences de l&apos;article.</translation>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; n&apos;est ni short ni full</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>Simuler les cas de l&apos;article sur ses séquences : bascule, capture, temps restant, phases les plus courtes</translation>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format nécessite --chromosome</translation>
     </message>
     <message>
-        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
-        <translation>Impulsion de lancement, s (par défaut : la phase de lancement du script)</translation>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>le plafond de commandes du problème SpOC-3 &apos;%1&apos; n&apos;est pas connu (pas de problem.json) : indiquez --cap N</translation>
     </message>
     <message>
-        <source>Integration step, s (default 0.0002)</source>
-        <translation>Pas d&apos;intégration, s (par défaut 0,0002)</translation>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1 : %2 commandes sur %3, %4 cubes sur %5 placés ; score %6 %7, fitness %8</translation>
     </message>
     <message>
-        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
-        <translation>--dt &apos;%1&apos; n&apos;est pas un pas de 0,000001 à 0,005 s</translation>
+        <source>official</source>
+        <translation>officiel</translation>
     </message>
     <message>
-        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
-        <translation>Loi de force : mu (mu = 874 de l&apos;article à tout courant, par défaut) ou physical (noyau saturant)</translation>
+        <source>unofficial (no problem.json)</source>
+        <translation>non officiel (pas de problem.json)</translation>
     </message>
     <message>
-        <source>--core &apos;%1&apos; is not mu or physical</source>
-        <translation>--core &apos;%1&apos; n&apos;est ni mu ni physical</translation>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Graine des choix aléatoires du planificateur (1 par défaut) ; les essais s&apos;arrêtent toujours sur le temps processeur, les plans peuvent donc varier un peu d&apos;une exécution à l&apos;autre</translation>
     </message>
 </context>
 <context>
@@ -3010,6 +3026,38 @@
     <message>
         <source>expected true or false</source>
         <translation>true ou false attendu</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>le planificateur a manqué de mémoire</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>pas un objet JSON : %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>nombre entier d&apos;au moins %1 attendu</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>indique %1 cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>indique %1 types de cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>nombre de 0 à moins de 1 attendu</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>placer la cible n&apos;importe où compare chaque cube à chaque cellule cible : %1 cubes dépassent les %2 que cela admet (placez la cible vous-même)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>le départ et la cible couvrent %1 x %2 x %3 cellules, et la grille du planificateur sur ce pavé aurait %4 cellules, plus que sa limite de %5 (placez la cible plus près du départ, ou n&apos;importe où)</translation>
     </message>
 </context>
 </TS>

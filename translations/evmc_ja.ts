@@ -854,6 +854,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>マニューバ %1 個の後でキャンセルしました。目標上のキューブ %3 個中 %2 個。</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>短縮中: これまでの最良の完全な計画は %1 手です (キャンセルするとそれを保持します)。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
@@ -2111,6 +2115,26 @@
         <translation>未シミュレーション</translation>
     </message>
     <message>
+        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
+        <translation>論文のケースを論文のパラメータでシミュレート（全ケースで発射パルス %1 s）：</translation>
+    </message>
+    <message>
+        <source>case                  paper s  simulated s  error    swing s  result</source>
+        <translation>ケース                  論文 s  シミュレーション s  誤差     スイング s  結果</translation>
+    </message>
+    <message>
+        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
+        <translation>シミュレーション：発射から捕捉結合まで。スイング：発射から面の接触まで。</translation>
+    </message>
+    <message>
+        <source>All cases within 20 % of the paper.</source>
+        <translation>すべてのケースが論文の 20 % 以内です。</translation>
+    </message>
+    <message>
+        <source>Some cases are outside 20 % of the paper.</source>
+        <translation>論文の 20 % を外れたケースがあります。</translation>
+    </message>
+    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>モンテカルロ、%1：マニューバの種類ごとに %2 試行、位置ずれ最大 %3 mm、電流 x %4</translation>
     </message>
@@ -2151,6 +2175,10 @@
         <translation>ヒンジ角の時間変化のグラフ (.png または .pdf)</translation>
     </message>
     <message>
+        <source>Simulate the paper&apos;s measured cases and compare</source>
+        <translation>論文の実測ケースをシミュレートして比較</translation>
+    </message>
+    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>マニューバの種類ごとに N 試行でのモンテカルロ成功率</translation>
     </message>
@@ -2161,6 +2189,10 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>すべての磁石電流の倍率（既定 1）</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the calibrated value)</source>
+        <translation>発射パルス、s（既定：較正値）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2279,10 +2311,6 @@
         <translation>不正な入力</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>計画：%1、マニューバ %2 個（ピボット %3、トラバース %4）、目標上のキューブ %6 個中 %5 個（%7 %）、%8 s（%9）</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>目標を平行移動 %1 の位置に配置</translation>
     </message>
@@ -2351,20 +2379,12 @@
         <translation>%1 の SpOC-3 の問題を読み込めません</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>SpOC-3 の問題 &apos;%1&apos; のコマンド上限が不明です：--cap N を指定してください</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome には --spoc3 が必要です</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan には --from A と --to B、または --spoc3 DIR が必要です</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1：コマンド %3 個中 %2 個、スコア %4（適応度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2407,60 +2427,56 @@
         <translation>%1 にはシミュレートするマニューバがありません（スクリプトではなく形状です）</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>構成的な試行に使うプロセッサ秒数(既定 20、--spoc3 では 240)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
     </message>
     <message>
-        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
-        <translation>論文の長さのスケジュールでの論文のケース（論文の数値：1.53 s、1.03 s、1.13 s はプログラムされたスケジュールの長さであり、測定された回転時間ではない。起動・移動・捕捉への配分は core の既定の比率であり、論文のものではない）。物理モデルの結果：</translation>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>計画: %1、%2 手 (ピボット %3、トラバース %4)、%6 個中 %5 個のキューブが目標上 (%7 %)、プロセッサ時間 %8 秒、経過時間 %9 秒 (%10)</translation>
     </message>
     <message>
-        <source>core: the paper&apos;s mu = 874 at every current</source>
-        <translation>コア：論文の mu = 874（全電流で一定）</translation>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>最初の完全な計画 (%1 手) から短縮</translation>
     </message>
     <message>
-        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
-        <translation>コア：物理モデル（反磁界・飽和を含むロッド、フィットなし）</translation>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short: コマンドと -1、full: 評価器の 2 x 上限 + 1 個まで -1 で埋める (既定は short)</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>ケース               スケジュール s  回転 s  捕捉 s  余裕 s  最大 deg/s  衝突 deg/s  衝突 mm/s  最短起動 s  最短移動 s  結果</translation>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>計画の構築と短縮を合わせた全予算 (プロセッサ秒、既定 20、--spoc3 では 240)</translation>
     </message>
     <message>
-        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
-        <translation>回転：起動から面の接触まで。捕捉：起動から捕捉結合まで。余裕：捕捉後に残るスケジュール。最短起動／最短移動：まだ捕捉できる最短のフェーズ（二分法、1 ms）、他はスケジュール通り。</translation>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; は正の整数ではありません</translation>
     </message>
     <message>
-        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
-        <translation>論文のスケジュールで %2 件中 %1 件を捕捉。</translation>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; は short でも full でもありません</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>論文のケースをそのスケジュールでシミュレート：回転、捕捉、余裕時間、最短フェーズ</translation>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format には --chromosome が必要です</translation>
     </message>
     <message>
-        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
-        <translation>起動パルス、s（既定：スクリプトの起動フェーズ）</translation>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>SpOC-3 問題 &apos;%1&apos; のコマンド上限が不明です (problem.json がありません): --cap N を指定してください</translation>
     </message>
     <message>
-        <source>Integration step, s (default 0.0002)</source>
-        <translation>積分ステップ、s（既定 0.0002）</translation>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1: コマンド %3 中 %2、キューブ %5 中 %4 個配置、%6 スコア %7、適応度 %8</translation>
     </message>
     <message>
-        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
-        <translation>--dt &apos;%1&apos; は 0.000001〜0.005 s のステップではありません</translation>
+        <source>official</source>
+        <translation>公式</translation>
     </message>
     <message>
-        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
-        <translation>力の法則：mu（論文の mu = 874 を全電流で使用、既定）または physical（飽和するコア）</translation>
+        <source>unofficial (no problem.json)</source>
+        <translation>非公式 (problem.json なし)</translation>
     </message>
     <message>
-        <source>--core &apos;%1&apos; is not mu or physical</source>
-        <translation>--core &apos;%1&apos; は mu でも physical でもありません</translation>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>プランナーの乱択のシード (既定 1)。試行はプロセッサ時間で打ち切られるため、実行ごとに計画がわずかに異なることがあります</translation>
     </message>
 </context>
 <context>
@@ -2999,6 +3015,38 @@
     <message>
         <source>expected true or false</source>
         <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>プランナーのメモリが不足しました</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>JSON オブジェクトではありません: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>%1 以上の整数が必要です</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>キューブ数は %1 とされていますが、initial.csv には %2 個あります</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>キューブの種類は %1 とされていますが、initial.csv には %2 種類あります</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>0 以上 1 未満の数が必要です</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>目標を任意の位置に置くと、すべてのキューブをすべての目標セルと比較します: キューブ %1 個は上限 %2 個を超えています (目標の位置を自分で指定してください)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>開始と目標は %1 x %2 x %3 セルにわたり、その直方体上のプランナーのグリッドは %4 セルとなり、上限 %5 を超えます (目標を開始の近くに置くか、任意の位置を指定してください)</translation>
     </message>
 </context>
 </TS>

@@ -854,6 +854,10 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>%1 个机动后已取消；%3 个立方体中有 %2 个位于目标上。</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>正在缩短：目前最好的完整规划有 %1 个动作（取消会保留它）。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
@@ -2111,6 +2115,26 @@
         <translation>未仿真</translation>
     </message>
     <message>
+        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
+        <translation>用论文参数仿真论文中的工况（所有工况发射脉冲均为 %1 s）：</translation>
+    </message>
+    <message>
+        <source>case                  paper s  simulated s  error    swing s  result</source>
+        <translation>工况                  论文 s  仿真 s  误差     摆动 s  结果</translation>
+    </message>
+    <message>
+        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
+        <translation>仿真：从发射到捕获结合；摆动：从发射到两面相接。</translation>
+    </message>
+    <message>
+        <source>All cases within 20 % of the paper.</source>
+        <translation>所有工况均在论文值的 20 % 以内。</translation>
+    </message>
+    <message>
+        <source>Some cases are outside 20 % of the paper.</source>
+        <translation>部分工况超出论文值的 20 %。</translation>
+    </message>
+    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>蒙特卡洛，%1：每种机动 %2 次试验，错位最大 %3 mm，电流 x %4</translation>
     </message>
@@ -2151,6 +2175,10 @@
         <translation>铰链角度随时间变化的曲线图（.png 或 .pdf）</translation>
     </message>
     <message>
+        <source>Simulate the paper&apos;s measured cases and compare</source>
+        <translation>仿真论文中的实测工况并进行比较</translation>
+    </message>
+    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>每种机动 N 次试验的蒙特卡洛成功率</translation>
     </message>
@@ -2161,6 +2189,10 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>所有磁铁电流的缩放系数（默认 1）</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the calibrated value)</source>
+        <translation>发射脉冲，s（默认：标定值）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2279,10 +2311,6 @@
         <translation>输入错误</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>规划：%1；%2 个机动（%3 次翻转，%4 次平移）；%6 个立方体中有 %5 个位于目标上（%7 %）；%8 s（%9）</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>目标放置于平移量 %1 处</translation>
     </message>
@@ -2351,20 +2379,12 @@
         <translation>无法读取 %1 中的 SpOC-3 问题</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>SpOC-3 问题 &apos;%1&apos; 的指令上限未知：请指定 --cap N</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome 需要 --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan 需要 --from A 和 --to B，或 --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1：%3 条指令中的 %2 条；得分 %4（适应度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2407,60 +2427,56 @@
         <translation>%1 中没有可仿真的机动（是形状，而非脚本）</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>构造式尝试可用的处理器秒数(默认 20;使用 --spoc3 时为 240)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
     </message>
     <message>
-        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
-        <translation>按论文时长的时间表运行论文的案例（论文数值：1.53 s、1.03 s、1.13 s 是其编程时间表的长度，不是测得的摆动时间；发射、行进、捕获的划分采用 core 的默认比例，而非论文的）。物理模型的结果：</translation>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>规划：%1；%2 个动作（%3 次枢转，%4 次横移）；%6 个立方体中 %5 个在目标上（%7 %）；处理器时间 %8 秒，实际时间 %9 秒（%10）</translation>
     </message>
     <message>
-        <source>core: the paper&apos;s mu = 874 at every current</source>
-        <translation>磁芯：论文的 mu = 874（所有电流下恒定）</translation>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>由第一个完整规划（%1 个动作）缩短而来</translation>
     </message>
     <message>
-        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
-        <translation>磁芯：物理模型（退磁、饱和的磁棒；无拟合）</translation>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short：命令加 -1；full：用 -1 补足到评估器的 2 x 上限 + 1 个条目（默认 short）</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>案例                 时间表 s  摆动 s  捕获 s  余量 s  峰值 deg/s  撞击 deg/s  撞击 mm/s  最短发射 s  最短行进 s  结果</translation>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>总预算（处理器秒），包括构建和缩短规划（默认 20；使用 --spoc3 时为 240）</translation>
     </message>
     <message>
-        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
-        <translation>摆动：从发射到两面相接；捕获：从发射到捕获连接；余量：捕获后剩余的时间表；最短发射／最短行进：仍能捕获的最短阶段（二分法，1 ms），其余按时间表。</translation>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; 不是正整数</translation>
     </message>
     <message>
-        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
-        <translation>按论文的时间表，%2 个案例中捕获 %1 个。</translation>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; 既不是 short 也不是 full</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>按论文的时间表模拟论文的案例：摆动、捕获、剩余时间、最短阶段</translation>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format 需要 --chromosome</translation>
     </message>
     <message>
-        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
-        <translation>发射脉冲，s（默认：脚本的发射阶段）</translation>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>SpOC-3 问题 &apos;%1&apos; 的命令上限未知（没有 problem.json）：请给出 --cap N</translation>
     </message>
     <message>
-        <source>Integration step, s (default 0.0002)</source>
-        <translation>积分步长，s（默认 0.0002）</translation>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1：%3 条命令中用了 %2 条，%5 个立方体中放置了 %4 个；%6 得分 %7，适应度 %8</translation>
     </message>
     <message>
-        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
-        <translation>--dt &apos;%1&apos; 不是 0.000001 到 0.005 s 之间的步长</translation>
+        <source>official</source>
+        <translation>官方</translation>
     </message>
     <message>
-        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
-        <translation>力定律：mu（论文的 mu = 874，所有电流下恒定，默认）或 physical（饱和磁芯）</translation>
+        <source>unofficial (no problem.json)</source>
+        <translation>非官方（没有 problem.json）</translation>
     </message>
     <message>
-        <source>--core &apos;%1&apos; is not mu or physical</source>
-        <translation>--core &apos;%1&apos; 既不是 mu 也不是 physical</translation>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>规划器随机选择的种子（默认 1）；尝试仍按处理器时间停止，因此各次运行的规划可能略有不同</translation>
     </message>
 </context>
 <context>
@@ -2999,6 +3015,38 @@
     <message>
         <source>expected true or false</source>
         <translation>应为 true 或 false</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>规划器内存不足</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>不是 JSON 对象：%1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>应为不小于 %1 的整数</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>给出 %1 个立方体，但 initial.csv 中有 %2 个</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>给出 %1 种立方体类型，但 initial.csv 中有 %2 种</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>应为大于等于 0 且小于 1 的数</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>任意放置目标会把每个立方体与每个目标单元比较：%1 个立方体超过了可处理的 %2 个（请自行放置目标）</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>起点和目标跨越 %1 x %2 x %3 个单元，规划器在该长方体上的网格将有 %4 个单元，超过其上限 %5（请把目标放得离起点更近，或任意放置）</translation>
     </message>
 </context>
 </TS>

@@ -67,22 +67,52 @@ void BM_Random(benchmark::State& state)
     }
     PlanOptions o;
     o.search_max_cubes = 0;
-    double steps = 0, solved = 0, placed = 0;
+    // The target for 500 and 1,000 cubes: complete within 60 s of processor time.
+    o.time_s = n >= 500 ? 60 : 20;
+    double steps = 0, solved = 0, placed = 0, cpu = 0, first = 0;
     for (auto _ : state) {
-        steps = solved = placed = 0;
+        steps = solved = placed = cpu = first = 0;
         for (const auto& [a, b] : pairs) {
             const PlanResult r = plan(a, targetFromLattice(b), o);
+            cpu += r.processor_s;
+            first += r.first_plan_s;
             steps += r.steps.size();
             solved += r.reached();
             placed += r.matched;
         }
     }
+    // Per cube, so the growth with n is visible: maneuvers and processor seconds (the budget's clock).
+    state.counters["maneuvers_per_cube"] = steps / pairs.size() / n;
+    state.counters["cpu_s_per_cube"] = cpu / pairs.size() / n;
     state.counters["mean_maneuvers"] = steps / pairs.size();
+    state.counters["first_complete_cpu_s"] = first / pairs.size(); // mean over the pairs that completed and the others (0)
     state.counters["per_n2"] = steps / pairs.size() / (static_cast<double>(n) * n);
     state.counters["solved_of_8"] = solved;
     state.counters["mean_placed"] = placed / pairs.size();
 }
 BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Hollow(benchmark::State& state)
+{
+    // Test problems with the held-out SpOC-3 problem's traits (tests/planner/plan_check.h): ten
+    // types, a solid target box of side 14 (about 2,700 cubes) with 16 small hollows, start cubes
+    // inside them; seeds 1..3 by the argument. The budget and cap as `evmc plan --spoc3` would use.
+    std::mt19937 rng(static_cast<unsigned>(state.range(0)));
+    const test::HollowProblem hp = test::hollowProblem(14, 16, 10, rng);
+    PlanOptions o;
+    o.use_types = true;
+    o.time_s = 240;
+    o.move_cap = 30 * static_cast<int>(hp.start.size());
+    PlanResult r;
+    for (auto _ : state) r = plan(hp.start, hp.target, o);
+    const int n = static_cast<int>(hp.start.size());
+    report(state, r, n);
+    state.counters["hollow_cells"] = static_cast<double>(hp.hollow.size());
+    state.counters["maneuvers_per_cube"] = static_cast<double>(r.steps.size()) / n;
+    state.counters["cpu_s"] = r.processor_s;
+    state.SetLabel(r.method);
+}
+BENCHMARK(BM_Hollow)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_Spoc3(benchmark::State& state)
 {
@@ -96,13 +126,13 @@ void BM_Spoc3(benchmark::State& state)
     PlanOptions o;
     o.use_types = true;
     o.move_cap = p.command_cap;
-    o.constructive_time_s = 240; // as `evmc plan --spoc3` gives it
+    o.time_s = 240; // as `evmc plan --spoc3` gives it
     PlanResult r;
     for (auto _ : state) r = plan(p.initial, p.target, o);
     state.SetLabel(p.name);
     report(state, r, static_cast<int>(p.initial.size()));
     state.counters["score"] =
-        spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), p.command_cap, countMatched(p.initial, p.target, true));
+        spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), p.command_cap, p.fitness_offset);
 }
 BENCHMARK(BM_Spoc3)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
