@@ -16,10 +16,11 @@ std::optional<std::int16_t> encodeAssignment(const MagnetAssignment& a)
     return w;
 }
 
-ScheduleResult commandSchedule(const ReplayResult& replayed)
+ScheduleResult commandSchedule(const ReplayResult& replayed, int end_step)
 {
     ScheduleResult out;
     for (const ReplayStep& s : replayed.steps) {
+        if (s.index >= end_step) break;
         double t = s.start_s;
         auto emit = [&](const std::vector<MagnetAssignment>& list, PhaseKind phase, bool release, double at) {
             for (const MagnetAssignment& a : list) {

@@ -2,7 +2,7 @@
 
 namespace evmc::core {
 
-ReplayResult replay(const Script& script)
+ReplayResult replay(const Script& script, bool past_refusals)
 {
     ReplayResult r;
     r.final = script.initialLattice();
@@ -11,16 +11,20 @@ ReplayResult replay(const Script& script)
         const ScriptStep& step = script.steps[k];
         Resolution res = resolve(r.final, step.request);
         if (!res.ok()) {
-            r.failure = std::move(res.refusal);
-            r.failed_index = static_cast<int>(k);
-            break;
+            r.refused.push_back({static_cast<int>(k), *res.refusal});
+            if (!r.failure) {
+                r.failure = std::move(res.refusal);
+                r.failed_index = static_cast<int>(k);
+            }
+            if (!past_refusals) break;
+            continue;
         }
         t += step.pause_s;
         ReplayStep out;
         out.index = static_cast<int>(k);
         out.start_s = t;
         out.maneuver = std::move(*res.maneuver);
-        out.magnets = assignMagnets(r.final, out.maneuver, script.timing);
+        out.magnets = assignMagnets(r.final, out.maneuver, effectiveTiming(script.timing, step.options));
         t += out.magnets.duration_s();
         apply(r.final, out.maneuver);
         r.steps.push_back(std::move(out));

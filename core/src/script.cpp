@@ -317,7 +317,7 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
                 const json::Value& mv = ms->array[k];
                 const std::string field = "maneuvers[" + std::to_string(k) + "]";
                 if (!r.expect(mv, field, json::Type::Object)) continue;
-                r.checkKeys(mv, field, {"cube", "axis", "direction", "pivot", "pause_s", "comment"});
+                r.checkKeys(mv, field, {"cube", "axis", "direction", "pivot", "pause_s", "timing", "comment"});
                 ScriptStep step;
                 step.where = r.at(mv, field);
                 if (const auto* c = mv.get("cube")) {
@@ -347,6 +347,16 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
                     }
                 }
                 if (const auto* p = mv.get("pause_s")) if (auto d = r.number(*p, field + ".pause_s", 0.0, 3600.0)) step.pause_s = *d;
+                if (const auto* t = mv.get("timing")) {
+                    const std::string tf = field + ".timing";
+                    if (r.expect(*t, tf, json::Type::Object)) {
+                        r.checkKeys(*t, tf, {"launch_s", "travel_s", "catch_s", "duty"});
+                        if (const auto* x = t->get("launch_s")) step.options.launch_s = r.number(*x, tf + ".launch_s", 0.0, 60.0);
+                        if (const auto* x = t->get("travel_s")) step.options.travel_s = r.number(*x, tf + ".travel_s", 0.0, 60.0);
+                        if (const auto* x = t->get("catch_s")) step.options.catch_s = r.number(*x, tf + ".catch_s", 0.0, 60.0);
+                        if (const auto* x = t->get("duty")) step.options.duty = r.integer(*x, tf + ".duty", 0, 255);
+                    }
+                }
                 if (const auto* c = mv.get("comment")) r.expect(*c, field + ".comment", json::Type::String);
                 s.steps.push_back(step);
             }
@@ -354,6 +364,16 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
     }
     if (out.errors.empty()) out.script = std::move(s);
     return out;
+}
+
+ManeuverTiming effectiveTiming(const ManeuverTiming& base, const StepOptions& o)
+{
+    ManeuverTiming t = base;
+    if (o.launch_s) t.pivot_launch_s = t.traversal_launch_s = *o.launch_s;
+    if (o.travel_s) t.pivot_travel_s = t.traversal_travel_s = *o.travel_s;
+    if (o.catch_s) t.pivot_catch_s = t.traversal_catch_s = *o.catch_s;
+    if (o.duty) t.duty = *o.duty;
+    return t;
 }
 
 std::string writeScriptJson(const Script& s, bool asShape)
@@ -393,6 +413,14 @@ std::string writeScriptJson(const Script& s, bool asShape)
             w.key("direction").value(directionName(st.request.direction));
             if (st.request.pivot_id) w.key("pivot").value(st.request.pivot_id);
             if (st.pause_s > 0) w.key("pause_s").value(st.pause_s);
+            if (!st.options.empty()) {
+                w.key("timing").beginObject();
+                if (st.options.launch_s) w.key("launch_s").value(*st.options.launch_s);
+                if (st.options.travel_s) w.key("travel_s").value(*st.options.travel_s);
+                if (st.options.catch_s) w.key("catch_s").value(*st.options.catch_s);
+                if (st.options.duty) w.key("duty").value(*st.options.duty);
+                w.endObject();
+            }
             w.endObject();
         }
         w.endArray();

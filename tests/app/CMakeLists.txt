@@ -12,6 +12,15 @@ evmc_add_gtest(app_gui_tests
   LIBS evmc::gui Qt6::Test
   LABELS gui)
 
+# Authoring and flying a mission in the window (AuthoringTest.*): the transmitter logic behind a
+# mock port, and the CLI for run-script / export-commands of the exported script.
+evmc_add_gtest(app_authoring_tests
+  SOURCES authoring_test.cpp
+  LIBS evmc::gui evmc::firmware_logic Qt6::Test
+  LABELS gui)
+target_compile_definitions(app_authoring_tests PRIVATE EVMC_CLI="$<TARGET_FILE:evmc>")
+add_dependencies(app_authoring_tests evmc)
+
 # `evmc render` and `evmc bench-render` as a user runs them.
 set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)
 add_test(NAME app.render_pivot COMMAND ${EXPECT} 0 "wrote .*view.png \\(320x240, 2 cube" $<TARGET_FILE:evmc>

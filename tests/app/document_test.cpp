@@ -53,29 +53,34 @@ TEST(Document, EditsAreUndoneAndRedone)
     EXPECT_EQ(doc.lattice().size(), 3u);
 }
 
-TEST(Document, ScriptStepMovesTheStepCounterAndUndoBringsItBack)
+TEST(Document, RecordingInsertsAfterTheCurrentStepAndUndoBringsItBack)
 {
     Document doc;
-    doc.reset(twoCubes(), QString());
-    const core::Resolution r = doc.performManeuver(doc.script().steps[0].request, true);
+    Project p = twoCubes();
+    p.script.steps.clear();
+    doc.reset(p, QString());
+    const core::Resolution r = doc.recordManeuver({2, core::Axis::Z, core::Direction::CCW, 0});
     ASSERT_TRUE(r.ok());
     EXPECT_EQ(r.maneuver->kind, core::ManeuverKind::Pivot);
     EXPECT_EQ(doc.lattice().find(2)->cell, (core::Vec3i{0, 1, 0}));
-    EXPECT_EQ(doc.nextStep(), 1);
+    EXPECT_EQ(doc.currentStep(), 1);
+    EXPECT_EQ(doc.stepCount(), 1);
+    EXPECT_EQ(doc.undoStack()->text(0), QStringLiteral("Append pivot of cube 2"));
     doc.undoStack()->undo();
     EXPECT_EQ(doc.lattice().find(2)->cell, (core::Vec3i{1, 0, 0}));
-    EXPECT_EQ(doc.nextStep(), 0);
+    EXPECT_EQ(doc.currentStep(), 0);
+    EXPECT_EQ(doc.stepCount(), 0);
     doc.undoStack()->redo();
-    doc.resetToScriptStart();
+    doc.setCurrentStep(0);
     EXPECT_EQ(doc.lattice(), doc.script().initialLattice());
-    EXPECT_EQ(doc.nextStep(), 0);
+    EXPECT_EQ(doc.undoStack()->count(), 1) << "navigation is not an edit";
 }
 
 TEST(Document, RefusedManeuverChangesNothing)
 {
     Document doc;
     doc.reset(twoCubes(), QString());
-    const core::Resolution r = doc.performManeuver({2, core::Axis::X, core::Direction::CCW, 0});
+    const core::Resolution r = doc.recordManeuver({2, core::Axis::X, core::Direction::CCW, 0});
     EXPECT_FALSE(r.ok());
     EXPECT_FALSE(doc.undoStack()->canUndo());
     EXPECT_FALSE(doc.isModified());

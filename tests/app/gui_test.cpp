@@ -159,6 +159,7 @@ TEST_F(WindowTest, SavedProjectReopensIdentical)
     ASSERT_TRUE(window_->maneuverDock()->step());
     const Project before = doc()->project();
     EXPECT_EQ(before.next_step, 1);
+    EXPECT_EQ(doc()->undoStack()->count(), 0) << "running a step is not an edit";
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("demo.evmc"));
     ASSERT_TRUE(window_->saveTo(path));
@@ -177,14 +178,16 @@ TEST_F(WindowTest, ManeuverDockStepsShowsPhasesAndMarksARefusedStepInPlace)
     EXPECT_GT(dock->phaseAssignmentCount(), 0) << "the next maneuver's magnet assignments are listed";
     // Edit the configuration so that the script's step cannot run: a cube in cube 2's path.
     ASSERT_EQ(doc()->addCube({1, 1, 0}), QString());
+    EXPECT_TRUE(dock->stepMarkedIllegal(0));
+    EXPECT_TRUE(dock->stepText(0).contains(QStringLiteral("step 1 illegal"))) << dock->stepText(0).toStdString();
     EXPECT_FALSE(dock->step());
-    EXPECT_EQ(dock->refusedStep(), 0);
-    EXPECT_TRUE(dock->stepText(0).contains(QStringLiteral("step 1 refused"))) << dock->stepText(0).toStdString();
+    EXPECT_EQ(doc()->currentStep(), 0);
     doc()->undoStack()->undo();
+    EXPECT_FALSE(dock->stepMarkedIllegal(0));
     EXPECT_TRUE(dock->step());
-    EXPECT_EQ(doc()->nextStep(), 1);
+    EXPECT_EQ(doc()->currentStep(), 1);
     dock->reset();
-    EXPECT_EQ(doc()->nextStep(), 0);
+    EXPECT_EQ(doc()->currentStep(), 0);
     EXPECT_EQ(doc()->lattice(), doc()->script().initialLattice());
 }
 
@@ -201,7 +204,7 @@ TEST_F(WindowTest, Screenshots)
     view()->setSelection({c->id});
     QTest::qWait(50);
     shot(dir + QStringLiteral("/main-window.png"));
-    view()->runManeuver(doc()->script().steps[0].request, true);
+    window_->maneuverDock()->step();
     QTest::qWait(700);
     shot(dir + QStringLiteral("/maneuver.png"));
 }

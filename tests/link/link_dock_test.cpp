@@ -47,6 +47,14 @@ core::Script pivot()
     return *r.script;
 }
 
+void load(app::Document& doc, const core::Script& s)
+{
+    app::Project p;
+    p.script = s;
+    p.configuration = s.initialLattice();
+    doc.reset(p, QString());
+}
+
 QPushButton* button(LinkDock& d, const QString& text)
 {
     for (QPushButton* b : d.findChildren<QPushButton*>())
@@ -64,10 +72,11 @@ struct DockRig {
             device = std::make_unique<Device>(*p);
             return p;
         });
-        dock.setScript(pivot());
     }
     bool app_ready = (qtApp(), true);  // before any widget
-    LinkDock dock{nullptr};
+    app::Document doc{nullptr};
+    bool doc_ready = (load(doc, pivot()), true);
+    LinkDock dock{&doc, nullptr};
     MockPort* port = nullptr;
     std::unique_ptr<Device> device;
 };
@@ -139,12 +148,13 @@ TEST(LinkDock, AnUnpluggedPortIsOneErrorAndCanBeReconnected)
 TEST(LinkDock, SelectedManeuverOnly)
 {
     qtApp();
-    LinkDock dock(nullptr);
+    app::Document doc;
     const auto r = core::loadFile(std::string(EVMC_SOURCE_DIR) + "/resources/scripts/four-cube-demo.json");
     ASSERT_TRUE(r.ok());
-    dock.setScript(*r.script);
+    load(doc, *r.script);
+    LinkDock dock(&doc);
     const size_t all = dock.schedule().entries.size();
-    dock.setSelectedStep(2);
+    doc.setCurrentStep(2);
     auto* what = dock.findChildren<QComboBox*>().value(2);  // port, baud, send
     ASSERT_TRUE(what);
     what->setCurrentIndex(1);

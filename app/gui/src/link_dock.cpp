@@ -16,15 +16,31 @@
 #include <QSpinBox>
 #include <QVBoxLayout>
 
+#include "evmc/text/core_text.h"
+
+#include "evmc/protocol/command.h"
+
+#include <map>
+#include <set>
+
 namespace evmc::app {
 
 using link::TransmitterLink;
 
-LinkDock::LinkDock(QWidget* parent) : QWidget(parent)
+LinkDock::LinkDock(Document* document, QWidget* parent) : QWidget(parent), doc_(document)
 {
     factory_ = [](const link::SerialSettings& s) { return std::make_unique<link::SerialPort>(s); };
     buildUi();
     refreshPorts();
+    // The document recomputes its schedule once per change; the dock only picks its range.
+    connect(doc_, &Document::stepsChanged, this, &LinkDock::rebuildSchedule);
+    connect(doc_, &Document::startChanged, this, &LinkDock::rebuildSchedule);
+    connect(doc_, &Document::currentStepChanged, this, [this] {
+        if (what_->currentIndex() == 1 && !flying_) rebuildSchedule();
+    });
+    connect(doc_, &Document::selectionChanged, this, [this] {
+        if (what_->currentIndex() == 2 && !flying_) rebuildSchedule();
+    });
     rebuildSchedule();
     updateButtons();
 }
@@ -77,12 +93,17 @@ void LinkDock::buildUi()
     slotMs_->setSuffix(tr(" ms"));
     rf->addRow(tr("Message slot:"), slotMs_);
     what_ = new QComboBox(runBox);
-    what_->addItem(tr("Whole script"), -1);
-    what_->addItem(tr("Selected maneuver"), 0);
+    what_->addItem(tr("Whole script"));
+    what_->addItem(tr("Current step"));
+    what_->addItem(tr("Selected steps"));
     rf->addRow(tr("Send:"), what_);
     scheduleInfo_ = new QLabel(runBox);
     scheduleInfo_->setWordWrap(true);
     rf->addRow(scheduleInfo_);
+    warningsLabel_ = new QLabel(runBox);
+    warningsLabel_->setWordWrap(true);
+    warningsLabel_->setStyleSheet(QStringLiteral("color: #9a6700"));
+    rf->addRow(warningsLabel_);
     auto* runRow = new QHBoxLayout;
     arm_ = new QPushButton(tr("Arm"), runBox);
     arm_->setToolTip(tr("Upload and arm; the transmitter's button starts it"));
@@ -93,7 +114,7 @@ void LinkDock::buildUi()
     for (QPushButton* b : {arm_, trigger_, abort_, powerDown_}) runRow->addWidget(b);
     rf->addRow(runRow);
     progress_ = new QProgressBar(runBox);
-    progress_->setFormat(tr("slot %v of %m"));
+    progress_->setFormat(QString());
     rf->addRow(tr("Progress:"), progress_);
     top->addWidget(runBox);
 
@@ -134,44 +155,143 @@ void LinkDock::refreshPorts()
     port_->setCurrentText(typed.isEmpty() && port_->count() > 0 ? port_->itemText(0) : typed);
 }
 
-void LinkDock::setScript(const core::Script& script)
-{
-    script_ = script;
-    haveScript_ = true;
-    rebuildSchedule();
-}
-
-void LinkDock::setSelectedStep(int step)
-{
-    selectedStep_ = step;
-    what_->setItemText(1, step >= 0 ? tr("Selected maneuver (step %1)").arg(step + 1) : tr("Selected maneuver"));
-    rebuildSchedule();
-}
+void LinkDock::setRange(Range r) { what_->setCurrentIndex(int(r)); }
 
 void LinkDock::rebuildSchedule()
 {
-    if (!haveScript_) {
-        schedule_ = {};
-        scheduleInfo_->setText(tr("No script: open one in the Maneuvers dock."));
+    schedule_ = {};
+    first_ = last_ = -1;
+    offset_s_ = 0;
+    warnings_.clear();
+    const int n = doc_->stepCount();
+    QStringList notes;
+    int a = 0, b = n - 1;
+    if (what_->currentIndex() == 1) a = b = doc_->currentStep();
+    else if (what_->currentIndex() == 2) {
+        const auto& sel = doc_->selectedSteps();
+        if (!sel.empty()) a = *sel.begin(), b = *sel.rbegin();
+        else a = 0, b = -1;
+    }
+    const int illegal = doc_->firstIllegalStep();
+    if (n == 0) notes << tr("The script has no steps: record some in the viewport.");
+    else if (a > b || a >= n) notes << (what_->currentIndex() == 2 ? tr("No step is selected.") : tr("Every step has run: go back to send one."));
+    else if (illegal >= 0 && illegal <= a)
+        notes << tr("Step %1 is illegal: nothing can be sent from there.").arg(illegal + 1);
+    else {
+        if (illegal >= 0 && illegal <= b) {
+            notes << tr("Step %1 is illegal: the run stops before it.").arg(illegal + 1);
+            b = illegal - 1;
+        }
+        first_ = a;
+        last_ = b;
+    }
+    if (first_ < 0) {
+        scheduleInfo_->setText(notes.join(QLatin1Char('\n')));
+        warningsLabel_->clear();
         updateButtons();
         return;
     }
-    const bool one = what_->currentIndex() == 1;
-    if (one && selectedStep_ < 0) {
-        schedule_ = {};
-        scheduleInfo_->setText(tr("No maneuver selected."));
-        updateButtons();
-        return;
-    }
-    schedule_ = link::buildLinkSchedule(script_, slotMs_->value(), one ? std::optional<int>(selectedStep_) : std::nullopt);
-    if (!schedule_.ok()) scheduleInfo_->setText(schedule_.errors.join(QLatin1Char('\n')));
+    const core::ReplayStep* firstStep = doc_->replayStep(first_);
+    const core::ReplayStep* lastStep = doc_->replayStep(last_);
+    // A whole script keeps its opening wait; a part starts with its first Launch.
+    offset_s_ = first_ == 0 && what_->currentIndex() == 0 ? 0.0 : firstStep->start_s;
+    std::vector<core::TimedCommand> commands;
+    for (core::TimedCommand c : doc_->schedule().commands)
+        if (c.step >= first_ && c.step <= last_) {
+            c.time_s -= offset_s_;
+            commands.push_back(c);
+        }
+    schedule_ = link::scheduleFromCommands(commands, slotMs_->value(), lastStep->start_s + lastStep->magnets.duration_s() - offset_s_);
+    checkSchedule();
+    if (!schedule_.ok()) notes << schedule_.errors;
     else
-        scheduleInfo_->setText(tr("%1 commands in %2 slots of %3 ms (%4 s)")
-                                   .arg(schedule_.entries.size())
-                                   .arg(schedule_.total_slots)
-                                   .arg(schedule_.slot_ms)
-                                   .arg(schedule_.total_slots * schedule_.slot_ms / 1000.0, 0, 'f', 2));
+        notes << tr("Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)")
+                     .arg(first_ + 1)
+                     .arg(last_ + 1)
+                     .arg(schedule_.entries.size())
+                     .arg(schedule_.total_slots)
+                     .arg(schedule_.slot_ms)
+                     .arg(schedule_.total_slots * schedule_.slot_ms / 1000.0, 0, 'f', 2);
+    scheduleInfo_->setText(notes.join(QLatin1Char('\n')));
+    warningsLabel_->setText(warnings_.join(QLatin1Char('\n')));
     updateButtons();
+}
+
+void LinkDock::checkSchedule()
+{
+    // Cube IDs the 16-bit word cannot carry make the schedule unsendable.
+    std::set<int> reported;
+    for (const core::TimedCommand& c : schedule_.commands)
+        if ((c.assignment.cube_id < 1 || c.assignment.cube_id > protocol::kMaxCubeId) && reported.insert(c.assignment.cube_id).second)
+            schedule_.errors << tr("Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)")
+                                    .arg(c.step + 1)
+                                    .arg(c.assignment.cube_id)
+                                    .arg(protocol::kMaxCubeId);
+    // One radio message per slot carries kMaxRadioCommands; the rest go in the following slots.
+    std::map<int, int> perSlot;
+    for (const auto& e : schedule_.entries) ++perSlot[e.slot];
+    std::set<int> warnedSlots;
+    for (std::size_t i = 0; i < schedule_.entries.size(); ++i) {
+        const auto& e = schedule_.entries[i];
+        const auto& c = schedule_.commands[i];
+        const int count = perSlot[e.slot];
+        if (count > protocol::kMaxRadioCommands && warnedSlots.insert(e.slot).second)
+            warnings_ << tr("Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)")
+                             .arg(c.step + 1)
+                             .arg(c.release ? tr("release") : translatedName(core::phaseName(c.phase)))
+                             .arg(e.slot)
+                             .arg(count)
+                             .arg(protocol::kMaxRadioCommands)
+                             .arg(count - protocol::kMaxRadioCommands)
+                             .arg(schedule_.slot_ms * ((count - 1) / protocol::kMaxRadioCommands));
+        if (c.assignment.polarity != 0 && e.duty == 0)
+            warnings_ << tr("Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off")
+                             .arg(c.step + 1)
+                             .arg(c.assignment.cube_id)
+                             .arg(c.assignment.magnet_id);
+        else if (c.assignment.duty < 0 || c.assignment.duty > 255)
+            warnings_ << tr("Step %1: PWM duty %2 is outside the transmitter's 0 to 255; it is sent as %3")
+                             .arg(c.step + 1)
+                             .arg(c.assignment.duty)
+                             .arg(e.duty);
+    }
+}
+
+QString LinkDock::progressText() const
+{
+    if (flightStep_ < 0) return {};
+    const QString phase = flightPhase_ < 0 ? tr("waiting") : flightPhase_ > 2 ? tr("release") : translatedName(core::phaseName(core::PhaseKind(flightPhase_)));
+    return tr("step %1 of %2, %3").arg(flightStep_ + 1).arg(doc_->stepCount()).arg(phase);
+}
+
+void LinkDock::onSlot(int slot)
+{
+    if (!flying_ || first_ < 0) return;
+    const double t = slot * schedule_.slot_ms / 1000.0 + offset_s_;
+    int step = last_;
+    double in = 0;
+    for (int k = first_; k <= last_; ++k) {
+        const core::ReplayStep* s = doc_->replayStep(k);
+        if (!s) break;
+        step = k;
+        in = t - s->start_s;
+        if (t < s->start_s + s->magnets.duration_s()) break;
+    }
+    const core::ReplayStep* s = doc_->replayStep(step);
+    int phase = -1;
+    if (s && in >= 0) {
+        double end = 0;
+        phase = 3;
+        for (int p = 0; p < 3; ++p)
+            if (in < (end += s->magnets.phases[p].duration_s)) {
+                phase = p;
+                break;
+            }
+    }
+    flightStep_ = step;
+    flightPhase_ = phase;
+    progress_->setFormat(progressText());
+    emit flightPosition(step, in);
 }
 
 void LinkDock::connectPort()
@@ -199,9 +319,17 @@ void LinkDock::connectPort()
     connect(link_.get(), &TransmitterLink::progress, this, [this](int, int, int slot, int total) {
         progress_->setRange(0, std::max(1, total));
         progress_->setValue(std::min(slot, std::max(1, total)));
+        onSlot(slot);
     });
     connect(link_.get(), &TransmitterLink::streamFinished, this, [this](bool completed, const QString&) {
         if (completed) progress_->setValue(progress_->maximum());
+        if (flying_) {
+            flying_ = false;
+            progress_->setFormat(completed ? tr("steps %1 to %2 done").arg(first_ + 1).arg(last_ + 1)
+                                           : tr("stopped at %1").arg(progressText()));
+            emit flightEnded(completed, completed ? last_ : flightStep_);
+            rebuildSchedule();
+        }
         updateButtons();
     });
     link_->open();
@@ -219,7 +347,15 @@ void LinkDock::startStream(bool withTrigger)
     if (!link_ || link_->state() != TransmitterLink::State::Ready) return;
     progress_->setRange(0, std::max(1, schedule_.total_slots));
     progress_->setValue(0);
-    link_->startStream(schedule_, withTrigger);
+    if (!link_->startStream(schedule_, withTrigger)) {
+        updateButtons();
+        return;
+    }
+    flying_ = true;
+    flightStep_ = first_;
+    flightPhase_ = -1;
+    progress_->setFormat(progressText());
+    emit flightPosition(first_, -1.0);
     updateButtons();
 }
 

@@ -54,15 +54,20 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     QDockWidget* maneuverDock = addPanel(QStringLiteral("ManeuversDock"), tr("Maneuvers"), maneuvers_, Qt::LeftDockWidgetArea);
     QDockWidget* settingsDock = addPanel(QStringLiteral("SettingsDock"), tr("Settings"), settings_, Qt::RightDockWidgetArea);
     {
-        auto* link = new LinkDock(this);
-        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("LinkDock"), tr("Link"), link, Qt::RightDockWidgetArea));
-        // The link sends the document's script; "Trigger selected" sends its next step.
-        auto follow = [this, link] {
-            link->setScript(doc_.script());
-            link->setSelectedStep(doc_.nextStep() < int(doc_.script().steps.size()) ? doc_.nextStep() : -1);
-        };
-        connect(&doc_, &Document::scriptChanged, link, follow);
-        connect(&doc_, &Document::latticeChanged, link, follow);
+        link_ = new LinkDock(&doc_, this);
+        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("LinkDock"), tr("Link"), link_, Qt::RightDockWidgetArea));
+        // The viewport follows the run: the document moves to the step executing, the view shows
+        // the maneuver where the transmitter's slot reports put it.
+        connect(link_, &LinkDock::flightPosition, this, [this](int step, double t_s) {
+            viewport_->showFlight(step, t_s);
+            doc_.setCurrentStep(step);
+            statusBar()->showMessage(link_->progressText());
+        });
+        connect(link_, &LinkDock::flightEnded, this, [this](bool completed, int step) {
+            doc_.setCurrentStep(completed ? step + 1 : step);
+            viewport_->endFlight(completed);
+            statusBar()->showMessage(completed ? tr("The run is complete.") : tr("The run stopped at step %1; every magnet is off.").arg(step + 1), 10000);
+        });
     }
     {
         auto* preview = new PreviewDock(this);
@@ -94,6 +99,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     viewport_->setShowRequirements(settings_->showRequirements());
     viewport_->setAnimationSpeed(settings_->animationSpeed());
     maneuvers_->setSpeed(settings_->animationSpeed());
+    connect(maneuvers_, &ManeuverDock::speedChanged, viewport_, &Viewport::setAnimationSpeed);
+    connect(maneuvers_, &ManeuverDock::recordingChanged, viewport_, &Viewport::setRecording);
     connect(settings_, &SettingsDock::fidelityChanged, viewport_, &Viewport::setFidelity);
     connect(settings_, &SettingsDock::showCubeIdsChanged, viewport_, &Viewport::setShowCubeIds);
     connect(settings_, &SettingsDock::showMagnetsChanged, viewport_, &Viewport::setShowMagnets);
@@ -112,7 +119,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
             close();
         }
     });
-    connect(maneuvers_, &ManeuverDock::currentManeuverChanged, viewport_, &Viewport::setRequirementManeuver);
     connect(maneuvers_, &ManeuverDock::openBuiltIn, this, [this](const QString& path) {
         if (openFile(path)) doc_.setFilePath(QString()); // a built-in is saved under a new name
     });
@@ -188,13 +194,22 @@ void MainWindow::createMenus()
         PlanDialog dialog(doc_.lattice(), this);
         if (dialog.exec() != QDialog::Accepted || !dialog.result()) return;
         // The plan becomes the project's script, starting from the configuration as it stands.
-        Project p = doc_.project();
-        p.script = *dialog.result();
-        p.configuration = p.script.initialLattice();
-        p.next_step = 0;
-        doc_.reset(p, doc_.filePath(), true);
-        statusBar()->showMessage(tr("Planned %n maneuver(s)", nullptr, int(p.script.steps.size())), 8000);
+        const int n = int(dialog.result()->steps.size());
+        doc_.replaceScript(*dialog.result(), tr("Plan of %n maneuver(s)", nullptr, n));
+        statusBar()->showMessage(tr("Planned %n maneuver(s)", nullptr, n), 8000);
     });
+
+    QMenu* scriptMenu = menuBar()->addMenu(tr("&Script"));
+    scriptMenu->addAction(maneuvers_->recordAction());
+    scriptMenu->addSeparator();
+    for (QAction* a : maneuvers_->stepActions())
+        if (a != maneuvers_->recordAction()) scriptMenu->addAction(a);
+    scriptMenu->addSeparator();
+    scriptMenu->addAction(tr("Make This Configuration the &Start"), this, [this] {
+        const QString why = doc_.makeCurrentTheStart();
+        statusBar()->showMessage(why.isEmpty() ? tr("The configuration shown is the new start.") : why, 8000);
+    });
+    scriptMenu->addAction(tr("&Export Script..."), QKeySequence(Qt::CTRL | Qt::Key_E), this, &MainWindow::exportScript);
 
     viewMenu_ = menuBar()->addMenu(tr("&View"));
     viewMenu_->addAction(tr("&Fit to View"), QKeySequence(Qt::Key_F), viewport_, &Viewport::fitToView);
@@ -262,6 +277,10 @@ bool MainWindow::openFile(const QString& path, bool ask)
     const bool isProject = path.endsWith(QLatin1Char('.') + kProjectSuffix, Qt::CaseInsensitive);
     // A script or shape becomes a new project: saving asks for a project file name.
     doc_.reset(*r.project, isProject ? path : QString());
+    if (!doc_.loadNote().isEmpty()) {
+        statusBar()->showMessage(doc_.loadNote(), 15000);
+        return true;
+    }
     if (!path.startsWith(QLatin1Char(':'))) {
         addRecent(path);
         QSettings().setValue(QStringLiteral("files/lastDir"), QFileInfo(path).absolutePath());
@@ -296,6 +315,29 @@ bool MainWindow::saveTo(const QString& path)
     doc_.markSaved();
     addRecent(path);
     statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 5000);
+    return true;
+}
+
+bool MainWindow::exportScript()
+{
+    QSettings s;
+    const QString dir = s.value(QStringLiteral("files/lastDir")).toString();
+    QString path = QFileDialog::getSaveFileName(this, tr("Export Script"), dir, tr("Scripts (*.json)"));
+    if (path.isEmpty()) return false;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".json");
+    return exportScriptTo(path);
+}
+
+bool MainWindow::exportScriptTo(const QString& path)
+{
+    const QString error = app::exportScript(doc_.script(), path);
+    if (!error.isEmpty()) {
+        showError(tr("Export failed"), error);
+        return false;
+    }
+    QString note;
+    if (doc_.firstIllegalStep() >= 0) note = QLatin1Char(' ') + tr("(step %1 is illegal: run-script stops there)").arg(doc_.firstIllegalStep() + 1);
+    statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()) + note, 8000);
     return true;
 }
 

@@ -3,8 +3,8 @@
 #include "evmc/text/core_text.h"
 #include "evmc/gui/viewport.h"
 
-#include "evmc/core/magnet_assignment.h"
-
+#include <QAbstractItemModel>
+#include <QAction>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -15,8 +15,10 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QStyle>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
@@ -51,6 +53,24 @@ QString roleText(core::MagnetRole r)
     return {};
 }
 
+// -1 on a spin box is "the script's value".
+QDoubleSpinBox* secondsBox(QWidget* parent, double max)
+{
+    auto* b = new QDoubleSpinBox(parent);
+    b->setRange(-0.01, max);
+    b->setDecimals(2);
+    b->setSingleStep(0.05);
+    b->setSuffix(ManeuverDock::tr(" s"));
+    b->setSpecialValueText(ManeuverDock::tr("script's"));
+    return b;
+}
+
+std::optional<double> seconds(const QDoubleSpinBox* b)
+{
+    if (b->value() < 0) return std::nullopt;
+    return b->value();
+}
+
 } // namespace
 
 ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* parent)
@@ -81,11 +101,11 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
         transport->addWidget(b);
         return b;
     };
-    stepButton_ = button(QStyle::SP_MediaSkipForward, tr("Step"), tr("Run the next maneuver"));
-    playButton_ = button(QStyle::SP_MediaPlay, tr("Play"), tr("Run the maneuvers one after another"));
+    stepButton_ = button(QStyle::SP_MediaSkipForward, tr("Step"), tr("Run the current step"));
+    playButton_ = button(QStyle::SP_MediaPlay, tr("Play"), tr("Run the steps one after another"));
     pauseButton_ = button(QStyle::SP_MediaPause, tr("Pause"), tr("Stop after the current maneuver"));
     stopButton_ = button(QStyle::SP_MediaStop, tr("Stop"), tr("Stop now"));
-    resetButton_ = button(QStyle::SP_MediaSkipBackward, tr("Reset"), tr("Back to the script's initial configuration"));
+    resetButton_ = button(QStyle::SP_MediaSkipBackward, tr("Start"), tr("Back to the start configuration (step 1)"));
     connect(stepButton_, &QPushButton::clicked, this, [this] { step(); });
     connect(playButton_, &QPushButton::clicked, this, &ManeuverDock::play);
     connect(pauseButton_, &QPushButton::clicked, this, &ManeuverDock::pause);
@@ -101,18 +121,106 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
     speed_->setSuffix(QStringLiteral(" x"));
     speed_->setSpecialValueText(tr("instant"));
     speed_->setToolTip(tr("Animation speed: 1 x is real time, 0 skips the animation"));
-    connect(speed_, &QDoubleSpinBox::valueChanged, this, [this](double v) {
-        viewport_->setAnimationSpeed(v);
-        emit speedChanged(v);
-    });
+    connect(speed_, &QDoubleSpinBox::valueChanged, this, &ManeuverDock::speedChanged);
     form->addRow(tr("Speed:"), speed_);
     layout->addLayout(form);
 
-    layout->addWidget(new QLabel(tr("Maneuvers:"), this));
+    // The step actions: shortcuts work wherever the window has the focus (they are in its
+    // Script menu too).
+    auto action = [this](const QString& text, const QKeySequence& key, const QString& tip, auto slot) {
+        auto* a = new QAction(text, this);
+        a->setShortcut(key);
+        a->setToolTip(QStringLiteral("%1 (%2)").arg(tip, key.toString(QKeySequence::NativeText)));
+        connect(a, &QAction::triggered, this, slot);
+        stepActions_ << a;
+        return a;
+    };
+    record_ = action(tr("&Record"), QKeySequence(Qt::CTRL | Qt::Key_R),
+                     tr("On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it"),
+                     [this](bool on) { emit recordingChanged(on); });
+    record_->setCheckable(true);
+    record_->setChecked(true);
+    QAction* del = action(tr("&Delete Steps"), QKeySequence(Qt::CTRL | Qt::Key_Delete), tr("Delete the selected steps"),
+                          [this] { report(doc_->deleteSteps(selectedRows())); });
+    QAction* dup = action(tr("D&uplicate Steps"), QKeySequence(Qt::CTRL | Qt::Key_D), tr("Copy the selected steps after the last of them"),
+                          [this] { report(doc_->duplicateSteps(selectedRows())); });
+    QAction* up = action(tr("Move Steps &Up"), QKeySequence(Qt::ALT | Qt::Key_Up), tr("Move the selected steps one place earlier"),
+                         [this] { report(doc_->moveSteps(selectedRows(), -1)); });
+    QAction* down = action(tr("Move Steps Do&wn"), QKeySequence(Qt::ALT | Qt::Key_Down), tr("Move the selected steps one place later"),
+                           [this] { report(doc_->moveSteps(selectedRows(), 1)); });
+    QAction* wait = action(tr("Insert &Wait"), QKeySequence(Qt::CTRL | Qt::Key_T), tr("Wait 0.5 s more before the selected step"),
+                           [this] { report(doc_->insertWait(focusStep(), 0.5)); });
+    QAction* go = action(tr("&Go to Step"), QKeySequence(Qt::CTRL | Qt::Key_G), tr("Show the configuration before the selected step"), [this] {
+        stop();
+        const auto sel = selectedRows();
+        if (sel.empty()) report(tr("no step is selected"));
+        else doc_->setCurrentStep(*sel.begin());
+    });
+    del->setObjectName(QStringLiteral("deleteSteps"));
+    dup->setObjectName(QStringLiteral("duplicateSteps"));
+    up->setObjectName(QStringLiteral("moveStepsUp"));
+    down->setObjectName(QStringLiteral("moveStepsDown"));
+    wait->setObjectName(QStringLiteral("insertWait"));
+    go->setObjectName(QStringLiteral("goToStep"));
+    record_->setObjectName(QStringLiteral("record"));
+    addActions(stepActions_);
+
+    auto* header = new QHBoxLayout;
+    header->addWidget(new QLabel(tr("Steps:"), this), 1);
+    for (QAction* a : stepActions_) {
+        auto* b = new QToolButton(this);
+        b->setDefaultAction(a);
+        b->setToolButtonStyle(Qt::ToolButtonTextOnly);
+        b->setText(a->text().remove(QLatin1Char('&')).section(QLatin1Char(' '), 0, 0));
+        header->addWidget(b);
+    }
+    layout->addLayout(header);
     steps_ = new QListWidget(this);
     steps_->setObjectName(QStringLiteral("maneuverList"));
-    connect(steps_, &QListWidget::currentRowChanged, this, &ManeuverDock::showPhases);
-    layout->addWidget(steps_, 1);
+    steps_->setSelectionMode(QAbstractItemView::ExtendedSelection);
+    steps_->setDragDropMode(QAbstractItemView::InternalMove);
+    steps_->setDefaultDropAction(Qt::MoveAction);
+    connect(steps_, &QListWidget::itemSelectionChanged, this, [this] {
+        if (syncing_) return;
+        doc_->setSelectedSteps(selectedRows());
+    });
+    connect(steps_, &QListWidget::itemDoubleClicked, this, [this](QListWidgetItem* item) {
+        stop();
+        doc_->setCurrentStep(steps_->row(item));
+    });
+    // A drag moves one step; the list is rebuilt from the document afterwards.
+    connect(steps_->model(), &QAbstractItemModel::rowsMoved, this, [this](const QModelIndex&, int first, int last, const QModelIndex&, int row) {
+        const int to = row > first ? row - 1 : row;
+        QTimer::singleShot(0, this, [this, first, last, to] {
+            if (first == last) report(doc_->moveStepTo(first, to));
+            else rebuildList();
+        });
+    });
+    layout->addWidget(steps_, 2);
+
+    optionsBox_ = new QGroupBox(tr("Selected step"), this);
+    auto* of = new QFormLayout(optionsBox_);
+    pause_ = new QDoubleSpinBox(optionsBox_);
+    pause_->setRange(0, 3600);
+    pause_->setDecimals(2);
+    pause_->setSingleStep(0.25);
+    pause_->setSuffix(tr(" s"));
+    of->addRow(tr("Wait before:"), pause_);
+    launch_ = secondsBox(optionsBox_, 60);
+    travel_ = secondsBox(optionsBox_, 60);
+    catch_ = secondsBox(optionsBox_, 60);
+    of->addRow(tr("Launch:"), launch_);
+    of->addRow(tr("Travel:"), travel_);
+    of->addRow(tr("Catch:"), catch_);
+    duty_ = new QSpinBox(optionsBox_);
+    duty_->setRange(-1, 255);
+    duty_->setSpecialValueText(tr("script's"));
+    duty_->setToolTip(tr("PWM duty of every magnet of this maneuver, 0..255"));
+    of->addRow(tr("PWM duty:"), duty_);
+    applyOptions_ = new QPushButton(tr("Apply"), optionsBox_);
+    of->addRow(QString(), applyOptions_);
+    connect(applyOptions_, &QPushButton::clicked, this, &ManeuverDock::applyOptions);
+    layout->addWidget(optionsBox_);
 
     phaseTitle_ = new QLabel(this);
     phaseTitle_->setWordWrap(true);
@@ -123,16 +231,35 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
     phases_->header()->setSectionResizeMode(QHeaderView::ResizeToContents);
     layout->addWidget(phases_, 2);
 
-    connect(doc_, &Document::scriptChanged, this, [this] {
-        refusedStep_ = -1;
-        playing_ = false;
-        rebuildList();
+    connect(doc_, &Document::stepsChanged, this, &ManeuverDock::rebuildList);
+    connect(doc_, &Document::scriptChanged, this, [this] { playing_ = false; });
+    connect(doc_, &Document::currentStepChanged, this, &ManeuverDock::refreshState);
+    connect(doc_, &Document::selectionChanged, this, [this] {
+        syncSelection();
+        showStep();
     });
-    connect(doc_, &Document::latticeChanged, this, &ManeuverDock::refreshState);
     connect(viewport_, &Viewport::animationFinished, this, [this] {
         if (playing_) continuePlaying();
     });
     rebuildList();
+}
+
+void ManeuverDock::report(const QString& why)
+{
+    if (!why.isEmpty()) emit statusMessage(why);
+}
+
+std::set<int> ManeuverDock::selectedRows() const
+{
+    std::set<int> out;
+    for (const QListWidgetItem* item : steps_->selectedItems()) out.insert(steps_->row(item));
+    return out;
+}
+
+int ManeuverDock::focusStep() const
+{
+    const auto& sel = doc_->selectedSteps();
+    return sel.size() == 1 ? *sel.begin() : doc_->currentStep();
 }
 
 void ManeuverDock::setSpeed(double factor)
@@ -147,6 +274,12 @@ QString ManeuverDock::stepText(int row) const
     return item ? item->text() : QString();
 }
 
+bool ManeuverDock::stepMarkedIllegal(int row) const
+{
+    auto* item = steps_->item(row);
+    return item && item->data(Qt::UserRole).toBool();
+}
+
 int ManeuverDock::phaseAssignmentCount() const
 {
     int count = 0;
@@ -156,88 +289,94 @@ int ManeuverDock::phaseAssignmentCount() const
 
 void ManeuverDock::rebuildList()
 {
-    replay_ = core::replay(doc_->script());
+    syncing_ = true;
     steps_->clear();
     const auto& steps = doc_->script().steps;
     for (int k = 0; k < int(steps.size()); ++k) {
-        const auto& r = steps[k].request;
-        QString text = tr("%1. cube %2 about %3 %4").arg(k + 1).arg(r.cube_id).arg(QLatin1Char(core::axisName(r.axis)))
+        const auto& s = steps[k];
+        const auto& r = s.request;
+        QString text = tr("%1. %2 about %3 %4").arg(k + 1).arg(doc_->stepName(k)).arg(QLatin1Char(core::axisName(r.axis)))
                            .arg(QLatin1String(core::directionName(r.direction)));
-        if (r.pivot_id) text += QLatin1Char(' ') + tr("on cube %1").arg(r.pivot_id);
-        steps_->addItem(text);
+        if (const core::ReplayStep* rs = doc_->replayStep(k)) text += QLatin1Char(' ') + tr("on cube %1").arg(rs->maneuver.pivot_id);
+        if (s.pause_s > 0) text += QLatin1Char(' ') + tr("(wait %1 s)").arg(s.pause_s);
+        if (!s.options.empty()) text += QLatin1Char(' ') + tr("[own timing]");
+        auto* item = new QListWidgetItem(text, steps_);
+        if (const core::Refusal* why = doc_->refusal(k)) {
+            item->setText(tr("%1  -- step %2 illegal: %3").arg(text).arg(k + 1).arg(translated(why->message())));
+            item->setData(Qt::UserRole, true);
+            item->setForeground(QColor(200, 40, 30));
+            item->setIcon(style()->standardIcon(QStyle::SP_MessageBoxCritical));
+        }
     }
+    syncing_ = false;
+    syncSelection();
     refreshState();
+}
+
+void ManeuverDock::syncSelection()
+{
+    syncing_ = true;
+    const auto& sel = doc_->selectedSteps();
+    for (int k = 0; k < steps_->count(); ++k) steps_->item(k)->setSelected(sel.contains(k));
+    if (!sel.empty()) steps_->scrollToItem(steps_->item(*sel.begin()));
+    syncing_ = false;
 }
 
 void ManeuverDock::refreshState()
 {
-    const int next = doc_->nextStep();
-    const auto& steps = doc_->script().steps;
+    const int current = doc_->currentStep();
     for (int k = 0; k < steps_->count(); ++k) {
         QListWidgetItem* item = steps_->item(k);
-        const auto& r = steps[k].request;
-        QString text = tr("%1. cube %2 about %3 %4").arg(k + 1).arg(r.cube_id).arg(QLatin1Char(core::axisName(r.axis)))
-                           .arg(QLatin1String(core::directionName(r.direction)));
-        if (r.pivot_id) text += QLatin1Char(' ') + tr("on cube %1").arg(r.pivot_id);
         QFont f = item->font();
-        f.setBold(k == next);
+        f.setBold(k == current);
         item->setFont(f);
-        if (k == refusedStep_ && k == next) {
-            item->setText(tr("%1  -- step %2 refused: %3").arg(text).arg(k + 1).arg(refusal_));
-            item->setForeground(QColor(200, 40, 30));
-            item->setIcon(style()->standardIcon(QStyle::SP_MessageBoxCritical));
-        } else {
-            item->setText(text);
-            item->setForeground(k < next ? palette().color(QPalette::Disabled, QPalette::Text) : palette().color(QPalette::Text));
-            item->setIcon(k < next ? style()->standardIcon(QStyle::SP_DialogApplyButton) : QIcon());
-        }
+        if (item->data(Qt::UserRole).toBool()) continue;
+        item->setForeground(k < current ? palette().color(QPalette::Disabled, QPalette::Text) : palette().color(QPalette::Text));
+        item->setIcon(k < current ? style()->standardIcon(QStyle::SP_DialogApplyButton) : QIcon());
     }
-    if (refusedStep_ != next) refusedStep_ = -1;
-    stepButton_->setEnabled(next < int(steps.size()));
-    playButton_->setEnabled(next < int(steps.size()) && !playing_);
+    if (current < steps_->count()) steps_->scrollToItem(steps_->item(current));
+    const bool more = current < doc_->stepCount();
+    stepButton_->setEnabled(more && !playing_);
+    playButton_->setEnabled(more && !playing_);
     pauseButton_->setEnabled(playing_);
-    if (next < steps_->count()) steps_->setCurrentRow(next);
-    else showPhases(steps_->currentRow());
+    stopButton_->setEnabled(playing_ || viewport_->isAnimating());
+    resetButton_->setEnabled(current > 0);
+    showStep();
 }
 
-void ManeuverDock::showPhases(int row)
+void ManeuverDock::showStep()
 {
     phases_->clear();
-    const auto& steps = doc_->script().steps;
-    if (row < 0 || row >= int(steps.size())) {
-        phaseTitle_->setText(steps.empty() ? tr("The script has no maneuvers.") : tr("Every maneuver has run."));
-        emit currentManeuverChanged(std::nullopt);
+    const int k = focusStep();
+    const bool valid = k >= 0 && k < doc_->stepCount();
+    optionsBox_->setEnabled(valid);
+    optionsBox_->setTitle(valid ? tr("Step %1").arg(k + 1) : tr("Selected step"));
+    if (valid) {
+        const core::ScriptStep& s = doc_->script().steps[k];
+        pause_->setValue(s.pause_s);
+        launch_->setValue(s.options.launch_s.value_or(-0.01));
+        travel_->setValue(s.options.travel_s.value_or(-0.01));
+        catch_->setValue(s.options.catch_s.value_or(-0.01));
+        duty_->setValue(s.options.duty.value_or(-1));
+    }
+    if (!valid) {
+        phaseTitle_->setText(doc_->stepCount() == 0 ? tr("The script has no maneuvers: with Record on, click a green arrow.")
+                                                    : tr("Every step has run."));
         return;
     }
-    // The next step is resolved on the configuration as it stands (it may have been edited); the
-    // others as the script would run them from its start.
-    std::optional<core::ResolvedManeuver> m;
-    core::MagnetPlan plan;
-    QString why;
-    if (row == doc_->nextStep()) {
-        const core::Resolution r = core::resolve(doc_->lattice(), steps[row].request);
-        if (r.ok()) {
-            m = r.maneuver;
-            plan = core::assignMagnets(doc_->lattice(), *m, doc_->script().timing);
-        } else why = translated(r.refusal->message());
-    } else if (row < int(replay_.steps.size())) {
-        m = replay_.steps[row].maneuver;
-        plan = replay_.steps[row].magnets;
-    } else if (row == replay_.failed_index && replay_.failure) {
-        why = translated(replay_.failure->message());
-    } else {
-        why = tr("an earlier step is refused");
-    }
-    emit currentManeuverChanged(m);
-    if (!m) {
-        phaseTitle_->setText(tr("Step %1 is refused: %2").arg(row + 1).arg(why));
+    const core::ReplayStep* rs = doc_->replayStep(k);
+    if (!rs) {
+        const core::Refusal* why = doc_->refusal(k);
+        phaseTitle_->setText(tr("Step %1 is illegal: %2").arg(k + 1).arg(why ? translated(why->message()) : QString()));
         return;
     }
+    const core::ResolvedManeuver& m = rs->maneuver;
+    const core::MagnetPlan& plan = rs->magnets;
     phaseTitle_->setText(tr("Step %1: %2 of cube %3 on cube %4, %5 s")
-                             .arg(row + 1)
-                             .arg(m->kind == core::ManeuverKind::Pivot ? tr("pivot") : tr("traversal"))
-                             .arg(m->cube_id)
-                             .arg(m->pivot_id)
+                             .arg(k + 1)
+                             .arg(m.kind == core::ManeuverKind::Pivot ? tr("pivot") : tr("traversal"))
+                             .arg(m.cube_id)
+                             .arg(m.pivot_id)
                              .arg(plan.duration_s(), 0, 'f', 2));
     auto addAssignments = [&](QTreeWidgetItem* parent, const std::vector<core::MagnetAssignment>& list) {
         for (const auto& a : list) {
@@ -251,10 +390,10 @@ void ManeuverDock::showPhases(int row)
             else if (a.polarity < 0) it->setForeground(2, QColor(30, 70, 220));
         }
     };
-    for (int k = 0; k < 3; ++k) {
+    for (int p = 0; p < 3; ++p) {
         auto* top = new QTreeWidgetItem(phases_);
-        top->setText(0, tr("%1 (%2 s)").arg(phaseTitle(k)).arg(plan.phases[k].duration_s, 0, 'f', 2));
-        addAssignments(top, plan.phases[k].assignments);
+        top->setText(0, tr("%1 (%2 s)").arg(phaseTitle(p)).arg(plan.phases[p].duration_s, 0, 'f', 2));
+        addAssignments(top, plan.phases[p].assignments);
     }
     auto* release = new QTreeWidgetItem(phases_);
     release->setText(0, phaseTitle(3));
@@ -262,36 +401,44 @@ void ManeuverDock::showPhases(int row)
     phases_->expandAll();
 }
 
+void ManeuverDock::applyOptions()
+{
+    core::StepOptions o;
+    o.launch_s = seconds(launch_);
+    o.travel_s = seconds(travel_);
+    o.catch_s = seconds(catch_);
+    if (duty_->value() >= 0) o.duty = duty_->value();
+    report(doc_->setStepOptions(focusStep(), pause_->value(), o));
+}
+
 bool ManeuverDock::step()
 {
-    const auto& steps = doc_->script().steps;
-    const int next = doc_->nextStep();
-    if (next >= int(steps.size())) {
+    const int k = doc_->currentStep();
+    if (k >= doc_->stepCount()) {
         emit statusMessage(tr("The script has run to its end."));
-        return false;
-    }
-    const core::Resolution r = viewport_->runManeuver(steps[next].request, true);
-    if (!r.ok()) {
-        refusedStep_ = next;
-        refusal_ = translated(r.refusal->message());
         playing_ = false;
-        emit statusMessage(tr("Step %1 refused: %2").arg(next + 1).arg(refusal_));
         refreshState();
         return false;
     }
+    if (const core::Refusal* why = doc_->refusal(k)) {
+        playing_ = false;
+        emit statusMessage(tr("Stopped before step %1, which is illegal: %2").arg(k + 1).arg(translated(why->message())));
+        refreshState();
+        return false;
+    }
+    doc_->setCurrentStep(k + 1, true);
     return true;
 }
 
 void ManeuverDock::continuePlaying()
 {
-    const auto& steps = doc_->script().steps;
-    const int next = doc_->nextStep();
-    if (next >= int(steps.size())) {
+    const int k = doc_->currentStep();
+    if (k >= doc_->stepCount()) {
         playing_ = false;
         refreshState();
         return;
     }
-    const double pause_ms = steps[next].pause_s * 1000.0 / std::max(0.01, speed_->value());
+    const double pause_ms = doc_->script().steps[k].pause_s * 1000.0 / std::max(0.01, speed_->value());
     QTimer::singleShot(int(speed_->value() > 0 ? pause_ms : 0), this, [this] {
         if (playing_ && !viewport_->isAnimating() && !step()) {
             playing_ = false;
@@ -323,9 +470,7 @@ void ManeuverDock::stop()
 void ManeuverDock::reset()
 {
     stop();
-    refusedStep_ = -1;
-    doc_->resetToScriptStart();
-    refreshState();
+    doc_->setCurrentStep(0);
 }
 
 } // namespace evmc::app

@@ -125,10 +125,11 @@ PreviewDock::~PreviewDock()
 
 void PreviewDock::attach(Document* doc)
 {
-    auto follow = [this, doc] { setScript(doc->script(), doc->nextStep()); };
-    connect(doc, &Document::scriptChanged, this, follow);
-    connect(doc, &Document::latticeChanged, this, follow);
-    follow();
+    // Reads the document's script and current step when it runs; keeps no copy.
+    doc_ = doc;
+    connect(doc, &Document::stepsChanged, this, &PreviewDock::updateButtons);
+    connect(doc, &Document::currentStepChanged, this, &PreviewDock::updateButtons);
+    updateButtons();
 }
 
 void PreviewDock::setScript(const core::Script& script, int currentStep)
@@ -137,6 +138,9 @@ void PreviewDock::setScript(const core::Script& script, int currentStep)
     currentStep_ = currentStep;
     updateButtons();
 }
+
+const core::Script& PreviewDock::script() const { return doc_ ? doc_->script() : script_; }
+int PreviewDock::currentStep() const { return doc_ ? doc_->currentStep() : currentStep_; }
 
 void PreviewDock::setEnvironment(preview::Environment e) { environment_->setCurrentIndex(environment_->findData(int(e))); }
 void PreviewDock::setWholeScript(bool whole) { scope_->setCurrentIndex(whole ? 1 : 0); }
@@ -149,16 +153,16 @@ void PreviewDock::setSpeed(double f)
 
 void PreviewDock::run()
 {
-    if (worker_ || script_.steps.empty()) return;
+    if (worker_ || script().steps.empty()) return;
     pause();
     preview::SimConfig cfg;
     cfg.environment = static_cast<preview::Environment>(environment_->currentData().toInt());
     preview::RunOptions opt;
     if (scope_->currentIndex() == 0)
-        opt.only_step = std::clamp(currentStep_, 0, static_cast<int>(script_.steps.size()) - 1);
+        opt.only_step = std::clamp(currentStep(), 0, static_cast<int>(script().steps.size()) - 1);
     auto out = std::make_shared<preview::RunResult>();
     pending_ = out;
-    const core::Script script = script_;
+    const core::Script script = this->script(); // the worker thread needs its own
     worker_ = QThread::create([out, script, cfg, opt] { *out = preview::simulateScript(script, cfg, preview::paperForceLaw(), opt); });
     connect(worker_, &QThread::finished, this, &PreviewDock::onWorkerDone);
     status_->setText(tr("Simulating..."));
@@ -281,7 +285,7 @@ void PreviewDock::updateCursor()
 
 void PreviewDock::updateButtons()
 {
-    runButton_->setEnabled(!worker_ && !script_.steps.empty());
+    runButton_->setEnabled(!worker_ && !script().steps.empty());
     playButton_->setEnabled(result_ && !playing_);
     pauseButton_->setEnabled(playing_);
     slider_->setEnabled(result_ != nullptr);

@@ -12,6 +12,7 @@
 #include <QToolTip>
 #include <QWheelEvent>
 
+#include <algorithm>
 #include <cmath>
 
 namespace evmc::app {
@@ -43,6 +44,27 @@ Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent),
         update();
     });
     connect(doc_, &Document::scriptChanged, this, [this] { fittedOnce_ = false; fitToView(); });
+    connect(doc_, &Document::currentStepChanged, this, [this](int previous, int current, bool animate) {
+        if (flying_) return;
+        frozen_ = false;
+        const core::ReplayStep* s = doc_->replayStep(previous);
+        if (animate && current == previous + 1 && s && speed_ > 0) {
+            startAnimation(s->maneuver, s->magnets, doc_->configurationBefore(previous));
+            setShownStep(previous);
+        } else {
+            finishAnimation();
+            setShownStep(current);
+            if (animate) emit animationFinished(); // nothing to animate: the player goes on at once
+        }
+    });
+    connect(doc_, &Document::stepsChanged, this, [this] { update(); });
+}
+
+void Viewport::setShownStep(int step)
+{
+    if (step == shownStep_) return;
+    shownStep_ = step;
+    emit shownStepChanged(step);
 }
 
 Viewport::~Viewport()
@@ -76,12 +98,6 @@ void Viewport::setMode(Mode m)
 {
     mode_ = m;
     rebuildArrows();
-    update();
-}
-
-void Viewport::setRequirementManeuver(const std::optional<core::ResolvedManeuver>& m)
-{
-    requirementManeuver_ = m;
     update();
 }
 
@@ -188,23 +204,47 @@ void Viewport::showRefusal(const core::Refusal& r)
     update();
 }
 
-core::Resolution Viewport::runManeuver(const core::ManeuverRequest& request, bool advanceScript)
+core::Resolution Viewport::runManeuver(const core::ManeuverRequest& request)
 {
     finishAnimation();
+    if (flying_) {
+        emit statusMessage(tr("A run is being streamed: the view follows it."));
+        return {};
+    }
+    frozen_ = false;
     const core::Lattice before = doc_->lattice();
-    core::Resolution r = doc_->performManeuver(request, advanceScript);
+    core::Resolution r;
+    core::MagnetPlan plan;
+    if (recording_) {
+        r = doc_->recordManeuver(request);
+        if (r.ok())
+            if (const core::ReplayStep* s = doc_->replayStep(doc_->currentStep() - 1)) plan = s->magnets;
+    } else {
+        Document::Preview p = doc_->previewManeuver(request);
+        r = p.resolution;
+        plan = p.magnets;
+    }
     if (!r.ok()) {
         showRefusal(*r.refusal);
         return r;
     }
     const auto& m = *r.maneuver;
-    emit statusMessage(m.kind == core::ManeuverKind::Pivot ? tr("Pivot of cube %1 on cube %2").arg(m.cube_id).arg(m.pivot_id)
-                                                           : tr("Traversal of cube %1 along cube %2").arg(m.cube_id).arg(m.pivot_id));
+    const QString what = m.kind == core::ManeuverKind::Pivot ? tr("Pivot of cube %1 on cube %2").arg(m.cube_id).arg(m.pivot_id)
+                                                             : tr("Traversal of cube %1 along cube %2").arg(m.cube_id).arg(m.pivot_id);
+    emit statusMessage(recording_ ? tr("%1: recorded as step %2").arg(what).arg(doc_->currentStep())
+                                  : tr("%1: preview only, recording is off (the script is unchanged)").arg(what));
     if (speed_ <= 0) {
         emit animationFinished();
         return r;
     }
-    animation_.emplace(m, core::assignMagnets(before, m, doc_->script().timing));
+    if (recording_) setShownStep(doc_->currentStep() - 1);
+    startAnimation(m, plan, before);
+    return r;
+}
+
+void Viewport::startAnimation(const core::ResolvedManeuver& m, const core::MagnetPlan& plan, const core::Lattice& before)
+{
+    animation_.emplace(m, plan);
     animationLattice_ = before;
     animationTime_s_ = 0;
     animationPhase_ = -1;
@@ -212,12 +252,49 @@ core::Resolution Viewport::runManeuver(const core::ManeuverRequest& request, boo
     arrows_.clear();
     timer_.start();
     tick();
-    return r;
+}
+
+void Viewport::showFlight(int step, double t_s)
+{
+    const core::ReplayStep* s = doc_->replayStep(step);
+    if (!s) return;
+    if (!flying_ || !animation_ || shownStep_ != step) {
+        timer_.stop();
+        flying_ = true;
+        frozen_ = false;
+        animation_.emplace(s->maneuver, s->magnets);
+        animationLattice_ = doc_->configurationBefore(step);
+        arrows_.clear();
+        setShownStep(step);
+    }
+    animationTime_s_ = t_s;
+    view_.movingCube = s->maneuver.cube_id;
+    view_.movingTransform = animation_->transformAt(std::clamp(t_s, 0.0, animation_->duration_s()));
+    view_.polarity = animation_->polaritiesAt(t_s);
+    emit magnetsChanged(view_.polarity);
+    update();
+}
+
+void Viewport::endFlight(bool completed)
+{
+    if (!flying_) return;
+    flying_ = false;
+    if (completed) {
+        finishAnimation();
+        setShownStep(doc_->currentStep());
+        return;
+    }
+    // Frozen where the run stopped, every magnet off (an abort switches them all off).
+    frozen_ = true;
+    view_.polarity.clear();
+    emit magnetsChanged({});
+    update();
 }
 
 void Viewport::finishAnimation()
 {
-    if (!animation_) return;
+    if (!animation_ || flying_) return;
+    frozen_ = false;
     animation_.reset();
     timer_.stop();
     view_.movingCube = 0;
@@ -225,12 +302,13 @@ void Viewport::finishAnimation()
     emit magnetsChanged({});
     rebuildArrows();
     update();
+    setShownStep(doc_->currentStep());
     emit animationFinished();
 }
 
 void Viewport::tick()
 {
-    if (!animation_) return;
+    if (!animation_ || flying_) return;
     animationTime_s_ += clock_.restart() / 1000.0 * speed_;
     if (animationTime_s_ >= animation_->duration_s()) {
         finishAnimation();
@@ -261,7 +339,12 @@ void Viewport::paintGL()
         const core::ResolvedManeuver* m = nullptr;
         if (hoveredArrow_ >= 0 && arrows_[hoveredArrow_].resolution.ok()) m = &*arrows_[hoveredArrow_].resolution.maneuver;
         else if (animation_) m = &animation_->maneuver();
-        else if (requirementManeuver_) m = &*requirementManeuver_;
+        else {
+            // The selected step when it is the one shown, otherwise the current step.
+            const auto& sel = doc_->selectedSteps();
+            const int k = sel.size() == 1 && *sel.begin() == doc_->currentStep() ? *sel.begin() : doc_->currentStep();
+            if (const core::ReplayStep* s = doc_->replayStep(k)) m = &s->maneuver;
+        }
         if (m) {
             v.mustBeEmpty = m->required_empty;
             v.mustBeOccupied = m->required_occupied;
@@ -280,6 +363,11 @@ void Viewport::paintGL()
     // Magnet labels on every cube would bury a large lattice; label the selection (or small ones).
     if (o.magnetIds && lattice.size() > 8) o.magnetCubes = view_.selected.empty() ? std::set<int>{-1} : view_.selected;
     drawOverlay(p, scene, camera_, size(), o);
+    if (frozen_) {
+        p.setPen(QColor(255, 120, 90));
+        p.drawText(rect().adjusted(12, 12, -12, -12), Qt::AlignTop | Qt::AlignHCenter,
+                   tr("Run stopped at step %1: every magnet off").arg(shownStep_ + 1));
+    }
     if (!glReady_) {
         p.setPen(Qt::white);
         p.drawText(rect(), Qt::AlignCenter, tr("OpenGL 3.3 is not available: %1").arg(glError_));
@@ -343,6 +431,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e)
     const Qt::MouseButton button = dragButton_;
     dragButton_ = Qt::NoButton;
     if (dragged_ || button != Qt::LeftButton || e->button() != Qt::LeftButton) return;
+    if (flying_) return;
     if (animation_) finishAnimation();
     const int arrow = arrowAt(e->position());
     if (arrow >= 0) {

@@ -228,17 +228,22 @@ ProjectLoad loadProjectOrScript(const QString& path)
     return out;
 }
 
-QString saveProject(const Project& p, const QString& path)
+namespace {
+QString saveText(const std::string& text, const QString& path)
 {
     QSaveFile f(path);
     if (!f.open(QIODevice::WriteOnly))
         return QCoreApplication::translate("evmc::app::Project", "cannot write %1: %2").arg(QDir::toNativeSeparators(path), f.errorString());
-    const std::string text = writeProject(p);
     f.write(text.data(), static_cast<qint64>(text.size()));
     if (!f.commit())
         return QCoreApplication::translate("evmc::app::Project", "cannot write %1: %2").arg(QDir::toNativeSeparators(path), f.errorString());
     return {};
 }
+} // namespace
+
+QString saveProject(const Project& p, const QString& path) { return saveText(writeProject(p), path); }
+
+QString exportScript(const core::Script& s, const QString& path) { return saveText(core::writeScriptJson(s), path); }
 
 QStringList builtInScripts()
 {

@@ -4,6 +4,7 @@
 #include "evmc/core/replay.h"
 
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct ScheduleResult {
     std::vector<int> unaddressable_cubes; // cube IDs the 16-bit word cannot carry
 };
 
-ScheduleResult commandSchedule(const ReplayResult& replayed);
+// The commands of the steps before `end_step` (all by default).
+ScheduleResult commandSchedule(const ReplayResult& replayed, int end_step = std::numeric_limits<int>::max());
 
 } // namespace evmc::core

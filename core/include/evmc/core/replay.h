@@ -16,15 +16,24 @@ struct ReplayStep {
     MagnetPlan magnets;
 };
 
+struct StepRefusal {
+    int index = 0;
+    Refusal refusal;
+};
+
 struct ReplayResult {
     std::vector<ReplayStep> steps;   // the steps that ran
     std::optional<Refusal> failure;  // the first illegal step, if any
     int failed_index = -1;
+    std::vector<StepRefusal> refused; // every illegal step (only the first unless past_refusals)
     Lattice final;                   // the configuration after the last step that ran
     double duration_s = 0;
     bool ok() const { return !failure.has_value(); }
 };
 
-ReplayResult replay(const Script& script);
+// Stops at the first illegal step, unless `past_refusals`: then an illegal step leaves the
+// configuration as it was and the later steps are checked from there (an editor marks every
+// illegal step; what runs or streams still ends before the first).
+ReplayResult replay(const Script& script, bool past_refusals = false);
 
 } // namespace evmc::core

@@ -16,12 +16,25 @@ namespace evmc::core {
 
 constexpr int kScriptFormatVersion = 1;
 
+// A step's own phase durations and PWM duty, replacing the script's `timing` for this maneuver
+// (whichever kind it resolves to); unset fields keep the script's.
+struct StepOptions {
+    std::optional<double> launch_s, travel_s, catch_s;
+    std::optional<int> duty;
+    bool empty() const { return !launch_s && !travel_s && !catch_s && !duty; }
+    bool operator==(const StepOptions&) const = default;
+};
+
 struct ScriptStep {
     ManeuverRequest request;
     double pause_s = 0;  // wait before this maneuver starts
+    StepOptions options;
     Location where;      // where the step stood in its file (for messages)
-    bool operator==(const ScriptStep& o) const { return request == o.request && pause_s == o.pause_s; }
+    bool operator==(const ScriptStep& o) const { return request == o.request && pause_s == o.pause_s && options == o.options; }
 };
+
+// The script's timing with a step's options applied.
+ManeuverTiming effectiveTiming(const ManeuverTiming& base, const StepOptions& o);
 
 struct Script {
     std::string name;

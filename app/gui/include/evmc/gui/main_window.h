@@ -13,6 +13,7 @@ class QMenu;
 
 namespace evmc::app {
 
+class LinkDock;
 class ManeuverDock;
 class SettingsDock;
 class Viewport;
@@ -31,11 +32,14 @@ public:
     Viewport* viewport() { return viewport_; }
     ManeuverDock* maneuverDock() { return maneuvers_; }
     SettingsDock* settingsDock() { return settings_; }
+    LinkDock* linkDock() { return link_; }
 
     // Opens a project, script or shape (asks first about unsaved changes when `ask`); false if
     // it could not be read (the reason went to a message box or the status bar).
     bool openFile(const QString& path, bool ask = true);
     bool saveTo(const QString& path);
+    // The script alone (what `evmc run-script` and `evmc export-commands` read).
+    bool exportScriptTo(const QString& path);
     // When true, errors go to the status bar instead of modal dialogs (tests, scripted use).
     void setQuiet(bool quiet) { quiet_ = quiet; }
 
@@ -44,6 +48,7 @@ public slots:
     void open();
     bool save();
     bool saveAs();
+    bool exportScript();
     void about();
 
 protected:
@@ -63,6 +68,7 @@ private:
     Viewport* viewport_;
     ManeuverDock* maneuvers_;
     SettingsDock* settings_;
+    LinkDock* link_ = nullptr;
     QMenu* viewMenu_ = nullptr;
     QMenu* panelsMenu_ = nullptr;
     QMenu* recentMenu_ = nullptr;

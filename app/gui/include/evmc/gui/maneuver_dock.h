@@ -1,19 +1,23 @@
 // The Maneuvers dock: the built-in scripts and shapes as buttons, opening a script, the player
-// (step, play, pause, stop, reset, speed), the script's maneuvers, and for the current one its
-// phases with every magnet assignment (cube, magnet, polarity, duty). A refused step is marked in
-// place with its number and the reason.
+// (step, play, pause, stop, back to the start, speed), the document's step list and, for the
+// selected step, its options (wait, phase durations, PWM duty) and its phases with every magnet
+// assignment. The list edits the document's script: select one or several steps, delete,
+// duplicate, move up and down (or drag), insert a wait, jump to a step. An illegal step is marked
+// in place with its number and the reason. Everything shown is read from the document.
 #pragma once
 
 #include "evmc/model/document.h"
 
-#include "evmc/core/replay.h"
-
 #include <QWidget>
 
+class QAction;
+class QCheckBox;
 class QDoubleSpinBox;
+class QGroupBox;
 class QLabel;
 class QListWidget;
 class QPushButton;
+class QSpinBox;
 class QTreeWidget;
 
 namespace evmc::app {
@@ -26,32 +30,39 @@ public:
     ManeuverDock(Document* document, Viewport* viewport, QWidget* parent = nullptr);
 
     bool isPlaying() const { return playing_; }
-    // The row the list marks as refused (-1 when none), and its text.
-    int refusedStep() const { return refusedStep_; }
     QString stepText(int row) const;
+    bool stepMarkedIllegal(int row) const;
     int phaseAssignmentCount() const; // rows under the phases of the shown maneuver
+    QListWidget* stepList() { return steps_; }
+    // The step actions (delete, duplicate, move up/down, wait, go to, record) for the window's menu.
+    QList<QAction*> stepActions() const { return stepActions_; }
+    QAction* recordAction() const { return record_; }
 
 public slots:
-    bool step();   // runs the next script step; false when refused or at the end
+    bool step();   // runs the current step; false when it is illegal or at the end
     void play();
     void pause();
     void stop();
-    void reset();
+    void reset();  // back to step 0 (navigation, not an edit)
     void setSpeed(double factor);
 
 signals:
     void openBuiltIn(const QString& path);
     void openScriptRequested();
     void speedChanged(double factor);
+    void recordingChanged(bool on);
     void statusMessage(const QString& text);
-    // The maneuver the dock shows (its occupancy requirements go to the viewport).
-    void currentManeuverChanged(const std::optional<core::ResolvedManeuver>& m);
 
 private:
     void rebuildList();
     void refreshState();
-    void showPhases(int row);
+    void syncSelection();
+    void showStep();
     void continuePlaying();
+    void report(const QString& why);
+    std::set<int> selectedRows() const;
+    int focusStep() const; // the selected step (one), else the current one
+    void applyOptions();
 
     Document* doc_;
     Viewport* viewport_;
@@ -60,10 +71,14 @@ private:
     QLabel* phaseTitle_;
     QDoubleSpinBox* speed_;
     QPushButton *stepButton_, *playButton_, *pauseButton_, *stopButton_, *resetButton_;
-    core::ReplayResult replay_;
+    QGroupBox* optionsBox_;
+    QDoubleSpinBox *pause_, *launch_, *travel_, *catch_;
+    QSpinBox* duty_;
+    QPushButton* applyOptions_;
+    QAction* record_;
+    QList<QAction*> stepActions_;
     bool playing_ = false;
-    int refusedStep_ = -1;
-    QString refusal_;
+    bool syncing_ = false;
 };
 
 } // namespace evmc::app

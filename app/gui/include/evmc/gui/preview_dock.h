@@ -37,6 +37,7 @@ public:
     // Follows the document's script and its next step (the "current maneuver").
     void attach(Document* document);
     // What Run simulates: the script and its current step (0-based).
+    // Without a document (tests): the script and step to simulate.
     void setScript(const core::Script& script, int currentStep);
 
     void setEnvironment(preview::Environment e);
@@ -72,7 +73,10 @@ private:
     void updateCursor();
     void updateButtons();
 
-    core::Script script_;
+    const core::Script& script() const;
+    int currentStep() const;
+    const Document* doc_ = nullptr;
+    core::Script script_;  // only without a document
     int currentStep_ = 0;
     QComboBox* environment_;
     QComboBox* scope_;

@@ -46,8 +46,10 @@ public:
     void setAnimationSpeed(double factor); // 1 = real time; 0 = no animation
     void setMode(Mode m);
     Mode mode() const { return mode_; }
-    // The maneuver whose occupancy requirements are shown when nothing is hovered (the script's step).
-    void setRequirementManeuver(const std::optional<core::ResolvedManeuver>& m);
+    // Recording on: a click on a legal arrow appends the maneuver to the document's script after
+    // the current step. Off: the click previews the maneuver and the script stays as it is.
+    void setRecording(bool on) { recording_ = on; }
+    bool recording() const { return recording_; }
 
     const std::set<int>& selection() const { return view_.selected; }
     void setSelection(const std::set<int>& ids);
@@ -58,9 +60,20 @@ public:
     // Where a cube's centre appears (logical pixels), for tests and tooltips.
     QPointF screenPosition(const QVector3D& world) const;
 
-    // Performs a maneuver with its animation. Returns the resolution (refusals are reported).
-    core::Resolution runManeuver(const core::ManeuverRequest& request, bool advanceScript = false);
-    bool isAnimating() const { return animation_.has_value(); }
+    // What a click on a legal arrow does: records the maneuver (recording on) or previews it, with
+    // its animation. Returns the resolution (refusals are reported).
+    core::Resolution runManeuver(const core::ManeuverRequest& request);
+    bool isAnimating() const { return animation_.has_value() && !flying_; }
+    // The step the view shows: the one running (an animation or a flight), else the document's
+    // current step (the configuration before it).
+    int shownStep() const { return shownStep_; }
+    // A run on the hardware: step `step` (0-based) at `t_s` seconds into its maneuver (negative:
+    // in the wait before it). The moving cube and the magnets follow the transmitter's slots.
+    void showFlight(int step, double t_s);
+    // The run stopped: the view stays where it was, every magnet drawn off. `completed`: the
+    // run got to its end (the view goes back to the document).
+    void endFlight(bool completed);
+    bool isFlightFrozen() const { return frozen_; }
     // Ends a running animation at once.
     void finishAnimation();
     // Poses drawn instead of the lattice's for the cubes listed (cube ID -> body-to-world matrix,
@@ -78,6 +91,7 @@ signals:
     void statusMessage(const QString& text);
     void selectionChanged();
     void animationFinished();
+    void shownStepChanged(int step);
     // The magnets currently on (during an animation), cube ID -> polarities.
     void magnetsChanged(const evmc::app::Polarities& p);
 
@@ -99,6 +113,8 @@ private:
     void showRefusal(const core::Refusal& r);
     void tick();
     void releaseGl();
+    void startAnimation(const core::ResolvedManeuver& m, const core::MagnetPlan& plan, const core::Lattice& before);
+    void setShownStep(int step);
 
     Document* doc_;
     Camera camera_;
@@ -108,7 +124,9 @@ private:
     ViewState view_;
     OverlayOptions overlay_;
     bool showRequirements_ = false;
-    std::optional<core::ResolvedManeuver> requirementManeuver_;
+    bool recording_ = true;
+    bool flying_ = false, frozen_ = false;
+    int shownStep_ = 0;
     Mode mode_ = Mode::Maneuver;
     std::vector<Arrow> arrows_;
     std::map<int, QMatrix4x4> poseOverrides_;

@@ -49,6 +49,8 @@ ProjectLoad loadProjectOrScript(const QString& path);
 // Writes through QSaveFile so a failed save never damages the previous file. Empty on success,
 // otherwise a translated message naming the file.
 QString saveProject(const Project& p, const QString& path);
+// The script alone, as `evmc run-script` reads it (the same way, through QSaveFile).
+QString exportScript(const core::Script& s, const QString& path);
 
 // The built-in scripts and shapes embedded in the executable (":/scripts/*.json", ":/shapes/*.json").
 QStringList builtInScripts();
