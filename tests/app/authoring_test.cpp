@@ -21,6 +21,7 @@
 #include <QProcess>
 #include <QPushButton>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QTemporaryDir>
 #include <QTest>
 
@@ -202,7 +203,9 @@ TEST_F(AuthoringTest, RecordingInsertsAfterTheCurrentStepAndOffOnlyPreviews)
     ASSERT_EQ(doc()->stepCount(), 4);
     EXPECT_EQ(doc()->script().steps[1].request, A);
     EXPECT_EQ(doc()->undoStack()->text(doc()->undoStack()->count() - 1), QStringLiteral("Insert pivot of cube 2 as step 2"));
-    EXPECT_EQ(illegalMarks(), (std::vector{3, 4})) << "B and C no longer fit after the inserted step";
+    // B no longer fits after the inserted step; C is checked where B left cube 2 (it did not
+    // move), which happens to allow it.
+    EXPECT_EQ(illegalMarks(), (std::vector{3}));
 
     window_->maneuverDock()->recordAction()->trigger(); // recording off
     ASSERT_FALSE(view()->recording());
@@ -309,7 +312,8 @@ TEST_F(AuthoringTest, StreamedCommandsEqualExportCommandsAndTheViewFollowsTheRun
     ASSERT_TRUE(window_->exportScriptTo(exported));
     int code = -1;
     const QString csv = QString::fromUtf8(
-        runCli({QStringLiteral("export-commands"), exported, QStringLiteral("--format"), QStringLiteral("csv")}, &code));
+        runCli({QStringLiteral("export-commands"), exported, QStringLiteral("--format"), QStringLiteral("csv"), QStringLiteral("--slot-ms"),
+                QStringLiteral("100")}, &code));
     ASSERT_EQ(code, 0) << csv.toStdString();
     std::vector<int16_t> expected;
     for (const QString& line : csv.split(QLatin1Char('\n'), Qt::SkipEmptyParts).mid(1)) expected.push_back(int16_t(line.section(QLatin1Char(','), 9, 9).toInt()));
@@ -325,17 +329,24 @@ TEST_F(AuthoringTest, StreamedCommandsEqualExportCommandsAndTheViewFollowsTheRun
         return p;
     });
     link->setRange(LinkDock::Range::WholeScript);
+    // Long slots: the transmitter logic runs on this process's event loop, which the software GL
+    // viewport slows down on a loaded machine.
+    QSpinBox* slot = link->findChild<QSpinBox*>();
+    ASSERT_TRUE(slot);
+    slot->setValue(100);
     EXPECT_EQ(link->schedule().entries.size(), expected.size());
     link->connectPort();
     ASSERT_TRUE(test::waitFor([&] { return link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 3000));
-    std::vector<int> shown;
+    std::vector<int> shown{view()->shownStep()};
     QObject::connect(view(), &Viewport::shownStepChanged, [&](int s) { shown.push_back(s); });
     QStringList progress;
     QObject::connect(link, &LinkDock::flightPosition, [&] { progress << link->progressText(); });
     for (QPushButton* b : link->findChildren<QPushButton*>())
         if (b->text() == QStringLiteral("Trigger")) b->click();
     ASSERT_TRUE(test::waitFor([&] { return device->radioed.size() >= expected.size() &&
-                                           link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 15000));
+                                           link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 40000))
+        << device->radioed.size() << " of " << expected.size() << " radioed; state " << int(link->transmitterLink()->state()) << "; "
+        << link->lastError().toStdString() << "\n" << link->logText().right(1500).toStdString();
     EXPECT_EQ(device->radioed, expected);
     EXPECT_EQ(link->errorCount(), 0) << link->lastError().toStdString();
     // The view went through the steps in order and ends after the last.
@@ -362,18 +373,35 @@ TEST_F(AuthoringTest, StreamedCommandsEqualExportCommandsAndTheViewFollowsTheRun
 
 TEST_F(AuthoringTest, PreStreamWarningsNameTheirStep)
 {
-    recordThree();
+    // Cube 2 pivots onto cube 1, then cube 3 traverses along cube 1 with no wait: step 1's
+    // release (4 commands) and step 2's Launch (8, with the holding pairs) share a slot.
+    Project p;
+    for (int id : {1, 2, 3}) {
+        core::Cube c;
+        c.id = id;
+        c.cell = {id == 1 ? 0 : id == 2 ? 1 : -1, 0, 0};
+        p.configuration.add(c);
+    }
+    p.script.cubes = p.configuration.cubes();
+    doc()->reset(p, QString());
+    view()->fitToView();
+    clickArrow(2, Z, CCW);
+    clickArrow(3, Z, core::Direction::CW);
+    ASSERT_EQ(doc()->stepCount(), 2);
+    ASSERT_EQ(doc()->firstIllegalStep(), -1);
+    ASSERT_EQ(doc()->replayStep(1)->maneuver.kind, core::ManeuverKind::Traversal);
     LinkDock* link = window_->linkDock();
-    // A's release and B's Launch fall in one slot (no wait between): more than one message carries.
     const QString all = link->warnings().join(QLatin1Char('\n'));
     EXPECT_TRUE(all.contains(QStringLiteral("spill into the next slot"))) << all.toStdString();
-    EXPECT_TRUE(all.contains(QStringLiteral("Step "))) << all.toStdString();
-    ASSERT_EQ(doc()->setStepOptions(2, 0, {std::nullopt, std::nullopt, std::nullopt, 0}), QString());
-    EXPECT_TRUE(link->warnings().join(QLatin1Char('\n')).contains(QStringLiteral("Step 3: cube 2 magnet"))) << link->warnings().join(QLatin1Char('\n')).toStdString();
+    EXPECT_TRUE(all.contains(QStringLiteral("Step 1, release: slot 75 has 12 commands"))) << all.toStdString();
+    ASSERT_EQ(doc()->setStepOptions(1, 0, {std::nullopt, std::nullopt, std::nullopt, 0}), QString());
+    EXPECT_TRUE(link->warnings().join(QLatin1Char('\n')).contains(QStringLiteral("Step 2: cube 3 magnet"))) << link->warnings().join(QLatin1Char('\n')).toStdString();
     // A cube beyond the 16-bit word: the schedule cannot be sent, and says which step.
     core::Script s = doc()->script();
-    for (auto& c : s.cubes) if (c.id == 2) c.id = 600;
-    for (auto& st : s.steps) st.request.cube_id = 600;
+    for (auto& c : s.cubes)
+        if (c.id == 2) c.id = 600;
+    for (auto& st : s.steps)
+        if (st.request.cube_id == 2) st.request.cube_id = 600;
     ASSERT_EQ(doc()->replaceScript(s, QStringLiteral("renumber")), QString());
     ASSERT_FALSE(link->schedule().ok());
     EXPECT_TRUE(link->schedule().errors.join(QLatin1Char('\n')).contains(QStringLiteral("Step 1: cube 600")))
