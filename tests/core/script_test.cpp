@@ -1,3 +1,4 @@
+#include "evmc/core/command_schedule.h"
 #include "evmc/core/json.h"
 #include "evmc/core/replay.h"
 #include "evmc/core/script.h"
@@ -255,4 +256,58 @@ TEST(Json, StringsEscapesAndDepth)
     EXPECT_FALSE(json::parse(R"("\ud800")", e));
     EXPECT_FALSE(json::parse("01", e));
     EXPECT_FALSE(json::parse("1e999", e));
+}
+
+TEST(Script, StepTimingAndDutyOverrideTheScriptsAndRoundTrip)
+{
+    const char* text = R"({"format": "evmc-script", "version": 1,
+      "cubes": [{"id": 1, "cell": [0, 0, 0]}, {"id": 2, "cell": [1, 0, 0]}],
+      "maneuvers": [{"cube": 2, "axis": "Z", "direction": "CCW", "timing": {"travel_s": 0.7, "duty": 90}}]})";
+    const LoadResult r = parseScriptJson(text, "t.json");
+    ASSERT_TRUE(r.ok()) << firstError(r);
+    const StepOptions& o = r.script->steps[0].options;
+    EXPECT_EQ(o.travel_s, 0.7);
+    EXPECT_EQ(o.duty, 90);
+    EXPECT_FALSE(o.launch_s.has_value());
+    const ReplayResult rr = replay(*r.script);
+    ASSERT_TRUE(rr.ok());
+    EXPECT_DOUBLE_EQ(rr.steps[0].magnets.phases[1].duration_s, 0.7);
+    EXPECT_DOUBLE_EQ(rr.steps[0].magnets.phases[0].duration_s, ManeuverTiming{}.pivot_launch_s) << "unset fields keep the script's";
+    for (const auto& a : rr.steps[0].magnets.phases[0].assignments) EXPECT_EQ(a.duty, 90);
+    const LoadResult again = parseScriptJson(writeScriptJson(*r.script), "again.json");
+    ASSERT_TRUE(again.ok()) << firstError(again);
+    EXPECT_EQ(*again.script, *r.script);
+
+    const LoadResult bad = parseScriptJson(R"({"format": "evmc-script", "version": 1, "cubes": [{"id": 1, "cell": [0, 0, 0]}],
+      "maneuvers": [{"cube": 1, "axis": "Z", "direction": "CCW", "timing": {"duty": 300, "swing_s": 1}}]})", "bad.json");
+    EXPECT_TRUE(anyErrorContains(bad, "maneuvers[0].timing.duty")) << firstError(bad);
+    EXPECT_TRUE(anyErrorContains(bad, "swing_s")) << firstError(bad);
+}
+
+TEST(Script, ReplayPastRefusalsChecksEveryLaterStep)
+{
+    Script s;
+    s.cubes = {Cube{}, Cube{}};
+    s.cubes[0].id = 1;
+    s.cubes[1].id = 2;
+    s.cubes[1].cell = {1, 0, 0};
+    auto step = [](Axis a) {
+        ScriptStep st;
+        st.request = {2, a, Direction::CCW, 0};
+        return st;
+    };
+    // X first has no neighbour in its plane; Z then pivots; X after it is legal.
+    s.steps = {step(Axis::X), step(Axis::Z), step(Axis::X)};
+    const ReplayResult stop = replay(s);
+    EXPECT_EQ(stop.failed_index, 0);
+    EXPECT_TRUE(stop.steps.empty());
+    const ReplayResult all = replay(s, true);
+    EXPECT_EQ(all.failed_index, 0);
+    ASSERT_EQ(all.refused.size(), 1u);
+    ASSERT_EQ(all.steps.size(), 2u);
+    EXPECT_EQ(all.steps[0].index, 1);
+    EXPECT_EQ(all.steps[1].index, 2);
+    const ScheduleResult upTo = commandSchedule(all, all.failed_index);
+    EXPECT_TRUE(upTo.commands.empty()) << "nothing runs before the first illegal step";
+    EXPECT_FALSE(commandSchedule(all).commands.empty());
 }
