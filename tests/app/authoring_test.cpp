@@ -5,6 +5,7 @@
 #include "evmc/gui/link_dock.h"
 #include "evmc/gui/main_window.h"
 #include "evmc/gui/maneuver_dock.h"
+#include "evmc/gui/settings_dock.h"
 #include "evmc/gui/viewport.h"
 
 #include "../link/mock_device.h"
@@ -14,6 +15,7 @@
 #include "evmc/core/json.h"
 
 #include <QAction>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDockWidget>
 #include <QListWidget>
@@ -413,20 +415,44 @@ TEST_F(AuthoringTest, Screenshots)
 {
     const QString dir = qEnvironmentVariable("EVMC_SCREENSHOT_DIR");
     if (dir.isEmpty()) GTEST_SKIP() << "set EVMC_SCREENSHOT_DIR to save screenshots";
-    view()->setShowCubeIds(true);
+    // The look a first start has, whatever other tests left in the settings.
+    const auto boxes = window_->settingsDock()->findChildren<QCheckBox*>(); // cube IDs, magnets, occupancy
+    for (QCheckBox* c : boxes) c->setChecked(c == boxes.value(0));
+    QComboBox* fidelity = window_->settingsDock()->findChildren<QComboBox*>().value(0);
+    fidelity->setCurrentIndex(fidelity->findText(QStringLiteral("Detailed"), Qt::MatchStartsWith));
     recordThree();
     doc()->setCurrentStep(1);
     doc()->setSelectedSteps({1});
     view()->setSelection({2});
-    QTest::qWait(100);
+    view()->fitToView();
+    view()->camera().zoom(-2);
+    view()->setSelection({2});
+    QTest::qWait(150);
     shot(dir + QStringLiteral("/authoring-record.png"));
     action("moveStepsUp")->trigger();
-    QTest::qWait(100);
+    view()->setSelection({});
+    QTest::qWait(150);
     shot(dir + QStringLiteral("/authoring-illegal.png"));
     doc()->undoStack()->undo();
-    doc()->setSelectedSteps({1});
+    doc()->setCurrentStep(0);
+
     for (QDockWidget* d : window_->findChildren<QDockWidget*>())
         if (d->objectName() == QLatin1String("LinkDock")) d->raise();
-    QTest::qWait(100);
+    LinkDock* link = window_->linkDock();
+    std::unique_ptr<test::Device> device;
+    link->setPortFactory([&](const link::SerialSettings&) {
+        auto p = std::make_unique<link::MockPort>();
+        device = std::make_unique<test::Device>(*p);
+        return p;
+    });
+    link->findChild<QSpinBox*>()->setValue(100);
+    link->connectPort();
+    ASSERT_TRUE(test::waitFor([&] { return link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 3000));
+    for (QPushButton* b : link->findChildren<QPushButton*>())
+        if (b->text() == QStringLiteral("Trigger")) b->click();
+    ASSERT_TRUE(test::waitFor([&] { return link->progressText().startsWith(QStringLiteral("step 2 of 3, Travel")); }, 20000));
+    QTest::qWait(150);
     shot(dir + QStringLiteral("/authoring-link.png"));
+    link->abort();
+    ASSERT_TRUE(test::waitFor([&] { return view()->isFlightFrozen(); }, 3000));
 }

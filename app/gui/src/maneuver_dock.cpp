@@ -165,20 +165,24 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
     record_->setObjectName(QStringLiteral("record"));
     addActions(stepActions_);
 
-    auto* header = new QHBoxLayout;
-    header->addWidget(new QLabel(tr("Steps:"), this), 1);
-    for (QAction* a : stepActions_) {
+    layout->addWidget(new QLabel(tr("Steps:"), this));
+    // Short labels on the buttons; the menu and the tooltips carry the full names.
+    auto* tools = new QGridLayout;
+    const QStringList labels = {tr("Record"), tr("Delete"), tr("Duplicate"), tr("Up"), tr("Down"), tr("Wait"), tr("Go to")};
+    for (int k = 0; k < int(stepActions_.size()); ++k) {
         auto* b = new QToolButton(this);
-        b->setDefaultAction(a);
+        b->setDefaultAction(stepActions_[k]);
         b->setToolButtonStyle(Qt::ToolButtonTextOnly);
-        b->setText(a->text().remove(QLatin1Char('&')).section(QLatin1Char(' '), 0, 0));
-        header->addWidget(b);
+        b->setText(labels.value(k));
+        b->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+        tools->addWidget(b, k / 4, k % 4);
     }
-    layout->addLayout(header);
+    layout->addLayout(tools);
     steps_ = new QListWidget(this);
     steps_->setObjectName(QStringLiteral("maneuverList"));
     steps_->setSelectionMode(QAbstractItemView::ExtendedSelection);
     steps_->setDragDropMode(QAbstractItemView::InternalMove);
+    steps_->setWordWrap(true); // an illegal step's reason is long
     steps_->setDefaultDropAction(Qt::MoveAction);
     connect(steps_, &QListWidget::itemSelectionChanged, this, [this] {
         if (syncing_) return;
@@ -303,6 +307,7 @@ void ManeuverDock::rebuildList()
         auto* item = new QListWidgetItem(text, steps_);
         if (const core::Refusal* why = doc_->refusal(k)) {
             item->setText(tr("%1  -- step %2 illegal: %3").arg(text).arg(k + 1).arg(translated(why->message())));
+            item->setToolTip(item->text());
             item->setData(Qt::UserRole, true);
             item->setForeground(QColor(200, 40, 30));
             item->setIcon(style()->standardIcon(QStyle::SP_MessageBoxCritical));
