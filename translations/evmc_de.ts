@@ -58,20 +58,148 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>%1 von Würfel %2 um %3 %4</translation>
+        <source>pivot of cube %1</source>
+        <translation>Schwenk von Würfel %1</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>Schwenk</translation>
+        <source>traversal of cube %1</source>
+        <translation>Übergang von Würfel %1</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>Traverse</translation>
+        <source>maneuver of cube %1</source>
+        <translation>Manöver von Würfel %1</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>Auf den Anfang des Skripts zurücksetzen</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>Die gespeicherte Konfiguration ist nicht die, zu der das Skript bei Schritt %1 führt; die des Skripts wird gezeigt.</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>%1 anhängen</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>%1 als Schritt %2 einfügen</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>es gibt keinen Schritt %1</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>kein Schritt ausgewählt</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>Schritt %1 löschen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation>
+            <numerusform>%n Schritt löschen</numerusform>
+            <numerusform>%n Schritte löschen</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>Schritt %1 duplizieren</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation>
+            <numerusform>%n Schritt duplizieren</numerusform>
+            <numerusform>%n Schritte duplizieren</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>Schritte bewegen sich um eine Stelle</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>Schritt %1 ist schon der erste</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>Schritt %1 ist schon der letzte</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>Schritt %1 nach oben</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>Schritt %1 nach unten</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation>
+            <numerusform>%n Schritt nach oben</numerusform>
+            <numerusform>%n Schritte nach oben</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation>
+            <numerusform>%n Schritt nach unten</numerusform>
+            <numerusform>%n Schritte nach unten</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>Schritt %1 ist schon dort</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>Schritt %1 nach %2 verschieben</translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>eine Wartezeit dauert 0 bis 3600 s</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>eine Phase dauert 0 bis 60 s</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>das PWM-Tastverhältnis ist 0 bis 255</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>nichts geändert</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>Schritt %1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>eine Wartezeit steht vor einem Schritt: wählen Sie einen aus</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>eine Wartezeit muss länger als 0 s sein</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>%1 s vor Schritt %2 warten</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
+        <translation>die Startkonfiguration wird bei Schritt 0 bearbeitet (die Ansicht zeigt die Konfiguration vor Schritt %1): gehen Sie zum Start, oder machen Sie diese Konfiguration zum neuen Start</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>der letzte Würfel bleibt</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>die gezeigte Konfiguration ist schon der Start</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>Konfiguration vor Schritt %1 zum Start machen</translation>
     </message>
 </context>
 <context>
@@ -272,10 +400,6 @@
         <translation>Ganzes Skript</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>Ausgewähltes Manöver</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>Senden:</translation>
     </message>
@@ -304,10 +428,6 @@
         <translation>Alle abschalten</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>Slot %v von %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>Fortschritt:</translation>
     </message>
@@ -326,22 +446,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>Protokolle (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>Ausgewähltes Manöver (Schritt %1)</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>Kein Skript: Öffnen Sie eines im Manöver-Fenster.</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>Kein Manöver ausgewählt.</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 Befehle in %2 Slots zu %3 ms (%4 s)</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -382,6 +486,74 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>Aktueller Schritt</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>Ausgewählte Schritte</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>Das Skript hat keine Schritte: zeichnen Sie welche in der Ansicht auf.</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>Kein Schritt ausgewählt.</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>Alle Schritte sind gelaufen: gehen Sie zurück, um einen zu senden.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>Schritt %1 ist unzulässig: ab dort kann nichts gesendet werden.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>Schritt %1 ist unzulässig: der Lauf endet davor.</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>Schritte %1 bis %2: %3 Befehle in %4 Slots zu %5 ms (%6 s)</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>Schritt %1: Würfel %2 liegt außerhalb des 16-Bit-Befehlsworts (IDs 1 bis %3)</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>Schritt %1, %2: Slot %3 hat %4 Befehle; eine Funknachricht trägt %5, also rutschen %6 in den nächsten Slot (%7 ms später)</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>Freigabe</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>Schritt %1: Würfel %2, Magnet %3 wird mit PWM 0 eingeschaltet: der Würfel lässt ihn aus</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>Schritt %1: PWM %2 liegt außerhalb der 0 bis 255 des Senders; gesendet wird %3</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>wartet</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>Schritt %1 von %2, %3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>Schritte %1 bis %2 erledigt</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>angehalten bei %1</translation>
     </message>
 </context>
 <context>
@@ -576,21 +748,60 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>EVMC jetzt in der neuen Sprache neu starten?</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>Der Lauf ist abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>Der Lauf hielt bei Schritt %1 an; alle Magnete sind aus.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation>
+            <numerusform>Plan mit %n Manöver</numerusform>
+            <numerusform>Plan mit %n Manövern</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>&amp;Skript</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>Diese Konfiguration zum &amp;Start machen</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>Die gezeigte Konfiguration ist der neue Start.</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>Skript &amp;exportieren...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>Skript exportieren</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>Skripte (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>(Schritt %1 ist unzulässig: run-script hält dort an)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>Freigabe</translation>
@@ -624,16 +835,8 @@
         <translation>Schritt</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>Das nächste Manöver ausführen</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>Abspielen</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>Die Manöver nacheinander ausführen</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -652,14 +855,6 @@
         <translation>Sofort anhalten</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>Zurücksetzen</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>Zurück zur Anfangskonfiguration des Skripts</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>sofort</translation>
     </message>
@@ -670,10 +865,6 @@
     <message>
         <source>Speed:</source>
         <translation>Geschwindigkeit:</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>Manöver:</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -696,32 +887,8 @@
         <translation>Rolle</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. Würfel %2 um %3 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>auf Würfel %1</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- Schritt %2 abgelehnt: %3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>Das Skript enthält keine Manöver.</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>Alle Manöver sind gelaufen.</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>ein früherer Schritt wurde abgelehnt</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>Schritt %1 wird abgelehnt: %2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -748,8 +915,188 @@
         <translation>Das Skript ist bis zum Ende gelaufen.</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>Schritt %1 abgelehnt: %2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>Skript</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>Aktuellen Schritt ausführen</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>Schritte nacheinander ausführen</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>Zurück zur Startkonfiguration (Schritt 1)</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Aufzeichnen</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>An: ein Klick auf einen grünen Pfeil fügt das Manöver nach dem aktuellen Schritt ein. Aus: nur Vorschau</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>Schritte &amp;löschen</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>Ausgewählte Schritte löschen</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>Schritte d&amp;uplizieren</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>Ausgewählte Schritte hinter den letzten von ihnen kopieren</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>Schritte nach &amp;oben</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>Ausgewählte Schritte eine Stelle nach vorn</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>Schritte nach &amp;unten</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>Ausgewählte Schritte eine Stelle nach hinten</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>&amp;Wartezeit einfügen</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>0,5 s länger vor dem ausgewählten Schritt warten</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>&amp;Gehe zu Schritt</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>Konfiguration vor dem ausgewählten Schritt zeigen</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>kein Schritt ausgewählt</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>Schritte:</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Hoch</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Runter</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>Warten</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Gehe zu</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>Ausgewählter Schritt</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>Warten davor:</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>Start:</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>Flug:</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>Fang:</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>PWM-Tastverhältnis aller Magnete dieses Manövers, 0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>PWM-Tastverhältnis:</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2 um %3 %4</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>(%1 s warten)</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>[eigene Zeiten]</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- Schritt %2 unzulässig: %3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>Das Skript hat keine Manöver: klicken Sie bei eingeschaltetem Aufzeichnen auf einen grünen Pfeil.</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>Alle Schritte sind gelaufen.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>Schritt %1 ist unzulässig: %2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>Vor Schritt %1 angehalten, der unzulässig ist: %2</translation>
     </message>
 </context>
 <context>
@@ -863,30 +1210,6 @@
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>Zeit (s)</translation>
@@ -1136,18 +1459,6 @@
         <translation>Auswahl kann nicht entfernt werden: %1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>%1 von Würfel %2, Phase %3 von 3: %4</translation>
     </message>
@@ -1158,6 +1469,22 @@
     <message>
         <source>Traversal</source>
         <translation>Traverse</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>Ein Lauf wird gesendet: die Ansicht folgt ihm.</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1: als Schritt %2 aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1: nur Vorschau, Aufzeichnen ist aus (das Skript bleibt unverändert)</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>Lauf bei Schritt %1 angehalten: alle Magnete aus</translation>
     </message>
 </context>
 <context>
@@ -2098,30 +2425,6 @@
         <translation>Die Manöver eines Skripts physikalisch simulieren (ODE, Magnetkräfte) und das Ergebnis melden</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
     </message>
@@ -2990,6 +3293,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Fang</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>gefangen</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>übers Ziel hinaus</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>Scharnier geöffnet</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>nicht simuliert</translation>
     </message>
 </context>
 </TS>

@@ -58,20 +58,148 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>%1 du cube %2 autour de %3 %4</translation>
+        <source>pivot of cube %1</source>
+        <translation>pivot du cube %1</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>Pivot</translation>
+        <source>traversal of cube %1</source>
+        <translation>traversée du cube %1</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>Traversée</translation>
+        <source>maneuver of cube %1</source>
+        <translation>manœuvre du cube %1</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>Revenir au début du script</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>La configuration enregistrée n&apos;est pas celle à laquelle le script mène à l&apos;étape %1 ; celle du script est affichée.</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>Ajouter %1</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>Insérer %1 comme étape %2</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>il n&apos;y a pas d&apos;étape %1</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>aucune étape n&apos;est sélectionnée</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>Supprimer l&apos;étape %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation>
+            <numerusform>Supprimer %n étape</numerusform>
+            <numerusform>Supprimer %n étapes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>Dupliquer l&apos;étape %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation>
+            <numerusform>Dupliquer %n étape</numerusform>
+            <numerusform>Dupliquer %n étapes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>les étapes se déplacent d&apos;une place à la fois</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>l&apos;étape %1 est déjà la première</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>l&apos;étape %1 est déjà la dernière</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>Monter l&apos;étape %1</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>Descendre l&apos;étape %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation>
+            <numerusform>Monter %n étape</numerusform>
+            <numerusform>Monter %n étapes</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation>
+            <numerusform>Descendre %n étape</numerusform>
+            <numerusform>Descendre %n étapes</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>l&apos;étape %1 y est déjà</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>Déplacer l&apos;étape %1 en %2</translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>une attente dure de 0 à 3600 s</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>une phase dure de 0 à 60 s</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>le rapport cyclique PWM va de 0 à 255</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>rien n&apos;a changé</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>Modifier l&apos;étape %1</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>une attente se place avant une étape : sélectionnez-en une</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>une attente doit durer plus de 0 s</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>Attendre %1 s avant l&apos;étape %2</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
+        <translation>la configuration de départ se modifie à l&apos;étape 0 (la vue montre la configuration avant l&apos;étape %1) : revenez au départ, ou faites de cette configuration le nouveau départ</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>le dernier cube reste</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>la configuration affichée est déjà le départ</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>Faire de la configuration avant l&apos;étape %1 le départ</translation>
     </message>
 </context>
 <context>
@@ -272,10 +400,6 @@
         <translation>Script entier</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>Manœuvre sélectionnée</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>Envoyer :</translation>
     </message>
@@ -304,10 +428,6 @@
         <translation>Tout éteindre</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>créneau %v sur %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>Progression :</translation>
     </message>
@@ -326,22 +446,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>Journaux (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>Manœuvre sélectionnée (étape %1)</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>Aucun script : ouvrez-en un dans le panneau Manœuvres.</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>Aucune manœuvre sélectionnée.</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 commandes dans %2 créneaux de %3 ms (%4 s)</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -382,6 +486,74 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>Étape courante</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>Étapes sélectionnées</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>Le script n&apos;a pas d&apos;étapes : enregistrez-en dans la vue.</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>Aucune étape n&apos;est sélectionnée.</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>Toutes les étapes ont été exécutées : revenez en arrière pour en envoyer une.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>L&apos;étape %1 est illégale : rien ne peut être envoyé à partir de là.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>L&apos;étape %1 est illégale : l&apos;exécution s&apos;arrête avant elle.</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>Étapes %1 à %2 : %3 commandes en %4 créneaux de %5 ms (%6 s)</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>Étape %1 : le cube %2 dépasse le mot de commande de 16 bits (ID 1 à %3)</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>Étape %1, %2 : le créneau %3 a %4 commandes ; un message radio en porte %5, donc %6 débordent sur le créneau suivant (%7 ms de retard)</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>relâchement</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>Étape %1 : l&apos;aimant %3 du cube %2 est activé avec un rapport cyclique PWM de 0 : le cube le laisse éteint</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>Étape %1 : le rapport cyclique %2 sort des 0 à 255 de l&apos;émetteur ; il est envoyé comme %3</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>attente</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>étape %1 sur %2, %3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>étapes %1 à %2 terminées</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>arrêté à %1</translation>
     </message>
 </context>
 <context>
@@ -576,21 +748,60 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>Redémarrer EVMC maintenant dans la nouvelle langue ?</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>L&apos;exécution est terminée.</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>L&apos;exécution s&apos;est arrêtée à l&apos;étape %1 ; tous les aimants sont éteints.</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation>
+            <numerusform>Plan de %n manœuvre</numerusform>
+            <numerusform>Plan de %n manœuvres</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>&amp;Script</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>Faire de cette configuration le &amp;départ</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>La configuration affichée est le nouveau départ.</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>&amp;Exporter le script...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>Exporter le script</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>Scripts (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Échec de l&apos;export</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>(l&apos;étape %1 est illégale : run-script s&apos;y arrête)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exporté</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>Relâchement</translation>
@@ -624,16 +835,8 @@
         <translation>Pas</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>Exécuter la manœuvre suivante</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>Lecture</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>Exécuter les manœuvres l&apos;une après l&apos;autre</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -652,14 +855,6 @@
         <translation>Arrêter maintenant</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>Réinitialiser</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>Revenir à la configuration initiale du script</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>instantané</translation>
     </message>
@@ -670,10 +865,6 @@
     <message>
         <source>Speed:</source>
         <translation>Vitesse :</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>Manœuvres :</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -696,32 +887,8 @@
         <translation>Rôle</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. cube %2 autour de %3 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>sur le cube %1</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- étape %2 refusée : %3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>Le script ne contient aucune manœuvre.</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>Toutes les manœuvres ont été exécutées.</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>une étape précédente est refusée</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>L&apos;étape %1 est refusée : %2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -748,8 +915,188 @@
         <translation>Le script est arrivé à sa fin.</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>Étape %1 refusée : %2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>du script</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>Exécuter l&apos;étape courante</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>Exécuter les étapes l&apos;une après l&apos;autre</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Départ</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>Retour à la configuration de départ (étape 1)</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>Activé : un clic sur une flèche verte ajoute la manœuvre après l&apos;étape courante. Désactivé : simple aperçu</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>&amp;Supprimer les étapes</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>Supprimer les étapes sélectionnées</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>D&amp;upliquer les étapes</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>Copier les étapes sélectionnées après la dernière d&apos;entre elles</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>&amp;Monter les étapes</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>Avancer les étapes sélectionnées d&apos;une place</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>&amp;Descendre les étapes</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>Reculer les étapes sélectionnées d&apos;une place</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>Insérer une &amp;attente</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>Attendre 0,5 s de plus avant l&apos;étape sélectionnée</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>&amp;Aller à l&apos;étape</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>Afficher la configuration avant l&apos;étape sélectionnée</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>aucune étape n&apos;est sélectionnée</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>Étapes :</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Dupliquer</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Monter</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Descendre</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>Attente</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Aller à</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>Étape sélectionnée</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>Attente avant :</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>Lancement :</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>Trajet :</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>Capture :</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>Rapport cyclique PWM de chaque aimant de cette manœuvre, 0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>Rapport cyclique PWM :</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Appliquer</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2 autour de %3 %4</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>(attente %1 s)</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>[durées propres]</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- étape %2 illégale : %3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>Étape %1</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>Le script n&apos;a pas de manœuvres : avec Enregistrer activé, cliquez sur une flèche verte.</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>Toutes les étapes ont été exécutées.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>L&apos;étape %1 est illégale : %2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>Arrêt avant l&apos;étape %1, qui est illégale : %2</translation>
     </message>
 </context>
 <context>
@@ -863,30 +1210,6 @@
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>temps (s)</translation>
@@ -1136,18 +1459,6 @@
         <translation>Impossible de retirer la sélection : %1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>%1 du cube %2, phase %3 sur 3 : %4</translation>
     </message>
@@ -1158,6 +1469,22 @@
     <message>
         <source>Traversal</source>
         <translation>Traversée</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>Une exécution est en cours d&apos;envoi : la vue la suit.</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1 : enregistré comme étape %2</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1 : aperçu seulement, l&apos;enregistrement est désactivé (le script est inchangé)</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>Exécution arrêtée à l&apos;étape %1 : tous les aimants éteints</translation>
     </message>
 </context>
 <context>
@@ -2098,30 +2425,6 @@
         <translation>Simuler physiquement les manœuvres d&apos;un script (ODE, forces magnétiques) et indiquer le résultat</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
     </message>
@@ -2990,6 +3293,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true ou false attendu</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Lancement</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Trajet</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Capture</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>capturé</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>non atteint</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>dépassé</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>charnière ouverte</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>collision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>non simulé</translation>
     </message>
 </context>
 </TS>

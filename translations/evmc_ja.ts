@@ -56,20 +56,144 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>キューブ %2 の %1（%3 軸 %4）</translation>
+        <source>pivot of cube %1</source>
+        <translation>キューブ %1 のピボット</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>ピボット</translation>
+        <source>traversal of cube %1</source>
+        <translation>キューブ %1 のトラバース</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>トラバース</translation>
+        <source>maneuver of cube %1</source>
+        <translation>キューブ %1 のマニューバ</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>スクリプトの最初に戻す</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>保存された構成はステップ %1 でスクリプトが導く構成と異なります。スクリプトの構成を表示します。</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>%1 を追加</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>%1 をステップ %2 として挿入</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>ステップ %1 はありません</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>ステップが選択されていません</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>ステップ %1 を削除</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation>
+            <numerusform>%n 個のステップを削除</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>ステップ %1 を複製</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation>
+            <numerusform>%n 個のステップを複製</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>ステップは一度に 1 つずつ移動します</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>ステップ %1 はすでに先頭です</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>ステップ %1 はすでに最後です</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>ステップ %1 を上へ</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>ステップ %1 を下へ</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation>
+            <numerusform>%n 個のステップを上へ</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation>
+            <numerusform>%n 個のステップを下へ</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>ステップ %1 はすでにそこにあります</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>ステップ %1 を %2 へ移動</translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>待ち時間は 0～3600 s です</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>フェーズは 0～60 s です</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>PWM デューティは 0～255 です</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>変更はありません</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>ステップ %1 を編集</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>待ち時間はステップの前に入ります。ステップを選択してください</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>待ち時間は 0 s より長くなければなりません</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>ステップ %2 の前に %1 s 待つ</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
+        <translation>開始構成はステップ 0 で編集します（表示はステップ %1 の前の構成です）。開始に戻るか、この構成を新しい開始にしてください</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>最後のキューブは残ります</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>表示中の構成はすでに開始構成です</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>ステップ %1 の前の構成を開始にする</translation>
     </message>
 </context>
 <context>
@@ -270,10 +394,6 @@
         <translation>スクリプト全体</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>選択したマニューバ</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>送信：</translation>
     </message>
@@ -302,10 +422,6 @@
         <translation>すべて電源オフ</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>スロット %v / %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>進捗：</translation>
     </message>
@@ -324,22 +440,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>ログ (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>選択したマニューバ（ステップ %1）</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>スクリプトがありません：マニューバパネルで開いてください。</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>マニューバが選択されていません。</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 個のコマンド、%3 ms のスロット %2 個（%4 s）</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -380,6 +480,74 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>現在のステップ</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>選択したステップ</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>スクリプトにステップがありません。ビューで記録してください。</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>ステップが選択されていません。</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>すべてのステップが実行済みです。送信するには戻ってください。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>ステップ %1 は不正です。そこからは何も送信できません。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>ステップ %1 は不正です。実行はその前で止まります。</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>ステップ %1～%2: %3 コマンド、%5 ms のスロット %4 個（%6 s）</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>ステップ %1: キューブ %2 は 16 ビットのコマンドワードの範囲外です（ID 1～%3）</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>ステップ %1、%2: スロット %3 に %4 コマンドがあります。無線メッセージ 1 つで %5 個しか送れないため、%6 個が次のスロットにずれます（%7 ms の遅れ）</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>解放</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>ステップ %1: キューブ %2 の磁石 %3 が PWM デューティ 0 でオンにされます。キューブはオフのままにします</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>ステップ %1: PWM デューティ %2 は送信機の 0～255 の範囲外です。%3 として送信します</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>待機中</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>ステップ %1 / %2、%3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>ステップ %1～%2 完了</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>%1 で停止</translation>
     </message>
 </context>
 <context>
@@ -572,21 +740,59 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>新しい言語で EVMC を今すぐ再起動しますか？</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>実行が完了しました。</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>実行はステップ %1 で停止しました。すべての磁石はオフです。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation>
+            <numerusform>%n 個のマニューバの計画</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>スクリプト(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>この構成を開始にする(&amp;S)</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>表示中の構成が新しい開始構成です。</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>スクリプトをエクスポート(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>スクリプトをエクスポート</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>スクリプト (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>エクスポートに失敗しました</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>（ステップ %1 は不正です。run-script はそこで止まります）</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 をエクスポートしました</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>解放</translation>
@@ -620,16 +826,8 @@
         <translation>ステップ</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>次のマニューバを実行</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>再生</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>マニューバを順に実行</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -648,14 +846,6 @@
         <translation>今すぐ停止</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>リセット</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>スクリプトの初期構成に戻す</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>即時</translation>
     </message>
@@ -666,10 +856,6 @@
     <message>
         <source>Speed:</source>
         <translation>速度：</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>マニューバ：</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -692,32 +878,8 @@
         <translation>役割</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. キューブ %2、%3 軸 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>キューブ %1 上</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- ステップ %2 は拒否されました：%3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>スクリプトにマニューバがありません。</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>すべてのマニューバを実行しました。</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>前のステップが拒否されています</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>ステップ %1 は拒否されます：%2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -744,8 +906,188 @@
         <translation>スクリプトは最後まで実行されました。</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>ステップ %1 は拒否されました：%2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>スクリプト値</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>現在のステップを実行</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>ステップを順に実行</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>開始構成に戻る（ステップ 1）</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>記録(&amp;R)</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>オン: 緑の矢印をクリックすると現在のステップの後にマニューバを追加します。オフ: プレビューのみ</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>ステップを削除(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>選択したステップを削除</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>ステップを複製(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>選択したステップを最後のものの後に複製</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>ステップを上へ(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>選択したステップを 1 つ前へ</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>ステップを下へ(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>選択したステップを 1 つ後へ</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>待ち時間を挿入(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>選択したステップの前に 0.5 s 追加で待つ</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>ステップへ移動(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>選択したステップの前の構成を表示</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>ステップが選択されていません</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>ステップ:</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>記録</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>削除</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>複製</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>上へ</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>下へ</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>待機</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>選択したステップ</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>前の待ち時間:</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>発射:</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>移動:</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>捕捉:</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>このマニューバのすべての磁石の PWM デューティ、0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>PWM デューティ:</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>適用</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2（%3 軸 %4）</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>（%1 s 待機）</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>［個別タイミング］</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- ステップ %2 は不正: %3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>ステップ %1</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>スクリプトにマニューバがありません。記録をオンにして緑の矢印をクリックしてください。</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>すべてのステップが実行されました。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>ステップ %1 は不正です: %2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>不正なステップ %1 の前で停止しました: %2</translation>
     </message>
 </context>
 <context>
@@ -857,30 +1199,6 @@
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>時間 (s)</translation>
@@ -1130,18 +1448,6 @@
         <translation>選択を削除できません：%1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>キューブ %2 の%1、フェーズ %3/3：%4</translation>
     </message>
@@ -1152,6 +1458,22 @@
     <message>
         <source>Traversal</source>
         <translation>トラバース</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>実行を送信中です。ビューはそれに従います。</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1: ステップ %2 として記録</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1: プレビューのみ、記録はオフです（スクリプトは変更されません）</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>ステップ %1 で実行停止: すべての磁石オフ</translation>
     </message>
 </context>
 <context>
@@ -2087,30 +2409,6 @@
         <translation>スクリプトのマニューバを物理的にシミュレート（ODE、磁石の力）し、結果を報告</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>論文のケースを論文のパラメータでシミュレート（全ケースで発射パルス %1 s）：</translation>
     </message>
@@ -2979,6 +3277,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>捕捉成功</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到達</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>オーバーシュート</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>ヒンジが開いた</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>衝突</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未シミュレーション</translation>
     </message>
 </context>
 </TS>

@@ -56,20 +56,144 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>立方体 %2 绕 %3 %4 的%1</translation>
+        <source>pivot of cube %1</source>
+        <translation>立方体 %1 的枢转</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>翻转</translation>
+        <source>traversal of cube %1</source>
+        <translation>立方体 %1 的横移</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>平移</translation>
+        <source>maneuver of cube %1</source>
+        <translation>立方体 %1 的机动</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>重置到脚本开始</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>保存的构型不是脚本在第 %1 步得到的构型；显示脚本的构型。</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>追加%1</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>将%1插入为第 %2 步</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>没有第 %1 步</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>未选择步骤</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>删除第 %1 步</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation>
+            <numerusform>删除 %n 个步骤</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>复制第 %1 步</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation>
+            <numerusform>复制 %n 个步骤</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>步骤每次移动一个位置</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>第 %1 步已是第一步</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>第 %1 步已是最后一步</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>上移第 %1 步</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>下移第 %1 步</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation>
+            <numerusform>上移 %n 个步骤</numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation>
+            <numerusform>下移 %n 个步骤</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>第 %1 步已在该位置</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>将第 %1 步移到第 %2 步</translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>等待时间为 0 到 3600 s</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>阶段时长为 0 到 60 s</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>PWM 占空比为 0 到 255</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>没有变化</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>编辑第 %1 步</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>等待位于某一步之前：请选择一步</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>等待时间必须大于 0 s</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>在第 %2 步前等待 %1 s</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
+        <translation>起始构型只能在第 0 步编辑（视图显示第 %1 步之前的构型）：请回到起点，或将此构型设为新的起点</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>最后一个立方体必须保留</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>显示的构型已是起点</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>将第 %1 步之前的构型设为起点</translation>
     </message>
 </context>
 <context>
@@ -270,10 +394,6 @@
         <translation>整个脚本</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>所选机动</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>发送：</translation>
     </message>
@@ -302,10 +422,6 @@
         <translation>全部断电</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>时隙 %v / %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
@@ -324,22 +440,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>日志 (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>所选机动（第 %1 步）</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>没有脚本：请在“机动”面板中打开一个。</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>未选择机动。</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 条指令，%2 个 %3 ms 时隙（%4 s）</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -380,6 +480,74 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>当前步骤</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>所选步骤</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>脚本没有步骤：请在视图中录制。</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>未选择步骤。</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>所有步骤均已运行：请返回以发送。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>第 %1 步不合法：从该处起无法发送。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>第 %1 步不合法：运行在其之前停止。</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>第 %1 到 %2 步：%3 条命令，%4 个 %5 ms 时隙（%6 s）</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>第 %1 步：立方体 %2 超出 16 位命令字范围（ID 1 到 %3）</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>第 %1 步，%2：时隙 %3 有 %4 条命令；一条无线消息只能携带 %5 条，因此 %6 条顺延到下一个时隙（延迟 %7 ms）</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>释放</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>第 %1 步：立方体 %2 的磁铁 %3 以 PWM 占空比 0 开启：立方体会保持关闭</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>第 %1 步：PWM 占空比 %2 超出发射器的 0 到 255；按 %3 发送</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>等待中</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>第 %1 步，共 %2 步，%3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>第 %1 到 %2 步已完成</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>停止于%1</translation>
     </message>
 </context>
 <context>
@@ -572,21 +740,59 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>现在以新语言重新启动 EVMC 吗？</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>运行完成。</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>运行在第 %1 步停止；所有磁铁已关闭。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation>
+            <numerusform>%n 个机动的规划</numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>脚本(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>将此构型设为起点(&amp;S)</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>显示的构型已成为新的起点。</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>导出脚本(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>导出脚本</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>脚本 (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>（第 %1 步不合法：run-script 会在此停止）</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>已导出 %1</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>释放</translation>
@@ -620,16 +826,8 @@
         <translation>单步</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>执行下一个机动</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>播放</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>依次执行各个机动</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -648,14 +846,6 @@
         <translation>立即停止</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>重置</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>回到脚本的初始构型</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>即时</translation>
     </message>
@@ -666,10 +856,6 @@
     <message>
         <source>Speed:</source>
         <translation>速度：</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>机动：</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -692,32 +878,8 @@
         <translation>作用</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. 立方体 %2 绕 %3 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>以立方体 %1 为支点</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- 第 %2 步被拒绝：%3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>脚本中没有机动。</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>所有机动均已执行。</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>之前的某一步被拒绝</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>第 %1 步被拒绝：%2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -744,8 +906,188 @@
         <translation>脚本已执行到末尾。</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>第 %1 步被拒绝：%2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>脚本值</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>运行当前步骤</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>依次运行各步骤</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>起点</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>回到起始构型（第 1 步）</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>录制(&amp;R)</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>开：点击绿色箭头会在当前步骤后添加机动。关：仅预览</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>删除步骤(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>删除所选步骤</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>复制步骤(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>将所选步骤复制到其中最后一步之后</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>上移步骤(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>将所选步骤前移一位</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>下移步骤(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>将所选步骤后移一位</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>插入等待(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>在所选步骤前多等待 0.5 s</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>转到步骤(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>显示所选步骤之前的构型</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>未选择步骤</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>步骤：</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>录制</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>复制</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>上移</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>下移</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>等待</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>转到</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>所选步骤</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>之前等待：</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>发射：</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>行进：</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>捕获：</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>此机动所有磁铁的 PWM 占空比，0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>PWM 占空比：</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2 绕 %3 %4</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>（等待 %1 s）</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>［自定时序］</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- 第 %2 步不合法：%3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>第 %1 步</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>脚本没有机动：打开录制后点击绿色箭头。</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>所有步骤均已运行。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>第 %1 步不合法：%2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>在不合法的第 %1 步之前停止：%2</translation>
     </message>
 </context>
 <context>
@@ -857,30 +1199,6 @@
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>时间 (s)</translation>
@@ -1130,18 +1448,6 @@
         <translation>无法移除所选：%1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>立方体 %2 的%1，第 %3/3 阶段：%4</translation>
     </message>
@@ -1152,6 +1458,22 @@
     <message>
         <source>Traversal</source>
         <translation>平移</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>正在发送运行：视图随之更新。</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1：已录制为第 %2 步</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1：仅预览，录制已关闭（脚本未改变）</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>运行在第 %1 步停止：所有磁铁关闭</translation>
     </message>
 </context>
 <context>
@@ -2087,30 +2409,6 @@
         <translation>对脚本中的机动进行物理仿真（ODE，磁铁力）并报告结果</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>用论文参数仿真论文中的工况（所有工况发射脉冲均为 %1 s）：</translation>
     </message>
@@ -2979,6 +3277,42 @@
     <message>
         <source>expected true or false</source>
         <translation>应为 true 或 false</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>发射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>行进</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕获</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>已捕获</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到达</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>过冲</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>铰链脱开</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>碰撞</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未仿真</translation>
     </message>
 </context>
 </TS>

@@ -8,14 +8,14 @@ evmc_add_gtest(app_model_tests
   LIBS evmc::model evmc::render Qt6::Widgets Qt6::Test)
 
 evmc_add_gtest(app_gui_tests
-  SOURCES gui_test.cpp render_test.cpp
+  SOURCES gui_test.cpp render_test.cpp window_shot.h
   LIBS evmc::gui Qt6::Test
   LABELS gui)
 
 # Authoring and flying a mission in the window (AuthoringTest.*): the transmitter logic behind a
 # mock port, and the CLI for run-script / export-commands of the exported script.
 evmc_add_gtest(app_authoring_tests
-  SOURCES authoring_test.cpp
+  SOURCES authoring_test.cpp window_shot.h
   LIBS evmc::gui evmc::firmware_logic Qt6::Test
   LABELS gui)
 target_compile_definitions(app_authoring_tests PRIVATE EVMC_CLI="$<TARGET_FILE:evmc>")

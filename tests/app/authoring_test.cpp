@@ -11,6 +11,7 @@
 #include "../link/mock_device.h"
 #include "../link/wait_for.h"
 #include "test_support.h"
+#include "window_shot.h"
 
 #include "evmc/core/json.h"
 
@@ -103,14 +104,7 @@ protected:
         for (const auto& s : doc()->script().steps) out.push_back(s.request);
         return out;
     }
-    void shot(const QString& path)
-    {
-        QPixmap pix = window_->grab();
-        QPainter p(&pix);
-        p.drawImage(view()->mapTo(window_.get(), QPoint(0, 0)), view()->grabFramebuffer());
-        p.end();
-        pix.save(path);
-    }
+    void shot(const QString& path) { test::saveWindowShot(*window_, path); }
 
     // Records A = cube 2 about Z CCW (pivot onto cube 1), B = about X CCW (pivot to +z, possible
     // only after A), C = about Y CCW (pivot back to the start, possible only after B).

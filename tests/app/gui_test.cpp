@@ -5,6 +5,7 @@
 #include "evmc/gui/viewport.h"
 
 #include "test_support.h"
+#include "window_shot.h"
 
 #include <QAction>
 #include <QCheckBox>
@@ -57,16 +58,7 @@ protected:
         QTest::qWait(20);
     }
 
-    // The window with the viewport's own framebuffer on top (a window grab may show a stale GL
-    // picture under Xvfb).
-    void shot(const QString& path)
-    {
-        QPixmap pix = window_->grab();
-        QPainter p(&pix);
-        p.drawImage(view()->mapTo(window_.get(), QPoint(0, 0)), view()->grabFramebuffer());
-        p.end();
-        pix.save(path);
-    }
+    void shot(const QString& path) { test::saveWindowShot(*window_, path); }
 
     void clickAt(const QPointF& p) { QTest::mouseClick(view(), Qt::LeftButton, {}, p.toPoint()); }
     void clickCube(int id) { clickAt(view()->screenPosition(toVector(doc()->lattice().find(id)->cell))); }
