@@ -246,6 +246,9 @@ TEST_F(AuthoringTest, EachChangeRecomputesTheReplayOnce)
     once("options");
     action("duplicateSteps")->trigger();
     once("duplicate");
+    ASSERT_EQ(doc()->moveStepTo(2, 0), QString()); // what a drag in the list does
+    once("drag");
+    EXPECT_EQ(doc()->undoStack()->text(doc()->undoStack()->index() - 1), QStringLiteral("Move step 3 to 1"));
     action("insertWait")->trigger();
     once("wait");
     doc()->undoStack()->undo();
