@@ -186,10 +186,6 @@
         <translation>%1 s vor Schritt %2 warten</translation>
     </message>
     <message>
-        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
-        <translation>die Startkonfiguration wird bei Schritt 0 bearbeitet (die Ansicht zeigt die Konfiguration vor Schritt %1): gehen Sie zum Start, oder machen Sie diese Konfiguration zum neuen Start</translation>
-    </message>
-    <message>
         <source>the last cube stays</source>
         <translation>der letzte Würfel bleibt</translation>
     </message>
@@ -200,6 +196,10 @@
     <message>
         <source>Make the configuration before step %1 the start</source>
         <translation>Konfiguration vor Schritt %1 zum Start machen</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>die Startkonfiguration wird nur vor Schritt 1 bearbeitet (die Ansicht zeigt die Konfiguration vor Schritt %1): gehen Sie zum Start, oder machen Sie diese Konfiguration zum neuen Start (Menü Skript)</translation>
     </message>
 </context>
 <context>

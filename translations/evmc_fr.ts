@@ -186,10 +186,6 @@
         <translation>Attendre %1 s avant l&apos;étape %2</translation>
     </message>
     <message>
-        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
-        <translation>la configuration de départ se modifie à l&apos;étape 0 (la vue montre la configuration avant l&apos;étape %1) : revenez au départ, ou faites de cette configuration le nouveau départ</translation>
-    </message>
-    <message>
         <source>the last cube stays</source>
         <translation>le dernier cube reste</translation>
     </message>
@@ -200,6 +196,10 @@
     <message>
         <source>Make the configuration before step %1 the start</source>
         <translation>Faire de la configuration avant l&apos;étape %1 le départ</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>la configuration de départ ne se modifie qu&apos;avant l&apos;étape 1 (la vue montre la configuration avant l&apos;étape %1) : revenez au départ, ou faites de cette configuration le nouveau départ (menu Script)</translation>
     </message>
 </context>
 <context>

@@ -180,10 +180,6 @@
         <translation>ステップ %2 の前に %1 s 待つ</translation>
     </message>
     <message>
-        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
-        <translation>開始構成はステップ 0 で編集します（表示はステップ %1 の前の構成です）。開始に戻るか、この構成を新しい開始にしてください</translation>
-    </message>
-    <message>
         <source>the last cube stays</source>
         <translation>最後のキューブは残ります</translation>
     </message>
@@ -194,6 +190,10 @@
     <message>
         <source>Make the configuration before step %1 the start</source>
         <translation>ステップ %1 の前の構成を開始にする</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>開始構成はステップ 1 の前でのみ編集できます（表示はステップ %1 の前の構成です）。開始に戻るか、この構成を新しい開始にしてください（スクリプトメニュー）</translation>
     </message>
 </context>
 <context>

@@ -180,10 +180,6 @@
         <translation>在第 %2 步前等待 %1 s</translation>
     </message>
     <message>
-        <source>the start configuration is edited at step 0 (the view shows the configuration before step %1): go to the start, or make this configuration the new start</source>
-        <translation>起始构型只能在第 0 步编辑（视图显示第 %1 步之前的构型）：请回到起点，或将此构型设为新的起点</translation>
-    </message>
-    <message>
         <source>the last cube stays</source>
         <translation>最后一个立方体必须保留</translation>
     </message>
@@ -194,6 +190,10 @@
     <message>
         <source>Make the configuration before step %1 the start</source>
         <translation>将第 %1 步之前的构型设为起点</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>起始构型只能在第 1 步之前编辑（视图显示第 %1 步之前的构型）：请回到起点，或将此构型设为新的起点（脚本菜单）</translation>
     </message>
 </context>
 <context>

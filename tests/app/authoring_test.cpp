@@ -217,7 +217,7 @@ TEST_F(AuthoringTest, TheStartIsEditedAtStepZeroOnly)
     recordThree();
     doc()->setCurrentStep(1);
     const QString why = doc()->addCube({0, -1, 0});
-    EXPECT_TRUE(why.contains(QStringLiteral("step 0"))) << why.toStdString();
+    EXPECT_TRUE(why.contains(QStringLiteral("before step 1 only"))) << why.toStdString();
     EXPECT_EQ(doc()->makeCurrentTheStart(), QString());
     EXPECT_EQ(doc()->stepCount(), 2) << "the step already run is gone";
     EXPECT_EQ(doc()->start().find(2)->cell, (core::Vec3i{0, 1, 0}));

@@ -315,8 +315,8 @@ QString Document::replaceScript(const core::Script& script, const QString& undoT
 QString Document::startEditRefusal() const
 {
     if (current_ == 0) return {};
-    return tr("the start configuration is edited at step 0 (the view shows the configuration before step %1): go to "
-              "the start, or make this configuration the new start")
+    return tr("the start configuration is edited before step 1 only (the view shows the configuration before step %1): "
+              "go to the start, or make this configuration the new start (Script menu)")
         .arg(current_ + 1);
 }
 
