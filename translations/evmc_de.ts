@@ -799,6 +799,34 @@
         <source>Exported %1</source>
         <translation>%1 exportiert</translation>
     </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>Start bearbeiten</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>Würfel werden in der Startkonfiguration, vor Schritt 1, hinzugefügt, entfernt und verschoben; die Ansicht zeigt die Konfiguration vor Schritt %1.
+
+Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skript (Rückgängig holt sie zurück).</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>Sch&amp;ritt</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>Abspie&amp;len</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>S&amp;topp</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>Zurück zum S&amp;tart</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>

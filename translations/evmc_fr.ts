@@ -799,6 +799,34 @@
         <source>Exported %1</source>
         <translation>%1 exporté</translation>
     </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>Modifier le départ</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>Les cubes s&apos;ajoutent, se retirent et se déplacent dans la configuration de départ, avant l&apos;étape 1 ; la vue montre la configuration avant l&apos;étape %1.
+
+Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent quittent le script (Annuler les rétablit).</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>&amp;Pas</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>&amp;Lire</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>&amp;Arrêter</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>Retour au dépar&amp;t</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>

@@ -790,6 +790,34 @@
         <source>Exported %1</source>
         <translation>%1 をエクスポートしました</translation>
     </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>開始構成の編集</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>キューブの追加・削除・移動は開始構成（ステップ 1 の前）で行います。表示はステップ %1 の前の構成です。
+
+この構成を新しい開始にしますか？それより前のステップはスクリプトから外れます（元に戻すで復元できます）。</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>ステップ実行(&amp;P)</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>再生(&amp;L)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>開始に戻る(&amp;T)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>

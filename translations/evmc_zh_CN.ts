@@ -790,6 +790,34 @@
         <source>Exported %1</source>
         <translation>已导出 %1</translation>
     </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>编辑起点</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>立方体的添加、删除和移动在起始构型（第 1 步之前）中进行；视图显示第 %1 步之前的构型。
+
+将此构型设为新的起点吗？其之前的步骤将离开脚本（撤销可恢复）。</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>单步(&amp;P)</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>播放(&amp;L)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>回到起点(&amp;T)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>

@@ -28,6 +28,8 @@
 #include <QTemporaryDir>
 #include <QTest>
 
+#include <map>
+
 #include <gtest/gtest.h>
 
 using namespace evmc;
@@ -210,6 +212,34 @@ TEST_F(AuthoringTest, RecordingInsertsAfterTheCurrentStepAndOffOnlyPreviews)
     clickArrow(2, Z, CCW);
     EXPECT_EQ(doc()->script(), before) << "a preview leaves the script";
     EXPECT_EQ(doc()->lattice(), shown);
+}
+
+TEST_F(AuthoringTest, EveryStepActionHasItsOwnShortcut)
+{
+    std::map<QString, QString> seen;
+    for (QAction* a : window_->findChildren<QAction*>()) {
+        if (a->shortcut().isEmpty()) continue;
+        const QString key = a->shortcut().toString();
+        const auto [it, fresh] = seen.emplace(key, a->text());
+        EXPECT_TRUE(fresh || it->second == a->text()) << key.toStdString() << " is both " << it->second.toStdString() << " and "
+                                                      << a->text().toStdString();
+    }
+    for (QAction* a : dock()->stepActions()) EXPECT_FALSE(a->shortcut().isEmpty()) << a->text().toStdString();
+}
+
+TEST_F(AuthoringTest, SeveralSelectedStepsMoveAsABlock)
+{
+    recordThree();
+    doc()->setSelectedSteps({1, 2});
+    action("moveStepsUp")->trigger();
+    EXPECT_EQ(requests(), (std::vector{B, C, A}));
+    EXPECT_EQ(doc()->selectedSteps(), (std::set<int>{0, 1}));
+    EXPECT_EQ(doc()->undoStack()->text(doc()->undoStack()->index() - 1), QStringLiteral("Move 2 steps up"));
+    action("moveStepsDown")->trigger();
+    EXPECT_EQ(requests(), (std::vector{A, B, C}));
+    action("duplicateSteps")->trigger();
+    EXPECT_EQ(requests(), (std::vector{A, B, C, B, C}));
+    EXPECT_EQ(doc()->selectedSteps(), (std::set<int>{3, 4}));
 }
 
 TEST_F(AuthoringTest, TheStartIsEditedAtStepZeroOnly)

@@ -125,6 +125,17 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     connect(maneuvers_, &ManeuverDock::openScriptRequested, this, &MainWindow::open);
     connect(maneuvers_, &ManeuverDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
     connect(viewport_, &Viewport::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
+    connect(viewport_, &Viewport::startEditRefused, this, [this] {
+        if (quiet_) return;
+        const auto answer = QMessageBox::question(
+            this, tr("Edit the start"),
+            tr("Cubes are added, removed and moved in the start configuration, before step 1; the view shows the "
+               "configuration before step %1.\n\nMake this configuration the new start? The steps before it leave the "
+               "script (Undo brings them back).")
+                .arg(doc_.currentStep() + 1),
+            QMessageBox::Yes | QMessageBox::No, QMessageBox::No);
+        if (answer == QMessageBox::Yes) doc_.makeCurrentTheStart();
+    });
     connect(&doc_, &Document::modifiedChanged, this, &MainWindow::updateTitle);
     connect(&doc_, &Document::fileChanged, this, &MainWindow::updateTitle);
 
@@ -204,6 +215,11 @@ void MainWindow::createMenus()
     scriptMenu->addSeparator();
     for (QAction* a : maneuvers_->stepActions())
         if (a != maneuvers_->recordAction()) scriptMenu->addAction(a);
+    scriptMenu->addSeparator();
+    scriptMenu->addAction(tr("Ste&p"), QKeySequence(Qt::CTRL | Qt::Key_Right), maneuvers_, [this] { maneuvers_->step(); });
+    scriptMenu->addAction(tr("P&lay"), QKeySequence(Qt::Key_F5), maneuvers_, &ManeuverDock::play);
+    scriptMenu->addAction(tr("S&top"), QKeySequence(Qt::SHIFT | Qt::Key_F5), maneuvers_, &ManeuverDock::stop);
+    scriptMenu->addAction(tr("Back to the S&tart"), QKeySequence(Qt::CTRL | Qt::Key_Home), maneuvers_, &ManeuverDock::reset);
     scriptMenu->addSeparator();
     scriptMenu->addAction(tr("Make This Configuration the &Start"), this, [this] {
         const QString why = doc_.makeCurrentTheStart();

@@ -448,12 +448,14 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e)
         if (!hit) return;
         const QString why = doc_->addCube(hit->cell + hit->normal);
         if (!why.isEmpty()) emit statusMessage(tr("Cannot add a cube: %1").arg(why));
+        if (!why.isEmpty() && doc_->currentStep() > 0) emit startEditRefused();
         return;
     }
     if (mode_ == Mode::RemoveCubes) {
         if (!hit) return;
         const QString why = doc_->removeCubes({hit->id});
         if (!why.isEmpty()) emit statusMessage(tr("Cannot remove cube %1: %2").arg(hit->id).arg(why));
+        if (!why.isEmpty() && doc_->currentStep() > 0) emit startEditRefused();
         return;
     }
     std::set<int> sel = (e->modifiers() & Qt::ControlModifier) ? view_.selected : std::set<int>{};
@@ -476,12 +478,14 @@ void Viewport::moveSelection(const core::Vec3i& offset)
 {
     const QString why = doc_->moveCubes(view_.selected, offset);
     if (!why.isEmpty()) emit statusMessage(tr("Cannot move the selection: %1").arg(why));
+    if (!why.isEmpty() && doc_->currentStep() > 0) emit startEditRefused();
 }
 
 void Viewport::removeSelection()
 {
     const QString why = doc_->removeCubes(view_.selected);
     if (!why.isEmpty()) emit statusMessage(tr("Cannot remove the selection: %1").arg(why));
+    if (!why.isEmpty() && doc_->currentStep() > 0) emit startEditRefused();
 }
 
 void Viewport::keyPressEvent(QKeyEvent* e)

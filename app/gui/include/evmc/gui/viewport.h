@@ -92,6 +92,8 @@ signals:
     void selectionChanged();
     void animationFinished();
     void shownStepChanged(int step);
+    // An edit of the cubes was refused because the view is past the start.
+    void startEditRefused();
     // The magnets currently on (during an animation), cube ID -> polarities.
     void magnetsChanged(const evmc::app::Polarities& p);
 
