@@ -201,6 +201,17 @@
         <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
         <translation>die Startkonfiguration wird nur vor Schritt 1 bearbeitet (die Ansicht zeigt die Konfiguration vor Schritt %1): gehen Sie zum Start, oder machen Sie diese Konfiguration zum neuen Start (Menü Skript)</translation>
     </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>die neue Reihenfolge enthält nicht jeden Schritt genau einmal</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation>
+            <numerusform>%n Schritt umordnen</numerusform>
+            <numerusform>%n Schritte umordnen</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ForcesDock</name>

@@ -201,6 +201,17 @@
         <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
         <translation>la configuration de départ ne se modifie qu&apos;avant l&apos;étape 1 (la vue montre la configuration avant l&apos;étape %1) : revenez au départ, ou faites de cette configuration le nouveau départ (menu Script)</translation>
     </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>le nouvel ordre ne contient pas chaque étape une fois</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation>
+            <numerusform>Réordonner %n étape</numerusform>
+            <numerusform>Réordonner %n étapes</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ForcesDock</name>

@@ -195,6 +195,16 @@
         <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
         <translation>開始構成はステップ 1 の前でのみ編集できます（表示はステップ %1 の前の構成です）。開始に戻るか、この構成を新しい開始にしてください（スクリプトメニュー）</translation>
     </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>新しい順序にすべてのステップが 1 回ずつ含まれていません</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation>
+            <numerusform>%n 個のステップを並べ替え</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ForcesDock</name>

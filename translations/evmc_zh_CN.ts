@@ -195,6 +195,16 @@
         <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
         <translation>起始构型只能在第 1 步之前编辑（视图显示第 %1 步之前的构型）：请回到起点，或将此构型设为新的起点（脚本菜单）</translation>
     </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>新顺序没有恰好包含每个步骤一次</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation>
+            <numerusform>重新排序 %n 个步骤</numerusform>
+        </translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ForcesDock</name>

@@ -242,6 +242,26 @@ TEST_F(AuthoringTest, SeveralSelectedStepsMoveAsABlock)
     EXPECT_EQ(doc()->selectedSteps(), (std::set<int>{3, 4}));
 }
 
+TEST_F(AuthoringTest, DraggingStepsInTheListIsOneNamedChange)
+{
+    recordThree();
+    // What QListWidget does on an internal drop: its model moves the row.
+    auto* model = dock()->stepList()->model();
+    ASSERT_TRUE(model->moveRow(QModelIndex(), 2, QModelIndex(), 0));
+    QTest::qWait(20);
+    EXPECT_EQ(requests(), (std::vector{C, A, B}));
+    EXPECT_EQ(doc()->undoStack()->text(doc()->undoStack()->index() - 1), QStringLiteral("Move step 3 to 1"));
+    EXPECT_EQ(dock()->stepList()->count(), 3);
+    EXPECT_TRUE(dock()->stepText(0).startsWith(QStringLiteral("1. "))) << "the list is numbered again";
+    doc()->undoStack()->undo();
+    EXPECT_EQ(requests(), (std::vector{A, B, C}));
+    std::vector<int> order{2, 1, 0};
+    EXPECT_EQ(doc()->reorderSteps(order), QString());
+    EXPECT_EQ(requests(), (std::vector{C, B, A}));
+    EXPECT_EQ(doc()->undoStack()->text(doc()->undoStack()->index() - 1), QStringLiteral("Reorder 2 steps"));
+    EXPECT_NE(doc()->reorderSteps({0, 0, 1}), QString());
+}
+
 TEST_F(AuthoringTest, TheStartIsEditedAtStepZeroOnly)
 {
     recordThree();

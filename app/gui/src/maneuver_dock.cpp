@@ -26,6 +26,8 @@ namespace evmc::app {
 
 namespace {
 
+constexpr int kStepRole = Qt::UserRole + 1; // the step's index when the list was built
+
 QString builtInTitle(const QString& path)
 {
     const auto text = readText(path);
@@ -192,12 +194,30 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
         stop();
         doc_->setCurrentStep(steps_->row(item));
     });
-    // A drag moves one step; the list is rebuilt from the document afterwards.
-    connect(steps_->model(), &QAbstractItemModel::rowsMoved, this, [this](const QModelIndex&, int first, int last, const QModelIndex&, int row) {
-        const int to = row > first ? row - 1 : row;
-        QTimer::singleShot(0, this, [this, first, last, to] {
-            if (first == last) report(doc_->moveStepTo(first, to));
-            else rebuildList();
+    // After a drag the list's order goes to the document as one change (a drop of several rows
+    // moves them one by one); the list is then rebuilt from the document.
+    connect(steps_->model(), &QAbstractItemModel::rowsMoved, this, [this] {
+        if (dropPending_) return;
+        dropPending_ = true;
+        QTimer::singleShot(0, this, [this] {
+            dropPending_ = false;
+            std::vector<int> order;
+            for (int k = 0; k < steps_->count(); ++k) order.push_back(steps_->item(k)->data(kStepRole).toInt());
+            // One step taken out and put back elsewhere reads as "Move step 3 to 1".
+            for (int from = 0; from < int(order.size()); ++from)
+                for (int to = 0; to < int(order.size()); ++to) {
+                    std::vector<int> one(order.size());
+                    for (int k = 0; k < int(one.size()); ++k) one[k] = k;
+                    one.erase(one.begin() + from);
+                    one.insert(one.begin() + to, from);
+                    if (from != to && one == order) {
+                        report(doc_->moveStepTo(from, to));
+                        return;
+                    }
+                }
+            const QString why = doc_->reorderSteps(order);
+            if (!why.isEmpty()) rebuildList();
+            report(why);
         });
     });
     layout->addWidget(steps_, 2);
@@ -305,6 +325,7 @@ void ManeuverDock::rebuildList()
         if (s.pause_s > 0) text += QLatin1Char(' ') + tr("(wait %1 s)").arg(s.pause_s);
         if (!s.options.empty()) text += QLatin1Char(' ') + tr("[own timing]");
         auto* item = new QListWidgetItem(text, steps_);
+        item->setData(kStepRole, k);
         if (const core::Refusal* why = doc_->refusal(k)) {
             item->setText(tr("%1  -- step %2 illegal: %3").arg(text).arg(k + 1).arg(translated(why->message())));
             item->setToolTip(item->text());

@@ -281,6 +281,28 @@ QString Document::moveStepTo(int from, int to)
     return pushScript(std::move(after), current_, {to}, std::min(from, to), tr("Move step %1 to %2").arg(from + 1).arg(to + 1));
 }
 
+QString Document::reorderSteps(const std::vector<int>& order)
+{
+    std::vector<int> sorted = order;
+    std::sort(sorted.begin(), sorted.end());
+    for (int k = 0; k < int(sorted.size()); ++k)
+        if (sorted[k] != k || int(sorted.size()) != stepCount()) return tr("the new order does not hold every step once");
+    int first = -1, moved = 0;
+    for (int k = 0; k < int(order.size()); ++k)
+        if (order[k] != k) {
+            if (first < 0) first = k;
+            ++moved;
+        }
+    if (first < 0) return tr("nothing changed");
+    core::Script after = script_;
+    std::set<int> sel;
+    for (int k = 0; k < int(order.size()); ++k) {
+        after.steps[k] = script_.steps[order[k]];
+        if (selection_.contains(order[k])) sel.insert(k);
+    }
+    return pushScript(std::move(after), current_, sel, first, tr("Reorder %n steps", nullptr, moved));
+}
+
 QString Document::setStepOptions(int k, double pause_s, const core::StepOptions& options)
 {
     if (k < 0 || k >= stepCount()) return tr("there is no step %1").arg(k + 1);

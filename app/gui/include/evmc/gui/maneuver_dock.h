@@ -79,6 +79,7 @@ private:
     QList<QAction*> stepActions_;
     bool playing_ = false;
     bool syncing_ = false;
+    bool dropPending_ = false;
 };
 
 } // namespace evmc::app

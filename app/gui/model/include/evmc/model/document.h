@@ -87,6 +87,8 @@ public:
     QString moveSteps(const std::set<int>& steps, int delta);
     // Moves one step to another place (a drag in the list).
     QString moveStepTo(int from, int to);
+    // Any new order (order[k] = the old index of the step that goes to place k): a drag of several.
+    QString reorderSteps(const std::vector<int>& order);
     QString setStepOptions(int k, double pause_s, const core::StepOptions& options);
     // A wait before step k (k = stepCount(): nothing follows, refused).
     QString insertWait(int k, double seconds);
