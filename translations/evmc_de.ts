@@ -1246,6 +1246,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Nach %1 Manövern abgebrochen; %2 von %3 Würfeln am Ziel.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Kürzen: der beste vollständige Plan bisher hat %1 Manöver (Abbrechen behält ihn).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
@@ -2196,10 +2200,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>%1: OK (%2 Würfel, %3 Manöver)</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf abgebrochen wurde.</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>Serielle Schnittstelle oder pty-Pfad</translation>
     </message>
@@ -2266,10 +2266,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>unterbrochen: Abbruch, alle Magnete aus</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet, %3 ACKs, %4 NAKs, letzte Umlaufzeit %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2464,26 +2460,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Die Manöver eines Skripts physikalisch simulieren (ODE, Magnetkräfte) und das Ergebnis melden</translation>
     </message>
     <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>Fall                Artikel s  simuliert s  Fehler Schwung s  Ergebnis</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>simuliert: Start bis zur Fangverbindung; Schwung: Start bis zum Aufeinandertreffen der Flächen.</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>Alle Fälle liegen innerhalb von 20 % der Werte aus dem Artikel.</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>Einige Fälle weichen mehr als 20 % vom Artikel ab.</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1: %2 Versuche pro Manövertyp, Fehlausrichtung bis %3 mm, Strom x %4</translation>
     </message>
@@ -2524,10 +2500,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Scharnierwinkel über der Zeit darstellen (.png oder .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>Die gemessenen Fälle aus dem Artikel simulieren und vergleichen</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Monte-Carlo-Erfolgsraten mit N Versuchen pro Manövertyp</translation>
     </message>
@@ -2538,10 +2510,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Faktor für jeden Magnetstrom (Standard 1)</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>Startimpuls, s (Standard: der kalibrierte Wert)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2660,10 +2628,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>fehlerhafte Eingabe</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Traversen); %5 von %6 Würfeln am Ziel (%7 %); %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Ziel mit Verschiebung %1 platziert</translation>
     </message>
@@ -2732,20 +2696,12 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>das SpOC-3-Problem in %1 kann nicht gelesen werden</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt: geben Sie --cap N an</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome braucht --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan braucht --from A und --to B oder --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1: %2 von %3 Befehlen; Punktzahl %4 (Fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2788,12 +2744,116 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>%1 enthält keine Manöver zum Simulieren (eine Form, kein Skript)</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Prozessorsekunden für die konstruktiven Versuche (Vorgabe 20; 240 mit --spoc3)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Überquerungen); %5 von %6 Würfeln am Ziel (%7 %); %8 s Prozessorzeit, %9 s Echtzeit (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Gekürzt von %1 Manövern, dem ersten vollständigen Plan</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short: die Befehle und -1; full: mit -1 aufgefüllt auf die 2 x Obergrenze + 1 Einträge des Evaluators (Standard short)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Das gesamte Budget in Prozessorsekunden, für Aufbau und Kürzung des Plans (Standard 20; 240 mit --spoc3)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Startwert der Zufallsentscheidungen des Planers (Standard 1); Versuche enden weiterhin nach Prozessorzeit, daher können Pläne zwischen Läufen leicht abweichen</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; ist keine positive ganze Zahl</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; ist weder short noch full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format braucht --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt (keine problem.json): --cap N angeben</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1: %2 von %3 Befehlen, %4 von %5 Würfeln platziert; %6 Punktzahl %7, Fitness %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>offizielle</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>inoffizielle (keine problem.json)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>Die Fälle der Veröffentlichung mit Ablaufplänen ihrer Länge (Zahlen der Veröffentlichung: 1,53 s, 1,03 s, 1,13 s sind ihre programmierten Ablaufpläne, keine gemessenen Schwünge; die Aufteilung in Start, Weg und Fang sind die Standardanteile von core, nicht die der Veröffentlichung). Was die Physik dazu sagt:</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>Kern: mu = 874 der Veröffentlichung bei jedem Strom</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>Kern: physikalisches Modell (entmagnetisierter, sättigender Stab; nichts angepasst)</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>Fall                 Plan s      Schwung s  gefangen s  Rest s  Spitze Grad/s  Aufprall Grad/s  Aufprall mm/s  min. Start s  min. Weg s  Ergebnis</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>Schwung: Start bis zum Aufeinandertreffen der Flächen; gefangen: Start bis zur Fangbindung; Rest: verbleibender Plan nach dem Fang; min. Start / min. Weg: kürzeste Phase, die noch fängt (Bisektion, 1 ms), die anderen wie geplant.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>%1 von %2 Fällen mit den Ablaufplänen der Veröffentlichung gefangen.</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>Startimpuls, s (Standard: die Startphase des Skripts)</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>Integrationsschritt, s (Standard 0,0002)</translation>
+    </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>Kraftgesetz: mu (mu = 874 der Veröffentlichung bei jedem Strom, Standard) oder physical (sättigender Kern)</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; ist kein Schritt von 0,000001 bis 0,005 s</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; ist weder mu noch physical</translation>
+    </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Fällt die Verbindung aus (keine Antwort, beschädigte oder verlorene Bytes), wird vor dem Schließen des Ports ABORT geschrieben. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf gestoppt wurde (abgebrochen, Funkmodul des Senders ausgefallen oder der Sender hörte den Host nicht mehr).</translation>
+    </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ABORT %1-mal geschrieben, bevor der Port geschlossen wurde (unbestätigt; ohne den Host stoppt der Sender einen Lauf nach 1 s von selbst)</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet (%3 vom Sender als beschädigt gemeldet, %4 unbeantwortet), %5 ACKs, %6 NAKs, %7 beschädigte Antworten empfangen, letzte Umlaufzeit %8 ms.</translation>
     </message>
 </context>
 <context>
@@ -2915,14 +2975,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Zeitplan abgeschlossen: %1 Befehle in %2 Slots</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>der Sender hat den Lauf angehalten: er empfängt den Host nicht mehr</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>der Lauf wurde am Sender angehalten</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 nimmt keine Daten an: %2 Bytes warten seit %3 ms</translation>
     </message>
@@ -2935,12 +2987,52 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>der Sender antwortet nicht (%1 %2-mal gesendet, keine Antwort)</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 erneut gesendet (Versuch %3)</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 ist verschwunden (ausgesteckt oder die Gegenseite wurde geschlossen): %2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>%1 kann nicht geöffnet werden: Zugriff verweigert. Fügen Sie Ihren Benutzer der Gruppe „%2“ hinzu (sudo usermod -aG %2 $USER) und melden Sie sich ab und wieder an</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>%1 kann nicht geöffnet werden: %2 (ist es in einem anderen Programm geöffnet, etwa einem seriellen Monitor?)</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>sein Funkmodul bestätigt seine Sendungen nicht (Funkfehler)</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ABORT seq %1 %2-mal geschrieben, bevor der Port freigegeben wird (ohne auf die Antwort zu warten)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 erneut gesendet: beim Sender beschädigt angekommen (Versuch %3)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 erneut gesendet: keine Antwort (Versuch %3)</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>die Leitung zum Sender beschädigt Daten: %1 wurde %2-mal gesendet; beim Sender kamen %3 der Kopien beschädigt an, %4 beschädigte Antworten kamen zurück, und %5 Kopien blieben ganz ohne Antwort (Kabel und Baudrate prüfen)</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>das Funkmodul des Senders ist in Slot %1 ausgefallen (eine Sendung wurde nicht bestätigt): der Lauf wurde gestoppt, %2 von %3 Befehlen nicht gesendet; die Würfel schalten über ihren Watchdog ab</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er stand selbst 1 s oder länger still und konnte den Host nicht hören; %2 von %3 Befehlen nicht gesendet</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er hört den Host nicht mehr; %2 von %3 Befehlen nicht gesendet</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>der Lauf wurde am Sender gestoppt (Slot %1); %2 von %3 Befehlen nicht gesendet</translation>
     </message>
 </context>
 <context>
@@ -3368,6 +3460,38 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>not simulated</source>
         <translation>nicht simuliert</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>dem Planer ist der Speicher ausgegangen</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>das Ziel beliebig zu platzieren vergleicht jeden Würfel mit jeder Zielzelle: %1 Würfel sind mehr als die %2, die das verkraftet (platzieren Sie das Ziel selbst)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>Start und Ziel umfassen %1 x %2 x %3 Zellen, und das Gitter des Planers über diesem Quader hätte %4 Zellen, mehr als seine Grenze von %5 (platzieren Sie das Ziel näher am Start oder beliebig)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>kein JSON-Objekt: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>erwartet eine ganze Zahl von mindestens %1</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>nennt %1 Würfel, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>nennt %1 Würfeltypen, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>erwartet eine Zahl von 0 bis unter 1</translation>
     </message>
 </context>
 </TS>

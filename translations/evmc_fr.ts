@@ -1246,6 +1246,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Annulé après %1 manœuvres ; %2 cubes sur %3 sur la cible.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Raccourcissement : le meilleur plan complet jusqu&apos;ici compte %1 manœuvres (Annuler le conserve).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
@@ -2196,10 +2200,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>%1 : OK (%2 cubes, %3 manœuvres)</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>Transmet les commandes d&apos;aimants temporisées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend la réponse de l&apos;émetteur (un Nano se réinitialise à l&apos;ouverture de son port), téléverse la séquence au rythme que permet la file d&apos;attente de l&apos;émetteur, l&apos;arme et, avec --trigger, la lance ; sinon, le bouton de l&apos;émetteur la lance. Ctrl-C interrompt : tous les aimants éteints. Code de sortie 0 si la séquence s&apos;est déroulée jusqu&apos;au bout, 3 si la liaison a échoué ou si l&apos;exécution a été interrompue.</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>Port série ou chemin de pty</translation>
     </message>
@@ -2266,10 +2266,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>interrompu : abandon, tous les aimants éteints</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>Liaison : %1 trames envoyées, %2 renvoyées, %3 ACK, %4 NAK, dernier aller-retour %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2464,26 +2460,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>Simuler physiquement les manœuvres d&apos;un script (ODE, forces magnétiques) et indiquer le résultat</translation>
     </message>
     <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>cas                 article s     simulé s  erreur bascule s  résultat</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>simulé : du lancement à la liaison de capture ; bascule : du lancement au contact des faces.</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>Tous les cas sont à moins de 20 % des valeurs de l&apos;article.</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>Certains cas s&apos;écartent de plus de 20 % de l&apos;article.</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1 : %2 essais par type de manœuvre, désalignement jusqu&apos;à %3 mm, courant x %4</translation>
     </message>
@@ -2524,10 +2500,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>Tracer l&apos;angle de charnière en fonction du temps (.png ou .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>Simuler les cas mesurés de l&apos;article et comparer</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Taux de réussite Monte Carlo avec N essais par type de manœuvre</translation>
     </message>
@@ -2538,10 +2510,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Facteur appliqué à chaque courant d&apos;aimant (1 par défaut)</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>Impulsion de lancement, s (par défaut : la valeur calibrée)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2660,10 +2628,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>entrée invalide</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 sur la cible (%7 %) ; %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Cible placée à la translation %1</translation>
     </message>
@@ -2732,20 +2696,12 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>impossible de lire le problème SpOC-3 dans %1</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>la limite de commandes du problème SpOC-3 &apos;%1&apos; est inconnue : indiquez --cap N</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome nécessite --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan nécessite --from A et --to B, ou --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1 : %2 commandes sur %3 ; score %4 (fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2788,12 +2744,116 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>%1 ne contient aucune manœuvre à simuler (une forme, pas un script)</translation>
     </message>
     <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Secondes de processeur pour les tentatives constructives (20 par défaut ; 240 avec --spoc3)</translation>
-    </message>
-    <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 à la cible (%7 %) ; %8 s de temps processeur, %9 s de temps réel (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Raccourci à partir de %1 manœuvres, le premier plan complet</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short : les commandes et -1 ; full : complété par des -1 jusqu&apos;aux 2 x plafond + 1 entrées de l&apos;évaluateur (short par défaut)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Le budget total en secondes de processeur, construction et raccourcissement du plan (20 par défaut ; 240 avec --spoc3)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Graine des choix aléatoires du planificateur (1 par défaut) ; les essais s&apos;arrêtent toujours sur le temps processeur, les plans peuvent donc varier un peu d&apos;une exécution à l&apos;autre</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; n&apos;est pas un nombre entier positif</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; n&apos;est ni short ni full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format nécessite --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>le plafond de commandes du problème SpOC-3 &apos;%1&apos; n&apos;est pas connu (pas de problem.json) : indiquez --cap N</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1 : %2 commandes sur %3, %4 cubes sur %5 placés ; score %6 %7, fitness %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>officiel</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>non officiel (pas de problem.json)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>Les cas de l&apos;article sur des séquences de la durée de l&apos;article (chiffres de l&apos;article : 1,53 s, 1,03 s, 1,13 s sont ses séquences programmées, pas des basculements mesurés ; la répartition en lancement, trajet et capture suit les proportions par défaut de core, pas celles de l&apos;article). Ce qu&apos;en dit la physique :</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>noyau : mu = 874 de l&apos;article à tout courant</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>noyau : modèle physique (barreau démagnétisé, saturant ; rien d&apos;ajusté)</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>cas                  séquence s  bascule s  capturé s  reste s  pic deg/s  impact deg/s  impact mm/s  lancement min s  trajet min s  résultat</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>bascule : du lancement à la rencontre des faces ; capturé : du lancement à la liaison de capture ; reste : séquence restante après la capture ; lancement / trajet min : phase la plus courte qui capture encore (bissection, 1 ms), les autres comme prévu.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>%1 cas sur %2 capturés avec les séquences de l&apos;article.</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>Simuler les cas de l&apos;article sur ses séquences : bascule, capture, temps restant, phases les plus courtes</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>Impulsion de lancement, s (par défaut : la phase de lancement du script)</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>Pas d&apos;intégration, s (par défaut 0,0002)</translation>
+    </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>Loi de force : mu (mu = 874 de l&apos;article à tout courant, par défaut) ou physical (noyau saturant)</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; n&apos;est pas un pas de 0,000001 à 0,005 s</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; n&apos;est ni mu ni physical</translation>
+    </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>Transmet les commandes d&apos;aimants programmées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend que l&apos;émetteur réponde (un Nano se réinitialise à l&apos;ouverture de son port), envoie le programme au rythme que permet la file de l&apos;émetteur, l&apos;arme et, avec --trigger, le démarre ; sinon le bouton de l&apos;émetteur le démarre. Ctrl-C interrompt : tous les aimants éteints. Si la liaison échoue (pas de réponse, octets endommagés ou perdus), ABORT est écrit avant de fermer le port. Code de sortie 0 si le programme est allé à son terme, 3 si la liaison a échoué ou si l&apos;exécution a été arrêtée (interrompue, radio de l&apos;émetteur en panne, ou l&apos;émetteur ne recevait plus l&apos;hôte).</translation>
+    </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ABORT écrit %1 fois avant de fermer le port (non confirmé ; sans l&apos;hôte, l&apos;émetteur arrête de lui-même une exécution après 1 s)</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>Liaison : %1 trames envoyées, %2 renvoyées (%3 signalées endommagées par l&apos;émetteur, %4 sans réponse), %5 ACK, %6 NAK, %7 réponses endommagées reçues, dernier aller-retour %8 ms.</translation>
     </message>
 </context>
 <context>
@@ -2915,14 +2975,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>séquence terminée : %1 commandes dans %2 créneaux</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>l&apos;émetteur a arrêté l&apos;exécution : il ne reçoit plus l&apos;hôte</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>l&apos;exécution a été arrêtée sur l&apos;émetteur</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 n&apos;accepte pas de données : %2 octets en attente depuis %3 ms</translation>
     </message>
@@ -2935,12 +2987,52 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>l&apos;émetteur ne répond pas (%1 envoyé %2 fois, sans réponse)</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 renvoyé (tentative %3)</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 a disparu (débranché, ou son autre extrémité a été fermée) : %2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>impossible d&apos;ouvrir %1 : permission refusée. Ajoutez votre utilisateur au groupe « %2 » (sudo usermod -aG %2 $USER), puis déconnectez-vous et reconnectez-vous</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>impossible d&apos;ouvrir %1 : %2 (est-il ouvert dans un autre programme, comme un moniteur série ?)</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>sa radio ne confirme pas ses envois (défaut radio)</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ABORT seq %1 écrit %2 fois avant de lâcher le port (sans attendre sa réponse)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 renvoyé : l&apos;émetteur l&apos;a reçu endommagé (essai %3)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 renvoyé : pas de réponse (essai %3)</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>la ligne vers l&apos;émetteur endommage les données : %1 a été envoyé %2 fois ; l&apos;émetteur a reçu %3 des copies endommagées, %4 réponses endommagées sont revenues et %5 copies sont restées sans réponse (vérifiez le câble et le débit)</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>la radio de l&apos;émetteur a failli au créneau %1 (un envoi n&apos;a pas été confirmé) : l&apos;exécution a été arrêtée, %2 commandes sur %3 non envoyées ; les cubes s&apos;éteignent par leur chien de garde</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>l&apos;émetteur a arrêté l&apos;exécution au créneau %1 : il a lui-même été bloqué 1 s ou plus et ne pouvait pas entendre l&apos;hôte ; %2 commandes sur %3 non envoyées</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>l&apos;émetteur a arrêté l&apos;exécution au créneau %1 : il ne reçoit plus l&apos;hôte ; %2 commandes sur %3 non envoyées</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>l&apos;exécution a été arrêtée à l&apos;émetteur (créneau %1) ; %2 commandes sur %3 non envoyées</translation>
     </message>
 </context>
 <context>
@@ -3368,6 +3460,38 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>not simulated</source>
         <translation>non simulé</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>le planificateur a manqué de mémoire</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>placer la cible n&apos;importe où compare chaque cube à chaque cellule cible : %1 cubes dépassent les %2 que cela admet (placez la cible vous-même)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>le départ et la cible couvrent %1 x %2 x %3 cellules, et la grille du planificateur sur ce pavé aurait %4 cellules, plus que sa limite de %5 (placez la cible plus près du départ, ou n&apos;importe où)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>pas un objet JSON : %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>nombre entier d&apos;au moins %1 attendu</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>indique %1 cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>indique %1 types de cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>nombre de 0 à moins de 1 attendu</translation>
     </message>
 </context>
 </TS>
