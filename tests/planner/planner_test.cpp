@@ -68,7 +68,7 @@ INSTANTIATE_TEST_SUITE_P(Paper, PaperShapes,
                          ::testing::Values(PaperCase{"chair", "table", true, 22}, PaperCase{"chair", "table", false, 22},
                                            PaperCase{"table", "couch", true, 40},
                                            PaperCase{"table", "couch", false, 40}),
-                         [](const ::testing::TestParamInfo<PaperCase>& info) { return caseName(info.param); });
+                         [](const ::testing::TestParamInfo<PaperCase>& param_info) { return caseName(param_info.param); });
 
 TEST(Planner, RandomPairsAreSolvedWithLegalPlans)
 {
