@@ -1,8 +1,9 @@
 #include "cli/cli.h"
 #include "cli/core_text.h"
 
+#include "gui/model/save_file.h"
+
 #include <QCoreApplication>
-#include <QSaveFile>
 
 #include <cstdio>
 #include <iterator>
@@ -90,12 +91,9 @@ bool loadScript(Context& ctx, const QString& path, core::Script& script)
 
 bool writeFile(Context& ctx, const QString& path, const QByteArray& bytes)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        printError(ctx, Text::tr("cannot write '%1': %2").arg(path, f.errorString()));
-        return false;
-    }
-    return true;
+    const QString error = saveFile(path, bytes);
+    if (!error.isEmpty()) printError(ctx, error);
+    return error.isEmpty();
 }
 
 bool wantsHelp(const Context& ctx)

@@ -61,7 +61,8 @@ bool wantsHelp(const Context& ctx);
 // Loads a script or shape file (JSON or CSV); prints every error with its location and returns
 // false when the file cannot be used.
 bool loadScript(Context& ctx, const QString& path, core::Script& script);
-// Writes a whole file through QSaveFile (the old file stays intact on failure); prints the error.
+// Writes a whole file through saveFile (gui/model/save_file.h) (the old file stays byte-identical on any
+// failure); prints why it failed. Callers return kExitFailure when it does.
 bool writeFile(Context& ctx, const QString& path, const QByteArray& bytes);
 
 // Command implementations (one file each).

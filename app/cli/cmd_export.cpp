@@ -10,7 +10,6 @@
 
 #include <QCommandLineParser>
 #include <QFileInfo>
-#include <QSaveFile>
 
 namespace evmc::app::cli {
 

@@ -7,11 +7,11 @@
 #include "evmc/core/json.h"
 #include "evmc/physics/core_model.h"
 #include "evmc/physics/force_table.h"
+#include "evmc/physics/input_ranges.h"
 
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFile>
-#include <QSaveFile>
 
 #include <cmath>
 #include <map>
@@ -48,6 +48,37 @@ bool parseList(const QString& text, double scale, std::vector<double>& out)
         out.push_back(v * scale);
     }
     return !out.empty();
+}
+
+// Every gap of an option in (0, kMaxGap_m] and every current within +-kMaxCurrent_A (docs/forces.md,
+// "Input ranges"), checked before any computation.
+bool gapsInRange(Context& ctx, const char* option, const std::vector<double>& gaps_m)
+{
+    for (double g : gaps_m)
+        if (!(g > 0 && g <= physics::kMaxGap_m))
+            return printError(ctx, Text::tr("%1: the gap %2 mm is out of range (above 0, up to %3 mm)")
+                                       .arg(QLatin1String(option), g6(g * 1e3), g6(physics::kMaxGap_m * 1e3))),
+                   false;
+    return true;
+}
+
+bool currentsInRange(Context& ctx, const char* option, const std::vector<double>& currents_A)
+{
+    for (double i : currents_A)
+        if (!(std::fabs(i) <= physics::kMaxCurrent_A))
+            return printError(ctx, Text::tr("%1: the current %2 A is out of range (-%3 to %3 A)")
+                                       .arg(QLatin1String(option), g6(i), g6(physics::kMaxCurrent_A))),
+                   false;
+    return true;
+}
+
+// No NaN or infinity reaches a file: a result that is not finite fails the command instead.
+bool allFinite(Context& ctx, std::initializer_list<double> values)
+{
+    for (double v : values)
+        if (!std::isfinite(v))
+            return printError(ctx, Text::tr("the computation gave a value that is not a finite number; nothing was written")), false;
+    return true;
 }
 
 // The options every subcommand shares: which coil, arrangement, method and core model.
@@ -92,7 +123,15 @@ bool readFit(Context& ctx, const QString& path, physics::MuModel& mu)
             printError(ctx, Text::tr("%1:%2:%3: coefficients: expected a number").arg(path).arg(v.line).arg(v.column));
             return false;
         }
+        if (!std::isfinite(v.number) || std::fabs(v.number) > 1e9) {
+            printError(ctx, Text::tr("%1:%2:%3: coefficients: %4 is out of range (at most 1e9 either way)").arg(path).arg(v.line).arg(v.column).arg(g6(v.number)));
+            return false;
+        }
         mu.coefficients.push_back(v.number);
+    }
+    if (mu.coefficients.size() > 7) {
+        printError(ctx, Text::tr("%1: %2 coefficients; a fit has at most 7 (degree 6)").arg(path).arg(mu.coefficients.size()));
+        return false;
     }
     return true;
 }
@@ -124,7 +163,7 @@ bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o
     if (p.isSet(o.mu) && p.isSet(o.fit)) return printError(ctx, Text::tr("give --mu or --fit, not both")), false;
     if (p.isSet(o.mu)) {
         const double mu = p.value(o.mu).toDouble(&ok);
-        if (!ok || !(mu > 0)) return printError(ctx, Text::tr("--mu '%1' is not a positive number").arg(p.value(o.mu))), false;
+        if (!ok || !(mu > 0 && mu <= 1e6)) return printError(ctx, Text::tr("--mu '%1' is not a number above 0, up to 1e6").arg(p.value(o.mu))), false;
         m.options.mu.coefficients = {mu};
         m.options.mu_given = true;
     }
@@ -187,12 +226,14 @@ int sweep(Context& ctx, const QStringList& args)
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     std::vector<double> gaps;
     if (!parseList(p.value(gap), 1e-3, gaps)) return printError(ctx, Text::tr("--gap '%1' is not FROM:TO:STEP or a list of millimetres").arg(p.value(gap))), kExitBadInput;
+    if (!gapsInRange(ctx, "--gap", gaps)) return kExitBadInput;
     double amps = m.coil.current_A;
     if (p.isSet(current)) {
         bool ok = false;
         amps = p.value(current).toDouble(&ok);
         if (!ok || !std::isfinite(amps)) return printError(ctx, Text::tr("--current '%1' is not a number of amperes").arg(p.value(current))), kExitBadInput;
     }
+    if (!currentsInRange(ctx, "--current", {amps})) return kExitBadInput;
     const ForceModel model(m.coil, m.arrangement, m.options);
     if (!checkGaps(ctx, model, gaps)) return kExitBadInput;
     QVector<double> mx, my;
@@ -210,6 +251,8 @@ int sweep(Context& ctx, const QStringList& args)
     const auto points = model.sweep(gaps, amps);
     const double seconds = double(timer.nsecsElapsed()) * 1e-9;
     QString csv = QStringLiteral("gap_mm,current_A,force_N,fx_N,fy_N,fz_N,core_scale\n");
+    for (const auto& pt : points)
+        if (!allFinite(ctx, {pt.separation_N, pt.force_N.x, pt.force_N.y, pt.force_N.z, pt.core_scale})) return kExitFailure;
     for (const auto& pt : points)
         csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n").arg(g10(pt.gap_m * 1e3), g10(pt.current_A), g10(pt.separation_N), g10(pt.force_N.x),
                                                              g10(pt.force_N.y), g10(pt.force_N.z), g10(pt.core_scale));
@@ -261,6 +304,7 @@ int table(Context& ctx, const QStringList& args)
         return printError(ctx, Text::tr("--gap '%1' needs at least two gaps in millimetres").arg(p.value(gap))), kExitBadInput;
     if (!parseList(p.value(current), 1, currents))
         return printError(ctx, Text::tr("--current '%1' is not FROM:TO:STEP or a list of amperes").arg(p.value(current))), kExitBadInput;
+    if (!gapsInRange(ctx, "--gap", gaps) || !currentsInRange(ctx, "--current", currents)) return kExitBadInput;
     if (!p.isSet(out)) return printError(ctx, Text::tr("forces table needs --out FILE")), kExitBadInput;
     const ForceModel model(m.coil, m.arrangement, m.options);
     if (!checkGaps(ctx, model, gaps)) return kExitBadInput;
@@ -321,6 +365,11 @@ int calibrate(Context& ctx, const QStringList& args)
     AirForces air{model, {}};
     const physics::Calibration c = physics::calibrate(f.rows, std::ref(air), deg);
     if (c.error) return printError(ctx, translated(*c.error)), kExitBadInput;
+    for (double v : c.mu.coefficients)
+        if (!allFinite(ctx, {v})) return kExitFailure;
+    for (std::size_t i = 0; i < f.rows.size(); ++i)
+        if (!allFinite(ctx, {c.predicted_N[i], c.residual_N[i]})) return kExitFailure;
+    if (!allFinite(ctx, {c.rms_residual_N, c.r_squared})) return kExitFailure;
     const physics::PhysicalCore core(m.coil);
 
     QString poly;
@@ -431,6 +480,7 @@ int convergence(Context& ctx, const QStringList& args)
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     std::vector<double> gaps, per;
     if (!parseList(p.value(gap), 1e-3, gaps)) return printError(ctx, Text::tr("--gap '%1' is not FROM:TO:STEP or a list of millimetres").arg(p.value(gap))), kExitBadInput;
+    if (!gapsInRange(ctx, "--gap", gaps)) return kExitBadInput;
     if (!parseList(p.value(perTurn), 1, per)) return printError(ctx, Text::tr("--per-turn '%1' is not a list of whole numbers").arg(p.value(perTurn))), kExitBadInput;
     for (double n : per)
         if (n < 3 || n != std::floor(n) || n * m.coil.turns > 2e6)

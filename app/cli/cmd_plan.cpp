@@ -11,7 +11,6 @@
 
 #include <QCommandLineParser>
 #include <QFileInfo>
-#include <QSaveFile>
 
 namespace evmc::app::cli {
 
@@ -181,7 +180,9 @@ int plan(Context& ctx)
 
     const core::PlanResult r = core::plan(start.initialLattice(), target, options);
     if (r.status == core::PlanStatus::BadInput) {
-        printError(ctx, translated(r.message));
+        // The planner sees shapes, not files: the message gets the files it is about.
+        const QString files = isSpoc3 ? p.value(spoc3) : Text::tr("--from %1, --to %2").arg(p.value(from), p.value(to));
+        printError(ctx, Text::tr("%1: %2").arg(files, translated(r.message)));
         return kExitBadInput;
     }
     const core::Script planned = planScript(start, r, name);

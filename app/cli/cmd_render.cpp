@@ -8,6 +8,7 @@
 #include "gui/model/project.h"
 #include "gui/render/offscreen_renderer.h"
 
+#include <QBuffer>
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFileInfo>
@@ -117,10 +118,15 @@ int render(Context& ctx)
     overlay.cubeIds = p.isSet(ids);
     overlay.magnetIds = p.isSet(magnets);
     const QImage image = renderer.render(scene, camera, pixels, 4, &overlay);
-    if (image.isNull() || !image.save(target)) {
-        printError(ctx, Text::tr("cannot write the image %1").arg(target));
+    // Encoded in memory, then written atomically: a failed write leaves the old image as it was.
+    QByteArray bytes;
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (image.isNull() || !image.save(&buffer, QFileInfo(target).suffix().toLower().toLatin1().constData())) {
+        printError(ctx, Text::tr("cannot draw the image %1").arg(target));
         return kExitFailure;
     }
+    if (!writeFile(ctx, target, bytes)) return kExitFailure;
     ctx.out << Text::tr("wrote %1 (%2x%3, %n cube(s))", "", int(loaded.project->configuration.size()))
                    .arg(target).arg(pixels.width()).arg(pixels.height())
             << "\n";

@@ -2,6 +2,7 @@
 //                [--plot angle.png] / evmc simulate --paper-table / evmc simulate --margins N
 #include "cli/cli.h"
 #include "cli/core_text.h"
+#include "cli/plot_forces.h"
 
 #include "evmc/core/replay.h"
 #include "evmc/preview/fidelity.h"
@@ -13,7 +14,6 @@
 #include <QCommandLineParser>
 #include <QFileInfo>
 #include <qcustomplot.h>
-#include <QSaveFile>
 
 #include <cmath>
 
@@ -22,6 +22,7 @@ namespace evmc::app::cli {
 namespace {
 
 constexpr double kDeg = 180 / 3.14159265358979323846;
+constexpr std::size_t kMaxSimulatedCubes = 1000;
 
 QString outcomeText(const preview::ManeuverResult& m)
 {
@@ -100,9 +101,7 @@ bool saveAnglePlot(const QString& path, const QString& name, const preview::RunR
     plot.rescaleAxes();
     plot.yAxis->setRange(plot.yAxis->range().lower - 5, plot.yAxis->range().upper + 5);
     plot.replot();
-    const bool ok = suffix == QLatin1String("png") ? plot.savePng(path, w, h) : plot.savePdf(path, w, h);
-    if (!ok) *error = Text::tr("cannot write %1").arg(path);
-    return ok;
+    return savePlot(plot, path, w, h, error);
 }
 
 } // namespace
@@ -200,6 +199,12 @@ int simulateCommand(Context& ctx)
     const QString path = p.positionalArguments().first();
     core::Script script;
     if (!loadScript(ctx, path, script)) return kExitBadInput;
+    // Every cube is a rigid body with its magnets; the bound keeps memory and time in reason
+    // (docs/physics-preview.md, "Limits").
+    if (script.cubes.size() > kMaxSimulatedCubes) {
+        printError(ctx, Text::tr("%1 has %2 cubes; simulate handles at most %3").arg(path).arg(script.cubes.size()).arg(kMaxSimulatedCubes));
+        return kExitBadInput;
+    }
     if (script.steps.empty()) {
         printError(ctx, Text::tr("%1 has no maneuvers to simulate (a shape, not a script)").arg(path));
         return kExitBadInput;
@@ -287,7 +292,11 @@ int simulateCommand(Context& ctx)
         }
     }
     if (r.error) {
-        printError(ctx, translated(*r.error));
+        // Named with the file and the step's place in it, as the parsers name theirs.
+        core::Location where;
+        where.file = path.toStdString();
+        if (r.error_step >= 0 && r.error_step < static_cast<int>(script.steps.size())) where = script.steps[std::size_t(r.error_step)].where;
+        printError(ctx, translated(core::Diagnostic{where, *r.error}));
         return r.illegal_step ? kExitIllegalManeuver : kExitBadInput;
     }
     return r.ok() ? kExitOk : kExitFailure;

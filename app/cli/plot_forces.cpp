@@ -3,7 +3,12 @@
 
 #include <qcustomplot.h>
 
+#include "gui/model/save_file.h"
+
+#include <QBuffer>
 #include <QFileInfo>
+#include <QPageLayout>
+#include <QPdfWriter>
 
 #include <algorithm>
 #include <cmath>
@@ -122,9 +127,8 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
 
 } // namespace
 
-bool savePanels(const QString& path, const QVector<Panel>& panels, int width, int height, QString* error)
+void drawPanels(QCustomPlot& plot, const QVector<Panel>& panels, int width, int height)
 {
-    QCustomPlot plot;
     plot.resize(width, height);
     plot.setAutoAddPlottableToLegend(false); // each panel has its own legend
     plot.plotLayout()->clear();
@@ -142,16 +146,53 @@ bool savePanels(const QString& path, const QVector<Panel>& panels, int width, in
     }
     plot.plotLayout()->setRowStretchFactor(0, 0.01);
     plot.replot();
+}
+
+bool savePanels(const QString& path, const QVector<Panel>& panels, int width, int height, QString* error)
+{
+    QCustomPlot plot;
+    drawPanels(plot, panels, width, height);
+    return savePlot(plot, path, width, height, error);
+}
+
+bool encodePlot(QCustomPlot& plot, const QString& path, int width, int height, QByteArray& bytes, QString* error)
+{
     const QString suffix = QFileInfo(path).suffix().toLower();
-    bool ok = false;
-    if (suffix == QLatin1String("png")) ok = plot.savePng(path, width, height);
-    else if (suffix == QLatin1String("pdf")) ok = plot.savePdf(path, width, height);
-    else {
+    bytes.clear();
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (suffix == QLatin1String("png")) {
+        if (plot.toPixmap(width, height).save(&buffer, "PNG")) return true;
+    } else if (suffix == QLatin1String("pdf")) {
+        // What QCustomPlot::savePdf draws, but into memory: one page of width x height points.
+        QPdfWriter pdf(&buffer);
+        pdf.setCreator(QStringLiteral("evmc"));
+        pdf.setPageLayout(QPageLayout(QPageSize(QSizeF(width, height), QPageSize::Point, QString(), QPageSize::ExactMatch),
+                                      QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
+        QCPPainter painter;
+        if (painter.begin(&pdf)) {
+            painter.setMode(QCPPainter::pmVectorised);
+            painter.setWindow(0, 0, width, height);
+            plot.toPainter(&painter, width, height);
+            painter.end();
+            return true;
+        }
+    } else {
         if (error) *error = Text::tr("plot file '%1' must end in .png or .pdf").arg(path);
         return false;
     }
-    if (!ok && error) *error = Text::tr("cannot write the plot '%1'").arg(path);
-    return ok;
+    if (error) *error = Text::tr("cannot draw the plot '%1'").arg(path);
+    return false;
+}
+
+bool savePlot(QCustomPlot& plot, const QString& path, int width, int height, QString* error)
+{
+    QByteArray bytes;
+    if (!encodePlot(plot, path, width, height, bytes, error)) return false;
+    const QString failure = saveFile(path, bytes);
+    if (failure.isEmpty()) return true;
+    if (error) *error = failure;
+    return false;
 }
 
 } // namespace evmc::app::cli

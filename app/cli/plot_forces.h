@@ -2,8 +2,11 @@
 // The file's extension picks the format: .png or .pdf.
 #pragma once
 
+#include <QByteArray>
 #include <QString>
 #include <QVector>
+
+class QCustomPlot;
 
 namespace evmc::app::cli {
 
@@ -31,6 +34,14 @@ struct Panel {
 
 // One or more panels side by side. Returns false with `error` set when the file cannot be written.
 bool savePanels(const QString& path, const QVector<Panel>& panels, int width_px, int height_px, QString* error);
+// The panels drawn into `plot` (what savePanels writes; tests look at the graphs and pixels).
+void drawPanels(QCustomPlot& plot, const QVector<Panel>& panels, int width_px, int height_px);
+
+// A plot as the bytes of a .png or .pdf file, rendered in memory so that the file can be written
+// atomically (saveFile). False with `error` set for another extension of `path`.
+bool encodePlot(QCustomPlot& plot, const QString& path, int width_px, int height_px, QByteArray& bytes, QString* error);
+// encodePlot, then saveFile: the old file stays byte-identical when anything fails.
+bool savePlot(QCustomPlot& plot, const QString& path, int width_px, int height_px, QString* error);
 
 // Mean and sample standard deviation of ys grouped by equal xs (sorted by x).
 MeasuredSet groupMeasurements(const QVector<double>& xs, const QVector<double>& ys);

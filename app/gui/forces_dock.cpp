@@ -1,6 +1,8 @@
 #include "gui/forces_dock.h"
 
 #include "cli/core_text.h"
+#include "cli/plot_forces.h"
+#include "gui/model/save_file.h"
 
 #include "evmc/physics/pair_geometry.h"
 
@@ -12,8 +14,8 @@
 #include <QFormLayout>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSpinBox>
 #include <QVBoxLayout>
 
@@ -301,11 +303,9 @@ QString ForcesDock::exportPlot(const QString& path) const
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
     const int w = std::max(plot_->width(), 900), h = std::max(plot_->height(), 400);
-    bool ok = false;
-    if (suffix == QLatin1String("png")) ok = plot_->savePng(path, w, h);
-    else if (suffix == QLatin1String("pdf")) ok = plot_->savePdf(path, w, h);
-    else return tr("%1: the file must end in .png or .pdf").arg(path);
-    return ok ? QString() : tr("cannot write %1").arg(path);
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("pdf")) return tr("%1: the file must end in .png or .pdf").arg(path);
+    QString error;
+    return cli::savePlot(*plot_, path, w, h, &error) ? QString() : error;
 }
 
 QString ForcesDock::exportCsv(const QString& path) const
@@ -325,10 +325,7 @@ QString ForcesDock::exportCsv(const QString& path) const
         }
     for (const physics::Measurement& m : rows_)
         text += QStringLiteral("measured,%1,mm at %2 A,%3,\n").arg(m.gap_m * 1e3, 0, 'g', 6).arg(m.current_A, 0, 'g', 4).arg(m.force_N, 0, 'g', 8);
-    QSaveFile f(path);
-    const QByteArray bytes = text.toUtf8();
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) return tr("cannot write %1: %2").arg(path, f.errorString());
-    return {};
+    return saveFile(path, text.toUtf8());
 }
 
 void ForcesDock::openMeasurements()
@@ -344,6 +341,7 @@ void ForcesDock::exportPlotDialog()
     const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("forces.png"), tr("PNG (*.png);;PDF (*.pdf)"));
     if (path.isEmpty()) return;
     const QString e = exportPlot(path);
+    if (!e.isEmpty()) QMessageBox::warning(this, tr("Export failed"), e);
     emit statusMessage(e.isEmpty() ? tr("Wrote %1").arg(path) : e);
 }
 
@@ -352,6 +350,7 @@ void ForcesDock::exportCsvDialog()
     const QString path = QFileDialog::getSaveFileName(this, tr("Export CSV"), QStringLiteral("forces.csv"), tr("CSV (*.csv)"));
     if (path.isEmpty()) return;
     const QString e = exportCsv(path);
+    if (!e.isEmpty()) QMessageBox::warning(this, tr("Export failed"), e);
     emit statusMessage(e.isEmpty() ? tr("Wrote %1").arg(path) : e);
 }
 

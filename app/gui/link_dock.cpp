@@ -1,5 +1,7 @@
 #include "gui/link_dock.h"
 
+#include "gui/model/save_file.h"
+
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDateTime>
@@ -8,10 +10,10 @@
 #include <QGroupBox>
 #include <QHBoxLayout>
 #include <QLabel>
+#include <QMessageBox>
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QPushButton>
-#include <QSaveFile>
 #include <QSerialPortInfo>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -119,7 +121,7 @@ void LinkDock::buildUi()
     connect(what_, &QComboBox::currentIndexChanged, this, &LinkDock::rebuildSchedule);
     connect(saveLog_, &QPushButton::clicked, this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Save the link log"), QStringLiteral("evmc-link.log"), tr("Logs (*.log *.txt)"));
-        if (!path.isEmpty()) saveLog(path);
+        if (!path.isEmpty() && !saveLog(path)) QMessageBox::warning(this, tr("Save failed"), lastError_);
     });
 }
 
@@ -262,12 +264,9 @@ QString LinkDock::logText() const { return log_->toPlainText(); }
 
 bool LinkDock::saveLog(const QString& path)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly | QIODevice::Text) || f.write(log_->toPlainText().toUtf8() + '\n') < 0 || !f.commit()) {
-        showError(tr("Cannot save the log to %1: %2").arg(path, f.errorString()));
-        return false;
-    }
-    return true;
+    const QString error = saveFile(path, log_->toPlainText().toUtf8() + '\n');
+    if (!error.isEmpty()) showError(tr("Cannot save the log: %1").arg(error));
+    return error.isEmpty();
 }
 
 QString LinkDock::stateText() const

@@ -26,6 +26,11 @@ const Value* Value::get(std::string_view key) const
     return nullptr;
 }
 
+std::string_view withoutByteOrderMark(std::string_view text)
+{
+    return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
+
 bool Value::isInteger() const
 {
     return type == Type::Number && std::floor(number) == number && std::fabs(number) < 9.0e15;
@@ -41,6 +46,8 @@ public:
 
     std::optional<Value> run()
     {
+        // Columns count from after the mark, as an editor shows them.
+        pos_ = lineStart_ = text_.size() - withoutByteOrderMark(text_).size();
         skipSpace();
         Value v;
         if (!parseValue(v, 0)) return std::nullopt;
@@ -346,6 +353,8 @@ Writer& Writer::value(bool b) { separate(); out_ += b ? "true" : "false"; return
 Writer& Writer::null() { separate(); out_ += "null"; return *this; }
 Writer& Writer::value(double d)
 {
+    // JSON has no NaN or infinity; null makes a reader that wants a number say so.
+    if (!std::isfinite(d)) return null();
     separate();
     char buf[32];
     auto r = std::to_chars(buf, buf + sizeof buf, d);

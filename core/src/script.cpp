@@ -444,7 +444,7 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
     LoadResult out;
     Script s;
     std::vector<Location> where;
-    std::istringstream in{std::string(text)};
+    std::istringstream in{std::string(json::withoutByteOrderMark(text))};
     std::string line;
     int lineNo = 0;
     bool spoc = false;
@@ -521,6 +521,15 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
     return out;
 }
 
+std::optional<Diagnostic> checkInputFileSize(const std::string& path, std::uintmax_t bytes)
+{
+    if (bytes <= kMaxInputFileBytes) return std::nullopt;
+    Location l;
+    l.file = path;
+    return Diagnostic{l, {EVMC_MSG("the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB"),
+                          {std::to_string((bytes + (1u << 20) - 1) >> 20), std::to_string(kMaxInputFileBytes >> 20)}}};
+}
+
 LoadResult loadFile(const std::string& path)
 {
     LoadResult out;
@@ -531,10 +540,16 @@ LoadResult loadFile(const std::string& path)
         out.errors.push_back({l, {EVMC_MSG("cannot open the file"), {}}});
         return out;
     }
+    in.seekg(0, std::ios::end);
+    if (auto tooLarge = checkInputFileSize(path, static_cast<std::uintmax_t>(std::max<std::streamoff>(0, in.tellg())))) {
+        out.errors.push_back(*tooLarge);
+        return out;
+    }
+    in.seekg(0, std::ios::beg);
     std::ostringstream buf;
     buf << in.rdbuf();
     const std::string text = buf.str();
-    const auto firstChar = text.find_first_not_of(" \t\r\n");
+    const auto firstChar = text.find_first_not_of(" \t\r\n", text.size() - json::withoutByteOrderMark(text).size());
     if (firstChar != std::string::npos && (text[firstChar] == '{' || text[firstChar] == '['))
         return parseScriptJson(text, path);
     if (path.size() >= 5 && path.substr(path.size() - 5) == ".json") return parseScriptJson(text, path);

@@ -1,5 +1,9 @@
 #include "evmc/physics/force_table.h"
 
+#include "evmc/core/atomic_file.h"
+#include "evmc/core/json.h"
+#include "evmc/physics/input_ranges.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -28,6 +32,13 @@ double pchip(const double* x, const double* y, std::size_t n, double t)
     const double h = x[i + 1] - x[i], s = (t - x[i]) / h;
     const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s), h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
     return h00 * y[i] + h10 * h * slope(i) + h01 * y[i + 1] + h11 * h * slope(i + 1);
+}
+
+std::string shortNumber(double v)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
 }
 
 } // namespace
@@ -62,32 +73,18 @@ ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, 
 
 bool ForceTable::save(const std::string& path, std::string* error) const
 {
-    const std::string tmp = path + ".tmp";
-    {
-        std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-        if (!out) {
-            if (error) *error = "cannot write " + tmp;
-            return false;
-        }
-        out.precision(17);
-        out << "# evmc force table 1\n# key: " << key_ << "\n# arrangement: " << arrangementName(arrangement_)
-            << "\n# axis_offset_m: " << axis_offset_m_ << "\n# direction: " << direction_.x << ' ' << direction_.y << ' ' << direction_.z
-            << "\ngap_m,current_A,fx_N,fy_N,fz_N\n";
-        for (std::size_t g = 0; g < gaps_.size(); ++g)
-            for (std::size_t c = 0; c < currents_.size(); ++c)
-                out << gaps_[g] << ',' << currents_[c] << ',' << cell(0, g, c) << ',' << cell(1, g, c) << ',' << cell(2, g, c) << '\n';
-        if (!out.flush()) {
-            if (error) *error = "cannot write " + tmp;
-            return false;
-        }
-    }
-    // Replace the old table only once the new one is complete.
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-        if (error) *error = "cannot replace " + path;
-        std::remove(tmp.c_str());
-        return false;
-    }
-    return true;
+    std::ostringstream out;
+    out.precision(17);
+    out << "# evmc force table 1\n# key: " << key_ << "\n# arrangement: " << arrangementName(arrangement_)
+        << "\n# axis_offset_m: " << axis_offset_m_ << "\n# direction: " << direction_.x << ' ' << direction_.y << ' ' << direction_.z
+        << "\ngap_m,current_A,fx_N,fy_N,fz_N\n";
+    for (std::size_t g = 0; g < gaps_.size(); ++g)
+        for (std::size_t c = 0; c < currents_.size(); ++c)
+            out << gaps_[g] << ',' << currents_[c] << ',' << cell(0, g, c) << ',' << cell(1, g, c) << ',' << cell(2, g, c) << '\n';
+    // The old table is replaced only once the new one is complete on disk; nothing is left behind.
+    const auto failure = core::writeFileAtomically(path, out.str());
+    if (failure && error) *error = failure->format();
+    return !failure;
 }
 
 std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagnostic* error)
@@ -106,6 +103,7 @@ std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagno
     std::vector<Row> rows;
     while (std::getline(in, line)) {
         ++number;
+        if (number == 1) line = std::string(core::json::withoutByteOrderMark(line));
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) continue;
         if (line[0] == '#') {
@@ -133,9 +131,18 @@ std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagno
         if (std::sscanf(line.c_str(), "%lf,%lf,%lf,%lf,%lf%c", &r.g, &r.c, &r.f[0], &r.f[1], &r.f[2], &extra) != 5 ||
             !std::isfinite(r.g + r.c + r.f[0] + r.f[1] + r.f[2]))
             return fail(number, {EVMC_MSG("expected five numbers"), {}});
+        // The documented input ranges (input_ranges.h); forces beyond the measured-force bound
+        // cannot come from evmc's own model of these coils.
+        if (!(r.g > 0 && r.g <= kMaxGap_m) || !(std::fabs(r.c) <= kMaxCurrent_A) || std::fabs(r.f[0]) > kMaxMeasuredForce_N ||
+            std::fabs(r.f[1]) > kMaxMeasuredForce_N || std::fabs(r.f[2]) > kMaxMeasuredForce_N)
+            return fail(number, {EVMC_MSG("a gap, current or force is out of range (gap above 0 up to %1 m, |current| up to %2 A, |force| up to %3 N)"),
+                                 {shortNumber(kMaxGap_m), shortNumber(kMaxCurrent_A), shortNumber(kMaxMeasuredForce_N)}});
         rows.push_back(r);
     }
     if (!magic || !columns) return fail(number, {EVMC_MSG("not an evmc force table (no '# evmc force table 1' line)"), {}});
+    const double length = std::sqrt(t.direction_.x * t.direction_.x + t.direction_.y * t.direction_.y + t.direction_.z * t.direction_.z);
+    if (!(std::fabs(t.axis_offset_m_) < 1) || !(std::fabs(length - 1) < 1e-6))
+        return fail(0, {EVMC_MSG("the axis_offset_m or direction line is out of range (an offset under 1 m, a unit direction)"), {}});
     for (const Row& r : rows) {
         if (t.gaps_.empty() || r.g > t.gaps_.back()) t.gaps_.push_back(r.g);
         if (t.gaps_.size() == 1 && (t.currents_.empty() || r.c > t.currents_.back())) t.currents_.push_back(r.c);

@@ -1,10 +1,14 @@
 #include "evmc/physics/permeability.h"
+#include "evmc/physics/input_ranges.h"
+
+#include "evmc/core/json.h"
 
 #include <Eigen/Dense>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -38,6 +42,13 @@ std::vector<std::string> splitCsv(const std::string& line)
     return out;
 }
 
+std::string number6(double v)
+{
+    char buffer[32];
+    std::snprintf(buffer, sizeof buffer, "%g", v);
+    return buffer;
+}
+
 bool toDouble(const std::string& s, double& v)
 {
     if (s.empty()) return false;
@@ -51,7 +62,7 @@ bool toDouble(const std::string& s, double& v)
 MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string& file)
 {
     MeasurementFile out;
-    std::istringstream in(text);
+    std::istringstream in(std::string(core::json::withoutByteOrderMark(text)));
     std::string line;
     int number = 0;
     int col[4] = {-1, -1, -1, -1}; // current_A, gap_mm, force_N, trial
@@ -92,9 +103,25 @@ MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string&
             }
         }
         if (!good) continue;
-        if (v[0] < 0) { error(number, col[0] + 1, names[0], {EVMC_MSG("a current cannot be negative here (got %1 A)"), {cells[std::size_t(col[0])]}}); good = false; }
-        if (!(v[1] > 0)) { error(number, col[1] + 1, names[1], {EVMC_MSG("the gap must be positive (got %1 mm)"), {cells[std::size_t(col[1])]}}); good = false; }
-        if (v[3] != std::floor(v[3])) { error(number, col[3] + 1, names[3], {EVMC_MSG("the trial must be a whole number (got %1)"), {cells[std::size_t(col[3])]}}); good = false; }
+        auto cell = [&](int k) { return cells[std::size_t(col[k])]; };
+        if (v[0] < 0) { error(number, col[0] + 1, names[0], {EVMC_MSG("a current cannot be negative here (got %1 A)"), {cell(0)}}); good = false; }
+        else if (v[0] > kMaxCurrent_A) {
+            error(number, col[0] + 1, names[0], {EVMC_MSG("the current %1 A is out of range (0 to %2 A)"), {cell(0), number6(kMaxCurrent_A)}});
+            good = false;
+        }
+        if (!(v[1] > 0)) { error(number, col[1] + 1, names[1], {EVMC_MSG("the gap must be positive (got %1 mm)"), {cell(1)}}); good = false; }
+        else if (v[1] * 1e-3 > kMaxGap_m) {
+            error(number, col[1] + 1, names[1], {EVMC_MSG("the gap %1 mm is out of range (above 0, up to %2 mm)"), {cell(1), number6(kMaxGap_m * 1e3)}});
+            good = false;
+        }
+        if (std::fabs(v[2]) > kMaxMeasuredForce_N) {
+            error(number, col[2] + 1, names[2], {EVMC_MSG("the force %1 N is out of range (at most %2 N either way)"), {cell(2), number6(kMaxMeasuredForce_N)}});
+            good = false;
+        }
+        if (v[3] != std::floor(v[3]) || std::fabs(v[3]) > kMaxTrial) {
+            error(number, col[3] + 1, names[3], {EVMC_MSG("the trial must be a whole number (got %1)"), {cell(3)}});
+            good = false;
+        }
         if (!good) continue;
         m.current_A = v[0];
         m.gap_m = v[1] * 1e-3;

@@ -24,3 +24,12 @@ add_test(NAME app.render_no_display COMMAND ${EXPECT} 3 "no display" $<TARGET_FI
 set_tests_properties(app.render_no_display PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=")
 add_test(NAME app.bench_render COMMAND ${EXPECT} 0 "27 cubes \\(26 drawn, the rest enclosed\\), proxy, 3 frames.*ms per frame" $<TARGET_FILE:evmc>
   bench-render --cubes 27 --fidelity proxy --frames 3 --size 64x64)
+
+# The reliability review's reproducers through `evmc render` (which opens projects as the window does).
+set(REPRO ${PROJECT_SOURCE_DIR}/tests/cli/data/reproducers)
+add_test(NAME app.render_bracket_key_project COMMAND ${EXPECT} 2 "crash-project-bracket-key.evmc:1:[0-9]+: script.\\[x\\]: unknown field" $<TARGET_FILE:evmc>
+  render ${REPRO}/crash-project-bracket-key.evmc --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+add_test(NAME app.render_huge_index_key_project COMMAND ${EXPECT} 2 "crash-project-bracket-key3.evmc:1:[0-9]+: script.\\[99999999999999999999\\]" $<TARGET_FILE:evmc>
+  render ${REPRO}/crash-project-bracket-key3.evmc --out ${CMAKE_CURRENT_BINARY_DIR}/never.png)
+add_test(NAME app.render_script_named_evmc_project COMMAND ${EXPECT} 0 "wrote .*named.png \\(64x64, 2 cube" $<TARGET_FILE:evmc>
+  render ${REPRO}/script-named-evmc-project.json --out ${CMAKE_CURRENT_BINARY_DIR}/named.png --size 64x64)

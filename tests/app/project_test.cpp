@@ -1,10 +1,16 @@
 #include "gui/model/project.h"
 
 #include "test_support.h"
+#include "../core/small_file_system.h"
+
+#include "evmc/core/atomic_file.h"
 
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
+
+#include <cerrno>
+#include <fstream>
 
 using namespace evmc;
 using namespace evmc::app;
@@ -93,4 +99,71 @@ TEST(Project, BuiltInsAreEmbedded)
     EXPECT_EQ(builtInScripts().size(), 3);
     EXPECT_EQ(builtInShapes().size(), 3);
     for (const QString& path : builtInScripts() + builtInShapes()) EXPECT_TRUE(loadProjectOrScript(path).ok()) << path.toStdString();
+}
+
+// The reliability review's reproducers (tests/cli/data/reproducers/README.md).
+TEST(Project, BracketedKeysAreErrorsWithTheirPlaceNotACrash)
+{
+    for (const char* name : {"crash-project-bracket-key.evmc", "crash-project-bracket-key3.evmc"}) {
+        const QString path = test::sourcePath("tests/cli/data/reproducers/") + QLatin1String(name);
+        ProjectLoad r;
+        EXPECT_NO_THROW(r = loadProjectOrScript(path)) << name;
+        ASSERT_FALSE(r.ok()) << name;
+        ASSERT_FALSE(r.errors.empty()) << name;
+        const core::Diagnostic& d = r.errors.front();
+        EXPECT_EQ(d.where.file, path.toStdString());
+        EXPECT_EQ(d.where.line, 1) << d.format();
+        EXPECT_GT(d.where.column, 1) << d.format();
+        EXPECT_EQ(d.where.field.rfind("script.[", 0), 0u) << d.format();
+    }
+}
+
+TEST(Project, FilesWithAByteOrderMarkOpen)
+{
+    const ProjectLoad json = loadProjectOrScript(test::sourcePath("tests/cli/data/reproducers/bom-pivot.json"));
+    ASSERT_TRUE(json.ok()) << (json.errors.empty() ? "" : json.errors[0].format());
+    EXPECT_EQ(json.project->configuration.size(), 2u);
+    const ProjectLoad csv = loadProjectOrScript(test::sourcePath("tests/cli/data/reproducers/bom-chair.csv"));
+    ASSERT_TRUE(csv.ok()) << (csv.errors.empty() ? "" : csv.errors[0].format());
+    EXPECT_EQ(csv.project->configuration.size(), 19u);
+    // Columns count from after the mark: an error on line 1 names the column an editor shows.
+    const ProjectLoad bad = parseProject("\xEF\xBB\xBF{\"format\": 7}", "bom.evmc");
+    ASSERT_FALSE(bad.errors.empty());
+    EXPECT_EQ(bad.errors[0].where.column, 12); // the 7
+}
+
+TEST(Project, AScriptNamedEvmcProjectOpensAsTheScript)
+{
+    const ProjectLoad r = loadProjectOrScript(test::sourcePath("tests/cli/data/reproducers/script-named-evmc-project.json"));
+    ASSERT_TRUE(r.ok()) << (r.errors.empty() ? "" : r.errors[0].format());
+    EXPECT_EQ(r.project->script.name, "evmc-project");
+    EXPECT_EQ(r.project->script.steps.size(), 1u);
+    EXPECT_EQ(r.project->next_step, 0);
+}
+
+TEST(Project, SaveOnAFullFileSystemKeepsTheOldFile)
+{
+    test::SmallFileSystem fs;
+    const Project p = sampleProject();
+    QTemporaryDir fallback;
+    const QString path = fs.mounted() ? QString::fromStdString(fs.path("full.evmc")) : fallback.filePath(QStringLiteral("full.evmc"));
+    const std::string old = "{\"an\": \"old project\"}\n";
+    {
+        std::ofstream out(path.toStdString(), std::ios::binary);
+        out << old;
+    }
+    if (fs.mounted()) {
+        ASSERT_TRUE(fs.fill());
+    } else {
+        // No tmpfs here: a device that is full from the first byte.
+        core::setWriteFunctionForTesting([](int, const void*, unsigned long) -> long {
+            errno = ENOSPC;
+            return -1;
+        });
+    }
+    const QString error = saveProject(p, path);
+    core::setWriteFunctionForTesting(nullptr);
+    EXPECT_NE(error.indexOf(QStringLiteral("full.evmc: cannot write the file: no space left on the device")), -1) << error.toStdString();
+    EXPECT_EQ(test::readAll(path.toStdString()), old);
+    if (fs.mounted()) EXPECT_EQ(fs.entries().size(), 2u) << "only the old file and the filler may remain";
 }

@@ -42,3 +42,24 @@ add_test(NAME cli.plan_spoc3_iss_replays_in_spoc3_order
                  ${PROJECT_SOURCE_DIR}/../shared/benchmarks/spoc3/ISS ${CMAKE_CURRENT_BINARY_DIR}/spoc3-iss)
 set_tests_properties(cli.plan_spoc3_iss_replays_in_spoc3_order PROPERTIES SKIP_RETURN_CODE 77
                      ENVIRONMENT "QT_QPA_PLATFORM=none-at-all;DISPLAY=")
+# Every kind of output on a full and on a read-only file system (a tmpfs; skipped where none can be
+# mounted). Plots need the offscreen platform, `render` the test run's display.
+add_test(NAME cli.full_disk_keeps_old_files
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh ${EVMC} ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/full-disk)
+set_tests_properties(cli.full_disk_keeps_old_files PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+
+# The reliability review's reproducers (data/reproducers/README.md): hostile and odd input gets a
+# clear message naming the file and place, promptly.
+set(REPRO ${BAD}/reproducers)
+evmc_cli_test(check_bom_json 0 "OK \\(2 cubes, 1 maneuvers\\)" check ${REPRO}/bom-pivot.json)
+evmc_cli_test(check_bom_csv 0 "OK \\(19 cubes, 0 maneuvers\\)" check ${REPRO}/bom-chair.csv)
+evmc_cli_test(calibrate_huge_current 2 "nan-calibrate-huge-current.csv:4:1: current_A: the current 1e308 A is out of range \\(0 to 10 A\\)"
+              forces calibrate ${REPRO}/nan-calibrate-huge-current.csv --out ${CMAKE_CURRENT_BINARY_DIR}/nan-fit.json)
+evmc_cli_test(calibrate_gap_1000mm 2 "hang-calibrate-gap-1000mm.csv:4:2: gap_mm: the gap 1000 mm is out of range \\(above 0, up to 60 mm\\)"
+              forces calibrate ${REPRO}/hang-calibrate-gap-1000mm.csv)
+evmc_cli_test(sweep_gap_out_of_range 2 "--gap: the gap 300 mm is out of range \\(above 0, up to 60 mm\\)" forces sweep --gap 1,300)
+evmc_cli_test(sweep_current_out_of_range 2 "--current: the current 1e\\+308 A is out of range" forces sweep --gap 1 --current 1e308)
+evmc_cli_test(table_current_out_of_range 2 "--current: the current 20 A is out of range"
+              forces table --gap 1:2:1 --current 0,20 --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
+# A range error comes before any computation: seconds, not minutes.
+set_tests_properties(cli.calibrate_gap_1000mm cli.sweep_gap_out_of_range PROPERTIES TIMEOUT 30)

@@ -6,4 +6,5 @@ evmc_add_gtest(core_tests
     lattice_test.cpp
     encoding_test.cpp
     script_test.cpp
+    atomic_file_test.cpp
   LIBS evmc::core)

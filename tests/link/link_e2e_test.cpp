@@ -1,6 +1,7 @@
 // End to end: the app's TransmitterLink on a real QSerialPort, a socat pty pair, and evmc-txemu
 // (the transmitter and cube firmware logic). The recorded magnet states over time must equal the
 // script's assignments; abort, a dying peer and a dying radio must switch everything off.
+#include "../ci_requirement.h"
 #include "wait_for.h"
 #include "timeline.h"
 
@@ -75,7 +76,7 @@ protected:
     void SetUp() override
     {
         socat_path_ = QStandardPaths::findExecutable(QStringLiteral("socat"));
-        if (socat_path_.isEmpty()) GTEST_SKIP() << "socat is not installed (Debian package socat)";
+        if (socat_path_.isEmpty()) EVMC_SKIP_OR_FAIL_IN_CI("socat is not installed (Debian package socat)");
         ASSERT_TRUE(dir_.isValid());
     }
 

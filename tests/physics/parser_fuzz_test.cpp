@@ -1,11 +1,16 @@
-// The parsers of outside input (measurement CSV, coil JSON, force tables) never crash and always
-// either succeed or say where they failed, whatever the bytes.
+// The parsers of outside input (measurement CSV, coil JSON, force tables) never crash, throw or
+// hang, and always either succeed or say where they failed, whatever the bytes; what they accept is
+// finite and within the documented input ranges, and so are the forces computed from it.
 #include "evmc/physics/coil_file.h"
 #include "evmc/physics/force_table.h"
+#include "evmc/physics/input_ranges.h"
 #include "evmc/physics/permeability.h"
+
+#include "../fuzz/mutate.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -13,26 +18,7 @@
 
 using namespace evmc::physics;
 
-namespace {
-
-std::string mutate(std::string s, std::mt19937& rng)
-{
-    static const char alphabet[] = "0123456789.,-+eE#\n\r\t :\"{}[]truefalsnNaI_";
-    std::uniform_int_distribution<int> op(0, 3), ch(0, int(sizeof(alphabet)) - 2);
-    const int edits = 1 + int(rng() % 6);
-    for (int e = 0; e < edits; ++e) {
-        const std::size_t at = s.empty() ? 0 : rng() % s.size();
-        switch (op(rng)) {
-        case 0: if (!s.empty()) s.erase(at, 1 + rng() % 4); break;
-        case 1: s.insert(at, 1, alphabet[ch(rng)]); break;
-        case 2: if (!s.empty()) s[at] = char(rng() % 256); break;
-        default: s.insert(at, s.substr(at, rng() % 12)); break;
-        }
-    }
-    return s;
-}
-
-} // namespace
+using evmc::test::mutate;
 
 TEST(ParserFuzz, MeasurementsCsv)
 {
@@ -43,7 +29,10 @@ TEST(ParserFuzz, MeasurementsCsv)
         for (const auto& d : f.errors) EXPECT_EQ(d.where.file, "fuzz.csv");
         for (const auto& r : f.rows) {
             EXPECT_GT(r.gap_m, 0);
+            EXPECT_LE(r.gap_m, kMaxGap_m);
             EXPECT_GE(r.current_A, 0);
+            EXPECT_LE(r.current_A, kMaxCurrent_A);
+            EXPECT_TRUE(std::isfinite(r.force_N) && std::fabs(r.force_N) <= kMaxMeasuredForce_N) << r.force_N;
         }
     }
 }
@@ -57,6 +46,7 @@ TEST(ParserFuzz, CoilJson)
         EXPECT_NE(f.coil.has_value(), !f.errors.empty());
         if (f.coil) {
             EXPECT_TRUE(validate(*f.coil).empty());
+            EXPECT_TRUE(std::isfinite(f.coil->current_A) && std::isfinite(f.coil->mu_effective));
         }
     }
 }
@@ -67,7 +57,7 @@ TEST(ParserFuzz, ForceTableFiles)
                              "gap_m,current_A,fx_N,fy_N,fz_N\n0.001,1.2,0.2,0,0\n0.002,1.2,0.1,0,0\n";
     const std::string path = (std::filesystem::temp_directory_path() / "evmc-fuzz-table.csv").string();
     std::mt19937 rng(13);
-    for (int i = 0; i < 200; ++i) {
+    for (int i = 0; i < 2000; ++i) {
         {
             std::ofstream out(path, std::ios::binary | std::ios::trunc);
             out << mutate(seed, rng);
@@ -75,7 +65,15 @@ TEST(ParserFuzz, ForceTableFiles)
         evmc::core::Diagnostic d;
         if (const auto t = ForceTable::load(path, &d)) {
             EXPECT_GE(t->gaps_m().size(), 2u);
-            (void)t->force_N(1.5e-3, 1.0);
+            // Anywhere inside the table and a little outside it, the interpolated force is finite.
+            for (double g : {t->gaps_m().front(), 1.5e-3, t->gaps_m().back(), 2 * t->gaps_m().back()})
+                for (double c : {0.0, 0.6, 1.2}) {
+                    const Vec3 f = t->forceVector_N(g, c);
+                    EXPECT_TRUE(std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) && std::isfinite(t->force_N(g, c)))
+                        << "iteration " << i << " gap " << g;
+                }
+        } else {
+            EXPECT_EQ(d.where.file, path);
         }
     }
     std::remove(path.c_str());

@@ -1,7 +1,11 @@
 #include "cli/plot_forces.h"
 
+#include <qcustomplot.h>
+
 #include <QApplication>
+#include <QFile>
 #include <QFileInfo>
+#include <QImage>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
@@ -9,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 using namespace evmc::app::cli;
 
@@ -60,4 +65,85 @@ TEST(Plots, RejectsUnknownExtensions)
     QString error;
     EXPECT_FALSE(savePanels(dir.filePath(QStringLiteral("a.bmp")), {p}, 100, 100, &error));
     EXPECT_NE(error.indexOf(QStringLiteral(".png or .pdf")), -1);
+}
+
+namespace {
+
+// The pixel nearest to a data point's coordinates, and whether `colour` is drawn within 2 pixels.
+bool drawnNear(const QImage& image, QPoint at, QColor colour)
+{
+    for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+            const QColor c = image.pixelColor(at.x() + dx, at.y() + dy);
+            if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) + std::abs(c.blue() - colour.blue()) < 40) return true;
+        }
+    return false;
+}
+
+QPoint pixelOf(const QCPGraph* g, double x, double y)
+{
+    return QPoint(int(std::lround(g->keyAxis()->coordToPixel(x))), int(std::lround(g->valueAxis()->coordToPixel(y))));
+}
+
+} // namespace
+
+// Values, not presence: the prediction's points and the measured points are drawn at their
+// coordinates in the saved PNG, in their colours, and nowhere near them is a point that is not data.
+TEST(Plots, TheSavedFileShowsEachDataPointAtItsCoordinates)
+{
+    qtApp();
+    Panel p;
+    p.title = QStringLiteral("force against gap");
+    p.lines = {{QStringLiteral("prediction"), {1, 2, 3, 4}, {10, 20, 15, 5}}};
+    p.measured = groupMeasurements({1.5, 1.5, 3.5}, {2, 4, 18});
+    const int w = 480, h = 360;
+    QCustomPlot plot;
+    drawPanels(plot, {p}, w, h);
+
+    QCPGraph* line = nullptr;
+    QCPGraph* raw = nullptr;
+    for (int k = 0; k < plot.graphCount(); ++k) {
+        if (plot.graph(k)->name() == QStringLiteral("prediction")) line = plot.graph(k);
+        if (plot.graph(k)->lineStyle() == QCPGraph::lsNone) raw = plot.graph(k);
+    }
+    ASSERT_TRUE(line && raw);
+    ASSERT_EQ(line->dataCount(), 4);
+    EXPECT_DOUBLE_EQ(line->data()->at(1)->key, 2);
+    EXPECT_DOUBLE_EQ(line->data()->at(1)->value, 20);
+    EXPECT_EQ(raw->dataCount(), 3);
+
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("forces.png"));
+    QString error;
+    ASSERT_TRUE(savePanels(path, {p}, w, h, &error)) << error.toStdString();
+    const QImage image(path);
+    ASSERT_EQ(image.size(), QSize(w, h));
+    const QColor red(200, 30, 30), grey(60, 60, 60);
+    for (int i = 0; i < 4; ++i) {
+        const double x = line->data()->at(i)->key, y = line->data()->at(i)->value;
+        EXPECT_TRUE(drawnNear(image, pixelOf(line, x, y), red)) << "prediction point " << x << ", " << y;
+    }
+    for (const auto& [x, y] : std::initializer_list<std::pair<double, double>>{{1.5, 2.0}, {1.5, 4.0}, {3.5, 18.0}})
+        EXPECT_TRUE(drawnNear(image, pixelOf(raw, x, y), grey)) << "measured point " << x << ", " << y;
+    // Far from the line (at x = 4 it is at 5; 20 is the top of the range) nothing red is drawn.
+    EXPECT_FALSE(drawnNear(image, pixelOf(line, 4, 20), red));
+    EXPECT_FALSE(drawnNear(image, pixelOf(line, 1, 20), red));
+}
+
+TEST(Plots, PdfIsAPdfOfThePlot)
+{
+    qtApp();
+    Panel p;
+    p.lines = {{QStringLiteral("x"), {0, 1}, {0, 1}}};
+    QTemporaryDir dir;
+    const QString path = dir.filePath(QStringLiteral("a.pdf"));
+    QString error;
+    ASSERT_TRUE(savePanels(path, {p}, 300, 200, &error)) << error.toStdString();
+    QFile f(path);
+    ASSERT_TRUE(f.open(QIODevice::ReadOnly));
+    const QByteArray bytes = f.readAll();
+    EXPECT_TRUE(bytes.startsWith("%PDF-"));
+    EXPECT_TRUE(bytes.trimmed().endsWith("%%EOF"));
+    // One page of 300 x 200 points.
+    EXPECT_NE(bytes.indexOf("/MediaBox [0 0 300 200]"), -1) << bytes.left(2000).toStdString();
 }

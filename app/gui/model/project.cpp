@@ -1,4 +1,5 @@
 #include "gui/model/project.h"
+#include "gui/model/save_file.h"
 
 #include "evmc/core/json.h"
 
@@ -6,7 +7,9 @@
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
-#include <QSaveFile>
+
+#include <algorithm>
+#include <charconv>
 
 // Resources of a static library are only linked in when something references them.
 static void initEmbeddedResources() { Q_INIT_RESOURCE(evmc); }
@@ -62,9 +65,15 @@ const json::Value& walk(const json::Value& v, const std::string& field)
     while (k < field.size()) {
         if (field[k] == '.') { ++k; continue; }
         if (field[k] == '[') {
+            // The field comes from the file: a key may itself hold brackets ("[x]"), so an index
+            // that is not a small whole number ends the walk instead of throwing.
             const std::size_t close = field.find(']', k);
             if (close == std::string::npos) break;
-            const std::size_t n = std::stoul(field.substr(k + 1, close - k - 1));
+            std::size_t n = 0;
+            const char* first = field.data() + k + 1;
+            const char* last = field.data() + close;
+            const auto [end, ec] = std::from_chars(first, last, n);
+            if (ec != std::errc() || end != last || first == last) break;
             if (at->type != json::Type::Array || n >= at->array.size()) break;
             at = &at->array[n];
             k = close + 1;
@@ -105,6 +114,18 @@ core::Diagnostic error(const std::string& file, const json::Value* v, const std:
     }
     l.field = field;
     return {l, {text, std::move(args)}};
+}
+
+// A project is a JSON object whose own "format" is "evmc-project"; the words elsewhere (a script
+// named "evmc-project") do not make one.
+bool isProjectText(const std::string& text)
+{
+    if (text.find("\"evmc-project\"") == std::string::npos) return false;
+    json::ParseError pe;
+    const auto root = json::parse(text, pe);
+    // Text that is not JSON goes to the script parser, which reports where it stops being JSON.
+    const json::Value* format = root && root->type == json::Type::Object ? root->get("format") : nullptr;
+    return format && format->type == json::Type::String && format->string == "evmc-project";
 }
 
 } // namespace
@@ -207,6 +228,10 @@ ProjectLoad loadProjectOrScript(const QString& path)
 {
     ProjectLoad out;
     const std::string file = path.toStdString();
+    if (auto tooLarge = core::checkInputFileSize(file, std::uintmax_t(std::max<qint64>(0, QFileInfo(path).size())))) {
+        out.errors.push_back(*tooLarge);
+        return out;
+    }
     const auto text = readText(path);
     if (!text) {
         core::Location l;
@@ -214,8 +239,8 @@ ProjectLoad loadProjectOrScript(const QString& path)
         out.errors.push_back({l, {QT_TRANSLATE_NOOP("evmc::core", "cannot open the file"), {}}});
         return out;
     }
-    if (text->find("\"evmc-project\"") != std::string::npos) return parseProject(*text, file);
-    const auto first = text->find_first_not_of(" \t\r\n");
+    if (isProjectText(*text)) return parseProject(*text, file);
+    const auto first = text->find_first_not_of(" \t\r\n", text->size() - json::withoutByteOrderMark(*text).size());
     const bool isJson = first != std::string::npos && ((*text)[first] == '{' || (*text)[first] == '[');
     core::LoadResult r = isJson || path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ? core::parseScriptJson(*text, file)
                                                                                              : core::parseShapeCsv(*text, file);
@@ -228,17 +253,7 @@ ProjectLoad loadProjectOrScript(const QString& path)
     return out;
 }
 
-QString saveProject(const Project& p, const QString& path)
-{
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly))
-        return QCoreApplication::translate("evmc::app::Project", "cannot write %1: %2").arg(QDir::toNativeSeparators(path), f.errorString());
-    const std::string text = writeProject(p);
-    f.write(text.data(), static_cast<qint64>(text.size()));
-    if (!f.commit())
-        return QCoreApplication::translate("evmc::app::Project", "cannot write %1: %2").arg(QDir::toNativeSeparators(path), f.errorString());
-    return {};
-}
+QString saveProject(const Project& p, const QString& path) { return saveFile(path, QByteArray::fromStdString(writeProject(p))); }
 
 QStringList builtInScripts()
 {

@@ -46,7 +46,7 @@ std::string writeProject(const Project& p);
 // Opens any file the application accepts: a project, or a script/shape (JSON or CSV), which becomes
 // a project whose configuration is the script's initial one.
 ProjectLoad loadProjectOrScript(const QString& path);
-// Writes through QSaveFile so a failed save never damages the previous file. Empty on success,
+// Writes through saveFile (save_file.h), so a failed save never damages the previous file. Empty on success,
 // otherwise a translated message naming the file.
 QString saveProject(const Project& p, const QString& path);
 

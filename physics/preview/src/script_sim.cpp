@@ -36,6 +36,7 @@ RunResult simulateScript(const core::Script& script, const SimConfig& config, co
     }
     if (options.only_step && *options.only_step >= static_cast<int>(replayed.steps.size())) {
         out.illegal_step = true;
+        out.error_step = replayed.failed_index;
         out.error = core::Message{EVMC_MSG("step %1 cannot run: step %2 is illegal (%3)"),
                                   {std::to_string(*options.only_step + 1), std::to_string(replayed.failed_index + 1),
                                    replayed.failure ? replayed.failure->message().format() : std::string()}};
@@ -47,6 +48,7 @@ RunResult simulateScript(const core::Script& script, const SimConfig& config, co
         if (wanted) {
             if (auto problem = checkEnvironment(lattice, step.maneuver, config.environment)) {
                 out.error = core::Message{EVMC_MSG("step %1: %2"), {std::to_string(step.index + 1), problem->format()}};
+                out.error_step = step.index;
                 break;
             }
             ManeuverInput in{&lattice, &step.maneuver, &step.magnets, step.index, options.only_step ? 0.0 : step.start_s};
@@ -62,6 +64,7 @@ RunResult simulateScript(const core::Script& script, const SimConfig& config, co
     }
     if (!out.error && replayed.failure && !options.only_step && out.ok()) {
         out.illegal_step = true;
+        out.error_step = replayed.failed_index;
         out.error = core::Message{EVMC_MSG("step %1 is illegal: %2"),
                                   {std::to_string(replayed.failed_index + 1), replayed.failure->message().format()}};
     }

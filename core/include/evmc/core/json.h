@@ -34,8 +34,12 @@ struct ParseError {
     std::string what; // English
 };
 
-// nullopt and `error` filled when the text is not JSON.
+// nullopt and `error` filled when the text is not JSON. A leading UTF-8 byte-order mark is skipped.
 std::optional<Value> parse(std::string_view text, ParseError& error);
+
+// `text` without a leading UTF-8 byte-order mark (which Windows editors write): every reader of
+// text files (JSON, CSV, tables) accepts one.
+std::string_view withoutByteOrderMark(std::string_view text);
 
 // Writing: a tiny builder that indents with two spaces.
 class Writer {

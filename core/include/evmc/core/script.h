@@ -7,6 +7,7 @@
 #include "evmc/core/maneuver.h"
 #include "evmc/core/message.h"
 
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -48,8 +49,15 @@ std::string writeScriptJson(const Script& script, bool asShape = false);
 // names); cubes get IDs 1..N in file order. SpOC-3: header index,x,y,z,type; ID = index + 1.
 LoadResult parseShapeCsv(std::string_view text, const std::string& fileName);
 
-// Reads a file and picks the parser by content (JSON object or CSV). Errors name the file.
+// The largest script, shape or project file evmc reads: parsing takes memory of a few dozen times
+// the file's size (docs/script-format.md, "Limits"), so larger files are refused before reading.
+constexpr std::size_t kMaxInputFileBytes = 16u << 20;
+
+// Reads a file and picks the parser by content (JSON object or CSV; a byte-order mark is skipped).
+// Errors name the file; files over kMaxInputFileBytes are refused unread.
 LoadResult loadFile(const std::string& path);
+// The error for a file of `bytes` over kMaxInputFileBytes, else nullopt.
+std::optional<Diagnostic> checkInputFileSize(const std::string& path, std::uintmax_t bytes);
 
 // Checks a configuration (IDs, cells, connectivity) and appends errors. Used by the parsers; the
 // locations of cubes come from `where` (one per cube, may be empty).

@@ -72,6 +72,7 @@ struct RunResult {
     std::vector<CubePose> initial_poses; // every cube at the start of the run
     std::optional<core::Message> error;  // an illegal step, or a step the environment cannot run
     bool illegal_step = false;           // error is core's refusal of a step
+    int error_step = -1;                 // the script step (0-based) the error is about, -1 for none
     double duration_s = 0;
     double wall_s = 0;                   // time spent simulating
     bool ok() const;
