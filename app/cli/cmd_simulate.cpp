@@ -200,7 +200,7 @@ int simulateCommand(Context& ctx)
     core::Script script;
     if (!loadScript(ctx, path, script)) return kExitBadInput;
     // Every cube is a rigid body with its magnets; the bound keeps memory and time in reason
-    // (docs/physics-preview.md, "Limits").
+    // (docs/preview.md, "Limits").
     if (script.cubes.size() > kMaxSimulatedCubes) {
         printError(ctx, Text::tr("%1 has %2 cubes; simulate handles at most %3").arg(path).arg(script.cubes.size()).arg(kMaxSimulatedCubes));
         return kExitBadInput;

@@ -171,7 +171,7 @@ bool encodePlot(QCustomPlot& plot, const QString& path, int width, int height, Q
                                       QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
         QCPPainter painter;
         if (painter.begin(&pdf)) {
-            painter.setMode(QCPPainter::pmVectorised);
+            painter.setMode(QCPPainter::pmVectorized);
             painter.setWindow(0, 0, width, height);
             plot.toPainter(&painter, width, height);
             painter.end();

@@ -213,7 +213,9 @@ TEST_F(WindowTest, AnimationRunsAndEnds)
     QSignalSpy finished(view(), &Viewport::animationFinished);
     ASSERT_TRUE(view()->runManeuver({2, core::Axis::Z, core::Direction::CCW, 0}).ok());
     EXPECT_TRUE(view()->isAnimating());
-    EXPECT_TRUE(finished.wait(3000));
+    // About half a second of animation at 8x; the limit only bounds a hang (llvmpipe on a loaded
+    // machine can be many times slower than real time).
+    EXPECT_TRUE(finished.wait(30000));
     EXPECT_FALSE(view()->isAnimating());
 }
 

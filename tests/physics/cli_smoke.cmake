@@ -1,4 +1,6 @@
-# cmake -DEVMC=... -DSOURCE=... -DWORK=... -P cli_smoke.cmake
+# cmake -DEVMC=... -DSOURCE=... -DWORK=... -DPYTHON=... -P cli_smoke.cmake
+# The force commands end to end: exit codes and files, and force values against an oracle that
+# shares no code with the force model (pole_model.py) and against the model's exact scalings.
 file(REMOVE_RECURSE ${WORK})
 file(MAKE_DIRECTORY ${WORK})
 
@@ -41,6 +43,40 @@ list(LENGTH lines n)
 if(NOT n EQUAL 5)
   message(FATAL_ERROR "sweep.csv has ${n} lines, expected a header and 4 rows")
 endif()
+# Values: two thin coils of an explicit geometry, air cores, at gaps where the pole model holds.
+file(WRITE ${WORK}/thin-coil.json "{\"turns\": 800, \"layers\": 1, \"core_radius_mm\": 1.5, \"core_length_mm\": 50, \"wire_diameter_mm\": 0.2, \"wire_outer_diameter_mm\": 0.2}")
+foreach(arrangement edge coaxial)
+  run(0 forces sweep --coil ${WORK}/thin-coil.json --arrangement ${arrangement} --core air --gap 20,40,60 --current 1.2 --out ${WORK}/pole-${arrangement}.csv)
+  # Filament radius 1.5 + 0.1 mm, winding 50 mm, outside of the winding 1.7 mm; within 1.5 %.
+  execute_process(COMMAND ${PYTHON} ${SOURCE}/tests/physics/pole_model.py ${WORK}/pole-${arrangement}.csv ${arrangement} 800 1.2 1.6 50 1.7 0.015
+                  RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  message(STATUS "${out}")
+  if(NOT code EQUAL 0)
+    message(FATAL_ERROR "forces sweep (${arrangement}) disagrees with the pole model:\n${out}${err}")
+  endif()
+endforeach()
+
+# Exact relations of the model (docs/forces.md): the air-core force goes as I^2, and the paper's
+# constant mu multiplies it.
+function(force_at csv gap_mm var)
+  file(STRINGS ${csv} lines REGEX "^${gap_mm},")
+  list(GET lines 0 row)
+  string(REPLACE "," ";" cells "${row}")
+  list(GET cells 2 f)
+  set(${var} ${f} PARENT_SCOPE)
+endfunction()
+run(0 forces sweep --core air --gap 2 --current 0.6 --out ${WORK}/air-0.6.csv)
+run(0 forces sweep --core air --gap 2 --current 1.2 --out ${WORK}/air-1.2.csv)
+run(0 forces sweep --core mu --mu 874 --gap 2 --current 1.2 --out ${WORK}/mu-1.2.csv)
+force_at(${WORK}/air-0.6.csv 2 f06)
+force_at(${WORK}/air-1.2.csv 2 f12)
+force_at(${WORK}/mu-1.2.csv 2 fmu)
+execute_process(COMMAND ${PYTHON} -c "import sys; a,b,m=map(float,sys.argv[1:]); sys.exit(0 if b>0 and abs(b/a/4-1)<1e-6 and abs(m/b/874-1)<1e-6 else 1)" ${f06} ${f12} ${fmu}
+                RESULT_VARIABLE code)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "scalings broken: F(0.6 A) = ${f06}, F(1.2 A) = ${f12} (want 4 times and repulsive), with mu 874: ${fmu} (want 874 times)")
+endif()
+
 run(0 forces sweep --gap 1 --method ampere --elements 1600)
 expect_text("gap_mm,current_A,force_N")
 run(2 forces sweep --gap -1)
