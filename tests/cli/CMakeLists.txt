@@ -63,3 +63,10 @@ evmc_cli_test(table_current_out_of_range 2 "--current: the current 20 A is out o
               forces table --gap 1:2:1 --current 0,20 --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
 # A range error comes before any computation: seconds, not minutes.
 set_tests_properties(cli.calibrate_gap_1000mm cli.sweep_gap_out_of_range PROPERTIES TIMEOUT 30)
+# Errors that come after parsing still name the file and the place.
+evmc_cli_test(simulate_airtable_names_the_step 2 "airtable-y-pivot.json:17:5: maneuvers\\[0\\]: step 1: the air table turns cubes about Z only"
+              simulate ${BAD}/airtable-y-pivot.json --env airtable)
+evmc_cli_test(plan_cube_count_names_the_files 2 "--from .*pivot.json, --to .*chair.json: the start has 2 cubes but the target 19 cells"
+              plan --from ${RES}/scripts/pivot.json --to ${RES}/shapes/chair.json --out ${CMAKE_CURRENT_BINARY_DIR}/never.json)
+evmc_cli_test(simulate_too_many_cubes 2 "has 1001 cubes; simulate handles at most 1000"
+              simulate ${BAD}/slab-1001.json)

@@ -63,31 +63,34 @@ for c in "${cases[@]}"; do
   [ -s "$work/scratch/$file" ] || fail "$name: wrote nothing with room to spare"
 done
 
+# The old file byte-identical, and nothing in the folder but the old files and the filler.
 check_old() {
-  local name=$1 file=$2 extra=$3
+  local name=$1 file=$2
   cmp -s "$mnt/$file" "$work/$file.old" || fail "$name: the old $file changed"
   local left
-  left=$(ls -A "$mnt" | grep -v -x -e "$file" $extra | tr '\n' ' ')
+  left=$(ls -A "$mnt" | grep -v -x -F -f "$work/expected-files" | tr '\n' ' ')
   [ -z "$left" ] || fail "$name: left behind: $left"
 }
 
+echo filler > "$work/expected-files"
 for c in "${cases[@]}"; do
   IFS='|' read -r name file args <<<"$c"
   printf 'the old %s\n' "$name" > "$mnt/$file"
   cp "$mnt/$file" "$work/$file.old"
+  echo "$file" >> "$work/expected-files"
 done
 cat /dev/zero > "$mnt/filler" 2>/dev/null
 for c in "${cases[@]}"; do
   IFS='|' read -r name file args <<<"$c"
   run "$name (full)" "$file" "$args" "$mnt/$file" 3 "$file: cannot write the file: no space left on the device"
-  check_old "$name (full)" "$file" "-e filler"
+  check_old "$name (full)" "$file"
 done
 rm -f "$mnt/filler"
 mount -o remount,ro "$mnt" || { echo "full_disk.sh: cannot remount read-only"; exit 1; }
 for c in "${cases[@]}"; do
   IFS='|' read -r name file args <<<"$c"
   run "$name (read-only)" "$file" "$args" "$mnt/$file" 3 "$file: cannot write the file: the file system is read-only"
-  check_old "$name (read-only)" "$file" ""
+  check_old "$name (read-only)" "$file"
 done
 [ "$failed" -eq 0 ] && echo "full_disk.sh: ${#cases[@]} kinds of output, full and read-only: all refused, old files intact"
 exit "$failed"

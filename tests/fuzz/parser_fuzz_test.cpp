@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -22,7 +23,7 @@ using evmc::test::mutate;
 
 namespace {
 
-constexpr int kIterations = 3000;
+constexpr int kIterations = 10000;
 
 std::string readSource(const std::string& relative)
 {
@@ -53,16 +54,19 @@ void expectWithinRanges(const core::Script& s, const std::string& what)
     for (const core::ScriptStep& st : s.steps) EXPECT_TRUE(std::isfinite(st.pause_s) && st.pause_s >= 0 && st.pause_s <= 3600) << what;
 }
 
+// Runs `parse` (true when it accepted the text) on kIterations mutations; a share of them must be
+// accepted, or the range checks on accepted input would check nothing.
 template <typename Parse>
 void fuzz(const std::vector<std::string>& corpus, unsigned seed, const std::string& file, Parse parse)
 {
     std::mt19937 rng(seed);
+    int accepted = 0;
     for (int i = 0; i < kIterations; ++i) {
         const std::string& base = corpus[std::size_t(i) % corpus.size()];
         const std::string text = mutate(base, rng);
         const std::string what = file + " iteration " + std::to_string(i);
         try {
-            parse(text, what);
+            accepted += parse(text, what);
         } catch (const std::exception& e) {
             ADD_FAILURE() << what << ": exception " << e.what();
         } catch (...) {
@@ -70,6 +74,8 @@ void fuzz(const std::vector<std::string>& corpus, unsigned seed, const std::stri
         }
         if (::testing::Test::HasFailure()) return; // one reproducer is enough
     }
+    EXPECT_GT(accepted, kIterations / 50) << file << ": too few mutations parse to exercise the range checks";
+    std::printf("%s: %d of %d mutations accepted\n", file.c_str(), accepted, kIterations);
 }
 
 } // namespace
@@ -84,6 +90,7 @@ TEST(FuzzParsers, ScriptAndShapeJson)
         EXPECT_NE(r.script.has_value(), !r.errors.empty()) << what;
         for (const auto& d : r.errors) EXPECT_EQ(d.where.file, "fuzz.json") << what;
         if (r.script) expectWithinRanges(*r.script, what);
+        return r.ok();
     });
 }
 
@@ -98,6 +105,7 @@ TEST(FuzzParsers, ShapeCsv)
             EXPECT_GE(d.where.line, 0) << what;
         }
         if (r.script) expectWithinRanges(*r.script, what);
+        return r.ok();
     });
 }
 
@@ -119,6 +127,7 @@ TEST(FuzzParsers, ProjectFiles)
             expectWithinRanges(r.project->script, what);
             EXPECT_TRUE(r.project->next_step >= 0 && r.project->next_step <= int(r.project->script.steps.size())) << what;
         }
+        return r.ok();
     });
 }
 
@@ -140,5 +149,6 @@ TEST(FuzzParsers, BareJson)
             core::json::ParseError again;
             EXPECT_TRUE(core::json::parse(w.str(), again)) << what << ": " << w.str();
         }
+        return v.has_value();
     });
 }

@@ -65,10 +65,17 @@ const json::Value& walk(const json::Value& v, const std::string& field)
     while (k < field.size()) {
         if (field[k] == '.') { ++k; continue; }
         if (field[k] == '[') {
-            // The field comes from the file: a key may itself hold brackets ("[x]"), so an index
+            // The field comes from the file: a key may itself hold brackets ("[x]"), and an index
             // that is not a small whole number ends the walk instead of throwing.
             const std::size_t close = field.find(']', k);
             if (close == std::string::npos) break;
+            if (at->type == json::Type::Object) {
+                const json::Value* next = at->get(field.substr(k, close + 1 - k));
+                if (!next) break;
+                at = next;
+                k = close + 1;
+                continue;
+            }
             std::size_t n = 0;
             const char* first = field.data() + k + 1;
             const char* last = field.data() + close;
