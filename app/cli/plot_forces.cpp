@@ -130,6 +130,9 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
 void drawPanels(QCustomPlot& plot, const QVector<Panel>& panels, int width, int height)
 {
     plot.resize(width, height);
+    // A widget never shown gets no resize event: the layout is set to the file's size directly, so
+    // that axis coordinates map to the pixels of the saved image.
+    plot.setViewport(QRect(0, 0, width, height));
     plot.setAutoAddPlottableToLegend(false); // each panel has its own legend
     plot.plotLayout()->clear();
     for (int i = 0; i < panels.size(); ++i) {

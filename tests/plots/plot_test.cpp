@@ -6,10 +6,12 @@
 #include <QFile>
 #include <QFileInfo>
 #include <QImage>
+#include <QRegularExpression>
 #include <QTemporaryDir>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -80,6 +82,19 @@ bool drawnNear(const QImage& image, QPoint at, QColor colour)
     return false;
 }
 
+// The measured points are small grey rings, antialiased: a neutral pixel clearly darker than the
+// shaded band (which is lighter than 200) within 2 pixels.
+bool darkGreyNear(const QImage& image, QPoint at)
+{
+    for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+            const QColor c = image.pixelColor(at.x() + dx, at.y() + dy);
+            if (std::max({c.red(), c.green(), c.blue()}) < 180 && std::abs(c.red() - c.green()) < 12 && std::abs(c.green() - c.blue()) < 12)
+                return true;
+        }
+    return false;
+}
+
 QPoint pixelOf(const QCPGraph* g, double x, double y)
 {
     return QPoint(int(std::lround(g->keyAxis()->coordToPixel(x))), int(std::lround(g->valueAxis()->coordToPixel(y))));
@@ -118,16 +133,17 @@ TEST(Plots, TheSavedFileShowsEachDataPointAtItsCoordinates)
     ASSERT_TRUE(savePanels(path, {p}, w, h, &error)) << error.toStdString();
     const QImage image(path);
     ASSERT_EQ(image.size(), QSize(w, h));
-    const QColor red(200, 30, 30), grey(60, 60, 60);
+    const QColor red(200, 30, 30);
     for (int i = 0; i < 4; ++i) {
         const double x = line->data()->at(i)->key, y = line->data()->at(i)->value;
         EXPECT_TRUE(drawnNear(image, pixelOf(line, x, y), red)) << "prediction point " << x << ", " << y;
     }
     for (const auto& [x, y] : std::initializer_list<std::pair<double, double>>{{1.5, 2.0}, {1.5, 4.0}, {3.5, 18.0}})
-        EXPECT_TRUE(drawnNear(image, pixelOf(raw, x, y), grey)) << "measured point " << x << ", " << y;
+        EXPECT_TRUE(darkGreyNear(image, pixelOf(raw, x, y))) << "measured point " << x << ", " << y;
     // Far from the line (at x = 4 it is at 5; 20 is the top of the range) nothing red is drawn.
     EXPECT_FALSE(drawnNear(image, pixelOf(line, 4, 20), red));
     EXPECT_FALSE(drawnNear(image, pixelOf(line, 1, 20), red));
+    EXPECT_FALSE(darkGreyNear(image, pixelOf(raw, 4, 2))) << "no measurement there";
 }
 
 TEST(Plots, PdfIsAPdfOfThePlot)
@@ -145,5 +161,6 @@ TEST(Plots, PdfIsAPdfOfThePlot)
     EXPECT_TRUE(bytes.startsWith("%PDF-"));
     EXPECT_TRUE(bytes.trimmed().endsWith("%%EOF"));
     // One page of 300 x 200 points.
-    EXPECT_NE(bytes.indexOf("/MediaBox [0 0 300 200]"), -1) << bytes.left(2000).toStdString();
+    const QRegularExpression page(QStringLiteral("/MediaBox \\[0 0 300(\\.0+)? 200(\\.0+)?\\]"));
+    EXPECT_TRUE(page.match(QString::fromLatin1(bytes)).hasMatch());
 }
