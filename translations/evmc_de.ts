@@ -173,14 +173,6 @@
         <translation>%1: die Datei muss auf .png oder .pdf enden</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>%1 kann nicht geschrieben werden</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
         <source>Load measured forces</source>
         <translation>Gemessene Kräfte laden</translation>
     </message>
@@ -211,6 +203,10 @@
     <message>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
     </message>
 </context>
 <context>
@@ -348,10 +344,6 @@
         <translation>Geben Sie zuerst einen Port ein oder wählen Sie einen aus.</translation>
     </message>
     <message>
-        <source>Cannot save the log to %1: %2</source>
-        <translation>Das Protokoll kann nicht in %1 gespeichert werden: %2</translation>
-    </message>
-    <message>
         <source>not connected</source>
         <translation>nicht verbunden</translation>
     </message>
@@ -382,6 +374,14 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>Speichern fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>Das Protokoll kann nicht gespeichert werden: %1</translation>
     </message>
 </context>
 <context>
@@ -1001,13 +1001,6 @@
     </message>
 </context>
 <context>
-    <name>evmc::app::Project</name>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 kann nicht geschrieben werden: %2</translation>
-    </message>
-</context>
-<context>
     <name>evmc::app::Renderer</name>
     <message>
         <source>cannot create an OpenGL 3.3 core context</source>
@@ -1441,10 +1434,6 @@
         <translation>%1: %2</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>&apos;%1&apos; kann nicht geschrieben werden: %2</translation>
-    </message>
-    <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
         <translation>Spulendatei (JSON; Standard: die Spule aus dem Artikel)</translation>
     </message>
@@ -1519,10 +1508,6 @@
     <message>
         <source>give --mu or --fit, not both</source>
         <translation>geben Sie --mu oder --fit an, nicht beides</translation>
-    </message>
-    <message>
-        <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation>--mu &apos;%1&apos; ist keine positive Zahl</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
@@ -1690,10 +1675,6 @@
     <message>
         <source>cannot tell the image format of &apos;%1&apos; (use .png, .jpg, ...)</source>
         <translation>das Bildformat von &apos;%1&apos; ist unbekannt (.png, .jpg, ... verwenden)</translation>
-    </message>
-    <message>
-        <source>cannot write the image %1</source>
-        <translation>das Bild %1 kann nicht geschrieben werden</translation>
     </message>
     <message numerus="yes">
         <source>wrote %1 (%2x%3, %n cube(s))</source>
@@ -1916,10 +1897,6 @@
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
         <translation>die Diagrammdatei &apos;%1&apos; muss auf .png oder .pdf enden</translation>
-    </message>
-    <message>
-        <source>cannot write the plot &apos;%1&apos;</source>
-        <translation>das Diagramm &apos;%1&apos; kann nicht geschrieben werden</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
@@ -2422,10 +2399,6 @@
         <translation>Schritt %1 (Würfel %2): %3</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>%1 kann nicht geschrieben werden</translation>
-    </message>
-    <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
         <translation>Lufttisch: linearer Luftwiderstand pro Würfel, N s/m (Standard 0)</translation>
     </message>
@@ -2452,6 +2425,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
+    </message>
+    <message>
+        <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
+        <translation>%1: der Abstand %2 mm liegt außerhalb des Bereichs (über 0, bis %3 mm)</translation>
+    </message>
+    <message>
+        <source>%1: the current %2 A is out of range (-%3 to %3 A)</source>
+        <translation>%1: der Strom %2 A liegt außerhalb des Bereichs (-%3 bis %3 A)</translation>
+    </message>
+    <message>
+        <source>the computation gave a value that is not a finite number; nothing was written</source>
+        <translation>die Rechnung ergab einen Wert, der keine endliche Zahl ist; nichts wurde geschrieben</translation>
+    </message>
+    <message>
+        <source>%1:%2:%3: coefficients: %4 is out of range (at most 1e9 either way)</source>
+        <translation>%1:%2:%3: coefficients: %4 liegt außerhalb des Bereichs (höchstens 1e9 in jede Richtung)</translation>
+    </message>
+    <message>
+        <source>%1: %2 coefficients; a fit has at most 7 (degree 6)</source>
+        <translation>%1: %2 Koeffizienten; ein Fit hat höchstens 7 (Grad 6)</translation>
+    </message>
+    <message>
+        <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
+        <translation>--mu &apos;%1&apos; ist keine Zahl über 0 bis 1e6</translation>
+    </message>
+    <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1, --to %2</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>das Bild %1 kann nicht gezeichnet werden</translation>
+    </message>
+    <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 hat %2 Würfel; simulate verarbeitet höchstens %3</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>das Diagramm &apos;%1&apos; kann nicht gezeichnet werden</translation>
     </message>
 </context>
 <context>
@@ -2990,6 +3003,54 @@
     <message>
         <source>expected true or false</source>
         <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
+        <translation>die Datei kann nicht geschrieben werden: kein Platz mehr auf dem Datenträger (die alte Datei ist unverändert)</translation>
+    </message>
+    <message>
+        <source>cannot write the file: the file system is read-only</source>
+        <translation>die Datei kann nicht geschrieben werden: das Dateisystem ist schreibgeschützt</translation>
+    </message>
+    <message>
+        <source>cannot write the file: permission denied</source>
+        <translation>die Datei kann nicht geschrieben werden: keine Berechtigung</translation>
+    </message>
+    <message>
+        <source>cannot write the file: its folder does not exist</source>
+        <translation>die Datei kann nicht geschrieben werden: ihr Ordner existiert nicht</translation>
+    </message>
+    <message>
+        <source>cannot write the file: it is a folder</source>
+        <translation>die Datei kann nicht geschrieben werden: es ist ein Ordner</translation>
+    </message>
+    <message>
+        <source>cannot write the file: too large for the file system (the old file is unchanged)</source>
+        <translation>die Datei kann nicht geschrieben werden: zu groß für das Dateisystem (die alte Datei ist unverändert)</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1 (the old file is unchanged)</source>
+        <translation>die Datei kann nicht geschrieben werden: %1 (die alte Datei ist unverändert)</translation>
+    </message>
+    <message>
+        <source>a gap, current or force is out of range (gap above 0 up to %1 m, |current| up to %2 A, |force| up to %3 N)</source>
+        <translation>ein Abstand, Strom oder eine Kraft liegt außerhalb des Bereichs (Abstand über 0 bis %1 m, |Strom| bis %2 A, |Kraft| bis %3 N)</translation>
+    </message>
+    <message>
+        <source>the axis_offset_m or direction line is out of range (an offset under 1 m, a unit direction)</source>
+        <translation>die Zeile axis_offset_m oder direction liegt außerhalb des Bereichs (ein Versatz unter 1 m, eine Einheitsrichtung)</translation>
+    </message>
+    <message>
+        <source>the current %1 A is out of range (0 to %2 A)</source>
+        <translation>der Strom %1 A liegt außerhalb des Bereichs (0 bis %2 A)</translation>
+    </message>
+    <message>
+        <source>the gap %1 mm is out of range (above 0, up to %2 mm)</source>
+        <translation>der Abstand %1 mm liegt außerhalb des Bereichs (über 0, bis %2 mm)</translation>
+    </message>
+    <message>
+        <source>the force %1 N is out of range (at most %2 N either way)</source>
+        <translation>die Kraft %1 N liegt außerhalb des Bereichs (höchstens %2 N in jede Richtung)</translation>
     </message>
 </context>
 </TS>

@@ -173,14 +173,6 @@
         <translation>%1 : le fichier doit se terminer par .png ou .pdf</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>impossible d&apos;écrire %1</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>impossible d&apos;écrire %1 : %2</translation>
-    </message>
-    <message>
         <source>Load measured forces</source>
         <translation>Charger les forces mesurées</translation>
     </message>
@@ -211,6 +203,10 @@
     <message>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Échec de l&apos;exportation</translation>
     </message>
 </context>
 <context>
@@ -348,10 +344,6 @@
         <translation>Saisissez ou choisissez d&apos;abord un port.</translation>
     </message>
     <message>
-        <source>Cannot save the log to %1: %2</source>
-        <translation>Impossible d&apos;enregistrer le journal dans %1 : %2</translation>
-    </message>
-    <message>
         <source>not connected</source>
         <translation>non connecté</translation>
     </message>
@@ -382,6 +374,14 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>Échec de l&apos;enregistrement</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>Impossible d&apos;enregistrer le journal : %1</translation>
     </message>
 </context>
 <context>
@@ -1001,13 +1001,6 @@
     </message>
 </context>
 <context>
-    <name>evmc::app::Project</name>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>impossible d&apos;écrire %1 : %2</translation>
-    </message>
-</context>
-<context>
     <name>evmc::app::Renderer</name>
     <message>
         <source>cannot create an OpenGL 3.3 core context</source>
@@ -1441,10 +1434,6 @@
         <translation>%1 : %2</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>impossible d&apos;écrire &apos;%1&apos; : %2</translation>
-    </message>
-    <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
         <translation>Fichier de bobine (JSON ; par défaut : la bobine de l&apos;article)</translation>
     </message>
@@ -1519,10 +1508,6 @@
     <message>
         <source>give --mu or --fit, not both</source>
         <translation>indiquez --mu ou --fit, pas les deux</translation>
-    </message>
-    <message>
-        <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation>--mu &apos;%1&apos; n&apos;est pas un nombre positif</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
@@ -1690,10 +1675,6 @@
     <message>
         <source>cannot tell the image format of &apos;%1&apos; (use .png, .jpg, ...)</source>
         <translation>format d&apos;image de &apos;%1&apos; inconnu (utilisez .png, .jpg, ...)</translation>
-    </message>
-    <message>
-        <source>cannot write the image %1</source>
-        <translation>impossible d&apos;écrire l&apos;image %1</translation>
     </message>
     <message numerus="yes">
         <source>wrote %1 (%2x%3, %n cube(s))</source>
@@ -1916,10 +1897,6 @@
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
         <translation>le fichier de graphique &apos;%1&apos; doit se terminer par .png ou .pdf</translation>
-    </message>
-    <message>
-        <source>cannot write the plot &apos;%1&apos;</source>
-        <translation>impossible d&apos;écrire le graphique &apos;%1&apos;</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
@@ -2422,10 +2399,6 @@
         <translation>étape %1 (cube %2) : %3</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>impossible d&apos;écrire %1</translation>
-    </message>
-    <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
         <translation>Table à air : traînée aérodynamique linéaire par cube, N s/m (0 par défaut)</translation>
     </message>
@@ -2452,6 +2425,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
+    </message>
+    <message>
+        <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
+        <translation>%1 : l&apos;écart %2 mm est hors limites (au-dessus de 0, jusqu&apos;à %3 mm)</translation>
+    </message>
+    <message>
+        <source>%1: the current %2 A is out of range (-%3 to %3 A)</source>
+        <translation>%1 : le courant %2 A est hors limites (-%3 à %3 A)</translation>
+    </message>
+    <message>
+        <source>the computation gave a value that is not a finite number; nothing was written</source>
+        <translation>le calcul a donné une valeur qui n&apos;est pas un nombre fini ; rien n&apos;a été écrit</translation>
+    </message>
+    <message>
+        <source>%1:%2:%3: coefficients: %4 is out of range (at most 1e9 either way)</source>
+        <translation>%1:%2:%3 : coefficients : %4 est hors limites (au plus 1e9 dans un sens ou l&apos;autre)</translation>
+    </message>
+    <message>
+        <source>%1: %2 coefficients; a fit has at most 7 (degree 6)</source>
+        <translation>%1 : %2 coefficients ; un ajustement en a au plus 7 (degré 6)</translation>
+    </message>
+    <message>
+        <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
+        <translation>--mu &apos;%1&apos; n&apos;est pas un nombre au-dessus de 0, jusqu&apos;à 1e6</translation>
+    </message>
+    <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1, --to %2</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>impossible de dessiner l&apos;image %1</translation>
+    </message>
+    <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 a %2 cubes ; simulate en traite au plus %3</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>impossible de dessiner le graphique &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -2990,6 +3003,54 @@
     <message>
         <source>expected true or false</source>
         <translation>true ou false attendu</translation>
+    </message>
+    <message>
+        <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
+        <translation>impossible d&apos;écrire le fichier : plus de place sur le périphérique (l&apos;ancien fichier est inchangé)</translation>
+    </message>
+    <message>
+        <source>cannot write the file: the file system is read-only</source>
+        <translation>impossible d&apos;écrire le fichier : le système de fichiers est en lecture seule</translation>
+    </message>
+    <message>
+        <source>cannot write the file: permission denied</source>
+        <translation>impossible d&apos;écrire le fichier : permission refusée</translation>
+    </message>
+    <message>
+        <source>cannot write the file: its folder does not exist</source>
+        <translation>impossible d&apos;écrire le fichier : son dossier n&apos;existe pas</translation>
+    </message>
+    <message>
+        <source>cannot write the file: it is a folder</source>
+        <translation>impossible d&apos;écrire le fichier : c&apos;est un dossier</translation>
+    </message>
+    <message>
+        <source>cannot write the file: too large for the file system (the old file is unchanged)</source>
+        <translation>impossible d&apos;écrire le fichier : trop grand pour le système de fichiers (l&apos;ancien fichier est inchangé)</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1 (the old file is unchanged)</source>
+        <translation>impossible d&apos;écrire le fichier : %1 (l&apos;ancien fichier est inchangé)</translation>
+    </message>
+    <message>
+        <source>a gap, current or force is out of range (gap above 0 up to %1 m, |current| up to %2 A, |force| up to %3 N)</source>
+        <translation>un écart, un courant ou une force est hors limites (écart au-dessus de 0 jusqu&apos;à %1 m, |courant| jusqu&apos;à %2 A, |force| jusqu&apos;à %3 N)</translation>
+    </message>
+    <message>
+        <source>the axis_offset_m or direction line is out of range (an offset under 1 m, a unit direction)</source>
+        <translation>la ligne axis_offset_m ou direction est hors limites (un décalage inférieur à 1 m, une direction unitaire)</translation>
+    </message>
+    <message>
+        <source>the current %1 A is out of range (0 to %2 A)</source>
+        <translation>le courant %1 A est hors limites (0 à %2 A)</translation>
+    </message>
+    <message>
+        <source>the gap %1 mm is out of range (above 0, up to %2 mm)</source>
+        <translation>l&apos;écart %1 mm est hors limites (au-dessus de 0, jusqu&apos;à %2 mm)</translation>
+    </message>
+    <message>
+        <source>the force %1 N is out of range (at most %2 N either way)</source>
+        <translation>la force %1 N est hors limites (au plus %2 N dans un sens ou l&apos;autre)</translation>
     </message>
 </context>
 </TS>

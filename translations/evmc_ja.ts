@@ -171,14 +171,6 @@
         <translation>%1：ファイルの拡張子は .png または .pdf にしてください</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>%1 を書き込めません</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 を書き込めません：%2</translation>
-    </message>
-    <message>
         <source>Load measured forces</source>
         <translation>実測の力を読み込む</translation>
     </message>
@@ -209,6 +201,10 @@
     <message>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>エクスポートに失敗しました</translation>
     </message>
 </context>
 <context>
@@ -346,10 +342,6 @@
         <translation>先にポートを入力または選択してください。</translation>
     </message>
     <message>
-        <source>Cannot save the log to %1: %2</source>
-        <translation>ログを %1 に保存できません：%2</translation>
-    </message>
-    <message>
         <source>not connected</source>
         <translation>未接続</translation>
     </message>
@@ -380,6 +372,14 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>保存に失敗しました</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>ログを保存できません: %1</translation>
     </message>
 </context>
 <context>
@@ -995,13 +995,6 @@
     </message>
 </context>
 <context>
-    <name>evmc::app::Project</name>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>%1 を書き込めません：%2</translation>
-    </message>
-</context>
-<context>
     <name>evmc::app::Renderer</name>
     <message>
         <source>cannot create an OpenGL 3.3 core context</source>
@@ -1433,10 +1426,6 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>&apos;%1&apos; を書き込めません：%2</translation>
-    </message>
-    <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
         <translation>コイルファイル（JSON、既定：論文のコイル）</translation>
     </message>
@@ -1511,10 +1500,6 @@
     <message>
         <source>give --mu or --fit, not both</source>
         <translation>--mu と --fit はどちらか一方だけを指定してください</translation>
-    </message>
-    <message>
-        <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation>--mu &apos;%1&apos; は正の数ではありません</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
@@ -1681,10 +1666,6 @@
     <message>
         <source>cannot tell the image format of &apos;%1&apos; (use .png, .jpg, ...)</source>
         <translation>&apos;%1&apos; の画像形式が判別できません（.png、.jpg などを使ってください）</translation>
-    </message>
-    <message>
-        <source>cannot write the image %1</source>
-        <translation>画像 %1 を書き込めません</translation>
     </message>
     <message numerus="yes">
         <source>wrote %1 (%2x%3, %n cube(s))</source>
@@ -1905,10 +1886,6 @@
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
         <translation>グラフファイル &apos;%1&apos; の拡張子は .png または .pdf にしてください</translation>
-    </message>
-    <message>
-        <source>cannot write the plot &apos;%1&apos;</source>
-        <translation>グラフ &apos;%1&apos; を書き込めません</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
@@ -2411,10 +2388,6 @@
         <translation>ステップ %1（キューブ %2）：%3</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>%1 を書き込めません</translation>
-    </message>
-    <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
         <translation>エアテーブル：キューブあたりの線形空気抵抗、N s/m（既定 0）</translation>
     </message>
@@ -2441,6 +2414,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
+    </message>
+    <message>
+        <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
+        <translation>%1: ギャップ %2 mm は範囲外です（0 より大きく %3 mm 以下）</translation>
+    </message>
+    <message>
+        <source>%1: the current %2 A is out of range (-%3 to %3 A)</source>
+        <translation>%1: 電流 %2 A は範囲外です（-%3〜%3 A）</translation>
+    </message>
+    <message>
+        <source>the computation gave a value that is not a finite number; nothing was written</source>
+        <translation>計算結果に有限でない値が含まれました。何も書き込んでいません</translation>
+    </message>
+    <message>
+        <source>%1:%2:%3: coefficients: %4 is out of range (at most 1e9 either way)</source>
+        <translation>%1:%2:%3: coefficients: %4 は範囲外です（絶対値 1e9 以下）</translation>
+    </message>
+    <message>
+        <source>%1: %2 coefficients; a fit has at most 7 (degree 6)</source>
+        <translation>%1: 係数が %2 個あります。フィットの係数は最大 7 個（6 次）です</translation>
+    </message>
+    <message>
+        <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
+        <translation>--mu &apos;%1&apos; は 0 より大きく 1e6 以下の数ではありません</translation>
+    </message>
+    <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1, --to %2</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>画像 %1 を描画できません</translation>
+    </message>
+    <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 には %2 個のキューブがあります。simulate が扱えるのは最大 %3 個です</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>グラフ &apos;%1&apos; を描画できません</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +2992,54 @@
     <message>
         <source>expected true or false</source>
         <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
+        <translation>ファイルを書き込めません: デバイスに空き容量がありません（元のファイルは変更されていません）</translation>
+    </message>
+    <message>
+        <source>cannot write the file: the file system is read-only</source>
+        <translation>ファイルを書き込めません: ファイルシステムが読み取り専用です</translation>
+    </message>
+    <message>
+        <source>cannot write the file: permission denied</source>
+        <translation>ファイルを書き込めません: アクセス権がありません</translation>
+    </message>
+    <message>
+        <source>cannot write the file: its folder does not exist</source>
+        <translation>ファイルを書き込めません: フォルダーが存在しません</translation>
+    </message>
+    <message>
+        <source>cannot write the file: it is a folder</source>
+        <translation>ファイルを書き込めません: フォルダーです</translation>
+    </message>
+    <message>
+        <source>cannot write the file: too large for the file system (the old file is unchanged)</source>
+        <translation>ファイルを書き込めません: ファイルシステムには大きすぎます（元のファイルは変更されていません）</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1 (the old file is unchanged)</source>
+        <translation>ファイルを書き込めません: %1（元のファイルは変更されていません）</translation>
+    </message>
+    <message>
+        <source>a gap, current or force is out of range (gap above 0 up to %1 m, |current| up to %2 A, |force| up to %3 N)</source>
+        <translation>ギャップ、電流または力が範囲外です（ギャップは 0 より大きく %1 m 以下、|電流| は %2 A 以下、|力| は %3 N 以下）</translation>
+    </message>
+    <message>
+        <source>the axis_offset_m or direction line is out of range (an offset under 1 m, a unit direction)</source>
+        <translation>axis_offset_m または direction の行が範囲外です（オフセットは 1 m 未満、方向は単位ベクトル）</translation>
+    </message>
+    <message>
+        <source>the current %1 A is out of range (0 to %2 A)</source>
+        <translation>電流 %1 A は範囲外です（0〜%2 A）</translation>
+    </message>
+    <message>
+        <source>the gap %1 mm is out of range (above 0, up to %2 mm)</source>
+        <translation>ギャップ %1 mm は範囲外です（0 より大きく %2 mm 以下）</translation>
+    </message>
+    <message>
+        <source>the force %1 N is out of range (at most %2 N either way)</source>
+        <translation>力 %1 N は範囲外です（どちら向きも最大 %2 N）</translation>
     </message>
 </context>
 </TS>

@@ -171,14 +171,6 @@
         <translation>%1：文件必须以 .png 或 .pdf 结尾</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>无法写入 %1</translation>
-    </message>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>无法写入 %1：%2</translation>
-    </message>
-    <message>
         <source>Load measured forces</source>
         <translation>加载实测力</translation>
     </message>
@@ -209,6 +201,10 @@
     <message>
         <source>CSV (*.csv)</source>
         <translation>CSV (*.csv)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
     </message>
 </context>
 <context>
@@ -346,10 +342,6 @@
         <translation>请先输入或选择端口。</translation>
     </message>
     <message>
-        <source>Cannot save the log to %1: %2</source>
-        <translation>无法将日志保存到 %1：%2</translation>
-    </message>
-    <message>
         <source>not connected</source>
         <translation>未连接</translation>
     </message>
@@ -380,6 +372,14 @@
     <message>
         <source>-</source>
         <translation>-</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>保存失败</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>无法保存日志：%1</translation>
     </message>
 </context>
 <context>
@@ -995,13 +995,6 @@
     </message>
 </context>
 <context>
-    <name>evmc::app::Project</name>
-    <message>
-        <source>cannot write %1: %2</source>
-        <translation>无法写入 %1：%2</translation>
-    </message>
-</context>
-<context>
     <name>evmc::app::Renderer</name>
     <message>
         <source>cannot create an OpenGL 3.3 core context</source>
@@ -1433,10 +1426,6 @@
         <translation>%1：%2</translation>
     </message>
     <message>
-        <source>cannot write &apos;%1&apos;: %2</source>
-        <translation>无法写入 &apos;%1&apos;：%2</translation>
-    </message>
-    <message>
         <source>Coil file (JSON; default: the paper&apos;s coil)</source>
         <translation>线圈文件（JSON；默认：论文中的线圈）</translation>
     </message>
@@ -1511,10 +1500,6 @@
     <message>
         <source>give --mu or --fit, not both</source>
         <translation>请指定 --mu 或 --fit，不要同时指定</translation>
-    </message>
-    <message>
-        <source>--mu &apos;%1&apos; is not a positive number</source>
-        <translation>--mu &apos;%1&apos; 不是正数</translation>
     </message>
     <message>
         <source>at a gap of %1 mm: %2</source>
@@ -1681,10 +1666,6 @@
     <message>
         <source>cannot tell the image format of &apos;%1&apos; (use .png, .jpg, ...)</source>
         <translation>无法判断 &apos;%1&apos; 的图像格式（请使用 .png、.jpg 等）</translation>
-    </message>
-    <message>
-        <source>cannot write the image %1</source>
-        <translation>无法写入图像 %1</translation>
     </message>
     <message numerus="yes">
         <source>wrote %1 (%2x%3, %n cube(s))</source>
@@ -1905,10 +1886,6 @@
     <message>
         <source>plot file &apos;%1&apos; must end in .png or .pdf</source>
         <translation>曲线图文件 &apos;%1&apos; 必须以 .png 或 .pdf 结尾</translation>
-    </message>
-    <message>
-        <source>cannot write the plot &apos;%1&apos;</source>
-        <translation>无法写入曲线图 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>no display: this command needs an X or Wayland display for OpenGL (for example run it under xvfb-run)</source>
@@ -2411,10 +2388,6 @@
         <translation>第 %1 步（立方体 %2）：%3</translation>
     </message>
     <message>
-        <source>cannot write %1</source>
-        <translation>无法写入 %1</translation>
-    </message>
-    <message>
         <source>Air table: linear air drag per cube, N s/m (default 0)</source>
         <translation>气浮台：每个立方体的线性空气阻力，N s/m（默认 0）</translation>
     </message>
@@ -2441,6 +2414,46 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
+    </message>
+    <message>
+        <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
+        <translation>%1：间隙 %2 mm 超出范围（大于 0，最大 %3 mm）</translation>
+    </message>
+    <message>
+        <source>%1: the current %2 A is out of range (-%3 to %3 A)</source>
+        <translation>%1：电流 %2 A 超出范围（-%3 到 %3 A）</translation>
+    </message>
+    <message>
+        <source>the computation gave a value that is not a finite number; nothing was written</source>
+        <translation>计算得到了非有限数值；未写入任何内容</translation>
+    </message>
+    <message>
+        <source>%1:%2:%3: coefficients: %4 is out of range (at most 1e9 either way)</source>
+        <translation>%1:%2:%3：coefficients：%4 超出范围（绝对值最大 1e9）</translation>
+    </message>
+    <message>
+        <source>%1: %2 coefficients; a fit has at most 7 (degree 6)</source>
+        <translation>%1：%2 个系数；拟合最多有 7 个（6 次）</translation>
+    </message>
+    <message>
+        <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
+        <translation>--mu &apos;%1&apos; 不是大于 0 且不超过 1e6 的数</translation>
+    </message>
+    <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1，--to %2</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>无法绘制图像 %1</translation>
+    </message>
+    <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 有 %2 个立方体；simulate 最多处理 %3 个</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>无法绘制图表 &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +2992,54 @@
     <message>
         <source>expected true or false</source>
         <translation>应为 true 或 false</translation>
+    </message>
+    <message>
+        <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
+        <translation>无法写入文件：设备上没有剩余空间（旧文件保持不变）</translation>
+    </message>
+    <message>
+        <source>cannot write the file: the file system is read-only</source>
+        <translation>无法写入文件：文件系统为只读</translation>
+    </message>
+    <message>
+        <source>cannot write the file: permission denied</source>
+        <translation>无法写入文件：权限不足</translation>
+    </message>
+    <message>
+        <source>cannot write the file: its folder does not exist</source>
+        <translation>无法写入文件：其文件夹不存在</translation>
+    </message>
+    <message>
+        <source>cannot write the file: it is a folder</source>
+        <translation>无法写入文件：这是一个文件夹</translation>
+    </message>
+    <message>
+        <source>cannot write the file: too large for the file system (the old file is unchanged)</source>
+        <translation>无法写入文件：对文件系统而言过大（旧文件保持不变）</translation>
+    </message>
+    <message>
+        <source>cannot write the file: %1 (the old file is unchanged)</source>
+        <translation>无法写入文件：%1（旧文件保持不变）</translation>
+    </message>
+    <message>
+        <source>a gap, current or force is out of range (gap above 0 up to %1 m, |current| up to %2 A, |force| up to %3 N)</source>
+        <translation>间隙、电流或力超出范围（间隙大于 0 且不超过 %1 m，|电流| 不超过 %2 A，|力| 不超过 %3 N）</translation>
+    </message>
+    <message>
+        <source>the axis_offset_m or direction line is out of range (an offset under 1 m, a unit direction)</source>
+        <translation>axis_offset_m 或 direction 行超出范围（偏移小于 1 m，方向为单位向量）</translation>
+    </message>
+    <message>
+        <source>the current %1 A is out of range (0 to %2 A)</source>
+        <translation>电流 %1 A 超出范围（0 到 %2 A）</translation>
+    </message>
+    <message>
+        <source>the gap %1 mm is out of range (above 0, up to %2 mm)</source>
+        <translation>间隙 %1 mm 超出范围（大于 0，最大 %2 mm）</translation>
+    </message>
+    <message>
+        <source>the force %1 N is out of range (at most %2 N either way)</source>
+        <translation>力 %1 N 超出范围（任一方向最大 %2 N）</translation>
     </message>
 </context>
 </TS>

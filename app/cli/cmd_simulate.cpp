@@ -22,7 +22,7 @@ namespace evmc::app::cli {
 namespace {
 
 constexpr double kDeg = 180 / 3.14159265358979323846;
-constexpr std::size_t kMaxSimulatedCubes = 1000;
+constexpr int kMaxSimulatedCubes = 1000;
 
 QString outcomeText(const preview::ManeuverResult& m)
 {
@@ -201,7 +201,7 @@ int simulateCommand(Context& ctx)
     if (!loadScript(ctx, path, script)) return kExitBadInput;
     // Every cube is a rigid body with its magnets; the bound keeps memory and time in reason
     // (docs/preview.md, "Limits").
-    if (script.cubes.size() > kMaxSimulatedCubes) {
+    if (script.cubes.size() > static_cast<unsigned>(kMaxSimulatedCubes)) {
         printError(ctx, Text::tr("%1 has %2 cubes; simulate handles at most %3").arg(path).arg(script.cubes.size()).arg(kMaxSimulatedCubes));
         return kExitBadInput;
     }

@@ -110,7 +110,7 @@ TEST(Plots, TheSavedFileShowsEachDataPointAtItsCoordinates)
     Panel p;
     p.title = QStringLiteral("force against gap");
     p.lines = {{QStringLiteral("prediction"), {1, 2, 3, 4}, {10, 20, 15, 5}}};
-    p.measured = groupMeasurements({1.5, 1.5, 3.5}, {2, 4, 18});
+    p.measured = groupMeasurements({1.5, 1.5, 3.5}, {2, 4, 6});
     const int w = 480, h = 360;
     QCustomPlot plot;
     drawPanels(plot, {p}, w, h);
@@ -138,7 +138,7 @@ TEST(Plots, TheSavedFileShowsEachDataPointAtItsCoordinates)
         const double x = line->data()->at(i)->key, y = line->data()->at(i)->value;
         EXPECT_TRUE(drawnNear(image, pixelOf(line, x, y), red)) << "prediction point " << x << ", " << y;
     }
-    for (const auto& [x, y] : std::initializer_list<std::pair<double, double>>{{1.5, 2.0}, {1.5, 4.0}, {3.5, 18.0}})
+    for (const auto& [x, y] : std::initializer_list<std::pair<double, double>>{{1.5, 2.0}, {1.5, 4.0}, {3.5, 6.0}})
         EXPECT_TRUE(darkGreyNear(image, pixelOf(raw, x, y))) << "measured point " << x << ", " << y;
     // Far from the line (at x = 4 it is at 5; 20 is the top of the range) nothing red is drawn.
     EXPECT_FALSE(drawnNear(image, pixelOf(line, 4, 20), red));
