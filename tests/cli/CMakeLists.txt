@@ -68,5 +68,5 @@ evmc_cli_test(simulate_airtable_names_the_step 2 "airtable-y-pivot.json:17:5: ma
               simulate ${BAD}/airtable-y-pivot.json --env airtable)
 evmc_cli_test(plan_cube_count_names_the_files 2 "--from .*pivot.json, --to .*chair.json: the start has 2 cubes but the target 19 cells"
               plan --from ${RES}/scripts/pivot.json --to ${RES}/shapes/chair.json --out ${CMAKE_CURRENT_BINARY_DIR}/never.json)
-evmc_cli_test(simulate_too_many_cubes 2 "has 1001 cubes; simulate handles at most 1000"
+evmc_cli_test(simulate_too_many_cubes 2 "slab-1001.json has 1001 cubes. simulate handles at most 1000"
               simulate ${BAD}/slab-1001.json)

@@ -47,7 +47,8 @@ endif()
 file(WRITE ${WORK}/thin-coil.json "{\"turns\": 800, \"layers\": 1, \"core_radius_mm\": 1.5, \"core_length_mm\": 50, \"wire_diameter_mm\": 0.2, \"wire_outer_diameter_mm\": 0.2}")
 foreach(arrangement edge coaxial)
   run(0 forces sweep --coil ${WORK}/thin-coil.json --arrangement ${arrangement} --core air --gap 20,40,60 --current 1.2 --out ${WORK}/pole-${arrangement}.csv)
-  # Filament radius 1.5 + 0.1 mm, winding 50 mm, outside of the winding 1.7 mm; within 1.5 %.
+  # Filament radius 1.5 + 0.1 mm, winding 50 mm, outside of the winding 1.7 mm; within 1.5 % (the
+  # default helix: poles plus its axial current, see pole_model.py; measured 0.1-1.1 %).
   execute_process(COMMAND ${PYTHON} ${SOURCE}/tests/physics/pole_model.py ${WORK}/pole-${arrangement}.csv ${arrangement} 800 1.2 1.6 50 1.7 0.015
                   RESULT_VARIABLE code OUTPUT_VARIABLE out ERROR_VARIABLE err)
   message(STATUS "${out}")

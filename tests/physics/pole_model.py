@@ -4,8 +4,10 @@
 An oracle for `evmc forces sweep --core air` that shares nothing with the force model: a thin
 solenoid is, outside itself, two magnetic poles of strength q = N I pi a^2 / L at its ends, and poles
 attract or repel as mu0 q1 q2 / (4 pi r^2). Exact as a/r -> 0; at the gaps used here the finite
-radius changes the force by well under 1 %. Prints each row and exits 1 when one is off by more
-than TOLERANCE (relative) or has the wrong sign."""
+radius changes the force by well under 1 %. A helix also carries the current I along its length:
+side by side, two such axial currents attract like two parallel wires of length L,
+mu0 I^2 / (2 pi d) (sqrt(L^2 + d^2) - d); end to end they are on one line and exert no force.
+Prints each row and exits 1 when one is off by more than TOLERANCE (relative) or has the wrong sign."""
 import csv
 import math
 import sys
@@ -36,7 +38,12 @@ def force_on_2(gap):
             f = k * s1 * s2 * q * q / r**3
             fx += f * dx
             fz += f * dz
-    return fx * along[0] + fz * along[1]
+    poles_N = fx * along[0] + fz * along[1]
+    if arrangement == "coaxial":
+        return poles_N
+    d = c2[0]
+    wires_N = -2 * k * current * current / d * (math.hypot(length, d) - d)
+    return poles_N + wires_N
 
 bad = 0
 rows = list(csv.DictReader(open(path)))
