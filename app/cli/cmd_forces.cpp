@@ -50,12 +50,13 @@ bool parseList(const QString& text, double scale, std::vector<double>& out)
     return !out.empty();
 }
 
-// Every gap of an option in (0, kMaxGap_m] and every current within +-kMaxCurrent_A (docs/forces.md,
-// "Input ranges"), checked before any computation.
+// Every gap of an option up to kMaxGap_m and every current within +-kMaxCurrent_A (docs/forces.md,
+// "Input ranges"), checked before any computation. Gaps of 0 or less are left to the model's check,
+// which says that the coils overlap.
 bool gapsInRange(Context& ctx, const char* option, const std::vector<double>& gaps_m)
 {
     for (double g : gaps_m)
-        if (!(g > 0 && g <= physics::kMaxGap_m))
+        if (!(g <= physics::kMaxGap_m))
             return printError(ctx, Text::tr("%1: the gap %2 mm is out of range (above 0, up to %3 mm)")
                                        .arg(QLatin1String(option), g6(g * 1e3), g6(physics::kMaxGap_m * 1e3))),
                    false;
