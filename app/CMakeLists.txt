@@ -3,6 +3,7 @@
 #   link    the host side of the wire protocol over a Port (QSerialPort, or a mock in tests)
 #   render  the OpenGL renderer, shared by the viewport and `evmc render`
 #   model   the mission document, project files, undo commands (no widgets, no GL)
+#   plots   the force plots (QCustomPlot) both front ends draw and save
 #   gui     the main window and its docks
 #   cli     the command-line mode, one file per command
 # The GUI and the CLI are siblings: neither links the other; main.cpp picks one.
@@ -16,6 +17,7 @@ add_subdirectory(text)
 add_subdirectory(link)
 add_subdirectory(render)
 add_subdirectory(gui/model)
+add_subdirectory(plots)
 add_subdirectory(gui)
 add_subdirectory(cli)
 

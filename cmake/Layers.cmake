@@ -14,8 +14,9 @@ set(EVMC_MAY_USE_text core protocol)
 set(EVMC_MAY_USE_link core protocol)
 set(EVMC_MAY_USE_render core protocol)
 set(EVMC_MAY_USE_model text core protocol)
-set(EVMC_MAY_USE_gui model render text link planner preview physics core protocol)
-set(EVMC_MAY_USE_cli model render text link planner preview physics core protocol)
+set(EVMC_MAY_USE_plots model text physics core protocol)
+set(EVMC_MAY_USE_gui plots model render text link planner preview physics core protocol)
+set(EVMC_MAY_USE_cli plots model render text link planner preview physics core protocol)
 # Libraries that must not see Qt (standard C++ and Eigen/ODE only).
 set(EVMC_QT_FREE protocol firmware_logic chipmodels core planner physics preview)
 

@@ -1,6 +1,7 @@
 // End to end: the app's TransmitterLink on a real QSerialPort, a socat pty pair, and evmc-txemu
 // (the transmitter and cube firmware logic). The recorded magnet states over time must equal the
 // script's assignments; abort, a dying peer and a dying radio must switch everything off.
+#include "../ci_requirement.h"
 #include "wait_for.h"
 #include "timeline.h"
 

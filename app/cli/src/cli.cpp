@@ -1,8 +1,9 @@
 #include "evmc/cli/cli.h"
 #include "evmc/text/core_text.h"
 
+#include "evmc/model/save_file.h"
+
 #include <QCoreApplication>
-#include <QSaveFile>
 
 #include <cstdio>
 #include <iterator>
@@ -90,12 +91,9 @@ bool loadScript(Context& ctx, const QString& path, core::Script& script)
 
 bool writeFile(Context& ctx, const QString& path, const QByteArray& bytes)
 {
-    QSaveFile f(path);
-    if (!f.open(QIODevice::WriteOnly) || f.write(bytes) != bytes.size() || !f.commit()) {
-        printError(ctx, Text::tr("cannot write '%1': %2").arg(path, f.errorString()));
-        return false;
-    }
-    return true;
+    const QString error = saveFile(path, bytes);
+    if (!error.isEmpty()) printError(ctx, error);
+    return error.isEmpty();
 }
 
 bool wantsHelp(const Context& ctx)

@@ -1,16 +1,21 @@
-#include "evmc/cli/plot_forces.h"
-#include "evmc/cli/cli.h"
+#include "evmc/plots/plot_forces.h"
 #include "evmc/physics/measurement_groups.h"
 
 #include <qcustomplot.h>
 
+#include "evmc/model/save_file.h"
+
+#include <QBuffer>
+#include <QCoreApplication>
 #include <QFileInfo>
+#include <QPageLayout>
+#include <QPdfWriter>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
 
-namespace evmc::app::cli {
+namespace evmc::app::plots {
 
 MeasuredSet groupMeasurements(const QVector<double>& xs, const QVector<double>& ys)
 {
@@ -66,7 +71,7 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
         QCPGraph* low = add(QString());
         low->setData(m.x, lo, true);
         low->setPen(QPen(QColor(120, 120, 120, 90)));
-        QCPGraph* high = add(Text::tr("measured mean +- 1 SD"));
+        QCPGraph* high = add(QCoreApplication::translate("evmc::app::cli::Text", "measured mean +- 1 SD"));
         high->setData(m.x, hi, true);
         high->setPen(QPen(QColor(120, 120, 120, 90)));
         high->setBrush(QColor(120, 120, 120, 70));
@@ -74,7 +79,7 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
         QCPGraph* mean = add(QString());
         mean->setData(m.x, m.mean, true);
         mean->setPen(QPen(QColor(80, 80, 80), 1, Qt::DotLine));
-        QCPGraph* raw = add(Text::tr("measured (raw)"));
+        QCPGraph* raw = add(QCoreApplication::translate("evmc::app::cli::Text", "measured (raw)"));
         raw->setData(m.raw_x, m.raw_y);
         raw->setLineStyle(QCPGraph::lsNone);
         raw->setScatterStyle(QCPScatterStyle(QCPScatterStyle::ssCircle, QColor(60, 60, 60), 3.5));
@@ -116,10 +121,12 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
 
 } // namespace
 
-bool savePanels(const QString& path, const QVector<Panel>& panels, int width, int height, QString* error)
+void drawPanels(QCustomPlot& plot, const QVector<Panel>& panels, int width, int height)
 {
-    QCustomPlot plot;
     plot.resize(width, height);
+    // A widget never shown gets no resize event: the layout is set to the file's size directly, so
+    // that axis coordinates map to the pixels of the saved image.
+    plot.setViewport(QRect(0, 0, width, height));
     plot.setAutoAddPlottableToLegend(false); // each panel has its own legend
     plot.plotLayout()->clear();
     for (int i = 0; i < panels.size(); ++i) {
@@ -136,16 +143,53 @@ bool savePanels(const QString& path, const QVector<Panel>& panels, int width, in
     }
     plot.plotLayout()->setRowStretchFactor(0, 0.01);
     plot.replot();
-    const QString suffix = QFileInfo(path).suffix().toLower();
-    bool ok = false;
-    if (suffix == QLatin1String("png")) ok = plot.savePng(path, width, height);
-    else if (suffix == QLatin1String("pdf")) ok = plot.savePdf(path, width, height);
-    else {
-        if (error) *error = Text::tr("plot file '%1' must end in .png or .pdf").arg(path);
-        return false;
-    }
-    if (!ok && error) *error = Text::tr("cannot write the plot '%1'").arg(path);
-    return ok;
 }
 
-} // namespace evmc::app::cli
+bool savePanels(const QString& path, const QVector<Panel>& panels, int width, int height, QString* error)
+{
+    QCustomPlot plot;
+    drawPanels(plot, panels, width, height);
+    return savePlot(plot, path, width, height, error);
+}
+
+bool encodePlot(QCustomPlot& plot, const QString& path, int width, int height, QByteArray& bytes, QString* error)
+{
+    const QString suffix = QFileInfo(path).suffix().toLower();
+    bytes.clear();
+    QBuffer buffer(&bytes);
+    buffer.open(QIODevice::WriteOnly);
+    if (suffix == QLatin1String("png")) {
+        if (plot.toPixmap(width, height).save(&buffer, "PNG")) return true;
+    } else if (suffix == QLatin1String("pdf")) {
+        // What QCustomPlot::savePdf draws, but into memory: one page of width x height points.
+        QPdfWriter pdf(&buffer);
+        pdf.setCreator(QStringLiteral("evmc"));
+        pdf.setPageLayout(QPageLayout(QPageSize(QSizeF(width, height), QPageSize::Point, QString(), QPageSize::ExactMatch),
+                                      QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
+        QCPPainter painter;
+        if (painter.begin(&pdf)) {
+            painter.setMode(QCPPainter::pmVectorized);
+            painter.setWindow(0, 0, width, height);
+            plot.toPainter(&painter, width, height);
+            painter.end();
+            return true;
+        }
+    } else {
+        if (error) *error = QCoreApplication::translate("evmc::app::cli::Text", "plot file '%1' must end in .png or .pdf").arg(path);
+        return false;
+    }
+    if (error) *error = QCoreApplication::translate("evmc::app::cli::Text", "cannot draw the plot '%1'").arg(path);
+    return false;
+}
+
+bool savePlot(QCustomPlot& plot, const QString& path, int width, int height, QString* error)
+{
+    QByteArray bytes;
+    if (!encodePlot(plot, path, width, height, bytes, error)) return false;
+    const QString failure = saveFile(path, bytes);
+    if (failure.isEmpty()) return true;
+    if (error) *error = failure;
+    return false;
+}
+
+} // namespace evmc::app::plots
