@@ -58,20 +58,159 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>%1 von Würfel %2 um %3 %4</translation>
+        <source>pivot of cube %1</source>
+        <translation>Schwenk von Würfel %1</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>Schwenk</translation>
+        <source>traversal of cube %1</source>
+        <translation>Übergang von Würfel %1</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>Traverse</translation>
+        <source>maneuver of cube %1</source>
+        <translation>Manöver von Würfel %1</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>Auf den Anfang des Skripts zurücksetzen</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>Die gespeicherte Konfiguration ist nicht die, zu der das Skript bei Schritt %1 führt; die des Skripts wird gezeigt.</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>%1 anhängen</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>%1 als Schritt %2 einfügen</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>es gibt keinen Schritt %1</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>kein Schritt ausgewählt</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>Schritt %1 löschen</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>Schritt %1 duplizieren</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>Schritte bewegen sich um eine Stelle</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>Schritt %1 ist schon der erste</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>Schritt %1 ist schon der letzte</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>Schritt %1 nach oben</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>Schritt %1 nach unten</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>Schritt %1 ist schon dort</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>Schritt %1 nach %2 verschieben</translation>
+    </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>die neue Reihenfolge enthält nicht jeden Schritt genau einmal</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>nichts geändert</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>eine Wartezeit dauert 0 bis 3600 s</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>eine Phase dauert 0 bis 60 s</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>das PWM-Tastverhältnis ist 0 bis 255</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>Schritt %1 bearbeiten</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>eine Wartezeit steht vor einem Schritt: wählen Sie einen aus</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>eine Wartezeit muss länger als 0 s sein</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>%1 s vor Schritt %2 warten</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>die Startkonfiguration wird nur vor Schritt 1 bearbeitet (die Ansicht zeigt die Konfiguration vor Schritt %1): gehen Sie zum Start, oder machen Sie diese Konfiguration zum neuen Start (Menü Skript)</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>der letzte Würfel bleibt</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>die gezeigte Konfiguration ist schon der Start</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>Konfiguration vor Schritt %1 zum Start machen</translation>
     </message>
 </context>
 <context>
@@ -268,10 +407,6 @@
         <translation>Ganzes Skript</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>Ausgewähltes Manöver</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>Senden:</translation>
     </message>
@@ -300,10 +435,6 @@
         <translation>Alle abschalten</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>Slot %v von %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>Fortschritt:</translation>
     </message>
@@ -322,22 +453,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>Protokolle (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>Ausgewähltes Manöver (Schritt %1)</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>Kein Skript: Öffnen Sie eines im Manöver-Fenster.</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>Kein Manöver ausgewählt.</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 Befehle in %2 Slots zu %3 ms (%4 s)</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -382,6 +497,74 @@
     <message>
         <source>Cannot save the log: %1</source>
         <translation>Das Protokoll kann nicht gespeichert werden: %1</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>Aktueller Schritt</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>Ausgewählte Schritte</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>Das Skript hat keine Schritte: zeichnen Sie welche in der Ansicht auf.</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>Kein Schritt ausgewählt.</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>Alle Schritte sind gelaufen: gehen Sie zurück, um einen zu senden.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>Schritt %1 ist unzulässig: ab dort kann nichts gesendet werden.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>Schritt %1 ist unzulässig: der Lauf endet davor.</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>Schritte %1 bis %2: %3 Befehle in %4 Slots zu %5 ms (%6 s)</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>Schritt %1: Würfel %2 liegt außerhalb des 16-Bit-Befehlsworts (IDs 1 bis %3)</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>Schritt %1, %2: Slot %3 hat %4 Befehle; eine Funknachricht trägt %5, also rutschen %6 in den nächsten Slot (%7 ms später)</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>Freigabe</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>Schritt %1: Würfel %2, Magnet %3 wird mit PWM 0 eingeschaltet: der Würfel lässt ihn aus</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>Schritt %1: PWM %2 liegt außerhalb der 0 bis 255 des Senders; gesendet wird %3</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>wartet</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>Schritt %1 von %2, %3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>Schritte %1 bis %2 erledigt</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>angehalten bei %1</translation>
     </message>
 </context>
 <context>
@@ -576,21 +759,88 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>EVMC jetzt in der neuen Sprache neu starten?</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>Der Lauf ist abgeschlossen.</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>Der Lauf hielt bei Schritt %1 an; alle Magnete sind aus.</translation>
+    </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>Start bearbeiten</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>Würfel werden in der Startkonfiguration, vor Schritt 1, hinzugefügt, entfernt und verschoben; die Ansicht zeigt die Konfiguration vor Schritt %1.
+
+Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skript (Rückgängig holt sie zurück).</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>&amp;Skript</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>Sch&amp;ritt</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>Abspie&amp;len</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>S&amp;topp</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>Zurück zum S&amp;tart</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>Diese Konfiguration zum &amp;Start machen</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>Die gezeigte Konfiguration ist der neue Start.</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>Skript &amp;exportieren...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>Skript exportieren</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>Skripte (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Export fehlgeschlagen</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>(Schritt %1 ist unzulässig: run-script hält dort an)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exportiert</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>Freigabe</translation>
@@ -624,16 +874,8 @@
         <translation>Schritt</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>Das nächste Manöver ausführen</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>Abspielen</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>Die Manöver nacheinander ausführen</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -652,14 +894,6 @@
         <translation>Sofort anhalten</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>Zurücksetzen</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>Zurück zur Anfangskonfiguration des Skripts</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>sofort</translation>
     </message>
@@ -670,10 +904,6 @@
     <message>
         <source>Speed:</source>
         <translation>Geschwindigkeit:</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>Manöver:</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -696,32 +926,8 @@
         <translation>Rolle</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. Würfel %2 um %3 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>auf Würfel %1</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- Schritt %2 abgelehnt: %3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>Das Skript enthält keine Manöver.</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>Alle Manöver sind gelaufen.</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>ein früherer Schritt wurde abgelehnt</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>Schritt %1 wird abgelehnt: %2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -748,8 +954,188 @@
         <translation>Das Skript ist bis zum Ende gelaufen.</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>Schritt %1 abgelehnt: %2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>Skript</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>Aktuellen Schritt ausführen</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>Schritte nacheinander ausführen</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>Zurück zur Startkonfiguration (Schritt 1)</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Aufzeichnen</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>An: ein Klick auf einen grünen Pfeil fügt das Manöver nach dem aktuellen Schritt ein. Aus: nur Vorschau</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>Schritte &amp;löschen</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>Ausgewählte Schritte löschen</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>Schritte d&amp;uplizieren</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>Ausgewählte Schritte hinter den letzten von ihnen kopieren</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>Schritte nach &amp;oben</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>Ausgewählte Schritte eine Stelle nach vorn</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>Schritte nach &amp;unten</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>Ausgewählte Schritte eine Stelle nach hinten</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>&amp;Wartezeit einfügen</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>0,5 s länger vor dem ausgewählten Schritt warten</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>&amp;Gehe zu Schritt</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>Konfiguration vor dem ausgewählten Schritt zeigen</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>kein Schritt ausgewählt</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>Schritte:</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Aufzeichnen</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Löschen</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Duplizieren</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Hoch</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Runter</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>Warten</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Gehe zu</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>Ausgewählter Schritt</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>Warten davor:</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>Start:</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>Flug:</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>Fang:</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>PWM-Tastverhältnis aller Magnete dieses Manövers, 0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>PWM-Tastverhältnis:</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Übernehmen</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2 um %3 %4</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>(%1 s warten)</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>[eigene Zeiten]</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- Schritt %2 unzulässig: %3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>Schritt %1</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>Das Skript hat keine Manöver: klicken Sie bei eingeschaltetem Aufzeichnen auf einen grünen Pfeil.</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>Alle Schritte sind gelaufen.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>Schritt %1 ist unzulässig: %2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>Vor Schritt %1 angehalten, der unzulässig ist: %2</translation>
     </message>
 </context>
 <context>
@@ -860,33 +1246,13 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Nach %1 Manövern abgebrochen; %2 von %3 Würfeln am Ziel.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Kürzen: der beste vollständige Plan bisher hat %1 Manöver (Abbrechen behält ihn).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>Zeit (s)</translation>
@@ -1129,18 +1495,6 @@
         <translation>Auswahl kann nicht entfernt werden: %1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>%1 von Würfel %2, Phase %3 von 3: %4</translation>
     </message>
@@ -1151,6 +1505,22 @@
     <message>
         <source>Traversal</source>
         <translation>Traverse</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>Ein Lauf wird gesendet: die Ansicht folgt ihm.</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1: als Schritt %2 aufgezeichnet</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1: nur Vorschau, Aufzeichnen ist aus (das Skript bleibt unverändert)</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>Lauf bei Schritt %1 angehalten: alle Magnete aus</translation>
     </message>
 </context>
 <context>
@@ -1811,10 +2181,6 @@
         <translation>%1: OK (%2 Würfel, %3 Manöver)</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf abgebrochen wurde.</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>Serielle Schnittstelle oder pty-Pfad</translation>
     </message>
@@ -1881,10 +2247,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>unterbrochen: Abbruch, alle Magnete aus</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet, %3 ACKs, %4 NAKs, letzte Umlaufzeit %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2075,50 +2437,6 @@
         <translation>Die Manöver eines Skripts physikalisch simulieren (ODE, Magnetkräfte) und das Ergebnis melden</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
-    <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>Fall                Artikel s  simuliert s  Fehler Schwung s  Ergebnis</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>simuliert: Start bis zur Fangverbindung; Schwung: Start bis zum Aufeinandertreffen der Flächen.</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>Alle Fälle liegen innerhalb von 20 % der Werte aus dem Artikel.</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>Einige Fälle weichen mehr als 20 % vom Artikel ab.</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1: %2 Versuche pro Manövertyp, Fehlausrichtung bis %3 mm, Strom x %4</translation>
     </message>
@@ -2159,10 +2477,6 @@
         <translation>Scharnierwinkel über der Zeit darstellen (.png oder .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>Die gemessenen Fälle aus dem Artikel simulieren und vergleichen</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Monte-Carlo-Erfolgsraten mit N Versuchen pro Manövertyp</translation>
     </message>
@@ -2173,10 +2487,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Faktor für jeden Magnetstrom (Standard 1)</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>Startimpuls, s (Standard: der kalibrierte Wert)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2295,10 +2605,6 @@
         <translation>fehlerhafte Eingabe</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Traversen); %5 von %6 Würfeln am Ziel (%7 %); %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Ziel mit Verschiebung %1 platziert</translation>
     </message>
@@ -2367,20 +2673,12 @@
         <translation>das SpOC-3-Problem in %1 kann nicht gelesen werden</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt: geben Sie --cap N an</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome braucht --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan braucht --from A und --to B oder --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1: %2 von %3 Befehlen; Punktzahl %4 (Fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2417,10 +2715,6 @@
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 enthält keine Manöver zum Simulieren (eine Form, kein Skript)</translation>
-    </message>
-    <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Prozessorsekunden für die konstruktiven Versuche (Vorgabe 20; 240 mit --spoc3)</translation>
     </message>
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
@@ -2465,6 +2759,114 @@
     <message>
         <source>cannot draw the plot &apos;%1&apos;</source>
         <translation>das Diagramm &apos;%1&apos; kann nicht gezeichnet werden</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan: %1; %2 Manöver (%3 Schwenks, %4 Überquerungen); %5 von %6 Würfeln am Ziel (%7 %); %8 s Prozessorzeit, %9 s Echtzeit (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Gekürzt von %1 Manövern, dem ersten vollständigen Plan</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short: die Befehle und -1; full: mit -1 aufgefüllt auf die 2 x Obergrenze + 1 Einträge des Evaluators (Standard short)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Das gesamte Budget in Prozessorsekunden, für Aufbau und Kürzung des Plans (Standard 20; 240 mit --spoc3)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Startwert der Zufallsentscheidungen des Planers (Standard 1); Versuche enden weiterhin nach Prozessorzeit, daher können Pläne zwischen Läufen leicht abweichen</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; ist keine positive ganze Zahl</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; ist weder short noch full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format braucht --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt (keine problem.json): --cap N angeben</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1: %2 von %3 Befehlen, %4 von %5 Würfeln platziert; %6 Punktzahl %7, Fitness %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>offizielle</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>inoffizielle (keine problem.json)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>Die Fälle der Veröffentlichung mit Ablaufplänen ihrer Länge (Zahlen der Veröffentlichung: 1,53 s, 1,03 s, 1,13 s sind ihre programmierten Ablaufpläne, keine gemessenen Schwünge; die Aufteilung in Start, Weg und Fang sind die Standardanteile von core, nicht die der Veröffentlichung). Was die Physik dazu sagt:</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>Kern: mu = 874 der Veröffentlichung bei jedem Strom</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>Kern: physikalisches Modell (entmagnetisierter, sättigender Stab; nichts angepasst)</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>Fall                 Plan s      Schwung s  gefangen s  Rest s  Spitze Grad/s  Aufprall Grad/s  Aufprall mm/s  min. Start s  min. Weg s  Ergebnis</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>Schwung: Start bis zum Aufeinandertreffen der Flächen; gefangen: Start bis zur Fangbindung; Rest: verbleibender Plan nach dem Fang; min. Start / min. Weg: kürzeste Phase, die noch fängt (Bisektion, 1 ms), die anderen wie geplant.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>%1 von %2 Fällen mit den Ablaufplänen der Veröffentlichung gefangen.</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>Startimpuls, s (Standard: die Startphase des Skripts)</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>Integrationsschritt, s (Standard 0,0002)</translation>
+    </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>Kraftgesetz: mu (mu = 874 der Veröffentlichung bei jedem Strom, Standard) oder physical (sättigender Kern)</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; ist kein Schritt von 0,000001 bis 0,005 s</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; ist weder mu noch physical</translation>
+    </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Fällt die Verbindung aus (keine Antwort, beschädigte oder verlorene Bytes), wird vor dem Schließen des Ports ABORT geschrieben. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf gestoppt wurde (abgebrochen, Funkmodul des Senders ausgefallen oder der Sender hörte den Host nicht mehr).</translation>
+    </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ABORT %1-mal geschrieben, bevor der Port geschlossen wurde (unbestätigt; ohne den Host stoppt der Sender einen Lauf nach 1 s von selbst)</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet (%3 vom Sender als beschädigt gemeldet, %4 unbeantwortet), %5 ACKs, %6 NAKs, %7 beschädigte Antworten empfangen, letzte Umlaufzeit %8 ms.</translation>
     </message>
 </context>
 <context>
@@ -2586,14 +2988,6 @@
         <translation>Zeitplan abgeschlossen: %1 Befehle in %2 Slots</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>der Sender hat den Lauf angehalten: er empfängt den Host nicht mehr</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>der Lauf wurde am Sender angehalten</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 nimmt keine Daten an: %2 Bytes warten seit %3 ms</translation>
     </message>
@@ -2606,12 +3000,52 @@
         <translation>der Sender antwortet nicht (%1 %2-mal gesendet, keine Antwort)</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 erneut gesendet (Versuch %3)</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 ist verschwunden (ausgesteckt oder die Gegenseite wurde geschlossen): %2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>%1 kann nicht geöffnet werden: Zugriff verweigert. Fügen Sie Ihren Benutzer der Gruppe „%2“ hinzu (sudo usermod -aG %2 $USER) und melden Sie sich ab und wieder an</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>%1 kann nicht geöffnet werden: %2 (ist es in einem anderen Programm geöffnet, etwa einem seriellen Monitor?)</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>sein Funkmodul bestätigt seine Sendungen nicht (Funkfehler)</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ABORT seq %1 %2-mal geschrieben, bevor der Port freigegeben wird (ohne auf die Antwort zu warten)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 erneut gesendet: beim Sender beschädigt angekommen (Versuch %3)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 erneut gesendet: keine Antwort (Versuch %3)</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>die Leitung zum Sender beschädigt Daten: %1 wurde %2-mal gesendet; beim Sender kamen %3 der Kopien beschädigt an, %4 beschädigte Antworten kamen zurück, und %5 Kopien blieben ganz ohne Antwort (Kabel und Baudrate prüfen)</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>das Funkmodul des Senders ist in Slot %1 ausgefallen (eine Sendung wurde nicht bestätigt): der Lauf wurde gestoppt, %2 von %3 Befehlen nicht gesendet; die Würfel schalten über ihren Watchdog ab</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er stand selbst 1 s oder länger still und konnte den Host nicht hören; %2 von %3 Befehlen nicht gesendet</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>der Sender hat den Lauf in Slot %1 gestoppt: er hört den Host nicht mehr; %2 von %3 Befehlen nicht gesendet</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>der Lauf wurde am Sender gestoppt (Slot %1); %2 von %3 Befehlen nicht gesendet</translation>
     </message>
 </context>
 <context>
@@ -3051,6 +3485,74 @@
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>die Kraft %1 N liegt außerhalb des Bereichs (höchstens %2 N in jede Richtung)</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>dem Planer ist der Speicher ausgegangen</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>das Ziel beliebig zu platzieren vergleicht jeden Würfel mit jeder Zielzelle: %1 Würfel sind mehr als die %2, die das verkraftet (platzieren Sie das Ziel selbst)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>Start und Ziel umfassen %1 x %2 x %3 Zellen, und das Gitter des Planers über diesem Quader hätte %4 Zellen, mehr als seine Grenze von %5 (platzieren Sie das Ziel näher am Start oder beliebig)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>kein JSON-Objekt: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>erwartet eine ganze Zahl von mindestens %1</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>nennt %1 Würfel, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>nennt %1 Würfeltypen, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>erwartet eine Zahl von 0 bis unter 1</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Fang</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>gefangen</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>übers Ziel hinaus</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>Scharnier geöffnet</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>nicht simuliert</translation>
     </message>
 </context>
 </TS>

@@ -58,20 +58,159 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>%1 du cube %2 autour de %3 %4</translation>
+        <source>pivot of cube %1</source>
+        <translation>pivot du cube %1</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>Pivot</translation>
+        <source>traversal of cube %1</source>
+        <translation>traversée du cube %1</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>Traversée</translation>
+        <source>maneuver of cube %1</source>
+        <translation>manœuvre du cube %1</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>Revenir au début du script</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>La configuration enregistrée n&apos;est pas celle à laquelle le script mène à l&apos;étape %1 ; celle du script est affichée.</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>Ajouter %1</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>Insérer %1 comme étape %2</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>il n&apos;y a pas d&apos;étape %1</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>aucune étape n&apos;est sélectionnée</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>Supprimer l&apos;étape %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>Dupliquer l&apos;étape %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>les étapes se déplacent d&apos;une place à la fois</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>l&apos;étape %1 est déjà la première</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>l&apos;étape %1 est déjà la dernière</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>Monter l&apos;étape %1</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>Descendre l&apos;étape %1</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>l&apos;étape %1 y est déjà</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>Déplacer l&apos;étape %1 en %2</translation>
+    </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>le nouvel ordre ne contient pas chaque étape une fois</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>rien n&apos;a changé</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>une attente dure de 0 à 3600 s</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>une phase dure de 0 à 60 s</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>le rapport cyclique PWM va de 0 à 255</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>Modifier l&apos;étape %1</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>une attente se place avant une étape : sélectionnez-en une</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>une attente doit durer plus de 0 s</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>Attendre %1 s avant l&apos;étape %2</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>la configuration de départ ne se modifie qu&apos;avant l&apos;étape 1 (la vue montre la configuration avant l&apos;étape %1) : revenez au départ, ou faites de cette configuration le nouveau départ (menu Script)</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>le dernier cube reste</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>la configuration affichée est déjà le départ</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>Faire de la configuration avant l&apos;étape %1 le départ</translation>
     </message>
 </context>
 <context>
@@ -268,10 +407,6 @@
         <translation>Script entier</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>Manœuvre sélectionnée</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>Envoyer :</translation>
     </message>
@@ -300,10 +435,6 @@
         <translation>Tout éteindre</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>créneau %v sur %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>Progression :</translation>
     </message>
@@ -322,22 +453,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>Journaux (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>Manœuvre sélectionnée (étape %1)</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>Aucun script : ouvrez-en un dans le panneau Manœuvres.</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>Aucune manœuvre sélectionnée.</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 commandes dans %2 créneaux de %3 ms (%4 s)</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -382,6 +497,74 @@
     <message>
         <source>Cannot save the log: %1</source>
         <translation>Impossible d&apos;enregistrer le journal : %1</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>Étape courante</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>Étapes sélectionnées</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>Le script n&apos;a pas d&apos;étapes : enregistrez-en dans la vue.</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>Aucune étape n&apos;est sélectionnée.</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>Toutes les étapes ont été exécutées : revenez en arrière pour en envoyer une.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>L&apos;étape %1 est illégale : rien ne peut être envoyé à partir de là.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>L&apos;étape %1 est illégale : l&apos;exécution s&apos;arrête avant elle.</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>Étapes %1 à %2 : %3 commandes en %4 créneaux de %5 ms (%6 s)</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>Étape %1 : le cube %2 dépasse le mot de commande de 16 bits (ID 1 à %3)</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>Étape %1, %2 : le créneau %3 a %4 commandes ; un message radio en porte %5, donc %6 débordent sur le créneau suivant (%7 ms de retard)</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>relâchement</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>Étape %1 : l&apos;aimant %3 du cube %2 est activé avec un rapport cyclique PWM de 0 : le cube le laisse éteint</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>Étape %1 : le rapport cyclique %2 sort des 0 à 255 de l&apos;émetteur ; il est envoyé comme %3</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>attente</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>étape %1 sur %2, %3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>étapes %1 à %2 terminées</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>arrêté à %1</translation>
     </message>
 </context>
 <context>
@@ -576,21 +759,88 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>Redémarrer EVMC maintenant dans la nouvelle langue ?</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>L&apos;exécution est terminée.</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>L&apos;exécution s&apos;est arrêtée à l&apos;étape %1 ; tous les aimants sont éteints.</translation>
+    </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>Modifier le départ</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>Les cubes s&apos;ajoutent, se retirent et se déplacent dans la configuration de départ, avant l&apos;étape 1 ; la vue montre la configuration avant l&apos;étape %1.
+
+Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent quittent le script (Annuler les rétablit).</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>&amp;Script</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>&amp;Pas</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>&amp;Lire</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>&amp;Arrêter</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>Retour au dépar&amp;t</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>Faire de cette configuration le &amp;départ</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>La configuration affichée est le nouveau départ.</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>&amp;Exporter le script...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>Exporter le script</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>Scripts (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>Échec de l&apos;exportation</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>(l&apos;étape %1 est illégale : run-script s&apos;y arrête)</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 exporté</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>Relâchement</translation>
@@ -624,16 +874,8 @@
         <translation>Pas</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>Exécuter la manœuvre suivante</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>Lecture</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>Exécuter les manœuvres l&apos;une après l&apos;autre</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -652,14 +894,6 @@
         <translation>Arrêter maintenant</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>Réinitialiser</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>Revenir à la configuration initiale du script</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>instantané</translation>
     </message>
@@ -670,10 +904,6 @@
     <message>
         <source>Speed:</source>
         <translation>Vitesse :</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>Manœuvres :</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -696,32 +926,8 @@
         <translation>Rôle</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. cube %2 autour de %3 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>sur le cube %1</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- étape %2 refusée : %3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>Le script ne contient aucune manœuvre.</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>Toutes les manœuvres ont été exécutées.</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>une étape précédente est refusée</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>L&apos;étape %1 est refusée : %2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -748,8 +954,188 @@
         <translation>Le script est arrivé à sa fin.</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>Étape %1 refusée : %2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>du script</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>Exécuter l&apos;étape courante</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>Exécuter les étapes l&apos;une après l&apos;autre</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>Départ</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>Retour à la configuration de départ (étape 1)</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>&amp;Enregistrer</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>Activé : un clic sur une flèche verte ajoute la manœuvre après l&apos;étape courante. Désactivé : simple aperçu</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>&amp;Supprimer les étapes</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>Supprimer les étapes sélectionnées</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>D&amp;upliquer les étapes</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>Copier les étapes sélectionnées après la dernière d&apos;entre elles</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>&amp;Monter les étapes</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>Avancer les étapes sélectionnées d&apos;une place</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>&amp;Descendre les étapes</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>Reculer les étapes sélectionnées d&apos;une place</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>Insérer une &amp;attente</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>Attendre 0,5 s de plus avant l&apos;étape sélectionnée</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>&amp;Aller à l&apos;étape</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>Afficher la configuration avant l&apos;étape sélectionnée</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>aucune étape n&apos;est sélectionnée</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>Étapes :</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>Enregistrer</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>Supprimer</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>Dupliquer</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>Monter</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>Descendre</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>Attente</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>Aller à</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>Étape sélectionnée</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>Attente avant :</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>Lancement :</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>Trajet :</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>Capture :</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>Rapport cyclique PWM de chaque aimant de cette manœuvre, 0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>Rapport cyclique PWM :</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>Appliquer</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2 autour de %3 %4</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>(attente %1 s)</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>[durées propres]</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- étape %2 illégale : %3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>Étape %1</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>Le script n&apos;a pas de manœuvres : avec Enregistrer activé, cliquez sur une flèche verte.</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>Toutes les étapes ont été exécutées.</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>L&apos;étape %1 est illégale : %2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>Arrêt avant l&apos;étape %1, qui est illégale : %2</translation>
     </message>
 </context>
 <context>
@@ -860,33 +1246,13 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>Annulé après %1 manœuvres ; %2 cubes sur %3 sur la cible.</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>Raccourcissement : le meilleur plan complet jusqu&apos;ici compte %1 manœuvres (Annuler le conserve).</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>temps (s)</translation>
@@ -1129,18 +1495,6 @@
         <translation>Impossible de retirer la sélection : %1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>%1 du cube %2, phase %3 sur 3 : %4</translation>
     </message>
@@ -1151,6 +1505,22 @@
     <message>
         <source>Traversal</source>
         <translation>Traversée</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>Une exécution est en cours d&apos;envoi : la vue la suit.</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1 : enregistré comme étape %2</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1 : aperçu seulement, l&apos;enregistrement est désactivé (le script est inchangé)</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>Exécution arrêtée à l&apos;étape %1 : tous les aimants éteints</translation>
     </message>
 </context>
 <context>
@@ -1811,10 +2181,6 @@
         <translation>%1 : OK (%2 cubes, %3 manœuvres)</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>Transmet les commandes d&apos;aimants temporisées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend la réponse de l&apos;émetteur (un Nano se réinitialise à l&apos;ouverture de son port), téléverse la séquence au rythme que permet la file d&apos;attente de l&apos;émetteur, l&apos;arme et, avec --trigger, la lance ; sinon, le bouton de l&apos;émetteur la lance. Ctrl-C interrompt : tous les aimants éteints. Code de sortie 0 si la séquence s&apos;est déroulée jusqu&apos;au bout, 3 si la liaison a échoué ou si l&apos;exécution a été interrompue.</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>Port série ou chemin de pty</translation>
     </message>
@@ -1881,10 +2247,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>interrompu : abandon, tous les aimants éteints</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>Liaison : %1 trames envoyées, %2 renvoyées, %3 ACK, %4 NAK, dernier aller-retour %5 ms.</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2075,50 +2437,6 @@
         <translation>Simuler physiquement les manœuvres d&apos;un script (ODE, forces magnétiques) et indiquer le résultat</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
-    <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>cas                 article s     simulé s  erreur bascule s  résultat</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>simulé : du lancement à la liaison de capture ; bascule : du lancement au contact des faces.</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>Tous les cas sont à moins de 20 % des valeurs de l&apos;article.</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>Certains cas s&apos;écartent de plus de 20 % de l&apos;article.</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>Monte Carlo, %1 : %2 essais par type de manœuvre, désalignement jusqu&apos;à %3 mm, courant x %4</translation>
     </message>
@@ -2159,10 +2477,6 @@
         <translation>Tracer l&apos;angle de charnière en fonction du temps (.png ou .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>Simuler les cas mesurés de l&apos;article et comparer</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>Taux de réussite Monte Carlo avec N essais par type de manœuvre</translation>
     </message>
@@ -2173,10 +2487,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>Facteur appliqué à chaque courant d&apos;aimant (1 par défaut)</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>Impulsion de lancement, s (par défaut : la valeur calibrée)</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2295,10 +2605,6 @@
         <translation>entrée invalide</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 sur la cible (%7 %) ; %8 s (%9)</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>Cible placée à la translation %1</translation>
     </message>
@@ -2367,20 +2673,12 @@
         <translation>impossible de lire le problème SpOC-3 dans %1</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>la limite de commandes du problème SpOC-3 &apos;%1&apos; est inconnue : indiquez --cap N</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome nécessite --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan nécessite --from A et --to B, ou --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1 : %2 commandes sur %3 ; score %4 (fitness %5)</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2417,10 +2715,6 @@
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 ne contient aucune manœuvre à simuler (une forme, pas un script)</translation>
-    </message>
-    <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>Secondes de processeur pour les tentatives constructives (20 par défaut ; 240 avec --spoc3)</translation>
     </message>
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
@@ -2465,6 +2759,114 @@
     <message>
         <source>cannot draw the plot &apos;%1&apos;</source>
         <translation>impossible de dessiner le graphique &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>Plan : %1 ; %2 manœuvres (%3 pivots, %4 traversées) ; %5 cubes sur %6 à la cible (%7 %) ; %8 s de temps processeur, %9 s de temps réel (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>Raccourci à partir de %1 manœuvres, le premier plan complet</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short : les commandes et -1 ; full : complété par des -1 jusqu&apos;aux 2 x plafond + 1 entrées de l&apos;évaluateur (short par défaut)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>Le budget total en secondes de processeur, construction et raccourcissement du plan (20 par défaut ; 240 avec --spoc3)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>Graine des choix aléatoires du planificateur (1 par défaut) ; les essais s&apos;arrêtent toujours sur le temps processeur, les plans peuvent donc varier un peu d&apos;une exécution à l&apos;autre</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; n&apos;est pas un nombre entier positif</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; n&apos;est ni short ni full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format nécessite --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>le plafond de commandes du problème SpOC-3 &apos;%1&apos; n&apos;est pas connu (pas de problem.json) : indiquez --cap N</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1 : %2 commandes sur %3, %4 cubes sur %5 placés ; score %6 %7, fitness %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>officiel</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>non officiel (pas de problem.json)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>Les cas de l&apos;article sur des séquences de la durée de l&apos;article (chiffres de l&apos;article : 1,53 s, 1,03 s, 1,13 s sont ses séquences programmées, pas des basculements mesurés ; la répartition en lancement, trajet et capture suit les proportions par défaut de core, pas celles de l&apos;article). Ce qu&apos;en dit la physique :</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>noyau : mu = 874 de l&apos;article à tout courant</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>noyau : modèle physique (barreau démagnétisé, saturant ; rien d&apos;ajusté)</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>cas                  séquence s  bascule s  capturé s  reste s  pic deg/s  impact deg/s  impact mm/s  lancement min s  trajet min s  résultat</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>bascule : du lancement à la rencontre des faces ; capturé : du lancement à la liaison de capture ; reste : séquence restante après la capture ; lancement / trajet min : phase la plus courte qui capture encore (bissection, 1 ms), les autres comme prévu.</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>%1 cas sur %2 capturés avec les séquences de l&apos;article.</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>Simuler les cas de l&apos;article sur ses séquences : bascule, capture, temps restant, phases les plus courtes</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>Impulsion de lancement, s (par défaut : la phase de lancement du script)</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>Pas d&apos;intégration, s (par défaut 0,0002)</translation>
+    </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>Loi de force : mu (mu = 874 de l&apos;article à tout courant, par défaut) ou physical (noyau saturant)</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; n&apos;est pas un pas de 0,000001 à 0,005 s</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; n&apos;est ni mu ni physical</translation>
+    </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>Transmet les commandes d&apos;aimants programmées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend que l&apos;émetteur réponde (un Nano se réinitialise à l&apos;ouverture de son port), envoie le programme au rythme que permet la file de l&apos;émetteur, l&apos;arme et, avec --trigger, le démarre ; sinon le bouton de l&apos;émetteur le démarre. Ctrl-C interrompt : tous les aimants éteints. Si la liaison échoue (pas de réponse, octets endommagés ou perdus), ABORT est écrit avant de fermer le port. Code de sortie 0 si le programme est allé à son terme, 3 si la liaison a échoué ou si l&apos;exécution a été arrêtée (interrompue, radio de l&apos;émetteur en panne, ou l&apos;émetteur ne recevait plus l&apos;hôte).</translation>
+    </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ABORT écrit %1 fois avant de fermer le port (non confirmé ; sans l&apos;hôte, l&apos;émetteur arrête de lui-même une exécution après 1 s)</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>Liaison : %1 trames envoyées, %2 renvoyées (%3 signalées endommagées par l&apos;émetteur, %4 sans réponse), %5 ACK, %6 NAK, %7 réponses endommagées reçues, dernier aller-retour %8 ms.</translation>
     </message>
 </context>
 <context>
@@ -2586,14 +2988,6 @@
         <translation>séquence terminée : %1 commandes dans %2 créneaux</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>l&apos;émetteur a arrêté l&apos;exécution : il ne reçoit plus l&apos;hôte</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>l&apos;exécution a été arrêtée sur l&apos;émetteur</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 n&apos;accepte pas de données : %2 octets en attente depuis %3 ms</translation>
     </message>
@@ -2606,12 +3000,52 @@
         <translation>l&apos;émetteur ne répond pas (%1 envoyé %2 fois, sans réponse)</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 renvoyé (tentative %3)</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 a disparu (débranché, ou son autre extrémité a été fermée) : %2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>impossible d&apos;ouvrir %1 : permission refusée. Ajoutez votre utilisateur au groupe « %2 » (sudo usermod -aG %2 $USER), puis déconnectez-vous et reconnectez-vous</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>impossible d&apos;ouvrir %1 : %2 (est-il ouvert dans un autre programme, comme un moniteur série ?)</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>sa radio ne confirme pas ses envois (défaut radio)</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ABORT seq %1 écrit %2 fois avant de lâcher le port (sans attendre sa réponse)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 renvoyé : l&apos;émetteur l&apos;a reçu endommagé (essai %3)</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 renvoyé : pas de réponse (essai %3)</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>la ligne vers l&apos;émetteur endommage les données : %1 a été envoyé %2 fois ; l&apos;émetteur a reçu %3 des copies endommagées, %4 réponses endommagées sont revenues et %5 copies sont restées sans réponse (vérifiez le câble et le débit)</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>la radio de l&apos;émetteur a failli au créneau %1 (un envoi n&apos;a pas été confirmé) : l&apos;exécution a été arrêtée, %2 commandes sur %3 non envoyées ; les cubes s&apos;éteignent par leur chien de garde</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>l&apos;émetteur a arrêté l&apos;exécution au créneau %1 : il a lui-même été bloqué 1 s ou plus et ne pouvait pas entendre l&apos;hôte ; %2 commandes sur %3 non envoyées</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>l&apos;émetteur a arrêté l&apos;exécution au créneau %1 : il ne reçoit plus l&apos;hôte ; %2 commandes sur %3 non envoyées</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>l&apos;exécution a été arrêtée à l&apos;émetteur (créneau %1) ; %2 commandes sur %3 non envoyées</translation>
     </message>
 </context>
 <context>
@@ -3051,6 +3485,74 @@
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>la force %1 N est hors limites (au plus %2 N dans un sens ou l&apos;autre)</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>le planificateur a manqué de mémoire</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>placer la cible n&apos;importe où compare chaque cube à chaque cellule cible : %1 cubes dépassent les %2 que cela admet (placez la cible vous-même)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>le départ et la cible couvrent %1 x %2 x %3 cellules, et la grille du planificateur sur ce pavé aurait %4 cellules, plus que sa limite de %5 (placez la cible plus près du départ, ou n&apos;importe où)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>pas un objet JSON : %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>nombre entier d&apos;au moins %1 attendu</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>indique %1 cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>indique %1 types de cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>nombre de 0 à moins de 1 attendu</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Lancement</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Trajet</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Capture</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>capturé</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>non atteint</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>dépassé</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>charnière ouverte</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>collision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>non simulé</translation>
     </message>
 </context>
 </TS>

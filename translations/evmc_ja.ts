@@ -56,20 +56,154 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>キューブ %2 の %1（%3 軸 %4）</translation>
+        <source>pivot of cube %1</source>
+        <translation>キューブ %1 のピボット</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>ピボット</translation>
+        <source>traversal of cube %1</source>
+        <translation>キューブ %1 のトラバース</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>トラバース</translation>
+        <source>maneuver of cube %1</source>
+        <translation>キューブ %1 のマニューバ</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>スクリプトの最初に戻す</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>保存された構成はステップ %1 でスクリプトが導く構成と異なります。スクリプトの構成を表示します。</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>%1 を追加</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>%1 をステップ %2 として挿入</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>ステップ %1 はありません</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>ステップが選択されていません</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>ステップ %1 を削除</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>ステップ %1 を複製</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>ステップは一度に 1 つずつ移動します</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>ステップ %1 はすでに先頭です</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>ステップ %1 はすでに最後です</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>ステップ %1 を上へ</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>ステップ %1 を下へ</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>ステップ %1 はすでにそこにあります</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>ステップ %1 を %2 へ移動</translation>
+    </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>新しい順序にすべてのステップが 1 回ずつ含まれていません</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>変更はありません</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>待ち時間は 0～3600 s です</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>フェーズは 0～60 s です</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>PWM デューティは 0～255 です</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>ステップ %1 を編集</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>待ち時間はステップの前に入ります。ステップを選択してください</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>待ち時間は 0 s より長くなければなりません</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>ステップ %2 の前に %1 s 待つ</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>開始構成はステップ 1 の前でのみ編集できます（表示はステップ %1 の前の構成です）。開始に戻るか、この構成を新しい開始にしてください（スクリプトメニュー）</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>最後のキューブは残ります</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>表示中の構成はすでに開始構成です</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>ステップ %1 の前の構成を開始にする</translation>
     </message>
 </context>
 <context>
@@ -266,10 +400,6 @@
         <translation>スクリプト全体</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>選択したマニューバ</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>送信：</translation>
     </message>
@@ -298,10 +428,6 @@
         <translation>すべて電源オフ</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>スロット %v / %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>進捗：</translation>
     </message>
@@ -320,22 +446,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>ログ (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>選択したマニューバ（ステップ %1）</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>スクリプトがありません：マニューバパネルで開いてください。</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>マニューバが選択されていません。</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 個のコマンド、%3 ms のスロット %2 個（%4 s）</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -380,6 +490,74 @@
     <message>
         <source>Cannot save the log: %1</source>
         <translation>ログを保存できません: %1</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>現在のステップ</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>選択したステップ</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>スクリプトにステップがありません。ビューで記録してください。</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>ステップが選択されていません。</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>すべてのステップが実行済みです。送信するには戻ってください。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>ステップ %1 は不正です。そこからは何も送信できません。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>ステップ %1 は不正です。実行はその前で止まります。</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>ステップ %1～%2: %3 コマンド、%5 ms のスロット %4 個（%6 s）</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>ステップ %1: キューブ %2 は 16 ビットのコマンドワードの範囲外です（ID 1～%3）</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>ステップ %1、%2: スロット %3 に %4 コマンドがあります。無線メッセージ 1 つで %5 個しか送れないため、%6 個が次のスロットにずれます（%7 ms の遅れ）</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>解放</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>ステップ %1: キューブ %2 の磁石 %3 が PWM デューティ 0 でオンにされます。キューブはオフのままにします</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>ステップ %1: PWM デューティ %2 は送信機の 0～255 の範囲外です。%3 として送信します</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>待機中</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>ステップ %1 / %2、%3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>ステップ %1～%2 完了</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>%1 で停止</translation>
     </message>
 </context>
 <context>
@@ -572,21 +750,87 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>新しい言語で EVMC を今すぐ再起動しますか？</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>実行が完了しました。</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>実行はステップ %1 で停止しました。すべての磁石はオフです。</translation>
+    </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>開始構成の編集</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>キューブの追加・削除・移動は開始構成（ステップ 1 の前）で行います。表示はステップ %1 の前の構成です。
+
+この構成を新しい開始にしますか？それより前のステップはスクリプトから外れます（元に戻すで復元できます）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>スクリプト(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>ステップ実行(&amp;P)</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>再生(&amp;L)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>開始に戻る(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>この構成を開始にする(&amp;S)</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>表示中の構成が新しい開始構成です。</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>スクリプトをエクスポート(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>スクリプトをエクスポート</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>スクリプト (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>エクスポートに失敗しました</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>（ステップ %1 は不正です。run-script はそこで止まります）</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>%1 をエクスポートしました</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>解放</translation>
@@ -620,16 +864,8 @@
         <translation>ステップ</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>次のマニューバを実行</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>再生</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>マニューバを順に実行</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -648,14 +884,6 @@
         <translation>今すぐ停止</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>リセット</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>スクリプトの初期構成に戻す</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>即時</translation>
     </message>
@@ -666,10 +894,6 @@
     <message>
         <source>Speed:</source>
         <translation>速度：</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>マニューバ：</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -692,32 +916,8 @@
         <translation>役割</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. キューブ %2、%3 軸 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>キューブ %1 上</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- ステップ %2 は拒否されました：%3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>スクリプトにマニューバがありません。</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>すべてのマニューバを実行しました。</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>前のステップが拒否されています</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>ステップ %1 は拒否されます：%2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -744,8 +944,188 @@
         <translation>スクリプトは最後まで実行されました。</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>ステップ %1 は拒否されました：%2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>スクリプト値</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>現在のステップを実行</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>ステップを順に実行</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>開始</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>開始構成に戻る（ステップ 1）</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>記録(&amp;R)</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>オン: 緑の矢印をクリックすると現在のステップの後にマニューバを追加します。オフ: プレビューのみ</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>ステップを削除(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>選択したステップを削除</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>ステップを複製(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>選択したステップを最後のものの後に複製</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>ステップを上へ(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>選択したステップを 1 つ前へ</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>ステップを下へ(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>選択したステップを 1 つ後へ</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>待ち時間を挿入(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>選択したステップの前に 0.5 s 追加で待つ</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>ステップへ移動(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>選択したステップの前の構成を表示</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>ステップが選択されていません</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>ステップ:</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>記録</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>削除</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>複製</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>上へ</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>下へ</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>待機</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>選択したステップ</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>前の待ち時間:</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>発射:</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>移動:</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>捕捉:</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>このマニューバのすべての磁石の PWM デューティ、0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>PWM デューティ:</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>適用</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2（%3 軸 %4）</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>（%1 s 待機）</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>［個別タイミング］</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- ステップ %2 は不正: %3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>ステップ %1</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>スクリプトにマニューバがありません。記録をオンにして緑の矢印をクリックしてください。</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>すべてのステップが実行されました。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>ステップ %1 は不正です: %2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>不正なステップ %1 の前で停止しました: %2</translation>
     </message>
 </context>
 <context>
@@ -854,33 +1234,13 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>マニューバ %1 個の後でキャンセルしました。目標上のキューブ %3 個中 %2 個。</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>短縮中: これまでの最良の完全な計画は %1 手です (キャンセルするとそれを保持します)。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>時間 (s)</translation>
@@ -1123,18 +1483,6 @@
         <translation>選択を削除できません：%1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>キューブ %2 の%1、フェーズ %3/3：%4</translation>
     </message>
@@ -1145,6 +1493,22 @@
     <message>
         <source>Traversal</source>
         <translation>トラバース</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>実行を送信中です。ビューはそれに従います。</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1: ステップ %2 として記録</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1: プレビューのみ、記録はオフです（スクリプトは変更されません）</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>ステップ %1 で実行停止: すべての磁石オフ</translation>
     </message>
 </context>
 <context>
@@ -1800,10 +2164,6 @@
         <translation>%1：OK（キューブ %2 個、マニューバ %3 個）</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>スクリプトの時間付き磁石コマンドを、シリアルポート（または evmc-txemu などの疑似端末）経由で EVMC 送信機へストリーミングします。送信機の応答を待ち（Nano はポートを開くとリセットされます）、送信機のキューが許す範囲でスケジュールをアップロードし、アームして、--trigger を指定した場合は開始します。指定しない場合は送信機のボタンで開始します。Ctrl-C で中止し、すべての磁石をオフにします。終了コードはスケジュールが最後まで実行された場合 0、リンクが失敗したか実行が中止された場合 3 です。</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>シリアルポートまたは pty のパス</translation>
     </message>
@@ -1870,10 +2230,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>割り込み：中止してすべての磁石をオフにします</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>リンク：送信フレーム %1、再送 %2、ACK %3、NAK %4、最新の往復時間 %5 ms。</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2064,50 +2420,6 @@
         <translation>スクリプトのマニューバを物理的にシミュレート（ODE、磁石の力）し、結果を報告</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
-    <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>論文のケースを論文のパラメータでシミュレート（全ケースで発射パルス %1 s）：</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>ケース                  論文 s  シミュレーション s  誤差     スイング s  結果</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>シミュレーション：発射から捕捉結合まで。スイング：発射から面の接触まで。</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>すべてのケースが論文の 20 % 以内です。</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>論文の 20 % を外れたケースがあります。</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>モンテカルロ、%1：マニューバの種類ごとに %2 試行、位置ずれ最大 %3 mm、電流 x %4</translation>
     </message>
@@ -2148,10 +2460,6 @@
         <translation>ヒンジ角の時間変化のグラフ (.png または .pdf)</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>論文の実測ケースをシミュレートして比較</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>マニューバの種類ごとに N 試行でのモンテカルロ成功率</translation>
     </message>
@@ -2162,10 +2470,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>すべての磁石電流の倍率（既定 1）</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>発射パルス、s（既定：較正値）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2284,10 +2588,6 @@
         <translation>不正な入力</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>計画：%1、マニューバ %2 個（ピボット %3、トラバース %4）、目標上のキューブ %6 個中 %5 個（%7 %）、%8 s（%9）</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>目標を平行移動 %1 の位置に配置</translation>
     </message>
@@ -2356,20 +2656,12 @@
         <translation>%1 の SpOC-3 の問題を読み込めません</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>SpOC-3 の問題 &apos;%1&apos; のコマンド上限が不明です：--cap N を指定してください</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome には --spoc3 が必要です</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan には --from A と --to B、または --spoc3 DIR が必要です</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1：コマンド %3 個中 %2 個、スコア %4（適応度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2406,10 +2698,6 @@
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 にはシミュレートするマニューバがありません（スクリプトではなく形状です）</translation>
-    </message>
-    <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>構成的な試行に使うプロセッサ秒数(既定 20、--spoc3 では 240)</translation>
     </message>
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
@@ -2454,6 +2742,114 @@
     <message>
         <source>cannot draw the plot &apos;%1&apos;</source>
         <translation>グラフ &apos;%1&apos; を描画できません</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>計画: %1、%2 手 (ピボット %3、トラバース %4)、%6 個中 %5 個のキューブが目標上 (%7 %)、プロセッサ時間 %8 秒、経過時間 %9 秒 (%10)</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>最初の完全な計画 (%1 手) から短縮</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short: コマンドと -1、full: 評価器の 2 x 上限 + 1 個まで -1 で埋める (既定は short)</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>計画の構築と短縮を合わせた全予算 (プロセッサ秒、既定 20、--spoc3 では 240)</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>プランナーの乱択のシード (既定 1)。試行はプロセッサ時間で打ち切られるため、実行ごとに計画がわずかに異なることがあります</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; は正の整数ではありません</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; は short でも full でもありません</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format には --chromosome が必要です</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>SpOC-3 問題 &apos;%1&apos; のコマンド上限が不明です (problem.json がありません): --cap N を指定してください</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1: コマンド %3 中 %2、キューブ %5 中 %4 個配置、%6 スコア %7、適応度 %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>公式</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>非公式 (problem.json なし)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>論文の長さのスケジュールでの論文のケース（論文の数値：1.53 s、1.03 s、1.13 s はプログラムされたスケジュールの長さであり、測定された回転時間ではない。起動・移動・捕捉への配分は core の既定の比率であり、論文のものではない）。物理モデルの結果：</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>コア：論文の mu = 874（全電流で一定）</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>コア：物理モデル（反磁界・飽和を含むロッド、フィットなし）</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>ケース               スケジュール s  回転 s  捕捉 s  余裕 s  最大 deg/s  衝突 deg/s  衝突 mm/s  最短起動 s  最短移動 s  結果</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>回転：起動から面の接触まで。捕捉：起動から捕捉結合まで。余裕：捕捉後に残るスケジュール。最短起動／最短移動：まだ捕捉できる最短のフェーズ（二分法、1 ms）、他はスケジュール通り。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>論文のスケジュールで %2 件中 %1 件を捕捉。</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>論文のケースをそのスケジュールでシミュレート：回転、捕捉、余裕時間、最短フェーズ</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>起動パルス、s（既定：スクリプトの起動フェーズ）</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>積分ステップ、s（既定 0.0002）</translation>
+    </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>力の法則：mu（論文の mu = 874 を全電流で使用、既定）または physical（飽和するコア）</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; は 0.000001〜0.005 s のステップではありません</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; は mu でも physical でもありません</translation>
+    </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>スクリプトの時刻指定された磁石コマンドを、シリアルポート（または evmc-txemu のような疑似端末）経由で EVMC 送信機に送ります。送信機の応答を待ち（Nano はポートを開くとリセットされます）、送信機のキューが許す範囲でスケジュールをアップロードし、アームして、--trigger があれば開始します。ない場合は送信機のボタンで開始します。Ctrl-C で中止：すべての磁石をオフにします。リンクが失敗した場合（無応答、破損または欠落したバイト）、ポートを閉じる前に ABORT を書き込みます。スケジュールが最後まで実行されれば終了コード 0、リンクが失敗したか実行が停止された場合（中止、送信機の無線故障、または送信機がホストを受信できなくなった）は 3。</translation>
+    </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>ポートを閉じる前に ABORT を %1 回書き込みました（未確認。ホストがいなければ送信機は 1 秒後に自ら実行を停止します）</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>リンク：%1 フレーム送信、%2 再送（送信機が破損と報告 %3、無応答 %4）、ACK %5、NAK %6、破損した応答の受信 %7、最後の往復時間 %8 ms。</translation>
     </message>
 </context>
 <context>
@@ -2575,14 +2971,6 @@
         <translation>スケジュール完了：%2 スロットで %1 個のコマンド</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>送信機が実行を停止しました：ホストからの通信が途絶えました</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>実行は送信機側で停止されました</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 がデータを受け付けません：%2 バイトが %3 ms 待機中</translation>
     </message>
@@ -2595,12 +2983,52 @@
         <translation>送信機が応答しません（%1 を %2 回送信、応答なし）</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 を再送（試行 %3）</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 が失われました（抜かれたか、相手側が閉じられました）：%2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>%1 を開けません：アクセスが拒否されました。ユーザーをグループ「%2」に追加し（sudo usermod -aG %2 $USER）、ログアウトして再ログインしてください</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>%1 を開けません：%2（シリアルモニターなど、別のプログラムで開かれていませんか？）</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>無線モジュールが送信を確認しません（無線障害）</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>ポートを手放す前に ABORT seq %1 を %2 回書き込みました（応答は待ちません）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 を再送：送信機に破損して届きました（試行 %3）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 を再送：応答なし（試行 %3）</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>送信機への回線がデータを破損しています：%1 を %2 回送信し、送信機には %3 回分が破損して届き、破損した応答が %4 件戻り、%5 回分には応答がありませんでした（ケーブルとボーレートを確認してください）</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>送信機の無線がスロット %1 で故障しました（送信が確認されませんでした）：実行を停止しました。%3 件中 %2 件のコマンドは未送信です。キューブはウォッチドッグでオフになります</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>送信機はスロット %1 で実行を停止しました：送信機自身が 1 秒以上停止していてホストを受信できませんでした。%3 件中 %2 件のコマンドは未送信です</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>送信機はスロット %1 で実行を停止しました：ホストからの通信が途絶えました。%3 件中 %2 件のコマンドは未送信です</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>送信機側で実行が停止されました（スロット %1）。%3 件中 %2 件のコマンドは未送信です</translation>
     </message>
 </context>
 <context>
@@ -3040,6 +3468,74 @@
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>力 %1 N は範囲外です（どちら向きも最大 %2 N）</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>プランナーのメモリが不足しました</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>目標を任意の位置に置くと、すべてのキューブをすべての目標セルと比較します: キューブ %1 個は上限 %2 個を超えています (目標の位置を自分で指定してください)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>開始と目標は %1 x %2 x %3 セルにわたり、その直方体上のプランナーのグリッドは %4 セルとなり、上限 %5 を超えます (目標を開始の近くに置くか、任意の位置を指定してください)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>JSON オブジェクトではありません: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>%1 以上の整数が必要です</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>キューブ数は %1 とされていますが、initial.csv には %2 個あります</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>キューブの種類は %1 とされていますが、initial.csv には %2 種類あります</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>0 以上 1 未満の数が必要です</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>捕捉成功</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到達</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>オーバーシュート</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>ヒンジが開いた</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>衝突</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未シミュレーション</translation>
     </message>
 </context>
 </TS>

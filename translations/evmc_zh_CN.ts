@@ -56,20 +56,154 @@
         </translation>
     </message>
     <message>
-        <source>%1 of cube %2 about %3 %4</source>
-        <translation>立方体 %2 绕 %3 %4 的%1</translation>
+        <source>pivot of cube %1</source>
+        <translation>立方体 %1 的枢转</translation>
     </message>
     <message>
-        <source>Pivot</source>
-        <translation>翻转</translation>
+        <source>traversal of cube %1</source>
+        <translation>立方体 %1 的横移</translation>
     </message>
     <message>
-        <source>Traversal</source>
-        <translation>平移</translation>
+        <source>maneuver of cube %1</source>
+        <translation>立方体 %1 的机动</translation>
     </message>
     <message>
-        <source>Reset to the script&apos;s start</source>
-        <translation>重置到脚本开始</translation>
+        <source>The saved configuration is not the one the script leads to at step %1; the script&apos;s is shown.</source>
+        <translation>保存的构型不是脚本在第 %1 步得到的构型；显示脚本的构型。</translation>
+    </message>
+    <message>
+        <source>Append %1</source>
+        <translation>追加%1</translation>
+    </message>
+    <message>
+        <source>Insert %1 as step %2</source>
+        <translation>将%1插入为第 %2 步</translation>
+    </message>
+    <message>
+        <source>there is no step %1</source>
+        <translation>没有第 %1 步</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>未选择步骤</translation>
+    </message>
+    <message>
+        <source>Delete step %1</source>
+        <translation>删除第 %1 步</translation>
+    </message>
+    <message numerus="yes">
+        <source>Delete %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>Duplicate step %1</source>
+        <translation>复制第 %1 步</translation>
+    </message>
+    <message numerus="yes">
+        <source>Duplicate %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>steps move one place at a time</source>
+        <translation>步骤每次移动一个位置</translation>
+    </message>
+    <message>
+        <source>step %1 is already the first</source>
+        <translation>第 %1 步已是第一步</translation>
+    </message>
+    <message>
+        <source>step %1 is already the last</source>
+        <translation>第 %1 步已是最后一步</translation>
+    </message>
+    <message>
+        <source>Move step %1 up</source>
+        <translation>上移第 %1 步</translation>
+    </message>
+    <message>
+        <source>Move step %1 down</source>
+        <translation>下移第 %1 步</translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps up</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message numerus="yes">
+        <source>Move %n steps down</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>step %1 is already there</source>
+        <translation>第 %1 步已在该位置</translation>
+    </message>
+    <message>
+        <source>Move step %1 to %2</source>
+        <translation>将第 %1 步移到第 %2 步</translation>
+    </message>
+    <message>
+        <source>the new order does not hold every step once</source>
+        <translation>新顺序没有恰好包含每个步骤一次</translation>
+    </message>
+    <message>
+        <source>nothing changed</source>
+        <translation>没有变化</translation>
+    </message>
+    <message numerus="yes">
+        <source>Reorder %n steps</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>a wait lasts 0 to 3600 s</source>
+        <translation>等待时间为 0 到 3600 s</translation>
+    </message>
+    <message>
+        <source>a phase lasts 0 to 60 s</source>
+        <translation>阶段时长为 0 到 60 s</translation>
+    </message>
+    <message>
+        <source>the PWM duty is 0 to 255</source>
+        <translation>PWM 占空比为 0 到 255</translation>
+    </message>
+    <message>
+        <source>Edit step %1</source>
+        <translation>编辑第 %1 步</translation>
+    </message>
+    <message>
+        <source>a wait goes before a step: select one</source>
+        <translation>等待位于某一步之前：请选择一步</translation>
+    </message>
+    <message>
+        <source>a wait must last longer than 0 s</source>
+        <translation>等待时间必须大于 0 s</translation>
+    </message>
+    <message>
+        <source>Wait %1 s before step %2</source>
+        <translation>在第 %2 步前等待 %1 s</translation>
+    </message>
+    <message>
+        <source>the start configuration is edited before step 1 only (the view shows the configuration before step %1): go to the start, or make this configuration the new start (Script menu)</source>
+        <translation>起始构型只能在第 1 步之前编辑（视图显示第 %1 步之前的构型）：请回到起点，或将此构型设为新的起点（脚本菜单）</translation>
+    </message>
+    <message>
+        <source>the last cube stays</source>
+        <translation>最后一个立方体必须保留</translation>
+    </message>
+    <message>
+        <source>the configuration shown is already the start</source>
+        <translation>显示的构型已是起点</translation>
+    </message>
+    <message>
+        <source>Make the configuration before step %1 the start</source>
+        <translation>将第 %1 步之前的构型设为起点</translation>
     </message>
 </context>
 <context>
@@ -266,10 +400,6 @@
         <translation>整个脚本</translation>
     </message>
     <message>
-        <source>Selected maneuver</source>
-        <translation>所选机动</translation>
-    </message>
-    <message>
         <source>Send:</source>
         <translation>发送：</translation>
     </message>
@@ -298,10 +428,6 @@
         <translation>全部断电</translation>
     </message>
     <message>
-        <source>slot %v of %m</source>
-        <translation>时隙 %v / %m</translation>
-    </message>
-    <message>
         <source>Progress:</source>
         <translation>进度：</translation>
     </message>
@@ -320,22 +446,6 @@
     <message>
         <source>Logs (*.log *.txt)</source>
         <translation>日志 (*.log *.txt)</translation>
-    </message>
-    <message>
-        <source>Selected maneuver (step %1)</source>
-        <translation>所选机动（第 %1 步）</translation>
-    </message>
-    <message>
-        <source>No script: open one in the Maneuvers dock.</source>
-        <translation>没有脚本：请在“机动”面板中打开一个。</translation>
-    </message>
-    <message>
-        <source>No maneuver selected.</source>
-        <translation>未选择机动。</translation>
-    </message>
-    <message>
-        <source>%1 commands in %2 slots of %3 ms (%4 s)</source>
-        <translation>%1 条指令，%2 个 %3 ms 时隙（%4 s）</translation>
     </message>
     <message>
         <source>Type or pick a port first.</source>
@@ -380,6 +490,74 @@
     <message>
         <source>Cannot save the log: %1</source>
         <translation>无法保存日志：%1</translation>
+    </message>
+    <message>
+        <source>Current step</source>
+        <translation>当前步骤</translation>
+    </message>
+    <message>
+        <source>Selected steps</source>
+        <translation>所选步骤</translation>
+    </message>
+    <message>
+        <source>The script has no steps: record some in the viewport.</source>
+        <translation>脚本没有步骤：请在视图中录制。</translation>
+    </message>
+    <message>
+        <source>No step is selected.</source>
+        <translation>未选择步骤。</translation>
+    </message>
+    <message>
+        <source>Every step has run: go back to send one.</source>
+        <translation>所有步骤均已运行：请返回以发送。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: nothing can be sent from there.</source>
+        <translation>第 %1 步不合法：从该处起无法发送。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: the run stops before it.</source>
+        <translation>第 %1 步不合法：运行在其之前停止。</translation>
+    </message>
+    <message>
+        <source>Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)</source>
+        <translation>第 %1 到 %2 步：%3 条命令，%4 个 %5 ms 时隙（%6 s）</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)</source>
+        <translation>第 %1 步：立方体 %2 超出 16 位命令字范围（ID 1 到 %3）</translation>
+    </message>
+    <message>
+        <source>Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)</source>
+        <translation>第 %1 步，%2：时隙 %3 有 %4 条命令；一条无线消息只能携带 %5 条，因此 %6 条顺延到下一个时隙（延迟 %7 ms）</translation>
+    </message>
+    <message>
+        <source>release</source>
+        <translation>释放</translation>
+    </message>
+    <message>
+        <source>Step %1: cube %2 magnet %3 is switched on at PWM duty 0: the cube leaves it off</source>
+        <translation>第 %1 步：立方体 %2 的磁铁 %3 以 PWM 占空比 0 开启：立方体会保持关闭</translation>
+    </message>
+    <message>
+        <source>Step %1: PWM duty %2 is outside the transmitter&apos;s 0 to 255; it is sent as %3</source>
+        <translation>第 %1 步：PWM 占空比 %2 超出发射器的 0 到 255；按 %3 发送</translation>
+    </message>
+    <message>
+        <source>waiting</source>
+        <translation>等待中</translation>
+    </message>
+    <message>
+        <source>step %1 of %2, %3</source>
+        <translation>第 %1 步，共 %2 步，%3</translation>
+    </message>
+    <message>
+        <source>steps %1 to %2 done</source>
+        <translation>第 %1 到 %2 步已完成</translation>
+    </message>
+    <message>
+        <source>stopped at %1</source>
+        <translation>停止于%1</translation>
     </message>
 </context>
 <context>
@@ -572,21 +750,87 @@
         <source>Restart EVMC now in the new language?</source>
         <translation>现在以新语言重新启动 EVMC 吗？</translation>
     </message>
+    <message>
+        <source>The run is complete.</source>
+        <translation>运行完成。</translation>
+    </message>
+    <message>
+        <source>The run stopped at step %1; every magnet is off.</source>
+        <translation>运行在第 %1 步停止；所有磁铁已关闭。</translation>
+    </message>
+    <message>
+        <source>Edit the start</source>
+        <translation>编辑起点</translation>
+    </message>
+    <message>
+        <source>Cubes are added, removed and moved in the start configuration, before step 1; the view shows the configuration before step %1.
+
+Make this configuration the new start? The steps before it leave the script (Undo brings them back).</source>
+        <translation>立方体的添加、删除和移动在起始构型（第 1 步之前）中进行；视图显示第 %1 步之前的构型。
+
+将此构型设为新的起点吗？其之前的步骤将离开脚本（撤销可恢复）。</translation>
+    </message>
+    <message numerus="yes">
+        <source>Plan of %n maneuver(s)</source>
+        <translation type="unfinished">
+            <numerusform></numerusform>
+        </translation>
+    </message>
+    <message>
+        <source>&amp;Script</source>
+        <translation>脚本(&amp;S)</translation>
+    </message>
+    <message>
+        <source>Ste&amp;p</source>
+        <translation>单步(&amp;P)</translation>
+    </message>
+    <message>
+        <source>P&amp;lay</source>
+        <translation>播放(&amp;L)</translation>
+    </message>
+    <message>
+        <source>S&amp;top</source>
+        <translation>停止(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Back to the S&amp;tart</source>
+        <translation>回到起点(&amp;T)</translation>
+    </message>
+    <message>
+        <source>Make This Configuration the &amp;Start</source>
+        <translation>将此构型设为起点(&amp;S)</translation>
+    </message>
+    <message>
+        <source>The configuration shown is the new start.</source>
+        <translation>显示的构型已成为新的起点。</translation>
+    </message>
+    <message>
+        <source>&amp;Export Script...</source>
+        <translation>导出脚本(&amp;E)...</translation>
+    </message>
+    <message>
+        <source>Export Script</source>
+        <translation>导出脚本</translation>
+    </message>
+    <message>
+        <source>Scripts (*.json)</source>
+        <translation>脚本 (*.json)</translation>
+    </message>
+    <message>
+        <source>Export failed</source>
+        <translation>导出失败</translation>
+    </message>
+    <message>
+        <source>(step %1 is illegal: run-script stops there)</source>
+        <translation>（第 %1 步不合法：run-script 会在此停止）</translation>
+    </message>
+    <message>
+        <source>Exported %1</source>
+        <translation>已导出 %1</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::ManeuverDock</name>
-    <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
     <message>
         <source>Release</source>
         <translation>释放</translation>
@@ -620,16 +864,8 @@
         <translation>单步</translation>
     </message>
     <message>
-        <source>Run the next maneuver</source>
-        <translation>执行下一个机动</translation>
-    </message>
-    <message>
         <source>Play</source>
         <translation>播放</translation>
-    </message>
-    <message>
-        <source>Run the maneuvers one after another</source>
-        <translation>依次执行各个机动</translation>
     </message>
     <message>
         <source>Pause</source>
@@ -648,14 +884,6 @@
         <translation>立即停止</translation>
     </message>
     <message>
-        <source>Reset</source>
-        <translation>重置</translation>
-    </message>
-    <message>
-        <source>Back to the script&apos;s initial configuration</source>
-        <translation>回到脚本的初始构型</translation>
-    </message>
-    <message>
         <source>instant</source>
         <translation>即时</translation>
     </message>
@@ -666,10 +894,6 @@
     <message>
         <source>Speed:</source>
         <translation>速度：</translation>
-    </message>
-    <message>
-        <source>Maneuvers:</source>
-        <translation>机动：</translation>
     </message>
     <message>
         <source>Phase / cube</source>
@@ -692,32 +916,8 @@
         <translation>作用</translation>
     </message>
     <message>
-        <source>%1. cube %2 about %3 %4</source>
-        <translation>%1. 立方体 %2 绕 %3 %4</translation>
-    </message>
-    <message>
         <source>on cube %1</source>
         <translation>以立方体 %1 为支点</translation>
-    </message>
-    <message>
-        <source>%1  -- step %2 refused: %3</source>
-        <translation>%1  -- 第 %2 步被拒绝：%3</translation>
-    </message>
-    <message>
-        <source>The script has no maneuvers.</source>
-        <translation>脚本中没有机动。</translation>
-    </message>
-    <message>
-        <source>Every maneuver has run.</source>
-        <translation>所有机动均已执行。</translation>
-    </message>
-    <message>
-        <source>an earlier step is refused</source>
-        <translation>之前的某一步被拒绝</translation>
-    </message>
-    <message>
-        <source>Step %1 is refused: %2</source>
-        <translation>第 %1 步被拒绝：%2</translation>
     </message>
     <message>
         <source>Step %1: %2 of cube %3 on cube %4, %5 s</source>
@@ -744,8 +944,188 @@
         <translation>脚本已执行到末尾。</translation>
     </message>
     <message>
-        <source>Step %1 refused: %2</source>
-        <translation>第 %1 步被拒绝：%2</translation>
+        <source> s</source>
+        <translation> s</translation>
+    </message>
+    <message>
+        <source>script&apos;s</source>
+        <translation>脚本值</translation>
+    </message>
+    <message>
+        <source>Run the current step</source>
+        <translation>运行当前步骤</translation>
+    </message>
+    <message>
+        <source>Run the steps one after another</source>
+        <translation>依次运行各步骤</translation>
+    </message>
+    <message>
+        <source>Start</source>
+        <translation>起点</translation>
+    </message>
+    <message>
+        <source>Back to the start configuration (step 1)</source>
+        <translation>回到起始构型（第 1 步）</translation>
+    </message>
+    <message>
+        <source>&amp;Record</source>
+        <translation>录制(&amp;R)</translation>
+    </message>
+    <message>
+        <source>On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it</source>
+        <translation>开：点击绿色箭头会在当前步骤后添加机动。关：仅预览</translation>
+    </message>
+    <message>
+        <source>&amp;Delete Steps</source>
+        <translation>删除步骤(&amp;D)</translation>
+    </message>
+    <message>
+        <source>Delete the selected steps</source>
+        <translation>删除所选步骤</translation>
+    </message>
+    <message>
+        <source>D&amp;uplicate Steps</source>
+        <translation>复制步骤(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Copy the selected steps after the last of them</source>
+        <translation>将所选步骤复制到其中最后一步之后</translation>
+    </message>
+    <message>
+        <source>Move Steps &amp;Up</source>
+        <translation>上移步骤(&amp;U)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place earlier</source>
+        <translation>将所选步骤前移一位</translation>
+    </message>
+    <message>
+        <source>Move Steps Do&amp;wn</source>
+        <translation>下移步骤(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Move the selected steps one place later</source>
+        <translation>将所选步骤后移一位</translation>
+    </message>
+    <message>
+        <source>Insert &amp;Wait</source>
+        <translation>插入等待(&amp;W)</translation>
+    </message>
+    <message>
+        <source>Wait 0.5 s more before the selected step</source>
+        <translation>在所选步骤前多等待 0.5 s</translation>
+    </message>
+    <message>
+        <source>&amp;Go to Step</source>
+        <translation>转到步骤(&amp;G)</translation>
+    </message>
+    <message>
+        <source>Show the configuration before the selected step</source>
+        <translation>显示所选步骤之前的构型</translation>
+    </message>
+    <message>
+        <source>no step is selected</source>
+        <translation>未选择步骤</translation>
+    </message>
+    <message>
+        <source>Steps:</source>
+        <translation>步骤：</translation>
+    </message>
+    <message>
+        <source>Record</source>
+        <translation>录制</translation>
+    </message>
+    <message>
+        <source>Delete</source>
+        <translation>删除</translation>
+    </message>
+    <message>
+        <source>Duplicate</source>
+        <translation>复制</translation>
+    </message>
+    <message>
+        <source>Up</source>
+        <translation>上移</translation>
+    </message>
+    <message>
+        <source>Down</source>
+        <translation>下移</translation>
+    </message>
+    <message>
+        <source>Wait</source>
+        <translation>等待</translation>
+    </message>
+    <message>
+        <source>Go to</source>
+        <translation>转到</translation>
+    </message>
+    <message>
+        <source>Selected step</source>
+        <translation>所选步骤</translation>
+    </message>
+    <message>
+        <source>Wait before:</source>
+        <translation>之前等待：</translation>
+    </message>
+    <message>
+        <source>Launch:</source>
+        <translation>发射：</translation>
+    </message>
+    <message>
+        <source>Travel:</source>
+        <translation>行进：</translation>
+    </message>
+    <message>
+        <source>Catch:</source>
+        <translation>捕获：</translation>
+    </message>
+    <message>
+        <source>PWM duty of every magnet of this maneuver, 0..255</source>
+        <translation>此机动所有磁铁的 PWM 占空比，0..255</translation>
+    </message>
+    <message>
+        <source>PWM duty:</source>
+        <translation>PWM 占空比：</translation>
+    </message>
+    <message>
+        <source>Apply</source>
+        <translation>应用</translation>
+    </message>
+    <message>
+        <source>%1. %2 about %3 %4</source>
+        <translation>%1. %2 绕 %3 %4</translation>
+    </message>
+    <message>
+        <source>(wait %1 s)</source>
+        <translation>（等待 %1 s）</translation>
+    </message>
+    <message>
+        <source>[own timing]</source>
+        <translation>［自定时序］</translation>
+    </message>
+    <message>
+        <source>%1  -- step %2 illegal: %3</source>
+        <translation>%1  -- 第 %2 步不合法：%3</translation>
+    </message>
+    <message>
+        <source>Step %1</source>
+        <translation>第 %1 步</translation>
+    </message>
+    <message>
+        <source>The script has no maneuvers: with Record on, click a green arrow.</source>
+        <translation>脚本没有机动：打开录制后点击绿色箭头。</translation>
+    </message>
+    <message>
+        <source>Every step has run.</source>
+        <translation>所有步骤均已运行。</translation>
+    </message>
+    <message>
+        <source>Step %1 is illegal: %2</source>
+        <translation>第 %1 步不合法：%2</translation>
+    </message>
+    <message>
+        <source>Stopped before step %1, which is illegal: %2</source>
+        <translation>在不合法的第 %1 步之前停止：%2</translation>
     </message>
 </context>
 <context>
@@ -854,33 +1234,13 @@
         <source>Cancelled after %1 maneuvers; %2 of %3 cubes on the target.</source>
         <translation>%1 个机动后已取消；%3 个立方体中有 %2 个位于目标上。</translation>
     </message>
+    <message>
+        <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
+        <translation>正在缩短：目前最好的完整规划有 %1 个动作（取消会保留它）。</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::PreviewDock</name>
-    <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
     <message>
         <source>time (s)</source>
         <translation>时间 (s)</translation>
@@ -1123,18 +1483,6 @@
         <translation>无法移除所选：%1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>立方体 %2 的%1，第 %3/3 阶段：%4</translation>
     </message>
@@ -1145,6 +1493,22 @@
     <message>
         <source>Traversal</source>
         <translation>平移</translation>
+    </message>
+    <message>
+        <source>A run is being streamed: the view follows it.</source>
+        <translation>正在发送运行：视图随之更新。</translation>
+    </message>
+    <message>
+        <source>%1: recorded as step %2</source>
+        <translation>%1：已录制为第 %2 步</translation>
+    </message>
+    <message>
+        <source>%1: preview only, recording is off (the script is unchanged)</source>
+        <translation>%1：仅预览，录制已关闭（脚本未改变）</translation>
+    </message>
+    <message>
+        <source>Run stopped at step %1: every magnet off</source>
+        <translation>运行在第 %1 步停止：所有磁铁关闭</translation>
     </message>
 </context>
 <context>
@@ -1800,10 +2164,6 @@
         <translation>%1：OK（%2 个立方体，%3 个机动）</translation>
     </message>
     <message>
-        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was aborted.</source>
-        <translation>通过串口（或 evmc-txemu 之类的伪终端）将脚本的定时磁铁指令流式发送到 EVMC 发射器。它先等待发射器应答（Nano 在其端口打开时会复位），在发射器队列允许的范围内上传时间表，使其进入待发状态，并在指定 --trigger 时立即启动；否则由发射器的按钮启动。Ctrl-C 中止：关闭所有磁铁。时间表执行到结束时退出码为 0，链路失败或运行被中止时为 3。</translation>
-    </message>
-    <message>
         <source>Serial port or pty path</source>
         <translation>串口或 pty 路径</translation>
     </message>
@@ -1870,10 +2230,6 @@
     <message>
         <source>interrupted: aborting, every magnet off</source>
         <translation>已中断：正在中止，关闭所有磁铁</translation>
-    </message>
-    <message>
-        <source>Link: %1 frames sent, %2 sent again, %3 acks, %4 naks, last round trip %5 ms.</source>
-        <translation>链路：已发送 %1 帧，重发 %2 帧，ACK %3 个，NAK %4 个，最近往返时间 %5 ms。</translation>
     </message>
     <message>
         <source>measured mean +- 1 SD</source>
@@ -2064,50 +2420,6 @@
         <translation>对脚本中的机动进行物理仿真（ODE，磁铁力）并报告结果</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
-    <message>
-        <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
-        <translation>用论文参数仿真论文中的工况（所有工况发射脉冲均为 %1 s）：</translation>
-    </message>
-    <message>
-        <source>case                  paper s  simulated s  error    swing s  result</source>
-        <translation>工况                  论文 s  仿真 s  误差     摆动 s  结果</translation>
-    </message>
-    <message>
-        <source>simulated: launch to the catch bond; swing: launch to the faces meeting.</source>
-        <translation>仿真：从发射到捕获结合；摆动：从发射到两面相接。</translation>
-    </message>
-    <message>
-        <source>All cases within 20 % of the paper.</source>
-        <translation>所有工况均在论文值的 20 % 以内。</translation>
-    </message>
-    <message>
-        <source>Some cases are outside 20 % of the paper.</source>
-        <translation>部分工况超出论文值的 20 %。</translation>
-    </message>
-    <message>
         <source>Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4</source>
         <translation>蒙特卡洛，%1：每种机动 %2 次试验，错位最大 %3 mm，电流 x %4</translation>
     </message>
@@ -2148,10 +2460,6 @@
         <translation>铰链角度随时间变化的曲线图（.png 或 .pdf）</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s measured cases and compare</source>
-        <translation>仿真论文中的实测工况并进行比较</translation>
-    </message>
-    <message>
         <source>Monte Carlo success rates with N trials per maneuver type</source>
         <translation>每种机动 N 次试验的蒙特卡洛成功率</translation>
     </message>
@@ -2162,10 +2470,6 @@
     <message>
         <source>Scale every magnet current (default 1)</source>
         <translation>所有磁铁电流的缩放系数（默认 1）</translation>
-    </message>
-    <message>
-        <source>Launching pulse, s (default: the calibrated value)</source>
-        <translation>发射脉冲，s（默认：标定值）</translation>
     </message>
     <message>
         <source>Also run the 2-link pendulum model and compare angles</source>
@@ -2284,10 +2588,6 @@
         <translation>输入错误</translation>
     </message>
     <message>
-        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s (%9)</source>
-        <translation>规划：%1；%2 个机动（%3 次翻转，%4 次平移）；%6 个立方体中有 %5 个位于目标上（%7 %）；%8 s（%9）</translation>
-    </message>
-    <message>
         <source>Target placed at translation %1</source>
         <translation>目标放置于平移量 %1 处</translation>
     </message>
@@ -2356,20 +2656,12 @@
         <translation>无法读取 %1 中的 SpOC-3 问题</translation>
     </message>
     <message>
-        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known: give --cap N</source>
-        <translation>SpOC-3 问题 &apos;%1&apos; 的指令上限未知：请指定 --cap N</translation>
-    </message>
-    <message>
         <source>--chromosome needs --spoc3</source>
         <translation>--chromosome 需要 --spoc3</translation>
     </message>
     <message>
         <source>plan needs --from A and --to B, or --spoc3 DIR</source>
         <translation>plan 需要 --from A 和 --to B，或 --spoc3 DIR</translation>
-    </message>
-    <message>
-        <source>SpOC-3 %1: %2 of %3 commands; score %4 (fitness %5)</source>
-        <translation>SpOC-3 %1：%3 条指令中的 %2 条；得分 %4（适应度 %5）</translation>
     </message>
     <message>
         <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
@@ -2406,10 +2698,6 @@
     <message>
         <source>%1 has no maneuvers to simulate (a shape, not a script)</source>
         <translation>%1 中没有可仿真的机动（是形状，而非脚本）</translation>
-    </message>
-    <message>
-        <source>Processor seconds for the constructive attempts (default 20; 240 with --spoc3)</source>
-        <translation>构造式尝试可用的处理器秒数(默认 20;使用 --spoc3 时为 240)</translation>
     </message>
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
@@ -2454,6 +2742,114 @@
     <message>
         <source>cannot draw the plot &apos;%1&apos;</source>
         <translation>无法绘制图表 &apos;%1&apos;</translation>
+    </message>
+    <message>
+        <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
+        <translation>规划：%1；%2 个动作（%3 次枢转，%4 次横移）；%6 个立方体中 %5 个在目标上（%7 %）；处理器时间 %8 秒，实际时间 %9 秒（%10）</translation>
+    </message>
+    <message>
+        <source>Shortened from %1 maneuvers, the first complete plan</source>
+        <translation>由第一个完整规划（%1 个动作）缩短而来</translation>
+    </message>
+    <message>
+        <source>short: the commands and -1; full: padded with -1 to the evaluator&apos;s 2 x cap + 1 entries (default short)</source>
+        <translation>short：命令加 -1；full：用 -1 补足到评估器的 2 x 上限 + 1 个条目（默认 short）</translation>
+    </message>
+    <message>
+        <source>The whole budget in processor seconds, building the plan and shortening it (default 20; 240 with --spoc3)</source>
+        <translation>总预算（处理器秒），包括构建和缩短规划（默认 20；使用 --spoc3 时为 240）</translation>
+    </message>
+    <message>
+        <source>Seed of the planner&apos;s random choices (default 1); attempts still stop on processor time, so plans can differ a little between runs</source>
+        <translation>规划器随机选择的种子（默认 1）；尝试仍按处理器时间停止，因此各次运行的规划可能略有不同</translation>
+    </message>
+    <message>
+        <source>--seed &apos;%1&apos; is not a positive whole number</source>
+        <translation>--seed &apos;%1&apos; 不是正整数</translation>
+    </message>
+    <message>
+        <source>--chromosome-format &apos;%1&apos; is not short or full</source>
+        <translation>--chromosome-format &apos;%1&apos; 既不是 short 也不是 full</translation>
+    </message>
+    <message>
+        <source>--chromosome-format needs --chromosome</source>
+        <translation>--chromosome-format 需要 --chromosome</translation>
+    </message>
+    <message>
+        <source>the command cap of SpOC-3 problem &apos;%1&apos; is not known (no problem.json): give --cap N</source>
+        <translation>SpOC-3 问题 &apos;%1&apos; 的命令上限未知（没有 problem.json）：请给出 --cap N</translation>
+    </message>
+    <message>
+        <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
+        <translation>SpOC-3 %1：%3 条命令中用了 %2 条，%5 个立方体中放置了 %4 个；%6 得分 %7，适应度 %8</translation>
+    </message>
+    <message>
+        <source>official</source>
+        <translation>官方</translation>
+    </message>
+    <message>
+        <source>unofficial (no problem.json)</source>
+        <translation>非官方（没有 problem.json）</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
+        <translation>按论文时长的时间表运行论文的案例（论文数值：1.53 s、1.03 s、1.13 s 是其编程时间表的长度，不是测得的摆动时间；发射、行进、捕获的划分采用 core 的默认比例，而非论文的）。物理模型的结果：</translation>
+    </message>
+    <message>
+        <source>core: the paper&apos;s mu = 874 at every current</source>
+        <translation>磁芯：论文的 mu = 874（所有电流下恒定）</translation>
+    </message>
+    <message>
+        <source>core: physical model (demagnetized, saturating rod; nothing fitted)</source>
+        <translation>磁芯：物理模型（退磁、饱和的磁棒；无拟合）</translation>
+    </message>
+    <message>
+        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
+        <translation>案例                 时间表 s  摆动 s  捕获 s  余量 s  峰值 deg/s  撞击 deg/s  撞击 mm/s  最短发射 s  最短行进 s  结果</translation>
+    </message>
+    <message>
+        <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
+        <translation>摆动：从发射到两面相接；捕获：从发射到捕获连接；余量：捕获后剩余的时间表；最短发射／最短行进：仍能捕获的最短阶段（二分法，1 ms），其余按时间表。</translation>
+    </message>
+    <message>
+        <source>%1 of %2 cases caught on the paper&apos;s schedules.</source>
+        <translation>按论文的时间表，%2 个案例中捕获 %1 个。</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
+        <translation>按论文的时间表模拟论文的案例：摆动、捕获、剩余时间、最短阶段</translation>
+    </message>
+    <message>
+        <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
+        <translation>发射脉冲，s（默认：脚本的发射阶段）</translation>
+    </message>
+    <message>
+        <source>Integration step, s (default 0.0002)</source>
+        <translation>积分步长，s（默认 0.0002）</translation>
+    </message>
+    <message>
+        <source>Force law: mu (the paper&apos;s mu = 874 at every current, default) or physical (saturating core)</source>
+        <translation>力定律：mu（论文的 mu = 874，所有电流下恒定，默认）或 physical（饱和磁芯）</translation>
+    </message>
+    <message>
+        <source>--dt &apos;%1&apos; is not a step from 0.000001 to 0.005 s</source>
+        <translation>--dt &apos;%1&apos; 不是 0.000001 到 0.005 s 之间的步长</translation>
+    </message>
+    <message>
+        <source>--core &apos;%1&apos; is not mu or physical</source>
+        <translation>--core &apos;%1&apos; 既不是 mu 也不是 physical</translation>
+    </message>
+    <message>
+        <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
+        <translation>通过串口（或 evmc-txemu 之类的伪终端）将脚本的定时磁铁命令发送到 EVMC 发射器。它等待发射器应答（Nano 在端口打开时会复位），按发射器队列允许的速度上传计划，将其置于待命状态，并在使用 --trigger 时启动；否则由发射器的按钮启动。Ctrl-C 中止：所有磁铁关闭。链路失败时（无应答、字节损坏或丢失），会在关闭端口前写入 ABORT。计划运行到结束时退出码为 0，链路失败或运行被停止（被中止、发射器无线故障或发射器收不到主机）时为 3。</translation>
+    </message>
+    <message>
+        <source>wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter stops a run by itself after 1 s)</source>
+        <translation>关闭端口前已写入 ABORT %1 次（未确认；没有主机时，发射器会在 1 秒后自行停止运行）</translation>
+    </message>
+    <message>
+        <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
+        <translation>链路：已发送 %1 帧，重发 %2 帧（发射器报告损坏 %3，无应答 %4），%5 个 ACK，%6 个 NAK，收到 %7 个损坏的应答，最近往返时间 %8 ms。</translation>
     </message>
 </context>
 <context>
@@ -2575,14 +2971,6 @@
         <translation>时间表已完成：%2 个时隙内 %1 条指令</translation>
     </message>
     <message>
-        <source>the transmitter stopped the run: it stopped hearing the host</source>
-        <translation>发射器停止了运行：它收不到主机的消息</translation>
-    </message>
-    <message>
-        <source>the run was stopped at the transmitter</source>
-        <translation>运行已在发射器端被停止</translation>
-    </message>
-    <message>
         <source>%1 does not take data: %2 bytes waiting for %3 ms</source>
         <translation>%1 不接收数据：%2 字节已等待 %3 ms</translation>
     </message>
@@ -2595,12 +2983,52 @@
         <translation>发射器无应答（%1 已发送 %2 次，无回复）</translation>
     </message>
     <message>
-        <source>%1 seq %2 sent again (try %3)</source>
-        <translation>%1 seq %2 已重发（第 %3 次尝试）</translation>
-    </message>
-    <message>
         <source>%1 went away (unplugged, or its other end closed): %2</source>
         <translation>%1 已消失（被拔出，或其另一端已关闭）：%2</translation>
+    </message>
+    <message>
+        <source>cannot open %1: permission denied. Add your user to the group &apos;%2&apos; (sudo usermod -aG %2 $USER), then log out and in again</source>
+        <translation>无法打开 %1：权限被拒绝。请将您的用户加入组“%2”（sudo usermod -aG %2 $USER），然后注销并重新登录</translation>
+    </message>
+    <message>
+        <source>cannot open %1: %2 (is it open in another program, such as a serial monitor?)</source>
+        <translation>无法打开 %1：%2（是否已被其他程序（如串口监视器）打开？）</translation>
+    </message>
+    <message>
+        <source>its radio does not confirm its sends (radio fault)</source>
+        <translation>其无线模块未确认发送（无线故障）</translation>
+    </message>
+    <message>
+        <source>ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)</source>
+        <translation>释放端口前已写入 ABORT seq %1 共 %2 次（不等待其应答）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: the transmitter got it damaged (try %3)</source>
+        <translation>%1 seq %2 已重发：发射器收到的数据已损坏（第 %3 次）</translation>
+    </message>
+    <message>
+        <source>%1 seq %2 sent again: no answer (try %3)</source>
+        <translation>%1 seq %2 已重发：无应答（第 %3 次）</translation>
+    </message>
+    <message>
+        <source>the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, %4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)</source>
+        <translation>通往发射器的线路损坏了数据：%1 已发送 %2 次；发射器收到的副本中有 %3 份已损坏，返回了 %4 个损坏的应答，%5 份副本完全没有应答（请检查电缆和波特率）</translation>
+    </message>
+    <message>
+        <source>the transmitter&apos;s radio failed (a send was not confirmed) at slot %1: the run was stopped, %2 of %3 commands not sent; the cubes switch off by their watchdog</source>
+        <translation>发射器的无线模块在时隙 %1 失效（一次发送未被确认）：运行已停止，%3 条命令中有 %2 条未发送；立方体将由其看门狗关闭</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; %2 of %3 commands not sent</source>
+        <translation>发射器在时隙 %1 停止了运行：它自身停顿了 1 秒或更久，无法接收主机；%3 条命令中有 %2 条未发送</translation>
+    </message>
+    <message>
+        <source>the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent</source>
+        <translation>发射器在时隙 %1 停止了运行：它收不到主机了；%3 条命令中有 %2 条未发送</translation>
+    </message>
+    <message>
+        <source>the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent</source>
+        <translation>运行已在发射器处停止（时隙 %1）；%3 条命令中有 %2 条未发送</translation>
     </message>
 </context>
 <context>
@@ -3040,6 +3468,74 @@
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>力 %1 N 超出范围（任一方向最大 %2 N）</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>规划器内存不足</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>任意放置目标会把每个立方体与每个目标单元比较：%1 个立方体超过了可处理的 %2 个（请自行放置目标）</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>起点和目标跨越 %1 x %2 x %3 个单元，规划器在该长方体上的网格将有 %4 个单元，超过其上限 %5（请把目标放得离起点更近，或任意放置）</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>不是 JSON 对象：%1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>应为不小于 %1 的整数</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>给出 %1 个立方体，但 initial.csv 中有 %2 个</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>给出 %1 种立方体类型，但 initial.csv 中有 %2 种</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>应为大于等于 0 且小于 1 的数</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>发射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>行进</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕获</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>已捕获</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到达</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>过冲</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>铰链脱开</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>碰撞</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未仿真</translation>
     </message>
 </context>
 </TS>
