@@ -182,5 +182,7 @@ TEST(Project, SaveOnAFullFileSystemKeepsTheOldFile)
     core::setWriteFunctionForTesting(nullptr);
     EXPECT_NE(error.indexOf(QStringLiteral("full.evmc: cannot write the file: no space left on the device")), -1) << error.toStdString();
     EXPECT_EQ(test::readAll(path.toStdString()), old);
-    if (fs.mounted()) EXPECT_EQ(fs.entries().size(), 2u) << "only the old file and the filler may remain";
+    if (fs.mounted()) {
+        EXPECT_EQ(fs.entries().size(), 2u) << "only the old file and the filler may remain";
+    }
 }
