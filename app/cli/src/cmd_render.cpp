@@ -1,5 +1,5 @@
 // evmc render FILE --out view.png [--size WxH] [--ids] [--magnets] [--fidelity proxy|detailed]
-// evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]
+// evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]
 // Both use the application's own renderer through an offscreen OpenGL 3.3 core context, so they
 // need a display (an X server such as xvfb-run); main() refuses with a message when there is none.
 #include "evmc/cli/cli.h"
@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <random>
 
 namespace evmc::app::cli {
 
@@ -38,6 +39,42 @@ bool parseFidelity(const QString& text, Fidelity& f)
     else if (text == QLatin1String("detailed")) f = Fidelity::Detailed;
     else return false;
     return true;
+}
+
+// The benchmark's shapes. A solid block hides most of its cubes; a one-layer plate and a random
+// tree (each new cube touches exactly one other, so every cube is seen) show every cube.
+enum class BenchShape { Block, Plate, Tree };
+
+core::Lattice benchLattice(BenchShape shape, int n)
+{
+    core::Lattice lattice;
+    auto add = [&](const core::Vec3i& cell) {
+        core::Cube c;
+        c.id = int(lattice.size()) + 1;
+        c.cell = cell;
+        lattice.add(c);
+    };
+    if (shape == BenchShape::Block || shape == BenchShape::Plate) {
+        // Filled layer by layer (row by row for the plate): connected, as a real configuration.
+        const int dims = shape == BenchShape::Block ? 3 : 2;
+        int side = int(std::lround(std::pow(double(n), 1.0 / dims))); // cbrt(27) may come out a hair above 3
+        while ((dims == 3 ? side * side * side : side * side) < n) ++side;
+        for (int i = 0; i < n; ++i) add(dims == 3 ? core::Vec3i{i % side, i / (side * side), (i / side) % side} : core::Vec3i{i % side, 0, i / side});
+        return lattice;
+    }
+    // A fixed seed: every run, and the baseline, draw the same tree.
+    std::mt19937 random(12345);
+    const core::Vec3i steps[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    add({0, 0, 0});
+    std::vector<core::Vec3i> cells{{0, 0, 0}};
+    while (int(lattice.size()) < n) {
+        const core::Vec3i from = cells[std::uniform_int_distribution<std::size_t>(0, cells.size() - 1)(random)];
+        const core::Vec3i cell = from + steps[std::uniform_int_distribution<int>(0, 5)(random)];
+        if (cell.y < 0 || lattice.occupied(cell) || lattice.faceNeighbourCount(cell) != 1) continue;
+        add(cell);
+        cells.push_back(cell);
+    }
+    return lattice;
 }
 
 // Leftover arguments and bad values are reported the same way by both commands.
@@ -136,10 +173,12 @@ int benchRender(Context& ctx)
                                       QStringLiteral("detailed"));
     const QCommandLineOption frames(QStringLiteral("frames"), Text::tr("Frames to time, default 100."), QStringLiteral("K"), QStringLiteral("100"));
     const QCommandLineOption size(QStringLiteral("size"), Text::tr("Frame size, default 1280x800."), QStringLiteral("WxH"), QStringLiteral("1280x800"));
-    p.addOptions({cubes, fidelity, frames, size});
+    const QCommandLineOption shapeOption(QStringLiteral("shape"), Text::tr("block (default, a solid block), plate (one layer) or tree (random, every cube seen)."),
+                                         QStringLiteral("SHAPE"), QStringLiteral("block"));
+    p.addOptions({cubes, fidelity, frames, size, shapeOption});
     if (wantsHelp(ctx)) {
-        ctx.out << Text::tr("Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]") << "\n"
-                << Text::tr("Times the renderer on a block of N cubes, one of them turning as in an animation, and prints "
+        ctx.out << Text::tr("Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]") << "\n"
+                << Text::tr("Times the renderer on N cubes, one of them turning as in an animation, and prints "
                             "milliseconds per frame (needs a display, e.g. xvfb-run).")
                 << "\n\n" << p.helpText().section(QLatin1Char('\n'), 2);
         return kExitOk;
@@ -167,17 +206,16 @@ int benchRender(Context& ctx)
         return kExitBadInput;
     }
 
-    // A solid block, filled layer by layer: connected, as a real configuration would be.
-    core::Lattice lattice;
-    int side = int(std::lround(std::cbrt(double(n)))); // cbrt(27) may come out a hair above 3
-    while (side * side * side < n) ++side;
-    for (int id = 1; id <= n; ++id) {
-        core::Cube c;
-        c.id = id;
-        const int i = id - 1;
-        c.cell = {i % side, i / (side * side), (i / side) % side};
-        lattice.add(c);
+    const QString shapeName = p.value(shapeOption);
+    BenchShape shape;
+    if (shapeName == QLatin1String("block")) shape = BenchShape::Block;
+    else if (shapeName == QLatin1String("plate")) shape = BenchShape::Plate;
+    else if (shapeName == QLatin1String("tree")) shape = BenchShape::Tree;
+    else {
+        printError(ctx, Text::tr("--shape '%1' is none of block, plate, tree").arg(shapeName));
+        return kExitBadInput;
     }
+    const core::Lattice lattice = benchLattice(shape, n);
     OffscreenRenderer renderer;
     QString error;
     if (!renderer.create(&error)) {
@@ -212,8 +250,10 @@ int benchRender(Context& ctx)
     const double ms = double(timer.nsecsElapsed()) / 1e6 / k;
     const double cpu_ms = double(std::clock() - cpuStart) * 1000.0 / CLOCKS_PER_SEC / k;
     const int drawn = int(buildScene(lattice, view).cubes.size());
-    ctx.out << Text::tr("%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)")
+    ctx.out << Text::tr("%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)")
                    .arg(n)
+                   .arg(shapeName)
+                   .arg(drawn)
                    .arg(level == Fidelity::Proxy ? QStringLiteral("proxy") : QStringLiteral("detailed"))
                    .arg(k)
                    .arg(pixels.width())
@@ -221,7 +261,6 @@ int benchRender(Context& ctx)
                    .arg(renderer.glRenderer())
                    .arg(ms, 0, 'f', 2)
                    .arg(1000.0 / ms, 0, 'f', 1)
-                   .arg(drawn)
             << "\n"
             << Text::tr("processor time: %1 ms per frame (all threads)").arg(cpu_ms, 0, 'f', 2) << "\n";
     return kExitOk;
