@@ -4,7 +4,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
 
 evmc_add_gtest(app_model_tests
-  SOURCES project_test.cpp document_test.cpp animation_test.cpp translations_test.cpp
+  SOURCES project_test.cpp document_test.cpp animation_test.cpp scene_test.cpp translations_test.cpp
   LIBS evmc::model evmc::render Qt6::Widgets Qt6::Test)
 
 evmc_add_gtest(app_gui_tests

@@ -75,3 +75,44 @@ TEST_F(RenderTest, BodyBackgroundAndHighlights)
     const QColor selected = pixel(render(v), {0, 0.47f, 0});
     EXPECT_GT(selected.red(), selected.blue() + 60) << "the selection glows orange: " << selected.name().toStdString();
 }
+
+TEST_F(RenderTest, LeavingOutHiddenPartsChangesNoPixel)
+{
+    // A 3x3x3 block with a turned cube and a gap (a concave corner), seen from two sides: the
+    // image with the hidden parts left out equals the one with every part drawn, but for the
+    // slivers seen through the hair-thin slots between neighbouring magnets.
+    core::Lattice l;
+    for (int x = 0; x < 3; ++x)
+        for (int y = 0; y < 3; ++y)
+            for (int z = 0; z < 3; ++z) {
+                if (x == 2 && y == 2 && z == 2) continue;
+                core::Cube c;
+                c.id = int(l.size()) + 1;
+                c.cell = {x, y, z};
+                if (c.id % 4 == 0) c.orientation = core::Orientation::fromIndex(c.id % 24);
+                l.add(c);
+            }
+    ViewState v;
+    v.fidelity = Fidelity::Detailed;
+    for (float yaw : {35.0f, 215.0f}) {
+        Camera cam;
+        cam.fit({0, 0, 0}, {2, 2, 2}, float(kSize.width()) / float(kSize.height()));
+        cam.yaw_deg = yaw;
+        const Scene culled = buildScene(l, v);
+        EXPECT_GT(culled.hiddenCubes, 0);
+        Scene whole = culled;
+        for (CubeInstance& c : whole.cubes) c.openGroups = kAllGroups;
+        const QImage a = renderer_.render(culled, cam, kSize, 0);
+        const long long culledTriangles = renderer_.stats().triangles;
+        const QImage b = renderer_.render(whole, cam, kSize, 0);
+        ASSERT_EQ(a.size(), b.size());
+        int differ = 0;
+        for (int y = 0; y < a.height(); ++y)
+            for (int x = 0; x < a.width(); ++x) {
+                const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
+                if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > 30) ++differ;
+            }
+        EXPECT_LT(differ, a.width() * a.height() / 1000) << "yaw " << yaw;
+        EXPECT_LT(double(culledTriangles), 0.7 * 26 * double(detailedCubeMesh().size() / 3)) << "fewer triangles than whole cubes";
+    }
+}

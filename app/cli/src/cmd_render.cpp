@@ -262,7 +262,8 @@ int benchRender(Context& ctx)
                    .arg(ms, 0, 'f', 2)
                    .arg(1000.0 / ms, 0, 'f', 1)
             << "\n"
-            << Text::tr("processor time: %1 ms per frame (all threads)").arg(cpu_ms, 0, 'f', 2) << "\n";
+            << Text::tr("processor time: %1 ms per frame (all threads)").arg(cpu_ms, 0, 'f', 2) << "\n"
+            << Text::tr("%1 triangles in %2 draw calls per frame").arg(renderer.stats().triangles).arg(renderer.stats().drawCalls) << "\n";
     return kExitOk;
 }
 

@@ -65,6 +65,34 @@ std::vector<MeshVertex> markerBoxMesh()
     return out;
 }
 
+int neighbourGroup(const core::Vec3i& d)
+{
+    const int index = (d.x + 1) * 9 + (d.y + 1) * 3 + (d.z + 1); // 13 is the cell itself
+    return index < 13 ? index : index - 1;
+}
+
+core::Vec3i groupOffset(int group)
+{
+    const int index = group < 13 ? group : group + 1;
+    return {index / 9 - 1, (index / 3) % 3 - 1, index % 3 - 1};
+}
+
+std::vector<int> triangleGroups(const std::vector<MeshVertex>& mesh)
+{
+    std::vector<int> groups;
+    groups.reserve(mesh.size() / 3);
+    for (std::size_t t = 0; t + 2 < mesh.size(); t += 3) {
+        core::Vec3i d;
+        for (int k = 0; k < 3; ++k) {
+            const float c = (mesh[t].position[k] + mesh[t + 1].position[k] + mesh[t + 2].position[k]) / 3;
+            d[k] = c > 0.28f ? 1 : c < -0.28f ? -1 : 0;
+        }
+        // A triangle through the centre (none of the meshes has one) goes with the +y face.
+        groups.push_back(d == core::Vec3i{0, 0, 0} ? neighbourGroup({0, 1, 0}) : neighbourGroup(d));
+    }
+    return groups;
+}
+
 QVector3D magnetCentre(int id)
 {
     const core::EdgeGeometry& g = core::edgeGeometry(id);

@@ -116,25 +116,25 @@ void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& triangles)
     // Indexed: each corner shared by a face's two triangles is shaded once, a third fewer vertex
     // shader runs (which is what software renderers spend their time on).
     std::vector<MeshVertex> v;
-    std::vector<GLushort> index;
     static_assert(sizeof(MeshVertex) == 10 * sizeof(float), "MeshVertex is read as ten floats");
     std::map<std::vector<float>, GLushort> seen;
+    m.index.clear();
     for (const MeshVertex& t : triangles) {
         const float* f = t.position;
         std::vector<float> key(f, f + sizeof(MeshVertex) / sizeof(float));
         auto [it, added] = seen.emplace(std::move(key), GLushort(v.size()));
         if (added) v.push_back(t);
-        index.push_back(it->second);
+        m.index.push_back(it->second);
     }
+    m.triangleGroup = triangleGroups(triangles);
+    m.groups = 0;
+    for (int g : m.triangleGroup) m.groups |= 1u << g;
+    m.subsets.clear();
     m.vao.create();
     m.vao.bind();
     m.vertices.create();
     m.vertices.bind();
     m.vertices.allocate(v.data(), int(v.size() * sizeof(MeshVertex)));
-    m.indices.create();
-    m.indices.bind();
-    m.indices.allocate(index.data(), int(index.size() * sizeof(GLushort)));
-    m.indexCount = int(index.size());
     const int stride = sizeof(MeshVertex);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, position)));
@@ -147,28 +147,62 @@ void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& triangles)
     m.instances.create();
     m.instances.setUsagePattern(QOpenGLBuffer::StreamDraw);
     m.instances.bind();
-    const int istride = kInstanceFloats * sizeof(float);
     for (int loc = 4; loc <= 12; ++loc) {
         glEnableVertexAttribArray(GLuint(loc));
-        glVertexAttribPointer(GLuint(loc), 4, GL_FLOAT, GL_FALSE, istride, reinterpret_cast<void*>(std::size_t(loc - 4) * 4 * sizeof(float)));
         glVertexAttribDivisor(GLuint(loc), 1);
     }
     m.vao.release();
 }
 
-void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, int count)
+Renderer::Subset& Renderer::subset(Mesh& m, std::uint32_t groups)
 {
-    if (count == 0) return;
+    auto [it, added] = m.subsets.try_emplace(groups);
+    Subset& sub = it->second;
+    if (!added) return sub;
+    // The mesh's order is kept (the body last, so what sits in front of it is drawn first).
+    std::vector<GLushort> index;
+    for (std::size_t t = 0; t < m.triangleGroup.size(); ++t)
+        if (groups & (1u << m.triangleGroup[t])) index.insert(index.end(), m.index.begin() + long(3 * t), m.index.begin() + long(3 * t + 3));
+    sub.indices = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::IndexBuffer);
+    sub.indices->create();
+    sub.indices->bind();
+    sub.indices->allocate(index.data(), int(index.size() * sizeof(GLushort)));
+    sub.indexCount = int(index.size());
+    return sub;
+}
+
+void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, const std::vector<Run>& runs)
+{
+    if (data.empty()) return;
     m.vao.bind();
     m.instances.bind();
     const int bytes = int(data.size() * sizeof(float));
+    const int count = int(data.size() / kInstanceFloats);
     if (count > m.instanceCapacity) {
         m.instances.allocate(data.data(), bytes);
         m.instanceCapacity = count;
     } else {
         m.instances.write(0, data.data(), bytes);
     }
-    glDrawElementsInstanced(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_SHORT, nullptr, count);
+    // One draw per set of open groups, each with only the triangles that can be seen; the instance
+    // attributes are pointed at the run's first instance (GL 3.3 has no base instance).
+    const int istride = kInstanceFloats * sizeof(float);
+    std::size_t first = 0;
+    for (const Run& r : runs) {
+        Subset& sub = subset(m, r.groups & m.groups);
+        m.instances.bind();
+        for (int loc = 4; loc <= 12; ++loc)
+            glVertexAttribPointer(GLuint(loc), 4, GL_FLOAT, GL_FALSE, istride,
+                                  reinterpret_cast<void*>(first * istride + std::size_t(loc - 4) * 4 * sizeof(float)));
+        if (sub.indexCount > 0) {
+            sub.indices->bind();
+            glDrawElementsInstanced(GL_TRIANGLES, sub.indexCount, GL_UNSIGNED_SHORT, nullptr, r.count);
+            stats_.triangles += 1LL * sub.indexCount / 3 * r.count;
+            ++stats_.drawCalls;
+        }
+        stats_.instances += r.count;
+        first += std::size_t(r.count);
+    }
     m.vao.release();
 }
 
@@ -229,8 +263,11 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
     cubeShader_->setUniformValue("uPositive", palette::positive);
     cubeShader_->setUniformValue("uNegative", palette::negative);
     cubeShader_->setUniformValue("uOff", palette::off);
+    stats_ = {};
     // Nearest first, so the depth test rejects hidden fragments before they are shaded (a large
-    // lattice is mostly cubes behind cubes).
+    // lattice is mostly cubes behind cubes). Then grouped by open groups, each group in the order of
+    // its nearest cube, which keeps the order mostly front to back.
+    Mesh& mesh = s.fidelity == Fidelity::Proxy ? proxy_ : detailed_;
     order_.resize(s.cubes.size());
     depth_.resize(s.cubes.size());
     const QVector3D eye = camera.eye();
@@ -240,13 +277,29 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         depth_[k] = (at - eye).lengthSquared();
     }
     std::sort(order_.begin(), order_.end(), [&](int a, int b) { return depth_[a] < depth_[b]; });
+    std::map<std::uint32_t, int> bucketOf;
+    std::vector<std::vector<int>> buckets;
+    for (int k : order_) {
+        const std::uint32_t g = s.cubes[k].openGroups & mesh.groups;
+        if (g == 0) continue;
+        auto [it, added] = bucketOf.try_emplace(g, int(buckets.size()));
+        if (added) buckets.emplace_back();
+        buckets[it->second].push_back(k);
+    }
     scratch_.clear();
     scratch_.reserve(s.cubes.size() * kInstanceFloats);
-    for (int k : order_) {
-        const CubeInstance& c = s.cubes[k];
-        appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+    runs_.clear();
+    for (const auto& [groups, b] : bucketOf) runs_.push_back({groups, 0});
+    std::sort(runs_.begin(), runs_.end(), [&](const Run& a, const Run& b) { return bucketOf[a.groups] < bucketOf[b.groups]; });
+    for (Run& r : runs_) {
+        const std::vector<int>& bucket = buckets[bucketOf[r.groups]];
+        r.count = int(bucket.size());
+        for (int k : bucket) {
+            const CubeInstance& c = s.cubes[k];
+            appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+        }
     }
-    drawInstances(s.fidelity == Fidelity::Proxy ? proxy_ : detailed_, scratch_, int(s.cubes.size()));
+    drawInstances(mesh, scratch_, runs_);
 
     if (s.grid) drawGrid(s, viewProj);
 
@@ -266,7 +319,7 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
             t.scale(0.92f); // a gap between neighbouring cells, so each reads as one cell
             appendInstance(scratch_, t, m.colour, none, QVector4D());
         }
-        drawInstances(marker_, scratch_, int(s.markers.size()));
+        drawInstances(marker_, scratch_, {{kAllGroups, int(s.markers.size())}});
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
     }
@@ -282,7 +335,8 @@ void Renderer::release()
     for (Mesh* m : {&proxy_, &detailed_, &marker_}) {
         m->vao.destroy();
         m->vertices.destroy();
-        m->indices.destroy();
+        for (auto& [groups, sub] : m->subsets) sub.indices->destroy();
+        m->subsets.clear();
         m->instances.destroy();
     }
     gridVao_.destroy();

@@ -30,6 +30,7 @@ public:
     void draw(const Scene& scene, const Camera& camera, const QSize& size);
     void finish();
     QString glRenderer() const; // GL_RENDERER, e.g. "llvmpipe (LLVM 15.0.6, 256 bits)"
+    const RenderStats& stats() const { return renderer_.stats(); }
 
 private:
     bool ensureFbo(const QSize& size, int samples);

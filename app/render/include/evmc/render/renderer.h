@@ -11,9 +11,18 @@
 #include <QOpenGLShaderProgram>
 #include <QOpenGLVertexArrayObject>
 
+#include <cstdint>
+#include <map>
 #include <memory>
 
 namespace evmc::app {
+
+// What the last frame drew, for the benchmark.
+struct RenderStats {
+    int instances = 0;
+    long long triangles = 0; // sent to GL, before GL culls those facing away
+    int drawCalls = 0;
+};
 
 class Renderer : protected QOpenGLExtraFunctions {
 public:
@@ -25,18 +34,32 @@ public:
     void render(const Scene& scene, const Camera& camera, const QSize& pixels);
     // With the context current, before it goes away.
     void release();
+    const RenderStats& stats() const { return stats_; }
 
 private:
+    // The index list of the triangles whose neighbour groups are in `groups`.
+    struct Subset {
+        std::unique_ptr<QOpenGLBuffer> indices;
+        int indexCount = 0;
+    };
     struct Mesh {
         QOpenGLVertexArrayObject vao;
         QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
         QOpenGLBuffer instances{QOpenGLBuffer::VertexBuffer};
-        QOpenGLBuffer indices{QOpenGLBuffer::IndexBuffer};
-        int indexCount = 0;
+        std::vector<unsigned short> index;  // every triangle, in mesh order
+        std::vector<int> triangleGroup;     // neighbour group of each triangle
+        std::uint32_t groups = 0;           // the groups that have triangles
+        std::map<std::uint32_t, Subset> subsets;
         int instanceCapacity = 0;
     };
+    // Consecutive instances in `data` that share a set of open groups.
+    struct Run {
+        std::uint32_t groups;
+        int count;
+    };
     void createMesh(Mesh& m, const std::vector<struct MeshVertex>& v);
-    void drawInstances(Mesh& m, const std::vector<float>& data, int count);
+    Subset& subset(Mesh& m, std::uint32_t groups);
+    void drawInstances(Mesh& m, const std::vector<float>& data, const std::vector<Run>& runs);
     void drawGrid(const Scene& scene, const QMatrix4x4& viewProj);
 
     std::unique_ptr<QOpenGLShaderProgram> cubeShader_, lineShader_;
@@ -46,6 +69,8 @@ private:
     std::vector<float> scratch_;
     std::vector<int> order_;
     std::vector<float> depth_;
+    std::vector<Run> runs_;
+    RenderStats stats_;
     bool ready_ = false;
 };
 

@@ -24,6 +24,9 @@ struct CubeInstance {
     QVector4D colour;                 // body colour, alpha
     std::array<float, 12> polarity{}; // body-frame polarity per magnet: -1, 0, +1
     QVector4D glow;                   // highlight colour (rgb) and strength (a)
+    // The neighbour groups (cube_mesh.h, body frame) that can be seen: bit g is clear when every
+    // cell around that part of the cube is occupied. Computed from the lattice, not the camera.
+    std::uint32_t openGroups = kAllGroups;
 };
 
 struct CellMarker {
@@ -34,7 +37,7 @@ struct CellMarker {
 struct Scene {
     Fidelity fidelity = Fidelity::Detailed;
     std::vector<CubeInstance> cubes; // the visible ones
-    int hiddenCubes = 0;             // enclosed on all six faces, so not drawn
+    int hiddenCubes = 0;             // enclosed by all 26 neighbours, so not drawn
     std::vector<CellMarker> markers;
     bool grid = true;
     float groundY = -0.5f;
@@ -66,6 +69,9 @@ struct ViewState {
     std::map<int, std::array<int, 12>> polarity; // cube ID -> body polarities of magnets 1..12
     int movingCube = 0;                      // the animated cube, 0 when none
     QMatrix4x4 movingTransform;              // world transform applied to it on top of its cell
+    // Cubes drawn away from their cells (a physics preview's poses): drawn whole, and their cells
+    // count as empty for their neighbours.
+    std::set<int> unanchored;
 };
 
 QMatrix4x4 cubeMatrix(const core::Vec3i& cell, const core::Orientation& o);

@@ -1,0 +1,126 @@
+// The scene leaves out the parts of cubes that their neighbours hide: the open groups of each
+// instance follow the lattice, in the cube's body frame.
+#include "evmc/render/scene.h"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+
+using namespace evmc;
+using namespace evmc::app;
+
+namespace {
+
+core::Lattice block(int side)
+{
+    core::Lattice l;
+    for (int x = 0; x < side; ++x)
+        for (int y = 0; y < side; ++y)
+            for (int z = 0; z < side; ++z) {
+                core::Cube c;
+                c.id = int(l.size()) + 1;
+                c.cell = {x, y, z};
+                l.add(c);
+            }
+    return l;
+}
+
+const CubeInstance* instance(const Scene& s, int id)
+{
+    for (const CubeInstance& c : s.cubes)
+        if (c.id == id) return &c;
+    return nullptr;
+}
+
+std::uint32_t bit(const core::Vec3i& d) { return 1u << neighbourGroup(d); }
+
+} // namespace
+
+TEST(SceneCulling, GroupOffsetsRoundTrip)
+{
+    for (int g = 0; g < kNeighbourGroups; ++g) EXPECT_EQ(neighbourGroup(groupOffset(g)), g);
+    EXPECT_EQ(groupOffset(neighbourGroup({1, -1, 0})), (core::Vec3i{1, -1, 0}));
+}
+
+TEST(SceneCulling, DetailedMeshPartsGoWithTheirFaceEdgeOrCorner)
+{
+    const std::vector<MeshVertex> mesh = detailedCubeMesh();
+    const std::vector<int> groups = triangleGroups(mesh);
+    ASSERT_EQ(groups.size() * 3, mesh.size());
+    int faces = 0, edges = 0, corners = 0;
+    for (int g : groups) {
+        const core::Vec3i d = groupOffset(g);
+        const int n = std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+        (n == 1 ? faces : n == 2 ? edges : corners)++;
+    }
+    // The body's six faces (12 triangles); every group has triangles.
+    EXPECT_EQ(faces, 12);
+    EXPECT_GT(edges, 12 * 12);
+    EXPECT_GT(corners, 8 * 6);
+    std::uint32_t used = 0;
+    for (int g : groups) used |= 1u << g;
+    EXPECT_EQ(used, kAllGroups);
+}
+
+TEST(SceneCulling, ABlockShowsOnlyItsOutside)
+{
+    const core::Lattice l = block(3);
+    const Scene s = buildScene(l, ViewState{});
+    EXPECT_EQ(s.hiddenCubes, 1) << "the centre cube is enclosed";
+    EXPECT_EQ(s.cubes.size(), 26u);
+    // The middle of the top face, (1, 2, 1): its top face, the four edges and four corners around it.
+    const CubeInstance* top = instance(s, l.idAt({1, 2, 1}));
+    ASSERT_TRUE(top);
+    EXPECT_EQ(std::popcount(top->openGroups), 9);
+    EXPECT_TRUE(top->openGroups & bit({0, 1, 0}));
+    EXPECT_FALSE(top->openGroups & bit({1, 0, 0})) << "a face against a neighbour is left out";
+    EXPECT_TRUE(top->openGroups & bit({1, 1, 0}));
+    EXPECT_FALSE(top->openGroups & bit({1, 0, 1})) << "an edge with its three cells occupied is left out";
+    EXPECT_TRUE(top->openGroups & bit({-1, 1, -1}));
+    // A corner cube is open on its three outer faces and everything that touches them.
+    const CubeInstance* corner = instance(s, l.idAt({0, 0, 0}));
+    ASSERT_TRUE(corner);
+    EXPECT_TRUE(corner->openGroups & bit({-1, -1, -1}));
+    EXPECT_FALSE(corner->openGroups & bit({1, 1, 1}));
+}
+
+TEST(SceneCulling, OpenGroupsAreInTheBodyFrame)
+{
+    // Two cubes along x; the second turned a quarter about z, so its body -y points along world +x
+    // and its body +x along world +y.
+    core::Lattice l;
+    core::Cube a;
+    a.id = 1;
+    l.add(a);
+    core::Cube b;
+    b.id = 2;
+    b.cell = {1, 0, 0};
+    b.orientation = core::Orientation::quarterTurn(core::Axis::Z, +1);
+    l.add(b);
+    const Scene s = buildScene(l, ViewState{});
+    const CubeInstance* turned = instance(s, 2);
+    ASSERT_TRUE(turned);
+    const core::Vec3i towardsA = b.orientation.applyInverse({-1, 0, 0}); // body direction of world -x
+    EXPECT_FALSE(turned->openGroups & bit(towardsA)) << "the face against cube 1, in body coordinates";
+    EXPECT_EQ(std::popcount(turned->openGroups), kNeighbourGroups - 1);
+    EXPECT_FALSE(instance(s, 1)->openGroups & bit({1, 0, 0}));
+}
+
+TEST(SceneCulling, AMovingOrLooseCubeUncoversItsNeighbours)
+{
+    const core::Lattice l = block(3);
+    const int centre = l.idAt({1, 1, 1});
+    const int top = l.idAt({1, 2, 1});
+    ViewState v;
+    v.movingCube = top;
+    Scene s = buildScene(l, v);
+    EXPECT_EQ(s.hiddenCubes, 0) << "the centre cube shows through the top cube's empty cell";
+    ASSERT_TRUE(instance(s, centre));
+    EXPECT_EQ(instance(s, centre)->openGroups & bit({0, 1, 0}), bit({0, 1, 0}));
+    EXPECT_EQ(instance(s, top)->openGroups, kAllGroups) << "the moving cube is drawn whole";
+    v.movingCube = 0;
+    v.unanchored = {top};
+    s = buildScene(l, v);
+    EXPECT_EQ(s.hiddenCubes, 0);
+    EXPECT_EQ(instance(s, top)->openGroups, kAllGroups);
+}
