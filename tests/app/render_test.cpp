@@ -78,14 +78,14 @@ TEST_F(RenderTest, BodyBackgroundAndHighlights)
 
 TEST_F(RenderTest, LeavingOutHiddenPartsChangesNoPixel)
 {
-    // A 3x3x3 block with a turned cube and a gap (a concave corner), seen from two sides: the
+    // A 4x4x4 block with turned cubes and a gap (a concave corner), seen from two sides: the
     // image with the hidden parts left out equals the one with every part drawn, but for the
     // slivers seen through the hair-thin slots between neighbouring magnets.
     core::Lattice l;
-    for (int x = 0; x < 3; ++x)
-        for (int y = 0; y < 3; ++y)
-            for (int z = 0; z < 3; ++z) {
-                if (x == 2 && y == 2 && z == 2) continue;
+    for (int x = 0; x < 4; ++x)
+        for (int y = 0; y < 4; ++y)
+            for (int z = 0; z < 4; ++z) {
+                if (x == 3 && y == 3 && z == 3) continue;
                 core::Cube c;
                 c.id = int(l.size()) + 1;
                 c.cell = {x, y, z};
@@ -96,7 +96,7 @@ TEST_F(RenderTest, LeavingOutHiddenPartsChangesNoPixel)
     v.fidelity = Fidelity::Detailed;
     for (float yaw : {35.0f, 215.0f}) {
         Camera cam;
-        cam.fit({0, 0, 0}, {2, 2, 2}, float(kSize.width()) / float(kSize.height()));
+        cam.fit({0, 0, 0}, {3, 3, 3}, float(kSize.width()) / float(kSize.height()));
         cam.yaw_deg = yaw;
         const Scene culled = buildScene(l, v);
         EXPECT_GT(culled.hiddenCubes, 0);
@@ -113,6 +113,6 @@ TEST_F(RenderTest, LeavingOutHiddenPartsChangesNoPixel)
                 if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > 30) ++differ;
             }
         EXPECT_LT(differ, a.width() * a.height() / 1000) << "yaw " << yaw;
-        EXPECT_LT(double(culledTriangles), 0.7 * 26 * double(detailedCubeMesh().size() / 3)) << "fewer triangles than whole cubes";
+        EXPECT_LT(double(culledTriangles), 0.7 * double(culled.cubes.size() * detailedCubeMesh().size() / 3)) << "fewer triangles than whole cubes";
     }
 }
