@@ -49,7 +49,63 @@ void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h
     }
 }
 
+// A quad on the plane where coordinate `n` is `at` (outward normal along +n for sign > 0), spanning
+// [lo, hi] in the two other coordinates, counter-clockwise seen from outside.
+void addQuad(std::vector<MeshVertex>& out, int n, int sign, float at, const QVector3D& lo, const QVector3D& hi, const QVector3D& colour,
+             float material)
+{
+    int u = (n + 1) % 3, v = (n + 2) % 3;
+    if (sign < 0) std::swap(u, v);
+    auto corner = [&](bool hu, bool hv) {
+        QVector3D p;
+        p[n] = at;
+        p[u] = hu ? hi[u] : lo[u];
+        p[v] = hv ? hi[v] : lo[v];
+        return p;
+    };
+    const QVector3D q[4] = {corner(false, false), corner(true, false), corner(true, true), corner(false, true)};
+    for (int idx : {0, 1, 2, 0, 2, 3}) {
+        MeshVertex m{};
+        for (int k = 0; k < 3; ++k) {
+            m.position[k] = q[idx][k];
+            m.normal[k] = k == n ? float(sign) : 0.0f;
+            m.colour[k] = colour[k];
+        }
+        m.material = material;
+        out.push_back(m);
+    }
+}
+
 } // namespace
+
+std::vector<MeshVertex> farDetailedCubeMesh()
+{
+    std::vector<MeshVertex> out;
+    // Darker than the detailed frame bars: seen from afar the detailed cube's edges mix light bars
+    // with dark connectors.
+    const QVector3D frame(0.45f, 0.45f, 0.48f);
+    constexpr float kFrame = 0.46f, kPanel = 0.465f, kStrip = 0.47f;
+    // The magnets first and the frame box last, for early depth rejection.
+    for (int id = 1; id <= core::kMagnetsPerCube; ++id) {
+        const core::EdgeGeometry& g = core::edgeGeometry(id);
+        const int a = core::axisIndex(g.axis);
+        const core::Vec3i off = g.offset2;
+        for (int n = 0; n < 3; ++n) {
+            if (n == a || off[n] == 0) continue;
+            const int across = 3 - a - n; // the other offset axis
+            QVector3D lo, hi;
+            lo[a] = -0.24f;
+            hi[a] = 0.24f;
+            lo[across] = off[across] > 0 ? 0.34f : -kStrip;
+            hi[across] = off[across] > 0 ? kStrip : -0.34f;
+            addQuad(out, n, off[n] > 0 ? 1 : -1, off[n] > 0 ? kStrip : -kStrip, lo, hi, {0.5f, 0.5f, 0.5f}, float(id));
+        }
+    }
+    for (int n = 0; n < 3; ++n)
+        for (int sign : {1, -1}) addQuad(out, n, sign, sign * kPanel, QVector3D(-0.33f, -0.33f, -0.33f), QVector3D(0.33f, 0.33f, 0.33f), {1, 1, 1}, -1);
+    addBox(out, {0, 0, 0}, {kFrame, kFrame, kFrame}, frame, 0);
+    return out;
+}
 
 std::vector<MeshVertex> proxyCubeMesh()
 {

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace evmc::app {
@@ -104,6 +105,7 @@ bool Renderer::initialize(QString* error)
     if (!build(cubeShader_, kCubeVertex, kCubeFragment) || !build(lineShader_, kLineVertex, kLineFragment)) return false;
     createMesh(proxy_, proxyCubeMesh());
     createMesh(detailed_, detailedCubeMesh());
+    createMesh(farDetailed_, farDetailedCubeMesh());
     createMesh(marker_, markerBoxMesh());
     gridVao_.create();
     gridVertices_.create();
@@ -239,6 +241,35 @@ void Renderer::drawGrid(const Scene& s, const QMatrix4x4& viewProj)
     gridVao_.release();
 }
 
+void Renderer::drawCubes(Mesh& mesh, const Scene& s, const std::vector<int>& which)
+{
+    // Grouped by open groups, each group in the order of its nearest cube, which keeps the order
+    // mostly front to back.
+    std::map<std::uint32_t, int> bucketOf;
+    std::vector<std::vector<int>> buckets;
+    for (int k : which) {
+        const std::uint32_t g = s.cubes[k].openGroups & mesh.groups;
+        if (g == 0) continue;
+        auto [it, added] = bucketOf.try_emplace(g, int(buckets.size()));
+        if (added) buckets.emplace_back();
+        buckets[it->second].push_back(k);
+    }
+    scratch_.clear();
+    scratch_.reserve(which.size() * kInstanceFloats);
+    runs_.clear();
+    for (const auto& [groups, b] : bucketOf) runs_.push_back({groups, 0});
+    std::sort(runs_.begin(), runs_.end(), [&](const Run& a, const Run& b) { return bucketOf[a.groups] < bucketOf[b.groups]; });
+    for (Run& r : runs_) {
+        const std::vector<int>& bucket = buckets[bucketOf[r.groups]];
+        r.count = int(bucket.size());
+        for (int k : bucket) {
+            const CubeInstance& c = s.cubes[k];
+            appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+        }
+    }
+    drawInstances(mesh, scratch_, runs_);
+}
+
 void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
 {
     if (!ready_) return;
@@ -265,9 +296,7 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
     cubeShader_->setUniformValue("uOff", palette::off);
     stats_ = {};
     // Nearest first, so the depth test rejects hidden fragments before they are shaded (a large
-    // lattice is mostly cubes behind cubes). Then grouped by open groups, each group in the order of
-    // its nearest cube, which keeps the order mostly front to back.
-    Mesh& mesh = s.fidelity == Fidelity::Proxy ? proxy_ : detailed_;
+    // lattice is mostly cubes behind cubes).
     order_.resize(s.cubes.size());
     depth_.resize(s.cubes.size());
     const QVector3D eye = camera.eye();
@@ -277,29 +306,21 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         depth_[k] = (at - eye).lengthSquared();
     }
     std::sort(order_.begin(), order_.end(), [&](int a, int b) { return depth_[a] < depth_[b]; });
-    std::map<std::uint32_t, int> bucketOf;
-    std::vector<std::vector<int>> buckets;
-    for (int k : order_) {
-        const std::uint32_t g = s.cubes[k].openGroups & mesh.groups;
-        if (g == 0) continue;
-        auto [it, added] = bucketOf.try_emplace(g, int(buckets.size()));
-        if (added) buckets.emplace_back();
-        buckets[it->second].push_back(k);
+    if (s.fidelity == Fidelity::Proxy) {
+        drawCubes(proxy_, s, order_);
+    } else {
+        // A cube less than kFarPixels tall on screen gets the far mesh: with its magnets a few
+        // pixels wide, the detailed mesh's bars and connectors would be sub-pixel triangles (which
+        // a software rasterizer pays for as much as large ones).
+        constexpr float kFarPixels = 20.0f;
+        const float pixelsAtUnitDistance = float(pixels.height()) / (2.0f * std::tan(qDegreesToRadians(camera.fovy_deg) / 2));
+        const float farFrom2 = (pixelsAtUnitDistance / kFarPixels) * (pixelsAtUnitDistance / kFarPixels);
+        near_.clear();
+        far_.clear();
+        for (int k : order_) (depth_[k] > farFrom2 ? far_ : near_).push_back(k);
+        drawCubes(detailed_, s, near_);
+        drawCubes(farDetailed_, s, far_);
     }
-    scratch_.clear();
-    scratch_.reserve(s.cubes.size() * kInstanceFloats);
-    runs_.clear();
-    for (const auto& [groups, b] : bucketOf) runs_.push_back({groups, 0});
-    std::sort(runs_.begin(), runs_.end(), [&](const Run& a, const Run& b) { return bucketOf[a.groups] < bucketOf[b.groups]; });
-    for (Run& r : runs_) {
-        const std::vector<int>& bucket = buckets[bucketOf[r.groups]];
-        r.count = int(bucket.size());
-        for (int k : bucket) {
-            const CubeInstance& c = s.cubes[k];
-            appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
-        }
-    }
-    drawInstances(mesh, scratch_, runs_);
 
     if (s.grid) drawGrid(s, viewProj);
 
@@ -332,7 +353,7 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
 void Renderer::release()
 {
     if (!ready_) return;
-    for (Mesh* m : {&proxy_, &detailed_, &marker_}) {
+    for (Mesh* m : {&proxy_, &detailed_, &farDetailed_, &marker_}) {
         m->vao.destroy();
         m->vertices.destroy();
         for (auto& [groups, sub] : m->subsets) sub.indices->destroy();

@@ -26,6 +26,10 @@ struct MeshVertex {
 // Cube centred at the origin, edge 1, body frame.
 std::vector<MeshVertex> proxyCubeMesh();
 std::vector<MeshVertex> detailedCubeMesh();
+// The detailed cube for cubes small on screen (a few pixels per magnet): a frame-coloured box with
+// a body-coloured panel on each face and each magnet as a strip on the two faces along its edge,
+// about a tenth of the detailed mesh's triangles.
+std::vector<MeshVertex> farDetailedCubeMesh();
 // A unit box [-0.5, 0.5]^3 with material -1 (cell markers).
 std::vector<MeshVertex> markerBoxMesh();
 

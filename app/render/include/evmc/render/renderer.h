@@ -59,15 +59,17 @@ private:
     };
     void createMesh(Mesh& m, const std::vector<struct MeshVertex>& v);
     Subset& subset(Mesh& m, std::uint32_t groups);
+    // Draws the cubes s.cubes[k] for k in `which` (nearest first) with mesh `m`.
+    void drawCubes(Mesh& m, const Scene& s, const std::vector<int>& which);
     void drawInstances(Mesh& m, const std::vector<float>& data, const std::vector<Run>& runs);
     void drawGrid(const Scene& scene, const QMatrix4x4& viewProj);
 
     std::unique_ptr<QOpenGLShaderProgram> cubeShader_, lineShader_;
-    Mesh proxy_, detailed_, marker_;
+    Mesh proxy_, detailed_, farDetailed_, marker_;
     QOpenGLVertexArrayObject gridVao_;
     QOpenGLBuffer gridVertices_{QOpenGLBuffer::VertexBuffer};
     std::vector<float> scratch_;
-    std::vector<int> order_;
+    std::vector<int> order_, near_, far_;
     std::vector<float> depth_;
     std::vector<Run> runs_;
     RenderStats stats_;
