@@ -1,6 +1,11 @@
 // The scene leaves out the parts of cubes that their neighbours hide: the open groups of each
 // instance follow the lattice, in the cube's body frame.
+#include "evmc/render/overlay.h"
 #include "evmc/render/scene.h"
+
+#include "test_support.h"
+
+#include <QImage>
 
 #include <gtest/gtest.h>
 
@@ -123,4 +128,81 @@ TEST(SceneCulling, AMovingOrLooseCubeUncoversItsNeighbours)
     s = buildScene(l, v);
     EXPECT_EQ(s.hiddenCubes, 0);
     EXPECT_EQ(instance(s, top)->openGroups, kAllGroups);
+}
+
+namespace {
+
+core::Lattice chair()
+{
+    // The paper's chair: a 3x3 seat at y = 1, the back at y = 2..3 along z = 0, legs at the corners.
+    core::Lattice l;
+    auto add = [&](int x, int y, int z) {
+        core::Cube c;
+        c.id = int(l.size()) + 1;
+        c.cell = {x, y, z};
+        l.add(c);
+    };
+    for (int x = 0; x < 3; ++x)
+        for (int z = 0; z < 3; ++z) add(x, 1, z);
+    for (int y = 2; y < 4; ++y)
+        for (int x = 0; x < 3; ++x) add(x, y, 0);
+    for (int x : {0, 2})
+        for (int z : {0, 2}) add(x, 0, z);
+    return l;
+}
+
+std::vector<PlacedLabel> labels(const core::Lattice& l, const Camera& cam, bool magnets)
+{
+    QImage img(800, 600, QImage::Format_RGB32);
+    QPainter p(&img);
+    OverlayOptions o;
+    o.cubeIds = !magnets;
+    o.magnetIds = magnets;
+    o.occluders = &l;
+    return drawOverlay(p, buildScene(l, ViewState{}), cam, img.size(), o);
+}
+
+} // namespace
+
+TEST(Labels, NeverOverlapEvenAtSharedEdges)
+{
+    test::app();
+    const core::Lattice l = chair();
+    Camera cam;
+    cam.fit({0, 0, 0}, {2, 3, 2}, 800.0f / 600.0f);
+    for (float zoom : {0.0f, -6.0f}) {
+        Camera c = cam;
+        c.zoom(zoom);
+        for (bool magnets : {true, false}) {
+            const std::vector<PlacedLabel> placed = labels(l, c, magnets);
+            if (zoom == 0.0f) {
+                EXPECT_GT(placed.size(), magnets ? 20u : 8u);
+            }
+            EXPECT_FALSE(placed.empty());
+            for (std::size_t a = 0; a < placed.size(); ++a)
+                for (std::size_t b = a + 1; b < placed.size(); ++b)
+                    EXPECT_FALSE(placed[a].rect.intersects(placed[b].rect))
+                        << placed[a].text.toStdString() << " and " << placed[b].text.toStdString() << " overlap";
+        }
+    }
+}
+
+TEST(Labels, OnlyForWhatCanBeSeen)
+{
+    test::app();
+    const core::Lattice l = chair();
+    Camera cam;
+    cam.fit({0, 0, 0}, {2, 3, 2}, 800.0f / 600.0f);
+    cam.yaw_deg = 35; // from +x +z, above: the back leg at (0, 0, 0) is behind the seat's front
+    cam.pitch_deg = 50;
+    const int backLeg = l.idAt({0, 0, 0});
+    const int frontLeg = l.idAt({2, 0, 2});
+    std::set<QString> shown;
+    for (const PlacedLabel& p : labels(l, cam, false)) shown.insert(p.text);
+    EXPECT_FALSE(shown.contains(QString::number(backLeg))) << "the hidden leg's ID does not float on the seat";
+    EXPECT_TRUE(shown.contains(QString::number(frontLeg)));
+    // The point test on its own: through the seat, no; beside the lattice, yes.
+    EXPECT_FALSE(pointVisible(l, {}, {2, 0, 2}, {2, 0.52f, 2}, {2, 10, 2}));
+    EXPECT_TRUE(pointVisible(l, {}, {2, 0, 2}, {2.52f, 0, 2}, {10, 0, 2}));
+    EXPECT_TRUE(pointVisible(l, {l.idAt({2, 1, 2})}, {2, 0, 2}, {2, 0.52f, 2}, {2, 10, 2})) << "a loose cube hides nothing";
 }

@@ -153,6 +153,7 @@ int render(Context& ctx)
     OverlayOptions overlay;
     overlay.cubeIds = p.isSet(ids);
     overlay.magnetIds = p.isSet(magnets);
+    overlay.occluders = &loaded.project->configuration;
     const QImage image = renderer.render(scene, camera, pixels, 4, &overlay);
     if (image.isNull() || !image.save(target)) {
         printError(ctx, Text::tr("cannot write the image %1").arg(target));

@@ -127,7 +127,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
     statusBar()->showMessage(tr("Ready. Open a project or pick a built-in script in the Maneuvers dock."));
-    newProject();
+    // The first start shows a built-in script, something to turn and fly at once; later starts
+    // begin with a new project.
+    const bool firstStart = !s.contains(QStringLiteral("window/state"));
+    if (firstStart && openFile(QStringLiteral(":/scripts/four-cube-demo.json"), false)) doc_.setFilePath(QString());
+    else newProject();
 }
 
 QDockWidget* MainWindow::addPanel(const QString& objectName, const QString& title, QWidget* panel, Qt::DockWidgetArea area)

@@ -61,7 +61,7 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     fidelity_ = new QComboBox(this);
     fidelity_->addItem(tr("Detailed (frame, connectors, magnets)"), int(Fidelity::Detailed));
     fidelity_->addItem(tr("Proxy (plain cubes, fastest)"), int(Fidelity::Proxy));
-    fidelity_->setCurrentIndex(s.value(QLatin1String(keys::fidelity), 0).toInt() == int(Fidelity::Proxy) ? 1 : 0);
+    fidelity_->setCurrentIndex(s.value(QLatin1String(keys::fidelity), int(Fidelity::Detailed)).toInt() == int(Fidelity::Proxy) ? 1 : 0);
     form->addRow(tr("Render fidelity:"), fidelity_);
 
     language_ = new QComboBox(this);

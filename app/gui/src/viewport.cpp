@@ -42,7 +42,7 @@ Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent),
         rebuildArrows();
         update();
     });
-    connect(doc_, &Document::scriptChanged, this, [this] { fittedOnce_ = false; fitToView(); });
+    connect(doc_, &Document::scriptChanged, this, [this] { fittedOnce_ = false; autoFit_ = true; fitToView(); });
 }
 
 Viewport::~Viewport()
@@ -108,6 +108,7 @@ QPointF Viewport::screenPosition(const QVector3D& world) const
 
 void Viewport::fitToView()
 {
+    autoFit_ = true;
     const core::Lattice& l = animation_ ? animationLattice_ : doc_->lattice();
     if (auto b = l.bounds()) camera_.fit(toVector(b->first), toVector(b->second), float(width()) / float(std::max(1, height())));
     fittedOnce_ = true;
@@ -156,6 +157,7 @@ void Viewport::placeArrows()
 
 void Viewport::resizeGL(int, int)
 {
+    if (autoFit_) fitToView();
     // The arrows sit on the faces towards the viewer; a new size moves them on screen.
     rebuildArrows();
 }
@@ -257,17 +259,22 @@ void Viewport::paintGL()
     if (!fittedOnce_ && !doc_->lattice().empty()) fitToView();
     const core::Lattice& lattice = animation_ ? animationLattice_ : doc_->lattice();
     ViewState v = view_;
-    if (showRequirements_) {
+    // The requirements of the maneuver under the pointer, else of the selected one; none while a
+    // maneuver animates (its cells would sit around the moving cube).
+    bool requirementsShown = false;
+    if (showRequirements_ && !animation_) {
         const core::ResolvedManeuver* m = nullptr;
         if (hoveredArrow_ >= 0 && arrows_[hoveredArrow_].resolution.ok()) m = &*arrows_[hoveredArrow_].resolution.maneuver;
-        else if (animation_) m = &animation_->maneuver();
         else if (requirementManeuver_) m = &*requirementManeuver_;
         if (m) {
+            requirementsShown = !m->required_empty.empty() || !m->required_occupied.empty();
             v.mustBeEmpty = m->required_empty;
             v.mustBeOccupied = m->required_occupied;
         }
     }
     if (hoveredArrow_ >= 0 && !arrows_[hoveredArrow_].resolution.ok()) v.blocking = arrows_[hoveredArrow_].resolution.refusal->blocking_cells;
+    for (const auto& [id, pose] : poseOverrides_) v.unanchored.insert(id);
+    if (animation_) v.unanchored.clear();
     Scene scene = buildScene(lattice, v);
     if (!poseOverrides_.empty() && !animation_)
         for (CubeInstance& c : scene.cubes)
@@ -279,7 +286,32 @@ void Viewport::paintGL()
     OverlayOptions o = overlay_;
     // Magnet labels on every cube would bury a large lattice; label the selection (or small ones).
     if (o.magnetIds && lattice.size() > 8) o.magnetCubes = view_.selected.empty() ? std::set<int>{-1} : view_.selected;
+    o.occluders = &lattice;
+    o.loose = v.unanchored;
+    if (v.movingCube) o.loose.insert(v.movingCube);
     drawOverlay(p, scene, camera_, size(), o);
+    if (requirementsShown) {
+        // The legend of the two colours, bottom right.
+        const QFontMetrics fm(p.font());
+        const QString items[2] = {tr("must be empty"), tr("must be occupied")};
+        const QVector4D colours[2] = {palette::mustBeEmpty, palette::mustBeOccupied};
+        const int box = fm.height() - 4;
+        int w = 0;
+        for (const QString& t : items) w = std::max(w, fm.horizontalAdvance(t));
+        QRect r(width() - w - box - 24, height() - 2 * fm.height() - 16, w + box + 16, 2 * fm.height() + 8);
+        p.setPen(Qt::NoPen);
+        p.setBrush(QColor(30, 34, 42));
+        p.drawRoundedRect(r, 4, 4);
+        for (int k = 0; k < 2; ++k) {
+            const QColor c = QColor::fromRgbF(colours[k].x(), colours[k].y(), colours[k].z());
+            const QRect sw(r.left() + 6, r.top() + 4 + k * fm.height() + 2, box, box);
+            p.setPen(QPen(c, 2));
+            p.setBrush(QColor::fromRgbF(colours[k].x() * 0.35f + 0.12f, colours[k].y() * 0.35f + 0.14f, colours[k].z() * 0.35f + 0.16f));
+            p.drawRect(sw);
+            p.setPen(Qt::white);
+            p.drawText(QRect(sw.right() + 6, r.top() + 4 + k * fm.height(), w + 4, fm.height()), Qt::AlignVCenter | Qt::AlignLeft, items[k]);
+        }
+    }
     if (!glReady_) {
         p.setPen(Qt::white);
         p.drawText(rect(), Qt::AlignCenter, tr("OpenGL 3.3 is not available: %1").arg(glError_));
@@ -310,6 +342,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* e)
     const QPoint d = pos - lastPos_;
     lastPos_ = pos;
     if (dragButton_ != Qt::NoButton && (pos - pressPos_).manhattanLength() > 3) dragged_ = true;
+    if (dragged_) autoFit_ = false;
     if (dragged_ && (dragButton_ == Qt::MiddleButton || (dragButton_ == Qt::RightButton && (e->modifiers() & Qt::ShiftModifier)))) {
         camera_.pan(float(d.x()), float(d.y()), size());
         rebuildArrows();
@@ -378,6 +411,7 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e)
 
 void Viewport::wheelEvent(QWheelEvent* e)
 {
+    autoFit_ = false;
     camera_.zoom(float(e->angleDelta().y()) / 120.0f);
     rebuildArrows();
     update();
@@ -407,6 +441,17 @@ void Viewport::keyPressEvent(QKeyEvent* e)
     case Qt::Key_Escape: setSelection({}); return;
     default: QOpenGLWidget::keyPressEvent(e);
     }
+}
+
+void Viewport::leaveEvent(QEvent* e)
+{
+    // Nothing stays lit for a pointer that has gone.
+    if (hoveredArrow_ >= 0 || view_.hovered != 0) {
+        hoveredArrow_ = -1;
+        view_.hovered = 0;
+        update();
+    }
+    QOpenGLWidget::leaveEvent(e);
 }
 
 bool Viewport::event(QEvent* e)

@@ -325,24 +325,51 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
     if (s.grid) drawGrid(s, viewProj);
 
     if (!s.markers.empty()) {
-        // Translucent boxes after everything opaque, without writing depth, so cubes behind show.
-        glEnable(GL_BLEND);
-        // The destination alpha stays 1: the viewport's framebuffer is composited with its alpha,
-        // and a translucent alpha there would show as false colours.
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-        glDepthMask(GL_FALSE);
+        // Each marked cell's 12 edges as thin opaque bars, depth-tested like the cubes.
         cubeShader_->bind();
         scratch_.clear();
         const std::array<float, 12> none{};
+        constexpr float kBar = 0.035f;
+        int bars = 0;
         for (const CellMarker& m : s.markers) {
+            const float h = m.aroundCube ? 0.53f : 0.47f;
+            for (int a = 0; a < 3; ++a)
+                for (int s1 : {-1, 1})
+                    for (int s2 : {-1, 1}) {
+                        QVector3D at = m.centre, scale(kBar, kBar, kBar);
+                        at[(a + 1) % 3] += s1 * h;
+                        at[(a + 2) % 3] += s2 * h;
+                        scale[a] = 2 * h + kBar;
+                        QMatrix4x4 t;
+                        t.translate(at);
+                        t.scale(scale);
+                        appendInstance(scratch_, t, QVector4D(m.colour.toVector3D(), 1.0f), none, QVector4D());
+                        ++bars;
+                    }
+        }
+        drawInstances(marker_, scratch_, {{kAllGroups, bars}});
+        // The light fill of empty cells after everything opaque, without writing depth, so the
+        // cubes behind show; cells with a cube in them get none.
+        scratch_.clear();
+        int fills = 0;
+        for (const CellMarker& m : s.markers) {
+            if (m.aroundCube) continue;
             QMatrix4x4 t;
             t.translate(m.centre);
-            t.scale(0.92f); // a gap between neighbouring cells, so each reads as one cell
+            t.scale(0.94f);
             appendInstance(scratch_, t, m.colour, none, QVector4D());
+            ++fills;
         }
-        drawInstances(marker_, scratch_, {{kAllGroups, int(s.markers.size())}});
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
+        if (fills > 0) {
+            glEnable(GL_BLEND);
+            // The destination alpha stays 1: the viewport's framebuffer is composited with its alpha,
+            // and a translucent alpha there would show as false colours.
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+            glDepthMask(GL_FALSE);
+            drawInstances(marker_, scratch_, {{kAllGroups, fills}});
+            glDepthMask(GL_TRUE);
+            glDisable(GL_BLEND);
+        }
     }
     cubeShader_->release();
     // QPainter draws over this (overlay) and expects neither culling nor depth testing.

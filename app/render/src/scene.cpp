@@ -134,8 +134,8 @@ Scene buildScene(const core::Lattice& lattice, const ViewState& view)
             for (int k = 0; k < 12; ++k) in.polarity[k] = float(it->second[k]);
         s.cubes.push_back(in);
     }
-    for (const auto& cell : view.mustBeEmpty) s.markers.push_back({toVector(cell), palette::mustBeEmpty});
-    for (const auto& cell : view.mustBeOccupied) s.markers.push_back({toVector(cell), palette::mustBeOccupied});
+    for (const auto& cell : view.mustBeEmpty) s.markers.push_back({toVector(cell), palette::mustBeEmpty, lattice.occupied(cell)});
+    for (const auto& cell : view.mustBeOccupied) s.markers.push_back({toVector(cell), palette::mustBeOccupied, lattice.occupied(cell)});
     if (auto b = lattice.bounds()) {
         const auto& [lo, hi] = *b;
         s.groundY = float(lo.y) - 0.5f;

@@ -91,6 +91,7 @@ protected:
     void wheelEvent(QWheelEvent* e) override;
     void keyPressEvent(QKeyEvent* e) override;
     bool event(QEvent* e) override;
+    void leaveEvent(QEvent* e) override;
 
 private:
     void rebuildArrows();
@@ -127,6 +128,9 @@ private:
     Qt::MouseButton dragButton_ = Qt::NoButton;
     bool dragged_ = false;
     bool fittedOnce_ = false;
+    // Until the user turns, pans or zooms the view, a new size frames the lattice again (the first
+    // layout comes after the first fit).
+    bool autoFit_ = true;
 };
 
 } // namespace evmc::app

@@ -29,9 +29,12 @@ struct CubeInstance {
     std::uint32_t openGroups = kAllGroups;
 };
 
+// A cell outlined by its 12 edges (opaque bars); an empty cell also gets a light translucent
+// fill, a cell with a cube in it is outlined just outside the cube and never tinted.
 struct CellMarker {
     QVector3D centre;
-    QVector4D colour; // translucent
+    QVector4D colour; // rgb of the outline; a: the fill's opacity (empty cells)
+    bool aroundCube = false;
 };
 
 struct Scene {
@@ -52,8 +55,8 @@ inline const QVector4D body{0.86f, 0.84f, 0.78f, 1.0f};
 inline const QVector4D selected{1.0f, 0.62f, 0.15f, 0.55f};   // glow
 inline const QVector4D hovered{1.0f, 1.0f, 0.55f, 0.30f};     // glow
 inline const QVector4D blocking{0.95f, 0.10f, 0.10f, 0.70f};  // glow
-inline const QVector4D mustBeEmpty{0.20f, 0.85f, 0.35f, 0.28f};
-inline const QVector4D mustBeOccupied{0.95f, 0.75f, 0.10f, 0.35f};
+inline const QVector4D mustBeEmpty{0.20f, 0.85f, 0.35f, 0.12f};
+inline const QVector4D mustBeOccupied{0.95f, 0.75f, 0.10f, 0.12f};
 inline const QVector3D positive{0.86f, 0.12f, 0.10f}; // red, as in the paper
 inline const QVector3D negative{0.12f, 0.30f, 0.90f}; // blue
 inline const QVector3D off{0.55f, 0.55f, 0.55f};      // grey
