@@ -23,7 +23,7 @@ add_test(NAME app.render_missing_file COMMAND ${EXPECT} 2 "no-such-file.json.*ca
 add_test(NAME app.render_no_display COMMAND ${EXPECT} 3 "no display" $<TARGET_FILE:evmc>
   render ${PROJECT_SOURCE_DIR}/resources/scripts/pivot.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
 set_tests_properties(app.render_no_display PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=" LABELS unit)
-add_test(NAME app.bench_render COMMAND ${EXPECT} 0 "27 cubes \\(block, 26 drawn\\), proxy, 3 frames.*ms per frame" $<TARGET_FILE:evmc>
+add_test(NAME app.bench_render COMMAND ${EXPECT} 0 "27 cubes \\(block, 27 drawn\\), proxy, 3 frames.*ms per frame" $<TARGET_FILE:evmc>
   bench-render --cubes 27 --fidelity proxy --frames 3 --size 64x64)
 
 evmc_label_rest()

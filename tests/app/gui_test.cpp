@@ -201,6 +201,12 @@ TEST_F(WindowTest, Screenshots)
     view()->setSelection({c->id});
     QTest::qWait(50);
     shot(dir + QStringLiteral("/main-window.png"));
+    view()->setShowMagnets(false);
+    view()->setShowRequirements(true);
+    QTest::qWait(50);
+    shot(dir + QStringLiteral("/occupancy.png"));
+    view()->setShowMagnets(true);
+    view()->setShowRequirements(false);
     view()->runManeuver(doc()->script().steps[0].request, true);
     QTest::qWait(700);
     shot(dir + QStringLiteral("/maneuver.png"));
