@@ -580,18 +580,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>Freigabe</translation>
     </message>
@@ -864,30 +852,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>Zeit (s)</translation>
     </message>
@@ -1136,18 +1100,6 @@
         <translation>Auswahl kann nicht entfernt werden: %1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>%1 von Würfel %2, Phase %3 von 3: %4</translation>
     </message>
@@ -1158,6 +1110,14 @@
     <message>
         <source>Traversal</source>
         <translation>Traverse</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>muss frei sein</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>muss belegt sein</translation>
     </message>
 </context>
 <context>
@@ -1715,14 +1675,6 @@
         <translation>Bildgröße, Standard 1280x800.</translation>
     </message>
     <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>Aufruf: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size BxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>Misst den Renderer an einem Block aus N Würfeln, von denen sich einer wie in einer Animation dreht, und gibt Millisekunden pro Bild aus (braucht ein Display, z. B. xvfb-run).</translation>
-    </message>
-    <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
         <translation>--cubes &apos;%1&apos; ist keine Zahl in 1..1000000</translation>
     </message>
@@ -2098,30 +2050,6 @@
         <translation>Die Manöver eines Skripts physikalisch simulieren (ODE, Magnetkräfte) und das Ergebnis melden</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>Fälle aus dem Artikel, simuliert mit den Parametern des Artikels (Startimpuls %1 s für jeden Fall):</translation>
     </message>
@@ -2406,10 +2334,6 @@
         <translation>SpOC-3 %1: %2 von %3 Befehlen; Punktzahl %4 (Fitness %5)</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 Würfel (%9 gezeichnet, der Rest umschlossen), %2, %3 Bilder bei %4x%5 auf %6: %7 ms pro Bild (%8 Bilder pro Sekunde)</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>Prozessorzeit: %1 ms pro Bild (alle Threads)</translation>
     </message>
@@ -2452,6 +2376,30 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
+    </message>
+    <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block (Standard, ein massiver Block), plate (eine Lage) oder tree (zufällig, jeder Würfel sichtbar).</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>Aufruf: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>Misst den Renderer mit N Würfeln, von denen sich einer wie in einer Animation dreht, und gibt Millisekunden pro Bild aus (braucht eine Anzeige, z. B. xvfb-run).</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; ist weder block noch plate noch tree</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 Würfel (%2, %3 gezeichnet), %4, %5 Bilder bei %6x%7 auf %8: %9 ms pro Bild (%10 Bilder pro Sekunde)</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>%1 Dreiecke in %2 Zeichenaufrufen pro Bild</translation>
     </message>
 </context>
 <context>
@@ -2990,6 +2938,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true oder false erwartet</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Fang</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>gefangen</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>übers Ziel hinaus</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>Scharnier geöffnet</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>nicht simuliert</translation>
     </message>
 </context>
 </TS>

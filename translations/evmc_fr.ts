@@ -580,18 +580,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>Relâchement</translation>
     </message>
@@ -864,30 +852,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>temps (s)</translation>
     </message>
@@ -1136,18 +1100,6 @@
         <translation>Impossible de retirer la sélection : %1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>%1 du cube %2, phase %3 sur 3 : %4</translation>
     </message>
@@ -1158,6 +1110,14 @@
     <message>
         <source>Traversal</source>
         <translation>Traversée</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>doit être vide</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>doit être occupée</translation>
     </message>
 </context>
 <context>
@@ -1715,14 +1675,6 @@
         <translation>Taille d&apos;image, 1280x800 par défaut.</translation>
     </message>
     <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>Usage : evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size LxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>Chronomètre le rendu d&apos;un bloc de N cubes, dont l&apos;un tourne comme dans une animation, et affiche les millisecondes par image (nécessite un affichage, par ex. xvfb-run).</translation>
-    </message>
-    <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
         <translation>--cubes &apos;%1&apos; n&apos;est pas un nombre dans 1..1000000</translation>
     </message>
@@ -2098,30 +2050,6 @@
         <translation>Simuler physiquement les manœuvres d&apos;un script (ODE, forces magnétiques) et indiquer le résultat</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>Cas de l&apos;article, simulés avec les paramètres de l&apos;article (impulsion de lancement de %1 s pour chaque cas) :</translation>
     </message>
@@ -2406,10 +2334,6 @@
         <translation>SpOC-3 %1 : %2 commandes sur %3 ; score %4 (fitness %5)</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 cubes (%9 dessinés, les autres enfermés), %2, %3 images en %4x%5 sur %6 : %7 ms par image (%8 images par seconde)</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>temps processeur : %1 ms par image (tous les threads)</translation>
     </message>
@@ -2452,6 +2376,30 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
+    </message>
+    <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block (par défaut, un bloc plein), plate (une couche) ou tree (aléatoire, chaque cube visible).</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>Utilisation : evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>Chronomètre le rendu de N cubes, dont l&apos;un tourne comme dans une animation, et affiche les millisecondes par image (nécessite un affichage, p. ex. xvfb-run).</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; n&apos;est ni block, ni plate, ni tree</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 cubes (%2, %3 dessinés), %4, %5 images en %6x%7 sur %8 : %9 ms par image (%10 images par seconde)</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>%1 triangles en %2 appels de dessin par image</translation>
     </message>
 </context>
 <context>
@@ -2990,6 +2938,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true ou false attendu</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>Lancement</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Trajet</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Capture</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>capturé</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>non atteint</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>dépassé</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>charnière ouverte</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>collision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>non simulé</translation>
     </message>
 </context>
 </TS>

@@ -576,18 +576,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>解放</translation>
     </message>
@@ -858,30 +846,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>時間 (s)</translation>
     </message>
@@ -1130,18 +1094,6 @@
         <translation>選択を削除できません：%1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>キューブ %2 の%1、フェーズ %3/3：%4</translation>
     </message>
@@ -1152,6 +1104,14 @@
     <message>
         <source>Traversal</source>
         <translation>トラバース</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>空である必要</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>占有されている必要</translation>
     </message>
 </context>
 <context>
@@ -1705,14 +1665,6 @@
         <translation>フレームサイズ。既定値 1280x800。</translation>
     </message>
     <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>使い方: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>N 個のキューブのブロック（うち 1 個がアニメーションのように回転）でレンダラーを計測し、1 フレームあたりのミリ秒を表示します（ディスプレイが必要です。例：xvfb-run）。</translation>
-    </message>
-    <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
         <translation>--cubes &apos;%1&apos; は 1..1000000 の数ではありません</translation>
     </message>
@@ -2087,30 +2039,6 @@
         <translation>スクリプトのマニューバを物理的にシミュレート（ODE、磁石の力）し、結果を報告</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>論文のケースを論文のパラメータでシミュレート（全ケースで発射パルス %1 s）：</translation>
     </message>
@@ -2395,10 +2323,6 @@
         <translation>SpOC-3 %1：コマンド %3 個中 %2 個、スコア %4（適応度 %5）</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 個のキューブ（描画 %9 個、残りは内部に隠れる）、%2、%4x%5 で %3 フレーム（%6）：1 フレーム %7 ms（毎秒 %8 フレーム）</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>プロセッサ時間：1 フレーム %1 ms（全スレッド）</translation>
     </message>
@@ -2441,6 +2365,30 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
+    </message>
+    <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block（既定、中実のブロック）、plate（1層）、tree（ランダム、すべてのキューブが見える）。</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>使い方: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>N 個のキューブ（うち 1 個がアニメーションのように回転）でレンダラーを計測し、1 フレームあたりのミリ秒を表示します（ディスプレイが必要、例: xvfb-run）。</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; は block、plate、tree のいずれでもありません</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 個のキューブ（%2、%3 個描画）、%4、%6x%7 で %5 フレーム、%8 上: 1 フレーム %9 ms（毎秒 %10 フレーム）</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>1 フレームあたり %2 回の描画呼び出しで %1 個の三角形</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +2927,42 @@
     <message>
         <source>expected true or false</source>
         <translation>true または false が必要です</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>捕捉成功</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到達</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>オーバーシュート</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>ヒンジが開いた</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>衝突</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未シミュレーション</translation>
     </message>
 </context>
 </TS>

@@ -576,18 +576,6 @@
 <context>
     <name>evmc::app::ManeuverDock</name>
     <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
-    <message>
         <source>Release</source>
         <translation>释放</translation>
     </message>
@@ -858,30 +846,6 @@
 <context>
     <name>evmc::app::PreviewDock</name>
     <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
-    <message>
         <source>time (s)</source>
         <translation>时间 (s)</translation>
     </message>
@@ -1130,18 +1094,6 @@
         <translation>无法移除所选：%1</translation>
     </message>
     <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
-    <message>
         <source>%1 of cube %2, phase %3 of 3: %4</source>
         <translation>立方体 %2 的%1，第 %3/3 阶段：%4</translation>
     </message>
@@ -1152,6 +1104,14 @@
     <message>
         <source>Traversal</source>
         <translation>平移</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>必须为空</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>必须被占用</translation>
     </message>
 </context>
 <context>
@@ -1705,14 +1665,6 @@
         <translation>帧尺寸，默认 1280x800。</translation>
     </message>
     <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>用法：evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>在由 N 个立方体组成的块上（其中一个像动画中那样转动）测试渲染器，并输出每帧毫秒数（需要显示环境，例如 xvfb-run）。</translation>
-    </message>
-    <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
         <translation>--cubes &apos;%1&apos; 不是 1..1000000 之间的数</translation>
     </message>
@@ -2087,30 +2039,6 @@
         <translation>对脚本中的机动进行物理仿真（ODE，磁铁力）并报告结果</translation>
     </message>
     <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
-    </message>
-    <message>
         <source>Paper&apos;s cases, simulated with the paper&apos;s parameters (launch pulse %1 s for every case):</source>
         <translation>用论文参数仿真论文中的工况（所有工况发射脉冲均为 %1 s）：</translation>
     </message>
@@ -2395,10 +2323,6 @@
         <translation>SpOC-3 %1：%3 条指令中的 %2 条；得分 %4（适应度 %5）</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 个立方体（绘制 %9 个，其余被包围），%2，%3 帧，%4x%5，%6：每帧 %7 ms（每秒 %8 帧）</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>处理器时间：每帧 %1 ms（所有线程）</translation>
     </message>
@@ -2441,6 +2365,30 @@
     <message>
         <source>--time &apos;%1&apos; is not a number of seconds between 0 and 86400</source>
         <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
+    </message>
+    <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block（默认，实心块）、plate（单层）或 tree（随机，每个立方体都可见）。</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>用法：evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>用 N 个立方体（其中一个像动画中那样转动）计时渲染器，并输出每帧毫秒数（需要显示器，例如 xvfb-run）。</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; 不是 block、plate、tree 之一</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 个立方体（%2，绘制 %3 个），%4，%6x%7 下 %5 帧，在 %8 上：每帧 %9 毫秒（每秒 %10 帧）</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>每帧 %2 次绘制调用共 %1 个三角形</translation>
     </message>
 </context>
 <context>
@@ -2979,6 +2927,42 @@
     <message>
         <source>expected true or false</source>
         <translation>应为 true 或 false</translation>
+    </message>
+    <message>
+        <source>Launch</source>
+        <translation>发射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>行进</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕获</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>已捕获</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到达</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>过冲</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>铰链脱开</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>碰撞</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未仿真</translation>
     </message>
 </context>
 </TS>
