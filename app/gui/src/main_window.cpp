@@ -18,6 +18,7 @@
 #include <QMimeData>
 #include <QProcess>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -86,7 +87,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     // The panels of the other features share the right-hand column as tabs; Settings shows first.
     settingsDock->raise();
     // The first layout leaves the viewport most of the window; the saved one replaces it below.
-    resizeDocks({maneuverDock, settingsDock}, {std::min(maneuvers_->sizeHint().width() + 24, 420), std::min(settings_->sizeHint().width() + 24, 360)}, Qt::Horizontal);
+    // Each dock column as wide as its widest panel asks for (a narrower one needs a horizontal
+    // scroll bar and cuts controls off).
+    auto columnWidth = [this](Qt::DockWidgetArea area) {
+        int w = 0;
+        for (QDockWidget* d : findChildren<QDockWidget*>())
+            if (auto* scroll = qobject_cast<QScrollArea*>(d->widget()); scroll && scroll->widget() && dockWidgetArea(d) == area)
+                w = std::max(w, scroll->widget()->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 8);
+        return w;
+    };
+    resizeDocks({maneuverDock, settingsDock}, {columnWidth(Qt::LeftDockWidgetArea), columnWidth(Qt::RightDockWidgetArea)}, Qt::Horizontal);
 
     viewport_->setFidelity(settings_->fidelity());
     viewport_->setShowCubeIds(settings_->showCubeIds());
