@@ -932,10 +932,6 @@
         <translation>Schritt %1, Würfel %2: %3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>(gefangen nach %1 s, Schwung %2 s)</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>Scharnierwinkel</translation>
     </message>
@@ -962,6 +958,30 @@
     <message>
         <source>%1 deg</source>
         <translation>%1 deg</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>Würfel</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>Schwung (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>Gefangen (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>Gefangen: %1 von %2.</translation>
     </message>
 </context>
 <context>

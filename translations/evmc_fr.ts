@@ -932,10 +932,6 @@
         <translation>Étape %1, cube %2 : %3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>(capturé après %1 s, bascule %2 s)</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>angle de charnière</translation>
     </message>
@@ -962,6 +958,30 @@
     <message>
         <source>%1 deg</source>
         <translation>%1 deg</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>Cube</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Résultat</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>Rotation (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>Capté (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>Captés : %1 sur %2.</translation>
     </message>
 </context>
 <context>

@@ -926,10 +926,6 @@
         <translation>ステップ %1、キューブ %2：%3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>（%1 s 後に捕捉、スイング %2 s）</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>ヒンジ角</translation>
     </message>
@@ -956,6 +952,30 @@
     <message>
         <source>%1 deg</source>
         <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>ステップ</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>キューブ</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>スイング (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>キャッチ (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>キャッチ: %2 件中 %1 件。</translation>
     </message>
 </context>
 <context>

@@ -926,10 +926,6 @@
         <translation>第 %1 步，立方体 %2：%3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>（%1 s 后捕获，摆动 %2 s）</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>铰链角度</translation>
     </message>
@@ -956,6 +952,30 @@
     <message>
         <source>%1 deg</source>
         <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>立方体</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>摆动 (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>捕获 (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>已捕获：%2 个中的 %1 个。</translation>
     </message>
 </context>
 <context>

@@ -3,7 +3,10 @@
 
 #include "evmc/preview/fidelity.h"
 
+#include <qcustomplot.h>
+
 #include <QApplication>
+#include <QTableWidget>
 #include <QSignalSpy>
 #include <QTest>
 
@@ -106,4 +109,50 @@ TEST(PreviewDock, WholeScriptRunsEveryStep)
     ASSERT_TRUE(runAndWait(dock));
     ASSERT_EQ(dock.result()->maneuvers.size(), 2u);
     EXPECT_TRUE(dock.result()->ok()) << dock.statusText().toStdString();
+}
+
+TEST(PreviewDock, ResultsInATableAndTracesWithGapsBetweenManeuvers)
+{
+    application();
+    core::Script s = preview::pivotPrimitive();
+    core::ScriptStep back = s.steps[0];
+    back.request.direction = core::Direction::CW;
+    back.request.cube_id = 2;
+    s.steps.push_back(back);
+    app::PreviewDock dock;
+    dock.setScript(s, 0);
+    dock.setWholeScript(true);
+    dock.resize(400, 800);
+    dock.show();
+    ASSERT_TRUE(QTest::qWaitForWindowExposed(&dock));
+    const QList<QCustomPlot*> plots = dock.findChildren<QCustomPlot*>();
+    ASSERT_EQ(plots.size(), 2);
+    for (QCustomPlot* p : plots) EXPECT_FALSE(p->legend->visible()) << "no empty legend before a run";
+    auto* table = dock.findChild<QTableWidget*>();
+    ASSERT_TRUE(table);
+    ASSERT_TRUE(runAndWait(dock));
+    QTest::qWait(50);
+    if (const QString dir = qEnvironmentVariable("EVMC_SCREENSHOT_DIR"); !dir.isEmpty()) dock.grab().save(dir + QStringLiteral("/preview-dock.png"));
+    ASSERT_EQ(table->rowCount(), 2);
+    EXPECT_EQ(table->columnCount(), 5);
+    EXPECT_EQ(table->item(1, 0)->text(), QStringLiteral("2"));
+    EXPECT_EQ(table->item(1, 1)->text(), QStringLiteral("2"));
+    EXPECT_EQ(table->item(0, 2)->text(), QStringLiteral("caught"));
+    EXPECT_FALSE(table->item(0, 4)->text().isEmpty());
+    for (QCustomPlot* p : plots) {
+        EXPECT_TRUE(p->legend->visible());
+        // The legend sits under the axes, not over the traces.
+        EXPECT_GE(p->legend->outerRect().top(), p->axisRect()->outerRect().bottom() - 1);
+        EXPECT_GT(p->height(), 150) << "plots keep their height";
+        // One gap (a NaN point) between the two maneuvers in the first trace.
+        int gaps = 0;
+        for (auto it = p->graph(0)->data()->constBegin(); it != p->graph(0)->data()->constEnd(); ++it) gaps += std::isnan(it->value) ? 1 : 0;
+        EXPECT_EQ(gaps, 1);
+        // Launch, Travel and Catch bands for each maneuver, behind the traces.
+        int bands = 0;
+        for (int k = 0; k < p->itemCount(); ++k) bands += qobject_cast<QCPItemRect*>(p->item(k)) ? 1 : 0;
+        EXPECT_GE(bands, 6);
+        // The axes leave a margin around the data.
+        EXPECT_LT(p->xAxis->range().lower, dock.result()->maneuvers.front().samples.front().t_s);
+    }
 }

@@ -12,6 +12,9 @@
 #include <QDateTime>
 #include <QFormLayout>
 #include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLocale>
+#include <QTableWidget>
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
@@ -37,12 +40,70 @@ QString outcomeText(preview::Outcome o)
 QCustomPlot* makePlot(QWidget* parent, const QString& yLabel)
 {
     auto* p = new QCustomPlot(parent);
-    p->setMinimumHeight(140);
+    // Plots keep their height whatever the results above them need.
+    p->setMinimumHeight(200);
+    p->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::MinimumExpanding);
     p->xAxis->setLabel(PreviewDock::tr("time (s)"));
     p->yAxis->setLabel(yLabel);
-    p->legend->setVisible(true);
+    // The legend in a row of its own under the axes, so it never covers a trace; shown only once
+    // there is something to name.
+    p->axisRect()->insetLayout()->take(p->legend);
+    p->plotLayout()->addElement(1, 0, p->legend);
+    p->plotLayout()->setRowStretchFactor(1, 0.001);
+    p->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
     p->legend->setFont(QFont(p->font().family(), 7));
+    p->legend->setVisible(false);
+    p->setLocale(QLocale());
     return p;
+}
+
+// Every axis range a little wider than the data, so no trace runs along a frame.
+void addMargins(QCustomPlot* p)
+{
+    for (QCPAxis* a : {p->xAxis, p->yAxis}) {
+        const QCPRange r = a->range();
+        const double m = std::max(r.size() * 0.05, 1e-3);
+        a->setRange(r.lower - m, r.upper + m);
+    }
+}
+
+// Light bands behind the traces for each maneuver's Launch, Travel and Catch; with `named`, the
+// first maneuver's bands carry the phase's name.
+void addPhaseBands(QCustomPlot* p, const preview::RunResult& r, bool named)
+{
+    const QColor colours[3] = {QColor(214, 39, 40, 28), QColor(31, 119, 180, 22), QColor(44, 160, 44, 28)};
+    for (const preview::ManeuverResult& m : r.maneuvers) {
+        std::size_t k = 0;
+        while (k < m.samples.size()) {
+            const core::PhaseKind phase = m.samples[k].phase;
+            std::size_t e = k;
+            while (e + 1 < m.samples.size() && m.samples[e + 1].phase == phase) ++e;
+            const int index = static_cast<int>(phase);
+            if (index >= 0 && index < 3) {
+                auto* band = new QCPItemRect(p);
+                band->setLayer(QStringLiteral("background"));
+                band->setPen(Qt::NoPen);
+                band->setBrush(colours[index]);
+                band->topLeft->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                band->bottomRight->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                band->topLeft->setCoords(m.samples[k].t_s, 0);
+                band->bottomRight->setCoords(m.samples[e].t_s, 1);
+                band->setClipToAxisRect(true);
+                if (named && &m == &r.maneuvers.front()) {
+                    auto* text = new QCPItemText(p);
+                    text->setLayer(QStringLiteral("background"));
+                    text->position->setTypeY(QCPItemPosition::ptAxisRectRatio);
+                    text->position->setCoords((m.samples[k].t_s + m.samples[e].t_s) / 2, 0.02);
+                    text->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
+                    text->setText(translatedName(core::phaseName(phase)));
+                    text->setFont(QFont(p->font().family(), 7));
+                    text->setColor(QColor(colours[index].red(), colours[index].green(), colours[index].blue()).darker(160));
+                    text->setClipToAxisRect(true);
+                }
+            }
+            k = e + 1;
+        }
+    }
 }
 
 QCPItemStraightLine* makeCursor(QCustomPlot* p)
@@ -66,7 +127,7 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     scope_->addItem(tr("Current maneuver"));
     scope_->addItem(tr("Whole script"));
     speed_ = new QComboBox(this);
-    for (double f : {1.0, 0.5, 0.25, 0.1}) speed_->addItem(f == 1.0 ? tr("Real time") : tr("%1x slow motion").arg(1 / f, 0, 'g', 3), f);
+    for (double f : {1.0, 0.5, 0.25, 0.1}) speed_->addItem(f == 1.0 ? tr("Real time") : tr("%1x slow motion").arg(QLocale().toString(1 / f, 'g', 3)), f);
     runButton_ = new QPushButton(tr("Run"), this);
     runButton_->setToolTip(tr("Simulate with ODE: magnet forces from the force model, switched by the phase schedule"));
     playButton_ = new QPushButton(tr("Play"), this);
@@ -76,6 +137,13 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     timeLabel_ = new QLabel(this);
     status_ = new QLabel(tr("Not run yet."), this);
     status_->setWordWrap(true);
+    results_ = new QTableWidget(0, 5, this);
+    results_->setHorizontalHeaderLabels({tr("Step"), tr("Cube"), tr("Outcome"), tr("Swing (s)"), tr("Caught (s)")});
+    results_->verticalHeader()->setVisible(false);
+    results_->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    results_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    results_->horizontalHeader()->setStretchLastSection(true);
+    results_->setVisible(false);
     anglePlot_ = makePlot(this, tr("hinge angle (degrees)"));
     forcePlot_ = makePlot(this, tr("force (N): > 0 repels"));
     angleCursor_ = makeCursor(anglePlot_);
@@ -97,6 +165,7 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     layout->addLayout(buttons);
     layout->addLayout(scrub);
     layout->addWidget(status_);
+    layout->addWidget(results_);
     layout->addWidget(anglePlot_, 1);
     layout->addWidget(forcePlot_, 1);
 
@@ -181,19 +250,44 @@ void PreviewDock::onWorkerDone()
 void PreviewDock::showResult()
 {
     const preview::RunResult& r = *result_;
+    const QLocale locale;
+    auto seconds = [&](double t) { return t >= 0 ? locale.toString(t, 'f', 2) : QStringLiteral("-"); };
     QStringList lines;
-    for (const preview::ManeuverResult& m : r.maneuvers) {
-        QString line = tr("Step %1, cube %2: %3").arg(m.step + 1).arg(m.cube_id).arg(outcomeText(m.outcome));
-        if (m.ok()) line += QLatin1Char(' ') + tr("(caught after %1 s, swing %2 s)").arg(m.caught_s, 0, 'f', 2).arg(m.arrival_s, 0, 'f', 2);
-        else if (m.reason) line += QStringLiteral(": ") + translated(*m.reason);
-        lines << line;
+    results_->setRowCount(int(r.maneuvers.size()));
+    int caught = 0;
+    for (int row = 0; row < int(r.maneuvers.size()); ++row) {
+        const preview::ManeuverResult& m = r.maneuvers[row];
+        caught += m.ok() ? 1 : 0;
+        QString outcome = outcomeText(m.outcome);
+        if (!m.ok() && m.reason) outcome += QStringLiteral(": ") + translated(*m.reason);
+        const QString cells[5] = {locale.toString(m.step + 1), locale.toString(m.cube_id), outcome, seconds(m.arrival_s), seconds(m.caught_s)};
+        for (int c = 0; c < 5; ++c) {
+            auto* item = new QTableWidgetItem(cells[c]);
+            if (c == 2) item->setToolTip(outcome);
+            if (c != 2) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);
+            results_->setItem(row, c, item);
+        }
+        lines << tr("Step %1, cube %2: %3").arg(locale.toString(m.step + 1), locale.toString(m.cube_id), outcome);
     }
-    if (r.error) lines << translated(*r.error);
-    status_->setText(lines.join(QLatin1Char('\n')));
-    emit statusMessage(lines.value(0));
+    results_->setVisible(!r.maneuvers.empty());
+    // As tall as its rows (up to five), so the plots below keep the rest.
+    const int rows = std::min(5, results_->rowCount());
+    results_->setFixedHeight(results_->horizontalHeader()->sizeHint().height() + rows * results_->verticalHeader()->defaultSectionSize() +
+                             2 * results_->frameWidth());
+    QString summary = tr("Caught: %1 of %2.").arg(locale.toString(caught), locale.toString(int(r.maneuvers.size())));
+    if (r.error) summary += QLatin1Char(' ') + translated(*r.error);
+    status_->setText(summary);
+    statusLines_ = lines;
+    emit statusMessage(lines.value(0, summary));
 
     anglePlot_->clearGraphs();
     forcePlot_->clearGraphs();
+    anglePlot_->clearItems();
+    forcePlot_->clearItems();
+    angleCursor_ = makeCursor(anglePlot_);
+    forceCursor_ = makeCursor(forcePlot_);
+    // One trace per maneuver on the run's clock, a gap (NaN) between maneuvers rather than a
+    // vertical jump joining them.
     QCPGraph* angle = anglePlot_->addGraph();
     angle->setName(tr("hinge angle"));
     angle->setPen(QPen(QColor(31, 119, 180), 2));
@@ -205,23 +299,37 @@ void PreviewDock::showResult()
         force[k]->setName(roleNames[k]);
         force[k]->setPen(QPen(roleColours[k], 1.5));
     }
-    for (const preview::ManeuverResult& m : r.maneuvers)
+    double lastT = 0;
+    for (const preview::ManeuverResult& m : r.maneuvers) {
+        if (m.samples.empty()) continue;
+        if (angle->dataCount() > 0) {
+            // At the previous maneuver's last time: added after its last point, before the next.
+            angle->addData(lastT, qQNaN());
+            for (QCPGraph* g : force) g->addData(lastT, qQNaN());
+        }
+        lastT = m.samples.back().t_s;
         for (const preview::TelemetrySample& s : m.samples) {
             angle->addData(s.t_s, s.hinge_angle_rad * kDeg);
             double sum[4] = {0, 0, 0, 0};
             for (const preview::PairForce& p : s.pairs) sum[static_cast<int>(p.role)] += p.force_N;
             for (int k = 0; k < 4; ++k) force[k]->addData(s.t_s, sum[k]);
         }
+    }
     // Pairs that never switched on stay out of the legend.
     for (int k = 3; k >= 0; --k) {
         bool used = false;
-        for (auto it = force[k]->data()->constBegin(); it != force[k]->data()->constEnd() && !used; ++it) used = it->value != 0;
+        for (auto it = force[k]->data()->constBegin(); it != force[k]->data()->constEnd() && !used; ++it) used = !std::isnan(it->value) && it->value != 0;
         if (!used) forcePlot_->removeGraph(force[k]);
     }
-    anglePlot_->rescaleAxes();
-    forcePlot_->rescaleAxes();
-    anglePlot_->replot();
-    forcePlot_->replot();
+    for (QCustomPlot* p : {anglePlot_, forcePlot_}) {
+        // Adaptive sampling would drop the NaN points that make the gaps.
+        for (int k = 0; k < p->graphCount(); ++k) p->graph(k)->setAdaptiveSampling(false);
+        p->legend->setVisible(p->graphCount() > 0);
+        p->rescaleAxes();
+        addMargins(p);
+        addPhaseBands(p, r, p == anglePlot_);
+        p->replot();
+    }
 }
 
 void PreviewDock::play()
@@ -261,9 +369,10 @@ void PreviewDock::seek(double t)
         const QSignalBlocker block(slider_);
         slider_->setValue(t1 > t0 ? static_cast<int>(std::lround((time_s_ - t0) / (t1 - t0) * kSliderSteps)) : 0);
     }
-    QString text = tr("%1 s").arg(time_s_, 0, 'f', 2);
+    const QLocale locale;
+    QString text = tr("%1 s").arg(locale.toString(time_s_, 'f', 2));
     if (const preview::TelemetrySample* s = preview::sampleAt(*result_, time_s_))
-        text += QStringLiteral("  ") + tr("%1 deg").arg(s->hinge_angle_rad * kDeg, 0, 'f', 1);
+        text += QStringLiteral("  ") + tr("%1 deg").arg(locale.toString(s->hinge_angle_rad * kDeg, 'f', 1));
     timeLabel_->setText(text);
     updateCursor();
     emit posesChanged(preview::posesAt(*result_, time_s_));
@@ -296,6 +405,6 @@ int PreviewDock::forcePointCount() const
     return n;
 }
 
-QString PreviewDock::statusText() const { return status_->text(); }
+QString PreviewDock::statusText() const { return (QStringList{status_->text()} + statusLines_).join(QLatin1Char('\n')); }
 
 } // namespace evmc::app

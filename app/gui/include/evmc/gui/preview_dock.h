@@ -9,6 +9,7 @@
 #include "evmc/preview/sim_config.h"
 #include "evmc/preview/sim_result.h"
 
+#include <QStringList>
 #include <QWidget>
 
 #include <memory>
@@ -21,6 +22,7 @@ class QCustomPlot;
 class QLabel;
 class QPushButton;
 class QSlider;
+class QTableWidget;
 class QThread;
 class QTimer;
 
@@ -81,6 +83,8 @@ private:
     QSlider* slider_;
     QLabel* timeLabel_;
     QLabel* status_;
+    QTableWidget* results_;
+    QStringList statusLines_; // the results as lines (statusText) // one row per maneuver: step, cube, outcome, swing and caught times
     QCustomPlot* anglePlot_;
     QCustomPlot* forcePlot_;
     QCPItemStraightLine* angleCursor_ = nullptr;
