@@ -2,7 +2,12 @@
 
 #include "evmc/core/replay.h"
 
+#include "evmc/core/script.h"
+
 #include <QApplication>
+#include <QComboBox>
+#include <QDialogButtonBox>
+#include <QPushButton>
 #include <QSignalSpy>
 #include <QTemporaryDir>
 
@@ -51,6 +56,9 @@ TEST(PlanDialog, PlansInTheBackgroundAndReturnsAReplayableScript)
     dialog.startPlanning();
     ASSERT_TRUE(finished.wait(30000));
     EXPECT_TRUE(finished.takeFirst().at(0).toBool());
+    auto* buttons = dialog.findChild<QDialogButtonBox*>();
+    ASSERT_TRUE(buttons);
+    EXPECT_EQ(buttons->button(QDialogButtonBox::Cancel)->text(), QStringLiteral("Close")) << "nothing to cancel after a plan";
     ASSERT_TRUE(dialog.result().has_value());
     const core::Script& s = *dialog.result();
     EXPECT_EQ(s.cubes, start.cubes());
@@ -72,4 +80,16 @@ TEST(PlanDialog, RefusesATargetOfAnotherSize)
     QSignalSpy finished(&dialog, &app::PlanDialog::planFinished);
     dialog.startPlanning(); // the Plan button is disabled; a call does nothing either
     EXPECT_FALSE(finished.wait(300));
+}
+
+TEST(PlanDialog, ProposesAnotherShapeThanTheCurrentOne)
+{
+    qtApp();
+    const core::LoadResult chair = core::loadFile(EVMC_SOURCE_DIR "/resources/shapes/chair.json");
+    ASSERT_TRUE(chair.script);
+    app::PlanDialog dialog(chair.script->initialLattice());
+    auto* box = dialog.findChild<QComboBox*>();
+    ASSERT_TRUE(box);
+    EXPECT_FALSE(box->currentData().toString().contains(QStringLiteral("chair"))) << box->currentText().toStdString();
+    EXPECT_TRUE(box->currentData().toString().startsWith(QStringLiteral(":/shapes/")));
 }

@@ -14,9 +14,12 @@
 #include <QMetaObject>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTemporaryFile>
 #include <QVBoxLayout>
+
+#include <set>
 
 namespace evmc::app {
 
@@ -83,6 +86,22 @@ PlanDialog::PlanDialog(const core::Lattice& start, QWidget* parent) : QDialog(pa
     connect(planButton_, &QPushButton::clicked, this, &PlanDialog::startPlanning);
     connect(buttons_, &QDialogButtonBox::accepted, this, &QDialog::accept);
     connect(buttons_, &QDialogButtonBox::rejected, this, &PlanDialog::reject);
+    // The first built-in shape of the configuration's size that is not the configuration itself
+    // (planning to where one already is teaches nothing).
+    auto cellsOf = [](const std::vector<core::Cube>& cubes) {
+        std::set<core::Vec3i> cells;
+        for (const core::Cube& c : cubes) cells.insert(c.cell);
+        return cells;
+    };
+    const std::set<core::Vec3i> startCells = cellsOf(start_.cubes());
+    for (int k = 0; k < targetBox_->count(); ++k) {
+        const core::LoadResult r = loadShape(targetBox_->itemData(k).toString());
+        if (r.script && r.script->cubes.size() == start_.size() && cellsOf(r.script->cubes) != startCells) {
+            const QSignalBlocker block(targetBox_);
+            targetBox_->setCurrentIndex(k);
+            break;
+        }
+    }
     targetChanged();
 }
 
@@ -235,6 +254,8 @@ void PlanDialog::onFinished()
     }
     status_->setText(text);
     buttons_->button(QDialogButtonBox::Ok)->setEnabled(!r.steps.empty());
+    // Nothing is left to cancel.
+    buttons_->button(QDialogButtonBox::Cancel)->setText(tr("Close"));
     emit planFinished(r.reached());
 }
 
