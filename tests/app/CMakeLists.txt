@@ -8,9 +8,12 @@ evmc_add_gtest(app_model_tests
   LIBS evmc::model evmc::render Qt6::Widgets Qt6::Test)
 
 evmc_add_gtest(app_gui_tests
-  SOURCES gui_test.cpp render_test.cpp
+  SOURCES gui_test.cpp render_test.cpp layout_test.cpp
   LIBS evmc::gui Qt6::Test
   LABELS gui)
+# The layout test loads the translations the app embeds from where the build writes them.
+target_compile_definitions(app_gui_tests PRIVATE EVMC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(app_gui_tests evmc)
 
 # `evmc render` and `evmc bench-render` as a user runs them.
 set(EXPECT ${PROJECT_SOURCE_DIR}/tests/cli/expect.sh)

@@ -129,6 +129,8 @@ ForcesDock::ForcesDock(QWidget* parent) : QWidget(parent), model_(coil_, physics
     currentRect_->axis(QCPAxis::atLeft)->setLabel(tr("force (mN)"));
 
     auto* form = new QFormLayout;
+    // A long label (German) puts its field on the next row rather than widening the dock.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     form->addRow(tr("Current (force vs gap)"), currentSpin_);
     form->addRow(tr("Gap (force vs current)"), gapSpin_);
     form->addRow(tr("mu(I) degree"), degreeSpin_);

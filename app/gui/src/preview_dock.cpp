@@ -150,6 +150,8 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     forceCursor_ = makeCursor(forcePlot_);
 
     auto* form = new QFormLayout;
+    // A long label (German) puts its field on the next row rather than widening the dock.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     form->addRow(tr("Environment"), environment_);
     form->addRow(tr("Simulate"), scope_);
     form->addRow(tr("Speed"), speed_);

@@ -37,6 +37,8 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     QSettings s;
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
+    // A long label (German) puts its field on the next row rather than widening the dock.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     layout->addLayout(form);
 
     ids_ = new QCheckBox(tr("Show cube IDs"), this);
