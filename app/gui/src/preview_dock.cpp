@@ -47,9 +47,8 @@ QCustomPlot* makePlot(QWidget* parent, const QString& yLabel)
     p->yAxis->setLabel(yLabel);
     // The legend in a row of its own under the axes, so it never covers a trace; shown only once
     // there is something to name.
+    // (An invisible legend left in the layout squeezes the axes, so it joins at the first run.)
     p->axisRect()->insetLayout()->take(p->legend);
-    p->plotLayout()->addElement(1, 0, p->legend);
-    p->plotLayout()->setRowStretchFactor(1, 0.001);
     p->legend->setFillOrder(QCPLayoutGrid::foColumnsFirst);
     p->legend->setFont(QFont(p->font().family(), 7));
     p->legend->setVisible(false);
@@ -326,12 +325,24 @@ void PreviewDock::showResult()
     for (QCustomPlot* p : {anglePlot_, forcePlot_}) {
         // Adaptive sampling would drop the NaN points that make the gaps.
         for (int k = 0; k < p->graphCount(); ++k) p->graph(k)->setAdaptiveSampling(false);
+        if (!p->plotLayout()->hasElement(1, 0)) {
+            p->plotLayout()->addElement(1, 0, p->legend);
+            p->plotLayout()->setRowStretchFactor(1, 0.001);
+        }
         p->legend->setVisible(p->graphCount() > 0);
         p->rescaleAxes();
         addMargins(p);
         addPhaseBands(p, r, p == anglePlot_);
         p->replot();
     }
+}
+
+void PreviewDock::showEvent(QShowEvent* e)
+{
+    // A dock raised from behind its tab was laid out at the size it had while hidden.
+    anglePlot_->replot();
+    forcePlot_->replot();
+    QWidget::showEvent(e);
 }
 
 void PreviewDock::play()

@@ -67,6 +67,9 @@ signals:
     void runFinished(bool allCaught);
     void statusMessage(const QString& text);
 
+protected:
+    void showEvent(QShowEvent* e) override;
+
 private:
     void onWorkerDone();
     void tick();
