@@ -491,20 +491,16 @@
         <translation>-</translation>
     </message>
     <message>
-        <source>Save failed</source>
-        <translation>Speichern fehlgeschlagen</translation>
-    </message>
-    <message>
-        <source>Cannot save the log: %1</source>
-        <translation>Das Protokoll kann nicht gespeichert werden: %1</translation>
-    </message>
-    <message>
         <source>Current step</source>
         <translation>Aktueller Schritt</translation>
     </message>
     <message>
         <source>Selected steps</source>
         <translation>Ausgewählte Schritte</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>Speichern fehlgeschlagen</translation>
     </message>
     <message>
         <source>The script has no steps: record some in the viewport.</source>
@@ -565,6 +561,10 @@
     <message>
         <source>stopped at %1</source>
         <translation>angehalten bei %1</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>Das Protokoll kann nicht gespeichert werden: %1</translation>
     </message>
 </context>
 <context>
@@ -1247,6 +1247,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Nach %1 Manövern abgebrochen; %2 von %3 Würfeln am Ziel.</translation>
     </message>
     <message>
+        <source>Close</source>
+        <translation>Schließen</translation>
+    </message>
+    <message>
         <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
         <translation>Kürzen: der beste vollständige Plan bisher hat %1 Manöver (Abbrechen behält ihn).</translation>
     </message>
@@ -1334,10 +1338,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Schritt %1, Würfel %2: %3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>(gefangen nach %1 s, Schwung %2 s)</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>Scharnierwinkel</translation>
     </message>
@@ -1364,6 +1364,30 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>%1 deg</source>
         <translation>%1 deg</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Schritt</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>Würfel</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Ergebnis</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>Schwung (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>Gefangen (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>Gefangen: %1 von %2.</translation>
     </message>
 </context>
 <context>
@@ -1505,6 +1529,14 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>Traversal</source>
         <translation>Traverse</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>muss frei sein</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>muss belegt sein</translation>
     </message>
     <message>
         <source>A run is being streamed: the view follows it.</source>
@@ -2064,14 +2096,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>Frame size, default 1280x800.</source>
         <translation>Bildgröße, Standard 1280x800.</translation>
-    </message>
-    <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>Aufruf: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size BxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>Misst den Renderer an einem Block aus N Würfeln, von denen sich einer wie in einer Animation dreht, und gibt Millisekunden pro Bild aus (braucht ein Display, z. B. xvfb-run).</translation>
     </message>
     <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
@@ -2681,10 +2705,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>plan braucht --from A und --to B oder --spoc3 DIR</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 Würfel (%9 gezeichnet, der Rest umschlossen), %2, %3 Bilder bei %4x%5 auf %6: %7 ms pro Bild (%8 Bilder pro Sekunde)</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>Prozessorzeit: %1 ms pro Bild (alle Threads)</translation>
     </message>
@@ -2721,6 +2741,30 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>--time &apos;%1&apos; ist keine Sekundenzahl zwischen 0 und 86400</translation>
     </message>
     <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block (Standard, ein massiver Block), plate (eine Lage) oder tree (zufällig, jeder Würfel sichtbar).</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>Aufruf: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>Misst den Renderer mit N Würfeln, von denen sich einer wie in einer Animation dreht, und gibt Millisekunden pro Bild aus (braucht eine Anzeige, z. B. xvfb-run).</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; ist weder block noch plate noch tree</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 Würfel (%2, %3 gezeichnet), %4, %5 Bilder bei %6x%7 auf %8: %9 ms pro Bild (%10 Bilder pro Sekunde)</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>%1 Dreiecke in %2 Zeichenaufrufen pro Bild</translation>
+    </message>
+    <message>
         <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
         <translation>%1: der Abstand %2 mm liegt außerhalb des Bereichs (über 0, bis %3 mm)</translation>
     </message>
@@ -2743,22 +2787,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
         <translation>--mu &apos;%1&apos; ist keine Zahl über 0 bis 1e6</translation>
-    </message>
-    <message>
-        <source>--from %1, --to %2</source>
-        <translation>--from %1, --to %2</translation>
-    </message>
-    <message>
-        <source>cannot draw the image %1</source>
-        <translation>das Bild %1 kann nicht gezeichnet werden</translation>
-    </message>
-    <message>
-        <source>%1 has %2 cubes; simulate handles at most %3</source>
-        <translation>%1 hat %2 Würfel; simulate verarbeitet höchstens %3</translation>
-    </message>
-    <message>
-        <source>cannot draw the plot &apos;%1&apos;</source>
-        <translation>das Diagramm &apos;%1&apos; kann nicht gezeichnet werden</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
@@ -2797,6 +2825,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>die Befehlsobergrenze des SpOC-3-Problems &apos;%1&apos; ist nicht bekannt (keine problem.json): --cap N angeben</translation>
     </message>
     <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1, --to %2</translation>
+    </message>
+    <message>
         <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
         <translation>SpOC-3 %1: %2 von %3 Befehlen, %4 von %5 Würfeln platziert; %6 Punktzahl %7, Fitness %8</translation>
     </message>
@@ -2807,6 +2839,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>inoffizielle (keine problem.json)</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>das Bild %1 kann nicht gezeichnet werden</translation>
     </message>
     <message>
         <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
@@ -2857,6 +2893,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>--core &apos;%1&apos; ist weder mu noch physical</translation>
     </message>
     <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 hat %2 Würfel; simulate verarbeitet höchstens %3</translation>
+    </message>
+    <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
         <translation>Überträgt die zeitgesteuerten Magnetbefehle eines Skripts über eine serielle Schnittstelle (oder ein Pseudo-Terminal wie das von evmc-txemu) an den EVMC-Sender. Es wartet, bis der Sender antwortet (ein Nano wird beim Öffnen seines Ports zurückgesetzt), lädt den Zeitplan hoch, soweit die Warteschlange des Senders es zulässt, schaltet ihn scharf und startet ihn mit --trigger; andernfalls startet ihn die Taste des Senders. Strg-C bricht ab: alle Magnete aus. Fällt die Verbindung aus (keine Antwort, beschädigte oder verlorene Bytes), wird vor dem Schließen des Ports ABORT geschrieben. Exit-Code 0, wenn der Zeitplan bis zum Ende lief, 3, wenn die Verbindung fehlschlug oder der Lauf gestoppt wurde (abgebrochen, Funkmodul des Senders ausgefallen oder der Sender hörte den Host nicht mehr).</translation>
     </message>
@@ -2867,6 +2907,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>Verbindung: %1 Frames gesendet, %2 erneut gesendet (%3 vom Sender als beschädigt gemeldet, %4 unbeantwortet), %5 ACKs, %6 NAKs, %7 beschädigte Antworten empfangen, letzte Umlaufzeit %8 ms.</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>das Diagramm &apos;%1&apos; kann nicht gezeichnet werden</translation>
     </message>
 </context>
 <context>
@@ -3439,6 +3483,74 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>true oder false erwartet</translation>
     </message>
     <message>
+        <source>Launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Flug</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Fang</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>gefangen</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>nicht erreicht</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>übers Ziel hinaus</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>Scharnier geöffnet</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>Kollision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>nicht simuliert</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>dem Planer ist der Speicher ausgegangen</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>das Ziel beliebig zu platzieren vergleicht jeden Würfel mit jeder Zielzelle: %1 Würfel sind mehr als die %2, die das verkraftet (platzieren Sie das Ziel selbst)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>Start und Ziel umfassen %1 x %2 x %3 Zellen, und das Gitter des Planers über diesem Quader hätte %4 Zellen, mehr als seine Grenze von %5 (platzieren Sie das Ziel näher am Start oder beliebig)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>kein JSON-Objekt: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>erwartet eine ganze Zahl von mindestens %1</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>nennt %1 Würfel, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>nennt %1 Würfeltypen, aber initial.csv hat %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>erwartet eine Zahl von 0 bis unter 1</translation>
+    </message>
+    <message>
         <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
         <translation>die Datei kann nicht geschrieben werden: kein Platz mehr auf dem Datenträger (die alte Datei ist unverändert)</translation>
     </message>
@@ -3485,74 +3597,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>die Kraft %1 N liegt außerhalb des Bereichs (höchstens %2 N in jede Richtung)</translation>
-    </message>
-    <message>
-        <source>the planner ran out of memory</source>
-        <translation>dem Planer ist der Speicher ausgegangen</translation>
-    </message>
-    <message>
-        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
-        <translation>das Ziel beliebig zu platzieren vergleicht jeden Würfel mit jeder Zielzelle: %1 Würfel sind mehr als die %2, die das verkraftet (platzieren Sie das Ziel selbst)</translation>
-    </message>
-    <message>
-        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
-        <translation>Start und Ziel umfassen %1 x %2 x %3 Zellen, und das Gitter des Planers über diesem Quader hätte %4 Zellen, mehr als seine Grenze von %5 (platzieren Sie das Ziel näher am Start oder beliebig)</translation>
-    </message>
-    <message>
-        <source>not a JSON object: %1</source>
-        <translation>kein JSON-Objekt: %1</translation>
-    </message>
-    <message>
-        <source>expected a whole number of at least %1</source>
-        <translation>erwartet eine ganze Zahl von mindestens %1</translation>
-    </message>
-    <message>
-        <source>says %1 cubes, but initial.csv has %2</source>
-        <translation>nennt %1 Würfel, aber initial.csv hat %2</translation>
-    </message>
-    <message>
-        <source>says %1 cube types, but initial.csv has %2</source>
-        <translation>nennt %1 Würfeltypen, aber initial.csv hat %2</translation>
-    </message>
-    <message>
-        <source>expected a number from 0 to below 1</source>
-        <translation>erwartet eine Zahl von 0 bis unter 1</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Flug</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
-        <source>caught</source>
-        <translation>gefangen</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>nicht erreicht</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>übers Ziel hinaus</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>Scharnier geöffnet</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>Kollision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>nicht simuliert</translation>
     </message>
 </context>
 </TS>

@@ -491,20 +491,16 @@
         <translation>-</translation>
     </message>
     <message>
-        <source>Save failed</source>
-        <translation>Échec de l&apos;enregistrement</translation>
-    </message>
-    <message>
-        <source>Cannot save the log: %1</source>
-        <translation>Impossible d&apos;enregistrer le journal : %1</translation>
-    </message>
-    <message>
         <source>Current step</source>
         <translation>Étape courante</translation>
     </message>
     <message>
         <source>Selected steps</source>
         <translation>Étapes sélectionnées</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>Échec de l&apos;enregistrement</translation>
     </message>
     <message>
         <source>The script has no steps: record some in the viewport.</source>
@@ -565,6 +561,10 @@
     <message>
         <source>stopped at %1</source>
         <translation>arrêté à %1</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>Impossible d&apos;enregistrer le journal : %1</translation>
     </message>
 </context>
 <context>
@@ -1247,6 +1247,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>Annulé après %1 manœuvres ; %2 cubes sur %3 sur la cible.</translation>
     </message>
     <message>
+        <source>Close</source>
+        <translation>Fermer</translation>
+    </message>
+    <message>
         <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
         <translation>Raccourcissement : le meilleur plan complet jusqu&apos;ici compte %1 manœuvres (Annuler le conserve).</translation>
     </message>
@@ -1334,10 +1338,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>Étape %1, cube %2 : %3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>(capturé après %1 s, bascule %2 s)</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>angle de charnière</translation>
     </message>
@@ -1364,6 +1364,30 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>%1 deg</source>
         <translation>%1 deg</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>Étape</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>Cube</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>Résultat</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>Rotation (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>Capté (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>Captés : %1 sur %2.</translation>
     </message>
 </context>
 <context>
@@ -1505,6 +1529,14 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>Traversal</source>
         <translation>Traversée</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>doit être vide</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>doit être occupée</translation>
     </message>
     <message>
         <source>A run is being streamed: the view follows it.</source>
@@ -2064,14 +2096,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>Frame size, default 1280x800.</source>
         <translation>Taille d&apos;image, 1280x800 par défaut.</translation>
-    </message>
-    <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>Usage : evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size LxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>Chronomètre le rendu d&apos;un bloc de N cubes, dont l&apos;un tourne comme dans une animation, et affiche les millisecondes par image (nécessite un affichage, par ex. xvfb-run).</translation>
     </message>
     <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
@@ -2681,10 +2705,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>plan nécessite --from A et --to B, ou --spoc3 DIR</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 cubes (%9 dessinés, les autres enfermés), %2, %3 images en %4x%5 sur %6 : %7 ms par image (%8 images par seconde)</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>temps processeur : %1 ms par image (tous les threads)</translation>
     </message>
@@ -2721,6 +2741,30 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>--time &apos;%1&apos; n&apos;est pas un nombre de secondes entre 0 et 86400</translation>
     </message>
     <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block (par défaut, un bloc plein), plate (une couche) ou tree (aléatoire, chaque cube visible).</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>Utilisation : evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>Chronomètre le rendu de N cubes, dont l&apos;un tourne comme dans une animation, et affiche les millisecondes par image (nécessite un affichage, p. ex. xvfb-run).</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; n&apos;est ni block, ni plate, ni tree</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 cubes (%2, %3 dessinés), %4, %5 images en %6x%7 sur %8 : %9 ms par image (%10 images par seconde)</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>%1 triangles en %2 appels de dessin par image</translation>
+    </message>
+    <message>
         <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
         <translation>%1 : l&apos;écart %2 mm est hors limites (au-dessus de 0, jusqu&apos;à %3 mm)</translation>
     </message>
@@ -2743,22 +2787,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
         <translation>--mu &apos;%1&apos; n&apos;est pas un nombre au-dessus de 0, jusqu&apos;à 1e6</translation>
-    </message>
-    <message>
-        <source>--from %1, --to %2</source>
-        <translation>--from %1, --to %2</translation>
-    </message>
-    <message>
-        <source>cannot draw the image %1</source>
-        <translation>impossible de dessiner l&apos;image %1</translation>
-    </message>
-    <message>
-        <source>%1 has %2 cubes; simulate handles at most %3</source>
-        <translation>%1 a %2 cubes ; simulate en traite au plus %3</translation>
-    </message>
-    <message>
-        <source>cannot draw the plot &apos;%1&apos;</source>
-        <translation>impossible de dessiner le graphique &apos;%1&apos;</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
@@ -2797,6 +2825,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>le plafond de commandes du problème SpOC-3 &apos;%1&apos; n&apos;est pas connu (pas de problem.json) : indiquez --cap N</translation>
     </message>
     <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1, --to %2</translation>
+    </message>
+    <message>
         <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
         <translation>SpOC-3 %1 : %2 commandes sur %3, %4 cubes sur %5 placés ; score %6 %7, fitness %8</translation>
     </message>
@@ -2807,6 +2839,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>non officiel (pas de problem.json)</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>impossible de dessiner l&apos;image %1</translation>
     </message>
     <message>
         <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
@@ -2857,6 +2893,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>--core &apos;%1&apos; n&apos;est ni mu ni physical</translation>
     </message>
     <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 a %2 cubes ; simulate en traite au plus %3</translation>
+    </message>
+    <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
         <translation>Transmet les commandes d&apos;aimants programmées d&apos;un script à l&apos;émetteur EVMC par un port série (ou un pseudo-terminal comme celui d&apos;evmc-txemu). Il attend que l&apos;émetteur réponde (un Nano se réinitialise à l&apos;ouverture de son port), envoie le programme au rythme que permet la file de l&apos;émetteur, l&apos;arme et, avec --trigger, le démarre ; sinon le bouton de l&apos;émetteur le démarre. Ctrl-C interrompt : tous les aimants éteints. Si la liaison échoue (pas de réponse, octets endommagés ou perdus), ABORT est écrit avant de fermer le port. Code de sortie 0 si le programme est allé à son terme, 3 si la liaison a échoué ou si l&apos;exécution a été arrêtée (interrompue, radio de l&apos;émetteur en panne, ou l&apos;émetteur ne recevait plus l&apos;hôte).</translation>
     </message>
@@ -2867,6 +2907,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>Liaison : %1 trames envoyées, %2 renvoyées (%3 signalées endommagées par l&apos;émetteur, %4 sans réponse), %5 ACK, %6 NAK, %7 réponses endommagées reçues, dernier aller-retour %8 ms.</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>impossible de dessiner le graphique &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -3439,6 +3483,74 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>true ou false attendu</translation>
     </message>
     <message>
+        <source>Launch</source>
+        <translation>Lancement</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>Trajet</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>Capture</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>capturé</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>non atteint</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>dépassé</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>charnière ouverte</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>collision</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>non simulé</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>le planificateur a manqué de mémoire</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>placer la cible n&apos;importe où compare chaque cube à chaque cellule cible : %1 cubes dépassent les %2 que cela admet (placez la cible vous-même)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>le départ et la cible couvrent %1 x %2 x %3 cellules, et la grille du planificateur sur ce pavé aurait %4 cellules, plus que sa limite de %5 (placez la cible plus près du départ, ou n&apos;importe où)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>pas un objet JSON : %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>nombre entier d&apos;au moins %1 attendu</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>indique %1 cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>indique %1 types de cubes, mais initial.csv en a %2</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>nombre de 0 à moins de 1 attendu</translation>
+    </message>
+    <message>
         <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
         <translation>impossible d&apos;écrire le fichier : plus de place sur le périphérique (l&apos;ancien fichier est inchangé)</translation>
     </message>
@@ -3485,74 +3597,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>la force %1 N est hors limites (au plus %2 N dans un sens ou l&apos;autre)</translation>
-    </message>
-    <message>
-        <source>the planner ran out of memory</source>
-        <translation>le planificateur a manqué de mémoire</translation>
-    </message>
-    <message>
-        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
-        <translation>placer la cible n&apos;importe où compare chaque cube à chaque cellule cible : %1 cubes dépassent les %2 que cela admet (placez la cible vous-même)</translation>
-    </message>
-    <message>
-        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
-        <translation>le départ et la cible couvrent %1 x %2 x %3 cellules, et la grille du planificateur sur ce pavé aurait %4 cellules, plus que sa limite de %5 (placez la cible plus près du départ, ou n&apos;importe où)</translation>
-    </message>
-    <message>
-        <source>not a JSON object: %1</source>
-        <translation>pas un objet JSON : %1</translation>
-    </message>
-    <message>
-        <source>expected a whole number of at least %1</source>
-        <translation>nombre entier d&apos;au moins %1 attendu</translation>
-    </message>
-    <message>
-        <source>says %1 cubes, but initial.csv has %2</source>
-        <translation>indique %1 cubes, mais initial.csv en a %2</translation>
-    </message>
-    <message>
-        <source>says %1 cube types, but initial.csv has %2</source>
-        <translation>indique %1 types de cubes, mais initial.csv en a %2</translation>
-    </message>
-    <message>
-        <source>expected a number from 0 to below 1</source>
-        <translation>nombre de 0 à moins de 1 attendu</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>Lancement</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>Trajet</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>Capture</translation>
-    </message>
-    <message>
-        <source>caught</source>
-        <translation>capturé</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>non atteint</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>dépassé</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>charnière ouverte</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>collision</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>non simulé</translation>
     </message>
 </context>
 </TS>

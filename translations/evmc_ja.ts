@@ -484,20 +484,16 @@
         <translation>-</translation>
     </message>
     <message>
-        <source>Save failed</source>
-        <translation>保存に失敗しました</translation>
-    </message>
-    <message>
-        <source>Cannot save the log: %1</source>
-        <translation>ログを保存できません: %1</translation>
-    </message>
-    <message>
         <source>Current step</source>
         <translation>現在のステップ</translation>
     </message>
     <message>
         <source>Selected steps</source>
         <translation>選択したステップ</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>保存に失敗しました</translation>
     </message>
     <message>
         <source>The script has no steps: record some in the viewport.</source>
@@ -558,6 +554,10 @@
     <message>
         <source>stopped at %1</source>
         <translation>%1 で停止</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>ログを保存できません: %1</translation>
     </message>
 </context>
 <context>
@@ -1235,6 +1235,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>マニューバ %1 個の後でキャンセルしました。目標上のキューブ %3 個中 %2 個。</translation>
     </message>
     <message>
+        <source>Close</source>
+        <translation>閉じる</translation>
+    </message>
+    <message>
         <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
         <translation>短縮中: これまでの最良の完全な計画は %1 手です (キャンセルするとそれを保持します)。</translation>
     </message>
@@ -1322,10 +1326,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>ステップ %1、キューブ %2：%3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>（%1 s 後に捕捉、スイング %2 s）</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>ヒンジ角</translation>
     </message>
@@ -1352,6 +1352,30 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>%1 deg</source>
         <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>ステップ</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>キューブ</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>結果</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>スイング (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>キャッチ (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>キャッチ: %2 件中 %1 件。</translation>
     </message>
 </context>
 <context>
@@ -1493,6 +1517,14 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Traversal</source>
         <translation>トラバース</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>空である必要</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>占有されている必要</translation>
     </message>
     <message>
         <source>A run is being streamed: the view follows it.</source>
@@ -2048,14 +2080,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Frame size, default 1280x800.</source>
         <translation>フレームサイズ。既定値 1280x800。</translation>
-    </message>
-    <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>使い方: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>N 個のキューブのブロック（うち 1 個がアニメーションのように回転）でレンダラーを計測し、1 フレームあたりのミリ秒を表示します（ディスプレイが必要です。例：xvfb-run）。</translation>
     </message>
     <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
@@ -2664,10 +2688,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>plan には --from A と --to B、または --spoc3 DIR が必要です</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 個のキューブ（描画 %9 個、残りは内部に隠れる）、%2、%4x%5 で %3 フレーム（%6）：1 フレーム %7 ms（毎秒 %8 フレーム）</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>プロセッサ時間：1 フレーム %1 ms（全スレッド）</translation>
     </message>
@@ -2704,6 +2724,30 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>--time &apos;%1&apos; は 0 から 86400 までの秒数ではありません</translation>
     </message>
     <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block（既定、中実のブロック）、plate（1層）、tree（ランダム、すべてのキューブが見える）。</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>使い方: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>N 個のキューブ（うち 1 個がアニメーションのように回転）でレンダラーを計測し、1 フレームあたりのミリ秒を表示します（ディスプレイが必要、例: xvfb-run）。</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; は block、plate、tree のいずれでもありません</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 個のキューブ（%2、%3 個描画）、%4、%6x%7 で %5 フレーム、%8 上: 1 フレーム %9 ms（毎秒 %10 フレーム）</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>1 フレームあたり %2 回の描画呼び出しで %1 個の三角形</translation>
+    </message>
+    <message>
         <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
         <translation>%1: ギャップ %2 mm は範囲外です（0 より大きく %3 mm 以下）</translation>
     </message>
@@ -2726,22 +2770,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
         <translation>--mu &apos;%1&apos; は 0 より大きく 1e6 以下の数ではありません</translation>
-    </message>
-    <message>
-        <source>--from %1, --to %2</source>
-        <translation>--from %1, --to %2</translation>
-    </message>
-    <message>
-        <source>cannot draw the image %1</source>
-        <translation>画像 %1 を描画できません</translation>
-    </message>
-    <message>
-        <source>%1 has %2 cubes; simulate handles at most %3</source>
-        <translation>%1 には %2 個のキューブがあります。simulate が扱えるのは最大 %3 個です</translation>
-    </message>
-    <message>
-        <source>cannot draw the plot &apos;%1&apos;</source>
-        <translation>グラフ &apos;%1&apos; を描画できません</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
@@ -2780,6 +2808,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>SpOC-3 問題 &apos;%1&apos; のコマンド上限が不明です (problem.json がありません): --cap N を指定してください</translation>
     </message>
     <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1, --to %2</translation>
+    </message>
+    <message>
         <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
         <translation>SpOC-3 %1: コマンド %3 中 %2、キューブ %5 中 %4 個配置、%6 スコア %7、適応度 %8</translation>
     </message>
@@ -2790,6 +2822,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>非公式 (problem.json なし)</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>画像 %1 を描画できません</translation>
     </message>
     <message>
         <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
@@ -2840,6 +2876,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>--core &apos;%1&apos; は mu でも physical でもありません</translation>
     </message>
     <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 には %2 個のキューブがあります。simulate が扱えるのは最大 %3 個です</translation>
+    </message>
+    <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
         <translation>スクリプトの時刻指定された磁石コマンドを、シリアルポート（または evmc-txemu のような疑似端末）経由で EVMC 送信機に送ります。送信機の応答を待ち（Nano はポートを開くとリセットされます）、送信機のキューが許す範囲でスケジュールをアップロードし、アームして、--trigger があれば開始します。ない場合は送信機のボタンで開始します。Ctrl-C で中止：すべての磁石をオフにします。リンクが失敗した場合（無応答、破損または欠落したバイト）、ポートを閉じる前に ABORT を書き込みます。スケジュールが最後まで実行されれば終了コード 0、リンクが失敗したか実行が停止された場合（中止、送信機の無線故障、または送信機がホストを受信できなくなった）は 3。</translation>
     </message>
@@ -2850,6 +2890,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>リンク：%1 フレーム送信、%2 再送（送信機が破損と報告 %3、無応答 %4）、ACK %5、NAK %6、破損した応答の受信 %7、最後の往復時間 %8 ms。</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>グラフ &apos;%1&apos; を描画できません</translation>
     </message>
 </context>
 <context>
@@ -3422,6 +3466,74 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>true または false が必要です</translation>
     </message>
     <message>
+        <source>Launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>移動</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>捕捉成功</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到達</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>オーバーシュート</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>ヒンジが開いた</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>衝突</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未シミュレーション</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>プランナーのメモリが不足しました</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>目標を任意の位置に置くと、すべてのキューブをすべての目標セルと比較します: キューブ %1 個は上限 %2 個を超えています (目標の位置を自分で指定してください)</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>開始と目標は %1 x %2 x %3 セルにわたり、その直方体上のプランナーのグリッドは %4 セルとなり、上限 %5 を超えます (目標を開始の近くに置くか、任意の位置を指定してください)</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>JSON オブジェクトではありません: %1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>%1 以上の整数が必要です</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>キューブ数は %1 とされていますが、initial.csv には %2 個あります</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>キューブの種類は %1 とされていますが、initial.csv には %2 種類あります</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>0 以上 1 未満の数が必要です</translation>
+    </message>
+    <message>
         <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
         <translation>ファイルを書き込めません: デバイスに空き容量がありません（元のファイルは変更されていません）</translation>
     </message>
@@ -3468,74 +3580,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>力 %1 N は範囲外です（どちら向きも最大 %2 N）</translation>
-    </message>
-    <message>
-        <source>the planner ran out of memory</source>
-        <translation>プランナーのメモリが不足しました</translation>
-    </message>
-    <message>
-        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
-        <translation>目標を任意の位置に置くと、すべてのキューブをすべての目標セルと比較します: キューブ %1 個は上限 %2 個を超えています (目標の位置を自分で指定してください)</translation>
-    </message>
-    <message>
-        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
-        <translation>開始と目標は %1 x %2 x %3 セルにわたり、その直方体上のプランナーのグリッドは %4 セルとなり、上限 %5 を超えます (目標を開始の近くに置くか、任意の位置を指定してください)</translation>
-    </message>
-    <message>
-        <source>not a JSON object: %1</source>
-        <translation>JSON オブジェクトではありません: %1</translation>
-    </message>
-    <message>
-        <source>expected a whole number of at least %1</source>
-        <translation>%1 以上の整数が必要です</translation>
-    </message>
-    <message>
-        <source>says %1 cubes, but initial.csv has %2</source>
-        <translation>キューブ数は %1 とされていますが、initial.csv には %2 個あります</translation>
-    </message>
-    <message>
-        <source>says %1 cube types, but initial.csv has %2</source>
-        <translation>キューブの種類は %1 とされていますが、initial.csv には %2 種類あります</translation>
-    </message>
-    <message>
-        <source>expected a number from 0 to below 1</source>
-        <translation>0 以上 1 未満の数が必要です</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>移動</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕捉</translation>
-    </message>
-    <message>
-        <source>caught</source>
-        <translation>捕捉成功</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到達</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>オーバーシュート</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>ヒンジが開いた</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>衝突</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未シミュレーション</translation>
     </message>
 </context>
 </TS>

@@ -484,20 +484,16 @@
         <translation>-</translation>
     </message>
     <message>
-        <source>Save failed</source>
-        <translation>保存失败</translation>
-    </message>
-    <message>
-        <source>Cannot save the log: %1</source>
-        <translation>无法保存日志：%1</translation>
-    </message>
-    <message>
         <source>Current step</source>
         <translation>当前步骤</translation>
     </message>
     <message>
         <source>Selected steps</source>
         <translation>所选步骤</translation>
+    </message>
+    <message>
+        <source>Save failed</source>
+        <translation>保存失败</translation>
     </message>
     <message>
         <source>The script has no steps: record some in the viewport.</source>
@@ -558,6 +554,10 @@
     <message>
         <source>stopped at %1</source>
         <translation>停止于%1</translation>
+    </message>
+    <message>
+        <source>Cannot save the log: %1</source>
+        <translation>无法保存日志：%1</translation>
     </message>
 </context>
 <context>
@@ -1235,6 +1235,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>%1 个机动后已取消；%3 个立方体中有 %2 个位于目标上。</translation>
     </message>
     <message>
+        <source>Close</source>
+        <translation>关闭</translation>
+    </message>
+    <message>
         <source>Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).</source>
         <translation>正在缩短：目前最好的完整规划有 %1 个动作（取消会保留它）。</translation>
     </message>
@@ -1322,10 +1326,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>第 %1 步，立方体 %2：%3</translation>
     </message>
     <message>
-        <source>(caught after %1 s, swing %2 s)</source>
-        <translation>（%1 s 后捕获，摆动 %2 s）</translation>
-    </message>
-    <message>
         <source>hinge angle</source>
         <translation>铰链角度</translation>
     </message>
@@ -1352,6 +1352,30 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>%1 deg</source>
         <translation>%1°</translation>
+    </message>
+    <message>
+        <source>Step</source>
+        <translation>步骤</translation>
+    </message>
+    <message>
+        <source>Cube</source>
+        <translation>立方体</translation>
+    </message>
+    <message>
+        <source>Outcome</source>
+        <translation>结果</translation>
+    </message>
+    <message>
+        <source>Swing (s)</source>
+        <translation>摆动 (s)</translation>
+    </message>
+    <message>
+        <source>Caught (s)</source>
+        <translation>捕获 (s)</translation>
+    </message>
+    <message>
+        <source>Caught: %1 of %2.</source>
+        <translation>已捕获：%2 个中的 %1 个。</translation>
     </message>
 </context>
 <context>
@@ -1493,6 +1517,14 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Traversal</source>
         <translation>平移</translation>
+    </message>
+    <message>
+        <source>must be empty</source>
+        <translation>必须为空</translation>
+    </message>
+    <message>
+        <source>must be occupied</source>
+        <translation>必须被占用</translation>
     </message>
     <message>
         <source>A run is being streamed: the view follows it.</source>
@@ -2048,14 +2080,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Frame size, default 1280x800.</source>
         <translation>帧尺寸，默认 1280x800。</translation>
-    </message>
-    <message>
-        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</source>
-        <translation>用法：evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH]</translation>
-    </message>
-    <message>
-        <source>Times the renderer on a block of N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
-        <translation>在由 N 个立方体组成的块上（其中一个像动画中那样转动）测试渲染器，并输出每帧毫秒数（需要显示环境，例如 xvfb-run）。</translation>
     </message>
     <message>
         <source>--cubes &apos;%1&apos; is not a number in 1..1000000</source>
@@ -2664,10 +2688,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>plan 需要 --from A 和 --to B，或 --spoc3 DIR</translation>
     </message>
     <message>
-        <source>%1 cubes (%9 drawn, the rest enclosed), %2, %3 frames at %4x%5 on %6: %7 ms per frame (%8 frames per second)</source>
-        <translation>%1 个立方体（绘制 %9 个，其余被包围），%2，%3 帧，%4x%5，%6：每帧 %7 ms（每秒 %8 帧）</translation>
-    </message>
-    <message>
         <source>processor time: %1 ms per frame (all threads)</source>
         <translation>处理器时间：每帧 %1 ms（所有线程）</translation>
     </message>
@@ -2704,6 +2724,30 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>--time &apos;%1&apos; 不是 0 到 86400 之间的秒数</translation>
     </message>
     <message>
+        <source>block (default, a solid block), plate (one layer) or tree (random, every cube seen).</source>
+        <translation>block（默认，实心块）、plate（单层）或 tree（随机，每个立方体都可见）。</translation>
+    </message>
+    <message>
+        <source>Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</source>
+        <translation>用法：evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]</translation>
+    </message>
+    <message>
+        <source>Times the renderer on N cubes, one of them turning as in an animation, and prints milliseconds per frame (needs a display, e.g. xvfb-run).</source>
+        <translation>用 N 个立方体（其中一个像动画中那样转动）计时渲染器，并输出每帧毫秒数（需要显示器，例如 xvfb-run）。</translation>
+    </message>
+    <message>
+        <source>--shape &apos;%1&apos; is none of block, plate, tree</source>
+        <translation>--shape &apos;%1&apos; 不是 block、plate、tree 之一</translation>
+    </message>
+    <message>
+        <source>%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)</source>
+        <translation>%1 个立方体（%2，绘制 %3 个），%4，%6x%7 下 %5 帧，在 %8 上：每帧 %9 毫秒（每秒 %10 帧）</translation>
+    </message>
+    <message>
+        <source>%1 triangles in %2 draw calls per frame</source>
+        <translation>每帧 %2 次绘制调用共 %1 个三角形</translation>
+    </message>
+    <message>
         <source>%1: the gap %2 mm is out of range (above 0, up to %3 mm)</source>
         <translation>%1：间隙 %2 mm 超出范围（大于 0，最大 %3 mm）</translation>
     </message>
@@ -2726,22 +2770,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>--mu &apos;%1&apos; is not a number above 0, up to 1e6</source>
         <translation>--mu &apos;%1&apos; 不是大于 0 且不超过 1e6 的数</translation>
-    </message>
-    <message>
-        <source>--from %1, --to %2</source>
-        <translation>--from %1，--to %2</translation>
-    </message>
-    <message>
-        <source>cannot draw the image %1</source>
-        <translation>无法绘制图像 %1</translation>
-    </message>
-    <message>
-        <source>%1 has %2 cubes; simulate handles at most %3</source>
-        <translation>%1 有 %2 个立方体；simulate 最多处理 %3 个</translation>
-    </message>
-    <message>
-        <source>cannot draw the plot &apos;%1&apos;</source>
-        <translation>无法绘制图表 &apos;%1&apos;</translation>
     </message>
     <message>
         <source>Plan: %1; %2 maneuvers (%3 pivots, %4 traversals); %5 of %6 cubes on the target (%7 %); %8 s processor time, %9 s wall clock (%10)</source>
@@ -2780,6 +2808,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>SpOC-3 问题 &apos;%1&apos; 的命令上限未知（没有 problem.json）：请给出 --cap N</translation>
     </message>
     <message>
+        <source>--from %1, --to %2</source>
+        <translation>--from %1，--to %2</translation>
+    </message>
+    <message>
         <source>SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8</source>
         <translation>SpOC-3 %1：%3 条命令中用了 %2 条，%5 个立方体中放置了 %4 个；%6 得分 %7，适应度 %8</translation>
     </message>
@@ -2790,6 +2822,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>unofficial (no problem.json)</source>
         <translation>非官方（没有 problem.json）</translation>
+    </message>
+    <message>
+        <source>cannot draw the image %1</source>
+        <translation>无法绘制图像 %1</translation>
     </message>
     <message>
         <source>The paper&apos;s cases on schedules of the paper&apos;s lengths (the paper&apos;s numbers: 1.53 s, 1.03 s, 1.13 s are its programmed schedules, not measured swings; the split into launch, travel and catch is core&apos;s default proportions, not the paper&apos;s). What the physics says of them:</source>
@@ -2840,6 +2876,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>--core &apos;%1&apos; 既不是 mu 也不是 physical</translation>
     </message>
     <message>
+        <source>%1 has %2 cubes; simulate handles at most %3</source>
+        <translation>%1 有 %2 个立方体；simulate 最多处理 %3 个</translation>
+    </message>
+    <message>
         <source>Streams a script&apos;s timed magnet commands to the EVMC transmitter over a serial port (or a pseudo-terminal such as evmc-txemu&apos;s). It waits for the transmitter to answer (a Nano resets when its port opens), uploads the schedule as the transmitter&apos;s queue allows, arms it and, with --trigger, starts it; otherwise the transmitter&apos;s button starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule ran to its end, 3 when the link failed or the run was stopped (aborted, the transmitter&apos;s radio failed, or the transmitter stopped hearing the host).</source>
         <translation>通过串口（或 evmc-txemu 之类的伪终端）将脚本的定时磁铁命令发送到 EVMC 发射器。它等待发射器应答（Nano 在端口打开时会复位），按发射器队列允许的速度上传计划，将其置于待命状态，并在使用 --trigger 时启动；否则由发射器的按钮启动。Ctrl-C 中止：所有磁铁关闭。链路失败时（无应答、字节损坏或丢失），会在关闭端口前写入 ABORT。计划运行到结束时退出码为 0，链路失败或运行被停止（被中止、发射器无线故障或发射器收不到主机）时为 3。</translation>
     </message>
@@ -2850,6 +2890,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, %6 naks, %7 damaged answers received, last round trip %8 ms.</source>
         <translation>链路：已发送 %1 帧，重发 %2 帧（发射器报告损坏 %3，无应答 %4），%5 个 ACK，%6 个 NAK，收到 %7 个损坏的应答，最近往返时间 %8 ms。</translation>
+    </message>
+    <message>
+        <source>cannot draw the plot &apos;%1&apos;</source>
+        <translation>无法绘制图表 &apos;%1&apos;</translation>
     </message>
 </context>
 <context>
@@ -3422,6 +3466,74 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>应为 true 或 false</translation>
     </message>
     <message>
+        <source>Launch</source>
+        <translation>发射</translation>
+    </message>
+    <message>
+        <source>Travel</source>
+        <translation>行进</translation>
+    </message>
+    <message>
+        <source>Catch</source>
+        <translation>捕获</translation>
+    </message>
+    <message>
+        <source>caught</source>
+        <translation>已捕获</translation>
+    </message>
+    <message>
+        <source>did not reach</source>
+        <translation>未到达</translation>
+    </message>
+    <message>
+        <source>overshot</source>
+        <translation>过冲</translation>
+    </message>
+    <message>
+        <source>hinge opened</source>
+        <translation>铰链脱开</translation>
+    </message>
+    <message>
+        <source>collision</source>
+        <translation>碰撞</translation>
+    </message>
+    <message>
+        <source>not simulated</source>
+        <translation>未仿真</translation>
+    </message>
+    <message>
+        <source>the planner ran out of memory</source>
+        <translation>规划器内存不足</translation>
+    </message>
+    <message>
+        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
+        <translation>任意放置目标会把每个立方体与每个目标单元比较：%1 个立方体超过了可处理的 %2 个（请自行放置目标）</translation>
+    </message>
+    <message>
+        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
+        <translation>起点和目标跨越 %1 x %2 x %3 个单元，规划器在该长方体上的网格将有 %4 个单元，超过其上限 %5（请把目标放得离起点更近，或任意放置）</translation>
+    </message>
+    <message>
+        <source>not a JSON object: %1</source>
+        <translation>不是 JSON 对象：%1</translation>
+    </message>
+    <message>
+        <source>expected a whole number of at least %1</source>
+        <translation>应为不小于 %1 的整数</translation>
+    </message>
+    <message>
+        <source>says %1 cubes, but initial.csv has %2</source>
+        <translation>给出 %1 个立方体，但 initial.csv 中有 %2 个</translation>
+    </message>
+    <message>
+        <source>says %1 cube types, but initial.csv has %2</source>
+        <translation>给出 %1 种立方体类型，但 initial.csv 中有 %2 种</translation>
+    </message>
+    <message>
+        <source>expected a number from 0 to below 1</source>
+        <translation>应为大于等于 0 且小于 1 的数</translation>
+    </message>
+    <message>
         <source>cannot write the file: no space left on the device (the old file is unchanged)</source>
         <translation>无法写入文件：设备上没有剩余空间（旧文件保持不变）</translation>
     </message>
@@ -3468,74 +3580,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>力 %1 N 超出范围（任一方向最大 %2 N）</translation>
-    </message>
-    <message>
-        <source>the planner ran out of memory</source>
-        <translation>规划器内存不足</translation>
-    </message>
-    <message>
-        <source>placing the target anywhere compares every cube with every target cell: %1 cubes are more than the %2 it takes (place the target yourself)</source>
-        <translation>任意放置目标会把每个立方体与每个目标单元比较：%1 个立方体超过了可处理的 %2 个（请自行放置目标）</translation>
-    </message>
-    <message>
-        <source>the start and the target span %1 x %2 x %3 cells, and the planner&apos;s grid over that box would have %4 cells, more than its limit of %5 (place the target nearer the start, or anywhere)</source>
-        <translation>起点和目标跨越 %1 x %2 x %3 个单元，规划器在该长方体上的网格将有 %4 个单元，超过其上限 %5（请把目标放得离起点更近，或任意放置）</translation>
-    </message>
-    <message>
-        <source>not a JSON object: %1</source>
-        <translation>不是 JSON 对象：%1</translation>
-    </message>
-    <message>
-        <source>expected a whole number of at least %1</source>
-        <translation>应为不小于 %1 的整数</translation>
-    </message>
-    <message>
-        <source>says %1 cubes, but initial.csv has %2</source>
-        <translation>给出 %1 个立方体，但 initial.csv 中有 %2 个</translation>
-    </message>
-    <message>
-        <source>says %1 cube types, but initial.csv has %2</source>
-        <translation>给出 %1 种立方体类型，但 initial.csv 中有 %2 种</translation>
-    </message>
-    <message>
-        <source>expected a number from 0 to below 1</source>
-        <translation>应为大于等于 0 且小于 1 的数</translation>
-    </message>
-    <message>
-        <source>Launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>Travel</source>
-        <translation>行进</translation>
-    </message>
-    <message>
-        <source>Catch</source>
-        <translation>捕获</translation>
-    </message>
-    <message>
-        <source>caught</source>
-        <translation>已捕获</translation>
-    </message>
-    <message>
-        <source>did not reach</source>
-        <translation>未到达</translation>
-    </message>
-    <message>
-        <source>overshot</source>
-        <translation>过冲</translation>
-    </message>
-    <message>
-        <source>hinge opened</source>
-        <translation>铰链脱开</translation>
-    </message>
-    <message>
-        <source>collision</source>
-        <translation>碰撞</translation>
-    </message>
-    <message>
-        <source>not simulated</source>
-        <translation>未仿真</translation>
     </message>
 </context>
 </TS>

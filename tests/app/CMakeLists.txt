@@ -4,13 +4,16 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
 
 evmc_add_gtest(app_model_tests
-  SOURCES project_test.cpp document_test.cpp animation_test.cpp translations_test.cpp
+  SOURCES project_test.cpp document_test.cpp animation_test.cpp scene_test.cpp translations_test.cpp
   LIBS evmc::model evmc::render Qt6::Widgets Qt6::Test)
 
 evmc_add_gtest(app_gui_tests
-  SOURCES gui_test.cpp render_test.cpp window_shot.h
+  SOURCES gui_test.cpp render_test.cpp layout_test.cpp window_shot.h
   LIBS evmc::gui Qt6::Test
   LABELS gui)
+# The layout test loads the translations the app embeds from where the build writes them.
+target_compile_definitions(app_gui_tests PRIVATE EVMC_BINARY_DIR="${PROJECT_BINARY_DIR}")
+add_dependencies(app_gui_tests evmc)
 
 # Authoring and flying a mission in the window (AuthoringTest.*): the transmitter logic behind a
 # mock port, and the CLI for run-script / export-commands of the exported script.
@@ -32,7 +35,7 @@ add_test(NAME app.render_missing_file COMMAND ${EXPECT} 2 "no-such-file.json.*ca
 add_test(NAME app.render_no_display COMMAND ${EXPECT} 3 "no display" $<TARGET_FILE:evmc>
   render ${PROJECT_SOURCE_DIR}/resources/scripts/pivot.json --out ${CMAKE_CURRENT_BINARY_DIR}/bad.png)
 set_tests_properties(app.render_no_display PROPERTIES ENVIRONMENT "DISPLAY=;WAYLAND_DISPLAY=;QT_QPA_PLATFORM=" LABELS unit)
-add_test(NAME app.bench_render COMMAND ${EXPECT} 0 "27 cubes \\(26 drawn, the rest enclosed\\), proxy, 3 frames.*ms per frame" $<TARGET_FILE:evmc>
+add_test(NAME app.bench_render COMMAND ${EXPECT} 0 "27 cubes \\(block, 27 drawn\\), proxy, 3 frames.*ms per frame" $<TARGET_FILE:evmc>
   bench-render --cubes 27 --fidelity proxy --frames 3 --size 64x64)
 
 # The reliability review's reproducers through `evmc render` (which opens projects as the window does).

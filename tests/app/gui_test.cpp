@@ -196,6 +196,12 @@ TEST_F(WindowTest, Screenshots)
     view()->setSelection({c->id});
     QTest::qWait(50);
     shot(dir + QStringLiteral("/main-window.png"));
+    view()->setShowMagnets(false);
+    view()->setShowRequirements(true);
+    QTest::qWait(50);
+    shot(dir + QStringLiteral("/occupancy.png"));
+    view()->setShowMagnets(true);
+    view()->setShowRequirements(false);
     window_->maneuverDock()->step();
     QTest::qWait(700);
     shot(dir + QStringLiteral("/maneuver.png"));

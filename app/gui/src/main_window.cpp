@@ -18,6 +18,7 @@
 #include <QMimeData>
 #include <QProcess>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSettings>
 #include <QStatusBar>
 #include <QUndoStack>
@@ -91,7 +92,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     // The panels of the other features share the right-hand column as tabs; Settings shows first.
     settingsDock->raise();
     // The first layout leaves the viewport most of the window; the saved one replaces it below.
-    resizeDocks({maneuverDock, settingsDock}, {std::min(maneuvers_->sizeHint().width() + 24, 420), std::min(settings_->sizeHint().width() + 24, 360)}, Qt::Horizontal);
+    // Each dock column as wide as its widest panel asks for (a narrower one needs a horizontal
+    // scroll bar and cuts controls off).
+    auto columnWidth = [this](Qt::DockWidgetArea area) {
+        int w = 0;
+        for (QDockWidget* d : findChildren<QDockWidget*>())
+            if (auto* scroll = qobject_cast<QScrollArea*>(d->widget()); scroll && scroll->widget() && dockWidgetArea(d) == area)
+                w = std::max(w, scroll->widget()->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 8);
+        return w;
+    };
+    resizeDocks({maneuverDock, settingsDock}, {columnWidth(Qt::LeftDockWidgetArea), columnWidth(Qt::RightDockWidgetArea)}, Qt::Horizontal);
 
     viewport_->setFidelity(settings_->fidelity());
     viewport_->setShowCubeIds(settings_->showCubeIds());
@@ -144,7 +154,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     restoreGeometry(s.value(QStringLiteral("window/geometry")).toByteArray());
     restoreState(s.value(QStringLiteral("window/state")).toByteArray());
     statusBar()->showMessage(tr("Ready. Open a project or pick a built-in script in the Maneuvers dock."));
-    newProject();
+    // The first start shows a built-in script, something to turn and fly at once; later starts
+    // begin with a new project.
+    const bool firstStart = !s.contains(QStringLiteral("window/state"));
+    if (firstStart && openFile(QStringLiteral(":/scripts/four-cube-demo.json"), false)) doc_.setFilePath(QString());
+    else newProject();
 }
 
 QDockWidget* MainWindow::addPanel(const QString& objectName, const QString& title, QWidget* panel, Qt::DockWidgetArea area)

@@ -37,6 +37,8 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     QSettings s;
     auto* layout = new QVBoxLayout(this);
     auto* form = new QFormLayout;
+    // A long label (German) puts its field on the next row rather than widening the dock.
+    form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     layout->addLayout(form);
 
     ids_ = new QCheckBox(tr("Show cube IDs"), this);
@@ -61,7 +63,7 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     fidelity_ = new QComboBox(this);
     fidelity_->addItem(tr("Detailed (frame, connectors, magnets)"), int(Fidelity::Detailed));
     fidelity_->addItem(tr("Proxy (plain cubes, fastest)"), int(Fidelity::Proxy));
-    fidelity_->setCurrentIndex(s.value(QLatin1String(keys::fidelity), 0).toInt() == int(Fidelity::Proxy) ? 1 : 0);
+    fidelity_->setCurrentIndex(s.value(QLatin1String(keys::fidelity), int(Fidelity::Detailed)).toInt() == int(Fidelity::Proxy) ? 1 : 0);
     form->addRow(tr("Render fidelity:"), fidelity_);
 
     language_ = new QComboBox(this);

@@ -3,6 +3,7 @@
 #include <QCoreApplication>
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 
 namespace evmc::app {
@@ -104,6 +105,7 @@ bool Renderer::initialize(QString* error)
     if (!build(cubeShader_, kCubeVertex, kCubeFragment) || !build(lineShader_, kLineVertex, kLineFragment)) return false;
     createMesh(proxy_, proxyCubeMesh());
     createMesh(detailed_, detailedCubeMesh());
+    createMesh(farDetailed_, farDetailedCubeMesh());
     createMesh(marker_, markerBoxMesh());
     gridVao_.create();
     gridVertices_.create();
@@ -116,25 +118,25 @@ void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& triangles)
     // Indexed: each corner shared by a face's two triangles is shaded once, a third fewer vertex
     // shader runs (which is what software renderers spend their time on).
     std::vector<MeshVertex> v;
-    std::vector<GLushort> index;
     static_assert(sizeof(MeshVertex) == 10 * sizeof(float), "MeshVertex is read as ten floats");
     std::map<std::vector<float>, GLushort> seen;
+    m.index.clear();
     for (const MeshVertex& t : triangles) {
         const float* f = t.position;
         std::vector<float> key(f, f + sizeof(MeshVertex) / sizeof(float));
         auto [it, added] = seen.emplace(std::move(key), GLushort(v.size()));
         if (added) v.push_back(t);
-        index.push_back(it->second);
+        m.index.push_back(it->second);
     }
+    m.triangleGroup = triangleGroups(triangles);
+    m.groups = 0;
+    for (int g : m.triangleGroup) m.groups |= 1u << g;
+    m.subsets.clear();
     m.vao.create();
     m.vao.bind();
     m.vertices.create();
     m.vertices.bind();
     m.vertices.allocate(v.data(), int(v.size() * sizeof(MeshVertex)));
-    m.indices.create();
-    m.indices.bind();
-    m.indices.allocate(index.data(), int(index.size() * sizeof(GLushort)));
-    m.indexCount = int(index.size());
     const int stride = sizeof(MeshVertex);
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(MeshVertex, position)));
@@ -147,28 +149,62 @@ void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& triangles)
     m.instances.create();
     m.instances.setUsagePattern(QOpenGLBuffer::StreamDraw);
     m.instances.bind();
-    const int istride = kInstanceFloats * sizeof(float);
     for (int loc = 4; loc <= 12; ++loc) {
         glEnableVertexAttribArray(GLuint(loc));
-        glVertexAttribPointer(GLuint(loc), 4, GL_FLOAT, GL_FALSE, istride, reinterpret_cast<void*>(std::size_t(loc - 4) * 4 * sizeof(float)));
         glVertexAttribDivisor(GLuint(loc), 1);
     }
     m.vao.release();
 }
 
-void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, int count)
+Renderer::Subset& Renderer::subset(Mesh& m, std::uint32_t groups)
 {
-    if (count == 0) return;
+    auto [it, added] = m.subsets.try_emplace(groups);
+    Subset& sub = it->second;
+    if (!added) return sub;
+    // The mesh's order is kept (the body last, so what sits in front of it is drawn first).
+    std::vector<GLushort> index;
+    for (std::size_t t = 0; t < m.triangleGroup.size(); ++t)
+        if (groups & (1u << m.triangleGroup[t])) index.insert(index.end(), m.index.begin() + long(3 * t), m.index.begin() + long(3 * t + 3));
+    sub.indices = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::IndexBuffer);
+    sub.indices->create();
+    sub.indices->bind();
+    sub.indices->allocate(index.data(), int(index.size() * sizeof(GLushort)));
+    sub.indexCount = int(index.size());
+    return sub;
+}
+
+void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, const std::vector<Run>& runs)
+{
+    if (data.empty()) return;
     m.vao.bind();
     m.instances.bind();
     const int bytes = int(data.size() * sizeof(float));
+    const int count = int(data.size() / kInstanceFloats);
     if (count > m.instanceCapacity) {
         m.instances.allocate(data.data(), bytes);
         m.instanceCapacity = count;
     } else {
         m.instances.write(0, data.data(), bytes);
     }
-    glDrawElementsInstanced(GL_TRIANGLES, m.indexCount, GL_UNSIGNED_SHORT, nullptr, count);
+    // One draw per set of open groups, each with only the triangles that can be seen; the instance
+    // attributes are pointed at the run's first instance (GL 3.3 has no base instance).
+    const int istride = kInstanceFloats * sizeof(float);
+    std::size_t first = 0;
+    for (const Run& r : runs) {
+        Subset& sub = subset(m, r.groups & m.groups);
+        m.instances.bind();
+        for (int loc = 4; loc <= 12; ++loc)
+            glVertexAttribPointer(GLuint(loc), 4, GL_FLOAT, GL_FALSE, istride,
+                                  reinterpret_cast<void*>(first * istride + std::size_t(loc - 4) * 4 * sizeof(float)));
+        if (sub.indexCount > 0) {
+            sub.indices->bind();
+            glDrawElementsInstanced(GL_TRIANGLES, sub.indexCount, GL_UNSIGNED_SHORT, nullptr, r.count);
+            stats_.triangles += 1LL * sub.indexCount / 3 * r.count;
+            ++stats_.drawCalls;
+        }
+        stats_.instances += r.count;
+        first += std::size_t(r.count);
+    }
     m.vao.release();
 }
 
@@ -205,6 +241,35 @@ void Renderer::drawGrid(const Scene& s, const QMatrix4x4& viewProj)
     gridVao_.release();
 }
 
+void Renderer::drawCubes(Mesh& mesh, const Scene& s, const std::vector<int>& which)
+{
+    // Grouped by open groups, each group in the order of its nearest cube, which keeps the order
+    // mostly front to back.
+    std::map<std::uint32_t, int> bucketOf;
+    std::vector<std::vector<int>> buckets;
+    for (int k : which) {
+        const std::uint32_t g = s.cubes[k].openGroups & mesh.groups;
+        if (g == 0) continue;
+        auto [it, added] = bucketOf.try_emplace(g, int(buckets.size()));
+        if (added) buckets.emplace_back();
+        buckets[it->second].push_back(k);
+    }
+    scratch_.clear();
+    scratch_.reserve(which.size() * kInstanceFloats);
+    runs_.clear();
+    for (const auto& [groups, b] : bucketOf) runs_.push_back({groups, 0});
+    std::sort(runs_.begin(), runs_.end(), [&](const Run& a, const Run& b) { return bucketOf[a.groups] < bucketOf[b.groups]; });
+    for (Run& r : runs_) {
+        const std::vector<int>& bucket = buckets[bucketOf[r.groups]];
+        r.count = int(bucket.size());
+        for (int k : bucket) {
+            const CubeInstance& c = s.cubes[k];
+            appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+        }
+    }
+    drawInstances(mesh, scratch_, runs_);
+}
+
 void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
 {
     if (!ready_) return;
@@ -229,6 +294,7 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
     cubeShader_->setUniformValue("uPositive", palette::positive);
     cubeShader_->setUniformValue("uNegative", palette::negative);
     cubeShader_->setUniformValue("uOff", palette::off);
+    stats_ = {};
     // Nearest first, so the depth test rejects hidden fragments before they are shaded (a large
     // lattice is mostly cubes behind cubes).
     order_.resize(s.cubes.size());
@@ -240,35 +306,70 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         depth_[k] = (at - eye).lengthSquared();
     }
     std::sort(order_.begin(), order_.end(), [&](int a, int b) { return depth_[a] < depth_[b]; });
-    scratch_.clear();
-    scratch_.reserve(s.cubes.size() * kInstanceFloats);
-    for (int k : order_) {
-        const CubeInstance& c = s.cubes[k];
-        appendInstance(scratch_, c.model, c.colour, c.polarity, c.glow);
+    if (s.fidelity == Fidelity::Proxy) {
+        drawCubes(proxy_, s, order_);
+    } else {
+        // A cube less than kFarPixels tall on screen gets the far mesh: with its magnets a few
+        // pixels wide, the detailed mesh's bars and connectors would be sub-pixel triangles (which
+        // a software rasterizer pays for as much as large ones).
+        constexpr float kFarPixels = 20.0f;
+        const float pixelsAtUnitDistance = float(pixels.height()) / (2.0f * std::tan(qDegreesToRadians(camera.fovy_deg) / 2));
+        const float farFrom2 = (pixelsAtUnitDistance / kFarPixels) * (pixelsAtUnitDistance / kFarPixels);
+        near_.clear();
+        far_.clear();
+        for (int k : order_) (depth_[k] > farFrom2 ? far_ : near_).push_back(k);
+        drawCubes(detailed_, s, near_);
+        drawCubes(farDetailed_, s, far_);
     }
-    drawInstances(s.fidelity == Fidelity::Proxy ? proxy_ : detailed_, scratch_, int(s.cubes.size()));
 
     if (s.grid) drawGrid(s, viewProj);
 
     if (!s.markers.empty()) {
-        // Translucent boxes after everything opaque, without writing depth, so cubes behind show.
-        glEnable(GL_BLEND);
-        // The destination alpha stays 1: the viewport's framebuffer is composited with its alpha,
-        // and a translucent alpha there would show as false colours.
-        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-        glDepthMask(GL_FALSE);
+        // Each marked cell's 12 edges as thin opaque bars, depth-tested like the cubes.
         cubeShader_->bind();
         scratch_.clear();
         const std::array<float, 12> none{};
+        constexpr float kBar = 0.035f;
+        int bars = 0;
         for (const CellMarker& m : s.markers) {
+            const float h = m.aroundCube ? 0.53f : 0.47f;
+            for (int a = 0; a < 3; ++a)
+                for (int s1 : {-1, 1})
+                    for (int s2 : {-1, 1}) {
+                        QVector3D at = m.centre, scale(kBar, kBar, kBar);
+                        at[(a + 1) % 3] += s1 * h;
+                        at[(a + 2) % 3] += s2 * h;
+                        scale[a] = 2 * h + kBar;
+                        QMatrix4x4 t;
+                        t.translate(at);
+                        t.scale(scale);
+                        appendInstance(scratch_, t, QVector4D(m.colour.toVector3D(), 1.0f), none, QVector4D());
+                        ++bars;
+                    }
+        }
+        drawInstances(marker_, scratch_, {{kAllGroups, bars}});
+        // The light fill of empty cells after everything opaque, without writing depth, so the
+        // cubes behind show; cells with a cube in them get none.
+        scratch_.clear();
+        int fills = 0;
+        for (const CellMarker& m : s.markers) {
+            if (m.aroundCube) continue;
             QMatrix4x4 t;
             t.translate(m.centre);
-            t.scale(0.92f); // a gap between neighbouring cells, so each reads as one cell
+            t.scale(0.94f);
             appendInstance(scratch_, t, m.colour, none, QVector4D());
+            ++fills;
         }
-        drawInstances(marker_, scratch_, int(s.markers.size()));
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
+        if (fills > 0) {
+            glEnable(GL_BLEND);
+            // The destination alpha stays 1: the viewport's framebuffer is composited with its alpha,
+            // and a translucent alpha there would show as false colours.
+            glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+            glDepthMask(GL_FALSE);
+            drawInstances(marker_, scratch_, {{kAllGroups, fills}});
+            glDepthMask(GL_TRUE);
+            glDisable(GL_BLEND);
+        }
     }
     cubeShader_->release();
     // QPainter draws over this (overlay) and expects neither culling nor depth testing.
@@ -279,10 +380,11 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
 void Renderer::release()
 {
     if (!ready_) return;
-    for (Mesh* m : {&proxy_, &detailed_, &marker_}) {
+    for (Mesh* m : {&proxy_, &detailed_, &farDetailed_, &marker_}) {
         m->vao.destroy();
         m->vertices.destroy();
-        m->indices.destroy();
+        for (auto& [groups, sub] : m->subsets) sub.indices->destroy();
+        m->subsets.clear();
         m->instances.destroy();
     }
     gridVao_.destroy();

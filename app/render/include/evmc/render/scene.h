@@ -24,17 +24,23 @@ struct CubeInstance {
     QVector4D colour;                 // body colour, alpha
     std::array<float, 12> polarity{}; // body-frame polarity per magnet: -1, 0, +1
     QVector4D glow;                   // highlight colour (rgb) and strength (a)
+    // The neighbour groups (cube_mesh.h, body frame) that can be seen: bit g is clear when every
+    // cell around that part of the cube is occupied. Computed from the lattice, not the camera.
+    std::uint32_t openGroups = kAllGroups;
 };
 
+// A cell outlined by its 12 edges (opaque bars); an empty cell also gets a light translucent
+// fill, a cell with a cube in it is outlined just outside the cube and never tinted.
 struct CellMarker {
     QVector3D centre;
-    QVector4D colour; // translucent
+    QVector4D colour; // rgb of the outline; a: the fill's opacity (empty cells)
+    bool aroundCube = false;
 };
 
 struct Scene {
     Fidelity fidelity = Fidelity::Detailed;
     std::vector<CubeInstance> cubes; // the visible ones
-    int hiddenCubes = 0;             // enclosed on all six faces, so not drawn
+    int hiddenCubes = 0;             // enclosed by all 26 neighbours, so not drawn
     std::vector<CellMarker> markers;
     bool grid = true;
     float groundY = -0.5f;
@@ -49,8 +55,8 @@ inline const QVector4D body{0.86f, 0.84f, 0.78f, 1.0f};
 inline const QVector4D selected{1.0f, 0.62f, 0.15f, 0.55f};   // glow
 inline const QVector4D hovered{1.0f, 1.0f, 0.55f, 0.30f};     // glow
 inline const QVector4D blocking{0.95f, 0.10f, 0.10f, 0.70f};  // glow
-inline const QVector4D mustBeEmpty{0.20f, 0.85f, 0.35f, 0.28f};
-inline const QVector4D mustBeOccupied{0.95f, 0.75f, 0.10f, 0.35f};
+inline const QVector4D mustBeEmpty{0.20f, 0.85f, 0.35f, 0.12f};
+inline const QVector4D mustBeOccupied{0.95f, 0.75f, 0.10f, 0.12f};
 inline const QVector3D positive{0.86f, 0.12f, 0.10f}; // red, as in the paper
 inline const QVector3D negative{0.12f, 0.30f, 0.90f}; // blue
 inline const QVector3D off{0.55f, 0.55f, 0.55f};      // grey
@@ -66,6 +72,9 @@ struct ViewState {
     std::map<int, std::array<int, 12>> polarity; // cube ID -> body polarities of magnets 1..12
     int movingCube = 0;                      // the animated cube, 0 when none
     QMatrix4x4 movingTransform;              // world transform applied to it on top of its cell
+    // Cubes drawn away from their cells (a physics preview's poses): drawn whole, and their cells
+    // count as empty for their neighbours.
+    std::set<int> unanchored;
 };
 
 QMatrix4x4 cubeMatrix(const core::Vec3i& cell, const core::Orientation& o);
