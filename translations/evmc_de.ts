@@ -95,9 +95,9 @@
     </message>
     <message numerus="yes">
         <source>Delete %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Schritt löschen</numerusform>
+            <numerusform>%n Schritte löschen</numerusform>
         </translation>
     </message>
     <message>
@@ -106,9 +106,9 @@
     </message>
     <message numerus="yes">
         <source>Duplicate %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Schritt duplizieren</numerusform>
+            <numerusform>%n Schritte duplizieren</numerusform>
         </translation>
     </message>
     <message>
@@ -133,16 +133,16 @@
     </message>
     <message numerus="yes">
         <source>Move %n steps up</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Schritt nach oben</numerusform>
+            <numerusform>%n Schritte nach oben</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Move %n steps down</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Schritt nach unten</numerusform>
+            <numerusform>%n Schritte nach unten</numerusform>
         </translation>
     </message>
     <message>
@@ -163,9 +163,9 @@
     </message>
     <message numerus="yes">
         <source>Reorder %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n Schritt umordnen</numerusform>
+            <numerusform>%n Schritte umordnen</numerusform>
         </translation>
     </message>
     <message>
@@ -781,9 +781,9 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     </message>
     <message numerus="yes">
         <source>Plan of %n maneuver(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Plan mit %n Manöver</numerusform>
+            <numerusform>Plan mit %n Manövern</numerusform>
         </translation>
     </message>
     <message>

@@ -95,9 +95,9 @@
     </message>
     <message numerus="yes">
         <source>Delete %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Supprimer %n étape</numerusform>
+            <numerusform>Supprimer %n étapes</numerusform>
         </translation>
     </message>
     <message>
@@ -106,9 +106,9 @@
     </message>
     <message numerus="yes">
         <source>Duplicate %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Dupliquer %n étape</numerusform>
+            <numerusform>Dupliquer %n étapes</numerusform>
         </translation>
     </message>
     <message>
@@ -133,16 +133,16 @@
     </message>
     <message numerus="yes">
         <source>Move %n steps up</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Monter %n étape</numerusform>
+            <numerusform>Monter %n étapes</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Move %n steps down</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Descendre %n étape</numerusform>
+            <numerusform>Descendre %n étapes</numerusform>
         </translation>
     </message>
     <message>
@@ -163,9 +163,9 @@
     </message>
     <message numerus="yes">
         <source>Reorder %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Réordonner %n étape</numerusform>
+            <numerusform>Réordonner %n étapes</numerusform>
         </translation>
     </message>
     <message>
@@ -781,9 +781,9 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     </message>
     <message numerus="yes">
         <source>Plan of %n maneuver(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>Plan de %n manœuvre</numerusform>
+            <numerusform>Plan de %n manœuvres</numerusform>
         </translation>
     </message>
     <message>

@@ -93,8 +93,8 @@
     </message>
     <message numerus="yes">
         <source>Delete %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>删除 %n 个步骤</numerusform>
         </translation>
     </message>
     <message>
@@ -103,8 +103,8 @@
     </message>
     <message numerus="yes">
         <source>Duplicate %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>复制 %n 个步骤</numerusform>
         </translation>
     </message>
     <message>
@@ -129,14 +129,14 @@
     </message>
     <message numerus="yes">
         <source>Move %n steps up</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>上移 %n 个步骤</numerusform>
         </translation>
     </message>
     <message numerus="yes">
         <source>Move %n steps down</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>下移 %n 个步骤</numerusform>
         </translation>
     </message>
     <message>
@@ -157,8 +157,8 @@
     </message>
     <message numerus="yes">
         <source>Reorder %n steps</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>重新排序 %n 个步骤</numerusform>
         </translation>
     </message>
     <message>
@@ -772,8 +772,8 @@ Make this configuration the new start? The steps before it leave the script (Und
     </message>
     <message numerus="yes">
         <source>Plan of %n maneuver(s)</source>
-        <translation type="unfinished">
-            <numerusform></numerusform>
+        <translation>
+            <numerusform>%n 个机动的规划</numerusform>
         </translation>
     </message>
     <message>

@@ -96,11 +96,15 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
     grid->addWidget(open, (n + 1) / 2, 0, 1, 2);
     layout->addWidget(builtIns);
 
-    auto* transport = new QHBoxLayout;
+    // Two rows of three: five labelled buttons in one row would need more than a dock's width
+    // in the longer languages (German at 1280x800).
+    auto* transport = new QGridLayout;
+    int transportCount = 0;
     auto button = [&](QStyle::StandardPixmap icon, const QString& text, const QString& tip) {
         auto* b = new QPushButton(style()->standardIcon(icon), text, this);
         b->setToolTip(tip);
-        transport->addWidget(b);
+        transport->addWidget(b, transportCount / 3, transportCount % 3);
+        ++transportCount;
         return b;
     };
     stepButton_ = button(QStyle::SP_MediaSkipForward, tr("Step"), tr("Run the current step"));
