@@ -30,8 +30,8 @@ int main(int argc, char** argv)
 
     using evmc::app::cli::Needs;
     // `evmc FILE` (a project, script or shape; the desktop entry's %f) opens the window with it.
-    const bool openInWindow = arguments.size() == 2 && !evmc::app::cli::findCommand(arguments) &&
-                              QFileInfo(arguments.at(1)).isFile();
+    const bool openInWindow =
+        arguments.size() == 2 && !evmc::app::cli::findCommand(arguments) && QFileInfo(arguments.at(1)).isFile();
     if (!openInWindow && evmc::app::cli::isCommandLine(arguments)) {
         const auto* command = evmc::app::cli::findCommand(arguments);
         const Needs needs = command ? command->needs : Needs::Core;
@@ -41,13 +41,14 @@ int main(int argc, char** argv)
             setIdentity();
             return evmc::app::cli::run(arguments);
         }
-        if (needs == Needs::Widgets) qputenv("QT_QPA_PLATFORM", "offscreen");
+        if (needs == Needs::Widgets)
+            qputenv("QT_QPA_PLATFORM", "offscreen");
         else if (qEnvironmentVariableIsEmpty("DISPLAY") && qEnvironmentVariableIsEmpty("WAYLAND_DISPLAY") &&
                  qEnvironmentVariableIsEmpty("QT_QPA_PLATFORM")) {
             std::fprintf(stderr, "evmc: %s\n",
-                         qPrintable(QCoreApplication::translate("evmc::app::cli::Text",
-                                                                "no display: this command needs an X or Wayland display for "
-                                                                "OpenGL (for example run it under xvfb-run)")));
+                         qPrintable(QCoreApplication::translate(
+                             "evmc::app::cli::Text", "no display: this command needs an X or Wayland display for "
+                                                     "OpenGL (for example run it under xvfb-run)")));
             return evmc::app::cli::kExitFailure;
         }
         QApplication app(argc, argv);

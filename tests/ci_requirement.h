@@ -19,8 +19,8 @@ inline bool inCi()
 } // namespace evmc::test
 
 // Use inside a test (or SetUp) in place of GTEST_SKIP() for a missing declared dependency.
-#define EVMC_SKIP_OR_FAIL_IN_CI(why)                                                                  \
-    do {                                                                                              \
-        if (::evmc::test::inCi()) GTEST_FAIL() << "CI=true and a declared dependency is missing: " << why; \
-        GTEST_SKIP() << why;                                                                          \
+#define EVMC_SKIP_OR_FAIL_IN_CI(why)                                                                                   \
+    do {                                                                                                               \
+        if (::evmc::test::inCi()) GTEST_FAIL() << "CI=true and a declared dependency is missing: " << why;             \
+        GTEST_SKIP() << why;                                                                                           \
     } while (0)

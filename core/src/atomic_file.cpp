@@ -27,15 +27,19 @@ Diagnostic failure(const std::string& path, int error)
 #ifdef EDQUOT
     case EDQUOT:
 #endif
-        return {where, {EVMC_MSG("cannot write the file: no space left on the device (the old file is unchanged)"), {}}};
+        return {where,
+                {EVMC_MSG("cannot write the file: no space left on the device (the old file is unchanged)"), {}}};
     case EROFS: return {where, {EVMC_MSG("cannot write the file: the file system is read-only"), {}}};
     case EACCES:
     case EPERM: return {where, {EVMC_MSG("cannot write the file: permission denied"), {}}};
     case ENOENT:
     case ENOTDIR: return {where, {EVMC_MSG("cannot write the file: its folder does not exist"), {}}};
     case EISDIR: return {where, {EVMC_MSG("cannot write the file: it is a folder"), {}}};
-    case EFBIG: return {where, {EVMC_MSG("cannot write the file: too large for the file system (the old file is unchanged)"), {}}};
-    default: return {where, {EVMC_MSG("cannot write the file: %1 (the old file is unchanged)"), {std::strerror(error)}}};
+    case EFBIG:
+        return {where,
+                {EVMC_MSG("cannot write the file: too large for the file system (the old file is unchanged)"), {}}};
+    default:
+        return {where, {EVMC_MSG("cannot write the file: %1 (the old file is unchanged)"), {std::strerror(error)}}};
     }
 }
 

@@ -22,7 +22,10 @@ void CellMap::set(const Vec3i& c, int value)
     for (;; i = (i + 1) & mask_) {
         Entry& e = entries_[i];
         if (e.value == kNone) break;
-        if (e.key == k) { e.value = value; return; }
+        if (e.key == k) {
+            e.value = value;
+            return;
+        }
     }
     if ((size_ + 1) * 2 > entries_.size()) {
         rehash(entries_.size() * 2);

@@ -10,7 +10,8 @@ std::optional<std::int16_t> encodeAssignment(const MagnetAssignment& a)
 {
     if (a.cube_id < 1 || a.cube_id > evmc::protocol::kMaxCubeId) return std::nullopt;
     std::int16_t w = 0;
-    if (!evmc::protocol::encodeMagnetCommand(static_cast<std::uint16_t>(a.cube_id), static_cast<std::uint8_t>(a.magnet_id),
+    if (!evmc::protocol::encodeMagnetCommand(static_cast<std::uint16_t>(a.cube_id),
+                                             static_cast<std::uint8_t>(a.magnet_id),
                                              static_cast<std::int8_t>(a.polarity), &w))
         return std::nullopt;
     return w;
@@ -30,7 +31,8 @@ ScheduleResult commandSchedule(const ReplayResult& replayed, int end_step)
                 c.phase = phase;
                 c.release = release;
                 c.assignment = a;
-                if (auto w = encodeAssignment(a)) c.word = *w;
+                if (auto w = encodeAssignment(a))
+                    c.word = *w;
                 else if (std::find(out.unaddressable_cubes.begin(), out.unaddressable_cubes.end(), a.cube_id) ==
                          out.unaddressable_cubes.end())
                     out.unaddressable_cubes.push_back(a.cube_id);

@@ -41,16 +41,23 @@ int magnetAtOffset(const Vec3i& offset2)
     // An edge midpoint has exactly one zero coordinate and two of magnitude 1.
     int zeros = 0, axis = -1;
     for (int k = 0; k < 3; ++k) {
-        if (offset2[k] == 0) { ++zeros; axis = k; }
-        else if (offset2[k] != 1 && offset2[k] != -1) return 0;
+        if (offset2[k] == 0) {
+            ++zeros;
+            axis = k;
+        } else if (offset2[k] != 1 && offset2[k] != -1)
+            return 0;
     }
     if (zeros != 1) return 0;
     const int b = offset2[(axis + 1) % 3], c = offset2[(axis + 2) % 3];
     int k;
-    if (b < 0 && c < 0) k = 0;
-    else if (b > 0 && c < 0) k = 1;
-    else if (b > 0 && c > 0) k = 2;
-    else k = 3;
+    if (b < 0 && c < 0)
+        k = 0;
+    else if (b > 0 && c < 0)
+        k = 1;
+    else if (b > 0 && c > 0)
+        k = 2;
+    else
+        k = 3;
     return axis * 4 + k + 1;
 }
 

@@ -74,7 +74,10 @@ private:
     char peek() const { return text_[pos_]; }
     void advance()
     {
-        if (text_[pos_] == '\n') { ++line_; lineStart_ = pos_ + 1; }
+        if (text_[pos_] == '\n') {
+            ++line_;
+            lineStart_ = pos_ + 1;
+        }
         ++pos_;
     }
     void skipSpace()
@@ -91,11 +94,25 @@ private:
         const char ch = peek();
         if (ch == '{') return parseObject(v, depth);
         if (ch == '[') return parseArray(v, depth);
-        if (ch == '"') { v.type = Type::String; return parseString(v.string); }
+        if (ch == '"') {
+            v.type = Type::String;
+            return parseString(v.string);
+        }
         if (ch == '-' || (ch >= '0' && ch <= '9')) return parseNumber(v);
-        if (literal("true")) { v.type = Type::Bool; v.boolean = true; return true; }
-        if (literal("false")) { v.type = Type::Bool; v.boolean = false; return true; }
-        if (literal("null")) { v.type = Type::Null; return true; }
+        if (literal("true")) {
+            v.type = Type::Bool;
+            v.boolean = true;
+            return true;
+        }
+        if (literal("false")) {
+            v.type = Type::Bool;
+            v.boolean = false;
+            return true;
+        }
+        if (literal("null")) {
+            v.type = Type::Null;
+            return true;
+        }
         return fail(std::string("unexpected character '") + ch + "'");
     }
 
@@ -111,7 +128,10 @@ private:
         v.type = Type::Object;
         advance();
         skipSpace();
-        if (!atEnd() && peek() == '}') { advance(); return true; }
+        if (!atEnd() && peek() == '}') {
+            advance();
+            return true;
+        }
         for (;;) {
             skipSpace();
             if (atEnd() || peek() != '"') return fail("expected a quoted key");
@@ -126,8 +146,14 @@ private:
             v.object.emplace_back(std::move(key), std::move(child));
             skipSpace();
             if (atEnd()) return fail("unexpected end inside an object");
-            if (peek() == ',') { advance(); continue; }
-            if (peek() == '}') { advance(); return true; }
+            if (peek() == ',') {
+                advance();
+                continue;
+            }
+            if (peek() == '}') {
+                advance();
+                return true;
+            }
             return fail("expected ',' or '}'");
         }
     }
@@ -137,7 +163,10 @@ private:
         v.type = Type::Array;
         advance();
         skipSpace();
-        if (!atEnd() && peek() == ']') { advance(); return true; }
+        if (!atEnd() && peek() == ']') {
+            advance();
+            return true;
+        }
         for (;;) {
             skipSpace();
             Value child;
@@ -145,17 +174,26 @@ private:
             v.array.push_back(std::move(child));
             skipSpace();
             if (atEnd()) return fail("unexpected end inside an array");
-            if (peek() == ',') { advance(); continue; }
-            if (peek() == ']') { advance(); return true; }
+            if (peek() == ',') {
+                advance();
+                continue;
+            }
+            if (peek() == ']') {
+                advance();
+                return true;
+            }
             return fail("expected ',' or ']'");
         }
     }
 
     static void appendUtf8(std::string& s, unsigned cp)
     {
-        if (cp < 0x80) s += static_cast<char>(cp);
-        else if (cp < 0x800) { s += static_cast<char>(0xC0 | (cp >> 6)); s += static_cast<char>(0x80 | (cp & 0x3F)); }
-        else if (cp < 0x10000) {
+        if (cp < 0x80)
+            s += static_cast<char>(cp);
+        else if (cp < 0x800) {
+            s += static_cast<char>(0xC0 | (cp >> 6));
+            s += static_cast<char>(0x80 | (cp & 0x3F));
+        } else if (cp < 0x10000) {
             s += static_cast<char>(0xE0 | (cp >> 12));
             s += static_cast<char>(0x80 | ((cp >> 6) & 0x3F));
             s += static_cast<char>(0x80 | (cp & 0x3F));
@@ -174,10 +212,14 @@ private:
             if (atEnd()) return fail("unexpected end in a \\u escape");
             const char h = peek();
             out <<= 4;
-            if (h >= '0' && h <= '9') out |= static_cast<unsigned>(h - '0');
-            else if (h >= 'a' && h <= 'f') out |= static_cast<unsigned>(h - 'a' + 10);
-            else if (h >= 'A' && h <= 'F') out |= static_cast<unsigned>(h - 'A' + 10);
-            else return fail("bad hex digit in a \\u escape");
+            if (h >= '0' && h <= '9')
+                out |= static_cast<unsigned>(h - '0');
+            else if (h >= 'a' && h <= 'f')
+                out |= static_cast<unsigned>(h - 'a' + 10);
+            else if (h >= 'A' && h <= 'F')
+                out |= static_cast<unsigned>(h - 'A' + 10);
+            else
+                return fail("bad hex digit in a \\u escape");
             advance();
         }
         return true;
@@ -189,9 +231,16 @@ private:
         for (;;) {
             if (atEnd()) return fail("unterminated string");
             const char ch = peek();
-            if (ch == '"') { advance(); return true; }
+            if (ch == '"') {
+                advance();
+                return true;
+            }
             if (static_cast<unsigned char>(ch) < 0x20) return fail("control character inside a string");
-            if (ch != '\\') { out += ch; advance(); continue; }
+            if (ch != '\\') {
+                out += ch;
+                advance();
+                continue;
+            }
             advance();
             if (atEnd()) return fail("unterminated string");
             const char e = peek();
@@ -210,7 +259,8 @@ private:
                 if (!hex4(cp)) return false;
                 if (cp >= 0xD800 && cp < 0xDC00) {
                     if (text_.substr(pos_, 2) != "\\u") return fail("unpaired surrogate in a \\u escape");
-                    advance(); advance();
+                    advance();
+                    advance();
                     unsigned lo;
                     if (!hex4(lo)) return false;
                     if (lo < 0xDC00 || lo > 0xDFFF) return fail("unpaired surrogate in a \\u escape");
@@ -231,8 +281,10 @@ private:
         const std::size_t start = pos_;
         if (peek() == '-') advance();
         if (atEnd() || !(peek() >= '0' && peek() <= '9')) return fail("bad number");
-        if (peek() == '0') advance();
-        else while (!atEnd() && peek() >= '0' && peek() <= '9') advance();
+        if (peek() == '0')
+            advance();
+        else
+            while (!atEnd() && peek() >= '0' && peek() <= '9') advance();
         if (!atEnd() && peek() == '.') {
             advance();
             if (atEnd() || !(peek() >= '0' && peek() <= '9')) return fail("bad number: digits must follow '.'");
@@ -241,7 +293,8 @@ private:
         if (!atEnd() && (peek() == 'e' || peek() == 'E')) {
             advance();
             if (!atEnd() && (peek() == '+' || peek() == '-')) advance();
-            if (atEnd() || !(peek() >= '0' && peek() <= '9')) return fail("bad number: digits must follow the exponent");
+            if (atEnd() || !(peek() >= '0' && peek() <= '9'))
+                return fail("bad number: digits must follow the exponent");
             while (!atEnd() && peek() >= '0' && peek() <= '9') advance();
         }
         const std::string s(text_.substr(start, pos_ - start));
@@ -298,7 +351,10 @@ void Writer::newline()
 
 void Writer::separate()
 {
-    if (afterKey_) { afterKey_ = false; return; }
+    if (afterKey_) {
+        afterKey_ = false;
+        return;
+    }
     if (stack_.empty()) return;
     Level& l = stack_.back();
     if (l.count++) out_ += l.inline_ ? ", " : ",";
@@ -347,10 +403,30 @@ Writer& Writer::key(std::string_view k)
     return *this;
 }
 
-Writer& Writer::value(std::string_view s) { separate(); out_ += quote(s); return *this; }
-Writer& Writer::value(int i) { separate(); out_ += std::to_string(i); return *this; }
-Writer& Writer::value(bool b) { separate(); out_ += b ? "true" : "false"; return *this; }
-Writer& Writer::null() { separate(); out_ += "null"; return *this; }
+Writer& Writer::value(std::string_view s)
+{
+    separate();
+    out_ += quote(s);
+    return *this;
+}
+Writer& Writer::value(int i)
+{
+    separate();
+    out_ += std::to_string(i);
+    return *this;
+}
+Writer& Writer::value(bool b)
+{
+    separate();
+    out_ += b ? "true" : "false";
+    return *this;
+}
+Writer& Writer::null()
+{
+    separate();
+    out_ += "null";
+    return *this;
+}
 Writer& Writer::value(double d)
 {
     // JSON has no NaN or infinity; null makes a reader that wants a number say so.

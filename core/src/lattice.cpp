@@ -112,7 +112,10 @@ std::vector<std::vector<int>> Lattice::components() const
             comp.push_back(cubes_[i].id);
             for (const Vec3i& d : kFaceDirections) {
                 const int j = cells_.find(cubes_[i].cell + d);
-                if (j != CellMap::kNone && !seen[j]) { seen[j] = 1; stack.push_back(j); }
+                if (j != CellMap::kNone && !seen[j]) {
+                    seen[j] = 1;
+                    stack.push_back(j);
+                }
             }
         }
         std::sort(comp.begin(), comp.end());

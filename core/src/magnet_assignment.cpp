@@ -35,8 +35,8 @@ struct Builder {
     int nextPair = 0;
 
     // One magnet of `cube` (at `cell` with orientation `o`) on the world edge `centre2`.
-    MagnetAssignment magnet(int cubeId, const Vec3i& cell, const Orientation& o, const Vec3i& centre2, int worldPolarity,
-                            MagnetRole role, int pair) const
+    MagnetAssignment magnet(int cubeId, const Vec3i& cell, const Orientation& o, const Vec3i& centre2,
+                            int worldPolarity, MagnetRole role, int pair) const
     {
         const int id = magnetAtWorldEdge(cell, o, centre2);
         if (id == 0) throw std::logic_error("magnet assignment: edge not on cube");

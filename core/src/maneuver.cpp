@@ -166,18 +166,14 @@ Resolution resolve(const Lattice& lat, const ManeuverRequest& req)
     return out;
 }
 
-void apply(Lattice& lattice, const ResolvedManeuver& m)
-{
-    lattice.place(m.cube_id, m.to, m.final_orientation);
-}
+void apply(Lattice& lattice, const ResolvedManeuver& m) { lattice.place(m.cube_id, m.to, m.final_orientation); }
 
 Message Refusal::message() const
 {
     const std::string cube = std::to_string(request.cube_id);
     const std::string plane = std::string(1, axisName(request.axis));
     switch (kind) {
-    case RefusalKind::UnknownCube:
-        return {EVMC_MSG("there is no cube %1"), {cube}};
+    case RefusalKind::UnknownCube: return {EVMC_MSG("there is no cube %1"), {cube}};
     case RefusalKind::UnknownPivot:
         return {EVMC_MSG("the named pivot cube %1 does not exist"), {std::to_string(request.pivot_id)}};
     case RefusalKind::PivotNotNeighbour:

@@ -77,9 +77,12 @@ std::optional<Orientation> Orientation::parse(std::string_view text)
         if (sign != '+' && sign != '-') return std::nullopt;
         int row;
         switch (ax) {
-        case 'X': case 'x': row = 0; break;
-        case 'Y': case 'y': row = 1; break;
-        case 'Z': case 'z': row = 2; break;
+        case 'X':
+        case 'x': row = 0; break;
+        case 'Y':
+        case 'y': row = 1; break;
+        case 'Z':
+        case 'z': row = 2; break;
         default: return std::nullopt;
         }
         if (o.m_[row * 3 + 0] || o.m_[row * 3 + 1] || o.m_[row * 3 + 2]) return std::nullopt;

@@ -54,27 +54,31 @@ void validateConfiguration(const std::vector<Cube>& cubes, const std::vector<Loc
     for (std::size_t k = 0; k < cubes.size(); ++k) {
         const Cube& c = cubes[k];
         if (c.id < 1 || c.id > kMaxCubeIdInLattice) {
-            errors.push_back({loc(k), {EVMC_MSG("cube ID %1 is out of range (1..%2)"),
-                                       {std::to_string(c.id), std::to_string(kMaxCubeIdInLattice)}}});
+            errors.push_back({loc(k),
+                              {EVMC_MSG("cube ID %1 is out of range (1..%2)"),
+                               {std::to_string(c.id), std::to_string(kMaxCubeIdInLattice)}}});
             continue;
         }
         bool bad = false;
         for (int a = 0; a < 3; ++a)
             if (std::abs(c.cell[a]) > kMaxCoordinate) bad = true;
         if (bad) {
-            errors.push_back({loc(k), {EVMC_MSG("cell %1 of cube %2 is out of range (coordinates within +-%3)"),
-                                       {toString(c.cell), std::to_string(c.id), std::to_string(kMaxCoordinate)}}});
+            errors.push_back({loc(k),
+                              {EVMC_MSG("cell %1 of cube %2 is out of range (coordinates within +-%3)"),
+                               {toString(c.cell), std::to_string(c.id), std::to_string(kMaxCoordinate)}}});
             continue;
         }
         if (auto it = ids.find(c.id); it != ids.end()) {
             const Location first = loc(it->second);
-            errors.push_back({loc(k), {EVMC_MSG("duplicate cube ID %1 (first used at line %2)"),
-                                       {std::to_string(c.id), std::to_string(first.line)}}});
+            errors.push_back({loc(k),
+                              {EVMC_MSG("duplicate cube ID %1 (first used at line %2)"),
+                               {std::to_string(c.id), std::to_string(first.line)}}});
             continue;
         }
         if (auto it = cells.find(c.cell); it != cells.end()) {
-            errors.push_back({loc(k), {EVMC_MSG("cube %1 is in cell %2, which cube %3 already occupies"),
-                                       {std::to_string(c.id), toString(c.cell), std::to_string(cubes[it->second].id)}}});
+            errors.push_back({loc(k),
+                              {EVMC_MSG("cube %1 is in cell %2, which cube %3 already occupies"),
+                               {std::to_string(c.id), toString(c.cell), std::to_string(cubes[it->second].id)}}});
             continue;
         }
         ids[c.id] = k;
@@ -85,12 +89,14 @@ void validateConfiguration(const std::vector<Cube>& cubes, const std::vector<Loc
     if (comps.size() > 1) {
         for (std::size_t n = 1; n < comps.size(); ++n) {
             std::string list;
-            for (std::size_t m = 0; m < comps[n].size() && m < 10; ++m) list += (m ? ", " : "") + std::to_string(comps[n][m]);
+            for (std::size_t m = 0; m < comps[n].size() && m < 10; ++m)
+                list += (m ? ", " : "") + std::to_string(comps[n][m]);
             if (comps[n].size() > 10) list += ", ...";
             const std::size_t firstCube = ids[comps[n][0]];
-            errors.push_back({loc(firstCube), {EVMC_MSG("the shape is not face-connected: cubes %1 touch no face of the "
-                                                        "largest group (%2 cubes)"),
-                                               {list, std::to_string(comps[0].size())}}});
+            errors.push_back({loc(firstCube),
+                              {EVMC_MSG("the shape is not face-connected: cubes %1 touch no face of the "
+                                        "largest group (%2 cubes)"),
+                               {list, std::to_string(comps[0].size())}}});
         }
     }
 }
@@ -144,7 +150,8 @@ public:
             return std::nullopt;
         }
         if (v.number < static_cast<double>(lo) || v.number > static_cast<double>(hi)) {
-            error(v, field, EVMC_MSG("%1 is out of range (%2..%3)"), {describe(v), std::to_string(lo), std::to_string(hi)});
+            error(v, field, EVMC_MSG("%1 is out of range (%2..%3)"),
+                  {describe(v), std::to_string(lo), std::to_string(hi)});
             return std::nullopt;
         }
         return static_cast<int>(v.number);
@@ -191,9 +198,12 @@ void readPhaseTiming(JsonReader& r, const json::Value& v, const std::string& fie
 {
     if (!r.expect(v, field, json::Type::Object)) return;
     r.checkKeys(v, field, {"launch_s", "travel_s", "catch_s"});
-    if (const auto* x = v.get("launch_s")) if (auto d = r.number(*x, field + ".launch_s", 0.0, 60.0)) launch = *d;
-    if (const auto* x = v.get("travel_s")) if (auto d = r.number(*x, field + ".travel_s", 0.0, 60.0)) travel = *d;
-    if (const auto* x = v.get("catch_s")) if (auto d = r.number(*x, field + ".catch_s", 0.0, 60.0)) catch_ = *d;
+    if (const auto* x = v.get("launch_s"))
+        if (auto d = r.number(*x, field + ".launch_s", 0.0, 60.0)) launch = *d;
+    if (const auto* x = v.get("travel_s"))
+        if (auto d = r.number(*x, field + ".travel_s", 0.0, 60.0)) travel = *d;
+    if (const auto* x = v.get("catch_s"))
+        if (auto d = r.number(*x, field + ".catch_s", 0.0, 60.0)) catch_ = *d;
 }
 
 } // namespace
@@ -219,9 +229,11 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
     bool shape = false;
     if (const auto* f = doc->get("format")) {
         if (r.expect(*f, "format", json::Type::String)) {
-            if (f->string == "evmc-shape") shape = true;
+            if (f->string == "evmc-shape")
+                shape = true;
             else if (f->string != "evmc-script")
-                r.error(*f, "format", EVMC_MSG("unknown format \"%1\" (expected \"evmc-script\" or \"evmc-shape\")"), {f->string});
+                r.error(*f, "format", EVMC_MSG("unknown format \"%1\" (expected \"evmc-script\" or \"evmc-shape\")"),
+                        {f->string});
         }
     } else {
         r.error(*doc, "format", EVMC_MSG("missing field \"%1\""), {"format"});
@@ -233,8 +245,10 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
     } else {
         r.error(*doc, "version", EVMC_MSG("missing field \"%1\""), {"version"});
     }
-    if (const auto* v = doc->get("name")) if (r.expect(*v, "name", json::Type::String)) s.name = v->string;
-    if (const auto* v = doc->get("description")) if (r.expect(*v, "description", json::Type::String)) s.description = v->string;
+    if (const auto* v = doc->get("name"))
+        if (r.expect(*v, "name", json::Type::String)) s.name = v->string;
+    if (const auto* v = doc->get("description"))
+        if (r.expect(*v, "description", json::Type::String)) s.description = v->string;
 
     std::vector<Location> cubeLocations;
     const auto* cubes = doc->get("cubes");
@@ -249,8 +263,10 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
             Cube c;
             bool good = true;
             if (const auto* id = cv.get("id")) {
-                if (auto n = r.integer(*id, field + ".id", 1, kMaxCubeIdInLattice)) c.id = *n;
-                else good = false;
+                if (auto n = r.integer(*id, field + ".id", 1, kMaxCubeIdInLattice))
+                    c.id = *n;
+                else
+                    good = false;
             } else {
                 r.error(cv, field, EVMC_MSG("missing field \"%1\""), {"id"});
                 good = false;
@@ -261,10 +277,11 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
                     good = false;
                 } else {
                     for (int a = 0; a < 3; ++a) {
-                        if (auto n = r.integer(cell->array[a], field + ".cell[" + std::to_string(a) + "]", -kMaxCoordinate,
-                                               kMaxCoordinate))
+                        if (auto n = r.integer(cell->array[a], field + ".cell[" + std::to_string(a) + "]",
+                                               -kMaxCoordinate, kMaxCoordinate))
                             c.cell[a] = *n;
-                        else good = false;
+                        else
+                            good = false;
                     }
                 }
             } else {
@@ -273,19 +290,24 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
             }
             if (const auto* o = cv.get("orientation")) {
                 if (r.expect(*o, field + ".orientation", json::Type::String)) {
-                    if (auto parsed = Orientation::parse(o->string)) c.orientation = *parsed;
+                    if (auto parsed = Orientation::parse(o->string))
+                        c.orientation = *parsed;
                     else {
-                        r.error(*o, field + ".orientation",
-                                EVMC_MSG("\"%1\" is not a rotation of the cube (write the world directions of body X, Y "
-                                         "and Z, e.g. \"+X+Y+Z\" or \"+Y-X+Z\")"),
-                                {o->string});
+                        r.error(
+                            *o, field + ".orientation",
+                            EVMC_MSG("\"%1\" is not a rotation of the cube (write the world directions of body X, Y "
+                                     "and Z, e.g. \"+X+Y+Z\" or \"+Y-X+Z\")"),
+                            {o->string});
                         good = false;
                     }
-                } else good = false;
+                } else
+                    good = false;
             }
             if (const auto* t = cv.get("type")) {
-                if (auto n = r.integer(*t, field + ".type", 0, 1000)) c.type = *n;
-                else good = false;
+                if (auto n = r.integer(*t, field + ".type", 0, 1000))
+                    c.type = *n;
+                else
+                    good = false;
             }
             if (good) {
                 s.cubes.push_back(c);
@@ -299,11 +321,13 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
         if (r.expect(*t, "timing", json::Type::Object)) {
             r.checkKeys(*t, "timing", {"pivot", "traversal", "duty"});
             if (const auto* p = t->get("pivot"))
-                readPhaseTiming(r, *p, "timing.pivot", s.timing.pivot_launch_s, s.timing.pivot_travel_s, s.timing.pivot_catch_s);
+                readPhaseTiming(r, *p, "timing.pivot", s.timing.pivot_launch_s, s.timing.pivot_travel_s,
+                                s.timing.pivot_catch_s);
             if (const auto* p = t->get("traversal"))
                 readPhaseTiming(r, *p, "timing.traversal", s.timing.traversal_launch_s, s.timing.traversal_travel_s,
                                 s.timing.traversal_catch_s);
-            if (const auto* d = t->get("duty")) if (auto n = r.integer(*d, "timing.duty", 0, 255)) s.timing.duty = *n;
+            if (const auto* d = t->get("duty"))
+                if (auto n = r.integer(*d, "timing.duty", 0, 255)) s.timing.duty = *n;
         }
     }
 
@@ -324,36 +348,50 @@ LoadResult parseScriptJson(std::string_view text, const std::string& file)
                     if (auto n = r.integer(*c, field + ".cube", 1, kMaxCubeIdInLattice)) {
                         step.request.cube_id = *n;
                         if (!known.empty() && !known.count(*n))
-                            r.error(*c, field + ".cube", EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(*n)});
+                            r.error(*c, field + ".cube", EVMC_MSG("there is no cube %1 in the configuration"),
+                                    {std::to_string(*n)});
                     }
-                } else r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"cube"});
+                } else
+                    r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"cube"});
                 if (const auto* a = mv.get("axis")) {
                     if (r.expect(*a, field + ".axis", json::Type::String)) {
-                        if (auto ax = parseAxis(a->string)) step.request.axis = *ax;
-                        else r.error(*a, field + ".axis", EVMC_MSG("axis \"%1\" is not X, Y or Z"), {a->string});
+                        if (auto ax = parseAxis(a->string))
+                            step.request.axis = *ax;
+                        else
+                            r.error(*a, field + ".axis", EVMC_MSG("axis \"%1\" is not X, Y or Z"), {a->string});
                     }
-                } else r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"axis"});
+                } else
+                    r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"axis"});
                 if (const auto* d = mv.get("direction")) {
                     if (r.expect(*d, field + ".direction", json::Type::String)) {
-                        if (auto dir = parseDirection(d->string)) step.request.direction = *dir;
-                        else r.error(*d, field + ".direction", EVMC_MSG("direction \"%1\" is not CW or CCW"), {d->string});
+                        if (auto dir = parseDirection(d->string))
+                            step.request.direction = *dir;
+                        else
+                            r.error(*d, field + ".direction", EVMC_MSG("direction \"%1\" is not CW or CCW"),
+                                    {d->string});
                     }
-                } else r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"direction"});
+                } else
+                    r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"direction"});
                 if (const auto* p = mv.get("pivot")) {
                     if (auto n = r.integer(*p, field + ".pivot", 1, kMaxCubeIdInLattice)) {
                         step.request.pivot_id = *n;
                         if (!known.empty() && !known.count(*n))
-                            r.error(*p, field + ".pivot", EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(*n)});
+                            r.error(*p, field + ".pivot", EVMC_MSG("there is no cube %1 in the configuration"),
+                                    {std::to_string(*n)});
                     }
                 }
-                if (const auto* p = mv.get("pause_s")) if (auto d = r.number(*p, field + ".pause_s", 0.0, 3600.0)) step.pause_s = *d;
+                if (const auto* p = mv.get("pause_s"))
+                    if (auto d = r.number(*p, field + ".pause_s", 0.0, 3600.0)) step.pause_s = *d;
                 if (const auto* t = mv.get("timing")) {
                     const std::string tf = field + ".timing";
                     if (r.expect(*t, tf, json::Type::Object)) {
                         r.checkKeys(*t, tf, {"launch_s", "travel_s", "catch_s", "duty"});
-                        if (const auto* x = t->get("launch_s")) step.options.launch_s = r.number(*x, tf + ".launch_s", 0.0, 60.0);
-                        if (const auto* x = t->get("travel_s")) step.options.travel_s = r.number(*x, tf + ".travel_s", 0.0, 60.0);
-                        if (const auto* x = t->get("catch_s")) step.options.catch_s = r.number(*x, tf + ".catch_s", 0.0, 60.0);
+                        if (const auto* x = t->get("launch_s"))
+                            step.options.launch_s = r.number(*x, tf + ".launch_s", 0.0, 60.0);
+                        if (const auto* x = t->get("travel_s"))
+                            step.options.travel_s = r.number(*x, tf + ".travel_s", 0.0, 60.0);
+                        if (const auto* x = t->get("catch_s"))
+                            step.options.catch_s = r.number(*x, tf + ".catch_s", 0.0, 60.0);
                         if (const auto* x = t->get("duty")) step.options.duty = r.integer(*x, tf + ".duty", 0, 255);
                     }
                 }
@@ -399,10 +437,24 @@ std::string writeScriptJson(const Script& s, bool asShape)
         if (!(s.timing == ManeuverTiming{})) {
             const ManeuverTiming& t = s.timing;
             w.key("timing").beginObject();
-            w.key("pivot").beginObject().key("launch_s").value(t.pivot_launch_s).key("travel_s").value(t.pivot_travel_s)
-                .key("catch_s").value(t.pivot_catch_s).endObject();
-            w.key("traversal").beginObject().key("launch_s").value(t.traversal_launch_s).key("travel_s")
-                .value(t.traversal_travel_s).key("catch_s").value(t.traversal_catch_s).endObject();
+            w.key("pivot")
+                .beginObject()
+                .key("launch_s")
+                .value(t.pivot_launch_s)
+                .key("travel_s")
+                .value(t.pivot_travel_s)
+                .key("catch_s")
+                .value(t.pivot_catch_s)
+                .endObject();
+            w.key("traversal")
+                .beginObject()
+                .key("launch_s")
+                .value(t.traversal_launch_s)
+                .key("travel_s")
+                .value(t.traversal_travel_s)
+                .key("catch_s")
+                .value(t.traversal_catch_s)
+                .endObject();
             w.key("duty").value(t.duty);
             w.endObject();
         }
@@ -438,8 +490,11 @@ std::vector<std::string> splitCsv(const std::string& line)
     std::vector<std::string> out;
     std::string cur;
     for (char ch : line) {
-        if (ch == ',') { out.push_back(cur); cur.clear(); }
-        else if (ch != '\r') cur += ch;
+        if (ch == ',') {
+            out.push_back(cur);
+            cur.clear();
+        } else if (ch != '\r')
+            cur += ch;
     }
     out.push_back(cur);
     for (auto& f : out) {
@@ -490,20 +545,25 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
     };
     while (std::getline(in, line)) {
         ++lineNo;
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#') continue;
+        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
+            continue;
         const auto f = splitCsv(line);
         if (!headerSeen && dataLines == 0 && !isNumber(f[0])) {
             headerSeen = true;
-            if (f.size() >= 5 && f[0] == "index" && f[1] == "x" && f[2] == "y" && f[3] == "z" && f[4] == "type") spoc = true;
+            if (f.size() >= 5 && f[0] == "index" && f[1] == "x" && f[2] == "y" && f[3] == "z" && f[4] == "type")
+                spoc = true;
             else if (!(f.size() >= 3 && f[0] == "x" && f[1] == "y" && f[2] == "z"))
-                err(1, "header", EVMC_MSG("unknown CSV header \"%1\" (expected \"index,x,y,z,type\" or \"x,y,z[,r,g,b,alpha]\")"), {line});
+                err(1, "header",
+                    EVMC_MSG("unknown CSV header \"%1\" (expected \"index,x,y,z,type\" or \"x,y,z[,r,g,b,alpha]\")"),
+                    {line});
             continue;
         }
         ++dataLines;
         const std::size_t want = spoc ? 5 : 3;
         if (f.size() < want || (!spoc && f.size() != 3 && f.size() != 6 && f.size() != 7) || (spoc && f.size() != 5)) {
-            err(1, "", spoc ? EVMC_MSG("expected 5 fields (index,x,y,z,type), found %1")
-                            : EVMC_MSG("expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1"),
+            err(1, "",
+                spoc ? EVMC_MSG("expected 5 fields (index,x,y,z,type), found %1")
+                     : EVMC_MSG("expected 3, 6 or 7 fields (x,y,z[,r,g,b,alpha]), found %1"),
                 {std::to_string(f.size())});
             continue;
         }
@@ -517,19 +577,23 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
                 err(static_cast<int>(first + a + 1), names[a], EVMC_MSG("\"%1\" is not a whole number within +-%2"),
                     {f[first + a], std::to_string(kMaxCoordinate)});
                 good = false;
-            } else c.cell[a] = static_cast<int>(*v);
+            } else
+                c.cell[a] = static_cast<int>(*v);
         }
         if (spoc) {
             auto idx = wholeNumber(f[0]);
             if (!idx || *idx < 0 || *idx >= kMaxCubeIdInLattice) {
-                err(1, "index", EVMC_MSG("\"%1\" is not a cube index (0..%2)"), {f[0], std::to_string(kMaxCubeIdInLattice - 1)});
+                err(1, "index", EVMC_MSG("\"%1\" is not a cube index (0..%2)"),
+                    {f[0], std::to_string(kMaxCubeIdInLattice - 1)});
                 good = false;
-            } else c.id = static_cast<int>(*idx) + 1;
+            } else
+                c.id = static_cast<int>(*idx) + 1;
             auto type = wholeNumber(f[4]);
             if (!type || *type < 0 || *type > 1000) {
                 err(5, "type", EVMC_MSG("\"%1\" is not a cube type (0..1000)"), {f[4]});
                 good = false;
-            } else c.type = static_cast<int>(*type);
+            } else
+                c.type = static_cast<int>(*type);
         } else {
             c.id = dataLines;
             for (std::size_t k = 3; k < f.size(); ++k)
@@ -556,8 +620,9 @@ std::optional<Diagnostic> checkInputFileSize(const std::string& path, std::uintm
     if (bytes <= kMaxInputFileBytes) return std::nullopt;
     Location l;
     l.file = path;
-    return Diagnostic{l, {EVMC_MSG("the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB"),
-                          {std::to_string((bytes + (1u << 20) - 1) >> 20), std::to_string(kMaxInputFileBytes >> 20)}}};
+    return Diagnostic{l,
+                      {EVMC_MSG("the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB"),
+                       {std::to_string((bytes + (1u << 20) - 1) >> 20), std::to_string(kMaxInputFileBytes >> 20)}}};
 }
 
 LoadResult loadFile(const std::string& path)
@@ -571,7 +636,8 @@ LoadResult loadFile(const std::string& path)
         return out;
     }
     in.seekg(0, std::ios::end);
-    if (auto tooLarge = checkInputFileSize(path, static_cast<std::uintmax_t>(std::max<std::streamoff>(0, in.tellg())))) {
+    if (auto tooLarge =
+            checkInputFileSize(path, static_cast<std::uintmax_t>(std::max<std::streamoff>(0, in.tellg())))) {
         out.errors.push_back(*tooLarge);
         return out;
     }

@@ -61,7 +61,7 @@ void setup()
     Wire.setClock(400000);
     spi.begin();
     ce.begin();
-    delay(100);  // power-on resets of the radio and the expanders
+    delay(100); // power-on resets of the radio and the expanders
     if (!magnets.begin()) Serial.println(F("error: SX1509 expander missing; magnets stay off"));
     if (!radio.begin(avr::kRadioChannel, avr::kRadioAddress, protocol::kRadioPayloadBytes))
         Serial.println(F("error: nRF24L01 not answering"));

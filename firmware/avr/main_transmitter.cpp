@@ -46,7 +46,7 @@ void setup()
     ce.begin();
     trigger_button.begin();
     power_down_button.begin();
-    delay(100);  // the nRF24L01's power-on reset
+    delay(100); // the nRF24L01's power-on reset
     radio_out.setReady(radio.begin(avr::kRadioChannel, avr::kRadioAddress, protocol::kRadioPayloadBytes));
     radio.startTransmitter();
     controller.begin(millis());

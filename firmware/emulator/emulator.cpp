@@ -23,9 +23,12 @@ volatile std::sig_atomic_t g_power_down = 0;
 
 void onSignal(int sig)
 {
-    if (sig == SIGUSR1) g_trigger = 1;
-    else if (sig == SIGUSR2) g_power_down = 1;
-    else g_stop = 1;
+    if (sig == SIGUSR1)
+        g_trigger = 1;
+    else if (sig == SIGUSR2)
+        g_power_down = 1;
+    else
+        g_stop = 1;
 }
 
 bool makeRaw(int fd)
@@ -53,7 +56,7 @@ public:
     {
         if (!f_) return;
         std::fprintf(f_, "%u,%d,%d,%d,%d,%d\n", t, cube, magnet, polarity, duty, slot);
-        std::fflush(f_);  // a killed emulator still leaves a complete record
+        std::fflush(f_); // a killed emulator still leaves a complete record
     }
 
 private:
@@ -95,12 +98,12 @@ public:
         if (after(t, e_.options_.radio_dies_after_ms)) {
             if (!dead_reported_) e_.event("radio-dead", "sends unconfirmed");
             dead_reported_ = true;
-            return false;  // as a dead nRF24L01: TX_DS never comes
+            return false; // as a dead nRF24L01: TX_DS never comes
         }
         if (after(t, e_.options_.radio_unheard_after_ms)) {
             if (!dead_reported_) e_.event("radio-dead", "unheard");
             dead_reported_ = true;
-            return true;  // the transmitter believes it sent: the cubes hear nothing
+            return true; // the transmitter believes it sent: the cubes hear nothing
         }
         for (auto& c : e_.cubes_) c->onRadioPayload(payload, evmc::protocol::kRadioPayloadBytes, t);
         return true;
@@ -115,15 +118,21 @@ private:
 class Emulator::Host : public evmc::transmitter::HostSink {
 public:
     explicit Host(Emulator& e) : e_(e) {}
-    void write(const std::uint8_t* data, std::uint8_t length) override { pending.append(reinterpret_cast<const char*>(data), length); }
+    void write(const std::uint8_t* data, std::uint8_t length) override
+    {
+        pending.append(reinterpret_cast<const char*>(data), length);
+    }
     // Writes what the port takes; false on a hang-up.
     bool flush()
     {
         while (!pending.empty()) {
             const ssize_t n = ::write(e_.fd_, pending.data(), pending.size());
-            if (n > 0) pending.erase(0, static_cast<std::size_t>(n));
-            else if (n < 0 && (errno == EAGAIN || errno == EINTR)) return true;
-            else return false;
+            if (n > 0)
+                pending.erase(0, static_cast<std::size_t>(n));
+            else if (n < 0 && (errno == EAGAIN || errno == EINTR))
+                return true;
+            else
+                return false;
         }
         return true;
     }
@@ -151,7 +160,8 @@ int Emulator::runningSlot() const
 
 std::uint32_t Emulator::nowMs() const
 {
-    return static_cast<std::uint32_t>(std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start_).count());
+    return static_cast<std::uint32_t>(
+        std::chrono::duration_cast<std::chrono::milliseconds>(std::chrono::steady_clock::now() - start_).count());
 }
 
 void Emulator::event(const char* what, const std::string& detail)
@@ -175,7 +185,8 @@ bool Emulator::openPort()
         if (!options_.pty_link.empty()) {
             ::unlink(options_.pty_link.c_str());
             if (::symlink(slave, options_.pty_link.c_str()) != 0) {
-                std::fprintf(stderr, "evmc-txemu: cannot link %s to %s: %s\n", options_.pty_link.c_str(), slave, std::strerror(errno));
+                std::fprintf(stderr, "evmc-txemu: cannot link %s to %s: %s\n", options_.pty_link.c_str(), slave,
+                             std::strerror(errno));
                 return false;
             }
         }
@@ -203,20 +214,23 @@ int Emulator::run()
     if (!options_.record_path.empty()) {
         record = std::fopen(options_.record_path.c_str(), "w");
         if (!record) {
-            std::fprintf(stderr, "evmc-txemu: cannot write %s: %s\n", options_.record_path.c_str(), std::strerror(errno));
+            std::fprintf(stderr, "evmc-txemu: cannot write %s: %s\n", options_.record_path.c_str(),
+                         std::strerror(errno));
             return 2;
         }
     }
     if (!options_.events_path.empty()) {
         events_ = std::fopen(options_.events_path.c_str(), "w");
         if (!events_) {
-            std::fprintf(stderr, "evmc-txemu: cannot write %s: %s\n", options_.events_path.c_str(), std::strerror(errno));
+            std::fprintf(stderr, "evmc-txemu: cannot write %s: %s\n", options_.events_path.c_str(),
+                         std::strerror(errno));
             return 2;
         }
         std::fprintf(events_, "time_ms,event,detail\n");
         // The monotonic clock at time 0, so that a test can place the host's own times (its
         // QElapsedTimer runs on the same clock) on this file's.
-        const auto since_boot = std::chrono::duration_cast<std::chrono::milliseconds>(start_.time_since_epoch()).count();
+        const auto since_boot =
+            std::chrono::duration_cast<std::chrono::milliseconds>(start_.time_since_epoch()).count();
         std::fprintf(events_, "0,clock,monotonic %lld\n", static_cast<long long>(since_boot));
         std::fflush(events_);
     }
@@ -225,8 +239,8 @@ int Emulator::run()
 
     for (int id : options_.cube_ids) {
         magnets_.push_back(std::make_unique<Magnets>(*recorder_, id, *this));
-        cubes_.push_back(std::make_unique<evmc::cube::CubeController>(*magnets_.back(), static_cast<std::uint16_t>(id),
-                                                                       static_cast<std::uint16_t>(options_.watchdog_ms)));
+        cubes_.push_back(std::make_unique<evmc::cube::CubeController>(
+            *magnets_.back(), static_cast<std::uint16_t>(id), static_cast<std::uint16_t>(options_.watchdog_ms)));
         cubes_.back()->begin(nowMs());
     }
     radio_ = std::make_unique<Radio>(*this);
@@ -234,7 +248,7 @@ int Emulator::run()
     transmitter_ = std::make_unique<evmc::transmitter::TransmitterController>(*radio_, *host_);
     transmitter_->begin(nowMs());
 
-    struct sigaction sa{};
+    struct sigaction sa {};
     sa.sa_handler = onSignal;
     sigemptyset(&sa.sa_mask);
     for (int s : {SIGTERM, SIGINT, SIGUSR1, SIGUSR2}) sigaction(s, &sa, nullptr);
@@ -242,7 +256,7 @@ int Emulator::run()
 
     std::uint8_t last_state = transmitter_->state();
     std::vector<std::uint16_t> trips(cubes_.size(), 0);
-    evmc::protocol::FrameDecoder spy;  // decodes the host's frames a second time, for the events log
+    evmc::protocol::FrameDecoder spy; // decodes the host's frames a second time, for the events log
     int code = 0;
     while (!g_stop) {
         if (options_.duration_s > 0 && nowMs() >= static_cast<std::uint32_t>(options_.duration_s * 1000)) break;
@@ -255,7 +269,8 @@ int Emulator::run()
         if (r < 0 && errno != EINTR) break;
         // A loaded machine can leave this process unscheduled for longer than a slot: report it,
         // so that a test can tell the emulator's lateness from a protocol error.
-        const int late_ms = static_cast<int>(static_cast<std::int32_t>(nowMs() - (now + static_cast<std::uint32_t>(timeout))));
+        const int late_ms =
+            static_cast<int>(static_cast<std::int32_t>(nowMs() - (now + static_cast<std::uint32_t>(timeout))));
         if (late_ms > 10) event("stall", std::to_string(late_ms) + " ms late");
         if (g_trigger) {
             g_trigger = 0;
@@ -273,7 +288,8 @@ int Emulator::run()
             if (n > 0) {
                 for (ssize_t i = 0; i < n; ++i) {
                     if (spy.push(buf[i]) == evmc::protocol::FrameDecoder::kFrameReady)
-                        event("frame", std::string(evmc::protocol::messageTypeName(spy.frame().type)) + " seq " + std::to_string(spy.frame().seq));
+                        event("frame", std::string(evmc::protocol::messageTypeName(spy.frame().type)) + " seq " +
+                                           std::to_string(spy.frame().seq));
                     transmitter_->onHostByte(buf[i], nowMs());
                 }
             } else if (n == 0 || (errno != EAGAIN && errno != EINTR)) {

@@ -23,9 +23,9 @@ struct Options {
     std::string record_path;   // magnet changes, CSV: time_ms,cube,magnet,polarity,duty,slot
     std::string events_path;   // host frames and state changes, CSV: time_ms,event,detail
     int watchdog_ms = evmc::cube::kDefaultWatchdogMs;
-    int radio_dies_after_ms = -1;     // the radio chip dies: its sends are no longer confirmed
-    int radio_unheard_after_ms = -1;  // the radio sends but no cube hears it (the transmitter cannot tell)
-    double duration_s = 0;     // exit after this long (0: until the port hangs up or a signal)
+    int radio_dies_after_ms = -1;    // the radio chip dies: its sends are no longer confirmed
+    int radio_unheard_after_ms = -1; // the radio sends but no cube hears it (the transmitter cannot tell)
+    double duration_s = 0;           // exit after this long (0: until the port hangs up or a signal)
 };
 
 class Emulator {
@@ -50,7 +50,7 @@ private:
     Options options_;
     std::chrono::steady_clock::time_point start_;
     int fd_ = -1;
-    int keep_slave_fd_ = -1;  // our own pty: hold the slave so the master never hangs up
+    int keep_slave_fd_ = -1; // our own pty: hold the slave so the master never hangs up
     std::FILE* events_ = nullptr;
     std::unique_ptr<Recorder> recorder_;
     std::vector<std::unique_ptr<Magnets>> magnets_;

@@ -12,22 +12,21 @@ namespace {
 
 void usage(std::FILE* f)
 {
-    std::fprintf(f,
-                 "Usage: evmc-txemu (--port PATH | --pty [--link PATH]) [options]\n"
-                 "Emulates the EVMC transmitter and its cubes on a pseudo-terminal, from the firmware logic.\n\n"
-                 "  --port PATH              open this tty (e.g. one end of a socat pty pair)\n"
-                 "  --pty                    create a pty and print its path on stdout\n"
-                 "  --link PATH              with --pty: a symlink to it\n"
-                 "  --cubes N                emulate cubes 1..N (default 8)\n"
-                 "  --cube-ids LIST          emulate these cube IDs (comma separated)\n"
-                 "  --record FILE            magnet changes as CSV: time_ms,cube,magnet,polarity,duty,slot\n"
-                 "  --events FILE            host frames, state changes, watchdog trips as CSV\n"
-                 "  --watchdog-ms MS         cube watchdog (default 200)\n"
-                 "  --radio-dies-after-ms MS the radio chip dies after MS (its sends are unconfirmed)\n"
-                 "  --radio-unheard-after-ms MS  the radio sends after MS, but no cube hears it\n"
-                 "  --duration S             exit after S seconds\n"
-                 "Signals: SIGUSR1 presses the trigger button, SIGUSR2 the power-down button.\n"
-                 "Exit codes: 0 done, 2 bad arguments, 3 port failure.\n");
+    std::fprintf(f, "Usage: evmc-txemu (--port PATH | --pty [--link PATH]) [options]\n"
+                    "Emulates the EVMC transmitter and its cubes on a pseudo-terminal, from the firmware logic.\n\n"
+                    "  --port PATH              open this tty (e.g. one end of a socat pty pair)\n"
+                    "  --pty                    create a pty and print its path on stdout\n"
+                    "  --link PATH              with --pty: a symlink to it\n"
+                    "  --cubes N                emulate cubes 1..N (default 8)\n"
+                    "  --cube-ids LIST          emulate these cube IDs (comma separated)\n"
+                    "  --record FILE            magnet changes as CSV: time_ms,cube,magnet,polarity,duty,slot\n"
+                    "  --events FILE            host frames, state changes, watchdog trips as CSV\n"
+                    "  --watchdog-ms MS         cube watchdog (default 200)\n"
+                    "  --radio-dies-after-ms MS the radio chip dies after MS (its sends are unconfirmed)\n"
+                    "  --radio-unheard-after-ms MS  the radio sends after MS, but no cube hears it\n"
+                    "  --duration S             exit after S seconds\n"
+                    "Signals: SIGUSR1 presses the trigger button, SIGUSR2 the power-down button.\n"
+                    "Exit codes: 0 done, 2 bad arguments, 3 port failure.\n");
 }
 
 bool parseInt(const char* s, int lo, int hi, int* out)
@@ -62,11 +61,16 @@ int main(int argc, char** argv)
         if (a == "--help" || a == "-h") {
             usage(stdout);
             return 0;
-        } else if (a == "--port") o.port = value("--port");
-        else if (a == "--pty") o.create_pty = true;
-        else if (a == "--link") o.pty_link = value("--link");
-        else if (a == "--record") o.record_path = value("--record");
-        else if (a == "--events") o.events_path = value("--events");
+        } else if (a == "--port")
+            o.port = value("--port");
+        else if (a == "--pty")
+            o.create_pty = true;
+        else if (a == "--link")
+            o.pty_link = value("--link");
+        else if (a == "--record")
+            o.record_path = value("--record");
+        else if (a == "--events")
+            o.events_path = value("--events");
         else if (a == "--cubes") {
             const char* v = value("--cubes");
             if (!parseInt(v, 1, 511, &count)) bad("--cubes", v);

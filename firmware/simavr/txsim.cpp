@@ -47,7 +47,7 @@ void onSignal(int) { g_stop = 1; }
 
 std::FILE* g_record = nullptr;
 std::FILE* g_events = nullptr;
-std::uint32_t g_now_ms = 0;  // the simulated clock (the transmitter's)
+std::uint32_t g_now_ms = 0; // the simulated clock (the transmitter's)
 
 void event(const char* what, const std::string& detail)
 {
@@ -79,7 +79,10 @@ struct MagnetState {
 };
 
 struct HostCube : cube::MagnetDriver {
-    explicit HostCube(int cube_id) : id(cube_id), controller(*this, static_cast<std::uint16_t>(cube_id)) { controller.begin(0); }
+    explicit HostCube(int cube_id) : id(cube_id), controller(*this, static_cast<std::uint16_t>(cube_id))
+    {
+        controller.begin(0);
+    }
     void setMagnet(std::uint8_t m, std::int8_t p, std::uint8_t d) override { state.set(id, m, p, d); }
     void allOff() override
     {
@@ -104,8 +107,8 @@ public:
         avr->frequency = 16000000;
         spi_in_ = avr_io_getirq(avr, AVR_IOCTL_SPI_GETIRQ(0), SPI_IRQ_INPUT);
         avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_SPI_GETIRQ(0), SPI_IRQ_OUTPUT), onSpiOut, this);
-        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 2), onCsn, this);  // D10
-        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 1), onCe, this);   // D9
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 2), onCsn, this); // D10
+        avr_irq_register_notify(avr_io_getirq(avr, AVR_IOCTL_IOPORT_GETIRQ('B'), 1), onCe, this);  // D9
     }
     bool ok() const { return avr != nullptr; }
     // Runs until the simulated clock reaches `cycle`; false when the firmware stopped or crashed.
@@ -161,12 +164,15 @@ private:
         for (std::uint8_t m = 1; m <= 12; ++m) {
             const chipmodels::Sx1509Model& x = *expanders.find(m <= 6 ? 0x3E : 0x3F);
             const std::uint8_t k = static_cast<std::uint8_t>((m - 1) % 6);
-            const int in1 = x.output(static_cast<std::uint8_t>(2 * k)), in2 = x.output(static_cast<std::uint8_t>(2 * k + 1));
+            const int in1 = x.output(static_cast<std::uint8_t>(2 * k)),
+                      in2 = x.output(static_cast<std::uint8_t>(2 * k + 1));
             const int stby = x.output(static_cast<std::uint8_t>(12 + k / 2));
             std::int8_t p = 0;
             std::uint8_t d = 0;
-            if (stby == 255 && in1 > 0 && in2 == 0) p = 1, d = static_cast<std::uint8_t>(in1);
-            else if (stby == 255 && in2 > 0 && in1 == 0) p = -1, d = static_cast<std::uint8_t>(in2);
+            if (stby == 255 && in1 > 0 && in2 == 0)
+                p = 1, d = static_cast<std::uint8_t>(in1);
+            else if (stby == 255 && in2 > 0 && in1 == 0)
+                p = -1, d = static_cast<std::uint8_t>(in2);
             state.set(id, m, p, d);
         }
     }
@@ -188,11 +194,15 @@ private:
         if (!c->selected_) return;
         if (msg & TWI_COND_WRITE) {
             avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_ACK, c->selected_->address(), 1));
-            if (c->first_) c->reg_ = v.u.twi.data;
-            else c->selected_->write(c->reg_++, v.u.twi.data);
+            if (c->first_)
+                c->reg_ = v.u.twi.data;
+            else
+                c->selected_->write(c->reg_++, v.u.twi.data);
             c->first_ = false;
         }
-        if (msg & TWI_COND_READ) avr_raise_irq(c->twi_in_, avr_twi_irq_msg(TWI_COND_READ, c->selected_->address(), c->selected_->read(c->reg_++)));
+        if (msg & TWI_COND_READ)
+            avr_raise_irq(c->twi_in_,
+                          avr_twi_irq_msg(TWI_COND_READ, c->selected_->address(), c->selected_->read(c->reg_++)));
     }
     avr_irq_t* twi_in_ = nullptr;
     chipmodels::Sx1509Model* selected_ = nullptr;
@@ -207,7 +217,8 @@ std::uint8_t g_last_state = protocol::kStateIdle;
 void onUartIn(avr_irq_t*, uint32_t value, void*)
 {
     if (g_host_spy.push(static_cast<std::uint8_t>(value)) == protocol::FrameDecoder::kFrameReady)
-        event("frame", std::string(evmc::protocol::messageTypeName(g_host_spy.frame().type)) + " seq " + std::to_string(g_host_spy.frame().seq));
+        event("frame", std::string(evmc::protocol::messageTypeName(g_host_spy.frame().type)) + " seq " +
+                           std::to_string(g_host_spy.frame().seq));
 }
 
 // Bytes out of it: the transmitter's answers tell its state.
@@ -218,8 +229,10 @@ void onUartOut(avr_irq_t*, uint32_t value, void*)
     std::uint8_t state = g_last_state;
     protocol::AckPayload a{};
     protocol::StatusReport s{};
-    if (f.type == protocol::kMsgAck && protocol::readAck(f.payload, f.length, &a)) state = a.state;
-    else if (f.type == protocol::kMsgStatusReport && protocol::readStatus(f.payload, f.length, &s)) state = s.state;
+    if (f.type == protocol::kMsgAck && protocol::readAck(f.payload, f.length, &a))
+        state = a.state;
+    else if (f.type == protocol::kMsgStatusReport && protocol::readStatus(f.payload, f.length, &s))
+        state = s.state;
     if (state != g_last_state) {
         g_last_state = state;
         event("state", protocol::stateName(state));
@@ -231,8 +244,8 @@ void onUartOut(avr_irq_t*, uint32_t value, void*)
 int main(int argc, char** argv)
 {
     if (argc < 2 || std::strcmp(argv[1], "--help") == 0) {
-        std::fprintf(argc < 2 ? stderr : stdout,
-                     "Usage: evmc-txsim ELF [--link PATH] [--cubes N] [--cube-elf ELF] [--record FILE] [--events FILE] [--duration S]\n");
+        std::fprintf(argc < 2 ? stderr : stdout, "Usage: evmc-txsim ELF [--link PATH] [--cubes N] [--cube-elf ELF] "
+                                                 "[--record FILE] [--events FILE] [--duration S]\n");
         return argc < 2 ? 2 : 0;
     }
     const char* elf = argv[1];
@@ -246,12 +259,18 @@ int main(int argc, char** argv)
             return 2;
         }
         const char* v = argv[++i];
-        if (a == "--link") link = v;
-        else if (a == "--record") record = v;
-        else if (a == "--events") events = v;
-        else if (a == "--cube-elf") cube_elf = v;
-        else if (a == "--cubes") cubes = std::atoi(v);
-        else if (a == "--duration") duration_s = std::atof(v);
+        if (a == "--link")
+            link = v;
+        else if (a == "--record")
+            record = v;
+        else if (a == "--events")
+            events = v;
+        else if (a == "--cube-elf")
+            cube_elf = v;
+        else if (a == "--cubes")
+            cubes = std::atoi(v);
+        else if (a == "--duration")
+            duration_s = std::atof(v);
         else {
             std::fprintf(stderr, "evmc-txsim: unknown option '%s'\n", a.c_str());
             return 2;
@@ -293,7 +312,8 @@ int main(int argc, char** argv)
     }
     tx.radio.on_transmit = [&](const std::vector<std::uint8_t>& payload) {
         for (auto& c : host_cubes)
-            if (payload.size() == protocol::kRadioPayloadBytes) c->controller.onRadioPayload(payload.data(), protocol::kRadioPayloadBytes, g_now_ms);
+            if (payload.size() == protocol::kRadioPayloadBytes)
+                c->controller.onRadioPayload(payload.data(), protocol::kRadioPayloadBytes, g_now_ms);
         for (auto& c : image_cubes) c->mcu.radio.receive(payload);
     };
     avr_irq_register_notify(avr_io_getirq(tx.avr, AVR_IOCTL_UART_GETIRQ('0'), UART_IRQ_INPUT), onUartIn, nullptr);
@@ -327,8 +347,10 @@ int main(int argc, char** argv)
         g_now_ms = t;
         for (auto& c : host_cubes) c->controller.tick(t);
         if (duration_s > 0 && t >= duration_s * 1000) break;
-        const double wall_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-        if (t > wall_ms + 1) std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>((t - wall_ms) * 1000)));
+        const double wall_ms =
+            std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+        if (t > wall_ms + 1)
+            std::this_thread::sleep_for(std::chrono::microseconds(static_cast<long>((t - wall_ms) * 1000)));
     }
     if (crashed) std::fprintf(stderr, "evmc-txsim: a firmware image crashed at %u ms\n", g_now_ms);
     if (!link.empty()) ::unlink(link.c_str());

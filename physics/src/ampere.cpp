@@ -32,7 +32,8 @@ AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& o, const
         coil1 = &own;
     }
     const double scale = kMu0 / (4 * kPi) * pair.current1_A * pair.current2_A;
-    const bool copy = pair.coil1 == pair.coil2 && pose2.axis == pair.pose1.axis && pose2.reference == pair.pose1.reference;
+    const bool copy =
+        pair.coil1 == pair.coil2 && pose2.axis == pair.pose1.axis && pose2.reference == pair.pose1.reference;
     if (copy && o.use_periodicity) {
         if (coil1->error) {
             out.error = coil1->error;
@@ -46,7 +47,8 @@ AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& o, const
         out.error = coil1->error ? coil1->error : b.error;
         return out;
     }
-    const Vec3 sum = o.use_periodicity ? ampereSumPeriodic(b, *coil1, o.threads) : ampereSum(b.elements, coil1->elements, o.threads);
+    const Vec3 sum =
+        o.use_periodicity ? ampereSumPeriodic(b, *coil1, o.threads) : ampereSum(b.elements, coil1->elements, o.threads);
     out.force_on_2_N = sum * scale;
     return out;
 }

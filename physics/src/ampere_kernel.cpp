@@ -21,7 +21,8 @@ struct Partial {
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
-Partial sumRange(const Elements& t, const Elements& s, std::size_t p_begin, std::size_t p_end)
+Partial
+sumRange(const Elements& t, const Elements& s, std::size_t p_begin, std::size_t p_end)
 {
     constexpr std::size_t kTile = 512;
     const double* __restrict sx = s.x.data();
@@ -43,7 +44,7 @@ Partial sumRange(const Elements& t, const Elements& s, std::size_t p_begin, std:
                 const double rx = px - sx[q], ry = py - sy[q], rz = pz - sz[q];
                 const double r2 = rx * rx + ry * ry + rz * rz;
                 const double inv3 = 1.0 / (r2 * std::sqrt(r2));
-                const double lp_r = lx * rx + ly * ry + lz * rz;          // dl_p . r
+                const double lp_r = lx * rx + ly * ry + lz * rz;              // dl_p . r
                 const double lp_lq = lx * sdx[q] + ly * sdy[q] + lz * sdz[q]; // dl_p . dl_q
                 // dl_p x (dl_q x r) = dl_q (dl_p . r) - r (dl_p . dl_q)
                 ax += (sdx[q] * lp_r - rx * lp_lq) * inv3;

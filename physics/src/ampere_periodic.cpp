@@ -30,7 +30,12 @@ namespace {
 
 struct Sum3 {
     double x = 0, y = 0, z = 0;
-    void add(const Sum3& o) { x += o.x; y += o.y; z += o.z; }
+    void add(const Sum3& o)
+    {
+        x += o.x;
+        y += o.y;
+        z += o.z;
+    }
 };
 
 // sum over source q in [q0, q1) of w[q - q0] * dl_p x (dl_q x r) / |r|^3 for one target element p.
@@ -139,7 +144,8 @@ void addRunPair(const ElementRun& tr, const ElementRun& sr, int sign, std::vecto
             auto& w = *store.emplace_back(std::make_unique<std::vector<double>>(Ns));
             std::size_t j = 0;
             for (double J = 0; j < Ns; J += 1)
-                for (std::size_t b = 0; b < P && j < Ns; ++b, ++j) w[j] = sign > 0 ? std::min(it, Js[b] - J) : std::min(it, J + 1);
+                for (std::size_t b = 0; b < P && j < Ns; ++b, ++j)
+                    w[j] = sign > 0 ? std::min(it, Js[b] - J) : std::min(it, J + 1);
             pos->second = w.data();
         }
         return pos->second;
@@ -186,7 +192,8 @@ PeriodicPlan planPeriodic(const Discretization& target, const Discretization& so
     return plan;
 }
 
-Vec3 ampereSumPeriodic(const Discretization& target, const Discretization& source, int threads, const Vec3& target_shift_m)
+Vec3 ampereSumPeriodic(const Discretization& target, const Discretization& source, int threads,
+                       const Vec3& target_shift_m)
 {
     const PeriodicPlan plan = planPeriodic(target, source);
     if (!plan.usable) {
@@ -208,8 +215,10 @@ Vec3 ampereSumPeriodic(const Discretization& target, const Discretization& sourc
         Sum3 total;
         for (std::size_t k = k0; k < k1; ++k) {
             const Line& l = lines[k];
-            total.add(l.fixed_target ? fixedTarget(target.elements, l.fixed, source.elements, l.begin, l.end, l.weights, target_shift_m)
-                                     : fixedSource(target.elements, l.begin, l.end, source.elements, l.fixed, l.weights, target_shift_m));
+            total.add(l.fixed_target ? fixedTarget(target.elements, l.fixed, source.elements, l.begin, l.end, l.weights,
+                                                   target_shift_m)
+                                     : fixedSource(target.elements, l.begin, l.end, source.elements, l.fixed, l.weights,
+                                                   target_shift_m));
         }
         return total;
     };

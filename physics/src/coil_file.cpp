@@ -12,7 +12,7 @@ namespace {
 
 struct Field {
     const char* key;
-    double scale;       // file unit -> SI
+    double scale; // file unit -> SI
     bool integer;
     double CoilSpec::*real;
     int CoilSpec::*whole;
@@ -48,7 +48,8 @@ CoilFile parseCoilJson(const std::string& text, const std::string& file)
         return out;
     }
     if (root->type != core::json::Type::Object) {
-        out.errors.push_back({{file, root->line, root->column, ""}, {EVMC_MSG("a coil file holds one JSON object"), {}}});
+        out.errors.push_back(
+            {{file, root->line, root->column, ""}, {EVMC_MSG("a coil file holds one JSON object"), {}}});
         return out;
     }
     CoilSpec spec;
@@ -59,8 +60,10 @@ CoilFile parseCoilJson(const std::string& text, const std::string& file)
             if (key == k.key) f = &k;
         const core::Location where{file, value.line, value.column, key};
         if (key == "close_wound") {
-            if (value.type != core::json::Type::Bool) out.errors.push_back({where, {EVMC_MSG("expected true or false"), {}}});
-            else close_wound = value.boolean;
+            if (value.type != core::json::Type::Bool)
+                out.errors.push_back({where, {EVMC_MSG("expected true or false"), {}}});
+            else
+                close_wound = value.boolean;
             continue;
         }
         if (!f) {
@@ -68,11 +71,14 @@ CoilFile parseCoilJson(const std::string& text, const std::string& file)
             continue;
         }
         if (value.type != core::json::Type::Number || (f->integer && !value.isInteger())) {
-            out.errors.push_back({where, {f->integer ? EVMC_MSG("expected a whole number") : EVMC_MSG("expected a number"), {}}});
+            out.errors.push_back(
+                {where, {f->integer ? EVMC_MSG("expected a whole number") : EVMC_MSG("expected a number"), {}}});
             continue;
         }
-        if (f->integer) spec.*(f->whole) = int(value.number);
-        else spec.*(f->real) = value.number * f->scale;
+        if (f->integer)
+            spec.*(f->whole) = int(value.number);
+        else
+            spec.*(f->real) = value.number * f->scale;
     }
     if (!out.errors.empty()) return out;
     for (const auto& m : validate(spec)) out.errors.push_back({{file, root->line, root->column, ""}, m});
@@ -99,8 +105,10 @@ std::string coilToJson(const CoilSpec& c)
     w.beginObject();
     for (const Field& f : kFields) {
         w.key(f.key);
-        if (f.integer) w.value(c.*(f.whole));
-        else w.value(c.*(f.real) / f.scale);
+        if (f.integer)
+            w.value(c.*(f.whole));
+        else
+            w.value(c.*(f.real) / f.scale);
     }
     w.endObject();
     return w.str();

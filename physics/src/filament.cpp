@@ -13,8 +13,12 @@ void Elements::reserve(std::size_t n)
 
 void Elements::push(const Vec3& m, const Vec3& d)
 {
-    x.push_back(m.x); y.push_back(m.y); z.push_back(m.z);
-    dx.push_back(d.x); dy.push_back(d.y); dz.push_back(d.z);
+    x.push_back(m.x);
+    y.push_back(m.y);
+    z.push_back(m.z);
+    dx.push_back(d.x);
+    dy.push_back(d.y);
+    dz.push_back(d.z);
 }
 
 Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long elements, FilamentShape shape)
@@ -22,12 +26,15 @@ Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long eleme
     Discretization out;
     const CoilDerived d = derive(coil);
     if (elements < 3L * d.layers) {
-        out.error = core::Message{EVMC_MSG("%1 elements are too few for a coil of %2 layer(s)"), {std::to_string(elements), std::to_string(d.layers)}};
+        out.error = core::Message{EVMC_MSG("%1 elements are too few for a coil of %2 layer(s)"),
+                                  {std::to_string(elements), std::to_string(d.layers)}};
         return out;
     }
     if (shape == FilamentShape::Loops && (elements % d.turns != 0 || elements / d.turns < 3)) {
-        out.error = core::Message{EVMC_MSG("the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns"),
-                                  {std::to_string(elements), std::to_string(d.turns)}};
+        out.error = core::Message{
+            EVMC_MSG(
+                "the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns"),
+            {std::to_string(elements), std::to_string(d.turns)}};
         return out;
     }
     const Vec3 w = pose.axis, u = pose.reference, v = cross(pose.axis, pose.reference);

@@ -30,7 +30,8 @@ ForceModel::ForceModel(const CoilSpec& coil, Arrangement arrangement, ForceModel
     if (!options_.mu_given) options_.mu.coefficients = {coil_.mu_effective};
     if (options_.method == Method::Ampere && validate(coil_).empty())
         ampereCoil_ = std::make_shared<const Discretization>(
-            discretize(coil_, makePair(arrangement_, coil_, 1e-3, 1.0).pose1, options_.ampere.elements_per_coil, options_.ampere.shape));
+            discretize(coil_, makePair(arrangement_, coil_, 1e-3, 1.0).pose1, options_.ampere.elements_per_coil,
+                       options_.ampere.shape));
 }
 
 std::vector<core::Message> ForceModel::check(double gap_m) const
@@ -88,18 +89,21 @@ std::string ForceModel::describe() const
     s.precision(17);
     const CoilSpec& c = coil_;
     s << "coil(r=" << c.core_radius_m << ",l=" << c.core_length_m << ",wl=" << c.winding_length_m << ",n=" << c.turns
-      << ",layers=" << c.layers << ",awg=" << c.wire_awg << ",d=" << c.wire_diameter_m << ",od=" << c.wire_outer_diameter_m
-      << ",p=" << c.pitch_m << ",mui=" << c.core_mu_initial << ",bs=" << c.core_saturation_T << ")";
+      << ",layers=" << c.layers << ",awg=" << c.wire_awg << ",d=" << c.wire_diameter_m
+      << ",od=" << c.wire_outer_diameter_m << ",p=" << c.pitch_m << ",mui=" << c.core_mu_initial
+      << ",bs=" << c.core_saturation_T << ")";
     s << " arrangement=" << arrangementName(arrangement_) << " method=" << methodName(options_.method);
     if (options_.method == Method::Ampere) {
-        s << "(D=" << options_.ampere.elements_per_coil << (options_.ampere.shape == FilamentShape::Loops ? ",loops" : ",helix");
+        s << "(D=" << options_.ampere.elements_per_coil
+          << (options_.ampere.shape == FilamentShape::Loops ? ",loops" : ",helix");
         if (options_.ampere.helix_phase_rad != 0) s << ",phase=" << options_.ampere.helix_phase_rad;
         s << ")";
     }
     s << " core=" << coreName(options_.core);
     if (options_.core == CoreKind::Mu) {
         s << "(";
-        for (std::size_t i = 0; i < options_.mu.coefficients.size(); ++i) s << (i ? "," : "") << options_.mu.coefficients[i];
+        for (std::size_t i = 0; i < options_.mu.coefficients.size(); ++i)
+            s << (i ? "," : "") << options_.mu.coefficients[i];
         s << ")";
     }
     return s.str();

@@ -30,7 +30,8 @@ double pchip(const double* x, const double* y, std::size_t n, double t)
         return (wa + wb) / (wa / a + wb / b);
     };
     const double h = x[i + 1] - x[i], s = (t - x[i]) / h;
-    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s), h01 = s * s * (3 - 2 * s), h11 = s * s * (s - 1);
+    const double h00 = (1 + 2 * s) * (1 - s) * (1 - s), h10 = s * (1 - s) * (1 - s), h01 = s * s * (3 - 2 * s),
+                 h11 = s * s * (s - 1);
     return h00 * y[i] + h10 * h * slope(i) + h01 * y[i + 1] + h11 * h * slope(i + 1);
 }
 
@@ -43,7 +44,10 @@ std::string shortNumber(double v)
 
 } // namespace
 
-const double& ForceTable::cell(int axis, std::size_t g, std::size_t c) const { return f_[axis][g * currents_.size() + c]; }
+const double& ForceTable::cell(int axis, std::size_t g, std::size_t c) const
+{
+    return f_[axis][g * currents_.size() + c];
+}
 
 ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, std::vector<double> currents)
 {
@@ -76,11 +80,12 @@ bool ForceTable::save(const std::string& path, std::string* error) const
     std::ostringstream out;
     out.precision(17);
     out << "# evmc force table 1\n# key: " << key_ << "\n# arrangement: " << arrangementName(arrangement_)
-        << "\n# axis_offset_m: " << axis_offset_m_ << "\n# direction: " << direction_.x << ' ' << direction_.y << ' ' << direction_.z
-        << "\ngap_m,current_A,fx_N,fy_N,fz_N\n";
+        << "\n# axis_offset_m: " << axis_offset_m_ << "\n# direction: " << direction_.x << ' ' << direction_.y << ' '
+        << direction_.z << "\ngap_m,current_A,fx_N,fy_N,fz_N\n";
     for (std::size_t g = 0; g < gaps_.size(); ++g)
         for (std::size_t c = 0; c < currents_.size(); ++c)
-            out << gaps_[g] << ',' << currents_[c] << ',' << cell(0, g, c) << ',' << cell(1, g, c) << ',' << cell(2, g, c) << '\n';
+            out << gaps_[g] << ',' << currents_[c] << ',' << cell(0, g, c) << ',' << cell(1, g, c) << ','
+                << cell(2, g, c) << '\n';
     // The old table is replaced only once the new one is complete on disk; nothing is left behind.
     const auto failure = core::writeFileAtomically(path, out.str());
     if (failure && error) *error = failure->format();
@@ -99,7 +104,9 @@ std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagno
     std::string line;
     int number = 0;
     bool magic = false, columns = false;
-    struct Row { double g, c, f[3]; };
+    struct Row {
+        double g, c, f[3];
+    };
     std::vector<Row> rows;
     while (std::getline(in, line)) {
         ++number;
@@ -107,13 +114,16 @@ std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagno
         if (!line.empty() && line.back() == '\r') line.pop_back();
         if (line.empty()) continue;
         if (line[0] == '#') {
-            if (line == "# evmc force table 1") magic = true;
-            else if (line.rfind("# key: ", 0) == 0) t.key_ = line.substr(7);
+            if (line == "# evmc force table 1")
+                magic = true;
+            else if (line.rfind("# key: ", 0) == 0)
+                t.key_ = line.substr(7);
             else if (line.rfind("# arrangement: ", 0) == 0) {
                 auto a = arrangementFromName(line.substr(15));
                 if (!a) return fail(number, {EVMC_MSG("unknown arrangement '%1'"), {line.substr(15)}});
                 t.arrangement_ = *a;
-            } else if (line.rfind("# axis_offset_m: ", 0) == 0) t.axis_offset_m_ = std::atof(line.c_str() + 17);
+            } else if (line.rfind("# axis_offset_m: ", 0) == 0)
+                t.axis_offset_m_ = std::atof(line.c_str() + 17);
             else if (line.rfind("# direction: ", 0) == 0) {
                 std::istringstream d(line.substr(13));
                 d >> t.direction_.x >> t.direction_.y >> t.direction_.z;
@@ -122,7 +132,8 @@ std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagno
         }
         if (!magic) return fail(number, {EVMC_MSG("not an evmc force table (no '# evmc force table 1' line)"), {}});
         if (!columns) {
-            if (line != "gap_m,current_A,fx_N,fy_N,fz_N") return fail(number, {EVMC_MSG("expected the column line gap_m,current_A,fx_N,fy_N,fz_N"), {}});
+            if (line != "gap_m,current_A,fx_N,fy_N,fz_N")
+                return fail(number, {EVMC_MSG("expected the column line gap_m,current_A,fx_N,fy_N,fz_N"), {}});
             columns = true;
             continue;
         }
@@ -133,26 +144,36 @@ std::optional<ForceTable> ForceTable::load(const std::string& path, core::Diagno
             return fail(number, {EVMC_MSG("expected five numbers"), {}});
         // The documented input ranges (input_ranges.h); forces beyond the measured-force bound
         // cannot come from evmc's own model of these coils.
-        if (!(r.g > 0 && r.g <= kMaxGap_m) || !(std::fabs(r.c) <= kMaxCurrent_A) || std::fabs(r.f[0]) > kMaxMeasuredForce_N ||
-            std::fabs(r.f[1]) > kMaxMeasuredForce_N || std::fabs(r.f[2]) > kMaxMeasuredForce_N)
-            return fail(number, {EVMC_MSG("a gap, current or force is out of range (gap above 0 up to %1 m, |current| up to %2 A, |force| up to %3 N)"),
-                                 {shortNumber(kMaxGap_m), shortNumber(kMaxCurrent_A), shortNumber(kMaxMeasuredForce_N)}});
+        if (!(r.g > 0 && r.g <= kMaxGap_m) || !(std::fabs(r.c) <= kMaxCurrent_A) ||
+            std::fabs(r.f[0]) > kMaxMeasuredForce_N || std::fabs(r.f[1]) > kMaxMeasuredForce_N ||
+            std::fabs(r.f[2]) > kMaxMeasuredForce_N)
+            return fail(number,
+                        {EVMC_MSG("a gap, current or force is out of range (gap above 0 up to %1 m, |current| up to %2 "
+                                  "A, |force| up to %3 N)"),
+                         {shortNumber(kMaxGap_m), shortNumber(kMaxCurrent_A), shortNumber(kMaxMeasuredForce_N)}});
         rows.push_back(r);
     }
-    if (!magic || !columns) return fail(number, {EVMC_MSG("not an evmc force table (no '# evmc force table 1' line)"), {}});
-    const double length = std::sqrt(t.direction_.x * t.direction_.x + t.direction_.y * t.direction_.y + t.direction_.z * t.direction_.z);
+    if (!magic || !columns)
+        return fail(number, {EVMC_MSG("not an evmc force table (no '# evmc force table 1' line)"), {}});
+    const double length =
+        std::sqrt(t.direction_.x * t.direction_.x + t.direction_.y * t.direction_.y + t.direction_.z * t.direction_.z);
     if (!(std::fabs(t.axis_offset_m_) < 1) || !(std::fabs(length - 1) < 1e-6))
-        return fail(0, {EVMC_MSG("the axis_offset_m or direction line is out of range (an offset under 1 m, a unit direction)"), {}});
+        return fail(
+            0, {EVMC_MSG("the axis_offset_m or direction line is out of range (an offset under 1 m, a unit direction)"),
+                {}});
     for (const Row& r : rows) {
         if (t.gaps_.empty() || r.g > t.gaps_.back()) t.gaps_.push_back(r.g);
         if (t.gaps_.size() == 1 && (t.currents_.empty() || r.c > t.currents_.back())) t.currents_.push_back(r.c);
     }
     if (t.gaps_.size() < 2 || t.currents_.empty() || rows.size() != t.gaps_.size() * t.currents_.size())
-        return fail(number, {EVMC_MSG("the rows do not form a grid of at least 2 gaps, gap-major with ascending currents"), {}});
+        return fail(
+            number,
+            {EVMC_MSG("the rows do not form a grid of at least 2 gaps, gap-major with ascending currents"), {}});
     for (auto& f : t.f_) f.resize(rows.size());
     for (std::size_t i = 0; i < rows.size(); ++i) {
         if (rows[i].g != t.gaps_[i / t.currents_.size()] || rows[i].c != t.currents_[i % t.currents_.size()])
-            return fail(0, {EVMC_MSG("the rows do not form a grid of at least 2 gaps, gap-major with ascending currents"), {}});
+            return fail(
+                0, {EVMC_MSG("the rows do not form a grid of at least 2 gaps, gap-major with ascending currents"), {}});
         for (int a = 0; a < 3; ++a) t.f_[a][i] = rows[i].f[a];
     }
     t.prepare();
@@ -229,7 +250,8 @@ double ForceTable::component(int axis, double gap, double current) const
     } else if (i >= currents_.back()) {
         per_a2 = columnAt(axis, n - 1, gap);
     } else {
-        const std::size_t c = std::size_t(std::upper_bound(currents_.begin(), currents_.end(), i) - currents_.begin()) - 1;
+        const std::size_t c =
+            std::size_t(std::upper_bound(currents_.begin(), currents_.end(), i) - currents_.begin()) - 1;
         const std::size_t lo = std::max(first, c > 0 ? c - 1 : 0), hi = std::min(n - 1, c + 2);
         double ys[4];
         for (std::size_t k = lo; k <= hi; ++k) ys[k - lo] = columnAt(axis, k, gap);

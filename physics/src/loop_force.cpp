@@ -73,7 +73,8 @@ Vec3 loopPairForce(const Loop& src, const Loop& tgt, double rel_tol)
     const Vec3 rel = tgt.center - src.center;
     const double axial = dot(rel, src.normal);
     const double lateral = norm(rel - src.normal * axial);
-    if (lateral < 1e-12 * std::max(src.radius_m, tgt.radius_m) && std::fabs(std::fabs(dot(src.normal, tgt.normal)) - 1) < 1e-15) {
+    if (lateral < 1e-12 * std::max(src.radius_m, tgt.radius_m) &&
+        std::fabs(std::fabs(dot(src.normal, tgt.normal)) - 1) < 1e-15) {
         const double sign = dot(src.normal, tgt.normal) > 0 ? 1.0 : -1.0;
         return src.normal * coaxialLoopForce(src.radius_m, tgt.radius_m, axial, src.current_A, sign * tgt.current_A).z;
     }

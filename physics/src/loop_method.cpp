@@ -32,8 +32,7 @@ std::vector<std::vector<Turn>> layersOf(const CoilSpec& coil)
 }
 
 // Runs f(i) for i in [0, n) on `threads` threads, each summing into its own Vec3.
-template <class F>
-Vec3 parallelSum(long n, int threads, F f)
+template <class F> Vec3 parallelSum(long n, int threads, F f)
 {
     int t = threads > 0 ? threads : int(std::max(1u, std::thread::hardware_concurrency()));
     t = int(std::min<long>(t, std::max(1L, n / 8)));
@@ -67,7 +66,10 @@ LoopResult loopsOnly(const PairGeometry& pair, const LoopOptions& o)
     const bool symmetric = o.use_symmetry && same_axis && std::fabs(d1.pitch_m - d2.pitch_m) <= 1e-12 * d1.pitch_m;
     if (!symmetric) {
         // Every turn pair.
-        struct Pair { const Turn* t1; const Turn* t2; };
+        struct Pair {
+            const Turn* t1;
+            const Turn* t2;
+        };
         std::vector<Pair> pairs;
         for (const auto& layer1 : l1)
             for (const auto& layer2 : l2)
@@ -75,14 +77,19 @@ LoopResult loopsOnly(const PairGeometry& pair, const LoopOptions& o)
                     for (const auto& t2 : layer2) pairs.push_back({&t1, &t2});
         out.loop_pairs_evaluated = long(pairs.size());
         out.force_on_2_N = parallelSum(long(pairs.size()), o.threads, [&](long i) {
-            return loopPairForce(loopAt(pair.pose1, *pairs[i].t1, pair.current1_A), loopAt(pair.pose2, *pairs[i].t2, pair.current2_A), o.rel_tol);
+            return loopPairForce(loopAt(pair.pose1, *pairs[i].t1, pair.current1_A),
+                                 loopAt(pair.pose2, *pairs[i].t2, pair.current2_A), o.rel_tol);
         });
         return out;
     }
 
     // Turn j of layer L2 and turn i of layer L1 sit p (j - i) + (c2 - c1) apart along the axis, so
     // the pair force depends on m = j - i alone; it occurs overlap(m) times.
-    struct Job { int layer1, layer2; long m; long count; };
+    struct Job {
+        int layer1, layer2;
+        long m;
+        long count;
+    };
     std::vector<Job> jobs;
     const double p = d1.pitch_m;
     for (int k1 = 0; k1 < int(l1.size()); ++k1)
@@ -102,7 +109,11 @@ LoopResult loopsOnly(const PairGeometry& pair, const LoopOptions& o)
         const double c1 = l1[j.layer1].front().axial_m, c2 = l2[j.layer2].front().axial_m;
         return rel_axial + c2 - c1 + p * double(j.m);
     };
-    struct Unique { int layer1, layer2; double offset; Vec3 force; };
+    struct Unique {
+        int layer1, layer2;
+        double offset;
+        Vec3 force;
+    };
     std::vector<Unique> unique;
     std::map<std::tuple<int, int, double>, std::size_t> index;
     std::vector<std::pair<std::size_t, double>> job_unique(jobs.size()); // (unique index, sign of offset)
@@ -154,7 +165,7 @@ Vec3 segmentForce(const Vec3& a, const Vec3& u, double la, const Vec3& b, const 
     // Any other angle: 8 Gauss-Legendre panels of 8 points per segment (the axes of
     // non-overlapping coils stay well apart, so the integrand is smooth).
     static const double x8[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290, -0.1834346424956498,
-                                 0.1834346424956498, 0.5255324099163290, 0.7966664774136267, 0.9602898564975363};
+                                 0.1834346424956498,  0.5255324099163290,  0.7966664774136267,  0.9602898564975363};
     static const double w8[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873, 0.3626837833783620,
                                  0.3626837833783620, 0.3137066458778873, 0.2223810344533745, 0.1012285362903763};
     Vec3 f;
@@ -173,7 +184,11 @@ Vec3 segmentForce(const Vec3& a, const Vec3& u, double la, const Vec3& b, const 
 
 // A helix layer's net axial current, as a line on the coil axis over the layer's length (the
 // external field of a uniform axial current sheet), with the sign of its axial advance.
-struct AxialLine { double start_m; double length_m; double sign; };
+struct AxialLine {
+    double start_m;
+    double length_m;
+    double sign;
+};
 std::vector<AxialLine> axialLines(const CoilSpec& coil)
 {
     const CoilDerived d = derive(coil);
@@ -197,7 +212,8 @@ LoopResult loopMethodForce(const PairGeometry& pair, const LoopOptions& o)
             const Vec3 u = pair.pose1.axis * s.sign, v = pair.pose2.axis * t.sign;
             const Vec3 a = pair.pose1.center + pair.pose1.axis * (s.sign > 0 ? s.start_m : -s.start_m);
             const Vec3 b = pair.pose2.center + pair.pose2.axis * (t.sign > 0 ? t.start_m : -t.start_m);
-            out.force_on_2_N += segmentForce(a, u, s.length_m, b, v, t.length_m) * (kMu0 / (4 * kPi) * pair.current1_A * pair.current2_A);
+            out.force_on_2_N += segmentForce(a, u, s.length_m, b, v, t.length_m) *
+                                (kMu0 / (4 * kPi) * pair.current1_A * pair.current2_A);
         }
     return out;
 }

@@ -96,7 +96,8 @@ std::vector<core::Message> validate(const PairGeometry& p)
     for (const CoilPose* pose : {&p.pose1, &p.pose2}) {
         if (std::fabs(norm(pose->axis) - 1) > 1e-9 || std::fabs(norm(pose->reference) - 1) > 1e-9 ||
             std::fabs(dot(pose->axis, pose->reference)) > 1e-9)
-            out.push_back({EVMC_MSG("coil %1's axis and reference must be perpendicular unit vectors"), {pose == &p.pose1 ? "1" : "2"}});
+            out.push_back({EVMC_MSG("coil %1's axis and reference must be perpendicular unit vectors"),
+                           {pose == &p.pose1 ? "1" : "2"}});
     }
     if (out.size() > gap_errors) return out;
     const CoilDerived d1 = derive(p.coil1), d2 = derive(p.coil2);

@@ -84,12 +84,17 @@ MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string&
                 for (int k = 0; k < 4; ++k)
                     if (cells[i] == names[k]) col[k] = int(i);
             for (int k = 0; k < 4; ++k)
-                if (col[k] < 0) error(number, 0, names[k], {EVMC_MSG("the header has no column '%1' (need current_A, gap_mm, force_N, trial)"), {names[k]}});
+                if (col[k] < 0)
+                    error(number, 0, names[k],
+                          {EVMC_MSG("the header has no column '%1' (need current_A, gap_mm, force_N, trial)"),
+                           {names[k]}});
             if (!out.errors.empty()) return out;
             continue;
         }
         if (cells.size() != width) {
-            error(number, 0, "", {EVMC_MSG("%1 fields where the header has %2"), {std::to_string(cells.size()), std::to_string(width)}});
+            error(
+                number, 0, "",
+                {EVMC_MSG("%1 fields where the header has %2"), {std::to_string(cells.size()), std::to_string(width)}});
             continue;
         }
         Measurement m;
@@ -104,18 +109,27 @@ MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string&
         }
         if (!good) continue;
         auto cell = [&](int k) { return cells[std::size_t(col[k])]; };
-        if (v[0] < 0) { error(number, col[0] + 1, names[0], {EVMC_MSG("a current cannot be negative here (got %1 A)"), {cell(0)}}); good = false; }
-        else if (v[0] > kMaxCurrent_A) {
-            error(number, col[0] + 1, names[0], {EVMC_MSG("the current %1 A is out of range (0 to %2 A)"), {cell(0), number6(kMaxCurrent_A)}});
+        if (v[0] < 0) {
+            error(number, col[0] + 1, names[0], {EVMC_MSG("a current cannot be negative here (got %1 A)"), {cell(0)}});
+            good = false;
+        } else if (v[0] > kMaxCurrent_A) {
+            error(number, col[0] + 1, names[0],
+                  {EVMC_MSG("the current %1 A is out of range (0 to %2 A)"), {cell(0), number6(kMaxCurrent_A)}});
             good = false;
         }
-        if (!(v[1] > 0)) { error(number, col[1] + 1, names[1], {EVMC_MSG("the gap must be positive (got %1 mm)"), {cell(1)}}); good = false; }
-        else if (v[1] * 1e-3 > kMaxGap_m) {
-            error(number, col[1] + 1, names[1], {EVMC_MSG("the gap %1 mm is out of range (above 0, up to %2 mm)"), {cell(1), number6(kMaxGap_m * 1e3)}});
+        if (!(v[1] > 0)) {
+            error(number, col[1] + 1, names[1], {EVMC_MSG("the gap must be positive (got %1 mm)"), {cell(1)}});
+            good = false;
+        } else if (v[1] * 1e-3 > kMaxGap_m) {
+            error(number, col[1] + 1, names[1],
+                  {EVMC_MSG("the gap %1 mm is out of range (above 0, up to %2 mm)"),
+                   {cell(1), number6(kMaxGap_m * 1e3)}});
             good = false;
         }
         if (std::fabs(v[2]) > kMaxMeasuredForce_N) {
-            error(number, col[2] + 1, names[2], {EVMC_MSG("the force %1 N is out of range (at most %2 N either way)"), {cell(2), number6(kMaxMeasuredForce_N)}});
+            error(number, col[2] + 1, names[2],
+                  {EVMC_MSG("the force %1 N is out of range (at most %2 N either way)"),
+                   {cell(2), number6(kMaxMeasuredForce_N)}});
             good = false;
         }
         if (v[3] != std::floor(v[3]) || std::fabs(v[3]) > kMaxTrial) {
@@ -129,8 +143,10 @@ MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string&
         m.trial = int(v[3]);
         out.rows.push_back(m);
     }
-    if (!header) error(0, 0, "", {EVMC_MSG("no header line (current_A, gap_mm, force_N, trial)"), {}});
-    else if (out.rows.empty() && out.errors.empty()) error(number, 0, "", {EVMC_MSG("no measurement rows"), {}});
+    if (!header)
+        error(0, 0, "", {EVMC_MSG("no header line (current_A, gap_mm, force_N, trial)"), {}});
+    else if (out.rows.empty() && out.errors.empty())
+        error(number, 0, "", {EVMC_MSG("no measurement rows"), {}});
     return out;
 }
 
@@ -160,7 +176,8 @@ Calibration calibrate(const std::vector<Measurement>& rows, const std::function<
     for (auto& [gap, f] : air_at) f = std::fabs(air(gap));
 
     // Weights 1 / sigma when every row states its uncertainty; rows then count by their precision.
-    const bool weighted = !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const Measurement& r) { return r.sigma_N > 0; });
+    const bool weighted =
+        !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const Measurement& r) { return r.sigma_N > 0; });
     auto weight = [&](const Measurement& r) { return weighted ? 1 / r.sigma_N : 1.0; };
     std::map<double, std::pair<double, double>> per; // current -> (sum w^2 F g, sum w^2 g^2)
     std::map<double, int> count;
@@ -174,8 +191,9 @@ Calibration calibrate(const std::vector<Measurement>& rows, const std::function<
     }
     for (const auto& [i, s] : per) c.per_current.push_back({i, s.second > 0 ? s.first / s.second : 0, count[i]});
     if (int(per.size()) < degree + 1) {
-        c.error = core::Message{EVMC_MSG("a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3"),
-                                {std::to_string(degree), std::to_string(degree + 1), std::to_string(per.size())}};
+        c.error =
+            core::Message{EVMC_MSG("a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3"),
+                          {std::to_string(degree), std::to_string(degree + 1), std::to_string(per.size())}};
         return c;
     }
     // F_row = sum_k c_k I^k * I^2 F_air(gap): design matrix columns I^(k+2) F_air.

@@ -40,7 +40,8 @@ void checkEndsOnTheLatticePose(const core::Lattice& l, const core::ManeuverReque
     core::Lattice after = l;
     core::apply(after, *r.maneuver);
     const core::Cube& moved = *after.find(req.cube_id);
-    expectNear(anim.transformAt(anim.duration_s()) * cubeMatrix(before.cell, before.orientation), cubeMatrix(moved.cell, moved.orientation));
+    expectNear(anim.transformAt(anim.duration_s()) * cubeMatrix(before.cell, before.orientation),
+               cubeMatrix(moved.cell, moved.orientation));
     expectNear(anim.transformAt(0), QMatrix4x4());
     // Halfway through Travel the cube is part way round the hinge, never through it: its centre
     // stays sqrt(2)/2 (pivot: 1/2 along i and j) from the hinge line.
@@ -58,9 +59,12 @@ void checkEndsOnTheLatticePose(const core::Lattice& l, const core::ManeuverReque
 
 TEST(ManeuverAnimation, PivotAndTraversalEndWhereTheModelPutsTheCube)
 {
-    checkEndsOnTheLatticePose(lattice({{0, 0, 0}, {1, 0, 0}}), {2, core::Axis::Z, core::Direction::CCW, 0}, core::ManeuverKind::Pivot);
-    checkEndsOnTheLatticePose(lattice({{0, 0, 0}, {1, 0, 0}}), {2, core::Axis::Z, core::Direction::CW, 0}, core::ManeuverKind::Pivot);
-    checkEndsOnTheLatticePose(lattice({{0, 0, 0}, {1, 0, 0}}), {2, core::Axis::Y, core::Direction::CW, 0}, core::ManeuverKind::Pivot);
+    checkEndsOnTheLatticePose(lattice({{0, 0, 0}, {1, 0, 0}}), {2, core::Axis::Z, core::Direction::CCW, 0},
+                              core::ManeuverKind::Pivot);
+    checkEndsOnTheLatticePose(lattice({{0, 0, 0}, {1, 0, 0}}), {2, core::Axis::Z, core::Direction::CW, 0},
+                              core::ManeuverKind::Pivot);
+    checkEndsOnTheLatticePose(lattice({{0, 0, 0}, {1, 0, 0}}), {2, core::Axis::Y, core::Direction::CW, 0},
+                              core::ManeuverKind::Pivot);
     checkEndsOnTheLatticePose(lattice({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}), {2, core::Axis::Z, core::Direction::CCW, 0},
                               core::ManeuverKind::Traversal);
 }
@@ -77,7 +81,8 @@ TEST(ManeuverAnimation, MagnetsFollowThePhasesAndGoOffAtTheEnd)
     for (const auto& a : plan.phases[0].assignments) EXPECT_EQ(launch.at(a.cube_id)[a.magnet_id - 1], a.polarity);
     const double catchStart = plan.phases[0].duration_s + plan.phases[1].duration_s + 0.01;
     EXPECT_EQ(anim.phaseAt(catchStart), 2);
-    for (const auto& a : plan.phases[2].assignments) EXPECT_EQ(anim.polaritiesAt(catchStart).at(a.cube_id)[a.magnet_id - 1], a.polarity);
+    for (const auto& a : plan.phases[2].assignments)
+        EXPECT_EQ(anim.polaritiesAt(catchStart).at(a.cube_id)[a.magnet_id - 1], a.polarity);
     EXPECT_TRUE(anim.polaritiesAt(anim.duration_s() + 0.01).empty());
     EXPECT_EQ(anim.phaseAt(anim.duration_s() + 0.01), 3);
 }

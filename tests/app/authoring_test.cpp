@@ -158,7 +158,8 @@ TEST_F(AuthoringTest, RecordReorderDeleteMarksIllegalStepsAndUndoRedoRestoreEach
     QUndoStack* u = doc()->undoStack();
     ASSERT_EQ(u->count(), 5);
     const QStringList names = {QStringLiteral("Append pivot of cube 2"), QStringLiteral("Append pivot of cube 2"),
-                               QStringLiteral("Append pivot of cube 2"), QStringLiteral("Move step 2 up"), QStringLiteral("Delete step 1")};
+                               QStringLiteral("Append pivot of cube 2"), QStringLiteral("Move step 2 up"),
+                               QStringLiteral("Delete step 1")};
     for (int k = 0; k < 5; ++k) EXPECT_EQ(u->text(k), names[k]);
 
     // Playback stops before the first illegal step and says so.
@@ -168,7 +169,8 @@ TEST_F(AuthoringTest, RecordReorderDeleteMarksIllegalStepsAndUndoRedoRestoreEach
     EXPECT_FALSE(dock()->step());
     EXPECT_EQ(doc()->currentStep(), 1);
     ASSERT_GE(status.count(), 1);
-    EXPECT_TRUE(status.last().at(0).toString().contains(QStringLiteral("before step 2"))) << status.last().at(0).toString().toStdString();
+    EXPECT_TRUE(status.last().at(0).toString().contains(QStringLiteral("before step 2")))
+        << status.last().at(0).toString().toStdString();
 
     u->undo();
     EXPECT_EQ(requests(), (std::vector{B, A, C}));
@@ -196,11 +198,13 @@ TEST_F(AuthoringTest, RecordingInsertsAfterTheCurrentStepAndOffOnlyPreviews)
     recordThree();
     // Back before step 2: a new maneuver goes in as step 2 and every later step is checked again.
     doc()->setCurrentStep(1);
-    EXPECT_EQ(doc()->lattice().find(2)->cell, (core::Vec3i{0, 1, 0})) << "the view shows the configuration before step 2";
+    EXPECT_EQ(doc()->lattice().find(2)->cell, (core::Vec3i{0, 1, 0}))
+        << "the view shows the configuration before step 2";
     clickArrow(2, Z, CCW); // on cube 1's far side: cube 2 to (-1, 0, 0)
     ASSERT_EQ(doc()->stepCount(), 4);
     EXPECT_EQ(doc()->script().steps[1].request, A);
-    EXPECT_EQ(doc()->undoStack()->text(doc()->undoStack()->count() - 1), QStringLiteral("Insert pivot of cube 2 as step 2"));
+    EXPECT_EQ(doc()->undoStack()->text(doc()->undoStack()->count() - 1),
+              QStringLiteral("Insert pivot of cube 2 as step 2"));
     // B no longer fits after the inserted step; C is checked where B left cube 2 (it did not
     // move), which happens to allow it.
     EXPECT_EQ(illegalMarks(), (std::vector{3}));
@@ -221,8 +225,8 @@ TEST_F(AuthoringTest, EveryStepActionHasItsOwnShortcut)
         if (a->shortcut().isEmpty()) continue;
         const QString key = a->shortcut().toString();
         const auto [it, fresh] = seen.emplace(key, a->text());
-        EXPECT_TRUE(fresh || it->second == a->text()) << key.toStdString() << " is both " << it->second.toStdString() << " and "
-                                                      << a->text().toStdString();
+        EXPECT_TRUE(fresh || it->second == a->text())
+            << key.toStdString() << " is both " << it->second.toStdString() << " and " << a->text().toStdString();
     }
     for (QAction* a : dock()->stepActions()) EXPECT_FALSE(a->shortcut().isEmpty()) << a->text().toStdString();
 }
@@ -327,7 +331,8 @@ TEST_F(AuthoringTest, SavedProjectReopensWithTheSameStepsAndExportedScriptReplay
     const QString exported = dir.filePath(QStringLiteral("mission.json"));
     ASSERT_TRUE(window_->exportScriptTo(exported));
     int code = -1;
-    const QByteArray out = runCli({QStringLiteral("run-script"), exported, QStringLiteral("--format"), QStringLiteral("json")}, &code);
+    const QByteArray out =
+        runCli({QStringLiteral("run-script"), exported, QStringLiteral("--format"), QStringLiteral("json")}, &code);
     ASSERT_EQ(code, 0) << out.toStdString();
     core::json::ParseError err;
     const auto json = core::json::parse(out.toStdString(), err);
@@ -360,12 +365,14 @@ TEST_F(AuthoringTest, StreamedCommandsEqualExportCommandsAndTheViewFollowsTheRun
     const QString exported = dir.filePath(QStringLiteral("mission.json"));
     ASSERT_TRUE(window_->exportScriptTo(exported));
     int code = -1;
-    const QString csv = QString::fromUtf8(
-        runCli({QStringLiteral("export-commands"), exported, QStringLiteral("--format"), QStringLiteral("csv"), QStringLiteral("--slot-ms"),
-                QStringLiteral("100")}, &code));
+    const QString csv =
+        QString::fromUtf8(runCli({QStringLiteral("export-commands"), exported, QStringLiteral("--format"),
+                                  QStringLiteral("csv"), QStringLiteral("--slot-ms"), QStringLiteral("100")},
+                                 &code));
     ASSERT_EQ(code, 0) << csv.toStdString();
     std::vector<int16_t> expected;
-    for (const QString& line : csv.split(QLatin1Char('\n'), Qt::SkipEmptyParts).mid(1)) expected.push_back(int16_t(line.section(QLatin1Char(','), 9, 9).toInt()));
+    for (const QString& line : csv.split(QLatin1Char('\n'), Qt::SkipEmptyParts).mid(1))
+        expected.push_back(int16_t(line.section(QLatin1Char(','), 9, 9).toInt()));
     ASSERT_FALSE(expected.empty());
 
     LinkDock* link = window_->linkDock();
@@ -385,26 +392,34 @@ TEST_F(AuthoringTest, StreamedCommandsEqualExportCommandsAndTheViewFollowsTheRun
     slot->setValue(100);
     EXPECT_EQ(link->schedule().entries.size(), expected.size());
     link->connectPort();
-    ASSERT_TRUE(test::waitFor([&] { return link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 3000));
+    ASSERT_TRUE(
+        test::waitFor([&] { return link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 3000));
     std::vector<int> shown{view()->shownStep()};
     QObject::connect(view(), &Viewport::shownStepChanged, [&](int s) { shown.push_back(s); });
     QStringList progress;
     QObject::connect(link, &LinkDock::flightPosition, [&] { progress << link->progressText(); });
     for (QPushButton* b : link->findChildren<QPushButton*>())
         if (b->text() == QStringLiteral("Trigger")) b->click();
-    ASSERT_TRUE(test::waitFor([&] { return device->radioed.size() >= expected.size() &&
-                                           link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 40000))
-        << device->radioed.size() << " of " << expected.size() << " radioed; state " << int(link->transmitterLink()->state()) << "; "
-        << link->lastError().toStdString() << "\n" << link->logText().right(1500).toStdString();
+    ASSERT_TRUE(test::waitFor(
+        [&] {
+            return device->radioed.size() >= expected.size() &&
+                   link->transmitterLink()->state() == link::TransmitterLink::State::Ready;
+        },
+        40000))
+        << device->radioed.size() << " of " << expected.size() << " radioed; state "
+        << int(link->transmitterLink()->state()) << "; " << link->lastError().toStdString() << "\n"
+        << link->logText().right(1500).toStdString();
     EXPECT_EQ(device->radioed, expected);
     EXPECT_EQ(link->errorCount(), 0) << link->lastError().toStdString();
     // The view went through the steps in order and ends after the last.
     ASSERT_FALSE(shown.empty());
     EXPECT_TRUE(std::is_sorted(shown.begin(), shown.end()));
-    for (int s : {0, 1, 2}) EXPECT_NE(std::find(shown.begin(), shown.end(), s), shown.end()) << "step " << s + 1 << " was shown";
+    for (int s : {0, 1, 2})
+        EXPECT_NE(std::find(shown.begin(), shown.end(), s), shown.end()) << "step " << s + 1 << " was shown";
     EXPECT_EQ(doc()->currentStep(), 3);
     EXPECT_EQ(view()->shownStep(), 3);
-    EXPECT_TRUE(progress.join(QLatin1Char('|')).contains(QStringLiteral("step 2 of 3, Travel"))) << progress.join(QLatin1Char('|')).toStdString();
+    EXPECT_TRUE(progress.join(QLatin1Char('|')).contains(QStringLiteral("step 2 of 3, Travel")))
+        << progress.join(QLatin1Char('|')).toStdString();
 
     // Abort mid-run: the view freezes where the run stopped, every magnet off.
     doc()->setCurrentStep(0);
@@ -444,7 +459,8 @@ TEST_F(AuthoringTest, PreStreamWarningsNameTheirStep)
     EXPECT_TRUE(all.contains(QStringLiteral("spill into the next slot"))) << all.toStdString();
     EXPECT_TRUE(all.contains(QStringLiteral("Step 1, release: slot 75 has 12 commands"))) << all.toStdString();
     ASSERT_EQ(doc()->setStepOptions(1, 0, {std::nullopt, std::nullopt, std::nullopt, 0}), QString());
-    EXPECT_TRUE(link->warnings().join(QLatin1Char('\n')).contains(QStringLiteral("Step 2: cube 3 magnet"))) << link->warnings().join(QLatin1Char('\n')).toStdString();
+    EXPECT_TRUE(link->warnings().join(QLatin1Char('\n')).contains(QStringLiteral("Step 2: cube 3 magnet")))
+        << link->warnings().join(QLatin1Char('\n')).toStdString();
     // A cube beyond the 16-bit word: the schedule cannot be sent, and says which step.
     core::Script s = doc()->script();
     for (auto& c : s.cubes)
@@ -494,10 +510,12 @@ TEST_F(AuthoringTest, Screenshots)
     });
     link->findChild<QSpinBox*>()->setValue(100);
     link->connectPort();
-    ASSERT_TRUE(test::waitFor([&] { return link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 3000));
+    ASSERT_TRUE(
+        test::waitFor([&] { return link->transmitterLink()->state() == link::TransmitterLink::State::Ready; }, 3000));
     for (QPushButton* b : link->findChildren<QPushButton*>())
         if (b->text() == QStringLiteral("Trigger")) b->click();
-    ASSERT_TRUE(test::waitFor([&] { return link->progressText().startsWith(QStringLiteral("step 2 of 3, Travel")); }, 20000));
+    ASSERT_TRUE(
+        test::waitFor([&] { return link->progressText().startsWith(QStringLiteral("step 2 of 3, Travel")); }, 20000));
     QTest::qWait(150);
     shot(dir + QStringLiteral("/authoring-link.png"));
     link->abort();

@@ -123,7 +123,8 @@ TEST_F(WindowTest, AnObstructedArrowRefusesShowsWhyAndLightsTheBlockingCell)
     EXPECT_EQ(doc()->lattice(), before);
     EXPECT_FALSE(doc()->undoStack()->canUndo());
     ASSERT_GE(status.count(), 1);
-    EXPECT_TRUE(status.last().at(0).toString().startsWith(QStringLiteral("Refused:"))) << status.last().at(0).toString().toStdString();
+    EXPECT_TRUE(status.last().at(0).toString().startsWith(QStringLiteral("Refused:")))
+        << status.last().at(0).toString().toStdString();
     ASSERT_EQ(view()->blockingCells().size(), 1u);
     EXPECT_EQ(view()->blockingCells()[0], (core::Vec3i{2, 1, 0}));
 }
@@ -241,7 +242,8 @@ TEST_F(WindowTest, SavedFilesJoinTheRecentListAndDroppedFilesOpen)
     QTemporaryDir dir;
     const QString path = dir.filePath(QStringLiteral("recent.evmc"));
     ASSERT_TRUE(window_->saveTo(path));
-    EXPECT_EQ(QSettings().value(QStringLiteral("files/recent")).toStringList().value(0), QFileInfo(path).absoluteFilePath());
+    EXPECT_EQ(QSettings().value(QStringLiteral("files/recent")).toStringList().value(0),
+              QFileInfo(path).absoluteFilePath());
 
     QMimeData mime;
     mime.setUrls({QUrl::fromLocalFile(test::sourcePath("resources/shapes/chair.json"))});
@@ -252,5 +254,6 @@ TEST_F(WindowTest, SavedFilesJoinTheRecentListAndDroppedFilesOpen)
     QDropEvent drop(QPointF(10, 10), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
     QCoreApplication::sendEvent(window_.get(), &drop);
     EXPECT_TRUE(drop.isAccepted());
-    EXPECT_EQ(doc()->lattice().size(), 19u) << "the chair has 19 cubes; " << window_->statusBar()->currentMessage().toStdString();
+    EXPECT_EQ(doc()->lattice().size(), 19u)
+        << "the chair has 19 cubes; " << window_->statusBar()->currentMessage().toStdString();
 }

@@ -30,7 +30,10 @@ QStringList clipped(QDockWidget* dock)
     auto check = [&](QWidget* w, const QString& text) {
         if (!w->isVisibleTo(dock) || w->width() <= 0) return;
         if (w->width() + 1 < w->sizeHint().width())
-            out << QStringLiteral("%1 '%2': %3 px of %4").arg(QString::fromLatin1(w->metaObject()->className()), text).arg(w->width()).arg(w->sizeHint().width());
+            out << QStringLiteral("%1 '%2': %3 px of %4")
+                       .arg(QString::fromLatin1(w->metaObject()->className()), text)
+                       .arg(w->width())
+                       .arg(w->sizeHint().width());
     };
     for (QLabel* l : dock->findChildren<QLabel*>())
         if (!l->wordWrap() && !l->text().isEmpty()) check(l, l->text());
@@ -52,7 +55,8 @@ TEST(LayoutTest, NoDockCutsOffAControlInAnyLanguage)
     for (const auto& [code, name] : SettingsDock::languages()) {
         QTranslator translator;
         if (code != QLatin1String("en")) {
-            ASSERT_TRUE(translator.load(QStringLiteral(EVMC_BINARY_DIR "/app/evmc_%1.qm").arg(code))) << code.toStdString();
+            ASSERT_TRUE(translator.load(QStringLiteral(EVMC_BINARY_DIR "/app/evmc_%1.qm").arg(code)))
+                << code.toStdString();
             QCoreApplication::installTranslator(&translator);
         }
         for (const QSize size : {QSize(1280, 800), QSize(1920, 1080)}) {
@@ -66,9 +70,17 @@ TEST(LayoutTest, NoDockCutsOffAControlInAnyLanguage)
                 dock->raise();
                 QTest::qWait(30);
                 for (const QString& c : clipped(dock))
-                    failures << QStringLiteral("%1 %2x%3 %4: %5").arg(code).arg(size.width()).arg(size.height()).arg(dock->objectName(), c);
+                    failures << QStringLiteral("%1 %2x%3 %4: %5")
+                                    .arg(code)
+                                    .arg(size.width())
+                                    .arg(size.height())
+                                    .arg(dock->objectName(), c);
                 if (!dir.isEmpty())
-                    window.grab().save(QStringLiteral("%1/layout-%2-%3x%4-%5.png").arg(dir, code).arg(size.width()).arg(size.height()).arg(dock->objectName()));
+                    window.grab().save(QStringLiteral("%1/layout-%2-%3x%4-%5.png")
+                                           .arg(dir, code)
+                                           .arg(size.width())
+                                           .arg(size.height())
+                                           .arg(dock->objectName()));
             }
         }
         QCoreApplication::removeTranslator(&translator);

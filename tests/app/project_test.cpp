@@ -115,7 +115,8 @@ TEST(Project, BuiltInsAreEmbedded)
 {
     EXPECT_EQ(builtInScripts().size(), 3);
     EXPECT_EQ(builtInShapes().size(), 3);
-    for (const QString& path : builtInScripts() + builtInShapes()) EXPECT_TRUE(loadProjectOrScript(path).ok()) << path.toStdString();
+    for (const QString& path : builtInScripts() + builtInShapes())
+        EXPECT_TRUE(loadProjectOrScript(path).ok()) << path.toStdString();
 }
 
 // The reliability review's reproducers (tests/cli/data/reproducers/README.md).
@@ -151,7 +152,8 @@ TEST(Project, FilesWithAByteOrderMarkOpen)
 
 TEST(Project, AScriptNamedEvmcProjectOpensAsTheScript)
 {
-    const ProjectLoad r = loadProjectOrScript(test::sourcePath("tests/cli/data/reproducers/script-named-evmc-project.json"));
+    const ProjectLoad r =
+        loadProjectOrScript(test::sourcePath("tests/cli/data/reproducers/script-named-evmc-project.json"));
     ASSERT_TRUE(r.ok()) << (r.errors.empty() ? "" : r.errors[0].format());
     EXPECT_EQ(r.project->script.name, "evmc-project");
     EXPECT_EQ(r.project->script.steps.size(), 1u);
@@ -163,7 +165,8 @@ TEST(Project, SaveOnAFullFileSystemKeepsTheOldFile)
     test::SmallFileSystem fs;
     const Project p = sampleProject();
     QTemporaryDir fallback;
-    const QString path = fs.mounted() ? QString::fromStdString(fs.path("full.evmc")) : fallback.filePath(QStringLiteral("full.evmc"));
+    const QString path =
+        fs.mounted() ? QString::fromStdString(fs.path("full.evmc")) : fallback.filePath(QStringLiteral("full.evmc"));
     const std::string old = "{\"an\": \"old project\"}\n";
     {
         std::ofstream out(path.toStdString(), std::ios::binary);
@@ -180,7 +183,8 @@ TEST(Project, SaveOnAFullFileSystemKeepsTheOldFile)
     }
     const QString error = saveProject(p, path);
     core::setWriteFunctionForTesting(nullptr);
-    EXPECT_NE(error.indexOf(QStringLiteral("full.evmc: cannot write the file: no space left on the device")), -1) << error.toStdString();
+    EXPECT_NE(error.indexOf(QStringLiteral("full.evmc: cannot write the file: no space left on the device")), -1)
+        << error.toStdString();
     EXPECT_EQ(test::readAll(path.toStdString()), old);
     if (fs.mounted()) {
         EXPECT_EQ(fs.entries().size(), 2u) << "only the old file and the filler may remain";

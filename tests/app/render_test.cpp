@@ -37,7 +37,10 @@ protected:
 
 bool reddish(const QColor& c) { return c.red() > 110 && c.red() > 2 * c.green() && c.red() > 2 * c.blue(); }
 bool bluish(const QColor& c) { return c.blue() > 110 && c.blue() > 2 * c.red() && c.blue() > c.green() + 40; }
-bool greyish(const QColor& c) { return std::abs(c.red() - c.green()) < 12 && std::abs(c.green() - c.blue()) < 12 && c.red() > 60; }
+bool greyish(const QColor& c)
+{
+    return std::abs(c.red() - c.green()) < 12 && std::abs(c.green() - c.blue()) < 12 && c.red() > 60;
+}
 
 } // namespace
 
@@ -53,7 +56,8 @@ TEST_F(RenderTest, MagnetsTakeTheColourOfTheirPolarity)
     ASSERT_FALSE(img.isNull());
     EXPECT_TRUE(reddish(pixel(img, magnet7))) << pixel(img, magnet7).name().toStdString();
     EXPECT_TRUE(bluish(pixel(img, magnetCentre(4)))) << pixel(img, magnetCentre(4)).name().toStdString();
-    EXPECT_TRUE(greyish(pixel(img, magnetCentre(3)))) << "magnet 3 (along X at y+, z+) is off: " << pixel(img, magnetCentre(3)).name().toStdString();
+    EXPECT_TRUE(greyish(pixel(img, magnetCentre(3))))
+        << "magnet 3 (along X at y+, z+) is off: " << pixel(img, magnetCentre(3)).name().toStdString();
 }
 
 TEST_F(RenderTest, BodyBackgroundAndHighlights)
@@ -110,9 +114,11 @@ TEST_F(RenderTest, LeavingOutHiddenPartsChangesNoPixel)
         for (int y = 0; y < a.height(); ++y)
             for (int x = 0; x < a.width(); ++x) {
                 const QColor p = a.pixelColor(x, y), q = b.pixelColor(x, y);
-                if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > 30) ++differ;
+                if (std::abs(p.red() - q.red()) + std::abs(p.green() - q.green()) + std::abs(p.blue() - q.blue()) > 30)
+                    ++differ;
             }
         EXPECT_LT(differ, a.width() * a.height() / 1000) << "yaw " << yaw;
-        EXPECT_LT(double(culledTriangles), 0.7 * double(culled.cubes.size() * detailedCubeMesh().size() / 3)) << "fewer triangles than whole cubes";
+        EXPECT_LT(double(culledTriangles), 0.7 * double(culled.cubes.size() * detailedCubeMesh().size() / 3))
+            << "fewer triangles than whole cubes";
     }
 }

@@ -204,5 +204,6 @@ TEST(Labels, OnlyForWhatCanBeSeen)
     // The point test on its own: through the seat, no; beside the lattice, yes.
     EXPECT_FALSE(pointVisible(l, {}, {2, 0, 2}, {2, 0.52f, 2}, {2, 10, 2}));
     EXPECT_TRUE(pointVisible(l, {}, {2, 0, 2}, {2.52f, 0, 2}, {10, 0, 2}));
-    EXPECT_TRUE(pointVisible(l, {l.idAt({2, 1, 2})}, {2, 0, 2}, {2, 0.52f, 2}, {2, 10, 2})) << "a loose cube hides nothing";
+    EXPECT_TRUE(pointVisible(l, {l.idAt({2, 1, 2})}, {2, 0, 2}, {2, 0.52f, 2}, {2, 10, 2}))
+        << "a loose cube hides nothing";
 }

@@ -21,6 +21,9 @@ inline QApplication& app()
     return *a;
 }
 
-inline QString sourcePath(const char* relative) { return QStringLiteral(EVMC_SOURCE_DIR "/") + QLatin1String(relative); }
+inline QString sourcePath(const char* relative)
+{
+    return QStringLiteral(EVMC_SOURCE_DIR "/") + QLatin1String(relative);
+}
 
 } // namespace evmc::test

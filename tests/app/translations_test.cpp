@@ -10,7 +10,8 @@ TEST(Translations, NoTsFileHasUnfinishedEntries)
     const QDir dir(QStringLiteral(EVMC_SOURCE_DIR "/translations"));
     const QStringList files = dir.entryList({QStringLiteral("*.ts")}, QDir::Files);
     for (const char* lang : {"de", "fr", "ja", "zh_CN"})
-        EXPECT_TRUE(files.contains(QStringLiteral("evmc_%1.ts").arg(QLatin1String(lang)))) << "missing evmc_" << lang << ".ts";
+        EXPECT_TRUE(files.contains(QStringLiteral("evmc_%1.ts").arg(QLatin1String(lang))))
+            << "missing evmc_" << lang << ".ts";
     for (const QString& name : files) {
         QFile f(dir.filePath(name));
         ASSERT_TRUE(f.open(QIODevice::ReadOnly)) << name.toStdString();
@@ -21,18 +22,22 @@ TEST(Translations, NoTsFileHasUnfinishedEntries)
         while (!xml.atEnd()) {
             xml.readNext();
             if (!xml.isStartElement()) continue;
-            if (xml.name() == QLatin1String("name")) context = xml.readElementText();
+            if (xml.name() == QLatin1String("name"))
+                context = xml.readElementText();
             else if (xml.name() == QLatin1String("message")) {
                 ++messages;
                 numerus = xml.attributes().value(QLatin1String("numerus")) == QLatin1String("yes");
-            } else if (xml.name() == QLatin1String("source")) source = xml.readElementText();
+            } else if (xml.name() == QLatin1String("source"))
+                source = xml.readElementText();
             else if (xml.name() == QLatin1String("translation")) {
                 const QString type = xml.attributes().value(QLatin1String("type")).toString();
-                const QString where = name + QStringLiteral(": ") + context + QStringLiteral(": \"") + source + QLatin1Char('"');
+                const QString where =
+                    name + QStringLiteral(": ") + context + QStringLiteral(": \"") + source + QLatin1Char('"');
                 EXPECT_NE(type, QStringLiteral("unfinished")) << where.toStdString();
                 if (type == QLatin1String("vanished") || type == QLatin1String("obsolete")) continue;
                 const QString text = xml.readElementText(QXmlStreamReader::IncludeChildElements);
-                EXPECT_FALSE(text.trimmed().isEmpty()) << "empty translation: " << where.toStdString() << (numerus ? " (plural)" : "");
+                EXPECT_FALSE(text.trimmed().isEmpty())
+                    << "empty translation: " << where.toStdString() << (numerus ? " (plural)" : "");
             }
         }
         EXPECT_FALSE(xml.hasError()) << name.toStdString() << ": " << xml.errorString().toStdString();

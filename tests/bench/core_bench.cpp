@@ -69,7 +69,8 @@ struct NaiveResolver {
                 for (int s : {1, -1}) {
                     auto q = p;
                     q[k] += s;
-                    if (q != std::array<int, 3>{skip.x, skip.y, skip.z} && cells.count(q) && seen.insert(q).second) todo.push_back(q);
+                    if (q != std::array<int, 3>{skip.x, skip.y, skip.z} && cells.count(q) && seen.insert(q).second)
+                        todo.push_back(q);
                 }
         }
         return seen.size() + 1 == cells.size();
@@ -81,9 +82,11 @@ struct NaiveResolver {
             if (!occ(c + i)) continue;
             const Vec3i j = motionDirection(r.axis, r.direction, i);
             bool ok;
-            if (occ(c + i + j)) ok = !occ(c + j) && !occ(c - i) && !occ(c - i + j);
+            if (occ(c + i + j))
+                ok = !occ(c + j) && !occ(c - i) && !occ(c - i + j);
             else
-                ok = !occ(c + i + j) && !occ(c + j) && !occ(c + j * 2) && !occ(c + i + j * 2) && !occ(c - i) && !occ(c - i + j);
+                ok = !occ(c + i + j) && !occ(c + j) && !occ(c + j * 2) && !occ(c + i + j * 2) && !occ(c - i) &&
+                     !occ(c - i + j);
             if (ok) return connectedWithout(c);
         }
         return false;

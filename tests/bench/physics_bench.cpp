@@ -27,8 +27,7 @@ const PairGeometry& pair()
     return p;
 }
 
-template <class F>
-double bestSeconds(int reps, F f)
+template <class F> double bestSeconds(int reps, F f)
 {
     double best = 1e300;
     for (int r = 0; r < reps; ++r) {
@@ -41,8 +40,7 @@ double bestSeconds(int reps, F f)
 
 // Processor time of the whole process (every thread), best of `reps`: the machine is shared, so wall
 // time alone says more about the other users than about the code.
-template <class F>
-double bestCpuSeconds(int reps, F f)
+template <class F> double bestCpuSeconds(int reps, F f)
 {
     auto now = [] {
         timespec t{};
@@ -131,7 +129,8 @@ void BM_AmperePeriodic(benchmark::State& state)
     const double periodic = bestSeconds(5, [&] { benchmark::DoNotOptimize(ampereSumPeriodic(b, a, threads)); });
     const double direct = bestSeconds(2, [&] { benchmark::DoNotOptimize(ampereSum(b.elements, a.elements, threads)); });
     const double periodic_cpu = bestCpuSeconds(5, [&] { benchmark::DoNotOptimize(ampereSumPeriodic(b, a, threads)); });
-    const double direct_cpu = bestCpuSeconds(2, [&] { benchmark::DoNotOptimize(ampereSum(b.elements, a.elements, threads)); });
+    const double direct_cpu =
+        bestCpuSeconds(2, [&] { benchmark::DoNotOptimize(ampereSum(b.elements, a.elements, threads)); });
     // The per-gap cost of a sweep through the force model (coil discretized once per model).
     ForceModelOptions fo;
     fo.method = Method::Ampere;
@@ -234,10 +233,13 @@ void BM_ForceTableLookup(benchmark::State& state)
         benchmark::DoNotOptimize(t.force_N(g, 1.07));
         g = g > 19e-3 ? 0.6e-3 : g + 0.37e-3;
     }
-    const double lookup = bestSeconds(3, [&] {
-        double h = 0.6e-3;
-        for (int k = 0; k < 100000; ++k, h = h > 19e-3 ? 0.6e-3 : h + 0.37e-3) benchmark::DoNotOptimize(t.force_N(h, 1.07));
-    }) / 1e5;
+    const double lookup = bestSeconds(3,
+                                      [&] {
+                                          double h = 0.6e-3;
+                                          for (int k = 0; k<100000; ++k, h = h> 19e-3 ? 0.6e-3 : h + 0.37e-3)
+                                              benchmark::DoNotOptimize(t.force_N(h, 1.07));
+                                      }) /
+                          1e5;
     state.counters["x_direct"] = direct / lookup;
 }
 BENCHMARK(BM_ForceTableLookup);

@@ -53,7 +53,13 @@ void BM_Paper(benchmark::State& state)
     state.SetLabel(std::string(p[0]) + " to " + p[1] + (o.anywhere ? " anywhere" : " in place"));
     report(state, r, 19);
 }
-BENCHMARK(BM_Paper)->Args({0, 0})->Args({0, 1})->Args({1, 0})->Args({1, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Paper)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_Random(benchmark::State& state)
 {
@@ -85,7 +91,8 @@ void BM_Random(benchmark::State& state)
     state.counters["maneuvers_per_cube"] = steps / pairs.size() / n;
     state.counters["cpu_s_per_cube"] = cpu / pairs.size() / n;
     state.counters["mean_maneuvers"] = steps / pairs.size();
-    state.counters["first_complete_cpu_s"] = first / pairs.size(); // mean over the pairs that completed and the others (0)
+    state.counters["first_complete_cpu_s"] =
+        first / pairs.size(); // mean over the pairs that completed and the others (0)
     state.counters["per_n2"] = steps / pairs.size() / (static_cast<double>(n) * n);
     state.counters["solved_of_8"] = solved;
     state.counters["mean_placed"] = placed / pairs.size();

@@ -38,13 +38,19 @@ long fullAfter1000(int fd, const void* data, unsigned long size)
     return static_cast<long>(::write(fd, data, std::min(size, 1000 - written)));
 }
 
-long oneByteAtATime(int fd, const void* data, unsigned long size) { return static_cast<long>(::write(fd, data, size ? 1 : 0)); }
+long oneByteAtATime(int fd, const void* data, unsigned long size)
+{
+    return static_cast<long>(::write(fd, data, size ? 1 : 0));
+}
 
 struct ResetWrite {
     ~ResetWrite() { setWriteFunctionForTesting(nullptr); }
 };
 
-std::string message(const std::optional<evmc::core::Diagnostic>& d) { return d ? d->format() : std::string("(no failure)"); }
+std::string message(const std::optional<evmc::core::Diagnostic>& d)
+{
+    return d ? d->format() : std::string("(no failure)");
+}
 
 class TempDir {
 public:
@@ -102,13 +108,15 @@ TEST(AtomicFile, ShortWritesStillWriteEverything)
 TEST(AtomicFile, FullFileSystemLeavesTheOldFileIdentical)
 {
     SmallFileSystem fs;
-    if (!fs.mounted()) GTEST_SKIP() << "cannot mount a tmpfs (" << fs.whyNotMounted() << "); InjectedFullDevice covers it";
+    if (!fs.mounted())
+        GTEST_SKIP() << "cannot mount a tmpfs (" << fs.whyNotMounted() << "); InjectedFullDevice covers it";
     const std::string f = fs.path("plan.json");
     ASSERT_FALSE(writeFileAtomically(f, kOld));
     ASSERT_TRUE(fs.fill());
     const auto failure = writeFileAtomically(f, std::string(100000, 'n'));
     ASSERT_TRUE(failure);
-    EXPECT_NE(message(failure).find("plan.json: cannot write the file: no space left on the device"), std::string::npos) << message(failure);
+    EXPECT_NE(message(failure).find("plan.json: cannot write the file: no space left on the device"), std::string::npos)
+        << message(failure);
     EXPECT_EQ(readAll(f), kOld);
     EXPECT_EQ(fs.entries().size(), 2u) << "only the old file and the filler may remain";
 }
@@ -161,7 +169,9 @@ TEST(AtomicFile, PermissionDeniedSaysSo)
         if (child == 0) {
             ::close(pipefd[0]);
             std::string m = "setuid failed";
-            if (::setgid(65534) == 0 && ::setuid(65534) == 0) m = message(writeFileAtomically(f, "new")) + "|" + message(writeFileAtomically(t.path("other.csv"), "new"));
+            if (::setgid(65534) == 0 && ::setuid(65534) == 0)
+                m = message(writeFileAtomically(f, "new")) + "|" +
+                    message(writeFileAtomically(t.path("other.csv"), "new"));
             [[maybe_unused]] const auto n = ::write(pipefd[1], m.data(), m.size());
             ::_exit(0);
         }
@@ -184,7 +194,8 @@ TEST(AtomicFile, PermissionDeniedSaysSo)
 TEST(AtomicFile, MissingFolderAndFolderTargetSaySo)
 {
     TempDir t;
-    EXPECT_NE(message(writeFileAtomically(t.path("no/such/folder.json"), "x")).find("its folder does not exist"), std::string::npos);
+    EXPECT_NE(message(writeFileAtomically(t.path("no/such/folder.json"), "x")).find("its folder does not exist"),
+              std::string::npos);
     EXPECT_NE(message(writeFileAtomically(t.dir(), "x")).find("it is a folder"), std::string::npos);
 }
 

@@ -68,8 +68,10 @@ TEST(Encoding, EveryWordDecodesOrIsRejectedAndReencodesIdentically)
         }
         ++ok;
         int16_t again = 0;
-        if (d.is_control) ASSERT_TRUE(encodeControl(d.control.opcode, d.control.cube_id, &again));
-        else ASSERT_TRUE(encodeMagnetCommand(d.magnet.cube_id, d.magnet.magnet_id, d.magnet.polarity, &again));
+        if (d.is_control)
+            ASSERT_TRUE(encodeControl(d.control.opcode, d.control.cube_id, &again));
+        else
+            ASSERT_TRUE(encodeMagnetCommand(d.magnet.cube_id, d.magnet.magnet_id, d.magnet.polarity, &again));
         ASSERT_EQ(again, static_cast<int16_t>(v));
     }
     EXPECT_EQ(ok, 511 * 12 * 3 + 2 * 512);

@@ -93,7 +93,8 @@ TEST(Lattice, ArticulationAgreesWithBruteForce)
         }
         ASSERT_TRUE(l.isConnected());
         for (const Cube& c : l.cubes())
-            ASSERT_EQ(l.staysConnectedWithout(c.id), evmc::test::connectedWithout(l, c.id)) << "shape " << shape << " cube " << c.id;
+            ASSERT_EQ(l.staysConnectedWithout(c.id), evmc::test::connectedWithout(l, c.id))
+                << "shape " << shape << " cube " << c.id;
     }
 }
 

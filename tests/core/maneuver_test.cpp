@@ -72,8 +72,8 @@ TEST(Maneuver, ExhaustivePatternsForEveryOrientationAndRotation)
                 addCube(pivotOnly, 2, c + i);
                 const Expectation pe = expectFor(pivotOnly, c, i, axisIndex(rot.axis), sign);
                 const Vec3i j = pe.j;
-                SCOPED_TRACE("orientation " + o.toString() + " axis " + axisName(rot.axis) + " " + directionName(rot.dir) +
-                             " i " + toString(i));
+                SCOPED_TRACE("orientation " + o.toString() + " axis " + axisName(rot.axis) + " " +
+                             directionName(rot.dir) + " i " + toString(i));
 
                 // 1. Pivot: C and P only.
                 {
@@ -133,9 +133,9 @@ TEST(Maneuver, ExhaustivePatternsForEveryOrientationAndRotation)
                 // move on P (named) as obstructed by exactly that cell. The blocker hangs on P
                 // through the layer above the plane, which the move does not touch.
                 for (const bool traversal : {false, true}) {
-                    const std::vector<Vec3i> swept = traversal
-                        ? std::vector<Vec3i>{c + j, c - i, c - i + j}
-                        : std::vector<Vec3i>{c + j, c + j + j, c + i + j + j, c - i, c - i + j};
+                    const std::vector<Vec3i> swept =
+                        traversal ? std::vector<Vec3i>{c + j, c - i, c - i + j}
+                                  : std::vector<Vec3i>{c + j, c + j + j, c + i + j + j, c - i, c - i + j};
                     for (const Vec3i& x : swept) {
                         Lattice l = pivotOnly;
                         if (traversal) addCube(l, 3, c + i + j);

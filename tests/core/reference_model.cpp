@@ -24,7 +24,8 @@ std::string checkPlan(const core::Lattice& before, const core::ResolvedManeuver&
     for (const core::Phase& ph : plan.phases) {
         std::map<int, std::vector<const core::MagnetAssignment*>> pairs;
         for (const auto& a : ph.assignments) {
-            if (!involved.count(a.cube_id)) return "magnet of uninvolved cube " + std::to_string(a.cube_id) + " switched";
+            if (!involved.count(a.cube_id))
+                return "magnet of uninvolved cube " + std::to_string(a.cube_id) + " switched";
             if (a.magnet_id < 1 || a.magnet_id > 12) return "bad magnet id";
             if (a.duty < 0 || a.duty > 255) return "bad duty";
             if (a.polarity == 0) {
@@ -36,16 +37,19 @@ std::string checkPlan(const core::Lattice& before, const core::ResolvedManeuver&
             onPolarity[{a.cube_id, a.magnet_id}] = a.polarity;
         }
         for (const auto& [id, list] : pairs) {
-            if (list.size() != 2) return "pair " + std::to_string(id) + " has " + std::to_string(list.size()) + " magnets";
+            if (list.size() != 2)
+                return "pair " + std::to_string(id) + " has " + std::to_string(list.size()) + " magnets";
             WorldMagnet w[2];
             for (int k = 0; k < 2; ++k) {
                 const auto* a = list[k];
                 const core::Cube* cube = before.find(a->cube_id);
                 const bool moved = a->cube_id == m.cube_id && ph.kind == core::PhaseKind::Catch;
-                w[k] = worldMagnet(moved ? m.to : cube->cell, moved ? m.final_orientation : cube->orientation, a->magnet_id);
+                w[k] = worldMagnet(moved ? m.to : cube->cell, moved ? m.final_orientation : cube->orientation,
+                                   a->magnet_id);
             }
             if (list[0]->cube_id == list[1]->cube_id) return "pair on one cube";
-            if (!(w[0].centre == w[1].centre)) return "pair not adjacent: " + str(w[0].centre) + " vs " + str(w[1].centre);
+            if (!(w[0].centre == w[1].centre))
+                return "pair not adjacent: " + str(w[0].centre) + " vs " + str(w[1].centre);
             if (w[0].axis != w[1].axis) return "pair not parallel";
             const int p0 = list[0]->polarity * w[0].sign, p1 = list[1]->polarity * w[1].sign;
             const bool repel = list[0]->role == MagnetRole::Launch;
@@ -96,12 +100,14 @@ std::string checkPlan(const core::Lattice& before, const core::ResolvedManeuver&
                 break;
             }
             }
-            if (!(w[0].centre == expect)) return std::string("pair ") + core::roleName(list[0]->role) + " at " + str(w[0].centre) +
-                                                 ", expected " + str(expect);
+            if (!(w[0].centre == expect))
+                return std::string("pair ") + core::roleName(list[0]->role) + " at " + str(w[0].centre) +
+                       ", expected " + str(expect);
         }
         if (ph.kind == core::PhaseKind::Travel) {
             for (const auto& a : plan.phases[0].assignments)
-                if (a.role == MagnetRole::Launch && on.count({a.cube_id, a.magnet_id})) return "launch magnet still on in Travel";
+                if (a.role == MagnetRole::Launch && on.count({a.cube_id, a.magnet_id}))
+                    return "launch magnet still on in Travel";
         }
     }
     for (const auto& a : plan.release) {

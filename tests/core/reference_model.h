@@ -36,9 +36,18 @@ struct DocEdge {
 inline const std::array<DocEdge, 12>& documentedEdges()
 {
     static const std::array<DocEdge, 12> t = {{
-        {0, {0, -1, -1}}, {0, {0, 1, -1}}, {0, {0, 1, 1}}, {0, {0, -1, 1}},   // 1-4 along X: (y, z)
-        {1, {-1, 0, -1}}, {1, {-1, 0, 1}}, {1, {1, 0, 1}}, {1, {1, 0, -1}},   // 5-8 along Y: (z, x)
-        {2, {-1, -1, 0}}, {2, {1, -1, 0}}, {2, {1, 1, 0}}, {2, {-1, 1, 0}},   // 9-12 along Z: (x, y)
+        {0, {0, -1, -1}},
+        {0, {0, 1, -1}},
+        {0, {0, 1, 1}},
+        {0, {0, -1, 1}}, // 1-4 along X: (y, z)
+        {1, {-1, 0, -1}},
+        {1, {-1, 0, 1}},
+        {1, {1, 0, 1}},
+        {1, {1, 0, -1}}, // 5-8 along Y: (z, x)
+        {2, {-1, -1, 0}},
+        {2, {1, -1, 0}},
+        {2, {1, 1, 0}},
+        {2, {-1, 1, 0}}, // 9-12 along Z: (x, y)
     }};
     return t;
 }
@@ -51,9 +60,9 @@ inline void matrixOf(const core::Orientation& o, int m[3][3])
 }
 
 struct WorldMagnet {
-    P2 centre;   // doubled world coordinates of the edge midpoint
-    int axis;    // world axis index
-    int sign;    // +1 if the body's positive direction is the positive world axis
+    P2 centre; // doubled world coordinates of the edge midpoint
+    int axis;  // world axis index
+    int sign;  // +1 if the body's positive direction is the positive world axis
 };
 
 inline WorldMagnet worldMagnet(const Vec3i& cell, const core::Orientation& o, int id)
@@ -118,8 +127,9 @@ inline Expectation expectFor(const core::Lattice& lat, const Vec3i& c, const Vec
         e.to = e.traversal ? cellOf(after90) : cellOf(after180);
     }
     const Vec3i j = e.j;
-    std::vector<Vec3i> empty = e.traversal ? std::vector<Vec3i>{c + j, c - i, c - i + j}
-                                           : std::vector<Vec3i>{c + i + j, c + j, c + j + j, c + i + j + j, c - i, c - i + j};
+    std::vector<Vec3i> empty = e.traversal
+                                   ? std::vector<Vec3i>{c + j, c - i, c - i + j}
+                                   : std::vector<Vec3i>{c + i + j, c + j, c + j + j, c + i + j + j, c - i, c - i + j};
     e.legal = lat.occupied(c + i);
     for (const Vec3i& x : empty)
         if (lat.occupied(x)) e.legal = false;

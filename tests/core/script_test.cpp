@@ -117,7 +117,8 @@ TEST(Script, DuplicatesAndDisconnectedShapes)
     auto r = parseScriptJson(dup, "dup.json");
     ASSERT_FALSE(r.ok());
     EXPECT_TRUE(anyErrorContains(r, "dup.json:3:7: cubes[1]: duplicate cube ID 1 (first used at line 2)"));
-    EXPECT_TRUE(anyErrorContains(r, "dup.json:4:7: cubes[2]: cube 2 is in cell (0, 0, 0), which cube 1 already occupies"));
+    EXPECT_TRUE(
+        anyErrorContains(r, "dup.json:4:7: cubes[2]: cube 2 is in cell (0, 0, 0), which cube 1 already occupies"));
 
     const char* split = R"({"format": "evmc-shape", "version": 1, "cubes": [
       {"id": 1, "cell": [0, 0, 0]},
@@ -130,7 +131,8 @@ TEST(Script, DuplicatesAndDisconnectedShapes)
 
 TEST(Script, VersionFormatAndMissingFields)
 {
-    auto r = parseScriptJson(R"({"format": "evmc-script", "version": 2, "cubes": [{"id": 1, "cell": [0,0,0]}]})", "v.json");
+    auto r =
+        parseScriptJson(R"({"format": "evmc-script", "version": 2, "cubes": [{"id": 1, "cell": [0,0,0]}]})", "v.json");
     EXPECT_TRUE(anyErrorContains(r, "format version 2 is newer"));
     r = parseScriptJson(R"({"format": "other", "version": 1, "cubes": []})", "f.json");
     EXPECT_TRUE(anyErrorContains(r, "unknown format \"other\""));
@@ -139,8 +141,10 @@ TEST(Script, VersionFormatAndMissingFields)
     EXPECT_TRUE(anyErrorContains(r, "missing field \"cubes\""));
     r = parseScriptJson(R"([1, 2])", "a.json");
     EXPECT_TRUE(anyErrorContains(r, "expected a object, found a array"));
-    r = parseScriptJson(R"({"format": "evmc-script", "version": 1, "cubes": [{"id": 1, "cell": [0,0,0]}, {"id": 2, "cell": [1,0,0]}],
-      "maneuvers": [{"cube": 7, "axis": "X", "direction": "CW"}]})", "u.json");
+    r = parseScriptJson(
+        R"({"format": "evmc-script", "version": 1, "cubes": [{"id": 1, "cell": [0,0,0]}, {"id": 2, "cell": [1,0,0]}],
+      "maneuvers": [{"cube": 7, "axis": "X", "direction": "CW"}]})",
+        "u.json");
     EXPECT_TRUE(anyErrorContains(r, "maneuvers[0].cube: there is no cube 7"));
 }
 
@@ -172,7 +176,8 @@ TEST(Script, SpocBenchmarkFilesLoad)
 {
     for (const char* name : {"ISS", "JWST"})
         for (const char* which : {"initial", "target"}) {
-            const std::string path = std::string(EVMC_SOURCE_DIR) + "/../shared/benchmarks/spoc3/" + name + "/" + which + ".csv";
+            const std::string path =
+                std::string(EVMC_SOURCE_DIR) + "/../shared/benchmarks/spoc3/" + name + "/" + which + ".csv";
             const auto r = loadFile(path);
             if (!r.ok() && !r.errors.empty() && r.errors[0].format().find("cannot open") != std::string::npos)
                 GTEST_SKIP() << "shared benchmarks not beside the checkout";
@@ -184,8 +189,8 @@ TEST(Script, SpocBenchmarkFilesLoad)
 TEST(Script, BuiltInExamplesLoadAndReplay)
 {
     const std::string dir = std::string(EVMC_SOURCE_DIR) + "/resources/";
-    for (const char* f : {"scripts/pivot.json", "scripts/traversal.json", "scripts/four-cube-demo.json", "shapes/chair.json",
-                          "shapes/table.json", "shapes/couch.json"}) {
+    for (const char* f : {"scripts/pivot.json", "scripts/traversal.json", "scripts/four-cube-demo.json",
+                          "shapes/chair.json", "shapes/table.json", "shapes/couch.json"}) {
         const auto r = loadFile(dir + f);
         ASSERT_TRUE(r.ok()) << f << ": " << firstError(r);
         const auto rep = replay(*r.script);
@@ -275,14 +280,17 @@ TEST(Script, StepTimingAndDutyOverrideTheScriptsAndRoundTrip)
     const ReplayResult rr = replay(*r.script);
     ASSERT_TRUE(rr.ok());
     EXPECT_DOUBLE_EQ(rr.steps[0].magnets.phases[1].duration_s, 0.7);
-    EXPECT_DOUBLE_EQ(rr.steps[0].magnets.phases[0].duration_s, ManeuverTiming{}.pivot_launch_s) << "unset fields keep the script's";
+    EXPECT_DOUBLE_EQ(rr.steps[0].magnets.phases[0].duration_s, ManeuverTiming{}.pivot_launch_s)
+        << "unset fields keep the script's";
     for (const auto& a : rr.steps[0].magnets.phases[0].assignments) EXPECT_EQ(a.duty, 90);
     const LoadResult again = parseScriptJson(writeScriptJson(*r.script), "again.json");
     ASSERT_TRUE(again.ok()) << firstError(again);
     EXPECT_EQ(*again.script, *r.script);
 
-    const LoadResult bad = parseScriptJson(R"({"format": "evmc-script", "version": 1, "cubes": [{"id": 1, "cell": [0, 0, 0]}],
-      "maneuvers": [{"cube": 1, "axis": "Z", "direction": "CCW", "timing": {"duty": 300, "swing_s": 1}}]})", "bad.json");
+    const LoadResult bad =
+        parseScriptJson(R"({"format": "evmc-script", "version": 1, "cubes": [{"id": 1, "cell": [0, 0, 0]}],
+      "maneuvers": [{"cube": 1, "axis": "Z", "direction": "CCW", "timing": {"duty": 300, "swing_s": 1}}]})",
+                        "bad.json");
     EXPECT_TRUE(anyErrorContains(bad, "maneuvers[0].timing.duty")) << firstError(bad);
     EXPECT_TRUE(anyErrorContains(bad, "swing_s")) << firstError(bad);
 }

@@ -59,8 +59,7 @@ public:
             }
         }
         // Byte by byte into the last partial page, so that not even one byte fits.
-        while (::write(fd, "f", 1) == 1) {
-        }
+        while (::write(fd, "f", 1) == 1) {}
         ::close(fd);
         return error == ENOSPC;
     }

@@ -99,7 +99,7 @@ TEST(Cube, DropsAPayloadWithAnUndecodableWord)
     RecordingMagnets m;
     cube::CubeController c(m, 2);
     c.begin(0);
-    RadioCommand bad{static_cast<int16_t>((2 << 6) | (13 << 2) | 1), 255};  // magnet 13
+    RadioCommand bad{static_cast<int16_t>((2 << 6) | (13 << 2) | 1), 255}; // magnet 13
     auto p = payload({magnet(2, 1, 1), bad});
     EXPECT_FALSE(c.onRadioPayload(p.data(), kRadioPayloadBytes, 1));
     EXPECT_TRUE(m.calls.empty());
@@ -127,12 +127,12 @@ TEST(Cube, WatchdogTurnsEveryMagnetOffWhenTheLinkDies)
     EXPECT_FALSE(c.onRadioPayload(noise.data(), kRadioPayloadBytes, 1600));
     c.tick(1699);
     EXPECT_FALSE(c.watchdogTripped());
-    c.tick(1700);  // 200 ms after the last valid payload at 1500
+    c.tick(1700); // 200 ms after the last valid payload at 1500
     EXPECT_TRUE(c.watchdogTripped());
     EXPECT_EQ(m.all_off, before + 1);
     EXPECT_FALSE(c.anyOn());
     EXPECT_EQ(c.watchdogTrips(), 1);
-    c.tick(1800);  // once, not every tick
+    c.tick(1800); // once, not every tick
     EXPECT_EQ(m.all_off, before + 1);
     // The link comes back: the cube listens again, magnets stay off until commanded.
     ASSERT_TRUE(c.onRadioPayload(keep.data(), kRadioPayloadBytes, 1900));
@@ -147,7 +147,7 @@ TEST(Cube, WatchdogIgnoresATickStampedBeforeTheLastPayload)
     c.begin(100);
     auto keep = payload({control(kOpKeepAlive, 0)});
     ASSERT_TRUE(c.onRadioPayload(keep.data(), kRadioPayloadBytes, 501));
-    c.tick(500);  // the loop read the clock just before the payload came in
+    c.tick(500); // the loop read the clock just before the payload came in
     EXPECT_FALSE(c.watchdogTripped());
     c.tick(701);
     EXPECT_TRUE(c.watchdogTripped());
@@ -159,7 +159,7 @@ TEST(Cube, WatchdogSurvivesTheMillisecondCounterWrapping)
     cube::CubeController c(m, 3, 200);
     const uint32_t t0 = 0xFFFFFF00u;
     c.begin(t0);
-    c.tick(t0 + 150);  // wraps past zero
+    c.tick(t0 + 150); // wraps past zero
     EXPECT_FALSE(c.watchdogTripped());
     c.tick(t0 + 200);
     EXPECT_TRUE(c.watchdogTripped());
@@ -186,7 +186,7 @@ TEST(CubeIdConsole, SetsAndQueriesTheStoredId)
         EXPECT_EQ(line(bad), cube::kIdInvalid) << bad;
         EXPECT_EQ(id, 3) << bad;
     }
-    EXPECT_EQ(line("ID 9"), cube::kIdSet);  // fine again after a too-long line
+    EXPECT_EQ(line("ID 9"), cube::kIdSet); // fine again after a too-long line
 }
 
 // docs/protocol.md, section 3: "The cubes switch every magnet off when no valid radio payload has
@@ -200,10 +200,10 @@ TEST(Cube, TheDefaultWatchdogIsTheDocumented200Ms)
     c.begin(5000);
     auto on = payload({magnet(3, 4, 1)});
     ASSERT_TRUE(c.onRadioPayload(on.data(), kRadioPayloadBytes, 5000));
-    c.tick(5000 + documented_ms - 1);  // just inside
+    c.tick(5000 + documented_ms - 1); // just inside
     EXPECT_FALSE(c.watchdogTripped());
     EXPECT_TRUE(c.anyOn());
-    c.tick(5000 + documented_ms + 1);  // just outside
+    c.tick(5000 + documented_ms + 1); // just outside
     EXPECT_TRUE(c.watchdogTripped());
     EXPECT_FALSE(c.anyOn());
 }

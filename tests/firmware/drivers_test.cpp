@@ -22,7 +22,8 @@ TEST(Nrf24l01, ConfiguresBroadcastWithoutAutoAckAndDeliversToEveryReceiver)
     fakes::Air air;
     fakes::FakeNrf24 tx_chip(air), rx1_chip(air), rx2_chip(air), other_channel(air);
     fakes::NoDelay delay;
-    Nrf24l01 tx(tx_chip, tx_chip, delay), rx1(rx1_chip, rx1_chip, delay), rx2(rx2_chip, rx2_chip, delay), rx3(other_channel, other_channel, delay);
+    Nrf24l01 tx(tx_chip, tx_chip, delay), rx1(rx1_chip, rx1_chip, delay), rx2(rx2_chip, rx2_chip, delay),
+        rx3(other_channel, other_channel, delay);
     ASSERT_TRUE(tx.begin(76, kAddress, protocol::kRadioPayloadBytes));
     ASSERT_TRUE(rx1.begin(76, kAddress, protocol::kRadioPayloadBytes));
     ASSERT_TRUE(rx2.begin(76, kAddress, protocol::kRadioPayloadBytes));
@@ -46,9 +47,9 @@ TEST(Nrf24l01, ConfiguresBroadcastWithoutAutoAckAndDeliversToEveryReceiver)
     ASSERT_TRUE(rx1.receive(got));
     EXPECT_EQ(got[1], 0xAF);
     EXPECT_EQ(got[3], 200);
-    EXPECT_FALSE(rx1.receive(got));  // the FIFO is empty again
+    EXPECT_FALSE(rx1.receive(got)); // the FIFO is empty again
     ASSERT_TRUE(rx2.receive(got));
-    EXPECT_FALSE(rx3.receive(got));  // another channel hears nothing
+    EXPECT_FALSE(rx3.receive(got)); // another channel hears nothing
     // The TX_DS flag was cleared, so the next send waits for its own.
     EXPECT_EQ(tx_chip.regs[nrf24::kStatus][0] & nrf24::kTxDs, 0);
 }
@@ -57,7 +58,7 @@ TEST(Nrf24l01, ReportsAnAbsentChipAndABadWidth)
 {
     struct DeadBus : hal::SpiBus, hal::OutputPin {
         void select(bool) override {}
-        uint8_t transfer(uint8_t) override { return 0xFF; }  // MISO floating high
+        uint8_t transfer(uint8_t) override { return 0xFF; } // MISO floating high
         void write(bool) override {}
     } dead;
     fakes::NoDelay delay;
@@ -105,7 +106,8 @@ TEST(Sx1509, ResetsToLowPushPullOutputsAndDrivesLevelsAndPwm)
 
 TEST(Sx1509, IntensityRegistersFollowTheDatasheetMap)
 {
-    const uint8_t expected[16] = {0x2A, 0x2D, 0x30, 0x33, 0x36, 0x3B, 0x40, 0x45, 0x4A, 0x4D, 0x50, 0x53, 0x56, 0x5B, 0x60, 0x65};
+    const uint8_t expected[16] = {0x2A, 0x2D, 0x30, 0x33, 0x36, 0x3B, 0x40, 0x45,
+                                  0x4A, 0x4D, 0x50, 0x53, 0x56, 0x5B, 0x60, 0x65};
     for (uint8_t p = 0; p < 16; ++p) EXPECT_EQ(sx1509::intensityRegister(p), expected[p]);
 }
 
@@ -173,8 +175,8 @@ TEST(MagnetBank, StaysInStandbyWhenAnExpanderIsMissing)
     cube::MagnetBank bank(a, b);
     EXPECT_FALSE(bank.begin());
     bank.setMagnet(1, 1, 255);
-    EXPECT_EQ(bus.output(0x3E, 0), 0);   // refused: not ready
-    EXPECT_EQ(bus.output(0x3E, 12), 0);  // STBY low
+    EXPECT_EQ(bus.output(0x3E, 0), 0);  // refused: not ready
+    EXPECT_EQ(bus.output(0x3E, 12), 0); // STBY low
 }
 
 TEST(Nrf24l01, SendFailsWhenTheChipIsGoneAfterBegin)

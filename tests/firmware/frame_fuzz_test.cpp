@@ -49,8 +49,10 @@ Corpus corruptedFrames(std::mt19937& rng, int count, bool single_bit_in_data_onl
             std::vector<size_t> data_at;
             size_t code_at = 1;
             for (size_t k = 1; k + 1 < f.size(); ++k) {
-                if (k == code_at) code_at = k + f[k];
-                else data_at.push_back(k);
+                if (k == code_at)
+                    code_at = k + f[k];
+                else
+                    data_at.push_back(k);
             }
             if (data_at.empty()) continue;
             const size_t at = data_at[rng() % data_at.size()];
@@ -60,7 +62,8 @@ Corpus corruptedFrames(std::mt19937& rng, int count, bool single_bit_in_data_onl
         } else {
             switch (rng() % 5) {
             case 0: // 1..4 random bit flips anywhere between the delimiters
-                for (int b = 0, nb = 1 + static_cast<int>(rng() % 4); b < nb; ++b) f[1 + rng() % (f.size() - 2)] ^= static_cast<uint8_t>(1u << (rng() % 8));
+                for (int b = 0, nb = 1 + static_cast<int>(rng() % 4); b < nb; ++b)
+                    f[1 + rng() % (f.size() - 2)] ^= static_cast<uint8_t>(1u << (rng() % 8));
                 break;
             case 1: // a byte dropped
                 f.erase(f.begin() + static_cast<long>(1 + rng() % (f.size() - 2)));
@@ -72,7 +75,8 @@ Corpus corruptedFrames(std::mt19937& rng, int count, bool single_bit_in_data_onl
                 f.resize(1 + rng() % (f.size() - 1));
                 break;
             default: // a burst of random bytes overwriting a stretch
-                for (size_t k = 1 + rng() % (f.size() - 2), e = std::min(f.size() - 1, k + 1 + rng() % 6); k < e; ++k) f[k] = static_cast<uint8_t>(rng());
+                for (size_t k = 1 + rng() % (f.size() - 2), e = std::min(f.size() - 1, k + 1 + rng() % 6); k < e; ++k)
+                    f[k] = static_cast<uint8_t>(rng());
                 break;
             }
         }
@@ -82,8 +86,8 @@ Corpus corruptedFrames(std::mt19937& rng, int count, bool single_bit_in_data_onl
 }
 
 struct Outcome {
-    long accepted_foreign = 0;  // frames accepted that were never sent: false accepts
-    long crc_checked = 0;       // frames that reached the CRC comparison
+    long accepted_foreign = 0; // frames accepted that were never sent: false accepts
+    long crc_checked = 0;      // frames that reached the CRC comparison
     long rejected = 0;
 };
 
@@ -123,8 +127,8 @@ TEST(FrameFuzz, CorruptedFramesAcceptedNoMoreThanTheCrcOdds)
     const Outcome o = run(c.bytes, c.originals);
     // Expected false accepts: crc_checked / 65536 (about 4 here). Allow a generous Poisson margin.
     const double expected = static_cast<double>(o.crc_checked) / 65536.0;
-    std::printf("corrupted corpus: %zu bytes, %ld frames reached the CRC, %ld false accepts (CRC odds: %.1f)\n", c.bytes.size(),
-                o.crc_checked, o.accepted_foreign, expected);
+    std::printf("corrupted corpus: %zu bytes, %ld frames reached the CRC, %ld false accepts (CRC odds: %.1f)\n",
+                c.bytes.size(), o.crc_checked, o.accepted_foreign, expected);
     EXPECT_LE(static_cast<double>(o.accepted_foreign), 3.0 * expected + 6.0);
     EXPECT_GT(o.crc_checked, 50000);
 }
@@ -142,7 +146,7 @@ TEST(FrameFuzz, RandomBytesNeverCrashAndRarelyPass)
     }
     const Outcome o = run(bytes, {});
     const double expected = static_cast<double>(o.crc_checked) / 65536.0;
-    std::printf("random corpus: %zu bytes, %ld frames reached the CRC, %ld accepted (CRC odds: %.1f)\n", bytes.size(), o.crc_checked,
-                o.accepted_foreign, expected);
+    std::printf("random corpus: %zu bytes, %ld frames reached the CRC, %ld accepted (CRC odds: %.1f)\n", bytes.size(),
+                o.crc_checked, o.accepted_foreign, expected);
     EXPECT_LE(static_cast<double>(o.accepted_foreign), 3.0 * expected + 6.0);
 }

@@ -51,7 +51,8 @@ int16_t randomWord(std::mt19937& rng)
 {
     if (rng() % 4 == 0) return static_cast<int16_t>(rng());
     int16_t w = 0;
-    encodeMagnetCommand(static_cast<uint16_t>(1 + rng() % 16), static_cast<uint8_t>(1 + rng() % 12), static_cast<int8_t>(static_cast<int>(rng() % 3) - 1), &w);
+    encodeMagnetCommand(static_cast<uint16_t>(1 + rng() % 16), static_cast<uint8_t>(1 + rng() % 12),
+                        static_cast<int8_t>(static_cast<int>(rng() % 3) - 1), &w);
     return w;
 }
 
@@ -74,7 +75,8 @@ TEST(TransmitterFuzz, RandomFramesGetOneAnswerEachAndNeverBadRadio)
         if (type == kMsgSchedule && rng() % 2) {
             ScheduleEntry e[kMaxScheduleEntries];
             const uint8_t n = static_cast<uint8_t>(rng() % (kMaxScheduleEntries + 1));
-            for (uint8_t k = 0; k < n; ++k) e[k] = ScheduleEntry{static_cast<uint16_t>(rng() % 400), randomWord(rng), static_cast<uint8_t>(rng())};
+            for (uint8_t k = 0; k < n; ++k)
+                e[k] = ScheduleEntry{static_cast<uint16_t>(rng() % 400), randomWord(rng), static_cast<uint8_t>(rng())};
             len = writeSchedule(static_cast<uint8_t>(rng() % 2), e, n, payload);
         } else if (type == kMsgArm && rng() % 2) {
             payload[0] = static_cast<uint8_t>(rng());

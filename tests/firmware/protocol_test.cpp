@@ -49,7 +49,8 @@ TEST(Cobs, RoundTripsBlocksWithZerosAndLongRuns)
     for (size_t len : {0u, 1u, 2u, 253u, 254u, 255u, 256u, 600u}) {
         for (int variant = 0; variant < 4; ++variant) {
             std::vector<uint8_t> in(len);
-            for (auto& b : in) b = variant == 0 ? 0 : variant == 1 ? 0x55 : static_cast<uint8_t>(rng() % (variant == 2 ? 4 : 256));
+            for (auto& b : in)
+                b = variant == 0 ? 0 : variant == 1 ? 0x55 : static_cast<uint8_t>(rng() % (variant == 2 ? 4 : 256));
             std::vector<uint8_t> enc(cobsMaxEncodedSize(len));
             const size_t n = cobsEncode(in.data(), len, enc.data(), enc.size());
             ASSERT_GT(n, 0u);
@@ -83,7 +84,7 @@ TEST(Cobs, RejectsTruncatedAndZeroBearingInput)
     const uint8_t has_zero[] = {0x03, 0x11, 0x00};
     EXPECT_EQ(cobsDecode(has_zero, sizeof has_zero, out, sizeof out), -1);
     const uint8_t fine[] = {0x03, 0x11, 0x22};
-    EXPECT_EQ(cobsDecode(fine, sizeof fine, out, 1), -1);  // does not fit
+    EXPECT_EQ(cobsDecode(fine, sizeof fine, out, 1), -1); // does not fit
 }
 
 TEST(Frame, RoundTripsEveryTypeSeqAndPayloadLength)
@@ -115,10 +116,10 @@ TEST(Frame, ResynchronisesAfterGarbageAndReportsWhy)
 {
     FrameDecoder d;
     int rejected = 0;
-    EXPECT_TRUE(decodeAll(d, {0x05, 0x01, 0x02, 0x00}, &rejected).empty());  // a code byte running past the end
+    EXPECT_TRUE(decodeAll(d, {0x05, 0x01, 0x02, 0x00}, &rejected).empty()); // a code byte running past the end
     EXPECT_EQ(rejected, 1);
     EXPECT_EQ(d.lastError(), kFrameErrorCobs);
-    std::vector<uint8_t> bytes = {0x05, 0x01, 0x02};  // a broken frame without its tail
+    std::vector<uint8_t> bytes = {0x05, 0x01, 0x02}; // a broken frame without its tail
     const auto good = wire(kMsgPing, 42, {});
     bytes.insert(bytes.end(), good.begin(), good.end());
     rejected = 0;
@@ -178,7 +179,8 @@ TEST(Messages, ScheduleBatchRoundTripsAndChecksLength)
     ScheduleEntry e[kMaxScheduleEntries];
     for (uint8_t i = 0; i < kMaxScheduleEntries; ++i) {
         int16_t w = 0;
-        ASSERT_TRUE(encodeMagnetCommand(static_cast<uint16_t>(i + 1), static_cast<uint8_t>(i % 12 + 1), i % 2 ? 1 : -1, &w));
+        ASSERT_TRUE(
+            encodeMagnetCommand(static_cast<uint16_t>(i + 1), static_cast<uint8_t>(i % 12 + 1), i % 2 ? 1 : -1, &w));
         e[i] = ScheduleEntry{static_cast<uint16_t>(i * 300), w, static_cast<uint8_t>(i * 20)};
     }
     uint8_t buf[kMaxPayload];
@@ -201,7 +203,8 @@ TEST(Messages, ScheduleBatchRoundTripsAndChecksLength)
 
 TEST(Messages, RadioPayloadRoundTripsAndRejectsNoise)
 {
-    RadioCommand c[3] = {{static_cast<int16_t>(0x00AF), 255}, {static_cast<int16_t>(0x8000), 0}, {static_cast<int16_t>(0x1234), 9}};
+    RadioCommand c[3] = {
+        {static_cast<int16_t>(0x00AF), 255}, {static_cast<int16_t>(0x8000), 0}, {static_cast<int16_t>(0x1234), 9}};
     uint8_t p[kRadioPayloadBytes];
     writeRadioPayload(c, 3, p);
     RadioCommand r[kMaxRadioCommands];
@@ -209,11 +212,11 @@ TEST(Messages, RadioPayloadRoundTripsAndRejectsNoise)
     EXPECT_EQ(r[0].word, c[0].word);
     EXPECT_EQ(r[1].word, c[1].word);
     EXPECT_EQ(r[2].duty, 9);
-    EXPECT_EQ(readRadioPayload(p, kRadioPayloadBytes - 1, r), 0);  // wrong width
-    p[20] = 1;                                                      // padding not zero
+    EXPECT_EQ(readRadioPayload(p, kRadioPayloadBytes - 1, r), 0); // wrong width
+    p[20] = 1;                                                    // padding not zero
     EXPECT_EQ(readRadioPayload(p, kRadioPayloadBytes, r), 0);
     p[20] = 0;
-    p[0] = 9;  // count too large
+    p[0] = 9; // count too large
     EXPECT_EQ(readRadioPayload(p, kRadioPayloadBytes, r), 0);
     p[0] = 0;
     EXPECT_EQ(readRadioPayload(p, kRadioPayloadBytes, r), 0);

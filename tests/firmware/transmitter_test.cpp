@@ -86,7 +86,8 @@ int16_t word(uint16_t cube, uint8_t m, int8_t p)
 bool isAllOff(const std::vector<RadioCommand>& p)
 {
     DecodedWord d;
-    return p.size() == 1 && decodeWord(p[0].word, &d) == kDecodeOk && d.is_control && d.control.opcode == kOpAllOff && d.control.cube_id == 0;
+    return p.size() == 1 && decodeWord(p[0].word, &d) == kDecodeOk && d.is_control && d.control.opcode == kOpAllOff &&
+           d.control.cube_id == 0;
 }
 
 bool isKeepAlive(const std::vector<RadioCommand>& p)
@@ -151,14 +152,14 @@ TEST(Transmitter, NaksBadFramesUnknownTypesAndWrongStates)
     Bench b;
     uint8_t w[kMaxWireFrame];
     const size_t n = encodeFrame(kMsgPing, 9, nullptr, 0, w, sizeof w);
-    w[2] ^= 0x02;  // type 0x01 -> 0x03: one bit, no zero byte made
+    w[2] ^= 0x02; // type 0x01 -> 0x03: one bit, no zero byte made
     for (size_t i = 0; i < n; ++i) b.tx.onHostByte(w[i], b.now);
     ASSERT_EQ(b.host.frames.size(), 1u);
     EXPECT_EQ(nakReason(b.host.frames[0]), kNakBadFrame);
     EXPECT_EQ(b.host.frames[0].seq, 0);
     EXPECT_EQ(nakReason(b.send(0x55)), kNakUnknownType);
     EXPECT_EQ(nakReason(b.send(kMsgTrigger)), kNakWrongState);  // not armed
-    EXPECT_EQ(nakReason(b.send(kMsgArm, {2})), kNakBadPayload);  // slot too short
+    EXPECT_EQ(nakReason(b.send(kMsgArm, {2})), kNakBadPayload); // slot too short
     EXPECT_EQ(nakReason(b.send(kMsgPing, {1})), kNakBadPayload);
     EXPECT_EQ(b.tx.status().frames_bad, 1);
 }
@@ -178,13 +179,14 @@ TEST(Transmitter, SendsTheScheduleInItsSlotsAfterTheTrigger)
 {
     Bench b;
     b.advance(50);
-    EXPECT_EQ(ack(b.schedule({{0, word(1, 1, 1), 255}, {0, word(2, 3, -1), 128}, {5, word(1, 1, 0), 0}}, true)).free_entries,
-              transmitter::kQueueCapacity - 3);
+    EXPECT_EQ(
+        ack(b.schedule({{0, word(1, 1, 1), 255}, {0, word(2, 3, -1), 128}, {5, word(1, 1, 0), 0}}, true)).free_entries,
+        transmitter::kQueueCapacity - 3);
     EXPECT_EQ(ack(b.send(kMsgArm, {25})).state, kStateArmed);
     b.advance(100);
     const size_t before = b.radio.packets.size();
     EXPECT_EQ(ack(b.send(kMsgTrigger)).state, kStateRunning);
-    b.advance(1);  // slot 0 goes out at once
+    b.advance(1); // slot 0 goes out at once
     ASSERT_EQ(b.radio.packets.size(), before + 1);
     ASSERT_EQ(b.radio.packets[before].size(), 2u);
     EXPECT_EQ(b.radio.packets[before][0].word, word(1, 1, 1));
@@ -206,7 +208,7 @@ TEST(Transmitter, AbortGoesAheadOfTheQueueWithinOneSlot)
     b.schedule(e, true);
     b.send(kMsgArm, {20});
     b.send(kMsgTrigger);
-    b.advance(65);  // slots 0..3 sent
+    b.advance(65); // slots 0..3 sent
     const size_t before = b.radio.packets.size();
     EXPECT_EQ(ack(b.send(kMsgAbort)).state, kStateIdle);
     EXPECT_EQ(b.tx.queued(), 0);
@@ -229,14 +231,14 @@ TEST(Transmitter, AllOffGoesFirstAndKeepsTheState)
     EXPECT_TRUE(isAllOff(b.radio.packets.back()));
     EXPECT_EQ(b.tx.state(), kStateRunning);
     b.advance(20);
-    EXPECT_EQ(b.radio.packets.back().size(), 2u);  // both entries, now late
+    EXPECT_EQ(b.radio.packets.back().size(), 2u); // both entries, now late
     EXPECT_EQ(b.tx.status().late_entries, 1);
 }
 
 TEST(Transmitter, MoreThanEightCommandsInASlotSpillIntoTheNext)
 {
     Bench b;
-    b.advance(25);  // past the power-up all-off
+    b.advance(25); // past the power-up all-off
     std::vector<ScheduleEntry> e;
     for (uint8_t m = 1; m <= 11; ++m) e.push_back({0, word(4, m, 1), 255});
     b.schedule(e, true);
@@ -253,7 +255,7 @@ TEST(Transmitter, RefusesABatchLargerThanTheFreeSpaceWhole)
 {
     Bench b;
     std::vector<ScheduleEntry> e(kMaxScheduleEntries, ScheduleEntry{0, word(1, 1, 1), 255});
-    for (int i = 0; i < 4; ++i) EXPECT_EQ(b.schedule(e, false).type, kMsgAck);  // 48 = capacity
+    for (int i = 0; i < 4; ++i) EXPECT_EQ(b.schedule(e, false).type, kMsgAck); // 48 = capacity
     const Frame f = b.schedule({{0, word(1, 1, 1), 255}}, false);
     EXPECT_EQ(nakReason(f), kNakQueueFull);
     EXPECT_EQ(b.tx.queued(), transmitter::kQueueCapacity);
@@ -273,7 +275,7 @@ TEST(Transmitter, ARetransmittedFrameIsAnsweredAgainButAppliedOnce)
     ScheduleEntry e[1] = {{0, word(1, 1, 1), 255}};
     const uint8_t n = writeSchedule(0, e, 1, p);
     const Frame a1 = b.send(kMsgSchedule, std::vector<uint8_t>(p, p + n), 77);
-    const Frame a2 = b.send(kMsgSchedule, std::vector<uint8_t>(p, p + n), 77);  // the ack got lost
+    const Frame a2 = b.send(kMsgSchedule, std::vector<uint8_t>(p, p + n), 77); // the ack got lost
     EXPECT_EQ(a2.seq, 77);
     EXPECT_EQ(ack(a1).free_entries, ack(a2).free_entries);
     EXPECT_EQ(b.tx.queued(), 1);
@@ -283,7 +285,7 @@ TEST(Transmitter, ARetransmittedFrameIsAnsweredAgainButAppliedOnce)
 // when no valid frame has come from the host for 1 s." The documented literal, not the code's
 // constant: raising the constant must fail here.
 const uint32_t kDocumentedHostSilenceMs = 1000;
-const uint32_t kDocumentedSlotMs = 20;  // the default message slot (the paper's 20 ms)
+const uint32_t kDocumentedSlotMs = 20; // the default message slot (the paper's 20 ms)
 
 TEST(Transmitter, AbortsByItselfWhenTheHostGoesSilentWhileRunning)
 {
@@ -297,7 +299,7 @@ TEST(Transmitter, AbortsByItselfWhenTheHostGoesSilentWhileRunning)
     b.advance(30);
     EXPECT_EQ(b.tx.state(), kStateIdle);
     EXPECT_TRUE(b.tx.status().flags & kFlagHostLost);
-    b.advance(20);  // the all-off goes in the next slot
+    b.advance(20); // the all-off goes in the next slot
     int all_off = 0;
     for (size_t i = before; i < b.radio.packets.size(); ++i) all_off += isAllOff(b.radio.packets[i]);
     EXPECT_EQ(all_off, 1);
@@ -306,7 +308,7 @@ TEST(Transmitter, AbortsByItselfWhenTheHostGoesSilentWhileRunning)
 TEST(Transmitter, ButtonsTriggerAndPowerDown)
 {
     Bench b;
-    b.tx.pressTrigger(b.now);  // not armed: nothing
+    b.tx.pressTrigger(b.now); // not armed: nothing
     EXPECT_EQ(b.tx.state(), kStateIdle);
     b.schedule({{0, word(1, 1, 1), 255}, {100, word(1, 1, 0), 0}}, true);
     b.send(kMsgArm, {20});
@@ -345,9 +347,9 @@ TEST(Transmitter, AnOlderFrameSentAgainPastANewerOneIsStillAppliedOnce)
     const uint8_t n = writeSchedule(0, e, 1, p);
     const std::vector<uint8_t> batch(p, p + n);
     b.send(kMsgSchedule, batch, 10);
-    b.send(kMsgStatus, {}, 11);      // another frame went past it
+    b.send(kMsgStatus, {}, 11); // another frame went past it
     b.send(kMsgAllOff, {}, 12);
-    const Frame again = b.send(kMsgSchedule, batch, 10);  // its ACK was lost: sent again
+    const Frame again = b.send(kMsgSchedule, batch, 10); // its ACK was lost: sent again
     EXPECT_EQ(again.type, kMsgAck);
     EXPECT_EQ(again.seq, 10);
     EXPECT_EQ(b.tx.queued(), 1);
@@ -357,12 +359,12 @@ TEST(Transmitter, ARetransmissionGetsTheSameVerdict)
 {
     Bench b;
     std::vector<ScheduleEntry> e(kMaxScheduleEntries, ScheduleEntry{0, word(1, 1, 1), 255});
-    for (int i = 0; i < 4; ++i) b.schedule(e, false);  // full
+    for (int i = 0; i < 4; ++i) b.schedule(e, false); // full
     uint8_t p[kMaxPayload];
     const uint8_t n = writeSchedule(0, e.data(), 1, p);
     const std::vector<uint8_t> one(p, p + n);
     EXPECT_EQ(nakReason(b.send(kMsgSchedule, one, 40)), kNakQueueFull);
-    EXPECT_EQ(nakReason(b.send(kMsgSchedule, one, 40)), kNakQueueFull);  // NAK again, not an ACK
+    EXPECT_EQ(nakReason(b.send(kMsgSchedule, one, 40)), kNakQueueFull); // NAK again, not an ACK
 }
 
 TEST(Transmitter, ANewSessionNumberingFromOneIsNotTakenForRetransmissions)
@@ -391,9 +393,9 @@ TEST(Transmitter, TheHostSilenceLimitIsTheDocumentedOneSecond)
     b.advance(kDocumentedHostSilenceMs - 1);
     EXPECT_EQ(b.tx.state(), kStateRunning);
     b.send(kMsgStatus);
-    b.advance(kDocumentedHostSilenceMs - 1);  // just inside
+    b.advance(kDocumentedHostSilenceMs - 1); // just inside
     EXPECT_EQ(b.tx.state(), kStateRunning);
-    b.advance(2);  // just outside
+    b.advance(2); // just outside
     EXPECT_EQ(b.tx.state(), kStateIdle);
     EXPECT_TRUE(b.tx.status().flags & kFlagHostLost);
 }
@@ -409,7 +411,7 @@ TEST(Transmitter, AbortReachesTheCubesWithinOneSlot)
     b.schedule(std::vector<ScheduleEntry>(e.begin(), e.begin() + 12), false);
     b.send(kMsgArm, {static_cast<uint8_t>(kDocumentedSlotMs)});
     b.send(kMsgTrigger);
-    b.advance(1);  // slot 0
+    b.advance(1); // slot 0
     size_t fed = cube.feed(b.radio.packets, 0, b.now);
     b.advance(kDocumentedSlotMs * 3 - 1);
     fed = cube.feed(b.radio.packets, fed, b.now);
@@ -417,9 +419,9 @@ TEST(Transmitter, AbortReachesTheCubesWithinOneSlot)
     const size_t before = b.radio.packets.size();
     const uint32_t abort_at = b.now;
     b.send(kMsgAbort);
-    b.advance(kDocumentedSlotMs - 1);  // just inside the slot: nothing new has gone out yet
+    b.advance(kDocumentedSlotMs - 1); // just inside the slot: nothing new has gone out yet
     EXPECT_EQ(b.radio.packets.size(), before);
-    b.advance(1);  // one slot after the abort
+    b.advance(1); // one slot after the abort
     ASSERT_EQ(b.radio.packets.size(), before + 1);
     EXPECT_TRUE(isAllOff(b.radio.packets[before]));
     cube.feed(b.radio.packets, fed, b.now);
@@ -431,13 +433,14 @@ TEST(Transmitter, AStallOfTheHostSilenceTimeStopsTheRunAndIgnoresTheFramesBuffer
 {
     Bench b;
     std::vector<ScheduleEntry> e;
-    for (uint16_t s = 0; s < 12; ++s) e.push_back({static_cast<uint16_t>(s * 10), word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
+    for (uint16_t s = 0; s < 12; ++s)
+        e.push_back({static_cast<uint16_t>(s * 10), word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
     b.schedule(e, true);
     b.send(kMsgArm, {20});
     b.send(kMsgTrigger);
     b.advance(100);
     const size_t frames = b.host.frames.size();
-    b.stall(2000);  // SIGSTOP for 2 s; the host's polls wait in the serial buffer
+    b.stall(2000); // SIGSTOP for 2 s; the host's polls wait in the serial buffer
     b.sendUnanswered(kMsgStatus);
     b.sendUnanswered(kMsgTrigger);
     EXPECT_EQ(b.host.frames.size(), frames) << "stale frames are not answered";
@@ -448,7 +451,8 @@ TEST(Transmitter, AStallOfTheHostSilenceTimeStopsTheRunAndIgnoresTheFramesBuffer
     b.advance(200);
     ASSERT_GT(b.radio.packets.size(), before);
     EXPECT_TRUE(isAllOff(b.radio.packets[before]));
-    for (size_t i = before + 1; i < b.radio.packets.size(); ++i) EXPECT_TRUE(isKeepAlive(b.radio.packets[i])) << "no magnet command after the stall";
+    for (size_t i = before + 1; i < b.radio.packets.size(); ++i)
+        EXPECT_TRUE(isKeepAlive(b.radio.packets[i])) << "no magnet command after the stall";
     // Past the stale window, the host is heard again.
     EXPECT_EQ(b.send(kMsgStatus).type, kMsgStatusReport);
 }
@@ -459,7 +463,7 @@ TEST(Transmitter, AbortIsAppliedEvenWhenItWasBufferedDuringAStall)
     b.send(kMsgAllOff);
     b.advance(100);
     b.stall(1500);
-    b.send(kMsgAbort);  // ABORT only ever switches off: applied and answered
+    b.send(kMsgAbort); // ABORT only ever switches off: applied and answered
     EXPECT_EQ(b.tx.state(), kStateIdle);
 }
 
@@ -481,7 +485,8 @@ TEST(Transmitter, ARadioThatDoesNotConfirmASendStopsTheRunAndRefusesATrigger)
 {
     Bench b;
     std::vector<ScheduleEntry> e;
-    for (uint16_t s = 0; s < 12; ++s) e.push_back({static_cast<uint16_t>(s * 5), word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
+    for (uint16_t s = 0; s < 12; ++s)
+        e.push_back({static_cast<uint16_t>(s * 5), word(1, static_cast<uint8_t>(s % 12 + 1), 1), 255});
     b.schedule(e, true);
     b.send(kMsgArm, {20});
     b.send(kMsgTrigger);

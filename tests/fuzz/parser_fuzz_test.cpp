@@ -48,10 +48,12 @@ void expectWithinRanges(const core::Script& s, const std::string& what)
         for (int a = 0; a < 3; ++a) EXPECT_LE(std::abs(c.cell[a]), core::kMaxCoordinate) << what;
     }
     const core::ManeuverTiming& t = s.timing;
-    for (double d : {t.pivot_launch_s, t.pivot_travel_s, t.pivot_catch_s, t.traversal_launch_s, t.traversal_travel_s, t.traversal_catch_s})
+    for (double d : {t.pivot_launch_s, t.pivot_travel_s, t.pivot_catch_s, t.traversal_launch_s, t.traversal_travel_s,
+                     t.traversal_catch_s})
         EXPECT_TRUE(std::isfinite(d) && d >= 0 && d <= 60) << what << ": duration " << d;
     EXPECT_TRUE(t.duty >= 0 && t.duty <= 255) << what;
-    for (const core::ScriptStep& st : s.steps) EXPECT_TRUE(std::isfinite(st.pause_s) && st.pause_s >= 0 && st.pause_s <= 3600) << what;
+    for (const core::ScriptStep& st : s.steps)
+        EXPECT_TRUE(std::isfinite(st.pause_s) && st.pause_s >= 0 && st.pause_s <= 3600) << what;
 }
 
 // Runs `parse` (true when it accepted the text) on kIterations mutations; a share of them must be
@@ -82,9 +84,10 @@ void fuzz(const std::vector<std::string>& corpus, unsigned seed, const std::stri
 
 TEST(FuzzParsers, ScriptAndShapeJson)
 {
-    const auto corpus = seeds({"resources/scripts/pivot.json", "resources/scripts/four-cube-demo.json", "resources/shapes/chair.json",
-                               "tests/cli/data/reproducers/bom-pivot.json", "tests/cli/data/reproducers/script-named-evmc-project.json",
-                               "tests/cli/data/broken.json"});
+    const auto corpus =
+        seeds({"resources/scripts/pivot.json", "resources/scripts/four-cube-demo.json", "resources/shapes/chair.json",
+               "tests/cli/data/reproducers/bom-pivot.json", "tests/cli/data/reproducers/script-named-evmc-project.json",
+               "tests/cli/data/broken.json"});
     fuzz(corpus, 21, "fuzz.json", [](const std::string& text, const std::string& what) {
         const core::LoadResult r = core::parseScriptJson(text, "fuzz.json");
         EXPECT_NE(r.script.has_value(), !r.errors.empty()) << what;
@@ -115,10 +118,11 @@ TEST(FuzzParsers, ProjectFiles)
 {
     std::vector<std::string> corpus = seeds({"tests/cli/data/reproducers/crash-project-bracket-key.evmc",
                                              "tests/cli/data/reproducers/crash-project-bracket-key3.evmc"});
-    const app::ProjectLoad demo = app::parseProject(
-        "{\"format\": \"evmc-project\", \"version\": 1, \"configuration\": " + readSource("resources/shapes/chair.json") +
-            ", \"script\": " + readSource("resources/scripts/chair-to-table.json") + ", \"next_step\": 1}",
-        "seed.evmc");
+    const app::ProjectLoad demo =
+        app::parseProject("{\"format\": \"evmc-project\", \"version\": 1, \"configuration\": " +
+                              readSource("resources/shapes/chair.json") + ", \"script\": " +
+                              readSource("resources/scripts/chair-to-table.json") + ", \"next_step\": 1}",
+                          "seed.evmc");
     ASSERT_TRUE(demo.ok()) << (demo.errors.empty() ? "" : demo.errors[0].format());
     corpus.push_back(app::writeProject(*demo.project));
     corpus.push_back(app::writeProject(*demo.project)); // twice: most seeds are valid
@@ -128,7 +132,8 @@ TEST(FuzzParsers, ProjectFiles)
         for (const auto& d : r.errors) EXPECT_EQ(d.where.file, "fuzz.evmc") << what;
         if (r.project) {
             expectWithinRanges(r.project->script, what);
-            EXPECT_TRUE(r.project->next_step >= 0 && r.project->next_step <= int(r.project->script.steps.size())) << what;
+            EXPECT_TRUE(r.project->next_step >= 0 && r.project->next_step <= int(r.project->script.steps.size()))
+                << what;
         }
         return r.ok();
     });
@@ -136,7 +141,8 @@ TEST(FuzzParsers, ProjectFiles)
 
 TEST(FuzzParsers, BareJson)
 {
-    const auto corpus = seeds({"resources/scripts/traversal.json", "tests/cli/data/reproducers/crash-project-bracket-key3.evmc"});
+    const auto corpus =
+        seeds({"resources/scripts/traversal.json", "tests/cli/data/reproducers/crash-project-bracket-key3.evmc"});
     fuzz(corpus, 24, "fuzz.json", [](const std::string& text, const std::string& what) {
         core::json::ParseError e;
         const auto v = core::json::parse(text, e);

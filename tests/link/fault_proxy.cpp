@@ -86,8 +86,10 @@ bool FaultProxy::start(const QString& host_link, const QString& device_path)
     down_.to = host_master_;
     up_.notifier = std::make_unique<QSocketNotifier>(host_master_, QSocketNotifier::Read);
     down_.notifier = std::make_unique<QSocketNotifier>(device_, QSocketNotifier::Read);
-    connect(up_.notifier.get(), &QSocketNotifier::activated, this, [this] { onReadable(up_, to_device, to_device_counts); });
-    connect(down_.notifier.get(), &QSocketNotifier::activated, this, [this] { onReadable(down_, to_host, to_host_counts); });
+    connect(up_.notifier.get(), &QSocketNotifier::activated, this,
+            [this] { onReadable(up_, to_device, to_device_counts); });
+    connect(down_.notifier.get(), &QSocketNotifier::activated, this,
+            [this] { onReadable(down_, to_host, to_host_counts); });
     timer_.start();
     return true;
 }

@@ -17,9 +17,9 @@
 namespace evmc::test {
 
 struct LineFaults {
-    double drop = 0;      // probability a byte is lost
-    double corrupt = 0;   // probability a byte has one bit flipped
-    int delay_ms = 0;     // every byte arrives this late
+    double drop = 0;    // probability a byte is lost
+    double corrupt = 0; // probability a byte has one bit flipped
+    int delay_ms = 0;   // every byte arrives this late
 };
 
 struct LineCounts {
@@ -54,7 +54,7 @@ private:
     std::mt19937 rng_;
     QString error_, host_link_;
     int host_master_ = -1, host_slave_keep_ = -1, device_ = -1;
-    Direction up_, down_;  // host -> device, device -> host
+    Direction up_, down_; // host -> device, device -> host
     QTimer timer_;
 };
 

@@ -73,7 +73,7 @@ struct DockRig {
             return p;
         });
     }
-    bool app_ready = (qtApp(), true);  // before any widget
+    bool app_ready = (qtApp(), true); // before any widget
     app::Document doc{nullptr};
     bool doc_ready = (load(doc, pivot()), true);
     LinkDock dock{&doc, nullptr};
@@ -89,12 +89,17 @@ TEST(LinkDock, ConnectsSendsTheScriptAndLogsEveryFrame)
     EXPECT_EQ(r.dock.schedule().entries.size(), 12u);
     QPushButton* trigger = button(r.dock, QStringLiteral("Trigger"));
     ASSERT_TRUE(trigger);
-    EXPECT_FALSE(trigger->isEnabled());  // not connected yet
+    EXPECT_FALSE(trigger->isEnabled()); // not connected yet
     r.dock.connectPort();
     ASSERT_TRUE(waitFor([&] { return r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 2000));
     EXPECT_TRUE(trigger->isEnabled());
     trigger->click();
-    ASSERT_TRUE(waitFor([&] { return r.device->radioed.size() == 12u && r.dock.transmitterLink()->state() == TransmitterLink::State::Ready; }, 4000));
+    ASSERT_TRUE(waitFor(
+        [&] {
+            return r.device->radioed.size() == 12u &&
+                   r.dock.transmitterLink()->state() == TransmitterLink::State::Ready;
+        },
+        4000));
     EXPECT_EQ(r.dock.errorCount(), 0) << r.dock.lastError().toStdString();
     const QString log = r.dock.logText();
     EXPECT_TRUE(log.contains(QStringLiteral("> TRIGGER seq")));
@@ -155,7 +160,7 @@ TEST(LinkDock, SelectedManeuverOnly)
     LinkDock dock(&doc);
     const size_t all = dock.schedule().entries.size();
     doc.setCurrentStep(2);
-    auto* what = dock.findChildren<QComboBox*>().value(2);  // port, baud, send
+    auto* what = dock.findChildren<QComboBox*>().value(2); // port, baud, send
     ASSERT_TRUE(what);
     what->setCurrentIndex(1);
     EXPECT_LT(dock.schedule().entries.size(), all);

@@ -83,7 +83,7 @@ protected:
 
     void TearDown() override
     {
-        if (HasFailure()) {  // the emulator's view, to tell a slow machine from a wrong one
+        if (HasFailure()) { // the emulator's view, to tell a slow machine from a wrong one
             QFile f(path("events.csv"));
             if (f.open(QIODevice::ReadOnly)) std::printf("emulator events:\n%s\n", f.readAll().constData());
             QFile r(path("record.csv"));
@@ -124,39 +124,46 @@ protected:
                 // In exactly its message slot, when the emulator records slots (the real image in
                 // simavr does not; its clock is simulated and cannot stall).
                 if (rec[i].slot >= 0) {
-                    EXPECT_EQ(rec[i].slot, changes[i].slot) << "cube " << key.first << " magnet " << key.second << " change " << i;
+                    EXPECT_EQ(rec[i].slot, changes[i].slot)
+                        << "cube " << key.first << " magnet " << key.second << " change " << i;
                 }
                 // Within one message slot (20 ms) of the schedule's time plus 10 ms of pty and
                 // scheduler jitter, plus any time the emulator reported being descheduled.
-                EXPECT_NEAR(rec[i].t_ms - trigger_ms, changes[i].t_ms, 30 + stall_ms) << "cube " << key.first << " magnet " << key.second << " change " << i;
+                EXPECT_NEAR(rec[i].t_ms - trigger_ms, changes[i].t_ms, 30 + stall_ms)
+                    << "cube " << key.first << " magnet " << key.second << " change " << i;
                 ++compared;
             }
         }
         EXPECT_GE(compared, 10) << "the comparison must cover a real schedule";
         // Everything ends off.
-        for (const auto& [key, c] : stateAt(*recorded, 1 << 30)) EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
+        for (const auto& [key, c] : stateAt(*recorded, 1 << 30))
+            EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
     }
-
 
     // socat pty pair, then the emulator on one end.
     void startRig(QStringList emulator_args = {})
     {
-        socat_.start(socat_path_, {QStringLiteral("pty,raw,echo=0,link=") + path("host"), QStringLiteral("pty,raw,echo=0,link=") + path("emu")});
+        socat_.start(socat_path_, {QStringLiteral("pty,raw,echo=0,link=") + path("host"),
+                                   QStringLiteral("pty,raw,echo=0,link=") + path("emu")});
         ASSERT_TRUE(socat_.waitForStarted(2000));
-        ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(path("host")) && QFileInfo::exists(path("emu")); }, 3000)) << "socat made no ptys";
+        ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(path("host")) && QFileInfo::exists(path("emu")); }, 3000))
+            << "socat made no ptys";
         emulator_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        emulator_.start(QStringLiteral(EVMC_TXEMU), QStringList{QStringLiteral("--port"), path("emu"), QStringLiteral("--cubes"), QStringLiteral("8"),
-                                                                 QStringLiteral("--record"), path("record.csv"), QStringLiteral("--events"), path("events.csv")} +
-                                                        emulator_args);
+        emulator_.start(QStringLiteral(EVMC_TXEMU),
+                        QStringList{QStringLiteral("--port"), path("emu"), QStringLiteral("--cubes"),
+                                    QStringLiteral("8"), QStringLiteral("--record"), path("record.csv"),
+                                    QStringLiteral("--events"), path("events.csv")} +
+                            emulator_args);
         ASSERT_TRUE(emulator_.waitForStarted(2000));
-        ASSERT_TRUE(waitFor([&] { return QFileInfo(path("events.csv")).size() > 0; }, 3000)) << "the emulator did not start";
+        ASSERT_TRUE(waitFor([&] { return QFileInfo(path("events.csv")).size() > 0; }, 3000))
+            << "the emulator did not start";
     }
 
     std::unique_ptr<TransmitterLink> connectLink()
     {
         SerialSettings s;
         s.path = path("host");
-        s.dtr = true;  // refused on a pty: must only be a notice
+        s.dtr = true; // refused on a pty: must only be a notice
         auto link = std::make_unique<TransmitterLink>(std::make_unique<SerialPort>(s));
         QObject::connect(link.get(), &TransmitterLink::errorOccurred, [this](const QString& m) {
             errors_ << m;
@@ -168,7 +175,8 @@ protected:
         });
         clock_.start();
         link->open();
-        EXPECT_TRUE(waitFor([&] { return link->state() == TransmitterLink::State::Ready; }, 3000)) << errors_.join("; ").toStdString();
+        EXPECT_TRUE(waitFor([&] { return link->state() == TransmitterLink::State::Ready; }, 3000))
+            << errors_.join("; ").toStdString();
         return link;
     }
 
@@ -214,7 +222,7 @@ TEST_F(EndToEnd, AbortMidStreamTurnsEveryMagnetOffWithinOneSlot)
     auto link = connectLink();
     const LinkSchedule s = scheduleOf("pivot.json");
     ASSERT_TRUE(link->startStream(s, true));
-    waitFor([] { return false; }, 600);  // in the Travel phase: hinge magnets on
+    waitFor([] { return false; }, 600); // in the Travel phase: hinge magnets on
     link->abort();
     ASSERT_TRUE(waitFor([&] { return finished_ > 0; }, 2000));
     EXPECT_FALSE(completed_);
@@ -238,7 +246,8 @@ TEST_F(EndToEnd, AbortMidStreamTurnsEveryMagnetOffWithinOneSlot)
     // Within one 20 ms message slot, plus any time the emulator reported being descheduled.
     const int stall_ms = totalStallMs(path("events.csv"));
     EXPECT_LE(last_off_ms - abort_ms, 20 + 2 + stall_ms) << "all off within one 20 ms message slot";
-    std::printf("abort: %d magnets on, all off %d ms after the abort frame arrived\n", on_at_abort, last_off_ms - abort_ms);
+    std::printf("abort: %d magnets on, all off %d ms after the abort frame arrived\n", on_at_abort,
+                last_off_ms - abort_ms);
 }
 
 TEST_F(EndToEnd, KillingThePtyPeerIsDetectedWithinOneSecondWithoutBusyLoop)
@@ -251,14 +260,15 @@ TEST_F(EndToEnd, KillingThePtyPeerIsDetectedWithinOneSecondWithoutBusyLoop)
     ASSERT_EQ(link->state(), TransmitterLink::State::Streaming);
     const double cpu0 = cpuSeconds();
     const qint64 killed_at = clock_.elapsed();
-    socat_.kill();  // SIGKILL: the pty pair vanishes under both ends
+    socat_.kill(); // SIGKILL: the pty pair vanishes under both ends
     ASSERT_TRUE(waitFor([&] { return !errors_.isEmpty(); }, 2000)) << "the dead peer was never noticed";
     const qint64 detected_ms = error_at_ms_ - killed_at;
     const qint64 bytes_at_error = link->stats().bytes_sent;
     const int frames_at_error = link->stats().frames_sent;
-    waitFor([] { return false; }, 1000);  // idle for a second: no spinning, nothing sent
+    waitFor([] { return false; }, 1000); // idle for a second: no spinning, nothing sent
     const double cpu_s = cpuSeconds() - cpu0;
-    std::printf("peer killed: \"%s\" after %lld ms; CPU %.3f s over the %.2f s after the kill\n", qPrintable(errors_.value(0)), static_cast<long long>(detected_ms), cpu_s,
+    std::printf("peer killed: \"%s\" after %lld ms; CPU %.3f s over the %.2f s after the kill\n",
+                qPrintable(errors_.value(0)), static_cast<long long>(detected_ms), cpu_s,
                 (clock_.elapsed() - killed_at) / 1000.0);
     EXPECT_LE(detected_ms, 1000);
     EXPECT_EQ(errors_.size(), 1) << errors_.join("; ").toStdString();
@@ -293,7 +303,8 @@ TEST_F(EndToEnd, CubeWatchdogSwitchesEverythingOffWhenTheRadioDies)
     // The last payload heard came up to one slot (plus jitter) before the first one lost.
     EXPECT_GE(trip1 - dead_ms, 200 - 20 - 15);
     EXPECT_LE(trip1 - dead_ms, 200 + 15);
-    for (const auto& [key, c] : stateAt(*recorded, trip2)) EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
+    for (const auto& [key, c] : stateAt(*recorded, trip2))
+        EXPECT_EQ(c.polarity, 0) << "cube " << key.first << " magnet " << key.second;
 }
 
 // The same rig driven by the command line: `evmc stream` to the end, its log, and its exit codes.
@@ -301,9 +312,10 @@ TEST_F(EndToEnd, EvmcStreamRunsAScriptToTheEndAndLogsIt)
 {
     ASSERT_NO_FATAL_FAILURE(startRig({QStringLiteral("--watchdog-ms"), QStringLiteral("5000")}));
     QProcess evmc;
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("host"), QStringLiteral("--script"),
-                                           QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"), QStringLiteral("--trigger"),
-                                           QStringLiteral("--log"), path("link.log")});
+    evmc.start(QStringLiteral(EVMC_CLI),
+               {QStringLiteral("stream"), QStringLiteral("--port"), path("host"), QStringLiteral("--script"),
+                QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"), QStringLiteral("--trigger"),
+                QStringLiteral("--log"), path("link.log")});
     ASSERT_TRUE(evmc.waitForFinished(15000));
     const QString out = QString::fromUtf8(evmc.readAllStandardOutput());
     EXPECT_EQ(evmc.exitCode(), 0) << out.toStdString() << evmc.readAllStandardError().toStdString();
@@ -329,17 +341,20 @@ TEST_F(EndToEnd, EvmcStreamRunsAScriptToTheEndAndLogsIt)
 TEST_F(CommandLine, EvmcStreamReportsAMissingPortAndBadArgumentsWithExitCodes)
 {
     QProcess evmc;
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("nothing-here"), QStringLiteral("--script"),
-                                           QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json")});
+    evmc.start(QStringLiteral(EVMC_CLI),
+               {QStringLiteral("stream"), QStringLiteral("--port"), path("nothing-here"), QStringLiteral("--script"),
+                QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json")});
     ASSERT_TRUE(evmc.waitForFinished(10000));
     EXPECT_EQ(evmc.exitCode(), 3);
     const QString err = QString::fromUtf8(evmc.readAllStandardError());
     EXPECT_TRUE(err.contains(path("nothing-here"))) << err.toStdString();
     EXPECT_EQ(err.count(QStringLiteral("evmc:")), 1) << "one error, not a flood: " << err.toStdString();
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--script"), QStringLiteral("x.json")});
+    evmc.start(QStringLiteral(EVMC_CLI),
+               {QStringLiteral("stream"), QStringLiteral("--script"), QStringLiteral("x.json")});
     ASSERT_TRUE(evmc.waitForFinished(10000));
     EXPECT_EQ(evmc.exitCode(), 2);
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("host"), QStringLiteral("--script"), path("missing.json")});
+    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("host"),
+                                          QStringLiteral("--script"), path("missing.json")});
     ASSERT_TRUE(evmc.waitForFinished(10000));
     EXPECT_EQ(evmc.exitCode(), 2);
 }
@@ -348,8 +363,10 @@ TEST_F(CommandLine, ExportCommandsWritesEveryScheduledCommand)
 {
     const LinkSchedule s = scheduleOf("four-cube-demo.json");
     QProcess evmc;
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/four-cube-demo.json"),
-                                           QStringLiteral("--format"), QStringLiteral("csv"), QStringLiteral("--output"), path("s.csv")});
+    evmc.start(QStringLiteral(EVMC_CLI),
+               {QStringLiteral("export-commands"),
+                QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/four-cube-demo.json"), QStringLiteral("--format"),
+                QStringLiteral("csv"), QStringLiteral("--output"), path("s.csv")});
     ASSERT_TRUE(evmc.waitForFinished(10000));
     ASSERT_EQ(evmc.exitCode(), 0) << evmc.readAllStandardError().toStdString();
     QFile f(path("s.csv"));
@@ -363,15 +380,17 @@ TEST_F(CommandLine, ExportCommandsWritesEveryScheduledCommand)
         EXPECT_EQ(c[0].toInt(), s.entries[i].slot);
         EXPECT_EQ(c[9].toInt(), s.entries[i].word);
     }
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"),
-                                           QStringLiteral("--format"), QStringLiteral("c-header")});
+    evmc.start(QStringLiteral(EVMC_CLI),
+               {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"),
+                QStringLiteral("--format"), QStringLiteral("c-header")});
     ASSERT_TRUE(evmc.waitForFinished(10000));
     ASSERT_EQ(evmc.exitCode(), 0);
     const QByteArray header = evmc.readAllStandardOutput();
     EXPECT_TRUE(header.contains("#define EVMC_SCHEDULE_COUNT 12"));
     EXPECT_EQ(header.count("    {"), 12);
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"),
-                                           QStringLiteral("--format"), QStringLiteral("xml")});
+    evmc.start(QStringLiteral(EVMC_CLI),
+               {QStringLiteral("export-commands"), QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json"),
+                QStringLiteral("--format"), QStringLiteral("xml")});
     ASSERT_TRUE(evmc.waitForFinished(10000));
     EXPECT_EQ(evmc.exitCode(), 2);
 }
@@ -385,8 +404,9 @@ protected:
     void SetUp() override { ASSERT_TRUE(dir_.isValid()); }
     void run(const char* script, int cubes, bool cube_images)
     {
-        QStringList args{QStringLiteral(EVMC_TX_ELF), QStringLiteral("--link"), path("host"), QStringLiteral("--cubes"), QString::number(cubes),
-                         QStringLiteral("--record"), path("record.csv"), QStringLiteral("--events"), path("events.csv")};
+        QStringList args{QStringLiteral(EVMC_TX_ELF), QStringLiteral("--link"),   path("host"),
+                         QStringLiteral("--cubes"),   QString::number(cubes),     QStringLiteral("--record"),
+                         path("record.csv"),          QStringLiteral("--events"), path("events.csv")};
         if (cube_images) args << QStringLiteral("--cube-elf") << QStringLiteral(EVMC_CUBE_ELF);
         sim_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
         sim_.start(QStringLiteral(EVMC_TXSIM), args);

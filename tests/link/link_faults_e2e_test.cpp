@@ -68,8 +68,9 @@ protected:
     {
         if (emulator_.state() != QProcess::NotRunning) ::kill(static_cast<pid_t>(emulator_.processId()), SIGCONT);
         if (HasFailure()) {
-            std::printf("emulator events:\n%s\nmagnet record:\n%s\nlink log:\n%s\nstderr:\n%s\n", qPrintable(readAll(path("events.csv"))),
-                        qPrintable(readAll(path("record.csv"))), qPrintable(readAll(path("link.log"))), qPrintable(err_));
+            std::printf("emulator events:\n%s\nmagnet record:\n%s\nlink log:\n%s\nstderr:\n%s\n",
+                        qPrintable(readAll(path("events.csv"))), qPrintable(readAll(path("record.csv"))),
+                        qPrintable(readAll(path("link.log"))), qPrintable(err_));
         }
         for (QProcess* p : {&evmc_, &emulator_}) {
             if (p->state() == QProcess::NotRunning) continue;
@@ -84,12 +85,15 @@ protected:
     void startRig(QStringList emulator_args = {}, std::uint32_t seed = 1)
     {
         emulator_.setProcessChannelMode(QProcess::ForwardedErrorChannel);
-        emulator_.start(QStringLiteral(EVMC_TXEMU), QStringList{QStringLiteral("--pty"), QStringLiteral("--link"), path("emu"), QStringLiteral("--cubes"),
-                                                                 QStringLiteral("8"), QStringLiteral("--record"), path("record.csv"), QStringLiteral("--events"),
-                                                                 path("events.csv")} +
-                                                        emulator_args);
+        emulator_.start(QStringLiteral(EVMC_TXEMU),
+                        QStringList{QStringLiteral("--pty"), QStringLiteral("--link"), path("emu"),
+                                    QStringLiteral("--cubes"), QStringLiteral("8"), QStringLiteral("--record"),
+                                    path("record.csv"), QStringLiteral("--events"), path("events.csv")} +
+                            emulator_args);
         ASSERT_TRUE(emulator_.waitForStarted(2000));
-        ASSERT_TRUE(waitFor([&] { return QFileInfo::exists(path("emu")) && QFileInfo(path("events.csv")).size() > 0; }, 3000)) << "the emulator did not start";
+        ASSERT_TRUE(
+            waitFor([&] { return QFileInfo::exists(path("emu")) && QFileInfo(path("events.csv")).size() > 0; }, 3000))
+            << "the emulator did not start";
         proxy_ = std::make_unique<FaultProxy>(seed);
         ASSERT_TRUE(proxy_->start(path("host"), path("emu"))) << proxy_->error().toStdString();
     }
@@ -97,23 +101,29 @@ protected:
     // `evmc stream` on the proxy's host end; returns at once (the test's event loop runs the proxy).
     void startStream(const char* script, QStringList extra = {})
     {
-        evmc_.start(QStringLiteral(EVMC_CLI), QStringList{QStringLiteral("stream"), QStringLiteral("--port"), path("host"), QStringLiteral("--script"),
-                                                           QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/") + QString::fromLatin1(script),
-                                                           QStringLiteral("--trigger"), QStringLiteral("--log"), path("link.log")} +
-                                                  extra);
+        evmc_.start(QStringLiteral(EVMC_CLI),
+                    QStringList{QStringLiteral("stream"), QStringLiteral("--port"), path("host"),
+                                QStringLiteral("--script"),
+                                QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/") + QString::fromLatin1(script),
+                                QStringLiteral("--trigger"), QStringLiteral("--log"), path("link.log")} +
+                        extra);
         ASSERT_TRUE(evmc_.waitForStarted(3000));
     }
 
     void waitForStream(int timeout_ms = 20000)
     {
-        ASSERT_TRUE(waitFor([&] { return evmc_.state() == QProcess::NotRunning; }, timeout_ms)) << "evmc stream did not end";
+        ASSERT_TRUE(waitFor([&] { return evmc_.state() == QProcess::NotRunning; }, timeout_ms))
+            << "evmc stream did not end";
         out_ = QString::fromUtf8(evmc_.readAllStandardOutput());
         err_ = QString::fromUtf8(evmc_.readAllStandardError());
-        waitFor([] { return false; }, 300);  // the emulator's last rows
+        waitFor([] { return false; }, 300); // the emulator's last rows
     }
 
     // Emulator time of the first "running" state: the run has started.
-    bool running() const { return eventTime(path("events.csv"), QStringLiteral("state"), QStringLiteral("running")) >= 0; }
+    bool running() const
+    {
+        return eventTime(path("events.csv"), QStringLiteral("state"), QStringLiteral("running")) >= 0;
+    }
 
     qint64 emulatorStartMonotonicMs() const
     {
@@ -129,7 +139,9 @@ protected:
     {
         const QString log = readAll(path("link.log"));
         const auto ref = QRegularExpression(QStringLiteral("at (\\d+) ms of the monotonic clock")).match(log);
-        const auto err = QRegularExpression(QStringLiteral("^\\s*([0-9.]+) < error:"), QRegularExpression::MultilineOption).match(log);
+        const auto err =
+            QRegularExpression(QStringLiteral("^\\s*([0-9.]+) < error:"), QRegularExpression::MultilineOption)
+                .match(log);
         if (!ref.hasMatch() || !err.hasMatch()) return -1;
         return toEmulatorMs(ref.captured(1).toLongLong() + std::llround(err.captured(1).toDouble() * 1000));
     }
@@ -147,7 +159,9 @@ protected:
     int magnetsOnAtTheEnd() const
     {
         int n = 0;
-        for (const auto& [key, c] : stateAt(readRecord(path("record.csv")).value_or(std::vector<MagnetChange>{}), 1 << 30)) n += c.polarity != 0;
+        for (const auto& [key, c] :
+             stateAt(readRecord(path("record.csv")).value_or(std::vector<MagnetChange>{}), 1 << 30))
+            n += c.polarity != 0;
         return n;
     }
 
@@ -170,7 +184,8 @@ protected:
         EXPECT_EQ(late, 0) << late << " magnets switched on after the host decided to stop (at " << decision << " ms)";
         EXPECT_EQ(magnetsOnAtTheEnd(), 0);
         const int abort_ms = eventTime(path("events.csv"), QStringLiteral("frame"), QStringLiteral("ABORT"));
-        std::printf("host decided at %lld ms (emulator clock); its ABORT arrived %s\n", static_cast<long long>(decision),
+        std::printf("host decided at %lld ms (emulator clock); its ABORT arrived %s\n",
+                    static_cast<long long>(decision),
                     abort_ms < 0 ? "never" : qPrintable(QStringLiteral("%1 ms later").arg(abort_ms - decision)));
     }
 
@@ -195,11 +210,12 @@ TEST_F(LinkFaults, LostAnswersEndInAbortNoMagnetAfterTheHostGivesUp)
     ASSERT_NO_FATAL_FAILURE(startStream("four-cube-demo.json"));
     ASSERT_TRUE(waitFor([&] { return running(); }, 5000));
     waitFor([] { return false; }, 500);
-    proxy_->to_host.drop = 1.0;  // the transmitter hears the host, the host hears nothing
+    proxy_->to_host.drop = 1.0; // the transmitter hears the host, the host hears nothing
     ASSERT_NO_FATAL_FAILURE(waitForStream());
     EXPECT_EQ(evmc_.exitCode(), 3) << out_.toStdString();
     EXPECT_TRUE(err_.contains(QStringLiteral("does not answer"))) << err_.toStdString();
-    EXPECT_GE(eventTime(path("events.csv"), QStringLiteral("frame"), QStringLiteral("ABORT")), 0) << "the host let go without ABORT";
+    EXPECT_GE(eventTime(path("events.csv"), QStringLiteral("frame"), QStringLiteral("ABORT")), 0)
+        << "the host let go without ABORT";
     EXPECT_TRUE(err_.contains(QStringLiteral("wrote ABORT 3 times"))) << err_.toStdString();
     expectNothingOnAfterTheHostsDecision();
 }
@@ -210,7 +226,7 @@ TEST_F(LinkFaults, LostFramesToTheTransmitterStopItBeforeTheHostGivesUp)
     ASSERT_NO_FATAL_FAILURE(startStream("four-cube-demo.json"));
     ASSERT_TRUE(waitFor([&] { return running(); }, 5000));
     waitFor([] { return false; }, 500);
-    proxy_->to_device.drop = 1.0;  // nothing the host sends arrives, not even its ABORT
+    proxy_->to_device.drop = 1.0; // nothing the host sends arrives, not even its ABORT
     ASSERT_NO_FATAL_FAILURE(waitForStream());
     EXPECT_EQ(evmc_.exitCode(), 3);
     EXPECT_TRUE(err_.contains(QStringLiteral("does not answer"))) << err_.toStdString();
@@ -219,7 +235,8 @@ TEST_F(LinkFaults, LostFramesToTheTransmitterStopItBeforeTheHostGivesUp)
     const int running_ms = eventTime(path("events.csv"), QStringLiteral("state"), QStringLiteral("running"));
     int stopped_ms = -1;
     for (const QString& line : readAll(path("events.csv")).split(QLatin1Char('\n')))
-        if (line.endsWith(QLatin1String(",state,idle")) && line.section(QLatin1Char(','), 0, 0).toInt() > running_ms) stopped_ms = line.section(QLatin1Char(','), 0, 0).toInt();
+        if (line.endsWith(QLatin1String(",state,idle")) && line.section(QLatin1Char(','), 0, 0).toInt() > running_ms)
+            stopped_ms = line.section(QLatin1Char(','), 0, 0).toInt();
     ASSERT_GT(stopped_ms, running_ms) << "the transmitter never stopped the run";
     EXPECT_LE(stopped_ms, hostDecisionEmulatorMs()) << "the transmitter must stop by itself before the host gives up";
     expectNothingOnAfterTheHostsDecision();
@@ -232,9 +249,11 @@ TEST_F(LinkFaults, OnePercentCorruptedBytesAreRecoveredOrNamedNeverNoReply)
     proxy_->to_host.corrupt = 0.01;
     ASSERT_NO_FATAL_FAILURE(startStream("four-cube-demo.json"));
     ASSERT_NO_FATAL_FAILURE(waitForStream());
-    std::printf("%ld bytes corrupted to the transmitter, %ld to the host; exit %d\n%s%s", proxy_->to_device_counts.corrupted, proxy_->to_host_counts.corrupted,
-                evmc_.exitCode(), qPrintable(out_.section(QLatin1Char('\n'), -3)), qPrintable(err_));
-    EXPECT_GT(proxy_->to_device_counts.corrupted + proxy_->to_host_counts.corrupted, 5) << "the test must corrupt something";
+    std::printf("%ld bytes corrupted to the transmitter, %ld to the host; exit %d\n%s%s",
+                proxy_->to_device_counts.corrupted, proxy_->to_host_counts.corrupted, evmc_.exitCode(),
+                qPrintable(out_.section(QLatin1Char('\n'), -3)), qPrintable(err_));
+    EXPECT_GT(proxy_->to_device_counts.corrupted + proxy_->to_host_counts.corrupted, 5)
+        << "the test must corrupt something";
     EXPECT_FALSE(err_.contains(QStringLiteral("no reply"))) << err_.toStdString();
     if (evmc_.exitCode() == 0) {
         EXPECT_TRUE(out_.contains(QStringLiteral("schedule completed")));
@@ -358,8 +377,9 @@ TEST_F(LinkFaults, APortWithoutPermissionNamesTheDialoutGroup)
             if (::setgid(65534) != 0 || ::setuid(65534) != 0) ::_exit(99);
         });
     }
-    evmc.start(QStringLiteral(EVMC_CLI), {QStringLiteral("stream"), QStringLiteral("--port"), path("ttyUSB9"), QStringLiteral("--script"),
-                                           QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json")});
+    evmc.start(QStringLiteral(EVMC_CLI),
+               {QStringLiteral("stream"), QStringLiteral("--port"), path("ttyUSB9"), QStringLiteral("--script"),
+                QStringLiteral(EVMC_SOURCE_DIR "/resources/scripts/pivot.json")});
     ASSERT_TRUE(evmc.waitForFinished(10000));
     const QString err = QString::fromUtf8(evmc.readAllStandardError());
     ASSERT_NE(evmc.exitCode(), 99) << "cannot drop to the user nobody";

@@ -43,7 +43,8 @@ LinkSchedule testSchedule(int entries, int slots_apart)
     for (int i = 0; i < entries; ++i) {
         protocol::ScheduleEntry e{};
         e.slot = static_cast<uint16_t>(i * slots_apart);
-        protocol::encodeMagnetCommand(static_cast<uint16_t>(1 + i % 4), static_cast<uint8_t>(1 + i % 12), (i % 3) - 1, &e.word);
+        protocol::encodeMagnetCommand(static_cast<uint16_t>(1 + i % 4), static_cast<uint8_t>(1 + i % 12), (i % 3) - 1,
+                                      &e.word);
         e.duty = 255;
         s.entries.push_back(e);
         s.total_slots = e.slot + 1;
@@ -88,7 +89,7 @@ TEST_F(LinkOverMockPort, StreamsAScheduleLargerThanTheQueueToTheEnd)
     Counter c(link);
     link.open();
     ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
-    const LinkSchedule s = testSchedule(120, 1);  // 120 entries > 48 in the queue
+    const LinkSchedule s = testSchedule(120, 1); // 120 entries > 48 in the queue
     ASSERT_TRUE(link.startStream(s, true));
     ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 5000));
     EXPECT_TRUE(c.completed);
@@ -118,7 +119,7 @@ TEST_F(LinkOverMockPort, ConnectsWhenAnswersComeSlowerThanTheBootPings)
     auto port = std::make_unique<MockPort>();
     MockPort& p = *port;
     Device dev(p);
-    dev.reply_delay_ms = 400;  // longer than the 250 ms between boot pings
+    dev.reply_delay_ms = 400; // longer than the 250 ms between boot pings
     TransmitterLink link(std::move(port), fast());
     Counter c(link);
     link.open();
@@ -171,7 +172,7 @@ TEST_F(LinkOverMockPort, UnplugMidStreamIsOneErrorNothingMoreIsWrittenAndItRecon
     EXPECT_TRUE(c.errors[0].contains("device removed"));
     EXPECT_EQ(c.finished, 1);
     EXPECT_FALSE(c.completed);
-    EXPECT_EQ(p.write_calls, calls);  // nothing more is sent
+    EXPECT_EQ(p.write_calls, calls); // nothing more is sent
     EXPECT_EQ(p.write_calls_while_closed, 0);
     // Plugged back: open again.
     link.open();
@@ -230,13 +231,13 @@ TEST_F(LinkOverMockPort, LostAnswersAreRetransmittedAndAppliedOnce)
     link.open();
     ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Ready; }, 2000));
     waitFor([] { return false; }, 50);
-    dev.drop_replies = 3;  // the answers to CLEAR and the next frames vanish
+    dev.drop_replies = 3; // the answers to CLEAR and the next frames vanish
     const LinkSchedule s = testSchedule(30, 1);
     ASSERT_TRUE(link.startStream(s, true));
     ASSERT_TRUE(waitFor([&] { return c.finished > 0; }, 5000));
     EXPECT_TRUE(c.completed);
     EXPECT_GE(link.stats().retransmissions, 3);
-    EXPECT_EQ(dev.radioed.size(), s.entries.size());  // no entry queued twice
+    EXPECT_EQ(dev.radioed.size(), s.entries.size()); // no entry queued twice
 }
 
 TEST_F(LinkOverMockPort, AbortGoesOutWhileAFrameIsInFlightAndStopsTheStream)
@@ -303,7 +304,8 @@ TEST_F(LinkOverMockPort, RandomBytesAndFramesFromTheDeviceNeverCrashTheLink)
             for (int k = static_cast<int>(rng() % 90); k > 0; --k) bytes.append(static_cast<char>(rng()));
         } else {
             uint8_t payload[protocol::kMaxPayload];
-            const uint8_t len = static_cast<uint8_t>(rng() % 2 ? rng() % 20 : (rng() % 2 ? protocol::kAckBytes : protocol::kStatusBytes));
+            const uint8_t len = static_cast<uint8_t>(
+                rng() % 2 ? rng() % 20 : (rng() % 2 ? protocol::kAckBytes : protocol::kStatusBytes));
             for (uint8_t k = 0; k < len; ++k) payload[k] = static_cast<uint8_t>(rng());
             const uint8_t type = static_cast<uint8_t>(0x80 + rng() % 4);
             n = protocol::encodeFrame(type, static_cast<uint8_t>(rng() % 8), payload, len, w, sizeof w);
@@ -364,10 +366,10 @@ TEST_F(LinkOverMockPort, ADamagedCopyIsSentAgainAloneAtOnce)
     };
     uint8_t ack[protocol::kAckBytes];
     protocol::writeAck(protocol::AckPayload{protocol::kMsgPing, protocol::kStateIdle, 48, 0, 0}, ack);
-    deliver(protocol::kMsgAck, 1, ack, sizeof ack);  // the boot ping, seq 1
+    deliver(protocol::kMsgAck, 1, ack, sizeof ack); // the boot ping, seq 1
     ASSERT_EQ(link.state(), TransmitterLink::State::Ready);
-    link.allOff();  // seq 3, at once past the STATUS (seq 2) the link sends once Ready
-    link.allOff();  // seq 4
+    link.allOff(); // seq 3, at once past the STATUS (seq 2) the link sends once Ready
+    link.allOff(); // seq 4
     waitFor([] { return false; }, 20);
     uint8_t status[protocol::kStatusBytes];
     protocol::writeStatus(protocol::StatusReport{}, status);
@@ -379,9 +381,10 @@ TEST_F(LinkOverMockPort, ADamagedCopyIsSentAgainAloneAtOnce)
     deliver(protocol::kMsgNak, 0, nak, sizeof nak);
     waitFor([] { return false; }, 20);
     protocol::FrameDecoder d;
-    std::vector<std::pair<uint8_t, uint8_t>> resent;  // type, seq
+    std::vector<std::pair<uint8_t, uint8_t>> resent; // type, seq
     for (qsizetype i = before; i < p.written.size(); ++i)
-        if (d.push(static_cast<uint8_t>(p.written[i])) == protocol::FrameDecoder::kFrameReady) resent.emplace_back(d.frame().type, d.frame().seq);
+        if (d.push(static_cast<uint8_t>(p.written[i])) == protocol::FrameDecoder::kFrameReady)
+            resent.emplace_back(d.frame().type, d.frame().seq);
     ASSERT_EQ(resent.size(), 1u) << "the damaged copy alone, not everything in flight";
     EXPECT_EQ(resent[0].first, protocol::kMsgAllOff);
     EXPECT_EQ(resent[0].second, 3);
@@ -406,7 +409,8 @@ TEST_F(LinkOverMockPort, CorruptedBytesToTheTransmitterAreRecoveredAndEveryEntry
     EXPECT_TRUE(c.errors.isEmpty()) << c.errors.join("; ").toStdString();
     EXPECT_GT(dev.corrupted, 5);
     EXPECT_GT(link.stats().resent_damaged, 0);
-    EXPECT_LE(link.stats().resent_damaged, link.stats().naks) << "one frame sent again per damaged copy, not everything in flight";
+    EXPECT_LE(link.stats().resent_damaged, link.stats().naks)
+        << "one frame sent again per damaged copy, not everything in flight";
     ASSERT_EQ(dev.radioed.size(), s.entries.size());
     for (size_t i = 0; i < s.entries.size(); ++i) EXPECT_EQ(dev.radioed[i], s.entries[i].word) << "entry " << i;
 }
@@ -425,7 +429,7 @@ TEST_F(LinkOverMockPort, AFailingLinkWritesAbortBeforeItLetsGoAndNothingSwitches
     ASSERT_TRUE(link.startStream(testSchedule(300, 2), true));
     ASSERT_TRUE(waitFor([&] { return dev.tx.state() == protocol::kStateRunning; }, 2000));
     waitFor([] { return false; }, 200);
-    dev.drop_replies = 1 << 30;  // the answers vanish; the transmitter still hears the host
+    dev.drop_replies = 1 << 30; // the answers vanish; the transmitter still hears the host
     ASSERT_TRUE(waitFor([&] { return link.state() == TransmitterLink::State::Failed; }, 3000));
     ASSERT_EQ(c.errors.size(), 1);
     EXPECT_TRUE(c.errors[0].contains("no reply")) << c.errors[0].toStdString();

@@ -56,7 +56,7 @@ TEST(LinkSchedule, RefusesBadSlotsAndIllegalScripts)
     EXPECT_FALSE(buildLinkSchedule(s, 2).ok());
     EXPECT_FALSE(buildLinkSchedule(s, 300).ok());
     s.steps.push_back(s.steps.front());
-    s.steps.back().request.cube_id = 42;  // no such cube
+    s.steps.back().request.cube_id = 42; // no such cube
     const LinkSchedule bad = buildLinkSchedule(s, 20);
     EXPECT_FALSE(bad.ok());
     EXPECT_TRUE(bad.illegal_step);

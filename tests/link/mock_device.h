@@ -23,7 +23,7 @@ struct Device : transmitter::RadioSink, transmitter::HostSink {
         clock.start();
         tx.begin(0);
         port.device = [this](const QByteArray& bytes) {
-            if (clock.elapsed() < boot_ms) return;  // the bootloader ignores what it is sent
+            if (clock.elapsed() < boot_ms) return; // the bootloader ignores what it is sent
             for (char c : bytes) {
                 if (corrupt_to_device > 0 && std::uniform_real_distribution<double>(0, 1)(rng) < corrupt_to_device) {
                     c = static_cast<char>(c ^ (1 << (rng() % 8)));
@@ -43,8 +43,10 @@ struct Device : transmitter::RadioSink, transmitter::HostSink {
         for (uint8_t i = 0; i < n; ++i) {
             protocol::DecodedWord d;
             protocol::decodeWord(c[i].word, &d);
-            if (!d.is_control) radioed.push_back(c[i].word);
-            else if (d.control.opcode == protocol::kOpAllOff) ++all_offs;
+            if (!d.is_control)
+                radioed.push_back(c[i].word);
+            else if (d.control.opcode == protocol::kOpAllOff)
+                ++all_offs;
         }
         return radio_ok;
     }
@@ -63,11 +65,11 @@ struct Device : transmitter::RadioSink, transmitter::HostSink {
     QTimer timer;
     qint64 boot_ms = 0;
     int drop_replies = 0;
-    int reply_delay_ms = 0;  // a slow link: every answer arrives this late
-    std::vector<int16_t> radioed;  // magnet commands, in the order they went out
+    int reply_delay_ms = 0;       // a slow link: every answer arrives this late
+    std::vector<int16_t> radioed; // magnet commands, in the order they went out
     int all_offs = 0;
-    bool radio_ok = true;           // false: the radio does not confirm its sends
-    double corrupt_to_device = 0;   // probability a byte from the host has a bit flipped
+    bool radio_ok = true;         // false: the radio does not confirm its sends
+    double corrupt_to_device = 0; // probability a byte from the host has a bit flipped
     int corrupted = 0;
     std::mt19937 rng{7};
 };

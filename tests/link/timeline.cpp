@@ -1,6 +1,5 @@
 #include "timeline.h"
 
-
 #include <QFile>
 #include <QTextStream>
 
@@ -13,8 +12,9 @@ std::vector<MagnetChange> expectedChanges(const app::link::LinkSchedule& s)
 {
     // From core's magnet assignments and times, not from the command words: an oracle that
     // shares no code with the codec, the transmitter or the cubes under test.
-    std::vector<std::pair<int, const core::TimedCommand*>> due;  // slot, command
-    for (const core::TimedCommand& c : s.commands) due.emplace_back(static_cast<int>(std::llround(c.time_s * 1000.0 / s.slot_ms)), &c);
+    std::vector<std::pair<int, const core::TimedCommand*>> due; // slot, command
+    for (const core::TimedCommand& c : s.commands)
+        due.emplace_back(static_cast<int>(std::llround(c.time_s * 1000.0 / s.slot_ms)), &c);
     std::map<MagnetKey, std::pair<int, int>> state;
     std::vector<MagnetChange> out;
     std::size_t next = 0;
@@ -27,7 +27,8 @@ std::vector<MagnetChange> expectedChanges(const app::link::LinkSchedule& s)
             const MagnetKey k{a.cube_id, a.magnet_id};
             auto it = state.find(k);
             const std::pair<int, int> v{a.polarity, duty};
-            if ((it == state.end() && v == std::pair<int, int>{0, 0}) || (it != state.end() && it->second == v)) continue;
+            if ((it == state.end() && v == std::pair<int, int>{0, 0}) || (it != state.end() && it->second == v))
+                continue;
             state[k] = v;
             out.push_back({slot * s.slot_ms, k.first, k.second, v.first, v.second, slot});
         }
@@ -41,11 +42,12 @@ std::optional<std::vector<MagnetChange>> readRecord(const QString& path)
     if (!f.open(QIODevice::ReadOnly | QIODevice::Text)) return std::nullopt;
     QTextStream in(&f);
     std::vector<MagnetChange> out;
-    in.readLine();  // header
+    in.readLine(); // header
     while (!in.atEnd()) {
         const QStringList c = in.readLine().split(QLatin1Char(','));
         if (c.size() < 5) continue;
-        out.push_back({c[0].toInt(), c[1].toInt(), c[2].toInt(), c[3].toInt(), c[4].toInt(), c.size() > 5 ? c[5].toInt() : -1});
+        out.push_back(
+            {c[0].toInt(), c[1].toInt(), c[2].toInt(), c[3].toInt(), c[4].toInt(), c.size() > 5 ? c[5].toInt() : -1});
     }
     return out;
 }

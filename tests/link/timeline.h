@@ -14,9 +14,9 @@
 namespace evmc::test {
 
 struct MagnetChange {
-    int t_ms = 0;  // from the trigger (expected) or from the emulator's start (recorded)
+    int t_ms = 0; // from the trigger (expected) or from the emulator's start (recorded)
     int cube = 0, magnet = 0, polarity = 0, duty = 0;
-    int slot = -1;  // the transmitter's message slot (-1: not recorded)
+    int slot = -1; // the transmitter's message slot (-1: not recorded)
 };
 
 // The changes the script's magnet assignments (core's, not decoded words) make at the
@@ -29,7 +29,7 @@ std::optional<std::vector<MagnetChange>> readRecord(const QString& path);
 // The time of the first events-CSV row with this event and detail (detail prefix), or -1.
 int eventTime(const QString& events_path, const QString& event, const QString& detail_prefix = {});
 
-using MagnetKey = std::pair<int, int>;  // cube, magnet
+using MagnetKey = std::pair<int, int>; // cube, magnet
 std::map<MagnetKey, std::vector<MagnetChange>> byMagnet(const std::vector<MagnetChange>& changes);
 
 // The state of every magnet at time t (changes at exactly t included).

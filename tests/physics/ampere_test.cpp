@@ -50,7 +50,8 @@ TEST(Ampere, KernelEqualsTheScalarLoopAcrossTileBoundaries)
         const Vec3 scalar = ampereSumScalar(b, a);
         for (int threads : {1, 2}) {
             const Vec3 fast = ampereSum(b, a, threads);
-            EXPECT_LE(norm(fast - scalar), 1e-12 * norm(scalar)) << ns << " source, " << nt << " target elements, " << threads << " threads";
+            EXPECT_LE(norm(fast - scalar), 1e-12 * norm(scalar))
+                << ns << " source, " << nt << " target elements, " << threads << " threads";
         }
     }
 }
@@ -80,10 +81,12 @@ Vec3 directLongDouble(const Elements& t, const Elements& s)
     long double fx = 0, fy = 0, fz = 0;
     for (std::size_t p = 0; p < t.size(); ++p)
         for (std::size_t q = 0; q < s.size(); ++q) {
-            const long double rx = (long double)t.x[p] - s.x[q], ry = (long double)t.y[p] - s.y[q], rz = (long double)t.z[p] - s.z[q];
+            const long double rx = (long double)t.x[p] - s.x[q], ry = (long double)t.y[p] - s.y[q],
+                              rz = (long double)t.z[p] - s.z[q];
             const long double r2 = rx * rx + ry * ry + rz * rz, inv3 = 1 / (r2 * std::sqrt(r2));
             const long double lp_r = t.dx[p] * rx + t.dy[p] * ry + t.dz[p] * rz;
-            const long double lp_lq = (long double)t.dx[p] * s.dx[q] + (long double)t.dy[p] * s.dy[q] + (long double)t.dz[p] * s.dz[q];
+            const long double lp_lq =
+                (long double)t.dx[p] * s.dx[q] + (long double)t.dy[p] * s.dy[q] + (long double)t.dz[p] * s.dz[q];
             fx += (s.dx[q] * lp_r - rx * lp_lq) * inv3;
             fy += (s.dy[q] * lp_r - ry * lp_lq) * inv3;
             fz += (s.dz[q] * lp_r - rz * lp_lq) * inv3;
@@ -127,8 +130,9 @@ TEST(Ampere, PeriodicSumEqualsTheDirectSum)
         EXPECT_LE(norm(kernel - direct), 1e-12 * norm(direct)) << c.name << ": the direct kernel";
         for (int threads : {1, 2}) {
             const Vec3 periodic = ampereSumPeriodic(tgt, src, threads);
-            EXPECT_LE(norm(periodic - direct), 1e-12 * norm(direct)) << c.name << ", " << threads << " threads: "
-                << periodic.x << " " << periodic.y << " " << periodic.z << " against " << direct.x << " " << direct.y << " " << direct.z;
+            EXPECT_LE(norm(periodic - direct), 1e-12 * norm(direct))
+                << c.name << ", " << threads << " threads: " << periodic.x << " " << periodic.y << " " << periodic.z
+                << " against " << direct.x << " " << direct.y << " " << direct.z;
         }
     }
 }
@@ -142,8 +146,10 @@ TEST(Ampere, PeriodicSumFallsBackWhenTheCoilsDoNotRepeatAlike)
     tilted.pose2.axis = normalized(Vec3{0.3, 0, 1});
     tilted.pose2.reference = normalized(cross(Vec3{0, 1, 0}, tilted.pose2.axis));
     const PairGeometry edge = cubeEdgePair(shortCoil(60), 0.5e-3, 1.2);
-    for (const auto& [t, s] : {std::pair{discretized(tilted, 2, 200, FilamentShape::Helix), discretized(tilted, 1, 200, FilamentShape::Helix)},
-                               std::pair{discretized(edge, 2, 601, FilamentShape::Helix), discretized(edge, 1, 601, FilamentShape::Helix)}}) {
+    for (const auto& [t, s] : {std::pair{discretized(tilted, 2, 200, FilamentShape::Helix),
+                                         discretized(tilted, 1, 200, FilamentShape::Helix)},
+                               std::pair{discretized(edge, 2, 601, FilamentShape::Helix),
+                                         discretized(edge, 1, 601, FilamentShape::Helix)}}) {
         EXPECT_FALSE(planPeriodic(t, s).usable);
         const Vec3 direct = directLongDouble(t.elements, s.elements);
         EXPECT_LE(norm(ampereSumPeriodic(t, s) - direct), 1e-12 * norm(direct));
@@ -179,7 +185,8 @@ TEST(Ampere, NewtonsThirdLawHoldsAsTheElementsShrink)
     const PairGeometry p = cubeEdgePair(shortCoil(), 1e-3, 1.0);
     double previous = 1e300;
     for (long per_turn : {10, 40, 160}) {
-        const Elements a = elementsOf(p, 1, per_turn * 20, FilamentShape::Helix), b = elementsOf(p, 2, per_turn * 20, FilamentShape::Helix);
+        const Elements a = elementsOf(p, 1, per_turn * 20, FilamentShape::Helix),
+                       b = elementsOf(p, 2, per_turn * 20, FilamentShape::Helix);
         const Vec3 on2 = ampereSum(b, a), on1 = ampereSum(a, b);
         const double mismatch = norm(on2 + on1) / norm(on2);
         EXPECT_LT(mismatch, previous);

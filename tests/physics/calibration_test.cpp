@@ -74,7 +74,8 @@ TEST(Calibration, TooFewCurrentsForTheDegree)
 
 TEST(MeasurementsCsv, ReadsAnyColumnOrderAndSkipsComments)
 {
-    const auto f = parseMeasurementsCsv("# synthetic\ntrial,force_N,gap_mm,current_A\n1,0.001,0.5,1.2\n\n2, 0.002 ,1.0,0.6\n", "m.csv");
+    const auto f = parseMeasurementsCsv(
+        "# synthetic\ntrial,force_N,gap_mm,current_A\n1,0.001,0.5,1.2\n\n2, 0.002 ,1.0,0.6\n", "m.csv");
     ASSERT_TRUE(f.ok());
     ASSERT_EQ(f.rows.size(), 2u);
     EXPECT_DOUBLE_EQ(f.rows[1].gap_m, 1e-3);
@@ -84,7 +85,8 @@ TEST(MeasurementsCsv, ReadsAnyColumnOrderAndSkipsComments)
 
 TEST(MeasurementsCsv, ErrorsNameLineColumnAndField)
 {
-    const auto f = parseMeasurementsCsv("current_A,gap_mm,force_N,trial\n1.2,0.5,0.001,1\n1.2,abc,0.001,1\n1.2,0.5\n-1,0.5,0.1,1\n", "m.csv");
+    const auto f = parseMeasurementsCsv(
+        "current_A,gap_mm,force_N,trial\n1.2,0.5,0.001,1\n1.2,abc,0.001,1\n1.2,0.5\n-1,0.5,0.1,1\n", "m.csv");
     ASSERT_EQ(f.errors.size(), 3u);
     EXPECT_EQ(f.errors[0].format(), "m.csv:3:2: gap_mm: 'abc' is not a number");
     EXPECT_EQ(f.errors[1].where.line, 4);

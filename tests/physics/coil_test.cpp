@@ -102,7 +102,8 @@ TEST(Coil, OverlappingCoilsAreRejected)
 
 TEST(CoilFile, ReadsKeysInDatasheetUnits)
 {
-    const CoilFile f = parseCoilJson(R"({"turns": 400, "core_radius_mm": 2, "layers": 2, "measured_inductance_mH": 5})", "c.json");
+    const CoilFile f =
+        parseCoilJson(R"({"turns": 400, "core_radius_mm": 2, "layers": 2, "measured_inductance_mH": 5})", "c.json");
     ASSERT_TRUE(f.coil) << (f.errors.empty() ? "" : f.errors[0].format());
     EXPECT_EQ(f.coil->turns, 400);
     EXPECT_DOUBLE_EQ(f.coil->core_radius_m, 2e-3);

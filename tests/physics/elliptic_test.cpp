@@ -10,7 +10,9 @@ TEST(Elliptic, AgmMatchesHighPrecisionValues)
 {
     // K(k), E(k) by mpmath at 30 digits (mp.ellipk / mp.ellipe take the parameter m = k^2). At
     // k = 0.999999 the double nearest k is itself 1e-17 off, which moves K by ~1e-12.
-    struct Ref { double k, K, E, tol; };
+    struct Ref {
+        double k, K, E, tol;
+    };
     const Ref refs[] = {
         {0.1, 1.5747455615173559527, 1.5668619420216682912, 4e-15},
         {0.5, 1.6857503548125960429, 1.4674622093394271555, 4e-15},

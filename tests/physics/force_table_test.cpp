@@ -33,7 +33,8 @@ TEST(ForceTable, InterpolatesBetweenGridPoints)
     const ForceModel m = model(CoreKind::Physical);
     const ForceTable t = ForceTable::build(m, range(0.5e-3, 20e-3, 0.5e-3), range(0, 1.2, 0.05));
     // On the grid: exact.
-    EXPECT_NEAR(t.force_N(2.5e-3, 1.2), m.at(2.5e-3, 1.2).separation_N, 1e-12 * std::fabs(m.at(2.5e-3, 1.2).separation_N));
+    EXPECT_NEAR(t.force_N(2.5e-3, 1.2), m.at(2.5e-3, 1.2).separation_N,
+                1e-12 * std::fabs(m.at(2.5e-3, 1.2).separation_N));
     // Between gaps and currents: within 0.5 %.
     for (double g : {0.7e-3, 3.2e-3, 11.7e-3, 19.9e-3}) {
         for (double i : {0.12, 0.33, 1.01, 1.2}) {

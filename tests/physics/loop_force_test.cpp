@@ -39,7 +39,8 @@ Vec3 directForce(const Loop& src, const Loop& tgt, int n)
 void expectClose(const Vec3& a, const Vec3& b, double rel)
 {
     const double scale = std::max(norm(a), norm(b));
-    EXPECT_LE(norm(a - b), rel * scale) << "(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y << ", " << b.z << ")";
+    EXPECT_LE(norm(a - b), rel * scale) << "(" << a.x << ", " << a.y << ", " << a.z << ") vs (" << b.x << ", " << b.y
+                                        << ", " << b.z << ")";
 }
 
 constexpr double kA = 1.715e-3; // the paper's coil's filament radius

@@ -39,7 +39,8 @@ TEST(ParserFuzz, MeasurementsCsv)
 
 TEST(ParserFuzz, CoilJson)
 {
-    const std::string seed = R"({"turns": 800, "layers": 1, "core_radius_mm": 1.625, "close_wound": false, "pitch_mm": 0.05})";
+    const std::string seed =
+        R"({"turns": 800, "layers": 1, "core_radius_mm": 1.625, "close_wound": false, "pitch_mm": 0.05})";
     std::mt19937 rng(12);
     for (int i = 0; i < 3000; ++i) {
         const CoilFile f = parseCoilJson(mutate(seed, rng), "fuzz.json");
@@ -53,8 +54,9 @@ TEST(ParserFuzz, CoilJson)
 
 TEST(ParserFuzz, ForceTableFiles)
 {
-    const std::string seed = "# evmc force table 1\n# key: k\n# arrangement: edge\n# axis_offset_m: 0.0036\n# direction: 1 0 0\n"
-                             "gap_m,current_A,fx_N,fy_N,fz_N\n0.001,1.2,0.2,0,0\n0.002,1.2,0.1,0,0\n";
+    const std::string seed =
+        "# evmc force table 1\n# key: k\n# arrangement: edge\n# axis_offset_m: 0.0036\n# direction: 1 0 0\n"
+        "gap_m,current_A,fx_N,fy_N,fz_N\n0.001,1.2,0.2,0,0\n0.002,1.2,0.1,0,0\n";
     const std::string path = (std::filesystem::temp_directory_path() / "evmc-fuzz-table.csv").string();
     std::mt19937 rng(13);
     for (int i = 0; i < 2000; ++i) {
@@ -69,7 +71,8 @@ TEST(ParserFuzz, ForceTableFiles)
             for (double g : {t->gaps_m().front(), 1.5e-3, t->gaps_m().back(), 2 * t->gaps_m().back()})
                 for (double c : {0.0, 0.6, 1.2}) {
                     const Vec3 f = t->forceVector_N(g, c);
-                    EXPECT_TRUE(std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) && std::isfinite(t->force_N(g, c)))
+                    EXPECT_TRUE(std::isfinite(f.x) && std::isfinite(f.y) && std::isfinite(f.z) &&
+                                std::isfinite(t->force_N(g, c)))
                         << "iteration " << i << " gap " << g;
                 }
         } else {

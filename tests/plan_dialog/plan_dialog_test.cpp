@@ -58,7 +58,8 @@ TEST(PlanDialog, PlansInTheBackgroundAndReturnsAReplayableScript)
     EXPECT_TRUE(finished.takeFirst().at(0).toBool());
     auto* buttons = dialog.findChild<QDialogButtonBox*>();
     ASSERT_TRUE(buttons);
-    EXPECT_EQ(buttons->button(QDialogButtonBox::Cancel)->text(), QStringLiteral("Close")) << "nothing to cancel after a plan";
+    EXPECT_EQ(buttons->button(QDialogButtonBox::Cancel)->text(), QStringLiteral("Close"))
+        << "nothing to cancel after a plan";
     ASSERT_TRUE(dialog.result().has_value());
     const core::Script& s = *dialog.result();
     EXPECT_EQ(s.cubes, start.cubes());

@@ -20,7 +20,8 @@ std::string checkPlan(const Lattice& start, const PlanResult& r, bool useTypes, 
     }
     if (!(l == r.final)) return "the reported final configuration differs from the replay";
     const int matched = countMatched(l, r.placed_target, useTypes);
-    if (matched != r.matched) return "reported " + std::to_string(r.matched) + " cubes in place, replay has " + std::to_string(matched);
+    if (matched != r.matched)
+        return "reported " + std::to_string(r.matched) + " cubes in place, replay has " + std::to_string(matched);
     if (mustReach && matched != static_cast<int>(start.size()))
         return "ends with " + std::to_string(matched) + " of " + std::to_string(start.size()) + " cubes in place";
     // The placed target must be the given one moved as a whole.
@@ -57,7 +58,8 @@ HollowProblem hollowProblem(int side, int cavities, int types, std::mt19937& rng
     };
     for (int k = 0; k < cavities; ++k) {
         const int span = std::max(1, side - 2);
-        Vec3i c{1 + static_cast<int>(rng() % span), 1 + static_cast<int>(rng() % span), 1 + static_cast<int>(rng() % span)};
+        Vec3i c{1 + static_cast<int>(rng() % span), 1 + static_cast<int>(rng() % span),
+                1 + static_cast<int>(rng() % span)};
         const int size = 1 + static_cast<int>(rng() % 6);
         for (int i = 0; i < size; ++i) {
             if (inside(c)) hollow.insert(c);

@@ -64,11 +64,11 @@ TEST_P(PaperShapes, ReachesTheTargetWithinTheHandPlan)
     }
 }
 
-INSTANTIATE_TEST_SUITE_P(Paper, PaperShapes,
-                         ::testing::Values(PaperCase{"chair", "table", true, 22}, PaperCase{"chair", "table", false, 22},
-                                           PaperCase{"table", "couch", true, 40},
-                                           PaperCase{"table", "couch", false, 40}),
-                         [](const ::testing::TestParamInfo<PaperCase>& param_info) { return caseName(param_info.param); });
+INSTANTIATE_TEST_SUITE_P(
+    Paper, PaperShapes,
+    ::testing::Values(PaperCase{"chair", "table", true, 22}, PaperCase{"chair", "table", false, 22},
+                      PaperCase{"table", "couch", true, 40}, PaperCase{"table", "couch", false, 40}),
+    [](const ::testing::TestParamInfo<PaperCase>& param_info) { return caseName(param_info.param); });
 
 TEST(Planner, RandomPairsAreSolvedWithLegalPlans)
 {

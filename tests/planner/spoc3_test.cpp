@@ -67,7 +67,9 @@ public:
         const Cell right = frames[command / 2][0], up = frames[command / 2][1];
         const bool ccw = command % 2 == 0;
         auto vec = [&](int r, int u) { return right * r + up * u; };
-        struct Dir { int r, u; };
+        struct Dir {
+            int r, u;
+        };
         const Dir Up{0, 1}, Left{-1, 0}, Down{0, -1}, Right{1, 0};
         auto motion = [&](Dir i) { return ccw ? Dir{i.u, -i.r} : Dir{-i.u, i.r}; };
         const Cell c = pos_[cube];
@@ -75,13 +77,14 @@ public:
         const Dir order90[4] = {Up, Left, Down, Right};
         for (Dir d : order90) {
             const Cell i = vec(d.r, d.u), j = vec(motion(d).r, motion(d).u);
-            if (full(c + i) && full(c + i + j) && !full(c + j) && !full(c - i) && !full(c - i + j)) return move(cube, c + j);
+            if (full(c + i) && full(c + i + j) && !full(c + j) && !full(c - i) && !full(c - i + j))
+                return move(cube, c + j);
         }
         const Dir ccw180[4] = {Down, Up, Left, Right}, cw180[4] = {Right, Left, Down, Up};
         for (Dir d : (ccw ? ccw180 : cw180)) {
             const Cell i = vec(d.r, d.u), j = vec(motion(d).r, motion(d).u);
-            if (full(c + i) && !full(c + i + j) && !full(c + j) && !full(c + j * 2) && !full(c + i + j * 2) && !full(c - i) &&
-                !full(c - i + j))
+            if (full(c + i) && !full(c + i + j) && !full(c + j) && !full(c + j * 2) && !full(c + i + j * 2) &&
+                !full(c - i) && !full(c - i + j))
                 return move(cube, c + i + j);
         }
         return false;
@@ -137,7 +140,7 @@ TEST(Spoc3, CommandNamesFollowEachPlanesOwnFrame)
     EXPECT_EQ(spoc3Command(Axis::Z, Direction::CW), 1);
     EXPECT_EQ(spoc3Command(Axis::X, Direction::CCW), 2);
     EXPECT_EQ(spoc3Command(Axis::X, Direction::CW), 3);
-    EXPECT_EQ(spoc3Command(Axis::Y, Direction::CW), 4);  // x-z plane: counter-clockwise is -Y
+    EXPECT_EQ(spoc3Command(Axis::Y, Direction::CW), 4); // x-z plane: counter-clockwise is -Y
     EXPECT_EQ(spoc3Command(Axis::Y, Direction::CCW), 5);
     for (int c = 0; c < 6; ++c) {
         const ManeuverRequest r = spoc3Request(7, c);
@@ -146,7 +149,8 @@ TEST(Spoc3, CommandNamesFollowEachPlanesOwnFrame)
     }
     EXPECT_EQ(spoc3Chromosome({{3, Axis::Y, Direction::CCW, 0}}), (std::vector<int>{2, 5, -1}));
     // The evaluator's full length, 2 x cap + 1, padded with -1 after the end mark.
-    EXPECT_EQ(spoc3Chromosome({{3, Axis::Y, Direction::CCW, 0}}, 2 * 3 + 1), (std::vector<int>{2, 5, -1, -1, -1, -1, -1}));
+    EXPECT_EQ(spoc3Chromosome({{3, Axis::Y, Direction::CCW, 0}}, 2 * 3 + 1),
+              (std::vector<int>{2, 5, -1, -1, -1, -1, -1}));
 }
 
 // A three-cube problem in a scratch directory, with the given problem.json (none when empty).
@@ -156,8 +160,10 @@ std::string writeProblem(const std::string& name, const std::string& problemJson
     std::filesystem::create_directories(dir);
     std::ofstream(dir + "/initial.csv") << "index,x,y,z,type\n0,0,0,0,0\n1,1,0,0,1\n2,2,0,0,0\n";
     std::ofstream(dir + "/target.csv") << "index,x,y,z,type\n0,0,1,0,0\n1,1,1,0,1\n2,2,1,0,0\n";
-    if (!problemJson.empty()) std::ofstream(dir + "/problem.json") << problemJson;
-    else std::filesystem::remove(dir + "/problem.json");
+    if (!problemJson.empty())
+        std::ofstream(dir + "/problem.json") << problemJson;
+    else
+        std::filesystem::remove(dir + "/problem.json");
     return dir;
 }
 

@@ -77,7 +77,10 @@ bool drawnNear(const QImage& image, QPoint at, QColor colour)
     for (int dy = -2; dy <= 2; ++dy)
         for (int dx = -2; dx <= 2; ++dx) {
             const QColor c = image.pixelColor(at.x() + dx, at.y() + dy);
-            if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) + std::abs(c.blue() - colour.blue()) < 40) return true;
+            if (std::abs(c.red() - colour.red()) + std::abs(c.green() - colour.green()) +
+                    std::abs(c.blue() - colour.blue()) <
+                40)
+                return true;
         }
     return false;
 }
@@ -89,7 +92,8 @@ bool darkGreyNear(const QImage& image, QPoint at)
     for (int dy = -2; dy <= 2; ++dy)
         for (int dx = -2; dx <= 2; ++dx) {
             const QColor c = image.pixelColor(at.x() + dx, at.y() + dy);
-            if (std::max({c.red(), c.green(), c.blue()}) < 180 && std::abs(c.red() - c.green()) < 12 && std::abs(c.green() - c.blue()) < 12)
+            if (std::max({c.red(), c.green(), c.blue()}) < 180 && std::abs(c.red() - c.green()) < 12 &&
+                std::abs(c.green() - c.blue()) < 12)
                 return true;
         }
     return false;

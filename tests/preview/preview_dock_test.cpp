@@ -62,7 +62,8 @@ TEST(PreviewDock, RunsThePivotAndPlotsIt)
     ASSERT_EQ(list.size(), 2u);
     const auto& c1 = list[0];
     const auto& c2 = list[1];
-    const double d = std::hypot(c2.position_m[0] - c1.position_m[0], c2.position_m[1] - c1.position_m[1], c2.position_m[2] - c1.position_m[2]);
+    const double d = std::hypot(c2.position_m[0] - c1.position_m[0], c2.position_m[1] - c1.position_m[1],
+                                c2.position_m[2] - c1.position_m[2]);
     EXPECT_NEAR(d, 0.060, 1e-3);
     // Relative rotation conj(q1) q2: a half turn about Z has w = 0, z = +-1.
     const auto& a = c1.quaternion;
@@ -100,7 +101,7 @@ TEST(PreviewDock, WholeScriptRunsEveryStep)
     application();
     core::Script s = preview::pivotPrimitive();
     core::ScriptStep back = s.steps[0];
-    back.request.direction = core::Direction::CW;  // and back again
+    back.request.direction = core::Direction::CW; // and back again
     back.request.cube_id = 2;
     s.steps.push_back(back);
     app::PreviewDock dock;
@@ -132,7 +133,8 @@ TEST(PreviewDock, ResultsInATableAndTracesWithGapsBetweenManeuvers)
     ASSERT_TRUE(table);
     ASSERT_TRUE(runAndWait(dock));
     QTest::qWait(50);
-    if (const QString dir = qEnvironmentVariable("EVMC_SCREENSHOT_DIR"); !dir.isEmpty()) dock.grab().save(dir + QStringLiteral("/preview-dock.png"));
+    if (const QString dir = qEnvironmentVariable("EVMC_SCREENSHOT_DIR"); !dir.isEmpty())
+        dock.grab().save(dir + QStringLiteral("/preview-dock.png"));
     ASSERT_EQ(table->rowCount(), 2);
     EXPECT_EQ(table->columnCount(), 5);
     EXPECT_EQ(table->item(1, 0)->text(), QStringLiteral("2"));
@@ -146,7 +148,8 @@ TEST(PreviewDock, ResultsInATableAndTracesWithGapsBetweenManeuvers)
         EXPECT_GT(p->height(), 150) << "plots keep their height";
         // One gap (a NaN point) between the two maneuvers in the first trace.
         int gaps = 0;
-        for (auto it = p->graph(0)->data()->constBegin(); it != p->graph(0)->data()->constEnd(); ++it) gaps += std::isnan(it->value) ? 1 : 0;
+        for (auto it = p->graph(0)->data()->constBegin(); it != p->graph(0)->data()->constEnd(); ++it)
+            gaps += std::isnan(it->value) ? 1 : 0;
         EXPECT_EQ(gaps, 1);
         // Launch, Travel and Catch bands for each maneuver, behind the traces.
         int bands = 0;

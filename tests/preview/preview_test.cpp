@@ -201,7 +201,8 @@ TEST(Preview, PendulumModelAgreesWithTheOdeHinge)
     const ManeuverResult ode = simulateScript(pivotPrimitive(), cfg, law()).maneuvers.at(0);
     PendulumOptions po;
     po.rigid_cubes = true;
-    const PendulumTrace tr = simulatePendulum(p.before, p.replayed.steps[0].maneuver, p.replayed.steps[0].magnets, cfg, law(), po);
+    const PendulumTrace tr =
+        simulatePendulum(p.before, p.replayed.steps[0].maneuver, p.replayed.steps[0].magnets, cfg, law(), po);
     ASSERT_FALSE(tr.error.has_value());
     ASSERT_GT(tr.arrival_s, 0);
     EXPECT_NEAR(tr.arrival_s, ode.arrival_s, 0.01 * ode.arrival_s);
@@ -220,7 +221,8 @@ TEST(Preview, PointMassPendulumReportsItsSingularity)
     // move; the model says so rather than returning nonsense.
     SimConfig cfg;
     const Prepared p = prepare(pivotPrimitive(), cfg);
-    const PendulumTrace tr = simulatePendulum(p.before, p.replayed.steps[0].maneuver, p.replayed.steps[0].magnets, cfg, law(), {});
+    const PendulumTrace tr =
+        simulatePendulum(p.before, p.replayed.steps[0].maneuver, p.replayed.steps[0].magnets, cfg, law(), {});
     ASSERT_TRUE(tr.error.has_value());
     EXPECT_NE(tr.error->format().find("singular"), std::string::npos);
     ASSERT_FALSE(tr.angle_rad.empty());
@@ -304,7 +306,8 @@ TEST(Preview, TraversalLandsOnTheDestinationWithoutInterpenetration)
             const RunResult r = simulateScript(traversalPrimitive(), cfg, *l);
             ASSERT_EQ(r.maneuvers.size(), 1u);
             const ManeuverResult& m = r.maneuvers[0];
-            SCOPED_TRACE(std::string(environmentName(e)) + ", " + l->description.substr(0, 60) + ": " + outcomeName(m.outcome));
+            SCOPED_TRACE(std::string(environmentName(e)) + ", " + l->description.substr(0, 60) + ": " +
+                         outcomeName(m.outcome));
             EXPECT_GT(m.arrival_s, 0);
             EXPECT_LE(m.max_angle_rad, m.target_angle_rad + 0.2 * 3.14159265358979 / 180);
             double worst = 0;
@@ -329,7 +332,8 @@ TEST(Preview, TraversalLandsOnTheDestinationWithoutInterpenetration)
     for (Environment e : {Environment::AirTable, Environment::Microgravity}) {
         SimConfig cfg;
         cfg.environment = e;
-        EXPECT_TRUE(simulateScript(traversalPrimitive(), cfg, physicalLaw()).maneuvers.at(0).ok()) << environmentName(e);
+        EXPECT_TRUE(simulateScript(traversalPrimitive(), cfg, physicalLaw()).maneuvers.at(0).ok())
+            << environmentName(e);
     }
     EXPECT_EQ(odeMessageCount(), messages) << "ODE reported problems (LCP errors) at the default step";
 }
@@ -386,10 +390,13 @@ Conservation conservationOf(const ManeuverResult& m, const SimConfig& cfg)
     const double e0 = m.samples.front().kinetic_J - m.samples.front().magnet_work_J;
     for (const TelemetrySample& s : m.samples) {
         c.momentum = std::max(c.momentum, norm(s.momentum_kg_m_s) / p_scale);
-        c.angular_momentum = std::max(c.angular_momentum, norm(s.angular_momentum_kg_m2_s) / (p_scale * cfg.cube_size_m));
+        c.angular_momentum =
+            std::max(c.angular_momentum, norm(s.angular_momentum_kg_m2_s) / (p_scale * cfg.cube_size_m));
         const double drift = (s.kinetic_J - s.magnet_work_J - e0) / e_scale;
-        if (s.t_s < m.start_s + m.arrival_s - 0.01) c.energy_drift = std::max(c.energy_drift, std::fabs(drift));
-        else if (drift > 0.02) c.gained_energy_after_landing = true;
+        if (s.t_s < m.start_s + m.arrival_s - 0.01)
+            c.energy_drift = std::max(c.energy_drift, std::fabs(drift));
+        else if (drift > 0.02)
+            c.gained_energy_after_landing = true;
     }
     return c;
 }
@@ -417,13 +424,15 @@ TEST(Preview, AsymmetricMicrogravityTraversalConservesMomentumAndEnergy)
     EXPECT_FALSE(c.gained_energy_after_landing);
     SimConfig fine = cfg;
     fine.dt_s = cfg.dt_s / 2;
-    const Conservation f = conservationOf(simulateScript(traversalPrimitive(), fine, physicalLaw()).maneuvers.at(0), fine);
+    const Conservation f =
+        conservationOf(simulateScript(traversalPrimitive(), fine, physicalLaw()).maneuvers.at(0), fine);
     EXPECT_LT(f.energy_drift, 0.6 * c.energy_drift) << "the energy error does not shrink with the step";
     EXPECT_LT(f.angular_momentum, 0.5 * c.angular_momentum + 1e-12);
 
     // The CSV carries the same numbers: the header names every cube's state, a row holds them.
     const std::string csv = telemetryCsv(r);
-    for (const char* col : {"px_kg_m_s", "Lz_kg_m2_s", "energy_balance_J", "cube3_qw", "cube3_wz_rad_s", "cube1_vx_m_s"})
+    for (const char* col :
+         {"px_kg_m_s", "Lz_kg_m2_s", "energy_balance_J", "cube3_qw", "cube3_wz_rad_s", "cube1_vx_m_s"})
         EXPECT_NE(csv.find(col), std::string::npos) << col;
     const std::size_t first = csv.find('\n') + 1, second = csv.find('\n', first);
     const std::string row = csv.substr(first, second - first);
@@ -432,7 +441,8 @@ TEST(Preview, AsymmetricMicrogravityTraversalConservesMomentumAndEnergy)
 
 namespace {
 
-ManeuverResult runOne(const core::Script& s, Environment env, const ForceLaw& l, double misalignment_m = 0, std::uint64_t seed = 0)
+ManeuverResult runOne(const core::Script& s, Environment env, const ForceLaw& l, double misalignment_m = 0,
+                      std::uint64_t seed = 0)
 {
     SimConfig cfg;
     cfg.environment = env;
@@ -483,10 +493,9 @@ TEST(PreviewOutcomes, Overshot)
 TEST(PreviewOutcomes, HingeOpened)
 {
     // Coils misaligned by up to 0.5 mm (seed 11): the tilting moment opens the hinge in microgravity.
-    expectOutcome(runOne(traversalPrimitive(), Environment::Microgravity, physicalLaw(), 0.5e-3, 11), Outcome::HingeOpened,
-                  "the hinge between cubes 3 and 1 opened: the magnets could not hold it");
+    expectOutcome(runOne(traversalPrimitive(), Environment::Microgravity, physicalLaw(), 0.5e-3, 11),
+                  Outcome::HingeOpened, "the hinge between cubes 3 and 1 opened: the magnets could not hold it");
 }
-
 
 TEST(Preview, FittedMuReachesThePreview)
 {
@@ -496,7 +505,8 @@ TEST(Preview, FittedMuReachesThePreview)
     physics::MuModel constant;
     constant.coefficients = {874};
     const ForceLaw same = fittedForceLaw(constant);
-    for (double i : {0.3, 0.75, 1.2}) EXPECT_NEAR(same.force_N(0.5e-3, i), law().force_N(0.5e-3, i), 1e-3 * law().force_N(0.5e-3, i));
+    for (double i : {0.3, 0.75, 1.2})
+        EXPECT_NEAR(same.force_N(0.5e-3, i), law().force_N(0.5e-3, i), 1e-3 * law().force_N(0.5e-3, i));
     physics::MuModel falling;
     falling.coefficients = {1400, -438}; // the synthetic file's model
     const ForceLaw fitted = fittedForceLaw(falling);

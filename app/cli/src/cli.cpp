@@ -14,28 +14,50 @@ namespace {
 
 // Every subcommand; keep sorted by name. Other features add their line here.
 const Command kCommands[] = {
-    {"bench-render", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Time the 3D renderer on N cubes and print milliseconds per frame"), benchRender, Needs::Display},
-    {"check", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Validate a shape or script file and report every error"), check},
-    {"coil", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Show an electromagnet coil's resistance, wire length, mass, power and time constant"), coilCommand},
+    {"bench-render",
+     QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Time the 3D renderer on N cubes and print milliseconds per frame"),
+     benchRender, Needs::Display},
+    {"check", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Validate a shape or script file and report every error"),
+     check},
+    {"coil",
+     QT_TRANSLATE_NOOP("evmc::app::cli::Text",
+                       "Show an electromagnet coil's resistance, wire length, mass, power and time constant"),
+     coilCommand},
     {"decode", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Decode a 16-bit command word"), decode},
     {"encode", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Encode a magnet command as a 16-bit word"), encode},
-    {"export-commands", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Write a script's timed command schedule as a C header or CSV"), exportCommands},
-    {"forces", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Electromagnet forces: sweep, calibrate, convergence, table, synthesize"), forcesCommand, Needs::Widgets},
-    {"plan", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)"), plan},
-    {"render", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Render a configuration to an image with the 3D renderer"), render, Needs::Display},
-    {"run-script", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Replay a script and print every maneuver's magnet assignments"), runScript},
-    {"simulate", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Simulate a script's maneuvers physically (ODE, magnet forces) and report the outcome"), simulateCommand, Needs::Widgets},
-    {"stream", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Stream a script to the transmitter over a serial port"), stream},
+    {"export-commands",
+     QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Write a script's timed command schedule as a C header or CSV"),
+     exportCommands},
+    {"forces",
+     QT_TRANSLATE_NOOP("evmc::app::cli::Text",
+                       "Electromagnet forces: sweep, calibrate, convergence, table, synthesize"),
+     forcesCommand, Needs::Widgets},
+    {"plan",
+     QT_TRANSLATE_NOOP("evmc::app::cli::Text",
+                       "Plan maneuvers from a start shape to a target shape (or a SpOC-3 problem)"),
+     plan},
+    {"render", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Render a configuration to an image with the 3D renderer"),
+     render, Needs::Display},
+    {"run-script",
+     QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Replay a script and print every maneuver's magnet assignments"),
+     runScript},
+    {"simulate",
+     QT_TRANSLATE_NOOP("evmc::app::cli::Text",
+                       "Simulate a script's maneuvers physically (ODE, magnet forces) and report the outcome"),
+     simulateCommand, Needs::Widgets},
+    {"stream", QT_TRANSLATE_NOOP("evmc::app::cli::Text", "Stream a script to the transmitter over a serial port"),
+     stream},
 };
-
 
 void printUsage(QTextStream& out)
 {
     out << Text::tr("Usage: evmc [command] [options]") << "\n\n"
         << Text::tr("Without a command, evmc opens the main window.") << "\n\n"
         << Text::tr("Commands:") << "\n";
-    for (const Command& c : kCommands) out << "  " << QString::fromLatin1(c.name).leftJustified(16) << Text::tr(c.summary) << "\n";
-    out << "\n" << Text::tr("Run 'evmc <command> --help' for a command's options.") << "\n"
+    for (const Command& c : kCommands)
+        out << "  " << QString::fromLatin1(c.name).leftJustified(16) << Text::tr(c.summary) << "\n";
+    out << "\n"
+        << Text::tr("Run 'evmc <command> --help' for a command's options.") << "\n"
         << Text::tr("Exit codes: 0 success, 1 illegal maneuver, 2 bad input, 3 run-time failure.") << "\n";
 }
 
@@ -53,7 +75,8 @@ bool isCommandLine(const QStringList& a)
 {
     if (a.size() < 2) return false;
     const QString& first = a.at(1);
-    if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("--version")) return true;
+    if (first == QLatin1String("--help") || first == QLatin1String("-h") || first == QLatin1String("--version"))
+        return true;
     return !first.startsWith(QLatin1Char('-'));
 }
 

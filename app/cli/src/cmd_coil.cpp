@@ -36,12 +36,16 @@ bool loadCoilOption(Context& ctx, const QString& path, physics::CoilSpec& coil)
 int coilCommand(Context& ctx)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("evmc coil info: the electromagnet's wire length, resistance, copper mass, inductance, "
-                                         "time constant and power. Without --coil, the paper's coil (800 turns of 34 AWG on a "
-                                         "3.25 x 55.5 mm Fair-Rite 77 rod)."));
+    p.setApplicationDescription(
+        Text::tr("evmc coil info: the electromagnet's wire length, resistance, copper mass, inductance, "
+                 "time constant and power. Without --coil, the paper's coil (800 turns of 34 AWG on a "
+                 "3.25 x 55.5 mm Fair-Rite 77 rod)."));
     p.addPositionalArgument(QStringLiteral("info"), Text::tr("The subcommand (info)"));
-    QCommandLineOption coilOpt(QStringLiteral("coil"), Text::tr("Coil file (JSON, see docs/forces.md)"), QStringLiteral("FILE"));
-    QCommandLineOption voltageOpt(QStringLiteral("voltage"), Text::tr("Supply voltage for current and power (default: the drive current)"), QStringLiteral("V"));
+    QCommandLineOption coilOpt(QStringLiteral("coil"), Text::tr("Coil file (JSON, see docs/forces.md)"),
+                               QStringLiteral("FILE"));
+    QCommandLineOption voltageOpt(QStringLiteral("voltage"),
+                                  Text::tr("Supply voltage for current and power (default: the drive current)"),
+                                  QStringLiteral("V"));
     p.addOption(coilOpt);
     p.addOption(voltageOpt);
     if (auto done = parseOptions(ctx, p, "coil")) return *done;
@@ -67,33 +71,54 @@ int coilCommand(Context& ctx)
 
     QTextStream& o = ctx.out;
     o << Text::tr("Coil: %1 turns in %2 layer(s) of %3 AWG on a %4 mm x %5 mm core")
-             .arg(c.turns).arg(c.layers).arg(c.wire_awg).arg(num(2 * c.core_radius_m * 1e3)).arg(num(c.core_length_m * 1e3))
+             .arg(c.turns)
+             .arg(c.layers)
+             .arg(c.wire_awg)
+             .arg(num(2 * c.core_radius_m * 1e3))
+             .arg(num(c.core_length_m * 1e3))
       << "\n";
-    o << "  " << Text::tr("wire: %1 mm copper, %2 mm insulated; pitch %3 mm; %4 turns per layer")
-                     .arg(num(d.wire_diameter_m * 1e3)).arg(num(d.wire_outer_diameter_m * 1e3)).arg(num(d.pitch_m * 1e3)).arg(d.turns_per_layer)
+    o << "  "
+      << Text::tr("wire: %1 mm copper, %2 mm insulated; pitch %3 mm; %4 turns per layer")
+             .arg(num(d.wire_diameter_m * 1e3))
+             .arg(num(d.wire_outer_diameter_m * 1e3))
+             .arg(num(d.pitch_m * 1e3))
+             .arg(d.turns_per_layer)
       << "\n";
-    o << "  " << Text::tr("winding: %1 mm long, filament radius %2 mm (first layer), outside radius %3 mm")
-                     .arg(num(d.winding_length_m * 1e3)).arg(num(d.inner_radius_m * 1e3)).arg(num(d.outer_radius_m * 1e3))
+    o << "  "
+      << Text::tr("winding: %1 mm long, filament radius %2 mm (first layer), outside radius %3 mm")
+             .arg(num(d.winding_length_m * 1e3))
+             .arg(num(d.inner_radius_m * 1e3))
+             .arg(num(d.outer_radius_m * 1e3))
       << "\n";
     o << Text::tr("Wire length: %1 m").arg(num(d.wire_length_m)) << "\n";
     o << Text::tr("Resistance (copper, 20 C): %1 ohm").arg(num(d.resistance_ohm));
     if (measuredR) o << "  " << Text::tr("(measured: %1 ohm)").arg(num(c.measured_resistance_ohm));
     o << "\n" << Text::tr("Copper mass: %1 g").arg(num(d.copper_mass_kg * 1e3)) << "\n";
     o << Text::tr("Inductance (Wheeler): air core %1 mH, with the rod %2 mH (estimate)")
-             .arg(num(d.inductance_air_H * 1e3)).arg(num(d.inductance_core_H * 1e3));
+             .arg(num(d.inductance_air_H * 1e3))
+             .arg(num(d.inductance_core_H * 1e3));
     if (measuredL) o << "  " << Text::tr("(measured: %1 mH)").arg(num(c.measured_inductance_H * 1e3));
-    o << "\n" << Text::tr("Time constant L/R: %1 ms (%2)")
-                     .arg(num(d.time_constant_s * 1e3))
-                     .arg(measuredR && measuredL ? Text::tr("measured L and R") : Text::tr("estimated values"))
+    o << "\n"
+      << Text::tr("Time constant L/R: %1 ms (%2)")
+             .arg(num(d.time_constant_s * 1e3))
+             .arg(measuredR && measuredL ? Text::tr("measured L and R") : Text::tr("estimated values"))
       << "\n";
-    o << Text::tr("Core: demagnetizing factor %1, apparent permeability %2 (initial %3), saturation %4 T; effective mu for forces %5")
-             .arg(num(core.demagnetizing_factor, 3)).arg(num(core.apparent_mu)).arg(num(c.core_mu_initial)).arg(num(c.core_saturation_T))
+    o << Text::tr("Core: demagnetizing factor %1, apparent permeability %2 (initial %3), saturation %4 T; effective mu "
+                  "for forces %5")
+             .arg(num(core.demagnetizing_factor, 3))
+             .arg(num(core.apparent_mu))
+             .arg(num(c.core_mu_initial))
+             .arg(num(c.core_saturation_T))
              .arg(num(c.mu_effective))
       << "\n";
     const double i = voltage > 0 ? voltage / r : c.current_A;
     const double v = voltage > 0 ? voltage : c.current_A * r;
-    o << (voltage > 0 ? Text::tr("At %1 V: %2 A, %3 W (R = %4 ohm)") : Text::tr("At the drive current: %1 V for %2 A, %3 W (R = %4 ohm)"))
-             .arg(num(v)).arg(num(i)).arg(num(v * i)).arg(num(r))
+    o << (voltage > 0 ? Text::tr("At %1 V: %2 A, %3 W (R = %4 ohm)")
+                      : Text::tr("At the drive current: %1 V for %2 A, %3 W (R = %4 ohm)"))
+             .arg(num(v))
+             .arg(num(i))
+             .arg(num(v * i))
+             .arg(num(r))
       << "\n";
     o << Text::tr("Steady state reached (99 %) after %1 ms").arg(num(4.6 * d.time_constant_s * 1e3)) << "\n";
     for (const auto& w : physics::warnings(c)) o << Text::tr("Note: %1").arg(translated(w)) << "\n";

@@ -12,8 +12,10 @@ namespace {
 bool parseInt(const QString& s, long& out)
 {
     bool ok = false;
-    if (s.startsWith(QLatin1String("0x")) || s.startsWith(QLatin1String("0X"))) out = s.mid(2).toLong(&ok, 16);
-    else out = s.toLong(&ok, 10);
+    if (s.startsWith(QLatin1String("0x")) || s.startsWith(QLatin1String("0X")))
+        out = s.mid(2).toLong(&ok, 16);
+    else
+        out = s.toLong(&ok, 10);
     return ok;
 }
 } // namespace
@@ -22,7 +24,8 @@ int encode(Context& ctx)
 {
     if (wantsHelp(ctx)) {
         ctx.out << Text::tr("Usage: evmc encode CUBE MAGNET POLARITY") << "\n"
-                << Text::tr("Prints the 16-bit signed command word for cube ID 1..511, magnet ID 1..12 and polarity -1, 0 or +1.")
+                << Text::tr("Prints the 16-bit signed command word for cube ID 1..511, magnet ID 1..12 and polarity "
+                            "-1, 0 or +1.")
                 << "\n";
         return kExitOk;
     }
@@ -46,9 +49,10 @@ int encode(Context& ctx)
         return kExitBadInput;
     }
     int16_t word = 0;
-    protocol::encodeMagnetCommand(static_cast<uint16_t>(cube), static_cast<uint8_t>(magnet), static_cast<int8_t>(polarity), &word);
-    ctx.out << word << "\t0x" << QString::number(static_cast<uint16_t>(word), 16).rightJustified(4, QLatin1Char('0')).toUpper()
-            << "\n";
+    protocol::encodeMagnetCommand(static_cast<uint16_t>(cube), static_cast<uint8_t>(magnet),
+                                  static_cast<int8_t>(polarity), &word);
+    ctx.out << word << "\t0x"
+            << QString::number(static_cast<uint16_t>(word), 16).rightJustified(4, QLatin1Char('0')).toUpper() << "\n";
     return kExitOk;
 }
 
@@ -56,7 +60,8 @@ int decode(Context& ctx)
 {
     if (wantsHelp(ctx)) {
         ctx.out << Text::tr("Usage: evmc decode VALUE") << "\n"
-                << Text::tr("Decodes a 16-bit command word, given as a signed decimal (-32768..32767) or as hex (0x0000..0xFFFF).")
+                << Text::tr("Decodes a 16-bit command word, given as a signed decimal (-32768..32767) or as hex "
+                            "(0x0000..0xFFFF).")
                 << "\n";
         return kExitOk;
     }
@@ -74,15 +79,27 @@ int decode(Context& ctx)
     const auto status = protocol::decodeWord(static_cast<int16_t>(static_cast<uint16_t>(v)), &d);
     switch (status) {
     case protocol::kDecodeOk: break;
-    case protocol::kDecodeBadCube: printError(ctx, Text::tr("invalid word: cube ID 0 in a magnet command")); return kExitBadInput;
-    case protocol::kDecodeBadMagnet: printError(ctx, Text::tr("invalid word: magnet ID outside 1..12")); return kExitBadInput;
-    case protocol::kDecodeBadPolarity: printError(ctx, Text::tr("invalid word: polarity code 2 is not defined")); return kExitBadInput;
-    case protocol::kDecodeBadOpcode: printError(ctx, Text::tr("invalid word: unknown control opcode")); return kExitBadInput;
-    case protocol::kDecodeReservedBits: printError(ctx, Text::tr("invalid word: reserved bits are set")); return kExitBadInput;
+    case protocol::kDecodeBadCube:
+        printError(ctx, Text::tr("invalid word: cube ID 0 in a magnet command"));
+        return kExitBadInput;
+    case protocol::kDecodeBadMagnet:
+        printError(ctx, Text::tr("invalid word: magnet ID outside 1..12"));
+        return kExitBadInput;
+    case protocol::kDecodeBadPolarity:
+        printError(ctx, Text::tr("invalid word: polarity code 2 is not defined"));
+        return kExitBadInput;
+    case protocol::kDecodeBadOpcode:
+        printError(ctx, Text::tr("invalid word: unknown control opcode"));
+        return kExitBadInput;
+    case protocol::kDecodeReservedBits:
+        printError(ctx, Text::tr("invalid word: reserved bits are set"));
+        return kExitBadInput;
     }
     if (d.is_control) {
-        const QString target = d.control.cube_id == 0 ? Text::tr("every cube") : Text::tr("cube %1").arg(d.control.cube_id);
-        const QString op = d.control.opcode == protocol::kOpAllOff ? QStringLiteral("ALL_OFF") : QStringLiteral("KEEPALIVE");
+        const QString target =
+            d.control.cube_id == 0 ? Text::tr("every cube") : Text::tr("cube %1").arg(d.control.cube_id);
+        const QString op =
+            d.control.opcode == protocol::kOpAllOff ? QStringLiteral("ALL_OFF") : QStringLiteral("KEEPALIVE");
         ctx.out << Text::tr("control %1 for %2").arg(op, target) << "\n";
     } else {
         ctx.out << Text::tr("cube %1 magnet %2 polarity %3")

@@ -80,23 +80,41 @@ bool allFinite(Context& ctx, std::initializer_list<double> values)
 {
     for (double v : values)
         if (!std::isfinite(v))
-            return printError(ctx, Text::tr("the computation gave a value that is not a finite number; nothing was written")), false;
+            return printError(
+                       ctx, Text::tr("the computation gave a value that is not a finite number; nothing was written")),
+                   false;
     return true;
 }
 
 // The options every subcommand shares: which coil, arrangement, method and core model.
 struct ModelOptions {
-    QCommandLineOption coil{QStringLiteral("coil"), Text::tr("Coil file (JSON; default: the paper's coil)"), QStringLiteral("FILE")};
-    QCommandLineOption arrangement{QStringLiteral("arrangement"), Text::tr("edge (side by side, as in a cube edge; default) or coaxial"), QStringLiteral("NAME"), QStringLiteral("edge")};
-    QCommandLineOption method{QStringLiteral("method"), Text::tr("loops (semi-analytic, default) or ampere (the paper's sum)"), QStringLiteral("NAME"), QStringLiteral("loops")};
-    QCommandLineOption elements{QStringLiteral("elements"), Text::tr("Ampere elements per coil (default 8000, the paper's)"), QStringLiteral("N"), QStringLiteral("8000")};
-    QCommandLineOption filament{QStringLiteral("filament"), Text::tr("helix (default) or loops: the wire path"), QStringLiteral("NAME"), QStringLiteral("helix")};
-    QCommandLineOption core{QStringLiteral("core"), Text::tr("mu (the paper's effective permeability; default), physical or air"), QStringLiteral("NAME"), QStringLiteral("mu")};
-    QCommandLineOption mu{QStringLiteral("mu"), Text::tr("Constant effective permeability (default: the coil's, 874)"), QStringLiteral("VALUE")};
-    QCommandLineOption fit{QStringLiteral("fit"), Text::tr("mu(I) from a fit.json written by 'evmc forces calibrate'"), QStringLiteral("FILE")};
-    QCommandLineOption threads{QStringLiteral("threads"), Text::tr("Threads (default: all cores)"), QStringLiteral("N"), QStringLiteral("0")};
+    QCommandLineOption coil{QStringLiteral("coil"), Text::tr("Coil file (JSON; default: the paper's coil)"),
+                            QStringLiteral("FILE")};
+    QCommandLineOption arrangement{QStringLiteral("arrangement"),
+                                   Text::tr("edge (side by side, as in a cube edge; default) or coaxial"),
+                                   QStringLiteral("NAME"), QStringLiteral("edge")};
+    QCommandLineOption method{QStringLiteral("method"),
+                              Text::tr("loops (semi-analytic, default) or ampere (the paper's sum)"),
+                              QStringLiteral("NAME"), QStringLiteral("loops")};
+    QCommandLineOption elements{QStringLiteral("elements"),
+                                Text::tr("Ampere elements per coil (default 8000, the paper's)"), QStringLiteral("N"),
+                                QStringLiteral("8000")};
+    QCommandLineOption filament{QStringLiteral("filament"), Text::tr("helix (default) or loops: the wire path"),
+                                QStringLiteral("NAME"), QStringLiteral("helix")};
+    QCommandLineOption core{QStringLiteral("core"),
+                            Text::tr("mu (the paper's effective permeability; default), physical or air"),
+                            QStringLiteral("NAME"), QStringLiteral("mu")};
+    QCommandLineOption mu{QStringLiteral("mu"), Text::tr("Constant effective permeability (default: the coil's, 874)"),
+                          QStringLiteral("VALUE")};
+    QCommandLineOption fit{QStringLiteral("fit"), Text::tr("mu(I) from a fit.json written by 'evmc forces calibrate'"),
+                           QStringLiteral("FILE")};
+    QCommandLineOption threads{QStringLiteral("threads"), Text::tr("Threads (default: all cores)"), QStringLiteral("N"),
+                               QStringLiteral("0")};
 
-    void addTo(QCommandLineParser& p) { p.addOptions({coil, arrangement, method, elements, filament, core, mu, fit, threads}); }
+    void addTo(QCommandLineParser& p)
+    {
+        p.addOptions({coil, arrangement, method, elements, filament, core, mu, fit, threads});
+    }
 };
 
 struct Model {
@@ -116,8 +134,13 @@ bool readFit(Context& ctx, const QString& path, physics::MuModel& mu)
     const auto root = core::json::parse(f.readAll().toStdString(), pe);
     const core::json::Value* c = root ? root->get("coefficients") : nullptr;
     if (!c || c->type != core::json::Type::Array || c->array.empty()) {
-        printError(ctx, root ? Text::tr("%1: no \"coefficients\" array (a fit.json from 'evmc forces calibrate')").arg(path)
-                             : Text::tr("%1:%2:%3: not valid JSON: %4").arg(path).arg(pe.line).arg(pe.column).arg(QString::fromStdString(pe.what)));
+        printError(ctx,
+                   root ? Text::tr("%1: no \"coefficients\" array (a fit.json from 'evmc forces calibrate')").arg(path)
+                        : Text::tr("%1:%2:%3: not valid JSON: %4")
+                              .arg(path)
+                              .arg(pe.line)
+                              .arg(pe.column)
+                              .arg(QString::fromStdString(pe.what)));
         return false;
     }
     mu.coefficients.clear();
@@ -127,13 +150,18 @@ bool readFit(Context& ctx, const QString& path, physics::MuModel& mu)
             return false;
         }
         if (!std::isfinite(v.number) || std::fabs(v.number) > 1e9) {
-            printError(ctx, Text::tr("%1:%2:%3: coefficients: %4 is out of range (at most 1e9 either way)").arg(path).arg(v.line).arg(v.column).arg(g6(v.number)));
+            printError(ctx, Text::tr("%1:%2:%3: coefficients: %4 is out of range (at most 1e9 either way)")
+                                .arg(path)
+                                .arg(v.line)
+                                .arg(v.column)
+                                .arg(g6(v.number)));
             return false;
         }
         mu.coefficients.push_back(v.number);
     }
     if (mu.coefficients.size() > 7) {
-        printError(ctx, Text::tr("%1: %2 coefficients; a fit has at most 7 (degree 6)").arg(path).arg(mu.coefficients.size()));
+        printError(
+            ctx, Text::tr("%1: %2 coefficients; a fit has at most 7 (degree 6)").arg(path).arg(mu.coefficients.size()));
         return false;
     }
     return true;
@@ -145,7 +173,9 @@ bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o
     const auto arr = physics::arrangementFromName(p.value(o.arrangement).toStdString());
     const auto method = physics::methodFromName(p.value(o.method).toStdString());
     const auto core = physics::coreFromName(p.value(o.core).toStdString());
-    if (!arr) return printError(ctx, Text::tr("--arrangement '%1' is not edge or coaxial").arg(p.value(o.arrangement))), false;
+    if (!arr)
+        return printError(ctx, Text::tr("--arrangement '%1' is not edge or coaxial").arg(p.value(o.arrangement))),
+               false;
     if (!method) return printError(ctx, Text::tr("--method '%1' is not loops or ampere").arg(p.value(o.method))), false;
     if (!core) return printError(ctx, Text::tr("--core '%1' is not mu, physical or air").arg(p.value(o.core))), false;
     const QString fil = p.value(o.filament);
@@ -154,19 +184,24 @@ bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o
     bool ok = false;
     const long elements = p.value(o.elements).toLong(&ok);
     if (!ok || elements < 3 || elements > 2000000)
-        return printError(ctx, Text::tr("--elements '%1' is not a whole number of 3 to 2,000,000").arg(p.value(o.elements))), false;
+        return printError(ctx,
+                          Text::tr("--elements '%1' is not a whole number of 3 to 2,000,000").arg(p.value(o.elements))),
+               false;
     const int threads = p.value(o.threads).toInt(&ok);
-    if (!ok || threads < 0 || threads > 256) return printError(ctx, Text::tr("--threads '%1' is not a number of 0..256").arg(p.value(o.threads))), false;
+    if (!ok || threads < 0 || threads > 256)
+        return printError(ctx, Text::tr("--threads '%1' is not a number of 0..256").arg(p.value(o.threads))), false;
     m.arrangement = *arr;
     m.options.method = *method;
     m.options.core = *core;
     m.options.ampere.elements_per_coil = elements;
-    m.options.ampere.shape = fil == QLatin1String("loops") ? physics::FilamentShape::Loops : physics::FilamentShape::Helix;
+    m.options.ampere.shape =
+        fil == QLatin1String("loops") ? physics::FilamentShape::Loops : physics::FilamentShape::Helix;
     m.options.ampere.threads = m.options.loops.threads = threads;
     if (p.isSet(o.mu) && p.isSet(o.fit)) return printError(ctx, Text::tr("give --mu or --fit, not both")), false;
     if (p.isSet(o.mu)) {
         const double mu = p.value(o.mu).toDouble(&ok);
-        if (!ok || !(mu > 0 && mu <= 1e6)) return printError(ctx, Text::tr("--mu '%1' is not a number above 0, up to 1e6").arg(p.value(o.mu))), false;
+        if (!ok || !(mu > 0 && mu <= 1e6))
+            return printError(ctx, Text::tr("--mu '%1' is not a number above 0, up to 1e6").arg(p.value(o.mu))), false;
         m.options.mu.coefficients = {mu};
         m.options.mu_given = true;
     }
@@ -214,27 +249,38 @@ bool plotTo(Context& ctx, const QString& path, const QVector<Panel>& panels, int
 int sweep(Context& ctx, const QStringList& args)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("Force between two coils over a range of gaps at one current (both coils at that current, "
-                                         "like polarities). force_N is along the line from coil 1 to coil 2: positive repels."));
+    p.setApplicationDescription(
+        Text::tr("Force between two coils over a range of gaps at one current (both coils at that current, "
+                 "like polarities). force_N is along the line from coil 1 to coil 2: positive repels."));
     ModelOptions mo;
     mo.addTo(p);
-    QCommandLineOption gap(QStringLiteral("gap"), Text::tr("Gaps in mm: FROM:TO:STEP or a list (default 0.5:20:0.5)"), QStringLiteral("RANGE"), QStringLiteral("0.5:20:0.5"));
-    QCommandLineOption current(QStringLiteral("current"), Text::tr("Current in A (default: the coil's, 1.2)"), QStringLiteral("A"));
-    QCommandLineOption out(QStringLiteral("out"), Text::tr("CSV output (default: standard output)"), QStringLiteral("FILE"));
-    QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot of force against gap (.png or .pdf)"), QStringLiteral("FILE"));
-    QCommandLineOption measured(QStringLiteral("measured"), Text::tr("Measurements to draw on the plot (CSV as for calibrate; rows at --current)"), QStringLiteral("FILE"));
+    QCommandLineOption gap(QStringLiteral("gap"), Text::tr("Gaps in mm: FROM:TO:STEP or a list (default 0.5:20:0.5)"),
+                           QStringLiteral("RANGE"), QStringLiteral("0.5:20:0.5"));
+    QCommandLineOption current(QStringLiteral("current"), Text::tr("Current in A (default: the coil's, 1.2)"),
+                               QStringLiteral("A"));
+    QCommandLineOption out(QStringLiteral("out"), Text::tr("CSV output (default: standard output)"),
+                           QStringLiteral("FILE"));
+    QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot of force against gap (.png or .pdf)"),
+                            QStringLiteral("FILE"));
+    QCommandLineOption measured(QStringLiteral("measured"),
+                                Text::tr("Measurements to draw on the plot (CSV as for calibrate; rows at --current)"),
+                                QStringLiteral("FILE"));
     p.addOptions({gap, current, out, plot, measured});
     if (int r = parse(ctx, p, QStringLiteral("sweep"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
     Model m;
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     std::vector<double> gaps;
-    if (!parseList(p.value(gap), 1e-3, gaps)) return printError(ctx, Text::tr("--gap '%1' is not FROM:TO:STEP or a list of millimetres").arg(p.value(gap))), kExitBadInput;
+    if (!parseList(p.value(gap), 1e-3, gaps))
+        return printError(ctx, Text::tr("--gap '%1' is not FROM:TO:STEP or a list of millimetres").arg(p.value(gap))),
+               kExitBadInput;
     if (!gapsInRange(ctx, "--gap", gaps)) return kExitBadInput;
     double amps = m.coil.current_A;
     if (p.isSet(current)) {
         bool ok = false;
         amps = p.value(current).toDouble(&ok);
-        if (!ok || !std::isfinite(amps)) return printError(ctx, Text::tr("--current '%1' is not a number of amperes").arg(p.value(current))), kExitBadInput;
+        if (!ok || !std::isfinite(amps))
+            return printError(ctx, Text::tr("--current '%1' is not a number of amperes").arg(p.value(current))),
+                   kExitBadInput;
     }
     if (!currentsInRange(ctx, "--current", {amps})) return kExitBadInput;
     const ForceModel model(m.coil, m.arrangement, m.options);
@@ -243,7 +289,10 @@ int sweep(Context& ctx, const QStringList& args)
     if (p.isSet(measured)) {
         const physics::MeasurementFile f = physics::loadMeasurementsCsv(p.value(measured).toStdString());
         for (const auto& d : f.errors) ctx.err << translated(d) << "\n";
-        if (!f.ok()) return printError(ctx, Text::tr("%n error(s) in %1", "", std::max<int>(1, int(f.errors.size()))).arg(p.value(measured))), kExitBadInput;
+        if (!f.ok())
+            return printError(ctx, Text::tr("%n error(s) in %1", "", std::max<int>(1, int(f.errors.size())))
+                                       .arg(p.value(measured))),
+                   kExitBadInput;
         for (const auto& r : f.rows)
             if (std::fabs(r.current_A - std::fabs(amps)) < 1e-9) mx << r.gap_m * 1e3, my << r.force_N * 1e3;
         if (mx.isEmpty()) ctx.err << Text::tr("note: %1 has no rows at %2 A").arg(p.value(measured), g6(amps)) << "\n";
@@ -255,14 +304,17 @@ int sweep(Context& ctx, const QStringList& args)
     const double seconds = double(timer.nsecsElapsed()) * 1e-9;
     QString csv = QStringLiteral("gap_mm,current_A,force_N,fx_N,fy_N,fz_N,core_scale\n");
     for (const auto& pt : points)
-        if (!allFinite(ctx, {pt.separation_N, pt.force_N.x, pt.force_N.y, pt.force_N.z, pt.core_scale})) return kExitFailure;
+        if (!allFinite(ctx, {pt.separation_N, pt.force_N.x, pt.force_N.y, pt.force_N.z, pt.core_scale}))
+            return kExitFailure;
     for (const auto& pt : points)
-        csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n").arg(g10(pt.gap_m * 1e3), g10(pt.current_A), g10(pt.separation_N), g10(pt.force_N.x),
-                                                             g10(pt.force_N.y), g10(pt.force_N.z), g10(pt.core_scale));
+        csv += QStringLiteral("%1,%2,%3,%4,%5,%6,%7\n")
+                   .arg(g10(pt.gap_m * 1e3), g10(pt.current_A), g10(pt.separation_N), g10(pt.force_N.x),
+                        g10(pt.force_N.y), g10(pt.force_N.z), g10(pt.core_scale));
     if (p.isSet(out)) {
         if (!writeFile(ctx, p.value(out), csv.toUtf8())) return kExitFailure;
         ctx.out << Text::tr("%n gap(s) by the %1 method in %2 s; wrote %3", "", int(points.size()))
-                       .arg(QString::fromLatin1(physics::methodName(m.options.method)), QString::number(seconds, 'f', 3), p.value(out))
+                       .arg(QString::fromLatin1(physics::methodName(m.options.method)),
+                            QString::number(seconds, 'f', 3), p.value(out))
                 << "\n";
     } else {
         ctx.out << csv;
@@ -270,7 +322,8 @@ int sweep(Context& ctx, const QStringList& args)
     if (p.isSet(plot)) {
         Panel panel;
         panel.title = Text::tr("Force between two coils (%1, %2 A, core: %3)")
-                          .arg(QString::fromLatin1(physics::arrangementName(m.arrangement)), g6(amps), QString::fromLatin1(physics::coreName(m.options.core)));
+                          .arg(QString::fromLatin1(physics::arrangementName(m.arrangement)), g6(amps),
+                               QString::fromLatin1(physics::coreName(m.options.core)));
         panel.x_label = Text::tr("gap (mm)");
         panel.y_label = Text::tr("force (mN, > 0 repels)");
         Series s{Text::tr("%1 method").arg(QString::fromLatin1(physics::methodName(m.options.method))), {}, {}};
@@ -291,12 +344,15 @@ int sweep(Context& ctx, const QStringList& args)
 int table(Context& ctx, const QStringList& args)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("Builds (or confirms up to date) a cached force table over gap x current, which the "
-                                         "physics preview interpolates. Like polarities; force along coil 1 -> coil 2."));
+    p.setApplicationDescription(
+        Text::tr("Builds (or confirms up to date) a cached force table over gap x current, which the "
+                 "physics preview interpolates. Like polarities; force along coil 1 -> coil 2."));
     ModelOptions mo;
     mo.addTo(p);
-    QCommandLineOption gap(QStringLiteral("gap"), Text::tr("Gaps in mm (default 0.5:20:0.5)"), QStringLiteral("RANGE"), QStringLiteral("0.5:20:0.5"));
-    QCommandLineOption current(QStringLiteral("current"), Text::tr("Currents in A (default 0:1.2:0.05)"), QStringLiteral("RANGE"), QStringLiteral("0:1.2:0.05"));
+    QCommandLineOption gap(QStringLiteral("gap"), Text::tr("Gaps in mm (default 0.5:20:0.5)"), QStringLiteral("RANGE"),
+                           QStringLiteral("0.5:20:0.5"));
+    QCommandLineOption current(QStringLiteral("current"), Text::tr("Currents in A (default 0:1.2:0.05)"),
+                               QStringLiteral("RANGE"), QStringLiteral("0:1.2:0.05"));
     QCommandLineOption out(QStringLiteral("out"), Text::tr("The table file (CSV)"), QStringLiteral("FILE"));
     p.addOptions({gap, current, out});
     if (int r = parse(ctx, p, QStringLiteral("table"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
@@ -304,9 +360,12 @@ int table(Context& ctx, const QStringList& args)
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     std::vector<double> gaps, currents;
     if (!parseList(p.value(gap), 1e-3, gaps) || gaps.size() < 2)
-        return printError(ctx, Text::tr("--gap '%1' needs at least two gaps in millimetres").arg(p.value(gap))), kExitBadInput;
+        return printError(ctx, Text::tr("--gap '%1' needs at least two gaps in millimetres").arg(p.value(gap))),
+               kExitBadInput;
     if (!parseList(p.value(current), 1, currents))
-        return printError(ctx, Text::tr("--current '%1' is not FROM:TO:STEP or a list of amperes").arg(p.value(current))), kExitBadInput;
+        return printError(ctx,
+                          Text::tr("--current '%1' is not FROM:TO:STEP or a list of amperes").arg(p.value(current))),
+               kExitBadInput;
     if (!gapsInRange(ctx, "--gap", gaps) || !currentsInRange(ctx, "--current", currents)) return kExitBadInput;
     if (!p.isSet(out)) return printError(ctx, Text::tr("forces table needs --out FILE")), kExitBadInput;
     const ForceModel model(m.coil, m.arrangement, m.options);
@@ -315,10 +374,16 @@ int table(Context& ctx, const QStringList& args)
     std::string error;
     QElapsedTimer timer;
     timer.start();
-    const auto t = physics::ForceTable::loadOrBuild(p.value(out).toStdString(), model, gaps, currents, &rebuilt, &error);
-    if (!error.empty()) return printError(ctx, Text::tr("cannot save the table: %1").arg(QString::fromStdString(error))), kExitFailure;
-    ctx.out << (rebuilt ? Text::tr("Built %1 (%2 gaps x %3 currents) in %4 s") : Text::tr("%1 is up to date (%2 gaps x %3 currents); checked in %4 s"))
-                   .arg(p.value(out)).arg(t.gaps_m().size()).arg(t.currents_A().size()).arg(QString::number(double(timer.nsecsElapsed()) * 1e-9, 'f', 3))
+    const auto t =
+        physics::ForceTable::loadOrBuild(p.value(out).toStdString(), model, gaps, currents, &rebuilt, &error);
+    if (!error.empty())
+        return printError(ctx, Text::tr("cannot save the table: %1").arg(QString::fromStdString(error))), kExitFailure;
+    ctx.out << (rebuilt ? Text::tr("Built %1 (%2 gaps x %3 currents) in %4 s")
+                        : Text::tr("%1 is up to date (%2 gaps x %3 currents); checked in %4 s"))
+                   .arg(p.value(out))
+                   .arg(t.gaps_m().size())
+                   .arg(t.currents_A().size())
+                   .arg(QString::number(double(timer.nsecsElapsed()) * 1e-9, 'f', 3))
             << "\n";
     return kExitOk;
 }
@@ -330,7 +395,14 @@ struct AirForces {
     double operator()(double gap_m)
     {
         auto it = cache.find(gap_m);
-        if (it == cache.end()) it = cache.emplace(gap_m, std::fabs(physics::dot(model.airForceAt1A(gap_m), physics::makePair(model.arrangement(), model.coil(), gap_m, 1).separationDirection()))).first;
+        if (it == cache.end())
+            it =
+                cache
+                    .emplace(gap_m,
+                             std::fabs(physics::dot(
+                                 model.airForceAt1A(gap_m),
+                                 physics::makePair(model.arrangement(), model.coil(), gap_m, 1).separationDirection())))
+                    .first;
         return it->second;
     }
 };
@@ -338,28 +410,37 @@ struct AirForces {
 int calibrate(Context& ctx, const QStringList& args)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured "
-                                         "forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with "
-                                         "residuals, compared with the physical core model. The air-core force comes from "
-                                         "--method (default loops)."));
+    p.setApplicationDescription(
+        Text::tr("Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured "
+                 "forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with "
+                 "residuals, compared with the physical core model. The air-core force comes from "
+                 "--method (default loops)."));
     p.addPositionalArgument(QStringLiteral("MEASURED.csv"), Text::tr("Measured forces"));
     ModelOptions mo;
     mo.addTo(p);
-    QCommandLineOption degree(QStringLiteral("degree"), Text::tr("Degree of mu(I) (default 2)"), QStringLiteral("N"), QStringLiteral("2"));
-    QCommandLineOption out(QStringLiteral("out"), Text::tr("The fit (JSON; 'forces sweep --fit' reads it)"), QStringLiteral("FILE"));
-    QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot like the paper's force figure (.png or .pdf)"), QStringLiteral("FILE"));
+    QCommandLineOption degree(QStringLiteral("degree"), Text::tr("Degree of mu(I) (default 2)"), QStringLiteral("N"),
+                              QStringLiteral("2"));
+    QCommandLineOption out(QStringLiteral("out"), Text::tr("The fit (JSON; 'forces sweep --fit' reads it)"),
+                           QStringLiteral("FILE"));
+    QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot like the paper's force figure (.png or .pdf)"),
+                            QStringLiteral("FILE"));
     p.addOptions({degree, out, plot});
     if (int r = parse(ctx, p, QStringLiteral("calibrate"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
-    if (p.positionalArguments().size() != 1) return printError(ctx, Text::tr("forces calibrate takes one MEASURED.csv")), kExitBadInput;
+    if (p.positionalArguments().size() != 1)
+        return printError(ctx, Text::tr("forces calibrate takes one MEASURED.csv")), kExitBadInput;
     Model m;
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     bool ok = false;
     const int deg = p.value(degree).toInt(&ok);
-    if (!ok || deg < 0 || deg > 6) return printError(ctx, Text::tr("--degree '%1' is not a whole number of 0..6").arg(p.value(degree))), kExitBadInput;
+    if (!ok || deg < 0 || deg > 6)
+        return printError(ctx, Text::tr("--degree '%1' is not a whole number of 0..6").arg(p.value(degree))),
+               kExitBadInput;
     const QString path = p.positionalArguments().first();
     const physics::MeasurementFile f = physics::loadMeasurementsCsv(path.toStdString());
     for (const auto& d : f.errors) ctx.err << translated(d) << "\n";
-    if (!f.ok()) return printError(ctx, Text::tr("%n error(s) in %1", "", std::max<int>(1, int(f.errors.size()))).arg(path)), kExitBadInput;
+    if (!f.ok())
+        return printError(ctx, Text::tr("%n error(s) in %1", "", std::max<int>(1, int(f.errors.size()))).arg(path)),
+               kExitBadInput;
     m.options.core = physics::CoreKind::Air;
     const ForceModel model(m.coil, m.arrangement, m.options);
     std::vector<double> gaps;
@@ -384,11 +465,16 @@ int calibrate(Context& ctx, const QStringList& args)
     ctx.out << Text::tr("%1: %2 rows, %3 currents").arg(path).arg(f.rows.size()).arg(c.per_current.size()) << "\n"
             << Text::tr("mu(I) = %1").arg(poly) << "\n"
             << Text::tr("mu(%1 A) = %2; rms residual %3 mN; R^2 = %4")
-                   .arg(g6(c.per_current.back().current_A), g6(c.mu.at(c.per_current.back().current_A)), g6(c.rms_residual_N * 1e3), QString::number(c.r_squared, 'f', 5))
+                   .arg(g6(c.per_current.back().current_A), g6(c.mu.at(c.per_current.back().current_A)),
+                        g6(c.rms_residual_N * 1e3), QString::number(c.r_squared, 'f', 5))
             << "\n\n"
             << Text::tr("current_A  mu(per-current LSQ)  mu(I) fit  physical core (equivalent mu)") << "\n";
     for (const auto& e : c.per_current)
-        ctx.out << QStringLiteral("%1  %2  %3  %4\n").arg(g6(e.current_A), 9).arg(g6(e.mu), 19).arg(g6(c.mu.at(e.current_A)), 9).arg(g6(core.forceScale(e.current_A)), 12);
+        ctx.out << QStringLiteral("%1  %2  %3  %4\n")
+                       .arg(g6(e.current_A), 9)
+                       .arg(g6(e.mu), 19)
+                       .arg(g6(c.mu.at(e.current_A)), 9)
+                       .arg(g6(core.forceScale(e.current_A)), 12);
 
     if (p.isSet(out)) {
         core::json::Writer w;
@@ -403,14 +489,38 @@ int calibrate(Context& ctx, const QStringList& args)
         w.key("rms_residual_N").value(c.rms_residual_N).key("r_squared").value(c.r_squared);
         w.key("per_current").beginArray();
         for (const auto& e : c.per_current)
-            w.beginObject().key("current_A").value(e.current_A).key("mu_lsq").value(e.mu).key("mu_fit").value(c.mu.at(e.current_A))
-                .key("mu_physical_core").value(core.forceScale(e.current_A)).key("rows").value(e.rows).endObject();
+            w.beginObject()
+                .key("current_A")
+                .value(e.current_A)
+                .key("mu_lsq")
+                .value(e.mu)
+                .key("mu_fit")
+                .value(c.mu.at(e.current_A))
+                .key("mu_physical_core")
+                .value(core.forceScale(e.current_A))
+                .key("rows")
+                .value(e.rows)
+                .endObject();
         w.endArray();
         w.key("residuals").beginArray();
         for (std::size_t i = 0; i < f.rows.size(); ++i) {
             const auto& r = f.rows[i];
-            w.beginObject().key("line").value(r.line).key("current_A").value(r.current_A).key("gap_mm").value(r.gap_m * 1e3).key("trial").value(r.trial);
-            w.key("measured_N").value(r.force_N).key("predicted_N").value(c.predicted_N[i]).key("residual_N").value(c.residual_N[i]).endObject();
+            w.beginObject()
+                .key("line")
+                .value(r.line)
+                .key("current_A")
+                .value(r.current_A)
+                .key("gap_mm")
+                .value(r.gap_m * 1e3)
+                .key("trial")
+                .value(r.trial);
+            w.key("measured_N")
+                .value(r.force_N)
+                .key("predicted_N")
+                .value(c.predicted_N[i])
+                .key("residual_N")
+                .value(c.residual_N[i])
+                .endObject();
         }
         w.endArray();
         w.endObject();
@@ -431,7 +541,9 @@ int calibrate(Context& ctx, const QStringList& args)
         double gmin = 1e9, gmax = 0;
         for (const auto& r : f.rows) {
             if (r.gap_m == gap0) xi << r.current_A, yi << r.force_N * 1e3;
-            if (r.current_A == i0) xg << r.gap_m * 1e3, yg << r.force_N * 1e3, gmin = std::min(gmin, r.gap_m), gmax = std::max(gmax, r.gap_m);
+            if (r.current_A == i0)
+                xg << r.gap_m * 1e3, yg << r.force_N * 1e3, gmin = std::min(gmin, r.gap_m),
+                                                            gmax = std::max(gmax, r.gap_m);
         }
         Panel a, b;
         a.title = Text::tr("Force vs current at %1 mm").arg(g6(gap0 * 1e3));
@@ -468,26 +580,39 @@ int calibrate(Context& ctx, const QStringList& args)
 int convergence(Context& ctx, const QStringList& args)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("The paper's Ampere sum against the semi-analytic loop method at several elements per "
-                                         "turn (air core, like polarities, 1 A). The paper used 10 per turn; 160 per turn on "
-                                         "the paper's coil sums 16 billion pairs per gap and takes seconds."));
+    p.setApplicationDescription(
+        Text::tr("The paper's Ampere sum against the semi-analytic loop method at several elements per "
+                 "turn (air core, like polarities, 1 A). The paper used 10 per turn; 160 per turn on "
+                 "the paper's coil sums 16 billion pairs per gap and takes seconds."));
     ModelOptions mo;
     mo.addTo(p);
-    QCommandLineOption gap(QStringLiteral("gap"), Text::tr("Gaps in mm (default 0.5,1,2,5,10,20)"), QStringLiteral("RANGE"), QStringLiteral("0.5,1,2,5,10,20"));
-    QCommandLineOption perTurn(QStringLiteral("per-turn"), Text::tr("Elements per turn (default 10,40,160)"), QStringLiteral("LIST"), QStringLiteral("10,40,160"));
+    QCommandLineOption gap(QStringLiteral("gap"), Text::tr("Gaps in mm (default 0.5,1,2,5,10,20)"),
+                           QStringLiteral("RANGE"), QStringLiteral("0.5,1,2,5,10,20"));
+    QCommandLineOption perTurn(QStringLiteral("per-turn"), Text::tr("Elements per turn (default 10,40,160)"),
+                               QStringLiteral("LIST"), QStringLiteral("10,40,160"));
     QCommandLineOption out(QStringLiteral("out"), Text::tr("CSV output"), QStringLiteral("FILE"));
-    QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot of the error against elements per turn (.png or .pdf)"), QStringLiteral("FILE"));
+    QCommandLineOption plot(QStringLiteral("plot"),
+                            Text::tr("Plot of the error against elements per turn (.png or .pdf)"),
+                            QStringLiteral("FILE"));
     p.addOptions({gap, perTurn, out, plot});
     if (int r = parse(ctx, p, QStringLiteral("convergence"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
     Model m;
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     std::vector<double> gaps, per;
-    if (!parseList(p.value(gap), 1e-3, gaps)) return printError(ctx, Text::tr("--gap '%1' is not FROM:TO:STEP or a list of millimetres").arg(p.value(gap))), kExitBadInput;
+    if (!parseList(p.value(gap), 1e-3, gaps))
+        return printError(ctx, Text::tr("--gap '%1' is not FROM:TO:STEP or a list of millimetres").arg(p.value(gap))),
+               kExitBadInput;
     if (!gapsInRange(ctx, "--gap", gaps)) return kExitBadInput;
-    if (!parseList(p.value(perTurn), 1, per)) return printError(ctx, Text::tr("--per-turn '%1' is not a list of whole numbers").arg(p.value(perTurn))), kExitBadInput;
+    if (!parseList(p.value(perTurn), 1, per))
+        return printError(ctx, Text::tr("--per-turn '%1' is not a list of whole numbers").arg(p.value(perTurn))),
+               kExitBadInput;
     for (double n : per)
         if (n < 3 || n != std::floor(n) || n * m.coil.turns > 2e6)
-            return printError(ctx, Text::tr("--per-turn %1: need whole numbers of 3 or more, at most 2 million elements per coil").arg(g6(n))), kExitBadInput;
+            return printError(
+                       ctx,
+                       Text::tr("--per-turn %1: need whole numbers of 3 or more, at most 2 million elements per coil")
+                           .arg(g6(n))),
+                   kExitBadInput;
     m.options.core = physics::CoreKind::Air;
     physics::ForceModelOptions lo = m.options, ao = m.options;
     lo.method = physics::Method::Loops;
@@ -543,24 +668,32 @@ int convergence(Context& ctx, const QStringList& args)
 
 // Uniform double in (0, 1) from 53 random bits: the same stream on every standard library.
 double uniform(std::mt19937_64& rng) { return (double(rng() >> 11) + 0.5) * 0x1p-53; }
-double gaussian(std::mt19937_64& rng) { return std::sqrt(-2 * std::log(uniform(rng))) * std::cos(2 * physics::kPi * uniform(rng)); }
+double gaussian(std::mt19937_64& rng)
+{
+    return std::sqrt(-2 * std::log(uniform(rng))) * std::cos(2 * physics::kPi * uniform(rng));
+}
 
 int synthesize(Context& ctx, const QStringList& args)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("Writes SYNTHETIC force measurements (not measured: the paper publishes none) for "
-                                         "trying 'forces calibrate': the paper's two experiments, 5 trials each, from the loop "
-                                         "method times mu(I) = 1400 - 438 I, with Gaussian noise."));
+    p.setApplicationDescription(
+        Text::tr("Writes SYNTHETIC force measurements (not measured: the paper publishes none) for "
+                 "trying 'forces calibrate': the paper's two experiments, 5 trials each, from the loop "
+                 "method times mu(I) = 1400 - 438 I, with Gaussian noise."));
     QCommandLineOption out(QStringLiteral("out"), Text::tr("CSV output"), QStringLiteral("FILE"));
-    QCommandLineOption seed(QStringLiteral("seed"), Text::tr("Random seed (default 1)"), QStringLiteral("N"), QStringLiteral("1"));
-    QCommandLineOption noise(QStringLiteral("noise"), Text::tr("Relative noise SD (default 0.03)"), QStringLiteral("X"), QStringLiteral("0.03"));
-    QCommandLineOption floor(QStringLiteral("floor"), Text::tr("Absolute noise SD in N (default 2e-5)"), QStringLiteral("N"), QStringLiteral("2e-5"));
+    QCommandLineOption seed(QStringLiteral("seed"), Text::tr("Random seed (default 1)"), QStringLiteral("N"),
+                            QStringLiteral("1"));
+    QCommandLineOption noise(QStringLiteral("noise"), Text::tr("Relative noise SD (default 0.03)"), QStringLiteral("X"),
+                             QStringLiteral("0.03"));
+    QCommandLineOption floor(QStringLiteral("floor"), Text::tr("Absolute noise SD in N (default 2e-5)"),
+                             QStringLiteral("N"), QStringLiteral("2e-5"));
     p.addOptions({out, seed, noise, floor});
     if (int r = parse(ctx, p, QStringLiteral("synthesize"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
     bool ok1 = false, ok2 = false, ok3 = false;
     const qulonglong s = p.value(seed).toULongLong(&ok1);
     const double rel = p.value(noise).toDouble(&ok2), abs = p.value(floor).toDouble(&ok3);
-    if (!ok1 || !ok2 || !ok3 || rel < 0 || abs < 0) return printError(ctx, Text::tr("--seed, --noise and --floor take non-negative numbers")), kExitBadInput;
+    if (!ok1 || !ok2 || !ok3 || rel < 0 || abs < 0)
+        return printError(ctx, Text::tr("--seed, --noise and --floor take non-negative numbers")), kExitBadInput;
     if (!p.isSet(out)) return printError(ctx, Text::tr("forces synthesize needs --out FILE")), kExitBadInput;
     const physics::CoilSpec coil;
     physics::ForceModelOptions o;
@@ -571,21 +704,31 @@ int synthesize(Context& ctx, const QStringList& args)
     std::mt19937_64 rng(s);
     QString text;
     text += QStringLiteral("# SYNTHETIC DATA - NOT MEASUREMENTS. The ElectroVoxel paper publishes no force numbers.\n");
-    text += QStringLiteral("# Made by: evmc forces synthesize --seed %1 --noise %2 --floor %3 --out FILE\n").arg(s).arg(g6(rel), g6(abs));
-    text += QStringLiteral("# How: loop-method air-core force of two of the paper's coils side by side (cube-edge arrangement, like\n"
-                           "# polarities), times mu(I) = 1400 - 438 I (so mu(1.2 A) = 874.4, near the paper's 874), plus Gaussian noise:\n"
-                           "# %1 of the force and %2 N absolute, each times N(0,1) (std::mt19937_64, Box-Muller).\n"
-                           "# Rows as in the paper's experiments: gap 0.5 mm at 0..1.2 A in 0.05 A steps, and 1.2 A at 0.5..20 mm in\n"
-                           "# 0.5 mm steps; 5 trials each. force_N is the magnitude.\n").arg(g6(rel), g6(abs));
+    text += QStringLiteral("# Made by: evmc forces synthesize --seed %1 --noise %2 --floor %3 --out FILE\n")
+                .arg(s)
+                .arg(g6(rel), g6(abs));
+    text +=
+        QStringLiteral(
+            "# How: loop-method air-core force of two of the paper's coils side by side (cube-edge arrangement, like\n"
+            "# polarities), times mu(I) = 1400 - 438 I (so mu(1.2 A) = 874.4, near the paper's 874), plus Gaussian "
+            "noise:\n"
+            "# %1 of the force and %2 N absolute, each times N(0,1) (std::mt19937_64, Box-Muller).\n"
+            "# Rows as in the paper's experiments: gap 0.5 mm at 0..1.2 A in 0.05 A steps, and 1.2 A at 0.5..20 mm in\n"
+            "# 0.5 mm steps; 5 trials each. force_N is the magnitude.\n")
+            .arg(g6(rel), g6(abs));
     text += QStringLiteral("current_A,gap_mm,force_N,trial\n");
     for (int trial = 1; trial <= 5; ++trial) {
         for (int k = 0; k <= 24; ++k) {
             const double i = 0.05 * k, f = mu(i) * i * i * air(0.5e-3);
-            text += QStringLiteral("%1,0.5,%2,%3\n").arg(g6(i), g6(f * (1 + rel * gaussian(rng)) + abs * gaussian(rng))).arg(trial);
+            text += QStringLiteral("%1,0.5,%2,%3\n")
+                        .arg(g6(i), g6(f * (1 + rel * gaussian(rng)) + abs * gaussian(rng)))
+                        .arg(trial);
         }
         for (int k = 1; k <= 40; ++k) {
             const double g = 0.5e-3 * k, f = mu(1.2) * 1.44 * air(g);
-            text += QStringLiteral("1.2,%1,%2,%3\n").arg(g6(g * 1e3), g6(f * (1 + rel * gaussian(rng)) + abs * gaussian(rng))).arg(trial);
+            text += QStringLiteral("1.2,%1,%2,%3\n")
+                        .arg(g6(g * 1e3), g6(f * (1 + rel * gaussian(rng)) + abs * gaussian(rng)))
+                        .arg(trial);
         }
     }
     if (!writeFile(ctx, p.value(out), text.toUtf8())) return kExitFailure;
@@ -605,10 +748,12 @@ int forcesCommand(Context& ctx)
     if (sub == QLatin1String("table")) return table(ctx, rest);
     if (sub == QLatin1String("synthesize")) return synthesize(ctx, rest);
     QTextStream& s = (sub == QLatin1String("--help") || sub == QLatin1String("-h")) ? ctx.out : ctx.err;
-    s << Text::tr("Usage: evmc forces <subcommand> [options] ('evmc forces <subcommand> --help' for its options)") << "\n\n"
+    s << Text::tr("Usage: evmc forces <subcommand> [options] ('evmc forces <subcommand> --help' for its options)")
+      << "\n\n"
       << "  sweep        " << Text::tr("force over a range of gaps at one current (CSV, plot)") << "\n"
       << "  calibrate    " << Text::tr("fit mu(I) to measured forces (CSV: current_A, gap_mm, force_N, trial)") << "\n"
-      << "  convergence  " << Text::tr("the Ampere sum against the loop method at 10, 40, 160 elements per turn") << "\n"
+      << "  convergence  " << Text::tr("the Ampere sum against the loop method at 10, 40, 160 elements per turn")
+      << "\n"
       << "  table        " << Text::tr("build the cached gap x current force table the preview reads") << "\n"
       << "  synthesize   " << Text::tr("write a synthetic measurement file for trying calibrate") << "\n";
     return &s == &ctx.out ? kExitOk : kExitBadInput;

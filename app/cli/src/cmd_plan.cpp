@@ -47,7 +47,9 @@ void printSummary(Context& ctx, const core::PlanResult& r)
     if (r.first_plan > 0 && r.first_plan != static_cast<int>(r.steps.size()))
         ctx.out << Text::tr("Shortened from %1 maneuvers, the first complete plan").arg(r.first_plan) << "\n";
     if (r.translation != core::Vec3i{})
-        ctx.out << Text::tr("Target placed at translation %1").arg(QString::fromStdString(core::toString(r.translation))) << "\n";
+        ctx.out
+            << Text::tr("Target placed at translation %1").arg(QString::fromStdString(core::toString(r.translation)))
+            << "\n";
     if (r.status == core::PlanStatus::Stuck && r.message.text[0]) ctx.out << translated(r.message) << "\n";
 }
 
@@ -70,7 +72,8 @@ core::Script planScript(const core::Script& start, const core::PlanResult& r, co
 {
     core::Script s;
     s.name = name;
-    s.description = "Planned by evmc plan: " + std::to_string(r.steps.size()) + " maneuvers, " + planStatusName(r.status) + ".";
+    s.description =
+        "Planned by evmc plan: " + std::to_string(r.steps.size()) + " maneuvers, " + planStatusName(r.status) + ".";
     s.cubes = start.cubes;
     s.timing = start.timing;
     for (const auto& req : r.steps) {
@@ -93,30 +96,38 @@ int plan(Context& ctx)
                  "Every maneuver is legal under the motion rules and the cubes stay face-connected. The plan is "
                  "written as a script. Exit code 0 when the plan reaches the target, 3 when it stops short (the "
                  "script is still written and the overlap reported)."));
-    const QCommandLineOption from(QStringLiteral("from"), Text::tr("Start shape or script (its initial cubes)"), QStringLiteral("FILE"));
+    const QCommandLineOption from(QStringLiteral("from"), Text::tr("Start shape or script (its initial cubes)"),
+                                  QStringLiteral("FILE"));
     const QCommandLineOption to(QStringLiteral("to"), Text::tr("Target shape"), QStringLiteral("FILE"));
-    const QCommandLineOption anywhere(QStringLiteral("anywhere"), Text::tr("Place the target where it overlaps the start most"));
+    const QCommandLineOption anywhere(QStringLiteral("anywhere"),
+                                      Text::tr("Place the target where it overlaps the start most"));
     const QCommandLineOption types(QStringLiteral("types"), Text::tr("A target cell needs a cube of its type"));
     const QCommandLineOption cap(QStringLiteral("cap"), Text::tr("At most N maneuvers"), QStringLiteral("N"));
-    const QCommandLineOption out(QStringLiteral("out"), Text::tr("Write the plan as a script to FILE"), QStringLiteral("FILE"));
-    const QCommandLineOption stats(QStringLiteral("stats"), Text::tr("Also report how many maneuvers could run in parallel"));
-    const QCommandLineOption spoc3(QStringLiteral("spoc3"), Text::tr("Plan a SpOC-3 problem (DIR with initial.csv, target.csv)"),
+    const QCommandLineOption out(QStringLiteral("out"), Text::tr("Write the plan as a script to FILE"),
+                                 QStringLiteral("FILE"));
+    const QCommandLineOption stats(QStringLiteral("stats"),
+                                   Text::tr("Also report how many maneuvers could run in parallel"));
+    const QCommandLineOption spoc3(QStringLiteral("spoc3"),
+                                   Text::tr("Plan a SpOC-3 problem (DIR with initial.csv, target.csv)"),
                                    QStringLiteral("DIR"));
-    const QCommandLineOption chromosome(QStringLiteral("chromosome"), Text::tr("Write SpOC-3's decision vector to FILE"),
-                                        QStringLiteral("FILE"));
+    const QCommandLineOption chromosome(QStringLiteral("chromosome"),
+                                        Text::tr("Write SpOC-3's decision vector to FILE"), QStringLiteral("FILE"));
     const QCommandLineOption chromosomeFormat(
         QStringLiteral("chromosome-format"),
-        Text::tr("short: the commands and -1; full: padded with -1 to the evaluator's 2 x cap + 1 entries (default short)"),
+        Text::tr(
+            "short: the commands and -1; full: padded with -1 to the evaluator's 2 x cap + 1 entries (default short)"),
         QStringLiteral("FORMAT"));
     const QCommandLineOption time(QStringLiteral("time"),
                                   Text::tr("The whole budget in processor seconds, building the plan and shortening it "
                                            "(default 20; 240 with --spoc3)"),
                                   QStringLiteral("SECONDS"));
-    const QCommandLineOption seed(QStringLiteral("seed"), Text::tr("Seed of the planner's random choices (default 1); "
-                                                                   "attempts still stop on processor time, so plans can "
-                                                                   "differ a little between runs"),
+    const QCommandLineOption seed(QStringLiteral("seed"),
+                                  Text::tr("Seed of the planner's random choices (default 1); "
+                                           "attempts still stop on processor time, so plans can "
+                                           "differ a little between runs"),
                                   QStringLiteral("N"));
-    for (const auto* o : {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome, &chromosomeFormat, &time, &seed})
+    for (const auto* o :
+         {&from, &to, &anywhere, &types, &cap, &out, &stats, &spoc3, &chromosome, &chromosomeFormat, &time, &seed})
         p.addOption(*o);
     if (auto done = parseOptions(ctx, p, "plan")) return *done;
     if (!p.positionalArguments().isEmpty()) {
@@ -189,8 +200,9 @@ int plan(Context& ctx)
         problem = std::move(*l.problem);
         if (!options.move_cap) options.move_cap = problem.command_cap;
         if (!options.move_cap) {
-            printError(ctx, Text::tr("the command cap of SpOC-3 problem '%1' is not known (no problem.json): give --cap N")
-                                .arg(QString::fromStdString(problem.name)));
+            printError(ctx,
+                       Text::tr("the command cap of SpOC-3 problem '%1' is not known (no problem.json): give --cap N")
+                           .arg(QString::fromStdString(problem.name)));
             return kExitBadInput;
         }
         options.use_types = true;
@@ -233,7 +245,8 @@ int plan(Context& ctx)
         const double offset = problem.fitness_offset >= 0
                                   ? problem.fitness_offset
                                   : core::spoc3Offset(core::countMatched(problem.initial, target, true), r.total);
-        const double score = core::spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), officialCap, offset);
+        const double score =
+            core::spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), officialCap, offset);
         ctx.out << Text::tr("SpOC-3 %1: %2 of %3 commands, %4 of %5 cubes placed; %6 score %7, fitness %8")
                        .arg(QString::fromStdString(problem.name))
                        .arg(r.steps.size())

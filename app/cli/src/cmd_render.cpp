@@ -36,9 +36,12 @@ bool parseSize(const QString& text, QSize& size)
 
 bool parseFidelity(const QString& text, Fidelity& f)
 {
-    if (text == QLatin1String("proxy")) f = Fidelity::Proxy;
-    else if (text == QLatin1String("detailed")) f = Fidelity::Detailed;
-    else return false;
+    if (text == QLatin1String("proxy"))
+        f = Fidelity::Proxy;
+    else if (text == QLatin1String("detailed"))
+        f = Fidelity::Detailed;
+    else
+        return false;
     return true;
 }
 
@@ -60,7 +63,9 @@ core::Lattice benchLattice(BenchShape shape, int n)
         const int dims = shape == BenchShape::Block ? 3 : 2;
         int side = int(std::lround(std::pow(double(n), 1.0 / dims))); // cbrt(27) may come out a hair above 3
         while ((dims == 3 ? side * side * side : side * side) < n) ++side;
-        for (int i = 0; i < n; ++i) add(dims == 3 ? core::Vec3i{i % side, i / (side * side), (i / side) % side} : core::Vec3i{i % side, 0, i / side});
+        for (int i = 0; i < n; ++i)
+            add(dims == 3 ? core::Vec3i{i % side, i / (side * side), (i / side) % side}
+                          : core::Vec3i{i % side, 0, i / side});
         return lattice;
     }
     // A fixed seed: every run, and the baseline, draw the same tree.
@@ -94,17 +99,24 @@ bool parse(Context& ctx, QCommandLineParser& p)
 int render(Context& ctx)
 {
     QCommandLineParser p;
-    const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("out")}, Text::tr("Image file to write (PNG, JPEG, ...)."), QStringLiteral("FILE"));
-    const QCommandLineOption size(QStringLiteral("size"), Text::tr("Image size, default 1024x768."), QStringLiteral("WxH"), QStringLiteral("1024x768"));
+    const QCommandLineOption out({QStringLiteral("o"), QStringLiteral("out")},
+                                 Text::tr("Image file to write (PNG, JPEG, ...)."), QStringLiteral("FILE"));
+    const QCommandLineOption size(QStringLiteral("size"), Text::tr("Image size, default 1024x768."),
+                                  QStringLiteral("WxH"), QStringLiteral("1024x768"));
     const QCommandLineOption ids(QStringLiteral("ids"), Text::tr("Label every cube with its ID."));
     const QCommandLineOption magnets(QStringLiteral("magnets"), Text::tr("Label the magnets with their IDs."));
-    const QCommandLineOption fidelity(QStringLiteral("fidelity"), Text::tr("proxy or detailed (default)."), QStringLiteral("LEVEL"),
-                                      QStringLiteral("detailed"));
+    const QCommandLineOption fidelity(QStringLiteral("fidelity"), Text::tr("proxy or detailed (default)."),
+                                      QStringLiteral("LEVEL"), QStringLiteral("detailed"));
     p.addOptions({out, size, ids, magnets, fidelity});
     if (wantsHelp(ctx)) {
-        ctx.out << Text::tr("Usage: evmc render FILE --out IMAGE [--size WxH] [--ids] [--magnets] [--fidelity proxy|detailed]") << "\n"
-                << Text::tr("Renders a project, script or shape with the application's renderer (needs a display, e.g. xvfb-run).")
-                << "\n\n" << p.helpText().section(QLatin1Char('\n'), 2);
+        ctx.out
+            << Text::tr(
+                   "Usage: evmc render FILE --out IMAGE [--size WxH] [--ids] [--magnets] [--fidelity proxy|detailed]")
+            << "\n"
+            << Text::tr("Renders a project, script or shape with the application's renderer (needs a display, e.g. "
+                        "xvfb-run).")
+            << "\n\n"
+            << p.helpText().section(QLatin1Char('\n'), 2);
         return kExitOk;
     }
     if (!parse(ctx, p)) return kExitBadInput;
@@ -166,7 +178,9 @@ int render(Context& ctx)
     }
     if (!writeFile(ctx, target, bytes)) return kExitFailure;
     ctx.out << Text::tr("wrote %1 (%2x%3, %n cube(s))", "", int(loaded.project->configuration.size()))
-                   .arg(target).arg(pixels.width()).arg(pixels.height())
+                   .arg(target)
+                   .arg(pixels.width())
+                   .arg(pixels.height())
             << "\n";
     return kExitOk;
 }
@@ -174,20 +188,27 @@ int render(Context& ctx)
 int benchRender(Context& ctx)
 {
     QCommandLineParser p;
-    const QCommandLineOption cubes(QStringLiteral("cubes"), Text::tr("Number of cubes (a solid block), default 1000."), QStringLiteral("N"),
-                                   QStringLiteral("1000"));
-    const QCommandLineOption fidelity(QStringLiteral("fidelity"), Text::tr("proxy or detailed (default)."), QStringLiteral("LEVEL"),
-                                      QStringLiteral("detailed"));
-    const QCommandLineOption frames(QStringLiteral("frames"), Text::tr("Frames to time, default 100."), QStringLiteral("K"), QStringLiteral("100"));
-    const QCommandLineOption size(QStringLiteral("size"), Text::tr("Frame size, default 1280x800."), QStringLiteral("WxH"), QStringLiteral("1280x800"));
-    const QCommandLineOption shapeOption(QStringLiteral("shape"), Text::tr("block (default, a solid block), plate (one layer) or tree (random, every cube seen)."),
-                                         QStringLiteral("SHAPE"), QStringLiteral("block"));
+    const QCommandLineOption cubes(QStringLiteral("cubes"), Text::tr("Number of cubes (a solid block), default 1000."),
+                                   QStringLiteral("N"), QStringLiteral("1000"));
+    const QCommandLineOption fidelity(QStringLiteral("fidelity"), Text::tr("proxy or detailed (default)."),
+                                      QStringLiteral("LEVEL"), QStringLiteral("detailed"));
+    const QCommandLineOption frames(QStringLiteral("frames"), Text::tr("Frames to time, default 100."),
+                                    QStringLiteral("K"), QStringLiteral("100"));
+    const QCommandLineOption size(QStringLiteral("size"), Text::tr("Frame size, default 1280x800."),
+                                  QStringLiteral("WxH"), QStringLiteral("1280x800"));
+    const QCommandLineOption shapeOption(
+        QStringLiteral("shape"),
+        Text::tr("block (default, a solid block), plate (one layer) or tree (random, every cube seen)."),
+        QStringLiteral("SHAPE"), QStringLiteral("block"));
     p.addOptions({cubes, fidelity, frames, size, shapeOption});
     if (wantsHelp(ctx)) {
-        ctx.out << Text::tr("Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] [--shape block|plate|tree]") << "\n"
+        ctx.out << Text::tr("Usage: evmc bench-render --cubes N --fidelity proxy|detailed --frames K [--size WxH] "
+                            "[--shape block|plate|tree]")
+                << "\n"
                 << Text::tr("Times the renderer on N cubes, one of them turning as in an animation, and prints "
                             "milliseconds per frame (needs a display, e.g. xvfb-run).")
-                << "\n\n" << p.helpText().section(QLatin1Char('\n'), 2);
+                << "\n\n"
+                << p.helpText().section(QLatin1Char('\n'), 2);
         return kExitOk;
     }
     if (!parse(ctx, p)) return kExitBadInput;
@@ -215,9 +236,12 @@ int benchRender(Context& ctx)
 
     const QString shapeName = p.value(shapeOption);
     BenchShape shape;
-    if (shapeName == QLatin1String("block")) shape = BenchShape::Block;
-    else if (shapeName == QLatin1String("plate")) shape = BenchShape::Plate;
-    else if (shapeName == QLatin1String("tree")) shape = BenchShape::Tree;
+    if (shapeName == QLatin1String("block"))
+        shape = BenchShape::Block;
+    else if (shapeName == QLatin1String("plate"))
+        shape = BenchShape::Plate;
+    else if (shapeName == QLatin1String("tree"))
+        shape = BenchShape::Tree;
     else {
         printError(ctx, Text::tr("--shape '%1' is none of block, plate, tree").arg(shapeName));
         return kExitBadInput;
@@ -230,7 +254,8 @@ int benchRender(Context& ctx)
         return kExitFailure;
     }
     Camera camera;
-    if (auto b = lattice.bounds()) camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
+    if (auto b = lattice.bounds())
+        camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
     ViewState view;
     view.fidelity = level;
     view.movingCube = n;
@@ -257,7 +282,8 @@ int benchRender(Context& ctx)
     const double ms = double(timer.nsecsElapsed()) / 1e6 / k;
     const double cpu_ms = double(std::clock() - cpuStart) * 1000.0 / CLOCKS_PER_SEC / k;
     const int drawn = int(buildScene(lattice, view).cubes.size());
-    ctx.out << Text::tr("%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)")
+    ctx.out << Text::tr(
+                   "%1 cubes (%2, %3 drawn), %4, %5 frames at %6x%7 on %8: %9 ms per frame (%10 frames per second)")
                    .arg(n)
                    .arg(shapeName)
                    .arg(drawn)
@@ -270,7 +296,10 @@ int benchRender(Context& ctx)
                    .arg(1000.0 / ms, 0, 'f', 1)
             << "\n"
             << Text::tr("processor time: %1 ms per frame (all threads)").arg(cpu_ms, 0, 'f', 2) << "\n"
-            << Text::tr("%1 triangles in %2 draw calls per frame").arg(renderer.stats().triangles).arg(renderer.stats().drawCalls) << "\n";
+            << Text::tr("%1 triangles in %2 draw calls per frame")
+                   .arg(renderer.stats().triangles)
+                   .arg(renderer.stats().drawCalls)
+            << "\n";
     return kExitOk;
 }
 

@@ -15,21 +15,30 @@ namespace evmc::app::cli {
 namespace {
 
 QString cell(const core::Vec3i& v) { return QString::fromStdString(core::toString(v)); }
-QString hexWord(int16_t w) { return QStringLiteral("0x%1").arg(static_cast<uint16_t>(w), 4, 16, QLatin1Char('0')).toUpper().replace(QLatin1String("0X"), QLatin1String("0x")); }
+QString hexWord(int16_t w)
+{
+    return QStringLiteral("0x%1")
+        .arg(static_cast<uint16_t>(w), 4, 16, QLatin1Char('0'))
+        .toUpper()
+        .replace(QLatin1String("0X"), QLatin1String("0x"));
+}
 QString signedPolarity(int p) { return p > 0 ? QStringLiteral("+1") : QString::number(p); }
 
 void printAssignmentsText(Context& ctx, const std::vector<core::MagnetAssignment>& list)
 {
     for (const auto& a : list) {
         const auto w = core::encodeAssignment(a);
-        ctx.out << "    " << Text::tr("cube %1 magnet %2 polarity %3 duty %4 (%5)")
-                                 .arg(a.cube_id, 3)
-                                 .arg(a.magnet_id, 2)
-                                 .arg(signedPolarity(a.polarity), 2)
-                                 .arg(a.duty)
-                                 .arg(QString::fromLatin1(core::roleName(a.role)));
-        if (w) ctx.out << "  " << Text::tr("word %1 (%2)").arg(*w).arg(hexWord(*w));
-        else ctx.out << "  " << Text::tr("no word: cube ID above 511");
+        ctx.out << "    "
+                << Text::tr("cube %1 magnet %2 polarity %3 duty %4 (%5)")
+                       .arg(a.cube_id, 3)
+                       .arg(a.magnet_id, 2)
+                       .arg(signedPolarity(a.polarity), 2)
+                       .arg(a.duty)
+                       .arg(QString::fromLatin1(core::roleName(a.role)));
+        if (w)
+            ctx.out << "  " << Text::tr("word %1 (%2)").arg(*w).arg(hexWord(*w));
+        else
+            ctx.out << "  " << Text::tr("no word: cube ID above 511");
         ctx.out << "\n";
     }
 }
@@ -41,7 +50,10 @@ QString kindText(core::ManeuverKind k)
 
 QString requestText(const core::ManeuverRequest& r)
 {
-    QString s = Text::tr("cube %1 about %2 %3").arg(r.cube_id).arg(QLatin1Char(core::axisName(r.axis))).arg(QString::fromLatin1(core::directionName(r.direction)));
+    QString s = Text::tr("cube %1 about %2 %3")
+                    .arg(r.cube_id)
+                    .arg(QLatin1Char(core::axisName(r.axis)))
+                    .arg(QString::fromLatin1(core::directionName(r.direction)));
     if (r.pivot_id) s += QLatin1Char(' ') + Text::tr("on cube %1").arg(r.pivot_id);
     return s;
 }
@@ -52,28 +64,39 @@ void writeAssignmentsJson(core::json::Writer& w, const std::vector<core::MagnetA
     for (const auto& a : list) {
         w.beginObject();
         w.key("cube").value(a.cube_id).key("magnet").value(a.magnet_id).key("polarity").value(a.polarity);
-        w.key("duty").value(a.duty).key("role").value(core::roleName(a.role)).key("world_polarity").value(a.world_polarity);
-        if (auto word = core::encodeAssignment(a)) w.key("word").value(static_cast<int>(*word));
-        else w.key("word").null();
+        w.key("duty")
+            .value(a.duty)
+            .key("role")
+            .value(core::roleName(a.role))
+            .key("world_polarity")
+            .value(a.world_polarity);
+        if (auto word = core::encodeAssignment(a))
+            w.key("word").value(static_cast<int>(*word));
+        else
+            w.key("word").null();
         w.endObject();
     }
     w.endArray();
 }
 
-void writeCell(core::json::Writer& w, const core::Vec3i& v) { w.beginArray(true).value(v.x).value(v.y).value(v.z).endArray(); }
+void writeCell(core::json::Writer& w, const core::Vec3i& v)
+{
+    w.beginArray(true).value(v.x).value(v.y).value(v.z).endArray();
+}
 
 } // namespace
 
 int runScript(Context& ctx)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("Replays a script on the motion rules and prints, per maneuver, the request, the resolved "
-                                   "kind, pivot and destination cells, and each phase's magnet assignments with their "
-                                   "encoded commands. An illegal step is reported with its number after the steps that "
-                                   "ran; the exit code is then 1."));
+    p.setApplicationDescription(
+        Text::tr("Replays a script on the motion rules and prints, per maneuver, the request, the resolved "
+                 "kind, pivot and destination cells, and each phase's magnet assignments with their "
+                 "encoded commands. An illegal step is reported with its number after the steps that "
+                 "ran; the exit code is then 1."));
     p.addPositionalArgument(QStringLiteral("FILE"), Text::tr("Script (.json) or shape (.json, .csv) file"));
-    QCommandLineOption format(QStringLiteral("format"), Text::tr("Output format: text, json or csv (default text)"), QStringLiteral("FORMAT"),
-                              QStringLiteral("text"));
+    QCommandLineOption format(QStringLiteral("format"), Text::tr("Output format: text, json or csv (default text)"),
+                              QStringLiteral("FORMAT"), QStringLiteral("text"));
     p.addOption(format);
     if (auto done = parseOptions(ctx, p, "run-script")) return *done;
     if (p.positionalArguments().size() != 1) {
@@ -108,22 +131,37 @@ int runScript(Context& ctx)
                 << "\n";
         for (const auto& s : r.steps) {
             const auto& m = s.maneuver;
-            ctx.out << "\n" << Text::tr("Step %1 at %2 s: %3").arg(s.index + 1).arg(s.start_s, 0, 'f', 3).arg(requestText(m.request)) << "\n";
-            ctx.out << "  " << Text::tr("%1 on cube %2 (pivot cell %3), caught by cube %4; cell %5 -> %6")
-                                   .arg(kindText(m.kind))
-                                   .arg(m.pivot_id)
-                                   .arg(cell(m.pivot_cell))
-                                   .arg(m.destination_id)
-                                   .arg(cell(m.from), cell(m.to))
+            ctx.out << "\n"
+                    << Text::tr("Step %1 at %2 s: %3")
+                           .arg(s.index + 1)
+                           .arg(s.start_s, 0, 'f', 3)
+                           .arg(requestText(m.request))
+                    << "\n";
+            ctx.out << "  "
+                    << Text::tr("%1 on cube %2 (pivot cell %3), caught by cube %4; cell %5 -> %6")
+                           .arg(kindText(m.kind))
+                           .arg(m.pivot_id)
+                           .arg(cell(m.pivot_cell))
+                           .arg(m.destination_id)
+                           .arg(cell(m.from), cell(m.to))
                     << "\n";
             for (const auto& ph : s.magnets.phases) {
-                ctx.out << "  " << Text::tr("%1 (%2 s)").arg(QString::fromLatin1(core::phaseName(ph.kind))).arg(ph.duration_s, 0, 'f', 3) << "\n";
+                ctx.out << "  "
+                        << Text::tr("%1 (%2 s)")
+                               .arg(QString::fromLatin1(core::phaseName(ph.kind)))
+                               .arg(ph.duration_s, 0, 'f', 3)
+                        << "\n";
                 printAssignmentsText(ctx, ph.assignments);
             }
             ctx.out << "  " << Text::tr("Release (all off)") << "\n";
             printAssignmentsText(ctx, s.magnets.release);
         }
-        ctx.out << "\n" << Text::tr("%1 of %2 maneuvers ran, %3 s in all.").arg(r.steps.size()).arg(script.steps.size()).arg(r.duration_s, 0, 'f', 3) << "\n";
+        ctx.out << "\n"
+                << Text::tr("%1 of %2 maneuvers ran, %3 s in all.")
+                       .arg(r.steps.size())
+                       .arg(script.steps.size())
+                       .arg(r.duration_s, 0, 'f', 3)
+                << "\n";
     } else if (fmt == QLatin1String("json")) {
         core::json::Writer w;
         w.beginObject();
@@ -136,10 +174,18 @@ int runScript(Context& ctx)
             w.key("step").value(s.index + 1).key("start_s").value(s.start_s);
             w.key("cube").value(m.cube_id).key("axis").value(std::string(1, core::axisName(m.request.axis)));
             w.key("direction").value(core::directionName(m.request.direction));
-            w.key("kind").value(core::kindName(m.kind)).key("pivot").value(m.pivot_id).key("destination").value(m.destination_id);
-            w.key("pivot_cell"); writeCell(w, m.pivot_cell);
-            w.key("from"); writeCell(w, m.from);
-            w.key("to"); writeCell(w, m.to);
+            w.key("kind")
+                .value(core::kindName(m.kind))
+                .key("pivot")
+                .value(m.pivot_id)
+                .key("destination")
+                .value(m.destination_id);
+            w.key("pivot_cell");
+            writeCell(w, m.pivot_cell);
+            w.key("from");
+            writeCell(w, m.from);
+            w.key("to");
+            writeCell(w, m.to);
             w.key("phases").beginArray();
             for (const auto& ph : s.magnets.phases) {
                 w.beginObject().key("phase").value(core::phaseName(ph.kind)).key("duration_s").value(ph.duration_s);
@@ -155,7 +201,12 @@ int runScript(Context& ctx)
         w.endArray();
         w.key("duration_s").value(r.duration_s);
         if (r.failure) {
-            w.key("failure").beginObject().key("step").value(r.failed_index + 1).key("line").value(script.steps[r.failed_index].where.line);
+            w.key("failure")
+                .beginObject()
+                .key("step")
+                .value(r.failed_index + 1)
+                .key("line")
+                .value(script.steps[r.failed_index].where.line);
             w.key("reason").value(translated(r.failure->message()).toStdString()).endObject();
         }
         w.endObject();
@@ -165,9 +216,9 @@ int runScript(Context& ctx)
         const auto sched = core::commandSchedule(r);
         for (const auto& c : sched.commands) {
             const QString phase = c.release ? QStringLiteral("Release") : QString::fromLatin1(core::phaseName(c.phase));
-            ctx.out << c.step + 1 << ',' << phase << ',' << QString::number(c.time_s, 'f', 3) << ',' << c.assignment.cube_id << ','
-                    << c.assignment.magnet_id << ',' << c.assignment.polarity << ',' << c.assignment.duty << ','
-                    << core::roleName(c.assignment.role) << ',';
+            ctx.out << c.step + 1 << ',' << phase << ',' << QString::number(c.time_s, 'f', 3) << ','
+                    << c.assignment.cube_id << ',' << c.assignment.magnet_id << ',' << c.assignment.polarity << ','
+                    << c.assignment.duty << ',' << core::roleName(c.assignment.role) << ',';
             if (core::encodeAssignment(c.assignment)) ctx.out << c.word;
             ctx.out << "\n";
         }
@@ -183,11 +234,12 @@ int runScript(Context& ctx)
 int check(Context& ctx)
 {
     if (wantsHelp(ctx) || ctx.args.isEmpty()) {
-        (wantsHelp(ctx) ? ctx.out : ctx.err) << Text::tr("Usage: evmc check FILE...") << "\n"
-                                              << Text::tr("Validates shape and script files (.json, .csv) and reports every error "
-                                                    "with its file, line, column and field. A script is also replayed, so an "
-                                                    "illegal maneuver is reported too.")
-                                              << "\n";
+        (wantsHelp(ctx) ? ctx.out : ctx.err)
+            << Text::tr("Usage: evmc check FILE...") << "\n"
+            << Text::tr("Validates shape and script files (.json, .csv) and reports every error "
+                        "with its file, line, column and field. A script is also replayed, so an "
+                        "illegal maneuver is reported too.")
+            << "\n";
         return wantsHelp(ctx) ? kExitOk : kExitBadInput;
     }
     int code = kExitOk;
@@ -204,11 +256,13 @@ int check(Context& ctx)
         if (rep.failure) {
             core::Diagnostic d{s.steps[rep.failed_index].where, rep.failure->message()};
             ctx.err << translated(d) << "\n";
-            ctx.err << Text::tr("%1: step %2 of %3 is illegal").arg(path).arg(rep.failed_index + 1).arg(s.steps.size()) << "\n";
+            ctx.err << Text::tr("%1: step %2 of %3 is illegal").arg(path).arg(rep.failed_index + 1).arg(s.steps.size())
+                    << "\n";
             if (code == kExitOk) code = kExitIllegalManeuver;
             continue;
         }
-        ctx.out << Text::tr("%1: OK (%2 cubes, %3 maneuvers)").arg(path).arg(s.cubes.size()).arg(s.steps.size()) << "\n";
+        ctx.out << Text::tr("%1: OK (%2 cubes, %3 maneuvers)").arg(path).arg(s.cubes.size()).arg(s.steps.size())
+                << "\n";
     }
     return code;
 }

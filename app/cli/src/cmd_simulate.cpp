@@ -26,24 +26,25 @@ namespace {
 constexpr double kDeg = 180 / 3.14159265358979323846;
 constexpr int kMaxSimulatedCubes = 1000;
 
-QString outcomeText(const preview::ManeuverResult& m)
-{
-    return translatedName(preview::outcomeName(m.outcome));
-}
+QString outcomeText(const preview::ManeuverResult& m) { return translatedName(preview::outcomeName(m.outcome)); }
 
 int paperTable(Context& ctx, const preview::SimConfig& cfg)
 {
-    ctx.out << Text::tr("The paper's cases on schedules of the paper's lengths (the paper's numbers: 1.53 s, 1.03 s, 1.13 s are "
-                        "its programmed schedules, not measured swings; the split into launch, travel and catch is core's "
-                        "default proportions, not the paper's). What the physics says of them:")
-            << "\n";
+    ctx.out
+        << Text::tr(
+               "The paper's cases on schedules of the paper's lengths (the paper's numbers: 1.53 s, 1.03 s, 1.13 s are "
+               "its programmed schedules, not measured swings; the split into launch, travel and catch is core's "
+               "default proportions, not the paper's). What the physics says of them:")
+        << "\n";
     int caught = 0, cases = 0;
     const std::pair<QString, preview::ForceLaw> laws[] = {
         {Text::tr("core: the paper's mu = 874 at every current"), preview::paperForceLaw()},
         {Text::tr("core: physical model (demagnetized, saturating rod; nothing fitted)"), preview::physicalForceLaw()}};
     for (const auto& [title, law] : laws) {
-        ctx.out << "\n" << title << "\n"
-                << Text::tr("case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  "
+        ctx.out << "\n"
+                << title << "\n"
+                << Text::tr("case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  "
+                            "impact mm/s  "
                             "min launch s  min travel s  result")
                 << "\n";
         for (const preview::PaperRow& r : preview::paperTable(cfg, law)) {
@@ -52,23 +53,27 @@ int paperTable(Context& ctx, const preview::SimConfig& cfg)
             };
             ctx.out << QString::fromStdString(r.paper.name).leftJustified(21) << num(r.paper.paper_schedule_s, 10, 2)
                     << num(r.result.arrival_s, 9, 3) << num(r.result.caught_s, 10, 3) << num(r.spare_s, 9, 3)
-                    << num(r.result.peak_rate_rad_s * kDeg, 12, 0) << num(std::fabs(r.result.impact_rate_rad_s) * kDeg, 14, 0)
+                    << num(r.result.peak_rate_rad_s * kDeg, 12, 0)
+                    << num(std::fabs(r.result.impact_rate_rad_s) * kDeg, 14, 0)
                     << num(r.result.impact_speed_m_s * 1e3, 13, 0) << num(r.limits.min_launch_s, 14, 3)
                     << num(r.limits.min_travel_s, 14, 3) << "  " << outcomeText(r.result) << "\n";
             ++cases;
             caught += r.result.ok() ? 1 : 0;
         }
     }
-    ctx.out << "\n"
-            << Text::tr("swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the "
-                        "catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as "
-                        "scheduled.")
-            << "\n"
-            << Text::tr("%1 of %2 cases caught on the paper's schedules.").arg(caught).arg(cases) << "\n";
+    ctx.out
+        << "\n"
+        << Text::tr(
+               "swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the "
+               "catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as "
+               "scheduled.")
+        << "\n"
+        << Text::tr("%1 of %2 cases caught on the paper's schedules.").arg(caught).arg(cases) << "\n";
     return kExitOk;
 }
 
-int marginTable(Context& ctx, const preview::SimConfig& cfg, const preview::ForceLaw& law, const preview::MarginOptions& mo)
+int marginTable(Context& ctx, const preview::SimConfig& cfg, const preview::ForceLaw& law,
+                const preview::MarginOptions& mo)
 {
     ctx.out << Text::tr("Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4")
                    .arg(QString::fromLatin1(preview::environmentName(mo.environment)))
@@ -79,7 +84,8 @@ int marginTable(Context& ctx, const preview::SimConfig& cfg, const preview::Forc
     for (const preview::MarginRow& r : preview::margins(cfg, law, mo)) {
         ctx.out << "  " << QString::fromLatin1(core::kindName(r.kind)).leftJustified(10)
                 << Text::tr("%1/%2 caught (%3 %)").arg(r.caught).arg(r.trials).arg(r.rate() * 100, 0, 'f', 0);
-        for (const auto& [o, n] : r.failures) ctx.out << "  " << QString::fromLatin1(preview::outcomeName(o)) << ": " << n;
+        for (const auto& [o, n] : r.failures)
+            ctx.out << "  " << QString::fromLatin1(preview::outcomeName(o)) << ": " << n;
         ctx.out << "\n";
     }
     return kExitOk;
@@ -97,16 +103,22 @@ bool saveAnglePlot(const QString& path, const QString& name, const preview::RunR
     const int w = 900, h = 500;
     plot.resize(w, h);
     plot.plotLayout()->insertRow(0);
-    plot.plotLayout()->addElement(0, 0, new QCPTextElement(&plot, Text::tr("Hinge angle: %1").arg(name), QFont(QStringLiteral("sans"), 10, QFont::Bold)));
+    plot.plotLayout()->addElement(0, 0,
+                                  new QCPTextElement(&plot, Text::tr("Hinge angle: %1").arg(name),
+                                                     QFont(QStringLiteral("sans"), 10, QFont::Bold)));
     plot.xAxis->setLabel(Text::tr("time (s)"));
     plot.yAxis->setLabel(Text::tr("hinge angle (degrees)"));
     plot.legend->setVisible(true);
     plot.axisRect()->insetLayout()->setInsetAlignment(0, Qt::AlignBottom | Qt::AlignRight);
-    const QColor colours[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189), QColor(255, 127, 14)};
+    const QColor colours[] = {QColor(31, 119, 180), QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189),
+                              QColor(255, 127, 14)};
     int n = 0;
     for (const preview::ManeuverResult& m : r.maneuvers) {
         QCPGraph* g = plot.addGraph();
-        g->setName(Text::tr("step %1 (cube %2): %3").arg(m.step + 1).arg(m.cube_id).arg(QString::fromLatin1(preview::outcomeName(m.outcome))));
+        g->setName(Text::tr("step %1 (cube %2): %3")
+                       .arg(m.step + 1)
+                       .arg(m.cube_id)
+                       .arg(QString::fromLatin1(preview::outcomeName(m.outcome))));
         g->setPen(QPen(colours[n++ % 5], 2));
         for (const preview::TelemetrySample& t : m.samples) g->addData(t.t_s, t.hinge_angle_rad * kDeg);
     }
@@ -121,36 +133,52 @@ bool saveAnglePlot(const QString& path, const QString& name, const preview::RunR
 int simulateCommand(Context& ctx)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("Simulates a script's maneuvers physically (ODE rigid bodies driven by the magnet forces of the "
-                                         "force model, switched by the phase schedule) and reports per maneuver whether the cube was "
-                                         "caught, or why not, and how long it took. Exit code 3 when a maneuver fails."));
+    p.setApplicationDescription(
+        Text::tr("Simulates a script's maneuvers physically (ODE rigid bodies driven by the magnet forces of the "
+                 "force model, switched by the phase schedule) and reports per maneuver whether the cube was "
+                 "caught, or why not, and how long it took. Exit code 3 when a maneuver fails."));
     p.addPositionalArgument(QStringLiteral("FILE"), Text::tr("Script (.json)"));
-    const QCommandLineOption step(QStringLiteral("step"), Text::tr("Simulate only step K (1-based)"), QStringLiteral("K"));
+    const QCommandLineOption step(QStringLiteral("step"), Text::tr("Simulate only step K (1-based)"),
+                                  QStringLiteral("K"));
     const QCommandLineOption all(QStringLiteral("all"), Text::tr("Simulate every step (the default)"));
-    const QCommandLineOption env(QStringLiteral("env"), Text::tr("Environment: microgravity, airtable or gravity (default microgravity)"),
+    const QCommandLineOption env(QStringLiteral("env"),
+                                 Text::tr("Environment: microgravity, airtable or gravity (default microgravity)"),
                                  QStringLiteral("ENV"), QStringLiteral("microgravity"));
-    const QCommandLineOption structure(QStringLiteral("structure"),
-                                       Text::tr("Cubes not in a maneuver: free, anchored or auto (free up to 3 cubes; default)"),
-                                       QStringLiteral("MODE"), QStringLiteral("auto"));
+    const QCommandLineOption structure(
+        QStringLiteral("structure"),
+        Text::tr("Cubes not in a maneuver: free, anchored or auto (free up to 3 cubes; default)"),
+        QStringLiteral("MODE"), QStringLiteral("auto"));
     const QCommandLineOption out(QStringLiteral("out"), Text::tr("Write the telemetry as CSV"), QStringLiteral("FILE"));
-    const QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot hinge angle over time (.png or .pdf)"), QStringLiteral("FILE"));
-    const QCommandLineOption paper(QStringLiteral("paper-table"), Text::tr("Simulate the paper's cases on its schedules: swing, catch, time to spare, shortest phases"));
-    const QCommandLineOption margins(QStringLiteral("margins"), Text::tr("Monte Carlo success rates with N trials per maneuver type"),
+    const QCommandLineOption plot(QStringLiteral("plot"), Text::tr("Plot hinge angle over time (.png or .pdf)"),
+                                  QStringLiteral("FILE"));
+    const QCommandLineOption paper(
+        QStringLiteral("paper-table"),
+        Text::tr("Simulate the paper's cases on its schedules: swing, catch, time to spare, shortest phases"));
+    const QCommandLineOption margins(QStringLiteral("margins"),
+                                     Text::tr("Monte Carlo success rates with N trials per maneuver type"),
                                      QStringLiteral("N"));
-    const QCommandLineOption misalign(QStringLiteral("misalignment-mm"), Text::tr("Largest magnet misalignment, mm (default 0.6; --margins)"),
+    const QCommandLineOption misalign(QStringLiteral("misalignment-mm"),
+                                      Text::tr("Largest magnet misalignment, mm (default 0.6; --margins)"),
                                       QStringLiteral("MM"), QStringLiteral("0.6"));
-    const QCommandLineOption current(QStringLiteral("current-scale"), Text::tr("Scale every magnet current (default 1)"), QStringLiteral("X"),
+    const QCommandLineOption current(QStringLiteral("current-scale"),
+                                     Text::tr("Scale every magnet current (default 1)"), QStringLiteral("X"),
                                      QStringLiteral("1"));
-    const QCommandLineOption pulse(QStringLiteral("launch-pulse"), Text::tr("Launching pulse, s (default: the script's launch phase)"),
+    const QCommandLineOption pulse(QStringLiteral("launch-pulse"),
+                                   Text::tr("Launching pulse, s (default: the script's launch phase)"),
                                    QStringLiteral("S"));
-    const QCommandLineOption drag(QStringLiteral("air-drag"), Text::tr("Air table: linear air drag per cube, N s/m (default 0)"),
+    const QCommandLineOption drag(QStringLiteral("air-drag"),
+                                  Text::tr("Air table: linear air drag per cube, N s/m (default 0)"),
                                   QStringLiteral("C"), QStringLiteral("0"));
-    const QCommandLineOption pendulum(QStringLiteral("pendulum"), Text::tr("Also run the 2-link pendulum model and compare angles"));
-    const QCommandLineOption dtOpt(QStringLiteral("dt"), Text::tr("Integration step, s (default 0.0002)"), QStringLiteral("S"));
-    const QCommandLineOption coreOpt(QStringLiteral("core"),
-                                     Text::tr("Force law: mu (the paper's mu = 874 at every current, default) or physical (saturating core)"),
-                                     QStringLiteral("CORE"), QStringLiteral("mu"));
-    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse, &drag, &pendulum, &dtOpt, &coreOpt})
+    const QCommandLineOption pendulum(QStringLiteral("pendulum"),
+                                      Text::tr("Also run the 2-link pendulum model and compare angles"));
+    const QCommandLineOption dtOpt(QStringLiteral("dt"), Text::tr("Integration step, s (default 0.0002)"),
+                                   QStringLiteral("S"));
+    const QCommandLineOption coreOpt(
+        QStringLiteral("core"),
+        Text::tr("Force law: mu (the paper's mu = 874 at every current, default) or physical (saturating core)"),
+        QStringLiteral("CORE"), QStringLiteral("mu"));
+    for (const auto* o : {&step, &all, &env, &structure, &out, &plot, &paper, &margins, &misalign, &current, &pulse,
+                          &drag, &pendulum, &dtOpt, &coreOpt})
         p.addOption(*o);
     if (auto code = parseOptions(ctx, p, "simulate")) return *code;
 
@@ -196,7 +224,8 @@ int simulateCommand(Context& ctx)
         printError(ctx, Text::tr("--core '%1' is not mu or physical").arg(p.value(coreOpt)));
         return kExitBadInput;
     }
-    const preview::ForceLaw law = p.value(coreOpt) == QLatin1String("physical") ? preview::physicalForceLaw() : preview::paperForceLaw();
+    const preview::ForceLaw law =
+        p.value(coreOpt) == QLatin1String("physical") ? preview::physicalForceLaw() : preview::paperForceLaw();
 
     if (p.isSet(paper)) return paperTable(ctx, cfg);
     if (p.isSet(margins)) {
@@ -217,7 +246,8 @@ int simulateCommand(Context& ctx)
     }
 
     if (p.positionalArguments().size() != 1) {
-        printError(ctx, Text::tr("simulate takes one FILE, or --paper-table or --margins N (see 'evmc simulate --help')"));
+        printError(ctx,
+                   Text::tr("simulate takes one FILE, or --paper-table or --margins N (see 'evmc simulate --help')"));
         return kExitBadInput;
     }
     if (p.isSet(step) && p.isSet(all)) {
@@ -230,7 +260,10 @@ int simulateCommand(Context& ctx)
     // Every cube is a rigid body with its magnets; the bound keeps memory and time in reason
     // (docs/preview.md, "Limits").
     if (script.cubes.size() > static_cast<unsigned>(kMaxSimulatedCubes)) {
-        printError(ctx, Text::tr("%1 has %2 cubes; simulate handles at most %3").arg(path).arg(script.cubes.size()).arg(kMaxSimulatedCubes));
+        printError(ctx, Text::tr("%1 has %2 cubes; simulate handles at most %3")
+                            .arg(path)
+                            .arg(script.cubes.size())
+                            .arg(kMaxSimulatedCubes));
         return kExitBadInput;
     }
     if (script.steps.empty()) {
@@ -241,7 +274,9 @@ int simulateCommand(Context& ctx)
     if (p.isSet(step)) {
         const int k = p.value(step).toInt(&okNum);
         if (!okNum || k < 1 || k > static_cast<int>(script.steps.size())) {
-            printError(ctx, Text::tr("--step '%1' is not a step of %2 (1 to %3)").arg(p.value(step), path).arg(script.steps.size()));
+            printError(ctx, Text::tr("--step '%1' is not a step of %2 (1 to %3)")
+                                .arg(p.value(step), path)
+                                .arg(script.steps.size()));
             return kExitBadInput;
         }
         ro.only_step = k - 1;
@@ -262,10 +297,11 @@ int simulateCommand(Context& ctx)
                        .arg(QString::fromLatin1(core::kindName(m.kind)))
                        .arg(outcomeText(m));
         if (m.ok())
-            ctx.out << "  " << Text::tr("caught at %1 s (swing %2 s, arrived at %3 deg/s)")
-                                   .arg(m.caught_s, 0, 'f', 3)
-                                   .arg(m.arrival_s, 0, 'f', 3)
-                                   .arg(m.impact_rate_rad_s * kDeg, 0, 'f', 0);
+            ctx.out << "  "
+                    << Text::tr("caught at %1 s (swing %2 s, arrived at %3 deg/s)")
+                           .arg(m.caught_s, 0, 'f', 3)
+                           .arg(m.arrival_s, 0, 'f', 3)
+                           .arg(m.impact_rate_rad_s * kDeg, 0, 'f', 0);
         else if (m.reason)
             ctx.out << "  " << translated(*m.reason);
         ctx.out << "\n";
@@ -286,7 +322,8 @@ int simulateCommand(Context& ctx)
         for (int i = 0; i < k; ++i) core::apply(before, rep.steps[i].maneuver);
         preview::PendulumOptions po;
         po.rigid_cubes = true;
-        const preview::PendulumTrace tr = preview::simulatePendulum(before, rep.steps[k].maneuver, rep.steps[k].magnets, cfg, law, po);
+        const preview::PendulumTrace tr =
+            preview::simulatePendulum(before, rep.steps[k].maneuver, rep.steps[k].magnets, cfg, law, po);
         if (tr.error) {
             ctx.err << Text::tr("pendulum: %1").arg(translated(*tr.error)) << "\n";
         } else {
@@ -299,19 +336,24 @@ int simulateCommand(Context& ctx)
                 se += d * d;
                 ++n;
             }
-            ctx.out << Text::tr("2-link pendulum: arrives at %1 s (ODE %2 s); angle RMS difference %3 deg over %4 samples")
+            ctx.out << Text::tr(
+                           "2-link pendulum: arrives at %1 s (ODE %2 s); angle RMS difference %3 deg over %4 samples")
                            .arg(tr.arrival_s, 0, 'f', 3)
                            .arg(m.arrival_s, 0, 'f', 3)
                            .arg(n ? std::sqrt(se / n) * kDeg : 0.0, 0, 'f', 3)
                            .arg(n)
                     << "\n";
             // The paper's own variant: point masses on massless links.
-            const preview::PendulumTrace pm = preview::simulatePendulum(before, rep.steps[k].maneuver, rep.steps[k].magnets, cfg, law, {});
-            if (pm.error) ctx.out << Text::tr("paper's point-mass model: %1").arg(translated(*pm.error)) << "\n";
-            else ctx.out << Text::tr("paper's point-mass model: arrives at %1 s").arg(pm.arrival_s, 0, 'f', 3) << "\n";
+            const preview::PendulumTrace pm =
+                preview::simulatePendulum(before, rep.steps[k].maneuver, rep.steps[k].magnets, cfg, law, {});
+            if (pm.error)
+                ctx.out << Text::tr("paper's point-mass model: %1").arg(translated(*pm.error)) << "\n";
+            else
+                ctx.out << Text::tr("paper's point-mass model: arrives at %1 s").arg(pm.arrival_s, 0, 'f', 3) << "\n";
         }
     }
-    if (p.isSet(out) && !writeFile(ctx, p.value(out), QByteArray::fromStdString(preview::telemetryCsv(r)))) return kExitFailure;
+    if (p.isSet(out) && !writeFile(ctx, p.value(out), QByteArray::fromStdString(preview::telemetryCsv(r))))
+        return kExitFailure;
     if (p.isSet(plot)) {
         QString error;
         if (!saveAnglePlot(p.value(plot), QString::fromStdString(script.name), r, &error)) {
@@ -323,7 +365,8 @@ int simulateCommand(Context& ctx)
         // Named with the file and the step's place in it, as the parsers name theirs.
         core::Location where;
         where.file = path.toStdString();
-        if (r.error_step >= 0 && r.error_step < static_cast<int>(script.steps.size())) where = script.steps[std::size_t(r.error_step)].where;
+        if (r.error_step >= 0 && r.error_step < static_cast<int>(script.steps.size()))
+            where = script.steps[std::size_t(r.error_step)].where;
         printError(ctx, translated(core::Diagnostic{where, *r.error}));
         return r.illegal_step ? kExitIllegalManeuver : kExitBadInput;
     }

@@ -38,23 +38,32 @@ void onInterrupt(int)
 int stream(Context& ctx)
 {
     QCommandLineParser p;
-    p.setApplicationDescription(Text::tr("Streams a script's timed magnet commands to the EVMC transmitter over a serial port "
-                                         "(or a pseudo-terminal such as evmc-txemu's). It waits for the transmitter to answer "
-                                         "(a Nano resets when its port opens), uploads the schedule as the transmitter's queue "
-                                         "allows, arms it and, with --trigger, starts it; otherwise the transmitter's button "
-                                         "starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged "
-                                         "or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule "
-                                         "ran to its end, 3 when the link failed or the run was stopped (aborted, the "
-                                         "transmitter's radio failed, or the transmitter stopped hearing the host)."));
+    p.setApplicationDescription(
+        Text::tr("Streams a script's timed magnet commands to the EVMC transmitter over a serial port "
+                 "(or a pseudo-terminal such as evmc-txemu's). It waits for the transmitter to answer "
+                 "(a Nano resets when its port opens), uploads the schedule as the transmitter's queue "
+                 "allows, arms it and, with --trigger, starts it; otherwise the transmitter's button "
+                 "starts it. Ctrl-C aborts: every magnet off. When the link fails (no answer, damaged "
+                 "or lost bytes) it writes ABORT before closing the port. Exit code 0 when the schedule "
+                 "ran to its end, 3 when the link failed or the run was stopped (aborted, the "
+                 "transmitter's radio failed, or the transmitter stopped hearing the host)."));
     const QCommandLineOption port(QStringLiteral("port"), Text::tr("Serial port or pty path"), QStringLiteral("PATH"));
     const QCommandLineOption script(QStringLiteral("script"), Text::tr("Script file (.json)"), QStringLiteral("FILE"));
-    const QCommandLineOption trigger(QStringLiteral("trigger"), Text::tr("Start at once instead of waiting for the button"));
-    const QCommandLineOption logFile(QStringLiteral("log"), Text::tr("Write every frame sent and received, with times, to FILE"), QStringLiteral("FILE"));
-    const QCommandLineOption baud(QStringLiteral("baud"), Text::tr("Baud rate (default 115200)"), QStringLiteral("N"), QStringLiteral("115200"));
-    const QCommandLineOption slot(QStringLiteral("slot-ms"), Text::tr("Message slot in ms (default 20)"), QStringLiteral("MS"), QStringLiteral("20"));
-    const QCommandLineOption step(QStringLiteral("step"), Text::tr("Send only maneuver N (1-based)"), QStringLiteral("N"));
+    const QCommandLineOption trigger(QStringLiteral("trigger"),
+                                     Text::tr("Start at once instead of waiting for the button"));
+    const QCommandLineOption logFile(QStringLiteral("log"),
+                                     Text::tr("Write every frame sent and received, with times, to FILE"),
+                                     QStringLiteral("FILE"));
+    const QCommandLineOption baud(QStringLiteral("baud"), Text::tr("Baud rate (default 115200)"), QStringLiteral("N"),
+                                  QStringLiteral("115200"));
+    const QCommandLineOption slot(QStringLiteral("slot-ms"), Text::tr("Message slot in ms (default 20)"),
+                                  QStringLiteral("MS"), QStringLiteral("20"));
+    const QCommandLineOption step(QStringLiteral("step"), Text::tr("Send only maneuver N (1-based)"),
+                                  QStringLiteral("N"));
     const QCommandLineOption noDtr(QStringLiteral("no-dtr"), Text::tr("Leave DTR low (no reset of a Nano on open)"));
-    const QCommandLineOption bootWait(QStringLiteral("boot-wait"), Text::tr("Seconds to wait for the first answer (default 4)"), QStringLiteral("S"), QStringLiteral("4"));
+    const QCommandLineOption bootWait(QStringLiteral("boot-wait"),
+                                      Text::tr("Seconds to wait for the first answer (default 4)"), QStringLiteral("S"),
+                                      QStringLiteral("4"));
     for (const auto& o : {port, script, trigger, logFile, baud, slot, step, noDtr, bootWait}) p.addOption(o);
     if (auto done = parseOptions(ctx, p, "stream")) return *done;
     if (!p.isSet(port) || !p.isSet(script) || !p.positionalArguments().isEmpty()) {
@@ -69,7 +78,9 @@ int stream(Context& ctx)
     }
     const int slotMs = p.value(slot).toInt(&ok);
     if (!ok || slotMs < protocol::kMinSlotMs || slotMs > 255) {
-        printError(ctx, Text::tr("--slot-ms '%1' is not a number from %2 to 255").arg(p.value(slot)).arg(protocol::kMinSlotMs));
+        printError(
+            ctx,
+            Text::tr("--slot-ms '%1' is not a number from %2 to 255").arg(p.value(slot)).arg(protocol::kMinSlotMs));
         return kExitBadInput;
     }
     std::optional<int> onlyStep;
@@ -123,7 +134,9 @@ int stream(Context& ctx)
     link::TransmitterLink tx(std::make_unique<link::SerialPort>(settings), options);
 
     if (log.isOpen()) {
-        log.write(QStringLiteral("# times in s from the link's start, at %1 ms of the monotonic clock\n").arg(tx.clockReferenceMs()).toUtf8());
+        log.write(QStringLiteral("# times in s from the link's start, at %1 ms of the monotonic clock\n")
+                      .arg(tx.clockReferenceMs())
+                      .toUtf8());
         log.flush();
     }
     QEventLoop loop;
@@ -131,7 +144,10 @@ int stream(Context& ctx)
     bool interrupted = false;
     QObject::connect(&tx, &link::TransmitterLink::logged, &tx, [&](qint64 ms, bool outgoing, const QString& text) {
         if (!log.isOpen()) return;
-        log.write(QStringLiteral("%1 %2 %3\n").arg(ms / 1000.0, 9, 'f', 3).arg(outgoing ? QStringLiteral(">") : QStringLiteral("<"), text).toUtf8());
+        log.write(QStringLiteral("%1 %2 %3\n")
+                      .arg(ms / 1000.0, 9, 'f', 3)
+                      .arg(outgoing ? QStringLiteral(">") : QStringLiteral("<"), text)
+                      .toUtf8());
         log.flush();
     });
     QObject::connect(&tx, &link::TransmitterLink::errorOccurred, &tx, [&](const QString& m) {
@@ -162,22 +178,26 @@ int stream(Context& ctx)
         // About twice a second at 20 ms slots: enough to follow, not a flood.
         if (s - lastReportedSlot < 25 && s < totalSlots) return;
         lastReportedSlot = s;
-        ctx.out << Text::tr("slot %1 of %2, %3 of %4 commands uploaded").arg(s).arg(totalSlots).arg(sent).arg(total) << "\n";
+        ctx.out << Text::tr("slot %1 of %2, %3 of %4 commands uploaded").arg(s).arg(totalSlots).arg(sent).arg(total)
+                << "\n";
         ctx.out.flush();
     });
     QObject::connect(&tx, &link::TransmitterLink::streamFinished, &tx, [&](bool completed, const QString& summary) {
-        if (completed) ctx.out << summary << "\n";
-        else if (summary != lastError) printError(ctx, summary);  // not twice when the link failed
+        if (completed)
+            ctx.out << summary << "\n";
+        else if (summary != lastError)
+            printError(ctx, summary); // not twice when the link failed
         code = completed && !interrupted ? kExitOk : kExitFailure;
         loop.exit(code);
     });
 
     // Ctrl-C: abort (all off at once), then leave. A second Ctrl-C leaves at once.
     std::unique_ptr<QSocketNotifier> notifier;
-    struct sigaction old_int{}, old_term{};
+    struct sigaction old_int {
+    }, old_term{};
     if (::pipe(g_signal_pipe) == 0) {
         ::fcntl(g_signal_pipe[1], F_SETFL, O_NONBLOCK);
-        struct sigaction sa{};
+        struct sigaction sa {};
         sa.sa_handler = onInterrupt;
         sigemptyset(&sa.sa_mask);
         ::sigaction(SIGINT, &sa, &old_int);
@@ -209,20 +229,23 @@ int stream(Context& ctx)
     }
     const link::LinkStats& st = tx.stats();
     if (st.aborts_before_letting_go > 0)
-        printError(ctx, Text::tr("wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter "
-                                 "stops a run by itself after 1 s)")
-                            .arg(st.aborts_before_letting_go));
-    ctx.out << Text::tr("Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, "
-                        "%6 naks, %7 damaged answers received, last round trip %8 ms.")
-                   .arg(st.frames_sent)
-                   .arg(st.retransmissions)
-                   .arg(st.resent_damaged)
-                   .arg(st.resent_unanswered)
-                   .arg(st.acks)
-                   .arg(st.naks)
-                   .arg(st.bad_frames_received)
-                   .arg(st.last_round_trip_ms, 0, 'f', 0)
-            << "\n";
+        printError(
+            ctx, Text::tr("wrote ABORT %1 times before closing the port (unconfirmed; without the host the transmitter "
+                          "stops a run by itself after 1 s)")
+                     .arg(st.aborts_before_letting_go));
+    ctx.out
+        << Text::tr(
+               "Link: %1 frames sent, %2 sent again (%3 reported damaged by the transmitter, %4 unanswered), %5 acks, "
+               "%6 naks, %7 damaged answers received, last round trip %8 ms.")
+               .arg(st.frames_sent)
+               .arg(st.retransmissions)
+               .arg(st.resent_damaged)
+               .arg(st.resent_unanswered)
+               .arg(st.acks)
+               .arg(st.naks)
+               .arg(st.bad_frames_received)
+               .arg(st.last_round_trip_ms, 0, 'f', 0)
+        << "\n";
     return code;
 }
 

@@ -50,8 +50,9 @@ struct Grouped {
 
 Grouped group(const QVector<double>& xs, const QVector<double>& ys)
 {
-    const physics::MeasurementGroups m = physics::groupByX(std::span<const double>(xs.constData(), std::size_t(xs.size())),
-                                                           std::span<const double>(ys.constData(), std::size_t(ys.size())));
+    const physics::MeasurementGroups m =
+        physics::groupByX(std::span<const double>(xs.constData(), std::size_t(xs.size())),
+                          std::span<const double>(ys.constData(), std::size_t(ys.size())));
     return Grouped{xs, ys, QVector<double>(m.x.begin(), m.x.end()), QVector<double>(m.mean.begin(), m.mean.end()),
                    QVector<double>(m.sd.begin(), m.sd.end())};
 }
@@ -195,7 +196,8 @@ QString ForcesDock::loadMeasurements(const QString& path)
         return lines.first();
     }
     for (const physics::Measurement& m : f.rows)
-        if (model_.check(m.gap_m).size()) return tr("%1, line %2: gap %3 mm cannot be computed").arg(path).arg(m.line).arg(m.gap_m * 1e3);
+        if (model_.check(m.gap_m).size())
+            return tr("%1, line %2: gap %3 mm cannot be computed").arg(path).arg(m.line).arg(m.gap_m * 1e3);
     rows_ = f.rows;
     measuredFile_ = path;
     calibration_.reset();
@@ -223,7 +225,8 @@ QString ForcesDock::loadMeasurements(const QString& path)
 QString ForcesDock::calibrate()
 {
     if (rows_.empty()) return tr("Load measurements first");
-    const physics::Calibration c = physics::calibrate(rows_, [this](double g) { return airForce(g); }, degreeSpin_->value());
+    const physics::Calibration c = physics::calibrate(
+        rows_, [this](double g) { return airForce(g); }, degreeSpin_->value());
     if (c.error) return translated(*c.error);
     calibration_ = c;
     mu_ = c.mu;
@@ -255,7 +258,8 @@ void ForcesDock::redraw()
     // One legend (in the left panel) names each kind once.
     for (QCPGraph* g : currentRect_->graphs()) g->removeFromLegend();
 
-    const QString label = calibration_ ? tr("predicted, fitted mu(I)") : tr("predicted, mu = %1").arg(mu_.at(current_A_), 0, 'f', 0);
+    const QString label =
+        calibration_ ? tr("predicted, fitted mu(I)") : tr("predicted, mu = %1").arg(mu_.at(current_A_), 0, 'f', 0);
     QCPGraph* pg = plot_->addGraph(gx, gy);
     pg->setName(label);
     pg->setPen(QPen(QColor(200, 30, 30), 2));
@@ -296,7 +300,8 @@ QString ForcesDock::exportPlot(const QString& path) const
 {
     const QString suffix = QFileInfo(path).suffix().toLower();
     const int w = std::max(plot_->width(), 900), h = std::max(plot_->height(), 400);
-    if (suffix != QLatin1String("png") && suffix != QLatin1String("pdf")) return tr("%1: the file must end in .png or .pdf").arg(path);
+    if (suffix != QLatin1String("png") && suffix != QLatin1String("pdf"))
+        return tr("%1: the file must end in .png or .pdf").arg(path);
     QString error;
     return plots::savePlot(*plot_, path, w, h, &error) ? QString() : error;
 }
@@ -308,22 +313,29 @@ QString ForcesDock::exportCsv(const QString& path) const
     for (double g : curveGaps()) {
         auto it = air_.find(g);
         if (it != air_.end())
-            text += QStringLiteral("predicted_vs_gap,%1,mm,%2,\n").arg(g * 1e3, 0, 'g', 6).arg(a * it->second, 0, 'g', 8);
+            text +=
+                QStringLiteral("predicted_vs_gap,%1,mm,%2,\n").arg(g * 1e3, 0, 'g', 6).arg(a * it->second, 0, 'g', 8);
     }
     auto it = air_.find(gap_m_);
     if (it != air_.end())
         for (int k = 0; k <= 48; ++k) {
             const double i = 1.2 * k / 48.0;
-            text += QStringLiteral("predicted_vs_current,%1,A,%2,\n").arg(i, 0, 'g', 6).arg(mu_.at(i) * i * i * it->second, 0, 'g', 8);
+            text += QStringLiteral("predicted_vs_current,%1,A,%2,\n")
+                        .arg(i, 0, 'g', 6)
+                        .arg(mu_.at(i) * i * i * it->second, 0, 'g', 8);
         }
     for (const physics::Measurement& m : rows_)
-        text += QStringLiteral("measured,%1,mm at %2 A,%3,\n").arg(m.gap_m * 1e3, 0, 'g', 6).arg(m.current_A, 0, 'g', 4).arg(m.force_N, 0, 'g', 8);
+        text += QStringLiteral("measured,%1,mm at %2 A,%3,\n")
+                    .arg(m.gap_m * 1e3, 0, 'g', 6)
+                    .arg(m.current_A, 0, 'g', 4)
+                    .arg(m.force_N, 0, 'g', 8);
     return saveFile(path, text.toUtf8());
 }
 
 void ForcesDock::openMeasurements()
 {
-    const QString path = QFileDialog::getOpenFileName(this, tr("Load measured forces"), QString(), tr("CSV files (*.csv);;All files (*)"));
+    const QString path = QFileDialog::getOpenFileName(this, tr("Load measured forces"), QString(),
+                                                      tr("CSV files (*.csv);;All files (*)"));
     if (path.isEmpty()) return;
     const QString e = loadMeasurements(path);
     emit statusMessage(e.isEmpty() ? tr("Loaded %1").arg(path) : e);
@@ -331,7 +343,8 @@ void ForcesDock::openMeasurements()
 
 void ForcesDock::exportPlotDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("forces.png"), tr("PNG (*.png);;PDF (*.pdf)"));
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export plot"), QStringLiteral("forces.png"),
+                                                      tr("PNG (*.png);;PDF (*.pdf)"));
     if (path.isEmpty()) return;
     const QString e = exportPlot(path);
     if (!e.isEmpty()) QMessageBox::warning(this, tr("Export failed"), e);
@@ -340,7 +353,8 @@ void ForcesDock::exportPlotDialog()
 
 void ForcesDock::exportCsvDialog()
 {
-    const QString path = QFileDialog::getSaveFileName(this, tr("Export CSV"), QStringLiteral("forces.csv"), tr("CSV (*.csv)"));
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export CSV"), QStringLiteral("forces.csv"), tr("CSV (*.csv)"));
     if (path.isEmpty()) return;
     const QString e = exportCsv(path);
     if (!e.isEmpty()) QMessageBox::warning(this, tr("Export failed"), e);

@@ -57,7 +57,7 @@ void LinkDock::buildUi()
     auto* pf = new QFormLayout(portBox);
     auto* portRow = new QHBoxLayout;
     port_ = new QComboBox(portBox);
-    port_->setEditable(true);  // a pty (socat, evmc-txemu) is not listed: type its path
+    port_->setEditable(true); // a pty (socat, evmc-txemu) is not listed: type its path
     port_->setToolTip(tr("A listed serial port, or any path such as /dev/pts/5"));
     port_->setMinimumContentsLength(18);
     refresh_ = new QPushButton(tr("Refresh"), portBox);
@@ -124,7 +124,7 @@ void LinkDock::buildUi()
     auto* lv = new QVBoxLayout(logBox);
     log_ = new QPlainTextEdit(logBox);
     log_->setReadOnly(true);
-    log_->setMaximumBlockCount(20000);  // a long session must not grow without bound
+    log_->setMaximumBlockCount(20000); // a long session must not grow without bound
     log_->setLineWrapMode(QPlainTextEdit::NoWrap);
     saveLog_ = new QPushButton(tr("Save log..."), logBox);
     lv->addWidget(log_);
@@ -141,7 +141,8 @@ void LinkDock::buildUi()
     connect(slotMs_, &QSpinBox::valueChanged, this, &LinkDock::rebuildSchedule);
     connect(what_, &QComboBox::currentIndexChanged, this, &LinkDock::rebuildSchedule);
     connect(saveLog_, &QPushButton::clicked, this, [this] {
-        const QString path = QFileDialog::getSaveFileName(this, tr("Save the link log"), QStringLiteral("evmc-link.log"), tr("Logs (*.log *.txt)"));
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save the link log"),
+                                                          QStringLiteral("evmc-link.log"), tr("Logs (*.log *.txt)"));
         if (!path.isEmpty() && !saveLog(path)) QMessageBox::warning(this, tr("Save failed"), lastError_);
     });
 }
@@ -152,7 +153,9 @@ void LinkDock::refreshPorts()
     port_->clear();
     for (const QSerialPortInfo& info : QSerialPortInfo::availablePorts()) {
         const QString desc = info.description().isEmpty() ? info.manufacturer() : info.description();
-        port_->addItem(desc.isEmpty() ? info.systemLocation() : QStringLiteral("%1 (%2)").arg(info.systemLocation(), desc), info.systemLocation());
+        port_->addItem(desc.isEmpty() ? info.systemLocation()
+                                      : QStringLiteral("%1 (%2)").arg(info.systemLocation(), desc),
+                       info.systemLocation());
     }
     port_->setCurrentText(typed.isEmpty() && port_->count() > 0 ? port_->itemText(0) : typed);
 }
@@ -168,15 +171,21 @@ void LinkDock::rebuildSchedule()
     const int n = doc_->stepCount();
     QStringList notes;
     int a = 0, b = n - 1;
-    if (what_->currentIndex() == 1) a = b = doc_->currentStep();
+    if (what_->currentIndex() == 1)
+        a = b = doc_->currentStep();
     else if (what_->currentIndex() == 2) {
         const auto& sel = doc_->selectedSteps();
-        if (!sel.empty()) a = *sel.begin(), b = *sel.rbegin();
-        else a = 0, b = -1;
+        if (!sel.empty())
+            a = *sel.begin(), b = *sel.rbegin();
+        else
+            a = 0, b = -1;
     }
     const int illegal = doc_->firstIllegalStep();
-    if (n == 0) notes << tr("The script has no steps: record some in the viewport.");
-    else if (a > b || a >= n) notes << (what_->currentIndex() == 2 ? tr("No step is selected.") : tr("Every step has run: go back to send one."));
+    if (n == 0)
+        notes << tr("The script has no steps: record some in the viewport.");
+    else if (a > b || a >= n)
+        notes << (what_->currentIndex() == 2 ? tr("No step is selected.")
+                                             : tr("Every step has run: go back to send one."));
     else if (illegal >= 0 && illegal <= a)
         notes << tr("Step %1 is illegal: nothing can be sent from there.").arg(illegal + 1);
     else {
@@ -203,9 +212,11 @@ void LinkDock::rebuildSchedule()
             c.time_s -= offset_s_;
             commands.push_back(c);
         }
-    schedule_ = link::scheduleFromCommands(commands, slotMs_->value(), lastStep->start_s + lastStep->magnets.duration_s() - offset_s_);
+    schedule_ = link::scheduleFromCommands(commands, slotMs_->value(),
+                                           lastStep->start_s + lastStep->magnets.duration_s() - offset_s_);
     checkSchedule();
-    if (!schedule_.ok()) notes << schedule_.errors;
+    if (!schedule_.ok())
+        notes << schedule_.errors;
     else
         notes << tr("Steps %1 to %2: %3 commands in %4 slots of %5 ms (%6 s)")
                      .arg(first_ + 1)
@@ -224,7 +235,8 @@ void LinkDock::checkSchedule()
     // Cube IDs the 16-bit word cannot carry make the schedule unsendable.
     std::set<int> reported;
     for (const core::TimedCommand& c : schedule_.commands)
-        if ((c.assignment.cube_id < 1 || c.assignment.cube_id > protocol::kMaxCubeId) && reported.insert(c.assignment.cube_id).second)
+        if ((c.assignment.cube_id < 1 || c.assignment.cube_id > protocol::kMaxCubeId) &&
+            reported.insert(c.assignment.cube_id).second)
             schedule_.errors << tr("Step %1: cube %2 is beyond the 16-bit command word (IDs 1 to %3)")
                                     .arg(c.step + 1)
                                     .arg(c.assignment.cube_id)
@@ -238,7 +250,8 @@ void LinkDock::checkSchedule()
         const auto& c = schedule_.commands[i];
         const int count = perSlot[e.slot];
         if (count > protocol::kMaxRadioCommands && warnedSlots.insert(e.slot).second)
-            warnings_ << tr("Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the next slot (%7 ms late)")
+            warnings_ << tr("Step %1, %2: slot %3 has %4 commands; one radio message carries %5, so %6 spill into the "
+                            "next slot (%7 ms late)")
                              .arg(c.step + 1)
                              .arg(c.release ? tr("release") : translatedName(core::phaseName(c.phase)))
                              .arg(e.slot)
@@ -262,7 +275,9 @@ void LinkDock::checkSchedule()
 QString LinkDock::progressText() const
 {
     if (flightStep_ < 0) return {};
-    const QString phase = flightPhase_ < 0 ? tr("waiting") : flightPhase_ > 2 ? tr("release") : translatedName(core::phaseName(core::PhaseKind(flightPhase_)));
+    const QString phase = flightPhase_ < 0   ? tr("waiting")
+                          : flightPhase_ > 2 ? tr("release")
+                                             : translatedName(core::phaseName(core::PhaseKind(flightPhase_)));
     return tr("step %1 of %2, %3").arg(flightStep_ + 1).arg(doc_->stepCount()).arg(phase);
 }
 
@@ -300,7 +315,9 @@ void LinkDock::connectPort()
 {
     // A listed port carries its device path; anything typed is taken as a path.
     const int listed = port_->findText(port_->currentText());
-    const QString path = listed >= 0 && !port_->itemData(listed).toString().isEmpty() ? port_->itemData(listed).toString() : port_->currentText().trimmed();
+    const QString path = listed >= 0 && !port_->itemData(listed).toString().isEmpty()
+                             ? port_->itemData(listed).toString()
+                             : port_->currentText().trimmed();
     if (path.isEmpty()) {
         showError(tr("Type or pick a port first."));
         return;
@@ -366,8 +383,10 @@ void LinkDock::arm() { startStream(false); }
 void LinkDock::trigger()
 {
     if (!link_) return;
-    if (link_->state() == TransmitterLink::State::Streaming) link_->trigger();
-    else startStream(true);
+    if (link_->state() == TransmitterLink::State::Streaming)
+        link_->trigger();
+    else
+        startStream(true);
 }
 
 void LinkDock::abort()
@@ -379,8 +398,10 @@ void LinkDock::powerDownAll()
 {
     if (!link_) return;
     // Power down while running stops the run too: nothing may switch a magnet back on.
-    if (link_->state() == TransmitterLink::State::Streaming) link_->abort();
-    else link_->allOff();
+    if (link_->state() == TransmitterLink::State::Streaming)
+        link_->abort();
+    else
+        link_->allOff();
 }
 
 void LinkDock::showError(const QString& message)
@@ -393,7 +414,9 @@ void LinkDock::showError(const QString& message)
 
 void LinkDock::appendLog(qint64 ms, bool outgoing, const QString& text)
 {
-    log_->appendPlainText(QStringLiteral("%1 %2 %3").arg(ms / 1000.0, 9, 'f', 3).arg(outgoing ? QStringLiteral(">") : QStringLiteral("<"), text));
+    log_->appendPlainText(QStringLiteral("%1 %2 %3")
+                              .arg(ms / 1000.0, 9, 'f', 3)
+                              .arg(outgoing ? QStringLiteral(">") : QStringLiteral("<"), text));
 }
 
 QString LinkDock::logText() const { return log_->toPlainText(); }
@@ -421,7 +444,8 @@ QString LinkDock::stateText() const
 void LinkDock::updateButtons()
 {
     const auto st = link_ ? link_->state() : TransmitterLink::State::Closed;
-    const bool open = st == TransmitterLink::State::Connecting || st == TransmitterLink::State::Ready || st == TransmitterLink::State::Streaming;
+    const bool open = st == TransmitterLink::State::Connecting || st == TransmitterLink::State::Ready ||
+                      st == TransmitterLink::State::Streaming;
     const bool ready = st == TransmitterLink::State::Ready;
     const bool streaming = st == TransmitterLink::State::Streaming;
     const bool sendable = schedule_.ok() && !schedule_.entries.empty();
@@ -439,12 +463,13 @@ void LinkDock::updateButtons()
     state_->setText(stateText());
     if (link_) {
         const link::LinkStats& s = link_->stats();
-        health_->setText(tr("round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors")
-                             .arg(s.last_round_trip_ms >= 0 ? tr("%1 ms").arg(s.last_round_trip_ms, 0, 'f', 0) : tr("-"))
-                             .arg(s.acks)
-                             .arg(s.naks)
-                             .arg(s.retransmissions)
-                             .arg(errorCount_));
+        health_->setText(
+            tr("round trip %1, %2 acks, %3 naks, %4 sent again, %5 errors")
+                .arg(s.last_round_trip_ms >= 0 ? tr("%1 ms").arg(s.last_round_trip_ms, 0, 'f', 0) : tr("-"))
+                .arg(s.acks)
+                .arg(s.naks)
+                .arg(s.retransmissions)
+                .arg(errorCount_));
     } else {
         health_->setText(tr("-"));
     }

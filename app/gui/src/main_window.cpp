@@ -52,11 +52,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     maneuvers_ = new ManeuverDock(&doc_, viewport_, this);
     settings_ = new SettingsDock(this);
     createMenus();
-    QDockWidget* maneuverDock = addPanel(QStringLiteral("ManeuversDock"), tr("Maneuvers"), maneuvers_, Qt::LeftDockWidgetArea);
-    QDockWidget* settingsDock = addPanel(QStringLiteral("SettingsDock"), tr("Settings"), settings_, Qt::RightDockWidgetArea);
+    QDockWidget* maneuverDock =
+        addPanel(QStringLiteral("ManeuversDock"), tr("Maneuvers"), maneuvers_, Qt::LeftDockWidgetArea);
+    QDockWidget* settingsDock =
+        addPanel(QStringLiteral("SettingsDock"), tr("Settings"), settings_, Qt::RightDockWidgetArea);
     {
         link_ = new LinkDock(&doc_, this);
-        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("LinkDock"), tr("Link"), link_, Qt::RightDockWidgetArea));
+        tabifyDockWidget(settingsDock,
+                         addPanel(QStringLiteral("LinkDock"), tr("Link"), link_, Qt::RightDockWidgetArea));
         // The viewport follows the run: the document moves to the step executing, the view shows
         // the maneuver where the transmitter's slot reports put it.
         connect(link_, &LinkDock::flightPosition, this, [this](int step, double t_s) {
@@ -67,12 +70,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         connect(link_, &LinkDock::flightEnded, this, [this](bool completed, int step) {
             doc_.setCurrentStep(completed ? step + 1 : step);
             viewport_->endFlight(completed);
-            statusBar()->showMessage(completed ? tr("The run is complete.") : tr("The run stopped at step %1; every magnet is off.").arg(step + 1), 10000);
+            statusBar()->showMessage(completed ? tr("The run is complete.")
+                                               : tr("The run stopped at step %1; every magnet is off.").arg(step + 1),
+                                     10000);
         });
     }
     {
         auto* preview = new PreviewDock(this);
-        tabifyDockWidget(settingsDock, addPanel(QStringLiteral("PreviewDock"), tr("Preview"), preview, Qt::RightDockWidgetArea));
+        tabifyDockWidget(settingsDock,
+                         addPanel(QStringLiteral("PreviewDock"), tr("Preview"), preview, Qt::RightDockWidgetArea));
         preview->attach(&doc_);
         // The simulated poses (centre in metres, rotation as a world quaternion) drawn in the
         // viewport in cell units.
@@ -80,15 +86,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
             std::map<int, QMatrix4x4> m;
             for (const auto& p : poses) {
                 QMatrix4x4 t;
-                t.translate(QVector3D(float(p.position_m[0]), float(p.position_m[1]), float(p.position_m[2])) / float(kCubeEdge_m));
-                t.rotate(QQuaternion(float(p.quaternion[0]), float(p.quaternion[1]), float(p.quaternion[2]), float(p.quaternion[3])));
+                t.translate(QVector3D(float(p.position_m[0]), float(p.position_m[1]), float(p.position_m[2])) /
+                            float(kCubeEdge_m));
+                t.rotate(QQuaternion(float(p.quaternion[0]), float(p.quaternion[1]), float(p.quaternion[2]),
+                                     float(p.quaternion[3])));
                 m[p.cube_id] = t;
             }
             viewport_->setPoseOverrides(m);
         });
-        connect(preview, &PreviewDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
+        connect(preview, &PreviewDock::statusMessage, this,
+                [this](const QString& t) { statusBar()->showMessage(t, 8000); });
     }
-    tabifyDockWidget(settingsDock, addPanel(QStringLiteral("ForcesDock"), tr("Forces"), new ForcesDock(this), Qt::RightDockWidgetArea));
+    tabifyDockWidget(settingsDock, addPanel(QStringLiteral("ForcesDock"), tr("Forces"), new ForcesDock(this),
+                                            Qt::RightDockWidgetArea));
     // The panels of the other features share the right-hand column as tabs; Settings shows first.
     settingsDock->raise();
     // The first layout leaves the viewport most of the window; the saved one replaces it below.
@@ -97,11 +107,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     auto columnWidth = [this](Qt::DockWidgetArea area) {
         int w = 0;
         for (QDockWidget* d : findChildren<QDockWidget*>())
-            if (auto* scroll = qobject_cast<QScrollArea*>(d->widget()); scroll && scroll->widget() && dockWidgetArea(d) == area)
-                w = std::max(w, scroll->widget()->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() + 8);
+            if (auto* scroll = qobject_cast<QScrollArea*>(d->widget());
+                scroll && scroll->widget() && dockWidgetArea(d) == area)
+                w = std::max(w, scroll->widget()->sizeHint().width() + scroll->verticalScrollBar()->sizeHint().width() +
+                                    8);
         return w;
     };
-    resizeDocks({maneuverDock, settingsDock}, {columnWidth(Qt::LeftDockWidgetArea), columnWidth(Qt::RightDockWidgetArea)}, Qt::Horizontal);
+    resizeDocks({maneuverDock, settingsDock},
+                {columnWidth(Qt::LeftDockWidgetArea), columnWidth(Qt::RightDockWidgetArea)}, Qt::Horizontal);
 
     viewport_->setFidelity(settings_->fidelity());
     viewport_->setShowCubeIds(settings_->showCubeIds());
@@ -121,7 +134,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         statusBar()->showMessage(tr("The new language applies from the next start."), 5000);
         if (quiet_) return;
         // Every text is set once, when the widgets are made: a new language needs a new start.
-        if (QMessageBox::question(this, tr("Language"), tr("Restart EVMC now in the new language?")) != QMessageBox::Yes ||
+        if (QMessageBox::question(this, tr("Language"), tr("Restart EVMC now in the new language?")) !=
+                QMessageBox::Yes ||
             !maybeSave())
             return;
         if (QProcess::startDetached(QCoreApplication::applicationFilePath(), {})) {
@@ -133,7 +147,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         if (openFile(path)) doc_.setFilePath(QString()); // a built-in is saved under a new name
     });
     connect(maneuvers_, &ManeuverDock::openScriptRequested, this, &MainWindow::open);
-    connect(maneuvers_, &ManeuverDock::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
+    connect(maneuvers_, &ManeuverDock::statusMessage, this,
+            [this](const QString& t) { statusBar()->showMessage(t, 8000); });
     connect(viewport_, &Viewport::statusMessage, this, [this](const QString& t) { statusBar()->showMessage(t, 8000); });
     connect(viewport_, &Viewport::startEditRefused, this, [this] {
         if (quiet_) return;
@@ -157,11 +172,14 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     // The first start shows a built-in script, something to turn and fly at once; later starts
     // begin with a new project.
     const bool firstStart = !s.contains(QStringLiteral("window/state"));
-    if (firstStart && openFile(QStringLiteral(":/scripts/four-cube-demo.json"), false)) doc_.setFilePath(QString());
-    else newProject();
+    if (firstStart && openFile(QStringLiteral(":/scripts/four-cube-demo.json"), false))
+        doc_.setFilePath(QString());
+    else
+        newProject();
 }
 
-QDockWidget* MainWindow::addPanel(const QString& objectName, const QString& title, QWidget* panel, Qt::DockWidgetArea area)
+QDockWidget* MainWindow::addPanel(const QString& objectName, const QString& title, QWidget* panel,
+                                  Qt::DockWidgetArea area)
 {
     auto* dock = new QDockWidget(title, this);
     dock->setObjectName(objectName);
@@ -212,7 +230,8 @@ void MainWindow::createMenus()
     mode(tr("Remo&ve Cubes (click a cube)"), QKeySequence(Qt::Key_R), Viewport::Mode::RemoveCubes);
     edit->addSeparator();
     edit->addAction(tr("&Delete Selection"), QKeySequence::Delete, viewport_, &Viewport::removeSelection);
-    edit->addAction(tr("Select &None"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), this, [this] { viewport_->setSelection({}); });
+    edit->addAction(tr("Select &None"), QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_A), this,
+                    [this] { viewport_->setSelection({}); });
 
     edit->addSeparator();
     edit->addAction(tr("&Plan to Target..."), QKeySequence(Qt::CTRL | Qt::Key_P), this, [this] {
@@ -230,10 +249,12 @@ void MainWindow::createMenus()
     for (QAction* a : maneuvers_->stepActions())
         if (a != maneuvers_->recordAction()) scriptMenu->addAction(a);
     scriptMenu->addSeparator();
-    scriptMenu->addAction(tr("Ste&p"), QKeySequence(Qt::CTRL | Qt::Key_Right), maneuvers_, [this] { maneuvers_->step(); });
+    scriptMenu->addAction(tr("Ste&p"), QKeySequence(Qt::CTRL | Qt::Key_Right), maneuvers_,
+                          [this] { maneuvers_->step(); });
     scriptMenu->addAction(tr("P&lay"), QKeySequence(Qt::Key_F5), maneuvers_, &ManeuverDock::play);
     scriptMenu->addAction(tr("S&top"), QKeySequence(Qt::SHIFT | Qt::Key_F5), maneuvers_, &ManeuverDock::stop);
-    scriptMenu->addAction(tr("Back to the S&tart"), QKeySequence(Qt::CTRL | Qt::Key_Home), maneuvers_, &ManeuverDock::reset);
+    scriptMenu->addAction(tr("Back to the S&tart"), QKeySequence(Qt::CTRL | Qt::Key_Home), maneuvers_,
+                          &ManeuverDock::reset);
     scriptMenu->addSeparator();
     scriptMenu->addAction(tr("Make This Configuration the &Start"), this, [this] {
         const QString why = doc_.makeCurrentTheStart();
@@ -267,9 +288,9 @@ void MainWindow::updateTitle()
 bool MainWindow::maybeSave()
 {
     if (!doc_.isModified() || quiet_) return true;
-    const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
-                                             tr("The project has unsaved changes. Save them first?"),
-                                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    const auto answer =
+        QMessageBox::warning(this, tr("Unsaved changes"), tr("The project has unsaved changes. Save them first?"),
+                             QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save) return save();
     return answer == QMessageBox::Discard;
 }
@@ -315,7 +336,8 @@ bool MainWindow::openFile(const QString& path, bool ask)
         addRecent(path);
         QSettings().setValue(QStringLiteral("files/lastDir"), QFileInfo(path).absolutePath());
     }
-    statusBar()->showMessage(tr("Opened %1: %n cube(s)", nullptr, int(doc_.lattice().size())).arg(QFileInfo(path).fileName()), 5000);
+    statusBar()->showMessage(
+        tr("Opened %1: %n cube(s)", nullptr, int(doc_.lattice().size())).arg(QFileInfo(path).fileName()), 5000);
     return true;
 }
 
@@ -327,8 +349,9 @@ bool MainWindow::save()
 
 bool MainWindow::saveAs()
 {
-    QString path = QFileDialog::getSaveFileName(this, tr("Save As"), QSettings().value(QStringLiteral("files/lastDir")).toString(),
-                                                tr("EVMC projects (*.evmc)"));
+    QString path =
+        QFileDialog::getSaveFileName(this, tr("Save As"), QSettings().value(QStringLiteral("files/lastDir")).toString(),
+                                     tr("EVMC projects (*.evmc)"));
     if (path.isEmpty()) return false;
     if (QFileInfo(path).suffix().isEmpty()) path += QLatin1Char('.') + kProjectSuffix;
     return saveTo(path);
@@ -366,7 +389,8 @@ bool MainWindow::exportScriptTo(const QString& path)
         return false;
     }
     QString note;
-    if (doc_.firstIllegalStep() >= 0) note = QLatin1Char(' ') + tr("(step %1 is illegal: run-script stops there)").arg(doc_.firstIllegalStep() + 1);
+    if (doc_.firstIllegalStep() >= 0)
+        note = QLatin1Char(' ') + tr("(step %1 is illegal: run-script stops there)").arg(doc_.firstIllegalStep() + 1);
     statusBar()->showMessage(tr("Exported %1").arg(QFileInfo(path).fileName()) + note, 8000);
     return true;
 }
@@ -389,7 +413,9 @@ void MainWindow::rebuildRecentMenu()
     const QStringList list = QSettings().value(QStringLiteral("files/recent")).toStringList();
     for (int k = 0; k < list.size(); ++k) {
         const QString path = list[k];
-        recentMenu_->addAction(QStringLiteral("&%1 %2").arg(k + 1).arg(QFileInfo(path).fileName()), this, [this, path] { openFile(path); })
+        recentMenu_
+            ->addAction(QStringLiteral("&%1 %2").arg(k + 1).arg(QFileInfo(path).fileName()), this,
+                        [this, path] { openFile(path); })
             ->setToolTip(path);
     }
     recentMenu_->setEnabled(!list.isEmpty());
@@ -397,12 +423,13 @@ void MainWindow::rebuildRecentMenu()
 
 void MainWindow::about()
 {
-    QMessageBox::about(this, tr("About EVMC"),
-                       tr("<h3>EVMC %1</h3><p>ElectroVoxel Mission Control: design lattices of ElectroVoxel cubes, "
-                          "script their pivots and traversals, see every electromagnet each phase switches, and "
-                          "stream the commands to the cubes.</p><p>After Nisser et al., <i>ElectroVoxel: "
-                          "Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots</i> (ICRA 2022).</p>")
-                           .arg(QCoreApplication::applicationVersion()));
+    QMessageBox::about(
+        this, tr("About EVMC"),
+        tr("<h3>EVMC %1</h3><p>ElectroVoxel Mission Control: design lattices of ElectroVoxel cubes, "
+           "script their pivots and traversals, see every electromagnet each phase switches, and "
+           "stream the commands to the cubes.</p><p>After Nisser et al., <i>ElectroVoxel: "
+           "Electromagnetically Actuated Pivoting for Scalable Modular Self-Reconfigurable Robots</i> (ICRA 2022).</p>")
+            .arg(QCoreApplication::applicationVersion()));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e)

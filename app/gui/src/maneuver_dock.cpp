@@ -141,27 +141,35 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
         stepActions_ << a;
         return a;
     };
-    record_ = action(tr("&Record"), QKeySequence(Qt::CTRL | Qt::Key_R),
-                     tr("On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it"),
-                     [this](bool on) { emit recordingChanged(on); });
+    record_ =
+        action(tr("&Record"), QKeySequence(Qt::CTRL | Qt::Key_R),
+               tr("On: a click on a green arrow adds the maneuver after the current step. Off: it only previews it"),
+               [this](bool on) { emit recordingChanged(on); });
     record_->setCheckable(true);
     record_->setChecked(true);
     QAction* del = action(tr("&Delete Steps"), QKeySequence(Qt::CTRL | Qt::Key_Delete), tr("Delete the selected steps"),
                           [this] { report(doc_->deleteSteps(selectedRows())); });
-    QAction* dup = action(tr("D&uplicate Steps"), QKeySequence(Qt::CTRL | Qt::Key_D), tr("Copy the selected steps after the last of them"),
+    QAction* dup = action(tr("D&uplicate Steps"), QKeySequence(Qt::CTRL | Qt::Key_D),
+                          tr("Copy the selected steps after the last of them"),
                           [this] { report(doc_->duplicateSteps(selectedRows())); });
-    QAction* up = action(tr("Move Steps &Up"), QKeySequence(Qt::ALT | Qt::Key_Up), tr("Move the selected steps one place earlier"),
+    QAction* up = action(tr("Move Steps &Up"), QKeySequence(Qt::ALT | Qt::Key_Up),
+                         tr("Move the selected steps one place earlier"),
                          [this] { report(doc_->moveSteps(selectedRows(), -1)); });
-    QAction* down = action(tr("Move Steps Do&wn"), QKeySequence(Qt::ALT | Qt::Key_Down), tr("Move the selected steps one place later"),
-                           [this] { report(doc_->moveSteps(selectedRows(), 1)); });
-    QAction* wait = action(tr("Insert &Wait"), QKeySequence(Qt::CTRL | Qt::Key_T), tr("Wait 0.5 s more before the selected step"),
-                           [this] { report(doc_->insertWait(focusStep(), 0.5)); });
-    QAction* go = action(tr("&Go to Step"), QKeySequence(Qt::CTRL | Qt::Key_G), tr("Show the configuration before the selected step"), [this] {
-        stop();
-        const auto sel = selectedRows();
-        if (sel.empty()) report(tr("no step is selected"));
-        else doc_->setCurrentStep(*sel.begin());
-    });
+    QAction* down =
+        action(tr("Move Steps Do&wn"), QKeySequence(Qt::ALT | Qt::Key_Down),
+               tr("Move the selected steps one place later"), [this] { report(doc_->moveSteps(selectedRows(), 1)); });
+    QAction* wait =
+        action(tr("Insert &Wait"), QKeySequence(Qt::CTRL | Qt::Key_T), tr("Wait 0.5 s more before the selected step"),
+               [this] { report(doc_->insertWait(focusStep(), 0.5)); });
+    QAction* go = action(tr("&Go to Step"), QKeySequence(Qt::CTRL | Qt::Key_G),
+                         tr("Show the configuration before the selected step"), [this] {
+                             stop();
+                             const auto sel = selectedRows();
+                             if (sel.empty())
+                                 report(tr("no step is selected"));
+                             else
+                                 doc_->setCurrentStep(*sel.begin());
+                         });
     del->setObjectName(QStringLiteral("deleteSteps"));
     dup->setObjectName(QStringLiteral("duplicateSteps"));
     up->setObjectName(QStringLiteral("moveStepsUp"));
@@ -174,7 +182,8 @@ ManeuverDock::ManeuverDock(Document* document, Viewport* viewport, QWidget* pare
     layout->addWidget(new QLabel(tr("Steps:"), this));
     // Short labels on the buttons; the menu and the tooltips carry the full names.
     auto* tools = new QGridLayout;
-    const QStringList labels = {tr("Record"), tr("Delete"), tr("Duplicate"), tr("Up"), tr("Down"), tr("Wait"), tr("Go to")};
+    const QStringList labels = {tr("Record"), tr("Delete"), tr("Duplicate"), tr("Up"),
+                                tr("Down"),   tr("Wait"),   tr("Go to")};
     for (int k = 0; k < int(stepActions_.size()); ++k) {
         auto* b = new QToolButton(this);
         b->setDefaultAction(stepActions_[k]);
@@ -323,9 +332,13 @@ void ManeuverDock::rebuildList()
     for (int k = 0; k < int(steps.size()); ++k) {
         const auto& s = steps[k];
         const auto& r = s.request;
-        QString text = tr("%1. %2 about %3 %4").arg(k + 1).arg(doc_->stepName(k)).arg(QLatin1Char(core::axisName(r.axis)))
+        QString text = tr("%1. %2 about %3 %4")
+                           .arg(k + 1)
+                           .arg(doc_->stepName(k))
+                           .arg(QLatin1Char(core::axisName(r.axis)))
                            .arg(QLatin1String(core::directionName(r.direction)));
-        if (const core::ReplayStep* rs = doc_->replayStep(k)) text += QLatin1Char(' ') + tr("on cube %1").arg(rs->maneuver.pivot_id);
+        if (const core::ReplayStep* rs = doc_->replayStep(k))
+            text += QLatin1Char(' ') + tr("on cube %1").arg(rs->maneuver.pivot_id);
         if (s.pause_s > 0) text += QLatin1Char(' ') + tr("(wait %1 s)").arg(s.pause_s);
         if (!s.options.empty()) text += QLatin1Char(' ') + tr("[own timing]");
         auto* item = new QListWidgetItem(text, steps_);
@@ -361,7 +374,8 @@ void ManeuverDock::refreshState()
         f.setBold(k == current);
         item->setFont(f);
         if (item->data(Qt::UserRole).toBool()) continue;
-        item->setForeground(k < current ? palette().color(QPalette::Disabled, QPalette::Text) : palette().color(QPalette::Text));
+        item->setForeground(k < current ? palette().color(QPalette::Disabled, QPalette::Text)
+                                        : palette().color(QPalette::Text));
         item->setIcon(k < current ? style()->standardIcon(QStyle::SP_DialogApplyButton) : QIcon());
     }
     if (current < steps_->count()) steps_->scrollToItem(steps_->item(current));
@@ -390,8 +404,9 @@ void ManeuverDock::showStep()
         duty_->setValue(s.options.duty.value_or(-1));
     }
     if (!valid) {
-        phaseTitle_->setText(doc_->stepCount() == 0 ? tr("The script has no maneuvers: with Record on, click a green arrow.")
-                                                    : tr("Every step has run."));
+        phaseTitle_->setText(doc_->stepCount() == 0
+                                 ? tr("The script has no maneuvers: with Record on, click a green arrow.")
+                                 : tr("Every step has run."));
         return;
     }
     const core::ReplayStep* rs = doc_->replayStep(k);
@@ -416,8 +431,10 @@ void ManeuverDock::showStep()
             it->setText(2, a.polarity > 0 ? QStringLiteral("+1") : QString::number(a.polarity));
             it->setText(3, QString::number(a.duty));
             it->setText(4, roleText(a.role));
-            if (a.polarity > 0) it->setForeground(2, QColor(200, 30, 25));
-            else if (a.polarity < 0) it->setForeground(2, QColor(30, 70, 220));
+            if (a.polarity > 0)
+                it->setForeground(2, QColor(200, 30, 25));
+            else if (a.polarity < 0)
+                it->setForeground(2, QColor(30, 70, 220));
         }
     };
     for (int p = 0; p < 3; ++p) {
@@ -452,7 +469,8 @@ bool ManeuverDock::step()
     }
     if (const core::Refusal* why = doc_->refusal(k)) {
         playing_ = false;
-        emit statusMessage(tr("Stopped before step %1, which is illegal: %2").arg(k + 1).arg(translated(why->message())));
+        emit statusMessage(
+            tr("Stopped before step %1, which is illegal: %2").arg(k + 1).arg(translated(why->message())));
         refreshState();
         return false;
     }

@@ -45,7 +45,8 @@ PlanDialog::PlanDialog(const core::Lattice& start, QWidget* parent) : QDialog(pa
     setWindowTitle(tr("Plan to target"));
     auto* form = new QFormLayout;
     targetBox_ = new QComboBox(this);
-    for (const QFileInfo& f : QDir(QStringLiteral(":/shapes")).entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+    for (const QFileInfo& f :
+         QDir(QStringLiteral(":/shapes")).entryInfoList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
         targetBox_->addItem(tr("Built-in: %1").arg(f.baseName()), f.filePath());
     auto* browseButton = new QPushButton(tr("File..."), this);
     auto* targetRow = new QHBoxLayout;
@@ -161,10 +162,11 @@ void PlanDialog::targetChanged()
     target_ = *r.script;
     const bool sameSize = target_->cubes.size() == start_.size();
     planButton_->setEnabled(sameSize && !worker_.joinable());
-    status_->setText(sameSize ? tr("Target: %1, %n cube(s).", "", static_cast<int>(target_->cubes.size())).arg(targetName_)
-                              : tr("The target has %1 cubes, the configuration %2: they must be equal.")
-                                    .arg(target_->cubes.size())
-                                    .arg(start_.size()));
+    status_->setText(sameSize
+                         ? tr("Target: %1, %n cube(s).", "", static_cast<int>(target_->cubes.size())).arg(targetName_)
+                         : tr("The target has %1 cubes, the configuration %2: they must be equal.")
+                               .arg(target_->cubes.size())
+                               .arg(start_.size()));
 }
 
 void PlanDialog::startPlanning()
@@ -177,7 +179,8 @@ void PlanDialog::startPlanning()
     options.move_cap = cap_->value();
     options.cancel = &cancel_;
     options.progress = [this](const core::PlanProgress& p) {
-        QMetaObject::invokeMethod(this, [this, p] { onProgress(p.matched, p.total, p.maneuvers, p.best_plan); }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this, [this, p] { onProgress(p.matched, p.total, p.maneuvers, p.best_plan); }, Qt::QueuedConnection);
         return !cancel_.load();
     };
     cancel_ = false;
@@ -189,10 +192,13 @@ void PlanDialog::startPlanning()
     status_->setText(tr("Planning..."));
     worker_ = std::thread([this, target, options] {
         core::PlanResult r = core::plan(start_, target, options);
-        QMetaObject::invokeMethod(this, [this, r = std::move(r)]() mutable {
-            planResult_ = std::move(r);
-            onFinished();
-        }, Qt::QueuedConnection);
+        QMetaObject::invokeMethod(
+            this,
+            [this, r = std::move(r)]() mutable {
+                planResult_ = std::move(r);
+                onFinished();
+            },
+            Qt::QueuedConnection);
     });
 }
 
@@ -203,11 +209,13 @@ void PlanDialog::onProgress(int matched, int total, int maneuvers, int bestPlan)
     // Cancel then keeps the shortest so far.
     if (bestPlan > 0) {
         progress_->setValue(total);
-        status_->setText(tr("Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).").arg(bestPlan));
+        status_->setText(
+            tr("Shortening: the best complete plan so far has %1 maneuvers (Cancel keeps it).").arg(bestPlan));
         return;
     }
     progress_->setValue(matched);
-    status_->setText(tr("Planning: %1 of %2 cubes placed, %3 maneuvers so far.").arg(matched).arg(total).arg(maneuvers));
+    status_->setText(
+        tr("Planning: %1 of %2 cubes placed, %3 maneuvers so far.").arg(matched).arg(total).arg(maneuvers));
 }
 
 void PlanDialog::onFinished()
@@ -249,13 +257,21 @@ void PlanDialog::onFinished()
         break;
     case core::PlanStatus::CapReached:
         text = tr("The move cap stopped the plan: %1 of %2 cubes on the target after %3 maneuvers.")
-                   .arg(r.matched).arg(r.total).arg(r.steps.size());
+                   .arg(r.matched)
+                   .arg(r.total)
+                   .arg(r.steps.size());
         break;
     case core::PlanStatus::Stuck:
-        text = tr("No legal way on: %1 of %2 cubes on the target after %3 maneuvers.").arg(r.matched).arg(r.total).arg(r.steps.size());
+        text = tr("No legal way on: %1 of %2 cubes on the target after %3 maneuvers.")
+                   .arg(r.matched)
+                   .arg(r.total)
+                   .arg(r.steps.size());
         break;
     case core::PlanStatus::Cancelled:
-        text = tr("Cancelled after %1 maneuvers; %2 of %3 cubes on the target.").arg(r.steps.size()).arg(r.matched).arg(r.total);
+        text = tr("Cancelled after %1 maneuvers; %2 of %3 cubes on the target.")
+                   .arg(r.steps.size())
+                   .arg(r.matched)
+                   .arg(r.total);
         break;
     case core::PlanStatus::BadInput: break;
     }

@@ -32,10 +32,7 @@ namespace {
 constexpr double kDeg = 180 / 3.14159265358979323846;
 constexpr int kSliderSteps = 1000;
 
-QString outcomeText(preview::Outcome o)
-{
-    return translatedName(preview::outcomeName(o));
-}
+QString outcomeText(preview::Outcome o) { return translatedName(preview::outcomeName(o)); }
 
 QCustomPlot* makePlot(QWidget* parent, const QString& yLabel)
 {
@@ -96,7 +93,8 @@ void addPhaseBands(QCustomPlot* p, const preview::RunResult& r, bool named)
                     text->setPositionAlignment(Qt::AlignTop | Qt::AlignHCenter);
                     text->setText(translatedName(core::phaseName(phase)));
                     text->setFont(QFont(p->font().family(), 7));
-                    text->setColor(QColor(colours[index].red(), colours[index].green(), colours[index].blue()).darker(160));
+                    text->setColor(
+                        QColor(colours[index].red(), colours[index].green(), colours[index].blue()).darker(160));
                     text->setClipToAxisRect(true);
                 }
             }
@@ -126,7 +124,8 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     scope_->addItem(tr("Current maneuver"));
     scope_->addItem(tr("Whole script"));
     speed_ = new QComboBox(this);
-    for (double f : {1.0, 0.5, 0.25, 0.1}) speed_->addItem(f == 1.0 ? tr("Real time") : tr("%1x slow motion").arg(QLocale().toString(1 / f, 'g', 3)), f);
+    for (double f : {1.0, 0.5, 0.25, 0.1})
+        speed_->addItem(f == 1.0 ? tr("Real time") : tr("%1x slow motion").arg(QLocale().toString(1 / f, 'g', 3)), f);
     runButton_ = new QPushButton(tr("Run"), this);
     runButton_->setToolTip(tr("Simulate with ODE: magnet forces from the force model, switched by the phase schedule"));
     playButton_ = new QPushButton(tr("Play"), this);
@@ -176,7 +175,8 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     connect(runButton_, &QPushButton::clicked, this, &PreviewDock::run);
     connect(playButton_, &QPushButton::clicked, this, &PreviewDock::play);
     connect(pauseButton_, &QPushButton::clicked, this, &PreviewDock::pause);
-    connect(speed_, &QComboBox::currentIndexChanged, this, [this](int i) { speed_factor_ = speed_->itemData(i).toDouble(); });
+    connect(speed_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { speed_factor_ = speed_->itemData(i).toDouble(); });
     connect(slider_, &QSlider::sliderMoved, this, [this](int v) {
         if (!result_) return;
         const double t0 = preview::runStart(*result_), t1 = preview::runEnd(*result_);
@@ -212,7 +212,10 @@ void PreviewDock::setScript(const core::Script& script, int currentStep)
 const core::Script& PreviewDock::script() const { return doc_ ? doc_->script() : script_; }
 int PreviewDock::currentStep() const { return doc_ ? doc_->currentStep() : currentStep_; }
 
-void PreviewDock::setEnvironment(preview::Environment e) { environment_->setCurrentIndex(environment_->findData(int(e))); }
+void PreviewDock::setEnvironment(preview::Environment e)
+{
+    environment_->setCurrentIndex(environment_->findData(int(e)));
+}
 void PreviewDock::setWholeScript(bool whole) { scope_->setCurrentIndex(whole ? 1 : 0); }
 void PreviewDock::setSpeed(double f)
 {
@@ -233,7 +236,8 @@ void PreviewDock::run()
     auto out = std::make_shared<preview::RunResult>();
     pending_ = out;
     const core::Script script = this->script(); // the worker thread needs its own
-    worker_ = QThread::create([out, script, cfg, opt] { *out = preview::simulateScript(script, cfg, preview::paperForceLaw(), opt); });
+    worker_ = QThread::create(
+        [out, script, cfg, opt] { *out = preview::simulateScript(script, cfg, preview::paperForceLaw(), opt); });
     connect(worker_, &QThread::finished, this, &PreviewDock::onWorkerDone);
     status_->setText(tr("Simulating..."));
     updateButtons();
@@ -265,7 +269,8 @@ void PreviewDock::showResult()
         caught += m.ok() ? 1 : 0;
         QString outcome = outcomeText(m.outcome);
         if (!m.ok() && m.reason) outcome += QStringLiteral(": ") + translated(*m.reason);
-        const QString cells[5] = {locale.toString(m.step + 1), locale.toString(m.cube_id), outcome, seconds(m.arrival_s), seconds(m.caught_s)};
+        const QString cells[5] = {locale.toString(m.step + 1), locale.toString(m.cube_id), outcome,
+                                  seconds(m.arrival_s), seconds(m.caught_s)};
         for (int c = 0; c < 5; ++c) {
             auto* item = new QTableWidgetItem(cells[c]);
             if (c == 2) item->setToolTip(outcome);
@@ -277,8 +282,8 @@ void PreviewDock::showResult()
     results_->setVisible(!r.maneuvers.empty());
     // As tall as its rows (up to five), so the plots below keep the rest.
     const int rows = std::min(5, results_->rowCount());
-    results_->setFixedHeight(results_->horizontalHeader()->sizeHint().height() + rows * results_->verticalHeader()->defaultSectionSize() +
-                             2 * results_->frameWidth());
+    results_->setFixedHeight(results_->horizontalHeader()->sizeHint().height() +
+                             rows * results_->verticalHeader()->defaultSectionSize() + 2 * results_->frameWidth());
     QString summary = tr("Caught: %1 of %2.").arg(locale.toString(caught), locale.toString(int(r.maneuvers.size())));
     if (r.error) summary += QLatin1Char(' ') + translated(*r.error);
     status_->setText(summary);
@@ -297,7 +302,8 @@ void PreviewDock::showResult()
     angle->setName(tr("hinge angle"));
     angle->setPen(QPen(QColor(31, 119, 180), 2));
     const QString roleNames[4] = {tr("launch"), tr("hinge"), tr("hold"), tr("catch")};
-    const QColor roleColours[4] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189), QColor(255, 127, 14)};
+    const QColor roleColours[4] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189),
+                                   QColor(255, 127, 14)};
     QCPGraph* force[4];
     for (int k = 0; k < 4; ++k) {
         force[k] = forcePlot_->addGraph();
@@ -323,7 +329,8 @@ void PreviewDock::showResult()
     // Pairs that never switched on stay out of the legend.
     for (int k = 3; k >= 0; --k) {
         bool used = false;
-        for (auto it = force[k]->data()->constBegin(); it != force[k]->data()->constEnd() && !used; ++it) used = !std::isnan(it->value) && it->value != 0;
+        for (auto it = force[k]->data()->constBegin(); it != force[k]->data()->constEnd() && !used; ++it)
+            used = !std::isnan(it->value) && it->value != 0;
         if (!used) forcePlot_->removeGraph(force[k]);
     }
     for (QCustomPlot* p : {anglePlot_, forcePlot_}) {
@@ -422,6 +429,9 @@ int PreviewDock::forcePointCount() const
     return n;
 }
 
-QString PreviewDock::statusText() const { return (QStringList{status_->text()} + statusLines_).join(QLatin1Char('\n')); }
+QString PreviewDock::statusText() const
+{
+    return (QStringList{status_->text()} + statusLines_).join(QLatin1Char('\n'));
+}
 
 } // namespace evmc::app

@@ -44,7 +44,8 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     ids_ = new QCheckBox(tr("Show cube IDs"), this);
     magnets_ = new QCheckBox(tr("Show magnet IDs and polarities"), this);
     requirements_ = new QCheckBox(tr("Show occupancy requirements"), this);
-    requirements_->setToolTip(tr("For the maneuver under the mouse or the script's next one: green cells must be empty, amber cells occupied"));
+    requirements_->setToolTip(tr(
+        "For the maneuver under the mouse or the script's next one: green cells must be empty, amber cells occupied"));
     ids_->setChecked(s.value(QLatin1String(keys::ids), false).toBool());
     magnets_->setChecked(s.value(QLatin1String(keys::magnets), false).toBool());
     requirements_->setChecked(s.value(QLatin1String(keys::requirements), true).toBool());
@@ -63,7 +64,8 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     fidelity_ = new QComboBox(this);
     fidelity_->addItem(tr("Detailed (frame, connectors, magnets)"), int(Fidelity::Detailed));
     fidelity_->addItem(tr("Proxy (plain cubes, fastest)"), int(Fidelity::Proxy));
-    fidelity_->setCurrentIndex(s.value(QLatin1String(keys::fidelity), int(Fidelity::Detailed)).toInt() == int(Fidelity::Proxy) ? 1 : 0);
+    fidelity_->setCurrentIndex(
+        s.value(QLatin1String(keys::fidelity), int(Fidelity::Detailed)).toInt() == int(Fidelity::Proxy) ? 1 : 0);
     form->addRow(tr("Render fidelity:"), fidelity_);
 
     language_ = new QComboBox(this);
@@ -77,13 +79,22 @@ SettingsDock::SettingsDock(QWidget* parent) : QWidget(parent)
     layout->addStretch(1);
 
     auto save = [](const char* key, const QVariant& v) { QSettings().setValue(QLatin1String(key), v); };
-    connect(ids_, &QCheckBox::toggled, this, [this, save](bool on) { save(keys::ids, on); emit showCubeIdsChanged(on); });
-    connect(magnets_, &QCheckBox::toggled, this, [this, save](bool on) { save(keys::magnets, on); emit showMagnetsChanged(on); });
+    connect(ids_, &QCheckBox::toggled, this, [this, save](bool on) {
+        save(keys::ids, on);
+        emit showCubeIdsChanged(on);
+    });
+    connect(magnets_, &QCheckBox::toggled, this, [this, save](bool on) {
+        save(keys::magnets, on);
+        emit showMagnetsChanged(on);
+    });
     connect(requirements_, &QCheckBox::toggled, this, [this, save](bool on) {
         save(keys::requirements, on);
         emit showRequirementsChanged(on);
     });
-    connect(speed_, &QDoubleSpinBox::valueChanged, this, [this, save](double v) { save(keys::speed, v); emit animationSpeedChanged(v); });
+    connect(speed_, &QDoubleSpinBox::valueChanged, this, [this, save](double v) {
+        save(keys::speed, v);
+        emit animationSpeedChanged(v);
+    });
     connect(fidelity_, &QComboBox::currentIndexChanged, this, [this, save](int) {
         save(keys::fidelity, int(fidelity()));
         emit fidelityChanged(fidelity());

@@ -43,7 +43,11 @@ Viewport::Viewport(Document* document, QWidget* parent) : QOpenGLWidget(parent),
         rebuildArrows();
         update();
     });
-    connect(doc_, &Document::scriptChanged, this, [this] { fittedOnce_ = false; autoFit_ = true; fitToView(); });
+    connect(doc_, &Document::scriptChanged, this, [this] {
+        fittedOnce_ = false;
+        autoFit_ = true;
+        fitToView();
+    });
     connect(doc_, &Document::currentStepChanged, this, [this](int previous, int current, bool animate) {
         if (flying_) return;
         frozen_ = false;
@@ -67,10 +71,7 @@ void Viewport::setShownStep(int step)
     emit shownStepChanged(step);
 }
 
-Viewport::~Viewport()
-{
-    releaseGl();
-}
+Viewport::~Viewport() { releaseGl(); }
 
 void Viewport::releaseGl()
 {
@@ -88,10 +89,26 @@ void Viewport::initializeGL()
     if (!glReady_) emit statusMessage(glError_);
 }
 
-void Viewport::setFidelity(Fidelity f) { view_.fidelity = f; update(); }
-void Viewport::setShowCubeIds(bool on) { overlay_.cubeIds = on; update(); }
-void Viewport::setShowMagnets(bool on) { overlay_.magnetIds = on; update(); }
-void Viewport::setShowRequirements(bool on) { showRequirements_ = on; update(); }
+void Viewport::setFidelity(Fidelity f)
+{
+    view_.fidelity = f;
+    update();
+}
+void Viewport::setShowCubeIds(bool on)
+{
+    overlay_.cubeIds = on;
+    update();
+}
+void Viewport::setShowMagnets(bool on)
+{
+    overlay_.magnetIds = on;
+    update();
+}
+void Viewport::setShowRequirements(bool on)
+{
+    showRequirements_ = on;
+    update();
+}
 void Viewport::setAnimationSpeed(double factor) { speed_ = std::max(0.0, factor); }
 
 void Viewport::setMode(Mode m)
@@ -126,7 +143,8 @@ void Viewport::fitToView()
 {
     autoFit_ = true;
     const core::Lattice& l = animation_ ? animationLattice_ : doc_->lattice();
-    if (auto b = l.bounds()) camera_.fit(toVector(b->first), toVector(b->second), float(width()) / float(std::max(1, height())));
+    if (auto b = l.bounds())
+        camera_.fit(toVector(b->first), toVector(b->second), float(width()) / float(std::max(1, height())));
     fittedOnce_ = true;
     rebuildArrows();
     update();
@@ -187,14 +205,18 @@ int Viewport::arrowAt(const QPointF& p) const
 
 QString Viewport::arrowText(const Arrow& a) const
 {
-    const QString what = tr("cube %1 about %2 %3")
-                             .arg(a.request.cube_id)
-                             .arg(QLatin1Char(core::axisName(a.request.axis)))
-                             .arg(a.request.direction == core::Direction::CCW ? tr("counter-clockwise") : tr("clockwise"));
+    const QString what =
+        tr("cube %1 about %2 %3")
+            .arg(a.request.cube_id)
+            .arg(QLatin1Char(core::axisName(a.request.axis)))
+            .arg(a.request.direction == core::Direction::CCW ? tr("counter-clockwise") : tr("clockwise"));
     if (a.resolution.ok()) {
         const auto& m = *a.resolution.maneuver;
         return m.kind == core::ManeuverKind::Pivot ? tr("%1: pivot (180 degrees) on cube %2").arg(what).arg(m.pivot_id)
-                                                   : tr("%1: traversal (90 degrees) along cube %2 to cube %3").arg(what).arg(m.pivot_id).arg(m.destination_id);
+                                                   : tr("%1: traversal (90 degrees) along cube %2 to cube %3")
+                                                         .arg(what)
+                                                         .arg(m.pivot_id)
+                                                         .arg(m.destination_id);
     }
     return tr("%1: not possible: %2").arg(what, translated(a.resolution.refusal->message()));
 }
@@ -231,8 +253,9 @@ core::Resolution Viewport::runManeuver(const core::ManeuverRequest& request)
         return r;
     }
     const auto& m = *r.maneuver;
-    const QString what = m.kind == core::ManeuverKind::Pivot ? tr("Pivot of cube %1 on cube %2").arg(m.cube_id).arg(m.pivot_id)
-                                                             : tr("Traversal of cube %1 along cube %2").arg(m.cube_id).arg(m.pivot_id);
+    const QString what = m.kind == core::ManeuverKind::Pivot
+                             ? tr("Pivot of cube %1 on cube %2").arg(m.cube_id).arg(m.pivot_id)
+                             : tr("Traversal of cube %1 along cube %2").arg(m.cube_id).arg(m.pivot_id);
     emit statusMessage(recording_ ? tr("%1: recorded as step %2").arg(what).arg(doc_->currentStep())
                                   : tr("%1: preview only, recording is off (the script is unchanged)").arg(what));
     if (speed_ <= 0) {
@@ -244,7 +267,8 @@ core::Resolution Viewport::runManeuver(const core::ManeuverRequest& request)
     return r;
 }
 
-void Viewport::startAnimation(const core::ResolvedManeuver& m, const core::MagnetPlan& plan, const core::Lattice& before)
+void Viewport::startAnimation(const core::ResolvedManeuver& m, const core::MagnetPlan& plan,
+                              const core::Lattice& before)
 {
     animation_.emplace(m, plan);
     animationLattice_ = before;
@@ -342,7 +366,8 @@ void Viewport::paintGL()
     bool requirementsShown = false;
     if (showRequirements_ && !animation_) {
         const core::ResolvedManeuver* m = nullptr;
-        if (hoveredArrow_ >= 0 && arrows_[hoveredArrow_].resolution.ok()) m = &*arrows_[hoveredArrow_].resolution.maneuver;
+        if (hoveredArrow_ >= 0 && arrows_[hoveredArrow_].resolution.ok())
+            m = &*arrows_[hoveredArrow_].resolution.maneuver;
         else {
             // The selected step when it is the one shown, otherwise the current step.
             const auto& sel = doc_->selectedSteps();
@@ -355,7 +380,8 @@ void Viewport::paintGL()
             v.mustBeOccupied = m->required_occupied;
         }
     }
-    if (hoveredArrow_ >= 0 && !arrows_[hoveredArrow_].resolution.ok()) v.blocking = arrows_[hoveredArrow_].resolution.refusal->blocking_cells;
+    if (hoveredArrow_ >= 0 && !arrows_[hoveredArrow_].resolution.ok())
+        v.blocking = arrows_[hoveredArrow_].resolution.refusal->blocking_cells;
     for (const auto& [id, pose] : poseOverrides_) v.unanchored.insert(id);
     if (animation_) v.unanchored.clear();
     Scene scene = buildScene(lattice, v);
@@ -394,10 +420,12 @@ void Viewport::paintGL()
             const QColor c = QColor::fromRgbF(colours[k].x(), colours[k].y(), colours[k].z());
             const QRect sw(r.left() + 6, r.top() + 4 + k * fm.height() + 2, box, box);
             p.setPen(QPen(c, 2));
-            p.setBrush(QColor::fromRgbF(colours[k].x() * 0.35f + 0.12f, colours[k].y() * 0.35f + 0.14f, colours[k].z() * 0.35f + 0.16f));
+            p.setBrush(QColor::fromRgbF(colours[k].x() * 0.35f + 0.12f, colours[k].y() * 0.35f + 0.14f,
+                                        colours[k].z() * 0.35f + 0.16f));
             p.drawRect(sw);
             p.setPen(Qt::white);
-            p.drawText(QRect(sw.right() + 6, r.top() + 4 + k * fm.height(), w + 4, fm.height()), Qt::AlignVCenter | Qt::AlignLeft, items[k]);
+            p.drawText(QRect(sw.right() + 6, r.top() + 4 + k * fm.height(), w + 4, fm.height()),
+                       Qt::AlignVCenter | Qt::AlignLeft, items[k]);
         }
     }
     if (!glReady_) {
@@ -431,7 +459,8 @@ void Viewport::mouseMoveEvent(QMouseEvent* e)
     lastPos_ = pos;
     if (dragButton_ != Qt::NoButton && (pos - pressPos_).manhattanLength() > 3) dragged_ = true;
     if (dragged_) autoFit_ = false;
-    if (dragged_ && (dragButton_ == Qt::MiddleButton || (dragButton_ == Qt::RightButton && (e->modifiers() & Qt::ShiftModifier)))) {
+    if (dragged_ &&
+        (dragButton_ == Qt::MiddleButton || (dragButton_ == Qt::RightButton && (e->modifiers() & Qt::ShiftModifier)))) {
         camera_.pan(float(d.x()), float(d.y()), size());
         rebuildArrows();
         update();
@@ -493,8 +522,10 @@ void Viewport::mouseReleaseEvent(QMouseEvent* e)
     }
     std::set<int> sel = (e->modifiers() & Qt::ControlModifier) ? view_.selected : std::set<int>{};
     if (hit) {
-        if (sel.contains(hit->id)) sel.erase(hit->id);
-        else sel.insert(hit->id);
+        if (sel.contains(hit->id))
+            sel.erase(hit->id);
+        else
+            sel.insert(hit->id);
         emit statusMessage(tr("Cube %1 at %2").arg(hit->id).arg(QString::fromStdString(core::toString(hit->cell))));
     }
     setSelection(sel);
@@ -552,8 +583,10 @@ bool Viewport::event(QEvent* e)
     if (e->type() == QEvent::ToolTip) {
         auto* help = static_cast<QHelpEvent*>(e);
         const int arrow = arrowAt(help->pos());
-        if (arrow >= 0) QToolTip::showText(help->globalPos(), arrowText(arrows_[arrow]), this);
-        else QToolTip::hideText();
+        if (arrow >= 0)
+            QToolTip::showText(help->globalPos(), arrowText(arrows_[arrow]), this);
+        else
+            QToolTip::hideText();
         return true;
     }
     return QOpenGLWidget::event(e);

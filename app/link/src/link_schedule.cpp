@@ -44,14 +44,16 @@ LinkSchedule buildLinkSchedule(const core::Script& script, int slot_ms, std::opt
     const core::ScheduleResult sched = core::commandSchedule(r);
     LinkSchedule out;
     if (!r.ok()) {
-        out.errors << Text::tr("step %1 of the script is illegal; only complete scripts are sent").arg(r.failed_index + 1);
+        out.errors
+            << Text::tr("step %1 of the script is illegal; only complete scripts are sent").arg(r.failed_index + 1);
         out.illegal_step = true;
         return out;
     }
     if (!sched.unaddressable_cubes.empty()) {
         QStringList ids;
         for (int id : sched.unaddressable_cubes) ids << QString::number(id);
-        out.errors << Text::tr("cube IDs above 511 cannot be addressed by the 16-bit command: %1").arg(ids.join(QStringLiteral(", ")));
+        out.errors << Text::tr("cube IDs above 511 cannot be addressed by the 16-bit command: %1")
+                          .arg(ids.join(QStringLiteral(", ")));
         return out;
     }
     std::vector<core::TimedCommand> commands;

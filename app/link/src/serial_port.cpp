@@ -35,7 +35,8 @@ bool SerialPort::open()
     // DTR: raising it resets a Nano (its bootloader then runs for 1-2 s); a pty has no modem
     // lines and refuses the ioctl, which is not an error for us.
     if (!port_.setDataTerminalReady(settings_.dtr)) {
-        emit notice(Text::tr("%1: DTR cannot be set (%2); carrying on without it").arg(settings_.path, port_.errorString()));
+        emit notice(
+            Text::tr("%1: DTR cannot be set (%2); carrying on without it").arg(settings_.path, port_.errorString()));
         port_.clearError();
     }
     return true;
@@ -50,7 +51,7 @@ QString SerialPort::openErrorText(const QString& path, QSerialPort::SerialPortEr
         // Serial devices belong to the group "dialout" on Debian and Ubuntu; say which group this
         // one has when it is another.
         QString group_name = QStringLiteral("dialout");
-        struct stat st{};
+        struct stat st {};
         if (::stat(native.constData(), &st) == 0 && st.st_gid != 0)
             if (const struct group* g = ::getgrgid(st.st_gid)) group_name = QString::fromLocal8Bit(g->gr_name);
         return Text::tr("cannot open %1: permission denied. Add your user to the group '%2' "
@@ -86,20 +87,19 @@ void SerialPort::onError(QSerialPort::SerialPortError e)
     switch (e) {
     case QSerialPort::NoError:
     case QSerialPort::TimeoutError:
-    case QSerialPort::UnsupportedOperationError:  // DTR on a pty
-    case QSerialPort::OpenError:                  // reported by open() itself
-    case QSerialPort::NotOpenError:
-        return;
-    default:
-        break;
+    case QSerialPort::UnsupportedOperationError: // DTR on a pty
+    case QSerialPort::OpenError:                 // reported by open() itself
+    case QSerialPort::NotOpenError: return;
+    default: break;
     }
     if (failed_ || !port_.isOpen()) return;
     failed_ = true;
     // QSerialPort's own text for a vanished pty is "Inappropriate ioctl for device": say what
     // happened first, keep its text for the details.
-    error_ = e == QSerialPort::ResourceError || e == QSerialPort::ReadError || e == QSerialPort::WriteError
-                 ? Text::tr("%1 went away (unplugged, or its other end closed): %2").arg(settings_.path, port_.errorString())
-                 : Text::tr("%1: %2").arg(settings_.path, port_.errorString());
+    error_ =
+        e == QSerialPort::ResourceError || e == QSerialPort::ReadError || e == QSerialPort::WriteError
+            ? Text::tr("%1 went away (unplugged, or its other end closed): %2").arg(settings_.path, port_.errorString())
+            : Text::tr("%1: %2").arg(settings_.path, port_.errorString());
     // Close first: a ReadError on a dead pty repeats for as long as the descriptor stays open.
     port_.close();
     emit failed(error_);

@@ -36,7 +36,8 @@ TransmitterLink::TransmitterLink(std::unique_ptr<Port> port, LinkOptions options
     connect(port_.get(), &Port::readyRead, this, &TransmitterLink::onReadyRead);
     connect(port_.get(), &Port::failed, this, [this](const QString& m) { fail(Text::tr("lost the port: %1").arg(m)); });
     connect(port_.get(), &Port::notice, this, [this](const QString& m) { log(false, m); });
-    connect(port_.get(), &Port::bytesWritten, this, [this](qint64) { stall_since_ms_ = port_->bytesToWrite() > 0 ? nowMs() : -1; });
+    connect(port_.get(), &Port::bytesWritten, this,
+            [this](qint64) { stall_since_ms_ = port_->bytesToWrite() > 0 ? nowMs() : -1; });
     clock_.start();
 }
 
@@ -67,7 +68,7 @@ void TransmitterLink::open()
     status_.reset();
     stall_since_ms_ = -1;
     if (!port_->open()) {
-        state_ = State::Closed;  // so that fail() reports it
+        state_ = State::Closed; // so that fail() reports it
         setState(State::Connecting);
         fail(port_->errorString());
         return;
@@ -96,7 +97,7 @@ void TransmitterLink::close()
 
 void TransmitterLink::fail(const QString& message)
 {
-    if (state_ == State::Failed || state_ == State::Closed || giving_up_) return;  // one error per failure
+    if (state_ == State::Failed || state_ == State::Closed || giving_up_) return; // one error per failure
     giving_up_ = true;
     const bool was_streaming = state_ == State::Streaming;
     const bool device_may_run = state_ == State::Ready || state_ == State::Streaming;
@@ -134,7 +135,10 @@ void TransmitterLink::abortBeforeLettingGo()
         ++stats_.aborts_before_letting_go;
         port_->flushOutput(50);
     }
-    if (written > 0) log(true, Text::tr("ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)").arg(seq).arg(written));
+    if (written > 0)
+        log(true, Text::tr("ABORT seq %1 written %2 times before letting go of the port (not waiting for its answer)")
+                      .arg(seq)
+                      .arg(written));
 }
 
 void TransmitterLink::recordCopy(std::uint8_t seq)
@@ -165,8 +169,14 @@ bool TransmitterLink::resend(InFlight& f, bool damaged)
     }
     f.sent_ms = nowMs();
     recordCopy(f.seq);
-    log(true, damaged ? Text::tr("%1 seq %2 sent again: the transmitter got it damaged (try %3)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.seq).arg(f.tries)
-                      : Text::tr("%1 seq %2 sent again: no answer (try %3)").arg(QString::fromLatin1(messageTypeName(f.frame.type))).arg(f.seq).arg(f.tries));
+    log(true, damaged ? Text::tr("%1 seq %2 sent again: the transmitter got it damaged (try %3)")
+                            .arg(QString::fromLatin1(messageTypeName(f.frame.type)))
+                            .arg(f.seq)
+                            .arg(f.tries)
+                      : Text::tr("%1 seq %2 sent again: no answer (try %3)")
+                            .arg(QString::fromLatin1(messageTypeName(f.frame.type)))
+                            .arg(f.seq)
+                            .arg(f.tries));
     return true;
 }
 
@@ -176,8 +186,10 @@ QString TransmitterLink::unansweredText(const InFlight& f) const
     const int bad_answers = stats_.bad_frames_received - f.bad_answers_at_first_send;
     if (f.damaged == 0 && bad_answers == 0)
         return Text::tr("the transmitter does not answer (%1 sent %2 times, no reply)").arg(type).arg(f.tries);
-    return Text::tr("the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies damaged, "
-                    "%4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)")
+    return Text::tr(
+               "the line to the transmitter damages data: %1 was sent %2 times; the transmitter got %3 of the copies "
+               "damaged, "
+               "%4 damaged answers came back, and %5 copies had no answer at all (check the cable and the baud rate)")
         .arg(type)
         .arg(f.tries)
         .arg(f.damaged)
@@ -207,7 +219,7 @@ bool TransmitterLink::writeWire(const QByteArray& wire)
 bool TransmitterLink::transmit(const Outgoing& o, bool urgent)
 {
     std::uint8_t buf[kMaxWireFrame];
-    if (next_seq_ == 0) next_seq_ = 1;  // seq 0 is what a NAK for an unreadable frame carries
+    if (next_seq_ == 0) next_seq_ = 1; // seq 0 is what a NAK for an unreadable frame carries
     const std::uint8_t seq = next_seq_;
     const std::size_t n = encodeFrame(o.type, seq, reinterpret_cast<const std::uint8_t*>(o.payload.constData()),
                                       static_cast<std::uint8_t>(o.payload.size()), buf, sizeof buf);
@@ -250,11 +262,13 @@ void TransmitterLink::sendUrgent(std::uint8_t type)
 bool TransmitterLink::startStream(const LinkSchedule& schedule, bool trigger)
 {
     if (state_ != State::Ready) {
-        emit errorOccurred(state_ == State::Streaming ? Text::tr("a schedule is already running") : Text::tr("the transmitter is not connected"));
+        emit errorOccurred(state_ == State::Streaming ? Text::tr("a schedule is already running")
+                                                      : Text::tr("the transmitter is not connected"));
         return false;
     }
     if (!schedule.ok() || schedule.entries.empty()) {
-        emit errorOccurred(schedule.ok() ? Text::tr("the schedule has no commands") : schedule.errors.join(QStringLiteral("; ")));
+        emit errorOccurred(schedule.ok() ? Text::tr("the schedule has no commands")
+                                         : schedule.errors.join(QStringLiteral("; ")));
         return false;
     }
     schedule_ = schedule;
@@ -298,7 +312,8 @@ void TransmitterLink::onReadyRead()
     const QByteArray bytes = port_->readAll();
     for (char c : bytes) {
         const auto r = decoder_.push(static_cast<std::uint8_t>(c));
-        if (r == FrameDecoder::kFrameReady) onFrame(decoder_.frame());
+        if (r == FrameDecoder::kFrameReady)
+            onFrame(decoder_.frame());
         else if (r == FrameDecoder::kFrameRejected) {
             ++stats_.bad_frames_received;
             log(false, Text::tr("damaged frame received (error %1), dropped").arg(decoder_.lastError()));
@@ -318,7 +333,8 @@ void TransmitterLink::onFrame(const Frame& f)
         if (copies_.empty()) return;
         const std::uint8_t seq = copies_.front();
         copies_.pop_front();
-        const auto damaged = std::find_if(in_flight_.begin(), in_flight_.end(), [&](const InFlight& x) { return x.seq == seq; });
+        const auto damaged =
+            std::find_if(in_flight_.begin(), in_flight_.end(), [&](const InFlight& x) { return x.seq == seq; });
         if (damaged == in_flight_.end()) return;
         if (damaged->damaged >= options_.damaged_retries) return fail(unansweredText(*damaged));
         resend(*damaged, true);
@@ -337,12 +353,12 @@ void TransmitterLink::onFrame(const Frame& f)
             stale.frame = ping;
             stale.seq = f.seq;
             stale.sent_ms = nowMs();
-            stale.tries = 2;  // no round-trip sample from it
+            stale.tries = 2; // no round-trip sample from it
             in_flight_.push_back(stale);
             it = in_flight_.end() - 1;
         }
     }
-    if (it == in_flight_.end()) return;  // a late answer to a frame already given up or answered
+    if (it == in_flight_.end()) return; // a late answer to a frame already given up or answered
     const InFlight sent = *it;
     in_flight_.erase(it);
 
@@ -350,7 +366,7 @@ void TransmitterLink::onFrame(const Frame& f)
         AckPayload a{};
         if (!readAck(f.payload, f.length, &a)) return;
         ++stats_.acks;
-        if (sent.tries == 1) {  // Karn: only unambiguous samples
+        if (sent.tries == 1) { // Karn: only unambiguous samples
             stats_.last_round_trip_ms = static_cast<double>(nowMs() - sent.sent_ms);
             emit roundTrip(stats_.last_round_trip_ms);
         }
@@ -367,9 +383,7 @@ void TransmitterLink::onFrame(const Frame& f)
         case kMsgClear:
             if (phase_ == Phase::Clearing) phase_ = Phase::Loading;
             break;
-        case kMsgSchedule:
-            stats_.entries_sent += sent.frame.entries;
-            break;
+        case kMsgSchedule: stats_.entries_sent += sent.frame.entries; break;
         case kMsgArm:
             if (phase_ == Phase::Loading) phase_ = Phase::Armed;
             break;
@@ -377,8 +391,7 @@ void TransmitterLink::onFrame(const Frame& f)
             updateFromDevice(a.state, a.free_entries, a.flags, a.slot);
             if (phase_ == Phase::Aborting) finishStream(false, Text::tr("aborted: every magnet switched off"));
             return pump();
-        default:
-            break;
+        default: break;
         }
         updateFromDevice(a.state, a.free_entries, a.flags, a.slot);
     } else if (f.type == kMsgNak) {
@@ -387,9 +400,10 @@ void TransmitterLink::onFrame(const Frame& f)
         ++stats_.naks;
         device_free_ = n.free_entries;
         if (n.reason == kNakQueueFull && sent.frame.type == kMsgSchedule) {
-            next_entry_ -= static_cast<std::size_t>(sent.frame.entries);  // sent again when there is room
+            next_entry_ -= static_cast<std::size_t>(sent.frame.entries); // sent again when there is room
         } else {
-            const QString m = Text::tr("the transmitter refused %1: %2").arg(QString::fromLatin1(messageTypeName(sent.frame.type)), nakReasonText(n.reason));
+            const QString m = Text::tr("the transmitter refused %1: %2")
+                                  .arg(QString::fromLatin1(messageTypeName(sent.frame.type)), nakReasonText(n.reason));
             emit errorOccurred(m);
             if (state_ == State::Streaming && phase_ != Phase::Aborting) {
                 queue_.clear();
@@ -411,7 +425,8 @@ void TransmitterLink::onFrame(const Frame& f)
     pump();
 }
 
-void TransmitterLink::updateFromDevice(std::uint8_t state, std::uint8_t free_entries, std::uint8_t flags, std::uint16_t slot)
+void TransmitterLink::updateFromDevice(std::uint8_t state, std::uint8_t free_entries, std::uint8_t flags,
+                                       std::uint16_t slot)
 {
     device_free_ = free_entries;
     device_state_ = state;
@@ -423,27 +438,38 @@ void TransmitterLink::updateFromDevice(std::uint8_t state, std::uint8_t free_ent
     }
     emit progress(stats_.entries_sent, stats_.entries_total, stats_.slot, schedule_.total_slots);
     if (seen_running_ && state == kStateIdle && phase_ == Phase::Running) {
-        const auto due = std::count_if(schedule_.entries.begin(), schedule_.entries.end(), [&](const ScheduleEntry& e) { return e.slot < slot; });
+        const auto due = std::count_if(schedule_.entries.begin(), schedule_.entries.end(),
+                                       [&](const ScheduleEntry& e) { return e.slot < slot; });
         const int not_sent = stats_.entries_total - static_cast<int>(due);
-        if (flags & kFlagFinished) finishStream(true, Text::tr("schedule completed: %1 commands in %2 slots").arg(stats_.entries_total).arg(slot));
+        if (flags & kFlagFinished)
+            finishStream(true,
+                         Text::tr("schedule completed: %1 commands in %2 slots").arg(stats_.entries_total).arg(slot));
         else if (flags & kFlagRadioFault)
-            finishStream(false, Text::tr("the transmitter's radio failed (a send was not confirmed) at slot %1: the run was stopped, "
-                                         "%2 of %3 commands not sent; the cubes switch off by their watchdog")
-                                    .arg(slot)
-                                    .arg(not_sent)
-                                    .arg(stats_.entries_total));
+            finishStream(
+                false,
+                Text::tr("the transmitter's radio failed (a send was not confirmed) at slot %1: the run was stopped, "
+                         "%2 of %3 commands not sent; the cubes switch off by their watchdog")
+                    .arg(slot)
+                    .arg(not_sent)
+                    .arg(stats_.entries_total));
         else if (flags & kFlagStalled)
-            finishStream(false, Text::tr("the transmitter stopped the run at slot %1: it was itself stalled for 1 s or more and could not hear the host; "
+            finishStream(false, Text::tr("the transmitter stopped the run at slot %1: it was itself stalled for 1 s or "
+                                         "more and could not hear the host; "
                                          "%2 of %3 commands not sent")
                                     .arg(slot)
                                     .arg(not_sent)
                                     .arg(stats_.entries_total));
         else if (flags & kFlagHostLost)
-            finishStream(false, Text::tr("the transmitter stopped the run at slot %1: it stopped hearing the host; %2 of %3 commands not sent")
+            finishStream(false, Text::tr("the transmitter stopped the run at slot %1: it stopped hearing the host; %2 "
+                                         "of %3 commands not sent")
                                     .arg(slot)
                                     .arg(not_sent)
                                     .arg(stats_.entries_total));
-        else finishStream(false, Text::tr("the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent").arg(slot).arg(not_sent).arg(stats_.entries_total));
+        else
+            finishStream(false, Text::tr("the run was stopped at the transmitter (slot %1); %2 of %3 commands not sent")
+                                    .arg(slot)
+                                    .arg(not_sent)
+                                    .arg(stats_.entries_total));
     }
 }
 
@@ -461,16 +487,22 @@ void TransmitterLink::onTick()
     if (!port_->isOpen()) return;
     const qint64 now = nowMs();
     if (port_->bytesToWrite() > 0) {
-        if (stall_since_ms_ < 0) stall_since_ms_ = now;
+        if (stall_since_ms_ < 0)
+            stall_since_ms_ = now;
         else if (now - stall_since_ms_ >= options_.write_stall_ms)
-            return fail(Text::tr("%1 does not take data: %2 bytes waiting for %3 ms").arg(port_->name()).arg(port_->bytesToWrite()).arg(now - stall_since_ms_));
+            return fail(Text::tr("%1 does not take data: %2 bytes waiting for %3 ms")
+                            .arg(port_->name())
+                            .arg(port_->bytesToWrite())
+                            .arg(now - stall_since_ms_));
     } else {
         stall_since_ms_ = -1;
     }
 
     if (state_ == State::Connecting) {
         if (now - connect_started_ms_ >= options_.boot_wait_ms)
-            return fail(Text::tr("no answer from the transmitter on %1 within %2 s").arg(port_->name()).arg(options_.boot_wait_ms / 1000.0));
+            return fail(Text::tr("no answer from the transmitter on %1 within %2 s")
+                            .arg(port_->name())
+                            .arg(options_.boot_wait_ms / 1000.0));
         // The Nano is in its bootloader for 1-2 s after the open: ping until it answers. Old pings
         // are not sent again; a new one (new seq) replaces them.
         if (last_boot_ping_ms_ < 0 || now - last_boot_ping_ms_ >= options_.boot_ping_interval_ms) {
@@ -519,7 +551,9 @@ void TransmitterLink::pump()
         if (remaining > 0 && device_free_ >= static_cast<int>(n)) {
             std::uint8_t buf[kMaxPayload];
             const bool last = next_entry_ + n == schedule_.entries.size();
-            const std::uint8_t len = writeSchedule(last ? kScheduleLastBatch : 0, schedule_.entries.data() + next_entry_, static_cast<std::uint8_t>(n), buf);
+            const std::uint8_t len =
+                writeSchedule(last ? kScheduleLastBatch : 0, schedule_.entries.data() + next_entry_,
+                              static_cast<std::uint8_t>(n), buf);
             Outgoing o;
             o.type = kMsgSchedule;
             o.payload = QByteArray(reinterpret_cast<const char*>(buf), len);
@@ -561,20 +595,31 @@ QString TransmitterLink::describe(std::uint8_t type, std::uint8_t seq, const QBy
     if (type == kMsgSchedule) {
         std::uint8_t n = 0;
         if (scheduleCount(len, &n) && n > 0)
-            s += QStringLiteral(" %1 entries, slots %2-%3%4").arg(n).arg(readScheduleEntry(p, 0).slot).arg(readScheduleEntry(p, static_cast<std::uint8_t>(n - 1)).slot).arg((p[0] & kScheduleLastBatch) ? QStringLiteral(", last") : QString());
+            s += QStringLiteral(" %1 entries, slots %2-%3%4")
+                     .arg(n)
+                     .arg(readScheduleEntry(p, 0).slot)
+                     .arg(readScheduleEntry(p, static_cast<std::uint8_t>(n - 1)).slot)
+                     .arg((p[0] & kScheduleLastBatch) ? QStringLiteral(", last") : QString());
     } else if (type == kMsgArm && len == 1) {
         s += QStringLiteral(" slot %1 ms").arg(p[0]);
     } else if (type == kMsgAck) {
         AckPayload a{};
         if (readAck(p, len, &a))
-            s += QStringLiteral(" %1 state %2 free %3 slot %4 flags 0x%5").arg(QString::fromLatin1(messageTypeName(a.acked_type)), QString::fromLatin1(stateName(a.state))).arg(a.free_entries).arg(a.slot).arg(a.flags, 2, 16, QLatin1Char('0'));
+            s += QStringLiteral(" %1 state %2 free %3 slot %4 flags 0x%5")
+                     .arg(QString::fromLatin1(messageTypeName(a.acked_type)), QString::fromLatin1(stateName(a.state)))
+                     .arg(a.free_entries)
+                     .arg(a.slot)
+                     .arg(a.flags, 2, 16, QLatin1Char('0'));
     } else if (type == kMsgNak) {
         NakPayload n{};
-        if (readNak(p, len, &n)) s += QStringLiteral(" %1: %2").arg(QString::fromLatin1(messageTypeName(n.acked_type)), nakReasonText(n.reason));
+        if (readNak(p, len, &n))
+            s += QStringLiteral(" %1: %2").arg(QString::fromLatin1(messageTypeName(n.acked_type)),
+                                               nakReasonText(n.reason));
     } else if (type == kMsgStatusReport) {
         StatusReport r{};
         if (readStatus(p, len, &r))
-            s += QStringLiteral(" state %1 free %2/%3 slot %4 (%5 ms) packets %6 frames ok %7 bad %8 late %9 radio failures %10")
+            s += QStringLiteral(
+                     " state %1 free %2/%3 slot %4 (%5 ms) packets %6 frames ok %7 bad %8 late %9 radio failures %10")
                      .arg(QString::fromLatin1(stateName(r.state)))
                      .arg(r.free_entries)
                      .arg(r.capacity)

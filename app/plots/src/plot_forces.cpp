@@ -22,8 +22,9 @@ MeasuredSet groupMeasurements(const QVector<double>& xs, const QVector<double>& 
     MeasuredSet m;
     m.raw_x = xs;
     m.raw_y = ys;
-    const physics::MeasurementGroups g = physics::groupByX(std::span<const double>(xs.constData(), std::size_t(xs.size())),
-                                                           std::span<const double>(ys.constData(), std::size_t(ys.size())));
+    const physics::MeasurementGroups g =
+        physics::groupByX(std::span<const double>(xs.constData(), std::size_t(xs.size())),
+                          std::span<const double>(ys.constData(), std::size_t(ys.size())));
     m.x = QVector<double>(g.x.begin(), g.x.end());
     m.mean = QVector<double>(g.mean.begin(), g.mean.end());
     m.sd = QVector<double>(g.sd.begin(), g.sd.end());
@@ -32,7 +33,8 @@ MeasuredSet groupMeasurements(const QVector<double>& xs, const QVector<double>& 
 
 namespace {
 
-const QColor kLineColors[] = {QColor(200, 30, 30), QColor(20, 90, 200), QColor(30, 150, 60), QColor(150, 60, 170), QColor(220, 130, 0)};
+const QColor kLineColors[] = {QColor(200, 30, 30), QColor(20, 90, 200), QColor(30, 150, 60), QColor(150, 60, 170),
+                              QColor(220, 130, 0)};
 
 void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* legend)
 {
@@ -102,14 +104,17 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
         // on a zero or non-finite span.
         QCPRange r = a->range();
         const bool log = a->scaleType() == QCPAxis::stLogarithmic;
-        if (!std::isfinite(r.lower) || !std::isfinite(r.upper) || (log && r.lower <= 0)) r = log ? QCPRange(1e-3, 1) : QCPRange(0, 1);
+        if (!std::isfinite(r.lower) || !std::isfinite(r.upper) || (log && r.lower <= 0))
+            r = log ? QCPRange(1e-3, 1) : QCPRange(0, 1);
         const double centre = 0.5 * (r.lower + r.upper);
         if (r.size() <= 1e-9 * std::max(1.0, std::fabs(centre))) {
             const double half = std::max(std::fabs(centre) * 0.1, 1e-9);
             r = log ? QCPRange(centre / 2, centre * 2) : QCPRange(centre - half, centre + half);
         }
-        if (log) a->setRange(r.lower / 1.3, r.upper * 1.3);
-        else a->setRange(r.lower - 0.05 * r.size(), r.upper + 0.05 * r.size());
+        if (log)
+            a->setRange(r.lower / 1.3, r.upper * 1.3);
+        else
+            a->setRange(r.lower - 0.05 * r.size(), r.upper + 0.05 * r.size());
     }
     if (p.marker_x > 0) {
         const QCPRange r = y->range();
@@ -135,7 +140,8 @@ void drawPanels(QCustomPlot& plot, const QVector<Panel>& panels, int width, int 
         auto* rect = new QCPAxisRect(&plot);
         plot.plotLayout()->addElement(1, i, rect);
         auto* legend = new QCPLegend;
-        rect->insetLayout()->addElement(legend, Qt::AlignTop | (panels[i].legend_left ? Qt::AlignLeft : Qt::AlignRight));
+        rect->insetLayout()->addElement(legend,
+                                        Qt::AlignTop | (panels[i].legend_left ? Qt::AlignLeft : Qt::AlignRight));
         legend->setLayer(QStringLiteral("legend"));
         legend->setFont(QFont(QStringLiteral("sans"), 8));
         legend->setBrush(QColor(255, 255, 255, 210));
@@ -164,8 +170,9 @@ bool encodePlot(QCustomPlot& plot, const QString& path, int width, int height, Q
         // What QCustomPlot::savePdf draws, but into memory: one page of width x height points.
         QPdfWriter pdf(&buffer);
         pdf.setCreator(QStringLiteral("evmc"));
-        pdf.setPageLayout(QPageLayout(QPageSize(QSizeF(width, height), QPageSize::Point, QString(), QPageSize::ExactMatch),
-                                      QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
+        pdf.setPageLayout(
+            QPageLayout(QPageSize(QSizeF(width, height), QPageSize::Point, QString(), QPageSize::ExactMatch),
+                        QPageLayout::Portrait, QMarginsF(0, 0, 0, 0)));
         QCPPainter painter;
         if (painter.begin(&pdf)) {
             painter.setMode(QCPPainter::pmVectorized);
@@ -175,7 +182,9 @@ bool encodePlot(QCustomPlot& plot, const QString& path, int width, int height, Q
             return true;
         }
     } else {
-        if (error) *error = QCoreApplication::translate("evmc::app::cli::Text", "plot file '%1' must end in .png or .pdf").arg(path);
+        if (error)
+            *error = QCoreApplication::translate("evmc::app::cli::Text", "plot file '%1' must end in .png or .pdf")
+                         .arg(path);
         return false;
     }
     if (error) *error = QCoreApplication::translate("evmc::app::cli::Text", "cannot draw the plot '%1'").arg(path);

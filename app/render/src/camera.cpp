@@ -44,10 +44,7 @@ void Camera::pan(float dx, float dy, const QSize& size)
     target += (-right * dx + up * dy) * perPixel;
 }
 
-void Camera::zoom(float steps)
-{
-    distance = std::clamp(distance * std::pow(0.85f, steps), 1.0f, 5000.0f);
-}
+void Camera::zoom(float steps) { distance = std::clamp(distance * std::pow(0.85f, steps), 1.0f, 5000.0f); }
 
 void Camera::fit(const QVector3D& lo, const QVector3D& hi, float aspect)
 {

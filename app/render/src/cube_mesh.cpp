@@ -11,7 +11,8 @@ namespace {
 constexpr float kMagnetInset = 0.43f; // magnets sit just inside the cube's edges
 constexpr float kBodyHalf = 0.40f;    // the body box of the detailed cube
 
-void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h, const QVector3D& colour, float material)
+void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h, const QVector3D& colour,
+            float material)
 {
     for (int n = 0; n < 3; ++n) {
         for (int sign : {1, -1}) {
@@ -51,8 +52,8 @@ void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h
 
 // A quad on the plane where coordinate `n` is `at` (outward normal along +n for sign > 0), spanning
 // [lo, hi] in the two other coordinates, counter-clockwise seen from outside.
-void addQuad(std::vector<MeshVertex>& out, int n, int sign, float at, const QVector3D& lo, const QVector3D& hi, const QVector3D& colour,
-             float material)
+void addQuad(std::vector<MeshVertex>& out, int n, int sign, float at, const QVector3D& lo, const QVector3D& hi,
+             const QVector3D& colour, float material)
 {
     int u = (n + 1) % 3, v = (n + 2) % 3;
     if (sign < 0) std::swap(u, v);
@@ -102,7 +103,9 @@ std::vector<MeshVertex> farDetailedCubeMesh()
         }
     }
     for (int n = 0; n < 3; ++n)
-        for (int sign : {1, -1}) addQuad(out, n, sign, sign * kPanel, QVector3D(-0.33f, -0.33f, -0.33f), QVector3D(0.33f, 0.33f, 0.33f), {1, 1, 1}, -1);
+        for (int sign : {1, -1})
+            addQuad(out, n, sign, sign * kPanel, QVector3D(-0.33f, -0.33f, -0.33f), QVector3D(0.33f, 0.33f, 0.33f),
+                    {1, 1, 1}, -1);
     addBox(out, {0, 0, 0}, {kFrame, kFrame, kFrame}, frame, 0);
     return out;
 }

@@ -29,14 +29,16 @@ bool OffscreenRenderer::create(QString* error)
     context_ = std::make_unique<QOpenGLContext>();
     context_->setFormat(format);
     if (!context_->create() || context_->format().version() < qMakePair(3, 3)) {
-        if (error) *error = QCoreApplication::translate("evmc::app::Renderer", "cannot create an OpenGL 3.3 core context");
+        if (error)
+            *error = QCoreApplication::translate("evmc::app::Renderer", "cannot create an OpenGL 3.3 core context");
         return false;
     }
     surface_ = std::make_unique<QOffscreenSurface>();
     surface_->setFormat(context_->format());
     surface_->create();
     if (!surface_->isValid() || !context_->makeCurrent(surface_.get())) {
-        if (error) *error = QCoreApplication::translate("evmc::app::Renderer", "cannot make the OpenGL context current");
+        if (error)
+            *error = QCoreApplication::translate("evmc::app::Renderer", "cannot make the OpenGL context current");
         return false;
     }
     return renderer_.initialize(error);
@@ -66,7 +68,8 @@ void OffscreenRenderer::finish()
     context_->functions()->glFinish();
 }
 
-QImage OffscreenRenderer::render(const Scene& scene, const Camera& camera, const QSize& size, int samples, const OverlayOptions* overlay)
+QImage OffscreenRenderer::render(const Scene& scene, const Camera& camera, const QSize& size, int samples,
+                                 const OverlayOptions* overlay)
 {
     context_->makeCurrent(surface_.get());
     if (!ensureFbo(size, samples)) return {};

@@ -33,7 +33,8 @@ void drawLabels(QPainter& p, std::vector<Label>& labels, std::vector<PlacedLabel
     std::vector<QRectF> placed;
     for (const Label& l : labels) {
         const QRectF at = labelRect(fm, l.anchor, l.text);
-        const QPointF offsets[] = {{0, 0}, {0, -at.height() - 2}, {0, at.height() + 2}, {-at.width() - 2, 0}, {at.width() + 2, 0}};
+        const QPointF offsets[] = {
+            {0, 0}, {0, -at.height() - 2}, {0, at.height() + 2}, {-at.width() - 2, 0}, {at.width() + 2, 0}};
         for (const QPointF& d : offsets) {
             const QRectF r = at.translated(d);
             bool free = true;
@@ -64,10 +65,17 @@ void drawGizmo(QPainter& p, const Camera& camera, const QSize& size)
 {
     const QMatrix4x4 v = camera.view();
     const QPointF origin(48, size.height() - 48);
-    struct Axis { QVector3D dir; QColor colour; const char* name; };
-    Axis axes[] = {{{1, 0, 0}, QColor(230, 70, 70), "X"}, {{0, 1, 0}, QColor(80, 210, 80), "Y"}, {{0, 0, 1}, QColor(80, 130, 255), "Z"}};
+    struct Axis {
+        QVector3D dir;
+        QColor colour;
+        const char* name;
+    };
+    Axis axes[] = {{{1, 0, 0}, QColor(230, 70, 70), "X"},
+                   {{0, 1, 0}, QColor(80, 210, 80), "Y"},
+                   {{0, 0, 1}, QColor(80, 130, 255), "Z"}};
     // Farthest first so the nearest axis is drawn on top.
-    std::sort(std::begin(axes), std::end(axes), [&](const Axis& a, const Axis& b) { return v.mapVector(a.dir).z() < v.mapVector(b.dir).z(); });
+    std::sort(std::begin(axes), std::end(axes),
+              [&](const Axis& a, const Axis& b) { return v.mapVector(a.dir).z() < v.mapVector(b.dir).z(); });
     // Opaque colours only: the viewport's framebuffer alpha must stay 1 (it is composited).
     p.setBrush(QColor(30, 34, 42));
     p.setPen(Qt::NoPen);
@@ -83,7 +91,8 @@ void drawGizmo(QPainter& p, const Camera& camera, const QSize& size)
 
 } // namespace
 
-bool pointVisible(const core::Lattice& lattice, const std::set<int>& loose, const core::Vec3i& ownCell, const QVector3D& from, const QVector3D& eye)
+bool pointVisible(const core::Lattice& lattice, const std::set<int>& loose, const core::Vec3i& ownCell,
+                  const QVector3D& from, const QVector3D& eye)
 {
     // A walk through the cells the segment crosses (Amanatides and Woo), as far as the eye or the
     // lattice's bounds, whichever comes first.
@@ -115,7 +124,8 @@ bool pointVisible(const core::Lattice& lattice, const std::set<int>& loose, cons
     return true;
 }
 
-std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QSize& size, const OverlayOptions& o)
+std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QSize& size,
+                                     const OverlayOptions& o)
 {
     std::vector<PlacedLabel> drawn;
     p.setRenderHint(QPainter::Antialiasing);
@@ -133,7 +143,8 @@ std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Came
         if (!o.occluders || o.loose.contains(c.id)) return true;
         const core::Cube* cube = o.occluders->find(c.id);
         if (!cube) return true;
-        const core::Vec3i next = cube->cell + core::Vec3i{int(std::lround(n.x())), int(std::lround(n.y())), int(std::lround(n.z()))};
+        const core::Vec3i next =
+            cube->cell + core::Vec3i{int(std::lround(n.x())), int(std::lround(n.y())), int(std::lround(n.z()))};
         const int id = o.occluders->idAt(next);
         return id == 0 || o.loose.contains(id);
     };
@@ -161,7 +172,9 @@ std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Came
                 const QVector3D s = camera.project(at, size);
                 if (s.z() < 0 || s.z() > 1) continue;
                 const float pol = c.polarity[m - 1];
-                const QString text = pol > 0 ? QStringLiteral("%1+").arg(m) : pol < 0 ? QStringLiteral("%1-").arg(m) : QString::number(m);
+                const QString text = pol > 0   ? QStringLiteral("%1+").arg(m)
+                                     : pol < 0 ? QStringLiteral("%1-").arg(m)
+                                               : QString::number(m);
                 const QColor back = pol > 0 ? QColor(180, 30, 25) : pol < 0 ? QColor(30, 70, 200) : QColor(60, 60, 60);
                 labels.push_back({QPointF(s.x(), s.y()), text, back, (at - eye).length()});
             }
@@ -188,7 +201,8 @@ std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Came
             if (!best) continue;
             const QVector3D s = camera.project(*best, size);
             if (s.z() < 0 || s.z() > 1) continue;
-            labels.push_back({QPointF(s.x(), s.y()), QString::number(c.id), QColor(20, 20, 20), (*best - eye).length()});
+            labels.push_back(
+                {QPointF(s.x(), s.y()), QString::number(c.id), QColor(20, 20, 20), (*best - eye).length()});
         }
         drawLabels(p, labels, drawn);
     }

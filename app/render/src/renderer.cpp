@@ -95,14 +95,17 @@ bool Renderer::initialize(QString* error)
     initializeOpenGLFunctions();
     auto build = [&](std::unique_ptr<QOpenGLShaderProgram>& p, const char* vs, const char* fs) {
         p = std::make_unique<QOpenGLShaderProgram>();
-        if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vs) || !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fs) ||
-            !p->link()) {
-            if (error) *error = QCoreApplication::translate("evmc::app::Renderer", "the OpenGL shaders do not build: %1").arg(p->log());
+        if (!p->addShaderFromSourceCode(QOpenGLShader::Vertex, vs) ||
+            !p->addShaderFromSourceCode(QOpenGLShader::Fragment, fs) || !p->link()) {
+            if (error)
+                *error = QCoreApplication::translate("evmc::app::Renderer", "the OpenGL shaders do not build: %1")
+                             .arg(p->log());
             return false;
         }
         return true;
     };
-    if (!build(cubeShader_, kCubeVertex, kCubeFragment) || !build(lineShader_, kLineVertex, kLineFragment)) return false;
+    if (!build(cubeShader_, kCubeVertex, kCubeFragment) || !build(lineShader_, kLineVertex, kLineFragment))
+        return false;
     createMesh(proxy_, proxyCubeMesh());
     createMesh(detailed_, detailedCubeMesh());
     createMesh(farDetailed_, farDetailedCubeMesh());
@@ -164,7 +167,8 @@ Renderer::Subset& Renderer::subset(Mesh& m, std::uint32_t groups)
     // The mesh's order is kept (the body last, so what sits in front of it is drawn first).
     std::vector<GLushort> index;
     for (std::size_t t = 0; t < m.triangleGroup.size(); ++t)
-        if (groups & (1u << m.triangleGroup[t])) index.insert(index.end(), m.index.begin() + long(3 * t), m.index.begin() + long(3 * t + 3));
+        if (groups & (1u << m.triangleGroup[t]))
+            index.insert(index.end(), m.index.begin() + long(3 * t), m.index.begin() + long(3 * t + 3));
     sub.indices = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::IndexBuffer);
     sub.indices->create();
     sub.indices->bind();
@@ -258,7 +262,8 @@ void Renderer::drawCubes(Mesh& mesh, const Scene& s, const std::vector<int>& whi
     scratch_.reserve(which.size() * kInstanceFloats);
     runs_.clear();
     for (const auto& [groups, b] : bucketOf) runs_.push_back({groups, 0});
-    std::sort(runs_.begin(), runs_.end(), [&](const Run& a, const Run& b) { return bucketOf[a.groups] < bucketOf[b.groups]; });
+    std::sort(runs_.begin(), runs_.end(),
+              [&](const Run& a, const Run& b) { return bucketOf[a.groups] < bucketOf[b.groups]; });
     for (Run& r : runs_) {
         const std::vector<int>& bucket = buckets[bucketOf[r.groups]];
         r.count = int(bucket.size());
@@ -313,7 +318,8 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         // pixels wide, the detailed mesh's bars and connectors would be sub-pixel triangles (which
         // a software rasterizer pays for as much as large ones).
         constexpr float kFarPixels = 20.0f;
-        const float pixelsAtUnitDistance = float(pixels.height()) / (2.0f * std::tan(qDegreesToRadians(camera.fovy_deg) / 2));
+        const float pixelsAtUnitDistance =
+            float(pixels.height()) / (2.0f * std::tan(qDegreesToRadians(camera.fovy_deg) / 2));
         const float farFrom2 = (pixelsAtUnitDistance / kFarPixels) * (pixelsAtUnitDistance / kFarPixels);
         near_.clear();
         far_.clear();

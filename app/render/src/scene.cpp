@@ -83,10 +83,9 @@ QVector3D toVector(const core::Vec3i& v) { return QVector3D(float(v.x), float(v.
 QMatrix4x4 cubeMatrix(const core::Vec3i& cell, const core::Orientation& o)
 {
     // Orientation maps body to world; its columns are the images of the body axes.
-    QMatrix4x4 m(float(o.at(0, 0)), float(o.at(0, 1)), float(o.at(0, 2)), float(cell.x),
-                 float(o.at(1, 0)), float(o.at(1, 1)), float(o.at(1, 2)), float(cell.y),
-                 float(o.at(2, 0)), float(o.at(2, 1)), float(o.at(2, 2)), float(cell.z),
-                 0, 0, 0, 1);
+    QMatrix4x4 m(float(o.at(0, 0)), float(o.at(0, 1)), float(o.at(0, 2)), float(cell.x), float(o.at(1, 0)),
+                 float(o.at(1, 1)), float(o.at(1, 2)), float(cell.y), float(o.at(2, 0)), float(o.at(2, 1)),
+                 float(o.at(2, 2)), float(cell.z), 0, 0, 0, 1);
     return m;
 }
 
@@ -127,15 +126,20 @@ Scene buildScene(const core::Lattice& lattice, const ViewState& view)
         if (c.id == view.movingCube) in.model = view.movingTransform * in.model;
         in.openGroups = openGroups;
         in.colour = palette::body;
-        if (blocking.contains(c.cell)) in.glow = palette::blocking;
-        else if (view.selected.contains(c.id)) in.glow = palette::selected;
-        else if (view.hovered == c.id) in.glow = palette::hovered;
+        if (blocking.contains(c.cell))
+            in.glow = palette::blocking;
+        else if (view.selected.contains(c.id))
+            in.glow = palette::selected;
+        else if (view.hovered == c.id)
+            in.glow = palette::hovered;
         if (auto it = view.polarity.find(c.id); it != view.polarity.end())
             for (int k = 0; k < 12; ++k) in.polarity[k] = float(it->second[k]);
         s.cubes.push_back(in);
     }
-    for (const auto& cell : view.mustBeEmpty) s.markers.push_back({toVector(cell), palette::mustBeEmpty, lattice.occupied(cell)});
-    for (const auto& cell : view.mustBeOccupied) s.markers.push_back({toVector(cell), palette::mustBeOccupied, lattice.occupied(cell)});
+    for (const auto& cell : view.mustBeEmpty)
+        s.markers.push_back({toVector(cell), palette::mustBeEmpty, lattice.occupied(cell)});
+    for (const auto& cell : view.mustBeOccupied)
+        s.markers.push_back({toVector(cell), palette::mustBeOccupied, lattice.occupied(cell)});
     if (auto b = lattice.bounds()) {
         const auto& [lo, hi] = *b;
         s.groundY = float(lo.y) - 0.5f;

@@ -10,10 +10,7 @@ QString translated(const core::Message& m)
     return QString::fromStdString(core::fillArguments(pattern.toStdString(), m.args));
 }
 
-QString translatedName(const char* english)
-{
-    return QCoreApplication::translate("evmc::core", english);
-}
+QString translatedName(const char* english) { return QCoreApplication::translate("evmc::core", english); }
 
 QString translated(const core::Diagnostic& d)
 {

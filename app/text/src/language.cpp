@@ -14,7 +14,8 @@ bool installTranslators(const QString& choice)
     if (locale.language() == QLocale::English || locale.language() == QLocale::C) return true;
     // Owned by the application object, so they live exactly as long as it.
     auto* qt = new QTranslator(QCoreApplication::instance());
-    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"), QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
+    if (qt->load(locale, QStringLiteral("qtbase"), QStringLiteral("_"),
+                 QLibraryInfo::path(QLibraryInfo::TranslationsPath)))
         QCoreApplication::installTranslator(qt);
     auto* own = new QTranslator(QCoreApplication::instance());
     if (!own->load(locale, QStringLiteral("evmc"), QStringLiteral("_"), QStringLiteral(":/i18n"))) return false;

@@ -101,7 +101,8 @@ bool checkWithCore(PlanResult& r, const Lattice& start)
 
 } // namespace
 
-int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, double budget_s, const std::atomic<bool>* cancel)
+int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, double budget_s,
+                   const std::atomic<bool>* cancel)
 {
     const std::clock_t began = std::clock();
     const std::size_t before = steps.size();
@@ -155,7 +156,8 @@ int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, do
         const int id = steps[static_cast<std::size_t>(bestFirst)].cube_id;
         std::vector<ManeuverRequest> candidate;
         for (int k = 0; k < static_cast<int>(steps.size()); ++k)
-            if (k < bestFirst || k > bestLast || steps[static_cast<std::size_t>(k)].cube_id != id) candidate.push_back(steps[static_cast<std::size_t>(k)]);
+            if (k < bestFirst || k > bestLast || steps[static_cast<std::size_t>(k)].cube_id != id)
+                candidate.push_back(steps[static_cast<std::size_t>(k)]);
         if (replays(candidate)) {
             steps = std::move(candidate);
             failed.clear();
@@ -167,7 +169,6 @@ int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, do
 }
 
 namespace {
-
 
 struct Attempt {
     std::vector<Step> steps;
@@ -259,7 +260,7 @@ struct Solver {
         const Problem backward = reversed(base);
         const int weights[] = {2, 1, 3, 0, 4};
         Attempt best;
-        int bestBridged = -1;  // the backward attempt a bridge was last tried from (cubes placed)
+        int bestBridged = -1;   // the backward attempt a bridge was last tried from (cubes placed)
         int bestContinued = -1; // the forward attempt planned on from (cubes placed)
         const int attempts = small ? 40 : 400;
         for (int a = 0; a < attempts && !watch.cancelled(); ++a) {
@@ -268,7 +269,10 @@ struct Solver {
             ConstructiveSettings s;
             s.depthWeight = weights[k % 5];
             // Every third round the target is built in the reverse order of taking it apart.
-            if (k % 3 == 1) { s.order = 7; s.depthWeight = 1; }
+            if (k % 3 == 1) {
+                s.order = 7;
+                s.depthWeight = 1;
+            }
             s.seed = k < 5 && !randomFromStart ? 0u : options.seed + static_cast<unsigned>(k);
             // Later restarts shake the paths too, not only the ties (half a maneuver per move).
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
@@ -310,7 +314,8 @@ struct Solver {
                 }
                 mid.computeDepth(midCells);
                 const double left = until_cpu - watch.cpu();
-                const Attempt bridge = solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)));
+                const Attempt bridge =
+                    solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)));
                 if (bridge.matched == total) {
                     Problem end = base;
                     for (const Step& st : bridge.steps) end.move(st);
@@ -414,7 +419,10 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
                 const Vec3i n = c + d;
                 if (parent.contains(n) || onTarget.contains(n)) continue;
                 parent[n] = c;
-                if (main.contains(n)) { hit = c; break; }
+                if (main.contains(n)) {
+                    hit = c;
+                    break;
+                }
                 if (parent.size() < 1'000'000) queue.push_back(n); // bounded: the pieces are near each other
             }
         }
@@ -453,14 +461,15 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
 
 namespace {
 
-PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options, bool mayClear);
+PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
+                    bool mayClear);
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
 // cleared region with every cube as supply. Cubes left on target cells from the start otherwise
 // wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
-std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed, const PlanOptions& options,
-                                         double clear_s, double build_s)
+std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed,
+                                         const PlanOptions& options, double clear_s, double build_s)
 {
     const std::vector<TargetCell> shape = clearedShape(start, placed);
     if (shape.empty()) return std::nullopt;
@@ -502,7 +511,8 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 
 namespace {
 
-PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options, bool mayClear)
+PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
+                    bool mayClear)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -562,14 +572,16 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     // Every cube votes with every target cell.
     constexpr std::size_t kMaxAnywhereCubes = 20'000;
     if (options.anywhere && start.size() > kMaxAnywhereCubes) {
-        r.message = {EVMC_MSG("placing the target anywhere compares every cube with every target cell: %1 cubes are more than "
-                              "the %2 it takes (place the target yourself)"),
-                     {std::to_string(start.size()), std::to_string(kMaxAnywhereCubes)}};
+        r.message = {
+            EVMC_MSG("placing the target anywhere compares every cube with every target cell: %1 cubes are more than "
+                     "the %2 it takes (place the target yourself)"),
+            {std::to_string(start.size()), std::to_string(kMaxAnywhereCubes)}};
         return r;
     }
 
     r.translation = options.anywhere ? bestTranslation(start, targetIn, options.use_types) : Vec3i{};
-    for (const TargetCell& t : targetIn) r.placed_target.push_back({t.cell + r.translation, options.use_types ? t.type : 0});
+    for (const TargetCell& t : targetIn)
+        r.placed_target.push_back({t.cell + r.translation, options.use_types ? t.type : 0});
 
     // Types become dense indices 0..k-1 on the grid.
     std::map<int, int> typeIndex;
@@ -587,11 +599,12 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         Vec3i extent;
         const std::int64_t gridCells = Grid::cellsFor(cells, kRoam, &extent);
         if (gridCells > Grid::kMaxCells) {
-            r.message = {EVMC_MSG("the start and the target span %1 x %2 x %3 cells, and the planner's grid over that box "
-                                  "would have %4 cells, more than its limit of %5 (place the target nearer the start, or "
-                                  "anywhere)"),
-                         {std::to_string(extent.x), std::to_string(extent.y), std::to_string(extent.z),
-                          std::to_string(gridCells), std::to_string(Grid::kMaxCells)}};
+            r.message = {
+                EVMC_MSG("the start and the target span %1 x %2 x %3 cells, and the planner's grid over that box "
+                         "would have %4 cells, more than its limit of %5 (place the target nearer the start, or "
+                         "anywhere)"),
+                {std::to_string(extent.x), std::to_string(extent.y), std::to_string(extent.z),
+                 std::to_string(gridCells), std::to_string(Grid::kMaxCells)}};
             return r;
         }
     }
@@ -647,7 +660,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     auto toRequests = [&](const std::vector<Step>& steps) {
         std::vector<ManeuverRequest> out;
         for (const Step& st : steps)
-            out.push_back({base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+            out.push_back(
+                {base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
         return out;
     };
     r.steps = toRequests(best.steps);
@@ -662,16 +676,21 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         Problem p = base;
         std::vector<int> slotOf;
         for (std::size_t s = 0; s < p.idOf.size(); ++s) {
-            if (static_cast<std::size_t>(p.idOf[s]) >= slotOf.size()) slotOf.resize(static_cast<std::size_t>(p.idOf[s]) + 1, -1);
+            if (static_cast<std::size_t>(p.idOf[s]) >= slotOf.size())
+                slotOf.resize(static_cast<std::size_t>(p.idOf[s]) + 1, -1);
             slotOf[static_cast<std::size_t>(p.idOf[s])] = static_cast<int>(s);
         }
         for (const ManeuverRequest& q : r.steps) {
             const int slot = slotOf[static_cast<std::size_t>(q.cube_id)];
             const int from = p.cellOf[slot];
-            const std::uint8_t m = static_cast<std::uint8_t>(axisIndex(q.axis) * 2 + (q.direction == Direction::CW ? 1 : 0));
+            const std::uint8_t m =
+                static_cast<std::uint8_t>(axisIndex(q.axis) * 2 + (q.direction == Direction::CW ? 1 : 0));
             bool trav = false;
             const int to = p.grid.legal(from, m, &trav);
-            if (to < 0) { best.steps.clear(); break; }
+            if (to < 0) {
+                best.steps.clear();
+                break;
+            }
             const Step st{slot, from, to, m, trav};
             p.move(st);
             best.steps.push_back(st);
@@ -690,7 +709,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 // Half of what is left for the choice of trips, the rest for single maneuvers,
                 // which can interleave trips.
                 if (beamShorter(p, best.steps, (budget - watch.cpu()) * 0.5, watch)) r.method = "search";
-                if (budget > watch.cpu() && searchShorter(p, best.steps, budget - watch.cpu(), watch)) r.method = "search";
+                if (budget > watch.cpu() && searchShorter(p, best.steps, budget - watch.cpu(), watch))
+                    r.method = "search";
             }
             if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
             // Anytime: the time left builds other complete plans (other random choices) and
@@ -725,7 +745,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         // Restarts end with other cubes of a type on the cells, and orientations may differ:
         // what counts is a legal plan that places every cube.
         const std::optional<Lattice> shortened = endOf(r.steps);
-        if (!shortened || countMatched(*shortened, r.placed_target, options.use_types) != r.total) r.steps = unshortened;
+        if (!shortened || countMatched(*shortened, r.placed_target, options.use_types) != r.total)
+            r.steps = unshortened;
         cancelled = watch.cancelled();
     }
     if (beforeCoreReplay) beforeCoreReplay(r.steps);
@@ -733,11 +754,16 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     r.matched = countMatched(r.final, r.placed_target, options.use_types);
     r.elapsed_s = watch.elapsed();
     r.processor_s = watch.cpu();
-    if (!legal) r.status = PlanStatus::Stuck;
-    else if (r.matched == r.total) r.status = PlanStatus::Reached;
-    else if (cancelled) r.status = PlanStatus::Cancelled;
-    else if (best.capped) r.status = PlanStatus::CapReached;
-    else r.status = PlanStatus::Stuck;
+    if (!legal)
+        r.status = PlanStatus::Stuck;
+    else if (r.matched == r.total)
+        r.status = PlanStatus::Reached;
+    else if (cancelled)
+        r.status = PlanStatus::Cancelled;
+    else if (best.capped)
+        r.status = PlanStatus::CapReached;
+    else
+        r.status = PlanStatus::Stuck;
     if (legal && r.status == PlanStatus::Stuck)
         r.message = {EVMC_MSG("no legal way on was found with %1 of %2 cubes in place"),
                      {std::to_string(r.matched), std::to_string(r.total)}};

@@ -15,10 +15,10 @@ namespace evmc::core::planner_detail {
 namespace {
 
 struct BeamState {
-    std::vector<int> cells;   // slot -> cell
+    std::vector<int> cells; // slot -> cell
     std::vector<Step> steps;
-    int cost = 0;             // moves * kMoveCost + traversals * kTraversalCost
-    int estimate = 0;         // cost + lower bound of what remains
+    int cost = 0;     // moves * kMoveCost + traversals * kTraversalCost
+    int estimate = 0; // cost + lower bound of what remains
 };
 
 class Beam {
@@ -128,7 +128,8 @@ std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
                 next.push_back(std::move(c));
             }
         }
-        std::sort(next.begin(), next.end(), [](const BeamState& a, const BeamState& b) { return a.estimate < b.estimate; });
+        std::sort(next.begin(), next.end(),
+                  [](const BeamState& a, const BeamState& b) { return a.estimate < b.estimate; });
         if (static_cast<int>(next.size()) > width) next.resize(width);
         beam = std::move(next);
     }

@@ -38,7 +38,10 @@ void Problem::computeDepth(const std::vector<int>& targetCells)
     for (int c : targetCells) {
         bool surface = false;
         for (int f : grid.faceOffsets()) surface |= want[c + f] < 0;
-        if (surface) { depth[c] = 0; queue.push_back(c); }
+        if (surface) {
+            depth[c] = 0;
+            queue.push_back(c);
+        }
     }
     maxDepth = 0;
     while (!queue.empty()) {
@@ -47,7 +50,10 @@ void Problem::computeDepth(const std::vector<int>& targetCells)
         maxDepth = std::max(maxDepth, depth[c]);
         for (int f : grid.faceOffsets()) {
             const int n = c + f;
-            if (want[n] >= 0 && depth[n] < 0) { depth[n] = depth[c] + 1; queue.push_back(n); }
+            if (want[n] >= 0 && depth[n] < 0) {
+                depth[n] = depth[c] + 1;
+                queue.push_back(n);
+            }
         }
     }
 }
@@ -59,7 +65,8 @@ bool Watch::poll(int matched, int maneuvers)
     const double t = elapsed();
     if (options_.progress && t - lastReport_ >= 0.05) {
         lastReport_ = t;
-        if (!options_.progress(PlanProgress{matched, total_, maneuvers, bestPlan_, t, cpu()})) return !(cancelled_ = true);
+        if (!options_.progress(PlanProgress{matched, total_, maneuvers, bestPlan_, t, cpu()}))
+            return !(cancelled_ = true);
     }
     return true;
 }
@@ -69,8 +76,8 @@ namespace {
 struct Candidate {
     int cost = 0;
     int slot = -1;
-    int first = -1;   // the cell the cube moves to first
-    int move = 0;     // the forward move into `first`
+    int first = -1; // the cell the cube moves to first
+    int move = 0;   // the forward move into `first`
 };
 
 class Constructive {
@@ -128,8 +135,7 @@ private:
     bool migrate(const std::vector<char>& art);
     // Cubes that could come into `cell` with all others in place (a reverse search from it alone):
     // calls onCube(slot, firstCell, forwardMove) for each; false from it stops.
-    template <class OnCube>
-    void arrivals(int cell, OnCube&& onCube);
+    template <class OnCube> void arrivals(int cell, OnCube&& onCube);
     bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
     bool perturb(const std::vector<char>& art);
     bool loosen(int radius);
@@ -144,15 +150,15 @@ private:
     Watch& watch_;
     std::vector<Step>& out_;
     std::mt19937 rng_;
-    std::vector<int> dist_, stamp_, parent_;  // the reverse searches'
+    std::vector<int> dist_, stamp_, parent_; // the reverse searches'
     std::vector<std::uint8_t> via_;
-    TripSearch trips_;                         // forward searches from one cube
+    TripSearch trips_; // forward searches from one cube
     std::vector<char> seal_;
-    std::vector<int> excavated_;  // flat cell -> times a neighbour was moved away to open it
-    std::vector<int> tabuUntil_;  // flat cell -> not to be filled before this round
+    std::vector<int> excavated_; // flat cell -> times a neighbour was moved away to open it
+    std::vector<int> tabuUntil_; // flat cell -> not to be filled before this round
     int round_ = 0;
-    std::vector<int> rank_;   // flat cell -> priority of a target cell: higher fills first
-    int maxRank_ = 0;  // flat cell -> filling it would cut empty target cells off (sealingCells)
+    std::vector<int> rank_; // flat cell -> priority of a target cell: higher fills first
+    int maxRank_ = 0;       // flat cell -> filling it would cut empty target cells off (sealingCells)
     int epoch_ = 0;
     int maxType_ = 0;
     bool capped_ = false;
@@ -187,7 +193,7 @@ void Constructive::peelOrder()
         if (s_.seed) far[k] += static_cast<long>(rng_() % static_cast<unsigned>(m * m + 1));
     }
     const int total = static_cast<int>(cellOf.size());
-    std::vector<int> rest(total);        // rest[k]: index into cellOf of the k-th remaining cell
+    std::vector<int> rest(total); // rest[k]: index into cellOf of the k-th remaining cell
     for (int k = 0; k < total; ++k) rest[k] = k;
     std::vector<int> restCells;
     for (int peeled = 0; peeled < total; ++peeled) {
@@ -313,7 +319,10 @@ bool Constructive::verify(int slot, std::vector<Step>& path)
     bool ok = true;
     for (Step& st : path) {
         bool trav = false;
-        if (g.legal(st.from, st.move, &trav) != st.to) { ok = false; break; }
+        if (g.legal(st.from, st.move, &trav) != st.to) {
+            ok = false;
+            break;
+        }
         st.traversal = trav;
     }
     g.set(home, slot);
@@ -322,7 +331,8 @@ bool Constructive::verify(int slot, std::vector<Step>& path)
 
 bool Constructive::forwardPath(int slot, const std::function<bool(int)>& goal, std::vector<Step>& path)
 {
-    const int reached = trips_.run(p_.grid, p_.cellOf[slot], [&](int cell, int) { return goal(cell); }, [&] { return jitter(); });
+    const int reached = trips_.run(
+        p_.grid, p_.cellOf[slot], [&](int cell, int) { return goal(cell); }, [&] { return jitter(); });
     path.clear();
     if (reached < 0) return false;
     path = trips_.path(slot, reached);
@@ -350,7 +360,9 @@ bool Constructive::park(const std::vector<char>& art)
     for (std::size_t s = 0; s < p_.cellOf.size(); ++s) {
         const int slot = static_cast<int>(s);
         if (art[slot] || p_.matched(slot) || p_.want[p_.cellOf[slot]] < 0) continue;
-        if (!forwardPath(slot, [&](int cell) { return p_.want[cell] < 0 && !seal_[cell]; }, path)) continue;
+        if (!forwardPath(
+                slot, [&](int cell) { return p_.want[cell] < 0 && !seal_[cell]; }, path))
+            continue;
         if (best.empty() || path.size() < best.size()) best = path;
     }
     return !best.empty() && commit(best);
@@ -406,12 +418,15 @@ bool Constructive::trench(int which)
             if (stamp_[q] == epoch_ || !g.occupied(q) || !p_.matched(g.at(q)) || openAxes(q, -1) == 0) continue;
             stamp_[q] = epoch_;
             parent_[q] = c;
-            if (enterable(q, -1)) { end = q; break; }
+            if (enterable(q, -1)) {
+                end = q;
+                break;
+            }
             queue.push_back(q);
         }
     }
     if (end < 0) return false;
-    std::vector<int> way;   // edge first, inwards
+    std::vector<int> way; // edge first, inwards
     for (int c = end; c != h; c = parent_[c]) way.push_back(c);
     auto onWay = [&](int cell) {
         for (int c : way)
@@ -458,11 +473,18 @@ bool Constructive::loosen(int radius)
             for (int c = 0; c < g.size(); ++c)
                 if (g.usable(c) && !g.occupied(c))
                     for (int f : g.faceOffsets())
-                        if (!g.usable(c + f)) { outside[c] = 1; queue.push_back(c); break; }
+                        if (!g.usable(c + f)) {
+                            outside[c] = 1;
+                            queue.push_back(c);
+                            break;
+                        }
             for (std::size_t k = 0; k < queue.size(); ++k)
                 for (int f : g.faceOffsets()) {
                     const int q = queue[k] + f;
-                    if (g.usable(q) && !g.occupied(q) && !outside[q]) { outside[q] = 1; queue.push_back(q); }
+                    if (g.usable(q) && !g.occupied(q) && !outside[q]) {
+                        outside[q] = 1;
+                        queue.push_back(q);
+                    }
                 }
         }
         for (const Vec3i& h0 : holes) {
@@ -478,7 +500,10 @@ bool Constructive::loosen(int radius)
                     if (!g.usable(q) || stamp_[q] == epoch_) continue;
                     stamp_[q] = epoch_;
                     parent_[q] = queue[k];
-                    if (outside[q] && p_.want[q] < 0) { end = q; break; }
+                    if (outside[q] && p_.want[q] < 0) {
+                        end = q;
+                        break;
+                    }
                     queue.push_back(q);
                 }
             for (int c = end; c >= 0 && c != h; c = parent_[c]) dig.push_back(g.cell(c));
@@ -496,7 +521,8 @@ bool Constructive::loosen(int radius)
     for (std::size_t s = 0; s < p_.cellOf.size(); ++s)
         if (p_.matched(static_cast<int>(s)) && nearHole(p_.cellOf[s])) region.push_back(static_cast<int>(s));
     // Outside first: shallow cells go before deep ones.
-    std::sort(region.begin(), region.end(), [&](int a, int b) { return p_.depth[p_.cellOf[a]] < p_.depth[p_.cellOf[b]]; });
+    std::sort(region.begin(), region.end(),
+              [&](int a, int b) { return p_.depth[p_.cellOf[a]] < p_.depth[p_.cellOf[b]]; });
     int moved = 0;
     std::vector<Step> path;
     // A few cubes per cell left, more each call: enough to open a pocket, not to undo the work.
@@ -556,7 +582,10 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
             if (!forwardPath(c.slot, goal, path)) continue;
             const int cost = static_cast<int>(path.size()) * kMoveCost +
                              s_.depthWeight * kMoveCost * (maxRank_ - rank_[path.back().to]);
-            if (cost < bestCost) { best = path; bestCost = cost; }
+            if (cost < bestCost) {
+                best = path;
+                bestCost = cost;
+            }
         }
     }
     if (best.empty()) return false;
@@ -624,7 +653,10 @@ bool Constructive::relocate(const std::vector<char>& art)
         d.assign(g.size(), 1 << 20);
         std::vector<int> queue;
         for (int c = 0; c < g.size(); ++c)
-            if (p_.want[c] == t && !g.occupied(c)) { d[c] = 0; queue.push_back(c); }
+            if (p_.want[c] == t && !g.occupied(c)) {
+                d[c] = 0;
+                queue.push_back(c);
+            }
         for (std::size_t k = 0; k < queue.size(); ++k) {
             const int c = queue[k];
             for (int f : g.faceOffsets()) {
@@ -649,18 +681,24 @@ bool Constructive::relocate(const std::vector<char>& art)
         auto goal = [&](int cell) {
             if (p_.want[cell] >= 0 || seal_[cell]) return false;
             const int d = near(p_.typeOf[slot], cell);
-            if (d < goalDist - 1) { goalCell = cell; goalDist = d; return true; }
+            if (d < goalDist - 1) {
+                goalCell = cell;
+                goalDist = d;
+                return true;
+            }
             return false;
         };
         if (!forwardPath(slot, goal, path) || goalCell < 0) continue;
         const int gain = now - goalDist;
-        if (gain > bestGain) { bestGain = gain; best = path; }
+        if (gain > bestGain) {
+            bestGain = gain;
+            best = path;
+        }
     }
     return !best.empty() && commit(best);
 }
 
-template <class OnCube>
-void Constructive::arrivals(int cell, OnCube&& onCube)
+template <class OnCube> void Constructive::arrivals(int cell, OnCube&& onCube)
 {
     const Grid& g = p_.grid;
     ++epoch_;
@@ -751,10 +789,19 @@ bool Constructive::run()
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
         if (matched == n || capped_) return true;
         if (s_.deadline_cpu_s > 0 && watch_.cpu() > s_.deadline_cpu_s) break;
-        if (matched > bestMatched) { bestMatched = matched; bestLength = out_.size(); stalled = 0; }
-        else if (++stalled > patience) {
-            if (trenches < kTrenches && trench(trenches++)) { stalled = 0; continue; }
-            if (loosenings < kLoosenings && loosen(++loosenings)) { stalled = 0; continue; }
+        if (matched > bestMatched) {
+            bestMatched = matched;
+            bestLength = out_.size();
+            stalled = 0;
+        } else if (++stalled > patience) {
+            if (trenches < kTrenches && trench(trenches++)) {
+                stalled = 0;
+                continue;
+            }
+            if (loosenings < kLoosenings && loosen(++loosenings)) {
+                stalled = 0;
+                continue;
+            }
             break;
         }
         const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
@@ -767,10 +814,17 @@ bool Constructive::run()
             (!capped_ && fill(art, false, best)) || (!capped_ && relocate(art)) || (!capped_ && migrate(art)))
             continue;
         if (capped_) return true;
-        if (searches++ < (n > 200 ? 2 : 8) && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_)) continue;
+        if (searches++ < (n > 200 ? 2 : 8) && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_))
+            continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
-        if (trenches < kTrenches && trench(trenches++)) { stalled = 0; continue; }
-        if (loosenings < kLoosenings && loosen(++loosenings)) { stalled = 0; continue; }
+        if (trenches < kTrenches && trench(trenches++)) {
+            stalled = 0;
+            continue;
+        }
+        if (loosenings < kLoosenings && loosen(++loosenings)) {
+            stalled = 0;
+            continue;
+        }
         break;
     }
     // Stuck: keep the plan up to where it was closest.

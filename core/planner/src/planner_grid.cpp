@@ -91,14 +91,20 @@ int Grid::legal(int from, int m, bool* traversal) const
         if (occ_[from + s.di + s.dj] >= 0) {
             bool ok = true;
             for (int off : s.travEmpty)
-                if (occ_[from + off] >= 0) { ok = false; break; }
+                if (occ_[from + off] >= 0) {
+                    ok = false;
+                    break;
+                }
             if (!ok || !usable_[from + s.travDest]) continue;
             if (traversal) *traversal = true;
             return from + s.travDest;
         }
         bool ok = true;
         for (int off : s.pivotEmpty)
-            if (occ_[from + off] >= 0) { ok = false; break; }
+            if (occ_[from + off] >= 0) {
+                ok = false;
+                break;
+            }
         if (!ok || !usable_[from + s.pivotDest]) continue;
         if (traversal) *traversal = false;
         return from + s.pivotDest;
@@ -132,7 +138,11 @@ std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
     for (int c = 0; c < n; ++c) {
         if (!open(c)) continue;
         for (int f : face)
-            if (!g.usable(c + f)) { border.push_back(c); isBorder[c] = 1; break; }
+            if (!g.usable(c + f)) {
+                border.push_back(c);
+                isBorder[c] = 1;
+                break;
+            }
     }
     std::vector<char> seal(n, 0);
     disc.assign(n + 1, -1);

@@ -16,17 +16,17 @@ namespace evmc::core::planner_detail {
 struct MoveShape {
     Axis axis;
     Direction direction;
-    int di = 0, dj = 0;       // towards the pivot, direction of motion
-    int travDest = 0;         // j
-    int pivotDest = 0;        // i + j
-    std::array<int, 3> travEmpty{};   // j, -i, -i + j
-    std::array<int, 5> pivotEmpty{};  // j, 2j, i + 2j, -i, -i + j (the destination i + j apart)
+    int di = 0, dj = 0;              // towards the pivot, direction of motion
+    int travDest = 0;                // j
+    int pivotDest = 0;               // i + j
+    std::array<int, 3> travEmpty{};  // j, -i, -i + j
+    std::array<int, 5> pivotEmpty{}; // j, 2j, i + 2j, -i, -i + j (the destination i + j apart)
 };
 
 struct Step {
-    int slot = 0;             // the moving cube
-    int from = 0, to = 0;     // flat cells
-    std::uint8_t move = 0;    // 0..5: axis * 2 + direction
+    int slot = 0;          // the moving cube
+    int from = 0, to = 0;  // flat cells
+    std::uint8_t move = 0; // 0..5: axis * 2 + direction
     bool traversal = false;
 };
 
@@ -44,11 +44,11 @@ public:
 
     int index(const Vec3i& c) const { return (c.x - lo_.x) + nx_ * ((c.y - lo_.y) + ny_ * (c.z - lo_.z)); }
     Vec3i cell(int idx) const { return {lo_.x + idx % nx_, lo_.y + (idx / nx_) % ny_, lo_.z + idx / (nx_ * ny_)}; }
-    bool contains(const Vec3i& c) const;   // inside the region cubes may use
+    bool contains(const Vec3i& c) const; // inside the region cubes may use
     bool usable(int idx) const { return usable_[idx] != 0; }
     int size() const { return static_cast<int>(occ_.size()); }
 
-    int at(int idx) const { return occ_[idx]; }          // cube slot or -1
+    int at(int idx) const { return occ_[idx]; } // cube slot or -1
     bool occupied(int idx) const { return occ_[idx] >= 0; }
     void set(int idx, int slot) { occ_[idx] = slot; }
     void clear(int idx) { occ_[idx] = -1; }
@@ -63,8 +63,7 @@ public:
     // Every move of a cube at `from` for move m whose cells other than the destination hold;
     // onMove(dest, traversal) decides about the destination (empty, or holding a cube that could come
     // from there: moves are reversible, the same cells swept, so the reverse searches use this).
-    template <class OnMove>
-    void movesInto(int from, int m, OnMove&& onMove) const;
+    template <class OnMove> void movesInto(int from, int m, OnMove&& onMove) const;
 
 private:
     Vec3i lo_;
@@ -75,8 +74,7 @@ private:
     std::array<MoveShape, 24> shapes_{};
 };
 
-template <class OnMove>
-void Grid::movesInto(int from, int m, OnMove&& onMove) const
+template <class OnMove> void Grid::movesInto(int from, int m, OnMove&& onMove) const
 {
     for (int k = 0; k < 4; ++k) {
         const MoveShape& s = shapes_[m * 4 + k];
@@ -91,7 +89,10 @@ void Grid::movesInto(int from, int m, OnMove&& onMove) const
         // while it moves).
         bool ok = usable_[pj] != 0;
         for (int off : s.pivotEmpty)
-            if (occ_[from + off] >= 0) { ok = false; break; }
+            if (occ_[from + off] >= 0) {
+                ok = false;
+                break;
+            }
         if (ok) onMove(pj, false);
     }
 }

@@ -20,16 +20,16 @@ extern std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
     Grid grid;
-    std::vector<int> cellOf;  // slot -> flat cell
-    std::vector<int> typeOf;  // slot -> type (0 when untyped)
-    std::vector<int> idOf;    // slot -> cube ID
-    std::vector<int> want;    // flat cell -> type the cell needs, -1 off the target
-    std::vector<int> depth;   // flat cell -> steps inside the target to its surface (target cells)
+    std::vector<int> cellOf; // slot -> flat cell
+    std::vector<int> typeOf; // slot -> type (0 when untyped)
+    std::vector<int> idOf;   // slot -> cube ID
+    std::vector<int> want;   // flat cell -> type the cell needs, -1 off the target
+    std::vector<int> depth;  // flat cell -> steps inside the target to its surface (target cells)
     int maxDepth = 0;
 
     bool matched(int slot) const { return want[cellOf[slot]] == typeOf[slot]; }
     int countMatched() const;
-    void move(const Step& s);      // applies one step
+    void move(const Step& s); // applies one step
     void undo(const Step& s);
     void computeDepth(const std::vector<int>& targetCells);
 };
@@ -59,10 +59,10 @@ private:
 };
 
 struct ConstructiveSettings {
-    int depthWeight = 2;   // how much a target cell's depth counts against path length (moves)
-    unsigned seed = 0;     // 0: deterministic ties
-    int jitter = 4;        // with a seed: random cost added per move, in 1/256 of a move
-    int moveCap = 0;       // 0: none
+    int depthWeight = 2; // how much a target cell's depth counts against path length (moves)
+    unsigned seed = 0;   // 0: deterministic ties
+    int jitter = 4;      // with a seed: random cost added per move, in 1/256 of a move
+    int moveCap = 0;     // 0: none
     int perturbations = 50;
     // 0: deep cells first (depth inside the target); 1..6: cells low along face direction k - 1
     // first, a sweep (layer by layer, each layer open above while it fills).

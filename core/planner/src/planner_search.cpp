@@ -112,7 +112,8 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
         if ((++expanded & 15) == 0 && (watch_.cpu() > deadline_s || !watch_.poll(n_, limit))) break;
         if (nodes.size() > maxNodes) break;
         const int g = nodes[id].g;
-        std::copy(pool.begin() + static_cast<std::ptrdiff_t>(id) * n_, pool.begin() + static_cast<std::ptrdiff_t>(id + 1) * n_, cells.begin());
+        std::copy(pool.begin() + static_cast<std::ptrdiff_t>(id) * n_,
+                  pool.begin() + static_cast<std::ptrdiff_t>(id + 1) * n_, cells.begin());
         if (bestG[key(cells.data())] < g) continue;
         load(cells.data());
         if (p_.countMatched() >= goalMatched) {
@@ -166,7 +167,8 @@ bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& 
     // Greedier weightings first: they find shorter plans quickly; the later ones tighten.
     for (double weight : {3.0, 2.0, 1.5, 1.2}) {
         if (watch.cpu() > deadline || watch.cancelled()) break;
-        std::vector<Step> plan = search.run(static_cast<int>(best.size()), weight, deadline, 3'000'000, static_cast<int>(p.cellOf.size()));
+        std::vector<Step> plan =
+            search.run(static_cast<int>(best.size()), weight, deadline, 3'000'000, static_cast<int>(p.cellOf.size()));
         if (!plan.empty() && plan.size() < best.size()) {
             best = std::move(plan);
             improved = true;
@@ -191,11 +193,17 @@ bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t
     const int n = static_cast<int>(p.cellOf.size());
     std::vector<char> active(n, 0);
     for (int s = 0; s < n; ++s) {
-        if (!p.matched(s)) { active[s] = 1; continue; }
+        if (!p.matched(s)) {
+            active[s] = 1;
+            continue;
+        }
         const Vec3i c = g.cell(p.cellOf[s]);
         for (const Vec3i& h : hot) {
             const Vec3i d = c - h;
-            if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= 2) { active[s] = 1; break; }
+            if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= 2) {
+                active[s] = 1;
+                break;
+            }
         }
     }
     Search search(p, watch);

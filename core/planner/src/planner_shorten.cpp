@@ -55,8 +55,8 @@ private:
     {
         if (than == 0) return false;
         const int maxCost = static_cast<int>(than) * (kMoveCost + kTraversalCost);
-        const int reached =
-            trips_.run(p.grid, p.cellOf[slot], [&](int cell, int) { return cell == goal; }, [] { return 0; }, maxCost);
+        const int reached = trips_.run(
+            p.grid, p.cellOf[slot], [&](int cell, int) { return cell == goal; }, [] { return 0; }, maxCost);
         if (reached < 0) return false;
         out = trips_.path(slot, goal);
         return out.size() < than;
@@ -84,7 +84,11 @@ bool Shortener::leavesConnected(const Problem& p, int slot)
     queue_.clear();
     stamp_[static_cast<std::size_t>(c)] = epoch_;
     for (int f : g.faceOffsets())
-        if (g.occupied(c + f)) { queue_.push_back(c + f); stamp_[static_cast<std::size_t>(c + f)] = epoch_; break; }
+        if (g.occupied(c + f)) {
+            queue_.push_back(c + f);
+            stamp_[static_cast<std::size_t>(c + f)] = epoch_;
+            break;
+        }
     for (std::size_t k = 0; k < queue_.size(); ++k)
         for (int f : g.faceOffsets()) {
             const int q = queue_[k] + f;
@@ -108,10 +112,16 @@ bool Shortener::runs(std::vector<Step>& steps)
         if (home == goal) {
             changed = true; // a round trip: the others saw nothing of it
         } else if (e - k >= 2 && !timeUp() && trip(p, slot, goal, e - k, path)) {
-            for (const Step& s : path) { p.move(s); out.push_back(s); }
+            for (const Step& s : path) {
+                p.move(s);
+                out.push_back(s);
+            }
             changed = true;
         } else {
-            for (std::size_t i = k; i < e; ++i) { p.move(steps[i]); out.push_back(steps[i]); }
+            for (std::size_t i = k; i < e; ++i) {
+                p.move(steps[i]);
+                out.push_back(steps[i]);
+            }
         }
         k = e;
     }
@@ -121,7 +131,7 @@ bool Shortener::runs(std::vector<Step>& steps)
 
 bool Shortener::merges(std::vector<Step>& steps)
 {
-    Problem p = base_;     // the configuration before step k
+    Problem p = base_; // the configuration before step k
     Problem scratch = base_;
     bool changed = false;
     std::vector<Step> direct;
@@ -130,13 +140,19 @@ bool Shortener::merges(std::vector<Step>& steps)
             if (timeUp()) break;
             watch_.poll(static_cast<int>(base_.cellOf.size()), static_cast<int>(steps.size()));
         }
-        if (k > 0 && steps[k - 1].slot == steps[k].slot) { p.move(steps[k]); continue; } // not a run's start
+        if (k > 0 && steps[k - 1].slot == steps[k].slot) {
+            p.move(steps[k]);
+            continue;
+        } // not a run's start
         const int slot = steps[k].slot;
         std::size_t e1 = k + 1;
         while (e1 < steps.size() && steps[e1].slot == slot) ++e1;
         std::size_t k2 = e1;
         while (k2 < steps.size() && steps[k2].slot != slot && k2 - e1 < kMaxInterval) ++k2;
-        if (k2 >= steps.size() || steps[k2].slot != slot) { p.move(steps[k]); continue; }
+        if (k2 >= steps.size() || steps[k2].slot != slot) {
+            p.move(steps[k]);
+            continue;
+        }
         std::size_t e2 = k2 + 1;
         while (e2 < steps.size() && steps[e2].slot == slot) ++e2;
         const std::size_t both = (e1 - k) + (e2 - k2);
@@ -155,7 +171,8 @@ bool Shortener::merges(std::vector<Step>& steps)
             }
             if (ok) {
                 merged = direct;
-                merged.insert(merged.end(), steps.begin() + static_cast<std::ptrdiff_t>(e1), steps.begin() + static_cast<std::ptrdiff_t>(k2));
+                merged.insert(merged.end(), steps.begin() + static_cast<std::ptrdiff_t>(e1),
+                              steps.begin() + static_cast<std::ptrdiff_t>(k2));
             }
         }
         // (b) Later: it waits where the first trip started, then goes in one trip.
@@ -173,7 +190,8 @@ bool Shortener::merges(std::vector<Step>& steps)
                 ok = trip(scratch, slot, goal, both, direct);
             }
             if (ok) {
-                merged.assign(steps.begin() + static_cast<std::ptrdiff_t>(e1), steps.begin() + static_cast<std::ptrdiff_t>(k2));
+                merged.assign(steps.begin() + static_cast<std::ptrdiff_t>(e1),
+                              steps.begin() + static_cast<std::ptrdiff_t>(k2));
                 merged.insert(merged.end(), direct.begin(), direct.end());
             }
         }

@@ -25,8 +25,10 @@ public:
     // the cell it stopped at, or -1.
     template <class Settled, class Extra>
     int run(Grid& g, int home, Settled&& settled, Extra&& extra, int maxCost = INT_MAX);
-    template <class Settled>
-    int run(Grid& g, int home, Settled&& settled) { return run(g, home, settled, [] { return 0; }); }
+    template <class Settled> int run(Grid& g, int home, Settled&& settled)
+    {
+        return run(g, home, settled, [] { return 0; });
+    }
 
     // The steps of cube `slot` from the last run's home to `cell`, a cell that run reached.
     std::vector<Step> path(int slot, int cell) const;
@@ -66,7 +68,10 @@ int TripSearch::run(Grid& g, int home, Settled&& settled, Extra&& extra, int max
         const auto [cost, cell] = queue.top();
         queue.pop();
         if (cost != dist_[cell]) continue;
-        if (cell != home && settled(cell, cost)) { reached = cell; break; }
+        if (cell != home && settled(cell, cost)) {
+            reached = cell;
+            break;
+        }
         for (int m = 0; m < 6; ++m) {
             bool trav = false;
             const int dest = g.legal(cell, m, &trav);

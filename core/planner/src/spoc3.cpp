@@ -42,14 +42,16 @@ void readProblemFile(const std::filesystem::path& path, Spoc3Problem& p, std::ve
     whole("max_cmds", 1, p.command_cap);
     if (whole("num_cubes", 1, cubes) && cubes != static_cast<int>(p.initial.size()))
         errors.push_back({{file, v->get("num_cubes")->line, v->get("num_cubes")->column, "num_cubes"},
-                          {EVMC_MSG("says %1 cubes, but initial.csv has %2"), {std::to_string(cubes), std::to_string(p.initial.size())}}});
+                          {EVMC_MSG("says %1 cubes, but initial.csv has %2"),
+                           {std::to_string(cubes), std::to_string(p.initial.size())}}});
     if (whole("num_cube_types", 1, p.cube_types)) {
         std::set<int> types;
         for (const Cube& c : p.initial.cubes()) types.insert(c.type);
         if (static_cast<int>(types.size()) > p.cube_types)
-            errors.push_back({{file, v->get("num_cube_types")->line, v->get("num_cube_types")->column, "num_cube_types"},
-                              {EVMC_MSG("says %1 cube types, but initial.csv has %2"),
-                               {std::to_string(p.cube_types), std::to_string(types.size())}}});
+            errors.push_back(
+                {{file, v->get("num_cube_types")->line, v->get("num_cube_types")->column, "num_cube_types"},
+                 {EVMC_MSG("says %1 cube types, but initial.csv has %2"),
+                  {std::to_string(p.cube_types), std::to_string(types.size())}}});
     }
     const json::Value* off = v->get("fitness_offset");
     if (!off || off->type != json::Type::Number || !(off->number >= 0) || !(off->number < 1)) {
@@ -89,9 +91,9 @@ int spoc3Command(Axis axis, Direction direction)
 {
     const bool ccw = direction == Direction::CCW;
     switch (axis) {
-    case Axis::Z: return ccw ? 0 : 1;  // x-y plane, counter-clockwise = positive about +Z
-    case Axis::X: return ccw ? 2 : 3;  // y-z plane, counter-clockwise = positive about +X
-    case Axis::Y: return ccw ? 5 : 4;  // x-z plane, counter-clockwise = negative about +Y
+    case Axis::Z: return ccw ? 0 : 1; // x-y plane, counter-clockwise = positive about +Z
+    case Axis::X: return ccw ? 2 : 3; // y-z plane, counter-clockwise = positive about +X
+    case Axis::Y: return ccw ? 5 : 4; // x-z plane, counter-clockwise = negative about +Y
     }
     return 0;
 }
@@ -101,12 +103,30 @@ ManeuverRequest spoc3Request(int cubeIndex, int command)
     ManeuverRequest r;
     r.cube_id = cubeIndex + 1;
     switch (command) {
-    case 0: r.axis = Axis::Z; r.direction = Direction::CCW; break;
-    case 1: r.axis = Axis::Z; r.direction = Direction::CW; break;
-    case 2: r.axis = Axis::X; r.direction = Direction::CCW; break;
-    case 3: r.axis = Axis::X; r.direction = Direction::CW; break;
-    case 4: r.axis = Axis::Y; r.direction = Direction::CW; break;
-    default: r.axis = Axis::Y; r.direction = Direction::CCW; break;
+    case 0:
+        r.axis = Axis::Z;
+        r.direction = Direction::CCW;
+        break;
+    case 1:
+        r.axis = Axis::Z;
+        r.direction = Direction::CW;
+        break;
+    case 2:
+        r.axis = Axis::X;
+        r.direction = Direction::CCW;
+        break;
+    case 3:
+        r.axis = Axis::X;
+        r.direction = Direction::CW;
+        break;
+    case 4:
+        r.axis = Axis::Y;
+        r.direction = Direction::CW;
+        break;
+    default:
+        r.axis = Axis::Y;
+        r.direction = Direction::CCW;
+        break;
     }
     return r;
 }

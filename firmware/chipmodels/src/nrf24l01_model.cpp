@@ -25,7 +25,7 @@ Nrf24l01Model::~Nrf24l01Model()
 std::uint8_t Nrf24l01Model::status() const
 {
     std::uint8_t s = static_cast<std::uint8_t>(regs[nrf24::kStatus][0] & 0x70);
-    s |= rx_fifo.empty() ? 0x0E : 0x00;  // RX_P_NO = 111 when empty, pipe 0 otherwise
+    s |= rx_fifo.empty() ? 0x0E : 0x00; // RX_P_NO = 111 when empty, pipe 0 otherwise
     return s;
 }
 
@@ -47,7 +47,8 @@ void Nrf24l01Model::select(bool active)
     if ((cmd_ & 0xE0) == nrf24::kCmdWRegister && cmd_ < 0x40) {
         const std::uint8_t reg = cmd_ & 0x1F;
         // STATUS flags clear by writing 1 to them.
-        if (reg == nrf24::kStatus && !staged_.empty()) regs[reg][0] = static_cast<std::uint8_t>(regs[reg][0] & ~(staged_[0] & 0x70));
+        if (reg == nrf24::kStatus && !staged_.empty())
+            regs[reg][0] = static_cast<std::uint8_t>(regs[reg][0] & ~(staged_[0] & 0x70));
         else
             for (std::size_t i = 0; i < staged_.size() && i < 5; ++i) regs[reg][i] = staged_[i];
     }
@@ -64,11 +65,14 @@ std::uint8_t Nrf24l01Model::transfer(std::uint8_t out)
     if ((cmd_ & 0xE0) == nrf24::kCmdRRegister && cmd_ < 0x20) {
         const std::uint8_t reg = cmd_ & 0x1F;
         if (reg == nrf24::kStatus) return status();
-        if (reg == nrf24::kFifoStatus) return static_cast<std::uint8_t>((rx_fifo.empty() ? 0x01 : 0x00) | (tx_payload.empty() ? 0x10 : 0x00));
+        if (reg == nrf24::kFifoStatus)
+            return static_cast<std::uint8_t>((rx_fifo.empty() ? 0x01 : 0x00) | (tx_payload.empty() ? 0x10 : 0x00));
         return regs[reg][static_cast<std::size_t>(std::min(k, 4))];
     }
     if (cmd_ == nrf24::kCmdRRxPayload)
-        return rx_fifo.empty() || k >= static_cast<int>(rx_fifo.front().size()) ? 0 : rx_fifo.front()[static_cast<std::size_t>(k)];
+        return rx_fifo.empty() || k >= static_cast<int>(rx_fifo.front().size())
+                   ? 0
+                   : rx_fifo.front()[static_cast<std::size_t>(k)];
     staged_.push_back(out);
     return 0;
 }
@@ -82,7 +86,7 @@ void Nrf24l01Model::write(bool high)
     if (!rising || !(config & nrf24::kPwrUp) || (config & nrf24::kPrimRx) || tx_payload.empty()) return;
     const std::vector<std::uint8_t> p = tx_payload;
     tx_payload.clear();
-    regs[nrf24::kStatus][0] |= nrf24::kTxDs;  // no auto-ack: TX_DS as soon as it is sent
+    regs[nrf24::kStatus][0] |= nrf24::kTxDs; // no auto-ack: TX_DS as soon as it is sent
     ++transmitted;
     if (on_transmit) on_transmit(p);
     if (!air_) return;
@@ -101,7 +105,7 @@ bool Nrf24l01Model::listening() const
 
 void Nrf24l01Model::receive(const std::vector<std::uint8_t>& p)
 {
-    if (!listening() || regs[nrf24::kRxPwP0][0] != p.size()) return;  // static width must match
+    if (!listening() || regs[nrf24::kRxPwP0][0] != p.size()) return; // static width must match
     if (rx_fifo.size() < 3) rx_fifo.push_back(p);
     regs[nrf24::kStatus][0] |= nrf24::kRxDr;
 }

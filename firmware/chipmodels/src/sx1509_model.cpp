@@ -22,8 +22,10 @@ void Sx1509Model::write(std::uint8_t reg, std::uint8_t value)
 {
     if (reg >= regs.size()) return;
     if (reg == sx1509::kReset) {
-        if (value == 0x12) key_ = 0x12;
-        else if (value == 0x34 && key_ == 0x12) reset();
+        if (value == 0x12)
+            key_ = 0x12;
+        else if (value == 0x34 && key_ == 0x12)
+            reset();
         return;
     }
     regs[reg] = value;
@@ -31,11 +33,13 @@ void Sx1509Model::write(std::uint8_t reg, std::uint8_t value)
 
 int Sx1509Model::output(std::uint8_t pin) const
 {
-    auto bit = [&](std::uint8_t reg_b) { return ((static_cast<unsigned>(regs[reg_b]) << 8 | regs[reg_b + 1u]) >> pin) & 1u; };
+    auto bit = [&](std::uint8_t reg_b) {
+        return ((static_cast<unsigned>(regs[reg_b]) << 8 | regs[reg_b + 1u]) >> pin) & 1u;
+    };
     if (bit(sx1509::kDirB)) return -1;
     const bool data = bit(sx1509::kDataB);
     const bool led = bit(sx1509::kLedDriverEnableB) && (regs[sx1509::kClock] & 0x60) == 0x40;
-    if (led && !data) return 255 - regs[sx1509::intensityRegister(pin)];  // low for IOn/255 of the time
+    if (led && !data) return 255 - regs[sx1509::intensityRegister(pin)]; // low for IOn/255 of the time
     return data ? 255 : 0;
 }
 

@@ -6,7 +6,7 @@ namespace protocol {
 size_t cobsEncode(const uint8_t* in, size_t len, uint8_t* out, size_t out_cap)
 {
     if (out_cap < cobsMaxEncodedSize(len)) return 0;
-    size_t code_at = 0;  // where the current block's code byte goes
+    size_t code_at = 0; // where the current block's code byte goes
     size_t o = 1;
     uint8_t code = 1;
     for (size_t i = 0; i < len; ++i) {

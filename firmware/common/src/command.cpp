@@ -12,10 +12,14 @@ bool encodeMagnetCommand(uint16_t cube_id, uint8_t magnet_id, int8_t polarity, i
     if (cube_id < 1 || cube_id > kMaxCubeId) return false;
     if (magnet_id < 1 || magnet_id > kMagnetCount) return false;
     uint16_t code;
-    if (polarity == 0) code = 0u;
-    else if (polarity == 1) code = 1u;
-    else if (polarity == -1) code = 3u;
-    else return false;
+    if (polarity == 0)
+        code = 0u;
+    else if (polarity == 1)
+        code = 1u;
+    else if (polarity == -1)
+        code = 3u;
+    else
+        return false;
     const uint16_t word = static_cast<uint16_t>((cube_id << 6) | (static_cast<uint16_t>(magnet_id) << 2) | code);
     *out = static_cast<int16_t>(word);
     return true;

@@ -39,8 +39,10 @@ void FrameDecoder::reset()
 FrameDecoder::Result FrameDecoder::push(uint8_t byte)
 {
     if (byte != 0) {
-        if (fill_ < sizeof(buffer_)) buffer_[fill_++] = byte;
-        else overflow_ = true;
+        if (fill_ < sizeof(buffer_))
+            buffer_[fill_++] = byte;
+        else
+            overflow_ = true;
         return kNeedMore;
     }
     return finish();
@@ -56,7 +58,7 @@ FrameDecoder::Result FrameDecoder::finish()
         error_ = kFrameErrorTooLong;
         return kFrameRejected;
     }
-    if (n == 0) return kNeedMore;  // back-to-back delimiters
+    if (n == 0) return kNeedMore; // back-to-back delimiters
     uint8_t body[kMaxFrameBody];
     const long len = cobsDecode(buffer_, n, body, sizeof(body));
     if (len < 0) {

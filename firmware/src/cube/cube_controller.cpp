@@ -6,7 +6,8 @@ namespace evmc {
 namespace cube {
 
 CubeController::CubeController(MagnetDriver& magnets, uint16_t cube_id, uint16_t watchdog_ms)
-    : magnets_(magnets), id_(cube_id), watchdog_ms_(watchdog_ms), last_valid_ms_(0), tripped_(false), trips_(0), valid_(0), invalid_(0)
+    : magnets_(magnets), id_(cube_id), watchdog_ms_(watchdog_ms), last_valid_ms_(0), tripped_(false), trips_(0),
+      valid_(0), invalid_(0)
 {
     for (uint8_t i = 0; i < protocol::kMagnetCount; ++i) {
         polarity_[i] = 0;
@@ -55,7 +56,8 @@ bool CubeController::onRadioPayload(const uint8_t* payload, uint8_t length, uint
     for (uint8_t i = 0; i < n; ++i) {
         const protocol::DecodedWord& w = words[i];
         if (w.is_control) {
-            if (w.control.opcode == protocol::kOpAllOff && (w.control.cube_id == 0 || w.control.cube_id == id_)) allOff();
+            if (w.control.opcode == protocol::kOpAllOff && (w.control.cube_id == 0 || w.control.cube_id == id_))
+                allOff();
             // kOpKeepAlive: feeding the watchdog above is all it does.
         } else if (w.magnet.cube_id == id_) {
             const uint8_t m = w.magnet.magnet_id;

@@ -37,8 +37,10 @@ IdCommand IdConsole::push(char c, uint16_t* id)
         if (overflow) return kIdInvalid;
         return parseIdLine(line_, id);
     }
-    if (fill_ < sizeof(line_) - 1) line_[fill_++] = c;
-    else overflow_ = true;
+    if (fill_ < sizeof(line_) - 1)
+        line_[fill_++] = c;
+    else
+        overflow_ = true;
     return kIdNone;
 }
 

@@ -6,7 +6,9 @@
 namespace evmc {
 namespace cube {
 
-MagnetBank::MagnetBank(drivers::Sx1509& first, drivers::Sx1509& second) : first_(first), second_(second), failures_(0), ready_(false) {}
+MagnetBank::MagnetBank(drivers::Sx1509& first, drivers::Sx1509& second)
+    : first_(first), second_(second), failures_(0), ready_(false)
+{}
 
 bool MagnetBank::begin()
 {

@@ -5,7 +5,9 @@ namespace drivers {
 
 using namespace nrf24;
 
-Nrf24l01::Nrf24l01(hal::SpiBus& spi, hal::OutputPin& ce, hal::Delay& delay) : spi_(spi), ce_(ce), delay_(delay), width_(1) {}
+Nrf24l01::Nrf24l01(hal::SpiBus& spi, hal::OutputPin& ce, hal::Delay& delay)
+    : spi_(spi), ce_(ce), delay_(delay), width_(1)
+{}
 
 uint8_t Nrf24l01::readRegister(uint8_t reg)
 {
@@ -39,20 +41,20 @@ bool Nrf24l01::begin(uint8_t channel, const uint8_t address[kAddressBytes], uint
     if (payload_width < 1 || payload_width > kMaxPayload || channel > 125) return false;
     width_ = payload_width;
     ce_.write(false);
-    delay_.microseconds(5000);  // power-on reset takes up to 100 ms; callers wait before begin()
-    writeRegister(kConfig, static_cast<uint8_t>(kEnCrc | kCrco));  // powered down, 2-byte CRC
-    writeRegister(kEnAa, 0x00);       // no auto-acknowledge: broadcast to many receivers
-    writeRegister(kSetupRetr, 0x00);  // no retransmission (it needs acks)
-    writeRegister(kEnRxAddr, 0x01);   // pipe 0 only
-    writeRegister(kSetupAw, 0x03);    // 5-byte addresses
+    delay_.microseconds(5000); // power-on reset takes up to 100 ms; callers wait before begin()
+    writeRegister(kConfig, static_cast<uint8_t>(kEnCrc | kCrco)); // powered down, 2-byte CRC
+    writeRegister(kEnAa, 0x00);                                   // no auto-acknowledge: broadcast to many receivers
+    writeRegister(kSetupRetr, 0x00);                              // no retransmission (it needs acks)
+    writeRegister(kEnRxAddr, 0x01);                               // pipe 0 only
+    writeRegister(kSetupAw, 0x03);                                // 5-byte addresses
     writeRegister(kRfCh, channel);
-    writeRegister(kRfSetup, 0x06);    // 1 Mbps, 0 dBm
+    writeRegister(kRfSetup, 0x06); // 1 Mbps, 0 dBm
     writeRegister(kRxAddrP0, address, kAddressBytes);
     writeRegister(kTxAddr, address, kAddressBytes);
     writeRegister(kRxPwP0, payload_width);
     writeRegister(kDynPd, 0x00);
     writeRegister(kFeature, 0x00);
-    writeRegister(kStatus, static_cast<uint8_t>(kRxDr | kTxDs | kMaxRt));  // write 1 to clear
+    writeRegister(kStatus, static_cast<uint8_t>(kRxDr | kTxDs | kMaxRt)); // write 1 to clear
     command(kCmdFlushTx);
     command(kCmdFlushRx);
     return readRegister(kRfCh) == channel && readRegister(kRxPwP0) == payload_width && readRegister(kEnAa) == 0x00;
@@ -62,7 +64,7 @@ void Nrf24l01::startTransmitter()
 {
     ce_.write(false);
     writeRegister(kConfig, static_cast<uint8_t>(kEnCrc | kCrco | kPwrUp));
-    delay_.microseconds(1500);  // Tpd2stby: power down -> standby-I
+    delay_.microseconds(1500); // Tpd2stby: power down -> standby-I
 }
 
 void Nrf24l01::startReceiver()
@@ -70,18 +72,18 @@ void Nrf24l01::startReceiver()
     writeRegister(kConfig, static_cast<uint8_t>(kEnCrc | kCrco | kPwrUp | kPrimRx));
     delay_.microseconds(1500);
     ce_.write(true);
-    delay_.microseconds(130);  // Tstby2a: RX settling
+    delay_.microseconds(130); // Tstby2a: RX settling
 }
 
 bool Nrf24l01::send(const uint8_t* payload)
 {
-    command(kCmdFlushTx);  // a payload left over from a failed send must not go out late
+    command(kCmdFlushTx); // a payload left over from a failed send must not go out late
     spi_.select(true);
     spi_.transfer(kCmdWTxPayload);
     for (uint8_t i = 0; i < width_; ++i) spi_.transfer(payload[i]);
     spi_.select(false);
     ce_.write(true);
-    delay_.microseconds(15);  // a CE pulse of at least 10 us starts the transmission
+    delay_.microseconds(15); // a CE pulse of at least 10 us starts the transmission
     ce_.write(false);
     for (uint8_t tries = 0; tries < 20; ++tries) {
         const uint8_t status = command(kCmdNop);

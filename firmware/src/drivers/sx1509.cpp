@@ -7,7 +7,7 @@ using namespace sx1509;
 
 uint8_t sx1509::intensityRegister(uint8_t pin)
 {
-    const uint8_t group = static_cast<uint8_t>(pin / 4);  // 0..3
+    const uint8_t group = static_cast<uint8_t>(pin / 4); // 0..3
     const uint8_t k = static_cast<uint8_t>(pin % 4);
     switch (group) {
     case 0: return static_cast<uint8_t>(0x2A + 3 * k);
@@ -32,12 +32,12 @@ bool Sx1509::begin()
     // Software reset: the datasheet's two-key sequence.
     if (!bus_.writeRegister(address_, kReset, 0x12)) return false;
     if (!bus_.writeRegister(address_, kReset, 0x34)) return false;
-    bool ok = writeBanked(kInputDisableB, 0xFFFF)  // outputs only; the LED driver wants inputs off
-              && writeBanked(kPullUpB, 0x0000) && writeBanked(kOpenDrainB, 0x0000)  // push-pull
-              && writeBanked(kDataB, 0x0000)   // low before the pins become outputs: bridges coast
-              && writeBanked(kDirB, 0x0000)    // 0 = output
-              && bus_.writeRegister(address_, kClock, 0x40)  // internal 2 MHz oscillator
-              && bus_.writeRegister(address_, kMisc, 0x10)   // LED clock = fOSC / 1, linear mode
+    bool ok = writeBanked(kInputDisableB, 0xFFFF) // outputs only; the LED driver wants inputs off
+              && writeBanked(kPullUpB, 0x0000) && writeBanked(kOpenDrainB, 0x0000) // push-pull
+              && writeBanked(kDataB, 0x0000)                // low before the pins become outputs: bridges coast
+              && writeBanked(kDirB, 0x0000)                 // 0 = output
+              && bus_.writeRegister(address_, kClock, 0x40) // internal 2 MHz oscillator
+              && bus_.writeRegister(address_, kMisc, 0x10)  // LED clock = fOSC / 1, linear mode
               && writeBanked(kLedDriverEnableB, 0x0000);
     if (!ok) return false;
     uint8_t dir = 0xFF;

@@ -11,7 +11,10 @@ namespace {
 bool reached(uint32_t now, uint32_t when) { return static_cast<int32_t>(now - when) >= 0; }
 } // namespace
 
-TransmitterController::TransmitterController(RadioSink& radio, HostSink& host) : radio_(radio), host_(host) { begin(0); }
+TransmitterController::TransmitterController(RadioSink& radio, HostSink& host) : radio_(radio), host_(host)
+{
+    begin(0);
+}
 
 void TransmitterController::begin(uint32_t now_ms)
 {
@@ -61,7 +64,7 @@ void TransmitterController::noteTime(uint32_t now_ms)
     const int32_t gap = static_cast<int32_t>(now_ms - last_seen_ms_);
     if (gap >= static_cast<int32_t>(kStallMs)) {
         if (state_ == kStateRunning) abort(kFlagStalled | kFlagHostLost);
-        decoder_.reset();  // a frame cut by the stall
+        decoder_.reset(); // a frame cut by the stall
         stale_ = true;
         stale_until_ms_ = now_ms + kStaleWindowMs;
     }
@@ -74,12 +77,13 @@ void TransmitterController::onHostByte(uint8_t byte, uint32_t now_ms)
     noteTime(now_ms);
     // The silence is judged before this byte counts: bytes that were buffered while this
     // controller was not running must not make a silent host look alive.
-    if (state_ == kStateRunning && static_cast<uint32_t>(now_ms - last_host_ms_) >= kHostSilenceMs) abort(kFlagHostLost);
+    if (state_ == kStateRunning && static_cast<uint32_t>(now_ms - last_host_ms_) >= kHostSilenceMs)
+        abort(kFlagHostLost);
     const FrameDecoder::Result r = decoder_.push(byte);
     if (r == FrameDecoder::kFrameReady) {
         ++frames_ok_;
         const Frame& f = decoder_.frame();
-        if (stale_ && f.type != kMsgAbort && f.type != kMsgAllOff) return;  // buffered during a stall
+        if (stale_ && f.type != kMsgAbort && f.type != kMsgAllOff) return; // buffered during a stall
         last_host_ms_ = now_ms;
         handleFrame(f, now_ms);
     } else if (r == FrameDecoder::kFrameRejected) {
@@ -147,8 +151,8 @@ void TransmitterController::start(uint32_t now_ms)
 {
     state_ = kStateRunning;
     slot_ = 0;
-    next_slot_ms_ = now_ms;  // slot 0 goes out at once
-    last_host_ms_ = now_ms;  // the silence timeout counts from the start
+    next_slot_ms_ = now_ms; // slot 0 goes out at once
+    last_host_ms_ = now_ms; // the silence timeout counts from the start
 }
 
 void TransmitterController::abort(uint8_t why_flags)
@@ -162,7 +166,7 @@ void TransmitterController::abort(uint8_t why_flags)
 
 void TransmitterController::handleFrame(const Frame& f, uint32_t now_ms)
 {
-    if (f.type == kMsgPing) forgetAnswered();  // idempotent, and how every session starts
+    if (f.type == kMsgPing) forgetAnswered(); // idempotent, and how every session starts
     for (uint8_t i = 0; i < kRemembered; ++i) {
         const Answered& a = answered_[i];
         if (!a.used || a.seq != f.seq || a.type != f.type) continue;
@@ -221,9 +225,9 @@ void TransmitterController::handleFrame(const Frame& f, uint32_t now_ms)
         if (f.length != 1 || f.payload[0] < kMinSlotMs) return sendNak(f.type, f.seq, kNakBadPayload);
         if (state_ == kStateRunning) return sendNak(f.type, f.seq, kNakWrongState);
         slot_ms_ = f.payload[0];
-        slot_ = 0;  // the slot count of the coming run, not the last one's
+        slot_ = 0; // the slot count of the coming run, not the last one's
         state_ = kStateArmed;
-        flags_ = static_cast<uint8_t>(flags_ & kFlagEndQueued);  // a new run: old outcome flags go
+        flags_ = static_cast<uint8_t>(flags_ & kFlagEndQueued); // a new run: old outcome flags go
         return sendAck(f.type, f.seq);
     case kMsgTrigger:
         if (f.length != 0) return sendNak(f.type, f.seq, kNakBadPayload);
@@ -244,8 +248,7 @@ void TransmitterController::handleFrame(const Frame& f, uint32_t now_ms)
         if (state_ == kStateRunning) return sendNak(f.type, f.seq, kNakWrongState);
         clearQueue();
         return sendAck(f.type, f.seq);
-    default:
-        return sendNak(f.type, f.seq, kNakUnknownType);
+    default: return sendNak(f.type, f.seq, kNakUnknownType);
     }
 }
 
@@ -256,8 +259,10 @@ void TransmitterController::pressTrigger(uint32_t now_ms)
 
 void TransmitterController::pressPowerDown()
 {
-    if (state_ == kStateRunning) abort(0);
-    else all_off_pending_ = true;
+    if (state_ == kStateRunning)
+        abort(0);
+    else
+        all_off_pending_ = true;
 }
 
 void TransmitterController::emitSlot()
@@ -315,7 +320,8 @@ void TransmitterController::emitSlot()
 void TransmitterController::tick(uint32_t now_ms)
 {
     noteTime(now_ms);
-    if (state_ == kStateRunning && static_cast<uint32_t>(now_ms - last_host_ms_) >= kHostSilenceMs) abort(kFlagHostLost);
+    if (state_ == kStateRunning && static_cast<uint32_t>(now_ms - last_host_ms_) >= kHostSilenceMs)
+        abort(kFlagHostLost);
     if (!reached(now_ms, next_slot_ms_)) return;
     emitSlot();
     next_slot_ms_ += slot_ms_;

@@ -22,7 +22,8 @@ core::Script primitive(const char* name, std::vector<core::Vec3i> cells, int cub
     return s;
 }
 
-ManeuverResult runWith(const core::Script& script, const core::ManeuverTiming& timing, SimConfig cfg, const ForceLaw& law)
+ManeuverResult runWith(const core::Script& script, const core::ManeuverTiming& timing, SimConfig cfg,
+                       const ForceLaw& law)
 {
     core::Script s = script;
     s.timing = timing;
@@ -33,8 +34,7 @@ ManeuverResult runWith(const core::Script& script, const core::ManeuverTiming& t
 }
 
 // Smallest value in [0, hi] for which `caught(value)` holds, assuming one boundary; -1 if not at hi.
-template <class F>
-double bisect(double hi, double tol, F caught, int& runs)
+template <class F> double bisect(double hi, double tol, F caught, int& runs)
 {
     ++runs;
     if (!caught(hi)) {
@@ -63,7 +63,10 @@ double bisect(double hi, double tol, F caught, int& runs)
 
 // The same layouts as resources/scripts/pivot.json and traversal.json.
 core::Script pivotPrimitive() { return primitive("pivot", {{0, 0, 0}, {1, 0, 0}}, 2, core::Direction::CCW); }
-core::Script traversalPrimitive() { return primitive("traversal", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 3, core::Direction::CW); }
+core::Script traversalPrimitive()
+{
+    return primitive("traversal", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}}, 3, core::Direction::CW);
+}
 
 std::vector<PaperCase> paperCases()
 {
@@ -124,8 +127,9 @@ std::vector<PaperRow> paperTable(const SimConfig& config, const ForceLaw& law, b
         row.timing = scheduleOfLength(c.kind, c.paper_schedule_s);
         row.result = runWith(s, row.timing, cfg, law);
         if (row.result.ok()) row.spare_s = c.paper_schedule_s - row.result.caught_s;
-        const double travel_end = c.kind == core::ManeuverKind::Pivot ? row.timing.pivot_launch_s + row.timing.pivot_travel_s
-                                                                      : row.timing.traversal_launch_s + row.timing.traversal_travel_s;
+        const double travel_end = c.kind == core::ManeuverKind::Pivot
+                                      ? row.timing.pivot_launch_s + row.timing.pivot_travel_s
+                                      : row.timing.traversal_launch_s + row.timing.traversal_travel_s;
         row.wait_for_catch_s = row.result.arrival_s >= 0 ? travel_end - row.result.arrival_s : 0;
         if (with_limits) row.limits = catchLimits(s, c.kind, row.timing, cfg, law);
         rows.push_back(row);

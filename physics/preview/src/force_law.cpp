@@ -43,7 +43,8 @@ Tabulated tabulate(physics::CoreKind core, const physics::MuModel* mu = nullptr)
     std::vector<double> gaps;
     for (double g = 0.2e-3; g < 0.1205; g *= 1.15) gaps.push_back(g);
     std::vector<double> currents;
-    if (core == physics::CoreKind::Mu && !mu) currents = {0.3, 0.6, 0.9, 1.2};
+    if (core == physics::CoreKind::Mu && !mu)
+        currents = {0.3, 0.6, 0.9, 1.2};
     else
         for (int k = 1; k <= 12; ++k) currents.push_back(0.1 * k);
     t.table = std::make_shared<physics::ForceTable>(physics::ForceTable::build(model, gaps, currents));
@@ -68,7 +69,9 @@ ForceLaw lawOf(const Tabulated& t, double mu_scale, double mu_report)
 {
     ForceLaw law;
     auto table = t.table;
-    law.force_N = [table, mu_scale](double gap_m, double current_A) { return mu_scale * table->force_N(gap_m, current_A); };
+    law.force_N = [table, mu_scale](double gap_m, double current_A) {
+        return mu_scale * table->force_N(gap_m, current_A);
+    };
     law.coil_outer_radius_m = t.outer_radius_m;
     law.mu_effective = mu_report;
     law.description = t.key;

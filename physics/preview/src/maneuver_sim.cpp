@@ -13,8 +13,8 @@
 namespace evmc::preview {
 
 using detail::add;
-using detail::CubeBody;
 using detail::cross3;
+using detail::CubeBody;
 using detail::dot3;
 using detail::norm3;
 using detail::scale;
@@ -227,7 +227,8 @@ void Run::makeHinge()
     const Quat q0 = bodyQuat(mover_->body);
     const V3 p0 = toV3(dBodyGetPosition(mover_->body));
     const double h = target_ / 2;
-    const Quat turn{std::cos(h / 2), axisWorld_[0] * std::sin(h / 2), axisWorld_[1] * std::sin(h / 2), axisWorld_[2] * std::sin(h / 2)};
+    const Quat turn{std::cos(h / 2), axisWorld_[0] * std::sin(h / 2), axisWorld_[1] * std::sin(h / 2),
+                    axisWorld_[2] * std::sin(h / 2)};
     const Quat qm = mul(turn, q0);
     const V3 pm = add(anchor_, rotate(turn, sub(p0, anchor_)));
     const dQuaternion qmid = {qm.w, qm.x, qm.y, qm.z};
@@ -285,7 +286,8 @@ void Run::applyForces(std::vector<PairForce>* record)
     if (cfg_.environment == Environment::AirTable && cfg_.air_drag_N_s_m > 0)
         for (CubeBody* c : dynamic_) {
             const dReal* v = dBodyGetLinearVel(c->body);
-            dBodyAddForce(c->body, -cfg_.air_drag_N_s_m * v[0], -cfg_.air_drag_N_s_m * v[1], -cfg_.air_drag_N_s_m * v[2]);
+            dBodyAddForce(c->body, -cfg_.air_drag_N_s_m * v[0], -cfg_.air_drag_N_s_m * v[1],
+                          -cfg_.air_drag_N_s_m * v[2]);
         }
 }
 
@@ -388,7 +390,8 @@ void Run::setUpLanding()
     }();
     landingNormal_ = rotateInverse(qd, n);
     const double h = target_;
-    const Quat turn{std::cos(h / 2), axisWorld_[0] * std::sin(h / 2), axisWorld_[1] * std::sin(h / 2), axisWorld_[2] * std::sin(h / 2)};
+    const Quat turn{std::cos(h / 2), axisWorld_[0] * std::sin(h / 2), axisWorld_[1] * std::sin(h / 2),
+                    axisWorld_[2] * std::sin(h / 2)};
     const Quat qFinal = mul(turn, qm);
     const V3 nb = rotateInverse(qFinal, scale(n, -1)); // the mover's landing face, body frame
     const V3 hingePoint = rotateInverse(qm, sub(anchor_, toV3(dBodyGetPosition(mover_->body))));
@@ -463,7 +466,9 @@ void Run::checkHinge()
     const V3 moment = add(t, cross3(sub(com, toV3(anchorNow)), f)); // about the hinge line's middle
     const double push = dot3(f, u);
     const double tilt = std::fabs(dot3(moment, cross3(e, u)));
-    const bool holds = push > -cfg_.hinge_open_tolerance_N && tilt <= std::max(push, 0.0) * cfg_.cube_size_m / 2 + cfg_.hinge_open_tolerance_N * cfg_.cube_size_m;
+    const bool holds =
+        push > -cfg_.hinge_open_tolerance_N &&
+        tilt <= std::max(push, 0.0) * cfg_.cube_size_m / 2 + cfg_.hinge_open_tolerance_N * cfg_.cube_size_m;
     if (holds) {
         tensionSince_ = -1;
         return;
@@ -499,7 +504,8 @@ TelemetrySample Run::sample(double t, core::PhaseKind phase, std::vector<PairFor
             s.angular_momentum_kg_m2_s[i] += l[i];
         }
         if (cfg_.environment == Environment::Gravity)
-            s.potential_J += cfg_.cube_mass_kg * cfg_.gravity_m_s2 * (dBodyGetPosition(cubes[k].body)[1] - initialY_[k]);
+            s.potential_J +=
+                cfg_.cube_mass_kg * cfg_.gravity_m_s2 * (dBodyGetPosition(cubes[k].body)[1] - initialY_[k]);
         if (cfg_.record_poses) s.poses.push_back(scene_.pose(cubes[k]));
     }
     s.magnet_work_J = magnetWork_;
@@ -537,7 +543,8 @@ ManeuverResult Run::run()
                 for (const PairSpec& p : pairs_)
                     if (p.role == core::MagnetRole::Hinge) hp = &p;
                 // A hinge forms only where the hinge pair attracts.
-                if (hp && magnet(hp->cube[0], hp->magnet[0]).polarity != 0 && magnet(hp->cube[1], hp->magnet[1]).polarity != 0)
+                if (hp && magnet(hp->cube[0], hp->magnet[0]).polarity != 0 &&
+                    magnet(hp->cube[1], hp->magnet[1]).polarity != 0)
                     makeHinge();
             }
         }
@@ -623,15 +630,17 @@ ManeuverResult Run::run()
                                  {id, deg(r.max_angle_rad), deg(target_)}};
         break;
     case Outcome::Overshot:
-        r.reason = core::Message{EVMC_MSG("cube %1 reached its destination but was not caught: it arrived at %2 deg/s and rebounded"),
-                                 {id, deg(r.impact_rate_rad_s)}};
+        r.reason = core::Message{
+            EVMC_MSG("cube %1 reached its destination but was not caught: it arrived at %2 deg/s and rebounded"),
+            {id, deg(r.impact_rate_rad_s)}};
         break;
     case Outcome::HingeOpened:
         r.reason = core::Message{EVMC_MSG("the hinge between cubes %1 and %2 opened: the magnets could not hold it"),
                                  {id, std::to_string(m_.pivot_id)}};
         break;
     case Outcome::Collision:
-        r.reason = core::Message{EVMC_MSG("cube %1 collided with cube %2"), {id, std::to_string(collidedWith_.value_or(0))}};
+        r.reason =
+            core::Message{EVMC_MSG("cube %1 collided with cube %2"), {id, std::to_string(collidedWith_.value_or(0))}};
         break;
     default: break;
     }
@@ -663,7 +672,8 @@ bool RunResult::ok() const
     return true;
 }
 
-std::optional<core::Message> checkEnvironment(const core::Lattice& before, const core::ResolvedManeuver& m, Environment env)
+std::optional<core::Message> checkEnvironment(const core::Lattice& before, const core::ResolvedManeuver& m,
+                                              Environment env)
 {
     if (env != Environment::AirTable) return std::nullopt;
     if (m.request.axis != core::Axis::Z)
@@ -672,8 +682,10 @@ std::optional<core::Message> checkEnvironment(const core::Lattice& before, const
     const int z = before.cubes().empty() ? 0 : before.cubes().front().cell.z;
     for (const core::Cube& c : before.cubes())
         if (c.cell.z != z)
-            return core::Message{EVMC_MSG("the air table holds one layer of cubes; cube %1 is at z = %2, cube %3 at z = %4"),
-                                 {std::to_string(before.cubes().front().id), std::to_string(z), std::to_string(c.id), std::to_string(c.cell.z)}};
+            return core::Message{
+                EVMC_MSG("the air table holds one layer of cubes; cube %1 is at z = %2, cube %3 at z = %4"),
+                {std::to_string(before.cubes().front().id), std::to_string(z), std::to_string(c.id),
+                 std::to_string(c.cell.z)}};
     return std::nullopt;
 }
 
@@ -692,16 +704,28 @@ std::vector<CubePose> latticePoses(const core::Lattice& lattice, double a)
         double w, x, y, z;
         if (tr > 0) {
             const double s = std::sqrt(tr + 1) * 2;
-            w = s / 4; x = (m[2][1] - m[1][2]) / s; y = (m[0][2] - m[2][0]) / s; z = (m[1][0] - m[0][1]) / s;
+            w = s / 4;
+            x = (m[2][1] - m[1][2]) / s;
+            y = (m[0][2] - m[2][0]) / s;
+            z = (m[1][0] - m[0][1]) / s;
         } else if (m[0][0] > m[1][1] && m[0][0] > m[2][2]) {
             const double s = std::sqrt(1 + m[0][0] - m[1][1] - m[2][2]) * 2;
-            w = (m[2][1] - m[1][2]) / s; x = s / 4; y = (m[0][1] + m[1][0]) / s; z = (m[0][2] + m[2][0]) / s;
+            w = (m[2][1] - m[1][2]) / s;
+            x = s / 4;
+            y = (m[0][1] + m[1][0]) / s;
+            z = (m[0][2] + m[2][0]) / s;
         } else if (m[1][1] > m[2][2]) {
             const double s = std::sqrt(1 + m[1][1] - m[0][0] - m[2][2]) * 2;
-            w = (m[0][2] - m[2][0]) / s; x = (m[0][1] + m[1][0]) / s; y = s / 4; z = (m[1][2] + m[2][1]) / s;
+            w = (m[0][2] - m[2][0]) / s;
+            x = (m[0][1] + m[1][0]) / s;
+            y = s / 4;
+            z = (m[1][2] + m[2][1]) / s;
         } else {
             const double s = std::sqrt(1 + m[2][2] - m[0][0] - m[1][1]) * 2;
-            w = (m[1][0] - m[0][1]) / s; x = (m[0][2] + m[2][0]) / s; y = (m[1][2] + m[2][1]) / s; z = s / 4;
+            w = (m[1][0] - m[0][1]) / s;
+            x = (m[0][2] + m[2][0]) / s;
+            y = (m[1][2] + m[2][1]) / s;
+            z = s / 4;
         }
         p.quaternion = {w, x, y, z};
         out.push_back(p);

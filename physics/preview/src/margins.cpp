@@ -22,9 +22,12 @@ std::vector<MarginRow> margins(const SimConfig& config, const ForceLaw& law, con
             cfg.misalignment_seed = opt.seed * 1000003ull + static_cast<std::uint64_t>(k);
             const RunResult r = simulateScript(s, cfg, law);
             ++row.trials;
-            if (r.ok()) ++row.caught;
-            else if (!r.maneuvers.empty()) ++row.failures[r.maneuvers.front().outcome];
-            else ++row.failures[Outcome::NotSimulated];
+            if (r.ok())
+                ++row.caught;
+            else if (!r.maneuvers.empty())
+                ++row.failures[r.maneuvers.front().outcome];
+            else
+                ++row.failures[Outcome::NotSimulated];
         }
         rows.push_back(row);
     }

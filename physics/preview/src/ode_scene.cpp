@@ -49,7 +49,8 @@ double unit01(std::mt19937_64& g) { return static_cast<double>(g() >> 11) * (1.0
 
 } // namespace
 
-Scene::Scene(const core::Lattice& lattice, const SimConfig& config, double coil_outer_radius_m, const std::vector<int>& anchored)
+Scene::Scene(const core::Lattice& lattice, const SimConfig& config, double coil_outer_radius_m,
+             const std::vector<int>& anchored)
     : config_(config)
 {
     ensureOdeInitialized();
@@ -60,8 +61,10 @@ Scene::Scene(const core::Lattice& lattice, const SimConfig& config, double coil_
     dWorldSetCFM(world_, 1e-9);
     // Disabled bodies keep accumulating forces (facts.md section 5): never auto-disable.
     dWorldSetAutoDisableFlag(world_, 0);
-    if (config.environment == Environment::Gravity) dWorldSetGravity(world_, 0, -config.gravity_m_s2, 0);
-    else dWorldSetGravity(world_, 0, 0, 0);
+    if (config.environment == Environment::Gravity)
+        dWorldSetGravity(world_, 0, -config.gravity_m_s2, 0);
+    else
+        dWorldSetGravity(world_, 0, 0, 0);
 
     const double a = config.cube_size_m;
     std::mt19937_64 rng(config.misalignment_seed);

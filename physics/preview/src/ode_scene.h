@@ -42,7 +42,8 @@ struct CubeBody {
 class Scene {
 public:
     // Cubes in `anchored` are kinematic (held where they are); the others are free bodies.
-    Scene(const core::Lattice& lattice, const SimConfig& config, double coil_outer_radius_m, const std::vector<int>& anchored);
+    Scene(const core::Lattice& lattice, const SimConfig& config, double coil_outer_radius_m,
+          const std::vector<int>& anchored);
     ~Scene();
     Scene(const Scene&) = delete;
     Scene& operator=(const Scene&) = delete;

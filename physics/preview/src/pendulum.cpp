@@ -13,8 +13,14 @@ namespace {
 
 using V2 = std::array<double, 2>;
 
-V2 rot(double phi, const V2& b) { return {std::cos(phi) * b[0] - std::sin(phi) * b[1], std::sin(phi) * b[0] + std::cos(phi) * b[1]}; }
-V2 drot(double phi, const V2& b) { return {-std::sin(phi) * b[0] - std::cos(phi) * b[1], std::cos(phi) * b[0] - std::sin(phi) * b[1]}; }
+V2 rot(double phi, const V2& b)
+{
+    return {std::cos(phi) * b[0] - std::sin(phi) * b[1], std::sin(phi) * b[0] + std::cos(phi) * b[1]};
+}
+V2 drot(double phi, const V2& b)
+{
+    return {-std::sin(phi) * b[0] - std::cos(phi) * b[1], std::cos(phi) * b[0] - std::sin(phi) * b[1]};
+}
 
 struct Magnet2D {
     int body = 0; // 0 mover, 1 origin
@@ -57,12 +63,14 @@ std::array<double, 4> solve4(std::array<std::array<double, 5>, 4> a, bool& singu
 
 } // namespace
 
-PendulumTrace simulatePendulum(const core::Lattice& before, const core::ResolvedManeuver& m, const core::MagnetPlan& plan,
-                               const SimConfig& cfg, const ForceLaw& law, const PendulumOptions& opt)
+PendulumTrace simulatePendulum(const core::Lattice& before, const core::ResolvedManeuver& m,
+                               const core::MagnetPlan& plan, const SimConfig& cfg, const ForceLaw& law,
+                               const PendulumOptions& opt)
 {
     PendulumTrace out;
     if (before.size() != 2) {
-        out.error = core::Message{EVMC_MSG("the 2-link pendulum model takes two cubes; this lattice has %1"), {std::to_string(before.size())}};
+        out.error = core::Message{EVMC_MSG("the 2-link pendulum model takes two cubes; this lattice has %1"),
+                                  {std::to_string(before.size())}};
         return out;
     }
     const double a = cfg.cube_size_m;
@@ -84,12 +92,16 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
         const core::Vec3i off = core::edgeGeometry(magnet_id).offset2;
         core::Vec3i cell = c->cell;
         core::Orientation o = c->orientation;
-        if (mover_final) { cell = m.to; o = m.final_orientation; }
+        if (mover_final) {
+            cell = m.to;
+            o = m.final_orientation;
+        }
         const core::Vec3i w2 = o.apply(off);
         double p[3];
         for (int k = 0; k < 3; ++k) p[k] = cell[k] * a + w2[k] * (half - inset);
         V2 q = toPlane(p);
-        if (mover_final) q = rot(-(m.kind == core::ManeuverKind::Pivot ? 3.14159265358979323846 : 3.14159265358979323846 / 2), q);
+        if (mover_final)
+            q = rot(-(m.kind == core::ManeuverKind::Pivot ? 3.14159265358979323846 : 3.14159265358979323846 / 2), q);
         mg.local = q;
         return mg;
     };
@@ -99,7 +111,10 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
     for (const core::Phase& ph : plan.phases) {
         for (const core::MagnetAssignment& as : ph.assignments) {
             Pair2D& p = pairs[as.pair];
-            if (as.polarity == 0) { p.end_s = t0; continue; }
+            if (as.polarity == 0) {
+                p.end_s = t0;
+                continue;
+            }
             const bool moverFinal = as.role == core::MagnetRole::Catch && as.cube_id == m.cube_id;
             Magnet2D mg = magnetAt(as.cube_id, as.magnet_id, moverFinal);
             mg.world_polarity_along_axis = as.world_polarity;
@@ -119,7 +134,10 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
     const core::Cube* mover = before.find(m.cube_id);
     const core::Cube* origin = before.find(m.pivot_id);
     double pm[3], po[3];
-    for (int k = 0; k < 3; ++k) { pm[k] = mover->cell[k] * a; po[k] = origin->cell[k] * a; }
+    for (int k = 0; k < 3; ++k) {
+        pm[k] = mover->cell[k] * a;
+        po[k] = origin->cell[k] * a;
+    }
     const V2 com[2] = {toPlane(pm), toPlane(po)};
     const double L2[2] = {com[0][0] * com[0][0] + com[0][1] * com[0][1], com[1][0] * com[1][0] + com[1][1] * com[1][1]};
     const double target = m.kind == core::ManeuverKind::Pivot ? 3.14159265358979323846 : 3.14159265358979323846 / 2;
@@ -143,7 +161,8 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
             const double dist = std::hypot(d[0], d[1]);
             const double gap = std::max(dist - 2 * law.coil_outer_radius_m, 0.0);
             const double current = cfg.max_current_A * cfg.current_scale * p.duty / 255.0;
-            const double f = p.m[0].world_polarity_along_axis * p.m[1].world_polarity_along_axis * law.force_N(gap, current);
+            const double f =
+                p.m[0].world_polarity_along_axis * p.m[1].world_polarity_along_axis * law.force_N(gap, current);
             const V2 f1{-f * d[0] / dist, -f * d[1] / dist}; // on magnet 0; magnet 1 gets the negative
             for (int e = 0; e < 2; ++e) {
                 const double sgn = e == 0 ? 1 : -1;
@@ -201,7 +220,9 @@ PendulumTrace simulatePendulum(const core::Lattice& before, const core::Resolved
             // Point masses on massless links in line: the hinge can move with no kinetic energy.
             char when[32];
             std::snprintf(when, sizeof when, "%.3f", t);
-            out.error = core::Message{EVMC_MSG("the point-mass pendulum is singular at %1 s (its links come into line); use rigid cubes"), {when}};
+            out.error = core::Message{
+                EVMC_MSG("the point-mass pendulum is singular at %1 s (its links come into line); use rigid cubes"),
+                {when}};
             break;
         }
     }

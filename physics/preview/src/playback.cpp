@@ -35,7 +35,8 @@ std::vector<CubePose> within(const ManeuverResult& m, double t)
 {
     std::vector<CubePose> out = m.start_poses;
     if (m.samples.empty()) return out;
-    auto it = std::upper_bound(m.samples.begin(), m.samples.end(), t, [](double v, const TelemetrySample& s) { return v < s.t_s; });
+    auto it = std::upper_bound(m.samples.begin(), m.samples.end(), t,
+                               [](double v, const TelemetrySample& s) { return v < s.t_s; });
     if (it == m.samples.begin()) {
         overlay(out, m.samples.front().poses);
         return out;
@@ -69,7 +70,8 @@ const TelemetrySample* sampleAt(const RunResult& run, double t)
     const TelemetrySample* best = nullptr;
     for (const ManeuverResult& m : run.maneuvers) {
         if (m.samples.empty() || m.samples.front().t_s > t) break;
-        auto it = std::upper_bound(m.samples.begin(), m.samples.end(), t, [](double v, const TelemetrySample& s) { return v < s.t_s; });
+        auto it = std::upper_bound(m.samples.begin(), m.samples.end(), t,
+                                   [](double v, const TelemetrySample& s) { return v < s.t_s; });
         best = &*(it - 1);
     }
     return best;

@@ -17,7 +17,8 @@ core::ManeuverTiming previewTiming(const core::ManeuverTiming& t, const SimConfi
     return out;
 }
 
-RunResult simulateScript(const core::Script& script, const SimConfig& config, const ForceLaw& law, const RunOptions& options)
+RunResult simulateScript(const core::Script& script, const SimConfig& config, const ForceLaw& law,
+                         const RunOptions& options)
 {
     const auto wall0 = std::chrono::steady_clock::now();
     RunResult out;
@@ -51,7 +52,8 @@ RunResult simulateScript(const core::Script& script, const SimConfig& config, co
                 out.error_step = step.index;
                 break;
             }
-            ManeuverInput in{&lattice, &step.maneuver, &step.magnets, step.index, options.only_step ? 0.0 : step.start_s};
+            ManeuverInput in{&lattice, &step.maneuver, &step.magnets, step.index,
+                             options.only_step ? 0.0 : step.start_s};
             out.maneuvers.push_back(simulateManeuver(in, config, law));
             const ManeuverResult& r = out.maneuvers.back();
             // The run lasts until its last sample (the schedule's end, or the failure's aftermath).

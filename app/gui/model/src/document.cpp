@@ -20,8 +20,7 @@ public:
     ScriptCommand(Document* doc, State before, State after, int firstChanged, bool startChanged, const QString& text)
         : QUndoCommand(text), doc_(doc), before_(std::move(before)), after_(std::move(after)), first_(firstChanged),
           startChanged_(startChanged)
-    {
-    }
+    {}
     void undo() override { doc_->setState(before_.script, before_.current, before_.selection, first_, startChanged_); }
     void redo() override { doc_->setState(after_.script, after_.current, after_.selection, first_, startChanged_); }
 
@@ -110,7 +109,8 @@ void Document::reset(const Project& p, const QString& path, bool modified)
     loadNote_.clear();
     // Older projects could hold a configuration edited apart from the script; the script wins.
     if (!p.configuration.empty() && !(p.configuration == lattice_))
-        loadNote_ = tr("The saved configuration is not the one the script leads to at step %1; the script's is shown.").arg(current_ + 1);
+        loadNote_ = tr("The saved configuration is not the one the script leads to at step %1; the script's is shown.")
+                        .arg(current_ + 1);
     emit scriptChanged();
     emit startChanged();
     emit stepsChanged(0);
@@ -141,10 +141,12 @@ void Document::setCurrentStep(int k, bool animate)
     const int previous = current_;
     // One step on: apply that maneuver; anything else replays the applied steps from the start.
     const core::ReplayStep* s = replayStep(previous);
-    if (k == previous + 1 && s) core::apply(lattice_, s->maneuver);
+    if (k == previous + 1 && s)
+        core::apply(lattice_, s->maneuver);
     else if (k == previous + 1) {
         // An illegal step changes nothing.
-    } else lattice_ = configurationBefore(k);
+    } else
+        lattice_ = configurationBefore(k);
     current_ = k;
     emit currentStepChanged(previous, k, animate);
     emit latticeChanged();
@@ -160,7 +162,8 @@ void Document::setSelectedSteps(const std::set<int>& steps)
     emit selectionChanged();
 }
 
-void Document::setState(const core::Script& script, int current, const std::set<int>& selection, int firstChanged, bool startChanged)
+void Document::setState(const core::Script& script, int current, const std::set<int>& selection, int firstChanged,
+                        bool startChanged)
 {
     const int previous = current_;
     const bool selectionChanged_ = selection != selection_;
@@ -175,11 +178,13 @@ void Document::setState(const core::Script& script, int current, const std::set<
     emit latticeChanged();
 }
 
-QString Document::pushScript(core::Script after, int currentAfter, std::set<int> selectionAfter, int firstChanged, const QString& text)
+QString Document::pushScript(core::Script after, int currentAfter, std::set<int> selectionAfter, int firstChanged,
+                             const QString& text)
 {
     const bool startChanged = after.cubes != script_.cubes;
-    undo_.push(new ScriptCommand(this, {script_, current_, selection_}, {std::move(after), currentAfter, std::move(selectionAfter)},
-                                 firstChanged, startChanged, text));
+    undo_.push(new ScriptCommand(this, {script_, current_, selection_},
+                                 {std::move(after), currentAfter, std::move(selectionAfter)}, firstChanged,
+                                 startChanged, text));
     return {};
 }
 
@@ -200,7 +205,8 @@ core::Resolution Document::recordManeuver(const core::ManeuverRequest& request)
     step.request = request;
     after.steps.insert(after.steps.begin() + current_, step);
     const QString what = maneuverName(r.maneuver->kind, request.cube_id);
-    const QString text = current_ == stepCount() ? tr("Append %1").arg(what) : tr("Insert %1 as step %2").arg(what).arg(current_ + 1);
+    const QString text =
+        current_ == stepCount() ? tr("Append %1").arg(what) : tr("Insert %1 as step %2").arg(what).arg(current_ + 1);
     pushScript(std::move(after), current_ + 1, {current_}, current_, text);
     return r;
 }
@@ -211,7 +217,8 @@ QString Document::insertStep(int at, const core::ScriptStep& step)
     core::Script after = script_;
     after.steps.insert(after.steps.begin() + at, step);
     const QString what = tr("maneuver of cube %1").arg(step.request.cube_id);
-    const QString text = at == stepCount() ? tr("Append %1").arg(what) : tr("Insert %1 as step %2").arg(what).arg(at + 1);
+    const QString text =
+        at == stepCount() ? tr("Append %1").arg(what) : tr("Insert %1 as step %2").arg(what).arg(at + 1);
     return pushScript(std::move(after), current_ > at ? current_ + 1 : current_, {at}, at, text);
 }
 
@@ -225,7 +232,8 @@ QString Document::deleteSteps(const std::set<int>& steps)
         after.steps.erase(after.steps.begin() + *it);
         if (*it < current_) --currentAfter;
     }
-    const QString text = steps.size() == 1 ? tr("Delete step %1").arg(*steps.begin() + 1) : tr("Delete %n steps", nullptr, int(steps.size()));
+    const QString text = steps.size() == 1 ? tr("Delete step %1").arg(*steps.begin() + 1)
+                                           : tr("Delete %n steps", nullptr, int(steps.size()));
     return pushScript(std::move(after), currentAfter, {}, *steps.begin(), text);
 }
 
@@ -241,7 +249,8 @@ QString Document::duplicateSteps(const std::set<int>& steps)
     after.steps.insert(after.steps.begin() + at, copies.begin(), copies.end());
     std::set<int> sel;
     for (int k = 0; k < int(copies.size()); ++k) sel.insert(at + k);
-    const QString text = steps.size() == 1 ? tr("Duplicate step %1").arg(*steps.begin() + 1) : tr("Duplicate %n steps", nullptr, int(steps.size()));
+    const QString text = steps.size() == 1 ? tr("Duplicate step %1").arg(*steps.begin() + 1)
+                                           : tr("Duplicate %n steps", nullptr, int(steps.size()));
     return pushScript(std::move(after), current_ > at - 1 ? current_ + int(copies.size()) : current_, sel, at, text);
 }
 
@@ -258,14 +267,19 @@ QString Document::moveSteps(const std::set<int>& steps, int delta)
     if (delta < 0) {
         for (int k : steps) std::swap(order[k - 1], order[k]), sel.insert(k - 1);
     } else {
-        for (auto it = steps.rbegin(); it != steps.rend(); ++it) std::swap(order[*it + 1], order[*it]), sel.insert(*it + 1);
+        for (auto it = steps.rbegin(); it != steps.rend(); ++it)
+            std::swap(order[*it + 1], order[*it]), sel.insert(*it + 1);
     }
     core::Script after = script_;
     for (int k = 0; k < int(order.size()); ++k) after.steps[k] = script_.steps[order[k]];
     const int first = std::min(*steps.begin(), *sel.begin());
     QString text;
-    if (steps.size() == 1) text = delta < 0 ? tr("Move step %1 up").arg(*steps.begin() + 1) : tr("Move step %1 down").arg(*steps.begin() + 1);
-    else text = delta < 0 ? tr("Move %n steps up", nullptr, int(steps.size())) : tr("Move %n steps down", nullptr, int(steps.size()));
+    if (steps.size() == 1)
+        text =
+            delta < 0 ? tr("Move step %1 up").arg(*steps.begin() + 1) : tr("Move step %1 down").arg(*steps.begin() + 1);
+    else
+        text = delta < 0 ? tr("Move %n steps up", nullptr, int(steps.size()))
+                         : tr("Move %n steps down", nullptr, int(steps.size()));
     return pushScript(std::move(after), current_, sel, first, text);
 }
 
@@ -278,7 +292,8 @@ QString Document::moveStepTo(int from, int to)
     const core::ScriptStep s = after.steps[from];
     after.steps.erase(after.steps.begin() + from);
     after.steps.insert(after.steps.begin() + to, s);
-    return pushScript(std::move(after), current_, {to}, std::min(from, to), tr("Move step %1 to %2").arg(from + 1).arg(to + 1));
+    return pushScript(std::move(after), current_, {to}, std::min(from, to),
+                      tr("Move step %1 to %2").arg(from + 1).arg(to + 1));
 }
 
 QString Document::reorderSteps(const std::vector<int>& order)
@@ -286,7 +301,8 @@ QString Document::reorderSteps(const std::vector<int>& order)
     std::vector<int> sorted = order;
     std::sort(sorted.begin(), sorted.end());
     for (int k = 0; k < int(sorted.size()); ++k)
-        if (sorted[k] != k || int(sorted.size()) != stepCount()) return tr("the new order does not hold every step once");
+        if (sorted[k] != k || int(sorted.size()) != stepCount())
+            return tr("the new order does not hold every step once");
     int first = -1, moved = 0;
     for (int k = 0; k < int(order.size()); ++k)
         if (order[k] != k) {
@@ -326,7 +342,8 @@ QString Document::insertWait(int k, double seconds)
     if (total > 3600) return tr("a wait lasts 0 to 3600 s");
     core::Script after = script_;
     after.steps[k].pause_s = total;
-    return pushScript(std::move(after), current_, selection_, k, tr("Wait %1 s before step %2").arg(seconds).arg(k + 1));
+    return pushScript(std::move(after), current_, selection_, k,
+                      tr("Wait %1 s before step %2").arg(seconds).arg(k + 1));
 }
 
 QString Document::replaceScript(const core::Script& script, const QString& undoText)
@@ -346,7 +363,8 @@ QString Document::addCube(const core::Vec3i& cell)
 {
     if (QString why = startEditRefusal(); !why.isEmpty()) return why;
     if (lattice().occupied(cell)) return tr("cell %1 is already occupied").arg(cellText(cell));
-    if (!lattice().empty() && lattice().faceNeighbourCount(cell) == 0) return tr("cell %1 touches no cube face").arg(cellText(cell));
+    if (!lattice().empty() && lattice().faceNeighbourCount(cell) == 0)
+        return tr("cell %1 touches no cube face").arg(cellText(cell));
     core::Lattice l = lattice();
     core::Cube c;
     c.id = l.nextFreeId();
@@ -368,7 +386,8 @@ QString Document::removeCubes(const std::set<int>& ids)
     if (!l.isConnected()) return tr("removing these cubes would split the structure");
     core::Script after = script_;
     after.cubes = l.cubes();
-    const QString text = ids.size() == 1 ? tr("Remove cube %1").arg(*ids.begin()) : tr("Remove %n cube(s)", nullptr, int(ids.size()));
+    const QString text =
+        ids.size() == 1 ? tr("Remove cube %1").arg(*ids.begin()) : tr("Remove %n cube(s)", nullptr, int(ids.size()));
     return pushScript(std::move(after), 0, selection_, 0, text);
 }
 
@@ -400,7 +419,8 @@ QString Document::makeCurrentTheStart()
     core::Script after = script_;
     after.cubes = lattice_.cubes();
     after.steps.erase(after.steps.begin(), after.steps.begin() + current_);
-    return pushScript(std::move(after), 0, {}, 0, tr("Make the configuration before step %1 the start").arg(current_ + 1));
+    return pushScript(std::move(after), 0, {}, 0,
+                      tr("Make the configuration before step %1 the start").arg(current_ + 1));
 }
 
 } // namespace evmc::app

@@ -27,7 +27,8 @@ ManeuverAnimation::ManeuverAnimation(const core::ResolvedManeuver& m, const core
     const QVector3D minus = QQuaternion::fromAxisAndAngle(axis, -degrees).rotatedVector(from - hinge_) + hinge_;
     if ((minus - to).lengthSquared() < (plus - to).lengthSquared()) sign = -1.0f;
     keys_[0] = QQuaternion();
-    for (int k = 0; k < 3; ++k) keys_[k + 1] = QQuaternion::fromAxisAndAngle(axis, sign * degrees * float(kTurnAtPhaseEnd[k]));
+    for (int k = 0; k < 3; ++k)
+        keys_[k + 1] = QQuaternion::fromAxisAndAngle(axis, sign * degrees * float(kTurnAtPhaseEnd[k]));
 }
 
 int ManeuverAnimation::phaseAt(double t) const

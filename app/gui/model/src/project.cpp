@@ -26,8 +26,10 @@ void writeValue(json::Writer& w, const json::Value& v)
     case json::Type::Null: w.null(); break;
     case json::Type::Bool: w.value(v.boolean); break;
     case json::Type::Number:
-        if (v.isInteger() && v.number > -2e9 && v.number < 2e9) w.value(static_cast<int>(v.number));
-        else w.value(v.number);
+        if (v.isInteger() && v.number > -2e9 && v.number < 2e9)
+            w.value(static_cast<int>(v.number));
+        else
+            w.value(v.number);
         break;
     case json::Type::String: w.value(std::string_view(v.string)); break;
     case json::Type::Array: {
@@ -63,7 +65,10 @@ const json::Value& walk(const json::Value& v, const std::string& field)
     const json::Value* at = &v;
     std::size_t k = 0;
     while (k < field.size()) {
-        if (field[k] == '.') { ++k; continue; }
+        if (field[k] == '.') {
+            ++k;
+            continue;
+        }
         if (field[k] == '[') {
             // The field comes from the file: a key may itself hold brackets ("[x]"), and an index
             // that is not a small whole number ends the walk instead of throwing.
@@ -148,7 +153,8 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
         return out;
     }
     if (root->type != json::Type::Object) {
-        out.errors.push_back(error(file, &*root, "", QT_TRANSLATE_NOOP("evmc::core", "a project file holds a JSON object")));
+        out.errors.push_back(
+            error(file, &*root, "", QT_TRANSLATE_NOOP("evmc::core", "a project file holds a JSON object")));
         return out;
     }
     const json::Value* format = root->get("format");
@@ -159,9 +165,10 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
     }
     const json::Value* version = root->get("version");
     if (!version || !version->isInteger() || version->number < 1 || version->number > kProjectFormatVersion) {
-        out.errors.push_back(error(file, version ? version : &*root, "version",
-                                   QT_TRANSLATE_NOOP("evmc::core", "unsupported project version (this evmc reads version %1)"),
-                                   {std::to_string(kProjectFormatVersion)}));
+        out.errors.push_back(
+            error(file, version ? version : &*root, "version",
+                  QT_TRANSLATE_NOOP("evmc::core", "unsupported project version (this evmc reads version %1)"),
+                  {std::to_string(kProjectFormatVersion)}));
         return out;
     }
     for (const auto& [k, v] : root->object)
@@ -191,7 +198,8 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
             out.errors.push_back(error(file, n, "next_step",
                                        QT_TRANSLATE_NOOP("evmc::core", "next_step must be a whole number in 0..%1"),
                                        {std::to_string(steps)}));
-        else p.next_step = static_cast<int>(n->number);
+        else
+            p.next_step = static_cast<int>(n->number);
     }
     if (!out.errors.empty() || !s.ok() || !c.ok()) return out;
     p.script = std::move(*s.script);
@@ -249,8 +257,9 @@ ProjectLoad loadProjectOrScript(const QString& path)
     if (isProjectText(*text)) return parseProject(*text, file);
     const auto first = text->find_first_not_of(" \t\r\n", text->size() - json::withoutByteOrderMark(*text).size());
     const bool isJson = first != std::string::npos && ((*text)[first] == '{' || (*text)[first] == '[');
-    core::LoadResult r = isJson || path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive) ? core::parseScriptJson(*text, file)
-                                                                                             : core::parseShapeCsv(*text, file);
+    core::LoadResult r = isJson || path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)
+                             ? core::parseScriptJson(*text, file)
+                             : core::parseShapeCsv(*text, file);
     out.errors = r.errors;
     if (!r.ok()) return out;
     Project p;
@@ -260,7 +269,10 @@ ProjectLoad loadProjectOrScript(const QString& path)
     return out;
 }
 
-QString saveProject(const Project& p, const QString& path) { return saveFile(path, QByteArray::fromStdString(writeProject(p))); }
+QString saveProject(const Project& p, const QString& path)
+{
+    return saveFile(path, QByteArray::fromStdString(writeProject(p)));
+}
 
 QString exportScript(const core::Script& s, const QString& path)
 {
@@ -271,7 +283,8 @@ QStringList builtInScripts()
 {
     initEmbeddedResources();
     QStringList out;
-    for (const QString& n : QDir(QStringLiteral(":/scripts")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+    for (const QString& n :
+         QDir(QStringLiteral(":/scripts")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
         out << QStringLiteral(":/scripts/") + n;
     return out;
 }
@@ -280,7 +293,8 @@ QStringList builtInShapes()
 {
     initEmbeddedResources();
     QStringList out;
-    for (const QString& n : QDir(QStringLiteral(":/shapes")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
+    for (const QString& n :
+         QDir(QStringLiteral(":/shapes")).entryList({QStringLiteral("*.json")}, QDir::Files, QDir::Name))
         out << QStringLiteral(":/shapes/") + n;
     return out;
 }

@@ -10,8 +10,7 @@ namespace evmc::core {
 
 // neighbour(u, k) for k = 0..5: the node next to u that way, or a negative number for none.
 // art[u] becomes 1 for each articulation point, 0 otherwise (art gets n entries).
-template <class Neighbour>
-void articulationPoints(int n, Neighbour&& neighbour, std::vector<char>& art)
+template <class Neighbour> void articulationPoints(int n, Neighbour&& neighbour, std::vector<char>& art)
 {
     art.assign(static_cast<std::size_t>(n), 0);
     std::vector<int> disc(n, -1), low(n, 0), parent(n, -1), children(n, 0), next(n, 0), stack;
@@ -55,7 +54,10 @@ inline bool reconnectsLocally(const bool (&occ)[27])
     const int faceIdx[6] = {14, 12, 16, 10, 22, 4};
     int start = -1, targets = 0;
     for (int f : faceIdx)
-        if (occ[f]) { if (start < 0) start = f; ++targets; }
+        if (occ[f]) {
+            if (start < 0) start = f;
+            ++targets;
+        }
     if (targets <= 1) return true;
     bool seen[27] = {};
     int stack[27], top = 0;
@@ -68,7 +70,10 @@ inline bool reconnectsLocally(const bool (&occ)[27])
         for (const auto& n : nb) {
             if (n[0] < 0 || n[0] > 2 || n[1] < 0 || n[1] > 2 || n[2] < 0 || n[2] > 2) continue;
             const int j = n[0] + n[1] * 3 + n[2] * 9;
-            if (occ[j] && !seen[j] && j != 13) { seen[j] = true; stack[top++] = j; }
+            if (occ[j] && !seen[j] && j != 13) {
+                seen[j] = true;
+                stack[top++] = j;
+            }
         }
     }
     for (int f : faceIdx)

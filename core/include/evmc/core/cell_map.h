@@ -28,7 +28,11 @@ public:
     // Inserts or overwrites; value must be >= 0.
     void set(const Vec3i& c, int value);
     void erase(const Vec3i& c);
-    void clear() { rehash(16); size_ = 0; }
+    void clear()
+    {
+        rehash(16);
+        size_ = 0;
+    }
     std::size_t size() const { return size_; }
 
 private:

@@ -11,12 +11,12 @@
 namespace evmc::core {
 
 struct TimedCommand {
-    double time_s = 0;      // when the phase that issues it starts, from the start of the script
-    int step = 0;           // 0-based maneuver index
+    double time_s = 0; // when the phase that issues it starts, from the start of the script
+    int step = 0;      // 0-based maneuver index
     PhaseKind phase = PhaseKind::Launch;
-    bool release = false;   // the all-off at the end of Catch
+    bool release = false; // the all-off at the end of Catch
     MagnetAssignment assignment;
-    std::int16_t word = 0;  // firmware/common/command.h encoding
+    std::int16_t word = 0; // firmware/common/command.h encoding
 };
 
 // The command word for one assignment; nullopt if it cannot be addressed (cube ID above 511).

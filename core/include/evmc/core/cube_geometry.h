@@ -24,8 +24,8 @@ namespace evmc::core {
 constexpr int kMagnetsPerCube = 12;
 
 struct EdgeGeometry {
-    Axis axis;       // body axis the edge (and the coil) runs along
-    Vec3i offset2;   // edge midpoint from the cube centre, in half cube lengths
+    Axis axis;     // body axis the edge (and the coil) runs along
+    Vec3i offset2; // edge midpoint from the cube centre, in half cube lengths
 };
 
 // magnetId in 1..12.
@@ -36,8 +36,8 @@ int magnetAtOffset(const Vec3i& offset2);
 // A magnet seen in the world: the line it lies on and the world axis its positive moment points
 // along.
 struct WorldEdge {
-    Vec3i centre2;  // edge midpoint in half cube lengths, world frame (2 * cell + offset)
-    Axis axis;      // world axis the edge is parallel to
+    Vec3i centre2;       // edge midpoint in half cube lengths, world frame (2 * cell + offset)
+    Axis axis;           // world axis the edge is parallel to
     int bodyToWorldSign; // +1 if the magnet's positive body direction is the positive world axis
 };
 

@@ -60,7 +60,11 @@ public:
 private:
     void separate();
     void newline();
-    struct Level { bool array; bool inline_; int count; };
+    struct Level {
+        bool array;
+        bool inline_;
+        int count;
+    };
     std::vector<Level> stack_;
     std::string out_;
     bool afterKey_ = false;

@@ -35,7 +35,7 @@ public:
     const Cube* find(int id) const;
     const Cube* at(const Vec3i& cell) const;
     bool occupied(const Vec3i& cell) const { return cells_.contains(cell); }
-    int idAt(const Vec3i& cell) const;  // 0 when empty
+    int idAt(const Vec3i& cell) const; // 0 when empty
 
     const std::vector<Cube>& cubes() const { return cubes_; }
     std::size_t size() const { return cubes_.size(); }
@@ -65,8 +65,8 @@ private:
     bool locallyReconnects(const Vec3i& cell) const;
 
     std::vector<Cube> cubes_;
-    CellMap cells_;   // cell -> index in cubes_
-    CellMap ids_;     // (id, 0, 0) -> index in cubes_
+    CellMap cells_; // cell -> index in cubes_
+    CellMap ids_;   // (id, 0, 0) -> index in cubes_
     mutable std::vector<char> articulation_;
     mutable bool articulationValid_ = false;
 };

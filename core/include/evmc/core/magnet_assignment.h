@@ -33,9 +33,9 @@ const char* roleName(MagnetRole r);
 
 struct MagnetAssignment {
     int cube_id = 0;
-    int magnet_id = 0;      // 1..12, body frame
-    int polarity = 0;       // body frame: -1, 0 (off), +1
-    int duty = 255;         // PWM 0..255
+    int magnet_id = 0; // 1..12, body frame
+    int polarity = 0;  // body frame: -1, 0 (off), +1
+    int duty = 255;    // PWM 0..255
     MagnetRole role = MagnetRole::Hinge;
     int pair = 0;           // magnets with the same pair number act on each other
     int world_polarity = 0; // along the positive world axis of the edge

@@ -31,8 +31,8 @@ enum class Direction : std::uint8_t { CCW, CW };
 enum class ManeuverKind : std::uint8_t { Pivot, Traversal }; // 180 and 90 degrees
 
 constexpr int directionSign(Direction d) { return d == Direction::CCW ? 1 : -1; }
-const char* directionName(Direction d);   // "CCW" / "CW"
-const char* kindName(ManeuverKind k);      // "pivot" / "traversal"
+const char* directionName(Direction d); // "CCW" / "CW"
+const char* kindName(ManeuverKind k);   // "pivot" / "traversal"
 int kindDegrees(ManeuverKind k);
 
 struct ManeuverRequest {
@@ -55,9 +55,9 @@ enum class RefusalKind : std::uint8_t {
 struct Refusal {
     RefusalKind kind = RefusalKind::UnknownCube;
     ManeuverRequest request;
-    int pivot_id = 0;                   // the neighbour the report is about (Obstructed)
-    std::vector<Vec3i> blocking_cells;  // Obstructed: occupied cells on the path
-    std::vector<int> blocking_ids;      // Obstructed: the cubes in them, same order
+    int pivot_id = 0;                  // the neighbour the report is about (Obstructed)
+    std::vector<Vec3i> blocking_cells; // Obstructed: occupied cells on the path
+    std::vector<int> blocking_ids;     // Obstructed: the cubes in them, same order
     Message message() const;
 };
 
@@ -65,16 +65,16 @@ struct ResolvedManeuver {
     ManeuverRequest request;
     ManeuverKind kind = ManeuverKind::Pivot;
     int cube_id = 0;
-    int pivot_id = 0;        // origin: the cube the hinge forms with (P)
-    int destination_id = 0;  // the cube that catches: P for a pivot, P + j for a traversal
-    Vec3i from, to;          // cells of the moving cube before and after
-    Vec3i pivot_cell;        // P
-    Vec3i i, j;              // unit vectors: towards P, and the direction of motion
-    Vec3i hinge_centre2;     // hinge edge midpoint, world, half cube lengths
-    Orientation rotation;    // world rotation applied to the moving cube
+    int pivot_id = 0;       // origin: the cube the hinge forms with (P)
+    int destination_id = 0; // the cube that catches: P for a pivot, P + j for a traversal
+    Vec3i from, to;         // cells of the moving cube before and after
+    Vec3i pivot_cell;       // P
+    Vec3i i, j;             // unit vectors: towards P, and the direction of motion
+    Vec3i hinge_centre2;    // hinge edge midpoint, world, half cube lengths
+    Orientation rotation;   // world rotation applied to the moving cube
     Orientation final_orientation;
-    std::vector<Vec3i> required_empty;     // swept cells (and the destination)
-    std::vector<Vec3i> required_occupied;  // P (and P + j for a traversal)
+    std::vector<Vec3i> required_empty;    // swept cells (and the destination)
+    std::vector<Vec3i> required_occupied; // P (and P + j for a traversal)
 };
 
 struct Resolution {

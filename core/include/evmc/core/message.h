@@ -14,10 +14,10 @@
 namespace evmc::core {
 
 struct Message {
-    const char* text = "";          // English source with %1..%9 place-holders
+    const char* text = ""; // English source with %1..%9 place-holders
     std::vector<std::string> args;
 
-    std::string format() const;     // English, arguments filled in
+    std::string format() const; // English, arguments filled in
 };
 
 // Fills %1..%9 of `pattern` with args (shared with the app's translated patterns).
@@ -25,8 +25,8 @@ std::string fillArguments(const std::string& pattern, const std::vector<std::str
 
 struct Location {
     std::string file;
-    int line = 0;     // 1-based; 0 when unknown
-    int column = 0;   // 1-based; 0 when unknown
+    int line = 0;      // 1-based; 0 when unknown
+    int column = 0;    // 1-based; 0 when unknown
     std::string field; // e.g. "maneuvers[3].axis"
 };
 

@@ -32,8 +32,8 @@ public:
     std::string toString() const;
 
     int at(int row, int col) const { return m_[row * 3 + col]; }
-    Vec3i apply(const Vec3i& body) const;          // body -> world
-    Vec3i applyInverse(const Vec3i& world) const;  // world -> body
+    Vec3i apply(const Vec3i& body) const;              // body -> world
+    Vec3i applyInverse(const Vec3i& world) const;      // world -> body
     Orientation operator*(const Orientation& o) const; // this after o
     Orientation inverse() const;
     // The world axis that body axis k maps to, and its sign.

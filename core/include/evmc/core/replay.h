@@ -10,8 +10,8 @@
 namespace evmc::core {
 
 struct ReplayStep {
-    int index = 0;          // 0-based step number
-    double start_s = 0;     // when the maneuver's Launch begins, from the start of the script
+    int index = 0;      // 0-based step number
+    double start_s = 0; // when the maneuver's Launch begins, from the start of the script
     ResolvedManeuver maneuver;
     MagnetPlan magnets;
 };
@@ -22,11 +22,11 @@ struct StepRefusal {
 };
 
 struct ReplayResult {
-    std::vector<ReplayStep> steps;   // the steps that ran
-    std::optional<Refusal> failure;  // the first illegal step, if any
+    std::vector<ReplayStep> steps;  // the steps that ran
+    std::optional<Refusal> failure; // the first illegal step, if any
     int failed_index = -1;
     std::vector<StepRefusal> refused; // every illegal step (only the first unless past_refusals)
-    Lattice final;                   // the configuration after the last step that ran
+    Lattice final;                    // the configuration after the last step that ran
     double duration_s = 0;
     bool ok() const { return !failure.has_value(); }
 };

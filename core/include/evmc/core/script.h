@@ -31,7 +31,7 @@ struct ScriptStep {
     double pause_s = 0;  // wait before this maneuver starts
     std::string comment; // the file's free text, kept so that writing the script back loses nothing
     StepOptions options;
-    Location where;      // where the step stood in its file (for messages)
+    Location where; // where the step stood in its file (for messages)
     bool operator==(const ScriptStep& o) const
     {
         return request == o.request && pause_s == o.pause_s && options == o.options && comment == o.comment;
@@ -44,16 +44,16 @@ ManeuverTiming effectiveTiming(const ManeuverTiming& base, const StepOptions& o)
 struct Script {
     std::string name;
     std::string description;
-    std::vector<Cube> cubes;  // the initial configuration
+    std::vector<Cube> cubes; // the initial configuration
     ManeuverTiming timing;
     std::vector<ScriptStep> steps;
 
-    Lattice initialLattice() const;  // cubes are valid once parsed
+    Lattice initialLattice() const; // cubes are valid once parsed
     bool operator==(const Script&) const = default;
 };
 
 struct LoadResult {
-    std::optional<Script> script;        // set when there are no errors
+    std::optional<Script> script; // set when there are no errors
     std::vector<Diagnostic> errors;
     bool ok() const { return script.has_value() && errors.empty(); }
 };

@@ -23,7 +23,13 @@ struct Vec3i {
     constexpr Vec3i operator-(const Vec3i& o) const { return {x - o.x, y - o.y, z - o.z}; }
     constexpr Vec3i operator-() const { return {-x, -y, -z}; }
     constexpr Vec3i operator*(int s) const { return {x * s, y * s, z * s}; }
-    constexpr Vec3i& operator+=(const Vec3i& o) { x += o.x; y += o.y; z += o.z; return *this; }
+    constexpr Vec3i& operator+=(const Vec3i& o)
+    {
+        x += o.x;
+        y += o.y;
+        z += o.z;
+        return *this;
+    }
     constexpr bool operator==(const Vec3i&) const = default;
     constexpr auto operator<=>(const Vec3i&) const = default;
 };

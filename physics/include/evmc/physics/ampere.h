@@ -47,7 +47,7 @@ struct AmpereOptions {
 };
 
 struct AmpereResult {
-    Vec3 force_on_2_N;   // air core (mu0); the core model scales it
+    Vec3 force_on_2_N; // air core (mu0); the core model scales it
     std::optional<core::Message> error;
 };
 

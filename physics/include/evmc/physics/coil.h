@@ -12,20 +12,20 @@ namespace evmc::physics {
 
 // The paper's electromagnet (facts.md section 3) is the default of every field.
 struct CoilSpec {
-    double core_radius_m = 1.625e-3;   // Fair-Rite 77 rod, 3.25 mm diameter
+    double core_radius_m = 1.625e-3; // Fair-Rite 77 rod, 3.25 mm diameter
     double core_length_m = 55.5e-3;
-    double winding_length_m = 0;       // 0: the winding covers the whole core
+    double winding_length_m = 0; // 0: the winding covers the whole core
     int turns = 800;
-    int layers = 1;                    // the paper's force model is one helix over the core
+    int layers = 1; // the paper's force model is one helix over the core
     int wire_awg = 34;
-    double wire_diameter_m = 0;        // bare copper; 0: from the gauge
-    double wire_outer_diameter_m = 0;  // with enamel; 0: estimated from the gauge (heavy build)
-    double pitch_m = 0;                // axial advance per turn; 0: winding length / turns per layer
-    double current_A = 1.2;            // drive current (the paper's driver limit)
+    double wire_diameter_m = 0;       // bare copper; 0: from the gauge
+    double wire_outer_diameter_m = 0; // with enamel; 0: estimated from the gauge (heavy build)
+    double pitch_m = 0;               // axial advance per turn; 0: winding length / turns per layer
+    double current_A = 1.2;           // drive current (the paper's driver limit)
 
     // Core material, for the physical core model (core_model.h).
-    double core_mu_initial = 2000;     // Fair-Rite 77 initial permeability
-    double core_saturation_T = 0.49;   // Fair-Rite 77 at 25 C
+    double core_mu_initial = 2000;   // Fair-Rite 77 initial permeability
+    double core_saturation_T = 0.49; // Fair-Rite 77 at 25 C
 
     // The paper's effective permeability mu(I) multiplying the air-core force; 874 is its fit at 1.2 A.
     double mu_effective = 874;
@@ -39,22 +39,22 @@ struct CoilSpec {
 
 // Everything that follows from a valid CoilSpec.
 struct CoilDerived {
-    double wire_diameter_m = 0;         // bare
-    double wire_outer_diameter_m = 0;   // insulated
+    double wire_diameter_m = 0;       // bare
+    double wire_outer_diameter_m = 0; // insulated
     double winding_length_m = 0;
     double pitch_m = 0;
-    int turns_per_layer = 0;            // the last layer may hold fewer
-    double inner_radius_m = 0;          // filament radius of the first layer (wire centre)
-    double outer_radius_m = 0;          // outside of the winding
-    double mean_radius_m = 0;           // turn-weighted mean filament radius
+    int turns_per_layer = 0;   // the last layer may hold fewer
+    double inner_radius_m = 0; // filament radius of the first layer (wire centre)
+    double outer_radius_m = 0; // outside of the winding
+    double mean_radius_m = 0;  // turn-weighted mean filament radius
     double wire_length_m = 0;
-    double resistance_ohm = 0;          // copper at 20 C
+    double resistance_ohm = 0; // copper at 20 C
     double copper_mass_kg = 0;
-    double inductance_air_H = 0;        // Wheeler's multilayer formula
-    double inductance_core_H = 0;       // with the rod's apparent permeability over its cross-section
-    double time_constant_s = 0;         // L/R, from the measured values when given, else the estimates
+    double inductance_air_H = 0;  // Wheeler's multilayer formula
+    double inductance_core_H = 0; // with the rod's apparent permeability over its cross-section
+    double time_constant_s = 0;   // L/R, from the measured values when given, else the estimates
 
-    int turnsInLayer(int layer) const;  // 0-based layer
+    int turnsInLayer(int layer) const; // 0-based layer
     double layerRadius_m(int layer) const;
     int layers = 0;
     int turns = 0;

@@ -16,8 +16,8 @@
 namespace evmc::physics {
 
 struct CoilFile {
-    std::optional<CoilSpec> coil;           // set when the file is valid
-    std::vector<core::Diagnostic> errors;   // with line, column and field
+    std::optional<CoilSpec> coil;         // set when the file is valid
+    std::vector<core::Diagnostic> errors; // with line, column and field
 };
 
 CoilFile parseCoilJson(const std::string& text, const std::string& file_name);

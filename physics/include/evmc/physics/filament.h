@@ -34,7 +34,7 @@ struct ElementRun {
 
 struct Discretization {
     Elements elements;
-    std::vector<ElementRun> runs; // one per layer, covering every element in order
+    std::vector<ElementRun> runs;       // one per layer, covering every element in order
     std::optional<core::Message> error; // set when the request is impossible
 };
 

@@ -29,13 +29,13 @@ struct ForceModelOptions {
     AmpereOptions ampere;
     LoopOptions loops;
     CoreKind core = CoreKind::Mu;
-    MuModel mu;      // for CoreKind::Mu; default: the coil's mu_effective (set by ForceModel)
+    MuModel mu; // for CoreKind::Mu; default: the coil's mu_effective (set by ForceModel)
     bool mu_given = false;
 };
 
 struct ForcePoint {
     double gap_m = 0, current_A = 0;
-    Vec3 force_N;           // on coil 2, pair frame, like polarities
+    Vec3 force_N;            // on coil 2, pair frame, like polarities
     double separation_N = 0; // along the line from coil 1 to coil 2: > 0 repels, < 0 attracts
     double core_scale = 1;
 };

@@ -25,7 +25,8 @@ public:
     // The table in `path` when it was built from the same model and grid, else a new one (saved
     // there). `rebuilt` tells which; `error` is set when saving failed (the table is still usable).
     static ForceTable loadOrBuild(const std::string& path, const ForceModel& model, const std::vector<double>& gaps_m,
-                                  const std::vector<double>& currents_A, bool* rebuilt = nullptr, std::string* error = nullptr);
+                                  const std::vector<double>& currents_A, bool* rebuilt = nullptr,
+                                  std::string* error = nullptr);
 
     // CSV with '#' header lines (format, key, arrangement, axis offset), then gap_m,current_A,fx_N,fy_N,fz_N.
     bool save(const std::string& path, std::string* error = nullptr) const;
@@ -49,8 +50,8 @@ private:
     const double& cell(int axis, std::size_t gap_index, std::size_t current_index) const;
 
     std::vector<double> gaps_, currents_;
-    std::vector<double> f_[3]; // [axis][gap * currents + current], newtons
-    std::vector<double> column_[3];    // [axis][current * gaps + gap]: F / I^2, or log|F / I^2|
+    std::vector<double> f_[3];                // [axis][gap * currents + current], newtons
+    std::vector<double> column_[3];           // [axis][current * gaps + gap]: F / I^2, or log|F / I^2|
     std::vector<signed char> column_sign_[3]; // [axis][current]: 0 linear, +-1 log with that sign
     std::string key_;
     Arrangement arrangement_ = Arrangement::CubeEdge;

@@ -22,7 +22,7 @@ EllipticKE ellipticKE(double k);
 
 struct Loop {
     Vec3 center;
-    Vec3 normal{0, 0, 1};  // unit; current circulates counter-clockwise about it (right hand)
+    Vec3 normal{0, 0, 1}; // unit; current circulates counter-clockwise about it (right hand)
     double radius_m = 0;
     double current_A = 1;
 };

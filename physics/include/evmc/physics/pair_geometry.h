@@ -12,9 +12,9 @@
 namespace evmc::physics {
 
 struct CoilPose {
-    Vec3 center;              // m
-    Vec3 axis{0, 0, 1};       // unit; the winding advances along it
-    Vec3 reference{1, 0, 0};  // unit, perpendicular to axis: where the helix starts (angle 0)
+    Vec3 center;             // m
+    Vec3 axis{0, 0, 1};      // unit; the winding advances along it
+    Vec3 reference{1, 0, 0}; // unit, perpendicular to axis: where the helix starts (angle 0)
 };
 
 enum class Arrangement { CubeEdge, Coaxial, Custom };

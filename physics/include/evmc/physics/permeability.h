@@ -25,7 +25,7 @@ struct Measurement {
     double gap_m = 0;
     double force_N = 0; // magnitude along the line between the coils
     int trial = 0;
-    int line = 0;       // in the file, for messages
+    int line = 0; // in the file, for messages
     // Stated standard uncertainty of force_N (N); 0: not stated. When every row states one, the
     // fit weights each row by 1 / sigma (weighted least squares); otherwise all rows weigh alike.
     double sigma_N = 0;
@@ -49,7 +49,7 @@ struct CurrentEstimate {
 
 struct Calibration {
     MuModel mu;
-    std::vector<CurrentEstimate> per_current; // sorted by current; currents of 0 A are skipped
+    std::vector<CurrentEstimate> per_current;    // sorted by current; currents of 0 A are skipped
     std::vector<double> predicted_N, residual_N; // per input row (measured - predicted)
     double rms_residual_N = 0;
     double r_squared = 0;
@@ -58,6 +58,7 @@ struct Calibration {
 
 // Least-squares fit of mu(I) of the given degree (weighted by 1 / sigma_N when every row states it). `air_force_at_1A` gives the air-core force
 // magnitude (N) of the pair at a gap with 1 A in each coil.
-Calibration calibrate(const std::vector<Measurement>& rows, const std::function<double(double gap_m)>& air_force_at_1A, int degree = 2);
+Calibration calibrate(const std::vector<Measurement>& rows, const std::function<double(double gap_m)>& air_force_at_1A,
+                      int degree = 2);
 
 } // namespace evmc::physics

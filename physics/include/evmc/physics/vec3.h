@@ -13,8 +13,20 @@ struct Vec3 {
     constexpr Vec3 operator-() const { return {-x, -y, -z}; }
     constexpr Vec3 operator*(double s) const { return {x * s, y * s, z * s}; }
     constexpr Vec3 operator/(double s) const { return {x / s, y / s, z / s}; }
-    constexpr Vec3& operator+=(const Vec3& o) { x += o.x; y += o.y; z += o.z; return *this; }
-    constexpr Vec3& operator-=(const Vec3& o) { x -= o.x; y -= o.y; z -= o.z; return *this; }
+    constexpr Vec3& operator+=(const Vec3& o)
+    {
+        x += o.x;
+        y += o.y;
+        z += o.z;
+        return *this;
+    }
+    constexpr Vec3& operator-=(const Vec3& o)
+    {
+        x -= o.x;
+        y -= o.y;
+        z -= o.z;
+        return *this;
+    }
     constexpr bool operator==(const Vec3&) const = default;
 };
 
@@ -35,6 +47,7 @@ inline Vec3 anyPerpendicular(const Vec3& n)
 }
 
 inline constexpr double kPi = 3.14159265358979323846;
-inline constexpr double kMu0 = 4e-7 * kPi; // vacuum permeability, H/m (the pre-2019 exact value; 2e-10 relative off today's)
+inline constexpr double kMu0 =
+    4e-7 * kPi; // vacuum permeability, H/m (the pre-2019 exact value; 2e-10 relative off today's)
 
 } // namespace evmc::physics

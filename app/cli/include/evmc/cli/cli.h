@@ -27,7 +27,7 @@ enum ExitCode : int {
 };
 
 struct Context {
-    QStringList args;   // the arguments after the command name
+    QStringList args; // the arguments after the command name
     QTextStream& out;
     QTextStream& err;
 };
@@ -56,7 +56,7 @@ int run(const QStringList& arguments);
 // Parses ctx.args with `parser` (which gets --help added). Returns the exit code to return at once
 // (help printed: 0; bad options: 2, with the message), or nullopt to go on.
 std::optional<int> parseOptions(Context& ctx, QCommandLineParser& parser, const char* command);
-void printError(Context& ctx, const QString& message);          // "evmc: <message>"
+void printError(Context& ctx, const QString& message); // "evmc: <message>"
 bool wantsHelp(const Context& ctx);
 // Loads a script or shape file (JSON or CSV); prints every error with its location and returns
 // false when the file cannot be used.
@@ -70,10 +70,10 @@ int runScript(Context&);
 int check(Context&);
 int encode(Context&);
 int decode(Context&);
-int render(Context&);      // cmd_render.cpp
-int benchRender(Context&); // cmd_render.cpp
-int stream(Context&);         // cmd_stream.cpp
-int exportCommands(Context&); // cmd_export.cpp
+int render(Context&);          // cmd_render.cpp
+int benchRender(Context&);     // cmd_render.cpp
+int stream(Context&);          // cmd_stream.cpp
+int exportCommands(Context&);  // cmd_export.cpp
 int forcesCommand(Context&);   // cmd_forces.cpp
 int coilCommand(Context&);     // cmd_coil.cpp
 int simulateCommand(Context&); // cmd_simulate.cpp

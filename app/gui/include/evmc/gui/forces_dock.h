@@ -29,7 +29,7 @@ public:
 
     // Each returns an empty string when done, otherwise the reason (translated, naming the file).
     QString loadMeasurements(const QString& path);
-    QString calibrate();                 // needs measurements
+    QString calibrate();                           // needs measurements
     QString exportPlot(const QString& path) const; // .png or .pdf
     QString exportCsv(const QString& path) const;
 

@@ -91,7 +91,7 @@ private:
     std::unique_ptr<link::TransmitterLink> link_;
     Document* doc_;
     link::LinkSchedule schedule_;
-    double offset_s_ = 0;  // script time of slot 0
+    double offset_s_ = 0; // script time of slot 0
     int first_ = -1, last_ = -1;
     int flightStep_ = -1;
     int flightPhase_ = -1;

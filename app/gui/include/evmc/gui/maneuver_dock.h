@@ -39,11 +39,11 @@ public:
     QAction* recordAction() const { return record_; }
 
 public slots:
-    bool step();   // runs the current step; false when it is illegal or at the end
+    bool step(); // runs the current step; false when it is illegal or at the end
     void play();
     void pause();
     void stop();
-    void reset();  // back to step 0 (navigation, not an edit)
+    void reset(); // back to step 0 (navigation, not an edit)
     void setSpeed(double factor);
 
 signals:

@@ -81,7 +81,7 @@ private:
     const core::Script& script() const;
     int currentStep() const;
     const Document* doc_ = nullptr;
-    core::Script script_;  // only without a document
+    core::Script script_; // only without a document
     int currentStep_ = 0;
     QComboBox* environment_;
     QComboBox* scope_;
@@ -91,7 +91,8 @@ private:
     QLabel* timeLabel_;
     QLabel* status_;
     QTableWidget* results_;
-    QStringList statusLines_; // the results as lines (statusText) // one row per maneuver: step, cube, outcome, swing and caught times
+    QStringList
+        statusLines_; // the results as lines (statusText) // one row per maneuver: step, cube, outcome, swing and caught times
     QCustomPlot* anglePlot_;
     QCustomPlot* forcePlot_;
     QCPItemStraightLine* angleCursor_ = nullptr;

@@ -16,12 +16,12 @@ namespace evmc::app::link {
 
 struct LinkSchedule {
     int slot_ms = evmc::protocol::kDefaultSlotMs;
-    std::vector<evmc::protocol::ScheduleEntry> entries;  // in sending order
-    std::vector<core::TimedCommand> commands;            // the same, with their origin
-    int total_slots = 0;       // the slot after the last entry
-    double duration_s = 0;     // of the replayed script (or step)
-    QStringList errors;        // empty when the schedule can be sent
-    bool illegal_step = false; // the error is an illegal maneuver (exit code 1 in the CLI)
+    std::vector<evmc::protocol::ScheduleEntry> entries; // in sending order
+    std::vector<core::TimedCommand> commands;           // the same, with their origin
+    int total_slots = 0;                                // the slot after the last entry
+    double duration_s = 0;                              // of the replayed script (or step)
+    QStringList errors;                                 // empty when the schedule can be sent
+    bool illegal_step = false;                          // the error is an illegal maneuver (exit code 1 in the CLI)
     bool ok() const { return errors.isEmpty(); }
 };
 

@@ -25,18 +25,18 @@ public:
     void flushOutput(int timeout_ms) override;
 
     // Test controls.
-    void deliver(const QByteArray& bytes);          // as if the device sent them
-    void setStalled(bool stalled);                   // writes pile up in bytesToWrite()
+    void deliver(const QByteArray& bytes); // as if the device sent them
+    void setStalled(bool stalled);         // writes pile up in bytesToWrite()
     void unplug(const QString& message = QStringLiteral("mock: device removed"));
     bool refuse_open = false;
     bool fail_writes = false;
-    std::function<void(const QByteArray&)> device;  // sees the bytes once they leave the buffer
+    std::function<void(const QByteArray&)> device; // sees the bytes once they leave the buffer
 
-    QByteArray written;        // everything that left the buffer
-    qint64 max_pending = 0;    // the largest bytesToWrite() ever seen
+    QByteArray written;     // everything that left the buffer
+    qint64 max_pending = 0; // the largest bytesToWrite() ever seen
     int write_calls = 0;
     int write_calls_while_closed = 0;
-    qint64 discarded = 0;      // bytes dropped by discardOutput()
+    qint64 discarded = 0; // bytes dropped by discardOutput()
 
 private:
     void drain();

@@ -16,11 +16,11 @@ public:
     ~Port() override = default;
 
     virtual QString name() const = 0;
-    virtual bool open() = 0;                       // false: errorString() says why
+    virtual bool open() = 0; // false: errorString() says why
     virtual void close() = 0;
     virtual bool isOpen() const = 0;
-    virtual qint64 write(const QByteArray& data) = 0;  // bytes accepted, -1 on failure
-    virtual qint64 bytesToWrite() const = 0;        // accepted but not yet on the wire
+    virtual qint64 write(const QByteArray& data) = 0; // bytes accepted, -1 on failure
+    virtual qint64 bytesToWrite() const = 0;          // accepted but not yet on the wire
     virtual QByteArray readAll() = 0;
     virtual QString errorString() const = 0;
     // For a link that is giving up: drop what waits in the output buffer (stale commands), then

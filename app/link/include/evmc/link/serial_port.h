@@ -9,9 +9,9 @@
 namespace evmc::app::link {
 
 struct SerialSettings {
-    QString path;              // a device name (ttyUSB0) or any path (/dev/pts/5, a socat link)
+    QString path; // a device name (ttyUSB0) or any path (/dev/pts/5, a socat link)
     qint32 baud = 115200;
-    bool dtr = true;           // a Nano resets when DTR rises; on a pty DTR cannot be set at all
+    bool dtr = true; // a Nano resets when DTR rises; on a pty DTR cannot be set at all
 };
 
 class SerialPort : public Port {

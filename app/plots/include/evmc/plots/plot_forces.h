@@ -17,19 +17,19 @@ struct Series {
 
 // Measured rows at one axis value: the raw points and their mean +- 1 SD.
 struct MeasuredSet {
-    QVector<double> raw_x, raw_y;         // every row (scatter)
-    QVector<double> x, mean, sd;          // per distinct x (band)
+    QVector<double> raw_x, raw_y; // every row (scatter)
+    QVector<double> x, mean, sd;  // per distinct x (band)
 };
 
 struct Panel {
     QString title, x_label, y_label;
-    MeasuredSet measured;        // may be empty
-    QVector<Series> lines;       // predictions (first solid, then dashed)
+    MeasuredSet measured;  // may be empty
+    QVector<Series> lines; // predictions (first solid, then dashed)
     bool log_x = false, log_y = false;
-    double marker_x = 0;         // > 0: a dashed vertical line there...
-    QString marker_label;        // ...named in the legend
-    bool legend_left = false;    // legend in the top-left corner (default top-right)
-    QVector<double> x_ticks;     // explicit x ticks (labelled with their values), else automatic
+    double marker_x = 0;      // > 0: a dashed vertical line there...
+    QString marker_label;     // ...named in the legend
+    bool legend_left = false; // legend in the top-left corner (default top-right)
+    QVector<double> x_ticks;  // explicit x ticks (labelled with their values), else automatic
 };
 
 // One or more panels side by side. Returns false with `error` set when the file cannot be written.

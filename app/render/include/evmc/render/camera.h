@@ -34,8 +34,8 @@ public:
     QVector3D project(const QVector3D& w, const QSize& size) const;
 
     QVector3D target{0, 0, 0};
-    float yaw_deg = 35.0f;    // about +y, from +z towards +x
-    float pitch_deg = 30.0f;  // above the horizon
+    float yaw_deg = 35.0f;   // about +y, from +z towards +x
+    float pitch_deg = 30.0f; // above the horizon
     float distance = 8.0f;
     float fovy_deg = 40.0f;
 };

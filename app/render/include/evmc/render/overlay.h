@@ -14,8 +14,8 @@ namespace evmc::app {
 
 struct OverlayOptions {
     bool cubeIds = false;
-    bool magnetIds = false;       // magnet IDs with their polarities
-    std::set<int> magnetCubes;    // the cubes whose magnets get labels (empty: every cube)
+    bool magnetIds = false;    // magnet IDs with their polarities
+    std::set<int> magnetCubes; // the cubes whose magnets get labels (empty: every cube)
     bool axisGizmo = true;
     // The cubes that hide labels behind them (the scene's lattice); none when null.
     const core::Lattice* occluders = nullptr;
@@ -24,14 +24,15 @@ struct OverlayOptions {
 
 // Whether world point `from` can be seen from `eye` past the occupied cells of `lattice` (other
 // than `ownCell` and the cells of the `loose` cubes).
-bool pointVisible(const core::Lattice& lattice, const std::set<int>& loose, const core::Vec3i& ownCell, const QVector3D& from,
-                  const QVector3D& eye);
+bool pointVisible(const core::Lattice& lattice, const std::set<int>& loose, const core::Vec3i& ownCell,
+                  const QVector3D& from, const QVector3D& eye);
 
 // `size`: logical pixels of the view. Returns the labels drawn (text and where), for tests.
 struct PlacedLabel {
     QString text;
     QRectF rect;
 };
-std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QSize& size, const OverlayOptions& o);
+std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Camera& camera, const QSize& size,
+                                     const OverlayOptions& o);
 
 } // namespace evmc::app

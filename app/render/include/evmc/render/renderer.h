@@ -46,9 +46,9 @@ private:
         QOpenGLVertexArrayObject vao;
         QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
         QOpenGLBuffer instances{QOpenGLBuffer::VertexBuffer};
-        std::vector<unsigned short> index;  // every triangle, in mesh order
-        std::vector<int> triangleGroup;     // neighbour group of each triangle
-        std::uint32_t groups = 0;           // the groups that have triangles
+        std::vector<unsigned short> index; // every triangle, in mesh order
+        std::vector<int> triangleGroup;    // neighbour group of each triangle
+        std::uint32_t groups = 0;          // the groups that have triangles
         std::map<std::uint32_t, Subset> subsets;
         int instanceCapacity = 0;
     };

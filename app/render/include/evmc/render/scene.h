@@ -52,9 +52,9 @@ struct Scene {
 // Colours used across the viewport, the offscreen renderer and the tests.
 namespace palette {
 inline const QVector4D body{0.86f, 0.84f, 0.78f, 1.0f};
-inline const QVector4D selected{1.0f, 0.62f, 0.15f, 0.55f};   // glow
-inline const QVector4D hovered{1.0f, 1.0f, 0.55f, 0.30f};     // glow
-inline const QVector4D blocking{0.95f, 0.10f, 0.10f, 0.70f};  // glow
+inline const QVector4D selected{1.0f, 0.62f, 0.15f, 0.55f};  // glow
+inline const QVector4D hovered{1.0f, 1.0f, 0.55f, 0.30f};    // glow
+inline const QVector4D blocking{0.95f, 0.10f, 0.10f, 0.70f}; // glow
 inline const QVector4D mustBeEmpty{0.20f, 0.85f, 0.35f, 0.12f};
 inline const QVector4D mustBeOccupied{0.95f, 0.75f, 0.10f, 0.12f};
 inline const QVector3D positive{0.86f, 0.12f, 0.10f}; // red, as in the paper
@@ -66,12 +66,12 @@ struct ViewState {
     Fidelity fidelity = Fidelity::Detailed;
     std::set<int> selected;
     int hovered = 0;
-    std::vector<core::Vec3i> blocking;       // cells that stop the refused maneuver
-    std::vector<core::Vec3i> mustBeEmpty;    // occupancy requirements shown
+    std::vector<core::Vec3i> blocking;    // cells that stop the refused maneuver
+    std::vector<core::Vec3i> mustBeEmpty; // occupancy requirements shown
     std::vector<core::Vec3i> mustBeOccupied;
     std::map<int, std::array<int, 12>> polarity; // cube ID -> body polarities of magnets 1..12
-    int movingCube = 0;                      // the animated cube, 0 when none
-    QMatrix4x4 movingTransform;              // world transform applied to it on top of its cell
+    int movingCube = 0;                          // the animated cube, 0 when none
+    QMatrix4x4 movingTransform;                  // world transform applied to it on top of its cell
     // Cubes drawn away from their cells (a physics preview's poses): drawn whole, and their cells
     // count as empty for their neighbours.
     std::set<int> unanchored;

@@ -33,18 +33,18 @@ struct TargetCell {
 };
 
 struct PlanProgress {
-    int matched = 0;     // cubes on a target cell (of their type)
-    int total = 0;       // cubes
-    int maneuvers = 0;   // maneuvers planned so far
-    int best_plan = 0;   // maneuvers of the best complete plan so far (0: none yet); shortening lowers it
-    double elapsed_s = 0;      // wall-clock time
-    double processor_s = 0;    // processor time, what the budget counts
+    int matched = 0;        // cubes on a target cell (of their type)
+    int total = 0;          // cubes
+    int maneuvers = 0;      // maneuvers planned so far
+    int best_plan = 0;      // maneuvers of the best complete plan so far (0: none yet); shortening lowers it
+    double elapsed_s = 0;   // wall-clock time
+    double processor_s = 0; // processor time, what the budget counts
 };
 
 struct PlanOptions {
-    bool anywhere = false;   // place the target at the translation that overlaps the start most
-    bool use_types = false;  // a target cell counts only with a cube of its type
-    int move_cap = 0;        // at most this many maneuvers (0: no cap)
+    bool anywhere = false;  // place the target at the translation that overlaps the start most
+    bool use_types = false; // a target cell counts only with a cube of its type
+    int move_cap = 0;       // at most this many maneuvers (0: no cap)
     // Cases with at most this many cubes get the search on top of the constructive plan.
     int search_max_cubes = 40;
     // The whole budget, in processor time of the process (std::clock), so plans do not depend on
@@ -55,7 +55,7 @@ struct PlanOptions {
     // when not needed. Whatever building leaves goes into shortening the plan (search for small
     // cases, then merging and re-planning trips), which also ends when it finds nothing more.
     double time_s = 20.0;
-    unsigned seed = 1;          // tie-breaks of the constructive method (restarts vary it)
+    unsigned seed = 1; // tie-breaks of the constructive method (restarts vary it)
     // Called now and then from the planning thread; returning false cancels.
     std::function<bool(const PlanProgress&)> progress;
     // Another thread may set this to cancel.
@@ -63,28 +63,28 @@ struct PlanOptions {
 };
 
 enum class PlanStatus : std::uint8_t {
-    Reached,      // the plan ends exactly in the target
-    CapReached,   // the move cap stopped it; the plan gets as close as it did
-    Stuck,        // no legal way on was found; the plan gets as close as it did
-    Cancelled,    // cancelled; the plan so far is kept
-    BadInput      // see PlanResult::message
+    Reached,    // the plan ends exactly in the target
+    CapReached, // the move cap stopped it; the plan gets as close as it did
+    Stuck,      // no legal way on was found; the plan gets as close as it did
+    Cancelled,  // cancelled; the plan so far is kept
+    BadInput    // see PlanResult::message
 };
 
 struct PlanResult {
     PlanStatus status = PlanStatus::BadInput;
-    std::vector<ManeuverRequest> steps;      // cube, axis, direction (the pivot follows from occupancy)
-    std::vector<TargetCell> placed_target;   // the target where it was placed
-    Vec3i translation;                       // placed_target = target + translation
-    Lattice final;                           // the configuration after the last step
-    int matched = 0;                         // cubes on a target cell (of their type) at the end
+    std::vector<ManeuverRequest> steps;    // cube, axis, direction (the pivot follows from occupancy)
+    std::vector<TargetCell> placed_target; // the target where it was placed
+    Vec3i translation;                     // placed_target = target + translation
+    Lattice final;                         // the configuration after the last step
+    int matched = 0;                       // cubes on a target cell (of their type) at the end
     int total = 0;
     int pivots = 0, traversals = 0;
-    std::string method;                      // "constructive" or "search"
-    double elapsed_s = 0;                    // wall-clock time
-    double processor_s = 0;                  // processor time, what PlanOptions::time_s counts
-    int first_plan = 0;                      // maneuvers of the first complete plan (before shortening)
-    double first_plan_s = 0;                 // processor time when it was there
-    Message message;                         // for BadInput, or a note on Stuck
+    std::string method;      // "constructive" or "search"
+    double elapsed_s = 0;    // wall-clock time
+    double processor_s = 0;  // processor time, what PlanOptions::time_s counts
+    int first_plan = 0;      // maneuvers of the first complete plan (before shortening)
+    double first_plan_s = 0; // processor time when it was there
+    Message message;         // for BadInput, or a note on Stuck
     bool reached() const { return status == PlanStatus::Reached; }
 };
 

@@ -13,12 +13,12 @@
 namespace evmc::core {
 
 struct ParallelSchedule {
-    std::vector<int> round_of_step;  // 0-based round of each maneuver
+    std::vector<int> round_of_step; // 0-based round of each maneuver
     int rounds = 0;
-    int widest = 0;                  // most maneuvers in one round
-    int radio_messages = 0;          // every magnet switch of the plan, releases included
-    double serial_s = 0;             // one maneuver after the other, messages included
-    double parallel_s = 0;           // round after round
+    int widest = 0;         // most maneuvers in one round
+    int radio_messages = 0; // every magnet switch of the plan, releases included
+    double serial_s = 0;    // one maneuver after the other, messages included
+    double parallel_s = 0;  // round after round
 };
 
 ParallelSchedule parallelSchedule(const ReplayResult& replayed, double message_s = 0.020);

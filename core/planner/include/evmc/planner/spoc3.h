@@ -20,13 +20,13 @@
 namespace evmc::core {
 
 struct Spoc3Problem {
-    std::string name;                // the directory's name, e.g. "ISS"
-    Lattice initial;                 // cube ID = SpOC-3 index + 1, with types
-    std::vector<TargetCell> target;  // cells with the type each needs
+    std::string name;               // the directory's name, e.g. "ISS"
+    Lattice initial;                // cube ID = SpOC-3 index + 1, with types
+    std::vector<TargetCell> target; // cells with the type each needs
     // From DIR/problem.json, the challenge's own numbers (0 and -1 when the file is absent).
-    int command_cap = 0;             // max_cmds
-    int cube_types = 0;              // num_cube_types
-    double fitness_offset = -1;      // the score of doing nothing, which normalises the fitness
+    int command_cap = 0;        // max_cmds
+    int cube_types = 0;         // num_cube_types
+    double fitness_offset = -1; // the score of doing nothing, which normalises the fitness
     bool has_problem_file = false;
 };
 

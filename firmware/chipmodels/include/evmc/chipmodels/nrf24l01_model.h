@@ -30,15 +30,15 @@ public:
     Nrf24l01Model(const Nrf24l01Model&) = delete;
     Nrf24l01Model& operator=(const Nrf24l01Model&) = delete;
 
-    void select(bool active) override;      // CSN low
+    void select(bool active) override; // CSN low
     std::uint8_t transfer(std::uint8_t out) override;
-    void write(bool high) override;          // CE: a rising edge sends the TX payload when powered up as PTX
+    void write(bool high) override; // CE: a rising edge sends the TX payload when powered up as PTX
     // A payload on the air: kept when listening (PWR_UP, PRIM_RX, CE high) with the same static width.
     void receive(const std::vector<std::uint8_t>& payload);
     bool listening() const;
 
-    std::function<void(const std::vector<std::uint8_t>&)> on_transmit;  // every payload sent
-    bool absent = false;  // unplugged: MISO floats high (0xFF), nothing is stored or sent
+    std::function<void(const std::vector<std::uint8_t>&)> on_transmit; // every payload sent
+    bool absent = false; // unplugged: MISO floats high (0xFF), nothing is stored or sent
 
     std::array<std::array<std::uint8_t, 5>, 0x20> regs{};
     std::deque<std::vector<std::uint8_t>> rx_fifo;

@@ -20,7 +20,7 @@ public:
     std::uint8_t read(std::uint8_t reg) const { return reg < regs.size() ? regs[reg] : 0; }
     // What the pin drives: -1 input (high impedance), else the fraction of time high in 1/255.
     int output(std::uint8_t pin) const;
-    void reset();  // power-on state
+    void reset(); // power-on state
 
     std::array<std::uint8_t, 128> regs{};
 
@@ -32,14 +32,14 @@ private:
 // Several SX1509s on one I2C bus (7-bit addresses); register access as the driver does it.
 class Sx1509Bus : public hal::I2cBus {
 public:
-    void attach(std::uint8_t address);  // a chip at power-on
+    void attach(std::uint8_t address); // a chip at power-on
     Sx1509Model* find(std::uint8_t address);
     bool writeRegister(std::uint8_t device, std::uint8_t reg, std::uint8_t value) override;
     bool readRegister(std::uint8_t device, std::uint8_t reg, std::uint8_t* value) override;
     int output(std::uint8_t device, std::uint8_t pin) const { return chips_.at(device).output(pin); }
 
     int writes = 0;
-    bool fail = false;  // no chip acknowledges
+    bool fail = false; // no chip acknowledges
 
 private:
     std::map<std::uint8_t, Sx1509Model> chips_;

@@ -29,18 +29,15 @@ const uint16_t kMaxCubeId = 511;
 const uint8_t kMagnetCount = 12;
 const uint8_t kFullDuty = 255;
 
-enum ControlOpcode {
-    kOpAllOff = 0,
-    kOpKeepAlive = 1
-};
+enum ControlOpcode { kOpAllOff = 0, kOpKeepAlive = 1 };
 
 enum DecodeStatus {
     kDecodeOk = 0,
-    kDecodeBadCube = 1,      // magnet command with cube ID 0
-    kDecodeBadMagnet = 2,    // magnet ID 0 or 13..15
-    kDecodeBadPolarity = 3,  // polarity code 10
-    kDecodeBadOpcode = 4,    // control opcode not defined
-    kDecodeReservedBits = 5  // reserved bits of a control word set
+    kDecodeBadCube = 1,     // magnet command with cube ID 0
+    kDecodeBadMagnet = 2,   // magnet ID 0 or 13..15
+    kDecodeBadPolarity = 3, // polarity code 10
+    kDecodeBadOpcode = 4,   // control opcode not defined
+    kDecodeReservedBits = 5 // reserved bits of a control word set
 };
 
 struct MagnetCommand {
@@ -50,8 +47,8 @@ struct MagnetCommand {
 };
 
 struct ControlCommand {
-    uint8_t opcode;    // ControlOpcode
-    uint16_t cube_id;  // 0 = every cube
+    uint8_t opcode;   // ControlOpcode
+    uint16_t cube_id; // 0 = every cube
 };
 
 struct DecodedWord {

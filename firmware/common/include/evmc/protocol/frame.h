@@ -17,14 +17,14 @@ namespace evmc {
 namespace protocol {
 
 const uint8_t kMaxPayload = 64;
-const size_t kMaxFrameBody = 2 + kMaxPayload + 2;                 // type, seq, payload, CRC
+const size_t kMaxFrameBody = 2 + kMaxPayload + 2; // type, seq, payload, CRC
 const size_t kMaxEncodedBody = kMaxFrameBody + kMaxFrameBody / 254 + 1;
-const size_t kMaxWireFrame = kMaxEncodedBody + 2;                 // with both delimiters
+const size_t kMaxWireFrame = kMaxEncodedBody + 2; // with both delimiters
 
 struct Frame {
     uint8_t type;
     uint8_t seq;
-    uint8_t length;  // payload bytes
+    uint8_t length; // payload bytes
     uint8_t payload[kMaxPayload];
 };
 
@@ -34,10 +34,10 @@ size_t encodeFrame(uint8_t type, uint8_t seq, const uint8_t* payload, uint8_t le
 
 enum FrameError {
     kFrameErrorNone = 0,
-    kFrameErrorTooLong = 1,   // more bytes than the longest frame before a delimiter
-    kFrameErrorCobs = 2,      // the stuffing is inconsistent
-    kFrameErrorTooShort = 3,  // fewer than type, seq and CRC
-    kFrameErrorCrc = 4        // the check value does not match
+    kFrameErrorTooLong = 1,  // more bytes than the longest frame before a delimiter
+    kFrameErrorCobs = 2,     // the stuffing is inconsistent
+    kFrameErrorTooShort = 3, // fewer than type, seq and CRC
+    kFrameErrorCrc = 4       // the check value does not match
 };
 
 // Reassembles frames from a byte stream, one byte at a time, in constant memory. After any error

@@ -25,10 +25,10 @@ class CubeController {
 public:
     CubeController(MagnetDriver& magnets, uint16_t cube_id, uint16_t watchdog_ms = kDefaultWatchdogMs);
 
-    void begin(uint32_t now_ms);  // every magnet off, watchdog started
+    void begin(uint32_t now_ms); // every magnet off, watchdog started
     // Returns true when the payload was valid (and fed the watchdog).
     bool onRadioPayload(const uint8_t* payload, uint8_t length, uint32_t now_ms);
-    void tick(uint32_t now_ms);   // call often: the watchdog
+    void tick(uint32_t now_ms); // call often: the watchdog
 
     uint16_t id() const { return id_; }
     void setId(uint16_t id) { id_ = id; }
@@ -37,8 +37,14 @@ public:
     uint16_t validPayloads() const { return valid_; }
     uint16_t invalidPayloads() const { return invalid_; }
     // The commanded state (what the driver was last told), for status and tests.
-    int8_t polarity(uint8_t magnet_id) const { return magnet_id >= 1 && magnet_id <= protocol::kMagnetCount ? polarity_[magnet_id - 1] : 0; }
-    uint8_t duty(uint8_t magnet_id) const { return magnet_id >= 1 && magnet_id <= protocol::kMagnetCount ? duty_[magnet_id - 1] : 0; }
+    int8_t polarity(uint8_t magnet_id) const
+    {
+        return magnet_id >= 1 && magnet_id <= protocol::kMagnetCount ? polarity_[magnet_id - 1] : 0;
+    }
+    uint8_t duty(uint8_t magnet_id) const
+    {
+        return magnet_id >= 1 && magnet_id <= protocol::kMagnetCount ? duty_[magnet_id - 1] : 0;
+    }
     bool anyOn() const;
 
 private:

@@ -27,7 +27,10 @@ public:
 
 private:
     drivers::Sx1509& expander(uint8_t magnet_index) { return magnet_index < 6 ? first_ : second_; }
-    void check(bool ok) { if (!ok) ++failures_; }
+    void check(bool ok)
+    {
+        if (!ok) ++failures_;
+    }
 
     drivers::Sx1509& first_;
     drivers::Sx1509& second_;

@@ -13,6 +13,7 @@ public:
     // magnet_id 1..12, polarity -1/0/+1, duty 0..255.
     virtual void setMagnet(uint8_t magnet_id, int8_t polarity, uint8_t duty) = 0;
     virtual void allOff() = 0;
+
 protected:
     ~MagnetDriver() {}
 };

@@ -14,6 +14,7 @@ class SpiBus {
 public:
     virtual void select(bool active) = 0;
     virtual uint8_t transfer(uint8_t out) = 0;
+
 protected:
     ~SpiBus() {}
 };
@@ -24,6 +25,7 @@ class I2cBus {
 public:
     virtual bool writeRegister(uint8_t device, uint8_t reg, uint8_t value) = 0;
     virtual bool readRegister(uint8_t device, uint8_t reg, uint8_t* value) = 0;
+
 protected:
     ~I2cBus() {}
 };
@@ -31,6 +33,7 @@ protected:
 class OutputPin {
 public:
     virtual void write(bool high) = 0;
+
 protected:
     ~OutputPin() {}
 };
@@ -38,6 +41,7 @@ protected:
 class Delay {
 public:
     virtual void microseconds(uint16_t us) = 0;
+
 protected:
     ~Delay() {}
 };

@@ -37,12 +37,12 @@ public:
     uint8_t address() const { return address_; }
 
 private:
-    bool writeBanked(uint8_t reg_b, uint16_t bits);  // writes B (high byte) then A (low byte)
+    bool writeBanked(uint8_t reg_b, uint16_t bits); // writes B (high byte) then A (low byte)
 
     hal::I2cBus& bus_;
     uint8_t address_;
-    uint16_t data_;        // shadow of RegDataB:RegDataA
-    uint16_t led_enable_;  // shadow of RegLEDDriverEnableB:A
+    uint16_t data_;       // shadow of RegDataB:RegDataA
+    uint16_t led_enable_; // shadow of RegLEDDriverEnableB:A
 };
 
 } // namespace drivers

@@ -15,7 +15,7 @@ namespace evmc {
 namespace drivers {
 
 struct BridgeInputs {
-    uint8_t in1_duty;  // 0 = solid low, 255 = solid high
+    uint8_t in1_duty; // 0 = solid low, 255 = solid high
     uint8_t in2_duty;
 };
 

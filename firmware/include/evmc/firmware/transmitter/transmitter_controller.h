@@ -28,6 +28,7 @@ class RadioSink {
 public:
     // One payload of protocol::kRadioPayloadBytes to every cube; false when the radio failed.
     virtual bool send(const uint8_t* payload) = 0;
+
 protected:
     ~RadioSink() {}
 };
@@ -35,11 +36,12 @@ protected:
 class HostSink {
 public:
     virtual void write(const uint8_t* data, uint8_t length) = 0;
+
 protected:
     ~HostSink() {}
 };
 
-const uint8_t kQueueCapacity = 48;       // 240 bytes of the ATmega328P's 2 KB
+const uint8_t kQueueCapacity = 48; // 240 bytes of the ATmega328P's 2 KB
 const uint16_t kHostSilenceMs = 1000;
 const uint16_t kStallMs = kHostSilenceMs;
 const uint8_t kStaleWindowMs = 50;
@@ -50,9 +52,9 @@ public:
 
     void begin(uint32_t now_ms);
     void onHostByte(uint8_t byte, uint32_t now_ms);
-    void pressTrigger(uint32_t now_ms);  // the trigger button: as TRIGGER, when armed
-    void pressPowerDown();               // the second button: abort if running, then all off
-    void tick(uint32_t now_ms);          // call at least once per millisecond
+    void pressTrigger(uint32_t now_ms); // the trigger button: as TRIGGER, when armed
+    void pressPowerDown();              // the second button: abort if running, then all off
+    void tick(uint32_t now_ms);         // call at least once per millisecond
 
     uint8_t state() const { return state_; }
     uint8_t queued() const { return count_; }
@@ -71,7 +73,7 @@ private:
     void forgetAnswered();
     void start(uint32_t now_ms);
     void abort(uint8_t why_flags);  // kFlagHostLost, kFlagRadioFault, kFlagStalled or 0
-    void noteTime(uint32_t now_ms);  // detects a stall of this controller
+    void noteTime(uint32_t now_ms); // detects a stall of this controller
     void emitSlot();
     void clearQueue();
     uint8_t freeEntries() const { return static_cast<uint8_t>(kQueueCapacity - count_); }
@@ -83,13 +85,13 @@ private:
     uint8_t state_;
     uint8_t flags_;
     uint8_t slot_ms_;
-    uint16_t slot_;             // the slot the next emitSlot() serves while running
+    uint16_t slot_; // the slot the next emitSlot() serves while running
     uint32_t next_slot_ms_;
     uint32_t last_host_ms_;
     uint32_t last_seen_ms_;   // the last call of tick() or onHostByte()
     uint32_t stale_until_ms_; // after a stall: frames before this are stale
     bool stale_;
-    bool radio_ok_;           // the last send was confirmed
+    bool radio_ok_; // the last send was confirmed
 
     protocol::ScheduleEntry queue_[kQueueCapacity];
     uint8_t head_;
@@ -107,13 +109,13 @@ private:
     struct Answered {
         uint8_t seq;
         uint8_t type;
-        uint8_t nak_reason;  // 0: acknowledged
+        uint8_t nak_reason; // 0: acknowledged
         bool used;
     };
     static const uint8_t kRemembered = 4;
     Answered answered_[kRemembered];
     uint8_t answered_next_;
-    int8_t answering_;  // the entry of the frame being handled, -1 none
+    int8_t answering_; // the entry of the frame being handled, -1 none
 
     uint16_t radio_packets_;
     uint16_t frames_ok_;

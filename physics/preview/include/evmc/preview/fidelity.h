@@ -23,7 +23,7 @@ core::Script pivotPrimitive();
 core::Script traversalPrimitive();
 
 struct PaperCase {
-    std::string name;         // "air-table pivot"
+    std::string name; // "air-table pivot"
     Environment environment = Environment::AirTable;
     core::ManeuverKind kind = core::ManeuverKind::Pivot;
     double paper_schedule_s = 0; // the paper's number: the length of its programmed schedule
@@ -48,7 +48,7 @@ CatchLimits catchLimits(const core::Script& script, core::ManeuverKind kind, con
 
 struct PaperRow {
     PaperCase paper;
-    core::ManeuverTiming timing;   // what ran
+    core::ManeuverTiming timing; // what ran
     ManeuverResult result;
     // Schedule length minus the time the catch bond formed (> 0: caught with that much to spare);
     // -1 when not caught.

@@ -24,11 +24,11 @@
 namespace evmc::preview {
 
 struct ManeuverInput {
-    const core::Lattice* before = nullptr;       // the configuration the maneuver starts from
+    const core::Lattice* before = nullptr; // the configuration the maneuver starts from
     const core::ResolvedManeuver* maneuver = nullptr;
-    const core::MagnetPlan* plan = nullptr;       // the magnets; may differ from core's (tests)
+    const core::MagnetPlan* plan = nullptr; // the magnets; may differ from core's (tests)
     int step = 0;
-    double start_s = 0;                           // on the run's clock
+    double start_s = 0; // on the run's clock
 };
 
 // Problems that keep a maneuver from running in this environment (empty when it can run): the air

@@ -15,7 +15,7 @@
 namespace evmc::preview {
 
 struct MarginOptions {
-    int trials = 50;                  // per maneuver type
+    int trials = 50; // per maneuver type
     double misalignment_m = 0.6e-3;
     double current_scale = 1.0;
     std::uint64_t seed = 1;

@@ -32,7 +32,8 @@ struct PendulumTrace {
 };
 
 // Two-cube maneuvers only (the model has two links). Runs until arrival or max_s.
-PendulumTrace simulatePendulum(const core::Lattice& before, const core::ResolvedManeuver& m, const core::MagnetPlan& plan,
-                               const SimConfig& config, const ForceLaw& law, const PendulumOptions& options = {});
+PendulumTrace simulatePendulum(const core::Lattice& before, const core::ResolvedManeuver& m,
+                               const core::MagnetPlan& plan, const SimConfig& config, const ForceLaw& law,
+                               const PendulumOptions& options = {});
 
 } // namespace evmc::preview

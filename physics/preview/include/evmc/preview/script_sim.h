@@ -26,6 +26,7 @@ struct RunOptions {
 // The timing the preview runs a script with (the script's, with SimConfig::launch_pulse_s when set).
 core::ManeuverTiming previewTiming(const core::ManeuverTiming& script_timing, const SimConfig& config);
 
-RunResult simulateScript(const core::Script& script, const SimConfig& config, const ForceLaw& law, const RunOptions& options = {});
+RunResult simulateScript(const core::Script& script, const SimConfig& config, const ForceLaw& law,
+                         const RunOptions& options = {});
 
 } // namespace evmc::preview

@@ -34,18 +34,18 @@ struct PairForce {
 };
 
 struct TelemetrySample {
-    double t_s = 0;              // from the start of the run (the script's clock)
-    int step = 0;                // 0-based maneuver index
+    double t_s = 0; // from the start of the run (the script's clock)
+    int step = 0;   // 0-based maneuver index
     core::PhaseKind phase = core::PhaseKind::Launch;
-    double hinge_angle_rad = 0;  // mover relative to origin about the hinge, 0 at launch
+    double hinge_angle_rad = 0; // mover relative to origin about the hinge, 0 at launch
     double hinge_rate_rad_s = 0;
-    double kinetic_J = 0;        // all cubes
-    double potential_J = 0;      // gravity, relative to the start of the maneuver
+    double kinetic_J = 0;   // all cubes
+    double potential_J = 0; // gravity, relative to the start of the maneuver
     // Work done by the magnet forces since the start of the maneuver: each step's force times the
     // displacement of its coil at the mean of the coil's velocities before and after the step
     // (trapezoidal, second order).
     double magnet_work_J = 0;
-    std::array<double, 3> momentum_kg_m_s{};        // free cubes, total
+    std::array<double, 3> momentum_kg_m_s{};          // free cubes, total
     std::array<double, 3> angular_momentum_kg_m2_s{}; // free cubes, about the world origin
     std::vector<PairForce> pairs;
     std::vector<CubePose> poses; // the cubes that can move (SimConfig::record_poses)
@@ -66,11 +66,11 @@ struct ManeuverResult {
     double caught_s = -1;
     double target_angle_rad = 0;
     double max_angle_rad = 0;
-    double impact_rate_rad_s = 0;        // first arrival at the final pose
-    double impact_speed_m_s = 0;         // the mover's centre relative to the hinge line, at arrival
-    double peak_rate_rad_s = 0;          // largest |hinge rate| from launch to arrival (or the end)
+    double impact_rate_rad_s = 0; // first arrival at the final pose
+    double impact_speed_m_s = 0;  // the mover's centre relative to the hinge line, at arrival
+    double peak_rate_rad_s = 0;   // largest |hinge rate| from launch to arrival (or the end)
     std::vector<TelemetrySample> samples;
-    std::vector<CubePose> start_poses;   // every cube at the start (the ones not in samples stay there)
+    std::vector<CubePose> start_poses; // every cube at the start (the ones not in samples stay there)
     bool ok() const { return outcome == Outcome::Caught; }
     bool operator==(const ManeuverResult&) const; // every field; reasons by their text
 };
@@ -82,7 +82,7 @@ struct RunResult {
     bool illegal_step = false;           // error is core's refusal of a step
     int error_step = -1;                 // the script step (0-based) the error is about, -1 for none
     double duration_s = 0;
-    double wall_s = 0;                   // time spent simulating
+    double wall_s = 0; // time spent simulating
     bool ok() const;
 };
 

@@ -101,7 +101,8 @@ public:
     QString makeCurrentTheStart();
 
     // Used by the undo command.
-    void setState(const core::Script& script, int current, const std::set<int>& selection, int firstChanged, bool startChanged);
+    void setState(const core::Script& script, int current, const std::set<int>& selection, int firstChanged,
+                  bool startChanged);
 
 signals:
     // The steps from `first` on may have changed (their text, legality, timing).
@@ -119,7 +120,8 @@ signals:
 private:
     void recompute();
     QString startEditRefusal() const;
-    QString pushScript(core::Script after, int currentAfter, std::set<int> selectionAfter, int firstChanged, const QString& text);
+    QString pushScript(core::Script after, int currentAfter, std::set<int> selectionAfter, int firstChanged,
+                       const QString& text);
 
     core::Script script_;
     core::Lattice start_;
@@ -128,7 +130,7 @@ private:
     std::set<int> selection_;
     core::ReplayResult replay_;
     core::ScheduleResult schedule_;
-    std::vector<int> ranIndex_;  // step -> index into replay_.steps, or -1
+    std::vector<int> ranIndex_; // step -> index into replay_.steps, or -1
     int replayCount_ = 0;
     QUndoStack undo_;
     QString path_;
