@@ -9,8 +9,8 @@ include(GoogleTest)
 #   slow      takes more than about 30 s
 #   bench     benchmarks (tests/bench), left out of `tools/dev test`
 
-# evmc_add_gtest(name SOURCES... LIBS ... [LABELS ...]): one GoogleTest executable, its tests
-# registered in CTest with the given labels (default: unit).
+# evmc_add_gtest(name SOURCES... LIBS ... [LABELS label]): one GoogleTest executable, its tests
+# registered in CTest with the given label (default: unit).
 function(evmc_add_gtest name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
@@ -19,9 +19,8 @@ function(evmc_add_gtest name)
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main evmc::compiler_config)
   target_compile_definitions(${name} PRIVATE EVMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  # A list value must reach the generated set_tests_properties() as one argument.
-  string(REPLACE ";" "\\;" labels "${T_LABELS}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${labels}")
+  # One label: CMake 3.25's test discovery writes a list value as separate arguments.
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
 endfunction()
 
 # evmc_label(LABELS... TESTS...): labels for tests added with add_test().

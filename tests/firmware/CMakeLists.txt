@@ -7,7 +7,7 @@ evmc_add_gtest(firmware_tests
     cube_test.cpp
     drivers_test.cpp
   LIBS evmc::firmware_logic evmc::chipmodels
-  LABELS unit firmware)
+  LABELS firmware)
 
 # The AVR images: built and within the ATmega328P's limits (firmware/avr/avr_images.cmake).
 get_property(evmc_avr_size_check GLOBAL PROPERTY EVMC_AVR_SIZE_CHECK)
