@@ -18,14 +18,21 @@ Vec3 ampereSumScalar(const Elements& t, const Elements& s)
     return f;
 }
 
-AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& o, const Discretization* coil1)
+CoilPose turnedPose2(const PairGeometry& pair, const AmpereOptions& o)
 {
-    AmpereResult out;
     CoilPose pose2 = pair.pose2;
     if (o.helix_phase_rad != 0) {
         const Vec3 u = pose2.reference, v = cross(pose2.axis, pose2.reference);
         pose2.reference = u * std::cos(o.helix_phase_rad) + v * std::sin(o.helix_phase_rad);
     }
+    return pose2;
+}
+
+AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& o, const Discretization* coil1,
+                         const Discretization* coil2_at_1)
+{
+    AmpereResult out;
+    const CoilPose pose2 = turnedPose2(pair, o);
     Discretization own;
     if (!coil1) {
         own = discretize(pair.coil1, pair.pose1, o.elements_per_coil, o.shape);
@@ -40,6 +47,14 @@ AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& o, const
             return out;
         }
         out.force_on_2_N = ampereSumPeriodic(*coil1, *coil1, o.threads, pose2.center - pair.pose1.center) * scale;
+        return out;
+    }
+    if (coil2_at_1 && o.use_periodicity && pair.coil1 == pair.coil2) {
+        if (coil1->error || coil2_at_1->error) {
+            out.error = coil1->error ? coil1->error : coil2_at_1->error;
+            return out;
+        }
+        out.force_on_2_N = ampereSumPeriodic(*coil2_at_1, *coil1, o.threads, pose2.center - pair.pose1.center) * scale;
         return out;
     }
     Discretization b = discretize(pair.coil2, pose2, o.elements_per_coil, o.shape);

@@ -71,19 +71,29 @@ bool follows(const Elements& e, const Vec3& shift, const Screw& s)
     const double scale2 = dot(mid(e, 0, shift) - s.centre, mid(e, 0, shift) - s.centre) +
                           s.advance_m * s.advance_m * double(e.size()) * double(e.size());
     const double len2 = dot(dl(e, 0), dl(e, 0));
-    double worst_p = 0, worst_d = 0;
-    for (std::size_t i = 0; i + 1 < e.size(); ++i) {
-        const double x = e.x[i], y = e.y[i], z = e.z[i];
-        const double px = bx.x * x + by.x * y + bz.x * z + offset.x - e.x[i + 1];
-        const double py = bx.y * x + by.y * y + bz.y * z + offset.y - e.y[i + 1];
-        const double pz = bx.z * x + by.z * y + bz.z * z + offset.z - e.z[i + 1];
-        const double dx = bx.x * e.dx[i] + by.x * e.dy[i] + bz.x * e.dz[i] - e.dx[i + 1];
-        const double dy = bx.y * e.dx[i] + by.y * e.dy[i] + bz.y * e.dz[i] - e.dy[i + 1];
-        const double dz = bx.z * e.dx[i] + by.z * e.dy[i] + bz.z * e.dz[i] - e.dz[i + 1];
-        worst_p = std::max(worst_p, px * px + py * py + pz * pz);
-        worst_d = std::max(worst_d, dx * dx + dy * dy + dz * dz);
-    }
-    return worst_p <= 1e-22 * scale2 && worst_d <= 1e-22 * len2;
+    // Whether the screw takes elements [begin, end) to their successors.
+    auto holds = [&](std::size_t begin, std::size_t end) {
+        double worst_p = 0, worst_d = 0;
+        for (std::size_t i = begin; i < end; ++i) {
+            const double x = e.x[i], y = e.y[i], z = e.z[i];
+            const double px = bx.x * x + by.x * y + bz.x * z + offset.x - e.x[i + 1];
+            const double py = bx.y * x + by.y * y + bz.y * z + offset.y - e.y[i + 1];
+            const double pz = bx.z * x + by.z * y + bz.z * z + offset.z - e.z[i + 1];
+            const double dx = bx.x * e.dx[i] + by.x * e.dy[i] + bz.x * e.dz[i] - e.dx[i + 1];
+            const double dy = bx.y * e.dx[i] + by.y * e.dy[i] + bz.y * e.dz[i] - e.dy[i + 1];
+            const double dz = bx.z * e.dx[i] + by.z * e.dy[i] + bz.z * e.dz[i] - e.dz[i + 1];
+            worst_p = std::max(worst_p, px * px + py * py + pz * pz);
+            worst_d = std::max(worst_d, dx * dx + dy * dy + dz * dz);
+        }
+        return worst_p <= 1e-22 * scale2 && worst_d <= 1e-22 * len2;
+    };
+    // A few elements first: coils that are no such pair (side by side) miss there, and are spared
+    // the full pass (6 % of a side-by-side sum at 160 per turn).
+    if (e.size() < 2) return true;
+    const std::size_t last = e.size() - 2;
+    for (std::size_t i : {std::size_t(0), last / 3, last / 2, last})
+        if (!holds(i, i + 1)) return false;
+    return holds(0, e.size() - 1);
 }
 
 // dl_p x (dl_q x r) / |r|^3, r from source element q to target element p.

@@ -28,10 +28,20 @@ ForceModel::ForceModel(const CoilSpec& coil, Arrangement arrangement, ForceModel
     : coil_(coil), arrangement_(arrangement), options_(std::move(options))
 {
     if (!options_.mu_given) options_.mu.coefficients = {coil_.mu_effective};
-    if (options_.method == Method::Ampere && validate(coil_).empty())
-        ampereCoil_ = std::make_shared<const Discretization>(
-            discretize(coil_, makePair(arrangement_, coil_, 1e-3, 1.0).pose1, options_.ampere.elements_per_coil,
-                       options_.ampere.shape));
+    if (options_.method == Method::Ampere && validate(coil_).empty()) {
+        const PairGeometry pair = makePair(arrangement_, coil_, 1e-3, 1.0);
+        const AmpereOptions& a = options_.ampere;
+        ampereCoil_ =
+            std::make_shared<const Discretization>(discretize(coil_, pair.pose1, a.elements_per_coil, a.shape));
+        // A turned helix start: coil 2 is no copy of coil 1, but its orientation does not change with
+        // the gap, so it too is discretized once (at coil 1's centre) and moved.
+        CoilPose pose2 = turnedPose2(pair, a);
+        if (!(pose2.axis == pair.pose1.axis && pose2.reference == pair.pose1.reference)) {
+            pose2.center = pair.pose1.center;
+            ampereCoil2_ =
+                std::make_shared<const Discretization>(discretize(coil_, pose2, a.elements_per_coil, a.shape));
+        }
+    }
 }
 
 std::vector<core::Message> ForceModel::check(double gap_m) const
@@ -53,7 +63,8 @@ Vec3 ForceModel::airForceAt1A(double gap_m) const
         return loopMethodForce(makePair(arrangement_, realWinding(coil_), gap_m, 1.0), lo).force_on_2_N;
     }
     const PairGeometry pair = makePair(arrangement_, coil_, gap_m, 1.0);
-    if (options_.method == Method::Ampere) return ampereForce(pair, options_.ampere, ampereCoil_.get()).force_on_2_N;
+    if (options_.method == Method::Ampere)
+        return ampereForce(pair, options_.ampere, ampereCoil_.get(), ampereCoil2_.get()).force_on_2_N;
     LoopOptions lo = options_.loops;
     // Pure loops against the Ampere method's loop shape; the helix otherwise.
     if (options_.ampere.shape == FilamentShape::Loops) lo.include_axial_current = false;

@@ -162,7 +162,9 @@ void BM_AmperePeriodic(benchmark::State& state)
 BENCHMARK(BM_AmperePeriodic)
     ->ArgNames({"per_turn", "coaxial", "threads", "phase_deg"})
     ->ArgsProduct({{10, 40, 160}, {0, 1}, {1, 2}, {0}})
-    ->Args({160, 0, 1, 63})
+    // How the cost grows with n at a phase without the half-turn (about 2 n D terms).
+    ->ArgsProduct({{10, 40, 80, 100, 125, 160, 200, 320}, {0}, {1}, {63}})
+    ->Args({160, 0, 2, 63})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
 
 using namespace evmc::physics;
 
@@ -107,6 +108,11 @@ TEST(Ampere, PeriodicSumEqualsTheDirectSum)
         {"edge, 10 per turn", cubeEdgePair(shortCoil(60), 0.5e-3, 1.2), 600, FilamentShape::Helix, 0, true},
         {"coaxial, 10 per turn", coaxialPair(shortCoil(60), 0.5e-3, 1.2), 600, FilamentShape::Helix, 0},
         {"edge, 10 per turn, phase 1.1", cubeEdgePair(shortCoil(60), 0.5e-3, 1.2), 600, FilamentShape::Helix, 1.1},
+        // Phases without the half-turn at other elements per turn: every distinct class is summed.
+        {"edge, 7 per turn, phase 2", cubeEdgePair(shortCoil(80), 0.5e-3, 1.2), 560, FilamentShape::Helix, 2.0},
+        {"edge, 37 per turn, phase 0.4", cubeEdgePair(shortCoil(31), 0.5e-3, 1.2), 1147, FilamentShape::Helix, 0.4},
+        {"edge, 100 per turn, phase 0.9", cubeEdgePair(shortCoil(12), 0.5e-3, 1.2), 1200, FilamentShape::Helix, 0.9},
+        {"coaxial, 7 per turn, phase 1.3", coaxialPair(shortCoil(80), 1e-3, 1.2), 560, FilamentShape::Helix, 1.3},
         // The helix start turned by half a turn: still symmetric (the axis meets the helix's middle).
         {"edge, 10 per turn, phase pi", cubeEdgePair(shortCoil(60), 0.5e-3, 1.2), 600, FilamentShape::Helix, kPi, true},
         // 1,030 elements on 103 turns: 10 per turn, not a multiple of the kernel's tile.
@@ -230,22 +236,35 @@ TEST(Ampere, PeriodicSumFallsBackWhenTheCoilsDoNotRepeatAlike)
 TEST(Ampere, ForceFromOneDiscretizationEqualsTwo)
 {
     // ampereForce and the force model use coil 1's elements, shifted, for coil 2: the same force as
-    // discretizing both and summing every pair; a helix phase makes coil 2 a different helix.
-    for (Arrangement arr : {Arrangement::CubeEdge, Arrangement::Coaxial}) {
-        for (double phase : {0.0, 0.7}) {
-            const PairGeometry p = makePair(arr, shortCoil(40), 0.5e-3, 1.2);
-            AmpereOptions fast, slow;
-            fast.elements_per_coil = slow.elements_per_coil = 400;
-            fast.helix_phase_rad = slow.helix_phase_rad = phase;
-            slow.use_periodicity = false;
-            const Vec3 a = ampereForce(p, fast).force_on_2_N, b = ampereForce(p, slow).force_on_2_N;
-            EXPECT_LE(norm(a - b), 1e-12 * norm(b)) << arrangementName(arr) << " phase " << phase;
-            ForceModelOptions fo;
-            fo.method = Method::Ampere;
-            fo.ampere = fast;
-            fo.core = CoreKind::Air;
-            const Vec3 m = ForceModel(shortCoil(40), arr, fo).airForceAt1A(0.5e-3) * (1.2 * 1.2);
-            EXPECT_LE(norm(m - b), 1e-12 * norm(b)) << "force model, " << arrangementName(arr) << " phase " << phase;
+    // discretizing both and summing every pair. A helix phase makes coil 2 a different helix, which
+    // the force model discretizes once and moves from gap to gap: one model serves every gap.
+    struct Case {
+        int turns;
+        long elements;
+    };
+    for (const Case c : {Case{40, 400}, Case{12, 1200}}) {
+        for (Arrangement arr : {Arrangement::CubeEdge, Arrangement::Coaxial}) {
+            for (double phase : {0.0, 0.7, 2.5}) {
+                AmpereOptions fast, slow;
+                fast.elements_per_coil = slow.elements_per_coil = c.elements;
+                fast.helix_phase_rad = slow.helix_phase_rad = phase;
+                slow.use_periodicity = false;
+                ForceModelOptions fo;
+                fo.method = Method::Ampere;
+                fo.ampere = fast;
+                fo.core = CoreKind::Air;
+                const ForceModel model(shortCoil(c.turns), arr, fo);
+                for (double gap_m : {0.5e-3, 2e-3, 7e-3}) {
+                    const PairGeometry p = makePair(arr, shortCoil(c.turns), gap_m, 1.2);
+                    const Vec3 a = ampereForce(p, fast).force_on_2_N, b = ampereForce(p, slow).force_on_2_N;
+                    const std::string what = std::string(arrangementName(arr)) + ", " + std::to_string(c.elements) +
+                                             " elements, phase " + std::to_string(phase) + ", gap " +
+                                             std::to_string(gap_m * 1e3) + " mm";
+                    EXPECT_LE(norm(a - b), 1e-12 * norm(b)) << what;
+                    const Vec3 m = model.airForceAt1A(gap_m) * (1.2 * 1.2);
+                    EXPECT_LE(norm(m - b), 1e-12 * norm(b)) << "force model, " << what;
+                }
+            }
         }
     }
 }

@@ -64,9 +64,18 @@ struct AmpereResult {
     std::optional<core::Message> error;
 };
 
+// Where coil 2's helix starts once options.helix_phase_rad has turned it: pair.pose2 turned about
+// its axis.
+CoilPose turnedPose2(const PairGeometry& pair, const AmpereOptions& options);
+
 // Force on coil 2 from coil 1 with the pair's currents, air core. The pair must be valid.
 // `coil1` (optional): coil 1 already discretized at pose1 with these options; when coil 2 is the
 // same coil moved without turning, it serves for both (a sweep discretizes once).
-AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& options, const Discretization* coil1 = nullptr);
+// `coil2_at_1` (optional): coil 2 (the same coil spec) discretized with these options at
+// turnedPose2's axis and reference but centred at pose1's centre; it is then moved, not discretized
+// again, so a sweep at a helix phase other than 0 discretizes once too. The caller keeps it matching
+// the pair's orientation (ForceModel does: its presets change only the centre with the gap).
+AmpereResult ampereForce(const PairGeometry& pair, const AmpereOptions& options, const Discretization* coil1 = nullptr,
+                         const Discretization* coil2_at_1 = nullptr);
 
 } // namespace evmc::physics

@@ -72,6 +72,8 @@ private:
     ForceModelOptions options_;
     // The Ampere method's coil 1, discretized once: coil 2 of the presets is the same elements moved.
     std::shared_ptr<const Discretization> ampereCoil_;
+    // Coil 2 at a turned helix start (AmpereOptions::helix_phase_rad), centred at coil 1's centre.
+    std::shared_ptr<const Discretization> ampereCoil2_;
 };
 
 } // namespace evmc::physics
