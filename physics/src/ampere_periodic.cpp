@@ -3,27 +3,30 @@
 // Target run t (Nt elements, period P, shift tau) and source run s (Ns elements, period P, shift
 // sigma tau, sigma = +1 or -1). Write i = I P + a and j = J P + b (0 <= a, b < P). The pair term
 // depends on t_i - s_j and the two dl: moving both by a period leaves it unchanged when
-// (I, J) -> (I + 1, J + sigma), so it depends only on (a, b, I - J) for sigma = +1 and on
-// (a, b, I + J) for sigma = -1. Each class is evaluated once, on a pair of real elements, and
-// weighted by the number of pairs it stands for:
-//   part A: target elements of the first period (I = 0) against every source element;
-//   part B: the remaining target elements (I >= 1) against one source element per residue b (the
-//           first period for sigma = +1, the last for sigma = -1).
-// With It(a) = #{I : I P + a < Nt} and Js(b) likewise, the weights are
-//   sigma = +1: A: min(It(a), Js(b) - J)      B: min(It(a) - I, Js(b))
-//   sigma = -1: A: min(It(a), J + 1)          B: min(It(a) - I, Js(b))
-// (they add up to Nt Ns). P (Nt + Ns) terms instead of Nt Ns: 160,000 instead of 64 M for the paper's
-// D = 8,000 at 10 elements per turn. Side by side, a half-turn symmetry of the pair halves that
-// again (halfTurnAxis below). Same flags as the direct kernel (physics/CMakeLists.txt), so every
-// term is IEEE double as written.
+// (I, J) -> (I + 1, J + sigma), so it depends only on (a, b, K) with K = I - J for sigma = +1 and
+// K = I + J for sigma = -1: r = t_a - s_b + K tau. With It(a) = #{I : I P + a < Nt} and Js(b)
+// likewise, class (a, b, K) stands for
+//   sigma = +1: w = min(It(a), Js(b) + K) - max(0, K),   K from 1 - Js(b) to It(a) - 1
+//   sigma = -1: w = min(K, It(a) - 1) - max(0, K - Js(b) + 1) + 1,   K from 0 to It(a) + Js(b) - 2
+// pairs (they add up to Nt Ns): P (Nt + Ns) terms instead of Nt Ns, 160,000 instead of 64 M for the
+// paper's D = 8,000 at 10 elements per turn. residueClasses sums them (only 1 / |r|^3 changes with
+// K; the vector is put together once per (a, b)). Side by side, a half-turn symmetry of the pair
+// halves the classes again (halfTurnAxis below; those lines are summed on real element pairs by
+// fixedTarget). Same flags as the direct kernel (physics/CMakeLists.txt): no -ffast-math.
 #include "evmc/physics/ampere.h"
 
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
+
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
 #include <thread>
+#include <utility>
 #include <vector>
 
 namespace evmc::physics {
@@ -71,36 +74,159 @@ Sum3 fixedTarget(const Elements& t, std::size_t p, const Elements& s, std::size_
     return {ax, ay, az};
 }
 
-// sum over target p in [p0, p1) of w[p - p0] * dl_p x (dl_q x r) / |r|^3 for one source element q.
+// The classes of one target residue a (element t_a, dl_a) against every source residue b of the
+// first period (elements s_b, dl_b, nb of them), at every period offset K: the pair moved by K
+// periods is r_K = r_0 + K tau with r_0 = t_a - s_b. tau lies along the axis, so
+// |r_K|^2 = rho^2 + (z_0 + K |tau|)^2, and with both dl fixed only two scalar sums per b remain,
+// S0 = sum w_K / |r_K|^3 and S1 = sum K w_K / |r_K|^3:
+//   sum_K w_K dl_a x (dl_b x r_K) / |r_K|^3 = dl_b ((dl_a . r_0) S0 + (dl_a . tau) S1) - (r_0 S0 + tau S1) (dl_a . dl_b).
+// The residues b sit in SIMD lanes (structure of arrays, no branches: the weights are clamped to 0
+// outside a residue's range of K), K runs in the outer loop. Weights: equal shifts (sign +1),
+// K = I - J, w = min(It, Js + K) - max(0, K); opposite shifts, K = I + J,
+// w = min(K, It - 1) - max(0, K - Js + 1) + 1.
+std::atomic<bool>& avx512Allowed()
+{
+    static std::atomic<bool> allowed{true};
+    return allowed;
+}
+
+// The loop over K of residueClasses, the residues b in SIMD lanes: s0[b] += w / |r|^3 and
+// s1[b] += K w / |r|^3. Portable version: every term IEEE double as written.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+__attribute__((target_clones("arch=x86-64-v3", "default")))
+#endif
+void classLoopExact(const double* __restrict z0, const double* __restrict rho2, const double* __restrict js,
+                    double* __restrict s0, double* __restrict s1, std::size_t nb, long k0, long k1, double it,
+                    double tau_m, int sign)
+{
+    for (long k = k0; k <= k1; ++k) {
+        const double K = double(k), kz = K * tau_m;
+        // w = max(0, top_b - bottom_b): sign +1: top = min(It, Js + K), bottom = max(0, K);
+        // sign -1: top = min(K, It - 1) + 1, bottom = max(0, K - Js + 1).
+        const double fixed_top = std::min(K, it - 1) + 1, fixed_bottom = std::max(0.0, K);
+#pragma omp simd
+        for (std::size_t b = 0; b < nb; ++b) {
+            const double z = z0[b] + kz;
+            const double r2 = z * z + rho2[b];
+            const double top = sign > 0 ? std::min(it, js[b] + K) : fixed_top;
+            const double bottom = sign > 0 ? fixed_bottom : std::max(0.0, K - js[b] + 1);
+            const double inv3 = std::max(0.0, top - bottom) / (r2 * std::sqrt(r2));
+            s0[b] += inv3;
+            s1[b] += K * inv3;
+        }
+    }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define EVMC_AMPERE_AVX512 1
+// GCC 12's own AVX-512 intrinsics (their _mm512_undefined_pd) trip -Wmaybe-uninitialized.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// The same with AVX-512, where the square root and the division (not the multiplies) bound the loop:
+// y = 1 / sqrt(r2) from the hardware's estimate (relative error below 2^-14 by the ISA), then
+// 1 / r^3 = y^3 (1 - e)^(-3/2) with e = 1 - r2 y^2, the series to e^4 (the next term, 2.7 e^5, is
+// below 1e-19): a few units in the last place, as the tests against the long-double sum check.
+// Lanes past nb read rho2 = 1 and js = 0, so their weight is 0. Only called when the CPU has AVX-512F.
+__attribute__((target("avx512f,fma"))) void classLoop512(const double* z0, const double* rho2, const double* js,
+                                                         double* s0, double* s1, std::size_t nb, long k0, long k1,
+                                                         double it, double tau_m, int sign)
+{
+    const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), IT = _mm512_set1_pd(it),
+                  TAU = _mm512_set1_pd(tau_m);
+    const __m512d c1 = _mm512_set1_pd(1.5), c2 = _mm512_set1_pd(1.875), c3 = _mm512_set1_pd(2.1875),
+                  c4 = _mm512_set1_pd(2.4609375);
+    for (std::size_t b = 0; b < nb; b += 8) {
+        const __mmask8 m = nb - b >= 8 ? __mmask8(0xFF) : __mmask8((1u << (nb - b)) - 1);
+        const __m512d Z0 = _mm512_maskz_loadu_pd(m, z0 + b), R = _mm512_mask_loadu_pd(one, m, rho2 + b),
+                      J = _mm512_maskz_loadu_pd(m, js + b);
+        __m512d A = zero, B = zero;
+        for (long k = k0; k <= k1; ++k) {
+            const double K = double(k);
+            const __m512d KK = _mm512_set1_pd(K);
+            const __m512d z = _mm512_fmadd_pd(KK, TAU, Z0);
+            const __m512d r2 = _mm512_fmadd_pd(z, z, R);
+            const __m512d w =
+                sign > 0
+                    ? _mm512_max_pd(zero, _mm512_sub_pd(_mm512_min_pd(IT, _mm512_add_pd(J, KK)),
+                                                        _mm512_set1_pd(std::max(0.0, K))))
+                    : _mm512_max_pd(zero, _mm512_sub_pd(_mm512_set1_pd(std::min(K, it - 1) + 1),
+                                                        _mm512_max_pd(zero, _mm512_add_pd(_mm512_sub_pd(KK, J), one))));
+            const __m512d y = _mm512_rsqrt14_pd(r2);
+            const __m512d yy = _mm512_mul_pd(y, y);
+            const __m512d e = _mm512_fnmadd_pd(r2, yy, one);
+            __m512d p = _mm512_fmadd_pd(e, c4, c3);
+            p = _mm512_fmadd_pd(p, e, c2);
+            p = _mm512_fmadd_pd(p, e, c1);
+            p = _mm512_mul_pd(p, e);
+            const __m512d y3w = _mm512_mul_pd(_mm512_mul_pd(yy, y), w);
+            const __m512d inv3 = _mm512_fmadd_pd(y3w, p, y3w);
+            A = _mm512_add_pd(A, inv3);
+            B = _mm512_fmadd_pd(KK, inv3, B);
+        }
+        _mm512_mask_storeu_pd(s0 + b, m, A);
+        _mm512_mask_storeu_pd(s1 + b, m, B);
+    }
+}
+#pragma GCC diagnostic pop
+#endif
+
+void classLoop(const double* z0, const double* rho2, const double* js, double* s0, double* s1, std::size_t nb, long k0,
+               long k1, double it, double tau_m, int sign)
+{
+#ifdef EVMC_AMPERE_AVX512
+    static const bool avx512 = __builtin_cpu_supports("avx512f");
+    if (avx512 && avx512Allowed().load(std::memory_order_relaxed))
+        return classLoop512(z0, rho2, js, s0, s1, nb, k0, k1, it, tau_m, sign);
+#endif
+    classLoopExact(z0, rho2, js, s0, s1, nb, k0, k1, it, tau_m, sign);
+}
+
+struct Scratch {
+    std::vector<double> z0, rho2, s0, s1;
+};
+
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #endif
-Sum3 fixedSource(const Elements& t, std::size_t p0, std::size_t p1, const Elements& s, std::size_t q, const double* __restrict w,
-                 const Vec3& shift)
+Sum3 residueClasses(const Vec3& ta, const Vec3& la, const Elements& s, std::size_t b0, std::size_t nb,
+                    const double* __restrict js, double it, int sign, const Vec3& tau, Scratch& scratch)
 {
-    const double* __restrict tx = t.x.data() + p0;
-    const double* __restrict ty = t.y.data() + p0;
-    const double* __restrict tz = t.z.data() + p0;
-    const double* __restrict tdx = t.dx.data() + p0;
-    const double* __restrict tdy = t.dy.data() + p0;
-    const double* __restrict tdz = t.dz.data() + p0;
-    // The target's shift moved to the source element: one subtraction per line, not per term.
-    const double qx = s.x[q] - shift.x, qy = s.y[q] - shift.y, qz = s.z[q] - shift.z;
-    const double mx = s.dx[q], my = s.dy[q], mz = s.dz[q];
-    const std::size_t n = p1 - p0;
-    double ax = 0, ay = 0, az = 0;
-#pragma omp simd reduction(+ : ax, ay, az)
-    for (std::size_t p = 0; p < n; ++p) {
-        const double rx = tx[p] - qx, ry = ty[p] - qy, rz = tz[p] - qz;
-        const double r2 = rx * rx + ry * ry + rz * rz;
-        const double inv3 = w[p] / (r2 * std::sqrt(r2));
-        const double lp_r = tdx[p] * rx + tdy[p] * ry + tdz[p] * rz;
-        const double lp_lq = tdx[p] * mx + tdy[p] * my + tdz[p] * mz;
-        ax += (mx * lp_r - rx * lp_lq) * inv3;
-        ay += (my * lp_r - ry * lp_lq) * inv3;
-        az += (mz * lp_r - rz * lp_lq) * inv3;
+    const double* __restrict sx = s.x.data() + b0;
+    const double* __restrict sy = s.y.data() + b0;
+    const double* __restrict sz = s.z.data() + b0;
+    const double* __restrict sdx = s.dx.data() + b0;
+    const double* __restrict sdy = s.dy.data() + b0;
+    const double* __restrict sdz = s.dz.data() + b0;
+    for (auto* v : {&scratch.z0, &scratch.rho2, &scratch.s0, &scratch.s1}) v->assign(nb, 0.0);
+    double* __restrict z0 = scratch.z0.data();
+    double* __restrict rho2 = scratch.rho2.data();
+    double* __restrict s0 = scratch.s0.data();
+    double* __restrict s1 = scratch.s1.data();
+    const double tau_m = norm(tau);
+    const double ux = tau.x / tau_m, uy = tau.y / tau_m, uz = tau.z / tau_m;
+    double js_max = 0;
+    for (std::size_t b = 0; b < nb; ++b) {
+        const double rx = ta.x - sx[b], ry = ta.y - sy[b], rz = ta.z - sz[b];
+        const double z = rx * ux + ry * uy + rz * uz;
+        const double ax = rx - ux * z, ay = ry - uy * z, az = rz - uz * z;
+        z0[b] = z;
+        rho2[b] = ax * ax + ay * ay + az * az;
+        js_max = std::max(js_max, js[b]);
     }
-    return {ax, ay, az};
+    const long k0 = sign > 0 ? 1 - long(js_max) : 0, k1 = sign > 0 ? long(it) - 1 : long(it) + long(js_max) - 2;
+    classLoop(z0, rho2, js, s0, s1, nb, k0, k1, it, tau_m, sign);
+    const double la_tau = la.x * tau.x + la.y * tau.y + la.z * tau.z;
+    double fx = 0, fy = 0, fz = 0;
+#pragma omp simd reduction(+ : fx, fy, fz)
+    for (std::size_t b = 0; b < nb; ++b) {
+        const double rx = ta.x - sx[b], ry = ta.y - sy[b], rz = ta.z - sz[b];
+        const double along = (la.x * rx + la.y * ry + la.z * rz) * s0[b] + la_tau * s1[b];
+        const double la_lb = la.x * sdx[b] + la.y * sdy[b] + la.z * sdz[b];
+        fx += sdx[b] * along - (rx * s0[b] + tau.x * s1[b]) * la_lb;
+        fy += sdy[b] * along - (ry * s0[b] + tau.y * s1[b]) * la_lb;
+        fz += sdz[b] * along - (rz * s0[b] + tau.z * s1[b]) * la_lb;
+    }
+    return {fx, fy, fz};
 }
 
 // How the shifts of two runs relate: +1 equal, -1 opposite, 0 neither (no common period).
@@ -113,14 +239,21 @@ int shiftSign(const ElementRun& t, const ElementRun& s)
     return 0;
 }
 
-// One line of work: a target element against a weighted source range, or the reverse. The weights
-// of a line depend on its residue only through It(a) (part A) or Js(b) (part B), which take at most
-// two values, so the lines share a few weight arrays.
+// One line of work: a target element against a weighted source range (the half-turn's lines), or
+// the classes of one target residue against every source residue (residueClasses).
 struct Line {
-    bool fixed_target = true;
-    std::size_t fixed = 0, begin = 0, end = 0;
-    const double* weights = nullptr;
-    bool mirrored = false; // stands also for its classes' images under the half-turn (below)
+    bool classes = false;
+    std::size_t fixed = 0, begin = 0, end = 0; // fixed target element, source range
+    const double* weights = nullptr;           // half-turn lines: one per source element
+    bool mirrored = false;                     // stands also for its classes' images under the half-turn (below)
+    // classes: `fixed` is residue a's element, [begin, end) the source's first period, js their
+    // period counts Js(b), it = It(a), sign the runs' shifts' relation, tau the target run's shift.
+    const double* js = nullptr;
+    double it = 0;
+    int sign = 1;
+    Vec3 tau;
+    std::size_t class_terms = 0;
+    std::size_t terms() const { return classes ? class_terms : end - begin; }
 };
 
 std::size_t blocks(std::size_t count, std::size_t period, std::size_t residue)
@@ -128,60 +261,72 @@ std::size_t blocks(std::size_t count, std::size_t period, std::size_t residue)
     return residue < count ? (count - residue + period - 1) / period : 0;
 }
 
-using WeightStore = std::vector<std::unique_ptr<std::vector<double>>>;
+struct Store {
+    std::vector<std::unique_ptr<std::vector<double>>> weights;
+};
 
 void addRunPair(const ElementRun& tr, const ElementRun& sr, int sign, bool mirrored, std::vector<Line>& lines,
-                WeightStore& store)
+                Store& store)
 {
     const std::size_t P = tr.period, Nt = tr.count, Ns = sr.count;
-    std::vector<double> It(P), Js(P);
+    std::vector<std::size_t> It(P), Js(P);
     for (std::size_t r = 0; r < P; ++r) {
-        It[r] = double(blocks(Nt, P, r));
-        Js[r] = double(blocks(Ns, P, r));
+        It[r] = blocks(Nt, P, r);
+        Js[r] = blocks(Ns, P, r);
     }
-    // Weights are filled period by period (J, b) rather than by dividing every index: the division
-    // would cost as much as the pair terms.
-    std::map<double, const double*> partA, partB;
-    auto weightsA = [&](double it) {
-        auto [pos, fresh] = partA.emplace(it, nullptr);
-        if (fresh) {
-            auto& w = *store.emplace_back(std::make_unique<std::vector<double>>(Ns));
-            std::size_t j = 0;
-            for (double J = 0; j < Ns; J += 1)
-                for (std::size_t b = 0; b < P && j < Ns; ++b, ++j)
-                    w[j] = sign > 0 ? std::min(it, Js[b] - J) : std::min(it, J + 1);
-            pos->second = w.data();
+    if (!mirrored) {
+        const std::size_t nb = std::min(P, Ns);
+        auto& js = *store.weights.emplace_back(std::make_unique<std::vector<double>>(nb));
+        std::size_t js_max = 0;
+        for (std::size_t b = 0; b < nb; ++b) {
+            js[b] = double(Js[b]);
+            js_max = std::max(js_max, Js[b]);
         }
-        return pos->second;
-    };
-    auto weightsB = [&](double js) {
-        auto [pos, fresh] = partB.emplace(js, nullptr);
-        if (fresh) {
-            auto& w = *store.emplace_back(std::make_unique<std::vector<double>>(Nt - P));
-            std::size_t i = P;
-            for (double I = 1; i < Nt; I += 1)
-                for (std::size_t a = 0; a < P && i < Nt; ++a, ++i) w[i - P] = std::min(It[a] - I, js);
-            pos->second = w.data();
+        for (std::size_t a = 0; a < std::min(P, Nt); ++a) {
+            Line l;
+            l.classes = true;
+            l.fixed = tr.begin + a;
+            l.begin = sr.begin;
+            l.end = sr.begin + nb;
+            l.js = js.data();
+            l.it = double(It[a]);
+            l.sign = sign;
+            l.tau = tr.shift_m;
+            l.class_terms = nb * (It[a] + js_max - 1);
+            lines.push_back(l);
         }
-        return pos->second;
-    };
-    if (mirrored) {
-        // Part A from j = a on covers the classes with d = i - j <= 0; the half-turn takes those with
-        // d < 0 (j > a) onto those with d > 0 (every other class) with the same weight.
-        for (std::size_t a = 0; a < std::min(P, Nt); ++a)
-            if (a + 1 < Ns)
-                lines.push_back({true, tr.begin + a, sr.begin + a + 1, sr.begin + Ns, weightsA(It[a]) + a + 1, true});
-        for (std::size_t a = 0; a < std::min({P, Nt, Ns}); ++a)
-            lines.push_back({true, tr.begin + a, sr.begin + a, sr.begin + a + 1, weightsA(It[a]) + a, false});
         return;
     }
+    // The target's first period (i = a) against the source from j = a on covers the classes with
+    // d = i - j <= 0, each on a real pair with weight min(It(a), Js(b) - J); the half-turn takes
+    // those with d < 0 (j > a) onto those with d > 0 (every other class) with the same weight. Weights are
+    // filled period by period (J, b) rather than by dividing every index: the division would cost
+    // as much as the pair terms.
+    std::map<std::size_t, const double*> partA;
+    auto weightsA = [&](std::size_t it) {
+        auto [pos, fresh] = partA.emplace(it, nullptr);
+        if (fresh) {
+            auto& w = *store.weights.emplace_back(std::make_unique<std::vector<double>>(Ns));
+            std::size_t j = 0;
+            for (std::size_t J = 0; j < Ns; ++J)
+                for (std::size_t b = 0; b < P && j < Ns; ++b, ++j) w[j] = double(std::min(it, Js[b] - J));
+            pos->second = w.data();
+        }
+        return pos->second;
+    };
+    auto line = [&](std::size_t fixed, std::size_t begin, std::size_t end, const double* weights, bool images) {
+        Line l;
+        l.fixed = fixed;
+        l.begin = begin;
+        l.end = end;
+        l.weights = weights;
+        l.mirrored = images;
+        lines.push_back(l);
+    };
     for (std::size_t a = 0; a < std::min(P, Nt); ++a)
-        lines.push_back({true, tr.begin + a, sr.begin, sr.begin + Ns, weightsA(It[a])});
-    if (Nt <= P) return;
-    for (std::size_t b = 0; b < std::min(P, Ns); ++b) {
-        const std::size_t fixed = sr.begin + (sign > 0 ? b : (std::size_t(Js[b]) - 1) * P + b);
-        lines.push_back({false, fixed, tr.begin + P, tr.begin + Nt, weightsB(Js[b])});
-    }
+        if (a + 1 < Ns) line(tr.begin + a, sr.begin + a + 1, sr.begin + Ns, weightsA(It[a]) + a + 1, true);
+    for (std::size_t a = 0; a < std::min({P, Nt, Ns}); ++a)
+        line(tr.begin + a, sr.begin + a, sr.begin + a + 1, weightsA(It[a]) + a, false);
 }
 
 // The side-by-side pair of identical helices is symmetric under a half-turn Q about the line through
@@ -242,6 +387,8 @@ std::size_t lineTerms(const ElementRun& tr, const ElementRun& sr, bool mirrored)
 
 } // namespace
 
+bool ampereAllowAvx512(bool allowed) { return avx512Allowed().exchange(allowed); }
+
 PeriodicPlan planPeriodic(const Discretization& target, const Discretization& source, const Vec3& target_shift_m)
 {
     PeriodicPlan plan;
@@ -289,7 +436,7 @@ Vec3 ampereSumPeriodic(const Discretization& target, const Discretization& sourc
         return ampereSum(moved, source.elements, threads);
     }
     std::vector<Line> lines;
-    WeightStore store;
+    Store store;
     for (const ElementRun& tr : target.runs)
         for (const ElementRun& sr : source.runs)
             addRunPair(tr, sr, shiftSign(tr, sr), mirrors(plan, tr, sr), lines, store);
@@ -297,21 +444,26 @@ Vec3 ampereSumPeriodic(const Discretization& target, const Discretization& sourc
     struct Totals {
         Sum3 plain, mirrored;
     };
+    const Elements& te = target.elements;
+    const Elements& se = source.elements;
     auto work = [&](std::size_t k0, std::size_t k1) {
         Totals total;
+        Scratch scratch;
         for (std::size_t k = k0; k < k1; ++k) {
             const Line& l = lines[k];
-            (l.mirrored ? total.mirrored : total.plain)
-                .add(l.fixed_target ? fixedTarget(target.elements, l.fixed, source.elements, l.begin, l.end, l.weights,
-                                                  target_shift_m)
-                                    : fixedSource(target.elements, l.begin, l.end, source.elements, l.fixed, l.weights,
-                                                  target_shift_m));
+            if (!l.classes) {
+                (l.mirrored ? total.mirrored : total.plain)
+                    .add(fixedTarget(te, l.fixed, se, l.begin, l.end, l.weights, target_shift_m));
+                continue;
+            }
+            total.plain.add(residueClasses(Vec3{te.x[l.fixed], te.y[l.fixed], te.z[l.fixed]} + target_shift_m,
+                                           Vec3{te.dx[l.fixed], te.dy[l.fixed], te.dz[l.fixed]}, se, l.begin,
+                                           l.end - l.begin, l.js, l.it, l.sign, l.tau, scratch));
         }
         return total;
     };
     std::vector<double> terms_before(lines.size() + 1, 0.0);
-    for (std::size_t k = 0; k < lines.size(); ++k)
-        terms_before[k + 1] = terms_before[k] + double(lines[k].end - lines[k].begin);
+    for (std::size_t k = 0; k < lines.size(); ++k) terms_before[k + 1] = terms_before[k] + double(lines[k].terms());
     const double terms = terms_before.back();
     std::size_t n = threads > 0 ? std::size_t(threads) : std::max(1u, std::thread::hardware_concurrency());
     // Starting a thread costs about as much as 100,000 terms: small sums stay on one.

@@ -130,6 +130,10 @@ TEST(Ampere, PeriodicSumEqualsTheDirectSum)
         {"edge, uneven layers, phase 0", cubeEdgePair(uneven, 0.5e-3, 1.2), 1220, FilamentShape::Helix, 0, true},
         {"edge, loops", cubeEdgePair(shortCoil(60), 0.5e-3, 1.2), 720, FilamentShape::Loops, 0, true},
         {"coaxial, loops, 3 layers", coaxialPair(wound, 1e-3, 1.2), 1200, FilamentShape::Loops, 0},
+        // 40 per turn over 3 layers: the class loop's residues fill several SIMD widths, and the
+        // layers that run the other way pair by the sum of their period indices.
+        {"coaxial, 3 layers, 40 per turn", coaxialPair(wound, 0.5e-3, 1.2), 2400, FilamentShape::Helix, 0.8},
+        {"edge, 3 layers, 40 per turn, phase 0.8", cubeEdgePair(wound, 0.5e-3, 1.2), 2400, FilamentShape::Helix, 0.8},
     };
     for (const PeriodicCase& c : cases) {
         const Discretization src = discretized(c.pair, 1, c.elements, c.shape);
@@ -142,11 +146,16 @@ TEST(Ampere, PeriodicSumEqualsTheDirectSum)
         const Vec3 direct = directLongDouble(tgt.elements, src.elements);
         const Vec3 kernel = ampereSum(tgt.elements, src.elements, 1);
         EXPECT_LE(norm(kernel - direct), 1e-12 * norm(direct)) << c.name << ": the direct kernel";
-        for (int threads : {1, 2}) {
-            const Vec3 periodic = ampereSumPeriodic(tgt, src, threads);
-            EXPECT_LE(norm(periodic - direct), 1e-12 * norm(direct))
-                << c.name << ", " << threads << " threads: " << periodic.x << " " << periodic.y << " " << periodic.z
-                << " against " << direct.x << " " << direct.y << " " << direct.z;
+        // Both class loops: AVX-512 (where the CPU has it) and the portable one.
+        for (bool avx512 : {true, false}) {
+            const bool before = ampereAllowAvx512(avx512);
+            for (int threads : {1, 2}) {
+                const Vec3 periodic = ampereSumPeriodic(tgt, src, threads);
+                EXPECT_LE(norm(periodic - direct), 1e-12 * norm(direct))
+                    << c.name << ", " << threads << " threads, AVX-512 " << avx512 << ": " << periodic.x << " "
+                    << periodic.y << " " << periodic.z << " against " << direct.x << " " << direct.y << " " << direct.z;
+            }
+            ampereAllowAvx512(before);
         }
     }
 }
@@ -188,25 +197,30 @@ TEST(Ampere, ScrewSumOfCoaxialHelicesEqualsTheDirectSum)
 }
 
 // At the paper's D = 8,000 (the benchmark's sizes), where the discretization's angles reach 5,000 rad
-// and the screw's turn between neighbours is small: the half-turn at 10 per turn and the screw sum at
-// 160 per turn (which once missed by 7e-11 here) against the long-double sum. About 3 s.
+// and the screw's turn between neighbours is small: the half-turn at 10 per turn, the screw sum at
+// 160 per turn (which once missed by 7e-11 here) and the class loop side by side at 160 per turn and
+// a phase of 63 degrees against the long-double sum. About 8 s.
 TEST(Ampere, SumsAtThePapersSizeEqualTheDirectSum)
 {
     struct Case {
         Arrangement arrangement;
         long per_turn;
+        double phase_rad;
     };
-    for (const Case c : {Case{Arrangement::CubeEdge, 10}, Case{Arrangement::Coaxial, 160}}) {
+    for (const Case c : {Case{Arrangement::CubeEdge, 10, 0}, Case{Arrangement::Coaxial, 160, 0},
+                         Case{Arrangement::CubeEdge, 160, 63 * kPi / 180}}) {
         CoilSpec coil;
         coil.turns = int(8000 / c.per_turn);
         const PairGeometry p = makePair(c.arrangement, coil, 0.5e-3, 1.2);
+        CoilPose pose2 = p.pose2;
+        pose2.reference = Vec3{std::cos(c.phase_rad), std::sin(c.phase_rad), 0};
         const Discretization src = discretize(p.coil1, p.pose1, 8000, FilamentShape::Helix);
-        const Discretization tgt = discretize(p.coil2, p.pose2, 8000, FilamentShape::Helix);
+        const Discretization tgt = discretize(p.coil2, pose2, 8000, FilamentShape::Helix);
         ASSERT_FALSE(src.error || tgt.error);
-        if (c.arrangement == Arrangement::CubeEdge) {
-            EXPECT_TRUE(planPeriodic(tgt, src).half_turn_axis);
-        } else {
+        if (c.arrangement == Arrangement::Coaxial) {
             EXPECT_TRUE(ampereSumScrew(tgt, src));
+        } else {
+            EXPECT_EQ(planPeriodic(tgt, src).half_turn_axis.has_value(), c.phase_rad == 0);
         }
         const Vec3 direct = directLongDouble(tgt.elements, src.elements);
         EXPECT_LE(norm(ampereSumPeriodic(tgt, src, 1) - direct), 1e-12 * norm(direct))

@@ -39,6 +39,12 @@ Vec3 ampereSumPeriodic(const Discretization& target, const Discretization& sourc
 std::optional<Vec3> ampereSumScrew(const Discretization& target, const Discretization& source,
                                    const Vec3& target_shift_m = {});
 
+// Where the CPU has AVX-512, the periodic sum's class loop takes 1 / |r|^3 from the hardware's
+// reciprocal square root estimate refined to a few units in the last place (src/ampere_periodic.cpp);
+// false makes it use the portable loop (IEEE sqrt and division) everywhere, so the tests check both.
+// Returns the previous setting.
+bool ampereAllowAvx512(bool allowed);
+
 struct PeriodicPlan {
     bool usable = false; // the shortcut applies and is cheaper than the direct sum
     double terms = 0;    // pair terms it evaluates
