@@ -2464,6 +2464,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>mu(I) = %1</translation>
     </message>
     <message>
+        <source>Weighted least squares: each row by 1 / sigma_N^2, its stated uncertainty</source>
+        <translation>Gewichtete kleinste Quadrate: jede Zeile mit 1 / sigma_N^2, ihrer angegebenen Unsicherheit</translation>
+    </message>
+    <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
         <translation>mu(%1 A) = %2; RMS-Residuum %3 mN; R^2 = %4</translation>
     </message>
@@ -3612,6 +3616,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>the trial must be a whole number (got %1)</source>
         <translation>der Versuch muss eine ganze Zahl sein (erhalten: %1)</translation>
+    </message>
+    <message>
+        <source>the uncertainty must be a positive number of newtons, at most %2 (got &apos;%1&apos;)</source>
+        <translation>die Unsicherheit muss eine positive Zahl von Newton sein, höchstens %2 (erhalten: &apos;%1&apos;)</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>

@@ -2464,6 +2464,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>mu(I) = %1</translation>
     </message>
     <message>
+        <source>Weighted least squares: each row by 1 / sigma_N^2, its stated uncertainty</source>
+        <translation>Moindres carrés pondérés : chaque ligne par 1 / sigma_N^2, son incertitude déclarée</translation>
+    </message>
+    <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
         <translation>mu(%1 A) = %2 ; résidu RMS %3 mN ; R^2 = %4</translation>
     </message>
@@ -3612,6 +3616,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>the trial must be a whole number (got %1)</source>
         <translation>l&apos;essai doit être un entier (reçu : %1)</translation>
+    </message>
+    <message>
+        <source>the uncertainty must be a positive number of newtons, at most %2 (got &apos;%1&apos;)</source>
+        <translation>l&apos;incertitude doit être un nombre positif de newtons, au plus %2 (reçu : &apos;%1&apos;)</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>

@@ -2435,6 +2435,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>mu(I) = %1</translation>
     </message>
     <message>
+        <source>Weighted least squares: each row by 1 / sigma_N^2, its stated uncertainty</source>
+        <translation>重み付き最小二乗法: 各行を記載された不確かさにより 1 / sigma_N^2 で重み付け</translation>
+    </message>
+    <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
         <translation>mu(%1 A) = %2、残差 RMS %3 mN、R^2 = %4</translation>
     </message>
@@ -3583,6 +3587,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the trial must be a whole number (got %1)</source>
         <translation>試行番号は整数でなければなりません（値：%1）</translation>
+    </message>
+    <message>
+        <source>the uncertainty must be a positive number of newtons, at most %2 (got &apos;%1&apos;)</source>
+        <translation>不確かさは %2 以下の正のニュートン値でなければなりません（入力: &apos;%1&apos;）</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>

@@ -2435,6 +2435,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>mu(I) = %1</translation>
     </message>
     <message>
+        <source>Weighted least squares: each row by 1 / sigma_N^2, its stated uncertainty</source>
+        <translation>加权最小二乘：每行按其给出的不确定度以 1 / sigma_N^2 加权</translation>
+    </message>
+    <message>
         <source>mu(%1 A) = %2; rms residual %3 mN; R^2 = %4</source>
         <translation>mu(%1 A) = %2；残差均方根 %3 mN；R^2 = %4</translation>
     </message>
@@ -3583,6 +3587,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the trial must be a whole number (got %1)</source>
         <translation>试验编号必须为整数（实际为 %1）</translation>
+    </message>
+    <message>
+        <source>the uncertainty must be a positive number of newtons, at most %2 (got &apos;%1&apos;)</source>
+        <translation>不确定度必须是不超过 %2 的正牛顿数（得到 &apos;%1&apos;）</translation>
     </message>
     <message>
         <source>no header line (current_A, gap_mm, force_N, trial)</source>

@@ -67,6 +67,8 @@ MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string&
     int number = 0;
     int col[4] = {-1, -1, -1, -1}; // current_A, gap_mm, force_N, trial
     static const char* names[4] = {"current_A", "gap_mm", "force_N", "trial"};
+    int sigma_col = -1; // optional: the force's stated standard uncertainty (N)
+    static const char* sigma_name = "sigma_N";
     bool header = false;
     std::size_t width = 0;
     auto error = [&](int ln, int column, const std::string& field, core::Message m) {
@@ -80,9 +82,11 @@ MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string&
         if (!header) {
             header = true;
             width = cells.size();
-            for (std::size_t i = 0; i < cells.size(); ++i)
+            for (std::size_t i = 0; i < cells.size(); ++i) {
                 for (int k = 0; k < 4; ++k)
                     if (cells[i] == names[k]) col[k] = int(i);
+                if (cells[i] == sigma_name) sigma_col = int(i);
+            }
             for (int k = 0; k < 4; ++k)
                 if (col[k] < 0)
                     error(number, 0, names[k],
@@ -136,6 +140,17 @@ MeasurementFile parseMeasurementsCsv(const std::string& text, const std::string&
             error(number, col[3] + 1, names[3], {EVMC_MSG("the trial must be a whole number (got %1)"), {cell(3)}});
             good = false;
         }
+        if (sigma_col >= 0) {
+            const std::string& cell_sigma = cells[std::size_t(sigma_col)];
+            double sigma = 0;
+            if (!toDouble(cell_sigma, sigma) || !(sigma > 0) || sigma > kMaxMeasuredForce_N) {
+                error(number, sigma_col + 1, sigma_name,
+                      {EVMC_MSG("the uncertainty must be a positive number of newtons, at most %2 (got '%1')"),
+                       {cell_sigma, number6(kMaxMeasuredForce_N)}});
+                good = false;
+            }
+            m.sigma_N = sigma;
+        }
         if (!good) continue;
         m.current_A = v[0];
         m.gap_m = v[1] * 1e-3;
@@ -178,6 +193,7 @@ Calibration calibrate(const std::vector<Measurement>& rows, const std::function<
     // Weights 1 / sigma when every row states its uncertainty; rows then count by their precision.
     const bool weighted =
         !rows.empty() && std::all_of(rows.begin(), rows.end(), [](const Measurement& r) { return r.sigma_N > 0; });
+    c.weighted = weighted;
     auto weight = [&](const Measurement& r) { return weighted ? 1 / r.sigma_N : 1.0; };
     std::map<double, std::pair<double, double>> per; // current -> (sum w^2 F g, sum w^2 g^2)
     std::map<double, int> count;

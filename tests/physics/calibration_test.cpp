@@ -132,3 +132,56 @@ TEST(Calibration, StatedUncertaintiesWeighTheRows)
     const Calibration plain = calibrate(unstated, air, 0);
     EXPECT_GT(plain.mu.at(1.0), 1000);
 }
+
+TEST(MeasurementsCsv, AnUncertaintyColumnWeighsTheFit)
+{
+    // mu = 900 at 0.3 .. 1.2 A with a constant air force; the row at 0.6 A reads three times too
+    // high. With sigma_N it says it is very uncertain (10 N against 1 uN for the others): the
+    // weighted fit keeps to the other rows, the same file without the column is pulled up by it.
+    const auto air = [](double) { return 2e-4; };
+    std::string with = "current_A,gap_mm,force_N,trial,sigma_N\n", without = "current_A,gap_mm,force_N,trial\n";
+    for (int k = 0; k <= 9; ++k) {
+        const double i = 0.3 + 0.1 * k;
+        const double f = 900 * i * i * 2e-4 * (k == 3 ? 3 : 1);
+        const std::string row = std::to_string(i) + ",0.5," + std::to_string(f) + ",1";
+        with += row + (k == 3 ? ",10\n" : ",1e-6\n");
+        without += row + "\n";
+    }
+    const auto weighted_file = parseMeasurementsCsv(with, "w.csv"), plain_file = parseMeasurementsCsv(without, "p.csv");
+    ASSERT_TRUE(weighted_file.ok()) << (weighted_file.errors.empty() ? "" : weighted_file.errors[0].format());
+    ASSERT_TRUE(plain_file.ok());
+    EXPECT_DOUBLE_EQ(weighted_file.rows[3].sigma_N, 10);
+    EXPECT_EQ(plain_file.rows[3].sigma_N, 0);
+    const Calibration weighted = calibrate(weighted_file.rows, air, 0), plain = calibrate(plain_file.rows, air, 0);
+    ASSERT_FALSE(weighted.error || plain.error);
+    EXPECT_TRUE(weighted.weighted);
+    EXPECT_FALSE(plain.weighted);
+    // std::to_string keeps 6 decimals: the rows are exact to about 1e-6 relative.
+    EXPECT_NEAR(weighted.mu.at(1.0), 900, 0.01);
+    // Unweighted, mu = sum F g / sum g^2 with g = I^2 F_air: 900 (1 + 2 * 0.6^4 / sum I^4) = 938.4.
+    EXPECT_NEAR(plain.mu.at(1.0), 938.4, 0.1);
+    EXPECT_GT(plain.mu.at(1.0), weighted.mu.at(1.0));
+}
+
+TEST(MeasurementsCsv, BadUncertaintiesAreRefusedWithFileAndLine)
+{
+    const auto f = parseMeasurementsCsv("current_A,gap_mm,force_N,trial,sigma_N\n"
+                                        "1.2,0.5,0.1,1,0.001\n"
+                                        "1.2,0.5,0.1,1,0\n"
+                                        "1.2,0.5,0.1,1,-0.002\n"
+                                        "1.2,0.5,0.1,1,nan\n"
+                                        "1.2,0.5,0.1,1,abc\n"
+                                        "1.2,0.5,0.1,1,\n"
+                                        "1.2,0.5,0.1,1,inf\n",
+                                        "s.csv");
+    ASSERT_EQ(f.errors.size(), 6u);
+    EXPECT_EQ(f.rows.size(), 1u); // only the good row
+    for (std::size_t k = 0; k < f.errors.size(); ++k) {
+        EXPECT_EQ(f.errors[k].where.line, int(k) + 3);
+        EXPECT_EQ(f.errors[k].where.field, "sigma_N");
+        EXPECT_EQ(f.errors[k].where.column, 5);
+        EXPECT_EQ(f.errors[k].format().rfind("s.csv:" + std::to_string(k + 3) + ":5: sigma_N:", 0), 0u)
+            << f.errors[k].format();
+    }
+    EXPECT_NE(f.errors[0].format().find("'0'"), std::string::npos) << f.errors[0].format();
+}

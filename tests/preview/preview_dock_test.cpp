@@ -62,14 +62,13 @@ TEST(PreviewDock, RunsThePivotAndPlotsIt)
     ASSERT_EQ(list.size(), 2u);
     const auto& c1 = list[0];
     const auto& c2 = list[1];
-    const double d = std::hypot(c2.position_m[0] - c1.position_m[0], c2.position_m[1] - c1.position_m[1],
-                                c2.position_m[2] - c1.position_m[2]);
+    const double d = norm(c2.position_m - c1.position_m);
     EXPECT_NEAR(d, 0.060, 1e-3);
     // Relative rotation conj(q1) q2: a half turn about Z has w = 0, z = +-1.
     const auto& a = c1.quaternion;
     const auto& b = c2.quaternion;
-    const double w = a[0] * b[0] + a[1] * b[1] + a[2] * b[2] + a[3] * b[3];
-    const double z = a[0] * b[3] - a[3] * b[0] - a[1] * b[2] + a[2] * b[1];
+    const double w = dot(a, b);
+    const double z = a.w * b.z - a.z * b.w - a.x * b.y + a.y * b.x;
     EXPECT_NEAR(std::fabs(w), 0, 0.02);
     EXPECT_NEAR(std::fabs(z), 1, 0.02);
 }

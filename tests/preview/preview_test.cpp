@@ -24,8 +24,6 @@ const ForceLaw& law()
     return l;
 }
 
-double norm(const std::array<double, 3>& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]); }
-
 struct Prepared {
     core::Script script;
     core::ReplayResult replayed;
@@ -82,7 +80,7 @@ TEST(Preview, MicrogravityWithoutMagnetsKeepsEveryCubeAtRest)
         for (const CubePose& pose : s.poses) {
             for (const CubePose& s0 : start) {
                 if (s0.cube_id != pose.cube_id) continue;
-                for (int i = 0; i < 3; ++i) EXPECT_NEAR(pose.position_m[i], s0.position_m[i], 1e-12);
+                EXPECT_LT(norm(pose.position_m - s0.position_m), 1e-12);
             }
         }
     }
@@ -286,9 +284,9 @@ double penetration(const TelemetrySample& s, double a)
     }
     if (!mover || !dest) return 0;
     // Traversal primitive: cube 3 lands on top of cube 2 (+Y in cube 2's frame; turns about Z only).
-    const double w = dest->quaternion[0], z = dest->quaternion[3];
+    const double w = dest->quaternion.w, z = dest->quaternion.z;
     const double yaw = 2 * std::atan2(z, w);
-    const double dx = mover->position_m[0] - dest->position_m[0], dy = mover->position_m[1] - dest->position_m[1];
+    const double dx = mover->position_m.x - dest->position_m.x, dy = mover->position_m.y - dest->position_m.y;
     const double along = -std::sin(yaw) * dx + std::cos(yaw) * dy;
     return a - along;
 }

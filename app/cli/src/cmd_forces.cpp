@@ -480,8 +480,10 @@ int calibrate(Context& ctx, const QStringList& args)
         poly += k == 0 ? g6(v) : (v < 0 ? QStringLiteral(" - ") : QStringLiteral(" + ")) + g6(std::fabs(v));
         if (k > 0) poly += k == 1 ? QStringLiteral(" I") : QStringLiteral(" I^%1").arg(k);
     }
-    ctx.out << Text::tr("%1: %2 rows, %3 currents").arg(path).arg(f.rows.size()).arg(c.per_current.size()) << "\n"
-            << Text::tr("mu(I) = %1").arg(poly) << "\n"
+    ctx.out << Text::tr("%1: %2 rows, %3 currents").arg(path).arg(f.rows.size()).arg(c.per_current.size()) << "\n";
+    if (c.weighted)
+        ctx.out << Text::tr("Weighted least squares: each row by 1 / sigma_N^2, its stated uncertainty") << "\n";
+    ctx.out << Text::tr("mu(I) = %1").arg(poly) << "\n"
             << Text::tr("mu(%1 A) = %2; rms residual %3 mN; R^2 = %4")
                    .arg(g6(c.per_current.back().current_A), g6(c.mu.at(c.per_current.back().current_A)),
                         g6(c.rms_residual_N * 1e3), QString::number(c.r_squared, 'f', 5))
@@ -507,6 +509,7 @@ int calibrate(Context& ctx, const QStringList& args)
         for (double v : c.mu.coefficients) w.value(v);
         w.endArray();
         w.key("rms_residual_N").value(c.rms_residual_N).key("r_squared").value(c.r_squared);
+        w.key("weighted").value(c.weighted);
         w.key("per_current").beginArray();
         for (const auto& e : c.per_current)
             w.beginObject()

@@ -91,10 +91,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
             std::map<int, QMatrix4x4> m;
             for (const auto& p : poses) {
                 QMatrix4x4 t;
-                t.translate(QVector3D(float(p.position_m[0]), float(p.position_m[1]), float(p.position_m[2])) /
+                t.translate(QVector3D(float(p.position_m.x), float(p.position_m.y), float(p.position_m.z)) /
                             float(kCubeEdge_m));
-                t.rotate(QQuaternion(float(p.quaternion[0]), float(p.quaternion[1]), float(p.quaternion[2]),
-                                     float(p.quaternion[3])));
+                t.rotate(QQuaternion(float(p.quaternion.w), float(p.quaternion.x), float(p.quaternion.y),
+                                     float(p.quaternion.z)));
                 m[p.cube_id] = t;
             }
             viewport_->setPoseOverrides(m);

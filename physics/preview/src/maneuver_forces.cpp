@@ -194,10 +194,8 @@ TelemetrySample Run::sample(double t, core::PhaseKind phase, std::vector<PairFor
         s.kinetic_J += 0.5 * cfg_.cube_mass_kg * dot(v, v) + 0.5 * inertia * dot(w, w);
         const Vec3 x = toV3(dBodyGetPosition(cubes[k].body));
         const Vec3 l = (cross(x, (v * cfg_.cube_mass_kg)) + (w * inertia));
-        for (int i = 0; i < 3; ++i) {
-            s.momentum_kg_m_s[i] += cfg_.cube_mass_kg * (v.*kAxes[i]);
-            s.angular_momentum_kg_m2_s[i] += l.*kAxes[i];
-        }
+        s.momentum_kg_m_s += v * cfg_.cube_mass_kg;
+        s.angular_momentum_kg_m2_s += l;
         if (cfg_.environment == Environment::Gravity)
             s.potential_J +=
                 cfg_.cube_mass_kg * cfg_.gravity_m_s2 * (dBodyGetPosition(cubes[k].body)[1] - initialY_[k]);

@@ -10,17 +10,13 @@ namespace {
 CubePose blend(const CubePose& a, const CubePose& b, double f)
 {
     CubePose p = a;
-    for (int i = 0; i < 3; ++i) p.position_m[i] = a.position_m[i] + (b.position_m[i] - a.position_m[i]) * f;
-    double d = 0;
-    for (int i = 0; i < 4; ++i) d += a.quaternion[i] * b.quaternion[i];
-    const double s = d < 0 ? -1 : 1; // the shorter way round
-    double n = 0;
-    for (int i = 0; i < 4; ++i) {
-        p.quaternion[i] = a.quaternion[i] * (1 - f) + s * b.quaternion[i] * f;
-        n += p.quaternion[i] * p.quaternion[i];
-    }
-    n = std::sqrt(n);
-    for (double& q : p.quaternion) q /= n;
+    p.position_m = a.position_m + (b.position_m - a.position_m) * f;
+    const double s = dot(a.quaternion, b.quaternion) < 0 ? -1 : 1; // the shorter way round
+    const physics::Quaternion &qa = a.quaternion, &qb = b.quaternion;
+    physics::Quaternion q{qa.w * (1 - f) + s * qb.w * f, qa.x * (1 - f) + s * qb.x * f, qa.y * (1 - f) + s * qb.y * f,
+                          qa.z * (1 - f) + s * qb.z * f};
+    const double n = std::sqrt(dot(q, q));
+    p.quaternion = {q.w / n, q.x / n, q.y / n, q.z / n};
     return p;
 }
 

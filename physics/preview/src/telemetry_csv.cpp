@@ -38,9 +38,9 @@ std::string telemetryCsv(const RunResult& run)
                           "%.4f,%d,%s,%.4f,%.4f,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e,%.6f,%.6f,%.6f,%.6f",
                           s.t_s, s.step + 1, core::phaseName(s.phase), s.hinge_angle_rad * kDeg,
                           s.hinge_rate_rad_s * kDeg, s.kinetic_J, s.potential_J, s.magnet_work_J, balance,
-                          s.momentum_kg_m_s[0], s.momentum_kg_m_s[1], s.momentum_kg_m_s[2],
-                          s.angular_momentum_kg_m2_s[0], s.angular_momentum_kg_m2_s[1], s.angular_momentum_kg_m2_s[2],
-                          role[0], role[1], role[2], role[3]);
+                          s.momentum_kg_m_s.x, s.momentum_kg_m_s.y, s.momentum_kg_m_s.z, s.angular_momentum_kg_m2_s.x,
+                          s.angular_momentum_kg_m2_s.y, s.angular_momentum_kg_m2_s.z, role[0], role[1], role[2],
+                          role[3]);
             out += line;
             for (int id : ids) {
                 const CubePose* p = nullptr;
@@ -51,10 +51,9 @@ std::string telemetryCsv(const RunResult& run)
                     continue;
                 }
                 std::snprintf(line, sizeof line, ",%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9f,%.9e,%.9e,%.9e,%.9e,%.9e,%.9e",
-                              p->position_m[0], p->position_m[1], p->position_m[2], p->quaternion[0], p->quaternion[1],
-                              p->quaternion[2], p->quaternion[3], p->velocity_m_s[0], p->velocity_m_s[1],
-                              p->velocity_m_s[2], p->angular_velocity_rad_s[0], p->angular_velocity_rad_s[1],
-                              p->angular_velocity_rad_s[2]);
+                              p->position_m.x, p->position_m.y, p->position_m.z, p->quaternion.w, p->quaternion.x,
+                              p->quaternion.y, p->quaternion.z, p->velocity_m_s.x, p->velocity_m_s.y, p->velocity_m_s.z,
+                              p->angular_velocity_rad_s.x, p->angular_velocity_rad_s.y, p->angular_velocity_rad_s.z);
                 out += line;
             }
             out += "\n";

@@ -19,7 +19,9 @@ struct MuModel {
     double at(double current_A) const;     // of |current|
 };
 
-// One measured row: CSV columns current_A, gap_mm, force_N, trial (any order, named in a header).
+// One measured row: CSV columns current_A, gap_mm, force_N, trial (any order, named in a header),
+// and optionally sigma_N, the force's standard uncertainty (N, positive: the fit then weights the
+// row by 1 / sigma_N^2).
 struct Measurement {
     double current_A = 0;
     double gap_m = 0;
@@ -53,10 +55,12 @@ struct Calibration {
     std::vector<double> predicted_N, residual_N; // per input row (measured - predicted)
     double rms_residual_N = 0;
     double r_squared = 0;
+    bool weighted = false; // every row stated sigma_N: weighted least squares
     std::optional<core::Message> error;
 };
 
-// Least-squares fit of mu(I) of the given degree (weighted by 1 / sigma_N when every row states it). `air_force_at_1A` gives the air-core force
+// Least-squares fit of mu(I) of the given degree: each squared residual weighted by 1 / sigma_N^2 when
+// every row states its uncertainty, all alike otherwise. `air_force_at_1A` gives the air-core force
 // magnitude (N) of the pair at a gap with 1 A in each coil.
 Calibration calibrate(const std::vector<Measurement>& rows, const std::function<double(double gap_m)>& air_force_at_1A,
                       int degree = 2);

@@ -3,8 +3,9 @@
 
 #include "evmc/core/magnet_assignment.h"
 #include "evmc/core/message.h"
+#include "evmc/physics/quaternion.h"
+#include "evmc/physics/vec3.h"
 
-#include <array>
 #include <optional>
 #include <vector>
 
@@ -17,10 +18,10 @@ const char* outcomeName(Outcome o); // "caught", "did not reach", ...
 // centre's velocity and the angular velocity (world frame) where the simulation recorded them.
 struct CubePose {
     int cube_id = 0;
-    std::array<double, 3> position_m{};
-    std::array<double, 4> quaternion{1, 0, 0, 0};
-    std::array<double, 3> velocity_m_s{};
-    std::array<double, 3> angular_velocity_rad_s{};
+    physics::Vec3 position_m;
+    physics::Quaternion quaternion;
+    physics::Vec3 velocity_m_s;
+    physics::Vec3 angular_velocity_rad_s;
     bool operator==(const CubePose&) const = default;
 };
 
@@ -45,8 +46,8 @@ struct TelemetrySample {
     // displacement of its coil at the mean of the coil's velocities before and after the step
     // (trapezoidal, second order).
     double magnet_work_J = 0;
-    std::array<double, 3> momentum_kg_m_s{};          // free cubes, total
-    std::array<double, 3> angular_momentum_kg_m2_s{}; // free cubes, about the world origin
+    physics::Vec3 momentum_kg_m_s;          // free cubes, total
+    physics::Vec3 angular_momentum_kg_m2_s; // free cubes, about the world origin
     std::vector<PairForce> pairs;
     std::vector<CubePose> poses; // the cubes that can move (SimConfig::record_poses)
     bool operator==(const TelemetrySample&) const = default;
