@@ -113,7 +113,9 @@ std::optional<Vec3> ampereSumScrew(const Discretization& target, const Discretiz
     const Elements& t = target.elements;
     const Elements& s = source.elements;
     const auto screw = screwOf(s, source.runs[0]);
-    if (!screw || !follows(s, {}, *screw) || !follows(t, target_shift_m, *screw)) return std::nullopt;
+    // The target first: a side-by-side coil misses at its first probes, while the source, which
+    // gave the screw, always takes the full pass.
+    if (!screw || !follows(t, target_shift_m, *screw) || !follows(s, {}, *screw)) return std::nullopt;
     const long nt = long(t.size()), ns = long(s.size());
     // The run repeats after P elements, which make a whole number T of turns: e^{i k theta} depends
     // on k mod P only, with theta = 2 pi T / P exactly. One table of P turns.
