@@ -127,44 +127,63 @@ void classLoopExact(const double* __restrict z0, const double* __restrict rho2, 
 // 1 / r^3 = y^3 (1 - e)^(-3/2) with e = 1 - r2 y^2, the series to e^4 (the next term, 2.7 e^5, is
 // below 1e-19): a few units in the last place, as the tests against the long-double sum check.
 // Lanes past nb read rho2 = 1 and js = 0, so their weight is 0. Only called when the CPU has AVX-512F.
+// w / |r|^3 for 8 residues at one K (classLoop512).
+__attribute__((target("avx512f,fma"), always_inline)) inline __m512d classTerm512(__m512d Z0, __m512d R, __m512d J,
+                                                                                  __m512d KK, __m512d TAU, __m512d IT,
+                                                                                  __m512d bottom, __m512d top, int sign)
+{
+    const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0);
+    const __m512d z = _mm512_fmadd_pd(KK, TAU, Z0);
+    const __m512d r2 = _mm512_fmadd_pd(z, z, R);
+    const __m512d w =
+        sign > 0
+            ? _mm512_max_pd(zero, _mm512_sub_pd(_mm512_min_pd(IT, _mm512_add_pd(J, KK)), bottom))
+            : _mm512_max_pd(zero, _mm512_sub_pd(top, _mm512_max_pd(zero, _mm512_add_pd(_mm512_sub_pd(KK, J), one))));
+    const __m512d y = _mm512_rsqrt14_pd(r2);
+    const __m512d yy = _mm512_mul_pd(y, y);
+    const __m512d e = _mm512_fnmadd_pd(r2, yy, one);
+    __m512d p = _mm512_fmadd_pd(e, _mm512_set1_pd(2.4609375), _mm512_set1_pd(2.1875));
+    p = _mm512_fmadd_pd(p, e, _mm512_set1_pd(1.875));
+    p = _mm512_fmadd_pd(p, e, _mm512_set1_pd(1.5));
+    p = _mm512_mul_pd(p, e);
+    const __m512d y3w = _mm512_mul_pd(_mm512_mul_pd(yy, y), w);
+    return _mm512_fmadd_pd(y3w, p, y3w);
+}
+
 __attribute__((target("avx512f,fma"))) void classLoop512(const double* z0, const double* rho2, const double* js,
                                                          double* s0, double* s1, std::size_t nb, long k0, long k1,
                                                          double it, double tau_m, int sign)
 {
     const __m512d zero = _mm512_setzero_pd(), one = _mm512_set1_pd(1.0), IT = _mm512_set1_pd(it),
                   TAU = _mm512_set1_pd(tau_m);
-    const __m512d c1 = _mm512_set1_pd(1.5), c2 = _mm512_set1_pd(1.875), c3 = _mm512_set1_pd(2.1875),
-                  c4 = _mm512_set1_pd(2.4609375);
-    for (std::size_t b = 0; b < nb; b += 8) {
-        const __mmask8 m = nb - b >= 8 ? __mmask8(0xFF) : __mmask8((1u << (nb - b)) - 1);
-        const __m512d Z0 = _mm512_maskz_loadu_pd(m, z0 + b), R = _mm512_mask_loadu_pd(one, m, rho2 + b),
-                      J = _mm512_maskz_loadu_pd(m, js + b);
-        __m512d A = zero, B = zero;
+    auto mask = [&](std::size_t b) {
+        return b >= nb ? __mmask8(0) : nb - b >= 8 ? __mmask8(0xFF) : __mmask8((1u << (nb - b)) - 1);
+    };
+    // Two groups of 8 residues per pass share the per-K work and give the core two independent chains.
+    for (std::size_t b = 0; b < nb; b += 16) {
+        const __mmask8 m0 = mask(b), m1 = mask(b + 8);
+        const __m512d Z0a = _mm512_maskz_loadu_pd(m0, z0 + b), Ra = _mm512_mask_loadu_pd(one, m0, rho2 + b),
+                      Ja = _mm512_maskz_loadu_pd(m0, js + b);
+        const __m512d Z0b = _mm512_maskz_loadu_pd(m1, z0 + b + 8), Rb = _mm512_mask_loadu_pd(one, m1, rho2 + b + 8),
+                      Jb = _mm512_maskz_loadu_pd(m1, js + b + 8);
+        __m512d Aa = zero, Ba = zero, Ab = zero, Bb = zero;
         for (long k = k0; k <= k1; ++k) {
             const double K = double(k);
-            const __m512d KK = _mm512_set1_pd(K);
-            const __m512d z = _mm512_fmadd_pd(KK, TAU, Z0);
-            const __m512d r2 = _mm512_fmadd_pd(z, z, R);
-            const __m512d w =
-                sign > 0
-                    ? _mm512_max_pd(zero, _mm512_sub_pd(_mm512_min_pd(IT, _mm512_add_pd(J, KK)),
-                                                        _mm512_set1_pd(std::max(0.0, K))))
-                    : _mm512_max_pd(zero, _mm512_sub_pd(_mm512_set1_pd(std::min(K, it - 1) + 1),
-                                                        _mm512_max_pd(zero, _mm512_add_pd(_mm512_sub_pd(KK, J), one))));
-            const __m512d y = _mm512_rsqrt14_pd(r2);
-            const __m512d yy = _mm512_mul_pd(y, y);
-            const __m512d e = _mm512_fnmadd_pd(r2, yy, one);
-            __m512d p = _mm512_fmadd_pd(e, c4, c3);
-            p = _mm512_fmadd_pd(p, e, c2);
-            p = _mm512_fmadd_pd(p, e, c1);
-            p = _mm512_mul_pd(p, e);
-            const __m512d y3w = _mm512_mul_pd(_mm512_mul_pd(yy, y), w);
-            const __m512d inv3 = _mm512_fmadd_pd(y3w, p, y3w);
-            A = _mm512_add_pd(A, inv3);
-            B = _mm512_fmadd_pd(KK, inv3, B);
+            const __m512d KK = _mm512_set1_pd(K), bottom = _mm512_set1_pd(std::max(0.0, K)),
+                          top = _mm512_set1_pd(std::min(K, it - 1) + 1);
+            const __m512d ia = classTerm512(Z0a, Ra, Ja, KK, TAU, IT, bottom, top, sign),
+                          ib = classTerm512(Z0b, Rb, Jb, KK, TAU, IT, bottom, top, sign);
+            Aa = _mm512_add_pd(Aa, ia);
+            Ba = _mm512_fmadd_pd(KK, ia, Ba);
+            Ab = _mm512_add_pd(Ab, ib);
+            Bb = _mm512_fmadd_pd(KK, ib, Bb);
         }
-        _mm512_mask_storeu_pd(s0 + b, m, A);
-        _mm512_mask_storeu_pd(s1 + b, m, B);
+        _mm512_mask_storeu_pd(s0 + b, m0, Aa);
+        _mm512_mask_storeu_pd(s1 + b, m0, Ba);
+        if (m1) {
+            _mm512_mask_storeu_pd(s0 + b + 8, m1, Ab);
+            _mm512_mask_storeu_pd(s1 + b + 8, m1, Bb);
+        }
     }
 }
 #pragma GCC diagnostic pop
