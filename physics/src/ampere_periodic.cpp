@@ -76,8 +76,8 @@ Sum3 fixedTarget(const Elements& t, std::size_t p, const Elements& s, std::size_
 
 // The classes of one target residue a (element t_a, dl_a) against every source residue b of the
 // first period (elements s_b, dl_b, nb of them), at every period offset K: the pair moved by K
-// periods is r_K = r_0 + K tau with r_0 = t_a - s_b. tau lies along the axis, so
-// |r_K|^2 = rho^2 + (z_0 + K |tau|)^2, and with both dl fixed only two scalar sums per b remain,
+// periods is r_K = r_0 + K tau with r_0 = t_a - s_b. With z_0 and rho the parts of r_0 along and
+// across tau, |r_K|^2 = rho^2 + (z_0 + K |tau|)^2, and with both dl fixed only two scalar sums per b remain,
 // S0 = sum w_K / |r_K|^3 and S1 = sum K w_K / |r_K|^3:
 //   sum_K w_K dl_a x (dl_b x r_K) / |r_K|^3 = dl_b ((dl_a . r_0) S0 + (dl_a . tau) S1) - (r_0 S0 + tau S1) (dl_a . dl_b).
 // The residues b sit in SIMD lanes (structure of arrays, no branches: the weights are clamped to 0
