@@ -30,7 +30,7 @@ const Command kCommands[] = {
      exportCommands},
     {"forces",
      QT_TRANSLATE_NOOP("evmc::app::cli::Text",
-                       "Electromagnet forces: sweep, calibrate, convergence, table, synthesize"),
+                       "Electromagnet forces: sweep, calibrate, convergence, phase-sweep, table, synthesize"),
      forcesCommand, Needs::Widgets},
     {"plan",
      QT_TRANSLATE_NOOP("evmc::app::cli::Text",

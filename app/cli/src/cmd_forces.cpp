@@ -1,5 +1,8 @@
 // evmc forces sweep | calibrate | convergence | table | synthesize: the electromagnet force model
-// (physics/, docs/forces.md) from the command line, with headless QCustomPlot figures.
+// (physics/, docs/forces.md) from the command line, with headless QCustomPlot figures. phase-sweep is
+// in cmd_forces_phase.cpp; what they share is declared in forces_options.h.
+#include "forces_options.h"
+
 #include "evmc/cli/cli.h"
 #include "evmc/text/core_text.h"
 #include "evmc/plots/plot_forces.h"
@@ -24,14 +27,13 @@ using namespace evmc::app::plots; // the force plots both front ends draw
 
 bool loadCoilOption(Context& ctx, const QString& path, physics::CoilSpec& coil); // cmd_coil.cpp
 
-namespace {
+namespace forces {
 
 using physics::ForceModel;
 
 QString g6(double v) { return QString::number(v, 'g', 6); }
 QString g10(double v) { return QString::number(v, 'g', 10); }
 
-// "a:b:step", "a,b,c" or "a", in the option's unit times `scale`.
 bool parseList(const QString& text, double scale, std::vector<double>& out)
 {
     out.clear();
@@ -77,7 +79,6 @@ bool currentsInRange(Context& ctx, const char* option, const std::vector<double>
     return true;
 }
 
-// No NaN or infinity reaches a file: a result that is not finite fails the command instead.
 bool allFinite(Context& ctx, std::initializer_list<double> values)
 {
     for (double v : values)
@@ -88,43 +89,7 @@ bool allFinite(Context& ctx, std::initializer_list<double> values)
     return true;
 }
 
-// The options every subcommand shares: which coil, arrangement, method and core model.
-struct ModelOptions {
-    QCommandLineOption coil{QStringLiteral("coil"), Text::tr("Coil file (JSON; default: the paper's coil)"),
-                            QStringLiteral("FILE")};
-    QCommandLineOption arrangement{QStringLiteral("arrangement"),
-                                   Text::tr("edge (side by side, as in a cube edge; default) or coaxial"),
-                                   QStringLiteral("NAME"), QStringLiteral("edge")};
-    QCommandLineOption method{QStringLiteral("method"),
-                              Text::tr("loops (semi-analytic, default) or ampere (the paper's sum)"),
-                              QStringLiteral("NAME"), QStringLiteral("loops")};
-    QCommandLineOption elements{QStringLiteral("elements"),
-                                Text::tr("Ampere elements per coil (default 8000, the paper's)"), QStringLiteral("N"),
-                                QStringLiteral("8000")};
-    QCommandLineOption filament{QStringLiteral("filament"), Text::tr("helix (default) or loops: the wire path"),
-                                QStringLiteral("NAME"), QStringLiteral("helix")};
-    QCommandLineOption core{QStringLiteral("core"),
-                            Text::tr("mu (the paper's effective permeability; default), physical or air"),
-                            QStringLiteral("NAME"), QStringLiteral("mu")};
-    QCommandLineOption mu{QStringLiteral("mu"), Text::tr("Constant effective permeability (default: the coil's, 874)"),
-                          QStringLiteral("VALUE")};
-    QCommandLineOption fit{QStringLiteral("fit"), Text::tr("mu(I) from a fit.json written by 'evmc forces calibrate'"),
-                           QStringLiteral("FILE")};
-    QCommandLineOption threads{QStringLiteral("threads"), Text::tr("Threads (default: all cores)"), QStringLiteral("N"),
-                               QStringLiteral("0")};
-
-    void addTo(QCommandLineParser& p)
-    {
-        p.addOptions({coil, arrangement, method, elements, filament, core, mu, fit, threads});
-    }
-};
-
-struct Model {
-    physics::CoilSpec coil;
-    physics::Arrangement arrangement = physics::Arrangement::CubeEdge;
-    physics::ForceModelOptions options;
-};
-
+namespace {
 bool readFit(Context& ctx, const QString& path, physics::MuModel& mu)
 {
     QFile f(path);
@@ -169,35 +134,47 @@ bool readFit(Context& ctx, const QString& path, physics::MuModel& mu)
     return true;
 }
 
+} // namespace
+
+void ModelOptions::addTo(QCommandLineParser& p) const
+{
+    p.addOptions({coil, arrangement, core, mu, fit, threads});
+    if (with_method) p.addOptions({method, elements, filament});
+}
+
 bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o, Model& m)
 {
     if (!loadCoilOption(ctx, p.value(o.coil), m.coil)) return false;
     const auto arr = physics::arrangementFromName(p.value(o.arrangement).toStdString());
-    const auto method = physics::methodFromName(p.value(o.method).toStdString());
     const auto core = physics::coreFromName(p.value(o.core).toStdString());
     if (!arr)
         return printError(ctx, Text::tr("--arrangement '%1' is not edge or coaxial").arg(p.value(o.arrangement))),
                false;
-    if (!method) return printError(ctx, Text::tr("--method '%1' is not loops or ampere").arg(p.value(o.method))), false;
     if (!core) return printError(ctx, Text::tr("--core '%1' is not mu, physical or air").arg(p.value(o.core))), false;
-    const QString fil = p.value(o.filament);
-    if (fil != QLatin1String("helix") && fil != QLatin1String("loops"))
-        return printError(ctx, Text::tr("--filament '%1' is not helix or loops").arg(fil)), false;
     bool ok = false;
-    const long elements = p.value(o.elements).toLong(&ok);
-    if (!ok || elements < 3 || elements > 2000000)
-        return printError(ctx,
-                          Text::tr("--elements '%1' is not a whole number of 3 to 2,000,000").arg(p.value(o.elements))),
-               false;
+    if (o.with_method) {
+        const auto method = physics::methodFromName(p.value(o.method).toStdString());
+        if (!method)
+            return printError(ctx, Text::tr("--method '%1' is not loops or ampere").arg(p.value(o.method))), false;
+        const QString fil = p.value(o.filament);
+        if (fil != QLatin1String("helix") && fil != QLatin1String("loops"))
+            return printError(ctx, Text::tr("--filament '%1' is not helix or loops").arg(fil)), false;
+        const long elements = p.value(o.elements).toLong(&ok);
+        if (!ok || elements < 3 || elements > 2000000)
+            return printError(
+                       ctx,
+                       Text::tr("--elements '%1' is not a whole number of 3 to 2,000,000").arg(p.value(o.elements))),
+                   false;
+        m.options.method = *method;
+        m.options.ampere.elements_per_coil = elements;
+        m.options.ampere.shape =
+            fil == QLatin1String("loops") ? physics::FilamentShape::Loops : physics::FilamentShape::Helix;
+    }
     const int threads = p.value(o.threads).toInt(&ok);
     if (!ok || threads < 0 || threads > 256)
         return printError(ctx, Text::tr("--threads '%1' is not a number of 0..256").arg(p.value(o.threads))), false;
     m.arrangement = *arr;
-    m.options.method = *method;
     m.options.core = *core;
-    m.options.ampere.elements_per_coil = elements;
-    m.options.ampere.shape =
-        fil == QLatin1String("loops") ? physics::FilamentShape::Loops : physics::FilamentShape::Helix;
     m.options.ampere.threads = m.options.loops.threads = threads;
     if (p.isSet(o.mu) && p.isSet(o.fit)) return printError(ctx, Text::tr("give --mu or --fit, not both")), false;
     if (p.isSet(o.mu)) {
@@ -214,7 +191,6 @@ bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o
     return true;
 }
 
-// Parses `args` (after the subcommand); prints help or errors. 1: go on, 0: done (help), -1: bad.
 int parse(Context& ctx, QCommandLineParser& p, const QString& name, const QStringList& args)
 {
     p.addHelpOption();
@@ -229,7 +205,6 @@ int parse(Context& ctx, QCommandLineParser& p, const QString& name, const QStrin
     return 1;
 }
 
-// Problems at any of the gaps, printed; false when there were some.
 bool checkGaps(Context& ctx, const ForceModel& model, const std::vector<double>& gaps_m)
 {
     for (double g : gaps_m) {
@@ -247,6 +222,13 @@ bool plotTo(Context& ctx, const QString& path, const QVector<Panel>& panels, int
     printError(ctx, error);
     return false;
 }
+
+} // namespace forces
+
+namespace {
+
+using namespace forces;
+using physics::ForceModel;
 
 int sweep(Context& ctx, const QStringList& args)
 {
@@ -759,7 +741,9 @@ int synthesize(Context& ctx, const QStringList& args)
 
 } // namespace
 
-bool readFitFile(Context& ctx, const QString& path, physics::MuModel& mu) { return readFit(ctx, path, mu); }
+bool readFitFile(Context& ctx, const QString& path, physics::MuModel& mu) { return forces::readFit(ctx, path, mu); }
+
+int phaseSweep(Context& ctx, const QStringList& args); // cmd_forces_phase.cpp
 
 int forcesCommand(Context& ctx)
 {
@@ -770,6 +754,7 @@ int forcesCommand(Context& ctx)
     if (sub == QLatin1String("convergence")) return convergence(ctx, rest);
     if (sub == QLatin1String("table")) return table(ctx, rest);
     if (sub == QLatin1String("synthesize")) return synthesize(ctx, rest);
+    if (sub == QLatin1String("phase-sweep")) return phaseSweep(ctx, rest);
     QTextStream& s = (sub == QLatin1String("--help") || sub == QLatin1String("-h")) ? ctx.out : ctx.err;
     s << Text::tr("Usage: evmc forces <subcommand> [options] ('evmc forces <subcommand> --help' for its options)")
       << "\n\n"
@@ -777,6 +762,8 @@ int forcesCommand(Context& ctx)
       << "  calibrate    " << Text::tr("fit mu(I) to measured forces (CSV: current_A, gap_mm, force_N, trial)") << "\n"
       << "  convergence  " << Text::tr("the Ampere sum against the loop method at 10, 40, 160 elements per turn")
       << "\n"
+      << "  phase-sweep  "
+      << Text::tr("the paper's Ampere sum against where the second helix starts (0 to 360 degrees)") << "\n"
       << "  table        " << Text::tr("build the cached gap x current force table the preview reads") << "\n"
       << "  synthesize   " << Text::tr("write a synthetic measurement file for trying calibrate") << "\n";
     return &s == &ctx.out ? kExitOk : kExitBadInput;

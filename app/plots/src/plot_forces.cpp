@@ -111,10 +111,11 @@ void fillPanel(QCustomPlot& plot, QCPAxisRect* rect, const Panel& p, QCPLegend* 
             const double half = std::max(std::fabs(centre) * 0.1, 1e-9);
             r = log ? QCPRange(centre / 2, centre * 2) : QCPRange(centre - half, centre + half);
         }
+        if (a == y && p.y_from_zero && !log) r = QCPRange(std::min(r.lower, 0.0), std::max(r.upper, 0.0));
         if (log)
             a->setRange(r.lower / 1.3, r.upper * 1.3);
         else
-            a->setRange(r.lower - 0.05 * r.size(), r.upper + 0.05 * r.size());
+            a->setRange(r.lower - 0.05 * r.size(), r.upper + (a == y ? p.y_headroom : 0.05) * r.size());
     }
     if (p.marker_x > 0) {
         const QCPRange r = y->range();

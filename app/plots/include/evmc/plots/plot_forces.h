@@ -30,6 +30,8 @@ struct Panel {
     QString marker_label;     // ...named in the legend
     bool legend_left = false; // legend in the top-left corner (default top-right)
     QVector<double> x_ticks;  // explicit x ticks (labelled with their values), else automatic
+    bool y_from_zero = false; // a linear y axis reaches down (or up) to 0, for a sense of scale
+    double y_headroom = 0.05; // room above the data on a linear y axis, as a fraction of its span
 };
 
 // One or more panels side by side. Returns false with `error` set when the file cannot be written.
