@@ -77,6 +77,20 @@ evmc_cli_test(sweep_gap_out_of_range 2 "--gap: the gap 300 mm is out of range \\
 evmc_cli_test(sweep_current_out_of_range 2 "--current: the current 1e\\+308 A is out of range" forces sweep --gap 1 --current 1e308)
 evmc_cli_test(table_current_out_of_range 2 "--current: the current 20 A is out of range"
               forces table --gap 1:2:1 --current 0,20 --out ${CMAKE_CURRENT_BINARY_DIR}/never.csv)
+# forces phase-sweep: its CSV against forces sweep at phase 0, the phases, the quotients, the spread
+# at 10 and 160 per turn (forces_phase_sweep.sh); bad arguments named, exit 2, before any sum.
+add_test(NAME cli.forces_phase_sweep
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forces_phase_sweep.sh ${EVMC} ${CMAKE_CURRENT_BINARY_DIR}/phase-sweep)
+set_tests_properties(cli.forces_phase_sweep PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=none-at-all;DISPLAY=" TIMEOUT 120)
+evmc_cli_test(phase_sweep_bad_steps 2 "--steps '1' is not a whole number of 2 to 3600" forces phase-sweep --steps 1)
+evmc_cli_test(phase_sweep_bad_per_turn 2 "--per-turn '2.5' is not a whole number of 3 to 2500 \\(at most 2 million elements per coil of 800 turns\\)"
+              forces phase-sweep --per-turn 2.5)
+evmc_cli_test(phase_sweep_gap_out_of_range 2 "--gap: the gap 100 mm is out of range \\(above 0, up to 60 mm\\)" forces phase-sweep --gap 100)
+evmc_cli_test(phase_sweep_overlap 2 "at a gap of -1 mm: .*overlap" forces phase-sweep --gap -1)
+evmc_cli_test(phase_sweep_physical_core 2 "--core physical has no Ampere sum" forces phase-sweep --core physical)
+evmc_cli_test(phase_sweep_no_method_option 2 "Unknown option 'method'" forces phase-sweep --method loops)
+set_tests_properties(cli.phase_sweep_bad_steps cli.phase_sweep_bad_per_turn cli.phase_sweep_gap_out_of_range
+                     PROPERTIES TIMEOUT 30)
 # A range error comes before any computation: seconds, not minutes.
 set_tests_properties(cli.calibrate_gap_1000mm cli.sweep_gap_out_of_range PROPERTIES TIMEOUT 30)
 # Errors that come after parsing still name the file and the place.

@@ -33,6 +33,8 @@ cases=(
   "fit plot|fit.pdf|forces calibrate $measured --degree 1 --plot @OUT@"
   "force table|table.csv|forces table --gap 0.5:2:0.5 --current 0:1.2:0.6 --out @OUT@"
   "synthetic measurements|synthetic.csv|forces synthesize --out @OUT@"
+  "phase-sweep csv|phase.csv|forces phase-sweep --steps 4 --out @OUT@"
+  "phase-sweep plot|phase.png|forces phase-sweep --steps 4 --plot @OUT@"
   "C header|schedule.h|export-commands $res/scripts/pivot.json --format c-header --output @OUT@"
   "schedule csv|schedule.csv|export-commands $res/scripts/pivot.json --format csv --output @OUT@"
   "telemetry|telemetry.csv|simulate $res/scripts/pivot.json --out @OUT@"
