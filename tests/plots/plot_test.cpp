@@ -150,6 +150,28 @@ TEST(Plots, TheSavedFileShowsEachDataPointAtItsCoordinates)
     EXPECT_FALSE(darkGreyNear(image, pixelOf(raw, 4, 2))) << "no measurement there";
 }
 
+// y_from_zero takes the y axis down to 0 (the phase sweep's force reads against itself); y_headroom
+// leaves room above the data for the legend.
+TEST(Plots, YAxisFromZeroWithHeadroom)
+{
+    qtApp();
+    Panel p;
+    p.lines = {{QStringLiteral("force"), {0, 90, 180}, {300, 50, 400}}};
+    QCustomPlot plain;
+    drawPanels(plain, {p}, 480, 360);
+    const QCPRange a = plain.axisRect()->axis(QCPAxis::atLeft)->range();
+    EXPECT_NEAR(a.lower, 50 - 0.05 * 350, 1e-9);
+    EXPECT_NEAR(a.upper, 400 + 0.05 * 350, 1e-9);
+    p.y_from_zero = true;
+    p.y_headroom = 0.3;
+    QCustomPlot zero;
+    drawPanels(zero, {p}, 480, 360);
+    const QCPRange b = zero.axisRect()->axis(QCPAxis::atLeft)->range();
+    EXPECT_NEAR(b.lower, -0.05 * 400, 1e-9);
+    EXPECT_NEAR(b.upper, 400 + 0.3 * 400, 1e-9);
+    EXPECT_NEAR(zero.axisRect()->axis(QCPAxis::atBottom)->range().upper, 180 + 0.05 * 180, 1e-9);
+}
+
 TEST(Plots, PdfIsAPdfOfThePlot)
 {
     qtApp();
