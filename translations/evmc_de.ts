@@ -2424,10 +2424,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Widerstand, Drahtlänge, Masse, Leistung und Zeitkonstante einer Elektromagnetspule anzeigen</translation>
     </message>
     <message>
-        <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation>Elektromagnetkräfte: sweep, calibrate, convergence, table, synthesize</translation>
-    </message>
-    <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
         <translation>Kleinste-Quadrate-Anpassung der effektiven Permeabilität mu(I) = c0 + c1 I + ... an gemessene Kräfte (CSV-Spalten current_A, gap_mm, force_N, trial; force_N ist der Betrag), mit Residuen, verglichen mit dem physikalischen Kernmodell. Die Kraft ohne Kern ergibt sich aus --method (Standard loops).</translation>
     </message>
@@ -3062,6 +3058,102 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>Also report how many maneuvers could run in parallel, and a lower bound on the maneuvers</source>
         <translation>Zusätzlich melden, wie viele Manöver parallel laufen könnten, und eine untere Schranke für die Manöver</translation>
+    </message>
+    <message>
+        <source>Electromagnet forces: sweep, calibrate, convergence, phase-sweep, table, synthesize</source>
+        <translation>Elektromagnetkräfte: sweep, calibrate, convergence, phase-sweep, table, synthesize</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s Ampere sum against where the second helix starts (0 to 360 degrees)</source>
+        <translation>die Ampere-Summe des Artikels in Abhängigkeit vom Anfang der zweiten Helix (0 bis 360 Grad)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s discretized Ampere sum at one gap as the start of coil 2&apos;s helix turns about its axis from 0 to 360 degrees, against the loop method (the converged reference, which does not depend on it). Both coils at --current, like polarities; force_N is along the line from coil 1 to coil 2: positive repels.</source>
+        <translation>Die diskretisierte Ampere-Summe des Artikels bei einem Abstand, während der Anfang der Helix von Spule 2 um ihre Achse von 0 bis 360 Grad gedreht wird, im Vergleich zur Schleifenmethode (der konvergierten Referenz, die davon nicht abhängt). Beide Spulen mit --current, gleiche Polarität; force_N liegt auf der Linie von Spule 1 zu Spule 2: positiv stößt ab.</translation>
+    </message>
+    <message>
+        <source>Gap in mm (default 0.5)</source>
+        <translation>Abstand in mm (Standard 0.5)</translation>
+    </message>
+    <message>
+        <source>Ampere elements per turn (default 10, the paper&apos;s)</source>
+        <translation>Ampere-Elemente pro Windung (Standard 10, wie im Artikel)</translation>
+    </message>
+    <message>
+        <source>Steps from 0 to 360 degrees (default 36: every 10 degrees)</source>
+        <translation>Schritte von 0 bis 360 Grad (Standard 36: alle 10 Grad)</translation>
+    </message>
+    <message>
+        <source>Plot of force against the helix phase (.png or .pdf)</source>
+        <translation>Diagramm der Kraft über der Helixphase (.png oder .pdf)</translation>
+    </message>
+    <message>
+        <source>--core physical has no Ampere sum (it always uses the loop method); give mu or air</source>
+        <translation>--core physical hat keine Ampere-Summe (es verwendet immer die Schleifenmethode); mu oder air angeben</translation>
+    </message>
+    <message>
+        <source>--gap &apos;%1&apos; is not a number of millimetres</source>
+        <translation>--gap &apos;%1&apos; ist keine Zahl in Millimetern</translation>
+    </message>
+    <message>
+        <source>--per-turn &apos;%1&apos; is not a whole number of 3 to %2 (at most 2 million elements per coil of %3 turns)</source>
+        <translation>--per-turn &apos;%1&apos; ist keine ganze Zahl von 3 bis %2 (höchstens 2 Millionen Elemente pro Spule mit %3 Windungen)</translation>
+    </message>
+    <message>
+        <source>--steps &apos;%1&apos; is not a whole number of 2 to 3600</source>
+        <translation>--steps &apos;%1&apos; ist keine ganze Zahl von 2 bis 3600</translation>
+    </message>
+    <message>
+        <source>the loop method&apos;s force is 0 at these settings: no percentage to give</source>
+        <translation>die Kraft der Schleifenmethode ist bei diesen Einstellungen 0: kein Prozentsatz möglich</translation>
+    </message>
+    <message>
+        <source>%1 per turn (the paper&apos;s)</source>
+        <translation>%1 pro Windung (wie im Artikel)</translation>
+    </message>
+    <message>
+        <source>%1 per turn</source>
+        <translation>%1 pro Windung</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum, %1 (%2 elements per coil); %3, gap %4 mm, %5 A, core %6</source>
+        <translation>Die Ampere-Summe des Artikels, %1 (%2 Elemente pro Spule); %3, Abstand %4 mm, %5 A, Kern %6</translation>
+    </message>
+    <message>
+        <source>Loop method (the converged reference): %1 N</source>
+        <translation>Schleifenmethode (die konvergierte Referenz): %1 N</translation>
+    </message>
+    <message>
+        <source>phase_deg    ampere_N   % of loops</source>
+        <translation>phase_deg    ampere_N   % von loops</translation>
+    </message>
+    <message>
+        <source>%1 % (at %2 degrees) to %3 % (at %4 degrees) of the loop method&apos;s force</source>
+        <translation>%1 % (bei %2 Grad) bis %3 % (bei %4 Grad) der Kraft der Schleifenmethode</translation>
+    </message>
+    <message>
+        <source>Over %1 phases: %2; mean %3 %</source>
+        <translation>Über %1 Phasen: %2; Mittel %3 %</translation>
+    </message>
+    <message>
+        <source>%1 Ampere sums in %2 s</source>
+        <translation>%1 Ampere-Summen in %2 s</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum against where coil 2&apos;s helix starts (%1, gap %2 mm, %3 A, core %4)</source>
+        <translation>Die Ampere-Summe des Artikels über dem Anfang der Helix von Spule 2 (%1, Abstand %2 mm, %3 A, Kern %4)</translation>
+    </message>
+    <message>
+        <source>start of coil 2&apos;s helix (degrees)</source>
+        <translation>Anfang der Helix von Spule 2 (Grad)</translation>
+    </message>
+    <message>
+        <source>Ampere sum, %1: %2 % to %3 %</source>
+        <translation>Ampere-Summe, %1: %2 % bis %3 %</translation>
+    </message>
+    <message>
+        <source>loop method (converged reference, 100 %)</source>
+        <translation>Schleifenmethode (konvergierte Referenz, 100 %)</translation>
     </message>
 </context>
 <context>

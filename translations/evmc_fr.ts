@@ -2424,10 +2424,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>Afficher la résistance, la longueur de fil, la masse, la puissance et la constante de temps d&apos;une bobine d&apos;électroaimant</translation>
     </message>
     <message>
-        <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation>Forces des électroaimants : sweep, calibrate, convergence, table, synthesize</translation>
-    </message>
-    <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
         <translation>Ajustement par moindres carrés de la perméabilité effective mu(I) = c0 + c1 I + ... aux forces mesurées (colonnes CSV current_A, gap_mm, force_N, trial ; force_N en valeur absolue), avec les résidus, comparé au modèle physique du noyau. La force sans noyau provient de --method (loops par défaut).</translation>
     </message>
@@ -3062,6 +3058,102 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>Also report how many maneuvers could run in parallel, and a lower bound on the maneuvers</source>
         <translation>Indiquer aussi combien de manœuvres pourraient s’exécuter en parallèle, et une borne inférieure du nombre de manœuvres</translation>
+    </message>
+    <message>
+        <source>Electromagnet forces: sweep, calibrate, convergence, phase-sweep, table, synthesize</source>
+        <translation>Forces des électroaimants : sweep, calibrate, convergence, phase-sweep, table, synthesize</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s Ampere sum against where the second helix starts (0 to 360 degrees)</source>
+        <translation>la somme d&apos;Ampère de l&apos;article en fonction du départ de la seconde hélice (0 à 360 degrés)</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s discretized Ampere sum at one gap as the start of coil 2&apos;s helix turns about its axis from 0 to 360 degrees, against the loop method (the converged reference, which does not depend on it). Both coils at --current, like polarities; force_N is along the line from coil 1 to coil 2: positive repels.</source>
+        <translation>La somme d&apos;Ampère discrétisée de l&apos;article à un écart, quand le départ de l&apos;hélice de la bobine 2 tourne autour de son axe de 0 à 360 degrés, comparée à la méthode des boucles (la référence convergée, qui n&apos;en dépend pas). Les deux bobines à --current, polarités identiques ; force_N est le long de la ligne de la bobine 1 à la bobine 2 : positive, elle repousse.</translation>
+    </message>
+    <message>
+        <source>Gap in mm (default 0.5)</source>
+        <translation>Écart en mm (0.5 par défaut)</translation>
+    </message>
+    <message>
+        <source>Ampere elements per turn (default 10, the paper&apos;s)</source>
+        <translation>Éléments d&apos;Ampère par spire (10 par défaut, comme l&apos;article)</translation>
+    </message>
+    <message>
+        <source>Steps from 0 to 360 degrees (default 36: every 10 degrees)</source>
+        <translation>Pas de 0 à 360 degrés (36 par défaut : tous les 10 degrés)</translation>
+    </message>
+    <message>
+        <source>Plot of force against the helix phase (.png or .pdf)</source>
+        <translation>Graphique de la force en fonction de la phase de l&apos;hélice (.png ou .pdf)</translation>
+    </message>
+    <message>
+        <source>--core physical has no Ampere sum (it always uses the loop method); give mu or air</source>
+        <translation>--core physical n&apos;a pas de somme d&apos;Ampère (il utilise toujours la méthode des boucles) ; donnez mu ou air</translation>
+    </message>
+    <message>
+        <source>--gap &apos;%1&apos; is not a number of millimetres</source>
+        <translation>--gap &apos;%1&apos; n&apos;est pas un nombre de millimètres</translation>
+    </message>
+    <message>
+        <source>--per-turn &apos;%1&apos; is not a whole number of 3 to %2 (at most 2 million elements per coil of %3 turns)</source>
+        <translation>--per-turn &apos;%1&apos; n&apos;est pas un entier de 3 à %2 (au plus 2 millions d&apos;éléments par bobine de %3 spires)</translation>
+    </message>
+    <message>
+        <source>--steps &apos;%1&apos; is not a whole number of 2 to 3600</source>
+        <translation>--steps &apos;%1&apos; n&apos;est pas un entier de 2 à 3600</translation>
+    </message>
+    <message>
+        <source>the loop method&apos;s force is 0 at these settings: no percentage to give</source>
+        <translation>la force de la méthode des boucles est nulle avec ces réglages : aucun pourcentage possible</translation>
+    </message>
+    <message>
+        <source>%1 per turn (the paper&apos;s)</source>
+        <translation>%1 par spire (comme l&apos;article)</translation>
+    </message>
+    <message>
+        <source>%1 per turn</source>
+        <translation>%1 par spire</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum, %1 (%2 elements per coil); %3, gap %4 mm, %5 A, core %6</source>
+        <translation>La somme d&apos;Ampère de l&apos;article, %1 (%2 éléments par bobine) ; %3, écart %4 mm, %5 A, noyau %6</translation>
+    </message>
+    <message>
+        <source>Loop method (the converged reference): %1 N</source>
+        <translation>Méthode des boucles (la référence convergée) : %1 N</translation>
+    </message>
+    <message>
+        <source>phase_deg    ampere_N   % of loops</source>
+        <translation>phase_deg    ampere_N   % de loops</translation>
+    </message>
+    <message>
+        <source>%1 % (at %2 degrees) to %3 % (at %4 degrees) of the loop method&apos;s force</source>
+        <translation>%1 % (à %2 degrés) à %3 % (à %4 degrés) de la force de la méthode des boucles</translation>
+    </message>
+    <message>
+        <source>Over %1 phases: %2; mean %3 %</source>
+        <translation>Sur %1 phases : %2 ; moyenne %3 %</translation>
+    </message>
+    <message>
+        <source>%1 Ampere sums in %2 s</source>
+        <translation>%1 sommes d&apos;Ampère en %2 s</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum against where coil 2&apos;s helix starts (%1, gap %2 mm, %3 A, core %4)</source>
+        <translation>La somme d&apos;Ampère de l&apos;article selon le départ de l&apos;hélice de la bobine 2 (%1, écart %2 mm, %3 A, noyau %4)</translation>
+    </message>
+    <message>
+        <source>start of coil 2&apos;s helix (degrees)</source>
+        <translation>départ de l&apos;hélice de la bobine 2 (degrés)</translation>
+    </message>
+    <message>
+        <source>Ampere sum, %1: %2 % to %3 %</source>
+        <translation>Somme d&apos;Ampère, %1 : %2 % à %3 %</translation>
+    </message>
+    <message>
+        <source>loop method (converged reference, 100 %)</source>
+        <translation>méthode des boucles (référence convergée, 100 %)</translation>
     </message>
 </context>
 <context>

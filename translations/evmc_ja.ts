@@ -2395,10 +2395,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>電磁石コイルの抵抗、線長、質量、電力、時定数を表示</translation>
     </message>
     <message>
-        <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation>電磁石の力：sweep、calibrate、convergence、table、synthesize</translation>
-    </message>
-    <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
         <translation>実効透磁率 mu(I) = c0 + c1 I + ... を実測の力（CSV 列 current_A, gap_mm, force_N, trial。force_N は大きさ）に最小二乗フィットし、残差とともに物理コアモデルと比較します。空芯の力は --method（既定 loops）で求めます。</translation>
     </message>
@@ -3033,6 +3029,102 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Also report how many maneuvers could run in parallel, and a lower bound on the maneuvers</source>
         <translation>並列に実行できる操作の数と、操作数の下限も表示する</translation>
+    </message>
+    <message>
+        <source>Electromagnet forces: sweep, calibrate, convergence, phase-sweep, table, synthesize</source>
+        <translation>電磁石の力：sweep、calibrate、convergence、phase-sweep、table、synthesize</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s Ampere sum against where the second helix starts (0 to 360 degrees)</source>
+        <translation>2 本目のヘリックスの始点（0〜360 度）に対する論文のアンペール和</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s discretized Ampere sum at one gap as the start of coil 2&apos;s helix turns about its axis from 0 to 360 degrees, against the loop method (the converged reference, which does not depend on it). Both coils at --current, like polarities; force_N is along the line from coil 1 to coil 2: positive repels.</source>
+        <translation>コイル 2 のヘリックスの始点を軸の周りに 0〜360 度回したときの、1 つのギャップでの論文の離散化アンペール和を、ループ法（始点に依存しない収束した基準）と比較します。両コイルとも --current、同極性。force_N はコイル 1 からコイル 2 への線に沿った成分で、正は反発です。</translation>
+    </message>
+    <message>
+        <source>Gap in mm (default 0.5)</source>
+        <translation>ギャップ (mm)（既定 0.5）</translation>
+    </message>
+    <message>
+        <source>Ampere elements per turn (default 10, the paper&apos;s)</source>
+        <translation>1 巻きあたりのアンペール要素数（既定 10、論文の値）</translation>
+    </message>
+    <message>
+        <source>Steps from 0 to 360 degrees (default 36: every 10 degrees)</source>
+        <translation>0〜360 度の刻み数（既定 36：10 度ごと）</translation>
+    </message>
+    <message>
+        <source>Plot of force against the helix phase (.png or .pdf)</source>
+        <translation>力とヘリックス位相の関係のグラフ (.png または .pdf)</translation>
+    </message>
+    <message>
+        <source>--core physical has no Ampere sum (it always uses the loop method); give mu or air</source>
+        <translation>--core physical にはアンペール和がありません（常にループ法を使います）。mu または air を指定してください</translation>
+    </message>
+    <message>
+        <source>--gap &apos;%1&apos; is not a number of millimetres</source>
+        <translation>--gap &apos;%1&apos; はミリメートル数ではありません</translation>
+    </message>
+    <message>
+        <source>--per-turn &apos;%1&apos; is not a whole number of 3 to %2 (at most 2 million elements per coil of %3 turns)</source>
+        <translation>--per-turn &apos;%1&apos; は 3〜%2 の整数ではありません（%3 巻きのコイルあたり最大 200 万要素）</translation>
+    </message>
+    <message>
+        <source>--steps &apos;%1&apos; is not a whole number of 2 to 3600</source>
+        <translation>--steps &apos;%1&apos; は 2〜3600 の整数ではありません</translation>
+    </message>
+    <message>
+        <source>the loop method&apos;s force is 0 at these settings: no percentage to give</source>
+        <translation>この設定ではループ法の力が 0 なので、百分率を出せません</translation>
+    </message>
+    <message>
+        <source>%1 per turn (the paper&apos;s)</source>
+        <translation>1 巻きあたり %1（論文の値）</translation>
+    </message>
+    <message>
+        <source>%1 per turn</source>
+        <translation>1 巻きあたり %1</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum, %1 (%2 elements per coil); %3, gap %4 mm, %5 A, core %6</source>
+        <translation>論文のアンペール和、%1（コイルあたり %2 要素）；%3、ギャップ %4 mm、%5 A、コア %6</translation>
+    </message>
+    <message>
+        <source>Loop method (the converged reference): %1 N</source>
+        <translation>ループ法（収束した基準）：%1 N</translation>
+    </message>
+    <message>
+        <source>phase_deg    ampere_N   % of loops</source>
+        <translation>phase_deg    ampere_N   loops 比 %</translation>
+    </message>
+    <message>
+        <source>%1 % (at %2 degrees) to %3 % (at %4 degrees) of the loop method&apos;s force</source>
+        <translation>ループ法の力の %1 %（%2 度）から %3 %（%4 度）</translation>
+    </message>
+    <message>
+        <source>Over %1 phases: %2; mean %3 %</source>
+        <translation>%1 個の位相で：%2；平均 %3 %</translation>
+    </message>
+    <message>
+        <source>%1 Ampere sums in %2 s</source>
+        <translation>アンペール和 %1 回を %2 秒で計算</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum against where coil 2&apos;s helix starts (%1, gap %2 mm, %3 A, core %4)</source>
+        <translation>コイル 2 のヘリックス始点に対する論文のアンペール和（%1、ギャップ %2 mm、%3 A、コア %4）</translation>
+    </message>
+    <message>
+        <source>start of coil 2&apos;s helix (degrees)</source>
+        <translation>コイル 2 のヘリックス始点（度）</translation>
+    </message>
+    <message>
+        <source>Ampere sum, %1: %2 % to %3 %</source>
+        <translation>アンペール和、%1：%2 %〜%3 %</translation>
+    </message>
+    <message>
+        <source>loop method (converged reference, 100 %)</source>
+        <translation>ループ法（収束した基準、100 %）</translation>
     </message>
 </context>
 <context>

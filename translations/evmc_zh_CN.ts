@@ -2395,10 +2395,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>显示电磁铁线圈的电阻、导线长度、质量、功率和时间常数</translation>
     </message>
     <message>
-        <source>Electromagnet forces: sweep, calibrate, convergence, table, synthesize</source>
-        <translation>电磁铁力：sweep、calibrate、convergence、table、synthesize</translation>
-    </message>
-    <message>
         <source>Least-squares fit of the effective permeability mu(I) = c0 + c1 I + ... to measured forces (CSV columns current_A, gap_mm, force_N, trial; force_N the magnitude), with residuals, compared with the physical core model. The air-core force comes from --method (default loops).</source>
         <translation>用最小二乘法将有效磁导率 mu(I) = c0 + c1 I + ... 拟合到实测力（CSV 列 current_A, gap_mm, force_N, trial；force_N 为大小），给出残差，并与物理磁芯模型比较。空心力由 --method 计算（默认 loops）。</translation>
     </message>
@@ -3033,6 +3029,102 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Also report how many maneuvers could run in parallel, and a lower bound on the maneuvers</source>
         <translation>同时报告可并行执行的操作数量，以及操作数的下界</translation>
+    </message>
+    <message>
+        <source>Electromagnet forces: sweep, calibrate, convergence, phase-sweep, table, synthesize</source>
+        <translation>电磁铁力：sweep、calibrate、convergence、phase-sweep、table、synthesize</translation>
+    </message>
+    <message>
+        <source>the paper&apos;s Ampere sum against where the second helix starts (0 to 360 degrees)</source>
+        <translation>论文的安培求和随第二个螺旋起点（0 到 360 度）的变化</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s discretized Ampere sum at one gap as the start of coil 2&apos;s helix turns about its axis from 0 to 360 degrees, against the loop method (the converged reference, which does not depend on it). Both coils at --current, like polarities; force_N is along the line from coil 1 to coil 2: positive repels.</source>
+        <translation>在一个间隙下，线圈 2 的螺旋起点绕其轴从 0 转到 360 度时论文的离散安培求和，与环路法（收敛的参考值，与起点无关）对比。两个线圈均为 --current，同极性；force_N 沿线圈 1 到线圈 2 的连线：正值为排斥。</translation>
+    </message>
+    <message>
+        <source>Gap in mm (default 0.5)</source>
+        <translation>间隙，单位 mm（默认 0.5）</translation>
+    </message>
+    <message>
+        <source>Ampere elements per turn (default 10, the paper&apos;s)</source>
+        <translation>每匝安培元数（默认 10，论文的值）</translation>
+    </message>
+    <message>
+        <source>Steps from 0 to 360 degrees (default 36: every 10 degrees)</source>
+        <translation>从 0 到 360 度的步数（默认 36：每 10 度）</translation>
+    </message>
+    <message>
+        <source>Plot of force against the helix phase (.png or .pdf)</source>
+        <translation>力随螺旋相位变化的曲线图（.png 或 .pdf）</translation>
+    </message>
+    <message>
+        <source>--core physical has no Ampere sum (it always uses the loop method); give mu or air</source>
+        <translation>--core physical 没有安培求和（它总是使用环路法）；请指定 mu 或 air</translation>
+    </message>
+    <message>
+        <source>--gap &apos;%1&apos; is not a number of millimetres</source>
+        <translation>--gap &apos;%1&apos; 不是毫米数</translation>
+    </message>
+    <message>
+        <source>--per-turn &apos;%1&apos; is not a whole number of 3 to %2 (at most 2 million elements per coil of %3 turns)</source>
+        <translation>--per-turn &apos;%1&apos; 不是 3 到 %2 的整数（%3 匝的线圈每个最多 200 万个元）</translation>
+    </message>
+    <message>
+        <source>--steps &apos;%1&apos; is not a whole number of 2 to 3600</source>
+        <translation>--steps &apos;%1&apos; 不是 2 到 3600 的整数</translation>
+    </message>
+    <message>
+        <source>the loop method&apos;s force is 0 at these settings: no percentage to give</source>
+        <translation>在这些设置下环路法的力为 0：无法给出百分比</translation>
+    </message>
+    <message>
+        <source>%1 per turn (the paper&apos;s)</source>
+        <translation>每匝 %1 个（论文的值）</translation>
+    </message>
+    <message>
+        <source>%1 per turn</source>
+        <translation>每匝 %1 个</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum, %1 (%2 elements per coil); %3, gap %4 mm, %5 A, core %6</source>
+        <translation>论文的安培求和，%1（每个线圈 %2 个元）；%3，间隙 %4 mm，%5 A，磁芯 %6</translation>
+    </message>
+    <message>
+        <source>Loop method (the converged reference): %1 N</source>
+        <translation>环路法（收敛的参考值）：%1 N</translation>
+    </message>
+    <message>
+        <source>phase_deg    ampere_N   % of loops</source>
+        <translation>phase_deg    ampere_N   占 loops 的 %</translation>
+    </message>
+    <message>
+        <source>%1 % (at %2 degrees) to %3 % (at %4 degrees) of the loop method&apos;s force</source>
+        <translation>环路法力的 %1 %（%2 度处）到 %3 %（%4 度处）</translation>
+    </message>
+    <message>
+        <source>Over %1 phases: %2; mean %3 %</source>
+        <translation>在 %1 个相位上：%2；平均 %3 %</translation>
+    </message>
+    <message>
+        <source>%1 Ampere sums in %2 s</source>
+        <translation>%1 次安培求和，用时 %2 s</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s Ampere sum against where coil 2&apos;s helix starts (%1, gap %2 mm, %3 A, core %4)</source>
+        <translation>论文的安培求和随线圈 2 螺旋起点的变化（%1，间隙 %2 mm，%3 A，磁芯 %4）</translation>
+    </message>
+    <message>
+        <source>start of coil 2&apos;s helix (degrees)</source>
+        <translation>线圈 2 螺旋起点（度）</translation>
+    </message>
+    <message>
+        <source>Ampere sum, %1: %2 % to %3 %</source>
+        <translation>安培求和，%1：%2 % 到 %3 %</translation>
+    </message>
+    <message>
+        <source>loop method (converged reference, 100 %)</source>
+        <translation>环路法（收敛的参考值，100 %）</translation>
     </message>
 </context>
 <context>
