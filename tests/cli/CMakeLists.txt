@@ -88,8 +88,11 @@ evmc_cli_test(phase_sweep_bad_per_turn 2 "--per-turn '2.5' is not a whole number
 evmc_cli_test(phase_sweep_gap_out_of_range 2 "--gap: the gap 100 mm is out of range \\(above 0, up to 60 mm\\)" forces phase-sweep --gap 100)
 evmc_cli_test(phase_sweep_overlap 2 "at a gap of -1 mm: .*overlap" forces phase-sweep --gap -1)
 evmc_cli_test(phase_sweep_physical_core 2 "--core physical has no Ampere sum" forces phase-sweep --core physical)
+evmc_cli_test(phase_sweep_plot_extension 2 "plot file 'phase.svg' must end in .png or .pdf" forces phase-sweep --plot phase.svg)
+evmc_cli_test(sweep_plot_extension 2 "plot file 'forces.svg' must end in .png or .pdf" forces sweep --plot forces.svg)
 evmc_cli_test(phase_sweep_no_method_option 2 "Unknown option 'method'" forces phase-sweep --method loops)
 set_tests_properties(cli.phase_sweep_bad_steps cli.phase_sweep_bad_per_turn cli.phase_sweep_gap_out_of_range
+                     cli.phase_sweep_plot_extension cli.sweep_plot_extension
                      PROPERTIES TIMEOUT 30)
 # A range error comes before any computation: seconds, not minutes.
 set_tests_properties(cli.calibrate_gap_1000mm cli.sweep_gap_out_of_range PROPERTIES TIMEOUT 30)

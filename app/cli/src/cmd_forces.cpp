@@ -15,6 +15,7 @@
 #include <QCommandLineParser>
 #include <QElapsedTimer>
 #include <QFile>
+#include <QFileInfo>
 
 #include <cmath>
 #include <map>
@@ -215,6 +216,15 @@ bool checkGaps(Context& ctx, const ForceModel& model, const std::vector<double>&
     return true;
 }
 
+bool plotPathOk(Context& ctx, const QCommandLineParser& p, const QCommandLineOption& plot)
+{
+    if (!p.isSet(plot)) return true;
+    const QString suffix = QFileInfo(p.value(plot)).suffix().toLower();
+    if (suffix == QLatin1String("png") || suffix == QLatin1String("pdf")) return true;
+    printError(ctx, Text::tr("plot file '%1' must end in .png or .pdf").arg(p.value(plot)));
+    return false;
+}
+
 bool plotTo(Context& ctx, const QString& path, const QVector<Panel>& panels, int width)
 {
     QString error;
@@ -251,6 +261,7 @@ int sweep(Context& ctx, const QStringList& args)
                                 QStringLiteral("FILE"));
     p.addOptions({gap, current, out, plot, measured});
     if (int r = parse(ctx, p, QStringLiteral("sweep"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
+    if (!plotPathOk(ctx, p, plot)) return kExitBadInput;
     Model m;
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     std::vector<double> gaps;
@@ -409,6 +420,7 @@ int calibrate(Context& ctx, const QStringList& args)
                             QStringLiteral("FILE"));
     p.addOptions({degree, out, plot});
     if (int r = parse(ctx, p, QStringLiteral("calibrate"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
+    if (!plotPathOk(ctx, p, plot)) return kExitBadInput;
     if (p.positionalArguments().size() != 1)
         return printError(ctx, Text::tr("forces calibrate takes one MEASURED.csv")), kExitBadInput;
     Model m;
@@ -595,6 +607,7 @@ int convergence(Context& ctx, const QStringList& args)
                             QStringLiteral("FILE"));
     p.addOptions({gap, perTurn, out, plot});
     if (int r = parse(ctx, p, QStringLiteral("convergence"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
+    if (!plotPathOk(ctx, p, plot)) return kExitBadInput;
     Model m;
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     std::vector<double> gaps, per;

@@ -55,6 +55,7 @@ int phaseSweep(Context& ctx, const QStringList& args)
                             QStringLiteral("FILE"));
     p.addOptions({gap, perTurn, current, steps, out, plot});
     if (int r = parse(ctx, p, QStringLiteral("phase-sweep"), args); r <= 0) return r == 0 ? kExitOk : kExitBadInput;
+    if (!plotPathOk(ctx, p, plot)) return kExitBadInput;
     Model m;
     if (!parseModel(ctx, p, mo, m)) return kExitBadInput;
     if (m.options.core == physics::CoreKind::Physical)

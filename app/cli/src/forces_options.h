@@ -68,6 +68,8 @@ bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o
 int parse(Context& ctx, QCommandLineParser& p, const QString& name, const QStringList& args);
 // Problems at any of the gaps, printed; false when there were some.
 bool checkGaps(Context& ctx, const physics::ForceModel& model, const std::vector<double>& gaps_m);
+// A --plot file that can be written (.png or .pdf), checked before any computation; message printed.
+bool plotPathOk(Context& ctx, const QCommandLineParser& p, const QCommandLineOption& plot);
 // The panels side by side, 480 px high, written atomically; false (message printed) on failure.
 bool plotTo(Context& ctx, const QString& path, const QVector<plots::Panel>& panels, int width);
 
