@@ -139,8 +139,9 @@ bool readFit(Context& ctx, const QString& path, physics::MuModel& mu)
 
 void ModelOptions::addTo(QCommandLineParser& p) const
 {
-    p.addOptions({coil, arrangement, core, mu, fit, threads});
+    p.addOptions({coil, arrangement});
     if (with_method) p.addOptions({method, elements, filament});
+    p.addOptions({core, mu, fit, threads});
 }
 
 bool parseModel(Context& ctx, const QCommandLineParser& p, const ModelOptions& o, Model& m)
