@@ -38,7 +38,7 @@ if(EVMC_BUILD_TXSIM)
   endif()
   add_executable(evmc-txsim simavr/txsim.cpp)
   target_compile_options(evmc-txsim PRIVATE -Wno-missing-field-initializers)  # simavr's C structs
-  target_include_directories(evmc-txsim PRIVATE ${EVMC_SIMAVR_INCLUDE} ${EVMC_SIMAVR_PARTS_INCLUDE})
+  target_include_directories(evmc-txsim SYSTEM PRIVATE ${EVMC_SIMAVR_INCLUDE} ${EVMC_SIMAVR_PARTS_INCLUDE})
   target_link_libraries(evmc-txsim PRIVATE evmc::chipmodels evmc::compiler_config ${EVMC_SIMAVR_PARTS_LIB} ${EVMC_SIMAVR_LIB} pthread util)
   add_dependencies(evmc-txsim evmc_avr_images)
   set_property(GLOBAL PROPERTY EVMC_TRANSMITTER_ELF ${EVMC_AVR_BINARY_DIR}/evmc-transmitter.elf)

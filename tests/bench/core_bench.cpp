@@ -22,7 +22,8 @@ Lattice blob(int n, unsigned seed)
     while (static_cast<int>(l.size()) < n) {
         const Cube& from = l.cubes()[rng() % l.size()];
         const Vec3i cell = from.cell + kFaceDirections[rng() % 6];
-        if (!l.occupied(cell)) l.add({static_cast<int>(l.size()) + 1, cell, Orientation::fromIndex(rng() % 24), 0});
+        if (!l.occupied(cell))
+            l.add({static_cast<int>(l.size()) + 1, cell, Orientation::fromIndex(static_cast<int>(rng() % 24)), 0});
     }
     return l;
 }

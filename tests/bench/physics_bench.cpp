@@ -172,7 +172,7 @@ BENCHMARK(BM_AmperePeriodic)
 // the force against the loop method (helix with its axial current), and what the 36 evaluations cost.
 void BM_HelixPhaseSweep(benchmark::State& state)
 {
-    const double gap_m = state.range(0) * 1e-4;
+    const double gap_m = static_cast<double>(state.range(0)) * 1e-4;
     const long per_turn = state.range(1);
     const PairGeometry p = cubeEdgePair(CoilSpec{}, gap_m, 1.0);
     const double reference = loopMethodForce(p).force_on_2_N.x;
@@ -238,7 +238,7 @@ BENCHMARK(BM_SweepLoops40)->Unit(benchmark::kMillisecond)->UseRealTime();
 // part it cannot avoid); then one current (the bisection for M).
 void BM_MagnetizedCorePair(benchmark::State& state)
 {
-    const double gap = state.range(0) * 1e-4;
+    const double gap = static_cast<double>(state.range(0)) * 1e-4;
     const auto cpu0 = std::clock();
     for (auto _ : state) benchmark::DoNotOptimize(MagnetizedCorePair(CoilSpec{}, Arrangement::CubeEdge, gap).f_ss_N);
     state.counters["ms_cpu"] =

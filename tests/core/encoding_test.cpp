@@ -10,9 +10,9 @@ using namespace evmc::protocol;
 TEST(Encoding, RoundTripForEveryValidCommand)
 {
     std::set<int16_t> words;
-    for (int cube = 1; cube <= kMaxCubeId; ++cube)
-        for (int magnet = 1; magnet <= 12; ++magnet)
-            for (int pol = -1; pol <= 1; ++pol) {
+    for (uint16_t cube = 1; cube <= kMaxCubeId; ++cube)
+        for (uint8_t magnet = 1; magnet <= 12; ++magnet)
+            for (int8_t pol = -1; pol <= 1; ++pol) {
                 int16_t w = 0;
                 ASSERT_TRUE(encodeMagnetCommand(cube, magnet, pol, &w));
                 ASSERT_GE(w, 0) << "magnet commands are non-negative";
@@ -29,8 +29,8 @@ TEST(Encoding, RoundTripForEveryValidCommand)
 
 TEST(Encoding, ControlWordsRoundTrip)
 {
-    for (int op : {kOpAllOff, kOpKeepAlive})
-        for (int cube = 0; cube <= kMaxCubeId; ++cube) {
+    for (uint8_t op : {kOpAllOff, kOpKeepAlive})
+        for (uint16_t cube = 0; cube <= kMaxCubeId; ++cube) {
             int16_t w = 0;
             ASSERT_TRUE(encodeControl(op, cube, &w));
             ASSERT_LT(w, 0);

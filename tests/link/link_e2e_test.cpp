@@ -43,7 +43,8 @@ double cpuSeconds()
 {
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + (u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
+    return static_cast<double>(u.ru_utime.tv_sec + u.ru_stime.tv_sec) +
+           static_cast<double>(u.ru_utime.tv_usec + u.ru_stime.tv_usec) / 1e6;
 }
 
 // The emulator's reported lateness (events "stall", "N ms late"), summed.
@@ -269,7 +270,7 @@ TEST_F(EndToEnd, KillingThePtyPeerIsDetectedWithinOneSecondWithoutBusyLoop)
     const double cpu_s = cpuSeconds() - cpu0;
     std::printf("peer killed: \"%s\" after %lld ms; CPU %.3f s over the %.2f s after the kill\n",
                 qPrintable(errors_.value(0)), static_cast<long long>(detected_ms), cpu_s,
-                (clock_.elapsed() - killed_at) / 1000.0);
+                static_cast<double>(clock_.elapsed() - killed_at) / 1000.0);
     EXPECT_LE(detected_ms, 1000);
     EXPECT_EQ(errors_.size(), 1) << errors_.join("; ").toStdString();
     EXPECT_EQ(link->state(), TransmitterLink::State::Failed);

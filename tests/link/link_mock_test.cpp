@@ -43,8 +43,8 @@ LinkSchedule testSchedule(int entries, int slots_apart)
     for (int i = 0; i < entries; ++i) {
         protocol::ScheduleEntry e{};
         e.slot = static_cast<uint16_t>(i * slots_apart);
-        protocol::encodeMagnetCommand(static_cast<uint16_t>(1 + i % 4), static_cast<uint8_t>(1 + i % 12), (i % 3) - 1,
-                                      &e.word);
+        protocol::encodeMagnetCommand(static_cast<uint16_t>(1 + i % 4), static_cast<uint8_t>(1 + i % 12),
+                                      static_cast<int8_t>((i % 3) - 1), &e.word);
         e.duty = 255;
         s.entries.push_back(e);
         s.total_slots = e.slot + 1;

@@ -429,7 +429,7 @@ void LinkDock::showError(const QString& message)
 void LinkDock::appendLog(qint64 ms, bool outgoing, const QString& text)
 {
     log_->appendPlainText(QStringLiteral("%1 %2 %3")
-                              .arg(ms / 1000.0, 9, 'f', 3)
+                              .arg(static_cast<double>(ms) / 1000.0, 9, 'f', 3)
                               .arg(outgoing ? QStringLiteral(">") : QStringLiteral("<"), text));
 }
 
@@ -477,13 +477,14 @@ void LinkDock::updateButtons()
     state_->setText(stateText());
     if (link_) {
         const link::LinkStats& s = link_->stats();
-        health_->setText(
-            tr("round trip %1; acknowledged %2, refused %3, sent again %4, errors %5")
-                .arg(s.last_round_trip_ms >= 0 ? tr("%1 ms").arg(QLocale().toString(s.last_round_trip_ms, 'f', 0)) : tr("-"))
-                .arg(s.acks)
-                .arg(s.naks)
-                .arg(s.retransmissions)
-                .arg(errorCount_));
+        health_->setText(tr("round trip %1; acknowledged %2, refused %3, sent again %4, errors %5")
+                             .arg(s.last_round_trip_ms >= 0
+                                      ? tr("%1 ms").arg(QLocale().toString(s.last_round_trip_ms, 'f', 0))
+                                      : tr("-"))
+                             .arg(s.acks)
+                             .arg(s.naks)
+                             .arg(s.retransmissions)
+                             .arg(errorCount_));
     } else {
         health_->setText(tr("-"));
     }

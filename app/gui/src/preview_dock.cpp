@@ -377,7 +377,7 @@ void PreviewDock::tick()
 {
     if (!result_) return;
     const qint64 now = QDateTime::currentMSecsSinceEpoch();
-    const double dt = (now - lastTickMs_) * 1e-3 * speed_factor_;
+    const double dt = static_cast<double>(now - lastTickMs_) * 1e-3 * speed_factor_;
     lastTickMs_ = now;
     const double end = preview::runEnd(*result_);
     seek(std::min(end, time_s_ + dt));

@@ -40,7 +40,8 @@ void Camera::pan(float dx, float dy, const QSize& size)
     const QVector3D right(v(0, 0), v(0, 1), v(0, 2));
     const QVector3D up(v(1, 0), v(1, 1), v(1, 2));
     // One pixel at the target's depth.
-    const float perPixel = 2.0f * distance * std::tan(qDegreesToRadians(fovy_deg) / 2) / std::max(1, size.height());
+    const float perPixel =
+        2.0f * distance * std::tan(qDegreesToRadians(fovy_deg) / 2) / static_cast<float>(std::max(1, size.height()));
     target += (-right * dx + up * dy) * perPixel;
 }
 
@@ -69,7 +70,8 @@ Ray Camera::ray(const QPointF& p, const QSize& size) const
 QVector3D Camera::project(const QVector3D& w, const QSize& size) const
 {
     const QVector3D ndc = (projection(size) * view()).map(w);
-    return {float((ndc.x() + 1) / 2 * size.width()), float((1 - ndc.y()) / 2 * size.height()), (ndc.z() + 1) / 2};
+    return {(ndc.x() + 1) / 2 * static_cast<float>(size.width()), (1 - ndc.y()) / 2 * static_cast<float>(size.height()),
+            (ndc.z() + 1) / 2};
 }
 
 } // namespace evmc::app

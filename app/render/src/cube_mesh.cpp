@@ -24,7 +24,7 @@ void addBox(std::vector<MeshVertex>& out, const QVector3D& c, const QVector3D& h
             normal[n] = float(sign);
             auto corner = [&](float su, float sv) {
                 QVector3D p = c;
-                p[n] += sign * h[n];
+                p[n] += float(sign) * h[n];
                 p[u] += su * h[u];
                 p[v] += sv * h[v];
                 return p;
@@ -104,8 +104,8 @@ std::vector<MeshVertex> farDetailedCubeMesh()
     }
     for (int n = 0; n < 3; ++n)
         for (int sign : {1, -1})
-            addQuad(out, n, sign, sign * kPanel, QVector3D(-0.33f, -0.33f, -0.33f), QVector3D(0.33f, 0.33f, 0.33f),
-                    {1, 1, 1}, -1);
+            addQuad(out, n, sign, float(sign) * kPanel, QVector3D(-0.33f, -0.33f, -0.33f),
+                    QVector3D(0.33f, 0.33f, 0.33f), {1, 1, 1}, -1);
     addBox(out, {0, 0, 0}, {kFrame, kFrame, kFrame}, frame, 0);
     return out;
 }
