@@ -95,7 +95,7 @@ TEST(Scene, HighlightsAndPolaritiesReachTheInstances)
     v.hovered = 2;
     v.blocking = {{2, 0, 0}};
     v.polarity[2][6] = -1;
-    v.mustBeEmpty = {{0, 1, 0}};
+    v.must_be_empty = {{0, 1, 0}};
     const Scene s = buildScene(l, v);
     ASSERT_EQ(s.cubes.size(), 3u);
     EXPECT_EQ(s.cubes[0].glow, palette::selected);
@@ -104,8 +104,8 @@ TEST(Scene, HighlightsAndPolaritiesReachTheInstances)
     EXPECT_EQ(s.cubes[1].polarity[6], -1.0f);
     EXPECT_EQ(s.cubes[0].polarity[6], 0.0f);
     ASSERT_EQ(s.markers.size(), 1u);
-    EXPECT_EQ(s.markers[0].colour, palette::mustBeEmpty);
-    EXPECT_EQ(s.groundY, -0.5f);
+    EXPECT_EQ(s.markers[0].colour, palette::must_be_empty);
+    EXPECT_EQ(s.ground_y, -0.5f);
 }
 
 TEST(Scene, ATargetGhostOutlinesItsCellsInItsOwnColour)
@@ -116,7 +116,7 @@ TEST(Scene, ATargetGhostOutlinesItsCellsInItsOwnColour)
     const Scene s = buildScene(l, v);
     ASSERT_EQ(s.markers.size(), 2u);
     for (const CellMarker& m : s.markers) EXPECT_EQ(m.colour, palette::target);
-    EXPECT_TRUE(s.markers[0].aroundCube) << "an occupied target cell is outlined around its cube, never tinting it";
-    EXPECT_FALSE(s.markers[1].aroundCube);
+    EXPECT_TRUE(s.markers[0].around_cube) << "an occupied target cell is outlined around its cube, never tinting it";
+    EXPECT_FALSE(s.markers[1].around_cube);
     EXPECT_EQ(s.cubes[1].glow, QVector4D()) << "the cube under the ghost keeps its colour";
 }

@@ -103,9 +103,9 @@ TEST_F(RenderTest, LeavingOutHiddenPartsChangesNoPixel)
         cam.fit({0, 0, 0}, {3, 3, 3}, float(kSize.width()) / float(kSize.height()));
         cam.yaw_deg = yaw;
         const Scene culled = buildScene(l, v);
-        EXPECT_GT(culled.hiddenCubes, 0);
+        EXPECT_GT(culled.hidden_cubes, 0);
         Scene whole = culled;
-        for (CubeInstance& c : whole.cubes) c.openGroups = kAllGroups;
+        for (CubeInstance& c : whole.cubes) c.open_groups = kAllGroups;
         const QImage a = renderer_.render(culled, cam, kSize, 0);
         const long long culledTriangles = renderer_.stats().triangles;
         const QImage b = renderer_.render(whole, cam, kSize, 0);

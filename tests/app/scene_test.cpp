@@ -71,22 +71,22 @@ TEST(SceneCulling, ABlockShowsOnlyItsOutside)
 {
     const core::Lattice l = block(3);
     const Scene s = buildScene(l, ViewState{});
-    EXPECT_EQ(s.hiddenCubes, 1) << "the centre cube is enclosed";
+    EXPECT_EQ(s.hidden_cubes, 1) << "the centre cube is enclosed";
     EXPECT_EQ(s.cubes.size(), 26u);
     // The middle of the top face, (1, 2, 1): its top face, the four edges and four corners around it.
     const CubeInstance* top = instance(s, l.idAt({1, 2, 1}));
     ASSERT_TRUE(top);
-    EXPECT_EQ(std::popcount(top->openGroups), 9);
-    EXPECT_TRUE(top->openGroups & bit({0, 1, 0}));
-    EXPECT_FALSE(top->openGroups & bit({1, 0, 0})) << "a face against a neighbour is left out";
-    EXPECT_TRUE(top->openGroups & bit({1, 1, 0}));
-    EXPECT_FALSE(top->openGroups & bit({1, 0, 1})) << "an edge with its three cells occupied is left out";
-    EXPECT_TRUE(top->openGroups & bit({-1, 1, -1}));
+    EXPECT_EQ(std::popcount(top->open_groups), 9);
+    EXPECT_TRUE(top->open_groups & bit({0, 1, 0}));
+    EXPECT_FALSE(top->open_groups & bit({1, 0, 0})) << "a face against a neighbour is left out";
+    EXPECT_TRUE(top->open_groups & bit({1, 1, 0}));
+    EXPECT_FALSE(top->open_groups & bit({1, 0, 1})) << "an edge with its three cells occupied is left out";
+    EXPECT_TRUE(top->open_groups & bit({-1, 1, -1}));
     // A corner cube is open on its three outer faces and everything that touches them.
     const CubeInstance* corner = instance(s, l.idAt({0, 0, 0}));
     ASSERT_TRUE(corner);
-    EXPECT_TRUE(corner->openGroups & bit({-1, -1, -1}));
-    EXPECT_FALSE(corner->openGroups & bit({1, 1, 1}));
+    EXPECT_TRUE(corner->open_groups & bit({-1, -1, -1}));
+    EXPECT_FALSE(corner->open_groups & bit({1, 1, 1}));
 }
 
 TEST(SceneCulling, OpenGroupsAreInTheBodyFrame)
@@ -106,9 +106,9 @@ TEST(SceneCulling, OpenGroupsAreInTheBodyFrame)
     const CubeInstance* turned = instance(s, 2);
     ASSERT_TRUE(turned);
     const core::Vec3i towardsA = b.orientation.applyInverse({-1, 0, 0}); // body direction of world -x
-    EXPECT_FALSE(turned->openGroups & bit(towardsA)) << "the face against cube 1, in body coordinates";
-    EXPECT_EQ(std::popcount(turned->openGroups), kNeighbourGroups - 1);
-    EXPECT_FALSE(instance(s, 1)->openGroups & bit({1, 0, 0}));
+    EXPECT_FALSE(turned->open_groups & bit(towardsA)) << "the face against cube 1, in body coordinates";
+    EXPECT_EQ(std::popcount(turned->open_groups), kNeighbourGroups - 1);
+    EXPECT_FALSE(instance(s, 1)->open_groups & bit({1, 0, 0}));
 }
 
 TEST(SceneCulling, AMovingOrLooseCubeUncoversItsNeighbours)
@@ -117,17 +117,17 @@ TEST(SceneCulling, AMovingOrLooseCubeUncoversItsNeighbours)
     const int centre = l.idAt({1, 1, 1});
     const int top = l.idAt({1, 2, 1});
     ViewState v;
-    v.movingCube = top;
+    v.moving_cube = top;
     Scene s = buildScene(l, v);
-    EXPECT_EQ(s.hiddenCubes, 0) << "the centre cube shows through the top cube's empty cell";
+    EXPECT_EQ(s.hidden_cubes, 0) << "the centre cube shows through the top cube's empty cell";
     ASSERT_TRUE(instance(s, centre));
-    EXPECT_EQ(instance(s, centre)->openGroups & bit({0, 1, 0}), bit({0, 1, 0}));
-    EXPECT_EQ(instance(s, top)->openGroups, kAllGroups) << "the moving cube is drawn whole";
-    v.movingCube = 0;
+    EXPECT_EQ(instance(s, centre)->open_groups & bit({0, 1, 0}), bit({0, 1, 0}));
+    EXPECT_EQ(instance(s, top)->open_groups, kAllGroups) << "the moving cube is drawn whole";
+    v.moving_cube = 0;
     v.unanchored = {top};
     s = buildScene(l, v);
-    EXPECT_EQ(s.hiddenCubes, 0);
-    EXPECT_EQ(instance(s, top)->openGroups, kAllGroups);
+    EXPECT_EQ(s.hidden_cubes, 0);
+    EXPECT_EQ(instance(s, top)->open_groups, kAllGroups);
 }
 
 namespace {
@@ -156,8 +156,8 @@ std::vector<PlacedLabel> labels(const core::Lattice& l, const Camera& cam, bool 
     QImage img(800, 600, QImage::Format_RGB32);
     QPainter p(&img);
     OverlayOptions o;
-    o.cubeIds = !magnets;
-    o.magnetIds = magnets;
+    o.cube_ids = !magnets;
+    o.magnet_ids = magnets;
     o.occluders = &l;
     return drawOverlay(p, buildScene(l, ViewState{}), cam, img.size(), o);
 }

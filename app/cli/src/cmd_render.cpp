@@ -164,8 +164,8 @@ int render(Context& ctx)
     if (auto b = loaded.project->configuration.bounds())
         camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
     OverlayOptions overlay;
-    overlay.cubeIds = p.isSet(ids);
-    overlay.magnetIds = p.isSet(magnets);
+    overlay.cube_ids = p.isSet(ids);
+    overlay.magnet_ids = p.isSet(magnets);
     overlay.occluders = &loaded.project->configuration;
     const QImage image = renderer.render(scene, camera, pixels, 4, &overlay);
     // Encoded in memory, then written atomically: a failed write leaves the old image as it was.
@@ -258,7 +258,7 @@ int benchRender(Context& ctx)
         camera.fit(toVector(b->first), toVector(b->second), float(pixels.width()) / float(pixels.height()));
     ViewState view;
     view.fidelity = level;
-    view.movingCube = n;
+    view.moving_cube = n;
     view.selected = {1};
     // One frame untimed: shader compilation and buffer allocation are not per-frame costs.
     renderer.draw(buildScene(lattice, view), camera, pixels);
@@ -271,10 +271,10 @@ int benchRender(Context& ctx)
     const std::clock_t cpuStart = std::clock();
     for (int f = 0; f < k; ++f) {
         // Every frame as in an animation: the scene rebuilt with one cube turning, drawn, finished.
-        view.movingTransform.setToIdentity();
-        view.movingTransform.translate(toVector(moving.cell) + QVector3D(0.5f, 0.5f, 0));
-        view.movingTransform.rotate(180.0f * float(f) / float(k), 0, 0, 1);
-        view.movingTransform.translate(-(toVector(moving.cell) + QVector3D(0.5f, 0.5f, 0)));
+        view.moving_transform.setToIdentity();
+        view.moving_transform.translate(toVector(moving.cell) + QVector3D(0.5f, 0.5f, 0));
+        view.moving_transform.rotate(180.0f * float(f) / float(k), 0, 0, 1);
+        view.moving_transform.translate(-(toVector(moving.cell) + QVector3D(0.5f, 0.5f, 0)));
         camera.orbit(0.2f, 0);
         renderer.draw(buildScene(lattice, view), camera, pixels);
         renderer.finish();
@@ -298,7 +298,7 @@ int benchRender(Context& ctx)
             << Text::tr("processor time: %1 ms per frame (all threads)").arg(cpu_ms, 0, 'f', 2) << "\n"
             << Text::tr("%1 triangles in %2 draw calls per frame")
                    .arg(renderer.stats().triangles)
-                   .arg(renderer.stats().drawCalls)
+                   .arg(renderer.stats().draw_calls)
             << "\n";
     return kExitOk;
 }

@@ -96,12 +96,12 @@ void Viewport::setFidelity(Fidelity f)
 }
 void Viewport::setShowCubeIds(bool on)
 {
-    overlay_.cubeIds = on;
+    overlay_.cube_ids = on;
     update();
 }
 void Viewport::setShowMagnets(bool on)
 {
-    overlay_.magnetIds = on;
+    overlay_.magnet_ids = on;
     update();
 }
 void Viewport::setShowRequirements(bool on)
@@ -335,8 +335,8 @@ void Viewport::showFlight(int step, double t_s)
         setShownStep(step);
     }
     animationTime_s_ = t_s;
-    view_.movingCube = s->maneuver.cube_id;
-    view_.movingTransform = animation_->transformAt(std::clamp(t_s, 0.0, animation_->duration_s()));
+    view_.moving_cube = s->maneuver.cube_id;
+    view_.moving_transform = animation_->transformAt(std::clamp(t_s, 0.0, animation_->duration_s()));
     view_.polarity = animation_->polaritiesAt(t_s);
     emit magnetsChanged(view_.polarity);
     update();
@@ -364,7 +364,7 @@ void Viewport::finishAnimation()
     frozen_ = false;
     animation_.reset();
     timer_.stop();
-    view_.movingCube = 0;
+    view_.moving_cube = 0;
     view_.polarity.clear();
     emit magnetsChanged({});
     rebuildArrows();
@@ -376,7 +376,7 @@ void Viewport::finishAnimation()
 void Viewport::tick()
 {
     if (!animation_ || flying_) return;
-    animationTime_s_ += clock_.restart() / 1000.0 * speed_;
+    animationTime_s_ += static_cast<double>(clock_.restart()) / 1000.0 * speed_;
     if (animationTime_s_ >= animation_->duration_s()) {
         finishAnimation();
         return;
@@ -390,8 +390,8 @@ void Viewport::tick()
                                .arg(phase + 1)
                                .arg(translatedName(core::phaseName(static_cast<core::PhaseKind>(phase)))));
     }
-    view_.movingCube = animation_->maneuver().cube_id;
-    view_.movingTransform = animation_->transformAt(animationTime_s_);
+    view_.moving_cube = animation_->maneuver().cube_id;
+    view_.moving_transform = animation_->transformAt(animationTime_s_);
     view_.polarity = animation_->polaritiesAt(animationTime_s_);
     emit magnetsChanged(view_.polarity);
     update();
@@ -407,8 +407,8 @@ void Viewport::paintGL()
     bool requirementsShown = false;
     if (const core::ResolvedManeuver* m = requirementsManeuver(true)) {
         requirementsShown = !m->required_empty.empty() || !m->required_occupied.empty();
-        v.mustBeEmpty = m->required_empty;
-        v.mustBeOccupied = m->required_occupied;
+        v.must_be_empty = m->required_empty;
+        v.must_be_occupied = m->required_occupied;
     }
     if (hoveredArrow_ >= 0 && !arrows_[hoveredArrow_].resolution.ok())
         v.blocking = arrows_[hoveredArrow_].resolution.refusal->blocking_cells;
@@ -424,10 +424,11 @@ void Viewport::paintGL()
     QPainter p(this);
     OverlayOptions o = overlay_;
     // Magnet labels on every cube would bury a large lattice; label the selection (or small ones).
-    if (o.magnetIds && lattice.size() > 8) o.magnetCubes = view_.selected.empty() ? std::set<int>{-1} : view_.selected;
+    if (o.magnet_ids && lattice.size() > 8)
+        o.magnet_cubes = view_.selected.empty() ? std::set<int>{-1} : view_.selected;
     o.occluders = &lattice;
     o.loose = v.unanchored;
-    if (v.movingCube) o.loose.insert(v.movingCube);
+    if (v.moving_cube) o.loose.insert(v.moving_cube);
     drawOverlay(p, scene, camera_, size(), o);
     if (frozen_) {
         p.setPen(QColor(255, 120, 90));
@@ -437,8 +438,8 @@ void Viewport::paintGL()
     // The legend of the colours drawn, bottom right.
     std::vector<std::pair<QString, QVector4D>> legend;
     if (requirementsShown) {
-        legend.emplace_back(tr("must be empty"), palette::mustBeEmpty);
-        legend.emplace_back(tr("must be occupied"), palette::mustBeOccupied);
+        legend.emplace_back(tr("must be empty"), palette::must_be_empty);
+        legend.emplace_back(tr("must be occupied"), palette::must_be_occupied);
     }
     if (!v.target.empty()) legend.emplace_back(tr("target of the plan"), palette::target);
     if (!legend.empty()) {
@@ -456,8 +457,8 @@ void Viewport::paintGL()
             const QColor c = QColor::fromRgbF(colour.x(), colour.y(), colour.z());
             const QRect sw(r.left() + 6, r.top() + 4 + k * fm.height() + 2, box, box);
             p.setPen(QPen(c, 2));
-            p.setBrush(QColor::fromRgbF(colour.x() * 0.35f + 0.12f, colour.y() * 0.35f + 0.14f,
-                                        colour.z() * 0.35f + 0.16f));
+            p.setBrush(
+                QColor::fromRgbF(colour.x() * 0.35f + 0.12f, colour.y() * 0.35f + 0.14f, colour.z() * 0.35f + 0.16f));
             p.drawRect(sw);
             p.setPen(Qt::white);
             p.drawText(QRect(sw.right() + 6, r.top() + 4 + k * fm.height(), w + 4, fm.height()),
@@ -503,7 +504,7 @@ void Viewport::mouseMoveEvent(QMouseEvent* e)
         return;
     }
     if (dragged_ && (dragButton_ == Qt::RightButton || dragButton_ == Qt::LeftButton)) {
-        camera_.orbit(-d.x() * 0.4f, d.y() * 0.4f);
+        camera_.orbit(-float(d.x()) * 0.4f, float(d.y()) * 0.4f);
         rebuildArrows();
         update();
         return;

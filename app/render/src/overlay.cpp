@@ -149,12 +149,12 @@ std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Came
         return id == 0 || o.loose.contains(id);
     };
     std::vector<Label> labels;
-    if (o.magnetIds) {
+    if (o.magnet_ids) {
         QFont f = p.font();
         f.setPointSizeF(std::max(6.0, f.pointSizeF() * 0.8));
         p.setFont(f);
         for (const CubeInstance& c : scene.cubes) {
-            if (!o.magnetCubes.empty() && !o.magnetCubes.contains(c.id)) continue;
+            if (!o.magnet_cubes.empty() && !o.magnet_cubes.contains(c.id)) continue;
             for (int m = 1; m <= 12; ++m) {
                 // An edge shows when one of its two faces does.
                 const QVector3D offset = magnetCentre(m);
@@ -183,7 +183,7 @@ std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Came
         labels.clear();
         p.setFont(QFont());
     }
-    if (o.cubeIds) {
+    if (o.cube_ids) {
         for (const CubeInstance& c : scene.cubes) {
             // On the face most turned towards the eye that can be seen.
             std::optional<QVector3D> best;
@@ -206,7 +206,7 @@ std::vector<PlacedLabel> drawOverlay(QPainter& p, const Scene& scene, const Came
         }
         drawLabels(p, labels, drawn);
     }
-    if (o.axisGizmo) drawGizmo(p, camera, size);
+    if (o.axis_gizmo) drawGizmo(p, camera, size);
     return drawn;
 }
 

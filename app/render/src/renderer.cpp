@@ -131,9 +131,9 @@ void Renderer::createMesh(Mesh& m, const std::vector<MeshVertex>& triangles)
         if (added) v.push_back(t);
         m.index.push_back(it->second);
     }
-    m.triangleGroup = triangleGroups(triangles);
+    m.triangle_group = triangleGroups(triangles);
     m.groups = 0;
-    for (int g : m.triangleGroup) m.groups |= 1u << g;
+    for (int g : m.triangle_group) m.groups |= 1u << g;
     m.subsets.clear();
     m.vao.create();
     m.vao.bind();
@@ -166,14 +166,14 @@ Renderer::Subset& Renderer::subset(Mesh& m, std::uint32_t groups)
     if (!added) return sub;
     // The mesh's order is kept (the body last, so what sits in front of it is drawn first).
     std::vector<GLushort> index;
-    for (std::size_t t = 0; t < m.triangleGroup.size(); ++t)
-        if (groups & (1u << m.triangleGroup[t]))
+    for (std::size_t t = 0; t < m.triangle_group.size(); ++t)
+        if (groups & (1u << m.triangle_group[t]))
             index.insert(index.end(), m.index.begin() + long(3 * t), m.index.begin() + long(3 * t + 3));
     sub.indices = std::make_unique<QOpenGLBuffer>(QOpenGLBuffer::IndexBuffer);
     sub.indices->create();
     sub.indices->bind();
     sub.indices->allocate(index.data(), int(index.size() * sizeof(GLushort)));
-    sub.indexCount = int(index.size());
+    sub.index_count = int(index.size());
     return sub;
 }
 
@@ -184,9 +184,9 @@ void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, const std:
     m.instances.bind();
     const int bytes = int(data.size() * sizeof(float));
     const int count = int(data.size() / kInstanceFloats);
-    if (count > m.instanceCapacity) {
+    if (count > m.instance_capacity) {
         m.instances.allocate(data.data(), bytes);
-        m.instanceCapacity = count;
+        m.instance_capacity = count;
     } else {
         m.instances.write(0, data.data(), bytes);
     }
@@ -200,11 +200,11 @@ void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, const std:
         for (int loc = 4; loc <= 12; ++loc)
             glVertexAttribPointer(GLuint(loc), 4, GL_FLOAT, GL_FALSE, istride,
                                   reinterpret_cast<void*>(first * istride + std::size_t(loc - 4) * 4 * sizeof(float)));
-        if (sub.indexCount > 0) {
+        if (sub.index_count > 0) {
             sub.indices->bind();
-            glDrawElementsInstanced(GL_TRIANGLES, sub.indexCount, GL_UNSIGNED_SHORT, nullptr, r.count);
-            stats_.triangles += 1LL * sub.indexCount / 3 * r.count;
-            ++stats_.drawCalls;
+            glDrawElementsInstanced(GL_TRIANGLES, sub.index_count, GL_UNSIGNED_SHORT, nullptr, r.count);
+            stats_.triangles += 1LL * sub.index_count / 3 * r.count;
+            ++stats_.draw_calls;
         }
         stats_.instances += r.count;
         first += std::size_t(r.count);
@@ -215,18 +215,20 @@ void Renderer::drawInstances(Mesh& m, const std::vector<float>& data, const std:
 void Renderer::drawGrid(const Scene& s, const QMatrix4x4& viewProj)
 {
     std::vector<float> v;
-    const int n = s.gridHalfExtent;
-    const float y = s.groundY - 0.001f;
-    const float cx = std::floor(s.gridCentre.x()) + 0.5f, cz = std::floor(s.gridCentre.z()) + 0.5f;
+    const int n = s.grid_half_extent;
+    const float y = s.ground_y - 0.001f;
+    const float cx = std::floor(s.grid_centre.x()) + 0.5f, cz = std::floor(s.grid_centre.z()) + 0.5f;
     auto line = [&](QVector3D a, QVector3D b, QVector3D c) {
         for (const QVector3D& p : {a, b}) {
             v.insert(v.end(), {p.x(), p.y(), p.z(), c.x(), c.y(), c.z()});
         }
     };
     const QVector3D grey(0.42f, 0.45f, 0.50f);
+    const float fn = float(n);
     for (int k = -n; k <= n; ++k) {
-        line({cx + k, y, cz - n}, {cx + k, y, cz + n}, grey);
-        line({cx - n, y, cz + k}, {cx + n, y, cz + k}, grey);
+        const float fk = float(k);
+        line({cx + fk, y, cz - fn}, {cx + fk, y, cz + fn}, grey);
+        line({cx - fn, y, cz + fk}, {cx + fn, y, cz + fk}, grey);
     }
     // The world axes through the origin cell's corner, in the usual red, green, blue.
     line({-0.5f, y + 0.002f, -0.5f}, {2.5f, y + 0.002f, -0.5f}, {0.9f, 0.2f, 0.2f});
@@ -252,7 +254,7 @@ void Renderer::drawCubes(Mesh& mesh, const Scene& s, const std::vector<int>& whi
     std::map<std::uint32_t, int> bucketOf;
     std::vector<std::vector<int>> buckets;
     for (int k : which) {
-        const std::uint32_t g = s.cubes[k].openGroups & mesh.groups;
+        const std::uint32_t g = s.cubes[k].open_groups & mesh.groups;
         if (g == 0) continue;
         auto [it, added] = bucketOf.try_emplace(g, int(buckets.size()));
         if (added) buckets.emplace_back();
@@ -338,10 +340,10 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         constexpr float kBar = 0.035f;
         int bars = 0;
         for (const CellMarker& m : s.markers) {
-            const float h = m.aroundCube ? 0.53f : 0.47f;
+            const float h = m.around_cube ? 0.53f : 0.47f;
             for (int a = 0; a < 3; ++a)
-                for (int s1 : {-1, 1})
-                    for (int s2 : {-1, 1}) {
+                for (float s1 : {-1.0f, 1.0f})
+                    for (float s2 : {-1.0f, 1.0f}) {
                         QVector3D at = m.centre, scale(kBar, kBar, kBar);
                         at[(a + 1) % 3] += s1 * h;
                         at[(a + 2) % 3] += s2 * h;
@@ -359,7 +361,7 @@ void Renderer::render(const Scene& s, const Camera& camera, const QSize& pixels)
         scratch_.clear();
         int fills = 0;
         for (const CellMarker& m : s.markers) {
-            if (m.aroundCube) continue;
+            if (m.around_cube) continue;
             QMatrix4x4 t;
             t.translate(m.centre);
             t.scale(0.94f);

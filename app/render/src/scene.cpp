@@ -97,34 +97,34 @@ Scene buildScene(const core::Lattice& lattice, const ViewState& view)
     std::set<core::Vec3i> blocking(view.blocking.begin(), view.blocking.end());
     // The moving cube and the preview's cubes leave their cells, uncovering their neighbours.
     std::set<int> loose = view.unanchored;
-    if (view.movingCube) loose.insert(view.movingCube);
+    if (view.moving_cube) loose.insert(view.moving_cube);
     std::set<core::Vec3i> open;
     for (int id : loose)
         if (const core::Cube* c = lattice.find(id)) open.insert(c->cell);
     const Occupancy occupied(lattice, open);
     const auto& cellsOf = groupCells();
     for (const core::Cube& c : lattice.cubes()) {
-        std::uint32_t openGroups = kAllGroups;
+        std::uint32_t open_groups = kAllGroups;
         if (!loose.contains(c.id)) {
             std::uint32_t empty = 0;
             for (int k = 0; k < 27; ++k)
                 if (k != 13 && !occupied(c.cell + core::Vec3i{k / 9 - 1, (k / 3) % 3 - 1, k % 3 - 1})) empty |= 1u << k;
             const auto& cells = cellsOf[c.orientation.index()];
-            openGroups = 0;
+            open_groups = 0;
             for (int g = 0; g < kNeighbourGroups; ++g)
-                if (cells[g] & empty) openGroups |= 1u << g;
+                if (cells[g] & empty) open_groups |= 1u << g;
         }
         // A cube with every neighbour occupied cannot be seen (a solid 10x10x10 block draws 488 of
         // its 1,000).
-        if (openGroups == 0) {
-            ++s.hiddenCubes;
+        if (open_groups == 0) {
+            ++s.hidden_cubes;
             continue;
         }
         CubeInstance in;
         in.id = c.id;
         in.model = cubeMatrix(c.cell, c.orientation);
-        if (c.id == view.movingCube) in.model = view.movingTransform * in.model;
-        in.openGroups = openGroups;
+        if (c.id == view.moving_cube) in.model = view.moving_transform * in.model;
+        in.open_groups = open_groups;
         in.colour = palette::body;
         if (blocking.contains(c.cell))
             in.glow = palette::blocking;
@@ -136,16 +136,16 @@ Scene buildScene(const core::Lattice& lattice, const ViewState& view)
             for (int k = 0; k < 12; ++k) in.polarity[k] = float(it->second[k]);
         s.cubes.push_back(in);
     }
-    for (const auto& cell : view.mustBeEmpty)
-        s.markers.push_back({toVector(cell), palette::mustBeEmpty, lattice.occupied(cell)});
-    for (const auto& cell : view.mustBeOccupied)
-        s.markers.push_back({toVector(cell), palette::mustBeOccupied, lattice.occupied(cell)});
+    for (const auto& cell : view.must_be_empty)
+        s.markers.push_back({toVector(cell), palette::must_be_empty, lattice.occupied(cell)});
+    for (const auto& cell : view.must_be_occupied)
+        s.markers.push_back({toVector(cell), palette::must_be_occupied, lattice.occupied(cell)});
     for (const auto& cell : view.target) s.markers.push_back({toVector(cell), palette::target, lattice.occupied(cell)});
     if (auto b = lattice.bounds()) {
         const auto& [lo, hi] = *b;
-        s.groundY = float(lo.y) - 0.5f;
-        s.gridCentre = QVector3D(float(lo.x + hi.x) / 2, 0, float(lo.z + hi.z) / 2);
-        s.gridHalfExtent = std::max({hi.x - lo.x, hi.z - lo.z, 4}) / 2 + 4;
+        s.ground_y = float(lo.y) - 0.5f;
+        s.grid_centre = QVector3D(float(lo.x + hi.x) / 2, 0, float(lo.z + hi.z) / 2);
+        s.grid_half_extent = std::max({hi.x - lo.x, hi.z - lo.z, 4}) / 2 + 4;
     }
     return s;
 }

@@ -36,9 +36,9 @@ int magnetAtOffset(const Vec3i& offset2);
 // A magnet seen in the world: the line it lies on and the world axis its positive moment points
 // along.
 struct WorldEdge {
-    Vec3i centre2;       // edge midpoint in half cube lengths, world frame (2 * cell + offset)
-    Axis axis;           // world axis the edge is parallel to
-    int bodyToWorldSign; // +1 if the magnet's positive body direction is the positive world axis
+    Vec3i centre2;          // edge midpoint in half cube lengths, world frame (2 * cell + offset)
+    Axis axis;              // world axis the edge is parallel to
+    int body_to_world_sign; // +1 if the magnet's positive body direction is the positive world axis
 };
 
 WorldEdge worldEdge(const Vec3i& cell, const Orientation& o, int magnetId);

@@ -13,10 +13,10 @@
 namespace evmc::app {
 
 struct OverlayOptions {
-    bool cubeIds = false;
-    bool magnetIds = false;    // magnet IDs with their polarities
-    std::set<int> magnetCubes; // the cubes whose magnets get labels (empty: every cube)
-    bool axisGizmo = true;
+    bool cube_ids = false;
+    bool magnet_ids = false;    // magnet IDs with their polarities
+    std::set<int> magnet_cubes; // the cubes whose magnets get labels (empty: every cube)
+    bool axis_gizmo = true;
     // The cubes that hide labels behind them (the scene's lattice); none when null.
     const core::Lattice* occluders = nullptr;
     std::set<int> loose; // cubes away from their cells (moving, previewed): they hide nothing

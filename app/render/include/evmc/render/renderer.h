@@ -21,7 +21,7 @@ namespace evmc::app {
 struct RenderStats {
     int instances = 0;
     long long triangles = 0; // sent to GL, before GL culls those facing away
-    int drawCalls = 0;
+    int draw_calls = 0;
 };
 
 class Renderer : protected QOpenGLExtraFunctions {
@@ -40,17 +40,17 @@ private:
     // The index list of the triangles whose neighbour groups are in `groups`.
     struct Subset {
         std::unique_ptr<QOpenGLBuffer> indices;
-        int indexCount = 0;
+        int index_count = 0;
     };
     struct Mesh {
         QOpenGLVertexArrayObject vao;
         QOpenGLBuffer vertices{QOpenGLBuffer::VertexBuffer};
         QOpenGLBuffer instances{QOpenGLBuffer::VertexBuffer};
         std::vector<unsigned short> index; // every triangle, in mesh order
-        std::vector<int> triangleGroup;    // neighbour group of each triangle
+        std::vector<int> triangle_group;   // neighbour group of each triangle
         std::uint32_t groups = 0;          // the groups that have triangles
         std::map<std::uint32_t, Subset> subsets;
-        int instanceCapacity = 0;
+        int instance_capacity = 0;
     };
     // Consecutive instances in `data` that share a set of open groups.
     struct Run {
