@@ -913,22 +913,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Freigabe</translation>
     </message>
     <message>
-        <source>launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>Scharnier</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>Halten</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>Fang</translation>
-    </message>
-    <message>
         <source>Built-in scripts and shapes</source>
         <translation>Eingebaute Skripte und Formen</translation>
     </message>
@@ -1463,22 +1447,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>hinge angle</source>
         <translation>Scharnierwinkel</translation>
-    </message>
-    <message>
-        <source>launch</source>
-        <translation>Start</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>Scharnier</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>Halten</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>Fang</translation>
     </message>
     <message>
         <source>%1 s</source>
@@ -3744,6 +3712,46 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>die Kraft %1 N liegt außerhalb des Bereichs (höchstens %2 N in jede Richtung)</translation>
+    </message>
+    <message>
+        <source>launch</source>
+        <translation>Start</translation>
+    </message>
+    <message>
+        <source>hinge</source>
+        <translation>Scharnier</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>Halten</translation>
+    </message>
+    <message>
+        <source>catch</source>
+        <translation>Fang</translation>
+    </message>
+    <message>
+        <source>the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB</source>
+        <translation>die Datei hat %1 MiB; evmc liest Skript-, Form- und Projektdateien bis %2 MiB</translation>
+    </message>
+    <message>
+        <source>the air table turns cubes about Z only; cube %1 turns about %2</source>
+        <translation>der Lufttisch dreht Würfel nur um Z; Würfel %1 dreht um %2</translation>
+    </message>
+    <message>
+        <source>the air table holds one layer of cubes; cube %1 is at z = %2, cube %3 at z = %4</source>
+        <translation>der Lufttisch trägt eine Lage Würfel; Würfel %1 ist bei z = %2, Würfel %3 bei z = %4</translation>
+    </message>
+    <message>
+        <source>the 2-link pendulum model takes two cubes; this lattice has %1</source>
+        <translation>das 2-Glieder-Pendelmodell nimmt zwei Würfel; dieses Gitter hat %1</translation>
+    </message>
+    <message>
+        <source>the point-mass pendulum is singular at %1 s (its links come into line); use rigid cubes</source>
+        <translation>das Punktmassenpendel ist bei %1 s singulär (seine Glieder liegen in einer Linie); starre Würfel verwenden</translation>
+    </message>
+    <message>
+        <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
+        <translation>ein mu(I) vom Grad %1 braucht mindestens %2 verschiedene Ströme ungleich null; die Daten haben %3</translation>
     </message>
 </context>
 </TS>

@@ -913,22 +913,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>Relâchement</translation>
     </message>
     <message>
-        <source>launch</source>
-        <translation>lancement</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>charnière</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>maintien</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>capture</translation>
-    </message>
-    <message>
         <source>Built-in scripts and shapes</source>
         <translation>Scripts et formes intégrés</translation>
     </message>
@@ -1463,22 +1447,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>hinge angle</source>
         <translation>angle de charnière</translation>
-    </message>
-    <message>
-        <source>launch</source>
-        <translation>lancement</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>charnière</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>maintien</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>capture</translation>
     </message>
     <message>
         <source>%1 s</source>
@@ -3744,6 +3712,46 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>la force %1 N est hors limites (au plus %2 N dans un sens ou l&apos;autre)</translation>
+    </message>
+    <message>
+        <source>launch</source>
+        <translation>lancement</translation>
+    </message>
+    <message>
+        <source>hinge</source>
+        <translation>charnière</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>maintien</translation>
+    </message>
+    <message>
+        <source>catch</source>
+        <translation>capture</translation>
+    </message>
+    <message>
+        <source>the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB</source>
+        <translation>le fichier fait %1 Mio ; evmc lit les fichiers de script, de forme et de projet jusqu&apos;à %2 Mio</translation>
+    </message>
+    <message>
+        <source>the air table turns cubes about Z only; cube %1 turns about %2</source>
+        <translation>la table à air ne fait tourner les cubes qu&apos;autour de Z ; le cube %1 tourne autour de %2</translation>
+    </message>
+    <message>
+        <source>the air table holds one layer of cubes; cube %1 is at z = %2, cube %3 at z = %4</source>
+        <translation>la table à air porte une seule couche de cubes ; le cube %1 est à z = %2, le cube %3 à z = %4</translation>
+    </message>
+    <message>
+        <source>the 2-link pendulum model takes two cubes; this lattice has %1</source>
+        <translation>le modèle de pendule à 2 segments prend deux cubes ; ce réseau en a %1</translation>
+    </message>
+    <message>
+        <source>the point-mass pendulum is singular at %1 s (its links come into line); use rigid cubes</source>
+        <translation>le pendule à masses ponctuelles est singulier à %1 s (ses segments s&apos;alignent) ; utiliser des cubes rigides</translation>
+    </message>
+    <message>
+        <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
+        <translation>un mu(I) de degré %1 demande au moins %2 courants non nuls différents ; les données en ont %3</translation>
     </message>
 </context>
 </TS>

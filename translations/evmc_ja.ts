@@ -899,22 +899,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>解放</translation>
     </message>
     <message>
-        <source>launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>ヒンジ</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>保持</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>捕捉</translation>
-    </message>
-    <message>
         <source>Built-in scripts and shapes</source>
         <translation>組み込みのスクリプトと形状</translation>
     </message>
@@ -1439,22 +1423,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>hinge angle</source>
         <translation>ヒンジ角</translation>
-    </message>
-    <message>
-        <source>launch</source>
-        <translation>発射</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>ヒンジ</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>保持</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>捕捉</translation>
     </message>
     <message>
         <source>%1 s</source>
@@ -3715,6 +3683,46 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>力 %1 N は範囲外です（どちら向きも最大 %2 N）</translation>
+    </message>
+    <message>
+        <source>launch</source>
+        <translation>発射</translation>
+    </message>
+    <message>
+        <source>hinge</source>
+        <translation>ヒンジ</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>保持</translation>
+    </message>
+    <message>
+        <source>catch</source>
+        <translation>捕捉</translation>
+    </message>
+    <message>
+        <source>the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB</source>
+        <translation>ファイルは %1 MiB です。evmc が読み込めるスクリプト、形状、プロジェクトのファイルは %2 MiB までです</translation>
+    </message>
+    <message>
+        <source>the air table turns cubes about Z only; cube %1 turns about %2</source>
+        <translation>エアテーブルはキューブを Z 軸周りにしか回転させません。キューブ %1 は %2 軸周りに回転します</translation>
+    </message>
+    <message>
+        <source>the air table holds one layer of cubes; cube %1 is at z = %2, cube %3 at z = %4</source>
+        <translation>エアテーブルに載るのはキューブ 1 層だけです。キューブ %1 は z = %2、キューブ %3 は z = %4 にあります</translation>
+    </message>
+    <message>
+        <source>the 2-link pendulum model takes two cubes; this lattice has %1</source>
+        <translation>2 リンク振り子モデルはキューブ 2 個を扱います。この格子には %1 個あります</translation>
+    </message>
+    <message>
+        <source>the point-mass pendulum is singular at %1 s (its links come into line); use rigid cubes</source>
+        <translation>質点振り子は %1 s で特異になります（リンクが一直線に並ぶため）。剛体キューブを使ってください</translation>
+    </message>
+    <message>
+        <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
+        <translation>%1 次の mu(I) には異なる非ゼロ電流が少なくとも %2 個必要です。データには %3 個あります</translation>
     </message>
 </context>
 </TS>

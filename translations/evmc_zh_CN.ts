@@ -899,22 +899,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>释放</translation>
     </message>
     <message>
-        <source>launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>铰链</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>保持</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>捕获</translation>
-    </message>
-    <message>
         <source>Built-in scripts and shapes</source>
         <translation>内置脚本和形状</translation>
     </message>
@@ -1439,22 +1423,6 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>hinge angle</source>
         <translation>铰链角度</translation>
-    </message>
-    <message>
-        <source>launch</source>
-        <translation>发射</translation>
-    </message>
-    <message>
-        <source>hinge</source>
-        <translation>铰链</translation>
-    </message>
-    <message>
-        <source>hold</source>
-        <translation>保持</translation>
-    </message>
-    <message>
-        <source>catch</source>
-        <translation>捕获</translation>
     </message>
     <message>
         <source>%1 s</source>
@@ -3715,6 +3683,46 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the force %1 N is out of range (at most %2 N either way)</source>
         <translation>力 %1 N 超出范围（任一方向最大 %2 N）</translation>
+    </message>
+    <message>
+        <source>launch</source>
+        <translation>发射</translation>
+    </message>
+    <message>
+        <source>hinge</source>
+        <translation>铰链</translation>
+    </message>
+    <message>
+        <source>hold</source>
+        <translation>保持</translation>
+    </message>
+    <message>
+        <source>catch</source>
+        <translation>捕获</translation>
+    </message>
+    <message>
+        <source>the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB</source>
+        <translation>文件大小为 %1 MiB；evmc 只读取不超过 %2 MiB 的脚本、形状和项目文件</translation>
+    </message>
+    <message>
+        <source>the air table turns cubes about Z only; cube %1 turns about %2</source>
+        <translation>气浮台只让立方体绕 Z 轴转动；立方体 %1 绕 %2 轴转动</translation>
+    </message>
+    <message>
+        <source>the air table holds one layer of cubes; cube %1 is at z = %2, cube %3 at z = %4</source>
+        <translation>气浮台只承载一层立方体；立方体 %1 位于 z = %2，立方体 %3 位于 z = %4</translation>
+    </message>
+    <message>
+        <source>the 2-link pendulum model takes two cubes; this lattice has %1</source>
+        <translation>双连杆摆模型需要两个立方体；此阵列有 %1 个</translation>
+    </message>
+    <message>
+        <source>the point-mass pendulum is singular at %1 s (its links come into line); use rigid cubes</source>
+        <translation>质点摆在 %1 s 处奇异（其连杆成一直线）；请使用刚体立方体</translation>
+    </message>
+    <message>
+        <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
+        <translation>%1 次的 mu(I) 至少需要 %2 个不同的非零电流；数据中有 %3 个</translation>
     </message>
 </context>
 </TS>

@@ -9,9 +9,13 @@ foreach(i RANGE 0 ${last})
     continue()
   endif()
   file(READ "${CMAKE_ARGV${i}}" src)
+  # A semicolon in a text would split it in CMake's list of matches: kept out of the list and put
+  # back in the text.
+  string(REPLACE ";" "<evmc-semicolon>" src "${src}")
   # EVMC_MSG( followed by one or more string literals (possibly split over lines) and ).
   string(REGEX MATCHALL "EVMC_MSG\\([ \t\r\n]*(\"([^\"\\\\]|\\\\.)*\"[ \t\r\n]*)+\\)" found "${src}")
   foreach(m IN LISTS found)
+    string(REPLACE "<evmc-semicolon>" ";" m "${m}")
     string(REGEX REPLACE "^EVMC_MSG\\(" "QT_TRANSLATE_NOOP(\"evmc::core\", " m "${m}")
     string(APPEND texts "    ${m},\n")
   endforeach()

@@ -20,10 +20,10 @@ const char* phaseName(PhaseKind p)
 const char* roleName(MagnetRole r)
 {
     switch (r) {
-    case MagnetRole::Launch: return "launch";
-    case MagnetRole::Hinge: return "hinge";
-    case MagnetRole::Hold: return "hold";
-    case MagnetRole::Catch: return "catch";
+    case MagnetRole::Launch: return EVMC_MSG("launch");
+    case MagnetRole::Hinge: return EVMC_MSG("hinge");
+    case MagnetRole::Hold: return EVMC_MSG("hold");
+    case MagnetRole::Catch: return EVMC_MSG("catch");
     }
     return "";
 }

@@ -1,4 +1,6 @@
 // Every translation is complete: no .ts file has an unfinished or empty entry.
+#include "evmc/core/magnet_assignment.h"
+
 #include <QDir>
 #include <QFile>
 #include <QTranslator>
@@ -54,9 +56,40 @@ TEST(Translations, EnglishPluralsHaveTheirOwnForms)
     QTranslator en;
     ASSERT_TRUE(en.load(QStringLiteral(EVMC_BINARY_DIR "/app/evmc_en.qm")));
     // The texts the window shows on opening a file and planning.
-    EXPECT_EQ(en.translate("evmc::app::MainWindow", "Opened %1: %Ln cube(s)", nullptr, 1), QStringLiteral("Opened %1: %Ln cube"));
+    EXPECT_EQ(en.translate("evmc::app::MainWindow", "Opened %1: %Ln cube(s)", nullptr, 1),
+              QStringLiteral("Opened %1: %Ln cube"));
     EXPECT_EQ(en.translate("evmc::app::MainWindow", "Opened %1: %Ln cube(s)", nullptr, 4),
               QStringLiteral("Opened %1: %Ln cubes"));
     EXPECT_EQ(en.translate("evmc::app::PlanDialog", "Cancelled after %n maneuver(s): %1.", nullptr, 1),
               QStringLiteral("Cancelled after %n maneuver: %1."));
+}
+
+// The library texts lupdate cannot see are collected by translations/extract_messages.cmake; a
+// semicolon in a text once split it there, and the text was never offered for translation.
+TEST(Translations, LibraryTextsWithASemicolonAreTranslated)
+{
+    for (const char* lang : {"de", "fr", "ja", "zh_CN"}) {
+        QTranslator t;
+        ASSERT_TRUE(t.load(QStringLiteral(EVMC_BINARY_DIR "/app/evmc_%1.qm").arg(QLatin1String(lang)))) << lang;
+        for (const char* english :
+             {"the file has %1 MiB; evmc reads script, shape and project files of up to %2 MiB",
+              "a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3"}) {
+            const QString text = t.translate("evmc::core", english);
+            EXPECT_FALSE(text.isEmpty()) << lang << ": " << english;
+            EXPECT_NE(text, QString::fromLatin1(english)) << lang;
+        }
+    }
+}
+
+// The magnet roles are named once, by core::roleName; the window shows its translation.
+TEST(Translations, MagnetRoleNamesAreCoreTexts)
+{
+    QTranslator de;
+    ASSERT_TRUE(de.load(QStringLiteral(EVMC_BINARY_DIR "/app/evmc_de.qm")));
+    EXPECT_EQ(de.translate("evmc::core", evmc::core::roleName(evmc::core::MagnetRole::Launch)),
+              QStringLiteral("Start"));
+    EXPECT_EQ(de.translate("evmc::core", evmc::core::roleName(evmc::core::MagnetRole::Hinge)),
+              QStringLiteral("Scharnier"));
+    EXPECT_EQ(de.translate("evmc::core", evmc::core::roleName(evmc::core::MagnetRole::Hold)), QStringLiteral("Halten"));
+    EXPECT_EQ(de.translate("evmc::core", evmc::core::roleName(evmc::core::MagnetRole::Catch)), QStringLiteral("Fang"));
 }

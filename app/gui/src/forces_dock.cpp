@@ -4,7 +4,6 @@
 #include "evmc/plots/plot_forces.h"
 #include "evmc/model/save_file.h"
 
-#include "evmc/physics/measurement_groups.h"
 #include "evmc/physics/pair_geometry.h"
 
 #include <qcustomplot.h>
@@ -45,20 +44,7 @@ std::vector<double> curveGaps()
     return g;
 }
 
-struct Grouped {
-    QVector<double> raw_x, raw_y, x, mean, sd;
-};
-
-Grouped group(const QVector<double>& xs, const QVector<double>& ys)
-{
-    const physics::MeasurementGroups m =
-        physics::groupByX(std::span<const double>(xs.constData(), std::size_t(xs.size())),
-                          std::span<const double>(ys.constData(), std::size_t(ys.size())));
-    return Grouped{xs, ys, QVector<double>(m.x.begin(), m.x.end()), QVector<double>(m.mean.begin(), m.mean.end()),
-                   QVector<double>(m.sd.begin(), m.sd.end())};
-}
-
-void drawMeasured(QCustomPlot* plot, QCPAxisRect* rect, const Grouped& m)
+void drawMeasured(QCustomPlot* plot, QCPAxisRect* rect, const plots::MeasuredSet& m)
 {
     QCPAxis* x = rect->axis(QCPAxis::atBottom);
     QCPAxis* y = rect->axis(QCPAxis::atLeft);
@@ -231,12 +217,13 @@ QString ForcesDock::calibrate()
     if (c.error) return translated(*c.error);
     calibration_ = c;
     mu_ = c.mu;
-    info_->setText(tr("%1: %n row(s). Fitted mu(%2 A) = %3; rms residual %4 mN; R^2 = %5", "", static_cast<int>(rows_.size()))
-                       .arg(QFileInfo(measuredFile_).fileName())
-                       .arg(QLocale().toString(current_A_, 'f', 2))
-                       .arg(QLocale().toString(mu_.at(current_A_), 'f', 1))
-                       .arg(QLocale().toString(c.rms_residual_N * 1e3, 'g', 3))
-                       .arg(QLocale().toString(c.r_squared, 'f', 4)));
+    info_->setText(
+        tr("%1: %n row(s). Fitted mu(%2 A) = %3; rms residual %4 mN; R^2 = %5", "", static_cast<int>(rows_.size()))
+            .arg(QFileInfo(measuredFile_).fileName())
+            .arg(QLocale().toString(current_A_, 'f', 2))
+            .arg(QLocale().toString(mu_.at(current_A_), 'f', 1))
+            .arg(QLocale().toString(c.rms_residual_N * 1e3, 'g', 3))
+            .arg(QLocale().toString(c.r_squared, 'f', 4)));
     redraw();
     return {};
 }
@@ -253,13 +240,13 @@ void ForcesDock::redraw()
         if (m.current_A == current_A_) xg << m.gap_m * 1e3, yg << m.force_N * 1e3;
         if (m.gap_m == gap_m_) xi << m.current_A, yi << m.force_N * 1e3;
     }
-    drawMeasured(plot_, gapRect_, group(xg, yg));
-    drawMeasured(plot_, currentRect_, group(xi, yi));
+    drawMeasured(plot_, gapRect_, plots::groupMeasurements(xg, yg));
+    drawMeasured(plot_, currentRect_, plots::groupMeasurements(xi, yi));
     // One legend (in the left panel) names each kind once.
     for (QCPGraph* g : currentRect_->graphs()) g->removeFromLegend();
 
-    const QString label =
-        calibration_ ? tr("predicted, fitted mu(I)") : tr("predicted, mu = %1").arg(QLocale().toString(mu_.at(current_A_), 'f', 0));
+    const QString label = calibration_ ? tr("predicted, fitted mu(I)")
+                                       : tr("predicted, mu = %1").arg(QLocale().toString(mu_.at(current_A_), 'f', 0));
     QCPGraph* pg = plot_->addGraph(gx, gy);
     pg->setName(label);
     pg->setPen(QPen(QColor(200, 30, 30), 2));

@@ -37,16 +37,7 @@ QString phaseTitle(int k)
     return ManeuverDock::tr("Release");
 }
 
-QString roleText(core::MagnetRole r)
-{
-    switch (r) {
-    case core::MagnetRole::Launch: return ManeuverDock::tr("launch");
-    case core::MagnetRole::Hinge: return ManeuverDock::tr("hinge");
-    case core::MagnetRole::Hold: return ManeuverDock::tr("hold");
-    case core::MagnetRole::Catch: return ManeuverDock::tr("catch");
-    }
-    return {};
-}
+QString roleText(core::MagnetRole r) { return translatedName(core::roleName(r)); }
 
 // -1 on a spin box is "the script's value".
 QDoubleSpinBox* secondsBox(QWidget* parent, double max)
@@ -402,7 +393,8 @@ void ManeuverDock::refreshState()
     stopButton_->setEnabled(playing_ || viewport_->isAnimating());
     resetButton_->setEnabled(current > 0);
     for (int k = 0; k < int(transportActions_.size()); ++k)
-        transportActions_[k]->setEnabled(std::array{stepButton_, playButton_, stopButton_, resetButton_}[k]->isEnabled());
+        transportActions_[k]->setEnabled(
+            std::array{stepButton_, playButton_, stopButton_, resetButton_}[k]->isEnabled());
     showStep();
 }
 

@@ -3,6 +3,8 @@
 #include "evmc/text/core_text.h"
 #include "evmc/model/document.h"
 
+#include "evmc/core/magnet_assignment.h"
+
 #include "evmc/preview/playback.h"
 #include "evmc/preview/script_sim.h"
 
@@ -301,13 +303,12 @@ void PreviewDock::showResult()
     QCPGraph* angle = anglePlot_->addGraph();
     angle->setName(tr("hinge angle"));
     angle->setPen(QPen(QColor(31, 119, 180), 2));
-    const QString roleNames[4] = {tr("launch"), tr("hinge"), tr("hold"), tr("catch")};
     const QColor roleColours[4] = {QColor(214, 39, 40), QColor(44, 160, 44), QColor(148, 103, 189),
                                    QColor(255, 127, 14)};
     QCPGraph* force[4];
     for (int k = 0; k < 4; ++k) {
         force[k] = forcePlot_->addGraph();
-        force[k]->setName(roleNames[k]);
+        force[k]->setName(translatedName(core::roleName(static_cast<core::MagnetRole>(k))));
         force[k]->setPen(QPen(roleColours[k], 1.5));
     }
     double lastT = 0;

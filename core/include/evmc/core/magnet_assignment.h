@@ -29,6 +29,8 @@ enum class PhaseKind : std::uint8_t { Launch, Travel, Catch };
 const char* phaseName(PhaseKind p);
 
 enum class MagnetRole : std::uint8_t { Launch, Hinge, Hold, Catch };
+// "launch", "hinge", "hold", "catch": as the outputs spell them; marked for translation, like
+// phaseName.
 const char* roleName(MagnetRole r);
 
 struct MagnetAssignment {
