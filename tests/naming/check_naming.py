@@ -91,7 +91,8 @@ def main():
     built = {library_root(os.path.realpath(e["file"])) for e in entries}
     skipped = [] if opt.headers else sorted(r for r in groups if r not in built)
     for r in skipped:
-        headers = [h for h in headers if h not in groups.pop(r)]
+        left_out = set(groups.pop(r))
+        headers = [h for h in headers if h not in left_out]
 
     # The flags of one of the library's own sources; a folder with no source of its own (the test's
     # fixture) gets every source's include folders and definitions.
