@@ -20,7 +20,14 @@ function(evmc_add_gtest name)
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main evmc::compiler_config)
   target_compile_definitions(${name} PRIVATE EVMC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # One label: CMake 3.25's test discovery writes a list value as separate arguments.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  if(T_LABELS STREQUAL "unit")
+    # unit tests need no display: a Qt test among them runs on the offscreen platform even where
+    # DISPLAY is unset (ctest -LE gui on a headless machine).
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}"
+                         ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "${T_LABELS}")
+  endif()
 endfunction()
 
 # evmc_label(LABELS... TESTS...): labels for tests added with add_test().
