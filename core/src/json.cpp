@@ -53,7 +53,15 @@ public:
         pos_ = lineStart_ = text_.size() - withoutByteOrderMark(text_).size();
         skipSpace();
         Value v;
-        if (!parseValue(v, 0)) return std::nullopt;
+        if (onElement_ && !atEnd() && peek() == '{') {
+            // Only objects on the way to a streamed array need their path.
+            v.line = line_;
+            v.column = column();
+            const std::string root;
+            if (!parseObject(v, 0, &root)) return std::nullopt;
+        } else if (!parseValue(v, 0)) {
+            return std::nullopt;
+        }
         skipSpace();
         if (pos_ < text_.size()) {
             fail("unexpected text after the end of the document");
@@ -126,7 +134,8 @@ private:
         return true;
     }
 
-    bool parseObject(Value& v, int depth)
+    // `path`: the dotted path of `v` ("" for the root) while a streamed path may lie below it.
+    bool parseObject(Value& v, int depth, const std::string* path = nullptr)
     {
         v.type = Type::Object;
         advance();
@@ -145,10 +154,16 @@ private:
             advance();
             skipSpace();
             Value child;
-            if (depth == 0 && onElement_ && streams(key) && !atEnd() && peek() == '[') {
+            const std::string childPath = path ? (path->empty() ? key : *path + "." + key) : std::string();
+            if (path && !atEnd() && peek() == '[' && streams(childPath)) {
                 child.line = line_;
                 child.column = column();
-                if (!parseArray(child, depth + 1, &key)) return false;
+                if (!parseArray(child, depth + 1, &childPath)) return false;
+            } else if (path && !atEnd() && peek() == '{' && leadsToStreamed(childPath)) {
+                if (depth + 1 > kMaxDepth) return fail("nesting too deep");
+                child.line = line_;
+                child.column = column();
+                if (!parseObject(child, depth + 1, &childPath)) return false;
             } else if (!parseValue(child, depth + 1)) {
                 return false;
             }
@@ -167,10 +182,17 @@ private:
         }
     }
 
-    bool streams(std::string_view key) const
+    bool streams(std::string_view path) const
     {
         for (std::string_view k : streamed_)
-            if (k == key) return true;
+            if (k == path) return true;
+        return false;
+    }
+    // Whether a streamed path lies inside the object at `path`.
+    bool leadsToStreamed(std::string_view path) const
+    {
+        for (std::string_view k : streamed_)
+            if (k.size() > path.size() && k.substr(0, path.size()) == path && k[path.size()] == '.') return true;
         return false;
     }
 

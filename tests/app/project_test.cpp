@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <fstream>
 #include <map>
@@ -93,6 +94,67 @@ TEST(Project, ErrorsInsideTheEmbeddedScriptNameTheirPlaceInTheProjectFile)
     EXPECT_EQ(r.errors[0].where.file, "broken.evmc");
     EXPECT_EQ(r.errors[0].where.line, line);
     EXPECT_EQ(r.errors[0].where.field.rfind("script.maneuvers[", 0), 0u) << r.errors[0].where.field;
+}
+
+// The embedded objects are read in place in the project's text (no copy): line and column are
+// those of the project file, on the objects' first line too (where a copy would start at column 1).
+TEST(Project, EmbeddedObjectsReadInPlaceNameLineAndColumnOfTheProjectFile)
+{
+    // evmc's own layout: the bad value's line and column.
+    std::string text = writeProject(sampleProject());
+    const auto at = text.find("\"axis\": \"Z\"");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, 11, "\"axis\": \"Q\"");
+    const auto lineStart = text.rfind('\n', at) + 1;
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+    const ProjectLoad r = parseProject(text, "broken.evmc");
+    ASSERT_EQ(r.errors.size(), 1u);
+    EXPECT_EQ(r.errors[0].where.line, line) << r.errors[0].format();
+    EXPECT_EQ(r.errors[0].where.column, static_cast<int>(at - lineStart) + 1 + 8) << r.errors[0].format();
+    EXPECT_EQ(r.errors[0].where.field, "script.maneuvers[0].axis");
+
+    // All on one line: the columns count from the start of the project's line, and the later
+    // checks (a cell taken twice, found after the whole configuration was read) name theirs too.
+    const std::string shape = R"({"format": "evmc-shape", "version": 1, "cubes": [{"id": 1, "cell": [0, 0, 0]}, )"
+                              R"({"id": 2, "cell": [0, 0, 0]}]})";
+    const std::string script = R"({"format": "evmc-script", "version": 1, "cubes": [{"id": 1, "cell": [0, 0, 0]}], )"
+                               R"("maneuvers": [{"cube": 1, "axis": "Z", "direction": "up"}]})";
+    const std::string oneLine =
+        R"({"format": "evmc-project", "version": 1, "configuration": )" + shape + R"(, "script": )" + script + "}";
+    const ProjectLoad bad = parseProject(oneLine, "one-line.evmc");
+    ASSERT_EQ(bad.errors.size(), 2u);
+    const std::size_t secondCube = oneLine.find(R"({"id": 2)");
+    EXPECT_EQ(bad.errors[0].where.field, "script.maneuvers[0].direction");
+    EXPECT_EQ(bad.errors[0].where.line, 1);
+    EXPECT_EQ(bad.errors[0].where.column, static_cast<int>(oneLine.find(R"("up")")) + 1);
+    EXPECT_EQ(bad.errors[1].where.field, "configuration.cubes[1]");
+    EXPECT_EQ(bad.errors[1].where.line, 1);
+    EXPECT_EQ(bad.errors[1].where.column, static_cast<int>(secondCube) + 1) << bad.errors[1].format();
+    EXPECT_EQ(bad.errors[1].where.file, "one-line.evmc");
+
+    // An error of a whole embedded object names where the object starts.
+    std::string empty = oneLine;
+    empty.replace(empty.find(shape), shape.size(), R"({"format": "evmc-shape", "version": 1, "cubes": []})");
+    const ProjectLoad none = parseProject(empty, "empty.evmc");
+    ASSERT_FALSE(none.errors.empty());
+    EXPECT_EQ(none.errors.back().where.field, "configuration");
+    EXPECT_EQ(none.errors.back().where.column, static_cast<int>(empty.find(R"({"format": "evmc-shape")")) + 1);
+}
+
+// The cubes of both objects stream to their readers: a second "script" would mix its cubes into the
+// first one's, so it is an error of its own.
+TEST(Project, AKeyGivenTwiceIsAnError)
+{
+    std::string text = writeProject(sampleProject());
+    const auto at = text.find("\"script\":");
+    ASSERT_NE(at, std::string::npos);
+    text.insert(at, R"("script": {"format": "evmc-script", "version": 1, "cubes": [{"id": 9, "cell": [9, 9, 9]}]}, )");
+    const ProjectLoad r = parseProject(text, "twice.evmc");
+    ASSERT_FALSE(r.ok());
+    bool twice = false;
+    for (const auto& d : r.errors)
+        twice = twice || (d.where.field == "script" && d.message.format().find("twice") != std::string::npos);
+    EXPECT_TRUE(twice) << r.errors[0].format();
 }
 
 TEST(Project, RejectsWrongFormatUnknownFieldsAndBadStep)

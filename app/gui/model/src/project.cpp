@@ -2,6 +2,7 @@
 #include "evmc/model/save_file.h"
 
 #include "evmc/core/json.h"
+#include "evmc/core/script_json_reader.h"
 
 #include <QCoreApplication>
 #include <QDir>
@@ -9,7 +10,9 @@
 #include <QFileInfo>
 
 #include <algorithm>
-#include <charconv>
+#include <limits>
+#include <set>
+#include <string_view>
 
 // Resources of a static library are only linked in when something references them.
 static void initEmbeddedResources() { Q_INIT_RESOURCE(evmc); }
@@ -52,69 +55,6 @@ void writeValue(json::Writer& w, const json::Value& v)
     }
 }
 
-std::string valueText(const json::Value& v)
-{
-    json::Writer w;
-    writeValue(w, v);
-    return w.str();
-}
-
-// Follows a field path such as "maneuvers[2].axis" into `v`; the deepest value reached.
-const json::Value& walk(const json::Value& v, const std::string& field)
-{
-    const json::Value* at = &v;
-    std::size_t k = 0;
-    while (k < field.size()) {
-        if (field[k] == '.') {
-            ++k;
-            continue;
-        }
-        if (field[k] == '[') {
-            // The field comes from the file: a key may itself hold brackets ("[x]"), and an index
-            // that is not a small whole number ends the walk instead of throwing.
-            const std::size_t close = field.find(']', k);
-            if (close == std::string::npos) break;
-            if (at->type == json::Type::Object) {
-                const json::Value* next = at->get(field.substr(k, close + 1 - k));
-                if (!next) break;
-                at = next;
-                k = close + 1;
-                continue;
-            }
-            std::size_t n = 0;
-            const char* first = field.data() + k + 1;
-            const char* last = field.data() + close;
-            const auto [end, ec] = std::from_chars(first, last, n);
-            if (ec != std::errc() || end != last || first == last) break;
-            if (at->type != json::Type::Array || n >= at->array.size()) break;
-            at = &at->array[n];
-            k = close + 1;
-            continue;
-        }
-        const std::size_t end = field.find_first_of(".[", k);
-        const std::string name = field.substr(k, end == std::string::npos ? std::string::npos : end - k);
-        const json::Value* next = at->type == json::Type::Object ? at->get(name) : nullptr;
-        if (!next) break;
-        at = next;
-        k = end == std::string::npos ? field.size() : end;
-    }
-    return *at;
-}
-
-// Parses one embedded script/shape object with core's parser, then moves its error locations back
-// into the project file (core saw a re-written copy of the object).
-core::LoadResult parseEmbedded(const json::Value& v, const std::string& key, const std::string& file)
-{
-    core::LoadResult r = core::parseScriptJson(valueText(v), file);
-    for (auto& d : r.errors) {
-        const json::Value& place = walk(v, d.where.field);
-        d.where.line = place.line;
-        d.where.column = place.column;
-        d.where.field = d.where.field.empty() ? key : key + "." + d.where.field;
-    }
-    return r;
-}
-
 core::Diagnostic error(const std::string& file, const json::Value* v, const std::string& field, const char* text,
                        std::vector<std::string> args = {})
 {
@@ -128,25 +68,45 @@ core::Diagnostic error(const std::string& file, const json::Value* v, const std:
     return {l, {text, std::move(args)}};
 }
 
-// A project is a JSON object whose own "format" is "evmc-project"; the words elsewhere (a script
-// named "evmc-project") do not make one.
-bool isProjectText(const std::string& text)
+// The errors of an embedded object, moved under its key: core read it in place, so line and
+// column are already those of the project file; an error of the whole object gets its place.
+void addEmbeddedErrors(std::vector<core::Diagnostic>& out, std::vector<core::Diagnostic>& errors,
+                       const json::Value& object, const std::string& key)
 {
-    if (text.find("\"evmc-project\"") == std::string::npos) return false;
-    json::ParseError pe;
-    const auto root = json::parse(text, pe);
-    // Text that is not JSON goes to the script parser, which reports where it stops being JSON.
-    const json::Value* format = root && root->type == json::Type::Object ? root->get("format") : nullptr;
-    return format && format->type == json::Type::String && format->string == "evmc-project";
+    for (auto& d : errors) {
+        if (d.where.line == 0) {
+            d.where.line = object.line;
+            d.where.column = object.column;
+        }
+        d.where.field = d.where.field.empty() ? key : key + "." + d.where.field;
+        out.push_back(std::move(d));
+    }
 }
 
-} // namespace
-
-ProjectLoad parseProject(const std::string& text, const std::string& file)
+// Reads `text` as a project in one pass: the cubes and maneuvers of the embedded script and
+// configuration go to core's readers as the parser meets them, so neither the file's JSON tree nor
+// a copy of an embedded object is ever made (docs/project-format.md, memory). `isProject`: whether
+// the text is a JSON object whose own "format" is "evmc-project" (a script named "evmc-project" is
+// not one).
+ProjectLoad readProject(const std::string& text, const std::string& file, bool& isProject)
 {
     ProjectLoad out;
+    isProject = false;
+    core::ScriptJsonReader scriptReader(file);
+    core::ScriptJsonReader configurationReader(file);
     json::ParseError pe;
-    const auto root = json::parse(text, pe);
+    // A script's own arrays are streamed too (and dropped): text that turns out to be no project
+    // then costs no tree either.
+    const auto root = json::parse(
+        text, pe,
+        {"script.cubes", "script.maneuvers", "configuration.cubes", "configuration.maneuvers", "cubes", "maneuvers"},
+        [&](std::string_view path, std::size_t k, const json::Value& element) {
+            constexpr std::string_view script = "script.", configuration = "configuration.";
+            if (path.substr(0, script.size()) == script)
+                scriptReader.element(path.substr(script.size()), k, element);
+            else if (path.substr(0, configuration.size()) == configuration)
+                configurationReader.element(path.substr(configuration.size()), k, element);
+        });
     if (!root) {
         core::Location l{file, pe.line, pe.column, {}};
         out.errors.push_back({l, {QT_TRANSLATE_NOOP("evmc::core", "not valid JSON: %1"), {pe.what}}});
@@ -163,6 +123,7 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
                                    QT_TRANSLATE_NOOP("evmc::core", "\"format\" must be \"evmc-project\"")));
         return out;
     }
+    isProject = true;
     const json::Value* version = root->get("version");
     if (!version || !version->isInteger() || version->number < 1 || version->number > kProjectFormatVersion) {
         out.errors.push_back(
@@ -171,11 +132,17 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
                   {std::to_string(kProjectFormatVersion)}));
         return out;
     }
-    for (const auto& [k, v] : root->object)
+    std::set<std::string_view> seen;
+    for (const auto& [k, v] : root->object) {
         if (k != "format" && k != "version" && k != "configuration" && k != "script" && k != "next_step")
             out.errors.push_back(error(file, &v, k,
                                        QT_TRANSLATE_NOOP("evmc::core", "unknown field \"%1\" (expected one of: %2)"),
                                        {k, "format, version, configuration, script, next_step"}));
+        // A second "script" would have streamed its cubes into the first one's.
+        if (!seen.insert(k).second)
+            out.errors.push_back(
+                error(file, &v, k, QT_TRANSLATE_NOOP("evmc::core", "field \"%1\" is given twice"), {k}));
+    }
 
     Project p;
     const json::Value* script = root->get("script");
@@ -188,12 +155,14 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
                                    QT_TRANSLATE_NOOP("evmc::core", "missing the \"configuration\" object")));
     if (!out.errors.empty()) return out;
 
-    core::LoadResult s = parseEmbedded(*script, "script", file);
-    core::LoadResult c = parseEmbedded(*configuration, "configuration", file);
-    out.errors.insert(out.errors.end(), s.errors.begin(), s.errors.end());
-    out.errors.insert(out.errors.end(), c.errors.begin(), c.errors.end());
+    core::LoadResult s = scriptReader.finish(*script);
+    core::LoadResult c = configurationReader.finish(*configuration);
+    const bool embeddedOk = s.ok() && c.ok();
+    addEmbeddedErrors(out.errors, s.errors, *script, "script");
+    addEmbeddedErrors(out.errors, c.errors, *configuration, "configuration");
     if (const json::Value* n = root->get("next_step")) {
-        const int steps = s.script ? static_cast<int>(s.script->steps.size()) : 0;
+        // Against a script with errors the range is unknown: only the kind of value is checked.
+        const int steps = s.script ? static_cast<int>(s.script->steps.size()) : std::numeric_limits<int>::max();
         if (!n->isInteger() || n->number < 0 || n->number > steps)
             out.errors.push_back(error(file, n, "next_step",
                                        QT_TRANSLATE_NOOP("evmc::core", "next_step must be a whole number in 0..%1"),
@@ -201,11 +170,19 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
         else
             p.next_step = static_cast<int>(n->number);
     }
-    if (!out.errors.empty() || !s.ok() || !c.ok()) return out;
+    if (!out.errors.empty() || !embeddedOk) return out;
     p.script = std::move(*s.script);
     p.configuration = c.script->initialLattice();
     out.project = std::move(p);
     return out;
+}
+
+} // namespace
+
+ProjectLoad parseProject(const std::string& text, const std::string& file)
+{
+    bool isProject = false;
+    return readProject(text, file, isProject);
 }
 
 std::string writeProject(const Project& p)
@@ -254,7 +231,12 @@ ProjectLoad loadProjectOrScript(const QString& path)
         out.errors.push_back({l, {QT_TRANSLATE_NOOP("evmc::core", "cannot open the file"), {}}});
         return out;
     }
-    if (isProjectText(*text)) return parseProject(*text, file);
+    if (text->find("\"evmc-project\"") != std::string::npos) {
+        bool isProject = false;
+        ProjectLoad project = readProject(*text, file, isProject);
+        // Text that is not JSON goes to the script parser too, which reports where it stops being JSON.
+        if (isProject) return project;
+    }
     const auto first = text->find_first_not_of(" \t\r\n", text->size() - json::withoutByteOrderMark(*text).size());
     const bool isJson = first != std::string::npos && ((*text)[first] == '{' || (*text)[first] == '[');
     core::LoadResult r = isJson || path.endsWith(QLatin1String(".json"), Qt::CaseInsensitive)
@@ -315,8 +297,9 @@ constexpr BuiltInText kBuiltIns[] = {
      QT_TRANSLATE_NOOP("evmc::app::BuiltIn", "The paper's pivot: cube 2 swings 180 degrees about its shared edge with "
                                              "cube 1 and lands on top of it.")},
     {"traversal", QT_TRANSLATE_NOOP("evmc::app::BuiltIn", "Traversal primitive"),
-     QT_TRANSLATE_NOOP("evmc::app::BuiltIn",
-                       "The paper's traversal: cube 3 turns 90 degrees from the face of cube 1 onto the face of cube 2.")},
+     QT_TRANSLATE_NOOP(
+         "evmc::app::BuiltIn",
+         "The paper's traversal: cube 3 turns 90 degrees from the face of cube 1 onto the face of cube 2.")},
     {"chair-to-table", QT_TRANSLATE_NOOP("evmc::app::BuiltIn", "chair to table"),
      QT_TRANSLATE_NOOP("evmc::app::BuiltIn", "Planned by evmc plan: 9 maneuvers, reached.")},
     {"table-to-couch", QT_TRANSLATE_NOOP("evmc::app::BuiltIn", "table to couch"),

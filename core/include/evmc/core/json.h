@@ -39,12 +39,13 @@ struct ParseError {
 // nullopt and `error` filled when the text is not JSON. A leading UTF-8 byte-order mark is skipped.
 std::optional<Value> parse(std::string_view text, ParseError& error);
 
-// Like parse(), but each element of an array that is the value of one of the root object's keys in
-// `streamed` goes to `onElement` as soon as it is complete and is not kept: the array's Value stays
-// empty. A file of a million cubes then never exists as a million objects at once. When the text
-// turns out not to be JSON after some elements were handed out, the caller discards what it did
-// with them.
-using ElementHandler = std::function<void(std::string_view key, std::size_t index, const Value& element)>;
+// Like parse(), but each element of an array whose path is in `streamed` goes to `onElement` as soon
+// as it is complete and is not kept: the array's Value stays empty. A path is the keys from the root
+// object down, joined by dots ("cubes" for the root's key, "script.cubes" for the "cubes" of the
+// root's "script" object); `path` passes it to the handler. A file of a million cubes then never
+// exists as a million objects at once. When the text turns out not to be JSON after some elements
+// were handed out, the caller discards what it did with them.
+using ElementHandler = std::function<void(std::string_view path, std::size_t index, const Value& element)>;
 std::optional<Value> parse(std::string_view text, ParseError& error, std::initializer_list<std::string_view> streamed,
                            const ElementHandler& onElement);
 
