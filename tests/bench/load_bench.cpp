@@ -1,4 +1,5 @@
-// Memory while loading shapes and scripts (core::loadFile, what `evmc check` and the window read),
+// Memory while loading shapes and scripts (core::loadFile, what `evmc check` and the window read)
+// and project files (app::loadProjectOrScript, where the application is built),
 // in bytes per cube and as a multiple of the file's size. The peak is the largest heap in use
 // during the load above what was in use before (every operator new of this program is counted).
 // The baseline in the same run: the whole JSON tree of the same text (json::parse without
@@ -7,6 +8,9 @@
 // more than the documented multiple of the file's size.
 #include "evmc/core/json.h"
 #include "evmc/core/script.h"
+#if EVMC_LOAD_BENCH_PROJECTS
+#include "evmc/model/project.h"
+#endif
 
 #include <benchmark/benchmark.h>
 
@@ -53,6 +57,7 @@ void release(void* p) noexcept
 // messages of later checks.
 constexpr double kMaxTimesInputShape = 8;
 constexpr double kMaxTimesInputScript = 12;
+constexpr double kMaxTimesInputProject = 5;
 
 std::string shapeJson(int n, int width)
 {
@@ -162,6 +167,55 @@ void BM_LoadScriptManeuvers(benchmark::State& state)
     checkBound(state, kMaxTimesInputScript);
 }
 
+#if EVMC_LOAD_BENCH_PROJECTS
+// A project as evmc writes it: a configuration of `n` cubes and a script that starts from the same
+// cubes with one maneuver. Counted per configuration cube (the file holds each cube twice).
+std::string projectText(int n, int width)
+{
+    evmc::core::Script script;
+    for (int k = 0; k < n; ++k) {
+        evmc::core::Cube c;
+        c.id = k + 1;
+        c.cell = {k % width, k / width, 0};
+        script.cubes.push_back(c);
+    }
+    evmc::core::ScriptStep step;
+    step.request.cube_id = 1;
+    step.request.axis = evmc::core::Axis::Z;
+    script.steps.push_back(step);
+    evmc::app::Project p;
+    p.configuration = script.initialLattice();
+    p.script = script;
+    return evmc::app::writeProject(p);
+}
+
+void BM_Baseline_ProjectJsonTree(benchmark::State& state)
+{
+    const int n = static_cast<int>(state.range(0));
+    const std::string text = projectText(n, 600);
+    measure(state, text, n, "cube", [&] {
+        evmc::core::json::ParseError e;
+        auto tree = evmc::core::json::parse(text, e);
+        benchmark::DoNotOptimize(tree);
+    });
+}
+
+// loadProjectOrScript: what the window's File > Open and `evmc render` read.
+void BM_LoadProject(benchmark::State& state)
+{
+    const int n = static_cast<int>(state.range(0));
+    const std::string text = projectText(n, 600);
+    const std::string path = writeTemp(text, ".evmc");
+    measure(state, text, n, "cube", [&] {
+        const auto r = evmc::app::loadProjectOrScript(QString::fromStdString(path));
+        if (!r.ok() || r.project->configuration.size() != static_cast<std::size_t>(n))
+            state.SkipWithError("load failed");
+    });
+    std::remove(path.c_str());
+    checkBound(state, kMaxTimesInputProject);
+}
+#endif
+
 } // namespace
 
 void* operator new(std::size_t n) { return allocate(n); }
@@ -176,4 +230,9 @@ BENCHMARK(BM_LoadJsonShape)->Arg(10000)->Arg(100000)->Iterations(3)->Unit(benchm
 // CSV lines are short (about 10 bytes a cube): the per-cube figure is what to read there.
 BENCHMARK(BM_LoadCsvShape)->Arg(100000)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadScriptManeuvers)->Arg(100000)->Iterations(3)->Unit(benchmark::kMillisecond);
+#if EVMC_LOAD_BENCH_PROJECTS
+// The 16 MiB bound on input files allows about 120,000 cubes in a project as evmc writes it.
+BENCHMARK(BM_Baseline_ProjectJsonTree)->Arg(100000)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LoadProject)->Arg(10000)->Arg(100000)->Iterations(3)->Unit(benchmark::kMillisecond);
+#endif
 BENCHMARK_MAIN();

@@ -212,8 +212,16 @@ std::optional<std::string> readText(const QString& path)
     initEmbeddedResources();
     QFile f(path);
     if (!f.open(QIODevice::ReadOnly)) return std::nullopt;
-    const QByteArray bytes = f.readAll();
-    return std::string(bytes.constData(), static_cast<std::size_t>(bytes.size()));
+    // Read in place: through a QByteArray the text would be held twice.
+    std::string text(static_cast<std::size_t>(std::max<qint64>(0, f.size())), '\0');
+    const qint64 got = f.read(text.data(), static_cast<qint64>(text.size()));
+    if (got < 0) return std::nullopt;
+    text.resize(static_cast<std::size_t>(got));
+    if (!f.atEnd()) { // not a plain file (a pipe has no size)
+        const QByteArray rest = f.readAll();
+        text.append(rest.constData(), static_cast<std::size_t>(rest.size()));
+    }
+    return text;
 }
 
 ProjectLoad loadProjectOrScript(const QString& path)
