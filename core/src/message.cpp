@@ -1,5 +1,8 @@
 #include "evmc/core/message.h"
 
+#include <charconv>
+#include <cstring>
+
 namespace evmc::core {
 
 std::string fillArguments(const std::string& pattern, const std::vector<std::string>& args)
@@ -38,6 +41,36 @@ std::string Diagnostic::format() const
 {
     const std::string loc = formatLocation(where);
     return loc.empty() ? message.format() : loc + ": " + message.format();
+}
+
+namespace {
+const char* const kFurtherErrors = EVMC_MSG("further errors not shown: %1");
+}
+
+void addError(std::vector<Diagnostic>& errors, Diagnostic d, std::size_t& dropped)
+{
+    if (errors.size() < kMaxErrorsPerFile)
+        errors.push_back(std::move(d));
+    else
+        ++dropped;
+}
+
+void limitErrors(std::vector<Diagnostic>& errors, std::size_t dropped, const std::string& file)
+{
+    std::size_t more = dropped;
+    std::erase_if(errors, [&](const Diagnostic& d) {
+        if (std::strcmp(d.message.text, kFurtherErrors) != 0 || d.message.args.empty()) return false;
+        std::size_t n = 0;
+        const std::string& a = d.message.args.front();
+        std::from_chars(a.data(), a.data() + a.size(), n);
+        more += n;
+        return true;
+    });
+    if (errors.size() > kMaxErrorsPerFile) {
+        more += errors.size() - kMaxErrorsPerFile;
+        errors.resize(kMaxErrorsPerFile);
+    }
+    if (more > 0) errors.push_back({Location{file, 0, 0, {}}, {kFurtherErrors, {std::to_string(more)}}});
 }
 
 } // namespace evmc::core

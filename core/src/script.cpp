@@ -54,6 +54,7 @@ void validateConfiguration(const std::vector<Cube>& cubes, const CubePlaces& whe
         return;
     }
     // The lattice itself finds taken IDs and cells; `fileIndex` maps its cubes back to the file's.
+    std::size_t dropped = 0;
     Lattice lattice;
     lattice.reserve(cubes.size());
     std::vector<std::uint32_t> fileIndex;
@@ -64,30 +65,38 @@ void validateConfiguration(const std::vector<Cube>& cubes, const CubePlaces& whe
     for (std::size_t k = 0; k < cubes.size(); ++k) {
         const Cube& c = cubes[k];
         if (c.id < 1 || c.id > kMaxCubeIdInLattice) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("cube ID %1 is out of range (1..%2)"),
-                               {std::to_string(c.id), std::to_string(kMaxCubeIdInLattice)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("cube ID %1 is out of range (1..%2)"),
+                       {std::to_string(c.id), std::to_string(kMaxCubeIdInLattice)}}},
+                     dropped);
             continue;
         }
         bool bad = false;
         for (int a = 0; a < 3; ++a)
             if (std::abs(c.cell[a]) > kMaxCoordinate) bad = true;
         if (bad) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("cell %1 of cube %2 is out of range (coordinates within +-%3)"),
-                               {toString(c.cell), std::to_string(c.id), std::to_string(kMaxCoordinate)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("cell %1 of cube %2 is out of range (coordinates within +-%3)"),
+                       {toString(c.cell), std::to_string(c.id), std::to_string(kMaxCoordinate)}}},
+                     dropped);
             continue;
         }
         if (const Cube* first = lattice.find(c.id)) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("duplicate cube ID %1 (first used at line %2)"),
-                               {std::to_string(c.id), std::to_string(where[indexOf(first)].line)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("duplicate cube ID %1 (first used at line %2)"),
+                       {std::to_string(c.id), std::to_string(where[indexOf(first)].line)}}},
+                     dropped);
             continue;
         }
         if (const Cube* other = lattice.at(c.cell)) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("cube %1 is in cell %2, which cube %3 already occupies"),
-                               {std::to_string(c.id), toString(c.cell), std::to_string(other->id)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("cube %1 is in cell %2, which cube %3 already occupies"),
+                       {std::to_string(c.id), toString(c.cell), std::to_string(other->id)}}},
+                     dropped);
             continue;
         }
         if (lattice.add(c) == Lattice::AddError::None) fileIndex.push_back(static_cast<std::uint32_t>(k));
@@ -99,12 +108,15 @@ void validateConfiguration(const std::vector<Cube>& cubes, const CubePlaces& whe
             for (std::size_t m = 0; m < comps[n].size() && m < 10; ++m)
                 list += (m ? ", " : "") + std::to_string(comps[n][m]);
             if (comps[n].size() > 10) list += ", ...";
-            errors.push_back({where[indexOf(lattice.find(comps[n][0]))],
-                              {EVMC_MSG("the shape is not face-connected: cubes %1 touch no face of the "
-                                        "largest group (%2 cubes)"),
-                               {list, std::to_string(comps[0].size())}}});
+            addError(errors,
+                     {where[indexOf(lattice.find(comps[n][0]))],
+                      {EVMC_MSG("the shape is not face-connected: cubes %1 touch no face of the "
+                                "largest group (%2 cubes)"),
+                       {list, std::to_string(comps[0].size())}}},
+                     dropped);
         }
     }
+    limitErrors(errors, dropped, where.file());
 }
 
 ManeuverTiming effectiveTiming(const ManeuverTiming& base, const StepOptions& o)
@@ -187,42 +199,50 @@ std::string writeScriptJson(const Script& s, bool asShape)
 
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line)
+// The fields of a line, trimmed of spaces and tabs; views into the text, so a line costs no
+// allocation once `out` has grown to its number of fields.
+void splitCsv(std::string_view line, std::vector<std::string_view>& out)
 {
-    std::vector<std::string> out;
-    std::string cur;
-    for (char ch : line) {
-        if (ch == ',') {
-            out.push_back(cur);
-            cur.clear();
-        } else if (ch != '\r')
-            cur += ch;
+    out.clear();
+    for (;;) {
+        const std::size_t comma = line.find(',');
+        std::string_view f = line.substr(0, comma);
+        const auto b = f.find_first_not_of(" \t\r");
+        const auto e = f.find_last_not_of(" \t\r");
+        out.push_back(b == std::string_view::npos ? std::string_view() : f.substr(b, e - b + 1));
+        if (comma == std::string_view::npos) return;
+        line.remove_prefix(comma + 1);
     }
-    out.push_back(cur);
-    for (auto& f : out) {
-        const auto b = f.find_first_not_of(" \t");
-        const auto e = f.find_last_not_of(" \t");
-        f = b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
-    }
-    return out;
 }
 
-std::optional<long> wholeNumber(const std::string& s)
+// strtod on a field (it wants the terminating zero): whether the whole field is a number.
+std::optional<double> numberIn(std::string_view s)
 {
     if (s.empty()) return std::nullopt;
+    char small[64];
+    std::string large;
+    const char* c = small;
+    if (s.size() < sizeof small) {
+        s.copy(small, s.size());
+        small[s.size()] = '\0';
+    } else {
+        large.assign(s);
+        c = large.c_str();
+    }
     char* end = nullptr;
-    const double d = std::strtod(s.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(d) || std::floor(d) != d || std::fabs(d) > 2e9) return std::nullopt;
-    return static_cast<long>(d);
+    const double d = std::strtod(c, &end);
+    if (*end != '\0') return std::nullopt;
+    return d;
 }
 
-bool isNumber(const std::string& s)
+std::optional<long> wholeNumber(std::string_view s)
 {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    std::strtod(s.c_str(), &end);
-    return *end == '\0';
+    const auto d = numberIn(s);
+    if (!d || !std::isfinite(*d) || std::floor(*d) != *d || std::fabs(*d) > 2e9) return std::nullopt;
+    return static_cast<long>(*d);
 }
+
+bool isNumber(std::string_view s) { return numberIn(s).has_value(); }
 
 } // namespace
 
@@ -231,13 +251,20 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
     LoadResult out;
     Script s;
     CubePlaces where(file, false);
-    std::istringstream in{std::string(json::withoutByteOrderMark(text))};
-    std::string line;
+    // Lines are read in place: a string stream would hold a copy of the text.
+    std::string_view rest = json::withoutByteOrderMark(text);
+    std::string_view line;
+    std::vector<std::string_view> f;
     int lineNo = 0;
     bool spoc = false;
     bool headerSeen = false;
     int dataLines = 0;
+    std::size_t dropped = 0;
     auto err = [&](int col, const std::string& field, const char* textMsg, std::vector<std::string> args) {
+        if (out.errors.size() >= kMaxErrorsPerFile) {
+            ++dropped;
+            return;
+        }
         Location l;
         l.file = file;
         l.line = lineNo;
@@ -245,11 +272,15 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
         l.field = field;
         out.errors.push_back({l, {textMsg, std::move(args)}});
     };
-    while (std::getline(in, line)) {
+    while (!rest.empty()) {
+        const std::size_t newline = rest.find('\n');
+        line = rest.substr(0, newline);
+        rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
         ++lineNo;
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
-            continue;
-        const auto f = splitCsv(line);
+        const std::size_t firstChar = line.find_first_not_of(" \t\r");
+        if (firstChar == std::string_view::npos || line[firstChar] == '#') continue;
+        if (line.back() == '\r') line.remove_suffix(1);
+        splitCsv(line, f);
         if (!headerSeen && dataLines == 0 && !isNumber(f[0])) {
             headerSeen = true;
             if (f.size() >= 5 && f[0] == "index" && f[1] == "x" && f[2] == "y" && f[3] == "z" && f[4] == "type")
@@ -257,7 +288,7 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             else if (!(f.size() >= 3 && f[0] == "x" && f[1] == "y" && f[2] == "z"))
                 err(1, "header",
                     EVMC_MSG("unknown CSV header \"%1\" (expected \"index,x,y,z,type\" or \"x,y,z[,r,g,b,alpha]\")"),
-                    {line});
+                    {std::string(line)});
             continue;
         }
         ++dataLines;
@@ -277,7 +308,7 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             auto v = wholeNumber(f[first + a]);
             if (!v || std::abs(*v) > kMaxCoordinate) {
                 err(static_cast<int>(first + a + 1), names[a], EVMC_MSG("\"%1\" is not a whole number within +-%2"),
-                    {f[first + a], std::to_string(kMaxCoordinate)});
+                    {std::string(f[first + a]), std::to_string(kMaxCoordinate)});
                 good = false;
             } else
                 c.cell[a] = static_cast<int>(*v);
@@ -286,13 +317,13 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             auto idx = wholeNumber(f[0]);
             if (!idx || *idx < 0 || *idx >= kMaxCubeIdInLattice) {
                 err(1, "index", EVMC_MSG("\"%1\" is not a cube index (0..%2)"),
-                    {f[0], std::to_string(kMaxCubeIdInLattice - 1)});
+                    {std::string(f[0]), std::to_string(kMaxCubeIdInLattice - 1)});
                 good = false;
             } else
                 c.id = static_cast<int>(*idx) + 1;
             auto type = wholeNumber(f[4]);
             if (!type || *type < 0 || *type > 1000) {
-                err(5, "type", EVMC_MSG("\"%1\" is not a cube type (0..1000)"), {f[4]});
+                err(5, "type", EVMC_MSG("\"%1\" is not a cube type (0..1000)"), {std::string(f[4])});
                 good = false;
             } else
                 c.type = static_cast<int>(*type);
@@ -300,7 +331,7 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             c.id = dataLines;
             for (std::size_t k = 3; k < f.size(); ++k)
                 if (!isNumber(f[k])) {
-                    err(static_cast<int>(k + 1), "colour", EVMC_MSG("\"%1\" is not a number"), {f[k]});
+                    err(static_cast<int>(k + 1), "colour", EVMC_MSG("\"%1\" is not a number"), {std::string(f[k])});
                     good = false;
                 }
         }
@@ -309,6 +340,11 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             where.add(lineNo, 0, s.cubes.size() - 1);
         }
     }
+    limitErrors(out.errors, dropped, file);
+    // The vectors grew by doubling: their spare room would stay allocated through the checks, which
+    // need the most memory of the load.
+    s.cubes.shrink_to_fit();
+    where.shrinkToFit();
     if (out.errors.empty()) validateConfiguration(s.cubes, where, out.errors);
     if (out.errors.empty()) out.script = std::move(s);
     return out;

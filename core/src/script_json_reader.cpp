@@ -25,7 +25,7 @@ public:
     }
     void error(const json::Value& v, const std::string& field, const char* text, std::vector<std::string> args = {})
     {
-        errors_.push_back({at(v, field), {text, std::move(args)}});
+        addError(errors_, {at(v, field), {text, std::move(args)}}, dropped_);
     }
 
     // Reports keys outside `allowed` and keys given twice.
@@ -94,10 +94,12 @@ public:
     }
 
     const std::string& file() const { return file_; }
+    std::size_t dropped() const { return dropped_; } // errors past kMaxErrorsPerFile
 
 private:
     std::string file_;
     std::vector<Diagnostic>& errors_;
+    std::size_t dropped_ = 0;
 };
 
 void readPhaseTiming(JsonReader& r, const json::Value& v, const std::string& field, double& launch, double& travel,
@@ -276,6 +278,7 @@ struct ScriptJsonReader::State {
     {
         LoadResult out;
         const json::Value* doc = &object;
+        std::size_t unresolvedDropped = 0;
         JsonReader r(file, out.errors);
         if (!r.expect(*doc, "", json::Type::Object)) return out;
         r.checkKeys(*doc, "", {"format", "version", "name", "description", "cubes", "timing", "maneuvers"});
@@ -336,11 +339,14 @@ struct ScriptJsonReader::State {
                 collectKnown();
                 for (const auto& [id, where] : unresolved)
                     if (!known.empty() && !isKnown(id))
-                        maneuverErrors.push_back(
-                            {where, {EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(id)}}});
+                        addError(maneuverErrors,
+                                 {where, {EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(id)}}},
+                                 unresolvedDropped);
                 out.errors.insert(out.errors.end(), maneuverErrors.begin(), maneuverErrors.end());
             }
         }
+        limitErrors(out.errors, r.dropped() + cubeReader.dropped() + maneuverReader.dropped() + unresolvedDropped,
+                    file);
         if (out.errors.empty()) out.script = std::move(s);
         return out;
     }

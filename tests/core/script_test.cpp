@@ -363,3 +363,62 @@ TEST(Script, StreamedCubesKeepTheErrorsAndTheirOrder)
     ASSERT_EQ(broken.errors.size(), 1u);
     EXPECT_NE(firstError(broken).find("broken.json:1:80: not valid JSON"), std::string::npos) << firstError(broken);
 }
+
+TEST(Json, StreamedPathsReachIntoObjects)
+{
+    json::ParseError e;
+    std::vector<std::string> seen;
+    const auto v = json::parse(
+        R"({"script": {"cubes": [1, 2], "x": [3]}, "cubes": [4], "o": {"script": {"cubes": [5]}}})", e,
+        {"script.cubes", "cubes"}, [&](std::string_view path, std::size_t k, const json::Value& element) {
+            seen.push_back(std::string(path) + "[" + std::to_string(k) + "]@" + std::to_string(element.column));
+        });
+    ASSERT_TRUE(v) << e.what;
+    EXPECT_EQ(seen, (std::vector<std::string>{"script.cubes[0]@23", "script.cubes[1]@26", "cubes[0]@51"}));
+    EXPECT_TRUE(v->get("script")->get("cubes")->array.empty());
+    EXPECT_EQ(v->get("script")->line, 1);
+    EXPECT_EQ(v->get("script")->column, 12);
+    EXPECT_EQ(v->get("script")->get("x")->array.size(), 1u);
+    EXPECT_EQ(v->get("o")->get("script")->get("cubes")->array.size(), 1u);
+}
+
+// Fields are views into the text: padding, carriage returns and comments as before.
+TEST(Script, CsvFieldsArePaddedAndCarriageReturnsIgnored)
+{
+    const auto r =
+        parseShapeCsv("\xEF\xBB\xBFx,y,z\r\n 0 ,\t0, 0 \r\n# a comment\r\n\r\n+1,0,0,1, 2 ,3\r\n1,1,0", "crlf.csv");
+    ASSERT_TRUE(r.ok()) << firstError(r);
+    ASSERT_EQ(r.script->cubes.size(), 3u);
+    EXPECT_EQ(r.script->cubes[1].cell, (Vec3i{1, 0, 0}));
+    EXPECT_EQ(r.script->cubes[2].cell, (Vec3i{1, 1, 0}));
+    const auto bad = parseShapeCsv("x,y,z\r\n0,0,0\r\n1,0,q \r\n", "bad.csv");
+    EXPECT_EQ(firstError(bad), "bad.csv:3:3: z: \"q\" is not a whole number within +-1000000");
+    EXPECT_EQ(
+        firstError(parseShapeCsv("x,y,w\r\n", "h.csv")),
+        "h.csv:1:1: header: unknown CSV header \"x,y,w\" (expected \"index,x,y,z,type\" or \"x,y,z[,r,g,b,alpha]\")");
+}
+
+// A file of many bad lines keeps the first kMaxErrorsPerFile errors and counts the others: before,
+// 16 MB of such lines took 1.2 GB of messages.
+TEST(Script, ErrorsOfAFileAreCappedAndCounted)
+{
+    std::string csv = "x,y,z\n";
+    for (int k = 0; k < 10000; ++k) csv += "a,b,c\n"; // three errors a line
+    const auto r = parseShapeCsv(csv, "many.csv");
+    ASSERT_EQ(r.errors.size(), kMaxErrorsPerFile + 1);
+    EXPECT_EQ(r.errors[0].format(), "many.csv:2:1: x: \"a\" is not a whole number within +-1000000");
+    EXPECT_EQ(r.errors.back().format(), "many.csv: further errors not shown: 29900");
+
+    std::string json = R"({"format": "evmc-shape", "version": 1, "cubes": [)";
+    for (int k = 0; k < 500; ++k) json += std::string(k ? ", " : "") + R"({"id": 0, "cell": [0, 0, 0]})";
+    const auto j = parseScriptJson(json + "]}", "many.json");
+    ASSERT_EQ(j.errors.size(), kMaxErrorsPerFile + 1);
+    EXPECT_EQ(j.errors.back().format(), "many.json: further errors not shown: 400");
+
+    // The checks of a whole configuration too (here: 300 cubes in one cell).
+    std::string same = "x,y,z\n";
+    for (int k = 0; k < 301; ++k) same += "0,0,0\n";
+    const auto s = parseShapeCsv(same, "same.csv");
+    ASSERT_EQ(s.errors.size(), kMaxErrorsPerFile + 1);
+    EXPECT_EQ(s.errors.back().format(), "same.csv: further errors not shown: 200");
+}

@@ -170,6 +170,7 @@ ProjectLoad readProject(const std::string& text, const std::string& file, bool& 
         else
             p.next_step = static_cast<int>(n->number);
     }
+    core::limitErrors(out.errors, 0, file);
     if (!out.errors.empty() || !embeddedOk) return out;
     p.script = std::move(*s.script);
     p.configuration = c.script->initialLattice();

@@ -40,4 +40,13 @@ struct Diagnostic {
 
 std::string formatLocation(const Location& where);
 
+// A reader keeps at most this many errors of one file and counts the rest: a file of millions of
+// bad lines would otherwise hold a message for each (1.2 GB for 16 MB of CSV lines).
+constexpr std::size_t kMaxErrorsPerFile = 100;
+// Appends `d` unless `errors` holds kMaxErrorsPerFile already; then counts it in `dropped`.
+void addError(std::vector<Diagnostic>& errors, Diagnostic d, std::size_t& dropped);
+// Cuts `errors` to kMaxErrorsPerFile and ends them with one note, naming `file`, of how many more
+// there were: `dropped`, those cut, and the counts of earlier notes (which it replaces).
+void limitErrors(std::vector<Diagnostic>& errors, std::size_t dropped, const std::string& file);
+
 } // namespace evmc::core

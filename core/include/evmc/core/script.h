@@ -87,6 +87,7 @@ public:
     {
         places_.push_back({line, column, static_cast<std::uint32_t>(index)});
     }
+    void shrinkToFit() { places_.shrink_to_fit(); }
     Location operator[](std::size_t k) const; // the file alone past the end
     const std::string& file() const { return file_; }
 
