@@ -34,6 +34,17 @@ Lattice Script::initialLattice() const
     return l;
 }
 
+Location Script::stepLocation(std::size_t k) const
+{
+    Location l;
+    l.file = file;
+    if (k >= steps.size()) return l;
+    l.line = steps[k].where.line;
+    l.column = steps[k].where.column;
+    if (l.line > 0) l.field = "maneuvers[" + std::to_string(k) + "]";
+    return l;
+}
+
 Location CubePlaces::operator[](std::size_t k) const
 {
     Location l;

@@ -223,7 +223,7 @@ struct ScriptJsonReader::State {
         if (!r.expect(mv, field, json::Type::Object)) return;
         r.checkKeys(mv, field, {"cube", "axis", "direction", "pivot", "pause_s", "timing", "comment"});
         ScriptStep step;
-        step.where = r.at(mv, field);
+        step.where = {mv.line, mv.column};
         if (const auto* c = mv.get("cube")) {
             if (auto n = r.integer(*c, field + ".cube", 1, kMaxCubeIdInLattice)) {
                 step.request.cube_id = *n;
@@ -347,6 +347,7 @@ struct ScriptJsonReader::State {
         }
         limitErrors(out.errors, r.dropped() + cubeReader.dropped() + maneuverReader.dropped() + unresolvedDropped,
                     file);
+        s.file = file;
         if (out.errors.empty()) out.script = std::move(s);
         return out;
     }

@@ -53,10 +53,9 @@ void release(void* p) noexcept
 }
 
 // The documented bounds (docs/script-format.md): a load takes at most this many times its file. A
-// maneuver costs more than a cube: each step keeps its place in the file (name and field) for the
-// messages of later checks.
+// project's cubes are in their file twice, with evmc's indentation: its multiple is the smallest.
 constexpr double kMaxTimesInputShape = 8;
-constexpr double kMaxTimesInputScript = 12;
+constexpr double kMaxTimesInputScript = 8;
 constexpr double kMaxTimesInputProject = 5;
 
 std::string shapeJson(int n, int width)

@@ -115,7 +115,7 @@ int runScript(Context& ctx)
     const core::ReplayResult r = core::replay(script);
     QString failureText;
     if (r.failure) {
-        const auto& where = script.steps[r.failed_index].where;
+        const auto where = script.stepLocation(r.failed_index);
         failureText = Text::tr("step %1 (%2, line %3) is illegal: %4")
                           .arg(r.failed_index + 1)
                           .arg(requestText(script.steps[r.failed_index].request))
@@ -254,7 +254,7 @@ int check(Context& ctx)
         const core::Script& s = *r.script;
         const core::ReplayResult rep = core::replay(s, false, /*keep_steps=*/false);
         if (rep.failure) {
-            core::Diagnostic d{s.steps[rep.failed_index].where, rep.failure->message()};
+            core::Diagnostic d{s.stepLocation(rep.failed_index), rep.failure->message()};
             ctx.err << translated(d) << "\n";
             ctx.err << Text::tr("%1: step %2 of %3 is illegal").arg(path).arg(rep.failed_index + 1).arg(s.steps.size())
                     << "\n";

@@ -380,7 +380,7 @@ int simulateCommand(Context& ctx)
         core::Location where;
         where.file = path.toStdString();
         if (r.error_step >= 0 && r.error_step < static_cast<int>(script.steps.size()))
-            where = script.steps[std::size_t(r.error_step)].where;
+            where = script.stepLocation(std::size_t(r.error_step));
         printError(ctx, translated(core::Diagnostic{where, *r.error}));
         return r.illegal_step ? kExitIllegalManeuver : kExitBadInput;
     }

@@ -85,7 +85,7 @@ void addEmbeddedErrors(std::vector<core::Diagnostic>& out, std::vector<core::Dia
 
 // Reads `text` as a project in one pass: the cubes and maneuvers of the embedded script and
 // configuration go to core's readers as the parser meets them, so neither the file's JSON tree nor
-// a copy of an embedded object is ever made (docs/project-format.md, memory). `isProject`: whether
+// a copy of an embedded object is ever made (docs/script-format.md, "Limits"). `isProject`: whether
 // the text is a JSON object whose own "format" is "evmc-project" (a script named "evmc-project" is
 // not one).
 ProjectLoad readProject(const std::string& text, const std::string& file, bool& isProject)

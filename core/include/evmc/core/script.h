@@ -31,7 +31,11 @@ struct ScriptStep {
     double pause_s = 0;  // wait before this maneuver starts
     std::string comment; // the file's free text, kept so that writing the script back loses nothing
     StepOptions options;
-    Location where; // where the step stood in its file (for messages)
+    // Where the step stood in its file, for messages (Script::stepLocation): a Location with the
+    // file's name in each step cost about 150 bytes a step.
+    struct Place {
+        int line = 0, column = 0; // 0 when not read from a file
+    } where;
     bool operator==(const ScriptStep& o) const
     {
         return request == o.request && pause_s == o.pause_s && options == o.options && comment == o.comment;
@@ -47,9 +51,16 @@ struct Script {
     std::vector<Cube> cubes; // the initial configuration
     ManeuverTiming timing;
     std::vector<ScriptStep> steps;
+    std::string file; // the file it was read from, for messages; not part of the script's value
 
     Lattice initialLattice() const; // cubes are valid once parsed
-    bool operator==(const Script&) const = default;
+    // Step `k`'s place: the file, its line and column, the field "maneuvers[k]".
+    Location stepLocation(std::size_t k) const;
+    bool operator==(const Script& o) const
+    {
+        return name == o.name && description == o.description && cubes == o.cubes && timing == o.timing &&
+               steps == o.steps;
+    }
 };
 
 struct LoadResult {
