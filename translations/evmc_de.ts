@@ -3358,6 +3358,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Feld &quot;%1&quot; ist doppelt angegeben</translation>
     </message>
     <message>
+        <source>further errors not shown: %1</source>
+        <translation>weitere Fehler nicht angezeigt: %1</translation>
+    </message>
+    <message>
         <source>expected a %1, found a %2</source>
         <translation>%1 erwartet, %2 gefunden</translation>
     </message>

@@ -3358,6 +3358,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>le champ &quot;%1&quot; est indiqué deux fois</translation>
     </message>
     <message>
+        <source>further errors not shown: %1</source>
+        <translation>autres erreurs non affichées : %1</translation>
+    </message>
+    <message>
         <source>expected a %1, found a %2</source>
         <translation>%1 attendu, %2 trouvé</translation>
     </message>

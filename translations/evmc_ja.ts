@@ -3329,6 +3329,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>フィールド &quot;%1&quot; が 2 回指定されています</translation>
     </message>
     <message>
+        <source>further errors not shown: %1</source>
+        <translation>表示されていないその他のエラー: %1</translation>
+    </message>
+    <message>
         <source>expected a %1, found a %2</source>
         <translation>%1 が必要ですが、%2 が見つかりました</translation>
     </message>

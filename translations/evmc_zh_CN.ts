@@ -3329,6 +3329,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>字段 &quot;%1&quot; 给出了两次</translation>
     </message>
     <message>
+        <source>further errors not shown: %1</source>
+        <translation>未显示的其他错误：%1</translation>
+    </message>
+    <message>
         <source>expected a %1, found a %2</source>
         <translation>应为 %1，实际为 %2</translation>
     </message>
