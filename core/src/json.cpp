@@ -479,6 +479,20 @@ Writer& Writer::null()
     out_ += "null";
     return *this;
 }
+Writer& Writer::written(std::string_view json)
+{
+    while (!json.empty() && json.back() == '\n') json.remove_suffix(1);
+    separate();
+    out_.reserve(out_.size() + json.size() + json.size() / 8);
+    for (const char ch : json) {
+        if (ch == '\n')
+            newline();
+        else
+            out_ += ch;
+    }
+    return *this;
+}
+
 Writer& Writer::value(double d)
 {
     // JSON has no NaN or infinity; null makes a reader that wants a number say so.

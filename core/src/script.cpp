@@ -205,7 +205,7 @@ std::string writeScriptJson(const Script& s, bool asShape)
         w.endArray();
     }
     w.endObject();
-    return w.str();
+    return std::move(w).str();
 }
 
 namespace {

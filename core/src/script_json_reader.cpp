@@ -313,6 +313,9 @@ struct ScriptJsonReader::State {
             r.error(*doc, "cubes", EVMC_MSG("missing field \"%1\""), {"cubes"});
         } else if (r.expect(*cubes, "cubes", json::Type::Array)) {
             out.errors.insert(out.errors.end(), cubeErrors.begin(), cubeErrors.end());
+            // As in parseShapeCsv: no spare room of the grown vectors through the checks.
+            s.cubes.shrink_to_fit();
+            places.shrinkToFit();
             if (out.errors.empty()) validateConfiguration(s.cubes, places, out.errors);
         }
 

@@ -57,6 +57,7 @@ void release(void* p) noexcept
 constexpr double kMaxTimesInputShape = 8;
 constexpr double kMaxTimesInputScript = 8;
 constexpr double kMaxTimesInputProject = 5;
+constexpr double kMaxTimesOutputProject = 4;
 
 std::string shapeJson(int n, int width)
 {
@@ -112,7 +113,7 @@ void measure(benchmark::State& state, const std::string& text, double items, con
 void checkBound(benchmark::State& state, double bound)
 {
     if (state.counters["x_input"] > bound)
-        state.SkipWithError(("the load took " + std::to_string(state.counters["x_input"].value) +
+        state.SkipWithError(("it took " + std::to_string(state.counters["x_input"].value) +
                              " times the file's size, more than documented")
                                 .c_str());
 }
@@ -213,6 +214,20 @@ void BM_LoadProject(benchmark::State& state)
     std::remove(path.c_str());
     checkBound(state, kMaxTimesInputProject);
 }
+
+// Saving (writeProject: File > Save), as a multiple of the text written.
+void BM_WriteProject(benchmark::State& state)
+{
+    const int n = static_cast<int>(state.range(0));
+    const std::string text = projectText(n, 600);
+    const auto loaded = evmc::app::parseProject(text, "bench.evmc");
+    if (!loaded.ok()) state.SkipWithError("load failed");
+    measure(state, text, n, "cube", [&] {
+        const std::string written = evmc::app::writeProject(*loaded.project);
+        if (written != text) state.SkipWithError("the project was written differently");
+    });
+    checkBound(state, kMaxTimesOutputProject);
+}
 #endif
 
 } // namespace
@@ -233,5 +248,6 @@ BENCHMARK(BM_LoadScriptManeuvers)->Arg(100000)->Iterations(3)->Unit(benchmark::k
 // The 16 MiB bound on input files allows about 120,000 cubes in a project as evmc writes it.
 BENCHMARK(BM_Baseline_ProjectJsonTree)->Arg(100000)->Iterations(3)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_LoadProject)->Arg(10000)->Arg(100000)->Iterations(3)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WriteProject)->Arg(100000)->Iterations(3)->Unit(benchmark::kMillisecond);
 #endif
 BENCHMARK_MAIN();

@@ -422,3 +422,18 @@ TEST(Script, ErrorsOfAFileAreCappedAndCounted)
     ASSERT_EQ(s.errors.size(), kMaxErrorsPerFile + 1);
     EXPECT_EQ(s.errors.back().format(), "same.csv: further errors not shown: 200");
 }
+
+// A value written by one Writer nests in another as the same text as writing it there directly.
+TEST(Json, WrittenTextNestsWithTheOuterIndentation)
+{
+    json::Writer inner;
+    inner.beginObject().key("a").beginArray(true).value(1).value(2).endArray().key("b").beginArray();
+    inner.beginObject().key("c").value("x\ny").endObject().endArray().endObject();
+    json::Writer direct;
+    direct.beginObject().key("k").beginObject().key("a").beginArray(true).value(1).value(2).endArray();
+    direct.key("b").beginArray().beginObject().key("c").value("x\ny").endObject().endArray().endObject();
+    direct.key("n").value(3).endObject();
+    json::Writer nested;
+    nested.beginObject().key("k").written(inner.str()).key("n").value(3).endObject();
+    EXPECT_EQ(std::move(nested).str(), direct.str());
+}

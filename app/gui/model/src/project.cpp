@@ -23,38 +23,6 @@ namespace json = core::json;
 
 namespace {
 
-void writeValue(json::Writer& w, const json::Value& v)
-{
-    switch (v.type) {
-    case json::Type::Null: w.null(); break;
-    case json::Type::Bool: w.value(v.boolean); break;
-    case json::Type::Number:
-        if (v.isInteger() && v.number > -2e9 && v.number < 2e9)
-            w.value(static_cast<int>(v.number));
-        else
-            w.value(v.number);
-        break;
-    case json::Type::String: w.value(std::string_view(v.string)); break;
-    case json::Type::Array: {
-        // Short arrays of numbers (cells) stay on one line, as in script files.
-        bool numbers = v.array.size() <= 3;
-        for (const auto& e : v.array) numbers = numbers && e.type == json::Type::Number;
-        w.beginArray(numbers);
-        for (const auto& e : v.array) writeValue(w, e);
-        w.endArray();
-        break;
-    }
-    case json::Type::Object:
-        w.beginObject();
-        for (const auto& [k, e] : v.object) {
-            w.key(k);
-            writeValue(w, e);
-        }
-        w.endObject();
-        break;
-    }
-}
-
 core::Diagnostic error(const std::string& file, const json::Value* v, const std::string& field, const char* text,
                        std::vector<std::string> args = {})
 {
@@ -188,24 +156,29 @@ ProjectLoad parseProject(const std::string& text, const std::string& file)
 
 std::string writeProject(const Project& p)
 {
-    core::Script shape;
-    shape.cubes = p.configuration.cubes();
-    json::ParseError pe;
-    // core writes the embedded objects; they are read back as values so that they nest with the
-    // right indentation.
-    const auto script = json::parse(core::writeScriptJson(p.script, false), pe);
-    const auto configuration = json::parse(core::writeScriptJson(shape, true), pe);
+    // core writes the embedded objects; they nest as text (reading them back as values to nest
+    // them took about 1.6 KB a cube), into a text reserved at its final size.
+    std::string configuration;
+    {
+        core::Script shape;
+        shape.cubes = p.configuration.cubes();
+        configuration = core::writeScriptJson(shape, true);
+    }
+    const std::string script = core::writeScriptJson(p.script, false);
     json::Writer w;
+    // Each nested line gains two spaces.
+    w.reserve(configuration.size() + script.size() +
+              2 * static_cast<std::size_t>(std::count(configuration.begin(), configuration.end(), '\n') +
+                                           std::count(script.begin(), script.end(), '\n')) +
+              256);
     w.beginObject();
     w.key("format").value("evmc-project");
     w.key("version").value(kProjectFormatVersion);
-    w.key("configuration");
-    writeValue(w, *configuration);
-    w.key("script");
-    writeValue(w, *script);
+    w.key("configuration").written(configuration);
+    w.key("script").written(script);
     w.key("next_step").value(p.next_step);
     w.endObject();
-    return w.str();
+    return std::move(w).str();
 }
 
 std::optional<std::string> readText(const QString& path)

@@ -67,7 +67,17 @@ public:
     Writer& value(int i);
     Writer& value(bool b);
     Writer& null();
-    std::string str() const { return out_ + "\n"; }
+    // A value another Writer wrote (its str()), nested here with this level's indentation: the
+    // text is copied, never parsed again.
+    Writer& written(std::string_view json);
+    void reserve(std::size_t bytes) { out_.reserve(bytes); }
+    std::string str() const& { return out_ + "\n"; }
+    // The text without a copy, for large documents.
+    std::string str() &&
+    {
+        out_ += '\n';
+        return std::move(out_);
+    }
 
 private:
     void separate();
