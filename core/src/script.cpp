@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <map>
-#include <set>
 #include <sstream>
 
 namespace evmc::core {
@@ -34,6 +32,17 @@ Lattice Script::initialLattice() const
     return l;
 }
 
+Location Script::stepLocation(std::size_t k) const
+{
+    Location l;
+    l.file = file;
+    if (k >= steps.size()) return l;
+    l.line = steps[k].where.line;
+    l.column = steps[k].where.column;
+    if (l.line > 0) l.field = "maneuvers[" + std::to_string(k) + "]";
+    return l;
+}
+
 Location CubePlaces::operator[](std::size_t k) const
 {
     Location l;
@@ -54,6 +63,7 @@ void validateConfiguration(const std::vector<Cube>& cubes, const CubePlaces& whe
         return;
     }
     // The lattice itself finds taken IDs and cells; `fileIndex` maps its cubes back to the file's.
+    std::size_t dropped = 0;
     Lattice lattice;
     lattice.reserve(cubes.size());
     std::vector<std::uint32_t> fileIndex;
@@ -64,30 +74,38 @@ void validateConfiguration(const std::vector<Cube>& cubes, const CubePlaces& whe
     for (std::size_t k = 0; k < cubes.size(); ++k) {
         const Cube& c = cubes[k];
         if (c.id < 1 || c.id > kMaxCubeIdInLattice) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("cube ID %1 is out of range (1..%2)"),
-                               {std::to_string(c.id), std::to_string(kMaxCubeIdInLattice)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("cube ID %1 is out of range (1..%2)"),
+                       {std::to_string(c.id), std::to_string(kMaxCubeIdInLattice)}}},
+                     dropped);
             continue;
         }
         bool bad = false;
         for (int a = 0; a < 3; ++a)
             if (std::abs(c.cell[a]) > kMaxCoordinate) bad = true;
         if (bad) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("cell %1 of cube %2 is out of range (coordinates within +-%3)"),
-                               {toString(c.cell), std::to_string(c.id), std::to_string(kMaxCoordinate)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("cell %1 of cube %2 is out of range (coordinates within +-%3)"),
+                       {toString(c.cell), std::to_string(c.id), std::to_string(kMaxCoordinate)}}},
+                     dropped);
             continue;
         }
         if (const Cube* first = lattice.find(c.id)) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("duplicate cube ID %1 (first used at line %2)"),
-                               {std::to_string(c.id), std::to_string(where[indexOf(first)].line)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("duplicate cube ID %1 (first used at line %2)"),
+                       {std::to_string(c.id), std::to_string(where[indexOf(first)].line)}}},
+                     dropped);
             continue;
         }
         if (const Cube* other = lattice.at(c.cell)) {
-            errors.push_back({where[k],
-                              {EVMC_MSG("cube %1 is in cell %2, which cube %3 already occupies"),
-                               {std::to_string(c.id), toString(c.cell), std::to_string(other->id)}}});
+            addError(errors,
+                     {where[k],
+                      {EVMC_MSG("cube %1 is in cell %2, which cube %3 already occupies"),
+                       {std::to_string(c.id), toString(c.cell), std::to_string(other->id)}}},
+                     dropped);
             continue;
         }
         if (lattice.add(c) == Lattice::AddError::None) fileIndex.push_back(static_cast<std::uint32_t>(k));
@@ -99,346 +117,15 @@ void validateConfiguration(const std::vector<Cube>& cubes, const CubePlaces& whe
             for (std::size_t m = 0; m < comps[n].size() && m < 10; ++m)
                 list += (m ? ", " : "") + std::to_string(comps[n][m]);
             if (comps[n].size() > 10) list += ", ...";
-            errors.push_back({where[indexOf(lattice.find(comps[n][0]))],
-                              {EVMC_MSG("the shape is not face-connected: cubes %1 touch no face of the "
-                                        "largest group (%2 cubes)"),
-                               {list, std::to_string(comps[0].size())}}});
+            addError(errors,
+                     {where[indexOf(lattice.find(comps[n][0]))],
+                      {EVMC_MSG("the shape is not face-connected: cubes %1 touch no face of the "
+                                "largest group (%2 cubes)"),
+                       {list, std::to_string(comps[0].size())}}},
+                     dropped);
         }
     }
-}
-
-namespace {
-
-class JsonReader {
-public:
-    JsonReader(std::string file, std::vector<Diagnostic>& errors) : file_(std::move(file)), errors_(errors) {}
-
-    Location at(const json::Value& v, const std::string& field) const
-    {
-        Location l;
-        l.file = file_;
-        l.line = v.line;
-        l.column = v.column;
-        l.field = field;
-        return l;
-    }
-    void error(const json::Value& v, const std::string& field, const char* text, std::vector<std::string> args = {})
-    {
-        errors_.push_back({at(v, field), {text, std::move(args)}});
-    }
-
-    // Reports keys outside `allowed` and keys given twice.
-    void checkKeys(const json::Value& obj, const std::string& field, std::initializer_list<std::string_view> allowed)
-    {
-        std::set<std::string> seen;
-        for (const auto& [k, v] : obj.object) {
-            const std::string f = field.empty() ? k : field + "." + k;
-            if (std::find(allowed.begin(), allowed.end(), k) == allowed.end()) {
-                std::string list;
-                for (auto a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-                error(v, f, EVMC_MSG("unknown field \"%1\" (expected one of: %2)"), {k, list});
-            }
-            if (!seen.insert(k).second) error(v, f, EVMC_MSG("field \"%1\" is given twice"), {k});
-        }
-    }
-
-    bool expect(const json::Value& v, const std::string& field, json::Type t)
-    {
-        if (v.type == t) return true;
-        error(v, field, EVMC_MSG("expected a %1, found a %2"), {json::typeName(t), json::typeName(v.type)});
-        return false;
-    }
-
-    std::optional<int> integer(const json::Value& v, const std::string& field, long lo, long hi)
-    {
-        if (v.type != json::Type::Number || !v.isInteger()) {
-            error(v, field, EVMC_MSG("expected a whole number, found %1"), {describe(v)});
-            return std::nullopt;
-        }
-        if (v.number < static_cast<double>(lo) || v.number > static_cast<double>(hi)) {
-            error(v, field, EVMC_MSG("%1 is out of range (%2..%3)"),
-                  {describe(v), std::to_string(lo), std::to_string(hi)});
-            return std::nullopt;
-        }
-        return static_cast<int>(v.number);
-    }
-
-    std::optional<double> number(const json::Value& v, const std::string& field, double lo, double hi)
-    {
-        if (v.type != json::Type::Number) {
-            error(v, field, EVMC_MSG("expected a number, found %1"), {describe(v)});
-            return std::nullopt;
-        }
-        if (v.number < lo || v.number > hi) {
-            error(v, field, EVMC_MSG("%1 is out of range (%2..%3)"), {describe(v), shortNumber(lo), shortNumber(hi)});
-            return std::nullopt;
-        }
-        return v.number;
-    }
-
-    static std::string shortNumber(double d)
-    {
-        std::ostringstream s;
-        s << d;
-        return s.str();
-    }
-    static std::string describe(const json::Value& v)
-    {
-        switch (v.type) {
-        case json::Type::Number: return shortNumber(v.number);
-        case json::Type::String: return json::quote(v.string);
-        case json::Type::Bool: return v.boolean ? "true" : "false";
-        default: return json::typeName(v.type);
-        }
-    }
-
-    const std::string& file() const { return file_; }
-
-private:
-    std::string file_;
-    std::vector<Diagnostic>& errors_;
-};
-
-void readPhaseTiming(JsonReader& r, const json::Value& v, const std::string& field, double& launch, double& travel,
-                     double& catch_)
-{
-    if (!r.expect(v, field, json::Type::Object)) return;
-    r.checkKeys(v, field, {"launch_s", "travel_s", "catch_s"});
-    if (const auto* x = v.get("launch_s"))
-        if (auto d = r.number(*x, field + ".launch_s", 0.0, 60.0)) launch = *d;
-    if (const auto* x = v.get("travel_s"))
-        if (auto d = r.number(*x, field + ".travel_s", 0.0, 60.0)) travel = *d;
-    if (const auto* x = v.get("catch_s"))
-        if (auto d = r.number(*x, field + ".catch_s", 0.0, 60.0)) catch_ = *d;
-}
-
-} // namespace
-
-LoadResult parseScriptJson(std::string_view text, const std::string& file)
-{
-    LoadResult out;
-    Script s;
-    // The cubes are read as the parser meets them, each object dropped once read: the memory stays
-    // near the file's size (docs/script-format.md, "Limits"). Their errors wait until the text has
-    // proved to be JSON, and then come in the order of the fields.
-    std::vector<Diagnostic> cubeErrors;
-    CubePlaces places(file, true);
-    JsonReader cubeReader(file, cubeErrors);
-    const auto readCube = [&](std::size_t k, const json::Value& cv) {
-        JsonReader& r = cubeReader;
-        const std::string field = "cubes[" + std::to_string(k) + "]";
-        if (!r.expect(cv, field, json::Type::Object)) return;
-        r.checkKeys(cv, field, {"id", "cell", "orientation", "type"});
-        Cube c;
-        bool good = true;
-        if (const auto* id = cv.get("id")) {
-            if (auto n = r.integer(*id, field + ".id", 1, kMaxCubeIdInLattice))
-                c.id = *n;
-            else
-                good = false;
-        } else {
-            r.error(cv, field, EVMC_MSG("missing field \"%1\""), {"id"});
-            good = false;
-        }
-        if (const auto* cell = cv.get("cell")) {
-            if (cell->type != json::Type::Array || cell->array.size() != 3) {
-                r.error(*cell, field + ".cell", EVMC_MSG("expected [x, y, z] with three whole numbers"));
-                good = false;
-            } else {
-                for (int a = 0; a < 3; ++a) {
-                    if (auto n = r.integer(cell->array[a], field + ".cell[" + std::to_string(a) + "]", -kMaxCoordinate,
-                                           kMaxCoordinate))
-                        c.cell[a] = *n;
-                    else
-                        good = false;
-                }
-            }
-        } else {
-            r.error(cv, field, EVMC_MSG("missing field \"%1\""), {"cell"});
-            good = false;
-        }
-        if (const auto* o = cv.get("orientation")) {
-            if (r.expect(*o, field + ".orientation", json::Type::String)) {
-                if (auto parsed = Orientation::parse(o->string))
-                    c.orientation = *parsed;
-                else {
-                    r.error(*o, field + ".orientation",
-                            EVMC_MSG("\"%1\" is not a rotation of the cube (write the world directions of body X, Y "
-                                     "and Z, e.g. \"+X+Y+Z\" or \"+Y-X+Z\")"),
-                            {o->string});
-                    good = false;
-                }
-            } else
-                good = false;
-        }
-        if (const auto* t = cv.get("type")) {
-            if (auto n = r.integer(*t, field + ".type", 0, 1000))
-                c.type = *n;
-            else
-                good = false;
-        }
-        if (good) {
-            s.cubes.push_back(c);
-            places.add(cv.line, cv.column, k);
-        }
-    };
-    // Maneuvers stream too. When the cubes came first (as evmc writes files) a maneuver's cube is
-    // checked at once, in the order of its fields; otherwise once the cubes are known.
-    std::vector<Diagnostic> maneuverErrors;
-    JsonReader maneuverReader(file, maneuverErrors);
-    std::size_t maneuverCount = 0;
-    std::vector<int> known; // the cubes' IDs, sorted
-    const auto collectKnown = [&] {
-        known.clear();
-        for (const Cube& c : s.cubes) known.push_back(c.id);
-        std::sort(known.begin(), known.end());
-    };
-    const auto isKnown = [&](int id) { return std::binary_search(known.begin(), known.end(), id); };
-    std::vector<std::pair<int, Location>> unresolved;
-    const auto checkKnown = [&](const json::Value& v, const std::string& field, int id) {
-        if (known.empty())
-            unresolved.emplace_back(id, maneuverReader.at(v, field));
-        else if (!isKnown(id))
-            maneuverReader.error(v, field, EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(id)});
-    };
-    const auto readManeuver = [&](std::size_t k, const json::Value& mv) {
-        if (maneuverCount++ == 0) collectKnown();
-        JsonReader& r = maneuverReader;
-        const std::string field = "maneuvers[" + std::to_string(k) + "]";
-        if (!r.expect(mv, field, json::Type::Object)) return;
-        r.checkKeys(mv, field, {"cube", "axis", "direction", "pivot", "pause_s", "timing", "comment"});
-        ScriptStep step;
-        step.where = r.at(mv, field);
-        if (const auto* c = mv.get("cube")) {
-            if (auto n = r.integer(*c, field + ".cube", 1, kMaxCubeIdInLattice)) {
-                step.request.cube_id = *n;
-                checkKnown(*c, field + ".cube", *n);
-            }
-        } else
-            r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"cube"});
-        if (const auto* a = mv.get("axis")) {
-            if (r.expect(*a, field + ".axis", json::Type::String)) {
-                if (auto ax = parseAxis(a->string))
-                    step.request.axis = *ax;
-                else
-                    r.error(*a, field + ".axis", EVMC_MSG("axis \"%1\" is not X, Y or Z"), {a->string});
-            }
-        } else
-            r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"axis"});
-        if (const auto* d = mv.get("direction")) {
-            if (r.expect(*d, field + ".direction", json::Type::String)) {
-                if (auto dir = parseDirection(d->string))
-                    step.request.direction = *dir;
-                else
-                    r.error(*d, field + ".direction", EVMC_MSG("direction \"%1\" is not CW or CCW"), {d->string});
-            }
-        } else
-            r.error(mv, field, EVMC_MSG("missing field \"%1\""), {"direction"});
-        if (const auto* p = mv.get("pivot")) {
-            if (auto n = r.integer(*p, field + ".pivot", 1, kMaxCubeIdInLattice)) {
-                step.request.pivot_id = *n;
-                checkKnown(*p, field + ".pivot", *n);
-            }
-        }
-        if (const auto* p = mv.get("pause_s"))
-            if (auto d = r.number(*p, field + ".pause_s", 0.0, 3600.0)) step.pause_s = *d;
-        if (const auto* t = mv.get("timing")) {
-            const std::string tf = field + ".timing";
-            if (r.expect(*t, tf, json::Type::Object)) {
-                r.checkKeys(*t, tf, {"launch_s", "travel_s", "catch_s", "duty"});
-                if (const auto* x = t->get("launch_s"))
-                    step.options.launch_s = r.number(*x, tf + ".launch_s", 0.0, 60.0);
-                if (const auto* x = t->get("travel_s"))
-                    step.options.travel_s = r.number(*x, tf + ".travel_s", 0.0, 60.0);
-                if (const auto* x = t->get("catch_s")) step.options.catch_s = r.number(*x, tf + ".catch_s", 0.0, 60.0);
-                if (const auto* x = t->get("duty")) step.options.duty = r.integer(*x, tf + ".duty", 0, 255);
-            }
-        }
-        if (const auto* c = mv.get("comment"))
-            if (r.expect(*c, field + ".comment", json::Type::String)) step.comment = c->string;
-        s.steps.push_back(step);
-    };
-    json::ParseError perr;
-    const auto doc = json::parse(text, perr, {"cubes", "maneuvers"},
-                                 [&](std::string_view key, std::size_t k, const json::Value& element) {
-                                     if (key == "cubes")
-                                         readCube(k, element);
-                                     else
-                                         readManeuver(k, element);
-                                 });
-    if (!doc) {
-        Location l;
-        l.file = file;
-        l.line = perr.line;
-        l.column = perr.column;
-        out.errors.push_back({l, {EVMC_MSG("not valid JSON: %1"), {perr.what}}});
-        return out;
-    }
-    JsonReader r(file, out.errors);
-    if (!r.expect(*doc, "", json::Type::Object)) return out;
-    r.checkKeys(*doc, "", {"format", "version", "name", "description", "cubes", "timing", "maneuvers"});
-
-    bool shape = false;
-    if (const auto* f = doc->get("format")) {
-        if (r.expect(*f, "format", json::Type::String)) {
-            if (f->string == "evmc-shape")
-                shape = true;
-            else if (f->string != "evmc-script")
-                r.error(*f, "format", EVMC_MSG("unknown format \"%1\" (expected \"evmc-script\" or \"evmc-shape\")"),
-                        {f->string});
-        }
-    } else {
-        r.error(*doc, "format", EVMC_MSG("missing field \"%1\""), {"format"});
-    }
-    if (const auto* v = doc->get("version")) {
-        if (auto n = r.integer(*v, "version", 1, 1000000); n && *n > kScriptFormatVersion)
-            r.error(*v, "version", EVMC_MSG("format version %1 is newer than this program reads (%2)"),
-                    {std::to_string(*n), std::to_string(kScriptFormatVersion)});
-    } else {
-        r.error(*doc, "version", EVMC_MSG("missing field \"%1\""), {"version"});
-    }
-    if (const auto* v = doc->get("name"))
-        if (r.expect(*v, "name", json::Type::String)) s.name = v->string;
-    if (const auto* v = doc->get("description"))
-        if (r.expect(*v, "description", json::Type::String)) s.description = v->string;
-
-    const auto* cubes = doc->get("cubes");
-    if (!cubes) {
-        r.error(*doc, "cubes", EVMC_MSG("missing field \"%1\""), {"cubes"});
-    } else if (r.expect(*cubes, "cubes", json::Type::Array)) {
-        out.errors.insert(out.errors.end(), cubeErrors.begin(), cubeErrors.end());
-        if (out.errors.empty()) validateConfiguration(s.cubes, places, out.errors);
-    }
-
-    if (const auto* t = doc->get("timing")) {
-        if (r.expect(*t, "timing", json::Type::Object)) {
-            r.checkKeys(*t, "timing", {"pivot", "traversal", "duty"});
-            if (const auto* p = t->get("pivot"))
-                readPhaseTiming(r, *p, "timing.pivot", s.timing.pivot_launch_s, s.timing.pivot_travel_s,
-                                s.timing.pivot_catch_s);
-            if (const auto* p = t->get("traversal"))
-                readPhaseTiming(r, *p, "timing.traversal", s.timing.traversal_launch_s, s.timing.traversal_travel_s,
-                                s.timing.traversal_catch_s);
-            if (const auto* d = t->get("duty"))
-                if (auto n = r.integer(*d, "timing.duty", 0, 255)) s.timing.duty = *n;
-        }
-    }
-
-    if (const auto* ms = doc->get("maneuvers")) {
-        if (shape && maneuverCount > 0)
-            r.error(*ms, "maneuvers", EVMC_MSG("a shape file holds no maneuvers (use \"format\": \"evmc-script\")"));
-        if (r.expect(*ms, "maneuvers", json::Type::Array)) {
-            // Maneuvers met before the cubes are checked against them now.
-            collectKnown();
-            for (const auto& [id, where] : unresolved)
-                if (!known.empty() && !isKnown(id))
-                    maneuverErrors.push_back(
-                        {where, {EVMC_MSG("there is no cube %1 in the configuration"), {std::to_string(id)}}});
-            out.errors.insert(out.errors.end(), maneuverErrors.begin(), maneuverErrors.end());
-        }
-    }
-    if (out.errors.empty()) out.script = std::move(s);
-    return out;
+    limitErrors(errors, dropped, where.file());
 }
 
 ManeuverTiming effectiveTiming(const ManeuverTiming& base, const StepOptions& o)
@@ -516,47 +203,55 @@ std::string writeScriptJson(const Script& s, bool asShape)
         w.endArray();
     }
     w.endObject();
-    return w.str();
+    return std::move(w).str();
 }
 
 namespace {
 
-std::vector<std::string> splitCsv(const std::string& line)
+// The fields of a line, trimmed of spaces and tabs; views into the text, so a line costs no
+// allocation once `out` has grown to its number of fields.
+void splitCsv(std::string_view line, std::vector<std::string_view>& out)
 {
-    std::vector<std::string> out;
-    std::string cur;
-    for (char ch : line) {
-        if (ch == ',') {
-            out.push_back(cur);
-            cur.clear();
-        } else if (ch != '\r')
-            cur += ch;
+    out.clear();
+    for (;;) {
+        const std::size_t comma = line.find(',');
+        std::string_view f = line.substr(0, comma);
+        const auto b = f.find_first_not_of(" \t\r");
+        const auto e = f.find_last_not_of(" \t\r");
+        out.push_back(b == std::string_view::npos ? std::string_view() : f.substr(b, e - b + 1));
+        if (comma == std::string_view::npos) return;
+        line.remove_prefix(comma + 1);
     }
-    out.push_back(cur);
-    for (auto& f : out) {
-        const auto b = f.find_first_not_of(" \t");
-        const auto e = f.find_last_not_of(" \t");
-        f = b == std::string::npos ? std::string() : f.substr(b, e - b + 1);
-    }
-    return out;
 }
 
-std::optional<long> wholeNumber(const std::string& s)
+// strtod on a field (it wants the terminating zero): whether the whole field is a number.
+std::optional<double> numberIn(std::string_view s)
 {
     if (s.empty()) return std::nullopt;
+    char small[64];
+    std::string large;
+    const char* c = small;
+    if (s.size() < sizeof small) {
+        s.copy(small, s.size());
+        small[s.size()] = '\0';
+    } else {
+        large.assign(s);
+        c = large.c_str();
+    }
     char* end = nullptr;
-    const double d = std::strtod(s.c_str(), &end);
-    if (*end != '\0' || !std::isfinite(d) || std::floor(d) != d || std::fabs(d) > 2e9) return std::nullopt;
-    return static_cast<long>(d);
+    const double d = std::strtod(c, &end);
+    if (*end != '\0') return std::nullopt;
+    return d;
 }
 
-bool isNumber(const std::string& s)
+std::optional<long> wholeNumber(std::string_view s)
 {
-    if (s.empty()) return false;
-    char* end = nullptr;
-    std::strtod(s.c_str(), &end);
-    return *end == '\0';
+    const auto d = numberIn(s);
+    if (!d || !std::isfinite(*d) || std::floor(*d) != *d || std::fabs(*d) > 2e9) return std::nullopt;
+    return static_cast<long>(*d);
 }
+
+bool isNumber(std::string_view s) { return numberIn(s).has_value(); }
 
 } // namespace
 
@@ -565,13 +260,20 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
     LoadResult out;
     Script s;
     CubePlaces where(file, false);
-    std::istringstream in{std::string(json::withoutByteOrderMark(text))};
-    std::string line;
+    // Lines are read in place: a string stream would hold a copy of the text.
+    std::string_view rest = json::withoutByteOrderMark(text);
+    std::string_view line;
+    std::vector<std::string_view> f;
     int lineNo = 0;
     bool spoc = false;
     bool headerSeen = false;
     int dataLines = 0;
+    std::size_t dropped = 0;
     auto err = [&](int col, const std::string& field, const char* textMsg, std::vector<std::string> args) {
+        if (out.errors.size() >= kMaxErrorsPerFile) {
+            ++dropped;
+            return;
+        }
         Location l;
         l.file = file;
         l.line = lineNo;
@@ -579,11 +281,15 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
         l.field = field;
         out.errors.push_back({l, {textMsg, std::move(args)}});
     };
-    while (std::getline(in, line)) {
+    while (!rest.empty()) {
+        const std::size_t newline = rest.find('\n');
+        line = rest.substr(0, newline);
+        rest.remove_prefix(newline == std::string_view::npos ? rest.size() : newline + 1);
         ++lineNo;
-        if (line.find_first_not_of(" \t\r") == std::string::npos || line[line.find_first_not_of(" \t")] == '#')
-            continue;
-        const auto f = splitCsv(line);
+        const std::size_t firstChar = line.find_first_not_of(" \t\r");
+        if (firstChar == std::string_view::npos || line[firstChar] == '#') continue;
+        if (line.back() == '\r') line.remove_suffix(1);
+        splitCsv(line, f);
         if (!headerSeen && dataLines == 0 && !isNumber(f[0])) {
             headerSeen = true;
             if (f.size() >= 5 && f[0] == "index" && f[1] == "x" && f[2] == "y" && f[3] == "z" && f[4] == "type")
@@ -591,7 +297,7 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             else if (!(f.size() >= 3 && f[0] == "x" && f[1] == "y" && f[2] == "z"))
                 err(1, "header",
                     EVMC_MSG("unknown CSV header \"%1\" (expected \"index,x,y,z,type\" or \"x,y,z[,r,g,b,alpha]\")"),
-                    {line});
+                    {std::string(line)});
             continue;
         }
         ++dataLines;
@@ -611,7 +317,7 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             auto v = wholeNumber(f[first + a]);
             if (!v || std::abs(*v) > kMaxCoordinate) {
                 err(static_cast<int>(first + a + 1), names[a], EVMC_MSG("\"%1\" is not a whole number within +-%2"),
-                    {f[first + a], std::to_string(kMaxCoordinate)});
+                    {std::string(f[first + a]), std::to_string(kMaxCoordinate)});
                 good = false;
             } else
                 c.cell[a] = static_cast<int>(*v);
@@ -620,13 +326,13 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             auto idx = wholeNumber(f[0]);
             if (!idx || *idx < 0 || *idx >= kMaxCubeIdInLattice) {
                 err(1, "index", EVMC_MSG("\"%1\" is not a cube index (0..%2)"),
-                    {f[0], std::to_string(kMaxCubeIdInLattice - 1)});
+                    {std::string(f[0]), std::to_string(kMaxCubeIdInLattice - 1)});
                 good = false;
             } else
                 c.id = static_cast<int>(*idx) + 1;
             auto type = wholeNumber(f[4]);
             if (!type || *type < 0 || *type > 1000) {
-                err(5, "type", EVMC_MSG("\"%1\" is not a cube type (0..1000)"), {f[4]});
+                err(5, "type", EVMC_MSG("\"%1\" is not a cube type (0..1000)"), {std::string(f[4])});
                 good = false;
             } else
                 c.type = static_cast<int>(*type);
@@ -634,7 +340,7 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             c.id = dataLines;
             for (std::size_t k = 3; k < f.size(); ++k)
                 if (!isNumber(f[k])) {
-                    err(static_cast<int>(k + 1), "colour", EVMC_MSG("\"%1\" is not a number"), {f[k]});
+                    err(static_cast<int>(k + 1), "colour", EVMC_MSG("\"%1\" is not a number"), {std::string(f[k])});
                     good = false;
                 }
         }
@@ -643,6 +349,11 @@ LoadResult parseShapeCsv(std::string_view text, const std::string& file)
             where.add(lineNo, 0, s.cubes.size() - 1);
         }
     }
+    limitErrors(out.errors, dropped, file);
+    // The vectors grew by doubling: their spare room would stay allocated through the checks, which
+    // need the most memory of the load.
+    s.cubes.shrink_to_fit();
+    where.shrinkToFit();
     if (out.errors.empty()) validateConfiguration(s.cubes, where, out.errors);
     if (out.errors.empty()) out.script = std::move(s);
     return out;
