@@ -177,6 +177,73 @@ TEST(ShortenPlan, MergesACubesTripsAcrossOtherMovesAndKeepsTheEnd)
     EXPECT_GE(shortened, cases / 2) << "the detour went in " << shortened << " of " << cases;
 }
 
+// Cube k of a random shape of n cubes gets type k % 2.
+Lattice typedShape(int n, std::mt19937& rng)
+{
+    Lattice out;
+    int k = 0;
+    const Lattice plain = test::randomShape(n, rng);
+    for (const Cube& c : plain.cubes()) out.add({c.id, c.cell, {}, k++ % 2});
+    return out;
+}
+
+TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsType)
+{
+    // Random typed pairs (two types, so the windows' end cells go to other cubes of a type and the
+    // later steps must follow them): the constructive plan, then its windows re-planned. The
+    // result must replay by core's rules to a configuration with every cube on a cell of its type,
+    // be no longer, and be shorter in at least half of the cases (the trips were chosen one at a time).
+    std::mt19937 rng(44);
+    int cases = 0, shortened = 0;
+    for (int trial = 0; trial < 30 && cases < 8; ++trial) {
+        const Lattice start = typedShape(14, rng);
+        const Lattice shape = typedShape(14, rng);
+        std::vector<Vec3i> cells;
+        for (const Cube& c : start.cubes()) cells.push_back(c.cell);
+        for (const Cube& c : shape.cubes()) cells.push_back(c.cell);
+        Problem p{Grid(cells, 3)};
+        p.want.assign(p.grid.size(), -1);
+        std::vector<int> targetCells;
+        for (const Cube& c : shape.cubes()) {
+            p.want[p.grid.index(c.cell)] = c.type;
+            targetCells.push_back(p.grid.index(c.cell));
+        }
+        for (std::size_t s = 0; s < start.size(); ++s) {
+            const Cube& c = start.cubes()[s];
+            p.grid.set(p.grid.index(c.cell), static_cast<int>(s));
+            p.cellOf.push_back(p.grid.index(c.cell));
+            p.typeOf.push_back(c.type);
+            p.idOf.push_back(c.id);
+        }
+        p.computeDepth(targetCells);
+        PlanOptions o;
+        Watch watch(o, static_cast<int>(start.size()));
+        Problem built = p;
+        std::vector<Step> steps;
+        bool capped = false;
+        ConstructiveSettings settings;
+        settings.seed = static_cast<unsigned>(trial + 1);
+        ASSERT_TRUE(constructive(built, settings, watch, steps, capped));
+        if (built.countMatched() != static_cast<int>(start.size())) continue;
+        ++cases;
+        std::vector<Step> shorter = steps;
+        const int dropped = replanWindows(p, shorter, watch.cpu() + 10.0, watch);
+        EXPECT_EQ(dropped, static_cast<int>(steps.size()) - static_cast<int>(shorter.size()));
+        EXPECT_LE(shorter.size(), steps.size());
+        PlanResult r;
+        r.steps = requestsOf(p, shorter);
+        r.placed_target = targetFromLattice(shape);
+        const std::optional<Lattice> after = replayed(start, r.steps);
+        ASSERT_TRUE(after.has_value()) << "trial " << trial;
+        r.final = *after;
+        r.matched = countMatched(*after, r.placed_target, true);
+        EXPECT_EQ(test::checkPlan(start, r, true), "") << "trial " << trial;
+        shortened += shorter.size() < steps.size();
+    }
+    EXPECT_GE(cases, 5);
+    EXPECT_GE(shortened, cases / 2) << "windows shortened only " << shortened << " of " << cases << " plans";
+}
+
 TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
 {
     // Test problems with the held-out problem's traits: ten types, hollows inside the target

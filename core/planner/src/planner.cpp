@@ -465,15 +465,17 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
 
 namespace {
 
+// randomTies: every attempt breaks ties at random (restarts), not only the later ones.
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear);
+                    bool mayClear, bool randomTies = false);
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
 // cleared region with every cube as supply. Cubes left on target cells from the start otherwise
 // wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
 std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed,
-                                         const PlanOptions& options, double clear_s, double build_s)
+                                         const PlanOptions& options, double clear_s, double build_s,
+                                         bool randomTies = false)
 {
     const std::vector<TargetCell> shape = clearedShape(start, placed);
     if (shape.empty()) return std::nullopt;
@@ -482,7 +484,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     o.use_types = false;
     o.search_max_cubes = 0;
     o.time_s = clear_s;
-    const PlanResult first = planOnce(start, shape, o, false);
+    const PlanResult first = planOnce(start, shape, o, false, randomTies);
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
     o.time_s = build_s;
@@ -490,7 +492,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o, false);
+    PlanResult second = planOnce(first.final, placed, o, false, randomTies);
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
     return second;
@@ -527,7 +529,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear)
+                    bool mayClear, bool randomTies)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -640,27 +642,31 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     base.computeDepth(targetCells);
 
     const bool small = r.total <= options.search_max_cubes;
-    Solver solver{options, watch, small};
-    // The whole budget is processor time; building may use all of it but the share kept for
-    // clearing the target first (a generous budget, 100 s and more: an eighth, at most half a
-    // minute, to clear and a quarter, at most a minute, to build), and that share goes back to
-    // shortening when the first attempts reach the target.
+    Solver solver{options, watch, small, randomTies};
+    // The whole budget is processor time. With a generous budget (100 s and more) the attempts
+    // get a sixth of it first; then, if they did not reach the target, the target is cleared
+    // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a
+    // minute, to build); what is left goes to shortening and, for a plan that came from clearing,
+    // to clearing again with other random choices. Without clearing, building may use it all.
     const double budget = options.time_s;
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
     const bool clearing = mayClear && !small && budget >= 100;
-    Attempt best = solver.solve(base, 0, budget - (clearing ? clear_s + build_s : 0.0));
+    // Clearing with its two phases' shares of `left` (in proportion when less is left).
+    auto clearOnce = [&](const PlanOptions& o, bool random) {
+        const double share = std::min(std::max(0.0, budget - watch.cpu()), clear_s + build_s);
+        return clearTheTarget(start, r.placed_target, o, share * clear_s / (clear_s + build_s),
+                              share * build_s / (clear_s + build_s), random);
+    };
+    Attempt best = solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
-        // What the attempts before left goes to both phases in the same proportion.
-        const double left = std::max(0.0, budget - watch.cpu());
-        cleared = clearTheTarget(start, r.placed_target, options, left * clear_s / (clear_s + build_s),
-                                 left * build_s / (clear_s + build_s));
+        cleared = clearOnce(options, false);
         cancelled = watch.cancelled();
-        if (!cleared && !cancelled && watch.cpu() < budget) {
-            // Clearing could not be set up: its share goes back to building, with other random
-            // choices than the attempts before.
+        if ((!cleared || cleared->matched < r.total) && !cancelled && watch.cpu() < budget) {
+            // Clearing could not be set up or fell short: the rest goes back to building, with
+            // other random choices than the attempts before.
             PlanOptions more = options;
             more.seed = options.seed + 7919;
             Solver again{more, watch, small};
@@ -677,15 +683,10 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 {base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
         return out;
     };
-    r.steps = toRequests(best.steps);
-    if (cleared && (cleared->matched > best.matched ||
-                    (cleared->matched == best.matched && cleared->steps.size() < best.steps.size()))) {
-        r.steps = cleared->steps;
-        best.matched = cleared->matched;
-        best.capped = cleared->status == PlanStatus::CapReached;
-        r.method = "constructive, target cleared first";
-        // In the planner's own terms for the shortening, when every cell it visits is on this grid.
-        best.steps.clear();
+    // A plan in the planner's own terms for the shortening, when every cell it visits is on this
+    // grid (empty otherwise).
+    auto stepsOf = [&](const std::vector<ManeuverRequest>& requests) {
+        std::vector<Step> out;
         Problem p = base;
         std::vector<int> slotOf;
         for (std::size_t s = 0; s < p.idOf.size(); ++s) {
@@ -693,22 +694,28 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 slotOf.resize(static_cast<std::size_t>(p.idOf[s]) + 1, -1);
             slotOf[static_cast<std::size_t>(p.idOf[s])] = static_cast<int>(s);
         }
-        for (const ManeuverRequest& q : r.steps) {
+        for (const ManeuverRequest& q : requests) {
             const int slot = slotOf[static_cast<std::size_t>(q.cube_id)];
             const int from = p.cellOf[slot];
             const std::uint8_t m =
                 static_cast<std::uint8_t>(axisIndex(q.axis) * 2 + (q.direction == Direction::CW ? 1 : 0));
             bool trav = false;
             const int to = p.grid.legal(from, m, &trav);
-            if (to < 0) {
-                best.steps.clear();
-                break;
-            }
+            if (to < 0) return std::vector<Step>{};
             const Step st{slot, from, to, m, trav};
             p.move(st);
-            best.steps.push_back(st);
+            out.push_back(st);
         }
-        if (best.steps.size() != r.steps.size()) best.steps.clear();
+        return out;
+    };
+    r.steps = toRequests(best.steps);
+    if (cleared && (cleared->matched > best.matched ||
+                    (cleared->matched == best.matched && cleared->steps.size() < best.steps.size()))) {
+        r.steps = cleared->steps;
+        best.matched = cleared->matched;
+        best.capped = cleared->status == PlanStatus::CapReached;
+        r.method = "constructive, target cleared first";
+        best.steps = stepsOf(r.steps);
     }
     // Shortening: whatever building left of the budget, anytime (the best plan so far stands).
     if (mayClear && !cancelled && best.matched == r.total) {
@@ -726,14 +733,33 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     r.method = "search";
             }
             if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
+            // Windows of trips re-planned by the beam search, then runs and merges again on what
+            // that changed. Small cases had the search over the whole plan instead.
+            if (!small && replanWindows(base, best.steps, budget, watch) > 0) {
+                shortenPlan(base, best.steps, budget, watch);
+                r.method += ", windows re-planned";
+            }
             // Anytime: the time left builds other complete plans (other random choices) and
             // shortens each; the shortest stands. Small cases had the search instead.
+            // A plan that came from clearing the target first gets other clearings while their
+            // share of the budget is left (the attempts without clearing did not get there).
+            const bool fromClearing = r.method.find("cleared") != std::string::npos;
             for (unsigned restart = 1; !small && watch.cpu() < budget && !watch.cancelled(); ++restart) {
                 PlanOptions other = options;
                 other.seed = options.seed + 104'729u * restart;
-                Solver again{other, watch, false, true};
-                Attempt next = again.solve(base, 0, budget);
-                if (next.matched != r.total) continue;
+                Attempt next;
+                if (fromClearing && budget - watch.cpu() >= 0.75 * (clear_s + build_s)) {
+                    const std::optional<PlanResult> again = clearOnce(other, true);
+                    // A cancel seen only by the clearing's own plans is seen here too.
+                    if (!watch.poll(r.total, static_cast<int>(best.steps.size()))) break;
+                    if (!again || again->matched != r.total) continue;
+                    next.steps = stepsOf(again->steps);
+                    if (next.steps.size() != again->steps.size()) continue;
+                } else {
+                    Solver again{other, watch, false, true};
+                    next = again.solve(base, 0, budget);
+                    if (next.matched != r.total) continue;
+                }
                 shortenPlan(base, next.steps, budget, watch);
                 if (next.steps.size() < best.steps.size()) {
                     best.steps = std::move(next.steps);

@@ -139,6 +139,12 @@ std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
 
 } // namespace
 
+std::vector<Step> beamTrips(Problem& p, int width, int limitCost, double deadline_cpu_s, Watch& watch)
+{
+    Beam beam(p, watch);
+    return beam.run(width, limitCost, deadline_cpu_s);
+}
+
 bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch)
 {
     auto costOf = [](const std::vector<Step>& s) {

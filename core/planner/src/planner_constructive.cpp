@@ -162,72 +162,14 @@ private:
     int epoch_ = 0;
     int maxType_ = 0;
     bool capped_ = false;
-    std::vector<char> keep_; // peelOrder(): per target cell, whether its cube is in place already
 };
 
 void Constructive::peelOrder()
 {
-    // Take the target apart on its own, one cell at a time: a cell may go when it has a legal move
-    // out (by the same rules, the rest of the target as the only cubes) and its leaving keeps the
-    // rest connected; far from the cubes first. Built the other way round, every cell then has a
-    // way in while the cells after it are still open, and the part built so far stays connected.
-    const int n = p_.grid.size();
-    Grid g = p_.grid;
-    std::vector<int> cells;
-    for (int c = 0; c < n; ++c) {
-        if (g.occupied(c)) g.clear(c);
-        if (p_.want[c] >= 0) cells.push_back(c);
-    }
-    std::vector<int> cellOf;
-    // Cells whose cube is already in place are taken apart last, so they come first in the build
-    // order: the build then works round them instead of around a cell it would have to empty.
-    keep_.clear();
-    for (int c : cells) {
-        g.set(c, static_cast<int>(cellOf.size()));
-        cellOf.push_back(c);
-        keep_.push_back(s_.keepPlaced && p_.grid.occupied(c) && p_.matched(p_.grid.at(c)) ? 1 : 0);
-    }
-    // Far from the cubes' centre goes first (built last).
-    Vec3i sum{};
-    for (int c : p_.cellOf) sum += p_.grid.cell(c);
-    const int m = static_cast<int>(p_.cellOf.size());
-    std::vector<long> far(cellOf.size());
-    for (std::size_t k = 0; k < cellOf.size(); ++k) {
-        const Vec3i d = p_.grid.cell(cellOf[k]) * m - sum;
-        far[k] = static_cast<long>(d.x) * d.x + static_cast<long>(d.y) * d.y + static_cast<long>(d.z) * d.z;
-        if (s_.seed) far[k] += static_cast<long>(rng_() % static_cast<unsigned>(m * m + 1));
-    }
-    const int total = static_cast<int>(cellOf.size());
-    std::vector<int> rest(total); // rest[k]: index into cellOf of the k-th remaining cell
-    for (int k = 0; k < total; ++k) rest[k] = k;
-    std::vector<int> restCells;
-    for (int peeled = 0; peeled < total; ++peeled) {
-        restCells.clear();
-        for (std::size_t k = 0; k < rest.size(); ++k) {
-            restCells.push_back(cellOf[rest[k]]);
-            g.set(cellOf[rest[k]], static_cast<int>(k));
-        }
-        const std::vector<char> art = articulationPoints(g, restCells);
-        int pick = -1;
-        bool pickFree = false, pickKeep = false;
-        for (std::size_t k = 0; k < rest.size(); ++k) {
-            if (art[k]) continue;
-            bool free = false;
-            for (int mv = 0; mv < 6 && !free; ++mv) free = g.legal(restCells[k], mv) >= 0;
-            const bool keep = keep_[rest[k]] != 0;
-            if (pick < 0 || (free && !pickFree) ||
-                (free == pickFree && ((pickKeep && !keep) || (keep == pickKeep && far[rest[k]] > far[rest[pick]])))) {
-                pick = static_cast<int>(k);
-                pickFree = free;
-                pickKeep = keep;
-            }
-        }
-        if (pick < 0) pick = 0; // a connected rest always has a cell that is no articulation point
-        rank_[restCells[pick]] = peeled;
-        g.clear(restCells[pick]);
-        rest.erase(rest.begin() + pick);
-    }
-    maxRank_ = total - 1;
+    rank_ = peelRanks(p_, s_.keepPlaced, s_.seed ? &rng_ : nullptr);
+    maxRank_ = 0;
+    for (int c = 0; c < p_.grid.size(); ++c)
+        if (p_.want[c] >= 0) maxRank_ = std::max(maxRank_, rank_[c]);
 }
 
 int Constructive::openAxes(int cell, int filled) const

@@ -73,6 +73,11 @@ struct ConstructiveSettings {
 
 // Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells
 // whether the move cap stopped it.
+// The build order "the reverse of taking the target apart" (ConstructiveSettings::order 7): per
+// flat target cell the step at which it is taken apart (built in the reverse order); other cells
+// keep their depth. keepPlaced takes the cells whose cube is in place last; rng jitters the order.
+std::vector<int> peelRanks(const Problem& p, bool keepPlaced, std::mt19937* rng);
+
 bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);
 
 // Improves `best` (a complete plan for `p`, which is left unchanged) by a bounded best-first search
@@ -81,6 +86,17 @@ bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& 
 
 // The same for small cases by a beam search over whole cube trips (planner_beam.cpp).
 bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);
+
+// The beam search's plan of whole trips for `p` (left unchanged) of width `width`, cheaper than
+// limitCost (moves * kMoveCost + traversals * kTraversalCost); empty when none is found.
+std::vector<Step> beamTrips(Problem& p, int width, int limitCost, double deadline_cpu_s, Watch& watch);
+
+// Re-plans windows of `steps`, a complete legal plan for `p` (left unchanged): the cubes that move
+// within a few consecutive trips go from where the window starts to where it ends by the beam
+// search's trips, in any order and to any of those cells of their type; the later steps move
+// whichever cube now stands where theirs did. Until `deadline_cpu_s`; returns how many maneuvers
+// went (planner_window.cpp).
+int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch);
 
 // Shortens `steps`, a complete legal plan for `p` (left unchanged), until the Watch's processor
 // time passes `deadline_cpu_s` or nothing more is found (planner_shorten.cpp): runs of one cube's
