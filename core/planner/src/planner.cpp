@@ -233,6 +233,9 @@ std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std:
 // target: a bridge.
 // Small cases keep looking for a shorter complete plan until this share of the budget is spent.
 constexpr double kSmallBuildShare = 0.05;
+// Large cases: the share of the time left after the first complete plan that goes to restarts
+// before the windows of the best plan are re-planned.
+constexpr double kRestartShare = 0.5;
 
 struct Solver {
     static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
@@ -733,40 +736,53 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     r.method = "search";
             }
             if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
-            // Windows of trips re-planned by the beam search, then runs and merges again on what
-            // that changed. Small cases had the search over the whole plan instead.
-            if (!small && replanWindows(base, best.steps, budget, watch) > 0) {
-                shortenPlan(base, best.steps, budget, watch);
-                r.method += ", windows re-planned";
-            }
             // Anytime: the time left builds other complete plans (other random choices) and
-            // shortens each; the shortest stands. Small cases had the search instead.
-            // A plan that came from clearing the target first gets other clearings while their
-            // share of the budget is left (the attempts without clearing did not get there).
+            // shortens each; the shortest stands. A plan that came from clearing the target first
+            // gets other clearings while their share of the budget is left (the attempts without
+            // clearing did not get there). Small cases had the search instead.
             const bool fromClearing = r.method.find("cleared") != std::string::npos;
-            for (unsigned restart = 1; !small && watch.cpu() < budget && !watch.cancelled(); ++restart) {
-                PlanOptions other = options;
-                other.seed = options.seed + 104'729u * restart;
-                Attempt next;
-                if (fromClearing && budget - watch.cpu() >= 0.75 * (clear_s + build_s)) {
-                    const std::optional<PlanResult> again = clearOnce(other, true);
-                    // A cancel seen only by the clearing's own plans is seen here too.
-                    if (!watch.poll(r.total, static_cast<int>(best.steps.size()))) break;
-                    if (!again || again->matched != r.total) continue;
-                    next.steps = stepsOf(again->steps);
-                    if (next.steps.size() != again->steps.size()) continue;
-                } else {
-                    Solver again{other, watch, false, true};
-                    next = again.solve(base, 0, budget);
-                    if (next.matched != r.total) continue;
+            unsigned restart = 1;
+            auto windows = [&](std::vector<Step>& steps) {
+                if (small || replanWindows(base, steps, budget, watch) == 0) return false;
+                shortenPlan(base, steps, budget, watch);
+                return true;
+            };
+            // withWindows: a restart's plan near the best one gets its windows re-planned too.
+            auto restarts = [&](double until, bool withWindows) {
+                for (; !small && watch.cpu() < until && !watch.cancelled(); ++restart) {
+                    PlanOptions other = options;
+                    other.seed = options.seed + 104'729u * restart;
+                    Attempt next;
+                    if (fromClearing) {
+                        if (until - watch.cpu() < 0.75 * (clear_s + build_s)) break;
+                        const std::optional<PlanResult> again = clearOnce(other, true);
+                        // A cancel seen only by the clearing's own plans is seen here too.
+                        if (!watch.poll(r.total, static_cast<int>(best.steps.size()))) break;
+                        if (!again || again->matched != r.total) continue;
+                        next.steps = stepsOf(again->steps);
+                        if (next.steps.size() != again->steps.size()) continue;
+                    } else {
+                        Solver again{other, watch, false, true};
+                        next = again.solve(base, 0, budget);
+                        if (next.matched != r.total) continue;
+                    }
+                    shortenPlan(base, next.steps, budget, watch);
+                    const bool windowed =
+                        withWindows && next.steps.size() * 10 < best.steps.size() * 11 && windows(next.steps);
+                    if (next.steps.size() < best.steps.size()) {
+                        best.steps = std::move(next.steps);
+                        if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
+                        if (windowed && r.method.find("windows") == std::string::npos)
+                            r.method += ", windows re-planned";
+                    }
                 }
-                shortenPlan(base, next.steps, budget, watch);
-                if (next.steps.size() < best.steps.size()) {
-                    best.steps = std::move(next.steps);
-                    watch.setBestPlan(static_cast<int>(best.steps.size()));
-                    if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
-                }
-            }
+            };
+            // Half of what is left for restarts, then the best plan's windows of trips re-planned
+            // by the beam search (runs and merges again on what that changed), then restarts
+            // again with whatever the windows leave.
+            restarts(watch.cpu() + (budget - watch.cpu()) * kRestartShare, false);
+            if (windows(best.steps)) r.method += ", windows re-planned";
+            restarts(budget, true);
             r.steps = toRequests(best.steps);
         }
         if (budget > watch.cpu()) dropRoundTrips(start, r.steps, budget - watch.cpu(), options.cancel);

@@ -47,6 +47,11 @@ public:
     bool cancelled() const { return cancelled_; }
     // The length of the best complete plan so far, for the progress reports.
     void setBestPlan(int maneuvers) { bestPlan_ = maneuvers; }
+    // A complete plan of this length exists (a restart's plan being shortened may be longer).
+    void offerPlan(int maneuvers)
+    {
+        if (bestPlan_ == 0 || maneuvers < bestPlan_) bestPlan_ = maneuvers;
+    }
 
 private:
     const PlanOptions& options_;

@@ -201,7 +201,7 @@ bool Shortener::merges(std::vector<Step>& steps)
             next.insert(next.end(), steps.begin() + static_cast<std::ptrdiff_t>(e2), steps.end());
             steps = std::move(next);
             changed = true;
-            watch_.setBestPlan(static_cast<int>(steps.size()));
+            watch_.offerPlan(static_cast<int>(steps.size()));
             --k; // look at step k again: it is another now (k > 0 or the loop's unsigned wrap-around returns to 0)
             continue;
         }
@@ -216,10 +216,10 @@ int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_
 {
     const std::size_t before = steps.size();
     Shortener s(p, watch, deadline_cpu_s);
-    watch.setBestPlan(static_cast<int>(steps.size()));
+    watch.offerPlan(static_cast<int>(steps.size()));
     for (bool any = true; any && !s.timeUp();) {
         any = s.runs(steps);
-        watch.setBestPlan(static_cast<int>(steps.size()));
+        watch.offerPlan(static_cast<int>(steps.size()));
         if (s.timeUp()) break;
         any = s.merges(steps) || any;
     }

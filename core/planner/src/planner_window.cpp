@@ -22,17 +22,20 @@ int costOf(const Step* a, const Step* b)
     return c;
 }
 
-// Beam widths and window lengths (trips), smallest first: a wider window finds more, at a cost.
-constexpr int kWindowTrips[] = {6, 10, 16};
-constexpr int kWidth = 24;
-// Windows whose cubes are more than this are left alone (the beam's work grows with them).
-constexpr std::size_t kMaxWindowCubes = 14;
-// A window's share of processor time.
-constexpr double kWindowBudget_s = 2.0;
+// Rounds of window lengths (trips) and beam widths, cheapest first: wider windows and beams find
+// more, at a cost. Windows with more cubes than a round's limit are left alone (the beam's work
+// grows with them); each window gets at most a round's processor time.
+struct Round {
+    int trips, width;
+    std::size_t maxCubes;
+    double window_s;
+};
+constexpr Round kRounds[] = {{6, 24, 14, 2.0},  {10, 24, 14, 2.0}, {16, 24, 14, 2.0},
+                             {10, 96, 20, 4.0}, {16, 96, 20, 4.0}, {24, 96, 20, 4.0}};
 
 // One pass over `steps` with windows of `trips` trips starting at trip `offset`; true when some
 // window got shorter.
-bool pass(const Problem& base, std::vector<Step>& steps, int trips, int offset, double deadline, Watch& watch)
+bool pass(const Problem& base, std::vector<Step>& steps, const Round& round, int offset, double deadline, Watch& watch)
 {
     const int n = static_cast<int>(base.cellOf.size());
     std::vector<std::size_t> starts;
@@ -62,6 +65,7 @@ bool pass(const Problem& base, std::vector<Step>& steps, int trips, int offset, 
         }
     };
     copyTo(starts[static_cast<std::size_t>(std::min(offset, tripCount))]);
+    const int trips = round.trips;
     for (int t = offset; t < tripCount; t += trips) {
         const std::size_t a = starts[static_cast<std::size_t>(t)];
         const std::size_t b = starts[static_cast<std::size_t>(std::min(t + trips, tripCount))];
@@ -77,7 +81,7 @@ bool pass(const Problem& base, std::vector<Step>& steps, int trips, int offset, 
             moving[static_cast<std::size_t>(st.slot)] = 1;
             endCell[static_cast<std::size_t>(st.slot)] = st.to;
         }
-        if (cubes.size() >= 2 && cubes.size() <= kMaxWindowCubes) {
+        if (cubes.size() >= 2 && cubes.size() <= round.maxCubes) {
             Problem sub = cur;
             std::fill(sub.want.begin(), sub.want.end(), -1);
             for (int s = 0; s < n; ++s)
@@ -85,7 +89,7 @@ bool pass(const Problem& base, std::vector<Step>& steps, int trips, int offset, 
                     cur.typeOf[s];
             const int limit = costOf(window.data(), window.data() + window.size());
             const std::vector<Step> better =
-                beamTrips(sub, kWidth, limit, std::min(deadline, watch.cpu() + kWindowBudget_s), watch);
+                beamTrips(sub, round.width, limit, std::min(deadline, watch.cpu() + round.window_s), watch);
             if (!better.empty() && costOf(better.data(), better.data() + better.size()) < limit) {
                 for (const Step& st : better) {
                     cur.move(st);
@@ -98,7 +102,7 @@ bool pass(const Problem& base, std::vector<Step>& steps, int trips, int offset, 
                 for (int& l : label) l = remap[static_cast<std::size_t>(l)];
                 pos = b;
                 changed = true;
-                watch.setBestPlan(static_cast<int>(out.size() + (steps.size() - b)));
+                watch.offerPlan(static_cast<int>(out.size() + (steps.size() - b)));
                 continue;
             }
         }
@@ -114,12 +118,12 @@ bool pass(const Problem& base, std::vector<Step>& steps, int trips, int offset, 
 int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch)
 {
     const std::size_t before = steps.size();
-    for (int trips : kWindowTrips) {
+    for (const Round& round : kRounds) {
         // Windows at two offsets, so every pair of neighbouring trips shares a window once; again
         // while they find something.
         for (bool any = true; any && watch.cpu() < deadline_cpu_s && !watch.cancelled();) {
-            any = pass(p, steps, trips, 0, deadline_cpu_s, watch);
-            any = pass(p, steps, trips, trips / 2, deadline_cpu_s, watch) || any;
+            any = pass(p, steps, round, 0, deadline_cpu_s, watch);
+            any = pass(p, steps, round, round.trips / 2, deadline_cpu_s, watch) || any;
         }
     }
     return static_cast<int>(before - steps.size());

@@ -50,10 +50,11 @@ struct PlanOptions {
     // The whole budget, in processor time of the process (std::clock), so plans do not depend on
     // how busy the machine is (the wall time is longer on a busy machine). Shares (docs/planner.md):
     // building a complete plan may use all of it; large cases stop building at the first complete
-    // plan, small ones once 5 % of it is spent; with 100 s or more, an eighth (at most 30 s) and a
-    // quarter (at most 60 s) are kept for clearing the target first, and go back to the others
-    // when not needed. Whatever building leaves goes into shortening the plan (search for small
-    // cases, then merging and re-planning trips), which also ends when it finds nothing more.
+    // plan, small ones once 5 % of it is spent; with 100 s or more the attempts get a sixth first,
+    // then, if they fell short, clearing the target first an eighth (at most 30 s) and a quarter
+    // (at most 60 s), and what that leaves goes back to building. Whatever building leaves goes
+    // into shortening the plan (search for small cases; large ones: restarts, re-planned windows of
+    // trips, merging and re-planning trips), which also ends when it finds nothing more.
     double time_s = 20.0;
     unsigned seed = 1; // tie-breaks of the constructive method (restarts vary it)
     // Called now and then from the planning thread; returning false cancels.
