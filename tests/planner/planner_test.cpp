@@ -394,6 +394,31 @@ TEST(Planner, ProgressCanCancel)
     EXPECT_TRUE(r2.steps.empty());
 }
 
+TEST(Planner, ProgressReportsTheBestPlanSoFarWhileRestartsAndWindowsShortenIt)
+{
+    // A 60-cube pair (large for the search, so restarts and windows shorten it): once there is a
+    // complete plan, the length reported is the best one's and never grows while other plans
+    // are tried and shortened, and the plan returned is no longer than the last one reported.
+    std::mt19937 rng(12);
+    const Lattice a = randomShape(60, rng);
+    const Lattice b = randomShape(60, rng);
+    std::vector<int> reported;
+    PlanOptions o;
+    o.time_s = 3;
+    o.progress = [&](const PlanProgress& p) {
+        if (p.best_plan > 0) reported.push_back(p.best_plan);
+        return true;
+    };
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    ASSERT_TRUE(r.reached());
+    EXPECT_EQ(checkPlan(a, r, false), "");
+    ASSERT_FALSE(reported.empty());
+    EXPECT_LE(reported.front(), r.first_plan);
+    for (std::size_t k = 1; k < reported.size(); ++k) ASSERT_LE(reported[k], reported[k - 1]) << "report " << k;
+    EXPECT_LE(static_cast<int>(r.steps.size()), reported.back());
+    EXPECT_LT(static_cast<int>(r.steps.size()), r.first_plan);
+}
+
 TEST(Planner, ParallelScheduleKeepsDependentManeuversApart)
 {
     const Lattice a = loadShape("resources/shapes/table.json");
