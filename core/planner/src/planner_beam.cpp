@@ -82,9 +82,14 @@ private:
 void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
 {
     std::vector<int> goals;
+    // The search stops once every unfilled cell of the type is reached: on a large grid (windows
+    // of a large plan) the free space around is much larger than the way to a few cells.
+    int open = 0;
+    for (int t : targets_) open += p_.want[t] == p_.typeOf[slot] && !p_.grid.occupied(t);
     trips_.run(p_.grid, p_.cellOf[slot], [&](int cell, int) {
-        if (p_.want[cell] == p_.typeOf[slot]) goals.push_back(cell);
-        return false;
+        if (p_.want[cell] != p_.typeOf[slot]) return false;
+        goals.push_back(cell);
+        return --open == 0;
     });
     for (int goal : goals) {
         BeamState child;
