@@ -12,7 +12,9 @@
 // start, reversed: moves are reversible) with restarts; a backward attempt that falls short is
 // joined to the start by a forward "bridge" plan to where it ended, and a forward one is planned on
 // from where it stopped. Small cases (up to PlanOptions::search_max_cubes) then get a beam search
-// over whole cube trips and a weighted A* over single maneuvers, bounded by the best plan so far.
+// over whole cube trips and a weighted A* over single maneuvers, bounded by the best plan so far;
+// large ones restarts, windows of a few trips re-planned by that beam search, and merges of a
+// cube's trips, with the time left.
 #pragma once
 
 #include "evmc/core/lattice.h"
