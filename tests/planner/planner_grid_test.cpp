@@ -187,6 +187,71 @@ Lattice typedShape(int n, std::mt19937& rng)
     return out;
 }
 
+// The planner's problem from `start` to the cells of `shape`, typed as the cubes are.
+Problem problemFor(const Lattice& start, const Lattice& shape)
+{
+    std::vector<Vec3i> cells;
+    for (const Cube& c : start.cubes()) cells.push_back(c.cell);
+    for (const Cube& c : shape.cubes()) cells.push_back(c.cell);
+    Problem p{Grid(cells, 3)};
+    p.want.assign(p.grid.size(), -1);
+    std::vector<int> targetCells;
+    for (const Cube& c : shape.cubes()) {
+        p.want[p.grid.index(c.cell)] = c.type;
+        targetCells.push_back(p.grid.index(c.cell));
+    }
+    for (std::size_t s = 0; s < start.size(); ++s) {
+        const Cube& c = start.cubes()[s];
+        p.grid.set(p.grid.index(c.cell), static_cast<int>(s));
+        p.cellOf.push_back(p.grid.index(c.cell));
+        p.typeOf.push_back(c.type);
+        p.idOf.push_back(c.id);
+    }
+    p.computeDepth(targetCells);
+    return p;
+}
+
+TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)
+{
+    // A line of 12 cubes onto a 2 x 6 slab over its first half: the cubes on the slab's first
+    // row are in place but the one at x = 2, of another type (its cell is at the slab's far
+    // corner). The kept core is made of cubes in place, connected; the cleared shape keeps them on
+    // their cells and moves the others off the target.
+    Lattice start, shape;
+    for (int x = 0; x < 12; ++x) start.add({x + 1, {x, 0, 0}, {}, x == 2 ? 1 : 0});
+    for (int x = 0; x < 6; ++x)
+        for (int y = 0; y < 2; ++y) shape.add({2 * x + y + 1, {x, y, 0}, {}, x == 5 && y == 1 ? 1 : 0});
+    const Problem p = problemFor(start, shape);
+    const std::vector<int> core = keptCore(p);
+    ASSERT_FALSE(core.empty());
+    std::vector<Vec3i> keep;
+    Lattice kept;
+    for (int c : core) {
+        const Vec3i v = p.grid.cell(c);
+        EXPECT_TRUE(v.y == 0 && v.x != 2) << toString(v) << ": only cubes in place are kept";
+        keep.push_back(v);
+        kept.add({static_cast<int>(keep.size()), v, {}, 0});
+    }
+    EXPECT_TRUE(kept.isConnected());
+    const std::vector<TargetCell> cleared = clearedShape(start, targetFromLattice(shape), keep);
+    ASSERT_EQ(cleared.size(), start.size());
+    Lattice l;
+    std::set<Vec3i> onTarget, keptCells(keep.begin(), keep.end());
+    for (const Cube& c : shape.cubes()) onTarget.insert(c.cell);
+    int keptOnIt = 0;
+    for (const TargetCell& t : cleared) {
+        l.add({static_cast<int>(l.size()) + 1, t.cell, {}, 0});
+        if (onTarget.contains(t.cell)) {
+            EXPECT_TRUE(keptCells.contains(t.cell)) << toString(t.cell) << " is on the target but not kept";
+            ++keptOnIt;
+        }
+    }
+    EXPECT_EQ(keptOnIt, static_cast<int>(keep.size()));
+    EXPECT_TRUE(l.isConnected());
+    // Without the core, nothing stays on the target.
+    for (const TargetCell& t : clearedShape(start, targetFromLattice(shape))) EXPECT_FALSE(onTarget.contains(t.cell));
+}
+
 TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsType)
 {
     // Random typed pairs (two types, so the windows' end cells go to other cubes of a type and the
@@ -198,24 +263,7 @@ TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsTy
     for (int trial = 0; trial < 30 && cases < 8; ++trial) {
         const Lattice start = typedShape(14, rng);
         const Lattice shape = typedShape(14, rng);
-        std::vector<Vec3i> cells;
-        for (const Cube& c : start.cubes()) cells.push_back(c.cell);
-        for (const Cube& c : shape.cubes()) cells.push_back(c.cell);
-        Problem p{Grid(cells, 3)};
-        p.want.assign(p.grid.size(), -1);
-        std::vector<int> targetCells;
-        for (const Cube& c : shape.cubes()) {
-            p.want[p.grid.index(c.cell)] = c.type;
-            targetCells.push_back(p.grid.index(c.cell));
-        }
-        for (std::size_t s = 0; s < start.size(); ++s) {
-            const Cube& c = start.cubes()[s];
-            p.grid.set(p.grid.index(c.cell), static_cast<int>(s));
-            p.cellOf.push_back(p.grid.index(c.cell));
-            p.typeOf.push_back(c.type);
-            p.idOf.push_back(c.id);
-        }
-        p.computeDepth(targetCells);
+        Problem p = problemFor(start, shape);
         PlanOptions o;
         Watch watch(o, static_cast<int>(start.size()));
         Problem built = p;

@@ -295,10 +295,10 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
 // cleared region with every cube as supply. Cubes left on target cells from the start otherwise
 // wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
 std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed,
-                                         const PlanOptions& options, double clear_s, double build_s,
-                                         bool randomTies = false)
+                                         const std::vector<Vec3i>& keep, const PlanOptions& options, double clear_s,
+                                         double build_s, bool randomTies = false)
 {
-    const std::vector<TargetCell> shape = clearedShape(start, placed);
+    const std::vector<TargetCell> shape = clearedShape(start, placed, keep);
     if (shape.empty()) return std::nullopt;
     PlanOptions o = options;
     o.anywhere = false;
@@ -473,10 +473,14 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
     const bool clearing = mayClear && !small && budget >= 100;
+    // The cubes in place that stay while the target is cleared (keptCore()).
+    std::vector<Vec3i> keep;
+    if (clearing)
+        for (int c : keptCore(base)) keep.push_back(base.grid.cell(c));
     // Clearing with its two phases' shares of `left` (in proportion when less is left).
     auto clearOnce = [&](const PlanOptions& o, bool random) {
         const double share = std::min(std::max(0.0, budget - watch.cpu()), clear_s + build_s);
-        return clearTheTarget(start, r.placed_target, o, share * clear_s / (clear_s + build_s),
+        return clearTheTarget(start, r.placed_target, keep, o, share * clear_s / (clear_s + build_s),
                               share * build_s / (clear_s + build_s), random);
     };
     Attempt best = solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);

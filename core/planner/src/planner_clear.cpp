@@ -60,10 +60,14 @@ std::optional<std::vector<Vec3i>> throughFewestTargetCells(const std::set<Vec3i>
 // The cells of the first phase of clearTheTarget(): the start's cells off the target, joined where
 // target cells held them together (the shortest way over cells off the target), filled up with
 // the nearest cells off the target. Empty when that cannot be done.
-std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target)
+std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
+                                     const std::vector<Vec3i>& keep)
 {
+    // The kept cells count as off the target: their cubes stay, the others join them.
+    const std::set<Vec3i> kept(keep.begin(), keep.end());
     std::set<Vec3i> onTarget;
-    for (const TargetCell& t : target) onTarget.insert(t.cell);
+    for (const TargetCell& t : target)
+        if (!kept.contains(t.cell)) onTarget.insert(t.cell);
     std::set<Vec3i> cells;
     for (const Cube& c : start.cubes())
         if (!onTarget.contains(c.cell)) cells.insert(c.cell);

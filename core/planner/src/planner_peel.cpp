@@ -85,4 +85,20 @@ std::vector<int> peelRanks(const Problem& p, bool keepPlaced, std::mt19937* rng)
     return rank;
 }
 
+std::vector<int> keptCore(const Problem& p)
+{
+    // In the peel that takes the cells whose cube is in place last, those taken after every other
+    // cell form a connected part that the build order builds first: their cubes are in no cell's
+    // way. A cell in place taken earlier stands in the way of a cell built after it.
+    const std::vector<int> rank = peelRanks(p, true, nullptr);
+    auto inPlace = [&](int c) { return p.grid.occupied(c) && p.matched(p.grid.at(c)); };
+    int lastOther = -1;
+    for (int c = 0; c < p.grid.size(); ++c)
+        if (p.want[c] >= 0 && !inPlace(c)) lastOther = std::max(lastOther, rank[c]);
+    std::vector<int> out;
+    for (int c = 0; c < p.grid.size(); ++c)
+        if (p.want[c] >= 0 && rank[c] > lastOther) out.push_back(c);
+    return out;
+}
+
 } // namespace evmc::core::planner_detail

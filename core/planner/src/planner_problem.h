@@ -83,6 +83,10 @@ struct ConstructiveSettings {
 // keep their depth. keepPlaced takes the cells whose cube is in place last; rng jitters the order.
 std::vector<int> peelRanks(const Problem& p, bool keepPlaced, std::mt19937* rng);
 
+// The target cells whose cube is in place and may stay while the rest is built: those the peel
+// with keepPlaced takes after every other cell (connected, and built first in that order).
+std::vector<int> keptCore(const Problem& p);
+
 bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);
 
 // Improves `best` (a complete plan for `p`, which is left unchanged) by a bounded best-first search
@@ -113,7 +117,9 @@ int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_
 // the target, pieces joined round the target or, from a hollow the target encloses, through the
 // fewest of its cells, filled up with the nearest cells off the target. Empty when it cannot be
 // formed.
-std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target);
+// The cells of `keep` (cubes in place) stay filled.
+std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
+                                     const std::vector<Vec3i>& keep = {});
 
 // A minimum-cost assignment (the Hungarian method, cubic): for each of `from` the index of its
 // partner in `to` (the same count).
