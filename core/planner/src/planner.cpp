@@ -101,73 +101,6 @@ bool checkWithCore(PlanResult& r, const Lattice& start)
 
 } // namespace
 
-int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, double budget_s,
-                   const std::atomic<bool>* cancel)
-{
-    const std::clock_t began = std::clock();
-    const std::size_t before = steps.size();
-    {
-        Lattice l = start;
-        for (const ManeuverRequest& q : steps) {
-            const Resolution res = resolve(l, q);
-            if (!res.ok()) return 0; // not a legal plan: leave it alone
-            apply(l, *res.maneuver);
-        }
-    }
-    Lattice end = start;
-    for (const ManeuverRequest& q : steps) apply(end, *resolve(end, q).maneuver);
-    auto replays = [&](const std::vector<ManeuverRequest>& candidate) {
-        Lattice l = start;
-        for (const ManeuverRequest& q : candidate) {
-            const Resolution res = resolve(l, q);
-            if (!res.ok()) return false;
-            apply(l, *res.maneuver);
-        }
-        return l == end;
-    };
-    std::vector<std::pair<int, int>> failed; // (first, last) trips already tried in vain
-    for (;;) {
-        if (static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC > budget_s) break;
-        if (cancel && cancel->load(std::memory_order_relaxed)) break;
-        // Where each cube stood before each of its moves.
-        Lattice l = start;
-        std::unordered_map<int, std::unordered_map<Vec3i, int, Vec3iHash>> firstAt; // cube -> cell -> step
-        int bestFirst = -1, bestLast = -1, bestMoves = 0;
-        std::unordered_map<int, int> movesOf;
-        std::vector<int> moveIndex(steps.size());
-        for (std::size_t k = 0; k < steps.size(); ++k) {
-            const int id = steps[k].cube_id;
-            const Resolution res = resolve(l, steps[k]);
-            if (!res.ok()) return 0; // cannot happen: only legal plans get here
-            moveIndex[k] = movesOf[id]++;
-            firstAt[id].emplace(res.maneuver->from, static_cast<int>(k));
-            apply(l, *res.maneuver);
-            const auto it = firstAt[id].find(res.maneuver->to);
-            if (it == firstAt[id].end()) continue;
-            const int moves = moveIndex[k] - moveIndex[it->second] + 1;
-            const std::pair<int, int> trip{it->second, static_cast<int>(k)};
-            if (moves > bestMoves && std::find(failed.begin(), failed.end(), trip) == failed.end()) {
-                bestMoves = moves;
-                bestFirst = trip.first;
-                bestLast = trip.second;
-            }
-        }
-        if (bestFirst < 0) break;
-        const int id = steps[static_cast<std::size_t>(bestFirst)].cube_id;
-        std::vector<ManeuverRequest> candidate;
-        for (int k = 0; k < static_cast<int>(steps.size()); ++k)
-            if (k < bestFirst || k > bestLast || steps[static_cast<std::size_t>(k)].cube_id != id)
-                candidate.push_back(steps[static_cast<std::size_t>(k)]);
-        if (replays(candidate)) {
-            steps = std::move(candidate);
-            failed.clear();
-        } else {
-            failed.push_back({bestFirst, bestLast});
-        }
-    }
-    return static_cast<int>(before - steps.size());
-}
-
 namespace {
 
 struct Attempt {
@@ -233,6 +166,9 @@ std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std:
 // target: a bridge.
 // Small cases keep looking for a shorter complete plan until this share of the budget is spent.
 constexpr double kSmallBuildShare = 0.05;
+// Large cases: the share of the time left after the first complete plan that goes to restarts
+// before the windows of the best plan are re-planned.
+constexpr double kRestartShare = 0.5;
 
 struct Solver {
     static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
@@ -348,141 +284,28 @@ struct Solver {
 
 } // namespace
 
-namespace planner_detail {
-
-// The cells joining `piece` to `main` that cross the fewest cells of `onTarget` (a 0-1
-// breadth-first search: a target cell costs one, any other nothing), the ends left out; nullopt
-// when the search, bounded to a million cells, finds no way.
-std::optional<std::vector<Vec3i>> throughFewestTargetCells(const std::set<Vec3i>& piece, const std::set<Vec3i>& main,
-                                                           const std::set<Vec3i>& onTarget)
-{
-    // Level by level (target cells crossed), breadth-first within a level, so the nearest way
-    // wins and the search does not wander off into the open space around.
-    std::map<Vec3i, int> dist;
-    std::map<Vec3i, Vec3i> parent;
-    std::deque<Vec3i> level, next;
-    for (const Vec3i& c : piece) {
-        dist[c] = 0;
-        parent[c] = c;
-        level.push_back(c);
-    }
-    for (int d = 0; !level.empty(); ++d) {
-        while (!level.empty()) {
-            const Vec3i c = level.front();
-            level.pop_front();
-            if (dist[c] != d) continue;
-            if (main.contains(c)) {
-                std::vector<Vec3i> way;
-                for (Vec3i w = parent[c]; !piece.contains(w); w = parent[w]) way.push_back(w);
-                return way;
-            }
-            for (const Vec3i& f : kFaceDirections) {
-                const Vec3i n = c + f;
-                const int w = onTarget.contains(n) ? 1 : 0;
-                const auto it = dist.find(n);
-                if (it != dist.end() && it->second <= d + w) continue;
-                if (dist.size() >= 1'000'000) return std::nullopt;
-                dist[n] = d + w;
-                parent[n] = c;
-                (w ? next : level).push_back(n);
-            }
-        }
-        std::swap(level, next);
-    }
-    return std::nullopt;
-}
-
-// The cells of the first phase of clearTheTarget(): the start's cells off the target, joined where
-// target cells held them together (the shortest way over cells off the target), filled up with
-// the nearest cells off the target. Empty when that cannot be done.
-std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target)
-{
-    std::set<Vec3i> onTarget;
-    for (const TargetCell& t : target) onTarget.insert(t.cell);
-    std::set<Vec3i> cells;
-    for (const Cube& c : start.cubes())
-        if (!onTarget.contains(c.cell)) cells.insert(c.cell);
-    if (cells.empty() || cells.size() == start.size()) return {};
-    for (;;) {
-        Lattice l;
-        int id = 1;
-        for (const Vec3i& c : cells) l.add({id++, c, {}, 0});
-        const auto pieces = l.components();
-        if (pieces.size() <= 1) break;
-        std::set<Vec3i> main, piece;
-        for (int i : pieces[0]) main.insert(l.find(i)->cell);
-        for (int i : pieces[1]) piece.insert(l.find(i)->cell);
-        std::map<Vec3i, Vec3i> parent;
-        std::deque<Vec3i> queue(piece.begin(), piece.end());
-        for (const Vec3i& c : piece) parent[c] = c;
-        std::optional<Vec3i> hit;
-        while (!queue.empty() && !hit) {
-            const Vec3i c = queue.front();
-            queue.pop_front();
-            for (const Vec3i& d : kFaceDirections) {
-                const Vec3i n = c + d;
-                if (parent.contains(n) || onTarget.contains(n)) continue;
-                parent[n] = c;
-                if (main.contains(n)) {
-                    hit = c;
-                    break;
-                }
-                if (parent.size() < 1'000'000) queue.push_back(n); // bounded: the pieces are near each other
-            }
-        }
-        if (hit) {
-            for (Vec3i c = *hit; !piece.contains(c); c = parent[c]) cells.insert(c);
-        } else if (const auto way = throughFewestTargetCells(piece, main, onTarget)) {
-            // The piece sits in a hollow the target encloses: joined through the target's shell,
-            // whose cells on the way stay filled while the rest is cleared.
-            cells.insert(way->begin(), way->end());
-        } else {
-            return {};
-        }
-        if (cells.size() > start.size()) return {};
-    }
-    std::deque<Vec3i> queue(cells.begin(), cells.end());
-    std::set<Vec3i> seen(cells.begin(), cells.end());
-    while (!queue.empty() && cells.size() < start.size()) {
-        const Vec3i c = queue.front();
-        queue.pop_front();
-        for (const Vec3i& d : kFaceDirections) {
-            const Vec3i n = c + d;
-            if (seen.contains(n) || onTarget.contains(n)) continue;
-            seen.insert(n);
-            if (cells.size() < start.size()) {
-                cells.insert(n);
-                queue.push_back(n);
-            }
-        }
-    }
-    std::vector<TargetCell> out;
-    for (const Vec3i& c : cells) out.push_back({c, 0});
-    return out;
-}
-
-} // namespace planner_detail
-
 namespace {
 
+// randomTies: every attempt breaks ties at random (restarts), not only the later ones.
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear);
+                    bool mayClear, bool randomTies = false);
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
 // cleared region with every cube as supply. Cubes left on target cells from the start otherwise
 // wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
 std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed,
-                                         const PlanOptions& options, double clear_s, double build_s)
+                                         const std::vector<Vec3i>& keep, const PlanOptions& options, double clear_s,
+                                         double build_s, bool randomTies = false)
 {
-    const std::vector<TargetCell> shape = clearedShape(start, placed);
+    const std::vector<TargetCell> shape = clearedShape(start, placed, keep);
     if (shape.empty()) return std::nullopt;
     PlanOptions o = options;
     o.anywhere = false;
     o.use_types = false;
     o.search_max_cubes = 0;
     o.time_s = clear_s;
-    const PlanResult first = planOnce(start, shape, o, false);
+    const PlanResult first = planOnce(start, shape, o, false, randomTies);
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
     o.time_s = build_s;
@@ -490,7 +313,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o, false);
+    PlanResult second = planOnce(first.final, placed, o, false, randomTies);
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
     return second;
@@ -527,7 +350,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear)
+                    bool mayClear, bool randomTies)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -640,27 +463,35 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     base.computeDepth(targetCells);
 
     const bool small = r.total <= options.search_max_cubes;
-    Solver solver{options, watch, small};
-    // The whole budget is processor time; building may use all of it but the share kept for
-    // clearing the target first (a generous budget, 100 s and more: an eighth, at most half a
-    // minute, to clear and a quarter, at most a minute, to build), and that share goes back to
-    // shortening when the first attempts reach the target.
+    Solver solver{options, watch, small, randomTies};
+    // The whole budget is processor time. With a generous budget (100 s and more) the attempts
+    // get a sixth of it first; then, if they did not reach the target, the target is cleared
+    // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a
+    // minute, to build); what is left goes to shortening and, for a plan that came from clearing,
+    // to clearing again with other random choices. Without clearing, building may use it all.
     const double budget = options.time_s;
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
     const bool clearing = mayClear && !small && budget >= 100;
-    Attempt best = solver.solve(base, 0, budget - (clearing ? clear_s + build_s : 0.0));
+    // The cubes in place that stay while the target is cleared (keptCore()).
+    std::vector<Vec3i> keep;
+    if (clearing)
+        for (int c : keptCore(base)) keep.push_back(base.grid.cell(c));
+    // Clearing with its two phases' shares of `left` (in proportion when less is left).
+    auto clearOnce = [&](const PlanOptions& o, bool random) {
+        const double share = std::min(std::max(0.0, budget - watch.cpu()), clear_s + build_s);
+        return clearTheTarget(start, r.placed_target, keep, o, share * clear_s / (clear_s + build_s),
+                              share * build_s / (clear_s + build_s), random);
+    };
+    Attempt best = solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
-        // What the attempts before left goes to both phases in the same proportion.
-        const double left = std::max(0.0, budget - watch.cpu());
-        cleared = clearTheTarget(start, r.placed_target, options, left * clear_s / (clear_s + build_s),
-                                 left * build_s / (clear_s + build_s));
+        cleared = clearOnce(options, false);
         cancelled = watch.cancelled();
-        if (!cleared && !cancelled && watch.cpu() < budget) {
-            // Clearing could not be set up: its share goes back to building, with other random
-            // choices than the attempts before.
+        if ((!cleared || cleared->matched < r.total) && !cancelled && watch.cpu() < budget) {
+            // Clearing could not be set up or fell short: the rest goes back to building, with
+            // other random choices than the attempts before.
             PlanOptions more = options;
             more.seed = options.seed + 7919;
             Solver again{more, watch, small};
@@ -677,15 +508,10 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 {base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
         return out;
     };
-    r.steps = toRequests(best.steps);
-    if (cleared && (cleared->matched > best.matched ||
-                    (cleared->matched == best.matched && cleared->steps.size() < best.steps.size()))) {
-        r.steps = cleared->steps;
-        best.matched = cleared->matched;
-        best.capped = cleared->status == PlanStatus::CapReached;
-        r.method = "constructive, target cleared first";
-        // In the planner's own terms for the shortening, when every cell it visits is on this grid.
-        best.steps.clear();
+    // A plan in the planner's own terms for the shortening, when every cell it visits is on this
+    // grid (empty otherwise).
+    auto stepsOf = [&](const std::vector<ManeuverRequest>& requests) {
+        std::vector<Step> out;
         Problem p = base;
         std::vector<int> slotOf;
         for (std::size_t s = 0; s < p.idOf.size(); ++s) {
@@ -693,22 +519,28 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 slotOf.resize(static_cast<std::size_t>(p.idOf[s]) + 1, -1);
             slotOf[static_cast<std::size_t>(p.idOf[s])] = static_cast<int>(s);
         }
-        for (const ManeuverRequest& q : r.steps) {
+        for (const ManeuverRequest& q : requests) {
             const int slot = slotOf[static_cast<std::size_t>(q.cube_id)];
             const int from = p.cellOf[slot];
             const std::uint8_t m =
                 static_cast<std::uint8_t>(axisIndex(q.axis) * 2 + (q.direction == Direction::CW ? 1 : 0));
             bool trav = false;
             const int to = p.grid.legal(from, m, &trav);
-            if (to < 0) {
-                best.steps.clear();
-                break;
-            }
+            if (to < 0) return std::vector<Step>{};
             const Step st{slot, from, to, m, trav};
             p.move(st);
-            best.steps.push_back(st);
+            out.push_back(st);
         }
-        if (best.steps.size() != r.steps.size()) best.steps.clear();
+        return out;
+    };
+    r.steps = toRequests(best.steps);
+    if (cleared && (cleared->matched > best.matched ||
+                    (cleared->matched == best.matched && cleared->steps.size() < best.steps.size()))) {
+        r.steps = cleared->steps;
+        best.matched = cleared->matched;
+        best.capped = cleared->status == PlanStatus::CapReached;
+        r.method = "constructive, target cleared first";
+        best.steps = stepsOf(r.steps);
     }
     // Shortening: whatever building left of the budget, anytime (the best plan so far stands).
     if (mayClear && !cancelled && best.matched == r.total) {
@@ -727,20 +559,52 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             }
             if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
             // Anytime: the time left builds other complete plans (other random choices) and
-            // shortens each; the shortest stands. Small cases had the search instead.
-            for (unsigned restart = 1; !small && watch.cpu() < budget && !watch.cancelled(); ++restart) {
-                PlanOptions other = options;
-                other.seed = options.seed + 104'729u * restart;
-                Solver again{other, watch, false, true};
-                Attempt next = again.solve(base, 0, budget);
-                if (next.matched != r.total) continue;
-                shortenPlan(base, next.steps, budget, watch);
-                if (next.steps.size() < best.steps.size()) {
-                    best.steps = std::move(next.steps);
-                    watch.setBestPlan(static_cast<int>(best.steps.size()));
-                    if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
+            // shortens each; the shortest stands. A plan that came from clearing the target first
+            // gets other clearings while their share of the budget is left (the attempts without
+            // clearing did not get there). Small cases had the search instead.
+            const bool fromClearing = r.method.find("cleared") != std::string::npos;
+            unsigned restart = 1;
+            auto windows = [&](std::vector<Step>& steps) {
+                if (small || replanWindows(base, steps, budget, watch) == 0) return false;
+                shortenPlan(base, steps, budget, watch);
+                return true;
+            };
+            // withWindows: a restart's plan near the best one gets its windows re-planned too.
+            auto restarts = [&](double until, bool withWindows) {
+                for (; !small && watch.cpu() < until && !watch.cancelled(); ++restart) {
+                    PlanOptions other = options;
+                    other.seed = options.seed + 104'729u * restart;
+                    Attempt next;
+                    if (fromClearing) {
+                        if (until - watch.cpu() < 0.75 * (clear_s + build_s)) break;
+                        const std::optional<PlanResult> again = clearOnce(other, true);
+                        // A cancel seen only by the clearing's own plans is seen here too.
+                        if (!watch.poll(r.total, static_cast<int>(best.steps.size()))) break;
+                        if (!again || again->matched != r.total) continue;
+                        next.steps = stepsOf(again->steps);
+                        if (next.steps.size() != again->steps.size()) continue;
+                    } else {
+                        Solver again{other, watch, false, true};
+                        next = again.solve(base, 0, budget);
+                        if (next.matched != r.total) continue;
+                    }
+                    shortenPlan(base, next.steps, budget, watch);
+                    const bool windowed =
+                        withWindows && next.steps.size() * 10 < best.steps.size() * 11 && windows(next.steps);
+                    if (next.steps.size() < best.steps.size()) {
+                        best.steps = std::move(next.steps);
+                        if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
+                        if (windowed && r.method.find("windows") == std::string::npos)
+                            r.method += ", windows re-planned";
+                    }
                 }
-            }
+            };
+            // Half of what is left for restarts, then the best plan's windows of trips re-planned
+            // by the beam search (runs and merges again on what that changed), then restarts
+            // again with whatever the windows leave.
+            restarts(watch.cpu() + (budget - watch.cpu()) * kRestartShare, false);
+            if (windows(best.steps)) r.method += ", windows re-planned";
+            restarts(budget, true);
             r.steps = toRequests(best.steps);
         }
         if (budget > watch.cpu()) dropRoundTrips(start, r.steps, budget - watch.cpu(), options.cancel);

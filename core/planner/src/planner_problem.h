@@ -47,6 +47,11 @@ public:
     bool cancelled() const { return cancelled_; }
     // The length of the best complete plan so far, for the progress reports.
     void setBestPlan(int maneuvers) { bestPlan_ = maneuvers; }
+    // A complete plan of this length exists (a restart's plan being shortened may be longer).
+    void offerPlan(int maneuvers)
+    {
+        if (bestPlan_ == 0 || maneuvers < bestPlan_) bestPlan_ = maneuvers;
+    }
 
 private:
     const PlanOptions& options_;
@@ -73,6 +78,15 @@ struct ConstructiveSettings {
 
 // Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells
 // whether the move cap stopped it.
+// The build order "the reverse of taking the target apart" (ConstructiveSettings::order 7): per
+// flat target cell the step at which it is taken apart (built in the reverse order); other cells
+// keep their depth. keepPlaced takes the cells whose cube is in place last; rng jitters the order.
+std::vector<int> peelRanks(const Problem& p, bool keepPlaced, std::mt19937* rng);
+
+// The target cells whose cube is in place and may stay while the rest is built: those the peel
+// with keepPlaced takes after every other cell (connected, and built first in that order).
+std::vector<int> keptCore(const Problem& p);
+
 bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);
 
 // Improves `best` (a complete plan for `p`, which is left unchanged) by a bounded best-first search
@@ -81,6 +95,17 @@ bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& 
 
 // The same for small cases by a beam search over whole cube trips (planner_beam.cpp).
 bool beamShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);
+
+// The beam search's plan of whole trips for `p` (left unchanged) of width `width`, cheaper than
+// limitCost (moves * kMoveCost + traversals * kTraversalCost); empty when none is found.
+std::vector<Step> beamTrips(Problem& p, int width, int limitCost, double deadline_cpu_s, Watch& watch);
+
+// Re-plans windows of `steps`, a complete legal plan for `p` (left unchanged): the cubes that move
+// within a few consecutive trips go from where the window starts to where it ends by the beam
+// search's trips, in any order and to any of those cells of their type; the later steps move
+// whichever cube now stands where theirs did. Until `deadline_cpu_s`; returns how many maneuvers
+// went (planner_window.cpp).
+int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch);
 
 // Shortens `steps`, a complete legal plan for `p` (left unchanged), until the Watch's processor
 // time passes `deadline_cpu_s` or nothing more is found (planner_shorten.cpp): runs of one cube's
@@ -92,7 +117,9 @@ int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_
 // the target, pieces joined round the target or, from a hollow the target encloses, through the
 // fewest of its cells, filled up with the nearest cells off the target. Empty when it cannot be
 // formed.
-std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target);
+// The cells of `keep` (cubes in place) stay filled.
+std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
+                                     const std::vector<Vec3i>& keep = {});
 
 // A minimum-cost assignment (the Hungarian method, cubic): for each of `from` the index of its
 // partner in `to` (the same count).
