@@ -2,6 +2,7 @@
 
 #include <charconv>
 #include <cstring>
+#include <optional>
 
 namespace evmc::core {
 
@@ -55,22 +56,38 @@ void addError(std::vector<Diagnostic>& errors, Diagnostic d, std::size_t& droppe
         ++dropped;
 }
 
+namespace {
+// The count a further-errors note carries, or nullopt when `d` is another message.
+std::optional<std::size_t> furtherErrors(const Diagnostic& d)
+{
+    if (std::strcmp(d.message.text, kFurtherErrors) != 0 || d.message.args.empty()) return std::nullopt;
+    std::size_t n = 0;
+    const std::string& a = d.message.args.front();
+    std::from_chars(a.data(), a.data() + a.size(), n);
+    return n;
+}
+} // namespace
+
 void limitErrors(std::vector<Diagnostic>& errors, std::size_t dropped, const std::string& file)
 {
     std::size_t more = dropped;
     std::erase_if(errors, [&](const Diagnostic& d) {
-        if (std::strcmp(d.message.text, kFurtherErrors) != 0 || d.message.args.empty()) return false;
-        std::size_t n = 0;
-        const std::string& a = d.message.args.front();
-        std::from_chars(a.data(), a.data() + a.size(), n);
-        more += n;
-        return true;
+        const std::optional<std::size_t> n = furtherErrors(d);
+        if (n) more += *n;
+        return n.has_value();
     });
     if (errors.size() > kMaxErrorsPerFile) {
         more += errors.size() - kMaxErrorsPerFile;
         errors.resize(kMaxErrorsPerFile);
     }
     if (more > 0) errors.push_back({Location{file, 0, 0, {}}, {kFurtherErrors, {std::to_string(more)}}});
+}
+
+std::size_t errorCount(const std::vector<Diagnostic>& errors)
+{
+    std::size_t n = 0;
+    for (const Diagnostic& d : errors) n += furtherErrors(d).value_or(1);
+    return n;
 }
 
 } // namespace evmc::core

@@ -104,4 +104,15 @@ evmc_cli_test(plan_cube_count_names_the_files 2 "--from .*pivot.json, --to .*cha
 evmc_cli_test(simulate_too_many_cubes 2 "slab-1001.json has 1001 cubes. simulate handles at most 1000"
               simulate ${BAD}/slab-1001.json)
 
+
+# A file with more errors than a reader keeps (core::kMaxErrorsPerFile): the summary counts them
+# all, not the ones printed (200 lines of three bad fields each).
+set(_many_bad "x,y,z\n")
+foreach(_k RANGE 1 200)
+  string(APPEND _many_bad "a,b,c\n")
+endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/many-bad.csv "${_many_bad}")
+evmc_cli_test(check_counts_every_error 2 "many-bad.csv: 600 errors$" check
+              ${CMAKE_CURRENT_BINARY_DIR}/many-bad.csv)
+
 evmc_label_rest()

@@ -408,6 +408,7 @@ TEST(Script, ErrorsOfAFileAreCappedAndCounted)
     ASSERT_EQ(r.errors.size(), kMaxErrorsPerFile + 1);
     EXPECT_EQ(r.errors[0].format(), "many.csv:2:1: x: \"a\" is not a whole number within +-1000000");
     EXPECT_EQ(r.errors.back().format(), "many.csv: further errors not shown: 29900");
+    EXPECT_EQ(errorCount(r.errors), 30000u); // what a summary line counts: all, not those kept
 
     std::string json = R"({"format": "evmc-shape", "version": 1, "cubes": [)";
     for (int k = 0; k < 500; ++k) json += std::string(k ? ", " : "") + R"({"id": 0, "cell": [0, 0, 0]})";
@@ -421,6 +422,8 @@ TEST(Script, ErrorsOfAFileAreCappedAndCounted)
     const auto s = parseShapeCsv(same, "same.csv");
     ASSERT_EQ(s.errors.size(), kMaxErrorsPerFile + 1);
     EXPECT_EQ(s.errors.back().format(), "same.csv: further errors not shown: 200");
+    EXPECT_EQ(errorCount(s.errors), 300u);
+    EXPECT_EQ(errorCount(parseShapeCsv("x,y,z\na,0,0\n", "one.csv").errors), 1u);
 }
 
 // A value written by one Writer nests in another as the same text as writing it there directly.

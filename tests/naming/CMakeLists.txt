@@ -1,5 +1,5 @@
 # The naming rule for public data members (docs/architecture.md, Naming; .clang-tidy at the root):
-# every app header and every public library header through clang-tidy, and a fixture that breaks
+# every app header and every public and private library header through clang-tidy, and a fixture that breaks
 # the rule on purpose, so the check is known to catch a camelCase public member.
 find_program(EVMC_CLANG_TIDY NAMES clang-tidy-14 clang-tidy)
 if(NOT EVMC_CLANG_TIDY)

@@ -3,7 +3,7 @@
 
 Public data members (struct fields, public: fields of classes) are snake_case, a unit suffix may
 keep its capitals (force_N, flux_mWb); .clang-tidy at the root holds the rule. Every header of
-app/ (public and private) and every public header (include/evmc/) of the other libraries is
+app/ and every public (include/) and private (src/) header of the other libraries is
 parsed with its library's flags from compile_commands.json: one generated translation unit per
 library, so the whole check costs about one compile per library, not one per header.
 
@@ -41,7 +41,8 @@ def headers_to_check(source):
             if not f.endswith(".h"):
                 continue
             rel = os.path.normpath(os.path.join(rel_top, f))
-            if rel.startswith("app" + os.sep) or (os.sep + "include" + os.sep + "evmc" + os.sep) in (os.sep + rel):
+            if rel.startswith("app" + os.sep) or any(
+                    (os.sep + d + os.sep) in (os.sep + rel) for d in ("include", "src")):
                 found.append(os.path.join(source, rel))
     return sorted(found)
 

@@ -83,9 +83,9 @@ Problem problemOf(const Lattice& l)
     for (std::size_t s = 0; s < l.size(); ++s) {
         const int cell = p.grid.index(l.cubes()[s].cell);
         p.grid.set(cell, static_cast<int>(s));
-        p.cellOf.push_back(cell);
-        p.typeOf.push_back(0);
-        p.idOf.push_back(l.cubes()[s].id);
+        p.cell_of.push_back(cell);
+        p.type_of.push_back(0);
+        p.id_of.push_back(l.cubes()[s].id);
     }
     return p;
 }
@@ -94,7 +94,7 @@ std::vector<ManeuverRequest> requestsOf(const Problem& p, const std::vector<Step
 {
     std::vector<ManeuverRequest> out;
     for (const Step& s : steps)
-        out.push_back({p.idOf[s.slot], axisFromIndex(s.move / 2), s.move % 2 ? Direction::CW : Direction::CCW, 0});
+        out.push_back({p.id_of[s.slot], axisFromIndex(s.move / 2), s.move % 2 ? Direction::CW : Direction::CCW, 0});
     return out;
 }
 
@@ -123,34 +123,34 @@ TEST(ShortenPlan, MergesACubesTripsAcrossOtherMovesAndKeepsTheEnd)
         const int x = static_cast<int>(rng() % start.size());
         std::vector<Step> steps;
         {
-            const std::vector<char> art = articulationPoints(p.grid, p.cellOf);
+            const std::vector<char> art = articulationPoints(p.grid, p.cell_of);
             if (art[x]) continue;
             int m = -1, to = -1;
             bool trav = false;
             for (int k = 0; k < 6 && to < 0; ++k) {
                 m = static_cast<int>((rng() + k) % 6);
-                to = p.grid.legal(p.cellOf[x], m, &trav);
+                to = p.grid.legal(p.cell_of[x], m, &trav);
             }
             if (to < 0) continue;
-            steps.push_back({x, p.cellOf[x], to, static_cast<std::uint8_t>(m), trav});
+            steps.push_back({x, p.cell_of[x], to, static_cast<std::uint8_t>(m), trav});
         }
         Problem q = p;
         q.move(steps.back());
         // A few moves of other cubes, each legal and keeping the rest connected.
         for (int k = 0; k < 6; ++k) {
-            const std::vector<char> art = articulationPoints(q.grid, q.cellOf);
+            const std::vector<char> art = articulationPoints(q.grid, q.cell_of);
             const int y = static_cast<int>(rng() % start.size());
             if (y == x || art[y]) continue;
             const int m = static_cast<int>(rng() % 6);
             bool trav = false;
-            const int to = q.grid.legal(q.cellOf[y], m, &trav);
+            const int to = q.grid.legal(q.cell_of[y], m, &trav);
             if (to < 0) continue;
-            steps.push_back({y, q.cellOf[y], to, static_cast<std::uint8_t>(m), trav});
+            steps.push_back({y, q.cell_of[y], to, static_cast<std::uint8_t>(m), trav});
             q.move(steps.back());
         }
         {
             const Step& out = steps.front();
-            const std::vector<char> art = articulationPoints(q.grid, q.cellOf);
+            const std::vector<char> art = articulationPoints(q.grid, q.cell_of);
             bool trav = false;
             if (art[x] || q.grid.legal(out.to, out.move ^ 1, &trav) != out.from) continue;
             steps.push_back({x, out.to, out.from, static_cast<std::uint8_t>(out.move ^ 1), trav});
@@ -203,9 +203,9 @@ Problem problemFor(const Lattice& start, const Lattice& shape)
     for (std::size_t s = 0; s < start.size(); ++s) {
         const Cube& c = start.cubes()[s];
         p.grid.set(p.grid.index(c.cell), static_cast<int>(s));
-        p.cellOf.push_back(p.grid.index(c.cell));
-        p.typeOf.push_back(c.type);
-        p.idOf.push_back(c.id);
+        p.cell_of.push_back(p.grid.index(c.cell));
+        p.type_of.push_back(c.type);
+        p.id_of.push_back(c.id);
     }
     p.computeDepth(targetCells);
     return p;

@@ -105,7 +105,7 @@ bool loadScript(Context& ctx, const QString& path, core::Script& script)
     const core::LoadResult r = core::loadFile(path.toStdString());
     for (const auto& d : r.errors) ctx.err << translated(d) << "\n";
     if (!r.ok()) {
-        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(r.errors.size())).arg(path));
+        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(core::errorCount(r.errors))).arg(path));
         return false;
     }
     script = *r.script;

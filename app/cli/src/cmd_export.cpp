@@ -120,7 +120,7 @@ int exportCommands(Context& ctx)
     const core::LoadResult loaded = core::loadFile(path.toStdString());
     for (const auto& d : loaded.errors) ctx.err << translated(d) << "\n";
     if (!loaded.ok()) {
-        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(loaded.errors.size())).arg(path));
+        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(core::errorCount(loaded.errors))).arg(path));
         return kExitBadInput;
     }
     const link::LinkSchedule s = link::buildLinkSchedule(*loaded.script, slotMs);

@@ -142,7 +142,7 @@ int render(Context& ctx)
     const ProjectLoad loaded = loadProjectOrScript(file);
     if (!loaded.ok()) {
         for (const auto& d : loaded.errors) ctx.err << translated(d) << "\n";
-        printError(ctx, Text::tr("%n error(s) in %1", "", int(loaded.errors.size())).arg(file));
+        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(core::errorCount(loaded.errors))).arg(file));
         return kExitBadInput;
     }
     const QString target = p.value(out);

@@ -247,7 +247,7 @@ int check(Context& ctx)
         const core::LoadResult r = core::loadFile(path.toStdString());
         if (!r.ok()) {
             for (const auto& d : r.errors) ctx.err << translated(d) << "\n";
-            ctx.err << Text::tr("%1: %n error(s)", "", static_cast<int>(r.errors.size())).arg(path) << "\n";
+            ctx.err << Text::tr("%1: %n error(s)", "", static_cast<int>(core::errorCount(r.errors))).arg(path) << "\n";
             code = kExitBadInput;
             continue;
         }

@@ -102,7 +102,8 @@ int stream(Context& ctx)
     const core::LoadResult loaded = core::loadFile(scriptPath.toStdString());
     for (const auto& d : loaded.errors) ctx.err << translated(d) << "\n";
     if (!loaded.ok()) {
-        printError(ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(loaded.errors.size())).arg(scriptPath));
+        printError(
+            ctx, Text::tr("%n error(s) in %1", "", static_cast<int>(core::errorCount(loaded.errors))).arg(scriptPath));
         return kExitBadInput;
     }
     const link::LinkSchedule schedule = link::buildLinkSchedule(*loaded.script, slotMs, onlyStep);

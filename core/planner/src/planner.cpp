@@ -128,19 +128,19 @@ int traversalCount(const std::vector<Step>& s)
 Problem reversed(const Problem& fwd)
 {
     Problem back = fwd;
-    for (int c : fwd.cellOf) back.grid.clear(c);
+    for (int c : fwd.cell_of) back.grid.clear(c);
     std::fill(back.want.begin(), back.want.end(), -1);
     std::vector<int> startCells, targetCells;
-    for (std::size_t s = 0; s < fwd.cellOf.size(); ++s) {
-        back.want[fwd.cellOf[s]] = fwd.typeOf[s];
-        startCells.push_back(fwd.cellOf[s]);
+    for (std::size_t s = 0; s < fwd.cell_of.size(); ++s) {
+        back.want[fwd.cell_of[s]] = fwd.type_of[s];
+        startCells.push_back(fwd.cell_of[s]);
     }
     for (int c = 0; c < fwd.grid.size(); ++c)
         if (fwd.want[c] >= 0) targetCells.push_back(c);
     for (std::size_t k = 0; k < targetCells.size(); ++k) {
         back.grid.set(targetCells[k], static_cast<int>(k));
-        back.cellOf[k] = targetCells[k];
-        back.typeOf[k] = fwd.want[targetCells[k]];
+        back.cell_of[k] = targetCells[k];
+        back.type_of[k] = fwd.want[targetCells[k]];
     }
     back.computeDepth(startCells);
     return back;
@@ -151,8 +151,8 @@ Problem reversed(const Problem& fwd)
 // cell where the cube of `from` takes its place.
 std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std::vector<Step>& steps)
 {
-    std::vector<int> slotOf(done.cellOf.size());
-    for (std::size_t k = 0; k < done.cellOf.size(); ++k) slotOf[k] = from.grid.at(done.cellOf[k]);
+    std::vector<int> slotOf(done.cell_of.size());
+    for (std::size_t k = 0; k < done.cell_of.size(); ++k) slotOf[k] = from.grid.at(done.cell_of[k]);
     std::vector<Step> out;
     for (auto it = steps.rbegin(); it != steps.rend(); ++it)
         out.push_back({slotOf[it->slot], it->to, it->from, static_cast<std::uint8_t>(it->move ^ 1), it->traversal});
@@ -191,7 +191,7 @@ struct Solver {
 
     Attempt solve(const Problem& base, int level, double until_cpu = -1)
     {
-        const int total = static_cast<int>(base.cellOf.size());
+        const int total = static_cast<int>(base.cell_of.size());
         if (until_cpu < 0) until_cpu = options.time_s;
         const Problem backward = reversed(base);
         const int weights[] = {2, 1, 3, 0, 4};
@@ -203,20 +203,20 @@ struct Solver {
             const bool back = a % 2 == 1;
             const int k = a / 2;
             ConstructiveSettings s;
-            s.depthWeight = weights[k % 5];
+            s.depth_weight = weights[k % 5];
             // Every third round the target is built in the reverse order of taking it apart.
             if (k % 3 == 1) {
                 s.order = 7;
-                s.depthWeight = 1;
+                s.depth_weight = 1;
                 // Forwards, the cubes already in place stand first in the build order (JWST, 60 s:
                 // 618 instead of 614 of 643 placed by the first such attempt, 3,989 against
                 // 4,230 maneuvers); backwards it made the attempt longer.
-                s.keepPlaced = !back;
+                s.keep_placed = !back;
             }
             s.seed = k < 5 && !randomFromStart ? 0u : options.seed + static_cast<unsigned>(k);
             // Later restarts shake the paths too, not only the ties (half a maneuver per move).
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
-            s.moveCap = options.move_cap;
+            s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
             Problem p = back ? backward : base;
             Attempt at;
@@ -248,9 +248,9 @@ struct Solver {
                 Problem mid = base;
                 std::fill(mid.want.begin(), mid.want.end(), -1);
                 std::vector<int> midCells;
-                for (std::size_t q = 0; q < p.cellOf.size(); ++q) {
-                    mid.want[p.cellOf[q]] = p.typeOf[q];
-                    midCells.push_back(p.cellOf[q]);
+                for (std::size_t q = 0; q < p.cell_of.size(); ++q) {
+                    mid.want[p.cell_of[q]] = p.type_of[q];
+                    midCells.push_back(p.cell_of[q]);
                 }
                 mid.computeDepth(midCells);
                 const double left = until_cpu - watch.cpu();
@@ -456,9 +456,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         const Cube& c = start.cubes()[s];
         const int cell = base.grid.index(c.cell);
         base.grid.set(cell, static_cast<int>(s));
-        base.cellOf.push_back(cell);
-        base.typeOf.push_back(options.use_types ? typeIndex[c.type] : 0);
-        base.idOf.push_back(c.id);
+        base.cell_of.push_back(cell);
+        base.type_of.push_back(options.use_types ? typeIndex[c.type] : 0);
+        base.id_of.push_back(c.id);
     }
     base.computeDepth(targetCells);
 
@@ -505,7 +505,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         std::vector<ManeuverRequest> out;
         for (const Step& st : steps)
             out.push_back(
-                {base.idOf[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+                {base.id_of[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
         return out;
     };
     // A plan in the planner's own terms for the shortening, when every cell it visits is on this
@@ -514,14 +514,14 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         std::vector<Step> out;
         Problem p = base;
         std::vector<int> slotOf;
-        for (std::size_t s = 0; s < p.idOf.size(); ++s) {
-            if (static_cast<std::size_t>(p.idOf[s]) >= slotOf.size())
-                slotOf.resize(static_cast<std::size_t>(p.idOf[s]) + 1, -1);
-            slotOf[static_cast<std::size_t>(p.idOf[s])] = static_cast<int>(s);
+        for (std::size_t s = 0; s < p.id_of.size(); ++s) {
+            if (static_cast<std::size_t>(p.id_of[s]) >= slotOf.size())
+                slotOf.resize(static_cast<std::size_t>(p.id_of[s]) + 1, -1);
+            slotOf[static_cast<std::size_t>(p.id_of[s])] = static_cast<int>(s);
         }
         for (const ManeuverRequest& q : requests) {
             const int slot = slotOf[static_cast<std::size_t>(q.cube_id)];
-            const int from = p.cellOf[slot];
+            const int from = p.cell_of[slot];
             const std::uint8_t m =
                 static_cast<std::uint8_t>(axisIndex(q.axis) * 2 + (q.direction == Direction::CW ? 1 : 0));
             bool trav = false;

@@ -23,7 +23,7 @@ struct BeamState {
 
 class Beam {
 public:
-    Beam(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cellOf.size()))
+    Beam(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cell_of.size()))
     {
         std::mt19937_64 rng(777);
         zobrist_.resize(static_cast<std::size_t>(p.grid.size()) * 8);
@@ -37,16 +37,16 @@ public:
 private:
     void load(const std::vector<int>& cells)
     {
-        for (int s = 0; s < n_; ++s) p_.grid.clear(p_.cellOf[s]);
+        for (int s = 0; s < n_; ++s) p_.grid.clear(p_.cell_of[s]);
         for (int s = 0; s < n_; ++s) {
-            p_.cellOf[s] = cells[s];
+            p_.cell_of[s] = cells[s];
             p_.grid.set(cells[s], s);
         }
     }
     std::uint64_t key(const std::vector<int>& cells) const
     {
         std::uint64_t h = 0;
-        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.typeOf[s] & 7)];
+        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.type_of[s] & 7)];
         return h;
     }
     int lowerBound() const
@@ -55,9 +55,9 @@ private:
         for (int s = 0; s < n_; ++s) {
             if (p_.matched(s)) continue;
             int best = 1 << 20;
-            const Vec3i c = p_.grid.cell(p_.cellOf[s]);
+            const Vec3i c = p_.grid.cell(p_.cell_of[s]);
             for (int t : targets_) {
-                if (p_.want[t] != p_.typeOf[s]) continue;
+                if (p_.want[t] != p_.type_of[s]) continue;
                 const int holder = p_.grid.at(t);
                 if (holder >= 0 && p_.matched(holder)) continue;
                 const Vec3i d = p_.grid.cell(t) - c;
@@ -85,9 +85,9 @@ void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
     // The search stops once every unfilled cell of the type is reached: on a large grid (windows
     // of a large plan) the free space around is much larger than the way to a few cells.
     int open = 0;
-    for (int t : targets_) open += p_.want[t] == p_.typeOf[slot] && !p_.grid.occupied(t);
-    trips_.run(p_.grid, p_.cellOf[slot], [&](int cell, int) {
-        if (p_.want[cell] != p_.typeOf[slot]) return false;
+    for (int t : targets_) open += p_.want[t] == p_.type_of[slot] && !p_.grid.occupied(t);
+    trips_.run(p_.grid, p_.cell_of[slot], [&](int cell, int) {
+        if (p_.want[cell] != p_.type_of[slot]) return false;
         goals.push_back(cell);
         return --open == 0;
     });
@@ -105,7 +105,7 @@ void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
 
 std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
 {
-    const std::vector<int> home = p_.cellOf;
+    const std::vector<int> home = p_.cell_of;
     std::vector<BeamState> beam(1);
     beam[0].cells = home;
     std::vector<Step> best;
@@ -116,7 +116,7 @@ std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
         for (const BeamState& st : beam) {
             load(st.cells);
             if (p_.countMatched() == n_) continue;
-            const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+            const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
             std::vector<BeamState> children;
             for (int s = 0; s < n_; ++s)
                 if (!art[s] && !p_.matched(s)) trips(st, s, children);

@@ -12,7 +12,7 @@ namespace evmc::core::planner_detail {
 int Problem::countMatched() const
 {
     int n = 0;
-    for (std::size_t s = 0; s < cellOf.size(); ++s) n += matched(static_cast<int>(s));
+    for (std::size_t s = 0; s < cell_of.size(); ++s) n += matched(static_cast<int>(s));
     return n;
 }
 
@@ -20,14 +20,14 @@ void Problem::move(const Step& s)
 {
     grid.clear(s.from);
     grid.set(s.to, s.slot);
-    cellOf[s.slot] = s.to;
+    cell_of[s.slot] = s.to;
 }
 
 void Problem::undo(const Step& s)
 {
     grid.clear(s.to);
     grid.set(s.from, s.slot);
-    cellOf[s.slot] = s.from;
+    cell_of[s.slot] = s.from;
 }
 
 void Problem::computeDepth(const std::vector<int>& targetCells)
@@ -43,11 +43,11 @@ void Problem::computeDepth(const std::vector<int>& targetCells)
             queue.push_back(c);
         }
     }
-    maxDepth = 0;
+    max_depth = 0;
     while (!queue.empty()) {
         const int c = queue.front();
         queue.pop_front();
-        maxDepth = std::max(maxDepth, depth[c]);
+        max_depth = std::max(max_depth, depth[c]);
         for (int f : grid.faceOffsets()) {
             const int n = c + f;
             if (want[n] >= 0 && depth[n] < 0) {
@@ -94,7 +94,7 @@ public:
         excavated_.assign(n, 0);
         tabuUntil_.assign(n, 0);
         rank_ = p.depth;
-        maxRank_ = p.maxDepth;
+        maxRank_ = p.max_depth;
         if (s.order == 7) {
             peelOrder();
         } else if (s.order > 0) {
@@ -143,7 +143,7 @@ private:
     static constexpr int kTrenches = 12;
     static constexpr int kLoosenings = 4;
     bool commit(const std::vector<Step>& path);
-    int budget() const { return s_.moveCap > 0 ? s_.moveCap - static_cast<int>(out_.size()) : 1 << 30; }
+    int budget() const { return s_.move_cap > 0 ? s_.move_cap - static_cast<int>(out_.size()) : 1 << 30; }
 
     Problem& p_;
     const ConstructiveSettings& s_;
@@ -166,7 +166,7 @@ private:
 
 void Constructive::peelOrder()
 {
-    rank_ = peelRanks(p_, s_.keepPlaced, s_.seed ? &rng_ : nullptr);
+    rank_ = peelRanks(p_, s_.keep_placed, s_.seed ? &rng_ : nullptr);
     maxRank_ = 0;
     for (int c = 0; c < p_.grid.size(); ++c)
         if (p_.want[c] >= 0) maxRank_ = std::max(maxRank_, rank_[c]);
@@ -218,7 +218,7 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
         if (p_.want[c] != type || g.occupied(c)) continue;
         // Never seal target cells off, even when the guard is off: nothing would reach them again.
         if (tabuUntil_[c] > round_ || seal_[c] || (guarded && !keepsNeighboursEnterable(c))) continue;
-        const int cost = s_.depthWeight * kMoveCost * (maxRank_ - rank_[c]);
+        const int cost = s_.depth_weight * kMoveCost * (maxRank_ - rank_[c]);
         stamp_[c] = epoch_;
         dist_[c] = cost;
         parent_[c] = -1;
@@ -233,7 +233,7 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
                 const int next = cost + kMoveCost + (trav ? kTraversalCost : 0) + jitter();
                 const int slot = g.at(dest);
                 if (slot >= 0) {
-                    if (art[slot] || p_.matched(slot) || p_.typeOf[slot] != type) return;
+                    if (art[slot] || p_.matched(slot) || p_.type_of[slot] != type) return;
                     // Cube `slot` could come from `dest` to `cell` by the reverse move.
                     found.push_back({next, slot, cell, m ^ 1});
                     return;
@@ -252,7 +252,7 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
 bool Constructive::pathFromSearch(const Candidate& c, std::vector<Step>& path)
 {
     path.clear();
-    int from = p_.cellOf[c.slot];
+    int from = p_.cell_of[c.slot];
     path.push_back({c.slot, from, c.first, static_cast<std::uint8_t>(c.move), false});
     for (int cell = c.first; parent_[cell] >= 0; cell = parent_[cell])
         path.push_back({c.slot, cell, parent_[cell], via_[cell], false});
@@ -264,7 +264,7 @@ bool Constructive::verify(int slot, std::vector<Step>& path)
     // The reverse search saw the cube's own cell as occupied: a path may lean on it, or a move may
     // turn from a traversal into a pivot once it is gone. Replay the path with the cell empty.
     Grid& g = p_.grid;
-    const int home = p_.cellOf[slot];
+    const int home = p_.cell_of[slot];
     g.clear(home);
     bool ok = true;
     for (Step& st : path) {
@@ -282,7 +282,7 @@ bool Constructive::verify(int slot, std::vector<Step>& path)
 bool Constructive::forwardPath(int slot, const std::function<bool(int)>& goal, std::vector<Step>& path)
 {
     const int reached = trips_.run(
-        p_.grid, p_.cellOf[slot], [&](int cell, int) { return goal(cell); }, [&] { return jitter(); });
+        p_.grid, p_.cell_of[slot], [&](int cell, int) { return goal(cell); }, [&] { return jitter(); });
     path.clear();
     if (reached < 0) return false;
     path = trips_.path(slot, reached);
@@ -307,9 +307,9 @@ bool Constructive::park(const std::vector<char>& art)
     // A cube on a target cell of another type may have nowhere of its own to go (its type's cells
     // held by others, and so on round): move it to the nearest cell off the target.
     std::vector<Step> path, best;
-    for (std::size_t s = 0; s < p_.cellOf.size(); ++s) {
+    for (std::size_t s = 0; s < p_.cell_of.size(); ++s) {
         const int slot = static_cast<int>(s);
-        if (art[slot] || p_.matched(slot) || p_.want[p_.cellOf[slot]] < 0) continue;
+        if (art[slot] || p_.matched(slot) || p_.want[p_.cell_of[slot]] < 0) continue;
         if (!forwardPath(
                 slot, [&](int cell) { return p_.want[cell] < 0 && !seal_[cell]; }, path))
             continue;
@@ -322,14 +322,14 @@ bool Constructive::perturb(const std::vector<char>& art)
 {
     // Nothing fills a target cell directly: move some cube a short random way and try again.
     std::vector<int> slots;
-    for (std::size_t s = 0; s < p_.cellOf.size(); ++s)
+    for (std::size_t s = 0; s < p_.cell_of.size(); ++s)
         if (!art[s]) slots.push_back(static_cast<int>(s));
     std::shuffle(slots.begin(), slots.end(), rng_);
     std::vector<Step> path;
     for (int slot : slots) {
         const bool wasMatched = p_.matched(slot);
         auto goal = [&](int cell) {
-            if (wasMatched && p_.want[cell] == p_.typeOf[slot]) return true; // a swap at least
+            if (wasMatched && p_.want[cell] == p_.type_of[slot]) return true; // a swap at least
             return p_.want[cell] < 0 && !seal_[cell] && rng_() % 3 == 0;
         };
         if (forwardPath(slot, goal, path) && !path.empty()) return commit(path);
@@ -389,7 +389,7 @@ bool Constructive::trench(int which)
     for (int c : way) {
         const int slot = g.at(c);
         if (slot < 0) continue;
-        if (articulationPoints(p_.grid, p_.cellOf)[slot]) break;
+        if (articulationPoints(p_.grid, p_.cell_of)[slot]) break;
         seal_ = sealingCells(p_.grid, p_.want);
         auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !onWay(cell); };
         if (!forwardPath(slot, goal, path) || !commit(path)) break;
@@ -468,18 +468,18 @@ bool Constructive::loosen(int radius)
         return false;
     };
     std::vector<int> region;
-    for (std::size_t s = 0; s < p_.cellOf.size(); ++s)
-        if (p_.matched(static_cast<int>(s)) && nearHole(p_.cellOf[s])) region.push_back(static_cast<int>(s));
+    for (std::size_t s = 0; s < p_.cell_of.size(); ++s)
+        if (p_.matched(static_cast<int>(s)) && nearHole(p_.cell_of[s])) region.push_back(static_cast<int>(s));
     // Outside first: shallow cells go before deep ones.
     std::sort(region.begin(), region.end(),
-              [&](int a, int b) { return p_.depth[p_.cellOf[a]] < p_.depth[p_.cellOf[b]]; });
+              [&](int a, int b) { return p_.depth[p_.cell_of[a]] < p_.depth[p_.cell_of[b]]; });
     int moved = 0;
     std::vector<Step> path;
     // A few cubes per cell left, more each call: enough to open a pocket, not to undo the work.
     const int most = std::min(static_cast<int>(region.size()), static_cast<int>(dig.size()) * 2 * radius);
     for (bool any = true; any && moved < most;) {
         any = false;
-        const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+        const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
         seal_ = sealingCells(p_.grid, p_.want);
         for (int slot : region) {
             if (art[slot] || !p_.matched(slot)) continue;
@@ -531,7 +531,7 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
             };
             if (!forwardPath(c.slot, goal, path)) continue;
             const int cost = static_cast<int>(path.size()) * kMoveCost +
-                             s_.depthWeight * kMoveCost * (maxRank_ - rank_[path.back().to]);
+                             s_.depth_weight * kMoveCost * (maxRank_ - rank_[path.back().to]);
             if (cost < bestCost) {
                 best = path;
                 bestCost = cost;
@@ -573,7 +573,7 @@ bool Constructive::excavate(const std::vector<char>& art)
             auto goal = [&](int cell) {
                 if (nearD(cell) || seal_[cell]) return false;
                 if (p_.want[cell] < 0) return true;
-                return p_.want[cell] == p_.typeOf[slot] && keepsNeighboursEnterable(cell);
+                return p_.want[cell] == p_.type_of[slot] && keepsNeighboursEnterable(cell);
             };
             if (forwardPath(slot, goal, path)) {
                 ++excavated_[d];
@@ -622,15 +622,15 @@ bool Constructive::relocate(const std::vector<char>& art)
     for (int t = 0; t <= maxType_; ++t) open[t] = anyOpen[t];
     std::vector<Step> path, best;
     int bestGain = 0;
-    for (std::size_t s = 0; s < p_.cellOf.size(); ++s) {
+    for (std::size_t s = 0; s < p_.cell_of.size(); ++s) {
         const int slot = static_cast<int>(s);
-        if (art[slot] || p_.matched(slot) || !open[p_.typeOf[slot]]) continue;
-        const int now = near(p_.typeOf[slot], p_.cellOf[slot]);
+        if (art[slot] || p_.matched(slot) || !open[p_.type_of[slot]]) continue;
+        const int now = near(p_.type_of[slot], p_.cell_of[slot]);
         int goalCell = -1, goalDist = now;
         // A bounded look at where the cube can go: the first cell that is a step closer.
         auto goal = [&](int cell) {
             if (p_.want[cell] >= 0 || seal_[cell]) return false;
-            const int d = near(p_.typeOf[slot], cell);
+            const int d = near(p_.type_of[slot], cell);
             if (d < goalDist - 1) {
                 goalCell = cell;
                 goalDist = d;
@@ -689,10 +689,10 @@ bool Constructive::migrate(const std::vector<char>& art)
         std::vector<Candidate> movers;
         arrivals(d, [&](int slot, int first, int move) {
             if (p_.matched(slot)) {
-                if (!art[slot] && p_.typeOf[slot] == type) movers.push_back({0, slot, first, move});
+                if (!art[slot] && p_.type_of[slot] == type) movers.push_back({0, slot, first, move});
                 return true;
             }
-            if (p_.typeOf[slot] == type && !art[slot]) reachable = true;
+            if (p_.type_of[slot] == type && !art[slot]) reachable = true;
             return !reachable;
         });
         if (reachable) continue;
@@ -700,7 +700,7 @@ bool Constructive::migrate(const std::vector<char>& art)
         std::vector<std::vector<Step>> paths;
         for (const Candidate& c : movers) {
             path.clear();
-            path.push_back({c.slot, p_.cellOf[c.slot], c.first, static_cast<std::uint8_t>(c.move), false});
+            path.push_back({c.slot, p_.cell_of[c.slot], c.first, static_cast<std::uint8_t>(c.move), false});
             for (int cell = c.first; parent_[cell] >= 0; cell = parent_[cell])
                 path.push_back({c.slot, cell, parent_[cell], via_[cell], false});
             paths.push_back(path);
@@ -709,12 +709,12 @@ bool Constructive::migrate(const std::vector<char>& art)
             const Candidate& c = movers[k];
             path = paths[k];
             if (!verify(c.slot, path)) continue;
-            const int hole = p_.cellOf[c.slot];
+            const int hole = p_.cell_of[c.slot];
             for (const Step& st : path) p_.move(st);
             bool helps = false;
-            const std::vector<char> art2 = articulationPoints(p_.grid, p_.cellOf);
+            const std::vector<char> art2 = articulationPoints(p_.grid, p_.cell_of);
             arrivals(hole, [&](int slot, int, int) {
-                helps = !p_.matched(slot) && p_.typeOf[slot] == type && !art2[slot];
+                helps = !p_.matched(slot) && p_.type_of[slot] == type && !art2[slot];
                 return !helps;
             });
             for (auto it = path.rbegin(); it != path.rend(); ++it) p_.undo(*it);
@@ -726,7 +726,7 @@ bool Constructive::migrate(const std::vector<char>& art)
 
 bool Constructive::run()
 {
-    const int n = static_cast<int>(p_.cellOf.size());
+    const int n = static_cast<int>(p_.cell_of.size());
     std::vector<Step> best;
     int perturbations = 0, searches = 0, loosenings = 0, trenches = 0;
     // Excavating, parking and shaking do not fill cells, and may undo each other: give up after
@@ -754,7 +754,7 @@ bool Constructive::run()
             }
             break;
         }
-        const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+        const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
         seal_ = sealingCells(p_.grid, p_.want);
         ++round_;
         // In order of preference: move a cube of the wrong type off the target (before cubes

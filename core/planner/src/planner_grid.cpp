@@ -67,10 +67,10 @@ Grid::Grid(const std::vector<Vec3i>& cells, int roam)
             s.direction = dir;
             s.di = flat(i);
             s.dj = flat(j);
-            s.travDest = flat(j);
-            s.pivotDest = flat(i + j);
-            s.travEmpty = {flat(j), flat(-i), flat(j - i)};
-            s.pivotEmpty = {flat(j), flat(j * 2), flat(i + j * 2), flat(-i), flat(j - i)};
+            s.trav_dest = flat(j);
+            s.pivot_dest = flat(i + j);
+            s.trav_empty = {flat(j), flat(-i), flat(j - i)};
+            s.pivot_empty = {flat(j), flat(j * 2), flat(i + j * 2), flat(-i), flat(j - i)};
         }
     }
 }
@@ -90,24 +90,24 @@ int Grid::legal(int from, int m, bool* traversal) const
         if (occ_[from + s.di] < 0) continue;
         if (occ_[from + s.di + s.dj] >= 0) {
             bool ok = true;
-            for (int off : s.travEmpty)
+            for (int off : s.trav_empty)
                 if (occ_[from + off] >= 0) {
                     ok = false;
                     break;
                 }
-            if (!ok || !usable_[from + s.travDest]) continue;
+            if (!ok || !usable_[from + s.trav_dest]) continue;
             if (traversal) *traversal = true;
-            return from + s.travDest;
+            return from + s.trav_dest;
         }
         bool ok = true;
-        for (int off : s.pivotEmpty)
+        for (int off : s.pivot_empty)
             if (occ_[from + off] >= 0) {
                 ok = false;
                 break;
             }
-        if (!ok || !usable_[from + s.pivotDest]) continue;
+        if (!ok || !usable_[from + s.pivot_dest]) continue;
         if (traversal) *traversal = false;
-        return from + s.pivotDest;
+        return from + s.pivot_dest;
     }
     return -1;
 }

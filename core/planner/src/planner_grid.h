@@ -16,11 +16,11 @@ namespace evmc::core::planner_detail {
 struct MoveShape {
     Axis axis;
     Direction direction;
-    int di = 0, dj = 0;              // towards the pivot, direction of motion
-    int travDest = 0;                // j
-    int pivotDest = 0;               // i + j
-    std::array<int, 3> travEmpty{};  // j, -i, -i + j
-    std::array<int, 5> pivotEmpty{}; // j, 2j, i + 2j, -i, -i + j (the destination i + j apart)
+    int di = 0, dj = 0;               // towards the pivot, direction of motion
+    int trav_dest = 0;                // j
+    int pivot_dest = 0;               // i + j
+    std::array<int, 3> trav_empty{};  // j, -i, -i + j
+    std::array<int, 5> pivot_empty{}; // j, 2j, i + 2j, -i, -i + j (the destination i + j apart)
 };
 
 struct Step {
@@ -82,13 +82,13 @@ template <class OnMove> void Grid::movesInto(int from, int m, OnMove&& onMove) c
         // A traversal: P + j held by a cube that stays.
         const int pj = from + s.di + s.dj;
         if (occ_[pj] >= 0 && occ_[from - s.di] < 0 && occ_[from - s.di + s.dj] < 0) {
-            const int dest = from + s.travDest;
+            const int dest = from + s.trav_dest;
             if (usable_[dest]) onMove(dest, true);
         }
         // A pivot: P + j empty, or held by the cube that would come from there (it is not there
         // while it moves).
         bool ok = usable_[pj] != 0;
-        for (int off : s.pivotEmpty)
+        for (int off : s.pivot_empty)
             if (occ_[from + off] >= 0) {
                 ok = false;
                 break;

@@ -11,8 +11,8 @@ namespace {
 std::vector<long> farness(const Problem& p, const std::vector<int>& cells, std::mt19937* rng)
 {
     Vec3i sum{};
-    for (int c : p.cellOf) sum += p.grid.cell(c);
-    const int m = static_cast<int>(p.cellOf.size());
+    for (int c : p.cell_of) sum += p.grid.cell(c);
+    const int m = static_cast<int>(p.cell_of.size());
     std::vector<long> far(cells.size());
     for (std::size_t k = 0; k < cells.size(); ++k) {
         const Vec3i d = p.grid.cell(cells[k]) * m - sum;
@@ -31,7 +31,7 @@ bool canMove(const Grid& g, int c)
 
 } // namespace
 
-std::vector<int> peelRanks(const Problem& p, bool keepPlaced, std::mt19937* rng)
+std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng)
 {
     std::vector<int> rank = p.depth;
     // Take the target apart on its own, one cell at a time: a cell may go when it has a legal move
@@ -40,28 +40,28 @@ std::vector<int> peelRanks(const Problem& p, bool keepPlaced, std::mt19937* rng)
     // way in while the cells after it are still open, and the part built so far stays connected.
     const int n = p.grid.size();
     Grid g = p.grid;
-    std::vector<int> cellOf;
+    std::vector<int> cell_of;
     for (int c = 0; c < n; ++c) {
         if (g.occupied(c)) g.clear(c);
-        if (p.want[c] >= 0) cellOf.push_back(c);
+        if (p.want[c] >= 0) cell_of.push_back(c);
     }
     // Cells whose cube is already in place are taken apart last, so they come first in the build
     // order: the build then works round them instead of around a cell it would have to empty.
     std::vector<char> keep;
-    for (std::size_t k = 0; k < cellOf.size(); ++k) {
-        g.set(cellOf[k], static_cast<int>(k));
-        keep.push_back(keepPlaced && p.grid.occupied(cellOf[k]) && p.matched(p.grid.at(cellOf[k])) ? 1 : 0);
+    for (std::size_t k = 0; k < cell_of.size(); ++k) {
+        g.set(cell_of[k], static_cast<int>(k));
+        keep.push_back(keep_placed && p.grid.occupied(cell_of[k]) && p.matched(p.grid.at(cell_of[k])) ? 1 : 0);
     }
-    const std::vector<long> far = farness(p, cellOf, rng);
-    const int total = static_cast<int>(cellOf.size());
-    std::vector<int> rest(total); // rest[k]: index into cellOf of the k-th remaining cell
+    const std::vector<long> far = farness(p, cell_of, rng);
+    const int total = static_cast<int>(cell_of.size());
+    std::vector<int> rest(total); // rest[k]: index into cell_of of the k-th remaining cell
     for (int k = 0; k < total; ++k) rest[k] = k;
     std::vector<int> restCells;
     for (int peeled = 0; peeled < total; ++peeled) {
         restCells.clear();
         for (std::size_t k = 0; k < rest.size(); ++k) {
-            restCells.push_back(cellOf[rest[k]]);
-            g.set(cellOf[rest[k]], static_cast<int>(k));
+            restCells.push_back(cell_of[rest[k]]);
+            g.set(cell_of[rest[k]], static_cast<int>(k));
         }
         const std::vector<char> art = articulationPoints(g, restCells);
         int pick = -1;

@@ -20,14 +20,14 @@ extern std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
     Grid grid;
-    std::vector<int> cellOf; // slot -> flat cell
-    std::vector<int> typeOf; // slot -> type (0 when untyped)
-    std::vector<int> idOf;   // slot -> cube ID
-    std::vector<int> want;   // flat cell -> type the cell needs, -1 off the target
-    std::vector<int> depth;  // flat cell -> steps inside the target to its surface (target cells)
-    int maxDepth = 0;
+    std::vector<int> cell_of; // slot -> flat cell
+    std::vector<int> type_of; // slot -> type (0 when untyped)
+    std::vector<int> id_of;   // slot -> cube ID
+    std::vector<int> want;    // flat cell -> type the cell needs, -1 off the target
+    std::vector<int> depth;   // flat cell -> steps inside the target to its surface (target cells)
+    int max_depth = 0;
 
-    bool matched(int slot) const { return want[cellOf[slot]] == typeOf[slot]; }
+    bool matched(int slot) const { return want[cell_of[slot]] == type_of[slot]; }
     int countMatched() const;
     void move(const Step& s); // applies one step
     void undo(const Step& s);
@@ -64,15 +64,15 @@ private:
 };
 
 struct ConstructiveSettings {
-    int depthWeight = 2; // how much a target cell's depth counts against path length (moves)
-    unsigned seed = 0;   // 0: deterministic ties
-    int jitter = 4;      // with a seed: random cost added per move, in 1/256 of a move
-    int moveCap = 0;     // 0: none
+    int depth_weight = 2; // how much a target cell's depth counts against path length (moves)
+    unsigned seed = 0;    // 0: deterministic ties
+    int jitter = 4;       // with a seed: random cost added per move, in 1/256 of a move
+    int move_cap = 0;     // 0: none
     int perturbations = 50;
     // 0: deep cells first (depth inside the target); 1..6: cells low along face direction k - 1
     // first, a sweep (layer by layer, each layer open above while it fills).
     int order = 0;
-    bool keepPlaced = false;   // order 7: the cells whose cube is in place come first in the build order
+    bool keep_placed = false;  // order 7: the cells whose cube is in place come first in the build order
     double deadline_cpu_s = 0; // stop (as if stuck) once the Watch's processor time passes this; 0: none
 };
 
@@ -80,11 +80,11 @@ struct ConstructiveSettings {
 // whether the move cap stopped it.
 // The build order "the reverse of taking the target apart" (ConstructiveSettings::order 7): per
 // flat target cell the step at which it is taken apart (built in the reverse order); other cells
-// keep their depth. keepPlaced takes the cells whose cube is in place last; rng jitters the order.
-std::vector<int> peelRanks(const Problem& p, bool keepPlaced, std::mt19937* rng);
+// keep their depth. keep_placed takes the cells whose cube is in place last; rng jitters the order.
+std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng);
 
 // The target cells whose cube is in place and may stay while the rest is built: those the peel
-// with keepPlaced takes after every other cell (connected, and built first in that order).
+// with keep_placed takes after every other cell (connected, and built first in that order).
 std::vector<int> keptCore(const Problem& p);
 
 bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);

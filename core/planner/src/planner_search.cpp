@@ -23,7 +23,7 @@ struct Node {
 
 class Search {
 public:
-    Search(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cellOf.size()))
+    Search(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cell_of.size()))
     {
         for (int c = 0; c < p.grid.size(); ++c)
             if (p.want[c] >= 0) targets_.push_back(c);
@@ -41,7 +41,7 @@ private:
     std::uint64_t key(const int* cells) const
     {
         std::uint64_t h = 0;
-        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.typeOf[s] & 7)];
+        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.type_of[s] & 7)];
         return h;
     }
     int lb(int a, int b) const
@@ -56,14 +56,14 @@ private:
         bound = guide = 0;
         for (int s = 0; s < n_; ++s) {
             const int c = cells[s];
-            if (p_.want[c] == p_.typeOf[s]) continue;
+            if (p_.want[c] == p_.type_of[s]) continue;
             int b = 1 << 20, gd = 1 << 20;
             for (int t : targets_) {
-                if (p_.want[t] != p_.typeOf[s]) continue;
+                if (p_.want[t] != p_.type_of[s]) continue;
                 const int d = lb(c, t);
                 b = std::min(b, d);
                 const int holder = p_.grid.at(t);
-                if (holder < 0 || p_.typeOf[holder] != p_.want[t]) gd = std::min(gd, d);
+                if (holder < 0 || p_.type_of[holder] != p_.want[t]) gd = std::min(gd, d);
             }
             bound += b;
             guide += std::min(gd, b + 4);
@@ -71,9 +71,9 @@ private:
     }
     void load(const int* cells)
     {
-        for (int s = 0; s < n_; ++s) p_.grid.clear(p_.cellOf[s]);
+        for (int s = 0; s < n_; ++s) p_.grid.clear(p_.cell_of[s]);
         for (int s = 0; s < n_; ++s) {
-            p_.cellOf[s] = cells[s];
+            p_.cell_of[s] = cells[s];
             p_.grid.set(cells[s], s);
         }
     }
@@ -94,7 +94,7 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
     using Item = std::pair<double, int>; // f, node
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
 
-    const std::vector<int> home = p_.cellOf;
+    const std::vector<int> home = p_.cell_of;
     nodes.push_back({});
     pool.insert(pool.end(), home.begin(), home.end());
     bestG[key(home.data())] = 0;
@@ -121,7 +121,7 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
             std::reverse(result.begin(), result.end());
             break;
         }
-        const std::vector<char> art = articulationPoints(p_.grid, p_.cellOf);
+        const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
         for (int s = 0; s < n_; ++s) {
             if (art[s] || (!active.empty() && !active[s])) continue;
             const int from = cells[s];
@@ -168,7 +168,7 @@ bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& 
     for (double weight : {3.0, 2.0, 1.5, 1.2}) {
         if (watch.cpu() > deadline || watch.cancelled()) break;
         std::vector<Step> plan =
-            search.run(static_cast<int>(best.size()), weight, deadline, 3'000'000, static_cast<int>(p.cellOf.size()));
+            search.run(static_cast<int>(best.size()), weight, deadline, 3'000'000, static_cast<int>(p.cell_of.size()));
         if (!plan.empty() && plan.size() < best.size()) {
             best = std::move(plan);
             improved = true;
@@ -190,14 +190,14 @@ bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t
     }
     // Its estimate costs (cubes off the target) x (target cells) per node: an endgame tool only.
     if (hot.size() > 12) return false;
-    const int n = static_cast<int>(p.cellOf.size());
+    const int n = static_cast<int>(p.cell_of.size());
     std::vector<char> active(n, 0);
     for (int s = 0; s < n; ++s) {
         if (!p.matched(s)) {
             active[s] = 1;
             continue;
         }
-        const Vec3i c = g.cell(p.cellOf[s]);
+        const Vec3i c = g.cell(p.cell_of[s]);
         for (const Vec3i& h : hot) {
             const Vec3i d = c - h;
             if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= 2) {

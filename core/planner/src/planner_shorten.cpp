@@ -29,7 +29,7 @@ public:
     Shortener(const Problem& base, Watch& watch, double deadline) : base_(base), watch_(watch), deadline_(deadline)
     {
         const Grid& g = base.grid;
-        const Vec3i o = g.cell(base.cellOf.empty() ? 0 : base.cellOf.front());
+        const Vec3i o = g.cell(base.cell_of.empty() ? 0 : base.cell_of.front());
         int k = 0;
         for (int dz = -1; dz <= 1; ++dz)
             for (int dy = -1; dy <= 1; ++dy)
@@ -45,7 +45,7 @@ private:
     bool leavesConnected(const Problem& p, int slot);
     bool holds(Problem& p, const Step& s)
     {
-        if (p.cellOf[s.slot] != s.from) return false;
+        if (p.cell_of[s.slot] != s.from) return false;
         bool trav = false;
         if (p.grid.legal(s.from, s.move, &trav) != s.to || trav != s.traversal) return false;
         return leavesConnected(p, s.slot);
@@ -56,7 +56,7 @@ private:
         if (than == 0) return false;
         const int maxCost = static_cast<int>(than) * (kMoveCost + kTraversalCost);
         const int reached = trips_.run(
-            p.grid, p.cellOf[slot], [&](int cell, int) { return cell == goal; }, [] { return 0; }, maxCost);
+            p.grid, p.cell_of[slot], [&](int cell, int) { return cell == goal; }, [] { return 0; }, maxCost);
         if (reached < 0) return false;
         out = trips_.path(slot, goal);
         return out.size() < than;
@@ -74,7 +74,7 @@ private:
 bool Shortener::leavesConnected(const Problem& p, int slot)
 {
     const Grid& g = p.grid;
-    const int c = p.cellOf[slot];
+    const int c = p.cell_of[slot];
     // Local first: the occupied cells of the 3x3x3 block around it, joined within the block.
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
@@ -96,7 +96,7 @@ bool Shortener::leavesConnected(const Problem& p, int slot)
             stamp_[static_cast<std::size_t>(q)] = epoch_;
             queue_.push_back(q);
         }
-    return queue_.size() + 1 == p.cellOf.size();
+    return queue_.size() + 1 == p.cell_of.size();
 }
 
 bool Shortener::runs(std::vector<Step>& steps)
@@ -138,7 +138,7 @@ bool Shortener::merges(std::vector<Step>& steps)
     for (std::size_t k = 0; k < steps.size(); ++k) {
         if ((k & 63) == 0) {
             if (timeUp()) break;
-            watch_.poll(static_cast<int>(base_.cellOf.size()), static_cast<int>(steps.size()));
+            watch_.poll(static_cast<int>(base_.cell_of.size()), static_cast<int>(steps.size()));
         }
         if (k > 0 && steps[k - 1].slot == steps[k].slot) {
             p.move(steps[k]);
@@ -160,7 +160,7 @@ bool Shortener::merges(std::vector<Step>& steps)
         std::vector<Step> merged;
         // (a) At once: straight to the second trip's end, the moves in between with it there.
         scratch.grid = p.grid;
-        scratch.cellOf = p.cellOf;
+        scratch.cell_of = p.cell_of;
         bool ok = false;
         if (goal != steps[k].from && trip(scratch, slot, goal, both, direct)) {
             for (const Step& s : direct) scratch.move(s);
@@ -178,7 +178,7 @@ bool Shortener::merges(std::vector<Step>& steps)
         // (b) Later: it waits where the first trip started, then goes in one trip.
         if (!ok) {
             scratch.grid = p.grid;
-            scratch.cellOf = p.cellOf;
+            scratch.cell_of = p.cell_of;
             ok = true;
             for (std::size_t i = e1; i < k2 && ok; ++i) {
                 ok = holds(scratch, steps[i]);

@@ -37,7 +37,7 @@ constexpr Round kRounds[] = {{6, 24, 14, 2.0},  {10, 24, 14, 2.0}, {16, 24, 14, 
 // window got shorter.
 bool pass(const Problem& base, std::vector<Step>& steps, const Round& round, int offset, double deadline, Watch& watch)
 {
-    const int n = static_cast<int>(base.cellOf.size());
+    const int n = static_cast<int>(base.cell_of.size());
     std::vector<std::size_t> starts;
     for (std::size_t k = 0; k < steps.size(); ++k)
         if (k == 0 || steps[k].slot != steps[k - 1].slot) starts.push_back(k);
@@ -85,8 +85,8 @@ bool pass(const Problem& base, std::vector<Step>& steps, const Round& round, int
             Problem sub = cur;
             std::fill(sub.want.begin(), sub.want.end(), -1);
             for (int s = 0; s < n; ++s)
-                sub.want[moving[static_cast<std::size_t>(s)] ? endCell[static_cast<std::size_t>(s)] : cur.cellOf[s]] =
-                    cur.typeOf[s];
+                sub.want[moving[static_cast<std::size_t>(s)] ? endCell[static_cast<std::size_t>(s)] : cur.cell_of[s]] =
+                    cur.type_of[s];
             const int limit = costOf(window.data(), window.data() + window.size());
             const std::vector<Step> better =
                 beamTrips(sub, round.width, limit, std::min(deadline, watch.cpu() + round.window_s), watch);

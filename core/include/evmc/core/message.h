@@ -48,5 +48,8 @@ void addError(std::vector<Diagnostic>& errors, Diagnostic d, std::size_t& droppe
 // Cuts `errors` to kMaxErrorsPerFile and ends them with one note, naming `file`, of how many more
 // there were: `dropped`, those cut, and the counts of earlier notes (which it replaces).
 void limitErrors(std::vector<Diagnostic>& errors, std::size_t dropped, const std::string& file);
+// How many errors `errors` stands for: those it holds, plus the count of a further-errors note
+// limitErrors() left instead of itself. What a summary line ("%n error(s) in F") should print.
+std::size_t errorCount(const std::vector<Diagnostic>& errors);
 
 } // namespace evmc::core
