@@ -77,7 +77,7 @@ double ForceModel::coreScale(double current_A) const
     case CoreKind::Air: return 1;
     case CoreKind::Mu: return options_.mu.at(current_A);
     case CoreKind::Physical: {
-        const MagnetizedCorePair pair(coil_, arrangement_, kPhysicalScaleGap_m, options_.loops);
+        const MagnetizedCorePair pair(coil_, arrangement_, kPhysicalScaleGap_m, options_.loops, options_.core_slices);
         const double i = std::max(std::fabs(current_A), 1e-9);
         return dot(pair.force_N(i), pair.f_ww_N) / (i * i * dot(pair.f_ww_N, pair.f_ww_N));
     }
@@ -89,9 +89,8 @@ std::vector<Vec3> ForceModel::forcesAt(double gap_m, const std::vector<double>& 
 {
     std::vector<Vec3> out;
     if (options_.core == CoreKind::Physical) {
-        const MagnetizedCorePair pair(coil_, arrangement_, gap_m, options_.loops);
-        for (double i : currents_A) out.push_back(pair.force_N(i));
-        return out;
+        const MagnetizedCorePair pair(coil_, arrangement_, gap_m, options_.loops, options_.core_slices);
+        return pair.forces_N(currents_A);
     }
     const Vec3 air = airForceAt1A(gap_m);
     for (double i : currents_A) out.push_back(air * (coreScale(i) * i * i));
@@ -106,7 +105,7 @@ ForcePoint ForceModel::at(double gap_m, double current_A) const
     const PairGeometry geometry =
         makePair(arrangement_, options_.core == CoreKind::Physical ? realWinding(coil_) : coil_, gap_m, 1.0);
     if (options_.core == CoreKind::Physical) {
-        const MagnetizedCorePair pair(coil_, arrangement_, gap_m, options_.loops);
+        const MagnetizedCorePair pair(coil_, arrangement_, gap_m, options_.loops, options_.core_slices);
         p.force_N = pair.force_N(current_A);
         const double air = dot(pair.f_ww_N, geometry.separationDirection()) * current_A * current_A;
         p.core_scale = air != 0 ? dot(p.force_N, geometry.separationDirection()) / air : 0;
@@ -145,7 +144,8 @@ std::string ForceModel::describe() const
     s << " core=" << coreName(options_.core);
     // The physical core's model version: tables of the earlier model (magnetization on the
     // winding's filaments) must not be reused.
-    if (options_.core == CoreKind::Physical) s << "(sheet-on-rod,real-winding,tanh-curve,v2)";
+    if (options_.core == CoreKind::Physical)
+        s << "(sheet-on-rod,real-winding,tanh-curve,v3,slices=" << options_.core_slices << ")";
     if (options_.core == CoreKind::Mu) {
         s << "(";
         for (std::size_t i = 0; i < options_.mu.coefficients.size(); ++i)

@@ -6,7 +6,6 @@
 #include <atomic>
 #include <cmath>
 #include <map>
-#include <tuple>
 #include <thread>
 #include <vector>
 
@@ -52,6 +51,47 @@ template <class F> Vec3 parallelSum(long n, int threads, F f)
     return total;
 }
 
+// Force on loop j of stack 2 from loop i of stack 1 for m = j - i from -(n1 - 1) to n2 - 1 (index
+// m + n1 - 1), both stacks on parallel axes pointing the same way at one pitch. The mirror through
+// the plane of loop 1 maps axial offset s to -s (same lateral force, opposite axial force), so
+// each |offset| is evaluated once.
+std::vector<Vec3> differenceForces(const LoopStack& s1, const CoilPose& pose1, double current1_A, const LoopStack& s2,
+                                   const CoilPose& pose2, double current2_A, const LoopOptions& o, long* evaluated)
+{
+    const Vec3 a1 = pose1.axis;
+    const Vec3 rel = pose2.center - pose1.center;
+    const double rel_axial = dot(rel, a1);
+    const Vec3 lateral = rel - a1 * rel_axial;
+    const long n1 = s1.count, n2 = s2.count;
+    struct Unique {
+        double offset;
+        Vec3 force;
+    };
+    std::vector<Unique> unique;
+    std::map<double, std::size_t> index;
+    std::vector<std::pair<std::size_t, double>> of_m(std::size_t(n1 + n2 - 1)); // (unique index, sign of offset)
+    for (long m = -(n1 - 1); m <= n2 - 1; ++m) {
+        const double s = rel_axial + s2.first_axial_m - s1.first_axial_m + s1.pitch_m * double(m);
+        auto [it, inserted] = index.emplace(std::fabs(s), unique.size());
+        if (inserted) unique.push_back({std::fabs(s), {}});
+        of_m[std::size_t(m + n1 - 1)] = {it->second, s < 0 ? -1.0 : 1.0};
+    }
+    *evaluated += long(unique.size());
+    parallelSum(long(unique.size()), o.threads, [&](long i) {
+        Unique& u = unique[std::size_t(i)];
+        const Loop src{{0, 0, 0}, a1, s1.radius_m, current1_A};
+        const Loop tgt{lateral + a1 * u.offset, a1, s2.radius_m, current2_A};
+        u.force = loopPairForce(src, tgt, o.rel_tol);
+        return Vec3{};
+    });
+    std::vector<Vec3> out(of_m.size());
+    for (std::size_t k = 0; k < of_m.size(); ++k) {
+        out[k] = unique[of_m[k].first].force;
+        if (of_m[k].second < 0) out[k] -= a1 * (2 * dot(out[k], a1));
+    }
+    return out;
+}
+
 // Every stack of coil 1 against every stack of coil 2; a stack's loops are evenly spaced by its pitch.
 LoopResult loopsOnly(const std::vector<std::vector<Turn>>& l1, double pitch1_m, const CoilPose& pose1,
                      const std::vector<std::vector<Turn>>& l2, double pitch2_m, const CoilPose& pose2,
@@ -86,59 +126,19 @@ LoopResult loopsOnly(const std::vector<std::vector<Turn>>& l1, double pitch1_m, 
 
     // Turn j of layer L2 and turn i of layer L1 sit p (j - i) + (c2 - c1) apart along the axis, so
     // the pair force depends on m = j - i alone; it occurs overlap(m) times.
-    struct Job {
-        int layer1, layer2;
-        long m;
-        long count;
-    };
-    std::vector<Job> jobs;
-    const double p = pitch1_m;
-    for (int k1 = 0; k1 < int(l1.size()); ++k1)
-        for (int k2 = 0; k2 < int(l2.size()); ++k2) {
-            const long n1 = long(l1[k1].size()), n2 = long(l2[k2].size());
+    Vec3 total;
+    for (const auto& layer1 : l1)
+        for (const auto& layer2 : l2) {
+            const long n1 = long(layer1.size()), n2 = long(layer2.size());
+            const std::vector<Vec3> f =
+                differenceForces({layer1.front().radius_m, layer1.front().axial_m, pitch1_m, int(n1)}, pose1,
+                                 current1_A, {layer2.front().radius_m, layer2.front().axial_m, pitch1_m, int(n2)},
+                                 pose2, current2_A, o, &out.loop_pairs_evaluated);
             for (long m = -(n1 - 1); m <= n2 - 1; ++m) {
                 const long count = std::min(n1, n2 - m) - std::max(0L, -m);
-                if (count > 0) jobs.push_back({k1, k2, m, count});
+                if (count > 0) total += f[std::size_t(m + n1 - 1)] * double(count);
             }
         }
-    // The mirror through the plane of loop 1 maps axial offset s to -s for loops of parallel axes:
-    // same lateral force, opposite axial force. Each |offset| is evaluated once.
-    const Vec3 rel = pose2.center - pose1.center;
-    const double rel_axial = dot(rel, a1);
-    const Vec3 lateral = rel - a1 * rel_axial;
-    auto offsetOf = [&](const Job& j) {
-        const double c1 = l1[j.layer1].front().axial_m, c2 = l2[j.layer2].front().axial_m;
-        return rel_axial + c2 - c1 + p * double(j.m);
-    };
-    struct Unique {
-        int layer1, layer2;
-        double offset;
-        Vec3 force;
-    };
-    std::vector<Unique> unique;
-    std::map<std::tuple<int, int, double>, std::size_t> index;
-    std::vector<std::pair<std::size_t, double>> job_unique(jobs.size()); // (unique index, sign of offset)
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-        const double s = offsetOf(jobs[i]);
-        const auto key = std::make_tuple(jobs[i].layer1, jobs[i].layer2, std::fabs(s));
-        auto [it, inserted] = index.emplace(key, unique.size());
-        if (inserted) unique.push_back({jobs[i].layer1, jobs[i].layer2, std::fabs(s), {}});
-        job_unique[i] = {it->second, s < 0 ? -1.0 : 1.0};
-    }
-    out.loop_pairs_evaluated = long(unique.size());
-    parallelSum(long(unique.size()), o.threads, [&](long i) {
-        Unique& u = unique[i];
-        const Loop src{{0, 0, 0}, a1, l1[u.layer1].front().radius_m, current1_A};
-        const Loop tgt{lateral + a1 * u.offset, a1, l2[u.layer2].front().radius_m, current2_A};
-        u.force = loopPairForce(src, tgt, o.rel_tol);
-        return Vec3{};
-    });
-    Vec3 total;
-    for (std::size_t i = 0; i < jobs.size(); ++i) {
-        Vec3 f = unique[job_unique[i].first].force;
-        if (job_unique[i].second < 0) f -= a1 * (2 * dot(f, a1));
-        total += f * double(jobs[i].count);
-    }
     out.force_on_2_N = total;
     return out;
 }
@@ -224,6 +224,38 @@ LoopResult loopStacksForce(const std::vector<LoopStack>& coil1, const CoilPose& 
     LoopOptions lo = o;
     if (p1 <= 0 || p2 <= 0) lo.use_symmetry = false;
     return loopsOnly(turns(coil1), p1, pose1, turns(coil2), p2, pose2, current1_A, current2_A, lo);
+}
+
+std::vector<Vec3> loopStackGroupForces(const LoopStack& s1, const CoilPose& pose1, const std::vector<int>& g1,
+                                       int groups1, const LoopStack& s2, const CoilPose& pose2,
+                                       const std::vector<int>& g2, int groups2, const LoopOptions& o)
+{
+    std::vector<Vec3> out(std::size_t(groups1) * std::size_t(groups2));
+    const long n1 = s1.count, n2 = s2.count;
+    const bool same_axis = norm(pose1.axis - pose2.axis) < 1e-12;
+    if (o.use_symmetry && same_axis && std::fabs(s1.pitch_m - s2.pitch_m) <= 1e-12 * s1.pitch_m) {
+        long evaluated = 0;
+        const std::vector<Vec3> f = differenceForces(s1, pose1, 1.0, s2, pose2, 1.0, o, &evaluated);
+        for (long i = 0; i < n1; ++i)
+            for (long j = 0; j < n2; ++j)
+                out[std::size_t(g1[std::size_t(i)]) * std::size_t(groups2) + std::size_t(g2[std::size_t(j)])] +=
+                    f[std::size_t(j - i + n1 - 1)];
+        return out;
+    }
+    std::vector<Vec3> pair(std::size_t(n1 * n2));
+    parallelSum(n1 * n2, o.threads, [&](long k) {
+        const long i = k / n2, j = k % n2;
+        const Loop a{pose1.center + pose1.axis * (s1.first_axial_m + double(i) * s1.pitch_m), pose1.axis, s1.radius_m,
+                     1.0};
+        const Loop b{pose2.center + pose2.axis * (s2.first_axial_m + double(j) * s2.pitch_m), pose2.axis, s2.radius_m,
+                     1.0};
+        pair[std::size_t(k)] = loopPairForce(a, b, o.rel_tol);
+        return Vec3{};
+    });
+    for (long k = 0; k < n1 * n2; ++k)
+        out[std::size_t(g1[std::size_t(k / n2)]) * std::size_t(groups2) + std::size_t(g2[std::size_t(k % n2)])] +=
+            pair[std::size_t(k)];
+    return out;
 }
 
 LoopResult loopMethodForce(const PairGeometry& pair, const LoopOptions& o)

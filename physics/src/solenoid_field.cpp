@@ -46,28 +46,25 @@ double bulirschCel(double kc, double p, double c, double s)
     return 0.5 * kPi * (ss + cc * em) / (em * (em + pp));
 }
 
-SheetField sheetField(double a, double b, double k_A_m, double rho, double z)
+SheetField sheetEnd(double a, double k_A_m, double rho, double z)
 {
-    // Derby & Olbert eq. 7-8 with B0 = mu0 n I / pi, n I = K.
+    // Derby & Olbert eq. 7-8 with B0 = mu0 n I / pi, n I = K: one of the two end terms.
     const double b0 = kMu0 * k_A_m / kPi;
     rho = std::fabs(rho);
-    const double zp = z + b, zm = z - b;
     const double gamma = (a - rho) / (a + rho);
-    auto term = [&](double zz, double& alpha, double& beta, double& kc) {
-        const double d = std::sqrt(zz * zz + (rho + a) * (rho + a));
-        alpha = a / d;
-        beta = zz / d;
-        kc = std::sqrt((zz * zz + (a - rho) * (a - rho)) / (zz * zz + (a + rho) * (a + rho)));
-    };
-    double ap, bp, kp, am, bm, km;
-    term(zp, ap, bp, kp);
-    term(zm, am, bm, km);
+    const double d = std::sqrt(z * z + (rho + a) * (rho + a));
+    const double kc = std::sqrt((z * z + (a - rho) * (a - rho)) / (z * z + (a + rho) * (a + rho)));
     SheetField f;
     // B_rho vanishes on the axis; cel(kc, 1, 1, -1) is finite there (kc = 1).
-    f.b_rho_T = b0 * (ap * bulirschCel(kp, 1, 1, -1) - am * bulirschCel(km, 1, 1, -1));
-    f.b_z_T = b0 * a / (a + rho) *
-              (bp * bulirschCel(kp, gamma * gamma, 1, gamma) - bm * bulirschCel(km, gamma * gamma, 1, gamma));
+    f.b_rho_T = b0 * a / d * bulirschCel(kc, 1, 1, -1);
+    f.b_z_T = b0 * a / (a + rho) * z / d * bulirschCel(kc, gamma * gamma, 1, gamma);
     return f;
+}
+
+SheetField sheetField(double a, double b, double k_A_m, double rho, double z)
+{
+    const SheetField p = sheetEnd(a, k_A_m, rho, z + b), m = sheetEnd(a, k_A_m, rho, z - b);
+    return {p.b_rho_T - m.b_rho_T, p.b_z_T - m.b_z_T};
 }
 
 } // namespace evmc::physics

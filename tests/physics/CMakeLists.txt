@@ -5,6 +5,7 @@ evmc_add_gtest(physics_tests
     ampere_test.cpp
     coil_test.cpp
     core_model_test.cpp
+    core_slices_test.cpp
     calibration_test.cpp
     force_table_test.cpp
     parser_fuzz_test.cpp

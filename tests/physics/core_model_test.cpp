@@ -114,9 +114,10 @@ TEST(CoreModel, LongSolenoidLimitOfTheWindingField)
 
 namespace {
 
+// The uniformly magnetized rod (one slice).
 const MagnetizedCorePair& edgeAtHalfMillimetre()
 {
-    static const MagnetizedCorePair p(CoilSpec{}, Arrangement::CubeEdge, 0.5e-3);
+    static const MagnetizedCorePair p(CoilSpec{}, Arrangement::CubeEdge, 0.5e-3, {}, 1);
     return p;
 }
 
@@ -136,7 +137,7 @@ TEST(CoreModel, LinearRegimeMatchesTheClosedForm)
     // No core (mu_i = 1): the force is the real winding's air-core force.
     CoilSpec air;
     air.core_mu_initial = 1;
-    const MagnetizedCorePair a(air, Arrangement::CubeEdge, 0.5e-3);
+    const MagnetizedCorePair a(air, Arrangement::CubeEdge, 0.5e-3, {}, 1);
     EXPECT_NEAR(a.magnetization_A_m(1.2), 0, 1e-6);
     EXPECT_NEAR(a.separation_N(1.2), 1.44 * dot(a.f_ww_N, a.pair.separationDirection()), 1e-12);
 }
@@ -162,7 +163,7 @@ TEST(CoreModel, SaturationBendsTheForceDownAtHalfAMillimetre)
     EXPECT_LT(p.separation_N(1.2), 2.5 * p.separation_N(0.6));
     // Like polarities side by side repel; end to end they attract.
     EXPECT_GT(p.separation_N(1.2), 0);
-    EXPECT_LT(MagnetizedCorePair(CoilSpec{}, Arrangement::Coaxial, 0.5e-3).separation_N(1.2), 0);
+    EXPECT_LT(MagnetizedCorePair(CoilSpec{}, Arrangement::Coaxial, 0.5e-3, {}, 1).separation_N(1.2), 0);
 }
 
 TEST(CoreModel, LoopStacksEqualTheLoopMethodWithoutAxialCurrent)
@@ -185,6 +186,7 @@ TEST(CoreModel, ForceModelPhysicalCoreUsesTheMagnetizedPair)
 {
     ForceModelOptions o;
     o.core = CoreKind::Physical;
+    o.core_slices = 1;
     const ForceModel m(CoilSpec{}, Arrangement::CubeEdge, o);
     const MagnetizedCorePair& p = edgeAtHalfMillimetre();
     EXPECT_NEAR(m.at(0.5e-3, 1.2).separation_N, p.separation_N(1.2), 1e-12);

@@ -455,7 +455,9 @@ int calibrate(Context& ctx, const QStringList& args)
     std::map<double, std::unique_ptr<physics::MagnetizedCorePair>> physical_pairs;
     auto physicalForce = [&](double gap_m, double current_A) {
         auto& pair = physical_pairs[gap_m];
-        if (!pair) pair = std::make_unique<physics::MagnetizedCorePair>(m.coil, m.arrangement, gap_m, m.options.loops);
+        if (!pair)
+            pair = std::make_unique<physics::MagnetizedCorePair>(m.coil, m.arrangement, gap_m, m.options.loops,
+                                                                 m.options.core_slices);
         return std::fabs(pair->separation_N(current_A));
     };
     auto physicalScale = [&](double gap_m, double current_A) {
@@ -708,12 +710,15 @@ int synthesize(Context& ctx, const QStringList& args)
     if (!ok1 || !ok2 || !ok3 || rel < 0 || abs < 0)
         return printError(ctx, Text::tr("--seed, --noise and --floor take non-negative numbers")), kExitBadInput;
     if (!p.isSet(out)) return printError(ctx, Text::tr("forces synthesize needs --out FILE")), kExitBadInput;
-    // The saturating physical core model (core_model.h), one magnetized pair per gap.
+    // The saturating physical core model (core_model.h), one magnetized pair per gap, with the
+    // uniformly magnetized rod (one slice) that made resources/measurements/synthetic-force-measurements.csv.
     const physics::CoilSpec coil;
     std::map<double, std::unique_ptr<physics::MagnetizedCorePair>> pairs;
     auto model = [&](double gap_m, double current_A) {
         auto& pair = pairs[gap_m];
-        if (!pair) pair = std::make_unique<physics::MagnetizedCorePair>(coil, physics::Arrangement::CubeEdge, gap_m);
+        if (!pair)
+            pair = std::make_unique<physics::MagnetizedCorePair>(coil, physics::Arrangement::CubeEdge, gap_m,
+                                                                 physics::LoopOptions{}, 1);
         return std::fabs(pair->separation_N(current_A));
     };
     std::mt19937_64 rng(s);

@@ -38,15 +38,17 @@ Tabulated tabulate(physics::CoreKind core, const physics::MuModel* mu = nullptr)
     }
     opt.loops.rel_tol = 1e-9;
     const physics::ForceModel model(coil, physics::Arrangement::CubeEdge, opt);
-    // Log-spaced gaps: the force changes fastest near contact. Currents on a 0.1 A grid: the
-    // physical core's scale changes fastest at small currents, where the core is not yet saturated.
+    // Log-spaced gaps: the force changes fastest near contact. Currents on a 0.05 A grid: the
+    // physical core's graded rods bend the force down between 0.2 and 0.4 A (their middles
+    // saturate): measured at 0.12-1.18 A, 0.5 and 2 mm, a 0.1 A grid interpolated up to 2.7 % off
+    // (at 0.34 A), this one up to 1.1 %.
     std::vector<double> gaps;
     for (double g = 0.2e-3; g < 0.1205; g *= 1.15) gaps.push_back(g);
     std::vector<double> currents;
     if (core == physics::CoreKind::Mu && !mu)
         currents = {0.3, 0.6, 0.9, 1.2};
     else
-        for (int k = 1; k <= 12; ++k) currents.push_back(0.1 * k);
+        for (int k = 1; k <= 24; ++k) currents.push_back(0.05 * k);
     t.table = std::make_shared<physics::ForceTable>(physics::ForceTable::build(model, gaps, currents));
     t.outer_radius_m =
         physics::derive(core == physics::CoreKind::Physical ? physics::realWinding(coil) : coil).outer_radius_m;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "evmc/physics/ampere.h"
+#include "evmc/physics/core_model.h"
 #include "evmc/physics/loop_method.h"
 #include "evmc/physics/pair_geometry.h"
 #include "evmc/physics/permeability.h"
@@ -31,6 +32,8 @@ struct ForceModelOptions {
     AmpereOptions ampere;
     LoopOptions loops;
     CoreKind core = CoreKind::Mu;
+    // The physical core's axial slices per rod (core_model.h kGradedCoreSlices; 1: uniformly magnetized).
+    int core_slices = kGradedCoreSlices;
     MuModel mu; // for CoreKind::Mu; default: the coil's mu_effective (set by ForceModel)
     bool mu_given = false;
 };

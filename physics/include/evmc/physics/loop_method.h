@@ -45,4 +45,13 @@ LoopResult loopStacksForce(const std::vector<LoopStack>& coil1, const CoilPose& 
                            const std::vector<LoopStack>& coil2, const CoilPose& pose2, double current2_A,
                            const LoopOptions& options = {});
 
+// The same force split by groups of loops: loop i of stack 1 belongs to group group1[i] (0 ..
+// groups1 - 1), loop j of stack 2 to group2[j]; element g1 * groups2 + g2 of the result is the force
+// on the loops of group g2 from those of group g1, every loop at 1 A. (A graded magnetization: a
+// rod's sheet is cut into slices of loops, each slice with its own M.) Stacks of one pitch on
+// parallel axes take the index-difference shortcut, so it costs what loopStacksForce costs.
+std::vector<Vec3> loopStackGroupForces(const LoopStack& stack1, const CoilPose& pose1, const std::vector<int>& group1,
+                                       int groups1, const LoopStack& stack2, const CoilPose& pose2,
+                                       const std::vector<int>& group2, int groups2, const LoopOptions& options = {});
+
 } // namespace evmc::physics

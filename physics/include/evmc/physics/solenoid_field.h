@@ -22,4 +22,8 @@ struct SheetField {
 // own frame. Finite everywhere except on the sheet itself (rho = a inside its length).
 SheetField sheetField(double radius_m, double half_length_m, double surface_current_A_m, double rho_m, double z_m);
 
+// One end's term of it: sheetField(a, b, K, rho, z) = sheetEnd(a, K, rho, z + b) - sheetEnd(a, K, rho, z - b),
+// so a sheet cut into slices needs one term per cut. Its z part is odd in z.
+SheetField sheetEnd(double radius_m, double surface_current_A_m, double rho_m, double z_m);
+
 } // namespace evmc::physics
