@@ -237,21 +237,42 @@ BENCHMARK(BM_SweepLoops40)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The physical core (real windings, magnetized rods) at one gap: field averages and the loop-method
 // coefficients, against the air-core loop force of the real winding alone in the same run (the
-// part it cannot avoid); then one current (the bisection for M).
+// part it cannot avoid); then the 24 currents of the preview's table (0.05 to 1.2 A, each solve
+// starting from the previous one) and one current alone. Args: gap in 0.1 mm, slices per rod (1:
+// the uniformly magnetized rod), arrangement (0 edge, 1 coaxial).
 void BM_MagnetizedCorePair(benchmark::State& state)
 {
     const double gap = static_cast<double>(state.range(0)) * 1e-4;
+    const int slices = static_cast<int>(state.range(1));
+    const Arrangement arrangement = state.range(2) ? Arrangement::Coaxial : Arrangement::CubeEdge;
+    std::vector<double> currents;
+    for (int k = 1; k <= 24; ++k) currents.push_back(0.05 * k);
     const auto cpu0 = std::clock();
-    for (auto _ : state) benchmark::DoNotOptimize(MagnetizedCorePair(CoilSpec{}, Arrangement::CubeEdge, gap).f_ss_N);
-    state.counters["ms_cpu"] =
+    for (auto _ : state) {
+        const MagnetizedCorePair pair(CoilSpec{}, arrangement, gap, {}, slices);
+        benchmark::DoNotOptimize(pair.forces_N(currents));
+    }
+    state.counters["ms_cpu_per_gap"] =
         1e3 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / std::max<double>(1, double(state.iterations()));
-    const PairGeometry w = cubeEdgePair(realWinding(CoilSpec{}), gap, 1.0);
-    const double air = bestSeconds(3, [&] { benchmark::DoNotOptimize(loopMethodForce(w).force_on_2_N); });
-    state.counters["ms_winding_only"] = air * 1e3;
-    const MagnetizedCorePair pair(CoilSpec{}, Arrangement::CubeEdge, gap);
-    state.counters["us_per_current"] = 1e6 * bestSeconds(5, [&] { benchmark::DoNotOptimize(pair.force_N(1.2)); });
+    const MagnetizedCorePair pair(CoilSpec{}, arrangement, gap, {}, slices);
+    state.counters["ms_setup"] =
+        1e3 *
+        bestSeconds(3, [&] { benchmark::DoNotOptimize(MagnetizedCorePair(CoilSpec{}, arrangement, gap, {}, slices)); });
+    state.counters["ms_24_currents"] = 1e3 * bestSeconds(3, [&] { benchmark::DoNotOptimize(pair.forces_N(currents)); });
+    state.counters["ms_one_current"] = 1e3 * bestSeconds(3, [&] { benchmark::DoNotOptimize(pair.force_N(1.2)); });
+    const PairGeometry w = makePair(arrangement, realWinding(CoilSpec{}), gap, 1.0);
+    state.counters["ms_winding_only"] =
+        1e3 * bestSeconds(3, [&] { benchmark::DoNotOptimize(loopMethodForce(w).force_on_2_N); });
 }
-BENCHMARK(BM_MagnetizedCorePair)->Arg(5)->Arg(200)->Unit(benchmark::kMillisecond)->UseRealTime()->Repetitions(3);
+BENCHMARK(BM_MagnetizedCorePair)
+    ->Args({5, 1, 0})
+    ->Args({5, kGradedCoreSlices, 0})
+    ->Args({200, kGradedCoreSlices, 0})
+    ->Args({5, kGradedCoreSlices, 1})
+    ->Args({5, 267, 0})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Repetitions(3);
 
 // What the preview pays per step and magnet pair: one interpolated lookup, against one direct
 // loop-method evaluation (the baseline, measured here).

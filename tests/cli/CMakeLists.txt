@@ -82,6 +82,10 @@ evmc_cli_test(table_current_out_of_range 2 "--current: the current 20 A is out o
 add_test(NAME cli.forces_phase_sweep
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forces_phase_sweep.sh ${EVMC} ${CMAKE_CURRENT_BINARY_DIR}/phase-sweep)
 set_tests_properties(cli.forces_phase_sweep PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=none-at-all;DISPLAY=" TIMEOUT 120)
+# forces synthesize: each row's sigma_N, and the weighted fit it makes (forces_synthesize.sh).
+add_test(NAME cli.forces_synthesize_writes_sigma
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/forces_synthesize.sh ${EVMC} ${CMAKE_CURRENT_BINARY_DIR}/synthesize)
+set_tests_properties(cli.forces_synthesize_writes_sigma PROPERTIES ENVIRONMENT "QT_QPA_PLATFORM=none-at-all;DISPLAY=" TIMEOUT 120)
 evmc_cli_test(phase_sweep_bad_steps 2 "--steps '1' is not a whole number of 2 to 3600" forces phase-sweep --steps 1)
 evmc_cli_test(phase_sweep_bad_per_turn 2 "--per-turn '2.5' is not a whole number of 3 to 2500 \\(at most 2 million elements per coil of 800 turns\\)"
               forces phase-sweep --per-turn 2.5)

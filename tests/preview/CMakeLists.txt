@@ -25,7 +25,7 @@ if(EVMC_BUILD_APP)
   add_test(NAME preview.bad_dt COMMAND ${EXPECT} 2 "--dt '0' is not a step" $<TARGET_FILE:evmc> simulate ${SCRIPTS}/pivot.json --dt 0)
   # The physical core (magnetized rods, real windings; weaker, saturating forces): the same traversal
   # lands slower and is caught.
-  add_test(NAME preview.physical_core_traversal COMMAND ${EXPECT} 0 "step 1: cube 3 traversal: caught  caught at 0.85[0-9] s \\(swing 0.64[0-9] s" $<TARGET_FILE:evmc>
+  add_test(NAME preview.physical_core_traversal COMMAND ${EXPECT} 0 "step 1: cube 3 traversal: caught  caught at 0.82[0-9] s \\(swing 0.70[0-9] s" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/traversal.json --env airtable --core physical)
   # A calibrated mu(I) from a fit.json: a constant fit of 874 is the paper's law, outcome for outcome.
   add_test(NAME preview.fitted_mu COMMAND ${EXPECT} 3 "overshot  cube 3 reached its destination but was not caught: it arrived at 208 deg/s" $<TARGET_FILE:evmc>

@@ -50,12 +50,14 @@ TEST(ForcesDock, LoadsCalibratesAndExports)
     EXPECT_GT(dock.measuredPointCount(), 20);
     ASSERT_EQ(dock.calibrate(), QString());
     ASSERT_TRUE(dock.calibration().has_value());
-    // The synthetic file was made with the physical core model plus 3 % noise (its header says so):
+    // The synthetic file was made with the physical core model (the uniformly magnetized rod, one
+    // slice) plus 3 % noise (its header says so):
     // the fit at 1.2 A lands near that model's force over the air-core force there.
     physics::ForceModelOptions air;
     air.core = physics::CoreKind::Air;
     const double truth =
-        physics::MagnetizedCorePair(physics::CoilSpec{}, physics::Arrangement::CubeEdge, 0.5e-3).separation_N(1.2) /
+        physics::MagnetizedCorePair(physics::CoilSpec{}, physics::Arrangement::CubeEdge, 0.5e-3, {}, 1)
+            .separation_N(1.2) /
         (1.44 *
          physics::ForceModel(physics::CoilSpec{}, physics::Arrangement::CubeEdge, air).at(0.5e-3, 1).separation_N);
     EXPECT_NEAR(dock.mu().at(1.2), truth, truth * 0.1);

@@ -738,20 +738,26 @@ int synthesize(Context& ctx, const QStringList& args)
             "# Rows as in the paper's experiments: gap 0.5 mm at 0..1.2 A in 0.05 A steps, and 1.2 A at 0.5..20 mm in\n"
             "# 0.5 mm steps; 5 trials each. force_N is the magnitude.\n")
             .arg(g6(rel), g6(abs));
-    text += QStringLiteral("current_A,gap_mm,force_N,trial\n");
+    // The standard deviation each row's noise was drawn with, so that 'forces calibrate' weighs the
+    // rows by it; with no absolute part a zero force would state a zero uncertainty, which the
+    // measurement reader refuses, so then the column is left out.
+    const bool with_sigma = abs > 0;
+    if (with_sigma)
+        text +=
+            QStringLiteral("# sigma_N: the standard deviation the noise was drawn with, sqrt((%1 F)^2 + (%2 N)^2).\n")
+                .arg(g6(rel), g6(abs));
+    text += with_sigma ? QStringLiteral("current_A,gap_mm,force_N,trial,sigma_N\n")
+                       : QStringLiteral("current_A,gap_mm,force_N,trial\n");
+    auto row = [&](double i, double gap_mm, double f, int trial) {
+        QString line = QStringLiteral("%1,%2,%3,%4")
+                           .arg(g6(i), g6(gap_mm), g6(f * (1 + rel * gaussian(rng)) + abs * gaussian(rng)))
+                           .arg(trial);
+        if (with_sigma) line += QLatin1Char(',') + g6(std::hypot(rel * f, abs));
+        return line + QLatin1Char('\n');
+    };
     for (int trial = 1; trial <= 5; ++trial) {
-        for (int k = 0; k <= 24; ++k) {
-            const double i = 0.05 * k, f = model(0.5e-3, i);
-            text += QStringLiteral("%1,0.5,%2,%3\n")
-                        .arg(g6(i), g6(f * (1 + rel * gaussian(rng)) + abs * gaussian(rng)))
-                        .arg(trial);
-        }
-        for (int k = 1; k <= 40; ++k) {
-            const double g = 0.5e-3 * k, f = model(g, 1.2);
-            text += QStringLiteral("1.2,%1,%2,%3\n")
-                        .arg(g6(g * 1e3), g6(f * (1 + rel * gaussian(rng)) + abs * gaussian(rng)))
-                        .arg(trial);
-        }
+        for (int k = 0; k <= 24; ++k) text += row(0.05 * k, 0.5, model(0.5e-3, 0.05 * k), trial);
+        for (int k = 1; k <= 40; ++k) text += row(1.2, 0.5 * k, model(0.5e-3 * k, 1.2), trial);
     }
     if (!writeFile(ctx, p.value(out), text.toUtf8())) return kExitFailure;
     ctx.out << Text::tr("Wrote %1 (synthetic)").arg(p.value(out)) << "\n";
