@@ -24,18 +24,29 @@ void Elements::push(const Vec3& m, const Vec3& d)
 Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long elements, FilamentShape shape)
 {
     Discretization out;
+    discretizeInto(out, coil, pose, elements, shape);
+    return out;
+}
+
+void discretizeInto(Discretization& out, const CoilSpec& coil, const CoilPose& pose, long elements, FilamentShape shape)
+{
+    for (auto* v :
+         {&out.elements.x, &out.elements.y, &out.elements.z, &out.elements.dx, &out.elements.dy, &out.elements.dz})
+        v->clear();
+    out.runs.clear();
+    out.error.reset();
     const CoilDerived d = derive(coil);
     if (elements < 3L * d.layers) {
         out.error = core::Message{EVMC_MSG("%1 elements are too few for a coil of %2 layer(s)"),
                                   {std::to_string(elements), std::to_string(d.layers)}};
-        return out;
+        return;
     }
     if (shape == FilamentShape::Loops && (elements % d.turns != 0 || elements / d.turns < 3)) {
         out.error = core::Message{
             EVMC_MSG(
                 "the loop filament needs a whole number (3 or more) of elements per turn: %1 elements for %2 turns"),
             {std::to_string(elements), std::to_string(d.turns)}};
-        return out;
+        return;
     }
     const Vec3 w = pose.axis, u = pose.reference, v = cross(pose.axis, pose.reference);
     auto at = [&](double radius, double angle, double axial) {
@@ -86,7 +97,6 @@ Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long eleme
         run.count = out.elements.size() - run.begin;
         out.runs.push_back(run);
     }
-    return out;
 }
 
 } // namespace evmc::physics

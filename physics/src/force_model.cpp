@@ -33,15 +33,30 @@ ForceModel::ForceModel(const CoilSpec& coil, Arrangement arrangement, ForceModel
         const AmpereOptions& a = options_.ampere;
         ampereCoil_ =
             std::make_shared<const Discretization>(discretize(coil_, pair.pose1, a.elements_per_coil, a.shape));
-        // A turned helix start: coil 2 is no copy of coil 1, but its orientation does not change with
-        // the gap, so it too is discretized once (at coil 1's centre) and moved.
-        CoilPose pose2 = turnedPose2(pair, a);
-        if (!(pose2.axis == pair.pose1.axis && pose2.reference == pair.pose1.reference)) {
-            pose2.center = pair.pose1.center;
-            ampereCoil2_ =
-                std::make_shared<const Discretization>(discretize(coil_, pose2, a.elements_per_coil, a.shape));
-        }
+        discretizeCoil2();
     }
+}
+
+void ForceModel::discretizeCoil2()
+{
+    // A turned helix start: coil 2 is no copy of coil 1, but its orientation does not change with
+    // the gap, so it too is discretized once (at coil 1's centre) and moved.
+    const PairGeometry pair = makePair(arrangement_, coil_, 1e-3, 1.0);
+    const AmpereOptions& a = options_.ampere;
+    CoilPose pose2 = turnedPose2(pair, a);
+    if (pose2.axis == pair.pose1.axis && pose2.reference == pair.pose1.reference) {
+        ampereCoil2_.reset();
+        return;
+    }
+    pose2.center = pair.pose1.center;
+    if (!ampereCoil2_ || ampereCoil2_.use_count() > 1) ampereCoil2_ = std::make_shared<Discretization>();
+    discretizeInto(*ampereCoil2_, coil_, pose2, a.elements_per_coil, a.shape);
+}
+
+void ForceModel::setHelixPhase(double phase_rad)
+{
+    options_.ampere.helix_phase_rad = phase_rad;
+    if (options_.method == Method::Ampere && validate(coil_).empty()) discretizeCoil2();
 }
 
 std::vector<core::Message> ForceModel::check(double gap_m) const

@@ -247,6 +247,35 @@ TEST(Ampere, PeriodicSumFallsBackWhenTheCoilsDoNotRepeatAlike)
     }
 }
 
+TEST(Ampere, TurningCoil2InPlaceEqualsANewModel)
+{
+    // forces phase-sweep turns one model's coil 2 (setHelixPhase) instead of building a model per
+    // phase: every phase, back to 0 and on again, gives the new model's force bit for bit, and a
+    // copy of the model keeps its own phase.
+    for (Arrangement arr : {Arrangement::CubeEdge, Arrangement::Coaxial}) {
+        ForceModelOptions fo;
+        fo.method = Method::Ampere;
+        fo.ampere.elements_per_coil = 400;
+        fo.core = CoreKind::Air;
+        ForceModel turned(shortCoil(40), arr, fo);
+        for (double phase : {0.7, 0.0, 2.5, 2.5, 0.3}) {
+            const ForceModel before = turned;
+            turned.setHelixPhase(phase);
+            ForceModelOptions o = fo;
+            o.ampere.helix_phase_rad = phase;
+            const ForceModel fresh(shortCoil(40), arr, o);
+            const Vec3 a = turned.airForceAt1A(0.5e-3), b = fresh.airForceAt1A(0.5e-3);
+            EXPECT_EQ(a.x, b.x) << arrangementName(arr) << " " << phase;
+            EXPECT_EQ(a.z, b.z) << arrangementName(arr) << " " << phase;
+            EXPECT_EQ(turned.describe(), fresh.describe());
+            if (phase != before.options().ampere.helix_phase_rad) {
+                EXPECT_NE(before.airForceAt1A(0.5e-3).x + before.airForceAt1A(0.5e-3).z, a.x + a.z)
+                    << "the copy kept its own coil 2";
+            }
+        }
+    }
+}
+
 TEST(Ampere, ForceFromOneDiscretizationEqualsTwo)
 {
     // ampereForce and the force model use coil 1's elements, shifted, for coil 2: the same force as

@@ -102,12 +102,16 @@ int phaseSweep(Context& ctx, const QStringList& args)
     timer.start();
     const double ref_N = loops.at(gap_m, amps).separation_N;
     // count + 1 phases: the last, 360 degrees, is the first again (a check the output shows).
+    // One model, its coil 2 turned in place: coil 1 is discretized once and coil 2 into the same
+    // arrays every phase (a model per phase spent most of the end-to-end sweep in the kernel,
+    // giving the heap back and taking it again).
     std::vector<double> phase_deg, force_N;
+    physics::ForceModel ampere(m.coil, m.arrangement, ao);
     for (long k = 0; k <= count; ++k) {
         const double deg = 360.0 * double(k) / double(count);
-        ao.ampere.helix_phase_rad = deg * physics::kPi / 180;
+        ampere.setHelixPhase(deg * physics::kPi / 180);
         phase_deg.push_back(deg);
-        force_N.push_back(physics::ForceModel(m.coil, m.arrangement, ao).at(gap_m, amps).separation_N);
+        force_N.push_back(ampere.at(gap_m, amps).separation_N);
     }
     const double seconds = double(timer.nsecsElapsed()) * 1e-9;
     if (!allFinite(ctx, {ref_N})) return kExitFailure;

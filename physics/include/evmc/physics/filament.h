@@ -42,5 +42,9 @@ struct Discretization {
 // between two consecutive points of the exact curve, placed at the chord's midpoint, so every
 // turn's polygon closes. Loops need a whole number >= 3 of elements per turn. The spec must be valid.
 Discretization discretize(const CoilSpec& coil, const CoilPose& pose, long elements, FilamentShape shape);
+// The same into `out`, whose arrays keep their capacity: a sweep that rediscretizes a coil many times
+// (forces phase-sweep) allocates and frees nothing per step.
+void discretizeInto(Discretization& out, const CoilSpec& coil, const CoilPose& pose, long elements,
+                    FilamentShape shape);
 
 } // namespace evmc::physics

@@ -63,6 +63,10 @@ public:
     ForcePoint at(double gap_m, double current_A) const;
     std::vector<ForcePoint> sweep(const std::vector<double>& gaps_m, double current_A) const;
 
+    // Turns coil 2's helix start (AmpereOptions::helix_phase_rad) in place: coil 1's discretization
+    // stays, coil 2's is rediscretized into its own arrays when no copy of the model shares them.
+    void setHelixPhase(double phase_rad);
+
     const CoilSpec& coil() const { return coil_; }
     Arrangement arrangement() const { return arrangement_; }
     const ForceModelOptions& options() const { return options_; }
@@ -76,7 +80,8 @@ private:
     // The Ampere method's coil 1, discretized once: coil 2 of the presets is the same elements moved.
     std::shared_ptr<const Discretization> ampereCoil_;
     // Coil 2 at a turned helix start (AmpereOptions::helix_phase_rad), centred at coil 1's centre.
-    std::shared_ptr<const Discretization> ampereCoil2_;
+    std::shared_ptr<Discretization> ampereCoil2_;
+    void discretizeCoil2();
 };
 
 } // namespace evmc::physics
