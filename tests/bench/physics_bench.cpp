@@ -165,6 +165,9 @@ BENCHMARK(BM_AmperePeriodic)
     // How the cost grows with n at a phase without the half-turn (about 2 n D terms).
     ->ArgsProduct({{10, 40, 80, 100, 125, 160, 200, 320}, {0}, {1}, {63}})
     ->Args({160, 0, 2, 63})
+    // Where 1 ms per gap ends on two threads, with one thread beside it in the same run.
+    ->ArgsProduct({{200, 250, 320, 400}, {0}, {1, 2}, {63}})
+    ->Args({400, 1, 1, 63})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();
