@@ -225,7 +225,7 @@ TEST(CoreSlices, PerfectlyPermeableRodAgainstABoundaryElementSolve)
     EXPECT_NEAR(bem, bem_fine, 1e-5 * bem_fine);
     // The slice model (chi -> infinity, one slice per loop, 267 and 534 loops) is a restricted
     // trial of the same energy minimum, so it stays below; it is 10.1 % below, the uniform rod
-    // (40.94) 62 % below. Measured: 97.10 (267), 97.16 (534), 97.17 (1,068).
+    // (40.94) 62 % below. Measured: 97.08 (267), 97.15 (534), 97.17 (1,068).
     const double uniform = slicedMeanMagnetization(267, 1, 1e12);
     const double sliced = slicedMeanMagnetization(267, 267, 1e12), finer = slicedMeanMagnetization(534, 534, 1e12);
     EXPECT_NEAR(uniform / bem_fine, 0.379, 0.002);
