@@ -217,6 +217,48 @@ TEST(CoreSlices, OneSliceIsTheUniformlyMagnetizedRod)
     EXPECT_NEAR(f.x, expected.x, 1e-13 * std::fabs(expected.x));
 }
 
+TEST(CoreSlices, OtherRodsSlicesAgainstADirectAverageOfTheirSheets)
+{
+    // Slice j of the other rod (a sheet from its cuts, 1 A/m) averaged over slice i of this rod by
+    // brute-force quadrature, against the pair's coupling less this rod's own part (-N_ij): side by
+    // side (end-term integrals) and end to end (the mutual factors, rod 2's slices mirrored).
+    const double x4[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+    const double w4[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+    for (Arrangement a : {Arrangement::CubeEdge, Arrangement::Coaxial}) {
+        const MagnetizedCorePair p(CoilSpec{}, a, 0.5e-3, {}, 5);
+        const int n = p.slices();
+        ASSERT_EQ(n, 5);
+        const Vec3 offset = p.pair.pose2.center - p.pair.pose1.center;
+        const double axial = offset.z, lateral = std::hypot(offset.x, offset.y);
+        const std::vector<double>& cut = p.slice_cuts_m;
+        double largest = 0;
+        for (double c : p.slice_coupling) largest = std::max(largest, std::fabs(c));
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j) {
+                const double centre = axial + 0.5 * (cut[j] + cut[j + 1]), half = 0.5 * (cut[j + 1] - cut[j]);
+                const int panels = 40, angles = lateral > 0 ? 16 : 1;
+                double direct = 0;
+                for (int q = 0; q < panels; ++q)
+                    for (int u = 0; u < 4; ++u)
+                        for (int v = 0; v < 4; ++v)
+                            for (int k = 0; k < angles; ++k) {
+                                const double z = cut[i] + (cut[i + 1] - cut[i]) * (q + 0.5 + 0.5 * x4[u]) / panels;
+                                const double rho = kR * std::sqrt(0.5 + 0.5 * x4[v]),
+                                             phi = 2 * kPi * (k + 0.5) / angles;
+                                const double w = 0.5 * w4[u] / panels * 0.5 * w4[v] / angles;
+                                const double r2 = std::hypot(lateral - rho * std::cos(phi), rho * std::sin(phi));
+                                direct += w * sheetField(kR, half, 1.0, r2, z - centre).b_z_T / kMu0;
+                            }
+                // Rod 2's slice j carries rod 1's slice P(j).
+                const int pj = a == Arrangement::Coaxial ? n - 1 - j : j;
+                const double own = coaxialDemagnetizingFactor(kR, cut[i], cut[i + 1], cut[pj], cut[pj + 1]);
+                const double coupled = p.slice_coupling[std::size_t(i * n + pj)] + own;
+                EXPECT_NEAR(coupled, direct, 1e-7 * largest + 1e-6 * std::fabs(direct))
+                    << arrangementName(a) << " slice " << i << " from " << j;
+            }
+    }
+}
+
 TEST(CoreSlices, PerfectlyPermeableRodAgainstABoundaryElementSolve)
 {
     // The boundary elements converge (measured 107.9600, 107.9624, 107.9627, 107.9627 at 40/10 ..
