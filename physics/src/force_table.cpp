@@ -6,10 +6,12 @@
 #include "evmc/physics/core_model.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 namespace evmc::physics {
 
@@ -65,7 +67,7 @@ ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, 
     t.direction_ = probe.separationDirection();
     t.axis_offset_m_ = norm(probe.pose2.center - probe.pose1.center) - 1.0;
     for (auto& f : t.f_) f.assign(gaps.size() * currents.size(), 0.0);
-    for (std::size_t g = 0; g < gaps.size(); ++g) {
+    auto fill = [&](std::size_t g) {
         const std::vector<Vec3> forces = model.forcesAt(gaps[g], currents);
         for (std::size_t c = 0; c < currents.size(); ++c) {
             const Vec3& f = forces[c];
@@ -73,7 +75,22 @@ ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, 
             t.f_[1][g * currents.size() + c] = f.y;
             t.f_[2][g * currents.size() + c] = f.z;
         }
-    }
+    };
+    // The physical core's per-gap setup and Newton solves run on one thread (only its loop forces
+    // use more), so its gaps go to the hardware threads; the other cores' gaps are loop or Ampere
+    // sums that already use them. Each gap writes its own cells: the table is the same either way.
+    const std::size_t workers =
+        model.options().core == CoreKind::Physical
+            ? std::min<std::size_t>(gaps.size(), std::max(1u, std::thread::hardware_concurrency()))
+            : 1;
+    std::atomic<std::size_t> next{0};
+    auto work = [&] {
+        for (std::size_t g; (g = next.fetch_add(1)) < gaps.size();) fill(g);
+    };
+    std::vector<std::thread> pool;
+    for (std::size_t i = 1; i < workers; ++i) pool.emplace_back(work);
+    work();
+    for (auto& th : pool) th.join();
     t.prepare();
     return t;
 }
