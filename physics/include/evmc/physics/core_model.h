@@ -8,9 +8,10 @@
 //    other electromagnet's field averaged over the rod, less the rod's own demagnetizing field. The
 //    force between two electromagnets is then the loop-method force between all their currents:
 //    winding-winding, winding-sheet and sheet-sheet.
-//    The rod can be cut into axial slices, each uniformly magnetized with its own M (a graded
-//    magnetization: a real rod's middle saturates before its ends); the slices' own fields on each
-//    other follow from the cylinder's demagnetizing factor by inclusion-exclusion of lengths.
+//    By default the rod is cut into axial slices, each uniformly magnetized with its own M (a
+//    graded magnetization: a real rod's middle saturates before its ends); the slices' own fields
+//    on each other follow from the cylinder's demagnetizing factor by inclusion-exclusion of
+//    lengths. One slice is the uniformly magnetized rod.
 #pragma once
 
 #include "evmc/physics/coil.h"
