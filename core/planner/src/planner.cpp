@@ -558,6 +558,14 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     r.method = "search";
             }
             if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
+            // Whole journeys of cubes re-planned and end cells swapped (planner_reroute.cpp), then
+            // runs and merges again on what that joined.
+            auto journeys = [&](std::vector<Step>& steps, unsigned seed) {
+                if (rerouteTrips(base, steps, budget, watch, seed) <= 0) return false;
+                shortenPlan(base, steps, budget, watch);
+                return true;
+            };
+            if (journeys(best.steps, options.seed)) r.method += ", journeys re-planned";
             // Anytime: the time left builds other complete plans (other random choices) and
             // shortens each; the shortest stands. A plan that came from clearing the target first
             // gets other clearings while their share of the budget is left (the attempts without
@@ -565,9 +573,11 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             const bool fromClearing = r.method.find("cleared") != std::string::npos;
             unsigned restart = 1;
             auto windows = [&](std::vector<Step>& steps) {
-                if (small || replanWindows(base, steps, budget, watch) == 0) return false;
-                shortenPlan(base, steps, budget, watch);
-                return true;
+                if (small) return false;
+                const std::size_t was = steps.size();
+                if (replanWindows(base, steps, budget, watch) > 0) shortenPlan(base, steps, budget, watch);
+                journeys(steps, options.seed + restart);
+                return steps.size() < was;
             };
             // withWindows: a restart's plan near the best one gets its windows re-planned too.
             auto restarts = [&](double until, bool withWindows) {
@@ -589,6 +599,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                         if (next.matched != r.total) continue;
                     }
                     shortenPlan(base, next.steps, budget, watch);
+                    journeys(next.steps, other.seed);
                     const bool windowed =
                         withWindows && next.steps.size() * 10 < best.steps.size() * 11 && windows(next.steps);
                     if (next.steps.size() < best.steps.size()) {

@@ -107,6 +107,12 @@ std::vector<Step> beamTrips(Problem& p, int width, int limitCost, double deadlin
 // went (planner_window.cpp).
 int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch);
 
+// Shortens `steps`, a complete legal plan for `p` (left unchanged), by taking every move of a cube
+// out and making its whole journey in one trip where that is cheapest and every other move still
+// holds, and by letting two cubes of a type swap their end cells the same way (planner_reroute.cpp).
+// Until `deadline_cpu_s` or nothing more is found; returns how many maneuvers went.
+int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed);
+
 // Shortens `steps`, a complete legal plan for `p` (left unchanged), until the Watch's processor
 // time passes `deadline_cpu_s` or nothing more is found (planner_shorten.cpp): runs of one cube's
 // moves re-planned as one shortest trip, and a cube's trips separated by other moves merged into

@@ -10,12 +10,10 @@
 //    The plan after the second trip then sees the same configuration as before, so only the moves
 //    in between are checked again (same destination, the others connected without the mover).
 #include "planner_problem.h"
+#include "planner_step_check.h"
 #include "planner_trips.h"
 
-#include "evmc/core/articulation_points.h"
-
 #include <algorithm>
-#include <array>
 
 namespace evmc::core::planner_detail {
 
@@ -26,30 +24,16 @@ constexpr std::size_t kMaxInterval = 4000;
 
 class Shortener {
 public:
-    Shortener(const Problem& base, Watch& watch, double deadline) : base_(base), watch_(watch), deadline_(deadline)
-    {
-        const Grid& g = base.grid;
-        const Vec3i o = g.cell(base.cell_of.empty() ? 0 : base.cell_of.front());
-        int k = 0;
-        for (int dz = -1; dz <= 1; ++dz)
-            for (int dy = -1; dy <= 1; ++dy)
-                for (int dx = -1; dx <= 1; ++dx) near_[k++] = g.index(o + Vec3i{dx, dy, dz}) - g.index(o);
-        stamp_.assign(static_cast<std::size_t>(g.size()), 0);
-    }
+    Shortener(const Problem& base, Watch& watch, double deadline)
+        : base_(base), watch_(watch), deadline_(deadline), check_(base.grid)
+    {}
 
     bool timeUp() { return watch_.cpu() > deadline_ || watch_.cancelled(); }
     bool runs(std::vector<Step>& steps);
     bool merges(std::vector<Step>& steps);
 
 private:
-    bool leavesConnected(const Problem& p, int slot);
-    bool holds(Problem& p, const Step& s)
-    {
-        if (p.cell_of[s.slot] != s.from) return false;
-        bool trav = false;
-        if (p.grid.legal(s.from, s.move, &trav) != s.to || trav != s.traversal) return false;
-        return leavesConnected(p, s.slot);
-    }
+    bool holds(const Problem& p, const Step& s) { return check_.holds(p, s); }
     // Trip of `slot` from where it stands in `p` to `goal`, shorter than `than` maneuvers.
     bool trip(Problem& p, int slot, int goal, std::size_t than, std::vector<Step>& out)
     {
@@ -66,38 +50,8 @@ private:
     Watch& watch_;
     double deadline_;
     TripSearch trips_;
-    std::array<int, 27> near_{};
-    std::vector<int> stamp_, queue_;
-    int epoch_ = 0;
+    StepCheck check_;
 };
-
-bool Shortener::leavesConnected(const Problem& p, int slot)
-{
-    const Grid& g = p.grid;
-    const int c = p.cell_of[slot];
-    // Local first: the occupied cells of the 3x3x3 block around it, joined within the block.
-    bool occ[27] = {};
-    for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
-    if (reconnectsLocally(occ)) return true;
-    // Otherwise every other cube must be reached from one neighbour.
-    ++epoch_;
-    queue_.clear();
-    stamp_[static_cast<std::size_t>(c)] = epoch_;
-    for (int f : g.faceOffsets())
-        if (g.occupied(c + f)) {
-            queue_.push_back(c + f);
-            stamp_[static_cast<std::size_t>(c + f)] = epoch_;
-            break;
-        }
-    for (std::size_t k = 0; k < queue_.size(); ++k)
-        for (int f : g.faceOffsets()) {
-            const int q = queue_[k] + f;
-            if (!g.occupied(q) || stamp_[static_cast<std::size_t>(q)] == epoch_) continue;
-            stamp_[static_cast<std::size_t>(q)] = epoch_;
-            queue_.push_back(q);
-        }
-    return queue_.size() + 1 == p.cell_of.size();
-}
 
 bool Shortener::runs(std::vector<Step>& steps)
 {

@@ -1,0 +1,558 @@
+// Re-timing and re-assigning whole journeys of a complete plan (anytime shortening,
+// docs/planner.md). The constructive method sends each cube on its way when it is the nearest to
+// a cell; parked cubes and cubes moved out of the way travel twice, and which cube of a type
+// fills which cell is decided one cell at a time. Here every move of one cube is taken out of the
+// plan and the cube makes its whole journey, from where it starts to where it ends, in one
+// shortest trip, put in between two other trips where the whole plan gets cheapest. Two cubes of
+// a type can swap their end cells the same way, each in one trip, in either order.
+//
+// A plan is a sequence of trips (runs of one cube's moves) between rest cells. Taking a cube's
+// moves out changes where that cube stands, nothing else: the configuration between two trips is
+// the other cubes' rest cells plus that cube, at its start before its new trip and at its end
+// after it. So each other trip has one cost with the cube at its start and one with it at its end
+// (its own moves when they still hold there, else the shortest trip between its ends, which a
+// trip whose way the cube now blocks needs; none when the cube stands in its way for good), and
+// the cost of putting the new trip in at point t is a prefix of the first costs, the trip at t and
+// a suffix of the second: every point is scored exactly with two passes over the plan.
+#include "planner_problem.h"
+#include "planner_step_check.h"
+#include "planner_trips.h"
+
+#include <algorithm>
+#include <climits>
+#include <cstdlib>
+#include <string>
+
+namespace evmc::core::planner_detail {
+
+namespace {
+
+using Cost = long long;
+// No way: far above any plan's cost, and a sum of one per trip stays far below the type's limit.
+constexpr Cost kNone = Cost{1} << 40;
+constexpr Cost kHuge = Cost{1} << 60;
+
+int stepCost(const Step& s) { return kMoveCost + (s.traversal ? kTraversalCost : 0); }
+
+// The points a cube's new trip is tried at, at most this many (spread evenly over the plan).
+constexpr std::size_t kMaxPoints = 64;
+// The cells a journey re-planned in two trips may wait on: the nearest this many to where it ends.
+constexpr std::size_t kWaitCells = 8;
+
+struct Trip {
+    int slot = -1;
+    std::vector<Step> steps;
+    int from() const { return steps.front().from; }
+    int to() const { return steps.back().to; }
+    Cost cost() const
+    {
+        Cost c = 0;
+        for (const Step& s : steps) c += stepCost(s);
+        return c;
+    }
+};
+
+// A cube taken out of the plan, standing on a cell.
+struct Stand {
+    int slot = -1;
+    int cell = -1;
+};
+
+// The other trips with the taken-out cubes standing somewhere: each trip's cost and, when its own
+// moves do not hold there, the trip that replaces it.
+struct Phase {
+    std::vector<Cost> cost;
+    std::vector<std::vector<Step>> repaired; // empty: the trip's own moves
+    std::vector<Cost> prefix;                // prefix[t]: the trips before t
+    Cost suffix(std::size_t t) const { return prefix.back() - prefix[t]; }
+};
+
+// A new trip at point t (before the other trips' trip t).
+struct Insertion {
+    Cost cost = kNone;
+    std::vector<Step> trip;
+};
+
+// A trip to put in: its ends and where the cubes taken out stand meanwhile (it among them).
+struct Leg {
+    int from = -1, to = -1;
+    std::vector<Stand> stands;
+};
+
+// Two trips put in, at points t1 <= t2.
+struct Choice {
+    std::size_t t1 = 0, t2 = 0;
+    Insertion first, second;
+};
+
+class Rerouter {
+public:
+    Rerouter(const Problem& base, Watch& watch, double deadline, const std::vector<Step>& steps)
+        : base_(base), watch_(watch), deadline_(deadline), check_(base.grid), scratch_(base)
+    {
+        for (const Step& s : steps) {
+            if (plan_.empty() || plan_.back().slot != s.slot) plan_.push_back({s.slot, {}});
+            plan_.back().steps.push_back(s);
+        }
+        for (const Trip& t : plan_) cost_ += t.cost();
+    }
+
+    bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
+    std::vector<Step> steps() const;
+    std::size_t trips() const { return plan_.size(); }
+
+    std::size_t tripsOf(int a) const;
+    int endOf(int a) const;
+    // Cube a's trips i to j - 1 replaced by one trip from where the first starts to where the
+    // last ends, put in where the plan gets cheapest between a's trips i - 1 and j. True when it
+    // got cheaper (maneuvers, then traversals).
+    bool shortcut(int a, std::size_t i, std::size_t j);
+    // Cubes a and b (of one type) exchange their end cells, each in one trip from its start. True
+    // when the plan got cheaper.
+    bool swap(int a, int b);
+    // Cube a's trips i to j - 1 replaced by two, by way of one of the `cells` empty cells off the
+    // target nearest to where the last ends. True when the plan got cheaper.
+    bool repark(int a, std::size_t i, std::size_t j, std::size_t cells);
+
+private:
+    // The plan without a's trips i to j - 1 and without b's trips; the window of points where
+    // the new trips may go (lo_, hi_) and the cells a stands on at its ends.
+    void split(int a, std::size_t i, std::size_t j, int b, int& restBefore, int& restAfter);
+    // The scratch problem at the plan's start.
+    void reset();
+    // Takes the cubes of `stands` off the grid (where they are as the plan's moves left them).
+    void unplace(const std::vector<Stand>& stands);
+    // Stands the cubes of `stands` on their cells when those are free; false otherwise.
+    bool place(const std::vector<Stand>& stands);
+    void lift(const std::vector<Stand>& stands);
+    // Moves a trip's cube from its first cell to its last (the configuration between trips).
+    void jump(const Trip& t);
+    // The shortest trip of the cube at `from` to `to` in the scratch configuration, no dearer
+    // than maxCost, when it may leave.
+    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost);
+    // The other trips' costs with the cubes of `stands` standing on their cells within the window.
+    Phase phase(const std::vector<Stand>& stands);
+    // The trips from `from` to `to` at every point, the cubes of `stands` (the one travelling at
+    // `from` among them) where they stand; limit[t] caps the cost at point t (below 0: skip).
+    std::vector<Insertion> insertions(int from, int to, const std::vector<Stand>& stands,
+                                      const std::vector<Cost>& limit);
+    // The cheapest two trips, `first` at t1 and `second` at t2 >= t1 within the window, the
+    // others' costs from `before` until t1, `between` until t2 and `after` from there; when
+    // cheaper than bestCost, lowers it and sets `choice`.
+    bool twoTrips(const Phase& before, const Leg& first, const Phase& between, const Leg& second, const Phase& after,
+                  Cost& bestCost, Choice& choice);
+    void assemble(const Phase& before, std::size_t t1, const Insertion& first, const Phase* between, std::size_t t2,
+                  const Insertion* second, const Phase& after);
+    Cost bound(int from, int to) const
+    {
+        const Vec3i d = base_.grid.cell(to) - base_.grid.cell(from);
+        const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+        return Cost{std::max({ax, ay, az, (ax + ay + az + 1) / 2})} * kMoveCost;
+    }
+
+    const Problem& base_;
+    Watch& watch_;
+    double deadline_;
+    StepCheck check_;
+    TripSearch search_;
+    Problem scratch_;
+    std::vector<Trip> plan_, others_;
+    std::size_t lo_ = 0, hi_ = 0;
+    Cost cost_ = 0;
+};
+
+std::vector<Step> Rerouter::steps() const
+{
+    std::vector<Step> out;
+    for (const Trip& t : plan_) out.insert(out.end(), t.steps.begin(), t.steps.end());
+    return out;
+}
+
+std::size_t Rerouter::tripsOf(int a) const
+{
+    return static_cast<std::size_t>(
+        std::count_if(plan_.begin(), plan_.end(), [&](const Trip& t) { return t.slot == a; }));
+}
+
+int Rerouter::endOf(int a) const
+{
+    for (auto it = plan_.rbegin(); it != plan_.rend(); ++it)
+        if (it->slot == a) return it->to();
+    return base_.cell_of[a];
+}
+
+void Rerouter::split(int a, std::size_t i, std::size_t j, int b, int& restBefore, int& restAfter)
+{
+    others_.clear();
+    restBefore = restAfter = base_.cell_of[a];
+    lo_ = 0;
+    hi_ = std::string::npos;
+    std::size_t k = 0; // a's trips seen
+    for (const Trip& t : plan_) {
+        if (t.slot == b) continue;
+        if (t.slot == a) {
+            if (k < i) restBefore = t.to();
+            if (k < j) restAfter = t.to();
+            if (k == j) hi_ = others_.size();
+            if (k >= i && k < j) {
+                ++k;
+                continue;
+            }
+            others_.push_back(t);
+            if (++k == i) lo_ = others_.size();
+            continue;
+        }
+        others_.push_back(t);
+    }
+    if (hi_ == std::string::npos) hi_ = others_.size();
+}
+
+void Rerouter::reset()
+{
+    scratch_.grid = base_.grid;
+    scratch_.cell_of = base_.cell_of;
+}
+
+void Rerouter::unplace(const std::vector<Stand>& stands)
+{
+    for (const Stand& s : stands) scratch_.grid.clear(scratch_.cell_of[s.slot]);
+}
+
+bool Rerouter::place(const std::vector<Stand>& stands)
+{
+    for (const Stand& s : stands)
+        if (scratch_.grid.occupied(s.cell)) return false;
+    for (const Stand& s : stands) {
+        scratch_.grid.set(s.cell, s.slot);
+        scratch_.cell_of[s.slot] = s.cell;
+    }
+    return true;
+}
+
+void Rerouter::lift(const std::vector<Stand>& stands)
+{
+    for (const Stand& s : stands) scratch_.grid.clear(s.cell);
+}
+
+void Rerouter::jump(const Trip& t)
+{
+    scratch_.grid.clear(t.from());
+    scratch_.grid.set(t.to(), t.slot);
+    scratch_.cell_of[t.slot] = t.to();
+}
+
+bool Rerouter::shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost)
+{
+    if (maxCost < 0 || scratch_.grid.occupied(to)) return false;
+    if (!check_.leavesConnected(scratch_.grid, from, base_.cell_of.size())) return false;
+    const int cap = static_cast<int>(std::min<Cost>(maxCost, INT_MAX / 2));
+    if (search_.run(
+            scratch_.grid, from, [&](int cell, int) { return cell == to; }, [] { return 0; }, cap) < 0)
+        return false;
+    cost = search_.cost(to);
+    out = search_.path(scratch_.grid.at(from), to);
+    return true;
+}
+
+Phase Rerouter::phase(const std::vector<Stand>& stands)
+{
+    Phase ph;
+    const std::size_t n = others_.size();
+    ph.cost.assign(n, kNone);
+    ph.repaired.assign(n, {});
+    // Outside the window the configurations are the plan's.
+    for (std::size_t j = 0; j < n; ++j)
+        if (j < lo_ || j >= hi_) ph.cost[j] = others_[j].cost();
+    reset();
+    for (std::size_t j = 0; j < hi_; ++j) {
+        const Trip& t = others_[j];
+        if (j < lo_) {
+            jump(t);
+            continue;
+        }
+        if (j == lo_) unplace(stands);
+        if (!place(stands)) {
+            jump(t); // a cube stands where a taken-out one would: not at this point
+            continue;
+        }
+        std::size_t done = 0;
+        while (done < t.steps.size() && check_.holds(scratch_, t.steps[done])) scratch_.move(t.steps[done++]);
+        if (done == t.steps.size()) {
+            ph.cost[j] = t.cost();
+        } else {
+            while (done > 0) scratch_.undo(t.steps[--done]);
+            Cost c = 0;
+            if (shortest(t.from(), t.to(), kNone, ph.repaired[j], c)) ph.cost[j] = c;
+            lift(stands);
+            if (!scratch_.grid.occupied(t.to())) jump(t);
+            continue;
+        }
+        lift(stands);
+    }
+    ph.prefix.assign(n + 1, 0);
+    for (std::size_t j = 0; j < n; ++j) ph.prefix[j + 1] = ph.prefix[j] + ph.cost[j];
+    return ph;
+}
+
+std::vector<Insertion> Rerouter::insertions(int from, int to, const std::vector<Stand>& stands,
+                                            const std::vector<Cost>& limit)
+{
+    const std::size_t n = others_.size();
+    std::vector<Insertion> out(n + 1);
+    // At most kMaxPoints of the points worth a search, spread evenly.
+    std::vector<std::size_t> worth;
+    for (std::size_t t = 0; t <= n; ++t)
+        if (limit[t] >= bound(from, to)) worth.push_back(t);
+    std::vector<char> tryAt(n + 1, 0);
+    for (std::size_t k = 0; k < worth.size(); ++k)
+        if (worth.size() <= kMaxPoints || k * kMaxPoints / worth.size() != (k + 1) * kMaxPoints / worth.size() ||
+            k + 1 == worth.size())
+            tryAt[worth[k]] = 1;
+    if (worth.empty()) return out;
+    reset();
+    for (std::size_t t = 0; t <= worth.back(); ++t) {
+        if (t == lo_) unplace(stands);
+        if (tryAt[t] && place(stands)) {
+            if (from == to)
+                out[t].cost = 0;
+            else
+                shortest(from, to, limit[t], out[t].trip, out[t].cost);
+            lift(stands);
+        }
+        if (t < n) jump(others_[t]);
+    }
+    return out;
+}
+
+void Rerouter::assemble(const Phase& before, std::size_t t1, const Insertion& first, const Phase* between,
+                        std::size_t t2, const Insertion* second, const Phase& after)
+{
+    std::vector<Trip> next;
+    auto add = [&](const Phase& ph, std::size_t from, std::size_t to) {
+        for (std::size_t j = from; j < to; ++j) {
+            next.push_back(others_[j]);
+            if (!ph.repaired[j].empty()) next.back().steps = ph.repaired[j];
+        }
+    };
+    auto insert = [&](const Insertion& in) {
+        if (!in.trip.empty()) next.push_back({in.trip.front().slot, in.trip});
+    };
+    add(before, 0, t1);
+    insert(first);
+    if (between) {
+        add(*between, t1, t2);
+        insert(*second);
+    } else {
+        t2 = t1;
+    }
+    add(after, t2, others_.size());
+    // Trips of one cube that now follow each other are one trip.
+    plan_.clear();
+    cost_ = 0;
+    for (Trip& t : next) {
+        cost_ += t.cost();
+        if (!plan_.empty() && plan_.back().slot == t.slot)
+            plan_.back().steps.insert(plan_.back().steps.end(), t.steps.begin(), t.steps.end());
+        else
+            plan_.push_back(std::move(t));
+    }
+}
+
+bool Rerouter::shortcut(int a, std::size_t i, std::size_t j)
+{
+    int from = -1, to = -1;
+    split(a, i, j, -1, from, to);
+    const std::size_t n = others_.size();
+    const Phase before = phase({{a, from}});
+    const Phase after = phase({{a, to}});
+    std::vector<Cost> limit(n + 1, -1);
+    for (std::size_t t = lo_; t <= hi_; ++t) limit[t] = cost_ - 1 - before.prefix[t] - after.suffix(t);
+    const std::vector<Insertion> in = insertions(from, to, {{a, from}}, limit);
+    std::size_t best = n + 1;
+    Cost bestCost = cost_;
+    for (std::size_t t = lo_; t <= hi_; ++t) {
+        if (in[t].cost >= kNone) continue;
+        const Cost c = before.prefix[t] + in[t].cost + after.suffix(t);
+        if (c < bestCost) {
+            bestCost = c;
+            best = t;
+        }
+    }
+    if (best > n) return false;
+    assemble(before, best, in[best], nullptr, 0, nullptr, after);
+    return true;
+}
+
+bool Rerouter::twoTrips(const Phase& before, const Leg& first, const Phase& between, const Leg& second,
+                        const Phase& after, Cost& bestCost, Choice& choice)
+{
+    const std::size_t n = others_.size();
+    // What the plan costs at least around each point in the window, the other trip at its bound.
+    std::vector<Cost> restAfter(n + 1, kHuge), restBefore(n + 1, kHuge);
+    Cost low = kHuge;
+    for (std::size_t t = hi_ + 1; t-- > lo_;) {
+        low = std::min(low, between.prefix[t] + after.suffix(t));
+        restAfter[t] = low - between.prefix[t]; // min over t2 >= t of the trips between and after
+    }
+    low = kHuge;
+    for (std::size_t t = lo_; t <= hi_; ++t) {
+        low = std::min(low, before.prefix[t] - between.prefix[t]);
+        restBefore[t] = low + between.prefix[t]; // min over t1 <= t of the trips before and between
+    }
+    std::vector<Cost> limit(n + 1, -1);
+    for (std::size_t t = lo_; t <= hi_; ++t)
+        limit[t] = bestCost - 1 - bound(second.from, second.to) - before.prefix[t] - restAfter[t];
+    std::vector<Insertion> one = insertions(first.from, first.to, first.stands, limit);
+    for (std::size_t t = lo_; t <= hi_; ++t)
+        limit[t] = bestCost - 1 - bound(first.from, first.to) - after.suffix(t) - restBefore[t];
+    std::vector<Insertion> two = insertions(second.from, second.to, second.stands, limit);
+    // The cheapest t1 <= t2: for each t2 the best t1 so far.
+    Cost lead = kHuge;
+    std::size_t leadAt = n + 1, best1 = 0, best2 = 0;
+    bool found = false;
+    for (std::size_t t = lo_; t <= hi_; ++t) {
+        if (one[t].cost < kNone) {
+            const Cost c = before.prefix[t] + one[t].cost - between.prefix[t];
+            if (c < lead) {
+                lead = c;
+                leadAt = t;
+            }
+        }
+        if (two[t].cost >= kNone || leadAt > n) continue;
+        const Cost c = lead + between.prefix[t] + two[t].cost + after.suffix(t);
+        if (c < bestCost) {
+            bestCost = c;
+            best1 = leadAt;
+            best2 = t;
+            found = true;
+        }
+    }
+    if (!found) return false;
+    choice.t1 = best1;
+    choice.t2 = best2;
+    choice.first = std::move(one[best1]);
+    choice.second = std::move(two[best2]);
+    return true;
+}
+
+bool Rerouter::swap(int a, int b)
+{
+    const int endA = endOf(b), endB = endOf(a);
+    int startA = -1, unused = -1;
+    split(a, 0, tripsOf(a), b, startA, unused);
+    const int startB = base_.cell_of[b];
+    const Phase none = phase({{a, startA}, {b, startB}});
+    const Phase both = phase({{a, endA}, {b, endB}});
+    Cost bestCost = cost_;
+    Choice choice;
+    Phase bestMid;
+    for (int order = 0; order < 2 && !timeUp(); ++order) {
+        // f travels first, g after it.
+        const int f = order == 0 ? a : b, g = order == 0 ? b : a;
+        const int sf = order == 0 ? startA : startB, ef = order == 0 ? endA : endB;
+        const int sg = order == 0 ? startB : startA, eg = order == 0 ? endB : endA;
+        if (ef == sg) continue;
+        Phase mid = phase({{f, ef}, {g, sg}});
+        if (twoTrips(none, {sf, ef, {{f, sf}, {g, sg}}}, mid, {sg, eg, {{f, ef}, {g, sg}}}, both, bestCost, choice))
+            bestMid = std::move(mid);
+    }
+    if (bestMid.prefix.empty()) return false;
+    assemble(none, choice.t1, choice.first, &bestMid, choice.t2, &choice.second, both);
+    return true;
+}
+
+bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
+{
+    int from = -1, to = -1;
+    split(a, i, j, -1, from, to);
+    if (from == to) return false;
+    // Cells to wait on: the empty cells off the target nearest to where the cube goes, in the
+    // configuration where its journey's last trip started.
+    reset();
+    for (std::size_t t = 0; t < hi_; ++t) jump(others_[t]);
+    scratch_.grid.set(to, a);
+    std::vector<int> waits;
+    if (!scratch_.grid.occupied(from) || scratch_.grid.at(from) == a) scratch_.grid.clear(from);
+    search_.run(scratch_.grid, to, [&](int cell, int) {
+        if (cell != from && base_.want[cell] < 0) waits.push_back(cell);
+        return waits.size() >= cells;
+    });
+    scratch_.grid.clear(to);
+    if (waits.empty()) return false;
+    const Phase before = phase({{a, from}});
+    const Phase after = phase({{a, to}});
+    Cost bestCost = cost_;
+    Choice choice;
+    Phase bestMid;
+    for (int w : waits) {
+        if (timeUp()) break;
+        Phase mid = phase({{a, w}});
+        if (twoTrips(before, {from, w, {{a, from}}}, mid, {w, to, {{a, w}}}, after, bestCost, choice))
+            bestMid = std::move(mid);
+    }
+    if (bestMid.prefix.empty()) return false;
+    assemble(before, choice.t1, choice.first, &bestMid, choice.t2, &choice.second, after);
+    return true;
+}
+
+} // namespace
+
+int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed)
+{
+    const std::size_t before = steps.size();
+    const int n = static_cast<int>(p.cell_of.size());
+    Rerouter r(p, watch, deadline_cpu_s, steps);
+    std::mt19937 rng(seed);
+    auto l1 = [&](int from, int to) {
+        const Vec3i d = p.grid.cell(to) - p.grid.cell(from);
+        return std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
+    };
+    auto improved = [&] { watch.offerPlan(static_cast<int>(r.steps().size())); };
+    for (bool any = true; any && !r.timeUp();) {
+        any = false;
+        // Each cube's journey: the longest part of it that gets cheaper in one trip (the whole
+        // of it, all but one trip, ...), else in two by way of a better cell to wait on.
+        std::vector<int> order;
+        for (int s = 0; s < n; ++s)
+            if (r.tripsOf(s) > 0) order.push_back(s);
+        std::shuffle(order.begin(), order.end(), rng);
+        for (int s : order) {
+            if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
+            const std::size_t k = r.tripsOf(s);
+            bool done = false;
+            for (std::size_t span = k; span >= 1 && !done && !r.timeUp(); --span)
+                for (std::size_t i = 0; i + span <= k && !done; ++i) done = r.shortcut(s, i, i + span);
+            for (std::size_t span = k; span >= 2 && !done && !r.timeUp(); --span)
+                for (std::size_t i = 0; i + span <= k && !done; ++i) done = r.repark(s, i, i + span, kWaitCells);
+            if (done) improved();
+            any = any || done;
+        }
+        // Two cubes of a type swapping their end cells, the pairs whose L1 travel falls most first.
+        std::vector<int> end(static_cast<std::size_t>(n));
+        for (int s = 0; s < n; ++s) end[static_cast<std::size_t>(s)] = r.endOf(s);
+        struct Pair {
+            int gain, a, b;
+        };
+        std::vector<Pair> pairs;
+        for (int a = 0; a < n; ++a)
+            for (int b = a + 1; b < n; ++b) {
+                const std::size_t ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+                if (p.type_of[a] != p.type_of[b]) continue;
+                const int was = l1(p.cell_of[a], end[ua]) + l1(p.cell_of[b], end[ub]);
+                const int now = l1(p.cell_of[a], end[ub]) + l1(p.cell_of[b], end[ua]);
+                if (now < was) pairs.push_back({was - now, a, b});
+            }
+        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.gain > y.gain; });
+        for (const Pair& q : pairs) {
+            if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
+            if (r.swap(q.a, q.b)) {
+                improved();
+                any = true;
+            }
+        }
+    }
+    steps = r.steps();
+    return static_cast<int>(before) - static_cast<int>(steps.size());
+}
+
+} // namespace evmc::core::planner_detail
