@@ -2,6 +2,7 @@
 // target cells off from the outside.
 #include "planner_grid.h"
 #include "planner_problem.h"
+#include "planner_trips.h"
 
 #include "../planner/plan_check.h"
 
@@ -290,6 +291,91 @@ TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsTy
     }
     EXPECT_GE(cases, 5);
     EXPECT_GE(shortened, cases / 2) << "windows shortened only " << shortened << " of " << cases << " plans";
+}
+
+TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
+{
+    // Cubes a and b (of one type, as every cube here) trade places: b steps away, a takes b's
+    // cell, b takes a's. The same cells are filled at the end, so with their end cells swapped
+    // neither needs to move: the whole plan goes.
+    std::mt19937 rng(52);
+    int cases = 0;
+    for (int trial = 0; trial < 80 && cases < 6; ++trial) {
+        const Lattice start = test::randomShape(12, rng);
+        const Problem p = problemOf(start);
+        const int n = static_cast<int>(start.size());
+        const int a = static_cast<int>(rng() % static_cast<unsigned>(n));
+        const int b = static_cast<int>(rng() % static_cast<unsigned>(n));
+        if (a == b) continue;
+        Problem q = p;
+        std::vector<Step> steps;
+        TripSearch search;
+        // One trip of `slot` to `goal`, or to any cell three moves away or more (goal -1).
+        auto travel = [&](int slot, int goal) {
+            if (articulationPoints(q.grid, q.cell_of)[slot]) return false;
+            const int reached = search.run(q.grid, q.cell_of[slot], [&](int cell, int cost) {
+                return goal < 0 ? cost >= 3 * kMoveCost : cell == goal;
+            });
+            if (reached < 0) return false;
+            for (const Step& s : search.path(slot, reached)) {
+                q.move(s);
+                steps.push_back(s);
+            }
+            return true;
+        };
+        const int sa = p.cell_of[a], sb = p.cell_of[b];
+        if (!travel(b, -1) || !travel(a, sb) || !travel(b, sa)) continue;
+        ASSERT_TRUE(replayed(start, requestsOf(p, steps)).has_value()) << "trial " << trial;
+        ++cases;
+        PlanOptions o;
+        Watch watch(o, n);
+        std::vector<Step> shorter = steps;
+        EXPECT_EQ(rerouteTrips(p, shorter, watch.cpu() + 10.0, watch, 1), static_cast<int>(steps.size()));
+        EXPECT_TRUE(shorter.empty()) << "trial " << trial << ": " << shorter.size() << " of " << steps.size()
+                                     << " maneuvers left";
+    }
+    EXPECT_GE(cases, 4);
+}
+
+TEST(RerouteTrips, ShortensConstructivePlansAndTheyStillReplay)
+{
+    // Random typed pairs (two types, so cubes are parked off the target and swaps must keep the
+    // types): the constructive plan, then whole journeys re-planned. The result must replay by
+    // core's rules to every cube on a cell of its type, be no longer, and be shorter in at least
+    // half of the cases.
+    std::mt19937 rng(45);
+    int cases = 0, shortened = 0;
+    for (int trial = 0; trial < 30 && cases < 8; ++trial) {
+        const Lattice start = typedShape(16, rng);
+        const Lattice shape = typedShape(16, rng);
+        Problem p = problemFor(start, shape);
+        PlanOptions o;
+        Watch watch(o, static_cast<int>(start.size()));
+        Problem built = p;
+        std::vector<Step> steps;
+        bool capped = false;
+        ConstructiveSettings settings;
+        settings.seed = static_cast<unsigned>(trial + 1);
+        ASSERT_TRUE(constructive(built, settings, watch, steps, capped));
+        if (built.countMatched() != static_cast<int>(start.size())) continue;
+        ++cases;
+        std::vector<Step> shorter = steps;
+        const int dropped = rerouteTrips(p, shorter, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial));
+        EXPECT_EQ(dropped, static_cast<int>(steps.size()) - static_cast<int>(shorter.size()));
+        EXPECT_LE(shorter.size(), steps.size());
+        PlanResult r;
+        r.steps = requestsOf(p, shorter);
+        r.placed_target = targetFromLattice(shape);
+        const std::optional<Lattice> after = replayed(start, r.steps);
+        ASSERT_TRUE(after.has_value()) << "trial " << trial;
+        r.final = *after;
+        r.matched = countMatched(*after, r.placed_target, true);
+        EXPECT_EQ(test::checkPlan(start, r, true), "") << "trial " << trial;
+        shortened += shorter.size() < steps.size();
+    }
+    EXPECT_GE(cases, 5);
+    EXPECT_GE(shortened, cases / 2) << "re-planned journeys shortened only " << shortened << " of " << cases
+                                    << " plans";
 }
 
 TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)

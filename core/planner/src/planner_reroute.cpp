@@ -19,6 +19,7 @@
 #include "planner_trips.h"
 
 #include <algorithm>
+#include <array>
 #include <climits>
 #include <cstdlib>
 #include <string>
@@ -157,6 +158,10 @@ private:
     TripSearch search_;
     Problem scratch_;
     std::vector<Trip> plan_, others_;
+    // The cells the two cubes taken out (wasSlot_) stood on at each of the other trips in the plan
+    // as it is: a trip whose taken-out cubes stand there sees the configuration it was planned in.
+    std::vector<std::array<int, 2>> was_;
+    std::array<int, 2> wasSlot_{};
     std::size_t lo_ = 0, hi_ = 0;
     Cost cost_ = 0;
 };
@@ -188,9 +193,18 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, int b, int& restBefore
     lo_ = 0;
     hi_ = std::string::npos;
     std::size_t k = 0; // a's trips seen
+    // Where a and b stand in the plan as it is, at each of the other trips.
+    int atA = base_.cell_of[a], atB = b >= 0 ? base_.cell_of[b] : -1;
+    was_.clear();
+    wasSlot_ = {a, b};
     for (const Trip& t : plan_) {
-        if (t.slot == b) continue;
+        if (t.slot == b) {
+            atB = t.to();
+            continue;
+        }
+        if (t.slot != a) was_.push_back({atA, atB});
         if (t.slot == a) {
+            atA = t.to();
             if (k < i) restBefore = t.to();
             if (k < j) restAfter = t.to();
             if (k == j) hi_ = others_.size();
@@ -199,6 +213,7 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, int b, int& restBefore
                 continue;
             }
             others_.push_back(t);
+            was_.push_back({-1, -1}); // a's own trip: never as it was (a stands elsewhere or moves)
             if (++k == i) lo_ = others_.size();
             continue;
         }
@@ -246,9 +261,7 @@ bool Rerouter::shortest(int from, int to, Cost maxCost, std::vector<Step>& out, 
     if (maxCost < 0 || scratch_.grid.occupied(to)) return false;
     if (!check_.leavesConnected(scratch_.grid, from, base_.cell_of.size())) return false;
     const int cap = static_cast<int>(std::min<Cost>(maxCost, INT_MAX / 2));
-    if (search_.run(
-            scratch_.grid, from, [&](int cell, int) { return cell == to; }, [] { return 0; }, cap) < 0)
-        return false;
+    if (!search_.toward(scratch_.grid, from, to, cap)) return false;
     cost = search_.cost(to);
     out = search_.path(scratch_.grid.at(from), to);
     return true;
@@ -271,6 +284,13 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
             continue;
         }
         if (j == lo_) unplace(stands);
+        bool same = true;
+        for (const Stand& st : stands) same = same && was_[j][st.slot == wasSlot_[0] ? 0 : 1] == st.cell;
+        if (same) {
+            ph.cost[j] = t.cost();
+            jump(t);
+            continue;
+        }
         if (!place(stands)) {
             jump(t); // a cube stands where a taken-out one would: not at this point
             continue;

@@ -39,9 +39,7 @@ private:
     {
         if (than == 0) return false;
         const int maxCost = static_cast<int>(than) * (kMoveCost + kTraversalCost);
-        const int reached = trips_.run(
-            p.grid, p.cell_of[slot], [&](int cell, int) { return cell == goal; }, [] { return 0; }, maxCost);
-        if (reached < 0) return false;
+        if (!trips_.toward(p.grid, p.cell_of[slot], goal, maxCost)) return false;
         out = trips_.path(slot, goal);
         return out.size() < than;
     }

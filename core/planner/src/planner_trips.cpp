@@ -1,8 +1,69 @@
 #include "planner_trips.h"
 
 #include <algorithm>
+#include <cstdlib>
 
 namespace evmc::core::planner_detail {
+
+void TripSearch::size(const Grid& g)
+{
+    const std::size_t n = static_cast<std::size_t>(g.size());
+    if (dist_.size() == n) return;
+    dist_.assign(n, 0);
+    stamp_.assign(n, 0);
+    parent_.assign(n, -1);
+    via_.assign(n, 0);
+    trav_.assign(n, 0);
+    epoch_ = 0;
+}
+
+bool TripSearch::toward(Grid& g, int home, int goal, int maxCost)
+{
+    size(g);
+    const Vec3i to = g.cell(goal);
+    auto estimate = [&](int cell) {
+        const Vec3i d = g.cell(cell) - to;
+        const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+        return std::max({ax, ay, az, (ax + ay + az + 1) / 2}) * kMoveCost;
+    };
+    const int slot = g.at(home);
+    g.clear(home);
+    home_ = home;
+    ++epoch_;
+    using Item = std::pair<int, int>; // cost + estimate, cell
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    stamp_[static_cast<std::size_t>(home)] = epoch_;
+    dist_[static_cast<std::size_t>(home)] = 0;
+    parent_[static_cast<std::size_t>(home)] = -1;
+    queue.push({estimate(home), home});
+    bool found = false;
+    while (!queue.empty()) {
+        const auto [f, cell] = queue.top();
+        queue.pop();
+        const int cost = dist_[static_cast<std::size_t>(cell)];
+        if (f != cost + estimate(cell)) continue;
+        if (cell == goal) {
+            found = true;
+            break;
+        }
+        for (int m = 0; m < 6; ++m) {
+            bool trav = false;
+            const int dest = g.legal(cell, m, &trav);
+            if (dest < 0) continue;
+            const int next = cost + kMoveCost + (trav ? kTraversalCost : 0);
+            const std::size_t d = static_cast<std::size_t>(dest);
+            if (next + estimate(dest) > maxCost || (stamp_[d] == epoch_ && dist_[d] <= next)) continue;
+            stamp_[d] = epoch_;
+            dist_[d] = next;
+            parent_[d] = cell;
+            via_[d] = static_cast<std::uint8_t>(m);
+            trav_[d] = trav;
+            queue.push({next + estimate(dest), dest});
+        }
+    }
+    g.set(home, slot);
+    return found;
+}
 
 std::vector<Step> TripSearch::path(int slot, int cell) const
 {

@@ -30,11 +30,19 @@ public:
         return run(g, home, settled, [] { return 0; });
     }
 
+    // The cheapest trip of the cube at `home` to `goal`, no dearer than maxCost: an A* search with
+    // the move bound max(Linf, ceil(L1/2)) as its estimate (a move changes a cell by at most one
+    // along an axis and two in L1, and costs at least kMoveCost, so the estimate is consistent).
+    // True when found; path() and cost() then give it.
+    bool toward(Grid& g, int home, int goal, int maxCost = INT_MAX);
+
     // The steps of cube `slot` from the last run's home to `cell`, a cell that run reached.
     std::vector<Step> path(int slot, int cell) const;
     int cost(int cell) const { return dist_[static_cast<std::size_t>(cell)]; }
 
 private:
+    void size(const Grid& g);
+
     std::vector<int> dist_, stamp_, parent_;
     std::vector<std::uint8_t> via_, trav_;
     int epoch_ = 0;
@@ -44,15 +52,7 @@ private:
 template <class Settled, class Extra>
 int TripSearch::run(Grid& g, int home, Settled&& settled, Extra&& extra, int maxCost)
 {
-    const std::size_t n = static_cast<std::size_t>(g.size());
-    if (dist_.size() != n) {
-        dist_.assign(n, 0);
-        stamp_.assign(n, 0);
-        parent_.assign(n, -1);
-        via_.assign(n, 0);
-        trav_.assign(n, 0);
-        epoch_ = 0;
-    }
+    size(g);
     const int slot = g.at(home);
     g.clear(home);
     home_ = home;
