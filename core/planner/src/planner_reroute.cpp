@@ -39,6 +39,9 @@ int stepCost(const Step& s) { return kMoveCost + (s.traversal ? kTraversalCost :
 constexpr std::size_t kMaxPoints = 64;
 // The cells a journey re-planned in two trips may wait on: the nearest this many to where it ends.
 constexpr std::size_t kWaitCells = 8;
+// Swaps are tried for pairs whose L1 travel grows by at most this (more costs time that restarts
+// use better: ISS at 20 s, seeds 1-4, 525 commands on average with 6).
+constexpr int kSwapSlack = 2;
 
 struct Trip {
     int slot = -1;
@@ -547,7 +550,9 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             if (done) improved();
             any = any || done;
         }
-        // Two cubes of a type swapping their end cells, the pairs whose L1 travel falls most first.
+        // Two cubes of a type swapping their end cells, the pairs whose L1 travel falls most first;
+        // pairs whose L1 travel grows by up to two cells too (their trips can still get cheaper:
+        // ISS at 20 s, seeds 1-4, 481 commands on average with falling L1 only, 447 with these).
         std::vector<int> end(static_cast<std::size_t>(n));
         for (int s = 0; s < n; ++s) end[static_cast<std::size_t>(s)] = r.endOf(s);
         struct Pair {
@@ -560,7 +565,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 if (p.type_of[a] != p.type_of[b]) continue;
                 const int was = l1(p.cell_of[a], end[ua]) + l1(p.cell_of[b], end[ub]);
                 const int now = l1(p.cell_of[a], end[ub]) + l1(p.cell_of[b], end[ua]);
-                if (now < was) pairs.push_back({was - now, a, b});
+                if (now <= was + kSwapSlack) pairs.push_back({was - now, a, b});
             }
         std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.gain > y.gain; });
         for (const Pair& q : pairs) {
