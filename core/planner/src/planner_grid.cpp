@@ -121,6 +121,30 @@ std::vector<char> articulationPoints(const Grid& g, const std::vector<int>& cell
     return art;
 }
 
+std::vector<char> outsideCells(const Grid& g)
+{
+    // Empty cells joined through empty cells to the border of the region (where cubes roam).
+    std::vector<char> outside(g.size(), 0);
+    std::vector<int> queue;
+    for (int c = 0; c < g.size(); ++c)
+        if (g.usable(c) && !g.occupied(c))
+            for (int f : g.faceOffsets())
+                if (!g.usable(c + f)) {
+                    outside[c] = 1;
+                    queue.push_back(c);
+                    break;
+                }
+    for (std::size_t k = 0; k < queue.size(); ++k)
+        for (int f : g.faceOffsets()) {
+            const int q = queue[k] + f;
+            if (g.usable(q) && !g.occupied(q) && !outside[q]) {
+                outside[q] = 1;
+                queue.push_back(q);
+            }
+        }
+    return outside;
+}
+
 std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
 {
     // Iterative Tarjan over the empty usable cells and one extra node, the outside, joined to every

@@ -100,6 +100,10 @@ template <class OnMove> void Grid::movesInto(int from, int m, OnMove&& onMove) c
 // Articulation points of the cubes' face-adjacency graph (slot -> 1 when removing it splits).
 std::vector<char> articulationPoints(const Grid& g, const std::vector<int>& cellOfSlot);
 
+// Flat cell -> 1 for the empty cells joined through empty cells to the border of the usable region
+// (where cubes roam).
+std::vector<char> outsideCells(const Grid& g);
+
 // Flat cell -> 1 for the empty cells whose filling would cut an empty target cell (want >= 0) off
 // from the space outside (the empty cells on the border of the usable region): the articulation
 // points of the empty space, seen from outside, with a target cell behind them.

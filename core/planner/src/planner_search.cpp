@@ -209,7 +209,19 @@ bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t
     Search search(p, watch);
     std::vector<Step> plan = search.run(maxSteps, 2.0, watch.cpu() + 0.3, maxNodes, p.countMatched() + 1, active);
     if (plan.empty()) return false;
+    // The constructive method never seals a cavity (nothing could fill it again); neither may this.
+    auto cavities = [&] {
+        const std::vector<char> outside = outsideCells(g);
+        int sealed = 0;
+        for (int c = 0; c < g.size(); ++c) sealed += p.want[c] >= 0 && !g.occupied(c) && !outside[c];
+        return sealed;
+    };
+    const int before = cavities();
     for (const Step& st : plan) p.move(st);
+    if (cavities() > before) {
+        for (auto it = plan.rbegin(); it != plan.rend(); ++it) p.undo(*it);
+        return false;
+    }
     out.insert(out.end(), plan.begin(), plan.end());
     return true;
 }

@@ -1,0 +1,77 @@
+// The constructive method's state (planner_constructive.cpp: the fill; planner_repair.cpp: what
+// it does when no fill is possible). Private to the planner.
+#pragma once
+
+#include "planner_problem.h"
+#include "planner_trips.h"
+
+#include <functional>
+#include <random>
+#include <vector>
+
+namespace evmc::core::planner_detail {
+
+struct Candidate {
+    int cost = 0;
+    int slot = -1;
+    int first = -1; // the cell the cube moves to first
+    int move = 0;   // the forward move into `first`
+};
+
+// One attempt: the fill rounds, the stuck handling and destroy and repair (ConstructiveSettings).
+class Constructive {
+public:
+    Constructive(Problem& p, const ConstructiveSettings& s, Watch& w, std::vector<Step>& out);
+
+    bool run();
+    bool capped() const { return capped_; }
+    void peelOrder();
+
+private:
+    int jitter() { return s_.seed ? static_cast<int>(rng_() % static_cast<unsigned>(std::max(1, s_.jitter))) : 0; }
+    void reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded);
+    // Bit k set when a face neighbour along axis k is empty (`filled` counted as occupied).
+    int openAxes(int cell, int filled) const;
+    bool enterable(int cell, int filled) const;
+    bool keepsNeighboursEnterable(int cell) const;
+    bool forwardPath(int slot, const std::function<bool(int)>& goal, std::vector<Step>& path);
+    bool pathFromSearch(const Candidate& c, std::vector<Step>& path);
+    bool verify(int slot, std::vector<Step>& path);
+    bool park(const std::vector<char>& art);
+    bool excavate(const std::vector<char>& art);
+    bool relocate(const std::vector<char>& art);
+    bool migrate(const std::vector<char>& art);
+    // Cubes that could come into `cell` with all others in place (a reverse search from it alone):
+    // calls onCube(slot, firstCell, forwardMove) for each; false from it stops.
+    template <class OnCube> void arrivals(int cell, OnCube&& onCube);
+    bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
+    bool perturb(const std::vector<char>& art);
+    bool loosen(int radius, bool sealedOnly = false);
+    bool trench(int which);
+    static constexpr int kTrenches = 12;
+    static constexpr int kLoosenings = 4;
+    bool commit(const std::vector<Step>& path);
+    int budget() const { return s_.move_cap > 0 ? s_.move_cap - static_cast<int>(out_.size()) : 1 << 30; }
+
+    Problem& p_;
+    const ConstructiveSettings& s_;
+    Watch& watch_;
+    std::vector<Step>& out_;
+    std::mt19937 rng_;
+    std::vector<int> dist_, stamp_, parent_; // the reverse searches'
+    std::vector<std::uint8_t> via_;
+    TripSearch trips_; // forward searches from one cube
+    std::vector<char> seal_;
+    std::vector<int> excavated_; // flat cell -> times a neighbour was moved away to open it
+    std::vector<int> unsealed_;  // flat cell -> times a cavity there was dug open (loosen, sealedOnly)
+    static constexpr int kUnseals = 2;
+    std::vector<int> tabuUntil_; // flat cell -> not to be filled before this round
+    int round_ = 0;
+    std::vector<int> rank_; // flat cell -> priority of a target cell: higher fills first
+    int maxRank_ = 0;       // flat cell -> filling it would cut empty target cells off (sealingCells)
+    int epoch_ = 0;
+    int maxType_ = 0;
+    bool capped_ = false;
+};
+
+} // namespace evmc::core::planner_detail

@@ -1,0 +1,353 @@
+// The constructive method when no fill is possible: shake, open walled-in cells, move cubes closer,
+// let a cube in place move into a pocket, and destroy and repair (trenches, loosening).
+#include "planner_constructive.h"
+
+#include <algorithm>
+
+namespace evmc::core::planner_detail {
+
+bool Constructive::perturb(const std::vector<char>& art)
+{
+    // Nothing fills a target cell directly: move some cube a short random way and try again.
+    std::vector<int> slots;
+    for (std::size_t s = 0; s < p_.cell_of.size(); ++s)
+        if (!art[s]) slots.push_back(static_cast<int>(s));
+    std::shuffle(slots.begin(), slots.end(), rng_);
+    std::vector<Step> path;
+    for (int slot : slots) {
+        const bool wasMatched = p_.matched(slot);
+        auto goal = [&](int cell) {
+            // A swap at least, but never one that seals a cavity.
+            if (wasMatched && p_.want[cell] == p_.type_of[slot]) return !seal_[cell];
+            return p_.want[cell] < 0 && !seal_[cell] && rng_() % 3 == 0;
+        };
+        if (forwardPath(slot, goal, path) && !path.empty()) return commit(path);
+    }
+    return false;
+}
+
+bool Constructive::trench(int which)
+{
+    // A cell left in a flat face (five neighbours filled) cannot be entered, nor can a cube there
+    // leave: entering and leaving need two open sides on different axes. Take out the cubes along
+    // the shortest way over the surface from it to an edge of the shape (a cell with two open
+    // axes), from the edge inwards; refilled with the wall-in guard, the row then fills from the
+    // inside out.
+    const Grid& g = p_.grid;
+    const auto& face = g.faceOffsets();
+    std::vector<int> stuck;
+    for (int c = 0; c < g.size(); ++c) {
+        if (!g.usable(c)) continue;
+        const bool hole = p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c)));
+        const bool trapped = p_.want[c] < 0 && g.occupied(c);
+        if ((hole || trapped) && !enterable(c, -1)) stuck.push_back(c);
+    }
+    if (stuck.empty()) return false;
+    const int h = stuck[static_cast<std::size_t>(which) % stuck.size()];
+    // Breadth-first over cubes in place on the surface.
+    ++epoch_;
+    std::vector<int> queue{h};
+    stamp_[h] = epoch_;
+    parent_[h] = -1;
+    int end = -1;
+    for (std::size_t k = 0; k < queue.size() && end < 0; ++k) {
+        const int c = queue[k];
+        for (int f : face) {
+            const int q = c + f;
+            if (stamp_[q] == epoch_ || !g.occupied(q) || !p_.matched(g.at(q)) || openAxes(q, -1) == 0) continue;
+            stamp_[q] = epoch_;
+            parent_[q] = c;
+            if (enterable(q, -1)) {
+                end = q;
+                break;
+            }
+            queue.push_back(q);
+        }
+    }
+    if (end < 0) return false;
+    std::vector<int> way; // edge first, inwards
+    for (int c = end; c != h; c = parent_[c]) way.push_back(c);
+    auto onWay = [&](int cell) {
+        for (int c : way)
+            for (int f : face)
+                if (cell == c + f || cell == c) return true;
+        return cell == h;
+    };
+    int moved = 0;
+    std::vector<Step> path;
+    for (int c : way) {
+        const int slot = g.at(c);
+        if (slot < 0) continue;
+        if (articulationPoints(p_.grid, p_.cell_of)[slot]) break;
+        seal_ = sealingCells(p_.grid, p_.want);
+        auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !onWay(cell); };
+        if (!forwardPath(slot, goal, path) || !commit(path)) break;
+        ++moved;
+    }
+    // The cells taken out stay open for a while, so they refill after the stuck cell.
+    for (int c : way) tabuUntil_[c] = round_ + 2;
+    return moved > 0;
+}
+
+bool Constructive::loosen(int radius, bool sealedOnly)
+{
+    // Stuck with a few cells left that no cube reaches (a pocket in a finished part): take the
+    // cubes in place around them out of the target again, from the outside in, so the pocket opens
+    // wide and fills anew (destroy and repair). Each call reaches further. sealedOnly: only the
+    // unfilled cells that no empty cell joins to the outside (cavities), each a few times.
+    const Grid& g = p_.grid;
+    const std::vector<char> outside = outsideCells(g);
+    std::vector<Vec3i> holes;
+    for (int c = 0; c < g.size(); ++c) {
+        if (p_.want[c] < 0 || (g.occupied(c) && p_.matched(g.at(c)))) continue;
+        if (sealedOnly && (g.occupied(c) || outside[c] || unsealed_[c] >= kUnseals)) continue;
+        holes.push_back(g.cell(c));
+    }
+    if (holes.empty()) return false;
+    if (sealedOnly)
+        for (const Vec3i& h : holes) ++unsealed_[g.index(h)];
+    // The way out: from every hole the shortest way through any cells to an empty cell off the
+    // target that is not cut off (where cubes roam); cubes within `radius` of the holes or of that
+    // way (Chebyshev distance) are taken out.
+    std::vector<Vec3i> dig = holes;
+    seal_ = sealingCells(p_.grid, p_.want);
+    for (const Vec3i& h0 : holes) {
+        ++epoch_;
+        const int h = g.index(h0);
+        std::vector<int> queue{h};
+        stamp_[h] = epoch_;
+        parent_[h] = -1;
+        int end = -1;
+        for (std::size_t k = 0; k < queue.size() && end < 0; ++k)
+            for (int f : g.faceOffsets()) {
+                const int q = queue[k] + f;
+                if (!g.usable(q) || stamp_[q] == epoch_) continue;
+                stamp_[q] = epoch_;
+                parent_[q] = queue[k];
+                if (outside[q] && p_.want[q] < 0) {
+                    end = q;
+                    break;
+                }
+                queue.push_back(q);
+            }
+        for (int c = end; c >= 0 && c != h; c = parent_[c]) dig.push_back(g.cell(c));
+    }
+    auto nearHole = [&](int cell) {
+        const Vec3i v = g.cell(cell);
+        for (const Vec3i& h : dig) {
+            const Vec3i d = v - h;
+            if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= radius) return true;
+        }
+        return false;
+    };
+    std::vector<int> region;
+    for (std::size_t s = 0; s < p_.cell_of.size(); ++s)
+        if (p_.matched(static_cast<int>(s)) && nearHole(p_.cell_of[s])) region.push_back(static_cast<int>(s));
+    // Outside first: shallow cells go before deep ones.
+    std::sort(region.begin(), region.end(),
+              [&](int a, int b) { return p_.depth[p_.cell_of[a]] < p_.depth[p_.cell_of[b]]; });
+    int moved = 0;
+    std::vector<Step> path;
+    // A few cubes per cell left, more each call: enough to open a pocket, not to undo the work.
+    // A cavity is dug open all the way (the cubes around its way out), so a cube can get in.
+    const int most = sealedOnly ? static_cast<int>(region.size())
+                                : std::min(static_cast<int>(region.size()), static_cast<int>(dig.size()) * 2 * radius);
+    for (bool any = true; any && moved < most;) {
+        any = false;
+        const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
+        seal_ = sealingCells(p_.grid, p_.want);
+        for (int slot : region) {
+            if (art[slot] || !p_.matched(slot)) continue;
+            auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !nearHole(cell); };
+            if (!forwardPath(slot, goal, path) || !commit(path)) continue;
+            ++moved;
+            any = true;
+            break;
+        }
+    }
+    return moved > 0;
+}
+
+bool Constructive::excavate(const std::vector<char>& art)
+{
+    // An unfilled target cell with no two empty face neighbours on different axes cannot be
+    // entered (it was walled in, often from the start): move a neighbour away to open it.
+    const Grid& g = p_.grid;
+    const auto& face = g.faceOffsets();
+    std::vector<int> closed;
+    for (int c = 0; c < g.size(); ++c)
+        if ((p_.want[c] >= 0 || g.occupied(c)) && (!g.occupied(c) || (!p_.matched(g.at(c)) && !art[g.at(c)])) &&
+            !enterable(c, -1))
+            closed.push_back(c);
+    std::sort(closed.begin(), closed.end(), [&](int a, int b) { return rank_[a] > rank_[b]; });
+    std::vector<Step> path;
+    for (int d : closed) {
+        // Each walled-in cell gets a few tries: a cube refilling the opened cell would undo it.
+        if (excavated_[d] >= 3) continue;
+        int openAxes = 0;
+        for (int k = 0; k < 6; ++k)
+            if (!g.occupied(d + face[k])) openAxes |= 1 << (k / 2);
+        for (int k = 0; k < 6; ++k) {
+            const int n = d + face[k];
+            const int slot = g.at(n);
+            if (slot < 0 || art[slot] || (openAxes & (1 << (k / 2)))) continue;
+            auto nearD = [&](int cell) {
+                for (int f : face)
+                    if (cell + f == d) return true;
+                return cell == d;
+            };
+            auto goal = [&](int cell) {
+                if (nearD(cell) || seal_[cell]) return false;
+                if (p_.want[cell] < 0) return true;
+                return p_.want[cell] == p_.type_of[slot] && keepsNeighboursEnterable(cell);
+            };
+            if (forwardPath(slot, goal, path)) {
+                ++excavated_[d];
+                tabuUntil_[n] = round_ + 4; // the opened cell stays open for a few rounds
+                return commit(path);
+            }
+        }
+    }
+    return false;
+}
+
+bool Constructive::relocate(const std::vector<char>& art)
+{
+    // No cube reaches an unfilled cell of its type: move one that is free to go to the cell off the
+    // target from which the nearest unfilled cell of its type is nearest (by the straight-line
+    // bound, which must drop), so cubes creep towards their cells and free the ones behind them.
+    const Grid& g = p_.grid;
+    // L1 distance from every cell to the nearest unfilled cell of each type (a breadth-first
+    // distance transform; obstacles do not count, it only ranks cells).
+    std::vector<char> anyOpen(maxType_ + 1, 0);
+    for (int c = 0; c < g.size(); ++c)
+        if (p_.want[c] >= 0 && !g.occupied(c)) anyOpen[p_.want[c]] = 1;
+    std::vector<std::vector<int>> dist(maxType_ + 1);
+    for (int t = 0; t <= maxType_; ++t) {
+        if (!anyOpen[t]) continue;
+        std::vector<int>& d = dist[t];
+        d.assign(g.size(), 1 << 20);
+        std::vector<int> queue;
+        for (int c = 0; c < g.size(); ++c)
+            if (p_.want[c] == t && !g.occupied(c)) {
+                d[c] = 0;
+                queue.push_back(c);
+            }
+        for (std::size_t k = 0; k < queue.size(); ++k) {
+            const int c = queue[k];
+            for (int f : g.faceOffsets()) {
+                const int q = c + f;
+                if (q < 0 || q >= g.size() || !g.usable(q) || d[q] <= d[c] + 1) continue;
+                d[q] = d[c] + 1;
+                queue.push_back(q);
+            }
+        }
+    }
+    auto near = [&](int type, int cell) { return dist[type][cell]; };
+    std::vector<char> open(maxType_ + 1);
+    for (int t = 0; t <= maxType_; ++t) open[t] = anyOpen[t];
+    std::vector<Step> path, best;
+    int bestGain = 0;
+    for (std::size_t s = 0; s < p_.cell_of.size(); ++s) {
+        const int slot = static_cast<int>(s);
+        if (art[slot] || p_.matched(slot) || !open[p_.type_of[slot]]) continue;
+        const int now = near(p_.type_of[slot], p_.cell_of[slot]);
+        int goalCell = -1, goalDist = now;
+        // A bounded look at where the cube can go: the first cell that is a step closer.
+        auto goal = [&](int cell) {
+            if (p_.want[cell] >= 0 || seal_[cell]) return false;
+            const int d = near(p_.type_of[slot], cell);
+            if (d < goalDist - 1) {
+                goalCell = cell;
+                goalDist = d;
+                return true;
+            }
+            return false;
+        };
+        if (!forwardPath(slot, goal, path) || goalCell < 0) continue;
+        const int gain = now - goalDist;
+        if (gain > bestGain) {
+            bestGain = gain;
+            best = path;
+        }
+    }
+    return !best.empty() && commit(best);
+}
+
+template <class OnCube> void Constructive::arrivals(int cell, OnCube&& onCube)
+{
+    const Grid& g = p_.grid;
+    ++epoch_;
+    std::vector<int> queue{cell};
+    stamp_[cell] = epoch_;
+    parent_[cell] = -1;
+    bool go = true;
+    for (std::size_t k = 0; k < queue.size() && go; ++k) {
+        const int c = queue[k];
+        for (int m = 0; m < 6 && go; ++m) {
+            g.movesInto(c, m, [&](int dest, bool) {
+                if (!go) return;
+                if (g.at(dest) >= 0) {
+                    go = onCube(g.at(dest), c, m ^ 1);
+                    return;
+                }
+                if (stamp_[dest] == epoch_) return;
+                stamp_[dest] = epoch_;
+                parent_[dest] = c;
+                via_[dest] = static_cast<std::uint8_t>(m ^ 1);
+                queue.push_back(dest);
+            });
+        }
+    }
+}
+
+bool Constructive::migrate(const std::vector<char>& art)
+{
+    // An unfilled cell that only cubes already in place can reach (a pocket in a finished part):
+    // let one of them, of the cell's type, move in, so the hole moves to where it came from, if
+    // a cube off the target can reach that cell in turn.
+    const Grid& g = p_.grid;
+    std::vector<Step> path;
+    for (int d = 0; d < g.size(); ++d) {
+        if (p_.want[d] < 0 || g.occupied(d) || seal_[d]) continue;
+        const int type = p_.want[d];
+        bool reachable = false;
+        std::vector<Candidate> movers;
+        arrivals(d, [&](int slot, int first, int move) {
+            if (p_.matched(slot)) {
+                if (!art[slot] && p_.type_of[slot] == type) movers.push_back({0, slot, first, move});
+                return true;
+            }
+            if (p_.type_of[slot] == type && !art[slot]) reachable = true;
+            return !reachable;
+        });
+        if (reachable) continue;
+        // The paths of the reverse search from d, rebuilt while arrivals() still holds its parents.
+        std::vector<std::vector<Step>> paths;
+        for (const Candidate& c : movers) {
+            path.clear();
+            path.push_back({c.slot, p_.cell_of[c.slot], c.first, static_cast<std::uint8_t>(c.move), false});
+            for (int cell = c.first; parent_[cell] >= 0; cell = parent_[cell])
+                path.push_back({c.slot, cell, parent_[cell], via_[cell], false});
+            paths.push_back(path);
+        }
+        for (std::size_t k = 0; k < movers.size(); ++k) {
+            const Candidate& c = movers[k];
+            path = paths[k];
+            if (!verify(c.slot, path)) continue;
+            const int hole = p_.cell_of[c.slot];
+            for (const Step& st : path) p_.move(st);
+            bool helps = false;
+            const std::vector<char> art2 = articulationPoints(p_.grid, p_.cell_of);
+            arrivals(hole, [&](int slot, int, int) {
+                helps = !p_.matched(slot) && p_.type_of[slot] == type && !art2[slot];
+                return !helps;
+            });
+            for (auto it = path.rbegin(); it != path.rend(); ++it) p_.undo(*it);
+            if (helps) return commit(path);
+        }
+    }
+    return false;
+}
+
+} // namespace evmc::core::planner_detail
