@@ -73,6 +73,23 @@ TEST(SealingCells, CellsWithoutTargetBehindThemDoNotSeal)
     EXPECT_TRUE(sealing(*ch.grid, ch.want).empty());
 }
 
+TEST(OutsideCells, ACavityIsNotOutsideUntilItsChimneyOpens)
+{
+    // The chimney's centre and chimney cell join the outside; with the chimney filled the centre
+    // is a cavity (what the constructive method digs open), and with it open again it is not.
+    Chimney ch(true);
+    Grid& g = *ch.grid;
+    const int centre = g.index({1, 1, 1});
+    EXPECT_TRUE(outsideCells(g)[centre]);
+    EXPECT_TRUE(outsideCells(g)[g.index({1, 1, 2})]);
+    EXPECT_FALSE(outsideCells(g)[g.index({0, 0, 0})]); // a cube's cell
+    g.set(g.index({1, 1, 2}), ch.slot++);
+    EXPECT_FALSE(outsideCells(g)[centre]);
+    EXPECT_TRUE(outsideCells(g)[g.index({1, 1, 3})]);
+    g.clear(g.index({1, 1, 2}));
+    EXPECT_TRUE(outsideCells(g)[centre]);
+}
+
 // A planner problem over `l`'s cubes with no target (shortening needs none).
 Problem problemOf(const Lattice& l)
 {

@@ -104,20 +104,38 @@ TEST(Planner, RandomHundredCubePairsAreSolved)
     }
 }
 
+// Plans the benchmark's random pair of n cubes from `seed` in place with the constructive method,
+// and checks that the plan is legal and complete. stopAtFirst: cancel once a plan is complete.
+void expectRandomPairSolved(int n, unsigned seed, double time_s, bool stopAtFirst)
+{
+    std::mt19937 rng(seed);
+    const Lattice a = randomShape(n, rng);
+    const Lattice b = randomShape(n, rng);
+    PlanOptions o;
+    o.search_max_cubes = 0;
+    o.time_s = time_s;
+    if (stopAtFirst) o.progress = [](const PlanProgress& p) { return p.best_plan == 0; };
+    const PlanResult r = plan(a, targetFromLattice(b), o);
+    EXPECT_EQ(checkPlan(a, r, false), "") << "seed " << seed;
+    EXPECT_TRUE(r.reached()) << "seed " << seed << ": " << r.matched << "/" << r.total;
+}
+
 TEST(Planner, PairThatOnceStoppedThreeCubesShortIsSolved)
 {
     // The first 100-cube pair of the benchmark (seed 1100): the constructive method alone walled
     // in three target cells; the seal guard, the build order of taking the target apart and the
     // bridges from backward attempts solve it.
-    std::mt19937 rng(1100);
-    const Lattice a = randomShape(100, rng);
-    const Lattice b = randomShape(100, rng);
-    PlanOptions o;
-    o.search_max_cubes = 0;
-    o.time_s = 10;
-    const PlanResult r = plan(a, targetFromLattice(b), o);
-    EXPECT_EQ(checkPlan(a, r, false), "");
-    EXPECT_TRUE(r.reached()) << r.matched << "/" << r.total;
+    expectRandomPairSolved(100, 1100, 10, false);
+}
+
+TEST(Planner, FiveHundredCubePairThatOnceStoppedOneCubeShortIsSolved)
+{
+    // The first 500-cube pair of the benchmark (seed 500000): its start encloses empty target
+    // cells (cavities no cube can reach), and every attempt stopped 1-6 cubes short (498 of 500
+    // with 60 s before session 6). Now the first complete plan comes within about a second
+    // (cavities dug open first, no shake or search sealing one, pockets relayed outwards, the
+    // peel order first); the test stops there.
+    expectRandomPairSolved(500, 500000, 10, true);
 }
 
 TEST(Planner, RoundTripsAreDroppedFromAPlan)

@@ -204,8 +204,10 @@ struct Solver {
             const int k = a / 2;
             ConstructiveSettings s;
             s.depth_weight = weights[k % 5];
-            // Every third round the target is built in the reverse order of taking it apart.
-            if (k % 3 == 1) {
+            // Every third round, from the first on, the target is built in the reverse order of
+            // taking it apart: that order is what most often completes (random 500-cube pairs,
+            // 10 s each: 5 of 10 with it first, 4 of 10 second), so it goes first.
+            if (k % 3 == 0) {
                 s.order = 7;
                 s.depth_weight = 1;
                 // Forwards, the cubes already in place stand first in the build order (JWST, 60 s:

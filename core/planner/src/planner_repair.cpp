@@ -35,58 +35,68 @@ bool Constructive::trench(int which)
     // inside out.
     const Grid& g = p_.grid;
     const auto& face = g.faceOffsets();
-    std::vector<int> stuck;
+    // Unfilled cells first: a trapped cube off the target only matters when no other can go.
+    std::vector<int> stuck, trapped;
     for (int c = 0; c < g.size(); ++c) {
-        if (!g.usable(c)) continue;
-        const bool hole = p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c)));
-        const bool trapped = p_.want[c] < 0 && g.occupied(c);
-        if ((hole || trapped) && !enterable(c, -1)) stuck.push_back(c);
+        if (!g.usable(c) || enterable(c, -1)) continue;
+        if (p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c))))
+            stuck.push_back(c);
+        else if (p_.want[c] < 0 && g.occupied(c))
+            trapped.push_back(c);
     }
+    if (stuck.empty()) stuck = trapped;
     if (stuck.empty()) return false;
     const int h = stuck[static_cast<std::size_t>(which) % stuck.size()];
-    // Breadth-first over cubes in place on the surface.
+    // Breadth-first over cubes in place on the surface; the nearest few edges, in turn, until
+    // the cubes of one way can be taken out (the one nearest may be held: an articulation point,
+    // or no way off the target).
     ++epoch_;
-    std::vector<int> queue{h};
+    std::vector<int> queue{h}, ends;
     stamp_[h] = epoch_;
     parent_[h] = -1;
-    int end = -1;
-    for (std::size_t k = 0; k < queue.size() && end < 0; ++k) {
+    constexpr std::size_t kEnds = 6;
+    for (std::size_t k = 0; k < queue.size() && ends.size() < kEnds; ++k) {
         const int c = queue[k];
         for (int f : face) {
             const int q = c + f;
             if (stamp_[q] == epoch_ || !g.occupied(q) || !p_.matched(g.at(q)) || openAxes(q, -1) == 0) continue;
             stamp_[q] = epoch_;
             parent_[q] = c;
-            if (enterable(q, -1)) {
-                end = q;
-                break;
-            }
-            queue.push_back(q);
+            if (enterable(q, -1))
+                ends.push_back(q);
+            else
+                queue.push_back(q);
         }
     }
-    if (end < 0) return false;
-    std::vector<int> way; // edge first, inwards
-    for (int c = end; c != h; c = parent_[c]) way.push_back(c);
-    auto onWay = [&](int cell) {
-        for (int c : way)
-            for (int f : face)
-                if (cell == c + f || cell == c) return true;
-        return cell == h;
-    };
-    int moved = 0;
-    std::vector<Step> path;
-    for (int c : way) {
-        const int slot = g.at(c);
-        if (slot < 0) continue;
-        if (articulationPoints(p_.grid, p_.cell_of)[slot]) break;
-        seal_ = sealingCells(p_.grid, p_.want);
-        auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !onWay(cell); };
-        if (!forwardPath(slot, goal, path) || !commit(path)) break;
-        ++moved;
+    std::vector<std::vector<int>> ways; // each edge first, inwards
+    for (int end : ends) {
+        ways.emplace_back();
+        for (int c = end; c != h; c = parent_[c]) ways.back().push_back(c);
     }
-    // The cells taken out stay open for a while, so they refill after the stuck cell.
-    for (int c : way) tabuUntil_[c] = round_ + 2;
-    return moved > 0;
+    for (const std::vector<int>& way : ways) {
+        auto onWay = [&](int cell) {
+            for (int c : way)
+                for (int f : face)
+                    if (cell == c + f || cell == c) return true;
+            return cell == h;
+        };
+        int moved = 0;
+        std::vector<Step> path;
+        for (int c : way) {
+            const int slot = g.at(c);
+            if (slot < 0) continue;
+            if (articulationPoints(p_.grid, p_.cell_of)[slot]) break;
+            seal_ = sealingCells(p_.grid, p_.want);
+            auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !onWay(cell); };
+            if (!forwardPath(slot, goal, path) || !commit(path)) break;
+            ++moved;
+        }
+        if (moved == 0) continue;
+        // The cells taken out stay open for a while, so they refill after the stuck cell.
+        for (int c : way) tabuUntil_[c] = round_ + 2;
+        return true;
+    }
+    return false;
 }
 
 bool Constructive::loosen(int radius, bool sealedOnly)
@@ -303,48 +313,68 @@ template <class OnCube> void Constructive::arrivals(int cell, OnCube&& onCube)
 
 bool Constructive::migrate(const std::vector<char>& art)
 {
-    // An unfilled cell that only cubes already in place can reach (a pocket in a finished part):
-    // let one of them, of the cell's type, move in, so the hole moves to where it came from, if
-    // a cube off the target can reach that cell in turn.
+    // An unfilled cell that only cubes already in place can reach (a pocket in a finished part,
+    // a dent in a flat face): let one of them, of the cell's type, move in, so the hole moves to
+    // where it came from, and so on (a breadth-first search over where the hole can go, a few
+    // hundred states), until a cube off the target can reach the hole. A dent walks along its
+    // face that way to an edge, where cubes get in.
     const Grid& g = p_.grid;
+    constexpr std::size_t kStates = 300;
+    constexpr std::size_t kDepth = 12;
+    struct State {
+        std::vector<Step> steps; // the relay so far, from the configuration now
+        int hole = -1;
+    };
     std::vector<Step> path;
     for (int d = 0; d < g.size(); ++d) {
         if (p_.want[d] < 0 || g.occupied(d) || seal_[d]) continue;
         const int type = p_.want[d];
-        bool reachable = false;
-        std::vector<Candidate> movers;
-        arrivals(d, [&](int slot, int first, int move) {
-            if (p_.matched(slot)) {
-                if (!art[slot] && p_.type_of[slot] == type) movers.push_back({0, slot, first, move});
-                return true;
+        std::vector<State> states{{{}, d}};
+        std::vector<int> seen{d};
+        for (std::size_t k = 0; k < states.size() && states.size() < kStates; ++k) {
+            const State st = states[k];
+            if (st.steps.size() >= kDepth) continue;
+            for (const Step& x : st.steps) p_.move(x);
+            const std::vector<char> artNow = st.steps.empty() ? art : articulationPoints(p_.grid, p_.cell_of);
+            const std::vector<char> sealNow = st.steps.empty() ? seal_ : sealingCells(p_.grid, p_.want);
+            bool reachable = false;
+            std::vector<Candidate> movers;
+            if (!sealNow[st.hole])
+                arrivals(st.hole, [&](int slot, int first, int move) {
+                    if (p_.matched(slot)) {
+                        if (!artNow[slot] && p_.type_of[slot] == type) movers.push_back({0, slot, first, move});
+                        return true;
+                    }
+                    if (p_.type_of[slot] == type && !artNow[slot]) reachable = true;
+                    return !reachable;
+                });
+            if (reachable && !st.steps.empty()) {
+                // A cube off the target reaches the hole where the relay leaves it.
+                for (auto it = st.steps.rbegin(); it != st.steps.rend(); ++it) p_.undo(*it);
+                return commit(st.steps);
             }
-            if (p_.type_of[slot] == type && !art[slot]) reachable = true;
-            return !reachable;
-        });
-        if (reachable) continue;
-        // The paths of the reverse search from d, rebuilt while arrivals() still holds its parents.
-        std::vector<std::vector<Step>> paths;
-        for (const Candidate& c : movers) {
-            path.clear();
-            path.push_back({c.slot, p_.cell_of[c.slot], c.first, static_cast<std::uint8_t>(c.move), false});
-            for (int cell = c.first; parent_[cell] >= 0; cell = parent_[cell])
-                path.push_back({c.slot, cell, parent_[cell], via_[cell], false});
-            paths.push_back(path);
-        }
-        for (std::size_t k = 0; k < movers.size(); ++k) {
-            const Candidate& c = movers[k];
-            path = paths[k];
-            if (!verify(c.slot, path)) continue;
-            const int hole = p_.cell_of[c.slot];
-            for (const Step& st : path) p_.move(st);
-            bool helps = false;
-            const std::vector<char> art2 = articulationPoints(p_.grid, p_.cell_of);
-            arrivals(hole, [&](int slot, int, int) {
-                helps = !p_.matched(slot) && p_.type_of[slot] == type && !art2[slot];
-                return !helps;
-            });
-            for (auto it = path.rbegin(); it != path.rend(); ++it) p_.undo(*it);
-            if (helps) return commit(path);
+            if (!reachable) {
+                // The paths of the search from the hole, rebuilt while arrivals() holds its parents.
+                std::vector<std::vector<Step>> paths;
+                for (const Candidate& c : movers) {
+                    path.clear();
+                    path.push_back({c.slot, p_.cell_of[c.slot], c.first, static_cast<std::uint8_t>(c.move), false});
+                    for (int cell = c.first; parent_[cell] >= 0; cell = parent_[cell])
+                        path.push_back({c.slot, cell, parent_[cell], via_[cell], false});
+                    paths.push_back(path);
+                }
+                for (std::size_t m = 0; m < movers.size() && states.size() < kStates; ++m) {
+                    const int from = p_.cell_of[movers[m].slot];
+                    if (std::find(seen.begin(), seen.end(), from) != seen.end()) continue;
+                    if (!verify(movers[m].slot, paths[m])) continue;
+                    seen.push_back(from);
+                    State next{st.steps, from};
+                    next.steps.insert(next.steps.end(), paths[m].begin(), paths[m].end());
+                    states.push_back(std::move(next));
+                }
+            }
+            for (auto it = st.steps.rbegin(); it != st.steps.rend(); ++it) p_.undo(*it);
+            if (reachable) break; // reachable from the start: the fill's business, not this
         }
     }
     return false;
