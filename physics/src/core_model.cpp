@@ -336,6 +336,7 @@ std::vector<double> MagnetizedCorePair::sliceMagnetizations_A_m(double current_A
     const double ms = saturation_A_m_, chi = ferrite.mu_initial - 1;
     const int n = slices();
     const auto sn = std::size_t(n);
+    if (!(chi > 0)) return std::vector<double>(sn, 0.0);                // no core (mu_i = 1): nothing to magnetize
     Eigen::Map<const Eigen::MatrixXd> c_t(slice_coupling.data(), n, n); // column-major view: the transpose
     const Eigen::MatrixXd c = c_t.transpose();
     Eigen::VectorXd drive(n);

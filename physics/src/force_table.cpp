@@ -7,6 +7,10 @@
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
+#include <mutex>
+#include <optional>
+#include <system_error>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -67,8 +71,21 @@ ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, 
     t.direction_ = probe.separationDirection();
     t.axis_offset_m_ = norm(probe.pose2.center - probe.pose1.center) - 1.0;
     for (auto& f : t.f_) f.assign(gaps.size() * currents.size(), 0.0);
+    // With the gaps on several threads, each gap's loop forces run on one (not on every hardware
+    // thread again inside each worker).
+    const std::size_t workers =
+        model.options().core == CoreKind::Physical
+            ? std::min<std::size_t>(gaps.size(), std::max(1u, std::thread::hardware_concurrency()))
+            : 1;
+    std::optional<ForceModel> serial;
+    if (workers > 1) {
+        ForceModelOptions o = model.options();
+        o.loops.threads = 1;
+        serial.emplace(model.coil(), model.arrangement(), o);
+    }
+    const ForceModel& m = serial ? *serial : model;
     auto fill = [&](std::size_t g) {
-        const std::vector<Vec3> forces = model.forcesAt(gaps[g], currents);
+        const std::vector<Vec3> forces = m.forcesAt(gaps[g], currents);
         for (std::size_t c = 0; c < currents.size(); ++c) {
             const Vec3& f = forces[c];
             t.f_[0][g * currents.size() + c] = f.x;
@@ -79,18 +96,31 @@ ForceTable ForceTable::build(const ForceModel& model, std::vector<double> gaps, 
     // The physical core's per-gap setup and Newton solves run on one thread (only its loop forces
     // use more), so its gaps go to the hardware threads; the other cores' gaps are loop or Ampere
     // sums that already use them. Each gap writes its own cells: the table is the same either way.
-    const std::size_t workers =
-        model.options().core == CoreKind::Physical
-            ? std::min<std::size_t>(gaps.size(), std::max(1u, std::thread::hardware_concurrency()))
-            : 1;
+    // An exception in a worker (bad_alloc, ...) is kept and rethrown here, after every thread has
+    // joined; a worker that cannot be started leaves its gaps to the others.
     std::atomic<std::size_t> next{0};
+    std::mutex failure_mutex;
+    std::exception_ptr failure;
     auto work = [&] {
-        for (std::size_t g; (g = next.fetch_add(1)) < gaps.size();) fill(g);
+        try {
+            for (std::size_t g; (g = next.fetch_add(1)) < gaps.size();) fill(g);
+        } catch (...) {
+            const std::lock_guard<std::mutex> lock(failure_mutex);
+            if (!failure) failure = std::current_exception();
+            next = gaps.size();
+        }
     };
     std::vector<std::thread> pool;
-    for (std::size_t i = 1; i < workers; ++i) pool.emplace_back(work);
+    for (std::size_t i = 1; i < workers; ++i) {
+        try {
+            pool.emplace_back(work);
+        } catch (const std::system_error&) {
+            break;
+        }
+    }
     work();
     for (auto& th : pool) th.join();
+    if (failure) std::rethrow_exception(failure);
     t.prepare();
     return t;
 }

@@ -129,6 +129,7 @@ LoopResult loopsOnly(const std::vector<std::vector<Turn>>& l1, double pitch1_m, 
     Vec3 total;
     for (const auto& layer1 : l1)
         for (const auto& layer2 : l2) {
+            if (layer1.empty() || layer2.empty()) continue; // a coil's last layers can hold no turns
             const long n1 = long(layer1.size()), n2 = long(layer2.size());
             const std::vector<Vec3> f =
                 differenceForces({layer1.front().radius_m, layer1.front().axial_m, pitch1_m, int(n1)}, pose1,

@@ -8,7 +8,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <random>
 
 namespace {
@@ -67,22 +69,24 @@ void BM_Random(benchmark::State& state)
     // Ten random pairs per size, placed where they stand (both grown from the origin); pair k of
     // size n from seed 1000 n + k, each printed (placed, maneuvers against the lower bound,
     // processor and wall time), so a failing seed can be planned again on its own.
+    // EVMC_RANDOM_PAIRS=K runs the first K pairs only (10,000-cube pairs take up to 10 minutes each).
     const int n = static_cast<int>(state.range(0));
-    constexpr int kPairs = 10;
+    const char* pairsEnv = std::getenv("EVMC_RANDOM_PAIRS");
+    const int pairCount = pairsEnv ? std::clamp(std::atoi(pairsEnv), 1, 10) : 10;
     std::vector<std::pair<Lattice, Lattice>> pairs;
-    for (int k = 0; k < kPairs; ++k) {
+    for (int k = 0; k < pairCount; ++k) {
         std::mt19937 rng(static_cast<unsigned>(1000 * n + k));
         Lattice a = randomShape(n, rng);
         pairs.emplace_back(std::move(a), randomShape(n, rng));
     }
     PlanOptions o;
     o.search_max_cubes = 0;
-    // The target for 500 and 1,000 cubes: complete within 60 s of processor time.
-    o.time_s = n >= 500 ? 60 : 20;
+    // The targets: 500 and 1,000 cubes complete within 60 s of processor time, 10,000 within 10 minutes.
+    o.time_s = n >= 10000 ? 600 : n >= 500 ? 60 : 20;
     double steps = 0, solved = 0, placed = 0, cpu = 0, first = 0, bounds = 0;
     for (auto _ : state) {
         steps = solved = placed = cpu = first = bounds = 0;
-        for (int k = 0; k < kPairs; ++k) {
+        for (int k = 0; k < pairCount; ++k) {
             const auto& [a, b] = pairs[static_cast<std::size_t>(k)];
             const PlanResult r = plan(a, targetFromLattice(b), o);
             const long long bound = maneuverLowerBound(a, r.placed_target, false);
@@ -100,16 +104,17 @@ void BM_Random(benchmark::State& state)
         }
     }
     // Per cube, so the growth with n is visible: maneuvers and processor seconds (the budget's clock).
-    state.counters["maneuvers_per_cube"] = steps / kPairs / n;
-    state.counters["cpu_s_per_cube"] = cpu / kPairs / n;
-    state.counters["mean_maneuvers"] = steps / kPairs;
+    state.counters["maneuvers_per_cube"] = steps / pairCount / n;
+    state.counters["cpu_s_per_cube"] = cpu / pairCount / n;
+    state.counters["mean_maneuvers"] = steps / pairCount;
     state.counters["over_bound"] = bounds > 0 ? steps / bounds : 0;
-    state.counters["first_complete_cpu_s"] = first / kPairs; // mean over the pairs that completed and the others (0)
-    state.counters["per_n2"] = steps / kPairs / (static_cast<double>(n) * n);
-    state.counters["solved_of_10"] = solved;
-    state.counters["mean_placed"] = placed / kPairs;
+    state.counters["first_complete_cpu_s"] = first / pairCount; // mean over the pairs that completed and the others (0)
+    state.counters["per_n2"] = steps / pairCount / (static_cast<double>(n) * n);
+    state.counters["solved"] = solved;
+    state.counters["pairs"] = pairCount;
+    state.counters["mean_placed"] = placed / pairCount;
 }
-BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_Hollow(benchmark::State& state)
 {

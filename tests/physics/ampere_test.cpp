@@ -390,6 +390,17 @@ TEST(LoopMethod, SymmetryShortcutEqualsEveryTurnPair)
         const Vec3 a = loopMethodForce(p, fast).force_on_2_N, b = loopMethodForce(p, slow).force_on_2_N;
         EXPECT_LE(norm(a - b), 1e-10 * norm(b));
     }
+    // A valid coil whose last layer holds no turns (9 turns in 4 layers of 3): that layer is skipped.
+    CoilSpec sparse = shortCoil(9);
+    sparse.layers = 4;
+    ASSERT_TRUE(validate(sparse).empty());
+    for (const PairGeometry& p : {cubeEdgePair(sparse, 0.7e-3, 1.0), coaxialPair(sparse, 0.7e-3, 1.0)}) {
+        LoopOptions fast, slow;
+        slow.use_symmetry = false;
+        const Vec3 a = loopMethodForce(p, fast).force_on_2_N, b = loopMethodForce(p, slow).force_on_2_N;
+        EXPECT_TRUE(std::isfinite(norm(a)));
+        EXPECT_LE(norm(a - b), 1e-10 * norm(b));
+    }
     // The paper's coil: 800 x 800 turn pairs reduce to the distinct axial offsets.
     const LoopResult r = loopMethodForce(cubeEdgePair(CoilSpec{}, 1e-3, 1.2));
     EXPECT_EQ(r.loop_pairs_evaluated, 800);

@@ -137,9 +137,12 @@ TEST(CoreModel, LinearRegimeMatchesTheClosedForm)
     // No core (mu_i = 1): the force is the real winding's air-core force.
     CoilSpec air;
     air.core_mu_initial = 1;
-    const MagnetizedCorePair a(air, Arrangement::CubeEdge, 0.5e-3, {}, 1);
-    EXPECT_NEAR(a.magnetization_A_m(1.2), 0, 1e-6);
-    EXPECT_NEAR(a.separation_N(1.2), 1.44 * dot(a.f_ww_N, a.pair.separationDirection()), 1e-12);
+    for (int slices : {1, 133}) { // the uniform rod and the default graded one
+        const MagnetizedCorePair a(air, Arrangement::CubeEdge, 0.5e-3, {}, slices);
+        EXPECT_NEAR(a.magnetization_A_m(1.2), 0, 1e-6) << slices << " slices";
+        EXPECT_NEAR(a.separation_N(1.2), 1.44 * dot(a.f_ww_N, a.pair.separationDirection()), 1e-12)
+            << slices << " slices";
+    }
 }
 
 TEST(CoreModel, SaturationBendsTheForceDownAtHalfAMillimetre)

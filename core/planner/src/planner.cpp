@@ -577,9 +577,13 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             auto windows = [&](std::vector<Step>& steps) {
                 if (small) return false;
                 const std::size_t was = steps.size();
-                if (replanWindows(base, steps, budget, watch) > 0) shortenPlan(base, steps, budget, watch);
+                bool shorter = false;
+                if (replanWindows(base, steps, budget, watch) > 0) {
+                    shortenPlan(base, steps, budget, watch);
+                    shorter = steps.size() < was;
+                }
                 journeys(steps, options.seed + restart);
-                return steps.size() < was;
+                return shorter;
             };
             // withWindows: a restart's plan near the best one gets its windows re-planned too.
             auto restarts = [&](double until, bool withWindows) {

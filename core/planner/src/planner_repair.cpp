@@ -326,12 +326,13 @@ bool Constructive::migrate(const std::vector<char>& art)
         int hole = -1;
     };
     std::vector<Step> path;
-    for (int d = 0; d < g.size(); ++d) {
+    auto timeUp = [&] { return s_.deadline_cpu_s > 0 && watch_.cpu() > s_.deadline_cpu_s; };
+    for (int d = 0; d < g.size() && !timeUp(); ++d) {
         if (p_.want[d] < 0 || g.occupied(d) || seal_[d]) continue;
         const int type = p_.want[d];
         std::vector<State> states{{{}, d}};
         std::vector<int> seen{d};
-        for (std::size_t k = 0; k < states.size() && states.size() < kStates; ++k) {
+        for (std::size_t k = 0; k < states.size() && states.size() < kStates && !timeUp(); ++k) {
             const State st = states[k];
             if (st.steps.size() >= kDepth) continue;
             for (const Step& x : st.steps) p_.move(x);

@@ -558,8 +558,12 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
         struct Pair {
             int gain, a, b;
         };
+        // The candidates grow as n^2 (one type: every pair): the list keeps the best kMaxPairs, and
+        // building it stops with the budget.
+        constexpr std::size_t kMaxPairs = 1u << 20;
+        auto byGain = [](const Pair& x, const Pair& y) { return x.gain > y.gain; };
         std::vector<Pair> pairs;
-        for (int a = 0; a < n; ++a)
+        for (int a = 0; a < n && !r.timeUp(); ++a) {
             for (int b = a + 1; b < n; ++b) {
                 const std::size_t ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
                 if (p.type_of[a] != p.type_of[b]) continue;
@@ -567,7 +571,12 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 const int now = l1(p.cell_of[a], end[ub]) + l1(p.cell_of[b], end[ua]);
                 if (now <= was + kSwapSlack) pairs.push_back({was - now, a, b});
             }
-        std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& x, const Pair& y) { return x.gain > y.gain; });
+            if (pairs.size() > 2 * kMaxPairs) {
+                std::nth_element(pairs.begin(), pairs.begin() + kMaxPairs, pairs.end(), byGain);
+                pairs.resize(kMaxPairs);
+            }
+        }
+        std::stable_sort(pairs.begin(), pairs.end(), byGain);
         for (const Pair& q : pairs) {
             if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
             if (r.swap(q.a, q.b)) {
@@ -576,7 +585,10 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             }
         }
     }
-    steps = r.steps();
+    // The passes accept a lower cost (maneuvers, then traversals), which may in rare cases mean
+    // more maneuvers: the plan is kept only if it is not longer.
+    std::vector<Step> after = r.steps();
+    if (after.size() <= before) steps = std::move(after);
     return static_cast<int>(before) - static_cast<int>(steps.size());
 }
 
