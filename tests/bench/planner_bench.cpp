@@ -83,6 +83,7 @@ void BM_Random(benchmark::State& state)
     o.search_max_cubes = 0;
     // The targets: 500 and 1,000 cubes complete within 60 s of processor time, 10,000 within 10 minutes.
     o.time_s = n >= 10000 ? 600 : n >= 500 ? 60 : 20;
+    if (const char* t = std::getenv("EVMC_RANDOM_TIME_S")) o.time_s = std::max(1.0, std::atof(t)); // on demand
     double steps = 0, solved = 0, placed = 0, cpu = 0, first = 0, bounds = 0;
     for (auto _ : state) {
         steps = solved = placed = cpu = first = bounds = 0;
@@ -94,6 +95,7 @@ void BM_Random(benchmark::State& state)
                         "%d at %.1f s, %.1f s processor time, %.1f s wall clock\n",
                         n, 1000 * n + k, planStatusName(r.status), r.matched, r.total, r.steps.size(), bound,
                         r.first_plan, r.first_plan_s, r.processor_s, r.elapsed_s);
+            if (!r.reached() && *r.message.text) std::printf("  %s\n", r.message.format().c_str());
             std::fflush(stdout);
             cpu += r.processor_s;
             first += r.first_plan_s;

@@ -307,6 +307,9 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
     return commit(best);
 }
 
+// Above this many cubes cavities are not dug open at once (see run()).
+constexpr int kDigAtOnceMaxCubes = 5'000;
+
 bool Constructive::run()
 {
     const int n = static_cast<int>(p_.cell_of.size());
@@ -338,8 +341,10 @@ bool Constructive::run()
             break;
         }
         // A cavity no empty cell joins to the outside (often there from the start) is dug open
-        // before the build walls it in deeper.
-        if (loosen(1, true)) continue;
+        // before the build walls it in deeper. Not in very large cases: a random 10,000-cube pair
+        // spent its whole budget digging and kept nothing (20 s: 7,872 of 10,000 placed, the
+        // start's overlap, with 0 maneuvers; 9,768 placed without digging).
+        if (n <= kDigAtOnceMaxCubes && loosen(1, true)) continue;
         const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
         seal_ = sealingCells(p_.grid, p_.want);
         ++round_;
