@@ -270,17 +270,20 @@ TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)
     for (const TargetCell& t : clearedShape(start, targetFromLattice(shape))) EXPECT_FALSE(onTarget.contains(t.cell));
 }
 
-TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsType)
-{
-    // Random typed pairs (two types, so the windows' end cells go to other cubes of a type and the
-    // later steps must follow them): the constructive plan, then its windows re-planned. The
-    // result must replay by core's rules to a configuration with every cube on a cell of its type,
-    // be no longer, and be shorter in at least half of the cases (the trips were chosen one at a time).
-    std::mt19937 rng(44);
+struct ShortenCount {
     int cases = 0, shortened = 0;
-    for (int trial = 0; trial < 30 && cases < 8; ++trial) {
-        const Lattice start = typedShape(14, rng);
-        const Lattice shape = typedShape(14, rng);
+};
+
+// Random typed pairs of `cubes` cubes (two types, so end cells go to other cubes of a type and the
+// later steps must follow them): the constructive plan, then `shorten` on it (it returns the
+// maneuvers it dropped). The result must replay by core's rules to a configuration with every cube
+// on a cell of its type and be no longer. Counts the complete plans and the shortened ones.
+template <class Shorten> void shortenRandomTypedPlans(unsigned seed, int cubes, Shorten shorten, ShortenCount& count)
+{
+    std::mt19937 rng(seed);
+    for (int trial = 0; trial < 30 && count.cases < 8; ++trial) {
+        const Lattice start = typedShape(cubes, rng);
+        const Lattice shape = typedShape(cubes, rng);
         Problem p = problemFor(start, shape);
         PlanOptions o;
         Watch watch(o, static_cast<int>(start.size()));
@@ -291,9 +294,9 @@ TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsTy
         settings.seed = static_cast<unsigned>(trial + 1);
         ASSERT_TRUE(constructive(built, settings, watch, steps, capped));
         if (built.countMatched() != static_cast<int>(start.size())) continue;
-        ++cases;
+        ++count.cases;
         std::vector<Step> shorter = steps;
-        const int dropped = replanWindows(p, shorter, watch.cpu() + 10.0, watch);
+        const int dropped = shorten(p, shorter, watch, trial);
         EXPECT_EQ(dropped, static_cast<int>(steps.size()) - static_cast<int>(shorter.size()));
         EXPECT_LE(shorter.size(), steps.size());
         PlanResult r;
@@ -304,10 +307,23 @@ TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsTy
         r.final = *after;
         r.matched = countMatched(*after, r.placed_target, true);
         EXPECT_EQ(test::checkPlan(start, r, true), "") << "trial " << trial;
-        shortened += shorter.size() < steps.size();
+        count.shortened += shorter.size() < steps.size();
     }
-    EXPECT_GE(cases, 5);
-    EXPECT_GE(shortened, cases / 2) << "windows shortened only " << shortened << " of " << cases << " plans";
+}
+
+TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsType)
+{
+    // The constructive plan, then its windows re-planned: shorter in at least half of the cases
+    // (the trips were chosen one at a time).
+    ShortenCount n;
+    shortenRandomTypedPlans(
+        44, 14,
+        [](const Problem& p, std::vector<Step>& steps, Watch& watch, int) {
+            return replanWindows(p, steps, watch.cpu() + 10.0, watch);
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(n.shortened, n.cases / 2) << "windows shortened only " << n.shortened << " of " << n.cases << " plans";
 }
 
 TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
@@ -356,43 +372,18 @@ TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
 
 TEST(RerouteTrips, ShortensConstructivePlansAndTheyStillReplay)
 {
-    // Random typed pairs (two types, so cubes are parked off the target and swaps must keep the
-    // types): the constructive plan, then whole journeys re-planned. The result must replay by
-    // core's rules to every cube on a cell of its type, be no longer, and be shorter in at least
-    // half of the cases.
-    std::mt19937 rng(45);
-    int cases = 0, shortened = 0;
-    for (int trial = 0; trial < 30 && cases < 8; ++trial) {
-        const Lattice start = typedShape(16, rng);
-        const Lattice shape = typedShape(16, rng);
-        Problem p = problemFor(start, shape);
-        PlanOptions o;
-        Watch watch(o, static_cast<int>(start.size()));
-        Problem built = p;
-        std::vector<Step> steps;
-        bool capped = false;
-        ConstructiveSettings settings;
-        settings.seed = static_cast<unsigned>(trial + 1);
-        ASSERT_TRUE(constructive(built, settings, watch, steps, capped));
-        if (built.countMatched() != static_cast<int>(start.size())) continue;
-        ++cases;
-        std::vector<Step> shorter = steps;
-        const int dropped = rerouteTrips(p, shorter, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial));
-        EXPECT_EQ(dropped, static_cast<int>(steps.size()) - static_cast<int>(shorter.size()));
-        EXPECT_LE(shorter.size(), steps.size());
-        PlanResult r;
-        r.steps = requestsOf(p, shorter);
-        r.placed_target = targetFromLattice(shape);
-        const std::optional<Lattice> after = replayed(start, r.steps);
-        ASSERT_TRUE(after.has_value()) << "trial " << trial;
-        r.final = *after;
-        r.matched = countMatched(*after, r.placed_target, true);
-        EXPECT_EQ(test::checkPlan(start, r, true), "") << "trial " << trial;
-        shortened += shorter.size() < steps.size();
-    }
-    EXPECT_GE(cases, 5);
-    EXPECT_GE(shortened, cases / 2) << "re-planned journeys shortened only " << shortened << " of " << cases
-                                    << " plans";
+    // The constructive plan (cubes parked off the target; swaps must keep the types), then whole
+    // journeys re-planned: shorter in at least half of the cases.
+    ShortenCount n;
+    shortenRandomTypedPlans(
+        45, 16,
+        [](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            return rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial));
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(n.shortened, n.cases / 2) << "re-planned journeys shortened only " << n.shortened << " of " << n.cases
+                                        << " plans";
 }
 
 TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
