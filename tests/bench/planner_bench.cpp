@@ -84,9 +84,9 @@ void BM_Random(benchmark::State& state)
     // The targets: 500 and 1,000 cubes complete within 60 s of processor time, 10,000 within 10 minutes.
     o.time_s = n >= 10000 ? 600 : n >= 500 ? 60 : 20;
     if (const char* t = std::getenv("EVMC_RANDOM_TIME_S")) o.time_s = std::max(1.0, std::atof(t)); // on demand
-    double steps = 0, solved = 0, placed = 0, cpu = 0, first = 0, bounds = 0;
+    double steps = 0, solved = 0, placed = 0, cpu = 0, first = 0, bounds = 0, overrun = 0;
     for (auto _ : state) {
-        steps = solved = placed = cpu = first = bounds = 0;
+        steps = solved = placed = cpu = first = bounds = overrun = 0;
         for (int k = 0; k < pairCount; ++k) {
             const auto& [a, b] = pairs[static_cast<std::size_t>(k)];
             const PlanResult r = plan(a, targetFromLattice(b), o);
@@ -98,6 +98,7 @@ void BM_Random(benchmark::State& state)
             if (!r.reached() && *r.message.text) std::printf("  %s\n", r.message.format().c_str());
             std::fflush(stdout);
             cpu += r.processor_s;
+            overrun = std::max(overrun, r.processor_s - o.time_s);
             first += r.first_plan_s;
             steps += static_cast<double>(r.steps.size());
             solved += r.reached();
@@ -115,6 +116,9 @@ void BM_Random(benchmark::State& state)
     state.counters["solved"] = solved;
     state.counters["pairs"] = pairCount;
     state.counters["mean_placed"] = placed / pairCount;
+    // The budget is the whole processor time: the most any pair took beyond it (the final replay
+    // by core's rules comes after the planning deadline).
+    state.counters["max_overrun_s"] = overrun;
 }
 BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 

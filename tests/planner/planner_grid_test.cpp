@@ -15,6 +15,7 @@
 #include <optional>
 #include <random>
 #include <set>
+#include <tuple>
 
 namespace evmc::core::planner_detail {
 namespace {
@@ -227,6 +228,81 @@ Problem problemFor(const Lattice& start, const Lattice& shape)
     }
     p.computeDepth(targetCells);
     return p;
+}
+
+// The peel order by its definition, recomputed from scratch at every step: of the cells that are
+// no articulation point of what is left, the first that can move, is not in place (keep_placed),
+// lies farthest from the cubes' centre (plus the random ties), lowest cell first.
+std::vector<int> peelByDefinition(const Problem& p, bool keepPlaced, std::mt19937* rng)
+{
+    Grid g = p.grid;
+    std::vector<int> cells;
+    for (int c = 0; c < g.size(); ++c) {
+        if (p.want[c] >= 0) cells.push_back(c);
+        g.clear(c);
+    }
+    Vec3i sum{};
+    for (int c : p.cell_of) sum += p.grid.cell(c);
+    const int m = static_cast<int>(p.cell_of.size());
+    std::map<int, long> far;
+    std::map<int, bool> kept;
+    for (int c : cells) {
+        const Vec3i d = p.grid.cell(c) * m - sum;
+        far[c] = static_cast<long>(d.x) * d.x + static_cast<long>(d.y) * d.y + static_cast<long>(d.z) * d.z;
+        if (rng) far[c] += static_cast<long>((*rng)() % static_cast<unsigned>(m * m + 1));
+        kept[c] = keepPlaced && p.grid.occupied(c) && p.matched(p.grid.at(c));
+    }
+    std::vector<int> rank = p.depth;
+    std::vector<int> rest = cells;
+    for (int peeled = 0; !rest.empty(); ++peeled) {
+        for (std::size_t k = 0; k < rest.size(); ++k) g.set(rest[k], static_cast<int>(k));
+        const std::vector<char> art = articulationPoints(g, rest);
+        std::optional<std::tuple<int, int, long, int>> best;
+        std::size_t pick = 0;
+        for (std::size_t k = 0; k < rest.size(); ++k) {
+            if (art[k]) continue;
+            bool moves = false;
+            for (int mv = 0; mv < 6; ++mv) moves |= g.legal(rest[k], mv) >= 0;
+            const std::tuple<int, int, long, int> key{!moves, kept[rest[k]], -far[rest[k]], rest[k]};
+            if (!best || key < *best) {
+                best = key;
+                pick = k;
+            }
+        }
+        rank[rest[pick]] = peeled;
+        g.clear(rest[pick]);
+        rest.erase(rest.begin() + static_cast<long>(pick));
+    }
+    return rank;
+}
+
+TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
+{
+    // The fast peel updates its order only round the cell taken and looks for articulation points
+    // only when the block round a candidate does not show the rest joins; it must take the very
+    // cells the definition takes, in every variant (cubes in place kept last, random ties).
+    std::mt19937 rng(4242);
+    for (int trial = 0; trial < 40; ++trial) {
+        const int n = 20 + 15 * (trial % 20);
+        const Lattice start = typedShape(n, rng);
+        // Half the targets are solid boxes, where few cells can move and the order changes most.
+        Lattice shape = typedShape(n, rng);
+        if (trial >= 20) {
+            shape = Lattice{};
+            const int side = 2 + trial % 4;
+            for (int z = 0; z < side; ++z)
+                for (int y = 0; y < side; ++y)
+                    for (int x = 0; x < side + trial % 3; ++x)
+                        shape.add({static_cast<int>(shape.size()) + 1, {x, y, z}, {}, (x + y + z) % 2});
+        }
+        const Problem p = problemFor(start, shape);
+        const bool keepPlaced = trial % 2 == 0;
+        const bool random = trial % 3 == 0;
+        std::mt19937 a(static_cast<unsigned>(trial)), b(static_cast<unsigned>(trial));
+        const std::vector<int> fast = peelRanks(p, keepPlaced, random ? &a : nullptr);
+        const std::vector<int> slow = peelByDefinition(p, keepPlaced, random ? &b : nullptr);
+        ASSERT_EQ(fast, slow) << "trial " << trial << " (" << n << " cubes)";
+    }
 }
 
 TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)

@@ -193,13 +193,17 @@ struct Solver {
     {
         const int total = static_cast<int>(base.cell_of.size());
         if (until_cpu < 0) until_cpu = options.time_s;
-        const Problem backward = reversed(base);
+        std::optional<Problem> backward; // made when the first backward attempt starts
         const int weights[] = {2, 1, 3, 0, 4};
         Attempt best;
         int bestBridged = -1;   // the backward attempt a bridge was last tried from (cubes placed)
         int bestContinued = -1; // the forward attempt planned on from (cubes placed)
         const int attempts = small ? 40 : 400;
         for (int a = 0; a < attempts && !watch.cancelled(); ++a) {
+            // No attempt starts after the deadline: setting one up (its build order, its arrays)
+            // takes about a second at 10,000 cubes, and one that starts late stops at once. The
+            // very first still runs, so a plan always has a state to report.
+            if ((a > 0 || level > 0) && watch.cpu() >= until_cpu) break;
             const bool back = a % 2 == 1;
             const int k = a / 2;
             ConstructiveSettings s;
@@ -220,7 +224,8 @@ struct Solver {
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
             s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
-            Problem p = back ? backward : base;
+            if (back && !backward) backward = reversed(base);
+            Problem p = back ? *backward : base;
             Attempt at;
             bool capped = false;
             if (!constructive(p, s, watch, at.steps, capped)) break;

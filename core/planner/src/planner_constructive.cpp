@@ -324,7 +324,7 @@ bool Constructive::run()
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
         if (matched == n || capped_) return true;
-        if (s_.deadline_cpu_s > 0 && watch_.cpu() > s_.deadline_cpu_s) break;
+        if (timeUp()) break;
         if (matched > bestMatched) {
             bestMatched = matched;
             bestLength = out_.size();

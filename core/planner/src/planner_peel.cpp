@@ -1,7 +1,11 @@
 // The build order "the reverse of taking the target apart" (ConstructiveSettings::order 7).
 #include "planner_problem.h"
 
+#include "evmc/core/articulation_points.h"
+
 #include <algorithm>
+#include <set>
+#include <tuple>
 
 namespace evmc::core::planner_detail {
 
@@ -38,6 +42,12 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
     // out (by the same rules, the rest of the target as the only cubes) and its leaving keeps the
     // rest connected; far from the cubes first. Built the other way round, every cell then has a
     // way in while the cells after it are still open, and the part built so far stays connected.
+    // Each step takes the first cell in the order (free to move, not in place, far, lowest index)
+    // that is no articulation point. The order changes only round the cell taken (a move looks at
+    // most two cells away), and most cells show locally that the rest joins round them; the whole
+    // rest's articulation points are found only in a step where the block round a candidate does
+    // not show it. Recomputing everything every step made this quadratic: 3-4 s for 10,000 cubes,
+    // spent again by every attempt of that order.
     const int n = p.grid.size();
     Grid g = p.grid;
     std::vector<int> cell_of;
@@ -45,42 +55,74 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
         if (g.occupied(c)) g.clear(c);
         if (p.want[c] >= 0) cell_of.push_back(c);
     }
+    const int total = static_cast<int>(cell_of.size());
     // Cells whose cube is already in place are taken apart last, so they come first in the build
     // order: the build then works round them instead of around a cell it would have to empty.
-    std::vector<char> keep;
-    for (std::size_t k = 0; k < cell_of.size(); ++k) {
-        g.set(cell_of[k], static_cast<int>(k));
-        keep.push_back(keep_placed && p.grid.occupied(cell_of[k]) && p.matched(p.grid.at(cell_of[k])) ? 1 : 0);
+    std::vector<char> keep(cell_of.size()), free(cell_of.size());
+    for (int k = 0; k < total; ++k) {
+        g.set(cell_of[k], k);
+        keep[k] = keep_placed && p.grid.occupied(cell_of[k]) && p.matched(p.grid.at(cell_of[k])) ? 1 : 0;
     }
     const std::vector<long> far = farness(p, cell_of, rng);
-    const int total = static_cast<int>(cell_of.size());
-    std::vector<int> rest(total); // rest[k]: index into cell_of of the k-th remaining cell
-    for (int k = 0; k < total; ++k) rest[k] = k;
-    std::vector<int> restCells;
+    // Ordered best first: free, then not kept, then farthest, then the lowest index.
+    using Key = std::tuple<int, int, long, int>;
+    auto keyOf = [&](int k) { return Key{free[k] ? 0 : 1, keep[k], -far[k], k}; };
+    std::set<Key> order;
+    for (int k = 0; k < total; ++k) {
+        free[k] = canMove(g, cell_of[k]) ? 1 : 0;
+        order.insert(keyOf(k));
+    }
+    // The cells within `reach` of c (-1 for those off the grid), in the order of a 3x3x3 block.
+    const Vec3i lo = g.cell(0), hi = g.cell(n - 1);
+    auto around = [&](int c, int reach, auto&& onCell) {
+        const Vec3i v = g.cell(c);
+        for (int dz = -reach; dz <= reach; ++dz)
+            for (int dy = -reach; dy <= reach; ++dy)
+                for (int dx = -reach; dx <= reach; ++dx) {
+                    const Vec3i w{v.x + dx, v.y + dy, v.z + dz};
+                    const bool inside =
+                        w.x >= lo.x && w.y >= lo.y && w.z >= lo.z && w.x <= hi.x && w.y <= hi.y && w.z <= hi.z;
+                    onCell(inside ? g.index(w) : -1);
+                }
+    };
+    std::vector<char> art;
     for (int peeled = 0; peeled < total; ++peeled) {
-        restCells.clear();
-        for (std::size_t k = 0; k < rest.size(); ++k) {
-            restCells.push_back(cell_of[rest[k]]);
-            g.set(cell_of[rest[k]], static_cast<int>(k));
-        }
-        const std::vector<char> art = articulationPoints(g, restCells);
+        bool artKnown = false;
         int pick = -1;
-        bool pickFree = false, pickKeep = false;
-        for (std::size_t k = 0; k < rest.size(); ++k) {
-            if (art[k]) continue;
-            const bool free = canMove(g, restCells[k]);
-            const bool kept = keep[rest[k]] != 0;
-            if (pick < 0 || (free && !pickFree) ||
-                (free == pickFree && ((pickKeep && !kept) || (kept == pickKeep && far[rest[k]] > far[rest[pick]])))) {
-                pick = static_cast<int>(k);
-                pickFree = free;
-                pickKeep = kept;
+        for (const Key& key : order) {
+            const int k = std::get<3>(key);
+            bool block[27];
+            int i = 0;
+            around(cell_of[k], 1, [&](int c) { block[i++] = c >= 0 && c != cell_of[k] && g.occupied(c); });
+            if (reconnectsLocally(block)) {
+                pick = k;
+                break;
+            }
+            if (!artKnown) {
+                const auto& face = g.faceOffsets();
+                core::articulationPoints(
+                    total, [&](int u, int f) { return g.occupied(cell_of[u]) ? g.at(cell_of[u] + face[f]) : -1; }, art);
+                artKnown = true;
+            }
+            if (!art[k]) {
+                pick = k;
+                break;
             }
         }
-        if (pick < 0) pick = 0; // a connected rest always has a cell that is no articulation point
-        rank[restCells[pick]] = peeled;
-        g.clear(restCells[pick]);
-        rest.erase(rest.begin() + pick);
+        if (pick < 0)
+            pick = std::get<3>(*order.begin()); // a connected rest always has a cell that is no articulation point
+        rank[cell_of[pick]] = peeled;
+        order.erase(keyOf(pick));
+        g.clear(cell_of[pick]);
+        around(cell_of[pick], 2, [&](int c) {
+            if (c < 0 || !g.occupied(c)) return;
+            const int k = g.at(c);
+            const char now = canMove(g, c) ? 1 : 0;
+            if (now == free[k]) return;
+            order.erase(keyOf(k));
+            free[k] = now;
+            order.insert(keyOf(k));
+        });
     }
     return rank;
 }

@@ -83,6 +83,7 @@ bool Constructive::trench(int which)
         int moved = 0;
         std::vector<Step> path;
         for (int c : way) {
+            if (timeUp()) break;
             const int slot = g.at(c);
             if (slot < 0) continue;
             if (articulationPoints(p_.grid, p_.cell_of)[slot]) break;
@@ -162,11 +163,12 @@ bool Constructive::loosen(int radius, bool sealedOnly)
     // A cavity is dug open all the way (the cubes around its way out), so a cube can get in.
     const int most = sealedOnly ? static_cast<int>(region.size())
                                 : std::min(static_cast<int>(region.size()), static_cast<int>(dig.size()) * 2 * radius);
-    for (bool any = true; any && moved < most;) {
+    for (bool any = true; any && moved < most && !timeUp();) {
         any = false;
         const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
         seal_ = sealingCells(p_.grid, p_.want);
         for (int slot : region) {
+            if (timeUp()) break;
             if (art[slot] || !p_.matched(slot)) continue;
             auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !nearHole(cell); };
             if (!forwardPath(slot, goal, path) || !commit(path)) continue;
@@ -326,7 +328,6 @@ bool Constructive::migrate(const std::vector<char>& art)
         int hole = -1;
     };
     std::vector<Step> path;
-    auto timeUp = [&] { return s_.deadline_cpu_s > 0 && watch_.cpu() > s_.deadline_cpu_s; };
     for (int d = 0; d < g.size() && !timeUp(); ++d) {
         if (p_.want[d] < 0 || g.occupied(d) || seal_[d]) continue;
         const int type = p_.want[d];
