@@ -2,8 +2,9 @@
 // clearTheTarget(), docs/planner.md).
 #include "planner_problem.h"
 
+#include <algorithm>
+#include <cstdint>
 #include <deque>
-#include <map>
 #include <optional>
 #include <set>
 
@@ -13,41 +14,143 @@ namespace planner_detail {
 
 namespace {
 
-// The cells joining `piece` to `main` that cross the fewest cells of `onTarget` (a 0-1
+// The bounding box of the start and the target, one cell wider: a way that leaves it is never
+// shorter than one round its rim (clamping a way to the box keeps each step or drops it), so the
+// searches stay in it and end (before, they spread through the open space round 10,000-cube
+// shapes until their bound of a million cells and gave up, after 6-8 s). Flat indices, with
+// per-search stamps so a search need not clear the arrays.
+class Box {
+public:
+    explicit Box(const std::vector<Vec3i>& cells)
+    {
+        lo_ = hi_ = cells.front();
+        for (const Vec3i& c : cells)
+            for (int k = 0; k < 3; ++k) {
+                lo_[k] = std::min(lo_[k], c[k] - 1);
+                hi_[k] = std::max(hi_[k], c[k] + 1);
+            }
+        n_ = hi_ - lo_ + Vec3i{1, 1, 1};
+        const std::size_t size =
+            static_cast<std::size_t>(n_.x) * static_cast<std::size_t>(n_.y) * static_cast<std::size_t>(n_.z);
+        flags_.assign(size, 0);
+        stamp_.assign(size, 0);
+        link_.assign(size, -1);
+        dist_.assign(size, 0);
+    }
+    bool inside(const Vec3i& c) const
+    {
+        return c.x >= lo_.x && c.y >= lo_.y && c.z >= lo_.z && c.x <= hi_.x && c.y <= hi_.y && c.z <= hi_.z;
+    }
+    int index(const Vec3i& c) const { return (c.x - lo_.x) + n_.x * ((c.y - lo_.y) + n_.y * (c.z - lo_.z)); }
+    Vec3i cell(int i) const { return {lo_.x + i % n_.x, lo_.y + (i / n_.x) % n_.y, lo_.z + i / (n_.x * n_.y)}; }
+
+    static constexpr std::uint8_t kTarget = 1, kCell = 2, kMain = 4, kPiece = 8;
+    std::vector<std::uint8_t> flags_; // kTarget: on the target (not kept); kCell: in the shape
+    // One search's marks: stamp_ == epoch_ when seen, with link_ the cell it was reached from and
+    // dist_ the target cells crossed.
+    std::vector<int> stamp_, link_, dist_;
+    int epoch_ = 0;
+
+private:
+    Vec3i lo_, hi_, n_;
+};
+
+// The shape's pieces (face-connected), largest first and, of equal size, in the order of their
+// smallest cell: the order Lattice::components() gives for cubes added in cell order.
+std::vector<std::vector<int>> piecesOf(Box& box, const std::set<Vec3i>& cells)
+{
+    std::vector<std::vector<int>> out;
+    ++box.epoch_;
+    for (const Vec3i& c0 : cells) {
+        const int i0 = box.index(c0);
+        if (box.stamp_[i0] == box.epoch_) continue;
+        box.stamp_[i0] = box.epoch_;
+        std::vector<int> piece{i0};
+        for (std::size_t k = 0; k < piece.size(); ++k)
+            for (const Vec3i& d : kFaceDirections) {
+                const Vec3i n = box.cell(piece[k]) + d;
+                if (!box.inside(n)) continue;
+                const int i = box.index(n);
+                if ((box.flags_[i] & Box::kCell) && box.stamp_[i] != box.epoch_) {
+                    box.stamp_[i] = box.epoch_;
+                    piece.push_back(i);
+                }
+            }
+        out.push_back(std::move(piece));
+    }
+    std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
+    return out;
+}
+
+// The cells joining the piece to the main part over cells off the target, the ends left out
+// (breadth-first from the piece's cells in cell order); nullopt when there is none.
+std::optional<std::vector<Vec3i>> roundTheTarget(Box& box, const std::vector<Vec3i>& piece)
+{
+    ++box.epoch_;
+    std::deque<int> queue;
+    for (const Vec3i& c : piece) {
+        const int i = box.index(c);
+        box.stamp_[i] = box.epoch_;
+        box.link_[i] = -1;
+        queue.push_back(i);
+    }
+    while (!queue.empty()) {
+        const int c = queue.front();
+        queue.pop_front();
+        for (const Vec3i& d : kFaceDirections) {
+            const Vec3i n = box.cell(c) + d;
+            if (!box.inside(n)) continue;
+            const int i = box.index(n);
+            if (box.stamp_[i] == box.epoch_ || (box.flags_[i] & Box::kTarget)) continue;
+            box.stamp_[i] = box.epoch_;
+            box.link_[i] = c;
+            if (box.flags_[i] & Box::kMain) {
+                std::vector<Vec3i> way;
+                for (int w = c; box.link_[w] >= 0; w = box.link_[w]) way.push_back(box.cell(w));
+                return way;
+            }
+            queue.push_back(i);
+        }
+    }
+    return std::nullopt;
+}
+
+// The cells joining the piece to the main part that cross the fewest cells of the target (a 0-1
 // breadth-first search: a target cell costs one, any other nothing), the ends left out; nullopt
-// when the search, bounded to a million cells, finds no way.
-std::optional<std::vector<Vec3i>> throughFewestTargetCells(const std::set<Vec3i>& piece, const std::set<Vec3i>& main,
-                                                           const std::set<Vec3i>& onTarget)
+// when there is none (the main part is always reachable through the box, so only for no piece).
+std::optional<std::vector<Vec3i>> throughFewestTargetCells(Box& box, const std::vector<Vec3i>& piece)
 {
     // Level by level (target cells crossed), breadth-first within a level, so the nearest way
-    // wins and the search does not wander off into the open space around.
-    std::map<Vec3i, int> dist;
-    std::map<Vec3i, Vec3i> parent;
-    std::deque<Vec3i> level, next;
+    // wins.
+    ++box.epoch_;
+    std::deque<int> level, next;
     for (const Vec3i& c : piece) {
-        dist[c] = 0;
-        parent[c] = c;
-        level.push_back(c);
+        const int i = box.index(c);
+        box.stamp_[i] = box.epoch_;
+        box.dist_[i] = 0;
+        box.link_[i] = -1;
+        level.push_back(i);
     }
     for (int d = 0; !level.empty(); ++d) {
         while (!level.empty()) {
-            const Vec3i c = level.front();
+            const int c = level.front();
             level.pop_front();
-            if (dist[c] != d) continue;
-            if (main.contains(c)) {
+            if (box.dist_[c] != d) continue;
+            if (box.flags_[c] & Box::kMain) {
                 std::vector<Vec3i> way;
-                for (Vec3i w = parent[c]; !piece.contains(w); w = parent[w]) way.push_back(w);
+                for (int w = box.link_[c]; box.link_[w] >= 0; w = box.link_[w]) way.push_back(box.cell(w));
                 return way;
             }
             for (const Vec3i& f : kFaceDirections) {
-                const Vec3i n = c + f;
-                const int w = onTarget.contains(n) ? 1 : 0;
-                const auto it = dist.find(n);
-                if (it != dist.end() && it->second <= d + w) continue;
-                if (dist.size() >= 1'000'000) return std::nullopt;
-                dist[n] = d + w;
-                parent[n] = c;
-                (w ? next : level).push_back(n);
+                const Vec3i n = box.cell(c) + f;
+                if (!box.inside(n)) continue;
+                const int i = box.index(n);
+                const int w = (box.flags_[i] & Box::kTarget) ? 1 : 0;
+                if (box.stamp_[i] == box.epoch_ && box.dist_[i] <= d + w) continue;
+                box.stamp_[i] = box.epoch_;
+                box.dist_[i] = d + w;
+                box.link_[i] = c;
+                (w ? next : level).push_back(i);
             }
         }
         std::swap(level, next);
@@ -72,41 +175,28 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     for (const Cube& c : start.cubes())
         if (!onTarget.contains(c.cell)) cells.insert(c.cell);
     if (cells.empty() || cells.size() == start.size()) return {};
+    std::vector<Vec3i> all;
+    for (const Cube& c : start.cubes()) all.push_back(c.cell);
+    for (const TargetCell& t : target) all.push_back(t.cell);
+    Box box(all);
+    for (const Vec3i& c : onTarget) box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kTarget;
+    for (const Vec3i& c : cells) box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kCell;
     for (;;) {
-        Lattice l;
-        int id = 1;
-        for (const Vec3i& c : cells) l.add({id++, c, {}, 0});
-        const auto pieces = l.components();
+        const std::vector<std::vector<int>> pieces = piecesOf(box, cells);
         if (pieces.size() <= 1) break;
-        std::set<Vec3i> main, piece;
-        for (int i : pieces[0]) main.insert(l.find(i)->cell);
-        for (int i : pieces[1]) piece.insert(l.find(i)->cell);
-        std::map<Vec3i, Vec3i> parent;
-        std::deque<Vec3i> queue(piece.begin(), piece.end());
-        for (const Vec3i& c : piece) parent[c] = c;
-        std::optional<Vec3i> hit;
-        while (!queue.empty() && !hit) {
-            const Vec3i c = queue.front();
-            queue.pop_front();
-            for (const Vec3i& d : kFaceDirections) {
-                const Vec3i n = c + d;
-                if (parent.contains(n) || onTarget.contains(n)) continue;
-                parent[n] = c;
-                if (main.contains(n)) {
-                    hit = c;
-                    break;
-                }
-                if (parent.size() < 1'000'000) queue.push_back(n); // bounded: the pieces are near each other
-            }
-        }
-        if (hit) {
-            for (Vec3i c = *hit; !piece.contains(c); c = parent[c]) cells.insert(c);
-        } else if (const auto way = throughFewestTargetCells(piece, main, onTarget)) {
-            // The piece sits in a hollow the target encloses: joined through the target's shell,
-            // whose cells on the way stay filled while the rest is cleared.
-            cells.insert(way->begin(), way->end());
-        } else {
-            return {};
+        for (int i : pieces[0]) box.flags_[static_cast<std::size_t>(i)] |= Box::kMain;
+        std::vector<Vec3i> piece;
+        for (int i : pieces[1]) piece.push_back(box.cell(i));
+        std::sort(piece.begin(), piece.end());
+        std::optional<std::vector<Vec3i>> way = roundTheTarget(box, piece);
+        // The piece sits in a hollow the target encloses: joined through the target's shell,
+        // whose cells on the way stay filled while the rest is cleared.
+        if (!way) way = throughFewestTargetCells(box, piece);
+        for (int i : pieces[0]) box.flags_[static_cast<std::size_t>(i)] &= static_cast<std::uint8_t>(~Box::kMain);
+        if (!way) return {};
+        for (const Vec3i& c : *way) {
+            cells.insert(c);
+            box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kCell;
         }
         if (cells.size() > start.size()) return {};
     }
