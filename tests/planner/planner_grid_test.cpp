@@ -462,6 +462,37 @@ TEST(RerouteTrips, ShortensConstructivePlansAndTheyStillReplay)
                                         << " plans";
 }
 
+TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
+{
+    // The largest piece of the start's cubes off the target fills the hollow of a 6 x 6 x 6 shell;
+    // the rest, a tail outside, is joined to it through the shell. Nothing reaches the hollow
+    // round the target, and the searches used to spread through the open space outside until
+    // their bound of a million cells and give the shape up (a random 10,000-cube pair had such a
+    // piece).
+    std::vector<TargetCell> target;
+    for (int x = 0; x < 6; ++x)
+        for (int y = 0; y < 6; ++y)
+            for (int z = 0; z < 6; ++z)
+                if (std::min({x, y, z}) == 0 || std::max({x, y, z}) == 5) target.push_back({{x, y, z}, 0});
+    Lattice start;
+    int id = 1;
+    for (int x = 1; x < 5; ++x)
+        for (int y = 1; y < 5; ++y)
+            for (int z = 1; z < 3; ++z) start.add({id++, {x, y, z}, {}, 0}); // 32 in the hollow
+    for (int x = -10; x <= 0; ++x) start.add({id++, {x, 2, 2}, {}, 0});      // through the shell at x = 0
+    ASSERT_TRUE(start.isConnected());
+    const std::vector<TargetCell> shape = clearedShape(start, target);
+    ASSERT_EQ(shape.size(), start.size());
+    Lattice l;
+    int k = 1;
+    for (const TargetCell& t : shape) l.add({k++, t.cell, {}, 0});
+    EXPECT_TRUE(l.isConnected());
+    for (const Cube& c : start.cubes())
+        if (c.cell.x != 0) {
+            EXPECT_NE(l.at(c.cell), nullptr) << "cubes off the target keep their cells";
+        }
+}
+
 TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
 {
     // Test problems with the held-out problem's traits: ten types, hollows inside the target
