@@ -437,6 +437,64 @@ TEST(Planner, ProgressReportsTheBestPlanSoFarWhileRestartsAndWindowsShortenIt)
     EXPECT_LT(static_cast<int>(r.steps.size()), r.first_plan);
 }
 
+// Runs a schedule round by round on the start: the cubes of a round leave together, so the cubes
+// that stay must hold together while they are in flight, and everything after the round. Empty
+// when it holds, else which round fails and how.
+std::string roundsHoldTogether(const Lattice& start, const ReplayResult& rep, const ParallelSchedule& ps)
+{
+    std::vector<std::vector<std::size_t>> rounds(static_cast<std::size_t>(ps.rounds));
+    for (std::size_t k = 0; k < rep.steps.size(); ++k)
+        rounds[static_cast<std::size_t>(ps.round_of_step[k])].push_back(k);
+    Lattice l = start;
+    for (std::size_t r = 0; r < rounds.size(); ++r) {
+        std::vector<Cube> flying;
+        for (std::size_t k : rounds[r]) {
+            const Cube* c = l.find(rep.steps[k].maneuver.cube_id);
+            if (!c || c->cell != rep.steps[k].maneuver.from)
+                return "round " + std::to_string(r) + ": cube not where its maneuver starts";
+            flying.push_back(*c);
+            l.remove(c->id);
+        }
+        if (!l.isConnected())
+            return "round " + std::to_string(r) + " of " + std::to_string(rounds[r].size()) +
+                   ": the cubes left apart while the others fly";
+        for (std::size_t i = 0; i < flying.size(); ++i) {
+            Cube c = flying[i];
+            c.cell = rep.steps[rounds[r][i]].maneuver.to;
+            if (l.add(c) != Lattice::AddError::None) return "round " + std::to_string(r) + ": a landing cell taken";
+        }
+        if (!l.isConnected()) return "round " + std::to_string(r) + ": apart after the round";
+    }
+    return "";
+}
+
+TEST(Planner, ParallelRoundsHoldTogetherWhileTheirCubesFly)
+{
+    // Disjoint cells are not enough for maneuvers to run at once: with all of a round's cubes in
+    // flight the others must still be joined, and a round that runs before a maneuver that came
+    // earlier in the plan sees a configuration the plan never had.
+    std::mt19937 rng(3030);
+    int checked = 0;
+    for (int k = 0; k < 6; ++k) {
+        const Lattice a = test::randomShape(100, rng);
+        const Lattice b = test::randomShape(100, rng);
+        PlanOptions o;
+        o.time_s = 0.5;
+        o.search_max_cubes = 0;
+        const PlanResult r = plan(a, targetFromLattice(b), o);
+        Script s;
+        s.cubes = a.cubes();
+        for (const auto& q : r.steps) s.steps.push_back({q, 0, {}, {}, {}});
+        const ReplayResult rep = replay(s);
+        ASSERT_TRUE(rep.ok());
+        const ParallelSchedule ps = parallelSchedule(rep);
+        EXPECT_EQ(roundsHoldTogether(a, rep, ps), "")
+            << "pair " << k << ", " << rep.steps.size() << " maneuvers in " << ps.rounds << " rounds";
+        checked += ps.widest > 1;
+    }
+    EXPECT_GE(checked, 3) << "rounds of more than one maneuver";
+}
+
 TEST(Planner, ParallelScheduleKeepsDependentManeuversApart)
 {
     const Lattice a = loadShape("resources/shapes/table.json");

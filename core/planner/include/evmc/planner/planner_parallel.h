@@ -1,7 +1,8 @@
 // How many maneuvers of a plan could run at once. Two maneuvers are independent when their cell
 // sets (the cube's cells before and after, the cells it sweeps, its pivot and catching cubes) are
 // disjoint; a maneuver runs in the round after the last earlier maneuver it is not independent of,
-// so the order of dependent maneuvers is kept. Every magnet command is one radio message of 20 ms
+// so the order of dependent maneuvers is kept, and a round's cubes all in flight at once leave the
+// others joined, during the round and after it (planner_parallel.cpp). Every magnet command is one radio message of 20 ms
 // (facts.md section 4), so the maneuvers of a round start one after the other as their Launch
 // commands go out.
 #pragma once
