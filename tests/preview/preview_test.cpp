@@ -24,6 +24,12 @@ const ForceLaw& law()
     return l;
 }
 
+const ForceLaw& physicalLaw()
+{
+    static const ForceLaw l = physicalForceLaw();
+    return l;
+}
+
 struct Prepared {
     core::Script script;
     core::ReplayResult replayed;
@@ -89,17 +95,24 @@ TEST(Preview, MicrogravityWithoutMagnetsKeepsEveryCubeAtRest)
 TEST(Preview, PivotInGravityFailsForWantOfForce)
 {
     // Lifting the cube onto its neighbour needs m g a / 2 = 0.030 N m at the start; the launching
-    // pair gives about 0.31 N at 60 mm, 0.019 N m.
-    SimConfig cfg;
-    cfg.environment = Environment::Gravity;
-    const RunResult r = simulateScript(pivotPrimitive(), cfg, law());
-    ASSERT_EQ(r.maneuvers.size(), 1u);
-    const ManeuverResult& m = r.maneuvers.front();
-    EXPECT_EQ(m.outcome, Outcome::DidNotReach);
-    ASSERT_TRUE(m.reason.has_value());
-    EXPECT_NE(m.reason->format().find("cube 2 did not reach"), std::string::npos) << m.reason->format();
-    EXPECT_LT(m.max_angle_rad, 0.5);
-    EXPECT_FALSE(r.ok());
+    // pair gives about 0.31 N at 60 mm, 0.019 N m, with the paper's mu, and 0.078 N, 0.0047 N m,
+    // with the physical core (graded rods).
+    for (const ForceLaw* l : {&law(), &physicalLaw()}) {
+        SimConfig cfg;
+        cfg.environment = Environment::Gravity;
+        cfg.record_poses = false;
+        const RunResult r = simulateScript(pivotPrimitive(), cfg, *l);
+        ASSERT_EQ(r.maneuvers.size(), 1u);
+        const ManeuverResult& m = r.maneuvers.front();
+        EXPECT_EQ(m.outcome, Outcome::DidNotReach) << l->description;
+        ASSERT_TRUE(m.reason.has_value());
+        EXPECT_NE(m.reason->format().find("cube 2 did not reach"), std::string::npos) << m.reason->format();
+        EXPECT_LT(m.max_angle_rad, 0.5);
+        EXPECT_FALSE(r.ok());
+        // The same pivot without gravity is caught: it is the weight, not the set-up, that stops it.
+        cfg.environment = Environment::AirTable;
+        EXPECT_TRUE(simulateScript(pivotPrimitive(), cfg, *l).ok()) << l->description;
+    }
 }
 
 TEST(Preview, PivotSucceedsInMicrogravityAndOnTheAirTable)
@@ -266,12 +279,6 @@ TEST(Preview, MisalignmentCostsTraversalsFirst)
 }
 
 namespace {
-
-const ForceLaw& physicalLaw()
-{
-    static const ForceLaw l = physicalForceLaw();
-    return l;
-}
 
 // How far the mover's landing face is inside the destination (m, > 0 interpenetrates): the mover's
 // centre must be one cube size from the destination's along the destination's landing normal.
@@ -556,9 +563,10 @@ TEST(Preview, MicrogravityOpensAMisalignedTraversalsHingeAfterItLands)
 {
     // The paper's observation (microgravity: "small oscillations orthogonal to the rotation axis
     // disengage the hinge early after the maneuver"), as a prediction: with the physical core and
-    // coils misaligned by up to 0.6 mm (seed 1) the traversal lands, and the hinge opens during the
-    // Catch phase, some 0.2 s later (a pull or a tilting moment the edge cannot take); on the air table, whose
-    // plane takes those moments, the same coils are caught.
+    // coils misaligned by up to 0.6 mm (seed 1, one of the 6 of seeds 1-10 that open with the
+    // graded rods) the traversal lands at 0.69 s, and the hinge opens during the Catch phase, at
+    // 0.82 s (a pull or a tilting moment the edge cannot take); on the air table, whose plane takes
+    // those moments, the same coils are caught.
     SimConfig cfg;
     cfg.environment = Environment::Microgravity;
     cfg.misalignment_m = 0.6e-3;
@@ -570,6 +578,31 @@ TEST(Preview, MicrogravityOpensAMisalignedTraversalsHingeAfterItLands)
     EXPECT_GT(m.duration_s, m.arrival_s + 0.1); // after the faces met, not during the swing
     cfg.environment = Environment::AirTable;
     EXPECT_TRUE(simulateScript(traversalPrimitive(), cfg, physicalLaw()).maneuvers.at(0).ok());
+}
+
+TEST(Preview, PhysicalCoreMarginsOpenHingesInMicrogravityOnly)
+{
+    // docs/preview.md's margins with the physical core (graded rods), the CLI's seed, 30 trials,
+    // misalignment up to 0.6 mm: every pivot and every air-table traversal is caught; in
+    // microgravity 24 of 30 traversals lose their hinge (uniform rods: 30 of 30). Measured counts:
+    // a change of the physics that moves them is to be re-measured and explained in the doc.
+    MarginOptions mo;
+    mo.trials = 30;
+    mo.misalignment_m = 0.6e-3;
+    mo.seed = 1;
+    mo.environment = Environment::AirTable;
+    const std::vector<MarginRow> air = margins(SimConfig{}, physicalLaw(), mo);
+    mo.environment = Environment::Microgravity;
+    const std::vector<MarginRow> space = margins(SimConfig{}, physicalLaw(), mo);
+    ASSERT_EQ(air.size(), 2u);
+    ASSERT_EQ(space.size(), 2u);
+    EXPECT_EQ(air[0].caught, 30);
+    EXPECT_EQ(air[1].caught, 30);
+    EXPECT_EQ(space[0].caught, 30);
+    EXPECT_EQ(space[1].kind, core::ManeuverKind::Traversal);
+    EXPECT_EQ(space[1].caught, 6);
+    const std::map<Outcome, int> expected{{Outcome::HingeOpened, 24}};
+    EXPECT_EQ(space[1].failures, expected);
 }
 
 TEST(Preview, FittedMuReachesThePreview)
