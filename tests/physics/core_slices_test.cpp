@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <vector>
 
 using namespace evmc::physics;
@@ -44,6 +45,56 @@ double slicedMeanMagnetization(int loops, int slices, double chi)
     double mean = 0;
     for (int i = 0; i < n; ++i) mean += m[i] * (cuts[i + 1] - cuts[i]) / double(loops);
     return mean;
+}
+
+// The slice model with each slice cut into coaxial annuli (radii 0 = r_0 < r_1 < ... < r_R = kR),
+// each uniformly magnetized along the axis, chi -> infinity in a uniform axial field H0 = 1:
+// N M = 1 over the S R annular segments (coaxialAnnuliDemagnetizingFactor, from tables at whole
+// loops); the volume-weighted mean M.
+double annularMeanMagnetization(int loops, int slices, const std::vector<double>& radii, double chi)
+{
+    const std::vector<int> cuts = gradedSliceCuts(loops, slices);
+    const int s = int(cuts.size()) - 1, nr = int(radii.size()) - 1, n = s * nr;
+    const double h = kL / loops;
+    // g[a][b][k] = G(r_a, r_b) at k loops; W of annuli a, b (1-based outer radii) by inclusion-exclusion.
+    std::vector<std::vector<std::vector<double>>> g(radii.size(), std::vector<std::vector<double>>(radii.size()));
+    for (std::size_t a = 0; a < radii.size(); ++a)
+        for (std::size_t b = 0; b < radii.size(); ++b)
+            g[a][b] = b < a ? g[b][a] : coaxialDiscPotentialTable(radii[a], radii[b], h, loops);
+    auto w = [&](int a, int b, int k) {
+        const std::size_t kk = std::size_t(std::abs(k));
+        return g[a][b][kk] - g[a][b - 1][kk] - g[a - 1][b][kk] + g[a - 1][b - 1][kk];
+    };
+    std::vector<std::vector<double>> m(static_cast<std::size_t>(n),
+                                       std::vector<double>(static_cast<std::size_t>(n) + 1, 1.0));
+    std::vector<double> volume(static_cast<std::size_t>(n));
+    for (int i = 0; i < s; ++i)
+        for (int a = 1; a <= nr; ++a) {
+            const int row = i * nr + a - 1;
+            const double area = kPi * (radii[a] * radii[a] - radii[a - 1] * radii[a - 1]);
+            volume[row] = area * (cuts[i + 1] - cuts[i]) * h;
+            for (int j = 0; j < s; ++j)
+                for (int b = 1; b <= nr; ++b) {
+                    const double num = w(a, b, cuts[i + 1] - cuts[j + 1]) - w(a, b, cuts[i + 1] - cuts[j]) -
+                                       w(a, b, cuts[i] - cuts[j + 1]) + w(a, b, cuts[i] - cuts[j]);
+                    m[row][j * nr + b - 1] = num / volume[row] + (row == j * nr + b - 1 ? 1 / chi : 0);
+                }
+        }
+    for (int k = 0; k < n; ++k)
+        for (int i = k + 1; i < n; ++i) {
+            const double f = m[i][k] / m[k][k];
+            for (int j = k; j <= n; ++j) m[i][j] -= f * m[k][j];
+        }
+    std::vector<double> x(static_cast<std::size_t>(n));
+    double mean = 0, total = 0;
+    for (int i = n - 1; i >= 0; --i) {
+        double r = m[i][n];
+        for (int j = i + 1; j < n; ++j) r -= m[i][j] * x[j];
+        x[i] = r / m[i][i];
+        mean += x[i] * volume[i];
+        total += volume[i];
+    }
+    return mean / total;
 }
 
 // The independent solution: a perfectly permeable cylinder (chi -> infinity) in a uniform axial
@@ -363,4 +414,118 @@ TEST(CoreSlices, GradedRodBendsTheForceDownEarlierAndSofter)
     const MagnetizedCorePair u(CoilSpec{}, Arrangement::CubeEdge, 0.5e-3, {}, 1);
     EXPECT_GT(g.separation_N(0.1), 1.5 * u.separation_N(0.1));
     EXPECT_LT(g.separation_N(1.2), 0.8 * u.separation_N(1.2));
+}
+
+TEST(CoreAnnuli, DiscPotentialsOfUnequalRadii)
+{
+    // G_pq by quadrature of the loops' mutual inductance against the equal-radius closed form
+    // (Lorenz's N_m) as q -> p, symmetric in p and q, and a table equal to single values.
+    for (double x : {0.05e-3, 0.208e-3, 2e-3, 55.5e-3}) {
+        const double closed = coaxialDiscPotential(kR, kR, x), near = coaxialDiscPotential(kR, kR * (1 + 1e-7), x);
+        EXPECT_NEAR(near, closed, 1e-5 * std::fabs(closed)) << x;
+        EXPECT_NEAR(coaxialDiscPotential(0.7e-3, kR, x), coaxialDiscPotential(kR, 0.7e-3, x),
+                    1e-12 * std::fabs(coaxialDiscPotential(kR, 0.7e-3, x)))
+            << x;
+    }
+    const std::vector<double> table = coaxialDiscPotentialTable(1.2e-3, kR, 0.208e-3, 30);
+    EXPECT_NEAR(table[30], coaxialDiscPotential(1.2e-3, kR, 30 * 0.208e-3), 1e-12 * std::fabs(table[30]));
+    EXPECT_EQ(table[0], 0);
+}
+
+TEST(CoreAnnuli, MutualFactorsAgainstADirectAverageOfTheSheetField)
+{
+    // A cylinder of radius q magnetized along its axis is a sheet of K = M at radius q; its axial H
+    // averaged over a coaxial cylinder of another radius beyond its end (no overlap: H = B / mu0)
+    // by Gauss quadrature of sheetField, against the mutual factor.
+    const double q = 1.0e-3, b0 = 0, b1 = 5e-3;
+    for (double p : {0.6e-3, kR, 2.5e-3})
+        for (double a0 : {5.5e-3, 8e-3}) {
+            const double a1 = a0 + 3e-3;
+            double direct = 0;
+            const int panels = 24;
+            for (int pz = 0; pz < panels; ++pz)
+                for (int iz = 0; iz < 8; ++iz)
+                    for (int pr = 0; pr < 16; ++pr)
+                        for (int ir = 0; ir < 8; ++ir) {
+                            static const double x8[8] = {-0.9602898564975363, -0.7966664774136267, -0.5255324099163290,
+                                                         -0.1834346424956498, 0.1834346424956498,  0.5255324099163290,
+                                                         0.7966664774136267,  0.9602898564975363};
+                            static const double w8[8] = {0.1012285362903763, 0.2223810344533745, 0.3137066458778873,
+                                                         0.3626837833783620, 0.3626837833783620, 0.3137066458778873,
+                                                         0.2223810344533745, 0.1012285362903763};
+                            const double z = a0 + (a1 - a0) * (pz + 0.5 + 0.5 * x8[iz]) / panels;
+                            const double u = (pr + 0.5 + 0.5 * x8[ir]) / 16; // rho^2 / p^2: equal areas
+                            const double wt = 0.5 * w8[iz] / panels * 0.5 * w8[ir] / 16;
+                            direct += wt *
+                                      sheetField(q, 0.5 * (b1 - b0), 1.0, p * std::sqrt(u), z - 0.5 * (b0 + b1)).b_z_T /
+                                      kMu0;
+                        }
+            const double n = coaxialAnnuliDemagnetizingFactor(0, p, a0, a1, 0, q, b0, b1);
+            EXPECT_NEAR(-n, direct, 1e-7 * std::fabs(direct)) << p << " " << a0;
+        }
+}
+
+TEST(CoreAnnuli, AnnuliAddUpAndAreReciprocal)
+{
+    // Inclusion-exclusion in the radius: the annuli of the source add up to its whole cylinder, the
+    // target's annuli averaged by area give the whole target's factor; the mutual energy makes
+    // V_A N_AB = V_B N_BA; equal discs are coaxialDemagnetizingFactor; a far pair is two dipoles
+    // (N = -V_B / (2 pi x^3) on the axis).
+    const std::vector<double> r{0, 0.5e-3, 1.2e-3, kR};
+    const double a0 = 1e-3, a1 = 4e-3, b0 = 2e-3, b1 = 9e-3;
+    double source = 0, target = 0;
+    for (std::size_t k = 1; k < r.size(); ++k) {
+        source += coaxialAnnuliDemagnetizingFactor(0, kR, a0, a1, r[k - 1], r[k], b0, b1);
+        target += (r[k] * r[k] - r[k - 1] * r[k - 1]) / (kR * kR) *
+                  coaxialAnnuliDemagnetizingFactor(r[k - 1], r[k], a0, a1, 0, kR, b0, b1);
+        for (std::size_t j = 1; j < r.size(); ++j) {
+            const double va = (r[k] * r[k] - r[k - 1] * r[k - 1]) * (a1 - a0),
+                         vb = (r[j] * r[j] - r[j - 1] * r[j - 1]) * (b1 - b0);
+            const double nab = coaxialAnnuliDemagnetizingFactor(r[k - 1], r[k], a0, a1, r[j - 1], r[j], b0, b1);
+            const double nba = coaxialAnnuliDemagnetizingFactor(r[j - 1], r[j], b0, b1, r[k - 1], r[k], a0, a1);
+            EXPECT_NEAR(va * nab, vb * nba, 1e-11 * std::fabs(va * nab)) << k << " " << j;
+        }
+    }
+    const double whole = coaxialDemagnetizingFactor(kR, a0, a1, b0, b1);
+    EXPECT_NEAR(source, whole, 1e-10 * std::fabs(whole));
+    EXPECT_NEAR(target, whole, 1e-10 * std::fabs(whole));
+    EXPECT_NEAR(coaxialAnnuliDemagnetizingFactor(0, kR, a0, a1, 0, kR, b0, b1), whole, 1e-14);
+    // (30 mm apart, the next multipole terms are (size / x)^2 ~ 3e-4 of it; much farther the
+    // second differences of G lose their digits to the cancellation of x A0 - A1.)
+    const double l = 1e-3, q = 0.5e-3;
+    for (double p : {0.3e-3, q})
+        for (double x : {15e-3, 30e-3}) {
+            const double far = coaxialAnnuliDemagnetizingFactor(0, p, x, x + l, 0, q, 0, l);
+            const double dipole = -q * q * l / (2 * x * x * x);
+            std::printf("p %.2g x %.3g: far %.10g dipole %.10g ratio %.8f\n", p, x, far, dipole, far / dipole);
+            EXPECT_NEAR(far, dipole, 3e-3 * std::fabs(dipole)) << p << " " << x;
+        }
+}
+
+TEST(CoreAnnuli, AnnuliRaiseThePerfectlyPermeableRodTowardsTheBoundaryElementSolve)
+{
+    // The slices keep M uniform over each cross-section, 10.2 % below the boundary elements at 133
+    // slices; coaxial annuli in each slice let M fall off towards the rod's surface, where the real
+    // rod's flux leaks out. Measured (133 slices, radii r_k = R sin(pi k / 2 n), finer at the
+    // surface): 96.90, 103.06, 104.83, 105.38 for 1 to 4 annuli against 107.963 (2.4 % below with
+    // 4); at chi_i = 1999: 91.95, 94.67, 95.05, 95.20.
+    const double bem = boundaryElementMeanMagnetization(160, 40);
+    const double one = annularMeanMagnetization(267, 133, {0, kR}, 1e12);
+    EXPECT_NEAR(one, slicedMeanMagnetization(267, 133, 1e12), 1e-9 * one); // one annulus: the slices
+    EXPECT_NEAR(annularMeanMagnetization(267, 133, {0, kR}, 1999), slicedMeanMagnetization(267, 133, 1999), 1e-9 * one);
+    double last = one, last_linear = slicedMeanMagnetization(267, 133, 1999);
+    for (int nr : {2, 3, 4}) {
+        std::vector<double> radii{0};
+        for (int k = 1; k <= nr; ++k) radii.push_back(kR * std::sin(0.5 * kPi * k / nr));
+        const double m = annularMeanMagnetization(267, 133, radii, 1e12);
+        const double linear = annularMeanMagnetization(267, 133, radii, 1999);
+        std::printf("%d annuli, 133 slices: <M> / H0 = %.4f (boundary elements %.4f), chi_i 1999: %.4f\n", nr, m, bem,
+                    linear);
+        EXPECT_GT(m, last); // a larger trial space of the same energy minimum
+        EXPECT_LT(m, bem);
+        EXPECT_GT(linear, last_linear);
+        last = m, last_linear = linear;
+    }
+    EXPECT_NEAR(one / bem, 0.898, 0.002);
+    EXPECT_NEAR(last / bem, 0.976, 0.002);
 }
