@@ -5,7 +5,7 @@ find_package(Threads REQUIRED)
 
 evmc_add_library(physics DIR ${CMAKE_CURRENT_SOURCE_DIR}
   SOURCES
-    src/ampere.cpp src/ampere_kernel.cpp src/ampere_screw.cpp src/solenoid_field.cpp src/ampere_periodic.cpp src/coil.cpp src/coil_file.cpp src/core_model.cpp
+    src/ampere.cpp src/ampere_kernel.cpp src/ampere_screw.cpp src/solenoid_field.cpp src/ampere_periodic.cpp src/coil.cpp src/coil_file.cpp src/core_model.cpp src/coaxial_annuli.cpp
     src/filament.cpp src/force_model.cpp src/force_table.cpp src/loop_force.cpp src/loop_method.cpp
     src/measurement_groups.cpp
     src/pair_geometry.cpp src/permeability.cpp

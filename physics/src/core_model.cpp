@@ -77,7 +77,8 @@ struct VolumePoint {
 // Points over a cylinder of radius r from z0 to z1 on its axis: axial composite Gauss (panels of
 // about a third of the radius, where the end fields change, at least min_panels), radial Gauss in
 // rho^2 (equal areas), `angles` equally spaced angles (1 for an axisymmetric integrand).
-std::vector<VolumePoint> slicePoints(double r, double z0, double z1, int angles, int min_panels)
+std::vector<VolumePoint> slicePoints(double r, double z0, double z1, int angles, int min_panels, double u0 = 0,
+                                     double u1 = 1)
 {
     const double l = z1 - z0;
     const int panels = std::clamp(int(std::ceil(l / (0.35 * r))), min_panels, 400);
@@ -87,7 +88,9 @@ std::vector<VolumePoint> slicePoints(double r, double z0, double z1, int angles,
         for (int i = 0; i < 4; ++i) {
             const double z = z0 + l * (p + 0.5 + 0.5 * kX4[i]) / panels, wz = 0.5 * kW4[i] / panels;
             for (int j = 0; j < 6; ++j) {
-                const double u = 0.5 + 0.5 * kX6[j], wr = 0.5 * kW6[j];
+                // u = rho^2 / r^2 over [u0, u1]: an annulus (equal areas in u).
+                const double u = u1 == 1 && u0 == 0 ? 0.5 + 0.5 * kX6[j] : u0 + (u1 - u0) * (0.5 + 0.5 * kX6[j]);
+                const double wr = 0.5 * kW6[j];
                 for (int a = 0; a < angles; ++a)
                     out.push_back({r * std::sqrt(u), 2 * kPi * (a + 0.5) / angles, z, wz * wr / angles});
             }
@@ -211,92 +214,6 @@ double coaxialDemagnetizingFactor(double r, double a0, double a1, double b0, dou
     return (f(a1 - b0) + f(a0 - b1) - f(a1 - b1) - f(a0 - b0)) / (2 * (a1 - a0));
 }
 
-namespace {
-
-// U''_pq(t) over mu0's role: the mutual inductance of coaxial loops of radii p, q at distance t, per mu0.
-double loopMutualPerMu0(double p, double q, double t)
-{
-    const double k = std::sqrt(4 * p * q / ((p + q) * (p + q) + t * t));
-    const EllipticKE ke = ellipticKE(k);
-    return std::sqrt(p * q) * ((2 / k - k) * ke.K - (2 / k) * ke.E);
-}
-
-constexpr double kX10[10] = {-0.9739065285171717, -0.8650633666889845, -0.6794095682990244, -0.4333953941292472,
-                             -0.1488743389816312, 0.1488743389816312,  0.4333953941292472,  0.6794095682990244,
-                             0.8650633666889845,  0.9739065285171717};
-constexpr double kW10[10] = {0.0666713443086881, 0.1494513491505806, 0.2190863625159820, 0.2692667193099963,
-                             0.2955242247147529, 0.2955242247147529, 0.2692667193099963, 0.2190863625159820,
-                             0.1494513491505806, 0.0666713443086881};
-
-struct Moments {
-    double m0 = 0, m1 = 0; // integrals of m and of t m
-};
-
-Moments gauss10(double p, double q, double t0, double t1)
-{
-    Moments out;
-    for (int i = 0; i < 10; ++i) {
-        const double t = 0.5 * (t0 + t1) + 0.5 * (t1 - t0) * kX10[i], w = 0.5 * (t1 - t0) * kW10[i];
-        const double m = loopMutualPerMu0(p, q, t);
-        out.m0 += w * m;
-        out.m1 += w * t * m;
-    }
-    return out;
-}
-
-// Adaptive: halves until the two halves agree with the whole to `tol` (absolute, in m0, per piece:
-// m is smooth for p != q, so a few halvings near t = 0, where it peaks within |p - q|, suffice).
-Moments adaptiveMoments(double p, double q, double t0, double t1, const Moments& whole, double tol, int depth)
-{
-    const double mid = 0.5 * (t0 + t1);
-    const Moments a = gauss10(p, q, t0, mid), b = gauss10(p, q, mid, t1);
-    Moments sum{a.m0 + b.m0, a.m1 + b.m1};
-    if (depth >= 24 || std::fabs(sum.m0 - whole.m0) <= tol) return sum;
-    const Moments l = adaptiveMoments(p, q, t0, mid, a, tol, depth + 1);
-    const Moments r = adaptiveMoments(p, q, mid, t1, b, tol, depth + 1);
-    return {l.m0 + r.m0, l.m1 + r.m1};
-}
-
-} // namespace
-
-std::vector<double> coaxialDiscPotentialTable(double p, double q, double h, int count)
-{
-    std::vector<double> g(std::size_t(std::max(count, 0)) + 1, 0.0);
-    if (!(p > 0) || !(q > 0)) return g; // a disc of no area
-    if (p == q) {
-        for (int k = 1; k <= count; ++k)
-            g[std::size_t(k)] = -0.5 * kPi * p * p * (k * h) * cylinderDemagnetizingFactorClosedForm(p, k * h);
-        return g;
-    }
-    const double lo = std::min(p, q), scale = 0.5 * kPi * lo * lo; // the integral of m over [0, infinity)
-    Moments acc;
-    for (int k = 1; k <= count; ++k) {
-        const double t0 = (k - 1) * h, t1 = k * h;
-        const Moments step = adaptiveMoments(p, q, t0, t1, gauss10(p, q, t0, t1), 1e-15 * scale, 0);
-        acc.m0 += step.m0;
-        acc.m1 += step.m1;
-        g[std::size_t(k)] = -scale * t1 + t1 * acc.m0 - acc.m1;
-    }
-    return g;
-}
-
-double coaxialDiscPotential(double p, double q, double x)
-{
-    x = std::fabs(x);
-    if (x == 0) return 0;
-    return coaxialDiscPotentialTable(p, q, x, 1)[1];
-}
-
-double coaxialAnnuliDemagnetizingFactor(double p0, double p1, double a0, double a1, double q0, double q1, double b0,
-                                        double b1)
-{
-    auto w = [&](double x) {
-        return coaxialDiscPotential(p1, q1, x) - coaxialDiscPotential(p1, q0, x) - coaxialDiscPotential(p0, q1, x) +
-               coaxialDiscPotential(p0, q0, x);
-    };
-    return (w(a1 - b1) - w(a1 - b0) - w(a0 - b1) + w(a0 - b0)) / (kPi * (p1 * p1 - p0 * p0) * (a1 - a0));
-}
-
 std::vector<int> gradedSliceCuts(int loops, int slices)
 {
     slices = std::clamp(slices, 1, std::max(1, loops));
@@ -331,7 +248,7 @@ PhysicalCore::PhysicalCore(const CoilSpec& spec)
 }
 
 MagnetizedCorePair::MagnetizedCorePair(const CoilSpec& spec, Arrangement arrangement, double gap_m,
-                                       const LoopOptions& loops, int slices)
+                                       const LoopOptions& loops, int slices, int annuli)
     : winding(realWinding(spec)), pair(makePair(arrangement, realWinding(spec), gap_m, 1.0)), ferrite(ferriteOf(spec))
 {
     const double r = winding.core_radius_m, l = winding.core_length_m;
@@ -340,13 +257,19 @@ MagnetizedCorePair::MagnetizedCorePair(const CoilSpec& spec, Arrangement arrange
     double loop_length = 0;
     const LoopStack rs = rodStack(winding, &loop_length);
     const std::vector<int> cuts = gradedSliceCuts(rs.count, slices);
-    const int n = int(cuts.size()) - 1;
+    const int ns = int(cuts.size()) - 1, na = std::clamp(annuli, 1, 16), n = ns * na;
     const auto sn = std::size_t(n);
     for (int c : cuts) slice_cuts_m.push_back(-0.5 * l + c * loop_length);
+    // Annulus a (1 .. na) of each slice spans [radii[a - 1], radii[a]], finer towards the surface,
+    // where the flux leaves the rod. Unknown u = slice * na + a - 1.
+    annulus_radii_m.assign(std::size_t(na) + 1, 0.0);
+    for (int a = 1; a <= na; ++a) annulus_radii_m[std::size_t(a)] = a == na ? r : r * std::sin(0.5 * kPi * a / na);
+    const std::vector<double>& rad = annulus_radii_m;
+    auto unknown = [na](int slice, int a) { return std::size_t(slice * na + a - 1); };
     // Rod 2's slice j carries rod 1's slice partner(j): the half-turn about the line midway between
     // the axes (side by side) keeps z, the mirror midway between the rods (end to end) reverses it.
     const bool coaxial = arrangement == Arrangement::Coaxial;
-    auto partner = [&](int j) { return coaxial ? n - 1 - j : j; };
+    auto partner = [&](int j) { return coaxial ? ns - 1 - j : j; };
     const Vec3 offset = pair.pose2.center - pair.pose1.center;
     const double axial = dot(offset, pair.pose1.axis), lateral = norm(offset - pair.pose1.axis * axial);
 
@@ -354,64 +277,170 @@ MagnetizedCorePair::MagnetizedCorePair(const CoilSpec& spec, Arrangement arrange
     slice_h_per_A.resize(sn);
     slice_coupling.assign(sn * sn, 0.0);
     std::vector<double> h_own(sn), h_other(sn);
-    for (int i = 0; i < n; ++i) {
-        const double z0 = slice_cuts_m[std::size_t(i)], z1 = slice_cuts_m[std::size_t(i) + 1];
-        slice_weight[std::size_t(i)] = (z1 - z0) / l;
-        const int min_panels = n == 1 ? 8 : 2;
-        h_own[std::size_t(i)] = averageH(wind, pair.pose1, pair.pose1, slicePoints(r, z0, z1, 1, min_panels));
-        h_other[std::size_t(i)] =
-            averageH(wind, pair.pose2, pair.pose1, slicePoints(r, z0, z1, lateral > 0 ? 16 : 1, min_panels));
-        slice_h_per_A[std::size_t(i)] = h_own[std::size_t(i)] + h_other[std::size_t(i)];
-    }
-    // The other rod's slice j on slice i: end to end both are coaxial segments of one radius
-    // (coaxialDemagnetizingFactor); side by side the four end terms' integrals over slice i.
-    std::vector<double> tau;
-    if (!coaxial) tau = endTermIntegral(r, r, lateral, loop_length, rs.count);
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j) {
-            const double a0 = slice_cuts_m[std::size_t(i)], a1 = slice_cuts_m[std::size_t(i) + 1];
-            const double b0 = slice_cuts_m[std::size_t(j)], b1 = slice_cuts_m[std::size_t(j) + 1];
-            double other = 0;
-            const int pj = partner(j);
-            if (coaxial) {
-                other = -coaxialDemagnetizingFactor(r, a0, a1, axial + b0, axial + b1);
-            } else {
-                auto t = [&](int ka, int kb) { return tau[std::size_t(std::abs(ka - kb))]; };
-                const int ia0 = cuts[std::size_t(i)], ia1 = cuts[std::size_t(i) + 1];
-                const int jb0 = cuts[std::size_t(j)], jb1 = cuts[std::size_t(j) + 1];
-                other = (t(ia1, jb0) - t(ia0, jb0) - t(ia1, jb1) + t(ia0, jb1)) / (a1 - a0);
-            }
-            slice_coupling[std::size_t(i) * sn + std::size_t(j)] -= coaxialDemagnetizingFactor(r, a0, a1, b0, b1);
-            slice_coupling[std::size_t(i) * sn + std::size_t(pj)] += other;
-            h_other_rod_per_M += slice_weight[std::size_t(i)] * other;
+    for (int i = 0; i < ns; ++i)
+        for (int a = 1; a <= na; ++a) {
+            const double z0 = slice_cuts_m[std::size_t(i)], z1 = slice_cuts_m[std::size_t(i) + 1];
+            const double u0 = rad[std::size_t(a) - 1] * rad[std::size_t(a) - 1] / (r * r),
+                         u1 = a == na ? 1 : rad[std::size_t(a)] * rad[std::size_t(a)] / (r * r);
+            const std::size_t u = unknown(i, a);
+            slice_weight[u] = (z1 - z0) / l * (u1 - u0);
+            const int min_panels = ns == 1 ? 8 : 2;
+            h_own[u] = averageH(wind, pair.pose1, pair.pose1, slicePoints(r, z0, z1, 1, min_panels, u0, u1));
+            h_other[u] = averageH(wind, pair.pose2, pair.pose1,
+                                  slicePoints(r, z0, z1, lateral > 0 ? 16 : 1, min_panels, u0, u1));
+            slice_h_per_A[u] = h_own[u] + h_other[u];
         }
+    // Annuli: the discs' mutual potentials at whole loops (own rod) and at the other rod's offset (end
+    // to end), by inclusion-exclusion over the radii; one annulus keeps the closed forms.
+    using Tables = std::vector<std::vector<std::vector<double>>>; // [a][b][k], radius index 0: no disc
+    const auto sc = std::size_t(rs.count), sa1 = std::size_t(na) + 1;
+    Tables g_own, g_far;
+    if (na > 1) {
+        g_own.assign(sa1, std::vector<std::vector<double>>(sa1, std::vector<double>(sc + 1, 0.0)));
+        if (coaxial) g_far.assign(sa1, std::vector<std::vector<double>>(sa1, std::vector<double>(2 * sc + 1, 0.0)));
+        for (std::size_t a = 1; a < sa1; ++a)
+            for (std::size_t b = a; b < sa1; ++b) {
+                g_own[a][b] = g_own[b][a] = coaxialDiscPotentialTable(rad[a], rad[b], loop_length, rs.count);
+                if (coaxial)
+                    g_far[a][b] = g_far[b][a] = coaxialDiscPotentialTable(rad[a], rad[b], loop_length, 2 * rs.count,
+                                                                          axial - rs.count * loop_length);
+            }
+    }
+    // N of annulus a of cuts [ia0, ia1] from annulus b of cuts [jb0, jb1]; `far`: the other rod's,
+    // its cuts moved by the axis distance (table index: loops of offset plus rs.count).
+    auto annuliFactor = [&](int a, int ia0, int ia1, int b, int jb0, int jb1, bool far) {
+        const auto& gt = far ? g_far : g_own;
+        auto w = [&](int k) {
+            const std::size_t kk = far ? std::size_t(k + rs.count) : std::size_t(std::abs(k));
+            const auto sa = std::size_t(a), sb = std::size_t(b);
+            return gt[sa][sb][kk] - gt[sa][sb - 1][kk] - gt[sa - 1][sb][kk] + gt[sa - 1][sb - 1][kk];
+        };
+        // Far: the distance from a target face to a source face is axial + (jb - ia) loops, all > 0.
+        const double num = far ? w(jb1 - ia1) - w(jb0 - ia1) - w(jb1 - ia0) + w(jb0 - ia0)
+                               : w(ia1 - jb1) - w(ia1 - jb0) - w(ia0 - jb1) + w(ia0 - jb0);
+        const double area =
+            kPi * (rad[std::size_t(a)] * rad[std::size_t(a)] - rad[std::size_t(a) - 1] * rad[std::size_t(a) - 1]);
+        return num / (area * (ia1 - ia0) * loop_length);
+    };
+    // The other rod's slice j on slice i: end to end both are coaxial segments (of one radius:
+    // coaxialDemagnetizingFactor); side by side the four end terms' integrals over slice i, per
+    // target disc and source sheet radius, an annulus being a disc less a disc.
+    std::vector<std::vector<std::vector<double>>> tau(std::size_t(na) + 1,
+                                                      std::vector<std::vector<double>>(std::size_t(na) + 1));
+    if (!coaxial) {
+        std::vector<std::vector<std::vector<double>>> disc = tau;
+        for (int p = 1; p <= na; ++p)
+            for (int q = 1; q <= na; ++q)
+                disc[std::size_t(p)][std::size_t(q)] =
+                    endTermIntegral(rad[std::size_t(p)], rad[std::size_t(q)], lateral, loop_length, rs.count);
+        for (int a = 1; a <= na; ++a)
+            for (int b = 1; b <= na; ++b) {
+                auto& t = tau[std::size_t(a)][std::size_t(b)];
+                if (na == 1) {
+                    t = disc[1][1];
+                    continue;
+                }
+                const double pa = rad[std::size_t(a)] * rad[std::size_t(a)],
+                             pb = rad[std::size_t(a) - 1] * rad[std::size_t(a) - 1];
+                t.assign(std::size_t(rs.count) + 1, 0.0);
+                for (std::size_t k = 0; k <= std::size_t(rs.count); ++k) {
+                    auto d = [&](int p, int q) {
+                        return p > 0 && q > 0 ? disc[std::size_t(p)][std::size_t(q)][k] : 0.0;
+                    };
+                    t[k] = (pa * (d(a, b) - d(a, b - 1)) - pb * (d(a - 1, b) - d(a - 1, b - 1))) / (pa - pb);
+                }
+            }
+    }
+    for (int i = 0; i < ns; ++i)
+        for (int j = 0; j < ns; ++j)
+            for (int a = 1; a <= na; ++a)
+                for (int b = 1; b <= na; ++b) {
+                    const double a0 = slice_cuts_m[std::size_t(i)], a1 = slice_cuts_m[std::size_t(i) + 1];
+                    const double b0 = slice_cuts_m[std::size_t(j)], b1 = slice_cuts_m[std::size_t(j) + 1];
+                    const int ia0 = cuts[std::size_t(i)], ia1 = cuts[std::size_t(i) + 1];
+                    const int jb0 = cuts[std::size_t(j)], jb1 = cuts[std::size_t(j) + 1];
+                    double other = 0, own = 0;
+                    if (coaxial)
+                        other = na == 1 ? -coaxialDemagnetizingFactor(r, a0, a1, axial + b0, axial + b1)
+                                        : -annuliFactor(a, ia0, ia1, b, jb0, jb1, true);
+                    else {
+                        const auto& tt = tau[std::size_t(a)][std::size_t(b)];
+                        auto t = [&](int ka, int kb) { return tt[std::size_t(std::abs(ka - kb))]; };
+                        other = (t(ia1, jb0) - t(ia0, jb0) - t(ia1, jb1) + t(ia0, jb1)) / (a1 - a0);
+                    }
+                    own = na == 1 ? coaxialDemagnetizingFactor(r, a0, a1, b0, b1)
+                                  : annuliFactor(a, ia0, ia1, b, jb0, jb1, false);
+                    const std::size_t u = unknown(i, a);
+                    slice_coupling[u * sn + unknown(j, b)] -= own;
+                    slice_coupling[u * sn + unknown(partner(j), b)] += other;
+                    h_other_rod_per_M += slice_weight[u] * other;
+                }
     demagnetizing_factor = coaxialDemagnetizingFactor(r, -0.5 * l, 0.5 * l, -0.5 * l, 0.5 * l);
-    for (int i = 0; i < n; ++i) {
-        h_own_per_A += slice_weight[std::size_t(i)] * h_own[std::size_t(i)];
-        h_other_winding_per_A += slice_weight[std::size_t(i)] * h_other[std::size_t(i)];
+    for (std::size_t u = 0; u < sn; ++u) {
+        h_own_per_A += slice_weight[u] * h_own[u];
+        h_other_winding_per_A += slice_weight[u] * h_other[u];
     }
 
+    // Forces. The rod's currents are sheets at the annuli's outer radii: sheet a carries
+    // M(slice, a) - M(slice, a + 1) (the outermost M itself), so unknown (i, a) drives sheet a with
+    // +1 and sheet a - 1 with -1.
     LoopOptions lo = loops;
     f_ww_N = loopMethodForce(pair, lo).force_on_2_N;
     lo.include_axial_current = false;
     std::vector<int> group(std::size_t(rs.count));
-    for (int i = 0; i < n; ++i)
+    for (int i = 0; i < ns; ++i)
         for (int c = cuts[std::size_t(i)]; c < cuts[std::size_t(i) + 1]; ++c) group[std::size_t(c)] = i;
-    slice_f_ws_N.assign(sn, {});
+    std::vector<LoopStack> sheets;
+    for (int a = 1; a <= na; ++a) {
+        LoopStack st = rs;
+        st.radius_m = rad[std::size_t(a)];
+        sheets.push_back(st);
+    }
+    auto drives = [&](int a, auto&& f) { // f(sheet index 0-based, sign)
+        f(a - 1, 1.0);
+        if (a > 1) f(a - 2, -1.0);
+    };
+    const auto sns = std::size_t(ns);
+    std::vector<std::vector<Vec3>> ws_sheet(static_cast<std::size_t>(na), std::vector<Vec3>(sns)); // [sheet][slice]
     for (const LoopStack& w : windingStacks(winding)) {
         const std::vector<int> one(std::size_t(w.count), 0);
-        // Winding 1 on rod 2's slice j (which carries rod 1's partner(j)), and rod 1's slice i on winding 2.
-        const std::vector<Vec3> on_rod = loopStackGroupForces(w, pair.pose1, one, 1, rs, pair.pose2, group, n, lo);
-        const std::vector<Vec3> from_rod = loopStackGroupForces(rs, pair.pose1, group, n, w, pair.pose2, one, 1, lo);
-        for (int i = 0; i < n; ++i) slice_f_ws_N[std::size_t(partner(i))] += on_rod[std::size_t(i)] * loop_length;
-        for (int i = 0; i < n; ++i) slice_f_ws_N[std::size_t(i)] += from_rod[std::size_t(i)] * loop_length;
+        for (int s = 0; s < na; ++s) {
+            // Winding 1 on rod 2's slice j (which carries rod 1's partner(j)), and rod 1's slice i on winding 2.
+            const LoopStack& st = sheets[std::size_t(s)];
+            const std::vector<Vec3> on_rod = loopStackGroupForces(w, pair.pose1, one, 1, st, pair.pose2, group, ns, lo);
+            const std::vector<Vec3> from_rod =
+                loopStackGroupForces(st, pair.pose1, group, ns, w, pair.pose2, one, 1, lo);
+            for (int i = 0; i < ns; ++i)
+                ws_sheet[std::size_t(s)][std::size_t(partner(i))] += on_rod[std::size_t(i)] * loop_length;
+            for (int i = 0; i < ns; ++i)
+                ws_sheet[std::size_t(s)][std::size_t(i)] += from_rod[std::size_t(i)] * loop_length;
+        }
     }
-    const std::vector<Vec3> ss = loopStackGroupForces(rs, pair.pose1, group, n, rs, pair.pose2, group, n, lo);
+    slice_f_ws_N.assign(sn, {});
+    for (int i = 0; i < ns; ++i)
+        for (int a = 1; a <= na; ++a)
+            drives(a, [&](int s, double sign) {
+                slice_f_ws_N[unknown(i, a)] += ws_sheet[std::size_t(s)][std::size_t(i)] * sign;
+            });
     slice_f_ss_N.assign(sn * sn, {});
-    for (int i = 0; i < n; ++i)
-        for (int j = 0; j < n; ++j)
-            slice_f_ss_N[std::size_t(i) * sn + std::size_t(partner(j))] +=
-                ss[std::size_t(i) * sn + std::size_t(j)] * (loop_length * loop_length);
+    for (int s1 = 0; s1 < na; ++s1)
+        for (int s2 = 0; s2 < na; ++s2) {
+            const std::vector<Vec3> ss = loopStackGroupForces(sheets[std::size_t(s1)], pair.pose1, group, ns,
+                                                              sheets[std::size_t(s2)], pair.pose2, group, ns, lo);
+            // Rod 1's sheet s1 slice i against rod 2's sheet s2 slice j (rod 1's partner(j)).
+            for (int a = 1; a <= na; ++a)
+                for (int b = 1; b <= na; ++b) {
+                    double sign = 0;
+                    drives(a, [&](int s, double sa) {
+                        if (s == s1) drives(b, [&](int t, double sb) { sign += t == s2 ? sa * sb : 0; });
+                    });
+                    if (sign == 0) continue;
+                    for (int i = 0; i < ns; ++i)
+                        for (int j = 0; j < ns; ++j)
+                            slice_f_ss_N[unknown(i, a) * sn + unknown(partner(j), b)] +=
+                                ss[std::size_t(i) * sns + std::size_t(j)] * (sign * loop_length * loop_length);
+                }
+        }
     for (const Vec3& f : slice_f_ws_N) f_ws_N += f;
     for (const Vec3& f : slice_f_ss_N) f_ss_N += f;
 }
@@ -420,7 +449,7 @@ std::vector<double> MagnetizedCorePair::sliceMagnetizations_A_m(double current_A
                                                                 const std::vector<double>* start) const
 {
     const double ms = saturation_A_m_, chi = ferrite.mu_initial - 1;
-    const int n = slices();
+    const int n = segments();
     const auto sn = std::size_t(n);
     if (!(chi > 0)) return std::vector<double>(sn, 0.0);                // no core (mu_i = 1): nothing to magnetize
     Eigen::Map<const Eigen::MatrixXd> c_t(slice_coupling.data(), n, n); // column-major view: the transpose

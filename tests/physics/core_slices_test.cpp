@@ -529,3 +529,56 @@ TEST(CoreAnnuli, AnnuliRaiseThePerfectlyPermeableRodTowardsTheBoundaryElementSol
     EXPECT_NEAR(one / bem, 0.898, 0.002);
     EXPECT_NEAR(last / bem, 0.976, 0.002);
 }
+
+TEST(CoreAnnuli, PairWithEqualAnnuliIsThePairOfSlices)
+{
+    // With every annulus of a slice at the slice's M the annular rod is the sliced rod: the force
+    // coefficients summed over a slice's annuli, the couplings summed over the source's annuli and
+    // averaged over the target's by area, and the fields averaged by area, are the one-annulus
+    // pair's (the sheets' inclusion-exclusion, the tables and the indices), in both arrangements.
+    for (Arrangement arr : {Arrangement::CubeEdge, Arrangement::Coaxial}) {
+        const MagnetizedCorePair one(CoilSpec{}, arr, 0.5e-3, {}, 7, 1), two(CoilSpec{}, arr, 0.5e-3, {}, 7, 3);
+        ASSERT_EQ(two.slices(), 7);
+        ASSERT_EQ(two.annuli(), 3);
+        ASSERT_EQ(two.segments(), 21);
+        const std::size_t s = 7, na = 3, n = s * na;
+        const std::vector<double>& r = two.annulus_radii_m;
+        auto area = [&](std::size_t a) { return (r[a + 1] * r[a + 1] - r[a] * r[a]) / (kR * kR); };
+        EXPECT_NEAR(norm(two.f_ww_N - one.f_ww_N), 0, 1e-15 * norm(one.f_ww_N));
+        double big_ws = 0, big_ss = 0, big_c = 0;
+        for (const Vec3& f : one.slice_f_ws_N) big_ws = std::max(big_ws, norm(f));
+        for (const Vec3& f : one.slice_f_ss_N) big_ss = std::max(big_ss, norm(f));
+        for (double c : one.slice_coupling) big_c = std::max(big_c, std::fabs(c));
+        for (std::size_t i = 0; i < s; ++i) {
+            Vec3 ws;
+            double h = 0, w = 0;
+            for (std::size_t a = 0; a < na; ++a) {
+                ws += two.slice_f_ws_N[i * na + a];
+                h += area(a) * two.slice_h_per_A[i * na + a];
+                w += two.slice_weight[i * na + a];
+            }
+            EXPECT_NEAR(norm(ws - one.slice_f_ws_N[i]), 0, 1e-12 * big_ws) << arrangementName(arr) << " " << i;
+            EXPECT_NEAR(h, one.slice_h_per_A[i], 1e-6 * std::fabs(one.slice_h_per_A[i])) << i;
+            EXPECT_NEAR(w, one.slice_weight[i], 1e-15);
+            for (std::size_t j = 0; j < s; ++j) {
+                Vec3 ss;
+                double c = 0;
+                for (std::size_t a = 0; a < na; ++a)
+                    for (std::size_t b = 0; b < na; ++b) {
+                        ss += two.slice_f_ss_N[(i * na + a) * n + j * na + b];
+                        c += area(a) * two.slice_coupling[(i * na + a) * n + j * na + b];
+                    }
+                EXPECT_NEAR(norm(ss - one.slice_f_ss_N[i * s + j]), 0, 1e-12 * big_ss) << i << " " << j;
+                EXPECT_NEAR(c, one.slice_coupling[i * s + j], 1e-9 * big_c)
+                    << arrangementName(arr) << " " << i << " " << j;
+            }
+        }
+        // The annuli carry different M. With no radial component M cannot carry flux from one
+        // annulus to the next, and the end faces favour charge at their rims, so the outer annulus
+        // carries most, all along the rod (measured at 0.1 A side by side, middle slice: 0.13,
+        // 0.20, 0.43 Ms from the axis out), where the real rod's curl-free M is nearly uniform over
+        // its middle cross-sections: docs/forces.md.
+        const std::vector<double> m = two.sliceMagnetizations_A_m(0.1);
+        EXPECT_GT(m[3 * na + na - 1], 2 * m[3 * na]);
+    }
+}

@@ -14,6 +14,7 @@
 //    lengths. One slice is the uniformly magnetized rod.
 #pragma once
 
+#include "evmc/physics/coaxial_annuli.h"
 #include "evmc/physics/coil.h"
 #include "evmc/physics/loop_method.h"
 #include "evmc/physics/pair_geometry.h"
@@ -46,27 +47,6 @@ double cylinderDemagnetizingFactorClosedForm(double radius_m, double length_m);
 // -N_AB M, N_AB = [F(|a1 - b0|) + F(|a0 - b1|) - F(|a1 - b1|) - F(|a0 - b0|)] / (2 (a1 - a0)) with
 // F(x) = x N_m(x) (the cylinder's own factor at length x). Segments may touch or overlap; A = B gives N_m.
 double coaxialDemagnetizingFactor(double radius_m, double a0_m, double a1_m, double b0_m, double b1_m);
-
-// Coaxial cylinders of different radii (a radial refinement of the slices: annuli): the mutual
-// potential of two coaxial discs of uniform unit surface charge, radii p and q, a distance x apart,
-// U_pq(x) = (1 / 4 pi) integral over both discs of dA dA' / |r - r'|, less its value at x = 0:
-// G_pq(x) = U_pq(x) - U_pq(0) = -(pi min(p, q)^2 / 2) x + integral from 0 to x of (x - t) m(t) dt,
-// with U'' = m = sqrt(p q) [(2 / k - k) K(k) - (2 / k) E(k)], k^2 = 4 p q / ((p + q)^2 + t^2) (Maxwell's
-// mutual inductance of two coaxial loops over mu0: both are pi p q times the integral of
-// exp(-k t) J1(k p) J1(k q) dk) and U'(0) = -pi p q / 2 min / max (Weber-Schafheitlin). For p = q it
-// is -(pi p^2 / 2) x N_m(x), the closed form; otherwise adaptive Gauss-Legendre to 1e-15 of the scale.
-// Tabulated at x = k h, k = 0 .. count (cumulative, so a table costs about what one far value does).
-std::vector<double> coaxialDiscPotentialTable(double p_m, double q_m, double h_m, int count);
-double coaxialDiscPotential(double p_m, double q_m, double x_m);
-
-// The axial H averaged over the annular segment of radii [p0, p1] and axial range [a0, a1] from a
-// coaxial annular segment [q0, q1] x [b0, b1] magnetized uniformly with M along the axis: -N M with
-// N = [W(a1 - b1) - W(a1 - b0) - W(a0 - b1) + W(a0 - b0)] / (pi (p1^2 - p0^2) (a1 - a0)),
-// W = G_p1q1 - G_p1q0 - G_p0q1 + G_p0q0 (G of a zero radius is 0): the charges +-M on the source's
-// end faces, their potential integrated over the target's end faces (an annulus is a disc less a
-// disc). p0 = q0 = 0 and p1 = q1 is coaxialDemagnetizingFactor.
-double coaxialAnnuliDemagnetizingFactor(double p0_m, double p1_m, double a0_m, double a1_m, double q0_m, double q1_m,
-                                        double b0_m, double b1_m);
 
 // Cuts of a rod of `loops` sheet loops into `slices` axial slices of whole loops, finer towards the
 // ends (cosine spacing: the magnetization changes fastest within a radius of the ends): loop indices
@@ -116,8 +96,11 @@ inline constexpr int kGradedCoreSlices = 133;
 // is `slices` axial slices (gradedSliceCuts), each uniformly magnetized.
 class MagnetizedCorePair {
 public:
+    // `annuli` > 1 cuts each slice into coaxial annuli (radii R sin(pi k / 2 annuli), finer at the
+    // surface), each with its own M (coaxial_annuli.h; docs/forces.md): a radial refinement, not the
+    // default (its cost: docs/forces.md).
     MagnetizedCorePair(const CoilSpec& spec, Arrangement arrangement, double gap_m, const LoopOptions& loops = {},
-                       int slices = kGradedCoreSlices);
+                       int slices = kGradedCoreSlices, int annuli = 1);
 
     // Rod 1's slices' magnetization, A/m (rod 2's follows by the pair's symmetry: the same slices
     // side by side, mirrored end to end): the root of M_i = M_ferrite(H_i) with
@@ -131,7 +114,9 @@ public:
     // The same at several currents, each solve starting from the previous current's (cheaper in order).
     std::vector<Vec3> forces_N(const std::vector<double>& currents_A) const;
     double separation_N(double current_A) const; // along coil 1 -> coil 2, > 0 repels
-    int slices() const { return int(slice_h_per_A.size()); }
+    int slices() const { return int(slice_cuts_m.size()) - 1; }
+    int annuli() const { return int(annulus_radii_m.size()) - 1; }
+    int segments() const { return int(slice_h_per_A.size()); } // slices x annuli, the unknowns
 
     CoilSpec winding;  // the real winding
     PairGeometry pair; // its preset pair at the gap
@@ -146,11 +131,13 @@ public:
     // (Uniform M: the sums of the per-slice coefficients below.)
     Vec3 f_ww_N, f_ws_N, f_ss_N;
 
-    // Per slice: cut positions along rod 1's axis from its centre (S + 1), the length fractions,
+    // Per segment (slice-major: segment = slice * annuli + annulus, annuli from the axis out; with
+    // one annulus, per slice): cut positions along rod 1's axis from its centre (S + 1), the annuli's
+    // radii (0 first, the rod's last), the volume fractions,
     // the field of both windings per A (h_own + h_other), the field per unit M of slice j on slice i
     // of both rods (own rod: -N_ij; the other rod's slice by the symmetry) row-major, and the force
     // coefficients (F_ws,i per A and A/m; F_ss,ij per (A/m)^2, row-major).
-    std::vector<double> slice_cuts_m, slice_weight, slice_h_per_A, slice_coupling;
+    std::vector<double> slice_cuts_m, annulus_radii_m, slice_weight, slice_h_per_A, slice_coupling;
     std::vector<Vec3> slice_f_ws_N, slice_f_ss_N;
 
 private:
