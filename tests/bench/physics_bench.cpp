@@ -248,19 +248,21 @@ void BM_MagnetizedCorePair(benchmark::State& state)
     const double gap = static_cast<double>(state.range(0)) * 1e-4;
     const int slices = static_cast<int>(state.range(1));
     const Arrangement arrangement = state.range(2) ? Arrangement::Coaxial : Arrangement::CubeEdge;
+    const int annuli = static_cast<int>(state.range(3)); // docs/forces.md, 'Annuli'
     std::vector<double> currents;
     for (int k = 1; k <= 24; ++k) currents.push_back(0.05 * k);
     const auto cpu0 = std::clock();
     for (auto _ : state) {
-        const MagnetizedCorePair pair(CoilSpec{}, arrangement, gap, {}, slices);
+        const MagnetizedCorePair pair(CoilSpec{}, arrangement, gap, {}, slices, annuli);
         benchmark::DoNotOptimize(pair.forces_N(currents));
     }
     state.counters["ms_cpu_per_gap"] =
         1e3 * double(std::clock() - cpu0) / CLOCKS_PER_SEC / std::max<double>(1, double(state.iterations()));
-    const MagnetizedCorePair pair(CoilSpec{}, arrangement, gap, {}, slices);
+    const MagnetizedCorePair pair(CoilSpec{}, arrangement, gap, {}, slices, annuli);
     state.counters["ms_setup"] =
-        1e3 *
-        bestSeconds(3, [&] { benchmark::DoNotOptimize(MagnetizedCorePair(CoilSpec{}, arrangement, gap, {}, slices)); });
+        1e3 * bestSeconds(3, [&] {
+            benchmark::DoNotOptimize(MagnetizedCorePair(CoilSpec{}, arrangement, gap, {}, slices, annuli));
+        });
     state.counters["ms_24_currents"] = 1e3 * bestSeconds(3, [&] { benchmark::DoNotOptimize(pair.forces_N(currents)); });
     state.counters["ms_one_current"] = 1e3 * bestSeconds(3, [&] { benchmark::DoNotOptimize(pair.force_N(1.2)); });
     const PairGeometry w = makePair(arrangement, realWinding(CoilSpec{}), gap, 1.0);
@@ -268,11 +270,13 @@ void BM_MagnetizedCorePair(benchmark::State& state)
         1e3 * bestSeconds(3, [&] { benchmark::DoNotOptimize(loopMethodForce(w).force_on_2_N); });
 }
 BENCHMARK(BM_MagnetizedCorePair)
-    ->Args({5, 1, 0})
-    ->Args({5, kGradedCoreSlices, 0})
-    ->Args({200, kGradedCoreSlices, 0})
-    ->Args({5, kGradedCoreSlices, 1})
-    ->Args({5, 267, 0})
+    ->Args({5, 1, 0, 1})
+    ->Args({5, kGradedCoreSlices, 0, 1})
+    ->Args({200, kGradedCoreSlices, 0, 1})
+    ->Args({5, kGradedCoreSlices, 1, 1})
+    ->Args({5, 267, 0, 1})
+    ->Args({5, kGradedCoreSlices, 0, 2})
+    ->Args({5, kGradedCoreSlices, 1, 2})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Repetitions(3);
