@@ -430,6 +430,14 @@ TEST(CoreAnnuli, DiscPotentialsOfUnequalRadii)
     const std::vector<double> table = coaxialDiscPotentialTable(1.2e-3, kR, 0.208e-3, 30);
     EXPECT_NEAR(table[30], coaxialDiscPotential(1.2e-3, kR, 30 * 0.208e-3), 1e-12 * std::fabs(table[30]));
     EXPECT_EQ(table[0], 0);
+    // A table from an offset (the other rod's faces end to end), unequal and equal radii.
+    for (double q : {kR, 0.9e-3}) {
+        const std::vector<double> far = coaxialDiscPotentialTable(kR, q, 0.208e-3, 12, 0.5e-3);
+        for (int k : {0, 5, 12})
+            EXPECT_NEAR(far[std::size_t(k)], coaxialDiscPotential(kR, q, 0.5e-3 + k * 0.208e-3),
+                        1e-12 * std::fabs(far[std::size_t(k)]))
+                << q << " " << k;
+    }
 }
 
 TEST(CoreAnnuli, MutualFactorsAgainstADirectAverageOfTheSheetField)
