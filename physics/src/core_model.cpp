@@ -325,10 +325,9 @@ MagnetizedCorePair::MagnetizedCorePair(const CoilSpec& spec, Arrangement arrange
     // The other rod's slice j on slice i: end to end both are coaxial segments (of one radius:
     // coaxialDemagnetizingFactor); side by side the four end terms' integrals over slice i, per
     // target disc and source sheet radius, an annulus being a disc less a disc.
-    std::vector<std::vector<std::vector<double>>> tau(std::size_t(na) + 1,
-                                                      std::vector<std::vector<double>>(std::size_t(na) + 1));
+    Tables tau(sa1, std::vector<std::vector<double>>(sa1));
     if (!coaxial) {
-        std::vector<std::vector<std::vector<double>>> disc = tau;
+        Tables disc = tau;
         for (int p = 1; p <= na; ++p)
             for (int q = 1; q <= na; ++q)
                 disc[std::size_t(p)][std::size_t(q)] =
