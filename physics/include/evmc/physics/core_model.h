@@ -14,6 +14,7 @@
 //    lengths. One slice is the uniformly magnetized rod.
 #pragma once
 
+#include "evmc/physics/coaxial_annuli.h"
 #include "evmc/physics/coil.h"
 #include "evmc/physics/loop_method.h"
 #include "evmc/physics/pair_geometry.h"
@@ -95,8 +96,11 @@ inline constexpr int kGradedCoreSlices = 133;
 // is `slices` axial slices (gradedSliceCuts), each uniformly magnetized.
 class MagnetizedCorePair {
 public:
+    // `annuli` > 1 cuts each slice into coaxial annuli (radii R sin(pi k / 2 annuli), finer at the
+    // surface), each with its own M (coaxial_annuli.h; docs/forces.md): a radial refinement, not the
+    // default (its cost: docs/forces.md).
     MagnetizedCorePair(const CoilSpec& spec, Arrangement arrangement, double gap_m, const LoopOptions& loops = {},
-                       int slices = kGradedCoreSlices);
+                       int slices = kGradedCoreSlices, int annuli = 1);
 
     // Rod 1's slices' magnetization, A/m (rod 2's follows by the pair's symmetry: the same slices
     // side by side, mirrored end to end): the root of M_i = M_ferrite(H_i) with
@@ -110,7 +114,9 @@ public:
     // The same at several currents, each solve starting from the previous current's (cheaper in order).
     std::vector<Vec3> forces_N(const std::vector<double>& currents_A) const;
     double separation_N(double current_A) const; // along coil 1 -> coil 2, > 0 repels
-    int slices() const { return int(slice_h_per_A.size()); }
+    int slices() const { return int(slice_cuts_m.size()) - 1; }
+    int annuli() const { return int(annulus_radii_m.size()) - 1; }
+    int segments() const { return int(slice_h_per_A.size()); } // slices x annuli, the unknowns
 
     CoilSpec winding;  // the real winding
     PairGeometry pair; // its preset pair at the gap
@@ -125,11 +131,13 @@ public:
     // (Uniform M: the sums of the per-slice coefficients below.)
     Vec3 f_ww_N, f_ws_N, f_ss_N;
 
-    // Per slice: cut positions along rod 1's axis from its centre (S + 1), the length fractions,
+    // Per segment (slice-major: segment = slice * annuli + annulus, annuli from the axis out; with
+    // one annulus, per slice): cut positions along rod 1's axis from its centre (S + 1), the annuli's
+    // radii (0 first, the rod's last), the volume fractions,
     // the field of both windings per A (h_own + h_other), the field per unit M of slice j on slice i
     // of both rods (own rod: -N_ij; the other rod's slice by the symmetry) row-major, and the force
     // coefficients (F_ws,i per A and A/m; F_ss,ij per (A/m)^2, row-major).
-    std::vector<double> slice_cuts_m, slice_weight, slice_h_per_A, slice_coupling;
+    std::vector<double> slice_cuts_m, annulus_radii_m, slice_weight, slice_h_per_A, slice_coupling;
     std::vector<Vec3> slice_f_ws_N, slice_f_ss_N;
 
 private:
