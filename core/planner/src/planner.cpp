@@ -501,9 +501,13 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             // Clearing fell short but got further than building without it: the rest of the
             // budget plans on from where it stopped (a random 10,000-cube pair, 100 s: 9,933 of
             // 10,000 placed by clearing, against 9,768 by the attempts before it).
+            // A tenth of what is left stays for core's replays of the plan, the continuation's and
+            // the final one, which follow their deadlines and grow with the maneuvers: at 10,000
+            // cubes about 45 us each (600 s budget, all of it to the continuation: 136,750
+            // maneuvers and 625.3 s of processor time).
             PlanOptions o = options;
             o.anywhere = false;
-            o.time_s = budget - watch.cpu();
+            o.time_s = (budget - watch.cpu()) * 0.9;
             if (options.move_cap > 0) o.move_cap = options.move_cap - static_cast<int>(cleared->steps.size());
             if (options.move_cap <= 0 || o.move_cap > 0) { // a cap of 0 would mean none
                 const PlanResult on = planOnce(cleared->final, r.placed_target, o, false);
