@@ -370,6 +370,57 @@ TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
     EXPECT_GE(cases, 4);
 }
 
+TEST(RerouteTrips, ThreeCubesThatRotatePlacesStayWhereTheyAre)
+{
+    // Cubes a, b and c (of one type, as every cube here) rotate places: b steps away, a takes b's
+    // cell, c takes a's, b comes back to c's. The same cells are filled at the end, so with the
+    // end cells rotated (a to c's, c to b's, b to a's) no cube needs to move: the whole plan goes.
+    // No swap of two gets there: with a and b or b and c swapped, each in one trip, each of the
+    // two must leave its cell before the other arrives there; with a and c swapped, c still
+    // goes to b's cell while b steps away and back.
+    std::mt19937 rng(53);
+    int cases = 0, emptied = 0;
+    for (int trial = 0; trial < 400 && cases < 16; ++trial) {
+        const Lattice start = test::randomShape(12, rng);
+        const Problem p = problemOf(start);
+        const int n = static_cast<int>(start.size());
+        const int a = static_cast<int>(rng() % static_cast<unsigned>(n));
+        const int b = static_cast<int>(rng() % static_cast<unsigned>(n));
+        const int c = static_cast<int>(rng() % static_cast<unsigned>(n));
+        if (a == b || b == c || a == c) continue;
+        Problem q = p;
+        std::vector<Step> steps;
+        TripSearch search;
+        // One trip of `slot` to `goal`, or to any cell three moves away or more (goal -1).
+        auto travel = [&](int slot, int goal) {
+            if (articulationPoints(q.grid, q.cell_of)[slot]) return false;
+            const int reached = search.run(q.grid, q.cell_of[slot], [&](int cell, int cost) {
+                return goal < 0 ? cost >= 3 * kMoveCost : cell == goal;
+            });
+            if (reached < 0) return false;
+            for (const Step& s : search.path(slot, reached)) {
+                q.move(s);
+                steps.push_back(s);
+            }
+            return true;
+        };
+        const int sa = p.cell_of[a], sb = p.cell_of[b], sc = p.cell_of[c];
+        if (!travel(b, -1) || !travel(a, sb) || !travel(c, sa) || !travel(b, sc)) continue;
+        ASSERT_TRUE(replayed(start, requestsOf(p, steps)).has_value()) << "trial " << trial;
+        ++cases;
+        PlanOptions o;
+        Watch watch(o, n);
+        std::vector<Step> shorter = steps;
+        const int dropped = rerouteTrips(p, shorter, watch.cpu() + 10.0, watch, 1);
+        EXPECT_EQ(dropped, static_cast<int>(steps.size() - shorter.size()));
+        ASSERT_TRUE(replayed(start, requestsOf(p, shorter)).has_value()) << "trial " << trial;
+        emptied += shorter.empty();
+        std::printf("trial %d: %zu of %zu left\n", trial, shorter.size(), steps.size());
+    }
+    EXPECT_GE(cases, 5);
+    EXPECT_EQ(emptied, cases);
+}
+
 TEST(RerouteTrips, ShortensConstructivePlansAndTheyStillReplay)
 {
     // The constructive plan (cubes parked off the target; swaps must keep the types), then whole

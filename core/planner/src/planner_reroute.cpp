@@ -21,6 +21,7 @@
 #include <algorithm>
 #include <array>
 #include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -42,6 +43,10 @@ constexpr std::size_t kWaitCells = 8;
 // Swaps are tried for pairs whose L1 travel grows by at most this (more costs time that restarts
 // use better: ISS at 20 s, seeds 1-4, 525 commands on average with 6).
 constexpr int kSwapSlack = 2;
+// The most cubes whose journeys are taken out at once (re-assigned along a cycle).
+constexpr std::size_t kMaxTaken = 4;
+// Rotations of three cubes' end cells are looked for among the cubes whose end cells are nearest.
+constexpr std::size_t kNearEnds = 10;
 
 struct Trip {
     int slot = -1;
@@ -114,14 +119,19 @@ public:
     // Cubes a and b (of one type) exchange their end cells, each in one trip from its start. True
     // when the plan got cheaper.
     bool swap(int a, int b);
+    // Cubes `cubes` (2 to kMaxTaken, of one type) end on `ends` (their end cells in another
+    // order), each in one trip from its start, in the order and at the points where the plan gets
+    // cheapest. True when the plan got cheaper.
+    bool reassign(const std::vector<int>& cubes, const std::vector<int>& ends);
     // Cube a's trips i to j - 1 replaced by two, by way of one of the `cells` empty cells off the
     // target nearest to where the last ends. True when the plan got cheaper.
     bool repark(int a, std::size_t i, std::size_t j, std::size_t cells);
 
 private:
-    // The plan without a's trips i to j - 1 and without b's trips; the window of points where
-    // the new trips may go (lo_, hi_) and the cells a stands on at its ends.
-    void split(int a, std::size_t i, std::size_t j, int b, int& restBefore, int& restAfter);
+    // The plan without a's trips i to j - 1 and without the trips of `whole` (at most
+    // kMaxTaken - 1 cubes); the window of points where the new trips may go (lo_, hi_) and the
+    // cells a stands on at its ends.
+    void split(int a, std::size_t i, std::size_t j, const std::vector<int>& whole, int& restBefore, int& restAfter);
     // The scratch problem at the plan's start.
     void reset();
     // Takes the cubes of `stands` off the grid (where they are as the plan's moves left them).
@@ -147,6 +157,8 @@ private:
                   Cost& bestCost, Choice& choice);
     void assemble(const Phase& before, std::size_t t1, const Insertion& first, const Phase* between, std::size_t t2,
                   const Insertion* second, const Phase& after);
+    // The plan becomes `next` (trips of one cube that now follow each other joined).
+    void commit(std::vector<Trip>& next);
     Cost bound(int from, int to) const
     {
         const Vec3i d = base_.grid.cell(to) - base_.grid.cell(from);
@@ -161,10 +173,10 @@ private:
     TripSearch search_;
     Problem scratch_;
     std::vector<Trip> plan_, others_;
-    // The cells the two cubes taken out (wasSlot_) stood on at each of the other trips in the plan
-    // as it is: a trip whose taken-out cubes stand there sees the configuration it was planned in.
-    std::vector<std::array<int, 2>> was_;
-    std::array<int, 2> wasSlot_{};
+    // The cells the cubes taken out (wasSlot_, -1: none) stood on at each of the other trips in the
+    // plan as it is: a trip whose taken-out cubes stand there sees the configuration it was planned in.
+    std::vector<std::array<int, kMaxTaken>> was_;
+    std::array<int, kMaxTaken> wasSlot_{};
     std::size_t lo_ = 0, hi_ = 0;
     Cost cost_ = 0;
 };
@@ -189,25 +201,34 @@ int Rerouter::endOf(int a) const
     return base_.cell_of[a];
 }
 
-void Rerouter::split(int a, std::size_t i, std::size_t j, int b, int& restBefore, int& restAfter)
+void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>& whole, int& restBefore,
+                     int& restAfter)
 {
     others_.clear();
     restBefore = restAfter = base_.cell_of[a];
     lo_ = 0;
     hi_ = std::string::npos;
     std::size_t k = 0; // a's trips seen
-    // Where a and b stand in the plan as it is, at each of the other trips.
-    int atA = base_.cell_of[a], atB = b >= 0 ? base_.cell_of[b] : -1;
+    // Where the cubes taken out stand in the plan as it is, at each of the other trips.
+    std::array<int, kMaxTaken> at{}, never{};
+    at.fill(-1);
+    never.fill(-1);
+    wasSlot_.fill(-1);
+    wasSlot_[0] = a;
+    at[0] = base_.cell_of[a];
+    for (std::size_t m = 0; m < whole.size() && m + 1 < kMaxTaken; ++m) {
+        wasSlot_[m + 1] = whole[m];
+        at[m + 1] = base_.cell_of[whole[m]];
+    }
     was_.clear();
-    wasSlot_ = {a, b};
     for (const Trip& t : plan_) {
-        if (t.slot == b) {
-            atB = t.to();
+        const auto w = std::find(wasSlot_.begin() + 1, wasSlot_.end(), t.slot) - wasSlot_.begin();
+        if (w < static_cast<std::ptrdiff_t>(kMaxTaken)) {
+            at[static_cast<std::size_t>(w)] = t.to();
             continue;
         }
-        if (t.slot != a) was_.push_back({atA, atB});
         if (t.slot == a) {
-            atA = t.to();
+            at[0] = t.to();
             if (k < i) restBefore = t.to();
             if (k < j) restAfter = t.to();
             if (k == j) hi_ = others_.size();
@@ -216,10 +237,11 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, int b, int& restBefore
                 continue;
             }
             others_.push_back(t);
-            was_.push_back({-1, -1}); // a's own trip: never as it was (a stands elsewhere or moves)
+            was_.push_back(never); // a's own trip: never as it was (a stands elsewhere or moves)
             if (++k == i) lo_ = others_.size();
             continue;
         }
+        was_.push_back(at);
         others_.push_back(t);
     }
     if (hi_ == std::string::npos) hi_ = others_.size();
@@ -288,7 +310,10 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
         }
         if (j == lo_) unplace(stands);
         bool same = true;
-        for (const Stand& st : stands) same = same && was_[j][st.slot == wasSlot_[0] ? 0 : 1] == st.cell;
+        for (const Stand& st : stands) {
+            const auto w = std::find(wasSlot_.begin(), wasSlot_.end(), st.slot) - wasSlot_.begin();
+            same = same && w < static_cast<std::ptrdiff_t>(kMaxTaken) && was_[j][static_cast<std::size_t>(w)] == st.cell;
+        }
         if (same) {
             ph.cost[j] = t.cost();
             jump(t);
@@ -369,6 +394,11 @@ void Rerouter::assemble(const Phase& before, std::size_t t1, const Insertion& fi
         t2 = t1;
     }
     add(after, t2, others_.size());
+    commit(next);
+}
+
+void Rerouter::commit(std::vector<Trip>& next)
+{
     // Trips of one cube that now follow each other are one trip.
     plan_.clear();
     cost_ = 0;
@@ -384,7 +414,7 @@ void Rerouter::assemble(const Phase& before, std::size_t t1, const Insertion& fi
 bool Rerouter::shortcut(int a, std::size_t i, std::size_t j)
 {
     int from = -1, to = -1;
-    split(a, i, j, -1, from, to);
+    split(a, i, j, {}, from, to);
     const std::size_t n = others_.size();
     const Phase before = phase({{a, from}});
     const Phase after = phase({{a, to}});
@@ -462,7 +492,7 @@ bool Rerouter::swap(int a, int b)
 {
     const int endA = endOf(b), endB = endOf(a);
     int startA = -1, unused = -1;
-    split(a, 0, tripsOf(a), b, startA, unused);
+    split(a, 0, tripsOf(a), {b}, startA, unused);
     const int startB = base_.cell_of[b];
     const Phase none = phase({{a, startA}, {b, startB}});
     const Phase both = phase({{a, endA}, {b, endB}});
@@ -484,10 +514,115 @@ bool Rerouter::swap(int a, int b)
     return true;
 }
 
+bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& ends)
+{
+    const std::size_t k = cubes.size();
+    if (k < 2 || k > kMaxTaken || ends.size() != k) return false;
+    int unusedA = -1, unusedB = -1;
+    split(cubes[0], 0, tripsOf(cubes[0]), std::vector<int>(cubes.begin() + 1, cubes.end()), unusedA, unusedB);
+    const std::size_t n = others_.size();
+    const std::size_t subsets = std::size_t{1} << k, full = subsets - 1;
+    std::vector<int> starts(k);
+    for (std::size_t m = 0; m < k; ++m) starts[m] = base_.cell_of[cubes[m]];
+    // The configuration once the cubes of S have made their trip: those on their new ends, the
+    // others on their starts (no two on one cell, else there is no such configuration).
+    auto standsOf = [&](std::size_t S) {
+        std::vector<Stand> out;
+        for (std::size_t m = 0; m < k; ++m) out.push_back({cubes[m], (S >> m) & 1 ? ends[m] : starts[m]});
+        return out;
+    };
+    std::vector<char> ok(subsets, 0);
+    std::vector<Phase> ph(subsets);
+    for (std::size_t S = 0; S < subsets; ++S) {
+        const std::vector<Stand> st = standsOf(S);
+        bool distinct = true;
+        for (std::size_t x = 0; x < k; ++x)
+            for (std::size_t y = x + 1; y < k; ++y) distinct = distinct && st[x].cell != st[y].cell;
+        if (!distinct) continue;
+        if (timeUp()) return false;
+        ph[S] = phase(st);
+        ok[S] = 1;
+    }
+    auto add = [](Cost x, Cost y) { return std::min(kHuge, x + y); };
+    auto with = [](std::size_t S, std::size_t m) { return S | (std::size_t{1} << m); };
+    // A state (S, t): the cubes of S have made their new trip, the other trips before t are made.
+    // low[S][t]: what the rest of the plan costs at least from there (new trips at their bound).
+    std::vector<std::vector<Cost>> low(subsets, std::vector<Cost>(n + 1, kHuge));
+    for (std::size_t S = subsets; S-- > 0;) {
+        if (!ok[S]) continue;
+        for (std::size_t t = n + 1; t-- > 0;) {
+            Cost v = S == full && t == n ? 0 : kHuge;
+            if (t < n) v = std::min(v, add(ph[S].cost[t], low[S][t + 1]));
+            for (std::size_t m = 0; m < k; ++m)
+                if (with(S, m) != S && ok[with(S, m)] && t >= lo_ && t <= hi_)
+                    v = std::min(v, add(bound(starts[m], ends[m]), low[with(S, m)][t]));
+            low[S][t] = v;
+        }
+    }
+    if (low[0][0] >= cost_) return false;
+    // Exactly, forwards over the subsets in increasing order (a subset's own subsets come first):
+    // cost[S][t] is the cheapest way to (S, t), how[S][t] the last thing done on it (-1: the other
+    // trip t - 1; m: cube m's new trip at t). ins[S * k + m]: cube m's trip at each point once
+    // the cubes of S have made theirs.
+    std::vector<std::vector<Cost>> cost(subsets, std::vector<Cost>(n + 1, kHuge));
+    std::vector<std::vector<int>> how(subsets, std::vector<int>(n + 1, -2));
+    std::vector<std::vector<Insertion>> ins(subsets * k);
+    for (std::size_t S = 0; S < subsets; ++S) {
+        if (!ok[S]) continue;
+        for (std::size_t t = 0; t <= n; ++t) {
+            Cost v = S == 0 && t == 0 ? 0 : kHuge;
+            int h = -2;
+            if (t > 0 && add(cost[S][t - 1], ph[S].cost[t - 1]) < v) {
+                v = add(cost[S][t - 1], ph[S].cost[t - 1]);
+                h = -1;
+            }
+            for (std::size_t m = 0; m < k; ++m) {
+                const std::size_t P = S & ~(std::size_t{1} << m);
+                if (P == S || ins[P * k + m].empty() || ins[P * k + m][t].cost >= kNone) continue;
+                const Cost c = add(cost[P][t], ins[P * k + m][t].cost);
+                if (c < v) {
+                    v = c;
+                    h = static_cast<int>(m);
+                }
+            }
+            cost[S][t] = v;
+            how[S][t] = h;
+        }
+        for (std::size_t m = 0; m < k; ++m) {
+            const std::size_t T = with(S, m);
+            if (T == S || !ok[T]) continue;
+            if (timeUp()) return false;
+            std::vector<Cost> limit(n + 1, -1);
+            for (std::size_t t = lo_; t <= hi_; ++t)
+                if (cost[S][t] < kHuge && low[T][t] < kHuge) limit[t] = cost_ - 1 - cost[S][t] - low[T][t];
+            ins[S * k + m] = insertions(starts[m], ends[m], standsOf(S), limit);
+        }
+    }
+    if (cost[full][n] >= cost_) return false;
+    // Back from (full, n): the trips in reverse.
+    std::vector<Trip> next;
+    for (std::size_t S = full, t = n; S != 0 || t != 0;) {
+        const int h = how[S][t];
+        if (h == -1) {
+            --t;
+            next.push_back(others_[t]);
+            if (!ph[S].repaired[t].empty()) next.back().steps = ph[S].repaired[t];
+        } else {
+            const std::size_t m = static_cast<std::size_t>(h);
+            S &= ~(std::size_t{1} << m);
+            const std::vector<Step>& trip = ins[S * k + m][t].trip;
+            if (!trip.empty()) next.push_back({trip.front().slot, trip});
+        }
+    }
+    std::reverse(next.begin(), next.end());
+    commit(next);
+    return true;
+}
+
 bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
 {
     int from = -1, to = -1;
-    split(a, i, j, -1, from, to);
+    split(a, i, j, {}, from, to);
     if (from == to) return false;
     // Cells to wait on: the empty cells off the target nearest to where the cube goes, in the
     // configuration where its journey's last trip started.
@@ -516,6 +651,88 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
     if (bestMid.prefix.empty()) return false;
     assemble(before, choice.t1, choice.first, &bestMid, choice.t2, &choice.second, after);
     return true;
+}
+
+// Rotations of the end cells of three or more cubes of a type along a cycle (cube[0] to cube[1]'s
+// end, cube[1] to cube[2]'s, ..., the last to cube[0]'s), those whose L1 travel falls most
+// first. The candidates for the next cube after a (a goes to its end) are the kNearEnds cubes of
+// a's type whose end cells are nearest to a's start. True when one made the plan cheaper.
+template <class L1, class Improved>
+bool rotate(Rerouter& r, const Problem& p, const L1& l1, Watch& watch, int before, const Improved& improved)
+{
+    const int n = static_cast<int>(p.cell_of.size());
+    std::vector<int> end(static_cast<std::size_t>(n));
+    for (int s = 0; s < n; ++s) end[static_cast<std::size_t>(s)] = r.endOf(s);
+    auto travel = [&](int s, int cell) { return l1(p.cell_of[s], cell); };
+    const std::size_t nearEnds = std::getenv("EVMC_NEAR") ? std::size_t(std::atoi(std::getenv("EVMC_NEAR"))) : kNearEnds;
+    const std::size_t longest = std::getenv("EVMC_LONGEST") ? std::size_t(std::atoi(std::getenv("EVMC_LONGEST"))) : kMaxTaken;
+    const int slack = std::getenv("EVMC_RSLACK") ? std::atoi(std::getenv("EVMC_RSLACK")) : 0;
+    std::vector<std::vector<int>> near(static_cast<std::size_t>(n));
+    for (int a = 0; a < n && !r.timeUp(); ++a) {
+        std::vector<std::pair<int, int>> byDistance;
+        for (int b = 0; b < n; ++b)
+            if (b != a && p.type_of[b] == p.type_of[a])
+                byDistance.push_back({travel(a, end[static_cast<std::size_t>(b)]), b});
+        const std::size_t keep = std::min(nearEnds, byDistance.size());
+        std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(keep),
+                          byDistance.end());
+        for (std::size_t q = 0; q < keep; ++q) near[static_cast<std::size_t>(a)].push_back(byDistance[q].second);
+    }
+    struct Rotation {
+        int gain;
+        std::vector<int> cube;
+    };
+    std::vector<Rotation> rotations;
+    // Depth-first along the near lists from each cube a, the smallest of its cycle (each cycle
+    // once); `chain` the cubes so far, `gain` the L1 travel saved by its links so far.
+    std::vector<int> chain;
+    auto extend = [&](auto&& self, int gain) -> void {
+        const int a = chain.front(), last = chain.back();
+        const std::size_t ulast = static_cast<std::size_t>(last);
+        for (int next : near[ulast]) {
+            if (next < a || (next != a && std::find(chain.begin(), chain.end(), next) != chain.end())) continue;
+            const int link = gain + travel(last, end[ulast]) - travel(last, end[static_cast<std::size_t>(next)]);
+            if (next == a) {
+                if (chain.size() >= 3 && link + slack > 0) rotations.push_back({link, chain});
+                continue;
+            }
+            if (chain.size() >= longest) continue;
+            chain.push_back(next);
+            self(self, link);
+            chain.pop_back();
+        }
+    };
+    for (int a = 0; a < n && !r.timeUp(); ++a) {
+        chain.assign(1, a);
+        extend(extend, 0);
+    }
+    std::stable_sort(rotations.begin(), rotations.end(),
+                     [](const Rotation& x, const Rotation& y) { return x.gain > y.gain; });
+    bool any = false;
+    const double t0 = watch.cpu();
+    int tried = 0, won = 0;
+    // A cube an earlier rotation moved has another end now: its other rotations' gains are stale.
+    std::vector<char> moved(static_cast<std::size_t>(n), 0);
+    std::vector<int> ends;
+    for (const Rotation& q : rotations) {
+        if (r.timeUp() || !watch.poll(n, before)) break;
+        if (std::any_of(q.cube.begin(), q.cube.end(), [&](int s) { return moved[static_cast<std::size_t>(s)]; }))
+            continue;
+        ends.clear();
+        for (std::size_t m = 0; m < q.cube.size(); ++m)
+            ends.push_back(end[static_cast<std::size_t>(q.cube[(m + 1) % q.cube.size()])]);
+        ++tried;
+        if (r.reassign(q.cube, ends)) {
+            ++won;
+            improved();
+            any = true;
+            for (int s : q.cube) moved[static_cast<std::size_t>(s)] = 1;
+        }
+    }
+    if (std::getenv("EVMC_TRACE_ROT"))
+        std::fprintf(stderr, "rotate: %zu candidates, %d tried, %d won, %.2f s, plan %zu\n", rotations.size(), tried,
+                     won, watch.cpu() - t0, r.steps().size());
+    return any;
 }
 
 } // namespace
@@ -584,6 +801,10 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 any = true;
             }
         }
+        // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end
+        // cells (a to b's, b to c's, c to a's), which no swap of two reaches when each swap alone
+        // makes the plan dearer.
+        if (!any && !r.timeUp()) any = rotate(r, p, l1, watch, static_cast<int>(before), improved);
     }
     // The passes accept a lower cost (maneuvers, then traversals), which may in rare cases mean
     // more maneuvers: the plan is kept only if it is not longer.
