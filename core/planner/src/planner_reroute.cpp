@@ -4,7 +4,8 @@
 // fills which cell is decided one cell at a time. Here every move of one cube is taken out of the
 // plan and the cube makes its whole journey, from where it starts to where it ends, in one
 // shortest trip, put in between two other trips where the whole plan gets cheapest. Two cubes of
-// a type can swap their end cells the same way, each in one trip, in either order.
+// a type can swap their end cells the same way, each in one trip, in either order, and three or
+// four can rotate them along a cycle (planner_rotate.cpp).
 //
 // A plan is a sequence of trips (runs of one cube's moves) between rest cells. Taking a cube's
 // moves out changes where that cube stands, nothing else: the configuration between two trips is
@@ -14,172 +15,14 @@
 // trip whose way the cube now blocks needs; none when the cube stands in its way for good), and
 // the cost of putting the new trip in at point t is a prefix of the first costs, the trip at t and
 // a suffix of the second: every point is scored exactly with two passes over the plan.
-#include "planner_problem.h"
-#include "planner_step_check.h"
-#include "planner_trips.h"
+#include "planner_reroute.h"
 
-#include <algorithm>
-#include <array>
 #include <climits>
-#include <cstdio>
-#include <cstdlib>
 #include <string>
 
 namespace evmc::core::planner_detail {
 
-namespace {
-
-using Cost = long long;
-// No way: far above any plan's cost, and a sum of one per trip stays far below the type's limit.
-constexpr Cost kNone = Cost{1} << 40;
-constexpr Cost kHuge = Cost{1} << 60;
-
-int stepCost(const Step& s) { return kMoveCost + (s.traversal ? kTraversalCost : 0); }
-
-// The points a cube's new trip is tried at, at most this many (spread evenly over the plan).
-constexpr std::size_t kMaxPoints = 64;
-// The cells a journey re-planned in two trips may wait on: the nearest this many to where it ends.
-constexpr std::size_t kWaitCells = 8;
-// Swaps are tried for pairs whose L1 travel grows by at most this (more costs time that restarts
-// use better: ISS at 20 s, seeds 1-4, 525 commands on average with 6).
-constexpr int kSwapSlack = 2;
-// The most cubes whose journeys are taken out at once (re-assigned along a cycle).
-constexpr std::size_t kMaxTaken = 4;
-// Rotations of three cubes' end cells are looked for among the cubes whose end cells are nearest.
-constexpr std::size_t kNearEnds = 10;
-
-struct Trip {
-    int slot = -1;
-    std::vector<Step> steps;
-    int from() const { return steps.front().from; }
-    int to() const { return steps.back().to; }
-    Cost cost() const
-    {
-        Cost c = 0;
-        for (const Step& s : steps) c += stepCost(s);
-        return c;
-    }
-};
-
-// A cube taken out of the plan, standing on a cell.
-struct Stand {
-    int slot = -1;
-    int cell = -1;
-};
-
-// The other trips with the taken-out cubes standing somewhere: each trip's cost and, when its own
-// moves do not hold there, the trip that replaces it.
-struct Phase {
-    std::vector<Cost> cost;
-    std::vector<std::vector<Step>> repaired; // empty: the trip's own moves
-    std::vector<Cost> prefix;                // prefix[t]: the trips before t
-    Cost suffix(std::size_t t) const { return prefix.back() - prefix[t]; }
-};
-
-// A new trip at point t (before the other trips' trip t).
-struct Insertion {
-    Cost cost = kNone;
-    std::vector<Step> trip;
-};
-
-// A trip to put in: its ends and where the cubes taken out stand meanwhile (it among them).
-struct Leg {
-    int from = -1, to = -1;
-    std::vector<Stand> stands;
-};
-
-// Two trips put in, at points t1 <= t2.
-struct Choice {
-    std::size_t t1 = 0, t2 = 0;
-    Insertion first, second;
-};
-
-class Rerouter {
-public:
-    Rerouter(const Problem& base, Watch& watch, double deadline, const std::vector<Step>& steps)
-        : base_(base), watch_(watch), deadline_(deadline), check_(base.grid), scratch_(base)
-    {
-        for (const Step& s : steps) {
-            if (plan_.empty() || plan_.back().slot != s.slot) plan_.push_back({s.slot, {}});
-            plan_.back().steps.push_back(s);
-        }
-        for (const Trip& t : plan_) cost_ += t.cost();
-    }
-
-    bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
-    std::vector<Step> steps() const;
-    std::size_t trips() const { return plan_.size(); }
-
-    std::size_t tripsOf(int a) const;
-    int endOf(int a) const;
-    // Cube a's trips i to j - 1 replaced by one trip from where the first starts to where the
-    // last ends, put in where the plan gets cheapest between a's trips i - 1 and j. True when it
-    // got cheaper (maneuvers, then traversals).
-    bool shortcut(int a, std::size_t i, std::size_t j);
-    // Cubes a and b (of one type) exchange their end cells, each in one trip from its start. True
-    // when the plan got cheaper.
-    bool swap(int a, int b);
-    // Cubes `cubes` (2 to kMaxTaken, of one type) end on `ends` (their end cells in another
-    // order), each in one trip from its start, in the order and at the points where the plan gets
-    // cheapest. True when the plan got cheaper.
-    bool reassign(const std::vector<int>& cubes, const std::vector<int>& ends);
-    // Cube a's trips i to j - 1 replaced by two, by way of one of the `cells` empty cells off the
-    // target nearest to where the last ends. True when the plan got cheaper.
-    bool repark(int a, std::size_t i, std::size_t j, std::size_t cells);
-
-private:
-    // The plan without a's trips i to j - 1 and without the trips of `whole` (at most
-    // kMaxTaken - 1 cubes); the window of points where the new trips may go (lo_, hi_) and the
-    // cells a stands on at its ends.
-    void split(int a, std::size_t i, std::size_t j, const std::vector<int>& whole, int& restBefore, int& restAfter);
-    // The scratch problem at the plan's start.
-    void reset();
-    // Takes the cubes of `stands` off the grid (where they are as the plan's moves left them).
-    void unplace(const std::vector<Stand>& stands);
-    // Stands the cubes of `stands` on their cells when those are free; false otherwise.
-    bool place(const std::vector<Stand>& stands);
-    void lift(const std::vector<Stand>& stands);
-    // Moves a trip's cube from its first cell to its last (the configuration between trips).
-    void jump(const Trip& t);
-    // The shortest trip of the cube at `from` to `to` in the scratch configuration, no dearer
-    // than maxCost, when it may leave.
-    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost);
-    // The other trips' costs with the cubes of `stands` standing on their cells within the window.
-    Phase phase(const std::vector<Stand>& stands);
-    // The trips from `from` to `to` at every point, the cubes of `stands` (the one travelling at
-    // `from` among them) where they stand; limit[t] caps the cost at point t (below 0: skip).
-    std::vector<Insertion> insertions(int from, int to, const std::vector<Stand>& stands,
-                                      const std::vector<Cost>& limit);
-    // The cheapest two trips, `first` at t1 and `second` at t2 >= t1 within the window, the
-    // others' costs from `before` until t1, `between` until t2 and `after` from there; when
-    // cheaper than bestCost, lowers it and sets `choice`.
-    bool twoTrips(const Phase& before, const Leg& first, const Phase& between, const Leg& second, const Phase& after,
-                  Cost& bestCost, Choice& choice);
-    void assemble(const Phase& before, std::size_t t1, const Insertion& first, const Phase* between, std::size_t t2,
-                  const Insertion* second, const Phase& after);
-    // The plan becomes `next` (trips of one cube that now follow each other joined).
-    void commit(std::vector<Trip>& next);
-    Cost bound(int from, int to) const
-    {
-        const Vec3i d = base_.grid.cell(to) - base_.grid.cell(from);
-        const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
-        return Cost{std::max({ax, ay, az, (ax + ay + az + 1) / 2})} * kMoveCost;
-    }
-
-    const Problem& base_;
-    Watch& watch_;
-    double deadline_;
-    StepCheck check_;
-    TripSearch search_;
-    Problem scratch_;
-    std::vector<Trip> plan_, others_;
-    // The cells the cubes taken out (wasSlot_, -1: none) stood on at each of the other trips in the
-    // plan as it is: a trip whose taken-out cubes stand there sees the configuration it was planned in.
-    std::vector<std::array<int, kMaxTaken>> was_;
-    std::array<int, kMaxTaken> wasSlot_{};
-    std::size_t lo_ = 0, hi_ = 0;
-    Cost cost_ = 0;
-};
+namespace reroute {
 
 std::vector<Step> Rerouter::steps() const
 {
@@ -312,7 +155,8 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
         bool same = true;
         for (const Stand& st : stands) {
             const auto w = std::find(wasSlot_.begin(), wasSlot_.end(), st.slot) - wasSlot_.begin();
-            same = same && w < static_cast<std::ptrdiff_t>(kMaxTaken) && was_[j][static_cast<std::size_t>(w)] == st.cell;
+            same =
+                same && w < static_cast<std::ptrdiff_t>(kMaxTaken) && was_[j][static_cast<std::size_t>(w)] == st.cell;
         }
         if (same) {
             ph.cost[j] = t.cost();
@@ -514,111 +358,6 @@ bool Rerouter::swap(int a, int b)
     return true;
 }
 
-bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& ends)
-{
-    const std::size_t k = cubes.size();
-    if (k < 2 || k > kMaxTaken || ends.size() != k) return false;
-    int unusedA = -1, unusedB = -1;
-    split(cubes[0], 0, tripsOf(cubes[0]), std::vector<int>(cubes.begin() + 1, cubes.end()), unusedA, unusedB);
-    const std::size_t n = others_.size();
-    const std::size_t subsets = std::size_t{1} << k, full = subsets - 1;
-    std::vector<int> starts(k);
-    for (std::size_t m = 0; m < k; ++m) starts[m] = base_.cell_of[cubes[m]];
-    // The configuration once the cubes of S have made their trip: those on their new ends, the
-    // others on their starts (no two on one cell, else there is no such configuration).
-    auto standsOf = [&](std::size_t S) {
-        std::vector<Stand> out;
-        for (std::size_t m = 0; m < k; ++m) out.push_back({cubes[m], (S >> m) & 1 ? ends[m] : starts[m]});
-        return out;
-    };
-    std::vector<char> ok(subsets, 0);
-    std::vector<Phase> ph(subsets);
-    for (std::size_t S = 0; S < subsets; ++S) {
-        const std::vector<Stand> st = standsOf(S);
-        bool distinct = true;
-        for (std::size_t x = 0; x < k; ++x)
-            for (std::size_t y = x + 1; y < k; ++y) distinct = distinct && st[x].cell != st[y].cell;
-        if (!distinct) continue;
-        if (timeUp()) return false;
-        ph[S] = phase(st);
-        ok[S] = 1;
-    }
-    auto add = [](Cost x, Cost y) { return std::min(kHuge, x + y); };
-    auto with = [](std::size_t S, std::size_t m) { return S | (std::size_t{1} << m); };
-    // A state (S, t): the cubes of S have made their new trip, the other trips before t are made.
-    // low[S][t]: what the rest of the plan costs at least from there (new trips at their bound).
-    std::vector<std::vector<Cost>> low(subsets, std::vector<Cost>(n + 1, kHuge));
-    for (std::size_t S = subsets; S-- > 0;) {
-        if (!ok[S]) continue;
-        for (std::size_t t = n + 1; t-- > 0;) {
-            Cost v = S == full && t == n ? 0 : kHuge;
-            if (t < n) v = std::min(v, add(ph[S].cost[t], low[S][t + 1]));
-            for (std::size_t m = 0; m < k; ++m)
-                if (with(S, m) != S && ok[with(S, m)] && t >= lo_ && t <= hi_)
-                    v = std::min(v, add(bound(starts[m], ends[m]), low[with(S, m)][t]));
-            low[S][t] = v;
-        }
-    }
-    if (low[0][0] >= cost_) return false;
-    // Exactly, forwards over the subsets in increasing order (a subset's own subsets come first):
-    // cost[S][t] is the cheapest way to (S, t), how[S][t] the last thing done on it (-1: the other
-    // trip t - 1; m: cube m's new trip at t). ins[S * k + m]: cube m's trip at each point once
-    // the cubes of S have made theirs.
-    std::vector<std::vector<Cost>> cost(subsets, std::vector<Cost>(n + 1, kHuge));
-    std::vector<std::vector<int>> how(subsets, std::vector<int>(n + 1, -2));
-    std::vector<std::vector<Insertion>> ins(subsets * k);
-    for (std::size_t S = 0; S < subsets; ++S) {
-        if (!ok[S]) continue;
-        for (std::size_t t = 0; t <= n; ++t) {
-            Cost v = S == 0 && t == 0 ? 0 : kHuge;
-            int h = -2;
-            if (t > 0 && add(cost[S][t - 1], ph[S].cost[t - 1]) < v) {
-                v = add(cost[S][t - 1], ph[S].cost[t - 1]);
-                h = -1;
-            }
-            for (std::size_t m = 0; m < k; ++m) {
-                const std::size_t P = S & ~(std::size_t{1} << m);
-                if (P == S || ins[P * k + m].empty() || ins[P * k + m][t].cost >= kNone) continue;
-                const Cost c = add(cost[P][t], ins[P * k + m][t].cost);
-                if (c < v) {
-                    v = c;
-                    h = static_cast<int>(m);
-                }
-            }
-            cost[S][t] = v;
-            how[S][t] = h;
-        }
-        for (std::size_t m = 0; m < k; ++m) {
-            const std::size_t T = with(S, m);
-            if (T == S || !ok[T]) continue;
-            if (timeUp()) return false;
-            std::vector<Cost> limit(n + 1, -1);
-            for (std::size_t t = lo_; t <= hi_; ++t)
-                if (cost[S][t] < kHuge && low[T][t] < kHuge) limit[t] = cost_ - 1 - cost[S][t] - low[T][t];
-            ins[S * k + m] = insertions(starts[m], ends[m], standsOf(S), limit);
-        }
-    }
-    if (cost[full][n] >= cost_) return false;
-    // Back from (full, n): the trips in reverse.
-    std::vector<Trip> next;
-    for (std::size_t S = full, t = n; S != 0 || t != 0;) {
-        const int h = how[S][t];
-        if (h == -1) {
-            --t;
-            next.push_back(others_[t]);
-            if (!ph[S].repaired[t].empty()) next.back().steps = ph[S].repaired[t];
-        } else {
-            const std::size_t m = static_cast<std::size_t>(h);
-            S &= ~(std::size_t{1} << m);
-            const std::vector<Step>& trip = ins[S * k + m][t].trip;
-            if (!trip.empty()) next.push_back({trip.front().slot, trip});
-        }
-    }
-    std::reverse(next.begin(), next.end());
-    commit(next);
-    return true;
-}
-
 bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
 {
     int from = -1, to = -1;
@@ -653,95 +392,13 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
     return true;
 }
 
-// Rotations of the end cells of three or more cubes of a type along a cycle (cube[0] to cube[1]'s
-// end, cube[1] to cube[2]'s, ..., the last to cube[0]'s), those whose L1 travel falls most
-// first. The candidates for the next cube after a (a goes to its end) are the kNearEnds cubes of
-// a's type whose end cells are nearest to a's start. True when one made the plan cheaper.
-template <class L1, class Improved>
-bool rotate(Rerouter& r, const Problem& p, const L1& l1, Watch& watch, int before, const Improved& improved)
-{
-    const int n = static_cast<int>(p.cell_of.size());
-    std::vector<int> end(static_cast<std::size_t>(n));
-    for (int s = 0; s < n; ++s) end[static_cast<std::size_t>(s)] = r.endOf(s);
-    auto travel = [&](int s, int cell) { return l1(p.cell_of[s], cell); };
-    const std::size_t nearEnds = std::getenv("EVMC_NEAR") ? std::size_t(std::atoi(std::getenv("EVMC_NEAR"))) : kNearEnds;
-    const std::size_t longest = std::getenv("EVMC_LONGEST") ? std::size_t(std::atoi(std::getenv("EVMC_LONGEST"))) : kMaxTaken;
-    const int slack = std::getenv("EVMC_RSLACK") ? std::atoi(std::getenv("EVMC_RSLACK")) : 0;
-    std::vector<std::vector<int>> near(static_cast<std::size_t>(n));
-    for (int a = 0; a < n && !r.timeUp(); ++a) {
-        std::vector<std::pair<int, int>> byDistance;
-        for (int b = 0; b < n; ++b)
-            if (b != a && p.type_of[b] == p.type_of[a])
-                byDistance.push_back({travel(a, end[static_cast<std::size_t>(b)]), b});
-        const std::size_t keep = std::min(nearEnds, byDistance.size());
-        std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(keep),
-                          byDistance.end());
-        for (std::size_t q = 0; q < keep; ++q) near[static_cast<std::size_t>(a)].push_back(byDistance[q].second);
-    }
-    struct Rotation {
-        int gain;
-        std::vector<int> cube;
-    };
-    std::vector<Rotation> rotations;
-    // Depth-first along the near lists from each cube a, the smallest of its cycle (each cycle
-    // once); `chain` the cubes so far, `gain` the L1 travel saved by its links so far.
-    std::vector<int> chain;
-    auto extend = [&](auto&& self, int gain) -> void {
-        const int a = chain.front(), last = chain.back();
-        const std::size_t ulast = static_cast<std::size_t>(last);
-        for (int next : near[ulast]) {
-            if (next < a || (next != a && std::find(chain.begin(), chain.end(), next) != chain.end())) continue;
-            const int link = gain + travel(last, end[ulast]) - travel(last, end[static_cast<std::size_t>(next)]);
-            if (next == a) {
-                if (chain.size() >= 3 && link + slack > 0) rotations.push_back({link, chain});
-                continue;
-            }
-            if (chain.size() >= longest) continue;
-            chain.push_back(next);
-            self(self, link);
-            chain.pop_back();
-        }
-    };
-    for (int a = 0; a < n && !r.timeUp(); ++a) {
-        chain.assign(1, a);
-        extend(extend, 0);
-    }
-    std::stable_sort(rotations.begin(), rotations.end(),
-                     [](const Rotation& x, const Rotation& y) { return x.gain > y.gain; });
-    bool any = false;
-    const double t0 = watch.cpu();
-    int tried = 0, won = 0;
-    // A cube an earlier rotation moved has another end now: its other rotations' gains are stale.
-    std::vector<char> moved(static_cast<std::size_t>(n), 0);
-    std::vector<int> ends;
-    for (const Rotation& q : rotations) {
-        if (r.timeUp() || !watch.poll(n, before)) break;
-        if (std::any_of(q.cube.begin(), q.cube.end(), [&](int s) { return moved[static_cast<std::size_t>(s)]; }))
-            continue;
-        ends.clear();
-        for (std::size_t m = 0; m < q.cube.size(); ++m)
-            ends.push_back(end[static_cast<std::size_t>(q.cube[(m + 1) % q.cube.size()])]);
-        ++tried;
-        if (r.reassign(q.cube, ends)) {
-            ++won;
-            improved();
-            any = true;
-            for (int s : q.cube) moved[static_cast<std::size_t>(s)] = 1;
-        }
-    }
-    if (std::getenv("EVMC_TRACE_ROT"))
-        std::fprintf(stderr, "rotate: %zu candidates, %d tried, %d won, %.2f s, plan %zu\n", rotations.size(), tried,
-                     won, watch.cpu() - t0, r.steps().size());
-    return any;
-}
-
-} // namespace
+} // namespace reroute
 
 int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed)
 {
     const std::size_t before = steps.size();
     const int n = static_cast<int>(p.cell_of.size());
-    Rerouter r(p, watch, deadline_cpu_s, steps);
+    reroute::Rerouter r(p, watch, deadline_cpu_s, steps);
     std::mt19937 rng(seed);
     auto l1 = [&](int from, int to) {
         const Vec3i d = p.grid.cell(to) - p.grid.cell(from);
@@ -763,7 +420,8 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             for (std::size_t span = k; span >= 1 && !done && !r.timeUp(); --span)
                 for (std::size_t i = 0; i + span <= k && !done; ++i) done = r.shortcut(s, i, i + span);
             for (std::size_t span = k; span >= 2 && !done && !r.timeUp(); --span)
-                for (std::size_t i = 0; i + span <= k && !done; ++i) done = r.repark(s, i, i + span, kWaitCells);
+                for (std::size_t i = 0; i + span <= k && !done; ++i)
+                    done = r.repark(s, i, i + span, reroute::kWaitCells);
             if (done) improved();
             any = any || done;
         }
@@ -786,7 +444,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 if (p.type_of[a] != p.type_of[b]) continue;
                 const int was = l1(p.cell_of[a], end[ua]) + l1(p.cell_of[b], end[ub]);
                 const int now = l1(p.cell_of[a], end[ub]) + l1(p.cell_of[b], end[ua]);
-                if (now <= was + kSwapSlack) pairs.push_back({was - now, a, b});
+                if (now <= was + reroute::kSwapSlack) pairs.push_back({was - now, a, b});
             }
             if (pairs.size() > 2 * kMaxPairs) {
                 std::nth_element(pairs.begin(), pairs.begin() + kMaxPairs, pairs.end(), byGain);
@@ -804,7 +462,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
         // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end
         // cells (a to b's, b to c's, c to a's), which no swap of two reaches when each swap alone
         // makes the plan dearer.
-        if (!any && !r.timeUp()) any = rotate(r, p, l1, watch, static_cast<int>(before), improved);
+        if (!any && !r.timeUp()) any = reroute::rotateEnds(r, p, watch, static_cast<int>(before), improved);
     }
     // The passes accept a lower cost (maneuvers, then traversals), which may in rare cases mean
     // more maneuvers: the plan is kept only if it is not longer.

@@ -1,0 +1,174 @@
+// The journeys pass's working state (planner_reroute.cpp, planner_rotate.cpp; docs/planner.md):
+// a complete plan as trips between rest cells, some cubes' journeys taken out of it and put back
+// in as new trips where the whole plan gets cheapest.
+#pragma once
+
+#include "planner_problem.h"
+#include "planner_step_check.h"
+#include "planner_trips.h"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <vector>
+
+namespace evmc::core::planner_detail::reroute {
+
+using Cost = long long;
+// No way: far above any plan's cost, and a sum of one per trip stays far below the type's limit.
+constexpr Cost kNone = Cost{1} << 40;
+constexpr Cost kHuge = Cost{1} << 60;
+
+inline int stepCost(const Step& s) { return kMoveCost + (s.traversal ? kTraversalCost : 0); }
+
+// The points a cube's new trip is tried at, at most this many (spread evenly over the plan).
+constexpr std::size_t kMaxPoints = 64;
+// The cells a journey re-planned in two trips may wait on: the nearest this many to where it ends.
+constexpr std::size_t kWaitCells = 8;
+// Swaps are tried for pairs whose L1 travel grows by at most this (more costs time that restarts
+// use better: ISS at 20 s, seeds 1-4, 525 commands on average with 6).
+constexpr int kSwapSlack = 2;
+// The most cubes whose journeys are taken out at once (re-assigned along a cycle).
+constexpr std::size_t kMaxTaken = 4;
+// Rotations of three cubes' end cells are looked for among the cubes whose end cells are nearest.
+constexpr std::size_t kNearEnds = 10;
+
+struct Trip {
+    int slot = -1;
+    std::vector<Step> steps;
+    int from() const { return steps.front().from; }
+    int to() const { return steps.back().to; }
+    Cost cost() const
+    {
+        Cost c = 0;
+        for (const Step& s : steps) c += stepCost(s);
+        return c;
+    }
+};
+
+// A cube taken out of the plan, standing on a cell.
+struct Stand {
+    int slot = -1;
+    int cell = -1;
+};
+
+// The other trips with the taken-out cubes standing somewhere: each trip's cost and, when its own
+// moves do not hold there, the trip that replaces it.
+struct Phase {
+    std::vector<Cost> cost;
+    std::vector<std::vector<Step>> repaired; // empty: the trip's own moves
+    std::vector<Cost> prefix;                // prefix[t]: the trips before t
+    Cost suffix(std::size_t t) const { return prefix.back() - prefix[t]; }
+};
+
+// A new trip at point t (before the other trips' trip t).
+struct Insertion {
+    Cost cost = kNone;
+    std::vector<Step> trip;
+};
+
+// A trip to put in: its ends and where the cubes taken out stand meanwhile (it among them).
+struct Leg {
+    int from = -1, to = -1;
+    std::vector<Stand> stands;
+};
+
+// Two trips put in, at points t1 <= t2.
+struct Choice {
+    std::size_t t1 = 0, t2 = 0;
+    Insertion first, second;
+};
+
+class Rerouter {
+public:
+    Rerouter(const Problem& base, Watch& watch, double deadline, const std::vector<Step>& steps)
+        : base_(base), watch_(watch), deadline_(deadline), check_(base.grid), scratch_(base)
+    {
+        for (const Step& s : steps) {
+            if (plan_.empty() || plan_.back().slot != s.slot) plan_.push_back({s.slot, {}});
+            plan_.back().steps.push_back(s);
+        }
+        for (const Trip& t : plan_) cost_ += t.cost();
+    }
+
+    bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
+    std::vector<Step> steps() const;
+    std::size_t trips() const { return plan_.size(); }
+
+    std::size_t tripsOf(int a) const;
+    int endOf(int a) const;
+    // Cube a's trips i to j - 1 replaced by one trip from where the first starts to where the
+    // last ends, put in where the plan gets cheapest between a's trips i - 1 and j. True when it
+    // got cheaper (maneuvers, then traversals).
+    bool shortcut(int a, std::size_t i, std::size_t j);
+    // Cubes a and b (of one type) exchange their end cells, each in one trip from its start. True
+    // when the plan got cheaper.
+    bool swap(int a, int b);
+    // Cubes `cubes` (2 to kMaxTaken, of one type) end on `ends` (their end cells in another
+    // order), each in one trip from its start, in the order and at the points where the plan gets
+    // cheapest. True when the plan got cheaper.
+    bool reassign(const std::vector<int>& cubes, const std::vector<int>& ends);
+    // Cube a's trips i to j - 1 replaced by two, by way of one of the `cells` empty cells off the
+    // target nearest to where the last ends. True when the plan got cheaper.
+    bool repark(int a, std::size_t i, std::size_t j, std::size_t cells);
+
+private:
+    // The plan without a's trips i to j - 1 and without the trips of `whole` (at most
+    // kMaxTaken - 1 cubes); the window of points where the new trips may go (lo_, hi_) and the
+    // cells a stands on at its ends.
+    void split(int a, std::size_t i, std::size_t j, const std::vector<int>& whole, int& restBefore, int& restAfter);
+    // The scratch problem at the plan's start.
+    void reset();
+    // Takes the cubes of `stands` off the grid (where they are as the plan's moves left them).
+    void unplace(const std::vector<Stand>& stands);
+    // Stands the cubes of `stands` on their cells when those are free; false otherwise.
+    bool place(const std::vector<Stand>& stands);
+    void lift(const std::vector<Stand>& stands);
+    // Moves a trip's cube from its first cell to its last (the configuration between trips).
+    void jump(const Trip& t);
+    // The shortest trip of the cube at `from` to `to` in the scratch configuration, no dearer
+    // than maxCost, when it may leave.
+    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost);
+    // The other trips' costs with the cubes of `stands` standing on their cells within the window.
+    Phase phase(const std::vector<Stand>& stands);
+    // The trips from `from` to `to` at every point, the cubes of `stands` (the one travelling at
+    // `from` among them) where they stand; limit[t] caps the cost at point t (below 0: skip).
+    std::vector<Insertion> insertions(int from, int to, const std::vector<Stand>& stands,
+                                      const std::vector<Cost>& limit);
+    // The cheapest two trips, `first` at t1 and `second` at t2 >= t1 within the window, the
+    // others' costs from `before` until t1, `between` until t2 and `after` from there; when
+    // cheaper than bestCost, lowers it and sets `choice`.
+    bool twoTrips(const Phase& before, const Leg& first, const Phase& between, const Leg& second, const Phase& after,
+                  Cost& bestCost, Choice& choice);
+    void assemble(const Phase& before, std::size_t t1, const Insertion& first, const Phase* between, std::size_t t2,
+                  const Insertion* second, const Phase& after);
+    // The plan becomes `next` (trips of one cube that now follow each other joined).
+    void commit(std::vector<Trip>& next);
+    Cost bound(int from, int to) const
+    {
+        const Vec3i d = base_.grid.cell(to) - base_.grid.cell(from);
+        const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
+        return Cost{std::max({ax, ay, az, (ax + ay + az + 1) / 2})} * kMoveCost;
+    }
+
+    const Problem& base_;
+    Watch& watch_;
+    double deadline_;
+    StepCheck check_;
+    TripSearch search_;
+    Problem scratch_;
+    std::vector<Trip> plan_, others_;
+    // The cells the cubes taken out (wasSlot_, -1: none) stood on at each of the other trips in the
+    // plan as it is: a trip whose taken-out cubes stand there sees the configuration it was planned in.
+    std::vector<std::array<int, kMaxTaken>> was_;
+    std::array<int, kMaxTaken> wasSlot_{};
+    std::size_t lo_ = 0, hi_ = 0;
+    Cost cost_ = 0;
+};
+
+// Rotations of the end cells of three or four cubes of a type along cycles, tried where no one
+// cube and no pair gets cheaper (planner_rotate.cpp); improved() after each. True when one made
+// the plan cheaper.
+bool rotateEnds(Rerouter& r, const Problem& p, Watch& watch, int before, const std::function<void()>& improved);
+
+} // namespace evmc::core::planner_detail::reroute
