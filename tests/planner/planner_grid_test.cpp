@@ -379,7 +379,7 @@ TEST(RerouteTrips, ThreeCubesThatRotatePlacesStayWhereTheyAre)
     // two must leave its cell before the other arrives there; with a and c swapped, c still
     // goes to b's cell while b steps away and back.
     std::mt19937 rng(53);
-    int cases = 0, emptied = 0;
+    int cases = 0;
     for (int trial = 0; trial < 400 && cases < 16; ++trial) {
         const Lattice start = test::randomShape(12, rng);
         const Problem p = problemOf(start);
@@ -414,11 +414,11 @@ TEST(RerouteTrips, ThreeCubesThatRotatePlacesStayWhereTheyAre)
         const int dropped = rerouteTrips(p, shorter, watch.cpu() + 10.0, watch, 1);
         EXPECT_EQ(dropped, static_cast<int>(steps.size() - shorter.size()));
         ASSERT_TRUE(replayed(start, requestsOf(p, shorter)).has_value()) << "trial " << trial;
-        emptied += shorter.empty();
-        std::printf("trial %d: %zu of %zu left\n", trial, shorter.size(), steps.size());
+        EXPECT_TRUE(shorter.empty()) << "trial " << trial << ": " << shorter.size() << " of " << steps.size()
+                                     << " maneuvers left";
     }
-    EXPECT_GE(cases, 5);
-    EXPECT_EQ(emptied, cases);
+    // Without rotations, 5 of these 16 plans kept 5 or 6 maneuvers.
+    EXPECT_GE(cases, 12);
 }
 
 TEST(RerouteTrips, ShortensConstructivePlansAndTheyStillReplay)

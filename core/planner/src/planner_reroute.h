@@ -30,7 +30,8 @@ constexpr std::size_t kWaitCells = 8;
 constexpr int kSwapSlack = 2;
 // The most cubes whose journeys are taken out at once (re-assigned along a cycle).
 constexpr std::size_t kMaxTaken = 4;
-// Rotations of three cubes' end cells are looked for among the cubes whose end cells are nearest.
+// Rotations of end cells are looked for among the cubes whose end cells are nearest (this many
+// per cube; ISS at 60 s: about 1,000-2,000 cycles of three or four with L1 falling).
 constexpr std::size_t kNearEnds = 10;
 
 struct Trip {

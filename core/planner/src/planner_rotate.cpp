@@ -9,13 +9,7 @@
 // plan per subset).
 #include "planner_reroute.h"
 
-#include <cstdio>
-
 namespace evmc::core::planner_detail::reroute {
-
-// The cycles: cube[0] goes to cube[1]'s end, cube[1] to cube[2]'s, ..., the last to cube[0]'s;
-// those whose L1 travel falls most are tried first. The candidates for the cube after a (a goes
-// to its end) are the kNearEnds cubes of a's type whose end cells are nearest to a's start.
 
 bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& ends)
 {
@@ -122,6 +116,9 @@ bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& e
     return true;
 }
 
+// The cycles: cube[0] goes to cube[1]'s end, cube[1] to cube[2]'s, ..., the last to cube[0]'s;
+// those whose L1 travel falls most are tried first. The candidates for the cube after a (a goes
+// to its end) are the kNearEnds cubes of a's type whose end cells are nearest to a's start.
 bool rotateEnds(Rerouter& r, const Problem& p, Watch& watch, int before, const std::function<void()>& improved)
 {
     const int n = static_cast<int>(p.cell_of.size());
@@ -131,18 +128,13 @@ bool rotateEnds(Rerouter& r, const Problem& p, Watch& watch, int before, const s
         const Vec3i d = p.grid.cell(cell) - p.grid.cell(p.cell_of[s]);
         return std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
     };
-    const std::size_t nearEnds =
-        std::getenv("EVMC_NEAR") ? std::size_t(std::atoi(std::getenv("EVMC_NEAR"))) : kNearEnds;
-    const std::size_t longest =
-        std::getenv("EVMC_LONGEST") ? std::size_t(std::atoi(std::getenv("EVMC_LONGEST"))) : kMaxTaken;
-    const int slack = std::getenv("EVMC_RSLACK") ? std::atoi(std::getenv("EVMC_RSLACK")) : 0;
     std::vector<std::vector<int>> near(static_cast<std::size_t>(n));
     for (int a = 0; a < n && !r.timeUp(); ++a) {
         std::vector<std::pair<int, int>> byDistance;
         for (int b = 0; b < n; ++b)
             if (b != a && p.type_of[b] == p.type_of[a])
                 byDistance.push_back({travel(a, end[static_cast<std::size_t>(b)]), b});
-        const std::size_t keep = std::min(nearEnds, byDistance.size());
+        const std::size_t keep = std::min(kNearEnds, byDistance.size());
         std::partial_sort(byDistance.begin(), byDistance.begin() + static_cast<std::ptrdiff_t>(keep), byDistance.end());
         for (std::size_t q = 0; q < keep; ++q) near[static_cast<std::size_t>(a)].push_back(byDistance[q].second);
     }
@@ -161,10 +153,10 @@ bool rotateEnds(Rerouter& r, const Problem& p, Watch& watch, int before, const s
             if (next < a || (next != a && std::find(chain.begin(), chain.end(), next) != chain.end())) continue;
             const int link = gain + travel(last, end[ulast]) - travel(last, end[static_cast<std::size_t>(next)]);
             if (next == a) {
-                if (chain.size() >= 3 && link + slack > 0) rotations.push_back({link, chain});
+                if (chain.size() >= 3 && link > 0) rotations.push_back({link, chain});
                 continue;
             }
-            if (chain.size() >= longest) continue;
+            if (chain.size() >= kMaxTaken) continue;
             chain.push_back(next);
             self(self, link);
             chain.pop_back();
@@ -177,8 +169,6 @@ bool rotateEnds(Rerouter& r, const Problem& p, Watch& watch, int before, const s
     std::stable_sort(rotations.begin(), rotations.end(),
                      [](const Rotation& x, const Rotation& y) { return x.gain > y.gain; });
     bool any = false;
-    const double t0 = watch.cpu();
-    int tried = 0, won = 0;
     // A cube an earlier rotation moved has another end now: its other rotations' gains are stale.
     std::vector<char> moved(static_cast<std::size_t>(n), 0);
     std::vector<int> ends;
@@ -189,17 +179,12 @@ bool rotateEnds(Rerouter& r, const Problem& p, Watch& watch, int before, const s
         ends.clear();
         for (std::size_t m = 0; m < q.cube.size(); ++m)
             ends.push_back(end[static_cast<std::size_t>(q.cube[(m + 1) % q.cube.size()])]);
-        ++tried;
         if (r.reassign(q.cube, ends)) {
-            ++won;
             improved();
             any = true;
             for (int s : q.cube) moved[static_cast<std::size_t>(s)] = 1;
         }
     }
-    if (std::getenv("EVMC_TRACE_ROT"))
-        std::fprintf(stderr, "rotate: %zu candidates, %d tried, %d won, %.2f s, plan %zu\n", rotations.size(), tried,
-                     won, watch.cpu() - t0, r.steps().size());
     return any;
 }
 
