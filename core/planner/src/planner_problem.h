@@ -109,7 +109,8 @@ int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cp
 
 // Shortens `steps`, a complete legal plan for `p` (left unchanged), by taking every move of a cube
 // out and making its whole journey in one trip where that is cheapest and every other move still
-// holds, and by letting two cubes of a type swap their end cells the same way (planner_reroute.cpp).
+// holds, by letting two cubes of a type swap their end cells the same way (planner_reroute.cpp),
+// and three or four rotate them along a cycle (planner_rotate.cpp).
 // Until `deadline_cpu_s` or nothing more is found; returns how many maneuvers went.
 int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed);
 

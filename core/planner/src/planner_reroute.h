@@ -28,7 +28,8 @@ constexpr std::size_t kWaitCells = 8;
 // Swaps are tried for pairs whose L1 travel grows by at most this (more costs time that restarts
 // use better: ISS at 20 s, seeds 1-4, 525 commands on average with 6).
 constexpr int kSwapSlack = 2;
-// The most cubes whose journeys are taken out at once (re-assigned along a cycle).
+// The most cubes whose journeys are taken out at once (re-assigned along a cycle; four rather
+// than three: ISS at 60 s, seeds 1-3, 413 commands on average against 416, one run each).
 constexpr std::size_t kMaxTaken = 4;
 // Rotations of end cells are looked for among the cubes whose end cells are nearest (this many
 // per cube; ISS at 60 s: about 1,000-2,000 cycles of three or four with L1 falling).
