@@ -4,7 +4,8 @@
 // fills which cell is decided one cell at a time. Here every move of one cube is taken out of the
 // plan and the cube makes its whole journey, from where it starts to where it ends, in one
 // shortest trip, put in between two other trips where the whole plan gets cheapest. Two cubes of
-// a type can swap their end cells the same way, each in one trip, in either order.
+// a type can swap their end cells the same way, each in one trip, in either order, and three or
+// four can rotate them along a cycle (planner_rotate.cpp).
 //
 // A plan is a sequence of trips (runs of one cube's moves) between rest cells. Taking a cube's
 // moves out changes where that cube stands, nothing else: the configuration between two trips is
@@ -14,160 +15,14 @@
 // trip whose way the cube now blocks needs; none when the cube stands in its way for good), and
 // the cost of putting the new trip in at point t is a prefix of the first costs, the trip at t and
 // a suffix of the second: every point is scored exactly with two passes over the plan.
-#include "planner_problem.h"
-#include "planner_step_check.h"
-#include "planner_trips.h"
+#include "planner_reroute.h"
 
-#include <algorithm>
-#include <array>
 #include <climits>
-#include <cstdlib>
 #include <string>
 
 namespace evmc::core::planner_detail {
 
-namespace {
-
-using Cost = long long;
-// No way: far above any plan's cost, and a sum of one per trip stays far below the type's limit.
-constexpr Cost kNone = Cost{1} << 40;
-constexpr Cost kHuge = Cost{1} << 60;
-
-int stepCost(const Step& s) { return kMoveCost + (s.traversal ? kTraversalCost : 0); }
-
-// The points a cube's new trip is tried at, at most this many (spread evenly over the plan).
-constexpr std::size_t kMaxPoints = 64;
-// The cells a journey re-planned in two trips may wait on: the nearest this many to where it ends.
-constexpr std::size_t kWaitCells = 8;
-// Swaps are tried for pairs whose L1 travel grows by at most this (more costs time that restarts
-// use better: ISS at 20 s, seeds 1-4, 525 commands on average with 6).
-constexpr int kSwapSlack = 2;
-
-struct Trip {
-    int slot = -1;
-    std::vector<Step> steps;
-    int from() const { return steps.front().from; }
-    int to() const { return steps.back().to; }
-    Cost cost() const
-    {
-        Cost c = 0;
-        for (const Step& s : steps) c += stepCost(s);
-        return c;
-    }
-};
-
-// A cube taken out of the plan, standing on a cell.
-struct Stand {
-    int slot = -1;
-    int cell = -1;
-};
-
-// The other trips with the taken-out cubes standing somewhere: each trip's cost and, when its own
-// moves do not hold there, the trip that replaces it.
-struct Phase {
-    std::vector<Cost> cost;
-    std::vector<std::vector<Step>> repaired; // empty: the trip's own moves
-    std::vector<Cost> prefix;                // prefix[t]: the trips before t
-    Cost suffix(std::size_t t) const { return prefix.back() - prefix[t]; }
-};
-
-// A new trip at point t (before the other trips' trip t).
-struct Insertion {
-    Cost cost = kNone;
-    std::vector<Step> trip;
-};
-
-// A trip to put in: its ends and where the cubes taken out stand meanwhile (it among them).
-struct Leg {
-    int from = -1, to = -1;
-    std::vector<Stand> stands;
-};
-
-// Two trips put in, at points t1 <= t2.
-struct Choice {
-    std::size_t t1 = 0, t2 = 0;
-    Insertion first, second;
-};
-
-class Rerouter {
-public:
-    Rerouter(const Problem& base, Watch& watch, double deadline, const std::vector<Step>& steps)
-        : base_(base), watch_(watch), deadline_(deadline), check_(base.grid), scratch_(base)
-    {
-        for (const Step& s : steps) {
-            if (plan_.empty() || plan_.back().slot != s.slot) plan_.push_back({s.slot, {}});
-            plan_.back().steps.push_back(s);
-        }
-        for (const Trip& t : plan_) cost_ += t.cost();
-    }
-
-    bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
-    std::vector<Step> steps() const;
-    std::size_t trips() const { return plan_.size(); }
-
-    std::size_t tripsOf(int a) const;
-    int endOf(int a) const;
-    // Cube a's trips i to j - 1 replaced by one trip from where the first starts to where the
-    // last ends, put in where the plan gets cheapest between a's trips i - 1 and j. True when it
-    // got cheaper (maneuvers, then traversals).
-    bool shortcut(int a, std::size_t i, std::size_t j);
-    // Cubes a and b (of one type) exchange their end cells, each in one trip from its start. True
-    // when the plan got cheaper.
-    bool swap(int a, int b);
-    // Cube a's trips i to j - 1 replaced by two, by way of one of the `cells` empty cells off the
-    // target nearest to where the last ends. True when the plan got cheaper.
-    bool repark(int a, std::size_t i, std::size_t j, std::size_t cells);
-
-private:
-    // The plan without a's trips i to j - 1 and without b's trips; the window of points where
-    // the new trips may go (lo_, hi_) and the cells a stands on at its ends.
-    void split(int a, std::size_t i, std::size_t j, int b, int& restBefore, int& restAfter);
-    // The scratch problem at the plan's start.
-    void reset();
-    // Takes the cubes of `stands` off the grid (where they are as the plan's moves left them).
-    void unplace(const std::vector<Stand>& stands);
-    // Stands the cubes of `stands` on their cells when those are free; false otherwise.
-    bool place(const std::vector<Stand>& stands);
-    void lift(const std::vector<Stand>& stands);
-    // Moves a trip's cube from its first cell to its last (the configuration between trips).
-    void jump(const Trip& t);
-    // The shortest trip of the cube at `from` to `to` in the scratch configuration, no dearer
-    // than maxCost, when it may leave.
-    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost);
-    // The other trips' costs with the cubes of `stands` standing on their cells within the window.
-    Phase phase(const std::vector<Stand>& stands);
-    // The trips from `from` to `to` at every point, the cubes of `stands` (the one travelling at
-    // `from` among them) where they stand; limit[t] caps the cost at point t (below 0: skip).
-    std::vector<Insertion> insertions(int from, int to, const std::vector<Stand>& stands,
-                                      const std::vector<Cost>& limit);
-    // The cheapest two trips, `first` at t1 and `second` at t2 >= t1 within the window, the
-    // others' costs from `before` until t1, `between` until t2 and `after` from there; when
-    // cheaper than bestCost, lowers it and sets `choice`.
-    bool twoTrips(const Phase& before, const Leg& first, const Phase& between, const Leg& second, const Phase& after,
-                  Cost& bestCost, Choice& choice);
-    void assemble(const Phase& before, std::size_t t1, const Insertion& first, const Phase* between, std::size_t t2,
-                  const Insertion* second, const Phase& after);
-    Cost bound(int from, int to) const
-    {
-        const Vec3i d = base_.grid.cell(to) - base_.grid.cell(from);
-        const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
-        return Cost{std::max({ax, ay, az, (ax + ay + az + 1) / 2})} * kMoveCost;
-    }
-
-    const Problem& base_;
-    Watch& watch_;
-    double deadline_;
-    StepCheck check_;
-    TripSearch search_;
-    Problem scratch_;
-    std::vector<Trip> plan_, others_;
-    // The cells the two cubes taken out (wasSlot_) stood on at each of the other trips in the plan
-    // as it is: a trip whose taken-out cubes stand there sees the configuration it was planned in.
-    std::vector<std::array<int, 2>> was_;
-    std::array<int, 2> wasSlot_{};
-    std::size_t lo_ = 0, hi_ = 0;
-    Cost cost_ = 0;
-};
+namespace reroute {
 
 std::vector<Step> Rerouter::steps() const
 {
@@ -189,25 +44,34 @@ int Rerouter::endOf(int a) const
     return base_.cell_of[a];
 }
 
-void Rerouter::split(int a, std::size_t i, std::size_t j, int b, int& restBefore, int& restAfter)
+void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>& whole, int& restBefore,
+                     int& restAfter)
 {
     others_.clear();
     restBefore = restAfter = base_.cell_of[a];
     lo_ = 0;
     hi_ = std::string::npos;
     std::size_t k = 0; // a's trips seen
-    // Where a and b stand in the plan as it is, at each of the other trips.
-    int atA = base_.cell_of[a], atB = b >= 0 ? base_.cell_of[b] : -1;
+    // Where the cubes taken out stand in the plan as it is, at each of the other trips.
+    std::array<int, kMaxTaken> at{}, never{};
+    at.fill(-1);
+    never.fill(-1);
+    wasSlot_.fill(-1);
+    wasSlot_[0] = a;
+    at[0] = base_.cell_of[a];
+    for (std::size_t m = 0; m < whole.size() && m + 1 < kMaxTaken; ++m) {
+        wasSlot_[m + 1] = whole[m];
+        at[m + 1] = base_.cell_of[whole[m]];
+    }
     was_.clear();
-    wasSlot_ = {a, b};
     for (const Trip& t : plan_) {
-        if (t.slot == b) {
-            atB = t.to();
+        const auto w = std::find(wasSlot_.begin() + 1, wasSlot_.end(), t.slot) - wasSlot_.begin();
+        if (w < static_cast<std::ptrdiff_t>(kMaxTaken)) {
+            at[static_cast<std::size_t>(w)] = t.to();
             continue;
         }
-        if (t.slot != a) was_.push_back({atA, atB});
         if (t.slot == a) {
-            atA = t.to();
+            at[0] = t.to();
             if (k < i) restBefore = t.to();
             if (k < j) restAfter = t.to();
             if (k == j) hi_ = others_.size();
@@ -216,10 +80,11 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, int b, int& restBefore
                 continue;
             }
             others_.push_back(t);
-            was_.push_back({-1, -1}); // a's own trip: never as it was (a stands elsewhere or moves)
+            was_.push_back(never); // a's own trip: never as it was (a stands elsewhere or moves)
             if (++k == i) lo_ = others_.size();
             continue;
         }
+        was_.push_back(at);
         others_.push_back(t);
     }
     if (hi_ == std::string::npos) hi_ = others_.size();
@@ -288,7 +153,11 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
         }
         if (j == lo_) unplace(stands);
         bool same = true;
-        for (const Stand& st : stands) same = same && was_[j][st.slot == wasSlot_[0] ? 0 : 1] == st.cell;
+        for (const Stand& st : stands) {
+            const auto w = std::find(wasSlot_.begin(), wasSlot_.end(), st.slot) - wasSlot_.begin();
+            same =
+                same && w < static_cast<std::ptrdiff_t>(kMaxTaken) && was_[j][static_cast<std::size_t>(w)] == st.cell;
+        }
         if (same) {
             ph.cost[j] = t.cost();
             jump(t);
@@ -369,6 +238,11 @@ void Rerouter::assemble(const Phase& before, std::size_t t1, const Insertion& fi
         t2 = t1;
     }
     add(after, t2, others_.size());
+    commit(next);
+}
+
+void Rerouter::commit(std::vector<Trip>& next)
+{
     // Trips of one cube that now follow each other are one trip.
     plan_.clear();
     cost_ = 0;
@@ -384,7 +258,7 @@ void Rerouter::assemble(const Phase& before, std::size_t t1, const Insertion& fi
 bool Rerouter::shortcut(int a, std::size_t i, std::size_t j)
 {
     int from = -1, to = -1;
-    split(a, i, j, -1, from, to);
+    split(a, i, j, {}, from, to);
     const std::size_t n = others_.size();
     const Phase before = phase({{a, from}});
     const Phase after = phase({{a, to}});
@@ -462,7 +336,7 @@ bool Rerouter::swap(int a, int b)
 {
     const int endA = endOf(b), endB = endOf(a);
     int startA = -1, unused = -1;
-    split(a, 0, tripsOf(a), b, startA, unused);
+    split(a, 0, tripsOf(a), {b}, startA, unused);
     const int startB = base_.cell_of[b];
     const Phase none = phase({{a, startA}, {b, startB}});
     const Phase both = phase({{a, endA}, {b, endB}});
@@ -487,7 +361,7 @@ bool Rerouter::swap(int a, int b)
 bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
 {
     int from = -1, to = -1;
-    split(a, i, j, -1, from, to);
+    split(a, i, j, {}, from, to);
     if (from == to) return false;
     // Cells to wait on: the empty cells off the target nearest to where the cube goes, in the
     // configuration where its journey's last trip started.
@@ -518,13 +392,13 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
     return true;
 }
 
-} // namespace
+} // namespace reroute
 
 int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed)
 {
     const std::size_t before = steps.size();
     const int n = static_cast<int>(p.cell_of.size());
-    Rerouter r(p, watch, deadline_cpu_s, steps);
+    reroute::Rerouter r(p, watch, deadline_cpu_s, steps);
     std::mt19937 rng(seed);
     auto l1 = [&](int from, int to) {
         const Vec3i d = p.grid.cell(to) - p.grid.cell(from);
@@ -546,7 +420,8 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             for (std::size_t span = k; span >= 1 && !done && !r.timeUp(); --span)
                 for (std::size_t i = 0; i + span <= k && !done; ++i) done = r.shortcut(s, i, i + span);
             for (std::size_t span = k; span >= 2 && !done && !r.timeUp(); --span)
-                for (std::size_t i = 0; i + span <= k && !done; ++i) done = r.repark(s, i, i + span, kWaitCells);
+                for (std::size_t i = 0; i + span <= k && !done; ++i)
+                    done = r.repark(s, i, i + span, reroute::kWaitCells);
             if (done) improved();
             any = any || done;
         }
@@ -569,7 +444,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 if (p.type_of[a] != p.type_of[b]) continue;
                 const int was = l1(p.cell_of[a], end[ua]) + l1(p.cell_of[b], end[ub]);
                 const int now = l1(p.cell_of[a], end[ub]) + l1(p.cell_of[b], end[ua]);
-                if (now <= was + kSwapSlack) pairs.push_back({was - now, a, b});
+                if (now <= was + reroute::kSwapSlack) pairs.push_back({was - now, a, b});
             }
             if (pairs.size() > 2 * kMaxPairs) {
                 std::nth_element(pairs.begin(), pairs.begin() + kMaxPairs, pairs.end(), byGain);
@@ -584,6 +459,10 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 any = true;
             }
         }
+        // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end
+        // cells (a to b's, b to c's, c to a's), which no swap of two reaches when each swap alone
+        // makes the plan dearer.
+        if (!any && !r.timeUp()) any = reroute::rotateEnds(r, p, watch, static_cast<int>(before), improved);
     }
     // The passes accept a lower cost (maneuvers, then traversals), which may in rare cases mean
     // more maneuvers: the plan is kept only if it is not longer.
