@@ -69,13 +69,16 @@ void BM_Random(benchmark::State& state)
     // Ten random pairs per size, placed where they stand (both grown from the origin); pair k of
     // size n from seed 1000 n + k, each printed (placed, maneuvers against the lower bound,
     // processor and wall time), so a failing seed can be planned again on its own.
-    // EVMC_RANDOM_PAIRS=K runs the first K pairs only (10,000-cube pairs take up to 10 minutes each).
+    // EVMC_RANDOM_PAIRS=K runs K pairs only (10,000-cube pairs take up to 10 minutes each), from
+    // pair EVMC_RANDOM_FIRST on (0 unless set), so one failing pair can be planned on its own.
     const int n = static_cast<int>(state.range(0));
+    const char* firstEnv = std::getenv("EVMC_RANDOM_FIRST");
+    const int firstPair = firstEnv ? std::clamp(std::atoi(firstEnv), 0, 9) : 0;
     const char* pairsEnv = std::getenv("EVMC_RANDOM_PAIRS");
-    const int pairCount = pairsEnv ? std::clamp(std::atoi(pairsEnv), 1, 10) : 10;
+    const int pairCount = pairsEnv ? std::clamp(std::atoi(pairsEnv), 1, 10 - firstPair) : 10 - firstPair;
     std::vector<std::pair<Lattice, Lattice>> pairs;
     for (int k = 0; k < pairCount; ++k) {
-        std::mt19937 rng(static_cast<unsigned>(1000 * n + k));
+        std::mt19937 rng(static_cast<unsigned>(1000 * n + firstPair + k));
         Lattice a = randomShape(n, rng);
         pairs.emplace_back(std::move(a), randomShape(n, rng));
     }
@@ -93,8 +96,8 @@ void BM_Random(benchmark::State& state)
             const long long bound = maneuverLowerBound(a, r.placed_target, false);
             std::printf("n=%d seed=%d: %s, %d of %d placed, %zu maneuvers (lower bound %lld), first complete plan "
                         "%d at %.1f s, %.1f s processor time, %.1f s wall clock\n",
-                        n, 1000 * n + k, planStatusName(r.status), r.matched, r.total, r.steps.size(), bound,
-                        r.first_plan, r.first_plan_s, r.processor_s, r.elapsed_s);
+                        n, 1000 * n + firstPair + k, planStatusName(r.status), r.matched, r.total, r.steps.size(),
+                        bound, r.first_plan, r.first_plan_s, r.processor_s, r.elapsed_s);
             if (!r.reached() && *r.message.text) std::printf("  %s\n", r.message.format().c_str());
             std::fflush(stdout);
             cpu += r.processor_s;

@@ -229,6 +229,43 @@ Problem problemFor(const Lattice& start, const Lattice& shape)
     return p;
 }
 
+TEST(Constructive, ACubeWalledInByTheCubesInPlaceIsDugOut)
+{
+    // A solid block whose target leaves one inner cell out, and a start that has a cube there but
+    // none on one corner: every other cube is in place, and the only one still to place cannot
+    // move. Random 1,000-cube pairs ended like this (their last cubes off the target were start
+    // cubes inside the part built round them). One attempt, in each build order, digs it out and
+    // completes; before session 7 none did (the plan came from later attempts, if at all).
+    for (int side : {3, 4, 5}) {
+        Lattice start, shape;
+        for (int z = 0; z < side; ++z)
+            for (int y = 0; y < side; ++y)
+                for (int x = 0; x < side; ++x) {
+                    const Vec3i c{x, y, z};
+                    if (c != Vec3i{1, 1, 1}) shape.add({static_cast<int>(shape.size()) + 1, c, {}, 0});
+                    if (c != Vec3i{side - 1, side - 1, side - 1})
+                        start.add({static_cast<int>(start.size()) + 1, c, {}, 0});
+                }
+        for (int order : {0, 7}) {
+            Problem p = problemFor(start, shape);
+            PlanOptions o;
+            Watch watch(o, static_cast<int>(start.size()));
+            std::vector<Step> steps;
+            bool capped = false;
+            ConstructiveSettings settings;
+            settings.order = order;
+            ASSERT_TRUE(constructive(p, settings, watch, steps, capped));
+            EXPECT_EQ(p.countMatched(), static_cast<int>(start.size())) << "side " << side << ", order " << order;
+            // Replayed from the start by the grid's move rules, one cube at a time.
+            Problem q = problemFor(start, shape);
+            for (const Step& st : steps) {
+                ASSERT_EQ(q.grid.legal(st.from, st.move), st.to) << "side " << side << ", order " << order;
+                q.move(st);
+            }
+        }
+    }
+}
+
 TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)
 {
     // A line of 12 cubes onto a 2 x 6 slab over its first half: the cubes on the slab's first

@@ -194,6 +194,7 @@ struct Solver {
         const int total = static_cast<int>(base.cell_of.size());
         if (until_cpu < 0) until_cpu = options.time_s;
         const Problem backward = reversed(base);
+        const int startMatched = base.countMatched();
         const int weights[] = {2, 1, 3, 0, 4};
         Attempt best;
         int bestBridged = -1;   // the backward attempt a bridge was last tried from (cubes placed)
@@ -227,7 +228,10 @@ struct Solver {
             at.capped = capped;
             at.matched = p.countMatched();
             bool usable = !back;
-            if (!back && at.matched < total && level < kMaxBridges && at.matched > bestContinued && !at.capped) {
+            // Only from where the attempt got further than it started: from where it started, the
+            // continuation's first attempt is this one again.
+            if (!back && at.matched < total && level < kMaxBridges && at.matched > bestContinued &&
+                at.matched > startMatched && !at.capped) {
                 // Stuck forwards: plan on from there, the same way (other orders, backwards, bridges
                 // from where that ends); the constructive method meets other trouble from there.
                 bestContinued = at.matched;

@@ -314,12 +314,20 @@ bool Constructive::run()
 {
     const int n = static_cast<int>(p_.cell_of.size());
     std::vector<Step> best;
-    int perturbations = 0, searches = 0, loosenings = 0, trenches = 0;
+    int perturbations = 0, searches = 0, loosenings = 0, trenches = 0, pockets = 0;
     // Excavating, parking and shaking do not fill cells, and may undo each other: give up after
-    // this many rounds without a new best.
+    // this many rounds without progress. Progress is a new best since the last destroy and repair,
+    // not since the start: a loosening takes out tens or hundreds of cubes, and the rebuild after
+    // it must not count as stalling while it is still below the attempt's best (it did: a
+    // 1,000-cube pair's rebuild got 110 rounds, and the next, wider loosening then took out the
+    // holes that left as well, 893 to 212 placed).
     const int patience = std::min(n / 2 + 20, 60 + n / 20);
-    int bestMatched = -1, stalled = 0;
+    int bestMatched = -1, stalled = 0, progress = -1;
     std::size_t bestLength = 0;
+    auto repaired = [&] {
+        progress = p_.countMatched();
+        stalled = 0;
+    };
     for (;;) {
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
@@ -328,14 +336,21 @@ bool Constructive::run()
         if (matched > bestMatched) {
             bestMatched = matched;
             bestLength = out_.size();
+        }
+        if (matched > progress) {
+            progress = matched;
             stalled = 0;
         } else if (++stalled > patience) {
+            if (pockets < kPockets && pocket(pockets++)) {
+                repaired();
+                continue;
+            }
             if (trenches < kTrenches && trench(trenches++)) {
-                stalled = 0;
+                repaired();
                 continue;
             }
             if (loosenings < kLoosenings && loosen(++loosenings)) {
-                stalled = 0;
+                repaired();
                 continue;
             }
             break;
@@ -344,7 +359,16 @@ bool Constructive::run()
         // before the build walls it in deeper. Not in very large cases: a random 10,000-cube pair
         // spent its whole budget digging and kept nothing (20 s: 7,872 of 10,000 placed, the
         // start's overlap, with 0 maneuvers; 9,768 placed without digging).
-        if (n <= kDigAtOnceMaxCubes && loosen(1, true)) continue;
+        if (n <= kDigAtOnceMaxCubes && loosen(1, Holes::Cavities)) {
+            repaired();
+            continue;
+        }
+        // The same for cubes off the target that cannot move, once no cube still to place can:
+        // start cubes walled in by the part built round them (loosen()).
+        if (loosen(1, Holes::Trapped)) {
+            repaired();
+            continue;
+        }
         const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
         seal_ = sealingCells(p_.grid, p_.want);
         ++round_;
@@ -357,13 +381,15 @@ bool Constructive::run()
         if (capped_) return true;
         if (searches++ < (n > 200 ? 2 : 8) && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_))
             continue;
+        // A small pocket nothing reaches: the cubes round it step aside and come back (pocket()).
+        if (pockets < kPockets && pocket(pockets++)) continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
         if (trenches < kTrenches && trench(trenches++)) {
-            stalled = 0;
+            repaired();
             continue;
         }
         if (loosenings < kLoosenings && loosen(++loosenings)) {
-            stalled = 0;
+            repaired();
             continue;
         }
         break;

@@ -7,6 +7,7 @@
 
 #include <functional>
 #include <random>
+#include <unordered_set>
 #include <vector>
 
 namespace evmc::core::planner_detail {
@@ -46,8 +47,16 @@ private:
     template <class OnCube> void arrivals(int cell, OnCube&& onCube);
     bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
     bool perturb(const std::vector<char>& art);
-    bool loosen(int radius, bool sealedOnly = false);
+    // Which cells loosen() opens: every unfilled cell (destroy and repair), only the cavities (no
+    // empty cell joins them to the outside), or the cells of cubes off the target that cannot move
+    // while no cube that is needed can (all that is left to place is walled in).
+    enum class Holes { Unfilled, Cavities, Trapped };
+    bool loosen(int radius, Holes which = Holes::Unfilled);
     bool trench(int which);
+    // The bounded search round the `which`-th pocket (planner_pocket.cpp).
+    bool pocket(int which);
+    static constexpr int kPockets = 16;
+    std::unordered_set<std::uint64_t> failedPockets_; // the surroundings of pockets the search failed on
     static constexpr int kTrenches = 12;
     static constexpr int kLoosenings = 4;
     bool commit(const std::vector<Step>& path);
@@ -63,7 +72,7 @@ private:
     TripSearch trips_; // forward searches from one cube
     std::vector<char> seal_;
     std::vector<int> excavated_; // flat cell -> times a neighbour was moved away to open it
-    std::vector<int> unsealed_;  // flat cell -> times a cavity there was dug open (loosen, sealedOnly)
+    std::vector<int> unsealed_;  // flat cell -> times a cavity or trapped cube there was dug open (loosen)
     static constexpr int kUnseals = 2;
     std::vector<int> tabuUntil_; // flat cell -> not to be filled before this round
     int round_ = 0;

@@ -99,19 +99,40 @@ bool Constructive::trench(int which)
     return false;
 }
 
-bool Constructive::loosen(int radius, bool sealedOnly)
+bool Constructive::loosen(int radius, Holes which)
 {
     // Stuck with a few cells left that no cube reaches (a pocket in a finished part): take the
     // cubes in place around them out of the target again, from the outside in, so the pocket opens
-    // wide and fills anew (destroy and repair). Each call reaches further. sealedOnly: only the
-    // unfilled cells that no empty cell joins to the outside (cavities), each a few times.
+    // wide and fills anew (destroy and repair). Each call reaches further. Cavities: only the
+    // unfilled cells that no empty cell joins to the outside, each a few times. Trapped: the cubes
+    // still to place all stand where they cannot move (random pairs of 1,000 cubes ended with
+    // 5-11 such cubes, start cubes off the target inside the part built round them, while 7-9
+    // cells stayed unfilled elsewhere): they are dug out the same way.
     const Grid& g = p_.grid;
+    const bool sealedOnly = which != Holes::Unfilled;
     const std::vector<char> outside = outsideCells(g);
     std::vector<Vec3i> holes;
-    for (int c = 0; c < g.size(); ++c) {
-        if (p_.want[c] < 0 || (g.occupied(c) && p_.matched(g.at(c)))) continue;
-        if (sealedOnly && (g.occupied(c) || outside[c] || unsealed_[c] >= kUnseals)) continue;
-        holes.push_back(g.cell(c));
+    if (which == Holes::Trapped) {
+        std::vector<char> open(maxType_ + 1, 0), free(maxType_ + 1, 0);
+        for (int c = 0; c < g.size(); ++c)
+            if (p_.want[c] >= 0 && !g.occupied(c)) open[p_.want[c]] = 1;
+        auto canMove = [&](int slot) {
+            for (int m = 0; m < 6; ++m)
+                if (g.legal(p_.cell_of[slot], m) >= 0) return true;
+            return false;
+        };
+        const int n = static_cast<int>(p_.cell_of.size());
+        for (int s = 0; s < n; ++s)
+            if (!p_.matched(s) && open[p_.type_of[s]] && canMove(s)) free[p_.type_of[s]] = 1;
+        for (int s = 0; s < n; ++s)
+            if (!p_.matched(s) && open[p_.type_of[s]] && !free[p_.type_of[s]] && unsealed_[p_.cell_of[s]] < kUnseals)
+                holes.push_back(g.cell(p_.cell_of[s]));
+    } else {
+        for (int c = 0; c < g.size(); ++c) {
+            if (p_.want[c] < 0 || (g.occupied(c) && p_.matched(g.at(c)))) continue;
+            if (sealedOnly && (g.occupied(c) || outside[c] || unsealed_[c] >= kUnseals)) continue;
+            holes.push_back(g.cell(c));
+        }
     }
     if (holes.empty()) return false;
     if (sealedOnly)
@@ -174,6 +195,16 @@ bool Constructive::loosen(int radius, bool sealedOnly)
             any = true;
             break;
         }
+    }
+    // The rebuild follows a fresh peel of the target with the cubes now in place taken last (so
+    // built first): the old order filled the cells taken out before the pocket they were taken
+    // out for and walled it in again (a 1,000-cube pair: the same seven-cell pocket after each of
+    // four loosenings). With it, the first attempt on that pair placed 993 instead of 988.
+    if (moved > 0 && which != Holes::Cavities) {
+        rank_ = peelRanks(p_, true, s_.seed ? &rng_ : nullptr);
+        maxRank_ = 0;
+        for (int c = 0; c < g.size(); ++c)
+            if (p_.want[c] >= 0) maxRank_ = std::max(maxRank_, rank_[c]);
     }
     return moved > 0;
 }
