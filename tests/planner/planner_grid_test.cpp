@@ -302,6 +302,8 @@ TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
         const std::vector<int> fast = peelRanks(p, keepPlaced, random ? &a : nullptr);
         const std::vector<int> slow = peelByDefinition(p, keepPlaced, random ? &b : nullptr);
         ASSERT_EQ(fast, slow) << "trial " << trial << " (" << n << " cubes)";
+    }
+}
 
 TEST(Constructive, ACubeWalledInByTheCubesInPlaceIsDugOut)
 {
