@@ -499,16 +499,19 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
         cleared = clearOnce(options, false);
-        cancelled = watch.cancelled();
+        // The clearing's plans have their own Watch: a cancel they saw is asked for again here.
+        cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
         if (cleared && cleared->matched < r.total && cleared->matched > best.matched && !cancelled &&
             watch.cpu() < budget && cleared->status != PlanStatus::CapReached) {
             // Clearing fell short but got further than building without it: the rest of the
             // budget plans on from where it stopped (a random 10,000-cube pair, 100 s: 9,933 of
             // 10,000 placed by clearing, against 9,768 by the attempts before it).
-            // A tenth of what is left stays for core's replays of the plan, the continuation's and
-            // the final one, which follow their deadlines and grow with the maneuvers: at 10,000
-            // cubes about 45 us each (600 s budget, all of it to the continuation: 136,750
-            // maneuvers and 625.3 s of processor time).
+            // A tenth of what is left stays for core's replays of the plan, the continuation's and,
+            // when the plan stays short of the target, the final one, which follow their
+            // deadlines and grow with the maneuvers: at 10,000 cubes about 45 us each (600 s
+            // budget, all of it to the continuation: 136,750 maneuvers and 625.3 s of processor
+            // time). A continuation that completes the plan leaves the rest to shortening, which
+            // runs to the budget; the final replay follows it.
             PlanOptions o = options;
             o.anywhere = false;
             o.time_s = (budget - watch.cpu()) * 0.9;
@@ -522,7 +525,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     cleared->status = on.status;
                 }
             }
-            cancelled = watch.cancelled();
+            cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
         } else if ((!cleared || cleared->matched < r.total) && !cancelled && watch.cpu() < budget) {
             // Clearing could not be set up or fell short: the rest goes back to building, with
             // other random choices than the attempts before.

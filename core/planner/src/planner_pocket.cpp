@@ -200,7 +200,10 @@ bool Constructive::pocket(int which)
     };
     constexpr std::size_t kNodes = 50'000;
     constexpr int kDepth = 20;
-    const double deadline = watch_.cpu() + 0.5;
+    // Half a second a try, and never past the attempt's deadline.
+    if (timeUp()) return false;
+    const double deadline =
+        s_.deadline_cpu_s > 0 ? std::min(watch_.cpu() + 0.5, s_.deadline_cpu_s) : watch_.cpu() + 0.5;
     std::vector<int> cells(k);
     std::vector<Step> found;
     int expanded = 0;

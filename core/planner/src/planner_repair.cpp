@@ -111,7 +111,9 @@ bool Constructive::loosen(int radius, Holes which)
     // cells stayed unfilled elsewhere): they are dug out the same way.
     const Grid& g = p_.grid;
     const bool sealedOnly = which != Holes::Unfilled;
-    const std::vector<char> outside = outsideCells(g);
+    // Which empty cells join the outside: a search over the whole grid, so the check for trapped
+    // cubes, which runs every round and mostly finds none, makes it only when it finds some.
+    std::vector<char> outside;
     std::vector<Vec3i> holes;
     if (which == Holes::Trapped) {
         std::vector<char> open(maxType_ + 1, 0), free(maxType_ + 1, 0);
@@ -129,6 +131,7 @@ bool Constructive::loosen(int radius, Holes which)
             if (!p_.matched(s) && open[p_.type_of[s]] && !free[p_.type_of[s]] && unsealed_[p_.cell_of[s]] < kUnseals)
                 holes.push_back(g.cell(p_.cell_of[s]));
     } else {
+        outside = outsideCells(g);
         for (int c = 0; c < g.size(); ++c) {
             if (p_.want[c] < 0 || (g.occupied(c) && p_.matched(g.at(c)))) continue;
             if (sealedOnly && (g.occupied(c) || outside[c] || unsealed_[c] >= kUnseals)) continue;
@@ -136,6 +139,7 @@ bool Constructive::loosen(int radius, Holes which)
         }
     }
     if (holes.empty()) return false;
+    if (outside.empty()) outside = outsideCells(g);
     if (sealedOnly)
         for (const Vec3i& h : holes) ++unsealed_[g.index(h)];
     // The way out: from every hole the shortest way through any cells to an empty cell off the
