@@ -439,6 +439,22 @@ TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsTy
     EXPECT_GE(n.shortened, n.cases / 2) << "windows shortened only " << n.shortened << " of " << n.cases << " plans";
 }
 
+// One trip of `slot` in `q` to `goal`, or to any cell three moves away or more (goal -1), applied
+// to `q` and appended to `steps`; false when the cube may not leave or finds no way.
+bool tripOf(Problem& q, int slot, int goal, std::vector<Step>& steps)
+{
+    if (articulationPoints(q.grid, q.cell_of)[slot]) return false;
+    TripSearch search;
+    const int reached = search.run(q.grid, q.cell_of[slot],
+                                   [&](int cell, int cost) { return goal < 0 ? cost >= 3 * kMoveCost : cell == goal; });
+    if (reached < 0) return false;
+    for (const Step& s : search.path(slot, reached)) {
+        q.move(s);
+        steps.push_back(s);
+    }
+    return true;
+}
+
 TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
 {
     // Cubes a and b (of one type, as every cube here) trade places: b steps away, a takes b's
@@ -455,20 +471,7 @@ TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
         if (a == b) continue;
         Problem q = p;
         std::vector<Step> steps;
-        TripSearch search;
-        // One trip of `slot` to `goal`, or to any cell three moves away or more (goal -1).
-        auto travel = [&](int slot, int goal) {
-            if (articulationPoints(q.grid, q.cell_of)[slot]) return false;
-            const int reached = search.run(q.grid, q.cell_of[slot], [&](int cell, int cost) {
-                return goal < 0 ? cost >= 3 * kMoveCost : cell == goal;
-            });
-            if (reached < 0) return false;
-            for (const Step& s : search.path(slot, reached)) {
-                q.move(s);
-                steps.push_back(s);
-            }
-            return true;
-        };
+        auto travel = [&](int slot, int goal) { return tripOf(q, slot, goal, steps); };
         const int sa = p.cell_of[a], sb = p.cell_of[b];
         if (!travel(b, -1) || !travel(a, sb) || !travel(b, sa)) continue;
         ASSERT_TRUE(replayed(start, requestsOf(p, steps)).has_value()) << "trial " << trial;
@@ -503,20 +506,7 @@ TEST(RerouteTrips, ThreeCubesThatRotatePlacesStayWhereTheyAre)
         if (a == b || b == c || a == c) continue;
         Problem q = p;
         std::vector<Step> steps;
-        TripSearch search;
-        // One trip of `slot` to `goal`, or to any cell three moves away or more (goal -1).
-        auto travel = [&](int slot, int goal) {
-            if (articulationPoints(q.grid, q.cell_of)[slot]) return false;
-            const int reached = search.run(q.grid, q.cell_of[slot], [&](int cell, int cost) {
-                return goal < 0 ? cost >= 3 * kMoveCost : cell == goal;
-            });
-            if (reached < 0) return false;
-            for (const Step& s : search.path(slot, reached)) {
-                q.move(s);
-                steps.push_back(s);
-            }
-            return true;
-        };
+        auto travel = [&](int slot, int goal) { return tripOf(q, slot, goal, steps); };
         const int sa = p.cell_of[a], sb = p.cell_of[b], sc = p.cell_of[c];
         if (!travel(b, -1) || !travel(a, sb) || !travel(c, sa) || !travel(b, sc)) continue;
         ASSERT_TRUE(replayed(start, requestsOf(p, steps)).has_value()) << "trial " << trial;

@@ -437,6 +437,15 @@ TEST(Planner, ProgressReportsTheBestPlanSoFarWhileRestartsAndWindowsShortenIt)
     EXPECT_LT(static_cast<int>(r.steps.size()), r.first_plan);
 }
 
+// The plan replayed by core from `start`, every step kept.
+ReplayResult replayedPlan(const Lattice& start, const PlanResult& r)
+{
+    Script s;
+    s.cubes = start.cubes();
+    for (const auto& q : r.steps) s.steps.push_back({q, 0, {}, {}, {}});
+    return replay(s);
+}
+
 // Runs a schedule round by round on the start: the cubes of a round leave together, so the cubes
 // that stay must hold together while they are in flight, and everything after the round. Empty
 // when it holds, else which round fails and how.
@@ -482,10 +491,7 @@ TEST(Planner, ParallelRoundsHoldTogetherWhileTheirCubesFly)
         o.time_s = 0.5;
         o.search_max_cubes = 0;
         const PlanResult r = plan(a, targetFromLattice(b), o);
-        Script s;
-        s.cubes = a.cubes();
-        for (const auto& q : r.steps) s.steps.push_back({q, 0, {}, {}, {}});
-        const ReplayResult rep = replay(s);
+        const ReplayResult rep = replayedPlan(a, r);
         ASSERT_TRUE(rep.ok());
         const ParallelSchedule ps = parallelSchedule(rep);
         EXPECT_EQ(roundsHoldTogether(a, rep, ps), "")
@@ -503,10 +509,7 @@ TEST(Planner, ParallelScheduleKeepsDependentManeuversApart)
     o.time_s = 3;
     const PlanResult r = plan(a, targetFromLattice(b), o);
     ASSERT_TRUE(r.reached());
-    Script s;
-    s.cubes = a.cubes();
-    for (const auto& q : r.steps) s.steps.push_back({q, 0, {}, {}, {}});
-    const ReplayResult rep = replay(s);
+    const ReplayResult rep = replayedPlan(a, r);
     ASSERT_TRUE(rep.ok());
     const ParallelSchedule ps = parallelSchedule(rep);
     ASSERT_EQ(ps.round_of_step.size(), r.steps.size());

@@ -54,10 +54,14 @@ bool joined(const CellMap& occupied, std::size_t count, const Vec3i& any)
     return reached == count;
 }
 
-// The first maneuver (in plan order) of round r.
-std::size_t firstOfRound(const std::vector<int>& roundOf, int r)
+// Moves the cubes of `steps` in `occupied`, forwards (from -> to) or back; all leave before any
+// lands, so their cells must be disjoint (one round, or one maneuver).
+void move(const ReplayResult& replayed, const std::vector<std::size_t>& steps, CellMap& occupied, bool forwards)
 {
-    return static_cast<std::size_t>(std::find(roundOf.begin(), roundOf.end(), r) - roundOf.begin());
+    for (std::size_t k : steps)
+        occupied.erase(forwards ? replayed.steps[k].maneuver.from : replayed.steps[k].maneuver.to);
+    for (std::size_t k : steps)
+        occupied.set(forwards ? replayed.steps[k].maneuver.to : replayed.steps[k].maneuver.from, 1);
 }
 
 // Whether the cubes that stay hold together with `movers` all in flight from `occupied`, and after
@@ -71,17 +75,23 @@ bool holdsTogether(const ReplayResult& replayed, const std::vector<std::size_t>&
         joined(occupied, count - movers.size(), replayed.steps[movers.front()].maneuver.required_occupied.front());
     for (std::size_t k : movers) occupied.set(replayed.steps[k].maneuver.to, 1);
     ok = ok && joined(occupied, count, replayed.steps[movers.front()].maneuver.to);
-    for (std::size_t k : movers) occupied.erase(replayed.steps[k].maneuver.to);
-    for (std::size_t k : movers) occupied.set(replayed.steps[k].maneuver.from, 1);
+    move(replayed, movers, occupied, false);
     return ok;
 }
 
-// Runs rounds on `occupied` (the configuration before round `from`). Returns the maneuvers that
-// must wait, empty when every round holds together; else, with `occupied` and `from` left at the
-// start of the first round that does not, the maneuvers after the longest run of its own (in plan
-// order) that holds, or its first maneuver alone when even that does not.
-std::vector<std::size_t> firstSplit(const ReplayResult& replayed, const std::vector<int>& roundOf, int rounds,
-                                    CellMap& occupied, std::size_t count, int& from)
+// The first round that does not hold together: the maneuvers that must wait (none when every
+// round holds), and whether that is its first maneuver, which splits the robot alone.
+struct Split {
+    std::vector<std::size_t> wait;
+    bool alone = false;
+};
+
+// Runs rounds on `occupied` (the configuration before round `from`), and leaves `occupied` and
+// `from` at the start of the first round that does not hold together. Its maneuvers after the
+// longest run of its own (in plan order) that holds wait, or its first alone when even that does
+// not hold.
+Split firstSplit(const ReplayResult& replayed, const std::vector<int>& roundOf, int rounds, CellMap& occupied,
+                 std::size_t count, int& from)
 {
     const std::size_t n = replayed.steps.size();
     std::vector<std::vector<std::size_t>> byRound(static_cast<std::size_t>(rounds));
@@ -92,16 +102,15 @@ std::vector<std::size_t> firstSplit(const ReplayResult& replayed, const std::vec
         if (movers.empty()) continue;
         if (!holdsTogether(replayed, movers, occupied, count)) {
             std::vector<std::size_t> run{movers.front()};
-            if (!holdsTogether(replayed, run, occupied, count)) return run;
+            if (!holdsTogether(replayed, run, occupied, count)) return {run, true};
             std::size_t k = 1;
             for (; k < movers.size(); ++k) {
                 run.push_back(movers[k]);
                 if (!holdsTogether(replayed, run, occupied, count)) break;
             }
-            return {movers.begin() + static_cast<long>(k), movers.end()};
+            return {{movers.begin() + static_cast<long>(k), movers.end()}, false};
         }
-        for (std::size_t k : movers) occupied.erase(replayed.steps[k].maneuver.from);
-        for (std::size_t k : movers) occupied.set(replayed.steps[k].maneuver.to, 1);
+        move(replayed, movers, occupied, true);
     }
     return {};
 }
@@ -116,10 +125,10 @@ ParallelSchedule parallelSchedule(const ReplayResult& replayed, double message_s
     // Disjoint cells are not enough: with a round's cubes all in flight the others must hold
     // together, and rounds run maneuvers before earlier ones of the plan, in configurations the
     // plan never had (random 100-cube plans had rounds that split the robot). So the rounds are
-    // run on the start, and the last maneuver of the first round that splits it waits a round
-    // (the rounds before it stay as they are, so the run goes on from there). One maneuver per
-    // round in plan order always holds (the plan's own configurations), and that is what stays
-    // if the tries run out.
+    // run on the start, and where one splits it, some of its maneuvers wait (firstSplit; the
+    // rounds before it stay as they are, so the run goes on from there). One maneuver per round
+    // in plan order always holds (the plan's own configurations), and that is what stays if the
+    // tries run out.
     CellMap occupied;
     std::size_t count = 0;
     for (const Cube& c : replayed.final.cubes()) {
@@ -137,37 +146,33 @@ ParallelSchedule parallelSchedule(const ReplayResult& replayed, double message_s
     bool holds = false;
     for (std::size_t t = 0; t < tries && !holds; ++t) {
         s.rounds = assignRounds(replayed, earliest, s.round_of_step);
-        const std::vector<std::size_t> wait = firstSplit(replayed, s.round_of_step, s.rounds, occupied, count, from);
-        holds = wait.empty();
+        const Split split = firstSplit(replayed, s.round_of_step, s.rounds, occupied, count, from);
+        holds = split.wait.empty();
         if (holds) break;
-        const std::size_t split = wait.front();
-        if (s.round_of_step[split] == from &&
-            (wait.size() > 1 || wait.front() != firstOfRound(s.round_of_step, from))) {
+        if (!split.alone) {
             // Several in flight at once: those after the longest run that holds wait a round.
-            for (std::size_t k : wait) earliest[k] = from + 1;
+            for (std::size_t k : split.wait) earliest[k] = from + 1;
             continue;
         }
         // One that splits the robot on its own does so in a configuration the plan never had:
         // the later maneuvers that ran before it now wait until after it, and it waits for the
         // earlier ones that had not run yet.
+        const std::size_t alone = split.wait.front();
         int lastEarlier = -1;
-        for (std::size_t k = 0; k < split; ++k)
+        for (std::size_t k = 0; k < alone; ++k)
             if (s.round_of_step[k] > from) lastEarlier = std::max(lastEarlier, s.round_of_step[k]);
         int changed = from;
-        for (std::size_t k = split + 1; k < n; ++k)
+        for (std::size_t k = alone + 1; k < n; ++k)
             if (s.round_of_step[k] < from) {
                 earliest[k] = std::max(earliest[k], from + 1);
                 changed = std::min(changed, s.round_of_step[k]);
             }
-        if (lastEarlier >= 0) earliest[split] = lastEarlier + 1;
+        if (lastEarlier >= 0) earliest[alone] = lastEarlier + 1;
         // The rounds from the first one that lost a maneuver change (none before it depends on
         // those): the configuration before it, and the run goes on from there.
         occupied = atStart;
-        for (std::size_t k = 0; k < n; ++k)
-            if (s.round_of_step[k] < changed) {
-                occupied.erase(replayed.steps[k].maneuver.from);
-                occupied.set(replayed.steps[k].maneuver.to, 1);
-            }
+        for (std::size_t k = 0; k < n; ++k) // one at a time: a cell may be left and taken again
+            if (s.round_of_step[k] < changed) move(replayed, {k}, occupied, true);
         from = changed;
     }
     if (!holds) {
