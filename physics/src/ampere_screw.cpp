@@ -36,10 +36,13 @@ Vec3 dl(const Elements& e, std::size_t i) { return {e.dx[i], e.dy[i], e.dz[i]}; 
 // The screw that takes every element of `e` to the next, if there is one. The axis and the advance
 // come from the run's shift (one period along the axis, exact from the pose), the centre from three
 // midpoints a third of a period apart: from neighbouring elements (a turn of 2 pi / n between them)
-// both are ill-conditioned, and at 160 per turn and D = 8,000 the sum missed by 7e-11.
+// both are ill-conditioned, and at 160 per turn and D = 8,000 the sum missed by 7e-11. The shift
+// comes from the pose, not from an element one period on, so a run shorter than two periods (D and
+// the turns without a common factor, or one turn: the period is the whole run) has its screw too;
+// `follows` checks every element against it.
 std::optional<Screw> screwOf(const Elements& e, const ElementRun& run)
 {
-    if (e.size() < 4 || run.period < 3 || run.count < run.period + 1 || !(norm(run.shift_m) > 0)) return std::nullopt;
+    if (e.size() < 4 || run.period < 3 || run.count < run.period || !(norm(run.shift_m) > 0)) return std::nullopt;
     const Vec3 d0 = dl(e, 0), d1 = dl(e, 1);
     const Vec3 m0 = mid(e, 0, {}), m1 = mid(e, 1, {});
     Screw s;

@@ -168,6 +168,9 @@ BENCHMARK(BM_AmperePeriodic)
     // Where 1 ms per gap ends on two threads, with one thread beside it in the same run.
     ->ArgsProduct({{200, 250, 320, 400}, {0}, {1, 2}, {63}})
     ->Args({400, 1, 1, 63})
+    // Beyond the repeats: n = 1,000 and n = D = 8,000 (one turn, no two pair terms alike), the cost
+    // per class at the sizes where 1 ms per gap is out of reach (docs/forces.md).
+    ->ArgsProduct({{1000, 8000}, {0, 1}, {1, 2}, {63}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -173,7 +173,10 @@ TEST(Ampere, ScrewSumOfCoaxialHelicesEqualsTheDirectSum)
     };
     for (const Case& c : {Case{"10 per turn", coaxialPair(shortCoil(60), 0.5e-3, 1.2), 600, 0},
                           Case{"37 per turn, phase 0.3", coaxialPair(shortCoil(31), 2e-3, 1.2), 1147, 0.3},
-                          Case{"12.5 per turn, 20 mm", coaxialPair(shortCoil(50), 20e-3, 1.2), 625, 1.0}}) {
+                          Case{"12.5 per turn, 20 mm", coaxialPair(shortCoil(50), 20e-3, 1.2), 625, 1.0},
+                          // The period is the whole run: 31 turns in 601 elements, and one turn.
+                          Case{"19.39 per turn, phase 0.4", coaxialPair(shortCoil(31), 0.5e-3, 1.2), 601, 0.4},
+                          Case{"one turn of 500", coaxialPair(shortCoil(1), 0.5e-3, 1.2), 500, 0}}) {
         const Discretization src = discretized(c.pair, 1, c.elements, FilamentShape::Helix);
         const Discretization tgt = discretized(c.pair, 2, c.elements, FilamentShape::Helix, c.phase_rad);
         const auto screw = ampereSumScrew(tgt, src);
