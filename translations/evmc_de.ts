@@ -2956,10 +2956,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>%1 von %2 Fällen mit den Ablaufplänen der Veröffentlichung gefangen.</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen</translation>
-    </message>
-    <message>
         <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
         <translation>Startimpuls, s (Standard: die Startphase des Skripts)</translation>
     </message>
@@ -3122,6 +3118,22 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>loop method (converged reference, 100 %)</source>
         <translation>Schleifenmethode (konvergierte Referenz, 100 %)</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>Schwenk</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>Traverse</translation>
+    </message>
+    <message>
+        <source>core: the calibrated mu(I) of %1</source>
+        <translation>Kern: das kalibrierte mu(I) aus %1</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
+        <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen (mu der Veröffentlichung und physikalischer Kern; mit --fit auch das kalibrierte mu(I))</translation>
     </message>
 </context>
 <context>
@@ -3856,6 +3868,30 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
         <translation>ein mu(I) vom Grad %1 braucht mindestens %2 verschiedene Ströme ungleich null; die Daten haben %3</translation>
+    </message>
+    <message>
+        <source>air-table pivot</source>
+        <translation>Schwenk auf dem Lufttisch</translation>
+    </message>
+    <message>
+        <source>air-table traversal</source>
+        <translation>Traverse auf dem Lufttisch</translation>
+    </message>
+    <message>
+        <source>microgravity pivot</source>
+        <translation>Schwenk in Mikrogravitation</translation>
+    </message>
+    <message>
+        <source>microgravity</source>
+        <translation>Mikrogravitation</translation>
+    </message>
+    <message>
+        <source>airtable</source>
+        <translation>Lufttisch</translation>
+    </message>
+    <message>
+        <source>gravity</source>
+        <translation>Schwerkraft</translation>
     </message>
 </context>
 </TS>

@@ -2956,10 +2956,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>%1 cas sur %2 capturés avec les séquences de l&apos;article.</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>Simuler les cas de l&apos;article sur ses séquences : bascule, capture, temps restant, phases les plus courtes</translation>
-    </message>
-    <message>
         <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
         <translation>Impulsion de lancement, s (par défaut : la phase de lancement du script)</translation>
     </message>
@@ -3122,6 +3118,22 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>loop method (converged reference, 100 %)</source>
         <translation>méthode des boucles (référence convergée, 100 %)</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>pivot</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>traversée</translation>
+    </message>
+    <message>
+        <source>core: the calibrated mu(I) of %1</source>
+        <translation>noyau : le mu(I) étalonné de %1</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
+        <translation>Simuler les cas de l&apos;article sur ses séquences : bascule, capture, temps restant, phases les plus courtes (le mu de l&apos;article et le noyau physique ; avec --fit aussi le mu(I) étalonné)</translation>
     </message>
 </context>
 <context>
@@ -3856,6 +3868,30 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
         <translation>un mu(I) de degré %1 demande au moins %2 courants non nuls différents ; les données en ont %3</translation>
+    </message>
+    <message>
+        <source>air-table pivot</source>
+        <translation>pivot sur table à air</translation>
+    </message>
+    <message>
+        <source>air-table traversal</source>
+        <translation>traversée sur table à air</translation>
+    </message>
+    <message>
+        <source>microgravity pivot</source>
+        <translation>pivot en microgravité</translation>
+    </message>
+    <message>
+        <source>microgravity</source>
+        <translation>microgravité</translation>
+    </message>
+    <message>
+        <source>airtable</source>
+        <translation>table à air</translation>
+    </message>
+    <message>
+        <source>gravity</source>
+        <translation>gravité</translation>
     </message>
 </context>
 </TS>

@@ -2927,10 +2927,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>論文のスケジュールで %2 件中 %1 件を捕捉。</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>論文のケースをそのスケジュールでシミュレート：回転、捕捉、余裕時間、最短フェーズ</translation>
-    </message>
-    <message>
         <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
         <translation>起動パルス、s（既定：スクリプトの起動フェーズ）</translation>
     </message>
@@ -3093,6 +3089,22 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>loop method (converged reference, 100 %)</source>
         <translation>ループ法（収束した基準、100 %）</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>ピボット</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>トラバース</translation>
+    </message>
+    <message>
+        <source>core: the calibrated mu(I) of %1</source>
+        <translation>コア：%1 の校正済み mu(I)</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
+        <translation>論文のケースをそのスケジュールでシミュレート：回転、捕捉、余裕時間、最短フェーズ（論文の mu と物理コア。--fit で校正済み mu(I) も）</translation>
     </message>
 </context>
 <context>
@@ -3827,6 +3839,30 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
         <translation>%1 次の mu(I) には異なる非ゼロ電流が少なくとも %2 個必要です。データには %3 個あります</translation>
+    </message>
+    <message>
+        <source>air-table pivot</source>
+        <translation>エアテーブルのピボット</translation>
+    </message>
+    <message>
+        <source>air-table traversal</source>
+        <translation>エアテーブルのトラバース</translation>
+    </message>
+    <message>
+        <source>microgravity pivot</source>
+        <translation>微小重力のピボット</translation>
+    </message>
+    <message>
+        <source>microgravity</source>
+        <translation>微小重力</translation>
+    </message>
+    <message>
+        <source>airtable</source>
+        <translation>エアテーブル</translation>
+    </message>
+    <message>
+        <source>gravity</source>
+        <translation>重力</translation>
     </message>
 </context>
 </TS>

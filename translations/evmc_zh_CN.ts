@@ -2927,10 +2927,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>按论文的时间表，%2 个案例中捕获 %1 个。</translation>
     </message>
     <message>
-        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases</source>
-        <translation>按论文的时间表模拟论文的案例：摆动、捕获、剩余时间、最短阶段</translation>
-    </message>
-    <message>
         <source>Launching pulse, s (default: the script&apos;s launch phase)</source>
         <translation>发射脉冲，s（默认：脚本的发射阶段）</translation>
     </message>
@@ -3093,6 +3089,22 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>loop method (converged reference, 100 %)</source>
         <translation>环路法（收敛的参考值，100 %）</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>翻转</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>平移</translation>
+    </message>
+    <message>
+        <source>core: the calibrated mu(I) of %1</source>
+        <translation>磁芯：%1 的校准 mu(I)</translation>
+    </message>
+    <message>
+        <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
+        <translation>按论文的时间表模拟论文的案例：摆动、捕获、剩余时间、最短阶段（论文的 mu 与物理磁芯；加 --fit 时还有校准的 mu(I)）</translation>
     </message>
 </context>
 <context>
@@ -3827,6 +3839,30 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>a degree-%1 mu(I) needs at least %2 different non-zero currents; the data has %3</source>
         <translation>%1 次的 mu(I) 至少需要 %2 个不同的非零电流；数据中有 %3 个</translation>
+    </message>
+    <message>
+        <source>air-table pivot</source>
+        <translation>气浮台翻转</translation>
+    </message>
+    <message>
+        <source>air-table traversal</source>
+        <translation>气浮台平移</translation>
+    </message>
+    <message>
+        <source>microgravity pivot</source>
+        <translation>微重力翻转</translation>
+    </message>
+    <message>
+        <source>microgravity</source>
+        <translation>微重力</translation>
+    </message>
+    <message>
+        <source>airtable</source>
+        <translation>气浮台</translation>
+    </message>
+    <message>
+        <source>gravity</source>
+        <translation>重力</translation>
     </message>
 </context>
 </TS>

@@ -30,6 +30,15 @@ if(EVMC_BUILD_APP)
   # A calibrated mu(I) from a fit.json: a constant fit of 874 is the paper's law, outcome for outcome.
   add_test(NAME preview.fitted_mu COMMAND ${EXPECT} 3 "overshot  cube 3 reached its destination but was not caught: it arrived at 208 deg/s" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/traversal.json --env airtable --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json)
+  # --paper-table with --fit adds the calibrated mu(I) as a third core; a constant 874 is the paper's law.
+  add_test(NAME preview.paper_table_fit COMMAND ${EXPECT} 0 "7 of 9 cases caught on the paper's schedules" $<TARGET_FILE:evmc>
+    simulate --paper-table --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json)
+  # The margins' maneuver kinds and outcomes in the user's language (German from LANG; an empty
+  # settings folder so that no language chosen in Settings overrides it).
+  add_test(NAME preview.margins_translated COMMAND ${EXPECT} 0 "Traverse +0/1 gefangen .*(übers Ziel hinaus|Scharnier geöffnet): 1" $<TARGET_FILE:evmc>
+    simulate --margins 1 --env airtable)
+  set_tests_properties(preview.margins_translated PROPERTIES ENVIRONMENT
+                       "QT_QPA_PLATFORM=none-at-all;DISPLAY=;LANG=de_DE.UTF-8;LC_ALL=de_DE.UTF-8;LANGUAGE=de;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/empty-config")
   add_test(NAME preview.bad_fit COMMAND ${EXPECT} 2 "cannot open" $<TARGET_FILE:evmc> simulate ${SCRIPTS}/pivot.json --fit ${CMAKE_CURRENT_BINARY_DIR}/missing-fit.json)
   add_test(NAME preview.fit_and_core COMMAND ${EXPECT} 2 "give --core or --fit, not both" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/pivot.json --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json --core physical)

@@ -16,6 +16,8 @@
 #include <qcustomplot.h>
 
 #include <cmath>
+#include <optional>
+#include <vector>
 
 namespace evmc::app::cli {
 
@@ -28,9 +30,18 @@ namespace {
 constexpr double kDeg = 180 / 3.14159265358979323846;
 constexpr int kMaxSimulatedCubes = 1000;
 
-QString outcomeText(const preview::ManeuverResult& m) { return translatedName(preview::outcomeName(m.outcome)); }
+QString outcomeText(preview::Outcome o) { return translatedName(preview::outcomeName(o)); }
+QString outcomeText(const preview::ManeuverResult& m) { return outcomeText(m.outcome); }
+// core::kindName and preview::environmentName are also file and option values, which stay English.
+QString kindText(core::ManeuverKind k)
+{
+    return k == core::ManeuverKind::Pivot ? Text::tr("pivot") : Text::tr("traversal");
+}
+QString environmentText(preview::Environment e) { return translatedName(preview::environmentName(e)); }
 
-int paperTable(Context& ctx, const preview::SimConfig& cfg)
+// `calibrated`: the law of --fit, a third block beside the paper's constant mu and the physical core.
+int paperTable(Context& ctx, const preview::SimConfig& cfg, const std::optional<preview::ForceLaw>& calibrated,
+               const QString& fitPath)
 {
     ctx.out
         << Text::tr(
@@ -39,9 +50,10 @@ int paperTable(Context& ctx, const preview::SimConfig& cfg)
                "default proportions, not the paper's). What the physics says of them:")
         << "\n";
     int caught = 0, cases = 0;
-    const std::pair<QString, preview::ForceLaw> laws[] = {
+    std::vector<std::pair<QString, preview::ForceLaw>> laws = {
         {Text::tr("core: the paper's mu = 874 at every current"), preview::paperForceLaw()},
         {Text::tr("core: physical model (demagnetized, saturating rod; nothing fitted)"), preview::physicalForceLaw()}};
+    if (calibrated) laws.emplace_back(Text::tr("core: the calibrated mu(I) of %1").arg(fitPath), *calibrated);
     for (const auto& [title, law] : laws) {
         ctx.out << "\n"
                 << title << "\n"
@@ -53,7 +65,7 @@ int paperTable(Context& ctx, const preview::SimConfig& cfg)
             const auto num = [](double v, int w, int prec) {
                 return (v < 0 ? QStringLiteral("-") : QString::number(v, 'f', prec)).rightJustified(w);
             };
-            ctx.out << QString::fromStdString(r.paper.name).leftJustified(21) << num(r.paper.paper_schedule_s, 10, 2)
+            ctx.out << translatedName(r.paper.name.c_str()).leftJustified(21) << num(r.paper.paper_schedule_s, 10, 2)
                     << num(r.result.arrival_s, 9, 3) << num(r.result.caught_s, 10, 3) << num(r.spare_s, 9, 3)
                     << num(r.result.peak_rate_rad_s * kDeg, 12, 0)
                     << num(std::fabs(r.result.impact_rate_rad_s) * kDeg, 14, 0)
@@ -78,16 +90,15 @@ int marginTable(Context& ctx, const preview::SimConfig& cfg, const preview::Forc
                 const preview::MarginOptions& mo)
 {
     ctx.out << Text::tr("Monte Carlo, %1: %2 trials per maneuver type, misalignment up to %3 mm, current x %4")
-                   .arg(QString::fromLatin1(preview::environmentName(mo.environment)))
+                   .arg(environmentText(mo.environment))
                    .arg(mo.trials)
                    .arg(mo.misalignment_m * 1e3, 0, 'f', 2)
                    .arg(mo.current_scale, 0, 'f', 2)
             << "\n";
     for (const preview::MarginRow& r : preview::margins(cfg, law, mo)) {
-        ctx.out << "  " << QString::fromLatin1(core::kindName(r.kind)).leftJustified(10)
+        ctx.out << "  " << kindText(r.kind).leftJustified(10)
                 << Text::tr("%1/%2 caught (%3 %)").arg(r.caught).arg(r.trials).arg(r.rate() * 100, 0, 'f', 0);
-        for (const auto& [o, n] : r.failures)
-            ctx.out << "  " << QString::fromLatin1(preview::outcomeName(o)) << ": " << n;
+        for (const auto& [o, n] : r.failures) ctx.out << "  " << outcomeText(o) << ": " << n;
         ctx.out << "\n";
     }
     return kExitOk;
@@ -117,10 +128,7 @@ bool saveAnglePlot(const QString& path, const QString& name, const preview::RunR
     int n = 0;
     for (const preview::ManeuverResult& m : r.maneuvers) {
         QCPGraph* g = plot.addGraph();
-        g->setName(Text::tr("step %1 (cube %2): %3")
-                       .arg(m.step + 1)
-                       .arg(m.cube_id)
-                       .arg(QString::fromLatin1(preview::outcomeName(m.outcome))));
+        g->setName(Text::tr("step %1 (cube %2): %3").arg(m.step + 1).arg(m.cube_id).arg(outcomeText(m)));
         g->setPen(QPen(colours[n++ % 5], 2));
         for (const preview::TelemetrySample& t : m.samples) g->addData(t.t_s, t.hinge_angle_rad * kDeg);
     }
@@ -155,7 +163,8 @@ int simulateCommand(Context& ctx)
                                   QStringLiteral("FILE"));
     const QCommandLineOption paper(
         QStringLiteral("paper-table"),
-        Text::tr("Simulate the paper's cases on its schedules: swing, catch, time to spare, shortest phases"));
+        Text::tr("Simulate the paper's cases on its schedules: swing, catch, time to spare, shortest phases (the "
+                 "paper's mu and the physical core; with --fit also the calibrated mu(I))"));
     const QCommandLineOption margins(QStringLiteral("margins"),
                                      Text::tr("Monte Carlo success rates with N trials per maneuver type"),
                                      QStringLiteral("N"));
@@ -241,7 +250,9 @@ int simulateCommand(Context& ctx)
                                   : p.value(coreOpt) == QLatin1String("physical") ? preview::physicalForceLaw()
                                                                                   : preview::paperForceLaw();
 
-    if (p.isSet(paper)) return paperTable(ctx, cfg);
+    if (p.isSet(paper))
+        return paperTable(ctx, cfg, p.isSet(fitOpt) ? std::optional<preview::ForceLaw>(law) : std::nullopt,
+                          p.value(fitOpt));
     if (p.isSet(margins)) {
         preview::MarginOptions mo;
         mo.environment = p.isSet(env) ? cfg.environment : preview::Environment::AirTable;
@@ -301,14 +312,14 @@ int simulateCommand(Context& ctx)
     ctx.out << Text::tr("%1: %2 cubes, %3, %4 step(s) simulated")
                    .arg(path)
                    .arg(script.cubes.size())
-                   .arg(QString::fromLatin1(preview::environmentName(cfg.environment)))
+                   .arg(environmentText(cfg.environment))
                    .arg(r.maneuvers.size())
             << "\n";
     for (const preview::ManeuverResult& m : r.maneuvers) {
         ctx.out << Text::tr("step %1: cube %2 %3: %4")
                        .arg(m.step + 1)
                        .arg(m.cube_id)
-                       .arg(QString::fromLatin1(core::kindName(m.kind)))
+                       .arg(kindText(m.kind))
                        .arg(outcomeText(m));
         if (m.ok())
             ctx.out << "  "

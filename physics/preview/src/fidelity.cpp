@@ -2,6 +2,8 @@
 
 #include "evmc/preview/script_sim.h"
 
+#include "evmc/core/message.h"
+
 #include <cmath>
 
 namespace evmc::preview {
@@ -73,9 +75,9 @@ std::vector<PaperCase> paperCases()
     // The paper's numbers (its sections on the air table and the parabolic flight): the lengths of
     // the programmed schedules ("for the duration of the maneuver, which was 1.53 s for pivots and
     // 1.03 s for traversals"; "executed successfully each of the three times in 1.13 seconds").
-    return {{"air-table pivot", Environment::AirTable, core::ManeuverKind::Pivot, 1.53},
-            {"air-table traversal", Environment::AirTable, core::ManeuverKind::Traversal, 1.03},
-            {"microgravity pivot", Environment::Microgravity, core::ManeuverKind::Pivot, 1.13}};
+    return {{EVMC_MSG("air-table pivot"), Environment::AirTable, core::ManeuverKind::Pivot, 1.53},
+            {EVMC_MSG("air-table traversal"), Environment::AirTable, core::ManeuverKind::Traversal, 1.03},
+            {EVMC_MSG("microgravity pivot"), Environment::Microgravity, core::ManeuverKind::Pivot, 1.13}};
 }
 
 core::ManeuverTiming scheduleOfLength(core::ManeuverKind kind, double total_s)

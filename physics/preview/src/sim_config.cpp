@@ -1,13 +1,16 @@
 #include "evmc/preview/sim_config.h"
 
+#include "evmc/core/message.h"
+
 namespace evmc::preview {
 
+// Marked for translation: the command line shows them; as --env values they stay English.
 const char* environmentName(Environment e)
 {
     switch (e) {
-    case Environment::Microgravity: return "microgravity";
-    case Environment::AirTable: return "airtable";
-    case Environment::Gravity: return "gravity";
+    case Environment::Microgravity: return EVMC_MSG("microgravity");
+    case Environment::AirTable: return EVMC_MSG("airtable");
+    case Environment::Gravity: return EVMC_MSG("gravity");
     }
     return "";
 }
