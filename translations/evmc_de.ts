@@ -3135,6 +3135,18 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
         <translation>Die Fälle der Veröffentlichung mit ihren Ablaufplänen simulieren: Schwung, Fang, verbleibende Zeit, kürzeste Phasen (mu der Veröffentlichung und physikalischer Kern; mit --fit auch das kalibrierte mu(I))</translation>
     </message>
+    <message>
+        <source>--current-scale %1 drives the magnets at %2 A; %3 is known up to %4 A only (beyond it the force would grow with I^2, as a saturating core does not)</source>
+        <translation>--current-scale %1 treibt die Magnete mit %2 A; %3 ist nur bis %4 A bekannt (darüber wüchse die Kraft mit I^2, was ein sättigender Kern nicht tut)</translation>
+    </message>
+    <message>
+        <source>the calibrated mu(I)</source>
+        <translation>das kalibrierte mu(I)</translation>
+    </message>
+    <message>
+        <source>the physical core</source>
+        <translation>der physikalische Kern</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

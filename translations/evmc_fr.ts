@@ -3135,6 +3135,18 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
         <translation>Simuler les cas de l&apos;article sur ses séquences : bascule, capture, temps restant, phases les plus courtes (le mu de l&apos;article et le noyau physique ; avec --fit aussi le mu(I) étalonné)</translation>
     </message>
+    <message>
+        <source>--current-scale %1 drives the magnets at %2 A; %3 is known up to %4 A only (beyond it the force would grow with I^2, as a saturating core does not)</source>
+        <translation>--current-scale %1 alimente les aimants à %2 A ; %3 n&apos;est connu que jusqu&apos;à %4 A (au-delà la force croîtrait comme I^2, ce que ne fait pas un noyau qui sature)</translation>
+    </message>
+    <message>
+        <source>the calibrated mu(I)</source>
+        <translation>le mu(I) étalonné</translation>
+    </message>
+    <message>
+        <source>the physical core</source>
+        <translation>le noyau physique</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -3106,6 +3106,18 @@ Make this configuration the new start? The steps before it leave the script (Und
         <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
         <translation>論文のケースをそのスケジュールでシミュレート：回転、捕捉、余裕時間、最短フェーズ（論文の mu と物理コア。--fit で校正済み mu(I) も）</translation>
     </message>
+    <message>
+        <source>--current-scale %1 drives the magnets at %2 A; %3 is known up to %4 A only (beyond it the force would grow with I^2, as a saturating core does not)</source>
+        <translation>--current-scale %1 では磁石に %2 A が流れます。%3 は %4 A までしか分かりません（それを超えると力が I^2 で増えることになり、飽和するコアはそうなりません）</translation>
+    </message>
+    <message>
+        <source>the calibrated mu(I)</source>
+        <translation>校正済み mu(I)</translation>
+    </message>
+    <message>
+        <source>the physical core</source>
+        <translation>物理コア</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

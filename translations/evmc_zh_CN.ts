@@ -3106,6 +3106,18 @@ Make this configuration the new start? The steps before it leave the script (Und
         <source>Simulate the paper&apos;s cases on its schedules: swing, catch, time to spare, shortest phases (the paper&apos;s mu and the physical core; with --fit also the calibrated mu(I))</source>
         <translation>按论文的时间表模拟论文的案例：摆动、捕获、剩余时间、最短阶段（论文的 mu 与物理磁芯；加 --fit 时还有校准的 mu(I)）</translation>
     </message>
+    <message>
+        <source>--current-scale %1 drives the magnets at %2 A; %3 is known up to %4 A only (beyond it the force would grow with I^2, as a saturating core does not)</source>
+        <translation>--current-scale %1 使磁铁电流为 %2 A；%3 只到 %4 A 为止已知（超过后力将按 I^2 增长，而饱和磁芯并非如此）</translation>
+    </message>
+    <message>
+        <source>the calibrated mu(I)</source>
+        <translation>校准的 mu(I)</translation>
+    </message>
+    <message>
+        <source>the physical core</source>
+        <translation>物理磁芯</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

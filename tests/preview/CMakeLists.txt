@@ -39,6 +39,9 @@ if(EVMC_BUILD_APP)
     simulate --margins 1 --env airtable)
   set_tests_properties(preview.margins_translated PROPERTIES ENVIRONMENT
                        "QT_QPA_PLATFORM=none-at-all;DISPLAY=;LANG=de_DE.UTF-8;LC_ALL=de_DE.UTF-8;LANGUAGE=de;XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/empty-config")
+  # The physical and calibrated tables end at 1.2 A: no silent F ~ I^2 beyond them.
+  add_test(NAME preview.current_above_table COMMAND ${EXPECT} 2 "--current-scale 1.5 drives the magnets at 1.8 A; the physical core is known up to 1.2 A only" $<TARGET_FILE:evmc>
+    simulate ${SCRIPTS}/pivot.json --core physical --current-scale 1.5)
   add_test(NAME preview.bad_fit COMMAND ${EXPECT} 2 "cannot open" $<TARGET_FILE:evmc> simulate ${SCRIPTS}/pivot.json --fit ${CMAKE_CURRENT_BINARY_DIR}/missing-fit.json)
   add_test(NAME preview.fit_and_core COMMAND ${EXPECT} 2 "give --core or --fit, not both" $<TARGET_FILE:evmc>
     simulate ${SCRIPTS}/pivot.json --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json --core physical)

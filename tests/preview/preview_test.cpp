@@ -621,6 +621,10 @@ TEST(Preview, FittedMuReachesThePreview)
     const double low = fitted.force_N(0.5e-3, 0.4) / (0.4 * 0.4), high = fitted.force_N(0.5e-3, 1.2) / (1.2 * 1.2);
     EXPECT_NEAR(high / low, falling.at(1.2) / falling.at(0.4), 1e-3);
     EXPECT_NEAR(fitted.mu_effective, falling.at(1.2), 1e-9);
+    // Its table ends at 1.2 A (above it, it would assume F ~ I^2); the paper's constant mu is that law.
+    EXPECT_DOUBLE_EQ(fitted.max_current_A, kTabulatedMaxCurrent_A);
+    EXPECT_DOUBLE_EQ(physicalLaw().max_current_A, kTabulatedMaxCurrent_A);
+    EXPECT_TRUE(std::isinf(law().max_current_A));
     // The swing follows the law: at half current mu(0.6 A) = 1137 against the constant 874.
     SimConfig cfg;
     cfg.environment = Environment::Microgravity;

@@ -6,6 +6,7 @@
 
 #include "evmc/core/replay.h"
 #include "evmc/preview/fidelity.h"
+#include "evmc/preview/force_law.h"
 #include "evmc/preview/margins.h"
 #include "evmc/preview/pendulum.h"
 #include "evmc/preview/script_sim.h"
@@ -242,6 +243,20 @@ int simulateCommand(Context& ctx)
     }
     if (p.isSet(fitOpt) && p.isSet(coreOpt)) {
         printError(ctx, Text::tr("give --core or --fit, not both"));
+        return kExitBadInput;
+    }
+    // The physical and calibrated laws are tables up to 1.2 A; above it they would take the force as
+    // growing with I^2, which a saturating core does not do (the paper's constant mu is that law).
+    const bool physical = p.value(coreOpt) == QLatin1String("physical") || p.isSet(paper);
+    if ((physical || p.isSet(fitOpt)) &&
+        cfg.max_current_A * cfg.current_scale > preview::kTabulatedMaxCurrent_A * (1 + 1e-12)) {
+        printError(ctx, Text::tr("--current-scale %1 drives the magnets at %2 A; %3 is known up to %4 A only (beyond "
+                                 "it the force would grow with I^2, as a saturating core does not)")
+                            .arg(p.value(current))
+                            .arg(cfg.max_current_A * cfg.current_scale, 0, 'g', 4)
+                            .arg(p.isSet(fitOpt) && !p.isSet(paper) ? Text::tr("the calibrated mu(I)")
+                                                                    : Text::tr("the physical core"))
+                            .arg(preview::kTabulatedMaxCurrent_A, 0, 'g', 4));
         return kExitBadInput;
     }
     physics::MuModel fitted;

@@ -22,6 +22,7 @@ namespace {
 struct Tabulated {
     std::shared_ptr<const physics::ForceTable> table;
     double outer_radius_m = 0;
+    double max_current_A = 0; // the grid's largest current
     std::string key;
 };
 
@@ -46,12 +47,13 @@ Tabulated tabulate(physics::CoreKind core, const physics::MuModel* mu = nullptr)
     for (double g = 0.2e-3; g < 0.1205; g *= 1.15) gaps.push_back(g);
     std::vector<double> currents;
     if (core == physics::CoreKind::Mu && !mu)
-        currents = {0.3, 0.6, 0.9, 1.2};
+        currents = {0.3, 0.6, 0.9, kTabulatedMaxCurrent_A};
     else
-        for (int k = 1; k <= 24; ++k) currents.push_back(0.05 * k);
+        for (int k = 1; k <= int(std::lround(kTabulatedMaxCurrent_A / 0.05)); ++k) currents.push_back(0.05 * k);
     t.table = std::make_shared<physics::ForceTable>(physics::ForceTable::build(model, gaps, currents));
     t.outer_radius_m =
         physics::derive(core == physics::CoreKind::Physical ? physics::realWinding(coil) : coil).outer_radius_m;
+    t.max_current_A = currents.back();
     t.key = model.describe();
     return t;
 }
@@ -89,7 +91,9 @@ ForceLaw fittedForceLaw(const physics::MuModel& mu)
 {
     // Not cached: each fit is its own table (about 0.1 s).
     const Tabulated t = tabulate(physics::CoreKind::Mu, &mu);
-    return lawOf(t, 1.0, mu.at(physics::CoilSpec{}.current_A));
+    ForceLaw law = lawOf(t, 1.0, mu.at(physics::CoilSpec{}.current_A));
+    law.max_current_A = t.max_current_A;
+    return law;
 }
 
 ForceLaw physicalForceLaw()
@@ -101,7 +105,9 @@ ForceLaw physicalForceLaw()
     opt.loops.rel_tol = 1e-9;
     static const double scale =
         physics::ForceModel(coil, physics::Arrangement::CubeEdge, opt).coreScale(coil.current_A);
-    return lawOf(physicalTable(), 1.0, scale);
+    ForceLaw law = lawOf(physicalTable(), 1.0, scale);
+    law.max_current_A = physicalTable().max_current_A;
+    return law;
 }
 
 } // namespace evmc::preview
