@@ -423,15 +423,19 @@ PeriodicPlan planPeriodic(const Discretization& target, const Discretization& so
     std::size_t covered_t = 0, covered_s = 0;
     for (const ElementRun& r : target.runs) covered_t += r.count;
     for (const ElementRun& r : source.runs) covered_s += r.count;
-    plan.usable = !target.runs.empty() && !source.runs.empty() && covered_t == target.elements.size() &&
-                  covered_s == source.elements.size() && plan.terms < direct;
-    if (!plan.usable) return plan;
+    if (target.runs.empty() || source.runs.empty() || covered_t != target.elements.size() ||
+        covered_s != source.elements.size())
+        return {};
+    // The half-turn is looked for even where the classes would not pay (a period as long as the run:
+    // D and the turns without a common factor, or one turn), since it still halves the pairs there.
     plan.half_turn_axis = halfTurnAxis(target, target_shift_m, source);
     if (plan.half_turn_axis) {
         plan.terms = 0;
         for (const ElementRun& tr : target.runs)
             for (const ElementRun& sr : source.runs) plan.terms += double(lineTerms(tr, sr, mirrors(plan, tr, sr)));
     }
+    plan.usable = plan.terms < direct;
+    if (!plan.usable) plan.half_turn_axis.reset();
     return plan;
 }
 

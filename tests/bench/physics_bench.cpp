@@ -171,6 +171,7 @@ BENCHMARK(BM_AmperePeriodic)
     // Beyond the repeats: n = 1,000 and n = D = 8,000 (one turn, no two pair terms alike), the cost
     // per class at the sizes where 1 ms per gap is out of reach (docs/forces.md).
     ->ArgsProduct({{1000, 8000}, {0, 1}, {1, 2}, {63}})
+    ->ArgsProduct({{8000}, {0}, {1, 2}, {0}}) // one turn side by side at phase 0: the half-turn alone
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

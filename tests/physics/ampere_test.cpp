@@ -234,7 +234,7 @@ TEST(Ampere, SumsAtThePapersSizeEqualTheDirectSum)
 TEST(Ampere, PeriodicSumFallsBackWhenTheCoilsDoNotRepeatAlike)
 {
     // A tilted coil 2 shifts along another axis; 601 elements on 60 turns never repeat: both are
-    // summed directly, and still correctly.
+    // summed directly (side by side at a phase other than 0 or pi), and still correctly.
     PairGeometry tilted = cubeEdgePair(shortCoil(20), 3e-3, 1.0);
     tilted.arrangement = Arrangement::Custom;
     tilted.pose2.axis = normalized(Vec3{0.3, 0, 1});
@@ -242,11 +242,23 @@ TEST(Ampere, PeriodicSumFallsBackWhenTheCoilsDoNotRepeatAlike)
     const PairGeometry edge = cubeEdgePair(shortCoil(60), 0.5e-3, 1.2);
     for (const auto& [t, s] : {std::pair{discretized(tilted, 2, 200, FilamentShape::Helix),
                                          discretized(tilted, 1, 200, FilamentShape::Helix)},
-                               std::pair{discretized(edge, 2, 601, FilamentShape::Helix),
+                               std::pair{discretized(edge, 2, 601, FilamentShape::Helix, 0.4),
                                          discretized(edge, 1, 601, FilamentShape::Helix)}}) {
         EXPECT_FALSE(planPeriodic(t, s).usable);
         const Vec3 direct = directLongDouble(t.elements, s.elements);
         EXPECT_LE(norm(ampereSumPeriodic(t, s) - direct), 1e-12 * norm(direct));
+    }
+    // At phase 0 the same never-repeating pair keeps its half-turn: half the pairs, one turn too.
+    for (const auto& [turns, elements] : {std::pair{60, 601L}, std::pair{1, 400L}}) {
+        const PairGeometry p = cubeEdgePair(shortCoil(turns), 0.5e-3, 1.2);
+        const Discretization t = discretized(p, 2, elements, FilamentShape::Helix);
+        const Discretization s = discretized(p, 1, elements, FilamentShape::Helix);
+        const PeriodicPlan plan = planPeriodic(t, s);
+        EXPECT_TRUE(plan.usable && plan.half_turn_axis) << turns << " turns";
+        EXPECT_LE(plan.terms, 0.51 * double(elements) * double(elements)) << turns << " turns";
+        const Vec3 direct = directLongDouble(t.elements, s.elements);
+        for (int threads : {1, 2})
+            EXPECT_LE(norm(ampereSumPeriodic(t, s, threads) - direct), 1e-12 * norm(direct)) << turns << " turns";
     }
 }
 
