@@ -1480,6 +1480,26 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <source>Caught: %1 of %2.</source>
         <translation>Gefangen: %1 von %2.</translation>
     </message>
+    <message>
+        <source>Force law</source>
+        <translation>Kraftgesetz</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874</source>
+        <translation>mu = 874 (Veröffentlichung)</translation>
+    </message>
+    <message>
+        <source>Physical core</source>
+        <translation>Physikalischer Kern</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874 holds at every current (the force grows with I^2); the physical core saturates, with nothing fitted (its force table takes a few seconds on the first run); a calibrated mu(I) comes from the Forces dock</source>
+        <translation>mu = 874 der Veröffentlichung gilt bei jedem Strom (die Kraft wächst mit I^2); der physikalische Kern sättigt, nichts ist angepasst (seine Krafttabelle braucht beim ersten Lauf einige Sekunden); ein kalibriertes mu(I) kommt aus dem Kräfte-Panel</translation>
+    </message>
+    <message>
+        <source>Calibrated mu(I)</source>
+        <translation>Kalibriertes mu(I)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::Renderer</name>

@@ -1480,6 +1480,26 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <source>Caught: %1 of %2.</source>
         <translation>Captés : %1 sur %2.</translation>
     </message>
+    <message>
+        <source>Force law</source>
+        <translation>Loi de force</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874</source>
+        <translation>mu = 874 de l&apos;article</translation>
+    </message>
+    <message>
+        <source>Physical core</source>
+        <translation>Noyau physique</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874 holds at every current (the force grows with I^2); the physical core saturates, with nothing fitted (its force table takes a few seconds on the first run); a calibrated mu(I) comes from the Forces dock</source>
+        <translation>Le mu = 874 de l&apos;article vaut à tout courant (la force croît comme I^2) ; le noyau physique sature, sans rien d&apos;ajusté (sa table de forces prend quelques secondes au premier calcul) ; un mu(I) étalonné vient du panneau Forces</translation>
+    </message>
+    <message>
+        <source>Calibrated mu(I)</source>
+        <translation>mu(I) étalonné</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::Renderer</name>

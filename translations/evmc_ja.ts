@@ -1456,6 +1456,26 @@ Make this configuration the new start? The steps before it leave the script (Und
         <source>Caught: %1 of %2.</source>
         <translation>キャッチ: %2 件中 %1 件。</translation>
     </message>
+    <message>
+        <source>Force law</source>
+        <translation>力の法則</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874</source>
+        <translation>論文の mu = 874</translation>
+    </message>
+    <message>
+        <source>Physical core</source>
+        <translation>物理コア</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874 holds at every current (the force grows with I^2); the physical core saturates, with nothing fitted (its force table takes a few seconds on the first run); a calibrated mu(I) comes from the Forces dock</source>
+        <translation>論文の mu = 874 は全電流で一定です（力は I^2 で増加）。物理コアは飽和し、フィットはありません（力テーブルは初回に数秒かかります）。校正済み mu(I) は力パネルから得られます</translation>
+    </message>
+    <message>
+        <source>Calibrated mu(I)</source>
+        <translation>校正済み mu(I)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::Renderer</name>

@@ -1456,6 +1456,26 @@ Make this configuration the new start? The steps before it leave the script (Und
         <source>Caught: %1 of %2.</source>
         <translation>已捕获：%2 个中的 %1 个。</translation>
     </message>
+    <message>
+        <source>Force law</source>
+        <translation>力定律</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874</source>
+        <translation>论文的 mu = 874</translation>
+    </message>
+    <message>
+        <source>Physical core</source>
+        <translation>物理磁芯</translation>
+    </message>
+    <message>
+        <source>The paper&apos;s mu = 874 holds at every current (the force grows with I^2); the physical core saturates, with nothing fitted (its force table takes a few seconds on the first run); a calibrated mu(I) comes from the Forces dock</source>
+        <translation>论文的 mu = 874 在所有电流下成立（力按 I^2 增长）；物理磁芯会饱和，未作拟合（其力表首次运行需几秒）；校准的 mu(I) 来自力面板</translation>
+    </message>
+    <message>
+        <source>Calibrated mu(I)</source>
+        <translation>校准的 mu(I)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::Renderer</name>

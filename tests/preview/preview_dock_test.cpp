@@ -158,3 +158,32 @@ TEST(PreviewDock, ResultsInATableAndTracesWithGapsBetweenManeuvers)
         EXPECT_LT(p->xAxis->range().lower, dock.result()->maneuvers.front().samples.front().t_s);
     }
 }
+
+TEST(PreviewDock, RunsWithTheChosenForceLaw)
+{
+    // The paper's constant mu by default; a calibrated mu(I) once the Forces dock gives one; the
+    // physical core: the swing follows the law (half the paper's mu, and the physical core's weaker
+    // 0.078 N at 0.5 mm against 0.31 N, swing slower).
+    application();
+    app::PreviewDock dock;
+    dock.setScript(preview::pivotPrimitive(), 0);
+    dock.setEnvironment(preview::Environment::Microgravity);
+    EXPECT_EQ(dock.law(), app::PreviewDock::Law::PaperMu);
+    ASSERT_TRUE(runAndWait(dock));
+    const double paper_s = dock.result()->maneuvers.at(0).arrival_s;
+    dock.setLaw(app::PreviewDock::Law::Calibrated);
+    EXPECT_EQ(dock.law(), app::PreviewDock::Law::PaperMu) << "no calibration given yet";
+    physics::MuModel half;
+    half.coefficients = {437};
+    dock.setCalibratedMu(half);
+    dock.setLaw(app::PreviewDock::Law::Calibrated);
+    ASSERT_EQ(dock.law(), app::PreviewDock::Law::Calibrated);
+    ASSERT_TRUE(runAndWait(dock));
+    const double half_s = dock.result()->maneuvers.at(0).arrival_s;
+    dock.setLaw(app::PreviewDock::Law::Physical);
+    ASSERT_TRUE(runAndWait(dock));
+    const double physical_s = dock.result()->maneuvers.at(0).arrival_s;
+    EXPECT_GT(paper_s, 0);
+    EXPECT_GT(half_s, 1.2 * paper_s);
+    EXPECT_GT(physical_s, 1.4 * paper_s);
+}

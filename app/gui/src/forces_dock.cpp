@@ -217,6 +217,7 @@ QString ForcesDock::calibrate()
     if (c.error) return translated(*c.error);
     calibration_ = c;
     mu_ = c.mu;
+    emit calibrated(mu_);
     info_->setText(
         tr("%1: %n row(s). Fitted mu(%2 A) = %3; rms residual %4 mN; R^2 = %5", "", static_cast<int>(rows_.size()))
             .arg(QFileInfo(measuredFile_).fileName())

@@ -102,8 +102,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
         connect(preview, &PreviewDock::statusMessage, this,
                 [this](const QString& t) { statusBar()->showMessage(t, 8000); });
     }
-    tabifyDockWidget(settingsDock, addPanel(QStringLiteral("ForcesDock"), tr("Forces"), new ForcesDock(this),
-                                            Qt::RightDockWidgetArea));
+    auto* forces = new ForcesDock(this);
+    tabifyDockWidget(settingsDock,
+                     addPanel(QStringLiteral("ForcesDock"), tr("Forces"), forces, Qt::RightDockWidgetArea));
+    // The Forces dock's calibrated mu(I) becomes a force law of the preview.
+    if (auto* preview = findChild<PreviewDock*>())
+        connect(forces, &ForcesDock::calibrated, preview, &PreviewDock::setCalibratedMu);
     // The panels of the other features share the right-hand column as tabs; Settings shows first.
     settingsDock->raise();
     // The first layout leaves the viewport most of the window; the saved one replaces it below.

@@ -5,6 +5,7 @@
 
 #include "evmc/core/magnet_assignment.h"
 
+#include "evmc/preview/force_law.h"
 #include "evmc/preview/playback.h"
 #include "evmc/preview/script_sim.h"
 
@@ -122,6 +123,12 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     environment_->addItem(tr("Microgravity"), int(preview::Environment::Microgravity));
     environment_->addItem(tr("Air table"), int(preview::Environment::AirTable));
     environment_->addItem(tr("Gravity on a table"), int(preview::Environment::Gravity));
+    law_ = new QComboBox(this);
+    law_->addItem(tr("The paper's mu = 874"), int(Law::PaperMu));
+    law_->addItem(tr("Physical core"), int(Law::Physical));
+    law_->setToolTip(tr("The paper's mu = 874 holds at every current (the force grows with I^2); the physical core "
+                        "saturates, with nothing fitted (its force table takes a few seconds on the first run); a "
+                        "calibrated mu(I) comes from the Forces dock"));
     scope_ = new QComboBox(this);
     scope_->addItem(tr("Current maneuver"));
     scope_->addItem(tr("Whole script"));
@@ -153,6 +160,7 @@ PreviewDock::PreviewDock(QWidget* parent) : QWidget(parent)
     // A long label (German) puts its field on the next row rather than widening the dock.
     form->setRowWrapPolicy(QFormLayout::WrapLongRows);
     form->addRow(tr("Environment"), environment_);
+    form->addRow(tr("Force law"), law_);
     form->addRow(tr("Simulate"), scope_);
     form->addRow(tr("Speed"), speed_);
     auto* buttons = new QHBoxLayout;
@@ -218,6 +226,17 @@ void PreviewDock::setEnvironment(preview::Environment e)
 {
     environment_->setCurrentIndex(environment_->findData(int(e)));
 }
+void PreviewDock::setLaw(Law l)
+{
+    const int i = law_->findData(int(l));
+    if (i >= 0) law_->setCurrentIndex(i);
+}
+PreviewDock::Law PreviewDock::law() const { return static_cast<Law>(law_->currentData().toInt()); }
+void PreviewDock::setCalibratedMu(const physics::MuModel& mu)
+{
+    calibrated_ = mu;
+    if (law_->findData(int(Law::Calibrated)) < 0) law_->addItem(tr("Calibrated mu(I)"), int(Law::Calibrated));
+}
 void PreviewDock::setWholeScript(bool whole) { scope_->setCurrentIndex(whole ? 1 : 0); }
 void PreviewDock::setSpeed(double f)
 {
@@ -238,8 +257,14 @@ void PreviewDock::run()
     auto out = std::make_shared<preview::RunResult>();
     pending_ = out;
     const core::Script script = this->script(); // the worker thread needs its own
-    worker_ = QThread::create(
-        [out, script, cfg, opt] { *out = preview::simulateScript(script, cfg, preview::paperForceLaw(), opt); });
+    const Law l = law();
+    const physics::MuModel mu = calibrated_;
+    worker_ = QThread::create([out, script, cfg, opt, l, mu] {
+        const preview::ForceLaw force = l == Law::Physical     ? preview::physicalForceLaw()
+                                        : l == Law::Calibrated ? preview::fittedForceLaw(mu)
+                                                               : preview::paperForceLaw();
+        *out = preview::simulateScript(script, cfg, force, opt);
+    });
     connect(worker_, &QThread::finished, this, &PreviewDock::onWorkerDone);
     status_->setText(tr("Simulating..."));
     updateButtons();

@@ -50,6 +50,7 @@ public slots:
 
 signals:
     void statusMessage(const QString& text);
+    void calibrated(const evmc::physics::MuModel& mu); // a new fit of mu(I)
 
 private:
     double airForce(double gap_m); // air core, 1 A in both coils, magnitude (N); cached

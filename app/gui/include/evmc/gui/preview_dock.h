@@ -6,6 +6,7 @@
 #pragma once
 
 #include "evmc/core/script.h"
+#include "evmc/physics/permeability.h"
 #include "evmc/preview/sim_config.h"
 #include "evmc/preview/sim_result.h"
 
@@ -43,6 +44,12 @@ public:
     void setScript(const core::Script& script, int currentStep);
 
     void setEnvironment(preview::Environment e);
+    // The force law Run uses: the paper's constant mu = 874, the physical core (saturating, nothing
+    // fitted), or the calibrated mu(I) given by setCalibratedMu (the Forces dock's fit).
+    enum class Law { PaperMu, Physical, Calibrated };
+    void setLaw(Law law);
+    Law law() const;
+    void setCalibratedMu(const physics::MuModel& mu);
     void setWholeScript(bool whole);
     void setSpeed(double factor); // 1 = real time, 0.1 = ten times slower
 
@@ -84,6 +91,8 @@ private:
     core::Script script_; // only without a document
     int currentStep_ = 0;
     QComboBox* environment_;
+    QComboBox* law_;
+    physics::MuModel calibrated_;
     QComboBox* scope_;
     QComboBox* speed_;
     QPushButton *runButton_, *playButton_, *pauseButton_;
