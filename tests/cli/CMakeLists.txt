@@ -11,6 +11,9 @@ function(evmc_cli_test name code regex)
 endfunction()
 
 evmc_cli_test(help 0 "run-script" --help)
+# A command's help names it as one types it, not the program's path.
+evmc_cli_test(simulate_help_names_the_command 0 "^Usage: evmc simulate \\[options\\] FILE" simulate --help)
+evmc_cli_test(forces_help_names_the_command 0 "^Usage: evmc forces sweep \\[options\\]" forces sweep --help)
 evmc_cli_test(unknown_command 2 "unknown command 'frobnicate'" frobnicate)
 evmc_cli_test(encode 0 "^175	0x00AF$" encode 2 11 -1)
 evmc_cli_test(encode_bad_magnet 2 "MAGNET '13' is not a magnet ID" encode 2 13 1)

@@ -94,10 +94,20 @@ std::optional<int> parseOptions(Context& ctx, QCommandLineParser& parser, const 
         return kExitBadInput;
     }
     if (parser.isSet(QStringLiteral("help"))) {
-        ctx.out << parser.helpText();
+        ctx.out << commandHelp(parser, QStringLiteral("evmc ") + QLatin1String(command));
         return kExitOk;
     }
     return std::nullopt;
+}
+
+QString commandHelp(const QCommandLineParser& parser, const QString& command)
+{
+    QString help = parser.helpText();
+    // Qt names the program by argv[0] (e.g. build/bin/evmc) on the first line.
+    const QString program = QCoreApplication::arguments().value(0);
+    const int at = program.isEmpty() ? -1 : int(help.indexOf(program));
+    if (at >= 0 && at < help.indexOf(QLatin1Char('\n'))) help.replace(at, program.size(), command);
+    return help;
 }
 
 bool loadScript(Context& ctx, const QString& path, core::Script& script)

@@ -201,7 +201,7 @@ int parse(Context& ctx, QCommandLineParser& p, const QString& name, const QStrin
         return -1;
     }
     if (p.isSet(QStringLiteral("help"))) {
-        ctx.out << p.helpText();
+        ctx.out << commandHelp(p, QStringLiteral("evmc forces ") + name);
         return 0;
     }
     return 1;

@@ -56,6 +56,9 @@ int run(const QStringList& arguments);
 // Parses ctx.args with `parser` (which gets --help added). Returns the exit code to return at once
 // (help printed: 0; bad options: 2, with the message), or nullopt to go on.
 std::optional<int> parseOptions(Context& ctx, QCommandLineParser& parser, const char* command);
+// The parser's help with the usage line naming the command as one types it ("evmc simulate"), not
+// the program's path as started.
+QString commandHelp(const QCommandLineParser& parser, const QString& command);
 void printError(Context& ctx, const QString& message); // "evmc: <message>"
 bool wantsHelp(const Context& ctx);
 // Loads a script or shape file (JSON or CSV); prints every error with its location and returns
