@@ -167,8 +167,7 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
             jump(t); // a cube stands where a taken-out one would: not at this point
             continue;
         }
-        std::size_t done = 0;
-        while (done < t.steps.size() && check_.holds(scratch_, t.steps[done])) scratch_.move(t.steps[done++]);
+        std::size_t done = check_.applyTrip(scratch_, t.steps);
         if (done == t.steps.size()) {
             ph.cost[j] = t.cost();
         } else {
@@ -405,8 +404,17 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
         return std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
     };
     auto improved = [&] { watch.offerPlan(static_cast<int>(r.steps().size())); };
+    struct Pair {
+        int gain, a, b;
+    };
+    // The list of pairs lives across rounds: a round that yields to the single cubes (below)
+    // goes on where it stopped, and the list is built again once it has been worked through.
+    std::vector<Pair> pairs;
+    std::size_t nextPair = 0;
+    bool listGained = false; // a swap of the current list made the plan cheaper
     for (bool any = true; any && !r.timeUp();) {
         any = false;
+        const double t0 = watch.cpu();
         // Each cube's journey: the longest part of it that gets cheaper in one trip (the whole
         // of it, all but one trip, ...), else in two by way of a better cell to wait on.
         std::vector<int> order;
@@ -425,40 +433,52 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             if (done) improved();
             any = any || done;
         }
+        const double singles_s = watch.cpu() - t0;
+        const double pairsFrom = watch.cpu();
         // Two cubes of a type swapping their end cells, the pairs whose L1 travel falls most first;
         // pairs whose L1 travel grows by up to two cells too (their trips can still get cheaper:
         // ISS at 20 s, seeds 1-4, 481 commands on average with falling L1 only, 447 with these).
-        std::vector<int> end(static_cast<std::size_t>(n));
-        for (int s = 0; s < n; ++s) end[static_cast<std::size_t>(s)] = r.endOf(s);
-        struct Pair {
-            int gain, a, b;
-        };
-        // The candidates grow as n^2 (one type: every pair): the list keeps the best kMaxPairs, and
-        // building it stops with the budget.
-        constexpr std::size_t kMaxPairs = 1u << 20;
-        auto byGain = [](const Pair& x, const Pair& y) { return x.gain > y.gain; };
-        std::vector<Pair> pairs;
-        for (int a = 0; a < n && !r.timeUp(); ++a) {
-            for (int b = a + 1; b < n; ++b) {
-                const std::size_t ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
-                if (p.type_of[a] != p.type_of[b]) continue;
-                const int was = l1(p.cell_of[a], end[ua]) + l1(p.cell_of[b], end[ub]);
-                const int now = l1(p.cell_of[a], end[ub]) + l1(p.cell_of[b], end[ua]);
-                if (now <= was + reroute::kSwapSlack) pairs.push_back({was - now, a, b});
+        if (nextPair >= pairs.size()) {
+            std::vector<int> end(static_cast<std::size_t>(n));
+            for (int s = 0; s < n; ++s) end[static_cast<std::size_t>(s)] = r.endOf(s);
+            // The candidates grow as n^2 (one type: every pair): the list keeps the best kMaxPairs,
+            // and building it stops with the budget.
+            constexpr std::size_t kMaxPairs = 1u << 20;
+            auto byGain = [](const Pair& x, const Pair& y) { return x.gain > y.gain; };
+            pairs.clear();
+            nextPair = 0;
+            listGained = false;
+            for (int a = 0; a < n && !r.timeUp(); ++a) {
+                for (int b = a + 1; b < n; ++b) {
+                    const std::size_t ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
+                    if (p.type_of[a] != p.type_of[b]) continue;
+                    const int was = l1(p.cell_of[a], end[ua]) + l1(p.cell_of[b], end[ub]);
+                    const int now = l1(p.cell_of[a], end[ub]) + l1(p.cell_of[b], end[ua]);
+                    if (now <= was + reroute::kSwapSlack) pairs.push_back({was - now, a, b});
+                }
+                if (pairs.size() > 2 * kMaxPairs) {
+                    std::nth_element(pairs.begin(), pairs.begin() + kMaxPairs, pairs.end(), byGain);
+                    pairs.resize(kMaxPairs);
+                }
             }
-            if (pairs.size() > 2 * kMaxPairs) {
-                std::nth_element(pairs.begin(), pairs.begin() + kMaxPairs, pairs.end(), byGain);
-                pairs.resize(kMaxPairs);
-            }
+            std::stable_sort(pairs.begin(), pairs.end(), byGain);
         }
-        std::stable_sort(pairs.begin(), pairs.end(), byGain);
-        for (const Pair& q : pairs) {
+        // A swap re-paths the trips its cubes now block or free, which gives single cubes' journeys
+        // new room: once the swaps have found something and taken as long as the last pass over
+        // the single cubes, that pass comes first again (JWST, on a finished 5,187-command plan,
+        // 60 s: the single cubes gained 216 in their first 10 s, the swaps after them 174 in 50 s).
+        bool gained = false;
+        for (; nextPair < pairs.size(); ++nextPair) {
             if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
+            if (gained && watch.cpu() - pairsFrom > singles_s) break;
+            const Pair& q = pairs[nextPair];
             if (r.swap(q.a, q.b)) {
                 improved();
-                any = true;
+                gained = listGained = true;
             }
         }
+        // A list worked through with a swap found builds the next one (the ends have changed).
+        any = any || gained || (nextPair >= pairs.size() && listGained);
         // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end
         // cells (a to b's, b to c's, c to a's), which no swap of two reaches when each swap alone
         // makes the plan dearer.

@@ -41,4 +41,20 @@ bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
     return queue_.size() + 1 == cubes;
 }
 
+std::size_t StepCheck::applyTrip(Problem& p, const std::vector<Step>& steps)
+{
+    std::size_t done = 0;
+    int connected = -1; // not checked yet
+    for (; done < steps.size(); ++done) {
+        const Step& s = steps[done];
+        if (p.cell_of[s.slot] != s.from) break;
+        bool trav = false;
+        if (p.grid.legal(s.from, s.move, &trav) != s.to || trav != s.traversal) break;
+        if (connected < 0) connected = leavesConnected(p.grid, s.from, p.cell_of.size()) ? 1 : 0;
+        if (connected == 0) break;
+        p.move(s);
+    }
+    return done;
+}
+
 } // namespace evmc::core::planner_detail

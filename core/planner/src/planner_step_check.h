@@ -28,6 +28,13 @@ public:
         return leavesConnected(p.grid, s.from, p.cell_of.size());
     }
 
+    // Applies the steps of one cube's trip to `p` while each holds; returns how many did. The
+    // others stand still during a trip and the cube stays next to one of them after every legal
+    // move (next to the pivot cube, or to the one it traversed along), so whether they stay
+    // connected without it is the same at every step: that is checked once per trip (the journeys
+    // pass spent three quarters of its time in these checks, step by step).
+    std::size_t applyTrip(Problem& p, const std::vector<Step>& steps);
+
 private:
     std::array<int, 27> near_{};
     std::vector<int> stamp_, queue_;
