@@ -2,6 +2,7 @@
 // target cells off from the outside.
 #include "planner_grid.h"
 #include "planner_problem.h"
+#include "planner_step_check.h"
 #include "planner_trips.h"
 
 #include "../planner/plan_check.h"
@@ -10,6 +11,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <map>
 #include <memory>
 #include <optional>
@@ -453,6 +455,53 @@ bool tripOf(Problem& q, int slot, int goal, std::vector<Step>& steps)
         steps.push_back(s);
     }
     return true;
+}
+
+TEST(StepCheck, ATripIsCheckedForConnectivityOnceAndAsStepByStep)
+{
+    // A cube's trip, applied where it was planned and where another cube has moved first (so it
+    // may not hold from some step on, or not at all where the cube now holds the others
+    // together): applyTrip() takes as many steps as checking each step alone does and leaves the
+    // same configuration, with one connectivity check for the whole trip (the others stand still
+    // while it runs) instead of one per step.
+    std::mt19937 rng(61);
+    int trips = 0, cut = 0, holdsTogether = 0;
+    for (int trial = 0; trial < 3000 && (trips < 40 || holdsTogether < 3); ++trial) {
+        const Lattice start = test::randomShape(14, rng);
+        const Problem p = problemOf(start);
+        const int n = static_cast<int>(start.size());
+        const int a = static_cast<int>(rng() % static_cast<unsigned>(n));
+        const int b = static_cast<int>(rng() % static_cast<unsigned>(n));
+        if (a == b) continue;
+        Problem planned = p;
+        std::vector<Step> trip;
+        if (!tripOf(planned, a, -1, trip) || trip.size() < 3) continue;
+        ++trips;
+        Problem other = p;
+        std::vector<Step> unused;
+        const bool moved = tripOf(other, b, -1, unused);
+        const std::array<const Problem*, 2> places{&p, &other};
+        for (const Problem* where : places) {
+            if (where == &other && !moved) continue;
+            Problem stepwise = *where, whole = *where;
+            StepCheck one(p.grid), each(p.grid);
+            std::size_t k = 0;
+            while (k < trip.size() && each.holds(stepwise, trip[k])) stepwise.move(trip[k++]);
+            const std::size_t done = one.applyTrip(whole, trip);
+            EXPECT_EQ(done, k) << "trial " << trial;
+            EXPECT_EQ(whole.cell_of, stepwise.cell_of) << "trial " << trial;
+            EXPECT_LE(one.checks(), 1u) << "trial " << trial;
+            if (where == &p) {
+                EXPECT_EQ(done, trip.size()) << "trial " << trial;
+                EXPECT_EQ(each.checks(), trip.size()) << "trial " << trial;
+            }
+            cut += done < trip.size();
+            holdsTogether += where == &other && articulationPoints(other.grid, other.cell_of)[a];
+        }
+    }
+    EXPECT_GE(trips, 20);
+    EXPECT_GE(cut, 2) << "too few trips stopped part way for the comparison to say much";
+    EXPECT_GE(holdsTogether, 3) << "too few trips of a cube that holds the others together";
 }
 
 TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)

@@ -18,6 +18,7 @@ StepCheck::StepCheck(const Grid& g)
 
 bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
 {
+    ++checks_;
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;

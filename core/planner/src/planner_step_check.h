@@ -35,10 +35,14 @@ public:
     // pass spent three quarters of its time in these checks, step by step).
     std::size_t applyTrip(Problem& p, const std::vector<Step>& steps);
 
+    // How many connectivity checks (leavesConnected) ran so far.
+    std::size_t checks() const { return checks_; }
+
 private:
     std::array<int, 27> near_{};
     std::vector<int> stamp_, queue_;
     int epoch_ = 0;
+    std::size_t checks_ = 0;
 };
 
 } // namespace evmc::core::planner_detail
