@@ -48,7 +48,8 @@ std::size_t StepCheck::applyTrip(Problem& p, const std::vector<Step>& steps)
     int connected = -1; // not checked yet
     for (; done < steps.size(); ++done) {
         const Step& s = steps[done];
-        if (p.cell_of[s.slot] != s.from) break;
+        // One cube's trip only: the check once per trip holds for nothing else.
+        if (s.slot != steps.front().slot || p.cell_of[s.slot] != s.from) break;
         bool trav = false;
         if (p.grid.legal(s.from, s.move, &trav) != s.to || trav != s.traversal) break;
         if (connected < 0) connected = leavesConnected(p.grid, s.from, p.cell_of.size()) ? 1 : 0;
