@@ -305,6 +305,25 @@ TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
     }
 }
 
+// One constructive attempt from `start` to the cells of `shape`: the cubes on the target after
+// its steps, replayed from the start by the grid's move rules one cube at a time (-1 when one of
+// them is illegal there, -2 when the attempt was cancelled).
+int placedByOneAttempt(const Lattice& start, const Lattice& shape, const ConstructiveSettings& settings)
+{
+    Problem p = problemFor(start, shape);
+    PlanOptions o;
+    Watch watch(o, static_cast<int>(start.size()));
+    std::vector<Step> steps;
+    bool capped = false;
+    if (!constructive(p, settings, watch, steps, capped)) return -2;
+    Problem q = problemFor(start, shape);
+    for (const Step& st : steps) {
+        if (q.grid.legal(st.from, st.move) != st.to) return -1;
+        q.move(st);
+    }
+    return q.countMatched();
+}
+
 TEST(Constructive, ACubeWalledInByTheCubesInPlaceIsDugOut)
 {
     // A solid block whose target leaves one inner cell out, and a start that has a cube there but
@@ -323,23 +342,29 @@ TEST(Constructive, ACubeWalledInByTheCubesInPlaceIsDugOut)
                         start.add({static_cast<int>(start.size()) + 1, c, {}, 0});
                 }
         for (int order : {0, 7}) {
-            Problem p = problemFor(start, shape);
-            PlanOptions o;
-            Watch watch(o, static_cast<int>(start.size()));
-            std::vector<Step> steps;
-            bool capped = false;
             ConstructiveSettings settings;
             settings.order = order;
-            ASSERT_TRUE(constructive(p, settings, watch, steps, capped));
-            EXPECT_EQ(p.countMatched(), static_cast<int>(start.size())) << "side " << side << ", order " << order;
-            // Replayed from the start by the grid's move rules, one cube at a time.
-            Problem q = problemFor(start, shape);
-            for (const Step& st : steps) {
-                ASSERT_EQ(q.grid.legal(st.from, st.move), st.to) << "side " << side << ", order " << order;
-                q.move(st);
-            }
+            EXPECT_EQ(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
+                << "side " << side << ", order " << order;
         }
     }
+}
+
+TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
+{
+    // A random 300-cube pair whose first attempt (the peel order, the cubes in place first) gets
+    // stuck and loosens: the rebuild used to follow the old order, refilling the cells taken out
+    // before the pocket they were taken out for, and that attempt stopped at 297 of 300 (also
+    // with the rebuild counting its own progress but the old order). Now it completes.
+    std::mt19937 rng(16);
+    const Lattice start = test::randomShape(300, rng);
+    const Lattice shape = test::randomShape(300, rng);
+    ConstructiveSettings settings;
+    settings.order = 7;
+    settings.depth_weight = 1;
+    settings.keep_placed = true;
+    settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
+    EXPECT_EQ(placedByOneAttempt(start, shape, settings), 300);
 }
 
 TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)

@@ -177,6 +177,7 @@ struct Solver {
     Watch& watch;
     bool small;
     bool randomFromStart = false; // restarts after a complete plan: random ties from the first attempt
+    bool repairs = true;          // ConstructiveSettings::destroy_and_repair
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -225,6 +226,7 @@ struct Solver {
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
             s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
+            s.destroy_and_repair = repairs;
             if (back && !backward) backward = reversed(base);
             Problem p = back ? *backward : base;
             Attempt at;
@@ -297,9 +299,10 @@ struct Solver {
 
 namespace {
 
-// randomTies: every attempt breaks ties at random (restarts), not only the later ones.
+// randomTies: every attempt breaks ties at random (restarts), not only the later ones. repairs:
+// ConstructiveSettings::destroy_and_repair.
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies = false);
+                    bool mayClear, bool randomTies = false, bool repairs = true);
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
@@ -316,7 +319,12 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     o.use_types = false;
     o.search_max_cubes = 0;
     o.time_s = clear_s;
-    const PlanResult first = planOnce(start, shape, o, false, randomTies);
+    // No destroy and repair in this phase: it need not finish, and taking cubes back out of the
+    // cleared shape only adds maneuvers (SpOC-3 JWST: its loosenings gave 2,968-3,510 maneuvers
+    // for 636-637 of 643 on the shape instead of 1,832 for 627, and the build after them took
+    // 5,193-5,418 instead of 5,037). Whether they ran depended on whether the phase's first
+    // attempt reached its stall before the phase's 30 s of processor time were up.
+    const PlanResult first = planOnce(start, shape, o, false, randomTies, false);
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
     o.time_s = build_s;
@@ -361,7 +369,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies)
+                    bool mayClear, bool randomTies, bool repairs)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -474,7 +482,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     base.computeDepth(targetCells);
 
     const bool small = r.total <= options.search_max_cubes;
-    Solver solver{options, watch, small, randomTies};
+    Solver solver{options, watch, small, randomTies, repairs};
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared
     // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a

@@ -316,14 +316,21 @@ bool Constructive::run()
     std::vector<Step> best;
     int perturbations = 0, searches = 0, loosenings = 0, trenches = 0, pockets = 0;
     // Excavating, parking and shaking do not fill cells, and may undo each other: give up after
-    // this many rounds without a new best. (Counting from the last destroy and repair instead, so
-    // that a rebuild after a loosening is not cut short, completed more 1,000-cube pairs, 8 of 10
-    // with the fresh peel after each loosening against 5 of 10 without both, but made
-    // plans longer everywhere: SpOC-3 JWST 6,989 commands instead of 5,144, 240 s, seed 1.)
+    // this many rounds without progress. Progress is a new best since the last destroy and repair,
+    // not since the start: a loosening takes out tens or hundreds of cubes, and the rebuild after
+    // it must not count as stalling while it is still below the attempt's best (it did: a
+    // 1,000-cube pair's rebuild got 110 rounds, and the next, wider loosening then took out the
+    // holes that left as well, 893 to 212 placed). Session 7 took this out again because SpOC-3
+    // JWST got longer with it; the longer JWST plans came from the clearing's first phase, whose
+    // loosenings ran or not by where its processor time ran out, with this and without it
+    // (docs/planner.md, session 8; that phase no longer destroys and repairs).
     const int patience = std::min(n / 2 + 20, 60 + n / 20);
-    int bestMatched = -1, stalled = 0;
+    int bestMatched = -1, stalled = 0, progress = -1;
     std::size_t bestLength = 0;
-    auto repaired = [&] { stalled = 0; };
+    auto repaired = [&] {
+        progress = p_.countMatched();
+        stalled = 0;
+    };
     for (;;) {
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
@@ -332,17 +339,20 @@ bool Constructive::run()
         if (matched > bestMatched) {
             bestMatched = matched;
             bestLength = out_.size();
+        }
+        if (matched > progress) {
+            progress = matched;
             stalled = 0;
         } else if (++stalled > patience) {
             if (pockets < kPockets && pocket(pockets++)) {
                 repaired();
                 continue;
             }
-            if (trenches < kTrenches && trench(trenches++)) {
+            if (s_.destroy_and_repair && trenches < kTrenches && trench(trenches++)) {
                 repaired();
                 continue;
             }
-            if (loosenings < kLoosenings && loosen(++loosenings)) {
+            if (s_.destroy_and_repair && loosenings < kLoosenings && loosen(++loosenings)) {
                 repaired();
                 continue;
             }
@@ -377,11 +387,11 @@ bool Constructive::run()
         // A small pocket nothing reaches: the cubes round it step aside and come back (pocket()).
         if (pockets < kPockets && pocket(pockets++)) continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
-        if (trenches < kTrenches && trench(trenches++)) {
+        if (s_.destroy_and_repair && trenches < kTrenches && trench(trenches++)) {
             repaired();
             continue;
         }
-        if (loosenings < kLoosenings && loosen(++loosenings)) {
+        if (s_.destroy_and_repair && loosenings < kLoosenings && loosen(++loosenings)) {
             repaired();
             continue;
         }

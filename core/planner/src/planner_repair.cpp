@@ -202,6 +202,16 @@ bool Constructive::loosen(int radius, Holes which)
             break;
         }
     }
+    // The rebuild follows a fresh peel of the target with the cubes now in place taken last (so
+    // built first): the old order filled the cells taken out before the pocket they were taken
+    // out for and walled it in again (a 1,000-cube pair: the same seven-cell pocket after each of
+    // four loosenings). With it, the first attempt on that pair placed 993 instead of 988.
+    if (moved > 0 && which != Holes::Cavities) {
+        rank_ = peelRanks(p_, true, s_.seed ? &rng_ : nullptr);
+        maxRank_ = 0;
+        for (int c = 0; c < g.size(); ++c)
+            if (p_.want[c] >= 0) maxRank_ = std::max(maxRank_, rank_[c]);
+    }
     return moved > 0;
 }
 
