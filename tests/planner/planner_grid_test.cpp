@@ -525,6 +525,22 @@ TEST(StepCheck, ATripIsCheckedForConnectivityOnceAndAsStepByStep)
         }
     }
     EXPECT_GE(trips, 20);
+    // Steps of two cubes are no trip: applyTrip() stops where the second cube's steps begin.
+    {
+        const Lattice start = test::randomShape(14, rng);
+        Problem p = problemOf(start), planned = p; // tripOf() moves the cube in `planned`
+        std::vector<Step> mixed, second;
+        int a = 0;
+        for (; a < static_cast<int>(start.size()) && !tripOf(planned, a, -1, mixed); ++a) {}
+        ASSERT_FALSE(mixed.empty());
+        int b = 0;
+        for (; b < static_cast<int>(start.size()) && (b == a || !tripOf(planned, b, -1, second)); ++b) {}
+        ASSERT_FALSE(second.empty());
+        const std::size_t first = mixed.size();
+        mixed.insert(mixed.end(), second.begin(), second.end());
+        StepCheck one(p.grid);
+        EXPECT_EQ(one.applyTrip(p, mixed), first);
+    }
     EXPECT_GE(cut, 2) << "too few trips stopped part way for the comparison to say much";
     EXPECT_GE(holdsTogether, 3) << "too few trips of a cube that holds the others together";
 }

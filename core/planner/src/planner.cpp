@@ -319,7 +319,8 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     o.use_types = false;
     o.search_max_cubes = 0;
     o.time_s = clear_s;
-    // No destroy and repair in this phase: it need not finish, and taking cubes back out of the
+    // No trenches or loosenings of the unfilled cells in this phase (cavities and walled-in cubes
+    // are still dug out): it need not finish, and taking cubes back out of the
     // cleared shape only adds maneuvers (SpOC-3 JWST: its loosenings gave 2,968-3,510 maneuvers
     // for 636-637 of 643 on the shape instead of 1,832 for 627, and the build after them took
     // 5,193-5,418 instead of 5,037). Whether they ran depended on whether the phase's first

@@ -85,7 +85,7 @@ Constructive::Constructive(Problem& p, const ConstructiveSettings& s, Watch& w, 
     rank_ = p.depth;
     maxRank_ = p.max_depth;
     if (s.order == 7) {
-        peelOrder();
+        peelOrder(s_.keep_placed);
     } else if (s.order > 0) {
         // Sweep: layers across the direction in turn, each layer row by row, so a cell fills
         // while the cells after it (above, and next in its layer) are still open.
@@ -104,9 +104,9 @@ Constructive::Constructive(Problem& p, const ConstructiveSettings& s, Watch& w, 
     }
 }
 
-void Constructive::peelOrder()
+void Constructive::peelOrder(bool keepPlaced)
 {
-    rank_ = peelRanks(p_, s_.keep_placed, s_.seed ? &rng_ : nullptr);
+    rank_ = peelRanks(p_, keepPlaced, s_.seed ? &rng_ : nullptr);
     maxRank_ = 0;
     for (int c = 0; c < p_.grid.size(); ++c)
         if (p_.want[c] >= 0) maxRank_ = std::max(maxRank_, rank_[c]);

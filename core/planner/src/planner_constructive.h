@@ -26,7 +26,7 @@ public:
 
     bool run();
     bool capped() const { return capped_; }
-    void peelOrder();
+    void peelOrder(bool keepPlaced);
 
 private:
     int jitter() { return s_.seed ? static_cast<int>(rng_() % static_cast<unsigned>(std::max(1, s_.jitter))) : 0; }

@@ -74,8 +74,9 @@ struct ConstructiveSettings {
     int order = 0;
     bool keep_placed = false;  // order 7: the cells whose cube is in place come first in the build order
     double deadline_cpu_s = 0; // stop (as if stuck) once the Watch's processor time passes this; 0: none
-    // false: no destroy and repair (trenches, loosenings) when stuck; the first phase of clearing
-    // the target first, which need not finish (clearTheTarget()).
+    // false: no trenches and no loosenings of the unfilled cells when stuck (cavities and walled-in
+    // cubes are still dug out); the first phase of clearing the target first, which need not
+    // finish (clearTheTarget()).
     bool destroy_and_repair = true;
 };
 

@@ -206,12 +206,9 @@ bool Constructive::loosen(int radius, Holes which)
     // built first): the old order filled the cells taken out before the pocket they were taken
     // out for and walled it in again (a 1,000-cube pair: the same seven-cell pocket after each of
     // four loosenings). With it, the first attempt on that pair placed 993 instead of 988.
-    if (moved > 0 && which != Holes::Cavities) {
-        rank_ = peelRanks(p_, true, s_.seed ? &rng_ : nullptr);
-        maxRank_ = 0;
-        for (int c = 0; c < g.size(); ++c)
-            if (p_.want[c] >= 0) maxRank_ = std::max(maxRank_, rank_[c]);
-    }
+    // This holds for every build order and direction, also the digging of walled-in cubes (what
+    // session 8 measured; not tried: keeping the attempt's own order outside order 7).
+    if (moved > 0 && which != Holes::Cavities) peelOrder(true);
     return moved > 0;
 }
 

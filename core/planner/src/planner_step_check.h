@@ -32,7 +32,8 @@ public:
     // others stand still during a trip and the cube stays next to one of them after every legal
     // move (next to the pivot cube, or to the one it traversed along), so whether they stay
     // connected without it is the same at every step: that is checked once per trip (the journeys
-    // pass spent three quarters of its time in these checks, step by step).
+    // pass spent three quarters of its time in these checks, step by step). It stops at a step of
+    // another cube. As holds(), it asks only whether the others stay connected without the cube.
     std::size_t applyTrip(Problem& p, const std::vector<Step>& steps);
 
     // How many connectivity checks (leavesConnected) ran so far.
