@@ -3,6 +3,7 @@
 #include "evmc/gui/maneuver_dock.h"
 #include "evmc/gui/settings_dock.h"
 #include "evmc/gui/plan_dialog.h"
+#include "evmc/gui/preview_dock.h"
 #include "evmc/gui/viewport.h"
 
 #include "test_support.h"
@@ -211,6 +212,15 @@ TEST_F(WindowTest, Screenshots)
     window_->maneuverDock()->step();
     QTest::qWait(700);
     shot(dir + QStringLiteral("/maneuver.png"));
+    // The Preview dock (environment, force law, scope) in front of the right-hand column.
+    auto* preview = window_->findChild<PreviewDock*>();
+    ASSERT_TRUE(preview);
+    QWidget* w = preview;
+    while (w && !qobject_cast<QDockWidget*>(w)) w = w->parentWidget();
+    ASSERT_TRUE(w);
+    static_cast<QDockWidget*>(w)->raise();
+    QTest::qWait(50);
+    shot(dir + QStringLiteral("/preview-dock.png"));
 
     // Plan to Target: the dialog over the window's right side, the target's ghost in the view.
     ASSERT_TRUE(window_->openFile(test::sourcePath("resources/shapes/chair.json"), false));
