@@ -985,14 +985,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Schritt %1: %2 von Würfel %3 auf Würfel %4, %5 s</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>Schwenk</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>Traverse</translation>
-    </message>
-    <message>
         <source>cube %1</source>
         <translation>Würfel %1</translation>
     </message>
@@ -1499,6 +1491,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>Calibrated mu(I)</source>
         <translation>Kalibriertes mu(I)</translation>
+    </message>
+    <message>
+        <source>New measurements were loaded: calibrate again in the Forces dock to use mu(I); the paper&apos;s mu is chosen until then</source>
+        <translation>Neue Messungen wurden geladen: kalibrieren Sie im Kräfte-Dock erneut, um mu(I) zu verwenden; bis dahin ist das mu des Artikels gewählt</translation>
     </message>
 </context>
 <context>
@@ -3140,14 +3136,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Schleifenmethode (konvergierte Referenz, 100 %)</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>Schwenk</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>Traverse</translation>
-    </message>
-    <message>
         <source>core: the calibrated mu(I) of %1</source>
         <translation>Kern: das kalibrierte mu(I) aus %1</translation>
     </message>
@@ -3924,6 +3912,14 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>gravity</source>
         <translation>Schwerkraft</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>Schwenk</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>Traverse</translation>
     </message>
 </context>
 </TS>

@@ -985,14 +985,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>Étape %1 : %2 du cube %3 sur le cube %4, %5 s</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>pivot</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>traversée</translation>
-    </message>
-    <message>
         <source>cube %1</source>
         <translation>cube %1</translation>
     </message>
@@ -1499,6 +1491,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>Calibrated mu(I)</source>
         <translation>mu(I) étalonné</translation>
+    </message>
+    <message>
+        <source>New measurements were loaded: calibrate again in the Forces dock to use mu(I); the paper&apos;s mu is chosen until then</source>
+        <translation>De nouvelles mesures ont été chargées : recalibrez dans le panneau Forces pour utiliser mu(I) ; le mu de l&apos;article est choisi d&apos;ici là</translation>
     </message>
 </context>
 <context>
@@ -3140,14 +3136,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>méthode des boucles (référence convergée, 100 %)</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>pivot</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>traversée</translation>
-    </message>
-    <message>
         <source>core: the calibrated mu(I) of %1</source>
         <translation>noyau : le mu(I) étalonné de %1</translation>
     </message>
@@ -3924,6 +3912,14 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>gravity</source>
         <translation>gravité</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>pivot</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>traversée</translation>
     </message>
 </context>
 </TS>

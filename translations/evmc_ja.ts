@@ -971,14 +971,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>ステップ %1：キューブ %4 上のキューブ %3 の%2、%5 秒</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>ピボット</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>トラバース</translation>
-    </message>
-    <message>
         <source>cube %1</source>
         <translation>キューブ %1</translation>
     </message>
@@ -1475,6 +1467,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Calibrated mu(I)</source>
         <translation>校正済み mu(I)</translation>
+    </message>
+    <message>
+        <source>New measurements were loaded: calibrate again in the Forces dock to use mu(I); the paper&apos;s mu is chosen until then</source>
+        <translation>新しい測定値が読み込まれました。mu(I) を使うには Forces ドックで再度キャリブレーションしてください。それまでは論文の mu を使います</translation>
     </message>
 </context>
 <context>
@@ -3111,14 +3107,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>ループ法（収束した基準、100 %）</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>ピボット</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>トラバース</translation>
-    </message>
-    <message>
         <source>core: the calibrated mu(I) of %1</source>
         <translation>コア：%1 の校正済み mu(I)</translation>
     </message>
@@ -3895,6 +3883,14 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>gravity</source>
         <translation>重力</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>ピボット</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>トラバース</translation>
     </message>
 </context>
 </TS>

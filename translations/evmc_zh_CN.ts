@@ -971,14 +971,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>第 %1 步：立方体 %3 以立方体 %4 为支点的%2，%5 秒</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>翻转</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>平移</translation>
-    </message>
-    <message>
         <source>cube %1</source>
         <translation>立方体 %1</translation>
     </message>
@@ -1475,6 +1467,10 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>Calibrated mu(I)</source>
         <translation>校准的 mu(I)</translation>
+    </message>
+    <message>
+        <source>New measurements were loaded: calibrate again in the Forces dock to use mu(I); the paper&apos;s mu is chosen until then</source>
+        <translation>已加载新的测量数据：请在“力”面板中重新标定以使用 mu(I)；在此之前使用论文的 mu</translation>
     </message>
 </context>
 <context>
@@ -3111,14 +3107,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>环路法（收敛的参考值，100 %）</translation>
     </message>
     <message>
-        <source>pivot</source>
-        <translation>翻转</translation>
-    </message>
-    <message>
-        <source>traversal</source>
-        <translation>平移</translation>
-    </message>
-    <message>
         <source>core: the calibrated mu(I) of %1</source>
         <translation>磁芯：%1 的校准 mu(I)</translation>
     </message>
@@ -3895,6 +3883,14 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>gravity</source>
         <translation>重力</translation>
+    </message>
+    <message>
+        <source>pivot</source>
+        <translation>翻转</translation>
+    </message>
+    <message>
+        <source>traversal</source>
+        <translation>平移</translation>
     </message>
 </context>
 </TS>

@@ -1,11 +1,14 @@
 #include "evmc/core/maneuver.h"
 
+#include "evmc/core/message.h"
+
 #include <algorithm>
 
 namespace evmc::core {
 
 const char* directionName(Direction d) { return d == Direction::CCW ? "CCW" : "CW"; }
-const char* kindName(ManeuverKind k) { return k == ManeuverKind::Pivot ? "pivot" : "traversal"; }
+// Also a file and option value: the marker only lets the front ends show it translated.
+const char* kindName(ManeuverKind k) { return k == ManeuverKind::Pivot ? EVMC_MSG("pivot") : EVMC_MSG("traversal"); }
 int kindDegrees(ManeuverKind k) { return k == ManeuverKind::Pivot ? 180 : 90; }
 
 std::array<Vec3i, 4> inPlaneDirections(Axis axis)

@@ -1,6 +1,8 @@
 // The Preview dock, offscreen: run, plots, playback, scrub, and the poses it sends the viewport.
 #include "evmc/gui/preview_dock.h"
 
+#include "evmc/gui/forces_dock.h"
+
 #include "evmc/preview/fidelity.h"
 
 #include <qcustomplot.h>
@@ -186,4 +188,33 @@ TEST(PreviewDock, RunsWithTheChosenForceLaw)
     EXPECT_GT(paper_s, 0);
     EXPECT_GT(half_s, 1.2 * paper_s);
     EXPECT_GT(physical_s, 1.4 * paper_s);
+}
+
+TEST(PreviewDock, NewMeasurementsWithdrawTheCalibratedLaw)
+{
+    // A fit belongs to the rows it was made from: once the Forces dock loads other measurements,
+    // neither it nor the preview may go on using the old fit as if it held.
+    application();
+    app::ForcesDock forces;
+    app::PreviewDock dock;
+    QObject::connect(&forces, &app::ForcesDock::calibrated, &dock, &app::PreviewDock::setCalibratedMu);
+    QObject::connect(&forces, &app::ForcesDock::calibrationCleared, &dock, &app::PreviewDock::clearCalibratedMu);
+    const QString measured = QStringLiteral(EVMC_SOURCE_DIR "/resources/measurements/synthetic-force-measurements.csv");
+    const double paperMu = forces.mu().at(1.2);
+    ASSERT_EQ(forces.loadMeasurements(measured), QString());
+    ASSERT_EQ(forces.calibrate(), QString());
+    ASSERT_NE(forces.mu().at(1.2), paperMu);
+    dock.setLaw(app::PreviewDock::Law::Calibrated);
+    ASSERT_EQ(dock.law(), app::PreviewDock::Law::Calibrated);
+    QSignalSpy cleared(&forces, &app::ForcesDock::calibrationCleared);
+    ASSERT_EQ(forces.loadMeasurements(measured), QString());
+    EXPECT_EQ(cleared.count(), 1);
+    EXPECT_FALSE(forces.calibration().has_value());
+    EXPECT_DOUBLE_EQ(forces.mu().at(1.2), paperMu);
+    EXPECT_EQ(dock.law(), app::PreviewDock::Law::PaperMu);
+    dock.setLaw(app::PreviewDock::Law::Calibrated);
+    EXPECT_EQ(dock.law(), app::PreviewDock::Law::PaperMu) << "the choice is gone until the next fit";
+    ASSERT_EQ(forces.calibrate(), QString());
+    dock.setLaw(app::PreviewDock::Law::Calibrated);
+    EXPECT_EQ(dock.law(), app::PreviewDock::Law::Calibrated);
 }

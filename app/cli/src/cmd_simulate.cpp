@@ -34,10 +34,7 @@ constexpr int kMaxSimulatedCubes = 1000;
 QString outcomeText(preview::Outcome o) { return translatedName(preview::outcomeName(o)); }
 QString outcomeText(const preview::ManeuverResult& m) { return outcomeText(m.outcome); }
 // core::kindName and preview::environmentName are also file and option values, which stay English.
-QString kindText(core::ManeuverKind k)
-{
-    return k == core::ManeuverKind::Pivot ? Text::tr("pivot") : Text::tr("traversal");
-}
+QString kindText(core::ManeuverKind k) { return translatedName(core::kindName(k)); }
 QString environmentText(preview::Environment e) { return translatedName(preview::environmentName(e)); }
 
 // `calibrated`: the law of --fit, a third block beside the paper's constant mu and the physical core.

@@ -187,7 +187,11 @@ QString ForcesDock::loadMeasurements(const QString& path)
             return tr("%1, line %2: gap %3 mm cannot be computed").arg(path).arg(m.line).arg(m.gap_m * 1e3);
     rows_ = f.rows;
     measuredFile_ = path;
+    // A fit belongs to the measurements it was made from: the prediction goes back to the paper's
+    // constant mu until the new ones are calibrated.
+    const bool hadFit = calibration_.has_value();
     calibration_.reset();
+    mu_ = physics::MuModel{{coil_.mu_effective}};
     // Show the measurements where they are densest: the largest current, the gap with most currents.
     double maxI = 0;
     std::map<double, std::set<double>> currentsAtGap;
@@ -206,6 +210,7 @@ QString ForcesDock::loadMeasurements(const QString& path)
     }
     info_->setText(tr("%1: %n row(s)", "", static_cast<int>(rows_.size())).arg(QFileInfo(path).fileName()));
     redraw();
+    if (hadFit) emit calibrationCleared();
     return {};
 }
 

@@ -105,9 +105,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent)
     auto* forces = new ForcesDock(this);
     tabifyDockWidget(settingsDock,
                      addPanel(QStringLiteral("ForcesDock"), tr("Forces"), forces, Qt::RightDockWidgetArea));
-    // The Forces dock's calibrated mu(I) becomes a force law of the preview.
-    if (auto* preview = findChild<PreviewDock*>())
+    // The Forces dock's calibrated mu(I) becomes a force law of the preview, until it no longer holds.
+    if (auto* preview = findChild<PreviewDock*>()) {
         connect(forces, &ForcesDock::calibrated, preview, &PreviewDock::setCalibratedMu);
+        connect(forces, &ForcesDock::calibrationCleared, preview, &PreviewDock::clearCalibratedMu);
+    }
     // The panels of the other features share the right-hand column as tabs; Settings shows first.
     settingsDock->raise();
     // The first layout leaves the viewport most of the window; the saved one replaces it below.

@@ -429,7 +429,7 @@ void ManeuverDock::showStep()
     const core::MagnetPlan& plan = rs->magnets;
     phaseTitle_->setText(tr("Step %1: %2 of cube %3 on cube %4, %5 s")
                              .arg(k + 1)
-                             .arg(m.kind == core::ManeuverKind::Pivot ? tr("pivot") : tr("traversal"))
+                             .arg(translatedName(core::kindName(m.kind)))
                              .arg(m.cube_id)
                              .arg(m.pivot_id)
                              .arg(QLocale().toString(plan.duration_s(), 'f', 2)));

@@ -237,6 +237,18 @@ void PreviewDock::setCalibratedMu(const physics::MuModel& mu)
     calibrated_ = mu;
     if (law_->findData(int(Law::Calibrated)) < 0) law_->addItem(tr("Calibrated mu(I)"), int(Law::Calibrated));
 }
+void PreviewDock::clearCalibratedMu()
+{
+    const int i = law_->findData(int(Law::Calibrated));
+    if (i < 0) return;
+    const bool chosen = law_->currentIndex() == i;
+    law_->removeItem(i);
+    if (chosen) {
+        setLaw(Law::PaperMu);
+        status_->setText(tr("New measurements were loaded: calibrate again in the Forces dock to use mu(I); "
+                            "the paper's mu is chosen until then"));
+    }
+}
 void PreviewDock::setWholeScript(bool whole) { scope_->setCurrentIndex(whole ? 1 : 0); }
 void PreviewDock::setSpeed(double f)
 {

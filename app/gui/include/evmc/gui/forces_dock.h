@@ -34,7 +34,8 @@ public:
     QString exportCsv(const QString& path) const;
 
     bool hasMeasurements() const { return !rows_.empty(); }
-    // mu(I) the prediction uses (the paper's 874 until calibrated).
+    // mu(I) the prediction uses (the paper's 874 until calibrated, and again once other measurements
+    // are loaded).
     const physics::MuModel& mu() const { return mu_; }
     std::optional<physics::Calibration> calibration() const { return calibration_; }
     // Plot content (tests): points of the predicted curves and of the raw measurements.
@@ -51,6 +52,7 @@ public slots:
 signals:
     void statusMessage(const QString& text);
     void calibrated(const evmc::physics::MuModel& mu); // a new fit of mu(I)
+    void calibrationCleared();                         // new measurements: the last fit no longer holds
 
 private:
     double airForce(double gap_m); // air core, 1 A in both coils, magnitude (N); cached

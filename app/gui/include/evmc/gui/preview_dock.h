@@ -50,6 +50,9 @@ public:
     void setLaw(Law law);
     Law law() const;
     void setCalibratedMu(const physics::MuModel& mu);
+    // The calibration no longer holds (the Forces dock loaded other measurements): the choice goes,
+    // and a run that used it falls back to the paper's mu, saying so.
+    void clearCalibratedMu();
     void setWholeScript(bool whole);
     void setSpeed(double factor); // 1 = real time, 0.1 = ten times slower
 
