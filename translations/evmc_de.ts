@@ -2960,10 +2960,6 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <translation>Kern: physikalisches Modell (entmagnetisierter, sättigender Stab; nichts angepasst)</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>Fall                 Plan s      Schwung s  gefangen s  Rest s  Spitze Grad/s  Aufprall Grad/s  Aufprall mm/s  min. Start s  min. Weg s  Ergebnis</translation>
-    </message>
-    <message>
         <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
         <translation>Schwung: Start bis zum Aufeinandertreffen der Flächen; gefangen: Start bis zur Fangbindung; Rest: verbleibender Plan nach dem Fang; min. Start / min. Weg: kürzeste Phase, die noch fängt (Bisektion, 1 ms), die anderen wie geplant.</translation>
     </message>
@@ -3154,6 +3150,50 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
     <message>
         <source>the physical core</source>
         <translation>der physikalische Kern</translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation>Fall</translation>
+    </message>
+    <message>
+        <source>schedule s</source>
+        <translation>Plan s</translation>
+    </message>
+    <message>
+        <source>swing s</source>
+        <translation>Schwung s</translation>
+    </message>
+    <message>
+        <source>caught s</source>
+        <translation>gefangen s</translation>
+    </message>
+    <message>
+        <source>spare s</source>
+        <translation>Rest s</translation>
+    </message>
+    <message>
+        <source>peak deg/s</source>
+        <translation>Spitze Grad/s</translation>
+    </message>
+    <message>
+        <source>impact deg/s</source>
+        <translation>Aufprall Grad/s</translation>
+    </message>
+    <message>
+        <source>impact mm/s</source>
+        <translation>Aufprall mm/s</translation>
+    </message>
+    <message>
+        <source>min launch s</source>
+        <translation>min. Start s</translation>
+    </message>
+    <message>
+        <source>min travel s</source>
+        <translation>min. Weg s</translation>
+    </message>
+    <message>
+        <source>result</source>
+        <translation>Ergebnis</translation>
     </message>
 </context>
 <context>

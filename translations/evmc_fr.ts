@@ -2960,10 +2960,6 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <translation>noyau : modèle physique (barreau démagnétisé, saturant ; rien d&apos;ajusté)</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>cas                  séquence s  bascule s  capturé s  reste s  pic deg/s  impact deg/s  impact mm/s  lancement min s  trajet min s  résultat</translation>
-    </message>
-    <message>
         <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
         <translation>bascule : du lancement à la rencontre des faces ; capturé : du lancement à la liaison de capture ; reste : séquence restante après la capture ; lancement / trajet min : phase la plus courte qui capture encore (bissection, 1 ms), les autres comme prévu.</translation>
     </message>
@@ -3154,6 +3150,50 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
     <message>
         <source>the physical core</source>
         <translation>le noyau physique</translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation>cas</translation>
+    </message>
+    <message>
+        <source>schedule s</source>
+        <translation>séquence s</translation>
+    </message>
+    <message>
+        <source>swing s</source>
+        <translation>bascule s</translation>
+    </message>
+    <message>
+        <source>caught s</source>
+        <translation>capturé s</translation>
+    </message>
+    <message>
+        <source>spare s</source>
+        <translation>reste s</translation>
+    </message>
+    <message>
+        <source>peak deg/s</source>
+        <translation>pic deg/s</translation>
+    </message>
+    <message>
+        <source>impact deg/s</source>
+        <translation>impact deg/s</translation>
+    </message>
+    <message>
+        <source>impact mm/s</source>
+        <translation>impact mm/s</translation>
+    </message>
+    <message>
+        <source>min launch s</source>
+        <translation>lancement min s</translation>
+    </message>
+    <message>
+        <source>min travel s</source>
+        <translation>trajet min s</translation>
+    </message>
+    <message>
+        <source>result</source>
+        <translation>résultat</translation>
     </message>
 </context>
 <context>

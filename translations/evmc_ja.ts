@@ -2931,10 +2931,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>コア：物理モデル（反磁界・飽和を含むロッド、フィットなし）</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>ケース               スケジュール s  回転 s  捕捉 s  余裕 s  最大 deg/s  衝突 deg/s  衝突 mm/s  最短起動 s  最短移動 s  結果</translation>
-    </message>
-    <message>
         <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
         <translation>回転：起動から面の接触まで。捕捉：起動から捕捉結合まで。余裕：捕捉後に残るスケジュール。最短起動／最短移動：まだ捕捉できる最短のフェーズ（二分法、1 ms）、他はスケジュール通り。</translation>
     </message>
@@ -3125,6 +3121,50 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the physical core</source>
         <translation>物理コア</translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation>ケース</translation>
+    </message>
+    <message>
+        <source>schedule s</source>
+        <translation>スケジュール s</translation>
+    </message>
+    <message>
+        <source>swing s</source>
+        <translation>回転 s</translation>
+    </message>
+    <message>
+        <source>caught s</source>
+        <translation>捕捉 s</translation>
+    </message>
+    <message>
+        <source>spare s</source>
+        <translation>余裕 s</translation>
+    </message>
+    <message>
+        <source>peak deg/s</source>
+        <translation>最大 deg/s</translation>
+    </message>
+    <message>
+        <source>impact deg/s</source>
+        <translation>衝突 deg/s</translation>
+    </message>
+    <message>
+        <source>impact mm/s</source>
+        <translation>衝突 mm/s</translation>
+    </message>
+    <message>
+        <source>min launch s</source>
+        <translation>最短起動 s</translation>
+    </message>
+    <message>
+        <source>min travel s</source>
+        <translation>最短移動 s</translation>
+    </message>
+    <message>
+        <source>result</source>
+        <translation>結果</translation>
     </message>
 </context>
 <context>

@@ -2931,10 +2931,6 @@ Make this configuration the new start? The steps before it leave the script (Und
         <translation>磁芯：物理模型（退磁、饱和的磁棒；无拟合）</translation>
     </message>
     <message>
-        <source>case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  impact mm/s  min launch s  min travel s  result</source>
-        <translation>案例                 时间表 s  摆动 s  捕获 s  余量 s  峰值 deg/s  撞击 deg/s  撞击 mm/s  最短发射 s  最短行进 s  结果</translation>
-    </message>
-    <message>
         <source>swing: launch to the faces meeting; caught: launch to the catch bond; spare: schedule left after the catch; min launch / min travel: shortest phase that still catches (bisection, 1 ms), the others as scheduled.</source>
         <translation>摆动：从发射到两面相接；捕获：从发射到捕获连接；余量：捕获后剩余的时间表；最短发射／最短行进：仍能捕获的最短阶段（二分法，1 ms），其余按时间表。</translation>
     </message>
@@ -3125,6 +3121,50 @@ Make this configuration the new start? The steps before it leave the script (Und
     <message>
         <source>the physical core</source>
         <translation>物理磁芯</translation>
+    </message>
+    <message>
+        <source>case</source>
+        <translation>案例</translation>
+    </message>
+    <message>
+        <source>schedule s</source>
+        <translation>时间表 s</translation>
+    </message>
+    <message>
+        <source>swing s</source>
+        <translation>摆动 s</translation>
+    </message>
+    <message>
+        <source>caught s</source>
+        <translation>捕获 s</translation>
+    </message>
+    <message>
+        <source>spare s</source>
+        <translation>余量 s</translation>
+    </message>
+    <message>
+        <source>peak deg/s</source>
+        <translation>峰值 deg/s</translation>
+    </message>
+    <message>
+        <source>impact deg/s</source>
+        <translation>撞击 deg/s</translation>
+    </message>
+    <message>
+        <source>impact mm/s</source>
+        <translation>撞击 mm/s</translation>
+    </message>
+    <message>
+        <source>min launch s</source>
+        <translation>最短发射 s</translation>
+    </message>
+    <message>
+        <source>min travel s</source>
+        <translation>最短行进 s</translation>
+    </message>
+    <message>
+        <source>result</source>
+        <translation>结果</translation>
     </message>
 </context>
 <context>

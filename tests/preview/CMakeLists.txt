@@ -33,6 +33,14 @@ if(EVMC_BUILD_APP)
   # --paper-table with --fit adds the calibrated mu(I) as a third core; a constant 874 is the paper's law.
   add_test(NAME preview.paper_table_fit COMMAND ${EXPECT} 0 "7 of 9 cases caught on the paper's schedules" $<TARGET_FILE:evmc>
     simulate --paper-table --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json)
+  # The paper table's columns line up in every language, as a terminal shows them (wide characters
+  # take two columns): English, and Japanese with its translated headers and case names.
+  foreach(_lang en ja)
+    add_test(NAME preview.paper_table_aligned_${_lang} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/paper_table_aligned.py
+             $<TARGET_FILE:evmc> simulate --paper-table --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json)
+    set_tests_properties(preview.paper_table_aligned_${_lang} PROPERTIES ENVIRONMENT
+                         "QT_QPA_PLATFORM=none-at-all;DISPLAY=;LANG=C.UTF-8;LC_ALL=C.UTF-8;LANGUAGE=${_lang};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/empty-config")
+  endforeach()
   # The margins' maneuver kinds and outcomes in the user's language (German from LANG; an empty
   # settings folder so that no language chosen in Settings overrides it).
   add_test(NAME preview.margins_translated COMMAND ${EXPECT} 0 "Traverse +0/1 gefangen .*(übers Ziel hinaus|Scharnier geöffnet): 1" $<TARGET_FILE:evmc>

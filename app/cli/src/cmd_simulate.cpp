@@ -1,6 +1,8 @@
 // evmc simulate FILE [--step K | --all] --env microgravity|airtable|gravity [--out telemetry.csv]
 //                [--plot angle.png] / evmc simulate --paper-table / evmc simulate --margins N
 #include "evmc/cli/cli.h"
+
+#include "text_table.h"
 #include "evmc/text/core_text.h"
 #include "evmc/plots/plot_forces.h"
 
@@ -53,25 +55,25 @@ int paperTable(Context& ctx, const preview::SimConfig& cfg, const std::optional<
         {Text::tr("core: physical model (demagnetized, saturating rod; nothing fitted)"), preview::physicalForceLaw()}};
     if (calibrated) laws.emplace_back(Text::tr("core: the calibrated mu(I) of %1").arg(fitPath), *calibrated);
     for (const auto& [title, law] : laws) {
-        ctx.out << "\n"
-                << title << "\n"
-                << Text::tr("case                 schedule s  swing s  caught s  spare s  peak deg/s  impact deg/s  "
-                            "impact mm/s  "
-                            "min launch s  min travel s  result")
-                << "\n";
+        using A = TextTable::Align;
+        TextTable table({Text::tr("case"), Text::tr("schedule s"), Text::tr("swing s"), Text::tr("caught s"),
+                         Text::tr("spare s"), Text::tr("peak deg/s"), Text::tr("impact deg/s"), Text::tr("impact mm/s"),
+                         Text::tr("min launch s"), Text::tr("min travel s"), Text::tr("result")},
+                        {A::Left, A::Right, A::Right, A::Right, A::Right, A::Right, A::Right, A::Right, A::Right,
+                         A::Right, A::Left});
         for (const preview::PaperRow& r : preview::paperTable(cfg, law)) {
-            const auto num = [](double v, int w, int prec) {
-                return (v < 0 ? QStringLiteral("-") : QString::number(v, 'f', prec)).rightJustified(w);
+            const auto num = [](double v, int prec) {
+                return v < 0 ? QStringLiteral("-") : QString::number(v, 'f', prec);
             };
-            ctx.out << translatedName(r.paper.name.c_str()).leftJustified(21) << num(r.paper.paper_schedule_s, 10, 2)
-                    << num(r.result.arrival_s, 9, 3) << num(r.result.caught_s, 10, 3) << num(r.spare_s, 9, 3)
-                    << num(r.result.peak_rate_rad_s * kDeg, 12, 0)
-                    << num(std::fabs(r.result.impact_rate_rad_s) * kDeg, 14, 0)
-                    << num(r.result.impact_speed_m_s * 1e3, 13, 0) << num(r.limits.min_launch_s, 14, 3)
-                    << num(r.limits.min_travel_s, 14, 3) << "  " << outcomeText(r.result) << "\n";
+            table.addRow({translatedName(r.paper.name.c_str()), num(r.paper.paper_schedule_s, 2),
+                          num(r.result.arrival_s, 3), num(r.result.caught_s, 3), num(r.spare_s, 3),
+                          num(r.result.peak_rate_rad_s * kDeg, 0), num(std::fabs(r.result.impact_rate_rad_s) * kDeg, 0),
+                          num(r.result.impact_speed_m_s * 1e3, 0), num(r.limits.min_launch_s, 3),
+                          num(r.limits.min_travel_s, 3), outcomeText(r.result)});
             ++cases;
             caught += r.result.ok() ? 1 : 0;
         }
+        ctx.out << "\n" << title << "\n" << table.render();
     }
     ctx.out
         << "\n"
