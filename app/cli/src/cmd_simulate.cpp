@@ -95,8 +95,11 @@ int marginTable(Context& ctx, const preview::SimConfig& cfg, const preview::Forc
                    .arg(mo.misalignment_m * 1e3, 0, 'f', 2)
                    .arg(mo.current_scale, 0, 'f', 2)
             << "\n";
+    const int kindWidth = std::max(terminalWidth(kindText(core::ManeuverKind::Pivot)),
+                                   terminalWidth(kindText(core::ManeuverKind::Traversal))) +
+                          2;
     for (const preview::MarginRow& r : preview::margins(cfg, law, mo)) {
-        ctx.out << "  " << kindText(r.kind).leftJustified(10)
+        ctx.out << "  " << padToTerminalWidth(kindText(r.kind), kindWidth)
                 << Text::tr("%1/%2 caught (%3 %)").arg(r.caught).arg(r.trials).arg(r.rate() * 100, 0, 'f', 0);
         for (const auto& [o, n] : r.failures) ctx.out << "  " << outcomeText(o) << ": " << n;
         ctx.out << "\n";

@@ -32,6 +32,8 @@ int terminalWidth(const QString& text)
     return w;
 }
 
+QString padToTerminalWidth(const QString& text, int width) { return padded(text, width, TextTable::Align::Left); }
+
 TextTable::TextTable(QStringList headers, std::vector<Align> align)
     : headers_(std::move(headers)), align_(std::move(align))
 {

@@ -11,6 +11,8 @@
 namespace evmc::app {
 
 int terminalWidth(const QString& text);
+// `text` followed by blanks up to `width` terminal columns.
+QString padToTerminalWidth(const QString& text, int width);
 
 class TextTable {
 public:
