@@ -630,6 +630,33 @@ TEST(RerouteTrips, ShortensConstructivePlansAndTheyStillReplay)
                                         << " plans";
 }
 
+TEST(RerouteTrips, AFailedWaitIsNotTriedAgainWhileTheJourneyStaysAsItWas)
+{
+    // Waiting on another cell (a journey in two trips) is the pass's dearest try and seldom pays
+    // once it has failed (JWST: 26.9 s of 152 for 18 successes). It is tried again only once the
+    // cube's journey has changed: over all rounds every (cube, journey) pair is tried at most
+    // once. Before, each round tried every cube with two trips or more again.
+    ShortenCount n;
+    int rounds = 0;
+    long reparks = 0, distinct = 0;
+    shortenRandomTypedPlans(
+        45, 16,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats);
+            EXPECT_EQ(stats.reparks, stats.distinct_reparks) << "trial " << trial;
+            rounds = std::max(rounds, stats.rounds);
+            reparks += stats.reparks;
+            distinct += stats.distinct_reparks;
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(rounds, 2) << "a single round cannot tell";
+    EXPECT_GT(reparks, 0);
+    EXPECT_GE(n.shortened, n.cases / 2);
+}
+
 TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
 {
     // The largest piece of the start's cubes off the target fills the hollow of a 6 x 6 x 6 shell;

@@ -116,7 +116,14 @@ int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cp
 // holds, by letting two cubes of a type swap their end cells the same way (planner_reroute.cpp),
 // and three or four rotate them along a cycle (planner_rotate.cpp).
 // Until `deadline_cpu_s` or nothing more is found; returns how many maneuvers went.
-int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed);
+// `stats` (tests): what the passes tried.
+struct RerouteStats {
+    int rounds = 0;            // passes over the single cubes
+    long reparks = 0;          // journeys tried in two trips by way of a cell to wait on
+    long distinct_reparks = 0; // of those, different (cube, journey as it stood) pairs
+};
+int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed,
+                 RerouteStats* stats = nullptr);
 
 // Shortens `steps`, a complete legal plan for `p` (left unchanged), until the Watch's processor
 // time passes `deadline_cpu_s` or nothing more is found (planner_shorten.cpp): runs of one cube's

@@ -18,6 +18,7 @@
 #include "planner_reroute.h"
 
 #include <climits>
+#include <set>
 #include <string>
 
 namespace evmc::core::planner_detail {
@@ -35,6 +36,19 @@ std::size_t Rerouter::tripsOf(int a) const
 {
     return static_cast<std::size_t>(
         std::count_if(plan_.begin(), plan_.end(), [&](const Trip& t) { return t.slot == a; }));
+}
+
+std::uint64_t Rerouter::journeyKey(int a) const
+{
+    std::uint64_t h = 0x9e3779b97f4a7c15ull;
+    auto mix = [&h](std::uint64_t x) { h ^= x + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2); };
+    for (const Trip& t : plan_) {
+        if (t.slot != a) continue;
+        mix(static_cast<std::uint64_t>(t.from()));
+        mix(static_cast<std::uint64_t>(t.to()));
+        mix(t.steps.size());
+    }
+    return h;
 }
 
 int Rerouter::endOf(int a) const
@@ -393,7 +407,8 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
 
 } // namespace reroute
 
-int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed)
+int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed,
+                 RerouteStats* stats)
 {
     const std::size_t before = steps.size();
     const int n = static_cast<int>(p.cell_of.size());
@@ -412,8 +427,13 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     std::vector<Pair> pairs;
     std::size_t nextPair = 0;
     bool listGained = false; // a swap of the current list made the plan cheaper
+    // Per cube, its journey (Rerouter::journeyKey()) when waiting on another cell last failed.
+    std::vector<std::uint64_t> reparkFailed(static_cast<std::size_t>(n), 0);
+    std::vector<char> reparkTried(static_cast<std::size_t>(n), 0);
+    std::set<std::pair<int, std::uint64_t>> tried; // stats only
     for (bool any = true; any && !r.timeUp();) {
         any = false;
+        if (stats) ++stats->rounds;
         const double t0 = watch.cpu();
         // Each cube's journey: the longest part of it that gets cheaper in one trip (the whole
         // of it, all but one trip, ...), else in two by way of a better cell to wait on.
@@ -427,9 +447,24 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             bool done = false;
             for (std::size_t span = k; span >= 1 && !done && !r.timeUp(); --span)
                 for (std::size_t i = 0; i + span <= k && !done; ++i) done = r.shortcut(s, i, i + span);
-            for (std::size_t span = k; span >= 2 && !done && !r.timeUp(); --span)
-                for (std::size_t i = 0; i + span <= k && !done; ++i)
-                    done = r.repark(s, i, i + span, reroute::kWaitCells);
+            // Waiting on another cell seldom pays once it has failed (JWST, seed 1, 240 s: 18
+            // successes in the pass's first 24 rounds, 15 of them in the first eight, for 26.9 s
+            // of its 152 s), so it is tried again only once the cube's own journey has changed.
+            const std::uint64_t key = done || k < 2 ? 0 : r.journeyKey(s);
+            const std::size_t us = static_cast<std::size_t>(s);
+            if (!done && k >= 2 && !(reparkTried[us] && reparkFailed[us] == key)) {
+                if (stats) {
+                    ++stats->reparks;
+                    stats->distinct_reparks += tried.insert({s, key}).second;
+                }
+                for (std::size_t span = k; span >= 2 && !done && !r.timeUp(); --span)
+                    for (std::size_t i = 0; i + span <= k && !done; ++i)
+                        done = r.repark(s, i, i + span, reroute::kWaitCells);
+                if (!done && !r.timeUp()) {
+                    reparkTried[us] = 1;
+                    reparkFailed[us] = key;
+                }
+            }
             if (done) improved();
             any = any || done;
         }

@@ -99,6 +99,8 @@ public:
 
     std::size_t tripsOf(int a) const;
     int endOf(int a) const;
+    // The cube's journey as it stands (its trips' rest cells and lengths), hashed.
+    std::uint64_t journeyKey(int a) const;
     // Cube a's trips i to j - 1 replaced by one trip from where the first starts to where the
     // last ends, put in where the plan gets cheapest between a's trips i - 1 and j. True when it
     // got cheaper (maneuvers, then traversals).
