@@ -337,6 +337,9 @@ bool Constructive::run()
         if (matched == n || capped_) return true;
         if (timeUp()) break;
         if (matched > bestMatched) {
+            // A new best gets pocket searches again: they were spent on pockets of earlier states
+            // that the repairs since took apart.
+            if (bestMatched >= 0) pockets = std::min(pockets, kPockets - 4);
             bestMatched = matched;
             bestLength = out_.size();
         }
@@ -345,6 +348,10 @@ bool Constructive::run()
             stalled = 0;
         } else if (++stalled > patience) {
             if (pockets < kPockets && pocket(pockets++)) {
+                repaired();
+                continue;
+            }
+            if (s_.destroy_and_repair && loosen(1, Holes::AnyTrapped)) {
                 repaired();
                 continue;
             }
@@ -387,6 +394,10 @@ bool Constructive::run()
         // A small pocket nothing reaches: the cubes round it step aside and come back (pocket()).
         if (pockets < kPockets && pocket(pockets++)) continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
+        if (s_.destroy_and_repair && loosen(1, Holes::AnyTrapped)) {
+            repaired();
+            continue;
+        }
         if (s_.destroy_and_repair && trenches < kTrenches && trench(trenches++)) {
             repaired();
             continue;

@@ -50,12 +50,18 @@ private:
     // Which cells loosen() opens: every unfilled cell (destroy and repair), only the cavities (no
     // empty cell joins them to the outside), or the cells of cubes off the target that cannot move
     // while no cube that is needed can (all that is left to place is walled in).
-    enum class Holes { Unfilled, Cavities, Trapped };
+    // AnyTrapped: every cube still to place that cannot move, also while others can (the stuck
+    // handling's end game: a needed cube stays needed).
+    enum class Holes { Unfilled, Cavities, Trapped, AnyTrapped };
     bool loosen(int radius, Holes which = Holes::Unfilled);
+    // The dug-out cubes at `cells` leave the dug region (loosen()); returns how many moved.
+    template <class NearHole>
+    int evacuate(const std::vector<Vec3i>& cells, const std::vector<char>& outside, NearHole&& nearHole);
     bool trench(int which);
     // The bounded search round the `which`-th pocket (planner_pocket.cpp).
     bool pocket(int which);
     static constexpr int kPockets = 16;
+    static constexpr std::size_t kEndGameCells = 4;
     std::unordered_set<std::uint64_t> failedPockets_; // the surroundings of pockets the search failed on
     static constexpr int kTrenches = 12;
     static constexpr int kLoosenings = 4;

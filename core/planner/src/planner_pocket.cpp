@@ -198,12 +198,16 @@ bool Constructive::pocket(int which)
             g.set(cells[a], active[a]);
         }
     };
-    constexpr std::size_t kNodes = 50'000;
-    constexpr int kDepth = 20;
-    // Half a second a try, and never past the attempt's deadline.
+    // The end game (a handful of cells left to fill in all) gets a deeper search: there the
+    // pockets left are the ones every cheaper repair has failed on.
+    const bool endGame = holes.size() <= kEndGameCells;
+    const std::size_t kNodes = endGame ? 250'000 : 50'000;
+    const int kDepth = endGame ? 30 : 20;
+    const double seconds = endGame ? 2.0 : 0.5;
+    // Half a second a try (two in the end game), and never past the attempt's deadline.
     if (timeUp()) return false;
     const double deadline =
-        s_.deadline_cpu_s > 0 ? std::min(watch_.cpu() + 0.5, s_.deadline_cpu_s) : watch_.cpu() + 0.5;
+        s_.deadline_cpu_s > 0 ? std::min(watch_.cpu() + seconds, s_.deadline_cpu_s) : watch_.cpu() + seconds;
     std::vector<int> cells(k);
     std::vector<Step> found;
     int expanded = 0;

@@ -100,6 +100,9 @@ bool Constructive::trench(int which)
     return false;
 }
 
+// The widest a funnel dug for a walled-in cube gets at its mouth, beyond the loosening's radius.
+constexpr int kConeWidest = 3;
+
 bool Constructive::loosen(int radius, Holes which)
 {
     // Stuck with a few cells left that no cube reaches (a pocket in a finished part): take the
@@ -115,7 +118,7 @@ bool Constructive::loosen(int radius, Holes which)
     // cubes, which runs every round and mostly finds none, makes it only when it finds some.
     std::vector<char> outside;
     std::vector<Vec3i> holes;
-    if (which == Holes::Trapped) {
+    if (which == Holes::Trapped || which == Holes::AnyTrapped) {
         std::vector<char> open(maxType_ + 1, 0), free(maxType_ + 1, 0);
         for (int c = 0; c < g.size(); ++c)
             if (p_.want[c] >= 0 && !g.occupied(c)) open[p_.want[c]] = 1;
@@ -128,7 +131,9 @@ bool Constructive::loosen(int radius, Holes which)
         for (int s = 0; s < n; ++s)
             if (!p_.matched(s) && open[p_.type_of[s]] && canMove(s)) free[p_.type_of[s]] = 1;
         for (int s = 0; s < n; ++s)
-            if (!p_.matched(s) && open[p_.type_of[s]] && !free[p_.type_of[s]] && unsealed_[p_.cell_of[s]] < kUnseals)
+            if (!p_.matched(s) && open[p_.type_of[s]] &&
+                (which == Holes::AnyTrapped ? !canMove(s) : !free[p_.type_of[s]]) &&
+                unsealed_[p_.cell_of[s]] < kUnseals)
                 holes.push_back(g.cell(p_.cell_of[s]));
     } else {
         outside = outsideCells(g);
@@ -144,62 +149,113 @@ bool Constructive::loosen(int radius, Holes which)
         for (const Vec3i& h : holes) ++unsealed_[g.index(h)];
     // The way out: from every hole the shortest way through any cells to an empty cell off the
     // target that is not cut off (where cubes roam); cubes within `radius` of the holes or of that
-    // way (Chebyshev distance) are taken out.
-    std::vector<Vec3i> dig = holes;
-    seal_ = sealingCells(p_.grid, p_.want);
-    for (const Vec3i& h0 : holes) {
-        ++epoch_;
-        const int h = g.index(h0);
-        std::vector<int> queue{h};
-        stamp_[h] = epoch_;
-        parent_[h] = -1;
-        int end = -1;
-        for (std::size_t k = 0; k < queue.size() && end < 0; ++k)
-            for (int f : g.faceOffsets()) {
-                const int q = queue[k] + f;
-                if (!g.usable(q) || stamp_[q] == epoch_) continue;
-                stamp_[q] = epoch_;
-                parent_[q] = queue[k];
-                if (outside[q] && p_.want[q] < 0) {
-                    end = q;
-                    break;
-                }
-                queue.push_back(q);
-            }
-        for (int c = end; c >= 0 && c != h; c = parent_[c]) dig.push_back(g.cell(c));
-    }
+    // way (Chebyshev distance) are taken out. fromEdge: the way ends beside an edge of the shape
+    // (a cell with two open axes), not in a flat face, where no cube of the dig can leave.
+    // cone: the cubes round the way within a distance that grows by one per cell towards its
+    // mouth, a funnel, whose every layer has a rim of cubes with two open axes; in a shaft as wide
+    // at the bottom as at the top every layer is a flat face, no cube of it can leave, and the
+    // cube at the bottom stays walled in.
+    std::vector<Vec3i> dig;
+    std::vector<int> digRadius;
+    std::vector<int> region;
     auto nearHole = [&](int cell) {
         const Vec3i v = g.cell(cell);
-        for (const Vec3i& h : dig) {
-            const Vec3i d = v - h;
-            if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= radius) return true;
+        for (std::size_t k = 0; k < dig.size(); ++k) {
+            const Vec3i d = v - dig[k];
+            if (std::max({std::abs(d.x), std::abs(d.y), std::abs(d.z)}) <= digRadius[k]) return true;
         }
         return false;
     };
-    std::vector<int> region;
-    for (std::size_t s = 0; s < p_.cell_of.size(); ++s)
-        if (p_.matched(static_cast<int>(s)) && nearHole(p_.cell_of[s])) region.push_back(static_cast<int>(s));
-    // Outside first: shallow cells go before deep ones.
-    std::sort(region.begin(), region.end(),
-              [&](int a, int b) { return p_.depth[p_.cell_of[a]] < p_.depth[p_.cell_of[b]]; });
-    int moved = 0;
-    std::vector<Step> path;
-    // A few cubes per cell left, more each call: enough to open a pocket, not to undo the work.
-    // A cavity is dug open all the way (the cubes around its way out), so a cube can get in.
-    const int most = sealedOnly ? static_cast<int>(region.size())
-                                : std::min(static_cast<int>(region.size()), static_cast<int>(dig.size()) * 2 * radius);
-    for (bool any = true; any && moved < most && !timeUp();) {
-        any = false;
-        const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
+    auto digOut = [&](const std::vector<Vec3i>& from, bool fromEdge, bool cone = false) {
+        dig = from;
+        digRadius.assign(dig.size(), radius);
         seal_ = sealingCells(p_.grid, p_.want);
-        for (int slot : region) {
-            if (timeUp()) break;
-            if (art[slot] || !p_.matched(slot)) continue;
-            auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !nearHole(cell); };
-            if (!forwardPath(slot, goal, path) || !commit(path)) continue;
-            ++moved;
-            any = true;
-            break;
+        for (const Vec3i& h0 : from) {
+            ++epoch_;
+            const int h = g.index(h0);
+            std::vector<int> queue{h};
+            stamp_[h] = epoch_;
+            parent_[h] = -1;
+            int end = -1;
+            for (std::size_t k = 0; k < queue.size() && end < 0; ++k)
+                for (int f : g.faceOffsets()) {
+                    const int q = queue[k] + f;
+                    if (!g.usable(q) || stamp_[q] == epoch_) continue;
+                    stamp_[q] = epoch_;
+                    parent_[q] = queue[k];
+                    if (outside[q] && p_.want[q] < 0 &&
+                        (!fromEdge || !g.occupied(queue[k]) || (queue[k] != h && enterable(queue[k], -1)))) {
+                        end = q;
+                        break;
+                    }
+                    queue.push_back(q);
+                }
+            int along = 0;
+            for (int c = end; c >= 0 && c != h; c = parent_[c]) ++along;
+            for (int c = end; c >= 0 && c != h; c = parent_[c]) {
+                dig.push_back(g.cell(c));
+                digRadius.push_back(cone ? radius + std::min(along--, kConeWidest) : radius);
+            }
+        }
+        region.clear();
+        for (std::size_t s = 0; s < p_.cell_of.size(); ++s)
+            if (p_.matched(static_cast<int>(s)) && nearHole(p_.cell_of[s])) region.push_back(static_cast<int>(s));
+        // Outside first: shallow cells go before deep ones.
+        std::sort(region.begin(), region.end(),
+                  [&](int a, int b) { return p_.depth[p_.cell_of[a]] < p_.depth[p_.cell_of[b]]; });
+        int done = 0;
+        std::vector<Step> path;
+        // A few cubes per cell left, more each call: enough to open a pocket, not to undo the work.
+        // A cavity is dug open all the way (the cubes around its way out), so a cube can get in.
+        const int most = sealedOnly
+                             ? static_cast<int>(region.size())
+                             : std::min(static_cast<int>(region.size()), static_cast<int>(dig.size()) * 2 * radius);
+        for (bool any = true; any && done < most && !timeUp();) {
+            any = false;
+            const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
+            seal_ = sealingCells(p_.grid, p_.want);
+            for (int slot : region) {
+                if (timeUp()) break;
+                if (art[slot] || !p_.matched(slot)) continue;
+                auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !nearHole(cell); };
+                if (!forwardPath(slot, goal, path) || !commit(path)) continue;
+                ++done;
+                any = true;
+                break;
+            }
+        }
+        return done;
+    };
+    int moved = digOut(holes, false);
+    if (which == Holes::Trapped || which == Holes::AnyTrapped) {
+        moved += evacuate(holes, outside, nearHole);
+        // A cube the dig did not free (its way out ended in a flat face): dig again from an edge.
+        std::vector<Vec3i> still;
+        for (const Vec3i& v : holes) {
+            const int slot = g.at(g.index(v));
+            if (slot < 0 || p_.matched(slot)) continue;
+            bool canGo = false;
+            for (int m = 0; m < 6 && !canGo; ++m) canGo = g.legal(g.index(v), m) >= 0;
+            if (!canGo) still.push_back(v);
+        }
+        auto stillWalledIn = [&] {
+            std::vector<Vec3i> left;
+            for (const Vec3i& v : still) {
+                const int slot = g.at(g.index(v));
+                bool canGo = slot < 0 || p_.matched(slot);
+                for (int m = 0; m < 6 && !canGo; ++m) canGo = g.legal(g.index(v), m) >= 0;
+                if (!canGo) left.push_back(v);
+            }
+            still = left;
+        };
+        if (!still.empty() && !timeUp()) {
+            moved += digOut(still, true);
+            moved += evacuate(still, outside, nearHole);
+            stillWalledIn();
+        }
+        if (!still.empty() && !timeUp()) {
+            moved += digOut(still, false, true);
+            moved += evacuate(still, outside, nearHole);
         }
     }
     // The rebuild follows a fresh peel of the target with the cubes now in place taken last (so
@@ -210,6 +266,32 @@ bool Constructive::loosen(int radius, Holes which)
     // session 8 measured; not tried: keeping the attempt's own order outside order 7).
     if (moved > 0 && which != Holes::Cavities) peelOrder(true);
     return moved > 0;
+}
+
+template <class NearHole>
+int Constructive::evacuate(const std::vector<Vec3i>& cells, const std::vector<char>& outside, NearHole&& nearHole)
+{
+    // The cubes just dug out leave at once, into an unfilled cell of their type or to the open
+    // space beyond the dug region: left where they stood, the rebuild filled the cells round them
+    // first (they were the farthest supply from the holes) and walled them in again.
+    const Grid& g = p_.grid;
+    int moved = 0;
+    std::vector<Step> path;
+    for (const Vec3i& v : cells) {
+        if (timeUp()) break;
+        const int slot = g.at(g.index(v));
+        if (slot < 0 || p_.matched(slot)) continue;
+        if (articulationPoints(p_.grid, p_.cell_of)[slot]) continue;
+        seal_ = sealingCells(p_.grid, p_.want);
+        const int type = p_.type_of[slot];
+        auto goal = [&](int cell) {
+            if (seal_[cell]) return false;
+            if (p_.want[cell] == type) return keepsNeighboursEnterable(cell);
+            return p_.want[cell] < 0 && outside[cell] && !nearHole(cell);
+        };
+        if (forwardPath(slot, goal, path) && !path.empty() && commit(path)) ++moved;
+    }
+    return moved;
 }
 
 bool Constructive::excavate(const std::vector<char>& art)
