@@ -352,6 +352,36 @@ TEST(Constructive, ACubeWalledInByTheCubesInPlaceIsDugOut)
     }
 }
 
+TEST(Constructive, ACubeWalledInDeepIsDugOutByAFunnel)
+{
+    // The centre of a solid 5 x 5 x 5 block (two cells deep) holds the only cube still to place;
+    // its cell is off the target, which is the rest of the block and one cell beside it. A shaft
+    // dug as wide at the bottom as at the top (the cubes within one cell of the way out) leaves a
+    // flat face at every layer, from which no cube can leave, and the cube stayed walled in (the
+    // block with an empty centre, planned backwards, stopped at 124 of 125 so). A funnel, wider
+    // towards its mouth, has cubes with two open axes on every layer's rim: one attempt, in each
+    // build order, digs it out and completes.
+    for (int side : {5, 6}) {
+        Lattice start, shape;
+        const Vec3i centre{side / 2, side / 2, side / 2};
+        for (int z = 0; z < side; ++z)
+            for (int y = 0; y < side; ++y)
+                for (int x = 0; x < side; ++x) {
+                    const Vec3i c{x, y, z};
+                    start.add({static_cast<int>(start.size()) + 1, c, {}, 0});
+                    if (c != centre) shape.add({static_cast<int>(shape.size()) + 1, c, {}, 0});
+                }
+        shape.add({static_cast<int>(shape.size()) + 1, {side, side / 2, side / 2}, {}, 0});
+        for (int order : {0, 7}) {
+            ConstructiveSettings settings;
+            settings.order = order;
+            settings.deadline_cpu_s = 20; // well under a second; only a stuck attempt would get near this
+            EXPECT_EQ(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
+                << "side " << side << ", order " << order;
+        }
+    }
+}
+
 TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
 {
     // A random 300-cube pair whose first attempt (the peel order, the cubes in place first) gets
