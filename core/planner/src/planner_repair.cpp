@@ -111,7 +111,9 @@ bool Constructive::loosen(int radius, Holes which)
     // unfilled cells that no empty cell joins to the outside, each a few times. Trapped: the cubes
     // still to place all stand where they cannot move (random pairs of 1,000 cubes ended with
     // 5-11 such cubes, start cubes off the target inside the part built round them, while 7-9
-    // cells stayed unfilled elsewhere): they are dug out the same way.
+    // cells stayed unfilled elsewhere): they are dug out the same way, and leave the dug region
+    // at once (evacuate()). AnyTrapped: every cube still to place that cannot move, also while
+    // others can (the stuck handling's end game).
     const Grid& g = p_.grid;
     const bool sealedOnly = which != Holes::Unfilled;
     // Which empty cells join the outside: a search over the whole grid, so the check for trapped
@@ -229,32 +231,19 @@ bool Constructive::loosen(int radius, Holes which)
     int moved = digOut(holes, false);
     if (which == Holes::Trapped || which == Holes::AnyTrapped) {
         moved += evacuate(holes, outside, nearHole);
-        // A cube the dig did not free (its way out ended in a flat face): dig again from an edge.
-        std::vector<Vec3i> still;
-        for (const Vec3i& v : holes) {
-            const int slot = g.at(g.index(v));
-            if (slot < 0 || p_.matched(slot)) continue;
-            bool canGo = false;
-            for (int m = 0; m < 6 && !canGo; ++m) canGo = g.legal(g.index(v), m) >= 0;
-            if (!canGo) still.push_back(v);
-        }
-        auto stillWalledIn = [&] {
-            std::vector<Vec3i> left;
-            for (const Vec3i& v : still) {
+        // A cube the dig did not free is dug again: the way ending beside an edge of the shape
+        // (a way out that ends in a flat face takes nothing out there), then as a funnel.
+        std::vector<Vec3i> still = holes;
+        for (int retry = 0; retry < 2 && !timeUp(); ++retry) {
+            std::erase_if(still, [&](const Vec3i& v) {
                 const int slot = g.at(g.index(v));
-                bool canGo = slot < 0 || p_.matched(slot);
-                for (int m = 0; m < 6 && !canGo; ++m) canGo = g.legal(g.index(v), m) >= 0;
-                if (!canGo) left.push_back(v);
-            }
-            still = left;
-        };
-        if (!still.empty() && !timeUp()) {
-            moved += digOut(still, true);
-            moved += evacuate(still, outside, nearHole);
-            stillWalledIn();
-        }
-        if (!still.empty() && !timeUp()) {
-            moved += digOut(still, false, true);
+                if (slot < 0 || p_.matched(slot)) return true;
+                for (int m = 0; m < 6; ++m)
+                    if (g.legal(g.index(v), m) >= 0) return true;
+                return false;
+            });
+            if (still.empty()) break;
+            moved += digOut(still, retry == 0, retry == 1);
             moved += evacuate(still, outside, nearHole);
         }
     }
