@@ -198,14 +198,16 @@ bool Constructive::pocket(int which)
             g.set(cells[a], active[a]);
         }
     };
-    // The end game (a handful of cells left to fill in all) gets a deeper search: there the
-    // pockets left are the ones every cheaper repair has failed on.
-    const bool endGame = holes.size() <= kEndGameCells;
+    // Half a second a try, and never past the attempt's deadline. The end game (a handful of
+    // cells left to fill in all) gets a deeper search, up to 2 s but at most an eighth of the time
+    // the attempt has left: there the pockets left are the ones every cheaper repair has failed
+    // on. (With 2 s whatever was left, a typed 30-cube pair at a 1 s budget stopped at 28 of 30.)
+    if (timeUp()) return false;
+    const double left = s_.deadline_cpu_s > 0 ? s_.deadline_cpu_s - watch_.cpu() : 1e9;
+    const bool endGame = holes.size() <= kEndGameCells && left / 8 > 0.5;
     const std::size_t kNodes = endGame ? 250'000 : 50'000;
     const int kDepth = endGame ? 30 : 20;
-    const double seconds = endGame ? 2.0 : 0.5;
-    // Half a second a try (two in the end game), and never past the attempt's deadline.
-    if (timeUp()) return false;
+    const double seconds = endGame ? std::min(2.0, left / 8) : 0.5;
     const double deadline =
         s_.deadline_cpu_s > 0 ? std::min(watch_.cpu() + seconds, s_.deadline_cpu_s) : watch_.cpu() + seconds;
     std::vector<int> cells(k);
