@@ -378,6 +378,16 @@ TEST(Constructive, ACubeWalledInDeepIsDugOutByAFunnel)
             settings.deadline_cpu_s = 20; // well under a second; only a stuck attempt would get near this
             EXPECT_EQ(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
                 << "side " << side << ", order " << order;
+            // Without the deep digs (where plan() clears the target first instead) the cube stays in.
+            settings.dig_deep = false;
+            settings.deadline_cpu_s = 3;
+            EXPECT_LT(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
+                << "side " << side << ", order " << order;
+            // Without the deep digs (where plan() clears the target first instead) the cube stays in.
+            settings.dig_deep = false;
+            settings.deadline_cpu_s = 3;
+            EXPECT_LT(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
+                << "side " << side << ", order " << order;
         }
     }
 }

@@ -178,6 +178,7 @@ struct Solver {
     bool small;
     bool randomFromStart = false; // restarts after a complete plan: random ties from the first attempt
     bool repairs = true;          // ConstructiveSettings::destroy_and_repair
+    bool digDeep = true;          // ConstructiveSettings::dig_deep
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -227,6 +228,7 @@ struct Solver {
             s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
             s.destroy_and_repair = repairs;
+            s.dig_deep = digDeep;
             if (back && !backward) backward = reversed(base);
             Problem p = back ? *backward : base;
             Attempt at;
@@ -300,9 +302,10 @@ struct Solver {
 namespace {
 
 // randomTies: every attempt breaks ties at random (restarts), not only the later ones. repairs:
-// ConstructiveSettings::destroy_and_repair.
+// ConstructiveSettings::destroy_and_repair; digDeep: ConstructiveSettings::dig_deep (off on the way
+// that clears the target first, and wherever planOnce itself clears).
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies = false, bool repairs = true);
+                    bool mayClear, bool randomTies = false, bool repairs = true, bool digDeep = true);
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
@@ -325,7 +328,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     // for 636-637 of 643 on the shape instead of 1,832 for 627, and the build after them took
     // 5,193-5,418 instead of 5,037). Whether they ran depended on whether the phase's first
     // attempt reached its stall before the phase's 30 s of processor time were up.
-    const PlanResult first = planOnce(start, shape, o, false, randomTies, false);
+    const PlanResult first = planOnce(start, shape, o, false, randomTies, false, false);
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
     o.time_s = build_s;
@@ -333,7 +336,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o, false, randomTies);
+    PlanResult second = planOnce(first.final, placed, o, false, randomTies, true, false);
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
     return second;
@@ -370,7 +373,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies, bool repairs)
+                    bool mayClear, bool randomTies, bool repairs, bool digDeep)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -493,6 +496,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
     const bool clearing = mayClear && !small && budget >= 100;
+    // Where the target may be cleared first, that frees walled-in cubes; digging them out deep
+    // made the attempts before it complete by a longer way (ConstructiveSettings::dig_deep).
+    solver.digDeep = digDeep && !clearing;
     // The cubes in place that stay while the target is cleared (keptCore()).
     std::vector<Vec3i> keep;
     if (clearing)
@@ -526,7 +532,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             o.time_s = (budget - watch.cpu()) * 0.9;
             if (options.move_cap > 0) o.move_cap = options.move_cap - static_cast<int>(cleared->steps.size());
             if (options.move_cap <= 0 || o.move_cap > 0) { // a cap of 0 would mean none
-                const PlanResult on = planOnce(cleared->final, r.placed_target, o, false);
+                const PlanResult on = planOnce(cleared->final, r.placed_target, o, false, false, true, false);
                 if (on.status != PlanStatus::BadInput && on.matched > cleared->matched) {
                     cleared->steps.insert(cleared->steps.end(), on.steps.begin(), on.steps.end());
                     cleared->final = on.final;
@@ -537,7 +543,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
         } else if ((!cleared || cleared->matched < r.total) && !cancelled && watch.cpu() < budget) {
             // Clearing could not be set up or fell short: the rest goes back to building, with
-            // other random choices than the attempts before.
+            // other random choices than the attempts before, and digging deep (dig_deep) since the
+            // clearing did not free the cubes.
             PlanOptions more = options;
             more.seed = options.seed + 7919;
             Solver again{more, watch, small};
@@ -645,6 +652,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                         if (next.steps.size() != again->steps.size()) continue;
                     } else {
                         Solver again{other, watch, false, true};
+                        again.digDeep = solver.digDeep;
                         next = again.solve(base, 0, budget);
                         if (next.matched != r.total) continue;
                     }

@@ -229,7 +229,7 @@ bool Constructive::loosen(int radius, Holes which)
         return done;
     };
     int moved = digOut(holes, false);
-    if (which == Holes::Trapped || which == Holes::AnyTrapped) {
+    if ((which == Holes::Trapped || which == Holes::AnyTrapped) && s_.dig_deep) {
         moved += evacuate(holes, outside, nearHole);
         // A cube the dig did not free is dug again: the way ending beside an edge of the shape
         // (a way out that ends in a flat face takes nothing out there), then as a funnel.
