@@ -410,6 +410,37 @@ TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)
     for (const TargetCell& t : clearedShape(start, targetFromLattice(shape))) EXPECT_FALSE(onTarget.contains(t.cell));
 }
 
+TEST(ClearedShape, FillsUpWithTheCellsNextToTheTarget)
+{
+    // A line of 13 cubes, the last 3 on a 4 x 4 slab: the 3 must go off the target, and the
+    // cells the shape adds for them are the ones next to the target (one cell from it, along the
+    // slab's edge by the line), where the cubes leave and where the build fetches them from. The
+    // cells next to the shape used to be taken in the order of their coordinates: next to the far
+    // end of the line (x = -10), ten cells from the target.
+    std::vector<TargetCell> target;
+    for (int x = 0; x < 4; ++x)
+        for (int y = 0; y < 4; ++y) target.push_back({{x, y, 0}, 0});
+    Lattice start;
+    for (int x = -10; x < 3; ++x) start.add({x + 11, {x, 0, 0}, {}, 0});
+    const std::vector<TargetCell> shape = clearedShape(start, target);
+    ASSERT_EQ(shape.size(), start.size());
+    std::set<Vec3i> onTarget;
+    for (const TargetCell& t : target) onTarget.insert(t.cell);
+    Lattice l;
+    int k = 1, added = 0;
+    for (const TargetCell& t : shape) {
+        l.add({k++, t.cell, {}, 0});
+        EXPECT_FALSE(onTarget.contains(t.cell)) << toString(t.cell);
+        if (t.cell.y == 0 && t.cell.z == 0 && t.cell.x < 0) continue; // the line's own cells
+        ++added;
+        bool touches = false;
+        for (const Vec3i& d : kFaceDirections) touches |= onTarget.contains(t.cell + d);
+        EXPECT_TRUE(touches) << toString(t.cell) << " is not next to the target";
+    }
+    EXPECT_EQ(added, 3);
+    EXPECT_TRUE(l.isConnected());
+}
+
 struct ShortenCount {
     int cases = 0, shortened = 0;
 };

@@ -6,7 +6,9 @@
 #include <cstdint>
 #include <deque>
 #include <optional>
+#include <queue>
 #include <set>
+#include <tuple>
 
 namespace evmc::core {
 
@@ -162,7 +164,7 @@ std::optional<std::vector<Vec3i>> throughFewestTargetCells(Box& box, const std::
 
 // The cells of the first phase of clearTheTarget(): the start's cells off the target, joined where
 // target cells held them together (the shortest way over cells off the target), filled up with
-// the nearest cells off the target. Empty when that cannot be done.
+// the cells off the target nearest the target. Empty when that cannot be done.
 std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
                                      const std::vector<Vec3i>& keep)
 {
@@ -200,20 +202,51 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
         }
         if (cells.size() > start.size()) return {};
     }
-    std::deque<Vec3i> queue(cells.begin(), cells.end());
+    // Filled up with the cells off the target nearest the target, grown from the shape: the
+    // cubes leaving the target stop next to it, and the build fetches them from there (the
+    // held-out-like problems, docs/planner.md "Session 9"). Before, the cells next to the shape
+    // were taken in the order of their coordinates, on whatever side of the start that was.
+    ++box.epoch_;
+    std::deque<int> bfs;
+    for (const TargetCell& t : target) {
+        const int i = box.index(t.cell);
+        box.stamp_[i] = box.epoch_;
+        box.dist_[i] = 0;
+        bfs.push_back(i);
+    }
+    while (!bfs.empty()) {
+        const int c = bfs.front();
+        bfs.pop_front();
+        for (const Vec3i& d : kFaceDirections) {
+            const Vec3i n = box.cell(c) + d;
+            if (!box.inside(n)) continue;
+            const int i = box.index(n);
+            if (box.stamp_[i] == box.epoch_) continue;
+            box.stamp_[i] = box.epoch_;
+            box.dist_[i] = box.dist_[c] + 1;
+            bfs.push_back(i);
+        }
+    }
+    // Nearest the target first, then in the order the cells came next to the shape.
+    using Item = std::tuple<int, long, int>; // distance to the target, order, box index
+    std::priority_queue<Item, std::vector<Item>, std::greater<>> frontier;
+    long order = 0;
     std::set<Vec3i> seen(cells.begin(), cells.end());
-    while (!queue.empty() && cells.size() < start.size()) {
-        const Vec3i c = queue.front();
-        queue.pop_front();
+    auto offer = [&](const Vec3i& c) {
         for (const Vec3i& d : kFaceDirections) {
             const Vec3i n = c + d;
-            if (seen.contains(n) || onTarget.contains(n)) continue;
+            if (!box.inside(n) || seen.contains(n) || onTarget.contains(n)) continue;
             seen.insert(n);
-            if (cells.size() < start.size()) {
-                cells.insert(n);
-                queue.push_back(n);
-            }
+            const int i = box.index(n);
+            frontier.push({box.dist_[static_cast<std::size_t>(i)], order++, i});
         }
+    };
+    for (const Vec3i& c : cells) offer(c);
+    while (!frontier.empty() && cells.size() < start.size()) {
+        const Vec3i c = box.cell(std::get<2>(frontier.top()));
+        frontier.pop();
+        cells.insert(c);
+        offer(c);
     }
     std::vector<TargetCell> out;
     for (const Vec3i& c : cells) out.push_back({c, 0});

@@ -126,8 +126,8 @@ int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_
 
 // The cells the first phase of "clear the target first" moves the cubes to: the start's cells off
 // the target, pieces joined round the target or, from a hollow the target encloses, through the
-// fewest of its cells, filled up with the nearest cells off the target. Empty when it cannot be
-// formed.
+// fewest of its cells, filled up with the cells off the target nearest the target (grown from the
+// shape). Empty when it cannot be formed.
 // The cells of `keep` (cubes in place) stay filled.
 std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
                                      const std::vector<Vec3i>& keep = {});
