@@ -378,12 +378,9 @@ TEST(Constructive, ACubeWalledInDeepIsDugOutByAFunnel)
             settings.deadline_cpu_s = 20; // well under a second; only a stuck attempt would get near this
             EXPECT_EQ(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
                 << "side " << side << ", order " << order;
-            // Without the deep digs (where plan() clears the target first instead) the cube stays in.
-            settings.dig_deep = false;
-            settings.deadline_cpu_s = 3;
-            EXPECT_LT(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
-                << "side " << side << ", order " << order;
-            // Without the deep digs (where plan() clears the target first instead) the cube stays in.
+            // Without the deep digs (ConstructiveSettings::dig_deep, off where plan() may clear the
+            // target first) the cube stays in: this shows what the setting holds, and would need
+            // revising if the shallow dig ever freed such a cube.
             settings.dig_deep = false;
             settings.deadline_cpu_s = 3;
             EXPECT_LT(placedByOneAttempt(start, shape, settings), static_cast<int>(start.size()))
@@ -448,6 +445,27 @@ TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)
     EXPECT_TRUE(l.isConnected());
     // Without the core, nothing stays on the target.
     for (const TargetCell& t : clearedShape(start, targetFromLattice(shape))) EXPECT_FALSE(onTarget.contains(t.cell));
+}
+
+TEST(ClearedShape, HasACellForEveryCubeWhenTheBoxIsTooSmall)
+{
+    // A solid 10 x 10 x 10 block whose target is the block without one corner and with one cell
+    // beside it: the box round both, one cell wider, has 728 free cells off the target for 1,000
+    // cubes, so the shape grows outside the box too (it came out short, and clearing gave up).
+    Lattice start;
+    std::vector<TargetCell> target;
+    for (int z = 0; z < 10; ++z)
+        for (int y = 0; y < 10; ++y)
+            for (int x = 0; x < 10; ++x) {
+                start.add({static_cast<int>(start.size()) + 1, {x, y, z}, {}, 0});
+                if (Vec3i{x, y, z} != Vec3i{9, 9, 9}) target.push_back({{x, y, z}, 0});
+            }
+    target.push_back({{10, 0, 0}, 0});
+    const std::vector<TargetCell> shape = clearedShape(start, target);
+    EXPECT_EQ(shape.size(), start.size());
+    Lattice l;
+    for (const TargetCell& t : shape) l.add({static_cast<int>(l.size()) + 1, t.cell, {}, 0});
+    EXPECT_TRUE(l.isConnected());
 }
 
 TEST(ClearedShape, FillsUpWithTheCellsNextToTheTarget)

@@ -36,8 +36,12 @@ if(EVMC_BUILD_APP)
   # The paper table's columns line up in every language, as a terminal shows them (wide characters
   # take two columns): English, and Japanese with its translated headers and case names.
   foreach(_lang en ja)
+    set(_wide "")
+    if(_lang STREQUAL "ja")
+      set(_wide "--expect-wide")
+    endif()
     add_test(NAME preview.paper_table_aligned_${_lang} COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/paper_table_aligned.py
-             $<TARGET_FILE:evmc> simulate --paper-table --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json)
+             ${_wide} $<TARGET_FILE:evmc> simulate --paper-table --fit ${CMAKE_CURRENT_SOURCE_DIR}/data/fit-constant-874.json)
     set_tests_properties(preview.paper_table_aligned_${_lang} PROPERTIES ENVIRONMENT
                          "QT_QPA_PLATFORM=none-at-all;DISPLAY=;LANG=C.UTF-8;LC_ALL=C.UTF-8;LANGUAGE=${_lang};XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/empty-config")
   endforeach()

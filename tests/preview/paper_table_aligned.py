@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""`evmc simulate --paper-table` in the language of the environment: in every block, the columns
+"""`evmc simulate --paper-table` in the language of the environment (--expect-wide first: the
+output must hold East Asian wide characters): in every block, the columns
 line up as a terminal shows them (East Asian wide characters take two columns). Cells are
 separated by two or more spaces; the right-aligned columns end, and the last column starts, at the
 same terminal column on every line of a block."""
@@ -14,7 +15,13 @@ def cells(line):
         out.append((width(line[:m.start()]), width(line[:m.end()])))
     return out
 
-text = subprocess.run(sys.argv[1:], capture_output=True, text=True, check=True).stdout
+args = sys.argv[1:]
+wide_expected = args[:1] == ['--expect-wide']
+if wide_expected: args = args[1:]
+text = subprocess.run(args, capture_output=True, text=True, check=True).stdout
+# In Japanese the test is about wide characters: it must see them (the translation loaded).
+if wide_expected and not any(unicodedata.east_asian_width(c) in 'WF' for c in text):
+    sys.exit('no wide characters in the output: was the translation loaded?\n' + text)
 blocks, block = [], []
 for line in text.splitlines():
     if re.search(r'\S+  +\S+  +\S+', line):

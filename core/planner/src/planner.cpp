@@ -303,7 +303,7 @@ namespace {
 
 // randomTies: every attempt breaks ties at random (restarts), not only the later ones. repairs:
 // ConstructiveSettings::destroy_and_repair; digDeep: ConstructiveSettings::dig_deep (off on the way
-// that clears the target first, and wherever planOnce itself clears).
+// that clears the target first, and wherever planOnce itself may clear).
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
                     bool mayClear, bool randomTies = false, bool repairs = true, bool digDeep = true);
 
@@ -532,6 +532,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             o.time_s = (budget - watch.cpu()) * 0.9;
             if (options.move_cap > 0) o.move_cap = options.move_cap - static_cast<int>(cleared->steps.size());
             if (options.move_cap <= 0 || o.move_cap > 0) { // a cap of 0 would mean none
+                // Part of the clearing's way, so without the deep digs, as measured (JWST, the
+                // held-out-like problems); whether they would help here is not measured.
                 const PlanResult on = planOnce(cleared->final, r.placed_target, o, false, false, true, false);
                 if (on.status != PlanStatus::BadInput && on.matched > cleared->matched) {
                     cleared->steps.insert(cleared->steps.end(), on.steps.begin(), on.steps.end());

@@ -248,6 +248,20 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
         cells.insert(c);
         offer(c);
     }
+    // The box can hold fewer free cells than there are cubes (a solid block mostly on its
+    // target): the rest grow outside it, next to the shape, breadth first.
+    for (std::deque<Vec3i> grow(cells.begin(), cells.end()); !grow.empty() && cells.size() < start.size();) {
+        const Vec3i c = grow.front();
+        grow.pop_front();
+        for (const Vec3i& d : kFaceDirections) {
+            const Vec3i n = c + d;
+            if (cells.size() >= start.size()) break;
+            if (seen.contains(n) || onTarget.contains(n)) continue;
+            seen.insert(n);
+            cells.insert(n);
+            grow.push_back(n);
+        }
+    }
     std::vector<TargetCell> out;
     for (const Vec3i& c : cells) out.push_back({c, 0});
     return out;

@@ -79,8 +79,8 @@ struct ConstructiveSettings {
     // finish (clearTheTarget()).
     bool destroy_and_repair = true;
     // The dug-out walled-in cubes leave at once, and a cube a dig did not free is dug again (the
-    // way ending beside an edge, then a funnel). Off where the target is cleared first instead
-    // (a budget of 100 s or more, plan()): there the clearing frees every cube, and with these
+    // way ending beside an edge, then a funnel). Off where the target may be cleared first
+    // instead (a budget of 100 s or more, plan()): the clearing takes walled-in cubes out too, and with these
     // the attempts before it completed SpOC-3 JWST by a longer way (first plan 9,390 against the
     // clearing's 6,970; 5,956 commands after shortening against 4,257 without them).
     bool dig_deep = true;

@@ -185,10 +185,15 @@ bool Constructive::loosen(int radius, Holes which)
                     if (!g.usable(q) || stamp_[q] == epoch_) continue;
                     stamp_[q] = epoch_;
                     parent_[q] = queue[k];
-                    if (outside[q] && p_.want[q] < 0 &&
-                        (!fromEdge || !g.occupied(queue[k]) || (queue[k] != h && enterable(queue[k], -1)))) {
-                        end = q;
-                        break;
+                    if (outside[q] && p_.want[q] < 0) {
+                        // fromEdge: an end the way reaches from a flat face is passed over, and the
+                        // open space behind it is not searched on (from there any cell of it would
+                        // end the way, one cell past the same flat face).
+                        if (!fromEdge || !g.occupied(queue[k]) || (queue[k] != h && enterable(queue[k], -1))) {
+                            end = q;
+                            break;
+                        }
+                        if (fromEdge) continue;
                     }
                     queue.push_back(q);
                 }
