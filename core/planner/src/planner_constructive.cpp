@@ -331,6 +331,17 @@ bool Constructive::run()
         progress = p_.countMatched();
         stalled = 0;
     };
+    // Destroy and repair, cheapest first, when the attempt stalls or is stuck: dig out the cubes
+    // still to place that cannot move, a trench, a wider loosening.
+    auto destroyAndRepair = [&] {
+        if (!s_.destroy_and_repair) return false;
+        if (loosen(1, Holes::AnyTrapped) || (trenches < kTrenches && trench(trenches++)) ||
+            (loosenings < kLoosenings && loosen(++loosenings))) {
+            repaired();
+            return true;
+        }
+        return false;
+    };
     for (;;) {
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
@@ -351,18 +362,7 @@ bool Constructive::run()
                 repaired();
                 continue;
             }
-            if (s_.destroy_and_repair && loosen(1, Holes::AnyTrapped)) {
-                repaired();
-                continue;
-            }
-            if (s_.destroy_and_repair && trenches < kTrenches && trench(trenches++)) {
-                repaired();
-                continue;
-            }
-            if (s_.destroy_and_repair && loosenings < kLoosenings && loosen(++loosenings)) {
-                repaired();
-                continue;
-            }
+            if (destroyAndRepair()) continue;
             break;
         }
         // A cavity no empty cell joins to the outside (often there from the start) is dug open
@@ -394,18 +394,7 @@ bool Constructive::run()
         // A small pocket nothing reaches: the cubes round it step aside and come back (pocket()).
         if (pockets < kPockets && pocket(pockets++)) continue;
         if (perturbations++ < s_.perturbations && perturb(art)) continue;
-        if (s_.destroy_and_repair && loosen(1, Holes::AnyTrapped)) {
-            repaired();
-            continue;
-        }
-        if (s_.destroy_and_repair && trenches < kTrenches && trench(trenches++)) {
-            repaired();
-            continue;
-        }
-        if (s_.destroy_and_repair && loosenings < kLoosenings && loosen(++loosenings)) {
-            repaired();
-            continue;
-        }
+        if (destroyAndRepair()) continue;
         break;
     }
     // Stuck: keep the plan up to where it was closest.

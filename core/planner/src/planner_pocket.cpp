@@ -205,15 +205,15 @@ bool Constructive::pocket(int which)
     if (timeUp()) return false;
     const double left = s_.deadline_cpu_s > 0 ? s_.deadline_cpu_s - watch_.cpu() : 1e9;
     const bool endGame = holes.size() <= kEndGameCells && left / 8 > 0.5;
-    const std::size_t kNodes = endGame ? 250'000 : 50'000;
-    const int kDepth = endGame ? 30 : 20;
+    const std::size_t maxNodes = endGame ? 250'000 : 50'000;
+    const int maxDepth = endGame ? 30 : 20;
     const double seconds = endGame ? std::min(2.0, left / 8) : 0.5;
     const double deadline =
         s_.deadline_cpu_s > 0 ? std::min(watch_.cpu() + seconds, s_.deadline_cpu_s) : watch_.cpu() + seconds;
     std::vector<int> cells(k);
     std::vector<Step> found;
     int expanded = 0;
-    while (!open.empty() && nodes.size() < kNodes) {
+    while (!open.empty() && nodes.size() < maxNodes) {
         const int id = open.top().second;
         open.pop();
         if (++expanded > 1 && watch_.cpu() > deadline) break;
@@ -227,7 +227,7 @@ bool Constructive::pocket(int which)
             std::reverse(found.begin(), found.end());
             break;
         }
-        if (node.g >= kDepth) continue;
+        if (node.g >= maxDepth) continue;
         const std::vector<char> art = articulationPoints(g, p_.cell_of);
         for (int a = 0; a < k; ++a) {
             const int s = active[a];
