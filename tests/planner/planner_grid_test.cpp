@@ -403,7 +403,13 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     settings.depth_weight = 1;
     settings.keep_placed = true;
     settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
+    ConstructiveStats stats;
+    settings.stats = &stats;
     EXPECT_EQ(placedByOneAttempt(start, shape, settings), 300);
+    // What the test is about: the attempt took cubes out and rebuilt after a fresh peel (a pair
+    // that completes without destroy and repair would say nothing about it).
+    EXPECT_GT(stats.loosenings + stats.trenches, 0);
+    EXPECT_GT(stats.fresh_peels, 0);
 }
 
 TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)

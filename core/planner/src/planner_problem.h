@@ -63,6 +63,13 @@ private:
     bool cancelled_ = false;
 };
 
+// What one attempt's destroy and repair did (tests and traces read it).
+struct ConstructiveStats {
+    int loosenings = 0;  // loosen() of the unfilled cells that took cubes out
+    int trenches = 0;    // trenches that took cubes out
+    int fresh_peels = 0; // build orders peeled afresh after cubes were taken out
+};
+
 struct ConstructiveSettings {
     int depth_weight = 2; // how much a target cell's depth counts against path length (moves)
     unsigned seed = 0;    // 0: deterministic ties
@@ -84,6 +91,7 @@ struct ConstructiveSettings {
     // the attempts before it completed SpOC-3 JWST by a longer way (first plan 9,390 against the
     // clearing's 6,970; 5,956 commands after shortening against 4,257 without them).
     bool dig_deep = true;
+    ConstructiveStats* stats = nullptr; // when set, counted into
 };
 
 // Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells

@@ -258,7 +258,11 @@ bool Constructive::loosen(int radius, Holes which)
     // four loosenings). With it, the first attempt on that pair placed 993 instead of 988.
     // This holds for every build order and direction, also the digging of walled-in cubes (what
     // session 8 measured; not tried: keeping the attempt's own order outside order 7).
-    if (moved > 0 && which != Holes::Cavities) peelOrder(true);
+    if (moved > 0 && which != Holes::Cavities) {
+        peelOrder(true);
+        if (s_.stats) ++s_.stats->fresh_peels;
+    }
+    if (moved > 0 && which == Holes::Unfilled && s_.stats) ++s_.stats->loosenings;
     return moved > 0;
 }
 
