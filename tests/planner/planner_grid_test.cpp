@@ -412,6 +412,48 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     EXPECT_GT(stats.fresh_peels, 0);
 }
 
+// One attempt of the first kind plan() makes (the peel order, the cubes in place first): how many
+// cubes it places and in how many maneuvers.
+std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shape, bool digDeep)
+{
+    Problem p = problemFor(start, shape);
+    PlanOptions o;
+    Watch watch(o, static_cast<int>(start.size()));
+    std::vector<Step> steps;
+    bool capped = false;
+    ConstructiveSettings s;
+    s.order = 7;
+    s.depth_weight = 1;
+    s.keep_placed = true;
+    s.deadline_cpu_s = 10;
+    s.dig_deep = digDeep;
+    constructive(p, s, watch, steps, capped);
+    return {p.countMatched(), static_cast<int>(steps.size())};
+}
+
+TEST(Planner, TheFirstAttemptsDoNotDigDeep)
+{
+    // A random 150-cube pair whose first attempt completes in 698 maneuvers without the deep digs
+    // (walled-in cubes sent away at once, dug again as a funnel) and stops at 147 of 150 after
+    // 3,206 with them. The deep digs complete what nothing else does, but by longer ways: plan()
+    // keeps them out of its first forward and backward attempts (random 500-cube pairs at 60 s
+    // took up to 3.5 times as many maneuvers with them), so its first complete plan is that
+    // attempt's.
+    std::mt19937 rng(20u * 7919u + 150u);
+    const Lattice start = test::randomShape(150, rng);
+    const Lattice shape = test::randomShape(150, rng);
+    const auto [placedShallow, lengthShallow] = firstKindOfAttempt(start, shape, false);
+    const auto [placedDeep, lengthDeep] = firstKindOfAttempt(start, shape, true);
+    ASSERT_EQ(placedShallow, 150);
+    ASSERT_TRUE(placedDeep < 150 || lengthDeep > lengthShallow) << "a pair where the deep digs cost nothing";
+    PlanOptions o;
+    o.time_s = 2; // the first attempt takes a fraction of this; the rest shortens
+    const PlanResult r = plan(start, targetFromLattice(shape), o);
+    ASSERT_TRUE(r.reached()) << r.matched << "/" << r.total;
+    EXPECT_EQ(r.first_plan, lengthShallow);
+    EXPECT_EQ(test::checkPlan(start, r, false), "");
+}
+
 TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)
 {
     // A line of 12 cubes onto a 2 x 6 slab over its first half: the cubes on the slab's first

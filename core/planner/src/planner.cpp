@@ -228,7 +228,12 @@ struct Solver {
             s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
             s.destroy_and_repair = repairs;
-            s.dig_deep = digDeep;
+            // The first forward and backward attempts of a plan run without the deep digs: they
+            // complete by shorter ways where they complete at all (random 500-cube pairs 500001-
+            // 500004 at 60 s: 1,755-4,236 maneuvers against 3,026-6,312 with them; 1,000-cube
+            // pair 1000008: 3,535 against 10,152), and the continuations from where they stop,
+            // like the attempts after them, do dig deep (1000003 and 1000009 still complete).
+            s.dig_deep = digDeep && (level > 0 || a >= 2);
             if (back && !backward) backward = reversed(base);
             Problem p = back ? *backward : base;
             Attempt at;
