@@ -2,6 +2,7 @@
 // target cells off from the outside.
 #include "planner_grid.h"
 #include "planner_problem.h"
+#include "planner_reroute.h"
 #include "planner_step_check.h"
 #include "planner_trips.h"
 
@@ -634,6 +635,86 @@ TEST(StepCheck, ATripIsCheckedForConnectivityOnceAndAsStepByStep)
     EXPECT_GE(holdsTogether, 3) << "too few trips of a cube that holds the others together";
 }
 
+TEST(StepCheck, ConnectivityAfterCubesMovedAgreesWithTheFullCheckAndSkipsMostPasses)
+{
+    // A configuration where the others stay connected without cube c, then one to three other
+    // cubes moved elsewhere (next to the shape or anywhere near it): leavesConnectedAfter(), told
+    // where they stood, gives what leavesConnected() gives, with far fewer breadth-first passes
+    // (taking a cube off where a way round it shows and putting it down next to another keeps
+    // the rest connected). The journeys pass asks this of every trip it checks again.
+    std::mt19937 rng(63);
+    int cases = 0, yes = 0, no = 0;
+    std::size_t fullPasses = 0, afterPasses = 0, yesFull = 0, yesAfter = 0;
+    for (int trial = 0; trial < 20000 && cases < 3000; ++trial) {
+        // Grown by random face neighbours (thin: most cubes without a way round), or a 4 x 4 x 3
+        // block with a fifth of its cells left out at random (thick, as the large problems are).
+        Lattice start;
+        if (trial % 2 == 0) {
+            start = test::randomShape(24, rng);
+        } else {
+            for (int x = 0; x < 4; ++x)
+                for (int y = 0; y < 4; ++y)
+                    for (int z = 0; z < 3; ++z)
+                        if (rng() % 5 != 0) start.add({static_cast<int>(start.size()) + 1, {x, y, z}, {}, 0});
+            if (!start.isConnected()) continue;
+        }
+        Problem q = problemOf(start);
+        const int n = static_cast<int>(start.size());
+        const std::vector<char> art = articulationPoints(q.grid, q.cell_of);
+        const int c = static_cast<int>(rng() % static_cast<unsigned>(n));
+        if (art[static_cast<std::size_t>(c)]) continue;
+        const std::size_t count = 1 + rng() % 3;
+        std::array<StepCheck::Moved, StepCheck::kMaxMoved> moved{};
+        bool ok = true;
+        for (std::size_t m = 0; m < count && ok; ++m) {
+            int s = c;
+            while (s == c) s = static_cast<int>(rng() % static_cast<unsigned>(n));
+            if (std::any_of(moved.begin(), moved.begin() + static_cast<std::ptrdiff_t>(m),
+                            [&](const StepCheck::Moved& x) { return x.now == q.cell_of[s]; }))
+                continue; // already moved
+            // Somewhere empty: next to a random cube, or up to two cells off it along each axis.
+            const Vec3i base = q.grid.cell(q.cell_of[static_cast<std::size_t>(rng() % static_cast<unsigned>(n))]);
+            const bool beside = rng() % 3 != 0;
+            Vec3i d{};
+            if (beside) {
+                d = std::array<Vec3i, 6>{Vec3i{1, 0, 0},  Vec3i{-1, 0, 0}, Vec3i{0, 1, 0},
+                                         Vec3i{0, -1, 0}, Vec3i{0, 0, 1},  Vec3i{0, 0, -1}}[rng() % 6];
+            } else {
+                d = {static_cast<int>(rng() % 5) - 2, static_cast<int>(rng() % 5) - 2, static_cast<int>(rng() % 5) - 2};
+            }
+            const Vec3i to = base + d;
+            if (!q.grid.contains(to) || q.grid.occupied(q.grid.index(to))) {
+                ok = false;
+                continue;
+            }
+            moved[m] = {q.cell_of[s], q.grid.index(to)};
+            q.grid.clear(q.cell_of[s]);
+            q.grid.set(moved[m].now, s);
+            q.cell_of[s] = moved[m].now;
+        }
+        if (!ok || std::any_of(moved.begin(), moved.begin() + static_cast<std::ptrdiff_t>(count),
+                               [](const StepCheck::Moved& x) { return x.now < 0; }))
+            continue;
+        ++cases;
+        StepCheck full(q.grid), after(q.grid); // its offsets follow the grid's extent
+        const bool expected = full.leavesConnected(q.grid, q.cell_of[c], q.cell_of.size());
+        const bool got = after.leavesConnectedAfter(q.grid, q.cell_of[c], q.cell_of.size(), moved.data(), count);
+        EXPECT_EQ(got, expected) << "trial " << trial;
+        fullPasses += full.passes();
+        afterPasses += after.passes();
+        if (expected) yesFull += full.passes(), yesAfter += after.passes();
+        (expected ? yes : no) += 1;
+    }
+    EXPECT_GE(cases, 2000);
+    EXPECT_GE(yes, 200);
+    EXPECT_GE(no, 200);
+    // Where the others stay connected the pass is seldom needed; where they do not, mostly it is
+    // (only a moved cube left alone shows it locally).
+    EXPECT_GE(yesFull, 30u) << "too few cases the local check alone cannot tell";
+    EXPECT_LE(yesAfter * 4, yesFull) << yesAfter << " passes against " << yesFull;
+    EXPECT_LT(afterPasses, fullPasses);
+}
+
 TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
 {
     // Cubes a and b (of one type, as every cube here) trade places: b steps away, a takes b's
@@ -743,6 +824,39 @@ TEST(RerouteTrips, AFailedWaitIsNotTriedAgainWhileTheJourneyStaysAsItWas)
     EXPECT_GE(n.cases, 5);
     EXPECT_GE(rounds, 2) << "a single round cannot tell";
     EXPECT_GT(reparks, 0);
+    EXPECT_GE(n.shortened, n.cases / 2);
+}
+
+TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShortens)
+{
+    // A cube whose journey got no cheaper is not tried again while no commit changed a cell near
+    // it; a round that finds nothing with cubes skipped is followed by one that tries them all.
+    // So the pass still ends on a plan where no cube's journey, or part of it, gets cheaper in one
+    // trip (every shortcut a full round tries fails), and cubes were skipped on the way.
+    ShortenCount n;
+    long skipped = 0;
+    int full = 0;
+    shortenRandomTypedPlans(
+        46, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped = rerouteTrips(p, steps, watch.cpu() + 20.0, watch, static_cast<unsigned>(trial), &stats);
+            skipped += stats.skipped;
+            full += stats.last_round_full;
+            EXPECT_TRUE(stats.last_round_full) << "trial " << trial;
+            reroute::Rerouter r(p, watch, watch.cpu() + 20.0, steps);
+            for (int s = 0; s < static_cast<int>(p.cell_of.size()); ++s) {
+                const std::size_t k = r.tripsOf(s);
+                for (std::size_t span = k; span >= 1; --span)
+                    for (std::size_t i = 0; i + span <= k; ++i)
+                        EXPECT_FALSE(r.shortcut(s, i, i + span)) << "trial " << trial << " cube " << s;
+            }
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_EQ(full, n.cases);
+    EXPECT_GT(skipped, 0) << "no cube was skipped: the test says nothing";
     EXPECT_GE(n.shortened, n.cases / 2);
 }
 

@@ -20,6 +20,7 @@
 #include <climits>
 #include <set>
 #include <string>
+#include <unordered_map>
 
 namespace evmc::core::planner_detail {
 
@@ -138,10 +139,10 @@ void Rerouter::jump(const Trip& t)
     scratch_.cell_of[t.slot] = t.to();
 }
 
-bool Rerouter::shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost)
+bool Rerouter::shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost, bool connected)
 {
     if (maxCost < 0 || scratch_.grid.occupied(to)) return false;
-    if (!check_.leavesConnected(scratch_.grid, from, base_.cell_of.size())) return false;
+    if (!connected && !check_.leavesConnected(scratch_.grid, from, base_.cell_of.size())) return false;
     const int cap = static_cast<int>(std::min<Cost>(maxCost, INT_MAX / 2));
     if (!search_.toward(scratch_.grid, from, to, cap)) return false;
     cost = search_.cost(to);
@@ -159,6 +160,7 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
     for (std::size_t j = 0; j < n; ++j)
         if (j < lo_ || j >= hi_) ph.cost[j] = others_[j].cost();
     reset();
+    bool exact = true;
     for (std::size_t j = 0; j < hi_; ++j) {
         const Trip& t = others_[j];
         if (j < lo_) {
@@ -181,15 +183,28 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
             jump(t); // a cube stands where a taken-out one would: not at this point
             continue;
         }
-        std::size_t done = check_.applyTrip(scratch_, t.steps);
+        // The plan as it is holds this trip with the taken-out cubes where they stood then.
+        std::array<StepCheck::Moved, kMaxTaken> moved{};
+        std::size_t count = 0;
+        for (const Stand& st : stands) {
+            const auto w = std::find(wasSlot_.begin(), wasSlot_.end(), st.slot) - wasSlot_.begin();
+            moved[count++] = {w < static_cast<std::ptrdiff_t>(kMaxTaken) ? was_[j][static_cast<std::size_t>(w)] : -1,
+                              st.cell};
+        }
+        int connected = -1;
+        std::size_t done = check_.applyTrip(scratch_, t.steps, exact ? moved.data() : nullptr, count, &connected);
         if (done == t.steps.size()) {
             ph.cost[j] = t.cost();
         } else {
             while (done > 0) scratch_.undo(t.steps[--done]);
             Cost c = 0;
-            if (shortest(t.from(), t.to(), kNone, ph.repaired[j], c)) ph.cost[j] = c;
+            // Back where the trip started: the connectivity found there holds for any other trip.
+            if (connected != 0 && shortest(t.from(), t.to(), kNone, ph.repaired[j], c, connected == 1)) ph.cost[j] = c;
             lift(stands);
-            if (!scratch_.grid.occupied(t.to())) jump(t);
+            if (!scratch_.grid.occupied(t.to()))
+                jump(t);
+            else
+                exact = false; // this cube stays behind: the configurations are no longer the plan's
             continue;
         }
         lift(stands);
@@ -254,8 +269,68 @@ void Rerouter::assemble(const Phase& before, std::size_t t1, const Insertion& fi
     commit(next);
 }
 
+namespace {
+std::uint64_t tripKey(const Trip& t)
+{
+    std::uint64_t h = 0x9e3779b97f4a7c15ull ^ static_cast<std::uint64_t>(t.slot);
+    for (const Step& s : t.steps) h = (h ^ static_cast<std::uint64_t>(s.to)) * 0x100000001b3ull;
+    return h;
+}
+} // namespace
+
+bool Rerouter::changedNear(int a, int since, int margin) const
+{
+    if (changedAt_.empty()) return false;
+    Vec3i lo = base_.grid.cell(base_.cell_of[a]), hi = lo;
+    auto grow = [&](int idx) {
+        const Vec3i c = base_.grid.cell(idx);
+        lo = {std::min(lo.x, c.x), std::min(lo.y, c.y), std::min(lo.z, c.z)};
+        hi = {std::max(hi.x, c.x), std::max(hi.y, c.y), std::max(hi.z, c.z)};
+    };
+    for (const Trip& t : plan_)
+        if (t.slot == a)
+            for (const Step& s : t.steps) grow(s.to);
+    const Vec3i g0 = base_.grid.cell(0), g1 = base_.grid.cell(base_.grid.size() - 1);
+    lo = {std::max(g0.x, lo.x - margin), std::max(g0.y, lo.y - margin), std::max(g0.z, lo.z - margin)};
+    hi = {std::min(g1.x, hi.x + margin), std::min(g1.y, hi.y + margin), std::min(g1.z, hi.z + margin)};
+    for (int z = lo.z; z <= hi.z; ++z)
+        for (int y = lo.y; y <= hi.y; ++y)
+            for (int x = lo.x; x <= hi.x; ++x)
+                if (changedAt_[static_cast<std::size_t>(base_.grid.index({x, y, z}))] > since) return true;
+    return false;
+}
+
 void Rerouter::commit(std::vector<Trip>& next)
 {
+    ++commits_;
+    // The cells of the trips that go and of those that come (trips as they were are matched by
+    // their cube and cells) are what changed near them (changedNear()).
+    if (changedAt_.empty()) changedAt_.assign(static_cast<std::size_t>(base_.grid.size()), 0);
+    {
+        std::unordered_map<std::uint64_t, int> oldKeys, newKeys;
+        for (const Trip& t : plan_) ++oldKeys[tripKey(t)];
+        for (const Trip& t : next) ++newKeys[tripKey(t)];
+        auto mark = [&](const Trip& t) {
+            for (const Step& s : t.steps) {
+                changedAt_[static_cast<std::size_t>(s.from)] = commits_;
+                changedAt_[static_cast<std::size_t>(s.to)] = commits_;
+            }
+        };
+        for (const Trip& t : next) {
+            int& c = oldKeys[tripKey(t)];
+            if (c > 0)
+                --c;
+            else
+                mark(t);
+        }
+        for (const Trip& t : plan_) {
+            int& c = newKeys[tripKey(t)];
+            if (c > 0)
+                --c;
+            else
+                mark(t);
+        }
+    }
     // Trips of one cube that now follow each other are one trip.
     plan_.clear();
     cost_ = 0;
@@ -431,18 +506,36 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     std::vector<std::uint64_t> reparkFailed(static_cast<std::size_t>(n), 0);
     std::vector<char> reparkTried(static_cast<std::size_t>(n), 0);
     std::set<std::pair<int, std::uint64_t>> tried; // stats only
+    // Per cube, the plan's commits when its journey last got no cheaper (-1: not since it last
+    // did, or never tried). Its searches see the plan round its journey; while no commit since has
+    // changed a cell within one of the box round it, it is not tried again (JWST, seed 1, 240 s:
+    // such cubes found 1 shortening in 3,384 tries, for 16 s of the single cubes' 112 s), but a
+    // round that finds nothing ends only after one that tried every cube.
+    constexpr int kNearChange = 1;
+    std::vector<int> failedAt(static_cast<std::size_t>(n), -1);
+    bool full = false;
     for (bool any = true; any && !r.timeUp();) {
         any = false;
         if (stats) ++stats->rounds;
         const double t0 = watch.cpu();
+        long skipped = 0;
         // Each cube's journey: the longest part of it that gets cheaper in one trip (the whole
         // of it, all but one trip, ...), else in two by way of a better cell to wait on.
         std::vector<int> order;
         for (int s = 0; s < n; ++s)
             if (r.tripsOf(s) > 0) order.push_back(s);
         std::shuffle(order.begin(), order.end(), rng);
+        bool complete = true; // every cube tried
         for (int s : order) {
-            if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
+            if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) {
+                complete = false;
+                break;
+            }
+            const std::size_t us = static_cast<std::size_t>(s);
+            if (!full && failedAt[us] >= 0 && !r.changedNear(s, failedAt[us], kNearChange)) {
+                ++skipped;
+                continue;
+            }
             const std::size_t k = r.tripsOf(s);
             bool done = false;
             for (std::size_t span = k; span >= 1 && !done && !r.timeUp(); --span)
@@ -451,7 +544,6 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             // successes in the pass's first 24 rounds, 15 of them in the first eight, for 26.9 s
             // of its 152 s), so it is tried again only once the cube's own journey has changed.
             const std::uint64_t key = done || k < 2 ? 0 : r.journeyKey(s);
-            const std::size_t us = static_cast<std::size_t>(s);
             if (!done && k >= 2 && !(reparkTried[us] && reparkFailed[us] == key)) {
                 if (stats) {
                     ++stats->reparks;
@@ -466,8 +558,14 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 }
             }
             if (done) improved();
+            failedAt[us] = done || r.timeUp() ? -1 : r.commits();
             any = any || done;
         }
+        if (stats) {
+            stats->skipped += skipped;
+            stats->last_round_full = complete && skipped == 0;
+        }
+        full = false;
         const double singles_s = watch.cpu() - t0;
         const double pairsFrom = watch.cpu();
         // Two cubes of a type swapping their end cells, the pairs whose L1 travel falls most first;
@@ -517,7 +615,11 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
         // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end
         // cells (a to b's, b to c's, c to a's), which no swap of two reaches when each swap alone
         // makes the plan dearer.
-        if (!any && !r.timeUp()) any = reroute::rotateEnds(r, p, watch, static_cast<int>(before), improved);
+        // Nothing found with cubes skipped: first once more with every cube.
+        if (!any && skipped > 0 && !r.timeUp())
+            any = full = true;
+        else if (!any && !r.timeUp())
+            any = reroute::rotateEnds(r, p, watch, static_cast<int>(before), improved);
     }
     // The passes accept a lower cost (maneuvers, then traversals), which may in rare cases mean
     // more maneuvers: the plan is kept only if it is not longer.

@@ -116,6 +116,12 @@ public:
     // target nearest to where the last ends. True when the plan got cheaper.
     bool repark(int a, std::size_t i, std::size_t j, std::size_t cells);
 
+    // Commits so far; changedNear(a, since, margin): a commit after `since` changed a cell (a
+    // cell of a trip that is no longer in the plan, or is new) within `margin` of the box round
+    // cube a's journey (its start and its trips' cells).
+    int commits() const { return commits_; }
+    bool changedNear(int a, int since, int margin) const;
+
 private:
     // The plan without a's trips i to j - 1 and without the trips of `whole` (at most
     // kMaxTaken - 1 cubes); the window of points where the new trips may go (lo_, hi_) and the
@@ -132,7 +138,8 @@ private:
     void jump(const Trip& t);
     // The shortest trip of the cube at `from` to `to` in the scratch configuration, no dearer
     // than maxCost, when it may leave.
-    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost);
+    // `connected`: the others are known to stay connected without it here.
+    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost, bool connected = false);
     // The other trips' costs with the cubes of `stands` standing on their cells within the window.
     Phase phase(const std::vector<Stand>& stands);
     // The trips from `from` to `to` at every point, the cubes of `stands` (the one travelling at
@@ -168,6 +175,8 @@ private:
     std::array<int, kMaxTaken> wasSlot_{};
     std::size_t lo_ = 0, hi_ = 0;
     Cost cost_ = 0;
+    std::vector<int> changedAt_;
+    int commits_ = 0;
 };
 
 // Rotations of the end cells of three or four cubes of a type along cycles, tried where no one

@@ -22,7 +22,73 @@ bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;
-    // Otherwise every other cube must be reached from one neighbour.
+    return pass(g, c, cubes);
+}
+
+bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, const Moved* moved, std::size_t count)
+{
+    ++checks_;
+    bool occ[27] = {};
+    for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
+    if (reconnectsLocally(occ)) return true;
+    if (count > kMaxMoved) return pass(g, c, cubes);
+    // The known configuration without the cube at c: every moved cube back on its `was` cell. From
+    // there each is taken off (where a way round it shows) and put down on its `now` cell next to
+    // another cube; what is left is this configuration without the cube at c.
+    std::array<int, 2 * kMaxMoved + 1> cell{};
+    std::array<bool, 2 * kMaxMoved + 1> value{};
+    std::size_t overrides = 0;
+    auto set = [&](int at, bool v) {
+        for (std::size_t i = 0; i < overrides; ++i)
+            if (cell[i] == at) {
+                value[i] = v;
+                return;
+            }
+        cell[overrides] = at;
+        value[overrides++] = v;
+    };
+    auto occupied = [&](int at) {
+        for (std::size_t i = 0; i < overrides; ++i)
+            if (cell[i] == at) return value[i];
+        return g.occupied(at);
+    };
+    set(c, false);
+    for (std::size_t m = 0; m < count; ++m) {
+        if (moved[m].was < 0) return pass(g, c, cubes);
+        if (moved[m].was != moved[m].now) set(moved[m].now, false);
+    }
+    for (std::size_t m = 0; m < count; ++m)
+        if (moved[m].was != moved[m].now) set(moved[m].was, true);
+    for (std::size_t m = 0; m < count; ++m) {
+        const int x = moved[m].was;
+        if (x == moved[m].now) continue;
+        for (int k = 0; k < 27; ++k) occ[k] = k != 13 && occupied(x + near_[k]);
+        if (!reconnectsLocally(occ)) return pass(g, c, cubes);
+        set(x, false);
+    }
+    // A moved cube with no other cube beside it here is cut off from the rest: no pass needed.
+    if (cubes > 2)
+        for (std::size_t m = 0; m < count; ++m) {
+            const int y = moved[m].now;
+            bool alone = true;
+            for (int f : g.faceOffsets()) alone = alone && (y + f == c || !g.occupied(y + f));
+            if (alone) return false;
+        }
+    for (std::size_t m = 0; m < count; ++m) {
+        const int y = moved[m].now;
+        if (y == moved[m].was) continue;
+        bool joined = false;
+        for (int f : g.faceOffsets()) joined = joined || occupied(y + f);
+        if (!joined) return pass(g, c, cubes);
+        set(y, true);
+    }
+    return true;
+}
+
+bool StepCheck::pass(const Grid& g, int c, std::size_t cubes)
+{
+    // Every other cube must be reached from one neighbour.
+    ++passes_;
     ++epoch_;
     queue_.clear();
     stamp_[static_cast<std::size_t>(c)] = epoch_;
@@ -42,7 +108,8 @@ bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
     return queue_.size() + 1 == cubes;
 }
 
-std::size_t StepCheck::applyTrip(Problem& p, const std::vector<Step>& steps)
+std::size_t StepCheck::applyTrip(Problem& p, const std::vector<Step>& steps, const Moved* moved, std::size_t count,
+                                 int* connectedOut)
 {
     std::size_t done = 0;
     int connected = -1; // not checked yet
@@ -52,10 +119,15 @@ std::size_t StepCheck::applyTrip(Problem& p, const std::vector<Step>& steps)
         if (s.slot != steps.front().slot || p.cell_of[s.slot] != s.from) break;
         bool trav = false;
         if (p.grid.legal(s.from, s.move, &trav) != s.to || trav != s.traversal) break;
-        if (connected < 0) connected = leavesConnected(p.grid, s.from, p.cell_of.size()) ? 1 : 0;
+        if (connected < 0)
+            connected = (moved ? leavesConnectedAfter(p.grid, s.from, p.cell_of.size(), moved, count)
+                               : leavesConnected(p.grid, s.from, p.cell_of.size()))
+                            ? 1
+                            : 0;
         if (connected == 0) break;
         p.move(s);
     }
+    if (connectedOut) *connectedOut = connected;
     return done;
 }
 

@@ -18,6 +18,20 @@ public:
     // that one included): a 3x3x3 local check, else a breadth-first pass.
     bool leavesConnected(const Grid& g, int cell, std::size_t cubes);
 
+    // A cube that stood on `was` in a configuration where the others stayed connected without the
+    // cube at `cell`, and stands on `now` here (was < 0: not known).
+    struct Moved {
+        int was = -1, now = -1;
+    };
+    // As leavesConnected(), in a configuration that differs from such a known one only by the cubes
+    // of `moved` (at most kMaxMoved): a cube taken off where it was with a way round it (3x3x3)
+    // and put down next to another one keeps the others connected, so the breadth-first pass runs
+    // only where these local checks do not show it (the journeys pass asks this of every other
+    // trip with the cubes it re-plans standing elsewhere, and the passes were two thirds of its
+    // time on JWST).
+    static constexpr std::size_t kMaxMoved = 4;
+    bool leavesConnectedAfter(const Grid& g, int cell, std::size_t cubes, const Moved* moved, std::size_t count);
+
     // Step `s` is the move core would make for its request here (same destination, same kind)
     // and the others stay connected while the cube moves.
     bool holds(const Problem& p, const Step& s)
@@ -34,16 +48,25 @@ public:
     // connected without it is the same at every step: that is checked once per trip (the journeys
     // pass spent three quarters of its time in these checks, step by step). It stops at a step of
     // another cube. As holds(), it asks only whether the others stay connected without the cube.
-    std::size_t applyTrip(Problem& p, const std::vector<Step>& steps);
+    // With `moved` (count of them), the trip was legal where those cubes stood on their `was`
+    // cells (leavesConnectedAfter()).
+    // `connected` (when given) says what the connectivity check found: 1 the others stay
+    // connected, 0 not, -1 not checked (the first step did not hold).
+    std::size_t applyTrip(Problem& p, const std::vector<Step>& steps, const Moved* moved = nullptr,
+                          std::size_t count = 0, int* connected = nullptr);
 
-    // How many connectivity checks (leavesConnected) ran so far.
+    // How many connectivity checks (leavesConnected) ran so far, and how many of them needed the
+    // breadth-first pass.
     std::size_t checks() const { return checks_; }
+    std::size_t passes() const { return passes_; }
 
 private:
     std::array<int, 27> near_{};
     std::vector<int> stamp_, queue_;
     int epoch_ = 0;
-    std::size_t checks_ = 0;
+    std::size_t checks_ = 0, passes_ = 0;
+
+    bool pass(const Grid& g, int cell, std::size_t cubes);
 };
 
 } // namespace evmc::core::planner_detail
