@@ -860,6 +860,41 @@ TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShort
     EXPECT_GE(n.shortened, n.cases / 2);
 }
 
+TEST(RerouteTrips, ReRoutedTripsSearchOnlyAsFarAsThePlanCanGain)
+{
+    // A trip of the others that the cubes taken out now block is re-pathed; one dearer than its
+    // own moves by more than the plan can gain (what the trips taken out cost over the new trips'
+    // move bound) cannot make the plan cheaper, so its search stops there. Every cube's whole
+    // journey tried once in turn: the same journeys get cheaper, to the same plan, with fewer
+    // cells searched (a search that finds no way round spreads over every cell it can reach).
+    ShortenCount n;
+    std::size_t capped = 0, uncapped = 0;
+    int found = 0;
+    shortenRandomTypedPlans(
+        47, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            reroute::Rerouter with(p, watch, watch.cpu() + 20.0, steps), without(p, watch, watch.cpu() + 20.0, steps);
+            without.capRepairs(false);
+            for (int s = 0; s < static_cast<int>(p.cell_of.size()); ++s) {
+                const std::size_t k = with.tripsOf(s);
+                if (k == 0 || without.tripsOf(s) != k) continue;
+                const bool a = with.shortcut(s, 0, k), b = without.shortcut(s, 0, k);
+                EXPECT_EQ(a, b) << "trial " << trial << " cube " << s;
+                found += a;
+            }
+            EXPECT_EQ(with.steps().size(), without.steps().size()) << "trial " << trial;
+            capped += with.expanded();
+            uncapped += without.expanded();
+            const int dropped = static_cast<int>(steps.size()) - static_cast<int>(with.steps().size());
+            steps = with.steps();
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(found, 5);
+    EXPECT_LT(capped * 10, uncapped * 9) << capped << " cells searched against " << uncapped;
+}
+
 TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
 {
     // The largest piece of the start's cubes off the target fills the hollow of a 6 x 6 x 6 shell;

@@ -79,10 +79,12 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>
         at[m + 1] = base_.cell_of[whole[m]];
     }
     was_.clear();
+    taken_ = 0;
     for (const Trip& t : plan_) {
         const auto w = std::find(wasSlot_.begin() + 1, wasSlot_.end(), t.slot) - wasSlot_.begin();
         if (w < static_cast<std::ptrdiff_t>(kMaxTaken)) {
             at[static_cast<std::size_t>(w)] = t.to();
+            taken_ += t.cost();
             continue;
         }
         if (t.slot == a) {
@@ -92,6 +94,7 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>
             if (k == j) hi_ = others_.size();
             if (k >= i && k < j) {
                 ++k;
+                taken_ += t.cost();
                 continue;
             }
             others_.push_back(t);
@@ -199,7 +202,8 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
             while (done > 0) scratch_.undo(t.steps[--done]);
             Cost c = 0;
             // Back where the trip started: the connectivity found there holds for any other trip.
-            if (connected != 0 && shortest(t.from(), t.to(), kNone, ph.repaired[j], c, connected == 1)) ph.cost[j] = c;
+            if (connected != 0 && shortest(t.from(), t.to(), t.cost() + slack_, ph.repaired[j], c, connected == 1))
+                ph.cost[j] = c;
             lift(stands);
             if (!scratch_.grid.occupied(t.to()))
                 jump(t);
@@ -348,6 +352,7 @@ bool Rerouter::shortcut(int a, std::size_t i, std::size_t j)
     int from = -1, to = -1;
     split(a, i, j, {}, from, to);
     const std::size_t n = others_.size();
+    limitRepairs(bound(from, to));
     const Phase before = phase({{a, from}});
     const Phase after = phase({{a, to}});
     std::vector<Cost> limit(n + 1, -1);
@@ -426,6 +431,7 @@ bool Rerouter::swap(int a, int b)
     int startA = -1, unused = -1;
     split(a, 0, tripsOf(a), {b}, startA, unused);
     const int startB = base_.cell_of[b];
+    limitRepairs(bound(startA, endA) + bound(startB, endB));
     const Phase none = phase({{a, startA}, {b, startB}});
     const Phase both = phase({{a, endA}, {b, endB}});
     Cost bestCost = cost_;
@@ -464,6 +470,7 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
     });
     scratch_.grid.clear(to);
     if (waits.empty()) return false;
+    limitRepairs(bound(from, to));
     const Phase before = phase({{a, from}});
     const Phase after = phase({{a, to}});
     Cost bestCost = cost_;

@@ -120,6 +120,10 @@ public:
     // cell of a trip that is no longer in the plan, or is new) within `margin` of the box round
     // cube a's journey (its start and its trips' cells).
     int commits() const { return commits_; }
+    // Tests: the re-pathed trips' searches capped (limitRepairs(), on by default) or not, and the
+    // cells all searches have taken from their queues.
+    void capRepairs(bool on) { capRepairs_ = on; }
+    std::size_t expanded() const { return search_.expanded(); }
     bool changedNear(int a, int since, int margin) const;
 
 private:
@@ -127,6 +131,12 @@ private:
     // kMaxTaken - 1 cubes); the window of points where the new trips may go (lo_, hi_) and the
     // cells a stands on at its ends.
     void split(int a, std::size_t i, std::size_t j, const std::vector<int>& whole, int& restBefore, int& restAfter);
+    // The trips taken out cost taken_; the new ones at least `least`. A trip of the others re-pathed
+    // round the cubes taken out that costs more than its own moves by what the plan can gain at
+    // most (taken_ - least) leaves the plan no cheaper (unless re-pathing makes other trips
+    // cheaper than their own moves, which is rare), so its search stops there: a search that
+    // finds no way round, uncapped, spreads over every cell the cube can reach.
+    void limitRepairs(Cost least) { slack_ = capRepairs_ ? std::max<Cost>(0, taken_ - least) : kNone; }
     // The scratch problem at the plan's start.
     void reset();
     // Takes the cubes of `stands` off the grid (where they are as the plan's moves left them).
@@ -175,6 +185,8 @@ private:
     std::array<int, kMaxTaken> wasSlot_{};
     std::size_t lo_ = 0, hi_ = 0;
     Cost cost_ = 0;
+    Cost taken_ = 0, slack_ = kNone;
+    bool capRepairs_ = true;
     std::vector<int> changedAt_;
     int commits_ = 0;
 };

@@ -28,6 +28,9 @@ bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& e
         for (std::size_t m = 0; m < k; ++m) out.push_back({cubes[m], (S >> m) & 1 ? ends[m] : starts[m]});
         return out;
     };
+    Cost least = 0;
+    for (std::size_t m = 0; m < k; ++m) least += bound(starts[m], ends[m]);
+    limitRepairs(least);
     std::vector<char> ok(subsets, 0);
     std::vector<Phase> ph(subsets);
     for (std::size_t S = 0; S < subsets; ++S) {

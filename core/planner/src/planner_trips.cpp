@@ -42,6 +42,7 @@ bool TripSearch::toward(Grid& g, int home, int goal, int maxCost)
         queue.pop();
         const int cost = dist_[static_cast<std::size_t>(cell)];
         if (f != cost + estimate(cell)) continue;
+        ++expanded_;
         if (cell == goal) {
             found = true;
             break;

@@ -39,6 +39,8 @@ public:
     // The steps of cube `slot` from the last run's home to `cell`, a cell that run reached.
     std::vector<Step> path(int slot, int cell) const;
     int cost(int cell) const { return dist_[static_cast<std::size_t>(cell)]; }
+    // The cells toward() has taken from its queue so far (tests).
+    std::size_t expanded() const { return expanded_; }
 
 private:
     void size(const Grid& g);
@@ -47,6 +49,7 @@ private:
     std::vector<std::uint8_t> via_, trav_;
     int epoch_ = 0;
     int home_ = -1;
+    std::size_t expanded_ = 0;
 };
 
 template <class Settled, class Extra>
