@@ -116,11 +116,27 @@ public:
     // target nearest to where the last ends. True when the plan got cheaper.
     bool repark(int a, std::size_t i, std::size_t j, std::size_t cells);
 
+    // Commits so far; changedNear(a, since, margin): a commit after `since` changed a cell (a
+    // cell of a trip that is no longer in the plan, or is new) within `margin` of the box round
+    // cube a's journey (its start and its trips' cells).
+    int commits() const { return commits_; }
+    // Tests: the re-pathed trips' searches capped (limitRepairs(), on by default) or not, and the
+    // cells all searches have taken from their queues.
+    void capRepairs(bool on) { capRepairs_ = on; }
+    std::size_t expanded() const { return search_.expanded(); }
+    bool changedNear(int a, int since, int margin) const;
+
 private:
     // The plan without a's trips i to j - 1 and without the trips of `whole` (at most
     // kMaxTaken - 1 cubes); the window of points where the new trips may go (lo_, hi_) and the
     // cells a stands on at its ends.
     void split(int a, std::size_t i, std::size_t j, const std::vector<int>& whole, int& restBefore, int& restAfter);
+    // The trips taken out cost taken_; the new ones at least `least`. A trip of the others re-pathed
+    // round the cubes taken out that costs more than its own moves by what the plan can gain at
+    // most (taken_ - least) leaves the plan no cheaper (unless re-pathing makes other trips
+    // cheaper than their own moves, which is rare), so its search stops there: a search that
+    // finds no way round, uncapped, spreads over every cell the cube can reach.
+    void limitRepairs(Cost least) { slack_ = capRepairs_ ? std::max<Cost>(0, taken_ - least) : kNone; }
     // The scratch problem at the plan's start.
     void reset();
     // Takes the cubes of `stands` off the grid (where they are as the plan's moves left them).
@@ -132,7 +148,8 @@ private:
     void jump(const Trip& t);
     // The shortest trip of the cube at `from` to `to` in the scratch configuration, no dearer
     // than maxCost, when it may leave.
-    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost);
+    // `connected`: the others are known to stay connected without it here.
+    bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost, bool connected = false);
     // The other trips' costs with the cubes of `stands` standing on their cells within the window.
     Phase phase(const std::vector<Stand>& stands);
     // The trips from `from` to `to` at every point, the cubes of `stands` (the one travelling at
@@ -168,6 +185,10 @@ private:
     std::array<int, kMaxTaken> wasSlot_{};
     std::size_t lo_ = 0, hi_ = 0;
     Cost cost_ = 0;
+    Cost taken_ = 0, slack_ = kNone;
+    bool capRepairs_ = true;
+    std::vector<int> changedAt_;
+    int commits_ = 0;
 };
 
 // Rotations of the end cells of three or four cubes of a type along cycles, tried where no one
