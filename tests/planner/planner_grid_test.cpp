@@ -1,5 +1,6 @@
 // The planner's internal occupancy helpers (core/src/planner_grid.h): which empty cells would seal
 // target cells off from the outside.
+#include "planner_assignment.h"
 #include "planner_grid.h"
 #include "planner_problem.h"
 #include "planner_step_check.h"
@@ -11,8 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <map>
+#include <numeric>
 #include <memory>
 #include <optional>
 #include <random>
@@ -404,6 +407,115 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     settings.keep_placed = true;
     settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
     EXPECT_EQ(placedByOneAttempt(start, shape, settings), 300);
+}
+
+// The cheapest total over every pairing of the present rows with the present columns (as many).
+long long cheapestByBruteForce(const Assignment& a, int rows, int cols)
+{
+    std::vector<int> r, c;
+    for (int i = 0; i < rows; ++i)
+        if (a.hasRow(i)) r.push_back(i);
+    for (int j = 0; j < cols; ++j)
+        if (a.hasColumn(j)) c.push_back(j);
+    long long best = -1;
+    do {
+        long long total = 0;
+        for (std::size_t k = 0; k < r.size(); ++k) total += a.cost(r[k], c[k]);
+        if (best < 0 || total < best) best = total;
+    } while (std::next_permutation(c.begin(), c.end()));
+    return best;
+}
+
+TEST(Assignment, StaysOptimalAsRowsAndColumnsComeAndGo)
+{
+    // The constructive method keeps one assignment per type across rounds: a cube placed in a
+    // cell other than its own, or moved, leaves rows unmatched that one augmenting path each
+    // matches again. After every change the total is the cheapest by brute force, every reduced
+    // cost is non-negative and every matched pair's zero.
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> coord(-4, 4);
+    auto point = [&] { return Vec3i{coord(rng), coord(rng), coord(rng)}; };
+    for (int round = 0; round < 20; ++round) {
+        const int n = 7;
+        Assignment a(n, n, cellsL1, 3);
+        for (int j = 0; j < n; ++j) a.addColumn(j, point());
+        for (int i = 0; i < n; ++i) a.addRow(i, point());
+        std::vector<int> rows(n), cols(n);
+        std::iota(rows.begin(), rows.end(), 0);
+        std::iota(cols.begin(), cols.end(), 0);
+        auto check = [&] {
+            ASSERT_TRUE(a.augment());
+            long long total = 0;
+            for (int i : rows) {
+                const int j = a.columnOf(i);
+                ASSERT_GE(j, 0);
+                ASSERT_TRUE(a.hasColumn(j));
+                EXPECT_EQ(a.cost(i, j), a.rowPotential(i) + a.columnPotential(j));
+                total += a.cost(i, j);
+                for (int k : cols) EXPECT_GE(a.cost(i, k), a.rowPotential(i) + a.columnPotential(k));
+            }
+            EXPECT_EQ(total, cheapestByBruteForce(a, n, n));
+        };
+        check();
+        // A row and a column go that are not each other's; a row moves; a column comes back.
+        const int i = rows[static_cast<std::size_t>(round) % rows.size()];
+        const int j = (a.columnOf(i) + 1) % n;
+        a.removeRow(i);
+        a.removeColumn(j);
+        rows.erase(std::find(rows.begin(), rows.end(), i));
+        cols.erase(std::find(cols.begin(), cols.end(), j));
+        check();
+        a.removeRow(rows.front());
+        a.addRow(rows.front(), point());
+        check();
+        a.removeRow(rows.back());
+        rows.pop_back();
+        a.removeColumn(cols.back());
+        cols.pop_back();
+        a.addRow(i, point());
+        rows.push_back(i);
+        a.addColumn(j, point());
+        cols.push_back(j);
+        check();
+    }
+}
+
+// The maneuvers of one constructive attempt from `start` to the cells of `shape` (-1 when it does
+// not place every cube).
+int stepsOfOneAttempt(const Lattice& start, const Lattice& shape, const ConstructiveSettings& settings)
+{
+    Problem p = problemFor(start, shape);
+    PlanOptions o;
+    Watch watch(o, static_cast<int>(start.size()));
+    std::vector<Step> steps;
+    bool capped = false;
+    if (!constructive(p, settings, watch, steps, capped) || p.countMatched() != static_cast<int>(start.size()))
+        return -1;
+    return static_cast<int>(steps.size());
+}
+
+TEST(Constructive, TheFillFollowsAMinimumCostAssignment)
+{
+    // A bar of cubes in place with cubes of another type on top at x = 6, 12, 18, 24, for cells
+    // on top at x = 7, 13, 19 and 1. The nearest cube fills each of the first three cells one
+    // step away and leaves the last cell the cube farthest from it, 23 cells away and past the
+    // three placed; the assignment sends every cube 5 cells to the left. Steered by it, the fill
+    // takes the cube it assigns to the cell that the nearest pair chose.
+    Lattice start, shape;
+    for (int x = -2; x <= 27; ++x) {
+        start.add({static_cast<int>(start.size()) + 1, {x, 0, 0}, {}, 0});
+        shape.add({static_cast<int>(shape.size()) + 1, {x, 0, 0}, {}, 0});
+    }
+    for (int x : {6, 12, 18, 24}) start.add({static_cast<int>(start.size()) + 1, {x, 0, 1}, {}, 1});
+    for (int x : {7, 13, 19, 1}) shape.add({static_cast<int>(shape.size()) + 1, {x, 0, 1}, {}, 1});
+    ConstructiveSettings settings;
+    const int nearest = stepsOfOneAttempt(start, shape, settings);
+    settings.assign_permille = 1000;
+    const int steered = stepsOfOneAttempt(start, shape, settings);
+    EXPECT_GT(nearest, 0);
+    EXPECT_GT(steered, 0);
+    EXPECT_LE(steered, 20);
+    EXPECT_LT(steered, nearest);
 }
 
 TEST(ClearedShape, KeepsTheCubesInPlaceThatStandInNoCellsWay)

@@ -179,6 +179,7 @@ struct Solver {
     bool randomFromStart = false; // restarts after a complete plan: random ties from the first attempt
     bool repairs = true;          // ConstructiveSettings::destroy_and_repair
     bool digDeep = true;          // ConstructiveSettings::dig_deep
+    int assignPermille = 0;       // ConstructiveSettings::assign_permille
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -229,6 +230,7 @@ struct Solver {
             s.deadline_cpu_s = until_cpu;
             s.destroy_and_repair = repairs;
             s.dig_deep = digDeep;
+            s.assign_permille = assignPermille;
             if (back && !backward) backward = reversed(base);
             Problem p = back ? *backward : base;
             Attempt at;
@@ -304,8 +306,14 @@ namespace {
 // randomTies: every attempt breaks ties at random (restarts), not only the later ones. repairs:
 // ConstructiveSettings::destroy_and_repair; digDeep: ConstructiveSettings::dig_deep (off on the way
 // that clears the target first, and wherever planOnce itself may clear).
+// assignPermille: ConstructiveSettings::assign_permille.
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies = false, bool repairs = true, bool digDeep = true);
+                    bool mayClear, bool randomTies = false, bool repairs = true, bool digDeep = true,
+                    int assignPermille = 0);
+
+// How much the build after clearing the target follows a minimum-cost assignment of the cubes to
+// the cells (ConstructiveSettings::assign_permille; docs/planner.md, "Session 10").
+constexpr int kAssignAfterClearing = 1000;
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
@@ -336,7 +344,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o, false, randomTies, true, false);
+    PlanResult second = planOnce(first.final, placed, o, false, randomTies, true, false, kAssignAfterClearing);
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
     return second;
@@ -373,7 +381,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies, bool repairs, bool digDeep)
+                    bool mayClear, bool randomTies, bool repairs, bool digDeep, int assignPermille)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -487,6 +495,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
 
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, randomTies, repairs};
+    solver.assignPermille = assignPermille;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared
     // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a
@@ -534,7 +543,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             if (options.move_cap <= 0 || o.move_cap > 0) { // a cap of 0 would mean none
                 // Part of the clearing's way, so without the deep digs, as measured (JWST, the
                 // held-out-like problems); whether they would help here is not measured.
-                const PlanResult on = planOnce(cleared->final, r.placed_target, o, false, false, true, false);
+                const PlanResult on =
+                    planOnce(cleared->final, r.placed_target, o, false, false, true, false, kAssignAfterClearing);
                 if (on.status != PlanStatus::BadInput && on.matched > cleared->matched) {
                     cleared->steps.insert(cleared->steps.end(), on.steps.begin(), on.steps.end());
                     cleared->final = on.final;

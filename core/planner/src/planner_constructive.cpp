@@ -70,6 +70,10 @@ bool Watch::poll(int matched, int maneuvers)
     return true;
 }
 
+// Above this many cubes of a type the fill is not steered by an assignment: the first one costs up
+// to n^3, each cube that then goes elsewhere than its assigned cell n^2.
+constexpr std::size_t kAssignMaxCubesPerType = 1'500;
+
 Constructive::Constructive(Problem& p, const ConstructiveSettings& s, Watch& w, std::vector<Step>& out)
     : p_(p), s_(s), watch_(w), out_(out), rng_(s.seed)
 {
@@ -84,6 +88,28 @@ Constructive::Constructive(Problem& p, const ConstructiveSettings& s, Watch& w, 
     unsealed_.assign(n, 0);
     rank_ = p.depth;
     maxRank_ = p.max_depth;
+    if (s.assign_permille > 0) {
+        assign_.resize(static_cast<std::size_t>(maxType_) + 1);
+        rowOf_.assign(p.cell_of.size(), -1);
+        columnOf_.assign(n, -1);
+        slotPot_.assign(p.cell_of.size(), 0);
+        reachable_.assign(p.cell_of.size(), 0);
+        for (std::size_t slot = 0; slot < p.cell_of.size(); ++slot) {
+            auto& rows = assign_[static_cast<std::size_t>(p.type_of[slot])].slots;
+            rowOf_[slot] = static_cast<int>(rows.size());
+            rows.push_back(static_cast<int>(slot));
+        }
+        for (int c = 0; c < n; ++c)
+            if (p.want[c] >= 0) {
+                auto& cols = assign_[static_cast<std::size_t>(p.want[c])].cells;
+                columnOf_[c] = static_cast<int>(cols.size());
+                cols.push_back(c);
+            }
+        for (TypeAssignment& t : assign_)
+            if (!t.slots.empty() && t.slots.size() == t.cells.size() && t.slots.size() <= kAssignMaxCubesPerType)
+                t.a.emplace(static_cast<int>(t.slots.size()), static_cast<int>(t.cells.size()), cellsL1,
+                            kMoveCost + kTraversalCost);
+    }
     if (s.order == 7) {
         peelOrder(s_.keep_placed);
     } else if (s.order > 0) {
@@ -146,7 +172,48 @@ bool Constructive::keepsNeighboursEnterable(int cell) const
     return true;
 }
 
-void Constructive::reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded)
+bool Constructive::syncAssignment(int type)
+{
+    if (assign_.empty() || !assign_[static_cast<std::size_t>(type)].a) return false;
+    TypeAssignment& t = assign_[static_cast<std::size_t>(type)];
+    Assignment& a = *t.a;
+    const Grid& g = p_.grid;
+    // The rows are the cubes the fill's search reached (reachable_), not every cube still to
+    // place: on BM_Hollow/2 after clearing, the cube the whole assignment gave the cell the build
+    // order chose was out of reach (inside the cleared shape, or holding it together) in 2,320 of
+    // 3,794 fills, and steering by it made the build churn (2,185-2,690 of 2,700 placed).
+    auto wanted = [&](int slot) { return !p_.matched(slot) && reachable_[slot]; };
+    // What changed since the last round: cubes placed, moved or out of reach again (their rows go,
+    // and come back where they stand now), cells filled or emptied. A cube placed in its assigned
+    // cell leaves the rest optimal; any other change leaves rows unmatched, each matched again by
+    // one shortest augmenting path.
+    for (std::size_t r = 0; r < t.slots.size(); ++r) {
+        const int slot = t.slots[r];
+        const int row = static_cast<int>(r);
+        if (a.hasRow(row) && (!wanted(slot) || a.rowCell(row) != g.cell(p_.cell_of[slot]))) a.removeRow(row);
+    }
+    auto open = [&](int cell) { return !g.occupied(cell) || !p_.matched(g.at(cell)); };
+    for (std::size_t c = 0; c < t.cells.size(); ++c)
+        if (a.hasColumn(static_cast<int>(c)) && !open(t.cells[c])) a.removeColumn(static_cast<int>(c));
+    for (std::size_t c = 0; c < t.cells.size(); ++c)
+        if (!a.hasColumn(static_cast<int>(c)) && open(t.cells[c])) a.addColumn(static_cast<int>(c), g.cell(t.cells[c]));
+    for (std::size_t r = 0; r < t.slots.size(); ++r) {
+        const int slot = t.slots[r];
+        if (!a.hasRow(static_cast<int>(r)) && wanted(slot)) a.addRow(static_cast<int>(r), g.cell(p_.cell_of[slot]));
+    }
+    if (!a.augment()) {
+        t.a.reset();
+        return false;
+    }
+    const long long permille = s_.assign_permille;
+    for (std::size_t r = 0; r < t.slots.size(); ++r)
+        if (a.hasRow(static_cast<int>(r)))
+            slotPot_[t.slots[r]] = static_cast<int>(a.rowPotential(static_cast<int>(r)) * permille / 1000);
+    return true;
+}
+
+void Constructive::reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded,
+                                 int onlyCell)
 {
     // Dijkstra from every empty target cell of `type` at once, over the cells a travelling cube
     // could occupy with all cubes in place; a surplus cube whose cell is reached gets a candidate.
@@ -155,10 +222,10 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     const Grid& g = p_.grid;
     for (int c = 0; c < g.size(); ++c) {
-        if (p_.want[c] != type || g.occupied(c)) continue;
+        if (p_.want[c] != type || g.occupied(c) || (onlyCell >= 0 && c != onlyCell)) continue;
         // Never seal target cells off, even when the guard is off: nothing would reach them again.
         if (tabuUntil_[c] > round_ || seal_[c] || (guarded && !keepsNeighboursEnterable(c))) continue;
-        const int cost = s_.depth_weight * kMoveCost * (maxRank_ - rank_[c]);
+        const int cost = onlyCell >= 0 ? 0 : s_.depth_weight * kMoveCost * (maxRank_ - rank_[c]);
         stamp_[c] = epoch_;
         dist_[c] = cost;
         parent_[c] = -1;
@@ -175,7 +242,7 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
                 if (slot >= 0) {
                     if (art[slot] || p_.matched(slot) || p_.type_of[slot] != type) return;
                     // Cube `slot` could come from `dest` to `cell` by the reverse move.
-                    found.push_back({next, slot, cell, m ^ 1});
+                    found.push_back({next - (onlyCell >= 0 ? slotPot_[slot] : 0), slot, cell, m ^ 1});
                     return;
                 }
                 if (stamp_[dest] == epoch_ && dist_[dest] <= next) return;
@@ -258,6 +325,39 @@ bool Constructive::park(const std::vector<char>& art)
     return !best.empty() && commit(best);
 }
 
+void Constructive::steer(const std::vector<char>& art, bool guarded, std::vector<Step>& best)
+{
+    // The cell stays the one the build order and the nearest cube chose (the order is what lets
+    // the build complete); the cube may change to the one whose way there, less its row's
+    // potential, is cheapest: the cell's own cube in the assignment unless its way is longer than
+    // the assignment's cost says by more than another cube's reduced cost.
+    const int slot = best.front().slot;
+    const int type = p_.type_of[slot];
+    std::fill(reachable_.begin(), reachable_.end(), 0);
+    for (const Candidate& c : bestFound_) reachable_[c.slot] = 1;
+    if (!syncAssignment(type)) return;
+    std::vector<Candidate> found;
+    reverseSearch(type, art, found, guarded, best.back().to);
+    // Of equal costs the cell's own cube in the assignment first (potentials leave many pairs at
+    // a reduced cost of zero).
+    const TypeAssignment& t = assign_[static_cast<std::size_t>(type)];
+    const int column = columnOf_[best.back().to];
+    auto own = [&](int s) { return t.a->hasRow(rowOf_[s]) && t.a->columnOf(rowOf_[s]) == column; };
+    std::sort(found.begin(), found.end(), [&](const Candidate& a, const Candidate& b) {
+        return a.cost != b.cost ? a.cost < b.cost : own(a.slot) > own(b.slot);
+    });
+    std::vector<Step> path;
+    int tries = 0;
+    for (const Candidate& c : found) {
+        if (!t.a->hasRow(rowOf_[c.slot])) continue;
+        if (c.slot == slot || ++tries > 40) return;
+        if (pathFromSearch(c, path)) {
+            best = std::move(path);
+            return;
+        }
+    }
+}
+
 bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best)
 {
     std::vector<char> emptyOfType(maxType_ + 1, 0);
@@ -280,6 +380,7 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
                 best = path;
                 bestCost = c.cost;
                 any = true;
+                if (!assign_.empty()) bestFound_ = found;
                 break;
             }
         }
@@ -300,10 +401,12 @@ bool Constructive::fill(const std::vector<char>& art, bool guarded, std::vector<
             if (cost < bestCost) {
                 best = path;
                 bestCost = cost;
+                if (!assign_.empty()) bestFound_ = found;
             }
         }
     }
     if (best.empty()) return false;
+    steer(art, guarded, best);
     return commit(best);
 }
 

@@ -2,10 +2,12 @@
 // it does when no fill is possible). Private to the planner.
 #pragma once
 
+#include "planner_assignment.h"
 #include "planner_problem.h"
 #include "planner_trips.h"
 
 #include <functional>
+#include <optional>
 #include <random>
 #include <unordered_set>
 #include <vector>
@@ -30,7 +32,10 @@ public:
 
 private:
     int jitter() { return s_.seed ? static_cast<int>(rng_() % static_cast<unsigned>(std::max(1, s_.jitter))) : 0; }
-    void reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded);
+    // onlyCell >= 0: from that cell alone, each cube's candidate less its row's potential in the
+    // type's assignment (syncAssignment(), steer()).
+    void reverseSearch(int type, const std::vector<char>& art, std::vector<Candidate>& found, bool guarded,
+                       int onlyCell = -1);
     // Bit k set when a face neighbour along axis k is empty (`filled` counted as occupied).
     int openAxes(int cell, int filled) const;
     bool enterable(int cell, int filled) const;
@@ -46,6 +51,12 @@ private:
     // calls onCube(slot, firstCell, forwardMove) for each; false from it stops.
     template <class OnCube> void arrivals(int cell, OnCube&& onCube);
     bool fill(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
+    // Brings type's assignment up to where the cubes stand and sets slotPot_ from it;
+    // false (and no potentials) where there is none (off, or too many cubes of the type).
+    bool syncAssignment(int type);
+    // The fill's chosen path `best` replaced by one into the same cell from the cube the
+    // assignment prefers (ConstructiveSettings::assign_permille).
+    void steer(const std::vector<char>& art, bool guarded, std::vector<Step>& best);
     bool perturb(const std::vector<char>& art);
     // Which cells loosen() opens: every unfilled cell (destroy and repair), only the cavities (no
     // empty cell joins them to the outside), or the cells of cubes off the target that cannot move
@@ -89,6 +100,17 @@ private:
     int maxRank_ = 0;       // flat cell -> filling it would cut empty target cells off (sealingCells)
     int epoch_ = 0;
     int maxType_ = 0;
+    // Per type: its slots (rows) and target cells (columns) and their assignment (syncAssignment).
+    struct TypeAssignment {
+        std::vector<int> slots, cells;
+        std::optional<Assignment> a;
+    };
+    std::vector<TypeAssignment> assign_;
+    std::vector<int> rowOf_, columnOf_; // slot -> row, flat cell -> column, in their type's assignment
+    // slot -> its row's potential scaled by assign_permille, in the searches' units
+    std::vector<int> slotPot_;
+    std::vector<char> reachable_;      // slot -> a candidate of the fill's search (the rows)
+    std::vector<Candidate> bestFound_; // the candidates of the fill's chosen type
     bool capped_ = false;
 };
 

@@ -84,6 +84,12 @@ struct ConstructiveSettings {
     // the attempts before it completed SpOC-3 JWST by a longer way (first plan 9,390 against the
     // clearing's 6,970; 5,956 commands after shortening against 4,257 without them).
     bool dig_deep = true;
+    // How much (per mille) a minimum-cost assignment steers the fill: of the cubes the fill's
+    // search reached (rows) to the unfilled cells of their type (columns), costs L1 times a
+    // traversal's. The fill keeps its cell and takes the cube whose way there less this share of
+    // its row's potential is cheapest, which is the cell's own cube in the assignment when the
+    // ways are as long as their L1 (0: the nearest cube).
+    int assign_permille = 0;
 };
 
 // Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells
@@ -148,7 +154,7 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
 // A minimum-cost assignment (the Hungarian method, cubic): for each of `from` the index of its
 // partner in `to` (the same count).
 std::vector<int> minimumAssignment(const std::vector<Vec3i>& from, const std::vector<Vec3i>& to,
-                                   const std::function<int(const Vec3i&, const Vec3i&)>& cost);
+                                   int (*cost)(const Vec3i&, const Vec3i&));
 
 // From a state the constructive method is stuck in: a bounded search for a few maneuvers that put
 // one more cube in place; applies them to `p` and appends them to `out`.
