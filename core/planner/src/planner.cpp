@@ -312,8 +312,11 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     int assignPermille = 0);
 
 // How much the build after clearing the target follows a minimum-cost assignment of the cubes to
-// the cells (ConstructiveSettings::assign_permille; docs/planner.md, "Session 10").
-constexpr int kAssignAfterClearing = 1000;
+// the cells (ConstructiveSettings::assign_permille). Off: at 1000, BM_Hollow/2's build took
+// 30,771-33,459 maneuvers against 33,845 (complete, but twice by a continuation), and
+// BM_Hollow/3's build reached the move cap with 2,382 of 2,699 placed against 2,574
+// (docs/planner.md, "Session 10: the build steered by an assignment").
+constexpr int kAssignAfterClearing = 0;
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
