@@ -63,6 +63,13 @@ private:
     bool cancelled_ = false;
 };
 
+// What one attempt's destroy and repair did (tests and traces read it).
+struct ConstructiveStats {
+    int loosenings = 0;  // loosen() of the unfilled cells that took cubes out
+    int trenches = 0;    // trenches that took cubes out
+    int fresh_peels = 0; // build orders peeled afresh after cubes were taken out
+};
+
 struct ConstructiveSettings {
     int depth_weight = 2; // how much a target cell's depth counts against path length (moves)
     unsigned seed = 0;    // 0: deterministic ties
@@ -90,6 +97,7 @@ struct ConstructiveSettings {
     // its row's potential is cheapest, which is the cell's own cube in the assignment when the
     // ways are as long as their L1 (0: the nearest cube).
     int assign_permille = 0;
+    ConstructiveStats* stats = nullptr; // when set, counted into
 };
 
 // Appends steps to `out` and applies them to `p`. Returns false when cancelled; `capped` tells
