@@ -179,6 +179,7 @@ struct Solver {
     bool randomFromStart = false; // restarts after a complete plan: random ties from the first attempt
     bool repairs = true;          // ConstructiveSettings::destroy_and_repair
     bool digDeep = true;          // ConstructiveSettings::dig_deep
+    int assignPermille = 0;       // ConstructiveSettings::assign_permille
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -234,6 +235,7 @@ struct Solver {
             // pair 1000008: 3,535 against 10,152), and the continuations from where they stop,
             // like the attempts after them, do dig deep (1000003 and 1000009 still complete).
             s.dig_deep = digDeep && (level > 0 || a >= 2);
+            s.assign_permille = assignPermille;
             if (back && !backward) backward = reversed(base);
             Problem p = back ? *backward : base;
             Attempt at;
@@ -309,8 +311,17 @@ namespace {
 // randomTies: every attempt breaks ties at random (restarts), not only the later ones. repairs:
 // ConstructiveSettings::destroy_and_repair; digDeep: ConstructiveSettings::dig_deep (off on the way
 // that clears the target first, and wherever planOnce itself may clear).
+// assignPermille: ConstructiveSettings::assign_permille.
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies = false, bool repairs = true, bool digDeep = true);
+                    bool mayClear, bool randomTies = false, bool repairs = true, bool digDeep = true,
+                    int assignPermille = 0);
+
+// How much the build after clearing the target follows a minimum-cost assignment of the cubes to
+// the cells (ConstructiveSettings::assign_permille). Off: at 1000, BM_Hollow/2's build took
+// 30,771-33,459 maneuvers against 33,845 (complete, but twice by a continuation), and
+// BM_Hollow/3's build reached the move cap with 2,382 of 2,699 placed against 2,574
+// (docs/planner.md, "Session 10: the build steered by an assignment").
+constexpr int kAssignAfterClearing = 0;
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
 // cube to any cell of clearedShape(); this phase need not finish), then the target is built in the
@@ -341,7 +352,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o, false, randomTies, true, false);
+    PlanResult second = planOnce(first.final, placed, o, false, randomTies, true, false, kAssignAfterClearing);
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
     return second;
@@ -378,7 +389,7 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies, bool repairs, bool digDeep)
+                    bool mayClear, bool randomTies, bool repairs, bool digDeep, int assignPermille)
 {
     PlanResult r;
     r.total = static_cast<int>(start.size());
@@ -492,6 +503,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
 
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, randomTies, repairs};
+    solver.assignPermille = assignPermille;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared
     // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a
@@ -539,7 +551,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             if (options.move_cap <= 0 || o.move_cap > 0) { // a cap of 0 would mean none
                 // Part of the clearing's way, so without the deep digs, as measured (JWST, the
                 // held-out-like problems); whether they would help here is not measured.
-                const PlanResult on = planOnce(cleared->final, r.placed_target, o, false, false, true, false);
+                const PlanResult on =
+                    planOnce(cleared->final, r.placed_target, o, false, false, true, false, kAssignAfterClearing);
                 if (on.status != PlanStatus::BadInput && on.matched > cleared->matched) {
                     cleared->steps.insert(cleared->steps.end(), on.steps.begin(), on.steps.end());
                     cleared->final = on.final;
