@@ -410,9 +410,9 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     ConstructiveStats stats;
     settings.stats = &stats;
     EXPECT_EQ(placedByOneAttempt(start, shape, settings), 300);
-    // What the test is about: the attempt took cubes out and rebuilt after a fresh peel (a pair
-    // that completes without destroy and repair would say nothing about it).
-    EXPECT_GT(stats.loosenings + stats.trenches, 0);
+    // What the test is about: the attempt loosened (which peels afresh) and rebuilt (a pair that
+    // completes without destroy and repair would say nothing about it).
+    EXPECT_GT(stats.loosenings, 0);
     EXPECT_GT(stats.fresh_peels, 0);
 }
 
@@ -458,7 +458,8 @@ TEST(Planner, TheFirstAttemptsDoNotDigDeep)
     EXPECT_EQ(test::checkPlan(start, r, false), "");
 }
 
-// The cheapest total over every pairing of the present rows with the present columns (as many).
+// The cheapest total over every pairing of the present rows with distinct present columns (at
+// least as many).
 long long cheapestByBruteForce(const Assignment& a, int rows, int cols)
 {
     std::vector<int> r, c;
@@ -526,6 +527,65 @@ TEST(Assignment, StaysOptimalAsRowsAndColumnsComeAndGo)
         a.addColumn(j, point());
         cols.push_back(j);
         check();
+    }
+}
+
+TEST(Assignment, StaysOptimalWithFewerRowsThanColumns)
+{
+    // The build's assignment has the cubes within reach as rows and every open cell of the type
+    // as columns, so most columns stay free. A column freed by a row that went kept the potential
+    // it had while matched, and a new column got the highest one the rows allowed; the search
+    // then took the wrong free column. The smallest case: cells at x = 1 and 3, cubes at 5 and 3
+    // that go, then a cube at 5: it was given the cell at 1 (cost 4, against 2).
+    {
+        Assignment a(3, 2, cellsL1, 1);
+        a.addColumn(0, {1, 0, 0});
+        a.addColumn(1, {3, 0, 0});
+        a.addRow(0, {5, 0, 0});
+        a.addRow(1, {3, 0, 0});
+        ASSERT_TRUE(a.augment());
+        a.removeRow(0);
+        a.removeRow(1);
+        a.addRow(2, {5, 0, 0});
+        ASSERT_TRUE(a.augment());
+        EXPECT_EQ(a.columnOf(2), 1);
+    }
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> coord(-4, 4);
+    auto point = [&] { return Vec3i{coord(rng), coord(rng), 0}; };
+    const int rows = 8, cols = 6;
+    for (int round = 0; round < 40; ++round) {
+        Assignment a(rows, cols, cellsL1, 1);
+        std::vector<char> present(rows, 0);
+        for (int j = 0; j < cols; ++j) a.addColumn(j, point());
+        for (int step = 0; step < 12; ++step) {
+            // Rows come and go (at most cols - 1 present), a column moves now and then.
+            const int i = static_cast<int>(rng() % rows);
+            const int count = static_cast<int>(std::count(present.begin(), present.end(), 1));
+            if (present[i]) {
+                a.removeRow(i);
+                present[i] = 0;
+            } else if (count < cols - 1) {
+                a.addRow(i, point());
+                present[i] = 1;
+            }
+            if (step % 4 == 3) {
+                const int j = static_cast<int>(rng() % cols);
+                a.removeColumn(j);
+                a.addColumn(j, point());
+            }
+            ASSERT_TRUE(a.augment());
+            long long total = 0;
+            for (int r = 0; r < rows; ++r) {
+                if (!present[r]) continue;
+                const int j = a.columnOf(r);
+                ASSERT_GE(j, 0);
+                EXPECT_EQ(a.cost(r, j), a.rowPotential(r) + a.columnPotential(j));
+                total += a.cost(r, j);
+                for (int k = 0; k < cols; ++k) EXPECT_GE(a.cost(r, k), a.rowPotential(r) + a.columnPotential(k));
+            }
+            EXPECT_EQ(total, cheapestByBruteForce(a, rows, cols)) << "round " << round << ", step " << step;
+        }
     }
 }
 

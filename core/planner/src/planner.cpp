@@ -179,6 +179,7 @@ struct Solver {
     bool randomFromStart = false; // restarts after a complete plan: random ties from the first attempt
     bool repairs = true;          // ConstructiveSettings::destroy_and_repair
     bool digDeep = true;          // ConstructiveSettings::dig_deep
+    bool shallowFirst = true;     // the first forward and backward attempts without dig_deep
     int assignPermille = 0;       // ConstructiveSettings::assign_permille
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
@@ -234,7 +235,7 @@ struct Solver {
             // 500004 at 60 s: 1,755-4,236 maneuvers against 3,026-6,312 with them; 1,000-cube
             // pair 1000008: 3,535 against 10,152), and the continuations from where they stop,
             // like the attempts after them, do dig deep (1000003 and 1000009 still complete).
-            s.dig_deep = digDeep && (level > 0 || a >= 2);
+            s.dig_deep = digDeep && (!shallowFirst || level > 0 || a >= 2);
             s.assign_permille = assignPermille;
             if (back && !backward) backward = reversed(base);
             Problem p = back ? *backward : base;
@@ -563,11 +564,12 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
         } else if ((!cleared || cleared->matched < r.total) && !cancelled && watch.cpu() < budget) {
             // Clearing could not be set up or fell short: the rest goes back to building, with
-            // other random choices than the attempts before, and digging deep (dig_deep) since the
-            // clearing did not free the cubes.
+            // other random choices than the attempts before, and digging deep (dig_deep) from its
+            // first attempt on, since the clearing did not free the cubes.
             PlanOptions more = options;
             more.seed = options.seed + 7919;
             Solver again{more, watch, small};
+            again.shallowFirst = false;
             Attempt second = again.solve(base, 0, budget);
             if (second.matched >= 0 && second.better(best)) best = std::move(second);
             cancelled = watch.cancelled();

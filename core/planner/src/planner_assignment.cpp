@@ -1,6 +1,7 @@
 // The Hungarian method with potentials, one row at a time (planner_assignment.h). Kept across
-// changes: taking a row or a column out leaves every reduced cost non-negative and every matched
-// pair's zero, so only the rows left unmatched need an augmenting path again.
+// changes: every reduced cost stays non-negative, every matched pair's zero and every free
+// column's potential 0 (freeColumn()), so only the rows left unmatched need an augmenting path
+// again.
 #include "planner_assignment.h"
 
 #include <algorithm>
@@ -18,16 +19,23 @@ Assignment::Assignment(int rows, int cols, Metric metric, int scale)
 
 void Assignment::addRow(int r, const Vec3i& cell)
 {
+    // Every column potential is at most 0 and every cost at least 0: a row at 0 keeps every
+    // reduced cost non-negative.
     rowCell_[r + 1] = {cell, true};
     colOf_[r + 1] = 0;
+    u_[r + 1] = 0;
 }
 
 void Assignment::removeRow(int r)
 {
     const int i = r + 1;
-    if (colOf_[i] > 0) rowOfCol_[colOf_[i]] = 0;
-    colOf_[i] = 0;
     rowCell_[i].has = false;
+    const int j = colOf_[i];
+    colOf_[i] = 0;
+    if (j > 0) {
+        rowOfCol_[j] = 0;
+        freeColumn(j);
+    }
 }
 
 void Assignment::addColumn(int c, const Vec3i& cell)
@@ -35,10 +43,36 @@ void Assignment::addColumn(int c, const Vec3i& cell)
     const int j = c + 1;
     colCell_[j] = {cell, true};
     rowOfCol_[j] = 0;
-    long long best = LLONG_MAX;
-    for (std::size_t i = 1; i < rowCell_.size(); ++i)
-        if (rowCell_[i].has && colOf_[i] > 0) best = std::min(best, cost(static_cast<int>(i) - 1, c) - u_[i]);
-    v_[j] = best == LLONG_MAX ? 0 : best;
+    freeColumn(j);
+}
+
+void Assignment::freeColumn(int j)
+{
+    // With more columns than rows, the potentials prove the matching cheapest only if every free
+    // column's is 0 and no column's is above (the dual of "every row matched, a column at most
+    // once"). A column that becomes free goes to 0; a row whose reduced cost with it would then
+    // fall below 0 drops its match (its column is freed the same way) and takes the highest
+    // potential it can have, so only it needs an augmenting path again.
+    std::vector<int> work{j};
+    while (!work.empty()) {
+        const int col = work.back();
+        work.pop_back();
+        v_[col] = 0;
+        for (std::size_t i = 1; i < rowCell_.size(); ++i) {
+            if (!rowCell_[i].has || cost(static_cast<int>(i) - 1, col - 1) >= u_[i]) continue;
+            const int own = colOf_[i];
+            colOf_[i] = 0;
+            if (own > 0) {
+                rowOfCol_[own] = 0;
+                work.push_back(own);
+            }
+            long long least = LLONG_MAX;
+            for (std::size_t k = 1; k < colCell_.size(); ++k)
+                if (colCell_[k].has)
+                    least = std::min(least, cost(static_cast<int>(i) - 1, static_cast<int>(k) - 1) - v_[k]);
+            u_[i] = least == LLONG_MAX ? 0 : least;
+        }
+    }
 }
 
 void Assignment::removeColumn(int c)

@@ -37,8 +37,7 @@ public:
     void addRow(int r, const Vec3i& cell);
     // Its column becomes free.
     void removeRow(int r);
-    // A free column; its potential is made as high as the matched rows allow (every reduced cost
-    // stays non-negative).
+    // A free column (potential 0; rows that its cost undercuts lose their match, freeColumn()).
     void addColumn(int c, const Vec3i& cell);
     // Its row becomes unmatched.
     void removeColumn(int c);
@@ -65,6 +64,7 @@ private:
         bool has = false;
     };
     bool augmentRow(int i);
+    void freeColumn(int j); // 1-based
 
     Metric metric_;
     int scale_;

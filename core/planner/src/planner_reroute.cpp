@@ -17,6 +17,7 @@
 // a suffix of the second: every point is scored exactly with two passes over the plan.
 #include "planner_reroute.h"
 
+#include <cassert>
 #include <climits>
 #include <set>
 #include <string>
@@ -187,6 +188,8 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
             continue;
         }
         // The plan as it is holds this trip with the taken-out cubes where they stood then.
+        static_assert(kMaxTaken <= StepCheck::kMaxMoved);
+        assert(stands.size() <= kMaxTaken);
         std::array<StepCheck::Moved, kMaxTaken> moved{};
         std::size_t count = 0;
         for (const Stand& st : stands) {
