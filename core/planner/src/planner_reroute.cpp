@@ -499,10 +499,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     const int n = static_cast<int>(p.cell_of.size());
     reroute::Rerouter r(p, watch, deadline_cpu_s, steps);
     std::mt19937 rng(seed);
-    auto l1 = [&](int from, int to) {
-        const Vec3i d = p.grid.cell(to) - p.grid.cell(from);
-        return std::abs(d.x) + std::abs(d.y) + std::abs(d.z);
-    };
+    auto l1 = [&](int from, int to) { return cellsL1(p.grid.cell(from), p.grid.cell(to)); };
     auto improved = [&] { watch.offerPlan(static_cast<int>(r.steps().size())); };
     struct Pair {
         int gain, a, b;

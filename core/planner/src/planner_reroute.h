@@ -3,6 +3,7 @@
 // in as new trips where the whole plan gets cheapest.
 #pragma once
 
+#include "planner_assignment.h"
 #include "planner_problem.h"
 #include "planner_step_check.h"
 #include "planner_trips.h"
@@ -167,9 +168,7 @@ private:
     void commit(std::vector<Trip>& next);
     Cost bound(int from, int to) const
     {
-        const Vec3i d = base_.grid.cell(to) - base_.grid.cell(from);
-        const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
-        return Cost{std::max({ax, ay, az, (ax + ay + az + 1) / 2})} * kMoveCost;
+        return Cost{fewestManeuvers(base_.grid.cell(from), base_.grid.cell(to))} * kMoveCost;
     }
 
     const Problem& base_;
