@@ -438,16 +438,8 @@ bool Constructive::run()
     // still to place that cannot move, a trench, a wider loosening.
     auto destroyAndRepair = [&] {
         if (!s_.destroy_and_repair) return false;
-        if (loosen(1, Holes::AnyTrapped)) {
-            repaired();
-            return true;
-        }
-        if (trenches < kTrenches && trench(trenches++)) {
-            if (s_.stats) ++s_.stats->trenches;
-            repaired();
-            return true;
-        }
-        if (loosenings < kLoosenings && loosen(++loosenings)) {
+        if (loosen(1, Holes::AnyTrapped) || (trenches < kTrenches && trench(trenches++)) ||
+            (loosenings < kLoosenings && loosen(++loosenings))) {
             repaired();
             return true;
         }

@@ -66,8 +66,6 @@ private:
 // What one attempt's destroy and repair did (tests and traces read it).
 struct ConstructiveStats {
     int loosenings = 0;  // loosen() of the unfilled cells that took cubes out
-    int trenches = 0;    // trenches that took cubes out
-    int trapped_digs = 0; // digs of walled-in cubes still to place (Holes::Trapped, AnyTrapped)
     int fresh_peels = 0; // build orders peeled afresh after cubes were taken out
 };
 

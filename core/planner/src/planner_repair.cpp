@@ -263,7 +263,6 @@ bool Constructive::loosen(int radius, Holes which)
         if (s_.stats) ++s_.stats->fresh_peels;
     }
     if (moved > 0 && which == Holes::Unfilled && s_.stats) ++s_.stats->loosenings;
-    if (moved > 0 && (which == Holes::Trapped || which == Holes::AnyTrapped) && s_.stats) ++s_.stats->trapped_digs;
     return moved > 0;
 }
 
