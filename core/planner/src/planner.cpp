@@ -309,13 +309,18 @@ struct Solver {
 
 namespace {
 
-// randomTies: every attempt breaks ties at random (restarts), not only the later ones. repairs:
-// ConstructiveSettings::destroy_and_repair; digDeep: ConstructiveSettings::dig_deep (off on the way
-// that clears the target first, and wherever planOnce itself may clear).
-// assignPermille: ConstructiveSettings::assign_permille.
+// How one call of planOnce builds: the plan as asked for, or one phase of clearing the target first.
+struct OnceSettings {
+    bool may_clear = true;    // the target may be cleared first, and the plan is shortened after
+    bool random_ties = false; // every attempt breaks ties at random (restarts), not only the later ones
+    bool repairs = true;      // ConstructiveSettings::destroy_and_repair
+    bool dig_deep = true;     // ConstructiveSettings::dig_deep (off on the way that clears the
+                              // target first, and wherever planOnce itself may clear)
+    int assign_permille = 0;  // ConstructiveSettings::assign_permille
+};
+
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies = false, bool repairs = true, bool digDeep = true,
-                    int assignPermille = 0);
+                    const OnceSettings& once);
 
 // How much the build after clearing the target follows a minimum-cost assignment of the cubes to
 // the cells (ConstructiveSettings::assign_permille). Off: at 1000, BM_Hollow/2's build took
@@ -345,7 +350,8 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     // for 636-637 of 643 on the shape instead of 1,832 for 627, and the build after them took
     // 5,193-5,418 instead of 5,037). Whether they ran depended on whether the phase's first
     // attempt reached its stall before the phase's 30 s of processor time were up.
-    const PlanResult first = planOnce(start, shape, o, false, randomTies, false, false);
+    const PlanResult first =
+        planOnce(start, shape, o, {.may_clear = false, .random_ties = randomTies, .repairs = false, .dig_deep = false});
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
     o.time_s = build_s;
@@ -353,7 +359,9 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o, false, randomTies, true, false, kAssignAfterClearing);
+    PlanResult second = planOnce(
+        first.final, placed, o,
+        {.may_clear = false, .random_ties = randomTies, .dig_deep = false, .assign_permille = kAssignAfterClearing});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
     return second;
@@ -375,7 +383,7 @@ std::vector<TargetCell> placeTarget(const Lattice& start, const std::vector<Targ
 PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options)
 {
     try {
-        return planOnce(start, targetIn, options, true);
+        return planOnce(start, targetIn, options, {});
     } catch (const std::bad_alloc&) {
         // The limits above keep the planner's own memory bounded; this is the machine running out.
         PlanResult r;
@@ -390,8 +398,9 @@ PlanResult plan(const Lattice& start, const std::vector<TargetCell>& targetIn, c
 namespace {
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
-                    bool mayClear, bool randomTies, bool repairs, bool digDeep, int assignPermille)
+                    const OnceSettings& once)
 {
+    const bool mayClear = once.may_clear;
     PlanResult r;
     r.total = static_cast<int>(start.size());
     r.final = start;
@@ -503,8 +512,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     base.computeDepth(targetCells);
 
     const bool small = r.total <= options.search_max_cubes;
-    Solver solver{options, watch, small, randomTies, repairs};
-    solver.assignPermille = assignPermille;
+    Solver solver{options, watch, small, once.random_ties, once.repairs};
+    solver.assignPermille = once.assign_permille;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared
     // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a
@@ -516,7 +525,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const bool clearing = mayClear && !small && budget >= 100;
     // Where the target may be cleared first, that frees walled-in cubes; digging them out deep
     // made the attempts before it complete by a longer way (ConstructiveSettings::dig_deep).
-    solver.digDeep = digDeep && !clearing;
+    solver.digDeep = once.dig_deep && !clearing;
     // The cubes in place that stay while the target is cleared (keptCore()).
     std::vector<Vec3i> keep;
     if (clearing)
@@ -553,7 +562,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 // Part of the clearing's way, so without the deep digs, as measured (JWST, the
                 // held-out-like problems); whether they would help here is not measured.
                 const PlanResult on =
-                    planOnce(cleared->final, r.placed_target, o, false, false, true, false, kAssignAfterClearing);
+                    planOnce(cleared->final, r.placed_target, o,
+                             {.may_clear = false, .dig_deep = false, .assign_permille = kAssignAfterClearing});
                 if (on.status != PlanStatus::BadInput && on.matched > cleared->matched) {
                     cleared->steps.insert(cleared->steps.end(), on.steps.begin(), on.steps.end());
                     cleared->final = on.final;
