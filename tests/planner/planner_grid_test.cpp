@@ -458,6 +458,40 @@ TEST(Planner, TheFirstAttemptsDoNotDigDeep)
     EXPECT_EQ(test::checkPlan(start, r, false), "");
 }
 
+TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
+{
+    // The same pair's first attempt with the deep digs stops short. What it did after it first
+    // placed its most cubes (destroy and repair, rebuilt to no more) is cut off: the plans on
+    // from there (continuations, bridges) start from the shorter plan. SpOC-3 JWST's first
+    // forward attempt placed 639 of 643 at 5,887 maneuvers and stopped there at 7,639.
+    std::mt19937 rng(20u * 7919u + 150u);
+    const Lattice start = test::randomShape(150, rng);
+    const Lattice shape = test::randomShape(150, rng);
+    Problem p = problemFor(start, shape);
+    PlanOptions o;
+    Watch watch(o, static_cast<int>(start.size()));
+    std::vector<Step> steps;
+    bool capped = false;
+    ConstructiveSettings s;
+    s.order = 7;
+    s.depth_weight = 1;
+    s.keep_placed = true;
+    s.deadline_cpu_s = 2; // it reaches its most long before this, then churns
+    constructive(p, s, watch, steps, capped);
+    const int placed = p.countMatched();
+    ASSERT_LT(placed, 150) << "the attempt completes: not the case this test is about";
+    Problem replay = problemFor(start, shape);
+    std::size_t first = steps.size();
+    for (std::size_t k = 0; k < steps.size(); ++k) {
+        replay.move(steps[k]);
+        if (replay.countMatched() >= placed) {
+            first = k + 1;
+            break;
+        }
+    }
+    EXPECT_EQ(steps.size(), first);
+}
+
 // The cheapest total over every pairing of the present rows with distinct present columns (at
 // least as many).
 long long cheapestByBruteForce(const Assignment& a, int rows, int cols)

@@ -500,8 +500,12 @@ bool Constructive::run()
         if (destroyAndRepair()) continue;
         break;
     }
-    // Stuck: keep the plan up to where it was closest.
-    if (p_.countMatched() < bestMatched) {
+    // Stuck: keep the plan up to where it first placed the most cubes. What came after it (destroy
+    // and repair, rebuilt to no more) is cut off too, so the plans on from here start from the
+    // shorter plan (SpOC-3 JWST's first forward attempt: 639 of 643 placed at 5,887 maneuvers,
+    // stuck at 7,639; its continuation then completed it, the first complete plan 8,215 against
+    // 6,927 from the shorter one, `--time 30`).
+    if (p_.countMatched() <= bestMatched) {
         while (out_.size() > bestLength) {
             p_.undo(out_.back());
             out_.pop_back();
