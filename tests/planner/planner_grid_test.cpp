@@ -915,9 +915,16 @@ TEST(StepCheck, ConnectivityAfterCubesMovedAgreesWithTheFullCheckAndSkipsMostPas
         if (!ok || std::any_of(moved.begin(), moved.begin() + static_cast<std::ptrdiff_t>(count),
                                [](const StepCheck::Moved& x) { return x.now < 0; }))
             continue;
+        // The checks are asked about connected configurations only (the journeys pass's are: every
+        // trip leaves the others connected and ends next to one of them); the local checks say
+        // nothing about others.
+        Lattice now;
+        for (int s = 0; s < n; ++s) now.add({s + 1, q.grid.cell(q.cell_of[static_cast<std::size_t>(s)]), {}, 0});
+        if (!now.isConnected()) continue;
         ++cases;
         StepCheck full(q.grid), after(q.grid); // its offsets follow the grid's extent
-        const bool expected = full.leavesConnected(q.grid, q.cell_of[c], q.cell_of.size());
+        const bool expected = !articulationPoints(q.grid, q.cell_of)[static_cast<std::size_t>(c)];
+        EXPECT_EQ(full.leavesConnected(q.grid, q.cell_of[c], q.cell_of.size()), expected) << "trial " << trial;
         const bool got = after.leavesConnectedAfter(q.grid, q.cell_of[c], q.cell_of.size(), moved.data(), count);
         EXPECT_EQ(got, expected) << "trial " << trial;
         fullPasses += full.passes();
@@ -927,12 +934,50 @@ TEST(StepCheck, ConnectivityAfterCubesMovedAgreesWithTheFullCheckAndSkipsMostPas
     }
     EXPECT_GE(cases, 2000);
     EXPECT_GE(yes, 200);
-    EXPECT_GE(no, 200);
-    // Where the others stay connected the pass is seldom needed; where they do not, mostly it is
-    // (only a moved cube left alone shows it locally).
-    EXPECT_GE(yesFull, 30u) << "too few cases the local check alone cannot tell";
-    EXPECT_LE(yesAfter * 4, yesFull) << yesAfter << " passes against " << yesFull;
+    EXPECT_GE(no, 100);
+    // Where the others stay connected the pass is seldom needed (since session 11 the wider block
+    // of joinsNear() spares most of the full check's passes too).
+    EXPECT_GE(yesFull, 3u) << "too few cases the local checks alone cannot tell";
+    EXPECT_LE(yesAfter, yesFull) << yesAfter << " passes against " << yesFull;
     EXPECT_LT(afterPasses, fullPasses);
+}
+
+TEST(StepCheck, TheWiderBlockShowsAWayRoundWhereThe3x3x3BlockCannot)
+{
+    // joinsNear() looks for a way round a cube in the 5 x 5 x 5 block round it before the
+    // breadth-first pass over all cubes: it never says a cube can go that cannot (an articulation
+    // point), it says so wherever the 3x3x3 block does, and it finds most of the ways round that
+    // the small block misses (on thin random shapes and on blocks with holes, the shapes where
+    // those are common), so leavesConnected() runs the pass far less often than it did.
+    std::mt19937 rng(64);
+    int missed = 0, found = 0, articulation = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        Lattice start;
+        if (trial % 2 == 0) {
+            start = test::randomShape(30, rng);
+        } else {
+            for (int x = 0; x < 5; ++x)
+                for (int y = 0; y < 5; ++y)
+                    for (int z = 0; z < 3; ++z)
+                        if (rng() % 3 != 0) start.add({static_cast<int>(start.size()) + 1, {x, y, z}, {}, 0});
+            if (!start.isConnected()) continue;
+        }
+        const Problem q = problemOf(start);
+        const std::vector<char> art = articulationPoints(q.grid, q.cell_of);
+        StepCheck check(q.grid);
+        for (std::size_t c = 0; c < q.cell_of.size(); ++c) {
+            const int cell = q.cell_of[c];
+            const bool small = check.reconnectsAround(q.grid, cell), wide = check.joinsNear(q.grid, cell);
+            EXPECT_FALSE(wide && art[c]) << "trial " << trial << " cube " << c;
+            EXPECT_TRUE(!small || wide) << "trial " << trial << " cube " << c;
+            EXPECT_EQ(check.leavesConnected(q.grid, cell, q.cell_of.size()), !art[c]) << "trial " << trial;
+            articulation += art[c];
+            if (!small && !art[c]) (wide ? found : missed) += 1;
+        }
+    }
+    EXPECT_GE(articulation, 200) << "too few cubes that cannot go: the test says little";
+    EXPECT_GE(found + missed, 200) << "too few ways round the 3x3x3 block misses";
+    EXPECT_GT(found, 2 * missed) << found << " found, " << missed << " missed";
 }
 
 TEST(RerouteTrips, TwoCubesThatTradePlacesStayWhereTheyAre)
@@ -1113,6 +1158,56 @@ TEST(RerouteTrips, ReRoutedTripsSearchOnlyAsFarAsThePlanCanGain)
     EXPECT_GE(n.cases, 5);
     EXPECT_GE(found, 5);
     EXPECT_LT(capped * 10, uncapped * 9) << capped << " cells searched against " << uncapped;
+}
+
+TEST(RerouteTrips, TripsFarFromTheCubesTakenOutAreTakenAsTheyAreToTheSamePlans)
+{
+    // A trip of the others whose moves start farther than two cells (where the move rules look)
+    // from every cell the cubes taken out stand and stood on keeps every move; when the 3x3x3 block
+    // round its cube shows a way round too, it holds without being replayed move by move. Every
+    // cube's whole journey and swaps of pairs tried in turn, with that and without: the same
+    // answers and the same plan, with fewer connectivity checks.
+    ShortenCount n;
+    std::size_t fast = 0, slow = 0;
+    int found = 0;
+    shortenRandomTypedPlans(
+        48, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            reroute::Rerouter with(p, watch, watch.cpu() + 20.0, steps), without(p, watch, watch.cpu() + 20.0, steps);
+            without.skipFarTrips(false);
+            const int cubes = static_cast<int>(p.cell_of.size());
+            for (int s = 0; s < cubes; ++s) {
+                const std::size_t k = with.tripsOf(s);
+                EXPECT_EQ(without.tripsOf(s), k);
+                if (k == 0 || without.tripsOf(s) != k) continue;
+                const bool a = with.shortcut(s, 0, k), b = without.shortcut(s, 0, k);
+                EXPECT_EQ(a, b) << "trial " << trial << " cube " << s;
+                found += a;
+            }
+            for (int s = 0; s + 1 < cubes; s += 2) {
+                const int t = s + 1;
+                if (p.type_of[s] != p.type_of[t]) continue;
+                const bool a = with.swap(s, t), b = without.swap(s, t);
+                EXPECT_EQ(a, b) << "trial " << trial << " cubes " << s << ", " << t;
+                found += a;
+            }
+            const std::vector<Step> x = with.steps(), y = without.steps();
+            EXPECT_EQ(x.size(), y.size()) << "trial " << trial;
+            EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end(),
+                                   [](const Step& u, const Step& v) {
+                                       return u.slot == v.slot && u.from == v.from && u.to == v.to && u.move == v.move;
+                                   }))
+                << "trial " << trial;
+            fast += with.connectivityChecks();
+            slow += without.connectivityChecks();
+            const int dropped = static_cast<int>(steps.size()) - static_cast<int>(x.size());
+            steps = x;
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(found, 5);
+    EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
 }
 
 TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)

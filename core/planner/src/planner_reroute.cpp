@@ -18,6 +18,7 @@
 #include "planner_reroute.h"
 
 #include <cassert>
+#include <cstdio>
 #include <climits>
 #include <set>
 #include <string>
@@ -38,6 +39,13 @@ std::size_t Rerouter::tripsOf(int a) const
 {
     return static_cast<std::size_t>(
         std::count_if(plan_.begin(), plan_.end(), [&](const Trip& t) { return t.slot == a; }));
+}
+
+std::vector<Cost> Rerouter::journeyCosts() const
+{
+    std::vector<Cost> out(base_.cell_of.size(), 0);
+    for (const Trip& t : plan_) out[static_cast<std::size_t>(t.slot)] += t.cost();
+    return out;
 }
 
 std::uint64_t Rerouter::journeyKey(int a) const
@@ -81,7 +89,9 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>
     }
     was_.clear();
     taken_ = 0;
-    for (const Trip& t : plan_) {
+    planIndex_.clear();
+    for (std::size_t pi = 0; pi < plan_.size(); ++pi) {
+        const Trip& t = plan_[pi];
         const auto w = std::find(wasSlot_.begin() + 1, wasSlot_.end(), t.slot) - wasSlot_.begin();
         if (w < static_cast<std::ptrdiff_t>(kMaxTaken)) {
             at[static_cast<std::size_t>(w)] = t.to();
@@ -99,14 +109,29 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>
                 continue;
             }
             others_.push_back(t);
+            planIndex_.push_back(pi);
             was_.push_back(never); // a's own trip: never as it was (a stands elsewhere or moves)
             if (++k == i) lo_ = others_.size();
             continue;
         }
         was_.push_back(at);
         others_.push_back(t);
+        planIndex_.push_back(pi);
     }
     if (hi_ == std::string::npos) hi_ = others_.size();
+}
+
+void Rerouter::boxes()
+{
+    aroundOk_.assign(plan_.size(), -1);
+    for (Trip& t : plan_) {
+        t.lo = t.hi = base_.grid.cell(t.from());
+        for (const Step& s : t.steps) {
+            const Vec3i c = base_.grid.cell(s.from);
+            t.lo = {std::min(t.lo.x, c.x), std::min(t.lo.y, c.y), std::min(t.lo.z, c.z)};
+            t.hi = {std::max(t.hi.x, c.x), std::max(t.hi.y, c.y), std::max(t.hi.z, c.z)};
+        }
+    }
 }
 
 void Rerouter::reset()
@@ -196,6 +221,22 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
             const auto w = std::find(wasSlot_.begin(), wasSlot_.end(), st.slot) - wasSlot_.begin();
             moved[count++] = {w < static_cast<std::ptrdiff_t>(kMaxTaken) ? was_[j][static_cast<std::size_t>(w)] : -1,
                               st.cell};
+        }
+        // Cubes that stand (and stood, in the plan as it is) farther from the trip's moves than the
+        // move rules look leave every move as it was; then only whether the others stay connected
+        // without the trip's cube can differ, and where a way round it shows in its 3x3x3 block
+        // they do: the trip holds as it is, without replaying its moves.
+        bool far = exact && skipFar_;
+        for (std::size_t m = 0; m < count && far; ++m)
+            far = moved[m].was >= 0 &&
+                  (moved[m].was == moved[m].now || (farFrom(t, moved[m].was) && farFrom(t, moved[m].now)));
+        signed char* around = far ? &aroundOk_[planIndex_[j]] : nullptr;
+        if (around && *around < 0) *around = check_.reconnectsAround(scratch_.grid, t.from()) ? 1 : 0;
+        if (around && *around == 1) {
+            ph.cost[j] = t.cost();
+            jump(t);
+            lift(stands);
+            continue;
         }
         int connected = -1;
         std::size_t done = check_.applyTrip(scratch_, t.steps, exact ? moved.data() : nullptr, count, &connected);
@@ -348,6 +389,7 @@ void Rerouter::commit(std::vector<Trip>& next)
         else
             plan_.push_back(std::move(t));
     }
+    boxes();
 }
 
 bool Rerouter::shortcut(int a, std::size_t i, std::size_t j)
@@ -521,7 +563,9 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     constexpr int kNearChange = 1;
     std::vector<int> failedAt(static_cast<std::size_t>(n), -1);
     bool full = false;
+    const bool trace = std::getenv("EVMC_JOURNEYS_TRACE") != nullptr; // TEMP
     for (bool any = true; any && !r.timeUp();) {
+        int foundSingles = 0, foundSwaps = 0; // TEMP
         any = false;
         if (stats) ++stats->rounds;
         const double t0 = watch.cpu();
@@ -565,6 +609,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 }
             }
             if (done) improved();
+            foundSingles += done; // TEMP
             failedAt[us] = done || r.timeUp() ? -1 : r.commits();
             any = any || done;
         }
@@ -602,6 +647,18 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 }
             }
             std::stable_sort(pairs.begin(), pairs.end(), byGain);
+            // Pairs whose two new trips cost at least as much at their move bound as the two
+            // journeys do now can make the plan cheaper only by what re-pathing the others gains
+            // (JWST, seed 1, 240 s: 0 of 753 such swaps did, about 8 % of the swaps' time), so
+            // they come last.
+            const std::vector<reroute::Cost> journey = r.journeyCosts();
+            auto least = [&](int from, int to) {
+                return reroute::Cost{fewestManeuvers(p.grid.cell(from), p.grid.cell(to))} * kMoveCost;
+            };
+            std::stable_partition(pairs.begin(), pairs.end(), [&](const Pair& q) {
+                const std::size_t ua = static_cast<std::size_t>(q.a), ub = static_cast<std::size_t>(q.b);
+                return least(p.cell_of[ua], end[ub]) + least(p.cell_of[ub], end[ua]) < journey[ua] + journey[ub];
+            });
         }
         // A swap re-paths the trips its cubes now block or free, which gives single cubes' journeys
         // new room: once the swaps have found something and taken as long as the last pass over
@@ -614,9 +671,16 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             const Pair& q = pairs[nextPair];
             if (r.swap(q.a, q.b)) {
                 improved();
+                ++foundSwaps; // TEMP
                 gained = listGained = true;
             }
         }
+        if (trace)
+            std::fprintf(stderr,
+                         "journeys: round cpu %.1f..%.1f (singles %.1f s) len %zu singles +%d skipped %ld swaps +%d "
+                         "pair %zu/%zu expanded %zu\n",
+                         t0, watch.cpu(), singles_s, r.steps().size(), foundSingles, skipped, foundSwaps, nextPair,
+                         pairs.size(), r.expanded());
         // A list worked through with a swap found builds the next one (the ends have changed).
         any = any || gained || (nextPair >= pairs.size() && listGained);
         // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end

@@ -39,6 +39,10 @@ constexpr std::size_t kNearEnds = 10;
 struct Trip {
     int slot = -1;
     std::vector<Step> steps;
+    // The box round the cells its moves start from (Rerouter::boxes()): the move rules look at
+    // cells within two of where a move starts (planner_grid.h), so a cube that stands elsewhere
+    // farther than that from the box changes no move of the trip.
+    Vec3i lo{}, hi{};
     int from() const { return steps.front().from; }
     int to() const { return steps.back().to; }
     Cost cost() const
@@ -92,6 +96,7 @@ public:
             plan_.back().steps.push_back(s);
         }
         for (const Trip& t : plan_) cost_ += t.cost();
+        boxes();
     }
 
     bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
@@ -99,6 +104,8 @@ public:
     std::size_t trips() const { return plan_.size(); }
 
     std::size_t tripsOf(int a) const;
+    // Each cube's trips' cost, summed (0: it does not move).
+    std::vector<Cost> journeyCosts() const;
     int endOf(int a) const;
     // The cube's journey as it stands (its trips' rest cells and lengths), hashed.
     std::uint64_t journeyKey(int a) const;
@@ -124,6 +131,10 @@ public:
     // Tests: the re-pathed trips' searches capped (limitRepairs(), on by default) or not, and the
     // cells all searches have taken from their queues.
     void capRepairs(bool on) { capRepairs_ = on; }
+    // Tests: trips far from the cubes taken out taken as they are (on by default) or replayed move
+    // by move, and the connectivity checks so far.
+    void skipFarTrips(bool on) { skipFar_ = on; }
+    std::size_t connectivityChecks() const { return check_.checks(); }
     std::size_t expanded() const { return search_.expanded(); }
     bool changedNear(int a, int since, int margin) const;
 
@@ -166,6 +177,15 @@ private:
                   const Insertion* second, const Phase& after);
     // The plan becomes `next` (trips of one cube that now follow each other joined).
     void commit(std::vector<Trip>& next);
+    // The plan's trips' boxes (Trip::lo, hi), and whether `cell` is farther than the move rules
+    // look (two cells) from trip t's.
+    void boxes();
+    bool farFrom(const Trip& t, int cell) const
+    {
+        const Vec3i c = base_.grid.cell(cell);
+        auto out = [](int v, int lo, int hi) { return v < lo - 2 || v > hi + 2; };
+        return out(c.x, t.lo.x, t.hi.x) || out(c.y, t.lo.y, t.hi.y) || out(c.z, t.lo.z, t.hi.z);
+    }
     Cost bound(int from, int to) const
     {
         return Cost{fewestManeuvers(base_.grid.cell(from), base_.grid.cell(to))} * kMoveCost;
@@ -178,6 +198,11 @@ private:
     TripSearch search_;
     Problem scratch_;
     std::vector<Trip> plan_, others_;
+    // Per other trip, its index in the plan; per trip of the plan, whether the 3x3x3 block round
+    // where it starts shows a way round its cube in the plan as it is (-1: not asked yet; cubes
+    // standing elsewhere farther than the move rules look leave the block as it is there).
+    std::vector<std::size_t> planIndex_;
+    std::vector<signed char> aroundOk_;
     // The cells the cubes taken out (wasSlot_, -1: none) stood on at each of the other trips in the
     // plan as it is: a trip whose taken-out cubes stand there sees the configuration it was planned in.
     std::vector<std::array<int, kMaxTaken>> was_;
@@ -185,7 +210,7 @@ private:
     std::size_t lo_ = 0, hi_ = 0;
     Cost cost_ = 0;
     Cost taken_ = 0, slack_ = kNone;
-    bool capRepairs_ = true;
+    bool capRepairs_ = true, skipFar_ = true;
     std::vector<int> changedAt_;
     int commits_ = 0;
 };

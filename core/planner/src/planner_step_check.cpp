@@ -14,6 +14,27 @@ StepCheck::StepCheck(const Grid& g)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) near_[k++] = g.index(o + Vec3i{dx, dy, dz}) - g.index(o);
     stamp_.assign(static_cast<std::size_t>(g.size()), 0);
+    auto local = [](int x, int y, int z) { return x + kSide * (y + kSide * z); };
+    for (int z = 0; z < kSide; ++z)
+        for (int y = 0; y < kSide; ++y)
+            for (int x = 0; x < kSide; ++x) {
+                const auto i = static_cast<std::size_t>(local(x, y, z));
+                region_[i] = g.index(o + Vec3i{x - kRegion, y - kRegion, z - kRegion}) - g.index(o);
+                const std::array<Vec3i, 6> next{Vec3i{x + 1, y, z}, Vec3i{x - 1, y, z}, Vec3i{x, y + 1, z},
+                                                Vec3i{x, y - 1, z}, Vec3i{x, y, z + 1}, Vec3i{x, y, z - 1}};
+                for (std::size_t f = 0; f < 6; ++f) {
+                    const Vec3i& v = next[f];
+                    const bool inside = v.x >= 0 && v.x < kSide && v.y >= 0 && v.y < kSide && v.z >= 0 && v.z < kSide;
+                    regionNext_[i][f] = inside ? local(v.x, v.y, v.z) : -1;
+                }
+            }
+}
+
+bool StepCheck::reconnectsAround(const Grid& g, int c) const
+{
+    bool occ[27] = {};
+    for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
+    return reconnectsLocally(occ);
 }
 
 bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
@@ -22,7 +43,7 @@ bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;
-    return pass(g, c, cubes);
+    return wider(g, c, cubes);
 }
 
 bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, const Moved* moved, std::size_t count)
@@ -31,7 +52,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;
-    if (count > kMaxMoved) return pass(g, c, cubes);
+    if (count > kMaxMoved) return wider(g, c, cubes);
     // The known configuration without the cube at c: every moved cube back on its `was` cell. From
     // there each is taken off (where a way round it shows) and put down on its `now` cell next to
     // another cube; what is left is this configuration without the cube at c.
@@ -54,7 +75,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
     };
     set(c, false);
     for (std::size_t m = 0; m < count; ++m) {
-        if (moved[m].was < 0) return pass(g, c, cubes);
+        if (moved[m].was < 0) return wider(g, c, cubes);
         if (moved[m].was != moved[m].now) set(moved[m].now, false);
     }
     for (std::size_t m = 0; m < count; ++m)
@@ -63,7 +84,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
         const int x = moved[m].was;
         if (x == moved[m].now) continue;
         for (int k = 0; k < 27; ++k) occ[k] = k != 13 && occupied(x + near_[k]);
-        if (!reconnectsLocally(occ)) return pass(g, c, cubes);
+        if (!reconnectsLocally(occ) && !joinsNear(x, occupied)) return wider(g, c, cubes);
         set(x, false);
     }
     // A moved cube with no other cube beside it here is cut off from the rest: no pass needed.
@@ -79,7 +100,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
         if (y == moved[m].was) continue;
         bool joined = false;
         for (int f : g.faceOffsets()) joined = joined || occupied(y + f);
-        if (!joined) return pass(g, c, cubes);
+        if (!joined) return wider(g, c, cubes);
         set(y, true);
     }
     return true;

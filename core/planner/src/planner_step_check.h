@@ -55,18 +55,74 @@ public:
     std::size_t applyTrip(Problem& p, const std::vector<Step>& steps, const Moved* moved = nullptr,
                           std::size_t count = 0, int* connected = nullptr);
 
+    // The 3x3x3 block round `cell` alone shows a way round it (reconnectsLocally()).
+    bool reconnectsAround(const Grid& g, int cell) const;
+
     // How many connectivity checks (leavesConnected) ran so far, and how many of them needed the
     // breadth-first pass.
     std::size_t checks() const { return checks_; }
     std::size_t passes() const { return passes_; }
 
+    // The block round a cell that joinsNear() looks in before the breadth-first pass over all cubes:
+    // cells within this many (Chebyshev) of it. No more than the grid's padding beyond the cells
+    // cubes may use (planner_grid.cpp), so the block never leaves the grid.
+    static constexpr int kRegion = 2;
+    // The cubes of the block round `c` (`occupied` says which cells hold one; c left out) join all
+    // of c's face neighbours: as reconnectsLocally() with a wider block. Removing c from a
+    // connected configuration then disconnects nothing; false says only that the block does not
+    // show it. The breadth-first pass over all cubes it spares was most of the journeys pass's
+    // time on JWST (session 11).
+    template <class Occupied> bool joinsNear(int c, Occupied&& occupied);
+    bool joinsNear(const Grid& g, int c)
+    {
+        return joinsNear(c, [&g](int at) { return g.occupied(at); });
+    }
+
 private:
+    static constexpr int kSide = 2 * kRegion + 1, kBlock = kSide * kSide * kSide;
     std::array<int, 27> near_{};
+    // The block's flat offsets, and each block cell's face neighbours in the block (-1: outside).
+    std::array<int, kBlock> region_{};
+    std::array<std::array<int, 6>, kBlock> regionNext_{};
+    std::array<int, kBlock> regionSeen_{};
+    std::array<int, kBlock> regionQueue_{};
+    int regionEpoch_ = 0;
     std::vector<int> stamp_, queue_;
     int epoch_ = 0;
     std::size_t checks_ = 0, passes_ = 0;
 
     bool pass(const Grid& g, int cell, std::size_t cubes);
+    // Where the 3x3x3 block does not tell: the wider block, else the pass.
+    bool wider(const Grid& g, int cell, std::size_t cubes) { return joinsNear(g, cell) || pass(g, cell, cubes); }
 };
+
+template <class Occupied> bool StepCheck::joinsNear(int c, Occupied&& occupied)
+{
+    constexpr int centre = kBlock / 2;
+    int targets = 0, start = -1;
+    for (int nb : regionNext_[centre])
+        if (occupied(c + region_[static_cast<std::size_t>(nb)])) {
+            if (start < 0) start = nb;
+            ++targets;
+        }
+    if (targets <= 1) return true;
+    ++regionEpoch_;
+    regionSeen_[centre] = regionEpoch_;
+    regionSeen_[static_cast<std::size_t>(start)] = regionEpoch_;
+    int head = 0, tail = 0, reached = 1;
+    regionQueue_[static_cast<std::size_t>(tail++)] = start;
+    while (head < tail) {
+        const int i = regionQueue_[static_cast<std::size_t>(head++)];
+        for (int nb : regionNext_[static_cast<std::size_t>(i)]) {
+            if (nb < 0 || regionSeen_[static_cast<std::size_t>(nb)] == regionEpoch_) continue;
+            if (!occupied(c + region_[static_cast<std::size_t>(nb)])) continue;
+            regionSeen_[static_cast<std::size_t>(nb)] = regionEpoch_;
+            regionQueue_[static_cast<std::size_t>(tail++)] = nb;
+            for (int f : regionNext_[centre])
+                if (f == nb && ++reached == targets) return true;
+        }
+    }
+    return false;
+}
 
 } // namespace evmc::core::planner_detail
