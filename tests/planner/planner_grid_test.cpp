@@ -942,6 +942,34 @@ TEST(StepCheck, ConnectivityAfterCubesMovedAgreesWithTheFullCheckAndSkipsMostPas
     EXPECT_LT(afterPasses, fullPasses);
 }
 
+TEST(StepCheck, APieceCutOffIsToldByItsOwnSizeNotByAllCubes)
+{
+    // A 6 x 6 x 6 block with a cube beside it and a tail of `tail` cubes beyond that one: the cube
+    // is the tail's only way to the block. The pass searches from each of its neighbours in turn
+    // and stops when the tail's search runs dry, after about twice the tail's cells; a cube of the
+    // block's face with a way round it is told true. Before, the pass went over every cube it
+    // could reach (the whole block when the tail was cut off).
+    for (int tail : {1, 3, 6}) {
+        Lattice l;
+        for (int x = 0; x < 6; ++x)
+            for (int y = 0; y < 6; ++y)
+                for (int z = 0; z < 6; ++z) l.add({static_cast<int>(l.size()) + 1, {x, y, z}, {}, 0});
+        // The tail on each side of the block in turn (a search from one neighbour alone would go
+        // over the block first on one of them).
+        for (int k = 0; k <= tail; ++k) l.add({static_cast<int>(l.size()) + 1, {-1 - k, 2, 2}, {}, 0});
+        for (int k = 0; k <= tail; ++k) l.add({static_cast<int>(l.size()) + 1, {6 + k, 3, 3}, {}, 0});
+        const Problem q = problemOf(l);
+        for (const Vec3i& at : {Vec3i{-1, 2, 2}, Vec3i{6, 3, 3}}) {
+            StepCheck check(q.grid);
+            const int bridge = q.grid.index(at);
+            EXPECT_FALSE(check.leavesConnected(q.grid, bridge, q.cell_of.size())) << "tail " << tail;
+            EXPECT_EQ(check.passes(), 1u);
+            EXPECT_LE(check.visited(), static_cast<std::size_t>(2 * tail + 2)) << "tail " << tail;
+            EXPECT_TRUE(check.leavesConnected(q.grid, q.grid.index({5, 0, 0}), q.cell_of.size()));
+        }
+    }
+}
+
 TEST(StepCheck, TheWiderBlockShowsAWayRoundWhereThe3x3x3BlockCannot)
 {
     // joinsNear() looks for a way round a cube in the 5 x 5 x 5 block round it before the

@@ -14,6 +14,7 @@ StepCheck::StepCheck(const Grid& g)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) near_[k++] = g.index(o + Vec3i{dx, dy, dz}) - g.index(o);
     stamp_.assign(static_cast<std::size_t>(g.size()), 0);
+    colour_.assign(static_cast<std::size_t>(g.size()), 0);
     auto local = [](int x, int y, int z) { return x + kSide * (y + kSide * z); };
     for (int z = 0; z < kSide; ++z)
         for (int y = 0; y < kSide; ++y)
@@ -108,25 +109,68 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
 
 bool StepCheck::pass(const Grid& g, int c, std::size_t cubes)
 {
-    // Every other cube must be reached from one neighbour.
+    // One breadth-first search from each of c's neighbours, a cell of each in turn; where two meet,
+    // their pieces are one. The configuration is connected with the cube at c (the local checks
+    // assume it too), so every piece left without it holds one of its neighbours: once all have
+    // met, nothing is cut off, and a piece whose searches have all run dry before meeting the rest
+    // is cut off. So the smallest piece decides: a few cubes hanging on the one at c are told
+    // after a few cells, not after a pass over all cubes (session 11; it was a third of the
+    // journeys pass's time on JWST).
     ++passes_;
     ++epoch_;
-    queue_.clear();
+    (void)cubes;
     stamp_[static_cast<std::size_t>(c)] = epoch_;
-    for (int f : g.faceOffsets())
-        if (g.occupied(c + f)) {
-            queue_.push_back(c + f);
-            stamp_[static_cast<std::size_t>(c + f)] = epoch_;
-            break;
+    std::array<std::size_t, 6> group{};
+    std::size_t lanes = 0;
+    for (int f : g.faceOffsets()) {
+        const int q = c + f;
+        if (!g.occupied(q)) continue;
+        lane_[lanes].clear();
+        lane_[lanes].push_back(q);
+        head_[lanes] = 0;
+        stamp_[static_cast<std::size_t>(q)] = epoch_;
+        colour_[static_cast<std::size_t>(q)] = static_cast<std::uint8_t>(lanes);
+        group[lanes] = lanes;
+        ++lanes;
+    }
+    std::size_t pieces = lanes;
+    if (pieces <= 1) return true;
+    auto find = [&group](std::size_t k) {
+        while (group[k] != k) k = group[k];
+        return k;
+    };
+    for (bool any = true; any;) {
+        any = false;
+        for (std::size_t k = 0; k < lanes; ++k) {
+            if (head_[k] == lane_[k].size()) continue;
+            any = true;
+            const int q = lane_[k][head_[k]++];
+            ++visited_;
+            for (int f : g.faceOffsets()) {
+                const int r = q + f;
+                if (r == c || !g.occupied(r)) continue;
+                const std::size_t ur = static_cast<std::size_t>(r);
+                if (stamp_[ur] == epoch_) {
+                    const std::size_t a = find(k), b = find(colour_[ur]);
+                    if (a != b) {
+                        group[a] = b;
+                        if (--pieces == 1) return true;
+                    }
+                    continue;
+                }
+                stamp_[ur] = epoch_;
+                colour_[ur] = static_cast<std::uint8_t>(k);
+                lane_[k].push_back(r);
+            }
+            if (head_[k] < lane_[k].size()) continue;
+            // This search ran dry: its piece is cut off once every search of it has.
+            const std::size_t a = find(k);
+            bool dry = true;
+            for (std::size_t m = 0; m < lanes && dry; ++m) dry = find(m) != a || head_[m] == lane_[m].size();
+            if (dry) return false;
         }
-    for (std::size_t k = 0; k < queue_.size(); ++k)
-        for (int f : g.faceOffsets()) {
-            const int q = queue_[k] + f;
-            if (!g.occupied(q) || stamp_[static_cast<std::size_t>(q)] == epoch_) continue;
-            stamp_[static_cast<std::size_t>(q)] = epoch_;
-            queue_.push_back(q);
-        }
-    return queue_.size() + 1 == cubes;
+    }
+    return pieces == 1;
 }
 
 std::size_t StepCheck::applyTrip(Problem& p, const std::vector<Step>& steps, const Moved* moved, std::size_t count,

@@ -62,6 +62,8 @@ public:
     // breadth-first pass.
     std::size_t checks() const { return checks_; }
     std::size_t passes() const { return passes_; }
+    // The cells those passes have taken from their searches.
+    std::size_t visited() const { return visited_; }
 
     // The block round a cell that joinsNear() looks in before the breadth-first pass over all cubes:
     // cells within this many (Chebyshev) of it. No more than the grid's padding beyond the cells
@@ -87,9 +89,14 @@ private:
     std::array<int, kBlock> regionSeen_{};
     std::array<int, kBlock> regionQueue_{};
     int regionEpoch_ = 0;
-    std::vector<int> stamp_, queue_;
+    std::vector<int> stamp_;
+    // The breadth-first searches from each neighbour (pass()): their cells, how far each has got,
+    // and per cell which search reached it.
+    std::array<std::vector<int>, 6> lane_;
+    std::array<std::size_t, 6> head_{};
+    std::vector<std::uint8_t> colour_;
     int epoch_ = 0;
-    std::size_t checks_ = 0, passes_ = 0;
+    std::size_t checks_ = 0, passes_ = 0, visited_ = 0;
 
     bool pass(const Grid& g, int cell, std::size_t cubes);
     // Where the 3x3x3 block does not tell: the wider block, else the pass.
