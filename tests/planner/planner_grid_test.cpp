@@ -1153,6 +1153,29 @@ TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShort
     EXPECT_GE(n.shortened, n.cases / 2);
 }
 
+TEST(RerouteTrips, SwapsThatCannotGainOnTheirMoveBoundsComeLast)
+{
+    // A swap whose two new trips cost at least as much at their move bound as the two journeys do
+    // now can gain only by what re-pathing the others gains (JWST: 0 of 753 did). The list of
+    // pairs tries every other pair first: none is tried after such a one of the same list.
+    ShortenCount n;
+    long hopeless = 0, late = 0;
+    shortenRandomTypedPlans(
+        49, 30,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats);
+            hopeless += stats.hopeless_swaps;
+            late += stats.hopeless_swaps_first;
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GT(hopeless, 20) << "too few such swaps: the test says nothing";
+    EXPECT_EQ(late, 0);
+    EXPECT_GE(n.shortened, n.cases / 2);
+}
+
 TEST(RerouteTrips, ReRoutedTripsSearchOnlyAsFarAsThePlanCanGain)
 {
     // A trip of the others that the cubes taken out now block is re-pathed; one dearer than its

@@ -137,11 +137,13 @@ int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cp
 // Until `deadline_cpu_s` or nothing more is found; returns how many maneuvers went.
 // `stats` (tests): what the passes tried.
 struct RerouteStats {
-    int rounds = 0;               // passes over the single cubes
-    long reparks = 0;             // journeys tried in two trips by way of a cell to wait on
-    long distinct_reparks = 0;    // of those, different (cube, journey as it stood) pairs
-    long skipped = 0;             // cubes not tried in a round: nothing near their journey changed
-    bool last_round_full = false; // the last round tried every cube (to the end)
+    int rounds = 0;                // passes over the single cubes
+    long reparks = 0;              // journeys tried in two trips by way of a cell to wait on
+    long distinct_reparks = 0;     // of those, different (cube, journey as it stood) pairs
+    long skipped = 0;              // cubes not tried in a round: nothing near their journey changed
+    bool last_round_full = false;  // the last round tried every cube (to the end)
+    long hopeless_swaps = 0;       // swaps tried whose new trips' move bounds were no less than the journeys' cost
+    long hopeless_swaps_first = 0; // other swaps of the same list tried after such a one
 };
 int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed,
                  RerouteStats* stats = nullptr);

@@ -18,7 +18,6 @@
 #include "planner_reroute.h"
 
 #include <cassert>
-#include <cstdio>
 #include <climits>
 #include <set>
 #include <string>
@@ -545,7 +544,9 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     auto improved = [&] { watch.offerPlan(static_cast<int>(r.steps().size())); };
     struct Pair {
         int gain, a, b;
+        bool hopeless = false; // the new trips' move bounds no less than the journeys' cost
     };
+    bool hopelessSeen = false; // stats: a hopeless pair of the current list was tried
     // The list of pairs lives across rounds: a round that yields to the single cubes (below)
     // goes on where it stopped, and the list is built again once it has been worked through.
     std::vector<Pair> pairs;
@@ -563,9 +564,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     constexpr int kNearChange = 1;
     std::vector<int> failedAt(static_cast<std::size_t>(n), -1);
     bool full = false;
-    const bool trace = std::getenv("EVMC_JOURNEYS_TRACE") != nullptr; // TEMP
     for (bool any = true; any && !r.timeUp();) {
-        int foundSingles = 0, foundSwaps = 0; // TEMP
         any = false;
         if (stats) ++stats->rounds;
         const double t0 = watch.cpu();
@@ -609,7 +608,6 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 }
             }
             if (done) improved();
-            foundSingles += done; // TEMP
             failedAt[us] = done || r.timeUp() ? -1 : r.commits();
             any = any || done;
         }
@@ -655,10 +653,12 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             auto least = [&](int from, int to) {
                 return reroute::Cost{fewestManeuvers(p.grid.cell(from), p.grid.cell(to))} * kMoveCost;
             };
-            std::stable_partition(pairs.begin(), pairs.end(), [&](const Pair& q) {
+            for (Pair& q : pairs) {
                 const std::size_t ua = static_cast<std::size_t>(q.a), ub = static_cast<std::size_t>(q.b);
-                return least(p.cell_of[ua], end[ub]) + least(p.cell_of[ub], end[ua]) < journey[ua] + journey[ub];
-            });
+                q.hopeless = least(p.cell_of[ua], end[ub]) + least(p.cell_of[ub], end[ua]) >= journey[ua] + journey[ub];
+            }
+            std::stable_partition(pairs.begin(), pairs.end(), [](const Pair& q) { return !q.hopeless; });
+            hopelessSeen = false;
         }
         // A swap re-paths the trips its cubes now block or free, which gives single cubes' journeys
         // new room: once the swaps have found something and taken as long as the last pass over
@@ -669,18 +669,16 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
             if (gained && watch.cpu() - pairsFrom > singles_s) break;
             const Pair& q = pairs[nextPair];
+            if (stats) {
+                stats->hopeless_swaps += q.hopeless;
+                stats->hopeless_swaps_first += !q.hopeless && hopelessSeen;
+                hopelessSeen = hopelessSeen || q.hopeless;
+            }
             if (r.swap(q.a, q.b)) {
                 improved();
-                ++foundSwaps; // TEMP
                 gained = listGained = true;
             }
         }
-        if (trace)
-            std::fprintf(stderr,
-                         "journeys: round cpu %.1f..%.1f (singles %.1f s) len %zu singles +%d skipped %ld swaps +%d "
-                         "pair %zu/%zu expanded %zu\n",
-                         t0, watch.cpu(), singles_s, r.steps().size(), foundSingles, skipped, foundSwaps, nextPair,
-                         pairs.size(), r.expanded());
         // A list worked through with a swap found builds the next one (the ends have changed).
         any = any || gained || (nextPair >= pairs.size() && listGained);
         // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end
