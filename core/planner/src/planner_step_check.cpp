@@ -38,13 +38,13 @@ bool StepCheck::reconnectsAround(const Grid& g, int c) const
     return reconnectsLocally(occ);
 }
 
-bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
+bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t /*cubes*/)
 {
     ++checks_;
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;
-    return wider(g, c, cubes);
+    return wider(g, c);
 }
 
 bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, const Moved* moved, std::size_t count)
@@ -53,7 +53,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;
-    if (count > kMaxMoved) return wider(g, c, cubes);
+    if (count > kMaxMoved) return wider(g, c);
     // The known configuration without the cube at c: every moved cube back on its `was` cell. From
     // there each is taken off (where a way round it shows) and put down on its `now` cell next to
     // another cube; what is left is this configuration without the cube at c.
@@ -76,7 +76,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
     };
     set(c, false);
     for (std::size_t m = 0; m < count; ++m) {
-        if (moved[m].was < 0) return wider(g, c, cubes);
+        if (moved[m].was < 0) return wider(g, c);
         if (moved[m].was != moved[m].now) set(moved[m].now, false);
     }
     for (std::size_t m = 0; m < count; ++m)
@@ -85,7 +85,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
         const int x = moved[m].was;
         if (x == moved[m].now) continue;
         for (int k = 0; k < 27; ++k) occ[k] = k != 13 && occupied(x + near_[k]);
-        if (!reconnectsLocally(occ) && !joinsNear(x, occupied)) return wider(g, c, cubes);
+        if (!reconnectsLocally(occ) && !joinsNear(x, occupied)) return wider(g, c);
         set(x, false);
     }
     // A moved cube with no other cube beside it here is cut off from the rest: no pass needed.
@@ -101,13 +101,13 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
         if (y == moved[m].was) continue;
         bool joined = false;
         for (int f : g.faceOffsets()) joined = joined || occupied(y + f);
-        if (!joined) return wider(g, c, cubes);
+        if (!joined) return wider(g, c);
         set(y, true);
     }
     return true;
 }
 
-bool StepCheck::pass(const Grid& g, int c, std::size_t cubes)
+bool StepCheck::pass(const Grid& g, int c)
 {
     // One breadth-first search from each of c's neighbours, a cell of each in turn; where two meet,
     // their pieces are one. The configuration is connected with the cube at c (the local checks
@@ -118,7 +118,6 @@ bool StepCheck::pass(const Grid& g, int c, std::size_t cubes)
     // journeys pass's time on JWST).
     ++passes_;
     ++epoch_;
-    (void)cubes;
     stamp_[static_cast<std::size_t>(c)] = epoch_;
     std::array<std::size_t, 6> group{};
     std::size_t lanes = 0;

@@ -15,7 +15,9 @@ public:
     explicit StepCheck(const Grid& g);
 
     // The cubes but the one at `cell` stay face-connected without it (`cubes` of them in all,
-    // that one included): a 3x3x3 local check, else a breadth-first pass.
+    // that one included) in a configuration that is connected with it (the plans' configurations
+    // all are): a 3x3x3 local check, else a 5x5x5 one (joinsNear()), else breadth-first searches
+    // from each of its neighbours (pass()).
     bool leavesConnected(const Grid& g, int cell, std::size_t cubes);
 
     // A cube that stood on `was` in a configuration where the others stayed connected without the
@@ -98,9 +100,9 @@ private:
     int epoch_ = 0;
     std::size_t checks_ = 0, passes_ = 0, visited_ = 0;
 
-    bool pass(const Grid& g, int cell, std::size_t cubes);
+    bool pass(const Grid& g, int cell);
     // Where the 3x3x3 block does not tell: the wider block, else the pass.
-    bool wider(const Grid& g, int cell, std::size_t cubes) { return joinsNear(g, cell) || pass(g, cell, cubes); }
+    bool wider(const Grid& g, int cell) { return joinsNear(g, cell) || pass(g, cell); }
 };
 
 template <class Occupied> bool StepCheck::joinsNear(int c, Occupied&& occupied)
