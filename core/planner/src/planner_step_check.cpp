@@ -14,15 +14,37 @@ StepCheck::StepCheck(const Grid& g)
         for (int dy = -1; dy <= 1; ++dy)
             for (int dx = -1; dx <= 1; ++dx) near_[k++] = g.index(o + Vec3i{dx, dy, dz}) - g.index(o);
     stamp_.assign(static_cast<std::size_t>(g.size()), 0);
+    colour_.assign(static_cast<std::size_t>(g.size()), 0);
+    auto local = [](int x, int y, int z) { return x + kSide * (y + kSide * z); };
+    for (int z = 0; z < kSide; ++z)
+        for (int y = 0; y < kSide; ++y)
+            for (int x = 0; x < kSide; ++x) {
+                const auto i = static_cast<std::size_t>(local(x, y, z));
+                region_[i] = g.index(o + Vec3i{x - kRegion, y - kRegion, z - kRegion}) - g.index(o);
+                const std::array<Vec3i, 6> next{Vec3i{x + 1, y, z}, Vec3i{x - 1, y, z}, Vec3i{x, y + 1, z},
+                                                Vec3i{x, y - 1, z}, Vec3i{x, y, z + 1}, Vec3i{x, y, z - 1}};
+                for (std::size_t f = 0; f < 6; ++f) {
+                    const Vec3i& v = next[f];
+                    const bool inside = v.x >= 0 && v.x < kSide && v.y >= 0 && v.y < kSide && v.z >= 0 && v.z < kSide;
+                    regionNext_[i][f] = inside ? local(v.x, v.y, v.z) : -1;
+                }
+            }
 }
 
-bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t cubes)
+bool StepCheck::reconnectsAround(const Grid& g, int c) const
+{
+    bool occ[27] = {};
+    for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
+    return reconnectsLocally(occ);
+}
+
+bool StepCheck::leavesConnected(const Grid& g, int c, std::size_t /*cubes*/)
 {
     ++checks_;
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;
-    return pass(g, c, cubes);
+    return wider(g, c);
 }
 
 bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, const Moved* moved, std::size_t count)
@@ -31,7 +53,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
     bool occ[27] = {};
     for (int k = 0; k < 27; ++k) occ[k] = k != 13 && g.occupied(c + near_[k]);
     if (reconnectsLocally(occ)) return true;
-    if (count > kMaxMoved) return pass(g, c, cubes);
+    if (count > kMaxMoved) return wider(g, c);
     // The known configuration without the cube at c: every moved cube back on its `was` cell. From
     // there each is taken off (where a way round it shows) and put down on its `now` cell next to
     // another cube; what is left is this configuration without the cube at c.
@@ -54,7 +76,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
     };
     set(c, false);
     for (std::size_t m = 0; m < count; ++m) {
-        if (moved[m].was < 0) return pass(g, c, cubes);
+        if (moved[m].was < 0) return wider(g, c);
         if (moved[m].was != moved[m].now) set(moved[m].now, false);
     }
     for (std::size_t m = 0; m < count; ++m)
@@ -63,7 +85,7 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
         const int x = moved[m].was;
         if (x == moved[m].now) continue;
         for (int k = 0; k < 27; ++k) occ[k] = k != 13 && occupied(x + near_[k]);
-        if (!reconnectsLocally(occ)) return pass(g, c, cubes);
+        if (!reconnectsLocally(occ) && !joinsNear(x, occupied)) return wider(g, c);
         set(x, false);
     }
     // A moved cube with no other cube beside it here is cut off from the rest: no pass needed.
@@ -79,33 +101,75 @@ bool StepCheck::leavesConnectedAfter(const Grid& g, int c, std::size_t cubes, co
         if (y == moved[m].was) continue;
         bool joined = false;
         for (int f : g.faceOffsets()) joined = joined || occupied(y + f);
-        if (!joined) return pass(g, c, cubes);
+        if (!joined) return wider(g, c);
         set(y, true);
     }
     return true;
 }
 
-bool StepCheck::pass(const Grid& g, int c, std::size_t cubes)
+bool StepCheck::pass(const Grid& g, int c)
 {
-    // Every other cube must be reached from one neighbour.
+    // One breadth-first search from each of c's neighbours, a cell of each in turn; where two meet,
+    // their pieces are one. The configuration is connected with the cube at c (the local checks
+    // assume it too), so every piece left without it holds one of its neighbours: once all have
+    // met, nothing is cut off, and a piece whose searches have all run dry before meeting the rest
+    // is cut off. So the smallest piece decides: a few cubes hanging on the one at c are told
+    // after a few cells, not after a pass over all cubes (session 11; it was a third of the
+    // journeys pass's time on JWST).
     ++passes_;
     ++epoch_;
-    queue_.clear();
     stamp_[static_cast<std::size_t>(c)] = epoch_;
-    for (int f : g.faceOffsets())
-        if (g.occupied(c + f)) {
-            queue_.push_back(c + f);
-            stamp_[static_cast<std::size_t>(c + f)] = epoch_;
-            break;
+    std::array<std::size_t, 6> group{};
+    std::size_t lanes = 0;
+    for (int f : g.faceOffsets()) {
+        const int q = c + f;
+        if (!g.occupied(q)) continue;
+        lane_[lanes].clear();
+        lane_[lanes].push_back(q);
+        head_[lanes] = 0;
+        stamp_[static_cast<std::size_t>(q)] = epoch_;
+        colour_[static_cast<std::size_t>(q)] = static_cast<std::uint8_t>(lanes);
+        group[lanes] = lanes;
+        ++lanes;
+    }
+    std::size_t pieces = lanes;
+    if (pieces <= 1) return true;
+    auto find = [&group](std::size_t k) {
+        while (group[k] != k) k = group[k];
+        return k;
+    };
+    for (bool any = true; any;) {
+        any = false;
+        for (std::size_t k = 0; k < lanes; ++k) {
+            if (head_[k] == lane_[k].size()) continue;
+            any = true;
+            const int q = lane_[k][head_[k]++];
+            ++visited_;
+            for (int f : g.faceOffsets()) {
+                const int r = q + f;
+                if (r == c || !g.occupied(r)) continue;
+                const std::size_t ur = static_cast<std::size_t>(r);
+                if (stamp_[ur] == epoch_) {
+                    const std::size_t a = find(k), b = find(colour_[ur]);
+                    if (a != b) {
+                        group[a] = b;
+                        if (--pieces == 1) return true;
+                    }
+                    continue;
+                }
+                stamp_[ur] = epoch_;
+                colour_[ur] = static_cast<std::uint8_t>(k);
+                lane_[k].push_back(r);
+            }
+            if (head_[k] < lane_[k].size()) continue;
+            // This search ran dry: its piece is cut off once every search of it has.
+            const std::size_t a = find(k);
+            bool dry = true;
+            for (std::size_t m = 0; m < lanes && dry; ++m) dry = find(m) != a || head_[m] == lane_[m].size();
+            if (dry) return false;
         }
-    for (std::size_t k = 0; k < queue_.size(); ++k)
-        for (int f : g.faceOffsets()) {
-            const int q = queue_[k] + f;
-            if (!g.occupied(q) || stamp_[static_cast<std::size_t>(q)] == epoch_) continue;
-            stamp_[static_cast<std::size_t>(q)] = epoch_;
-            queue_.push_back(q);
-        }
-    return queue_.size() + 1 == cubes;
+    }
+    return pieces == 1;
 }
 
 std::size_t StepCheck::applyTrip(Problem& p, const std::vector<Step>& steps, const Moved* moved, std::size_t count,
