@@ -476,8 +476,11 @@ TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
     s.order = 7;
     s.depth_weight = 1;
     s.keep_placed = true;
-    s.deadline_cpu_s = 2; // it reaches its most long before this, then churns
+    // Far beyond what it takes (about 3.5 s): the attempt must end stuck, not on its deadline,
+    // which would cut it back below its best either way.
+    s.deadline_cpu_s = 60;
     constructive(p, s, watch, steps, capped);
+    ASSERT_LT(watch.cpu(), s.deadline_cpu_s) << "the attempt ran to its deadline";
     const int placed = p.countMatched();
     ASSERT_LT(placed, 150) << "the attempt completes: not the case this test is about";
     Problem replay = problemFor(start, shape);
