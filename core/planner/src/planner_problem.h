@@ -40,8 +40,24 @@ public:
     Watch(const PlanOptions& o, int total) : options_(o), total_(total), start_(std::chrono::steady_clock::now()) {}
     double elapsed() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
     // Processor time of this process since the start: the budgets count this, so a busy machine
-    // gets the same plans, only later.
-    double cpu() const { return static_cast<double>(std::clock() - cpuStart_) / CLOCKS_PER_SEC; }
+    // gets the same plans, only later. Read from the process clock at most once per kCpuRefresh
+    // of wall time, so at most that late: std::clock() is a system call (2.4 us on the
+    // development machine, against 0.05 us for the steady clock), and the searches ask after
+    // every state or cell (migrate() once per grid cell: at 10,000 cubes that was nearly all of
+    // its 190 ms per call, and a quarter of a pocket search's half second).
+    double cpu() const
+    {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - cpuReadAt_ >= kCpuRefresh) {
+            cpuReadAt_ = now;
+            cpuSeen_ = static_cast<double>(std::clock() - cpuStart_) / CLOCKS_PER_SEC;
+            ++clockReads_;
+        }
+        return cpuSeen_;
+    }
+    // How often cpu() has read the process clock (tests).
+    long clockReads() const { return clockReads_; }
+    static constexpr std::chrono::microseconds kCpuRefresh{1000};
     // False when cancelled.
     bool poll(int matched, int maneuvers);
     bool cancelled() const { return cancelled_; }
@@ -58,6 +74,9 @@ private:
     int total_;
     std::chrono::steady_clock::time_point start_;
     std::clock_t cpuStart_ = std::clock();
+    mutable std::chrono::steady_clock::time_point cpuReadAt_{};
+    mutable double cpuSeen_ = 0;
+    mutable long clockReads_ = 0;
     double lastReport_ = -1;
     int bestPlan_ = 0;
     bool cancelled_ = false;

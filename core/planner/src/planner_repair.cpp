@@ -376,6 +376,11 @@ bool Constructive::relocate(const std::vector<char>& art)
         const int slot = static_cast<int>(s);
         if (art[slot] || p_.matched(slot) || !open[p_.type_of[slot]]) continue;
         const int now = near(p_.type_of[slot], p_.cell_of[slot]);
+        // A cell off the target is at least one from an unfilled cell, so the cube gains at most
+        // now - 1, and nothing at all from two or less: its search would find no goal and
+        // spread over every cell it can reach (at 10,000 cubes most of relocate()'s time, its
+        // cubes standing next to the pockets left).
+        if (now < 3 || now - 1 <= bestGain) continue;
         int goalCell = -1, goalDist = now;
         // A bounded look at where the cube can go: the first cell that is a step closer.
         auto goal = [&](int cell) {
