@@ -458,6 +458,47 @@ TEST(Planner, TheFirstAttemptsDoNotDigDeep)
     EXPECT_EQ(test::checkPlan(start, r, false), "");
 }
 
+// The first attempt of plan()'s in one direction: the peel order, without the deep digs; forwards
+// the cubes in place first. How many cubes it places and in how many maneuvers.
+std::pair<int, int> firstAttemptOneWay(Problem p, bool back)
+{
+    PlanOptions o;
+    Watch watch(o, static_cast<int>(p.cell_of.size()));
+    std::vector<Step> steps;
+    bool capped = false;
+    ConstructiveSettings s;
+    s.order = 7;
+    s.depth_weight = 1;
+    s.keep_placed = !back;
+    s.deadline_cpu_s = 10;
+    s.dig_deep = false;
+    constructive(p, s, watch, steps, capped);
+    return {p.countMatched(), static_cast<int>(steps.size())};
+}
+
+TEST(Planner, WithABudgetToClearTheFirstBackwardAttemptRunsAfterACompleteForwardOne)
+{
+    // A budget of 100 s or more gives the attempts a share of their own before the target may be
+    // cleared. A random 160-cube pair whose first forward attempt completes in 499 maneuvers and
+    // its first backward one in 270: the first complete plan is the shorter, not the first.
+    std::mt19937 rng(24u * 7919u + 160u);
+    const Lattice start = test::randomShape(160, rng);
+    const Lattice shape = test::randomShape(160, rng);
+    const Problem p = problemFor(start, shape);
+    const auto [placedForward, lengthForward] = firstAttemptOneWay(p, false);
+    const auto [placedBackward, lengthBackward] = firstAttemptOneWay(reversed(p), true);
+    ASSERT_EQ(placedForward, 160);
+    ASSERT_EQ(placedBackward, 160);
+    ASSERT_LT(lengthBackward, lengthForward) << "a pair where the forward attempt is the shorter";
+    PlanOptions o;
+    o.time_s = 100;
+    // Stopped once there is a complete plan: what comes after it is the shortening.
+    o.progress = [](const PlanProgress& q) { return q.best_plan == 0; };
+    const PlanResult r = plan(start, targetFromLattice(shape), o);
+    EXPECT_EQ(r.first_plan, lengthBackward);
+    EXPECT_LT(r.processor_s, 20.0);
+}
+
 TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
 {
     // The same pair's first attempt with the deep digs stops short. What it did after it first

@@ -101,31 +101,11 @@ bool checkWithCore(PlanResult& r, const Lattice& start)
 
 } // namespace
 
-namespace {
-
-struct Attempt {
-    std::vector<Step> steps;
-    int matched = -1;
-    int traversals = 0;
-    bool capped = false;
-    bool better(const Attempt& o) const
-    {
-        if (matched != o.matched) return matched > o.matched;
-        if (steps.size() != o.steps.size()) return steps.size() < o.steps.size();
-        return traversals < o.traversals;
-    }
-};
-
-int traversalCount(const std::vector<Step>& s)
-{
-    return static_cast<int>(std::count_if(s.begin(), s.end(), [](const Step& x) { return x.traversal; }));
-}
-
 // The same problem backwards: cubes on the target cells, the start as the target. Moves are
 // reversible with the same cells swept and the same others left behind, so a plan that brings the
 // target to the start, reversed, brings the start to the target; the constructive method finds
 // different trouble spots that way round (a pocket to fill becomes a cube to take out).
-Problem reversed(const Problem& fwd)
+Problem planner_detail::reversed(const Problem& fwd)
 {
     Problem back = fwd;
     for (int c : fwd.cell_of) back.grid.clear(c);
@@ -144,6 +124,26 @@ Problem reversed(const Problem& fwd)
     }
     back.computeDepth(startCells);
     return back;
+}
+
+namespace {
+
+struct Attempt {
+    std::vector<Step> steps;
+    int matched = -1;
+    int traversals = 0;
+    bool capped = false;
+    bool better(const Attempt& o) const
+    {
+        if (matched != o.matched) return matched > o.matched;
+        if (steps.size() != o.steps.size()) return steps.size() < o.steps.size();
+        return traversals < o.traversals;
+    }
+};
+
+int traversalCount(const std::vector<Step>& s)
+{
+    return static_cast<int>(std::count_if(s.begin(), s.end(), [](const Step& x) { return x.traversal; }));
 }
 
 // The steps of a backward plan that ended in `done`, reversed, for the cubes of `from`, a state
@@ -181,6 +181,12 @@ struct Solver {
     bool digDeep = true;          // ConstructiveSettings::dig_deep
     bool shallowFirst = true;     // the first forward and backward attempts without dig_deep
     int assignPermille = 0;       // ConstructiveSettings::assign_permille
+    // The first backward attempt runs even when the first forward one completes, the shorter plan
+    // standing: where the attempts have a share of the budget of their own (before clearing), a
+    // large case's first complete plan otherwise stands for them all. SpOC-3 JWST: the first forward
+    // attempt and its continuation 6,613 maneuvers, the first backward one with its bridge 5,576
+    // (which of them came first depended on where the continuation's share of time ran out).
+    bool bothFirst = false;
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -298,7 +304,11 @@ struct Solver {
             }
             // Large cases stop at the first complete plan; small ones keep looking for a shorter
             // one within a fraction of the search budget.
-            if (best.matched == total && (!small || watch.cpu() > options.time_s * kSmallBuildShare)) break;
+            // With bothFirst, a complete first forward plan still lets the first backward attempt
+            // run within the time given to the attempts.
+            if (best.matched == total && (!small || watch.cpu() > options.time_s * kSmallBuildShare) &&
+                !(bothFirst && level == 0 && a == 0))
+                break;
             if (watch.cpu() > until_cpu) break;
         }
         return best;
@@ -526,6 +536,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     // Where the target may be cleared first, that frees walled-in cubes; digging them out deep
     // made the attempts before it complete by a longer way (ConstructiveSettings::dig_deep).
     solver.digDeep = once.dig_deep && !clearing;
+    solver.bothFirst = clearing;
     // The cubes in place that stay while the target is cleared (keptCore()).
     std::vector<Vec3i> keep;
     if (clearing)

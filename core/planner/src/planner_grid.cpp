@@ -7,11 +7,6 @@
 
 namespace evmc::core::planner_detail {
 
-namespace {
-// Checks reach two cells beyond a cube (C + 2j), so the grid reaches that far beyond the region.
-constexpr int kCheckReach = 2;
-} // namespace
-
 std::int64_t Grid::cellsFor(const std::vector<Vec3i>& cells, int roam, Vec3i* extent)
 {
     if (cells.empty()) return 0;

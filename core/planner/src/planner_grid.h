@@ -30,6 +30,10 @@ struct Step {
     bool traversal = false;
 };
 
+// Checks reach two cells beyond a cube (C + 2j), so the grid reaches that far beyond the region
+// (and StepCheck's blocks round a usable cell no farther).
+inline constexpr int kCheckReach = 2;
+
 class Grid {
 public:
     // The grid is dense over the bounding box, so its memory follows the box, not the cubes: plan()

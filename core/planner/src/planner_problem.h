@@ -131,6 +131,9 @@ std::vector<int> keptCore(const Problem& p);
 
 bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);
 
+// The same problem backwards (planner.cpp): cubes on the target cells, the start as the target.
+Problem reversed(const Problem& fwd);
+
 // Improves `best` (a complete plan for `p`, which is left unchanged) by a bounded best-first search
 // over single maneuvers; returns true when it found a shorter one.
 bool searchShorter(Problem& p, std::vector<Step>& best, double budget_s, Watch& watch);

@@ -1,5 +1,8 @@
 #include "planner_step_check.h"
 
+#include <algorithm>
+#include <limits>
+
 #include "evmc/core/articulation_points.h"
 
 namespace evmc::core::planner_detail {
@@ -117,7 +120,10 @@ bool StepCheck::pass(const Grid& g, int c)
     // after a few cells, not after a pass over all cubes (session 11; it was a third of the
     // journeys pass's time on JWST).
     ++passes_;
-    ++epoch_;
+    if (++epoch_ == std::numeric_limits<int>::max()) { // a stale mark would join pieces that are not
+        std::fill(stamp_.begin(), stamp_.end(), 0);
+        epoch_ = 1;
+    }
     stamp_[static_cast<std::size_t>(c)] = epoch_;
     std::array<std::size_t, 6> group{};
     std::size_t lanes = 0;

@@ -6,6 +6,7 @@
 #include "planner_problem.h"
 
 #include <array>
+#include <limits>
 #include <vector>
 
 namespace evmc::core::planner_detail {
@@ -71,6 +72,7 @@ public:
     // cells within this many (Chebyshev) of it. No more than the grid's padding beyond the cells
     // cubes may use (planner_grid.cpp), so the block never leaves the grid.
     static constexpr int kRegion = 2;
+    static_assert(kRegion <= kCheckReach, "the block round a usable cell must stay inside the grid's padding");
     // The cubes of the block round `c` (`occupied` says which cells hold one; c left out) join all
     // of c's face neighbours: as reconnectsLocally() with a wider block. Removing c from a
     // connected configuration then disconnects nothing; false says only that the block does not
@@ -115,7 +117,10 @@ template <class Occupied> bool StepCheck::joinsNear(int c, Occupied&& occupied)
             ++targets;
         }
     if (targets <= 1) return true;
-    ++regionEpoch_;
+    if (++regionEpoch_ == std::numeric_limits<int>::max()) { // before the marks could repeat
+        regionSeen_.fill(0);
+        regionEpoch_ = 1;
+    }
     regionSeen_[centre] = regionEpoch_;
     regionSeen_[static_cast<std::size_t>(start)] = regionEpoch_;
     int head = 0, tail = 0, reached = 1;
