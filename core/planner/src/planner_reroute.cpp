@@ -363,20 +363,18 @@ void Rerouter::commit(std::vector<Trip>& next)
                 changedAt_[static_cast<std::size_t>(s.to)] = commits_;
             }
         };
-        for (const Trip& t : next) {
-            int& c = oldKeys[tripKey(t)];
-            if (c > 0)
-                --c;
-            else
-                mark(t);
-        }
-        for (const Trip& t : plan_) {
-            int& c = newKeys[tripKey(t)];
-            if (c > 0)
-                --c;
-            else
-                mark(t);
-        }
+        // A trip on one side that the other side does not have (as often) changed.
+        auto markUnmatched = [&](const std::vector<Trip>& trips, std::unordered_map<std::uint64_t, int>& other) {
+            for (const Trip& t : trips) {
+                int& c = other[tripKey(t)];
+                if (c > 0)
+                    --c;
+                else
+                    mark(t);
+            }
+        };
+        markUnmatched(next, oldKeys);
+        markUnmatched(plan_, newKeys);
     }
     // Trips of one cube that now follow each other are one trip.
     plan_.clear();
