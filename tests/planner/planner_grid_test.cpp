@@ -1231,6 +1231,29 @@ TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShort
     EXPECT_GE(n.shortened, n.cases / 2);
 }
 
+TEST(RerouteTrips, AListWhoseHeadGainedIsBuiltAgainBeforeItsTail)
+{
+    // The pairs whose L1 travel falls come first in the list of swaps; once a swap among them has
+    // made the plan cheaper, the list is built again from the new ends before the pairs whose
+    // travel stays or grows are tried (on JWST those found a third as many shortenings per pair).
+    ShortenCount n;
+    long cuts = 0, tail = 0;
+    shortenRandomTypedPlans(
+        51, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped = rerouteTrips(p, steps, watch.cpu() + 20.0, watch, static_cast<unsigned>(trial), &stats);
+            cuts += stats.head_cuts;
+            tail += stats.tail_after_gain;
+            EXPECT_TRUE(stats.last_round_full) << "trial " << trial;
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GT(cuts, 0) << "no head gained: the test says nothing";
+    EXPECT_EQ(tail, 0);
+}
+
 TEST(RerouteTrips, SwapsThatCannotGainOnTheirMoveBoundsComeLast)
 {
     // A swap whose two new trips cost at least as much at their move bound as the two journeys do
@@ -1337,6 +1360,98 @@ TEST(RerouteTrips, TripsFarFromTheCubesTakenOutAreTakenAsTheyAreToTheSamePlans)
     EXPECT_GE(n.cases, 5);
     EXPECT_GE(found, 5);
     EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
+}
+
+TEST(RerouteTrips, OutcomesKeptForACubesSpansGiveTheSamePlans)
+{
+    // The spans of one cube's journey tried in turn see the other trips with the cube on the same
+    // rest cells: what a trip does there (holds, is re-pathed, or has no way) is kept until the
+    // next commit or the next cube. Every span of every cube, and its waits on other cells, tried
+    // with that and without: the same answers and the same plan, with fewer connectivity checks.
+    ShortenCount n;
+    std::size_t fast = 0, slow = 0;
+    int found = 0;
+    shortenRandomTypedPlans(
+        48, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            reroute::Rerouter with(p, watch, watch.cpu() + 20.0, steps), without(p, watch, watch.cpu() + 20.0, steps);
+            without.keepOutcomes(false);
+            const int cubes = static_cast<int>(p.cell_of.size());
+            for (int s = 0; s < cubes; ++s) {
+                const std::size_t k = with.tripsOf(s);
+                EXPECT_EQ(without.tripsOf(s), k);
+                if (k == 0 || without.tripsOf(s) != k) continue;
+                bool done = false;
+                for (std::size_t span = k; span >= 1 && !done; --span)
+                    for (std::size_t i = 0; i + span <= k && !done; ++i) {
+                        const bool a = with.shortcut(s, i, i + span), b = without.shortcut(s, i, i + span);
+                        EXPECT_EQ(a, b) << "trial " << trial << " cube " << s << " span " << i << "+" << span;
+                        done = a;
+                    }
+                for (std::size_t span = k; span >= 2 && !done; --span)
+                    for (std::size_t i = 0; i + span <= k && !done; ++i) {
+                        const bool a = with.repark(s, i, i + span, reroute::kWaitCells),
+                                   b = without.repark(s, i, i + span, reroute::kWaitCells);
+                        EXPECT_EQ(a, b) << "trial " << trial << " cube " << s << " wait " << i << "+" << span;
+                        done = a;
+                    }
+                found += done;
+            }
+            const std::vector<Step> x = with.steps(), y = without.steps();
+            EXPECT_EQ(x.size(), y.size()) << "trial " << trial;
+            EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end(),
+                                   [](const Step& u, const Step& v) {
+                                       return u.slot == v.slot && u.from == v.from && u.to == v.to && u.move == v.move;
+                                   }))
+                << "trial " << trial;
+            fast += with.connectivityChecks();
+            slow += without.connectivityChecks();
+            const int dropped = static_cast<int>(steps.size()) - static_cast<int>(x.size());
+            steps = x;
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(found, 5);
+    EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
+}
+
+TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)
+{
+    // One traversal more where L1 is odd (only a traversal changes its parity) and ties to the cell
+    // farther along: the A* still finds the cheapest trip (the costs of a Dijkstra over the same
+    // moves), and takes fewer cells from its queue than with the move bound alone.
+    std::mt19937 rng(4242);
+    std::size_t sharp = 0, plain = 0;
+    int trips = 0;
+    for (int trial = 0; trial < 6; ++trial) {
+        const Lattice start = test::randomShape(120, rng);
+        Problem p = problemFor(start, test::randomShape(120, rng));
+        TripSearch dijkstra, a, b;
+        b.sharpEstimate(false);
+        for (int k = 0; k < 40; ++k) {
+            const int home = p.cell_of[static_cast<std::size_t>(rng() % p.cell_of.size())];
+            std::vector<int> costs(static_cast<std::size_t>(p.grid.size()), -1);
+            dijkstra.run(p.grid, home, [&](int cell, int cost) {
+                costs[static_cast<std::size_t>(cell)] = cost;
+                return false;
+            });
+            std::vector<int> reached;
+            for (int c = 0; c < p.grid.size(); ++c)
+                if (costs[static_cast<std::size_t>(c)] > 0) reached.push_back(c);
+            if (reached.empty()) continue;
+            const int goal = reached[rng() % reached.size()];
+            ASSERT_TRUE(a.toward(p.grid, home, goal));
+            ASSERT_TRUE(b.toward(p.grid, home, goal));
+            EXPECT_EQ(a.cost(goal), costs[static_cast<std::size_t>(goal)]);
+            EXPECT_EQ(b.cost(goal), costs[static_cast<std::size_t>(goal)]);
+            ++trips;
+        }
+        sharp += a.expanded();
+        plain += b.expanded();
+    }
+    EXPECT_GE(trips, 100);
+    EXPECT_LT(sharp * 10, plain * 9) << sharp << " cells against " << plain;
 }
 
 TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)

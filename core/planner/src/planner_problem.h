@@ -166,6 +166,8 @@ struct RerouteStats {
     bool last_round_full = false;  // the last round tried every cube (to the end)
     long hopeless_swaps = 0;       // swaps tried whose new trips' move bounds were no less than the journeys' cost
     long hopeless_swaps_first = 0; // other swaps of the same list tried after such a one
+    long head_cuts = 0;            // lists left after their head (pairs whose L1 travel falls) gained
+    long tail_after_gain = 0;      // swaps past a list's head tried once that head had gained
 };
 int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed,
                  RerouteStats* stats = nullptr);

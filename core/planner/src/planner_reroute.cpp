@@ -71,6 +71,12 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>
                      int& restAfter)
 {
     others_.clear();
+    othersCost_.clear();
+    // The outcomes kept are one cube's (its spans see the same cells): they go with another cube.
+    if (a != memoCube_) {
+        memos_.clear();
+        memoCube_ = a;
+    }
     restBefore = restAfter = base_.cell_of[a];
     lo_ = 0;
     hi_ = std::string::npos;
@@ -107,14 +113,16 @@ void Rerouter::split(int a, std::size_t i, std::size_t j, const std::vector<int>
                 taken_ += t.cost();
                 continue;
             }
-            others_.push_back(t);
+            others_.push_back(&t);
+            othersCost_.push_back(t.cost());
             planIndex_.push_back(pi);
             was_.push_back(never); // a's own trip: never as it was (a stands elsewhere or moves)
             if (++k == i) lo_ = others_.size();
             continue;
         }
         was_.push_back(at);
-        others_.push_back(t);
+        others_.push_back(&t);
+        othersCost_.push_back(t.cost());
         planIndex_.push_back(pi);
     }
     if (hi_ == std::string::npos) hi_ = others_.size();
@@ -186,11 +194,12 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
     ph.repaired.assign(n, {});
     // Outside the window the configurations are the plan's.
     for (std::size_t j = 0; j < n; ++j)
-        if (j < lo_ || j >= hi_) ph.cost[j] = others_[j].cost();
+        if (j < lo_ || j >= hi_) ph.cost[j] = othersCost_[j];
     reset();
     bool exact = true;
     for (std::size_t j = 0; j < hi_; ++j) {
-        const Trip& t = others_[j];
+        const Trip& t = *others_[j];
+        const Cost own = othersCost_[j];
         if (j < lo_) {
             jump(t);
             continue;
@@ -203,7 +212,7 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
                 same && w < static_cast<std::ptrdiff_t>(kMaxTaken) && was_[j][static_cast<std::size_t>(w)] == st.cell;
         }
         if (same) {
-            ph.cost[j] = t.cost();
+            ph.cost[j] = own;
             jump(t);
             continue;
         }
@@ -232,23 +241,62 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
         signed char* around = far ? &aroundOk_[planIndex_[j]] : nullptr;
         if (around && *around < 0) *around = check_.reconnectsAround(scratch_.grid, t.from()) ? 1 : 0;
         if (around && *around == 1) {
-            ph.cost[j] = t.cost();
+            ph.cost[j] = own;
             jump(t);
             lift(stands);
             continue;
         }
+        const Cost cap = own + slack_;
+        // One cube taken out, the configurations the plan's: what this trip does with the cube on
+        // this cell was found before when a memo of it is kept (since the last commit).
+        Outcome* memo = nullptr;
+        std::uint64_t key = 0;
+        if (exact && stands.size() == 1 && memo_ && memoKey(planIndex_[j], stands.front(), key)) {
+            Outcome& o = memos_[key];
+            if (o.known && (o.held || o.cost < kNone || o.cap >= cap)) {
+                if (o.held) {
+                    ph.cost[j] = own;
+                    jump(t);
+                } else {
+                    if (o.cost <= cap) {
+                        ph.cost[j] = o.cost;
+                        ph.repaired[j] = o.repaired;
+                    }
+                    lift(stands);
+                    if (!o.behind)
+                        jump(t);
+                    else
+                        exact = false;
+                    continue;
+                }
+                lift(stands);
+                continue;
+            }
+            memo = &o;
+            *memo = Outcome{};
+            memo->known = true;
+        }
         int connected = -1;
         std::size_t done = check_.applyTrip(scratch_, t.steps, exact ? moved.data() : nullptr, count, &connected);
         if (done == t.steps.size()) {
-            ph.cost[j] = t.cost();
+            ph.cost[j] = own;
+            if (memo) memo->held = true;
         } else {
             while (done > 0) scratch_.undo(t.steps[--done]);
             Cost c = 0;
             // Back where the trip started: the connectivity found there holds for any other trip.
-            if (connected != 0 && shortest(t.from(), t.to(), t.cost() + slack_, ph.repaired[j], c, connected == 1))
-                ph.cost[j] = c;
+            if (connected != 0 && shortest(t.from(), t.to(), cap, ph.repaired[j], c, connected == 1)) ph.cost[j] = c;
             lift(stands);
-            if (!scratch_.grid.occupied(t.to()))
+            const bool behind = scratch_.grid.occupied(t.to());
+            if (memo) {
+                // Found: that way for any cap no lower; none: none for any cap no higher (a capped A*
+                // finds the same way as an uncapped one when it costs no more than the cap).
+                memo->cost = ph.cost[j];
+                memo->cap = connected == 0 ? kHuge : cap;
+                memo->behind = behind;
+                if (ph.cost[j] < kNone) memo->repaired = ph.repaired[j];
+            }
+            if (!behind)
                 jump(t);
             else
                 exact = false; // this cube stays behind: the configurations are no longer the plan's
@@ -286,7 +334,7 @@ std::vector<Insertion> Rerouter::insertions(int from, int to, const std::vector<
                 shortest(from, to, limit[t], out[t].trip, out[t].cost);
             lift(stands);
         }
-        if (t < n) jump(others_[t]);
+        if (t < n) jump(*others_[t]);
     }
     return out;
 }
@@ -297,7 +345,7 @@ void Rerouter::assemble(const Phase& before, std::size_t t1, const Insertion& fi
     std::vector<Trip> next;
     auto add = [&](const Phase& ph, std::size_t from, std::size_t to) {
         for (std::size_t j = from; j < to; ++j) {
-            next.push_back(others_[j]);
+            next.push_back(*others_[j]);
             if (!ph.repaired[j].empty()) next.back().steps = ph.repaired[j];
         }
     };
@@ -350,6 +398,8 @@ bool Rerouter::changedNear(int a, int since, int margin) const
 void Rerouter::commit(std::vector<Trip>& next)
 {
     ++commits_;
+    memos_.clear();
+
     // The cells of the trips that go and of those that come (trips as they were are matched by
     // their cube and cells) are what changed near them (changedNear()).
     if (changedAt_.empty()) changedAt_.assign(static_cast<std::size_t>(base_.grid.size()), 0);
@@ -502,7 +552,7 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
     // Cells to wait on: the empty cells off the target nearest to where the cube goes, in the
     // configuration where its journey's last trip started.
     reset();
-    for (std::size_t t = 0; t < hi_; ++t) jump(others_[t]);
+    for (std::size_t t = 0; t < hi_; ++t) jump(*others_[t]);
     scratch_.grid.set(to, a);
     std::vector<int> waits;
     if (!scratch_.grid.occupied(from) || scratch_.grid.at(from) == a) scratch_.grid.clear(from);
@@ -562,6 +612,11 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     constexpr int kNearChange = 1;
     std::vector<int> failedAt(static_cast<std::size_t>(n), -1);
     bool full = false;
+    // The list's head: its pairs whose L1 travel falls (before those whose travel stays or grows,
+    // and the hopeless ones).
+    std::size_t headEnd = 0;
+    bool headGained = false; // stats: a swap of the current list's head made the plan cheaper
+
     for (bool any = true; any && !r.timeUp();) {
         any = false;
         if (stats) ++stats->rounds;
@@ -628,7 +683,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             auto byGain = [](const Pair& x, const Pair& y) { return x.gain > y.gain; };
             pairs.clear();
             nextPair = 0;
-            listGained = false;
+            listGained = headGained = false;
             for (int a = 0; a < n && !r.timeUp(); ++a) {
                 for (int b = a + 1; b < n; ++b) {
                     const std::size_t ua = static_cast<std::size_t>(a), ub = static_cast<std::size_t>(b);
@@ -657,6 +712,9 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             }
             std::stable_partition(pairs.begin(), pairs.end(), [](const Pair& q) { return !q.hopeless; });
             hopelessSeen = false;
+            headEnd = static_cast<std::size_t>(
+                std::find_if(pairs.begin(), pairs.end(), [](const Pair& q) { return q.hopeless || q.gain <= 0; }) -
+                pairs.begin());
         }
         // A swap re-paths the trips its cubes now block or free, which gives single cubes' journeys
         // new room: once the swaps have found something and taken as long as the last pass over
@@ -664,10 +722,19 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
         // 60 s: the single cubes gained 216 in their first 10 s, the swaps after them 174 in 50 s).
         bool gained = false;
         for (; nextPair < pairs.size(); ++nextPair) {
+            // A head that made the plan cheaper is followed by a new list (the ends have changed)
+            // before the rest of this one: on JWST the pairs whose L1 travel falls found three
+            // times as many shortenings per pair tried as the rest of the list.
+            if (nextPair == headEnd && listGained) {
+                if (stats) ++stats->head_cuts;
+                nextPair = pairs.size();
+                break;
+            }
             if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
             if (gained && watch.cpu() - pairsFrom > singles_s) break;
             const Pair& q = pairs[nextPair];
             if (stats) {
+                stats->tail_after_gain += nextPair >= headEnd && headGained;
                 stats->hopeless_swaps += q.hopeless;
                 stats->hopeless_swaps_first += !q.hopeless && hopelessSeen;
                 hopelessSeen = hopelessSeen || q.hopeless;
@@ -675,6 +742,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             if (r.swap(q.a, q.b)) {
                 improved();
                 gained = listGained = true;
+                headGained = headGained || nextPair < headEnd;
             }
         }
         // A list worked through with a swap found builds the next one (the ends have changed).

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <unordered_map>
 #include <vector>
 
 namespace evmc::core::planner_detail::reroute {
@@ -102,6 +103,7 @@ public:
     bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
     std::vector<Step> steps() const;
     std::size_t trips() const { return plan_.size(); }
+    Cost cost() const { return cost_; }
 
     std::size_t tripsOf(int a) const;
     // Each cube's trips' cost, summed (0: it does not move).
@@ -134,6 +136,12 @@ public:
     // Tests: trips far from the cubes taken out taken as they are (on by default) or replayed move
     // by move, and the connectivity checks so far.
     void skipFarTrips(bool on) { skipFar_ = on; }
+    // Tests: the outcomes of trips with one cube taken out kept until the next commit (on by default).
+    void keepOutcomes(bool on)
+    {
+        memo_ = on;
+        memos_.clear();
+    }
     std::size_t connectivityChecks() const { return check_.checks(); }
     std::size_t expanded() const { return search_.expanded(); }
     bool changedNear(int a, int since, int margin) const;
@@ -197,7 +205,10 @@ private:
     StepCheck check_;
     TripSearch search_;
     Problem scratch_;
-    std::vector<Trip> plan_, others_;
+    std::vector<Trip> plan_;
+    // The other trips (pointing into plan_, until the next commit) and what each costs.
+    std::vector<const Trip*> others_;
+    std::vector<Cost> othersCost_;
     // Per other trip, its index in the plan; per trip of the plan, whether the 3x3x3 block round
     // where it starts shows a way round its cube in the plan as it is (-1: not asked yet; cubes
     // standing elsewhere farther than the move rules look leave the block as it is there).
@@ -213,6 +224,27 @@ private:
     bool capRepairs_ = true, skipFar_ = true;
     std::vector<int> changedAt_;
     int commits_ = 0;
+    // What a trip of the plan as it is does with one cube taken out standing on a cell (the
+    // configurations the plan's otherwise), kept until the next commit or another cube is taken
+    // out: each span of a cube's journey tried sees the trips between its trips with the cube on
+    // the same rest cells.
+    struct Outcome {
+        bool known = false, held = false, behind = false;
+        Cost cost = kNone, cap = 0; // the re-path's cost (kNone: none within cap)
+        std::vector<Step> repaired;
+    };
+    // The trip's index in the plan, the cell and the cube in one key (false: out of its range).
+    static bool memoKey(std::size_t trip, const Stand& s, std::uint64_t& key)
+    {
+        static_assert(Grid::kMaxCells <= std::int64_t{1} << 24);
+        if (trip >= std::size_t{1} << 24 || s.slot < 0 || s.slot >= 1 << 16 || s.cell < 0) return false;
+        key = (static_cast<std::uint64_t>(trip) << 40) | (static_cast<std::uint64_t>(s.cell) << 16) |
+              static_cast<std::uint64_t>(s.slot);
+        return true;
+    }
+    std::unordered_map<std::uint64_t, Outcome> memos_;
+    int memoCube_ = -1;
+    bool memo_ = true;
 };
 
 // Rotations of the end cells of three or four cubes of a type along cycles, tried where no one

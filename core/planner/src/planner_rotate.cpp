@@ -105,7 +105,7 @@ bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& e
         const int h = how[S][t];
         if (h == -1) {
             --t;
-            next.push_back(others_[t]);
+            next.push_back(*others_[t]);
             if (!ph[S].repaired[t].empty()) next.back().steps = ph[S].repaired[t];
         } else {
             const std::size_t m = static_cast<std::size_t>(h);

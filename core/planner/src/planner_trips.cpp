@@ -24,24 +24,30 @@ bool TripSearch::toward(Grid& g, int home, int goal, int maxCost)
     auto estimate = [&](int cell) {
         const Vec3i d = g.cell(cell) - to;
         const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
-        return std::max({ax, ay, az, (ax + ay + az + 1) / 2}) * kMoveCost;
+        const int l1 = ax + ay + az;
+        return std::max({ax, ay, az, (l1 + 1) / 2}) * kMoveCost + (sharp_ && (l1 & 1) ? kTraversalCost : 0);
     };
     const int slot = g.at(home);
     g.clear(home);
     home_ = home;
     ++epoch_;
-    using Item = std::pair<int, int>; // cost + estimate, cell
+    constexpr int kTieBits = 17;
+    auto key = [&](int f, int h) {
+        const long long tie = sharp_ ? std::min(h, (1 << kTieBits) - 1) : 0;
+        return (static_cast<long long>(f) << kTieBits) | tie;
+    };
+    using Item = std::pair<long long, int>; // cost + estimate (then the estimate), cell
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     stamp_[static_cast<std::size_t>(home)] = epoch_;
     dist_[static_cast<std::size_t>(home)] = 0;
     parent_[static_cast<std::size_t>(home)] = -1;
-    queue.push({estimate(home), home});
+    queue.push({key(estimate(home), estimate(home)), home});
     bool found = false;
     while (!queue.empty()) {
-        const auto [f, cell] = queue.top();
+        const auto [k, cell] = queue.top();
         queue.pop();
         const int cost = dist_[static_cast<std::size_t>(cell)];
-        if (f != cost + estimate(cell)) continue;
+        if ((k >> kTieBits) != cost + estimate(cell)) continue;
         ++expanded_;
         if (cell == goal) {
             found = true;
@@ -53,13 +59,14 @@ bool TripSearch::toward(Grid& g, int home, int goal, int maxCost)
             if (dest < 0) continue;
             const int next = cost + kMoveCost + (trav ? kTraversalCost : 0);
             const std::size_t d = static_cast<std::size_t>(dest);
-            if (next + estimate(dest) > maxCost || (stamp_[d] == epoch_ && dist_[d] <= next)) continue;
+            const int h = estimate(dest);
+            if (next + h > maxCost || (stamp_[d] == epoch_ && dist_[d] <= next)) continue;
             stamp_[d] = epoch_;
             dist_[d] = next;
             parent_[d] = cell;
             via_[d] = static_cast<std::uint8_t>(m);
             trav_[d] = trav;
-            queue.push({next + estimate(dest), dest});
+            queue.push({key(next + h, h), dest});
         }
     }
     g.set(home, slot);

@@ -32,9 +32,15 @@ public:
 
     // The cheapest trip of the cube at `home` to `goal`, no dearer than maxCost: an A* search with
     // the move bound max(Linf, ceil(L1/2)) as its estimate (a move changes a cell by at most one
-    // along an axis and two in L1, and costs at least kMoveCost, so the estimate is consistent).
-    // True when found; path() and cost() then give it.
+    // along an axis and two in L1, and costs at least kMoveCost, so the estimate is consistent),
+    // plus one traversal where L1 is odd: a pivot changes two coordinates by one each, so only a
+    // traversal changes L1's parity (still consistent: the parity changes only with a traversal,
+    // which costs that much more). Of cells with equal cost plus estimate, the one with the
+    // smaller estimate (farther along) is expanded first. True when found; path() and cost()
+    // then give it.
     bool toward(Grid& g, int home, int goal, int maxCost = INT_MAX);
+    // Tests: the move bound alone as the estimate and ties by cell (off: as before session 12).
+    void sharpEstimate(bool on) { sharp_ = on; }
 
     // The steps of cube `slot` from the last run's home to `cell`, a cell that run reached.
     std::vector<Step> path(int slot, int cell) const;
@@ -50,6 +56,7 @@ private:
     int epoch_ = 0;
     int home_ = -1;
     std::size_t expanded_ = 0;
+    bool sharp_ = true;
 };
 
 template <class Settled, class Extra>
