@@ -1362,50 +1362,53 @@ TEST(RerouteTrips, TripsFarFromTheCubesTakenOutAreTakenAsTheyAreToTheSamePlans)
     EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
 }
 
-TEST(RerouteTrips, OutcomesKeptForACubesSpansGiveTheSamePlans)
+// Random typed plans re-planned by two Rerouters, `off` configured by `configure` to go without a
+// shortcut of the journeys pass's: every span of every cube's journey, its waits on other cells
+// and swaps of pairs tried in turn by both must give the same answers and the same plans. Returns
+// the connectivity checks with and without the shortcut.
+template <class Configure>
+std::pair<std::size_t, std::size_t> samePlansWithAndWithout(unsigned seed, Configure configure)
 {
-    // The spans of one cube's journey tried in turn see the other trips with the cube on the same
-    // rest cells: what a trip does there (holds, is re-pathed, or has no way) is kept until the
-    // next commit or the next cube. Every span of every cube, and its waits on other cells, tried
-    // with that and without: the same answers and the same plan, with fewer connectivity checks.
     ShortenCount n;
     std::size_t fast = 0, slow = 0;
     int found = 0;
     shortenRandomTypedPlans(
-        48, 40,
+        seed, 40,
         [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
-            reroute::Rerouter with(p, watch, watch.cpu() + 20.0, steps), without(p, watch, watch.cpu() + 20.0, steps);
-            without.keepOutcomes(false);
+            reroute::Rerouter on(p, watch, watch.cpu() + 20.0, steps), off(p, watch, watch.cpu() + 20.0, steps);
+            configure(off);
+            auto both = [&](auto&& call, const char* what, int s) {
+                const bool a = call(on), b = call(off);
+                EXPECT_EQ(a, b) << "trial " << trial << " " << what << " " << s;
+                found += a;
+                return a;
+            };
             const int cubes = static_cast<int>(p.cell_of.size());
             for (int s = 0; s < cubes; ++s) {
-                const std::size_t k = with.tripsOf(s);
-                EXPECT_EQ(without.tripsOf(s), k);
-                if (k == 0 || without.tripsOf(s) != k) continue;
+                const std::size_t k = on.tripsOf(s);
+                EXPECT_EQ(off.tripsOf(s), k);
+                if (k == 0 || off.tripsOf(s) != k) continue;
                 bool done = false;
                 for (std::size_t span = k; span >= 1 && !done; --span)
-                    for (std::size_t i = 0; i + span <= k && !done; ++i) {
-                        const bool a = with.shortcut(s, i, i + span), b = without.shortcut(s, i, i + span);
-                        EXPECT_EQ(a, b) << "trial " << trial << " cube " << s << " span " << i << "+" << span;
-                        done = a;
-                    }
+                    for (std::size_t i = 0; i + span <= k && !done; ++i)
+                        done = both([&](reroute::Rerouter& r) { return r.shortcut(s, i, i + span); }, "span", s);
                 for (std::size_t span = k; span >= 2 && !done; --span)
-                    for (std::size_t i = 0; i + span <= k && !done; ++i) {
-                        const bool a = with.repark(s, i, i + span, reroute::kWaitCells),
-                                   b = without.repark(s, i, i + span, reroute::kWaitCells);
-                        EXPECT_EQ(a, b) << "trial " << trial << " cube " << s << " wait " << i << "+" << span;
-                        done = a;
-                    }
-                found += done;
+                    for (std::size_t i = 0; i + span <= k && !done; ++i)
+                        done = both([&](reroute::Rerouter& r) { return r.repark(s, i, i + span, reroute::kWaitCells); },
+                                    "wait", s);
             }
-            const std::vector<Step> x = with.steps(), y = without.steps();
+            for (int s = 0; s + 1 < cubes; s += 2)
+                if (p.type_of[s] == p.type_of[s + 1])
+                    both([&](reroute::Rerouter& r) { return r.swap(s, s + 1); }, "swap", s);
+            const std::vector<Step> x = on.steps(), y = off.steps();
             EXPECT_EQ(x.size(), y.size()) << "trial " << trial;
             EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end(),
                                    [](const Step& u, const Step& v) {
                                        return u.slot == v.slot && u.from == v.from && u.to == v.to && u.move == v.move;
                                    }))
                 << "trial " << trial;
-            fast += with.connectivityChecks();
-            slow += without.connectivityChecks();
+            fast += on.connectivityChecks();
+            slow += off.connectivityChecks();
             const int dropped = static_cast<int>(steps.size()) - static_cast<int>(x.size());
             steps = x;
             return dropped;
@@ -1413,6 +1416,24 @@ TEST(RerouteTrips, OutcomesKeptForACubesSpansGiveTheSamePlans)
         n);
     EXPECT_GE(n.cases, 5);
     EXPECT_GE(found, 5);
+    return {fast, slow};
+}
+
+TEST(RerouteTrips, OutcomesKeptForACubesSpansGiveTheSamePlans)
+{
+    // The spans of one cube's journey tried in turn see the other trips with the cube on the same
+    // rest cells: what a trip does there (holds, is re-pathed, or has no way) is kept until the
+    // next commit or the next cube. The same answers and plans, with fewer connectivity checks.
+    const auto [fast, slow] = samePlansWithAndWithout(48, [](reroute::Rerouter& r) { r.keepOutcomes(false); });
+    EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
+}
+
+TEST(RerouteTrips, LeadingPhasesCutAtATripWithNoWayGiveTheSamePlans)
+{
+    // Before the first new trip the cubes taken out stand where they started; a trip with no way
+    // there closes every later point, so the trips after it are not asked. The same answers and
+    // plans, with fewer connectivity checks.
+    const auto [fast, slow] = samePlansWithAndWithout(48, [](reroute::Rerouter& r) { r.cutLeading(false); });
     EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
 }
 

@@ -186,7 +186,7 @@ bool Rerouter::shortest(int from, int to, Cost maxCost, std::vector<Step>& out, 
     return true;
 }
 
-Phase Rerouter::phase(const std::vector<Stand>& stands)
+Phase Rerouter::phase(const std::vector<Stand>& stands, bool leading)
 {
     Phase ph;
     const std::size_t n = others_.size();
@@ -198,6 +198,8 @@ Phase Rerouter::phase(const std::vector<Stand>& stands)
     reset();
     bool exact = true;
     for (std::size_t j = 0; j < hi_; ++j) {
+        // Leading: no point after a trip with no way is open, so the trips after it go unasked.
+        if (leading && cutLeading_ && j > lo_ && ph.cost[j - 1] >= kNone) break;
         const Trip& t = *others_[j];
         const Cost own = othersCost_[j];
         if (j < lo_) {
@@ -445,7 +447,7 @@ bool Rerouter::shortcut(int a, std::size_t i, std::size_t j)
     split(a, i, j, {}, from, to);
     const std::size_t n = others_.size();
     limitRepairs(bound(from, to));
-    const Phase before = phase({{a, from}});
+    const Phase before = phase({{a, from}}, true);
     const Phase after = phase({{a, to}});
     std::vector<Cost> limit(n + 1, -1);
     for (std::size_t t = lo_; t <= hi_; ++t) limit[t] = cost_ - 1 - before.prefix[t] - after.suffix(t);
@@ -524,7 +526,7 @@ bool Rerouter::swap(int a, int b)
     split(a, 0, tripsOf(a), {b}, startA, unused);
     const int startB = base_.cell_of[b];
     limitRepairs(bound(startA, endA) + bound(startB, endB));
-    const Phase none = phase({{a, startA}, {b, startB}});
+    const Phase none = phase({{a, startA}, {b, startB}}, true);
     const Phase both = phase({{a, endA}, {b, endB}});
     Cost bestCost = cost_;
     Choice choice;
@@ -563,7 +565,7 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
     scratch_.grid.clear(to);
     if (waits.empty()) return false;
     limitRepairs(bound(from, to));
-    const Phase before = phase({{a, from}});
+    const Phase before = phase({{a, from}}, true);
     const Phase after = phase({{a, to}});
     Cost bestCost = cost_;
     Choice choice;

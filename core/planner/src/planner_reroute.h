@@ -136,6 +136,8 @@ public:
     // Tests: trips far from the cubes taken out taken as they are (on by default) or replayed move
     // by move, and the connectivity checks so far.
     void skipFarTrips(bool on) { skipFar_ = on; }
+    // Tests: the leading phases cut at their first trip with no way (on by default).
+    void cutLeading(bool on) { cutLeading_ = on; }
     // Tests: the outcomes of trips with one cube taken out kept until the next commit (on by default).
     void keepOutcomes(bool on)
     {
@@ -171,7 +173,10 @@ private:
     // `connected`: the others are known to stay connected without it here.
     bool shortest(int from, int to, Cost maxCost, std::vector<Step>& out, Cost& cost, bool connected = false);
     // The other trips' costs with the cubes of `stands` standing on their cells within the window.
-    Phase phase(const std::vector<Stand>& stands);
+    // `leading`: the costs are used only before the first new trip (the cubes have not left
+    // where they stand), so a trip with no way there closes every later point and the trips
+    // after it are left without a way too (cutLeading(), on by default).
+    Phase phase(const std::vector<Stand>& stands, bool leading = false);
     // The trips from `from` to `to` at every point, the cubes of `stands` (the one travelling at
     // `from` among them) where they stand; limit[t] caps the cost at point t (below 0: skip).
     std::vector<Insertion> insertions(int from, int to, const std::vector<Stand>& stands,
@@ -245,6 +250,7 @@ private:
     std::unordered_map<std::uint64_t, Outcome> memos_;
     int memoCube_ = -1;
     bool memo_ = true;
+    bool cutLeading_ = true;
 };
 
 // Rotations of the end cells of three or four cubes of a type along cycles, tried where no one

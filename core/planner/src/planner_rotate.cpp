@@ -40,7 +40,7 @@ bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& e
             for (std::size_t y = x + 1; y < k; ++y) distinct = distinct && st[x].cell != st[y].cell;
         if (!distinct) continue;
         if (timeUp()) return false;
-        ph[S] = phase(st);
+        ph[S] = phase(st, S == 0);
         ok[S] = 1;
     }
     auto add = [](Cost x, Cost y) { return std::min(kHuge, x + y); };
