@@ -260,7 +260,7 @@ Phase Rerouter::phase(const std::vector<Stand>& stands, bool leading)
                     ph.cost[j] = own;
                     jump(t);
                 } else {
-                    if (o.cost <= cap) {
+                    if (o.cost < kNone && o.cost <= cap) {
                         ph.cost[j] = o.cost;
                         ph.repaired[j] = o.repaired;
                     }
@@ -401,7 +401,6 @@ void Rerouter::commit(std::vector<Trip>& next)
 {
     ++commits_;
     memos_.clear();
-
     // The cells of the trips that go and of those that come (trips as they were are matched by
     // their cube and cells) are what changed near them (changedNear()).
     if (changedAt_.empty()) changedAt_.assign(static_cast<std::size_t>(base_.grid.size()), 0);
