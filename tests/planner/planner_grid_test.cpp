@@ -1231,6 +1231,29 @@ TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShort
     EXPECT_GE(n.shortened, n.cases / 2);
 }
 
+TEST(RerouteTrips, AListWhoseHeadGainedIsBuiltAgainBeforeItsTail)
+{
+    // The pairs whose L1 travel falls come first in the list of swaps; once a swap among them has
+    // made the plan cheaper, the list is built again from the new ends before the pairs whose
+    // travel stays or grows are tried (on JWST those found a third as many shortenings per pair).
+    ShortenCount n;
+    long cuts = 0, tail = 0;
+    shortenRandomTypedPlans(
+        51, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped = rerouteTrips(p, steps, watch.cpu() + 20.0, watch, static_cast<unsigned>(trial), &stats);
+            cuts += stats.head_cuts;
+            tail += stats.tail_after_gain;
+            EXPECT_TRUE(stats.last_round_full) << "trial " << trial;
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GT(cuts, 0) << "no head gained: the test says nothing";
+    EXPECT_EQ(tail, 0);
+}
+
 TEST(RerouteTrips, SwapsThatCannotGainOnTheirMoveBoundsComeLast)
 {
     // A swap whose two new trips cost at least as much at their move bound as the two journeys do
@@ -1337,6 +1360,119 @@ TEST(RerouteTrips, TripsFarFromTheCubesTakenOutAreTakenAsTheyAreToTheSamePlans)
     EXPECT_GE(n.cases, 5);
     EXPECT_GE(found, 5);
     EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
+}
+
+// Random typed plans re-planned by two Rerouters, `off` configured by `configure` to go without a
+// shortcut of the journeys pass's: every span of every cube's journey, its waits on other cells
+// and swaps of pairs tried in turn by both must give the same answers and the same plans. Returns
+// the connectivity checks with and without the shortcut.
+template <class Configure>
+std::pair<std::size_t, std::size_t> samePlansWithAndWithout(unsigned seed, Configure configure)
+{
+    ShortenCount n;
+    std::size_t fast = 0, slow = 0;
+    int found = 0;
+    shortenRandomTypedPlans(
+        seed, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            reroute::Rerouter on(p, watch, watch.cpu() + 20.0, steps), off(p, watch, watch.cpu() + 20.0, steps);
+            configure(off);
+            auto both = [&](auto&& call, const char* what, int s) {
+                const bool a = call(on), b = call(off);
+                EXPECT_EQ(a, b) << "trial " << trial << " " << what << " " << s;
+                found += a;
+                return a;
+            };
+            const int cubes = static_cast<int>(p.cell_of.size());
+            for (int s = 0; s < cubes; ++s) {
+                const std::size_t k = on.tripsOf(s);
+                EXPECT_EQ(off.tripsOf(s), k);
+                if (k == 0 || off.tripsOf(s) != k) continue;
+                bool done = false;
+                for (std::size_t span = k; span >= 1 && !done; --span)
+                    for (std::size_t i = 0; i + span <= k && !done; ++i)
+                        done = both([&](reroute::Rerouter& r) { return r.shortcut(s, i, i + span); }, "span", s);
+                for (std::size_t span = k; span >= 2 && !done; --span)
+                    for (std::size_t i = 0; i + span <= k && !done; ++i)
+                        done = both([&](reroute::Rerouter& r) { return r.repark(s, i, i + span, reroute::kWaitCells); },
+                                    "wait", s);
+            }
+            for (int s = 0; s + 1 < cubes; s += 2)
+                if (p.type_of[s] == p.type_of[s + 1])
+                    both([&](reroute::Rerouter& r) { return r.swap(s, s + 1); }, "swap", s);
+            const std::vector<Step> x = on.steps(), y = off.steps();
+            EXPECT_EQ(x.size(), y.size()) << "trial " << trial;
+            EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end(),
+                                   [](const Step& u, const Step& v) {
+                                       return u.slot == v.slot && u.from == v.from && u.to == v.to && u.move == v.move;
+                                   }))
+                << "trial " << trial;
+            fast += on.connectivityChecks();
+            slow += off.connectivityChecks();
+            const int dropped = static_cast<int>(steps.size()) - static_cast<int>(x.size());
+            steps = x;
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(found, 5);
+    return {fast, slow};
+}
+
+TEST(RerouteTrips, OutcomesKeptForACubesSpansGiveTheSamePlans)
+{
+    // The spans of one cube's journey tried in turn see the other trips with the cube on the same
+    // rest cells: what a trip does there (holds, is re-pathed, or has no way) is kept until the
+    // next commit or the next cube. The same answers and plans, with fewer connectivity checks.
+    const auto [fast, slow] = samePlansWithAndWithout(48, [](reroute::Rerouter& r) { r.keepOutcomes(false); });
+    EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
+}
+
+TEST(RerouteTrips, LeadingPhasesCutAtATripWithNoWayGiveTheSamePlans)
+{
+    // Before the first new trip the cubes taken out stand where they started; a trip with no way
+    // there closes every later point, so the trips after it are not asked. The same answers and
+    // plans, with fewer connectivity checks.
+    const auto [fast, slow] = samePlansWithAndWithout(48, [](reroute::Rerouter& r) { r.cutLeading(false); });
+    EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
+}
+
+TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)
+{
+    // One traversal more where L1 is odd (only a traversal changes its parity) and ties to the cell
+    // farther along: the A* still finds the cheapest trip (the costs of a Dijkstra over the same
+    // moves), and takes fewer cells from its queue than with the move bound alone.
+    std::mt19937 rng(4242);
+    std::size_t sharp = 0, plain = 0;
+    int trips = 0;
+    for (int trial = 0; trial < 6; ++trial) {
+        const Lattice start = test::randomShape(120, rng);
+        Problem p = problemFor(start, test::randomShape(120, rng));
+        TripSearch dijkstra, a, b;
+        b.sharpEstimate(false);
+        for (int k = 0; k < 40; ++k) {
+            const int home = p.cell_of[static_cast<std::size_t>(rng() % p.cell_of.size())];
+            std::vector<int> costs(static_cast<std::size_t>(p.grid.size()), -1);
+            dijkstra.run(p.grid, home, [&](int cell, int cost) {
+                costs[static_cast<std::size_t>(cell)] = cost;
+                return false;
+            });
+            std::vector<int> reached;
+            for (int c = 0; c < p.grid.size(); ++c)
+                if (costs[static_cast<std::size_t>(c)] > 0) reached.push_back(c);
+            if (reached.empty()) continue;
+            const int goal = reached[rng() % reached.size()];
+            ASSERT_TRUE(a.toward(p.grid, home, goal));
+            ASSERT_TRUE(b.toward(p.grid, home, goal));
+            EXPECT_EQ(a.cost(goal), costs[static_cast<std::size_t>(goal)]);
+            EXPECT_EQ(b.cost(goal), costs[static_cast<std::size_t>(goal)]);
+            ++trips;
+        }
+        sharp += a.expanded();
+        plain += b.expanded();
+    }
+    EXPECT_GE(trips, 100);
+    EXPECT_LT(sharp * 10, plain * 9) << sharp << " cells against " << plain;
 }
 
 TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)

@@ -40,7 +40,7 @@ bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& e
             for (std::size_t y = x + 1; y < k; ++y) distinct = distinct && st[x].cell != st[y].cell;
         if (!distinct) continue;
         if (timeUp()) return false;
-        ph[S] = phase(st);
+        ph[S] = phase(st, S == 0);
         ok[S] = 1;
     }
     auto add = [](Cost x, Cost y) { return std::min(kHuge, x + y); };
@@ -105,7 +105,7 @@ bool Rerouter::reassign(const std::vector<int>& cubes, const std::vector<int>& e
         const int h = how[S][t];
         if (h == -1) {
             --t;
-            next.push_back(others_[t]);
+            next.push_back(*others_[t]);
             if (!ph[S].repaired[t].empty()) next.back().steps = ph[S].repaired[t];
         } else {
             const std::size_t m = static_cast<std::size_t>(h);
