@@ -407,6 +407,8 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     settings.depth_weight = 1;
     settings.keep_placed = true;
     settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
+    // The pocket digs, which come first, complete this pair without a loosening.
+    settings.dig_pockets = false;
     ConstructiveStats stats;
     settings.stats = &stats;
     EXPECT_EQ(placedByOneAttempt(start, shape, settings), 300);
@@ -520,6 +522,8 @@ TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
     // Far beyond what it takes (about 3.5 s): the attempt must end stuck, not on its deadline,
     // which would cut it back below its best either way.
     s.deadline_cpu_s = 60;
+    // With the pocket digs the attempt completes.
+    s.dig_pockets = false;
     constructive(p, s, watch, steps, capped);
     ASSERT_LT(watch.cpu(), s.deadline_cpu_s) << "the attempt ran to its deadline";
     const int placed = p.countMatched();
@@ -1408,6 +1412,60 @@ TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
             if (hollow.contains(c.cell)) {
                 EXPECT_NE(l.at(c.cell), nullptr) << "a start cube in a hollow keeps its cell";
             }
+    }
+}
+
+// A solid block of `size` whose target is all of it, less a winding one-cell tunnel of target
+// cells from `mouth` (on its top face) along `walk`; the tunnel's cubes wait in a row on the top
+// face.
+std::pair<Lattice, Lattice> tunnelCase(Vec3i size, Vec3i mouth, const std::vector<Vec3i>& walk)
+{
+    std::set<Vec3i> tunnel{mouth};
+    Vec3i at = mouth;
+    for (const Vec3i& d : walk) tunnel.insert(at = at + d);
+    Lattice start, shape;
+    for (int z = 0; z < size.z; ++z)
+        for (int y = 0; y < size.y; ++y)
+            for (int x = 0; x < size.x; ++x) {
+                const Vec3i c{x, y, z};
+                shape.add({static_cast<int>(shape.size()) + 1, c, {}, 0});
+                if (!tunnel.contains(c)) start.add({static_cast<int>(start.size()) + 1, c, {}, 0});
+            }
+    for (int k = 0; k < static_cast<int>(tunnel.size()); ++k)
+        start.add({static_cast<int>(start.size()) + 1, {k % size.x, k / size.x, size.z}, {}, 0});
+    return {start, shape};
+}
+
+TEST(Constructive, AWindingTunnelIsDugOpenTheWayTakingTheTargetApartReachesIt)
+{
+    // A one-cell tunnel winding down through a solid block, 9 or 13 cells, its cubes outside: in a
+    // one-cell tunnel no cube can move (a move needs an empty cell beside the mover), so it fills
+    // only when cubes round it come out. Random 10,000-cube pairs ended with such tunnels (8-18
+    // cells) that neither the pocket search nor the relay took, and the loosenings of every pocket
+    // at once churned. Before: one attempt placed none of the tunnel's cells in either build order
+    // (digs, trenches and loosenings all ran; the plan was cut back to nothing). Now the tunnel is
+    // dug open by the cells the target's taking apart would take out before it, and rebuilt in the
+    // reverse order: one attempt completes, without a loosening.
+    const Vec3i down{0, 0, -1}, east{1, 0, 0}, west{-1, 0, 0}, north{0, 1, 0};
+    const std::vector<std::vector<Vec3i>> walks = {
+        {down, east, down, north, down, east, down, north},
+        {down, down, east, east, down, north, down, north, east, down, west, west},
+    };
+    for (std::size_t w = 0; w < walks.size(); ++w) {
+        const auto [start, shape] = tunnelCase({10, 10, 8}, {3, 3, 7}, walks[w]);
+        for (int order : {0, 7}) {
+            ConstructiveSettings s;
+            s.order = order;
+            s.depth_weight = 1;
+            s.keep_placed = order == 7;
+            s.deadline_cpu_s = 30; // a few seconds; only a stuck attempt would get near this
+            ConstructiveStats stats;
+            s.stats = &stats;
+            EXPECT_EQ(placedByOneAttempt(start, shape, s), static_cast<int>(start.size()))
+                << "walk " << w << ", order " << order;
+            EXPECT_GT(stats.pocket_digs, 0) << "walk " << w << ", order " << order;
+            EXPECT_EQ(stats.loosenings, 0) << "walk " << w << ", order " << order;
+        }
     }
 }
 

@@ -417,7 +417,7 @@ bool Constructive::run()
 {
     const int n = static_cast<int>(p_.cell_of.size());
     std::vector<Step> best;
-    int perturbations = 0, searches = 0, loosenings = 0, trenches = 0, pockets = 0;
+    int perturbations = 0, searches = 0, loosenings = 0, trenches = 0, pockets = 0, pocketDigs = 0;
     // Excavating, parking and shaking do not fill cells, and may undo each other: give up after
     // this many rounds without progress. Progress is a new best since the last destroy and repair,
     // not since the start: a loosening takes out tens or hundreds of cubes, and the rebuild after
@@ -434,12 +434,13 @@ bool Constructive::run()
         progress = p_.countMatched();
         stalled = 0;
     };
-    // Destroy and repair, cheapest first, when the attempt stalls or is stuck: dig out the cubes
-    // still to place that cannot move, a trench, a wider loosening.
+    // Destroy and repair, cheapest first, when the attempt stalls or is stuck: dig one pocket (or
+    // one cube still to place that cannot move) open the way taking the target apart reaches it,
+    // dig out the cubes still to place that cannot move, a trench, a wider loosening.
     auto destroyAndRepair = [&] {
         if (!s_.destroy_and_repair) return false;
-        if (loosen(1, Holes::AnyTrapped) || (trenches < kTrenches && trench(trenches++)) ||
-            (loosenings < kLoosenings && loosen(++loosenings))) {
+        if ((s_.dig_pockets && pocketDigs < kPocketDigs && digPocket(pocketDigs++)) || loosen(1, Holes::AnyTrapped) ||
+            (trenches < kTrenches && trench(trenches++)) || (loosenings < kLoosenings && loosen(++loosenings))) {
             repaired();
             return true;
         }

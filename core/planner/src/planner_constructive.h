@@ -69,8 +69,18 @@ private:
     template <class NearHole>
     int evacuate(const std::vector<Vec3i>& cells, const std::vector<char>& outside, NearHole&& nearHole);
     bool trench(int which);
+    // The unfilled cells (or held by a cube of another type) in pockets: cells within one of
+    // each other (Chebyshev), flat cells (planner_pocket.cpp).
+    std::vector<std::vector<int>> pocketGroups() const;
+    // A hash of what stands round the cells (the 5 x 5 x 5 block round each).
+    std::uint64_t surroundings(const std::vector<int>& cells) const;
     // The bounded search round the `which`-th pocket (planner_pocket.cpp).
     bool pocket(int which);
+    // The `which`-th pocket dug open the way taking the target apart would reach it
+    // (planner_repair.cpp).
+    bool digPocket(int which);
+    std::unordered_set<std::uint64_t> dugPockets_; // the surroundings of pockets dug open
+    static constexpr int kPocketDigs = 64;
     static constexpr int kPockets = 16;
     static constexpr std::size_t kEndGameCells = 4;
     std::unordered_set<std::uint64_t> failedPockets_; // the surroundings of pockets the search failed on

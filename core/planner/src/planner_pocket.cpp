@@ -35,53 +35,72 @@ int cavityCount(const Problem& p)
 
 } // namespace
 
-bool Constructive::pocket(int which)
+std::vector<std::vector<int>> Constructive::pocketGroups() const
 {
-    Grid& g = p_.grid;
     // The unfilled cells, grouped into pockets (cells within one of each other, Chebyshev).
+    const Grid& g = p_.grid;
     std::vector<int> holes;
     for (int c = 0; c < g.size(); ++c)
         if (p_.want[c] >= 0 && (!g.occupied(c) || !p_.matched(g.at(c)))) holes.push_back(c);
-    if (holes.empty()) return false;
     std::vector<int> group(holes.size(), -1);
-    int groups = 0;
+    std::vector<std::vector<int>> groups;
     for (std::size_t h = 0; h < holes.size(); ++h) {
         if (group[h] >= 0) continue;
         std::vector<std::size_t> queue{h};
-        group[h] = groups;
+        group[h] = static_cast<int>(groups.size());
         for (std::size_t k = 0; k < queue.size(); ++k)
             for (std::size_t o = 0; o < holes.size(); ++o)
                 if (group[o] < 0 && chebyshev(g.cell(holes[queue[k]]), g.cell(holes[o])) <= 1) {
-                    group[o] = groups;
+                    group[o] = group[h];
                     queue.push_back(o);
                 }
-        ++groups;
+        groups.emplace_back();
+        for (std::size_t k : queue) groups.back().push_back(holes[k]);
     }
+    return groups;
+}
+
+std::uint64_t Constructive::surroundings(const std::vector<int>& cells) const
+{
+    // What stands in the 5 x 5 x 5 block round each cell: empty, in place or not.
+    const Grid& g = p_.grid;
+    std::uint64_t signature = 0;
+    for (int cell : cells) {
+        const Vec3i v = g.cell(cell);
+        for (int dz = -2; dz <= 2; ++dz)
+            for (int dy = -2; dy <= 2; ++dy)
+                for (int dx = -2; dx <= 2; ++dx) {
+                    const Vec3i q = v + Vec3i{dx, dy, dz};
+                    if (!g.contains(q)) continue;
+                    const int c = g.index(q);
+                    const std::uint64_t state = !g.occupied(c) ? 0u : p_.matched(g.at(c)) ? 1u : 2u;
+                    signature += mix(static_cast<std::uint64_t>(c) * 4 + state);
+                }
+    }
+    return signature;
+}
+
+bool Constructive::pocket(int which)
+{
+    Grid& g = p_.grid;
+    const std::vector<std::vector<int>> groups = pocketGroups();
+    if (groups.empty()) return false;
+    std::size_t holes = 0;
+    for (const auto& group : groups) holes += group.size();
     constexpr std::size_t kMaxCells = 12;
     // The pockets in turn from `which`, skipping those whose surroundings are as they were when the
     // search last failed there (it would fail again).
     std::vector<Vec3i> pocketCells;
     std::vector<char> needType(maxType_ + 1, 0);
     std::uint64_t signature = 0;
-    for (int t = 0; t < groups && pocketCells.empty(); ++t) {
-        const int pick = (which + t) % groups;
-        signature = 0;
-        for (std::size_t h = 0; h < holes.size(); ++h) {
-            if (group[h] != pick) continue;
-            const Vec3i v = g.cell(holes[h]);
-            pocketCells.push_back(v);
-            for (int dz = -2; dz <= 2; ++dz)
-                for (int dy = -2; dy <= 2; ++dy)
-                    for (int dx = -2; dx <= 2; ++dx) {
-                        const Vec3i q = v + Vec3i{dx, dy, dz};
-                        if (!g.contains(q)) continue;
-                        const int c = g.index(q);
-                        const std::uint64_t state = !g.occupied(c) ? 0u : p_.matched(g.at(c)) ? 1u : 2u;
-                        signature += mix(static_cast<std::uint64_t>(c) * 4 + state);
-                    }
-        }
+    const int count = static_cast<int>(groups.size());
+    for (int t = 0; t < count && pocketCells.empty(); ++t) {
+        const std::vector<int>& group = groups[static_cast<std::size_t>((which + t) % count)];
         // The search is for the small pockets left at the end; a large one is the build's business.
-        if (pocketCells.size() > kMaxCells || failedPockets_.count(signature)) pocketCells.clear();
+        if (group.size() > kMaxCells) continue;
+        signature = surroundings(group);
+        if (failedPockets_.count(signature)) continue;
+        for (int c : group) pocketCells.push_back(g.cell(c));
     }
     if (pocketCells.empty()) return false;
     for (const Vec3i& v : pocketCells) needType[p_.want[g.index(v)]] = 1;
@@ -204,7 +223,7 @@ bool Constructive::pocket(int which)
     // on. (With 2 s whatever was left, a typed 30-cube pair at a 1 s budget stopped at 28 of 30.)
     if (timeUp()) return false;
     const double left = s_.deadline_cpu_s > 0 ? s_.deadline_cpu_s - watch_.cpu() : 1e9;
-    const bool endGame = holes.size() <= kEndGameCells && left / 8 > 0.5;
+    const bool endGame = holes <= kEndGameCells && left / 8 > 0.5;
     const std::size_t maxNodes = endGame ? 250'000 : 50'000;
     const int maxDepth = endGame ? 30 : 20;
     const double seconds = endGame ? std::min(2.0, left / 8) : 0.5;

@@ -86,6 +86,7 @@ private:
 struct ConstructiveStats {
     int loosenings = 0;  // loosen() of the unfilled cells that took cubes out
     int fresh_peels = 0; // build orders peeled afresh after cubes were taken out
+    int pocket_digs = 0; // digPocket() that took cubes out
 };
 
 struct ConstructiveSettings {
@@ -109,6 +110,10 @@ struct ConstructiveSettings {
     // the attempts before it completed SpOC-3 JWST by a longer way (first plan 9,390 against the
     // clearing's 6,970; 5,956 commands after shortening against 4,257 without them).
     bool dig_deep = true;
+    // A pocket that stalls the attempt is dug open the way taking the target apart reaches it
+    // (Constructive::digPocket(), before the other destroy and repair; also a cube still to place
+    // that cannot move, with dig_deep). Off in tests of what comes after it.
+    bool dig_pockets = true;
     // How much (per mille) a minimum-cost assignment steers the fill: of the cubes the fill's
     // search reached (rows) to the unfilled cells of their type (columns), costs L1 times a
     // traversal's. The fill keeps its cell and takes the cube whose way there less this share of

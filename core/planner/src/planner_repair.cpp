@@ -2,6 +2,8 @@
 // let a cube in place move into a pocket, and destroy and repair (trenches, loosening).
 #include "planner_constructive.h"
 
+#include "evmc/core/articulation_points.h"
+
 #include <algorithm>
 
 namespace evmc::core::planner_detail {
@@ -264,6 +266,183 @@ bool Constructive::loosen(int radius, Holes which)
     }
     if (moved > 0 && which == Holes::Unfilled && s_.stats) ++s_.stats->loosenings;
     return moved > 0;
+}
+
+bool Constructive::digPocket(int which)
+{
+    // A pocket that no cube can reach and no repair so far has filled (at 10,000 cubes: winding
+    // one-cell tunnels and staircases, 8-18 cells long, through solid parts; in a one-cell tunnel
+    // no cube can move at all, a move needing an empty cell beside the mover): dig out what the
+    // target's own taking apart would take out before it reached the pocket. With the pocket's
+    // cells filled, the cells that can leave (a legal move, the rest joined) go one at a time:
+    // the pocket's own first, else the cell in place nearest to what is left of the pocket. The
+    // cubes in place that go before the pocket's last cell are taken out, in that order (from the
+    // outside in), and the pocket and those cells are built first, in the reverse order. Where a
+    // loosening takes out every cube round every pocket (700-1,700 at 10,000 cubes), this takes
+    // out one pocket's way in.
+    Grid& g = p_.grid;
+    std::vector<std::vector<int>> groups = pocketGroups();
+    // With the deep digs, a cube still to place that cannot move is dug out the same way, its cell
+    // standing for the pocket, and leaves at once (at 10,000 cubes the last cube off the target
+    // stood walled in on all six sides).
+    const int n = static_cast<int>(p_.cell_of.size());
+    for (int s = 0; s < n && s_.dig_deep; ++s) {
+        if (p_.matched(s)) continue;
+        bool moves = false;
+        for (int m = 0; m < 6 && !moves; ++m) moves = g.legal(p_.cell_of[s], m) >= 0;
+        if (!moves) groups.push_back({p_.cell_of[s]});
+    }
+    const int count = static_cast<int>(groups.size());
+    const std::vector<int>* pick = nullptr;
+    for (int t = 0; t < count && !pick; ++t) {
+        const std::vector<int>& group = groups[static_cast<std::size_t>((which + t) % count)];
+        if (dugPockets_.insert(surroundings(group)).second) pick = &group;
+    }
+    if (!pick) return false;
+    const std::vector<int>& pocket = *pick;
+    // The cells in place within reach of the pocket may be taken out.
+    constexpr int kReach = 6;
+    constexpr std::size_t kMostOut = 400;
+    ++epoch_;
+    std::vector<int> region;
+    for (int c : pocket) {
+        const Vec3i v = g.cell(c);
+        for (int dz = -kReach; dz <= kReach; ++dz)
+            for (int dy = -kReach; dy <= kReach; ++dy)
+                for (int dx = -kReach; dx <= kReach; ++dx) {
+                    const Vec3i q = v + Vec3i{dx, dy, dz};
+                    if (!g.contains(q)) continue;
+                    const int cell = g.index(q);
+                    if (stamp_[cell] == epoch_ || !g.occupied(cell) || !p_.matched(g.at(cell))) continue;
+                    stamp_[cell] = epoch_;
+                    region.push_back(cell);
+                }
+    }
+    // The grid as it would be with the pocket filled (its cells get slots after the cubes'), in
+    // which the rebuild must find a way in for every cell, and the grid as it is, in which the cubes
+    // must find a way out: a cell leaves where it can in both.
+    Grid v = g, r = g;
+    std::vector<int> cellOf = p_.cell_of;
+    for (int c : pocket) {
+        if (v.occupied(c)) continue; // a cube of another type stands there: it counts as filled
+        v.set(c, static_cast<int>(cellOf.size()));
+        cellOf.push_back(c);
+    }
+    const int nodes = static_cast<int>(cellOf.size());
+    std::vector<char> gone(static_cast<std::size_t>(nodes), 0), artV, artR;
+    auto joined = [&](const Grid& w, int cell, std::vector<char>& art, int slots) {
+        bool block[27];
+        const Vec3i at = w.cell(cell);
+        int i = 0;
+        for (int dz = -1; dz <= 1; ++dz)
+            for (int dy = -1; dy <= 1; ++dy)
+                for (int dx = -1; dx <= 1; ++dx) {
+                    const int q = w.index(at + Vec3i{dx, dy, dz});
+                    block[i++] = q != cell && w.occupied(q);
+                }
+        if (reconnectsLocally(block)) return true;
+        if (art.empty()) {
+            const auto& face = w.faceOffsets();
+            core::articulationPoints(
+                slots, [&](int u, int f) { return gone[u] ? -1 : w.at(cellOf[u] + face[f]); }, art);
+        }
+        return !art[w.at(cell)];
+    };
+    auto free = [](const Grid& w, int cell) {
+        for (int m = 0; m < 6; ++m)
+            if (w.legal(cell, m) >= 0) return true;
+        return false;
+    };
+    auto canLeave = [&](int cell) {
+        if (!free(v, cell) || !joined(v, cell, artV, nodes)) return false;
+        if (!r.occupied(cell)) return true; // a cell of the pocket
+        return free(r, cell) && joined(r, cell, artR, n);
+    };
+    std::vector<int> left = pocket, seq;
+    std::vector<std::pair<std::pair<int, int>, int>> order; // (distance to the pocket, depth), cell
+    while (!left.empty()) {
+        if (seq.size() >= kMostOut + pocket.size() || timeUp()) return false;
+        artV.clear();
+        artR.clear();
+        int next = -1;
+        for (int c : left)
+            if (canLeave(c)) {
+                next = c;
+                break;
+            }
+        if (next < 0) {
+            order.clear();
+            for (int c : region) {
+                if (!v.occupied(c)) continue;
+                int d = 1 << 20;
+                for (int h : left) {
+                    const Vec3i e = g.cell(c) - g.cell(h);
+                    d = std::min(d, std::max({std::abs(e.x), std::abs(e.y), std::abs(e.z)}));
+                }
+                order.push_back({{d, p_.depth[c]}, c});
+            }
+            std::sort(order.begin(), order.end());
+            for (const auto& [key, c] : order)
+                if (canLeave(c)) {
+                    next = c;
+                    break;
+                }
+        }
+        if (next < 0) return false;
+        gone[v.at(next)] = 1;
+        v.clear(next);
+        r.clear(next);
+        seq.push_back(next);
+        std::erase(left, next);
+    }
+    // Take the cubes out, from the outside in, to cells off the target clear of the dug cells.
+    std::vector<char> dug(g.size(), 0);
+    constexpr int kClear = 2;
+    for (int c : seq)
+        for (int dz = -kClear; dz <= kClear; ++dz)
+            for (int dy = -kClear; dy <= kClear; ++dy)
+                for (int dx = -kClear; dx <= kClear; ++dx) {
+                    const Vec3i q = g.cell(c) + Vec3i{dx, dy, dz};
+                    if (g.contains(q)) dug[g.index(q)] = 1;
+                }
+    int moved = 0;
+    std::vector<Step> path;
+    for (bool any = true; any && !timeUp();) {
+        any = false;
+        const std::vector<char> artNow = articulationPoints(g, p_.cell_of);
+        seal_ = sealingCells(g, p_.want);
+        for (int c : seq) {
+            const int slot = g.at(c);
+            if (slot < 0 || slot >= n || !p_.matched(slot) || artNow[slot]) continue;
+            auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !dug[cell]; };
+            if (!forwardPath(slot, goal, path) || !commit(path)) continue;
+            ++moved;
+            any = true;
+            break;
+        }
+    }
+    // A dug-out cube still to place leaves at once (left where it stood, the rebuild walls it in
+    // again): into an unfilled cell of its type, or off the target clear of the dug cells.
+    if (const int slot = g.at(pocket.front()); slot >= 0 && !p_.matched(slot) && !timeUp()) {
+        seal_ = sealingCells(g, p_.want);
+        const std::vector<char> outside = outsideCells(g);
+        auto goal = [&](int cell) {
+            if (seal_[cell]) return false;
+            if (p_.want[cell] == p_.type_of[slot]) return keepsNeighboursEnterable(cell);
+            return p_.want[cell] < 0 && outside[cell] && !dug[cell];
+        };
+        if (!articulationPoints(g, p_.cell_of)[slot] && forwardPath(slot, goal, path) && !path.empty() && commit(path))
+            ++moved;
+    }
+    if (moved == 0) return false;
+    // Built first, the last cell taken apart first, each a few moves' cost before the next (one
+    // apart, the fill took a cell later in the order whose way was a move shorter, and walled in
+    // the pocket again).
+    constexpr int kSpacing = 16;
+    for (std::size_t k = 0; k < seq.size(); ++k) rank_[seq[k]] = maxRank_ + kSpacing * (1 + static_cast<int>(k));
+    maxRank_ += kSpacing * static_cast<int>(seq.size());
+    if (s_.stats) ++s_.stats->pocket_digs;
+    return true;
 }
 
 template <class NearHole>
