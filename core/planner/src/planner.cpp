@@ -170,6 +170,9 @@ constexpr double kSmallBuildShare = 0.05;
 // before the windows of the best plan are re-planned.
 constexpr double kRestartShare = 0.5;
 
+// Above this many cubes the constructive attempts dig pockets open (ConstructiveSettings::dig_pockets).
+constexpr int kDigPocketsMinCubes = 5'000;
+
 struct Solver {
     static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
 
@@ -243,6 +246,10 @@ struct Solver {
             // like the attempts after them, do dig deep (1000003 and 1000009 still complete).
             s.dig_deep = digDeep && (!shallowFirst || level > 0 || a >= 2);
             s.assign_permille = assignPermille;
+            // The pocket digs only in very large cases, where cavities are not dug open at once
+            // and a loosening takes out 700-1,700 cubes: random 500-cube pairs at 60 s took 18 %
+            // more maneuvers in all with them (16,918 against 14,388; 500004 3,978 against 1,981).
+            s.dig_pockets = total > kDigPocketsMinCubes;
             if (back && !backward) backward = reversed(base);
             Problem p = back ? *backward : base;
             Attempt at;
