@@ -407,8 +407,6 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     settings.depth_weight = 1;
     settings.keep_placed = true;
     settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
-    // The pocket digs, which come first, complete this pair without a loosening.
-    settings.dig_pockets = false;
     ConstructiveStats stats;
     settings.stats = &stats;
     EXPECT_EQ(placedByOneAttempt(start, shape, settings), 300);
@@ -522,8 +520,6 @@ TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
     // Far beyond what it takes (about 3.5 s): the attempt must end stuck, not on its deadline,
     // which would cut it back below its best either way.
     s.deadline_cpu_s = 60;
-    // With the pocket digs the attempt completes.
-    s.dig_pockets = false;
     constructive(p, s, watch, steps, capped);
     ASSERT_LT(watch.cpu(), s.deadline_cpu_s) << "the attempt ran to its deadline";
     const int placed = p.countMatched();
@@ -1448,7 +1444,7 @@ TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)
     // moves), and takes fewer cells from its queue than with the move bound alone.
     std::mt19937 rng(4242);
     std::size_t sharp = 0, plain = 0;
-    int trips = 0;
+    int trips = 0, goals = 0;
     for (int trial = 0; trial < 6; ++trial) {
         const Lattice start = test::randomShape(120, rng);
         Problem p = problemFor(start, test::randomShape(120, rng));
@@ -1465,6 +1461,16 @@ TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)
             for (int c = 0; c < p.grid.size(); ++c)
                 if (costs[static_cast<std::size_t>(c)] > 0) reached.push_back(c);
             if (reached.empty()) continue;
+            // For the first homes, every cell reached, not one of them: the cheapest cost to each
+            // (a traversal added where L1 is even finds some trips one traversal too dear).
+            if (k < 8) {
+                TripSearch every;
+                for (int goal : reached) {
+                    ASSERT_TRUE(every.toward(p.grid, home, goal));
+                    ASSERT_EQ(every.cost(goal), costs[static_cast<std::size_t>(goal)]) << "trial " << trial;
+                    ++goals;
+                }
+            }
             const int goal = reached[rng() % reached.size()];
             ASSERT_TRUE(a.toward(p.grid, home, goal));
             ASSERT_TRUE(b.toward(p.grid, home, goal));
@@ -1476,6 +1482,7 @@ TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)
         plain += b.expanded();
     }
     EXPECT_GE(trips, 100);
+    EXPECT_GE(goals, 1000);
     EXPECT_LT(sharp * 10, plain * 9) << sharp << " cells against " << plain;
 }
 
@@ -1595,6 +1602,7 @@ TEST(Constructive, AWindingTunnelIsDugOpenTheWayTakingTheTargetApartReachesIt)
             s.depth_weight = 1;
             s.keep_placed = order == 7;
             s.deadline_cpu_s = 30; // a few seconds; only a stuck attempt would get near this
+            s.dig_pockets = true;  // as plan() sets it above 5,000 cubes
             ConstructiveStats stats;
             s.stats = &stats;
             EXPECT_EQ(placedByOneAttempt(start, shape, s), static_cast<int>(start.size()))

@@ -112,9 +112,8 @@ struct ConstructiveSettings {
     bool dig_deep = true;
     // A pocket that stalls the attempt is dug open the way taking the target apart reaches it
     // (Constructive::digPocket(), before the other destroy and repair; also a cube still to place
-    // that cannot move, with dig_deep). plan() sets it above 5,000 cubes only; off in tests of
-    // what comes after it.
-    bool dig_pockets = true;
+    // that cannot move, with dig_deep). Off unless set: plan() sets it above 5,000 cubes only.
+    bool dig_pockets = false;
     // How much (per mille) a minimum-cost assignment steers the fill: of the cubes the fill's
     // search reached (rows) to the unfilled cells of their type (columns), costs L1 times a
     // traversal's. The fill keeps its cell and takes the cube whose way there less this share of

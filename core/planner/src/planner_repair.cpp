@@ -294,9 +294,13 @@ bool Constructive::digPocket(int which)
     }
     const int count = static_cast<int>(groups.size());
     const std::vector<int>* pick = nullptr;
+    // Pockets of at most this many cells (the tunnels it is for had 8-18): a larger unfilled region
+    // would take the dig's whole budget (its region and its passes grow with the pocket) and push
+    // the build order's ranks far up.
+    constexpr std::size_t kMostPocketCells = 64;
     for (int t = 0; t < count && !pick; ++t) {
         const std::vector<int>& group = groups[static_cast<std::size_t>((which + t) % count)];
-        if (dugPockets_.insert(surroundings(group)).second) pick = &group;
+        if (group.size() <= kMostPocketCells && dugPockets_.insert(surroundings(group)).second) pick = &group;
     }
     if (!pick) return false;
     const std::vector<int>& pocket = *pick;
@@ -412,6 +416,7 @@ bool Constructive::digPocket(int which)
         const std::vector<char> artNow = articulationPoints(g, p_.cell_of);
         seal_ = sealingCells(g, p_.want);
         for (int c : seq) {
+            if (timeUp()) break;
             const int slot = g.at(c);
             if (slot < 0 || slot >= n || !p_.matched(slot) || artNow[slot]) continue;
             auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !dug[cell]; };

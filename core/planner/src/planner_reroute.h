@@ -103,7 +103,6 @@ public:
     bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
     std::vector<Step> steps() const;
     std::size_t trips() const { return plan_.size(); }
-    Cost cost() const { return cost_; }
 
     std::size_t tripsOf(int a) const;
     // Each cube's trips' cost, summed (0: it does not move).
