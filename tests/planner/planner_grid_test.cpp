@@ -1312,6 +1312,17 @@ TEST(RerouteTrips, ReRoutedTripsSearchOnlyAsFarAsThePlanCanGain)
     EXPECT_LT(capped * 10, uncapped * 9) << capped << " cells searched against " << uncapped;
 }
 
+// The same plan, step for step (cube, cells and move).
+void expectSameSteps(const std::vector<Step>& x, const std::vector<Step>& y, int trial)
+{
+    EXPECT_EQ(x.size(), y.size()) << "trial " << trial;
+    EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end(),
+                           [](const Step& u, const Step& v) {
+                               return u.slot == v.slot && u.from == v.from && u.to == v.to && u.move == v.move;
+                           }))
+        << "trial " << trial;
+}
+
 TEST(RerouteTrips, TripsFarFromTheCubesTakenOutAreTakenAsTheyAreToTheSamePlans)
 {
     // A trip of the others whose moves start farther than two cells (where the move rules look)
@@ -1344,12 +1355,7 @@ TEST(RerouteTrips, TripsFarFromTheCubesTakenOutAreTakenAsTheyAreToTheSamePlans)
                 found += a;
             }
             const std::vector<Step> x = with.steps(), y = without.steps();
-            EXPECT_EQ(x.size(), y.size()) << "trial " << trial;
-            EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end(),
-                                   [](const Step& u, const Step& v) {
-                                       return u.slot == v.slot && u.from == v.from && u.to == v.to && u.move == v.move;
-                                   }))
-                << "trial " << trial;
+            expectSameSteps(x, y, trial);
             fast += with.connectivityChecks();
             slow += without.connectivityChecks();
             const int dropped = static_cast<int>(steps.size()) - static_cast<int>(x.size());
@@ -1401,12 +1407,7 @@ std::pair<std::size_t, std::size_t> samePlansWithAndWithout(unsigned seed, Confi
                 if (p.type_of[s] == p.type_of[s + 1])
                     both([&](reroute::Rerouter& r) { return r.swap(s, s + 1); }, "swap", s);
             const std::vector<Step> x = on.steps(), y = off.steps();
-            EXPECT_EQ(x.size(), y.size()) << "trial " << trial;
-            EXPECT_TRUE(std::equal(x.begin(), x.end(), y.begin(), y.end(),
-                                   [](const Step& u, const Step& v) {
-                                       return u.slot == v.slot && u.from == v.from && u.to == v.to && u.move == v.move;
-                                   }))
-                << "trial " << trial;
+            expectSameSteps(x, y, trial);
             fast += on.connectivityChecks();
             slow += off.connectivityChecks();
             const int dropped = static_cast<int>(steps.size()) - static_cast<int>(x.size());
