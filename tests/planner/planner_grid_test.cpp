@@ -236,6 +236,32 @@ Problem problemFor(const Lattice& start, const Lattice& shape)
     return p;
 }
 
+// The end game's bounded search (searchOneMore()) moves only the cubes off the target and those
+// near the unfilled cells, and its nodes keep only their cells: at 10,000 cubes a node of every
+// cube's cell took 40 kB, its 5,000 nodes 200 MB, the planner's peak memory.
+TEST(Search, OneMoreKeepsOnlyTheCellsOfTheCubesThatMayMove)
+{
+    Lattice start, shape;
+    int id = 1;
+    for (int y = 0; y < 30; ++y)
+        for (int x = 0; x < 30; ++x) {
+            start.add({id, {x, y, 0}, {}, 0});
+            shape.add({id++, {x, y, 0}, {}, 0});
+        }
+    start.add({id, {0, 15, 1}, {}, 0});
+    shape.add({id, {3, 15, 1}, {}, 0});
+    Problem p = problemFor(start, shape);
+    PlanOptions o;
+    Watch watch(o, static_cast<int>(p.cell_of.size()));
+    std::vector<Step> out;
+    searchNodeCells = 0;
+    ASSERT_TRUE(searchOneMore(p, out, 8, 5'000, watch));
+    EXPECT_EQ(p.countMatched(), static_cast<int>(p.cell_of.size()));
+    // The cube on top and the slab's cubes within two cells of its target cell (5 x 5 of them).
+    EXPECT_GT(searchNodeCells, 1u);
+    EXPECT_LE(searchNodeCells, 26u);
+}
+
 // The peel order by its definition, recomputed from scratch at every step: of the cells that are
 // no articulation point of what is left, the first that can move, is not in place (keep_placed),
 // lies farthest from the cubes' centre (plus the random ties), lowest cell first.

@@ -194,7 +194,10 @@ TEST(Planner, AnIllegalPlanIsCutOffAtTheRefusedStepByTheReplayGuard)
     std::size_t at = 0;
     std::string refusal;
     Lattice before;
+    // Handed every plan core replays at the end (a shortened plan core refused is followed by
+    // the plan as built): a refused maneuver goes into each.
     planner_detail::beforeCoreReplay = [&](std::vector<ManeuverRequest>& steps) {
+        refusal.clear();
         original = steps;
         at = steps.size() / 2;
         before = a;

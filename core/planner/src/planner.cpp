@@ -15,7 +15,9 @@ namespace evmc::core {
 
 namespace planner_detail {
 std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
-}
+std::function<void(ReplayReserve&)> onReplayReserve;
+long coreReplays = 0;
+} // namespace planner_detail
 
 using namespace planner_detail;
 
@@ -84,6 +86,7 @@ Vec3i bestTranslation(const Lattice& start, const std::vector<TargetCell>& targe
 // core refuses (which would be a planner bug, reported as Stuck).
 bool checkWithCore(PlanResult& r, const Lattice& start)
 {
+    ++coreReplays;
     r.final = start;
     r.pivots = r.traversals = 0;
     for (std::size_t k = 0; k < r.steps.size(); ++k) {
@@ -98,6 +101,42 @@ bool checkWithCore(PlanResult& r, const Lattice& start)
     }
     return true;
 }
+
+// Core's replays of whole plans as measured: processor seconds over maneuvers. Core checks every
+// maneuver against the whole configuration (whether the cubes stay joined without the mover, by a
+// pass over every cube unless a detour round the cell shows it at once), so the cost per maneuver
+// differs from plan to plan (at 10,000 cubes 86 us on the first phase of clearing the target, 184
+// us on its build), and is measured on the plans of the run.
+struct CoreReplayTime {
+    double seconds = 0;
+    std::size_t maneuvers = 0;
+    double perManeuver() const { return maneuvers ? seconds / static_cast<double>(maneuvers) : 0; }
+};
+
+// Processor seconds per maneuver of core's replay of `steps` from `start`, timed on the plan's first
+// twentieth (at least 200 maneuvers): core checks every maneuver against the whole configuration
+// (whether the cubes stay joined without the mover: about 45 us at 10,000 cubes, 4.5 us at 1,000),
+// so the cost per maneuver is about the same along a plan, and a replay's time is its length times
+// this.
+double coreReplayCost(const Lattice& start, const std::vector<ManeuverRequest>& steps)
+{
+    const std::size_t n = std::min(steps.size(), std::max<std::size_t>(200, steps.size() / 20));
+    if (n == 0) return 0;
+    const std::clock_t began = std::clock();
+    Lattice l = start;
+    std::size_t k = 0;
+    for (; k < n; ++k) {
+        const Resolution res = resolve(l, steps[k]);
+        if (!res.ok()) break;
+        apply(l, *res.maneuver);
+    }
+    return static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC /
+           static_cast<double>(std::max<std::size_t>(k, 1));
+}
+
+// What a replay by core is reserved: its measured cost times this (the sample is short, and what
+// else runs on the machine changes the caches).
+constexpr double kReplayMargin = 1.5;
 
 } // namespace
 
@@ -202,7 +241,12 @@ struct Solver {
         at.matched = check.countMatched();
     }
 
-    Attempt solve(const Problem& base, int level, double until_cpu = -1)
+    // Core's replay of the plan after the deadline, per maneuver, with its margin (0: not
+    // reserved): the attempts stop earlier by what replaying the plan so far takes.
+    double replayCost = 0;
+
+    // `prefix`: the maneuvers of the plan before `base`'s (a continuation's or a bridge's).
+    Attempt solve(const Problem& base, int level, double until_cpu = -1, std::size_t prefix = 0)
     {
         const int total = static_cast<int>(base.cell_of.size());
         if (until_cpu < 0) until_cpu = options.time_s;
@@ -217,7 +261,9 @@ struct Solver {
             // No attempt starts after the deadline: setting one up (its build order, its arrays)
             // takes about a second at 10,000 cubes, and one that starts late stops at once. The
             // very first still runs, so a plan always has a state to report.
-            if ((a > 0 || level > 0) && watch.cpu() >= until_cpu) break;
+            if ((a > 0 || level > 0) &&
+                watch.cpu() + replayCost * static_cast<double>(prefix + best.steps.size()) >= until_cpu)
+                break;
             const bool back = a % 2 == 1;
             const int k = a / 2;
             ConstructiveSettings s;
@@ -238,6 +284,8 @@ struct Solver {
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
             s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
+            s.replay_s_per_step = replayCost;
+            s.plan_prefix = prefix;
             s.destroy_and_repair = repairs;
             // The first forward and backward attempts of a plan run without the deep digs: they
             // complete by shorter ways where they complete at all (random 500-cube pairs 500001-
@@ -266,7 +314,8 @@ struct Solver {
                 // from where that ends); the constructive method meets other trouble from there.
                 bestContinued = at.matched;
                 const double left = until_cpu - watch.cpu();
-                const Attempt more = solve(p, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)));
+                const Attempt more = solve(p, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)),
+                                           prefix + at.steps.size());
                 if (more.matched > at.matched) {
                     at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
                     at.matched = more.matched;
@@ -291,7 +340,8 @@ struct Solver {
                 mid.computeDepth(midCells);
                 const double left = until_cpu - watch.cpu();
                 const Attempt bridge =
-                    solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)));
+                    solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)),
+                          prefix + at.steps.size());
                 if (bridge.matched == total) {
                     Problem end = base;
                     for (const Step& st : bridge.steps) end.move(st);
@@ -328,12 +378,14 @@ namespace {
 
 // How one call of planOnce builds: the plan as asked for, or one phase of clearing the target first.
 struct OnceSettings {
-    bool may_clear = true;    // the target may be cleared first, and the plan is shortened after
-    bool random_ties = false; // every attempt breaks ties at random (restarts), not only the later ones
-    bool repairs = true;      // ConstructiveSettings::destroy_and_repair
-    bool dig_deep = true;     // ConstructiveSettings::dig_deep (off on the way that clears the
-                              // target first, and wherever planOnce itself may clear)
-    int assign_permille = 0;  // ConstructiveSettings::assign_permille
+    bool may_clear = true;             // the target may be cleared first, and the plan is shortened after
+    bool random_ties = false;          // every attempt breaks ties at random (restarts), not only the later ones
+    bool repairs = true;               // ConstructiveSettings::destroy_and_repair
+    bool dig_deep = true;              // ConstructiveSettings::dig_deep (off on the way that clears the
+                                       // target first, and wherever planOnce itself may clear)
+    int assign_permille = 0;           // ConstructiveSettings::assign_permille
+    CoreReplayTime* replays = nullptr; // when set, the final replay by core is added to it
+    double replay_cost = 0;            // Solver::replayCost
 };
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
@@ -352,7 +404,7 @@ constexpr int kAssignAfterClearing = 0;
 // wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
 std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed,
                                          const std::vector<Vec3i>& keep, const PlanOptions& options, double clear_s,
-                                         double build_s, bool randomTies = false)
+                                         double build_s, bool randomTies, CoreReplayTime* replays, double replayCost)
 {
     const std::vector<TargetCell> shape = clearedShape(start, placed, keep);
     if (shape.empty()) return std::nullopt;
@@ -367,8 +419,13 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     // for 636-637 of 643 on the shape instead of 1,832 for 627, and the build after them took
     // 5,193-5,418 instead of 5,037). Whether they ran depended on whether the phase's first
     // attempt reached its stall before the phase's 30 s of processor time were up.
-    const PlanResult first =
-        planOnce(start, shape, o, {.may_clear = false, .random_ties = randomTies, .repairs = false, .dig_deep = false});
+    const PlanResult first = planOnce(start, shape, o,
+                                      {.may_clear = false,
+                                       .random_ties = randomTies,
+                                       .repairs = false,
+                                       .dig_deep = false,
+                                       .replays = replays,
+                                       .replay_cost = replayCost});
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
     o.time_s = build_s;
@@ -376,11 +433,18 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(
-        first.final, placed, o,
-        {.may_clear = false, .random_ties = randomTies, .dig_deep = false, .assign_permille = kAssignAfterClearing});
+    PlanResult second = planOnce(first.final, placed, o,
+                                 {.may_clear = false,
+                                  .random_ties = randomTies,
+                                  .dig_deep = false,
+                                  .assign_permille = kAssignAfterClearing,
+                                  .replays = replays,
+                                  .replay_cost = replayCost});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
+    // Both phases were replayed by core, each from where the one before ended: so is the whole.
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
+    second.pivots += first.pivots;
+    second.traversals += first.traversals;
     return second;
 }
 
@@ -531,6 +595,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
+    solver.replayCost = once.replay_cost;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared
     // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a
@@ -548,17 +613,22 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     std::vector<Vec3i> keep;
     if (clearing)
         for (int c : keptCore(base)) keep.push_back(base.grid.cell(c));
-    // Clearing with its two phases' shares of `left` (in proportion when less is left).
-    auto clearOnce = [&](const PlanOptions& o, bool random) {
-        const double share = std::min(std::max(0.0, budget - watch.cpu()), clear_s + build_s);
+    // Core's replays of the clearing's plans and the continuation's, as measured on this run: the
+    // plans after the first clearing stop earlier by what their own replays take at that cost.
+    CoreReplayTime replays;
+    // Clearing with its two phases' shares of what is left until `end` (in proportion when less
+    // is left).
+    auto clearOnce = [&](const PlanOptions& o, bool random, double end) {
+        const double share = std::min(std::max(0.0, end - watch.cpu()), clear_s + build_s);
         return clearTheTarget(start, r.placed_target, keep, o, share * clear_s / (clear_s + build_s),
-                              share * build_s / (clear_s + build_s), random);
+                              share * build_s / (clear_s + build_s), random, &replays,
+                              kReplayMargin * replays.perManeuver());
     };
     Attempt best = solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
-        cleared = clearOnce(options, false);
+        cleared = clearOnce(options, false, budget);
         // The clearing's plans have their own Watch: a cancel they saw is asked for again here.
         cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
         if (cleared && cleared->matched < r.total && cleared->matched > best.matched && !cancelled &&
@@ -566,25 +636,28 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             // Clearing fell short but got further than building without it: the rest of the
             // budget plans on from where it stopped (a random 10,000-cube pair, 100 s: 9,933 of
             // 10,000 placed by clearing, against 9,768 by the attempts before it).
-            // A tenth of what is left stays for core's replays of the plan, the continuation's and,
-            // when the plan stays short of the target, the final one, which follow their
-            // deadlines and grow with the maneuvers: at 10,000 cubes about 45 us each (600 s
-            // budget, all of it to the continuation: 136,750 maneuvers and 625.3 s of processor
-            // time). A continuation that completes the plan leaves the rest to shortening, which
-            // runs to the budget; the final replay follows it.
+            // The continuation's plan is replayed by core after its deadline (at 10,000 cubes
+            // 75-184 us a maneuver), and, joined to the clearing's plan (each replayed from where
+            // the other ended), not again: its attempts stop earlier by what that replay takes, at
+            // core's cost per maneuver as measured on the clearing's plans.
             PlanOptions o = options;
             o.anywhere = false;
-            o.time_s = (budget - watch.cpu()) * 0.9;
+            o.time_s = budget - watch.cpu();
             if (options.move_cap > 0) o.move_cap = options.move_cap - static_cast<int>(cleared->steps.size());
             if (options.move_cap <= 0 || o.move_cap > 0) { // a cap of 0 would mean none
                 // Part of the clearing's way, so without the deep digs, as measured (JWST, the
                 // held-out-like problems); whether they would help here is not measured.
-                const PlanResult on =
-                    planOnce(cleared->final, r.placed_target, o,
-                             {.may_clear = false, .dig_deep = false, .assign_permille = kAssignAfterClearing});
+                const PlanResult on = planOnce(cleared->final, r.placed_target, o,
+                                               {.may_clear = false,
+                                                .dig_deep = false,
+                                                .assign_permille = kAssignAfterClearing,
+                                                .replays = &replays,
+                                                .replay_cost = kReplayMargin * replays.perManeuver()});
                 if (on.status != PlanStatus::BadInput && on.matched > cleared->matched) {
                     cleared->steps.insert(cleared->steps.end(), on.steps.begin(), on.steps.end());
                     cleared->final = on.final;
+                    cleared->pivots += on.pivots;
+                    cleared->traversals += on.traversals;
                     cleared->matched = on.matched;
                     cleared->status = on.status;
                 }
@@ -645,27 +718,42 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         r.method = "constructive, target cleared first";
         best.steps = stepsOf(r.steps);
     }
+    std::optional<std::vector<ManeuverRequest>> fallback; // the plan as built, when shortening changed it
     // Shortening: whatever building left of the budget, anytime (the best plan so far stands).
     if (mayClear && !cancelled && best.matched == r.total) {
         r.first_plan = static_cast<int>(r.steps.size());
         r.first_plan_s = watch.cpu();
         watch.setBestPlan(r.first_plan);
         const std::vector<ManeuverRequest> unshortened = r.steps;
+        // Core's replay of the plan follows the shortening: its time is reserved (measured on this
+        // plan, times its length, which shortening only cuts), so the whole run ends within the
+        // budget (a 10,000-cube pair: 77,453 maneuvers, about 3.5 s).
+        // Measured on the clearing's plans where they ran (the plan came from them, or from a problem
+        // as large), else on this plan's beginning.
+        const double replayCost = replays.maneuvers > 0 ? replays.perManeuver() : coreReplayCost(start, r.steps);
+        ReplayReserve reserve{replayCost, r.steps.size(),
+                              kReplayMargin * replayCost * static_cast<double>(r.steps.size()), 0, budget};
+        reserve.until_s = budget - reserve.reserve_s;
+        if (onReplayReserve) {
+            onReplayReserve(reserve);
+            reserve.until_s = budget - reserve.reserve_s;
+        }
+        const double shortenUntil = reserve.until_s;
         if (!best.steps.empty()) {
             if (small) {
                 Problem p = base;
                 // Half of what is left for the choice of trips, the rest for single maneuvers,
                 // which can interleave trips.
-                if (beamShorter(p, best.steps, (budget - watch.cpu()) * 0.5, watch)) r.method = "search";
-                if (budget > watch.cpu() && searchShorter(p, best.steps, budget - watch.cpu(), watch))
+                if (beamShorter(p, best.steps, (shortenUntil - watch.cpu()) * 0.5, watch)) r.method = "search";
+                if (shortenUntil > watch.cpu() && searchShorter(p, best.steps, shortenUntil - watch.cpu(), watch))
                     r.method = "search";
             }
-            if (shortenPlan(base, best.steps, budget, watch) > 0) r.method += ", shortened";
+            if (shortenPlan(base, best.steps, shortenUntil, watch) > 0) r.method += ", shortened";
             // Whole journeys of cubes re-planned and end cells swapped (planner_reroute.cpp), then
             // runs and merges again on what that joined.
             auto journeys = [&](std::vector<Step>& steps, unsigned seed) {
-                if (rerouteTrips(base, steps, budget, watch, seed) <= 0) return false;
-                shortenPlan(base, steps, budget, watch);
+                if (rerouteTrips(base, steps, shortenUntil, watch, seed) <= 0) return false;
+                shortenPlan(base, steps, shortenUntil, watch);
                 return true;
             };
             if (journeys(best.steps, options.seed)) r.method += ", journeys re-planned";
@@ -679,8 +767,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 if (small) return false;
                 const std::size_t was = steps.size();
                 bool shorter = false;
-                if (replanWindows(base, steps, budget, watch) > 0) {
-                    shortenPlan(base, steps, budget, watch);
+                if (replanWindows(base, steps, shortenUntil, watch) > 0) {
+                    shortenPlan(base, steps, shortenUntil, watch);
                     shorter = steps.size() < was;
                 }
                 journeys(steps, options.seed + restart);
@@ -694,7 +782,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     Attempt next;
                     if (fromClearing) {
                         if (until - watch.cpu() < 0.75 * (clear_s + build_s)) break;
-                        const std::optional<PlanResult> again = clearOnce(other, true);
+                        const std::optional<PlanResult> again = clearOnce(other, true, shortenUntil);
                         // A cancel seen only by the clearing's own plans is seen here too.
                         if (!watch.poll(r.total, static_cast<int>(best.steps.size()))) break;
                         if (!again || again->matched != r.total) continue;
@@ -703,10 +791,10 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     } else {
                         Solver again{other, watch, false, true};
                         again.digDeep = solver.digDeep;
-                        next = again.solve(base, 0, budget);
+                        next = again.solve(base, 0, shortenUntil);
                         if (next.matched != r.total) continue;
                     }
-                    shortenPlan(base, next.steps, budget, watch);
+                    shortenPlan(base, next.steps, shortenUntil, watch);
                     journeys(next.steps, other.seed);
                     const bool windowed =
                         withWindows && next.steps.size() * 10 < best.steps.size() * 11 && windows(next.steps);
@@ -721,33 +809,47 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             // Half of what is left for restarts, then the best plan's windows of trips re-planned
             // by the beam search (runs and merges again on what that changed), then restarts
             // again with whatever the windows leave.
-            restarts(watch.cpu() + (budget - watch.cpu()) * kRestartShare, false);
+            restarts(watch.cpu() + (shortenUntil - watch.cpu()) * kRestartShare, false);
             if (windows(best.steps)) r.method += ", windows re-planned";
-            restarts(budget, true);
+            restarts(shortenUntil, true);
             r.steps = toRequests(best.steps);
         }
-        if (budget > watch.cpu()) dropRoundTrips(start, r.steps, budget - watch.cpu(), options.cancel);
-        // Shortening keeps the plan legal by the planner's rules; core has the last word, and
-        // the plan as built stands if core disagrees.
-        auto endOf = [&](const std::vector<ManeuverRequest>& steps) -> std::optional<Lattice> {
-            Lattice l = start;
-            for (const ManeuverRequest& q : steps) {
-                const Resolution res = resolve(l, q);
-                if (!res.ok()) return std::nullopt;
-                apply(l, *res.maneuver);
-            }
-            return l;
-        };
-        // Restarts end with other cubes of a type on the cells, and orientations may differ:
-        // what counts is a legal plan that places every cube.
-        const std::optional<Lattice> shortened = endOf(r.steps);
-        if (!shortened || countMatched(*shortened, r.placed_target, options.use_types) != r.total)
-            r.steps = unshortened;
+        // Round trips dropped by core's rules, with what is left before the reserve, when that
+        // holds its first replay and a round (two more).
+        if (shortenUntil - watch.cpu() > 3 * replayCost * static_cast<double>(r.steps.size()))
+            dropRoundTrips(start, r.steps, shortenUntil - watch.cpu(), options.cancel);
+        if (r.steps != unshortened) fallback = unshortened;
         cancelled = watch.cancelled();
     }
-    if (beforeCoreReplay) beforeCoreReplay(r.steps);
-    const bool legal = checkWithCore(r, start);
-    r.matched = countMatched(r.final, r.placed_target, options.use_types);
+    // Core has the last word, in one replay of the plan: shortening keeps the plan legal by the
+    // planner's rules, and where core disagrees with a shortened plan, the plan as built stands
+    // (replayed in its turn). Restarts end with other cubes of a type on the cells, and
+    // orientations may differ: what counts is a legal plan that places every cube. A plan from
+    // clearing the target first that was not changed since was replayed piece by piece where it
+    // was planned, each piece from where the one before ended.
+    bool legal = true;
+    if (cleared && !beforeCoreReplay && r.steps == cleared->steps) {
+        r.final = std::move(cleared->final);
+        r.pivots = cleared->pivots;
+        r.traversals = cleared->traversals;
+        r.matched = countMatched(r.final, r.placed_target, options.use_types);
+    } else {
+        if (beforeCoreReplay) beforeCoreReplay(r.steps);
+        const std::clock_t replayFrom = std::clock();
+        legal = checkWithCore(r, start);
+        if (once.replays) {
+            once.replays->seconds += static_cast<double>(std::clock() - replayFrom) / CLOCKS_PER_SEC;
+            once.replays->maneuvers += r.steps.size();
+        }
+        r.matched = countMatched(r.final, r.placed_target, options.use_types);
+        if (fallback && (!legal || r.matched != r.total)) {
+            r.steps = std::move(*fallback);
+            r.message = {};
+            if (beforeCoreReplay) beforeCoreReplay(r.steps);
+            legal = checkWithCore(r, start);
+            r.matched = countMatched(r.final, r.placed_target, options.use_types);
+        }
+    }
     r.elapsed_s = watch.elapsed();
     r.processor_s = watch.cpu();
     if (!legal)

@@ -17,6 +17,21 @@ namespace evmc::core::planner_detail {
 // rules, so a test can feed that guard an illegal plan. Never set outside tests.
 extern std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 
+// Test seams for the budget: what plan() reserves from it for core's replay of its plan after a
+// deadline (measured on the run: seconds per maneuver of core's replay, times the maneuvers; a
+// test may change reserve_s, which is then taken), and how many whole plans core has replayed in
+// the final checks of plan() and of the plans it makes on the way (checkWithCore()). Never set
+// outside tests.
+struct ReplayReserve {
+    double per_maneuver_s = 0; // core's replay, measured on a prefix of the plan
+    std::size_t maneuvers = 0; // the plan's length (the continuation after clearing: its estimate)
+    double reserve_s = 0;      // taken from the budget
+    double until_s = 0;        // the deadline of what comes before the replay
+    double budget_s = 0;
+};
+extern std::function<void(ReplayReserve&)> onReplayReserve;
+extern long coreReplays;
+
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
     Grid grid;
@@ -100,6 +115,11 @@ struct ConstructiveSettings {
     int order = 0;
     bool keep_placed = false;  // order 7: the cells whose cube is in place come first in the build order
     double deadline_cpu_s = 0; // stop (as if stuck) once the Watch's processor time passes this; 0: none
+    // Core's replay of the finished plan follows the deadline: with this cost per maneuver
+    // (processor seconds, measured on the run; 0: none), the attempt stops that much earlier for
+    // every maneuver of the plan so far, plan_prefix (planned before this attempt) and its own.
+    double replay_s_per_step = 0;
+    std::size_t plan_prefix = 0;
     // false: no trenches and no loosenings of the unfilled cells when stuck (cavities and walled-in
     // cubes are still dug out); the first phase of clearing the target first, which need not
     // finish (clearTheTarget()).
@@ -199,5 +219,8 @@ std::vector<int> minimumAssignment(const std::vector<Vec3i>& from, const std::ve
 // From a state the constructive method is stuck in: a bounded search for a few maneuvers that put
 // one more cube in place; applies them to `p` and appends them to `out`.
 bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t maxNodes, Watch& watch);
+// The cells a node of the last such search (or searchShorter()'s) kept: one per cube that may move
+// (tests).
+extern std::size_t searchNodeCells;
 
 } // namespace evmc::core::planner_detail

@@ -12,17 +12,18 @@ int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, do
                    const std::atomic<bool>* cancel)
 {
     const std::clock_t began = std::clock();
+    auto spent = [&] { return static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC; };
     const std::size_t before = steps.size();
-    {
-        Lattice l = start;
-        for (const ManeuverRequest& q : steps) {
-            const Resolution res = resolve(l, q);
-            if (!res.ok()) return 0; // not a legal plan: leave it alone
-            apply(l, *res.maneuver);
-        }
-    }
+    // One replay checks the plan and finds where it ends; a round below replays it twice (where
+    // each cube stood, then the plan without the trip), so none starts that would end past the
+    // budget (a replay of a 77,000-maneuver plan at 10,000 cubes takes seconds).
     Lattice end = start;
-    for (const ManeuverRequest& q : steps) apply(end, *resolve(end, q).maneuver);
+    for (const ManeuverRequest& q : steps) {
+        const Resolution res = resolve(end, q);
+        if (!res.ok()) return 0; // not a legal plan: leave it alone
+        apply(end, *res.maneuver);
+    }
+    const double replay_s = spent();
     auto replays = [&](const std::vector<ManeuverRequest>& candidate) {
         Lattice l = start;
         for (const ManeuverRequest& q : candidate) {
@@ -34,7 +35,7 @@ int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, do
     };
     std::vector<std::pair<int, int>> failed; // (first, last) trips already tried in vain
     for (;;) {
-        if (static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC > budget_s) break;
+        if (spent() + 2 * replay_s > budget_s) break;
         if (cancel && cancel->load(std::memory_order_relaxed)) break;
         // Where each cube stood before each of its moves.
         Lattice l = start;

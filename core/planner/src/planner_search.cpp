@@ -8,10 +8,13 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <cstdint>
 #include <queue>
 #include <unordered_map>
 
 namespace evmc::core::planner_detail {
+
+std::size_t searchNodeCells = 0;
 
 namespace {
 
@@ -27,9 +30,6 @@ public:
     {
         for (int c = 0; c < p.grid.size(); ++c)
             if (p.want[c] >= 0) targets_.push_back(c);
-        std::mt19937_64 rng(12345);
-        zobrist_.resize(static_cast<std::size_t>(p.grid.size()) * 8);
-        for (auto& z : zobrist_) z = rng();
     }
 
     // Returns a plan shorter than `limit` steps that ends with at least `goalMatched` cubes in
@@ -38,10 +38,18 @@ public:
                           const std::vector<char>& active = {});
 
 private:
+    // A hash of where the cubes that move stand (the others stand where they did): a random
+    // number per (cell, type), made from the two (splitmix64), XORed over the movers.
     std::uint64_t key(const int* cells) const
     {
         std::uint64_t h = 0;
-        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.type_of[s] & 7)];
+        for (int s : movers_) {
+            std::uint64_t z = static_cast<std::uint64_t>(cells[s]) * 8 + static_cast<std::uint64_t>(p_.type_of[s] & 7) +
+                              0x9e3779b97f4a7c15ULL;
+            z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+            z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+            h ^= z ^ (z >> 31);
+        }
         return h;
     }
     int lb(int a, int b) const
@@ -82,28 +90,38 @@ private:
     Watch& watch_;
     int n_;
     std::vector<int> targets_;
-    std::vector<std::uint64_t> zobrist_;
+    std::vector<int> movers_; // the slots that may move in this run
 };
 
 std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::size_t maxNodes, int goalMatched,
                               const std::vector<char>& active)
 {
     std::vector<Node> nodes;
-    std::vector<int> pool; // n_ cells per node
+    // Per node the cells of the movers only: the others never move. At 10,000 cubes a node of all
+    // the cells took 40 kB, and the 5,000 nodes of searchOneMore() 200 MB (the planner's peak).
+    movers_.clear();
+    for (int s = 0; s < n_; ++s)
+        if (active.empty() || active[s]) movers_.push_back(s);
+    const std::size_t width = movers_.size();
+    searchNodeCells = width;
+    std::vector<int> pool; // width cells per node
+    auto keep = [&](const std::vector<int>& all) {
+        for (int s : movers_) pool.push_back(all[static_cast<std::size_t>(s)]);
+    };
     std::unordered_map<std::uint64_t, int> bestG;
     using Item = std::pair<double, int>; // f, node
     std::priority_queue<Item, std::vector<Item>, std::greater<>> open;
 
     const std::vector<int> home = p_.cell_of;
     nodes.push_back({});
-    pool.insert(pool.end(), home.begin(), home.end());
+    keep(home);
     bestG[key(home.data())] = 0;
     {
         int b, gd;
         estimate(home.data(), b, gd);
         open.push({weight * gd, 0});
     }
-    std::vector<int> cells(n_);
+    std::vector<int> cells = home;
     std::vector<Step> result;
     int expanded = 0;
     while (!open.empty()) {
@@ -112,8 +130,8 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
         if ((++expanded & 15) == 0 && (watch_.cpu() > deadline_s || !watch_.poll(n_, limit))) break;
         if (nodes.size() > maxNodes) break;
         const int g = nodes[id].g;
-        std::copy(pool.begin() + static_cast<std::ptrdiff_t>(id) * n_,
-                  pool.begin() + static_cast<std::ptrdiff_t>(id + 1) * n_, cells.begin());
+        for (std::size_t k = 0; k < width; ++k)
+            cells[static_cast<std::size_t>(movers_[k])] = pool[static_cast<std::size_t>(id) * width + k];
         if (bestG[key(cells.data())] < g) continue;
         load(cells.data());
         if (p_.countMatched() >= goalMatched) {
@@ -143,7 +161,7 @@ std::vector<Step> Search::run(int limit, double weight, double deadline_s, std::
                         bestG[k] = ng;
                         const int child = static_cast<int>(nodes.size());
                         nodes.push_back({id, Step{s, from, to, static_cast<std::uint8_t>(m), trav}, ng});
-                        pool.insert(pool.end(), cells.begin(), cells.end());
+                        keep(cells);
                         // Traversals count a little against a node, so ties prefer pivots.
                         open.push({ng + weight * gd + (trav ? 0.01 : 0.0), child});
                     }
