@@ -114,10 +114,8 @@ struct CoreReplayTime {
 };
 
 // Processor seconds per maneuver of core's replay of `steps` from `start`, timed on the plan's first
-// twentieth (at least 200 maneuvers): core checks every maneuver against the whole configuration
-// (whether the cubes stay joined without the mover: about 45 us at 10,000 cubes, 4.5 us at 1,000),
-// so the cost per maneuver is about the same along a plan, and a replay's time is its length times
-// this.
+// twentieth (at least 200 maneuvers): where no whole replay of a plan of this problem was measured
+// (no clearing ran), a sample of this one.
 double coreReplayCost(const Lattice& start, const std::vector<ManeuverRequest>& steps)
 {
     const std::size_t n = std::min(steps.size(), std::max<std::size_t>(200, steps.size() / 20));
@@ -725,9 +723,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         r.first_plan_s = watch.cpu();
         watch.setBestPlan(r.first_plan);
         const std::vector<ManeuverRequest> unshortened = r.steps;
-        // Core's replay of the plan follows the shortening: its time is reserved (measured on this
-        // plan, times its length, which shortening only cuts), so the whole run ends within the
-        // budget (a 10,000-cube pair: 77,453 maneuvers, about 3.5 s).
+        // Core's replay of the plan follows the shortening: its time is reserved (the cost per
+        // maneuver measured on this run, times the plan's length, which shortening only cuts), so
+        // the whole run ends within the budget (a 10,000-cube pair: 77,658 maneuvers, 12-14 s).
         // Measured on the clearing's plans where they ran (the plan came from them, or from a problem
         // as large), else on this plan's beginning.
         const double replayCost = replays.maneuvers > 0 ? replays.perManeuver() : coreReplayCost(start, r.steps);
