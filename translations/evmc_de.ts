@@ -3195,6 +3195,10 @@ Diese Konfiguration zum neuen Start machen? Die Schritte davor verlassen das Skr
         <source>result</source>
         <translation>Ergebnis</translation>
     </message>
+    <message>
+        <source>Of the difference: %1 maneuvers from which cube goes to which cell (the same bound from each cube&apos;s start to where the plan ends it: %2), %3 from the ways (the plan&apos;s maneuvers beyond that bound)</source>
+        <translation>Vom Unterschied: %1 Manöver durch die Wahl, welcher Würfel in welche Zelle geht (dieselbe Schranke vom Start jedes Würfels bis dorthin, wo der Plan ihn enden lässt: %2), %3 durch die Wege (die Manöver des Plans über diese Schranke hinaus)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -3195,6 +3195,10 @@ Faire de cette configuration le nouveau départ ? Les étapes qui la précèdent
         <source>result</source>
         <translation>résultat</translation>
     </message>
+    <message>
+        <source>Of the difference: %1 maneuvers from which cube goes to which cell (the same bound from each cube&apos;s start to where the plan ends it: %2), %3 from the ways (the plan&apos;s maneuvers beyond that bound)</source>
+        <translation>De l&apos;écart : %1 manœuvres dues au choix du cube qui va dans chaque cellule (la même borne du départ de chaque cube jusqu&apos;à l&apos;endroit où le plan le laisse : %2), %3 dues aux trajets (les manœuvres du plan au-delà de cette borne)</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

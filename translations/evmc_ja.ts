@@ -3166,6 +3166,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <source>result</source>
         <translation>結果</translation>
     </message>
+    <message>
+        <source>Of the difference: %1 maneuvers from which cube goes to which cell (the same bound from each cube&apos;s start to where the plan ends it: %2), %3 from the ways (the plan&apos;s maneuvers beyond that bound)</source>
+        <translation>差のうち：%1 回はどのキューブをどのセルへ送るかの選択による（各キューブの開始位置から計画が終える位置までの同じ下界：%2）、%3 回は経路による（その下界を超える計画の操作）</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -3166,6 +3166,10 @@ Make this configuration the new start? The steps before it leave the script (Und
         <source>result</source>
         <translation>结果</translation>
     </message>
+    <message>
+        <source>Of the difference: %1 maneuvers from which cube goes to which cell (the same bound from each cube&apos;s start to where the plan ends it: %2), %3 from the ways (the plan&apos;s maneuvers beyond that bound)</source>
+        <translation>差值中：%1 次机动来自哪个立方体去哪个单元的选择（从每个立方体的起点到计划使其停止之处的同一下界：%2），%3 次来自路径（计划超出该下界的机动）</translation>
+    </message>
 </context>
 <context>
     <name>evmc::app::link::Text</name>

@@ -142,6 +142,9 @@ void BM_Hollow(benchmark::State& state)
     report(state, r, n);
     state.counters["hollow_cells"] = static_cast<double>(hp.hollow.size());
     state.counters["lower_bound"] = static_cast<double>(maneuverLowerBound(hp.start, r.placed_target, true));
+    // Where the plan ends the cubes, at the same bound: above lower_bound by what the choice of
+    // cells costs; the plan's maneuvers above it are its ways.
+    state.counters["end_cells_bound"] = static_cast<double>(endCellsLowerBound(hp.start, r.final));
     state.counters["first_plan"] = r.first_plan;
     state.counters["maneuvers_per_cube"] = static_cast<double>(r.steps.size()) / n;
     state.counters["cpu_s"] = r.processor_s;
@@ -168,6 +171,9 @@ void BM_Spoc3(benchmark::State& state)
     state.SetLabel(p.name);
     report(state, r, static_cast<int>(p.initial.size()));
     state.counters["lower_bound"] = static_cast<double>(maneuverLowerBound(p.initial, r.placed_target, true));
+    // Where the plan ends the cubes, at the same bound: above lower_bound by what the choice of
+    // cells costs; the plan's maneuvers above it are its ways.
+    state.counters["end_cells_bound"] = static_cast<double>(endCellsLowerBound(p.initial, r.final));
     state.counters["score"] =
         spoc3Score(r.matched, r.total, static_cast<int>(r.steps.size()), p.command_cap, p.fitness_offset);
 }

@@ -41,6 +41,8 @@ evmc_cli_test(plan_bad_time 2 "--time '-1' is not a number of seconds between 0 
 # --time is the whole budget in processor time, and the summary says which clock it reports.
 evmc_cli_test(plan_time_is_processor_time 0 "Plan: reached the target.*s processor time, [0-9.]+ s wall clock" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --time 2 --out ${CMAKE_CURRENT_BINARY_DIR}/chair-to-table-2s.json)
 evmc_cli_test(plan_stats_lower_bound 0 "Lower bound: 19 maneuvers .*the plan has [0-9.]+ times that" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --time 1 --stats --out ${CMAKE_CURRENT_BINARY_DIR}/chair-to-table-stats.json)
+# The difference from the bound split into the choice of cells and the ways.
+evmc_cli_test(plan_stats_end_cells 0 "Of the difference: [0-9]+ maneuvers from which cube goes to which cell .*it: [0-9]+\\), [0-9]+ from the ways" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --time 1 --stats --out ${CMAKE_CURRENT_BINARY_DIR}/chair-to-table-cells.json)
 evmc_cli_test(plan_bad_seed 2 "--seed 'x' is not a positive whole number" plan --from ${RES}/shapes/chair.json --to ${RES}/shapes/table.json --seed x --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
 evmc_cli_test(plan_bad_chromosome_format 2 "--chromosome-format 'long' is not short or full" plan --spoc3 ${BAD} --chromosome x.txt --chromosome-format long --out ${CMAKE_CURRENT_BINARY_DIR}/bad.json)
 # Two 2-cube shapes a million cells apart on every axis: refused up front, the grid's limit named.

@@ -98,5 +98,38 @@ TEST(LowerBound, NoPlanIsShorter)
     }
 }
 
+TEST(LowerBound, WhereAPlanEndsTheCubesLiesBetweenTheBoundAndThePlan)
+{
+    // Each cube's own start to end, by the rule written again here; no less than the best
+    // assignment (the plan's end cells are one assignment) and no more than the plan's maneuvers.
+    std::mt19937 rng(11);
+    for (int k = 0; k < 4; ++k) {
+        const Lattice a = randomShape(15, rng);
+        const Lattice b = randomShape(15, rng);
+        PlanOptions o;
+        o.search_max_cubes = 0;
+        o.time_s = 0.3;
+        const PlanResult r = plan(a, targetFromLattice(b), o);
+        ASSERT_TRUE(r.reached()) << "pair " << k;
+        long long own = 0;
+        for (const Cube& c : a.cubes()) own += pairCost(c.cell, r.final.find(c.id)->cell);
+        EXPECT_EQ(endCellsLowerBound(a, r.final), own) << "pair " << k;
+        EXPECT_GE(own, maneuverLowerBound(a, r.placed_target, false)) << "pair " << k;
+        EXPECT_LE(own, static_cast<long long>(r.steps.size())) << "pair " << k;
+    }
+    // Two cubes swapped: each needs one maneuver to the other's cell; a missing cube: no bound.
+    Lattice start;
+    start.add({1, {0, 0, 0}, {}, 0});
+    start.add({2, {1, 0, 0}, {}, 0});
+    Lattice swapped;
+    swapped.add({1, {1, 0, 0}, {}, 0});
+    swapped.add({2, {0, 0, 0}, {}, 0});
+    EXPECT_EQ(endCellsLowerBound(start, swapped), 2);
+    Lattice other;
+    other.add({1, {1, 0, 0}, {}, 0});
+    other.add({3, {0, 0, 0}, {}, 0});
+    EXPECT_EQ(endCellsLowerBound(start, other), -1);
+}
+
 } // namespace
 } // namespace evmc::core

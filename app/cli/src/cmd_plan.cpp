@@ -68,6 +68,16 @@ void printBound(Context& ctx, const core::Lattice& start, const core::PlanResult
                    .arg(bound)
                    .arg(bound ? static_cast<double>(r.steps.size()) / static_cast<double>(bound) : 0.0, 0, 'f', 2)
             << "\n";
+    // Which half of the difference is which: where the plan takes the cubes, and their ways there.
+    const long long ends = core::endCellsLowerBound(start, r.final);
+    if (ends < 0) return;
+    ctx.out << Text::tr("Of the difference: %1 maneuvers from which cube goes to which cell (the same bound from "
+                        "each cube's start to where the plan ends it: %2), %3 from the ways (the plan's "
+                        "maneuvers beyond that bound)")
+                   .arg(ends - bound)
+                   .arg(ends)
+                   .arg(static_cast<long long>(r.steps.size()) - ends)
+            << "\n";
 }
 
 void printStats(Context& ctx, const core::Script& planned)

@@ -62,4 +62,16 @@ long long maneuverLowerBound(const Lattice& start, const std::vector<TargetCell>
     return total;
 }
 
+long long endCellsLowerBound(const Lattice& start, const Lattice& end)
+{
+    if (start.size() != end.size()) return -1;
+    long long total = 0;
+    for (const Cube& c : start.cubes()) {
+        const Cube* there = end.find(c.id);
+        if (!there) return -1;
+        total += planner_detail::fewestManeuvers(c.cell, there->cell);
+    }
+    return total;
+}
+
 } // namespace evmc::core

@@ -120,6 +120,12 @@ int dropRoundTrips(const Lattice& start, std::vector<ManeuverRequest>& steps, do
 constexpr std::size_t kMaxBoundCubesPerType = 4000;
 long long maneuverLowerBound(const Lattice& start, const std::vector<TargetCell>& target, bool useTypes);
 
+// The same bound for where a plan takes each cube: the sum over the cubes of `start` of max(Linf,
+// ceil(L1 / 2)) from its cell to its cell in `end` (the cube of the same ID), -1 when a cube is
+// missing there. A plan's maneuvers less this are what its paths take beyond the bound; this less
+// maneuverLowerBound() is what its choice of which cube goes to which cell costs at that bound.
+long long endCellsLowerBound(const Lattice& start, const Lattice& end);
+
 // Cubes of `lattice` on a cell of `target` (of their type when useTypes).
 int countMatched(const Lattice& lattice, const std::vector<TargetCell>& target, bool useTypes);
 
