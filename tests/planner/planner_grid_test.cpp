@@ -525,6 +525,43 @@ TEST(Planner, WithABudgetToClearTheFirstBackwardAttemptRunsAfterACompleteForward
     EXPECT_LT(r.processor_s, 20.0);
 }
 
+TEST(Constructive, TheFirstForwardAttemptStuckIsPlannedOnFromOnlyAfterTheFirstBackwardAttempt)
+{
+    // The first backward attempt starts from scratch, and where it (or its bridge) completes the
+    // continuation of the first forward attempt is not needed: the continuation comes after it.
+    // (A random 1,000-cube pair, 1000003, 60 s: before, the continuation ran 15 s for nothing and
+    // the bridge after it stopped on its time at 999 of 1,000.) A random 300-cube pair whose first
+    // forward attempt stops at 297.
+    struct End {
+        int level, attempt;
+        bool backward;
+        int placed;
+    };
+    std::vector<End> ends;
+    onAttemptEnd = [&](int level, int attempt, bool backward, int placed) {
+        ends.push_back({level, attempt, backward, placed});
+    };
+    std::mt19937 rng(5u * 104'729u + 300u);
+    const Lattice start = test::randomShape(300, rng);
+    const Lattice shape = test::randomShape(300, rng);
+    PlanOptions o;
+    o.time_s = 30;
+    o.search_max_cubes = 0;
+    // Stopped once there is a complete plan: what comes after it is the shortening.
+    o.progress = [](const PlanProgress& q) { return q.best_plan == 0; };
+    const PlanResult r = plan(start, targetFromLattice(shape), o);
+    onAttemptEnd = nullptr;
+    EXPECT_TRUE(r.reached());
+    ASSERT_GE(ends.size(), 2u);
+    ASSERT_EQ(ends[0].level, 0);
+    ASSERT_FALSE(ends[0].backward);
+    ASSERT_LT(ends[0].placed, 300) << "the first forward attempt completes: not the case this test is about";
+    // Next, the first backward attempt of the plan itself, not a continuation's.
+    EXPECT_EQ(ends[1].level, 0);
+    EXPECT_EQ(ends[1].attempt, 1);
+    EXPECT_TRUE(ends[1].backward);
+}
+
 TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
 {
     // The same pair's first attempt with the deep digs stops short. What it did after it first

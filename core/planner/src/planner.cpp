@@ -16,6 +16,7 @@ namespace evmc::core {
 namespace planner_detail {
 std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 std::function<void(ReplayReserve&)> onReplayReserve;
+std::function<void(int, int, bool, int)> onAttemptEnd;
 long coreReplays = 0;
 } // namespace planner_detail
 
@@ -255,6 +256,20 @@ struct Solver {
         int bestBridged = -1;   // the backward attempt a bridge was last tried from (cubes placed)
         int bestContinued = -1; // the forward attempt planned on from (cubes placed)
         const int attempts = small ? 40 : 400;
+        // Stuck forwards: plan on from there, the same way (other orders, backwards, bridges from
+        // where that ends); the constructive method meets other trouble from there.
+        auto continueFrom = [&](const Problem& p, Attempt& at) {
+            const double left = until_cpu - watch.cpu();
+            const Attempt more = solve(p, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)),
+                                       prefix + at.steps.size());
+            if (more.matched > at.matched) {
+                at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
+                at.matched = more.matched;
+                at.capped = more.capped;
+                capAndCount(base, at);
+            }
+        };
+        std::optional<std::pair<Problem, Attempt>> deferred; // the first forward attempt, stuck
         for (int a = 0; a < attempts && !watch.cancelled(); ++a) {
             // No attempt starts after the deadline: setting one up (its build order, its arrays)
             // takes about a second at 10,000 cubes, and one that starts late stops at once. The
@@ -303,23 +318,23 @@ struct Solver {
             if (!constructive(p, s, watch, at.steps, capped)) break;
             at.capped = capped;
             at.matched = p.countMatched();
+            if (onAttemptEnd) onAttemptEnd(level, a, back, at.matched);
             bool usable = !back;
             // Only from where the attempt got further than it started: from where it started, the
             // continuation's first attempt is this one again.
             if (!back && at.matched < total && level < kMaxBridges && at.matched > bestContinued &&
                 at.matched > startMatched && !at.capped) {
-                // Stuck forwards: plan on from there, the same way (other orders, backwards, bridges
-                // from where that ends); the constructive method meets other trouble from there.
                 bestContinued = at.matched;
-                const double left = until_cpu - watch.cpu();
-                const Attempt more = solve(p, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)),
-                                           prefix + at.steps.size());
-                if (more.matched > at.matched) {
-                    at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
-                    at.matched = more.matched;
-                    at.capped = more.capped;
-                    capAndCount(base, at);
-                }
+                // The very first forward attempt, stuck, is planned on from only after the first
+                // backward attempt (and its bridge), which starts from scratch and so gets its
+                // time whatever the continuation does with its own (a random 1,000-cube pair,
+                // 1000003, 60 s: the continuation first ran 15 s for nothing, and the bridge after it
+                // stopped on its time at 999 of 1,000; SpOC-3 JWST: the continuation ran 9 s and
+                // kept nothing).
+                if (level == 0 && a == 0)
+                    deferred.emplace(p, at);
+                else
+                    continueFrom(p, at);
             }
             if (back && at.matched == total) {
                 at.steps = forwardOf(base, p, at.steps);
@@ -356,6 +371,15 @@ struct Solver {
             if (usable) {
                 at.traversals = traversalCount(at.steps);
                 if (best.matched < 0 || at.better(best)) best = std::move(at);
+            }
+            // The first forward attempt's continuation, after the first backward attempt: the
+            // shorter plan stands (random 1,000-cube pair 1000008: the forward way 3,132
+            // maneuvers after shortening, the backward one 9,073).
+            if (a == 1 && deferred) {
+                continueFrom(deferred->first, deferred->second);
+                deferred->second.traversals = traversalCount(deferred->second.steps);
+                if (deferred->second.better(best)) best = std::move(deferred->second);
+                deferred.reset();
             }
             // Large cases stop at the first complete plan; small ones keep looking for a shorter
             // one within a fraction of the search budget.
