@@ -81,8 +81,10 @@ TEST(LowerBound, CubesInPlaceCostNothingAndTypesCount)
     EXPECT_EQ(maneuverLowerBound(start, {{{0, 0, 0}, 1}}, true), -1);
 }
 
-TEST(LowerBound, NoPlanIsShorter)
+TEST(LowerBound, NoPlanIsShorterAndWhereItEndsTheCubesLiesBetween)
 {
+    // Where the plan ends each cube, by the rule written again here: no less than the best
+    // assignment (the plan's end cells are one assignment) and no more than the plan's maneuvers.
     std::mt19937 rng(5);
     for (int k = 0; k < 4; ++k) {
         const Lattice a = randomShape(15, rng);
@@ -95,28 +97,16 @@ TEST(LowerBound, NoPlanIsShorter)
         const long long bound = maneuverLowerBound(a, r.placed_target, false);
         EXPECT_GE(bound, 1) << "pair " << k;
         EXPECT_LE(bound, static_cast<long long>(r.steps.size())) << "pair " << k;
-    }
-}
-
-TEST(LowerBound, WhereAPlanEndsTheCubesLiesBetweenTheBoundAndThePlan)
-{
-    // Each cube's own start to end, by the rule written again here; no less than the best
-    // assignment (the plan's end cells are one assignment) and no more than the plan's maneuvers.
-    std::mt19937 rng(11);
-    for (int k = 0; k < 4; ++k) {
-        const Lattice a = randomShape(15, rng);
-        const Lattice b = randomShape(15, rng);
-        PlanOptions o;
-        o.search_max_cubes = 0;
-        o.time_s = 0.3;
-        const PlanResult r = plan(a, targetFromLattice(b), o);
-        ASSERT_TRUE(r.reached()) << "pair " << k;
         long long own = 0;
         for (const Cube& c : a.cubes()) own += pairCost(c.cell, r.final.find(c.id)->cell);
         EXPECT_EQ(endCellsLowerBound(a, r.final), own) << "pair " << k;
-        EXPECT_GE(own, maneuverLowerBound(a, r.placed_target, false)) << "pair " << k;
+        EXPECT_GE(own, bound) << "pair " << k;
         EXPECT_LE(own, static_cast<long long>(r.steps.size())) << "pair " << k;
     }
+}
+
+TEST(LowerBound, WhereAPlanEndsTheCubesCountsEachCubeByItsID)
+{
     // Two cubes swapped: each needs one maneuver to the other's cell; a missing cube: no bound.
     Lattice start;
     start.add({1, {0, 0, 0}, {}, 0});
