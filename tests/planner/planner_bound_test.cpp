@@ -98,7 +98,11 @@ TEST(LowerBound, NoPlanIsShorterAndWhereItEndsTheCubesLiesBetween)
         EXPECT_GE(bound, 1) << "pair " << k;
         EXPECT_LE(bound, static_cast<long long>(r.steps.size())) << "pair " << k;
         long long own = 0;
-        for (const Cube& c : a.cubes()) own += pairCost(c.cell, r.final.find(c.id)->cell);
+        for (const Cube& c : a.cubes()) {
+            const Cube* there = r.final.find(c.id);
+            ASSERT_NE(there, nullptr) << "pair " << k << ", cube " << c.id;
+            own += pairCost(c.cell, there->cell);
+        }
         EXPECT_EQ(endCellsLowerBound(a, r.final), own) << "pair " << k;
         EXPECT_GE(own, bound) << "pair " << k;
         EXPECT_LE(own, static_cast<long long>(r.steps.size())) << "pair " << k;

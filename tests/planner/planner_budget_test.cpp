@@ -76,7 +76,7 @@ TEST(PlanBudget, TheShortenedPlanIsReplayedByCoreOnce)
     const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), shortening());
     ASSERT_TRUE(r.reached());
     ASSERT_LT(r.steps.size(), static_cast<std::size_t>(r.first_plan)); // shortened: this plan needs core's word
-    EXPECT_EQ(coreReplays, 1);
+    EXPECT_EQ(coreReplays.load(), 1);
     EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
 }
 

@@ -258,8 +258,8 @@ TEST(Search, OneMoreKeepsOnlyTheCellsOfTheCubesThatMayMove)
     ASSERT_TRUE(searchOneMore(p, out, 8, 5'000, watch));
     EXPECT_EQ(p.countMatched(), static_cast<int>(p.cell_of.size()));
     // The cube on top and the slab's cubes within two cells of its target cell (5 x 5 of them).
-    EXPECT_GT(searchNodeCells, 1u);
-    EXPECT_LE(searchNodeCells, 26u);
+    EXPECT_GT(searchNodeCells.load(), 1u);
+    EXPECT_LE(searchNodeCells.load(), 26u);
 }
 
 // The peel order by its definition, recomputed from scratch at every step: of the cells that are
@@ -527,8 +527,9 @@ TEST(Planner, WithABudgetToClearTheFirstBackwardAttemptRunsAfterACompleteForward
 
 TEST(Constructive, TheFirstForwardAttemptStuckIsPlannedOnFromOnlyAfterTheFirstBackwardAttempt)
 {
-    // The first backward attempt starts from scratch, and where it (or its bridge) completes the
-    // continuation of the first forward attempt is not needed: the continuation comes after it.
+    // The first backward attempt starts from scratch: it runs before the continuation of the
+    // first forward attempt, so it gets its time whatever the continuation does with its own
+    // (the continuation follows it, and the shorter plan stands).
     // (A random 1,000-cube pair, 1000003, 60 s: before, the continuation ran 15 s for nothing and
     // the bridge after it stopped on its time at 999 of 1,000.) A random 300-cube pair whose first
     // forward attempt stops at 297.

@@ -69,6 +69,8 @@ void printBound(Context& ctx, const core::Lattice& start, const core::PlanResult
                    .arg(bound ? static_cast<double>(r.steps.size()) / static_cast<double>(bound) : 0.0, 0, 'f', 2)
             << "\n";
     // Which half of the difference is which: where the plan takes the cubes, and their ways there.
+    // Only a plan that reached the target ends every cube on a target cell, which the bound counts.
+    if (r.matched != r.total) return;
     const long long ends = core::endCellsLowerBound(start, r.final);
     if (ends < 0) return;
     ctx.out << Text::tr("Of the difference: %1 maneuvers from which cube goes to which cell (the same bound from "

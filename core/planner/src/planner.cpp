@@ -17,7 +17,7 @@ namespace planner_detail {
 std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 std::function<void(ReplayReserve&)> onReplayReserve;
 std::function<void(int, int, bool, int)> onAttemptEnd;
-long coreReplays = 0;
+std::atomic<long> coreReplays{0};
 } // namespace planner_detail
 
 using namespace planner_detail;

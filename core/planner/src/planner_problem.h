@@ -2,6 +2,7 @@
 // methods that solve it (constructive for any size, search for small cases).
 #pragma once
 
+#include <atomic>
 #include "planner_grid.h"
 
 #include "evmc/planner/planner.h"
@@ -34,7 +35,8 @@ extern std::function<void(ReplayReserve&)> onReplayReserve;
 // attempts, 1 and more continuations and bridges; its number in the level; whether it ran
 // backwards; the cubes it placed). Never set outside tests.
 extern std::function<void(int level, int attempt, bool backward, int placed)> onAttemptEnd;
-extern long coreReplays;
+// Atomic: plans run on worker threads too (the window's plan dialog).
+extern std::atomic<long> coreReplays;
 
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
@@ -225,6 +227,6 @@ std::vector<int> minimumAssignment(const std::vector<Vec3i>& from, const std::ve
 bool searchOneMore(Problem& p, std::vector<Step>& out, int maxSteps, std::size_t maxNodes, Watch& watch);
 // The cells a node of the last such search (or searchShorter()'s) kept: one per cube that may move
 // (tests).
-extern std::size_t searchNodeCells;
+extern std::atomic<std::size_t> searchNodeCells;
 
 } // namespace evmc::core::planner_detail

@@ -14,7 +14,7 @@
 
 namespace evmc::core::planner_detail {
 
-std::size_t searchNodeCells = 0;
+std::atomic<std::size_t> searchNodeCells{0};
 
 namespace {
 
