@@ -89,10 +89,10 @@ private:
     bool commit(const std::vector<Step>& path);
     // The attempt's processor-time deadline has passed: the repairs that take many paths (trench,
     // loosen, migrate) stop there, as the rounds do (a loosening at 10,000 cubes ran 72 s on).
-    bool timeUp() const { return s_.deadline_cpu_s > 0 && watch_.cpu() > deadline(); }
+    bool timeUp() const { return s_.deadline_cpu_s > 0 && watch_.cpu() > replayDeadline(); }
     // The attempt's deadline less what core's replay of the plan so far takes after it
     // (ConstructiveSettings::replay_s_per_step); only where there is a deadline.
-    double deadline() const
+    double replayDeadline() const
     {
         return s_.deadline_cpu_s - s_.replay_s_per_step * static_cast<double>(s_.plan_prefix + out_.size());
     }

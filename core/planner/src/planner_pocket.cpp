@@ -222,13 +222,13 @@ bool Constructive::pocket(int which)
     // the attempt has left: there the pockets left are the ones every cheaper repair has failed
     // on. (With 2 s whatever was left, a typed 30-cube pair at a 1 s budget stopped at 28 of 30.)
     if (timeUp()) return false;
-    const double left = s_.deadline_cpu_s > 0 ? deadline() - watch_.cpu() : 1e9;
+    const double left = s_.deadline_cpu_s > 0 ? replayDeadline() - watch_.cpu() : 1e9;
     const bool endGame = holes <= kEndGameCells && left / 8 > 0.5;
     const std::size_t maxNodes = endGame ? 250'000 : 50'000;
     const int maxDepth = endGame ? 30 : 20;
     const double seconds = endGame ? std::min(2.0, left / 8) : 0.5;
     const double deadline =
-        s_.deadline_cpu_s > 0 ? std::min(watch_.cpu() + seconds, deadline()) : watch_.cpu() + seconds;
+        s_.deadline_cpu_s > 0 ? std::min(watch_.cpu() + seconds, replayDeadline()) : watch_.cpu() + seconds;
     std::vector<int> cells(k);
     std::vector<Step> found;
     int expanded = 0;
