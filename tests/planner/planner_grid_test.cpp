@@ -903,6 +903,23 @@ template <class Shorten> void shortenRandomTypedPlans(unsigned seed, int cubes, 
     }
 }
 
+// shortenRandomTypedPlans() by the journeys pass, `seconds` of processor time a plan, each plan's
+// counters handed to `seen` with its trial.
+template <class Seen>
+void rerouteRandomTypedPlans(unsigned seed, int cubes, double seconds, Seen seen, ShortenCount& count)
+{
+    shortenRandomTypedPlans(
+        seed, cubes,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped =
+                rerouteTrips(p, steps, watch.cpu() + seconds, watch, static_cast<unsigned>(trial), &stats);
+            seen(stats, trial);
+            return dropped;
+        },
+        count);
+}
+
 TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsType)
 {
     // The constructive plan, then its windows re-planned: shorter in at least half of the cases
@@ -1244,16 +1261,13 @@ TEST(RerouteTrips, AFailedWaitIsNotTriedAgainWhileTheJourneyStaysAsItWas)
     ShortenCount n;
     int rounds = 0;
     long reparks = 0, distinct = 0;
-    shortenRandomTypedPlans(
-        45, 16,
-        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
-            RerouteStats stats;
-            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats);
+    rerouteRandomTypedPlans(
+        45, 16, 10.0,
+        [&](const RerouteStats& stats, int trial) {
             EXPECT_EQ(stats.reparks, stats.distinct_reparks) << "trial " << trial;
             rounds = std::max(rounds, stats.rounds);
             reparks += stats.reparks;
             distinct += stats.distinct_reparks;
-            return dropped;
         },
         n);
     EXPECT_GE(n.cases, 5);
@@ -1302,15 +1316,12 @@ TEST(RerouteTrips, AListWhoseHeadGainedIsBuiltAgainBeforeItsTail)
     // travel stays or grows are tried (on JWST those found a third as many shortenings per pair).
     ShortenCount n;
     long cuts = 0, tail = 0;
-    shortenRandomTypedPlans(
-        51, 40,
-        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
-            RerouteStats stats;
-            const int dropped = rerouteTrips(p, steps, watch.cpu() + 20.0, watch, static_cast<unsigned>(trial), &stats);
+    rerouteRandomTypedPlans(
+        51, 40, 20.0,
+        [&](const RerouteStats& stats, int trial) {
             cuts += stats.head_cuts;
             tail += stats.tail_after_gain;
             EXPECT_TRUE(stats.last_round_full) << "trial " << trial;
-            return dropped;
         },
         n);
     EXPECT_GE(n.cases, 5);
@@ -1325,14 +1336,11 @@ TEST(RerouteTrips, SwapsThatCannotGainOnTheirMoveBoundsComeLast)
     // pairs tries every other pair first: none is tried after such a one of the same list.
     ShortenCount n;
     long hopeless = 0, late = 0;
-    shortenRandomTypedPlans(
-        49, 30,
-        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
-            RerouteStats stats;
-            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats);
+    rerouteRandomTypedPlans(
+        49, 30, 10.0,
+        [&](const RerouteStats& stats, int) {
             hopeless += stats.hopeless_swaps;
             late += stats.hopeless_swaps_first;
-            return dropped;
         },
         n);
     EXPECT_GE(n.cases, 5);

@@ -25,7 +25,7 @@ extern std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 // outside tests.
 struct ReplayReserve {
     double per_maneuver_s = 0; // core's replay, measured on a prefix of the plan
-    std::size_t maneuvers = 0; // the plan's length (the continuation after clearing: its estimate)
+    std::size_t maneuvers = 0; // the first complete plan's length
     double reserve_s = 0;      // taken from the budget
     double until_s = 0;        // the deadline of what comes before the replay
     double budget_s = 0;
