@@ -22,6 +22,7 @@
 #include <random>
 #include <set>
 #include <tuple>
+#include <ctime>
 
 namespace evmc::core::planner_detail {
 namespace {
@@ -525,42 +526,83 @@ TEST(Planner, WithABudgetToClearTheFirstBackwardAttemptRunsAfterACompleteForward
     EXPECT_LT(r.processor_s, 20.0);
 }
 
-TEST(Constructive, TheFirstForwardAttemptStuckIsPlannedOnFromOnlyAfterTheFirstBackwardAttempt)
+// Every constructive attempt's end in planning a random pair of n cubes (seed s * 104,729 + n),
+// 30 s, until its first complete plan (the shortening after it is cancelled), with this process's
+// processor time since the start at each end.
+struct AttemptEnd {
+    int level, attempt;
+    bool backward;
+    int placed;
+    double cpu_s;
+};
+std::vector<AttemptEnd> attemptsToTheFirstCompletePlan(int n, unsigned s)
 {
-    // The first backward attempt starts from scratch: it runs before the continuation of the
-    // first forward attempt, so it gets its time whatever the continuation does with its own
-    // (the continuation follows it, and the shorter plan stands).
-    // (A random 1,000-cube pair, 1000003, 60 s: before, the continuation ran 15 s for nothing and
-    // the bridge after it stopped on its time at 999 of 1,000.) A random 300-cube pair whose first
-    // forward attempt stops at 297.
-    struct End {
-        int level, attempt;
-        bool backward;
-        int placed;
-    };
-    std::vector<End> ends;
+    std::vector<AttemptEnd> ends;
+    const std::clock_t started = std::clock();
     onAttemptEnd = [&](int level, int attempt, bool backward, int placed) {
-        ends.push_back({level, attempt, backward, placed});
+        ends.push_back(
+            {level, attempt, backward, placed, static_cast<double>(std::clock() - started) / CLOCKS_PER_SEC});
     };
-    std::mt19937 rng(5u * 104'729u + 300u);
-    const Lattice start = test::randomShape(300, rng);
-    const Lattice shape = test::randomShape(300, rng);
+    std::mt19937 rng(s * 104'729u + static_cast<unsigned>(n));
+    const Lattice start = test::randomShape(n, rng);
+    const Lattice shape = test::randomShape(n, rng);
     PlanOptions o;
     o.time_s = 30;
     o.search_max_cubes = 0;
-    // Stopped once there is a complete plan: what comes after it is the shortening.
     o.progress = [](const PlanProgress& q) { return q.best_plan == 0; };
     const PlanResult r = plan(start, targetFromLattice(shape), o);
     onAttemptEnd = nullptr;
     EXPECT_TRUE(r.reached());
+    return ends;
+}
+
+TEST(Constructive, TheFirstForwardAttemptStuckIsPlannedOnFromAtOnceForAsLongAsItTook)
+{
+    // A random 300-cube pair whose first forward attempt stops at 297: planned on from there, it
+    // completes in under a third of the time that attempt took, and the plan stands without the
+    // first backward attempt (random 500-cube pair 500004, 60 s: the first complete plan at
+    // 6.1 s and 1,873 maneuvers after shortening, against 15.8 s and 2,674 with the backward
+    // attempt and its bridge first).
+    const std::vector<AttemptEnd> ends = attemptsToTheFirstCompletePlan(300, 5);
     ASSERT_GE(ends.size(), 2u);
     ASSERT_EQ(ends[0].level, 0);
     ASSERT_FALSE(ends[0].backward);
     ASSERT_LT(ends[0].placed, 300) << "the first forward attempt completes: not the case this test is about";
-    // Next, the first backward attempt of the plan itself, not a continuation's.
-    EXPECT_EQ(ends[1].level, 0);
-    EXPECT_EQ(ends[1].attempt, 1);
-    EXPECT_TRUE(ends[1].backward);
+    for (std::size_t k = 1; k < ends.size(); ++k)
+        EXPECT_GT(ends[k].level, 0) << "attempt " << ends[k].attempt << " of the plan itself ran";
+    EXPECT_EQ(ends.back().placed, 300);
+}
+
+TEST(Constructive, TheFirstBackwardAttemptGetsItsTimeWhenTheContinuationFallsShort)
+{
+    // A random 400-cube pair whose first forward attempt stops at 399 and does not get further
+    // in the time it took (its continuation's slice); the first backward attempt then runs from
+    // scratch and completes. The slice stays that short, so the backward attempt gets its time
+    // (a random 1,000-cube pair, 1000003, 60 s: a continuation that ran 15 s for nothing once
+    // left the backward attempt's bridge stopped on its time at 999 of 1,000), and the rest of
+    // the continuation does not run once the backward way has completed (1000003: it ran 11.6 s
+    // more for nothing).
+    const std::vector<AttemptEnd> ends = attemptsToTheFirstCompletePlan(400, 6);
+    ASSERT_GE(ends.size(), 2u);
+    ASSERT_EQ(ends[0].level, 0);
+    ASSERT_FALSE(ends[0].backward);
+    ASSERT_LT(ends[0].placed, 400) << "the first forward attempt completes: not the case this test is about";
+    std::size_t k = 1;
+    for (; k < ends.size() && ends[k].level > 0; ++k) {
+        // The continuation's slice ends on its deadline, the time the first attempt took (here
+        // processor time since the start, which also counts setting the plan up).
+        EXPECT_LE(ends[k].cpu_s - ends[0].cpu_s, ends[0].cpu_s + 0.5);
+        ASSERT_LT(ends[k].placed, 400) << "the continuation completes: not the case this test is about";
+    }
+    EXPECT_GT(k, 1u) << "the first forward attempt was not planned on from at once";
+    ASSERT_LT(k, ends.size());
+    EXPECT_EQ(ends[k].level, 0);
+    EXPECT_EQ(ends[k].attempt, 1);
+    EXPECT_TRUE(ends[k].backward);
+    // Nothing runs after the first complete plan (by the backward attempt or its bridge).
+    std::size_t complete = k;
+    while (complete < ends.size() && ends[complete].placed < 400) ++complete;
+    EXPECT_EQ(complete + 1, ends.size());
 }
 
 TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)

@@ -7,6 +7,7 @@
 #include <optional>
 #include <set>
 #include <ctime>
+#include <limits>
 #include <map>
 #include <new>
 #include <unordered_map>
@@ -247,6 +248,7 @@ struct Solver {
     // `prefix`: the maneuvers of the plan before `base`'s (a continuation's or a bridge's).
     Attempt solve(const Problem& base, int level, double until_cpu = -1, std::size_t prefix = 0)
     {
+        const double started = watch.cpu();
         const int total = static_cast<int>(base.cell_of.size());
         if (until_cpu < 0) until_cpu = options.time_s;
         std::optional<Problem> backward; // made when the first backward attempt starts
@@ -258,11 +260,14 @@ struct Solver {
         const int attempts = small ? 40 : 400;
         // Stuck forwards: plan on from there, the same way (other orders, backwards, bridges from
         // where that ends); the constructive method meets other trouble from there.
-        auto continueFrom = [&](const Problem& p, Attempt& at) {
+        // `slice`: the most processor time it may take (`p` and `at` then stand where it ended).
+        constexpr double kUnlimited = std::numeric_limits<double>::infinity();
+        auto continueFrom = [&](Problem& p, Attempt& at, double slice) {
             const double left = until_cpu - watch.cpu();
-            const Attempt more = solve(p, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)),
-                                       prefix + at.steps.size());
+            const double until = std::min({until_cpu, watch.cpu() + std::max(0.5, left * 0.3), watch.cpu() + slice});
+            const Attempt more = solve(p, level + 1, until, prefix + at.steps.size());
             if (more.matched > at.matched) {
+                for (const Step& st : more.steps) p.move(st);
                 at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
                 at.matched = more.matched;
                 at.capped = more.capped;
@@ -325,16 +330,21 @@ struct Solver {
             if (!back && at.matched < total && level < kMaxBridges && at.matched > bestContinued &&
                 at.matched > startMatched && !at.capped) {
                 bestContinued = at.matched;
-                // The very first forward attempt, stuck, is planned on from only after the first
-                // backward attempt (and its bridge), which starts from scratch and so gets its
-                // time whatever the continuation does with its own (a random 1,000-cube pair,
-                // 1000003, 60 s: the continuation first ran 15 s for nothing, and the bridge after it
-                // stopped on its time at 999 of 1,000; SpOC-3 JWST: the continuation ran 9 s and
-                // kept nothing).
-                if (level == 0 && a == 0)
-                    deferred.emplace(p, at);
-                else
-                    continueFrom(p, at);
+                // The very first forward attempt, stuck, is planned on from at once for as long as
+                // it took itself (random 500-cube pair 500004, 60 s: stuck at 499 after 4.1 s, its
+                // continuation completed 2 s later; the plan 1,873 maneuvers after shortening,
+                // against 2,674 with the backward attempt and its bridge first, which left the
+                // shortening 10 s less). Where that falls short, the rest of the continuation runs
+                // only after the first backward attempt (and its bridge), which starts from scratch
+                // and so gets its time whatever the continuation does with its own (a random
+                // 1,000-cube pair, 1000003, 60 s: a continuation that first ran 15 s for nothing
+                // left the bridge after it stopped on its time at 999 of 1,000; SpOC-3 JWST: the
+                // continuation ran 9 s and kept nothing).
+                if (level == 0 && a == 0) {
+                    continueFrom(p, at, watch.cpu() - started);
+                    if (at.matched < total && !at.capped) deferred.emplace(p, at);
+                } else
+                    continueFrom(p, at, kUnlimited);
             }
             if (back && at.matched == total) {
                 at.steps = forwardOf(base, p, at.steps);
@@ -372,11 +382,14 @@ struct Solver {
                 at.traversals = traversalCount(at.steps);
                 if (best.matched < 0 || at.better(best)) best = std::move(at);
             }
-            // The first forward attempt's continuation, after the first backward attempt: the
-            // shorter plan stands (random 1,000-cube pair 1000008: the forward way 3,132
-            // maneuvers after shortening, the backward one 9,073).
-            if (a == 1 && deferred) {
-                continueFrom(deferred->first, deferred->second);
+            // The rest of the first forward attempt's continuation, after the first backward
+            // attempt, where that did not complete: the better plan stands (random 1,000-cube pair
+            // 1000008: the forward way 3,132 maneuvers after shortening, the backward one 9,073;
+            // its continuation completes in 0.1 s, within its first slice). Where the backward way
+            // completed, the time goes to the shortening instead (1000003: the rest ran 11.6 s
+            // and kept nothing).
+            if (a == 1 && deferred && best.matched < total) {
+                continueFrom(deferred->first, deferred->second, kUnlimited);
                 deferred->second.traversals = traversalCount(deferred->second.steps);
                 if (deferred->second.better(best)) best = std::move(deferred->second);
                 deferred.reset();
