@@ -331,17 +331,18 @@ struct Solver {
                 at.matched > startMatched && !at.capped) {
                 bestContinued = at.matched;
                 // The very first forward attempt, stuck, is planned on from at once for as long as
-                // it took itself (random 500-cube pair 500004, 60 s: stuck at 499 after 4.1 s, its
-                // continuation completed 2 s later; the plan 1,873 maneuvers after shortening,
-                // against 2,674 with the backward attempt and its bridge first, which left the
-                // shortening 10 s less). Where that falls short, the rest of the continuation runs
-                // only after the first backward attempt (and its bridge), which starts from scratch
-                // and so gets its time whatever the continuation does with its own (a random
-                // 1,000-cube pair, 1000003, 60 s: a continuation that first ran 15 s for nothing
-                // left the bridge after it stopped on its time at 999 of 1,000; SpOC-3 JWST: the
-                // continuation ran 9 s and kept nothing).
+                // it took itself (at least half a second), and where that completes, the plan
+                // stands (random 500-cube pair 500004, 60 s: stuck at 499 after 4.1 s, its
+                // continuation completed 2 s later, 1,873 maneuvers after shortening; with the
+                // backward attempt and its bridge first, theirs was the shorter first plan, 3,812
+                // against 3,852, but 2,674 after shortening, 2,551 even at 70 s). Where that falls
+                // short, the rest of the continuation runs only after the first backward attempt
+                // (and its bridge), which starts from scratch and so gets its time whatever the
+                // continuation does with its own (a random 1,000-cube pair, 1000003, 60 s: a
+                // continuation that first ran 15 s for nothing left the bridge after it stopped on
+                // its time at 999 of 1,000; SpOC-3 JWST: the continuation ran 9 s and kept nothing).
                 if (level == 0 && a == 0) {
-                    continueFrom(p, at, watch.cpu() - started);
+                    continueFrom(p, at, std::max(0.5, watch.cpu() - started));
                     if (at.matched < total && !at.capped) deferred.emplace(p, at);
                 } else
                     continueFrom(p, at, kUnlimited);
