@@ -68,7 +68,9 @@ PlanOptions shortening()
 
 // Core's replay of the finished plan comes after the shortening's deadline (at 10,000 cubes 45-184
 // us a maneuver, seconds for a whole plan): the plan is replayed once, not once to see that the
-// shortened plan holds and again to report it.
+// shortened plan holds and again to report it. coreReplays counts every replay of a whole plan by
+// core (they all go through one helper, replayByCore(); session 13's extra one saw where the
+// shortened plan ends, then checkWithCore() replayed it again).
 TEST(PlanBudget, TheShortenedPlanIsReplayedByCoreOnce)
 {
     const Pair pair = randomPair();
@@ -105,6 +107,137 @@ TEST(PlanBudget, CoresReplayOfTheFinishedPlanIsReservedFromTheBudget)
     ASSERT_TRUE(all.reached());
     EXPECT_EQ(all.steps.size(), static_cast<std::size_t>(all.first_plan));
     EXPECT_EQ(test::checkPlan(pair.start, all, false, false), "");
+}
+
+// Core's own replay of a plan from `start`: its pivots and traversals.
+std::pair<int, int> pivotsAndTraversals(const Lattice& start, const std::vector<ManeuverRequest>& steps)
+{
+    Lattice l = start;
+    std::pair<int, int> n{0, 0};
+    for (const ManeuverRequest& q : steps) {
+        const Resolution res = resolve(l, q);
+        if (!res.ok()) return {-1, -1};
+        (res.maneuver->kind == ManeuverKind::Pivot ? n.first : n.second)++;
+        apply(l, *res.maneuver);
+    }
+    return n;
+}
+
+// Clears the target first at a test's budget (clearFirstAtAnyBudget), the seams reset after.
+PlanResult planClearingFirst(const Pair& pair, double time_s)
+{
+    PlanOptions o = shortening();
+    o.time_s = time_s;
+    clearFirstAtAnyBudget = true;
+    const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), o);
+    clearFirstAtAnyBudget = false;
+    onReplayReserve = nullptr;
+    onSolverReplayCost = nullptr;
+    return r;
+}
+
+// A plan from clearing the target first that nothing changed after is not replayed again: its
+// pieces (the clearing's two phases, and a continuation where one ran) were each replayed by core
+// where they were planned, from where the one before ended, and their end, pivots and traversals
+// stand for the whole. They must be what a replay of the whole plan from the start gives.
+TEST(PlanBudget, APlanFromClearingNotChangedAfterIsReportedAsCoreWouldReplayIt)
+{
+    const Pair pair = randomPair();
+    long replaysBefore = -1;
+    // The whole budget reserved: nothing shortens the clearing's plan (its replays are all done by then).
+    onReplayReserve = [&](ReplayReserve& x) {
+        x.reserve_s = x.budget_s;
+        replaysBefore = coreReplays.load();
+    };
+    coreReplays = 0;
+    const PlanResult r = planClearingFirst(pair, 8);
+    ASSERT_TRUE(r.reached());
+    ASSERT_NE(r.method.find("target cleared first"), std::string::npos) << r.method;
+    ASSERT_EQ(r.steps.size(), static_cast<std::size_t>(r.first_plan)); // not changed after
+    ASSERT_GE(replaysBefore, 2);                                       // the clearing's two phases at least
+    EXPECT_EQ(coreReplays.load(), replaysBefore);                      // and not the whole again
+    EXPECT_EQ(test::checkPlan(pair.start, r, false), "");              // the end and the cubes in place
+    const std::pair<int, int> n = pivotsAndTraversals(pair.start, r.steps);
+    EXPECT_EQ(r.pivots, n.first);
+    EXPECT_EQ(r.traversals, n.second);
+    EXPECT_EQ(r.pivots + r.traversals, static_cast<int>(r.steps.size()));
+}
+
+// The build after the first clearing's first phase stops earlier by its own replay at the cost per
+// maneuver that phase's replay just measured (before, it was given the cost known before the first
+// phase: none, on the first clearing).
+TEST(PlanBudget, TheClearingsBuildIsGivenTheReplayCostItsFirstPhaseMeasured)
+{
+    const Pair pair = randomPair();
+    std::vector<double> phases; // the replay cost each of the clearing's plans is given, in order
+    onSolverReplayCost = [&](bool mayClear, double cost) {
+        if (!mayClear) phases.push_back(cost);
+    };
+    onReplayReserve = [&](ReplayReserve& x) { x.reserve_s = x.budget_s; }; // no shortening: not needed here
+    const PlanResult r = planClearingFirst(pair, 8);
+    ASSERT_NE(r.method.find("target cleared first"), std::string::npos) << r.method;
+    ASSERT_GE(phases.size(), 2u);
+    EXPECT_EQ(phases[0], 0); // the first phase: nothing measured yet
+    EXPECT_GT(phases[1], 0); // the build: the first phase's replay, measured
+}
+
+// Without clearing (budgets under 100 s), the plan's own attempts plan to the deadline and core's
+// replay of their plan follows it: they stop earlier by that replay, at core's cost per maneuver
+// measured on the first replaySampleManeuvers of an attempt's plan (a 10,000-cube pair at 60 s ended
+// 1.5 s over its budget before). Here the sample is 50 maneuvers of a plan of about 300.
+TEST(PlanBudget, TheAttemptsWithoutClearingStopEarlierByTheirPlansReplay)
+{
+    const Pair pair = randomPair();
+    std::vector<std::pair<bool, double>> seen;
+    onSolverReplayCost = [&](bool mayClear, double cost) { seen.push_back({mayClear, cost}); };
+    replaySampleManeuvers = 50;
+    PlanOptions o = shortening();
+    o.progress = [](const PlanProgress& q) { return q.best_plan == 0; }; // the attempts only
+    const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), o);
+    onSolverReplayCost = nullptr;
+    replaySampleManeuvers = 1000;
+    ASSERT_GT(r.first_plan, 50);
+    ASSERT_GE(seen.size(), 2u);                    // as the plan's cost was set, then each time a measure raised it
+    EXPECT_EQ(seen[0], std::make_pair(true, 0.0)); // nothing measured before the attempts
+    EXPECT_TRUE(seen[1].first);                    // the plan's own attempts, not a clearing's
+    EXPECT_GT(seen[1].second, 0);
+    EXPECT_LT(seen[1].second, 0.01); // 100 cubes: microseconds a maneuver
+}
+
+// Where core refuses the shortened plan (a planner bug), the plan as built stands, replayed in its
+// turn: legal and complete.
+TEST(PlanBudget, AShortenedPlanCoreRefusesFallsBackToThePlanAsBuilt)
+{
+    const Pair pair = randomPair();
+    int calls = 0;
+    std::vector<ManeuverRequest> shortened;
+    // The first plan core replays at the end (the shortened one) gets a maneuver core refuses: a
+    // cube's neighbour named as its pivot where it is no neighbour of the cube.
+    beforeCoreReplay = [&](std::vector<ManeuverRequest>& steps) {
+        if (calls++ > 0) return;
+        shortened = steps;
+        const Cube& a = pair.start.cubes()[0];
+        for (const Cube& b : pair.start.cubes()) {
+            const Vec3i d = b.cell - a.cell;
+            if (std::abs(d.x) + std::abs(d.y) + std::abs(d.z) > 1) {
+                steps.insert(steps.begin(), {a.id, Axis::X, Direction::CW, b.id});
+                break;
+            }
+        }
+    };
+    coreReplays = 0;
+    const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), shortening());
+    beforeCoreReplay = nullptr;
+    ASSERT_LT(shortened.size(), static_cast<std::size_t>(r.first_plan)); // shortening changed the plan
+    EXPECT_EQ(calls, 2);
+    EXPECT_EQ(coreReplays.load(), 2);
+    EXPECT_EQ(r.status, PlanStatus::Reached);
+    EXPECT_EQ(r.message.format(), "");
+    EXPECT_EQ(r.steps.size(), static_cast<std::size_t>(r.first_plan)); // the plan as built
+    EXPECT_EQ(test::checkPlan(pair.start, r, false), "");
+    const std::pair<int, int> n = pivotsAndTraversals(pair.start, r.steps);
+    EXPECT_EQ(r.pivots, n.first);
+    EXPECT_EQ(r.traversals, n.second);
 }
 
 } // namespace

@@ -561,6 +561,15 @@ TEST(Constructive, TheFirstForwardAttemptStuckIsPlannedOnFromOnlyAfterTheFirstBa
     EXPECT_EQ(ends[1].level, 0);
     EXPECT_EQ(ends[1].attempt, 1);
     EXPECT_TRUE(ends[1].backward);
+    // It completes (so no bridge runs from where it ended), and the deferred continuation of the
+    // first forward attempt still runs after it: attempts of level 1 (it completed nothing more in
+    // this case, and the backward plan stood).
+    ASSERT_EQ(ends[1].placed, 300);
+    const auto continued = std::find_if(ends.begin() + 2, ends.end(), [](const End& e) { return e.level == 1; });
+    ASSERT_NE(continued, ends.end()) << "the first forward attempt was not planned on from";
+    EXPECT_EQ(continued->attempt, 0);
+    EXPECT_FALSE(continued->backward);
+    EXPECT_GE(continued->placed, ends[0].placed); // from where the first forward attempt stopped
 }
 
 TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)

@@ -18,6 +18,9 @@ std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 std::function<void(ReplayReserve&)> onReplayReserve;
 std::function<void(int, int, bool, int)> onAttemptEnd;
 std::atomic<long> coreReplays{0};
+bool clearFirstAtAnyBudget = false;
+std::function<void(bool, double)> onSolverReplayCost;
+std::size_t replaySampleManeuvers = 1000;
 } // namespace planner_detail
 
 using namespace planner_detail;
@@ -83,24 +86,47 @@ Vec3i bestTranslation(const Lattice& start, const std::vector<TargetCell>& targe
     return best;
 }
 
+// Core's replay of `steps` from `start` (of their first `sample` for a sample): where it ends, with
+// its pivots and traversals. Every replay of plans by core in plan() and the plans it makes on the
+// way goes through here, and a replay of a whole plan is counted (coreReplays): at 10,000 cubes one
+// takes seconds.
+struct CoreReplay {
+    Lattice end;
+    std::size_t accepted = 0; // the maneuvers core accepted, all of them unless it refused one
+    int pivots = 0, traversals = 0;
+    std::optional<Refusal> refusal;
+};
+CoreReplay replayByCore(const Lattice& start, const std::vector<ManeuverRequest>& steps,
+                        std::optional<std::size_t> sample = std::nullopt)
+{
+    if (!sample) ++coreReplays;
+    const std::size_t count = std::min(sample.value_or(steps.size()), steps.size());
+    CoreReplay out;
+    out.end = start;
+    for (; out.accepted < count; ++out.accepted) {
+        const Resolution res = resolve(out.end, steps[out.accepted]);
+        if (!res.ok()) {
+            out.refusal = res.refusal;
+            break;
+        }
+        (res.maneuver->kind == ManeuverKind::Pivot ? out.pivots : out.traversals)++;
+        apply(out.end, *res.maneuver);
+    }
+    return out;
+}
+
 // Replays the planned steps with core's own rules; the plan keeps the steps up to the first one
 // core refuses (which would be a planner bug, reported as Stuck).
 bool checkWithCore(PlanResult& r, const Lattice& start)
 {
-    ++coreReplays;
-    r.final = start;
-    r.pivots = r.traversals = 0;
-    for (std::size_t k = 0; k < r.steps.size(); ++k) {
-        const Resolution res = resolve(r.final, r.steps[k]);
-        if (!res.ok()) {
-            r.steps.resize(k);
-            r.message = res.refusal->message();
-            return false;
-        }
-        (res.maneuver->kind == ManeuverKind::Pivot ? r.pivots : r.traversals)++;
-        apply(r.final, *res.maneuver);
-    }
-    return true;
+    CoreReplay replay = replayByCore(start, r.steps);
+    r.final = std::move(replay.end);
+    r.pivots = replay.pivots;
+    r.traversals = replay.traversals;
+    if (!replay.refusal) return true;
+    r.steps.resize(replay.accepted);
+    r.message = replay.refusal->message();
+    return false;
 }
 
 // Core's replays of whole plans as measured: processor seconds over maneuvers. Core checks every
@@ -114,23 +140,19 @@ struct CoreReplayTime {
     double perManeuver() const { return maneuvers ? seconds / static_cast<double>(maneuvers) : 0; }
 };
 
-// Processor seconds per maneuver of core's replay of `steps` from `start`, timed on the plan's first
-// twentieth (at least 200 maneuvers): where no whole replay of a plan of this problem was measured
-// (no clearing ran), a sample of this one.
-double coreReplayCost(const Lattice& start, const std::vector<ManeuverRequest>& steps)
+double secondsSince(std::clock_t began) { return static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC; }
+
+// Processor seconds per maneuver of core's replay of the first `count` of `steps` from `start`: where
+// no whole replay of a plan of this problem was measured (no clearing ran), a sample of this plan
+// (the shortening's reserve: its first twentieth, at least 200 maneuvers; an attempt's:
+// ConstructiveSettings::measure_replay).
+double coreReplayCost(const Lattice& start, const std::vector<ManeuverRequest>& steps, std::size_t count)
 {
-    const std::size_t n = std::min(steps.size(), std::max<std::size_t>(200, steps.size() / 20));
+    const std::size_t n = std::min(steps.size(), count);
     if (n == 0) return 0;
     const std::clock_t began = std::clock();
-    Lattice l = start;
-    std::size_t k = 0;
-    for (; k < n; ++k) {
-        const Resolution res = resolve(l, steps[k]);
-        if (!res.ok()) break;
-        apply(l, *res.maneuver);
-    }
-    return static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC /
-           static_cast<double>(std::max<std::size_t>(k, 1));
+    const CoreReplay replay = replayByCore(start, steps, n);
+    return secondsSince(began) / static_cast<double>(std::max<std::size_t>(replay.accepted, 1));
 }
 
 // What a replay by core is reserved: its measured cost times this (the sample is short, and what
@@ -243,6 +265,9 @@ struct Solver {
     // Core's replay of the plan after the deadline, per maneuver, with its margin (0: not
     // reserved): the attempts stop earlier by what replaying the plan so far takes.
     double replayCost = 0;
+    // Where set, the plan's own forward attempts measure that cost on their plan and take it
+    // (ConstructiveSettings::measure_replay).
+    std::function<double(const std::vector<Step>&)> measureReplay = nullptr;
 
     // `prefix`: the maneuvers of the plan before `base`'s (a continuation's or a bridge's).
     Attempt solve(const Problem& base, int level, double until_cpu = -1, std::size_t prefix = 0)
@@ -298,6 +323,7 @@ struct Solver {
             s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
             s.replay_s_per_step = replayCost;
+            if (level == 0 && !back) s.measure_replay = measureReplay;
             s.plan_prefix = prefix;
             s.destroy_and_repair = repairs;
             // The first forward and backward attempts of a plan run without the deep digs: they
@@ -455,13 +481,16 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o,
-                                 {.may_clear = false,
-                                  .random_ties = randomTies,
-                                  .dig_deep = false,
-                                  .assign_permille = kAssignAfterClearing,
-                                  .replays = replays,
-                                  .replay_cost = replayCost});
+    // The build's attempts stop earlier by its replay, at the cost just measured on the first
+    // phase's where there is one.
+    PlanResult second = planOnce(
+        first.final, placed, o,
+        {.may_clear = false,
+         .random_ties = randomTies,
+         .dig_deep = false,
+         .assign_permille = kAssignAfterClearing,
+         .replays = replays,
+         .replay_cost = replays && replays->maneuvers > 0 ? kReplayMargin * replays->perManeuver() : replayCost});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     // Both phases were replayed by core, each from where the one before ended: so is the whole.
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
@@ -614,6 +643,13 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     }
     base.computeDepth(targetCells);
 
+    auto toRequests = [&](const std::vector<Step>& steps) {
+        std::vector<ManeuverRequest> out;
+        for (const Step& st : steps)
+            out.push_back(
+                {base.id_of[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+        return out;
+    };
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
@@ -626,7 +662,24 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const double budget = options.time_s;
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
-    const bool clearing = mayClear && !small && budget >= 100;
+    const bool clearing = mayClear && !small && (budget >= 100 || clearFirstAtAnyBudget);
+    if (onSolverReplayCost) onSolverReplayCost(mayClear, solver.replayCost);
+    // Without clearing, the plan's own attempts plan to the deadline, and core's replay of their
+    // plan follows it: they stop earlier by that replay, at core's cost per maneuver as measured on
+    // the first of their plans to reach replaySampleManeuvers (a 10,000-cube pair at 60 s ended
+    // 1.5 s over its budget before: 29,583 maneuvers replayed after the deadline). The plans of
+    // clearing the target first are given theirs.
+    auto measuring = [&](Solver& measured) {
+        return [&, into = &measured](const std::vector<Step>& steps) {
+            const double cost = kReplayMargin * coreReplayCost(start, toRequests(steps), replaySampleManeuvers);
+            if (cost > into->replayCost) {
+                into->replayCost = cost;
+                if (onSolverReplayCost) onSolverReplayCost(mayClear, cost);
+            }
+            return cost;
+        };
+    };
+    if (mayClear && !clearing) solver.measureReplay = measuring(solver);
     // Where the target may be cleared first, that frees walled-in cubes; digging them out deep
     // made the attempts before it complete by a longer way (ConstructiveSettings::dig_deep).
     solver.digDeep = once.dig_deep && !clearing;
@@ -646,7 +699,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                               share * build_s / (clear_s + build_s), random, &replays,
                               kReplayMargin * replays.perManeuver());
     };
-    Attempt best = solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
+    Attempt best = clearing && clearFirstAtAnyBudget
+                       ? Attempt{}
+                       : solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
@@ -693,19 +748,16 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             more.seed = options.seed + 7919;
             Solver again{more, watch, small};
             again.shallowFirst = false;
+            // Its plan is replayed by core after the deadline: its attempts stop earlier by that, at
+            // the cost measured on the clearing's replays, or on their own plan.
+            again.replayCost = kReplayMargin * replays.perManeuver();
+            again.measureReplay = measuring(again);
             Attempt second = again.solve(base, 0, budget);
             if (second.matched >= 0 && second.better(best)) best = std::move(second);
             cancelled = watch.cancelled();
         }
     }
     r.method = "constructive";
-    auto toRequests = [&](const std::vector<Step>& steps) {
-        std::vector<ManeuverRequest> out;
-        for (const Step& st : steps)
-            out.push_back(
-                {base.id_of[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
-        return out;
-    };
     // A plan in the planner's own terms for the shortening, when every cell it visits is on this
     // grid (empty otherwise).
     auto stepsOf = [&](const std::vector<ManeuverRequest>& requests) {
@@ -752,7 +804,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         // the whole run ends within the budget (a 10,000-cube pair: 77,658 maneuvers, 12-14 s).
         // Measured on the clearing's plans where they ran (the plan came from them, or from a problem
         // as large), else on this plan's beginning.
-        const double replayCost = replays.maneuvers > 0 ? replays.perManeuver() : coreReplayCost(start, r.steps);
+        const double replayCost = replays.maneuvers > 0
+                                      ? replays.perManeuver()
+                                      : coreReplayCost(start, r.steps, std::max<std::size_t>(200, r.steps.size() / 20));
         ReplayReserve reserve{replayCost, r.steps.size(),
                               kReplayMargin * replayCost * static_cast<double>(r.steps.size()), 0, budget};
         reserve.until_s = budget - reserve.reserve_s;
@@ -860,7 +914,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         const std::clock_t replayFrom = std::clock();
         legal = checkWithCore(r, start);
         if (once.replays) {
-            once.replays->seconds += static_cast<double>(std::clock() - replayFrom) / CLOCKS_PER_SEC;
+            once.replays->seconds += secondsSince(replayFrom);
             once.replays->maneuvers += r.steps.size();
         }
         r.matched = countMatched(r.final, r.placed_target, options.use_types);

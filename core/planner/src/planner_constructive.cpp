@@ -450,6 +450,10 @@ bool Constructive::run()
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
         if (matched == n || capped_) return true;
+        if (s_.measure_replay && !replayMeasured_ && out_.size() >= replaySampleManeuvers) {
+            replayMeasured_ = true;
+            replayCost_ = std::max(replayCost_, s_.measure_replay(out_));
+        }
         if (timeUp()) break;
         if (matched > bestMatched) {
             // A new best gets pocket searches again: they were spent on pockets of earlier states

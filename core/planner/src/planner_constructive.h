@@ -94,12 +94,14 @@ private:
     // (ConstructiveSettings::replay_s_per_step); only where there is a deadline.
     double replayDeadline() const
     {
-        return s_.deadline_cpu_s - s_.replay_s_per_step * static_cast<double>(s_.plan_prefix + out_.size());
+        return s_.deadline_cpu_s - replayCost_ * static_cast<double>(s_.plan_prefix + out_.size());
     }
     int budget() const { return s_.move_cap > 0 ? s_.move_cap - static_cast<int>(out_.size()) : 1 << 30; }
 
     Problem& p_;
     const ConstructiveSettings& s_;
+    double replayCost_ = s_.replay_s_per_step; // or as measured (ConstructiveSettings::measure_replay)
+    bool replayMeasured_ = false;
     Watch& watch_;
     std::vector<Step>& out_;
     std::mt19937 rng_;

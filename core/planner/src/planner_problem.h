@@ -20,9 +20,9 @@ extern std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 
 // Test seams for the budget: what plan() reserves from it for core's replay of its plan after a
 // deadline (measured on the run: seconds per maneuver of core's replay, times the maneuvers; a
-// test may change reserve_s, which is then taken), and how many whole plans core has replayed in
-// the final checks of plan() and of the plans it makes on the way (checkWithCore()). Never set
-// outside tests.
+// test may change reserve_s, which is then taken), and how many whole plans core has replayed for
+// plan() and the plans it makes on the way (every replay goes through one helper, replayByCore(),
+// which counts those of whole plans). Never set outside tests.
 struct ReplayReserve {
     double per_maneuver_s = 0; // core's replay, measured on a prefix of the plan
     std::size_t maneuvers = 0; // the first complete plan's length
@@ -37,6 +37,15 @@ extern std::function<void(ReplayReserve&)> onReplayReserve;
 extern std::function<void(int level, int attempt, bool backward, int placed)> onAttemptEnd;
 // Atomic: plans run on worker threads too (the window's plan dialog).
 extern std::atomic<long> coreReplays;
+// Test seams: plan() clears the target first at any budget (not only from 100 s on; larger than a
+// search case), without its own attempts before; and what each planOnce() gives its attempts as
+// core's replay cost per maneuver (Solver::replayCost; whether it is plan()'s own, which may clear
+// the target first, not one of the clearing's phases or its continuation). Never set outside tests.
+extern bool clearFirstAtAnyBudget;
+extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
+// How many maneuvers of an attempt's plan core's replay cost is measured on
+// (ConstructiveSettings::measure_replay); a test may make it smaller.
+extern std::size_t replaySampleManeuvers;
 
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
@@ -126,6 +135,11 @@ struct ConstructiveSettings {
     // every maneuver of the plan so far, plan_prefix (planned before this attempt) and its own.
     double replay_s_per_step = 0;
     std::size_t plan_prefix = 0;
+    // Where set (plan()'s own attempts where nothing measured core's cost before them): handed the
+    // attempt's plan once it has replaySampleManeuvers maneuvers, returns core's cost per maneuver
+    // of replaying them, measured (with its margin), and the rest of the attempt stops earlier by
+    // that cost (or replay_s_per_step, the larger).
+    std::function<double(const std::vector<Step>&)> measure_replay;
     // false: no trenches and no loosenings of the unfilled cells when stuck (cavities and walled-in
     // cubes are still dug out); the first phase of clearing the target first, which need not
     // finish (clearTheTarget()).
