@@ -572,6 +572,36 @@ TEST(Constructive, TheFirstForwardAttemptStuckIsPlannedOnFromOnlyAfterTheFirstBa
     EXPECT_GE(continued->placed, ends[0].placed); // from where the first forward attempt stopped
 }
 
+TEST(Constructive, AnAttemptLeavesTheReplayOfTheBestPlanBeforeItItsTime)
+{
+    // Core's replay follows the deadline, and it replays the best plan kept so far when the
+    // attempt gives no better one (a backward attempt, its own plan shorter than the first forward
+    // one): the attempt stops earlier by the longer of the two plans' replay. A random 100-cube
+    // pair whose first forward attempt completes in well under its deadline when nothing is kept.
+    std::mt19937 rng(100'003);
+    const Lattice start = test::randomShape(100, rng);
+    const Lattice shape = test::randomShape(100, rng);
+    auto attempt = [&](std::size_t kept) {
+        Problem p = problemFor(start, shape);
+        PlanOptions o;
+        Watch watch(o, static_cast<int>(start.size()));
+        std::vector<Step> steps;
+        bool capped = false;
+        ConstructiveSettings s;
+        s.order = 7;
+        s.depth_weight = 1;
+        s.keep_placed = true;
+        s.deadline_cpu_s = watch.cpu() + 30;
+        s.replay_s_per_step = 1e-3; // a millisecond a maneuver
+        s.plan_kept = kept;
+        constructive(p, s, watch, steps, capped);
+        return p.countMatched();
+    };
+    ASSERT_EQ(attempt(0), 100);
+    // A kept plan of 30,000 maneuvers takes the whole 30 s to replay: the attempt stops at once.
+    EXPECT_LT(attempt(30'000), 100);
+}
+
 TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
 {
     // The same pair's first attempt with the deep digs stops short. What it did after it first

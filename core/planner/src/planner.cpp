@@ -268,6 +268,9 @@ struct Solver {
     // Where set, the plan's own forward attempts measure that cost on their plan and take it
     // (ConstructiveSettings::measure_replay).
     std::function<double(const std::vector<Step>&)> measureReplay = nullptr;
+    // The best plan of level 0 so far: one at least this long is replayed after the deadline,
+    // whatever the attempts after it do (a backward attempt's own plan may be shorter).
+    std::size_t kept = 0;
 
     // `prefix`: the maneuvers of the plan before `base`'s (a continuation's or a bridge's).
     Attempt solve(const Problem& base, int level, double until_cpu = -1, std::size_t prefix = 0)
@@ -299,8 +302,9 @@ struct Solver {
             // No attempt starts after the deadline: setting one up (its build order, its arrays)
             // takes about a second at 10,000 cubes, and one that starts late stops at once. The
             // very first still runs, so a plan always has a state to report.
+            if (level == 0 && best.matched >= 0) kept = best.steps.size();
             if ((a > 0 || level > 0) &&
-                watch.cpu() + replayCost * static_cast<double>(prefix + best.steps.size()) >= until_cpu)
+                watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) >= until_cpu)
                 break;
             const bool back = a % 2 == 1;
             const int k = a / 2;
@@ -325,6 +329,7 @@ struct Solver {
             s.replay_s_per_step = replayCost;
             if (level == 0 && !back) s.measure_replay = measureReplay;
             s.plan_prefix = prefix;
+            s.plan_kept = kept;
             s.destroy_and_repair = repairs;
             // The first forward and backward attempts of a plan run without the deep digs: they
             // complete by shorter ways where they complete at all (random 500-cube pairs 500001-
@@ -345,6 +350,10 @@ struct Solver {
             at.capped = capped;
             at.matched = p.countMatched();
             if (onAttemptEnd) onAttemptEnd(level, a, back, at.matched);
+            std::fprintf(
+                stderr,
+                "TRACE attempt %d %d %d placed %d steps %zu prefix %zu kept %zu cost %.3g at %.3f s until %.3f\n",
+                level, a, back, at.matched, at.steps.size(), prefix, kept, replayCost, watch.cpu(), until_cpu);
             bool usable = !back;
             // Only from where the attempt got further than it started: from where it started, the
             // continuation's first attempt is this one again.
@@ -666,12 +675,21 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     if (onSolverReplayCost) onSolverReplayCost(mayClear, solver.replayCost);
     // Without clearing, the plan's own attempts plan to the deadline, and core's replay of their
     // plan follows it: they stop earlier by that replay, at core's cost per maneuver as measured on
-    // the first of their plans to reach replaySampleManeuvers (a 10,000-cube pair at 60 s ended
+    // samples of their plans (ConstructiveSettings::measure_replay; a 10,000-cube pair at 60 s ended
     // 1.5 s over its budget before: 29,583 maneuvers replayed after the deadline). The plans of
     // clearing the target first are given theirs.
     auto measuring = [&](Solver& measured) {
         return [&, into = &measured](const std::vector<Step>& steps) {
-            const double cost = kReplayMargin * coreReplayCost(start, toRequests(steps), replaySampleManeuvers);
+            // The plan's last maneuvers replayed by core from where they start (the cubes moved
+            // there by the planner's own rules, which cost next to nothing).
+            const std::size_t n = std::min(steps.size(), replaySampleManeuvers);
+            Problem before = base;
+            for (std::size_t k = 0; k + n < steps.size(); ++k) before.move(steps[k]);
+            Lattice from;
+            for (std::size_t s = 0; s < before.cell_of.size(); ++s)
+                from.add({before.id_of[s], before.grid.cell(before.cell_of[s]), {}, 0});
+            const std::vector<Step> last(steps.end() - static_cast<std::ptrdiff_t>(n), steps.end());
+            const double cost = kReplayMargin * coreReplayCost(from, toRequests(last), n);
             if (cost > into->replayCost) {
                 into->replayCost = cost;
                 if (onSolverReplayCost) onSolverReplayCost(mayClear, cost);
@@ -917,6 +935,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             once.replays->seconds += secondsSince(replayFrom);
             once.replays->maneuvers += r.steps.size();
         }
+        std::fprintf(stderr, "TRACE replay %zu maneuvers %.3f s from %.3f s\n", r.steps.size(),
+                     secondsSince(replayFrom), watch.cpu() - secondsSince(replayFrom));
         r.matched = countMatched(r.final, r.placed_target, options.use_types);
         if (fallback && (!legal || r.matched != r.total)) {
             r.steps = std::move(*fallback);

@@ -450,9 +450,17 @@ bool Constructive::run()
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
         if (matched == n || capped_) return true;
-        if (s_.measure_replay && !replayMeasured_ && out_.size() >= replaySampleManeuvers) {
-            replayMeasured_ = true;
-            replayCost_ = std::max(replayCost_, s_.measure_replay(out_));
+        if (s_.measure_replay && out_.size() >= nextSample_) {
+            // Each sample stands for the maneuvers since the one before (core's cost per maneuver
+            // changes along a plan: a 10,000-cube pair's first 1,000 took 38-42 us each, the whole
+            // plan 44-59 us).
+            const double cost = s_.measure_replay(out_);
+            const double since = static_cast<double>(out_.size() - sampledUpTo_);
+            sampledCost_ =
+                (sampledCost_ * static_cast<double>(sampledUpTo_) + cost * since) / static_cast<double>(out_.size());
+            sampledUpTo_ = out_.size();
+            nextSample_ = 2 * out_.size();
+            replayCost_ = std::max(s_.replay_s_per_step, sampledCost_);
         }
         if (timeUp()) break;
         if (matched > bestMatched) {

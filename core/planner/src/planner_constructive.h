@@ -94,14 +94,17 @@ private:
     // (ConstructiveSettings::replay_s_per_step); only where there is a deadline.
     double replayDeadline() const
     {
-        return s_.deadline_cpu_s - replayCost_ * static_cast<double>(s_.plan_prefix + out_.size());
+        return s_.deadline_cpu_s -
+               replayCost_ * static_cast<double>(std::max(s_.plan_prefix + out_.size(), s_.plan_kept));
     }
     int budget() const { return s_.move_cap > 0 ? s_.move_cap - static_cast<int>(out_.size()) : 1 << 30; }
 
     Problem& p_;
     const ConstructiveSettings& s_;
-    double replayCost_ = s_.replay_s_per_step; // or as measured (ConstructiveSettings::measure_replay)
-    bool replayMeasured_ = false;
+    double replayCost_ = s_.replay_s_per_step;       // or as measured (ConstructiveSettings::measure_replay)
+    std::size_t nextSample_ = replaySampleManeuvers; // the plan's length at the next measure
+    std::size_t sampledUpTo_ = 0;
+    double sampledCost_ = 0; // the samples' mean, each for the maneuvers since the one before
     Watch& watch_;
     std::vector<Step>& out_;
     std::mt19937 rng_;

@@ -43,8 +43,8 @@ extern std::atomic<long> coreReplays;
 // the target first, not one of the clearing's phases or its continuation). Never set outside tests.
 extern bool clearFirstAtAnyBudget;
 extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
-// How many maneuvers of an attempt's plan core's replay cost is measured on
-// (ConstructiveSettings::measure_replay); a test may make it smaller.
+// How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
+// at the first measure (ConstructiveSettings::measure_replay); a test may make it smaller.
 extern std::size_t replaySampleManeuvers;
 
 struct Problem {
@@ -135,10 +135,12 @@ struct ConstructiveSettings {
     // every maneuver of the plan so far, plan_prefix (planned before this attempt) and its own.
     double replay_s_per_step = 0;
     std::size_t plan_prefix = 0;
+    std::size_t plan_kept = 0; // a plan at least this long is replayed, whatever the attempt does
     // Where set (plan()'s own attempts where nothing measured core's cost before them): handed the
-    // attempt's plan once it has replaySampleManeuvers maneuvers, returns core's cost per maneuver
-    // of replaying them, measured (with its margin), and the rest of the attempt stops earlier by
-    // that cost (or replay_s_per_step, the larger).
+    // attempt's plan once it has replaySampleManeuvers maneuvers, and again each time its length
+    // doubles, returns core's cost per maneuver of replaying its last replaySampleManeuvers (with
+    // its margin); the rest of the attempt stops earlier by the samples' mean, each weighted by the
+    // maneuvers since the one before (or replay_s_per_step, the larger).
     std::function<double(const std::vector<Step>&)> measure_replay;
     // false: no trenches and no loosenings of the unfilled cells when stuck (cavities and walled-in
     // cubes are still dug out); the first phase of clearing the target first, which need not
