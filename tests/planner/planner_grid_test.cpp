@@ -443,8 +443,9 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
 }
 
 // One attempt of the first kind plan() makes (the peel order, the cubes in place first): how many
-// cubes it places and in how many maneuvers.
-std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shape, bool digDeep)
+// cubes it places and in how many maneuvers (ConstructiveSettings: replay_s_per_step, plan_kept).
+std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shape, bool digDeep,
+                                       double replayPerStep = 0, std::size_t planKept = 0)
 {
     Problem p = problemFor(start, shape);
     PlanOptions o;
@@ -457,6 +458,8 @@ std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shap
     s.keep_placed = true;
     s.deadline_cpu_s = 10;
     s.dig_deep = digDeep;
+    s.replay_s_per_step = replayPerStep;
+    s.plan_kept = planKept;
     constructive(p, s, watch, steps, capped);
     return {p.countMatched(), static_cast<int>(steps.size())};
 }
@@ -581,25 +584,10 @@ TEST(Constructive, AnAttemptLeavesTheReplayOfTheBestPlanBeforeItItsTime)
     std::mt19937 rng(100'003);
     const Lattice start = test::randomShape(100, rng);
     const Lattice shape = test::randomShape(100, rng);
-    auto attempt = [&](std::size_t kept) {
-        Problem p = problemFor(start, shape);
-        PlanOptions o;
-        Watch watch(o, static_cast<int>(start.size()));
-        std::vector<Step> steps;
-        bool capped = false;
-        ConstructiveSettings s;
-        s.order = 7;
-        s.depth_weight = 1;
-        s.keep_placed = true;
-        s.deadline_cpu_s = watch.cpu() + 30;
-        s.replay_s_per_step = 1e-3; // a millisecond a maneuver
-        s.plan_kept = kept;
-        constructive(p, s, watch, steps, capped);
-        return p.countMatched();
-    };
-    ASSERT_EQ(attempt(0), 100);
-    // A kept plan of 30,000 maneuvers takes the whole 30 s to replay: the attempt stops at once.
-    EXPECT_LT(attempt(30'000), 100);
+    // At a millisecond a maneuver (the attempt's deadline 10 s).
+    ASSERT_EQ(firstKindOfAttempt(start, shape, true, 1e-3).first, 100);
+    // A kept plan of 30,000 maneuvers takes more than the 10 s to replay: the attempt stops at once.
+    EXPECT_LT(firstKindOfAttempt(start, shape, true, 1e-3, 30'000).first, 100);
 }
 
 TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)
