@@ -444,8 +444,9 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
 }
 
 // One attempt of the first kind plan() makes (the peel order, the cubes in place first): how many
-// cubes it places and in how many maneuvers.
-std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shape, bool digDeep)
+// cubes it places and in how many maneuvers (ConstructiveSettings: replay_s_per_step, plan_kept).
+std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shape, bool digDeep,
+                                       double replayPerStep = 0, std::size_t planKept = 0)
 {
     Problem p = problemFor(start, shape);
     PlanOptions o;
@@ -458,6 +459,8 @@ std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shap
     s.keep_placed = true;
     s.deadline_cpu_s = 10;
     s.dig_deep = digDeep;
+    s.replay_s_per_step = replayPerStep;
+    s.plan_kept = planKept;
     constructive(p, s, watch, steps, capped);
     return {p.countMatched(), static_cast<int>(steps.size())};
 }
@@ -603,6 +606,21 @@ TEST(Constructive, TheFirstBackwardAttemptGetsItsTimeWhenTheContinuationFallsSho
     std::size_t complete = k;
     while (complete < ends.size() && ends[complete].placed < 400) ++complete;
     EXPECT_EQ(complete + 1, ends.size());
+}
+
+TEST(Constructive, AnAttemptLeavesTheReplayOfTheBestPlanBeforeItItsTime)
+{
+    // Core's replay follows the deadline, and it replays the best plan kept so far when the
+    // attempt gives no better one (a backward attempt, its own plan shorter than the first forward
+    // one): the attempt stops earlier by the longer of the two plans' replay. A random 100-cube
+    // pair whose first forward attempt completes in well under its deadline when nothing is kept.
+    std::mt19937 rng(100'003);
+    const Lattice start = test::randomShape(100, rng);
+    const Lattice shape = test::randomShape(100, rng);
+    // At a millisecond a maneuver (the attempt's deadline 10 s).
+    ASSERT_EQ(firstKindOfAttempt(start, shape, true, 1e-3).first, 100);
+    // A kept plan of 30,000 maneuvers takes more than the 10 s to replay: the attempt stops at once.
+    EXPECT_LT(firstKindOfAttempt(start, shape, true, 1e-3, 30'000).first, 100);
 }
 
 TEST(Constructive, AStuckAttemptEndsWhereItFirstPlacedItsMost)

@@ -19,6 +19,9 @@ std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 std::function<void(ReplayReserve&)> onReplayReserve;
 std::function<void(int, int, bool, int)> onAttemptEnd;
 std::atomic<long> coreReplays{0};
+bool clearFirstAtAnyBudget = false;
+std::function<void(bool, double)> onSolverReplayCost;
+std::size_t replaySampleManeuvers = 1000;
 } // namespace planner_detail
 
 using namespace planner_detail;
@@ -84,24 +87,47 @@ Vec3i bestTranslation(const Lattice& start, const std::vector<TargetCell>& targe
     return best;
 }
 
+// Core's replay of `steps` from `start` (of their first `sample` for a sample): where it ends, with
+// its pivots and traversals. Every replay of plans by core in plan() and the plans it makes on the
+// way goes through here, and a replay of a whole plan is counted (coreReplays): at 10,000 cubes one
+// takes seconds.
+struct CoreReplay {
+    Lattice end;
+    std::size_t accepted = 0; // the maneuvers core accepted, all of them unless it refused one
+    int pivots = 0, traversals = 0;
+    std::optional<Refusal> refusal;
+};
+CoreReplay replayByCore(const Lattice& start, const std::vector<ManeuverRequest>& steps,
+                        std::optional<std::size_t> sample = std::nullopt)
+{
+    if (!sample) ++coreReplays;
+    const std::size_t count = std::min(sample.value_or(steps.size()), steps.size());
+    CoreReplay out;
+    out.end = start;
+    for (; out.accepted < count; ++out.accepted) {
+        const Resolution res = resolve(out.end, steps[out.accepted]);
+        if (!res.ok()) {
+            out.refusal = res.refusal;
+            break;
+        }
+        (res.maneuver->kind == ManeuverKind::Pivot ? out.pivots : out.traversals)++;
+        apply(out.end, *res.maneuver);
+    }
+    return out;
+}
+
 // Replays the planned steps with core's own rules; the plan keeps the steps up to the first one
 // core refuses (which would be a planner bug, reported as Stuck).
 bool checkWithCore(PlanResult& r, const Lattice& start)
 {
-    ++coreReplays;
-    r.final = start;
-    r.pivots = r.traversals = 0;
-    for (std::size_t k = 0; k < r.steps.size(); ++k) {
-        const Resolution res = resolve(r.final, r.steps[k]);
-        if (!res.ok()) {
-            r.steps.resize(k);
-            r.message = res.refusal->message();
-            return false;
-        }
-        (res.maneuver->kind == ManeuverKind::Pivot ? r.pivots : r.traversals)++;
-        apply(r.final, *res.maneuver);
-    }
-    return true;
+    CoreReplay replay = replayByCore(start, r.steps);
+    r.final = std::move(replay.end);
+    r.pivots = replay.pivots;
+    r.traversals = replay.traversals;
+    if (!replay.refusal) return true;
+    r.steps.resize(replay.accepted);
+    r.message = replay.refusal->message();
+    return false;
 }
 
 // Core's replays of whole plans as measured: processor seconds over maneuvers. Core checks every
@@ -115,23 +141,19 @@ struct CoreReplayTime {
     double perManeuver() const { return maneuvers ? seconds / static_cast<double>(maneuvers) : 0; }
 };
 
-// Processor seconds per maneuver of core's replay of `steps` from `start`, timed on the plan's first
-// twentieth (at least 200 maneuvers): where no whole replay of a plan of this problem was measured
-// (no clearing ran), a sample of this one.
-double coreReplayCost(const Lattice& start, const std::vector<ManeuverRequest>& steps)
+double secondsSince(std::clock_t began) { return static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC; }
+
+// Processor seconds per maneuver of core's replay of the first `count` of `steps` from `start`: where
+// no whole replay of a plan of this problem was measured (no clearing ran), a sample of this plan
+// (the shortening's reserve: its first twentieth, at least 200 maneuvers; an attempt's:
+// ConstructiveSettings::measure_replay).
+double coreReplayCost(const Lattice& start, const std::vector<ManeuverRequest>& steps, std::size_t count)
 {
-    const std::size_t n = std::min(steps.size(), std::max<std::size_t>(200, steps.size() / 20));
+    const std::size_t n = std::min(steps.size(), count);
     if (n == 0) return 0;
     const std::clock_t began = std::clock();
-    Lattice l = start;
-    std::size_t k = 0;
-    for (; k < n; ++k) {
-        const Resolution res = resolve(l, steps[k]);
-        if (!res.ok()) break;
-        apply(l, *res.maneuver);
-    }
-    return static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC /
-           static_cast<double>(std::max<std::size_t>(k, 1));
+    const CoreReplay replay = replayByCore(start, steps, n);
+    return secondsSince(began) / static_cast<double>(std::max<std::size_t>(replay.accepted, 1));
 }
 
 // What a replay by core is reserved: its measured cost times this (the sample is short, and what
@@ -244,6 +266,12 @@ struct Solver {
     // Core's replay of the plan after the deadline, per maneuver, with its margin (0: not
     // reserved): the attempts stop earlier by what replaying the plan so far takes.
     double replayCost = 0;
+    // Where set, the plan's own forward attempts measure that cost on their plan and take it
+    // (ConstructiveSettings::measure_replay).
+    std::function<double(const std::vector<Step>&)> measureReplay = nullptr;
+    // The best plan of level 0 so far: one at least this long is replayed after the deadline,
+    // whatever the attempts after it do (a backward attempt's own plan may be shorter).
+    std::size_t kept = 0;
 
     // `prefix`: the maneuvers of the plan before `base`'s (a continuation's or a bridge's).
     Attempt solve(const Problem& base, int level, double until_cpu = -1, std::size_t prefix = 0)
@@ -279,8 +307,9 @@ struct Solver {
             // No attempt starts after the deadline: setting one up (its build order, its arrays)
             // takes about a second at 10,000 cubes, and one that starts late stops at once. The
             // very first still runs, so a plan always has a state to report.
+            if (level == 0 && best.matched >= 0) kept = best.steps.size();
             if ((a > 0 || level > 0) &&
-                watch.cpu() + replayCost * static_cast<double>(prefix + best.steps.size()) >= until_cpu)
+                watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) >= until_cpu)
                 break;
             const bool back = a % 2 == 1;
             const int k = a / 2;
@@ -303,7 +332,9 @@ struct Solver {
             s.move_cap = options.move_cap;
             s.deadline_cpu_s = until_cpu;
             s.replay_s_per_step = replayCost;
+            if (level == 0 && !back) s.measure_replay = measureReplay;
             s.plan_prefix = prefix;
+            s.plan_kept = kept;
             s.destroy_and_repair = repairs;
             // The first forward and backward attempts of a plan run without the deep digs: they
             // complete by shorter ways where they complete at all (random 500-cube pairs 500001-
@@ -324,6 +355,10 @@ struct Solver {
             at.capped = capped;
             at.matched = p.countMatched();
             if (onAttemptEnd) onAttemptEnd(level, a, back, at.matched);
+            std::fprintf(
+                stderr,
+                "TRACE attempt %d %d %d placed %d steps %zu prefix %zu kept %zu cost %.3g at %.3f s until %.3f\n",
+                level, a, back, at.matched, at.steps.size(), prefix, kept, replayCost, watch.cpu(), until_cpu);
             bool usable = !back;
             // Only from where the attempt got further than it started: from where it started, the
             // continuation's first attempt is this one again.
@@ -469,13 +504,16 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
-    PlanResult second = planOnce(first.final, placed, o,
-                                 {.may_clear = false,
-                                  .random_ties = randomTies,
-                                  .dig_deep = false,
-                                  .assign_permille = kAssignAfterClearing,
-                                  .replays = replays,
-                                  .replay_cost = replayCost});
+    // The build's attempts stop earlier by its replay, at the cost just measured on the first
+    // phase's where there is one.
+    PlanResult second = planOnce(
+        first.final, placed, o,
+        {.may_clear = false,
+         .random_ties = randomTies,
+         .dig_deep = false,
+         .assign_permille = kAssignAfterClearing,
+         .replays = replays,
+         .replay_cost = replays && replays->maneuvers > 0 ? kReplayMargin * replays->perManeuver() : replayCost});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     // Both phases were replayed by core, each from where the one before ended: so is the whole.
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
@@ -628,6 +666,13 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     }
     base.computeDepth(targetCells);
 
+    auto toRequests = [&](const std::vector<Step>& steps) {
+        std::vector<ManeuverRequest> out;
+        for (const Step& st : steps)
+            out.push_back(
+                {base.id_of[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
+        return out;
+    };
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
@@ -640,7 +685,33 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const double budget = options.time_s;
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
-    const bool clearing = mayClear && !small && budget >= 100;
+    const bool clearing = mayClear && !small && (budget >= 100 || clearFirstAtAnyBudget);
+    if (onSolverReplayCost) onSolverReplayCost(mayClear, solver.replayCost);
+    // Without clearing, the plan's own attempts plan to the deadline, and core's replay of their
+    // plan follows it: they stop earlier by that replay, at core's cost per maneuver as measured on
+    // samples of their plans (ConstructiveSettings::measure_replay; a 10,000-cube pair at 60 s ended
+    // 1.5 s over its budget before: 29,583 maneuvers replayed after the deadline). The plans of
+    // clearing the target first are given theirs.
+    auto measuring = [&](Solver& measured) {
+        return [&, into = &measured](const std::vector<Step>& steps) {
+            // The plan's last maneuvers replayed by core from where they start (the cubes moved
+            // there by the planner's own rules, which cost next to nothing).
+            const std::size_t n = std::min(steps.size(), replaySampleManeuvers);
+            Problem before = base;
+            for (std::size_t k = 0; k + n < steps.size(); ++k) before.move(steps[k]);
+            Lattice from;
+            for (std::size_t s = 0; s < before.cell_of.size(); ++s)
+                from.add({before.id_of[s], before.grid.cell(before.cell_of[s]), {}, 0});
+            const std::vector<Step> last(steps.end() - static_cast<std::ptrdiff_t>(n), steps.end());
+            const double cost = kReplayMargin * coreReplayCost(from, toRequests(last), n);
+            if (cost > into->replayCost) {
+                into->replayCost = cost;
+                if (onSolverReplayCost) onSolverReplayCost(mayClear, cost);
+            }
+            return cost;
+        };
+    };
+    if (mayClear && !clearing) solver.measureReplay = measuring(solver);
     // Where the target may be cleared first, that frees walled-in cubes; digging them out deep
     // made the attempts before it complete by a longer way (ConstructiveSettings::dig_deep).
     solver.digDeep = once.dig_deep && !clearing;
@@ -660,7 +731,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                               share * build_s / (clear_s + build_s), random, &replays,
                               kReplayMargin * replays.perManeuver());
     };
-    Attempt best = solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
+    Attempt best = clearing && clearFirstAtAnyBudget
+                       ? Attempt{}
+                       : solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
@@ -707,19 +780,16 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             more.seed = options.seed + 7919;
             Solver again{more, watch, small};
             again.shallowFirst = false;
+            // Its plan is replayed by core after the deadline: its attempts stop earlier by that, at
+            // the cost measured on the clearing's replays, or on their own plan.
+            again.replayCost = kReplayMargin * replays.perManeuver();
+            again.measureReplay = measuring(again);
             Attempt second = again.solve(base, 0, budget);
             if (second.matched >= 0 && second.better(best)) best = std::move(second);
             cancelled = watch.cancelled();
         }
     }
     r.method = "constructive";
-    auto toRequests = [&](const std::vector<Step>& steps) {
-        std::vector<ManeuverRequest> out;
-        for (const Step& st : steps)
-            out.push_back(
-                {base.id_of[st.slot], axisFromIndex(st.move / 2), st.move % 2 ? Direction::CW : Direction::CCW, 0});
-        return out;
-    };
     // A plan in the planner's own terms for the shortening, when every cell it visits is on this
     // grid (empty otherwise).
     auto stepsOf = [&](const std::vector<ManeuverRequest>& requests) {
@@ -766,7 +836,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         // the whole run ends within the budget (a 10,000-cube pair: 77,658 maneuvers, 12-14 s).
         // Measured on the clearing's plans where they ran (the plan came from them, or from a problem
         // as large), else on this plan's beginning.
-        const double replayCost = replays.maneuvers > 0 ? replays.perManeuver() : coreReplayCost(start, r.steps);
+        const double replayCost = replays.maneuvers > 0
+                                      ? replays.perManeuver()
+                                      : coreReplayCost(start, r.steps, std::max<std::size_t>(200, r.steps.size() / 20));
         ReplayReserve reserve{replayCost, r.steps.size(),
                               kReplayMargin * replayCost * static_cast<double>(r.steps.size()), 0, budget};
         reserve.until_s = budget - reserve.reserve_s;
@@ -874,9 +946,11 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         const std::clock_t replayFrom = std::clock();
         legal = checkWithCore(r, start);
         if (once.replays) {
-            once.replays->seconds += static_cast<double>(std::clock() - replayFrom) / CLOCKS_PER_SEC;
+            once.replays->seconds += secondsSince(replayFrom);
             once.replays->maneuvers += r.steps.size();
         }
+        std::fprintf(stderr, "TRACE replay %zu maneuvers %.3f s from %.3f s\n", r.steps.size(),
+                     secondsSince(replayFrom), watch.cpu() - secondsSince(replayFrom));
         r.matched = countMatched(r.final, r.placed_target, options.use_types);
         if (fallback && (!legal || r.matched != r.total)) {
             r.steps = std::move(*fallback);
