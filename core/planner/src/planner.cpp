@@ -355,10 +355,6 @@ struct Solver {
             at.capped = capped;
             at.matched = p.countMatched();
             if (onAttemptEnd) onAttemptEnd(level, a, back, at.matched);
-            std::fprintf(
-                stderr,
-                "TRACE attempt %d %d %d placed %d steps %zu prefix %zu kept %zu cost %.3g at %.3f s until %.3f\n",
-                level, a, back, at.matched, at.steps.size(), prefix, kept, replayCost, watch.cpu(), until_cpu);
             bool usable = !back;
             // Only from where the attempt got further than it started: from where it started, the
             // continuation's first attempt is this one again.
@@ -949,8 +945,6 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             once.replays->seconds += secondsSince(replayFrom);
             once.replays->maneuvers += r.steps.size();
         }
-        std::fprintf(stderr, "TRACE replay %zu maneuvers %.3f s from %.3f s\n", r.steps.size(),
-                     secondsSince(replayFrom), watch.cpu() - secondsSince(replayFrom));
         r.matched = countMatched(r.final, r.placed_target, options.use_types);
         if (fallback && (!legal || r.matched != r.total)) {
             r.steps = std::move(*fallback);
