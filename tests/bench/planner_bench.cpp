@@ -125,13 +125,10 @@ void BM_Random(benchmark::State& state)
 }
 BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
-void BM_Hollow(benchmark::State& state)
+// A held-out-like problem planned as `evmc plan --spoc3` would: the default budget, a cap of 30
+// maneuvers a cube.
+void planHeldOutLike(benchmark::State& state, const test::HollowProblem& hp)
 {
-    // Test problems with the held-out SpOC-3 problem's traits (tests/planner/plan_check.h): ten
-    // types, a solid target box of side 14 (about 2,700 cubes) with 16 small hollows, start cubes
-    // inside them; seeds 1..3 by the argument. The budget and cap as `evmc plan --spoc3` would use.
-    std::mt19937 rng(static_cast<unsigned>(state.range(0)));
-    const test::HollowProblem hp = test::hollowProblem(14, 16, 10, rng);
     PlanOptions o;
     o.use_types = true;
     o.time_s = 240;
@@ -146,12 +143,32 @@ void BM_Hollow(benchmark::State& state)
     // cells costs; the plan's maneuvers above it are its ways.
     state.counters["end_cells_bound"] = static_cast<double>(endCellsLowerBound(hp.start, r.final));
     state.counters["first_plan"] = r.first_plan;
+    state.counters["first_plan_cpu_s"] = r.first_plan_s;
     state.counters["maneuvers_per_cube"] = static_cast<double>(r.steps.size()) / n;
     state.counters["cpu_s"] = r.processor_s;
     state.counters["wall_s"] = r.elapsed_s;
     state.SetLabel(r.method);
 }
+
+void BM_Hollow(benchmark::State& state)
+{
+    // Test problems with the held-out SpOC-3 problem's traits (tests/planner/plan_check.h): ten
+    // types, a solid target box of side 14 (about 2,700 cubes) with 16 small hollows, start cubes
+    // inside them; seeds 1..3 by the argument.
+    std::mt19937 rng(static_cast<unsigned>(state.range(0)));
+    planHeldOutLike(state, test::hollowProblem(14, 16, 10, rng));
+}
 BENCHMARK(BM_Hollow)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_Hull(benchmark::State& state)
+{
+    // The held-out problem's traits on shapes nearer SpOC-3's public problems (plan_check.h): a
+    // hull with rooms and parts on it, about 1,500 cubes, types in unequal shares, a sparse start
+    // round the target; seeds 1..3 by the argument.
+    std::mt19937 rng(static_cast<unsigned>(state.range(0)));
+    planHeldOutLike(state, test::hullProblem(10, rng));
+}
+BENCHMARK(BM_Hull)->Arg(1)->Arg(2)->Arg(3)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_Spoc3(benchmark::State& state)
 {

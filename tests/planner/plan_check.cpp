@@ -4,6 +4,8 @@
 #include "evmc/core/script.h"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -85,6 +87,96 @@ HollowProblem hollowProblem(int side, int cavities, int types, std::mt19937& rng
         c.type = dealt[static_cast<std::size_t>(i)];
         out.start.add(c);
     }
+    return out;
+}
+
+HollowProblem hullProblem(int types, std::mt19937& rng)
+{
+    HollowProblem out;
+    auto pick = [&](int lo, int hi) { return lo + static_cast<int>(rng() % static_cast<unsigned>(hi - lo + 1)); };
+    // Unequal shares: type k weighs 1 / (k + 1)^1.5 (the first of ten 41 %, the last 2 %).
+    std::vector<double> weight(static_cast<std::size_t>(types));
+    for (int k = 0; k < types; ++k) weight[static_cast<std::size_t>(k)] = 1.0 / std::pow(k + 1.0, 1.5);
+    std::discrete_distribution<int> anyType(weight.begin(), weight.end());
+    std::map<Vec3i, int> cells; // target cell -> its part's main type, or a sprinkled one
+    std::uniform_real_distribution<double> coin(0, 1);
+    auto addBox = [&](Vec3i lo, Vec3i hi) {
+        const int main = anyType(rng);
+        for (int z = lo.z; z <= hi.z; ++z)
+            for (int y = lo.y; y <= hi.y; ++y)
+                for (int x = lo.x; x <= hi.x; ++x) cells[{x, y, z}] = coin(rng) < 0.85 ? main : anyType(rng);
+    };
+    // The hull: outer box, walls three thick, rooms split by walls one thick across the long axis.
+    const Vec3i size{pick(15, 19), pick(9, 11), pick(8, 10)};
+    std::set<Vec3i> hollow;
+    for (int z = 0; z < size.z; ++z)
+        for (int y = 0; y < size.y; ++y)
+            for (int x = 0; x < size.x; ++x)
+                if (x >= 3 && y >= 3 && z >= 3 && x < size.x - 3 && y < size.y - 3 && z < size.z - 3)
+                    hollow.insert({x, y, z});
+    for (int x = 3 + pick(2, 3); x < size.x - 4; x += pick(3, 5))
+        for (int z = 3; z < size.z - 3; ++z)
+            for (int y = 3; y < size.y - 3; ++y) hollow.erase({x, y, z});
+    {
+        const int main = anyType(rng);
+        for (int z = 0; z < size.z; ++z)
+            for (int y = 0; y < size.y; ++y)
+                for (int x = 0; x < size.x; ++x)
+                    if (!hollow.contains({x, y, z})) cells[{x, y, z}] = coin(rng) < 0.85 ? main : anyType(rng);
+    }
+    // Plates (one or two thick) and rods (two by two) on the hull's outside, each touching it.
+    const int parts = pick(3, 5);
+    for (int k = 0; k < parts; ++k) {
+        const int axis = pick(0, 2), side = pick(0, 1);
+        Vec3i lo, hi;
+        for (int a = 0; a < 3; ++a) {
+            const int extent = a == 0 ? size.x : a == 1 ? size.y : size.z;
+            const int span = pick(2, std::max(2, extent - 2));
+            lo[a] = pick(0, extent - span);
+            hi[a] = lo[a] + span - 1;
+        }
+        const int extent = axis == 0 ? size.x : axis == 1 ? size.y : size.z;
+        const bool rod = pick(0, 1) == 1;
+        const int depth = rod ? pick(4, 8) : pick(1, 2);
+        if (rod)
+            for (int a = 0; a < 3; ++a)
+                if (a != axis) hi[a] = lo[a] + 1;
+        lo[axis] = side ? extent : -depth;
+        hi[axis] = side ? extent + depth - 1 : -1;
+        addBox(lo, hi);
+    }
+    for (const auto& [c, type] : cells) out.target.push_back({c, type});
+    out.hollow.assign(hollow.begin(), hollow.end());
+    const int n = static_cast<int>(out.target.size());
+    // The start: grown one random face neighbour of a random cube at a time within the target's
+    // bounding box widened by two, a cell taken only if it touches one cube (two, one time in
+    // eight), so the shape stays nearly a tree; from a hollow cell, so cubes sit in the hollows.
+    Vec3i lo = out.target.front().cell, hi = lo;
+    for (const TargetCell& t : out.target)
+        for (int a = 0; a < 3; ++a) {
+            lo[a] = std::min(lo[a], t.cell[a] - 2);
+            hi[a] = std::max(hi[a], t.cell[a] + 2);
+        }
+    std::vector<Vec3i> grown{out.hollow[rng() % out.hollow.size()]};
+    std::set<Vec3i> taken{grown.front()};
+    for (long tries = 0; static_cast<int>(grown.size()) < n; ++tries) {
+        const Vec3i c = grown[rng() % grown.size()] + kFaceDirections[rng() % 6];
+        if (c.x < lo.x || c.y < lo.y || c.z < lo.z || c.x > hi.x || c.y > hi.y || c.z > hi.z || taken.contains(c))
+            continue;
+        int touching = 0;
+        for (const Vec3i& d : kFaceDirections) touching += taken.contains(c + d);
+        // Dense enough that a tree no longer grows: any free cell next to a cube.
+        const bool sparse = tries < 400L * n;
+        if (sparse && touching > 2) continue;
+        if (sparse && touching == 2 && rng() % 8 != 0) continue;
+        taken.insert(c);
+        grown.push_back(c);
+    }
+    std::vector<int> dealt;
+    for (const TargetCell& t : out.target) dealt.push_back(t.type);
+    std::shuffle(dealt.begin(), dealt.end(), rng);
+    for (int i = 0; i < n; ++i)
+        out.start.add({i + 1, grown[static_cast<std::size_t>(i)], {}, dealt[static_cast<std::size_t>(i)]});
     return out;
 }
 

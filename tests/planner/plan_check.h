@@ -30,4 +30,16 @@ struct HollowProblem {
 };
 HollowProblem hollowProblem(int side, int cavities, int types, std::mt19937& rng);
 
+// A test problem nearer SpOC-3's public problems (ISS, JWST) in what hollowProblem() leaves out,
+// with the held-out problem's traits kept (ten types, hollows the target encloses with start cubes
+// inside, about 1,500 cubes):
+// - the target a hull (a box's shell three cells thick round rooms split by inner walls) with plates
+//   and rods on its outside, each part mostly of one type (types in unequal shares, as ISS's and
+//   JWST's are: 45 / 41 / 15 % and 74 / 14 / 7 / 4 / 1 / 0.3 %);
+// - the start a sparse random connected shape grown from a hollow cell within the target's
+//   bounding box widened by two cells (ISS's and JWST's initial.csv: 1.07 and 1.10 face contacts a
+//   cube, nearly a tree, in a box one to three cells wider than the target's), the same types
+//   shuffled over it.
+HollowProblem hullProblem(int types, std::mt19937& rng);
+
 } // namespace evmc::core::test

@@ -1631,6 +1631,69 @@ TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
     }
 }
 
+TEST(ClearedShape, HullProblemsHaveTheHeldOutTraitsAndASparseStart)
+{
+    // The hull problems (plan_check.h) stand for the held-out problem in the benchmarks: their
+    // traits are checked here, and that the cleared shape is formed for them.
+    std::mt19937 rng(7);
+    for (int k = 0; k < 3; ++k) {
+        const test::HollowProblem hp = test::hullProblem(10, rng);
+        SCOPED_TRACE("problem " + std::to_string(k));
+        const int n = static_cast<int>(hp.start.size());
+        ASSERT_EQ(n, static_cast<int>(hp.target.size()));
+        EXPECT_GT(n, 1'000);
+        EXPECT_LT(n, 3'000);
+        EXPECT_TRUE(hp.start.isConnected());
+        Lattice target;
+        std::set<Vec3i> onTarget;
+        std::map<int, int> balance;
+        for (const TargetCell& t : hp.target) {
+            target.add({static_cast<int>(target.size()) + 1, t.cell, {}, 0});
+            onTarget.insert(t.cell);
+            --balance[t.type];
+        }
+        EXPECT_TRUE(target.isConnected());
+        for (const Cube& c : hp.start.cubes()) ++balance[c.type];
+        EXPECT_EQ(balance.size(), 10u);
+        for (const auto& [type, diff] : balance) EXPECT_EQ(diff, 0) << "type " << type;
+        // Nearly a tree: face contacts per cube as in ISS's and JWST's starts (1.07, 1.10).
+        int contacts = 0;
+        for (const Cube& c : hp.start.cubes())
+            for (const Vec3i& d : kFaceDirections) contacts += hp.start.at(c.cell + d) != nullptr;
+        EXPECT_GT(contacts / 2.0 / n, 1.0);
+        EXPECT_LT(contacts / 2.0 / n, 1.25);
+        // The hollows are enclosed: no way from them to the outside over cells off the target.
+        ASSERT_FALSE(hp.hollow.empty());
+        const std::set<Vec3i> hollow(hp.hollow.begin(), hp.hollow.end());
+        Vec3i lo = hp.target.front().cell, hi = lo;
+        for (const TargetCell& t : hp.target)
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = std::min(lo[a], t.cell[a] - 1);
+                hi[a] = std::max(hi[a], t.cell[a] + 1);
+            }
+        std::set<Vec3i> outside{lo};
+        std::vector<Vec3i> queue{lo};
+        while (!queue.empty()) {
+            const Vec3i c = queue.back();
+            queue.pop_back();
+            for (const Vec3i& d : kFaceDirections) {
+                const Vec3i m = c + d;
+                bool inBox = true;
+                for (int a = 0; a < 3; ++a) inBox &= m[a] >= lo[a] && m[a] <= hi[a];
+                if (inBox && !onTarget.contains(m) && outside.insert(m).second) queue.push_back(m);
+            }
+        }
+        int inHollows = 0;
+        for (const Vec3i& c : hp.hollow) {
+            EXPECT_FALSE(onTarget.contains(c));
+            EXPECT_FALSE(outside.contains(c)) << "hollow cell " << toString(c) << " is open to the outside";
+        }
+        for (const Cube& c : hp.start.cubes()) inHollows += hollow.contains(c.cell);
+        EXPECT_GT(inHollows, 0);
+        EXPECT_EQ(clearedShape(hp.start, hp.target).size(), hp.start.size());
+    }
+}
+
 // A solid block of `size` whose target is all of it, less a winding one-cell tunnel of target
 // cells from `mouth` (on its top face) along `walk`; the tunnel's cubes wait in a row on the top
 // face.
