@@ -129,6 +129,33 @@ BENCHMARK(BM_Random)->Arg(19)->Arg(100)->Arg(500)->Arg(1000)->Arg(10000)->Unit(b
 // maneuvers a cube.
 void planHeldOutLike(benchmark::State& state, const test::HollowProblem& hp)
 {
+    // EVMC_PROBLEM_DIR=DIR writes the problem as SpOC-3's initial.csv and target.csv there, for
+    // `evmc plan --spoc3 DIR --cap 30n` (and tools/spoc3_eval.py), and plans nothing.
+    if (const char* dir = std::getenv("EVMC_PROBLEM_DIR")) {
+        auto write = [&](const char* name, auto&& rows) {
+            std::FILE* f = std::fopen((std::string(dir) + "/" + name).c_str(), "w");
+            if (!f) {
+                state.SkipWithError("cannot write the problem");
+                return;
+            }
+            std::fprintf(f, "index,x,y,z,type\n");
+            rows(f);
+            std::fclose(f);
+        };
+        write("initial.csv", [&](std::FILE* f) {
+            int i = 0;
+            for (const Cube& c : hp.start.cubes())
+                std::fprintf(f, "%d,%d,%d,%d,%d\n", i++, c.cell.x, c.cell.y, c.cell.z, c.type);
+        });
+        write("target.csv", [&](std::FILE* f) {
+            int i = 0;
+            for (const TargetCell& t : hp.target)
+                std::fprintf(f, "%d,%d,%d,%d,%d\n", i++, t.cell.x, t.cell.y, t.cell.z, t.type);
+        });
+        for (auto _ : state) {
+        }
+        return;
+    }
     PlanOptions o;
     o.use_types = true;
     o.time_s = 240;
