@@ -1559,15 +1559,13 @@ TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)
     EXPECT_LT(sharp * 10, plain * 9) << sharp << " cells against " << plain;
 }
 
-TEST(ClearedShape, HasNoCellInAHollowTheTargetEncloses)
+TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
 {
     // The largest piece of the start's cubes off the target fills the hollow of a 6 x 6 x 6 shell;
-    // the rest, a tail outside, goes through the shell. The cubes in the hollow leave it while
-    // the target is cleared (the build after closes the shell round them for good), so the shape
-    // has no cell there; the tail keeps its cells. (Before session 14 the hollow's piece was
-    // joined to the tail through the shell; before that the searches spread through the open
-    // space outside until their bound of a million cells and gave the shape up: a random
-    // 10,000-cube pair had such a piece.)
+    // the rest, a tail outside, is joined to it through the shell. Nothing reaches the hollow
+    // round the target, and the searches used to spread through the open space outside until
+    // their bound of a million cells and give the shape up (a random 10,000-cube pair had such a
+    // piece).
     std::vector<TargetCell> target;
     for (int x = 0; x < 6; ++x)
         for (int y = 0; y < 6; ++y)
@@ -1582,29 +1580,22 @@ TEST(ClearedShape, HasNoCellInAHollowTheTargetEncloses)
     ASSERT_TRUE(start.isConnected());
     const std::vector<TargetCell> shape = clearedShape(start, target);
     ASSERT_EQ(shape.size(), start.size());
-    std::set<Vec3i> onTarget;
-    for (const TargetCell& t : target) onTarget.insert(t.cell);
     Lattice l;
     int k = 1;
-    for (const TargetCell& t : shape) {
-        l.add({k++, t.cell, {}, 0});
-        EXPECT_FALSE(onTarget.contains(t.cell)) << toString(t.cell) << " is on the target";
-        const bool inHollow =
-            std::min({t.cell.x, t.cell.y, t.cell.z}) >= 1 && std::max({t.cell.x, t.cell.y, t.cell.z}) <= 4;
-        EXPECT_FALSE(inHollow) << toString(t.cell) << " is in the hollow";
-    }
+    for (const TargetCell& t : shape) l.add({k++, t.cell, {}, 0});
     EXPECT_TRUE(l.isConnected());
-    for (int x = -10; x < 0; ++x) EXPECT_NE(l.at({x, 2, 2}), nullptr) << "the tail keeps its cells";
+    for (const Cube& c : start.cubes())
+        if (c.cell.x != 0) {
+            EXPECT_NE(l.at(c.cell), nullptr) << "cubes off the target keep their cells";
+        }
 }
 
-TEST(ClearedShape, TakesTheStartCubesOutOfTheHollowsTheTargetEncloses)
+TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
 {
     // Test problems with the held-out problem's traits: ten types, hollows inside the target
     // with start cubes in them. The cleared shape (where the cubes go before the target is
-    // built) must still be formed: connected, as many cells as cubes, off the target and out of
-    // the hollows, so that the build cannot wall the hollows' cubes in. It used to be given up
-    // for such problems; until session 14 the hollows' cubes kept their cells, joined to the rest
-    // through the target's shell.
+    // built) must still be formed: connected, as many cells as cubes, the hollow pieces joined
+    // through a few target cells. It used to be given up for such problems.
     std::mt19937 rng(2026);
     for (int k = 0; k < 4; ++k) {
         const test::HollowProblem hp = test::hollowProblem(7, 3, 10, rng);
@@ -1632,8 +1623,11 @@ TEST(ClearedShape, TakesTheStartCubesOutOfTheHollowsTheTargetEncloses)
             shell += onTarget.contains(t.cell);
         }
         EXPECT_TRUE(l.isConnected());
-        EXPECT_EQ(shell, 0) << "no cell of the shape is on the target";
-        for (const Vec3i& c : hp.hollow) EXPECT_EQ(l.at(c), nullptr) << toString(c) << " is in a hollow";
+        EXPECT_GT(shell, 0) << "the hollows are joined through the target's shell";
+        for (const Cube& c : hp.start.cubes())
+            if (hollow.contains(c.cell)) {
+                EXPECT_NE(l.at(c.cell), nullptr) << "a start cube in a hollow keeps its cell";
+            }
     }
 }
 
@@ -1696,10 +1690,7 @@ TEST(ClearedShape, HullProblemsHaveTheHeldOutTraitsAndASparseStart)
         }
         for (const Cube& c : hp.start.cubes()) inHollows += hollow.contains(c.cell);
         EXPECT_GT(inHollows, 0);
-        const std::vector<TargetCell> shape = clearedShape(hp.start, hp.target);
-        EXPECT_EQ(shape.size(), hp.start.size());
-        for (const TargetCell& t : shape)
-            EXPECT_FALSE(hollow.contains(t.cell)) << toString(t.cell) << " is in a hollow";
+        EXPECT_EQ(clearedShape(hp.start, hp.target).size(), hp.start.size());
     }
 }
 

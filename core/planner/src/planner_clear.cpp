@@ -46,11 +46,10 @@ public:
     int index(const Vec3i& c) const { return (c.x - lo_.x) + n_.x * ((c.y - lo_.y) + n_.y * (c.z - lo_.z)); }
     Vec3i cell(int i) const { return {lo_.x + i % n_.x, lo_.y + (i / n_.x) % n_.y, lo_.z + i / (n_.x * n_.y)}; }
 
-    static constexpr std::uint8_t kTarget = 1, kCell = 2, kMain = 4, kPiece = 8, kHollow = 16;
-    std::vector<std::uint8_t> flags_; // kTarget: on the target (not kept); kCell: in the shape;
-                                      // kHollow: in a hollow the target encloses
+    static constexpr std::uint8_t kTarget = 1, kCell = 2, kMain = 4, kPiece = 8;
+    std::vector<std::uint8_t> flags_; // kTarget: on the target (not kept); kCell: in the shape
     // One search's marks: stamp_ == epoch_ when seen, with link_ the cell it was reached from and
-    // dist_ its distance.
+    // dist_ the target cells crossed.
     std::vector<int> stamp_, link_, dist_;
     int epoch_ = 0;
 
@@ -104,7 +103,7 @@ std::optional<std::vector<Vec3i>> roundTheTarget(Box& box, const std::vector<Vec
             const Vec3i n = box.cell(c) + d;
             if (!box.inside(n)) continue;
             const int i = box.index(n);
-            if (box.stamp_[i] == box.epoch_ || (box.flags_[i] & (Box::kTarget | Box::kHollow))) continue;
+            if (box.stamp_[i] == box.epoch_ || (box.flags_[i] & Box::kTarget)) continue;
             box.stamp_[i] = box.epoch_;
             box.link_[i] = c;
             if (box.flags_[i] & Box::kMain) {
@@ -148,7 +147,6 @@ std::optional<std::vector<Vec3i>> throughFewestTargetCells(Box& box, const std::
                 const Vec3i n = box.cell(c) + f;
                 if (!box.inside(n)) continue;
                 const int i = box.index(n);
-                if (box.flags_[i] & Box::kHollow) continue;
                 const int w = (box.flags_[i] & Box::kTarget) ? 1 : 0;
                 if (box.stamp_[i] == box.epoch_ && box.dist_[i] <= d + w) continue;
                 box.stamp_[i] = box.epoch_;
@@ -160,37 +158,6 @@ std::optional<std::vector<Vec3i>> throughFewestTargetCells(Box& box, const std::
         std::swap(level, next);
     }
     return std::nullopt;
-}
-
-// Per box cell: 1 where a way over cells off the target joins it to the box's rim (the box is one
-// cell wider than the start and the target, so its rim is off the target and joined all round).
-std::vector<char> openToTheRim(const Box& box, const std::vector<TargetCell>& target)
-{
-    std::vector<char> wall(box.flags_.size(), 0);
-    for (const TargetCell& t : target) wall[static_cast<std::size_t>(box.index(t.cell))] = 1;
-    std::vector<char> open(box.flags_.size(), 0);
-    std::deque<int> queue;
-    const Vec3i lo = box.cell(0), hi = box.cell(static_cast<int>(box.flags_.size()) - 1);
-    for (int i = 0; i < static_cast<int>(box.flags_.size()); ++i) {
-        const Vec3i c = box.cell(i);
-        if (c.x == lo.x || c.y == lo.y || c.z == lo.z || c.x == hi.x || c.y == hi.y || c.z == hi.z) {
-            open[static_cast<std::size_t>(i)] = 1;
-            queue.push_back(i);
-        }
-    }
-    while (!queue.empty()) {
-        const int c = queue.front();
-        queue.pop_front();
-        for (const Vec3i& d : kFaceDirections) {
-            const Vec3i n = box.cell(c) + d;
-            if (!box.inside(n)) continue;
-            const std::size_t i = static_cast<std::size_t>(box.index(n));
-            if (open[i] || wall[i]) continue;
-            open[i] = 1;
-            queue.push_back(static_cast<int>(i));
-        }
-    }
-    return open;
 }
 
 } // namespace
@@ -206,27 +173,15 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     std::set<Vec3i> onTarget;
     for (const TargetCell& t : target)
         if (!kept.contains(t.cell)) onTarget.insert(t.cell);
+    std::set<Vec3i> cells;
+    for (const Cube& c : start.cubes())
+        if (!onTarget.contains(c.cell)) cells.insert(c.cell);
+    if (cells.empty() || cells.size() == start.size()) return {};
     std::vector<Vec3i> all;
     for (const Cube& c : start.cubes()) all.push_back(c.cell);
     for (const TargetCell& t : target) all.push_back(t.cell);
     Box box(all);
     for (const Vec3i& c : onTarget) box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kTarget;
-    // The hollows the target encloses (cells off the target that no way off the target joins to
-    // the box's rim) hold no cell of the shape: their cubes leave them in this phase, while the
-    // target round them is being emptied, and no cube that leaves the target stops in them. The
-    // build after this phase closes the target round its hollows, and a cube left in one is
-    // walled in for good (a hull problem, 1,378 cubes: three cubes of the type of the last
-    // three cells stayed in its rooms; before, their pieces were joined to the rest through the
-    // shell, which stayed filled, and hollow cells next to the target were taken first).
-    const std::vector<char> open = openToTheRim(box, target); // the kept cells enclose too
-    for (std::size_t i = 0; i < open.size(); ++i)
-        if (!open[i] && !(box.flags_[i] & Box::kTarget) && !kept.contains(box.cell(static_cast<int>(i))))
-            box.flags_[i] |= Box::kHollow;
-    std::set<Vec3i> cells;
-    for (const Cube& c : start.cubes())
-        if (kept.contains(c.cell) || (!onTarget.contains(c.cell) && open[static_cast<std::size_t>(box.index(c.cell))]))
-            cells.insert(c.cell);
-    if (cells.empty() || cells.size() == start.size()) return {};
     for (const Vec3i& c : cells) box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kCell;
     for (;;) {
         const std::vector<std::vector<int>> pieces = piecesOf(box, cells);
@@ -236,8 +191,8 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
         for (int i : pieces[1]) piece.push_back(box.cell(i));
         std::sort(piece.begin(), piece.end());
         std::optional<std::vector<Vec3i>> way = roundTheTarget(box, piece);
-        // Kept cells walled in by the target (the kept core's pieces): joined through the
-        // fewest target cells, which stay filled while the rest is cleared.
+        // The piece sits in a hollow the target encloses: joined through the target's shell,
+        // whose cells on the way stay filled while the rest is cleared.
         if (!way) way = throughFewestTargetCells(box, piece);
         for (int i : pieces[0]) box.flags_[static_cast<std::size_t>(i)] &= static_cast<std::uint8_t>(~Box::kMain);
         if (!way) return {};
@@ -283,7 +238,6 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
             if (!box.inside(n) || seen.contains(n) || onTarget.contains(n)) continue;
             seen.insert(n);
             const int i = box.index(n);
-            if (!open[static_cast<std::size_t>(i)]) continue;
             frontier.push({box.dist_[static_cast<std::size_t>(i)], order++, i});
         }
     };

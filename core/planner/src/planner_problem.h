@@ -210,10 +210,9 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
 int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch);
 
 // The cells the first phase of "clear the target first" moves the cubes to: the start's cells off
-// the target and outside the hollows it encloses, pieces joined round the target (the kept cells
-// walled in by it through the fewest of its cells), filled up with the cells off the target and
-// its hollows nearest the target (grown from the shape). No cell is in a hollow: the build after
-// would wall its cube in. Empty when it cannot be formed.
+// the target, pieces joined round the target or, from a hollow the target encloses, through the
+// fewest of its cells, filled up with the cells off the target nearest the target (grown from the
+// shape). Empty when it cannot be formed.
 // The cells of `keep` (cubes in place) stay filled.
 std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
                                      const std::vector<Vec3i>& keep = {});
