@@ -584,8 +584,12 @@ TEST(Constructive, TheFirstBackwardAttemptGetsItsTimeWhenTheContinuationFallsSho
     // (a random 1,000-cube pair, 1000003, 60 s: a continuation that ran 15 s for nothing once
     // left the backward attempt's bridge stopped on its time at 999 of 1,000), and the rest of
     // the continuation does not run once the backward way has completed (1000003: it ran 11.6 s
-    // more for nothing).
+    // more for nothing). The slice is cut to half a second here: at the time the first attempt
+    // took (3.5-4 s), the continuation completed on one machine's run of the whole suite and not
+    // on others.
+    continuationSliceShare = 0.1;
     const std::vector<AttemptEnd> ends = attemptsToTheFirstCompletePlan(400, 6);
+    continuationSliceShare = 1.0;
     ASSERT_GE(ends.size(), 2u);
     ASSERT_EQ(ends[0].level, 0);
     ASSERT_FALSE(ends[0].backward);

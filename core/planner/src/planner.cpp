@@ -22,6 +22,7 @@ std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
 std::function<void(bool, double)> onSolverReplayCost;
 std::size_t replaySampleManeuvers = 1000;
+double continuationSliceShare = 1.0;
 } // namespace planner_detail
 
 using namespace planner_detail;
@@ -373,7 +374,7 @@ struct Solver {
                 // continuation that first ran 15 s for nothing left the bridge after it stopped on
                 // its time at 999 of 1,000; SpOC-3 JWST: the continuation ran 9 s and kept nothing).
                 if (level == 0 && a == 0) {
-                    continueFrom(p, at, std::max(0.5, watch.cpu() - started));
+                    continueFrom(p, at, std::max(0.5, continuationSliceShare * (watch.cpu() - started)));
                     if (at.matched < total && !at.capped) deferred.emplace(p, at);
                 } else
                     continueFrom(p, at, kUnlimited);

@@ -46,6 +46,10 @@ extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
 // How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
 // at the first measure (ConstructiveSettings::measure_replay); a test may make it smaller.
 extern std::size_t replaySampleManeuvers;
+// The first forward attempt's continuation runs at once for this share of the time that attempt
+// took (at least half a second); a test may make it smaller, so that where the continuation
+// completes does not hang on the machine's speed.
+extern double continuationSliceShare;
 
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
