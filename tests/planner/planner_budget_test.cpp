@@ -136,6 +136,61 @@ PlanResult planClearingFirst(const Pair& pair, double time_s)
     return r;
 }
 
+TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOne)
+{
+    // A 5 x 5 x 5 shell whose 3 x 3 x 3 hollow the start fills, the rest of the start a line out
+    // through the shell. Typed, so that no start cube is in place: the hollow's 27 cubes are of
+    // the type of the shell's face x = 4 (and two cells more), the line's of the rest. A cube the
+    // first clearing leaves in a hollow is walled in by the build; the target is then cleared
+    // again with the hollows emptied (the hollow-free cleared shape): a hull problem, 1,378
+    // cubes, 1,371-1,376 placed, with three or four cubes in its rooms.
+    Lattice start;
+    int id = 1;
+    for (int x = 1; x < 4; ++x)
+        for (int y = 1; y < 4; ++y)
+            for (int z = 1; z < 4; ++z) start.add({id++, {x, y, z}, {}, 1});
+    for (int x = 4; id <= 98; ++x) start.add({id++, {x, 2, 2}, {}, 0});
+    ASSERT_TRUE(start.isConnected());
+    std::vector<TargetCell> target;
+    for (int x = 0; x < 5; ++x)
+        for (int y = 0; y < 5; ++y)
+            for (int z = 0; z < 5; ++z)
+                if (std::min({x, y, z}) == 0 || std::max({x, y, z}) == 4) {
+                    const bool first = x == 4 || (z == 0 && y == 0 && (x == 2 || x == 3));
+                    target.push_back({{x, y, z}, first ? 1 : 0});
+                }
+    ASSERT_EQ(target.size(), start.size());
+    ASSERT_EQ(cubesInHollows(start, target), 27);
+    PlanOptions o = shortening();
+    o.use_types = true;
+    o.time_s = 20;
+    o.progress = [](const PlanProgress& q) { return q.best_plan == 0; }; // stopped at the first complete plan
+    std::vector<std::pair<bool, int>> clearings;                         // hollow-free, placed
+    onClearing = [&](bool hollowFree, int placed) { clearings.push_back({hollowFree, placed}); };
+    clearFirstAtAnyBudget = true;
+    const PlanResult r = plan(start, target, o);
+    EXPECT_TRUE(r.reached()) << r.matched << " of " << r.total << " placed";
+    EXPECT_EQ(test::checkPlan(start, r, true), "");
+    // The first clearing keeps the hollow's cubes in the hollow (joined through the shell), and
+    // here its build gets them out: no second clearing.
+    ASSERT_FALSE(clearings.empty());
+    EXPECT_FALSE(clearings[0].first);
+    EXPECT_EQ(clearings[0].second, 98);
+    EXPECT_EQ(clearings.size(), 1u);
+    // Cut short by a cap of 5 maneuvers, the first clearing leaves the hollow's cubes in it: the
+    // target is cleared again with the hollow-free shape.
+    clearings.clear();
+    o.move_cap = 5;
+    o.time_s = 4;
+    const PlanResult capped = plan(start, target, o);
+    clearFirstAtAnyBudget = false;
+    onClearing = nullptr;
+    EXPECT_EQ(test::checkPlan(start, capped, true, false), "");
+    ASSERT_GE(clearings.size(), 2u);
+    EXPECT_FALSE(clearings[0].first);
+    EXPECT_TRUE(clearings[1].first);
+}
+
 // A plan from clearing the target first that nothing changed after is not replayed again: its
 // pieces (the clearing's two phases, and a continuation where one ran) were each replayed by core
 // where they were planned, from where the one before ended, and their end, pivots and traversals

@@ -1650,6 +1650,41 @@ TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
         }
 }
 
+TEST(ClearedShape, HollowFreeHasNoCellInAHollowTheTargetEncloses)
+{
+    // The test above's start, the shape asked for hollow-free: the cubes in the hollow leave it
+    // while the target is cleared (the build after closes the shell round them for good), so the
+    // shape has no cell there, and the tail keeps its cells.
+    std::vector<TargetCell> target;
+    for (int x = 0; x < 6; ++x)
+        for (int y = 0; y < 6; ++y)
+            for (int z = 0; z < 6; ++z)
+                if (std::min({x, y, z}) == 0 || std::max({x, y, z}) == 5) target.push_back({{x, y, z}, 0});
+    Lattice start;
+    int id = 1;
+    for (int x = 1; x < 5; ++x)
+        for (int y = 1; y < 5; ++y)
+            for (int z = 1; z < 3; ++z) start.add({id++, {x, y, z}, {}, 0}); // 32 in the hollow
+    for (int x = -10; x <= 0; ++x) start.add({id++, {x, 2, 2}, {}, 0});      // through the shell at x = 0
+    EXPECT_EQ(cubesInHollows(start, target), 32);
+    const std::vector<TargetCell> shape = clearedShape(start, target, {}, true);
+    ASSERT_EQ(shape.size(), start.size());
+    std::set<Vec3i> onTarget;
+    for (const TargetCell& t : target) onTarget.insert(t.cell);
+    Lattice l;
+    int k = 1;
+    for (const TargetCell& t : shape) {
+        l.add({k++, t.cell, {}, 0});
+        EXPECT_FALSE(onTarget.contains(t.cell)) << toString(t.cell) << " is on the target";
+        const bool inHollow =
+            std::min({t.cell.x, t.cell.y, t.cell.z}) >= 1 && std::max({t.cell.x, t.cell.y, t.cell.z}) <= 4;
+        EXPECT_FALSE(inHollow) << toString(t.cell) << " is in the hollow";
+    }
+    EXPECT_TRUE(l.isConnected());
+    EXPECT_EQ(cubesInHollows(l, target), 0);
+    for (int x = -10; x < 0; ++x) EXPECT_NE(l.at({x, 2, 2}), nullptr) << "the tail keeps its cells";
+}
+
 TEST(ClearedShape, JoinsStartCubesInHollowsTheTargetEnclosesThroughItsShell)
 {
     // Test problems with the held-out problem's traits: ten types, hollows inside the target

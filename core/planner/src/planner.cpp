@@ -20,6 +20,7 @@ std::function<void(ReplayReserve&)> onReplayReserve;
 std::function<void(int, int, bool, int)> onAttemptEnd;
 std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
+std::function<void(bool, int)> onClearing;
 std::function<void(bool, double)> onSolverReplayCost;
 std::size_t replaySampleManeuvers = 1000;
 } // namespace planner_detail
@@ -471,9 +472,10 @@ constexpr int kAssignAfterClearing = 0;
 // wall in pockets the build cannot reach (SpOC-3 JWST). `placed` is the target where it stands.
 std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed,
                                          const std::vector<Vec3i>& keep, const PlanOptions& options, double clear_s,
-                                         double build_s, bool randomTies, CoreReplayTime* replays, double replayCost)
+                                         double build_s, bool randomTies, CoreReplayTime* replays, double replayCost,
+                                         bool hollowFree)
 {
-    const std::vector<TargetCell> shape = clearedShape(start, placed, keep);
+    const std::vector<TargetCell> shape = clearedShape(start, placed, keep, hollowFree);
     if (shape.empty()) return std::nullopt;
     PlanOptions o = options;
     o.anywhere = false;
@@ -721,11 +723,16 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     CoreReplayTime replays;
     // Clearing with its two phases' shares of what is left until `end` (in proportion when less
     // is left).
+    // With the hollow-free cleared shape (clearedShape()) once the first clearing left a cube
+    // still to place in a hollow the target encloses.
+    bool hollowFree = false;
     auto clearOnce = [&](const PlanOptions& o, bool random, double end) {
         const double share = std::min(std::max(0.0, end - watch.cpu()), clear_s + build_s);
-        return clearTheTarget(start, r.placed_target, keep, o, share * clear_s / (clear_s + build_s),
-                              share * build_s / (clear_s + build_s), random, &replays,
-                              kReplayMargin * replays.perManeuver());
+        std::optional<PlanResult> out = clearTheTarget(
+            start, r.placed_target, keep, o, share * clear_s / (clear_s + build_s),
+            share * build_s / (clear_s + build_s), random, &replays, kReplayMargin * replays.perManeuver(), hollowFree);
+        if (onClearing) onClearing(hollowFree, out ? out->matched : -1);
+        return out;
     };
     Attempt best = clearing && clearFirstAtAnyBudget
                        ? Attempt{}
@@ -736,6 +743,22 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         cleared = clearOnce(options, false, budget);
         // The clearing's plans have their own Watch: a cancel they saw is asked for again here.
         cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
+        // Fallen short with a cube still to place in a hollow the target encloses, walled in by
+        // the build: the target cleared again, the cubes taken out of the hollows this time (a
+        // hull problem, 1,378 cubes: 1,374-1,376 placed with three cubes of the last cells' type
+        // in its rooms, complete this way; the hollow-free shape on its own left the two other
+        // hull problems measured short, which the first shape completes). The better plan stands.
+        if (cleared && cleared->matched < r.total && !cancelled && watch.cpu() < budget &&
+            cubesInHollows(cleared->final, r.placed_target) > 0) {
+            hollowFree = true;
+            std::optional<PlanResult> again = clearOnce(options, false, budget);
+            cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
+            if (again && (again->matched > cleared->matched ||
+                          (again->matched == cleared->matched && again->steps.size() < cleared->steps.size())))
+                cleared = std::move(again);
+            else
+                hollowFree = false;
+        }
         if (cleared && cleared->matched < r.total && cleared->matched > best.matched && !cancelled &&
             watch.cpu() < budget && cleared->status != PlanStatus::CapReached) {
             // Clearing fell short but got further than building without it: the rest of the

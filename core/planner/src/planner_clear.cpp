@@ -46,10 +46,11 @@ public:
     int index(const Vec3i& c) const { return (c.x - lo_.x) + n_.x * ((c.y - lo_.y) + n_.y * (c.z - lo_.z)); }
     Vec3i cell(int i) const { return {lo_.x + i % n_.x, lo_.y + (i / n_.x) % n_.y, lo_.z + i / (n_.x * n_.y)}; }
 
-    static constexpr std::uint8_t kTarget = 1, kCell = 2, kMain = 4, kPiece = 8;
-    std::vector<std::uint8_t> flags_; // kTarget: on the target (not kept); kCell: in the shape
+    static constexpr std::uint8_t kTarget = 1, kCell = 2, kMain = 4, kPiece = 8, kHollow = 16;
+    std::vector<std::uint8_t> flags_; // kTarget: on the target (not kept); kCell: in the shape;
+                                      // kHollow: in a hollow the target encloses
     // One search's marks: stamp_ == epoch_ when seen, with link_ the cell it was reached from and
-    // dist_ the target cells crossed.
+    // dist_ its distance.
     std::vector<int> stamp_, link_, dist_;
     int epoch_ = 0;
 
@@ -103,7 +104,7 @@ std::optional<std::vector<Vec3i>> roundTheTarget(Box& box, const std::vector<Vec
             const Vec3i n = box.cell(c) + d;
             if (!box.inside(n)) continue;
             const int i = box.index(n);
-            if (box.stamp_[i] == box.epoch_ || (box.flags_[i] & Box::kTarget)) continue;
+            if (box.stamp_[i] == box.epoch_ || (box.flags_[i] & (Box::kTarget | Box::kHollow))) continue;
             box.stamp_[i] = box.epoch_;
             box.link_[i] = c;
             if (box.flags_[i] & Box::kMain) {
@@ -147,6 +148,7 @@ std::optional<std::vector<Vec3i>> throughFewestTargetCells(Box& box, const std::
                 const Vec3i n = box.cell(c) + f;
                 if (!box.inside(n)) continue;
                 const int i = box.index(n);
+                if (box.flags_[i] & Box::kHollow) continue;
                 const int w = (box.flags_[i] & Box::kTarget) ? 1 : 0;
                 if (box.stamp_[i] == box.epoch_ && box.dist_[i] <= d + w) continue;
                 box.stamp_[i] = box.epoch_;
@@ -160,28 +162,74 @@ std::optional<std::vector<Vec3i>> throughFewestTargetCells(Box& box, const std::
     return std::nullopt;
 }
 
+// Per box cell: 1 where a way over cells off the target joins it to the box's rim (the box is one
+// cell wider than the start and the target, so its rim is off the target and joined all round).
+std::vector<char> openToTheRim(const Box& box, const std::vector<TargetCell>& target)
+{
+    std::vector<char> wall(box.flags_.size(), 0);
+    for (const TargetCell& t : target) wall[static_cast<std::size_t>(box.index(t.cell))] = 1;
+    std::vector<char> open(box.flags_.size(), 0);
+    std::deque<int> queue;
+    const Vec3i lo = box.cell(0), hi = box.cell(static_cast<int>(box.flags_.size()) - 1);
+    for (int i = 0; i < static_cast<int>(box.flags_.size()); ++i) {
+        const Vec3i c = box.cell(i);
+        if (c.x == lo.x || c.y == lo.y || c.z == lo.z || c.x == hi.x || c.y == hi.y || c.z == hi.z) {
+            open[static_cast<std::size_t>(i)] = 1;
+            queue.push_back(i);
+        }
+    }
+    while (!queue.empty()) {
+        const int c = queue.front();
+        queue.pop_front();
+        for (const Vec3i& d : kFaceDirections) {
+            const Vec3i n = box.cell(c) + d;
+            if (!box.inside(n)) continue;
+            const std::size_t i = static_cast<std::size_t>(box.index(n));
+            if (open[i] || wall[i]) continue;
+            open[i] = 1;
+            queue.push_back(static_cast<int>(i));
+        }
+    }
+    return open;
+}
+
 } // namespace
 
 // The cells of the first phase of clearTheTarget(): the start's cells off the target, joined where
 // target cells held them together (the shortest way over cells off the target), filled up with
 // the cells off the target nearest the target. Empty when that cannot be done.
 std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
-                                     const std::vector<Vec3i>& keep)
+                                     const std::vector<Vec3i>& keep, bool hollowFree)
 {
     // The kept cells count as off the target: their cubes stay, the others join them.
     const std::set<Vec3i> kept(keep.begin(), keep.end());
     std::set<Vec3i> onTarget;
     for (const TargetCell& t : target)
         if (!kept.contains(t.cell)) onTarget.insert(t.cell);
-    std::set<Vec3i> cells;
-    for (const Cube& c : start.cubes())
-        if (!onTarget.contains(c.cell)) cells.insert(c.cell);
-    if (cells.empty() || cells.size() == start.size()) return {};
     std::vector<Vec3i> all;
     for (const Cube& c : start.cubes()) all.push_back(c.cell);
     for (const TargetCell& t : target) all.push_back(t.cell);
     Box box(all);
     for (const Vec3i& c : onTarget) box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kTarget;
+    // hollowFree: the hollows the target encloses (cells off the target that no way off the
+    // target joins to the box's rim) hold no cell of the shape: their cubes leave them in this
+    // phase, while the target round them is being emptied, and no cube that leaves the target
+    // stops in them. The build after this phase closes the target round its hollows, and a cube
+    // left in one is walled in for good (a hull problem, 1,378 cubes: three cubes of the type of
+    // the last three cells stayed in its rooms). Otherwise a hollow's piece is joined to the rest
+    // through the fewest cells of the shell, which stay filled (what completes the other two hull
+    // problems measured: plan() tries the hollow-free shape where this one leaves a cube still to
+    // place in a hollow).
+    std::vector<char> open(box.flags_.size(), 1);
+    if (hollowFree) open = openToTheRim(box, target); // the kept cells enclose too
+    for (std::size_t i = 0; i < open.size(); ++i)
+        if (!open[i] && !(box.flags_[i] & Box::kTarget) && !kept.contains(box.cell(static_cast<int>(i))))
+            box.flags_[i] |= Box::kHollow;
+    std::set<Vec3i> cells;
+    for (const Cube& c : start.cubes())
+        if (kept.contains(c.cell) || (!onTarget.contains(c.cell) && open[static_cast<std::size_t>(box.index(c.cell))]))
+            cells.insert(c.cell);
+    if (cells.empty() || cells.size() == start.size()) return {};
     for (const Vec3i& c : cells) box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kCell;
     for (;;) {
         const std::vector<std::vector<int>> pieces = piecesOf(box, cells);
@@ -191,8 +239,9 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
         for (int i : pieces[1]) piece.push_back(box.cell(i));
         std::sort(piece.begin(), piece.end());
         std::optional<std::vector<Vec3i>> way = roundTheTarget(box, piece);
-        // The piece sits in a hollow the target encloses: joined through the target's shell,
-        // whose cells on the way stay filled while the rest is cleared.
+        // A piece in a hollow the target encloses (not with hollowFree), or kept cells walled in
+        // by it: joined through the fewest target cells, which stay filled while the rest is
+        // cleared.
         if (!way) way = throughFewestTargetCells(box, piece);
         for (int i : pieces[0]) box.flags_[static_cast<std::size_t>(i)] &= static_cast<std::uint8_t>(~Box::kMain);
         if (!way) return {};
@@ -238,6 +287,7 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
             if (!box.inside(n) || seen.contains(n) || onTarget.contains(n)) continue;
             seen.insert(n);
             const int i = box.index(n);
+            if (!open[static_cast<std::size_t>(i)]) continue;
             frontier.push({box.dist_[static_cast<std::size_t>(i)], order++, i});
         }
     };
@@ -265,6 +315,22 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     std::vector<TargetCell> out;
     for (const Vec3i& c : cells) out.push_back({c, 0});
     return out;
+}
+
+int cubesInHollows(const Lattice& l, const std::vector<TargetCell>& target)
+{
+    if (target.empty()) return 0;
+    std::vector<Vec3i> all;
+    for (const Cube& c : l.cubes()) all.push_back(c.cell);
+    for (const TargetCell& t : target) all.push_back(t.cell);
+    const Box box(all);
+    const std::vector<char> open = openToTheRim(box, target);
+    std::set<Vec3i> onTarget;
+    for (const TargetCell& t : target) onTarget.insert(t.cell);
+    int n = 0;
+    for (const Cube& c : l.cubes())
+        n += !onTarget.contains(c.cell) && !open[static_cast<std::size_t>(box.index(c.cell))];
+    return n;
 }
 
 } // namespace planner_detail

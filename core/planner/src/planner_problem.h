@@ -42,6 +42,9 @@ extern std::atomic<long> coreReplays;
 // core's replay cost per maneuver (Solver::replayCost; whether it is plan()'s own, which may clear
 // the target first, not one of the clearing's phases or its continuation). Never set outside tests.
 extern bool clearFirstAtAnyBudget;
+// Called with each clearing of the target plan() runs (whether its cleared shape was hollow-free,
+// and what it placed). Never set outside tests.
+extern std::function<void(bool hollowFree, int placed)> onClearing;
 extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
 // How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
 // at the first measure (ConstructiveSettings::measure_replay); a test may make it smaller.
@@ -229,9 +232,14 @@ int shortenPlan(const Problem& p, std::vector<Step>& steps, double deadline_cpu_
 // the target, pieces joined round the target or, from a hollow the target encloses, through the
 // fewest of its cells, filled up with the cells off the target nearest the target (grown from the
 // shape). Empty when it cannot be formed.
-// The cells of `keep` (cubes in place) stay filled.
+// The cells of `keep` (cubes in place) stay filled. With `hollowFree` no cell is in a hollow the
+// target encloses (none of the start's there, none filled up there): their cubes leave them.
 std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
-                                     const std::vector<Vec3i>& keep = {});
+                                     const std::vector<Vec3i>& keep = {}, bool hollowFree = false);
+
+// How many cubes of `l` stand off the target in a hollow it encloses (no way off the target from
+// their cell to outside the target's and the cubes' bounding box): there, the build walls them in.
+int cubesInHollows(const Lattice& l, const std::vector<TargetCell>& target);
 
 // A minimum-cost assignment (the Hungarian method, cubic): for each of `from` the index of its
 // partner in `to` (the same count).
