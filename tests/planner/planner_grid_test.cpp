@@ -1619,13 +1619,10 @@ TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)
     EXPECT_LT(sharp * 10, plain * 9) << sharp << " cells against " << plain;
 }
 
-TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
+// The hollow of a 6 x 6 x 6 shell, 32 start cubes in it, and a tail of 11 outside through the
+// shell at x = 0.
+std::pair<std::vector<TargetCell>, Lattice> shellWithAFilledHollow()
 {
-    // The largest piece of the start's cubes off the target fills the hollow of a 6 x 6 x 6 shell;
-    // the rest, a tail outside, is joined to it through the shell. Nothing reaches the hollow
-    // round the target, and the searches used to spread through the open space outside until
-    // their bound of a million cells and give the shape up (a random 10,000-cube pair had such a
-    // piece).
     std::vector<TargetCell> target;
     for (int x = 0; x < 6; ++x)
         for (int y = 0; y < 6; ++y)
@@ -1637,6 +1634,17 @@ TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
         for (int y = 1; y < 5; ++y)
             for (int z = 1; z < 3; ++z) start.add({id++, {x, y, z}, {}, 0}); // 32 in the hollow
     for (int x = -10; x <= 0; ++x) start.add({id++, {x, 2, 2}, {}, 0});      // through the shell at x = 0
+    return {target, start};
+}
+
+TEST(ClearedShape, JoinsAPieceOutsideToTheLargestPieceInAHollow)
+{
+    // The largest piece of the start's cubes off the target fills the hollow of a 6 x 6 x 6 shell;
+    // the rest, a tail outside, is joined to it through the shell. Nothing reaches the hollow
+    // round the target, and the searches used to spread through the open space outside until
+    // their bound of a million cells and give the shape up (a random 10,000-cube pair had such a
+    // piece).
+    const auto [target, start] = shellWithAFilledHollow();
     ASSERT_TRUE(start.isConnected());
     const std::vector<TargetCell> shape = clearedShape(start, target);
     ASSERT_EQ(shape.size(), start.size());
@@ -1655,17 +1663,7 @@ TEST(ClearedShape, HollowFreeHasNoCellInAHollowTheTargetEncloses)
     // The test above's start, the shape asked for hollow-free: the cubes in the hollow leave it
     // while the target is cleared (the build after closes the shell round them for good), so the
     // shape has no cell there, and the tail keeps its cells.
-    std::vector<TargetCell> target;
-    for (int x = 0; x < 6; ++x)
-        for (int y = 0; y < 6; ++y)
-            for (int z = 0; z < 6; ++z)
-                if (std::min({x, y, z}) == 0 || std::max({x, y, z}) == 5) target.push_back({{x, y, z}, 0});
-    Lattice start;
-    int id = 1;
-    for (int x = 1; x < 5; ++x)
-        for (int y = 1; y < 5; ++y)
-            for (int z = 1; z < 3; ++z) start.add({id++, {x, y, z}, {}, 0}); // 32 in the hollow
-    for (int x = -10; x <= 0; ++x) start.add({id++, {x, 2, 2}, {}, 0});      // through the shell at x = 0
+    const auto [target, start] = shellWithAFilledHollow();
     EXPECT_EQ(cubesInHollows(start, target), 32);
     const std::vector<TargetCell> shape = clearedShape(start, target, {}, true);
     ASSERT_EQ(shape.size(), start.size());
