@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 
 #include <chrono>
@@ -169,25 +170,28 @@ TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOn
     onClearing = [&](bool hollowFree, int placed) { clearings.push_back({hollowFree, placed}); };
     clearFirstAtAnyBudget = true;
     const PlanResult r = plan(start, target, o);
-    EXPECT_TRUE(r.reached()) << r.matched << " of " << r.total << " placed";
-    EXPECT_EQ(test::checkPlan(start, r, true), "");
-    // The first clearing keeps the hollow's cubes in the hollow (joined through the shell), and
-    // here its build gets them out: no second clearing.
-    ASSERT_FALSE(clearings.empty());
-    EXPECT_FALSE(clearings[0].first);
-    EXPECT_EQ(clearings[0].second, 98);
-    EXPECT_EQ(clearings.size(), 1u);
+    const std::vector<std::pair<bool, int>> whole = clearings;
     // Cut short by a cap of 5 maneuvers, the first clearing leaves the hollow's cubes in it: the
-    // target is cleared again with the hollow-free shape.
+    // target is cleared again with the hollow-free shape. (Its first phase must take the 27 cubes
+    // out, so the same cap cuts it short too, and the first clearing's plan stands: this checks
+    // that the second clearing runs, not what it gains; the hull problem above is that.)
     clearings.clear();
     o.move_cap = 5;
     o.time_s = 4;
     const PlanResult capped = plan(start, target, o);
     clearFirstAtAnyBudget = false;
     onClearing = nullptr;
+    EXPECT_TRUE(r.reached()) << r.matched << " of " << r.total << " placed";
+    EXPECT_EQ(test::checkPlan(start, r, true), "");
+    // The first clearing keeps the hollow's cubes in the hollow (joined through the shell), and
+    // here its build gets them out: no hollow-free clearing (the restarts may clear again).
+    ASSERT_FALSE(whole.empty());
+    EXPECT_EQ(whole[0], std::make_pair(false, 98));
+    for (const auto& c : whole) EXPECT_FALSE(c.first);
     EXPECT_EQ(test::checkPlan(start, capped, true, false), "");
     ASSERT_GE(clearings.size(), 2u);
     EXPECT_FALSE(clearings[0].first);
+    EXPECT_LT(clearings[0].second, 98);
     EXPECT_TRUE(clearings[1].first);
 }
 

@@ -745,10 +745,11 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
         // Fallen short with a cube still to place in a hollow the target encloses, walled in by
         // the build: the target cleared again, the cubes taken out of the hollows this time (a
-        // hull problem, 1,378 cubes: 1,374-1,376 placed with three cubes of the last cells' type
-        // in its rooms, complete this way; the hollow-free shape on its own left the two other
-        // hull problems measured short, which the first shape completes). The better plan stands.
-        if (cleared && cleared->matched < r.total && !cancelled && watch.cpu() < budget &&
+        // hull problem, 1,378 cubes: 1,371-1,376 placed with three or four cubes in its rooms,
+        // complete this way; the hollow-free shape on its own left the two other hull problems
+        // measured short, which the first shape completes). The better plan stands. Only with
+        // three quarters of a clearing's time left, as for the restarts.
+        if (cleared && cleared->matched < r.total && !cancelled && budget - watch.cpu() >= 0.75 * (clear_s + build_s) &&
             cubesInHollows(cleared->final, r.placed_target) > 0) {
             hollowFree = true;
             std::optional<PlanResult> again = clearOnce(options, false, budget);

@@ -119,8 +119,9 @@ std::optional<std::vector<Vec3i>> roundTheTarget(Box& box, const std::vector<Vec
 }
 
 // The cells joining the piece to the main part that cross the fewest cells of the target (a 0-1
-// breadth-first search: a target cell costs one, any other nothing), the ends left out; nullopt
-// when there is none (the main part is always reachable through the box, so only for no piece).
+// breadth-first search: a target cell costs one, any other nothing; hollow cells, where they are
+// marked, cannot be crossed), the ends left out; nullopt when there is none (the main part is
+// reachable through the box unless hollows wall the piece in).
 std::optional<std::vector<Vec3i>> throughFewestTargetCells(Box& box, const std::vector<Vec3i>& piece)
 {
     // Level by level (target cells crossed), breadth-first within a level, so the nearest way
@@ -201,6 +202,7 @@ std::vector<char> openToTheRim(const Box& box, const std::vector<TargetCell>& ta
 std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<TargetCell>& target,
                                      const std::vector<Vec3i>& keep, bool hollowFree)
 {
+    if (start.size() == 0 || target.empty()) return {};
     // The kept cells count as off the target: their cubes stay, the others join them.
     const std::set<Vec3i> kept(keep.begin(), keep.end());
     std::set<Vec3i> onTarget;
@@ -229,6 +231,18 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     for (const Cube& c : start.cubes())
         if (kept.contains(c.cell) || (!onTarget.contains(c.cell) && open[static_cast<std::size_t>(box.index(c.cell))]))
             cells.insert(c.cell);
+    // Every cube on the target or in its hollows: the shape grows from a cell off the target
+    // next to it.
+    if (cells.empty() && hollowFree)
+        for (const TargetCell& t : target) {
+            for (const Vec3i& d : kFaceDirections)
+                if (const Vec3i n = t.cell + d; box.inside(n) && !onTarget.contains(n) && !kept.contains(n) &&
+                                                open[static_cast<std::size_t>(box.index(n))]) {
+                    cells.insert(n);
+                    break;
+                }
+            if (!cells.empty()) break;
+        }
     if (cells.empty() || cells.size() == start.size()) return {};
     for (const Vec3i& c : cells) box.flags_[static_cast<std::size_t>(box.index(c))] |= Box::kCell;
     for (;;) {

@@ -43,7 +43,8 @@ extern std::atomic<long> coreReplays;
 // the target first, not one of the clearing's phases or its continuation). Never set outside tests.
 extern bool clearFirstAtAnyBudget;
 // Called with each clearing of the target plan() runs (whether its cleared shape was hollow-free,
-// and what it placed). Never set outside tests.
+// and what it placed; -1 when none was formed). Never set outside tests, and only while no plan()
+// runs.
 extern std::function<void(bool hollowFree, int placed)> onClearing;
 extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
 // How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
