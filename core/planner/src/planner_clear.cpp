@@ -222,9 +222,9 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     // through the fewest cells of the shell, which stay filled (what completes the other two hull
     // problems measured: plan() tries the hollow-free shape where this one leaves a cube still to
     // place in a hollow).
-    std::vector<char> open(box.flags_.size(), 1);
-    if (hollowFree) open = openToTheRim(box, target); // the kept cells enclose too
-    for (std::size_t i = 0; i < open.size(); ++i)
+    const std::vector<char> open = hollowFree ? openToTheRim(box, target) // the kept cells enclose too
+                                              : std::vector<char>(box.flags_.size(), 1);
+    for (std::size_t i = 0; hollowFree && i < open.size(); ++i)
         if (!open[i] && !(box.flags_[i] & Box::kTarget) && !kept.contains(box.cell(static_cast<int>(i))))
             box.flags_[i] |= Box::kHollow;
     std::set<Vec3i> cells;
