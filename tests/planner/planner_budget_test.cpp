@@ -195,6 +195,55 @@ TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOn
     EXPECT_TRUE(clearings[1].first);
 }
 
+// The clearing's first phase runs only its first forward attempt: the attempts after it placed no
+// more on the cleared shape (a hull problem and BM_Hollow/3 measured), and the build after it gets
+// the time the phase left.
+TEST(PlanBudget, TheClearingsFirstPhaseRunsOnlyItsFirstForwardAttemptAndItsBuildTheTimeItLeaves)
+{
+    const Pair pair = randomPair();
+    // Cut short by a cap of 2 maneuvers, the first phase's first attempt falls short of the shape: before, the
+    // phase then ran its backward attempt and more in its time. The attempts of level 0 until its
+    // build starts (or the clearing ends, where the cap leaves the build no maneuver) are the
+    // first phase's.
+    std::vector<std::pair<int, bool>> attempts; // level-0 attempt number, backward
+    bool phaseEnded = false;
+    onAttemptEnd = [&](int level, int attempt, bool backward, int) {
+        if (level == 0 && !phaseEnded) attempts.push_back({attempt, backward});
+    };
+    onClearing = [&](bool, int) { phaseEnded = true; };
+    onClearingBuild = [&](double, double, double) { phaseEnded = true; };
+    PlanOptions o = shortening();
+    o.time_s = 8;
+    o.move_cap = 2;
+    clearFirstAtAnyBudget = true;
+    const PlanResult capped = plan(pair.start, targetFromLattice(pair.goal), o);
+    onAttemptEnd = nullptr;
+    onClearing = nullptr;
+    onClearingBuild = nullptr;
+    // Uncapped, the build's time: its share and what the first phase left of its own.
+    struct Build {
+        double firstPhase_s, clear_s, build_s;
+    };
+    std::vector<Build> builds;
+    onClearingBuild = [&](double firstPhase_s, double clear_s, double build_s) {
+        builds.push_back({firstPhase_s, clear_s, build_s});
+    };
+    o.move_cap = 0;
+    const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), o);
+    onClearingBuild = nullptr;
+    clearFirstAtAnyBudget = false;
+    EXPECT_TRUE(phaseEnded);
+    EXPECT_EQ(test::checkPlan(pair.start, capped, false, false), "");
+    ASSERT_EQ(attempts.size(), 1u);
+    EXPECT_EQ(attempts[0], std::make_pair(0, false));
+    ASSERT_TRUE(r.reached());
+    ASSERT_FALSE(builds.empty());
+    // At 8 s: clearing's shares 1 s and 2 s (an eighth and a quarter of the budget).
+    EXPECT_DOUBLE_EQ(builds[0].clear_s, 1.0);
+    EXPECT_LT(builds[0].firstPhase_s, builds[0].clear_s);
+    EXPECT_NEAR(builds[0].build_s, 2.0 + builds[0].clear_s - builds[0].firstPhase_s, 1e-9);
+}
+
 // A plan from clearing the target first that nothing changed after is not replayed again: its
 // pieces (the clearing's two phases, and a continuation where one ran) were each replayed by core
 // where they were planned, from where the one before ended, and their end, pivots and traversals

@@ -21,6 +21,7 @@ std::function<void(int, int, bool, int)> onAttemptEnd;
 std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
 std::function<void(bool, int)> onClearing;
+std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
 std::size_t replaySampleManeuvers = 1000;
 double continuationSliceShare = 1.0;
@@ -253,6 +254,9 @@ struct Solver {
     // attempt and its continuation 6,613 maneuvers, the first backward one with its bridge 5,576
     // (which of them came first depended on where the continuation's share of time ran out).
     bool bothFirst = false;
+    // Only the first forward attempt (with its continuation's first slice) runs: the clearing's
+    // first phase, which need not finish (clearTheTarget()).
+    bool firstOnly = false;
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -436,6 +440,7 @@ struct Solver {
                 !(bothFirst && level == 0 && a == 0))
                 break;
             if (watch.cpu() > until_cpu) break;
+            if (firstOnly && level == 0) break;
         }
         return best;
     }
@@ -455,6 +460,7 @@ struct OnceSettings {
     int assign_permille = 0;           // ConstructiveSettings::assign_permille
     CoreReplayTime* replays = nullptr; // when set, the final replay by core is added to it
     double replay_cost = 0;            // Solver::replayCost
+    bool first_only = false;           // Solver::firstOnly
 };
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
@@ -489,16 +495,25 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     // for 636-637 of 643 on the shape instead of 1,832 for 627, and the build after them took
     // 5,193-5,418 instead of 5,037). Whether they ran depended on whether the phase's first
     // attempt reached its stall before the phase's 30 s of processor time were up.
+    // Only its first forward attempt runs, and the build gets the time the phase leaves: the
+    // attempts after it placed no more (a hull problem, 1,641 cubes: the first forward attempt
+    // 1,636 of 1,641 on the shape after 7.5 s, the phase's other 22 s nothing that stood;
+    // BM_Hollow/3: 2,686 of 2,699 after 4.1 s, then 26 s for nothing), while the build can use
+    // every second (the same hull problem's build: in one run its backward attempt's bridge
+    // completed at 50.3 s of its 60 s, in another it stopped one cube short at 56.8 s, and the
+    // attempt after it was cut off by the deadline).
     const PlanResult first = planOnce(start, shape, o,
                                       {.may_clear = false,
                                        .random_ties = randomTies,
                                        .repairs = false,
                                        .dig_deep = false,
                                        .replays = replays,
-                                       .replay_cost = replayCost});
+                                       .replay_cost = replayCost,
+                                       .first_only = true});
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
-    o.time_s = build_s;
+    o.time_s = build_s + std::max(0.0, clear_s - first.processor_s);
+    if (onClearingBuild) onClearingBuild(first.processor_s, clear_s, o.time_s);
     if (options.move_cap > 0) {
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
@@ -675,6 +690,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
+    solver.firstOnly = once.first_only;
     solver.replayCost = once.replay_cost;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared

@@ -46,6 +46,9 @@ extern bool clearFirstAtAnyBudget;
 // and what it placed; -1 when none was formed). Never set outside tests, and only while no plan()
 // runs.
 extern std::function<void(bool hollowFree, int placed)> onClearing;
+// Called as a clearing's build starts: the processor time its first phase took, that phase's
+// share, and the build's own time (its share and what the first phase left).
+extern std::function<void(double firstPhase_s, double clear_s, double build_s)> onClearingBuild;
 extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
 // How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
 // at the first measure (ConstructiveSettings::measure_replay); a test may make it smaller.
