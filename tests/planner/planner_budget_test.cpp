@@ -137,21 +137,17 @@ PlanResult planClearingFirst(const Pair& pair, double time_s)
     return r;
 }
 
-TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOne)
+// A 5 x 5 x 5 shell whose 3 x 3 x 3 hollow the start fills, the rest of the start a line out
+// through the shell. Typed, so that no start cube is in place: the hollow's 27 cubes are of the
+// type of the shell's face x = 4 (and two cells more), the line's of the rest.
+std::pair<Lattice, std::vector<TargetCell>> typedShellWithAFilledHollow()
 {
-    // A 5 x 5 x 5 shell whose 3 x 3 x 3 hollow the start fills, the rest of the start a line out
-    // through the shell. Typed, so that no start cube is in place: the hollow's 27 cubes are of
-    // the type of the shell's face x = 4 (and two cells more), the line's of the rest. A cube the
-    // first clearing leaves in a hollow is walled in by the build; the target is then cleared
-    // again with the hollows emptied (the hollow-free cleared shape): a hull problem, 1,378
-    // cubes, 1,371-1,376 placed, with three or four cubes in its rooms.
     Lattice start;
     int id = 1;
     for (int x = 1; x < 4; ++x)
         for (int y = 1; y < 4; ++y)
             for (int z = 1; z < 4; ++z) start.add({id++, {x, y, z}, {}, 1});
     for (int x = 4; id <= 98; ++x) start.add({id++, {x, 2, 2}, {}, 0});
-    ASSERT_TRUE(start.isConnected());
     std::vector<TargetCell> target;
     for (int x = 0; x < 5; ++x)
         for (int y = 0; y < 5; ++y)
@@ -160,6 +156,16 @@ TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOn
                     const bool first = x == 4 || (z == 0 && y == 0 && (x == 2 || x == 3));
                     target.push_back({{x, y, z}, first ? 1 : 0});
                 }
+    return {start, target};
+}
+
+TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOne)
+{
+    // A cube the first clearing leaves in a hollow is walled in by the build; the target is then
+    // cleared again with the hollows emptied (the hollow-free cleared shape): a hull problem,
+    // 1,378 cubes, 1,371-1,376 placed, with three or four cubes in its rooms.
+    const auto [start, target] = typedShellWithAFilledHollow();
+    ASSERT_TRUE(start.isConnected());
     ASSERT_EQ(target.size(), start.size());
     ASSERT_EQ(cubesInHollows(start, target), 27);
     PlanOptions o = shortening();
@@ -193,6 +199,51 @@ TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOn
     EXPECT_FALSE(clearings[0].first);
     EXPECT_LT(clearings[0].second, 98);
     EXPECT_TRUE(clearings[1].first);
+}
+
+// Very large cases whose target encloses hollows with start cubes in them are cleared at once, and
+// a clearing that falls short there is not followed by a hollow-free one (the continuation digs
+// the walled-in cubes out): here with the seam's threshold below the test problem's 98 cubes.
+TEST(PlanBudget, AVeryLargeCaseWithStartCubesInTheTargetsHollowsIsClearedAtOnceAndOnlyOnce)
+{
+    const auto [start, target] = typedShellWithAFilledHollow();
+    ASSERT_EQ(cubesInHollows(start, target), 27);
+    PlanOptions o = shortening();
+    o.use_types = true;
+    o.time_s = 4;
+    o.move_cap = 5; // as above: the first clearing leaves the hollow's cubes in it
+    // The attempts of level 0 until the first clearing's build starts (or the clearing ends):
+    // the attempts before clearing, if any, then the first phase's one attempt.
+    auto run = [&](int minCubes) {
+        std::pair<int, std::vector<bool>> out{0, {}}; // level-0 attempts, hollow-free per clearing
+        bool phaseEnded = false;
+        onAttemptEnd = [&](int level, int, bool, int) { out.first += level == 0 && !phaseEnded; };
+        onClearingBuild = [&](double, double, double) { phaseEnded = true; };
+        onClearing = [&](bool hollowFree, int) {
+            phaseEnded = true;
+            out.second.push_back(hollowFree);
+        };
+        clearingAtAnyBudget = true;
+        clearAtOnceMinCubes = minCubes;
+        const PlanResult r = plan(start, target, o);
+        clearingAtAnyBudget = false;
+        clearAtOnceMinCubes = 5'000;
+        onAttemptEnd = nullptr;
+        onClearingBuild = nullptr;
+        onClearing = nullptr;
+        EXPECT_EQ(test::checkPlan(start, r, true, false), "");
+        return out;
+    };
+    const auto large = run(50);
+    const auto usual = run(5'000);
+    EXPECT_LE(large.first, 1); // the first phase's attempt at most (here the start is its shape already)
+    ASSERT_FALSE(large.second.empty());
+    for (bool hollowFree : large.second) EXPECT_FALSE(hollowFree);
+    // Below the threshold, the same problem: attempts before clearing, then a hollow-free clearing.
+    EXPECT_GE(usual.first, 2);
+    ASSERT_GE(usual.second.size(), 2u);
+    EXPECT_FALSE(usual.second[0]);
+    EXPECT_TRUE(usual.second[1]);
 }
 
 // The clearing's first phase runs only its first forward attempt: the attempts after it placed no

@@ -20,6 +20,8 @@ std::function<void(ReplayReserve&)> onReplayReserve;
 std::function<void(int, int, bool, int)> onAttemptEnd;
 std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
+bool clearingAtAnyBudget = false;
+int clearAtOnceMinCubes = 5'000; // as many as kDigPocketsMinCubes
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
@@ -700,7 +702,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const double budget = options.time_s;
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
-    const bool clearing = mayClear && !small && (budget >= 100 || clearFirstAtAnyBudget);
+    const bool clearing = mayClear && !small && (budget >= 100 || clearFirstAtAnyBudget || clearingAtAnyBudget);
     if (onSolverReplayCost) onSolverReplayCost(mayClear, solver.replayCost);
     // Without clearing, the plan's own attempts plan to the deadline, and core's replay of their
     // plan follows it: they stop earlier by that replay, at core's cost per maneuver as measured on
@@ -751,7 +753,14 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         if (onClearing) onClearing(hollowFree, out ? out->matched : -1);
         return out;
     };
-    Attempt best = clearing && clearFirstAtAnyBudget
+    // Very large cases whose target encloses hollows with start cubes in them are cleared at once:
+    // the attempts before clearing got nowhere in their sixth of the budget (a random 10,000-cube
+    // pair, seed 10,000,000, 62 start cubes in the target's hollows: 9,809 of 10,000 placed in
+    // 100 s by the first attempt alone, while clearing placed more, docs/planner.md "Session 11:
+    // 10,000 cubes"). Where no start cube is in a hollow (a shape moved by a cell, say), they may
+    // well complete.
+    const bool clearAtOnce = clearing && r.total > clearAtOnceMinCubes && cubesInHollows(start, r.placed_target) > 0;
+    Attempt best = clearing && (clearFirstAtAnyBudget || clearAtOnce)
                        ? Attempt{}
                        : solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();
@@ -765,9 +774,13 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         // hull problem, 1,378 cubes: 1,371-1,376 placed with three or four cubes in its rooms,
         // complete this way; the hollow-free shape on its own left the two other hull problems
         // measured short, which the first shape completes). The better plan stands. Only with
-        // three quarters of a clearing's time left, as for the restarts.
+        // three quarters of a clearing's time left, as for the restarts. Not in very large cases,
+        // where the continuation below digs pockets open and the walled-in cubes out, and gets
+        // further in the time a clearing takes (the random 10,000-cube pair, 600 s: the second
+        // clearing took 90 s for 9,952 placed against the first's 9,929, and the first complete
+        // plan came at 353 s, against 287-316 s before there was a second clearing).
         if (cleared && cleared->matched < r.total && !cancelled && budget - watch.cpu() >= 0.75 * (clear_s + build_s) &&
-            cubesInHollows(cleared->final, r.placed_target) > 0) {
+            r.total <= clearAtOnceMinCubes && cubesInHollows(cleared->final, r.placed_target) > 0) {
             hollowFree = true;
             std::optional<PlanResult> again = clearOnce(options, false, budget);
             cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));

@@ -42,6 +42,12 @@ extern std::atomic<long> coreReplays;
 // core's replay cost per maneuver (Solver::replayCost; whether it is plan()'s own, which may clear
 // the target first, not one of the clearing's phases or its continuation). Never set outside tests.
 extern bool clearFirstAtAnyBudget;
+// Test seams: plan() may clear the target first at any budget, its attempts before clearing
+// running as they would; and the cubes above which a target enclosing hollows with start cubes in
+// them is cleared at once, and a clearing that falls short is not followed by a hollow-free one
+// (very large cases; 5,000). Never set outside tests.
+extern bool clearingAtAnyBudget;
+extern int clearAtOnceMinCubes;
 // Called with each clearing of the target plan() runs (whether its cleared shape was hollow-free,
 // and what it placed; -1 when none was formed). Never set outside tests, and only while no plan()
 // runs.
