@@ -264,7 +264,7 @@ TEST(PlanBudget, TheClearingsFirstPhaseRunsOnlyItsFirstForwardAttemptAndItsBuild
     onClearing = [&](bool, int) { phaseEnded = true; };
     onClearingBuild = [&](double, double, double) { phaseEnded = true; };
     PlanOptions o = shortening();
-    o.time_s = 8;
+    o.time_s = 4;
     o.move_cap = 2;
     clearFirstAtAnyBudget = true;
     const PlanResult capped = plan(pair.start, targetFromLattice(pair.goal), o);
@@ -289,10 +289,10 @@ TEST(PlanBudget, TheClearingsFirstPhaseRunsOnlyItsFirstForwardAttemptAndItsBuild
     EXPECT_EQ(attempts[0], std::make_pair(0, false));
     ASSERT_TRUE(r.reached());
     ASSERT_FALSE(builds.empty());
-    // At 8 s: clearing's shares 1 s and 2 s (an eighth and a quarter of the budget).
-    EXPECT_DOUBLE_EQ(builds[0].clear_s, 1.0);
+    // At 4 s: clearing's shares 0.5 s and 1 s (an eighth and a quarter of the budget).
+    EXPECT_DOUBLE_EQ(builds[0].clear_s, 0.5);
     EXPECT_LT(builds[0].firstPhase_s, builds[0].clear_s);
-    EXPECT_NEAR(builds[0].build_s, 2.0 + builds[0].clear_s - builds[0].firstPhase_s, 1e-9);
+    EXPECT_NEAR(builds[0].build_s, 1.0 + builds[0].clear_s - builds[0].firstPhase_s, 1e-9);
 }
 
 // A plan from clearing the target first that nothing changed after is not replayed again: its
