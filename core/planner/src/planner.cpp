@@ -20,7 +20,10 @@ std::function<void(ReplayReserve&)> onReplayReserve;
 std::function<void(int, int, bool, int)> onAttemptEnd;
 std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
+bool clearingAtAnyBudget = false;
+int clearAtOnceMinCubes = 5'000; // as many as kDigPocketsMinCubes
 std::function<void(bool, int)> onClearing;
+std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
 std::size_t replaySampleManeuvers = 1000;
 double continuationSliceShare = 1.0;
@@ -253,6 +256,9 @@ struct Solver {
     // attempt and its continuation 6,613 maneuvers, the first backward one with its bridge 5,576
     // (which of them came first depended on where the continuation's share of time ran out).
     bool bothFirst = false;
+    // Only the first forward attempt (with its continuation's first slice) runs: the clearing's
+    // first phase, which need not finish (clearTheTarget()).
+    bool firstOnly = false;
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -436,6 +442,7 @@ struct Solver {
                 !(bothFirst && level == 0 && a == 0))
                 break;
             if (watch.cpu() > until_cpu) break;
+            if (firstOnly && level == 0) break;
         }
         return best;
     }
@@ -455,6 +462,7 @@ struct OnceSettings {
     int assign_permille = 0;           // ConstructiveSettings::assign_permille
     CoreReplayTime* replays = nullptr; // when set, the final replay by core is added to it
     double replay_cost = 0;            // Solver::replayCost
+    bool first_only = false;           // Solver::firstOnly
 };
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
@@ -489,16 +497,25 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
     // for 636-637 of 643 on the shape instead of 1,832 for 627, and the build after them took
     // 5,193-5,418 instead of 5,037). Whether they ran depended on whether the phase's first
     // attempt reached its stall before the phase's 30 s of processor time were up.
+    // Only its first forward attempt runs, and the build gets the time the phase leaves: the
+    // attempts after it placed no more (a hull problem, 1,641 cubes: the first forward attempt
+    // 1,636 of 1,641 on the shape after 7.5 s, the phase's other 22 s nothing that stood;
+    // BM_Hollow/3: 2,686 of 2,699 after 4.1 s, then 26 s for nothing), while the build can use
+    // every second (the same hull problem's build: in one run its backward attempt's bridge
+    // completed at 50.3 s of its 60 s, in another it stopped one cube short at 56.8 s, and the
+    // attempt after it was cut off by the deadline).
     const PlanResult first = planOnce(start, shape, o,
                                       {.may_clear = false,
                                        .random_ties = randomTies,
                                        .repairs = false,
                                        .dig_deep = false,
                                        .replays = replays,
-                                       .replay_cost = replayCost});
+                                       .replay_cost = replayCost,
+                                       .first_only = true});
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
-    o.time_s = build_s;
+    o.time_s = build_s + std::max(0.0, clear_s - first.processor_s);
+    if (onClearingBuild) onClearingBuild(first.processor_s, clear_s, o.time_s);
     if (options.move_cap > 0) {
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
@@ -675,6 +692,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
+    solver.firstOnly = once.first_only;
     solver.replayCost = once.replay_cost;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared
@@ -684,7 +702,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const double budget = options.time_s;
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
-    const bool clearing = mayClear && !small && (budget >= 100 || clearFirstAtAnyBudget);
+    const bool clearing = mayClear && !small && (budget >= 100 || clearFirstAtAnyBudget || clearingAtAnyBudget);
     if (onSolverReplayCost) onSolverReplayCost(mayClear, solver.replayCost);
     // Without clearing, the plan's own attempts plan to the deadline, and core's replay of their
     // plan follows it: they stop earlier by that replay, at core's cost per maneuver as measured on
@@ -735,7 +753,14 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         if (onClearing) onClearing(hollowFree, out ? out->matched : -1);
         return out;
     };
-    Attempt best = clearing && clearFirstAtAnyBudget
+    // Very large cases whose target encloses hollows with start cubes in them are cleared at once:
+    // the attempts before clearing got nowhere in their sixth of the budget (a random 10,000-cube
+    // pair, seed 10,000,000, 62 start cubes in the target's hollows: 9,809 of 10,000 placed in
+    // 100 s by the first attempt alone, while clearing placed more, docs/planner.md "Session 11:
+    // 10,000 cubes"). Where no start cube is in a hollow (a shape moved by a cell, say), they may
+    // well complete.
+    const bool clearAtOnce = clearing && r.total > clearAtOnceMinCubes && cubesInHollows(start, r.placed_target) > 0;
+    Attempt best = clearing && (clearFirstAtAnyBudget || clearAtOnce)
                        ? Attempt{}
                        : solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();
@@ -749,9 +774,13 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         // hull problem, 1,378 cubes: 1,371-1,376 placed with three or four cubes in its rooms,
         // complete this way; the hollow-free shape on its own left the two other hull problems
         // measured short, which the first shape completes). The better plan stands. Only with
-        // three quarters of a clearing's time left, as for the restarts.
+        // three quarters of a clearing's time left, as for the restarts. Not in very large cases,
+        // where the continuation below digs pockets open and the walled-in cubes out, and gets
+        // further in the time a clearing takes (the random 10,000-cube pair, 600 s: the second
+        // clearing took 90 s for 9,952 placed against the first's 9,929, and the first complete
+        // plan came at 353 s, against 287-316 s before there was a second clearing).
         if (cleared && cleared->matched < r.total && !cancelled && budget - watch.cpu() >= 0.75 * (clear_s + build_s) &&
-            cubesInHollows(cleared->final, r.placed_target) > 0) {
+            r.total <= clearAtOnceMinCubes && cubesInHollows(cleared->final, r.placed_target) > 0) {
             hollowFree = true;
             std::optional<PlanResult> again = clearOnce(options, false, budget);
             cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
