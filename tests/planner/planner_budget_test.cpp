@@ -224,10 +224,11 @@ TEST(PlanBudget, AVeryLargeCaseWithStartCubesInTheTargetsHollowsIsClearedAtOnceA
             out.second.push_back(hollowFree);
         };
         clearingAtAnyBudget = true;
+        const int usualMinCubes = clearAtOnceMinCubes;
         clearAtOnceMinCubes = minCubes;
         const PlanResult r = plan(start, target, o);
         clearingAtAnyBudget = false;
-        clearAtOnceMinCubes = 5'000;
+        clearAtOnceMinCubes = usualMinCubes;
         onAttemptEnd = nullptr;
         onClearingBuild = nullptr;
         onClearing = nullptr;
@@ -235,7 +236,7 @@ TEST(PlanBudget, AVeryLargeCaseWithStartCubesInTheTargetsHollowsIsClearedAtOnceA
         return out;
     };
     const auto large = run(50);
-    const auto usual = run(5'000);
+    const auto usual = run(clearAtOnceMinCubes);
     EXPECT_LE(large.first, 1); // the first phase's attempt at most (here the start is its shape already)
     ASSERT_FALSE(large.second.empty());
     for (bool hollowFree : large.second) EXPECT_FALSE(hollowFree);
@@ -252,10 +253,10 @@ TEST(PlanBudget, AVeryLargeCaseWithStartCubesInTheTargetsHollowsIsClearedAtOnceA
 TEST(PlanBudget, TheClearingsFirstPhaseRunsOnlyItsFirstForwardAttemptAndItsBuildTheTimeItLeaves)
 {
     const Pair pair = randomPair();
-    // Cut short by a cap of 2 maneuvers, the first phase's first attempt falls short of the shape: before, the
-    // phase then ran its backward attempt and more in its time. The attempts of level 0 until its
-    // build starts (or the clearing ends, where the cap leaves the build no maneuver) are the
-    // first phase's.
+    // Cut short by a cap of 2 maneuvers, the first phase's first attempt falls short of the
+    // shape: before, the phase then ran its backward attempt and more in its time. The attempts
+    // of level 0 until its build starts (or the clearing ends, where the cap leaves the build no
+    // maneuver) are the first phase's.
     std::vector<std::pair<int, bool>> attempts; // level-0 attempt number, backward
     bool phaseEnded = false;
     onAttemptEnd = [&](int level, int attempt, bool backward, int) {
@@ -273,7 +274,7 @@ TEST(PlanBudget, TheClearingsFirstPhaseRunsOnlyItsFirstForwardAttemptAndItsBuild
     onClearingBuild = nullptr;
     // Uncapped, the build's time: its share and what the first phase left of its own.
     struct Build {
-        double firstPhase_s, clear_s, build_s;
+        double first_phase_s, clear_s, build_s;
     };
     std::vector<Build> builds;
     onClearingBuild = [&](double firstPhase_s, double clear_s, double build_s) {
@@ -291,8 +292,8 @@ TEST(PlanBudget, TheClearingsFirstPhaseRunsOnlyItsFirstForwardAttemptAndItsBuild
     ASSERT_FALSE(builds.empty());
     // At 4 s: clearing's shares 0.5 s and 1 s (an eighth and a quarter of the budget).
     EXPECT_DOUBLE_EQ(builds[0].clear_s, 0.5);
-    EXPECT_LT(builds[0].firstPhase_s, builds[0].clear_s);
-    EXPECT_NEAR(builds[0].build_s, 1.0 + builds[0].clear_s - builds[0].firstPhase_s, 1e-9);
+    EXPECT_LT(builds[0].first_phase_s, builds[0].clear_s);
+    EXPECT_NEAR(builds[0].build_s, 1.0 + builds[0].clear_s - builds[0].first_phase_s, 1e-9);
 }
 
 // A plan from clearing the target first that nothing changed after is not replayed again: its

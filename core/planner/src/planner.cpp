@@ -382,7 +382,7 @@ struct Solver {
                 // its time at 999 of 1,000; SpOC-3 JWST: the continuation ran 9 s and kept nothing).
                 if (level == 0 && a == 0) {
                     continueFrom(p, at, std::max(0.5, continuationSliceShare * (watch.cpu() - started)));
-                    if (at.matched < total && !at.capped) deferred.emplace(p, at);
+                    if (at.matched < total && !at.capped && !firstOnly) deferred.emplace(p, at);
                 } else
                     continueFrom(p, at, kUnlimited);
             }
@@ -484,6 +484,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
                                          double build_s, bool randomTies, CoreReplayTime* replays, double replayCost,
                                          bool hollowFree)
 {
+    const std::clock_t began = std::clock(); // the shape and the first phase, as the build's time is counted
     const std::vector<TargetCell> shape = clearedShape(start, placed, keep, hollowFree);
     if (shape.empty()) return std::nullopt;
     PlanOptions o = options;
@@ -514,12 +515,13 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
                                        .first_only = true});
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
-    o.time_s = build_s + std::max(0.0, clear_s - first.processor_s);
-    if (onClearingBuild) onClearingBuild(first.processor_s, clear_s, o.time_s);
+    const double firstPhase_s = static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC;
+    o.time_s = build_s + std::max(0.0, clear_s - firstPhase_s);
     if (options.move_cap > 0) {
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());
         if (o.move_cap <= 0) return std::nullopt;
     }
+    if (onClearingBuild) onClearingBuild(firstPhase_s, clear_s, o.time_s);
     // The build's attempts stop earlier by its replay, at the cost just measured on the first
     // phase's where there is one.
     PlanResult second = planOnce(
@@ -774,13 +776,15 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         // hull problem, 1,378 cubes: 1,371-1,376 placed with three or four cubes in its rooms,
         // complete this way; the hollow-free shape on its own left the two other hull problems
         // measured short, which the first shape completes). The better plan stands. Only with
-        // three quarters of a clearing's time left, as for the restarts. Not in very large cases,
-        // where the continuation below digs pockets open and the walled-in cubes out, and gets
-        // further in the time a clearing takes (the random 10,000-cube pair, 600 s: the second
-        // clearing took 90 s for 9,952 placed against the first's 9,929, and the first complete
-        // plan came at 353 s, against 287-316 s before there was a second clearing).
+        // three quarters of a clearing's time left, as for the restarts. Not where the target was
+        // cleared at once (very large cases), where the continuation below digs pockets open and
+        // the walled-in cubes out: on the random 10,000-cube pair (600 s) the second clearing took
+        // 90 s of the continuation's time for 23 cubes more (9,952 placed against the first's
+        // 9,929). Whether the continuation does better with those 90 s is not shown: the three
+        // runs measured all completed, their first complete plans at 353 s with the second
+        // clearing and at 380 s and 503 s without it, an end game of a few cubes deciding.
         if (cleared && cleared->matched < r.total && !cancelled && budget - watch.cpu() >= 0.75 * (clear_s + build_s) &&
-            r.total <= clearAtOnceMinCubes && cubesInHollows(cleared->final, r.placed_target) > 0) {
+            !clearAtOnce && cubesInHollows(cleared->final, r.placed_target) > 0) {
             hollowFree = true;
             std::optional<PlanResult> again = clearOnce(options, false, budget);
             cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));

@@ -45,15 +45,16 @@ extern bool clearFirstAtAnyBudget;
 // Test seams: plan() may clear the target first at any budget, its attempts before clearing
 // running as they would; and the cubes above which a target enclosing hollows with start cubes in
 // them is cleared at once, and a clearing that falls short is not followed by a hollow-free one
-// (very large cases; 5,000). Never set outside tests.
+// (very large cases; 5,000, as kDigPocketsMinCubes). Never set outside tests.
 extern bool clearingAtAnyBudget;
 extern int clearAtOnceMinCubes;
 // Called with each clearing of the target plan() runs (whether its cleared shape was hollow-free,
 // and what it placed; -1 when none was formed). Never set outside tests, and only while no plan()
 // runs.
 extern std::function<void(bool hollowFree, int placed)> onClearing;
-// Called as a clearing's build starts: the processor time its first phase took, that phase's
-// share, and the build's own time (its share and what the first phase left).
+// Called as a clearing's build starts: the processor time its cleared shape and first phase took,
+// that phase's share, and the build's own time (its share and what the first phase left). Never
+// set outside tests.
 extern std::function<void(double firstPhase_s, double clear_s, double build_s)> onClearingBuild;
 extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
 // How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
