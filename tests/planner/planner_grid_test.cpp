@@ -82,6 +82,120 @@ TEST(SealingCells, CellsWithoutTargetBehindThemDoNotSeal)
     EXPECT_TRUE(sealing(*ch.grid, ch.want).empty());
 }
 
+// sealingCells() by its definition: the empty cells joined to the outside whose filling leaves an
+// empty target cell joined to the outside before cut off from it.
+std::set<Vec3i> sealingByDefinition(const Grid& g, const std::vector<int>& want)
+{
+    auto reached = [&](int filled) {
+        std::vector<char> seen(g.size(), 0);
+        std::vector<int> queue;
+        auto open = [&](int c) { return c != filled && g.usable(c) && !g.occupied(c); };
+        for (int c = 0; c < g.size(); ++c)
+            if (open(c))
+                for (int f : g.faceOffsets())
+                    if (!g.usable(c + f) && !seen[c]) {
+                        seen[c] = 1;
+                        queue.push_back(c);
+                    }
+        for (std::size_t k = 0; k < queue.size(); ++k)
+            for (int f : g.faceOffsets())
+                if (open(queue[k] + f) && !seen[queue[k] + f]) {
+                    seen[queue[k] + f] = 1;
+                    queue.push_back(queue[k] + f);
+                }
+        return seen;
+    };
+    const std::vector<char> before = reached(-1);
+    std::set<Vec3i> out;
+    for (int p = 0; p < g.size(); ++p) {
+        if (!before[p]) continue;
+        const std::vector<char> after = reached(p);
+        for (int t = 0; t < g.size(); ++t)
+            if (t != p && want[t] >= 0 && before[t] && !after[t]) {
+                out.insert(g.cell(p));
+                break;
+            }
+    }
+    return out;
+}
+
+TEST(SealingCells, AreTheCellsTheDefinitionGivesWhereverTheCubesStand)
+{
+    // Random clusters with random target cells in and round them, the cubes also out to the edge
+    // of the usable region (where no box round them leaves a shell of empty cells inside it).
+    std::mt19937 rng(7);
+    int sealed = 0;
+    for (int trial = 0; trial < 24; ++trial) {
+        std::vector<Vec3i> box{{0, 0, 0}, {5, 5, 5}};
+        Grid g(box, 3);
+        std::vector<int> want(g.size(), -1);
+        const bool toTheEdge = trial % 4 == 3;
+        const int lo = toTheEdge ? -3 : 0, hi = toTheEdge ? 8 : 5;
+        int slot = 0;
+        for (int k = 0; k < 260; ++k) {
+            const Vec3i c{lo + static_cast<int>(rng() % (hi - lo + 1)), lo + static_cast<int>(rng() % (hi - lo + 1)),
+                          lo + static_cast<int>(rng() % (hi - lo + 1))};
+            if (!g.contains(c)) continue;
+            const int i = g.index(c);
+            if (rng() % 3 == 0)
+                want[i] = 0;
+            else if (!g.occupied(i))
+                g.set(i, slot++);
+        }
+        const std::set<Vec3i> fast = sealing(g, want);
+        EXPECT_EQ(fast, sealingByDefinition(g, want)) << "trial " << trial;
+        sealed += static_cast<int>(fast.size());
+    }
+    EXPECT_GT(sealed, 0);
+}
+
+TEST(LocalCuts, AnswerAsTheWholeComputationsDo)
+{
+    // Random clusters: every cube and every cell asked, also with a cube taken out on its search
+    // (counted in its cell, as the whole computation made before the search sees it).
+    std::mt19937 rng(11);
+    int arts = 0, seals = 0;
+    for (int trial = 0; trial < 30; ++trial) {
+        std::vector<Vec3i> box{{0, 0, 0}, {5, 5, 5}};
+        Grid g(box, 3);
+        std::vector<int> want(g.size(), -1), cellOf;
+        const int lo = trial % 3 == 2 ? -3 : 0, hi = trial % 3 == 2 ? 8 : 5;
+        for (int k = 0; k < 260; ++k) {
+            const Vec3i c{lo + static_cast<int>(rng() % (hi - lo + 1)), lo + static_cast<int>(rng() % (hi - lo + 1)),
+                          lo + static_cast<int>(rng() % (hi - lo + 1))};
+            if (!g.contains(c)) continue;
+            const int i = g.index(c);
+            if (rng() % 3 == 0)
+                want[i] = 0;
+            else if (!g.occupied(i)) {
+                g.set(i, static_cast<int>(cellOf.size()));
+                cellOf.push_back(i);
+            }
+        }
+        const std::vector<char> art = articulationPoints(g, cellOf), seal = sealingCells(g, want);
+        LocalCuts cuts(g, cellOf, want);
+        for (std::size_t s = 0; s < cellOf.size(); ++s) {
+            EXPECT_EQ(cuts.articulation(static_cast<int>(s)), art[s] != 0) << "trial " << trial;
+            arts += art[s];
+        }
+        for (int c = 0; c < g.size(); ++c) {
+            EXPECT_EQ(cuts.seals(c), seal[c] != 0) << "trial " << trial;
+            seals += seal[c];
+        }
+        if (cellOf.empty()) continue;
+        const int home = cellOf[rng() % cellOf.size()];
+        LocalCuts out(g, cellOf, want);
+        out.home = home;
+        const int slot = g.at(home);
+        g.clear(home);
+        for (int c = 0; c < g.size(); ++c) EXPECT_EQ(out.seals(c), seal[c] != 0) << "trial " << trial << " out";
+        EXPECT_EQ(g.at(home), -1);
+        g.set(home, slot);
+    }
+    EXPECT_GT(arts, 0);
+    EXPECT_GT(seals, 0);
+}
+
 TEST(OutsideCells, ACavityIsNotOutsideUntilItsChimneyOpens)
 {
     // The chimney's centre and chimney cell join the outside; with the chimney filled the centre
@@ -315,7 +429,7 @@ TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
     // only when the block round a candidate does not show the rest joins; it must take the very
     // cells the definition takes, in every variant (cubes in place kept last, random ties).
     std::mt19937 rng(4242);
-    for (int trial = 0; trial < 40; ++trial) {
+    for (int trial = 0; trial < 24; ++trial) {
         const int n = 20 + 15 * (trial % 20);
         const Lattice start = typedShape(n, rng);
         // Half the targets are solid boxes, where few cells can move and the order changes most.

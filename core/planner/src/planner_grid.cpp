@@ -148,27 +148,73 @@ std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
     const int n = g.size();
     const int outside = n;
     const auto& face = g.faceOffsets();
-    auto open = [&](int c) { return g.usable(c) && !g.occupied(c); };
+    // Only over the box of the cubes and the target cells, one cell wider, where that box two cells
+    // wider still lies within the usable region: the empty cells beyond it, off the target, form a
+    // shell round it joined to the outside, in which no cell is a cut cell (its face neighbours
+    // join round it), so they stand for the outside (the same cut cells, found over a third to a
+    // half of the cells at 10,000 cubes, where the planner asks once per round and once per cube a
+    // repair moves).
+    const Vec3i lo = g.cell(0), hi = g.cell(n - 1);
+    const int dims[3] = {hi.x - lo.x + 1, hi.y - lo.y + 1, hi.z - lo.z + 1};
+    int b0[3] = {dims[0], dims[1], dims[2]}, b1[3] = {-1, -1, -1};
+    for (int z = 0, c = 0; z < dims[2]; ++z)
+        for (int y = 0; y < dims[1]; ++y)
+            for (int x = 0; x < dims[0]; ++x, ++c)
+                if (g.occupied(c) || want[c] >= 0) {
+                    const int v[3] = {x, y, z};
+                    for (int k = 0; k < 3; ++k) {
+                        b0[k] = std::min(b0[k], v[k]);
+                        b1[k] = std::max(b1[k], v[k]);
+                    }
+                }
+    bool inner = b1[0] >= 0;
+    for (int k = 0; k < 3 && inner; ++k) inner = b0[k] - 2 >= kCheckReach && b1[k] + 2 < dims[k] - kCheckReach;
+    for (int k = 0; k < 3; ++k) {
+        b0[k] = inner ? b0[k] - 1 : 0;
+        b1[k] = inner ? b1[k] + 1 : dims[k] - 1;
+    }
     // The work arrays live on between calls (the planner asks once per round).
-    thread_local std::vector<int> border, disc, low, parent, next, behind, stack;
-    thread_local std::vector<char> isBorder;
+    thread_local std::vector<int> cells, border, disc, low, parent, next, behind, stack;
+    thread_local std::vector<char> isBorder, inBox;
+    inBox.assign(n, 0);
+    cells.clear();
+    for (int z = b0[2]; z <= b1[2]; ++z)
+        for (int y = b0[1]; y <= b1[1]; ++y) {
+            const int row = dims[0] * (y + dims[1] * z);
+            for (int x = b0[0]; x <= b1[0]; ++x) {
+                const int c = row + x;
+                inBox[c] = 1;
+                if (g.usable(c) && !g.occupied(c)) cells.push_back(c);
+            }
+        }
+    auto open = [&](int c) { return inBox[c] && g.usable(c) && !g.occupied(c); };
+    if (isBorder.size() != static_cast<std::size_t>(n)) isBorder.assign(n, 0);
+    if (disc.size() != static_cast<std::size_t>(n) + 1) {
+        disc.assign(n + 1, -1);
+        low.assign(n + 1, 0);
+        parent.assign(n + 1, -1);
+        next.assign(n + 1, 0);
+        behind.assign(n + 1, 0);
+    }
     border.clear();
-    isBorder.assign(n, 0);
-    for (int c = 0; c < n; ++c) {
-        if (!open(c)) continue;
+    for (int c : cells) {
+        isBorder[c] = 0;
+        disc[c] = -1;
+        parent[c] = -1;
+        next[c] = 0;
+        behind[c] = 0;
         for (int f : face)
-            if (!g.usable(c + f)) {
+            if (!g.usable(c + f) || !inBox[c + f]) {
                 border.push_back(c);
                 isBorder[c] = 1;
                 break;
             }
     }
+    disc[outside] = -1;
+    parent[outside] = -1;
+    next[outside] = 0;
+    behind[outside] = 0;
     std::vector<char> seal(n, 0);
-    disc.assign(n + 1, -1);
-    low.assign(n + 1, 0);
-    parent.assign(n + 1, -1);
-    next.assign(n + 1, 0);
-    behind.assign(n + 1, 0);
     stack.clear();
     int timer = 0;
     disc[outside] = low[outside] = timer++;
@@ -207,6 +253,54 @@ std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
         if (p != outside && low[u] >= disc[p] && behind[u] > 0) seal[p] = 1;
     }
     return seal;
+}
+
+namespace {
+// The 3 x 3 x 3 block round `c`, centre left out, as articulation_points.h reads it.
+template <class Holds> bool joinedRound(const Grid& g, int c, Holds&& holds)
+{
+    const auto& face = g.faceOffsets();
+    const int dx = face[0], dy = face[2], dz = face[4];
+    bool block[27];
+    int i = 0;
+    for (int z = -1; z <= 1; ++z)
+        for (int y = -1; y <= 1; ++y)
+            for (int x = -1; x <= 1; ++x, ++i) block[i] = i != 13 && holds(c + x * dx + y * dy + z * dz);
+    return reconnectsLocally(block);
+}
+} // namespace
+
+bool LocalCuts::articulation(int slot)
+{
+    if (joinedRound(g_, cellOf_[slot], [&](int c) { return g_.occupied(c); })) return false;
+    if (!artKnown_) {
+        art_ = articulationPoints(g_, cellOf_);
+        artKnown_ = true;
+    }
+    return art_[slot] != 0;
+}
+
+bool LocalCuts::seals(int cell)
+{
+    if (!open(cell)) return false;
+    bool border = false;
+    for (int f : g_.faceOffsets()) border |= !g_.usable(cell + f);
+    // A border cell also touches the outside, which the block does not show.
+    if (!border && joinedRound(g_, cell, [&](int c) { return open(c); })) return false;
+    if (!sealKnown_) {
+        // Where the cube of `home` is out on its search, it is put back for the computation.
+        const bool out = home >= 0 && !g_.occupied(home);
+        int slot = -1;
+        if (out) {
+            for (std::size_t s = 0; s < cellOf_.size() && slot < 0; ++s)
+                if (cellOf_[s] == home) slot = static_cast<int>(s);
+            g_.set(home, slot);
+        }
+        seal_ = sealingCells(g_, want_);
+        if (out) g_.clear(home);
+        sealKnown_ = true;
+    }
+    return seal_[cell] != 0;
 }
 
 } // namespace evmc::core::planner_detail

@@ -112,5 +112,29 @@ std::vector<char> outsideCells(const Grid& g);
 // from the space outside (the empty cells on the border of the usable region): the articulation
 // points of the empty space, seen from outside, with a target cell behind them.
 std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want);
+// articulationPoints() and sealingCells() asked about a few cubes or cells of one state: each
+// answered from the block of 3 x 3 x 3 cells round it where that shows a way round it (the
+// cubes', or the empty cells', face neighbours joined within it: no cut there), else from the
+// whole computation, made once for the state (at 10,000 cubes 0.5 and 2 ms a call; the relay of
+// migrate() and the repairs' moves, a cube at a time, asked for both for every state they tried).
+// The grid must not change while the object is used, except for the cell of the cube whose trip
+// is being searched (TripSearch takes it out while it searches): `home`, counted occupied.
+class LocalCuts {
+public:
+    LocalCuts(Grid& g, const std::vector<int>& cellOfSlot, const std::vector<int>& want)
+        : g_(g), cellOf_(cellOfSlot), want_(want)
+    {}
+    bool articulation(int slot); // articulationPoints(g, cellOfSlot)[slot]
+    bool seals(int cell);        // sealingCells(g, want)[cell]
+    int home = -1;               // a cell counted occupied (by the cube at cellOfSlot) while it is empty
+
+private:
+    bool open(int c) const { return c != home && g_.usable(c) && !g_.occupied(c); }
+    Grid& g_;
+    const std::vector<int>& cellOf_;
+    const std::vector<int>& want_;
+    std::vector<char> art_, seal_;
+    bool artKnown_ = false, sealKnown_ = false;
+};
 
 } // namespace evmc::core::planner_detail

@@ -85,6 +85,41 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
                     onCell(inside ? g.index(w) : -1);
                 }
     };
+    // The same within the block of 5 x 5 x 5 cells round c: a way round it two cells out (a ridge, a
+    // cell joining two parts a step apart). Where the 3 x 3 x 3 block did not show one, this spares
+    // most of the whole rest's articulation points, which otherwise made the peel take 1.3-1.5 s at
+    // 10,000 cubes, spent again after every repair that takes cubes out (a fresh peel).
+    auto joinedWithinTwo = [&](int c) {
+        bool b[125];
+        int i = 0;
+        around(c, 2, [&](int q) { b[i++] = q >= 0 && q != c && g.occupied(q); });
+        constexpr int kFaces[6] = {63, 61, 67, 57, 87, 37}; // the centre, 62, one cell along each axis
+        int start = -1, count = 0;
+        for (int f : kFaces)
+            if (b[f]) {
+                if (start < 0) start = f;
+                ++count;
+            }
+        if (count <= 1) return true;
+        bool seen[125] = {};
+        int stack[125], top = 0;
+        stack[top++] = start;
+        seen[start] = true;
+        while (top > 0) {
+            const int j = stack[--top];
+            const int x = j % 5, y = (j / 5) % 5, z = j / 25;
+            const int next[6][2] = {{x < 4, j + 1}, {x > 0, j - 1},  {y < 4, j + 5},
+                                    {y > 0, j - 5}, {z < 4, j + 25}, {z > 0, j - 25}};
+            for (const auto& [inside, q] : next)
+                if (inside && b[q] && !seen[q]) {
+                    seen[q] = true;
+                    stack[top++] = q;
+                }
+        }
+        for (int f : kFaces)
+            if (b[f] && !seen[f]) return false;
+        return true;
+    };
     std::vector<char> art;
     for (int peeled = 0; peeled < total; ++peeled) {
         bool artKnown = false;
@@ -94,7 +129,7 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
             bool block[27];
             int i = 0;
             around(cell_of[k], 1, [&](int c) { block[i++] = c >= 0 && c != cell_of[k] && g.occupied(c); });
-            if (reconnectsLocally(block)) {
+            if (reconnectsLocally(block) || (!artKnown && joinedWithinTwo(cell_of[k]))) {
                 pick = k;
                 break;
             }

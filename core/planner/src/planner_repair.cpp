@@ -88,9 +88,10 @@ bool Constructive::trench(int which)
             if (timeUp()) break;
             const int slot = g.at(c);
             if (slot < 0) continue;
-            if (articulationPoints(p_.grid, p_.cell_of)[slot]) break;
-            seal_ = sealingCells(p_.grid, p_.want);
-            auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !onWay(cell); };
+            LocalCuts cuts(p_.grid, p_.cell_of, p_.want);
+            if (cuts.articulation(slot)) break;
+            cuts.home = c;
+            auto goal = [&](int cell) { return p_.want[cell] < 0 && !cuts.seals(cell) && !onWay(cell); };
             if (!forwardPath(slot, goal, path) || !commit(path)) break;
             ++moved;
         }
@@ -173,7 +174,6 @@ bool Constructive::loosen(int radius, Holes which)
     auto digOut = [&](const std::vector<Vec3i>& from, bool fromEdge, bool cone = false) {
         dig = from;
         digRadius.assign(dig.size(), radius);
-        seal_ = sealingCells(p_.grid, p_.want);
         for (const Vec3i& h0 : from) {
             ++epoch_;
             const int h = g.index(h0);
@@ -221,12 +221,12 @@ bool Constructive::loosen(int radius, Holes which)
                              : std::min(static_cast<int>(region.size()), static_cast<int>(dig.size()) * 2 * radius);
         for (bool any = true; any && done < most && !timeUp();) {
             any = false;
-            const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
-            seal_ = sealingCells(p_.grid, p_.want);
+            LocalCuts cuts(p_.grid, p_.cell_of, p_.want);
             for (int slot : region) {
                 if (timeUp()) break;
-                if (art[slot] || !p_.matched(slot)) continue;
-                auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !nearHole(cell); };
+                if (!p_.matched(slot) || cuts.articulation(slot)) continue;
+                cuts.home = p_.cell_of[slot];
+                auto goal = [&](int cell) { return p_.want[cell] < 0 && !cuts.seals(cell) && !nearHole(cell); };
                 if (!forwardPath(slot, goal, path) || !commit(path)) continue;
                 ++done;
                 any = true;
@@ -413,13 +413,13 @@ bool Constructive::digPocket(int which)
     std::vector<Step> path;
     for (bool any = true; any && !timeUp();) {
         any = false;
-        const std::vector<char> artNow = articulationPoints(g, p_.cell_of);
-        seal_ = sealingCells(g, p_.want);
+        LocalCuts cuts(g, p_.cell_of, p_.want);
         for (int c : seq) {
             if (timeUp()) break;
             const int slot = g.at(c);
-            if (slot < 0 || slot >= n || !p_.matched(slot) || artNow[slot]) continue;
-            auto goal = [&](int cell) { return p_.want[cell] < 0 && !seal_[cell] && !dug[cell]; };
+            if (slot < 0 || slot >= n || !p_.matched(slot) || cuts.articulation(slot)) continue;
+            cuts.home = c;
+            auto goal = [&](int cell) { return p_.want[cell] < 0 && !cuts.seals(cell) && !dug[cell]; };
             if (!forwardPath(slot, goal, path) || !commit(path)) continue;
             ++moved;
             any = true;
@@ -463,11 +463,12 @@ int Constructive::evacuate(const std::vector<Vec3i>& cells, const std::vector<ch
         if (timeUp()) break;
         const int slot = g.at(g.index(v));
         if (slot < 0 || p_.matched(slot)) continue;
-        if (articulationPoints(p_.grid, p_.cell_of)[slot]) continue;
-        seal_ = sealingCells(p_.grid, p_.want);
+        LocalCuts cuts(p_.grid, p_.cell_of, p_.want);
+        if (cuts.articulation(slot)) continue;
+        cuts.home = p_.cell_of[slot];
         const int type = p_.type_of[slot];
         auto goal = [&](int cell) {
-            if (seal_[cell]) return false;
+            if (cuts.seals(cell)) return false;
             if (p_.want[cell] == type) return keepsNeighboursEnterable(cell);
             return p_.want[cell] < 0 && outside[cell] && !nearHole(cell);
         };
@@ -638,17 +639,18 @@ bool Constructive::migrate(const std::vector<char>& art)
             const State st = states[k];
             if (st.steps.size() >= kDepth) continue;
             for (const Step& x : st.steps) p_.move(x);
-            const std::vector<char> artNow = st.steps.empty() ? art : articulationPoints(p_.grid, p_.cell_of);
-            const std::vector<char> sealNow = st.steps.empty() ? seal_ : sealingCells(p_.grid, p_.want);
+            // Asked about the hole and the cubes round it only (LocalCuts).
+            LocalCuts cuts(p_.grid, p_.cell_of, p_.want);
+            auto artNow = [&](int slot) { return st.steps.empty() ? art[slot] != 0 : cuts.articulation(slot); };
             bool reachable = false;
             std::vector<Candidate> movers;
-            if (!sealNow[st.hole])
+            if (!(st.steps.empty() ? seal_[st.hole] != 0 : cuts.seals(st.hole)))
                 arrivals(st.hole, [&](int slot, int first, int move) {
                     if (p_.matched(slot)) {
-                        if (!artNow[slot] && p_.type_of[slot] == type) movers.push_back({0, slot, first, move});
+                        if (p_.type_of[slot] == type && !artNow(slot)) movers.push_back({0, slot, first, move});
                         return true;
                     }
-                    if (p_.type_of[slot] == type && !artNow[slot]) reachable = true;
+                    if (p_.type_of[slot] == type && !artNow(slot)) reachable = true;
                     return !reachable;
                 });
             if (reachable && !st.steps.empty()) {
