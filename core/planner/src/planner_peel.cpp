@@ -4,6 +4,8 @@
 #include "evmc/core/articulation_points.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
 #include <set>
 #include <tuple>
 
@@ -85,40 +87,65 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
                     onCell(inside ? g.index(w) : -1);
                 }
     };
-    // The same within the block of 5 x 5 x 5 cells round c: a way round it two cells out (a ridge, a
-    // cell joining two parts a step apart). Where the 3 x 3 x 3 block did not show one, this spares
-    // most of the whole rest's articulation points, which otherwise made the peel take 1.3-1.5 s at
-    // 10,000 cubes, spent again after every repair that takes cubes out (a fresh peel).
-    auto joinedWithinTwo = [&](int c) {
-        bool b[125];
-        int i = 0;
-        around(c, 2, [&](int q) { b[i++] = q >= 0 && q != c && g.occupied(q); });
-        constexpr int kFaces[6] = {63, 61, 67, 57, 87, 37}; // the centre, 62, one cell along each axis
-        int start = -1, count = 0;
-        for (int f : kFaces)
-            if (b[f]) {
-                if (start < 0) start = f;
-                ++count;
+    // Whether taking cell c out splits what is left, where the 3 x 3 x 3 block round it does not
+    // show a way round it: searches from its face neighbours at once, a cell at a time each in
+    // turn, joined where they meet, until all have met (1: no) or the cells of some that met run
+    // out (0: yes, the smaller part is all that was walked); -1 past `most` cells. It spares most
+    // of the whole rest's articulation points, which made the peel take 1.3-1.5 s at 10,000 cubes
+    // (spent again after every repair that takes cubes out: a fresh peel), the first cells in the
+    // order being articulation points step after step.
+    std::vector<int> seenAt(static_cast<std::size_t>(n), -1);
+    std::vector<std::uint8_t> seenFrom(static_cast<std::size_t>(n), 0);
+    std::array<std::vector<int>, 6> queues;
+    int searches = 0;
+    const int most = std::max(512, total / 8);
+    auto joined = [&](int c) {
+        const auto& face = g.faceOffsets();
+        int m = 0;
+        std::array<int, 6> head{}, set{};
+        ++searches;
+        for (int f : face)
+            if (g.occupied(c + f)) {
+                queues[m].assign(1, c + f);
+                seenAt[c + f] = searches;
+                seenFrom[c + f] = static_cast<std::uint8_t>(m);
+                set[m] = m;
+                ++m;
             }
-        if (count <= 1) return true;
-        bool seen[125] = {};
-        int stack[125], top = 0;
-        stack[top++] = start;
-        seen[start] = true;
-        while (top > 0) {
-            const int j = stack[--top];
-            const int x = j % 5, y = (j / 5) % 5, z = j / 25;
-            const int next[6][2] = {{x < 4, j + 1}, {x > 0, j - 1},  {y < 4, j + 5},
-                                    {y > 0, j - 5}, {z < 4, j + 25}, {z > 0, j - 25}};
-            for (const auto& [inside, q] : next)
-                if (inside && b[q] && !seen[q]) {
-                    seen[q] = true;
-                    stack[top++] = q;
+        auto root = [&](int a) {
+            while (set[a] != a) a = set[a] = set[set[a]];
+            return a;
+        };
+        int parts = m, walked = 0;
+        while (parts > 1) {
+            for (int i = 0; i < m && parts > 1; ++i) {
+                if (head[i] == static_cast<int>(queues[i].size())) {
+                    bool out = true;
+                    for (int j = 0; j < m && out; ++j)
+                        out = root(j) != root(i) || head[j] == static_cast<int>(queues[j].size());
+                    if (out) return 0;
+                    continue;
                 }
+                if (++walked > most) return -1;
+                const int u = queues[i][head[i]++];
+                for (int f : face) {
+                    const int v = u + f;
+                    if (v == c || !g.occupied(v)) continue;
+                    if (seenAt[v] == searches) {
+                        const int a = root(seenFrom[v]), b = root(i);
+                        if (a != b) {
+                            set[a] = b;
+                            --parts;
+                        }
+                        continue;
+                    }
+                    seenAt[v] = searches;
+                    seenFrom[v] = static_cast<std::uint8_t>(i);
+                    queues[i].push_back(v);
+                }
+            }
         }
-        for (int f : kFaces)
-            if (b[f] && !seen[f]) return false;
-        return true;
+        return 1;
     };
     std::vector<char> art;
     for (int peeled = 0; peeled < total; ++peeled) {
@@ -129,11 +156,17 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
             bool block[27];
             int i = 0;
             around(cell_of[k], 1, [&](int c) { block[i++] = c >= 0 && c != cell_of[k] && g.occupied(c); });
-            if (reconnectsLocally(block) || (!artKnown && joinedWithinTwo(cell_of[k]))) {
+            if (reconnectsLocally(block)) {
                 pick = k;
                 break;
             }
             if (!artKnown) {
+                const int way = joined(cell_of[k]);
+                if (way == 1) {
+                    pick = k;
+                    break;
+                }
+                if (way == 0) continue;
                 const auto& face = g.faceOffsets();
                 core::articulationPoints(
                     total, [&](int u, int f) { return g.occupied(cell_of[u]) ? g.at(cell_of[u] + face[f]) : -1; }, art);
