@@ -112,6 +112,22 @@ std::vector<char> outsideCells(const Grid& g);
 // from the space outside (the empty cells on the border of the usable region): the articulation
 // points of the empty space, seen from outside, with a target cell behind them.
 std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want);
+// Whether the cubes of a grid stay face-connected without the one at `cell` (no articulation point),
+// where the block round it does not show a way round it: searches from its face neighbours at
+// once, a cell at a time each in turn, joined where they meet, until all have met (1) or the cells
+// of some that met run out (0: the smaller part is all that was walked); -1 after `most` cells.
+class SplitSearch {
+public:
+    explicit SplitSearch(int cells) : seenAt_(static_cast<std::size_t>(cells), -1), seenFrom_(seenAt_.size(), 0) {}
+    int joinedWithout(const Grid& g, int cell, int most);
+
+private:
+    std::vector<int> seenAt_;
+    std::vector<std::uint8_t> seenFrom_;
+    std::array<std::vector<int>, 6> queues_;
+    int searches_ = 0;
+};
+
 // articulationPoints() and sealingCells() asked about a few cubes or cells of one state: each
 // answered from the block of 3 x 3 x 3 cells round it where that shows a way round it (the
 // cubes', or the empty cells', face neighbours joined within it: no cut there), else from the

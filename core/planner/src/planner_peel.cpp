@@ -4,8 +4,6 @@
 #include "evmc/core/articulation_points.h"
 
 #include <algorithm>
-#include <array>
-#include <cstdint>
 #include <set>
 #include <tuple>
 
@@ -87,66 +85,12 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
                     onCell(inside ? g.index(w) : -1);
                 }
     };
-    // Whether taking cell c out splits what is left, where the 3 x 3 x 3 block round it does not
-    // show a way round it: searches from its face neighbours at once, a cell at a time each in
-    // turn, joined where they meet, until all have met (1: no) or the cells of some that met run
-    // out (0: yes, the smaller part is all that was walked); -1 past `most` cells. It spares most
-    // of the whole rest's articulation points, which made the peel take 1.3-1.5 s at 10,000 cubes
-    // (spent again after every repair that takes cubes out: a fresh peel), the first cells in the
-    // order being articulation points step after step.
-    std::vector<int> seenAt(static_cast<std::size_t>(n), -1);
-    std::vector<std::uint8_t> seenFrom(static_cast<std::size_t>(n), 0);
-    std::array<std::vector<int>, 6> queues;
-    int searches = 0;
+    // Where the block round a cell shows no way round it (SplitSearch: most of the whole rest's
+    // articulation points spared, which made the peel take 1.3-1.5 s at 10,000 cubes, spent again
+    // after every repair that takes cubes out, the first cells in the order being articulation
+    // points step after step).
+    SplitSearch split(n);
     const int most = std::max(512, total / 8);
-    auto joined = [&](int c) {
-        const auto& face = g.faceOffsets();
-        int m = 0;
-        std::array<int, 6> head{}, set{};
-        ++searches;
-        for (int f : face)
-            if (g.occupied(c + f)) {
-                queues[m].assign(1, c + f);
-                seenAt[c + f] = searches;
-                seenFrom[c + f] = static_cast<std::uint8_t>(m);
-                set[m] = m;
-                ++m;
-            }
-        auto root = [&](int a) {
-            while (set[a] != a) a = set[a] = set[set[a]];
-            return a;
-        };
-        int parts = m, walked = 0;
-        while (parts > 1) {
-            for (int i = 0; i < m && parts > 1; ++i) {
-                if (head[i] == static_cast<int>(queues[i].size())) {
-                    bool out = true;
-                    for (int j = 0; j < m && out; ++j)
-                        out = root(j) != root(i) || head[j] == static_cast<int>(queues[j].size());
-                    if (out) return 0;
-                    continue;
-                }
-                if (++walked > most) return -1;
-                const int u = queues[i][head[i]++];
-                for (int f : face) {
-                    const int v = u + f;
-                    if (v == c || !g.occupied(v)) continue;
-                    if (seenAt[v] == searches) {
-                        const int a = root(seenFrom[v]), b = root(i);
-                        if (a != b) {
-                            set[a] = b;
-                            --parts;
-                        }
-                        continue;
-                    }
-                    seenAt[v] = searches;
-                    seenFrom[v] = static_cast<std::uint8_t>(i);
-                    queues[i].push_back(v);
-                }
-            }
-        }
-        return 1;
-    };
     std::vector<char> art;
     for (int peeled = 0; peeled < total; ++peeled) {
         bool artKnown = false;
@@ -161,7 +105,7 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
                 break;
             }
             if (!artKnown) {
-                const int way = joined(cell_of[k]);
+                const int way = split.joinedWithout(g, cell_of[k], most);
                 if (way == 1) {
                     pick = k;
                     break;

@@ -334,6 +334,8 @@ bool Constructive::digPocket(int which)
     }
     const int nodes = static_cast<int>(cellOf.size());
     std::vector<char> gone(static_cast<std::size_t>(nodes), 0), artV, artR;
+    SplitSearch split(g.size()); // the whole computation only where it cannot tell
+    const int most = std::max(512, nodes / 8);
     auto joined = [&](const Grid& w, int cell, std::vector<char>& art, int slots) {
         bool block[27];
         const Vec3i at = w.cell(cell);
@@ -346,6 +348,7 @@ bool Constructive::digPocket(int which)
                 }
         if (reconnectsLocally(block)) return true;
         if (art.empty()) {
+            if (const int way = split.joinedWithout(w, cell, most); way >= 0) return way == 1;
             const auto& face = w.faceOffsets();
             core::articulationPoints(
                 slots, [&](int u, int f) { return gone[u] ? -1 : w.at(cellOf[u] + face[f]); }, art);
