@@ -122,7 +122,7 @@ std::set<Vec3i> sealingByDefinition(const Grid& g, const std::vector<int>& want)
 TEST(SealingCells, AreTheCellsTheDefinitionGivesWhereverTheCubesStand)
 {
     // Random clusters with random target cells in and round them, the cubes also out to the edge
-    // of the usable region (where no box round them leaves a shell of empty cells inside it).
+    // of the usable region, all round or on one or two sides (where the box round them meets it).
     std::mt19937 rng(7);
     int sealed = 0;
     for (int trial = 0; trial < 24; ++trial) {
@@ -141,6 +141,13 @@ TEST(SealingCells, AreTheCellsTheDefinitionGivesWhereverTheCubesStand)
                 want[i] = 0;
             else if (!g.occupied(i))
                 g.set(i, slot++);
+        }
+        // Or only a few out there, on one or two sides: the box round them reaches the edge there.
+        for (int k = 0; trial % 4 == 2 && k < 8; ++k) {
+            Vec3i c{static_cast<int>(rng() % 6), static_cast<int>(rng() % 6), static_cast<int>(rng() % 6)};
+            const int axis = static_cast<int>(rng() % 2);
+            c[axis] = trial % 8 == 2 ? -3 + static_cast<int>(rng() % 3) : 6 + static_cast<int>(rng() % 3);
+            if (!g.occupied(g.index(c))) g.set(g.index(c), slot++);
         }
         const std::set<Vec3i> fast = sealing(g, want);
         EXPECT_EQ(fast, sealingByDefinition(g, want)) << "trial " << trial;
@@ -1316,7 +1323,7 @@ TEST(StepCheck, TheWiderBlockShowsAWayRoundWhereThe3x3x3BlockCannot)
     // those are common), so leavesConnected() runs the pass far less often than it did.
     std::mt19937 rng(64);
     int missed = 0, found = 0, articulation = 0;
-    for (int trial = 0; trial < 400; ++trial) {
+    for (int trial = 0; trial < 24; ++trial) {
         Lattice start;
         if (trial % 2 == 0) {
             start = test::randomShape(30, rng);

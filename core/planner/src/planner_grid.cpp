@@ -148,12 +148,11 @@ std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
     const int n = g.size();
     const int outside = n;
     const auto& face = g.faceOffsets();
-    // Only over the box of the cubes and the target cells, one cell wider, where that box two cells
-    // wider still lies within the usable region: the empty cells beyond it, off the target, form a
-    // shell round it joined to the outside, in which no cell is a cut cell (its face neighbours
-    // join round it), so they stand for the outside (the same cut cells, found over a third to a
-    // half of the cells at 10,000 cubes, where the planner asks once per round and once per cube a
-    // repair moves).
+    // Only over the box of the cubes and the target cells, one cell wider (within the usable
+    // region): the empty cells beyond it, off the target, each walk straight out to the border, and
+    // none is a cut cell (the box's empty layer round the cubes joins round it), so they stand for
+    // the outside. The same cut cells, over fewer cells where the cubes stay clear of the border
+    // (the planner asks once per round, and once per cube that the repairs take out).
     const Vec3i lo = g.cell(0), hi = g.cell(n - 1);
     const int dims[3] = {hi.x - lo.x + 1, hi.y - lo.y + 1, hi.z - lo.z + 1};
     int b0[3] = {dims[0], dims[1], dims[2]}, b1[3] = {-1, -1, -1};
@@ -167,11 +166,10 @@ std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
                         b1[k] = std::max(b1[k], v[k]);
                     }
                 }
-    bool inner = b1[0] >= 0;
-    for (int k = 0; k < 3 && inner; ++k) inner = b0[k] - 2 >= kCheckReach && b1[k] + 2 < dims[k] - kCheckReach;
+    const bool any = b1[0] >= 0;
     for (int k = 0; k < 3; ++k) {
-        b0[k] = inner ? b0[k] - 1 : 0;
-        b1[k] = inner ? b1[k] + 1 : dims[k] - 1;
+        b0[k] = any ? std::max(b0[k] - 1, kCheckReach) : 0;
+        b1[k] = any ? std::min(b1[k] + 1, dims[k] - 1 - kCheckReach) : dims[k] - 1;
     }
     // The work arrays live on between calls (the planner asks once per round).
     thread_local std::vector<int> cells, border, disc, low, parent, next, behind, stack;
