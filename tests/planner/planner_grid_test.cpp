@@ -436,7 +436,7 @@ TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
     // only when the block round a candidate does not show the rest joins; it must take the very
     // cells the definition takes, in every variant (cubes in place kept last, random ties).
     std::mt19937 rng(4242);
-    for (int trial = 0; trial < 24; ++trial) {
+    for (int trial = 0; trial < 40; ++trial) {
         const int n = 20 + 15 * (trial % 20);
         const Lattice start = typedShape(n, rng);
         // Half the targets are solid boxes, where few cells can move and the order changes most.
@@ -1323,7 +1323,7 @@ TEST(StepCheck, TheWiderBlockShowsAWayRoundWhereThe3x3x3BlockCannot)
     // those are common), so leavesConnected() runs the pass far less often than it did.
     std::mt19937 rng(64);
     int missed = 0, found = 0, articulation = 0;
-    for (int trial = 0; trial < 24; ++trial) {
+    for (int trial = 0; trial < 400; ++trial) {
         Lattice start;
         if (trial % 2 == 0) {
             start = test::randomShape(30, rng);
