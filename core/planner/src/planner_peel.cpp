@@ -85,6 +85,12 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
                     onCell(inside ? g.index(w) : -1);
                 }
     };
+    // Where the block round a cell shows no way round it (SplitSearch: most of the whole rest's
+    // articulation points spared, which made the peel take 1.3-1.5 s at 10,000 cubes, spent again
+    // after every repair that takes cubes out, the first cells in the order being articulation
+    // points step after step).
+    SplitSearch split(n);
+    const int most = std::max(512, total / 8);
     std::vector<char> art;
     for (int peeled = 0; peeled < total; ++peeled) {
         bool artKnown = false;
@@ -99,6 +105,12 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
                 break;
             }
             if (!artKnown) {
+                const int way = split.joinedWithout(g, cell_of[k], most);
+                if (way == 1) {
+                    pick = k;
+                    break;
+                }
+                if (way == 0) continue;
                 const auto& face = g.faceOffsets();
                 core::articulationPoints(
                     total, [&](int u, int f) { return g.occupied(cell_of[u]) ? g.at(cell_of[u] + face[f]) : -1; }, art);
