@@ -203,6 +203,65 @@ TEST(LocalCuts, AnswerAsTheWholeComputationsDo)
     EXPECT_GT(seals, 0);
 }
 
+// A cell on the usable region's border can be a target's only way out: its face neighbours in
+// the block round it do not join it to the outside (the review's case; the random trials above
+// seldom put a sealing cell on the border).
+TEST(LocalCuts, ACellOnTheUsableBorderThatIsATargetsOnlyWayOutSeals)
+{
+    std::vector<Vec3i> box{{0, 0, 0}, {2, 2, 2}};
+    Grid g(box, 0);
+    std::vector<int> want(g.size(), -1), cellOf;
+    want[g.index({1, 1, 1})] = 0;
+    // The target's other five sides, and the four sides of (0, 1, 1) in its own x layer.
+    for (const Vec3i& c : std::vector<Vec3i>{
+             {2, 1, 1}, {1, 0, 1}, {1, 2, 1}, {1, 1, 0}, {1, 1, 2}, {0, 0, 1}, {0, 2, 1}, {0, 1, 0}, {0, 1, 2}}) {
+        g.set(g.index(c), static_cast<int>(cellOf.size()));
+        cellOf.push_back(g.index(c));
+    }
+    const int way = g.index({0, 1, 1});
+    ASSERT_FALSE(g.contains({-1, 1, 1}) && g.usable(g.index({-1, 1, 1})));
+    EXPECT_TRUE(sealingCells(g, want)[way]);
+    LocalCuts cuts(g, cellOf, want);
+    EXPECT_TRUE(cuts.seals(way));
+}
+
+// SplitSearch (the peel's and digPocket's question whether a cube's leaving splits the others)
+// answers as the articulation points do wherever it answers, at any limit on the cells it walks.
+TEST(SplitSearch, AnswersAsTheArticulationPointsDo)
+{
+    std::mt19937 rng(23);
+    int answered = 0, cuts = 0;
+    for (int trial = 0; trial < 60; ++trial) {
+        const int side = 2 + trial % 5;
+        std::vector<Vec3i> box{{0, 0, 0}, {side - 1, side - 1, side - 1}};
+        Grid g(box, trial % 3);
+        std::vector<int> cellOf;
+        const int lo = -(trial % 3), hi = side - 1 + trial % 3;
+        const unsigned density = 20 + rng() % 70; // per cent of the cells
+        for (int z = lo; z <= hi; ++z)
+            for (int y = lo; y <= hi; ++y)
+                for (int x = lo; x <= hi; ++x)
+                    if (rng() % 100 < density) {
+                        const int i = g.index({x, y, z});
+                        g.set(i, static_cast<int>(cellOf.size()));
+                        cellOf.push_back(i);
+                    }
+        const std::vector<char> art = articulationPoints(g, cellOf);
+        SplitSearch split(g.size());
+        for (std::size_t s = 0; s < cellOf.size(); ++s)
+            for (int most : {1, 3, 10, 1 << 30}) {
+                const int joined = split.joinedWithout(g, cellOf[s], most);
+                if (joined < 0) continue;
+                ++answered;
+                cuts += joined == 0;
+                EXPECT_EQ(joined == 1, art[s] == 0) << "trial " << trial << " cube " << s << " most " << most;
+            }
+    }
+    // Both answers, many times each.
+    EXPECT_GT(answered, 1000);
+    EXPECT_GT(cuts, 50);
+}
+
 TEST(OutsideCells, ACavityIsNotOutsideUntilItsChimneyOpens)
 {
     // The chimney's centre and chimney cell join the outside; with the chimney filled the centre
