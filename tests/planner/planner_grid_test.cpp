@@ -237,7 +237,7 @@ TEST(SplitSearch, AnswersAsTheArticulationPointsDo)
         Grid g(box, trial % 3);
         std::vector<int> cellOf;
         const int lo = -(trial % 3), hi = side - 1 + trial % 3;
-        const unsigned density = 20 + rng() % 70; // per cent of the cells
+        const auto density = 20 + rng() % 70; // per cent of the cells
         for (int z = lo; z <= hi; ++z)
             for (int y = lo; y <= hi; ++y)
                 for (int x = lo; x <= hi; ++x)
