@@ -119,6 +119,24 @@ std::set<Vec3i> sealingByDefinition(const Grid& g, const std::vector<int>& want)
     return out;
 }
 
+// 260 random cells of [lo, hi]^3 (those on the grid): a third target cells, the rest cubes (slot
+// by slot in `cellOf`).
+void randomCluster(Grid& g, std::vector<int>& want, std::vector<int>& cellOf, int lo, int hi, std::mt19937& rng)
+{
+    for (int k = 0; k < 260; ++k) {
+        const Vec3i c{lo + static_cast<int>(rng() % (hi - lo + 1)), lo + static_cast<int>(rng() % (hi - lo + 1)),
+                      lo + static_cast<int>(rng() % (hi - lo + 1))};
+        if (!g.contains(c)) continue;
+        const int i = g.index(c);
+        if (rng() % 3 == 0)
+            want[i] = 0;
+        else if (!g.occupied(i)) {
+            g.set(i, static_cast<int>(cellOf.size()));
+            cellOf.push_back(i);
+        }
+    }
+}
+
 TEST(SealingCells, AreTheCellsTheDefinitionGivesWhereverTheCubesStand)
 {
     // Random clusters with random target cells in and round them, the cubes also out to the edge
@@ -128,20 +146,10 @@ TEST(SealingCells, AreTheCellsTheDefinitionGivesWhereverTheCubesStand)
     for (int trial = 0; trial < 24; ++trial) {
         std::vector<Vec3i> box{{0, 0, 0}, {5, 5, 5}};
         Grid g(box, 3);
-        std::vector<int> want(g.size(), -1);
+        std::vector<int> want(g.size(), -1), cellOf;
         const bool toTheEdge = trial % 4 == 3;
-        const int lo = toTheEdge ? -3 : 0, hi = toTheEdge ? 8 : 5;
-        int slot = 0;
-        for (int k = 0; k < 260; ++k) {
-            const Vec3i c{lo + static_cast<int>(rng() % (hi - lo + 1)), lo + static_cast<int>(rng() % (hi - lo + 1)),
-                          lo + static_cast<int>(rng() % (hi - lo + 1))};
-            if (!g.contains(c)) continue;
-            const int i = g.index(c);
-            if (rng() % 3 == 0)
-                want[i] = 0;
-            else if (!g.occupied(i))
-                g.set(i, slot++);
-        }
+        randomCluster(g, want, cellOf, toTheEdge ? -3 : 0, toTheEdge ? 8 : 5, rng);
+        int slot = static_cast<int>(cellOf.size());
         // Or only a few out there, on one or two sides: the box round them reaches the edge there.
         for (int k = 0; trial % 4 == 2 && k < 8; ++k) {
             Vec3i c{static_cast<int>(rng() % 6), static_cast<int>(rng() % 6), static_cast<int>(rng() % 6)};
@@ -166,19 +174,7 @@ TEST(LocalCuts, AnswerAsTheWholeComputationsDo)
         std::vector<Vec3i> box{{0, 0, 0}, {5, 5, 5}};
         Grid g(box, 3);
         std::vector<int> want(g.size(), -1), cellOf;
-        const int lo = trial % 3 == 2 ? -3 : 0, hi = trial % 3 == 2 ? 8 : 5;
-        for (int k = 0; k < 260; ++k) {
-            const Vec3i c{lo + static_cast<int>(rng() % (hi - lo + 1)), lo + static_cast<int>(rng() % (hi - lo + 1)),
-                          lo + static_cast<int>(rng() % (hi - lo + 1))};
-            if (!g.contains(c)) continue;
-            const int i = g.index(c);
-            if (rng() % 3 == 0)
-                want[i] = 0;
-            else if (!g.occupied(i)) {
-                g.set(i, static_cast<int>(cellOf.size()));
-                cellOf.push_back(i);
-            }
-        }
+        randomCluster(g, want, cellOf, trial % 3 == 2 ? -3 : 0, trial % 3 == 2 ? 8 : 5, rng);
         const std::vector<char> art = articulationPoints(g, cellOf), seal = sealingCells(g, want);
         LocalCuts cuts(g, cellOf, want);
         for (std::size_t s = 0; s < cellOf.size(); ++s) {
