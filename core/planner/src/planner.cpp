@@ -515,7 +515,7 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
                                        .first_only = true});
     if (first.status == PlanStatus::BadInput || first.status == PlanStatus::Cancelled) return std::nullopt;
     o.use_types = options.use_types;
-    const double firstPhase_s = static_cast<double>(std::clock() - began) / CLOCKS_PER_SEC;
+    const double firstPhase_s = secondsSince(began);
     o.time_s = build_s + std::max(0.0, clear_s - firstPhase_s);
     if (options.move_cap > 0) {
         o.move_cap = options.move_cap - static_cast<int>(first.steps.size());

@@ -45,6 +45,12 @@ public:
     }
     int index(const Vec3i& c) const { return (c.x - lo_.x) + n_.x * ((c.y - lo_.y) + n_.y * (c.z - lo_.z)); }
     Vec3i cell(int i) const { return {lo_.x + i % n_.x, lo_.y + (i / n_.x) % n_.y, lo_.z + i / (n_.x * n_.y)}; }
+    // f(index) for each face neighbour of cell `i` inside the box, in kFaceDirections' order.
+    template <class F> void forNeighbours(int i, F f) const
+    {
+        for (const Vec3i& d : kFaceDirections)
+            if (const Vec3i n = cell(i) + d; inside(n)) f(index(n));
+    }
 
     static constexpr std::uint8_t kTarget = 1, kCell = 2, kMain = 4, kPiece = 8, kHollow = 16;
     std::vector<std::uint8_t> flags_; // kTarget: on the target (not kept); kCell: in the shape;
@@ -70,15 +76,12 @@ std::vector<std::vector<int>> piecesOf(Box& box, const std::set<Vec3i>& cells)
         box.stamp_[i0] = box.epoch_;
         std::vector<int> piece{i0};
         for (std::size_t k = 0; k < piece.size(); ++k)
-            for (const Vec3i& d : kFaceDirections) {
-                const Vec3i n = box.cell(piece[k]) + d;
-                if (!box.inside(n)) continue;
-                const int i = box.index(n);
+            box.forNeighbours(piece[k], [&](int i) {
                 if ((box.flags_[i] & Box::kCell) && box.stamp_[i] != box.epoch_) {
                     box.stamp_[i] = box.epoch_;
                     piece.push_back(i);
                 }
-            }
+            });
         out.push_back(std::move(piece));
     }
     std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.size() > b.size(); });
@@ -182,14 +185,12 @@ std::vector<char> openToTheRim(const Box& box, const std::vector<TargetCell>& ta
     while (!queue.empty()) {
         const int c = queue.front();
         queue.pop_front();
-        for (const Vec3i& d : kFaceDirections) {
-            const Vec3i n = box.cell(c) + d;
-            if (!box.inside(n)) continue;
-            const std::size_t i = static_cast<std::size_t>(box.index(n));
-            if (open[i] || wall[i]) continue;
+        box.forNeighbours(c, [&](int n) {
+            const std::size_t i = static_cast<std::size_t>(n);
+            if (open[i] || wall[i]) return;
             open[i] = 1;
-            queue.push_back(static_cast<int>(i));
-        }
+            queue.push_back(n);
+        });
     }
     return open;
 }
@@ -280,15 +281,12 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     while (!bfs.empty()) {
         const int c = bfs.front();
         bfs.pop_front();
-        for (const Vec3i& d : kFaceDirections) {
-            const Vec3i n = box.cell(c) + d;
-            if (!box.inside(n)) continue;
-            const int i = box.index(n);
-            if (box.stamp_[i] == box.epoch_) continue;
+        box.forNeighbours(c, [&](int i) {
+            if (box.stamp_[i] == box.epoch_) return;
             box.stamp_[i] = box.epoch_;
             box.dist_[i] = box.dist_[c] + 1;
             bfs.push_back(i);
-        }
+        });
     }
     // Nearest the target first, then in the order the cells came next to the shape.
     using Item = std::tuple<int, long, int>; // distance to the target, order, box index
