@@ -472,7 +472,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
 // the cells (ConstructiveSettings::assign_permille). Off: at 1000, BM_Hollow/2's build took
 // 30,771-33,459 maneuvers against 33,845 (complete, but twice by a continuation), and
 // BM_Hollow/3's build reached the move cap with 2,382 of 2,699 placed against 2,574
-// (docs/planner.md, "Session 10: the build steered by an assignment").
+// (docs/planner-history.md, "Session 10: the build steered by an assignment").
 constexpr int kAssignAfterClearing = 0;
 
 // When neither direction gets there: first the cubes on target cells move off the target (any
@@ -758,7 +758,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     // Very large cases whose target encloses hollows with start cubes in them are cleared at once:
     // the attempts before clearing got nowhere in their sixth of the budget (a random 10,000-cube
     // pair, seed 10,000,000, 62 start cubes in the target's hollows: 9,809 of 10,000 placed in
-    // 100 s by the first attempt alone, while clearing placed more, docs/planner.md "Session 11:
+    // 100 s by the first attempt alone, while clearing placed more, docs/planner-history.md "Session 11:
     // 10,000 cubes"). Where no start cube is in a hollow (a shape moved by a cell, say), they may
     // well complete.
     const bool clearAtOnce = clearing && r.total > clearAtOnceMinCubes && cubesInHollows(start, r.placed_target) > 0;

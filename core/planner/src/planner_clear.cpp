@@ -268,7 +268,7 @@ std::vector<TargetCell> clearedShape(const Lattice& start, const std::vector<Tar
     }
     // Filled up with the cells off the target nearest the target, grown from the shape: the
     // cubes leaving the target stop next to it, and the build fetches them from there (the
-    // held-out-like problems, docs/planner.md "Session 9"). Before, the cells next to the shape
+    // held-out-like problems, docs/planner-history.md "Session 9"). Before, the cells next to the shape
     // were taken in the order of their coordinates, on whatever side of the start that was.
     ++box.epoch_;
     std::deque<int> bfs;

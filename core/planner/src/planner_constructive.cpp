@@ -426,7 +426,7 @@ bool Constructive::run()
     // holes that left as well, 893 to 212 placed). Session 7 took this out again because SpOC-3
     // JWST got longer with it; the longer JWST plans came from the clearing's first phase, whose
     // loosenings ran or not by where its processor time ran out, with this and without it
-    // (docs/planner.md, session 8; that phase no longer destroys and repairs).
+    // (docs/planner-history.md, session 8; that phase no longer destroys and repairs).
     const int patience = std::min(n / 2 + 20, 60 + n / 20);
     int bestMatched = -1, stalled = 0, progress = -1;
     std::size_t bestLength = 0;
