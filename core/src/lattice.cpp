@@ -144,6 +144,10 @@ bool Lattice::locallyReconnects(const Vec3i& cell) const
     return reconnectsLocally(occ);
 }
 
+// Searches per configuration before the articulation points are computed instead: a replay asks
+// about one cube per configuration, a view of the cubes that can move about every cube.
+constexpr int kSearchesPerConfiguration = 4;
+
 void Lattice::computeArticulationPoints() const
 {
     articulationPoints(
@@ -162,6 +166,19 @@ bool Lattice::staysConnectedWithout(int id) const
     if (index == CellMap::kNone) return false;
     // A local detour around the cell proves it is no articulation point.
     if (locallyReconnects(cubes_[index].cell)) return true;
+    if (!articulationValid_ && searches_.since_change < kSearchesPerConfiguration) {
+        ++searches_.since_change;
+        const int n = static_cast<int>(cubes_.size());
+        searches_.search.resize(n);
+        const int joined = searches_.search.joinedWithout(
+            index,
+            [&](int u, int k) {
+                const int v = cells_.find(cubes_[static_cast<std::size_t>(u)].cell + kFaceDirections[k]);
+                return v == CellMap::kNone ? -1 : v;
+            },
+            n / 4 + 64);
+        if (joined >= 0) return joined == 1;
+    }
     if (!articulationValid_) computeArticulationPoints();
     return !articulation_[index];
 }

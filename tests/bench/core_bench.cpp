@@ -1,6 +1,8 @@
 // Maneuver checks on a 1,000-cube lattice (goal: at least one million checks per second), against a
 // baseline in the same run: the straightforward resolver (std::set occupancy, a breadth-first
-// connectivity search per check). Read the ratio of items_per_second.
+// connectivity search per check). Read the ratio of items_per_second. BM_ReplayWalk applies every
+// legal maneuver, as a replay of a plan does: each check of whether the others stay connected is
+// asked in a configuration of its own, at 1,000 and 10,000 cubes.
 #include "evmc/core/maneuver.h"
 
 #include <benchmark/benchmark.h>
@@ -143,6 +145,41 @@ void BM_ResolveApplyUndo(benchmark::State& state)
     state.SetItemsProcessed(state.iterations());
 }
 BENCHMARK(BM_ResolveApplyUndo);
+
+// A walk of 2,000 legal maneuvers on a blob (found once, before the timing), replayed from the
+// start: a new configuration for every check, as in a replay of a plan. Items: maneuvers.
+std::vector<ManeuverRequest> legalWalk(Lattice l, int steps, unsigned seed)
+{
+    std::mt19937 rng(seed);
+    std::vector<ManeuverRequest> out;
+    const int n = static_cast<int>(l.size());
+    while (static_cast<int>(out.size()) < steps) {
+        ManeuverRequest q;
+        q.cube_id = 1 + static_cast<int>(rng() % static_cast<unsigned>(n));
+        q.axis = axisFromIndex(static_cast<int>(rng() % 3));
+        q.direction = rng() % 2 ? Direction::CW : Direction::CCW;
+        const Resolution r = resolve(l, q);
+        if (!r.ok()) continue;
+        apply(l, *r.maneuver);
+        out.push_back(q);
+    }
+    return out;
+}
+
+void BM_ReplayWalk(benchmark::State& state)
+{
+    const Lattice start = blob(static_cast<int>(state.range(0)), 1);
+    const std::vector<ManeuverRequest> walk = legalWalk(start, 2000, 3);
+    for (auto _ : state) {
+        state.PauseTiming();
+        Lattice l = start;
+        state.ResumeTiming();
+        for (const ManeuverRequest& q : walk) apply(l, *resolve(l, q).maneuver);
+        benchmark::DoNotOptimize(l);
+    }
+    state.SetItemsProcessed(state.iterations() * static_cast<long>(walk.size()));
+}
+BENCHMARK(BM_ReplayWalk)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 } // namespace
 

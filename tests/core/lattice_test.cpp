@@ -98,6 +98,74 @@ TEST(Lattice, ArticulationAgreesWithBruteForce)
     }
 }
 
+// One question per configuration, as in a replay: each is answered by the search from the cube's
+// neighbours (or, past its quarter of the cubes, by the articulation points), never from a cache.
+TEST(Lattice, StaysConnectedWithoutAgreesWithBruteForceOneQuestionPerConfiguration)
+{
+    std::mt19937 rng(7);
+    std::vector<Lattice> shapes;
+    for (int shape = 0; shape < 60; ++shape) {
+        Lattice l;
+        l.add({1, {0, 0, 0}, {}, 0});
+        const int n = 2 + static_cast<int>(rng() % 300);
+        const bool flat = shape % 2 == 0;
+        while (static_cast<int>(l.size()) < n) {
+            const Cube& from = l.cubes()[rng() % l.size()];
+            const Vec3i cell = from.cell + kFaceDirections[rng() % (flat ? 4 : 6)];
+            if (!l.occupied(cell)) l.add({static_cast<int>(l.size()) + 1, cell, {}, 0});
+        }
+        shapes.push_back(l);
+    }
+    // A ring, where no cube splits it and no block round a cube shows a way round it, and a line,
+    // where every cube inside splits it: both walk past the search's limit in the middle.
+    Lattice ring, line;
+    for (int i = 0; i < 400; ++i) {
+        const Vec3i c = i < 100   ? Vec3i{i, 0, 0}
+                        : i < 200 ? Vec3i{100, i - 100, 0}
+                        : i < 300 ? Vec3i{300 - i, 100, 0}
+                                  : Vec3i{0, 400 - i, 0};
+        ring.add({i + 1, c, {}, 0});
+        line.add({i + 1, {i, 0, 0}, {}, 0});
+    }
+    shapes.push_back(ring);
+    shapes.push_back(line);
+    int cuts = 0, others = 0;
+    for (std::size_t s = 0; s < shapes.size(); ++s) {
+        ASSERT_TRUE(shapes[s].isConnected());
+        for (const Cube& c : shapes[s].cubes()) {
+            const Lattice fresh = shapes[s]; // a copy keeps no search of the original
+            const bool expected = evmc::test::connectedWithout(fresh, c.id);
+            ASSERT_EQ(fresh.staysConnectedWithout(c.id), expected) << "shape " << s << " cube " << c.id;
+            (expected ? others : cuts) += 1;
+        }
+    }
+    EXPECT_GT(cuts, 1000);
+    EXPECT_GT(others, 1000);
+}
+
+// Many questions in one configuration: after a few searches the articulation points answer, the
+// same way.
+TEST(Lattice, StaysConnectedWithoutAnswersTheSameAfterItsSearchesAndAfterAChange)
+{
+    Lattice line;
+    for (int i = 0; i < 50; ++i) line.add({i + 1, {i, 0, 0}, {}, 0});
+    for (int round = 0; round < 2; ++round) {
+        for (const Cube& c : line.cubes())
+            EXPECT_EQ(line.staysConnectedWithout(c.id), c.id == 1 || c.id == 50) << "cube " << c.id;
+        // Closing the line into a U joins its ends' neighbours a way round: no cube of the bottom
+        // row splits it any more.
+        if (round == 0) {
+            int id = 51;
+            for (int y = 1; y <= 3; ++y) line.add({id++, {49, y, 0}, {}, 0});
+            for (int x = 48; x >= 0; --x) line.add({id++, {x, 3, 0}, {}, 0});
+            for (int y = 2; y >= 1; --y) line.add({id++, {0, y, 0}, {}, 0});
+            for (const Cube& c : line.cubes()) EXPECT_TRUE(line.staysConnectedWithout(c.id)) << "cube " << c.id;
+            line = Lattice{};
+            for (int i = 0; i < 50; ++i) line.add({i + 1, {i, 0, 0}, {}, 0});
+        }
+    }
+}
+
 TEST(Lattice, ComponentsLargestFirst)
 {
     Lattice l;

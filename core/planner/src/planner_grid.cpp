@@ -253,55 +253,6 @@ std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want)
     return seal;
 }
 
-int SplitSearch::joinedWithout(const Grid& g, int c, int most)
-{
-    const auto& face = g.faceOffsets();
-    int m = 0;
-    std::array<int, 6> head{}, set{};
-    ++searches_;
-    for (int f : face)
-        if (g.occupied(c + f)) {
-            queues_[m].assign(1, c + f);
-            seenAt_[c + f] = searches_;
-            seenFrom_[c + f] = static_cast<std::uint8_t>(m);
-            set[m] = m;
-            ++m;
-        }
-    auto root = [&](int a) {
-        while (set[a] != a) a = set[a] = set[set[a]];
-        return a;
-    };
-    auto empty = [&](int i) { return head[i] == static_cast<int>(queues_[i].size()); };
-    int parts = m, walked = 0;
-    while (parts > 1)
-        for (int i = 0; i < m && parts > 1; ++i) {
-            if (empty(i)) {
-                bool out = true;
-                for (int j = 0; j < m && out; ++j) out = root(j) != root(i) || empty(j);
-                if (out) return 0;
-                continue;
-            }
-            if (++walked > most) return -1;
-            const int u = queues_[i][head[i]++];
-            for (int f : face) {
-                const int v = u + f;
-                if (v == c || !g.occupied(v)) continue;
-                if (seenAt_[v] == searches_) {
-                    const int a = root(seenFrom_[v]), b = root(i);
-                    if (a != b) {
-                        set[a] = b;
-                        --parts;
-                    }
-                    continue;
-                }
-                seenAt_[v] = searches_;
-                seenFrom_[v] = static_cast<std::uint8_t>(i);
-                queues_[i].push_back(v);
-            }
-        }
-    return 1;
-}
-
 namespace {
 // The 3 x 3 x 3 block round `c`, centre left out, as articulation_points.h reads it.
 template <class Holds> bool joinedRound(const Grid& g, int c, Holds&& holds)

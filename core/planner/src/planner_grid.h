@@ -5,6 +5,7 @@
 
 #include "evmc/core/lattice.h"
 #include "evmc/core/maneuver.h"
+#include "evmc/core/split_search.h"
 
 #include <array>
 #include <cstdint>
@@ -113,19 +114,25 @@ std::vector<char> outsideCells(const Grid& g);
 // points of the empty space, seen from outside, with a target cell behind them.
 std::vector<char> sealingCells(const Grid& g, const std::vector<int>& want);
 // Whether the cubes of a grid stay face-connected without the one at `cell` (no articulation point),
-// where the block round it does not show a way round it: searches from its face neighbours at
-// once, a cell at a time each in turn, joined where they meet, until all have met (1) or the cells
-// of some that met run out (0: the smaller part is all that was walked); -1 after `most` cells.
+// where the block round it does not show a way round it (core's SplitSearch over the grid's cells):
+// 1 yes, 0 no, -1 undecided after `most` cells.
 class SplitSearch {
 public:
-    explicit SplitSearch(int cells) : seenAt_(static_cast<std::size_t>(cells), -1), seenFrom_(seenAt_.size(), 0) {}
-    int joinedWithout(const Grid& g, int cell, int most);
+    explicit SplitSearch(int cells) : search_(cells) {}
+    int joinedWithout(const Grid& g, int cell, int most)
+    {
+        const auto& face = g.faceOffsets();
+        return search_.joinedWithout(
+            cell,
+            [&](int u, int k) {
+                const int v = u + face[static_cast<std::size_t>(k)];
+                return g.occupied(v) ? v : -1;
+            },
+            most);
+    }
 
 private:
-    std::vector<int> seenAt_;
-    std::vector<std::uint8_t> seenFrom_;
-    std::array<std::vector<int>, 6> queues_;
-    int searches_ = 0;
+    core::SplitSearch search_;
 };
 
 // articulationPoints() and sealingCells() asked about a few cubes or cells of one state: each

@@ -3,6 +3,7 @@
 
 #include "evmc/core/cell_map.h"
 #include "evmc/core/orientation.h"
+#include "evmc/core/split_search.h"
 #include "evmc/core/vec3.h"
 
 #include <optional>
@@ -50,8 +51,11 @@ public:
     std::vector<std::vector<int>> components() const;
     // True when cube `id` is no articulation point: its leaving does not split the connected
     // component it belongs to (for a connected lattice: the rest stays connected). Cheap for the common
-    // case (a local check of the 3x3x3 neighbourhood); otherwise answered from articulation points
-    // computed once per configuration and kept until the next change.
+    // case (a local check of the 3x3x3 neighbourhood); otherwise by a search from the cube's face
+    // neighbours until they meet (a few times per configuration, each walking at most a quarter of
+    // the cubes), and beyond that from articulation points computed once per configuration and
+    // kept until the next change. A replay asks once per configuration, a view listing the cubes
+    // that can move asks for all of them.
     bool staysConnectedWithout(int id) const;
 
     // Bounding box of the occupied cells (min, max inclusive); nullopt when empty.
@@ -61,7 +65,11 @@ public:
 
 private:
     int indexOf(int id) const;
-    void invalidate() { articulationValid_ = false; }
+    void invalidate()
+    {
+        articulationValid_ = false;
+        searches_.since_change = 0;
+    }
     void computeArticulationPoints() const;
     bool locallyReconnects(const Vec3i& cell) const;
 
@@ -70,6 +78,15 @@ private:
     CellMap ids_;   // (id, 0, 0) -> index in cubes_
     mutable std::vector<char> articulation_;
     mutable bool articulationValid_ = false;
+    // The searches' working state: not copied with the lattice (a copy starts its own).
+    struct Searches {
+        SplitSearch search;
+        int since_change = 0; // searches in this configuration
+        Searches() = default;
+        Searches(const Searches&) {}
+        Searches& operator=(const Searches&) { return *this; }
+    };
+    mutable Searches searches_;
 };
 
 } // namespace evmc::core
