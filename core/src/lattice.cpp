@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <type_traits>
 
 namespace evmc::core {
 
@@ -145,8 +146,12 @@ bool Lattice::locallyReconnects(const Vec3i& cell) const
 }
 
 // Searches per configuration before the articulation points are computed instead: a replay asks
-// about one cube per configuration, a view of the cubes that can move about every cube.
+// about one cube per configuration, a view of the cubes that can move about every cube. Where every
+// search gives up (long loops and corridors), a configuration costs its searches on top of the
+// articulation points, up to about 1.25 times what they alone cost.
 constexpr int kSearchesPerConfiguration = 4;
+// Vectors of lattices move them when they grow, rather than copy them.
+static_assert(std::is_nothrow_move_constructible_v<Lattice> && std::is_nothrow_move_assignable_v<Lattice>);
 
 void Lattice::computeArticulationPoints() const
 {

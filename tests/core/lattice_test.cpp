@@ -2,6 +2,7 @@
 
 #include "evmc/core/cell_map.h"
 #include "evmc/core/lattice.h"
+#include "evmc/core/split_search.h"
 
 #include <gtest/gtest.h>
 
@@ -164,6 +165,104 @@ TEST(Lattice, StaysConnectedWithoutAnswersTheSameAfterItsSearchesAndAfterAChange
             for (int i = 0; i < 50; ++i) line.add({i + 1, {i, 0, 0}, {}, 0});
         }
     }
+}
+
+namespace {
+// Whether removing cube `id` leaves no more pieces than there were (an isolated cube: one fewer).
+bool splitsNothing(const Lattice& l, int id)
+{
+    Lattice without = l;
+    without.remove(id);
+    return without.components().size() <= l.components().size();
+}
+} // namespace
+
+// One lattice changed at random (cubes added, removed, moved, often into several pieces), a few
+// questions after each change: the searches' marks of earlier configurations, the cube indexes
+// that remove() swaps and the questions past the searches all answer as the pieces do.
+TEST(Lattice, StaysConnectedWithoutAgreesWithThePiecesThroughChanges)
+{
+    std::mt19937 rng(11);
+    Lattice l;
+    int nextId = 1;
+    auto randomCell = [&] {
+        return Vec3i{static_cast<int>(rng() % 7), static_cast<int>(rng() % 7), static_cast<int>(rng() % 3)};
+    };
+    int questions = 0, cuts = 0;
+    for (int change = 0; change < 3000; ++change) {
+        const auto what = rng() % 3;
+        const Vec3i cell = randomCell();
+        if ((what == 0 || l.size() < 20) && l.size() < 100) {
+            if (!l.occupied(cell)) l.add({nextId++, cell, {}, 0});
+        } else if (what == 1) {
+            l.remove(l.cubes()[rng() % l.size()].id);
+        } else if (!l.occupied(cell)) {
+            const Cube c = l.cubes()[rng() % l.size()];
+            l.place(c.id, cell, c.orientation);
+        }
+        if (l.empty()) continue;
+        for (auto q = 1 + rng() % 6; q > 0; --q) {
+            const int id = l.cubes()[rng() % l.size()].id;
+            const bool expected = splitsNothing(l, id);
+            ASSERT_EQ(l.staysConnectedWithout(id), expected) << "change " << change << " cube " << id;
+            ++questions;
+            cuts += !expected;
+        }
+    }
+    EXPECT_GT(cuts, 500);
+    EXPECT_GT(questions, 8000);
+}
+
+// The search on its own, one object for many graphs (cells of a box, random ones filled), its
+// counter wrapping round on the way, against the pieces counted by a plain search.
+TEST(SplitSearch, AnswersAsThePiecesDoAcrossTheCountersWrap)
+{
+    constexpr int kX = 8, kY = 8, kZ = 3, kN = kX * kY * kZ;
+    std::mt19937 rng(5);
+    SplitSearch search(kN, 0xffffffffu - 300);
+    std::vector<char> filled(kN);
+    auto neighbour = [&](int u, int k) {
+        int x = u % kX, y = u / kX % kY, z = u / (kX * kY);
+        (k / 2 == 0 ? x : k / 2 == 1 ? y : z) += k % 2 ? -1 : 1;
+        if (x < 0 || y < 0 || z < 0 || x >= kX || y >= kY || z >= kZ) return -1;
+        const int v = x + kX * (y + kY * z);
+        return filled[static_cast<std::size_t>(v)] ? v : -1;
+    };
+    auto pieces = [&](int skip) {
+        std::vector<char> seen(kN, 0);
+        int count = 0;
+        for (int s = 0; s < kN; ++s) {
+            if (!filled[static_cast<std::size_t>(s)] || s == skip || seen[static_cast<std::size_t>(s)]) continue;
+            ++count;
+            std::vector<int> todo{s};
+            seen[static_cast<std::size_t>(s)] = 1;
+            while (!todo.empty()) {
+                const int u = todo.back();
+                todo.pop_back();
+                for (int k = 0; k < 6; ++k)
+                    if (const int v = neighbour(u, k); v >= 0 && v != skip && !seen[static_cast<std::size_t>(v)]) {
+                        seen[static_cast<std::size_t>(v)] = 1;
+                        todo.push_back(v);
+                    }
+            }
+        }
+        return count;
+    };
+    int asked = 0;
+    for (int graph = 0; graph < 40; ++graph) {
+        const auto density = 30 + rng() % 60;
+        for (char& f : filled) f = rng() % 100 < density;
+        const int all = pieces(-1);
+        for (int u = 0; u < kN; ++u) {
+            if (!filled[static_cast<std::size_t>(u)]) continue;
+            int isolated = 1;
+            for (int k = 0; k < 6; ++k) isolated &= neighbour(u, k) < 0;
+            const int expected = pieces(u) <= all - isolated ? 1 : 0;
+            ASSERT_EQ(search.joinedWithout(u, neighbour, kN), expected) << "graph " << graph << " node " << u;
+            ++asked;
+        }
+    }
+    EXPECT_GT(asked, 300); // past the wrap
 }
 
 TEST(Lattice, ComponentsLargestFirst)

@@ -14,7 +14,8 @@ namespace evmc::core {
 
 class SplitSearch {
 public:
-    explicit SplitSearch(int nodes = 0) { resize(nodes); }
+    // `firstSearch`: where the searches' counter starts (tests start it just before it wraps).
+    explicit SplitSearch(int nodes = 0, std::uint32_t firstSearch = 0) : searches_(firstSearch) { resize(nodes); }
     // Room for nodes 0..nodes-1 (the marks of earlier searches stay valid).
     void resize(int nodes)
     {
@@ -22,7 +23,8 @@ public:
         seenFrom_.resize(seenAt_.size(), 0);
     }
 
-    // neighbour(u, k) for k = 0..5: the node next to u that way, or a negative number for none.
+    // neighbour(u, k) for k = 0..5: the node next to u that way, or a negative number for none; no
+    // node twice for one u (face neighbours).
     // 1: the neighbours of `node` are joined without it (also with fewer than two neighbours);
     // 0: they are not; -1: undecided after walking `most` nodes.
     template <class Neighbour> int joinedWithout(int node, Neighbour&& neighbour, int most)
