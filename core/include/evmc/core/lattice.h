@@ -52,10 +52,10 @@ public:
     // True when cube `id` is no articulation point: its leaving does not split the connected
     // component it belongs to (for a connected lattice: the rest stays connected). Cheap for the common
     // case (a local check of the 3x3x3 neighbourhood); otherwise by a search from the cube's face
-    // neighbours until they meet (a few times per configuration, each walking at most a quarter of the cubes plus 64
-    // the cubes), and beyond that from articulation points computed once per configuration and
-    // kept until the next change. A replay asks once per configuration, a view listing the cubes
-    // that can move asks for all of them.
+    // neighbours until they meet (a few times per configuration, each walking at most a quarter of
+    // the cubes plus 64), and beyond that from articulation points computed once per configuration
+    // and kept until the next change. A replay asks once per configuration, a view listing the
+    // cubes that can move asks for all of them.
     bool staysConnectedWithout(int id) const;
 
     // Bounding box of the occupied cells (min, max inclusive); nullopt when empty.
