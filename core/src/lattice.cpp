@@ -148,7 +148,8 @@ bool Lattice::locallyReconnects(const Vec3i& cell) const
 // Searches per configuration before the articulation points are computed instead: a replay asks
 // about one cube per configuration, a view of the cubes that can move about every cube. Where every
 // search gives up (long loops and corridors), a configuration costs its searches on top of the
-// articulation points, up to about 1.25 times what they alone cost.
+// articulation points: up to about 1.25 times what they alone cost with one question, about twice
+// with four or more.
 constexpr int kSearchesPerConfiguration = 4;
 // Vectors of lattices move them when they grow, rather than copy them.
 static_assert(std::is_nothrow_move_constructible_v<Lattice> && std::is_nothrow_move_assignable_v<Lattice>);
