@@ -14,6 +14,10 @@
 
 namespace evmc::core {
 
+// Above this many cubes the constructive attempts dig pockets open (ConstructiveSettings::dig_pockets),
+// and a target enclosing hollows with start cubes in them is cleared at once (clearAtOnceMinCubes).
+constexpr int kDigPocketsMinCubes = 5'000;
+
 namespace planner_detail {
 std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 std::function<void(ReplayReserve&)> onReplayReserve;
@@ -21,7 +25,7 @@ std::function<void(int, int, bool, int)> onAttemptEnd;
 std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
 bool clearingAtAnyBudget = false;
-int clearAtOnceMinCubes = 5'000; // as many as kDigPocketsMinCubes
+int clearAtOnceMinCubes = kDigPocketsMinCubes;
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
@@ -235,9 +239,6 @@ constexpr double kSmallBuildShare = 0.05;
 // Large cases: the share of the time left after the first complete plan that goes to restarts
 // before the windows of the best plan are re-planned.
 constexpr double kRestartShare = 0.5;
-
-// Above this many cubes the constructive attempts dig pockets open (ConstructiveSettings::dig_pockets).
-constexpr int kDigPocketsMinCubes = 5'000;
 
 struct Solver {
     static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
