@@ -1175,6 +1175,36 @@ TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsTy
     EXPECT_GE(n.shortened, n.cases / 2) << "windows shortened only " << n.shortened << " of " << n.cases << " plans";
 }
 
+TEST(ReplanWindows, OneRoundAtATimeSaysWhetherThePlanGotCheaper)
+{
+    // plan() runs the windows one round at a time, between passes of journeys: each call re-plans
+    // the windows of that round's size once, reports whether the plan got cheaper and returns the
+    // maneuvers that went; the plans stay legal (checked by shortenRandomTypedPlans()).
+    ShortenCount n;
+    int cheaperCalls = 0;
+    shortenRandomTypedPlans(
+        44, 14,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int) {
+            int dropped = 0;
+            for (int round = 0; round < windowRounds(); ++round) {
+                const std::size_t was = steps.size();
+                bool cheaper = false;
+                const int went = replanWindowsOnce(p, steps, round, watch.cpu() + 10.0, watch, &cheaper);
+                EXPECT_EQ(went, static_cast<int>(was) - static_cast<int>(steps.size()));
+                if (went > 0) {
+                    EXPECT_TRUE(cheaper);
+                }
+                cheaperCalls += cheaper;
+                dropped += went;
+            }
+            return dropped;
+        },
+        n);
+    EXPECT_GE(n.cases, 5);
+    EXPECT_GE(n.shortened, n.cases / 2);
+    EXPECT_GE(cheaperCalls, n.shortened);
+}
+
 // One trip of `slot` in `q` to `goal`, or to any cell three moves away or more (goal -1), applied
 // to `q` and appended to `steps`; false when the cube may not leave or finds no way.
 bool tripOf(Problem& q, int slot, int goal, std::vector<Step>& steps)
@@ -1514,6 +1544,40 @@ TEST(RerouteTrips, AFailedWaitIsNotTriedAgainWhileTheJourneyStaysAsItWas)
     EXPECT_GE(rounds, 2) << "a single round cannot tell";
     EXPECT_GT(reparks, 0);
     EXPECT_GE(n.shortened, n.cases / 2);
+}
+
+TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
+{
+    // With a stall rule the pass stops after the round in which, over the last window of
+    // processor time, the plan got fewer maneuvers shorter a second than the rule asks (the time
+    // goes to windows of trips re-planned, plan()). A rule no pass can meet (a window of nothing,
+    // 10^9 maneuvers a second) stops it after its first round; one every pass meets (no gain
+    // asked) leaves it to run while it finds something, as without a rule.
+    ShortenCount stopped, unbounded;
+    int longest = 0;
+    shortenRandomTypedPlans(
+        46, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats,
+                                             RerouteStall{1e-9, 1e9});
+            EXPECT_EQ(stats.rounds, 1) << "trial " << trial;
+            return dropped;
+        },
+        stopped);
+    shortenRandomTypedPlans(
+        46, 40,
+        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+            RerouteStats stats;
+            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats,
+                                             RerouteStall{1e-9, 0});
+            longest = std::max(longest, stats.rounds);
+            return dropped;
+        },
+        unbounded);
+    EXPECT_GE(stopped.cases, 5);
+    EXPECT_EQ(unbounded.cases, stopped.cases);
+    EXPECT_GE(longest, 2) << "every pass ended after one round anyway: the test cannot tell";
 }
 
 TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShortens)

@@ -236,9 +236,14 @@ std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std:
 // target: a bridge.
 // Small cases keep looking for a shorter complete plan until this share of the budget is spent.
 constexpr double kSmallBuildShare = 0.05;
-// Large cases: the share of the time left after the first complete plan that goes to restarts
-// before the windows of the best plan are re-planned.
+// Large cases: the share of the time left, once the first complete plan's shortening has found
+// all it finds, that goes to restarts whose plans get the journeys pass only; the restarts after
+// them get windows too when they come near the best plan.
 constexpr double kRestartShare = 0.5;
+// The shortening's journeys pass goes on while it gains faster than windows of trips re-planned
+// did on their last pass, measured over this share of the budget (at least kRateSliceMin_s).
+constexpr double kRateSliceShare = 1.0 / 48;
+constexpr double kRateSliceMin_s = 0.5;
 
 struct Solver {
     static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
@@ -914,29 +919,69 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             if (shortenPlan(base, best.steps, shortenUntil, watch) > 0) r.method += ", shortened";
             // Whole journeys of cubes re-planned and end cells swapped (planner_reroute.cpp), then
             // runs and merges again on what that joined.
-            auto journeys = [&](std::vector<Step>& steps, unsigned seed) {
-                if (rerouteTrips(base, steps, shortenUntil, watch, seed) <= 0) return false;
+            auto journeys = [&](std::vector<Step>& steps, unsigned seed, RerouteStall stall = {}) {
+                if (rerouteTrips(base, steps, shortenUntil, watch, seed, nullptr, stall) <= 0) return false;
                 shortenPlan(base, steps, shortenUntil, watch);
                 return true;
             };
-            if (journeys(best.steps, options.seed)) r.method += ", journeys re-planned";
+            // The journeys pass and windows of trips re-planned by the beam search (runs and merges
+            // again on what they changed), in turn: the windows' rounds from the smallest, each
+            // again while it makes the plan cheaper, and between two of their passes the journeys
+            // pass while it gains faster than the last pass of windows did (over a slice of the
+            // budget), until neither finds anything or the time is up. What each finds gives the
+            // other new room, and a journeys pass that starts afresh finds what one that ran on
+            // did not (JWST, seed 1, 240 s: 2,683 commands against 3,004, where the journeys pass
+            // took all the time; planner-history.md, "Session 17"). Returns whether the journeys
+            // pass and whether windows made the plan cheaper.
+            auto journeysAndWindows = [&](std::vector<Step>& steps, unsigned seed) {
+                std::pair<bool, bool> gained{false, false};
+                if (small) {
+                    gained.first = journeys(steps, seed);
+                    return gained;
+                }
+                const double slice_s = std::max(kRateSliceMin_s, budget * kRateSliceShare);
+                int round = 0;
+                double windowsPerS = 0;
+                auto windowPass = [&](double until) {
+                    const double t0 = watch.cpu();
+                    bool cheaper = false;
+                    const int went = replanWindowsOnce(base, steps, round, until, watch, &cheaper);
+                    if (cheaper) shortenPlan(base, steps, shortenUntil, watch);
+                    windowsPerS = went / std::max(1e-3, watch.cpu() - t0);
+                    gained.second = gained.second || cheaper;
+                    // A pass its deadline cut short says nothing of the next round.
+                    if (!cheaper && watch.cpu() < until) ++round;
+                    return cheaper;
+                };
+                // The windows' pace, first on a slice of the plan: what the journeys pass must keep up.
+                windowPass(std::min(shortenUntil, watch.cpu() + slice_s));
+                // The journeys pass runs again only where it found something last time or windows
+                // have changed the plan since.
+                bool journeysMayGain = true;
+                for (unsigned k = 0; watch.cpu() < shortenUntil && !watch.cancelled(); ++k) {
+                    const bool last = round >= windowRounds();
+                    if (journeysMayGain) {
+                        journeysMayGain =
+                            journeys(steps, seed + k, last ? RerouteStall{} : RerouteStall{slice_s, windowsPerS});
+                        gained.first = gained.first || journeysMayGain;
+                    }
+                    if (last) break;
+                    journeysMayGain = windowPass(shortenUntil) || journeysMayGain;
+                }
+                return gained;
+            };
+            auto shortenBest = [&](unsigned seed) {
+                const auto [j, w] = journeysAndWindows(best.steps, seed);
+                if (j && r.method.find("journeys") == std::string::npos) r.method += ", journeys re-planned";
+                if (w && r.method.find("windows") == std::string::npos) r.method += ", windows re-planned";
+            };
+            shortenBest(options.seed);
             // Anytime: the time left builds other complete plans (other random choices) and
             // shortens each; the shortest stands. A plan that came from clearing the target first
             // gets other clearings while their share of the budget is left (the attempts without
             // clearing did not get there). Small cases had the search instead.
             const bool fromClearing = r.method.find("cleared") != std::string::npos;
             unsigned restart = 1;
-            auto windows = [&](std::vector<Step>& steps) {
-                if (small) return false;
-                const std::size_t was = steps.size();
-                bool shorter = false;
-                if (replanWindows(base, steps, shortenUntil, watch) > 0) {
-                    shortenPlan(base, steps, shortenUntil, watch);
-                    shorter = steps.size() < was;
-                }
-                journeys(steps, options.seed + restart);
-                return shorter;
-            };
             // withWindows: a restart's plan near the best one gets its windows re-planned too.
             auto restarts = [&](double until, bool withWindows) {
                 for (; !small && watch.cpu() < until && !watch.cancelled(); ++restart) {
@@ -959,8 +1004,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     }
                     shortenPlan(base, next.steps, shortenUntil, watch);
                     journeys(next.steps, other.seed);
-                    const bool windowed =
-                        withWindows && next.steps.size() * 10 < best.steps.size() * 11 && windows(next.steps);
+                    const bool windowed = withWindows && next.steps.size() * 10 < best.steps.size() * 11 &&
+                                          journeysAndWindows(next.steps, other.seed).second;
                     if (next.steps.size() < best.steps.size()) {
                         best.steps = std::move(next.steps);
                         if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
@@ -969,11 +1014,11 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     }
                 }
             };
-            // Half of what is left for restarts, then the best plan's windows of trips re-planned
-            // by the beam search (runs and merges again on what that changed), then restarts
-            // again with whatever the windows leave.
+            // Half of what is left for restarts with the journeys pass alone, then the best plan
+            // shortened as above if one of them won, then restarts again with whatever is left.
+            const std::size_t beforeRestarts = best.steps.size();
             restarts(watch.cpu() + (shortenUntil - watch.cpu()) * kRestartShare, false);
-            if (windows(best.steps)) r.method += ", windows re-planned";
+            if (best.steps.size() < beforeRestarts) shortenBest(options.seed + restart);
             restarts(shortenUntil, true);
             r.steps = toRequests(best.steps);
         }

@@ -216,6 +216,12 @@ std::vector<Step> beamTrips(Problem& p, int width, int limitCost, double deadlin
 // whichever cube now stands where theirs did. Until `deadline_cpu_s`; returns how many maneuvers
 // went (planner_window.cpp).
 int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch);
+// One round of that: windows of the `round`-th size (0 to windowRounds() - 1, smallest and
+// cheapest first) at both offsets, once; `cheaper`: whether the plan got cheaper (maneuvers, then
+// traversals). Returns how many maneuvers went.
+int windowRounds();
+int replanWindowsOnce(const Problem& p, std::vector<Step>& steps, int round, double deadline_cpu_s, Watch& watch,
+                      bool* cheaper = nullptr);
 
 // Shortens `steps`, a complete legal plan for `p` (left unchanged), by taking every move of a cube
 // out and making its whole journey in one trip where that is cheapest and every other move still
@@ -234,8 +240,14 @@ struct RerouteStats {
     long head_cuts = 0;            // lists left after their head (pairs whose L1 travel falls) gained
     long tail_after_gain = 0;      // swaps past a list's head tried once that head had gained
 };
+// `stall`: the pass also stops once, over the last `window_s` of processor time, the plan has got
+// fewer than `min_per_s` maneuvers a second shorter (the time goes to what gains more; 0: never).
+struct RerouteStall {
+    double window_s = 0;
+    double min_per_s = 0;
+};
 int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed,
-                 RerouteStats* stats = nullptr);
+                 RerouteStats* stats = nullptr, RerouteStall stall = {});
 
 // Shortens `steps`, a complete legal plan for `p` (left unchanged), until the Watch's processor
 // time passes `deadline_cpu_s` or nothing more is found (planner_shorten.cpp): runs of one cube's

@@ -34,6 +34,13 @@ std::vector<Step> Rerouter::steps() const
     return out;
 }
 
+std::size_t Rerouter::maneuvers() const
+{
+    std::size_t n = 0;
+    for (const Trip& t : plan_) n += t.steps.size();
+    return n;
+}
+
 std::size_t Rerouter::tripsOf(int a) const
 {
     return static_cast<std::size_t>(
@@ -583,7 +590,7 @@ bool Rerouter::repark(int a, std::size_t i, std::size_t j, std::size_t cells)
 } // namespace reroute
 
 int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch, unsigned seed,
-                 RerouteStats* stats)
+                 RerouteStats* stats, RerouteStall stall)
 {
     const std::size_t before = steps.size();
     const int n = static_cast<int>(p.cell_of.size());
@@ -618,7 +625,22 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     std::size_t headEnd = 0;
     bool headGained = false; // stats: a swap of the current list's head made the plan cheaper
 
-    for (bool any = true; any && !r.timeUp();) {
+    // The plan's length after each round, for the stall rule: (processor time, maneuvers).
+    std::vector<std::pair<double, std::size_t>> lengths{{watch.cpu(), before}};
+    auto stalled = [&] {
+        if (stall.window_s <= 0) return false;
+        const double now = watch.cpu();
+        const std::size_t length = r.maneuvers();
+        lengths.emplace_back(now, length);
+        // The latest length at least a window back.
+        auto then = std::upper_bound(lengths.begin(), lengths.end(), now - stall.window_s,
+                                     [](double t, const auto& e) { return t < e.first; });
+        if (then == lengths.begin()) return false;
+        --then;
+        const double gained = static_cast<double>(then->second) - static_cast<double>(length);
+        return gained < stall.min_per_s * (now - then->first);
+    };
+    for (bool any = true; any && !r.timeUp() && !stalled();) {
         any = false;
         if (stats) ++stats->rounds;
         const double t0 = watch.cpu();

@@ -103,6 +103,7 @@ public:
     bool timeUp() const { return watch_.cpu() > deadline_ || watch_.cancelled(); }
     std::vector<Step> steps() const;
     std::size_t trips() const { return plan_.size(); }
+    std::size_t maneuvers() const;
 
     std::size_t tripsOf(int a) const;
     // Each cube's trips' cost, summed (0: it does not move).

@@ -115,16 +115,27 @@ bool pass(const Problem& base, std::vector<Step>& steps, const Round& round, int
 
 } // namespace
 
+int windowRounds() { return static_cast<int>(std::size(kRounds)); }
+
+int replanWindowsOnce(const Problem& p, std::vector<Step>& steps, int round, double deadline_cpu_s, Watch& watch,
+                      bool* cheaper)
+{
+    const std::size_t before = steps.size();
+    const Round& r = kRounds[static_cast<std::size_t>(std::clamp(round, 0, windowRounds() - 1))];
+    // Windows at two offsets, so every pair of neighbouring trips shares a window once.
+    bool any = pass(p, steps, r, 0, deadline_cpu_s, watch);
+    any = pass(p, steps, r, r.trips / 2, deadline_cpu_s, watch) || any;
+    if (cheaper) *cheaper = any;
+    return static_cast<int>(before - steps.size());
+}
+
 int replanWindows(const Problem& p, std::vector<Step>& steps, double deadline_cpu_s, Watch& watch)
 {
     const std::size_t before = steps.size();
-    for (const Round& round : kRounds) {
-        // Windows at two offsets, so every pair of neighbouring trips shares a window once; again
-        // while they find something.
-        for (bool any = true; any && watch.cpu() < deadline_cpu_s && !watch.cancelled();) {
-            any = pass(p, steps, round, 0, deadline_cpu_s, watch);
-            any = pass(p, steps, round, round.trips / 2, deadline_cpu_s, watch) || any;
-        }
+    for (int round = 0; round < windowRounds(); ++round) {
+        // Again while they find something.
+        for (bool any = true; any && watch.cpu() < deadline_cpu_s && !watch.cancelled();)
+            replanWindowsOnce(p, steps, round, deadline_cpu_s, watch, &any);
     }
     return static_cast<int>(before - steps.size());
 }
