@@ -83,6 +83,41 @@ TEST(PlanBudget, TheShortenedPlanIsReplayedByCoreOnce)
     EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
 }
 
+// The shortening of a large case runs windows of trips re-planned and the journeys pass in turn:
+// first a window pass (its pace is what the journeys pass must keep up), then the journeys pass
+// with that pace as its stall rule, then windows again, and so on; the journeys pass runs without
+// a stall rule only once the windows' rounds have all been worked through. Before session 17 the
+// journeys pass ran first until nothing more was found (on JWST that was the whole budget, and no
+// window was ever re-planned).
+TEST(PlanBudget, TheShorteningRunsWindowsAndTheJourneysPassInTurn)
+{
+    const Pair pair = randomPair();
+    struct Pass {
+        bool windows;
+        int round;
+        double min_per_s;
+        std::size_t maneuvers;
+    };
+    std::vector<Pass> passes;
+    onShorteningPass = [&](bool windows, int round, double minPerS, std::size_t maneuvers) {
+        passes.push_back({windows, round, minPerS, maneuvers});
+    };
+    PlanOptions o = shortening();
+    o.time_s = 4;
+    const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), o);
+    onShorteningPass = nullptr;
+    ASSERT_TRUE(r.reached());
+    EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
+    ASSERT_GE(passes.size(), 3u);
+    EXPECT_TRUE(passes[0].windows) << "the first pass is the journeys pass";
+    EXPECT_FALSE(passes[1].windows);
+    EXPECT_LE(passes[1].maneuvers, passes[0].maneuvers);
+    bool windowsAfterJourneys = false;
+    for (std::size_t k = 1; k < passes.size(); ++k)
+        windowsAfterJourneys = windowsAfterJourneys || (passes[k].windows && !passes[k - 1].windows);
+    EXPECT_TRUE(windowsAfterJourneys);
+}
+
 // What that replay takes is reserved from the budget before the shortening: core's cost per
 // maneuver, measured on this run, times the first complete plan's length (shortening only cuts it).
 TEST(PlanBudget, CoresReplayOfTheFinishedPlanIsReservedFromTheBudget)

@@ -29,6 +29,7 @@ int clearAtOnceMinCubes = kDigPocketsMinCubes;
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
+std::function<void(bool, int, double, std::size_t)> onShorteningPass;
 std::size_t replaySampleManeuvers = 1000;
 double continuationSliceShare = 1.0;
 } // namespace planner_detail
@@ -947,6 +948,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     bool cheaper = false;
                     const int went = replanWindowsOnce(base, steps, round, until, watch, &cheaper);
                     if (cheaper) shortenPlan(base, steps, shortenUntil, watch);
+                    if (onShorteningPass) onShorteningPass(true, round, 0, steps.size());
                     windowsPerS = went / std::max(1e-3, watch.cpu() - t0);
                     gained.second = gained.second || cheaper;
                     // A pass its deadline cut short says nothing of the next round.
@@ -961,9 +963,10 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 for (unsigned k = 0; watch.cpu() < shortenUntil && !watch.cancelled(); ++k) {
                     const bool last = round >= windowRounds();
                     if (journeysMayGain) {
-                        journeysMayGain =
-                            journeys(steps, seed + k, last ? RerouteStall{} : RerouteStall{slice_s, windowsPerS});
+                        const RerouteStall stall = last ? RerouteStall{} : RerouteStall{slice_s, windowsPerS};
+                        journeysMayGain = journeys(steps, seed + k, stall);
                         gained.first = gained.first || journeysMayGain;
+                        if (onShorteningPass) onShorteningPass(false, round, stall.min_per_s, steps.size());
                     }
                     if (last) break;
                     journeysMayGain = windowPass(shortenUntil) || journeysMayGain;

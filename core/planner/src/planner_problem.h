@@ -57,6 +57,10 @@ extern std::function<void(bool hollowFree, int placed)> onClearing;
 // set outside tests.
 extern std::function<void(double firstPhase_s, double clear_s, double build_s)> onClearingBuild;
 extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
+// Called as each pass of the shortening of a large case ends: a window pass (`windows`, its round)
+// or a journeys pass (its stall rule's rate in maneuvers a second, 0 for none), and the plan's
+// length after it. Never set outside tests.
+extern std::function<void(bool windows, int round, double min_per_s, std::size_t maneuvers)> onShorteningPass;
 // How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
 // at the first measure (ConstructiveSettings::measure_replay); a test may make it smaller.
 extern std::size_t replaySampleManeuvers;
