@@ -86,21 +86,22 @@ TEST(PlanBudget, TheShortenedPlanIsReplayedByCoreOnce)
 // The shortening of a large case runs windows of trips re-planned and the journeys pass in turn:
 // first a window pass (its pace is what the journeys pass must keep up), then the journeys pass
 // with that pace as its stall rule, then windows again, and so on; the journeys pass runs without
-// a stall rule only once the windows' rounds have all been worked through. Before session 17 the
-// journeys pass ran first until nothing more was found (on JWST that was the whole budget, and no
-// window was ever re-planned).
+// a stall rule only after a window pass that took nothing out or once every round of windows has
+// found nothing. Before session 17 the journeys pass ran first until nothing more was found (on
+// JWST that was the whole budget, and no window was ever re-planned).
 TEST(PlanBudget, TheShorteningRunsWindowsAndTheJourneysPassInTurn)
 {
     const Pair pair = randomPair();
     struct Pass {
         bool windows;
         int round;
+        bool stallRule;
         double min_per_s;
         std::size_t maneuvers;
     };
     std::vector<Pass> passes;
-    onShorteningPass = [&](bool windows, int round, double minPerS, std::size_t maneuvers) {
-        passes.push_back({windows, round, minPerS, maneuvers});
+    onShorteningPass = [&](bool windows, int round, bool stallRule, double minPerS, std::size_t maneuvers) {
+        passes.push_back({windows, round, stallRule, minPerS, maneuvers});
     };
     PlanOptions o = shortening();
     o.time_s = 4;
@@ -109,13 +110,26 @@ TEST(PlanBudget, TheShorteningRunsWindowsAndTheJourneysPassInTurn)
     ASSERT_TRUE(r.reached());
     EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
     ASSERT_GE(passes.size(), 3u);
-    EXPECT_TRUE(passes[0].windows) << "the first pass is the journeys pass";
+    EXPECT_TRUE(passes[0].windows) << "the first pass is not a window pass";
     EXPECT_FALSE(passes[1].windows);
     EXPECT_LE(passes[1].maneuvers, passes[0].maneuvers);
-    bool windowsAfterJourneys = false;
-    for (std::size_t k = 1; k < passes.size(); ++k)
+    bool windowsAfterJourneys = false, ruled = false;
+    for (std::size_t k = 1; k < passes.size(); ++k) {
         windowsAfterJourneys = windowsAfterJourneys || (passes[k].windows && !passes[k - 1].windows);
+        if (passes[k].windows) continue;
+        ruled = ruled || passes[k].stallRule;
+        // The journeys pass's rule: the pace of the window pass before it, none after one that took
+        // nothing out.
+        const Pass& before = passes[k - 1];
+        if (before.windows && k >= 2 && before.maneuvers == passes[k - 2].maneuvers) {
+            EXPECT_FALSE(passes[k].stallRule) << "pass " << k;
+        }
+        if (passes[k].stallRule) {
+            EXPECT_GT(passes[k].min_per_s, 0) << "pass " << k;
+        }
+    }
     EXPECT_TRUE(windowsAfterJourneys);
+    EXPECT_TRUE(ruled) << "no journeys pass had a stall rule: the test cannot tell";
 }
 
 // What that replay takes is reserved from the budget before the shortening: core's cost per

@@ -1181,20 +1181,27 @@ TEST(ReplanWindows, OneRoundAtATimeSaysWhetherThePlanGotCheaper)
     // the windows of that round's size once, reports whether the plan got cheaper and returns the
     // maneuvers that went; the plans stay legal (checked by shortenRandomTypedPlans()).
     ShortenCount n;
-    int cheaperCalls = 0;
     shortenRandomTypedPlans(
         44, 14,
         [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int) {
             int dropped = 0;
             for (int round = 0; round < windowRounds(); ++round) {
-                const std::size_t was = steps.size();
+                const std::vector<Step> was = steps;
                 bool cheaper = false;
                 const int went = replanWindowsOnce(p, steps, round, watch.cpu() + 10.0, watch, &cheaper);
-                EXPECT_EQ(went, static_cast<int>(was) - static_cast<int>(steps.size()));
+                EXPECT_EQ(went, static_cast<int>(was.size()) - static_cast<int>(steps.size()));
                 if (went > 0) {
                     EXPECT_TRUE(cheaper);
                 }
-                cheaperCalls += cheaper;
+                // Not cheaper: the plan as it was, move for move.
+                if (!cheaper) {
+                    const bool same = std::equal(steps.begin(), steps.end(), was.begin(), was.end(),
+                                                 [](const Step& x, const Step& y) {
+                                                     return x.slot == y.slot && x.from == y.from && x.to == y.to &&
+                                                            x.move == y.move && x.traversal == y.traversal;
+                                                 });
+                    EXPECT_TRUE(same) << "round " << round;
+                }
                 dropped += went;
             }
             return dropped;
@@ -1202,7 +1209,6 @@ TEST(ReplanWindows, OneRoundAtATimeSaysWhetherThePlanGotCheaper)
         n);
     EXPECT_GE(n.cases, 5);
     EXPECT_GE(n.shortened, n.cases / 2);
-    EXPECT_GE(cheaperCalls, n.shortened);
 }
 
 // One trip of `slot` in `q` to `goal`, or to any cell three moves away or more (goal -1), applied

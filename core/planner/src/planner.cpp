@@ -29,7 +29,7 @@ int clearAtOnceMinCubes = kDigPocketsMinCubes;
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
-std::function<void(bool, int, double, std::size_t)> onShorteningPass;
+std::function<void(bool, int, bool, double, std::size_t)> onShorteningPass;
 std::size_t replaySampleManeuvers = 1000;
 double continuationSliceShare = 1.0;
 } // namespace planner_detail
@@ -919,25 +919,31 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             }
             if (shortenPlan(base, best.steps, shortenUntil, watch) > 0) r.method += ", shortened";
             // Whole journeys of cubes re-planned and end cells swapped (planner_reroute.cpp), then
-            // runs and merges again on what that joined.
-            auto journeys = [&](std::vector<Step>& steps, unsigned seed, RerouteStall stall = {}) {
-                if (rerouteTrips(base, steps, shortenUntil, watch, seed, nullptr, stall) <= 0) return false;
+            // runs and merges again on what that joined. `stalled`: the stall rule stopped it.
+            auto journeys = [&](std::vector<Step>& steps, unsigned seed, RerouteStall stall = {},
+                                bool* stalled = nullptr) {
+                RerouteStats stats;
+                const int went = rerouteTrips(base, steps, shortenUntil, watch, seed, &stats, stall);
+                if (stalled) *stalled = stats.stalled;
+                if (went <= 0) return false;
                 shortenPlan(base, steps, shortenUntil, watch);
                 return true;
             };
             // The journeys pass and windows of trips re-planned by the beam search (runs and merges
             // again on what they changed), in turn: the windows' rounds from the smallest, each
-            // again while it makes the plan cheaper, and between two of their passes the journeys
+            // again while it takes maneuvers out, and between two of their passes the journeys
             // pass while it gains faster than the last pass of windows did (over a slice of the
-            // budget), until neither finds anything or the time is up. What each finds gives the
-            // other new room, and a journeys pass that starts afresh finds what one that ran on
-            // did not (JWST, seed 1, 240 s: 2,683 commands against 3,004, where the journeys pass
-            // took all the time; planner-history.md, "Session 17"). Returns whether the journeys
-            // pass and whether windows made the plan cheaper.
-            auto journeysAndWindows = [&](std::vector<Step>& steps, unsigned seed) {
+            // budget); after a pass of windows that took nothing out, and once every round has
+            // found nothing, the journeys pass runs to its end. Until then, or until the time is
+            // up. What each finds gives the other new room, and a journeys pass that starts afresh
+            // finds what one that ran on did not (JWST, seed 1, 240 s: 2,702 commands against
+            // 3,004, where the journeys pass took all the time; planner-history.md, "Session 17").
+            // `journeysDone`: the plan has had a whole journeys pass already. Returns whether the
+            // journeys pass and whether windows made the plan shorter.
+            auto journeysAndWindows = [&](std::vector<Step>& steps, unsigned seed, bool journeysDone) {
                 std::pair<bool, bool> gained{false, false};
                 if (small) {
-                    gained.first = journeys(steps, seed);
+                    if (!journeysDone) gained.first = journeys(steps, seed);
                     return gained;
                 }
                 const double slice_s = std::max(kRateSliceMin_s, budget * kRateSliceShare);
@@ -945,40 +951,43 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 double windowsPerS = 0;
                 auto windowPass = [&](double until) {
                     const double t0 = watch.cpu();
+                    const std::size_t was = steps.size();
                     bool cheaper = false;
-                    const int went = replanWindowsOnce(base, steps, round, until, watch, &cheaper);
+                    replanWindowsOnce(base, steps, round, until, watch, &cheaper);
                     if (cheaper) shortenPlan(base, steps, shortenUntil, watch);
-                    if (onShorteningPass) onShorteningPass(true, round, 0, steps.size());
-                    windowsPerS = went / std::max(1e-3, watch.cpu() - t0);
-                    gained.second = gained.second || cheaper;
+                    const std::size_t went = was - steps.size();
+                    if (onShorteningPass) onShorteningPass(true, round, false, 0, steps.size());
+                    windowsPerS = static_cast<double>(went) / std::max(1e-3, watch.cpu() - t0);
+                    gained.second = gained.second || went > 0;
                     // A pass its deadline cut short says nothing of the next round.
                     if (!cheaper && watch.cpu() < until) ++round;
                     return cheaper;
                 };
-                // The windows' pace, first on a slice of the plan: what the journeys pass must keep up.
-                windowPass(std::min(shortenUntil, watch.cpu() + slice_s));
-                // The journeys pass runs again only where it found something last time or windows
-                // have changed the plan since.
-                bool journeysMayGain = true;
-                for (unsigned k = 0; watch.cpu() < shortenUntil && !watch.cancelled(); ++k) {
-                    const bool last = round >= windowRounds();
+                // The windows' pace, first on a slice of the plan: what the journeys pass must keep
+                // up. The journeys pass runs again only when it found something last time (or its
+                // stall rule stopped it) or windows have changed the plan since.
+                bool journeysMayGain = windowPass(std::min(shortenUntil, watch.cpu() + slice_s)) || !journeysDone;
+                for (unsigned k = 1; watch.cpu() < shortenUntil && !watch.cancelled(); ++k) {
+                    const bool toItsEnd = round >= windowRounds() || windowsPerS <= 0;
                     if (journeysMayGain) {
-                        const RerouteStall stall = last ? RerouteStall{} : RerouteStall{slice_s, windowsPerS};
-                        journeysMayGain = journeys(steps, seed + k, stall);
+                        const RerouteStall stall = toItsEnd ? RerouteStall{} : RerouteStall{slice_s, windowsPerS};
+                        bool stalled = false;
+                        journeysMayGain = journeys(steps, seed + k, stall, &stalled);
                         gained.first = gained.first || journeysMayGain;
-                        if (onShorteningPass) onShorteningPass(false, round, stall.min_per_s, steps.size());
+                        journeysMayGain = journeysMayGain || stalled;
+                        if (onShorteningPass) onShorteningPass(false, round, !toItsEnd, stall.min_per_s, steps.size());
                     }
-                    if (last) break;
+                    if (round >= windowRounds()) break;
                     journeysMayGain = windowPass(shortenUntil) || journeysMayGain;
                 }
                 return gained;
             };
-            auto shortenBest = [&](unsigned seed) {
-                const auto [j, w] = journeysAndWindows(best.steps, seed);
+            auto shortenBest = [&](unsigned seed, bool journeysDone) {
+                const auto [j, w] = journeysAndWindows(best.steps, seed, journeysDone);
                 if (j && r.method.find("journeys") == std::string::npos) r.method += ", journeys re-planned";
                 if (w && r.method.find("windows") == std::string::npos) r.method += ", windows re-planned";
             };
-            shortenBest(options.seed);
+            shortenBest(options.seed, false);
             // Anytime: the time left builds other complete plans (other random choices) and
             // shortens each; the shortest stands. A plan that came from clearing the target first
             // gets other clearings while their share of the budget is left (the attempts without
@@ -1008,7 +1017,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     shortenPlan(base, next.steps, shortenUntil, watch);
                     journeys(next.steps, other.seed);
                     const bool windowed = withWindows && next.steps.size() * 10 < best.steps.size() * 11 &&
-                                          journeysAndWindows(next.steps, other.seed).second;
+                                          journeysAndWindows(next.steps, other.seed, true).second;
                     if (next.steps.size() < best.steps.size()) {
                         best.steps = std::move(next.steps);
                         if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
@@ -1021,7 +1030,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             // shortened as above if one of them won, then restarts again with whatever is left.
             const std::size_t beforeRestarts = best.steps.size();
             restarts(watch.cpu() + (shortenUntil - watch.cpu()) * kRestartShare, false);
-            if (best.steps.size() < beforeRestarts) shortenBest(options.seed + restart);
+            if (best.steps.size() < beforeRestarts) shortenBest(options.seed + restart, true);
             restarts(shortenUntil, true);
             r.steps = toRequests(best.steps);
         }

@@ -57,10 +57,12 @@ extern std::function<void(bool hollowFree, int placed)> onClearing;
 // set outside tests.
 extern std::function<void(double firstPhase_s, double clear_s, double build_s)> onClearingBuild;
 extern std::function<void(bool mayClear, double replayCost)> onSolverReplayCost;
-// Called as each pass of the shortening of a large case ends: a window pass (`windows`, its round)
-// or a journeys pass (its stall rule's rate in maneuvers a second, 0 for none), and the plan's
-// length after it. Never set outside tests.
-extern std::function<void(bool windows, int round, double min_per_s, std::size_t maneuvers)> onShorteningPass;
+// Called as each pass of a large case's windows and journeys in turn ends (the first complete
+// plan's, and a restart's): a window pass (`windows`, its round) or a journeys pass (whether it had
+// a stall rule, and the rule's rate in maneuvers a second), and the plan's length after it. Never
+// set outside tests.
+extern std::function<void(bool windows, int round, bool stallRule, double min_per_s, std::size_t maneuvers)>
+    onShorteningPass;
 // How many maneuvers of an attempt's plan core's replay cost is measured on, and the plan's length
 // at the first measure (ConstructiveSettings::measure_replay); a test may make it smaller.
 extern std::size_t replaySampleManeuvers;
@@ -231,8 +233,8 @@ int replanWindowsOnce(const Problem& p, std::vector<Step>& steps, int round, dou
 // out and making its whole journey in one trip where that is cheapest and every other move still
 // holds, by letting two cubes of a type swap their end cells the same way (planner_reroute.cpp),
 // and three or four rotate them along a cycle (planner_rotate.cpp).
-// Until `deadline_cpu_s` or nothing more is found; returns how many maneuvers went.
-// `stats` (tests): what the passes tried.
+// Until `deadline_cpu_s`, nothing more is found, or the stall rule below stops it; returns how
+// many maneuvers went. `stats`: what the passes tried (tests), and whether the stall rule stopped it.
 struct RerouteStats {
     int rounds = 0;                // passes over the single cubes
     long reparks = 0;              // journeys tried in two trips by way of a cell to wait on
@@ -243,9 +245,11 @@ struct RerouteStats {
     long hopeless_swaps_first = 0; // other swaps of the same list tried after such a one
     long head_cuts = 0;            // lists left after their head (pairs whose L1 travel falls) gained
     long tail_after_gain = 0;      // swaps past a list's head tried once that head had gained
+    bool stalled = false;          // the stall rule stopped the pass (it had found something)
 };
-// `stall`: the pass also stops once, over the last `window_s` of processor time, the plan has got
-// fewer than `min_per_s` maneuvers a second shorter (the time goes to what gains more; 0: never).
+// `stall` (none where `window_s` is 0): the pass also stops after a round that found something
+// once, over the last `window_s` of processor time, the plan has got fewer than `min_per_s`
+// maneuvers a second shorter (the time goes to what gains more).
 struct RerouteStall {
     double window_s = 0;
     double min_per_s = 0;

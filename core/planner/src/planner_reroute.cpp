@@ -625,7 +625,8 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     std::size_t headEnd = 0;
     bool headGained = false; // stats: a swap of the current list's head made the plan cheaper
 
-    // The plan's length after each round, for the stall rule: (processor time, maneuvers).
+    // The plan's length after each round that found something, for the stall rule: (processor
+    // time, maneuvers).
     std::vector<std::pair<double, std::size_t>> lengths{{watch.cpu(), before}};
     auto stalled = [&] {
         if (stall.window_s <= 0) return false;
@@ -640,7 +641,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
         const double gained = static_cast<double>(then->second) - static_cast<double>(length);
         return gained < stall.min_per_s * (now - then->first);
     };
-    for (bool any = true; any && !r.timeUp() && !stalled();) {
+    for (bool any = true; any && !r.timeUp();) {
         any = false;
         if (stats) ++stats->rounds;
         const double t0 = watch.cpu();
@@ -778,6 +779,10 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             any = full = true;
         else if (!any && !r.timeUp())
             any = reroute::rotateEnds(r, p, watch, static_cast<int>(before), improved);
+        if (any && stalled()) {
+            if (stats) stats->stalled = true;
+            break;
+        }
     }
     // The passes accept a lower cost (maneuvers, then traversals), which may in rare cases mean
     // more maneuvers: the plan is kept only if it is not longer.
