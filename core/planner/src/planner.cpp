@@ -936,7 +936,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             // budget); after a pass of windows that took nothing out, and once every round has
             // found nothing, the journeys pass runs to its end. Until then, or until the time is
             // up. What each finds gives the other new room, and a journeys pass that starts afresh
-            // finds what one that ran on did not (JWST, seed 1, 240 s: 2,702 commands against
+            // finds what one that ran on did not (JWST, seed 1, 240 s: 2,568 commands against
             // 3,004, where the journeys pass took all the time; planner-history.md, "Session 17").
             // `journeysDone`: the plan has had a whole journeys pass already. Returns whether the
             // journeys pass and whether windows made the plan shorter.
