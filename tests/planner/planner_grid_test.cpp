@@ -1560,30 +1560,27 @@ TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
     // 10^9 maneuvers a second) stops it after its first round; one every pass meets (no gain
     // asked) leaves it to run while it finds something, as without a rule.
     ShortenCount stopped, unbounded;
-    int longest = 0;
-    shortenRandomTypedPlans(
-        46, 40,
-        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
-            RerouteStats stats;
-            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats,
-                                             RerouteStall{1e-9, 1e9});
-            EXPECT_EQ(stats.rounds, 1) << "trial " << trial;
-            return dropped;
-        },
-        stopped);
-    shortenRandomTypedPlans(
-        46, 40,
-        [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
-            RerouteStats stats;
-            const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial), &stats,
-                                             RerouteStall{1e-9, 0});
-            longest = std::max(longest, stats.rounds);
-            return dropped;
-        },
-        unbounded);
+    int longest = 0, stalls = 0;
+    for (const bool meetable : {false, true})
+        shortenRandomTypedPlans(
+            46, 40,
+            [&](const Problem& p, std::vector<Step>& steps, Watch& watch, int trial) {
+                RerouteStats stats;
+                const int dropped = rerouteTrips(p, steps, watch.cpu() + 10.0, watch, static_cast<unsigned>(trial),
+                                                 &stats, RerouteStall{1e-9, meetable ? 0 : 1e9});
+                if (!meetable) {
+                    EXPECT_EQ(stats.rounds, 1) << "trial " << trial;
+                    stalls += stats.stalled;
+                }
+                EXPECT_FALSE(meetable && stats.stalled) << "trial " << trial;
+                longest = std::max(longest, meetable ? stats.rounds : 0);
+                return dropped;
+            },
+            meetable ? unbounded : stopped);
     EXPECT_GE(stopped.cases, 5);
     EXPECT_EQ(unbounded.cases, stopped.cases);
     EXPECT_GE(longest, 2) << "every pass ended after one round anyway: the test cannot tell";
+    EXPECT_GT(stalls, 0);
 }
 
 TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShortens)
