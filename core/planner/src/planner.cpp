@@ -955,9 +955,10 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     bool cheaper = false;
                     replanWindowsOnce(base, steps, round, until, watch, &cheaper);
                     if (cheaper) shortenPlan(base, steps, shortenUntil, watch);
-                    const std::size_t went = was - steps.size();
+                    // Signed: a window a traversal cheaper may in rare cases take more maneuvers.
+                    const long went = static_cast<long>(was) - static_cast<long>(steps.size());
                     if (onShorteningPass) onShorteningPass(true, round, false, 0, steps.size());
-                    windowsPerS = static_cast<double>(went) / std::max(1e-3, watch.cpu() - t0);
+                    windowsPerS = static_cast<double>(std::max(0L, went)) / std::max(1e-3, watch.cpu() - t0);
                     gained.second = gained.second || went > 0;
                     // A pass its deadline cut short says nothing of the next round.
                     if (!cheaper && watch.cpu() < until) ++round;
