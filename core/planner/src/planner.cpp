@@ -29,6 +29,7 @@ int clearAtOnceMinCubes = kDigPocketsMinCubes;
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
+std::function<void(bool, int, bool, double, std::size_t)> onShorteningPass;
 std::size_t replaySampleManeuvers = 1000;
 double continuationSliceShare = 1.0;
 } // namespace planner_detail
@@ -236,9 +237,14 @@ std::vector<Step> forwardOf(const Problem& from, const Problem& done, const std:
 // target: a bridge.
 // Small cases keep looking for a shorter complete plan until this share of the budget is spent.
 constexpr double kSmallBuildShare = 0.05;
-// Large cases: the share of the time left after the first complete plan that goes to restarts
-// before the windows of the best plan are re-planned.
+// Large cases: the share of the time left, once the first complete plan's shortening has found
+// all it finds, that goes to restarts whose plans get the journeys pass only; the restarts after
+// them get windows too when they come near the best plan.
 constexpr double kRestartShare = 0.5;
+// The shortening's journeys pass goes on while it gains faster than windows of trips re-planned
+// did on their last pass, measured over this share of the budget (at least kRateSliceMin_s).
+constexpr double kRateSliceShare = 1.0 / 48;
+constexpr double kRateSliceMin_s = 0.5;
 
 struct Solver {
     static constexpr int kMaxBridges = 3; // bridges to bridges, each to a state closer to the start
@@ -913,30 +919,82 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             }
             if (shortenPlan(base, best.steps, shortenUntil, watch) > 0) r.method += ", shortened";
             // Whole journeys of cubes re-planned and end cells swapped (planner_reroute.cpp), then
-            // runs and merges again on what that joined.
-            auto journeys = [&](std::vector<Step>& steps, unsigned seed) {
-                if (rerouteTrips(base, steps, shortenUntil, watch, seed) <= 0) return false;
+            // runs and merges again on what that joined. `stalled`: the stall rule stopped it.
+            auto journeys = [&](std::vector<Step>& steps, unsigned seed, RerouteStall stall = {},
+                                bool* stalled = nullptr) {
+                RerouteStats stats;
+                const int went = rerouteTrips(base, steps, shortenUntil, watch, seed, &stats, stall);
+                if (stalled) *stalled = stats.stalled;
+                if (went <= 0) return false;
                 shortenPlan(base, steps, shortenUntil, watch);
                 return true;
             };
-            if (journeys(best.steps, options.seed)) r.method += ", journeys re-planned";
+            // The journeys pass and windows of trips re-planned by the beam search (runs and merges
+            // again on what they changed), in turn: the windows' rounds from the smallest, each
+            // again while it takes maneuvers out, and between two of their passes the journeys
+            // pass while it gains faster than the last pass of windows did (over a slice of the
+            // budget); after a pass of windows that took nothing out, and once every round has
+            // found nothing, the journeys pass runs to its end. Until then, or until the time is
+            // up. What each finds gives the other new room, and a journeys pass that starts afresh
+            // finds what one that ran on did not (JWST, seed 1, 240 s: 2,568 commands against
+            // 3,004, where the journeys pass took all the time; planner-history.md, "Session 17").
+            // `journeysDone`: the plan has had a whole journeys pass already. Returns whether the
+            // journeys pass and whether windows made the plan shorter.
+            auto journeysAndWindows = [&](std::vector<Step>& steps, unsigned seed, bool journeysDone) {
+                std::pair<bool, bool> gained{false, false};
+                if (small) {
+                    if (!journeysDone) gained.first = journeys(steps, seed);
+                    return gained;
+                }
+                const double slice_s = std::max(kRateSliceMin_s, budget * kRateSliceShare);
+                int round = 0;
+                double windowsPerS = 0;
+                auto windowPass = [&](double until) {
+                    const double t0 = watch.cpu();
+                    const std::size_t was = steps.size();
+                    bool cheaper = false;
+                    replanWindowsOnce(base, steps, round, until, watch, &cheaper);
+                    if (cheaper) shortenPlan(base, steps, shortenUntil, watch);
+                    // Signed: a window a traversal cheaper may in rare cases take more maneuvers.
+                    const long went = static_cast<long>(was) - static_cast<long>(steps.size());
+                    if (onShorteningPass) onShorteningPass(true, round, false, 0, steps.size());
+                    windowsPerS = static_cast<double>(std::max(0L, went)) / std::max(1e-3, watch.cpu() - t0);
+                    gained.second = gained.second || went > 0;
+                    // A pass its deadline cut short says nothing of the next round.
+                    if (!cheaper && watch.cpu() < until) ++round;
+                    return cheaper;
+                };
+                // The windows' pace, first on a slice of the plan: what the journeys pass must keep
+                // up. The journeys pass runs again only when it found something last time (or its
+                // stall rule stopped it) or windows have changed the plan since.
+                bool journeysMayGain = windowPass(std::min(shortenUntil, watch.cpu() + slice_s)) || !journeysDone;
+                for (unsigned k = 1; watch.cpu() < shortenUntil && !watch.cancelled(); ++k) {
+                    const bool toItsEnd = round >= windowRounds() || windowsPerS <= 0;
+                    if (journeysMayGain) {
+                        const RerouteStall stall = toItsEnd ? RerouteStall{} : RerouteStall{slice_s, windowsPerS};
+                        bool stalled = false;
+                        journeysMayGain = journeys(steps, seed + k, stall, &stalled);
+                        gained.first = gained.first || journeysMayGain;
+                        journeysMayGain = journeysMayGain || stalled;
+                        if (onShorteningPass) onShorteningPass(false, round, !toItsEnd, stall.min_per_s, steps.size());
+                    }
+                    if (round >= windowRounds()) break;
+                    journeysMayGain = windowPass(shortenUntil) || journeysMayGain;
+                }
+                return gained;
+            };
+            auto shortenBest = [&](unsigned seed, bool journeysDone) {
+                const auto [j, w] = journeysAndWindows(best.steps, seed, journeysDone);
+                if (j && r.method.find("journeys") == std::string::npos) r.method += ", journeys re-planned";
+                if (w && r.method.find("windows") == std::string::npos) r.method += ", windows re-planned";
+            };
+            shortenBest(options.seed, false);
             // Anytime: the time left builds other complete plans (other random choices) and
             // shortens each; the shortest stands. A plan that came from clearing the target first
             // gets other clearings while their share of the budget is left (the attempts without
             // clearing did not get there). Small cases had the search instead.
             const bool fromClearing = r.method.find("cleared") != std::string::npos;
             unsigned restart = 1;
-            auto windows = [&](std::vector<Step>& steps) {
-                if (small) return false;
-                const std::size_t was = steps.size();
-                bool shorter = false;
-                if (replanWindows(base, steps, shortenUntil, watch) > 0) {
-                    shortenPlan(base, steps, shortenUntil, watch);
-                    shorter = steps.size() < was;
-                }
-                journeys(steps, options.seed + restart);
-                return shorter;
-            };
             // withWindows: a restart's plan near the best one gets its windows re-planned too.
             auto restarts = [&](double until, bool withWindows) {
                 for (; !small && watch.cpu() < until && !watch.cancelled(); ++restart) {
@@ -959,8 +1017,8 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     }
                     shortenPlan(base, next.steps, shortenUntil, watch);
                     journeys(next.steps, other.seed);
-                    const bool windowed =
-                        withWindows && next.steps.size() * 10 < best.steps.size() * 11 && windows(next.steps);
+                    const bool windowed = withWindows && next.steps.size() * 10 < best.steps.size() * 11 &&
+                                          journeysAndWindows(next.steps, other.seed, true).second;
                     if (next.steps.size() < best.steps.size()) {
                         best.steps = std::move(next.steps);
                         if (r.method.find("restarts") == std::string::npos) r.method += ", best of restarts";
@@ -969,11 +1027,11 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                     }
                 }
             };
-            // Half of what is left for restarts, then the best plan's windows of trips re-planned
-            // by the beam search (runs and merges again on what that changed), then restarts
-            // again with whatever the windows leave.
+            // Half of what is left for restarts with the journeys pass alone, then the best plan
+            // shortened as above if one of them won, then restarts again with whatever is left.
+            const std::size_t beforeRestarts = best.steps.size();
             restarts(watch.cpu() + (shortenUntil - watch.cpu()) * kRestartShare, false);
-            if (windows(best.steps)) r.method += ", windows re-planned";
+            if (best.steps.size() < beforeRestarts) shortenBest(options.seed + restart, true);
             restarts(shortenUntil, true);
             r.steps = toRequests(best.steps);
         }
