@@ -1559,8 +1559,13 @@ TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
     // goes to windows of trips re-planned, plan()). A rule no pass can meet (a window of nothing,
     // 10^9 maneuvers a second) stops it after its first round; one every pass meets (no gain
     // asked) leaves it to run while it finds something, as without a rule.
+    // The rule is asked before each swap too, once the pass has found something: a rule no pass
+    // can meet then tries no swap after the first gain but within the processor clock's tick
+    // (Watch::kCpuRefresh) in which that gain came, where no time has passed by the clock (5 swaps
+    // in one of 8 passes, against 209 in all 8 with the rule asked only at a round's end).
     ShortenCount stopped, unbounded;
     int longest = 0, stalls = 0;
+    long swapsAfterGain = 0, stoppedSwapsAfterGain = 0;
     for (const bool meetable : {false, true})
         shortenRandomTypedPlans(
             46, 40,
@@ -1570,10 +1575,12 @@ TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
                                                  &stats, RerouteStall{1e-9, meetable ? 0 : 1e9});
                 if (!meetable) {
                     EXPECT_EQ(stats.rounds, 1) << "trial " << trial;
+                    stoppedSwapsAfterGain += stats.swaps_after_gain;
                     stalls += stats.stalled;
                 }
                 EXPECT_FALSE(meetable && stats.stalled) << "trial " << trial;
                 longest = std::max(longest, meetable ? stats.rounds : 0);
+                if (meetable) swapsAfterGain += stats.swaps_after_gain;
                 return dropped;
             },
             meetable ? unbounded : stopped);
@@ -1581,6 +1588,8 @@ TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
     EXPECT_EQ(unbounded.cases, stopped.cases);
     EXPECT_GE(longest, 2) << "every pass ended after one round anyway: the test cannot tell";
     EXPECT_GT(stalls, 0);
+    EXPECT_LE(stoppedSwapsAfterGain, 2L * stopped.cases);
+    EXPECT_GT(swapsAfterGain, 0) << "no pass tried a swap after a gain: the test cannot tell";
 }
 
 TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShortens)

@@ -245,11 +245,13 @@ struct RerouteStats {
     long hopeless_swaps_first = 0; // other swaps of the same list tried after such a one
     long head_cuts = 0;            // lists left after their head (pairs whose L1 travel falls) gained
     long tail_after_gain = 0;      // swaps past a list's head tried once that head had gained
+    long swaps_after_gain = 0;     // swaps tried once the pass had found something
     bool stalled = false;          // the stall rule stopped the pass (it had found something)
 };
-// `stall` (none where `window_s` is 0): the pass also stops after a round that found something
-// once, over the last `window_s` of processor time, the plan has got fewer than `min_per_s`
-// maneuvers a second shorter (the time goes to what gains more).
+// `stall` (none where `window_s` is 0): the pass also stops, after a round that found something
+// or before a swap once the pass has found something, when over the last `window_s` of processor
+// time the plan has got fewer than `min_per_s` maneuvers a second shorter (the time goes to what
+// gains more).
 struct RerouteStall {
     double window_s = 0;
     double min_per_s = 0;

@@ -626,13 +626,16 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
     bool headGained = false; // stats: a swap of the current list's head made the plan cheaper
 
     // The plan's length after each round that found something, for the stall rule: (processor
-    // time, maneuvers).
+    // time, maneuvers), kept where `record` (a round's end). The rule is asked before each swap
+    // too, once the pass has found something (so never before its first gain): a swap list that
+    // gained nothing ran 2-17 s past the window on JWST when it was asked only at a round's end.
     std::vector<std::pair<double, std::size_t>> lengths{{watch.cpu(), before}};
-    auto stalled = [&] {
+    bool stalledMidRound = false;
+    auto stalled = [&](bool record) {
         if (stall.window_s <= 0) return false;
         const double now = watch.cpu();
         const std::size_t length = r.maneuvers();
-        lengths.emplace_back(now, length);
+        if (record) lengths.emplace_back(now, length);
         // The latest length at least a window back.
         auto then = std::upper_bound(lengths.begin(), lengths.end(), now - stall.window_s,
                                      [](double t, const auto& e) { return t < e.first; });
@@ -756,12 +759,18 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             }
             if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
             if (gained && watch.cpu() - pairsFrom > singles_s) break;
+            const bool foundSome = any || gained || lengths.size() > 1;
+            if (foundSome && stalled(false)) {
+                stalledMidRound = true;
+                break;
+            }
             const Pair& q = pairs[nextPair];
             if (stats) {
                 stats->tail_after_gain += nextPair >= headEnd && headGained;
                 stats->hopeless_swaps += q.hopeless;
                 stats->hopeless_swaps_first += !q.hopeless && hopelessSeen;
                 hopelessSeen = hopelessSeen || q.hopeless;
+                stats->swaps_after_gain += foundSome;
             }
             if (r.swap(q.a, q.b)) {
                 improved();
@@ -771,6 +780,10 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
         }
         // A list worked through with a swap found builds the next one (the ends have changed).
         any = any || gained || (nextPair >= pairs.size() && listGained);
+        if (stalledMidRound) {
+            if (stats) stats->stalled = true;
+            break;
+        }
         // Where no one cube and no pair gets cheaper: three cubes of a type rotating their end
         // cells (a to b's, b to c's, c to a's), which no swap of two reaches when each swap alone
         // makes the plan dearer.
@@ -779,7 +792,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             any = full = true;
         else if (!any && !r.timeUp())
             any = reroute::rotateEnds(r, p, watch, static_cast<int>(before), improved);
-        if (any && stalled()) {
+        if (any && stalled(true)) {
             if (stats) stats->stalled = true;
             break;
         }
