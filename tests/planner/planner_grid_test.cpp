@@ -619,6 +619,61 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     EXPECT_GT(stats.fresh_peels, 0);
 }
 
+TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
+{
+    // A random 150-cube pair whose attempt (the peel order, the cubes in place first) completes in
+    // 749 maneuvers, on the way taking out cubes it had placed (destroy and repair), 47 at most.
+    // A move cap where it has taken them out stopped it there, and that plan stood, capped, with
+    // nothing planned on from it (a hull problem's build after clearing: 1,638 of 1,656 placed at
+    // 23,757 maneuvers, 1,181 at the cap 17,030 later). Now it keeps its plan up to where it had
+    // placed the most, as a stuck attempt does, and that plan is not capped.
+    std::mt19937 rng(19);
+    const Lattice start = test::randomShape(150, rng);
+    const Lattice shape = test::randomShape(150, rng);
+    ConstructiveSettings settings;
+    settings.order = 7;
+    settings.depth_weight = 1;
+    settings.keep_placed = true;
+    settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
+    auto attempt = [&](int cap, std::vector<Step>& steps, bool& capped) {
+        Problem p = problemFor(start, shape);
+        PlanOptions o;
+        Watch watch(o, static_cast<int>(start.size()));
+        ConstructiveSettings s = settings;
+        s.move_cap = cap;
+        EXPECT_TRUE(constructive(p, s, watch, steps, capped));
+        return p.countMatched();
+    };
+    std::vector<Step> whole;
+    bool capped = false;
+    ASSERT_EQ(attempt(0, whole, capped), 150);
+    // The cubes in place along the plan: the deepest dip below the most placed before it.
+    Problem q = problemFor(start, shape);
+    int most = 0, dip = 0, mostBeforeDip = 0;
+    std::size_t dipAt = 0;
+    for (std::size_t i = 0; i < whole.size(); ++i) {
+        q.move(whole[i]);
+        const int m = q.countMatched();
+        most = std::max(most, m);
+        if (most - m > dip) {
+            dip = most - m;
+            dipAt = i + 1;
+            mostBeforeDip = most;
+        }
+    }
+    ASSERT_GE(dip, 20) << "a pair whose attempt takes out no more than a few cubes it placed";
+    std::vector<Step> steps;
+    const int placed = attempt(static_cast<int>(dipAt), steps, capped);
+    EXPECT_FALSE(capped);
+    EXPECT_LT(steps.size(), dipAt);
+    EXPECT_GE(placed, mostBeforeDip - 1) << "at the cap " << mostBeforeDip - dip;
+    // The same plan as uncapped, up to where it stops.
+    ASSERT_LE(steps.size(), whole.size());
+    EXPECT_TRUE(std::equal(steps.begin(), steps.end(), whole.begin(), [](const Step& a, const Step& b) {
+        return a.slot == b.slot && a.from == b.from && a.to == b.to && a.move == b.move;
+    }));
+}
+
 // One attempt of the first kind plan() makes (the peel order, the cubes in place first): how many
 // cubes it places and in how many maneuvers (ConstructiveSettings: replay_s_per_step, plan_kept).
 std::pair<int, int> firstKindOfAttempt(const Lattice& start, const Lattice& shape, bool digDeep,

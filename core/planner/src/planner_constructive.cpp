@@ -449,7 +449,8 @@ bool Constructive::run()
     for (;;) {
         const int matched = p_.countMatched();
         if (!watch_.poll(matched, static_cast<int>(out_.size()))) return false;
-        if (matched == n || capped_) return true;
+        if (matched == n) return true;
+        if (capped_) break;
         if (s_.measure_replay && out_.size() >= nextSample_) {
             // Each sample stands for the maneuvers since the one before (core's cost per maneuver
             // changes along a plan: a 10,000-cube pair's first 1,000 took 38-42 us each, the whole
@@ -504,7 +505,7 @@ bool Constructive::run()
         if (park(art) || (!capped_ && fill(art, true, best)) || (!capped_ && excavate(art)) ||
             (!capped_ && fill(art, false, best)) || (!capped_ && relocate(art)) || (!capped_ && migrate(art)))
             continue;
-        if (capped_) return true;
+        if (capped_) break;
         if (searches++ < (n > 200 ? 2 : 8) && searchOneMore(p_, out_, std::min(budget() + 1, 24), 5'000, watch_))
             continue;
         // A small pocket nothing reaches: the cubes round it step aside and come back (pocket()).
@@ -518,11 +519,17 @@ bool Constructive::run()
     // shorter plan (SpOC-3 JWST's first forward attempt: 639 of 643 placed at 5,887 maneuvers,
     // stuck at 7,639; its continuation then completed it, the first complete plan 8,215 against
     // 6,927 from the shorter one, `--time 30`).
-    if (p_.countMatched() <= bestMatched) {
+    // The same where the move cap stopped it: the plan kept then ends below the cap and is not
+    // capped, so the plans on from here get what it leaves of the cap (a hull problem's build after
+    // clearing, 1,656 cubes: 1,638 placed at 23,757 maneuvers, then its trenches and loosenings
+    // took cubes out and put them back until the cap stopped it 17,030 maneuvers later at 1,181,
+    // and that plan stood, capped, with nothing planned on from it).
+    if (p_.countMatched() <= bestMatched && out_.size() > bestLength) {
         while (out_.size() > bestLength) {
             p_.undo(out_.back());
             out_.pop_back();
         }
+        capped_ = false;
     }
     return true;
 }
