@@ -344,7 +344,12 @@ struct Solver {
             s.seed = k < 5 && !randomFromStart ? 0u : options.seed + static_cast<unsigned>(k);
             // Later restarts shake the paths too, not only the ties (half a maneuver per move).
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
-            s.move_cap = options.move_cap;
+            // The cap is on the whole plan: the attempts of a continuation or a bridge get what the
+            // plan before theirs leaves of it (they were given all of it, and the plan joined to
+            // theirs was cut at the cap, with fewer cubes in place than where it was planned on
+            // from).
+            s.move_cap = options.move_cap > 0 ? options.move_cap - static_cast<int>(prefix) : 0;
+            if (options.move_cap > 0 && s.move_cap <= 0) break;
             s.deadline_cpu_s = until_cpu;
             s.replay_s_per_step = replayCost;
             if (level == 0 && !back) s.measure_replay = measureReplay;
