@@ -266,6 +266,15 @@ struct Solver {
     // Only the first forward attempt (with its continuation's first slice) runs: the clearing's
     // first phase, which need not finish (clearTheTarget()).
     bool firstOnly = false;
+    // No attempt from scratch after the first two starts with less time left than the first
+    // forward attempt took, and the first forward attempt's continuation after the first backward
+    // attempt gets that time instead (the build after clearing the target, whose time is a share
+    // with more to come after it). Hull seed 2 (1,656 cubes): the hollow-free clearing's build's
+    // first forward attempt took 20-23 s; its continuation after the backward attempt, given 30 %
+    // of the 15 s left, stopped at 1,653, and the third attempt, from scratch, was cut off at 652
+    // placed, while the plan on from those 1,653 after the clearing completed 12 s later, at 232 s
+    // of the 240. Given the 15 s, the continuation completed at 216 s.
+    bool noLateAttempts = false;
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
     void capAndCount(const Problem& base, Attempt& at) const
@@ -305,9 +314,14 @@ struct Solver {
         // where that ends); the constructive method meets other trouble from there.
         // `slice`: the most processor time it may take (`p` and `at` then stand where it ended).
         constexpr double kUnlimited = std::numeric_limits<double>::infinity();
+        double firstForward_s = 0; // what the first forward attempt took (without its continuation)
         auto continueFrom = [&](Problem& p, Attempt& at, double slice) {
             const double left = until_cpu - watch.cpu();
-            const double until = std::min({until_cpu, watch.cpu() + std::max(0.5, left * 0.3), watch.cpu() + slice});
+            // With noLateAttempts, all of what is left where what this leaves could not go to
+            // another attempt.
+            const bool last = noLateAttempts && level == 0 && left * 0.7 < firstForward_s;
+            const double share = last ? left : std::max(0.5, left * 0.3);
+            const double until = std::min({until_cpu, watch.cpu() + share, watch.cpu() + slice});
             const Attempt more = solve(p, level + 1, until, prefix + at.steps.size());
             if (more.matched > at.matched) {
                 for (const Step& st : more.steps) p.move(st);
@@ -326,6 +340,7 @@ struct Solver {
             if ((a > 0 || level > 0) &&
                 watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) >= until_cpu)
                 break;
+            if (noLateAttempts && level == 0 && a >= 2 && until_cpu - watch.cpu() < firstForward_s) break;
             const bool back = a % 2 == 1;
             const int k = a / 2;
             ConstructiveSettings s;
@@ -374,6 +389,7 @@ struct Solver {
             if (!constructive(p, s, watch, at.steps, capped)) break;
             at.capped = capped;
             at.matched = p.countMatched();
+            if (level == 0 && a == 0) firstForward_s = watch.cpu() - started;
             if (onAttemptEnd) onAttemptEnd(level, a, back, at.matched);
             bool usable = !back;
             // Only from where the attempt got further than it started: from where it started, the
@@ -475,6 +491,7 @@ struct OnceSettings {
     CoreReplayTime* replays = nullptr; // when set, the final replay by core is added to it
     double replay_cost = 0;            // Solver::replayCost
     bool first_only = false;           // Solver::firstOnly
+    bool no_late_attempts = false;     // Solver::noLateAttempts
 };
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
@@ -543,7 +560,8 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
          .dig_deep = false,
          .assign_permille = kAssignAfterClearing,
          .replays = replays,
-         .replay_cost = replays && replays->maneuvers > 0 ? kReplayMargin * replays->perManeuver() : replayCost});
+         .replay_cost = replays && replays->maneuvers > 0 ? kReplayMargin * replays->perManeuver() : replayCost,
+         .no_late_attempts = true});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     // Both phases were replayed by core, each from where the one before ended: so is the whole.
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
@@ -707,6 +725,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
     solver.firstOnly = once.first_only;
+    solver.noLateAttempts = once.no_late_attempts;
     solver.replayCost = once.replay_cost;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared
