@@ -596,6 +596,19 @@ TEST(Constructive, ACubeWalledInDeepIsDugOutByAFunnel)
     }
 }
 
+// The settings of plan()'s first attempt (the peel order, the cubes in place first), with a
+// deadline of 20 s (an attempt at a few hundred cubes takes about a second; only a stuck attempt
+// would get near it).
+ConstructiveSettings firstAttemptSettings()
+{
+    ConstructiveSettings settings;
+    settings.order = 7;
+    settings.depth_weight = 1;
+    settings.keep_placed = true;
+    settings.deadline_cpu_s = 20;
+    return settings;
+}
+
 TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
 {
     // A random 300-cube pair whose first attempt (the peel order, the cubes in place first) gets
@@ -605,11 +618,7 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
     std::mt19937 rng(16);
     const Lattice start = test::randomShape(300, rng);
     const Lattice shape = test::randomShape(300, rng);
-    ConstructiveSettings settings;
-    settings.order = 7;
-    settings.depth_weight = 1;
-    settings.keep_placed = true;
-    settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
+    ConstructiveSettings settings = firstAttemptSettings();
     ConstructiveStats stats;
     settings.stats = &stats;
     EXPECT_EQ(placedByOneAttempt(start, shape, settings), 300);
@@ -630,16 +639,11 @@ TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
     std::mt19937 rng(19);
     const Lattice start = test::randomShape(150, rng);
     const Lattice shape = test::randomShape(150, rng);
-    ConstructiveSettings settings;
-    settings.order = 7;
-    settings.depth_weight = 1;
-    settings.keep_placed = true;
-    settings.deadline_cpu_s = 20; // about a second; only a stuck attempt would get near this
     auto attempt = [&](int cap, std::vector<Step>& steps, bool& capped) {
         Problem p = problemFor(start, shape);
         PlanOptions o;
         Watch watch(o, static_cast<int>(start.size()));
-        ConstructiveSettings s = settings;
+        ConstructiveSettings s = firstAttemptSettings();
         s.move_cap = cap;
         EXPECT_TRUE(constructive(p, s, watch, steps, capped));
         return p.countMatched();
