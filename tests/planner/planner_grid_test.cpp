@@ -631,7 +631,7 @@ TEST(Constructive, TheRebuildAfterALooseningFollowsAFreshPeel)
 TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
 {
     // A random 150-cube pair whose attempt (the peel order, the cubes in place first) completes in
-    // 749 maneuvers, on the way taking out cubes it had placed (destroy and repair), 47 at most.
+    // 749 maneuvers, on the way taking out cubes it had placed (destroy and repair), 48 at most.
     // A move cap where it has taken them out stopped it there, and that plan stood, capped, with
     // nothing planned on from it (a hull problem's build after clearing: 1,638 of 1,656 placed at
     // 23,757 maneuvers, 1,181 at the cap 17,030 later). Now it keeps its plan up to where it had
@@ -639,18 +639,20 @@ TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
     std::mt19937 rng(19);
     const Lattice start = test::randomShape(150, rng);
     const Lattice shape = test::randomShape(150, rng);
+    bool hit = false;
     auto attempt = [&](int cap, std::vector<Step>& steps, bool& capped) {
         Problem p = problemFor(start, shape);
         PlanOptions o;
         Watch watch(o, static_cast<int>(start.size()));
         ConstructiveSettings s = firstAttemptSettings();
         s.move_cap = cap;
-        EXPECT_TRUE(constructive(p, s, watch, steps, capped));
+        EXPECT_TRUE(constructive(p, s, watch, steps, capped, &hit));
         return p.countMatched();
     };
     std::vector<Step> whole;
     bool capped = false;
     ASSERT_EQ(attempt(0, whole, capped), 150);
+    EXPECT_FALSE(hit);
     // The cubes in place along the plan: the deepest dip below the most placed before it.
     Problem q = problemFor(start, shape);
     int most = 0, dip = 0, mostBeforeDip = 0;
@@ -669,6 +671,7 @@ TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
     std::vector<Step> steps;
     const int placed = attempt(static_cast<int>(dipAt), steps, capped);
     EXPECT_FALSE(capped);
+    EXPECT_TRUE(hit) << "the cap was reached, and the plan says so";
     EXPECT_LT(steps.size(), dipAt);
     EXPECT_GE(placed, mostBeforeDip - 1) << "at the cap " << mostBeforeDip - dip;
     // The same plan as uncapped, up to where it stops.
@@ -676,6 +679,15 @@ TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
     EXPECT_TRUE(std::equal(steps.begin(), steps.end(), whole.begin(), [](const Step& a, const Step& b) {
         return a.slot == b.slot && a.from == b.from && a.to == b.to && a.move == b.move;
     }));
+    // A whole plan() at that cap that falls short says the cap stopped it, not that it was stuck.
+    PlanOptions o;
+    o.move_cap = static_cast<int>(dipAt);
+    o.time_s = 3;
+    const PlanResult r = plan(start, targetFromLattice(shape), o);
+    EXPECT_EQ(test::checkPlan(start, r, false, false), "");
+    EXPECT_LE(r.steps.size(), dipAt);
+    ASSERT_LT(r.matched, 150) << "the plan completes within the cap: the test cannot tell";
+    EXPECT_EQ(r.status, PlanStatus::CapReached) << r.matched << " placed";
 }
 
 // One attempt of the first kind plan() makes (the peel order, the cubes in place first): how many
@@ -1618,13 +1630,13 @@ TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
     // goes to windows of trips re-planned, plan()). A rule no pass can meet (a window of nothing,
     // 10^9 maneuvers a second) stops it after its first round; one every pass meets (no gain
     // asked) leaves it to run while it finds something, as without a rule.
-    // The rule is asked before each swap too, once the pass has found something: a rule no pass
-    // can meet then tries no swap after the first gain but within the processor clock's tick
-    // (Watch::kCpuRefresh) in which that gain came, where no time has passed by the clock (5 swaps
-    // in one of 8 passes, against 209 in all 8 with the rule asked only at a round's end).
+    // The rule is asked before each swap too, once the pass has found something and the swap
+    // list has run a window: a rule no pass can meet then lets no swap through, one every pass
+    // meets lets them all (with the rule asked only at a round's end, 205-209 swaps in all 8
+    // passes came after a gain and a window of the list).
     ShortenCount stopped, unbounded;
     int longest = 0, stalls = 0;
-    long swapsAfterGain = 0, stoppedSwapsAfterGain = 0;
+    long passed = 0;
     for (const bool meetable : {false, true})
         shortenRandomTypedPlans(
             46, 40,
@@ -1634,12 +1646,12 @@ TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
                                                  &stats, RerouteStall{1e-9, meetable ? 0 : 1e9});
                 if (!meetable) {
                     EXPECT_EQ(stats.rounds, 1) << "trial " << trial;
-                    stoppedSwapsAfterGain += stats.swaps_after_gain;
+                    EXPECT_EQ(stats.swaps_rule_passed, 0) << "trial " << trial;
                     stalls += stats.stalled;
                 }
                 EXPECT_FALSE(meetable && stats.stalled) << "trial " << trial;
                 longest = std::max(longest, meetable ? stats.rounds : 0);
-                if (meetable) swapsAfterGain += stats.swaps_after_gain;
+                if (meetable) passed += stats.swaps_rule_passed;
                 return dropped;
             },
             meetable ? unbounded : stopped);
@@ -1647,8 +1659,7 @@ TEST(RerouteTrips, StopsOnceItGainsSlowerThanItsStallRuleAsks)
     EXPECT_EQ(unbounded.cases, stopped.cases);
     EXPECT_GE(longest, 2) << "every pass ended after one round anyway: the test cannot tell";
     EXPECT_GT(stalls, 0);
-    EXPECT_LE(stoppedSwapsAfterGain, 2L * stopped.cases);
-    EXPECT_GT(swapsAfterGain, 0) << "no pass tried a swap after a gain: the test cannot tell";
+    EXPECT_GT(passed, 0) << "the rule was never asked before a swap: the test cannot tell";
 }
 
 TEST(RerouteTrips, CubesSkippedWhileNothingNearChangedStillEndOnAPlanNoCubeShortens)

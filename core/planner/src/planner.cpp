@@ -203,7 +203,8 @@ struct Attempt {
     std::vector<Step> steps;
     int matched = -1;
     int traversals = 0;
-    bool capped = false;
+    bool capped = false; // the plan ends at the move cap: nothing is planned on from it
+    bool capHit = false; // the cap stopped planning somewhere (also below it, cut back after)
     bool better(const Attempt& o) const
     {
         if (matched != o.matched) return matched > o.matched;
@@ -267,9 +268,9 @@ struct Solver {
     // first phase, which need not finish (clearTheTarget()).
     bool firstOnly = false;
     // No attempt from scratch after the first two starts with less time left than the first
-    // forward attempt took, and the first forward attempt's continuation after the first backward
-    // attempt gets that time instead (the build after clearing the target, whose time is a share
-    // with more to come after it). Hull seed 2 (1,656 cubes): the hollow-free clearing's build's
+    // forward attempt took, and a continuation at the first level that would leave less than that
+    // gets all the time left instead of its share (the build after clearing the target, whose
+    // time is a share with more to come after it). Hull seed 2 (1,656 cubes): the hollow-free clearing's build's
     // first forward attempt took 20-23 s; its continuation after the backward attempt, given 30 %
     // of the 15 s left, stopped at 1,653, and the third attempt, from scratch, was cut off at 652
     // placed, while the plan on from those 1,653 after the clearing completed 12 s later, at 232 s
@@ -281,7 +282,7 @@ struct Solver {
     {
         if (options.move_cap <= 0 || static_cast<int>(at.steps.size()) <= options.move_cap) return;
         at.steps.resize(static_cast<std::size_t>(options.move_cap));
-        at.capped = true;
+        at.capped = at.capHit = true;
         Problem check = base;
         for (const Step& st : at.steps) check.move(st);
         at.matched = check.countMatched();
@@ -315,7 +316,17 @@ struct Solver {
         // `slice`: the most processor time it may take (`p` and `at` then stand where it ended).
         constexpr double kUnlimited = std::numeric_limits<double>::infinity();
         double firstForward_s = 0; // what the first forward attempt took (without its continuation)
+        // What the move cap leaves after `at`: a plan on from it moves each cube not in place at
+        // least once, so with less room than that it could not complete (a cut-back attempt's
+        // room is often a few maneuvers, and a continuation's attempts then each stopped at their
+        // first path, hundreds of them, until its deadline).
+        auto room = [&](const Attempt& at) {
+            return options.move_cap <= 0 ? std::numeric_limits<long>::max()
+                                         : static_cast<long>(options.move_cap) - static_cast<long>(prefix) -
+                                               static_cast<long>(at.steps.size());
+        };
         auto continueFrom = [&](Problem& p, Attempt& at, double slice) {
+            if (room(at) < total - at.matched) return;
             const double left = until_cpu - watch.cpu();
             // With noLateAttempts, all of what is left where what this leaves could not go to
             // another attempt.
@@ -323,6 +334,7 @@ struct Solver {
             const double share = last ? left : std::max(0.5, left * 0.3);
             const double until = std::min({until_cpu, watch.cpu() + share, watch.cpu() + slice});
             const Attempt more = solve(p, level + 1, until, prefix + at.steps.size());
+            at.capHit = at.capHit || more.capHit;
             if (more.matched > at.matched) {
                 for (const Step& st : more.steps) p.move(st);
                 at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
@@ -386,8 +398,11 @@ struct Solver {
             Problem p = back ? *backward : base;
             Attempt at;
             bool capped = false;
-            if (!constructive(p, s, watch, at.steps, capped)) break;
+            if (!constructive(p, s, watch, at.steps, capped, &at.capHit)) break;
             at.capped = capped;
+            // Above the first level every attempt has the same room: one the cap stopped at its
+            // first path says the same of the rest.
+            if (level > 0 && capped && at.steps.empty()) break;
             at.matched = p.countMatched();
             if (level == 0 && a == 0) firstForward_s = watch.cpu() - started;
             if (onAttemptEnd) onAttemptEnd(level, a, back, at.matched);
@@ -417,7 +432,8 @@ struct Solver {
             if (back && at.matched == total) {
                 at.steps = forwardOf(base, p, at.steps);
                 usable = true;
-            } else if (back && level < kMaxBridges && at.matched > bestBridged && at.matched >= total * 3 / 4) {
+            } else if (back && level < kMaxBridges && at.matched > bestBridged && at.matched >= total * 3 / 4 &&
+                       room(at) > 0) {
                 // Only a complete backward plan says anything about the forward problem, unless a
                 // bridge leads to where it ended.
                 bestBridged = at.matched;
@@ -433,6 +449,7 @@ struct Solver {
                 const Attempt bridge =
                     solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)),
                           prefix + at.steps.size());
+                at.capHit = at.capHit || bridge.capHit;
                 if (bridge.matched == total) {
                     Problem end = base;
                     for (const Step& st : bridge.steps) end.move(st);
@@ -826,7 +843,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
                 hollowFree = false;
         }
         if (cleared && cleared->matched < r.total && cleared->matched > best.matched && !cancelled &&
-            watch.cpu() < budget && cleared->status != PlanStatus::CapReached) {
+            watch.cpu() < budget) {
             // Clearing fell short but got further than building without it: the rest of the
             // budget plans on from where it stopped (a random 10,000-cube pair, 100 s: 9,933 of
             // 10,000 placed by clearing, against 9,768 by the attempts before it).
@@ -838,7 +855,9 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
             o.anywhere = false;
             o.time_s = budget - watch.cpu();
             if (options.move_cap > 0) o.move_cap = options.move_cap - static_cast<int>(cleared->steps.size());
-            if (options.move_cap <= 0 || o.move_cap > 0) { // a cap of 0 would mean none
+            // Room for a move of each cube not in place (a cap of 0 would mean none; a plan that
+            // ends at the cap has none).
+            if (options.move_cap <= 0 || o.move_cap >= r.total - cleared->matched) {
                 // Part of the clearing's way, so without the deep digs, as measured (JWST, the
                 // held-out-like problems); whether they would help here is not measured.
                 const PlanResult on = planOnce(cleared->final, r.placed_target, o,
@@ -1103,7 +1122,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
         r.status = PlanStatus::Reached;
     else if (cancelled)
         r.status = PlanStatus::Cancelled;
-    else if (best.capped)
+    else if (best.capped || best.capHit)
         r.status = PlanStatus::CapReached;
     else
         r.status = PlanStatus::Stuck;

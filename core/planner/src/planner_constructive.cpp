@@ -299,7 +299,7 @@ bool Constructive::forwardPath(int slot, const std::function<bool(int)>& goal, s
 bool Constructive::commit(const std::vector<Step>& path)
 {
     if (static_cast<int>(path.size()) > budget()) {
-        capped_ = true;
+        capped_ = capHit_ = true;
         return false;
     }
     for (const Step& st : path) {
@@ -519,8 +519,9 @@ bool Constructive::run()
     // shorter plan (SpOC-3 JWST's first forward attempt: 639 of 643 placed at 5,887 maneuvers,
     // stuck at 7,639; its continuation then completed it, the first complete plan 8,215 against
     // 6,927 from the shorter one, `--time 30`).
-    // The same where the move cap stopped it: the plan kept then ends below the cap and is not
-    // capped, so the plans on from here get what it leaves of the cap (a hull problem's build after
+    // The same where the move cap stopped it with fewer in place than before: the plan cut back
+    // ends below the cap and is not capped (capHit() still says the cap was reached), so the
+    // plans on from here get what it leaves of the cap (a hull problem's build after
     // clearing, 1,656 cubes: 1,638 placed at 23,757 maneuvers, then its trenches and loosenings
     // took cubes out and put them back until the cap stopped it 17,030 maneuvers later at 1,181,
     // and that plan stood, capped, with nothing planned on from it).
@@ -534,11 +535,13 @@ bool Constructive::run()
     return true;
 }
 
-bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped)
+bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped,
+                  bool* capHit)
 {
     Constructive c(p, s, watch, out);
     const bool ok = c.run();
     capped = c.capped();
+    if (capHit) *capHit = c.capHit();
     return ok;
 }
 

@@ -28,6 +28,8 @@ public:
 
     bool run();
     bool capped() const { return capped_; }
+    // The move cap refused a path at some point, also where the plan was cut back below it after.
+    bool capHit() const { return capHit_; }
     void peelOrder(bool keepPlaced);
 
 private:
@@ -132,7 +134,7 @@ private:
     std::vector<int> slotPot_;
     std::vector<char> reachable_;      // slot -> a candidate of the fill's search (the rows)
     std::vector<Candidate> bestFound_; // the candidates of the fill's chosen type
-    bool capped_ = false;
+    bool capped_ = false, capHit_ = false;
 };
 
 } // namespace evmc::core::planner_detail

@@ -200,7 +200,10 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
 // with keep_placed takes after every other cell (connected, and built first in that order).
 std::vector<int> keptCore(const Problem& p);
 
-bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped);
+// `capped`: the plan ends where the move cap stopped it; `capHit`: the cap refused a path at some
+// point (the plan may have been cut back below it after, to where it placed the most).
+bool constructive(Problem& p, const ConstructiveSettings& s, Watch& watch, std::vector<Step>& out, bool& capped,
+                  bool* capHit = nullptr);
 
 // The same problem backwards (planner.cpp): cubes on the target cells, the start as the target.
 Problem reversed(const Problem& fwd);
@@ -245,13 +248,13 @@ struct RerouteStats {
     long hopeless_swaps_first = 0; // other swaps of the same list tried after such a one
     long head_cuts = 0;            // lists left after their head (pairs whose L1 travel falls) gained
     long tail_after_gain = 0;      // swaps past a list's head tried once that head had gained
-    long swaps_after_gain = 0;     // swaps tried once the pass had found something
+    long swaps_rule_passed = 0;    // swaps tried after the stall rule, asked before them, let them
     bool stalled = false;          // the stall rule stopped the pass (it had found something)
 };
 // `stall` (none where `window_s` is 0): the pass also stops, after a round that found something
-// or before a swap once the pass has found something, when over the last `window_s` of processor
-// time the plan has got fewer than `min_per_s` maneuvers a second shorter (the time goes to what
-// gains more).
+// or before a swap once the pass has found something and its swap list has run `window_s`, when
+// over the last `window_s` of processor time the plan has got fewer than `min_per_s` maneuvers a
+// second shorter (the time goes to what gains more).
 struct RerouteStall {
     double window_s = 0;
     double min_per_s = 0;

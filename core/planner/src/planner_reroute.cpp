@@ -627,8 +627,9 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
 
     // The plan's length after each round that found something, for the stall rule: (processor
     // time, maneuvers), kept where `record` (a round's end). The rule is asked before each swap
-    // too, once the pass has found something (so never before its first gain): a swap list that
-    // gained nothing ran 2-17 s past the window on JWST when it was asked only at a round's end.
+    // too, once the pass has found something (so never before its first gain) and the swap list
+    // has run a window: a swap list that gained nothing ran 2-17 s past the window on JWST when
+    // it was asked only at a round's end.
     std::vector<std::pair<double, std::size_t>> lengths{{watch.cpu(), before}};
     bool stalledMidRound = false;
     auto stalled = [&](bool record) {
@@ -759,8 +760,11 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
             }
             if (r.timeUp() || !watch.poll(n, static_cast<int>(before))) break;
             if (gained && watch.cpu() - pairsFrom > singles_s) break;
-            const bool foundSome = any || gained || lengths.size() > 1;
-            if (foundSome && stalled(false)) {
+            // Asked once the swap list itself has run a window (from the last round's end, the
+            // single cubes' time would count against the swaps before they had tried one).
+            const bool ask = stall.window_s > 0 && (any || gained || lengths.size() > 1) &&
+                             watch.cpu() - pairsFrom >= stall.window_s;
+            if (ask && stalled(false)) {
                 stalledMidRound = true;
                 break;
             }
@@ -770,7 +774,7 @@ int rerouteTrips(const Problem& p, std::vector<Step>& steps, double deadline_cpu
                 stats->hopeless_swaps += q.hopeless;
                 stats->hopeless_swaps_first += !q.hopeless && hopelessSeen;
                 hopelessSeen = hopelessSeen || q.hopeless;
-                stats->swaps_after_gain += foundSome;
+                stats->swaps_rule_passed += ask;
             }
             if (r.swap(q.a, q.b)) {
                 improved();
