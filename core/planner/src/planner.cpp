@@ -270,11 +270,12 @@ struct Solver {
     // No attempt from scratch after the first two starts with less time left than the first
     // forward attempt took, and a continuation at the first level that would leave less than that
     // gets all the time left instead of its share (the build after clearing the target, whose
-    // time is a share with more to come after it). Hull seed 2 (1,656 cubes): the hollow-free clearing's build's
-    // first forward attempt took 20-23 s; its continuation after the backward attempt, given 30 %
-    // of the 15 s left, stopped at 1,653, and the third attempt, from scratch, was cut off at 652
-    // placed, while the plan on from those 1,653 after the clearing completed 12 s later, at 232 s
-    // of the 240. Given the 15 s, the continuation completed at 216 s.
+    // time is a share with more to come after it). Hull seed 2 (1,656 cubes): the hollow-free
+    // clearing's build's first forward attempt took 20-23 s; its continuation after the backward
+    // attempt, given 30 % of the 15 s left, stopped at 1,653, and the third attempt, from
+    // scratch, was cut off at 652 placed, while the plan on from those 1,653 after the clearing
+    // completed 12 s later, at 232 s of the 240. Given the 15 s, the continuation completed at
+    // 216 s.
     bool noLateAttempts = false;
 
     // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
@@ -316,22 +317,26 @@ struct Solver {
         // `slice`: the most processor time it may take (`p` and `at` then stand where it ended).
         constexpr double kUnlimited = std::numeric_limits<double>::infinity();
         double firstForward_s = 0; // what the first forward attempt took (without its continuation)
+        // The cap is on the whole plan: these attempts get what the plan before theirs leaves of
+        // it (they were given all of it, and the plan joined to theirs was cut at the cap, with
+        // fewer cubes in place than where it was planned on from).
+        const long capLeft = options.move_cap > 0 ? static_cast<long>(options.move_cap) - static_cast<long>(prefix)
+                                                  : std::numeric_limits<long>::max();
+        if (capLeft <= 0) return best;
         // What the move cap leaves after `at`: a plan on from it moves each cube not in place at
         // least once, so with less room than that it could not complete (a cut-back attempt's
         // room is often a few maneuvers, and a continuation's attempts then each stopped at their
         // first path, hundreds of them, until its deadline).
-        auto room = [&](const Attempt& at) {
-            return options.move_cap <= 0 ? std::numeric_limits<long>::max()
-                                         : static_cast<long>(options.move_cap) - static_cast<long>(prefix) -
-                                               static_cast<long>(at.steps.size());
-        };
+        auto room = [&](const Attempt& at) { return capLeft - static_cast<long>(at.steps.size()); };
+        // A continuation's or a bridge's share of the time left.
+        constexpr double kPlanOnShare = 0.3;
         auto continueFrom = [&](Problem& p, Attempt& at, double slice) {
             if (room(at) < total - at.matched) return;
             const double left = until_cpu - watch.cpu();
             // With noLateAttempts, all of what is left where what this leaves could not go to
             // another attempt.
-            const bool last = noLateAttempts && level == 0 && left * 0.7 < firstForward_s;
-            const double share = last ? left : std::max(0.5, left * 0.3);
+            const bool last = noLateAttempts && level == 0 && left * (1 - kPlanOnShare) < firstForward_s;
+            const double share = last ? left : std::max(0.5, left * kPlanOnShare);
             const double until = std::min({until_cpu, watch.cpu() + share, watch.cpu() + slice});
             const Attempt more = solve(p, level + 1, until, prefix + at.steps.size());
             at.capHit = at.capHit || more.capHit;
@@ -371,12 +376,7 @@ struct Solver {
             s.seed = k < 5 && !randomFromStart ? 0u : options.seed + static_cast<unsigned>(k);
             // Later restarts shake the paths too, not only the ties (half a maneuver per move).
             s.jitter = k >= 10 && k % 2 == 0 ? 128 : 4;
-            // The cap is on the whole plan: the attempts of a continuation or a bridge get what the
-            // plan before theirs leaves of it (they were given all of it, and the plan joined to
-            // theirs was cut at the cap, with fewer cubes in place than where it was planned on
-            // from).
-            s.move_cap = options.move_cap > 0 ? options.move_cap - static_cast<int>(prefix) : 0;
-            if (options.move_cap > 0 && s.move_cap <= 0) break;
+            s.move_cap = options.move_cap > 0 ? static_cast<int>(capLeft) : 0;
             s.deadline_cpu_s = until_cpu;
             s.replay_s_per_step = replayCost;
             if (level == 0 && !back) s.measure_replay = measureReplay;
@@ -447,7 +447,7 @@ struct Solver {
                 mid.computeDepth(midCells);
                 const double left = until_cpu - watch.cpu();
                 const Attempt bridge =
-                    solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * 0.3)),
+                    solve(mid, level + 1, std::min(until_cpu, watch.cpu() + std::max(0.5, left * kPlanOnShare)),
                           prefix + at.steps.size());
                 at.capHit = at.capHit || bridge.capHit;
                 if (bridge.matched == total) {
