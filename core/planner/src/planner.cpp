@@ -278,11 +278,14 @@ struct Solver {
     // 216 s.
     bool noLateAttempts = false;
 
-    // A joined plan longer than the move cap is cut there; then the cubes in place are counted.
-    void capAndCount(const Problem& base, Attempt& at) const
+    // A joined plan longer than what the move cap leaves it (`capLeft`: the cap less the plan
+    // before `base`'s) is cut there; then the cubes in place are counted. Each piece joined got no
+    // more than that (a continuation's or a bridge's attempts what the plan before theirs left),
+    // so this cuts nothing unless one of them went past its cap.
+    void capAndCount(const Problem& base, Attempt& at, long capLeft) const
     {
-        if (options.move_cap <= 0 || static_cast<int>(at.steps.size()) <= options.move_cap) return;
-        at.steps.resize(static_cast<std::size_t>(options.move_cap));
+        if (options.move_cap <= 0 || static_cast<long>(at.steps.size()) <= capLeft) return;
+        at.steps.resize(static_cast<std::size_t>(capLeft));
         at.capped = at.capHit = true;
         Problem check = base;
         for (const Step& st : at.steps) check.move(st);
@@ -345,7 +348,7 @@ struct Solver {
                 at.steps.insert(at.steps.end(), more.steps.begin(), more.steps.end());
                 at.matched = more.matched;
                 at.capped = more.capped;
-                capAndCount(base, at);
+                capAndCount(base, at, capLeft);
             }
         };
         std::optional<std::pair<Problem, Attempt>> deferred; // the first forward attempt, stuck
@@ -459,7 +462,7 @@ struct Solver {
                     at.steps = std::move(steps);
                     at.capped = false;
                     at.matched = total;
-                    capAndCount(base, at);
+                    capAndCount(base, at, capLeft);
                     usable = true;
                 }
             }
