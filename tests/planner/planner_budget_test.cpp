@@ -413,6 +413,91 @@ TEST(PlanBudget, TheAttemptsWithoutClearingStopEarlierByTheirPlansReplay)
     EXPECT_LT(seen[1].second, 0.01); // 100 cubes: microseconds a maneuver
 }
 
+// A plan() run to where its first forward attempt's continuation ends, with the whole budget
+// reserved for core's replay, so that nothing shortens the plan: cancelled as a continuation's or
+// a bridge's attempt (level 1 and more) completes, as the attempt of a continuation (level 1)
+// numbered `stopAfter` (-1: none) ends, or as the plan's own second attempt (level 0, backward)
+// ends; without `continued`, as the first forward attempt ends (its plan alone).
+struct FirstContinuation {
+    bool continued = true;
+    int stopAfter = -1;
+    int placed = -1;      // what the first forward attempt placed
+    int lastAttempt = -1; // the number of the last attempt of a continuation (level 1) that ended
+};
+PlanResult toTheFirstContinuationsEnd(const Lattice& start, const Lattice& goal, int cap, FirstContinuation& run)
+{
+    const int n = static_cast<int>(start.size());
+    std::atomic<bool> cancel{false};
+    onAttemptEnd = [&](int level, int attempt, bool, int cubes) {
+        if (level == 0 && attempt == 0) run.placed = cubes;
+        if (level == 1) run.lastAttempt = attempt;
+        if (!run.continued || (level == 0 && attempt > 0) || (level > 0 && cubes == n) ||
+            (level == 1 && attempt == run.stopAfter))
+            cancel = true;
+    };
+    onReplayReserve = [](ReplayReserve& x) { x.reserve_s = x.budget_s; };
+    // The continuation's first slice twice the time the first attempt took, so that it ends by
+    // itself (here it completes in a hundredth of a second).
+    continuationSliceShare = 2;
+    PlanOptions o = shortening();
+    o.time_s = 20;
+    o.move_cap = cap;
+    o.cancel = &cancel;
+    PlanResult r = plan(start, targetFromLattice(goal), o);
+    continuationSliceShare = 1;
+    onAttemptEnd = nullptr;
+    onReplayReserve = nullptr;
+    return r;
+}
+
+// The move cap is on the whole plan: a continuation's attempts get what the plan they continue
+// leaves of it. Given all of it, they planned past the cap, and the joined plan, cut at the cap,
+// could end with fewer cubes in place than the plan it continued (at the cut the continuation had
+// taken cubes out to put them back later). A random 150-cube pair whose first forward attempt
+// stops at 149 placed after 844 maneuvers; planned on from there, it completes 19 maneuvers later,
+// the first of them taking a cube out, which is back in place after the 13th: with the cap there,
+// given the whole cap, the joined plan was cut with 148 placed (the continuation's attempts now
+// get 13 maneuvers, and the plan stands at the 149 it continued from).
+TEST(PlanBudget, AContinuationsAttemptsGetWhatThePlanTheyContinueLeavesOfTheMoveCap)
+{
+    std::mt19937 rng(2 * 104'729u + 150);
+    const Lattice start = test::randomShape(150, rng);
+    const Lattice goal = test::randomShape(150, rng);
+    const std::vector<TargetCell> target = targetFromLattice(goal);
+    FirstContinuation alone{.continued = false};
+    const PlanResult attempt = toTheFirstContinuationsEnd(start, goal, 0, alone);
+    ASSERT_LT(alone.placed, 150) << "the first forward attempt completes: not the case this test is about";
+    ASSERT_EQ(attempt.matched, alone.placed);
+    const std::size_t prefix = attempt.steps.size();
+    // Uncapped: the first forward attempt's plan, then its continuation's, which completes.
+    FirstContinuation uncapped;
+    const PlanResult whole = toTheFirstContinuationsEnd(start, goal, 0, uncapped);
+    ASSERT_TRUE(whole.reached()) << whole.matched << " placed";
+    EXPECT_EQ(test::checkPlan(start, whole, false), "");
+    ASSERT_GT(whole.steps.size(), prefix);
+    ASSERT_TRUE(std::equal(attempt.steps.begin(), attempt.steps.end(), whole.steps.begin()));
+    // The cap: the continuation's last maneuver after which fewer cubes are in place than where
+    // it started.
+    const int placed = alone.placed;
+    Lattice l = start;
+    std::size_t cap = 0;
+    for (std::size_t k = 0; k < whole.steps.size(); ++k) {
+        const Resolution res = resolve(l, whole.steps[k]);
+        ASSERT_TRUE(res.ok());
+        apply(l, *res.maneuver);
+        if (k >= prefix && countMatched(l, target, false) < placed) cap = k + 1;
+    }
+    ASSERT_GT(cap, 0u) << "the continuation takes no cube out: the test cannot tell";
+    // Capped, stopped where the uncapped continuation completed (the attempts after it, the plan's
+    // own backward one first, could place more and hide the cut).
+    FirstContinuation capped{.stopAfter = uncapped.lastAttempt};
+    const PlanResult r = toTheFirstContinuationsEnd(start, goal, static_cast<int>(cap), capped);
+    EXPECT_EQ(capped.placed, placed); // the same first forward attempt (the cap is past its plan)
+    EXPECT_EQ(test::checkPlan(start, r, false, false), "");
+    EXPECT_LE(r.steps.size(), cap);
+    EXPECT_GE(r.matched, placed) << "of " << cap << " maneuvers, " << prefix << " before the continuation";
+}
+
 // Where core refuses the shortened plan (a planner bug), the plan as built stands, replayed in its
 // turn: legal and complete.
 TEST(PlanBudget, AShortenedPlanCoreRefusesFallsBackToThePlanAsBuilt)
