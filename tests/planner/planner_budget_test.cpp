@@ -498,6 +498,74 @@ TEST(PlanBudget, AContinuationsAttemptsGetWhatThePlanTheyContinueLeavesOfTheMove
     EXPECT_GE(r.matched, placed) << "of " << cap << " maneuvers, " << prefix << " before the continuation";
 }
 
+// The build after clearing the target starts no attempt from scratch after its first two with
+// less time left than its first forward attempt took (Solver::noLateAttempts; hull seed 2: the
+// third attempt, started with 15 s of the build's time left where the first had taken 20-23 s,
+// was cut off at 652 of 1,656 placed). Here a move cap leaves the build half the maneuvers it
+// needs, so that its attempts stop at the cap within milliseconds and none completes, and its
+// first forward attempt takes three quarters of the build's time (the test's progress callback
+// spins the processor as that attempt first reports): the build runs its first forward and
+// backward attempts and no more, where without the rule the quarter left went to some 200 more
+// (195 and 198 in two runs).
+TEST(PlanBudget, TheBuildAfterClearingStartsNoAttemptWithLessTimeLeftThanItsFirstTook)
+{
+    const Pair pair = randomPair();
+    const int n = static_cast<int>(pair.start.size());
+    std::atomic<bool> cancel{false};
+    bool building = false, firstEnded = false, phaseOnly = true;
+    double build_s = 0, spun_s = 0;
+    std::vector<std::pair<int, bool>> attempts; // the build's attempts of level 0: number, backward
+    onClearingBuild = [&](double, double, double s) {
+        building = true;
+        build_s = s;
+        if (phaseOnly) cancel = true;
+    };
+    onClearing = [&](bool, int) { cancel = true; }; // the first clearing only
+    onAttemptEnd = [&](int level, int attempt, bool backward, int) {
+        if (!building || level > 0) return;
+        attempts.push_back({attempt, backward});
+        firstEnded = true;
+    };
+    PlanOptions o = shortening();
+    o.time_s = 8;
+    o.cancel = &cancel;
+    o.progress = [&](const PlanProgress&) {
+        if (building && !firstEnded && spun_s == 0) {
+            const std::clock_t from = std::clock();
+            while (static_cast<double>(std::clock() - from) < 0.75 * build_s * CLOCKS_PER_SEC) {}
+            spun_s = static_cast<double>(std::clock() - from) / CLOCKS_PER_SEC;
+        }
+        return true;
+    };
+    clearFirstAtAnyBudget = true;
+    // The clearing's first phase alone (cancelled as the build starts): its plan's length and
+    // what it placed on the target.
+    const PlanResult phase = plan(pair.start, targetFromLattice(pair.goal), o);
+    EXPECT_EQ(test::checkPlan(pair.start, phase, false, false), "");
+    const bool phaseBuilt = building;
+    o.move_cap = static_cast<int>(phase.steps.size()) + (n - phase.matched) / 2;
+    phaseOnly = building = firstEnded = false;
+    attempts.clear();
+    cancel = false;
+    spun_s = 0;
+    const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), o);
+    clearFirstAtAnyBudget = false;
+    onClearingBuild = nullptr;
+    onClearing = nullptr;
+    onAttemptEnd = nullptr;
+    ASSERT_TRUE(phaseBuilt);
+    ASSERT_LT(phase.matched, n - 1);
+    EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
+    EXPECT_LE(r.steps.size(), static_cast<std::size_t>(o.move_cap));
+    ASSERT_TRUE(building);
+    ASSERT_GT(spun_s, 0) << "the build's first forward attempt reported no progress: the test cannot tell";
+    ASSERT_GE(attempts.size(), 2u);
+    EXPECT_EQ(attempts[0], std::make_pair(0, false));
+    EXPECT_EQ(attempts[1], std::make_pair(1, true));
+    EXPECT_EQ(attempts.size(), 2u) << "the build's time " << build_s << " s, its first forward attempt " << spun_s
+                                   << " s of it spinning";
+}
+
 // Where core refuses the shortened plan (a planner bug), the plan as built stands, replayed in its
 // turn: legal and complete.
 TEST(PlanBudget, AShortenedPlanCoreRefusesFallsBackToThePlanAsBuilt)
