@@ -6,6 +6,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
+#include <map>
 #include <random>
 
 #include <chrono>
@@ -564,6 +566,61 @@ TEST(PlanBudget, TheBuildAfterClearingStartsNoAttemptWithLessTimeLeftThanItsFirs
     EXPECT_EQ(attempts[1], std::make_pair(1, true));
     EXPECT_EQ(attempts.size(), 2u) << "the build's time " << build_s << " s, its first forward attempt " << spun_s
                                    << " s of it spinning";
+}
+
+// The build after clearing builds its second round of attempts (the third and fourth) in the
+// reverse peel order from the target's low end (Solver::sweep); the plan's own attempts before
+// clearing keep their orders.
+TEST(PlanBudget, TheBuildAfterClearingSweepsInItsSecondRoundOfAttempts)
+{
+    const Pair pair = randomPair();
+    const int n = static_cast<int>(pair.start.size());
+    std::atomic<bool> cancel{false};
+    bool building = false, phaseOnly = true;
+    std::map<int, ConstructiveSettings> seen; // attempt -> its settings, level 0, in the build if there is one
+    onClearingBuild = [&](double, double, double) {
+        building = true;
+        seen.clear();
+        if (phaseOnly) cancel = true;
+    };
+    onAttemptStart = [&](int level, int attempt, bool, const ConstructiveSettings& s) {
+        if (level == 0) seen.emplace(attempt, s);
+    };
+    PlanOptions o = shortening();
+    o.time_s = 8;
+    o.cancel = &cancel;
+    clearFirstAtAnyBudget = true;
+    // The clearing's first phase alone (cancelled as the build starts), for its plan's length.
+    const PlanResult phase = plan(pair.start, targetFromLattice(pair.goal), o);
+    const bool phaseBuilt = building;
+    // A cap the build cannot complete within: its attempts stop within milliseconds, and the third
+    // one starts (noLateAttempts lets it, the first having taken next to nothing).
+    o.move_cap = static_cast<int>(phase.steps.size()) + (n - phase.matched) / 2;
+    phaseOnly = building = false;
+    cancel = false;
+    const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), o);
+    clearFirstAtAnyBudget = false;
+    const std::map<int, ConstructiveSettings> build = seen;
+    // The plan's own attempts (no clearing below a budget of 100 s), under a cap they stop at too.
+    seen.clear();
+    o.move_cap = n / 2;
+    const PlanResult own = plan(pair.start, targetFromLattice(pair.goal), o);
+    onClearingBuild = nullptr;
+    onAttemptStart = nullptr;
+    ASSERT_TRUE(phaseBuilt);
+    ASSERT_TRUE(building);
+    EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
+    EXPECT_EQ(test::checkPlan(pair.start, own, false, false), "");
+    for (const bool inBuild : {false, true})
+        for (int a : {0, 1, 2, 3}) {
+            const std::map<int, ConstructiveSettings>& of = inBuild ? build : seen;
+            const auto it = of.find(a);
+            ASSERT_NE(it, of.end()) << (inBuild ? "the build's" : "the plan's own") << " attempt " << a;
+            const bool swept = inBuild && a >= 2;
+            EXPECT_EQ(it->second.order, a < 2 || swept ? 7 : 0) << "in the build " << inBuild << ", attempt " << a;
+            EXPECT_EQ(it->second.peel_from, swept ? PeelFrom::LowEnd : PeelFrom::CubesCentre)
+                << "in the build " << inBuild << ", attempt " << a;
+        }
 }
 
 // Where core refuses the shortened plan (a planner bug), the plan as built stands, replayed in its

@@ -514,6 +514,35 @@ TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
     }
 }
 
+TEST(PeelRanks, FromTheLowEndTheBuildStartsAtThatEnd)
+{
+    // A bar 12 long along y, the cubes as a bar beside it (their centre beside the bar's middle).
+    // The build order (the highest ranks first) starts in the middle from the cubes' centre, and
+    // at the bar's low end along its longest axis from PeelFrom::LowEnd.
+    Lattice start, shape;
+    for (int y = 0; y < 12; ++y)
+        for (int z = 0; z < 2; ++z)
+            for (int x = 0; x < 2; ++x) {
+                shape.add({static_cast<int>(shape.size()) + 1, {x, y, z}, {}, 0});
+                start.add({static_cast<int>(start.size()) + 1, {x + 2, y, z}, {}, 0});
+            }
+    const Problem p = problemFor(start, shape);
+    // The mean y of the first eight cells the build order takes.
+    auto firstBuilt = [&](PeelFrom from) {
+        const std::vector<int> rank = peelRanks(p, false, nullptr, from);
+        std::vector<int> cells;
+        for (int c = 0; c < p.grid.size(); ++c)
+            if (p.want[c] >= 0) cells.push_back(c);
+        std::sort(cells.begin(), cells.end(), [&](int a, int b) { return rank[a] > rank[b]; });
+        double y = 0;
+        for (int k = 0; k < 8; ++k) y += p.grid.cell(cells[static_cast<std::size_t>(k)]).y;
+        return y / 8;
+    };
+    EXPECT_GT(firstBuilt(PeelFrom::CubesCentre), 3.0);
+    EXPECT_LT(firstBuilt(PeelFrom::CubesCentre), 8.0);
+    EXPECT_LT(firstBuilt(PeelFrom::LowEnd), 1.5);
+}
+
 // One constructive attempt from `start` to the cells of `shape`: the cubes on the target after
 // its steps, replayed from the start by the grid's move rules one cube at a time (-1 when one of
 // them is illegal there, -2 when the attempt was cancelled).

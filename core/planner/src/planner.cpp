@@ -22,6 +22,7 @@ namespace planner_detail {
 std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
 std::function<void(ReplayReserve&)> onReplayReserve;
 std::function<void(int, int, bool, int)> onAttemptEnd;
+std::function<void(int, int, bool, const ConstructiveSettings&)> onAttemptStart;
 std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
 bool clearingAtAnyBudget = false;
@@ -277,6 +278,18 @@ struct Solver {
     // completed 12 s later, at 232 s of the 240. Given the 15 s, the continuation completed at
     // 216 s.
     bool noLateAttempts = false;
+    // The second round of attempts (the third and fourth) builds in the reverse peel order too,
+    // from one end of the target along its longest axis (PeelFrom::LowEnd) instead of from the
+    // cubes' centre: the build after clearing, whose cubes stand round the whole target, so that
+    // the centre is the target's own and the build fills a hull's walls from the middle out while
+    // every cube comes from outside over what is built (docs/planner-history.md, "Session 18:
+    // where the hull build's maneuvers go"). Hull seed 1 (1,378 cubes, 240 s): its first
+    // clearing's build completes by its third attempt so, the first complete plan 20,179 at
+    // 116.7 s instead of 22,420 at 164.6 s after a second clearing, 14,933 maneuvers after
+    // shortening against 15,709. Not for the first round: there the sweep completed hull seed 1
+    // by its first attempt but made hull seed 3 longer (16,351 against 15,454) and left BM_Hollow/1
+    // and hull seed 2 short ("Session 19").
+    bool sweep = false;
 
     // A joined plan longer than what the move cap leaves it (`capLeft`: the cap less the plan
     // before `base`'s) is cut there; then the cubes in place are counted. Each piece joined got no
@@ -368,13 +381,14 @@ struct Solver {
             // Every third round, from the first on, the target is built in the reverse order of
             // taking it apart: that order is what most often completes (random 500-cube pairs,
             // 10 s each: 5 of 10 with it first, 4 of 10 second), so it goes first.
-            if (k % 3 == 0) {
+            if (k % 3 == 0 || (sweep && k == 1)) {
                 s.order = 7;
                 s.depth_weight = 1;
                 // Forwards, the cubes already in place stand first in the build order (JWST, 60 s:
                 // 618 instead of 614 of 643 placed by the first such attempt, 3,989 against
                 // 4,230 maneuvers); backwards it made the attempt longer.
                 s.keep_placed = !back;
+                if (k == 1) s.peel_from = PeelFrom::LowEnd;
             }
             s.seed = k < 5 && !randomFromStart ? 0u : options.seed + static_cast<unsigned>(k);
             // Later restarts shake the paths too, not only the ties (half a maneuver per move).
@@ -401,6 +415,7 @@ struct Solver {
             Problem p = back ? *backward : base;
             Attempt at;
             bool capped = false;
+            if (onAttemptStart) onAttemptStart(level, a, back, s);
             if (!constructive(p, s, watch, at.steps, capped, &at.capHit)) break;
             at.capped = capped;
             // Above the first level every attempt has the same room: one the cap stopped at its
@@ -512,6 +527,7 @@ struct OnceSettings {
     double replay_cost = 0;            // Solver::replayCost
     bool first_only = false;           // Solver::firstOnly
     bool no_late_attempts = false;     // Solver::noLateAttempts
+    bool sweep = false;                // Solver::sweep
 };
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
@@ -581,7 +597,8 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
          .assign_permille = kAssignAfterClearing,
          .replays = replays,
          .replay_cost = replays && replays->maneuvers > 0 ? kReplayMargin * replays->perManeuver() : replayCost,
-         .no_late_attempts = true});
+         .no_late_attempts = true,
+         .sweep = true});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     // Both phases were replayed by core, each from where the one before ended: so is the whole.
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
@@ -746,6 +763,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     solver.assignPermille = once.assign_permille;
     solver.firstOnly = once.first_only;
     solver.noLateAttempts = once.no_late_attempts;
+    solver.sweep = once.sweep;
     solver.replayCost = once.replay_cost;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
     // get a sixth of it first; then, if they did not reach the target, the target is cleared

@@ -132,7 +132,7 @@ Constructive::Constructive(Problem& p, const ConstructiveSettings& s, Watch& w, 
 
 void Constructive::peelOrder(bool keepPlaced)
 {
-    rank_ = peelRanks(p_, keepPlaced, s_.seed ? &rng_ : nullptr);
+    rank_ = peelRanks(p_, keepPlaced, s_.seed ? &rng_ : nullptr, s_.peel_from);
     maxRank_ = 0;
     for (int c = 0; c < p_.grid.size(); ++c)
         if (p_.want[c] >= 0) maxRank_ = std::max(maxRank_, rank_[c]);

@@ -11,12 +11,35 @@ namespace evmc::core::planner_detail {
 
 namespace {
 
-// Far from the cubes' centre first (built last), with random ties when `rng` is given.
-std::vector<long> farness(const Problem& p, const std::vector<int>& cells, std::mt19937* rng)
+// How far beyond the target's low end the point of PeelFrom::LowEnd stands, in cells: the front
+// round it is curved, not flat. Measured with the sweep in every reverse-peel attempt (hull seed 3,
+// the target cleared at once): at 3 cells the first clearing's build completed, at 1 and at 100 it
+// stopped at 1,633 and 1,625 of 1,641 (docs/planner-history.md, "Session 19").
+constexpr int kPeelBeyond = 3;
+
+// Far from the point `from` names first (built last), with random ties when `rng` is given.
+std::vector<long> farness(const Problem& p, const std::vector<int>& cells, std::mt19937* rng, PeelFrom from)
 {
     Vec3i sum{};
     for (int c : p.cell_of) sum += p.grid.cell(c);
     const int m = static_cast<int>(p.cell_of.size());
+    if (from != PeelFrom::CubesCentre && !cells.empty()) {
+        Vec3i lo = p.grid.cell(cells.front()), hi = lo;
+        for (int c : cells) {
+            const Vec3i v = p.grid.cell(c);
+            for (int a = 0; a < 3; ++a) {
+                lo[a] = std::min(lo[a], v[a]);
+                hi[a] = std::max(hi[a], v[a]);
+            }
+        }
+        int axis = 0;
+        for (int a = 1; a < 3; ++a)
+            if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
+        Vec3i point;
+        for (int a = 0; a < 3; ++a) point[a] = (lo[a] + hi[a]) / 2;
+        point[axis] = lo[axis] - kPeelBeyond;
+        sum = point * m; // the distances below are scaled by m either way
+    }
     std::vector<long> far(cells.size());
     for (std::size_t k = 0; k < cells.size(); ++k) {
         const Vec3i d = p.grid.cell(cells[k]) * m - sum;
@@ -35,12 +58,12 @@ bool canMove(const Grid& g, int c)
 
 } // namespace
 
-std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng)
+std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng, PeelFrom from)
 {
     std::vector<int> rank = p.depth;
     // Take the target apart on its own, one cell at a time: a cell may go when it has a legal move
     // out (by the same rules, the rest of the target as the only cubes) and its leaving keeps the
-    // rest connected; far from the cubes first. Built the other way round, every cell then has a
+    // rest connected; far from the cubes (or `from`'s point) first. Built the other way round, every cell then has a
     // way in while the cells after it are still open, and the part built so far stays connected.
     // Each step takes the first cell in the order (free to move, not in place, far, lowest index)
     // that is no articulation point. The order changes only round the cell taken (a move looks at
@@ -63,7 +86,7 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
         g.set(cell_of[k], k);
         keep[k] = keep_placed && p.grid.occupied(cell_of[k]) && p.matched(p.grid.at(cell_of[k])) ? 1 : 0;
     }
-    const std::vector<long> far = farness(p, cell_of, rng);
+    const std::vector<long> far = farness(p, cell_of, rng, from);
     // Ordered best first: free, then not kept, then farthest, then the lowest index.
     using Key = std::tuple<int, int, long, int>;
     auto keyOf = [&](int k) { return Key{free[k] ? 0 : 1, keep[k], -far[k], k}; };

@@ -34,7 +34,11 @@ extern std::function<void(ReplayReserve&)> onReplayReserve;
 // Test seam: called as each attempt of the constructive method ends (its level: 0 the plan's own
 // attempts, 1 and more continuations and bridges; its number in the level; whether it ran
 // backwards; the cubes it placed). Never set outside tests.
+struct ConstructiveSettings;
 extern std::function<void(int level, int attempt, bool backward, int placed)> onAttemptEnd;
+// Test seam: called as each attempt starts, with its settings (the same level and number as
+// onAttemptEnd). Never set outside tests.
+extern std::function<void(int level, int attempt, bool backward, const ConstructiveSettings&)> onAttemptStart;
 // Atomic: plans run on worker threads too (the window's plan dialog).
 extern std::atomic<long> coreReplays;
 // Test seams: plan() clears the target first at any budget (not only from 100 s on; larger than a
@@ -143,6 +147,11 @@ struct ConstructiveStats {
     int pocket_digs = 0; // digPocket() that took cubes out
 };
 
+// Order 7's peel takes the cells far from a point first (they are built last): the cubes' centre,
+// or a point beyond the target's low end along its longest axis (the build then sweeps along the
+// target from that end: Solver::sweep).
+enum class PeelFrom { CubesCentre, LowEnd };
+
 struct ConstructiveSettings {
     int depth_weight = 2; // how much a target cell's depth counts against path length (moves)
     unsigned seed = 0;    // 0: deterministic ties
@@ -152,7 +161,8 @@ struct ConstructiveSettings {
     // 0: deep cells first (depth inside the target); 1..6: cells low along face direction k - 1
     // first, a sweep (layer by layer, each layer open above while it fills).
     int order = 0;
-    bool keep_placed = false;  // order 7: the cells whose cube is in place come first in the build order
+    bool keep_placed = false; // order 7: the cells whose cube is in place come first in the build order
+    PeelFrom peel_from = PeelFrom::CubesCentre; // order 7: what the peel takes cells far from first
     double deadline_cpu_s = 0; // stop (as if stuck) once the Watch's processor time passes this; 0: none
     // Core's replay of the finished plan follows the deadline: with this cost per maneuver
     // (processor seconds, measured on the run; 0: none), the attempt stops that much earlier for
@@ -194,7 +204,8 @@ struct ConstructiveSettings {
 // The build order "the reverse of taking the target apart" (ConstructiveSettings::order 7): per
 // flat target cell the step at which it is taken apart (built in the reverse order); other cells
 // keep their depth. keep_placed takes the cells whose cube is in place last; rng jitters the order.
-std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng);
+std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng,
+                           PeelFrom from = PeelFrom::CubesCentre);
 
 // The target cells whose cube is in place and may stay while the rest is built: those the peel
 // with keep_placed takes after every other cell (connected, and built first in that order).
