@@ -562,6 +562,48 @@ int placedByOneAttempt(const Lattice& start, const Lattice& shape, const Constru
     return q.countMatched();
 }
 
+TEST(Constructive, FromTheLowEndTheFirstCubesGoToThatEnd)
+{
+    // The bar of PeelRanks.FromTheLowEndTheBuildStartsAtThatEnd built by one attempt in order 7:
+    // the first eight cubes placed go to the bar's middle from the cubes' centre, to its low end
+    // with PeelFrom::LowEnd (Constructive::peelOrder passes it on).
+    Lattice start, shape;
+    for (int y = 0; y < 12; ++y)
+        for (int z = 0; z < 2; ++z)
+            for (int x = 0; x < 2; ++x) {
+                shape.add({static_cast<int>(shape.size()) + 1, {x, y, z}, {}, 0});
+                start.add({static_cast<int>(start.size()) + 1, {x + 2, y, z}, {}, 0});
+            }
+    auto firstPlaced = [&](PeelFrom from) {
+        Problem p = problemFor(start, shape);
+        ConstructiveSettings s;
+        s.order = 7;
+        s.depth_weight = 1;
+        s.peel_from = from;
+        PlanOptions o;
+        Watch watch(o, static_cast<int>(start.size()));
+        std::vector<Step> steps;
+        bool capped = false;
+        EXPECT_TRUE(constructive(p, s, watch, steps, capped));
+        Problem q = problemFor(start, shape);
+        double y = 0;
+        int placed = 0;
+        for (const Step& st : steps) {
+            const bool was = q.matched(st.slot);
+            q.move(st);
+            if (!was && q.matched(st.slot) && placed < 8) {
+                y += q.grid.cell(st.to).y;
+                ++placed;
+            }
+        }
+        EXPECT_EQ(placed, 8);
+        return y / 8;
+    };
+    const double centre = firstPlaced(PeelFrom::CubesCentre), low = firstPlaced(PeelFrom::LowEnd);
+    EXPECT_GT(centre, 3.0);
+    EXPECT_LT(low, 1.5) << "from the cubes' centre: " << centre;
+}
+
 TEST(Constructive, ACubeWalledInByTheCubesInPlaceIsDugOut)
 {
     // A solid block whose target leaves one inner cell out, and a start that has a cube there but
