@@ -514,11 +514,9 @@ TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
     }
 }
 
-TEST(PeelRanks, FromTheLowEndTheBuildStartsAtThatEnd)
+// A bar 12 long along y (2 x 2 across) as the target, its cubes as the same bar beside it in x.
+std::pair<Lattice, Lattice> barBeside()
 {
-    // A bar 12 long along y, the cubes as a bar beside it (their centre beside the bar's middle).
-    // The build order (the highest ranks first) starts in the middle from the cubes' centre, and
-    // at the bar's low end along its longest axis from PeelFrom::LowEnd.
     Lattice start, shape;
     for (int y = 0; y < 12; ++y)
         for (int z = 0; z < 2; ++z)
@@ -526,6 +524,15 @@ TEST(PeelRanks, FromTheLowEndTheBuildStartsAtThatEnd)
                 shape.add({static_cast<int>(shape.size()) + 1, {x, y, z}, {}, 0});
                 start.add({static_cast<int>(start.size()) + 1, {x + 2, y, z}, {}, 0});
             }
+    return {start, shape};
+}
+
+TEST(PeelRanks, FromTheLowEndTheBuildStartsAtThatEnd)
+{
+    // A bar 12 long along y, the cubes as a bar beside it (their centre beside the bar's middle).
+    // The build order (the highest ranks first) starts in the middle from the cubes' centre, and
+    // at the bar's low end along its longest axis from PeelFrom::LowEnd.
+    const auto [start, shape] = barBeside();
     const Problem p = problemFor(start, shape);
     // The mean y of the first eight cells the build order takes.
     auto firstBuilt = [&](PeelFrom from) {
@@ -567,13 +574,7 @@ TEST(Constructive, FromTheLowEndTheFirstCubesGoToThatEnd)
     // The bar of PeelRanks.FromTheLowEndTheBuildStartsAtThatEnd built by one attempt in order 7:
     // the first eight cubes placed go to the bar's middle from the cubes' centre, to its low end
     // with PeelFrom::LowEnd (Constructive::peelOrder passes it on).
-    Lattice start, shape;
-    for (int y = 0; y < 12; ++y)
-        for (int z = 0; z < 2; ++z)
-            for (int x = 0; x < 2; ++x) {
-                shape.add({static_cast<int>(shape.size()) + 1, {x, y, z}, {}, 0});
-                start.add({static_cast<int>(start.size()) + 1, {x + 2, y, z}, {}, 0});
-            }
+    const auto [start, shape] = barBeside();
     auto firstPlaced = [&](PeelFrom from) {
         Problem p = problemFor(start, shape);
         ConstructiveSettings s;
