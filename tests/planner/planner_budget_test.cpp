@@ -569,7 +569,7 @@ TEST(PlanBudget, TheBuildAfterClearingStartsNoAttemptWithLessTimeLeftThanItsFirs
 }
 
 // The build after clearing builds its second round of attempts (the third and fourth) in the
-// reverse peel order from the target's low end (Solver::sweep); the plan's own attempts before
+// reverse peel order from the target's low end (Solver::sweep); the plan's own attempts without
 // clearing keep their orders.
 TEST(PlanBudget, TheBuildAfterClearingSweepsInItsSecondRoundOfAttempts)
 {
@@ -611,14 +611,19 @@ TEST(PlanBudget, TheBuildAfterClearingSweepsInItsSecondRoundOfAttempts)
     ASSERT_TRUE(building);
     EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
     EXPECT_EQ(test::checkPlan(pair.start, own, false, false), "");
+    // Rounds of two attempts (forward, backward): the peel order in rounds 0 and 3, and in the
+    // build round 1 too, from the low end.
     for (const bool inBuild : {false, true})
-        for (int a : {0, 1, 2, 3}) {
+        for (int a = 0; a < 8; ++a) {
             const std::map<int, ConstructiveSettings>& of = inBuild ? build : seen;
             const auto it = of.find(a);
             ASSERT_NE(it, of.end()) << (inBuild ? "the build's" : "the plan's own") << " attempt " << a;
-            const bool swept = inBuild && a >= 2;
-            EXPECT_EQ(it->second.order, a < 2 || swept ? 7 : 0) << "in the build " << inBuild << ", attempt " << a;
-            EXPECT_EQ(it->second.peel_from, swept ? PeelFrom::LowEnd : PeelFrom::CubesCentre)
+            const int round = a / 2;
+            const bool swept = inBuild && round == 1;
+            EXPECT_EQ(it->second.order, round % 3 == 0 || swept ? 7 : 0)
+                << "in the build " << inBuild << ", attempt " << a;
+            EXPECT_EQ(static_cast<int>(it->second.peel_from),
+                      static_cast<int>(swept ? PeelFrom::LowEnd : PeelFrom::CubesCentre))
                 << "in the build " << inBuild << ", attempt " << a;
         }
 }

@@ -4,6 +4,7 @@
 #include "evmc/core/articulation_points.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <set>
 #include <tuple>
 
@@ -11,19 +12,20 @@ namespace evmc::core::planner_detail {
 
 namespace {
 
-// How far beyond the target's low end the point of PeelFrom::LowEnd stands, in cells: the front
-// round it is curved, not flat. Measured with the sweep in every reverse-peel attempt (hull seed 3,
-// the target cleared at once): at 3 cells the first clearing's build completed, at 1 and at 100 it
-// stopped at 1,633 and 1,625 of 1,641 (docs/planner-history.md, "Session 19").
+// How far beyond the target's low end the point of PeelFrom::LowEnd stands, in cells: the build's
+// front is then a sphere round that point, not a plane. Measured with the sweep in every
+// reverse-peel attempt (hull seed 3, the target cleared at once): at 3 cells the first clearing's
+// build completed, at 1 and at 100 it stopped at 1,633 and 1,625 of 1,641 (docs/planner-history.md,
+// "Session 19").
 constexpr int kPeelBeyond = 3;
 
-// Far from the point `from` names first (built last), with random ties when `rng` is given.
+// Far from the point `from` names first (built last), with random ties when `rng` is given. The
+// distances are scaled by the number of cubes (the centre is their sum), in 64 bits.
 std::vector<long> farness(const Problem& p, const std::vector<int>& cells, std::mt19937* rng, PeelFrom from)
 {
-    Vec3i sum{};
-    for (int c : p.cell_of) sum += p.grid.cell(c);
-    const int m = static_cast<int>(p.cell_of.size());
-    if (from != PeelFrom::CubesCentre && !cells.empty()) {
+    const std::int64_t m = static_cast<std::int64_t>(p.cell_of.size());
+    std::int64_t point[3] = {0, 0, 0}; // times m
+    if (from == PeelFrom::LowEnd && !cells.empty()) {
         Vec3i lo = p.grid.cell(cells.front()), hi = lo;
         for (int c : cells) {
             const Vec3i v = p.grid.cell(c);
@@ -35,16 +37,23 @@ std::vector<long> farness(const Problem& p, const std::vector<int>& cells, std::
         int axis = 0;
         for (int a = 1; a < 3; ++a)
             if (hi[a] - lo[a] > hi[axis] - lo[axis]) axis = a;
-        Vec3i point;
-        for (int a = 0; a < 3; ++a) point[a] = (lo[a] + hi[a]) / 2;
-        point[axis] = lo[axis] - kPeelBeyond;
-        sum = point * m; // the distances below are scaled by m either way
+        // The middle of the other two axes rounded down wherever the target stands.
+        for (int a = 0; a < 3; ++a) point[a] = m * (lo[a] + (hi[a] - lo[a]) / 2);
+        point[axis] = m * (lo[axis] - kPeelBeyond);
+    } else {
+        for (int c : p.cell_of)
+            for (int a = 0; a < 3; ++a) point[a] += p.grid.cell(c)[a];
     }
     std::vector<long> far(cells.size());
     for (std::size_t k = 0; k < cells.size(); ++k) {
-        const Vec3i d = p.grid.cell(cells[k]) * m - sum;
-        far[k] = static_cast<long>(d.x) * d.x + static_cast<long>(d.y) * d.y + static_cast<long>(d.z) * d.z;
-        if (rng) far[k] += static_cast<long>((*rng)() % static_cast<unsigned>(m * m + 1));
+        const Vec3i v = p.grid.cell(cells[k]);
+        std::int64_t d2 = 0;
+        for (int a = 0; a < 3; ++a) {
+            const std::int64_t d = m * v[a] - point[a];
+            d2 += d * d;
+        }
+        far[k] = static_cast<long>(d2);
+        if (rng) far[k] += static_cast<long>((*rng)() % static_cast<std::uint64_t>(m * m + 1));
     }
     return far;
 }

@@ -31,10 +31,10 @@ struct ReplayReserve {
     double budget_s = 0;
 };
 extern std::function<void(ReplayReserve&)> onReplayReserve;
+struct ConstructiveSettings;
 // Test seam: called as each attempt of the constructive method ends (its level: 0 the plan's own
 // attempts, 1 and more continuations and bridges; its number in the level; whether it ran
 // backwards; the cubes it placed). Never set outside tests.
-struct ConstructiveSettings;
 extern std::function<void(int level, int attempt, bool backward, int placed)> onAttemptEnd;
 // Test seam: called as each attempt starts, with its settings (the same level and number as
 // onAttemptEnd). Never set outside tests.
