@@ -514,6 +514,42 @@ TEST(PeelRanks, TakeTheCellTheDefinitionTakesAtEveryStep)
     }
 }
 
+// A bar 12 long along y (2 x 2 across) as the target, its cubes as the same bar beside it in x.
+std::pair<Lattice, Lattice> barBeside()
+{
+    Lattice start, shape;
+    for (int y = 0; y < 12; ++y)
+        for (int z = 0; z < 2; ++z)
+            for (int x = 0; x < 2; ++x) {
+                shape.add({static_cast<int>(shape.size()) + 1, {x, y, z}, {}, 0});
+                start.add({static_cast<int>(start.size()) + 1, {x + 2, y, z}, {}, 0});
+            }
+    return {start, shape};
+}
+
+TEST(PeelRanks, FromTheLowEndTheBuildStartsAtThatEnd)
+{
+    // A bar 12 long along y, the cubes as a bar beside it (their centre beside the bar's middle).
+    // The build order (the highest ranks first) starts in the middle from the cubes' centre, and
+    // at the bar's low end along its longest axis from PeelFrom::LowEnd.
+    const auto [start, shape] = barBeside();
+    const Problem p = problemFor(start, shape);
+    // The mean y of the first eight cells the build order takes.
+    auto firstBuilt = [&](PeelFrom from) {
+        const std::vector<int> rank = peelRanks(p, false, nullptr, from);
+        std::vector<int> cells;
+        for (int c = 0; c < p.grid.size(); ++c)
+            if (p.want[c] >= 0) cells.push_back(c);
+        std::sort(cells.begin(), cells.end(), [&](int a, int b) { return rank[a] > rank[b]; });
+        double y = 0;
+        for (int k = 0; k < 8; ++k) y += p.grid.cell(cells[static_cast<std::size_t>(k)]).y;
+        return y / 8;
+    };
+    EXPECT_GT(firstBuilt(PeelFrom::CubesCentre), 3.0);
+    EXPECT_LT(firstBuilt(PeelFrom::CubesCentre), 8.0);
+    EXPECT_LT(firstBuilt(PeelFrom::LowEnd), 1.5);
+}
+
 // One constructive attempt from `start` to the cells of `shape`: the cubes on the target after
 // its steps, replayed from the start by the grid's move rules one cube at a time (-1 when one of
 // them is illegal there, -2 when the attempt was cancelled).
@@ -531,6 +567,42 @@ int placedByOneAttempt(const Lattice& start, const Lattice& shape, const Constru
         q.move(st);
     }
     return q.countMatched();
+}
+
+TEST(Constructive, FromTheLowEndTheFirstCubesGoToThatEnd)
+{
+    // The bar of PeelRanks.FromTheLowEndTheBuildStartsAtThatEnd built by one attempt in order 7:
+    // the first eight cubes placed go to the bar's middle from the cubes' centre, to its low end
+    // with PeelFrom::LowEnd (Constructive::peelOrder passes it on).
+    const auto [start, shape] = barBeside();
+    auto firstPlaced = [&](PeelFrom from) {
+        Problem p = problemFor(start, shape);
+        ConstructiveSettings s;
+        s.order = 7;
+        s.depth_weight = 1;
+        s.peel_from = from;
+        PlanOptions o;
+        Watch watch(o, static_cast<int>(start.size()));
+        std::vector<Step> steps;
+        bool capped = false;
+        EXPECT_TRUE(constructive(p, s, watch, steps, capped));
+        Problem q = problemFor(start, shape);
+        double y = 0;
+        int placed = 0;
+        for (const Step& st : steps) {
+            const bool was = q.matched(st.slot);
+            q.move(st);
+            if (!was && q.matched(st.slot) && placed < 8) {
+                y += q.grid.cell(st.to).y;
+                ++placed;
+            }
+        }
+        EXPECT_EQ(placed, 8);
+        return y / 8;
+    };
+    const double centre = firstPlaced(PeelFrom::CubesCentre), low = firstPlaced(PeelFrom::LowEnd);
+    EXPECT_GT(centre, 3.0);
+    EXPECT_LT(low, 1.5) << "from the cubes' centre: " << centre;
 }
 
 TEST(Constructive, ACubeWalledInByTheCubesInPlaceIsDugOut)
