@@ -600,17 +600,38 @@ TEST(PlanBudget, TheBuildAfterClearingSweepsInItsSecondRoundOfAttempts)
     cancel = false;
     const PlanResult r = plan(pair.start, targetFromLattice(pair.goal), o);
     clearFirstAtAnyBudget = false;
+    const bool built = building;
     const std::map<int, ConstructiveSettings> build = seen;
     // The plan's own attempts (no clearing below a budget of 100 s), under a cap they stop at too.
     seen.clear();
     o.move_cap = n / 2;
     const PlanResult own = plan(pair.start, targetFromLattice(pair.goal), o);
+    // Above the size cleared at once (very large cases), the build does not sweep.
+    clearFirstAtAnyBudget = true;
+    const int atOnce = clearAtOnceMinCubes;
+    clearAtOnceMinCubes = n - 1;
+    o.move_cap = static_cast<int>(phase.steps.size()) + (n - phase.matched) / 2;
+    seen.clear();
+    building = false;
+    const PlanResult large = plan(pair.start, targetFromLattice(pair.goal), o);
+    const bool largeBuilt = building;
+    const std::map<int, ConstructiveSettings> largeBuild = seen;
+    clearAtOnceMinCubes = atOnce;
+    clearFirstAtAnyBudget = false;
     onClearingBuild = nullptr;
     onAttemptStart = nullptr;
     ASSERT_TRUE(phaseBuilt);
-    ASSERT_TRUE(building);
+    ASSERT_TRUE(built);
+    ASSERT_TRUE(largeBuilt);
     EXPECT_EQ(test::checkPlan(pair.start, r, false, false), "");
     EXPECT_EQ(test::checkPlan(pair.start, own, false, false), "");
+    EXPECT_EQ(test::checkPlan(pair.start, large, false, false), "");
+    for (int a = 2; a < 4; ++a) {
+        const auto it = largeBuild.find(a);
+        ASSERT_NE(it, largeBuild.end()) << "the large case's build, attempt " << a;
+        EXPECT_EQ(it->second.order, 0) << "the large case's build, attempt " << a;
+        EXPECT_EQ(static_cast<int>(it->second.peel_from), static_cast<int>(PeelFrom::CubesCentre));
+    }
     // Rounds of two attempts (forward, backward): the peel order in rounds 0 and 3, and in the
     // build round 1 too, from the low end.
     for (const bool inBuild : {false, true})

@@ -281,7 +281,7 @@ struct Solver {
     // The second round of attempts (the third and fourth, at every level: continuations and
     // bridges too) builds in the reverse peel order as well, from one end of the target along its
     // longest axis (PeelFrom::LowEnd), instead of deep cells first at depth weight 1: the build
-    // after clearing. There the cubes stand round the whole target, so their centre is the
+    // after clearing, up to the size cleared at once (clearTheTarget()). There the cubes stand round the whole target, so their centre is the
     // target's own, and the peel from that centre fills a hull's walls from the middle out while
     // every cube comes from outside over what is built (docs/planner-history.md, "Session 18:
     // where the hull build's maneuvers go"). Backwards, the target is the cleared shape, and the
@@ -600,7 +600,10 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
          .replays = replays,
          .replay_cost = replays && replays->maneuvers > 0 ? kReplayMargin * replays->perManeuver() : replayCost,
          .no_late_attempts = true,
-         .sweep = true});
+         // Not in very large cases (those cleared at once): a random 10,000-cube pair, seed
+         // 10,000,001, 600 s, completed 124,462 with it, its first complete plan at 337.2 s,
+         // against 114,568 and 107.7 s without (docs/planner-history.md, "Session 19").
+         .sweep = static_cast<int>(start.size()) <= clearAtOnceMinCubes});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     // Both phases were replayed by core, each from where the one before ended: so is the whole.
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
