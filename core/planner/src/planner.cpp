@@ -601,8 +601,8 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
          .replay_cost = replays && replays->maneuvers > 0 ? kReplayMargin * replays->perManeuver() : replayCost,
          .no_late_attempts = true,
          // Not in very large cases (those cleared at once): a random 10,000-cube pair, seed
-         // 10,000,001, 600 s, completed 124,462 with it, its first complete plan at 337.2 s,
-         // against 114,568 and 107.7 s without (docs/planner-history.md, "Session 19").
+         // 10,000,001, 600 s, had its first complete plan at 337.2 s with it, at 91.2 s without
+         // (124,462 and 123,930 maneuvers after shortening; docs/planner-history.md, "Session 19").
          .sweep = static_cast<int>(start.size()) <= clearAtOnceMinCubes});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     // Both phases were replayed by core, each from where the one before ended: so is the whole.
