@@ -281,16 +281,16 @@ struct Solver {
     // The second round of attempts (the third and fourth, at every level: continuations and
     // bridges too) builds in the reverse peel order as well, from one end of the target along its
     // longest axis (PeelFrom::LowEnd), instead of deep cells first at depth weight 1: the build
-    // after clearing, up to the size cleared at once (clearTheTarget()). There the cubes stand round the whole target, so their centre is the
-    // target's own, and the peel from that centre fills a hull's walls from the middle out while
-    // every cube comes from outside over what is built (docs/planner-history.md, "Session 18:
-    // where the hull build's maneuvers go"). Backwards, the target is the cleared shape, and the
-    // sweep runs along it. Hull seed 1 (1,378 cubes, 240 s): its first clearing's build completes
-    // by its third attempt so, the first complete plan 20,179 at 116.7 s instead of 22,420 at
-    // 164.6 s after a second clearing, 14,933 maneuvers after shortening against 15,709. Not for
-    // the first round: there the sweep completed hull seed 1 by its first attempt but made hull
-    // seed 3 longer (16,351 against 15,454-15,539 on main) and left BM_Hollow/1 and hull seed 2
-    // short ("Session 19").
+    // after clearing, up to the size cleared at once (clearTheTarget()). There the cubes stand
+    // round the whole target, so their centre is the target's own, and the peel from that centre
+    // fills a hull's walls from the middle out while every cube comes from outside over what is
+    // built (docs/planner-history.md, "Session 18: where the hull build's maneuvers go").
+    // Backwards, the target is the cleared shape, and the sweep runs along it. Hull seed 1 (1,378
+    // cubes, 240 s): its first clearing's build completes by its third attempt so, the first
+    // complete plan 20,179 at 116.7 s instead of 22,420 at 164.6 s after a second clearing, 14,933
+    // maneuvers after shortening against 15,709. Not for the first round: there the sweep
+    // completed hull seed 1 by its first attempt but made hull seed 3 longer (16,351 against
+    // 15,454-15,539 on main) and left BM_Hollow/1 and hull seed 2 short ("Session 19").
     bool sweep = false;
 
     // A joined plan longer than what the move cap leaves it (`capLeft`: the cap less the plan

@@ -72,8 +72,9 @@ std::vector<int> peelRanks(const Problem& p, bool keep_placed, std::mt19937* rng
     std::vector<int> rank = p.depth;
     // Take the target apart on its own, one cell at a time: a cell may go when it has a legal move
     // out (by the same rules, the rest of the target as the only cubes) and its leaving keeps the
-    // rest connected; far from the cubes (or `from`'s point) first. Built the other way round, every cell then has a
-    // way in while the cells after it are still open, and the part built so far stays connected.
+    // rest connected; far from the cubes (or `from`'s point) first. Built the other way round,
+    // every cell then has a way in while the cells after it are still open, and the part built so
+    // far stays connected.
     // Each step takes the first cell in the order (free to move, not in place, far, lowest index)
     // that is no articulation point. The order changes only round the cell taken (a move looks at
     // most two cells away), and most cells show locally that the rest joins round them; the whole
