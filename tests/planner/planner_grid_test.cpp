@@ -752,12 +752,18 @@ TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
         return a.slot == b.slot && a.from == b.from && a.to == b.to && a.move == b.move;
     }));
     // A whole plan() at that cap that falls short says the cap stopped it, not that it was stuck.
+    // The cap is below the pair's lower bound too, so that no plan() completes within it: at the
+    // dip's cap alone, plan()'s other attempts and its shortening completed within it on a faster
+    // machine in the 3 s (150 placed, CI of session 21).
+    const std::vector<TargetCell> target = targetFromLattice(shape);
+    const long long bound = maneuverLowerBound(start, target, false);
+    ASSERT_GT(bound, 1);
     PlanOptions o;
-    o.move_cap = static_cast<int>(dipAt);
+    o.move_cap = static_cast<int>(std::min<long long>(static_cast<long long>(dipAt), bound - 1));
     o.time_s = 3;
-    const PlanResult r = plan(start, targetFromLattice(shape), o);
+    const PlanResult r = plan(start, target, o);
     EXPECT_EQ(test::checkPlan(start, r, false, false), "");
-    EXPECT_LE(r.steps.size(), dipAt);
+    EXPECT_LE(r.steps.size(), static_cast<std::size_t>(o.move_cap));
     ASSERT_LT(r.matched, 150) << "the plan completes within the cap: the test cannot tell";
     EXPECT_EQ(r.status, PlanStatus::CapReached) << r.matched << " placed";
 }
