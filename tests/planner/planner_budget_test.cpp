@@ -252,50 +252,69 @@ TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOn
     EXPECT_TRUE(clearings[1].first);
 }
 
+// The typed shell's plan at 4 s, capped at 5 maneuvers (the first clearing leaves the hollow's
+// cubes in it), with the seams' thresholds at these: the level-0 attempts until the first
+// clearing's build starts (or the clearing ends), that is the attempts before clearing, if any,
+// then the first phase's one attempt; and whether each clearing's shape was hollow-free.
+std::pair<int, std::vector<bool>> clearingsOfTheTypedShell(int atOnceMinCubes, int firstMinCubes)
+{
+    const auto [start, target] = typedShellWithAFilledHollow();
+    EXPECT_EQ(cubesInHollows(start, target), 27);
+    PlanOptions o = shortening();
+    o.use_types = true;
+    o.time_s = 4;
+    o.move_cap = 5;
+    std::pair<int, std::vector<bool>> out{0, {}};
+    bool phaseEnded = false;
+    onAttemptEnd = [&](int level, int, bool, int) { out.first += level == 0 && !phaseEnded; };
+    onClearingBuild = [&](double, double, double) { phaseEnded = true; };
+    onClearing = [&](bool hollowFree, int) {
+        phaseEnded = true;
+        out.second.push_back(hollowFree);
+    };
+    clearingAtAnyBudget = true;
+    const int usualAtOnce = clearAtOnceMinCubes, usualFirst = clearFirstMinCubes;
+    clearAtOnceMinCubes = atOnceMinCubes;
+    clearFirstMinCubes = firstMinCubes;
+    const PlanResult r = plan(start, target, o);
+    clearingAtAnyBudget = false;
+    clearAtOnceMinCubes = usualAtOnce;
+    clearFirstMinCubes = usualFirst;
+    onAttemptEnd = nullptr;
+    onClearingBuild = nullptr;
+    onClearing = nullptr;
+    EXPECT_EQ(test::checkPlan(start, r, true, false), "");
+    return out;
+}
+
 // Very large cases whose target encloses hollows with start cubes in them are cleared at once, and
 // a clearing that falls short there is not followed by a hollow-free one (the continuation digs
 // the walled-in cubes out): here with the seam's threshold below the test problem's 98 cubes.
 TEST(PlanBudget, AVeryLargeCaseWithStartCubesInTheTargetsHollowsIsClearedAtOnceAndOnlyOnce)
 {
-    const auto [start, target] = typedShellWithAFilledHollow();
-    ASSERT_EQ(cubesInHollows(start, target), 27);
-    PlanOptions o = shortening();
-    o.use_types = true;
-    o.time_s = 4;
-    o.move_cap = 5; // as above: the first clearing leaves the hollow's cubes in it
-    // The attempts of level 0 until the first clearing's build starts (or the clearing ends):
-    // the attempts before clearing, if any, then the first phase's one attempt.
-    auto run = [&](int minCubes) {
-        std::pair<int, std::vector<bool>> out{0, {}}; // level-0 attempts, hollow-free per clearing
-        bool phaseEnded = false;
-        onAttemptEnd = [&](int level, int, bool, int) { out.first += level == 0 && !phaseEnded; };
-        onClearingBuild = [&](double, double, double) { phaseEnded = true; };
-        onClearing = [&](bool hollowFree, int) {
-            phaseEnded = true;
-            out.second.push_back(hollowFree);
-        };
-        clearingAtAnyBudget = true;
-        const int usualMinCubes = clearAtOnceMinCubes;
-        clearAtOnceMinCubes = minCubes;
-        const PlanResult r = plan(start, target, o);
-        clearingAtAnyBudget = false;
-        clearAtOnceMinCubes = usualMinCubes;
-        onAttemptEnd = nullptr;
-        onClearingBuild = nullptr;
-        onClearing = nullptr;
-        EXPECT_EQ(test::checkPlan(start, r, true, false), "");
-        return out;
-    };
-    const auto large = run(50);
-    const auto usual = run(clearAtOnceMinCubes);
+    const auto large = clearingsOfTheTypedShell(50, clearFirstMinCubes);
+    const auto usual = clearingsOfTheTypedShell(clearAtOnceMinCubes, clearFirstMinCubes);
     EXPECT_LE(large.first, 1); // the first phase's attempt at most (here the start is its shape already)
     ASSERT_FALSE(large.second.empty());
     for (bool hollowFree : large.second) EXPECT_FALSE(hollowFree);
-    // Below the threshold, the same problem: attempts before clearing, then a hollow-free clearing.
+    // Below the thresholds, the same problem: attempts before clearing, then a hollow-free clearing.
     EXPECT_GE(usual.first, 2);
     ASSERT_GE(usual.second.size(), 2u);
     EXPECT_FALSE(usual.second[0]);
     EXPECT_TRUE(usual.second[1]);
+}
+
+// From a thousand cubes (clearFirstMinCubes), such a target is cleared with no attempts before
+// clearing, and a clearing that falls short is still followed by a hollow-free one: the
+// held-out-like problems, whose attempts before clearing got nowhere near. Here with the seam's
+// threshold below the test problem's 98 cubes.
+TEST(PlanBudget, ALargeCaseWithStartCubesInTheTargetsHollowsIsClearedWithNoAttemptsBefore)
+{
+    const auto large = clearingsOfTheTypedShell(clearAtOnceMinCubes, 50);
+    EXPECT_LE(large.first, 1);
+    ASSERT_GE(large.second.size(), 2u);
+    EXPECT_FALSE(large.second[0]);
+    EXPECT_TRUE(large.second[1]);
 }
 
 // The clearing's first phase runs only its first forward attempt: the attempts after it placed no

@@ -17,6 +17,9 @@ namespace evmc::core {
 // Above this many cubes the constructive attempts dig pockets open (ConstructiveSettings::dig_pockets),
 // and a target enclosing hollows with start cubes in them is cleared at once (clearAtOnceMinCubes).
 constexpr int kDigPocketsMinCubes = 5'000;
+// From this many cubes, a target enclosing hollows with start cubes in them is cleared without the
+// attempts before clearing (plan(), clearFirstMinCubes).
+constexpr int kClearFirstMinCubes = 1'000;
 
 namespace planner_detail {
 std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
@@ -27,6 +30,7 @@ std::atomic<long> coreReplays{0};
 bool clearFirstAtAnyBudget = false;
 bool clearingAtAnyBudget = false;
 int clearAtOnceMinCubes = kDigPocketsMinCubes;
+int clearFirstMinCubes = kClearFirstMinCubes;
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
@@ -771,10 +775,12 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     solver.sweep = once.sweep;
     solver.replayCost = once.replay_cost;
     // The whole budget is processor time. With a generous budget (100 s and more) the attempts
-    // get a sixth of it first; then, if they did not reach the target, the target is cleared
-    // first (an eighth of the budget, at most half a minute, to clear and a quarter, at most a
-    // minute, to build); what is left goes to shortening and, for a plan that came from clearing,
-    // to clearing again with other random choices. Without clearing, building may use it all.
+    // get a sixth of it first (none where a target of a thousand cubes or more encloses hollows
+    // with start cubes in them: noAttemptsFirst below); then, if they did not reach the target,
+    // the target is cleared first (an eighth of the budget, at most half a minute, to clear and a
+    // quarter, at most a minute, to build); what is left goes to shortening and, for a plan that
+    // came from clearing, to clearing again with other random choices. Without clearing, building
+    // may use it all.
     const double budget = options.time_s;
     const double clear_s = std::min(30.0, budget * 0.125);
     const double build_s = std::min(60.0, budget * 0.25);
@@ -835,8 +841,17 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     // 100 s by the first attempt alone, while clearing placed more, docs/planner-history.md "Session 11:
     // 10,000 cubes"). Where no start cube is in a hollow (a shape moved by a cell, say), they may
     // well complete.
-    const bool clearAtOnce = clearing && r.total > clearAtOnceMinCubes && cubesInHollows(start, r.placed_target) > 0;
-    Attempt best = clearing && (clearFirstAtAnyBudget || clearAtOnce)
+    const bool startInHollows = clearing && cubesInHollows(start, r.placed_target) > 0;
+    const bool clearAtOnce = startInHollows && r.total > clearAtOnceMinCubes;
+    // From a thousand cubes the same, with the hollow-free clearing after a first that falls
+    // short: the attempts before clearing got nowhere near on the held-out-like problems (traced
+    // in session 20: hull seed 2's reached 594 and 1,476 of 1,656, hull seed 3's 1,416 of 1,641),
+    // and the sixth of the budget they took goes to the clearings and the shortening (session 21,
+    // 240 s, one run each against main on the same machine: docs/planner-history.md, "Session
+    // 21"). Not below: on a 98-cube typed shell with 27 start cubes in its hollow the attempts
+    // complete, and at 100 s gave 2,768 maneuvers against 2,830 cleared at once (session 20).
+    const bool noAttemptsFirst = startInHollows && r.total >= clearFirstMinCubes;
+    Attempt best = clearing && (clearFirstAtAnyBudget || clearAtOnce || noAttemptsFirst)
                        ? Attempt{}
                        : solver.solve(base, 0, clearing ? std::min(budget - clear_s - build_s, budget / 6) : budget);
     bool cancelled = watch.cancelled();

@@ -49,9 +49,12 @@ extern bool clearFirstAtAnyBudget;
 // Test seams: plan() may clear the target first at any budget, its attempts before clearing
 // running as they would; and the cubes above which a target enclosing hollows with start cubes in
 // them is cleared at once, and a clearing that falls short is not followed by a hollow-free one
-// (very large cases; 5,000, as kDigPocketsMinCubes). Never set outside tests.
+// (very large cases; 5,000, as kDigPocketsMinCubes); and the cubes from which such a target is
+// cleared with no attempts before clearing, a clearing that falls short still followed by a
+// hollow-free one (1,000). Never set outside tests.
 extern bool clearingAtAnyBudget;
 extern int clearAtOnceMinCubes;
+extern int clearFirstMinCubes;
 // Called with each clearing of the target plan() runs (whether its cleared shape was hollow-free,
 // and what it placed; -1 when none was formed). Never set outside tests, and only while no plan()
 // runs.
