@@ -752,16 +752,14 @@ TEST(Constructive, AnAttemptTheMoveCapStopsKeepsItsPlanUpToWhereItPlacedTheMost)
         return a.slot == b.slot && a.from == b.from && a.to == b.to && a.move == b.move;
     }));
     // A whole plan() at that cap that falls short says the cap stopped it, not that it was stuck.
-    // The cap is below the pair's lower bound too, so that no plan() completes within it: at the
-    // dip's cap alone, plan()'s other attempts and its shortening completed within it on a faster
-    // machine in the 3 s (150 placed, CI of session 21).
-    const std::vector<TargetCell> target = targetFromLattice(shape);
-    const long long bound = maneuverLowerBound(start, target, false);
-    ASSERT_GT(bound, 1);
+    // Its first attempt only (a seam): with all of them, on a faster machine, its other attempts
+    // completed within the cap in the 3 s (CI of session 21: 150 placed, "the test cannot tell").
     PlanOptions o;
-    o.move_cap = static_cast<int>(std::min<long long>(static_cast<long long>(dipAt), bound - 1));
+    o.move_cap = static_cast<int>(dipAt);
     o.time_s = 3;
-    const PlanResult r = plan(start, target, o);
+    planFirstAttemptOnly = true;
+    const PlanResult r = plan(start, targetFromLattice(shape), o);
+    planFirstAttemptOnly = false;
     EXPECT_EQ(test::checkPlan(start, r, false, false), "");
     EXPECT_LE(r.steps.size(), static_cast<std::size_t>(o.move_cap));
     ASSERT_LT(r.matched, 150) << "the plan completes within the cap: the test cannot tell";

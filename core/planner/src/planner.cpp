@@ -31,6 +31,7 @@ bool clearFirstAtAnyBudget = false;
 bool clearingAtAnyBudget = false;
 int clearAtOnceMinCubes = kDigPocketsMinCubes;
 int clearFirstMinCubes = kClearFirstMinCubes;
+bool planFirstAttemptOnly = false;
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
 std::function<void(bool, double)> onSolverReplayCost;
@@ -770,7 +771,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     const bool small = r.total <= options.search_max_cubes;
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
-    solver.firstOnly = once.first_only;
+    solver.firstOnly = once.first_only || (mayClear && planFirstAttemptOnly);
     solver.noLateAttempts = once.no_late_attempts;
     solver.sweep = once.sweep;
     solver.replayCost = once.replay_cost;

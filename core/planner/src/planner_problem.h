@@ -55,6 +55,10 @@ extern bool clearFirstAtAnyBudget;
 extern bool clearingAtAnyBudget;
 extern int clearAtOnceMinCubes;
 extern int clearFirstMinCubes;
+// Test seam: plan() runs only its first attempt (Solver::firstOnly, as the clearing's first phase
+// does), so that what it returns is that attempt's plan, whatever the machine's speed. Never set
+// outside tests.
+extern bool planFirstAttemptOnly;
 // Called with each clearing of the target plan() runs (whether its cleared shape was hollow-free,
 // and what it placed; -1 when none was formed). Never set outside tests, and only while no plan()
 // runs.
