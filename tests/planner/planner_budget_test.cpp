@@ -305,8 +305,8 @@ TEST(PlanBudget, AVeryLargeCaseWithStartCubesInTheTargetsHollowsIsClearedAtOnceA
 }
 
 // From a thousand cubes (clearFirstMinCubes), such a target is cleared with no attempts before
-// clearing, and a clearing that falls short is still followed by a hollow-free one: the
-// held-out-like problems, whose attempts before clearing got nowhere near. Here with the seam's
+// clearing, and a clearing that falls short is still followed by a hollow-free one: on the six
+// held-out-like problems the attempts before clearing completed none. Here with the seam's
 // threshold below the test problem's 98 cubes.
 TEST(PlanBudget, ALargeCaseWithStartCubesInTheTargetsHollowsIsClearedWithNoAttemptsBefore)
 {
