@@ -848,7 +848,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     // short: the attempts before clearing completed none of the six held-out-like problems
     // (traced in session 20: hull seed 2's reached 594 and 1,476 of 1,656, hull seed 3's 1,416 of
     // 1,641), and the sixth of the budget they took goes to the clearings and the shortening (the
-    // same first plans 33-45 s earlier; session 21, 240 s, two runs each against main on the same
+    // same first plans 33-57 s earlier; session 21, 240 s, two runs each against main on the same
     // machine: docs/planner-history.md, "Session 21"). Not below: on a 98-cube typed shell with 27
     // start cubes in its hollow the attempts complete, and at 100 s gave 2,768 maneuvers against
     // 2,830 cleared at once (session 20).
