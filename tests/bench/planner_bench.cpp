@@ -2,15 +2,20 @@
 // on the target at the end, out of n), solved (1 when the plan reaches the target), and for SpOC-3
 // the score. The baseline (BM_Baseline) is one connectivity query per cube on the same start.
 #include "../planner/plan_check.h"
+#include "../planner/reference_searches.h"
 
 #include "evmc/planner/planner.h"
 #include "evmc/planner/spoc3.h"
+#include "planner_grid.h"
+#include "planner_trips.h"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <climits>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <random>
 
 namespace {
@@ -43,6 +48,101 @@ void BM_Baseline(benchmark::State& state)
     }
 }
 BENCHMARK(BM_Baseline)->Arg(100)->Arg(500)->Arg(1000)->Unit(benchmark::kMillisecond);
+
+// The one-cube Dijkstra of the constructive method and the beam search (TripSearch::run()), over
+// every cell a cube of a random 1,000-cube shape can reach with the others in place, from 50 of
+// its cubes (the same each run). The baseline is the same search over std::priority_queue
+// (reference_searches.h), which TripSearch::run() was until session 22 and whose order it keeps.
+struct SearchCase {
+    std::unique_ptr<evmc::core::planner_detail::Grid> grid;
+    std::vector<int> homes;
+};
+SearchCase& searchCase()
+{
+    static SearchCase built = [] {
+        SearchCase out;
+        std::mt19937 rng(1000);
+        const Lattice l = randomShape(1000, rng);
+        std::vector<Vec3i> cells;
+        for (const Cube& c : l.cubes()) cells.push_back(c.cell);
+        out.grid = std::make_unique<evmc::core::planner_detail::Grid>(cells, 3);
+        for (std::size_t s = 0; s < cells.size(); ++s) out.grid->set(out.grid->index(cells[s]), static_cast<int>(s));
+        for (int k = 0; k < 50; ++k) out.homes.push_back(out.grid->index(cells[rng() % cells.size()]));
+        return out;
+    }();
+    return built;
+}
+
+void BM_Baseline_SearchOverABinaryHeap(benchmark::State& state)
+{
+    SearchCase& sc = searchCase();
+    evmc::core::test::ReferenceDijkstra reference;
+    std::size_t settled = 0;
+    for (auto _ : state)
+        for (int home : sc.homes) settled += reference.run(*sc.grid, home, [] { return 0; }).size();
+    state.counters["cells_settled"] = static_cast<double>(settled) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Baseline_SearchOverABinaryHeap)->Unit(benchmark::kMillisecond);
+
+void BM_TripSearchRun(benchmark::State& state)
+{
+    SearchCase& sc = searchCase();
+    evmc::core::planner_detail::TripSearch search;
+    std::size_t settled = 0;
+    for (auto _ : state)
+        for (int home : sc.homes) {
+            std::vector<std::pair<int, int>> cells; // as the baseline returns them
+            search.run(*sc.grid, home, [&](int cell, int cost) {
+                cells.emplace_back(cell, cost);
+                return false;
+            });
+            settled += cells.size();
+        }
+    state.counters["cells_settled"] = static_cast<double>(settled) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_TripSearchRun)->Unit(benchmark::kMillisecond);
+
+// toward(), the A* of the shortening's re-planned trips, from those 50 cubes to 20 cells each
+// can reach (the same each run); the baseline computes the estimate again at every pop, as toward() did
+// until session 22.
+std::vector<std::pair<int, int>> towardCases()
+{
+    SearchCase& sc = searchCase();
+    std::mt19937 rng(2000);
+    std::vector<std::pair<int, int>> out;
+    evmc::core::test::ReferenceDijkstra reach;
+    for (int home : sc.homes) {
+        const std::vector<std::pair<int, int>> cells = reach.run(*sc.grid, home, [] { return 0; });
+        for (int k = 0; k < 20 && !cells.empty(); ++k) out.emplace_back(home, cells[rng() % cells.size()].first);
+    }
+    return out;
+}
+
+void BM_Baseline_TowardEstimateAtEveryPop(benchmark::State& state)
+{
+    SearchCase& sc = searchCase();
+    static const std::vector<std::pair<int, int>> cases = towardCases();
+    evmc::core::test::ReferenceAStar reference;
+    std::size_t expanded = 0;
+    for (auto _ : state)
+        for (const auto& [home, goal] : cases) {
+            bool found = false;
+            expanded += reference.run(*sc.grid, home, goal, INT_MAX, found).size();
+        }
+    state.counters["cells_expanded"] = static_cast<double>(expanded) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Baseline_TowardEstimateAtEveryPop)->Unit(benchmark::kMillisecond);
+
+void BM_Toward(benchmark::State& state)
+{
+    SearchCase& sc = searchCase();
+    static const std::vector<std::pair<int, int>> cases = towardCases();
+    evmc::core::planner_detail::TripSearch search;
+    for (auto _ : state)
+        for (const auto& [home, goal] : cases) benchmark::DoNotOptimize(search.toward(*sc.grid, home, goal));
+    state.counters["cells_expanded"] = static_cast<double>(search.expanded()) / static_cast<double>(state.iterations());
+}
+BENCHMARK(BM_Toward)->Unit(benchmark::kMillisecond);
 
 void BM_Paper(benchmark::State& state)
 {
@@ -152,8 +252,7 @@ void planHeldOutLike(benchmark::State& state, const test::HollowProblem& hp)
             for (const TargetCell& t : hp.target)
                 std::fprintf(f, "%d,%d,%d,%d,%d\n", i++, t.cell.x, t.cell.y, t.cell.z, t.type);
         });
-        for (auto _ : state) {
-        }
+        for (auto _ : state) {}
         return;
     }
     PlanOptions o;

@@ -2,12 +2,14 @@
 // target cells off from the outside.
 #include "planner_assignment.h"
 #include "planner_grid.h"
+#include "planner_monotone_queue.h"
 #include "planner_problem.h"
 #include "planner_reroute.h"
 #include "planner_step_check.h"
 #include "planner_trips.h"
 
 #include "../planner/plan_check.h"
+#include "reference_searches.h"
 
 #include "evmc/core/maneuver.h"
 
@@ -19,6 +21,7 @@
 #include <numeric>
 #include <memory>
 #include <optional>
+#include <queue>
 #include <random>
 #include <set>
 #include <tuple>
@@ -1970,6 +1973,139 @@ TEST(RerouteTrips, LeadingPhasesCutAtATripWithNoWayGiveTheSamePlans)
     // plans, with fewer connectivity checks.
     const auto [fast, slow] = samePlansWithAndWithout(48, [](reroute::Rerouter& r) { r.cutLeading(false); });
     EXPECT_LT(fast * 10, slow * 9) << fast << " connectivity checks against " << slow;
+}
+
+TEST(MonotoneQueue, TakesPairsInTheOrderOfTheBinaryHeap)
+{
+    // Random Dijkstra-like runs: each pair taken pushes a few no smaller than it (equal costs with
+    // larger cells, equal pairs, far larger costs), from a few starting pairs; every pair taken
+    // must be the one std::priority_queue with std::greater gives.
+    std::mt19937 rng(99);
+    MonotoneQueue q;
+    std::size_t taken = 0, ties = 0;
+    for (int run = 0; run < 200; ++run) {
+        q.clear();
+        std::priority_queue<std::pair<int, int>, std::vector<std::pair<int, int>>, std::greater<>> ref;
+        const int starts = 1 + static_cast<int>(rng() % 5);
+        for (int k = 0; k < starts; ++k) {
+            const int cost = static_cast<int>(rng() % 1000), cell = static_cast<int>(rng() % 5000);
+            q.push(cost, cell);
+            ref.push({cost, cell});
+        }
+        const int most = 50 + static_cast<int>(rng() % 3000);
+        for (int n = 0; !ref.empty() && n < most; ++n) {
+            ASSERT_FALSE(q.empty());
+            ASSERT_EQ(q.size(), ref.size());
+            const std::pair<int, int> want = ref.top();
+            ref.pop();
+            ASSERT_EQ(q.take(), want) << "run " << run << " pair " << n;
+            ++taken;
+            const int pushes = static_cast<int>(rng() % 4);
+            for (int k = 0; k < pushes; ++k) {
+                const int kind = static_cast<int>(rng() % 4);
+                std::pair<int, int> next{want.first + 256 + static_cast<int>(rng() % 200),
+                                         static_cast<int>(rng() % (1 << 22))};
+                if (kind == 0) next = {want.first, want.second + 1 + static_cast<int>(rng() % 100)};
+                if (kind == 1) next = want;
+                if (kind == 2) next.first += static_cast<int>(rng() % (1 << 20));
+                ties += kind <= 1;
+                q.push(next.first, next.second);
+                ref.push(next);
+            }
+        }
+        if (run % 2 == 0) // and drained to the end
+            while (!ref.empty()) {
+                ASSERT_EQ(q.take(), ref.top()) << "run " << run;
+                ref.pop();
+            }
+    }
+    EXPECT_GT(taken, 100'000u);
+    EXPECT_GT(ties, 10'000u);
+}
+
+TEST(TripSearch, ReachesTheCellsADijkstraOverABinaryHeapReachesInItsOrderByItsWays)
+{
+    // TripSearch::run() over its radix heap against the same search over std::priority_queue
+    // (reference_searches.h): the same cells settled in the same order at the same costs, and the
+    // same trips to them (the plans must not change with the queue), with and without random
+    // extra costs.
+    std::mt19937 rng(515);
+    std::size_t settled = 0;
+    for (int trial = 0; trial < 6; ++trial) {
+        const Lattice start = test::randomShape(150, rng);
+        Problem p = problemFor(start, test::randomShape(150, rng));
+        TripSearch search;
+        test::ReferenceDijkstra reference;
+        for (int k = 0; k < 30; ++k) {
+            const int home = p.cell_of[static_cast<std::size_t>(rng() % p.cell_of.size())];
+            const unsigned seed = static_cast<unsigned>(rng());
+            const bool jitter = k % 2 == 1;
+            std::mt19937 extraRef(seed), extra(seed);
+            const std::vector<std::pair<int, int>> want =
+                reference.run(p.grid, home, [&] { return jitter ? static_cast<int>(extraRef() % 128) : 0; });
+            std::vector<std::pair<int, int>> got;
+            search.run(
+                p.grid, home,
+                [&](int cell, int cost) {
+                    got.emplace_back(cell, cost);
+                    return false;
+                },
+                [&] { return jitter ? static_cast<int>(extra() % 128) : 0; });
+            ASSERT_EQ(got, want) << "trial " << trial << " home " << home;
+            for (const auto& [cell, cost] : got) {
+                const std::vector<Step> trip = search.path(p.grid.at(home), cell);
+                ASSERT_FALSE(trip.empty());
+                EXPECT_EQ(trip.front().from, home);
+                EXPECT_EQ(trip.back().to, cell);
+                EXPECT_EQ(trip.back().from, reference.parent[static_cast<std::size_t>(cell)]);
+            }
+            settled += got.size();
+        }
+    }
+    EXPECT_GT(settled, 20'000u);
+}
+
+TEST(TripSearch, TowardTakesTheCellsAndWaysOfTheAStarThatComputedItsEstimateAtEveryPop)
+{
+    // toward() tells a stale queue item by the cost it was pushed with, not by the estimate again:
+    // as many cells taken from its queue, the same cost and the same way as the search it was
+    // (reference_searches.h), also where maxCost cuts it short.
+    std::mt19937 rng(616);
+    int found = 0, notFound = 0;
+    for (int trial = 0; trial < 6; ++trial) {
+        const Lattice start = test::randomShape(150, rng);
+        Problem p = problemFor(start, test::randomShape(150, rng));
+        TripSearch search;
+        test::ReferenceAStar reference;
+        test::ReferenceDijkstra dijkstra;
+        for (int k = 0; k < 60; ++k) {
+            const int home = p.cell_of[static_cast<std::size_t>(rng() % p.cell_of.size())];
+            // Mostly a cell the cube can reach, else any empty one (most of those it cannot).
+            const std::vector<std::pair<int, int>> reach = dijkstra.run(p.grid, home, [] { return 0; });
+            int goal = k % 4 != 0 && !reach.empty() ? reach[rng() % reach.size()].first : -1;
+            while (goal < 0) {
+                const int c = static_cast<int>(rng() % static_cast<unsigned>(p.grid.size()));
+                if (p.grid.usable(c) && !p.grid.occupied(c)) goal = c;
+            }
+            const int maxCost = k % 3 == 0 ? static_cast<int>(rng() % 20) * kMoveCost : INT_MAX;
+            bool want = false;
+            const std::size_t expandedBefore = search.expanded();
+            const std::vector<int> taken = reference.run(p.grid, home, goal, maxCost, want);
+            ASSERT_EQ(search.toward(p.grid, home, goal, maxCost), want) << "trial " << trial << " trip " << k;
+            EXPECT_EQ(search.expanded() - expandedBefore, taken.size()) << "trial " << trial << " trip " << k;
+            if (!want) {
+                ++notFound;
+                continue;
+            }
+            ++found;
+            EXPECT_EQ(search.cost(goal), reference.dist[static_cast<std::size_t>(goal)]);
+            const std::vector<Step> trip = search.path(p.grid.at(home), goal);
+            ASSERT_FALSE(trip.empty());
+            for (const Step& st : trip) EXPECT_EQ(st.from, reference.parent[static_cast<std::size_t>(st.to)]);
+        }
+    }
+    EXPECT_GT(found, 100);
+    EXPECT_GT(notFound, 20);
 }
 
 TEST(TripSearch, TheSharperEstimateFindsTripsAsCheapWithFewerCells)

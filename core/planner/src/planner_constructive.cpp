@@ -218,8 +218,8 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
     // Dijkstra from every empty target cell of `type` at once, over the cells a travelling cube
     // could occupy with all cubes in place; a surplus cube whose cell is reached gets a candidate.
     ++epoch_;
-    using Item = std::pair<int, int>; // cost, cell
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    MonotoneQueue& queue = reverseQueue_;
+    queue.clear();
     const Grid& g = p_.grid;
     for (int c = 0; c < g.size(); ++c) {
         if (p_.want[c] != type || g.occupied(c) || (onlyCell >= 0 && c != onlyCell)) continue;
@@ -229,11 +229,10 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
         stamp_[c] = epoch_;
         dist_[c] = cost;
         parent_[c] = -1;
-        queue.push({cost, c});
+        queue.push(cost, c);
     }
     while (!queue.empty()) {
-        const auto [cost, cell] = queue.top();
-        queue.pop();
+        const auto [cost, cell] = queue.take();
         if (cost != dist_[cell]) continue;
         for (int m = 0; m < 6; ++m) {
             g.movesInto(cell, m, [&](int dest, bool trav) {
@@ -250,7 +249,7 @@ void Constructive::reverseSearch(int type, const std::vector<char>& art, std::ve
                 dist_[dest] = next;
                 parent_[dest] = cell;
                 via_[dest] = static_cast<std::uint8_t>(m ^ 1); // forward: dest -> cell
-                queue.push({next, dest});
+                queue.push(next, dest);
             });
         }
     }

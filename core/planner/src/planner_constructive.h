@@ -112,7 +112,8 @@ private:
     std::mt19937 rng_;
     std::vector<int> dist_, stamp_, parent_; // the reverse searches'
     std::vector<std::uint8_t> via_;
-    TripSearch trips_; // forward searches from one cube
+    TripSearch trips_;           // forward searches from one cube
+    MonotoneQueue reverseQueue_; // reverseSearch()'s
     std::vector<char> seal_;
     std::vector<int> excavated_; // flat cell -> times a neighbour was moved away to open it
     std::vector<int> unsealed_;  // flat cell -> times a cavity or trapped cube there was dug open (loosen)

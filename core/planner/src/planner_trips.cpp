@@ -36,18 +36,26 @@ bool TripSearch::toward(Grid& g, int home, int goal, int maxCost)
         const long long tie = sharp_ ? std::min(h, (1 << kTieBits) - 1) : 0;
         return (static_cast<long long>(f) << kTieBits) | tie;
     };
-    using Item = std::pair<long long, int>; // cost + estimate (then the estimate), cell
+    // Cost + estimate (then the estimate), cell, in that order; and the cost it was pushed with,
+    // which tells a stale item without the estimate's divisions (its cell's estimate is fixed, so
+    // the item's key is stale exactly when that cost is).
+    struct Item {
+        long long key;
+        int cell, cost;
+        bool operator>(const Item& o) const { return key != o.key ? key > o.key : cell > o.cell; }
+    };
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     stamp_[static_cast<std::size_t>(home)] = epoch_;
     dist_[static_cast<std::size_t>(home)] = 0;
     parent_[static_cast<std::size_t>(home)] = -1;
-    queue.push({key(estimate(home), estimate(home)), home});
+    queue.push({key(estimate(home), estimate(home)), home, 0});
     bool found = false;
     while (!queue.empty()) {
-        const auto [k, cell] = queue.top();
+        const Item top = queue.top();
         queue.pop();
+        const int cell = top.cell;
         const int cost = dist_[static_cast<std::size_t>(cell)];
-        if ((k >> kTieBits) != cost + estimate(cell)) continue;
+        if (top.cost != cost) continue;
         ++expanded_;
         if (cell == goal) {
             found = true;
@@ -59,14 +67,15 @@ bool TripSearch::toward(Grid& g, int home, int goal, int maxCost)
             if (dest < 0) continue;
             const int next = cost + kMoveCost + (trav ? kTraversalCost : 0);
             const std::size_t d = static_cast<std::size_t>(dest);
+            if (stamp_[d] == epoch_ && dist_[d] <= next) continue;
             const int h = estimate(dest);
-            if (next + h > maxCost || (stamp_[d] == epoch_ && dist_[d] <= next)) continue;
+            if (next + h > maxCost) continue;
             stamp_[d] = epoch_;
             dist_[d] = next;
             parent_[d] = cell;
             via_[d] = static_cast<std::uint8_t>(m);
             trav_[d] = trav;
-            queue.push({key(next + h, h), dest});
+            queue.push({key(next + h, h), dest, next});
         }
     }
     g.set(home, slot);

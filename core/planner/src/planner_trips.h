@@ -6,6 +6,7 @@
 #pragma once
 
 #include "planner_grid.h"
+#include "planner_monotone_queue.h"
 
 #include <climits>
 #include <queue>
@@ -53,6 +54,7 @@ private:
 
     std::vector<int> dist_, stamp_, parent_;
     std::vector<std::uint8_t> via_, trav_;
+    MonotoneQueue queue_; // run()'s
     int epoch_ = 0;
     int home_ = -1;
     std::size_t expanded_ = 0;
@@ -67,16 +69,14 @@ int TripSearch::run(Grid& g, int home, Settled&& settled, Extra&& extra, int max
     g.clear(home);
     home_ = home;
     ++epoch_;
-    using Item = std::pair<int, int>; // cost, cell
-    std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
+    queue_.clear();
     stamp_[home] = epoch_;
     dist_[home] = 0;
     parent_[home] = -1;
-    queue.push({0, home});
+    queue_.push(0, home);
     int reached = -1;
-    while (!queue.empty()) {
-        const auto [cost, cell] = queue.top();
-        queue.pop();
+    while (!queue_.empty()) {
+        const auto [cost, cell] = queue_.take();
         if (cost != dist_[cell]) continue;
         if (cell != home && settled(cell, cost)) {
             reached = cell;
@@ -93,7 +93,7 @@ int TripSearch::run(Grid& g, int home, Settled&& settled, Extra&& extra, int max
             parent_[dest] = cell;
             via_[dest] = static_cast<std::uint8_t>(m);
             trav_[dest] = trav;
-            queue.push({next, dest});
+            queue_.push(next, dest);
         }
     }
     g.set(home, slot);
