@@ -21,46 +21,87 @@ struct BeamState {
     int estimate = 0; // cost + lower bound of what remains
 };
 
+// The Zobrist keys of (cell, type), the same for every beam (seed 777): made once for the largest
+// grid so far (each window of the shortening has a beam of its own, and making them for the whole
+// grid was a millisecond a window on a hull problem).
+const std::vector<std::uint64_t>& zobristKeys(std::size_t count)
+{
+    thread_local std::vector<std::uint64_t> keys;
+    if (keys.size() < count) {
+        std::mt19937_64 rng(777);
+        keys.resize(count);
+        for (auto& z : keys) z = rng();
+    }
+    return keys;
+}
+
+// Only the cubes not in place at the start ever move (a trip is only for a cube not in place, and
+// one in place stays there), so the beam's states differ only in theirs: the loads, counts, keys
+// and bounds below look at those cubes and at the target cells no cube in place from the start
+// holds (a window of a large plan has a dozen such cubes among thousands), with the same results
+// as over all of them.
 class Beam {
 public:
-    Beam(Problem& p, Watch& w) : p_(p), watch_(w), n_(static_cast<int>(p.cell_of.size()))
+    Beam(Problem& p, Watch& w)
+        : p_(p), watch_(w), n_(static_cast<int>(p.cell_of.size())),
+          zobrist_(zobristKeys(static_cast<std::size_t>(p.grid.size()) * 8))
     {
-        std::mt19937_64 rng(777);
-        zobrist_.resize(static_cast<std::size_t>(p.grid.size()) * 8);
-        for (auto& z : zobrist_) z = rng();
-        for (int c = 0; c < p.grid.size(); ++c)
-            if (p.want[c] >= 0) targets_.push_back(c);
+        for (int s = 0; s < n_; ++s) {
+            if (!p.matched(s)) {
+                moving_.push_back(s);
+                continue;
+            }
+            ++fixedMatched_;
+            fixedKey_ ^= zobristOf(s, p.cell_of[s]);
+        }
+        for (int c = 0; c < p.grid.size(); ++c) {
+            if (p.want[c] < 0) continue;
+            const int holder = p.grid.at(c);
+            if (holder >= 0 && p.matched(holder)) continue;
+            targets_.push_back({c, p.want[c], p.grid.cell(c)});
+        }
     }
 
     std::vector<Step> run(int width, int limitCost, double deadline_s);
 
 private:
+    // The cubes of the state standing on its cells (the others stand where they started).
     void load(const std::vector<int>& cells)
     {
-        for (int s = 0; s < n_; ++s) p_.grid.clear(p_.cell_of[s]);
-        for (int s = 0; s < n_; ++s) {
+        for (int s : moving_) p_.grid.clear(p_.cell_of[s]);
+        for (int s : moving_) {
             p_.cell_of[s] = cells[s];
             p_.grid.set(cells[s], s);
         }
     }
+    int countMatched() const
+    {
+        int n = fixedMatched_;
+        for (int s : moving_) n += p_.matched(s);
+        return n;
+    }
+    std::uint64_t zobristOf(int slot, int cell) const
+    {
+        return zobrist_[static_cast<std::size_t>(cell) * 8 + (p_.type_of[slot] & 7)];
+    }
     std::uint64_t key(const std::vector<int>& cells) const
     {
-        std::uint64_t h = 0;
-        for (int s = 0; s < n_; ++s) h ^= zobrist_[static_cast<std::size_t>(cells[s]) * 8 + (p_.type_of[s] & 7)];
+        std::uint64_t h = fixedKey_;
+        for (int s : moving_) h ^= zobristOf(s, cells[s]);
         return h;
     }
     int lowerBound() const
     {
         int b = 0;
-        for (int s = 0; s < n_; ++s) {
+        for (int s : moving_) {
             if (p_.matched(s)) continue;
             int best = 1 << 20;
             const Vec3i c = p_.grid.cell(p_.cell_of[s]);
-            for (int t : targets_) {
-                if (p_.want[t] != p_.type_of[s]) continue;
-                const int holder = p_.grid.at(t);
+            for (const OpenCell& t : targets_) {
+                if (t.type != p_.type_of[s]) continue;
+                const int holder = p_.grid.at(t.index);
                 if (holder >= 0 && p_.matched(holder)) continue;
-                const Vec3i d = p_.grid.cell(t) - c;
+                const Vec3i d = t.cell - c;
                 const int ax = std::abs(d.x), ay = std::abs(d.y), az = std::abs(d.z);
                 best = std::min(best, std::max({ax, ay, az, (ax + ay + az + 1) / 2}));
             }
@@ -75,8 +116,16 @@ private:
     Watch& watch_;
     int n_;
     TripSearch trips_;
-    std::vector<std::uint64_t> zobrist_;
-    std::vector<int> targets_;
+    const std::vector<std::uint64_t>& zobrist_;
+    std::vector<int> moving_; // the cubes not in place at the start, in slot order
+    int fixedMatched_ = 0;    // the others
+    std::uint64_t fixedKey_ = 0;
+    // The target cells no cube in place from the start holds.
+    struct OpenCell {
+        int index, type;
+        Vec3i cell;
+    };
+    std::vector<OpenCell> targets_;
 };
 
 void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
@@ -85,7 +134,7 @@ void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
     // The search stops once every unfilled cell of the type is reached: on a large grid (windows
     // of a large plan) the free space around is much larger than the way to a few cells.
     int open = 0;
-    for (int t : targets_) open += p_.want[t] == p_.type_of[slot] && !p_.grid.occupied(t);
+    for (const OpenCell& t : targets_) open += t.type == p_.type_of[slot] && !p_.grid.occupied(t.index);
     trips_.run(p_.grid, p_.cell_of[slot], [&](int cell, int) {
         if (p_.want[cell] != p_.type_of[slot]) return false;
         goals.push_back(cell);
@@ -115,15 +164,17 @@ std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
         std::unordered_set<std::uint64_t> seen;
         for (const BeamState& st : beam) {
             load(st.cells);
-            if (p_.countMatched() == n_) continue;
-            const std::vector<char> art = articulationPoints(p_.grid, p_.cell_of);
+            if (countMatched() == n_) continue;
+            // Which cubes hold the others together: the block round each shows most (the whole
+            // computation at most once a state, as before for every state).
+            LocalCuts cuts(p_.grid, p_.cell_of, p_.want);
             std::vector<BeamState> children;
-            for (int s = 0; s < n_; ++s)
-                if (!art[s] && !p_.matched(s)) trips(st, s, children);
+            for (int s : moving_)
+                if (!p_.matched(s) && !cuts.articulation(s)) trips(st, s, children);
             for (BeamState& c : children) {
                 if (c.cost >= bestCost || !seen.insert(key(c.cells)).second) continue;
                 load(c.cells);
-                if (p_.countMatched() == n_) {
+                if (countMatched() == n_) {
                     bestCost = c.cost;
                     best = c.steps;
                     continue;
