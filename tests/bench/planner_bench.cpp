@@ -105,23 +105,26 @@ BENCHMARK(BM_TripSearchRun)->Unit(benchmark::kMillisecond);
 // toward(), the A* of the shortening's re-planned trips, from those 50 cubes to 20 cells each
 // can reach (the same each run); the baseline computes the estimate again at every pop, as toward() did
 // until session 22.
-std::vector<std::pair<int, int>> towardCases()
+const std::vector<std::pair<int, int>>& towardCases()
 {
-    SearchCase& sc = searchCase();
-    std::mt19937 rng(2000);
-    std::vector<std::pair<int, int>> out;
-    evmc::core::test::ReferenceDijkstra reach;
-    for (int home : sc.homes) {
-        const std::vector<std::pair<int, int>> cells = reach.run(*sc.grid, home, [] { return 0; });
-        for (int k = 0; k < 20 && !cells.empty(); ++k) out.emplace_back(home, cells[rng() % cells.size()].first);
-    }
-    return out;
+    static const std::vector<std::pair<int, int>> built = [] {
+        SearchCase& sc = searchCase();
+        std::mt19937 rng(2000);
+        std::vector<std::pair<int, int>> out;
+        evmc::core::test::ReferenceDijkstra reach;
+        for (int home : sc.homes) {
+            const std::vector<std::pair<int, int>> cells = reach.run(*sc.grid, home, [] { return 0; });
+            for (int k = 0; k < 20 && !cells.empty(); ++k) out.emplace_back(home, cells[rng() % cells.size()].first);
+        }
+        return out;
+    }();
+    return built;
 }
 
 void BM_Baseline_TowardEstimateAtEveryPop(benchmark::State& state)
 {
     SearchCase& sc = searchCase();
-    static const std::vector<std::pair<int, int>> cases = towardCases();
+    const std::vector<std::pair<int, int>>& cases = towardCases();
     evmc::core::test::ReferenceAStar reference;
     std::size_t expanded = 0;
     for (auto _ : state)
@@ -136,7 +139,7 @@ BENCHMARK(BM_Baseline_TowardEstimateAtEveryPop)->Unit(benchmark::kMillisecond);
 void BM_Toward(benchmark::State& state)
 {
     SearchCase& sc = searchCase();
-    static const std::vector<std::pair<int, int>> cases = towardCases();
+    const std::vector<std::pair<int, int>>& cases = towardCases();
     evmc::core::planner_detail::TripSearch search;
     for (auto _ : state)
         for (const auto& [home, goal] : cases) benchmark::DoNotOptimize(search.toward(*sc.grid, home, goal));

@@ -1310,6 +1310,64 @@ void rerouteRandomTypedPlans(unsigned seed, int cubes, double seconds, Seen seen
         count);
 }
 
+TEST(BeamTrips, PlansMoveForMoveAsTheBeamOverEveryCubeDid)
+{
+    // The beam looks only at the cubes not in place where it starts and the cells they may fill;
+    // its plans must be the ones of the beam over every cube and cell (reference_searches.h), move
+    // for move: whole small typed problems (as the small cases' search), and windows of a larger
+    // shape where a few cubes go to other cells (of them, sometimes one to where another of its
+    // type stands, which then stays), grids of different sizes in turn on one thread.
+    std::mt19937 rng(8080);
+    auto same = [](const std::vector<Step>& a, const std::vector<Step>& b) {
+        return std::equal(a.begin(), a.end(), b.begin(), b.end(), [](const Step& x, const Step& y) {
+            return x.slot == y.slot && x.from == y.from && x.to == y.to && x.move == y.move &&
+                   x.traversal == y.traversal;
+        });
+    };
+    int plans = 0, empty = 0;
+    for (int trial = 0; trial < 24; ++trial) {
+        const bool window = trial % 2 == 1;
+        const int n = window ? 40 + static_cast<int>(rng() % 80) : 8 + static_cast<int>(rng() % 5);
+        const Lattice start = typedShape(n, rng);
+        Problem p = problemFor(start, window ? start : typedShape(n, rng));
+        if (window) {
+            // A few cubes of the shape go to empty cells next to it, of their own type.
+            const int k = 2 + static_cast<int>(rng() % 5);
+            std::vector<int> chosen;
+            for (int tries = 0; static_cast<int>(chosen.size()) < k && tries < 1000; ++tries) {
+                const int s = static_cast<int>(rng() % p.cell_of.size());
+                if (std::find(chosen.begin(), chosen.end(), s) == chosen.end()) chosen.push_back(s);
+            }
+            for (int s : chosen) p.want[p.cell_of[s]] = -1;
+            for (std::size_t q = 0; q < chosen.size(); ++q) {
+                const int s = chosen[q];
+                int cell = -1;
+                if (q == 1 && trial % 4 == 3 && p.type_of[chosen[0]] == p.type_of[s]) cell = p.cell_of[chosen[0]];
+                for (int tries = 0; cell < 0 && tries < 10'000; ++tries) {
+                    const int c =
+                        p.cell_of[rng() % p.cell_of.size()] + p.grid.faceOffsets()[static_cast<std::size_t>(rng() % 6)];
+                    if (p.grid.usable(c) && !p.grid.occupied(c) && p.want[c] < 0) cell = c;
+                }
+                ASSERT_GE(cell, 0);
+                p.want[cell] = p.type_of[s];
+            }
+        }
+        PlanOptions o;
+        Watch watch(o, n);
+        const Problem before = p;
+        Problem q = p;
+        const int width = trial % 3 == 0 ? 96 : 24;
+        const std::vector<Step> got = beamTrips(p, width, 1 << 30, watch.cpu() + 1000.0, watch);
+        reference::Beam old(q, watch);
+        const std::vector<Step> want = old.run(width, 1 << 30, watch.cpu() + 1000.0);
+        EXPECT_TRUE(same(got, want)) << "trial " << trial << ": " << got.size() << " steps against " << want.size();
+        EXPECT_EQ(p.cell_of, before.cell_of) << "trial " << trial; // the beam leaves the problem as it was
+        (got.empty() ? empty : plans) += 1;
+    }
+    EXPECT_GE(plans, 10);
+    EXPECT_GE(empty, 1);
+}
+
 TEST(ReplanWindows, ShortensConstructivePlansAndEveryCubeStillEndsOnACellOfItsType)
 {
     // The constructive plan, then its windows re-planned: shorter in at least half of the cases

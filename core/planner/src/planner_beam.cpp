@@ -7,7 +7,9 @@
 #include "planner_trips.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
+#include <random>
 #include <unordered_set>
 
 namespace evmc::core::planner_detail {
@@ -35,36 +37,44 @@ const std::vector<std::uint64_t>& zobristKeys(std::size_t count)
     return keys;
 }
 
-// Only the cubes not in place at the start ever move (a trip is only for a cube not in place, and
-// one in place stays there), so the beam's states differ only in theirs: the loads, counts, keys
-// and bounds below look at those cubes and at the target cells no cube in place from the start
-// holds (a window of a large plan has a dozen such cubes among thousands), with the same results
-// as over all of them.
+// Only the cubes not in place where a run starts ever move (a trip is only for a cube not in
+// place, and one in place stays there), so the run's states differ only in theirs: the loads,
+// counts, keys and bounds below look at those cubes and at the target cells no cube in place from
+// the start holds (a window of a large plan has a dozen such cubes among thousands), with the same
+// results as over all of them (session 22: the windows and beams of 32 random cases move for move
+// as before).
 class Beam {
 public:
     Beam(Problem& p, Watch& w)
         : p_(p), watch_(w), n_(static_cast<int>(p.cell_of.size())),
           zobrist_(zobristKeys(static_cast<std::size_t>(p.grid.size()) * 8))
-    {
-        for (int s = 0; s < n_; ++s) {
-            if (!p.matched(s)) {
-                moving_.push_back(s);
-                continue;
-            }
-            ++fixedMatched_;
-            fixedKey_ ^= zobristOf(s, p.cell_of[s]);
-        }
-        for (int c = 0; c < p.grid.size(); ++c) {
-            if (p.want[c] < 0) continue;
-            const int holder = p.grid.at(c);
-            if (holder >= 0 && p.matched(holder)) continue;
-            targets_.push_back({c, p.want[c], p.grid.cell(c)});
-        }
-    }
+    {}
 
     std::vector<Step> run(int width, int limitCost, double deadline_s);
 
 private:
+    // The cubes that may move from the state the run starts in, and the cells they may fill.
+    void setUp()
+    {
+        moving_.clear();
+        targets_.clear();
+        fixedMatched_ = 0;
+        fixedKey_ = 0;
+        for (int s = 0; s < n_; ++s) {
+            if (!p_.matched(s)) {
+                moving_.push_back(s);
+                continue;
+            }
+            ++fixedMatched_;
+            fixedKey_ ^= zobristOf(s, p_.cell_of[s]);
+        }
+        for (int c = 0; c < p_.grid.size(); ++c) {
+            if (p_.want[c] < 0) continue;
+            const int holder = p_.grid.at(c);
+            if (holder >= 0 && p_.matched(holder)) continue;
+            targets_.push_back({c, p_.want[c], p_.grid.cell(c)});
+        }
+    }
     // The cubes of the state standing on its cells (the others stand where they started).
     void load(const std::vector<int>& cells)
     {
@@ -117,10 +127,10 @@ private:
     int n_;
     TripSearch trips_;
     const std::vector<std::uint64_t>& zobrist_;
-    std::vector<int> moving_; // the cubes not in place at the start, in slot order
-    int fixedMatched_ = 0;    // the others
+    std::vector<int> moving_; // the cubes not in place where the run started, in slot order
+    int fixedMatched_ = 0;    // the cubes in place there (they never move)
     std::uint64_t fixedKey_ = 0;
-    // The target cells no cube in place from the start holds.
+    // The target cells no cube in place from the run's start holds.
     struct OpenCell {
         int index, type;
         Vec3i cell;
@@ -154,6 +164,7 @@ void Beam::trips(const BeamState& from, int slot, std::vector<BeamState>& out)
 
 std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
 {
+    setUp();
     const std::vector<int> home = p_.cell_of;
     std::vector<BeamState> beam(1);
     beam[0].cells = home;
@@ -165,12 +176,15 @@ std::vector<Step> Beam::run(int width, int limitCost, double deadline_s)
         for (const BeamState& st : beam) {
             load(st.cells);
             if (countMatched() == n_) continue;
-            // Which cubes hold the others together: the block round each shows most (the whole
-            // computation at most once a state, as before for every state).
-            LocalCuts cuts(p_.grid, p_.cell_of, p_.want);
             std::vector<BeamState> children;
-            for (int s : moving_)
-                if (!p_.matched(s) && !cuts.articulation(s)) trips(st, s, children);
+            {
+                // Which cubes hold the others together: the block round each shows most (the
+                // whole computation at most once a state, as before for every state). The grid
+                // stays as loaded while it is used (each trip's search puts its cube back).
+                LocalCuts cuts(p_.grid, p_.cell_of, p_.want);
+                for (int s : moving_)
+                    if (!p_.matched(s) && !cuts.articulation(s)) trips(st, s, children);
+            }
             for (BeamState& c : children) {
                 if (c.cost >= bestCost || !seen.insert(key(c.cells)).second) continue;
                 load(c.cells);

@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <deque>
-#include <queue>
 
 namespace evmc::core::planner_detail {
 

@@ -4,6 +4,7 @@
 
 #include "planner_assignment.h"
 #include "planner_problem.h"
+#include "planner_monotone_queue.h"
 #include "planner_trips.h"
 
 #include <functional>

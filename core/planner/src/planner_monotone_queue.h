@@ -9,6 +9,7 @@
 #pragma once
 
 #include <array>
+#include <bit>
 #include <cassert>
 #include <cstddef>
 #include <cstdint>
@@ -29,7 +30,8 @@ public:
         size_ = 0;
         last_ = 0;
     }
-    // cost and cell >= 0, and (cost, cell) no smaller than the last pair taken.
+    // cost and cell >= 0, and (cost, cell) no smaller than the last pair taken (the asserts do
+    // not run in Release builds, where a smaller pair would silently be taken out of order).
     void push(int cost, int cell)
     {
         assert(cost >= 0 && cell >= 0);
@@ -51,7 +53,7 @@ public:
             std::uint64_t least = from.front();
             for (std::uint64_t k : from) least = k < least ? k : least;
             last_ = least;
-            // Each pair differs from the new last one in a lower bit than b.
+            // Each pair differs from the new last one only below bit b - 1: into a bucket below b.
             for (std::uint64_t k : from) buckets_[bucketOf(k)].push_back(k);
             from.clear();
         }
@@ -68,7 +70,7 @@ private:
     // 0 for the last pair taken itself, else one more than the highest bit where k differs from it.
     std::size_t bucketOf(std::uint64_t k) const
     {
-        return k == last_ ? 0 : 64 - static_cast<std::size_t>(__builtin_clzll(k ^ last_));
+        return k == last_ ? 0 : 64 - static_cast<std::size_t>(std::countl_zero(k ^ last_));
     }
 
     std::array<std::vector<std::uint64_t>, 65> buckets_;

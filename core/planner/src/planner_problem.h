@@ -160,10 +160,12 @@ struct ConstructiveStats {
 enum class PeelFrom { CubesCentre, LowEnd };
 
 struct ConstructiveSettings {
-    int depth_weight = 2; // how much a target cell's depth counts against path length (moves)
-    unsigned seed = 0;    // 0: deterministic ties
-    int jitter = 4;       // with a seed: random cost added per move, in 1/256 of a move
-    int move_cap = 0;     // 0: none
+    // How much a target cell's depth counts against path length (moves); at least 0 (the reverse
+    // search's queue takes no cost below the last it gave).
+    int depth_weight = 2;
+    unsigned seed = 0; // 0: deterministic ties
+    int jitter = 4;    // with a seed: random cost added per move, in 1/256 of a move
+    int move_cap = 0;  // 0: none
     int perturbations = 50;
     // 0: deep cells first (depth inside the target); 1..6: cells low along face direction k - 1
     // first, a sweep (layer by layer, each layer open above while it fills).

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <queue>
 
 namespace evmc::core::planner_detail {
 
@@ -40,9 +41,9 @@ bool TripSearch::toward(Grid& g, int home, int goal, int maxCost)
     // which tells a stale item without the estimate's divisions (its cell's estimate is fixed, so
     // the item's key is stale exactly when that cost is).
     struct Item {
-        long long key;
+        long long order;
         int cell, cost;
-        bool operator>(const Item& o) const { return key != o.key ? key > o.key : cell > o.cell; }
+        bool operator>(const Item& o) const { return order != o.order ? order > o.order : cell > o.cell; }
     };
     std::priority_queue<Item, std::vector<Item>, std::greater<>> queue;
     stamp_[static_cast<std::size_t>(home)] = epoch_;
