@@ -21,8 +21,8 @@ class TripSearch {
 public:
     // From the cube at `home`, lifted off the grid while searching. settled(cell, cost) sees the
     // cells in order of cost (home excluded) and returns true to stop there; extra() adds to the
-    // cost of each move (random tie-breaks), never less than 0 (the queue's order needs it). Moves dearer than maxCost are not followed. Returns
-    // the cell it stopped at, or -1.
+    // cost of each move (random tie-breaks), never less than 0 (the queue's order needs it).
+    // Moves dearer than maxCost are not followed. Returns the cell it stopped at, or -1.
     template <class Settled, class Extra>
     int run(Grid& g, int home, Settled&& settled, Extra&& extra, int maxCost = INT_MAX);
     template <class Settled> int run(Grid& g, int home, Settled&& settled)
