@@ -13,6 +13,7 @@
 
 #include <QAction>
 #include <QFileDialog>
+#include <QLineEdit>
 #include <QMessageBox>
 #include <QTemporaryDir>
 #include <QTest>
@@ -50,13 +51,20 @@ private:
             ++fileDialogs;
             chooser->setOption(QFileDialog::DontConfirmOverwrite, true);
             chooser->selectFile(file_);
+            // selectFile() leaves the name field as it is while that has the keyboard focus; in
+            // session 22 the Export Script dialog on the read-only tmpfs stayed open through every
+            // accept (the test hung, also at main), and closes with the name typed in as well.
+            if (auto* name = chooser->findChild<QLineEdit*>(QStringLiteral("fileNameEdit"))) name->setText(file_);
             static_cast<QDialog*>(chooser)->accept(); // QFileDialog::accept(), protected there
+            // One that still will not take the file fails the test instead of hanging it.
+            if (fileDialogs > kMostAnswers) static_cast<QDialog*>(chooser)->reject();
         } else if (auto* box = qobject_cast<QMessageBox*>(modal)) {
             boxes << box->windowTitle() + QStringLiteral(" | ") + box->text();
             box->done(QMessageBox::Ok);
         }
     }
 
+    static constexpr int kMostAnswers = 20;
     QString file_;
     QTimer timer_;
 };
