@@ -22,13 +22,13 @@
 
 namespace evmc::core::test {
 
-struct ReferenceDijkstra {
+// The marks of both searches: as TripSearch, the arrays are sized once per grid and marked by a
+// stamp per search.
+struct SearchMarks {
     std::vector<int> dist, parent, stamp;
     int epoch = 0;
-    // The cells settled from the cube at `home` (home left out), in order, with their costs;
-    // extra() adds to each move's cost. As TripSearch, the arrays are sized once per grid and
-    // marked by a stamp per search.
-    template <class Extra> std::vector<std::pair<int, int>> run(planner_detail::Grid& g, int home, Extra&& extra)
+    // A new search from `home` (cost 0, no parent).
+    void start(const planner_detail::Grid& g, int home)
     {
         const auto n = static_cast<std::size_t>(g.size());
         if (dist.size() != n) {
@@ -38,13 +38,22 @@ struct ReferenceDijkstra {
             epoch = 0;
         }
         ++epoch;
+        stamp[static_cast<std::size_t>(home)] = epoch;
+        dist[static_cast<std::size_t>(home)] = 0;
+        parent[static_cast<std::size_t>(home)] = -1;
+    }
+};
+
+struct ReferenceDijkstra : SearchMarks {
+    // The cells settled from the cube at `home` (home left out), in order, with their costs;
+    // extra() adds to each move's cost.
+    template <class Extra> std::vector<std::pair<int, int>> run(planner_detail::Grid& g, int home, Extra&& extra)
+    {
+        start(g, home);
         std::vector<std::pair<int, int>> settled;
         const int slot = g.at(home);
         g.clear(home);
         std::priority_queue<std::pair<int, int>, std::vector<std::pair<int, int>>, std::greater<>> queue;
-        stamp[static_cast<std::size_t>(home)] = epoch;
-        dist[static_cast<std::size_t>(home)] = 0;
-        parent[static_cast<std::size_t>(home)] = -1;
         queue.push({0, home});
         while (!queue.empty()) {
             const auto [cost, cell] = queue.top();
@@ -72,21 +81,12 @@ struct ReferenceDijkstra {
 
 // toward() with the sharper estimate: the cells taken from the queue, in order, and whether the
 // goal was found (parent: the way).
-struct ReferenceAStar {
-    std::vector<int> dist, parent, stamp;
-    int epoch = 0;
+struct ReferenceAStar : SearchMarks {
     std::vector<int> run(planner_detail::Grid& g, int home, int goal, int maxCost, bool& found)
     {
         using planner_detail::kMoveCost;
         using planner_detail::kTraversalCost;
-        const auto n = static_cast<std::size_t>(g.size());
-        if (dist.size() != n) {
-            dist.assign(n, 0);
-            parent.assign(n, -1);
-            stamp.assign(n, 0);
-            epoch = 0;
-        }
-        ++epoch;
+        start(g, home);
         const Vec3i to = g.cell(goal);
         auto estimate = [&](int cell) {
             const Vec3i d = g.cell(cell) - to;
@@ -101,9 +101,6 @@ struct ReferenceAStar {
             return (static_cast<long long>(f) << kTieBits) | std::min(h, (1 << kTieBits) - 1);
         };
         std::priority_queue<std::pair<long long, int>, std::vector<std::pair<long long, int>>, std::greater<>> queue;
-        stamp[static_cast<std::size_t>(home)] = epoch;
-        dist[static_cast<std::size_t>(home)] = 0;
-        parent[static_cast<std::size_t>(home)] = -1;
         queue.push({key(estimate(home), estimate(home)), home});
         found = false;
         std::vector<int> expanded;
