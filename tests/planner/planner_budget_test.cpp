@@ -1,5 +1,6 @@
 // The planner's processor-time budget (core/planner/src/planner_problem.h): how its Watch reads the
 // process clock.
+#include <tuple>
 #include "plan_check.h"
 #include "planner_problem.h"
 
@@ -315,6 +316,56 @@ TEST(PlanBudget, ALargeCaseWithStartCubesInTheTargetsHollowsIsClearedWithNoAttem
     ASSERT_GE(large.second.size(), 2u);
     EXPECT_FALSE(large.second[0]);
     EXPECT_TRUE(large.second[1]);
+}
+
+// The attempts of the first clearing's build (level, attempt, backward, placed), from where it
+// starts to where that clearing ends, on the typed shell with no attempts before clearing,
+// capped at `cap` maneuvers, with the seam's share for giving up.
+std::vector<std::tuple<int, int, bool, int>> firstClearingBuild(int giveUpShare, int cap)
+{
+    const auto [start, target] = typedShellWithAFilledHollow();
+    PlanOptions o = shortening();
+    o.use_types = true;
+    o.time_s = 2;
+    o.move_cap = cap;
+    std::vector<std::tuple<int, int, bool, int>> out;
+    int phase = 0; // 0: before the first build, 1: in it, 2: after the first clearing
+    onAttemptEnd = [&](int level, int attempt, bool backward, int placed) {
+        if (phase == 1) out.emplace_back(level, attempt, backward, placed);
+    };
+    onClearingBuild = [&](double, double, double) { phase = phase == 0 ? 1 : phase; };
+    onClearing = [&](bool, int) { phase = 2; };
+    clearingAtAnyBudget = true;
+    const int usualFirst = clearFirstMinCubes, usualShare = clearingGiveUpShare;
+    clearFirstMinCubes = 50;
+    clearingGiveUpShare = giveUpShare;
+    const PlanResult r = plan(start, target, o);
+    clearingAtAnyBudget = false;
+    clearFirstMinCubes = usualFirst;
+    clearingGiveUpShare = usualShare;
+    onAttemptEnd = nullptr;
+    onClearingBuild = nullptr;
+    onClearing = nullptr;
+    EXPECT_EQ(test::checkPlan(start, r, true, false), "");
+    return out;
+}
+
+// From a thousand cubes, where a hollow-free clearing may follow the first one, the first
+// clearing's build gives up when its first forward attempt leaves more than one cube in 200 still
+// to place, and the hollow-free clearing gets the time its continuations and other attempts would
+// have taken (hull seed 2 and BM_Hollow/3: 18 and 31 short, where the build then ran to its end
+// at 90 s and still fell short). Here the seams put the typed shell (98 cubes) in that case and
+// make any shortfall count; a cap of 60 maneuvers leaves its build short.
+TEST(PlanBudget, TheFirstClearingsBuildGivesUpAfterAFirstAttemptFarShort)
+{
+    const auto givingUp = firstClearingBuild(1000, 60);
+    const auto never = firstClearingBuild(0, 60);
+    ASSERT_EQ(givingUp.size(), 1u);
+    EXPECT_EQ(givingUp[0], std::make_tuple(0, 0, false, std::get<3>(givingUp[0])));
+    EXPECT_LT(std::get<3>(givingUp[0]), 98);
+    // Without it, the same build plans on and tries again.
+    EXPECT_GE(never.size(), 2u);
+    EXPECT_EQ(never.front(), givingUp.front());
 }
 
 // The clearing's first phase runs only its first forward attempt: the attempts after it placed no

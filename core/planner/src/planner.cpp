@@ -20,6 +20,16 @@ constexpr int kDigPocketsMinCubes = 5'000;
 // From this many cubes, a target enclosing hollows with start cubes in them is cleared without the
 // attempts before clearing (plan(), clearFirstMinCubes).
 constexpr int kClearFirstMinCubes = 1'000;
+// Where a hollow-free clearing may follow the first clearing of the target, the first one's build
+// gives up when its first forward attempt leaves more than one cube in this many still to place
+// (planOnce(), clearingGiveUpShare). On the held-out-like problems the first forward attempt of
+// builds that fell short left 18 of 1,656 and 31 of 2,699 cubes (hull seed 2, BM_Hollow/3; the
+// build then ran to its end at 90 s and still fell short, and the hollow-free clearing after it
+// completed), of builds that completed 0-6 of 1,140-2,703 (hull seeds 1 and 3-6, BM_Hollow/1, /2
+// and /4). Giving up there: the same first complete plans 57-62 s earlier, 25,129 and 60,712
+// maneuvers after shortening against 25,540 and 62,245 (one pair each, side by side; session 23,
+// docs/planner-history.md).
+constexpr int kClearingGiveUpShare = 200;
 
 namespace planner_detail {
 std::function<void(std::vector<ManeuverRequest>&)> beforeCoreReplay;
@@ -31,6 +41,7 @@ bool clearFirstAtAnyBudget = false;
 bool clearingAtAnyBudget = false;
 int clearAtOnceMinCubes = kDigPocketsMinCubes;
 int clearFirstMinCubes = kClearFirstMinCubes;
+int clearingGiveUpShare = kClearingGiveUpShare;
 bool planFirstAttemptOnly = false;
 std::function<void(bool, int)> onClearing;
 std::function<void(double, double, double)> onClearingBuild;
@@ -297,6 +308,10 @@ struct Solver {
     // completed hull seed 1 by its first attempt but made hull seed 3 longer (16,351 against
     // 15,454-15,539 on main) and left BM_Hollow/1 and hull seed 2 short ("Session 19").
     bool sweep = false;
+    // The first forward attempt (level 0) with more than this many cubes still to place ends the
+    // solve at once, without its continuation (-1: never): the build after a first clearing that
+    // a clearing with the hollow-free shape may follow (clearTheTarget(), planOnce()).
+    int giveUpShortBy = -1;
 
     // A joined plan longer than what the move cap leaves it (`capLeft`: the cap less the plan
     // before `base`'s) is cut there; then the cubes in place are counted. Each piece joined got no
@@ -431,6 +446,10 @@ struct Solver {
             at.matched = p.countMatched();
             if (level == 0 && a == 0) firstForward_s = watch.cpu() - started;
             if (onAttemptEnd) onAttemptEnd(level, a, back, at.matched);
+            if (level == 0 && a == 0 && giveUpShortBy >= 0 && total - at.matched > giveUpShortBy) {
+                at.traversals = traversalCount(at.steps);
+                return at;
+            }
             bool usable = !back;
             // Only from where the attempt got further than it started: from where it started, the
             // continuation's first attempt is this one again.
@@ -535,6 +554,7 @@ struct OnceSettings {
     bool first_only = false;           // Solver::firstOnly
     bool no_late_attempts = false;     // Solver::noLateAttempts
     bool sweep = false;                // Solver::sweep
+    int give_up_short_by = -1;         // Solver::giveUpShortBy
 };
 
 PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetIn, const PlanOptions& options,
@@ -554,7 +574,7 @@ constexpr int kAssignAfterClearing = 0;
 std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector<TargetCell>& placed,
                                          const std::vector<Vec3i>& keep, const PlanOptions& options, double clear_s,
                                          double build_s, bool randomTies, CoreReplayTime* replays, double replayCost,
-                                         bool hollowFree)
+                                         bool hollowFree, int giveUpShortBy)
 {
     const std::clock_t began = std::clock(); // the shape and the first phase, as the build's time is counted
     const std::vector<TargetCell> shape = clearedShape(start, placed, keep, hollowFree);
@@ -608,7 +628,8 @@ std::optional<PlanResult> clearTheTarget(const Lattice& start, const std::vector
          // Not in very large cases (those cleared at once): a random 10,000-cube pair, seed
          // 10,000,001, 600 s, had its first complete plan at 337.2 s with it, at 91.2 s without
          // (124,462 and 123,930 maneuvers after shortening; docs/planner-history.md, "Session 19").
-         .sweep = static_cast<int>(start.size()) <= clearAtOnceMinCubes});
+         .sweep = static_cast<int>(start.size()) <= clearAtOnceMinCubes,
+         .give_up_short_by = giveUpShortBy});
     if (second.status == PlanStatus::BadInput) return std::nullopt;
     // Both phases were replayed by core, each from where the one before ended: so is the whole.
     second.steps.insert(second.steps.begin(), first.steps.begin(), first.steps.end());
@@ -772,6 +793,7 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     Solver solver{options, watch, small, once.random_ties, once.repairs};
     solver.assignPermille = once.assign_permille;
     solver.firstOnly = once.first_only || (mayClear && planFirstAttemptOnly);
+    solver.giveUpShortBy = once.give_up_short_by;
     solver.noLateAttempts = once.no_late_attempts;
     solver.sweep = once.sweep;
     solver.replayCost = once.replay_cost;
@@ -828,11 +850,12 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     // With the hollow-free cleared shape (clearedShape()) once the first clearing left a cube
     // still to place in a hollow the target encloses.
     bool hollowFree = false;
-    auto clearOnce = [&](const PlanOptions& o, bool random, double end) {
+    auto clearOnce = [&](const PlanOptions& o, bool random, double end, int giveUpShortBy = -1) {
         const double share = std::min(std::max(0.0, end - watch.cpu()), clear_s + build_s);
-        std::optional<PlanResult> out = clearTheTarget(
-            start, r.placed_target, keep, o, share * clear_s / (clear_s + build_s),
-            share * build_s / (clear_s + build_s), random, &replays, kReplayMargin * replays.perManeuver(), hollowFree);
+        std::optional<PlanResult> out = clearTheTarget(start, r.placed_target, keep, o,
+                                                       share * clear_s / (clear_s + build_s),
+                                                       share * build_s / (clear_s + build_s), random, &replays,
+                                                       kReplayMargin * replays.perManeuver(), hollowFree, giveUpShortBy);
         if (onClearing) onClearing(hollowFree, out ? out->matched : -1);
         return out;
     };
@@ -859,7 +882,12 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     bool cancelled = watch.cancelled();
     std::optional<PlanResult> cleared;
     if (clearing && !cancelled && best.matched < r.total) {
-        cleared = clearOnce(options, false, budget);
+        // From a thousand cubes, where the hollow-free clearing may follow (below), the first
+        // one's build gives up when its first forward attempt leaves more than one cube in 200
+        // still to place, and the hollow-free clearing gets the time the build's continuations
+        // and other attempts would have taken.
+        const bool mayGiveUp = noAttemptsFirst && !clearAtOnce && clearingGiveUpShare > 0;
+        cleared = clearOnce(options, false, budget, mayGiveUp ? r.total / clearingGiveUpShare : -1);
         // The clearing's plans have their own Watch: a cancel they saw is asked for again here.
         cancelled = !watch.poll(std::max(0, best.matched), static_cast<int>(best.steps.size()));
         // Fallen short with a cube still to place in a hollow the target encloses, walled in by

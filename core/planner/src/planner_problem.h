@@ -55,6 +55,11 @@ extern bool clearFirstAtAnyBudget;
 extern bool clearingAtAnyBudget;
 extern int clearAtOnceMinCubes;
 extern int clearFirstMinCubes;
+// Test seam: from as many cubes as clearFirstMinCubes, where a hollow-free clearing may follow the
+// first clearing (start cubes in the target's hollows, not cleared at once), the first clearing's
+// build gives up when its first forward attempt leaves more than one cube in this many still to
+// place (0: never). 200 unless set; never set outside tests.
+extern int clearingGiveUpShare;
 // Test seam: plan() runs only its first attempt (Solver::firstOnly, as the clearing's first phase
 // does), so that what it returns is that attempt's plan, whatever the machine's speed. Never set
 // outside tests.
