@@ -26,7 +26,8 @@ constexpr int kClearFirstMinCubes = 1'000;
 // builds that fell short left 18 of 1,656 and 31 of 2,699 cubes (hull seed 2, BM_Hollow/3; the
 // build then ran to its end at 90 s and still fell short, and the hollow-free clearing after it
 // completed), of builds that completed 0-6 of 1,140-2,703 (hull seeds 1 and 3-6, BM_Hollow/1, /2
-// and /4). Giving up there: the same first complete plans 57-62 s earlier, 25,129 and 60,712
+// and /4), and of two more that fell short 1 and 7 (BM_Hollow/5 and /6, where it does not give
+// up). Giving up there: the same first complete plans 57-62 s earlier, 25,129 and 60,712
 // maneuvers after shortening against 25,540 and 62,245 (one pair each, side by side; session 23,
 // docs/planner-history.md).
 constexpr int kClearingGiveUpShare = 200;
