@@ -638,6 +638,57 @@ TEST(PlanBudget, TheBuildAfterClearingStartsNoAttemptWithLessTimeLeftThanItsFirs
                                    << " s of it spinning";
 }
 
+// The build after clearing (Solver::sweep) plans on from where its first forward attempt stopped
+// again only after its second round of attempts, the sweep: on the held-out-like problems the
+// rest of that continuation, run after the first backward attempt and its bridge, completed none
+// of twelve builds, and the sweep after it completed hull seeds 1, 4 and 5 (docs/planner-history.md,
+// "Session 23"). Hull seed 1's build: its first forward attempt (1,373 of 1,378), that attempt's
+// first continuation and the backward attempt with its bridge fall short; the plan is cancelled
+// as the third attempt starts. About 45 s of processor time.
+TEST(PlanBudget, TheBuildAfterClearingSweepsBeforeItPlansOnFromItsFirstAttemptAgain)
+{
+    std::mt19937 rng(1);
+    const test::HollowProblem hp = test::hullProblem(10, rng);
+    const int n = static_cast<int>(hp.start.size());
+    PlanOptions o;
+    o.use_types = true;
+    o.time_s = 240;
+    o.move_cap = 30 * n;
+    std::atomic<bool> cancel{false};
+    o.cancel = &cancel;
+    bool building = false, sweepStarted = false;
+    std::vector<std::pair<int, int>> level0; // the first clearing's build: attempt, cubes placed
+    std::vector<int> rests;                  // the level-0 attempts done as the rest of the continuation started
+    onClearingBuild = [&](double, double, double) { building = true; };
+    onClearing = [&](bool, int) {
+        building = false;
+        cancel = true;
+    };
+    onAttemptEnd = [&](int level, int attempt, bool, int placed) {
+        if (building && level == 0) level0.emplace_back(attempt, placed);
+    };
+    onAttemptStart = [&](int level, int attempt, bool, const ConstructiveSettings& s) {
+        if (!building || level != 0 || attempt != 2) return;
+        sweepStarted = s.peel_from == PeelFrom::LowEnd;
+        cancel = true;
+    };
+    onRestOfTheContinuation = [&](int level, int attempts) {
+        if (building && level == 0) rests.push_back(attempts);
+    };
+    const PlanResult r = plan(hp.start, hp.target, o);
+    onClearingBuild = nullptr;
+    onClearing = nullptr;
+    onAttemptEnd = nullptr;
+    onAttemptStart = nullptr;
+    onRestOfTheContinuation = nullptr;
+    EXPECT_EQ(test::checkPlan(hp.start, r, true, false), "");
+    ASSERT_GE(level0.size(), 2u);
+    ASSERT_LT(level0[0].second, n) << "the build's first attempt completes: not the case this test is about";
+    ASSERT_LT(level0[1].second, n) << "the build's backward attempt completes: not the case this test is about";
+    ASSERT_TRUE(sweepStarted) << "the build completed before its third attempt: not the case this test is about";
+    EXPECT_TRUE(rests.empty()) << "the rest of the continuation ran after " << rests.front() << " attempts";
+}
+
 // The build after clearing builds its second round of attempts (the third and fourth) in the
 // reverse peel order from the target's low end (Solver::sweep); the plan's own attempts without
 // clearing keep their orders.

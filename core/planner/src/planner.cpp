@@ -50,6 +50,7 @@ std::function<void(bool, double)> onSolverReplayCost;
 std::function<void(bool, int, bool, double, std::size_t)> onShorteningPass;
 std::size_t replaySampleManeuvers = 1000;
 double continuationSliceShare = 1.0;
+std::function<void(int, int)> onRestOfTheContinuation;
 } // namespace planner_detail
 
 using namespace planner_detail;
@@ -517,8 +518,12 @@ struct Solver {
             // 1000008: the forward way 3,132 maneuvers after shortening, the backward one 9,073;
             // its continuation completes in 0.1 s, within its first slice). Where the backward way
             // completed, the time goes to the shortening instead (1000003: the rest ran 11.6 s
-            // and kept nothing).
-            if (a == 1 && deferred && best.matched < total) {
+            // and kept nothing). With the sweep (the build after clearing), only after the second
+            // round: on the held-out-like problems that rest completed none of twelve builds,
+            // while the sweep after it completed hull seeds 1, 4 and 5 (docs/planner-history.md,
+            // "Session 23").
+            if (a == (sweep ? 3 : 1) && deferred && best.matched < total) {
+                if (onRestOfTheContinuation) onRestOfTheContinuation(level, a + 1);
                 continueFrom(deferred->first, deferred->second, kUnlimited);
                 deferred->second.traversals = traversalCount(deferred->second.steps);
                 if (deferred->second.better(best)) best = std::move(deferred->second);
@@ -533,6 +538,15 @@ struct Solver {
                 break;
             if (watch.cpu() > until_cpu) break;
             if (firstOnly && level == 0) break;
+        }
+        // With the sweep, a second round that did not run (no time left for an attempt from
+        // scratch) leaves the rest of the continuation what time there is.
+        if (sweep && deferred && best.matched < total && !watch.cancelled() &&
+            watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) < until_cpu) {
+            if (onRestOfTheContinuation) onRestOfTheContinuation(level, -1);
+            continueFrom(deferred->first, deferred->second, kUnlimited);
+            deferred->second.traversals = traversalCount(deferred->second.steps);
+            if (deferred->second.better(best)) best = std::move(deferred->second);
         }
         return best;
     }

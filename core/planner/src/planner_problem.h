@@ -86,6 +86,10 @@ extern std::size_t replaySampleManeuvers;
 // took (at least half a second); a test may make it smaller, so that where the continuation
 // completes does not hang on the machine's speed.
 extern double continuationSliceShare;
+// Called as the rest of the first forward attempt's continuation starts (after the first
+// backward attempt and its bridge; with Solver::sweep, after the second round), with the number
+// of attempts of that level done. Never set outside tests.
+extern std::function<void(int level, int attempts)> onRestOfTheContinuation;
 
 struct Problem {
     explicit Problem(Grid g) : grid(std::move(g)) {}
