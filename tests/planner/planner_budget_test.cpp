@@ -253,6 +253,32 @@ TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOn
     EXPECT_TRUE(clearings[1].first);
 }
 
+// The clearing seams for the plans of one scope (clearing at any budget, the thresholds as given),
+// and the hooks the typed shell's helpers set; all put back as they were when it ends.
+struct ClearingSeams {
+    ClearingSeams(int atOnceMinCubes, int firstMinCubes, int giveUpShare = clearingGiveUpShare)
+        : atOnce(clearAtOnceMinCubes), first(clearFirstMinCubes), share(clearingGiveUpShare)
+    {
+        clearingAtAnyBudget = true;
+        clearAtOnceMinCubes = atOnceMinCubes;
+        clearFirstMinCubes = firstMinCubes;
+        clearingGiveUpShare = giveUpShare;
+    }
+    ~ClearingSeams()
+    {
+        clearingAtAnyBudget = false;
+        clearAtOnceMinCubes = atOnce;
+        clearFirstMinCubes = first;
+        clearingGiveUpShare = share;
+        onAttemptEnd = nullptr;
+        onClearingBuild = nullptr;
+        onClearing = nullptr;
+    }
+    ClearingSeams(const ClearingSeams&) = delete;
+    ClearingSeams& operator=(const ClearingSeams&) = delete;
+    const int atOnce, first, share;
+};
+
 // The typed shell's plan at 4 s, capped at 5 maneuvers (the first clearing leaves the hollow's
 // cubes in it), with the seams' thresholds at these: the level-0 attempts until the first
 // clearing's build starts (or the clearing ends), that is the attempts before clearing, if any,
@@ -273,17 +299,11 @@ std::pair<int, std::vector<bool>> clearingsOfTheTypedShell(int atOnceMinCubes, i
         phaseEnded = true;
         out.second.push_back(hollowFree);
     };
-    clearingAtAnyBudget = true;
-    const int usualAtOnce = clearAtOnceMinCubes, usualFirst = clearFirstMinCubes;
-    clearAtOnceMinCubes = atOnceMinCubes;
-    clearFirstMinCubes = firstMinCubes;
-    const PlanResult r = plan(start, target, o);
-    clearingAtAnyBudget = false;
-    clearAtOnceMinCubes = usualAtOnce;
-    clearFirstMinCubes = usualFirst;
-    onAttemptEnd = nullptr;
-    onClearingBuild = nullptr;
-    onClearing = nullptr;
+    PlanResult r;
+    {
+        const ClearingSeams seams(atOnceMinCubes, firstMinCubes);
+        r = plan(start, target, o);
+    }
     EXPECT_EQ(test::checkPlan(start, r, true, false), "");
     return out;
 }
@@ -335,17 +355,11 @@ std::vector<std::tuple<int, int, bool, int>> firstClearingBuild(int giveUpShare,
     };
     onClearingBuild = [&](double, double, double) { phase = phase == 0 ? 1 : phase; };
     onClearing = [&](bool, int) { phase = 2; };
-    clearingAtAnyBudget = true;
-    const int usualFirst = clearFirstMinCubes, usualShare = clearingGiveUpShare;
-    clearFirstMinCubes = 50;
-    clearingGiveUpShare = giveUpShare;
-    const PlanResult r = plan(start, target, o);
-    clearingAtAnyBudget = false;
-    clearFirstMinCubes = usualFirst;
-    clearingGiveUpShare = usualShare;
-    onAttemptEnd = nullptr;
-    onClearingBuild = nullptr;
-    onClearing = nullptr;
+    PlanResult r;
+    {
+        const ClearingSeams seams(clearAtOnceMinCubes, 50, giveUpShare);
+        r = plan(start, target, o);
+    }
     EXPECT_EQ(test::checkPlan(start, r, true, false), "");
     return out;
 }
