@@ -253,8 +253,9 @@ TEST(PlanBudget, TheTargetIsClearedAgainWithTheHollowsEmptiedWhenACubeIsLeftInOn
     EXPECT_TRUE(clearings[1].first);
 }
 
-// The clearing seams for the plans of one scope (clearing at any budget, the thresholds as given),
-// and the hooks the typed shell's helpers set; all put back as they were when it ends.
+// The clearing seams for the plans of one scope (clearing at any budget, the thresholds as given):
+// when it ends, the thresholds are put back as they were, clearing at any budget is off again and
+// the hooks the typed shell's helpers set are cleared.
 struct ClearingSeams {
     ClearingSeams(int atOnceMinCubes, int firstMinCubes, int giveUpShare = clearingGiveUpShare)
         : atOnce(clearAtOnceMinCubes), first(clearFirstMinCubes), share(clearingGiveUpShare)
@@ -340,21 +341,25 @@ TEST(PlanBudget, ALargeCaseWithStartCubesInTheTargetsHollowsIsClearedWithNoAttem
 
 // The attempts of the first clearing's build (level, attempt, backward, placed), from where it
 // starts to where that clearing ends, on the typed shell with no attempts before clearing,
-// capped at `cap` maneuvers, with the seam's share for giving up.
-std::vector<std::tuple<int, int, bool, int>> firstClearingBuild(int giveUpShare, int cap)
+// capped at `cap` maneuvers, with the seam's share for giving up; and the same of the second
+// clearing's build in `secondBuild`.
+using BuildAttempts = std::vector<std::tuple<int, int, bool, int>>;
+BuildAttempts firstClearingBuild(int giveUpShare, int cap, BuildAttempts& secondBuild)
 {
     const auto [start, target] = typedShellWithAFilledHollow();
     PlanOptions o = shortening();
     o.use_types = true;
     o.time_s = 2;
     o.move_cap = cap;
-    std::vector<std::tuple<int, int, bool, int>> out;
-    int phase = 0; // 0: before the first build, 1: in it, 2: after the first clearing
+    BuildAttempts out;
+    // 0: before the first clearing's build, 1: in it, 2: after that clearing, 3: in the second's build
+    int phase = 0;
     onAttemptEnd = [&](int level, int attempt, bool backward, int placed) {
         if (phase == 1) out.emplace_back(level, attempt, backward, placed);
+        if (phase == 3) secondBuild.emplace_back(level, attempt, backward, placed);
     };
-    onClearingBuild = [&](double, double, double) { phase = phase == 0 ? 1 : phase; };
-    onClearing = [&](bool, int) { phase = 2; };
+    onClearingBuild = [&](double, double, double) { phase = phase == 0 ? 1 : phase == 2 ? 3 : phase; };
+    onClearing = [&](bool, int) { phase = phase == 1 ? 2 : 4; };
     PlanResult r;
     {
         const ClearingSeams seams(clearAtOnceMinCubes, 50, giveUpShare);
@@ -372,14 +377,19 @@ std::vector<std::tuple<int, int, bool, int>> firstClearingBuild(int giveUpShare,
 // make any shortfall count; a cap of 60 maneuvers leaves its build short.
 TEST(PlanBudget, TheFirstClearingsBuildGivesUpAfterAFirstAttemptFarShort)
 {
-    const auto givingUp = firstClearingBuild(1000, 60);
-    const auto never = firstClearingBuild(0, 60);
+    BuildAttempts hollowFree, unused;
+    const auto givingUp = firstClearingBuild(1000, 60, hollowFree);
+    const auto never = firstClearingBuild(0, 60, unused);
     ASSERT_EQ(givingUp.size(), 1u);
     EXPECT_EQ(givingUp[0], std::make_tuple(0, 0, false, std::get<3>(givingUp[0])));
     EXPECT_LT(std::get<3>(givingUp[0]), 98);
     // Without it, the same build plans on and tries again.
     EXPECT_GE(never.size(), 2u);
     EXPECT_EQ(never.front(), givingUp.front());
+    // The hollow-free clearing after it does not give up: its build, short too, tries again.
+    ASSERT_FALSE(hollowFree.empty()) << "no hollow-free clearing ran";
+    EXPECT_LT(std::get<3>(hollowFree.front()), 98);
+    EXPECT_GE(hollowFree.size(), 2u);
 }
 
 // The clearing's first phase runs only its first forward attempt: the attempts after it placed no
@@ -689,10 +699,12 @@ TEST(PlanBudget, TheBuildAfterClearingSweepsBeforeItPlansOnFromItsFirstAttemptAg
     onRestOfTheContinuation = [&](int level, int attempts) {
         if (building && level == 0) rests.push_back(attempts);
     };
-    const PlanResult r = plan(hp.start, hp.target, o);
-    onClearingBuild = nullptr;
-    onClearing = nullptr;
-    onAttemptEnd = nullptr;
+    PlanResult r;
+    {
+        // The first clearing's build does not give up here, however short its first attempt.
+        const ClearingSeams seams(clearAtOnceMinCubes, clearFirstMinCubes, 0);
+        r = plan(hp.start, hp.target, o);
+    }
     onAttemptStart = nullptr;
     onRestOfTheContinuation = nullptr;
     EXPECT_EQ(test::checkPlan(hp.start, r, true, false), "");

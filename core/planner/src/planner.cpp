@@ -539,8 +539,9 @@ struct Solver {
             if (watch.cpu() > until_cpu) break;
             if (firstOnly && level == 0) break;
         }
-        // With the sweep, a second round that did not run (no time left for an attempt from
-        // scratch) leaves the rest of the continuation what time there is.
+        // With the sweep, a second round that did not run, or not to its end (no time left for an
+        // attempt from scratch, or an attempt that could not start), leaves the rest of the
+        // continuation what time there is.
         if (sweep && deferred && best.matched < total && !watch.cancelled() &&
             watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) < until_cpu) {
             if (onRestOfTheContinuation) onRestOfTheContinuation(level, -1);
@@ -867,10 +868,11 @@ PlanResult planOnce(const Lattice& start, const std::vector<TargetCell>& targetI
     bool hollowFree = false;
     auto clearOnce = [&](const PlanOptions& o, bool random, double end, int giveUpShortBy = -1) {
         const double share = std::min(std::max(0.0, end - watch.cpu()), clear_s + build_s);
-        std::optional<PlanResult> out = clearTheTarget(start, r.placed_target, keep, o,
-                                                       share * clear_s / (clear_s + build_s),
-                                                       share * build_s / (clear_s + build_s), random, &replays,
-                                                       kReplayMargin * replays.perManeuver(), hollowFree, giveUpShortBy);
+        const double clearShare_s = share * clear_s / (clear_s + build_s);
+        const double buildShare_s = share * build_s / (clear_s + build_s);
+        std::optional<PlanResult> out =
+            clearTheTarget(start, r.placed_target, keep, o, clearShare_s, buildShare_s, random, &replays,
+                           kReplayMargin * replays.perManeuver(), hollowFree, giveUpShortBy);
         if (onClearing) onClearing(hollowFree, out ? out->matched : -1);
         return out;
     };

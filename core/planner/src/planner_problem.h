@@ -88,7 +88,8 @@ extern std::size_t replaySampleManeuvers;
 extern double continuationSliceShare;
 // Called as the rest of the first forward attempt's continuation starts (after the first
 // backward attempt and its bridge; with Solver::sweep, after the second round), with the number
-// of attempts of that level done. Never set outside tests.
+// of attempts of that level done (-1: after the attempts, where the second round did not run or
+// not to its end). Never set outside tests.
 extern std::function<void(int level, int attempts)> onRestOfTheContinuation;
 
 struct Problem {
