@@ -664,9 +664,9 @@ TEST(PlanBudget, TheBuildAfterClearingStartsNoAttemptWithLessTimeLeftThanItsFirs
 
 // The build after clearing (Solver::sweep) plans on from where its first forward attempt stopped
 // again only after its second round of attempts, the sweep: on the held-out-like problems the
-// rest of that continuation, run after the first backward attempt and its bridge, completed none
-// of twelve builds, and the sweep after it completed hull seeds 1, 4 and 5 (docs/planner-history.md,
-// "Session 23"). Hull seed 1's build: its first forward attempt (1,373 of 1,378), that attempt's
+// rest of that continuation, run after the first backward attempt and its bridge, ran in four of
+// twelve builds and completed none, and the sweep after it completed hull seeds 1, 4 and 5
+// (docs/planner-history.md, "Session 23"). Hull seed 1's build: its first forward attempt (1,373 of 1,378), that attempt's
 // first continuation and the backward attempt with its bridge fall short; the plan is cancelled
 // as the third attempt starts. About 45 s of processor time.
 TEST(PlanBudget, TheBuildAfterClearingSweepsBeforeItPlansOnFromItsFirstAttemptAgain)

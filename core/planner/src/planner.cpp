@@ -519,9 +519,9 @@ struct Solver {
             // its continuation completes in 0.1 s, within its first slice). Where the backward way
             // completed, the time goes to the shortening instead (1000003: the rest ran 11.6 s
             // and kept nothing). With the sweep (the build after clearing), only after the second
-            // round: on the held-out-like problems that rest completed none of twelve builds,
-            // while the sweep after it completed hull seeds 1, 4 and 5 (docs/planner-history.md,
-            // "Session 23").
+            // round: on the held-out-like problems that rest ran in four of twelve builds and
+            // completed none, while the sweep after it completed hull seeds 1, 4 and 5
+            // (docs/planner-history.md, "Session 23").
             if (a == (sweep ? 3 : 1) && deferred && best.matched < total) {
                 if (onRestOfTheContinuation) onRestOfTheContinuation(level, a + 1);
                 continueFrom(deferred->first, deferred->second, kUnlimited);
