@@ -27,9 +27,9 @@ constexpr int kClearFirstMinCubes = 1'000;
 // build then ran to its end at 90 s and still fell short, and the hollow-free clearing after it
 // completed), of builds that completed 0-6 of 1,140-2,703 (hull seeds 1 and 3-6, BM_Hollow/1, /2
 // and /4), and of two more that fell short 1 and 7 (BM_Hollow/5 and /6, where it does not give
-// up). Giving up there: the same first complete plans 57-62 s earlier, 25,129 and 60,712
-// maneuvers after shortening against 25,540 and 62,245 (one pair each, side by side; session 23,
-// docs/planner-history.md).
+// up). Giving up there: the same first complete plans 57-64 s earlier, 25,129 / 24,237 and
+// 60,712 / 60,603 maneuvers after shortening against 25,540 / 25,668 and 62,245 / 62,395 (two
+// pairs each, side by side; session 23, docs/planner-history.md).
 constexpr int kClearingGiveUpShare = 200;
 
 namespace planner_detail {
