@@ -389,14 +389,26 @@ struct Solver {
             }
         };
         std::optional<std::pair<Problem, Attempt>> deferred; // the first forward attempt, stuck
+        // Core's replay of the best plan so far would end past the deadline (no attempt starts then).
+        auto replayPassesDeadline = [&] {
+            return watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) >=
+                   until_cpu;
+        };
+        // The rest of the first forward attempt's continuation (`done`: the attempts of this level
+        // done, for onRestOfTheContinuation); the better plan stands.
+        auto planOnTheRest = [&](int done) {
+            if (onRestOfTheContinuation) onRestOfTheContinuation(level, done);
+            continueFrom(deferred->first, deferred->second, kUnlimited);
+            deferred->second.traversals = traversalCount(deferred->second.steps);
+            if (deferred->second.better(best)) best = std::move(deferred->second);
+            deferred.reset();
+        };
         for (int a = 0; a < attempts && !watch.cancelled(); ++a) {
             // No attempt starts after the deadline: setting one up (its build order, its arrays)
             // takes about a second at 10,000 cubes, and one that starts late stops at once. The
             // very first still runs, so a plan always has a state to report.
             if (level == 0 && best.matched >= 0) kept = best.steps.size();
-            if ((a > 0 || level > 0) &&
-                watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) >= until_cpu)
-                break;
+            if ((a > 0 || level > 0) && replayPassesDeadline()) break;
             if (noLateAttempts && level == 0 && a >= 2 && until_cpu - watch.cpu() < firstForward_s) break;
             const bool back = a % 2 == 1;
             const int k = a / 2;
@@ -522,13 +534,7 @@ struct Solver {
             // round: on the held-out-like problems that rest ran in four of twelve builds and
             // completed none, while the sweep after it completed hull seeds 1, 4 and 5
             // (docs/planner-history.md, "Session 23").
-            if (a == (sweep ? 3 : 1) && deferred && best.matched < total) {
-                if (onRestOfTheContinuation) onRestOfTheContinuation(level, a + 1);
-                continueFrom(deferred->first, deferred->second, kUnlimited);
-                deferred->second.traversals = traversalCount(deferred->second.steps);
-                if (deferred->second.better(best)) best = std::move(deferred->second);
-                deferred.reset();
-            }
+            if (a == (sweep ? 3 : 1) && deferred && best.matched < total) planOnTheRest(a + 1);
             // Large cases stop at the first complete plan; small ones keep looking for a shorter
             // one within a fraction of the search budget.
             // With bothFirst, a complete first forward plan still lets the first backward attempt
@@ -542,13 +548,8 @@ struct Solver {
         // With the sweep, a second round that did not run, or not to its end (no time left for an
         // attempt from scratch, or an attempt that could not start), leaves the rest of the
         // continuation what time there is.
-        if (sweep && deferred && best.matched < total && !watch.cancelled() &&
-            watch.cpu() + replayCost * static_cast<double>(std::max(prefix + best.steps.size(), kept)) < until_cpu) {
-            if (onRestOfTheContinuation) onRestOfTheContinuation(level, -1);
-            continueFrom(deferred->first, deferred->second, kUnlimited);
-            deferred->second.traversals = traversalCount(deferred->second.steps);
-            if (deferred->second.better(best)) best = std::move(deferred->second);
-        }
+        if (sweep && deferred && best.matched < total && !watch.cancelled() && !replayPassesDeadline())
+            planOnTheRest(-1);
         return best;
     }
 };
